@@ -1,0 +1,38 @@
+//! Command-line parsing (clap derive) and dispatch. Exit codes, for every
+//! command: 0 success, 1 a checked answer is wrong (`check`), 2 the command's
+//! own input is bad (it does not parse, a file is missing, a value is out of
+//! range), with the reason on stderr.
+
+mod eval;
+mod output;
+
+use clap::{Parser, Subcommand};
+
+/// Teaches and checks the mathematics of pendulums and mass–spring systems.
+#[derive(Parser, Debug)]
+#[command(name = "oscillate", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Show how an expression is read and what it is worth.
+    Eval(eval::EvalArgs),
+}
+
+/// Runs the command line and returns the process exit code.
+pub fn run() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return code;
+        }
+    };
+    match cli.command {
+        Command::Eval(args) => eval::run(args),
+    }
+}

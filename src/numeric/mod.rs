@@ -1,0 +1,1 @@
+//! The numeric core: pendulum periods, numerical integration, root finding.

@@ -1,0 +1,4 @@
+//! SVG figures.
+
+pub mod figure;
+pub mod svg;

@@ -1,0 +1,226 @@
+//! Evaluating an expression at given values of its symbols, in extended-range
+//! reals ([`Scaled`]) and in `Complex<f64>`.
+
+use super::expr::{Expr, Func};
+use super::scaled::Scaled;
+use num_complex::Complex64;
+use std::collections::BTreeMap;
+
+/// Values of the symbols (and of unknown functions and their derivatives,
+/// keyed `x`, `x'`, `x''`).
+pub type Bindings = BTreeMap<String, f64>;
+
+/// Why an expression could not be evaluated at all.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum EvalError {
+    /// A symbol has no value.
+    #[error("`{name}` has no value; give it one (for example `--at {name}=1`)")]
+    Unbound {
+        /// The symbol.
+        name: String,
+    },
+}
+
+/// What an expression is worth at a point.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Value {
+    /// A finite real number.
+    Real {
+        /// The value.
+        value: f64,
+    },
+    /// A finite complex number with a non-negligible imaginary part.
+    Complex {
+        /// Real part.
+        re: f64,
+        /// Imaginary part.
+        im: f64,
+    },
+    /// ±∞ (a pole, or a value beyond every finite range).
+    Infinite {
+        /// Whether it is −∞.
+        negative: bool,
+    },
+    /// Not defined at this point (0/0, ln of a negative number in the reals
+    /// and the complex plane alike, …).
+    Undefined,
+}
+
+/// The name under which the `order`-th derivative of `name` is bound.
+pub fn deriv_key(name: &str, order: u32) -> String {
+    let mut key = name.to_string();
+    for _ in 0..order {
+        key.push('\'');
+    }
+    key
+}
+
+fn lookup(name: &str, env: &Bindings) -> Result<f64, EvalError> {
+    env.get(name).copied().ok_or_else(|| EvalError::Unbound {
+        name: name.to_string(),
+    })
+}
+
+/// Evaluates in extended-range reals and converts the result to a double
+/// (NaN where the real value is undefined, ±∞ where it is infinite).
+pub fn eval_real(e: &Expr, env: &Bindings) -> Result<f64, EvalError> {
+    Ok(eval_scaled(e, env)?.to_f64())
+}
+
+/// Evaluates in extended-range reals.
+pub fn eval_scaled(e: &Expr, env: &Bindings) -> Result<Scaled, EvalError> {
+    Ok(match e {
+        Expr::Num(n) => Scaled::new(n.to_f64()),
+        Expr::Const(c) => Scaled::new(c.value()),
+        Expr::Sym(s) => Scaled::new(lookup(s, env)?),
+        Expr::Deriv(name, order) => Scaled::new(lookup(&deriv_key(name, *order), env)?),
+        Expr::Add(xs) => {
+            let mut acc = Scaled::new(0.0);
+            for x in xs {
+                acc = acc.add(eval_scaled(x, env)?);
+            }
+            acc
+        }
+        Expr::Mul(xs) => {
+            let mut acc = Scaled::new(1.0);
+            for x in xs {
+                acc = acc.mul(eval_scaled(x, env)?);
+            }
+            acc
+        }
+        Expr::Pow(b, x) => {
+            let base = eval_scaled(b, env)?;
+            let exponent = eval_scaled(x, env)?.to_f64();
+            apply_pow(base, exponent)
+        }
+        Expr::Call(f, a) => apply_func(*f, eval_scaled(a, env)?),
+    })
+}
+
+/// `base^exponent` in extended range (√ taken exactly for 1/2).
+#[inline]
+pub fn apply_pow(base: Scaled, exponent: f64) -> Scaled {
+    if exponent == 0.5 {
+        base.sqrt()
+    } else if exponent == -0.5 {
+        base.sqrt().recip()
+    } else {
+        base.powf(exponent)
+    }
+}
+
+/// A known function in extended range.
+#[inline]
+pub fn apply_func(f: Func, a: Scaled) -> Scaled {
+    match f {
+        Func::Exp => Scaled::exp(a.to_f64()),
+        Func::Ln => a.ln(),
+        Func::Cosh => Scaled::cosh(a.to_f64()),
+        Func::Sinh => Scaled::sinh(a.to_f64()),
+        Func::Abs => Scaled {
+            m: a.m.abs(),
+            s: a.s,
+        },
+        other => {
+            let v = a.to_f64();
+            Scaled::new(match other {
+                Func::Sin => v.sin(),
+                Func::Cos => v.cos(),
+                Func::Tan => v.tan(),
+                Func::Tanh => v.tanh(),
+                Func::Asin => v.asin(),
+                Func::Acos => v.acos(),
+                Func::Atan => v.atan(),
+                _ => f64::NAN,
+            })
+        }
+    }
+}
+
+/// Evaluates in the complex plane (principal branches).
+pub fn eval_complex(e: &Expr, env: &Bindings) -> Result<Complex64, EvalError> {
+    Ok(match e {
+        Expr::Num(n) => Complex64::new(n.to_f64(), 0.0),
+        Expr::Const(c) => Complex64::new(c.value(), 0.0),
+        Expr::Sym(s) => Complex64::new(lookup(s, env)?, 0.0),
+        Expr::Deriv(name, order) => Complex64::new(lookup(&deriv_key(name, *order), env)?, 0.0),
+        Expr::Add(xs) => {
+            let mut acc = Complex64::new(0.0, 0.0);
+            for x in xs {
+                acc += eval_complex(x, env)?;
+            }
+            acc
+        }
+        Expr::Mul(xs) => {
+            let mut acc = Complex64::new(1.0, 0.0);
+            for x in xs {
+                acc *= eval_complex(x, env)?;
+            }
+            acc
+        }
+        Expr::Pow(b, x) => {
+            let base = eval_complex(b, env)?;
+            let exponent = eval_complex(x, env)?;
+            complex_pow(base, exponent)
+        }
+        Expr::Call(f, a) => {
+            let z = eval_complex(a, env)?;
+            match f {
+                Func::Exp => z.exp(),
+                Func::Ln => z.ln(),
+                Func::Sin => z.sin(),
+                Func::Cos => z.cos(),
+                Func::Tan => z.tan(),
+                Func::Sinh => z.sinh(),
+                Func::Cosh => z.cosh(),
+                Func::Tanh => z.tanh(),
+                Func::Asin => z.asin(),
+                Func::Acos => z.acos(),
+                Func::Atan => z.atan(),
+                Func::Abs => Complex64::new(z.norm(), 0.0),
+            }
+        }
+    })
+}
+
+/// z^w on the principal branch, with exact integer powers and 0^w handled.
+fn complex_pow(z: Complex64, w: Complex64) -> Complex64 {
+    if w.im == 0.0 && w.re.fract() == 0.0 && w.re.abs() <= 64.0 {
+        return z.powi(w.re as i32);
+    }
+    if z == Complex64::new(0.0, 0.0) {
+        return if w.re > 0.0 {
+            z
+        } else {
+            Complex64::new(f64::NAN, f64::NAN)
+        };
+    }
+    if w.im == 0.0 && w.re == 0.5 {
+        return z.sqrt();
+    }
+    z.powc(w)
+}
+
+/// Evaluates and classifies: a real value where the real evaluation is
+/// finite; otherwise the complex value when that is finite; otherwise ±∞ or
+/// undefined.
+pub fn evaluate(e: &Expr, env: &Bindings) -> Result<Value, EvalError> {
+    let real = eval_real(e, env)?;
+    if real.is_finite() {
+        return Ok(Value::Real { value: real });
+    }
+    if real.is_infinite() {
+        return Ok(Value::Infinite {
+            negative: real < 0.0,
+        });
+    }
+    let z = eval_complex(e, env)?;
+    if z.re.is_finite() && z.im.is_finite() {
+        if z.im.abs() <= 1e-14 * z.re.abs() {
+            return Ok(Value::Real { value: z.re });
+        }
+        return Ok(Value::Complex { re: z.re, im: z.im });
+    }
+    Ok(Value::Undefined)
+}

@@ -1,0 +1,349 @@
+//! The expression tree every stage after parsing works on.
+//!
+//! The representation is the usual CAS one: sums and products are n-ary,
+//! subtraction is addition of `−1·b`, division is multiplication by `b^−1`,
+//! `sqrt(u)` is `u^(1/2)`, and `e^u` is `exp(u)`. Printers turn these back
+//! into `a - b`, `a/b` and `sqrt(u)`.
+//!
+//! Trees are never deeper than the parser allows ([`crate::syntax::limits`])
+//! plus a small constant per symbolic operation, so the recursive functions
+//! over them (and the recursive `Drop`) are bounded.
+
+use super::number::Number;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// A known function of one argument.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Func {
+    /// e^u
+    Exp,
+    /// natural logarithm (`ln`, `log`)
+    Ln,
+    /// sine
+    Sin,
+    /// cosine
+    Cos,
+    /// tangent
+    Tan,
+    /// hyperbolic sine
+    Sinh,
+    /// hyperbolic cosine
+    Cosh,
+    /// hyperbolic tangent
+    Tanh,
+    /// inverse sine (`asin`, `arcsin`)
+    Asin,
+    /// inverse cosine (`acos`, `arccos`)
+    Acos,
+    /// inverse tangent (`atan`, `arctan`)
+    Atan,
+    /// absolute value
+    Abs,
+}
+
+impl Func {
+    /// The function for a name of the grammar (`sqrt` is not a `Func`: it is
+    /// a power). `log` is the natural logarithm.
+    pub fn from_name(name: &str) -> Option<Func> {
+        Some(match name {
+            "exp" => Func::Exp,
+            "ln" | "log" => Func::Ln,
+            "sin" => Func::Sin,
+            "cos" => Func::Cos,
+            "tan" => Func::Tan,
+            "sinh" => Func::Sinh,
+            "cosh" => Func::Cosh,
+            "tanh" => Func::Tanh,
+            "asin" | "arcsin" => Func::Asin,
+            "acos" | "arccos" => Func::Acos,
+            "atan" | "arctan" => Func::Atan,
+            "abs" => Func::Abs,
+            _ => return None,
+        })
+    }
+
+    /// The ASCII name printers use (re-parseable, and understood by ordinary
+    /// CAS syntax).
+    pub fn name(self) -> &'static str {
+        match self {
+            Func::Exp => "exp",
+            Func::Ln => "log",
+            Func::Sin => "sin",
+            Func::Cos => "cos",
+            Func::Tan => "tan",
+            Func::Sinh => "sinh",
+            Func::Cosh => "cosh",
+            Func::Tanh => "tanh",
+            Func::Asin => "asin",
+            Func::Acos => "acos",
+            Func::Atan => "atan",
+            Func::Abs => "abs",
+        }
+    }
+}
+
+/// A named mathematical constant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Constant {
+    /// π
+    Pi,
+    /// Euler's number e
+    E,
+}
+
+impl Constant {
+    /// The double value.
+    pub fn value(self) -> f64 {
+        match self {
+            Constant::Pi => std::f64::consts::PI,
+            Constant::E => std::f64::consts::E,
+        }
+    }
+}
+
+/// An expression.
+///
+/// The derived ordering is the canonical order of terms and factors used by
+/// the simplifier, which makes printing deterministic.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Expr {
+    /// An exact number.
+    Num(Number),
+    /// A named constant (π, e).
+    Const(Constant),
+    /// A variable or parameter, by name (`t`, `m`, `x0`, `C1`).
+    Sym(String),
+    /// The `order`-th derivative of an unknown function of the independent
+    /// variable, as in an equation: `Deriv("x", 0)` is x(t), `Deriv("x", 2)`
+    /// is x''(t).
+    Deriv(String, u32),
+    /// A sum of two or more terms.
+    Add(Vec<Expr>),
+    /// A product of two or more factors.
+    Mul(Vec<Expr>),
+    /// `base ^ exponent`.
+    Pow(Box<Expr>, Box<Expr>),
+    /// A function applied to an argument.
+    Call(Func, Box<Expr>),
+}
+
+impl Expr {
+    /// The integer `n`.
+    pub fn int(n: i64) -> Expr {
+        Expr::Num(Number::integer(n))
+    }
+    /// The fraction `p/q` (q ≠ 0; q = 0 gives 0/1 = 0 is never asked for).
+    pub fn frac(p: i64, q: i64) -> Expr {
+        Expr::Num(Number::fraction(p, q).unwrap_or_else(Number::zero))
+    }
+    /// A symbol.
+    pub fn sym(name: &str) -> Expr {
+        Expr::Sym(name.to_string())
+    }
+    /// π.
+    pub fn pi() -> Expr {
+        Expr::Const(Constant::Pi)
+    }
+    /// A sum; flattens nested sums, drops nothing else.
+    pub fn add(terms: Vec<Expr>) -> Expr {
+        let mut flat = Vec::with_capacity(terms.len());
+        for t in terms {
+            match t {
+                Expr::Add(inner) => flat.extend(inner),
+                other => flat.push(other),
+            }
+        }
+        match flat.len() {
+            0 => Expr::int(0),
+            1 => flat.pop().unwrap_or_else(|| Expr::int(0)),
+            _ => Expr::Add(flat),
+        }
+    }
+    /// A product; flattens nested products.
+    pub fn mul(factors: Vec<Expr>) -> Expr {
+        let mut flat = Vec::with_capacity(factors.len());
+        for f in factors {
+            match f {
+                Expr::Mul(inner) => flat.extend(inner),
+                other => flat.push(other),
+            }
+        }
+        match flat.len() {
+            0 => Expr::int(1),
+            1 => flat.pop().unwrap_or_else(|| Expr::int(1)),
+            _ => Expr::Mul(flat),
+        }
+    }
+    /// `a + b`.
+    pub fn plus(a: Expr, b: Expr) -> Expr {
+        Expr::add(vec![a, b])
+    }
+    /// `a · b`.
+    pub fn times(a: Expr, b: Expr) -> Expr {
+        Expr::mul(vec![a, b])
+    }
+    /// `−a`: a negated number stays a number, and a product with a leading
+    /// number negates that number.
+    pub fn neg(a: Expr) -> Expr {
+        match a {
+            Expr::Num(n) => Expr::Num(n.neg()),
+            Expr::Mul(mut xs) if matches!(xs.first(), Some(Expr::Num(_))) => {
+                if let Some(Expr::Num(n)) = xs.first() {
+                    let negated = n.neg();
+                    if negated.is_one() {
+                        xs.remove(0);
+                        return Expr::mul(xs);
+                    }
+                    xs[0] = Expr::Num(negated);
+                }
+                Expr::Mul(xs)
+            }
+            other => Expr::mul(vec![Expr::int(-1), other]),
+        }
+    }
+    /// `a − b`.
+    pub fn minus(a: Expr, b: Expr) -> Expr {
+        Expr::add(vec![a, Expr::neg(b)])
+    }
+    /// `a / b` as `a · b^−1`.
+    pub fn div(a: Expr, b: Expr) -> Expr {
+        Expr::mul(vec![a, Expr::recip(b)])
+    }
+    /// `1 / b` as `b^−1`.
+    pub fn recip(b: Expr) -> Expr {
+        Expr::pow(b, Expr::int(-1))
+    }
+    /// `base ^ exponent`.
+    pub fn pow(base: Expr, exponent: Expr) -> Expr {
+        Expr::Pow(Box::new(base), Box::new(exponent))
+    }
+    /// `√u` as `u^(1/2)`.
+    pub fn sqrt(u: Expr) -> Expr {
+        Expr::pow(u, Expr::frac(1, 2))
+    }
+    /// A function call.
+    pub fn call(f: Func, u: Expr) -> Expr {
+        Expr::Call(f, Box::new(u))
+    }
+
+    /// The number, if this is one.
+    pub fn as_num(&self) -> Option<&Number> {
+        match self {
+            Expr::Num(n) => Some(n),
+            _ => None,
+        }
+    }
+    /// Whether this is the number 0.
+    pub fn is_zero(&self) -> bool {
+        matches!(self, Expr::Num(n) if n.is_zero())
+    }
+    /// Whether this is the number 1.
+    pub fn is_one(&self) -> bool {
+        matches!(self, Expr::Num(n) if n.is_one())
+    }
+
+    /// The names of all symbols in the expression, in order.
+    pub fn symbols(&self) -> BTreeSet<String> {
+        let mut out = BTreeSet::new();
+        self.visit(&mut |e| {
+            if let Expr::Sym(s) = e {
+                out.insert(s.clone());
+            }
+        });
+        out
+    }
+
+    /// Whether the symbol `name` occurs.
+    pub fn contains_sym(&self, name: &str) -> bool {
+        let mut found = false;
+        self.visit(&mut |e| {
+            if matches!(e, Expr::Sym(s) if s == name) {
+                found = true;
+            }
+        });
+        found
+    }
+
+    /// Whether any derivative (or the unknown function itself) occurs.
+    pub fn contains_deriv(&self) -> bool {
+        let mut found = false;
+        self.visit(&mut |e| {
+            if matches!(e, Expr::Deriv(..)) {
+                found = true;
+            }
+        });
+        found
+    }
+
+    /// Calls `f` on every node, parents before children.
+    pub fn visit(&self, f: &mut dyn FnMut(&Expr)) {
+        f(self);
+        match self {
+            Expr::Add(xs) | Expr::Mul(xs) => xs.iter().for_each(|x| x.visit(f)),
+            Expr::Pow(a, b) => {
+                a.visit(f);
+                b.visit(f);
+            }
+            Expr::Call(_, a) => a.visit(f),
+            Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => {}
+        }
+    }
+
+    /// Rebuilds the tree bottom-up, replacing each node by `f(node)` after
+    /// its children have been mapped.
+    pub fn map_bottom_up(&self, f: &mut dyn FnMut(Expr) -> Expr) -> Expr {
+        let rebuilt = match self {
+            Expr::Add(xs) => Expr::Add(xs.iter().map(|x| x.map_bottom_up(f)).collect()),
+            Expr::Mul(xs) => Expr::Mul(xs.iter().map(|x| x.map_bottom_up(f)).collect()),
+            Expr::Pow(a, b) => Expr::pow(a.map_bottom_up(f), b.map_bottom_up(f)),
+            Expr::Call(g, a) => Expr::call(*g, a.map_bottom_up(f)),
+            leaf => leaf.clone(),
+        };
+        f(rebuilt)
+    }
+
+    /// Replaces symbols by expressions (all at once, not repeatedly).
+    pub fn substitute(&self, values: &BTreeMap<String, Expr>) -> Expr {
+        self.map_bottom_up(&mut |e| match e {
+            Expr::Sym(ref s) => values.get(s).cloned().unwrap_or(e),
+            other => other,
+        })
+    }
+
+    /// Replaces one symbol by an expression.
+    pub fn substitute_one(&self, name: &str, value: &Expr) -> Expr {
+        self.map_bottom_up(&mut |e| match e {
+            Expr::Sym(ref s) if s == name => value.clone(),
+            other => other,
+        })
+    }
+
+    /// The depth of the tree (a leaf has depth 1).
+    pub fn depth(&self) -> usize {
+        match self {
+            Expr::Add(xs) | Expr::Mul(xs) => 1 + xs.iter().map(Expr::depth).max().unwrap_or(0),
+            Expr::Pow(a, b) => 1 + a.depth().max(b.depth()),
+            Expr::Call(_, a) => 1 + a.depth(),
+            _ => 1,
+        }
+    }
+
+    /// The number of nodes.
+    pub fn size(&self) -> usize {
+        let mut n = 0;
+        self.visit(&mut |_| n += 1);
+        n
+    }
+
+    /// Whether the value is a constant: no symbols and no unknown functions.
+    pub fn is_constant(&self) -> bool {
+        let mut constant = true;
+        self.visit(&mut |e| {
+            if matches!(e, Expr::Sym(_) | Expr::Deriv(..)) {
+                constant = false;
+            }
+        });
+        constant
+    }
+}

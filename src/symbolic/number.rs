@@ -1,0 +1,397 @@
+//! Exact numbers: arbitrary-precision rationals that remember whether they
+//! were typed as decimals.
+//!
+//! Every number a person types is read exactly (`0.1` is 1/10, not the
+//! nearest double). A decimal is still a *measurement* in spirit, so the
+//! number keeps a flag: printers show it as a decimal again, and decisions
+//! that sit exactly on a boundary (c² = 4mk) treat decimal input with a
+//! documented tolerance instead of demanding exact equality.
+
+use num_bigint::{BigInt, Sign};
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::cmp::Ordering;
+use std::hash::{Hash, Hasher};
+
+/// Largest exponent for which `p^n` is computed exactly; beyond it a power is
+/// left symbolic and evaluated in floating point (with an extended exponent).
+pub const MAX_EXACT_EXPONENT: u32 = 1024;
+/// Largest size, in bits, of an exact result of a power; the same fallback
+/// applies. This bounds memory and time for inputs such as `9^9^9`.
+pub const MAX_EXACT_BITS: u64 = 8192;
+
+/// An exact rational number with a hint for how to print it.
+#[derive(Clone, Debug)]
+pub struct Number {
+    value: BigRational,
+    decimal: bool,
+}
+
+impl PartialEq for Number {
+    fn eq(&self, other: &Self) -> bool {
+        self.value == other.value
+    }
+}
+impl Eq for Number {}
+impl PartialOrd for Number {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Number {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.value.cmp(&other.value)
+    }
+}
+impl Hash for Number {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        self.value.hash(state);
+    }
+}
+
+impl From<i64> for Number {
+    fn from(n: i64) -> Self {
+        Number::integer(n)
+    }
+}
+
+impl Number {
+    /// The integer `n`.
+    pub fn integer(n: i64) -> Self {
+        Number {
+            value: BigRational::from_integer(BigInt::from(n)),
+            decimal: false,
+        }
+    }
+
+    /// The fraction `p/q`; `None` when `q` is zero.
+    pub fn fraction(p: i64, q: i64) -> Option<Self> {
+        if q == 0 {
+            return None;
+        }
+        Some(Number {
+            value: BigRational::new(BigInt::from(p), BigInt::from(q)),
+            decimal: false,
+        })
+    }
+
+    /// Wraps an exact rational.
+    pub fn from_rational(value: BigRational) -> Self {
+        Number {
+            value,
+            decimal: false,
+        }
+    }
+
+    /// Reads a numeric literal of the grammar (`42`, `1.5`, `.5`, `2.5E-2`)
+    /// exactly. Returns `None` for text that is not such a literal or whose
+    /// decimal exponent is absurdly large (more than 4,000 digits).
+    pub fn parse_literal(text: &str) -> Option<Self> {
+        let (mantissa, exponent) = match text.find(['e', 'E']) {
+            Some(i) => (&text[..i], text[i + 1..].parse::<i64>().ok()?),
+            None => (text, 0),
+        };
+        let (int_part, frac_part) = match mantissa.find('.') {
+            Some(i) => (&mantissa[..i], &mantissa[i + 1..]),
+            None => (mantissa, ""),
+        };
+        if int_part.is_empty() && frac_part.is_empty() {
+            return None;
+        }
+        let digits = format!("{int_part}{frac_part}");
+        if !digits.bytes().all(|b| b.is_ascii_digit()) {
+            return None;
+        }
+        let scale = exponent - frac_part.len() as i64;
+        if scale.abs() > 4000 {
+            return None;
+        }
+        let mantissa = digits.parse::<BigInt>().ok()?;
+        let ten_power = num_traits::pow(BigInt::from(10), scale.unsigned_abs() as usize);
+        let value = if scale >= 0 {
+            BigRational::from_integer(mantissa * ten_power)
+        } else {
+            BigRational::new(mantissa, ten_power)
+        };
+        let decimal = text.contains(['.', 'e', 'E']);
+        Some(Number { value, decimal })
+    }
+
+    /// The exact value.
+    pub fn value(&self) -> &BigRational {
+        &self.value
+    }
+
+    /// Whether the number was typed (or derived from one typed) as a decimal.
+    pub fn is_decimal(&self) -> bool {
+        self.decimal
+    }
+
+    /// The same value, marked as decimal (or not).
+    pub fn with_decimal(mut self, decimal: bool) -> Self {
+        self.decimal = decimal;
+        self
+    }
+
+    /// Zero.
+    pub fn zero() -> Self {
+        Number::integer(0)
+    }
+    /// One.
+    pub fn one() -> Self {
+        Number::integer(1)
+    }
+    /// Whether this is 0.
+    pub fn is_zero(&self) -> bool {
+        self.value.is_zero()
+    }
+    /// Whether this is 1.
+    pub fn is_one(&self) -> bool {
+        self.value.is_one()
+    }
+    /// Whether this is −1.
+    pub fn is_minus_one(&self) -> bool {
+        (-self.value.clone()).is_one()
+    }
+    /// Whether this is an integer.
+    pub fn is_integer(&self) -> bool {
+        self.value.is_integer()
+    }
+    /// Whether this is negative.
+    pub fn is_negative(&self) -> bool {
+        self.value.is_negative()
+    }
+    /// Whether this is positive.
+    pub fn is_positive(&self) -> bool {
+        self.value.is_positive()
+    }
+
+    /// The value as an `i64`, if it is an integer that fits.
+    pub fn to_i64(&self) -> Option<i64> {
+        if self.value.is_integer() {
+            self.value.to_integer().to_i64()
+        } else {
+            None
+        }
+    }
+
+    /// The nearest double (±∞ when it is out of range).
+    pub fn to_f64(&self) -> f64 {
+        match self.value.to_f64() {
+            Some(v) => v,
+            None if self.value.is_negative() => f64::NEG_INFINITY,
+            None => f64::INFINITY,
+        }
+    }
+
+    /// The natural logarithm of |self| as a double, accurate also when the
+    /// value itself does not fit a double (used by the extended-range
+    /// evaluator). −∞ for zero.
+    pub fn ln_abs(&self) -> f64 {
+        if self.value.is_zero() {
+            return f64::NEG_INFINITY;
+        }
+        ln_abs_bigint(self.value.numer()) - ln_abs_bigint(self.value.denom())
+    }
+
+    fn combine(&self, other: &Number, value: BigRational) -> Number {
+        Number {
+            value,
+            decimal: self.decimal || other.decimal,
+        }
+    }
+
+    /// `self + other`.
+    pub fn add(&self, other: &Number) -> Number {
+        self.combine(other, &self.value + &other.value)
+    }
+    /// `self − other`.
+    pub fn sub(&self, other: &Number) -> Number {
+        self.combine(other, &self.value - &other.value)
+    }
+    /// `self · other`.
+    pub fn mul(&self, other: &Number) -> Number {
+        self.combine(other, &self.value * &other.value)
+    }
+    /// `self / other`, `None` when `other` is zero.
+    pub fn div(&self, other: &Number) -> Option<Number> {
+        if other.is_zero() {
+            None
+        } else {
+            Some(self.combine(other, &self.value / &other.value))
+        }
+    }
+    /// `−self`.
+    pub fn neg(&self) -> Number {
+        Number {
+            value: -self.value.clone(),
+            decimal: self.decimal,
+        }
+    }
+    /// `|self|`.
+    pub fn abs(&self) -> Number {
+        Number {
+            value: self.value.abs(),
+            decimal: self.decimal,
+        }
+    }
+
+    /// `self^n` exactly, or `None` when the result would be too large (see
+    /// [`MAX_EXACT_EXPONENT`], [`MAX_EXACT_BITS`]) or is undefined (0^−n).
+    pub fn pow_int(&self, n: i64) -> Option<Number> {
+        if n.unsigned_abs() > MAX_EXACT_EXPONENT as u64 {
+            return None;
+        }
+        let bits = self.value.numer().bits().max(self.value.denom().bits());
+        if bits.saturating_mul(n.unsigned_abs()) > MAX_EXACT_BITS {
+            return None;
+        }
+        if n < 0 && self.is_zero() {
+            return None;
+        }
+        let value = num_traits::pow(self.value.clone(), n.unsigned_abs() as usize);
+        let value = if n < 0 { value.recip() } else { value };
+        Some(Number {
+            value,
+            decimal: self.decimal,
+        })
+    }
+
+    /// Splits a non-negative rational r into (c, d) with r = c²·d and `d` a
+    /// square-free integer, as far as trial division allows (factors above
+    /// 10⁶ stay inside `d`). `√r = c·√d` then needs only `√d`. Returns `None`
+    /// for negative input.
+    pub fn square_split(&self) -> Option<(Number, BigInt)> {
+        if self.is_negative() {
+            return None;
+        }
+        // √(p/q) = √(p·q)/q, so only integers need splitting.
+        let numer = self.value.numer().clone();
+        let denom = self.value.denom().clone();
+        let product = &numer * &denom;
+        let (outside, inside) = square_split_integer(&product);
+        let coefficient = BigRational::new(outside, denom);
+        Some((
+            Number {
+                value: coefficient,
+                decimal: self.decimal,
+            },
+            inside,
+        ))
+    }
+
+    /// The exact square root when the value is the square of a rational.
+    pub fn exact_sqrt(&self) -> Option<Number> {
+        let (c, d) = self.square_split()?;
+        if d.is_one() {
+            Some(c)
+        } else if d.is_zero() {
+            Some(Number::zero())
+        } else {
+            None
+        }
+    }
+}
+
+/// ln|n| for a big integer, without overflowing: uses the top 64 bits.
+fn ln_abs_bigint(n: &BigInt) -> f64 {
+    let bits = n.bits();
+    if bits <= 1000 {
+        return n.to_f64().map(|v| v.abs().ln()).unwrap_or(f64::INFINITY);
+    }
+    let shift = bits - 64;
+    let top: BigInt = n.abs() >> shift;
+    top.to_f64().unwrap_or(1.0).ln() + shift as f64 * std::f64::consts::LN_2
+}
+
+/// n = outside² · inside with `inside` free of squares of primes below 10⁶
+/// (a bounded amount of trial division; larger square factors are rare in
+/// typed input and only make the printed form less tidy, never wrong).
+fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
+    if n.is_zero() {
+        return (BigInt::zero(), BigInt::zero());
+    }
+    let mut inside = n.abs();
+    let mut outside = BigInt::one();
+    // If the whole number is a perfect square, take it in one step.
+    let root = inside.sqrt();
+    if &root * &root == inside {
+        return (root, BigInt::one());
+    }
+    let mut p: u64 = 2;
+    while p < 1_000_000 {
+        let pb = BigInt::from(p);
+        let p2 = &pb * &pb;
+        if p2 > inside {
+            break;
+        }
+        while (&inside % &p2).is_zero() {
+            inside /= &p2;
+            outside *= &pb;
+        }
+        p += if p == 2 { 1 } else { 2 };
+    }
+    let root = inside.sqrt();
+    if &root * &root == inside {
+        outside *= root;
+        inside = BigInt::one();
+    }
+    if n.sign() == Sign::Minus {
+        inside = -inside;
+    }
+    (outside, inside)
+}
+
+/// Greatest common divisor of two integers held as numbers (for tidy output).
+pub fn gcd(a: &BigInt, b: &BigInt) -> BigInt {
+    a.gcd(b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn literals_are_exact() {
+        let n = Number::parse_literal("2.5E-2").unwrap();
+        assert_eq!(n, Number::fraction(1, 40).unwrap());
+        assert!(n.is_decimal());
+        assert_eq!(
+            Number::parse_literal(".5").unwrap(),
+            Number::fraction(1, 2).unwrap()
+        );
+        assert_eq!(
+            Number::parse_literal("1.5e3").unwrap(),
+            Number::integer(1500)
+        );
+        assert!(!Number::parse_literal("12").unwrap().is_decimal());
+        assert!(Number::parse_literal("1e99999").is_none());
+    }
+
+    #[test]
+    fn square_split_extracts_squares() {
+        let (c, d) = Number::integer(200).square_split().unwrap();
+        assert_eq!(c, Number::integer(10));
+        assert_eq!(d, BigInt::from(2));
+        let (c, d) = Number::fraction(7, 4).unwrap().square_split().unwrap();
+        assert_eq!(c, Number::fraction(1, 2).unwrap());
+        assert_eq!(d, BigInt::from(7));
+    }
+
+    #[test]
+    fn powers_are_bounded() {
+        assert!(Number::integer(9).pow_int(1_000_000).is_none());
+        assert_eq!(
+            Number::integer(2).pow_int(-1).unwrap(),
+            Number::fraction(1, 2).unwrap()
+        );
+        assert!(Number::zero().pow_int(-1).is_none());
+    }
+
+    #[test]
+    fn ln_abs_of_huge_values() {
+        let big = Number::integer(10).pow_int(500).unwrap();
+        assert!((big.ln_abs() - 500.0 * 10f64.ln()).abs() < 1e-9);
+    }
+}

@@ -1,0 +1,579 @@
+//! Printers: ASCII (re-parseable by this crate's grammar and, after `^` →
+//! `**`, by ordinary CAS syntax), Unicode text for people, and LaTeX.
+//!
+//! All three share one walk; they differ only in the tokens they emit.
+//! Sums print negative terms as subtraction, products print negative powers
+//! as a denominator, and `u^(1/2)` prints as a square root.
+
+use super::expr::{Constant, Expr, Func};
+use super::number::Number;
+use num_bigint::BigInt;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+/// Which notation to print in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// `2*t*exp(-t) - sqrt(2)/3`
+    Ascii,
+    /// `2·t·e^(−t) − √2/3`
+    Unicode,
+    /// `2 t e^{-t} - \frac{\sqrt{2}}{3}`
+    Latex,
+}
+
+/// ASCII form.
+pub fn ascii(e: &Expr) -> String {
+    print(e, Style::Ascii)
+}
+/// Unicode text form.
+pub fn unicode(e: &Expr) -> String {
+    print(e, Style::Unicode)
+}
+/// LaTeX form (math mode, without delimiters).
+pub fn latex(e: &Expr) -> String {
+    print(e, Style::Latex)
+}
+
+/// Prints `e` in `style`.
+pub fn print(e: &Expr, style: Style) -> String {
+    let mut out = String::new();
+    Printer { style }.expr(e, &mut out, Prec::Lowest);
+    out
+}
+
+/// Prints a number on its own.
+pub fn number(n: &Number, style: Style) -> String {
+    print(&Expr::Num(n.clone()), style)
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Lowest,
+    Sum,
+    Product,
+    Unary,
+    Power,
+    Atom,
+}
+
+struct Printer {
+    style: Style,
+}
+
+/// A term that prints with a leading minus: a negative number, or a product
+/// whose numeric coefficient is negative.
+fn is_negative_term(e: &Expr) -> bool {
+    match e {
+        Expr::Num(n) => n.is_negative(),
+        Expr::Mul(xs) => matches!(xs.first(), Some(Expr::Num(n)) if n.is_negative()),
+        _ => false,
+    }
+}
+
+fn negate_term(e: &Expr) -> Expr {
+    match e {
+        Expr::Num(n) => Expr::Num(n.neg()),
+        Expr::Mul(xs) => {
+            let mut xs = xs.clone();
+            if let Some(Expr::Num(n)) = xs.first() {
+                let n = n.neg();
+                if n.is_one() {
+                    xs.remove(0);
+                } else {
+                    xs[0] = Expr::Num(n);
+                }
+            }
+            Expr::mul(xs)
+        }
+        other => other.clone(),
+    }
+}
+
+/// A decimal rendering of a rational whose denominator is 2^a·5^b, when it
+/// is short enough to be what a person typed.
+fn decimal_string(n: &Number) -> Option<String> {
+    let v = n.value();
+    let mut d = v.denom().clone();
+    let mut twos = 0u32;
+    let mut fives = 0u32;
+    let two = BigInt::from(2);
+    let five = BigInt::from(5);
+    while (&d % &two).is_zero() {
+        d /= &two;
+        twos += 1;
+    }
+    while (&d % &five).is_zero() {
+        d /= &five;
+        fives += 1;
+    }
+    if !d.is_one() {
+        return None;
+    }
+    let digits = twos.max(fives);
+    if digits > 30 {
+        return None;
+    }
+    let scale = num_traits::pow(BigInt::from(10), digits as usize);
+    let scaled = v.numer() * &scale / v.denom();
+    let negative = scaled.is_negative();
+    let s = scaled.abs().to_string();
+    let s = if digits == 0 {
+        s
+    } else {
+        let width = digits as usize + 1;
+        let padded = format!("{s:0>width$}");
+        let (int, frac) = padded.split_at(padded.len() - digits as usize);
+        format!("{int}.{frac}")
+    };
+    Some(if negative { format!("-{s}") } else { s })
+}
+
+impl Printer {
+    fn minus(&self) -> &'static str {
+        match self.style {
+            Style::Unicode => "−",
+            _ => "-",
+        }
+    }
+
+    fn open(&self, out: &mut String) {
+        out.push_str(if self.style == Style::Latex {
+            "\\left("
+        } else {
+            "("
+        });
+    }
+    fn close(&self, out: &mut String) {
+        out.push_str(if self.style == Style::Latex {
+            "\\right)"
+        } else {
+            ")"
+        });
+    }
+
+    fn wrapped(&self, e: &Expr, out: &mut String, at: Prec, needed: Prec) {
+        if at > needed {
+            self.open(out);
+            self.expr(e, out, Prec::Lowest);
+            self.close(out);
+        } else {
+            self.expr(e, out, at);
+        }
+    }
+
+    fn expr(&self, e: &Expr, out: &mut String, at: Prec) {
+        match e {
+            Expr::Num(n) => self.num(n, out, at),
+            Expr::Const(Constant::Pi) => out.push_str(match self.style {
+                Style::Ascii => "pi",
+                Style::Unicode => "π",
+                Style::Latex => "\\pi",
+            }),
+            Expr::Const(Constant::E) => out.push_str(match self.style {
+                Style::Ascii => "exp(1)",
+                _ => "e",
+            }),
+            Expr::Sym(s) => self.symbol(s, out),
+            Expr::Deriv(name, order) => self.deriv(name, *order, out),
+            Expr::Add(xs) => self.wrap_if(at > Prec::Sum, out, |p, out| p.sum(xs, out)),
+            Expr::Mul(xs) => {
+                if is_negative_term(e) {
+                    // `-2*t` reads as (−2)·t, which equals −(2t): no brackets.
+                    self.wrap_if(at > Prec::Unary, out, |p, out| {
+                        out.push_str(p.minus());
+                        p.product(&negate_term(e), out, Prec::Product);
+                    });
+                } else {
+                    self.wrap_if(at > Prec::Product, out, |p, out| p.product_factors(xs, out));
+                }
+            }
+            Expr::Pow(b, x) => self.power(b, x, out, at),
+            Expr::Call(f, a) => self.call(*f, a, out),
+        }
+    }
+
+    fn wrap_if(&self, wrap: bool, out: &mut String, body: impl FnOnce(&Printer, &mut String)) {
+        if wrap {
+            self.open(out);
+            body(self, out);
+            self.close(out);
+        } else {
+            body(self, out);
+        }
+    }
+
+    fn symbol(&self, s: &str, out: &mut String) {
+        if self.style == Style::Latex {
+            let greek = [
+                "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "kappa",
+                "lambda", "mu", "nu", "xi", "rho", "sigma", "tau", "phi", "chi", "psi", "omega",
+            ];
+            if greek.contains(&s) {
+                out.push('\\');
+                out.push_str(s);
+                return;
+            }
+            // x0 → x_{0}, C1 → C_{1}, v_0 → v_{0}
+            let split = s
+                .char_indices()
+                .find(|(_, c)| c.is_ascii_digit() || *c == '_')
+                .map(|(i, _)| i);
+            if let Some(i) = split.filter(|i| *i > 0) {
+                let (head, tail) = s.split_at(i);
+                let tail = tail.trim_start_matches('_');
+                if head.chars().count() > 1 {
+                    out.push_str(&format!("\\mathrm{{{head}}}_{{{tail}}}"));
+                } else {
+                    out.push_str(&format!("{head}_{{{tail}}}"));
+                }
+                return;
+            }
+            if s.chars().count() > 1 && s.is_ascii() {
+                out.push_str(&format!("\\mathrm{{{s}}}"));
+                return;
+            }
+        }
+        out.push_str(s);
+    }
+
+    fn deriv(&self, name: &str, order: u32, out: &mut String) {
+        self.symbol(name, out);
+        match self.style {
+            Style::Latex => {
+                if order > 0 {
+                    out.push('^');
+                    out.push('{');
+                    for _ in 0..order {
+                        out.push_str("\\prime");
+                    }
+                    out.push('}');
+                }
+            }
+            Style::Unicode => {
+                for _ in 0..order {
+                    out.push('′');
+                }
+            }
+            Style::Ascii => {
+                for _ in 0..order {
+                    out.push('\'');
+                }
+            }
+        }
+    }
+
+    fn num(&self, n: &Number, out: &mut String, at: Prec) {
+        let negative = n.is_negative();
+        if n.is_integer() || (n.is_decimal() && decimal_string(n).is_some()) {
+            let text = if n.is_integer() {
+                n.value().numer().abs().to_string()
+            } else {
+                decimal_string(&n.abs()).unwrap_or_default()
+            };
+            if negative {
+                self.wrap_if(at > Prec::Unary, out, |p, out| {
+                    out.push_str(p.minus());
+                    out.push_str(&text);
+                });
+            } else {
+                out.push_str(&text);
+            }
+            return;
+        }
+        let numer = n.value().numer().abs().to_string();
+        let denom = n.value().denom().to_string();
+        let body = |p: &Printer, out: &mut String| {
+            if negative {
+                out.push_str(p.minus());
+            }
+            if p.style == Style::Latex {
+                out.push_str(&format!("\\frac{{{numer}}}{{{denom}}}"));
+            } else {
+                out.push_str(&format!("{numer}/{denom}"));
+            }
+        };
+        let wrap = if self.style == Style::Latex {
+            negative && at > Prec::Unary
+        } else {
+            at > Prec::Product || (negative && at > Prec::Unary)
+        };
+        self.wrap_if(wrap, out, body);
+    }
+
+    fn sum(&self, xs: &[Expr], out: &mut String) {
+        for (i, x) in xs.iter().enumerate() {
+            if i == 0 {
+                self.expr(x, out, Prec::Sum);
+                continue;
+            }
+            if is_negative_term(x) {
+                out.push(' ');
+                out.push_str(self.minus());
+                out.push(' ');
+                self.expr(&negate_term(x), out, Prec::Product);
+            } else {
+                out.push_str(" + ");
+                self.expr(x, out, Prec::Product);
+            }
+        }
+    }
+
+    /// Prints a non-negative product (or any expression) at `at`.
+    fn product(&self, e: &Expr, out: &mut String, at: Prec) {
+        match e {
+            Expr::Mul(xs) => {
+                self.wrap_if(at > Prec::Product, out, |p, out| p.product_factors(xs, out))
+            }
+            other => self.expr(other, out, at),
+        }
+    }
+
+    fn product_factors(&self, xs: &[Expr], out: &mut String) {
+        let mut numer: Vec<Expr> = Vec::new();
+        let mut denom: Vec<Expr> = Vec::new();
+        for x in xs {
+            match x {
+                Expr::Num(n)
+                    if !n.is_integer() && !(n.is_decimal() && decimal_string(n).is_some()) =>
+                {
+                    let p = n.value().numer().clone();
+                    let q = n.value().denom().clone();
+                    if !p.is_one() {
+                        numer.push(Expr::Num(Number::from_rational(p.into())));
+                    }
+                    denom.push(Expr::Num(Number::from_rational(q.into())));
+                }
+                Expr::Pow(b, e) if matches!(&**e, Expr::Num(n) if n.is_negative()) => {
+                    let positive = match &**e {
+                        Expr::Num(n) => n.neg(),
+                        _ => Number::one(),
+                    };
+                    if positive.is_one() {
+                        denom.push((**b).clone());
+                    } else {
+                        denom.push(Expr::pow((**b).clone(), Expr::Num(positive)));
+                    }
+                }
+                other => numer.push(other.clone()),
+            }
+        }
+        if denom.is_empty() {
+            self.factors(&numer, out);
+            return;
+        }
+        if self.style == Style::Latex {
+            out.push_str("\\frac{");
+            if numer.is_empty() {
+                out.push('1');
+            } else if numer.len() == 1 {
+                self.expr(&numer[0], out, Prec::Lowest);
+            } else {
+                self.factors(&numer, out);
+            }
+            out.push_str("}{");
+            if denom.len() == 1 {
+                self.expr(&denom[0], out, Prec::Lowest);
+            } else {
+                self.factors(&denom, out);
+            }
+            out.push('}');
+            return;
+        }
+        if numer.is_empty() {
+            out.push('1');
+        } else if numer.len() == 1 {
+            self.expr(&numer[0], out, Prec::Product);
+        } else {
+            self.factors(&numer, out);
+        }
+        out.push('/');
+        if denom.len() == 1 {
+            self.expr(&denom[0], out, Prec::Power);
+        } else {
+            self.open(out);
+            self.factors(&denom, out);
+            self.close(out);
+        }
+    }
+
+    fn factors(&self, xs: &[Expr], out: &mut String) {
+        for (i, x) in xs.iter().enumerate() {
+            if i > 0 {
+                out.push_str(match self.style {
+                    Style::Ascii => "*",
+                    Style::Unicode => "·",
+                    Style::Latex => {
+                        if matches!(x, Expr::Num(_)) {
+                            " \\cdot "
+                        } else {
+                            " "
+                        }
+                    }
+                });
+            }
+            // A negative factor after the first needs brackets: 2*(-3).
+            let at = if i > 0 && is_negative_term(x) {
+                Prec::Atom
+            } else {
+                Prec::Product
+            };
+            // Sums inside products need brackets; so do fractions in ASCII
+            // (2*(1/3)) to keep left-to-right reading unambiguous.
+            self.wrapped(x, out, at, Prec::Product);
+        }
+    }
+
+    fn power(&self, b: &Expr, x: &Expr, out: &mut String, at: Prec) {
+        if let Expr::Num(n) = x {
+            if *n == Number::fraction(1, 2).unwrap_or_else(Number::zero) {
+                self.sqrt(b, out);
+                return;
+            }
+            if n.is_negative() {
+                // A lone reciprocal: print as a fraction.
+                self.wrap_if(at > Prec::Product, out, |p, out| {
+                    p.product_factors(&[Expr::pow(b.clone(), x.clone())], out)
+                });
+                return;
+            }
+        }
+        self.wrap_if(at > Prec::Power, out, |p, out| {
+            // The base binds tighter than `^` needs: atoms only, and a
+            // negative number or a power in brackets (`^` is right-assoc).
+            let base_atomic = match b {
+                Expr::Num(n) => {
+                    n.is_integer() && !n.is_negative()
+                        || (n.is_decimal() && !n.is_negative() && decimal_string(n).is_some())
+                }
+                Expr::Sym(_) | Expr::Const(Constant::Pi) | Expr::Deriv(..) => true,
+                Expr::Call(..) => true,
+                _ => false,
+            };
+            if base_atomic {
+                p.expr(b, out, Prec::Atom);
+            } else {
+                p.open(out);
+                p.expr(b, out, Prec::Lowest);
+                p.close(out);
+            }
+            match p.style {
+                Style::Latex => {
+                    out.push_str("^{");
+                    p.expr(x, out, Prec::Lowest);
+                    out.push('}');
+                }
+                _ => {
+                    out.push('^');
+                    let exponent_atomic = match x {
+                        Expr::Num(n) => n.is_integer() && !n.is_negative(),
+                        Expr::Sym(_) | Expr::Const(Constant::Pi) => true,
+                        _ => false,
+                    };
+                    if exponent_atomic {
+                        p.expr(x, out, Prec::Atom);
+                    } else {
+                        p.open(out);
+                        p.expr(x, out, Prec::Lowest);
+                        p.close(out);
+                    }
+                }
+            }
+        });
+    }
+
+    fn sqrt(&self, b: &Expr, out: &mut String) {
+        match self.style {
+            Style::Ascii => {
+                out.push_str("sqrt(");
+                self.expr(b, out, Prec::Lowest);
+                out.push(')');
+            }
+            Style::Unicode => {
+                out.push('√');
+                let simple = matches!(b, Expr::Num(n) if n.is_integer() && !n.is_negative())
+                    || matches!(b, Expr::Sym(_) | Expr::Const(_));
+                if simple {
+                    self.expr(b, out, Prec::Atom);
+                } else {
+                    out.push('(');
+                    self.expr(b, out, Prec::Lowest);
+                    out.push(')');
+                }
+            }
+            Style::Latex => {
+                out.push_str("\\sqrt{");
+                self.expr(b, out, Prec::Lowest);
+                out.push('}');
+            }
+        }
+    }
+
+    fn call(&self, f: Func, a: &Expr, out: &mut String) {
+        match (self.style, f) {
+            (Style::Unicode, Func::Exp) => {
+                out.push_str("e^(");
+                self.expr(a, out, Prec::Lowest);
+                out.push(')');
+            }
+            (Style::Latex, Func::Exp) => {
+                out.push_str("e^{");
+                self.expr(a, out, Prec::Lowest);
+                out.push('}');
+            }
+            (Style::Latex, Func::Abs) => {
+                out.push_str("\\left|");
+                self.expr(a, out, Prec::Lowest);
+                out.push_str("\\right|");
+            }
+            (Style::Latex, _) => {
+                let name = match f {
+                    Func::Ln => "\\ln",
+                    Func::Sin => "\\sin",
+                    Func::Cos => "\\cos",
+                    Func::Tan => "\\tan",
+                    Func::Sinh => "\\sinh",
+                    Func::Cosh => "\\cosh",
+                    Func::Tanh => "\\tanh",
+                    Func::Asin => "\\arcsin",
+                    Func::Acos => "\\arccos",
+                    Func::Atan => "\\arctan",
+                    Func::Exp | Func::Abs => "",
+                };
+                out.push_str(name);
+                out.push_str("\\left(");
+                self.expr(a, out, Prec::Lowest);
+                out.push_str("\\right)");
+            }
+            (_, _) => {
+                let name = if self.style == Style::Unicode && f == Func::Ln {
+                    "ln"
+                } else {
+                    f.name()
+                };
+                out.push_str(name);
+                out.push('(');
+                self.expr(a, out, Prec::Lowest);
+                out.push(')');
+            }
+        }
+    }
+}
+
+/// A double in the shortest form that reads back to the same value
+/// (scientific notation outside 1e-5 ≤ |v| < 1e16).
+pub fn float(v: f64) -> String {
+    if v.is_nan() {
+        return "NaN".to_string();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "inf" } else { "-inf" }.to_string();
+    }
+    let a = v.abs();
+    if a != 0.0 && !(1e-5..1e16).contains(&a) {
+        return format!("{v:e}");
+    }
+    if v == v.trunc() {
+        return format!("{}", v.to_i64().unwrap_or(0));
+    }
+    format!("{v}")
+}

@@ -1,0 +1,279 @@
+//! Square-root surds a + b√d (a, b rational, d a square-free integer > 1):
+//! the field Q(√d), in which the roots of a characteristic equation with
+//! rational (or one-surd) coefficients are exact.
+//!
+//! `(-20 ± √(400 − 200))/10` is `-2 ± √2`; `√200` is `10√2`; the sign of
+//! a + b√d is decided exactly (compare a² with b²d), which is what lets the
+//! damping regime be decided on the exact discriminant.
+
+use super::expr::Expr;
+use super::number::Number;
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use std::cmp::Ordering;
+
+/// a + b√d.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Surd {
+    /// Rational part.
+    pub a: Number,
+    /// Coefficient of the root.
+    pub b: Number,
+    /// Square-free radicand (1 when the value is rational).
+    pub d: BigInt,
+}
+
+impl Surd {
+    /// A rational number.
+    pub fn rational(a: Number) -> Surd {
+        Surd {
+            a,
+            b: Number::zero(),
+            d: BigInt::one(),
+        }
+    }
+
+    /// √r for a rational r ≥ 0 (`None` for r < 0).
+    pub fn sqrt_of(r: &Number) -> Option<Surd> {
+        let (c, d) = r.square_split()?;
+        if d.is_one() || d.is_zero() {
+            let value = if d.is_zero() { Number::zero() } else { c };
+            return Some(Surd::rational(value));
+        }
+        Some(Surd {
+            a: Number::zero(),
+            b: c,
+            d,
+        })
+    }
+
+    /// Whether the value is rational.
+    pub fn is_rational(&self) -> bool {
+        self.b.is_zero() || self.d.is_one()
+    }
+
+    fn normalised(mut self) -> Surd {
+        if self.b.is_zero() {
+            self.d = BigInt::one();
+        }
+        if self.d.is_one() && !self.b.is_zero() {
+            self.a = self.a.add(&self.b);
+            self.b = Number::zero();
+        }
+        self
+    }
+
+    fn common_d(&self, other: &Surd) -> Option<BigInt> {
+        match (self.is_rational(), other.is_rational()) {
+            (true, true) => Some(BigInt::one()),
+            (true, false) => Some(other.d.clone()),
+            (false, true) => Some(self.d.clone()),
+            (false, false) if self.d == other.d => Some(self.d.clone()),
+            _ => None,
+        }
+    }
+
+    /// Sum; `None` when the radicands differ (the result is not in one Q(√d)).
+    pub fn add(&self, other: &Surd) -> Option<Surd> {
+        let d = self.common_d(other)?;
+        Some(
+            Surd {
+                a: self.a.add(&other.a),
+                b: self.b.add(&other.b),
+                d,
+            }
+            .normalised(),
+        )
+    }
+
+    /// Negation.
+    pub fn neg(&self) -> Surd {
+        Surd {
+            a: self.a.neg(),
+            b: self.b.neg(),
+            d: self.d.clone(),
+        }
+    }
+
+    /// Difference.
+    pub fn sub(&self, other: &Surd) -> Option<Surd> {
+        self.add(&other.neg())
+    }
+
+    /// Product.
+    pub fn mul(&self, other: &Surd) -> Option<Surd> {
+        let d = self.common_d(other)?;
+        let d_num = Number::from_rational(BigRational::from_integer(d.clone()));
+        // (a + b√d)(c + e√d) = ac + bed + (ae + bc)√d
+        let a = self.a.mul(&other.a).add(&self.b.mul(&other.b).mul(&d_num));
+        let b = self.a.mul(&other.b).add(&self.b.mul(&other.a));
+        Some(Surd { a, b, d }.normalised())
+    }
+
+    /// Quotient, rationalising the denominator; `None` for division by zero
+    /// or differing radicands.
+    pub fn div(&self, other: &Surd) -> Option<Surd> {
+        let d_num = Number::from_rational(BigRational::from_integer(other.d.clone()));
+        // 1/(c + e√d) = (c − e√d)/(c² − e²d)
+        let norm = other
+            .a
+            .mul(&other.a)
+            .sub(&other.b.mul(&other.b).mul(&d_num));
+        if norm.is_zero() {
+            return None;
+        }
+        let conjugate = Surd {
+            a: other.a.div(&norm)?,
+            b: other.b.neg().div(&norm)?,
+            d: other.d.clone(),
+        };
+        self.mul(&conjugate.normalised())
+    }
+
+    /// The exact sign.
+    pub fn signum(&self) -> Ordering {
+        let zero = Number::zero();
+        let sa = self.a.cmp(&zero);
+        let sb = self.b.cmp(&zero);
+        if self.is_rational() {
+            return sa;
+        }
+        match (sa, sb) {
+            (Ordering::Equal, s) | (s, Ordering::Equal) => s,
+            (x, y) if x == y => x,
+            // Opposite signs: compare a² with b²d.
+            (sa, _) => {
+                let d_num = Number::from_rational(BigRational::from_integer(self.d.clone()));
+                let a2 = self.a.mul(&self.a);
+                let b2d = self.b.mul(&self.b).mul(&d_num);
+                match a2.cmp(&b2d) {
+                    Ordering::Greater => sa,
+                    Ordering::Less => sa.reverse(),
+                    Ordering::Equal => Ordering::Equal,
+                }
+            }
+        }
+    }
+
+    /// The nearest double.
+    pub fn to_f64(&self) -> f64 {
+        let d = Number::from_rational(BigRational::from_integer(self.d.clone())).to_f64();
+        self.a.to_f64() + self.b.to_f64() * d.sqrt()
+    }
+
+    /// √self when self is rational and non-negative.
+    pub fn sqrt(&self) -> Option<Surd> {
+        if self.is_rational() {
+            Surd::sqrt_of(&self.a)
+        } else {
+            None
+        }
+    }
+
+    /// The surd as an expression (`a + b*sqrt(d)`).
+    pub fn to_expr(&self) -> Expr {
+        let root = if self.is_rational() {
+            Expr::int(0)
+        } else {
+            let d = Expr::Num(Number::from_rational(BigRational::from_integer(
+                self.d.clone(),
+            )));
+            if self.b.is_one() {
+                Expr::sqrt(d)
+            } else {
+                Expr::mul(vec![Expr::Num(self.b.clone()), Expr::sqrt(d)])
+            }
+        };
+        match (self.a.is_zero(), self.is_rational()) {
+            (_, true) => Expr::Num(self.a.clone()),
+            (true, false) => root,
+            (false, false) => Expr::Add(vec![Expr::Num(self.a.clone()), root]),
+        }
+    }
+
+    /// Converts an expression built of rationals, + − · /, integer powers and
+    /// square roots of rationals into a surd, if it lies in one Q(√d).
+    pub fn from_expr(e: &Expr) -> Option<Surd> {
+        match e {
+            Expr::Num(n) => Some(Surd::rational(n.clone())),
+            Expr::Add(xs) => {
+                let mut acc = Surd::rational(Number::zero());
+                for x in xs {
+                    acc = acc.add(&Surd::from_expr(x)?)?;
+                }
+                Some(acc)
+            }
+            Expr::Mul(xs) => {
+                let mut acc = Surd::rational(Number::one());
+                for x in xs {
+                    acc = acc.mul(&Surd::from_expr(x)?)?;
+                }
+                Some(acc)
+            }
+            Expr::Pow(b, x) => {
+                let exponent = x.as_num()?;
+                let half = Number::fraction(1, 2)?;
+                if *exponent == half {
+                    let base = Surd::from_expr(b)?;
+                    return base.sqrt();
+                }
+                if *exponent == half.neg() {
+                    let base = Surd::from_expr(b)?;
+                    return Surd::rational(Number::one()).div(&base.sqrt()?);
+                }
+                let n = exponent.to_i64()?;
+                if n.abs() > 64 {
+                    return None;
+                }
+                let base = Surd::from_expr(b)?;
+                let mut acc = Surd::rational(Number::one());
+                for _ in 0..n.abs() {
+                    acc = acc.mul(&base)?;
+                }
+                if n < 0 {
+                    acc = Surd::rational(Number::one()).div(&acc)?;
+                }
+                Some(acc)
+            }
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn roots_of_the_overdamped_example() {
+        // (-20 ± √(400 − 200))/10 = -2 ± √2
+        let root = Surd::sqrt_of(&Number::integer(200)).unwrap();
+        let ten = Surd::rational(Number::integer(10));
+        let s = Surd::rational(Number::integer(-20))
+            .add(&root)
+            .unwrap()
+            .div(&ten)
+            .unwrap();
+        assert_eq!(s.a, Number::integer(-2));
+        assert_eq!(s.b, Number::integer(1));
+        assert_eq!(s.d, BigInt::from(2));
+    }
+
+    #[test]
+    fn exact_sign() {
+        // 3 - 2√2 > 0 (≈ 0.17), 1 - √2 < 0
+        let s = Surd {
+            a: Number::integer(3),
+            b: Number::integer(-2),
+            d: BigInt::from(2),
+        };
+        assert_eq!(s.signum(), Ordering::Greater);
+        let s = Surd {
+            a: Number::integer(1),
+            b: Number::integer(-1),
+            d: BigInt::from(2),
+        };
+        assert_eq!(s.signum(), Ordering::Less);
+    }
+}

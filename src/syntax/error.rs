@@ -1,0 +1,214 @@
+//! Parse errors and warnings as data: a kind with named fields, and the span
+//! of the offending text. Rendering (the caret, the line) is separate, in
+//! [`super::diagnostic`].
+
+use super::span::Span;
+
+/// Something wrong with typed input, and where.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error, serde::Serialize)]
+#[error("{kind}")]
+pub struct ParseError {
+    /// What is wrong.
+    pub kind: ParseErrorKind,
+    /// Where, in bytes of the input.
+    pub span: Span,
+}
+
+impl ParseError {
+    /// An error of `kind` at `span`.
+    pub fn new(kind: ParseErrorKind, span: Span) -> Self {
+        ParseError { kind, span }
+    }
+}
+
+/// The mistakes a person can make when typing an expression or equation.
+/// Messages are lowercase and say what to do.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ParseErrorKind {
+    /// Nothing was typed.
+    #[error("the input is empty; type an expression such as `2*exp(-t)`")]
+    Empty,
+    /// The input is longer than [`super::limits::MAX_INPUT_BYTES`].
+    #[error("the input is {len} bytes long; at most {max} are read")]
+    TooLong {
+        /// Its length.
+        len: usize,
+        /// The limit.
+        max: usize,
+    },
+    /// Brackets or operators nest deeper than the limit.
+    #[error("the expression nests more than {max} levels deep; simplify it")]
+    TooDeep {
+        /// The limit.
+        max: usize,
+    },
+    /// A `(` without its `)`.
+    #[error("missing `{close}` for the `{open}` at column {column}")]
+    MissingClosingParen {
+        /// The opening bracket.
+        open: char,
+        /// The bracket that would close it.
+        close: char,
+        /// Its 1-based column.
+        column: usize,
+    },
+    /// A `)` without a `(`.
+    #[error("`{close}` has no matching `{open}`; remove it or add the `{open}`")]
+    UnmatchedClosingParen {
+        /// The closing bracket.
+        close: char,
+        /// The bracket it needs before it.
+        open: char,
+    },
+    /// `(` closed by `]` or the like.
+    #[error("`{found}` closes the `{open}` at column {column}; use `{expected}`")]
+    MismatchedBracket {
+        /// The bracket found.
+        found: char,
+        /// The bracket that would match.
+        expected: char,
+        /// The opening bracket.
+        open: char,
+        /// Its 1-based column.
+        column: usize,
+    },
+    /// The input stops where something more is needed.
+    #[error("the input ends too early: {expected} is missing at the end")]
+    UnexpectedEnd {
+        /// What was expected.
+        expected: String,
+    },
+    /// A character that cannot stand here.
+    #[error("`{found}` cannot stand here; {hint}")]
+    UnexpectedChar {
+        /// The character.
+        found: String,
+        /// What could stand here instead.
+        hint: String,
+    },
+    /// An operator with no operand after it (or before it).
+    #[error("`{operator}` needs something on both sides")]
+    MissingOperand {
+        /// The operator.
+        operator: String,
+    },
+    /// Two numbers next to each other, as in `2 3`.
+    #[error("two numbers side by side; write `{left}*{right}` or join them")]
+    AdjacentNumbers {
+        /// The first number.
+        left: String,
+        /// The second number.
+        right: String,
+    },
+    /// A name that means nothing here.
+    #[error("unknown name `{name}`{}", suggestion_text(suggestion, known))]
+    UnknownName {
+        /// The name.
+        name: String,
+        /// The closest known name, if one is close.
+        suggestion: Option<String>,
+        /// The names that are known here.
+        known: Vec<String>,
+    },
+    /// A known function written without an argument.
+    #[error("`{function}` needs an argument, as in `{function}(t)`")]
+    MissingArgument {
+        /// The function.
+        function: String,
+    },
+    /// A number literal that cannot be read (an exponent beyond ±4000).
+    #[error("the number `{text}` is too large to read exactly")]
+    NumberTooLarge {
+        /// The literal.
+        text: String,
+    },
+    /// `=` in something that is not an equation.
+    #[error("`=` is not allowed in an answer; type only the right-hand side, or `x(t) = …`")]
+    EqualsInAnswer,
+    /// `=` in a plain expression.
+    #[error("`=` is not allowed in an expression")]
+    EqualsInExpression,
+    /// An equation without `=`.
+    #[error("an equation needs `=`, as in `x'' + 4x = 0`")]
+    MissingEquals,
+    /// More than one `=`.
+    #[error("an equation has exactly one `=`; this one has {count}")]
+    TooManyEquals {
+        /// How many.
+        count: usize,
+    },
+    /// A derivative where only values may appear.
+    #[error("the derivative `{text}` is only allowed in an equation")]
+    DerivativeNotAllowed {
+        /// The derivative as typed.
+        text: String,
+    },
+    /// A derivative with respect to a variable other than the independent one.
+    #[error("`{text}` differentiates with respect to `{found}`; the independent variable is `{expected}`")]
+    WrongIndependentVariable {
+        /// The derivative as typed.
+        text: String,
+        /// The variable found.
+        found: String,
+        /// The independent variable.
+        expected: String,
+    },
+    /// Leibniz notation with mismatched orders, as in `d^2x/dt`.
+    #[error("`{text}` has different orders on top and bottom; write `d^2x/dt^2` or `dx/dt`")]
+    MismatchedLeibniz {
+        /// The derivative as typed.
+        text: String,
+    },
+}
+
+fn suggestion_text(suggestion: &Option<String>, known: &[String]) -> String {
+    match suggestion {
+        Some(s) => format!("; did you mean `{s}`?"),
+        None if known.is_empty() => String::new(),
+        None => format!("; known here: {}", known.join(", ")),
+    }
+}
+
+/// Something that parsed but may not mean what the person intended.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Warning {
+    /// What may be unintended.
+    pub kind: WarningKind,
+    /// Where.
+    pub span: Span,
+}
+
+/// The kinds of warning.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum WarningKind {
+    /// `1/2t` reads as (1/2)·t.
+    #[error("`{text}` is read as {read}; write `{alternative}` if you meant that")]
+    AmbiguousDivision {
+        /// The text as typed.
+        text: String,
+        /// How it was read.
+        read: String,
+        /// What the person may have meant.
+        alternative: String,
+    },
+    /// `e^-2t` reads as e^(−2)·t.
+    #[error("`{text}` is read as {read}; write `{alternative}` if you meant that")]
+    AmbiguousExponent {
+        /// The text as typed.
+        text: String,
+        /// How it was read.
+        read: String,
+        /// What the person may have meant.
+        alternative: String,
+    },
+    /// A name that is not known was split into known ones.
+    #[error("`{name}` is read as the product {parts}")]
+    SplitName {
+        /// The name.
+        name: String,
+        /// The product it was read as.
+        parts: String,
+    },
+}

@@ -1,0 +1,502 @@
+//! Giving the syntax tree its meaning: names become symbols, constants or
+//! unknown functions according to a [`Context`]; the result is a
+//! [`crate::symbolic::Expr`] (or an equation of two of them).
+
+use super::ast::{Node, NodeKind, Parsed, ProductOp};
+use super::error::{ParseError, ParseErrorKind, Warning, WarningKind};
+use super::span::Span;
+use crate::symbolic::{Expr, Func, Number};
+use std::collections::BTreeSet;
+
+/// What is being read decides what `=`, derivatives and names may do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// A plain expression (`eval`, a number answer, a formula).
+    Expression,
+    /// An answer for x(t): may start with `x(t) =` or `x =`.
+    Answer,
+    /// A differential equation: exactly one `=`, derivatives allowed.
+    Equation,
+}
+
+/// What names mean while reading.
+#[derive(Clone, Debug)]
+pub struct Context {
+    /// What is being read.
+    pub mode: Mode,
+    /// The independent variable (`t`).
+    pub independent: String,
+    /// The dependent variable of an answer (`x`), used to recognise an
+    /// `x(t) =` prefix.
+    pub dependent: String,
+    /// Names that are symbols here (parameters, `x0`, …). The independent
+    /// variable is always known.
+    pub known: BTreeSet<String>,
+    /// Whether any name may be a symbol (equations with symbolic
+    /// coefficients). When false, an unknown name is an error.
+    pub open_names: bool,
+}
+
+impl Context {
+    /// A context for `mode` in which only `known` (and `t`) are symbols.
+    pub fn new(mode: Mode, known: &[&str]) -> Context {
+        Context {
+            mode,
+            independent: "t".to_string(),
+            dependent: "x".to_string(),
+            known: known.iter().map(|s| s.to_string()).collect(),
+            open_names: false,
+        }
+    }
+
+    /// A context in which every name is a symbol.
+    pub fn open(mode: Mode) -> Context {
+        Context {
+            open_names: true,
+            ..Context::new(mode, &[])
+        }
+    }
+
+    fn is_known(&self, name: &str) -> bool {
+        name == self.independent || self.known.contains(name)
+    }
+}
+
+/// A reading of an expression, with the warnings it produced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reading<T> {
+    /// The meaning.
+    pub value: T,
+    /// Readings that may not be what was meant.
+    pub warnings: Vec<Warning>,
+}
+
+/// A differential equation `lhs = rhs` as read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Equation {
+    /// Left side.
+    pub lhs: Expr,
+    /// Right side.
+    pub rhs: Expr,
+    /// The unknown function's name (`x`, `θ`, `q`), if one appears.
+    pub dependent: Option<String>,
+}
+
+/// The Greek names a person may spell out; kept whole rather than split.
+const GREEK_WORDS: &[&str] = &[
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+    "lambda", "mu", "nu", "xi", "omicron", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
+    "omega",
+];
+
+/// Conventional stand-ins, to suggest when a spelled-out name is not known
+/// but its usual letter is (`omega` → `w`).
+const STAND_INS: &[(&str, &[&str])] = &[
+    ("omega", &["ω", "w"]),
+    ("theta", &["θ", "th"]),
+    ("alpha", &["α", "a"]),
+    ("beta", &["β", "b"]),
+    ("gamma", &["γ", "g"]),
+    ("lambda", &["λ", "l"]),
+    ("ω", &["omega", "w"]),
+    ("θ", &["theta"]),
+    ("α", &["alpha", "a"]),
+    ("β", &["beta", "b"]),
+    ("γ", &["gamma"]),
+];
+
+struct Lowerer<'c> {
+    ctx: &'c Context,
+    source: &'c str,
+    warnings: Vec<Warning>,
+    /// Names used as unknown functions (equation mode).
+    functions: BTreeSet<String>,
+}
+
+/// Reads `source` as a plain expression.
+pub fn read_expression(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
+    let parsed = super::parser::parse(source)?;
+    let mut ctx = ctx.clone();
+    ctx.mode = Mode::Expression;
+    if let Some(eq) = parsed.equals.first() {
+        return Err(ParseError::new(ParseErrorKind::EqualsInExpression, *eq));
+    }
+    lower_single(&parsed, source, &ctx)
+}
+
+/// Reads `source` as an answer x(t), allowing an `x(t) =` or `x =` prefix.
+pub fn read_answer(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
+    let parsed = super::parser::parse(source)?;
+    let mut ctx = ctx.clone();
+    ctx.mode = Mode::Answer;
+    match parsed.sides.len() {
+        1 => lower_single(&parsed, source, &ctx),
+        2 if is_answer_prefix(&parsed.sides[0], &ctx) => {
+            let mut lowerer = Lowerer::new(&ctx, source);
+            let value = lowerer.lower(&parsed.sides[1])?;
+            let mut warnings = parsed.warnings.clone();
+            warnings.extend(lowerer.warnings);
+            Ok(Reading { value, warnings })
+        }
+        _ => {
+            let at = if parsed.sides.len() == 2 {
+                parsed.equals[0]
+            } else {
+                parsed.equals.get(1).copied().unwrap_or_default()
+            };
+            Err(ParseError::new(ParseErrorKind::EqualsInAnswer, at))
+        }
+    }
+}
+
+/// Reads `source` as a differential equation with exactly one `=`.
+pub fn read_equation(source: &str, ctx: &Context) -> Result<Reading<Equation>, ParseError> {
+    let parsed = super::parser::parse(source)?;
+    let mut ctx = ctx.clone();
+    ctx.mode = Mode::Equation;
+    match parsed.equals.len() {
+        0 => {
+            return Err(ParseError::new(
+                ParseErrorKind::MissingEquals,
+                Span::new(source.len(), source.len()),
+            ))
+        }
+        1 => {}
+        n => {
+            return Err(ParseError::new(
+                ParseErrorKind::TooManyEquals { count: n },
+                parsed.equals[1],
+            ))
+        }
+    }
+    let mut lowerer = Lowerer::new(&ctx, source);
+    for side in &parsed.sides {
+        collect_functions(side, &mut lowerer.functions);
+    }
+    let lhs = lowerer.lower(&parsed.sides[0])?;
+    let rhs = lowerer.lower(&parsed.sides[1])?;
+    let mut warnings = parsed.warnings.clone();
+    warnings.extend(lowerer.warnings);
+    let dependent = lowerer.functions.iter().next().cloned();
+    Ok(Reading {
+        value: Equation {
+            lhs,
+            rhs,
+            dependent,
+        },
+        warnings,
+    })
+}
+
+fn lower_single(parsed: &Parsed, source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
+    let mut lowerer = Lowerer::new(ctx, source);
+    let value = lowerer.lower(&parsed.sides[0])?;
+    let mut warnings = parsed.warnings.clone();
+    warnings.extend(lowerer.warnings);
+    Ok(Reading { value, warnings })
+}
+
+/// `x`, `x(t)` (or another dependent name) on the left of an answer.
+fn is_answer_prefix(node: &Node, ctx: &Context) -> bool {
+    match &node.ungrouped().kind {
+        NodeKind::Name(n) => n == &ctx.dependent || !ctx.is_known(n) && n.chars().count() <= 5,
+        NodeKind::Applied { arg, .. } => arg == &ctx.independent,
+        _ => false,
+    }
+}
+
+/// Names used with derivative notation, or as `x(t)`, are unknown
+/// functions of the independent variable.
+fn collect_functions(node: &Node, out: &mut BTreeSet<String>) {
+    match &node.kind {
+        NodeKind::Derivative { name, .. } => {
+            out.insert(name.clone());
+        }
+        NodeKind::Applied { name, arg } if arg == "t" => {
+            out.insert(name.clone());
+        }
+        NodeKind::Call { arg, .. } | NodeKind::Neg(arg) | NodeKind::Group(arg) => {
+            collect_functions(arg, out)
+        }
+        NodeKind::Sum(terms) => terms.iter().for_each(|(_, n)| collect_functions(n, out)),
+        NodeKind::Product(factors) => factors.iter().for_each(|(_, n)| collect_functions(n, out)),
+        NodeKind::Power { base, exponent } => {
+            collect_functions(base, out);
+            collect_functions(exponent, out);
+        }
+        _ => {}
+    }
+}
+
+impl<'c> Lowerer<'c> {
+    fn new(ctx: &'c Context, source: &'c str) -> Self {
+        Lowerer {
+            ctx,
+            source,
+            warnings: Vec::new(),
+            functions: BTreeSet::new(),
+        }
+    }
+
+    fn lower(&mut self, node: &Node) -> Result<Expr, ParseError> {
+        Ok(match &node.kind {
+            NodeKind::Number(text) => Expr::Num(Number::parse_literal(text).ok_or_else(|| {
+                ParseError::new(
+                    ParseErrorKind::NumberTooLarge { text: text.clone() },
+                    node.span,
+                )
+            })?),
+            NodeKind::Name(name) => self.name(name, node.span)?,
+            NodeKind::Derivative { name, order } => {
+                if self.ctx.mode != Mode::Equation {
+                    return Err(ParseError::new(
+                        ParseErrorKind::DerivativeNotAllowed {
+                            text: node.span.text(self.source).to_string(),
+                        },
+                        node.span,
+                    ));
+                }
+                Expr::Deriv(name.clone(), *order)
+            }
+            NodeKind::Applied { name, arg } => {
+                if self.ctx.mode == Mode::Equation
+                    && self.functions.contains(name)
+                    && arg == &self.ctx.independent
+                {
+                    Expr::Deriv(name.clone(), 0)
+                } else {
+                    // Not a function here: `c(t)` is the product c·t.
+                    let name_span = Span::new(node.span.start, node.span.start + name.len());
+                    let left = self.name(name, name_span)?;
+                    let arg_start = node.span.end.saturating_sub(arg.len() + 1);
+                    let right = self.name(arg, Span::new(arg_start, arg_start + arg.len()))?;
+                    Expr::mul(vec![left, right])
+                }
+            }
+            NodeKind::Call { function, arg } => {
+                let arg = self.lower(arg)?;
+                if function == "sqrt" {
+                    Expr::sqrt(arg)
+                } else {
+                    match Func::from_name(function) {
+                        Some(f) => Expr::call(f, arg),
+                        None => {
+                            return Err(ParseError::new(
+                                ParseErrorKind::UnknownName {
+                                    name: function.clone(),
+                                    suggestion: None,
+                                    known: Vec::new(),
+                                },
+                                node.span,
+                            ))
+                        }
+                    }
+                }
+            }
+            NodeKind::BareFunction(function) => {
+                return Err(ParseError::new(
+                    ParseErrorKind::MissingArgument {
+                        function: function.clone(),
+                    },
+                    node.span,
+                ))
+            }
+            NodeKind::Neg(inner) => Expr::neg(self.lower(inner)?),
+            NodeKind::Group(inner) => self.lower(inner)?,
+            NodeKind::Sum(terms) => {
+                let mut out = Vec::with_capacity(terms.len());
+                for (negative, term) in terms {
+                    let e = self.lower(term)?;
+                    out.push(if *negative { Expr::neg(e) } else { e });
+                }
+                Expr::add(out)
+            }
+            NodeKind::Product(factors) => {
+                let mut out: Vec<Expr> = Vec::with_capacity(factors.len());
+                for (op, factor) in factors {
+                    let e = self.lower(factor)?;
+                    match op {
+                        ProductOp::Divide => {
+                            // A literal fraction stays one number: `1/2` is
+                            // the rational 1/2, so `1/2t` prints as `t/2`.
+                            if let (Some(Expr::Num(p)), Expr::Num(q)) = (out.last(), &e) {
+                                if let Some(r) = p.div(q) {
+                                    let last = out.len() - 1;
+                                    out[last] = Expr::Num(r);
+                                    continue;
+                                }
+                            }
+                            out.push(Expr::recip(e));
+                        }
+                        ProductOp::Times | ProductOp::Implicit => out.push(e),
+                    }
+                }
+                Expr::mul(out)
+            }
+            NodeKind::Power { base, exponent } => {
+                let base = self.lower(base)?;
+                let exponent = self.lower(exponent)?;
+                // Euler's e to a power is the exponential function, which
+                // the evaluator handles without overflow.
+                if base == Expr::Const(crate::symbolic::Constant::E) {
+                    Expr::call(Func::Exp, exponent)
+                } else {
+                    Expr::pow(base, exponent)
+                }
+            }
+        })
+    }
+
+    fn name(&mut self, name: &str, span: Span) -> Result<Expr, ParseError> {
+        if let Some(e) = self.single_name(name) {
+            return Ok(e);
+        }
+        if Func::from_name(name).is_some() || name == "sqrt" {
+            return Err(ParseError::new(
+                ParseErrorKind::MissingArgument {
+                    function: name.to_string(),
+                },
+                span,
+            ));
+        }
+        // An unknown run of letters may be a product of known names, as
+        // students type `ct` for c·t or `kx` for k·x.
+        if let Some(parts) = self.split(name) {
+            let exprs: Vec<Expr> = parts.iter().filter_map(|p| self.single_name(p)).collect();
+            if exprs.len() == parts.len() {
+                self.warnings.push(Warning {
+                    kind: WarningKind::SplitName {
+                        name: name.to_string(),
+                        parts: parts.join("·"),
+                    },
+                    span,
+                });
+                return Ok(Expr::mul(exprs));
+            }
+        }
+        let known: Vec<String> = std::iter::once(self.ctx.independent.clone())
+            .chain(self.ctx.known.iter().cloned())
+            .collect();
+        Err(ParseError::new(
+            ParseErrorKind::UnknownName {
+                name: name.to_string(),
+                suggestion: suggest(name, &known),
+                known,
+            },
+            span,
+        ))
+    }
+
+    /// The meaning of a whole name, if it has one here.
+    fn single_name(&self, name: &str) -> Option<Expr> {
+        if self.ctx.mode == Mode::Equation && self.functions.contains(name) {
+            return Some(Expr::Deriv(name.to_string(), 0));
+        }
+        if self.ctx.is_known(name) {
+            return Some(Expr::Sym(name.to_string()));
+        }
+        match name {
+            "pi" | "π" => return Some(Expr::pi()),
+            "e" => return Some(Expr::Const(crate::symbolic::Constant::E)),
+            _ => {}
+        }
+        if self.ctx.open_names && is_word(name) {
+            return Some(Expr::Sym(name.to_string()));
+        }
+        None
+    }
+
+    /// Splits `name` into pieces that each mean something, preferring
+    /// longer pieces; `None` when no split works.
+    fn split(&self, name: &str) -> Option<Vec<String>> {
+        let chars: Vec<char> = name.chars().collect();
+        if chars.len() < 2 || chars.len() > 12 {
+            return None;
+        }
+        // Dynamic programming over prefixes: best[i] = a split of chars[..i].
+        let mut best: Vec<Option<Vec<String>>> = vec![None; chars.len() + 1];
+        best[0] = Some(Vec::new());
+        for end in 1..=chars.len() {
+            for start in (0..end).rev() {
+                let Some(prefix) = best[start].clone() else {
+                    continue;
+                };
+                let piece: String = chars[start..end].iter().collect();
+                if piece == name {
+                    continue;
+                }
+                let means_something = self.single_name(&piece).is_some()
+                    && (piece.chars().count() == 1
+                        || !self.ctx.open_names
+                        || self.ctx.is_known(&piece)
+                        || piece == "pi");
+                if means_something {
+                    let mut candidate = prefix;
+                    candidate.push(piece);
+                    let better = match &best[end] {
+                        None => true,
+                        Some(existing) => candidate.len() < existing.len(),
+                    };
+                    if better {
+                        best[end] = Some(candidate);
+                    }
+                }
+            }
+        }
+        best[chars.len()].clone()
+    }
+}
+
+/// A name that stands for one quantity: one letter, a letter with digits or
+/// an underscore (`x0`, `C1`, `v_0`), or a spelled-out Greek letter.
+fn is_word(name: &str) -> bool {
+    let letters = name.chars().take_while(|c| c.is_alphabetic()).count();
+    letters <= 1
+        || GREEK_WORDS.contains(&name)
+        || GREEK_WORDS.contains(
+            &&name[..name
+                .char_indices()
+                .nth(letters)
+                .map(|(i, _)| i)
+                .unwrap_or(name.len())],
+        )
+}
+
+/// The closest known name: a conventional stand-in (`omega` for `w`), or
+/// one within a small edit distance.
+fn suggest(name: &str, known: &[String]) -> Option<String> {
+    for (word, alternatives) in STAND_INS {
+        if *word == name {
+            if let Some(a) = alternatives.iter().find(|a| known.iter().any(|k| k == *a)) {
+                return Some(a.to_string());
+            }
+        }
+    }
+    let mut best: Option<(usize, &String)> = None;
+    for k in known {
+        let d = edit_distance(name, k);
+        let limit = if name.chars().count() <= 3 { 1 } else { 2 };
+        if d <= limit && best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, k));
+        }
+    }
+    best.map(|(_, k)| k.clone())
+}
+
+/// Levenshtein distance, in characters.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for i in 1..=a.len() {
+        let mut prev = row[0];
+        row[0] = i;
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let next = (row[j] + 1).min(row[j - 1] + 1).min(prev + cost);
+            prev = row[j];
+            row[j] = next;
+        }
+    }
+    row[b.len()]
+}
