@@ -21,6 +21,7 @@
 
 #![warn(missing_docs)]
 
+pub mod grade;
 pub mod numeric;
 pub mod plot;
 pub mod symbolic;

@@ -1,0 +1,3 @@
+//! Grading: exercise files, class batches, reports.
+
+pub mod exercise;
