@@ -23,6 +23,8 @@
 
 pub mod grade;
 pub mod numeric;
+pub mod ode;
 pub mod plot;
+pub mod render;
 pub mod symbolic;
 pub mod syntax;

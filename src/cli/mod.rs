@@ -5,6 +5,7 @@
 
 mod eval;
 mod output;
+mod solve;
 
 use clap::{Parser, Subcommand};
 
@@ -20,6 +21,8 @@ struct Cli {
 enum Command {
     /// Show how an expression is read and what it is worth.
     Eval(eval::EvalArgs),
+    /// Solve a linear second-order equation, with every step.
+    Solve(solve::SolveArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -34,5 +37,6 @@ pub fn run() -> i32 {
     };
     match cli.command {
         Command::Eval(args) => eval::run(args),
+        Command::Solve(args) => solve::run(args),
     }
 }

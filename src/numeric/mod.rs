@@ -1,1 +1,5 @@
 //! The numeric core: pendulum periods, numerical integration, root finding.
+
+pub mod integrate;
+pub mod period;
+pub mod roots;

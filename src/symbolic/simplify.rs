@@ -37,14 +37,37 @@ pub enum StopReason {
 
 /// Simplifies `e` (see the module documentation for the rules).
 pub fn simplify(e: &Expr) -> Expr {
-    simplify_with_reason(e).0
+    simplify_with_reason(e, &Assumptions::default()).0
 }
 
-/// Simplifies `e` and says why it stopped.
-pub fn simplify_with_reason(e: &Expr) -> (Expr, StopReason) {
-    let mut current = pass(e);
+/// Simplifies `e` knowing that the symbols in `assumptions` are positive
+/// (physical constants such as m, c, k, g, l), which licenses more rules:
+/// `0·(g/l) → 0`, `√(m²) → m`, `l/l → 1`.
+pub fn simplify_assuming(e: &Expr, assumptions: &Assumptions) -> Expr {
+    simplify_with_reason(e, assumptions).0
+}
+
+/// What may be assumed about symbols.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Assumptions {
+    /// Symbols known to be positive (and so finite and non-zero).
+    pub positive: std::collections::BTreeSet<String>,
+}
+
+impl Assumptions {
+    /// The given symbols are positive.
+    pub fn positive<S: AsRef<str>>(names: impl IntoIterator<Item = S>) -> Assumptions {
+        Assumptions {
+            positive: names.into_iter().map(|s| s.as_ref().to_string()).collect(),
+        }
+    }
+}
+
+/// Simplifies `e` under `asm` and says why it stopped.
+pub fn simplify_with_reason(e: &Expr, asm: &Assumptions) -> (Expr, StopReason) {
+    let mut current = pass(asm, e);
     for _ in 1..MAX_PASSES {
-        let next = pass(&current);
+        let next = pass(asm, &current);
         if next == current {
             return (current, StopReason::Saturated);
         }
@@ -53,46 +76,48 @@ pub fn simplify_with_reason(e: &Expr) -> (Expr, StopReason) {
     (current, StopReason::PassLimit)
 }
 
-fn pass(e: &Expr) -> Expr {
+fn pass(asm: &Assumptions, e: &Expr) -> Expr {
     match e {
         Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
-        Expr::Add(xs) => simplify_add(xs.iter().map(pass).collect()),
-        Expr::Mul(xs) => simplify_mul(xs.iter().map(pass).collect()),
-        Expr::Pow(b, x) => simplify_pow(pass(b), pass(x)),
-        Expr::Call(f, a) => simplify_call(*f, pass(a)),
+        Expr::Add(xs) => simplify_add(asm, xs.iter().map(|x| pass(asm, x)).collect()),
+        Expr::Mul(xs) => simplify_mul(asm, xs.iter().map(|x| pass(asm, x)).collect()),
+        Expr::Pow(b, x) => simplify_pow(asm, pass(asm, b), pass(asm, x)),
+        Expr::Call(f, a) => simplify_call(asm, *f, pass(asm, a)),
     }
 }
 
 /// Whether `e` is provably positive for every value of its symbols.
-pub fn is_positive(e: &Expr) -> bool {
+pub fn is_positive(asm: &Assumptions, e: &Expr) -> bool {
     match e {
         Expr::Num(n) => n.is_positive(),
+        Expr::Sym(s) => asm.positive.contains(s),
         Expr::Const(_) => true,
-        Expr::Call(Func::Exp | Func::Cosh, a) => defined_everywhere(a),
-        Expr::Mul(xs) | Expr::Add(xs) => xs.iter().all(is_positive),
-        Expr::Pow(b, x) => is_positive(b) && defined_everywhere(x),
+        Expr::Call(Func::Exp | Func::Cosh, a) => defined_everywhere(asm, a),
+        Expr::Mul(xs) | Expr::Add(xs) => xs.iter().all(|x| is_positive(asm, x)),
+        Expr::Pow(b, x) => is_positive(asm, b) && defined_everywhere(asm, x),
         _ => false,
     }
 }
 
 /// Whether `e` is provably non-zero wherever it is defined.
-pub fn is_nonzero(e: &Expr) -> bool {
+pub fn is_nonzero(asm: &Assumptions, e: &Expr) -> bool {
     match e {
         Expr::Num(n) => !n.is_zero(),
-        Expr::Mul(xs) => xs.iter().all(is_nonzero),
-        Expr::Pow(b, _) => is_nonzero(b),
-        _ => is_positive(e),
+        Expr::Mul(xs) => xs.iter().all(|x| is_nonzero(asm, x)),
+        Expr::Pow(b, _) => is_nonzero(asm, b),
+        _ => is_positive(asm, e),
     }
 }
 
 /// Whether `e` is defined (finite) for every real value of its symbols.
-pub fn defined_everywhere(e: &Expr) -> bool {
+pub fn defined_everywhere(asm: &Assumptions, e: &Expr) -> bool {
     match e {
         Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => true,
-        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(defined_everywhere),
+        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(|x| defined_everywhere(asm, x)),
         Expr::Pow(b, x) => {
             let natural = matches!(&**x, Expr::Num(n) if n.is_integer() && !n.is_negative());
-            defined_everywhere(b) && (natural || (is_positive(b) && defined_everywhere(x)))
+            defined_everywhere(asm, b)
+                && (natural || (is_positive(asm, b) && defined_everywhere(asm, x)))
         }
         Expr::Call(f, a) => {
             matches!(
@@ -105,7 +130,7 @@ pub fn defined_everywhere(e: &Expr) -> bool {
                     | Func::Tanh
                     | Func::Atan
                     | Func::Abs
-            ) && defined_everywhere(a)
+            ) && defined_everywhere(asm, a)
         }
     }
 }
@@ -145,7 +170,7 @@ fn with_coefficient(c: Number, rest: Expr) -> Expr {
     }
 }
 
-fn simplify_add(terms: Vec<Expr>) -> Expr {
+fn simplify_add(asm: &Assumptions, terms: Vec<Expr>) -> Expr {
     let mut constant = Number::zero();
     // (rest, coefficient) pairs in first-seen order; merged by equal rest.
     let mut collected: Vec<(Expr, Number)> = Vec::new();
@@ -169,7 +194,7 @@ fn simplify_add(terms: Vec<Expr>) -> Expr {
         if c.is_zero() {
             // u − u → 0 only where u is defined everywhere; otherwise keep
             // both terms so that the result stays undefined where u is.
-            if !defined_everywhere(&rest) {
+            if !defined_everywhere(asm, &rest) {
                 out.push(rest.clone());
                 out.push(Expr::neg(rest));
             }
@@ -177,9 +202,12 @@ fn simplify_add(terms: Vec<Expr>) -> Expr {
         }
         out.push(with_coefficient(c, rest));
     }
-    out.sort();
+    // Display order: terms with symbols first, then the constant part as
+    // a + b√d (the number before the surds).
+    out.sort_by(|a, b| (a.is_constant(), a).cmp(&(b.is_constant(), b)));
     if !constant.is_zero() {
-        out.push(Expr::Num(constant));
+        let first_constant = out.iter().position(Expr::is_constant).unwrap_or(out.len());
+        out.insert(first_constant, Expr::Num(constant));
     }
     match out.len() {
         0 => Expr::int(0),
@@ -189,19 +217,19 @@ fn simplify_add(terms: Vec<Expr>) -> Expr {
 }
 
 /// Exponents as numbers when both are numbers.
-fn can_merge_exponents(base: &Expr, a: &Expr, b: &Expr) -> bool {
-    if is_positive(base) {
+fn can_merge_exponents(asm: &Assumptions, base: &Expr, a: &Expr, b: &Expr) -> bool {
+    if is_positive(asm, base) {
         return true;
     }
     match (a.as_num(), b.as_num()) {
         (Some(x), Some(y)) if x.is_integer() && y.is_integer() => {
-            x.is_negative() == y.is_negative() || is_nonzero(base)
+            x.is_negative() == y.is_negative() || is_nonzero(asm, base)
         }
         _ => false,
     }
 }
 
-fn simplify_mul(factors: Vec<Expr>) -> Expr {
+fn simplify_mul(asm: &Assumptions, factors: Vec<Expr>) -> Expr {
     let mut coefficient = Number::one();
     let mut exp_args: Vec<Expr> = Vec::new();
     let mut radicand = Number::one();
@@ -231,9 +259,9 @@ fn simplify_mul(factors: Vec<Expr>) -> Expr {
                 };
                 let slot = powers
                     .iter_mut()
-                    .find(|(b, x)| *b == base && can_merge_exponents(b, x, &exponent));
+                    .find(|(b, x)| *b == base && can_merge_exponents(asm, b, x, &exponent));
                 match slot {
-                    Some((_, x)) => *x = simplify_add(vec![x.clone(), exponent]),
+                    Some((_, x)) => *x = simplify_add(asm, vec![x.clone(), exponent]),
                     None => powers.push((base, exponent)),
                 }
             }
@@ -241,7 +269,7 @@ fn simplify_mul(factors: Vec<Expr>) -> Expr {
     }
     let mut out: Vec<Expr> = Vec::new();
     if !radicand.is_one() {
-        match simplify_pow(Expr::Num(radicand), Expr::frac(1, 2)) {
+        match simplify_pow(asm, Expr::Num(radicand), Expr::frac(1, 2)) {
             Expr::Num(n) => coefficient = coefficient.mul(&n),
             Expr::Mul(xs) => {
                 for x in xs {
@@ -255,25 +283,51 @@ fn simplify_mul(factors: Vec<Expr>) -> Expr {
         }
     }
     for (base, exponent) in powers {
-        match simplify_pow(base, exponent) {
+        match simplify_pow(asm, base, exponent) {
             Expr::Num(n) => coefficient = coefficient.mul(&n),
             other => out.push(other),
         }
     }
     if !exp_args.is_empty() {
-        let arg = simplify_add(exp_args);
-        match simplify_call(Func::Exp, arg) {
+        let arg = simplify_add(asm, exp_args);
+        match simplify_call(asm, Func::Exp, arg) {
             Expr::Num(n) => coefficient = coefficient.mul(&n),
             other => out.push(other),
         }
     }
     if coefficient.is_zero() {
         // 0·u → 0 only where u is defined everywhere.
-        if out.iter().all(defined_everywhere) {
+        if out.iter().all(|x| defined_everywhere(asm, x)) {
             return Expr::Num(coefficient);
         }
     }
-    out.sort();
+    // c·(a + b + …) → c·a + c·b + … when the sum is a constant, such as the
+    // surd (−20 + 10√2)·(1/10): it then reads −2 + √2 (printed `sqrt(2) - 2`)
+    // instead of `(10*sqrt(2) - 20)/10`. Sums of symbols are left alone so
+    // that `(t + 1)/2` keeps the shape that was typed. Distributing a number
+    // is exact and never grows the tree beyond the sum's own size.
+    if out.len() == 1 && !coefficient.is_one() && !coefficient.is_zero() {
+        if let Expr::Add(terms) = &out[0] {
+            if out[0].is_constant() {
+                let terms = terms
+                    .iter()
+                    .map(|t| simplify_mul(asm, vec![Expr::Num(coefficient.clone()), t.clone()]))
+                    .collect();
+                return simplify_add(asm, terms);
+            }
+        }
+    }
+    out.sort_by(|a, b| (factor_rank(a), a).cmp(&(factor_rank(b), b)));
+    // A negated sum of symbols is distributed too: −(a − b) is b − a.
+    if out.len() == 1 && coefficient.is_minus_one() {
+        if let Expr::Add(terms) = &out[0] {
+            let scaled = terms
+                .iter()
+                .map(|t| simplify_mul(asm, vec![Expr::Num(coefficient.clone()), t.clone()]))
+                .collect();
+            return simplify_add(asm, scaled);
+        }
+    }
     if !coefficient.is_one() || out.is_empty() {
         out.insert(0, Expr::Num(coefficient));
     }
@@ -283,11 +337,30 @@ fn simplify_mul(factors: Vec<Expr>) -> Expr {
     }
 }
 
+/// The display order of factors: numbers, constants (π, √2, (1 + √2)),
+/// bracketed sums, symbols, unknown functions, powers, function calls; so
+/// `(−2 − √2)·t` rather than `t·(−2 − √2)`.
+fn factor_rank(e: &Expr) -> u8 {
+    match e {
+        Expr::Num(_) => 0,
+        Expr::Const(_) => 1,
+        other if other.is_constant() => 2,
+        Expr::Add(_) => 3,
+        // The independent variable goes last among symbols and powers, so
+        // that `√2·t` and `ω·t` read as usual.
+        Expr::Sym(s) if s == "t" => 7,
+        Expr::Sym(_) => 4,
+        Expr::Deriv(..) => 5,
+        Expr::Pow(..) => 6,
+        _ => 8,
+    }
+}
+
 fn half() -> Number {
     Number::fraction(1, 2).unwrap_or_else(Number::zero)
 }
 
-fn simplify_pow(base: Expr, exponent: Expr) -> Expr {
+fn simplify_pow(asm: &Assumptions, base: Expr, exponent: Expr) -> Expr {
     if exponent.is_zero() {
         // u^0 = 1 (with the usual convention 0^0 = 1).
         return Expr::int(1);
@@ -304,13 +377,15 @@ fn simplify_pow(base: Expr, exponent: Expr) -> Expr {
         }
     }
     match base {
-        Expr::Const(Constant::E) => simplify_call(Func::Exp, exponent),
+        Expr::Const(Constant::E) => simplify_call(asm, Func::Exp, exponent),
         // exp(u)^x = exp(u·x) for real u.
-        Expr::Call(Func::Exp, u) => simplify_call(Func::Exp, simplify_mul(vec![*u, exponent])),
+        Expr::Call(Func::Exp, u) => {
+            simplify_call(asm, Func::Exp, simplify_mul(asm, vec![*u, exponent]))
+        }
         Expr::Pow(u, y) => {
             let integer_outer = matches!(&exponent, Expr::Num(n) if n.is_integer());
-            if integer_outer || is_positive(&u) {
-                simplify_pow(*u, simplify_mul(vec![*y, exponent]))
+            if integer_outer || is_positive(asm, &u) {
+                simplify_pow(asm, *u, simplify_mul(asm, vec![*y, exponent]))
             } else {
                 Expr::pow(Expr::Pow(u, y), exponent)
             }
@@ -320,19 +395,19 @@ fn simplify_pow(base: Expr, exponent: Expr) -> Expr {
             let (positive, other): (Vec<Expr>, Vec<Expr>) = if integer_outer {
                 (xs, Vec::new())
             } else {
-                xs.into_iter().partition(is_positive)
+                xs.into_iter().partition(|x| is_positive(asm, x))
             };
             if positive.is_empty() {
                 return Expr::pow(Expr::mul(other), exponent);
             }
             let mut out: Vec<Expr> = positive
                 .into_iter()
-                .map(|p| simplify_pow(p, exponent.clone()))
+                .map(|p| simplify_pow(asm, p, exponent.clone()))
                 .collect();
             if !other.is_empty() {
                 out.push(Expr::pow(Expr::mul(other), exponent));
             }
-            simplify_mul(out)
+            simplify_mul(asm, out)
         }
         b => Expr::pow(b, exponent),
     }
@@ -372,7 +447,7 @@ fn fold_numeric_power(b: &Number, x: &Number) -> Option<Expr> {
     })
 }
 
-fn simplify_call(f: Func, a: Expr) -> Expr {
+fn simplify_call(asm: &Assumptions, f: Func, a: Expr) -> Expr {
     let (c, rest) = split_coefficient(&a);
     let negated = c.is_negative();
     let minus_a = || with_coefficient(c.neg(), rest.clone());
@@ -392,13 +467,13 @@ fn simplify_call(f: Func, a: Expr) -> Expr {
         Func::Cos | Func::Cosh if a.is_zero() => Expr::int(1),
         // Even functions drop a sign, odd ones pull it out: keeps printed
         // forms tidy (cosh(−5000t) is cosh(5000t)).
-        Func::Cos | Func::Cosh | Func::Abs if negated => simplify_call(f, minus_a()),
+        Func::Cos | Func::Cosh | Func::Abs if negated => simplify_call(asm, f, minus_a()),
         Func::Sin | Func::Tan | Func::Sinh | Func::Tanh | Func::Asin | Func::Atan if negated => {
-            simplify_mul(vec![Expr::int(-1), simplify_call(f, minus_a())])
+            simplify_mul(asm, vec![Expr::int(-1), simplify_call(asm, f, minus_a())])
         }
         Func::Abs => match a {
             Expr::Num(n) => Expr::Num(n.abs()),
-            ref p if is_positive(p) => a,
+            ref p if is_positive(asm, p) => a,
             other => Expr::call(Func::Abs, other),
         },
         _ => Expr::call(f, a),

@@ -1,0 +1,112 @@
+//! `oscillate solve`: the section's derivation, done for the student's own
+//! equation.
+
+use super::output::{failure, parse_failure, print_json};
+use oscillate::ode::{solve_text, SolveError};
+use oscillate::render::solution as render;
+use oscillate::syntax::diagnostic;
+
+/// The section's overdamped example, solved when no equation is given.
+pub const DEFAULT_EQUATION: &str = "5x'' + 20x' + 10x = 0";
+
+/// Output formats of `solve`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolveFormat {
+    /// For a person in a terminal.
+    Text,
+    /// An `align*` fragment (`--standalone` for a whole document).
+    Latex,
+    /// Markdown with `$…$` math (renders on GitHub).
+    Markdown,
+    /// Machine-readable JSON.
+    Json,
+}
+
+/// Arguments of `oscillate solve`.
+#[derive(clap::Args, Debug)]
+#[command(
+    after_help = "With no equation, solves the section's overdamped example 5x'' + 20x' + 10x = 0 with x(0) = 2, x'(0) = 0.\n\nExamples:\n  oscillate solve \"5x'' + 20x' + 10x = 0\" --x0 2 --v0 0\n  oscillate solve \"m*x'' + c*x' + k*x = 0\" --param m=5 --param k=10\n  oscillate solve \"x'' = -(g/l)*sin(x)\" --param g=9.8 --param l=1 --x0 0.1 --v0 0 --format latex"
+)]
+pub struct SolveArgs {
+    /// The equation, as you would type it: `5x'' + 20x' + 10x = 0`, `ẍ + bẋ + a²x = 0`,
+    /// `d^2x/dt^2 + 4 dx/dt + 2x = 0`, `θ'' + (g/l) sin θ = 0`.
+    #[arg(allow_hyphen_values = true)]
+    equation: Option<String>,
+    /// x(0): a number or an expression (`-1/2`, `x0`).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    x0: Option<String>,
+    /// x'(0): a number or an expression (`-2`, `v0`).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    v0: Option<String>,
+    /// A value for a symbol of the equation: NAME=EXPR (repeatable).
+    #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
+    params: Vec<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = SolveFormat::Text)]
+    format: SolveFormat,
+    /// With `--format latex`, a whole compilable document.
+    #[arg(long)]
+    standalone: bool,
+}
+
+fn json_errors(format: SolveFormat) -> super::output::Format {
+    if format == SolveFormat::Json {
+        super::output::Format::Json
+    } else {
+        super::output::Format::Text
+    }
+}
+
+/// Splits `NAME=VALUE` items.
+pub fn parse_params(items: &[String]) -> Result<Vec<(String, String)>, String> {
+    items
+        .iter()
+        .map(|item| match item.split_once('=') {
+            Some((name, value)) if !name.trim().is_empty() => {
+                Ok((name.trim().to_string(), value.to_string()))
+            }
+            _ => Err(format!(
+                "`--param {item}` needs the form NAME=EXPR, as in `--param c=20`"
+            )),
+        })
+        .collect()
+}
+
+/// Runs `oscillate solve`.
+pub fn run(args: SolveArgs) -> i32 {
+    let error_format = json_errors(args.format);
+    let (equation, x0, v0) = match &args.equation {
+        Some(e) => (e.clone(), args.x0.clone(), args.v0.clone()),
+        None => (
+            DEFAULT_EQUATION.to_string(),
+            Some(args.x0.clone().unwrap_or_else(|| "2".to_string())),
+            Some(args.v0.clone().unwrap_or_else(|| "0".to_string())),
+        ),
+    };
+    let params = match parse_params(&args.params) {
+        Ok(p) => p,
+        Err(message) => return failure(&message, error_format),
+    };
+    let solution = match solve_text(&equation, x0.as_deref(), v0.as_deref(), &params) {
+        Ok(s) => s,
+        Err(SolveError::Parse { what, text, error }) => {
+            return parse_failure(&what, &text, &error, error_format)
+        }
+        Err(SolveError::Ode(e)) => return failure(&e.to_string(), error_format),
+    };
+    if let Ok(reading) = oscillate::syntax::read_equation(
+        &equation,
+        &oscillate::syntax::Context::open(oscillate::syntax::Mode::Equation),
+    ) {
+        for w in &reading.warnings {
+            eprintln!("{}", diagnostic::render_warning(&equation, w));
+        }
+    }
+    match args.format {
+        SolveFormat::Text => print!("{}", render::text(&solution)),
+        SolveFormat::Latex => print!("{}", render::latex_doc(&solution, args.standalone)),
+        SolveFormat::Markdown => print!("{}", render::markdown(&solution)),
+        SolveFormat::Json => print_json(&render::json(&solution)),
+    }
+    0
+}

@@ -1,0 +1,268 @@
+//! From an equation as read to the linear form m x'' + c x' + k x = 0.
+//!
+//! Both sides are moved to the left and split, without expanding, into the
+//! coefficients of x'', x' and x, a part free of x (which must vanish: no
+//! forcing), and nonlinear terms. A nonlinear term that depends on x alone
+//! and vanishes at x = 0 (the pendulum's sin x) is replaced by its
+//! first-order Taylor term, as the section does in (8.5.12); any other is an
+//! error that names it.
+
+use super::OdeError;
+use crate::symbolic::diff::differentiate;
+use crate::symbolic::print::ascii;
+use crate::symbolic::simplify::simplify;
+use crate::symbolic::Expr;
+use crate::syntax::Equation;
+use std::collections::BTreeSet;
+
+/// The placeholder symbol x stands for while a nonlinear term is expanded.
+const PLACEHOLDER: &str = "\u{1}x";
+
+/// m x'' + c x' + k x = 0, as read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinearForm {
+    /// The unknown function's name.
+    pub dependent: String,
+    /// Coefficient of x'' (m).
+    pub m: Expr,
+    /// Coefficient of x' (c).
+    pub c: Expr,
+    /// Coefficient of x (k).
+    pub k: Expr,
+    /// Nonlinear terms replaced by their linear Taylor term, as
+    /// (original term, linear coefficient).
+    pub linearised: Vec<(Expr, Expr)>,
+}
+
+#[derive(Default)]
+struct Parts {
+    coefficients: [Vec<Expr>; 3],
+    free: Vec<Expr>,
+    nonlinear: Vec<Expr>,
+}
+
+impl Parts {
+    fn scaled(self, factor: &Expr) -> Parts {
+        let scale = |xs: Vec<Expr>| -> Vec<Expr> {
+            xs.into_iter()
+                .map(|x| Expr::times(factor.clone(), x))
+                .collect()
+        };
+        let [c0, c1, c2] = self.coefficients;
+        Parts {
+            coefficients: [scale(c0), scale(c1), scale(c2)],
+            free: scale(self.free),
+            nonlinear: scale(self.nonlinear),
+        }
+    }
+
+    fn extend(&mut self, other: Parts) {
+        let [c0, c1, c2] = other.coefficients;
+        self.coefficients[0].extend(c0);
+        self.coefficients[1].extend(c1);
+        self.coefficients[2].extend(c2);
+        self.free.extend(other.free);
+        self.nonlinear.extend(other.nonlinear);
+    }
+}
+
+/// The names of the unknown functions in `e`.
+fn unknowns(e: &Expr, out: &mut BTreeSet<String>) {
+    e.visit(&mut |n| {
+        if let Expr::Deriv(name, _) = n {
+            out.insert(name.clone());
+        }
+    });
+}
+
+fn highest_order(e: &Expr) -> u32 {
+    let mut order = 0;
+    e.visit(&mut |n| {
+        if let Expr::Deriv(_, k) = n {
+            order = order.max(*k);
+        }
+    });
+    order
+}
+
+fn split(e: &Expr) -> Result<Parts, OdeError> {
+    if !e.contains_deriv() {
+        return Ok(Parts {
+            free: vec![e.clone()],
+            ..Parts::default()
+        });
+    }
+    match e {
+        Expr::Deriv(name, order) => {
+            if *order > 2 {
+                return Err(OdeError::HigherDerivative {
+                    order: *order,
+                    term: ascii(e),
+                    name: name.clone(),
+                });
+            }
+            let mut parts = Parts::default();
+            parts.coefficients[*order as usize].push(Expr::int(1));
+            Ok(parts)
+        }
+        Expr::Add(terms) => {
+            let mut parts = Parts::default();
+            for term in terms {
+                parts.extend(split(term)?);
+            }
+            Ok(parts)
+        }
+        Expr::Mul(factors) => {
+            let (with, without): (Vec<&Expr>, Vec<&Expr>) =
+                factors.iter().partition(|f| f.contains_deriv());
+            if with.len() == 1 {
+                let coefficient = Expr::mul(without.into_iter().cloned().collect());
+                Ok(split(with[0])?.scaled(&coefficient))
+            } else {
+                Ok(nonlinear(e))
+            }
+        }
+        Expr::Pow(base, exponent) if exponent.is_one() => split(base),
+        _ => Ok(nonlinear(e)),
+    }
+}
+
+fn nonlinear(e: &Expr) -> Parts {
+    Parts {
+        nonlinear: vec![e.clone()],
+        ..Parts::default()
+    }
+}
+
+/// Replaces x(t) (order 0) by the placeholder symbol.
+fn with_placeholder(e: &Expr, name: &str) -> Expr {
+    e.map_bottom_up(&mut |n| match n {
+        Expr::Deriv(ref f, 0) if f == name => Expr::sym(PLACEHOLDER),
+        other => other,
+    })
+}
+
+/// Reads `equation` as a linear (or linearisable) second-order equation with
+/// constant coefficients, homogeneous, in one unknown function of `t`.
+pub fn linear_form(equation: &Equation) -> Result<LinearForm, OdeError> {
+    let mut names = BTreeSet::new();
+    unknowns(&equation.lhs, &mut names);
+    unknowns(&equation.rhs, &mut names);
+    if names.len() > 1 {
+        return Err(OdeError::TwoUnknowns {
+            names: names.into_iter().collect(),
+        });
+    }
+    let Some(dependent) = names.into_iter().next() else {
+        return Err(OdeError::NoSecondDerivative {
+            name: "x".to_string(),
+        });
+    };
+    let moved = Expr::minus(equation.lhs.clone(), equation.rhs.clone());
+    let order = highest_order(&moved);
+    if order > 2 {
+        // Find the offending term for the message.
+        let term = find_term(&moved, |t| highest_order(t) > 2).unwrap_or_else(|| moved.clone());
+        return Err(OdeError::HigherDerivative {
+            order,
+            term: ascii(&term),
+            name: dependent,
+        });
+    }
+    let parts = split(&moved)?;
+    let mut k_terms = parts.coefficients[0].clone();
+    let mut linearised = Vec::new();
+    for term in &parts.nonlinear {
+        let (original, coefficient) = linearise(term, &dependent)?;
+        k_terms.push(coefficient.clone());
+        linearised.push((original, coefficient));
+    }
+    let m = simplify(&Expr::add(parts.coefficients[2].clone()));
+    let c = simplify(&Expr::add(parts.coefficients[1].clone()));
+    let k = simplify(&Expr::add(k_terms));
+    let free = simplify(&Expr::add(parts.free));
+    if !free.is_zero() {
+        return Err(OdeError::Forcing { term: ascii(&free) });
+    }
+    if m.is_zero() {
+        return Err(OdeError::NoSecondDerivative { name: dependent });
+    }
+    for (coefficient, what) in [(&m, "x''"), (&c, "x'"), (&k, "x")] {
+        if coefficient.contains_sym("t") {
+            return Err(OdeError::TimeDependentCoefficient {
+                term: ascii(coefficient),
+                of: what.replace('x', &dependent),
+            });
+        }
+    }
+    Ok(LinearForm {
+        dependent,
+        m,
+        c,
+        k,
+        linearised,
+    })
+}
+
+/// The first term of a sum (or the expression) satisfying `pred`.
+fn find_term(e: &Expr, pred: impl Fn(&Expr) -> bool) -> Option<Expr> {
+    match e {
+        Expr::Add(terms) => terms.iter().find(|t| pred(t)).cloned(),
+        other if pred(other) => Some(other.clone()),
+        _ => None,
+    }
+}
+
+/// The first-order Taylor term of a nonlinear term f(x) with f(0) = 0.
+fn linearise(term: &Expr, dependent: &str) -> Result<(Expr, Expr), OdeError> {
+    let depends_on_derivatives = {
+        let mut found = false;
+        term.visit(&mut |n| {
+            if matches!(n, Expr::Deriv(_, k) if *k > 0) {
+                found = true;
+            }
+        });
+        found
+    };
+    // Only a function of x is linearised (sin x, as in the pendulum); a
+    // polynomial nonlinearity such as x² or x·sin x is an error, since
+    // dropping it would silently change the equation.
+    if depends_on_derivatives || !only_inside_calls(term, dependent) {
+        return Err(OdeError::Nonlinear { term: ascii(term) });
+    }
+    let f = with_placeholder(term, dependent);
+    let at_zero = simplify(&f.substitute_one(PLACEHOLDER, &Expr::int(0)));
+    if !vanishes(&at_zero) {
+        return Err(OdeError::NotLinearisable {
+            term: ascii(term),
+            value: ascii(&at_zero),
+        });
+    }
+    let slope = differentiate(&f, PLACEHOLDER, "t");
+    let coefficient = simplify(&slope.substitute_one(PLACEHOLDER, &Expr::int(0)));
+    if coefficient.contains_sym(PLACEHOLDER) || coefficient.is_zero() {
+        return Err(OdeError::Nonlinear { term: ascii(term) });
+    }
+    Ok((term.clone(), coefficient))
+}
+
+/// Whether every occurrence of x(t) in `e` is inside a function call.
+fn only_inside_calls(e: &Expr, dependent: &str) -> bool {
+    match e {
+        Expr::Deriv(name, 0) => name != dependent,
+        Expr::Call(..) => true,
+        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(|x| only_inside_calls(x, dependent)),
+        Expr::Pow(b, x) => only_inside_calls(b, dependent) && only_inside_calls(x, dependent),
+        _ => true,
+    }
+}
+
+/// Whether a simplified expression is zero wherever it is defined (0·u with
+/// u possibly undefined, such as `0·g/l`, counts: the parameters are finite).
+fn vanishes(e: &Expr) -> bool {
+    match e {
+        Expr::Num(n) => n.is_zero(),
+        Expr::Mul(xs) => xs.iter().any(|x| x.is_zero()),
+        _ => false,
+    }
+}

@@ -1,0 +1,138 @@
+//! From a typed ODE to its linear form, characteristic equation, regime,
+//! closed forms and derivation steps.
+//!
+//! ```
+//! use oscillate::ode::{solve_text, Regime};
+//!
+//! let s = solve_text("5x'' + 20x' + 10x = 0", Some("2"), Some("0"), &[]).unwrap();
+//! assert_eq!(s.regime, Some(Regime::Overdamped));
+//! ```
+
+pub mod linear;
+pub mod regime;
+pub mod solve;
+pub mod steps;
+
+pub use linear::{linear_form, LinearForm};
+pub use regime::Regime;
+pub use solve::{solve, Solution, SolveOptions};
+pub use steps::Step;
+
+use crate::syntax::{read_equation, read_expression, Context, Mode, ParseError};
+use std::collections::BTreeMap;
+
+/// Why an equation cannot be solved here. Messages name the offending term.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum OdeError {
+    /// A nonlinear term (x², x·x', sin x'), other than a function of x that
+    /// can be linearised.
+    #[error("the term `{term}` is nonlinear; only linear equations (and functions of x that vanish at 0, such as sin x) are solved")]
+    Nonlinear {
+        /// The term.
+        term: String,
+    },
+    /// A function of x that does not vanish at x = 0.
+    #[error("the term `{term}` is not zero at x = 0 (it is {value}), so it cannot be linearised about equilibrium")]
+    NotLinearisable {
+        /// The term.
+        term: String,
+        /// Its value at x = 0.
+        value: String,
+    },
+    /// A coefficient that depends on t.
+    #[error(
+        "the coefficient `{term}` of {of} depends on t; only constant coefficients are solved"
+    )]
+    TimeDependentCoefficient {
+        /// The coefficient.
+        term: String,
+        /// What it multiplies.
+        of: String,
+    },
+    /// x''' or higher.
+    #[error("`{term}` is a derivative of order {order}; only second-order equations are solved")]
+    HigherDerivative {
+        /// The order.
+        order: u32,
+        /// The term.
+        term: String,
+        /// The unknown function.
+        name: String,
+    },
+    /// No x'' term.
+    #[error("there is no second derivative of {name}; write an equation such as `{name}'' + 4{name} = 0`")]
+    NoSecondDerivative {
+        /// The unknown function.
+        name: String,
+    },
+    /// A term without x: forcing.
+    #[error("the term `{term}` does not involve the unknown function; forced (non-homogeneous) equations are not supported: the right side must be 0 once the x terms are moved left")]
+    Forcing {
+        /// The term.
+        term: String,
+    },
+    /// More than one unknown function.
+    #[error("the equation has more than one unknown function ({}); solve for one at a time", names.join(", "))]
+    TwoUnknowns {
+        /// Their names.
+        names: Vec<String>,
+    },
+}
+
+/// A failure of [`solve_text`]: which input did not parse, or why the
+/// equation cannot be solved.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    /// An input did not parse.
+    #[error("{what}: {error}")]
+    Parse {
+        /// Which input (`the equation`, `--x0`, `--param c`).
+        what: String,
+        /// Its text.
+        text: String,
+        /// The error.
+        error: ParseError,
+    },
+    /// The equation parsed but cannot be solved.
+    #[error(transparent)]
+    Ode(#[from] OdeError),
+}
+
+/// Reads an initial value or parameter: an expression in any names.
+pub fn read_value(what: &str, text: &str) -> Result<crate::symbolic::Expr, SolveError> {
+    read_expression(text, &Context::open(Mode::Expression))
+        .map(|r| r.value)
+        .map_err(|error| SolveError::Parse {
+            what: what.to_string(),
+            text: text.to_string(),
+            error,
+        })
+}
+
+/// Reads and solves an equation with optional initial values and
+/// `(name, value)` parameters, all as typed.
+pub fn solve_text(
+    equation: &str,
+    x0: Option<&str>,
+    v0: Option<&str>,
+    params: &[(String, String)],
+) -> Result<Solution, SolveError> {
+    let reading = read_equation(equation, &Context::open(Mode::Equation)).map_err(|error| {
+        SolveError::Parse {
+            what: "the equation".to_string(),
+            text: equation.to_string(),
+            error,
+        }
+    })?;
+    let mut values = BTreeMap::new();
+    for (name, text) in params {
+        values.insert(name.clone(), read_value(&format!("--param {name}"), text)?);
+    }
+    let options = SolveOptions {
+        x0: x0.map(|t| read_value("--x0", t)).transpose()?,
+        v0: v0.map(|t| read_value("--v0", t)).transpose()?,
+        params: values,
+    };
+    Ok(solve(&reading.value, &options)?)
+}

@@ -1,0 +1,5 @@
+//! Turning results into text for people (terminal, LaTeX, Markdown) and
+//! JSON for programs. Renderers only format: every value they show was
+//! computed by the stage that produced the result.
+
+pub mod solution;
