@@ -21,6 +21,7 @@
 
 #![warn(missing_docs)]
 
+pub mod check;
 pub mod grade;
 pub mod numeric;
 pub mod ode;

@@ -3,8 +3,13 @@
 //! own input is bad (it does not parse, a file is missing, a value is out of
 //! range), with the reason on stderr.
 
+mod check;
 mod eval;
+mod exercises;
+mod files;
+mod grade;
 mod output;
+mod plot;
 mod solve;
 
 use clap::{Parser, Subcommand};
@@ -23,6 +28,12 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Solve a linear second-order equation, with every step.
     Solve(solve::SolveArgs),
+    /// Check an answer x(t) against the solution of an initial value problem.
+    Check(check::CheckArgs),
+    /// Grade a class's submissions against exercise files.
+    Grade(grade::GradeArgs),
+    /// List, show and key the exercises.
+    Exercises(exercises::ExercisesArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -38,5 +49,8 @@ pub fn run() -> i32 {
     match cli.command {
         Command::Eval(args) => eval::run(args),
         Command::Solve(args) => solve::run(args),
+        Command::Check(args) => check::run(args),
+        Command::Grade(args) => grade::run(args),
+        Command::Exercises(args) => exercises::run(args),
     }
 }

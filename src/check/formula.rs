@@ -1,0 +1,203 @@
+//! Formula answers: an expression in named variables (m, c, k, …), compared
+//! with the reference at points drawn from the variables' ranges, keeping
+//! only points that satisfy an optional constraint such as `c^2 < 4*m*k`.
+
+use super::points::{seed_of, Rng};
+use super::{short, Check, Outcome, PrepareError};
+use crate::symbolic::compile::Program;
+use crate::symbolic::print::ascii;
+use crate::syntax::{read_expression, Context, Mode};
+use std::collections::BTreeMap;
+
+/// The default relative tolerance of formula answers.
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+/// Points per formula check.
+pub const POINTS: usize = 16;
+/// Attempts to find points that satisfy the constraint.
+const MAX_ATTEMPTS: usize = 2000;
+
+/// A formula part, ready to check answers against.
+pub struct PreparedFormula {
+    variables: Vec<String>,
+    points: Vec<Vec<f64>>,
+    reference: Vec<f64>,
+    tolerance: f64,
+}
+
+impl PreparedFormula {
+    /// Prepares the reference `answer` over `variables` (ranges), with an
+    /// optional `require` constraint (`lhs < rhs`, `lhs > rhs`, `<=`, `>=`).
+    pub fn prepare(
+        answer: &str,
+        variables: &BTreeMap<String, (f64, f64)>,
+        require: Option<&str>,
+        tolerance: f64,
+        seed: &[&str],
+    ) -> Result<PreparedFormula, PrepareError> {
+        let names: Vec<String> = variables.keys().cloned().collect();
+        let known: Vec<&str> = names.iter().map(String::as_str).collect();
+        let ctx = Context::new(Mode::Expression, &known);
+        let parse = |what: &str, text: &str| {
+            read_expression(text, &ctx)
+                .map(|r| r.value)
+                .map_err(|error| PrepareError::Parse {
+                    what: what.to_string(),
+                    text: text.to_string(),
+                    error,
+                })
+        };
+        let reference = Program::compile(&parse("the reference formula", answer)?, &known)
+            .map_err(|e| PrepareError::Invalid(e.to_string()))?;
+        let constraint = match require {
+            Some(text) => Some(parse_constraint(text, &parse, &known)?),
+            None => None,
+        };
+        let mut rng = Rng::new(seed_of(seed));
+        let mut points = Vec::new();
+        let mut values = Vec::new();
+        for _ in 0..MAX_ATTEMPTS {
+            if points.len() == POINTS {
+                break;
+            }
+            let point: Vec<f64> = names
+                .iter()
+                .map(|n| {
+                    let (lo, hi) = variables[n];
+                    rng.range(lo, hi)
+                })
+                .collect();
+            if let Some((lhs, op, rhs)) = &constraint {
+                let (l, r) = (lhs.eval(&point), rhs.eval(&point));
+                let ok = match *op {
+                    "<" => l < r,
+                    "<=" => l <= r,
+                    ">" => l > r,
+                    _ => l >= r,
+                };
+                if !ok {
+                    continue;
+                }
+            }
+            let v = reference.eval(&point);
+            if v.is_finite() {
+                points.push(point);
+                values.push(v);
+            }
+        }
+        if points.len() < POINTS / 2 {
+            return Err(PrepareError::Invalid(format!(
+                "only {} of {MAX_ATTEMPTS} points drawn from the ranges satisfy the constraint and give a finite reference; widen the ranges",
+                points.len()
+            )));
+        }
+        Ok(PreparedFormula {
+            variables: names,
+            points,
+            reference: values,
+            tolerance: if tolerance > 0.0 {
+                tolerance
+            } else {
+                DEFAULT_TOLERANCE
+            },
+        })
+    }
+
+    /// Checks an answer.
+    pub fn check(&self, answer: &str) -> Outcome {
+        if answer.trim().is_empty() {
+            return Outcome::empty();
+        }
+        let known: Vec<&str> = self.variables.iter().map(String::as_str).collect();
+        let ctx = Context::new(Mode::Answer, &known);
+        let reading = match crate::syntax::read_answer(answer, &ctx) {
+            Ok(r) => r,
+            Err(e) => return Outcome::unparsed(answer, &e),
+        };
+        let interpreted = ascii(&reading.value);
+        let Ok(program) = Program::compile(&reading.value, &known) else {
+            return Outcome::unparsed(
+                answer,
+                &crate::syntax::ParseError::new(
+                    crate::syntax::ParseErrorKind::Empty,
+                    crate::syntax::Span::new(0, 0),
+                ),
+            );
+        };
+        let mut worst = (0.0f64, 0usize);
+        for (i, (p, r)) in self.points.iter().zip(&self.reference).enumerate() {
+            let y = program.eval(p);
+            let e = if y.is_finite() {
+                ((y - r) / r.abs().max(f64::MIN_POSITIVE)).abs()
+            } else {
+                f64::INFINITY
+            };
+            if e > worst.0 {
+                worst = (e, i);
+            }
+        }
+        let correct = worst.0 <= self.tolerance;
+        let mut feedback = Vec::new();
+        if correct {
+            feedback.push("correct".to_string());
+        } else {
+            let p = &self.points[worst.1];
+            let at: Vec<String> = self
+                .variables
+                .iter()
+                .zip(p)
+                .map(|(n, v)| format!("{n} = {}", short(*v)))
+                .collect();
+            feedback.push(format!(
+                "differs at {}: yours {}, expected {}",
+                at.join(", "),
+                short(program.eval(p)),
+                short(self.reference[worst.1])
+            ));
+        }
+        Outcome {
+            correct,
+            score: if correct { 1.0 } else { 0.0 },
+            interpreted: Some(interpreted.clone()),
+            feedback,
+            checks: vec![
+                Check {
+                    name: "parses".to_string(),
+                    passed: true,
+                    detail: format!("read as {interpreted}"),
+                },
+                Check {
+                    name: "matches".to_string(),
+                    passed: correct,
+                    detail: format!(
+                        "largest relative error {} at {} points",
+                        short(worst.0),
+                        self.points.len()
+                    ),
+                },
+            ],
+        }
+    }
+}
+
+type Side = Program;
+
+fn parse_constraint(
+    text: &str,
+    parse: &dyn Fn(&str, &str) -> Result<crate::symbolic::Expr, PrepareError>,
+    known: &[&str],
+) -> Result<(Side, &'static str, Side), PrepareError> {
+    for op in ["<=", ">=", "<", ">"] {
+        if let Some((lhs, rhs)) = text.split_once(op) {
+            let compile =
+                |e| Program::compile(&e, known).map_err(|e| PrepareError::Invalid(e.to_string()));
+            return Ok((
+                compile(parse("the constraint", lhs)?)?,
+                op,
+                compile(parse("the constraint", rhs)?)?,
+            ));
+        }
+    }
+    Err(PrepareError::Invalid(format!(
+        "the constraint `{text}` needs one of <, <=, >, >="
+    )))
+}

@@ -1,0 +1,121 @@
+//! Number answers: a value, typed as a number or an expression
+//! (`4*pi^2*0.5/1.4^2`), within a relative tolerance, optionally followed by
+//! the expected unit.
+
+use super::{short, Check, Outcome};
+use crate::symbolic::eval::{evaluate, Bindings, Value};
+use crate::symbolic::print::ascii;
+use crate::syntax::{read_expression, Context, Mode};
+
+/// The default relative tolerance of number answers.
+pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+
+/// Removes a trailing unit (`10.07 m/s^2` with unit `m/s^2`), comparing
+/// without spaces; returns the rest and whether a unit was found.
+fn strip_unit<'a>(answer: &'a str, unit: Option<&str>) -> (&'a str, bool) {
+    let Some(unit) = unit else {
+        return (answer, false);
+    };
+    let squeezed_unit: String = unit.chars().filter(|c| !c.is_whitespace()).collect();
+    if squeezed_unit.is_empty() {
+        return (answer, false);
+    }
+    let trimmed = answer.trim_end();
+    // Walk back over the answer's characters until the non-space suffix
+    // equals the unit.
+    let mut collected = String::new();
+    for (i, c) in trimmed.char_indices().rev() {
+        if c.is_whitespace() {
+            continue;
+        }
+        collected.insert(0, c);
+        if collected == squeezed_unit {
+            return (&trimmed[..i], true);
+        }
+        if collected.len() > squeezed_unit.len() {
+            break;
+        }
+    }
+    (answer, false)
+}
+
+/// Checks a number answer against `expected`.
+pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -> Outcome {
+    if answer.trim().is_empty() {
+        return Outcome::empty();
+    }
+    let (body, had_unit) = strip_unit(answer, unit);
+    let reading = match read_expression(body, &Context::new(Mode::Expression, &[])) {
+        Ok(r) => r,
+        Err(e) => {
+            let mut outcome = Outcome::unparsed(body, &e);
+            if let Some(u) = unit {
+                outcome.feedback.push(format!(
+                    "type a number or an expression, optionally followed by the unit {u}"
+                ));
+            }
+            return outcome;
+        }
+    };
+    let value = match evaluate(&reading.value, &Bindings::new()) {
+        Ok(Value::Real { value }) => value,
+        _ => f64::NAN,
+    };
+    let interpreted = ascii(&reading.value);
+    let error = ((value - expected) / expected).abs();
+    let correct =
+        value.is_finite() && (error <= tolerance || (expected == 0.0 && value.abs() <= tolerance));
+    let mut feedback = Vec::new();
+    if correct {
+        feedback.push("correct".to_string());
+    } else if !value.is_finite() {
+        feedback.push(format!("`{interpreted}` is not a finite real number"));
+    } else {
+        let ratio = value / expected;
+        let hint = if (ratio - 1000.0).abs() < 1.0
+            || (ratio - 0.001).abs() < 1e-6
+            || (ratio - 100.0).abs() < 0.1
+            || (ratio - 0.01).abs() < 1e-5
+        {
+            " — check the units (a factor of 100 or 1000 is off)"
+        } else if (ratio + 1.0).abs() <= tolerance {
+            " — the sign is wrong"
+        } else if (ratio - 60.0).abs() < 0.1
+            || (ratio - 1.0 / 60.0).abs() < 1e-4
+            || (ratio - 3600.0).abs() < 1.0
+        {
+            " — check the time units (seconds, minutes, hours)"
+        } else {
+            ""
+        };
+        feedback.push(format!(
+            "{} is off by {:.2}% (allowed {}%){hint}",
+            short(value),
+            error * 100.0,
+            short(tolerance * 100.0)
+        ));
+    }
+    if let (Some(u), false) = (unit, had_unit) {
+        if correct {
+            feedback.push(format!("the unit is {u}"));
+        }
+    }
+    Outcome {
+        correct,
+        score: if correct { 1.0 } else { 0.0 },
+        interpreted: Some(interpreted),
+        feedback,
+        checks: vec![
+            Check {
+                name: "parses".to_string(),
+                passed: true,
+                detail: format!("read as {}", ascii(&reading.value)),
+            },
+            Check {
+                name: "value".to_string(),
+                passed: correct,
+                detail: format!("relative error {}", short(error)),
+            },
+        ],
+    }
+}

@@ -1,0 +1,137 @@
+//! `oscillate check`: one answer against the solution of an initial value
+//! problem, with every check and feedback that names the mistake.
+
+use super::output::{failure, parse_failure, print_json, Format};
+use super::solve::parse_params;
+use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
+use oscillate::check::{Outcome, PrepareError};
+use oscillate::syntax::{read_equation, Context, Mode};
+use std::collections::BTreeMap;
+
+/// The range symbols without a value are drawn from (positive, as physical
+/// constants are).
+pub const DEFAULT_RANGE: (f64, f64) = (1.0, 10.0);
+
+/// Arguments of `oscillate check`.
+#[derive(clap::Args, Debug)]
+#[command(
+    after_help = "Exit status: 0 the answer is right, 1 it is wrong (an answer that does not parse is wrong), 2 the command's own input is bad.\n\nSymbols without a --param value (in the equation, x0 or v0) are drawn from [1, 10]; the answer may use them.\n\nExamples:\n  oscillate check \"5x'' + 20x' + 10x = 0\" --x0 2 --v0 0 --answer \"(1-sqrt(2))e^(-(2+sqrt(2))t) + (1+sqrt(2))e^(-(2-sqrt(2))t)\"\n  oscillate check \"x'' + 4x = 0\" --x0 x0 --v0 0 --answer \"x0 cos(2t)\""
+)]
+pub struct CheckArgs {
+    /// The equation whose solution is expected.
+    #[arg(allow_hyphen_values = true)]
+    equation: String,
+    /// The answer x(t), as typed (`x(t) = …` allowed).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    answer: String,
+    /// x(0).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    x0: Option<String>,
+    /// x'(0).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    v0: Option<String>,
+    /// A value for a symbol: NAME=EXPR (repeatable).
+    #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
+    params: Vec<String>,
+    /// Tolerance relative to the size of the motion.
+    #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
+    tolerance: f64,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+/// Runs `oscillate check`.
+pub fn run(args: CheckArgs) -> i32 {
+    let (Some(x0), Some(v0)) = (args.x0.clone(), args.v0.clone()) else {
+        return failure(
+            "give both initial values, --x0 and --v0, so that the solution is determined",
+            args.format,
+        );
+    };
+    if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
+        return failure("--tolerance must be a positive number", args.format);
+    }
+    let params = match parse_params(&args.params) {
+        Ok(p) => p,
+        Err(message) => return failure(&message, args.format),
+    };
+    // Symbols the user left without a value are drawn from a range.
+    let mut symbols = match read_equation(&args.equation, &Context::open(Mode::Equation)) {
+        Ok(r) => {
+            let mut s = r.value.lhs.symbols();
+            s.extend(r.value.rhs.symbols());
+            s
+        }
+        Err(e) => return parse_failure("the equation", &args.equation, &e, args.format),
+    };
+    for text in [&x0, &v0] {
+        if let Ok(r) = oscillate::syntax::read_expression(text, &Context::open(Mode::Expression)) {
+            symbols.extend(r.value.symbols());
+        }
+    }
+    let given: BTreeMap<String, String> = params.into_iter().collect();
+    let variables: BTreeMap<String, (f64, f64)> = symbols
+        .into_iter()
+        .filter(|s| s != "t" && !given.contains_key(s))
+        .map(|s| (s, DEFAULT_RANGE))
+        .collect();
+    let spec = FunctionSpec {
+        equation: Some(args.equation.clone()),
+        x0: Some(x0),
+        v0: Some(v0),
+        params: given,
+        variables,
+        tolerance: args.tolerance,
+        ..FunctionSpec::default()
+    };
+    let prepared = match PreparedFunction::prepare(&spec, &["check", &args.equation]) {
+        Ok(p) => p,
+        Err(PrepareError::Parse { what, text, error }) => {
+            return parse_failure(&what, &text, &error, args.format)
+        }
+        Err(e) => return failure(&e.to_string(), args.format),
+    };
+    let outcome = match prepared.read(&args.answer) {
+        Ok(answer) => prepared.check(&answer, &["check", &args.answer]),
+        Err(e) => Outcome::unparsed(&args.answer, &e),
+    };
+    match args.format {
+        Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),
+        Format::Text => print!("{}", render_text(&outcome)),
+    }
+    if outcome.correct {
+        0
+    } else {
+        1
+    }
+}
+
+/// The outcome for a terminal.
+pub fn render_text(outcome: &Outcome) -> String {
+    let mut out = String::new();
+    if let Some(i) = &outcome.interpreted {
+        out.push_str(&format!("read as:  {i}\n"));
+    }
+    out.push_str(&format!(
+        "verdict:  {} (score {})\n",
+        if outcome.correct { "correct" } else { "wrong" },
+        outcome.score
+    ));
+    out.push_str("checks:\n");
+    for c in &outcome.checks {
+        out.push_str(&format!(
+            "  [{}] {}: {}\n",
+            if c.passed { "ok" } else { "no" },
+            c.name,
+            c.detail
+        ));
+    }
+    if !outcome.feedback.is_empty() {
+        out.push_str("feedback:\n");
+        for f in &outcome.feedback {
+            out.push_str(&format!("  - {}\n", f.replace('\n', "\n    ")));
+        }
+    }
+    out
+}

@@ -1,0 +1,100 @@
+//! Reading exercise files and directories, and writing reports atomically.
+
+use oscillate::grade::exercise::{check_unique_ids, parse_exercise, Exercise};
+use std::path::{Path, PathBuf};
+
+/// The section's exercises, built into the binary so that `exercises` and
+/// `grade` work without the repository at hand.
+pub const EMBEDDED: [(&str, &str); 11] = [
+    (
+        "ex-critical.toml",
+        include_str!("../../exercises/ex-critical.toml"),
+    ),
+    (
+        "ex-overdamped.toml",
+        include_str!("../../exercises/ex-overdamped.toml"),
+    ),
+    (
+        "ex-pendulum.toml",
+        include_str!("../../exercises/ex-pendulum.toml"),
+    ),
+    (
+        "ex-undamped.toml",
+        include_str!("../../exercises/ex-undamped.toml"),
+    ),
+    (
+        "ex-underdamped.toml",
+        include_str!("../../exercises/ex-underdamped.toml"),
+    ),
+    ("p1.toml", include_str!("../../exercises/p1.toml")),
+    ("p2.toml", include_str!("../../exercises/p2.toml")),
+    ("p3.toml", include_str!("../../exercises/p3.toml")),
+    ("p4.toml", include_str!("../../exercises/p4.toml")),
+    ("p5.toml", include_str!("../../exercises/p5.toml")),
+    ("p6.toml", include_str!("../../exercises/p6.toml")),
+];
+
+/// Loads exercises from files and directories (every `*.toml` in a
+/// directory, in name order), or the embedded ones when `paths` is empty.
+pub fn load_exercises(paths: &[PathBuf]) -> Result<Vec<Exercise>, String> {
+    let mut sources: Vec<(String, String)> = Vec::new();
+    if paths.is_empty() {
+        sources.extend(
+            EMBEDDED
+                .iter()
+                .map(|(n, t)| (format!("exercises/{n}"), t.to_string())),
+        );
+    }
+    for path in paths {
+        if path.is_dir() {
+            let mut files: Vec<PathBuf> = std::fs::read_dir(path)
+                .map_err(|e| format!("{}: cannot read the directory: {e}", path.display()))?
+                .filter_map(|entry| entry.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+                .collect();
+            files.sort();
+            if files.is_empty() {
+                return Err(format!(
+                    "{}: no .toml exercise files in this directory",
+                    path.display()
+                ));
+            }
+            for f in files {
+                sources.push((f.display().to_string(), read(&f)?));
+            }
+        } else {
+            sources.push((path.display().to_string(), read(path)?));
+        }
+    }
+    let mut exercises = Vec::with_capacity(sources.len());
+    for (name, text) in &sources {
+        exercises.push(parse_exercise(name, text).map_err(|e| e.to_string())?);
+    }
+    check_unique_ids(&exercises).map_err(|e| e.to_string())?;
+    Ok(exercises)
+}
+
+/// Reads a text file, with an error that names it.
+pub fn read(path: &Path) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
+}
+
+/// Writes `contents` to `path` atomically: a temporary file in the same
+/// directory, then a rename, so a reader never sees half a report.
+pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_else(|| "out".to_string());
+    let temp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    std::fs::write(&temp, contents)
+        .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    std::fs::rename(&temp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&temp);
+        format!("{}: cannot write: {e}", path.display())
+    })
+}

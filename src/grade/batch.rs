@@ -1,0 +1,265 @@
+//! Grading a class: every submitted row gets a graded row (an unreadable
+//! line, an unknown exercise or part, an empty answer included, each with
+//! its reason and score 0), and every part a student left out gets a row
+//! too. Work is parallel (rayon) and identical answers to the same part
+//! are read and compiled once; the order of the result is fixed (student,
+//! exercise, part, line), so the same input gives the same report.
+
+use super::prepare::{PreparedExercise, Reference};
+use super::submission::Row;
+use crate::check::function::PreparedAnswer;
+use crate::check::Outcome;
+use crate::syntax::ParseError;
+use rayon::prelude::*;
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+
+/// What happened to a row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// The answer was checked.
+    Graded,
+    /// The student submitted nothing for this part.
+    Missing,
+    /// The row could not be graded (unreadable, unknown exercise or part).
+    Error,
+}
+
+/// One row of the report.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Graded {
+    /// The submissions line, for submitted rows.
+    pub line: Option<usize>,
+    /// Who.
+    pub student: String,
+    /// Which exercise.
+    pub exercise: String,
+    /// Which part.
+    pub part: String,
+    /// The answer as submitted.
+    pub answer: Option<String>,
+    /// Score 0..1.
+    pub score: f64,
+    /// Points earned (score × the part's points).
+    pub points: f64,
+    /// Points the part is worth (0 when the part is unknown).
+    pub max_points: f64,
+    /// Whether the answer is right.
+    pub correct: bool,
+    /// Feedback.
+    pub feedback: Vec<String>,
+    /// How the answer was read.
+    pub interpreted: Option<String>,
+    /// What happened.
+    pub status: Status,
+}
+
+fn error_row(
+    line: Option<usize>,
+    student: &str,
+    exercise: &str,
+    part: &str,
+    answer: Option<&str>,
+    reason: String,
+) -> Graded {
+    Graded {
+        line,
+        student: student.to_string(),
+        exercise: exercise.to_string(),
+        part: part.to_string(),
+        answer: answer.map(str::to_string),
+        score: 0.0,
+        points: 0.0,
+        max_points: 0.0,
+        correct: false,
+        feedback: vec![reason],
+        interpreted: None,
+        status: Status::Error,
+    }
+}
+
+type AnswerKey<'a> = (usize, usize, &'a str);
+
+/// Grades `rows` against `exercises`. `progress` is called with the number
+/// of rows done so far (from worker threads).
+pub fn grade(
+    exercises: &[PreparedExercise],
+    rows: &[Row],
+    progress: &(dyn Fn(usize) + Sync),
+) -> Vec<Graded> {
+    let index: BTreeMap<&str, usize> = exercises
+        .iter()
+        .enumerate()
+        .map(|(i, e)| (e.id.as_str(), i))
+        .collect();
+    let locate = |exercise: &str, part: &str| -> Result<(usize, usize), String> {
+        let Some(&e) = index.get(exercise) else {
+            let known: Vec<&str> = index.keys().copied().collect();
+            return Err(format!(
+                "unknown exercise `{exercise}`; the exercises are {}",
+                known.join(", ")
+            ));
+        };
+        match exercises[e].parts.iter().position(|p| p.id == part) {
+            Some(p) => Ok((e, p)),
+            None => {
+                let known: Vec<&str> = exercises[e].parts.iter().map(|p| p.id.as_str()).collect();
+                Err(format!(
+                    "unknown part `{part}` of exercise `{exercise}`; its parts are {}",
+                    known.join(", ")
+                ))
+            }
+        }
+    };
+
+    // Distinct answers, read and compiled (function parts) or fully checked
+    // (the other kinds, whose verdict does not depend on the student) once.
+    let mut keys: Vec<AnswerKey> = rows
+        .iter()
+        .filter_map(|r| r.content.as_ref().ok())
+        .filter_map(|s| {
+            locate(&s.exercise, &s.part)
+                .ok()
+                .map(|(e, p)| (e, p, s.answer.as_str()))
+        })
+        .collect();
+    keys.sort_unstable();
+    keys.dedup();
+    enum Cached {
+        Function(Result<PreparedAnswer, ParseError>),
+        Done(Outcome),
+    }
+    let cache: HashMap<AnswerKey, Cached> = keys
+        .par_iter()
+        .map(|&(e, p, answer)| {
+            let part = &exercises[e].parts[p];
+            let cached = match &part.reference {
+                Reference::Function(f) if !answer.trim().is_empty() => {
+                    Cached::Function(f.read(answer))
+                }
+                _ => Cached::Done(part.check(&exercises[e].id, "", answer)),
+            };
+            ((e, p, answer), cached)
+        })
+        .collect();
+
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let mut graded: Vec<(Option<(usize, usize)>, Graded)> = rows
+        .par_iter()
+        .map(|row| {
+            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            if n % 1024 == 0 {
+                progress(n);
+            }
+            let line = Some(row.line);
+            let submission = match &row.content {
+                Ok(s) => s,
+                Err(bad) => {
+                    let student = bad.student.clone().unwrap_or_default();
+                    let exercise = bad.exercise.clone().unwrap_or_default();
+                    let part = bad.part.clone().unwrap_or_default();
+                    let position = locate(&exercise, &part).ok();
+                    return (
+                        position,
+                        error_row(line, &student, &exercise, &part, None, bad.reason.clone()),
+                    );
+                }
+            };
+            let (e, p) = match locate(&submission.exercise, &submission.part) {
+                Ok(found) => found,
+                Err(reason) => {
+                    return (
+                        None,
+                        error_row(
+                            line,
+                            &submission.student,
+                            &submission.exercise,
+                            &submission.part,
+                            Some(&submission.answer),
+                            reason,
+                        ),
+                    )
+                }
+            };
+            let part = &exercises[e].parts[p];
+            let outcome = match cache.get(&(e, p, submission.answer.as_str())) {
+                Some(Cached::Function(Ok(prepared))) => match &part.reference {
+                    Reference::Function(f) => {
+                        f.check(prepared, &[&exercises[e].id, &part.id, &submission.student])
+                    }
+                    _ => Outcome::empty(),
+                },
+                Some(Cached::Function(Err(error))) => Outcome::unparsed(&submission.answer, error),
+                Some(Cached::Done(outcome)) => outcome.clone(),
+                None => part.check(&exercises[e].id, &submission.student, &submission.answer),
+            };
+            let status = Status::Graded;
+            (
+                Some((e, p)),
+                Graded {
+                    line,
+                    student: submission.student.clone(),
+                    exercise: submission.exercise.clone(),
+                    part: submission.part.clone(),
+                    answer: Some(submission.answer.clone()),
+                    score: outcome.score,
+                    points: outcome.score * part.points,
+                    max_points: part.points,
+                    correct: outcome.correct,
+                    feedback: outcome.feedback,
+                    interpreted: outcome.interpreted,
+                    status,
+                },
+            )
+        })
+        .collect();
+    progress(rows.len());
+
+    // Parts each student left out.
+    let students: BTreeSet<String> = graded
+        .iter()
+        .map(|(_, g)| g.student.clone())
+        .filter(|s| !s.is_empty())
+        .collect();
+    let answered: BTreeSet<(String, usize, usize)> = graded
+        .iter()
+        .filter_map(|(pos, g)| pos.map(|(e, p)| (g.student.clone(), e, p)))
+        .collect();
+    for student in &students {
+        for (e, exercise) in exercises.iter().enumerate() {
+            for (p, part) in exercise.parts.iter().enumerate() {
+                if !answered.contains(&(student.clone(), e, p)) {
+                    graded.push((
+                        Some((e, p)),
+                        Graded {
+                            line: None,
+                            student: student.clone(),
+                            exercise: exercise.id.clone(),
+                            part: part.id.clone(),
+                            answer: None,
+                            score: 0.0,
+                            points: 0.0,
+                            max_points: part.points,
+                            correct: false,
+                            feedback: vec!["no answer was submitted for this part".to_string()],
+                            interpreted: None,
+                            status: Status::Missing,
+                        },
+                    ));
+                }
+            }
+        }
+    }
+    graded.sort_by(|(pa, a), (pb, b)| {
+        let key = |pos: &Option<(usize, usize)>, g: &Graded| {
+            (
+                g.student.is_empty(),
+                g.student.clone(),
+                pos.unwrap_or((usize::MAX, usize::MAX)),
+                g.line.unwrap_or(usize::MAX),
+            )
+        };
+        key(pa, a).cmp(&key(pb, b))
+    });
+    graded.into_iter().map(|(_, g)| g).collect()
+}
