@@ -8,8 +8,12 @@ mod eval;
 mod exercises;
 mod files;
 mod grade;
+mod identities;
+mod numbers;
 mod output;
+mod period;
 mod plot;
+mod simulate;
 mod solve;
 
 use clap::{Parser, Subcommand};
@@ -34,6 +38,12 @@ enum Command {
     Grade(grade::GradeArgs),
     /// List, show and key the exercises.
     Exercises(exercises::ExercisesArgs),
+    /// The pendulum's small-angle and exact periods.
+    Period(period::PeriodArgs),
+    /// Integrate any second-order equation numerically.
+    Simulate(simulate::SimulateArgs),
+    /// Check Problem 5's identities about the maxima of underdamped motion.
+    Identities(identities::IdentitiesArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -52,5 +62,8 @@ pub fn run() -> i32 {
         Command::Check(args) => check::run(args),
         Command::Grade(args) => grade::run(args),
         Command::Exercises(args) => exercises::run(args),
+        Command::Period(args) => period::run(args),
+        Command::Simulate(args) => simulate::run(args),
+        Command::Identities(args) => identities::run(args),
     }
 }

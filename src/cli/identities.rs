@@ -1,0 +1,164 @@
+//! `oscillate identities`: Problem 5's claims checked numerically.
+
+use super::numbers::real;
+use super::output::{failure, print_json, Format};
+use super::solve::parse_params;
+use oscillate::numeric::identities::{check_random, check_system, SystemReport, RANGES, TOLERANCE};
+use oscillate::ode::solve_text;
+use oscillate::symbolic::eval::eval_real;
+
+/// Arguments of `oscillate identities`.
+#[derive(clap::Args, Debug)]
+#[command(
+    after_help = "Random systems: m in [0.5, 10], k in [0.5, 50], damping ratio ζ = c/(2√(mk)) in [0.02, 0.9] (so c² < 4mk), x0 in [0.1, 10], released from rest. An identity holds when its worst relative error is at most 1e-9.\n\nThe section's claims are for v0 = 0. With --v0 ≠ 0 the maxima are still spaced by T and successive maxima still have the ratio e^(cT/(2m)), but the first maximum moves away from t = 0; the output shows where.\n\nExamples:\n  oscillate identities --cases 100 --seed 7\n  oscillate identities --equation \"5x'' + 5x' + 10x = 0\" --x0 2 --format json"
+)]
+pub struct IdentitiesArgs {
+    /// How many random systems.
+    #[arg(long, default_value_t = 100)]
+    cases: usize,
+    /// The seed of the random systems.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// One system instead of random ones.
+    #[arg(long, allow_hyphen_values = true)]
+    equation: Option<String>,
+    /// x(0) of that system.
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    x0: Option<String>,
+    /// x'(0) of that system (default 0: released from rest).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    v0: Option<String>,
+    /// A value for a symbol: NAME=EXPR (repeatable).
+    #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
+    params: Vec<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+/// Runs `oscillate identities`.
+pub fn run(args: IdentitiesArgs) -> i32 {
+    match &args.equation {
+        Some(equation) => one_system(&args, equation),
+        None => random(&args),
+    }
+}
+
+fn random(args: &IdentitiesArgs) -> i32 {
+    if args.cases == 0 || args.cases > 100_000 {
+        return failure("--cases must be between 1 and 100000", args.format);
+    }
+    let reports = match check_random(args.cases, args.seed) {
+        Ok(r) => r,
+        Err(e) => return failure(&e.to_string(), args.format),
+    };
+    match args.format {
+        Format::Json => {
+            let ranges: serde_json::Map<String, serde_json::Value> = RANGES
+                .iter()
+                .map(|(n, lo, hi)| (n.to_string(), serde_json::json!([lo, hi])))
+                .collect();
+            print_json(
+                &serde_json::json!({"identities": reports, "tolerance": TOLERANCE, "seed": args.seed, "ranges": ranges}),
+            );
+        }
+        Format::Text => {
+            for r in &reports {
+                println!(
+                    "({}) {}: {} over {} systems (worst relative error {:.2e}, tolerance {TOLERANCE:e})",
+                    r.id,
+                    r.statement,
+                    if r.holds { "holds" } else { "FAILS" },
+                    r.cases,
+                    r.max_relative_error
+                );
+            }
+        }
+    }
+    if reports.iter().all(|r| r.holds) {
+        0
+    } else {
+        1
+    }
+}
+
+fn one_system(args: &IdentitiesArgs, equation: &str) -> i32 {
+    let Some(x0_text) = args.x0.as_deref() else {
+        return failure("--equation needs --x0", args.format);
+    };
+    let params = match parse_params(&args.params) {
+        Ok(p) => p,
+        Err(m) => return failure(&m, args.format),
+    };
+    let v0_text = args.v0.as_deref().unwrap_or("0");
+    let solution = match solve_text(equation, Some(x0_text), Some(v0_text), &params) {
+        Ok(s) => s,
+        Err(e) => return failure(&e.to_string(), args.format),
+    };
+    let value = |e: &oscillate::symbolic::Expr| {
+        eval_real(e, &Default::default())
+            .ok()
+            .filter(|v| v.is_finite())
+    };
+    let (Some(m), Some(c), Some(k)) = (
+        value(&solution.form.m),
+        value(&solution.form.c),
+        value(&solution.form.k),
+    ) else {
+        return failure(
+            "the coefficients must be numbers; give symbols values with --param",
+            args.format,
+        );
+    };
+    let (x0, v0) = match (real("--x0", x0_text), real("--v0", v0_text)) {
+        (Ok(a), Ok(b)) => (a, b),
+        (Err(e), _) | (_, Err(e)) => return failure(&e, args.format),
+    };
+    let report = match check_system(m, c, k, x0, v0) {
+        Ok(r) => r,
+        Err(e) => return failure(&e.to_string(), args.format),
+    };
+    let note = v0_note(&report);
+    match args.format {
+        Format::Json => print_json(&serde_json::json!({
+            "identities": [
+                {"id": "5a", "statement": "maxima at t = 0, T, 2T, …", "cases": 1, "max_relative_error": report.spacing_error, "holds": report.spacing_error <= TOLERANCE},
+                {"id": "5b", "statement": "x1/x2 = e^(cT/(2m))", "cases": 1, "max_relative_error": report.ratio_error, "holds": report.ratio_error <= TOLERANCE},
+            ],
+            "period": report.period,
+            "ratio": report.ratio,
+            "maxima": report.maxima,
+            "maxima_integrated": report.maxima_integrated,
+            "note": note,
+        })),
+        Format::Text => {
+            println!("T = 2π/√(k/m − c²/(4m²)) = {}", report.period);
+            println!("e^(cT/(2m)) = {}", report.ratio);
+            println!("maxima (closed form, then integration):");
+            for (a, b) in report.maxima.iter().zip(&report.maxima_integrated) {
+                println!(
+                    "  t = {:<22} x = {:<22} | t = {:<22} x = {}",
+                    a.t, a.x, b.t, b.x
+                );
+            }
+            println!(
+                "spacing vs T: worst relative error {:.2e}; ratio vs e^(cT/(2m)): {:.2e}",
+                report.spacing_error, report.ratio_error
+            );
+            if let Some(n) = &note {
+                println!("note: {n}");
+            }
+        }
+    }
+    0
+}
+
+fn v0_note(report: &SystemReport) -> Option<String> {
+    if report.v0 == 0.0 {
+        return None;
+    }
+    let first = report.maxima.first().map(|m| m.t).unwrap_or(f64::NAN);
+    Some(format!(
+        "v0 ≠ 0: the section's claims assume release from rest. The maxima are still spaced by T and successive maxima still have the ratio e^(cT/(2m)), but the first maximum is at t = {first:.6}, not at t = 0 (so the maxima are at t1 + nT)"
+    ))
+}

@@ -1,0 +1,23 @@
+//! Reading numeric command-line values that may be expressions (`pi/4`).
+
+use oscillate::symbolic::eval::{evaluate, Bindings, Value};
+use oscillate::syntax::{diagnostic, read_expression, Context, Mode};
+
+/// Evaluates an expression without variables to a finite real number.
+pub fn real(what: &str, text: &str) -> Result<f64, String> {
+    let e = read_expression(text, &Context::new(Mode::Expression, &[]))
+        .map_err(|err| format!("{what}:\n{}", diagnostic::render(text, &err)))?
+        .value;
+    match evaluate(&e, &Bindings::new()) {
+        Ok(Value::Real { value }) => Ok(value),
+        _ => Err(format!("{what} `{text}` is not a finite real number")),
+    }
+}
+
+/// A comma-separated list of expressions (`pi/4, pi/6`).
+pub fn list(what: &str, text: &str) -> Result<Vec<f64>, String> {
+    text.split(',')
+        .filter(|s| !s.trim().is_empty())
+        .map(|item| real(what, item.trim()))
+        .collect()
+}

@@ -1,0 +1,86 @@
+//! `oscillate period`: the pendulum's small-angle and exact periods.
+
+use super::numbers::{list, real};
+use super::output::{failure, print_json, Format};
+use oscillate::numeric::period::period_report;
+use oscillate::ode::steps::significant;
+
+/// The default acceleration of gravity, m/s² (the section's value).
+pub const DEFAULT_G: f64 = 9.8;
+
+/// Arguments of `oscillate period`.
+#[derive(clap::Args, Debug)]
+#[command(
+    after_help = "T = 2π√(l/g) for small angles; the exact period is 4√(l/g)·K(sin(α/2)) (Problem 2), computed with the complementary modulus cos(α/2) so that it stays accurate up to α → π.\n\nExamples:\n  oscillate period --length 0.5 --amplitude pi/4\n  oscillate period --length 0.5 --amplitude \"pi/4, pi/6, pi/50, pi/100\" --format json"
+)]
+pub struct PeriodArgs {
+    /// The pendulum's length l (metres, or any unit consistent with g).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    length: String,
+    /// The release angle α in radians: an expression (`pi/4`) or a
+    /// comma-separated list. A negative angle gives the period of |α|.
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR[,EXPR…]")]
+    amplitude: String,
+    /// The acceleration of gravity (default 9.8 m/s²).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    g: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+/// Runs `oscillate period`.
+pub fn run(args: PeriodArgs) -> i32 {
+    let length = match real("--length", &args.length) {
+        Ok(v) => v,
+        Err(m) => return failure(&m, args.format),
+    };
+    let g = match args.g.as_deref().map(|g| real("--g", g)).transpose() {
+        Ok(v) => v,
+        Err(m) => return failure(&m, args.format),
+    };
+    let amplitudes = match list("--amplitude", &args.amplitude) {
+        Ok(v) if !v.is_empty() => v,
+        Ok(_) => return failure("--amplitude needs at least one angle", args.format),
+        Err(m) => return failure(&m, args.format),
+    };
+    let mut reports = Vec::new();
+    for a in &amplitudes {
+        match period_report(length, g.unwrap_or(DEFAULT_G), *a) {
+            Ok(r) => reports.push(r),
+            Err(e) => return failure(&e.to_string(), args.format),
+        }
+    }
+    match args.format {
+        Format::Json => {
+            let value = if reports.len() == 1 {
+                serde_json::to_value(&reports[0])
+            } else {
+                serde_json::to_value(&reports)
+            };
+            print_json(&value.unwrap_or_default());
+        }
+        Format::Text => {
+            let g_note = if g.is_none() {
+                " (default; set it with --g)"
+            } else {
+                ""
+            };
+            println!("l = {length}, g = {}{g_note}", g.unwrap_or(DEFAULT_G));
+            println!(
+                "{:>14}  {:>16}  {:>16}  {:>12}",
+                "amplitude α", "small-angle T", "exact T", "difference"
+            );
+            for r in &reports {
+                println!(
+                    "{:>14}  {:>16}  {:>16}  {:>11.6}%",
+                    significant(r.amplitude),
+                    significant(r.small_angle),
+                    significant(r.exact),
+                    r.relative_difference * 100.0
+                );
+            }
+        }
+    }
+    0
+}

@@ -1,0 +1,182 @@
+//! `oscillate simulate`: numerical integration of any second-order equation.
+
+use super::numbers::real;
+use super::output::{parse_failure, print_json};
+use super::solve::parse_params;
+use oscillate::numeric::integrate::{integrate, Tolerances};
+use oscillate::numeric::simulate::Acceleration;
+use oscillate::ode::solve_text;
+use oscillate::symbolic::compile::Program;
+use oscillate::symbolic::Expr;
+use oscillate::syntax::{read_equation, read_expression, Context, Mode};
+use std::collections::BTreeMap;
+
+/// Output formats of `simulate`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TableFormat {
+    /// `t,x,v` rows (plus `linear` with `--compare linear`).
+    Csv,
+    /// `{"equation", "acceleration", "tolerances", "rows": [{"t","x","v"}]}`.
+    Json,
+}
+
+/// What to compare the numerical solution with.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Compare {
+    /// The closed form of the linearised equation (sin x ≈ x).
+    Linear,
+}
+
+/// Arguments of `oscillate simulate`.
+#[derive(clap::Args, Debug)]
+#[command(
+    after_help = "Integrates with DOP853 (ode_solvers) at rtol = 1e-12, atol = 1e-14. Loose tolerances are not offered: SciPy's default rtol = 1e-3 sends a pendulum released at 179° over the top.\n\nExamples:\n  oscillate simulate \"x'' = -(9.8/0.5)*sin(x)\" --x0 pi/4 --v0 0 --until 10 --step 0.1\n  oscillate simulate \"x'' = -(g/l)*sin(x)\" --param g=9.8 --param l=1 --x0 0.1 --v0 0 --until 5 --compare linear"
+)]
+pub struct SimulateArgs {
+    /// The equation: any second-order equation in x'' (linear or not).
+    #[arg(allow_hyphen_values = true)]
+    equation: String,
+    /// x(0).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    x0: String,
+    /// x'(0).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+    v0: String,
+    /// A value for a symbol: NAME=EXPR (repeatable).
+    #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
+    params: Vec<String>,
+    /// The end time T (the last row is at exactly T).
+    #[arg(long, value_name = "EXPR")]
+    until: String,
+    /// The output step H (default T/100).
+    #[arg(long, value_name = "EXPR")]
+    step: Option<String>,
+    /// Add a column with another solution.
+    #[arg(long, value_enum)]
+    compare: Option<Compare>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = TableFormat::Csv)]
+    format: TableFormat,
+}
+
+fn json_format(f: TableFormat) -> super::output::Format {
+    if f == TableFormat::Json {
+        super::output::Format::Json
+    } else {
+        super::output::Format::Text
+    }
+}
+
+/// Runs `oscillate simulate`.
+pub fn run(args: SimulateArgs) -> i32 {
+    let errors = json_format(args.format);
+    let fail = |m: &str| super::output::failure(m, errors);
+    let params = match parse_params(&args.params) {
+        Ok(p) => p,
+        Err(m) => return fail(&m),
+    };
+    let mut values: BTreeMap<String, Expr> = BTreeMap::new();
+    for (name, text) in &params {
+        match read_expression(text, &Context::open(Mode::Expression)) {
+            Ok(r) => {
+                values.insert(name.clone(), r.value);
+            }
+            Err(e) => return parse_failure(&format!("--param {name}"), text, &e, errors),
+        }
+    }
+    let equation = match read_equation(&args.equation, &Context::open(Mode::Equation)) {
+        Ok(r) => r.value,
+        Err(e) => return parse_failure("the equation", &args.equation, &e, errors),
+    };
+    let acceleration = match Acceleration::from_equation(&equation, &values) {
+        Ok(a) => a,
+        Err(e) => return fail(&e.to_string()),
+    };
+    let number = |what: &str, text: &str| -> Result<f64, String> {
+        let e = read_expression(text, &Context::open(Mode::Expression))
+            .map_err(|e| format!("{what}: {e}"))?
+            .value;
+        let e = e.substitute(&values);
+        real(what, &oscillate::symbolic::print::ascii(&e))
+    };
+    let (x0, v0, until) = match (
+        number("--x0", &args.x0),
+        number("--v0", &args.v0),
+        number("--until", &args.until),
+    ) {
+        (Ok(a), Ok(b), Ok(c)) => (a, b, c),
+        (Err(m), _, _) | (_, Err(m), _) | (_, _, Err(m)) => return fail(&m),
+    };
+    let step = match args
+        .step
+        .as_deref()
+        .map(|s| number("--step", s))
+        .transpose()
+    {
+        Ok(s) => s.unwrap_or(until / 100.0),
+        Err(m) => return fail(&m),
+    };
+    let rows = match integrate(
+        acceleration.function(),
+        x0,
+        v0,
+        until,
+        step,
+        Tolerances::TIGHT,
+    ) {
+        Ok(r) => r,
+        Err(e) => return fail(&e.to_string()),
+    };
+    let linear = match args.compare {
+        Some(Compare::Linear) => {
+            match solve_text(&args.equation, Some(&args.x0), Some(&args.v0), &params)
+                .ok()
+                .and_then(|s| s.particular)
+                .and_then(|p| Program::compile(&p, &["t"]).ok())
+            {
+                Some(p) => Some(p),
+                None => return fail("the linearised equation has no closed form here (it must be linear after sin x ≈ x, with numeric coefficients)"),
+            }
+        }
+        None => None,
+    };
+    let x = &acceleration.dependent;
+    match args.format {
+        TableFormat::Csv => {
+            let mut out = String::from("t,x,v");
+            if linear.is_some() {
+                out.push_str(",linear");
+            }
+            out.push('\n');
+            for r in &rows {
+                out.push_str(&format!("{},{},{}", r.t, r.x, r.v));
+                if let Some(p) = &linear {
+                    out.push_str(&format!(",{}", p.eval(&[r.t])));
+                }
+                out.push('\n');
+            }
+            print!("{out}");
+        }
+        TableFormat::Json => {
+            let rows_json: Vec<serde_json::Value> = rows
+                .iter()
+                .map(|r| {
+                    let mut v = serde_json::json!({"t": r.t, "x": r.x, "v": r.v});
+                    if let Some(p) = &linear {
+                        v["linear"] = serde_json::json!(p.eval(&[r.t]));
+                    }
+                    v
+                })
+                .collect();
+            print_json(&serde_json::json!({
+                "equation": args.equation,
+                "dependent": x,
+                "acceleration": format!("{x}'' = {}", acceleration.text),
+                "method": "DOP853",
+                "tolerances": Tolerances::TIGHT,
+                "rows": rows_json,
+            }));
+        }
+    }
+    0
+}
