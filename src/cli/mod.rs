@@ -44,6 +44,8 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Check Problem 5's identities about the maxima of underdamped motion.
     Identities(identities::IdentitiesArgs),
+    /// Draw x(t), T(α) or the nonlinear pendulum to an SVG file.
+    Plot(plot::PlotArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -65,5 +67,6 @@ pub fn run() -> i32 {
         Command::Period(args) => period::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Identities(args) => identities::run(args),
+        Command::Plot(args) => plot::run(args),
     }
 }

@@ -1,9 +1,211 @@
-//! `oscillate plot` (figures) — exercise figures for `exercises key --plots`.
+//! `oscillate plot`: x(t) curves, T(α), and the nonlinear pendulum, to SVG.
 
+use super::files::write_atomically;
+use super::numbers::{list, real};
+use super::solve::parse_params;
 use oscillate::grade::exercise::Exercise;
-use std::path::Path;
+use oscillate::plot::figure::{render_svg, Figure};
+use oscillate::plot::motion::{motion_figure, pendulum_figure, period_figure, MotionPlot};
+use std::path::{Path, PathBuf};
 
-/// Writes the figures of an exercise into `dir`.
-pub fn exercise_figures(_exercise: &Exercise, _dir: &Path) -> Result<(), String> {
-    Err("figures are not available yet".to_string())
+/// Arguments of `oscillate plot`.
+#[derive(clap::Args, Debug)]
+#[command(
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true,
+    after_help = "Examples:\n  oscillate plot \"10x'' + c*x' + 10x = 0\" --x0 10 --v0 0 --vary c=0,5,10,20,25,30 --out p3.svg\n  oscillate plot \"10x'' + 20x' + k*x = 0\" --x0 10 --v0 0 --vary k=2,5,10,15 --out p4.svg\n  oscillate plot period --length 0.5 --out period.svg\n  oscillate plot pendulum --length 1 --amplitude 2.5 --out pendulum.svg"
+)]
+pub struct PlotArgs {
+    #[command(subcommand)]
+    kind: Option<Kind>,
+    /// The equation whose solution x(t) is drawn.
+    #[arg(allow_hyphen_values = true, required = true)]
+    equation: Option<String>,
+    /// x(0).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR", required = true)]
+    x0: Option<String>,
+    /// x'(0).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR", required = true)]
+    v0: Option<String>,
+    /// A value for a symbol: NAME=EXPR (repeatable).
+    #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
+    params: Vec<String>,
+    /// One curve per value of a symbol: NAME=V1,V2,...
+    #[arg(long, value_name = "NAME=V1,V2,...", allow_hyphen_values = true)]
+    vary: Option<String>,
+    /// The end of the time axis (default: long enough for the slowest mode
+    /// to settle, or three periods).
+    #[arg(long, value_name = "EXPR")]
+    until: Option<String>,
+    /// Draw the envelope ±R·e^(−bt/2) of underdamped curves, dashed.
+    #[arg(long)]
+    envelope: bool,
+    /// The SVG file to write.
+    #[arg(long, value_name = "FILE.svg", required = true)]
+    out: Option<PathBuf>,
+}
+
+#[derive(clap::Subcommand, Debug)]
+enum Kind {
+    /// The period T against the amplitude α, with the small-angle line.
+    Period {
+        /// The length l.
+        #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+        length: String,
+        /// The acceleration of gravity (default 9.8).
+        #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+        g: Option<String>,
+        /// The smallest amplitude (default −π/4).
+        #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+        from: Option<String>,
+        /// The largest amplitude (default π/4).
+        #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+        to: Option<String>,
+        /// The SVG file to write.
+        #[arg(long, value_name = "FILE.svg")]
+        out: PathBuf,
+    },
+    /// The nonlinear pendulum θ(t) against its linearisation.
+    Pendulum {
+        /// The length l.
+        #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+        length: String,
+        /// The release angle α (radians).
+        #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+        amplitude: String,
+        /// The acceleration of gravity (default 9.8).
+        #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
+        g: Option<String>,
+        /// The end of the time axis (default five small-angle periods).
+        #[arg(long, value_name = "EXPR")]
+        until: Option<String>,
+        /// The SVG file to write.
+        #[arg(long, value_name = "FILE.svg")]
+        out: PathBuf,
+    },
+}
+
+fn optional(what: &str, text: Option<&str>) -> Result<Option<f64>, String> {
+    text.map(|t| real(what, t)).transpose()
+}
+
+/// Parses `NAME=V1,V2,...`.
+fn parse_vary(text: &str) -> Result<(String, Vec<f64>), String> {
+    let (name, values) = text.split_once('=').ok_or_else(|| {
+        format!("--vary {text} needs the form NAME=V1,V2,..., as in --vary c=0,5,10")
+    })?;
+    let name = name.trim();
+    if name.is_empty() || !name.chars().all(|c| c.is_alphanumeric() || c == '_') {
+        return Err(format!("--vary: `{name}` is not a symbol name"));
+    }
+    let values = list(&format!("--vary {name}"), values)?;
+    if values.is_empty() {
+        return Err(format!("--vary {name}= needs at least one value"));
+    }
+    Ok((name.to_string(), values))
+}
+
+fn write(figure: &Figure, out: &Path) -> Result<(), String> {
+    let svg = render_svg(figure).map_err(|e| e.to_string())?;
+    write_atomically(out, svg.as_bytes())?;
+    eprintln!("wrote {} ({} curves)", out.display(), figure.curves.len());
+    Ok(())
+}
+
+/// Runs `oscillate plot`.
+pub fn run(args: PlotArgs) -> i32 {
+    match plot(args) {
+        Ok(()) => 0,
+        Err(message) => {
+            eprintln!("error: {message}");
+            2
+        }
+    }
+}
+
+fn plot(args: PlotArgs) -> Result<(), String> {
+    match args.kind {
+        Some(Kind::Period {
+            length,
+            g,
+            from,
+            to,
+            out,
+        }) => {
+            let length = real("--length", &length)?;
+            let g = optional("--g", g.as_deref())?.unwrap_or(super::period::DEFAULT_G);
+            let from = optional("--from", from.as_deref())?.unwrap_or(-std::f64::consts::FRAC_PI_4);
+            let to = optional("--to", to.as_deref())?.unwrap_or(std::f64::consts::FRAC_PI_4);
+            let figure = period_figure(length, g, from, to).map_err(|e| e.to_string())?;
+            write(&figure, &out)
+        }
+        Some(Kind::Pendulum {
+            length,
+            amplitude,
+            g,
+            until,
+            out,
+        }) => {
+            let length = real("--length", &length)?;
+            let amplitude = real("--amplitude", &amplitude)?;
+            let g = optional("--g", g.as_deref())?.unwrap_or(super::period::DEFAULT_G);
+            let until = optional("--until", until.as_deref())?;
+            let figure = pendulum_figure(length, g, amplitude, until).map_err(|e| e.to_string())?;
+            write(&figure, &out)
+        }
+        None => {
+            let (Some(equation), Some(x0), Some(v0), Some(out)) =
+                (args.equation, args.x0, args.v0, args.out)
+            else {
+                return Err("give the equation, --x0, --v0 and --out".to_string());
+            };
+            let params = parse_params(&args.params)?;
+            let vary = args.vary.as_deref().map(parse_vary).transpose()?;
+            let until = optional("--until", args.until.as_deref())?;
+            let figure = motion_figure(&MotionPlot {
+                equation: &equation,
+                x0: &x0,
+                v0: &v0,
+                params: &params,
+                vary: vary.as_ref().map(|(n, v)| (n.as_str(), v.as_slice())),
+                until,
+                envelope: args.envelope,
+                title: None,
+            })
+            .map_err(|e| e.to_string())?;
+            write(&figure, &out)
+        }
+    }
+}
+
+/// Writes the figure of an exercise (its `figure` table) into `dir` as
+/// `<id>.svg`.
+pub fn exercise_figures(exercise: &Exercise, dir: &Path) -> Result<(), String> {
+    let Some(spec) = &exercise.figure else {
+        return Err(format!("exercise `{}` has no figure", exercise.id));
+    };
+    let (Some(equation), Some(x0), Some(v0)) = (&spec.equation, &spec.x0, &spec.v0) else {
+        return Err(format!(
+            "the figure of `{}` needs equation, x0 and v0",
+            exercise.id
+        ));
+    };
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
+    let params: Vec<(String, String)> = spec
+        .params
+        .iter()
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect();
+    let figure = motion_figure(&MotionPlot {
+        equation,
+        x0,
+        v0,
+        params: &params,
+        vary: spec.vary.as_deref().map(|n| (n, spec.values.as_slice())),
+        until: spec.until,
+        envelope: false,
+        title: spec.title.as_deref(),
+    })
+    .map_err(|e| e.to_string())?;
+    write(&figure, &dir.join(format!("{}.svg", exercise.id)))
 }
