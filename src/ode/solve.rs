@@ -127,9 +127,18 @@ fn value(e: &Expr) -> Option<f64> {
 
 /// Solves `equation` (as read) with `options`.
 pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, OdeError> {
+    // Substituted values are simplified into the equation as shown, so that
+    // `x'' = -(g/l)*sin(x)` with l = 1 reads `x'' = −9.8·sin(x)`, not `…/1`.
+    let substituted = |e: &Expr| {
+        if options.params.is_empty() {
+            e.clone()
+        } else {
+            crate::symbolic::simplify::simplify(&e.substitute(&options.params))
+        }
+    };
     let equation = Equation {
-        lhs: equation.lhs.substitute(&options.params),
-        rhs: equation.rhs.substitute(&options.params),
+        lhs: substituted(&equation.lhs),
+        rhs: substituted(&equation.rhs),
         dependent: equation.dependent.clone(),
     };
     let form = linear_form(&equation)?;
@@ -196,11 +205,34 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         x0: x0.as_ref(),
         v0: v0.as_ref(),
         asm: &asm,
+        letters: match decision {
+            Decision::Depends => Some(letter_frequencies(&form, &asm)),
+            _ => None,
+        },
     };
     let (roots, general, particular, constants, amplitude_phase, cases) = match regime {
         Some(r) => {
             let roots = parts.roots(r);
-            let closed = parts.closed_form(r, true);
+            let mut closed = parts.closed_form(r, true);
+            // Decimal input within the tolerance of critical damping is called
+            // critically damped, but the critical form e^{−βt}(x0 + (v0 + βx0)t)
+            // is then only an approximation of the equation as typed (off by
+            // ~|b²/4 − a²|·t², measured 1e-10 for c = 14.14213562, m = 5, k = 10).
+            // The particular solution keeps the exact sign of the discriminant,
+            // whose cosh/sinh (or cos/sin) form is accurate to ~1e-12.
+            if r == Regime::CriticallyDamped && matches!(decision, Decision::Approximate(..)) {
+                let exact = Surd::from_expr(&discriminant).map(|d| d.signum());
+                if let Some(sign @ (Ordering::Less | Ordering::Greater)) = exact {
+                    let typed = regime_of(sign, false);
+                    closed.particular = parts.closed_form(typed, true).particular;
+                    if closed.particular.is_some() {
+                        notes.push(format!(
+                            "the particular solution keeps the exact, tiny b²/4 − a² of the numbers as typed (the {} form), so it solves the equation as typed",
+                            typed.words()
+                        ));
+                    }
+                }
+            }
             let amplitude_phase = match r {
                 Regime::Underdamped | Regime::Undamped => parts.amplitude_phase(r, &mut notes),
                 _ => None,
@@ -223,6 +255,19 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
             (None, general, None, None, None, cases)
         }
     };
+    // An independent cross-check: the roots are the eigenvalues of the
+    // companion matrix [[0, 1], [−a², −b]] (computed by nalgebra). Near a
+    // double root the eigenvalue problem is ill-conditioned (errors grow
+    // like √ε), hence the loose threshold; it flags a derivation bug, not
+    // rounding.
+    if let (Some(r), Some(bv), Some(av)) = (&roots, b_value, a2_value) {
+        if let (Some(z1), Some(z2)) = (r[0].value, r[1].value) {
+            let d = super::companion::disagreement(bv, av, &[z1, z2]);
+            if d > 1e-6 {
+                notes.push(format!("the roots differ from the companion matrix's eigenvalues by {d:.1e} (relative)"));
+            }
+        }
+    }
     let mut solution = Solution {
         equation,
         form,
@@ -241,6 +286,23 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
     };
     solution.steps = steps::derive(&solution, &beta, &discriminant, x0.as_ref(), v0.as_ref());
     Ok(solution)
+}
+
+/// γ = √(c² − 4mk)/(2m) and ω = √(4mk − c²)/(2m), in the equation's letters.
+fn letter_frequencies(form: &LinearForm, asm: &Assumptions) -> (Expr, Expr) {
+    // The radicand is left in the order c² − 4mk (the simplifier's canonical
+    // order would print −4·k·m + c²); each side is tidied on its own.
+    let c2 = tidy_assuming(&Expr::pow(form.c.clone(), Expr::int(2)), asm);
+    let four_mk = tidy_assuming(
+        &Expr::mul(vec![Expr::int(4), form.m.clone(), form.k.clone()]),
+        asm,
+    );
+    let two_m = tidy_assuming(&Expr::times(Expr::int(2), form.m.clone()), asm);
+    let over = |radicand: Expr| Expr::div(Expr::sqrt(radicand), two_m.clone());
+    (
+        over(Expr::minus(c2.clone(), four_mk.clone())),
+        over(Expr::minus(four_mk, c2)),
+    )
 }
 
 fn regime_of(sign: Ordering, undamped: bool) -> Regime {
@@ -272,6 +334,10 @@ struct Parts<'a> {
     x0: Option<&'a Expr>,
     v0: Option<&'a Expr>,
     asm: &'a Assumptions,
+    /// For symbolic coefficients, γ = √(c² − 4mk)/(2m) and ω = √(4mk − c²)/(2m):
+    /// equal to √(±(b²/4 − a²)) for m > 0, and far more readable than
+    /// √(−k/m + c²/(4·m²)).
+    letters: Option<(Expr, Expr)>,
 }
 
 impl Parts<'_> {
@@ -293,6 +359,9 @@ impl Parts<'_> {
 
     /// ω = √(a² − β²) (or γ = √(β² − a²) with `negate`).
     fn frequency(&self, negate: bool) -> Expr {
+        if let Some((gamma, omega)) = &self.letters {
+            return if negate { omega.clone() } else { gamma.clone() };
+        }
         let radicand = if negate {
             Expr::neg(self.discriminant.clone())
         } else {
@@ -542,7 +611,7 @@ impl Parts<'_> {
                 Expr::call(Func::Atan, Expr::div(b.clone(), a.clone())),
                 Expr::pi(),
             )),
-            Some(v) if v == 0.0 => {
+            Some(0.0) => {
                 let sign = value(&b).map(|v| if v < 0.0 { -1 } else { 1 }).unwrap_or(1);
                 self.tidy(&Expr::times(Expr::frac(sign, 2), Expr::pi()))
             }
@@ -621,6 +690,7 @@ impl Parts<'_> {
                 x0: self.x0,
                 v0: self.v0,
                 asm: self.asm,
+                letters: None,
             };
             let closed = undamped.closed_form(Regime::Undamped, false);
             let c_text = [
