@@ -20,6 +20,10 @@
 //! ```
 
 #![warn(missing_docs)]
+// Errors here carry what a person needs to fix their input (spans, names,
+// suggestions), so some are a few hundred bytes. They occur once per input
+// on a cold path; boxing them would only make matching on them clumsier.
+#![allow(clippy::result_large_err)]
 
 pub mod check;
 pub mod grade;

@@ -1,6 +1,36 @@
 //! The one integration-test binary; each module has a one-line purpose.
 
+/// `oscillate::check` table tests: right answers in every form, each diagnosed mistake, NaN, parse errors, partial credit, numbers, formulas, regimes.
+mod check;
+/// `oscillate eval` run as a real binary: arguments, JSON shape, exit codes.
+mod cli_eval;
+/// `period`, `simulate` and `identities`: reference periods, closed forms, one exact period, Problem 5 as a property.
+mod cli_numeric;
+/// `oscillate plot` as a real binary: curves, legend, axes, determinism, errors.
+mod cli_plot;
+/// `oscillate solve` run as a real binary: defaults, negative values, JSON keys, LaTeX, Markdown, exit codes.
+mod cli_solve;
+/// Rendered diagnostics of the bad-input corpus (tests/data/bad_inputs.txt), snapshotted.
+mod diagnostics;
 /// Exercise files: every file in exercises/ parses; bad files give file:line:key errors.
 mod exercise_format;
+/// Feedback snapshots for the sample-answer corpus in tests/data/answers/*.csv.
+mod feedback;
+/// The README's figure (exercises/figures/p3.svg) matches what the program draws now.
+mod figures;
+/// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
+mod hostile;
+/// Numerics: periods against a 50-digit table, integration against closed forms, root finding.
+mod numeric;
 /// SVG figures: structure, legend, determinism, hostile data.
 mod plot_svg;
+/// Every exercise graded against its own references: solver solutions, closed forms in comments, numbers, formulas, regimes.
+mod reference_answers;
+/// ODE solving: every spelling, errors by variant, linearisation, exact roots vs the companion matrix, regimes, accuracy, proptest.
+mod solve;
+/// Snapshots of the derivation steps, text and LaTeX for the section's worked examples.
+mod solve_snapshots;
+/// Symbolic core: derivatives vs finite differences, sound simplification, robust evaluation, round-trips.
+mod symbolic;
+/// Grammar table tests: every rule accepted and rejected, precedence, implicit products, Unicode.
+mod syntax;

@@ -14,6 +14,16 @@ pub struct Mistake {
     pub formula: Box<dyn Fn(f64) -> f64 + Send + Sync>,
 }
 
+/// `e^(−βt)` as a student writes it: `e^(−t)` for β = 1, `e^(−0.25t)`
+/// otherwise (never `e^(−1t)`).
+fn decay(beta: f64) -> String {
+    if (beta - 1.0).abs() < 1e-12 {
+        "e^(−t)".to_string()
+    } else {
+        format!("e^(−{}t)", short(beta))
+    }
+}
+
 fn mistake(
     name: &'static str,
     feedback: String,
@@ -35,12 +45,26 @@ pub fn mistakes(regime: Regime, b: f64, a2: f64, x0: f64, v0: f64) -> Vec<Mistak
     let a = a2.abs().sqrt();
     let lift = v0 + beta * x0;
     if b != 0.0 && a2 > 0.0 {
+        // What the damped motion does instead depends on the regime: only an
+        // underdamped one still oscillates (at its own frequency ω).
+        let instead = match regime {
+            Regime::Underdamped | Regime::Undamped => format!(
+                "and oscillates at ω = √(k/m − c²/(4m²)) ≈ {}, not at a",
+                short((a2 - beta * beta).max(0.0).sqrt())
+            ),
+            Regime::CriticallyDamped => {
+                "and does not oscillate at all: this system is critically damped".to_string()
+            }
+            Regime::Overdamped => {
+                "and does not oscillate at all: this system is overdamped".to_string()
+            }
+        };
         out.push(mistake(
             "damping_ignored",
             format!(
-                "this is the undamped motion x0·cos(at) + (v0/a)·sin(at) with a = √(k/m) ≈ {}: the damping term c·x' was ignored. With damping the motion has the factor e^(−ct/(2m)) = e^(−{}t) and its own frequency",
+                "this is the undamped motion x0·cos(at) + (v0/a)·sin(at) with a = √(k/m) ≈ {}: the damping term c·x' was ignored. With damping the motion decays with the factor e^(−ct/(2m)) = {} {instead}",
                 short(a),
-                short(beta)
+                decay(beta)
             ),
             move |t| x0 * (a * t).cos() + v0 / a * (a * t).sin(),
         ));
@@ -74,9 +98,9 @@ pub fn mistakes(regime: Regime, b: f64, a2: f64, x0: f64, v0: f64) -> Vec<Mistak
                 out.push(mistake(
                     "full_rate_exponent",
                     format!(
-                        "the exponent decays twice as fast as it should: the factor is e^(−ct/(2m)) = e^(−{}t), not e^(−ct/m) = e^(−{}t) (the roots are −b/2 ± iω)",
-                        short(beta),
-                        short(2.0 * beta)
+                        "the exponent decays twice as fast as it should: the factor is e^(−ct/(2m)) = {}, not e^(−ct/m) = {} (the roots are −b/2 ± iω)",
+                        decay(beta),
+                        decay(2.0 * beta)
                     ),
                     move |t| (-2.0 * beta * t).exp() * (x0 * (omega * t).cos() + c2 * (omega * t).sin()),
                 ));
@@ -84,7 +108,10 @@ pub fn mistakes(regime: Regime, b: f64, a2: f64, x0: f64, v0: f64) -> Vec<Mistak
             if c2 != 0.0 {
                 out.push(mistake(
                     "phase_sign",
-                    "the sine term (the phase) has the wrong sign: C2 = (v0 + (b/2)·x0)/ω, and in the amplitude–phase form the argument is ωt − θ, not ωt + θ".to_string(),
+                    format!(
+                        "the sine term (the phase) has the wrong sign: C2 = (v0 + (b/2)·x0)/ω ≈ {} here, and in the amplitude–phase form the argument is ωt − θ, not ωt + θ",
+                        short(c2)
+                    ),
                     move |t| (-beta * t).exp() * (x0 * (omega * t).cos() - c2 * (omega * t).sin()),
                 ));
                 out.push(mistake(
@@ -99,15 +126,21 @@ pub fn mistakes(regime: Regime, b: f64, a2: f64, x0: f64, v0: f64) -> Vec<Mistak
             }
         }
         Regime::CriticallyDamped => {
-            out.push(mistake(
-                "full_rate_exponent",
-                format!(
-                    "the exponent decays twice as fast as it should: the double root is −b/2 = −c/(2m) = −{}, so the factor is e^(−{}t)",
-                    short(beta),
-                    short(beta)
-                ),
-                move |t| (-2.0 * beta * t).exp() * (x0 + lift * t),
-            ));
+            let feedback = format!(
+                "the exponent decays twice as fast as it should: the double root is −b/2 = −c/(2m) = −{}, so the factor is e^(−ct/(2m)) = {}, not e^(−ct/m) = {}",
+                short(beta),
+                decay(beta),
+                decay(2.0 * beta)
+            );
+            // Two ways to make it: only the exponent doubled, or b used for
+            // b/2 throughout (which also doubles the t coefficient).
+            out.push(mistake("full_rate_exponent", feedback.clone(), move |t| {
+                (-2.0 * beta * t).exp() * (x0 + lift * t)
+            }));
+            let doubled_lift = v0 + 2.0 * beta * x0;
+            out.push(mistake("full_rate_exponent", feedback, move |t| {
+                (-2.0 * beta * t).exp() * (x0 + doubled_lift * t)
+            }));
         }
         Regime::Overdamped => {
             let gamma = (beta * beta - a2).max(0.0).sqrt();

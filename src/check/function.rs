@@ -24,6 +24,8 @@ use std::collections::BTreeMap;
 pub const DEFAULT_TOLERANCE: f64 = 1e-3;
 /// How many points (after t = 0) each answer is evaluated at, per draw.
 pub const POINTS: usize = 24;
+/// The ODE residual is evaluated at every `ODE_STRIDE`-th point (t = 0 first).
+const ODE_STRIDE: usize = 2;
 /// How many sets of values symbolic parameters are drawn for.
 pub const DRAWS: usize = 3;
 
@@ -54,7 +56,11 @@ pub struct FunctionSpec {
 struct Draw {
     values: Vec<f64>,
     reference: Program,
-    reference_velocity: Program,
+    /// The size of the motion, max |x(t)|, and of its velocity, max |x'(t)|,
+    /// over a dense fixed grid of the horizon: the tolerances are relative
+    /// to these, the same for every student.
+    size: f64,
+    velocity_size: f64,
     /// m, c, k when the reference solves an equation.
     ode: Option<[f64; 3]>,
     x0: f64,
@@ -229,14 +235,16 @@ impl PreparedFunction {
         let scales = time_scales(&roots);
         let end = until.unwrap_or_else(|| horizon(&scales, &roots));
         let reference = compile_t(&particular)?;
-        let reference_velocity = compile_t(&velocity)?;
+        let (size, velocity_size) =
+            motion_sizes(&reference, &compile_t(&velocity)?, &scales, end, x0v, v0v);
         let regime = solution
             .regime
             .ok_or_else(|| PrepareError::Invalid("the regime is not decided".to_string()))?;
         let draw = Draw {
             values,
             reference,
-            reference_velocity,
+            size,
+            velocity_size,
             ode: Some([m, c, k]),
             x0: x0v,
             v0: v0v,
@@ -275,10 +283,14 @@ impl PreparedFunction {
         let v0 = eval_reference(&velocity, 0.0)?;
         let end = until.unwrap_or(10.0);
         let scales = vec![end / 100.0, end / 10.0, end];
+        let compiled = compile_t(&reference)?;
+        let (size, velocity_size) =
+            motion_sizes(&compiled, &compile_t(&velocity)?, &scales, end, x0, v0);
         let draw = Draw {
             values,
-            reference: compile_t(&reference)?,
-            reference_velocity: compile_t(&velocity)?,
+            reference: compiled,
+            size,
+            velocity_size,
             ode: None,
             x0,
             v0,
@@ -368,15 +380,7 @@ impl PreparedFunction {
             .iter()
             .map(|&t| at(&answer.value, t, &mut stack))
             .collect();
-        let scale = reference
-            .iter()
-            .chain(std::iter::once(&draw.x0))
-            .fold(0.0f64, |m, v| m.max(v.abs()));
-        let scale = if scale > 0.0 && scale.is_finite() {
-            scale
-        } else {
-            1.0
-        };
+        let scale = draw.size;
         let mut checks = vec![Check {
             name: "parses".to_string(),
             passed: true,
@@ -400,6 +404,7 @@ impl PreparedFunction {
             .iter()
             .zip(values.iter().zip(&reference))
             .find(|(_, (y, r))| !y.is_finite() && r.is_finite());
+        let undefined = bad.is_some();
         if let Some((t, (y, _))) = bad {
             let what = if y.is_nan() {
                 "undefined (NaN)"
@@ -418,25 +423,44 @@ impl PreparedFunction {
         checks.push(Check {
             name: format!("{}(0)", self.dependent),
             passed: x0_ok,
-            detail: format!("yours {}, expected {}", short(y0), short(draw.x0)),
+            detail: format!(
+                "yours {}, expected {}",
+                shown(y0, scale),
+                shown(draw.x0, scale)
+            ),
         });
         // x'(0), from the answer's symbolic derivative.
-        let velocity_scale = times
-            .iter()
-            .map(|&t| draw.reference_velocity.eval_with(&[t], &mut stack).abs())
-            .filter(|v| v.is_finite())
-            .fold(draw.v0.abs(), f64::max);
-        let velocity_scale = if velocity_scale > 0.0 {
-            velocity_scale
+        let velocity_scale = draw.velocity_size;
+        // The answer's velocity and acceleration at every other point (t = 0
+        // first), evaluated once: x'(0) is the first velocity, and the ODE
+        // residual below uses them. Half the points are plenty for the
+        // residual, which only informs the feedback (the verdict compares
+        // values at every point), and the second derivative of a typed
+        // answer is its most expensive program.
+        let (velocities, accelerations): (Vec<f64>, Vec<f64>) = if draw.ode.is_some() {
+            times
+                .iter()
+                .step_by(ODE_STRIDE)
+                .map(|&t| {
+                    (
+                        at(&answer.velocity, t, &mut stack),
+                        at(&answer.acceleration, t, &mut stack),
+                    )
+                })
+                .unzip()
         } else {
-            scale
+            (vec![at(&answer.velocity, 0.0, &mut stack)], Vec::new())
         };
-        let yv0 = at(&answer.velocity, 0.0, &mut stack);
+        let yv0 = velocities[0];
         let v0_ok = (yv0 - draw.v0).abs() <= tol * velocity_scale;
         checks.push(Check {
             name: format!("{}'(0)", self.dependent),
             passed: v0_ok,
-            detail: format!("yours {}, expected {}", short(yv0), short(draw.v0)),
+            detail: format!(
+                "yours {}, expected {}",
+                shown(yv0, velocity_scale),
+                shown(draw.v0, velocity_scale)
+            ),
         });
         // The ODE residual m y'' + c y' + k y, relative to its terms' size.
         let mut ode_ok = true;
@@ -444,10 +468,9 @@ impl PreparedFunction {
             let mut worst = 0.0f64;
             let mut size = 0.0f64;
             let mut worst_t = 0.0;
-            for &t in &times {
-                let y = at(&answer.value, t, &mut stack);
-                let yd = at(&answer.velocity, t, &mut stack);
-                let ydd = at(&answer.acceleration, t, &mut stack);
+            for (i, &t) in times.iter().enumerate().step_by(ODE_STRIDE) {
+                let j = i / ODE_STRIDE;
+                let (y, yd, ydd) = (values[i], velocities[j], accelerations[j]);
                 let residual = m * ydd + c * yd + k * y;
                 let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
                 if !residual.is_finite() {
@@ -514,21 +537,30 @@ impl PreparedFunction {
         } else {
             let diagnosis = diagnose_with(draw, &times, &values, &reference, scale, tol);
             match diagnosis {
+                // With drawn symbols, say for which values it was found.
+                Some(text) if !params_note.is_empty() => feedback.push(format!(
+                    "{text}{}",
+                    params_note.replacen("(with", "(checked with", 1)
+                )),
                 Some(text) => feedback.push(text),
+                // The undefined values already explain the failure; a list of
+                // mismatches with NaN in it would only add noise.
+                None if undefined => {}
                 None => {
                     let mut parts = Vec::new();
+                    let x = &self.dependent;
                     if !x0_ok {
                         parts.push(format!(
-                            "x(0) should be {}, yours is {}",
-                            short(draw.x0),
-                            short(y0)
+                            "{x}(0) should be {}, yours is {}",
+                            shown(draw.x0, scale),
+                            shown(y0, scale)
                         ));
                     }
                     if !v0_ok {
                         parts.push(format!(
-                            "x'(0) should be {}, yours is {}",
-                            short(draw.v0),
-                            short(yv0)
+                            "{x}'(0) should be {}, yours is {}",
+                            shown(draw.v0, velocity_scale),
+                            shown(yv0, velocity_scale)
                         ));
                     }
                     if !ode_ok {
@@ -543,6 +575,10 @@ impl PreparedFunction {
                     ));
                     if ode_ok && !(x0_ok && v0_ok) {
                         feedback.push("your function solves the equation, so the general solution is right; fix the constants C1, C2 from the initial values".to_string());
+                    } else if !ode_ok && x0_ok && v0_ok && draw.ode.is_some() {
+                        // Right initial values on a wrong curve: the roots
+                        // (the exponents or the frequency) are what is off.
+                        feedback.push("the initial values are right, so look at the exponents and the frequency: they come from the roots s = −b/2 ± √(b²/4 − a²) of s² + bs + a² = 0, with b = c/m and a² = k/m".to_string());
                     }
                 }
             }
@@ -586,6 +622,61 @@ fn diagnose_with(
         }
     }
     super::diagnose::constant_factor(values, reference, scale, tol)
+}
+
+/// Grid points per time scale and over the whole horizon, for the sizes.
+const SIZE_GRID: usize = 64;
+
+/// The size of the motion and of its velocity: their largest magnitudes at
+/// t = 0 and on a fixed grid (log-spaced around every time scale, uniform
+/// over the horizon). Computed once per part, so every student's answer is
+/// judged against the same size; a motion that is 0 everywhere has size 1.
+fn motion_sizes(
+    reference: &Program,
+    velocity: &Program,
+    scales: &[f64],
+    end: f64,
+    x0: f64,
+    v0: f64,
+) -> (f64, f64) {
+    let mut times = vec![0.0];
+    for s in scales {
+        let (lo, hi) = ((s / 10.0).ln(), (s * 3.0).min(end).max(s / 5.0).ln());
+        times.extend((0..SIZE_GRID).map(|i| (lo + (hi - lo) * i as f64 / SIZE_GRID as f64).exp()));
+    }
+    times.extend((1..=SIZE_GRID * 4).map(|i| end * i as f64 / (SIZE_GRID * 4) as f64));
+    let mut stack = reference.new_stack();
+    let largest = |p: &Program, start: f64, stack: &mut Vec<_>| {
+        times
+            .iter()
+            .filter(|&&t| t <= end)
+            .map(|&t| p.eval_with(&[t], stack).abs())
+            .filter(|v| v.is_finite())
+            .fold(start.abs(), f64::max)
+    };
+    let size = largest(reference, x0, &mut stack);
+    let size = if size > 0.0 && size.is_finite() {
+        size
+    } else {
+        1.0
+    };
+    let velocity_size = largest(velocity, v0, &mut stack);
+    let velocity_size = if velocity_size > 0.0 && velocity_size.is_finite() {
+        velocity_size
+    } else {
+        size
+    };
+    (size, velocity_size)
+}
+
+/// A value for feedback, shown as 0 when it is rounding noise next to the
+/// size of what it is compared with (`expected 1.8e-15` helps nobody).
+fn shown(v: f64, scale: f64) -> String {
+    if v.is_finite() && v.abs() <= 1e-12 * scale {
+        "0".to_string()
+    } else {
+        short(v)
+    }
 }
 
 fn compile_t(e: &Expr) -> Result<Program, PrepareError> {

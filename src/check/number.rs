@@ -39,15 +39,98 @@ fn strip_unit<'a>(answer: &'a str, unit: Option<&str>) -> (&'a str, bool) {
     (answer, false)
 }
 
+/// The context numbers are read in: no names at all, not even `t`, so that a
+/// stray word is reported as unknown without "known here: t".
+fn number_context() -> Context {
+    let mut ctx = Context::new(Mode::Expression, &[]);
+    ctx.independent = String::new();
+    ctx
+}
+
+/// The value of a constant expression, if `text` is one.
+fn constant(text: &str) -> Option<f64> {
+    let reading = read_expression(text, &number_context()).ok()?;
+    match evaluate(&reading.value, &Bindings::new()) {
+        Ok(Value::Real { value }) if value.is_finite() => Some(value),
+        _ => None,
+    }
+}
+
+/// An answer written with another unit than the expected one (`10.07 kg`
+/// where the unit is m/s^2): the number followed by a word that does not
+/// read. Wrong, but the feedback says whether the number itself is right.
+fn other_unit(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -> Option<Outcome> {
+    let trimmed = answer.trim();
+    // The first place where a space is followed by a letter starts the unit.
+    let split = trimmed
+        .char_indices()
+        .zip(trimmed.chars().skip(1))
+        .find(|((_, c), next)| c.is_whitespace() && next.is_alphabetic())
+        .map(|((i, _), _)| i)?;
+    let (number, written) = (trimmed[..split].trim(), trimmed[split..].trim());
+    let value = constant(number)?;
+    let right = (value - expected).abs() <= tolerance * expected.abs();
+    let wanted = match unit {
+        Some(u) => format!("the unit here is {u}"),
+        None => "this answer has no unit; give the number alone".to_string(),
+    };
+    let verdict = if right {
+        format!(
+            "the number {} is right, but {wanted}, not {written}",
+            short(value)
+        )
+    } else {
+        format!("`{written}` is not the unit of this answer: {wanted}")
+    };
+    Some(Outcome {
+        correct: false,
+        score: 0.0,
+        interpreted: Some(format!("{} {written}", short(value))),
+        feedback: vec![verdict],
+        checks: vec![
+            Check {
+                name: "parses".to_string(),
+                passed: true,
+                detail: format!(
+                    "read as the number {} with the unit {written}",
+                    short(value)
+                ),
+            },
+            Check {
+                name: "unit".to_string(),
+                passed: false,
+                detail: match unit {
+                    Some(u) => format!("expected {u}"),
+                    None => "expected no unit".to_string(),
+                },
+            },
+        ],
+    })
+}
+
 /// Checks a number answer against `expected`.
 pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -> Outcome {
     if answer.trim().is_empty() {
         return Outcome::empty();
     }
     let (body, had_unit) = strip_unit(answer, unit);
-    let reading = match read_expression(body, &Context::new(Mode::Expression, &[])) {
+    let reading = match read_expression(body, &number_context()) {
         Ok(r) => r,
-        Err(e) => {
+        Err(mut e) => {
+            if let Some(outcome) = other_unit(answer, expected, tolerance, unit) {
+                return outcome;
+            }
+            // No name is known in a number (the context's empty independent
+            // variable stands for "no t"); do not list it.
+            if let crate::syntax::ParseErrorKind::UnknownName {
+                known, suggestion, ..
+            } = &mut e.kind
+            {
+                known.retain(|k| !k.is_empty());
+                if suggestion.as_deref() == Some("") {
+                    *suggestion = None;
+                }
+            }
             let mut outcome = Outcome::unparsed(body, &e);
             if let Some(u) = unit {
                 outcome.feedback.push(format!(
@@ -85,6 +168,8 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
             || (ratio - 3600.0).abs() < 1.0
         {
             " — check the time units (seconds, minutes, hours)"
+        } else if (ratio / (180.0 / std::f64::consts::PI) - 1.0).abs() <= tolerance.max(1e-3) {
+            " — that is the angle in degrees; give it in radians"
         } else {
             ""
         };
@@ -97,7 +182,9 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
     }
     if let (Some(u), false) = (unit, had_unit) {
         if correct {
-            feedback.push(format!("the unit is {u}"));
+            feedback.push(format!(
+                "note: the unit is {u} (you may write it after the number)"
+            ));
         }
     }
     Outcome {

@@ -3,7 +3,7 @@
 use super::output::{failure, parse_failure, print_json, Format};
 use oscillate::symbolic::eval::{evaluate, Bindings, Value};
 use oscillate::symbolic::print::{ascii, float, latex, unicode};
-use oscillate::syntax::{diagnostic, read_expression, Context, Mode};
+use oscillate::syntax::{diagnostic, read_expression, Context, Mode, ParseError, ParseErrorKind};
 
 /// Arguments of `oscillate eval`.
 #[derive(clap::Args, Debug)]
@@ -88,13 +88,11 @@ pub fn run(args: EvalArgs) -> i32 {
             .map(|s| format!("--at {s}=1"))
             .collect::<Vec<_>>()
             .join(" ");
-        return failure(
-            &format!(
-                "{list} left without a value (read as {}); give values with {example}",
-                ascii(e)
-            ),
-            args.format,
+        let message = format!(
+            "{list} left without a value (read as {}); give values with {example}",
+            ascii(e)
         );
+        return unbound_failure(&args.expression, &known, &message, args.format);
     }
     let value = match evaluate(e, &bindings) {
         Ok(v) => v,
@@ -149,4 +147,41 @@ pub fn run(args: EvalArgs) -> i32 {
         }
     }
     0
+}
+
+/// Reports names left without a value like a parse error: the caret under
+/// the first such name on stderr, and `{"error": {message, start, end}}`
+/// with JSON output, as the issue asks of both kinds of bad input. The span
+/// comes from reading again with only the bound names known, which makes
+/// the first unbound name an `UnknownName` error at its position (the whole
+/// input if that reading finds nothing more precise).
+fn unbound_failure(source: &str, known: &[&str], message: &str, format: Format) -> i32 {
+    let closed = Context::new(Mode::Expression, known);
+    let span = match read_expression(source, &closed) {
+        Err(e) => e.span,
+        Ok(_) => oscillate::syntax::Span::new(0, source.len()),
+    };
+    let located = ParseError::new(
+        ParseErrorKind::UnexpectedChar {
+            found: String::new(),
+            hint: String::new(),
+        },
+        span,
+    );
+    // The rendering's first line is the placeholder error's message; the
+    // rest is the line and the caret, which are what is wanted here.
+    let rendered = diagnostic::render(source, &located);
+    let caret = rendered.split_once('\n').map_or("", |(_, rest)| rest);
+    eprintln!("the expression:\nerror: {message}\n{caret}");
+    if format == Format::Json {
+        print_json(&serde_json::json!({
+            "error": {
+                "message": message,
+                "start": span.start,
+                "end": span.end,
+                "input": "the expression",
+            }
+        }));
+    }
+    2
 }

@@ -11,7 +11,7 @@ use crate::check::function::PreparedAnswer;
 use crate::check::Outcome;
 use crate::syntax::ParseError;
 use rayon::prelude::*;
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 /// What happened to a row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
@@ -215,25 +215,28 @@ pub fn grade(
         .collect();
     progress(rows.len());
 
-    // Parts each student left out.
-    let students: BTreeSet<String> = graded
+    // Parts each student left out. (Borrowed keys and a separate vector of
+    // missing rows: this runs once per student and part, and cloning names
+    // for every lookup showed up in the benchmark.)
+    let students: BTreeSet<&str> = graded
         .iter()
-        .map(|(_, g)| g.student.clone())
+        .map(|(_, g)| g.student.as_str())
         .filter(|s| !s.is_empty())
         .collect();
-    let answered: BTreeSet<(String, usize, usize)> = graded
+    let answered: HashSet<(&str, usize, usize)> = graded
         .iter()
-        .filter_map(|(pos, g)| pos.map(|(e, p)| (g.student.clone(), e, p)))
+        .filter_map(|(pos, g)| pos.map(|(e, p)| (g.student.as_str(), e, p)))
         .collect();
-    for student in &students {
+    let mut missing = Vec::new();
+    for &student in &students {
         for (e, exercise) in exercises.iter().enumerate() {
             for (p, part) in exercise.parts.iter().enumerate() {
-                if !answered.contains(&(student.clone(), e, p)) {
-                    graded.push((
+                if !answered.contains(&(student, e, p)) {
+                    missing.push((
                         Some((e, p)),
                         Graded {
                             line: None,
-                            student: student.clone(),
+                            student: student.to_string(),
                             exercise: exercise.id.clone(),
                             part: part.id.clone(),
                             answer: None,
@@ -250,16 +253,25 @@ pub fn grade(
             }
         }
     }
-    graded.sort_by(|(pa, a), (pb, b)| {
-        let key = |pos: &Option<(usize, usize)>, g: &Graded| {
-            (
-                g.student.is_empty(),
-                g.student.clone(),
-                pos.unwrap_or((usize::MAX, usize::MAX)),
-                g.line.unwrap_or(usize::MAX),
-            )
-        };
-        key(pa, a).cmp(&key(pb, b))
-    });
+    drop(answered);
+    drop(students);
+    graded.extend(missing);
+    // The fixed order: named students first, by name, then exercise and part
+    // in file order, then line. The key borrows, so sorting clones nothing.
+    graded.par_sort_by(|(pa, a), (pb, b)| order_key(pa, a).cmp(&order_key(pb, b)));
     graded.into_iter().map(|(_, g)| g).collect()
+}
+
+/// The report's order: named students first, by name, then exercise and
+/// part in file order, then line.
+fn order_key<'a>(
+    pos: &Option<(usize, usize)>,
+    g: &'a Graded,
+) -> (bool, &'a str, (usize, usize), usize) {
+    (
+        g.student.is_empty(),
+        g.student.as_str(),
+        pos.unwrap_or((usize::MAX, usize::MAX)),
+        g.line.unwrap_or(usize::MAX),
+    )
 }

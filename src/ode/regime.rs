@@ -109,15 +109,16 @@ pub fn decide(discriminant: &Expr, beta_squared: &Expr, a2: &Expr) -> Decision {
         .max(eval_real(a2, &empty).unwrap_or(f64::NAN).abs());
     let near_boundary = value.abs() <= BOUNDARY_TOLERANCE * scale;
     let exact = Surd::from_expr(discriminant);
-    if has_decimal(discriminant) || has_decimal(beta_squared) || has_decimal(a2) {
-        if near_boundary && exact.as_ref().map(|s| s.signum()) != Some(Ordering::Equal) {
-            return Decision::Approximate(
-                Ordering::Equal,
-                format!(
-                    "b²/4 − a² ≈ {value:.3e} is within a relative {BOUNDARY_TOLERANCE:e} of zero; decimal input this close to the boundary is taken as critically damped"
-                ),
-            );
-        }
+    if (has_decimal(discriminant) || has_decimal(beta_squared) || has_decimal(a2))
+        && near_boundary
+        && exact.as_ref().map(|s| s.signum()) != Some(Ordering::Equal)
+    {
+        return Decision::Approximate(
+            Ordering::Equal,
+            format!(
+                "b²/4 − a² ≈ {value:.3e} is within a relative {BOUNDARY_TOLERANCE:e} of zero; decimal input this close to the boundary is taken as critically damped"
+            ),
+        );
     }
     if let Some(surd) = exact {
         return Decision::Exact(surd.signum());

@@ -33,7 +33,7 @@ fn equals(e: &Expr) -> (String, String) {
     let e = tidy(e);
     if e.is_constant() && has_decimal(&e) && !matches!(e, Expr::Num(_)) {
         if let Ok(v) = eval_real(&e, &Default::default()) {
-            let shown = format!("{}", significant(v));
+            let shown = significant(v);
             return (format!(" ≈ {shown}"), format!(" \\approx {shown}"));
         }
     }
@@ -73,20 +73,40 @@ pub fn derive(
     let form = &solution.form;
     let x = &form.dependent;
     let (x2, x1, x0name) = deriv_names(x);
+    // The unknown's name as LaTeX (θ is `\\theta` once the printer maps it).
+    let xl = latex(&Expr::sym(x));
     let mut steps = Vec::new();
 
-    let (m_u, m_l) = show(&form.m);
-    let (c_u, c_l) = show(&form.c);
-    let (k_u, k_l) = show(&form.k);
+    // `m = m, c = c, k = k` says nothing: a coefficient that is its own
+    // letter is left out.
+    let mut named_u = Vec::new();
+    let mut named_l = Vec::new();
+    for (letter, value) in [("m", &form.m), ("c", &form.c), ("k", &form.k)] {
+        if *value != Expr::sym(letter) {
+            let (u, l) = show(value);
+            named_u.push(format!("{letter} = {u}"));
+            named_l.push(format!("{letter} = {l}"));
+        }
+    }
+    let with_u = if named_u.is_empty() {
+        String::new()
+    } else {
+        format!(" with {}", named_u.join(", "))
+    };
+    let with_l = if named_l.is_empty() {
+        String::new()
+    } else {
+        format!(" \\quad {}", named_l.join(",\\; "))
+    };
     steps.push(step(
         "The equation",
         format!(
-            "{} = {}, of the form m{x2} + c{x1} + k{x0name} = 0 (8.5.28) with m = {m_u}, c = {c_u}, k = {k_u}",
+            "{} = {}, of the form m{x2} + c{x1} + k{x0name} = 0 (8.5.28){with_u}",
             unicode(&solution.equation.lhs),
             unicode(&solution.equation.rhs),
         ),
         format!(
-            "{} = {} \\quad m = {m_l},\\; c = {c_l},\\; k = {k_l}",
+            "{} = {}{with_l}",
             latex(&solution.equation.lhs),
             latex(&solution.equation.rhs),
         ),
@@ -110,15 +130,22 @@ pub fn derive(
         ));
     }
 
-    let (b_u, b_l) = equals(&solution.b);
-    let (a_u, a_l) = equals(&solution.a2);
+    let (mut b_u, mut b_l) = equals(&solution.b);
+    let (mut a_u, mut a_l) = equals(&solution.a2);
+    // With the letters m, c, k themselves, `b = c/m = c/m` repeats itself.
+    if b_u == " = c/m" {
+        (b_u, b_l) = (String::new(), String::new());
+    }
+    if a_u == " = k/m" {
+        (a_u, a_l) = (String::new(), String::new());
+    }
     steps.push(step(
         "Divide by m",
         format!(
             "{x2} + b{x1} + a²{x0name} = 0 (8.5.29) with b = c/m{b_u} and a² = k/m{a_u}. (This derivation writes a² = k/m and ω for the damped frequency; the section writes a for k/m and α for the damped frequency.)"
         ),
         format!(
-            "{x}'' + b\\,{x}' + a^2 {x} = 0 \\quad b = \\frac{{c}}{{m}}{b_l},\\; a^2 = \\frac{{k}}{{m}}{a_l}"
+            "{xl}'' + b\\,{xl}' + a^2 {xl} = 0 \\quad b = \\frac{{c}}{{m}}{b_l},\\; a^2 = \\frac{{k}}{{m}}{a_l}"
         ),
     ));
 
@@ -136,7 +163,29 @@ pub fn derive(
     ));
 
     let minus_half_b = tidy(&Expr::neg(beta.clone()));
-    let (disc_u, disc_l) = equals(discriminant);
+    let (disc_u, disc_l) = if discriminant.is_constant() {
+        equals(discriminant)
+    } else {
+        // (c² − 4mk)/(4m²) reads better than −k/m + c²/(4·m²).
+        let shown = Expr::div(
+            Expr::minus(
+                tidy(&Expr::pow(form.c.clone(), Expr::int(2))),
+                tidy(&Expr::mul(vec![
+                    Expr::int(4),
+                    form.m.clone(),
+                    form.k.clone(),
+                ])),
+            ),
+            tidy(&Expr::times(
+                Expr::int(4),
+                Expr::pow(form.m.clone(), Expr::int(2)),
+            )),
+        );
+        (
+            format!(" = {}", unicode(&shown)),
+            format!(" = {}", latex(&shown)),
+        )
+    };
     let roots_text = roots_text(solution);
     steps.push(step(
         "Roots",
@@ -157,7 +206,7 @@ pub fn derive(
     steps.push(step(
         "General solution",
         format!("{x} = {}", unicode(&solution.general)),
-        format!("{x}(t) = {}", latex(&solution.general)),
+        format!("{xl}(t) = {}", latex(&solution.general)),
     ));
 
     if let (Some(x0), Some(v0), Some(regime)) = (x0, v0, solution.regime) {
@@ -175,28 +224,54 @@ pub fn derive(
             steps.push(step(
                 "Particular solution",
                 format!("{x} = {}", unicode(p)),
-                format!("{x}(t) = {}", latex(p)),
+                format!("{xl}(t) = {}", latex(p)),
             ));
         }
         if let Some(ap) = &solution.amplitude_phase {
             let omega = tidy(&Expr::sqrt(Expr::neg(discriminant.clone())));
-            let theta = tidy(&Expr::call(
-                Func::Atan,
-                Expr::div(beta.clone(), omega.clone()),
-            ));
             let (w_u, w_l) = equals(&omega);
-            let (th_u, th_l) = equals(&theta);
-            steps.push(step(
-                "Amplitude–phase form",
-                format!(
-                    "With ω{w_u} and, for release from rest, θ = arctan(b/(2ω)){th_u}, the angle-subtraction formula gives {x} = {}",
-                    unicode(ap)
-                ),
-                format!(
-                    "\\omega{w_l},\\; \\theta = \\arctan\\frac{{b}}{{2\\omega}}{th_l} \\;\\Rightarrow\\; {x}(t) = {}",
-                    latex(ap)
-                ),
-            ));
+            if v0.is_zero() {
+                let theta = tidy(&Expr::call(
+                    Func::Atan,
+                    Expr::div(beta.clone(), omega.clone()),
+                ));
+                let (th_u, th_l) = equals(&theta);
+                steps.push(step(
+                    "Amplitude–phase form",
+                    format!(
+                        "With ω{w_u} and, for release from rest, θ = arctan(b/(2ω)){th_u}, the angle-subtraction formula gives {x} = {}",
+                        unicode(ap)
+                    ),
+                    format!(
+                        "\\omega{w_l},\\; \\theta = \\arctan\\frac{{b}}{{2\\omega}}{th_l} \\;\\Rightarrow\\; {xl}(t) = {}",
+                        latex(ap)
+                    ),
+                ));
+            } else if let Some((c1v, c2v)) = &solution.constants {
+                // With an initial velocity θ is arctan(C2/C1) (plus π when
+                // C1 < 0), not the section's arctan(b/(2ω)) for release from rest.
+                let shift = match eval_real(c1v, &Default::default()) {
+                    Ok(v) if v < 0.0 => " + π",
+                    _ => "",
+                };
+                let shift_l = if shift.is_empty() { "" } else { " + \\pi" };
+                let amplitude = tidy(&Expr::sqrt(Expr::plus(
+                    Expr::pow(c1v.clone(), Expr::int(2)),
+                    Expr::pow(c2v.clone(), Expr::int(2)),
+                )));
+                let (r_u, r_l) = equals(&amplitude);
+                steps.push(step(
+                    "Amplitude–phase form",
+                    format!(
+                        "With ω{w_u}, R = √(C1² + C2²){r_u} and θ = arctan(C2/C1){shift}, the angle-subtraction formula gives {x} = R·e^(−bt/2)·cos(ωt − θ) = {}",
+                        unicode(ap)
+                    ),
+                    format!(
+                        "\\omega{w_l},\\; R = \\sqrt{{C_1^2 + C_2^2}}{r_l},\\; \\theta = \\arctan\\frac{{C_2}}{{C_1}}{shift_l} \\;\\Rightarrow\\; {xl}(t) = {}",
+                        latex(ap)
+                    ),
+                ));
+            }
         }
     } else if solution.regime.is_some() {
         steps.push(step(
@@ -217,7 +292,7 @@ pub fn derive(
             &format!("Case {}", case.condition[1]),
             format!("{}: {x} = {general}{particular}", case.regime.words()),
             format!(
-                "{} \\;\\Rightarrow\\; \\text{{{}}}:\\; {x}(t) = {}",
+                "{} \\;\\Rightarrow\\; \\text{{{}}}:\\; {xl}(t) = {}",
                 case.condition[2],
                 case.regime.words(),
                 latex(case.particular.as_ref().unwrap_or(&case.general))
@@ -233,6 +308,9 @@ pub fn characteristic(solution: &Solution) -> Expr {
     let mut terms = vec![Expr::pow(s.clone(), Expr::int(2))];
     if !solution.b.is_zero() {
         terms.push(match &solution.b {
+            // b = ±1 prints as `s` / `−s`, not `1·s`.
+            Expr::Num(n) if n.is_one() => s.clone(),
+            Expr::Num(n) if n.neg().is_one() => Expr::neg(s.clone()),
             Expr::Num(_) | Expr::Sym(_) => Expr::times(solution.b.clone(), s.clone()),
             Expr::Mul(xs) => {
                 let mut xs = xs.clone();
@@ -295,9 +373,23 @@ fn roots_text(solution: &Solution) -> (String, String) {
     } else {
         format!("{re_l} ")
     };
+    // ±i, ±2i, ±√2·i, ±(√7/2)i: brackets only where the magnitude has an
+    // operator that i would otherwise bind to.
+    let (i_u, i_l) = if r2.im.is_one() {
+        ("i".to_string(), "i".to_string())
+    } else if im_u.contains(['/', ' ', '+']) {
+        (format!("({im_u})i"), format!("\\left({im_l}\\right) i"))
+    } else if im_u.chars().all(|c| c.is_ascii_digit() || c == '.') {
+        (format!("{im_u}i"), format!("{im_l}\\,i"))
+    } else {
+        (format!("{im_u}·i"), format!("{im_l}\\,i"))
+    };
     (
-        format!("s {mark} {re_part_u}± ({im_u})i"),
-        format!("s {mark_l} {re_part_l}\\pm \\left({im_l}\\right) i"),
+        format!(
+            "s {mark} {re_part_u}{pm}{i_u}",
+            pm = if r2.re.is_zero() { "±" } else { "± " }
+        ),
+        format!("s {mark_l} {re_part_l}\\pm {i_l}"),
     )
 }
 
@@ -322,7 +414,7 @@ fn regime_step(solution: &Solution) -> Step {
         Regime::Undamped => (
             "c = 0",
             "c = 0",
-            "undamped: roots ±ia, x oscillates forever with period 2π/a",
+            "undamped: roots ±ia, x oscillates forever",
         ),
         Regime::Underdamped => (
             "c² < 4mk",
@@ -342,6 +434,17 @@ fn regime_step(solution: &Solution) -> Step {
     };
     let mut text =
         format!("c² = {c2_u} against 4mk = {mk_u}: {relation}, so the motion is {meaning}");
+    if regime == Regime::Undamped && solution.oscillator {
+        // T = 2π/a (8.5.26), the section's period, as a value.
+        let period = tidy(&Expr::div(
+            Expr::times(Expr::int(2), Expr::pi()),
+            Expr::sqrt(solution.a2.clone()),
+        ));
+        text.push_str(&format!(
+            " with period T = 2π/a{} (8.5.26)",
+            equals(&period).0
+        ));
+    }
     for note in &solution.notes {
         text.push_str(&format!(". Note: {note}"));
     }
@@ -379,7 +482,11 @@ fn initial_system(regime: Regime, x0: &Expr, v0: &Expr, solution: &Solution) -> 
             format!("C1 = {x0u}, −(b/2)·C1 + C2 = {v0u}, so C1 = {k1u} and C2 = v0 + (b/2)x0 = {k2u}"),
             format!("\\begin{{cases}} C_1 = {x0l} \\\\ -\\frac{{b}}{{2}} C_1 + C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1 = {k1l},\\; C_2 = {k2l}"),
         ),
-        Regime::Underdamped | Regime::Undamped => (
+        Regime::Undamped => (
+            format!("C1 = {x0u}, a·C2 = {v0u}, so C1 = {k1u} and C2 = v0/a = {k2u}"),
+            format!("\\begin{{cases}} C_1 = {x0l} \\\\ a C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1 = {k1l},\\; C_2 = {k2l}"),
+        ),
+        Regime::Underdamped => (
             format!("C1 = {x0u}, −(b/2)·C1 + ω·C2 = {v0u}, so C1 = {k1u} and C2 = (v0 + (b/2)x0)/ω = {k2u}"),
             format!("\\begin{{cases}} C_1 = {x0l} \\\\ -\\frac{{b}}{{2}} C_1 + \\omega C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1 = {k1l},\\; C_2 = {k2l}"),
         ),

@@ -268,7 +268,12 @@ fn short(v: f64) -> String {
 /// T against the amplitude α on [from, to], with the small-angle line
 /// T = 2π√(l/g) (Problem 2(b)). T is even in α.
 pub fn period_figure(length: f64, g: f64, from: f64, to: f64) -> Result<Figure, FigureError> {
-    if !(from < to) || from <= -std::f64::consts::PI || to >= std::f64::consts::PI {
+    if from.is_nan()
+        || to.is_nan()
+        || from >= to
+        || from <= -std::f64::consts::PI
+        || to >= std::f64::consts::PI
+    {
         return Err(FigureError::Invalid(format!(
             "the amplitude range must satisfy −π < from < to < π; got [{from}, {to}]"
         )));

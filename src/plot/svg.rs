@@ -346,8 +346,7 @@ impl Ticks {
                     continue;
                 }
                 let miss = (k_hi - k_lo + 1.0 - f64::from(target)).abs();
-                // (`Option::is_none_or` would read better but needs Rust 1.82.)
-                if best.map_or(true, |(_, _, _, best_miss)| miss < best_miss) {
+                if best.is_none_or(|(_, _, _, best_miss)| miss < best_miss) {
                     best = Some((step, exponent, k_lo, miss));
                 }
             }

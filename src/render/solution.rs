@@ -43,7 +43,14 @@ fn root_in(re: &Expr, im: &Expr, style: Style) -> String {
     let imaginary = match &magnitude {
         Expr::Num(n) if n.is_one() => "i".to_string(),
         Expr::Num(_) | Expr::Sym(_) | Expr::Pow(..) | Expr::Call(..) => {
-            format!("{}{star}i", show(&magnitude))
+            // Unicode `√2i` could be read as √(2i): write `√2·i` (a plain
+            // number stays `2i`).
+            let dot = if style == Style::Unicode && !matches!(magnitude, Expr::Num(_)) {
+                "·"
+            } else {
+                star
+            };
+            format!("{}{dot}i", show(&magnitude))
         }
         other => format!("({}){star}i", show(other)),
     };
@@ -136,15 +143,20 @@ pub fn text(s: &Solution) -> String {
     ));
     if let Some(roots) = &s.roots {
         for (i, r) in roots.iter().enumerate() {
+            // Unicode minus signs throughout, and no `0 + 2i` for a purely
+            // imaginary root.
+            let real = |v: f64| significant(v).replacen('-', "−", 1);
             let approx = r
                 .value
                 .map(|z| {
                     if z.im == 0.0 {
-                        format!(" ≈ {}", significant(z.re))
+                        format!(" ≈ {}", real(z.re))
+                    } else if z.re == 0.0 {
+                        format!(" ≈ {}i", real(z.im))
                     } else {
                         format!(
                             " ≈ {} {} {}i",
-                            significant(z.re),
+                            real(z.re),
                             if z.im < 0.0 { "−" } else { "+" },
                             significant(z.im.abs())
                         )
@@ -210,12 +222,34 @@ fn latex_equation(s: &Solution) -> String {
     format!("{} = {}", latex(&s.equation.lhs), latex(&s.equation.rhs))
 }
 
+/// Escapes a title for `\\text{}`; the Unicode of the titles (`Case c² > 4·k·m`,
+/// `Amplitude–phase form`) becomes LaTeX, so the document is plain ASCII and
+/// compiles with any TeX engine and input encoding.
 fn escape_text(t: &str) -> String {
-    t.replace('\\', "\\textbackslash{}")
-        .replace('&', "\\&")
-        .replace('%', "\\%")
-        .replace('#', "\\#")
-        .replace('_', "\\_")
+    let mut out = String::new();
+    for ch in t.chars() {
+        match ch {
+            '\\' => out.push_str("\\textbackslash{}"),
+            '&' | '%' | '#' | '_' | '$' | '{' | '}' => {
+                out.push('\\');
+                out.push(ch);
+            }
+            '²' => out.push_str("$^2$"),
+            '³' => out.push_str("$^3$"),
+            '·' => out.push_str("$\\cdot$"),
+            '−' => out.push_str("$-$"),
+            '–' => out.push_str("--"),
+            '≤' => out.push_str("$\\le$"),
+            '≥' => out.push_str("$\\ge$"),
+            '≠' => out.push_str("$\\ne$"),
+            '√' => out.push_str("$\\surd$"),
+            'θ' => out.push_str("$\\theta$"),
+            'ω' => out.push_str("$\\omega$"),
+            c if c.is_ascii() => out.push(c),
+            c => out.push_str(&format!("\\symbol{{{}}}", c as u32)),
+        }
+    }
+    out
 }
 
 /// Markdown with `$…$` math, which GitHub renders.

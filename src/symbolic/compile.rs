@@ -96,7 +96,7 @@ impl Program {
                             self.push(Instr::Powi(v as i32), depth, 1);
                         }
                     }
-                    Some(v) if v == 0.5 => self.push(Instr::Sqrt, depth, 1),
+                    Some(0.5) => self.push(Instr::Sqrt, depth, 1),
                     _ => {
                         self.emit(x, depth)?;
                         self.push(Instr::Pow, depth, 2);

@@ -28,19 +28,58 @@ fn derive(e: &Expr, var: &str, independent: &str) -> Expr {
         Expr::Add(xs) => Expr::add(xs.iter().map(|x| derive(x, var, independent)).collect()),
         Expr::Mul(xs) => {
             // Product rule over n factors: Σ_i (x_i)' Π_{j≠i} x_j, skipping
-            // factors that do not depend on the variable.
+            // factors that do not depend on the variable. Equal factors are
+            // grouped first, (u^k)' = k·u^(k−1)·u', because the plain rule
+            // makes n terms of n factors each: `t*t*…*t` with 5,000 factors
+            // built 25 million nodes and took over half a minute.
+            let mut groups: Vec<(&Expr, i64)> = Vec::new();
+            for x in xs {
+                match groups.iter_mut().find(|(g, _)| *g == x) {
+                    Some((_, k)) => *k += 1,
+                    None => groups.push((x, 1)),
+                }
+            }
+            let power = |u: &Expr, k: i64| {
+                if k == 1 {
+                    u.clone()
+                } else {
+                    Expr::pow(u.clone(), Expr::int(k))
+                }
+            };
+            // Many distinct varying factors, as in (t+1)(t+2)…(t+1388): the
+            // flat rule is quadratic in size (5.8 million nodes, minutes).
+            // Split the product in halves, (AB)' = A'B + AB', which is
+            // O(n log n) and only O(log n) deeper.
+            let varying = groups
+                .iter()
+                .filter(|(u, _)| depends_on(u, var, independent))
+                .count();
+            if varying > 8 {
+                let (left, right) = xs.split_at(xs.len() / 2);
+                let (a, b) = (Expr::mul(left.to_vec()), Expr::mul(right.to_vec()));
+                return Expr::add(vec![
+                    Expr::mul(vec![derive(&a, var, independent), b.clone()]),
+                    Expr::mul(vec![a, derive(&b, var, independent)]),
+                ]);
+            }
             let mut terms = Vec::new();
-            for (i, xi) in xs.iter().enumerate() {
-                if !depends_on(xi, var, independent) {
+            for (i, (ui, ki)) in groups.iter().enumerate() {
+                if !depends_on(ui, var, independent) {
                     continue;
                 }
-                let mut factors: Vec<Expr> = xs
-                    .iter()
-                    .enumerate()
-                    .filter(|(j, _)| *j != i)
-                    .map(|(_, x)| x.clone())
-                    .collect();
-                factors.push(derive(xi, var, independent));
+                let mut factors: Vec<Expr> = Vec::with_capacity(groups.len() + 2);
+                if *ki > 1 {
+                    factors.push(Expr::int(*ki));
+                    factors.push(power(ui, ki - 1));
+                }
+                factors.extend(
+                    groups
+                        .iter()
+                        .enumerate()
+                        .filter(|(j, _)| *j != i)
+                        .map(|(_, (u, k))| power(u, *k)),
+                );
+                factors.push(derive(ui, var, independent));
                 terms.push(Expr::mul(factors));
             }
             Expr::add(terms)

@@ -71,7 +71,7 @@ pub fn eval_real(e: &Expr, env: &Bindings) -> Result<f64, EvalError> {
 /// Evaluates in extended-range reals.
 pub fn eval_scaled(e: &Expr, env: &Bindings) -> Result<Scaled, EvalError> {
     Ok(match e {
-        Expr::Num(n) => Scaled::new(n.to_f64()),
+        Expr::Num(n) => scaled_number(n),
         Expr::Const(c) => Scaled::new(c.value()),
         Expr::Sym(s) => Scaled::new(lookup(s, env)?),
         Expr::Deriv(name, order) => Scaled::new(lookup(&deriv_key(name, *order), env)?),
@@ -96,6 +96,21 @@ pub fn eval_scaled(e: &Expr, env: &Bindings) -> Result<Scaled, EvalError> {
         }
         Expr::Call(f, a) => apply_func(*f, eval_scaled(a, env)?),
     })
+}
+
+/// An exact number in extended range. A literal beyond the double range
+/// (`1e400`, `1e-400`) keeps its logarithm as the scale, so that
+/// `1e400*1e-400` is 1 rather than ∞·0 = undefined.
+fn scaled_number(n: &super::number::Number) -> Scaled {
+    let v = n.to_f64();
+    if v.is_finite() && (v != 0.0 || n.is_zero()) {
+        return Scaled::new(v);
+    }
+    let sign = if n.is_negative() { -1.0 } else { 1.0 };
+    Scaled {
+        m: sign,
+        s: n.ln_abs(),
+    }
 }
 
 /// `base^exponent` in extended range (√ taken exactly for 1/2).

@@ -185,6 +185,8 @@ impl Expr {
     }
     /// `−a`: a negated number stays a number, and a product with a leading
     /// number negates that number.
+    // A named constructor used across the crate, not an operator overload.
+    #[allow(clippy::should_implement_trait)]
     pub fn neg(a: Expr) -> Expr {
         match a {
             Expr::Num(n) => Expr::Num(n.neg()),
@@ -207,6 +209,8 @@ impl Expr {
         Expr::add(vec![a, Expr::neg(b)])
     }
     /// `a / b` as `a · b^−1`.
+    // A named constructor used across the crate, not an operator overload.
+    #[allow(clippy::should_implement_trait)]
     pub fn div(a: Expr, b: Expr) -> Expr {
         Expr::mul(vec![a, Expr::recip(b)])
     }

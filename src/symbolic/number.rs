@@ -259,9 +259,9 @@ impl Number {
     }
 
     /// Splits a non-negative rational r into (c, d) with r = c²·d and `d` a
-    /// square-free integer, as far as trial division allows (factors above
-    /// 10⁶ stay inside `d`). `√r = c·√d` then needs only `√d`. Returns `None`
-    /// for negative input.
+    /// square-free integer, as far as bounded trial division allows
+    /// (exact when numerator·denominator ≤ 10¹²). `√r = c·√d` then needs
+    /// only `√d`. Returns `None` for negative input.
     pub fn square_split(&self) -> Option<(Number, BigInt)> {
         if self.is_negative() {
             return None;
@@ -305,42 +305,86 @@ fn ln_abs_bigint(n: &BigInt) -> f64 {
     top.to_f64().unwrap_or(1.0).ln() + shift as f64 * std::f64::consts::LN_2
 }
 
-/// n = outside² · inside with `inside` free of squares of primes below 10⁶
-/// (a bounded amount of trial division; larger square factors are rare in
-/// typed input and only make the printed form less tidy, never wrong).
+/// n = outside² · inside with `inside` square-free whenever the trial
+/// division below is complete, which it is for every |n| ≤ 10¹² (and for
+/// many larger n); otherwise `inside` may keep a square of a prime above
+/// [`TRIAL_PRIMES_BELOW`], which only makes the printed form less tidy, never
+/// wrong.
+///
+/// Each trial prime p is divided out completely, so the cofactor m keeps
+/// only primes ≥ p; once p³ > m, m is 1, a prime, a product of two primes,
+/// or the square of one, and a perfect-square test settles it. (The former
+/// loop divided by p² only, so it had to try every p below 10⁶: ~0.1 s per
+/// `sqrt(1000000000039)`, close to a minute for 400 of them in one input.)
 fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
     if n.is_zero() {
         return (BigInt::zero(), BigInt::zero());
     }
-    let mut inside = n.abs();
+    let mut m = n.abs();
     let mut outside = BigInt::one();
-    // If the whole number is a perfect square, take it in one step.
-    let root = inside.sqrt();
-    if &root * &root == inside {
-        return (root, BigInt::one());
-    }
+    let mut inside = BigInt::one();
     let mut p: u64 = 2;
-    while p < 1_000_000 {
-        let pb = BigInt::from(p);
-        let p2 = &pb * &pb;
-        if p2 > inside {
+    while p < TRIAL_PRIMES_BELOW {
+        if let Some(small) = m.to_u64() {
+            // The same loop in machine integers once the cofactor fits.
+            let (o, i, rest) = split_u64(small, p);
+            outside *= o;
+            inside *= i;
+            m = BigInt::from(rest);
             break;
         }
-        while (&inside % &p2).is_zero() {
-            inside /= &p2;
-            outside *= &pb;
+        let pb = BigInt::from(p);
+        if &pb * &pb * &pb > m {
+            break;
+        }
+        let mut odd = false;
+        while (&m % &pb).is_zero() {
+            m /= &pb;
+            if odd {
+                outside *= &pb;
+            }
+            odd = !odd;
+        }
+        if odd {
+            inside *= &pb;
         }
         p += if p == 2 { 1 } else { 2 };
     }
-    let root = inside.sqrt();
-    if &root * &root == inside {
+    let root = m.sqrt();
+    if &root * &root == m {
         outside *= root;
-        inside = BigInt::one();
+    } else {
+        inside *= m;
     }
     if n.sign() == Sign::Minus {
         inside = -inside;
     }
     (outside, inside)
+}
+
+/// Trial division for square factors stops at this bound (10⁴; complete
+/// for every |n| ≤ 10¹² by the cube argument of [`square_split_integer`]).
+const TRIAL_PRIMES_BELOW: u64 = 10_000;
+
+/// [`square_split_integer`]'s loop on a `u64` cofactor `m`, from the trial
+/// divisor `p` on: returns (outside, inside, the undivided rest of m).
+fn split_u64(mut m: u64, mut p: u64) -> (u64, u64, u64) {
+    let (mut outside, mut inside) = (1u64, 1u64);
+    while p < TRIAL_PRIMES_BELOW && u128::from(p).pow(3) <= u128::from(m) {
+        let mut odd = false;
+        while m % p == 0 {
+            m /= p;
+            if odd {
+                outside *= p;
+            }
+            odd = !odd;
+        }
+        if odd {
+            inside *= p;
+        }
+        p += if p == 2 { 1 } else { 2 };
+    }
+    (outside, inside, m)
 }
 
 /// Greatest common divisor of two integers held as numbers (for tidy output).

@@ -334,7 +334,7 @@ impl Printer {
         for x in xs {
             match x {
                 Expr::Num(n)
-                    if !n.is_integer() && !(n.is_decimal() && decimal_string(n).is_some()) =>
+                    if !(n.is_integer() || n.is_decimal() && decimal_string(n).is_some()) =>
                 {
                     let p = n.value().numer().clone();
                     let q = n.value().denom().clone();
@@ -446,6 +446,10 @@ impl Printer {
                         || (n.is_decimal() && !n.is_negative() && decimal_string(n).is_some())
                 }
                 Expr::Sym(_) | Expr::Const(Constant::Pi) | Expr::Deriv(..) => true,
+                // exp prints as `e^(u)` outside ASCII, itself a power: without
+                // brackets exp(t)^t printed `e^(t)^t`, which reads e^(t^t)
+                // (and `e^{t}^{t}` is a LaTeX error).
+                Expr::Call(Func::Exp, _) => p.style == Style::Ascii,
                 Expr::Call(..) => true,
                 _ => false,
             };
@@ -461,6 +465,14 @@ impl Printer {
                     out.push_str("^{");
                     p.expr(x, out, Prec::Lowest);
                     out.push('}');
+                }
+                Style::Unicode if matches!(x, Expr::Num(n) if n.is_integer() && !n.is_negative() && n.to_i64().is_some_and(|v| v < 1000)) => {
+                    // Small powers as superscripts: t², s³.
+                    let digits = match x {
+                        Expr::Num(n) => n.to_i64().unwrap_or(0).to_string(),
+                        _ => String::new(),
+                    };
+                    out.extend(digits.chars().map(superscript_digit));
                 }
                 _ => {
                     out.push('^');
@@ -576,4 +588,19 @@ pub fn float(v: f64) -> String {
         return format!("{}", v.to_i64().unwrap_or(0));
     }
     format!("{v}")
+}
+
+fn superscript_digit(c: char) -> char {
+    match c {
+        '0' => '⁰',
+        '1' => '¹',
+        '2' => '²',
+        '3' => '³',
+        '4' => '⁴',
+        '5' => '⁵',
+        '6' => '⁶',
+        '7' => '⁷',
+        '8' => '⁸',
+        _ => '⁹',
+    }
 }

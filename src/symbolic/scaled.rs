@@ -73,6 +73,8 @@ impl Scaled {
 
     /// `self + other`.
     #[inline]
+    // A named constructor used across the crate, not an operator overload.
+    #[allow(clippy::should_implement_trait)]
     pub fn add(self, other: Scaled) -> Scaled {
         if self.s == other.s {
             return Scaled {
@@ -106,6 +108,8 @@ impl Scaled {
 
     /// `self · other`.
     #[inline]
+    // A named constructor used across the crate, not an operator overload.
+    #[allow(clippy::should_implement_trait)]
     pub fn mul(self, other: Scaled) -> Scaled {
         if (self.m == 0.0 && other.s.is_finite()) || (other.m == 0.0 && self.s.is_finite()) {
             return Scaled::new(self.m * other.m);
@@ -119,6 +123,8 @@ impl Scaled {
 
     /// `−self`.
     #[inline]
+    // A named constructor used across the crate, not an operator overload.
+    #[allow(clippy::should_implement_trait)]
     pub fn neg(self) -> Scaled {
         Scaled {
             m: -self.m,
@@ -147,6 +153,17 @@ impl Scaled {
         }
         if self.m == 0.0 {
             return Scaled::new(0f64.powi(n));
+        }
+        // Raise the mantissa directly when that stays in range: going
+        // through ln and exp (below) loses about 1e-13 relative, which made
+        // the tree evaluator's `sinh(t)^-1` differ from the compiled `Recip`.
+        let direct = self.m.powi(n);
+        if direct.is_finite() && direct != 0.0 && self.s.is_finite() {
+            return Scaled {
+                m: direct,
+                s: f64::from(n) * self.s,
+            }
+            .renormalise();
         }
         let sign = if self.m < 0.0 && n % 2 != 0 {
             -1.0

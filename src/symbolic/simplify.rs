@@ -302,7 +302,7 @@ fn simplify_mul(asm: &Assumptions, factors: Vec<Expr>) -> Expr {
         }
     }
     // c·(a + b + …) → c·a + c·b + … when the sum is a constant, such as the
-    // surd (−20 + 10√2)·(1/10): it then reads −2 + √2 (printed `sqrt(2) - 2`)
+    // surd (−20 + 10√2)·(1/10): it then reads −2 + √2 (printed `-2 + sqrt(2)`)
     // instead of `(10*sqrt(2) - 20)/10`. Sums of symbols are left alone so
     // that `(t + 1)/2` keeps the shape that was typed. Distributing a number
     // is exact and never grows the tree beyond the sum's own size.

@@ -117,6 +117,14 @@ pub enum ParseErrorKind {
         /// The function.
         function: String,
     },
+    /// A power written on a function name, as in `sin^2(t)`.
+    #[error("write `{function}(…)^{power}` for a power of `{function}`; `{function}^{power}(…)` is not read")]
+    PowerOfFunction {
+        /// The function.
+        function: String,
+        /// The power as typed.
+        power: String,
+    },
     /// A number literal that cannot be read (an exponent beyond ±4000).
     #[error("the number `{text}` is too large to read exactly")]
     NumberTooLarge {

@@ -210,7 +210,8 @@ fn is_answer_prefix(node: &Node, ctx: &Context) -> bool {
 fn collect_functions(node: &Node, out: &mut BTreeSet<String>) {
     match &node.kind {
         NodeKind::Derivative { name, .. } => {
-            out.insert(name.clone());
+            let function = split_derivative_name(name).map_or(name.as_str(), |(_, f)| f);
+            out.insert(function.to_string());
         }
         NodeKind::Applied { name, arg } if arg == "t" => {
             out.insert(name.clone());
@@ -256,7 +257,24 @@ impl<'c> Lowerer<'c> {
                         node.span,
                     ));
                 }
-                Expr::Deriv(name.clone(), *order)
+                match split_derivative_name(name) {
+                    // `mx''` is m·x'', as in `mx'' + cx' + kx = 0`.
+                    Some((prefix, function)) => {
+                        let prefix_span =
+                            Span::new(node.span.start, node.span.start + prefix.len());
+                        let coefficient = self.name(prefix, prefix_span)?;
+                        let typed = node.span.text(self.source);
+                        self.warnings.push(Warning {
+                            kind: WarningKind::SplitName {
+                                name: typed.to_string(),
+                                parts: format!("{prefix}·{}", &typed[prefix.len()..]),
+                            },
+                            span: node.span,
+                        });
+                        Expr::mul(vec![coefficient, Expr::Deriv(function.to_string(), *order)])
+                    }
+                    None => Expr::Deriv(name.clone(), *order),
+                }
             }
             NodeKind::Applied { name, arg } => {
                 if self.ctx.mode == Mode::Equation
@@ -334,6 +352,34 @@ impl<'c> Lowerer<'c> {
                 Expr::mul(out)
             }
             NodeKind::Power { base, exponent } => {
+                if let NodeKind::Name(name) = &base.kind {
+                    // `sin^2(t)`: say how to write the square of a function.
+                    if Func::from_name(name).is_some() || name == "sqrt" {
+                        return Err(ParseError::new(
+                            ParseErrorKind::PowerOfFunction {
+                                function: name.clone(),
+                                power: exponent.span.text(self.source).to_string(),
+                            },
+                            node.span,
+                        ));
+                    }
+                    // A name split into a product binds like implicit
+                    // multiplication: `ct^2` is c·t², not (c·t)², and
+                    // `x0e^(-t)` is x0·e^(−t).
+                    if self.single_name(name).is_none() {
+                        if let Expr::Mul(mut parts) = self.name(name, base.span)? {
+                            let exponent = self.lower(exponent)?;
+                            let last = parts.pop().unwrap_or_else(|| Expr::int(1));
+                            let power = if last == Expr::Const(crate::symbolic::Constant::E) {
+                                Expr::call(Func::Exp, exponent)
+                            } else {
+                                Expr::pow(last, exponent)
+                            };
+                            parts.push(power);
+                            return Ok(Expr::mul(parts));
+                        }
+                    }
+                }
                 let base = self.lower(base)?;
                 let exponent = self.lower(exponent)?;
                 // Euler's e to a power is the exponential function, which
@@ -363,6 +409,12 @@ impl<'c> Lowerer<'c> {
         // students type `ct` for c·t or `kx` for k·x.
         if let Some(parts) = self.split(name) {
             let exprs: Vec<Expr> = parts.iter().filter_map(|p| self.single_name(p)).collect();
+            // Splitting only `π` off a name (`2πt`, `πx0`) is not worth a
+            // warning: nobody names a quantity `πt`.
+            let quiet = parts.iter().filter(|p| p.as_str() != "π").count() <= 1;
+            if exprs.len() == parts.len() && quiet {
+                return Ok(Expr::mul(exprs));
+            }
             if exprs.len() == parts.len() {
                 self.warnings.push(Warning {
                     kind: WarningKind::SplitName {
@@ -377,14 +429,30 @@ impl<'c> Lowerer<'c> {
         let known: Vec<String> = std::iter::once(self.ctx.independent.clone())
             .chain(self.ctx.known.iter().cloned())
             .collect();
+        let suggestion = suggest(name, &known).or_else(|| self.function_suffix(name));
         Err(ParseError::new(
             ParseErrorKind::UnknownName {
                 name: name.to_string(),
-                suggestion: suggest(name, &known),
+                suggestion,
                 known,
             },
             span,
         ))
+    }
+
+    /// `tsin` as typed in `tsin(t)`: known names run into a function name.
+    /// Suggests the product with an explicit `*` (`t*sin`).
+    fn function_suffix(&self, name: &str) -> Option<String> {
+        const FUNCTIONS: &[&str] = &[
+            "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "sqrt",
+            "sin", "cos", "tan", "exp", "abs", "ln", "log",
+        ];
+        FUNCTIONS.iter().find_map(|f| {
+            let prefix = name.strip_suffix(f).filter(|p| !p.is_empty())?;
+            let means_something =
+                self.single_name(prefix).is_some() || self.split(prefix).is_some();
+            means_something.then(|| format!("{prefix}*{f}"))
+        })
     }
 
     /// The meaning of a whole name, if it has one here.
@@ -447,6 +515,20 @@ impl<'c> Lowerer<'c> {
     }
 }
 
+/// `mx''` as typed in `mx'' + cx' + kx = 0`: a derivative whose name is not
+/// one quantity (see [`is_word`]) is a coefficient times the derivative of
+/// the longest word at its end: `("m", "x")`. Without this, `mx` and `cx`
+/// were read as two different unknown functions.
+fn split_derivative_name(name: &str) -> Option<(&str, &str)> {
+    if is_word(name) {
+        return None;
+    }
+    name.char_indices()
+        .skip(1)
+        .map(|(i, _)| name.split_at(i))
+        .find(|(_, suffix)| is_word(suffix) && suffix.starts_with(|c: char| c.is_alphabetic()))
+}
+
 /// A name that stands for one quantity: one letter, a letter with digits or
 /// an underscore (`x0`, `C1`, `v_0`), or a spelled-out Greek letter.
 fn is_word(name: &str) -> bool {
@@ -471,6 +553,11 @@ fn suggest(name: &str, known: &[String]) -> Option<String> {
                 return Some(a.to_string());
             }
         }
+    }
+    // Every one-letter name is one edit from every other, so an edit
+    // distance says nothing there (`x` → "did you mean `t`?" misled).
+    if name.chars().count() <= 1 {
+        return None;
     }
     let mut best: Option<(usize, &String)> = None;
     for k in known {

@@ -187,8 +187,45 @@ fn convert_pest_error(source: &str, e: &pest::error::Error<Rule>) -> ParseError 
     };
     let span = Span::new(at, at + c.len_utf8());
     let found = c.to_string();
+    if rest.starts_with("**") {
+        return ParseError::new(
+            ParseErrorKind::MissingOperand {
+                operator: "**".to_string(),
+            },
+            Span::new(at, at + 2),
+        );
+    }
     if is_operator_char(&found) {
         return ParseError::new(ParseErrorKind::MissingOperand { operator: found }, span);
+    }
+    if c == ')' || c == ']' {
+        // Empty brackets: `sin()` lacks its argument, `2()` its content.
+        let before = source[..at].trim_end();
+        if let Some(open_text) = before.strip_suffix(['(', '[']) {
+            let open_at = open_text.len();
+            let name_text = open_text.trim_end();
+            let function = [
+                "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh",
+                "sqrt", "sin", "cos", "tan", "exp", "abs", "ln", "log",
+            ]
+            .into_iter()
+            .find(|f| name_text.ends_with(f));
+            return match function {
+                Some(function) => ParseError::new(
+                    ParseErrorKind::MissingArgument {
+                        function: function.to_string(),
+                    },
+                    Span::new(name_text.len() - function.len(), at + 1),
+                ),
+                None => ParseError::new(
+                    ParseErrorKind::UnexpectedChar {
+                        found: source[open_at..at + 1].to_string(),
+                        hint: "put an expression inside the brackets".to_string(),
+                    },
+                    Span::new(open_at, at + 1),
+                ),
+            };
+        }
     }
     let hint = match c {
         ',' => "functions here take one argument, and decimals use `.`".to_string(),
@@ -324,7 +361,9 @@ impl<'s> Builder<'s> {
                                     },
                                     span: prev.span.join(node.span),
                                 };
-                                out.pop();
+                                // Replace only the name: whatever precedes it
+                                // (a sign, `+`, an implicit product) stays, so
+                                // `-x(t)` keeps its minus and `a + x(t)` its `+`.
                                 out.pop();
                                 out.push(Element::Atom(applied));
                                 continue;
@@ -334,6 +373,18 @@ impl<'s> Builder<'s> {
                             (out.last(), &node.kind)
                         {
                             if let NodeKind::Number(left) = &prev.kind {
+                                // `2.3.4`: a second decimal point, not two numbers.
+                                if right.starts_with('.') && prev.span.end == node.span.start {
+                                    let dot = Span::new(node.span.start, node.span.start + 1);
+                                    return Err(ParseError::new(
+                                        ParseErrorKind::UnexpectedChar {
+                                            found: ".".to_string(),
+                                            hint: "a number has at most one decimal point"
+                                                .to_string(),
+                                        },
+                                        dot,
+                                    ));
+                                }
                                 return Err(ParseError::new(
                                     ParseErrorKind::AdjacentNumbers {
                                         left: left.clone(),
@@ -367,14 +418,28 @@ impl<'s> Builder<'s> {
         if let Some(sup) = inner.next() {
             let exponent = superscript_value(sup.as_str());
             let sup_span = Span::from(sup.as_span());
+            // A superscript minus (`t⁻¹`) is a negation of the digits: a
+            // `Number` node holds digits only, and "-1" would not read as a
+            // literal (it was reported as "too large to read exactly").
+            let (negative, digits) = match exponent.strip_prefix('-') {
+                Some(digits) => (true, digits.to_string()),
+                None => (false, exponent),
+            };
+            let mut exponent = Node {
+                kind: NodeKind::Number(digits),
+                span: sup_span,
+            };
+            if negative {
+                exponent = Node {
+                    kind: NodeKind::Neg(Box::new(exponent)),
+                    span: sup_span,
+                };
+            }
             node = Node {
                 span: node.span.join(sup_span),
                 kind: NodeKind::Power {
                     base: Box::new(node),
-                    exponent: Box::new(Node {
-                        kind: NodeKind::Number(exponent),
-                        span: sup_span,
-                    }),
+                    exponent: Box::new(exponent),
                 },
             };
         }
@@ -481,7 +546,7 @@ impl<'s> Builder<'s> {
                                 c.to_digit(10)
                             }
                         })
-                        .last()
+                        .next_back()
                         .unwrap_or(1);
                     orders.push(digit);
                     if seen_var {
@@ -603,11 +668,8 @@ impl Pratt<'_, '_> {
             return Err(too_deep(Span::new(self.end, self.end)));
         }
         let mut lhs = self.nud(function_argument, depth)?;
-        loop {
-            let (op, op_span) = match self.elements.get(self.pos) {
-                Some(Element::Op(op, span)) => (*op, *span),
-                _ => break,
-            };
+        while let Some(Element::Op(op, op_span)) = self.elements.get(self.pos) {
+            let (op, op_span) = (*op, *op_span);
             let (l_bp, r_bp) = self.binding(op, function_argument);
             if l_bp < min_bp || l_bp == 0 {
                 break;

@@ -1,0 +1,176 @@
+//! A generated 100,000-row class graded end to end: submission parsing
+//! (CSV), grading against every exercise in exercises/, and the CSV report.
+//!
+//! The class draws its answers from the feedback corpus
+//! (tests/data/answers/*.csv: right answers in several forms, each
+//! diagnosed mistake, malformed text) plus typos made from them, so it has a
+//! few hundred distinct texts, with right answers the most common, as in a
+//! real class. Run with
+//! `cargo bench --bench grade -- --warm-up-time 1 --measurement-time 5 --sample-size 10`.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use oscillate::grade::batch::grade;
+use oscillate::grade::exercise::parse_exercise;
+use oscillate::grade::prepare::{prepare, PreparedExercise};
+use oscillate::grade::report;
+use oscillate::grade::submission::{read_submissions, SubmissionFormat};
+use std::hint::black_box;
+
+const ROWS: usize = 100_000;
+
+fn exercises() -> Vec<PreparedExercise> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises");
+    let mut paths: Vec<_> = std::fs::read_dir(dir)
+        .expect("exercises/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    paths
+        .iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(p).expect("readable");
+            let name = p.file_name().unwrap().to_string_lossy().to_string();
+            prepare(&parse_exercise(&name, &text).expect("parses")).expect("prepares")
+        })
+        .collect()
+}
+
+/// (exercise, part, answer, right?) from the corpus.
+fn corpus() -> Vec<(String, String, String, bool)> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/answers");
+    let mut paths: Vec<_> = std::fs::read_dir(dir)
+        .expect("tests/data/answers/")
+        .map(|e| e.expect("entry").path())
+        .collect();
+    paths.sort();
+    let mut out = Vec::new();
+    for p in paths {
+        let text = std::fs::read_to_string(&p).expect("readable");
+        for row in read_submissions(&text, SubmissionFormat::Csv).expect("corpus") {
+            let s = row.content.expect("corpus rows are well formed");
+            let right = s.student.starts_with("right");
+            out.push((s.exercise, s.part, s.answer, right));
+        }
+    }
+    out
+}
+
+/// SplitMix64, so the class is the same on every run.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+fn quote(field: &str) -> String {
+    if field.contains([',', '"', '\n']) {
+        format!("\"{}\"", field.replace('"', "\"\""))
+    } else {
+        field.to_string()
+    }
+}
+
+/// The class as a CSV file: 2,500 students answering 40 parts each.
+fn class() -> (String, usize) {
+    let corpus = corpus();
+    let mut rng = Rng(2024);
+    // A few hundred typos: a character of a right answer dropped or doubled.
+    let mut pool: Vec<(String, String, String)> = Vec::new();
+    for (e, p, a, right) in &corpus {
+        // Right answers are typed by most of the class: weight them.
+        let weight = if *right { 6 } else { 1 };
+        for _ in 0..weight {
+            pool.push((e.clone(), p.clone(), a.clone()));
+        }
+        if *right && a.len() > 3 {
+            for _ in 0..2 {
+                let chars: Vec<char> = a.chars().collect();
+                let at = rng.below(chars.len());
+                let mut typo: String = chars[..at].iter().collect();
+                if rng.below(2) == 0 {
+                    typo.push(chars[at]);
+                }
+                typo.extend(&chars[at + 1..]);
+                typo.push_str(if rng.below(2) == 0 { "" } else { " " });
+                pool.push((e.clone(), p.clone(), typo));
+            }
+        }
+    }
+    let mut csv = String::from("student,exercise,part,answer\n");
+    let mut distinct = std::collections::BTreeSet::new();
+    let students = ROWS / 40;
+    for s in 0..students {
+        for _ in 0..40 {
+            let (e, p, a) = &pool[rng.below(pool.len())];
+            distinct.insert((e.as_str(), p.as_str(), a.as_str()));
+            csv.push_str(&format!("s{s:05},{e},{p},{}\n", quote(a)));
+        }
+    }
+    (csv, distinct.len())
+}
+
+fn bench(c: &mut Criterion) {
+    let exercises = exercises();
+    let (csv, distinct) = class();
+    eprintln!("class: {ROWS} rows, {distinct} distinct (exercise, part, answer)");
+    // A timing breakdown of one run, for profiling without perf.
+    let start = std::time::Instant::now();
+    let rows = read_submissions(&csv, SubmissionFormat::Csv).expect("header");
+    let parsed = start.elapsed();
+    let graded = grade(&exercises, &rows, &|_| {});
+    let checked = start.elapsed();
+    let report = report::csv(&graded, &exercises);
+    let reported = start.elapsed();
+    eprintln!(
+        "one run: parse {:?}, grade {:?}, report {:?} ({} report rows, {} bytes)",
+        parsed,
+        checked - parsed,
+        reported - checked,
+        graded.len(),
+        report.len()
+    );
+    if std::env::var_os("GRADE_PROFILE").is_some() {
+        profile(&exercises);
+    }
+    let mut group = c.benchmark_group("grade");
+    group.throughput(Throughput::Elements(ROWS as u64));
+    group.bench_function("class_100k_csv_end_to_end", |b| {
+        b.iter(|| {
+            let rows = read_submissions(black_box(&csv), SubmissionFormat::Csv).expect("header");
+            let graded = grade(&exercises, &rows, &|_| {});
+            let report = report::csv(&graded, &exercises);
+            black_box(report.len())
+        })
+    });
+    group.finish();
+}
+
+/// Single-threaded cost of one check per part, at one student's points.
+fn profile(exercises: &[PreparedExercise]) {
+    use oscillate::grade::prepare::Reference;
+    for e in exercises {
+        for p in &e.parts {
+            if let Reference::Function(f) = &p.reference {
+                let answer = f.read(&f.reference_text).expect("reference reads");
+                let n = 2000;
+                let start = std::time::Instant::now();
+                for i in 0..n {
+                    black_box(f.check(&answer, &[&e.id, &p.id, &format!("s{i}")]));
+                }
+                eprintln!("{} {}: {:?} per check", e.id, p.id, start.elapsed() / n);
+            }
+        }
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

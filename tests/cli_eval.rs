@@ -1,0 +1,165 @@
+//! `oscillate eval` run as the real binary: a leading `-` in the expression,
+//! `--` ending the options, the JSON shape, and exit code 2 with a
+//! diagnostic for input that does not parse or leaves names without values.
+
+use serde_json::Value as Json;
+use std::process::{Command, Output};
+
+fn oscillate(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Runs with `--format json` and parses stdout.
+#[track_caller]
+fn json(args: &[&str]) -> (i32, Json, String) {
+    let mut all = args.to_vec();
+    all.extend(["--format", "json"]);
+    let o = oscillate(&all);
+    let parsed = serde_json::from_str(&stdout(&o))
+        .unwrap_or_else(|e| panic!("stdout of {args:?} is not JSON ({e}): {}", stdout(&o)));
+    (o.status.code().unwrap_or(-1), parsed, stderr(&o))
+}
+
+#[test]
+fn leading_minus_is_the_expression() {
+    let o = oscillate(&["eval", "-t^2", "--at", "t=3"]);
+    assert_eq!(o.status.code(), Some(0), "stderr: {}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("ascii:   -t^2"), "{out}");
+    assert!(out.contains("value:   -9"), "{out}");
+}
+
+#[test]
+fn double_dash_ends_the_options() {
+    let o = oscillate(&["eval", "--at", "t=3", "--", "-t^2"]);
+    assert_eq!(o.status.code(), Some(0), "stderr: {}", stderr(&o));
+    assert!(stdout(&o).contains("value:   -9"), "{}", stdout(&o));
+    // After `--`, `--t` is the expression (t with two signs), not an option.
+    let o = oscillate(&["eval", "--at", "t=2", "--", "--t"]);
+    assert_eq!(o.status.code(), Some(0), "stderr: {}", stderr(&o));
+    assert!(stdout(&o).contains("value:   2"), "{}", stdout(&o));
+}
+
+#[test]
+fn json_shape() {
+    let (code, v, _) = json(&["eval", "2t e^(-t)", "--at", "t=1"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["interpreted"], "2*t*exp(-t)");
+    assert_eq!(v["latex"], "2 t e^{-t}");
+    let value = v["value"].as_f64().expect("a number");
+    approx::assert_relative_eq!(value, 2.0 / std::f64::consts::E, max_relative = 1e-15);
+    // A value given as an expression.
+    let (code, v, _) = json(&["eval", "sin(t)", "--at", "t=pi/2"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["value"], 1.0);
+}
+
+#[test]
+fn complex_values() {
+    let (code, v, _) = json(&["eval", "sqrt(-4)"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["value"]["re"], 0.0);
+    assert_eq!(v["value"]["im"], 2.0);
+    let o = oscillate(&["eval", "sqrt(-4)"]);
+    assert!(stdout(&o).contains("value:   0 + 2i"), "{}", stdout(&o));
+}
+
+#[test]
+fn stiff_products_evaluate() {
+    let (code, v, _) = json(&["eval", "exp(-5000t)*cosh(5000t)", "--at", "t=1"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["value"], 0.5);
+}
+
+#[test]
+fn parse_errors_exit_2_with_a_diagnostic() {
+    let (code, v, err) = json(&["eval", "2*sin(3t"]);
+    assert_eq!(code, 2);
+    assert_eq!(v["error"]["message"], "missing `)` for the `(` at column 6");
+    assert_eq!(v["error"]["start"], 5);
+    assert_eq!(v["error"]["end"], 6);
+    assert!(
+        err.contains("error: missing `)` for the `(` at column 6"),
+        "{err}"
+    );
+    assert!(err.contains("  | 2*sin(3t\n  |      ^"), "{err}");
+    // Text output: the same diagnostic, nothing on stdout.
+    let o = oscillate(&["eval", "2*"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).is_empty());
+    assert!(
+        stderr(&o).contains("`*` needs something on both sides"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn names_without_values_exit_2() {
+    let (code, v, err) = json(&["eval", "x0 cos(w t)", "--at", "t=1"]);
+    assert_eq!(code, 2);
+    let message = v["error"]["message"].as_str().expect("a message");
+    assert!(
+        message.contains("`w`, `x0` left without a value"),
+        "{message}"
+    );
+    assert!(message.contains("--at w=1 --at x0=1"), "{message}");
+    assert_eq!(v["error"]["start"], 0);
+    assert_eq!(v["error"]["end"], 2);
+    assert!(err.contains("left without a value"), "{err}");
+    assert!(err.contains("  | x0 cos(w t)\n  | ^^"), "{err}");
+    let o = oscillate(&["eval", "t^2"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("`t` left without a value"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn bad_values_exit_2() {
+    let (code, v, _) = json(&["eval", "t", "--at", "t=(1"]);
+    assert_eq!(code, 2);
+    assert!(v["error"]["message"].is_string());
+    let (code, _, _) = json(&["eval", "t", "--at", "t"]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn warnings_go_to_stderr() {
+    let o = oscillate(&["eval", "1/2t", "--at", "t=4"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(stdout(&o).contains("value:   2"), "{}", stdout(&o));
+    assert!(
+        stderr(&o).contains("warning: `1/2t` is read as (1/2)·t"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn help_exists() {
+    let o = oscillate(&["eval", "--help"]);
+    assert_eq!(o.status.code(), Some(0));
+    let out = stdout(&o);
+    assert!(out.contains("--at <NAME=VALUE>"), "{out}");
+    assert!(out.contains("--format"), "{out}");
+    let o = oscillate(&["eval"]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "a missing expression is a usage error"
+    );
+}

@@ -1,0 +1,443 @@
+//! `period`, `simulate` and `identities`, through the library and the real
+//! binary.
+
+// Reference values are quoted with all the digits mpmath gave.
+#![allow(clippy::excessive_precision)]
+
+use approx::assert_relative_eq;
+use oscillate::numeric::identities::{check_random, check_system, TOLERANCE};
+use oscillate::numeric::integrate::{integrate, Tolerances};
+use oscillate::numeric::simulate::Acceleration;
+use oscillate::ode::solve_text;
+use oscillate::symbolic::compile::Program;
+use oscillate::syntax::{read_equation, Context, Mode};
+use proptest::prelude::*;
+use std::collections::BTreeMap;
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let (code, stdout, stderr) = run(args);
+    assert_eq!(code, 0, "{args:?} failed: {stderr}");
+    serde_json::from_str(&stdout).expect("valid JSON")
+}
+
+#[test]
+fn period_json_for_problem_2a_table() {
+    let v = json(&[
+        "period",
+        "--length",
+        "0.5",
+        "--amplitude",
+        "pi/4, pi/6, pi/50, pi/100",
+        "--format",
+        "json",
+    ]);
+    let rows = v.as_array().expect("an array for a list");
+    assert_eq!(rows.len(), 4);
+    // Reference values from mpmath (exercises/p2.toml).
+    let expected = [
+        1.4759581388662441826,
+        1.4439339288735007393,
+        1.4195771545376882114,
+        1.4193144451143130083,
+    ];
+    for (row, want) in rows.iter().zip(expected) {
+        assert_relative_eq!(row["exact"].as_f64().unwrap(), want, max_relative = 1e-14);
+        assert_relative_eq!(
+            row["small_angle"].as_f64().unwrap(),
+            1.4192268951137287478,
+            max_relative = 1e-14
+        );
+        assert_eq!(row["g"].as_f64(), Some(9.8));
+        for key in ["length", "amplitude", "relative_difference"] {
+            assert!(row.get(key).is_some(), "missing {key}");
+        }
+    }
+}
+
+#[test]
+fn period_text_says_g_is_the_default() {
+    let (code, stdout, _) = run(&["period", "--length", "1", "--amplitude", "0.1"]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("g = 9.8 (default"), "{stdout}");
+}
+
+#[test]
+fn period_rejects_bad_input_with_reasons() {
+    for (args, reason) in [
+        (
+            vec!["period", "--length", "0.5", "--amplitude", "pi"],
+            "below π",
+        ),
+        (
+            vec!["period", "--length", "0.5", "--amplitude", "4"],
+            "below π",
+        ),
+        (
+            vec!["period", "--length", "-1", "--amplitude", "0.5"],
+            "length",
+        ),
+        (
+            vec!["period", "--length", "0.5", "--amplitude", "pi/"],
+            "needs something",
+        ),
+    ] {
+        let (code, _, stderr) = run(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(stderr.contains(reason), "{args:?}: {stderr}");
+    }
+    // A negative angle has the period of its size.
+    let a = json(&[
+        "period",
+        "--length",
+        "0.5",
+        "--amplitude",
+        "-pi/4",
+        "--format",
+        "json",
+    ]);
+    let b = json(&[
+        "period",
+        "--length",
+        "0.5",
+        "--amplitude",
+        "pi/4",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(a["exact"], b["exact"]);
+}
+
+#[test]
+fn problems_1_and_6_agree_with_the_commands() {
+    // Problem 1: g = 4π²l/T² ≈ 10.07; the small-angle period with that g is 1.4 s.
+    let g = 4.0 * std::f64::consts::PI.powi(2) * 0.5 / 1.4f64.powi(2);
+    assert_relative_eq!(g, 10.0710248990707741, max_relative = 1e-15);
+    let v = json(&[
+        "period",
+        "--length",
+        "0.5",
+        "--amplitude",
+        "1e-9",
+        "--g",
+        &g.to_string(),
+        "--format",
+        "json",
+    ]);
+    assert_relative_eq!(
+        v["small_angle"].as_f64().unwrap(),
+        1.4,
+        max_relative = 1e-12
+    );
+    // Problem 6: the earth tunnel is x'' = -(g/R) x; its period 2π√(R/g) in minutes ≈ 84.3.
+    let r_feet = 3950.0 * 5280.0;
+    let v = json(&[
+        "period",
+        "--length",
+        &r_feet.to_string(),
+        "--amplitude",
+        "1e-9",
+        "--g",
+        "32.17",
+        "--format",
+        "json",
+    ]);
+    let minutes = v["small_angle"].as_f64().unwrap() / 60.0;
+    assert!((minutes - 84.3).abs() < 0.05, "{minutes}");
+    // The centre speed √(gR) ≈ 17,660 mph is the amplitude of x' in the solution.
+    let s = solve_text(
+        "x'' + (32.17/(3950*5280))*x = 0",
+        Some("3950*5280"),
+        Some("0"),
+        &[],
+    )
+    .unwrap();
+    let p = s.particular.unwrap();
+    let v = oscillate::symbolic::diff::differentiate(&p, "t", "t");
+    let quarter = minutes * 60.0 / 4.0;
+    let speed = Program::compile(&v, &["t"]).unwrap().eval(&[quarter]).abs() * 3600.0 / 5280.0;
+    assert!((speed - 17_660.0).abs() < 5.0, "{speed}");
+}
+
+#[track_caller]
+fn simulated_matches_closed_form(equation: &str, x0: &str, v0: &str, until: f64) {
+    let eq = read_equation(equation, &Context::open(Mode::Equation))
+        .unwrap()
+        .value;
+    let f = Acceleration::from_equation(&eq, &BTreeMap::new()).unwrap();
+    let rows = integrate(
+        f.function(),
+        x0.parse().unwrap(),
+        v0.parse().unwrap(),
+        until,
+        until / 50.0,
+        Tolerances::TIGHT,
+    )
+    .unwrap();
+    let s = solve_text(equation, Some(x0), Some(v0), &[]).unwrap();
+    let exact = Program::compile(&s.particular.unwrap(), &["t"]).unwrap();
+    let size = rows.iter().map(|r| r.x.abs()).fold(0.0, f64::max);
+    for r in &rows {
+        let want = exact.eval(&[r.t]);
+        assert!(
+            (r.x - want).abs() <= 1e-9 * size,
+            "{equation} at t = {}: {} vs {want}",
+            r.t,
+            r.x
+        );
+    }
+    assert_eq!(rows.last().map(|r| r.t), Some(until));
+}
+
+#[test]
+fn simulate_agrees_with_the_closed_form_for_linear_equations() {
+    simulated_matches_closed_form("5x'' + 20x' + 10x = 0", "2", "0", 10.0);
+    simulated_matches_closed_form("5x'' + 5x' + 10x = 0", "2", "1", 20.0);
+    simulated_matches_closed_form("x'' + 4x' + 4x = 0", "-0.5", "-2", 8.0);
+    simulated_matches_closed_form("x'' + 9x = 0", "1", "0", 10.0);
+    simulated_matches_closed_form("5 x'' = -20 x' - 10 x", "2", "0", 10.0);
+}
+
+#[test]
+fn simulate_pendulum_returns_after_one_exact_period() {
+    let period =
+        oscillate::numeric::period::exact_period(0.5, 9.8, std::f64::consts::FRAC_PI_4).unwrap();
+    let (code, stdout, stderr) = run(&[
+        "simulate",
+        "x'' = -(9.8/0.5)*sin(x)",
+        "--x0",
+        "pi/4",
+        "--v0",
+        "0",
+        "--until",
+        &period.to_string(),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    let last = rows.last().unwrap();
+    assert_eq!(last["t"].as_f64(), Some(period));
+    assert!((last["x"].as_f64().unwrap() - std::f64::consts::FRAC_PI_4).abs() < 1e-9);
+    assert_eq!(rows.len(), 101);
+}
+
+#[test]
+fn simulate_csv_rows_and_linear_comparison() {
+    let (code, stdout, stderr) = run(&[
+        "simulate",
+        "x'' = -(g/l)*sin(x)",
+        "--param",
+        "g=9.8",
+        "--param",
+        "l=1",
+        "--x0",
+        "0.1",
+        "--v0",
+        "0",
+        "--until",
+        "1",
+        "--step",
+        "0.3",
+        "--compare",
+        "linear",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines[0], "t,x,v,linear");
+    let times: Vec<f64> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), 5);
+    assert_eq!(times[0], 0.0);
+    assert_eq!(*times.last().unwrap(), 1.0);
+    // At 0.1 rad the linearisation is close but not equal.
+    for l in &lines[1..] {
+        let cols: Vec<f64> = l.split(',').map(|c| c.parse().unwrap()).collect();
+        assert!((cols[1] - cols[3]).abs() < 2e-3, "{l}");
+    }
+}
+
+#[test]
+fn simulate_errors_are_clear() {
+    for (args, reason) in [
+        (
+            vec![
+                "simulate",
+                "x'' = -sin(x)",
+                "--x0",
+                "1",
+                "--v0",
+                "0",
+                "--until",
+                "-1",
+            ],
+            "until",
+        ),
+        (
+            vec![
+                "simulate",
+                "x'' = -k*x",
+                "--x0",
+                "1",
+                "--v0",
+                "0",
+                "--until",
+                "1",
+            ],
+            "`k` has no value",
+        ),
+        (
+            vec![
+                "simulate",
+                "x''' = -x",
+                "--x0",
+                "1",
+                "--v0",
+                "0",
+                "--until",
+                "1",
+            ],
+            "second order",
+        ),
+        (
+            vec![
+                "simulate",
+                "(x'')^2 = -x",
+                "--x0",
+                "1",
+                "--v0",
+                "0",
+                "--until",
+                "1",
+            ],
+            "linearly",
+        ),
+        (
+            vec![
+                "simulate",
+                "x'' = -x +",
+                "--x0",
+                "1",
+                "--v0",
+                "0",
+                "--until",
+                "1",
+            ],
+            "needs something",
+        ),
+    ] {
+        let (code, _, stderr) = run(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(stderr.contains(reason), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn identities_hold_for_random_systems() {
+    let v = json(&[
+        "identities",
+        "--cases",
+        "10",
+        "--seed",
+        "3",
+        "--format",
+        "json",
+    ]);
+    let ids = v["identities"].as_array().unwrap();
+    assert_eq!(ids.len(), 2);
+    for (i, id) in ["5a", "5b"].iter().enumerate() {
+        assert_eq!(ids[i]["id"], *id);
+        assert_eq!(ids[i]["cases"], 10);
+        assert_eq!(ids[i]["holds"], true);
+        assert!(ids[i]["max_relative_error"].as_f64().unwrap() <= TOLERANCE);
+    }
+}
+
+#[test]
+fn identities_for_one_system_from_rest_and_with_v0() {
+    let v = json(&[
+        "identities",
+        "--equation",
+        "5x'' + 5x' + 10x = 0",
+        "--x0",
+        "2",
+        "--format",
+        "json",
+    ]);
+    let maxima = v["maxima"].as_array().unwrap();
+    assert!(maxima.len() >= 3);
+    assert_eq!(maxima[0]["t"].as_f64(), Some(0.0));
+    let period = v["period"].as_f64().unwrap();
+    assert_relative_eq!(
+        period,
+        2.0 * std::f64::consts::PI / (2.0f64 - 0.25).sqrt(),
+        max_relative = 1e-14
+    );
+    assert_relative_eq!(
+        maxima[1]["t"].as_f64().unwrap(),
+        period,
+        max_relative = 1e-9
+    );
+    assert!(v["note"].is_null());
+    let w = json(&[
+        "identities",
+        "--equation",
+        "5x'' + 5x' + 10x = 0",
+        "--x0",
+        "2",
+        "--v0",
+        "1",
+        "--format",
+        "json",
+    ]);
+    let maxima = w["maxima"].as_array().unwrap();
+    assert!(
+        maxima[0]["t"].as_f64().unwrap() > 0.0,
+        "the first maximum moves"
+    );
+    assert!(w["note"].as_str().unwrap().contains("still spaced by T"));
+    let (code, _, stderr) = run(&[
+        "identities",
+        "--equation",
+        "5x'' + 20x' + 10x = 0",
+        "--x0",
+        "2",
+    ]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("underdamped"), "{stderr}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 12, .. ProptestConfig::default() })]
+
+    /// Problem 5 as a property: for any underdamped system released from
+    /// rest, the maxima are nT apart and shrink by e^(cT/(2m)).
+    #[test]
+    fn problem_5_holds(m in 0.5f64..10.0, k in 0.5f64..50.0, zeta in 0.02f64..0.5, x0 in 0.1f64..10.0) {
+        let c = 2.0 * zeta * (m * k).sqrt();
+        let report = check_system(m, c, k, x0, 0.0).unwrap();
+        prop_assert!(report.spacing_error <= TOLERANCE, "spacing {}", report.spacing_error);
+        prop_assert!(report.ratio_error <= TOLERANCE, "ratio {}", report.ratio_error);
+        prop_assert_eq!(report.maxima[0].t, 0.0);
+    }
+}
+
+#[test]
+fn random_identities_are_deterministic() {
+    assert_eq!(check_random(3, 9).unwrap(), check_random(3, 9).unwrap());
+}

@@ -1,0 +1,325 @@
+//! `oscillate solve` as a real binary: the default example, negative values as typed,
+//! the JSON keys of the issue, LaTeX fragment and standalone document, Markdown, and
+//! exit code 2 with a clear message for equations it cannot solve.
+
+use std::process::{Command, Output};
+
+use approx::assert_relative_eq;
+use serde_json::Value;
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .arg("solve")
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// Runs successfully and returns stdout.
+#[track_caller]
+fn stdout(args: &[&str]) -> String {
+    let out = run(args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("UTF-8 output")
+}
+
+/// Runs with `--format json` and parses stdout.
+#[track_caller]
+fn json(args: &[&str]) -> Value {
+    let mut all = args.to_vec();
+    all.extend(["--format", "json"]);
+    serde_json::from_str(&stdout(&all)).expect("JSON output")
+}
+
+/// Exits with 2 and a message on stderr containing every one of `needles`.
+#[track_caller]
+fn fails(args: &[&str], needles: &[&str]) {
+    let out = run(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    for needle in needles {
+        assert!(stderr.contains(needle), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn default_solves_the_overdamped_example() {
+    let text = stdout(&[]);
+    assert!(text.contains("overdamped"), "{text}");
+    assert!(text.contains("5·x′′ + 20·x′ + 10·x = 0"), "{text}");
+    let j = json(&[]);
+    assert_eq!(j["equation"], "5*x'' + 20*x' + 10*x = 0");
+    assert_eq!(j["regime"], "overdamped");
+    assert_eq!(
+        j["solution"],
+        "(1 - sqrt(2))*exp((-2 - sqrt(2))*t) + (1 + sqrt(2))*exp((-2 + sqrt(2))*t)"
+    );
+}
+
+#[test]
+fn negative_values_as_typed() {
+    let eq = "x'' + 4x = 0";
+    for args in [
+        vec![eq, "--x0", "1", "--v0", "-2"],
+        vec![eq, "--x0", "1", "--v0=-2"],
+    ] {
+        assert_eq!(json(&args)["solution"], "cos(2*t) - sin(2*t)");
+    }
+    assert_eq!(
+        json(&[eq, "--x0", "-1/2", "--v0", "0"])["solution"],
+        "-cos(2*t)/2"
+    );
+    let j = json(&["x'' + c*x' + x = 0", "--param", "c=-1"]);
+    assert_eq!(j["b"], "-1");
+    assert_eq!(j["oscillator"], false);
+    let j = json(&[
+        "m*x'' + c*x' + k*x = 0",
+        "--param",
+        "m=5",
+        "--param=c=20",
+        "--param",
+        "k=10",
+    ]);
+    assert_eq!(j["regime"], "overdamped");
+}
+
+#[test]
+fn json_has_the_keys_of_the_issue() {
+    let j = json(&["d^2x/dt^2 + 4 dx/dt + 2x = 0"]);
+    assert_eq!(j["equation"], "x'' + 4*x' + 2*x = 0");
+    assert_eq!(j["b"], "4");
+    assert_eq!(j["a2"], "2");
+    assert_eq!(j["characteristic"], "s^2 + 4*s + 2 = 0");
+    let roots = j["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 2);
+    assert_eq!(roots[0]["exact"], "-2 - sqrt(2)");
+    assert_eq!(roots[1]["exact"], "-2 + sqrt(2)");
+    assert_relative_eq!(roots[0]["re"].as_f64().unwrap(), -2.0 - 2f64.sqrt());
+    assert_relative_eq!(roots[1]["re"].as_f64().unwrap(), -2.0 + 2f64.sqrt());
+    assert_eq!(roots[0]["im"], 0.0);
+    assert_eq!(j["regime"], "overdamped");
+    assert_eq!(j["solution"], Value::Null, "no initial values, no solution");
+    assert_eq!(
+        j["general_solution"],
+        "C1*exp((-2 - sqrt(2))*t) + C2*exp((-2 + sqrt(2))*t)"
+    );
+    let steps = j["steps"].as_array().unwrap();
+    assert!(steps.len() >= 6);
+    for st in steps {
+        for key in ["title", "text", "latex"] {
+            assert!(st[key].as_str().is_some_and(|s| !s.is_empty()), "{st}");
+        }
+    }
+    assert!(j.get("cases").is_none());
+}
+
+#[test]
+fn json_double_root_twice_and_complex_roots() {
+    let j = json(&[
+        "m*x'' + c*x' + k*x = 0",
+        "--param",
+        "m=5",
+        "--param",
+        "c=sqrt(200)",
+        "--param",
+        "k=10",
+    ]);
+    assert_eq!(j["regime"], "critically_damped");
+    let roots = j["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 2);
+    assert_eq!(roots[0], roots[1]);
+    assert_eq!(roots[0]["exact"], "-sqrt(2)");
+    let j = json(&["5x'' + 5x' + 10x = 0", "--x0", "2", "--v0", "0"]);
+    assert_eq!(j["regime"], "underdamped");
+    assert_eq!(j["roots"][0]["exact"], "-1/2 - (sqrt(7)/2)*i");
+    assert_relative_eq!(j["roots"][1]["im"].as_f64().unwrap(), 7f64.sqrt() / 2.0);
+    assert!(j["solution"].is_string());
+    assert!(j["amplitude_phase"].is_string());
+    let j = json(&["x'' + 4x = 0"]);
+    assert_eq!(j["regime"], "undamped");
+    assert_eq!(j["characteristic"], "s^2 + 4 = 0");
+}
+
+#[test]
+fn json_depends_with_cases() {
+    let j = json(&["m*x'' + c*x' + k*x = 0", "--x0", "x0", "--v0", "0"]);
+    assert_eq!(j["regime"], "depends");
+    assert_eq!(j["roots"], Value::Null);
+    let cases = j["cases"].as_array().unwrap();
+    let summary: Vec<(&str, &str)> = cases
+        .iter()
+        .map(|c| {
+            (
+                c["condition"].as_str().unwrap(),
+                c["regime"].as_str().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        summary,
+        [
+            ("c^2 > 4*k*m", "overdamped"),
+            ("c^2 = 4*k*m", "critically_damped"),
+            ("c^2 < 4*k*m", "underdamped"),
+            ("c = 0", "undamped"),
+        ]
+    );
+    for c in cases {
+        assert!(
+            c["solution"].as_str().is_some_and(|s| s.contains("x0")),
+            "{c}"
+        );
+    }
+    // Without initial values the cases have no particular solution.
+    let j = json(&["m*x'' + c*x' + k*x = 0"]);
+    assert!(j["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|c| c["solution"].is_null()));
+}
+
+#[test]
+fn latex_fragment_and_standalone_document() {
+    let eq = "5x'' + 5x' + 10x = 0";
+    let fragment = stdout(&[eq, "--x0", "2", "--v0", "0", "--format", "latex"]);
+    assert!(fragment.starts_with("\\begin{align*}\n"), "{fragment}");
+    assert!(fragment.trim_end().ends_with("\\end{align*}"), "{fragment}");
+    assert!(!fragment.contains("\\documentclass"));
+    assert!(fragment.contains("\\frac{\\sqrt{7}}{2}"), "{fragment}");
+    // Every row but the last ends with `\\`; each has the two alignment points.
+    let rows: Vec<&str> = fragment.lines().filter(|l| l.starts_with('&')).collect();
+    assert!(rows.len() >= 8);
+    for (i, row) in rows.iter().enumerate() {
+        assert!(
+            row.starts_with("&\\text{") && row.contains(":} && "),
+            "{row}"
+        );
+        assert_eq!(row.ends_with(" \\\\"), i + 1 < rows.len(), "{row}");
+    }
+    for args in [
+        vec![eq, "--x0", "2", "--v0", "0"],
+        vec!["m*x'' + c*x' + k*x = 0"],
+        vec![
+            "x'' = -(g/l)*sin(x)",
+            "--param",
+            "g=9.8",
+            "--param",
+            "l=1",
+            "--x0",
+            "0.1",
+            "--v0",
+            "0",
+        ],
+    ] {
+        let mut all = args.clone();
+        all.extend(["--format", "latex", "--standalone"]);
+        let doc = stdout(&all);
+        check_document(&doc);
+    }
+}
+
+/// A compilable document: preamble, balanced braces and environments, ASCII only (so
+/// any engine and input encoding reads it). `pdflatex` is used when installed.
+#[track_caller]
+fn check_document(doc: &str) {
+    assert!(doc.starts_with("\\documentclass{article}\n"), "{doc}");
+    assert!(doc.contains("\\usepackage{amsmath}"));
+    assert!(doc.contains("\\begin{document}"));
+    assert!(doc.trim_end().ends_with("\\end{document}"));
+    assert!(doc.is_ascii(), "non-ASCII in {doc}");
+    let mut depth = 0i64;
+    let mut previous = ' ';
+    for ch in doc.chars() {
+        if previous != '\\' {
+            match ch {
+                '{' => depth += 1,
+                '}' => depth -= 1,
+                _ => {}
+            }
+            assert!(depth >= 0, "unbalanced braces in {doc}");
+        }
+        previous = if previous == '\\' && ch == '\\' {
+            ' '
+        } else {
+            ch
+        };
+    }
+    assert_eq!(depth, 0, "unbalanced braces in {doc}");
+    for env in ["document", "align*", "cases"] {
+        assert_eq!(
+            doc.matches(&format!("\\begin{{{env}}}")).count(),
+            doc.matches(&format!("\\end{{{env}}}")).count(),
+            "{env} in {doc}"
+        );
+    }
+    assert_eq!(
+        doc.matches("\\left").count(),
+        doc.matches("\\right").count()
+    );
+    if let Ok(status) = Command::new("pdflatex").arg("--version").output() {
+        if status.status.success() {
+            let dir = tempfile::tempdir().unwrap();
+            std::fs::write(dir.path().join("solve.tex"), doc).unwrap();
+            let out = Command::new("pdflatex")
+                .args(["-interaction=nonstopmode", "-halt-on-error", "solve.tex"])
+                .current_dir(dir.path())
+                .output()
+                .unwrap();
+            assert!(
+                out.status.success(),
+                "{}",
+                String::from_utf8_lossy(&out.stdout)
+            );
+        }
+    }
+}
+
+#[test]
+fn markdown_has_dollar_math() {
+    let md = stdout(&[
+        "5x'' + 20x' + 10x = 0",
+        "--x0",
+        "2",
+        "--v0",
+        "0",
+        "--format",
+        "markdown",
+    ]);
+    assert!(
+        md.starts_with("## Solving $5 x^{\\prime\\prime} + 20 x^{\\prime} + 10 x = 0$"),
+        "{md}"
+    );
+    assert!(md.contains("**Regime:** overdamped"), "{md}");
+    // Every `$` opens or closes inline math, and no `$$` display blocks appear.
+    for line in md.lines() {
+        assert_eq!(line.matches('$').count() % 2, 0, "{line}");
+    }
+    assert!(!md.contains("$$"));
+    assert!(md.contains("$s^2 + b s + a^2 = 0"), "{md}");
+    assert!(md.contains("1. **The equation.**"), "{md}");
+}
+
+#[test]
+fn unsolvable_equations_exit_2_naming_the_term() {
+    fails(&["x'' + x^2 = 0"], &["x^2", "nonlinear"]);
+    fails(&["x'' + x*x' + x = 0"], &["x*x'", "nonlinear"]);
+    fails(&["x'' + t*x' + x = 0"], &["`t`", "depends on t"]);
+    fails(&["x''' + x = 0"], &["x'''", "order 3"]);
+    fails(&["x' + x = 0"], &["no second derivative"]);
+    fails(&["x'' + x = sin(t)"], &["sin(t)", "forced"]);
+    fails(&["x'' + y' + x = 0"], &["more than one unknown", "x, y"]);
+    fails(&["x'' + = 0"], &["the equation"]);
+    fails(&["x'' + x = 0", "--x0", "(2"], &["--x0"]);
+    fails(&["x'' + c x = 0", "--param", "c"], &["NAME=EXPR"]);
+    // JSON errors are JSON on stdout.
+    let out = run(&["x'' + x^2 = 0", "--format", "json"]);
+    assert_eq!(out.status.code(), Some(2));
+    let j: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(j["error"]["message"].as_str().unwrap().contains("x^2"));
+}

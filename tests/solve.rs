@@ -1,0 +1,818 @@
+//! `oscillate::ode`: reading equations, errors, linearisation, exact roots against the
+//! companion matrix, regimes, accuracy against a 60-digit table, and the closed form
+//! against its ODE and a numerical integration (proptest).
+
+use std::collections::BTreeMap;
+
+use approx::{assert_abs_diff_eq, assert_relative_eq};
+use nalgebra::Matrix2;
+use oscillate::numeric::integrate::{integrate, Tolerances};
+use oscillate::ode::{solve_text, OdeError, Regime, Solution, SolveError};
+use oscillate::render::solution::json;
+use oscillate::symbolic::diff::differentiate;
+use oscillate::symbolic::eval::eval_real;
+use oscillate::symbolic::print::ascii;
+use oscillate::symbolic::Expr;
+use proptest::prelude::*;
+
+// ---------------------------------------------------------------------------------------
+// Helpers
+// ---------------------------------------------------------------------------------------
+
+fn params(items: &[(&str, &str)]) -> Vec<(String, String)> {
+    items
+        .iter()
+        .map(|(n, v)| (n.to_string(), v.to_string()))
+        .collect()
+}
+
+/// Solves, failing the test with the error if it does not.
+#[track_caller]
+fn solved(equation: &str, x0: Option<&str>, v0: Option<&str>, ps: &[(&str, &str)]) -> Solution {
+    match solve_text(equation, x0, v0, &params(ps)) {
+        Ok(s) => s,
+        Err(e) => panic!("`{equation}` did not solve: {e}"),
+    }
+}
+
+/// The equation reads as m x'' + c x' + k x = 0 with these coefficients (ASCII).
+#[track_caller]
+fn check_form(equation: &str, m: &str, c: &str, k: &str) {
+    check_form_with(equation, &[], m, c, k);
+}
+
+#[track_caller]
+fn check_form_with(equation: &str, ps: &[(&str, &str)], m: &str, c: &str, k: &str) {
+    let s = solved(equation, None, None, ps);
+    assert_eq!(
+        [ascii(&s.form.m), ascii(&s.form.c), ascii(&s.form.k)],
+        [m, c, k],
+        "coefficients of `{equation}`"
+    );
+}
+
+/// The equation is solved for the named unknown function with this characteristic equation.
+#[track_caller]
+fn check_characteristic(equation: &str, dependent: &str, characteristic: &str) {
+    let s = solved(equation, None, None, &[]);
+    assert_eq!(s.form.dependent, dependent, "unknown of `{equation}`");
+    assert_eq!(json(&s)["characteristic"], characteristic, "`{equation}`");
+}
+
+/// The equation fails with an [`OdeError`], returned for matching.
+#[track_caller]
+fn ode_error(equation: &str) -> OdeError {
+    match solve_text(equation, None, None, &[]) {
+        Err(SolveError::Ode(e)) => e,
+        Err(other) => panic!("`{equation}` failed to parse instead: {other}"),
+        Ok(s) => panic!("`{equation}` solved, as {:?}", s.regime),
+    }
+}
+
+/// The exact roots as printed in JSON (`-2 - sqrt(2)`).
+#[track_caller]
+fn check_roots(equation: &str, ps: &[(&str, &str)], expected: [&str; 2]) {
+    let s = solved(equation, None, None, ps);
+    let j = json(&s);
+    let roots = j["roots"].as_array().expect("decided roots");
+    assert_eq!(roots.len(), 2);
+    let exact: Vec<&str> = roots.iter().map(|r| r["exact"].as_str().unwrap()).collect();
+    assert_eq!(exact, expected, "roots of `{equation}`");
+    check_against_companion(&s);
+}
+
+/// The roots' numeric values (and the values of their exact forms) equal the eigenvalues
+/// of the companion matrix [[0, 1], [−a², −b]] of x'' + b x' + a² x = 0.
+#[track_caller]
+fn check_against_companion(s: &Solution) {
+    let b = eval_real(&s.b, &BTreeMap::new()).unwrap();
+    let a2 = eval_real(&s.a2, &BTreeMap::new()).unwrap();
+    let companion = Matrix2::new(0.0, 1.0, -a2, -b);
+    let mut eigen: Vec<(f64, f64)> = companion
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| (z.re, z.im))
+        .collect();
+    eigen.sort_by(|p, q| p.partial_cmp(q).unwrap());
+    let roots = s.roots.as_ref().expect("decided roots");
+    let mut values: Vec<(f64, f64)> = roots
+        .iter()
+        .map(|r| {
+            let z = r.value.expect("numeric root");
+            (z.re, z.im)
+        })
+        .collect();
+    values.sort_by(|p, q| p.partial_cmp(q).unwrap());
+    let size = b.abs().max(a2.abs().sqrt()).max(1.0);
+    for ((re, im), (ere, eim)) in values.iter().zip(&eigen) {
+        // A double root is ill-conditioned for an eigenvalue solver (error ~ √ε).
+        assert_abs_diff_eq!(*re, *ere, epsilon = 1e-7 * size);
+        assert_abs_diff_eq!(*im, *eim, epsilon = 1e-7 * size);
+    }
+    // The characteristic polynomial vanishes at each root, as evaluated from its exact form.
+    for r in roots {
+        let re = eval_real(&r.re, &BTreeMap::new()).unwrap();
+        let im = eval_real(&r.im, &BTreeMap::new()).unwrap();
+        let z = num_complex::Complex64::new(re, im);
+        let p = z * z + b * z + a2;
+        assert_abs_diff_eq!(p.norm(), 0.0, epsilon = 1e-12 * size * size);
+        let v = r.value.unwrap();
+        assert_relative_eq!(v.re, re, max_relative = 1e-14, epsilon = 1e-15 * size);
+        assert_relative_eq!(v.im, im, max_relative = 1e-14, epsilon = 1e-15 * size);
+    }
+}
+
+#[track_caller]
+fn check_regime(equation: &str, ps: &[(&str, &str)], regime: Regime) {
+    let s = solved(equation, None, None, ps);
+    assert_eq!(s.regime, Some(regime), "regime of `{equation}` with {ps:?}");
+}
+
+fn bindings(t: f64) -> BTreeMap<String, f64> {
+    BTreeMap::from([("t".to_string(), t)])
+}
+
+fn at(e: &Expr, t: f64) -> f64 {
+    eval_real(e, &bindings(t)).unwrap_or_else(|err| panic!("{} at t = {t}: {err}", ascii(e)))
+}
+
+// ---------------------------------------------------------------------------------------
+// Reading every spelling of the issue
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn spellings_read_as_m_c_k() {
+    check_form("5x'' + 20x' + 10x = 0", "5", "20", "10");
+    check_form("5*x'' + 20*x' + 10*x = 0", "5", "20", "10");
+    check_form("5ẍ + 20ẋ + 10x = 0", "5", "20", "10");
+    check_form("ẍ + bẋ + a²x = 0", "1", "b", "a^2");
+    check_form("m*x'' + c*x' + k*x = 0", "m", "c", "k");
+    check_form("5 x'' = -20 x' - 10 x", "5", "20", "10");
+    check_form("L q'' + R q' + q/C = 0", "L", "R", "1/C");
+    check_form("d^2x/dt^2 + 4 dx/dt + 2x = 0", "1", "4", "2");
+    check_form("1*x'' + 4*x' + 4*x = 0", "1", "4", "4");
+    check_form("x'' + 4x = 0", "1", "0", "4");
+    check_form("3x'' + 12x = 0", "3", "0", "12");
+    check_form("x'' + x' + x = x' - 2x", "1", "0", "3");
+    check_form("0 = 2x'' + x", "-2", "0", "-1");
+}
+
+#[test]
+fn spellings_have_their_characteristic_equation() {
+    check_characteristic("d^2x/dt^2 + 4 dx/dt + 2x = 0", "x", "s^2 + 4*s + 2 = 0");
+    check_characteristic("5x'' + 20x' + 10x = 0", "x", "s^2 + 4*s + 2 = 0");
+    check_characteristic("5 x'' = -20 x' - 10 x", "x", "s^2 + 4*s + 2 = 0");
+    check_characteristic("1*x'' + 4*x' + 4*x = 0", "x", "s^2 + 4*s + 4 = 0");
+    check_characteristic("x'' + 4x = 0", "x", "s^2 + 4 = 0");
+    check_characteristic("L q'' + R q' + q/C = 0", "q", "s^2 + R*s/L + 1/(C*L) = 0");
+    check_characteristic("ẍ + bẋ + a²x = 0", "x", "s^2 + b*s + a^2 = 0");
+}
+
+#[test]
+fn unit_coefficients_are_not_printed() {
+    // b = 1 and b = −1 give `s` and `-s`, not `1*s`.
+    check_characteristic("5x'' + 5x' + 10x = 0", "x", "s^2 + s + 2 = 0");
+    check_characteristic("x'' - x' + x = 0", "x", "s^2 - s + 1 = 0");
+    check_characteristic("2x'' - 6x' + 4x = 0", "x", "s^2 - 3*s + 2 = 0");
+}
+
+#[test]
+fn coefficients_decimal_fraction_and_surd() {
+    check_form("2.5x'' + 0.1x' + 10x = 0", "2.5", "0.1", "10");
+    check_form("(1/2)x'' + (3/4)x' + 2x = 0", "1/2", "3/4", "2");
+    check_form("5x'' + sqrt(200)x' + 10x = 0", "5", "10*sqrt(2)", "10");
+    let s = solved("(1/2)x'' + (3/4)x' + 2x = 0", None, None, &[]);
+    assert_eq!([ascii(&s.b), ascii(&s.a2)], ["3/2", "4"]);
+    let s = solved("2.5x'' + 0.1x' + 10x = 0", None, None, &[]);
+    assert_eq!([ascii(&s.b), ascii(&s.a2)], ["0.04", "4"]);
+}
+
+#[test]
+fn params_substitute_values_for_letters() {
+    check_form_with(
+        "m*x'' + c*x' + k*x = 0",
+        &[("m", "5"), ("c", "20"), ("k", "10")],
+        "5",
+        "20",
+        "10",
+    );
+    check_form_with(
+        "m*x'' + c*x' + k*x = 0",
+        &[("m", "5"), ("k", "10")],
+        "5",
+        "c",
+        "10",
+    );
+    check_form_with(
+        "m*x'' + c*x' + k*x = 0",
+        &[("c", "sqrt(200)"), ("m", "5"), ("k", "10")],
+        "5",
+        "10*sqrt(2)",
+        "10",
+    );
+    check_form_with("x'' + c*x' + x = 0", &[("c", "-1")], "1", "-1", "1");
+    // A parameter may itself be an expression in other letters.
+    check_form_with("x'' + c*x' + k*x = 0", &[("c", "2*w")], "1", "2*w", "k");
+    let s = solved(
+        "m*x'' + c*x' + k*x = 0",
+        Some("2"),
+        Some("0"),
+        &[("m", "5"), ("c", "20"), ("k", "10")],
+    );
+    assert_eq!(s.regime, Some(Regime::Overdamped));
+    assert!(s.particular.is_some());
+}
+
+// ---------------------------------------------------------------------------------------
+// Errors, matched by variant with the offending term
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn nonlinear_terms_are_named() {
+    assert_eq!(
+        ode_error("x'' + x^2 = 0"),
+        OdeError::Nonlinear { term: "x^2".into() }
+    );
+    assert_eq!(
+        ode_error("x'' + x*x' + x = 0"),
+        OdeError::Nonlinear {
+            term: "x*x'".into()
+        }
+    );
+    assert_eq!(
+        ode_error("x'' + sin(x') + x = 0"),
+        OdeError::Nonlinear {
+            term: "sin(x')".into()
+        }
+    );
+    assert_eq!(
+        ode_error("x'' + x*sin(x) = 0"),
+        OdeError::Nonlinear {
+            term: "x*sin(x)".into()
+        }
+    );
+    assert_eq!(
+        ode_error("x'' + cos(x) = 0"),
+        OdeError::NotLinearisable {
+            term: "cos(x)".into(),
+            value: "1".into()
+        }
+    );
+}
+
+#[test]
+fn time_dependent_coefficients_are_named() {
+    assert_eq!(
+        ode_error("x'' + t*x' + x = 0"),
+        OdeError::TimeDependentCoefficient {
+            term: "t".into(),
+            of: "x'".into()
+        }
+    );
+    assert_eq!(
+        ode_error("x'' + t^2 x = 0"),
+        OdeError::TimeDependentCoefficient {
+            term: "t^2".into(),
+            of: "x".into()
+        }
+    );
+    assert_eq!(
+        ode_error("t q'' + q = 0"),
+        OdeError::TimeDependentCoefficient {
+            term: "t".into(),
+            of: "q''".into()
+        }
+    );
+}
+
+#[test]
+fn orders_other_than_two_are_refused() {
+    assert_eq!(
+        ode_error("x''' + x = 0"),
+        OdeError::HigherDerivative {
+            order: 3,
+            term: "x'''".into(),
+            name: "x".into()
+        }
+    );
+    assert!(matches!(
+        ode_error("x'''' + x'' + x = 0"),
+        OdeError::HigherDerivative { order: 4, ref term, .. } if term == "x''''"
+    ));
+    assert_eq!(
+        ode_error("x' + x = 0"),
+        OdeError::NoSecondDerivative { name: "x".into() }
+    );
+    // x'' cancelling between the sides leaves no second derivative either.
+    assert_eq!(
+        ode_error("x'' + x' = x'' - x"),
+        OdeError::NoSecondDerivative { name: "x".into() }
+    );
+}
+
+#[test]
+fn forcing_is_refused_naming_the_term() {
+    assert!(matches!(
+        ode_error("x'' + x = sin(t)"),
+        OdeError::Forcing { ref term } if term.contains("sin(t)")
+    ));
+    assert!(matches!(
+        ode_error("x'' + x = 1"),
+        OdeError::Forcing { ref term } if term.contains('1')
+    ));
+    assert!(matches!(
+        ode_error("x'' + x + 3 = 0"),
+        OdeError::Forcing { ref term } if term == "3"
+    ));
+}
+
+#[test]
+fn two_unknowns_are_refused() {
+    assert_eq!(
+        ode_error("x'' + y' + x = 0"),
+        OdeError::TwoUnknowns {
+            names: vec!["x".into(), "y".into()]
+        }
+    );
+    assert_eq!(
+        ode_error("x'' = y''"),
+        OdeError::TwoUnknowns {
+            names: vec!["x".into(), "y".into()]
+        }
+    );
+}
+
+#[test]
+fn parse_errors_say_which_input() {
+    for (eq, x0, what) in [
+        ("x'' + = 0", None, "the equation"),
+        ("x'' + x = 0", Some("2 +"), "--x0"),
+    ] {
+        match solve_text(eq, x0, Some("0"), &[]) {
+            Err(SolveError::Parse { what: w, .. }) => assert_eq!(w, what),
+            other => panic!("{eq}: {other:?}"),
+        }
+    }
+    match solve_text("x'' + c x = 0", None, None, &params(&[("c", "(")])) {
+        Err(SolveError::Parse { what, .. }) => assert_eq!(what, "--param c"),
+        other => panic!("{other:?}"),
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The pendulum: linearised, citing (8.5.12)
+// ---------------------------------------------------------------------------------------
+
+#[track_caller]
+fn check_pendulum(equation: &str, dependent: &str) {
+    let s = solved(equation, None, None, &[]);
+    assert_eq!(s.form.dependent, dependent);
+    assert_eq!(s.form.linearised.len(), 1, "one term linearised");
+    assert_eq!(ascii(&s.a2), "g/l");
+    assert!(s.b.is_zero());
+    assert_eq!(s.regime, Some(Regime::Undamped));
+    let step = s
+        .steps
+        .iter()
+        .find(|st| st.text.contains("(8.5.12)"))
+        .expect("a step cites (8.5.12)");
+    assert!(step.text.contains("sin"), "{}", step.text);
+    assert!(step.latex.contains("8.5.12"), "{}", step.latex);
+    assert!(s.notes.iter().any(|n| n.contains("linearised")));
+}
+
+#[test]
+fn pendulum_is_linearised() {
+    check_pendulum("x'' = -(g/l)*sin(x)", "x");
+    check_pendulum("θ'' + (g/l) sin θ = 0", "θ");
+    check_pendulum("x'' + (g/l)*sin(x) = 0", "x");
+}
+
+#[test]
+fn pendulum_with_values_is_the_small_angle_cosine() {
+    let s = solved(
+        "x'' = -(g/l)*sin(x)",
+        Some("0.1"),
+        Some("0"),
+        &[("g", "9.8"), ("l", "1")],
+    );
+    assert_eq!(s.regime, Some(Regime::Undamped));
+    let p = s.particular.as_ref().unwrap();
+    for t in [0.0, 0.5, 2.0, 10.0] {
+        assert_relative_eq!(
+            at(p, t),
+            0.1 * (9.8f64.sqrt() * t).cos(),
+            epsilon = 1e-14,
+            max_relative = 1e-13
+        );
+    }
+    // The equation as shown carries no `/1` left over from l = 1.
+    assert!(!json(&s)["equation"].as_str().unwrap().contains("/1"));
+}
+
+#[test]
+fn other_functions_vanishing_at_zero_are_linearised() {
+    // tan x ≈ x, sinh(2x) ≈ 2x.
+    let s = solved("x'' + 4 tan(x) = 0", None, None, &[]);
+    assert_eq!(ascii(&s.a2), "4");
+    let s = solved("x'' + x' + sinh(2x) = 0", None, None, &[]);
+    assert_eq!(ascii(&s.a2), "2");
+    assert_eq!(s.regime, Some(Regime::Underdamped));
+}
+
+// ---------------------------------------------------------------------------------------
+// Exact roots against the companion matrix
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn exact_roots() {
+    check_roots(
+        "5x'' + 20x' + 10x = 0",
+        &[],
+        ["-2 - sqrt(2)", "-2 + sqrt(2)"],
+    );
+    check_roots(
+        "d^2x/dt^2 + 4 dx/dt + 2x = 0",
+        &[],
+        ["-2 - sqrt(2)", "-2 + sqrt(2)"],
+    );
+    check_roots(
+        "5x'' + 5x' + 10x = 0",
+        &[],
+        ["-1/2 - (sqrt(7)/2)*i", "-1/2 + (sqrt(7)/2)*i"],
+    );
+    check_roots(
+        "m*x'' + c*x' + k*x = 0",
+        &[("m", "5"), ("c", "sqrt(200)"), ("k", "10")],
+        ["-sqrt(2)", "-sqrt(2)"],
+    );
+    check_roots("5x'' + 10x = 0", &[], ["-sqrt(2)*i", "sqrt(2)*i"]);
+    check_roots("x'' + 4x = 0", &[], ["-2*i", "2*i"]);
+    check_roots("x'' + x = 0", &[], ["-i", "i"]);
+    check_roots("1*x'' + 4*x' + 4*x = 0", &[], ["-2", "-2"]);
+    check_roots("x'' + 3x' + 2x = 0", &[], ["-2", "-1"]);
+    check_roots("x'' - 2x' + 5x = 0", &[], ["1 - 2*i", "1 + 2*i"]);
+    check_roots("x'' + 2x' - 3x = 0", &[], ["-3", "1"]);
+    check_roots(
+        "(1/2)x'' + (3/4)x' + 2x = 0",
+        &[],
+        ["-3/4 - (sqrt(55)/4)*i", "-3/4 + (sqrt(55)/4)*i"],
+    );
+}
+
+#[test]
+fn stiff_roots_are_accurate() {
+    // s² + 10000 s + 1: the slow root −5000 + √(25·10⁶ − 1) cancels in the textbook
+    // formula; the value must still be right to full precision.
+    let s = solved("x'' + 10000x' + x = 0", None, None, &[]);
+    check_against_companion(&s);
+    let [slow, fast] = {
+        let r = s.roots.as_ref().unwrap();
+        let mut v = [r[0].value.unwrap().re, r[1].value.unwrap().re];
+        v.sort_by(|a, b| b.partial_cmp(a).unwrap());
+        v
+    };
+    // Product of the roots is a² = 1, sum is −b.
+    assert_relative_eq!(slow * fast, 1.0, max_relative = 1e-15);
+    assert_relative_eq!(slow, -1.000_000_010_000_000_2e-4, max_relative = 1e-15);
+}
+
+// ---------------------------------------------------------------------------------------
+// Regimes
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn regimes_of_the_section() {
+    check_regime("5x'' + 10x = 0", &[], Regime::Undamped);
+    check_regime("5x'' + 20x' + 10x = 0", &[], Regime::Overdamped);
+    check_regime(
+        "5x'' + sqrt(200)x' + 10x = 0",
+        &[],
+        Regime::CriticallyDamped,
+    );
+    check_regime(
+        "5x'' + 10*sqrt(2)x' + 10x = 0",
+        &[],
+        Regime::CriticallyDamped,
+    );
+    check_regime("5x'' + 5x' + 10x = 0", &[], Regime::Underdamped);
+    // Problem 3: k = 10, m = 10, c = 0, 5, 10, 20, 25, 30.
+    let eq = "10x'' + c x' + 10x = 0";
+    check_regime(eq, &[("c", "0")], Regime::Undamped);
+    check_regime(eq, &[("c", "5")], Regime::Underdamped);
+    check_regime(eq, &[("c", "10")], Regime::Underdamped);
+    check_regime(eq, &[("c", "20")], Regime::CriticallyDamped);
+    check_regime(eq, &[("c", "25")], Regime::Overdamped);
+    check_regime(eq, &[("c", "30")], Regime::Overdamped);
+    // Problem 4: m = 10, c = 20, k = 2, 5, 10, 15.
+    let eq = "10x'' + 20x' + k x = 0";
+    check_regime(eq, &[("k", "2")], Regime::Overdamped);
+    check_regime(eq, &[("k", "5")], Regime::Overdamped);
+    check_regime(eq, &[("k", "10")], Regime::CriticallyDamped);
+    check_regime(eq, &[("k", "15")], Regime::Underdamped);
+}
+
+#[test]
+fn decimal_at_the_boundary_is_critical_with_a_note() {
+    let s = solved("5x'' + 14.142135623730951x' + 10x = 0", None, None, &[]);
+    assert_eq!(s.regime, Some(Regime::CriticallyDamped));
+    assert!(
+        s.notes.iter().any(|n| n.contains("critically damped")),
+        "{:?}",
+        s.notes
+    );
+    let roots = s.roots.as_ref().unwrap();
+    assert_eq!(roots[0], roots[1], "a double root, twice");
+    // Just off the tolerance, decimals are decided as they are.
+    check_regime("5x'' + 14.1421x' + 10x = 0", &[], Regime::Underdamped);
+    check_regime("5x'' + 14.1422x' + 10x = 0", &[], Regime::Overdamped);
+    // An exact near-miss is never rounded to critical.
+    check_regime(
+        "5x'' + (14142135623730951/10^15)x' + 10x = 0",
+        &[],
+        Regime::Overdamped,
+    );
+    let exact = solved("5x'' + sqrt(200)x' + 10x = 0", None, None, &[]);
+    assert!(exact.notes.is_empty(), "{:?}", exact.notes);
+}
+
+#[test]
+fn symbolic_regime_depends_with_conditions_in_the_users_letters() {
+    let s = solved("m*x'' + c*x' + k*x = 0", None, None, &[]);
+    assert_eq!(s.regime, None);
+    assert!(s.roots.is_none());
+    let j = json(&s);
+    assert_eq!(j["regime"], "depends");
+    let cases: Vec<(String, String)> = j["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            (
+                c["condition"].as_str().unwrap().to_string(),
+                c["regime"].as_str().unwrap().to_string(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        cases,
+        [
+            ("c^2 > 4*k*m", "overdamped"),
+            ("c^2 = 4*k*m", "critically_damped"),
+            ("c^2 < 4*k*m", "underdamped"),
+            ("c = 0", "undamped"),
+        ]
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+    );
+    // Other letters: the condition is in them.
+    let j = json(&solved("L q'' + R q' + q/C = 0", None, None, &[]));
+    assert_eq!(j["cases"][0]["condition"], "R^2 > 4*L/C");
+    // Only c symbolic: c² against the number 4mk.
+    let j = json(&solved(
+        "m*x'' + c*x' + k*x = 0",
+        None,
+        None,
+        &[("m", "5"), ("k", "10")],
+    ));
+    assert_eq!(j["cases"][0]["condition"], "c^2 > 200");
+    // Symbolic spring, fixed damping: no `c = 0` case.
+    let s = solved("x'' + 2x' + k x = 0", None, None, &[]);
+    assert_eq!(s.cases.len(), 3);
+}
+
+#[test]
+fn symbolic_cases_have_solutions_that_satisfy_the_equation() {
+    // Each case's particular solution, with values for the letters that satisfy its
+    // condition, solves the ODE with the initial values.
+    let s = solved("m*x'' + c*x' + k*x = 0", Some("x0"), Some("v0"), &[]);
+    for (case, c) in s.cases.iter().zip([30.0, 20.0, 5.0, 0.0]) {
+        let p = case.particular.as_ref().expect("particular solution");
+        let env = |t: f64| {
+            BTreeMap::from([
+                ("t".to_string(), t),
+                ("m".to_string(), 5.0),
+                ("k".to_string(), 20.0),
+                ("c".to_string(), c),
+                ("x0".to_string(), 2.0),
+                ("v0".to_string(), -1.0),
+            ])
+        };
+        let v = differentiate(p, "t", "t");
+        let a = differentiate(&v, "t", "t");
+        let ev = |e: &Expr, t: f64| eval_real(e, &env(t)).unwrap();
+        assert_relative_eq!(ev(p, 0.0), 2.0, max_relative = 1e-12);
+        assert_relative_eq!(ev(&v, 0.0), -1.0, max_relative = 1e-12);
+        for t in [0.3, 1.0, 2.0] {
+            let terms = [5.0 * ev(&a, t), c * ev(&v, t), 20.0 * ev(p, t)];
+            let residual: f64 = terms.iter().sum();
+            let size: f64 = terms.iter().map(|x| x.abs()).sum();
+            assert!(
+                residual.abs() <= 1e-9 * size,
+                "{:?}: residual {residual} of {size}",
+                case.regime
+            );
+        }
+    }
+}
+
+#[test]
+fn not_a_damped_oscillator_is_said_and_still_solved() {
+    let s = solved("x'' - 2x' + 5x = 0", Some("1"), Some("0"), &[]);
+    assert!(!s.oscillator);
+    assert_eq!(s.regime, Some(Regime::Underdamped));
+    assert!(s.notes.iter().any(|n| n.contains("b < 0")), "{:?}", s.notes);
+    assert!(s.particular.is_some());
+    let s = solved("x'' + 2x' - 3x = 0", Some("1"), Some("0"), &[]);
+    assert!(!s.oscillator);
+    assert!(
+        s.notes.iter().any(|n| n.contains("a² ≤ 0")),
+        "{:?}",
+        s.notes
+    );
+    let p = s.particular.unwrap();
+    assert_relative_eq!(
+        at(&p, 1.0),
+        (-3.0f64).exp() / 4.0 + 3.0 * 1.0f64.exp() / 4.0,
+        max_relative = 1e-14
+    );
+    // a² = 0: s² + s = 0, a drift to a constant.
+    let s = solved("x'' + x' = 0", Some("1"), Some("1"), &[]);
+    assert!(!s.oscillator);
+    assert!(
+        s.notes.iter().any(|n| n.contains("a² ≤ 0")),
+        "{:?}",
+        s.notes
+    );
+    let p = s.particular.unwrap();
+    assert_relative_eq!(at(&p, 3.0), 2.0 - (-3.0f64).exp(), max_relative = 1e-14);
+    let s = solved("x'' + 4x' + 4x = 0", None, None, &[]);
+    assert!(s.oscillator);
+}
+
+#[test]
+fn general_solution_without_initial_values() {
+    let s = solved("5x'' + 20x' + 10x = 0", None, None, &[]);
+    assert!(s.particular.is_none());
+    assert!(s.constants.is_none());
+    let general = ascii(&s.general);
+    assert!(
+        general.contains("C1") && general.contains("C2"),
+        "{general}"
+    );
+    // Only one initial value: still the general solution.
+    let s = solved("5x'' + 20x' + 10x = 0", Some("2"), None, &[]);
+    assert!(s.particular.is_none());
+}
+
+#[test]
+fn symbolic_initial_values() {
+    let s = solved("x'' + 4x = 0", Some("A"), Some("w"), &[]);
+    let p = s.particular.unwrap();
+    assert_eq!(ascii(&p), "A*cos(2*t) + w*sin(2*t)/2");
+}
+
+#[test]
+fn amplitude_phase_form_equals_the_solution() {
+    for (eq, x0, v0) in [
+        ("5x'' + 5x' + 10x = 0", "2", "0"),
+        ("5x'' + 5x' + 10x = 0", "2", "3"),
+        ("5x'' + 5x' + 10x = 0", "-1", "3"),
+        ("x'' + x = 0", "1", "1"),
+        ("x'' + x = 0", "0", "-2"),
+        ("x'' + 2x' + 10x = 0", "-1/2", "0"),
+    ] {
+        let s = solved(eq, Some(x0), Some(v0), &[]);
+        let p = s.particular.as_ref().unwrap();
+        let ap = s.amplitude_phase.as_ref().expect("amplitude–phase form");
+        for t in [0.0, 0.7, 2.0, 5.0] {
+            assert_abs_diff_eq!(at(ap, t), at(p, t), epsilon = 1e-13);
+        }
+    }
+    // The section's form for release from rest: x0 (a/ω) e^{−bt/2} cos(ωt − θ).
+    let s = solved("5x'' + 5x' + 10x = 0", Some("2"), Some("0"), &[]);
+    let (omega, a) = (7f64.sqrt() / 2.0, 2f64.sqrt());
+    let theta = (0.5 / omega).atan();
+    for t in [0.0, 1.0, 3.0] {
+        assert_abs_diff_eq!(
+            at(s.amplitude_phase.as_ref().unwrap(), t),
+            2.0 * a / omega * (-t / 2.0).exp() * (omega * t - theta).cos(),
+            epsilon = 1e-14
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Accuracy near critical damping and for a stiff system
+// ---------------------------------------------------------------------------------------
+
+/// The 60-digit table generated by `tests/data/solve_reference.py` (mpmath).
+const REFERENCE_CSV: &str = include_str!("data/solve_reference.csv");
+
+#[test]
+fn closed_form_matches_the_60_digit_table() {
+    let mut lines = REFERENCE_CSV.lines();
+    assert_eq!(lines.next(), Some("m,c,k,x0,v0,t,x"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(rows.len() >= 30);
+    let mut systems: BTreeMap<[&str; 5], Vec<(f64, f64)>> = BTreeMap::new();
+    for r in &rows {
+        systems
+            .entry([r[0], r[1], r[2], r[3], r[4]])
+            .or_default()
+            .push((r[5].parse().unwrap(), r[6].parse().unwrap()));
+    }
+    for ([m, c, k, x0, v0], points) in systems {
+        let eq = format!("{m}x'' + {c}x' + {k}x = 0");
+        let s = solved(&eq, Some(x0), Some(v0), &[]);
+        let p = s.particular.as_ref().expect("particular solution");
+        let x0v: f64 = eval_real(
+            &oscillate::ode::read_value("x0", x0).unwrap(),
+            &BTreeMap::new(),
+        )
+        .unwrap();
+        let size = points
+            .iter()
+            .fold(x0v.abs(), |acc, (_, x)| acc.max(x.abs()));
+        for (t, expected) in points {
+            let got = at(p, t);
+            assert!(
+                (got - expected).abs() <= 1e-12 * size,
+                "{eq}, x0 = {x0}, v0 = {v0}, t = {t}: got {got:e}, expected {expected:e} (size {size:e}); x = {}",
+                ascii(p)
+            );
+        }
+    }
+}
+
+#[test]
+fn exact_critical_damping_is_exact() {
+    // c = 10√2: x = e^{−√2 t}(x0 + (v0 + √2 x0) t).
+    let s = solved("5x'' + 10*sqrt(2)x' + 10x = 0", Some("2"), Some("-1"), &[]);
+    let p = s.particular.unwrap();
+    let r2 = 2f64.sqrt();
+    for t in [0.0, 1e-3, 1.0, 10.0, 100.0] {
+        let expected = (-r2 * t).exp() * (2.0 + (-1.0 + 2.0 * r2) * t);
+        assert_relative_eq!(at(&p, t), expected, max_relative = 1e-14, epsilon = 1e-300);
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Property: the closed form satisfies its ODE and agrees with a numerical integration
+// ---------------------------------------------------------------------------------------
+
+/// A small integer or a simple fraction, as typed and as a value.
+fn simple_number(lo: i64, hi: i64) -> impl Strategy<Value = (String, f64)> {
+    (lo..=hi, prop_oneof![Just(1i64), Just(2), Just(3), Just(4)])
+        .prop_map(|(p, q)| (format!("({p}/{q})"), p as f64 / q as f64))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn closed_form_solves_the_ode(
+        (m, mv) in simple_number(1, 8),
+        (c, cv) in simple_number(0, 16),
+        (k, kv) in simple_number(1, 12),
+        (x0, x0v) in simple_number(-6, 6),
+        (v0, v0v) in simple_number(-6, 6),
+    ) {
+        let eq = format!("{m}*x'' + {c}*x' + {k}*x = 0");
+        let s = solve_text(&eq, Some(&x0), Some(&v0), &[]).unwrap();
+        let p = s.particular.clone().unwrap();
+        let v = differentiate(&p, "t", "t");
+        let a = differentiate(&v, "t", "t");
+        let size0 = x0v.abs().max(v0v.abs()).max(1e-300);
+        prop_assert!((at(&p, 0.0) - x0v).abs() <= 1e-12 * size0, "x(0) of {}", ascii(&p));
+        prop_assert!((at(&v, 0.0) - v0v).abs() <= 1e-12 * size0, "x'(0) of {}", ascii(&v));
+        for t in [0.25, 1.0, 3.0, 7.5] {
+            let terms = [mv * at(&a, t), cv * at(&v, t), kv * at(&p, t)];
+            let residual: f64 = terms.iter().sum();
+            let size: f64 = terms.iter().map(|x| x.abs()).sum();
+            prop_assert!(
+                residual.abs() <= 1e-9 * size + f64::MIN_POSITIVE,
+                "{eq}, x0 = {x0}, v0 = {v0}, t = {t}: residual {residual:e} of {size:e}; x = {}",
+                ascii(&p)
+            );
+        }
+        let rows = integrate(
+            |_t, x, xv| -(cv * xv + kv * x) / mv,
+            x0v,
+            v0v,
+            8.0,
+            0.5,
+            Tolerances::TIGHT,
+        )
+        .unwrap();
+        let size = rows.iter().fold(size0, |acc, r| acc.max(r.x.abs()));
+        for r in rows {
+            let got = at(&p, r.t);
+            prop_assert!(
+                (got - r.x).abs() <= 1e-9 * size,
+                "{eq}, x0 = {x0}, v0 = {v0}, t = {}: closed {got:e}, numeric {:e}",
+                r.t,
+                r.x
+            );
+        }
+    }
+}

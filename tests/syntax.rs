@@ -1,0 +1,565 @@
+//! Table tests for the grammar (`grammar/expr.pest`) and the lowering to
+//! expressions: one line per case, over `#[track_caller]` helpers. Every
+//! grammar rule's `Accepted:` example appears here, as do the precedence and
+//! implicit-multiplication rules of the issue and every kind of parse error.
+
+use oscillate::symbolic::eval::{evaluate, Bindings, Value};
+use oscillate::symbolic::print::ascii;
+use oscillate::syntax::ParseErrorKind::*;
+use oscillate::syntax::{
+    read_answer, read_equation, read_expression, Context, Mode, ParseErrorKind, WarningKind,
+};
+
+/// Parameters a typical exercise declares.
+const KNOWN: &[&str] = &["a", "b", "c", "g", "k", "l", "m", "w", "x0", "C1", "v_0"];
+
+fn ctx() -> Context {
+    Context::new(Mode::Expression, KNOWN)
+}
+
+/// `input` reads (as an expression, no warnings) to the ASCII `expected`.
+#[track_caller]
+fn read(input: &str, expected: &str) {
+    match read_expression(input, &ctx()) {
+        Ok(r) => {
+            assert_eq!(ascii(&r.value), expected, "reading {input:?}");
+            assert!(r.warnings.is_empty(), "{input:?} warned: {:?}", r.warnings);
+        }
+        Err(e) => panic!("{input:?} was rejected: {e}"),
+    }
+}
+
+/// `input` reads as an answer (an `x(t) =` prefix allowed) to `expected`.
+#[track_caller]
+fn answer(input: &str, expected: &str) {
+    match read_answer(input, &ctx()) {
+        Ok(r) => assert_eq!(ascii(&r.value), expected, "reading {input:?}"),
+        Err(e) => panic!("{input:?} was rejected: {e}"),
+    }
+}
+
+/// `input` reads to `expected` with exactly one warning, whose message is
+/// `message`.
+#[track_caller]
+fn warns(input: &str, expected: &str, message: &str) {
+    let r = read_expression(input, &ctx()).unwrap_or_else(|e| panic!("{input:?}: {e}"));
+    assert_eq!(ascii(&r.value), expected, "reading {input:?}");
+    let messages: Vec<String> = r.warnings.iter().map(|w| w.kind.to_string()).collect();
+    assert_eq!(messages, [message], "warnings of {input:?}");
+}
+
+/// The constant expression `input` is worth `expected` (relative 1e-15).
+#[track_caller]
+fn value(input: &str, expected: f64) {
+    let e = read_expression(input, &ctx())
+        .unwrap_or_else(|e| panic!("{input:?}: {e}"))
+        .value;
+    match evaluate(&e, &Bindings::new()) {
+        Ok(Value::Real { value }) => {
+            approx::assert_relative_eq!(value, expected, max_relative = 1e-15)
+        }
+        other => panic!("{input:?} is worth {other:?}, not {expected}"),
+    }
+}
+
+/// `input` (an equation) reads to `lhs = rhs` with unknown function
+/// `dependent`; every name is a symbol, as for equations with parameters.
+#[track_caller]
+fn equation(input: &str, lhs: &str, rhs: &str, dependent: &str) {
+    let r = read_equation(input, &Context::open(Mode::Equation))
+        .unwrap_or_else(|e| panic!("{input:?} was rejected: {e}"));
+    assert_eq!(ascii(&r.value.lhs), lhs, "left side of {input:?}");
+    assert_eq!(ascii(&r.value.rhs), rhs, "right side of {input:?}");
+    assert_eq!(r.value.dependent.as_deref(), Some(dependent), "{input:?}");
+}
+
+/// The error kind of reading `input` in `mode` (with the [`KNOWN`] names).
+#[track_caller]
+fn error_of(input: &str, mode: Mode) -> ParseErrorKind {
+    let ctx = Context::new(mode, KNOWN);
+    let result = match mode {
+        Mode::Expression => read_expression(input, &ctx).map(|_| ()),
+        Mode::Answer => read_answer(input, &ctx).map(|_| ()),
+        Mode::Equation => read_equation(input, &ctx).map(|_| ()),
+    };
+    match result {
+        Ok(()) => panic!("{input:?} was accepted"),
+        Err(e) => e.kind,
+    }
+}
+
+/// `rejects!(input, Pattern)`: reading `input` as an expression fails with
+/// an error kind matching the pattern. `rejects!(mode; input, Pattern)`
+/// reads in another mode.
+macro_rules! rejects {
+    ($mode:expr; $input:expr, $($pattern:tt)+) => {{
+        let kind = error_of($input, $mode);
+        assert!(matches!(kind, $($pattern)+), "{:?} gave {kind:?}", $input);
+    }};
+    ($input:expr, $($pattern:tt)+) => {
+        rejects!(Mode::Expression; $input, $($pattern)+)
+    };
+}
+
+/// The message of the error of reading `input` as an expression.
+#[track_caller]
+fn message(input: &str) -> String {
+    match read_expression(input, &ctx()) {
+        Ok(_) => panic!("{input:?} was accepted"),
+        Err(e) => e.to_string(),
+    }
+}
+
+// ---- grammar rules, each with its `Accepted:` examples --------------------
+
+#[test]
+fn whitespace() {
+    read("3 t exp(-2 t)", "3*t*exp(-2*t)");
+    read(" \t2\u{A0}t\n", "2*t");
+}
+
+#[test]
+fn input_and_equals() {
+    answer("x(t) = e^(-t)", "exp(-t)");
+    equation("5x'' + 20x' + 10x = 0", "5*x'' + 20*x' + 10*x", "0", "x");
+    read("t^2", "t^2");
+}
+
+#[test]
+fn expr_and_operand() {
+    read("2t + 3", "2*t + 3");
+    read("-t^2", "-t^2");
+    read("2^-1", "1/2");
+    read("(t+1)(t-1)", "(t + 1)*(t - 1)");
+    read("-2t", "-2*t");
+    read("--t", "t");
+    read("+t", "t");
+    read("-+-t", "t");
+}
+
+#[test]
+fn prefix_and_infix_operators() {
+    read("\u{2212}t", "-t");
+    read("2 + t", "2 + t");
+    read("2 - t", "2 - t");
+    read("2 * t", "2*t");
+    read("t / 2", "t/2");
+    read("t ^ 2", "t^2");
+    read("t ** 2", "t^2");
+    read("2·t", "2*t");
+    read("2×t", "2*t");
+    read("2⋅t", "2*t");
+    read("t÷2", "t/2");
+    read("2−t", "2 - t");
+}
+
+#[test]
+fn factor_superscript_and_sup_digit() {
+    read("t²", "t^2");
+    read("a²", "a^2");
+    read("(t+1)³", "(t + 1)^3");
+    read("t⁻¹", "1/t");
+    read("2t⁻²", "2/t^2");
+    read("t¹⁰", "t^10");
+    value("2⁰", 1.0);
+    value("2¹", 2.0);
+    value("2⁴⁵", 2f64.powi(45));
+    value("10⁸", 1e8);
+    value("2⁻³", 0.125);
+    read("t⁶⁷⁹", "t^679");
+}
+
+#[test]
+fn primary_and_number() {
+    value("42", 42.0);
+    value("1.5", 1.5);
+    value(".5", 0.5);
+    value("3.", 3.0);
+    value("1.5e3", 1500.0);
+    value("2.5E-2", 0.025);
+    value("2e-3", 0.002);
+    value("1e+2", 100.0);
+    // Exact: 0.1 + 0.2 is 3/10, and the decimal prints back as a decimal.
+    read("0.1+0.2", "0.1 + 0.2");
+    // An exponent needs digits, so these are products with Euler's e.
+    read("2e^t", "2*exp(t)");
+    read("2exp(t)", "2*exp(t)");
+    read("2.5", "2.5");
+    rejects!("1e99999", NumberTooLarge { .. });
+}
+
+#[test]
+fn group_and_call() {
+    read("(t + 1)", "t + 1");
+    read("[t + 1]", "t + 1");
+    read("sin(t)", "sin(t)");
+    read("exp(-2t)", "exp(-2*t)");
+    read("sqrt(200)", "sqrt(200)");
+    read("atan(b/(2w))", "atan(b/(2*w))");
+    // A name that is not a function before `(` is a product.
+    read("c(t+1)", "c*(t + 1)");
+    read("c(t)", "c*t");
+    read("-c(t)", "-c*t");
+    read("a + c(t)", "a + c*t");
+}
+
+#[test]
+fn bare_function() {
+    read("sin θ".replace('θ', "t").as_str(), "sin(t)");
+    read("sin 2t", "sin(2*t)");
+    read("ln t", "log(t)");
+    read("sin t cos t", "sin(t)*cos(t)");
+    read("(g/l) sin t", "g*sin(t)/l");
+    rejects!("sin", MissingArgument { ref function } if function == "sin");
+    rejects!("2 + cos", MissingArgument { ref function } if function == "cos");
+}
+
+#[test]
+fn function_names() {
+    for (typed, printed) in [
+        ("exp", "exp"),
+        ("ln", "log"),
+        ("log", "log"),
+        ("sin", "sin"),
+        ("cos", "cos"),
+        ("tan", "tan"),
+        ("sinh", "sinh"),
+        ("cosh", "cosh"),
+        ("tanh", "tanh"),
+        ("asin", "asin"),
+        ("arcsin", "asin"),
+        ("acos", "acos"),
+        ("arccos", "acos"),
+        ("atan", "atan"),
+        ("arctan", "atan"),
+        ("abs", "abs"),
+    ] {
+        read(&format!("{typed}(t)"), &format!("{printed}(t)"));
+    }
+    read("sqrt(t)", "sqrt(t)");
+    value("ln(e)", 1.0);
+    value("log(e^2)", 2.0);
+    value("abs(-3)", 3.0);
+    value("arccos(0)", std::f64::consts::FRAC_PI_2);
+    value("atan(1)*4", std::f64::consts::PI);
+}
+
+#[test]
+fn constants() {
+    value("pi", std::f64::consts::PI);
+    value("π", std::f64::consts::PI);
+    value("e", std::f64::consts::E);
+    read("2pi", "2*pi");
+    read("2π", "2*pi");
+    read("e", "exp(1)");
+    read("e^(-t)", "exp(-t)");
+    // A context that declares `e` a parameter reads it as a symbol.
+    let with_e = Context::new(Mode::Expression, &["e"]);
+    let r = read_expression("e^2", &with_e).unwrap();
+    assert_eq!(ascii(&r.value), "e^2");
+}
+
+#[test]
+fn sqrt_sign() {
+    read("√2", "sqrt(2)");
+    read("√(t+1)", "sqrt(t + 1)");
+    read("√c", "sqrt(c)");
+    // The root takes the factor right after it: √2t is √2·t.
+    read("√2t", "sqrt(2)*t");
+    read("√t²", "sqrt(t^2)");
+    value("√9", 3.0);
+}
+
+#[test]
+fn names() {
+    read("t", "t");
+    read("x0", "x0");
+    read("C1", "C1");
+    read("v_0", "v_0");
+    let greek = Context::new(Mode::Expression, &["omega", "θ", "Z", "α", "ω"]);
+    for name in ["omega", "θ", "Z", "α", "ω"] {
+        assert_eq!(ascii(&read_expression(name, &greek).unwrap().value), name);
+    }
+    // An unknown run of known letters is their product, with a warning.
+    warns("ct", "c*t", "`ct` is read as the product c·t");
+}
+
+// ---- precedence (the Pratt table) -----------------------------------------
+
+#[test]
+fn precedence() {
+    read("-t^2", "-t^2");
+    value("-2^2", -4.0);
+    value("-2**2", -4.0);
+    value("(-2)^2", 4.0);
+    value("2^-1", 0.5);
+    value("2^3^2", 512.0);
+    value("2**3**2", 512.0);
+    value("2**3", 8.0);
+    value("(2^3)^2", 64.0);
+    value("1 - 2 - 3", -4.0);
+    value("12/3/2", 2.0);
+    value("2 + 3*4", 14.0);
+    value("2*3^2", 18.0);
+    value("-3^2 + 1", -8.0);
+    value("2^-2^2", 0.0625);
+    read("-2t", "-2*t");
+    read("t^-1", "1/t");
+}
+
+#[test]
+fn implicit_multiplication() {
+    read("2t", "2*t");
+    read("2pi", "2*pi");
+    read("3t^2", "3*t^2");
+    read("2(t+1)", "2*(t + 1)");
+    read("(t+1)(t-1)", "(t + 1)*(t - 1)");
+    read("sqrt(2)t", "sqrt(2)*t");
+    read(
+        "(1-sqrt(2))e^(-(2+sqrt(2))t)",
+        "(1 - sqrt(2))*exp(-(2 + sqrt(2))*t)",
+    );
+    read("3 t exp(-2 t)", "3*t*exp(-2*t)");
+    read("2t e^(-t)", "2*t*exp(-t)");
+    read("t(t+1)", "t*(t + 1)");
+    read("2 sin(t)cos(t)", "2*sin(t)*cos(t)");
+    rejects!("2 3", AdjacentNumbers { ref left, ref right } if left == "2" && right == "3");
+}
+
+#[test]
+fn ambiguous_readings_warn() {
+    warns(
+        "1/2t",
+        "t/2",
+        "`1/2t` is read as (1/2)·t; write `1/(2t)` if you meant that",
+    );
+    warns(
+        "e^-2t",
+        "exp(-2)*t",
+        "`e^-2t` is read as e^(-2)·t; write `e^(-2t)` if you meant that",
+    );
+    // Written out, nothing is ambiguous.
+    read("1/(2t)", "1/(2*t)");
+    read("t/2", "t/2");
+}
+
+#[test]
+fn unicode_input() {
+    read("π", "pi");
+    read("√2", "sqrt(2)");
+    read("√(t+1)", "sqrt(t + 1)");
+    read("2·t", "2*t");
+    read("2×t", "2*t");
+    read("2 − t", "2 - t");
+    read("−t", "-t");
+    read("t²", "t^2");
+    read("2πt", "2*pi*t");
+    equation("ẍ + ẋ = 0", "x'' + x'", "0", "x");
+}
+
+// ---- answers ---------------------------------------------------------------
+
+#[test]
+fn answer_prefixes() {
+    answer("x(t) = 2e^(-t)", "2*exp(-t)");
+    answer("x = 2e^(-t)", "2*exp(-t)");
+    answer("x(t)=t", "t");
+    answer("2e^(-t)", "2*exp(-t)");
+    answer("y = 3t", "3*t");
+    rejects!(Mode::Answer; "x(t) = 2 = 3", EqualsInAnswer);
+    rejects!(Mode::Answer; "2 = 3", EqualsInAnswer);
+    rejects!(Mode::Answer; "x'' + x", DerivativeNotAllowed { ref text } if text == "x''");
+    rejects!("x = 2", EqualsInExpression);
+}
+
+// ---- equations -----------------------------------------------------------
+
+#[test]
+fn derivative_notations() {
+    for (x, dep) in [
+        ("x", "x"),
+        ("y", "y"),
+        ("q", "q"),
+        ("theta", "theta"),
+        ("θ", "θ"),
+    ] {
+        let both = |s: &str| s.replace('X', x);
+        equation(&both("X'' + X' + X = 0"), &both("X'' + X' + X"), "0", dep);
+        equation(
+            &both("X''(t) + X'(t) + X(t) = 0"),
+            &both("X'' + X' + X"),
+            "0",
+            dep,
+        );
+        equation(&both("d^2X/dt^2 + dX/dt = 0"), &both("X'' + X'"), "0", dep);
+        equation(&both("d²X/dt² = -X"), &both("X''"), &both("-X"), dep);
+        equation(&both("d2X/dt2 = 0"), &both("X''"), "0", dep);
+    }
+    equation("ẍ + ẋ + x = 0", "x'' + x' + x", "0", "x");
+    equation("ÿ + ẏ + y = 0", "y'' + y' + y", "0", "y");
+    equation("θ̈ + θ̇ + θ = 0", "θ'' + θ' + θ", "0", "θ");
+    equation("x′′ + x′ = 0", "x'' + x'", "0", "x");
+    equation("x″ + x = 0", "x'' + x", "0", "x");
+    equation("x’’ + x = 0", "x'' + x", "0", "x");
+    equation("x''( t ) = 0", "x''", "0", "x");
+    equation(
+        "d^2 theta/dt^2 + theta = 0",
+        "theta'' + theta",
+        "0",
+        "theta",
+    );
+}
+
+#[test]
+fn equations_with_coefficients() {
+    equation("5x'' + 20x' + 10x = 0", "5*x'' + 20*x' + 10*x", "0", "x");
+    equation("m x'' + c x' + k x = 0", "m*x'' + c*x' + k*x", "0", "x");
+    // Typed without spaces, the coefficients are split off the function.
+    equation("mx'' + cx' + kx = 0", "m*x'' + c*x' + k*x", "0", "x");
+    equation(
+        "theta'' + (g/l) sin theta = 0",
+        "theta'' + g*sin(theta)/l",
+        "0",
+        "theta",
+    );
+    equation("θ'' + (g/l) sin θ = 0", "θ'' + g*sin(θ)/l", "0", "θ");
+    equation("L q'' + R q' + q/C = 0", "L*q'' + R*q' + q/C", "0", "q");
+    equation("-x'' = x(t)", "-x''", "x", "x");
+}
+
+#[test]
+fn equation_errors() {
+    rejects!(Mode::Equation; "x'' + x", MissingEquals);
+    rejects!(Mode::Equation; "x'' = x = 0", TooManyEquals { count: 2 });
+    rejects!(Mode::Equation; "d^2x/dt + x = 0", MismatchedLeibniz { .. });
+    rejects!(Mode::Equation; "d^2x/ds^2 + x = 0",
+        WrongIndependentVariable { ref found, .. } if found == "s");
+}
+
+// ---- errors ----------------------------------------------------------------
+
+#[test]
+fn unknown_names_suggest() {
+    let only_w = Context::new(Mode::Expression, &["w"]);
+    let e = read_expression("2 omega t", &only_w).unwrap_err();
+    assert_eq!(
+        e.kind.to_string(),
+        "unknown name `omega`; did you mean `w`?"
+    );
+    assert_eq!((e.span.start, e.span.end), (2, 7));
+    let spelled = Context::new(Mode::Expression, &["omega"]);
+    let e = read_expression("omga*t", &spelled).unwrap_err();
+    assert_eq!(
+        e.kind.to_string(),
+        "unknown name `omga`; did you mean `omega`?"
+    );
+    let e = read_expression("zeta", &only_w).unwrap_err();
+    assert_eq!(e.kind.to_string(), "unknown name `zeta`; known here: t, w");
+    rejects!("C2", UnknownName { ref suggestion, .. } if suggestion.as_deref() == Some("C1"));
+}
+
+#[test]
+fn bracket_errors() {
+    assert_eq!(message("(2"), "missing `)` for the `(` at column 1");
+    assert_eq!(message("x0*sin(2t"), "missing `)` for the `(` at column 7");
+    assert_eq!(message("2*(3 + (t)"), "missing `)` for the `(` at column 3");
+    rejects!(
+        "[t + 1",
+        MissingClosingParen {
+            open: '[',
+            close: ']',
+            column: 1
+        }
+    );
+    rejects!(
+        "2)",
+        UnmatchedClosingParen {
+            close: ')',
+            open: '('
+        }
+    );
+    rejects!(
+        "(2]",
+        MismatchedBracket {
+            found: ']',
+            expected: ')',
+            open: '(',
+            column: 1
+        }
+    );
+}
+
+#[test]
+fn operator_and_character_errors() {
+    rejects!("2*", MissingOperand { ref operator } if operator == "*");
+    rejects!("2 +", MissingOperand { ref operator } if operator == "+");
+    rejects!("*2", MissingOperand { ref operator } if operator == "*");
+    rejects!("2 ^ ", MissingOperand { ref operator } if operator == "^");
+    rejects!("2 */ 3", MissingOperand { .. });
+    rejects!("-", MissingOperand { .. } | UnexpectedEnd { .. });
+    rejects!("|t|", UnexpectedChar { ref found, .. } if found == "|");
+    rejects!("t!", UnexpectedChar { ref found, .. } if found == "!");
+    rejects!("2,5", UnexpectedChar { ref found, .. } if found == ",");
+    rejects!("2 $ 3", UnexpectedChar { ref found, .. } if found == "$");
+    rejects!("sin()", UnexpectedChar { .. } | MissingArgument { .. });
+    rejects!(Mode::Answer; "x'' + x", DerivativeNotAllowed { .. });
+}
+
+#[test]
+fn limits() {
+    rejects!("", Empty);
+    rejects!("   \t", Empty);
+    let long = "t+".repeat(5_000) + "t";
+    rejects!(
+        &long,
+        TooLong {
+            len: 10_001,
+            max: 10_000
+        }
+    );
+    let deep = "(".repeat(100) + "t" + &")".repeat(100);
+    rejects!(&deep, TooDeep { .. });
+    let tower = vec!["2"; 500].join("^");
+    rejects!(&tower, TooDeep { .. });
+    let roots = "√".repeat(100) + "2";
+    rejects!(&roots, TooDeep { .. });
+    // Just under the limits is fine.
+    let nested = "(".repeat(60) + "t" + &")".repeat(60);
+    read(&nested, "t");
+    let sum = vec!["t"; 4_000].join("+");
+    assert!(read_expression(&sum, &ctx()).is_ok());
+}
+
+#[test]
+fn spans_point_at_the_mistake() {
+    let e = read_expression("2*t + sin(", &ctx()).unwrap_err();
+    assert_eq!((e.span.start, e.span.end), (9, 10));
+    let e = read_expression("3 + 4*", &ctx()).unwrap_err();
+    assert_eq!((e.span.start, e.span.end), (5, 6));
+    let r = read_expression("3 + 1/2t", &ctx()).unwrap();
+    assert!(matches!(
+        r.warnings[0].kind,
+        WarningKind::AmbiguousDivision { .. }
+    ));
+    assert_eq!((r.warnings[0].span.start, r.warnings[0].span.end), (4, 8));
+}
+
+#[test]
+fn typing_slips() {
+    // A split name binds like implicit multiplication: the power is on t.
+    warns("ct^2", "c*t^2", "`ct` is read as the product c·t");
+    warns("ct²", "c*t^2", "`ct` is read as the product c·t");
+    warns(
+        "x0e^(-t)",
+        "x0*exp(-t)",
+        "`x0e` is read as the product x0·e",
+    );
+    rejects!("sin^2(t)", PowerOfFunction { ref function, ref power } if function == "sin" && power == "2");
+    rejects!("sin()", MissingArgument { ref function } if function == "sin");
+    rejects!("2()", UnexpectedChar { ref found, .. } if found == "()");
+    rejects!("2.3.4", UnexpectedChar { ref found, .. } if found == ".");
+    rejects!("2 ** ** 3", MissingOperand { ref operator } if operator == "**");
+    rejects!("tsin(t)", UnknownName { ref suggestion, .. } if suggestion.as_deref() == Some("t*sin"));
+    // One-letter names get no edit-distance guess (`x` is not a typo of `t`).
+    rejects!("2 x 3", UnknownName { ref suggestion, .. } if suggestion.is_none());
+}
