@@ -352,6 +352,16 @@ impl<'c> Lowerer<'c> {
                 Expr::mul(out)
             }
             NodeKind::Power { base, exponent } => {
+                if let NodeKind::BareFunction(name) = &base.kind {
+                    // `sin^2(t)`, `sin²(t)`: say how to write the square of a function.
+                    return Err(ParseError::new(
+                        ParseErrorKind::PowerOfFunction {
+                            function: name.clone(),
+                            power: exponent.span.text(self.source).to_string(),
+                        },
+                        node.span,
+                    ));
+                }
                 if let NodeKind::Name(name) = &base.kind {
                     // `sin^2(t)`: say how to write the square of a function.
                     if Func::from_name(name).is_some() || name == "sqrt" {

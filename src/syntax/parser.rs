@@ -345,6 +345,44 @@ impl<'s> Builder<'s> {
                 }
                 Rule::factor => {
                     let node = self.factor(child, depth)?;
+                    // A known function right before a bracket is a call:
+                    // `sin(t)`, `sqrt (2)`. (Any other name before a bracket
+                    // is a product, or `x(t)` below.)
+                    if let (Some(Element::Atom(prev)), NodeKind::Group(_)) = (out.last(), &node.kind) {
+                        if let NodeKind::BareFunction(function) = &prev.kind {
+                            let function = function.clone();
+                            let span = prev.span.join(node.span);
+                            let NodeKind::Group(inner) = node.kind else { continue };
+                            out.pop();
+                            out.push(Element::Atom(Node {
+                                kind: NodeKind::Call { function, arg: inner },
+                                span,
+                            }));
+                            continue;
+                        }
+                    }
+                    // `ln(t)²` is (ln t)²: the superscript belongs to the call.
+                    if let (Some(Element::Atom(prev)), NodeKind::Power { base, .. }) = (out.last(), &node.kind) {
+                        if let (NodeKind::BareFunction(function), NodeKind::Group(_)) = (&prev.kind, &base.kind) {
+                            let function = function.clone();
+                            let call_span = prev.span.join(base.span);
+                            let span = prev.span.join(node.span);
+                            let NodeKind::Power { base, exponent } = node.kind else { continue };
+                            let NodeKind::Group(inner) = base.kind else { continue };
+                            out.pop();
+                            out.push(Element::Atom(Node {
+                                kind: NodeKind::Power {
+                                    base: Box::new(Node {
+                                        kind: NodeKind::Call { function, arg: inner },
+                                        span: call_span,
+                                    }),
+                                    exponent,
+                                },
+                                span,
+                            }));
+                            continue;
+                        }
+                    }
                     if !first_factor {
                         // `x(t)`: a name right before a bracket holding a
                         // lone name. Its meaning is decided with the context.
@@ -454,33 +492,9 @@ impl<'s> Builder<'s> {
         let text = pair.as_str();
         let kind = match pair.as_rule() {
             Rule::number => NodeKind::Number(text.to_string()),
-            Rule::name => NodeKind::Name(text.to_string()),
             Rule::group => {
                 let inner = first_child(pair, span)?;
                 NodeKind::Group(Box::new(self.expr(inner, depth + 1)?))
-            }
-            Rule::call => {
-                let mut children = pair.into_inner();
-                let function = children
-                    .next()
-                    .map(|p| p.as_str().to_string())
-                    .unwrap_or_default();
-                let arg = children.next().ok_or_else(|| {
-                    ParseError::new(
-                        ParseErrorKind::MissingArgument {
-                            function: function.clone(),
-                        },
-                        span,
-                    )
-                })?;
-                NodeKind::Call {
-                    function,
-                    arg: Box::new(self.expr(arg, depth + 1)?),
-                }
-            }
-            Rule::bare_function => {
-                let function = first_child(pair, span)?.as_str().to_string();
-                NodeKind::BareFunction(function)
             }
             Rule::sqrt_sign => {
                 let operand = first_child(pair, span)?;
@@ -489,28 +503,7 @@ impl<'s> Builder<'s> {
                     arg: Box::new(self.factor(operand, depth + 1)?),
                 }
             }
-            Rule::primed => {
-                let mut name = String::new();
-                let mut order = 0u32;
-                for child in pair.into_inner() {
-                    match child.as_rule() {
-                        Rule::name => name = child.as_str().to_string(),
-                        Rule::primes => {
-                            order = child
-                                .as_str()
-                                .chars()
-                                .map(|c| if c == '\u{2033}' { 2 } else { 1 })
-                                .sum()
-                        }
-                        _ => {}
-                    }
-                }
-                NodeKind::Derivative { name, order }
-            }
-            Rule::dotted => {
-                let (name, order) = decode_dotted(text);
-                NodeKind::Derivative { name, order }
-            }
+            Rule::word => word(pair),
             Rule::leibniz => self.leibniz(pair, span)?,
             _ => {
                 return Err(ParseError::new(
@@ -590,6 +583,39 @@ fn first_child<'i>(pair: Pair<'i, Rule>, span: Span) -> Result<Pair<'i, Rule>, P
     pair.into_inner()
         .next()
         .ok_or_else(|| ParseError::new(ParseErrorKind::Empty, span))
+}
+
+/// A `word`: a name, a function name, or a derivative (`x''`, `ẍ`, `θ̇`).
+fn word(pair: Pair<'_, Rule>) -> NodeKind {
+    let mut name = String::new();
+    let mut order = 0u32;
+    for child in pair.into_inner() {
+        match child.as_rule() {
+            Rule::name => name = child.as_str().to_string(),
+            Rule::dotted_letter => {
+                let (n, k) = decode_dotted(child.as_str());
+                name = n;
+                order = k;
+            }
+            Rule::dots => order = if child.as_str() == "\u{0308}" { 2 } else { 1 },
+            Rule::primes => {
+                order = child
+                    .as_str()
+                    .chars()
+                    .map(|c| if c == '\u{2033}' { 2 } else { 1 })
+                    .sum()
+            }
+            _ => {}
+        }
+    }
+    if order > 0 {
+        return NodeKind::Derivative { name, order };
+    }
+    if crate::symbolic::Func::from_name(&name).is_some() || name == "sqrt" {
+        NodeKind::BareFunction(name)
+    } else {
+        NodeKind::Name(name)
+    }
 }
 
 fn superscript_value(text: &str) -> String {
@@ -745,6 +771,11 @@ impl Pratt<'_, '_> {
                 };
                 self.pos += 1;
                 if let NodeKind::BareFunction(function) = &node.kind {
+                    // `sin^2(t)`: left bare, so that lowering can say how to
+                    // write the power of a function.
+                    if matches!(self.elements.get(self.pos), Some(Element::Op(Op::Pow, _))) {
+                        return Ok(node);
+                    }
                     // The argument is the juxtaposed run that follows.
                     if !matches!(
                         self.elements.get(self.pos),
