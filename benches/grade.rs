@@ -6,7 +6,9 @@
 //! diagnosed mistake, malformed text) plus typos made from them, so it has a
 //! few hundred distinct texts, with right answers the most common, as in a
 //! real class. Run with
-//! `cargo bench --bench grade -- --warm-up-time 1 --measurement-time 5 --sample-size 10`.
+//! `cargo bench --bench grade -- --warm-up-time 1 --measurement-time 5 --sample-size 10`;
+//! it also prints one run's parse/grade/report split, and with
+//! `GRADE_PROFILE=1` the single-threaded cost of one check per function part.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use oscillate::grade::batch::grade;

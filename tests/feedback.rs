@@ -8,7 +8,6 @@ use oscillate::grade::exercise::{parse_exercise, Exercise};
 use oscillate::grade::prepare::{prepare, PreparedExercise};
 use oscillate::grade::submission::{read_submissions, SubmissionFormat};
 use std::fmt::Write as _;
-use std::path::Path;
 
 const EXERCISES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises");
 
@@ -70,7 +69,7 @@ pub fn render(answer: &str, outcome: &Outcome) -> String {
 #[test]
 fn feedback_corpus() {
     let exercises = prepared();
-    insta::glob!("data/answers/*.csv", |path: &Path| {
+    insta::glob!("data/answers/*.csv", |path| {
         let text = std::fs::read_to_string(path).expect("corpus readable");
         let rows = read_submissions(&text, SubmissionFormat::Csv).expect("corpus header");
         let mut out = String::new();

@@ -3,7 +3,7 @@
 //! only points that satisfy an optional constraint such as `c^2 < 4*m*k`.
 
 use super::points::{seed_of, Rng};
-use super::{short, Check, Outcome, PrepareError};
+use super::{error_size, short, Check, Outcome, PrepareError};
 use crate::symbolic::compile::Program;
 use crate::symbolic::print::ascii;
 use crate::syntax::{read_expression, Context, Mode};
@@ -170,7 +170,7 @@ impl PreparedFormula {
                     passed: correct,
                     detail: format!(
                         "largest relative error {} at {} points",
-                        short(worst.0),
+                        error_size(worst.0),
                         self.points.len()
                     ),
                 },

@@ -5,12 +5,13 @@
 //! Preparation is split so a batch does the expensive work once: a
 //! [`PreparedFunction`] (the reference solved, compiled and its wrong
 //! variants built) per part, a [`PreparedAnswer`] (parsed, differentiated
-//! twice, compiled) per distinct answer text, and then a cheap evaluation
-//! per student at that student's own points.
+//! twice, compiled, with its x'(0) and ODE residual, which do not depend on
+//! the student) per distinct answer text, and then a cheap comparison per
+//! student at that student's own points.
 
 use super::diagnose::{mistakes, Mistake};
 use super::points::{horizon, sample_times, seed_of, time_scales, Rng};
-use super::{short, Check, Outcome, PrepareError};
+use super::{error_size, short, Check, Outcome, PrepareError};
 use crate::ode::{solve_text, SolveError};
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate;
@@ -24,8 +25,6 @@ use std::collections::BTreeMap;
 pub const DEFAULT_TOLERANCE: f64 = 1e-3;
 /// How many points (after t = 0) each answer is evaluated at, per draw.
 pub const POINTS: usize = 24;
-/// The ODE residual is evaluated at every `ODE_STRIDE`-th point (t = 0 first).
-const ODE_STRIDE: usize = 2;
 /// How many sets of values symbolic parameters are drawn for.
 pub const DRAWS: usize = 3;
 
@@ -63,6 +62,10 @@ struct Draw {
     velocity_size: f64,
     /// m, c, k when the reference solves an equation.
     ode: Option<[f64; 3]>,
+    /// Where the ODE residual of an answer is evaluated: fixed per part
+    /// (seeded by it), since satisfying the equation does not depend on who
+    /// typed the answer.
+    ode_times: Vec<f64>,
     x0: f64,
     v0: f64,
     scales: Vec<f64>,
@@ -85,9 +88,20 @@ pub struct PreparedFunction {
 pub struct PreparedAnswer {
     interpreted: String,
     value: Program,
-    velocity: Program,
-    acceleration: Program,
+    /// x'(0) and the ODE residual for each draw: properties of the answer
+    /// alone (not of a student's points), so they are computed once, when
+    /// the answer is read.
+    facts: Vec<AnswerFacts>,
     warnings: Vec<Warning>,
+}
+
+/// What an answer does in one draw, independent of the student.
+struct AnswerFacts {
+    /// x'(0), from the symbolic derivative.
+    v0: f64,
+    /// The ODE residual: the largest relative residual and where, when the
+    /// reference solves an equation.
+    ode: Option<(f64, f64)>,
 }
 
 fn parse_error(what: &str, text: &str, error: ParseError) -> PrepareError {
@@ -174,6 +188,10 @@ impl PreparedFunction {
                     ))
                 }
             };
+            let mut draw = draw;
+            // Seeded by the part alone, separately from the drawn values.
+            let mut ode_rng = Rng::new(seed_of(seed) ^ 0x6f64_6521);
+            draw.ode_times = sample_times(&draw.scales, draw.end, POINTS, &mut ode_rng);
             draws.push(draw);
         }
         Ok(PreparedFunction {
@@ -246,6 +264,7 @@ impl PreparedFunction {
             size,
             velocity_size,
             ode: Some([m, c, k]),
+            ode_times: Vec::new(),
             x0: x0v,
             v0: v0v,
             scales,
@@ -292,6 +311,7 @@ impl PreparedFunction {
             size,
             velocity_size,
             ode: None,
+            ode_times: Vec::new(),
             x0,
             v0,
             scales,
@@ -331,21 +351,68 @@ impl PreparedFunction {
                 )
             })
         };
+        let value = compile(&e)?;
+        let facts = self.facts(&value, &compile(&velocity)?, &compile(&acceleration)?);
         Ok(PreparedAnswer {
             interpreted: ascii(&e),
-            value: compile(&e)?,
-            velocity: compile(&velocity)?,
-            acceleration: compile(&acceleration)?,
+            value,
+            facts,
             warnings: reading.warnings,
         })
+    }
+
+    /// x'(0) and the ODE residual m·x'' + c·x' + k·x (relative to the size
+    /// of its terms, at the draw's fixed points) of an answer, per draw.
+    fn facts(
+        &self,
+        value: &Program,
+        velocity: &Program,
+        acceleration: &Program,
+    ) -> Vec<AnswerFacts> {
+        let mut stack = value.new_stack();
+        let mut args = Vec::new();
+        self.draws
+            .iter()
+            .map(|draw| {
+                let mut at = |p: &Program, t: f64| {
+                    args.clear();
+                    args.push(t);
+                    args.extend_from_slice(&draw.values);
+                    p.eval_with(&args, &mut stack)
+                };
+                let v0 = at(velocity, 0.0);
+                let ode = draw.ode.map(|[m, c, k]| {
+                    let mut worst = 0.0f64;
+                    let mut size = 0.0f64;
+                    let mut worst_t = 0.0;
+                    for &t in &draw.ode_times {
+                        let (y, yd, ydd) = (at(value, t), at(velocity, t), at(acceleration, t));
+                        let residual = m * ydd + c * yd + k * y;
+                        let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
+                        if !residual.is_finite() {
+                            worst = f64::INFINITY;
+                            worst_t = t;
+                            continue;
+                        }
+                        size = size.max(terms);
+                        if residual.abs() > worst {
+                            worst = residual.abs();
+                            worst_t = t;
+                        }
+                    }
+                    (if size > 0.0 { worst / size } else { worst }, worst_t)
+                });
+                AnswerFacts { v0, ode }
+            })
+            .collect()
     }
 
     /// Checks a prepared answer at the points of `student_seed`.
     pub fn check(&self, answer: &PreparedAnswer, student_seed: &[&str]) -> Outcome {
         let mut rng = Rng::new(seed_of(student_seed));
         let mut result: Option<Outcome> = None;
-        for draw in &self.draws {
-            let outcome = self.check_draw(answer, draw, &mut rng);
+        for (draw, facts) in self.draws.iter().zip(&answer.facts) {
+            let outcome = self.check_draw(answer, draw, facts, &mut rng);
             let failed = !outcome.correct;
             if result.is_none() || failed {
                 result = Some(outcome);
@@ -361,7 +428,13 @@ impl PreparedFunction {
         outcome
     }
 
-    fn check_draw(&self, answer: &PreparedAnswer, draw: &Draw, rng: &mut Rng) -> Outcome {
+    fn check_draw(
+        &self,
+        answer: &PreparedAnswer,
+        draw: &Draw,
+        facts: &AnswerFacts,
+        rng: &mut Rng,
+    ) -> Outcome {
         let tol = self.tolerance;
         let times = sample_times(&draw.scales, draw.end, POINTS, rng);
         let mut stack = answer.value.new_stack();
@@ -431,27 +504,7 @@ impl PreparedFunction {
         });
         // x'(0), from the answer's symbolic derivative.
         let velocity_scale = draw.velocity_size;
-        // The answer's velocity and acceleration at every other point (t = 0
-        // first), evaluated once: x'(0) is the first velocity, and the ODE
-        // residual below uses them. Half the points are plenty for the
-        // residual, which only informs the feedback (the verdict compares
-        // values at every point), and the second derivative of a typed
-        // answer is its most expensive program.
-        let (velocities, accelerations): (Vec<f64>, Vec<f64>) = if draw.ode.is_some() {
-            times
-                .iter()
-                .step_by(ODE_STRIDE)
-                .map(|&t| {
-                    (
-                        at(&answer.velocity, t, &mut stack),
-                        at(&answer.acceleration, t, &mut stack),
-                    )
-                })
-                .unzip()
-        } else {
-            (vec![at(&answer.velocity, 0.0, &mut stack)], Vec::new())
-        };
-        let yv0 = velocities[0];
+        let yv0 = facts.v0;
         let v0_ok = (yv0 - draw.v0).abs() <= tol * velocity_scale;
         checks.push(Check {
             name: format!("{}'(0)", self.dependent),
@@ -464,27 +517,7 @@ impl PreparedFunction {
         });
         // The ODE residual m y'' + c y' + k y, relative to its terms' size.
         let mut ode_ok = true;
-        if let Some([m, c, k]) = draw.ode {
-            let mut worst = 0.0f64;
-            let mut size = 0.0f64;
-            let mut worst_t = 0.0;
-            for (i, &t) in times.iter().enumerate().step_by(ODE_STRIDE) {
-                let j = i / ODE_STRIDE;
-                let (y, yd, ydd) = (values[i], velocities[j], accelerations[j]);
-                let residual = m * ydd + c * yd + k * y;
-                let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
-                if !residual.is_finite() {
-                    worst = f64::INFINITY;
-                    worst_t = t;
-                    continue;
-                }
-                size = size.max(terms);
-                if residual.abs() > worst {
-                    worst = residual.abs();
-                    worst_t = t;
-                }
-            }
-            let relative = if size > 0.0 { worst / size } else { worst };
+        if let Some((relative, worst_t)) = facts.ode {
             ode_ok = relative <= tol;
             checks.push(Check {
                 name: "ode".to_string(),
@@ -492,7 +525,7 @@ impl PreparedFunction {
                 detail: if ode_ok {
                     format!(
                         "m·x'' + c·x' + k·x ≈ 0 (largest relative residual {})",
-                        short(relative)
+                        error_size(relative)
                     )
                 } else {
                     format!(
@@ -520,7 +553,7 @@ impl PreparedFunction {
             name: "matches".to_string(),
             passed: matches,
             detail: if matches {
-                format!("agrees with the solution at {} points to {}", times.len(), short(worst.0.max(0.0)))
+                format!("agrees with the solution at {} points to {}", times.len(), error_size(worst.0.max(0.0)))
             } else {
                 let i = worst.1;
                 format!(

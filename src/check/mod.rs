@@ -121,3 +121,13 @@ pub fn short(v: f64) -> String {
         format!("{v:.5e}")
     }
 }
+
+/// An error size for a check's detail: rounding-level values (below 1e-12)
+/// read `< 1e-12`, so reports do not change with the last bits of a double.
+pub fn error_size(v: f64) -> String {
+    if v < 1e-12 {
+        "< 1e-12".to_string()
+    } else {
+        short(v)
+    }
+}

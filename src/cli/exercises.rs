@@ -12,8 +12,10 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug)]
 pub struct ExercisesArgs {
     /// Exercise files or directories (default: the section's exercises
-    /// built into the program).
-    #[arg(long, num_args = 1.., value_name = "PATH", global = true)]
+    /// built into the program); repeat the flag for several.
+    // One value per flag: with `num_args = 1..` the subcommand after it
+    // (`--exercises dir list`) was swallowed as a second path.
+    #[arg(long, value_name = "PATH", global = true)]
     exercises: Vec<PathBuf>,
     #[command(subcommand)]
     action: Option<Action>,
@@ -57,7 +59,9 @@ pub fn run(args: ExercisesArgs) -> i32 {
     let result = match args.action.unwrap_or(Action::List) {
         Action::List => {
             for e in &exercises {
-                println!("{:<16} {:>2} parts  {}", e.id, e.parts.len(), e.title);
+                let n = e.parts.len();
+                let parts = if n == 1 { "part " } else { "parts" };
+                println!("{:<16} {n:>2} {parts}  {}", e.id, e.title);
             }
             Ok(())
         }

@@ -111,19 +111,38 @@ fn read_csv(text: &str) -> Result<Vec<Row>, String> {
                 }
                 let field = |i: usize| record.get(i).map(|s| s.to_string());
                 let [s, e, p, a] = index.map(field);
+                // More fields than the header names is an unquoted comma
+                // (in an answer, most likely): grading the fields that happen
+                // to line up would grade a truncated answer, so it is a bad
+                // row like a short one.
+                let whole = record.len() == headers.len();
                 let content = match (s, e, p, a) {
-                    (Some(student), Some(exercise), Some(part), Some(answer)) if !student.trim().is_empty() => Ok(Submission {
-                        student: student.trim().to_string(),
-                        exercise: exercise.trim().to_string(),
-                        part: part.trim().to_string(),
-                        answer,
-                    }),
+                    (Some(student), Some(exercise), Some(part), Some(answer))
+                        if whole && !student.trim().is_empty() =>
+                    {
+                        Ok(Submission {
+                            student: student.trim().to_string(),
+                            exercise: exercise.trim().to_string(),
+                            part: part.trim().to_string(),
+                            answer,
+                        })
+                    }
                     (student, exercise, part, _) => Err(BadRow {
-                        reason: format!(
-                            "line {line} has {} fields where the header has {}; quote answers that contain commas (\"2*exp(-t), …\")",
-                            record.len(),
-                            headers.len()
-                        ),
+                        reason: if record.len() > headers.len() {
+                            format!(
+                                "line {line} has {} fields where the header has {}; quote answers that contain commas (\"2*exp(-t), …\")",
+                                record.len(),
+                                headers.len()
+                            )
+                        } else if record.len() < headers.len() {
+                            format!(
+                                "line {line} has {} fields where the header has {}; each line needs a student, an exercise, a part and an answer (which may be empty)",
+                                record.len(),
+                                headers.len()
+                            )
+                        } else {
+                            format!("line {line} names no student")
+                        },
                         student: student.filter(|s| !s.trim().is_empty()),
                         exercise,
                         part,

@@ -43,8 +43,9 @@ impl Scaled {
         if self.s == 0.0 {
             self.m
         } else if self.m == 0.0 {
-            // 0·e^s is 0 even for s = +∞: the zero came from an exact zero.
-            if self.s.is_nan() {
+            // 0·e^s is 0 for any finite scale (and for s = −∞); with s = +∞
+            // or NaN it is 0·∞, which is undefined.
+            if self.s.is_nan() || self.s == f64::INFINITY {
                 f64::NAN
             } else {
                 0.0
@@ -111,6 +112,12 @@ impl Scaled {
     // A named constructor used across the crate, not an operator overload.
     #[allow(clippy::should_implement_trait)]
     pub fn mul(self, other: Scaled) -> Scaled {
+        // 0 times anything finite (however large its scale) is 0; 0 times a
+        // true infinity (an infinite mantissa or scale) is undefined.
+        let infinite = |v: Scaled| v.m.is_infinite() || v.s == f64::INFINITY;
+        if (self.m == 0.0 && infinite(other)) || (other.m == 0.0 && infinite(self)) {
+            return Scaled::new(f64::NAN);
+        }
         if (self.m == 0.0 && other.s.is_finite()) || (other.m == 0.0 && self.s.is_finite()) {
             return Scaled::new(self.m * other.m);
         }

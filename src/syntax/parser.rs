@@ -348,32 +348,50 @@ impl<'s> Builder<'s> {
                     // A known function right before a bracket is a call:
                     // `sin(t)`, `sqrt (2)`. (Any other name before a bracket
                     // is a product, or `x(t)` below.)
-                    if let (Some(Element::Atom(prev)), NodeKind::Group(_)) = (out.last(), &node.kind) {
+                    if let (Some(Element::Atom(prev)), NodeKind::Group(_)) =
+                        (out.last(), &node.kind)
+                    {
                         if let NodeKind::BareFunction(function) = &prev.kind {
                             let function = function.clone();
                             let span = prev.span.join(node.span);
-                            let NodeKind::Group(inner) = node.kind else { continue };
+                            let NodeKind::Group(inner) = node.kind else {
+                                continue;
+                            };
                             out.pop();
                             out.push(Element::Atom(Node {
-                                kind: NodeKind::Call { function, arg: inner },
+                                kind: NodeKind::Call {
+                                    function,
+                                    arg: inner,
+                                },
                                 span,
                             }));
                             continue;
                         }
                     }
                     // `ln(t)²` is (ln t)²: the superscript belongs to the call.
-                    if let (Some(Element::Atom(prev)), NodeKind::Power { base, .. }) = (out.last(), &node.kind) {
-                        if let (NodeKind::BareFunction(function), NodeKind::Group(_)) = (&prev.kind, &base.kind) {
+                    if let (Some(Element::Atom(prev)), NodeKind::Power { base, .. }) =
+                        (out.last(), &node.kind)
+                    {
+                        if let (NodeKind::BareFunction(function), NodeKind::Group(_)) =
+                            (&prev.kind, &base.kind)
+                        {
                             let function = function.clone();
                             let call_span = prev.span.join(base.span);
                             let span = prev.span.join(node.span);
-                            let NodeKind::Power { base, exponent } = node.kind else { continue };
-                            let NodeKind::Group(inner) = base.kind else { continue };
+                            let NodeKind::Power { base, exponent } = node.kind else {
+                                continue;
+                            };
+                            let NodeKind::Group(inner) = base.kind else {
+                                continue;
+                            };
                             out.pop();
                             out.push(Element::Atom(Node {
                                 kind: NodeKind::Power {
                                     base: Box::new(Node {
-                                        kind: NodeKind::Call { function, arg: inner },
+                                        kind: NodeKind::Call {
+                                            function,
+                                            arg: inner,
+                                        },
                                         span: call_span,
                                     }),
                                     exponent,

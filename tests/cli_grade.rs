@@ -1,0 +1,573 @@
+//! `oscillate check`, `grade` and `exercises` as a real binary: exit codes,
+//! the JSON shapes, CSV and JSON Lines submissions with every kind of bad
+//! row kept, the class summary, Gradescope's results.json, atomic and
+//! deterministic reports, exercise-file errors and the exercise listings.
+
+use approx::assert_relative_eq;
+use serde_json::Value;
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+#[track_caller]
+fn code(out: &Output) -> i32 {
+    out.status.code().expect("exit code")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8(bytes.to_vec()).expect("UTF-8")
+}
+
+const UNDER: &str = "10x'' + 5x' + 10x = 0";
+
+fn check(answer: &str, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "check", UNDER, "--x0", "10", "--v0", "0", "--answer", answer,
+    ];
+    args.extend(extra);
+    run(&args)
+}
+
+#[test]
+fn check_exit_codes() {
+    let right = "exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))";
+    let out = check(right, &[]);
+    assert_eq!(code(&out), 0, "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("read as:  exp(-t/4)"), "{stdout}");
+    assert!(stdout.contains("verdict:  correct (score 1)"), "{stdout}");
+    // Wrong, and unreadable, answers exit 1.
+    let out = check("10*cos(t)", &[]);
+    assert_eq!(code(&out), 1);
+    assert!(text(&out.stdout).contains("the damping term c·x' was ignored"));
+    let out = check("10 cos(t", &[]);
+    assert_eq!(code(&out), 1);
+    let stdout = text(&out.stdout);
+    assert!(
+        stdout.contains("missing `)`") && stdout.contains('^'),
+        "{stdout}"
+    );
+    // The command's own input is bad: exit 2 with a message on stderr.
+    for args in [
+        vec![
+            "check",
+            "10x'' + 5x' + = 0",
+            "--x0",
+            "10",
+            "--v0",
+            "0",
+            "--answer",
+            "t",
+        ],
+        vec!["check", UNDER, "--x0", "10", "--answer", "t"],
+        vec![
+            "check",
+            UNDER,
+            "--x0",
+            "10",
+            "--v0",
+            "0",
+            "--answer",
+            "t",
+            "--tolerance",
+            "-1",
+        ],
+        vec![
+            "check", UNDER, "--x0", "10", "--v0", "0", "--answer", "t", "--param", "oops",
+        ],
+        vec!["check", UNDER, "--x0", "10", "--v0", "0"],
+    ] {
+        let out = run(&args);
+        assert_eq!(code(&out), 2, "{args:?}: {}", text(&out.stdout));
+        assert!(!out.stderr.is_empty(), "{args:?}");
+    }
+    // The stiff right answer is right here.
+    let out = run(&[
+        "check",
+        "x'' + 10000x' + x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--answer",
+        "(5000*sqrt(24999999)*sinh(sqrt(24999999)*t)/24999999 + cosh(sqrt(24999999)*t))*exp(-5000*t)",
+    ]);
+    assert_eq!(code(&out), 0, "{}", text(&out.stdout));
+    // A symbolic x0.
+    let out = run(&[
+        "check",
+        "x'' + 4x = 0",
+        "--x0",
+        "x0",
+        "--v0",
+        "0",
+        "--answer",
+        "x0*cos(2t)",
+    ]);
+    assert_eq!(code(&out), 0, "{}", text(&out.stdout));
+    let out = run(&[
+        "check",
+        "m*x'' + k*x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--param",
+        "m=2",
+        "--param",
+        "k=8",
+        "--answer",
+        "cos(2t)",
+    ]);
+    assert_eq!(code(&out), 0, "{}", text(&out.stdout));
+}
+
+#[test]
+fn check_json_shape() {
+    let out = check("10*exp(-t/4)*cos(sqrt(15)*t/4)", &["--format", "json"]);
+    assert_eq!(code(&out), 1);
+    let v: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    assert_eq!(
+        keys,
+        ["checks", "correct", "feedback", "interpreted", "score"]
+    );
+    assert_eq!(v["correct"], false);
+    assert_relative_eq!(v["score"].as_f64().unwrap(), 0.0);
+    assert_eq!(v["interpreted"], "10*exp(-t/4)*cos(sqrt(15)*t/4)");
+    assert!(v["feedback"][0]
+        .as_str()
+        .unwrap()
+        .contains("the sine term is missing"));
+    let checks = v["checks"].as_array().unwrap();
+    let names: Vec<&str> = checks.iter().map(|c| c["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["parses", "x(0)", "x'(0)", "ode", "matches"]);
+    for c in checks {
+        let keys: Vec<&str> = c.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(keys, ["detail", "name", "passed"]);
+        assert!(c["passed"].is_boolean() && c["detail"].is_string());
+    }
+    // An unreadable answer: interpreted is null, one failed check.
+    let out = check("10 cos(t", &["--format", "json"]);
+    let v: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["interpreted"], Value::Null);
+    assert_eq!(v["checks"][0]["name"], "parses");
+    assert_eq!(v["checks"][0]["passed"], false);
+}
+
+fn write(dir: &Path, name: &str, contents: &str) -> String {
+    let path = dir.join(name);
+    std::fs::write(&path, contents).expect("write");
+    path.to_string_lossy().to_string()
+}
+
+const EXERCISES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises");
+
+/// A class CSV with every kind of row the grader must keep.
+const CLASS: &str = r#"student,exercise,part,answer
+ann,p3,c5,"exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))"
+ann,p3,c5-motion,underdamped
+ann,p1,g,10.07 m/s^2
+bob,p3,c5,10*cos(t)
+bob,p3,c5-motion,"Under-damped"
+bob,p3,c20,"10e^(-t)(1 + t)"
+bob,p9,a,1
+bob,p3,zz,1
+bob,p1,g,
+"cy, jr",p3,c0,"10 cos(t"
+cy,p3,c0,"x(t) = 10 ""cos""(t)"
+dee,p3,c0,10cos(t),extra
+dee,p1
+"#;
+
+#[track_caller]
+fn grade(args: &[&str]) -> (i32, String, String) {
+    let mut all = vec!["grade"];
+    all.extend(args);
+    let out = run(&all);
+    (code(&out), text(&out.stdout), text(&out.stderr))
+}
+
+fn records(csv_text: &str) -> Vec<Vec<String>> {
+    let mut reader = csv::ReaderBuilder::new()
+        .flexible(true)
+        .from_reader(csv_text.as_bytes());
+    reader
+        .records()
+        .map(|r| {
+            r.expect("report is valid CSV")
+                .iter()
+                .map(str::to_string)
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn grade_csv_keeps_every_row() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(dir.path(), "class.csv", CLASS);
+    let (status, out, err) = grade(&["--exercises", EXERCISES, "--submissions", &subs]);
+    assert_eq!(status, 0, "{err}");
+    assert!(
+        out.starts_with("student,exercise,part,score,points,correct,feedback\n"),
+        "{out}"
+    );
+    let rows = records(&out);
+    let find = |student: &str, exercise: &str, part: &str| -> Vec<&Vec<String>> {
+        rows.iter()
+            .filter(|r| r[0] == student && r[1] == exercise && r[2] == part)
+            .collect()
+    };
+    let one = |student: &str, exercise: &str, part: &str| -> &Vec<String> {
+        let found = find(student, exercise, part);
+        assert_eq!(found.len(), 1, "{student} {exercise} {part}: {rows:#?}");
+        found[0]
+    };
+    // Right answers, with their points (c5 is worth 2).
+    assert_eq!(one("ann", "p3", "c5")[3..6], ["1", "2", "true"]);
+    assert_eq!(one("ann", "p1", "g")[5], "true");
+    assert_eq!(one("bob", "p3", "c5-motion")[5], "true");
+    assert_eq!(one("bob", "p3", "c20")[5], "true");
+    // A diagnosed mistake.
+    assert!(one("bob", "p3", "c5")[6].contains("the damping term c·x' was ignored"));
+    // Unknown exercise and part, empty answer: score 0 and the reason.
+    let r = one("bob", "p9", "a");
+    assert_eq!(r[3], "0");
+    assert!(r[6].contains("unknown exercise `p9`"), "{r:?}");
+    assert!(one("bob", "p3", "zz")[6].contains("unknown part `zz` of exercise `p3`"));
+    assert!(one("bob", "p1", "g")[6].contains("no answer was given"));
+    // RFC 4180: a quoted comma in a name, doubled quotes in an answer.
+    assert!(one("cy, jr", "p3", "c0")[6].contains("could not be read"));
+    assert!(
+        one("cy", "p3", "c0")[6].contains("could not be read"),
+        "quotes kept"
+    );
+    // A line with too many fields, and one with too few: rows with reasons.
+    let r = one("dee", "p3", "c0");
+    assert_eq!(r[3], "0");
+    assert!(r[6].contains("fields"), "{r:?}");
+    assert!(rows
+        .iter()
+        .any(|r| r[0] == "dee" && r[1] == "p1" && r[6].contains("fields")));
+    // Parts left out: a row each, score 0.
+    let r = one("ann", "p3", "c30");
+    assert_eq!(r[3], "0");
+    assert!(r[6].contains("no answer was submitted"));
+    // Nothing dropped: every submitted line and every missing part.
+    let submitted = CLASS.lines().count() - 1;
+    let parts = 45;
+    let students = ["ann", "bob", "cy, jr", "cy", "dee"];
+    let part_rows = rows.iter().filter(|r| r[2] != "TOTAL").count();
+    // Each student has a row for every part, plus their extra rows (unknown
+    // exercises and parts, the second line of dee that names p1 without a
+    // part).
+    let extra = 3;
+    assert_eq!(
+        part_rows,
+        students.len() * parts + extra,
+        "{submitted} submitted"
+    );
+    // Totals: one per student.
+    let totals: Vec<&Vec<String>> = rows.iter().filter(|r| r[2] == "TOTAL").collect();
+    assert_eq!(totals.len(), students.len());
+    // ann: c5 (2 points), c5-motion and g (1 each) of the 63 points.
+    let ann = totals.iter().find(|r| r[0] == "ann").unwrap();
+    assert_eq!(ann[3..], ["0.063492", "4", "", "4 of 63 points"]);
+    // The short line's reason is not about commas.
+    let short = rows
+        .iter()
+        .find(|r| r[0] == "dee" && r[1] == "p1" && r[2].is_empty())
+        .unwrap();
+    assert!(
+        short[6].contains("has 2 fields") && !short[6].contains("comma"),
+        "{short:?}"
+    );
+    let long = one("dee", "p3", "c0");
+    assert!(
+        long[6].contains("quote answers that contain commas"),
+        "{long:?}"
+    );
+    // The summary on stderr.
+    assert!(err.contains("for 5 students"), "{err}");
+}
+
+#[test]
+fn grade_json_lines_and_summary() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let lines = [
+        r#"{"student": "ann", "exercise": "p3", "part": "c20", "answer": "10*exp(-t)*(1 + t)"}"#,
+        r#"{"student": "bob", "exercise": "p3", "part": "c20", "answer": "10*cos(t)"}"#,
+        r#"{"student": "cy", "exercise": "p3", "part": "c20", "answer": "10cos(t)"}"#,
+        r#"{"student": "dee", "exercise": "p3", "part": "c20", "answer": "10*exp(-2*t)*(1 + t)"}"#,
+        r#"{"student": "ed", "exercise": "p3", "part": "c20"}"#,
+        r#"{"student": "fay", "exercise": "p3", "part": "c20", "answer": "#,
+        r#"[1, 2]"#,
+    ];
+    let subs = write(dir.path(), "class.jsonl", &(lines.join("\n") + "\n"));
+    let (status, out, err) = grade(&[
+        "--exercises",
+        &format!("{EXERCISES}/p3.toml"),
+        "--submissions",
+        &subs,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).expect("JSON report");
+    let rows = v["rows"].as_array().unwrap();
+    // 7 lines, 5 named students with 12 parts each, the anonymous bad
+    // lines kept as their own rows.
+    let named = rows.iter().filter(|r| r["student"] != "").count();
+    assert_eq!(named, 5 * 12);
+    assert_eq!(rows.len(), 5 * 12 + 2);
+    let ed = rows
+        .iter()
+        .find(|r| r["student"] == "ed" && r["part"] == "c20")
+        .unwrap();
+    assert_eq!(ed["status"], "error");
+    assert!(ed["feedback"][0].as_str().unwrap().contains("lacks answer"));
+    assert!(rows.iter().any(|r| r["feedback"][0]
+        .as_str()
+        .unwrap()
+        .contains("not valid JSON")));
+    assert!(rows.iter().any(|r| r["feedback"][0]
+        .as_str()
+        .unwrap()
+        .contains("not a JSON object")));
+    // The class summary.
+    let summary = &v["summary"];
+    assert_eq!(summary["students"], 5);
+    let mean = summary["mean"].as_f64().unwrap();
+    // ann's c20 is 2 of p3's 18 points; the others score nothing.
+    assert_relative_eq!(mean, 2.0 / 18.0 / 5.0, epsilon = 1e-12);
+    let c20 = summary["parts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["part"] == "c20")
+        .unwrap();
+    assert_eq!(c20["submitted"], 4);
+    assert_eq!(c20["correct"], 1);
+    assert_relative_eq!(c20["success_rate"].as_f64().unwrap(), 0.25);
+    // The most common wrong answer: 10*cos(t), typed two ways.
+    let common = c20["common_wrong_answers"].as_array().unwrap();
+    assert_eq!(common[0]["answer"], "10*cos(t)");
+    assert_eq!(common[0]["count"], 2);
+    assert_eq!(common[1]["count"], 1);
+    assert_eq!(v["students"].as_array().unwrap().len(), 5);
+}
+
+#[test]
+fn grade_gradescope_results_json() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(
+        dir.path(),
+        "one.csv",
+        "student,exercise,part,answer\nann,p1,g,10.07\n",
+    );
+    let (status, out, err) = grade(&[
+        "--exercises",
+        &format!("{EXERCISES}/p1.toml"),
+        &format!("{EXERCISES}/ex-undamped.toml"),
+        "--submissions",
+        &subs,
+        "--format",
+        "gradescope",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).expect("results.json");
+    assert_relative_eq!(v["score"].as_f64().unwrap(), 1.0);
+    let tests = v["tests"].as_array().unwrap();
+    assert_eq!(
+        tests.len(),
+        1 + 4,
+        "p1's g and ex-undamped's four missing parts"
+    );
+    for t in tests {
+        assert!(t["name"].is_string() && t["output"].is_string());
+        assert!(t["score"].is_number() && t["max_score"].is_number());
+    }
+    assert_eq!(tests[0]["name"], "p1 g");
+    assert_relative_eq!(tests[0]["score"].as_f64().unwrap(), 1.0);
+    assert_relative_eq!(tests[0]["max_score"].as_f64().unwrap(), 1.0);
+    assert!(tests[0]["output"].as_str().unwrap().starts_with("correct"));
+    // More than one student is an error of the command.
+    let two = write(
+        dir.path(),
+        "two.csv",
+        "student,exercise,part,answer\nann,p1,g,10.07\nbob,p1,g,10\n",
+    );
+    let (status, _, err) = grade(&[
+        "--exercises",
+        &format!("{EXERCISES}/p1.toml"),
+        "--submissions",
+        &two,
+        "--format",
+        "gradescope",
+    ]);
+    assert_eq!(status, 2);
+    assert!(err.contains("one student"), "{err}");
+}
+
+#[test]
+fn grade_out_is_atomic_and_deterministic() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(dir.path(), "class.csv", CLASS);
+    let out1 = dir.path().join("report.csv");
+    let out2 = dir.path().join("again.csv");
+    for out in [&out1, &out2] {
+        let (status, stdout, err) = grade(&[
+            "--exercises",
+            EXERCISES,
+            "--submissions",
+            &subs,
+            "--out",
+            &out.to_string_lossy(),
+        ]);
+        assert_eq!(status, 0, "{err}");
+        assert!(stdout.is_empty(), "the report goes to the file");
+    }
+    let a = std::fs::read(&out1).unwrap();
+    assert!(!a.is_empty());
+    assert_eq!(a, std::fs::read(&out2).unwrap(), "same input, same bytes");
+    // No temporary file left behind.
+    let mut names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["again.csv", "class.csv", "report.csv"]);
+    // Standard output gives the same bytes as the file.
+    let (_, stdout, _) = grade(&["--exercises", EXERCISES, "--submissions", &subs]);
+    assert_eq!(stdout.as_bytes(), a);
+    // An unwritable destination is exit 2 and leaves nothing behind.
+    let (status, _, err) = grade(&[
+        "--exercises",
+        EXERCISES,
+        "--submissions",
+        &subs,
+        "--out",
+        &dir.path().join("no/such/dir/r.csv").to_string_lossy(),
+    ]);
+    assert_eq!(status, 2);
+    assert!(err.contains("cannot write"), "{err}");
+}
+
+#[test]
+fn grade_input_errors() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(
+        dir.path(),
+        "class.csv",
+        "student,exercise,part,answer\nann,p1,g,10\n",
+    );
+    // A bad exercise file: the error names the file, the line and the key.
+    let bad = write(
+        dir.path(),
+        "bad.toml",
+        "id = \"bad\"\ntitle = \"Bad\"\n\n[[part]]\nid = \"x\"\nkind = \"function\"\nequaton = \"x'' + x = 0\"\n",
+    );
+    let (status, _, err) = grade(&["--exercises", &bad, "--submissions", &subs]);
+    assert_eq!(status, 2);
+    assert!(err.contains("bad.toml:7:"), "{err}");
+    assert!(
+        err.contains("`equaton`") && err.contains("did you mean `equation`"),
+        "{err}"
+    );
+    // A reference that does not parse: named at its key's line.
+    let broken = write(
+        dir.path(),
+        "broken.toml",
+        "id = \"broken\"\ntitle = \"Broken\"\n\n[[part]]\nid = \"g\"\nkind = \"number\"\nanswer = \"4*pi^2*(0.5/1.4^2\"\n",
+    );
+    let (status, _, err) = grade(&["--exercises", &broken, "--submissions", &subs]);
+    assert_eq!(status, 2);
+    assert!(
+        err.contains("broken.toml:7:") && err.contains("answer"),
+        "{err}"
+    );
+    // A missing submissions file, and a CSV without the needed columns.
+    let (status, _, err) = grade(&["--exercises", EXERCISES, "--submissions", "/no/such.csv"]);
+    assert_eq!(status, 2);
+    assert!(err.contains("/no/such.csv"), "{err}");
+    let headless = write(dir.path(), "h.csv", "name,answer\nann,1\n");
+    let (status, _, err) = grade(&["--exercises", EXERCISES, "--submissions", &headless]);
+    assert_eq!(status, 2);
+    assert!(err.contains("`student` is missing"), "{err}");
+    // The built-in exercises when --exercises is left out.
+    let (status, out, err) = grade(&["--submissions", &subs]);
+    assert_eq!(status, 0, "{err}");
+    assert!(
+        out.contains("ann,p1,g,0,0,false,10 is off by 0.71% (allowed 0.5%)"),
+        "{out}"
+    );
+}
+
+#[test]
+fn exercises_list_show_key() {
+    let out = run(&["exercises", "list"]);
+    assert_eq!(code(&out), 0);
+    let list = text(&out.stdout);
+    for id in [
+        "p1",
+        "p2",
+        "p3",
+        "p4",
+        "p5",
+        "p6",
+        "ex-pendulum",
+        "ex-undamped",
+        "ex-underdamped",
+        "ex-critical",
+        "ex-overdamped",
+    ] {
+        assert!(
+            list.lines().any(|l| l.starts_with(&format!("{id} "))),
+            "{id}: {list}"
+        );
+    }
+    assert_eq!(list.lines().count(), 11);
+    assert!(list.contains("1 part "), "singular: {list}");
+    // The default action is the list.
+    assert_eq!(text(&run(&["exercises"]).stdout), list);
+
+    let out = run(&["exercises", "show", "p3"]);
+    assert_eq!(code(&out), 0);
+    let show = text(&out.stdout);
+    assert!(show.starts_with("p3 — Damping sweep"), "{show}");
+    assert!(
+        show.contains("c5 [function, 2 points]: x(t) for c = 5"),
+        "{show}"
+    );
+    assert!(show.contains("c5-motion [regime, 1 point]"), "{show}");
+
+    let out = run(&["exercises", "key", "p3"]);
+    assert_eq!(code(&out), 0);
+    let key = text(&out.stdout);
+    assert!(key.contains("== c5: x(t) for c = 5"));
+    assert!(key.contains("Characteristic equation"), "solve's steps");
+    assert!(
+        key.contains("Solution:  x(t) = e^(−t/4)·(10·cos(√15·t/4)"),
+        "{key}"
+    );
+    assert!(
+        key.contains("critically damped: here c² = 400 and 4mk = 400"),
+        "{key}"
+    );
+    let key = text(&run(&["exercises", "key", "p1"]).stdout);
+    assert!(key.contains("4*pi^2*0.5/1.4^2 ≈ 10.07"), "{key}");
+
+    let out = run(&["exercises", "show", "p7"]);
+    assert_eq!(code(&out), 2);
+    assert!(text(&out.stderr).contains("no exercise `p7`"));
+    // From a directory given explicitly.
+    let out = run(&["exercises", "--exercises", EXERCISES, "list"]);
+    assert_eq!(text(&out.stdout), list);
+}
