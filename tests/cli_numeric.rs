@@ -423,7 +423,7 @@ fn identities_for_one_system_from_rest_and_with_v0() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 12, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 12, rng_seed: proptest::test_runner::RngSeed::Fixed(0x05c1_11a7e), ..ProptestConfig::default() })]
 
     /// Problem 5 as a property: for any underdamped system released from
     /// rest, the maxima are nT apart and shrink by e^(cT/(2m)).

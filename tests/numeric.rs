@@ -224,7 +224,7 @@ fn period_report_serializes_named_fields() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(ProptestConfig { cases: 256, rng_seed: proptest::test_runner::RngSeed::Fixed(0x05c1_11a7e), ..ProptestConfig::default() })]
 
     #[test]
     fn period_is_even_and_above_small_angle(

@@ -22,10 +22,67 @@ pub const MAX_EXACT_EXPONENT: u32 = 1024;
 pub const MAX_EXACT_BITS: u64 = 8192;
 
 /// An exact rational number with a hint for how to print it.
+///
+/// Values that fit are held as a reduced `i64` fraction and computed with
+/// 128-bit intermediates; only results that do not fit become big rationals.
+/// The representation is canonical (a value that fits is always held small),
+/// so equality, order and hashing can look at it directly.
 #[derive(Clone, Debug)]
 pub struct Number {
-    value: BigRational,
+    value: Value,
     decimal: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+enum Value {
+    /// n/d, reduced, d > 0.
+    Small(i64, i64),
+    /// A value that does not fit `Small`.
+    Big(BigRational),
+}
+
+impl Value {
+    fn big(&self) -> BigRational {
+        match self {
+            Value::Small(n, d) => BigRational::new_raw(BigInt::from(*n), BigInt::from(*d)),
+            Value::Big(r) => r.clone(),
+        }
+    }
+
+    /// The canonical form of a big rational.
+    fn from_big(r: BigRational) -> Value {
+        match (r.numer().to_i64(), r.denom().to_i64()) {
+            (Some(n), Some(d)) => Value::Small(n, d),
+            _ => Value::Big(r),
+        }
+    }
+
+    /// The canonical form of n/d computed in 128 bits (d ≠ 0).
+    fn from_i128(mut n: i128, mut d: i128) -> Value {
+        if d < 0 {
+            n = -n;
+            d = -d;
+        }
+        let g = gcd_i128(n, d);
+        if g > 1 {
+            n /= g;
+            d /= g;
+        }
+        match (i64::try_from(n), i64::try_from(d)) {
+            (Ok(n), Ok(d)) => Value::Small(n, d),
+            _ => Value::Big(BigRational::new_raw(BigInt::from(n), BigInt::from(d))),
+        }
+    }
+}
+
+fn gcd_i128(a: i128, b: i128) -> i128 {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    while b != 0 {
+        let r = a % b;
+        a = b;
+        b = r;
+    }
+    a as i128
 }
 
 impl PartialEq for Number {
@@ -41,7 +98,12 @@ impl PartialOrd for Number {
 }
 impl Ord for Number {
     fn cmp(&self, other: &Self) -> Ordering {
-        self.value.cmp(&other.value)
+        match (&self.value, &other.value) {
+            (Value::Small(a, b), Value::Small(c, d)) => {
+                (i128::from(*a) * i128::from(*d)).cmp(&(i128::from(*c) * i128::from(*b)))
+            }
+            (x, y) => x.big().cmp(&y.big()),
+        }
     }
 }
 impl Hash for Number {
@@ -60,7 +122,7 @@ impl Number {
     /// The integer `n`.
     pub fn integer(n: i64) -> Self {
         Number {
-            value: BigRational::from_integer(BigInt::from(n)),
+            value: Value::Small(n, 1),
             decimal: false,
         }
     }
@@ -71,7 +133,7 @@ impl Number {
             return None;
         }
         Some(Number {
-            value: BigRational::new(BigInt::from(p), BigInt::from(q)),
+            value: Value::from_i128(i128::from(p), i128::from(q)),
             decimal: false,
         })
     }
@@ -79,7 +141,7 @@ impl Number {
     /// Wraps an exact rational.
     pub fn from_rational(value: BigRational) -> Self {
         Number {
-            value,
+            value: Value::from_big(value),
             decimal: false,
         }
     }
@@ -107,6 +169,17 @@ impl Number {
         if scale.abs() > 4000 {
             return None;
         }
+        let decimal = text.contains(['.', 'e', 'E']);
+        // The common case, a short literal, without big integers.
+        if let (Ok(m), true) = (digits.parse::<i64>(), scale.abs() <= 18) {
+            let ten = 10i128.pow(scale.unsigned_abs() as u32);
+            let value = if scale >= 0 {
+                Value::from_i128(i128::from(m) * ten, 1)
+            } else {
+                Value::from_i128(i128::from(m), ten)
+            };
+            return Some(Number { value, decimal });
+        }
         let mantissa = digits.parse::<BigInt>().ok()?;
         let ten_power = num_traits::pow(BigInt::from(10), scale.unsigned_abs() as usize);
         let value = if scale >= 0 {
@@ -114,13 +187,15 @@ impl Number {
         } else {
             BigRational::new(mantissa, ten_power)
         };
-        let decimal = text.contains(['.', 'e', 'E']);
-        Some(Number { value, decimal })
+        Some(Number {
+            value: Value::from_big(value),
+            decimal,
+        })
     }
 
     /// The exact value.
-    pub fn value(&self) -> &BigRational {
-        &self.value
+    pub fn value(&self) -> BigRational {
+        self.value.big()
     }
 
     /// Whether the number was typed (or derived from one typed) as a decimal.
@@ -144,43 +219,61 @@ impl Number {
     }
     /// Whether this is 0.
     pub fn is_zero(&self) -> bool {
-        self.value.is_zero()
+        matches!(self.value, Value::Small(0, _))
     }
     /// Whether this is 1.
     pub fn is_one(&self) -> bool {
-        self.value.is_one()
+        matches!(self.value, Value::Small(1, 1))
     }
     /// Whether this is −1.
     pub fn is_minus_one(&self) -> bool {
-        (-self.value.clone()).is_one()
+        matches!(self.value, Value::Small(-1, 1))
     }
     /// Whether this is an integer.
     pub fn is_integer(&self) -> bool {
-        self.value.is_integer()
+        match &self.value {
+            Value::Small(_, d) => *d == 1,
+            Value::Big(r) => r.is_integer(),
+        }
     }
     /// Whether this is negative.
     pub fn is_negative(&self) -> bool {
-        self.value.is_negative()
+        match &self.value {
+            Value::Small(n, _) => *n < 0,
+            Value::Big(r) => r.is_negative(),
+        }
     }
     /// Whether this is positive.
     pub fn is_positive(&self) -> bool {
-        self.value.is_positive()
+        match &self.value {
+            Value::Small(n, _) => *n > 0,
+            Value::Big(r) => r.is_positive(),
+        }
     }
 
     /// The value as an `i64`, if it is an integer that fits.
     pub fn to_i64(&self) -> Option<i64> {
-        if self.value.is_integer() {
-            self.value.to_integer().to_i64()
-        } else {
-            None
+        match &self.value {
+            Value::Small(n, 1) => Some(*n),
+            Value::Small(..) => None,
+            Value::Big(r) if r.is_integer() => r.to_integer().to_i64(),
+            Value::Big(_) => None,
         }
     }
 
     /// The nearest double (±∞ when it is out of range).
     pub fn to_f64(&self) -> f64 {
-        match self.value.to_f64() {
+        const EXACT: i64 = 1 << 53;
+        if let Value::Small(n, d) = self.value {
+            // Both exactly representable: one correctly rounded division.
+            if n.abs() <= EXACT && d <= EXACT {
+                return n as f64 / d as f64;
+            }
+        }
+        let r = self.value.big();
+        match r.to_f64() {
             Some(v) => v,
-            None if self.value.is_negative() => f64::NEG_INFINITY,
+            None if r.is_negative() => f64::NEG_INFINITY,
             None => f64::INFINITY,
         }
     }
@@ -189,13 +282,14 @@ impl Number {
     /// value itself does not fit a double (used by the extended-range
     /// evaluator). −∞ for zero.
     pub fn ln_abs(&self) -> f64 {
-        if self.value.is_zero() {
-            return f64::NEG_INFINITY;
+        match &self.value {
+            Value::Small(0, _) => f64::NEG_INFINITY,
+            Value::Small(n, d) => (n.unsigned_abs() as f64).ln() - (*d as f64).ln(),
+            Value::Big(r) => ln_abs_bigint(r.numer()) - ln_abs_bigint(r.denom()),
         }
-        ln_abs_bigint(self.value.numer()) - ln_abs_bigint(self.value.denom())
     }
 
-    fn combine(&self, other: &Number, value: BigRational) -> Number {
+    fn combine(&self, other: &Number, value: Value) -> Number {
         Number {
             value,
             decimal: self.decimal || other.decimal,
@@ -204,36 +298,70 @@ impl Number {
 
     /// `self + other`.
     pub fn add(&self, other: &Number) -> Number {
-        self.combine(other, &self.value + &other.value)
+        let value = match (&self.value, &other.value) {
+            (Value::Small(a, b), Value::Small(c, d)) => {
+                let (a, b, c, d) = (
+                    i128::from(*a),
+                    i128::from(*b),
+                    i128::from(*c),
+                    i128::from(*d),
+                );
+                if b == d {
+                    Value::from_i128(a + c, b)
+                } else {
+                    Value::from_i128(a * d + c * b, b * d)
+                }
+            }
+            (x, y) => Value::from_big(x.big() + y.big()),
+        };
+        self.combine(other, value)
     }
     /// `self − other`.
     pub fn sub(&self, other: &Number) -> Number {
-        self.combine(other, &self.value - &other.value)
+        self.add(&other.neg())
     }
     /// `self · other`.
     pub fn mul(&self, other: &Number) -> Number {
-        self.combine(other, &self.value * &other.value)
+        let value = match (&self.value, &other.value) {
+            (Value::Small(a, b), Value::Small(c, d)) => Value::from_i128(
+                i128::from(*a) * i128::from(*c),
+                i128::from(*b) * i128::from(*d),
+            ),
+            (x, y) => Value::from_big(x.big() * y.big()),
+        };
+        self.combine(other, value)
     }
     /// `self / other`, `None` when `other` is zero.
     pub fn div(&self, other: &Number) -> Option<Number> {
         if other.is_zero() {
-            None
-        } else {
-            Some(self.combine(other, &self.value / &other.value))
+            return None;
         }
+        let value = match (&self.value, &other.value) {
+            (Value::Small(a, b), Value::Small(c, d)) => Value::from_i128(
+                i128::from(*a) * i128::from(*d),
+                i128::from(*b) * i128::from(*c),
+            ),
+            (x, y) => Value::from_big(x.big() / y.big()),
+        };
+        Some(self.combine(other, value))
     }
     /// `−self`.
     pub fn neg(&self) -> Number {
+        let value = match &self.value {
+            Value::Small(n, d) => Value::from_i128(-i128::from(*n), i128::from(*d)),
+            Value::Big(r) => Value::from_big(-r.clone()),
+        };
         Number {
-            value: -self.value.clone(),
+            value,
             decimal: self.decimal,
         }
     }
     /// `|self|`.
     pub fn abs(&self) -> Number {
-        Number {
-            value: self.value.abs(),
-            decimal: self.decimal,
+        if self.is_negative() {
+            self.neg()
+        } else {
+            self.clone()
         }
     }
 
@@ -243,17 +371,18 @@ impl Number {
         if n.unsigned_abs() > MAX_EXACT_EXPONENT as u64 {
             return None;
         }
-        let bits = self.value.numer().bits().max(self.value.denom().bits());
-        if bits.saturating_mul(n.unsigned_abs()) > MAX_EXACT_BITS {
-            return None;
-        }
         if n < 0 && self.is_zero() {
             return None;
         }
-        let value = num_traits::pow(self.value.clone(), n.unsigned_abs() as usize);
+        let big = self.value.big();
+        let bits = big.numer().bits().max(big.denom().bits());
+        if bits.saturating_mul(n.unsigned_abs()) > MAX_EXACT_BITS {
+            return None;
+        }
+        let value = num_traits::pow(big, n.unsigned_abs() as usize);
         let value = if n < 0 { value.recip() } else { value };
         Some(Number {
-            value,
+            value: Value::from_big(value),
             decimal: self.decimal,
         })
     }
@@ -267,14 +396,15 @@ impl Number {
             return None;
         }
         // √(p/q) = √(p·q)/q, so only integers need splitting.
-        let numer = self.value.numer().clone();
-        let denom = self.value.denom().clone();
+        let big = self.value.big();
+        let numer = big.numer().clone();
+        let denom = big.denom().clone();
         let product = &numer * &denom;
         let (outside, inside) = square_split_integer(&product);
         let coefficient = BigRational::new(outside, denom);
         Some((
             Number {
-                value: coefficient,
+                value: Value::from_big(coefficient),
                 decimal: self.decimal,
             },
             inside,
