@@ -76,13 +76,44 @@ impl Value {
 }
 
 fn gcd_i128(a: i128, b: i128) -> i128 {
-    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
-    while b != 0 {
-        let r = a % b;
-        a = b;
-        b = r;
+    let (a, b) = (a.unsigned_abs(), b.unsigned_abs());
+    if b == 1 || a == 1 {
+        return 1;
     }
-    a as i128
+    match (u64::try_from(a), u64::try_from(b)) {
+        (Ok(a), Ok(b)) => i128::from(gcd_u64(a, b)),
+        _ => {
+            let (mut a, mut b) = (a, b);
+            while b != 0 {
+                let r = a % b;
+                a = b;
+                b = r;
+            }
+            a as i128
+        }
+    }
+}
+
+/// Stein's binary gcd.
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
 }
 
 impl PartialEq for Number {
@@ -196,6 +227,26 @@ impl Number {
     /// The exact value.
     pub fn value(&self) -> BigRational {
         self.value.big()
+    }
+
+    /// The numerator's magnitude and the denominator as decimal strings
+    /// (without building big integers for small values).
+    pub fn magnitude_strings(&self) -> (String, String) {
+        match &self.value {
+            Value::Small(n, d) => (n.unsigned_abs().to_string(), d.to_string()),
+            Value::Big(r) => (r.numer().abs().to_string(), r.denom().to_string()),
+        }
+    }
+
+    /// The numerator and the denominator as numbers (the denominator > 0).
+    pub fn numerator_denominator(&self) -> (Number, Number) {
+        match &self.value {
+            Value::Small(n, d) => (Number::integer(*n), Number::integer(*d)),
+            Value::Big(r) => (
+                Number::from_rational(BigRational::from_integer(r.numer().clone())),
+                Number::from_rational(BigRational::from_integer(r.denom().clone())),
+            ),
+        }
     }
 
     /// Whether the number was typed (or derived from one typed) as a decimal.
@@ -396,6 +447,29 @@ impl Number {
             return None;
         }
         // √(p/q) = √(p·q)/q, so only integers need splitting.
+        // Small values are split in machine integers.
+        if let Value::Small(n, d) = self.value {
+            if let Some(product) = (n as u64).checked_mul(d as u64).filter(|p| *p < 1 << 62) {
+                let (mut outside, mut inside, rest) = split_u64(product, 2);
+                let root = (rest as f64).sqrt().round() as u64;
+                if root * root == rest {
+                    outside *= root;
+                } else {
+                    inside *= rest;
+                }
+                if product == 0 {
+                    return Some((Number::zero(), BigInt::zero()));
+                }
+                let coefficient = Value::from_i128(i128::from(outside), i128::from(d));
+                return Some((
+                    Number {
+                        value: coefficient,
+                        decimal: self.decimal,
+                    },
+                    BigInt::from(inside),
+                ));
+            }
+        }
         let big = self.value.big();
         let numer = big.numer().clone();
         let denom = big.denom().clone();

@@ -266,7 +266,7 @@ impl Printer {
         let negative = n.is_negative();
         if n.is_integer() || (n.is_decimal() && decimal_string(n).is_some()) {
             let text = if n.is_integer() {
-                n.value().numer().abs().to_string()
+                n.magnitude_strings().0
             } else {
                 decimal_string(&n.abs()).unwrap_or_default()
             };
@@ -280,8 +280,7 @@ impl Printer {
             }
             return;
         }
-        let numer = n.value().numer().abs().to_string();
-        let denom = n.value().denom().to_string();
+        let (numer, denom) = n.magnitude_strings();
         let body = |p: &Printer, out: &mut String| {
             if negative {
                 out.push_str(p.minus());
@@ -336,12 +335,11 @@ impl Printer {
                 Expr::Num(n)
                     if !(n.is_integer() || n.is_decimal() && decimal_string(n).is_some()) =>
                 {
-                    let p = n.value().numer().clone();
-                    let q = n.value().denom().clone();
+                    let (p, q) = n.numerator_denominator();
                     if !p.is_one() {
-                        numer.push(Expr::Num(Number::from_rational(p.into())));
+                        numer.push(Expr::Num(p));
                     }
-                    denom.push(Expr::Num(Number::from_rational(q.into())));
+                    denom.push(Expr::Num(q));
                 }
                 Expr::Pow(b, e) if matches!(&**e, Expr::Num(n) if n.is_negative()) => {
                     let positive = match &**e {

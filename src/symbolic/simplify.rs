@@ -66,6 +66,11 @@ impl Assumptions {
 /// Simplifies `e` under `asm` and says why it stopped.
 pub fn simplify_with_reason(e: &Expr, asm: &Assumptions) -> (Expr, StopReason) {
     let mut current = pass(asm, e);
+    // Already simplified input (common: results are simplified again when
+    // they are combined) is recognised without a second pass.
+    if current == *e {
+        return (current, StopReason::Saturated);
+    }
     for _ in 1..MAX_PASSES {
         let next = pass(asm, &current);
         if next == current {

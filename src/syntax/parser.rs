@@ -295,11 +295,16 @@ impl<'s> Builder<'s> {
         for child in pair.into_inner() {
             match child.as_rule() {
                 Rule::operand => self.operand(child, depth, &mut elements)?,
-                Rule::add => elements.push(Element::Op(Op::Add, child.as_span().into())),
-                Rule::sub => elements.push(Element::Op(Op::Sub, child.as_span().into())),
-                Rule::mul => elements.push(Element::Op(Op::Mul, child.as_span().into())),
-                Rule::div => elements.push(Element::Op(Op::Div, child.as_span().into())),
-                Rule::pow => elements.push(Element::Op(Op::Pow, child.as_span().into())),
+                Rule::infix => {
+                    let op = match child.as_str() {
+                        "+" => Op::Add,
+                        "-" | "\u{2212}" => Op::Sub,
+                        "/" | "\u{00F7}" => Op::Div,
+                        "^" | "**" => Op::Pow,
+                        _ => Op::Mul,
+                    };
+                    elements.push(Element::Op(op, child.as_span().into()));
+                }
                 _ => {}
             }
         }
