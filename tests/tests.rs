@@ -2,6 +2,8 @@
 
 /// `oscillate::check` table tests: right answers in every form, each diagnosed mistake, NaN, parse errors, partial credit, numbers, formulas, regimes.
 mod check;
+/// `check` without initial values: general solutions with constants C1, C2.
+mod check_general;
 /// `oscillate eval` run as a real binary: arguments, JSON shape, exit codes.
 mod cli_eval;
 /// `oscillate check`, `grade` and `exercises` run as a real binary: exit codes, JSON shapes, every bad row kept, summary, Gradescope, atomic deterministic reports.

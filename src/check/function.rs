@@ -114,7 +114,7 @@ fn parse_error(what: &str, text: &str, error: ParseError) -> PrepareError {
 
 /// Draws a value in [lo, hi] with three significant digits, so it is an
 /// exact, short rational and the reference stays exact.
-fn draw_value(rng: &mut Rng, lo: f64, hi: f64) -> (String, f64) {
+pub(crate) fn draw_value(rng: &mut Rng, lo: f64, hi: f64) -> (String, f64) {
     let v = rng.range(lo, hi);
     if v == 0.0 || !v.is_finite() {
         return ("0".to_string(), 0.0);

@@ -9,6 +9,7 @@
 pub mod diagnose;
 pub mod formula;
 pub mod function;
+pub mod general;
 pub mod number;
 pub mod points;
 pub mod regime;

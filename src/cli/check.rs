@@ -24,7 +24,9 @@ pub struct CheckArgs {
     /// The answer x(t), as typed (`x(t) = …` allowed).
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     answer: String,
-    /// x(0).
+    /// x(0). With neither --x0 nor --v0 the answer is checked as a general
+    /// solution: it must solve the equation for all values of its
+    /// constants (C1, C2, …) and reach every initial state.
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     x0: Option<String>,
     /// x'(0).
@@ -43,11 +45,15 @@ pub struct CheckArgs {
 
 /// Runs `oscillate check`.
 pub fn run(args: CheckArgs) -> i32 {
-    let (Some(x0), Some(v0)) = (args.x0.clone(), args.v0.clone()) else {
-        return failure(
-            "give both initial values, --x0 and --v0, so that the solution is determined",
-            args.format,
-        );
+    let (x0, v0) = match (args.x0.clone(), args.v0.clone()) {
+        (Some(x0), Some(v0)) => (x0, v0),
+        (None, None) => return general(&args),
+        _ => {
+            return failure(
+                "give both initial values, --x0 and --v0 (or neither, to check a general solution with constants such as C1, C2)",
+                args.format,
+            )
+        }
     };
     if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
         return failure("--tolerance must be a positive number", args.format);
@@ -95,6 +101,39 @@ pub fn run(args: CheckArgs) -> i32 {
     let outcome = match prepared.read(&args.answer) {
         Ok(answer) => prepared.check(&answer, &["check", &args.answer]),
         Err(e) => Outcome::unparsed(&args.answer, &e),
+    };
+    match args.format {
+        Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),
+        Format::Text => print!("{}", render_text(&outcome)),
+    }
+    if outcome.correct {
+        0
+    } else {
+        1
+    }
+}
+
+/// Without initial values: the answer is checked as a general solution.
+fn general(args: &CheckArgs) -> i32 {
+    if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
+        return failure("--tolerance must be a positive number", args.format);
+    }
+    let params = match parse_params(&args.params) {
+        Ok(p) => p,
+        Err(message) => return failure(&message, args.format),
+    };
+    let outcome = match oscillate::check::general::check_general(
+        &args.equation,
+        &params,
+        &args.answer,
+        args.tolerance,
+        &["check", &args.equation, &args.answer],
+    ) {
+        Ok(o) => o,
+        Err(PrepareError::Parse { what, text, error }) => {
+            return parse_failure(&what, &text, &error, args.format)
+        }
+        Err(e) => return failure(&e.to_string(), args.format),
     };
     match args.format {
         Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),

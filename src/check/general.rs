@@ -1,0 +1,224 @@
+//! General solutions: with no initial values, an answer is right when it
+//! solves the equation for every value of its arbitrary constants (C1, C2,
+//! A, B, … — any name that is not a parameter) and its constants reach
+//! every initial state, i.e. the map (C1, C2) → (x(0), x'(0)) has rank 2.
+
+use super::function::draw_value;
+use super::points::{horizon, sample_times, seed_of, time_scales, Rng};
+use super::{error_size, short, Check, Outcome, PrepareError};
+use crate::ode::{solve_text, SolveError};
+use crate::symbolic::compile::Program;
+use crate::symbolic::diff::differentiate;
+use crate::symbolic::eval::eval_real;
+use crate::symbolic::print::ascii;
+use crate::symbolic::Expr;
+use crate::syntax::{read_answer, read_equation, Context, Mode};
+use std::collections::BTreeMap;
+
+/// How many sets of constant values the equation is checked with.
+const DRAWS: usize = 3;
+/// Points per draw.
+const POINTS: usize = 16;
+
+fn number(e: &Expr) -> Option<f64> {
+    eval_real(e, &Default::default())
+        .ok()
+        .filter(|v| v.is_finite())
+}
+
+/// Checks `answer` as the general solution of `equation`. Symbols of the
+/// equation without a value in `params` are drawn from [1, 10]; `seed`
+/// names the check.
+pub fn check_general(
+    equation: &str,
+    params: &[(String, String)],
+    answer: &str,
+    tolerance: f64,
+    seed: &[&str],
+) -> Result<Outcome, PrepareError> {
+    let parse_error = |what: &str, text: &str, error| PrepareError::Parse {
+        what: what.to_string(),
+        text: text.to_string(),
+        error,
+    };
+    let read = read_equation(equation, &Context::open(Mode::Equation))
+        .map_err(|e| parse_error("the equation", equation, e))?;
+    let mut rng = Rng::new(seed_of(seed));
+    let mut all: Vec<(String, String)> = params.to_vec();
+    let mut letters = read.value.lhs.symbols();
+    letters.extend(read.value.rhs.symbols());
+    letters.remove("t");
+    for name in &letters {
+        if !all.iter().any(|(n, _)| n == name) {
+            all.push((name.clone(), draw_value(&mut rng, 1.0, 10.0).0));
+        }
+    }
+    let solution = solve_text(equation, None, None, &all).map_err(|e| match e {
+        SolveError::Parse { what, text, error } => parse_error(&what, &text, error),
+        SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
+    })?;
+    let (Some(m), Some(c), Some(k)) = (
+        number(&solution.form.m),
+        number(&solution.form.c),
+        number(&solution.form.k),
+    ) else {
+        return Err(PrepareError::Invalid(
+            "the coefficients must be numbers; give symbols values".to_string(),
+        ));
+    };
+    if answer.trim().is_empty() {
+        return Ok(Outcome::empty());
+    }
+    // The answer may use the equation's letters (their values are
+    // substituted) and any other names as its arbitrary constants.
+    let mut ctx = Context::open(Mode::Answer);
+    ctx.dependent = solution.form.dependent.clone();
+    let reading = match read_answer(answer, &ctx) {
+        Ok(r) => r,
+        Err(e) => return Ok(Outcome::unparsed(answer, &e)),
+    };
+    let mut values: BTreeMap<String, Expr> = BTreeMap::new();
+    for (name, text) in &all {
+        if let Ok(r) = crate::syntax::read_expression(text, &Context::open(Mode::Expression)) {
+            values.insert(name.clone(), r.value);
+        }
+    }
+    let e = reading.value.substitute(&values);
+    let interpreted = ascii(&reading.value);
+    let constants: Vec<String> = e.symbols().into_iter().filter(|s| s != "t").collect();
+    let mut variables: Vec<&str> = vec!["t"];
+    variables.extend(constants.iter().map(String::as_str));
+    let compile = |x: &Expr| {
+        Program::compile(x, &variables).map_err(|err| PrepareError::Invalid(err.to_string()))
+    };
+    let velocity = differentiate(&e, "t", "t");
+    let acceleration = differentiate(&velocity, "t", "t");
+    let (y, yd, ydd) = (compile(&e)?, compile(&velocity)?, compile(&acceleration)?);
+
+    let roots: Vec<num_complex::Complex64> = solution
+        .roots
+        .iter()
+        .flatten()
+        .filter_map(|r| r.value)
+        .collect();
+    let scales = time_scales(&roots);
+    let end = horizon(&scales, &roots);
+    let mut checks = vec![Check {
+        name: "parses".to_string(),
+        passed: true,
+        detail: format!("read as {interpreted}"),
+    }];
+    let constants_ok = constants.len() >= 2;
+    checks.push(Check {
+        name: "constants".to_string(),
+        passed: constants_ok,
+        detail: if constants.is_empty() {
+            "no arbitrary constants".to_string()
+        } else {
+            format!("arbitrary constants: {}", constants.join(", "))
+        },
+    });
+    // The equation, for several values of the constants.
+    let mut worst: f64 = 0.0;
+    let mut args = vec![0.0; variables.len()];
+    for _ in 0..DRAWS {
+        for slot in args.iter_mut().skip(1) {
+            let v = rng.range(0.5, 2.0);
+            *slot = if rng.unit() < 0.5 { -v } else { v };
+        }
+        let times = sample_times(&scales, end, POINTS, &mut rng);
+        let mut size: f64 = 0.0;
+        let mut largest: f64 = 0.0;
+        for t in times {
+            args[0] = t;
+            let (a, b, cc) = (ydd.eval(&args), yd.eval(&args), y.eval(&args));
+            let residual = m * a + c * b + k * cc;
+            size = size.max((m * a).abs() + (c * b).abs() + (k * cc).abs());
+            largest = if residual.is_finite() {
+                largest.max(residual.abs())
+            } else {
+                f64::INFINITY
+            };
+        }
+        worst = worst.max(if size > 0.0 { largest / size } else { largest });
+    }
+    let ode_ok = worst <= tolerance;
+    checks.push(Check {
+        name: "ode".to_string(),
+        passed: ode_ok,
+        detail: format!(
+            "largest relative residual of m·x'' + c·x' + k·x: {}",
+            error_size(worst)
+        ),
+    });
+    // Every initial state is reachable: rank 2 of ∂(x(0), x'(0))/∂(constants).
+    let mut rank_ok = false;
+    if constants_ok {
+        args[0] = 0.0;
+        let mut columns = Vec::new();
+        for name in &constants {
+            let dy = compile(&differentiate(&e, name, "t"))?;
+            let dv = compile(&differentiate(&velocity, name, "t"))?;
+            columns.push((dy.eval(&args), dv.eval(&args)));
+        }
+        for i in 0..columns.len() {
+            for j in i + 1..columns.len() {
+                let (a, b) = (columns[i], columns[j]);
+                let det = a.0 * b.1 - a.1 * b.0;
+                let scale = (a.0.hypot(a.1)) * (b.0.hypot(b.1));
+                if scale > 0.0 && (det / scale).abs() > 1e-6 {
+                    rank_ok = true;
+                }
+            }
+        }
+    }
+    checks.push(Check {
+        name: "general".to_string(),
+        passed: rank_ok,
+        detail: if rank_ok {
+            "the constants reach every x(0), x'(0)".to_string()
+        } else {
+            "the constants do not reach every pair x(0), x'(0)".to_string()
+        },
+    });
+    let correct = ode_ok && rank_ok;
+    let mut feedback = Vec::new();
+    if correct {
+        feedback.push("correct: a general solution".to_string());
+    } else {
+        if !ode_ok {
+            let listed: Vec<String> = roots
+                .iter()
+                .map(|z| {
+                    if z.im == 0.0 {
+                        short(z.re)
+                    } else {
+                        format!("{} ± {}i", short(z.re), short(z.im.abs()))
+                    }
+                })
+                .collect();
+            feedback.push(format!(
+                "it does not solve the equation for every value of its constants: the exponents and frequencies come from the roots of s² + bs + a² = 0 (here {})",
+                listed.first().cloned().unwrap_or_default() + &listed.get(1).filter(|r| Some(*r) != listed.first()).map(|r| format!(", {r}")).unwrap_or_default()
+            ));
+        }
+        if !constants_ok {
+            feedback.push(format!(
+                "a general solution of a second-order equation has two arbitrary constants (such as C1 and C2); yours has {}",
+                constants.len()
+            ));
+        } else if !rank_ok {
+            feedback.push("the two terms are not independent (one is a multiple of the other), so not every initial state can be met; for a double root use C1·e^(st) + C2·t·e^(st)".to_string());
+        }
+    }
+    for w in &reading.warnings {
+        feedback.push(format!("note: {}", w.kind));
+    }
+    Ok(Outcome {
+        correct,
+        score: if correct { 1.0 } else { 0.0 },
+        interpreted: Some(interpreted),
+        feedback,
+        checks,
+    })
+}
