@@ -79,6 +79,14 @@ pub fn read(path: &Path) -> Result<String, String> {
     std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
 }
 
+/// Reads a text file whose lines are graded one by one: bytes that are not
+/// UTF-8 become U+FFFD in their line (which then fails to parse and becomes
+/// an error row) instead of making the whole file unreadable.
+pub fn read_lossy(path: &Path) -> Result<String, String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
+
 /// Writes `contents` to `path` atomically: a temporary file in the same
 /// directory, then a rename, so a reader never sees half a report.
 pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {

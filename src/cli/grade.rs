@@ -1,6 +1,6 @@
 //! `oscillate grade`: a class's answers in, scores and feedback out.
 
-use super::files::{load_exercises, read, write_atomically};
+use super::files::{load_exercises, read_lossy, write_atomically};
 use oscillate::grade::batch::grade;
 use oscillate::grade::prepare::prepare;
 use oscillate::grade::report;
@@ -59,7 +59,7 @@ pub fn run(args: GradeArgs) -> i32 {
             }
         }
     }
-    let text = match read(&args.submissions) {
+    let text = match read_lossy(&args.submissions) {
         Ok(t) => t,
         Err(message) => {
             eprintln!("error: {message}");
