@@ -1,8 +1,8 @@
 //! `oscillate check`: one answer against the solution of an initial value
 //! problem, with every check and feedback that names the mistake.
 
+use super::args::{parse_params, SystemArgs};
 use super::output::{failure, parse_failure, print_json, Format};
-use super::solve::parse_params;
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
 use oscillate::check::{Outcome, PrepareError};
 use oscillate::syntax::{read_equation, Context, Mode};
@@ -15,7 +15,7 @@ pub const DEFAULT_RANGE: (f64, f64) = (1.0, 10.0);
 /// Arguments of `oscillate check`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Exit status: 0 the answer is right, 1 it is wrong (an answer that does not parse is wrong), 2 the command's own input is bad.\n\nSymbols without a --param value (in the equation, x0 or v0) are drawn from [1, 10]; the answer may use them.\n\nExamples:\n  oscillate check \"5x'' + 20x' + 10x = 0\" --x0 2 --v0 0 --answer \"(1-sqrt(2))e^(-(2+sqrt(2))t) + (1+sqrt(2))e^(-(2-sqrt(2))t)\"\n  oscillate check \"x'' + 4x = 0\" --x0 x0 --v0 0 --answer \"x0 cos(2t)\""
+    after_help = "Exit status: 0 the answer is right, 1 it is wrong (an answer that does not parse is wrong), 2 the command's own input is bad.\n\nSymbols without a --param value (in the equation, x0 or v0) are drawn from [1, 10]; the answer may use them.\n\nWith neither --x0 nor --v0 the answer is checked as a general solution: it must solve the equation for all values of its constants (C1, C2, …) and reach every initial state.\n\nExamples:\n  oscillate check \"5x'' + 20x' + 10x = 0\" --x0 2 --v0 0 --answer \"(1-sqrt(2))e^(-(2+sqrt(2))t) + (1+sqrt(2))e^(-(2-sqrt(2))t)\"\n  oscillate check \"x'' + 4x = 0\" --x0 x0 --v0 0 --answer \"x0 cos(2t)\""
 )]
 pub struct CheckArgs {
     /// The equation whose solution is expected.
@@ -24,17 +24,8 @@ pub struct CheckArgs {
     /// The answer x(t), as typed (`x(t) = …` allowed).
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     answer: String,
-    /// x(0). With neither --x0 nor --v0 the answer is checked as a general
-    /// solution: it must solve the equation for all values of its
-    /// constants (C1, C2, …) and reach every initial state.
-    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
-    x0: Option<String>,
-    /// x'(0).
-    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
-    v0: Option<String>,
-    /// A value for a symbol: NAME=EXPR (repeatable).
-    #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
-    params: Vec<String>,
+    #[command(flatten)]
+    system: SystemArgs,
     /// Tolerance relative to the size of the motion.
     #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
     tolerance: f64,
@@ -45,7 +36,7 @@ pub struct CheckArgs {
 
 /// Runs `oscillate check`.
 pub fn run(args: CheckArgs) -> i32 {
-    let (x0, v0) = match (args.x0.clone(), args.v0.clone()) {
+    let (x0, v0) = match (args.system.x0.clone(), args.system.v0.clone()) {
         (Some(x0), Some(v0)) => (x0, v0),
         (None, None) => return general(&args),
         _ => {
@@ -58,7 +49,7 @@ pub fn run(args: CheckArgs) -> i32 {
     if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
         return failure("--tolerance must be a positive number", args.format);
     }
-    let params = match parse_params(&args.params) {
+    let params = match parse_params(&args.system.params) {
         Ok(p) => p,
         Err(message) => return failure(&message, args.format),
     };
@@ -118,7 +109,7 @@ fn general(args: &CheckArgs) -> i32 {
     if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
         return failure("--tolerance must be a positive number", args.format);
     }
-    let params = match parse_params(&args.params) {
+    let params = match parse_params(&args.system.params) {
         Ok(p) => p,
         Err(message) => return failure(&message, args.format),
     };

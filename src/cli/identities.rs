@@ -1,8 +1,8 @@
 //! `oscillate identities`: Problem 5's claims checked numerically.
 
+use super::args::{parse_params, SystemArgs};
 use super::numbers::real;
 use super::output::{failure, print_json, Format};
-use super::solve::parse_params;
 use oscillate::numeric::identities::{check_random, check_system, SystemReport, RANGES, TOLERANCE};
 use oscillate::ode::solve_text;
 use oscillate::symbolic::eval::eval_real;
@@ -10,7 +10,7 @@ use oscillate::symbolic::eval::eval_real;
 /// Arguments of `oscillate identities`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Random systems: m in [0.5, 10], k in [0.5, 50], damping ratio ζ = c/(2√(mk)) in [0.02, 0.9] (so c² < 4mk), x0 in [0.1, 10], released from rest. An identity holds when its worst relative error is at most 1e-9.\n\nThe section's claims are for v0 = 0. With --v0 ≠ 0 the maxima are still spaced by T and successive maxima still have the ratio e^(cT/(2m)), but the first maximum moves away from t = 0; the output shows where.\n\nExamples:\n  oscillate identities --cases 100 --seed 7\n  oscillate identities --equation \"5x'' + 5x' + 10x = 0\" --x0 2 --format json"
+    after_help = "Random systems: m in [0.5, 10], k in [0.5, 50], damping ratio ζ = c/(2√(mk)) in [0.02, 0.5] (so c² < 4mk), x0 in [0.1, 10], released from rest. An identity holds when its worst relative error is at most 1e-9.\n\nThe section's claims are for v0 = 0. With --v0 ≠ 0 the maxima are still spaced by T and successive maxima still have the ratio e^(cT/(2m)), but the first maximum moves away from t = 0; the output shows where.\n\nExamples:\n  oscillate identities --cases 100 --seed 7\n  oscillate identities --equation \"5x'' + 5x' + 10x = 0\" --x0 2 --format json"
 )]
 pub struct IdentitiesArgs {
     /// How many random systems.
@@ -22,15 +22,10 @@ pub struct IdentitiesArgs {
     /// One system instead of random ones.
     #[arg(long, allow_hyphen_values = true)]
     equation: Option<String>,
-    /// x(0) of that system.
-    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
-    x0: Option<String>,
-    /// x'(0) of that system (default 0: released from rest).
-    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
-    v0: Option<String>,
-    /// A value for a symbol: NAME=EXPR (repeatable).
-    #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
-    params: Vec<String>,
+    /// x(0), x'(0) (default 0: released from rest) and parameters of that
+    /// system.
+    #[command(flatten)]
+    system: SystemArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
@@ -83,14 +78,14 @@ fn random(args: &IdentitiesArgs) -> i32 {
 }
 
 fn one_system(args: &IdentitiesArgs, equation: &str) -> i32 {
-    let Some(x0_text) = args.x0.as_deref() else {
+    let Some(x0_text) = args.system.x0.as_deref() else {
         return failure("--equation needs --x0", args.format);
     };
-    let params = match parse_params(&args.params) {
+    let params = match parse_params(&args.system.params) {
         Ok(p) => p,
         Err(m) => return failure(&m, args.format),
     };
-    let v0_text = args.v0.as_deref().unwrap_or("0");
+    let v0_text = args.system.v0.as_deref().unwrap_or("0");
     let solution = match solve_text(equation, Some(x0_text), Some(v0_text), &params) {
         Ok(s) => s,
         Err(e) => return failure(&e.to_string(), args.format),

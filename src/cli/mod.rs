@@ -3,6 +3,7 @@
 //! own input is bad (it does not parse, a file is missing, a value is out of
 //! range), with the reason on stderr.
 
+mod args;
 mod check;
 mod eval;
 mod exercises;

@@ -1,8 +1,8 @@
 //! `oscillate plot`: x(t) curves, T(α), and the nonlinear pendulum, to SVG.
 
+use super::args::parse_params;
 use super::files::write_atomically;
 use super::numbers::{list, real};
-use super::solve::parse_params;
 use oscillate::grade::exercise::Exercise;
 use oscillate::plot::figure::{render_svg, Figure};
 use oscillate::plot::motion::{motion_figure, pendulum_figure, period_figure, MotionPlot};

@@ -1,8 +1,8 @@
 //! `oscillate simulate`: numerical integration of any second-order equation.
 
+use super::args::parse_params;
 use super::numbers::real;
 use super::output::{parse_failure, print_json};
-use super::solve::parse_params;
 use oscillate::numeric::integrate::{integrate, Tolerances};
 use oscillate::numeric::simulate::Acceleration;
 use oscillate::ode::solve_text;

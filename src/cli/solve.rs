@@ -1,6 +1,7 @@
 //! `oscillate solve`: the section's derivation, done for the student's own
 //! equation.
 
+use super::args::{parse_params, SystemArgs};
 use super::output::{failure, parse_failure, print_json};
 use oscillate::ode::{solve_text, SolveError};
 use oscillate::render::solution as render;
@@ -32,15 +33,8 @@ pub struct SolveArgs {
     /// `d^2x/dt^2 + 4 dx/dt + 2x = 0`, `θ'' + (g/l) sin θ = 0`.
     #[arg(allow_hyphen_values = true)]
     equation: Option<String>,
-    /// x(0): a number or an expression (`-1/2`, `x0`).
-    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
-    x0: Option<String>,
-    /// x'(0): a number or an expression (`-2`, `v0`).
-    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
-    v0: Option<String>,
-    /// A value for a symbol of the equation: NAME=EXPR (repeatable).
-    #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
-    params: Vec<String>,
+    #[command(flatten)]
+    system: SystemArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = SolveFormat::Text)]
     format: SolveFormat,
@@ -57,33 +51,18 @@ fn json_errors(format: SolveFormat) -> super::output::Format {
     }
 }
 
-/// Splits `NAME=VALUE` items.
-pub fn parse_params(items: &[String]) -> Result<Vec<(String, String)>, String> {
-    items
-        .iter()
-        .map(|item| match item.split_once('=') {
-            Some((name, value)) if !name.trim().is_empty() => {
-                Ok((name.trim().to_string(), value.to_string()))
-            }
-            _ => Err(format!(
-                "`--param {item}` needs the form NAME=EXPR, as in `--param c=20`"
-            )),
-        })
-        .collect()
-}
-
 /// Runs `oscillate solve`.
 pub fn run(args: SolveArgs) -> i32 {
     let error_format = json_errors(args.format);
     let (equation, x0, v0) = match &args.equation {
-        Some(e) => (e.clone(), args.x0.clone(), args.v0.clone()),
+        Some(e) => (e.clone(), args.system.x0.clone(), args.system.v0.clone()),
         None => (
             DEFAULT_EQUATION.to_string(),
-            Some(args.x0.clone().unwrap_or_else(|| "2".to_string())),
-            Some(args.v0.clone().unwrap_or_else(|| "0".to_string())),
+            Some(args.system.x0.clone().unwrap_or_else(|| "2".to_string())),
+            Some(args.system.v0.clone().unwrap_or_else(|| "0".to_string())),
         ),
     };
-    let params = match parse_params(&args.params) {
+    let params = match parse_params(&args.system.params) {
         Ok(p) => p,
         Err(message) => return failure(&message, error_format),
     };

@@ -1,0 +1,86 @@
+//! The pre-scan before pest: bracket matching and the nesting cap.
+
+use crate::syntax::error::{ParseError, ParseErrorKind};
+use crate::syntax::limits::MAX_BRACKET_DEPTH;
+use crate::syntax::span::{column, Span};
+
+/// Matches brackets before pest runs, so that the error names the bracket
+/// (pest would only say what it expected at the end of the input), and caps
+/// nesting so that no recursion below can run deep.
+pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
+    let mut open: Vec<(char, usize)> = Vec::new();
+    let mut roots = 0usize;
+    for (at, c) in source.char_indices() {
+        match c {
+            '(' | '[' => {
+                open.push((c, at));
+                if open.len() > MAX_BRACKET_DEPTH {
+                    return Err(ParseError::new(
+                        ParseErrorKind::TooDeep {
+                            max: MAX_BRACKET_DEPTH,
+                        },
+                        Span::new(at, at + 1),
+                    ));
+                }
+            }
+            ')' | ']' => {
+                let expected_open = if c == ')' { '(' } else { '[' };
+                match open.pop() {
+                    None => {
+                        return Err(ParseError::new(
+                            ParseErrorKind::UnmatchedClosingParen {
+                                close: c,
+                                open: expected_open,
+                            },
+                            Span::new(at, at + 1),
+                        ))
+                    }
+                    Some((o, o_at)) if o != expected_open => {
+                        return Err(ParseError::new(
+                            ParseErrorKind::MismatchedBracket {
+                                found: c,
+                                expected: closing(o),
+                                open: o,
+                                column: column(source, o_at),
+                            },
+                            Span::new(at, at + 1),
+                        ))
+                    }
+                    Some(_) => {}
+                }
+            }
+            // A root sign nests its operand like a bracket does.
+            '\u{221A}' => {
+                roots += 1;
+                if roots > MAX_BRACKET_DEPTH {
+                    return Err(ParseError::new(
+                        ParseErrorKind::TooDeep {
+                            max: MAX_BRACKET_DEPTH,
+                        },
+                        Span::new(at, at + c.len_utf8()),
+                    ));
+                }
+            }
+            _ => {}
+        }
+    }
+    if let Some((o, at)) = open.pop() {
+        return Err(ParseError::new(
+            ParseErrorKind::MissingClosingParen {
+                open: o,
+                close: closing(o),
+                column: column(source, at),
+            },
+            Span::new(at, at + 1),
+        ));
+    }
+    Ok(())
+}
+
+pub(super) fn closing(open: char) -> char {
+    if open == '[' {
+        ']'
+    } else {
+        ')'
+    }
+}

@@ -1,0 +1,103 @@
+//! Turning pest's errors into [`ParseError`]s that name what went wrong.
+
+use crate::syntax::error::{ParseError, ParseErrorKind};
+use crate::syntax::span::{floor_boundary, Span};
+
+use super::generated::Rule;
+
+pub(super) fn convert_pest_error(source: &str, e: &pest::error::Error<Rule>) -> ParseError {
+    let at = match e.location {
+        pest::error::InputLocation::Pos(p) => p,
+        pest::error::InputLocation::Span((a, _)) => a,
+    };
+    let at = floor_boundary(source, at);
+    let rest = &source[at..];
+    let Some(c) = rest.chars().next() else {
+        // The end of input: the last thing typed wants an operand.
+        let last = source.trim_end();
+        let operator = last
+            .chars()
+            .last()
+            .map(|c| c.to_string())
+            .unwrap_or_default();
+        let span = Span::new(
+            floor_boundary(source, last.len().saturating_sub(operator.len())),
+            last.len(),
+        );
+        if is_operator_char(&operator) {
+            return ParseError::new(ParseErrorKind::MissingOperand { operator }, span);
+        }
+        return ParseError::new(
+            ParseErrorKind::UnexpectedEnd {
+                expected: "a number, a name or `(`".to_string(),
+            },
+            Span::new(source.len(), source.len()),
+        );
+    };
+    let span = Span::new(at, at + c.len_utf8());
+    let found = c.to_string();
+    if rest.starts_with("**") {
+        return ParseError::new(
+            ParseErrorKind::MissingOperand {
+                operator: "**".to_string(),
+            },
+            Span::new(at, at + 2),
+        );
+    }
+    if is_operator_char(&found) {
+        return ParseError::new(ParseErrorKind::MissingOperand { operator: found }, span);
+    }
+    if c == ')' || c == ']' {
+        // Empty brackets: `sin()` lacks its argument, `2()` its content.
+        let before = source[..at].trim_end();
+        if let Some(open_text) = before.strip_suffix(['(', '[']) {
+            let open_at = open_text.len();
+            let name_text = open_text.trim_end();
+            let function = [
+                "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh",
+                "sqrt", "sin", "cos", "tan", "exp", "abs", "ln", "log",
+            ]
+            .into_iter()
+            .find(|f| name_text.ends_with(f));
+            return match function {
+                Some(function) => ParseError::new(
+                    ParseErrorKind::MissingArgument {
+                        function: function.to_string(),
+                    },
+                    Span::new(name_text.len() - function.len(), at + 1),
+                ),
+                None => ParseError::new(
+                    ParseErrorKind::UnexpectedChar {
+                        found: source[open_at..at + 1].to_string(),
+                        hint: "put an expression inside the brackets".to_string(),
+                    },
+                    Span::new(open_at, at + 1),
+                ),
+            };
+        }
+    }
+    let hint = match c {
+        ',' => "functions here take one argument, and decimals use `.`".to_string(),
+        '|' => "write `abs(u)` for |u|".to_string(),
+        '!' => "factorials are not supported".to_string(),
+        '=' => "an equation has one `=` between two sides".to_string(),
+        '\'' | '\u{2032}' | '\u{2019}' => "primes go right after a name, as in `x''`".to_string(),
+        _ => "expected an operator, a number, a name or a bracket".to_string(),
+    };
+    ParseError::new(ParseErrorKind::UnexpectedChar { found, hint }, span)
+}
+
+pub(super) fn is_operator_char(s: &str) -> bool {
+    matches!(
+        s,
+        "+" | "-"
+            | "*"
+            | "/"
+            | "^"
+            | "\u{2212}"
+            | "\u{00B7}"
+            | "\u{00D7}"
+            | "\u{00F7}"
+            | "\u{22C5}"
+    )
+}
