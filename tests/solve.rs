@@ -816,3 +816,27 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn no_damping_without_a_restoring_force_is_not_undamped() {
+    // b = 0 with a² < 0: real roots ±1, decided by the discriminant.
+    let s = solve_text("x'' - x = 0", Some("1"), Some("0"), &[]).unwrap();
+    assert_eq!(s.regime, Some(Regime::Overdamped));
+    assert!(!s.oscillator);
+    // b = 0, a² = 0: the free particle x = x0 + v0 t, one double root 0.
+    let s = solve_text("x'' = 0", Some("1"), Some("2"), &[]).unwrap();
+    assert_eq!(s.regime, Some(Regime::CriticallyDamped));
+    assert_eq!(
+        oscillate::symbolic::print::ascii(s.particular.as_ref().unwrap()),
+        "1 + 2*t"
+    );
+}
+
+#[test]
+fn infinite_initial_values_are_errors() {
+    let e = solve_text("x'' + x = 0", Some("1/0"), Some("0"), &[]).unwrap_err();
+    assert!(
+        matches!(e, oscillate::ode::SolveError::Ode(oscillate::ode::OdeError::InvalidInitialValue { ref which, .. }) if which == "x(0)"),
+        "{e:?}"
+    );
+}

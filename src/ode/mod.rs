@@ -73,6 +73,14 @@ pub enum OdeError {
         /// The term.
         term: String,
     },
+    /// An initial value that is not a finite number.
+    #[error("{which} = {value} is not a finite real number")]
+    InvalidInitialValue {
+        /// `x(0)` or `x'(0)`.
+        which: String,
+        /// The value as read.
+        value: String,
+    },
     /// More than one unknown function.
     #[error("the equation has more than one unknown function ({}); solve for one at a time", names.join(", "))]
     TwoUnknowns {

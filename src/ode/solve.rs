@@ -158,6 +158,16 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         .v0
         .as_ref()
         .map(|e| tidy(&e.substitute(&options.params)));
+    for (which, given) in [("x(0)", &x0), ("x'(0)", &v0)] {
+        if let Some(e) = given {
+            if e.is_constant() && value(e).is_none() {
+                return Err(OdeError::InvalidInitialValue {
+                    which: which.to_string(),
+                    value: crate::symbolic::print::ascii(e),
+                });
+            }
+        }
+    }
     let b = tidy(&Expr::div(form.c.clone(), form.m.clone()));
     let a2 = tidy(&Expr::div(form.k.clone(), form.m.clone()));
     let beta = tidy(&Expr::div(b.clone(), Expr::int(2)));
@@ -184,7 +194,9 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
             notes.push("a² ≤ 0: there is no restoring force, so this is not an oscillator; the motion diverges (or drifts)".to_string());
         }
     }
-    let undamped = b.is_zero();
+    // b = 0 is undamped motion only with a restoring force (a² > 0); with
+    // a² ≤ 0 the roots are real and the discriminant decides as usual.
+    let undamped = b.is_zero() && !matches!(a2_value, Some(v) if v <= 0.0);
     let decision = if undamped {
         Decision::Exact(Ordering::Less)
     } else {
@@ -353,8 +365,12 @@ impl Parts<'_> {
         simplify_terms(e, self.asm)
     }
 
+    /// e^{rate·t}, simplified (so a zero rate gives 1).
     fn exp_of(&self, rate: &Expr) -> Expr {
-        Expr::call(Func::Exp, self.simp(&Expr::times(rate.clone(), t())))
+        self.simp(&Expr::call(
+            Func::Exp,
+            self.simp(&Expr::times(rate.clone(), t())),
+        ))
     }
 
     /// ω = √(a² − β²) (or γ = √(β² − a²) with `negate`).
@@ -477,7 +493,7 @@ impl Parts<'_> {
                     if beta.is_zero() {
                         inner
                     } else {
-                        Expr::times(decay.clone(), inner)
+                        scale_by(&decay, inner)
                     }
                 };
                 let general = with_decay(oscillation(c1, c2));
@@ -497,11 +513,11 @@ impl Parts<'_> {
                 }
             }
             Regime::CriticallyDamped => {
-                let general = Expr::times(decay.clone(), Expr::add(vec![c1, Expr::times(c2, t())]));
+                let general = scale_by(&decay, Expr::add(vec![c1, Expr::times(c2, t())]));
                 let constants = given.map(|(x0, v0)| (x0.clone(), lift(&x0, &v0)));
                 let particular = constants.as_ref().map(|(a, b)| {
-                    Expr::times(
-                        decay.clone(),
+                    scale_by(
+                        &decay,
                         self.terms(Expr::add(vec![a.clone(), Expr::times(b.clone(), t())])),
                     )
                 });
@@ -552,7 +568,7 @@ impl Parts<'_> {
                                     Expr::call(Func::Sinh, gt),
                                 ),
                             ]);
-                            Expr::times(decay.clone(), self.terms(inner))
+                            scale_by(&decay, self.terms(inner))
                         }
                         // Stiff: the slow root −β + γ as −a²/(β + γ).
                         Some(r)
@@ -710,6 +726,15 @@ impl Parts<'_> {
             });
         }
         cases
+    }
+}
+
+/// `factor · e`, without a factor of 1 (e^{0·t} when b = 0).
+fn scale_by(factor: &Expr, e: Expr) -> Expr {
+    if factor.is_one() {
+        e
+    } else {
+        Expr::times(factor.clone(), e)
     }
 }
 
