@@ -34,6 +34,8 @@ mod reference_answers;
 mod solve;
 /// Snapshots of the derivation steps, text and LaTeX for the section's worked examples.
 mod solve_snapshots;
+/// Submissions files: broken CSV lines become error rows without losing the lines after them.
+mod submissions;
 /// Symbolic core: derivatives vs finite differences, sound simplification, robust evaluation, round-trips.
 mod symbolic;
 /// Grammar table tests: every rule accepted and rejected, precedence, implicit products, Unicode.

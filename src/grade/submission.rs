@@ -100,13 +100,44 @@ fn read_csv(text: &str) -> Result<Vec<Row>, String> {
     }
     let mut rows = Vec::new();
     let mut record = csv::StringRecord::new();
+    // A broken line (an unterminated quote, most often) would swallow the
+    // lines after it into one field. Such a record becomes an error row for
+    // its first line, and reading resumes on the next line with a fresh
+    // reader; `base` is where that reader starts in the text and
+    // `line_base` the line number of its first line.
+    let body_start = reader.position().byte() as usize;
+    let mut base = body_start;
+    let mut line_base = reader.position().line() as usize;
+    let mut reader = body_reader(&text[base..]);
     loop {
-        let line = reader.position().line() as usize;
+        let line_here = line_base + reader.position().line() as usize - 1;
         match reader.read_record(&mut record) {
             Ok(false) => break,
             Ok(true) => {
-                let line = record.position().map(|p| p.line() as usize).unwrap_or(line);
+                let start = record.position().map(|p| p.byte() as usize).unwrap_or(0);
+                let line =
+                    line_base + record.position().map(|p| p.line() as usize).unwrap_or(1) - 1;
                 if record.iter().all(|f| f.trim().is_empty()) {
+                    continue;
+                }
+                let spans_lines = record.iter().any(|f| f.contains('\n'));
+                if spans_lines && record.len() != headers.len() {
+                    rows.push(Row {
+                        line,
+                        content: Err(BadRow {
+                            reason: format!("line {line} is not valid CSV (a quote is not closed); the lines after it are read on their own"),
+                            student: None,
+                            exercise: None,
+                            part: None,
+                        }),
+                    });
+                    let absolute = base + start;
+                    let Some(next) = text[absolute..].find('\n').map(|i| absolute + i + 1) else {
+                        break;
+                    };
+                    base = next;
+                    line_base = line + 1;
+                    reader = body_reader(&text[base..]);
                     continue;
                 }
                 let field = |i: usize| record.get(i).map(|s| s.to_string());
@@ -151,7 +182,10 @@ fn read_csv(text: &str) -> Result<Vec<Row>, String> {
                 rows.push(Row { line, content });
             }
             Err(e) => {
-                let line = e.position().map(|p| p.line() as usize).unwrap_or(line);
+                let line = e
+                    .position()
+                    .map(|p| line_base + p.line() as usize - 1)
+                    .unwrap_or(line_here);
                 rows.push(Row {
                     line,
                     content: Err(BadRow {
@@ -161,14 +195,33 @@ fn read_csv(text: &str) -> Result<Vec<Row>, String> {
                         part: None,
                     }),
                 });
-                // The reader cannot resync after an error inside quotes.
-                if !matches!(e.kind(), csv::ErrorKind::UnequalLengths { .. }) {
+                // Resume on the line after the error.
+                let absolute = e
+                    .position()
+                    .map(|p| base + p.byte() as usize)
+                    .unwrap_or(text.len());
+                let Some(next) = text
+                    .get(absolute..)
+                    .and_then(|rest| rest.find('\n'))
+                    .map(|i| absolute + i + 1)
+                else {
                     break;
-                }
+                };
+                base = next;
+                line_base = line + 1;
+                reader = body_reader(&text[base..]);
             }
         }
     }
     Ok(rows)
+}
+
+/// A reader for the lines after the header (no header of its own).
+fn body_reader(text: &str) -> csv::Reader<&[u8]> {
+    csv::ReaderBuilder::new()
+        .flexible(true)
+        .has_headers(false)
+        .from_reader(text.as_bytes())
 }
 
 fn read_json_lines(text: &str) -> Vec<Row> {
