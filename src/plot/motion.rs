@@ -167,6 +167,34 @@ pub fn motion_figure(plot: &MotionPlot<'_>) -> Result<Figure, FigureError> {
     let mut motions = Vec::new();
     let mut dependent = "x".to_string();
     let mut shown_equation = equation.to_string();
+    if let Some((name, _)) = vary {
+        let eq = crate::syntax::read_equation(
+            equation,
+            &crate::syntax::Context::open(crate::syntax::Mode::Equation),
+        )
+        .map_err(|e| FigureError::Solve(e.to_string()))?;
+        let mut names = eq.value.lhs.symbols();
+        names.extend(eq.value.rhs.symbols());
+        for text in [x0, v0] {
+            if let Ok(r) = crate::syntax::read_expression(
+                text,
+                &crate::syntax::Context::open(crate::syntax::Mode::Expression),
+            ) {
+                names.extend(r.value.symbols());
+            }
+        }
+        if !names.contains(name) {
+            let known: Vec<String> = names.into_iter().filter(|n| n != "t").collect();
+            return Err(FigureError::Invalid(format!(
+                "--vary {name}: the equation has no symbol `{name}`{}",
+                if known.is_empty() {
+                    String::new()
+                } else {
+                    format!(" (its symbols: {})", known.join(", "))
+                }
+            )));
+        }
+    }
     let cases: Vec<Option<f64>> = match vary {
         Some((_, values)) if !values.is_empty() => values.iter().map(|v| Some(*v)).collect(),
         Some((name, _)) => {
