@@ -232,6 +232,20 @@ fn bad_vary_and_unwritable_out_exit_2() {
             ],
             "from < to",
         ),
+        (
+            vec![
+                "x'' + x = 0",
+                "--x0",
+                "1",
+                "--v0",
+                "0",
+                "--vary",
+                "c=1,2",
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            "no symbol `c`",
+        ),
     ] {
         let (code, stderr) = plot(&args);
         assert_eq!(code, 2, "{args:?}: {stderr}");
