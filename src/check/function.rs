@@ -10,7 +10,7 @@
 //! student at that student's own points.
 
 use super::diagnose::{mistakes, Mistake};
-use super::points::{horizon, sample_times, seed_of, time_scales, Rng};
+use super::points::{motion_span, sample_times, seed_of, Rng};
 use super::{error_size, short, Check, Outcome, PrepareError};
 use crate::ode::{solve_text, SolveError};
 use crate::symbolic::compile::Program;
@@ -245,13 +245,8 @@ impl PreparedFunction {
         let x0v = eval_reference(&particular, 0.0)?;
         let velocity = differentiate(&particular, "t", "t");
         let v0v = eval_reference(&velocity, 0.0)?;
-        let roots: Vec<num_complex::Complex64> = solution
-            .roots
-            .as_ref()
-            .map(|r| r.iter().filter_map(|x| x.value).collect())
-            .unwrap_or_default();
-        let scales = time_scales(&roots);
-        let end = until.unwrap_or_else(|| horizon(&scales, &roots));
+        let (_, scales, horizon_end) = motion_span(&solution);
+        let end = until.unwrap_or(horizon_end);
         let reference = compile_t(&particular)?;
         let (size, velocity_size) =
             motion_sizes(&reference, &compile_t(&velocity)?, &scales, end, x0v, v0v);

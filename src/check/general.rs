@@ -4,7 +4,7 @@
 //! every initial state, i.e. the map (C1, C2) → (x(0), x'(0)) has rank 2.
 
 use super::function::draw_value;
-use super::points::{horizon, sample_times, seed_of, time_scales, Rng};
+use super::points::{motion_span, sample_times, seed_of, Rng};
 use super::{error_size, short, Check, Outcome, PrepareError};
 use crate::ode::{solve_text, SolveError};
 use crate::symbolic::compile::Program;
@@ -95,14 +95,7 @@ pub fn check_general(
     let acceleration = differentiate(&velocity, "t", "t");
     let (y, yd, ydd) = (compile(&e)?, compile(&velocity)?, compile(&acceleration)?);
 
-    let roots: Vec<num_complex::Complex64> = solution
-        .roots
-        .iter()
-        .flatten()
-        .filter_map(|r| r.value)
-        .collect();
-    let scales = time_scales(&roots);
-    let end = horizon(&scales, &roots);
+    let (roots, scales, end) = motion_span(&solution);
     let mut checks = vec![Check {
         name: "parses".to_string(),
         passed: true,

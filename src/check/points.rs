@@ -122,3 +122,19 @@ pub fn sample_times(scales: &[f64], end: f64, count: usize, rng: &mut Rng) -> Ve
     }
     times
 }
+
+/// The roots (as numbers, when the coefficients are), the time scales and
+/// how far to look, for a solved motion (see [`time_scales`], [`horizon`]).
+pub fn motion_span(
+    solution: &crate::ode::Solution,
+) -> (Vec<num_complex::Complex64>, Vec<f64>, f64) {
+    let roots: Vec<num_complex::Complex64> = solution
+        .roots
+        .iter()
+        .flatten()
+        .filter_map(|r| r.value)
+        .collect();
+    let scales = time_scales(&roots);
+    let end = horizon(&scales, &roots);
+    (roots, scales, end)
+}

@@ -4,7 +4,6 @@
 //! linearisation.
 
 use super::figure::{Curve, Figure, LineStyle};
-use crate::check::points::horizon;
 use crate::numeric::integrate::{integrate, Tolerances};
 use crate::numeric::period::{exact_period, small_angle_period};
 use crate::ode::{solve_text, Regime, Solution};
@@ -104,14 +103,7 @@ fn motion(solution: &Solution, label: String) -> Result<Motion, FigureError> {
     }
     let program =
         Program::compile(particular, &["t"]).map_err(|e| FigureError::Solve(e.to_string()))?;
-    let roots: Vec<num_complex::Complex64> = solution
-        .roots
-        .iter()
-        .flatten()
-        .filter_map(|r| r.value)
-        .collect();
-    let scales = crate::check::points::time_scales(&roots);
-    let end = horizon(&scales, &roots);
+    let (_, _, end) = crate::check::points::motion_span(solution);
     let envelope = match (solution.regime, &solution.constants, value(&solution.b)) {
         (Some(Regime::Underdamped), Some((c1, c2)), Some(b)) => match (value(c1), value(c2)) {
             (Some(a), Some(c)) => Some((b / 2.0, (a * a + c * c).sqrt())),
