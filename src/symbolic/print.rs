@@ -213,6 +213,12 @@ impl Printer {
                 out.push_str(s);
                 return;
             }
+            // A Greek letter typed as itself (θ, ω) becomes its command, so
+            // the LaTeX stays ASCII.
+            if let Some(command) = greek_command(s) {
+                out.push_str(command);
+                return;
+            }
             // x0 → x_{0}, C1 → C_{1}, v_0 → v_{0}
             let split = s
                 .char_indices()
@@ -601,4 +607,34 @@ fn superscript_digit(c: char) -> char {
         '8' => '⁸',
         _ => '⁹',
     }
+}
+
+/// The LaTeX command of a single lowercase Greek letter (`θ` → `\\theta`).
+fn greek_command(s: &str) -> Option<&'static str> {
+    Some(match s {
+        "α" => "\\alpha",
+        "β" => "\\beta",
+        "γ" => "\\gamma",
+        "δ" => "\\delta",
+        "ε" => "\\epsilon",
+        "ζ" => "\\zeta",
+        "η" => "\\eta",
+        "θ" => "\\theta",
+        "ϑ" => "\\vartheta",
+        "κ" => "\\kappa",
+        "λ" => "\\lambda",
+        "μ" => "\\mu",
+        "ν" => "\\nu",
+        "ξ" => "\\xi",
+        "ρ" => "\\rho",
+        "σ" => "\\sigma",
+        "τ" => "\\tau",
+        "φ" | "ϕ" => "\\phi",
+        "χ" => "\\chi",
+        "ψ" => "\\psi",
+        "ω" => "\\omega",
+        "Ω" => "\\Omega",
+        "Θ" => "\\Theta",
+        _ => return None,
+    })
 }
