@@ -371,8 +371,8 @@ fn check_pendulum(equation: &str, dependent: &str) {
     assert_eq!(ascii(&s.a2), "g/l");
     assert!(s.b.is_zero());
     assert_eq!(s.regime, Some(Regime::Undamped));
-    let step = s
-        .steps
+    let steps = s.steps();
+    let step = steps
         .iter()
         .find(|st| st.text.contains("(8.5.12)"))
         .expect("a step cites (8.5.12)");

@@ -17,7 +17,7 @@ fn solved(equation: &str, x0: &str, v0: &str, params: &[(&str, &str)]) -> Soluti
 /// Snapshots the steps, the text and the LaTeX of one example under `name`.
 #[track_caller]
 fn snapshot(name: &str, s: &Solution) {
-    insta::assert_json_snapshot!(format!("{name}_steps"), s.steps);
+    insta::assert_json_snapshot!(format!("{name}_steps"), s.steps());
     insta::assert_snapshot!(format!("{name}_text"), text(s));
     insta::assert_snapshot!(format!("{name}_latex"), latex_doc(s, false));
 }

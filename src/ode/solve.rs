@@ -91,8 +91,29 @@ pub struct Solution {
     pub oscillator: bool,
     /// Remarks: approximations made, regimes decided in floating point.
     pub notes: Vec<String>,
-    /// The derivation, step by step.
-    pub steps: Vec<Step>,
+    /// b/2.
+    pub beta: Expr,
+    /// The discriminant b²/4 − a².
+    pub discriminant: Expr,
+    /// x(0), as given (tidied).
+    pub x0: Option<Expr>,
+    /// x'(0), as given (tidied).
+    pub v0: Option<Expr>,
+}
+
+impl Solution {
+    /// The derivation, step by step (title, Unicode text, LaTeX). The
+    /// steps are rendered from the solution's data when asked for, so a
+    /// caller that needs only the closed form does not pay for them.
+    pub fn steps(&self) -> Vec<Step> {
+        steps::derive(
+            self,
+            &self.beta,
+            &self.discriminant,
+            self.x0.as_ref(),
+            self.v0.as_ref(),
+        )
+    }
 }
 
 /// Tidies a constant: simplified, and as a + b√d when it is one.
@@ -280,7 +301,7 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
             }
         }
     }
-    let mut solution = Solution {
+    let solution = Solution {
         equation,
         form,
         b,
@@ -294,9 +315,11 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         amplitude_phase,
         oscillator,
         notes,
-        steps: Vec::new(),
+        beta,
+        discriminant,
+        x0,
+        v0,
     };
-    solution.steps = steps::derive(&solution, &beta, &discriminant, x0.as_ref(), v0.as_ref());
     Ok(solution)
 }
 

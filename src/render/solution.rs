@@ -96,7 +96,7 @@ pub fn json(s: &Solution) -> Value {
         })
         .collect();
     let steps: Vec<Value> = s
-        .steps
+        .steps()
         .iter()
         .map(|st| json!({"title": st.title, "text": st.text, "latex": st.latex}))
         .collect();
@@ -190,7 +190,7 @@ pub fn text(s: &Solution) -> String {
         out.push_str(&format!("Note:      {note}\n"));
     }
     out.push_str("\nSteps:\n");
-    for (i, st) in s.steps.iter().enumerate() {
+    for (i, st) in s.steps().iter().enumerate() {
         out.push_str(&format!("{:>2}. {}\n    {}\n", i + 1, st.title, st.text));
     }
     out
@@ -199,8 +199,9 @@ pub fn text(s: &Solution) -> String {
 /// An `align*` fragment; with `standalone`, a whole compilable document.
 pub fn latex_doc(s: &Solution, standalone: bool) -> String {
     let mut body = String::from("\\begin{align*}\n");
-    let n = s.steps.len();
-    for (i, st) in s.steps.iter().enumerate() {
+    let steps = s.steps();
+    let n = steps.len();
+    for (i, st) in steps.iter().enumerate() {
         let end = if i + 1 < n { " \\\\" } else { "" };
         body.push_str(&format!(
             "&\\text{{{}:}} && {}{end}\n",
@@ -261,7 +262,7 @@ pub fn markdown(s: &Solution) -> String {
             .map(|r| r.words())
             .unwrap_or("depends on the coefficients")
     ));
-    for (i, st) in s.steps.iter().enumerate() {
+    for (i, st) in s.steps().iter().enumerate() {
         out.push_str(&format!(
             "{}. **{}.** ${}$\n\n   {}\n\n",
             i + 1,
