@@ -341,7 +341,7 @@ fn roots_text(solution: &Solution) -> (String, String) {
     let num = |e: &Expr| -> (String, String) {
         if inexact {
             let v = eval_real(e, &Default::default()).unwrap_or(f64::NAN);
-            (significant(v), significant(v))
+            (significant(v).replace('-', "−"), significant(v))
         } else {
             (unicode(e), latex(e))
         }
@@ -467,28 +467,29 @@ fn initial_system(regime: Regime, x0: &Expr, v0: &Expr, solution: &Solution) -> 
     let constants = constants_of(solution);
     let (k1u, k1l, k2u, k2l) = match &constants {
         Some((a, b)) => {
-            let (au, al) = show(a);
-            let (bu, bl) = show(b);
+            // " = value" or " ≈ value", so approximate constants say so.
+            let (au, al) = equals(a);
+            let (bu, bl) = equals(b);
             (au, al, bu, bl)
         }
         None => Default::default(),
     };
     match regime {
         Regime::Overdamped => (
-            format!("C1 + C2 = {x0u}, s1·C1 + s2·C2 = {v0u}, so C1 = (x0·s2 − v0)/(s2 − s1) = {k1u} and C2 = (v0 − x0·s1)/(s2 − s1) = {k2u}"),
-            format!("\\begin{{cases}} C_1 + C_2 = {x0l} \\\\ s_1 C_1 + s_2 C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1 = {k1l},\\; C_2 = {k2l}"),
+            format!("C1 + C2 = {x0u}, s1·C1 + s2·C2 = {v0u}, so C1 = (x0·s2 − v0)/(s2 − s1){k1u} and C2 = (v0 − x0·s1)/(s2 − s1){k2u}"),
+            format!("\\begin{{cases}} C_1 + C_2 = {x0l} \\\\ s_1 C_1 + s_2 C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1{k1l},\\; C_2{k2l}"),
         ),
         Regime::CriticallyDamped => (
-            format!("C1 = {x0u}, −(b/2)·C1 + C2 = {v0u}, so C1 = {k1u} and C2 = v0 + (b/2)x0 = {k2u}"),
-            format!("\\begin{{cases}} C_1 = {x0l} \\\\ -\\frac{{b}}{{2}} C_1 + C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1 = {k1l},\\; C_2 = {k2l}"),
+            format!("C1 = {x0u}, −(b/2)·C1 + C2 = {v0u}, so C1{k1u} and C2 = v0 + (b/2)x0{k2u}"),
+            format!("\\begin{{cases}} C_1 = {x0l} \\\\ -\\frac{{b}}{{2}} C_1 + C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1{k1l},\\; C_2{k2l}"),
         ),
         Regime::Undamped => (
-            format!("C1 = {x0u}, a·C2 = {v0u}, so C1 = {k1u} and C2 = v0/a = {k2u}"),
-            format!("\\begin{{cases}} C_1 = {x0l} \\\\ a C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1 = {k1l},\\; C_2 = {k2l}"),
+            format!("C1 = {x0u}, a·C2 = {v0u}, so C1{k1u} and C2 = v0/a{k2u}"),
+            format!("\\begin{{cases}} C_1 = {x0l} \\\\ a C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1{k1l},\\; C_2{k2l}"),
         ),
         Regime::Underdamped => (
-            format!("C1 = {x0u}, −(b/2)·C1 + ω·C2 = {v0u}, so C1 = {k1u} and C2 = (v0 + (b/2)x0)/ω = {k2u}"),
-            format!("\\begin{{cases}} C_1 = {x0l} \\\\ -\\frac{{b}}{{2}} C_1 + \\omega C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1 = {k1l},\\; C_2 = {k2l}"),
+            format!("C1 = {x0u}, −(b/2)·C1 + ω·C2 = {v0u}, so C1{k1u} and C2 = (v0 + (b/2)x0)/ω{k2u}"),
+            format!("\\begin{{cases}} C_1 = {x0l} \\\\ -\\frac{{b}}{{2}} C_1 + \\omega C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1{k1l},\\; C_2{k2l}"),
         ),
     }
 }
