@@ -8,6 +8,7 @@
 //! assert_eq!(s.regime, Some(Regime::Overdamped));
 //! ```
 
+mod closed_form;
 pub mod companion;
 pub mod linear;
 pub mod regime;

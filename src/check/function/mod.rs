@@ -1,0 +1,198 @@
+//! Function answers x(t): compared with the reference at t = 0 and at points
+//! spread over every time scale of the motion, with independent checks of
+//! x(0), x'(0) (from the answer's symbolic derivative) and the ODE residual.
+//!
+//! Preparation is split so a batch does the expensive work once: a
+//! [`PreparedFunction`] (the reference solved, compiled and its wrong
+//! variants built) per part, a [`PreparedAnswer`] (parsed, differentiated
+//! twice, compiled, with its x'(0) and ODE residual, which do not depend on
+//! the student) per distinct answer text, and then a cheap comparison per
+//! student at that student's own points.
+//!
+//! The stages, one file each: `prepare.rs` solves and compiles the reference
+//! (once per part), this file reads an answer (once per text), and
+//! `verdict.rs` compares it at a student's points and explains a mismatch.
+
+mod prepare;
+mod verdict;
+
+pub(crate) use prepare::draw_value;
+
+use super::diagnose::Mistake;
+use crate::symbolic::compile::Program;
+use crate::symbolic::diff::differentiate;
+use crate::symbolic::print::ascii;
+use crate::symbolic::Expr;
+use crate::syntax::{read_answer, Context, Mode, ParseError, Warning};
+use std::collections::BTreeMap;
+
+/// The default tolerance, relative to the size of the motion.
+pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+/// How many points (after t = 0) each answer is evaluated at, per draw.
+pub const POINTS: usize = 24;
+/// How many sets of values symbolic parameters are drawn for.
+pub const DRAWS: usize = 3;
+
+/// What a function part asks for.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FunctionSpec {
+    /// The equation, when the reference is its solution.
+    pub equation: Option<String>,
+    /// x(0) (with `equation`).
+    pub x0: Option<String>,
+    /// x'(0) (with `equation`).
+    pub v0: Option<String>,
+    /// An explicit reference x(t), instead of an equation.
+    pub answer: Option<String>,
+    /// Fixed values of symbols.
+    pub params: BTreeMap<String, String>,
+    /// Symbols drawn from ranges (the answer may use them).
+    pub variables: BTreeMap<String, (f64, f64)>,
+    /// The time horizon, instead of the one the roots suggest.
+    pub until: Option<f64>,
+    /// The tolerance relative to the size of the motion.
+    pub tolerance: f64,
+    /// Whether partial credit is given (see [`Outcome::score`](super::Outcome::score)).
+    pub partial_credit: bool,
+}
+
+/// One set of values for the drawn symbols, with its reference.
+struct Draw {
+    values: Vec<f64>,
+    reference: Program,
+    /// The size of the motion, max |x(t)|, and of its velocity, max |x'(t)|,
+    /// over a dense fixed grid of the horizon: the tolerances are relative
+    /// to these, the same for every student.
+    size: f64,
+    velocity_size: f64,
+    /// m, c, k when the reference solves an equation.
+    ode: Option<[f64; 3]>,
+    /// Where the ODE residual of an answer is evaluated: fixed per part
+    /// (seeded by it), since satisfying the equation does not depend on who
+    /// typed the answer.
+    ode_times: Vec<f64>,
+    x0: f64,
+    v0: f64,
+    scales: Vec<f64>,
+    end: f64,
+    mistakes: Vec<Mistake>,
+}
+
+/// A function part ready to check answers against.
+pub struct PreparedFunction {
+    symbols: Vec<String>,
+    draws: Vec<Draw>,
+    dependent: String,
+    tolerance: f64,
+    partial_credit: bool,
+    /// The reference of the first draw, for display (`x(t) = …`).
+    pub reference_text: String,
+}
+
+/// An answer read and compiled once, for any number of students.
+pub struct PreparedAnswer {
+    interpreted: String,
+    value: Program,
+    /// x'(0) and the ODE residual for each draw: properties of the answer
+    /// alone (not of a student's points), so they are computed once, when
+    /// the answer is read.
+    facts: Vec<AnswerFacts>,
+    warnings: Vec<Warning>,
+}
+
+/// What an answer does in one draw, independent of the student.
+struct AnswerFacts {
+    /// x'(0), from the symbolic derivative.
+    v0: f64,
+    /// The ODE residual: the largest relative residual and where, when the
+    /// reference solves an equation.
+    ode: Option<(f64, f64)>,
+}
+
+impl PreparedFunction {
+    /// The names an answer may use besides `t`.
+    pub fn symbols(&self) -> &[String] {
+        &self.symbols
+    }
+
+    /// Reads and compiles an answer (once per distinct text).
+    pub fn read(&self, text: &str) -> Result<PreparedAnswer, ParseError> {
+        let known: Vec<&str> = self.symbols.iter().map(String::as_str).collect();
+        let mut ctx = Context::new(Mode::Answer, &known);
+        ctx.dependent = self.dependent.clone();
+        let reading = read_answer(text, &ctx)?;
+        let e = reading.value;
+        let mut variables: Vec<&str> = vec!["t"];
+        variables.extend(known.iter());
+        let velocity = differentiate(&e, "t", "t");
+        let acceleration = differentiate(&velocity, "t", "t");
+        // Every symbol is known, so compiling cannot fail; an unexpected
+        // failure is reported as a parse error of the whole answer.
+        let compile = |x: &Expr| {
+            Program::compile(x, &variables).map_err(|err| {
+                ParseError::new(
+                    crate::syntax::ParseErrorKind::UnknownName {
+                        name: err.to_string(),
+                        suggestion: None,
+                        known: Vec::new(),
+                    },
+                    crate::syntax::Span::new(0, text.len()),
+                )
+            })
+        };
+        let value = compile(&e)?;
+        let facts = self.facts(&value, &compile(&velocity)?, &compile(&acceleration)?);
+        Ok(PreparedAnswer {
+            interpreted: ascii(&e),
+            value,
+            facts,
+            warnings: reading.warnings,
+        })
+    }
+
+    /// x'(0) and the ODE residual m·x'' + c·x' + k·x (relative to the size
+    /// of its terms, at the draw's fixed points) of an answer, per draw.
+    fn facts(
+        &self,
+        value: &Program,
+        velocity: &Program,
+        acceleration: &Program,
+    ) -> Vec<AnswerFacts> {
+        let mut stack = value.new_stack();
+        let mut args = Vec::new();
+        self.draws
+            .iter()
+            .map(|draw| {
+                let mut at = |p: &Program, t: f64| {
+                    args.clear();
+                    args.push(t);
+                    args.extend_from_slice(&draw.values);
+                    p.eval_with(&args, &mut stack)
+                };
+                let v0 = at(velocity, 0.0);
+                let ode = draw.ode.map(|[m, c, k]| {
+                    let mut worst = 0.0f64;
+                    let mut size = 0.0f64;
+                    let mut worst_t = 0.0;
+                    for &t in &draw.ode_times {
+                        let (y, yd, ydd) = (at(value, t), at(velocity, t), at(acceleration, t));
+                        let residual = m * ydd + c * yd + k * y;
+                        let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
+                        if !residual.is_finite() {
+                            worst = f64::INFINITY;
+                            worst_t = t;
+                            continue;
+                        }
+                        size = size.max(terms);
+                        if residual.abs() > worst {
+                            worst = residual.abs();
+                            worst_t = t;
+                        }
+                    }
+                    (if size > 0.0 { worst / size } else { worst }, worst_t)
+                });
+                AnswerFacts { v0, ode }
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,285 @@
+//! Preparing a function part: the reference solved (or read), its drawn
+//! parameter values, the size of its motion and its wrong variants.
+
+use super::{Draw, FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE, DRAWS, POINTS};
+use crate::check::diagnose::mistakes;
+use crate::check::points::{motion_span, sample_times, seed_of, Rng};
+use crate::check::PrepareError;
+use crate::ode::{solve_text, SolveError};
+use crate::symbolic::compile::Program;
+use crate::symbolic::diff::differentiate;
+use crate::symbolic::eval::eval_real;
+use crate::symbolic::print::ascii;
+use crate::symbolic::Expr;
+use crate::syntax::{read_answer, Context, Mode, ParseError};
+use std::collections::BTreeMap;
+
+fn parse_error(what: &str, text: &str, error: ParseError) -> PrepareError {
+    PrepareError::Parse {
+        what: what.to_string(),
+        text: text.to_string(),
+        error,
+    }
+}
+
+/// Draws a value in [lo, hi] with three significant digits, so it is an
+/// exact, short rational and the reference stays exact.
+pub(crate) fn draw_value(rng: &mut Rng, lo: f64, hi: f64) -> (String, f64) {
+    let v = rng.range(lo, hi);
+    if v == 0.0 || !v.is_finite() {
+        return ("0".to_string(), 0.0);
+    }
+    let magnitude = 10f64.powi(2 - v.abs().log10().floor() as i32);
+    let scaled = (v * magnitude).round();
+    let text = if magnitude >= 1.0 {
+        format!("{}/{}", scaled as i64, magnitude as i64)
+    } else {
+        format!("{}", (scaled / magnitude) as i64)
+    };
+    let value = scaled / magnitude;
+    (text, value)
+}
+
+impl PreparedFunction {
+    /// Prepares a part. `seed` names it (exercise and part) and decides the
+    /// drawn parameter values, which are shared by every student so that
+    /// identical answers are identical checks.
+    pub fn prepare(spec: &FunctionSpec, seed: &[&str]) -> Result<PreparedFunction, PrepareError> {
+        let symbols: Vec<String> = spec.variables.keys().cloned().collect();
+        let mut rng = Rng::new(seed_of(seed));
+        let draws_wanted = if symbols.is_empty() { 1 } else { DRAWS };
+        let mut draws = Vec::with_capacity(draws_wanted);
+        let mut dependent = "x".to_string();
+        let mut reference_text = String::new();
+        for _ in 0..draws_wanted {
+            let mut params: Vec<(String, String)> = spec
+                .params
+                .iter()
+                .map(|(k, v)| (k.clone(), v.clone()))
+                .collect();
+            let mut values = Vec::with_capacity(symbols.len());
+            for name in &symbols {
+                let (lo, hi) = spec.variables[name];
+                let (text, value) = draw_value(&mut rng, lo, hi);
+                params.push((name.clone(), text));
+                values.push(value);
+            }
+            let draw = match (&spec.equation, &spec.answer) {
+                (Some(equation), None) => {
+                    let x0 = spec.x0.as_deref().ok_or_else(|| {
+                        PrepareError::Invalid(
+                            "a function part with an equation needs x0".to_string(),
+                        )
+                    })?;
+                    let v0 = spec.v0.as_deref().ok_or_else(|| {
+                        PrepareError::Invalid(
+                            "a function part with an equation needs v0".to_string(),
+                        )
+                    })?;
+                    let (draw, dep, text) =
+                        Self::from_equation(equation, x0, v0, &params, values, spec.until)?;
+                    dependent = dep;
+                    if reference_text.is_empty() {
+                        reference_text = text;
+                    }
+                    draw
+                }
+                (_, Some(answer)) => {
+                    let (draw, text) = Self::from_expression(answer, &params, values, spec.until)?;
+                    if reference_text.is_empty() {
+                        reference_text = text;
+                    }
+                    draw
+                }
+                (None, None) => {
+                    return Err(PrepareError::Invalid(
+                        "a function part needs an equation (with x0 and v0) or an answer"
+                            .to_string(),
+                    ))
+                }
+            };
+            let mut draw = draw;
+            // Seeded by the part alone, separately from the drawn values.
+            let mut ode_rng = Rng::new(seed_of(seed) ^ 0x6f64_6521);
+            draw.ode_times = sample_times(&draw.scales, draw.end, POINTS, &mut ode_rng);
+            draws.push(draw);
+        }
+        Ok(PreparedFunction {
+            symbols,
+            draws,
+            dependent,
+            tolerance: if spec.tolerance > 0.0 {
+                spec.tolerance
+            } else {
+                DEFAULT_TOLERANCE
+            },
+            partial_credit: spec.partial_credit,
+            reference_text,
+        })
+    }
+
+    fn from_equation(
+        equation: &str,
+        x0: &str,
+        v0: &str,
+        params: &[(String, String)],
+        values: Vec<f64>,
+        until: Option<f64>,
+    ) -> Result<(Draw, String, String), PrepareError> {
+        let solution = solve_text(equation, Some(x0), Some(v0), params).map_err(|e| match e {
+            SolveError::Parse { what, text, error } => parse_error(&what, &text, error),
+            SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
+        })?;
+        let particular = solution.particular.clone().ok_or_else(|| {
+            PrepareError::Invalid(format!(
+                "the regime of `{equation}` depends on symbols; give them values (params) or ranges (variables)"
+            ))
+        })?;
+        let leftover = particular.symbols();
+        if let Some(name) = leftover.iter().find(|s| s.as_str() != "t") {
+            return Err(PrepareError::Invalid(format!(
+                "the reference still contains `{name}`; give it a value or a range"
+            )));
+        }
+        let constant = |e: &Expr, what: &str| -> Result<f64, PrepareError> {
+            eval_real(e, &Default::default())
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| PrepareError::Invalid(format!("{what} is not a finite number")))
+        };
+        let m = constant(&solution.form.m, "m")?;
+        let c = constant(&solution.form.c, "c")?;
+        let k = constant(&solution.form.k, "k")?;
+        let b = constant(&solution.b, "b")?;
+        let a2 = constant(&solution.a2, "a²")?;
+        let x0v = eval_reference(&particular, 0.0)?;
+        let velocity = differentiate(&particular, "t", "t");
+        let v0v = eval_reference(&velocity, 0.0)?;
+        let (_, scales, horizon_end) = motion_span(&solution);
+        let end = until.unwrap_or(horizon_end);
+        let reference = compile_t(&particular)?;
+        let (size, velocity_size) =
+            motion_sizes(&reference, &compile_t(&velocity)?, &scales, end, x0v, v0v);
+        let regime = solution
+            .regime
+            .ok_or_else(|| PrepareError::Invalid("the regime is not decided".to_string()))?;
+        let draw = Draw {
+            values,
+            reference,
+            size,
+            velocity_size,
+            ode: Some([m, c, k]),
+            ode_times: Vec::new(),
+            x0: x0v,
+            v0: v0v,
+            scales,
+            end,
+            mistakes: mistakes(regime, b, a2, x0v, v0v),
+        };
+        Ok((draw, solution.form.dependent.clone(), ascii(&particular)))
+    }
+
+    fn from_expression(
+        answer: &str,
+        params: &[(String, String)],
+        values: Vec<f64>,
+        until: Option<f64>,
+    ) -> Result<(Draw, String), PrepareError> {
+        let ctx = Context::open(Mode::Answer);
+        let mut reference = read_answer(answer, &ctx)
+            .map_err(|e| parse_error("the reference answer", answer, e))?
+            .value;
+        let mut substitutions = BTreeMap::new();
+        for (name, text) in params {
+            let value = crate::syntax::read_expression(text, &Context::open(Mode::Expression))
+                .map_err(|e| parse_error(&format!("the value of `{name}`"), text, e))?
+                .value;
+            substitutions.insert(name.clone(), value);
+        }
+        reference = reference.substitute(&substitutions);
+        if let Some(name) = reference.symbols().iter().find(|s| s.as_str() != "t") {
+            return Err(PrepareError::Invalid(format!(
+                "the reference answer contains `{name}`; give it a value or a range"
+            )));
+        }
+        let velocity = differentiate(&reference, "t", "t");
+        let x0 = eval_reference(&reference, 0.0)?;
+        let v0 = eval_reference(&velocity, 0.0)?;
+        let end = until.unwrap_or(10.0);
+        let scales = vec![end / 100.0, end / 10.0, end];
+        let compiled = compile_t(&reference)?;
+        let (size, velocity_size) =
+            motion_sizes(&compiled, &compile_t(&velocity)?, &scales, end, x0, v0);
+        let draw = Draw {
+            values,
+            reference: compiled,
+            size,
+            velocity_size,
+            ode: None,
+            ode_times: Vec::new(),
+            x0,
+            v0,
+            scales,
+            end,
+            mistakes: Vec::new(),
+        };
+        Ok((draw, ascii(&reference)))
+    }
+}
+
+/// Grid points per time scale and over the whole horizon, for the sizes.
+const SIZE_GRID: usize = 64;
+
+/// The size of the motion and of its velocity: their largest magnitudes at
+/// t = 0 and on a fixed grid (log-spaced around every time scale, uniform
+/// over the horizon). Computed once per part, so every student's answer is
+/// judged against the same size; a motion that is 0 everywhere has size 1.
+fn motion_sizes(
+    reference: &Program,
+    velocity: &Program,
+    scales: &[f64],
+    end: f64,
+    x0: f64,
+    v0: f64,
+) -> (f64, f64) {
+    let mut times = vec![0.0];
+    for s in scales {
+        let (lo, hi) = ((s / 10.0).ln(), (s * 3.0).min(end).max(s / 5.0).ln());
+        times.extend((0..SIZE_GRID).map(|i| (lo + (hi - lo) * i as f64 / SIZE_GRID as f64).exp()));
+    }
+    times.extend((1..=SIZE_GRID * 4).map(|i| end * i as f64 / (SIZE_GRID * 4) as f64));
+    let mut stack = reference.new_stack();
+    let largest = |p: &Program, start: f64, stack: &mut Vec<_>| {
+        times
+            .iter()
+            .filter(|&&t| t <= end)
+            .map(|&t| p.eval_with(&[t], stack).abs())
+            .filter(|v| v.is_finite())
+            .fold(start.abs(), f64::max)
+    };
+    let size = largest(reference, x0, &mut stack);
+    let size = if size > 0.0 && size.is_finite() {
+        size
+    } else {
+        1.0
+    };
+    let velocity_size = largest(velocity, v0, &mut stack);
+    let velocity_size = if velocity_size > 0.0 && velocity_size.is_finite() {
+        velocity_size
+    } else {
+        size
+    };
+    (size, velocity_size)
+}
+
+fn compile_t(e: &Expr) -> Result<Program, PrepareError> {
+    Program::compile(e, &["t"]).map_err(|err| PrepareError::Invalid(err.to_string()))
+}
+
+fn eval_reference(e: &Expr, t: f64) -> Result<f64, PrepareError> {
+    let env = BTreeMap::from([("t".to_string(), t)]);
+    eval_real(e, &env)
+        .ok()
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| PrepareError::Invalid(format!("the reference is not finite at t = {t}")))
+}
