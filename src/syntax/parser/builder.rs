@@ -76,7 +76,8 @@ impl<'s> Builder<'s> {
         out: &mut Vec<Element>,
     ) -> Result<(), ParseError> {
         let mut first_factor = true;
-        for child in pair.into_inner() {
+        let mut children = pair.into_inner().peekable();
+        while let Some(child) = children.next() {
             match child.as_rule() {
                 Rule::prefix => {
                     let negative = child.as_str() != "+";
@@ -85,8 +86,14 @@ impl<'s> Builder<'s> {
                         span: child.as_span().into(),
                     });
                 }
-                Rule::factor => {
-                    let node = self.factor(child, depth)?;
+                // A superscript is taken with the primary before it.
+                Rule::superscript => {}
+                _ => {
+                    let sup = match children.peek().map(|p| p.as_rule()) {
+                        Some(Rule::superscript) => children.next(),
+                        _ => None,
+                    };
+                    let node = self.factor(child, sup, depth)?;
                     // A known function right before a bracket is a call:
                     // `sin(t)`, `sqrt (2)`. (Any other name before a bracket
                     // is a product, or `x(t)` below.)
@@ -200,24 +207,21 @@ impl<'s> Builder<'s> {
                     out.push(Element::Atom(node));
                     first_factor = false;
                 }
-                _ => {}
             }
         }
         Ok(())
     }
 
+    /// A primary with its optional superscript power (`factor` is a silent
+    /// rule, so the two arrive side by side).
     pub(super) fn factor(
         &mut self,
-        pair: Pair<'_, Rule>,
+        primary: Pair<'_, Rule>,
+        superscript: Option<Pair<'_, Rule>>,
         depth: usize,
     ) -> Result<Node, ParseError> {
-        let span = Span::from(pair.as_span());
-        let mut inner = pair.into_inner();
-        let primary = inner
-            .next()
-            .ok_or_else(|| ParseError::new(ParseErrorKind::Empty, span))?;
         let mut node = self.primary(primary, depth)?;
-        if let Some(sup) = inner.next() {
+        if let Some(sup) = superscript {
             let exponent = superscript_value(sup.as_str());
             let sup_span = Span::from(sup.as_span());
             // A superscript minus (`t⁻¹`) is a negation of the digits: a
@@ -265,10 +269,13 @@ impl<'s> Builder<'s> {
                 NodeKind::Group(Box::new(self.expr(inner, depth + 1)?))
             }
             Rule::sqrt_sign => {
-                let operand = first_child(pair, span)?;
+                let mut inner = pair.into_inner();
+                let operand = inner
+                    .next()
+                    .ok_or_else(|| ParseError::new(ParseErrorKind::Empty, span))?;
                 NodeKind::Call {
                     function: "sqrt".to_string(),
-                    arg: Box::new(self.factor(operand, depth + 1)?),
+                    arg: Box::new(self.factor(operand, inner.next(), depth + 1)?),
                 }
             }
             Rule::word => word(pair),
