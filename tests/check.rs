@@ -361,7 +361,15 @@ fn each_diagnosed_mistake_is_named() {
             UNDAMPED,
             "10",
             "0",
+            // m = 10 was not divided out: x'' + 10x = 0 solved instead.
             "10*cos(sqrt(10)*t)",
+            "divide the equation by m = 10 first",
+        ),
+        (
+            UNDAMPED,
+            "10",
+            "0",
+            "10*cos(2*t)",
             "the initial values are right, so look at the exponents and the frequency",
         ),
     ];

@@ -197,6 +197,34 @@ fn solution(
     }
 }
 
+/// "Forgot to divide by m": the solution of x'' + c x' + k x = 0 for a
+/// system with m ≠ 1, i.e. with b·m and a²·m in place of b and a².
+pub fn mass_ignored(m: f64, b: f64, a2: f64, x0: f64, v0: f64) -> Option<Mistake> {
+    if !(m.is_finite() && m > 0.0) || (m - 1.0).abs() < 1e-12 {
+        return None;
+    }
+    let (b_wrong, a2_wrong) = (b * m, a2 * m);
+    let beta = b_wrong / 2.0;
+    let discriminant = beta * beta - a2_wrong;
+    let regime = if b_wrong == 0.0 && a2_wrong > 0.0 {
+        Regime::Undamped
+    } else if discriminant.abs() <= 1e-12 * (beta * beta).max(a2_wrong.abs()) {
+        Regime::CriticallyDamped
+    } else if discriminant < 0.0 {
+        Regime::Underdamped
+    } else {
+        Regime::Overdamped
+    };
+    Some(mistake(
+        "mass_ignored",
+        format!(
+            "this solves x'' + c·x' + k·x = 0: divide the equation by m = {} first, so that b = c/m and a² = k/m (8.5.29)",
+            short(m)
+        ),
+        solution(regime, beta, a2_wrong, x0, v0),
+    ))
+}
+
 /// "Off by a constant factor": the ratio of answer to reference is the same
 /// at every point where the reference is not small.
 pub fn constant_factor(values: &[f64], reference: &[f64], scale: f64, tol: f64) -> Option<String> {

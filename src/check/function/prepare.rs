@@ -2,7 +2,7 @@
 //! parameter values, the size of its motion and its wrong variants.
 
 use super::{Draw, FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE, DRAWS, POINTS};
-use crate::check::diagnose::mistakes;
+use crate::check::diagnose::{mass_ignored, mistakes};
 use crate::check::points::{motion_span, sample_times, seed_of, Rng};
 use crate::check::PrepareError;
 use crate::ode::{solve_text, SolveError};
@@ -174,7 +174,11 @@ impl PreparedFunction {
             v0: v0v,
             scales,
             end,
-            mistakes: mistakes(regime, b, a2, x0v, v0v),
+            mistakes: {
+                let mut list = mistakes(regime, b, a2, x0v, v0v);
+                list.extend(mass_ignored(m, b, a2, x0v, v0v));
+                list
+            },
         };
         Ok((draw, solution.form.dependent.clone(), ascii(&particular)))
     }
