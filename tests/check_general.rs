@@ -1,5 +1,5 @@
-//! `check` without initial values: general solutions with arbitrary
-//! constants.
+//! `check` without initial values (general solutions with arbitrary
+//! constants), and formula answers off by a constant factor.
 
 use oscillate::check::general::check_general;
 
@@ -82,4 +82,33 @@ fn the_command_checks_general_solutions_without_initial_values() {
         Some(2),
         "only one initial value is bad input"
     );
+}
+
+#[test]
+fn formulas_off_by_a_constant_factor_say_so() {
+    use oscillate::check::formula::PreparedFormula;
+    use std::collections::BTreeMap;
+    let variables = BTreeMap::from([
+        ("m".to_string(), (1.0, 10.0)),
+        ("k".to_string(), (1.0, 10.0)),
+        ("c".to_string(), (0.0, 2.0)),
+    ]);
+    let f = PreparedFormula::prepare(
+        "2*pi/sqrt(k/m - c^2/(4*m^2))",
+        &variables,
+        Some("c^2 < 4*m*k"),
+        1e-6,
+        &["t", "T"],
+    )
+    .unwrap();
+    let o = f.check("1/sqrt(k/m - c^2/(4*m^2))");
+    assert!(!o.correct);
+    assert!(o.feedback[0].contains("1/(2π) times"), "{:?}", o.feedback);
+    let o = f.check("-2*pi/sqrt(k/m - c^2/(4*m^2))");
+    assert!(
+        o.feedback[0].contains("the sign is wrong"),
+        "{:?}",
+        o.feedback
+    );
+    assert!(f.check("2 pi / sqrt(k/m - c^2/(4m^2))").correct);
 }

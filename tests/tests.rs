@@ -2,7 +2,7 @@
 
 /// `oscillate::check` table tests: right answers in every form, each diagnosed mistake, NaN, parse errors, partial credit, numbers, formulas, regimes.
 mod check;
-/// `check` without initial values: general solutions with constants C1, C2.
+/// `check` without initial values (general solutions with C1, C2), and formulas off by a constant factor.
 mod check_general;
 /// `oscillate eval` run as a real binary: arguments, JSON shape, exit codes.
 mod cli_eval;

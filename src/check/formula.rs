@@ -147,6 +147,39 @@ impl PreparedFormula {
                 .zip(p)
                 .map(|(n, v)| format!("{n} = {}", short(*v)))
                 .collect();
+            // A formula off by a constant factor (2, π, 2π, −1) says so.
+            let values: Vec<f64> = self.points.iter().map(|p| program.eval(p)).collect();
+            let ratios: Vec<f64> = values
+                .iter()
+                .zip(&self.reference)
+                .filter(|(_, r)| **r != 0.0)
+                .map(|(y, r)| y / r)
+                .collect();
+            let first = ratios.first().copied().unwrap_or(f64::NAN);
+            let constant = ratios.len() >= 3
+                && first.is_finite()
+                && (first - 1.0).abs() > self.tolerance
+                && ratios
+                    .iter()
+                    .all(|r| (r - first).abs() <= self.tolerance * first.abs().max(1.0));
+            if constant {
+                let named = [
+                    (-1.0, "−1 (the sign is wrong)".to_string()),
+                    (2.0, "2".to_string()),
+                    (0.5, "1/2".to_string()),
+                    (std::f64::consts::PI, "π".to_string()),
+                    (1.0 / std::f64::consts::PI, "1/π".to_string()),
+                    (std::f64::consts::TAU, "2π".to_string()),
+                    (1.0 / std::f64::consts::TAU, "1/(2π)".to_string()),
+                ]
+                .into_iter()
+                .find(|(k, _)| (first - k).abs() <= 1e-9 * k.abs())
+                .map(|(_, name)| name)
+                .unwrap_or_else(|| short(first));
+                feedback.push(format!(
+                    "your formula is {named} times the right one everywhere: the dependence on the variables is right, a constant factor is not"
+                ));
+            }
             feedback.push(format!(
                 "differs at {}: yours {}, expected {}",
                 at.join(", "),
