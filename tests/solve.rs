@@ -840,3 +840,21 @@ fn infinite_initial_values_are_errors() {
         "{e:?}"
     );
 }
+
+#[test]
+fn edge_systems_read_cleanly() {
+    // No restoring force: a root at 0 gives a constant term, not e^(0·t).
+    let s = solve_text("2x'' + 3x' = 0", Some("1"), Some("1"), &[]).unwrap();
+    assert_eq!(
+        ascii(s.particular.as_ref().unwrap()),
+        "-2*exp(-3*t/2)/3 + 5/3"
+    );
+    // Released at equilibrium: one term, its coefficient first; the
+    // amplitude–phase form has no factor 1.
+    let s = solve_text("x'' + 4x = 0", Some("0"), Some("-2"), &[]).unwrap();
+    assert_eq!(ascii(s.particular.as_ref().unwrap()), "-sin(2*t)");
+    assert_eq!(
+        ascii(s.amplitude_phase.as_ref().unwrap()),
+        "cos(2*t + pi/2)"
+    );
+}

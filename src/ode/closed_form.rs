@@ -266,6 +266,7 @@ impl Parts<'_> {
                         Some(r)
                             if accurate
                                 && r > 0.9
+                                && value(self.a2).is_some_and(|a2| a2 != 0.0)
                                 && value(&s2)
                                     .map(|v| v.abs() * 10.0 < value(beta).unwrap_or(0.0).abs())
                                     .unwrap_or(false) =>
@@ -343,7 +344,10 @@ impl Parts<'_> {
                 self.tidy(&Expr::neg(theta)),
             ]),
         );
-        let mut factors = vec![amplitude];
+        let mut factors = Vec::with_capacity(3);
+        if !amplitude.is_one() {
+            factors.push(amplitude);
+        }
         if !self.beta.is_zero() {
             factors.push(self.exp_of(&self.tidy(&Expr::neg(self.beta.clone()))));
         }
@@ -425,8 +429,12 @@ impl Parts<'_> {
 fn scale_by(factor: &Expr, e: Expr) -> Expr {
     if factor.is_one() {
         e
-    } else {
+    } else if matches!(e, Expr::Add(_)) {
         Expr::times(factor.clone(), e)
+    } else {
+        // A single term: one product, with its numeric coefficient first
+        // (`2·√3·e^(−t/2)·sin(…)/3`, not `e^(−t/2)·2·√3·sin(…)/3`).
+        crate::symbolic::simplify::simplify(&Expr::times(factor.clone(), e))
     }
 }
 
