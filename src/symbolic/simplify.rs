@@ -209,7 +209,10 @@ fn simplify_add(asm: &Assumptions, terms: Vec<Expr>) -> Expr {
     }
     // Display order: terms with symbols first, then the constant part as
     // a + b√d (the number before the surds).
-    out.sort_by(|a, b| (a.is_constant(), a).cmp(&(b.is_constant(), b)));
+    // Within the terms with symbols, positive ones come first, so that
+    // `c² − 4·k·m` reads as usual rather than `−4·k·m + c²`.
+    let negative = |e: &Expr| matches!(split_coefficient(e).0, ref c if c.is_negative());
+    out.sort_by(|a, b| (a.is_constant(), negative(a), a).cmp(&(b.is_constant(), negative(b), b)));
     if !constant.is_zero() {
         let first_constant = out.iter().position(Expr::is_constant).unwrap_or(out.len());
         out.insert(first_constant, Expr::Num(constant));
