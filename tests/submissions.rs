@@ -39,3 +39,48 @@ fn short_and_long_rows_are_error_rows_with_their_student() {
         assert_eq!(bad.student.as_deref(), Some(who));
     }
 }
+
+mod properties {
+    use oscillate::grade::submission::{read_submissions, SubmissionFormat};
+    use proptest::prelude::*;
+
+    fn line() -> impl Strategy<Value = String> {
+        proptest::collection::vec(
+            prop_oneof![
+                Just("ann".to_string()),
+                Just("p3".to_string()),
+                Just("c5".to_string()),
+                Just(",".to_string()),
+                Just("\"".to_string()),
+                Just("10cos(t)".to_string()),
+                Just(" ".to_string()),
+                Just("é".to_string()),
+            ],
+            0..8,
+        )
+        .prop_map(|parts| parts.concat())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, rng_seed: proptest::test_runner::RngSeed::Fixed(0x05c1_11a7e), ..ProptestConfig::default() })]
+
+        /// Any body under a valid header reads without panicking, every row
+        /// names a line of the file, in order, and a file whose lines hold
+        /// no quotes gives exactly one row per non-blank line.
+        #[test]
+        fn rows_follow_the_lines(lines in proptest::collection::vec(line(), 0..20)) {
+            let text = format!("student,exercise,part,answer\n{}\n", lines.join("\n"));
+            let rows = read_submissions(&text, SubmissionFormat::Csv).unwrap();
+            let total = text.lines().count();
+            let mut last = 0;
+            for row in &rows {
+                prop_assert!(row.line > last && row.line <= total, "line {} after {last} of {total}", row.line);
+                last = row.line;
+            }
+            if lines.iter().all(|l| !l.contains('"')) {
+                let non_blank = lines.iter().filter(|l| !l.split(',').all(|f| f.trim().is_empty())).count();
+                prop_assert_eq!(rows.len(), non_blank);
+            }
+        }
+    }
+}
