@@ -563,3 +563,13 @@ fn typing_slips() {
     // One-letter names get no edit-distance guess (`x` is not a typo of `t`).
     rejects!("2 x 3", UnknownName { ref suggestion, .. } if suggestion.is_none());
 }
+
+#[test]
+fn latex_habits_and_capital_e() {
+    // Braces group like brackets, as in LaTeX: `e^{-t}`.
+    read("e^{-t}", "exp(-t)");
+    read("2{t + 1}", "2*(t + 1)");
+    // `E` is Euler's number too (as some CAS write it), unless declared.
+    read("E^(-t)", "exp(-t)");
+    rejects!("{t + 1]", ParseErrorKind::MismatchedBracket { .. });
+}

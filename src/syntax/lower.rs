@@ -475,7 +475,8 @@ impl<'c> Lowerer<'c> {
         }
         match name {
             "pi" | "π" => return Some(Expr::pi()),
-            "e" => return Some(Expr::Const(crate::symbolic::Constant::E)),
+            // `E` as some CAS write Euler's number, unless it is declared.
+            "e" | "E" => return Some(Expr::Const(crate::symbolic::Constant::E)),
             _ => {}
         }
         if self.ctx.open_names && is_word(name) {

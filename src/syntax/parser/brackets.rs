@@ -12,7 +12,7 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
     let mut roots = 0usize;
     for (at, c) in source.char_indices() {
         match c {
-            '(' | '[' => {
+            '(' | '[' | '{' => {
                 open.push((c, at));
                 if open.len() > MAX_BRACKET_DEPTH {
                     return Err(ParseError::new(
@@ -23,8 +23,12 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
                     ));
                 }
             }
-            ')' | ']' => {
-                let expected_open = if c == ')' { '(' } else { '[' };
+            ')' | ']' | '}' => {
+                let expected_open = match c {
+                    ')' => '(',
+                    ']' => '[',
+                    _ => '{',
+                };
                 match open.pop() {
                     None => {
                         return Err(ParseError::new(
@@ -78,9 +82,9 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
 }
 
 pub(super) fn closing(open: char) -> char {
-    if open == '[' {
-        ']'
-    } else {
-        ')'
+    match open {
+        '[' => ']',
+        '{' => '}',
+        _ => ')',
     }
 }
