@@ -573,3 +573,23 @@ fn latex_habits_and_capital_e() {
     read("E^(-t)", "exp(-t)");
     rejects!("{t + 1]", ParseErrorKind::MismatchedBracket { .. });
 }
+
+#[test]
+fn function_names_run_into_their_argument() {
+    warns(
+        "sin2t",
+        "sin(2*t)",
+        "`sin2t` is read as sin(2·t); write it with brackets to say so",
+    );
+    warns(
+        "e^(-t)cos3t",
+        "exp(-t)*cos(3*t)",
+        "`cos3t` is read as cos(3·t); write it with brackets to say so",
+    );
+    warns(
+        "cost",
+        "cos(t)",
+        "`cost` is read as cos(t); write it with brackets to say so",
+    );
+    answer("x(t) = 10e^(-t/4)sint", "10*exp(-t/4)*sin(t)");
+}

@@ -219,4 +219,12 @@ pub enum WarningKind {
         /// The product it was read as.
         parts: String,
     },
+    /// A function name run into its argument, as in `sin2t`.
+    #[error("`{name}` is read as {read}; write it with brackets to say so")]
+    ImplicitCall {
+        /// The name as typed.
+        name: String,
+        /// How it was read.
+        read: String,
+    },
 }

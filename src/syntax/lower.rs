@@ -415,6 +415,11 @@ impl<'c> Lowerer<'c> {
                 span,
             ));
         }
+        // A function name run into its argument, as students type `sin2t`,
+        // `cos3t` or `sint`: the function of the rest.
+        if let Some(call) = self.implicit_call(name, span) {
+            return Ok(call);
+        }
         // An unknown run of letters may be a product of known names, as
         // students type `ct` for c·t or `kx` for k·x.
         if let Some(parts) = self.split(name) {
@@ -448,6 +453,48 @@ impl<'c> Lowerer<'c> {
             },
             span,
         ))
+    }
+
+    /// `sin2t` → sin(2·t), `cost` → cos(t): a known function name followed
+    /// by digits and/or a name that means something here. `None` when the
+    /// name does not start with a function or the rest means nothing.
+    fn implicit_call(&mut self, name: &str, span: Span) -> Option<Expr> {
+        const FUNCTIONS: [&str; 17] = [
+            "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "sqrt",
+            "sin", "cos", "tan", "exp", "abs", "ln", "log",
+        ];
+        let function = FUNCTIONS
+            .iter()
+            .find(|f| name.len() > f.len() && name.starts_with(**f))?;
+        let rest = &name[function.len()..];
+        let digits = rest.len() - rest.trim_start_matches(|c: char| c.is_ascii_digit()).len();
+        let (number, word) = rest.split_at(digits);
+        let mut factors = Vec::new();
+        if !number.is_empty() {
+            factors.push(Expr::Num(Number::parse_literal(number)?));
+        }
+        if !word.is_empty() {
+            let known = self.single_name(word).or_else(|| {
+                let parts = self.split(word)?;
+                let exprs: Vec<Expr> = parts.iter().filter_map(|p| self.single_name(p)).collect();
+                (exprs.len() == parts.len()).then(|| Expr::mul(exprs))
+            })?;
+            factors.push(known);
+        }
+        let arg = Expr::mul(factors);
+        let call = if *function == "sqrt" {
+            Expr::sqrt(arg)
+        } else {
+            Expr::call(Func::from_name(function)?, arg)
+        };
+        self.warnings.push(Warning {
+            kind: WarningKind::ImplicitCall {
+                name: name.to_string(),
+                read: crate::symbolic::print::unicode(&call),
+            },
+            span,
+        });
+        Some(call)
     }
 
     /// `tsin` as typed in `tsin(t)`: known names run into a function name.
