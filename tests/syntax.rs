@@ -554,7 +554,7 @@ fn typing_slips() {
         "x0*exp(-t)",
         "`x0e` is read as the product x0·e",
     );
-    rejects!("sin^2(t)", PowerOfFunction { ref function, ref power } if function == "sin" && power == "2");
+    rejects!("sin^-1(t)", PowerOfFunction { ref function, ref power } if function == "sin" && power == "-1");
     rejects!("sin()", MissingArgument { ref function } if function == "sin");
     rejects!("2()", UnexpectedChar { ref found, .. } if found == "()");
     rejects!("2.3.4", UnexpectedChar { ref found, .. } if found == ".");
@@ -592,4 +592,13 @@ fn function_names_run_into_their_argument() {
         "`cost` is read as cos(t); write it with brackets to say so",
     );
     answer("x(t) = 10e^(-t/4)sint", "10*exp(-t/4)*sin(t)");
+}
+
+#[test]
+fn powers_of_functions_as_textbooks_write_them() {
+    warns("sin^2(t)", "sin(t)^2", "`sin^2(t)` is read as sin(t)^2");
+    warns("cos^2 t", "cos(t)^2", "`cos^2 t` is read as cos(t)^2");
+    value("sin^2(0.7) + cos^2(0.7)", 1.0);
+    // A negative power is ambiguous (inverse or reciprocal): an error that says both.
+    rejects!("sin^-1(t)", ParseErrorKind::PowerOfFunction { .. });
 }

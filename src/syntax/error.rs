@@ -118,7 +118,7 @@ pub enum ParseErrorKind {
         function: String,
     },
     /// A power written on a function name, as in `sin^2(t)`.
-    #[error("write `{function}(…)^{power}` for a power of `{function}`; `{function}^{power}(…)` is not read")]
+    #[error("write `{function}(…)^{power}` for a power of `{function}`, or an inverse function by its name (`asin`, `acos`, `atan`); `{function}^{power}(…)` is not read")]
     PowerOfFunction {
         /// The function.
         function: String,
@@ -218,6 +218,14 @@ pub enum WarningKind {
         name: String,
         /// The product it was read as.
         parts: String,
+    },
+    /// `sin^2(t)`, read as sin(t)².
+    #[error("`{text}` is read as {read}")]
+    PowerOfCall {
+        /// The text as typed.
+        text: String,
+        /// How it was read.
+        read: String,
     },
     /// A function name run into its argument, as in `sin2t`.
     #[error("`{name}` is read as {read}; write it with brackets to say so")]

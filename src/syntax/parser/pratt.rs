@@ -88,6 +88,11 @@ impl Pratt<'_, '_> {
             }
             let rhs = self.parse(r_bp, function_argument, depth + 1)?;
             if op == Op::Implicit {
+                // `sin^2(t)` and `sin^2 t`, as written in textbooks: sin(t)².
+                if let Some(power) = self.power_of_call(&lhs, &rhs) {
+                    lhs = power;
+                    continue;
+                }
                 self.warn_ambiguous(&lhs, &rhs);
             }
             lhs = combine(lhs, op, rhs);
@@ -183,6 +188,57 @@ impl Pratt<'_, '_> {
                 Ok(node)
             }
         }
+    }
+
+    /// `f^n` (a bare function to a natural power) followed by its argument
+    /// (a bracket or a name) is f(argument)^n, with a warning. Negative
+    /// powers are left alone: `sin^-1` means arcsin to some, 1/sin to others,
+    /// and lowering says how to write either.
+    fn power_of_call(&mut self, lhs: &Node, rhs: &Node) -> Option<Node> {
+        let NodeKind::Power { base, exponent } = &lhs.kind else {
+            return None;
+        };
+        let NodeKind::BareFunction(function) = &base.kind else {
+            return None;
+        };
+        if !matches!(&exponent.kind, NodeKind::Number(n) if n.bytes().all(|b| b.is_ascii_digit())) {
+            return None;
+        }
+        let arg = match &rhs.kind {
+            NodeKind::Group(inner) => (**inner).clone(),
+            NodeKind::Name(_) => rhs.clone(),
+            _ => return None,
+        };
+        let source = self.builder.source;
+        let span = lhs.span.join(rhs.span);
+        let call = Node {
+            kind: NodeKind::Call {
+                function: function.clone(),
+                arg: Box::new(arg),
+            },
+            span: base.span.join(rhs.span),
+        };
+        self.builder.warnings.push(Warning {
+            kind: WarningKind::PowerOfCall {
+                text: span.text(source).to_string(),
+                read: format!(
+                    "{function}({})^{}",
+                    rhs.span
+                        .text(source)
+                        .trim_start_matches('(')
+                        .trim_end_matches(')'),
+                    exponent.span.text(source)
+                ),
+            },
+            span,
+        });
+        Some(Node {
+            kind: NodeKind::Power {
+                base: Box::new(call),
+                exponent: exponent.clone(),
+            },
+            span,
+        })
     }
 
     /// Warns about `1/2t` and `e^-2t`, whose reading follows the precedence
