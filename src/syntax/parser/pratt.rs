@@ -201,9 +201,10 @@ impl Pratt<'_, '_> {
         let NodeKind::BareFunction(function) = &base.kind else {
             return None;
         };
-        if !matches!(&exponent.kind, NodeKind::Number(n) if n.bytes().all(|b| b.is_ascii_digit())) {
-            return None;
-        }
+        let power = match &exponent.kind {
+            NodeKind::Number(n) if n.bytes().all(|b| b.is_ascii_digit()) => n.clone(),
+            _ => return None,
+        };
         let arg = match &rhs.kind {
             NodeKind::Group(inner) => (**inner).clone(),
             NodeKind::Name(_) => rhs.clone(),
@@ -222,12 +223,11 @@ impl Pratt<'_, '_> {
             kind: WarningKind::PowerOfCall {
                 text: span.text(source).to_string(),
                 read: format!(
-                    "{function}({})^{}",
+                    "{function}({})^{power}",
                     rhs.span
                         .text(source)
                         .trim_start_matches('(')
                         .trim_end_matches(')'),
-                    exponent.span.text(source)
                 ),
             },
             span,
