@@ -397,7 +397,9 @@ fn grade_gradescope_results_json() {
     assert_eq!(tests[0]["name"], "p1 g");
     assert_relative_eq!(tests[0]["score"].as_f64().unwrap(), 1.0);
     assert_relative_eq!(tests[0]["max_score"].as_f64().unwrap(), 1.0);
-    assert!(tests[0]["output"].as_str().unwrap().starts_with("correct"));
+    // How the answer was read comes first, then the verdict.
+    let output = tests[0]["output"].as_str().unwrap();
+    assert!(output.starts_with("read as 10.07\ncorrect"), "{output}");
     // More than one student is an error of the command.
     let two = write(
         dir.path(),
@@ -505,7 +507,7 @@ fn grade_input_errors() {
     let (status, out, err) = grade(&["--submissions", &subs]);
     assert_eq!(status, 0, "{err}");
     assert!(
-        out.contains("ann,p1,g,0,0,false,10 is off by 0.71% (allowed 0.5%)"),
+        out.contains("ann,p1,g,0,0,false,read as 10 | 10 is off by 0.71% (allowed 0.5%)"),
         "{out}"
     );
 }

@@ -62,6 +62,19 @@ pub fn totals(rows: &[Graded], exercises: &[PreparedExercise]) -> Vec<Total> {
         .collect()
 }
 
+/// The feedback of a row, after how the answer was read (always echoed, so
+/// a student sees the answer as the checker saw it).
+fn feedback_text(r: &Graded, separator: &str) -> String {
+    match &r.interpreted {
+        Some(read) => {
+            let mut parts = vec![format!("read as {read}")];
+            parts.extend(r.feedback.iter().cloned());
+            parts.join(separator)
+        }
+        None => r.feedback.join(separator),
+    }
+}
+
 fn number(v: f64) -> String {
     let rounded = (v * 1e6).round() / 1e6;
     crate::symbolic::print::float(rounded)
@@ -82,7 +95,7 @@ pub fn csv(rows: &[Graded], exercises: &[PreparedExercise]) -> String {
             &number(r.score),
             &number(r.points),
             if r.correct { "true" } else { "false" },
-            &r.feedback.join(" | "),
+            &feedback_text(r, " | "),
         ]);
     }
     for t in totals(rows, exercises) {
@@ -168,7 +181,7 @@ pub fn gradescope(rows: &[Graded], exercises: &[PreparedExercise]) -> Result<Val
                 "score": r.points,
                 "max_score": r.max_points,
                 "status": if r.correct { "passed" } else { "failed" },
-                "output": r.feedback.join("\n"),
+                "output": feedback_text(r, "\n"),
             })
         })
         .collect();
