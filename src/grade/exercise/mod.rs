@@ -329,20 +329,9 @@ impl Exercise {
 /// critically damped, `no damping` means undamped, and `-ing` forms (`overdamping`) are
 /// accepted too.
 pub fn parse_regime(name: &str) -> Option<&'static str> {
-    let squashed: String = name
-        .chars()
-        .filter(|c| !matches!(c, ' ' | '-' | '_' | '\t'))
-        .flat_map(char::to_lowercase)
-        .collect();
-    match squashed.as_str() {
-        "undamped" | "nodamping" | "undamping" => Some(REGIMES[0]),
-        "underdamped" | "underdamping" => Some(REGIMES[1]),
-        "criticallydamped" | "critical" | "criticaldamping" | "criticallydamping" => {
-            Some(REGIMES[2])
-        }
-        "overdamped" | "overdamping" => Some(REGIMES[3]),
-        _ => None,
-    }
+    // One reading of regime names for the whole crate: the one students'
+    // answers get (`crate::ode::Regime::parse`), in canonical words.
+    crate::ode::Regime::parse(name).map(crate::ode::Regime::words)
 }
 
 /// Checks that no two exercises share an id; the error names the later one and points
