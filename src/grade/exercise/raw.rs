@@ -195,6 +195,21 @@ impl Ctx<'_> {
         }
     }
 
+    /// The entries of a node that must be a table (`[[part]]`, `figure`),
+    /// or the wrong-type error for the top-level `key` at `line`.
+    pub(super) fn table_entries(
+        &self,
+        node: Spanned<Raw>,
+        line: usize,
+        key: &str,
+        expected: &'static str,
+    ) -> Result<Vec<(Spanned<String>, Spanned<Raw>)>, ExerciseError> {
+        match node.into_inner() {
+            Raw::Table(entries) => Ok(entries),
+            other => Err(self.wrong_type(Scope::Exercise, line, key, expected, &other)),
+        }
+    }
+
     pub(super) fn wrong_type(
         &self,
         scope: Scope,

@@ -121,21 +121,7 @@ const REGIME_NEEDS: &str = "a regime part needs `equation` (the regime is comput
 
 fn parse_part(ctx: &Ctx<'_>, index: usize, node: Spanned<Raw>) -> Result<Part, ExerciseError> {
     let header_line = ctx.line(node.span());
-    let entries = match node.get_ref() {
-        Raw::Table(_) => match node.into_inner() {
-            Raw::Table(entries) => entries,
-            _ => Vec::new(),
-        },
-        other => {
-            return Err(ctx.wrong_type(
-                Scope::Exercise,
-                header_line,
-                "part",
-                "an array of tables ([[part]])",
-                other,
-            ))
-        }
-    };
+    let entries = ctx.table_entries(node, header_line, "part", "an array of tables ([[part]])")?;
     // Peek at the id first so that every later message can name the part.
     let id_peek = entries.iter().find_map(|(k, v)| match v.get_ref() {
         Raw::Str(s) if k.get_ref() == "id" && is_id(s) => Some(s.clone()),
@@ -347,21 +333,12 @@ fn parse_figure(
     parts: &[Part],
 ) -> Result<FigureSpec, ExerciseError> {
     let line = ctx.line(node.span());
-    let entries = match node.get_ref() {
-        Raw::Table(_) => match node.into_inner() {
-            Raw::Table(entries) => entries,
-            _ => Vec::new(),
-        },
-        other => {
-            return Err(ctx.wrong_type(
-                Scope::Exercise,
-                line,
-                "figure",
-                "a table, e.g. figure = { vary = \"c\", values = [0, 5] }",
-                other,
-            ))
-        }
-    };
+    let entries = ctx.table_entries(
+        node,
+        line,
+        "figure",
+        "a table, e.g. figure = { vary = \"c\", values = [0, 5] }",
+    )?;
     let mut table = Table::new(ctx, Scope::Figure, line, entries);
     table.check_keys(FIGURE_KEYS, &[], None)?;
 
