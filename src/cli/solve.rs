@@ -73,13 +73,8 @@ pub fn run(args: SolveArgs) -> i32 {
         }
         Err(SolveError::Ode(e)) => return failure(&e.to_string(), error_format),
     };
-    if let Ok(reading) = oscillate::syntax::read_equation(
-        &equation,
-        &oscillate::syntax::Context::open(oscillate::syntax::Mode::Equation),
-    ) {
-        for w in &reading.warnings {
-            eprintln!("{}", diagnostic::render_warning(&equation, w));
-        }
+    for w in &solution.warnings {
+        eprintln!("{}", diagnostic::render_warning(&equation, w));
     }
     match args.format {
         SolveFormat::Text => print!("{}", render::text(&solution)),

@@ -144,5 +144,7 @@ pub fn solve_text(
         v0: v0.map(|t| read_value("--v0", t)).transpose()?,
         params: values,
     };
-    Ok(solve(&reading.value, &options)?)
+    let mut solution = solve(&reading.value, &options)?;
+    solution.warnings = reading.warnings;
+    Ok(solution)
 }

@@ -97,6 +97,9 @@ pub struct Solution {
     pub oscillator: bool,
     /// Remarks: approximations made, regimes decided in floating point.
     pub notes: Vec<String>,
+    /// Readings of the equation that may not be what was meant (`kx` as
+    /// k·x), filled in by [`super::solve_text`], which reads the text.
+    pub warnings: Vec<crate::syntax::Warning>,
     /// b/2.
     pub beta: Expr,
     /// The discriminant b²/4 − a².
@@ -317,6 +320,7 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         amplitude_phase,
         oscillator,
         notes,
+        warnings: Vec::new(),
         beta,
         discriminant,
         x0,
