@@ -11,6 +11,9 @@ use super::{ExerciseError, Scope};
 // ---------------------------------------------------------------------------------------
 // Reading TOML with spans.
 
+/// The keys of a table with their values, in file order, with spans.
+pub(super) type Entries = Vec<(Spanned<String>, Spanned<Raw>)>;
+
 /// A TOML value with the span of every key and value, so that errors can name lines.
 /// toml 0.8 fills `Spanned<T>` at any depth, keys included, which a plain `toml::Table`
 /// cannot do.
@@ -21,7 +24,7 @@ pub(super) enum Raw {
     Float(f64),
     Bool(bool),
     Array(Vec<Spanned<Raw>>),
-    Table(Vec<(Spanned<String>, Spanned<Raw>)>),
+    Table(Entries),
 }
 
 impl Raw {
@@ -203,7 +206,7 @@ impl Ctx<'_> {
         line: usize,
         key: &str,
         expected: &'static str,
-    ) -> Result<Vec<(Spanned<String>, Spanned<Raw>)>, ExerciseError> {
+    ) -> Result<Entries, ExerciseError> {
         match node.into_inner() {
             Raw::Table(entries) => Ok(entries),
             other => Err(self.wrong_type(Scope::Exercise, line, key, expected, &other)),
