@@ -8,6 +8,8 @@ mod check_general;
 mod cli_eval;
 /// `oscillate check`, `grade` and `exercises` run as a real binary: exit codes, JSON shapes, every bad row kept, summary, Gradescope, atomic deterministic reports.
 mod cli_grade;
+/// Every command has `--help`; unknown options exit 2.
+mod cli_help;
 /// `period`, `simulate` and `identities`: reference periods, closed forms, one exact period, Problem 5 as a property.
 mod cli_numeric;
 /// `oscillate plot` as a real binary: curves, legend, axes, determinism, errors.
