@@ -10,7 +10,7 @@
 use super::OdeError;
 use crate::symbolic::diff::differentiate;
 use crate::symbolic::print::ascii;
-use crate::symbolic::simplify::simplify;
+use crate::symbolic::simplify::{simplify, simplify_assuming, Assumptions};
 use crate::symbolic::Expr;
 use crate::syntax::Equation;
 use std::collections::BTreeSet;
@@ -231,8 +231,11 @@ fn linearise(term: &Expr, dependent: &str) -> Result<(Expr, Expr), OdeError> {
         return Err(OdeError::Nonlinear { term: ascii(term) });
     }
     let f = with_placeholder(term, dependent);
-    let at_zero = simplify(&f.substitute_one(PLACEHOLDER, &Expr::int(0)));
-    if !vanishes(&at_zero) {
+    // The equation's letters (g, l) are positive constants, as `solve`
+    // assumes throughout, so `0·g/l` simplifies to 0.
+    let letters = Assumptions::positive(term.symbols());
+    let at_zero = simplify_assuming(&f.substitute_one(PLACEHOLDER, &Expr::int(0)), &letters);
+    if !at_zero.is_zero() {
         return Err(OdeError::NotLinearisable {
             term: ascii(term),
             value: ascii(&at_zero),
@@ -254,15 +257,5 @@ fn only_inside_calls(e: &Expr, dependent: &str) -> bool {
         Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(|x| only_inside_calls(x, dependent)),
         Expr::Pow(b, x) => only_inside_calls(b, dependent) && only_inside_calls(x, dependent),
         _ => true,
-    }
-}
-
-/// Whether a simplified expression is zero wherever it is defined (0·u with
-/// u possibly undefined, such as `0·g/l`, counts: the parameters are finite).
-fn vanishes(e: &Expr) -> bool {
-    match e {
-        Expr::Num(n) => n.is_zero(),
-        Expr::Mul(xs) => xs.iter().any(|x| x.is_zero()),
-        _ => false,
     }
 }
