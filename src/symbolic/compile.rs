@@ -3,6 +3,7 @@
 //! subexpressions folded at compile time. Evaluating it at a point touches no
 //! allocator: the value stack is a caller-owned, reusable buffer.
 
+use super::budget::{Budget, OutOfWork, Stage};
 use super::eval::{apply_func, apply_pow, deriv_key, eval_scaled, Bindings, EvalError};
 use super::expr::{Expr, Func};
 use super::scaled::Scaled;
@@ -43,67 +44,201 @@ pub struct Program {
 
 impl Program {
     /// Compiles `e` for evaluation at values of `variables` (in that order).
-    /// Fails when `e` has a symbol that is not among them.
+    /// Fails when `e` has a symbol that is not among them. Not metered: for
+    /// expressions of bounded size; see [`Program::compile_within`].
     pub fn compile(e: &Expr, variables: &[&str]) -> Result<Program, EvalError> {
+        Program::compile_within(e, variables, &Budget::new(u64::MAX))
+    }
+
+    /// [`Program::compile`], charging `budget` one unit per node visited,
+    /// per instruction emitted and per node of a constant subexpression
+    /// evaluated; too complex when it runs out. Compiling is linear in the
+    /// size of `e`.
+    pub fn compile_within(
+        e: &Expr,
+        variables: &[&str],
+        budget: &Budget,
+    ) -> Result<Program, EvalError> {
         let mut program = Program {
             code: Vec::new(),
             variables: variables.iter().map(|v| v.to_string()).collect(),
             max_stack: 0,
         };
-        let mut depth = 0usize;
-        program.emit(e, &mut depth)?;
-        Ok(program)
+        let mut facts = Vec::new();
+        collect_facts(e, &mut facts, budget);
+        let out_of_work = |OutOfWork| EvalError::from(budget.exhausted(Stage::Compiling));
+        budget.check().map_err(out_of_work)?;
+        let mut emitter = Emitter {
+            program: &mut program,
+            facts: &facts,
+            budget,
+            depth: 0,
+        };
+        match emitter.emit(e, 0) {
+            Ok(()) => Ok(program),
+            Err(Failure::Eval(error)) => Err(error),
+            Err(Failure::OutOfWork) => Err(out_of_work(OutOfWork)),
+        }
+    }
+
+    /// The number of instructions: the cost of one evaluation, in budget
+    /// units.
+    pub fn len(&self) -> usize {
+        self.code.len()
+    }
+
+    /// Whether there are no instructions (never, for a compiled expression).
+    pub fn is_empty(&self) -> bool {
+        self.code.is_empty()
     }
 
     /// The variables, in the order [`Program::eval`] takes their values.
     pub fn variables(&self) -> &[String] {
         &self.variables
     }
+}
 
-    fn push(&mut self, instr: Instr, depth: &mut usize, pops: usize) {
-        *depth = *depth + 1 - pops;
-        self.max_stack = self.max_stack.max(*depth);
-        self.code.push(instr);
+/// Per node of the tree, in pre-order: whether it is constant and the size
+/// of its subtree (so the emitter can step over it). Computed once, so that
+/// compiling is linear; asking [`Expr::is_constant`] at every node made it
+/// quadratic in the depth.
+#[derive(Clone, Copy)]
+struct Fact {
+    constant: bool,
+    size: usize,
+}
+
+fn collect_facts(e: &Expr, facts: &mut Vec<Fact>, budget: &Budget) -> Fact {
+    budget.spend(1);
+    let at = facts.len();
+    facts.push(Fact {
+        constant: false,
+        size: 1,
+    });
+    let mut children = |xs: &mut dyn Iterator<Item = &Expr>| {
+        let mut fact = Fact {
+            constant: true,
+            size: 1,
+        };
+        for x in xs {
+            let child = collect_facts(x, facts, budget);
+            fact.constant &= child.constant;
+            fact.size += child.size;
+        }
+        fact
+    };
+    let fact = match e {
+        Expr::Num(_) | Expr::Const(_) => Fact {
+            constant: true,
+            size: 1,
+        },
+        Expr::Sym(_) | Expr::Deriv(..) => Fact {
+            constant: false,
+            size: 1,
+        },
+        Expr::Add(xs) | Expr::Mul(xs) => children(&mut xs.iter()),
+        Expr::Pow(a, b) => children(&mut [&**a, &**b].into_iter()),
+        Expr::Call(_, a) => children(&mut std::iter::once(&**a)),
+    };
+    facts[at] = fact;
+    fact
+}
+
+/// Why emitting stopped.
+enum Failure {
+    Eval(EvalError),
+    OutOfWork,
+}
+
+impl From<EvalError> for Failure {
+    fn from(e: EvalError) -> Self {
+        Failure::Eval(e)
+    }
+}
+
+impl From<OutOfWork> for Failure {
+    fn from(_: OutOfWork) -> Self {
+        Failure::OutOfWork
+    }
+}
+
+struct Emitter<'a> {
+    program: &'a mut Program,
+    facts: &'a [Fact],
+    budget: &'a Budget,
+    depth: usize,
+}
+
+impl Emitter<'_> {
+    fn push(&mut self, instr: Instr, pops: usize) -> Result<(), Failure> {
+        self.budget.charge(1)?;
+        self.depth = self.depth + 1 - pops;
+        self.program.max_stack = self.program.max_stack.max(self.depth);
+        self.program.code.push(instr);
+        Ok(())
     }
 
-    fn emit(&mut self, e: &Expr, depth: &mut usize) -> Result<(), EvalError> {
-        if e.is_constant() {
-            let value = eval_scaled(e, &Bindings::new())?;
-            self.push(Instr::Push(value), depth, 0);
-            return Ok(());
+    /// The value of the constant subtree `e` at pre-order index `at`.
+    fn constant(&self, e: &Expr, at: usize) -> Result<Scaled, Failure> {
+        self.budget.charge(self.facts[at].size as u64)?;
+        Ok(eval_scaled(e, &Bindings::new())?)
+    }
+
+    /// The pre-order indices of the first `count` children of the node at
+    /// `at`.
+    fn children(&self, at: usize, count: usize) -> Vec<usize> {
+        let mut next = at + 1;
+        (0..count)
+            .map(|_| {
+                let here = next;
+                next += self.facts[here].size;
+                here
+            })
+            .collect()
+    }
+
+    fn emit(&mut self, e: &Expr, at: usize) -> Result<(), Failure> {
+        if self.facts[at].constant {
+            let value = self.constant(e, at)?;
+            return self.push(Instr::Push(value), 0);
         }
         match e {
             Expr::Sym(name) => {
-                let index = self.slot(name)?;
-                self.push(Instr::Load(index), depth, 0);
+                let index = self.program.slot(name)?;
+                self.push(Instr::Load(index), 0)?;
             }
             Expr::Deriv(name, order) => {
-                let index = self.slot(&deriv_key(name, *order))?;
-                self.push(Instr::Load(index), depth, 0);
+                let index = self.program.slot(&deriv_key(name, *order))?;
+                self.push(Instr::Load(index), 0)?;
             }
             Expr::Add(xs) | Expr::Mul(xs) => {
                 // Constant terms or factors are folded into one constant and
                 // applied with a single fused instruction, and `c·t` becomes
-                // one load: fewer instructions per point.
+                // one load: fewer instructions per point. The fold adds (or
+                // multiplies) them in order from 0 (or 1), exactly as
+                // evaluating their sum (or product) would.
                 let is_sum = matches!(e, Expr::Add(_));
-                let (constants, varying): (Vec<&Expr>, Vec<&Expr>) =
-                    xs.iter().partition(|x| x.is_constant());
-                let folded = if constants.is_empty() {
-                    None
-                } else {
-                    let c: Vec<Expr> = constants.into_iter().cloned().collect();
-                    let c = if is_sum { Expr::Add(c) } else { Expr::Mul(c) };
-                    Some(eval_scaled(&c, &Bindings::new())?)
-                };
                 let neutral = Scaled::new(if is_sum { 0.0 } else { 1.0 });
-                let folded = folded.filter(|c| *c != neutral);
-                if let ([Expr::Sym(name)], Some(c), false) = (varying.as_slice(), folded, is_sum) {
-                    let index = self.slot(name)?;
-                    self.push(Instr::LoadMul(index, c), depth, 0);
-                    return Ok(());
+                let mut folded: Option<Scaled> = None;
+                let mut varying: Vec<(&Expr, usize)> = Vec::new();
+                for (x, i) in xs.iter().zip(self.children(at, xs.len())) {
+                    if self.facts[i].constant {
+                        let v = self.constant(x, i)?;
+                        let acc = folded.unwrap_or(neutral);
+                        folded = Some(if is_sum { acc.add(v) } else { acc.mul(v) });
+                    } else {
+                        varying.push((x, i));
+                    }
                 }
-                for x in &varying {
-                    self.emit(x, depth)?;
+                let folded = folded.filter(|c| *c != neutral);
+                if let ([(Expr::Sym(name), _)], Some(c), false) =
+                    (varying.as_slice(), folded, is_sum)
+                {
+                    let index = self.program.slot(name)?;
+                    return self.push(Instr::LoadMul(index, c), 0);
+                }
+                for &(x, i) in &varying {
+                    self.emit(x, i)?;
                 }
                 if varying.len() > 1 {
                     let instr = if is_sum {
@@ -111,7 +246,7 @@ impl Program {
                     } else {
                         Instr::Mul(varying.len())
                     };
-                    self.push(instr, depth, varying.len());
+                    self.push(instr, varying.len())?;
                 }
                 if let Some(c) = folded {
                     let instr = if is_sum {
@@ -119,35 +254,44 @@ impl Program {
                     } else {
                         Instr::MulConst(c)
                     };
-                    self.push(instr, depth, 1);
+                    self.push(instr, 1)?;
                 }
             }
             Expr::Pow(b, x) => {
-                self.emit(b, depth)?;
+                let children = self.children(at, 2);
+                self.emit(b, children[0])?;
                 match x.as_num().map(|n| n.to_f64()) {
                     Some(v) if v.fract() == 0.0 && v.abs() <= 1024.0 => {
                         if v == -1.0 {
-                            self.push(Instr::Recip, depth, 1);
+                            self.push(Instr::Recip, 1)?;
                         } else {
-                            self.push(Instr::Powi(v as i32), depth, 1);
+                            self.push(Instr::Powi(v as i32), 1)?;
                         }
                     }
-                    Some(0.5) => self.push(Instr::Sqrt, depth, 1),
+                    Some(0.5) => self.push(Instr::Sqrt, 1)?,
                     _ => {
-                        self.emit(x, depth)?;
-                        self.push(Instr::Pow, depth, 2);
+                        self.emit(x, children[1])?;
+                        self.push(Instr::Pow, 2)?;
                     }
                 }
             }
             Expr::Call(f, a) => {
-                self.emit(a, depth)?;
-                self.push(Instr::Call(*f), depth, 1);
+                self.emit(a, at + 1)?;
+                self.push(Instr::Call(*f), 1)?;
             }
-            Expr::Num(_) | Expr::Const(_) => unreachable_constant(),
+            // Constant leaves were folded above (their fact says constant).
+            Expr::Num(_) | Expr::Const(_) => {
+                if super::never!(true, "a constant leaf reached the emitter") {
+                    let value = self.constant(e, at)?;
+                    self.push(Instr::Push(value), 0)?;
+                }
+            }
         }
         Ok(())
     }
+}
 
+impl Program {
     fn slot(&self, name: &str) -> Result<usize, EvalError> {
         self.variables
             .iter()
@@ -177,7 +321,7 @@ impl Program {
         // intermediate leaves the safe range (an exponential of more than
         // 700, a product that overflows or underflows, a NaN) evaluate again
         // with the extended range, which is exact about such cases.
-        if let Some(v) = self.eval_plain(values, stack) {
+        if let Some(v) = self.eval_plain(values) {
             return v;
         }
         self.eval_scaled(values, stack)
@@ -186,7 +330,7 @@ impl Program {
     /// Plain-double evaluation; `None` as soon as an intermediate is not a
     /// safely representable double. The value stack is a fixed array on the
     /// machine stack (programs deeper than it take the extended path).
-    fn eval_plain(&self, values: &[f64], _stack: &mut Vec<Scaled>) -> Option<f64> {
+    fn eval_plain(&self, values: &[f64]) -> Option<f64> {
         #[inline(always)]
         fn safe(v: f64) -> Option<f64> {
             // Finite, and either zero or comfortably normal.
@@ -394,10 +538,6 @@ impl Program {
     }
 }
 
-/// Constant leaves are folded by `emit` before the match; this arm is never
-/// taken, and is written as a function so the intent is named.
-fn unreachable_constant() {}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -415,7 +555,7 @@ mod tests {
         let p = program("10*exp(-t/4)*(cos(sqrt(15)*t/4) + sin(sqrt(15)*t/4)/sqrt(15))");
         let mut stack = p.new_stack();
         for t in [0.0, 0.5, 3.0, 10.0] {
-            assert!(p.eval_plain(&[t], &mut stack).is_some(), "t = {t}");
+            assert!(p.eval_plain(&[t]).is_some(), "t = {t}");
         }
     }
 
@@ -423,7 +563,7 @@ mod tests {
     fn overflowing_intermediates_fall_back_to_the_extended_range() {
         let p = program("exp(-5000t)*cosh(5000t)");
         let mut stack = p.new_stack();
-        assert!(p.eval_plain(&[1.0], &mut stack).is_none());
+        assert!(p.eval_plain(&[1.0]).is_none());
         assert!((p.eval_with(&[1.0], &mut stack) - 0.5).abs() < 1e-15);
     }
 }

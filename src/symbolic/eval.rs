@@ -19,6 +19,21 @@ pub enum EvalError {
         /// The symbol.
         name: String,
     },
+    /// The expression is too complex to compile or evaluate within its
+    /// budget (see [`super::budget`]).
+    #[error("too complex to check: {reason}")]
+    TooComplex {
+        /// Why.
+        reason: super::budget::Complexity,
+    },
+}
+
+impl From<super::budget::TooComplex> for EvalError {
+    fn from(refused: super::budget::TooComplex) -> Self {
+        EvalError::TooComplex {
+            reason: refused.reason,
+        }
+    }
 }
 
 /// What an expression is worth at a point.

@@ -133,9 +133,18 @@ impl Expr {
     pub fn int(n: i64) -> Expr {
         Expr::Num(Number::integer(n))
     }
-    /// The fraction `p/q` (q ≠ 0; q = 0 gives 0/1 = 0 is never asked for).
+    /// The fraction `p/q`. Callers pass constants with q ≠ 0; should one
+    /// ever pass q = 0, the result is the expression p·0⁻¹, which evaluates
+    /// as undefined (or infinite), never a made-up number (it used to be 0).
+    /// Debug builds and tests stop there instead, so the mistake is found.
     pub fn frac(p: i64, q: i64) -> Expr {
-        Expr::Num(Number::fraction(p, q).unwrap_or_else(Number::zero))
+        match Number::fraction(p, q) {
+            Some(n) => Expr::Num(n),
+            None => {
+                super::never!(true, "Expr::frac({p}, 0)");
+                Expr::div(Expr::int(p), Expr::int(0))
+            }
+        }
     }
     /// A symbol.
     pub fn sym(name: &str) -> Expr {
@@ -341,13 +350,14 @@ impl Expr {
     }
 
     /// Whether the value is a constant: no symbols and no unknown functions.
+    /// Stops at the first symbol.
     pub fn is_constant(&self) -> bool {
-        let mut constant = true;
-        self.visit(&mut |e| {
-            if matches!(e, Expr::Sym(_) | Expr::Deriv(..)) {
-                constant = false;
-            }
-        });
-        constant
+        match self {
+            Expr::Num(_) | Expr::Const(_) => true,
+            Expr::Sym(_) | Expr::Deriv(..) => false,
+            Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(Expr::is_constant),
+            Expr::Pow(a, b) => a.is_constant() && b.is_constant(),
+            Expr::Call(_, a) => a.is_constant(),
+        }
     }
 }

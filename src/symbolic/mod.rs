@@ -2,6 +2,23 @@
 //! differentiation, substitution, evaluation (extended-range real, complex,
 //! compiled) and printing.
 
+/// For a branch that cannot be taken (rust-analyzer's `never!`): evaluates
+/// to whether `cond` holds. Debug builds, and so every test, panic with the
+/// message there, so the impossible is noticed; release builds go on, and
+/// the caller returns an honest value or a typed error instead of a made-up
+/// one.
+macro_rules! never {
+    ($cond:expr, $($message:tt)+) => {{
+        let hit: bool = $cond;
+        if hit {
+            debug_assert!(false, $($message)+);
+        }
+        hit
+    }};
+}
+pub(crate) use never;
+
+pub mod budget;
 pub mod compile;
 pub mod diff;
 pub mod eval;

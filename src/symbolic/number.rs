@@ -17,8 +17,14 @@ use std::hash::{Hash, Hasher};
 /// Largest exponent for which `p^n` is computed exactly; beyond it a power is
 /// left symbolic and evaluated in floating point (with an extended exponent).
 pub const MAX_EXACT_EXPONENT: u32 = 1024;
-/// Largest size, in bits, of an exact result of a power; the same fallback
-/// applies. This bounds memory and time for inputs such as `9^9^9`.
+/// Largest size, in bits, of an exact result of a power or of the checked
+/// operations ([`Number::checked_add`], [`Number::checked_mul`],
+/// [`Number::checked_div`]) the simplifier folds numbers with; beyond it the
+/// expression is left unfolded and evaluated in extended-range floating point.
+/// This bounds memory and time for inputs such as `9^9^9` or `1e999` typed
+/// 1,000 times in one product: 8,192 bits is about 2,466 digits, and one
+/// operation at the limit costs about 65,000 word operations (see
+/// [`Number::work_with`]).
 pub const MAX_EXACT_BITS: u64 = 8192;
 
 /// An exact rational number with a hint for how to print it.
@@ -196,14 +202,19 @@ impl Number {
         if !digits.bytes().all(|b| b.is_ascii_digit()) {
             return None;
         }
-        let scale = exponent - frac_part.len() as i64;
-        if scale.abs() > 4000 {
+        // Checked and unsigned: an exponent near i64::MIN must not wrap
+        // (`1e-9223372036854775808` once read as 1, and
+        // `1.5e-9223372036854775807` as 15, because `scale.abs()` overflowed).
+        let scale = exponent.checked_sub(i64::try_from(frac_part.len()).ok()?)?;
+        let magnitude = scale.unsigned_abs();
+        if magnitude > 4000 {
             return None;
         }
         let decimal = text.contains(['.', 'e', 'E']);
         // The common case, a short literal, without big integers.
-        if let (Ok(m), true) = (digits.parse::<i64>(), scale.abs() <= 18) {
-            let ten = 10i128.pow(scale.unsigned_abs() as u32);
+        if let (Ok(m), true) = (digits.parse::<i64>(), magnitude <= 18) {
+            // magnitude ≤ 18, so the conversion and 10^magnitude cannot fail.
+            let ten = 10i128.pow(u32::try_from(magnitude).ok()?);
             let value = if scale >= 0 {
                 Value::from_i128(i128::from(m) * ten, 1)
             } else {
@@ -212,7 +223,7 @@ impl Number {
             return Some(Number { value, decimal });
         }
         let mantissa = digits.parse::<BigInt>().ok()?;
-        let ten_power = num_traits::pow(BigInt::from(10), scale.unsigned_abs() as usize);
+        let ten_power = num_traits::pow(BigInt::from(10), usize::try_from(magnitude).ok()?);
         let value = if scale >= 0 {
             BigRational::from_integer(mantissa * ten_power)
         } else {
@@ -317,7 +328,8 @@ impl Number {
         const EXACT: i64 = 1 << 53;
         if let Value::Small(n, d) = self.value {
             // Both exactly representable: one correctly rounded division.
-            if n.abs() <= EXACT && d <= EXACT {
+            // (`unsigned_abs`: `abs` of i64::MIN overflows.)
+            if n.unsigned_abs() <= EXACT.unsigned_abs() && d <= EXACT {
                 return n as f64 / d as f64;
             }
         }
@@ -416,6 +428,87 @@ impl Number {
         }
     }
 
+    /// The size in bits of the larger of |numerator| and denominator (0 for
+    /// zero): what the cost of arithmetic on this number grows with.
+    pub fn bits(&self) -> u64 {
+        match &self.value {
+            Value::Small(n, d) => {
+                let larger = n.unsigned_abs().max(d.unsigned_abs());
+                u64::from(u64::BITS - larger.leading_zeros())
+            }
+            Value::Big(r) => r.numer().bits().max(r.denom().bits()),
+        }
+    }
+
+    /// The number of decimal digits of the larger of |numerator| and
+    /// denominator: `1e-4000` (1/10⁴⁰⁰⁰) has 4,001. Exact; for big values it
+    /// formats them, which costs about the square of their size in words, so
+    /// callers measure each number of an input once.
+    pub fn digits(&self) -> u64 {
+        let count = |s: String| s.len() as u64;
+        match &self.value {
+            Value::Small(n, d) => count(n.unsigned_abs().max(d.unsigned_abs()).to_string()),
+            Value::Big(r) => count(r.numer().magnitude().to_string())
+                .max(count(r.denom().magnitude().to_string())),
+        }
+    }
+
+    /// The work, in budget units ([`super::budget`]), of one arithmetic
+    /// operation on `self` and `other` including the reduction of the
+    /// result: 1 for machine-size values; otherwise about (w₁ + w₂)² for
+    /// sizes of w₁ and w₂ 64-bit words, which models the binary gcd that
+    /// reduces a big rational (one pass over the words per bit removed,
+    /// about 64·w² word operations, taken as w² units of ~64 word operations
+    /// each).
+    pub fn work_with(&self, other: &Number) -> u64 {
+        match (&self.value, &other.value) {
+            (Value::Small(..), Value::Small(..)) => 1,
+            _ => {
+                let words = self.bits().div_ceil(64) + other.bits().div_ceil(64);
+                1 + words * words
+            }
+        }
+    }
+
+    /// Whether a result may be kept exact (see [`MAX_EXACT_BITS`]).
+    fn within_exact_bits(self) -> Option<Number> {
+        (self.bits() <= MAX_EXACT_BITS).then_some(self)
+    }
+
+    /// Whether both operands are at most [`MAX_EXACT_BITS`] in size, so that
+    /// one operation on them costs at most about 65,000 word operations.
+    fn operands_within(&self, other: &Number) -> bool {
+        self.bits() <= MAX_EXACT_BITS && other.bits() <= MAX_EXACT_BITS
+    }
+
+    /// `self + other` when the operands are at most [`MAX_EXACT_BITS`] in
+    /// size and so is the reduced result; `None` otherwise (the caller keeps
+    /// the sum unfolded). Operands beyond the limit are refused before any
+    /// work, so the cost of one call is bounded by the limit.
+    pub fn checked_add(&self, other: &Number) -> Option<Number> {
+        if !self.operands_within(other) {
+            return None;
+        }
+        self.add(other).within_exact_bits()
+    }
+
+    /// `self · other` under the same size rule as [`Number::checked_add`].
+    pub fn checked_mul(&self, other: &Number) -> Option<Number> {
+        if !self.operands_within(other) {
+            return None;
+        }
+        self.mul(other).within_exact_bits()
+    }
+
+    /// `self / other` under the same size rule as [`Number::checked_add`];
+    /// `None` also when `other` is zero.
+    pub fn checked_div(&self, other: &Number) -> Option<Number> {
+        if !self.operands_within(other) {
+            return None;
+        }
+        self.div(other)?.within_exact_bits()
+    }
+
     /// `self^n` exactly, or `None` when the result would be too large (see
     /// [`MAX_EXACT_EXPONENT`], [`MAX_EXACT_BITS`]) or is undefined (0^−n).
     pub fn pow_int(&self, n: i64) -> Option<Number> {
@@ -440,8 +533,10 @@ impl Number {
 
     /// Splits a non-negative rational r into (c, d) with r = c²·d and `d` a
     /// square-free integer, as far as bounded trial division allows
-    /// (exact when numerator·denominator ≤ 10¹²). `√r = c·√d` then needs
-    /// only `√d`. Returns `None` for negative input.
+    /// (exact when numerator·denominator ≤ 10¹²; not attempted when that
+    /// product has more than [`MAX_EXACT_BITS`] bits, where `d` is the
+    /// product itself). `√r = c·√d` then needs only `√d`. Returns `None` for
+    /// negative input.
     pub fn square_split(&self) -> Option<(Number, BigInt)> {
         if self.is_negative() {
             return None;
@@ -474,6 +569,19 @@ impl Number {
         let numer = big.numer().clone();
         let denom = big.denom().clone();
         let product = &numer * &denom;
+        // Beyond the exact limit, trial division (thousands of divisions of
+        // a number of thousands of words) and the integer square root are
+        // not attempted: the radicand is returned whole, which is still
+        // r = c²·d, only possibly with a square left inside d.
+        if product.bits() > MAX_EXACT_BITS {
+            return Some((
+                Number {
+                    value: Value::from_big(BigRational::new(BigInt::one(), denom)),
+                    decimal: self.decimal,
+                },
+                product,
+            ));
+        }
         let (outside, inside) = square_split_integer(&product);
         let coefficient = BigRational::new(outside, denom);
         Some((

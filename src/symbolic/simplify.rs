@@ -1,8 +1,9 @@
 //! A sound, bounded simplifier.
 //!
 //! Simplification is one bottom-up pass of local rewrites, repeated until
-//! nothing changes or [`MAX_PASSES`] is reached (so it always stops, and the
-//! caller can tell which happened). Every rule that could cancel something
+//! nothing changes, [`MAX_PASSES`] is reached, or the work [`Budget`] runs
+//! out; [`run`] says which (egg's `Runner` habit), and every result, even a
+//! partial one, equals its input. Every rule that could cancel something
 //! undefined carries its side condition, stated where the rule is:
 //!
 //! * `u^a · u^b → u^(a+b)` only when both exponents are integers of the same
@@ -11,17 +12,28 @@
 //!   `t·t → t²` and `√2·√2 → 2`.
 //! * `a·u − a·u → 0` and `0·u → 0` only when u is defined everywhere
 //!   (no division, logarithm, tangent or inverse sine/cosine inside).
+//! * `u^0 → 1` only when u is defined everywhere, and `1^x → 1` only when x
+//!   is: `ln(t)^0` is undefined for t ≤ 0 and stays so.
 //! * `(u^a)^b → u^(ab)` only when b is an integer or u is provably positive,
 //!   so `√(t²)` is not turned into `t`.
 //! * `(p·u)^b → p^b·u^b` only for positive constant factors p.
 //!
 //! Nothing is expanded, so the size of an expression never grows beyond a
-//! constant factor; exact powers are bounded by [`super::number`]'s limits.
+//! constant factor. Numbers are folded only while the result stays within
+//! [`MAX_EXACT_BITS`](super::number::MAX_EXACT_BITS); beyond it they are
+//! left unfolded (still exact, and evaluated in extended range).
+//!
+//! Cost: one pass is near-linear in the size of the tree. Terms and factors
+//! are grouped by sorting rather than by searching a list (a search made a
+//! sum of n different terms cost n²), subtrees are moved rather than cloned,
+//! and the walks that decide side conditions are counted against the budget.
 
+use super::budget::{Budget, OutOfWork, CALL_WORK};
 use super::expr::{Constant, Expr, Func};
 use super::number::Number;
 use num_bigint::BigInt;
 use num_traits::One;
+use std::cmp::Ordering;
 
 /// The most passes [`simplify`] makes before it stops.
 pub const MAX_PASSES: usize = 6;
@@ -33,9 +45,24 @@ pub enum StopReason {
     Saturated,
     /// [`MAX_PASSES`] passes were made and the last still changed something.
     PassLimit,
+    /// The work budget ran out during a pass; the result is that of the last
+    /// completed pass (or the input itself), which is sound but partial.
+    OutOfWork,
 }
 
-/// Simplifies `e` (see the module documentation for the rules).
+/// The result of [`run`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simplified {
+    /// The simplified expression (equal in value to the input).
+    pub expr: Expr,
+    /// Why simplification stopped.
+    pub stop: StopReason,
+    /// How many passes completed.
+    pub passes: usize,
+}
+
+/// Simplifies `e` (see the module documentation for the rules), within a
+/// budget of [`CALL_WORK`].
 pub fn simplify(e: &Expr) -> Expr {
     simplify_with_reason(e, &Assumptions::default()).0
 }
@@ -63,66 +90,169 @@ impl Assumptions {
     }
 }
 
-/// Simplifies `e` under `asm` and says why it stopped.
+/// Simplifies `e` under `asm`, within a budget of [`CALL_WORK`], and says
+/// why it stopped.
 pub fn simplify_with_reason(e: &Expr, asm: &Assumptions) -> (Expr, StopReason) {
-    let mut current = pass(asm, e);
-    // Already simplified input (common: results are simplified again when
-    // they are combined) is recognised without a second pass.
-    if current == *e {
-        return (current, StopReason::Saturated);
-    }
-    for _ in 1..MAX_PASSES {
-        let next = pass(asm, &current);
-        if next == current {
-            return (current, StopReason::Saturated);
-        }
-        current = next;
-    }
-    (current, StopReason::PassLimit)
+    let done = run(e, asm, &Budget::new(CALL_WORK));
+    (done.expr, done.stop)
 }
 
-fn pass(asm: &Assumptions, e: &Expr) -> Expr {
-    match e {
-        Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
-        Expr::Add(xs) => simplify_add(asm, xs.iter().map(|x| pass(asm, x)).collect()),
-        Expr::Mul(xs) => simplify_mul(asm, xs.iter().map(|x| pass(asm, x)).collect()),
-        Expr::Pow(b, x) => simplify_pow(asm, pass(asm, b), pass(asm, x)),
-        Expr::Call(f, a) => simplify_call(asm, *f, pass(asm, a)),
+/// Simplifies `e` under `asm`, charging `budget`: passes until a fixed
+/// point, [`MAX_PASSES`], or the budget runs out.
+pub fn run(e: &Expr, asm: &Assumptions, budget: &Budget) -> Simplified {
+    let cx = Cx { asm, budget };
+    let mut current: Option<Expr> = None;
+    for passes in 0..MAX_PASSES {
+        let input = current.as_ref().unwrap_or(e);
+        let next = match pass(&cx, input) {
+            Ok(next) => next,
+            Err(OutOfWork) => {
+                return Simplified {
+                    expr: current.unwrap_or_else(|| e.clone()),
+                    stop: StopReason::OutOfWork,
+                    passes,
+                }
+            }
+        };
+        // Already simplified input (common: results are simplified again
+        // when they are combined) is recognised after one pass.
+        if next == *input {
+            return Simplified {
+                expr: next,
+                stop: StopReason::Saturated,
+                passes: passes + 1,
+            };
+        }
+        current = Some(next);
     }
+    Simplified {
+        expr: current.unwrap_or_else(|| e.clone()),
+        stop: StopReason::PassLimit,
+        passes: MAX_PASSES,
+    }
+}
+
+type Step<T> = Result<T, OutOfWork>;
+
+/// What every rule needs: the assumptions and the budget to charge.
+struct Cx<'a> {
+    asm: &'a Assumptions,
+    budget: &'a Budget,
+}
+
+impl Cx<'_> {
+    fn charge(&self, units: u64) -> Step<()> {
+        self.budget.charge(units)
+    }
+
+    /// `a + b` when it may be folded (see [`Number::checked_add`]).
+    fn add(&self, a: &Number, b: &Number) -> Step<Option<Number>> {
+        self.charge(a.work_with(b))?;
+        Ok(a.checked_add(b))
+    }
+
+    /// `a · b` when it may be folded.
+    fn mul(&self, a: &Number, b: &Number) -> Step<Option<Number>> {
+        self.charge(a.work_with(b))?;
+        Ok(a.checked_mul(b))
+    }
+
+    fn positive(&self, e: &Expr) -> Step<bool> {
+        let answer = positive(self.asm, e, self.budget);
+        self.budget.check()?;
+        Ok(answer)
+    }
+
+    fn nonzero(&self, e: &Expr) -> Step<bool> {
+        let answer = nonzero(self.asm, e, self.budget);
+        self.budget.check()?;
+        Ok(answer)
+    }
+
+    fn defined(&self, e: &Expr) -> Step<bool> {
+        let answer = defined(self.asm, e, self.budget);
+        self.budget.check()?;
+        Ok(answer)
+    }
+
+    fn constant(&self, e: &Expr) -> Step<bool> {
+        let answer = constant(e, self.budget);
+        self.budget.check()?;
+        Ok(answer)
+    }
+}
+
+fn pass(cx: &Cx, e: &Expr) -> Step<Expr> {
+    cx.charge(1)?;
+    Ok(match e {
+        Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
+        Expr::Add(xs) => {
+            let terms = xs.iter().map(|x| pass(cx, x)).collect::<Step<_>>()?;
+            simplify_add(cx, terms)?
+        }
+        Expr::Mul(xs) => {
+            let factors = xs.iter().map(|x| pass(cx, x)).collect::<Step<_>>()?;
+            simplify_mul(cx, factors)?
+        }
+        Expr::Pow(b, x) => simplify_pow(cx, pass(cx, b)?, pass(cx, x)?)?,
+        Expr::Call(f, a) => simplify_call(cx, *f, pass(cx, a)?)?,
+    })
+}
+
+/// A budget for the public predicates, which have no error to return: they
+/// are walks of the tree they are given, so their cost is its size.
+fn unmetered() -> Budget {
+    Budget::new(u64::MAX)
 }
 
 /// Whether `e` is provably positive for every value of its symbols.
 pub fn is_positive(asm: &Assumptions, e: &Expr) -> bool {
-    match e {
-        Expr::Num(n) => n.is_positive(),
-        Expr::Sym(s) => asm.positive.contains(s),
-        Expr::Const(_) => true,
-        Expr::Call(Func::Exp | Func::Cosh, a) => defined_everywhere(asm, a),
-        Expr::Mul(xs) | Expr::Add(xs) => xs.iter().all(|x| is_positive(asm, x)),
-        Expr::Pow(b, x) => is_positive(asm, b) && defined_everywhere(asm, x),
-        _ => false,
-    }
+    positive(asm, e, &unmetered())
 }
 
 /// Whether `e` is provably non-zero wherever it is defined.
 pub fn is_nonzero(asm: &Assumptions, e: &Expr) -> bool {
-    match e {
-        Expr::Num(n) => !n.is_zero(),
-        Expr::Mul(xs) => xs.iter().all(|x| is_nonzero(asm, x)),
-        Expr::Pow(b, _) => is_nonzero(asm, b),
-        _ => is_positive(asm, e),
-    }
+    nonzero(asm, e, &unmetered())
 }
 
 /// Whether `e` is defined (finite) for every real value of its symbols.
 pub fn defined_everywhere(asm: &Assumptions, e: &Expr) -> bool {
+    defined(asm, e, &unmetered())
+}
+
+// The counted walks behind the predicates: one unit per node visited.
+
+fn positive(asm: &Assumptions, e: &Expr, b: &Budget) -> bool {
+    b.spend(1);
+    match e {
+        Expr::Num(n) => n.is_positive(),
+        Expr::Sym(s) => asm.positive.contains(s),
+        Expr::Const(_) => true,
+        Expr::Call(Func::Exp | Func::Cosh, a) => defined(asm, a, b),
+        Expr::Mul(xs) | Expr::Add(xs) => xs.iter().all(|x| positive(asm, x, b)),
+        Expr::Pow(base, x) => positive(asm, base, b) && defined(asm, x, b),
+        _ => false,
+    }
+}
+
+fn nonzero(asm: &Assumptions, e: &Expr, b: &Budget) -> bool {
+    b.spend(1);
+    match e {
+        Expr::Num(n) => !n.is_zero(),
+        Expr::Mul(xs) => xs.iter().all(|x| nonzero(asm, x, b)),
+        Expr::Pow(base, _) => nonzero(asm, base, b),
+        _ => positive(asm, e, b),
+    }
+}
+
+fn defined(asm: &Assumptions, e: &Expr, b: &Budget) -> bool {
+    b.spend(1);
     match e {
         Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => true,
-        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(|x| defined_everywhere(asm, x)),
-        Expr::Pow(b, x) => {
+        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(|x| defined(asm, x, b)),
+        Expr::Pow(base, x) => {
             let natural = matches!(&**x, Expr::Num(n) if n.is_integer() && !n.is_negative());
-            defined_everywhere(asm, b)
-                && (natural || (is_positive(asm, b) && defined_everywhere(asm, x)))
+            defined(asm, base, b) && (natural || (positive(asm, base, b) && defined(asm, x, b)))
         }
         Expr::Call(f, a) => {
             matches!(
@@ -135,27 +265,75 @@ pub fn defined_everywhere(asm: &Assumptions, e: &Expr) -> bool {
                     | Func::Tanh
                     | Func::Atan
                     | Func::Abs
-            ) && defined_everywhere(asm, a)
+            ) && defined(asm, a, b)
         }
+    }
+}
+
+/// [`Expr::is_constant`], counted, stopping at the first symbol.
+fn constant(e: &Expr, b: &Budget) -> bool {
+    b.spend(1);
+    match e {
+        Expr::Num(_) | Expr::Const(_) => true,
+        Expr::Sym(_) | Expr::Deriv(..) => false,
+        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(|x| constant(x, b)),
+        Expr::Pow(base, x) => constant(base, b) && constant(x, b),
+        Expr::Call(_, a) => constant(a, b),
     }
 }
 
 /// Splits a term into its numeric coefficient and the rest (`1` if none).
 pub fn split_coefficient(e: &Expr) -> (Number, Expr) {
-    match e {
-        Expr::Num(n) => (n.clone(), Expr::int(1)),
+    match split_owned(e.clone(), &unmetered()) {
+        Ok(split) => split,
+        Err(OutOfWork) => (Number::one(), e.clone()),
+    }
+}
+
+/// [`split_coefficient`] of an owned term, without copying it. Numbers too
+/// large to fold into one coefficient stay among the rest.
+fn split_owned(e: Expr, b: &Budget) -> Step<(Number, Expr)> {
+    Ok(match e {
+        Expr::Num(n) => (n, Expr::int(1)),
         Expr::Mul(xs) => {
             let mut coefficient = Number::one();
             let mut rest = Vec::with_capacity(xs.len());
             for x in xs {
+                b.charge(1)?;
                 match x {
-                    Expr::Num(n) => coefficient = coefficient.mul(n),
-                    other => rest.push(other.clone()),
+                    Expr::Num(n) => {
+                        b.charge(coefficient.work_with(&n))?;
+                        match coefficient.checked_mul(&n) {
+                            Some(product) => coefficient = product,
+                            None => rest.push(Expr::Num(n)),
+                        }
+                    }
+                    other => rest.push(other),
                 }
             }
             (coefficient, Expr::mul(rest))
         }
-        other => (Number::one(), other.clone()),
+        other => (Number::one(), other),
+    })
+}
+
+/// Whether the numeric coefficient of a term ([`split_coefficient`]) is
+/// negative, without splitting it: the sign of the product of its numbers.
+fn coefficient_is_negative(e: &Expr) -> bool {
+    match e {
+        Expr::Num(n) => n.is_negative(),
+        Expr::Mul(xs) => {
+            let numbers = xs.iter().filter_map(Expr::as_num);
+            let mut negative = false;
+            for n in numbers {
+                if n.is_zero() {
+                    return false;
+                }
+                negative ^= n.is_negative();
+            }
+            negative
+        }
+        _ => false,
     }
 }
 
@@ -175,31 +353,59 @@ fn with_coefficient(c: Number, rest: Expr) -> Expr {
     }
 }
 
-fn simplify_add(asm: &Assumptions, terms: Vec<Expr>) -> Expr {
+/// Sorts with one unit charged per comparison (the comparisons themselves
+/// walk at most the shorter of two trees that were paid for when built).
+fn sort_counted<T>(cx: &Cx, items: &mut [T], mut cmp: impl FnMut(&T, &T) -> Ordering) -> Step<()> {
+    items.sort_by(|a, b| {
+        cx.budget.spend(1);
+        cmp(a, b)
+    });
+    cx.budget.check()
+}
+
+fn simplify_add(cx: &Cx, terms: Vec<Expr>) -> Step<Expr> {
     let mut constant = Number::zero();
-    // (rest, coefficient) pairs in first-seen order; merged by equal rest.
-    let mut collected: Vec<(Expr, Number)> = Vec::new();
+    // Numbers too large to fold into `constant` (see MAX_EXACT_BITS).
+    let mut loose = Vec::new();
+    let mut split: Vec<(Expr, Number)> = Vec::with_capacity(terms.len());
     let mut stack: Vec<Expr> = terms;
     stack.reverse();
     while let Some(t) = stack.pop() {
+        cx.charge(1)?;
         match t {
             Expr::Add(inner) => stack.extend(inner.into_iter().rev()),
-            Expr::Num(n) => constant = constant.add(&n),
+            Expr::Num(n) => match cx.add(&constant, &n)? {
+                Some(sum) => constant = sum,
+                None => loose.push(n),
+            },
             other => {
-                let (c, rest) = split_coefficient(&other);
-                match collected.iter_mut().find(|(r, _)| *r == rest) {
-                    Some((_, existing)) => *existing = existing.add(&c),
-                    None => collected.push((rest, c)),
+                let (c, rest) = split_owned(other, cx.budget)?;
+                split.push((rest, c));
+            }
+        }
+    }
+    // Like terms are merged after a stable sort by their rest, so each is
+    // compared with its neighbours only; the order of the result is set by
+    // the display sort below.
+    sort_counted(cx, &mut split, |a, b| a.0.cmp(&b.0))?;
+    let mut collected: Vec<(Expr, Number)> = Vec::with_capacity(split.len());
+    for (rest, c) in split {
+        if let Some((last, existing)) = collected.last_mut() {
+            if *last == rest {
+                if let Some(sum) = cx.add(existing, &c)? {
+                    *existing = sum;
+                    continue;
                 }
             }
         }
+        collected.push((rest, c));
     }
     let mut out: Vec<Expr> = Vec::with_capacity(collected.len() + 1);
     for (rest, c) in collected {
         if c.is_zero() {
             // u − u → 0 only where u is defined everywhere; otherwise keep
             // both terms so that the result stays undefined where u is.
-            if !defined_everywhere(asm, &rest) {
+            if !cx.defined(&rest)? {
                 out.push(rest.clone());
                 out.push(Expr::neg(rest));
             }
@@ -211,53 +417,71 @@ fn simplify_add(asm: &Assumptions, terms: Vec<Expr>) -> Expr {
     // a + b√d (the number before the surds).
     // Within the terms with symbols, positive ones come first, so that
     // `c² − 4·k·m` reads as usual rather than `−4·k·m + c²`.
-    let negative = |e: &Expr| matches!(split_coefficient(e).0, ref c if c.is_negative());
-    out.sort_by(|a, b| (a.is_constant(), negative(a), a).cmp(&(b.is_constant(), negative(b), b)));
-    if !constant.is_zero() {
-        let first_constant = out.iter().position(Expr::is_constant).unwrap_or(out.len());
-        out.insert(first_constant, Expr::Num(constant));
+    let mut keyed: Vec<(bool, bool, Expr)> = Vec::with_capacity(out.len());
+    for e in out {
+        keyed.push((cx.constant(&e)?, coefficient_is_negative(&e), e));
     }
+    sort_counted(cx, &mut keyed, |a, b| a.cmp(b))?;
+    let first_constant = keyed
+        .iter()
+        .position(|(is_constant, ..)| *is_constant)
+        .unwrap_or(keyed.len());
+    let mut out: Vec<Expr> = keyed.into_iter().map(|(.., e)| e).collect();
+    let numbers = std::iter::once(constant)
+        .filter(|c| !c.is_zero())
+        .chain(loose)
+        .map(Expr::Num);
+    out.splice(first_constant..first_constant, numbers);
     match out.len() {
-        0 => Expr::int(0),
-        1 => out.pop().unwrap_or_else(|| Expr::int(0)),
-        _ => Expr::Add(out),
+        0 => Ok(Expr::int(0)),
+        1 => Ok(out.pop().unwrap_or_else(|| Expr::int(0))),
+        _ => Ok(Expr::Add(out)),
     }
 }
 
 /// Exponents as numbers when both are numbers.
-fn can_merge_exponents(asm: &Assumptions, base: &Expr, a: &Expr, b: &Expr) -> bool {
-    if is_positive(asm, base) {
-        return true;
+fn can_merge_exponents(cx: &Cx, base: &Expr, a: &Expr, b: &Expr) -> Step<bool> {
+    if cx.positive(base)? {
+        return Ok(true);
     }
-    match (a.as_num(), b.as_num()) {
+    Ok(match (a.as_num(), b.as_num()) {
         (Some(x), Some(y)) if x.is_integer() && y.is_integer() => {
-            x.is_negative() == y.is_negative() || is_nonzero(asm, base)
+            x.is_negative() == y.is_negative() || cx.nonzero(base)?
         }
         _ => false,
-    }
+    })
 }
 
-fn simplify_mul(asm: &Assumptions, factors: Vec<Expr>) -> Expr {
+fn is_half(n: &Number) -> bool {
+    *n == half()
+}
+
+fn simplify_mul(cx: &Cx, factors: Vec<Expr>) -> Step<Expr> {
     let mut coefficient = Number::one();
+    // Numbers and radicands too large to fold (see MAX_EXACT_BITS).
+    let mut loose: Vec<Expr> = Vec::new();
     let mut exp_args: Vec<Expr> = Vec::new();
     let mut radicand = Number::one();
-    // (base, exponent) in first-seen order.
     let mut powers: Vec<(Expr, Expr)> = Vec::new();
     let mut stack: Vec<Expr> = factors;
     stack.reverse();
     while let Some(f) = stack.pop() {
+        cx.charge(1)?;
         match f {
             Expr::Mul(inner) => stack.extend(inner.into_iter().rev()),
-            Expr::Num(n) => coefficient = coefficient.mul(&n),
+            Expr::Num(n) => match cx.mul(&coefficient, &n)? {
+                Some(product) => coefficient = product,
+                None => loose.push(Expr::Num(n)),
+            },
             // exp(a)·exp(b) = exp(a + b) holds for all real a, b.
             Expr::Call(Func::Exp, a) => exp_args.push(*a),
             // √p·√q = √(pq) for positive rationals p, q.
-            Expr::Pow(b, x)
-                if matches!((&*b, &*x), (Expr::Num(p), Expr::Num(h))
-                    if p.is_positive() && *h == Number::fraction(1, 2).unwrap_or_else(Number::zero)) =>
-            {
+            Expr::Pow(b, x) if matches!((&*b, &*x), (Expr::Num(p), Expr::Num(h)) if p.is_positive() && is_half(h)) => {
                 if let Expr::Num(p) = *b {
-                    radicand = radicand.mul(&p);
+                    match cx.mul(&radicand, &p)? {
+                        Some(product) => radicand = product,
+                        None => loose.push(Expr::pow(Expr::Num(p), *x)),
+                    }
                 }
             }
             other => {
@@ -265,48 +489,68 @@ fn simplify_mul(asm: &Assumptions, factors: Vec<Expr>) -> Expr {
                     Expr::Pow(b, x) => (*b, *x),
                     e => (e, Expr::int(1)),
                 };
-                let slot = powers
-                    .iter_mut()
-                    .find(|(b, x)| *b == base && can_merge_exponents(asm, b, x, &exponent));
-                match slot {
-                    Some((_, x)) => *x = simplify_add(asm, vec![x.clone(), exponent]),
-                    None => powers.push((base, exponent)),
-                }
+                powers.push((base, exponent));
             }
         }
     }
+    // Equal bases are grouped by a stable sort (each compared with its
+    // neighbours only), then merged in the order they were seen, each into
+    // the first earlier power of its base it can merge with.
+    sort_counted(cx, &mut powers, |a, b| a.0.cmp(&b.0))?;
+    let mut merged: Vec<(Expr, Expr)> = Vec::with_capacity(powers.len());
+    let mut group_start = 0;
+    for (base, exponent) in powers {
+        if merged.get(group_start).is_some_and(|(b, ..)| *b != base) {
+            group_start = merged.len();
+        }
+        let mut slot = None;
+        for (i, (b, x)) in merged.iter().enumerate().skip(group_start) {
+            if can_merge_exponents(cx, b, x, &exponent)? {
+                slot = Some(i);
+                break;
+            }
+        }
+        match slot {
+            Some(i) => {
+                let x = std::mem::replace(&mut merged[i].1, Expr::int(0));
+                merged[i].1 = simplify_add(cx, vec![x, exponent])?;
+            }
+            None => merged.push((base, exponent)),
+        }
+    }
+    // (The order of `out` is set by the display sort below.)
     let mut out: Vec<Expr> = Vec::new();
     if !radicand.is_one() {
-        match simplify_pow(asm, Expr::Num(radicand), Expr::frac(1, 2)) {
-            Expr::Num(n) => coefficient = coefficient.mul(&n),
+        match simplify_pow(cx, Expr::Num(radicand), Expr::frac(1, 2))? {
             Expr::Mul(xs) => {
                 for x in xs {
-                    match x {
-                        Expr::Num(n) => coefficient = coefficient.mul(&n),
-                        other => out.push(other),
-                    }
+                    absorb(cx, &mut coefficient, x, &mut out)?;
                 }
             }
-            other => out.push(other),
+            other => absorb(cx, &mut coefficient, other, &mut out)?,
         }
     }
-    for (base, exponent) in powers {
-        match simplify_pow(asm, base, exponent) {
-            Expr::Num(n) => coefficient = coefficient.mul(&n),
-            other => out.push(other),
-        }
+    for (base, exponent) in merged {
+        let power = simplify_pow(cx, base, exponent)?;
+        absorb(cx, &mut coefficient, power, &mut out)?;
     }
     if !exp_args.is_empty() {
-        let arg = simplify_add(asm, exp_args);
-        match simplify_call(asm, Func::Exp, arg) {
-            Expr::Num(n) => coefficient = coefficient.mul(&n),
-            other => out.push(other),
-        }
+        let arg = simplify_add(cx, exp_args)?;
+        let call = simplify_call(cx, Func::Exp, arg)?;
+        absorb(cx, &mut coefficient, call, &mut out)?;
     }
+    out.extend(loose);
     if coefficient.is_zero() {
         // 0·u → 0 only where u is defined everywhere.
-        if out.iter().all(|x| defined_everywhere(asm, x)) {
-            return Expr::Num(coefficient);
+        let mut all_defined = true;
+        for x in &out {
+            if !cx.defined(x)? {
+                all_defined = false;
+                break;
+            }
+        }
+        if all_defined {
+            return Ok(Expr::Num(coefficient));
         }
     }
     // c·(a + b + …) → c·a + c·b + … when the sum is a constant, such as the
@@ -315,44 +559,68 @@ fn simplify_mul(asm: &Assumptions, factors: Vec<Expr>) -> Expr {
     // that `(t + 1)/2` keeps the shape that was typed. Distributing a number
     // is exact and never grows the tree beyond the sum's own size.
     if out.len() == 1 && !coefficient.is_one() && !coefficient.is_zero() {
-        if let Expr::Add(terms) = &out[0] {
-            if out[0].is_constant() {
-                let terms = terms
-                    .iter()
-                    .map(|t| simplify_mul(asm, vec![Expr::Num(coefficient.clone()), t.clone()]))
-                    .collect();
-                return simplify_add(asm, terms);
+        if let Expr::Add(_) = &out[0] {
+            if cx.constant(&out[0])? {
+                return distribute(cx, coefficient, out.pop());
             }
         }
     }
-    out.sort_by(|a, b| (factor_rank(a), a).cmp(&(factor_rank(b), b)));
+    let mut ranked: Vec<(u8, Expr)> = Vec::with_capacity(out.len());
+    for e in out {
+        ranked.push((factor_rank(cx, &e)?, e));
+    }
+    sort_counted(cx, &mut ranked, |a, b| a.cmp(b))?;
+    let mut out: Vec<Expr> = ranked.into_iter().map(|(_, e)| e).collect();
     // A negated sum of symbols is distributed too: −(a − b) is b − a.
-    if out.len() == 1 && coefficient.is_minus_one() {
-        if let Expr::Add(terms) = &out[0] {
-            let scaled = terms
-                .iter()
-                .map(|t| simplify_mul(asm, vec![Expr::Num(coefficient.clone()), t.clone()]))
-                .collect();
-            return simplify_add(asm, scaled);
-        }
+    if out.len() == 1 && coefficient.is_minus_one() && matches!(out[0], Expr::Add(_)) {
+        return distribute(cx, coefficient, out.pop());
     }
     if !coefficient.is_one() || out.is_empty() {
         out.insert(0, Expr::Num(coefficient));
     }
     match out.len() {
-        1 => out.pop().unwrap_or_else(|| Expr::int(1)),
-        _ => Expr::Mul(out),
+        1 => Ok(out.pop().unwrap_or_else(|| Expr::int(1))),
+        _ => Ok(Expr::Mul(out)),
     }
+}
+
+/// Multiplies a number into the coefficient, or keeps any other factor (and
+/// a number too large to fold) in `out`.
+fn absorb(cx: &Cx, coefficient: &mut Number, e: Expr, out: &mut Vec<Expr>) -> Step<()> {
+    match e {
+        Expr::Num(n) => match cx.mul(coefficient, &n)? {
+            Some(product) => *coefficient = product,
+            None => out.push(Expr::Num(n)),
+        },
+        other => out.push(other),
+    }
+    Ok(())
+}
+
+/// c·(a + b + …) → c·a + c·b + …, simplified.
+fn distribute(cx: &Cx, c: Number, sum: Option<Expr>) -> Step<Expr> {
+    let Some(Expr::Add(terms)) = sum else {
+        // Only called with a sum; anything else is multiplied as it is.
+        super::never!(true, "distribute is called with a sum");
+        return Ok(Expr::mul(
+            std::iter::once(Expr::Num(c)).chain(sum).collect(),
+        ));
+    };
+    let scaled = terms
+        .into_iter()
+        .map(|t| simplify_mul(cx, vec![Expr::Num(c.clone()), t]))
+        .collect::<Step<_>>()?;
+    simplify_add(cx, scaled)
 }
 
 /// The display order of factors: numbers, constants (π, √2, (1 + √2)),
 /// bracketed sums, symbols, unknown functions, powers, function calls; so
 /// `(−2 − √2)·t` rather than `t·(−2 − √2)`.
-fn factor_rank(e: &Expr) -> u8 {
-    match e {
+fn factor_rank(cx: &Cx, e: &Expr) -> Step<u8> {
+    Ok(match e {
         Expr::Num(_) => 0,
         Expr::Const(_) => 1,
-        other if other.is_constant() => 2,
+        other if cx.constant(other)? => 2,
         Expr::Add(_) => 3,
         // The independent variable goes last among symbols and powers, so
         // that `√2·t` and `ω·t` read as usual.
@@ -361,39 +629,53 @@ fn factor_rank(e: &Expr) -> u8 {
         Expr::Deriv(..) => 5,
         Expr::Pow(..) => 6,
         _ => 8,
-    }
+    })
 }
 
 fn half() -> Number {
-    Number::fraction(1, 2).unwrap_or_else(Number::zero)
+    // 1/2 is a valid fraction; the fallback is never taken.
+    Number::fraction(1, 2).unwrap_or_else(Number::one)
 }
 
-fn simplify_pow(asm: &Assumptions, base: Expr, exponent: Expr) -> Expr {
+fn simplify_pow(cx: &Cx, base: Expr, exponent: Expr) -> Step<Expr> {
+    cx.charge(1)?;
     if exponent.is_zero() {
-        // u^0 = 1 (with the usual convention 0^0 = 1).
-        return Expr::int(1);
+        // u^0 = 1 (with the usual convention 0^0 = 1), but only where u is
+        // defined: ln(t)^0 is undefined for t ≤ 0.
+        return Ok(if cx.defined(&base)? {
+            Expr::int(1)
+        } else {
+            Expr::pow(base, exponent)
+        });
     }
     if exponent.is_one() {
-        return base;
+        return Ok(base);
     }
     if base.is_one() {
-        return Expr::int(1);
+        // 1^x = 1 where x is defined (and finite: 1^∞ is undefined).
+        return Ok(if cx.defined(&exponent)? {
+            Expr::int(1)
+        } else {
+            Expr::pow(base, exponent)
+        });
     }
     if let (Expr::Num(b), Expr::Num(x)) = (&base, &exponent) {
-        if let Some(folded) = fold_numeric_power(b, x) {
-            return folded;
+        if let Some(folded) = fold_numeric_power(cx, b, x)? {
+            return Ok(folded);
         }
     }
-    match base {
-        Expr::Const(Constant::E) => simplify_call(asm, Func::Exp, exponent),
+    Ok(match base {
+        Expr::Const(Constant::E) => simplify_call(cx, Func::Exp, exponent)?,
         // exp(u)^x = exp(u·x) for real u.
         Expr::Call(Func::Exp, u) => {
-            simplify_call(asm, Func::Exp, simplify_mul(asm, vec![*u, exponent]))
+            let product = simplify_mul(cx, vec![*u, exponent])?;
+            simplify_call(cx, Func::Exp, product)?
         }
         Expr::Pow(u, y) => {
             let integer_outer = matches!(&exponent, Expr::Num(n) if n.is_integer());
-            if integer_outer || is_positive(asm, &u) {
-                simplify_pow(asm, *u, simplify_mul(asm, vec![*y, exponent]))
+            if integer_outer || cx.positive(&u)? {
+                let product = simplify_mul(cx, vec![*y, exponent])?;
+                simplify_pow(cx, *u, product)?
             } else {
                 Expr::pow(Expr::Pow(u, y), exponent)
             }
@@ -403,63 +685,104 @@ fn simplify_pow(asm: &Assumptions, base: Expr, exponent: Expr) -> Expr {
             let (positive, other): (Vec<Expr>, Vec<Expr>) = if integer_outer {
                 (xs, Vec::new())
             } else {
-                xs.into_iter().partition(|x| is_positive(asm, x))
+                let mut positive = Vec::new();
+                let mut other = Vec::new();
+                for x in xs {
+                    if cx.positive(&x)? {
+                        positive.push(x);
+                    } else {
+                        other.push(x);
+                    }
+                }
+                (positive, other)
             };
             if positive.is_empty() {
-                return Expr::pow(Expr::mul(other), exponent);
+                return Ok(Expr::pow(Expr::mul(other), exponent));
             }
-            let mut out: Vec<Expr> = positive
-                .into_iter()
-                .map(|p| simplify_pow(asm, p, exponent.clone()))
-                .collect();
+            let mut out = Vec::with_capacity(positive.len() + 1);
+            for p in positive {
+                out.push(simplify_pow(cx, p, exponent.clone())?);
+            }
             if !other.is_empty() {
                 out.push(Expr::pow(Expr::mul(other), exponent));
             }
-            simplify_mul(asm, out)
+            simplify_mul(cx, out)?
         }
         b => Expr::pow(b, exponent),
-    }
+    })
+}
+
+/// The work of [`Number::square_split`] on `n`: trial division by up to
+/// 5,000 candidates (fewer when the cube root of the value is smaller), each
+/// a pass over its words. Counted before the split is tried.
+fn square_split_work(n: &Number) -> u64 {
+    let bits = 2 * n.bits();
+    // Candidates p with p³ ≤ numerator·denominator, at most 5,000.
+    let candidates = if bits >= 40 { 5000 } else { 1u64 << (bits / 3) }.min(5000);
+    1 + candidates * (1 + bits.div_ceil(64)) / 4
 }
 
 /// p^x for rational p and x: exact when the result is rational, or
 /// `c·d^(1/2)` for half-integer x; `None` when it must stay symbolic.
-fn fold_numeric_power(b: &Number, x: &Number) -> Option<Expr> {
+fn fold_numeric_power(cx: &Cx, b: &Number, x: &Number) -> Step<Option<Expr>> {
+    cx.charge(b.work_with(x))?;
     if let Some(n) = x.to_i64() {
-        return b.pow_int(n).map(Expr::Num);
+        let power = b.pow_int(n);
+        // Bounded by MAX_EXACT_BITS; charged by the size of the result.
+        if let Some(p) = &power {
+            cx.charge(p.work_with(p))?;
+        }
+        return Ok(power.map(Expr::Num));
     }
     // Half-integer exponents of non-negative bases: b^(k + 1/2).
     let twice = x.mul(&Number::integer(2));
-    let k2 = twice.to_i64()?;
+    let Some(k2) = twice.to_i64() else {
+        return Ok(None);
+    };
     if b.is_negative() {
-        return None;
+        return Ok(None);
     }
-    let (c, d) = b.square_split()?;
+    cx.charge(square_split_work(b))?;
+    let Some((c, d)) = b.square_split() else {
+        return Ok(None);
+    };
     // b^(k2/2) = (c²d)^(k2/2) = c^k2 · d^(k2/2)
-    let ck = c.pow_int(k2)?;
+    let Some(ck) = c.pow_int(k2) else {
+        return Ok(None);
+    };
     let d_num = Number::from_rational(num_rational::BigRational::from_integer(d.clone()))
         .with_decimal(b.is_decimal());
     let whole = (k2 - 1).div_euclid(2); // d^(k2/2) = d^whole · √d
-    let dw = d_num.pow_int(whole)?;
-    let coefficient = ck.mul(&dw);
+    let Some(dw) = d_num.pow_int(whole) else {
+        return Ok(None);
+    };
+    let Some(coefficient) = cx.mul(&ck, &dw)? else {
+        return Ok(None);
+    };
     if d == BigInt::one() {
-        return Some(Expr::Num(coefficient));
+        return Ok(Some(Expr::Num(coefficient)));
     }
     if d == BigInt::from(0) {
-        return Some(Expr::int(0));
+        return Ok(Some(Expr::int(0)));
     }
     let root = Expr::pow(Expr::Num(d_num), Expr::Num(half()));
-    Some(if coefficient.is_one() {
+    Ok(Some(if coefficient.is_one() {
         root
     } else {
         Expr::Mul(vec![Expr::Num(coefficient), root])
-    })
+    }))
 }
 
-fn simplify_call(asm: &Assumptions, f: Func, a: Expr) -> Expr {
-    let (c, rest) = split_coefficient(&a);
-    let negated = c.is_negative();
-    let minus_a = || with_coefficient(c.neg(), rest.clone());
-    match f {
+/// −a for a term, by negating its coefficient.
+fn negated(cx: &Cx, a: Expr) -> Step<Expr> {
+    let (c, rest) = split_owned(a, cx.budget)?;
+    Ok(with_coefficient(c.neg(), rest))
+}
+
+fn simplify_call(cx: &Cx, f: Func, a: Expr) -> Step<Expr> {
+    cx.charge(1)?;
+    let negative = coefficient_is_negative(&a);
+    Ok(match f {
         Func::Exp if a.is_zero() => Expr::int(1),
         // ln(exp(u)) = u for real u.
         Func::Ln => match a {
@@ -475,17 +798,22 @@ fn simplify_call(asm: &Assumptions, f: Func, a: Expr) -> Expr {
         Func::Cos | Func::Cosh if a.is_zero() => Expr::int(1),
         // Even functions drop a sign, odd ones pull it out: keeps printed
         // forms tidy (cosh(−5000t) is cosh(5000t)).
-        Func::Cos | Func::Cosh | Func::Abs if negated => simplify_call(asm, f, minus_a()),
-        Func::Sin | Func::Tan | Func::Sinh | Func::Tanh | Func::Asin | Func::Atan if negated => {
-            simplify_mul(asm, vec![Expr::int(-1), simplify_call(asm, f, minus_a())])
+        Func::Cos | Func::Cosh | Func::Abs if negative => {
+            let positive = negated(cx, a)?;
+            simplify_call(cx, f, positive)?
+        }
+        Func::Sin | Func::Tan | Func::Sinh | Func::Tanh | Func::Asin | Func::Atan if negative => {
+            let positive = negated(cx, a)?;
+            let inner = simplify_call(cx, f, positive)?;
+            simplify_mul(cx, vec![Expr::int(-1), inner])?
         }
         Func::Abs => match a {
             Expr::Num(n) => Expr::Num(n.abs()),
-            ref p if is_positive(asm, p) => a,
+            ref p if cx.positive(p)? => a,
             other => Expr::call(Func::Abs, other),
         },
         _ => Expr::call(f, a),
-    }
+    })
 }
 
 #[cfg(test)]
