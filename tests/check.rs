@@ -44,7 +44,7 @@ fn prepare(spec: &FunctionSpec) -> PreparedFunction {
 fn outcome_for(p: &PreparedFunction, answer: &str, student: &str) -> Outcome {
     match p.read(answer) {
         Ok(a) => p.check(&a, &["tests", student]),
-        Err(e) => Outcome::unparsed(answer, &e),
+        Err(e) => e.outcome(answer),
     }
 }
 

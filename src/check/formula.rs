@@ -4,7 +4,9 @@
 
 use super::points::{seed_of, Rng};
 use super::{error_size, short, Check, Outcome, PrepareError};
+use crate::symbolic::budget::{gate, Budget, Stage, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
+use crate::symbolic::eval::EvalError;
 use crate::symbolic::print::ascii;
 use crate::syntax::{read_expression, Context, Mode};
 use std::collections::BTreeMap;
@@ -113,8 +115,25 @@ impl PreparedFormula {
             Ok(r) => r,
             Err(e) => return Outcome::unparsed(answer, &e),
         };
+        // The same shape limits and work budget as every answer: compiling
+        // and evaluating at the points are charged.
+        if let Err(refused) = gate(&reading.value, &ANSWER_LIMITS) {
+            return Outcome::too_complex(&refused.reason);
+        }
+        let budget = Budget::answer();
+        let compiled = Program::compile_within(&reading.value, &known, &budget);
+        if let Err(EvalError::TooComplex { reason }) = &compiled {
+            return Outcome::too_complex(reason);
+        }
+        // Twice per point: the comparison, and the constant-factor check.
+        let evaluations = 2 * self.points.len() as u64;
+        if let Ok(program) = &compiled {
+            if budget.charge(evaluations * program.len() as u64).is_err() {
+                return Outcome::too_complex(&budget.exhausted(Stage::Evaluating).reason);
+            }
+        }
         let interpreted = ascii(&reading.value);
-        let Ok(program) = Program::compile(&reading.value, &known) else {
+        let Ok(program) = compiled else {
             return Outcome::unparsed(
                 answer,
                 &crate::syntax::ParseError::new(
@@ -208,6 +227,7 @@ impl PreparedFormula {
                     ),
                 },
             ],
+            too_complex: None,
         }
     }
 }

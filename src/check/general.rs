@@ -7,9 +7,10 @@ use super::function::draw_value;
 use super::points::{motion_span, sample_times, seed_of, Rng};
 use super::{error_size, short, Check, Outcome, PrepareError};
 use crate::ode::{solve_text, SolveError};
+use crate::symbolic::budget::{gate, Budget, TooComplex, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
-use crate::symbolic::diff::differentiate;
-use crate::symbolic::eval::eval_real;
+use crate::symbolic::diff::differentiate_within;
+use crate::symbolic::eval::{eval_real, EvalError};
 use crate::symbolic::print::ascii;
 use crate::symbolic::Expr;
 use crate::syntax::{read_answer, read_equation, Context, Mode};
@@ -24,6 +25,15 @@ fn number(e: &Expr) -> Option<f64> {
     eval_real(e, &Default::default())
         .ok()
         .filter(|v| v.is_finite())
+}
+
+/// A compilation failure of the answer: too complex is the answer's
+/// outcome; anything else (a symbol without a value) is a failure to check.
+fn settle(err: EvalError) -> Result<Outcome, PrepareError> {
+    match err {
+        EvalError::TooComplex { reason } => Ok(Outcome::too_complex(&reason)),
+        other => Err(PrepareError::Invalid(other.to_string())),
+    }
 }
 
 /// Checks `answer` as the general solution of `equation`. Symbols of the
@@ -88,12 +98,33 @@ pub fn check_general(
     let constants: Vec<String> = e.symbols().into_iter().filter(|s| s != "t").collect();
     let mut variables: Vec<&str> = vec!["t"];
     variables.extend(constants.iter().map(String::as_str));
-    let compile = |x: &Expr| {
-        Program::compile(x, &variables).map_err(|err| PrepareError::Invalid(err.to_string()))
+    // Reading, differentiating and compiling the answer (and the partial
+    // derivatives by its constants below) share one work budget; past it
+    // the answer is refused as too complex, like a function answer.
+    let budget = Budget::answer();
+    let compile = |x: &Expr| Program::compile_within(x, &variables, &budget);
+    let derivatives = gate(&e, &ANSWER_LIMITS).and_then(|_| {
+        let velocity = differentiate_within(&e, "t", "t", &budget)?;
+        let acceleration = differentiate_within(&velocity, "t", "t", &budget)?;
+        Ok::<_, TooComplex>((velocity, acceleration))
+    });
+    let (velocity, acceleration) = match derivatives {
+        Ok(d) => d,
+        Err(refused) => return Ok(Outcome::too_complex(&refused.reason)),
     };
-    let velocity = differentiate(&e, "t", "t");
-    let acceleration = differentiate(&velocity, "t", "t");
-    let (y, yd, ydd) = (compile(&e)?, compile(&velocity)?, compile(&acceleration)?);
+    let programs = compile(&e).and_then(|y| Ok((y, compile(&velocity)?, compile(&acceleration)?)));
+    let (y, yd, ydd) = match programs {
+        Ok(p) => p,
+        Err(err) => return settle(err),
+    };
+    let evaluations = (DRAWS * POINTS) as u64 * (y.len() + yd.len() + ydd.len()) as u64;
+    if budget.charge(evaluations).is_err() {
+        return Ok(Outcome::too_complex(
+            &budget
+                .exhausted(crate::symbolic::budget::Stage::Evaluating)
+                .reason,
+        ));
+    }
 
     let (roots, scales, end) = motion_span(&solution);
     let mut checks = vec![Check {
@@ -150,8 +181,16 @@ pub fn check_general(
         args[0] = 0.0;
         let mut columns = Vec::new();
         for name in &constants {
-            let dy = compile(&differentiate(&e, name, "t"))?;
-            let dv = compile(&differentiate(&velocity, name, "t"))?;
+            let partials = differentiate_within(&e, name, "t", &budget)
+                .and_then(|de| Ok((de, differentiate_within(&velocity, name, "t", &budget)?)));
+            let (de, dve) = match partials {
+                Ok(p) => p,
+                Err(refused) => return Ok(Outcome::too_complex(&refused.reason)),
+            };
+            let (dy, dv) = match compile(&de).and_then(|dy| Ok((dy, compile(&dve)?))) {
+                Ok(p) => p,
+                Err(err) => return settle(err),
+            };
             columns.push((dy.eval(&args), dv.eval(&args)));
         }
         for i in 0..columns.len() {
@@ -213,5 +252,6 @@ pub fn check_general(
         interpreted: Some(interpreted),
         feedback,
         checks,
+        too_complex: None,
     })
 }

@@ -14,6 +14,7 @@ pub mod number;
 pub mod points;
 pub mod regime;
 
+use crate::symbolic::budget::{Complexity, TooComplex};
 use crate::syntax::{diagnostic, ParseError};
 
 /// One independent check and whether it passed.
@@ -40,6 +41,11 @@ pub struct Outcome {
     pub feedback: Vec<String>,
     /// The checks, in order.
     pub checks: Vec<Check>,
+    /// Set when the answer was refused as too complex to check (score 0;
+    /// the feedback says why): the reason as data, for callers that count
+    /// or explain refusals (see [`crate::symbolic::budget`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub too_complex: Option<Complexity>,
 }
 
 impl Outcome {
@@ -59,6 +65,7 @@ impl Outcome {
                 passed: false,
                 detail: error.to_string(),
             }],
+            too_complex: None,
         }
     }
 
@@ -74,6 +81,59 @@ impl Outcome {
                 passed: false,
                 detail: "the answer is empty".to_string(),
             }],
+            too_complex: None,
+        }
+    }
+
+    /// The outcome for an answer refused as too complex to check: score 0,
+    /// the reason in the feedback and as data.
+    pub fn too_complex(reason: &Complexity) -> Outcome {
+        Outcome {
+            correct: false,
+            score: 0.0,
+            interpreted: None,
+            feedback: vec![format!(
+                "your answer is too complex to check ({reason}); write it in a simpler form"
+            )],
+            checks: vec![Check {
+                name: "complexity".to_string(),
+                passed: false,
+                detail: reason.to_string(),
+            }],
+            too_complex: Some(reason.clone()),
+        }
+    }
+}
+
+/// Why an answer could not be checked: it does not parse, or it is too
+/// complex to check within its budget.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum AnswerError {
+    /// The answer does not parse.
+    #[error(transparent)]
+    Parse(#[from] ParseError),
+    /// The answer is too complex to check (see [`crate::symbolic::budget`]).
+    #[error("too complex to check: {reason}")]
+    TooComplex {
+        /// Why.
+        reason: Complexity,
+    },
+}
+
+impl From<TooComplex> for AnswerError {
+    fn from(refused: TooComplex) -> Self {
+        AnswerError::TooComplex {
+            reason: refused.reason,
+        }
+    }
+}
+
+impl AnswerError {
+    /// The score-0 outcome for this error of the answer `source`.
+    pub fn outcome(&self, source: &str) -> Outcome {
+        match self {
+            AnswerError::Parse(error) => Outcome::unparsed(source, error),
+            AnswerError::TooComplex { reason } => Outcome::too_complex(reason),
         }
     }
 }

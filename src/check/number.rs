@@ -3,6 +3,7 @@
 //! the expected unit.
 
 use super::{short, Check, Outcome};
+use crate::symbolic::budget::{gate, ANSWER_LIMITS};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
 use crate::symbolic::print::ascii;
 use crate::syntax::{read_expression, Context, Mode};
@@ -105,6 +106,7 @@ fn other_unit(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -
                 },
             },
         ],
+        too_complex: None,
     })
 }
 
@@ -140,6 +142,11 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
             return outcome;
         }
     };
+    // The same shape limits as every answer; evaluating once is then
+    // linear in the size of what was read.
+    if let Err(refused) = gate(&reading.value, &ANSWER_LIMITS) {
+        return Outcome::too_complex(&refused.reason);
+    }
     let value = match evaluate(&reading.value, &Bindings::new()) {
         Ok(Value::Real { value }) => value,
         _ => f64::NAN,
@@ -204,5 +211,6 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
                 detail: format!("relative error {}", short(error)),
             },
         ],
+        too_complex: None,
     }
 }

@@ -27,6 +27,7 @@ pub fn check_regime(answer: &str, expected: Regime, hint: &str) -> Outcome {
                 passed: false,
                 detail: "not a regime name".to_string(),
             }],
+            too_complex: None,
         };
     };
     let correct = given == expected;
@@ -55,6 +56,7 @@ pub fn check_regime(answer: &str, expected: Regime, hint: &str) -> Outcome {
                 detail: format!("expected {}", expected.words()),
             },
         ],
+        too_complex: None,
     }
 }
 

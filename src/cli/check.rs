@@ -91,7 +91,7 @@ pub fn run(args: CheckArgs) -> i32 {
     };
     let outcome = match prepared.read(&args.answer) {
         Ok(answer) => prepared.check(&answer, &["check", &args.answer]),
-        Err(e) => Outcome::unparsed(&args.answer, &e),
+        Err(e) => e.outcome(&args.answer),
     };
     match args.format {
         Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),

@@ -1,6 +1,7 @@
 //! `oscillate eval`: the student's way to see an answer as the checker sees it.
 
 use super::output::{failure, parse_failure, print_json, Format};
+use oscillate::symbolic::budget::{gate, ANSWER_LIMITS};
 use oscillate::symbolic::eval::{evaluate, Bindings, Value};
 use oscillate::symbolic::print::{ascii, float, latex, unicode};
 use oscillate::syntax::{diagnostic, read_expression, Context, Mode, ParseError, ParseErrorKind};
@@ -72,6 +73,10 @@ pub fn run(args: EvalArgs) -> i32 {
         eprintln!("{}", diagnostic::render_warning(&args.expression, w));
     }
     let e = &reading.value;
+    // `eval` shows an answer as the checker sees it, refusals included.
+    if let Err(refused) = gate(e, &ANSWER_LIMITS) {
+        return failure(&refused.to_string(), args.format);
+    }
     let unbound: Vec<String> = e
         .symbols()
         .into_iter()

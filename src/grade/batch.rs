@@ -8,8 +8,7 @@
 use super::prepare::{PreparedExercise, Reference};
 use super::submission::Row;
 use crate::check::function::PreparedAnswer;
-use crate::check::Outcome;
-use crate::syntax::ParseError;
+use crate::check::{AnswerError, Outcome};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
@@ -126,7 +125,7 @@ pub fn grade(
     keys.sort_unstable();
     keys.dedup();
     enum Cached {
-        Function(Result<PreparedAnswer, ParseError>),
+        Function(Result<PreparedAnswer, AnswerError>),
         Done(Outcome),
     }
     let cache: HashMap<AnswerKey, Cached> = keys
@@ -189,7 +188,7 @@ pub fn grade(
                     }
                     _ => Outcome::empty(),
                 },
-                Some(Cached::Function(Err(error))) => Outcome::unparsed(&submission.answer, error),
+                Some(Cached::Function(Err(error))) => error.outcome(&submission.answer),
                 Some(Cached::Done(outcome)) => outcome.clone(),
                 None => part.check(&exercises[e].id, &submission.student, &submission.answer),
             };

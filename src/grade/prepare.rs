@@ -248,7 +248,7 @@ impl PreparedPart {
         match &self.reference {
             Reference::Function(f) => match f.read(answer) {
                 Ok(a) => f.check(&a, &[exercise, &self.id, student]),
-                Err(e) => Outcome::unparsed(answer, &e),
+                Err(e) => e.outcome(answer),
             },
             Reference::Formula(f) => f.check(answer),
             Reference::Number {

@@ -82,6 +82,13 @@ pub enum OdeError {
         /// The value as read.
         value: String,
     },
+    /// The equation (or an initial value) is too complex to solve within the
+    /// limits of [`crate::symbolic::budget`].
+    #[error("too complex to solve: {reason}")]
+    TooComplex {
+        /// Why.
+        reason: crate::symbolic::budget::Complexity,
+    },
     /// More than one unknown function.
     #[error("the equation has more than one unknown function ({}); solve for one at a time", names.join(", "))]
     TwoUnknowns {

@@ -18,6 +18,7 @@ use super::linear::{linear_form, LinearForm};
 use super::regime::{decide, has_decimal, Decision, Regime};
 use super::steps::{self, Step};
 use super::OdeError;
+use crate::symbolic::budget::{gate, ANSWER_LIMITS};
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::simplify::{simplify_assuming, Assumptions};
 use crate::symbolic::surd::Surd;
@@ -167,6 +168,22 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         rhs: substituted(&equation.rhs),
         dependent: equation.dependent.clone(),
     };
+    // The same shape limits as answers (a coefficient of 4,001 digits, a
+    // tower of powers), before any exact arithmetic: every step below works
+    // on expressions of bounded size.
+    let given = [
+        Some(&equation.lhs),
+        Some(&equation.rhs),
+        options.x0.as_ref(),
+        options.v0.as_ref(),
+    ];
+    for e in given.into_iter().flatten() {
+        gate(&e.substitute(&options.params), &ANSWER_LIMITS).map_err(|refused| {
+            OdeError::TooComplex {
+                reason: refused.reason,
+            }
+        })?;
+    }
     let form = linear_form(&equation)?;
     // The letters of the equation are physical constants (m, c, k, g, l,
     // L, R, C): they are taken as positive, which lets `0·g/l` vanish and

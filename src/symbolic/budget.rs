@@ -306,7 +306,13 @@ fn walk(e: &Expr, shape: &mut Shape) -> Node {
     };
     let node = match e {
         Expr::Num(n) => {
-            shape.digits = shape.digits.max(n.digits());
+            // Only a number that may have more digits than the most so far
+            // is formatted to count them (formatting costs about the square
+            // of its size): one of b bits has at most ⌊b·log₁₀2⌋ + 1.
+            let most = n.bits() * 30_103 / 100_000 + 1;
+            if most > shape.digits {
+                shape.digits = shape.digits.max(n.digits());
+            }
             leaf(false)
         }
         Expr::Const(_) => leaf(false),

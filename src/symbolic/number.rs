@@ -223,11 +223,31 @@ impl Number {
             return Some(Number { value, decimal });
         }
         let mantissa = digits.parse::<BigInt>().ok()?;
-        let ten_power = num_traits::pow(BigInt::from(10), usize::try_from(magnitude).ok()?);
+        let k = usize::try_from(magnitude).ok()?;
         let value = if scale >= 0 {
-            BigRational::from_integer(mantissa * ten_power)
+            BigRational::from_integer(mantissa * num_traits::pow(BigInt::from(10), k))
+        } else if mantissa.is_zero() {
+            BigRational::zero()
         } else {
-            BigRational::new(mantissa, ten_power)
+            // m/10^k is reduced by the 2s and 5s m shares with 10^k, its only
+            // prime factors. (`BigRational::new` reduces by a binary gcd,
+            // one pass over the words per bit: 900 literals `1e-4000` took
+            // a quarter of a second to read.)
+            let twos = mantissa.trailing_zeros().unwrap_or(0).min(magnitude);
+            let mut m = mantissa >> twos;
+            let mut fives = 0;
+            while fives < magnitude && (&m % 5u32).is_zero() {
+                m /= 5u32;
+                fives += 1;
+            }
+            let power = |base: u32, exponent: u64| -> Option<BigInt> {
+                Some(num_traits::pow(
+                    BigInt::from(base),
+                    usize::try_from(exponent).ok()?,
+                ))
+            };
+            let denominator = power(2, magnitude - twos)? * power(5, magnitude - fives)?;
+            BigRational::new_raw(m, denominator)
         };
         Some(Number {
             value: Value::from_big(value),

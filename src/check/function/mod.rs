@@ -19,8 +19,11 @@ mod verdict;
 pub(crate) use prepare::draw_value;
 
 use super::diagnose::Mistake;
+use super::AnswerError;
+use crate::symbolic::budget::{gate, Budget, Stage, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
-use crate::symbolic::diff::differentiate;
+use crate::symbolic::diff::differentiate_within;
+use crate::symbolic::eval::EvalError;
 use crate::symbolic::print::ascii;
 use crate::symbolic::Expr;
 use crate::syntax::{read_answer, Context, Mode, ParseError, Warning};
@@ -115,33 +118,60 @@ impl PreparedFunction {
         &self.symbols
     }
 
-    /// Reads and compiles an answer (once per distinct text).
-    pub fn read(&self, text: &str) -> Result<PreparedAnswer, ParseError> {
+    /// Reads and compiles an answer (once per distinct text), within one
+    /// work [`Budget`] of [`ANSWER_WORK`](crate::symbolic::budget::ANSWER_WORK):
+    /// the shape gate, both derivatives, the three compilations and the
+    /// evaluations of x'(0) and the ODE residual are charged to it, and so
+    /// is one student's check (so that checking each student stays within
+    /// the budget too). Refused with [`AnswerError::TooComplex`] past it.
+    pub fn read(&self, text: &str) -> Result<PreparedAnswer, AnswerError> {
+        self.read_within(text, &Budget::answer())
+    }
+
+    /// [`PreparedFunction::read`] within a given budget (for tests of the
+    /// budget's two sides, and callers with their own).
+    pub fn read_within(&self, text: &str, budget: &Budget) -> Result<PreparedAnswer, AnswerError> {
         let known: Vec<&str> = self.symbols.iter().map(String::as_str).collect();
         let mut ctx = Context::new(Mode::Answer, &known);
         ctx.dependent = self.dependent.clone();
         let reading = read_answer(text, &ctx)?;
         let e = reading.value;
+        let shape = gate(&e, &ANSWER_LIMITS)?;
+        budget
+            .charge(shape.size as u64)
+            .map_err(|_| budget.exhausted(Stage::Reading))?;
         let mut variables: Vec<&str> = vec!["t"];
         variables.extend(known.iter());
-        let velocity = differentiate(&e, "t", "t");
-        let acceleration = differentiate(&velocity, "t", "t");
-        // Every symbol is known, so compiling cannot fail; an unexpected
-        // failure is reported as a parse error of the whole answer.
+        let velocity = differentiate_within(&e, "t", "t", budget)?;
+        let acceleration = differentiate_within(&velocity, "t", "t", budget)?;
+        // Every symbol is known, so compiling cannot fail but for the
+        // budget; an unexpected failure is reported as a parse error of the
+        // whole answer.
         let compile = |x: &Expr| {
-            Program::compile(x, &variables).map_err(|err| {
-                ParseError::new(
+            Program::compile_within(x, &variables, budget).map_err(|err| match err {
+                EvalError::TooComplex { reason } => AnswerError::TooComplex { reason },
+                EvalError::Unbound { .. } => AnswerError::Parse(ParseError::new(
                     crate::syntax::ParseErrorKind::UnknownName {
                         name: err.to_string(),
                         suggestion: None,
                         known: Vec::new(),
                     },
                     crate::syntax::Span::new(0, text.len()),
-                )
+                )),
             })
         };
         let value = compile(&e)?;
-        let facts = self.facts(&value, &compile(&velocity)?, &compile(&acceleration)?);
+        let (velocity, acceleration) = (compile(&velocity)?, compile(&acceleration)?);
+        // The evaluations below and one student's check, before any is made.
+        let per_draw = 1 + self.draws.first().map_or(0, |d| d.ode_times.len());
+        let evaluations = self.draws.len() as u64
+            * (velocity.len() as u64
+                + per_draw as u64 * (value.len() + velocity.len() + acceleration.len()) as u64
+                + POINTS as u64 * value.len() as u64);
+        budget
+            .charge(evaluations)
+            .map_err(|_| budget.exhausted(Stage::Evaluating))?;
+        let facts = self.facts(&value, &velocity, &acceleration);
         Ok(PreparedAnswer {
             interpreted: ascii(&e),
             value,

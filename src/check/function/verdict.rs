@@ -233,6 +233,7 @@ impl PreparedFunction {
             interpreted: Some(answer.interpreted.clone()),
             feedback,
             checks,
+            too_complex: None,
         }
     }
 }
