@@ -553,7 +553,6 @@ mod tests {
     #[test]
     fn ordinary_values_take_the_plain_path() {
         let p = program("10*exp(-t/4)*(cos(sqrt(15)*t/4) + sin(sqrt(15)*t/4)/sqrt(15))");
-        let mut stack = p.new_stack();
         for t in [0.0, 0.5, 3.0, 10.0] {
             assert!(p.eval_plain(&[t]).is_some(), "t = {t}");
         }
