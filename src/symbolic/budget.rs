@@ -33,7 +33,7 @@ use std::collections::HashSet;
 /// a 10,000-byte sum of terms about 1.5 million (measured; see the tests),
 /// so the budget refuses nothing a student writes, while a refusal comes
 /// after at most ~0.1 s of work.
-pub const ANSWER_WORK: u64 = 8_000_000;
+pub const ANSWER_WORK: u64 = 4_000_000;
 
 /// The work one call of a convenience function ([`super::simplify::simplify`]
 /// and its siblings, which have no error to return) may use. When it runs
@@ -257,8 +257,8 @@ pub struct Limits {
 /// tests, which also check one past each limit is refused).
 pub const ANSWER_LIMITS: Limits = Limits {
     tower: 12,
-    factors: 100,
-    nesting: 30,
+    factors: 50,
+    nesting: 20,
     digits: 1000,
 };
 

@@ -55,6 +55,22 @@ impl Value {
         }
     }
 
+    /// The numerator and the denominator.
+    fn parts(&self) -> (BigInt, BigInt) {
+        match self {
+            Value::Small(n, d) => (BigInt::from(*n), BigInt::from(*d)),
+            Value::Big(r) => (r.numer().clone(), r.denom().clone()),
+        }
+    }
+
+    /// The canonical form of n/d (d ≠ 0), reduced by [`gcd_big`].
+    fn reduced(n: BigInt, d: BigInt) -> Value {
+        let (n, d) = if d.is_negative() { (-n, -d) } else { (n, d) };
+        let g = gcd_big(&n, &d);
+        let (n, d) = if g.is_one() { (n, d) } else { (n / &g, d / &g) };
+        Value::from_big(BigRational::new_raw(n, d))
+    }
+
     /// The canonical form of a big rational.
     fn from_big(r: BigRational) -> Value {
         match (r.numer().to_i64(), r.denom().to_i64()) {
@@ -79,6 +95,27 @@ impl Value {
             _ => Value::Big(BigRational::new_raw(BigInt::from(n), BigInt::from(d))),
         }
     }
+}
+
+/// gcd(a, b) of big integers: Euclid's division steps while one operand is
+/// more than a word longer than the other (each costs about the product of
+/// their sizes and leaves a remainder shorter than the smaller), then the
+/// binary gcd on operands of similar size. The binary gcd alone, which
+/// `BigRational` uses, takes one pass over the words per bit of the larger
+/// operand: reducing k/10⁴⁰⁰⁰ took ~13,000 passes where one division does.
+fn gcd_big(a: &BigInt, b: &BigInt) -> BigInt {
+    let (mut x, mut y) = (a.magnitude().clone(), b.magnitude().clone());
+    if x < y {
+        std::mem::swap(&mut x, &mut y);
+    }
+    while !y.is_zero() && x.bits() > y.bits() + 64 {
+        let r = &x % &y;
+        x = std::mem::replace(&mut y, r);
+    }
+    if y.is_zero() {
+        return BigInt::from(x);
+    }
+    BigInt::from(x.gcd(&y))
 }
 
 fn gcd_i128(a: i128, b: i128) -> i128 {
@@ -395,7 +432,14 @@ impl Number {
                     Value::from_i128(a * d + c * b, b * d)
                 }
             }
-            (x, y) => Value::from_big(x.big() + y.big()),
+            (x, y) => {
+                let ((a, b), (c, d)) = (x.parts(), y.parts());
+                if b == d {
+                    Value::reduced(a + c, b)
+                } else {
+                    Value::reduced(a * &d + c * &b, b * d)
+                }
+            }
         };
         self.combine(other, value)
     }
@@ -410,7 +454,10 @@ impl Number {
                 i128::from(*a) * i128::from(*c),
                 i128::from(*b) * i128::from(*d),
             ),
-            (x, y) => Value::from_big(x.big() * y.big()),
+            (x, y) => {
+                let ((a, b), (c, d)) = (x.parts(), y.parts());
+                Value::reduced(a * c, b * d)
+            }
         };
         self.combine(other, value)
     }
@@ -424,7 +471,10 @@ impl Number {
                 i128::from(*a) * i128::from(*d),
                 i128::from(*b) * i128::from(*c),
             ),
-            (x, y) => Value::from_big(x.big() / y.big()),
+            (x, y) => {
+                let ((a, b), (c, d)) = (x.parts(), y.parts());
+                Value::reduced(a * d, b * c)
+            }
         };
         Some(self.combine(other, value))
     }
@@ -475,11 +525,14 @@ impl Number {
 
     /// The work, in budget units ([`super::budget`]), of one arithmetic
     /// operation on `self` and `other` including the reduction of the
-    /// result: 1 for machine-size values; otherwise about (w₁ + w₂)² for
-    /// sizes of w₁ and w₂ 64-bit words, which models the binary gcd that
-    /// reduces a big rational (one pass over the words per bit removed,
-    /// about 64·w² word operations, taken as w² units of ~64 word operations
-    /// each).
+    /// result: 1 for machine-size values; otherwise (w₁ + w₂)² + 1 for sizes
+    /// of w₁ and w₂ 64-bit words. That is an upper bound: the product costs
+    /// w₁·w₂ word operations, and the binary gcd that reduces it up to one
+    /// pass over the words per bit, about 64·w² word operations, counted as
+    /// w² units of ~64 word operations each (a unit is what visiting a node
+    /// of a tree costs). Cheaper reductions (a small numerator over a large
+    /// power of ten) are charged the same, so that the charge never depends
+    /// on the values, only on their sizes.
     pub fn work_with(&self, other: &Number) -> u64 {
         match (&self.value, &other.value) {
             (Value::Small(..), Value::Small(..)) => 1,
@@ -490,43 +543,57 @@ impl Number {
         }
     }
 
-    /// Whether a result may be kept exact (see [`MAX_EXACT_BITS`]).
-    fn within_exact_bits(self) -> Option<Number> {
-        (self.bits() <= MAX_EXACT_BITS).then_some(self)
+    /// The sizes in bits of |numerator| and denominator.
+    fn part_bits(&self) -> (u64, u64) {
+        let bits = |v: u64| u64::from(u64::BITS - v.leading_zeros());
+        match &self.value {
+            Value::Small(n, d) => (bits(n.unsigned_abs()), bits(d.unsigned_abs())),
+            Value::Big(r) => (r.numer().bits(), r.denom().bits()),
+        }
     }
 
-    /// Whether both operands are at most [`MAX_EXACT_BITS`] in size, so that
-    /// one operation on them costs at most about 65,000 word operations.
-    fn operands_within(&self, other: &Number) -> bool {
-        self.bits() <= MAX_EXACT_BITS && other.bits() <= MAX_EXACT_BITS
+    /// Whether numerator and denominator bounds are both within
+    /// [`MAX_EXACT_BITS`].
+    fn fits((numerator, denominator): (u64, u64)) -> bool {
+        numerator <= MAX_EXACT_BITS && denominator <= MAX_EXACT_BITS
     }
 
-    /// `self + other` when the operands are at most [`MAX_EXACT_BITS`] in
-    /// size and so is the reduced result; `None` otherwise (the caller keeps
-    /// the sum unfolded). Operands beyond the limit are refused before any
-    /// work, so the cost of one call is bounded by the limit.
+    /// `self + other` when the unreduced result, (a·d + c·b)/(b·d) or
+    /// (a + c)/b, is within [`MAX_EXACT_BITS`]; `None` otherwise, decided
+    /// from the operands' sizes before any work (the caller keeps the sum
+    /// unfolded). A result within the bound is computed, and its cost is
+    /// [`Number::work_with`].
     pub fn checked_add(&self, other: &Number) -> Option<Number> {
-        if !self.operands_within(other) {
-            return None;
-        }
-        self.add(other).within_exact_bits()
+        let ((a, b), (c, d)) = (self.part_bits(), other.part_bits());
+        let same_denominator = match (&self.value, &other.value) {
+            (Value::Small(_, x), Value::Small(_, y)) => x == y,
+            (Value::Big(x), Value::Big(y)) => x.denom() == y.denom(),
+            _ => false,
+        };
+        let bound = if same_denominator {
+            (a.max(c) + 1, b)
+        } else {
+            ((a + d).max(c + b) + 1, b + d)
+        };
+        Number::fits(bound).then(|| self.add(other))
     }
 
-    /// `self · other` under the same size rule as [`Number::checked_add`].
+    /// `self · other` when (a·c)/(b·d) is within [`MAX_EXACT_BITS`] (see
+    /// [`Number::checked_add`]).
     pub fn checked_mul(&self, other: &Number) -> Option<Number> {
-        if !self.operands_within(other) {
-            return None;
-        }
-        self.mul(other).within_exact_bits()
+        let ((a, b), (c, d)) = (self.part_bits(), other.part_bits());
+        Number::fits((a + c, b + d)).then(|| self.mul(other))
     }
 
-    /// `self / other` under the same size rule as [`Number::checked_add`];
-    /// `None` also when `other` is zero.
+    /// `self / other` when (a·d)/(b·c) is within [`MAX_EXACT_BITS`] (see
+    /// [`Number::checked_add`]); `None` also when `other` is zero.
     pub fn checked_div(&self, other: &Number) -> Option<Number> {
-        if !self.operands_within(other) {
-            return None;
+        let ((a, b), (c, d)) = (self.part_bits(), other.part_bits());
+        if Number::fits((a + d, b + c)) {
+            self.div(other)
+        } else {
+            None
         }
-        self.div(other)?.within_exact_bits()
     }
 
     /// `self^n` exactly, or `None` when the result would be too large (see

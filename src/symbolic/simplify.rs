@@ -145,16 +145,17 @@ impl Cx<'_> {
         self.budget.charge(units)
     }
 
-    /// `a + b` when it may be folded (see [`Number::checked_add`]).
+    /// `a + b` when it may be folded (see [`Number::checked_add`]), charged
+    /// by its work when it is computed and one unit when it is refused.
     fn add(&self, a: &Number, b: &Number) -> Step<Option<Number>> {
-        self.charge(a.work_with(b))?;
-        Ok(a.checked_add(b))
+        let sum = a.checked_add(b);
+        self.charge(if sum.is_some() { a.work_with(b) } else { 1 })?;
+        Ok(sum)
     }
 
-    /// `a · b` when it may be folded.
+    /// `a · b` when it may be folded, charged as [`Cx::add`].
     fn mul(&self, a: &Number, b: &Number) -> Step<Option<Number>> {
-        self.charge(a.work_with(b))?;
-        Ok(a.checked_mul(b))
+        multiply(a, b, self.budget)
     }
 
     fn positive(&self, e: &Expr) -> Step<bool> {
@@ -282,6 +283,14 @@ fn constant(e: &Expr, b: &Budget) -> bool {
     }
 }
 
+/// `a · b` when it may be folded (see [`Number::checked_mul`]), charged by
+/// its work when it is computed and one unit when it is refused.
+fn multiply(a: &Number, b: &Number, budget: &Budget) -> Step<Option<Number>> {
+    let product = a.checked_mul(b);
+    budget.charge(if product.is_some() { a.work_with(b) } else { 1 })?;
+    Ok(product)
+}
+
 /// Splits a term into its numeric coefficient and the rest (`1` if none).
 pub fn split_coefficient(e: &Expr) -> (Number, Expr) {
     match split_owned(e.clone(), &unmetered()) {
@@ -301,13 +310,10 @@ fn split_owned(e: Expr, b: &Budget) -> Step<(Number, Expr)> {
             for x in xs {
                 b.charge(1)?;
                 match x {
-                    Expr::Num(n) => {
-                        b.charge(coefficient.work_with(&n))?;
-                        match coefficient.checked_mul(&n) {
-                            Some(product) => coefficient = product,
-                            None => rest.push(Expr::Num(n)),
-                        }
-                    }
+                    Expr::Num(n) => match multiply(&coefficient, &n, b)? {
+                        Some(product) => coefficient = product,
+                        None => rest.push(Expr::Num(n)),
+                    },
                     other => rest.push(other),
                 }
             }
@@ -712,14 +718,21 @@ fn simplify_pow(cx: &Cx, base: Expr, exponent: Expr) -> Step<Expr> {
     })
 }
 
-/// The work of [`Number::square_split`] on `n`: trial division by up to
-/// 5,000 candidates (fewer when the cube root of the value is smaller), each
-/// a pass over its words. Counted before the split is tried.
+/// The work of [`Number::square_split`] on `n`: trial division of
+/// numerator·denominator by up to 5,000 candidates p (fewer when p³ passes
+/// the value first), each a division of its words, then an integer square
+/// root; machine-size values take a few nanoseconds per candidate. (Beyond
+/// [`MAX_EXACT_BITS`](super::number::MAX_EXACT_BITS) the split is not
+/// tried, so the words are at most 256.)
 fn square_split_work(n: &Number) -> u64 {
     let bits = 2 * n.bits();
-    // Candidates p with p³ ≤ numerator·denominator, at most 5,000.
-    let candidates = if bits >= 40 { 5000 } else { 1u64 << (bits / 3) }.min(5000);
-    1 + candidates * (1 + bits.div_ceil(64)) / 4
+    let candidates = if bits >= 42 { 5000 } else { 1u64 << (bits / 3) }.min(5000);
+    if bits <= 62 {
+        1 + candidates / 8
+    } else {
+        let words = bits.div_ceil(64).min(256);
+        1 + candidates * (4 + words / 16) + words * words
+    }
 }
 
 /// p^x for rational p and x: exact when the result is rational, or

@@ -384,10 +384,7 @@ mod tests {
 
     #[test]
     fn key_before_finds_the_key_of_a_value() {
-        let ctx = Ctx {
-            file: "f",
-            text: "a = 1\nwhen = 1979-05-27\n",
-        };
+        let ctx = Ctx::new("f", "a = 1\nwhen = 1979-05-27\n");
         assert_eq!(ctx.key_before(13), "when");
         assert_eq!(ctx.key_before(0), "");
     }

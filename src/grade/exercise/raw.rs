@@ -112,17 +112,33 @@ impl<'de> Deserialize<'de> for Raw {
 pub(super) struct Ctx<'a> {
     pub(super) file: &'a str,
     pub(super) text: &'a str,
+    /// The byte offset of every `\n`, in order, so that a line number is a
+    /// binary search. (Counting the newlines before each key made loading
+    /// quadratic: 3.8 s for 5,000 parts, 8.6 s for a 100,000-value figure.)
+    newlines: Vec<usize>,
 }
 
-impl Ctx<'_> {
-    /// The 1-based line holding byte `span.start`.
+impl<'a> Ctx<'a> {
+    /// The context of the file `file` with contents `text`.
+    pub(super) fn new(file: &'a str, text: &'a str) -> Ctx<'a> {
+        let newlines = text
+            .bytes()
+            .enumerate()
+            .filter(|&(_, b)| b == b'\n')
+            .map(|(i, _)| i)
+            .collect();
+        Ctx {
+            file,
+            text,
+            newlines,
+        }
+    }
+
+    /// The 1-based line holding byte `span.start`: one more than the number
+    /// of newlines before it.
     pub(super) fn line(&self, span: Range<usize>) -> usize {
         let end = span.start.min(self.text.len());
-        let newlines = self.text.as_bytes()[..end]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count();
-        newlines + 1
+        self.newlines.partition_point(|&at| at < end) + 1
     }
 
     pub(super) fn toml_error(&self, error: &toml::de::Error) -> ExerciseError {

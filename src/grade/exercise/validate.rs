@@ -18,10 +18,7 @@ use super::{
 /// (so a misspelt key is reported as a typo, not as a missing key), then the values, then
 /// what is missing.
 pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, ExerciseError> {
-    let ctx = Ctx {
-        file: source_name,
-        text,
-    };
+    let ctx = Ctx::new(source_name, text);
     let root: Spanned<Raw> = toml::from_str(text).map_err(|e| ctx.toml_error(&e))?;
     let line = ctx.line(root.span());
     let entries = match root.into_inner() {
