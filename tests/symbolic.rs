@@ -159,6 +159,24 @@ fn simplify_keeps_what_is_undefined() {
             ascii(&s)
         );
     }
+    // u^0 and 1^x keep the domain of u and x: ln(t)^0 is not 1 at t < 0,
+    // nor is (√t)² equal to t there.
+    for input in ["ln(t)^0", "1^ln(t)", "sqrt(t)^2", "(t^(1/2))^4"] {
+        let s = simplify(&parse(input));
+        assert!(
+            real(&s, -1.0).is_nan(),
+            "simplify({input}) = {} is defined at -1",
+            ascii(&s)
+        );
+        assert_relative_eq!(real(&s, 4.0), real(&parse(input), 4.0));
+    }
+    // (f64 says (1/0)^0 = 1, 1^(1/0) = 1 and 1/(1/0) = 0; the expressions
+    // keep their division by zero.)
+    for (input, not) in [("(1/t)^0", "1"), ("1^(1/t)", "1"), ("(1/t)^(-1)", "t")] {
+        assert_ne!(ascii(&simplify(&parse(input))), not, "{input}");
+    }
+    assert_eq!(simplify(&parse("cos(t)^0")), Expr::int(1));
+    assert_eq!(simplify(&parse("1^sin(t)")), Expr::int(1));
     // √(t²) is |t|, not t.
     assert_relative_eq!(real(&simplify(&parse("sqrt(t^2)")), -2.0), 2.0);
 }
@@ -332,6 +350,28 @@ fn same_value(x: f64, y: f64, rel: f64) -> bool {
 
 const POINTS: [f64; 4] = [0.3, 1.7, -2.2, 0.0];
 
+/// Whether `e` is undefined at `t` in the sense simplification must keep:
+/// some subexpression is NaN or ±∞ (a logarithm of 0, the root of a
+/// negative number, a division by zero) while its operands are finite and
+/// small (|v| < 100), so that no overflow is involved. Evaluation in f64 can
+/// hide this (exp(−1/0) = 0), so the test looks inside.
+fn undefined_at(e: &Expr, t: f64) -> bool {
+    let operands: Vec<&Expr> = match e {
+        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().collect(),
+        Expr::Pow(a, b) => vec![&**a, &**b],
+        Expr::Call(_, a) => vec![&**a],
+        _ => Vec::new(),
+    };
+    if operands.iter().any(|x| undefined_at(x, t)) {
+        return true;
+    }
+    let tame = operands.iter().all(|x| {
+        let v = real(x, t);
+        v.is_finite() && v.abs() < 100.0
+    });
+    !operands.is_empty() && tame && !real(e, t).is_finite()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 300, rng_seed: proptest::test_runner::RngSeed::Fixed(0x05c1_11a7e), ..ProptestConfig::default() })]
 
@@ -379,8 +419,19 @@ proptest! {
     #[test]
     fn simplify_is_sound(e in tree()) {
         let (s, _) = simplify_with_reason(&e, &Assumptions::default());
-        // Not at t = 0: there f64 makes undefined forms finite, as
-        // (2^0)^(1/0) = 1^∞ = 1, while the simplified 2^(t/t) is rightly NaN.
+        // Both ways. Where the original is undefined, so is the result:
+        // `ln(t)^0` is not 1 at t < 0, nor `1/t - 1/t` 0 at t = 0.
+        for t in POINTS {
+            if undefined_at(&e, t) {
+                prop_assert!(
+                    undefined_at(&s, t) || !real(&s, t).is_finite(),
+                    "{} is undefined at t = {t} but simplified {} = {}", ascii(&e), ascii(&s), real(&s, t)
+                );
+            }
+        }
+        // Where it is finite, the values agree. Not at t = 0: there f64
+        // makes undefined forms finite, as (2^0)^(1/0) = 1^∞ = 1, while the
+        // simplified 2^(t/t) is rightly NaN (the check above covers t = 0).
         for t in [0.3, 1.7, -2.2] {
             let (x, y) = (real(&e, t), real(&s, t));
             if x.is_finite() && x.abs() < 1e12 {

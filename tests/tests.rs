@@ -1,5 +1,7 @@
 //! The one integration-test binary; each module has a one-line purpose.
 
+/// Work budgets.
+mod budget;
 /// `oscillate::check` table tests: right answers in every form, each diagnosed mistake, NaN, parse errors, partial credit, numbers, formulas, regimes.
 mod check;
 /// `check` without initial values (general solutions with C1, C2), and formulas off by a constant factor.

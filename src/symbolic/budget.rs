@@ -14,7 +14,7 @@
 //!    (super::compile::Program::compile_within) and evaluation. One unit is
 //!    roughly one node of a tree visited, built or copied, one instruction
 //!    compiled or evaluated, or ~64 word operations of big-number arithmetic
-//!    ([`Number::work_with`](super::Number::work_with)). It is the backstop
+//!    ([`Number::work`](super::Number::work)). It is the backstop
 //!    for combinations no single shape limit sees (a product of 60 nested
 //!    powers, say); when it runs out the answer is refused with
 //!    [`Complexity::Work`].
@@ -191,7 +191,9 @@ impl Budget {
         self.limit
     }
 
-    /// The units used so far (may exceed the limit by the last charge).
+    /// The units used so far. Past the limit only by work recorded with
+    /// [`Budget::spend`] before the next check (a sort, a walk of a tree
+    /// that was paid for), or by one unit after a refused [`Budget::charge`].
     pub fn used(&self) -> u64 {
         self.used.get()
     }
@@ -213,11 +215,20 @@ impl Budget {
         }
     }
 
-    /// Records `units` of work and fails when the limit is passed.
+    /// Records `units` of work about to be done, or fails when they would
+    /// pass the limit. A refused charge is not recorded as work (it is not
+    /// done: a large evaluation is charged before it starts), only as the
+    /// limit being passed, so that every later check fails too.
     #[inline]
     pub fn charge(&self, units: u64) -> Result<(), OutOfWork> {
-        self.spend(units);
-        self.check()
+        let after = self.used.get().saturating_add(units);
+        if after > self.limit {
+            self.used
+                .set(self.used.get().max(self.limit.saturating_add(1)));
+            return Err(OutOfWork);
+        }
+        self.used.set(after);
+        Ok(())
     }
 
     /// The refusal for running out while doing `stage`.
@@ -476,7 +487,14 @@ mod tests {
     fn a_budget_fails_only_past_its_limit() {
         let b = Budget::new(10);
         assert_eq!(b.charge(10), Ok(()));
-        assert_eq!(b.charge(1), Err(OutOfWork));
+        assert_eq!(b.check(), Ok(()));
+        // A refused charge marks the limit passed, not the refused work.
+        assert_eq!(b.charge(1_000), Err(OutOfWork));
         assert_eq!(b.used(), 11);
+        assert_eq!(b.check(), Err(OutOfWork));
+        assert_eq!(b.charge(0), Err(OutOfWork));
+        let spent = Budget::new(10);
+        spent.spend(12);
+        assert_eq!((spent.used(), spent.check()), (12, Err(OutOfWork)));
     }
 }

@@ -24,8 +24,20 @@ pub const MAX_EXACT_EXPONENT: u32 = 1024;
 /// This bounds memory and time for inputs such as `9^9^9` or `1e999` typed
 /// 1,000 times in one product: 8,192 bits is about 2,466 digits, and one
 /// operation at the limit costs about 65,000 word operations (see
-/// [`Number::work_with`]).
+/// [`Number::work`]).
 pub const MAX_EXACT_BITS: u64 = 8192;
+
+/// An arithmetic operation whose size and cost are bounded (see
+/// [`Number::checked`] and [`Number::work`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Arith {
+    /// `+`.
+    Add,
+    /// `·`.
+    Mul,
+    /// `/`.
+    Div,
+}
 
 /// An exact rational number with a hint for how to print it.
 ///
@@ -523,26 +535,6 @@ impl Number {
         }
     }
 
-    /// The work, in budget units ([`super::budget`]), of one arithmetic
-    /// operation on `self` and `other` including the reduction of the
-    /// result: 1 for machine-size values; otherwise (w₁ + w₂)² + 1 for sizes
-    /// of w₁ and w₂ 64-bit words. That is an upper bound: the product costs
-    /// w₁·w₂ word operations, and the binary gcd that reduces it up to one
-    /// pass over the words per bit, about 64·w² word operations, counted as
-    /// w² units of ~64 word operations each (a unit is what visiting a node
-    /// of a tree costs). Cheaper reductions (a small numerator over a large
-    /// power of ten) are charged the same, so that the charge never depends
-    /// on the values, only on their sizes.
-    pub fn work_with(&self, other: &Number) -> u64 {
-        match (&self.value, &other.value) {
-            (Value::Small(..), Value::Small(..)) => 1,
-            _ => {
-                let words = self.bits().div_ceil(64) + other.bits().div_ceil(64);
-                1 + words * words
-            }
-        }
-    }
-
     /// The sizes in bits of |numerator| and denominator.
     fn part_bits(&self) -> (u64, u64) {
         let bits = |v: u64| u64::from(u64::BITS - v.leading_zeros());
@@ -552,48 +544,89 @@ impl Number {
         }
     }
 
+    /// Upper bounds on the bits of the numerator and denominator of
+    /// `self ∘ other` before it is reduced: (a·d + c·b)/(b·d), or (a + c)/b
+    /// over a common denominator; (a·c)/(b·d); (a·d)/(b·c).
+    fn unreduced_bits(&self, other: &Number, op: Arith) -> (u64, u64) {
+        let ((a, b), (c, d)) = (self.part_bits(), other.part_bits());
+        match op {
+            Arith::Add => {
+                let same_denominator = match (&self.value, &other.value) {
+                    (Value::Small(_, x), Value::Small(_, y)) => x == y,
+                    (Value::Big(x), Value::Big(y)) => x.denom() == y.denom(),
+                    _ => false,
+                };
+                if same_denominator {
+                    (a.max(c) + 1, b)
+                } else {
+                    ((a + d).max(c + b) + 1, b + d)
+                }
+            }
+            Arith::Mul => (a + c, b + d),
+            Arith::Div => (a + d, b + c),
+        }
+    }
+
+    /// The work, in budget units ([`super::budget`]), of `self ∘ other`
+    /// and the reduction of its result: 1 for machine-size values;
+    /// otherwise 1 + wₙ·w_d + wₙ + w_d for an unreduced result of wₙ over w_d
+    /// 64-bit words. That bounds the cost from above: the gcd that reduces
+    /// n/d takes Euclid's division steps while one is more than a word longer
+    /// (about wₙ·w_d word operations for the first), then the binary gcd on
+    /// similar sizes w (one pass over the words per bit, 64·w² word
+    /// operations), and a unit is about 64 word operations (what visiting a
+    /// node of a tree costs). The charge depends only on the sizes, never on
+    /// the values.
+    pub fn work(&self, other: &Number, op: Arith) -> u64 {
+        if let (Value::Small(..), Value::Small(..)) = (&self.value, &other.value) {
+            return 1;
+        }
+        let (n, d) = self.unreduced_bits(other, op);
+        let (wn, wd) = (n.div_ceil(64), d.div_ceil(64));
+        1 + wn * wd + wn + wd
+    }
+
+    /// The work of forming this number (a power, say), in the units of
+    /// [`Number::work`]: as if it were reduced once.
+    pub fn size_work(&self) -> u64 {
+        self.work(&Number::one(), Arith::Mul)
+    }
+
     /// Whether numerator and denominator bounds are both within
     /// [`MAX_EXACT_BITS`].
     fn fits((numerator, denominator): (u64, u64)) -> bool {
         numerator <= MAX_EXACT_BITS && denominator <= MAX_EXACT_BITS
     }
 
-    /// `self + other` when the unreduced result, (a·d + c·b)/(b·d) or
-    /// (a + c)/b, is within [`MAX_EXACT_BITS`]; `None` otherwise, decided
-    /// from the operands' sizes before any work (the caller keeps the sum
-    /// unfolded). A result within the bound is computed, and its cost is
-    /// [`Number::work_with`].
-    pub fn checked_add(&self, other: &Number) -> Option<Number> {
-        let ((a, b), (c, d)) = (self.part_bits(), other.part_bits());
-        let same_denominator = match (&self.value, &other.value) {
-            (Value::Small(_, x), Value::Small(_, y)) => x == y,
-            (Value::Big(x), Value::Big(y)) => x.denom() == y.denom(),
-            _ => false,
-        };
-        let bound = if same_denominator {
-            (a.max(c) + 1, b)
-        } else {
-            ((a + d).max(c + b) + 1, b + d)
-        };
-        Number::fits(bound).then(|| self.add(other))
-    }
-
-    /// `self · other` when (a·c)/(b·d) is within [`MAX_EXACT_BITS`] (see
-    /// [`Number::checked_add`]).
-    pub fn checked_mul(&self, other: &Number) -> Option<Number> {
-        let ((a, b), (c, d)) = (self.part_bits(), other.part_bits());
-        Number::fits((a + c, b + d)).then(|| self.mul(other))
-    }
-
-    /// `self / other` when (a·d)/(b·c) is within [`MAX_EXACT_BITS`] (see
-    /// [`Number::checked_add`]); `None` also when `other` is zero.
-    pub fn checked_div(&self, other: &Number) -> Option<Number> {
-        let ((a, b), (c, d)) = (self.part_bits(), other.part_bits());
-        if Number::fits((a + d, b + c)) {
-            self.div(other)
-        } else {
-            None
+    /// `self ∘ other` when its unreduced result is within [`MAX_EXACT_BITS`]
+    /// above and below; `None` otherwise, decided from the operands' sizes
+    /// before any work (the caller keeps the expression unfolded), and for
+    /// division by zero. A result is computed only within the bound, at a
+    /// cost of [`Number::work`].
+    pub fn checked(&self, other: &Number, op: Arith) -> Option<Number> {
+        if !Number::fits(self.unreduced_bits(other, op)) {
+            return None;
         }
+        match op {
+            Arith::Add => Some(self.add(other)),
+            Arith::Mul => Some(self.mul(other)),
+            Arith::Div => self.div(other),
+        }
+    }
+
+    /// [`Number::checked`] for `+`.
+    pub fn checked_add(&self, other: &Number) -> Option<Number> {
+        self.checked(other, Arith::Add)
+    }
+
+    /// [`Number::checked`] for `·`.
+    pub fn checked_mul(&self, other: &Number) -> Option<Number> {
+        self.checked(other, Arith::Mul)
+    }
+
+    /// [`Number::checked`] for `/`.
+    pub fn checked_div(&self, other: &Number) -> Option<Number> {
+        self.checked(other, Arith::Div)
     }
 
     /// `self^n` exactly, or `None` when the result would be too large (see
@@ -830,6 +863,90 @@ mod tests {
             Number::fraction(1, 2).unwrap()
         );
         assert!(Number::zero().pow_int(-1).is_none());
+    }
+
+    #[test]
+    fn exponents_at_the_edges_of_i64_do_not_wrap() {
+        // `scale.abs()` of i64::MIN used to wrap: these read as 1 and 15.
+        assert!(Number::parse_literal("1e-9223372036854775808").is_none());
+        assert!(Number::parse_literal("1.5e-9223372036854775807").is_none());
+        assert!(Number::parse_literal("1.5e-9223372036854775808").is_none());
+        assert!(Number::parse_literal("1e9223372036854775807").is_none());
+        assert!(Number::parse_literal("1.5e9223372036854775807").is_none());
+        // Within the limit, on both sides of it.
+        let tiny = Number::parse_literal("1e-4000").unwrap();
+        assert_eq!(tiny.digits(), 4001);
+        assert!(Number::parse_literal("1e-4001").is_none());
+        assert_eq!(
+            Number::parse_literal("2.5e-3999").unwrap(),
+            Number::parse_literal("25e-4000").unwrap()
+        );
+        // Reduced by the 2s and 5s the mantissa shares with the power of ten.
+        let (n, d) = Number::parse_literal("2.50e-30")
+            .unwrap()
+            .numerator_denominator();
+        assert_eq!((n, d.digits()), (Number::integer(1), 30));
+        assert!(Number::parse_literal("0e-500").unwrap().is_zero());
+    }
+
+    #[test]
+    fn i64_min_is_negated_and_converted_without_overflow() {
+        let min = Number::integer(i64::MIN);
+        assert_eq!(min.to_f64(), i64::MIN as f64);
+        let negated = min.neg();
+        assert!(negated.is_positive());
+        assert_eq!(negated.to_i64(), None);
+        assert_eq!(negated.neg(), min);
+        assert_eq!(min.abs(), negated);
+        assert_eq!(Number::fraction(i64::MIN, -1), Some(negated));
+        assert_eq!(min.bits(), 64);
+        assert!((min.ln_abs() - 63.0 * std::f64::consts::LN_2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn checked_folds_stop_at_the_exact_limit() {
+        let ten = Number::integer(10);
+        // 10^1233 has 4,096 bits: its square fits 8,192, its cube does not.
+        let big = Number::parse_literal("1e1233").unwrap();
+        assert_eq!(big.bits(), 4096);
+        let square = big.checked_mul(&big).expect("8,192 bits fold");
+        assert!(square.bits() <= MAX_EXACT_BITS);
+        assert_eq!(square.checked_mul(&big), None);
+        // Reciprocals cancel when the bound allows: 10^1233 · 10^−1233 = 1.
+        let inverse = Number::one().div(&big).unwrap();
+        assert_eq!(big.checked_mul(&inverse), Some(Number::one()));
+        // Sums over one denominator grow only above it.
+        assert!(inverse.checked_add(&inverse).is_some());
+        assert_eq!(square.checked_div(&inverse), None);
+        assert_eq!(ten.checked_div(&Number::zero()), None);
+        // The work grows with the sizes, not the values: 1 + wₙ·w_d + wₙ + w_d
+        // for the unreduced result, here 128 words over 1, and 65 over 65.
+        assert_eq!(ten.work(&ten, Arith::Mul), 1);
+        assert_eq!(big.work(&big, Arith::Mul), 1 + 128 + 128 + 1);
+        let third = Number::fraction(1, 3).unwrap().pow_int(1024).unwrap();
+        let balanced = big.work(&third.mul(&big), Arith::Mul);
+        assert_eq!(third.mul(&big).part_bits(), (4096, 1624));
+        assert_eq!(balanced, 1 + 128 * 26 + 128 + 26);
+    }
+
+    #[test]
+    fn big_reductions_agree_with_big_rational() {
+        let a = Number::parse_literal("123456789012345678901234567890.5").unwrap();
+        let b = Number::parse_literal("3e-40").unwrap();
+        let exact = |n: &Number| n.value();
+        assert_eq!(exact(&a.add(&b)), exact(&a) + exact(&b));
+        assert_eq!(exact(&a.mul(&b)), exact(&a) * exact(&b));
+        assert_eq!(exact(&a.div(&b).unwrap()), exact(&a) / exact(&b));
+        assert_eq!(exact(&b.sub(&b)), BigRational::zero());
+    }
+
+    #[test]
+    fn square_splits_of_huge_values_are_not_attempted() {
+        let huge = Number::parse_literal("1e2500").unwrap();
+        let (c, d) = huge.square_split().unwrap();
+        // Left whole (10^2500 is a square, but 8,305 bits are not split).
+        assert_eq!(c, Number::one());
+        assert_eq!(d, huge.value().numer().clone());
     }
 
     #[test]

@@ -94,22 +94,24 @@ fn negate_term(e: &Expr) -> Expr {
 fn decimal_string(n: &Number) -> Option<String> {
     let v = n.value();
     let mut d = v.denom().clone();
-    let mut twos = 0u32;
-    let mut fives = 0u32;
-    let two = BigInt::from(2);
-    let five = BigInt::from(5);
-    while (&d % &two).is_zero() {
-        d /= &two;
-        twos += 1;
+    // More than 30 factors of 2 or of 5 means more than 30 decimals, which
+    // are not printed: stop counting there. (Dividing out each factor of a
+    // denominator 10⁴⁰⁰⁰ one at a time made printing it quadratic.)
+    let twos = d.trailing_zeros().unwrap_or(0);
+    if twos > 30 {
+        return None;
     }
-    while (&d % &five).is_zero() {
+    d >>= twos;
+    let mut fives = 0u32;
+    let five = BigInt::from(5);
+    while fives <= 30 && (&d % &five).is_zero() {
         d /= &five;
         fives += 1;
     }
     if !d.is_one() {
         return None;
     }
-    let digits = twos.max(fives);
+    let digits = (twos as u32).max(fives);
     if digits > 30 {
         return None;
     }

@@ -152,6 +152,11 @@ impl Scaled {
     /// `self^n` for an integer n.
     #[inline]
     pub fn powi(self, n: i32) -> Scaled {
+        // An undefined base stays undefined, even to the power 0 (f64 says
+        // NaN⁰ = 1, which made `ln(t)^0` defined at t < 0).
+        if self.m.is_nan() || self.s.is_nan() {
+            return Scaled::new(f64::NAN);
+        }
         if self.s == 0.0 {
             let v = self.m.powi(n);
             if v.is_finite() && v != 0.0 || self.m == 0.0 || !self.m.is_finite() {
@@ -187,6 +192,10 @@ impl Scaled {
     /// non-integer exponent: the real power is undefined there).
     #[inline]
     pub fn powf(self, y: f64) -> Scaled {
+        // Undefined in, undefined out (f64 says 1^NaN = 1).
+        if y.is_nan() || self.m.is_nan() || self.s.is_nan() {
+            return Scaled::new(f64::NAN);
+        }
         if y.fract() == 0.0 && y.abs() < 2_147_483_647.0 {
             return self.powi(y as i32);
         }

@@ -14,8 +14,10 @@
 //!   (no division, logarithm, tangent or inverse sine/cosine inside).
 //! * `u^0 → 1` only when u is defined everywhere, and `1^x → 1` only when x
 //!   is: `ln(t)^0` is undefined for t ≤ 0 and stays so.
-//! * `(u^a)^b → u^(ab)` only when b is an integer or u is provably positive,
-//!   so `√(t²)` is not turned into `t`.
+//! * `(u^a)^b → u^(ab)` only when u is provably positive, or a and b are
+//!   integers, not both negative unless u is provably non-zero: so `√(t²)`
+//!   is not turned into `t`, nor `(√t)²` (undefined for t < 0), nor
+//!   `(1/t)^(−1)` (undefined at 0).
 //! * `(p·u)^b → p^b·u^b` only for positive constant factors p.
 //!
 //! Nothing is expanded, so the size of an expression never grows beyond a
@@ -30,7 +32,7 @@
 
 use super::budget::{Budget, OutOfWork, CALL_WORK};
 use super::expr::{Constant, Expr, Func};
-use super::number::Number;
+use super::number::{Arith, Number};
 use num_bigint::BigInt;
 use num_traits::One;
 use std::cmp::Ordering;
@@ -149,7 +151,11 @@ impl Cx<'_> {
     /// by its work when it is computed and one unit when it is refused.
     fn add(&self, a: &Number, b: &Number) -> Step<Option<Number>> {
         let sum = a.checked_add(b);
-        self.charge(if sum.is_some() { a.work_with(b) } else { 1 })?;
+        self.charge(if sum.is_some() {
+            a.work(b, Arith::Add)
+        } else {
+            1
+        })?;
         Ok(sum)
     }
 
@@ -287,7 +293,11 @@ fn constant(e: &Expr, b: &Budget) -> bool {
 /// its work when it is computed and one unit when it is refused.
 fn multiply(a: &Number, b: &Number, budget: &Budget) -> Step<Option<Number>> {
     let product = a.checked_mul(b);
-    budget.charge(if product.is_some() { a.work_with(b) } else { 1 })?;
+    budget.charge(if product.is_some() {
+        a.work(b, Arith::Mul)
+    } else {
+        1
+    })?;
     Ok(product)
 }
 
@@ -678,8 +688,17 @@ fn simplify_pow(cx: &Cx, base: Expr, exponent: Expr) -> Step<Expr> {
             simplify_call(cx, Func::Exp, product)?
         }
         Expr::Pow(u, y) => {
-            let integer_outer = matches!(&exponent, Expr::Num(n) if n.is_integer());
-            if integer_outer || cx.positive(&u)? {
+            // (u^a)^b = u^(ab) keeps the domain only when u > 0, or both
+            // exponents are integers and not both negative (or u ≠ 0):
+            // (√t)² is undefined for t < 0 and (1/t)^(−1) at t = 0, while t
+            // is defined there.
+            let integer = |e: &Expr| matches!(e, Expr::Num(n) if n.is_integer());
+            let negative = |e: &Expr| matches!(e, Expr::Num(n) if n.is_negative());
+            let integers = integer(&y) && integer(&exponent);
+            let keeps_domain = (integers
+                && (!negative(&y) || !negative(&exponent) || cx.nonzero(&u)?))
+                || cx.positive(&u)?;
+            if keeps_domain {
                 let product = simplify_mul(cx, vec![*y, exponent])?;
                 simplify_pow(cx, *u, product)?
             } else {
@@ -738,12 +757,12 @@ fn square_split_work(n: &Number) -> u64 {
 /// p^x for rational p and x: exact when the result is rational, or
 /// `c·d^(1/2)` for half-integer x; `None` when it must stay symbolic.
 fn fold_numeric_power(cx: &Cx, b: &Number, x: &Number) -> Step<Option<Expr>> {
-    cx.charge(b.work_with(x))?;
+    cx.charge(b.work(x, Arith::Mul))?;
     if let Some(n) = x.to_i64() {
         let power = b.pow_int(n);
         // Bounded by MAX_EXACT_BITS; charged by the size of the result.
         if let Some(p) = &power {
-            cx.charge(p.work_with(p))?;
+            cx.charge(p.size_work())?;
         }
         return Ok(power.map(Expr::Num));
     }

@@ -7,7 +7,7 @@
 //! damping regime be decided on the exact discriminant.
 
 use super::expr::Expr;
-use super::number::Number;
+use super::number::{Number, MAX_EXACT_BITS};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -64,7 +64,20 @@ impl Surd {
         self
     }
 
+    /// Whether every part is at most [`MAX_EXACT_BITS`] in size. Arithmetic
+    /// on a larger surd gives `None`, as for different radicands, so that
+    /// the cost of each operation is bounded (solve's coefficients may have
+    /// a thousand digits, and a product of them twice as many).
+    fn exact_sized(&self) -> bool {
+        self.a.bits() <= MAX_EXACT_BITS
+            && self.b.bits() <= MAX_EXACT_BITS
+            && self.d.bits() <= MAX_EXACT_BITS
+    }
+
     fn common_d(&self, other: &Surd) -> Option<BigInt> {
+        if !(self.exact_sized() && other.exact_sized()) {
+            return None;
+        }
         match (self.is_rational(), other.is_rational()) {
             (true, true) => Some(BigInt::one()),
             (true, false) => Some(other.d.clone()),
@@ -74,7 +87,8 @@ impl Surd {
         }
     }
 
-    /// Sum; `None` when the radicands differ (the result is not in one Q(√d)).
+    /// Sum; `None` when the radicands differ (the result is not in one Q(√d))
+    /// or a part is larger than [`MAX_EXACT_BITS`].
     pub fn add(&self, other: &Surd) -> Option<Surd> {
         let d = self.common_d(other)?;
         Some(
@@ -101,7 +115,7 @@ impl Surd {
         self.add(&other.neg())
     }
 
-    /// Product.
+    /// Product; `None` as for [`Surd::add`].
     pub fn mul(&self, other: &Surd) -> Option<Surd> {
         let d = self.common_d(other)?;
         let d_num = Number::from_rational(BigRational::from_integer(d.clone()));
@@ -111,9 +125,12 @@ impl Surd {
         Some(Surd { a, b, d }.normalised())
     }
 
-    /// Quotient, rationalising the denominator; `None` for division by zero
-    /// or differing radicands.
+    /// Quotient, rationalising the denominator; `None` for division by zero,
+    /// differing radicands or parts larger than [`MAX_EXACT_BITS`].
     pub fn div(&self, other: &Surd) -> Option<Surd> {
+        if !(self.exact_sized() && other.exact_sized()) {
+            return None;
+        }
         let d_num = Number::from_rational(BigRational::from_integer(other.d.clone()));
         // 1/(c + e√d) = (c − e√d)/(c² − e²d)
         let norm = other
