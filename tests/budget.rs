@@ -223,9 +223,10 @@ fn limit(answer: &str, beyond: &str, reason: Complexity) {
     let part = function_part();
     let (accepted, used) = read(&part, answer);
     assert_eq!(accepted, Ok(()), "{answer}");
-    // At a shape limit, a case of that shape alone uses at most half the
-    // work budget, so the shape limit, not the budget, is what refuses it.
-    assert!(used <= ANSWER_WORK / 2, "{answer}: {used} units");
+    // At a shape limit, a case of that shape alone uses at most a third of
+    // the work budget, so the shape limit, not the budget, is what refuses
+    // the next one.
+    assert!(used <= ANSWER_WORK / 3, "{answer}: {used} units");
     assert_eq!(
         read(&part, beyond).0,
         Err(AnswerError::TooComplex { reason }),
@@ -417,4 +418,168 @@ fn measure_sees_the_shape_of_what_was_read() {
     .value;
     let shape = measure(&e);
     assert_eq!((shape.factors, shape.tower, shape.nesting), (7, 0, 0));
+}
+
+// ---- equations ----------------------------------------------------------
+
+#[test]
+fn hostile_equations_are_refused_or_solved_quickly() {
+    use oscillate::ode::{solve_text, OdeError, SolveError};
+    let cases: [(&str, Option<Complexity>); 9] = [
+        // Issue 9: 14 s before.
+        (
+            "1e4000x'' + 3e-4000x' + 7e4000x = 0",
+            Some(Complexity::LargeNumber { digits: 4001 }),
+        ),
+        ("1e999x'' + 1e-999x' + 1e999x = 0", None),
+        ("1e999x'' + 3e999x' + 1e999x = 0", None),
+        (
+            "x'' + <<sin( * 21>>x<<) * 21>> = 0",
+            Some(Complexity::Nesting { depth: 21 }),
+        ),
+        ("x'' + <<sin( * 20>>x<<) * 20>> = 0", None),
+        (
+            "x'' + t<<^t * 20>>*x = 0",
+            Some(Complexity::PowerTower { height: 21 }),
+        ),
+        (
+            "<<(m+{i}) for i in 1..=51>>x'' + x = 0",
+            // 51 sums and x'' itself.
+            Some(Complexity::Product { factors: 52 }),
+        ),
+        ("(1/3)^(1/3)^99 x'' + 2x' + x = 0", None),
+        ("x'' + <<x + * 3000>>0 = 0", None),
+    ];
+    for (template, refused) in cases {
+        let equation = expand(template);
+        let label = equation.chars().take(60).collect::<String>();
+        let (result, elapsed) =
+            timed(move || solve_text(&equation, Some("1"), Some("1"), &[]).map(|s| s.regime));
+        match (&refused, result) {
+            (Some(reason), Err(SolveError::Ode(OdeError::TooComplex { reason: got }))) => {
+                assert_eq!(&got, reason, "{label}")
+            }
+            (None, Ok(regime)) => assert!(regime.is_some(), "{label}"),
+            (expected, got) => panic!("{label}: expected {expected:?}, got {got:?}"),
+        }
+        assert!(elapsed < SLOW, "{label}: {elapsed:?}");
+    }
+}
+
+// ---- the command line ----------------------------------------------------
+
+fn oscillate(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+#[test]
+fn the_commands_refuse_what_is_too_complex() {
+    let tower = expand("t<<^t * 59>>");
+    let started = Instant::now();
+    let out = oscillate(&[
+        "check",
+        "x'' + x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--answer",
+        &tower,
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        stdout.contains("too complex to check (a tower of 60 powers)"),
+        "{stdout}"
+    );
+    let out = oscillate(&[
+        "check",
+        "x'' + x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--answer",
+        &tower,
+        "--format",
+        "json",
+    ]);
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(
+        json["too_complex"],
+        serde_json::json!({"kind": "power_tower", "height": 60})
+    );
+    assert_eq!(json["score"], 0.0);
+    // Without initial values, as a general solution.
+    let out = oscillate(&["check", "x'' + x = 0", "--answer", &tower]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("a tower of 60 powers"));
+    // eval shows an answer as the checker sees it: refused, exit 2.
+    let out = oscillate(&["eval", &tower, "--at", "t=1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("too complex to check: a tower of 60 powers")
+    );
+    // solve: issue 9's 14-second equation.
+    let out = oscillate(&[
+        "solve",
+        "1e4000x'' + 3e-4000x' + 7e4000x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "1",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("too complex to solve: a number of 4,001 digits"),
+        "{stderr}"
+    );
+    assert!(started.elapsed() < 4 * SLOW);
+}
+
+#[test]
+fn grading_keeps_a_too_complex_answer_as_its_row() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let submissions = dir.path().join("class.csv");
+    let report = dir.path().join("report.csv");
+    let tower = expand("t<<^t * 59>>");
+    std::fs::write(
+        &submissions,
+        format!("student,exercise,part,answer\nmallory,p3,c0,{tower}\nalice,p3,c0,10*cos(t)\n"),
+    )
+    .expect("writable");
+    let out = oscillate(&[
+        "grade",
+        "--submissions",
+        submissions.to_str().unwrap(),
+        "--out",
+        report.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&report).expect("the report");
+    let rows: Vec<&str> = text.lines().filter(|l| l.contains(",p3,c0,")).collect();
+    assert_eq!(rows.len(), 2, "{text}");
+    let mallory = rows
+        .iter()
+        .find(|r| r.starts_with("mallory"))
+        .expect("mallory's row");
+    assert!(
+        mallory.contains("too complex to check (a tower of 60 powers)"),
+        "{mallory}"
+    );
+    assert!(mallory.contains(",0,"), "{mallory}");
+    let alice = rows
+        .iter()
+        .find(|r| r.starts_with("alice"))
+        .expect("alice's row");
+    assert!(alice.contains(",true,"), "{alice}");
 }

@@ -29,10 +29,10 @@ use std::collections::HashSet;
 
 /// The work units one answer may use: reading it, its two derivatives,
 /// simplifying them, compiling the three and evaluating them at the
-/// checker's fixed points. The section's closed forms use under 10,000 and
-/// a 10,000-byte sum of terms about 1.5 million (measured; see the tests),
-/// so the budget refuses nothing a student writes, while a refusal comes
-/// after at most ~0.1 s of work.
+/// checker's fixed points (and one student's check). The section's closed
+/// forms use under 40,000 and 10,000-byte sums under a million (asserted in
+/// `tests/budget.rs`), so the budget refuses nothing a student writes, while
+/// a refusal comes after at most ~0.1 s of work (release build, measured).
 pub const ANSWER_WORK: u64 = 4_000_000;
 
 /// The work one call of a convenience function ([`super::simplify::simplify`]
@@ -264,8 +264,8 @@ pub struct Limits {
 /// steeply: the first and second derivatives of a tower or a nesting of
 /// depth n have about n² and n³ nodes, those of a product of n different
 /// factors about n·log n and n·log² n. At these limits an answer of that
-/// shape alone uses under a fifth of [`ANSWER_WORK`] (measured in the
-/// tests, which also check one past each limit is refused).
+/// shape alone uses at most a third of [`ANSWER_WORK`] (asserted in the
+/// tests, which also check that one past each limit is refused).
 pub const ANSWER_LIMITS: Limits = Limits {
     tower: 12,
     factors: 50,

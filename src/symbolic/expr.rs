@@ -361,3 +361,24 @@ impl Expr {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_fraction_over_zero_is_never_a_made_up_number() {
+        assert_eq!(Expr::frac(3, 6), Expr::Num(Number::fraction(1, 2).unwrap()));
+        // Debug builds (and so tests) stop at the impossible call; release
+        // builds return p/0 itself, which evaluates as undefined, not 0.
+        let made = std::panic::catch_unwind(|| Expr::frac(1, 0));
+        if cfg!(debug_assertions) {
+            assert!(made.is_err());
+        } else {
+            let e = made.unwrap();
+            assert!(!crate::symbolic::eval::eval_real(&e, &Default::default())
+                .unwrap()
+                .is_finite());
+        }
+    }
+}

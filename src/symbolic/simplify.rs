@@ -862,6 +862,47 @@ mod tests {
     }
 
     #[test]
+    fn the_stop_reason_says_whether_the_result_is_partial() {
+        let t = Expr::sym("t");
+        let e = Expr::add(vec![
+            Expr::times(t.clone(), t.clone()),
+            Expr::times(Expr::int(2), Expr::pow(t.clone(), Expr::int(2))),
+        ]);
+        let asm = Assumptions::default();
+        let done = run(&e, &asm, &Budget::new(CALL_WORK));
+        assert_eq!(done.stop, StopReason::Saturated);
+        assert_eq!(
+            done.expr,
+            Expr::times(Expr::int(3), Expr::pow(t, Expr::int(2)))
+        );
+        assert_eq!(done.passes, 2);
+        // Out of work in the first pass: the input itself, which is sound.
+        let starved = run(&e, &asm, &Budget::new(3));
+        assert_eq!(starved.stop, StopReason::OutOfWork);
+        assert_eq!((starved.expr, starved.passes), (e.clone(), 0));
+        // Out of work in the second pass: the first pass's result.
+        let needed = Budget::new(CALL_WORK);
+        let _ = run(&e, &asm, &needed);
+        let partial = run(&e, &asm, &Budget::new(needed.used() - 1));
+        assert_eq!(partial.stop, StopReason::OutOfWork);
+        assert_eq!(partial.passes, 1);
+        assert_eq!(partial.expr, done.expr);
+    }
+
+    #[test]
+    fn big_numbers_are_left_unfolded_past_the_exact_limit() {
+        let big = Expr::Num(Number::parse_literal("1e999").unwrap());
+        let product = Expr::mul(vec![big.clone(), big.clone(), big.clone(), Expr::sym("t")]);
+        match simplify(&product) {
+            // Two fold into 10^1998 (6,638 bits); the third would pass 8,192.
+            Expr::Mul(xs) => assert_eq!(xs.iter().filter(|x| matches!(x, Expr::Num(_))).count(), 2),
+            other => panic!("{other:?}"),
+        }
+        let tiny = Expr::Num(Number::parse_literal("1e-999").unwrap());
+        assert_eq!(simplify(&Expr::mul(vec![big, tiny])), Expr::int(1));
+    }
+
+    #[test]
     fn surds_simplify() {
         let e = Expr::sqrt(Expr::int(200));
         assert_eq!(
