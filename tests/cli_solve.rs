@@ -75,7 +75,9 @@ fn negative_values_as_typed() {
         "-cos(2*t)/2"
     );
     let j = json(&["x'' + c*x' + x = 0", "--param", "c=-1"]);
-    assert_eq!(j["b"], "-1");
+    // The section's b = c/(2m).
+    assert_eq!(j["b"], "-1/2");
+    assert_eq!(j["regime"], "growing_oscillation");
     assert_eq!(j["oscillator"], false);
     let j = json(&[
         "m*x'' + c*x' + k*x = 0",
@@ -92,7 +94,8 @@ fn negative_values_as_typed() {
 fn json_has_the_keys_of_the_issue() {
     let j = json(&["d^2x/dt^2 + 4 dx/dt + 2x = 0"]);
     assert_eq!(j["equation"], "x'' + 4*x' + 2*x = 0");
-    assert_eq!(j["b"], "4");
+    // The section's notation: 2b = c/m, so b = 2.
+    assert_eq!(j["b"], "2");
     assert_eq!(j["a2"], "2");
     assert_eq!(j["characteristic"], "s^2 + 4*s + 2 = 0");
     let roots = j["roots"].as_array().unwrap();
@@ -165,7 +168,7 @@ fn json_depends_with_cases() {
         [
             ("c^2 > 4*k*m", "overdamped"),
             ("c^2 = 4*k*m", "critically_damped"),
-            ("c^2 < 4*k*m", "underdamped"),
+            ("0 < c^2 < 4*k*m", "underdamped"),
             ("c = 0", "undamped"),
         ]
     );
@@ -301,7 +304,7 @@ fn markdown_has_dollar_math() {
         assert_eq!(line.matches('$').count() % 2, 0, "{line}");
     }
     assert!(!md.contains("$$"));
-    assert!(md.contains("$s^2 + b s + a^2 = 0"), "{md}");
+    assert!(md.contains("$s^{2} + 2 b s + a^{2} = 0$ (8.5.31)"), "{md}");
     assert!(md.contains("1. **The equation.**"), "{md}");
 }
 

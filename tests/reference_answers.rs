@@ -36,7 +36,7 @@ fn key(exercise: &Exercise) -> Vec<(String, String, String, &'static str)> {
                 let particular = solution.particular.expect("a particular solution");
                 add(ascii(&particular), "solver");
                 if let Some(form) = &solution.amplitude_phase {
-                    add(ascii(form), "solver, amplitude-phase");
+                    add(ascii(&form.form), "solver, amplitude-phase");
                 }
             }
             PartSpec::Function {

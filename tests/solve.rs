@@ -7,8 +7,9 @@ use std::collections::BTreeMap;
 use approx::{assert_abs_diff_eq, assert_relative_eq};
 use nalgebra::Matrix2;
 use oscillate::numeric::integrate::{integrate, Tolerances};
-use oscillate::ode::{solve_text, OdeError, Regime, Solution, SolveError};
-use oscillate::render::solution::json;
+use oscillate::ode::steps::StepKind;
+use oscillate::ode::{citation, solve_text, Motion, Note, OdeError, Regime, Solution, SolveError};
+use oscillate::render::json::solution as json;
 use oscillate::symbolic::diff::differentiate;
 use oscillate::symbolic::eval::eval_real;
 use oscillate::symbolic::print::ascii;
@@ -82,12 +83,12 @@ fn check_roots(equation: &str, ps: &[(&str, &str)], expected: [&str; 2]) {
 }
 
 /// The roots' numeric values (and the values of their exact forms) equal the eigenvalues
-/// of the companion matrix [[0, 1], [−a², −b]] of x'' + b x' + a² x = 0.
+/// of the companion matrix [[0, 1], [−a², −2b]] of x'' + 2b x' + a² x = 0.
 #[track_caller]
 fn check_against_companion(s: &Solution) {
-    let b = eval_real(&s.b, &BTreeMap::new()).unwrap();
-    let a2 = eval_real(&s.a2, &BTreeMap::new()).unwrap();
-    let companion = Matrix2::new(0.0, 1.0, -a2, -b);
+    let b = eval_real(&s.q.b, &BTreeMap::new()).unwrap();
+    let a2 = eval_real(&s.q.a2, &BTreeMap::new()).unwrap();
+    let companion = Matrix2::new(0.0, 1.0, -a2, -2.0 * b);
     let mut eigen: Vec<(f64, f64)> = companion
         .complex_eigenvalues()
         .iter()
@@ -103,7 +104,7 @@ fn check_against_companion(s: &Solution) {
         })
         .collect();
     values.sort_by(|p, q| p.partial_cmp(q).unwrap());
-    let size = b.abs().max(a2.abs().sqrt()).max(1.0);
+    let size = (2.0 * b).abs().max(a2.abs().sqrt()).max(1.0);
     for ((re, im), (ere, eim)) in values.iter().zip(&eigen) {
         // A double root is ill-conditioned for an eigenvalue solver (error ~ √ε).
         assert_abs_diff_eq!(*re, *ere, epsilon = 1e-7 * size);
@@ -114,7 +115,7 @@ fn check_against_companion(s: &Solution) {
         let re = eval_real(&r.re, &BTreeMap::new()).unwrap();
         let im = eval_real(&r.im, &BTreeMap::new()).unwrap();
         let z = num_complex::Complex64::new(re, im);
-        let p = z * z + b * z + a2;
+        let p = z * z + 2.0 * b * z + a2;
         assert_abs_diff_eq!(p.norm(), 0.0, epsilon = 1e-12 * size * size);
         let v = r.value.unwrap();
         assert_relative_eq!(v.re, re, max_relative = 1e-14, epsilon = 1e-15 * size);
@@ -181,10 +182,14 @@ fn coefficients_decimal_fraction_and_surd() {
     check_form("2.5x'' + 0.1x' + 10x = 0", "2.5", "0.1", "10");
     check_form("(1/2)x'' + (3/4)x' + 2x = 0", "1/2", "3/4", "2");
     check_form("5x'' + sqrt(200)x' + 10x = 0", "5", "10*sqrt(2)", "10");
+    // The section's b = c/(2m), half the coefficient of x' once divided by m.
     let s = solved("(1/2)x'' + (3/4)x' + 2x = 0", None, None, &[]);
-    assert_eq!([ascii(&s.b), ascii(&s.a2)], ["3/2", "4"]);
+    assert_eq!(
+        [ascii(&s.q.two_b), ascii(&s.q.b), ascii(&s.q.a2)],
+        ["3/2", "3/4", "4"]
+    );
     let s = solved("2.5x'' + 0.1x' + 10x = 0", None, None, &[]);
-    assert_eq!([ascii(&s.b), ascii(&s.a2)], ["0.04", "4"]);
+    assert_eq!([ascii(&s.q.b), ascii(&s.q.a2)], ["0.02", "4"]);
 }
 
 #[test]
@@ -368,17 +373,22 @@ fn check_pendulum(equation: &str, dependent: &str) {
     let s = solved(equation, None, None, &[]);
     assert_eq!(s.form.dependent, dependent);
     assert_eq!(s.form.linearised.len(), 1, "one term linearised");
-    assert_eq!(ascii(&s.a2), "g/l");
-    assert!(s.b.is_zero());
-    assert_eq!(s.regime, Some(Regime::Undamped));
+    assert_eq!(ascii(&s.q.a2), "g/l");
+    assert!(s.q.b.is_zero());
+    assert_eq!(s.damping_regime(), Some(Regime::Undamped));
     let steps = s.steps();
-    let step = steps
-        .iter()
-        .find(|st| st.text.contains("(8.5.12)"))
-        .expect("a step cites (8.5.12)");
-    assert!(step.text.contains("sin"), "{}", step.text);
-    assert!(step.latex.contains("8.5.12"), "{}", step.latex);
-    assert!(s.notes.iter().any(|n| n.contains("linearised")));
+    // The derivation starts from the pendulum equation (8.5.10), linearises
+    // with sin x = x + o(x) (8.5.11) to reach (8.5.12), and only then names
+    // m, c and k.
+    assert!(matches!(steps[0].kind, StepKind::Nonlinear { .. }));
+    assert_eq!(steps[0].cites, [citation::PENDULUM]);
+    assert!(matches!(steps[1].kind, StepKind::Linearise { .. }));
+    assert_eq!(
+        steps[1].cites,
+        [citation::SMALL_ANGLE, citation::LINEARISED_PENDULUM]
+    );
+    assert!(matches!(steps[2].kind, StepKind::Equation { .. }));
+    assert!(s.notes.contains(&Note::Linearised));
 }
 
 #[test]
@@ -396,7 +406,7 @@ fn pendulum_with_values_is_the_small_angle_cosine() {
         Some("0"),
         &[("g", "9.8"), ("l", "1")],
     );
-    assert_eq!(s.regime, Some(Regime::Undamped));
+    assert_eq!(s.damping_regime(), Some(Regime::Undamped));
     let p = s.particular.as_ref().unwrap();
     for t in [0.0, 0.5, 2.0, 10.0] {
         assert_relative_eq!(
@@ -414,10 +424,13 @@ fn pendulum_with_values_is_the_small_angle_cosine() {
 fn other_functions_vanishing_at_zero_are_linearised() {
     // tan x ≈ x, sinh(2x) ≈ 2x.
     let s = solved("x'' + 4 tan(x) = 0", None, None, &[]);
-    assert_eq!(ascii(&s.a2), "4");
+    assert_eq!(ascii(&s.q.a2), "4");
     let s = solved("x'' + x' + sinh(2x) = 0", None, None, &[]);
-    assert_eq!(ascii(&s.a2), "2");
-    assert_eq!(s.regime, Some(Regime::Underdamped));
+    assert_eq!(ascii(&s.q.a2), "2");
+    assert_eq!(s.damping_regime(), Some(Regime::Underdamped));
+    // e^x − 1 vanishes at 0 as a whole: its terms are linearised together.
+    let s = solved("x'' + e^x - 1 = 0", None, None, &[]);
+    assert_eq!(ascii(&s.q.a2), "1");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -515,9 +528,11 @@ fn regimes_of_the_section() {
 #[test]
 fn decimal_at_the_boundary_is_critical_with_a_note() {
     let s = solved("5x'' + 14.142135623730951x' + 10x = 0", None, None, &[]);
-    assert_eq!(s.regime, Some(Regime::CriticallyDamped));
+    assert_eq!(s.damping_regime(), Some(Regime::CriticallyDamped));
     assert!(
-        s.notes.iter().any(|n| n.contains("critically damped")),
+        s.notes
+            .iter()
+            .any(|n| matches!(n, Note::NearCritical { .. })),
         "{:?}",
         s.notes
     );
@@ -559,11 +574,21 @@ fn symbolic_regime_depends_with_conditions_in_the_users_letters() {
         [
             ("c^2 > 4*k*m", "overdamped"),
             ("c^2 = 4*k*m", "critically_damped"),
-            ("c^2 < 4*k*m", "underdamped"),
+            // c = 0 is its own case, so underdamped is 0 < c² < 4km: no overlap.
+            ("0 < c^2 < 4*k*m", "underdamped"),
             ("c = 0", "undamped"),
         ]
         .map(|(a, b)| (a.to_string(), b.to_string()))
     );
+    // Typed in the section's own letters, the conditions are the section's.
+    let j = json(&solved("x'' + 2b x' + a^2 x = 0", None, None, &[]));
+    let conditions: Vec<&str> = j["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["condition"].as_str().unwrap())
+        .collect();
+    assert_eq!(conditions, ["b^2 > a^2", "b = a", "0 < b^2 < a^2", "b = 0"]);
     // Other letters: the condition is in them.
     let j = json(&solved("L q'' + R q' + q/C = 0", None, None, &[]));
     assert_eq!(j["cases"][0]["condition"], "R^2 > 4*L/C");
@@ -619,16 +644,15 @@ fn symbolic_cases_have_solutions_that_satisfy_the_equation() {
 fn not_a_damped_oscillator_is_said_and_still_solved() {
     let s = solved("x'' - 2x' + 5x = 0", Some("1"), Some("0"), &[]);
     assert!(!s.oscillator);
-    assert_eq!(s.regime, Some(Regime::Underdamped));
-    assert!(s.notes.iter().any(|n| n.contains("b < 0")), "{:?}", s.notes);
+    assert_eq!(s.motion, Some(Motion::GrowingOscillation));
+    assert_eq!(s.damping_regime(), None);
+    assert!(s
+        .notes
+        .contains(&Note::NotAnOscillator(Motion::GrowingOscillation)));
     assert!(s.particular.is_some());
     let s = solved("x'' + 2x' - 3x = 0", Some("1"), Some("0"), &[]);
     assert!(!s.oscillator);
-    assert!(
-        s.notes.iter().any(|n| n.contains("a² ≤ 0")),
-        "{:?}",
-        s.notes
-    );
+    assert_eq!(s.motion, Some(Motion::Divergence));
     let p = s.particular.unwrap();
     assert_relative_eq!(
         at(&p, 1.0),
@@ -638,11 +662,7 @@ fn not_a_damped_oscillator_is_said_and_still_solved() {
     // a² = 0: s² + s = 0, a drift to a constant.
     let s = solved("x'' + x' = 0", Some("1"), Some("1"), &[]);
     assert!(!s.oscillator);
-    assert!(
-        s.notes.iter().any(|n| n.contains("a² ≤ 0")),
-        "{:?}",
-        s.notes
-    );
+    assert_eq!(s.motion, Some(Motion::ComesToRest));
     let p = s.particular.unwrap();
     assert_relative_eq!(at(&p, 3.0), 2.0 - (-3.0f64).exp(), max_relative = 1e-14);
     let s = solved("x'' + 4x' + 4x = 0", None, None, &[]);
@@ -685,7 +705,7 @@ fn amplitude_phase_form_equals_the_solution() {
         let p = s.particular.as_ref().unwrap();
         let ap = s.amplitude_phase.as_ref().expect("amplitude–phase form");
         for t in [0.0, 0.7, 2.0, 5.0] {
-            assert_abs_diff_eq!(at(ap, t), at(p, t), epsilon = 1e-13);
+            assert_abs_diff_eq!(at(&ap.form, t), at(p, t), epsilon = 1e-13);
         }
     }
     // The section's form for release from rest: x0 (a/ω) e^{−bt/2} cos(ωt − θ).
@@ -694,7 +714,7 @@ fn amplitude_phase_form_equals_the_solution() {
     let theta = (0.5 / omega).atan();
     for t in [0.0, 1.0, 3.0] {
         assert_abs_diff_eq!(
-            at(s.amplitude_phase.as_ref().unwrap(), t),
+            at(&s.amplitude_phase.as_ref().unwrap().form, t),
             2.0 * a / omega * (-t / 2.0).exp() * (omega * t - theta).cos(),
             epsilon = 1e-14
         );
@@ -847,14 +867,14 @@ fn edge_systems_read_cleanly() {
     let s = solve_text("2x'' + 3x' = 0", Some("1"), Some("1"), &[]).unwrap();
     assert_eq!(
         ascii(s.particular.as_ref().unwrap()),
-        "-2*exp(-3*t/2)/3 + 5/3"
+        "5/3 - 2*exp(-3*t/2)/3"
     );
     // Released at equilibrium: one term, its coefficient first; the
     // amplitude–phase form has no factor 1.
     let s = solve_text("x'' + 4x = 0", Some("0"), Some("-2"), &[]).unwrap();
     assert_eq!(ascii(s.particular.as_ref().unwrap()), "-sin(2*t)");
     assert_eq!(
-        ascii(s.amplitude_phase.as_ref().unwrap()),
+        ascii(&s.amplitude_phase.as_ref().unwrap().form),
         "cos(2*t + pi/2)"
     );
 }

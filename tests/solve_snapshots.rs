@@ -1,9 +1,9 @@
-//! Snapshots of `solve` for the section's worked examples: the derivation steps (title,
-//! Unicode text, LaTeX), the text rendering and the LaTeX rendering. Read every change
-//! before accepting it.
+//! Snapshots of `solve` for the section's worked examples and problems, in every
+//! renderer: text, LaTeX and Markdown. Read every change line by line against the
+//! section (`../shared/section-8.5.md`) before accepting it.
 
 use oscillate::ode::{solve_text, Solution};
-use oscillate::render::solution::{latex_doc, text};
+use oscillate::render::{latex, markdown, text};
 
 fn solved(equation: &str, x0: &str, v0: &str, params: &[(&str, &str)]) -> Solution {
     let params: Vec<(String, String)> = params
@@ -14,12 +14,12 @@ fn solved(equation: &str, x0: &str, v0: &str, params: &[(&str, &str)]) -> Soluti
         .unwrap_or_else(|e| panic!("`{equation}`: {e}"))
 }
 
-/// Snapshots the steps, the text and the LaTeX of one example under `name`.
+/// Snapshots the text, the LaTeX and the Markdown of one example under `name`.
 #[track_caller]
 fn snapshot(name: &str, s: &Solution) {
-    insta::assert_json_snapshot!(format!("{name}_steps"), s.steps());
-    insta::assert_snapshot!(format!("{name}_text"), text(s));
-    insta::assert_snapshot!(format!("{name}_latex"), latex_doc(s, false));
+    insta::assert_snapshot!(format!("{name}_text"), text::solution(s));
+    insta::assert_snapshot!(format!("{name}_latex"), latex::solution(s, false));
+    insta::assert_snapshot!(format!("{name}_markdown"), markdown::solution(s));
 }
 
 #[test]

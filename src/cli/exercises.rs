@@ -5,7 +5,7 @@ use super::files::load_exercises;
 use oscillate::grade::exercise::{Exercise, PartSpec};
 use oscillate::grade::prepare::{number_value, regime_of};
 use oscillate::ode::solve_text;
-use oscillate::render::solution as render;
+use oscillate::render;
 use std::path::PathBuf;
 
 /// Arguments of `oscillate exercises`.
@@ -124,7 +124,7 @@ fn key(e: &Exercise) -> String {
                 let params: Vec<(String, String)> =
                     params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
                 match solve_text(eq, x0.as_deref(), v0.as_deref(), &params) {
-                    Ok(s) => render::text(&s),
+                    Ok(s) => render::text::solution(&s),
                     Err(err) => format!("(the reference cannot be solved: {err})\n"),
                 }
             }
@@ -144,7 +144,7 @@ fn key(e: &Exercise) -> String {
             PartSpec::Number { answer, unit } => match number_value(answer) {
                 Ok(v) => format!(
                     "{answer} ≈ {}{}\n",
-                    oscillate::ode::steps::significant(v),
+                    render::text::significant(v),
                     unit.as_ref().map(|u| format!(" {u}")).unwrap_or_default()
                 ),
                 Err(err) => format!("{answer} ({err})\n"),

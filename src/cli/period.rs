@@ -3,7 +3,7 @@
 use super::numbers::{list, real};
 use super::output::{failure, print_json, Format};
 use oscillate::numeric::period::period_report;
-use oscillate::ode::steps::significant;
+use oscillate::render::text::significant;
 
 /// The default acceleration of gravity, m/s² (the section's value).
 pub const DEFAULT_G: f64 = 9.8;

@@ -4,7 +4,7 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{failure, parse_failure, print_json};
 use oscillate::ode::{solve_text, SolveError};
-use oscillate::render::solution as render;
+use oscillate::render;
 use oscillate::syntax::diagnostic;
 
 /// The section's overdamped example, solved when no equation is given.
@@ -77,10 +77,10 @@ pub fn run(args: SolveArgs) -> i32 {
         eprintln!("{}", diagnostic::render_warning(&equation, w));
     }
     match args.format {
-        SolveFormat::Text => print!("{}", render::text(&solution)),
-        SolveFormat::Latex => print!("{}", render::latex_doc(&solution, args.standalone)),
-        SolveFormat::Markdown => print!("{}", render::markdown(&solution)),
-        SolveFormat::Json => print_json(&render::json(&solution)),
+        SolveFormat::Text => print!("{}", render::text::solution(&solution)),
+        SolveFormat::Latex => print!("{}", render::latex::solution(&solution, args.standalone)),
+        SolveFormat::Markdown => print!("{}", render::markdown::solution(&solution)),
+        SolveFormat::Json => print_json(&render::json::solution(&solution)),
     }
     0
 }

@@ -223,18 +223,14 @@ pub fn regime_of(
             "the regime of `{equation}` depends on symbols; give them values"
         ))
     })?;
-    let c2 = crate::ode::solve::tidy(&crate::symbolic::Expr::pow(
-        solution.form.c.clone(),
-        crate::symbolic::Expr::int(2),
-    ));
-    let four_mk = crate::ode::solve::tidy(&crate::symbolic::Expr::mul(vec![
-        crate::symbolic::Expr::int(4),
-        solution.form.m.clone(),
-        solution.form.k.clone(),
-    ]));
+    let q = &solution.q;
     Ok((
         regime,
-        format!("here c² = {} and 4mk = {}", unicode(&c2), unicode(&four_mk)),
+        format!(
+            "here c² = {} and 4mk = {}",
+            unicode(&q.c_squared),
+            unicode(&q.four_mk)
+        ),
     ))
 }
 

@@ -1,20 +1,42 @@
 //! The closed-form machinery behind [`solve`](super::solve::solve): the
 //! roots (exact and in floating point), the general and particular solution
 //! of each regime, the amplitude–phase form, and the cases of a regime that
-//! depends on symbols.
+//! depends on symbols. Notation is the section's: b = c/(2m), a² = k/m,
+//! α = √(a² − b²) for complex roots and γ = √(b² − a²) for real ones.
 //!
-//! The particular solutions are written for accuracy, not only for
-//! readability: near critical damping the overdamped form uses cosh/sinh, and
-//! a stiff system writes its slow root as −a²/(β + γ). Why, and the measured
-//! errors, are in the module doc of `solve.rs`.
+//! The particular solution is the textbook form the steps derive
+//! (x = C1 e^{s1 t} + C2 e^{s2 t}, …) wherever that form evaluates to
+//! ~1e-12 relative. It is rewritten only where it loses digits, and the
+//! [`Rewrite`] says why and keeps the textbook form for the steps:
+//! - near critical damping (γ/b below [`NEAR_CRITICAL`]) the two
+//!   exponentials' coefficients are ±x0·b/(2γ) and cancel (measured: ~9
+//!   digits lost at γ/b = 1e-9), so x = e^{−bt}(x0 cosh γt + ((v0 + bx0)/γ)
+//!   sinh γt);
+//! - for a stiff system (|s2|/b below [`SLOW_ROOT`]) the slow root −b + γ
+//!   cancels, so it is written −a²/(b + γ), which is equal and exact.
+//!
+//! Symbolic coefficients cannot be tested for either, so their overdamped
+//! case always writes the slow root without cancellation (its coefficients
+//! still grow near the boundary, where the critical case applies).
 
 use super::linear::LinearForm;
+use super::model::{
+    tidy_assuming, value, AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
+};
 use super::regime::Regime;
-use super::solve::{tidy_assuming, value, Case, Root};
-use crate::symbolic::print::ascii;
-use crate::symbolic::simplify::{simplify_assuming, Assumptions};
+use crate::symbolic::formula::{Formula, Rel};
+use crate::symbolic::number::Number;
+use crate::symbolic::simplify::{simplify_assuming, split_coefficient, Assumptions};
 use crate::symbolic::{Expr, Func};
 use num_complex::Complex64;
+use std::collections::BTreeMap;
+
+/// Below this γ/b the two-exponential form loses more than ~3 digits
+/// (its error is ~ε·b/γ), and the cosh/sinh form is used.
+pub const NEAR_CRITICAL: f64 = 1e-3;
+/// Below this |s2|/b an irrational slow root −b + γ loses more than ~3
+/// digits when evaluated, and is written −a²/(b + γ).
+pub const SLOW_ROOT: f64 = 1e-3;
 
 fn t() -> Expr {
     Expr::sym("t")
@@ -28,18 +50,18 @@ pub struct ClosedForm {
     pub particular: Option<Expr>,
     /// C1 and C2, when both initial values are given.
     pub constants: Option<(Expr, Expr)>,
+    /// When `particular` is not the textbook form.
+    pub rewrite: Option<Rewrite>,
 }
 
 pub(super) struct Parts<'a> {
-    pub(super) b: &'a Expr,
-    pub(super) a2: &'a Expr,
-    pub(super) beta: &'a Expr,
-    pub(super) discriminant: &'a Expr,
+    pub(super) q: &'a Quantities,
+    pub(super) form: &'a LinearForm,
     pub(super) x0: Option<&'a Expr>,
     pub(super) v0: Option<&'a Expr>,
     pub(super) asm: &'a Assumptions,
-    /// For symbolic coefficients, γ = √(c² − 4mk)/(2m) and ω = √(4mk − c²)/(2m):
-    /// equal to √(±(b²/4 − a²)) for m > 0, and far more readable than
+    /// For symbolic coefficients, γ = √(c² − 4mk)/(2m) and α = √(4mk − c²)/(2m):
+    /// equal to √(±(b² − a²)) for m > 0, and far more readable than
     /// √(−k/m + c²/(4·m²)).
     pub(super) letters: Option<(Expr, Expr)>,
 }
@@ -65,44 +87,42 @@ impl Parts<'_> {
         ))
     }
 
-    /// ω = √(a² − β²) (or γ = √(β² − a²) with `negate`).
-    fn frequency(&self, negate: bool) -> Expr {
-        if let Some((gamma, omega)) = &self.letters {
-            return if negate { omega.clone() } else { gamma.clone() };
+    /// α = √(a² − b²) (`complex`) or γ = √(b² − a²).
+    pub(super) fn frequency(&self, complex: bool) -> Expr {
+        if let Some((gamma, alpha)) = &self.letters {
+            return if complex {
+                alpha.clone()
+            } else {
+                gamma.clone()
+            };
         }
-        let radicand = if negate {
-            Expr::neg(self.discriminant.clone())
+        let radicand = if complex {
+            Expr::neg(self.q.discriminant.clone())
         } else {
-            self.discriminant.clone()
+            self.q.discriminant.clone()
         };
         self.tidy(&Expr::sqrt(radicand))
     }
 
-    pub(super) fn roots(&self, regime: Regime) -> [Root; 2] {
-        let minus_beta = self.tidy(&Expr::neg(self.beta.clone()));
+    pub(super) fn roots(&self, regime: Regime, frequency: Option<&Expr>) -> [Root; 2] {
+        let minus_b = self.tidy(&Expr::neg(self.q.b.clone()));
         let numeric = self.numeric_roots(regime);
+        let zero = Expr::int(0);
+        let w = frequency.cloned().unwrap_or_else(|| zero.clone());
         let (re1, im1, re2, im2) = match regime {
-            Regime::Underdamped | Regime::Undamped => {
-                let omega = self.frequency(true);
-                (
-                    minus_beta.clone(),
-                    self.tidy(&Expr::neg(omega.clone())),
-                    minus_beta,
-                    omega,
-                )
-            }
-            Regime::CriticallyDamped => {
-                (minus_beta.clone(), Expr::int(0), minus_beta, Expr::int(0))
-            }
-            Regime::Overdamped => {
-                let gamma = self.frequency(false);
-                (
-                    self.tidy(&Expr::minus(minus_beta.clone(), gamma.clone())),
-                    Expr::int(0),
-                    self.tidy(&Expr::plus(minus_beta, gamma)),
-                    Expr::int(0),
-                )
-            }
+            Regime::Underdamped | Regime::Undamped => (
+                minus_b.clone(),
+                self.tidy(&Expr::neg(w.clone())),
+                minus_b,
+                w,
+            ),
+            Regime::CriticallyDamped => (minus_b.clone(), zero.clone(), minus_b, zero),
+            Regime::Overdamped => (
+                self.tidy(&Expr::minus(minus_b.clone(), w.clone())),
+                zero.clone(),
+                self.tidy(&Expr::plus(minus_b, w)),
+                zero,
+            ),
         };
         let [n1, n2] = match numeric {
             Some([a, b]) => [Some(a), Some(b)],
@@ -123,56 +143,58 @@ impl Parts<'_> {
     }
 
     /// The roots in floating point, by the cancellation-free formula
-    /// q = −(b + sign(b)√(b² − 4a²))/2, roots q and a²/q; ordered s1 ≤ s2
+    /// q = −(2b + sign(b)√(4b² − 4a²))/2, roots q and a²/q; ordered s1 ≤ s2
     /// (real) or with negative imaginary part first.
     /// The decided regime wins over the sign of the discriminant in f64
     /// (which rounding may flip at the boundary): a critically damped system
-    /// has exactly one double root −b/2.
+    /// has exactly one double root −b.
     fn numeric_roots(&self, regime: Regime) -> Option<[Complex64; 2]> {
-        let b = value(self.b)?;
-        let a2 = value(self.a2)?;
-        let disc = match regime {
-            Regime::CriticallyDamped => 0.0,
-            Regime::Overdamped => (b * b - 4.0 * a2).max(0.0),
-            Regime::Underdamped | Regime::Undamped => (b * b - 4.0 * a2).min(-0.0),
-        };
+        let b = value(&self.q.b)?;
+        let a2 = value(&self.q.a2)?;
         if regime == Regime::CriticallyDamped {
-            let r = Complex64::new(-b / 2.0, 0.0);
+            let r = Complex64::new(-b, 0.0);
             return Some([r, r]);
         }
+        let disc = match regime {
+            Regime::Overdamped => (b * b - a2).max(0.0),
+            _ => (b * b - a2).min(-0.0),
+        };
         if disc >= 0.0 {
             let sign = if b >= 0.0 { 1.0 } else { -1.0 };
-            let q = -(b + sign * disc.sqrt()) / 2.0;
+            let q = -(b + sign * disc.sqrt());
             let (r1, r2) = if q == 0.0 { (0.0, 0.0) } else { (q, a2 / q) };
             let (s1, s2) = if r1 <= r2 { (r1, r2) } else { (r2, r1) };
             Some([Complex64::new(s1, 0.0), Complex64::new(s2, 0.0)])
         } else {
-            let re = -b / 2.0;
-            let im = (-disc).sqrt() / 2.0;
-            Some([Complex64::new(re, -im), Complex64::new(re, im)])
+            let im = (-disc).sqrt();
+            Some([Complex64::new(-b, -im), Complex64::new(-b, im)])
         }
     }
 
-    pub(super) fn closed_form(&self, regime: Regime, accurate: bool) -> ClosedForm {
-        let c1 = Expr::sym("C1");
-        let c2 = Expr::sym("C2");
-        let beta = self.beta;
-        let decay = self.exp_of(&self.tidy(&Expr::neg(beta.clone())));
-        let given = match (self.x0, self.v0) {
+    /// v0 + b·x0, which appears in every regime.
+    fn lift(&self, x0: &Expr, v0: &Expr) -> Expr {
+        self.tidy(&Expr::plus(
+            v0.clone(),
+            Expr::times(self.q.b.clone(), x0.clone()),
+        ))
+    }
+
+    fn given(&self) -> Option<(Expr, Expr)> {
+        match (self.x0, self.v0) {
             (Some(x0), Some(v0)) => Some((x0.clone(), v0.clone())),
             _ => None,
-        };
-        // v0 + βx0, which appears in every regime.
-        let lift = |x0: &Expr, v0: &Expr| {
-            self.tidy(&Expr::plus(
-                v0.clone(),
-                Expr::times(beta.clone(), x0.clone()),
-            ))
-        };
+        }
+    }
+
+    pub(super) fn closed_form(&self, regime: Regime, frequency: Option<&Expr>) -> ClosedForm {
+        let (c1, c2) = (Expr::sym("C1"), Expr::sym("C2"));
+        let b = &self.q.b;
+        let decay = self.exp_of(&self.tidy(&Expr::neg(b.clone())));
+        let given = self.given();
+        let w = frequency.cloned().unwrap_or_else(|| Expr::int(0));
         match regime {
             Regime::Underdamped | Regime::Undamped => {
-                let omega = self.frequency(true);
-                let wt = self.simp(&Expr::times(omega.clone(), t()));
+                let wt = self.simp(&Expr::times(w.clone(), t()));
                 let cos = Expr::call(Func::Cos, wt.clone());
                 let sin = Expr::call(Func::Sin, wt);
                 let oscillation = |a: Expr, b: Expr| {
@@ -182,7 +204,7 @@ impl Parts<'_> {
                     ])
                 };
                 let with_decay = |inner: Expr| {
-                    if beta.is_zero() {
+                    if b.is_zero() {
                         inner
                     } else {
                         scale_by(&decay, inner)
@@ -190,10 +212,8 @@ impl Parts<'_> {
                 };
                 let general = with_decay(oscillation(c1, c2));
                 let constants = given.map(|(x0, v0)| {
-                    (
-                        x0.clone(),
-                        self.tidy(&Expr::div(lift(&x0, &v0), omega.clone())),
-                    )
+                    let c2 = self.tidy(&Expr::div(self.lift(&x0, &v0), w.clone()));
+                    (x0, c2)
                 });
                 let particular = constants
                     .as_ref()
@@ -202,11 +222,15 @@ impl Parts<'_> {
                     general,
                     particular,
                     constants,
+                    rewrite: None,
                 }
             }
             Regime::CriticallyDamped => {
                 let general = scale_by(&decay, Expr::add(vec![c1, Expr::times(c2, t())]));
-                let constants = given.map(|(x0, v0)| (x0.clone(), lift(&x0, &v0)));
+                let constants = given.map(|(x0, v0)| {
+                    let lift = self.lift(&x0, &v0);
+                    (x0, lift)
+                });
                 let particular = constants.as_ref().map(|(a, b)| {
                     scale_by(
                         &decay,
@@ -217,205 +241,250 @@ impl Parts<'_> {
                     general,
                     particular,
                     constants,
+                    rewrite: None,
                 }
             }
-            Regime::Overdamped => {
-                let gamma = self.frequency(false);
-                let s1 = self.tidy(&Expr::minus(Expr::neg(beta.clone()), gamma.clone()));
-                let s2 = self.tidy(&Expr::plus(Expr::neg(beta.clone()), gamma.clone()));
-                let general = Expr::add(vec![
-                    Expr::times(c1, self.exp_of(&s1)),
-                    Expr::times(c2, self.exp_of(&s2)),
-                ]);
-                let width = self.tidy(&Expr::times(Expr::int(2), gamma.clone()));
-                let textbook = |x0: &Expr, v0: &Expr, s2: &Expr| {
-                    let k1 = Expr::div(
-                        Expr::minus(Expr::times(x0.clone(), s2.clone()), v0.clone()),
-                        width.clone(),
-                    );
-                    let k2 = Expr::div(
-                        Expr::minus(v0.clone(), Expr::times(x0.clone(), s1.clone())),
-                        width.clone(),
-                    );
-                    (k1, k2)
-                };
-                let constants = given.as_ref().map(|(x0, v0)| {
-                    let (k1, k2) = textbook(x0, v0, &s2);
-                    (self.tidy(&k1), self.tidy(&k2))
-                });
-                let particular = given.as_ref().map(|(x0, v0)| {
-                    let ratio = match (value(&gamma), value(beta)) {
-                        (Some(g), Some(b)) if b != 0.0 => Some(g / b.abs()),
-                        _ => None,
-                    };
-                    match ratio {
-                        // Near critical damping: cosh/sinh, whose sinh(γt)/γ
-                        // tends to t without cancellation.
-                        Some(r) if accurate && r < 0.5 => {
-                            let gt = self.simp(&Expr::times(gamma.clone(), t()));
-                            let inner = Expr::add(vec![
-                                Expr::times(x0.clone(), Expr::call(Func::Cosh, gt.clone())),
-                                Expr::times(
-                                    self.tidy(&Expr::div(lift(x0, v0), gamma.clone())),
-                                    Expr::call(Func::Sinh, gt),
-                                ),
-                            ]);
-                            scale_by(&decay, self.terms(inner))
-                        }
-                        // Stiff: the slow root −β + γ as −a²/(β + γ).
-                        Some(r)
-                            if accurate
-                                && r > 0.9
-                                && value(self.a2).is_some_and(|a2| a2 != 0.0)
-                                && value(&s2)
-                                    .map(|v| v.abs() * 10.0 < value(beta).unwrap_or(0.0).abs())
-                                    .unwrap_or(false) =>
-                        {
-                            let stable_s2 = Expr::neg(Expr::div(
-                                self.a2.clone(),
-                                Expr::plus(beta.clone(), gamma.clone()),
-                            ));
-                            let (k1, k2) = textbook(x0, v0, &stable_s2);
-                            let slow = Expr::call(Func::Exp, Expr::times(stable_s2, t()));
-                            Expr::add(vec![
-                                Expr::times(self.simp(&k1), self.exp_of(&s1)),
-                                Expr::times(self.simp(&k2), slow),
-                            ])
-                        }
-                        _ => {
-                            let (k1, k2) =
-                                constants.clone().unwrap_or((Expr::int(0), Expr::int(0)));
-                            self.terms(Expr::add(vec![
-                                Expr::times(k1, self.exp_of(&s1)),
-                                Expr::times(k2, self.exp_of(&s2)),
-                            ]))
-                        }
-                    }
-                });
-                ClosedForm {
-                    general,
-                    particular,
-                    constants,
-                }
-            }
+            Regime::Overdamped => self.overdamped(&w, given),
         }
     }
 
-    /// x = R e^{−βt} cos(ωt − θ) with R = √(C1² + C2²), θ = atan(C2/C1)
+    fn overdamped(&self, gamma: &Expr, given: Option<(Expr, Expr)>) -> ClosedForm {
+        let b = &self.q.b;
+        let s1 = self.tidy(&Expr::minus(Expr::neg(b.clone()), gamma.clone()));
+        let s2 = self.tidy(&Expr::plus(Expr::neg(b.clone()), gamma.clone()));
+        let general = Expr::add(vec![
+            Expr::times(Expr::sym("C1"), self.exp_of(&s1)),
+            Expr::times(Expr::sym("C2"), self.exp_of(&s2)),
+        ]);
+        let Some((x0, v0)) = given else {
+            return ClosedForm {
+                general,
+                particular: None,
+                constants: None,
+                rewrite: None,
+            };
+        };
+        let width = self.tidy(&Expr::times(Expr::int(2), gamma.clone()));
+        // −s1 = b + γ, built directly so that C2 reads (v0 + x0(b + γ))/(2γ),
+        // not (v0 − x0(−b − γ))/(2γ).
+        let minus_s1 = self.tidy(&Expr::plus(b.clone(), gamma.clone()));
+        // C1 = (x0·s2 − v0)/(s2 − s1), C2 = (v0 − x0·s1)/(s2 − s1), from
+        // x0 = C1 + C2 and v0 = C1 s1 + C2 s2.
+        let coefficients = |s2: &Expr| {
+            (
+                Expr::div(
+                    Expr::minus(Expr::times(x0.clone(), s2.clone()), v0.clone()),
+                    width.clone(),
+                ),
+                Expr::div(
+                    Expr::plus(v0.clone(), Expr::times(x0.clone(), minus_s1.clone())),
+                    width.clone(),
+                ),
+            )
+        };
+        let (k1, k2) = coefficients(&s2);
+        let (k1, k2) = (self.tidy(&k1), self.tidy(&k2));
+        let textbook = self.terms(Expr::add(vec![
+            Expr::times(k1.clone(), self.exp_of(&s1)),
+            Expr::times(k2.clone(), self.exp_of(&s2)),
+        ]));
+        // The slow root −b + γ as −a²/(b + γ): equal, without cancellation.
+        let stable_slow_root = || match &self.letters {
+            // In letters: −2k/(c + √(c² − 4km)), with the common factor F of
+            // c² and 4mk divided out of both (−a²/(b + √(b² − a²)) for the
+            // section's own form, where F = 4).
+            Some(_) => {
+                let root = root_of_factor(&self.q.common);
+                let (lhs, rhs) = self.q.sides.clone();
+                self.simp(&Expr::neg(Expr::div(
+                    Expr::div(Expr::times(Expr::int(2), self.form.k.clone()), root.clone()),
+                    Expr::plus(
+                        Expr::div(self.form.c.clone(), root),
+                        Expr::sqrt(Expr::minus(lhs, rhs)),
+                    ),
+                )))
+            }
+            None => Expr::neg(Expr::div(
+                self.q.a2.clone(),
+                Expr::plus(b.clone(), gamma.clone()),
+            )),
+        };
+        let with_slow_root = || {
+            let stable = stable_slow_root();
+            let (k1, k2) = coefficients(&stable);
+            Expr::add(vec![
+                Expr::times(self.simp(&k1), self.exp_of(&s1)),
+                Expr::times(
+                    self.simp(&k2),
+                    Expr::call(Func::Exp, self.simp(&Expr::times(stable, t()))),
+                ),
+            ])
+        };
+        let rewrite = |reason, particular: Expr| ClosedForm {
+            general: general.clone(),
+            particular: Some(particular),
+            constants: Some((k1.clone(), k2.clone())),
+            rewrite: Some(Rewrite {
+                reason,
+                textbook: textbook.clone(),
+            }),
+        };
+        if self.letters.is_some() {
+            return ClosedForm {
+                general: general.clone(),
+                particular: Some(with_slow_root()),
+                constants: Some((k1, k2)),
+                rewrite: None,
+            };
+        }
+        if let (Some(g), Some(bv), Some(s2v)) = (value(gamma), value(b), value(&s2)) {
+            if bv != 0.0 {
+                let ratio = g / bv.abs();
+                if ratio < NEAR_CRITICAL {
+                    // Near critical damping: cosh/sinh, whose sinh(γt)/γ
+                    // tends to t without cancellation.
+                    let decay = self.exp_of(&self.tidy(&Expr::neg(b.clone())));
+                    let gt = self.simp(&Expr::times(gamma.clone(), t()));
+                    let inner = Expr::add(vec![
+                        Expr::times(x0.clone(), Expr::call(Func::Cosh, gt.clone())),
+                        Expr::times(
+                            self.tidy(&Expr::div(self.lift(&x0, &v0), gamma.clone())),
+                            Expr::call(Func::Sinh, gt),
+                        ),
+                    ]);
+                    return rewrite(
+                        RewriteReason::NearCritical { ratio },
+                        scale_by(&decay, self.terms(inner)),
+                    );
+                }
+                let slow = s2v.abs() / bv.abs();
+                // A rational slow root is a number and evaluates exactly;
+                // only −b + (an irrational γ) cancels.
+                if slow < SLOW_ROOT && !matches!(s2, Expr::Num(_)) && value(&self.q.a2) != Some(0.0)
+                {
+                    return rewrite(RewriteReason::SlowRoot { ratio: slow }, with_slow_root());
+                }
+            }
+        }
+        ClosedForm {
+            general,
+            particular: Some(textbook),
+            constants: Some((k1, k2)),
+            rewrite: None,
+        }
+    }
+
+    /// x = R e^{−bt} cos(αt − θ) with R = √(C1² + C2²), θ = tan⁻¹(C2/C1)
     /// (shifted by π when C1 < 0). With v0 = 0 this is the section's
-    /// x0 (a/ω) e^{−bt/2} cos(ωt − θ), θ = arctan(b/(2ω)).
-    pub(super) fn amplitude_phase(&self, regime: Regime, notes: &mut Vec<String>) -> Option<Expr> {
-        let closed = self.closed_form(regime, false);
-        let (a, b) = closed.constants?;
-        if a.is_zero() && b.is_zero() {
+    /// x0 (a/α) e^{−bt} cos(αt − θ), θ = tan⁻¹(b/α) (8.5.48, 8.5.50). `None`
+    /// when it says nothing new (released from rest without damping: already
+    /// x0 cos(at)) or when the sign of C1 is unknown (θ depends on it).
+    pub(super) fn amplitude_phase(
+        &self,
+        alpha: &Expr,
+        constants: Option<&(Expr, Expr)>,
+    ) -> Option<AmplitudePhase> {
+        let (a, b) = constants?;
+        if b.is_zero() {
             return None;
         }
-        let omega = self.frequency(true);
+        let from_rest = self.v0.is_some_and(Expr::is_zero);
         let amplitude = self.tidy(&Expr::sqrt(Expr::plus(
             Expr::pow(a.clone(), Expr::int(2)),
             Expr::pow(b.clone(), Expr::int(2)),
         )));
-        let theta = match value(&a) {
+        let theta = match value(a) {
             Some(v) if v < 0.0 => self.tidy(&Expr::plus(
                 Expr::call(Func::Atan, Expr::div(b.clone(), a.clone())),
                 Expr::pi(),
             )),
             Some(0.0) => {
-                let sign = value(&b).map(|v| if v < 0.0 { -1 } else { 1 }).unwrap_or(1);
+                let sign = value(b).map(|v| if v < 0.0 { -1 } else { 1 }).unwrap_or(1);
                 self.tidy(&Expr::times(Expr::frac(sign, 2), Expr::pi()))
             }
+            Some(_) if from_rest => self.tidy(&Expr::call(
+                Func::Atan,
+                Expr::div(self.q.b.clone(), alpha.clone()),
+            )),
             Some(_) => self.tidy(&Expr::call(Func::Atan, Expr::div(b.clone(), a.clone()))),
-            None => {
-                notes.push(
-                    "the amplitude–phase form assumes x0 > 0 (θ = arctan(C2/C1) needs C1 > 0)"
-                        .to_string(),
-                );
-                self.tidy(&Expr::call(Func::Atan, Expr::div(b.clone(), a.clone())))
-            }
+            None => return None,
         };
-        if theta.is_zero() {
-            // Released from rest without damping: already x0 cos(at).
-            return None;
-        }
         let phase = Expr::call(
             Func::Cos,
             Expr::add(vec![
-                self.simp(&Expr::times(omega, t())),
-                self.tidy(&Expr::neg(theta)),
+                self.simp(&Expr::times(alpha.clone(), t())),
+                self.tidy(&Expr::neg(theta.clone())),
             ]),
         );
         let mut factors = Vec::with_capacity(3);
         if !amplitude.is_one() {
-            factors.push(amplitude);
+            factors.push(amplitude.clone());
         }
-        if !self.beta.is_zero() {
-            factors.push(self.exp_of(&self.tidy(&Expr::neg(self.beta.clone()))));
+        if !self.q.b.is_zero() {
+            factors.push(self.exp_of(&self.tidy(&Expr::neg(self.q.b.clone()))));
         }
         factors.push(phase);
-        Some(Expr::mul(factors))
+        Some(AmplitudePhase {
+            amplitude,
+            theta,
+            from_rest: from_rest && value(a).is_some_and(|v| v > 0.0),
+            form: Expr::mul(factors),
+        })
     }
 
-    /// The three (or four) regimes of symbolic coefficients, each with its
-    /// condition in the equation's letters: c² against 4mk.
-    pub(super) fn cases(&self, form: &LinearForm) -> Vec<Case> {
-        let c2 = self.tidy(&Expr::pow(form.c.clone(), Expr::int(2)));
-        let four_mk = self.tidy(&Expr::mul(vec![
-            Expr::int(4),
-            form.m.clone(),
-            form.k.clone(),
-        ]));
-        let condition = |op: &str, op_u: &str, op_l: &str| {
-            use crate::symbolic::print::{latex, unicode};
-            [
-                format!("{} {op} {}", ascii(&c2), ascii(&four_mk)),
-                format!("{} {op_u} {}", unicode(&c2), unicode(&four_mk)),
-                format!("{} {op_l} {}", latex(&c2), latex(&four_mk)),
-            ]
-        };
+    /// The regimes of symbolic coefficients, each with its condition in the
+    /// equation's letters (c² against 4mk with common factors cancelled), and
+    /// `c = 0` as its own case when the damping is a symbol, so that no two
+    /// cases overlap (underdamped is then 0 < c² < 4mk).
+    pub(super) fn cases(&self) -> Vec<Case> {
+        let (lhs, rhs) = self.q.sides.clone();
+        let damping_symbolic = !self.form.c.is_constant();
+        let condition = |rel: Rel| Formula::rel(lhs.clone(), rel, rhs.clone());
         let mut cases = Vec::new();
         for (regime, cond) in [
-            (Regime::Overdamped, condition(">", ">", ">")),
-            (Regime::CriticallyDamped, condition("=", "=", "=")),
-            (Regime::Underdamped, condition("<", "<", "<")),
+            (Regime::Overdamped, condition(Rel::Gt)),
+            (Regime::CriticallyDamped, equality(&lhs, &rhs)),
+            (
+                Regime::Underdamped,
+                if damping_symbolic {
+                    Formula::rel(Expr::int(0), Rel::Lt, lhs.clone()).then(Rel::Lt, rhs.clone())
+                } else {
+                    condition(Rel::Lt)
+                },
+            ),
         ] {
-            let closed = self.closed_form(regime, false);
-            let (general, particular) = if regime == Regime::CriticallyDamped {
-                // On the boundary β² = a²: write the critical form in β only.
-                (closed.general, closed.particular)
-            } else {
-                (closed.general, closed.particular)
+            let frequency = match regime {
+                Regime::CriticallyDamped => None,
+                Regime::Overdamped => Some(self.frequency(false)),
+                _ => Some(self.frequency(true)),
             };
+            let closed = self.closed_form(regime, frequency.as_ref());
             cases.push(Case {
                 condition: cond,
                 regime,
-                general,
-                particular,
+                general: closed.general,
+                particular: closed.particular,
             });
         }
-        // A symbolic damping coefficient may also be zero.
-        if !form.c.is_constant() {
-            let undamped = Parts {
-                b: &Expr::int(0),
-                a2: self.a2,
-                beta: &Expr::int(0),
-                discriminant: &self.tidy(&Expr::neg(self.a2.clone())),
-                x0: self.x0,
-                v0: self.v0,
-                asm: self.asm,
-                letters: None,
+        if damping_symbolic {
+            let undamped_q = Quantities {
+                two_b: Expr::int(0),
+                b: Expr::int(0),
+                b_squared: Expr::int(0),
+                discriminant: self.tidy(&Expr::neg(self.q.a2.clone())),
+                ..self.q.clone()
             };
-            let closed = undamped.closed_form(Regime::Undamped, false);
-            let c_text = [
-                ascii(&form.c),
-                crate::symbolic::print::unicode(&form.c),
-                crate::symbolic::print::latex(&form.c),
-            ];
+            let undamped = Parts {
+                q: &undamped_q,
+                letters: None,
+                ..*self
+            };
+            let alpha = undamped.frequency(true);
+            let closed = undamped.closed_form(Regime::Undamped, Some(&alpha));
+            // c = 0, without a numeric factor: `b = 0` for c = 2b.
+            let (_, damping) = split_coefficient(&self.form.c);
             cases.push(Case {
-                condition: [
-                    format!("{} = 0", c_text[0]),
-                    format!("{} = 0", c_text[1]),
-                    format!("{} = 0", c_text[2]),
-                ],
+                condition: Formula::eq(damping, Expr::int(0)),
                 regime: Regime::Undamped,
                 general: closed.general,
                 particular: closed.particular,
@@ -423,6 +492,121 @@ impl Parts<'_> {
         }
         cases
     }
+}
+
+/// `lhs = rhs`, written `b = a` when both sides are squares of positive
+/// letters (b² = a² for positive b, a).
+fn equality(lhs: &Expr, rhs: &Expr) -> Formula {
+    match (square_root_of(lhs), square_root_of(rhs)) {
+        (Some(l), Some(r)) => Formula::eq(l, r),
+        _ => Formula::eq(lhs.clone(), rhs.clone()),
+    }
+}
+
+/// u when `e` is u² for a product of letters and a square number.
+fn square_root_of(e: &Expr) -> Option<Expr> {
+    let (coefficient, powers) = monomial(e)?;
+    let root = coefficient.exact_sqrt()?;
+    let mut factors = vec![Expr::Num(root)];
+    for (name, exponent) in powers {
+        let half = exponent.div(&Number::integer(2))?;
+        if !half.is_integer() {
+            return None;
+        }
+        factors.push(Expr::pow(Expr::sym(&name), Expr::Num(half)));
+    }
+    Some(crate::symbolic::simplify::simplify(&Expr::mul(factors)))
+}
+
+/// A product of a number and powers of letters, as (number, letter →
+/// exponent).
+fn monomial(e: &Expr) -> Option<(Number, BTreeMap<String, Number>)> {
+    let mut coefficient = Number::one();
+    let mut powers: BTreeMap<String, Number> = BTreeMap::new();
+    let factors: Vec<&Expr> = match e {
+        Expr::Mul(xs) => xs.iter().collect(),
+        other => vec![other],
+    };
+    for f in factors {
+        match f {
+            Expr::Num(n) => coefficient = coefficient.mul(n),
+            Expr::Sym(s) => {
+                let entry = powers.entry(s.clone()).or_insert_with(Number::zero);
+                *entry = entry.add(&Number::one());
+            }
+            Expr::Pow(base, exponent) => match (&**base, &**exponent) {
+                (Expr::Sym(s), Expr::Num(n)) => {
+                    let entry = powers.entry(s.clone()).or_insert_with(Number::zero);
+                    *entry = entry.add(n);
+                }
+                _ => return None,
+            },
+            _ => return None,
+        }
+    }
+    Some((coefficient, powers))
+}
+
+/// c² and 4mk with their common factor cancelled, when both are monomials:
+/// `4·b²` against `4·a²` becomes `b²` against `a²`, with the common factor
+/// 4. Otherwise as they are, with the factor 1.
+pub(super) fn cancel_common(lhs: &Expr, rhs: &Expr) -> (Expr, Expr, Expr) {
+    let unchanged = || (lhs.clone(), rhs.clone(), Expr::int(1));
+    let (Some((cl, pl)), Some((cr, pr))) = (monomial(lhs), monomial(rhs)) else {
+        return unchanged();
+    };
+    if !(cl.is_positive() && cr.is_positive()) {
+        return unchanged();
+    }
+    // The common numeric factor: the smaller of the two when one divides
+    // the other, so 4 and 4 cancel to 1 and 1, and 4 and 8 to 1 and 2.
+    let common_number = match cr.div(&cl) {
+        Some(ratio) if ratio.is_integer() => cl.clone(),
+        _ => match cl.div(&cr) {
+            Some(ratio) if ratio.is_integer() => cr.clone(),
+            _ => Number::one(),
+        },
+    };
+    let mut common: BTreeMap<String, Number> = BTreeMap::new();
+    for (name, el) in &pl {
+        if let Some(er) = pr.get(name) {
+            let smaller = if el.sub(er).is_negative() { el } else { er };
+            if smaller.is_positive() {
+                common.insert(name.clone(), smaller.clone());
+            }
+        }
+    }
+    if common_number.is_one() && common.is_empty() {
+        return unchanged();
+    }
+    let rebuild = |c: &Number, p: &BTreeMap<String, Number>| {
+        let c = c.div(&common_number)?;
+        let mut factors = vec![Expr::Num(c)];
+        for (name, e) in p {
+            let e = e.sub(common.get(name).unwrap_or(&Number::zero()));
+            if !e.is_zero() {
+                factors.push(Expr::pow(Expr::sym(name), Expr::Num(e)));
+            }
+        }
+        Some(crate::symbolic::simplify::simplify(&Expr::mul(factors)))
+    };
+    let mut factor = vec![Expr::Num(common_number.clone())];
+    for (name, e) in &common {
+        factor.push(Expr::pow(Expr::sym(name), Expr::Num(e.clone())));
+    }
+    match (rebuild(&cl, &pl), rebuild(&cr, &pr)) {
+        (Some(l), Some(r)) => (
+            l,
+            r,
+            crate::symbolic::simplify::simplify(&Expr::mul(factor)),
+        ),
+        _ => unchanged(),
+    }
+}
+
+/// √factor, exactly when the factor is a square (`√4 = 2`, `√(4m²) = 2m`).
+pub(super) fn root_of_factor(factor: &Expr) -> Expr {
+    square_root_of(factor).unwrap_or_else(|| Expr::sqrt(factor.clone()))
 }
 
 /// `factor · e`, without a factor of 1 (e^{0·t} when b = 0).
@@ -438,19 +622,35 @@ fn scale_by(factor: &Expr, e: Expr) -> Expr {
     }
 }
 
-/// Simplifies each term of a sum (keeping the sum's order) and drops terms
+/// Whether a term prints with a leading minus.
+fn starts_negative(e: &Expr) -> bool {
+    match e {
+        Expr::Num(n) => n.is_negative(),
+        Expr::Mul(xs) => matches!(xs.first(), Some(Expr::Num(n)) if n.is_negative()),
+        _ => false,
+    }
+}
+
+/// Simplifies each term of a sum (keeping the sum's order, but for a
+/// positive term moved to the front) and drops terms
 /// with a zero coefficient: here a term is a constant times a basis
-/// function that is finite under the case's own condition (ω ≠ 0, γ ≠ 0).
+/// function that is finite under the case's own condition (α ≠ 0, γ ≠ 0).
 fn simplify_terms(e: Expr, asm: &Assumptions) -> Expr {
     let zero_coefficient =
         |t: &Expr| t.is_zero() || matches!(t, Expr::Mul(xs) if xs.iter().any(Expr::is_zero));
     match e {
         Expr::Add(terms) => {
-            let terms: Vec<Expr> = terms
+            let mut terms: Vec<Expr> = terms
                 .iter()
                 .map(|t| simplify_assuming(t, asm))
                 .filter(|t| !zero_coefficient(t))
                 .collect();
+            // A positive term first, as a person writes a difference:
+            // 2e^(−t) − e^(−2t), not −e^(−2t) + 2e^(−t).
+            if let Some(i) = terms.iter().position(|t| !starts_negative(t)) {
+                let first = terms.remove(i);
+                terms.insert(0, first);
+            }
             Expr::add(terms)
         }
         other => simplify_assuming(&other, asm),

@@ -1,12 +1,13 @@
-//! The first-order form of x'' + b x' + a² x = 0: the state (x, x') moves by
-//! the companion matrix A = [[0, 1], [−a², −b]], whose eigenvalues are the
-//! roots of the characteristic equation. `solve` uses it as an independent
-//! cross-check of the roots it derives from the quadratic formula.
+//! The first-order form of x'' + p x' + a² x = 0 (p = 2b in the section's
+//! notation): the state (x, x') moves by the companion matrix
+//! A = [[0, 1], [−a², −p]], whose eigenvalues are the roots of the
+//! characteristic equation. `solve` uses it as an independent cross-check of
+//! the roots it derives from the quadratic formula.
 
 use nalgebra::{Matrix2, Vector2};
 use num_complex::Complex64;
 
-/// A = [[0, 1], [−a², −b]].
+/// A = [[0, 1], [−a², −b]], with b the coefficient of x' (the section's 2b).
 pub fn companion(b: f64, a2: f64) -> Matrix2<f64> {
     Matrix2::new(0.0, 1.0, -a2, -b)
 }
@@ -38,4 +39,20 @@ pub fn disagreement(b: f64, a2: f64, roots: &[Complex64; 2]) -> f64 {
         .zip(&theirs)
         .map(|(p, q)| (p - q).norm() / scale)
         .fold(0.0, f64::max)
+}
+
+/// How far the eigenvalues may honestly be from exact roots, relative to
+/// the roots' size. Well separated roots are eigenvalues to ~ε·‖A‖, but a
+/// double root's eigenvalues are only √ε-accurate: a perturbation δ of A
+/// moves them by ~√(δ·‖A‖) (measured: 3e-5 relative for a critically damped
+/// system with b = 2000). The bound is that √ε·‖A‖ with a wide margin;
+/// a derivation bug shows as a disagreement of order 1.
+pub fn tolerance(b: f64, a2: f64) -> f64 {
+    let norm = 1f64.max(b.abs()).max(a2.abs());
+    let roots = eigenvalues(b, a2);
+    let scale = roots
+        .iter()
+        .map(|z| z.norm())
+        .fold(f64::MIN_POSITIVE, f64::max);
+    1e-6 + 64.0 * f64::EPSILON.sqrt() * norm / scale
 }

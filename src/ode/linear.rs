@@ -172,15 +172,29 @@ pub fn linear_form(equation: &Equation) -> Result<LinearForm, OdeError> {
     let parts = split(&moved)?;
     let mut k_terms = parts.coefficients[0].clone();
     let mut linearised = Vec::new();
-    for term in &parts.nonlinear {
-        let (original, coefficient) = linearise(term, &dependent)?;
+    let mut free_terms = parts.free;
+    if !parts.nonlinear.is_empty() {
+        // The nonlinear terms and the constant terms are one function f(x)
+        // that must vanish at 0 as a whole: e^x − 1 is linearised to x,
+        // though neither e^x nor −1 vanishes alone. Terms in t stay
+        // forcing.
+        let (constant, forcing): (Vec<Expr>, Vec<Expr>) =
+            free_terms.into_iter().partition(|e| !e.contains_sym("t"));
+        free_terms = forcing;
+        let mut f = parts.nonlinear.clone();
+        let constant = simplify(&Expr::add(constant));
+        if !constant.is_zero() {
+            f.push(constant);
+        }
+        let term = Expr::add(f);
+        let (original, coefficient) = linearise(&term, &dependent)?;
         k_terms.push(coefficient.clone());
         linearised.push((original, coefficient));
     }
     let m = simplify(&Expr::add(parts.coefficients[2].clone()));
     let c = simplify(&Expr::add(parts.coefficients[1].clone()));
     let k = simplify(&Expr::add(k_terms));
-    let free = simplify(&Expr::add(parts.free));
+    let free = simplify(&Expr::add(free_terms));
     if !free.is_zero() {
         return Err(OdeError::Forcing { term: ascii(&free) });
     }

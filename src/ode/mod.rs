@@ -5,19 +5,26 @@
 //! use oscillate::ode::{solve_text, Regime};
 //!
 //! let s = solve_text("5x'' + 20x' + 10x = 0", Some("2"), Some("0"), &[]).unwrap();
-//! assert_eq!(s.regime, Some(Regime::Overdamped));
+//! assert_eq!(s.damping_regime(), Some(Regime::Overdamped));
 //! ```
 
+pub mod citation;
 mod closed_form;
 pub mod companion;
 pub mod linear;
+pub mod model;
 pub mod regime;
 pub mod solve;
 pub mod steps;
 
+pub use citation::Citation;
 pub use linear::{linear_form, LinearForm};
+pub use model::{
+    AmplitudePhase, Case, Motion, Note, Quantities, Quantity, Rewrite, RewriteReason, Root,
+    Solution, SolveOptions,
+};
 pub use regime::Regime;
-pub use solve::{solve, Solution, SolveOptions};
+pub use solve::solve;
 pub use steps::Step;
 
 use crate::syntax::{read_equation, read_expression, Context, Mode, ParseError};
@@ -72,6 +79,17 @@ pub enum OdeError {
     #[error("the term `{term}` does not involve the unknown function; forced (non-homogeneous) equations are not supported: the right side must be 0 once the x terms are moved left")]
     Forcing {
         /// The term.
+        term: String,
+    },
+    /// A coefficient that is a number but not a finite real one:
+    /// `(0/0)x''`, `(1/0)x''`, `ln(0)x`, `sqrt(-1)x'`.
+    #[error("the coefficient of {of} ({letter} = `{term}`) is not a finite real number; an equation with an undefined coefficient has no solution to derive")]
+    UndefinedCoefficient {
+        /// m, c or k.
+        letter: String,
+        /// What it multiplies.
+        of: String,
+        /// The coefficient as read.
         term: String,
     },
     /// An initial value that is not a finite number.

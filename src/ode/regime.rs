@@ -1,8 +1,9 @@
-//! Deciding the damping regime on the discriminant b²/4 − a².
+//! Deciding the damping regime on the discriminant b² − a² (the section's
+//! b = c/(2m), a² = k/m).
 //!
 //! Exact input is decided exactly (in Q(√d), see [`crate::symbolic::surd`]).
 //! Input with decimals is a measurement: a discriminant within
-//! [`BOUNDARY_TOLERANCE`] (relative to the larger of (b/2)² and |a²|) of zero
+//! [`BOUNDARY_TOLERANCE`] (relative to the larger of b² and |a²|) of zero
 //! is called critically damped, with a note, because the decimal was most
 //! likely typed for an exactly critical value (c = 14.142135623730951 for
 //! c = 10√2). Coefficients with π or other transcendental constants are
@@ -22,11 +23,11 @@ pub const BOUNDARY_TOLERANCE: f64 = 1e-9;
 pub enum Regime {
     /// b = 0: roots ±ia.
     Undamped,
-    /// b²/4 < a²: complex roots −b/2 ± iω.
+    /// b² < a²: complex roots −b ± iα.
     Underdamped,
-    /// b²/4 = a²: one double real root −b/2.
+    /// b² = a²: one double real root −b.
     CriticallyDamped,
-    /// b²/4 > a²: two distinct real roots.
+    /// b² > a²: two distinct real roots.
     Overdamped,
 }
 
@@ -73,16 +74,62 @@ impl Regime {
     }
 }
 
-/// How the sign of the discriminant was decided.
+/// How the sign of the discriminant b² − a² was decided.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Decision {
     /// Exactly.
     Exact(Ordering),
-    /// Within the tolerance of a boundary, or in floating point; the note
-    /// says which.
-    Approximate(Ordering, String),
+    /// Decimal input within [`BOUNDARY_TOLERANCE`] of zero: taken as zero
+    /// (critically damped). `exact` is the sign of the numbers as typed,
+    /// when it could be decided exactly.
+    NearBoundary {
+        /// b² − a² in floating point.
+        value: f64,
+        /// Its exact sign, when known.
+        exact: Option<Ordering>,
+    },
+    /// In floating point (π or other transcendental numbers in the
+    /// coefficients), with the same tolerance at the boundary.
+    FloatingPoint {
+        /// The sign taken.
+        sign: Ordering,
+        /// b² − a² in floating point.
+        value: f64,
+    },
     /// It depends on symbols.
     Depends,
+}
+
+impl Decision {
+    /// The sign taken, when decided.
+    pub fn sign(&self) -> Option<Ordering> {
+        match self {
+            Decision::Exact(s) | Decision::FloatingPoint { sign: s, .. } => Some(*s),
+            Decision::NearBoundary { .. } => Some(Ordering::Equal),
+            Decision::Depends => None,
+        }
+    }
+
+    /// The regimes a student may name for a damped oscillator decided this
+    /// way: the decided one, and for decimal input at the boundary also the
+    /// regime of the numbers exactly as typed (c = 14.14213563 with m = 5,
+    /// k = 10 is critically damped to the input's precision and, exactly,
+    /// overdamped by a hair).
+    pub fn accepted(&self, decided: Regime) -> Vec<Regime> {
+        let mut out = vec![decided];
+        if let Decision::NearBoundary {
+            exact: Some(sign @ (Ordering::Less | Ordering::Greater)),
+            ..
+        } = self
+        {
+            out.push(if *sign == Ordering::Less {
+                Regime::Underdamped
+            } else {
+                Regime::Overdamped
+            });
+        }
+        out
+    }
 }
 
 /// Whether any number in `e` was typed as a decimal.
@@ -96,40 +143,32 @@ pub fn has_decimal(e: &Expr) -> bool {
     found
 }
 
-/// Decides the sign of `discriminant` = β² − a², given β² and a² for scale.
-pub fn decide(discriminant: &Expr, beta_squared: &Expr, a2: &Expr) -> Decision {
+/// Decides the sign of `discriminant` = b² − a², given b² and a² for scale.
+pub fn decide(discriminant: &Expr, b_squared: &Expr, a2: &Expr) -> Decision {
     if !discriminant.is_constant() {
         return Decision::Depends;
     }
     let empty = Default::default();
     let value = eval_real(discriminant, &empty).unwrap_or(f64::NAN);
-    let scale = eval_real(beta_squared, &empty)
+    let scale = eval_real(b_squared, &empty)
         .unwrap_or(f64::NAN)
         .abs()
         .max(eval_real(a2, &empty).unwrap_or(f64::NAN).abs());
     let near_boundary = value.abs() <= BOUNDARY_TOLERANCE * scale;
-    let exact = Surd::from_expr(discriminant);
-    if (has_decimal(discriminant) || has_decimal(beta_squared) || has_decimal(a2))
+    let exact = Surd::from_expr(discriminant).map(|s| s.signum());
+    if (has_decimal(discriminant) || has_decimal(b_squared) || has_decimal(a2))
         && near_boundary
-        && exact.as_ref().map(|s| s.signum()) != Some(Ordering::Equal)
+        && exact != Some(Ordering::Equal)
     {
-        return Decision::Approximate(
-            Ordering::Equal,
-            format!(
-                "b²/4 − a² ≈ {value:.3e} is within a relative {BOUNDARY_TOLERANCE:e} of zero; decimal input this close to the boundary is taken as critically damped"
-            ),
-        );
+        return Decision::NearBoundary { value, exact };
     }
-    if let Some(surd) = exact {
-        return Decision::Exact(surd.signum());
+    if let Some(sign) = exact {
+        return Decision::Exact(sign);
     }
     let sign = if near_boundary {
         Ordering::Equal
     } else {
         value.partial_cmp(&0.0).unwrap_or(Ordering::Equal)
     };
-    Decision::Approximate(
-        sign,
-        format!("the discriminant b²/4 − a² ≈ {value:.6e} was decided in floating point"),
-    )
+    Decision::FloatingPoint { sign, value }
 }

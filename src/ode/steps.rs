@@ -1,501 +1,643 @@
-//! The derivation, step by step, as the section does it, citing its
-//! equation numbers. Each step has a title, Unicode text and LaTeX. Values
-//! are exact where the input is exact, and marked ≈ where it had decimals.
+//! The derivation, step by step, as the section does it, as typed values.
+//!
+//! A [`Step`] holds the mathematics it shows (expressions, values exact or
+//! rounded, the letters of the notation) and the equations of the section it
+//! cites; it holds no words. `render/` writes each step in prose, Unicode,
+//! LaTeX, Markdown or MathML. The notation is the section's: 2b = c/m,
+//! a² = k/m (8.5.30), α = √(a² − b²), θ = tan⁻¹(b/α) (8.5.48), unless the
+//! equation itself uses those letters for something else (see
+//! [`Notation`]).
 
-use super::regime::{has_decimal, Regime};
-use super::solve::{tidy, Solution};
-use crate::symbolic::eval::eval_real;
-use crate::symbolic::print::{latex, unicode};
-use crate::symbolic::{Expr, Func};
+use super::citation::{self, Citation};
+use super::model::{tidy, Case, Motion, Note, Quantity, Rewrite, Solution};
+use super::regime::Regime;
+use crate::symbolic::formula::Formula;
+use crate::symbolic::Expr;
+use crate::syntax::Equation;
+use std::collections::BTreeSet;
 
-/// One step of a derivation.
+/// The letters the derivation writes the section's quantities with.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
-pub struct Step {
-    /// A short title.
-    pub title: String,
-    /// The step in Unicode text.
-    pub text: String,
-    /// The step in LaTeX (math mode, without delimiters, may use `\quad`
-    /// and `\text{}`).
-    pub latex: String,
+pub struct Notation {
+    /// The section's b = c/(2m): `b`, or `β` when the equation uses b for
+    /// something else.
+    pub b: String,
+    /// The section's a (a² = k/m): `a`, or `ω0`.
+    pub a: String,
+    /// The damped frequency √(a² − b²): `α`, or `ω`.
+    pub alpha: String,
+    /// The phase: `θ`, or `φ`.
+    pub theta: String,
 }
 
-fn step(title: &str, text: String, latex: String) -> Step {
-    Step {
-        title: title.to_string(),
-        text,
-        latex,
+impl Notation {
+    /// Whether this is the section's own notation.
+    pub fn is_book(&self) -> bool {
+        self.b == "b" && self.a == "a" && self.alpha == "α" && self.theta == "θ"
+    }
+
+    /// The letter b as an expression.
+    pub fn b(&self) -> Expr {
+        Expr::sym(&self.b)
+    }
+
+    /// a² as an expression.
+    pub fn a2(&self) -> Expr {
+        Expr::pow(Expr::sym(&self.a), Expr::int(2))
     }
 }
 
-/// ` = value` or ` ≈ value` (Unicode, LaTeX) for a derived value.
-fn equals(e: &Expr) -> (String, String) {
-    let e = tidy(e);
-    if e.is_constant() && has_decimal(&e) && !matches!(e, Expr::Num(_)) {
-        if let Ok(v) = eval_real(&e, &Default::default()) {
-            let shown = significant(v);
-            return (format!(" ≈ {shown}"), format!(" \\approx {shown}"));
+/// Where the linear equation comes from, which decides what the section
+/// calls it and which of its equations a step cites.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Origin {
+    /// The pendulum, linearised: (8.5.10)–(8.5.19).
+    Pendulum,
+    /// An undamped spring, m x'' + k x = 0: (8.5.24)–(8.5.27).
+    Spring,
+    /// A damped system, m x'' + c x' + k x = 0: (8.5.28)–(8.5.50).
+    Damped,
+}
+
+/// How the roots come out.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RootsShown {
+    /// Two distinct real roots s1 < s2.
+    Distinct(Quantity, Quantity),
+    /// One double root.
+    Double(Quantity),
+    /// A complex pair re ± im·i (re may be 0).
+    Complex {
+        /// The real part −b.
+        re: Quantity,
+        /// The imaginary part's size, α.
+        im: Quantity,
+    },
+    /// The regime depends on the coefficients.
+    Depends,
+}
+
+/// What a step does, with the mathematics it shows.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepKind {
+    /// The equation as typed is the nonlinear pendulum x'' = −(g/l) sin x.
+    Nonlinear {
+        /// The equation as typed.
+        equation: Equation,
+    },
+    /// A nonlinear term f(x) replaced by its first-order Taylor term f'(0)·x
+    /// (sin x = x + o(x)), giving the linear equation.
+    Linearise {
+        /// The unknown's name.
+        dependent: String,
+        /// The term as typed.
+        term: Expr,
+        /// Its linear replacement.
+        linear: Expr,
+        /// The linear equation, `lhs = 0`.
+        result: Expr,
+    },
+    /// The linear equation, of the form m x'' + c x' + k x = 0 (c = 0 for a
+    /// spring or the pendulum), with the coefficients that are not their own
+    /// letter.
+    Equation {
+        /// The unknown's name.
+        dependent: String,
+        /// Left side.
+        lhs: Expr,
+        /// Right side.
+        rhs: Expr,
+        /// (letter, value) for m, c, k, leaving out a letter that is its
+        /// own value.
+        coefficients: Vec<(&'static str, Quantity)>,
+        /// Where the equation comes from.
+        origin: Origin,
+    },
+    /// Divided by m, in the section's notation: x'' + 2bx' + a²x = 0, or
+    /// x'' + a²x = 0 without damping.
+    Reduce {
+        /// The unknown's name.
+        dependent: String,
+        /// The letters.
+        notation: Notation,
+        /// Where the equation comes from.
+        origin: Origin,
+        /// b = c/(2m) and its value, unless it is the letter b itself (or
+        /// there is no damping).
+        b: Option<Quantity>,
+        /// a² = k/m and its value, unless it is the letter a² itself.
+        a2: Option<Quantity>,
+    },
+    /// Trying x = e^{st}: the characteristic equation, in letters and with
+    /// the equation's numbers.
+    Characteristic {
+        /// The unknown's name.
+        dependent: String,
+        /// The letters.
+        notation: Notation,
+        /// Where the equation comes from.
+        origin: Origin,
+        /// s² + 2bs + a² with the equation's numbers.
+        polynomial: Expr,
+    },
+    /// The roots, from s = −b ± √(b² − a²).
+    Roots {
+        /// The letters.
+        notation: Notation,
+        /// Whether there is damping (b ≠ 0).
+        damped: bool,
+        /// b.
+        b: Quantity,
+        /// b² − a².
+        discriminant: Quantity,
+        /// The roots.
+        roots: RootsShown,
+    },
+    /// The regime, from c² against 4mk.
+    Regime {
+        /// c².
+        c_squared: Quantity,
+        /// 4mk.
+        four_mk: Quantity,
+        /// The form of the roots, when decided.
+        regime: Option<Regime>,
+        /// What the motion is, when decided.
+        motion: Option<Motion>,
+        /// The period T = 2π/a of undamped motion, with the letters it is
+        /// written in: (8.5.19) for the pendulum, (8.5.26) for a spring.
+        period: Option<Quantity>,
+        /// Where the equation comes from.
+        origin: Origin,
+        /// Notes about how the regime was decided.
+        notes: Vec<Note>,
+    },
+    /// The general solution, with constants C1 and C2.
+    General {
+        /// The unknown's name.
+        dependent: String,
+        /// The form of the roots.
+        regime: Option<Regime>,
+        /// The letters.
+        notation: Notation,
+        /// The general solution with the equation's numbers.
+        general: Expr,
+    },
+    /// C1 and C2 from the initial values.
+    Constants {
+        /// The unknown's name.
+        dependent: String,
+        /// The form of the roots.
+        regime: Regime,
+        /// The letters.
+        notation: Notation,
+        /// x(0).
+        x0: Expr,
+        /// x'(0).
+        v0: Expr,
+        /// C1.
+        c1: Quantity,
+        /// C2.
+        c2: Quantity,
+    },
+    /// The particular solution, as derived.
+    Particular {
+        /// The unknown's name.
+        dependent: String,
+        /// The form of the roots.
+        regime: Regime,
+        /// The letters.
+        notation: Notation,
+        /// Whether the system is released from rest (the section's case).
+        from_rest: bool,
+        /// The solution the steps derive.
+        solution: Expr,
+    },
+    /// The same solution written to evaluate accurately, and why.
+    Rewritten {
+        /// The unknown's name.
+        dependent: String,
+        /// The letters.
+        notation: Notation,
+        /// Why and the textbook form.
+        rewrite: Rewrite,
+        /// The printed form.
+        printed: Expr,
+    },
+    /// The amplitude–phase form x = R e^{−bt} cos(αt − θ).
+    AmplitudePhase {
+        /// The unknown's name.
+        dependent: String,
+        /// The letters.
+        notation: Notation,
+        /// α.
+        alpha: Quantity,
+        /// θ.
+        theta: Quantity,
+        /// R.
+        amplitude: Quantity,
+        /// θ = tan⁻¹(b/α) (the section's case) or tan⁻¹(C2/C1) (+π).
+        from_rest: bool,
+        /// Whether θ has π added (C1 < 0).
+        shifted: bool,
+        /// The form.
+        form: Expr,
+    },
+    /// Without both initial values the constants stay arbitrary.
+    NeedInitialValues,
+    /// One case of a regime that depends on the coefficients.
+    Case {
+        /// The unknown's name.
+        dependent: String,
+        /// The case.
+        case: Case,
+    },
+}
+
+/// One step of a derivation: what it does and the section's equations it
+/// cites.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    /// What the step does.
+    pub kind: StepKind,
+    /// The equations of Section 8.5 it cites, in order.
+    pub cites: Vec<Citation>,
+}
+
+fn step(kind: StepKind, cites: Vec<Citation>) -> Step {
+    Step { kind, cites }
+}
+
+/// The notation for a solution: the section's letters unless the equation
+/// or its initial values use one of them for something else.
+pub fn notation(solution: &Solution) -> Notation {
+    let mut used: BTreeSet<String> = solution.equation.lhs.symbols();
+    used.extend(solution.equation.rhs.symbols());
+    for e in [&solution.x0, &solution.v0].into_iter().flatten() {
+        used.extend(e.symbols());
+    }
+    used.insert(solution.form.dependent.clone());
+    let q = &solution.q;
+    // b and a are the section's when unused, or used exactly as the section
+    // uses them (x'' + 2b x' + a² x = 0).
+    let b_ok = !used.contains("b") || q.b == Expr::sym("b");
+    let a_ok = !used.contains("a") || q.a2 == Expr::pow(Expr::sym("a"), Expr::int(2));
+    let (b, a) = if b_ok && a_ok {
+        ("b", "a")
+    } else {
+        ("β", "ω0")
+    };
+    Notation {
+        b: b.to_string(),
+        a: a.to_string(),
+        alpha: if used.contains("α") { "ω" } else { "α" }.to_string(),
+        theta: if used.contains("θ") { "φ" } else { "θ" }.to_string(),
+    }
+}
+
+fn origin(solution: &Solution) -> Origin {
+    if !solution.form.linearised.is_empty() {
+        Origin::Pendulum
+    } else if solution.form.c.is_zero() {
+        Origin::Spring
+    } else {
+        Origin::Damped
+    }
+}
+
+/// A quantity unless it is its own letter (`b = c/(2m)` is not worth
+/// showing when the value is c/(2m), or b itself).
+fn unless(q: Quantity, letters: &[Expr]) -> Option<Quantity> {
+    (!letters.contains(&q.value)).then_some(q)
+}
+
+/// Builds the steps for a solution.
+pub fn derive(solution: &Solution) -> Vec<Step> {
+    let form = &solution.form;
+    let q = &solution.q;
+    let x = form.dependent.clone();
+    let notation = notation(solution);
+    let origin = origin(solution);
+    let mut steps = Vec::new();
+
+    if !form.linearised.is_empty() {
+        // The section's numbers belong to the pendulum's sin x; another
+        // f(x) with f(0) = 0 is linearised the same way, without them.
+        let sine = form.linearised.iter().any(|(term, _)| contains_sine(term));
+        steps.push(step(
+            StepKind::Nonlinear {
+                equation: solution.equation.clone(),
+            },
+            if sine {
+                vec![citation::PENDULUM]
+            } else {
+                Vec::new()
+            },
+        ));
+        for (term, coefficient) in &form.linearised {
+            let linear = tidy(&Expr::times(coefficient.clone(), Expr::Deriv(x.clone(), 0)));
+            let result = Expr::add(vec![
+                Expr::times(form.m.clone(), Expr::Deriv(x.clone(), 2)),
+                Expr::times(form.c.clone(), Expr::Deriv(x.clone(), 1)),
+                Expr::times(form.k.clone(), Expr::Deriv(x.clone(), 0)),
+            ]);
+            steps.push(step(
+                StepKind::Linearise {
+                    dependent: x.clone(),
+                    term: term.clone(),
+                    linear,
+                    result: crate::symbolic::simplify::simplify(&result),
+                },
+                if contains_sine(term) {
+                    vec![citation::SMALL_ANGLE, citation::LINEARISED_PENDULUM]
+                } else {
+                    Vec::new()
+                },
+            ));
         }
     }
-    (format!(" = {}", unicode(&e)), format!(" = {}", latex(&e)))
-}
-
-/// A double rounded to 12 significant digits, without trailing zeros.
-pub fn significant(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return crate::symbolic::print::float(v);
-    }
-    let rounded: f64 = format!("{v:.11e}").parse().unwrap_or(v);
-    crate::symbolic::print::float(rounded)
-}
-
-fn show(e: &Expr) -> (String, String) {
-    let (u, l) = equals(e);
-    (
-        u.trim_start_matches([' ', '=']).trim_start().to_string(),
-        l.trim_start_matches([' ', '=']).trim_start().to_string(),
-    )
-}
-
-fn deriv_names(name: &str) -> (String, String, String) {
-    (format!("{name}′′"), format!("{name}′"), name.to_string())
-}
-
-/// Builds the steps for a solution. `beta` is b/2 and `discriminant`
-/// b²/4 − a².
-pub fn derive(
-    solution: &Solution,
-    beta: &Expr,
-    discriminant: &Expr,
-    x0: Option<&Expr>,
-    v0: Option<&Expr>,
-) -> Vec<Step> {
-    let form = &solution.form;
-    let x = &form.dependent;
-    let (x2, x1, x0name) = deriv_names(x);
-    // The unknown's name as LaTeX (θ is `\\theta` once the printer maps it).
-    let xl = latex(&Expr::sym(x));
-    let mut steps = Vec::new();
 
     // `m = m, c = c, k = k` says nothing: a coefficient that is its own
     // letter is left out.
-    let mut named_u = Vec::new();
-    let mut named_l = Vec::new();
-    for (letter, value) in [("m", &form.m), ("c", &form.c), ("k", &form.k)] {
-        if *value != Expr::sym(letter) {
-            let (u, l) = show(value);
-            named_u.push(format!("{letter} = {u}"));
-            named_l.push(format!("{letter} = {l}"));
-        }
-    }
-    let with_u = if named_u.is_empty() {
-        String::new()
+    let coefficients = [("m", &form.m), ("c", &form.c), ("k", &form.k)]
+        .into_iter()
+        .filter(|(letter, value)| **value != Expr::sym(letter))
+        .map(|(letter, value)| (letter, Quantity::of(value)))
+        .collect();
+    let (lhs, rhs) = if form.linearised.is_empty() {
+        (solution.equation.lhs.clone(), solution.equation.rhs.clone())
     } else {
-        format!(" with {}", named_u.join(", "))
-    };
-    let with_l = if named_l.is_empty() {
-        String::new()
-    } else {
-        format!(" \\quad {}", named_l.join(",\\; "))
-    };
-    steps.push(step(
-        "The equation",
-        format!(
-            "{} = {}, of the form m{x2} + c{x1} + k{x0name} = 0 (8.5.28){with_u}",
-            unicode(&solution.equation.lhs),
-            unicode(&solution.equation.rhs),
-        ),
-        format!(
-            "{} = {}{with_l}",
-            latex(&solution.equation.lhs),
-            latex(&solution.equation.rhs),
-        ),
-    ));
-
-    for (term, coefficient) in &form.linearised {
-        let linear = Expr::times(coefficient.clone(), Expr::Deriv(x.clone(), 0));
-        steps.push(step(
-            "Linearise near 0",
-            format!(
-                "{} is not linear. Near {x} = 0, sin {x} = {x} + o({x}): replace the term by its first-order Taylor term, {} ≈ {} (the small-angle approximation, (8.5.12))",
-                unicode(term),
-                unicode(term),
-                unicode(&tidy(&linear)),
-            ),
-            format!(
-                "{} \\approx {} \\quad \\text{{(8.5.12)}}",
-                latex(term),
-                latex(&tidy(&linear))
-            ),
-        ));
-    }
-
-    let (mut b_u, mut b_l) = equals(&solution.b);
-    let (mut a_u, mut a_l) = equals(&solution.a2);
-    // With the letters m, c, k themselves, `b = c/m = c/m` repeats itself.
-    if b_u == " = c/m" {
-        (b_u, b_l) = (String::new(), String::new());
-    }
-    if a_u == " = k/m" {
-        (a_u, a_l) = (String::new(), String::new());
-    }
-    steps.push(step(
-        "Divide by m",
-        format!(
-            "{x2} + b{x1} + a²{x0name} = 0 (8.5.29) with b = c/m{b_u} and a² = k/m{a_u}. (This derivation writes a² = k/m and ω for the damped frequency; the section writes a for k/m and α for the damped frequency.)"
-        ),
-        format!(
-            "{xl}'' + b\\,{xl}' + a^2 {xl} = 0 \\quad b = \\frac{{c}}{{m}}{b_l},\\; a^2 = \\frac{{k}}{{m}}{a_l}"
-        ),
-    ));
-
-    let characteristic = characteristic(solution);
-    steps.push(step(
-        "Characteristic equation",
-        format!(
-            "Trying {x} = e^(st) gives s² + bs + a² = 0: {} = 0",
-            unicode(&characteristic)
-        ),
-        format!(
-            "s^2 + b s + a^2 = 0 \\;\\Rightarrow\\; {} = 0",
-            latex(&characteristic)
-        ),
-    ));
-
-    let minus_half_b = tidy(&Expr::neg(beta.clone()));
-    let (disc_u, disc_l) = if discriminant.is_constant() {
-        equals(discriminant)
-    } else {
-        // (c² − 4mk)/(4m²) reads better than −k/m + c²/(4·m²).
-        let shown = Expr::div(
-            Expr::minus(
-                tidy(&Expr::pow(form.c.clone(), Expr::int(2))),
-                tidy(&Expr::mul(vec![
-                    Expr::int(4),
-                    form.m.clone(),
-                    form.k.clone(),
-                ])),
-            ),
-            tidy(&Expr::times(
-                Expr::int(4),
-                Expr::pow(form.m.clone(), Expr::int(2)),
-            )),
-        );
         (
-            format!(" = {}", unicode(&shown)),
-            format!(" = {}", latex(&shown)),
+            crate::symbolic::simplify::simplify(&Expr::add(vec![
+                Expr::times(form.m.clone(), Expr::Deriv(x.clone(), 2)),
+                Expr::times(form.c.clone(), Expr::Deriv(x.clone(), 1)),
+                Expr::times(form.k.clone(), Expr::Deriv(x.clone(), 0)),
+            ])),
+            Expr::int(0),
         )
     };
-    let roots_text = roots_text(solution);
     steps.push(step(
-        "Roots",
-        format!(
-            "s = −b/2 ± √(b²/4 − a²) with −b/2{} and b²/4 − a²{disc_u}: {}",
-            equals(&minus_half_b).0,
-            roots_text.0
-        ),
-        format!(
-            "s = -\\frac{{b}}{{2}} \\pm \\sqrt{{\\frac{{b^2}}{{4}} - a^2}},\\quad \\frac{{b^2}}{{4}} - a^2{disc_l} \\;\\Rightarrow\\; {}",
-            roots_text.1
-        ),
+        StepKind::Equation {
+            dependent: x.clone(),
+            lhs,
+            rhs,
+            coefficients,
+            origin,
+        },
+        if origin == Origin::Damped {
+            vec![citation::DAMPED]
+        } else {
+            Vec::new()
+        },
     ));
 
-    steps.push(regime_step(solution));
-
-    let c1 = "C1";
+    let letter_b = [
+        notation.b(),
+        Expr::div(Expr::sym("c"), Expr::times(Expr::int(2), Expr::sym("m"))),
+    ];
+    let letter_a2 = [notation.a2(), Expr::div(Expr::sym("k"), Expr::sym("m"))];
+    let simplified = |e: Expr| crate::symbolic::simplify::simplify(&e);
+    let letter_b = letter_b.map(simplified);
+    let letter_a2 = letter_a2.map(simplified);
     steps.push(step(
-        "General solution",
-        format!("{x} = {}", unicode(&solution.general)),
-        format!("{xl}(t) = {}", latex(&solution.general)),
+        StepKind::Reduce {
+            dependent: x.clone(),
+            notation: notation.clone(),
+            origin,
+            b: if q.b.is_zero() {
+                None
+            } else {
+                unless(Quantity::of(&q.b), &letter_b)
+            },
+            a2: unless(Quantity::of(&q.a2), &letter_a2),
+        },
+        match origin {
+            Origin::Damped => vec![citation::DIVIDED_BY_M, citation::REDUCED_FORM],
+            Origin::Spring => vec![citation::SPRING],
+            Origin::Pendulum => Vec::new(),
+        },
     ));
 
-    if let (Some(x0), Some(v0), Some(regime)) = (x0, v0, solution.regime) {
-        let (system_u, system_l) = initial_system(regime, x0, v0, solution);
+    steps.push(step(
+        StepKind::Characteristic {
+            dependent: x.clone(),
+            notation: notation.clone(),
+            origin,
+            polynomial: solution.characteristic(),
+        },
+        match origin {
+            Origin::Damped => vec![citation::CHARACTERISTIC],
+            Origin::Pendulum => vec![citation::PENDULUM_CHARACTERISTIC],
+            Origin::Spring => Vec::new(),
+        },
+    ));
+
+    let damped = !q.b.is_zero();
+    let roots = roots_shown(solution);
+    let complex = matches!(roots, RootsShown::Complex { .. });
+    steps.push(step(
+        StepKind::Roots {
+            notation: notation.clone(),
+            damped,
+            b: Quantity::of(&q.b),
+            discriminant: Quantity::of(&q.discriminant),
+            roots,
+        },
+        match (damped, complex) {
+            (true, true) => vec![citation::ROOTS, citation::COMPLEX_ROOTS],
+            (true, false) => vec![citation::ROOTS],
+            (false, _) => Vec::new(),
+        },
+    ));
+
+    let period = (solution.regime == Some(Regime::Undamped) && solution.oscillator).then(|| {
+        Quantity::of(&Expr::div(
+            Expr::times(Expr::int(2), Expr::pi()),
+            Expr::sqrt(q.a2.clone()),
+        ))
+    });
+    let notes: Vec<Note> = solution
+        .notes
+        .iter()
+        .filter(|n| !matches!(n, Note::Linearised))
+        .cloned()
+        .collect();
+    steps.push(step(
+        StepKind::Regime {
+            c_squared: Quantity::of(&q.c_squared),
+            four_mk: Quantity::of(&q.four_mk),
+            regime: solution.regime,
+            motion: solution.motion,
+            period: period.clone(),
+            origin,
+            notes,
+        },
+        match (&period, origin) {
+            (Some(_), Origin::Pendulum) => vec![citation::PENDULUM_PERIOD],
+            (Some(_), _) => vec![citation::SPRING_PERIOD],
+            _ => Vec::new(),
+        },
+    ));
+
+    if solution.regime.is_some() {
         steps.push(step(
-            "Initial values",
-            format!(
-                "{x}(0) = {}, {x}′(0) = {}: {system_u}",
-                unicode(x0),
-                unicode(v0)
-            ),
-            system_l,
+            StepKind::General {
+                dependent: x.clone(),
+                regime: solution.regime,
+                notation: notation.clone(),
+                general: solution.general.clone(),
+            },
+            match solution.regime {
+                Some(Regime::Overdamped) => vec![citation::OVERDAMPED_GENERAL],
+                Some(Regime::Underdamped) => vec![citation::UNDERDAMPED_GENERAL],
+                _ => Vec::new(),
+            },
         ));
-        if let Some(p) = &solution.particular {
-            steps.push(step(
-                "Particular solution",
-                format!("{x} = {}", unicode(p)),
-                format!("{xl}(t) = {}", latex(p)),
-            ));
-        }
-        if let Some(ap) = &solution.amplitude_phase {
-            let omega = tidy(&Expr::sqrt(Expr::neg(discriminant.clone())));
-            let (w_u, w_l) = equals(&omega);
-            if v0.is_zero() {
-                let theta = tidy(&Expr::call(
-                    Func::Atan,
-                    Expr::div(beta.clone(), omega.clone()),
-                ));
-                let (th_u, th_l) = equals(&theta);
+    }
+
+    match (&solution.x0, &solution.v0, solution.regime) {
+        (Some(x0), Some(v0), Some(regime)) => {
+            if let Some((c1, c2)) = &solution.constants {
                 steps.push(step(
-                    "Amplitude–phase form",
-                    format!(
-                        "With ω{w_u} and, for release from rest, θ = arctan(b/(2ω)){th_u}, the angle-subtraction formula gives {x} = {}",
-                        unicode(ap)
-                    ),
-                    format!(
-                        "\\omega{w_l},\\; \\theta = \\arctan\\frac{{b}}{{2\\omega}}{th_l} \\;\\Rightarrow\\; {xl}(t) = {}",
-                        latex(ap)
-                    ),
+                    StepKind::Constants {
+                        dependent: x.clone(),
+                        regime,
+                        notation: notation.clone(),
+                        x0: x0.clone(),
+                        v0: v0.clone(),
+                        c1: Quantity::of(c1),
+                        c2: Quantity::of(c2),
+                    },
+                    Vec::new(),
                 ));
-            } else if let Some((c1v, c2v)) = &solution.constants {
-                // With an initial velocity θ is arctan(C2/C1) (plus π when
-                // C1 < 0), not the section's arctan(b/(2ω)) for release from rest.
-                let shift = match eval_real(c1v, &Default::default()) {
-                    Ok(v) if v < 0.0 => " + π",
-                    _ => "",
-                };
-                let shift_l = if shift.is_empty() { "" } else { " + \\pi" };
-                let amplitude = tidy(&Expr::sqrt(Expr::plus(
-                    Expr::pow(c1v.clone(), Expr::int(2)),
-                    Expr::pow(c2v.clone(), Expr::int(2)),
-                )));
-                let (r_u, r_l) = equals(&amplitude);
+            }
+            let derived = solution
+                .rewrite
+                .as_ref()
+                .map(|r| r.textbook.clone())
+                .or_else(|| solution.particular.clone());
+            if let Some(derived) = derived {
                 steps.push(step(
-                    "Amplitude–phase form",
-                    format!(
-                        "With ω{w_u}, R = √(C1² + C2²){r_u} and θ = arctan(C2/C1){shift}, the angle-subtraction formula gives {x} = R·e^(−bt/2)·cos(ωt − θ) = {}",
-                        unicode(ap)
-                    ),
-                    format!(
-                        "\\omega{w_l},\\; R = \\sqrt{{C_1^2 + C_2^2}}{r_l},\\; \\theta = \\arctan\\frac{{C_2}}{{C_1}}{shift_l} \\;\\Rightarrow\\; {xl}(t) = {}",
-                        latex(ap)
-                    ),
+                    StepKind::Particular {
+                        dependent: x.clone(),
+                        regime,
+                        notation: notation.clone(),
+                        from_rest: v0.is_zero(),
+                        solution: derived,
+                    },
+                    particular_cites(regime, origin),
+                ));
+            }
+            if let (Some(rewrite), Some(printed)) = (&solution.rewrite, &solution.particular) {
+                steps.push(step(
+                    StepKind::Rewritten {
+                        dependent: x.clone(),
+                        notation: notation.clone(),
+                        rewrite: rewrite.clone(),
+                        printed: printed.clone(),
+                    },
+                    Vec::new(),
+                ));
+            }
+            if let (Some(ap), Some(alpha)) = (&solution.amplitude_phase, &solution.frequency) {
+                let shifted = matches!(&ap.theta, Expr::Add(xs) if xs.contains(&Expr::pi()));
+                steps.push(step(
+                    StepKind::AmplitudePhase {
+                        dependent: x.clone(),
+                        notation: notation.clone(),
+                        alpha: Quantity::of(alpha),
+                        theta: Quantity::of(&ap.theta),
+                        amplitude: Quantity::of(&ap.amplitude),
+                        from_rest: ap.from_rest,
+                        shifted,
+                        form: ap.form.clone(),
+                    },
+                    if ap.from_rest {
+                        vec![citation::PHASE, citation::AMPLITUDE_PHASE]
+                    } else {
+                        vec![citation::AMPLITUDE_PHASE]
+                    },
                 ));
             }
         }
-    } else if solution.regime.is_some() {
-        steps.push(step(
-            "Initial values",
-            format!("Give x(0) and x′(0) (--x0, --v0) to determine {c1} and C2."),
-            "\\text{give } x(0),\\ x'(0) \\text{ to determine } C_1, C_2".to_string(),
-        ));
+        (_, _, Some(_)) => steps.push(step(StepKind::NeedInitialValues, Vec::new())),
+        _ => {}
     }
 
     for case in &solution.cases {
-        let general = unicode(&case.general);
-        let particular = case
-            .particular
-            .as_ref()
-            .map(|p| format!("; with the initial values, {x} = {}", unicode(p)))
-            .unwrap_or_default();
         steps.push(step(
-            &format!("Case {}", case.condition[1]),
-            format!("{}: {x} = {general}{particular}", case.regime.words()),
-            format!(
-                "{} \\;\\Rightarrow\\; \\text{{{}}}:\\; {xl}(t) = {}",
-                case.condition[2],
-                case.regime.words(),
-                latex(case.particular.as_ref().unwrap_or(&case.general))
-            ),
+            StepKind::Case {
+                dependent: x.clone(),
+                case: case.clone(),
+            },
+            Vec::new(),
         ));
     }
     steps
 }
 
-/// s² + b s + a², in that order.
-pub fn characteristic(solution: &Solution) -> Expr {
-    let s = Expr::sym("s");
-    let mut terms = vec![Expr::pow(s.clone(), Expr::int(2))];
-    if !solution.b.is_zero() {
-        terms.push(match &solution.b {
-            // b = ±1 prints as `s` / `−s`, not `1·s`.
-            Expr::Num(n) if n.is_one() => s.clone(),
-            Expr::Num(n) if n.neg().is_one() => Expr::neg(s.clone()),
-            Expr::Num(_) | Expr::Sym(_) => Expr::times(solution.b.clone(), s.clone()),
-            Expr::Mul(xs) => {
-                let mut xs = xs.clone();
-                xs.push(s.clone());
-                Expr::Mul(xs)
-            }
-            other => Expr::times(other.clone(), s.clone()),
-        });
-    }
-    if !solution.a2.is_zero() {
-        terms.push(solution.a2.clone());
-    }
-    Expr::Add(terms)
+fn contains_sine(e: &Expr) -> bool {
+    let mut found = false;
+    e.visit(&mut |n| {
+        if matches!(n, Expr::Call(crate::symbolic::Func::Sin, _)) {
+            found = true;
+        }
+    });
+    found
 }
 
-/// The roots as (Unicode, LaTeX): `s = −2 ± √2`.
-fn roots_text(solution: &Solution) -> (String, String) {
-    let Some(roots) = &solution.roots else {
-        return (
-            "the roots depend on the coefficients (see the cases below)".to_string(),
-            "\\text{(see the cases)}".to_string(),
-        );
+fn particular_cites(regime: Regime, origin: Origin) -> Vec<Citation> {
+    match (regime, origin) {
+        (Regime::Overdamped, _) => vec![citation::OVERDAMPED_SOLUTION],
+        (Regime::CriticallyDamped, _) => vec![citation::CRITICAL_SOLUTION],
+        (Regime::Underdamped, _) => vec![citation::UNDERDAMPED_SOLUTION],
+        (Regime::Undamped, Origin::Pendulum) => vec![citation::PENDULUM_SOLUTION],
+        (Regime::Undamped, _) => vec![citation::SPRING_SOLUTION],
+    }
+}
+
+/// The roots as a step shows them: exact, or rounded when the input had
+/// decimals.
+fn roots_shown(solution: &Solution) -> RootsShown {
+    let Some([r1, r2]) = &solution.roots else {
+        return RootsShown::Depends;
     };
-    let [r1, r2] = roots;
-    let inexact = has_decimal(&r1.re) || has_decimal(&r1.im);
-    let mark = if inexact { "≈" } else { "=" };
-    let mark_l = if inexact { "\\approx" } else { "=" };
-    let num = |e: &Expr| -> (String, String) {
+    let inexact = super::regime::has_decimal(&r1.re) || super::regime::has_decimal(&r1.im);
+    let shown = |e: &Expr| {
         if inexact {
-            let v = eval_real(e, &Default::default()).unwrap_or(f64::NAN);
-            (significant(v).replace('-', "−"), significant(v))
+            let v = super::model::value(e).unwrap_or(f64::NAN);
+            match super::model::rounded(v) {
+                Some(n) => Quantity {
+                    rel: crate::symbolic::formula::Rel::Approx,
+                    value: n,
+                },
+                None => Quantity::of(e),
+            }
         } else {
-            (unicode(e), latex(e))
+            Quantity::of(e)
         }
     };
     if r1.im.is_zero() && r1.re == r2.re {
-        let (u, l) = num(&r1.re);
-        return (
-            format!("one double root s {mark} {u}"),
-            format!("s_1 = s_2 {mark_l} {l}"),
-        );
+        return RootsShown::Double(shown(&r1.re));
     }
     if r1.im.is_zero() {
-        let (u1, l1) = num(&r1.re);
-        let (u2, l2) = num(&r2.re);
-        return (
-            format!("s1 {mark} {u1}, s2 {mark} {u2}"),
-            format!("s_1 {mark_l} {l1},\\; s_2 {mark_l} {l2}"),
-        );
+        return RootsShown::Distinct(shown(&r1.re), shown(&r2.re));
     }
-    let (re_u, re_l) = num(&r2.re);
-    let (im_u, im_l) = num(&r2.im);
-    let re_part_u = if r2.re.is_zero() {
-        String::new()
-    } else {
-        format!("{re_u} ")
-    };
-    let re_part_l = if r2.re.is_zero() {
-        String::new()
-    } else {
-        format!("{re_l} ")
-    };
-    // ±i, ±2i, ±√2·i, ±(√7/2)i: brackets only where the magnitude has an
-    // operator that i would otherwise bind to.
-    let (i_u, i_l) = if r2.im.is_one() {
-        ("i".to_string(), "i".to_string())
-    } else if im_u.contains(['/', ' ', '+']) {
-        (format!("({im_u})i"), format!("\\left({im_l}\\right) i"))
-    } else if im_u.chars().all(|c| c.is_ascii_digit() || c == '.') {
-        (format!("{im_u}i"), format!("{im_l}\\,i"))
-    } else {
-        (format!("{im_u}·i"), format!("{im_l}\\,i"))
-    };
-    (
-        format!(
-            "s {mark} {re_part_u}{pm}{i_u}",
-            pm = if r2.re.is_zero() { "±" } else { "± " }
-        ),
-        format!("s {mark_l} {re_part_l}\\pm {i_l}"),
-    )
+    RootsShown::Complex {
+        re: shown(&r2.re),
+        im: shown(&r2.im),
+    }
 }
 
-fn regime_step(solution: &Solution) -> Step {
-    let form = &solution.form;
-    let c2 = tidy(&Expr::pow(form.c.clone(), Expr::int(2)));
-    let four_mk = tidy(&Expr::mul(vec![
-        Expr::int(4),
-        form.m.clone(),
-        form.k.clone(),
-    ]));
-    let Some(regime) = solution.regime else {
-        return step(
-            "Regime",
-            "The sign of b²/4 − a², that is of c² − 4mk, depends on the coefficients: see the cases.".to_string(),
-            "\\operatorname{sign}\\left(c^2 - 4mk\\right) \\text{ decides}".to_string(),
-        );
-    };
-    let (c2_u, c2_l) = show(&c2);
-    let (mk_u, mk_l) = show(&four_mk);
-    let (relation, relation_l, meaning) = match regime {
-        Regime::Undamped => (
-            "c = 0",
-            "c = 0",
-            "undamped: roots ±ia, x oscillates forever",
-        ),
-        Regime::Underdamped => (
-            "c² < 4mk",
-            "c^2 < 4mk",
-            "underdamped: complex roots −b/2 ± iω, oscillation with decaying amplitude",
-        ),
-        Regime::CriticallyDamped => (
-            "c² = 4mk",
-            "c^2 = 4mk",
-            "critically damped: one double root −b/2, no oscillation",
-        ),
-        Regime::Overdamped => (
-            "c² > 4mk",
-            "c^2 > 4mk",
-            "overdamped: distinct real roots, no oscillation",
-        ),
-    };
-    let mut text =
-        format!("c² = {c2_u} against 4mk = {mk_u}: {relation}, so the motion is {meaning}");
-    if regime == Regime::Undamped && solution.oscillator {
-        // T = 2π/a (8.5.26), the section's period, as a value.
-        let period = tidy(&Expr::div(
-            Expr::times(Expr::int(2), Expr::pi()),
-            Expr::sqrt(solution.a2.clone()),
-        ));
-        text.push_str(&format!(
-            " with period T = 2π/a{} (8.5.26)",
-            equals(&period).0
-        ));
-    }
-    for note in &solution.notes {
-        text.push_str(&format!(". Note: {note}"));
-    }
-    if !solution.oscillator {
-        text.push_str(". This is not a damped oscillator");
-    }
-    step(
-        "Regime",
-        text,
-        format!(
-            "c^2 = {c2_l},\\; 4mk = {mk_l} \\;\\Rightarrow\\; {relation_l}: \\text{{{}}}",
-            regime.words()
-        ),
-    )
-}
-
-fn initial_system(regime: Regime, x0: &Expr, v0: &Expr, solution: &Solution) -> (String, String) {
-    let (x0u, x0l) = (unicode(x0), latex(x0));
-    let (v0u, v0l) = (unicode(v0), latex(v0));
-    let constants = constants_of(solution);
-    let (k1u, k1l, k2u, k2l) = match &constants {
-        Some((a, b)) => {
-            // " = value" or " ≈ value", so approximate constants say so.
-            let (au, al) = equals(a);
-            let (bu, bl) = equals(b);
-            (au, al, bu, bl)
+/// The formula of a root for display: `−2 − √2`, or `−1/2 ± (√7/2)i`.
+pub fn root_formula(re: &Expr, im: &Expr, plus_minus: bool) -> Formula {
+    if im.is_zero() {
+        Formula::Expr(re.clone())
+    } else {
+        Formula::Complex {
+            re: re.clone(),
+            im: im.clone(),
+            plus_minus,
         }
-        None => Default::default(),
-    };
-    match regime {
-        Regime::Overdamped => (
-            format!("C1 + C2 = {x0u}, s1·C1 + s2·C2 = {v0u}, so C1 = (x0·s2 − v0)/(s2 − s1){k1u} and C2 = (v0 − x0·s1)/(s2 − s1){k2u}"),
-            format!("\\begin{{cases}} C_1 + C_2 = {x0l} \\\\ s_1 C_1 + s_2 C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1{k1l},\\; C_2{k2l}"),
-        ),
-        Regime::CriticallyDamped => (
-            format!("C1 = {x0u}, −(b/2)·C1 + C2 = {v0u}, so C1{k1u} and C2 = v0 + (b/2)x0{k2u}"),
-            format!("\\begin{{cases}} C_1 = {x0l} \\\\ -\\frac{{b}}{{2}} C_1 + C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1{k1l},\\; C_2{k2l}"),
-        ),
-        Regime::Undamped => (
-            format!("C1 = {x0u}, a·C2 = {v0u}, so C1{k1u} and C2 = v0/a{k2u}"),
-            format!("\\begin{{cases}} C_1 = {x0l} \\\\ a C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1{k1l},\\; C_2{k2l}"),
-        ),
-        Regime::Underdamped => (
-            format!("C1 = {x0u}, −(b/2)·C1 + ω·C2 = {v0u}, so C1{k1u} and C2 = (v0 + (b/2)x0)/ω{k2u}"),
-            format!("\\begin{{cases}} C_1 = {x0l} \\\\ -\\frac{{b}}{{2}} C_1 + \\omega C_2 = {v0l} \\end{{cases}} \\Rightarrow C_1{k1l},\\; C_2{k2l}"),
-        ),
     }
-}
-
-/// C1 and C2 of the solution, recomputed from the particular solution's
-/// defining formulas (kept here so the step can show them exactly).
-fn constants_of(solution: &Solution) -> Option<(Expr, Expr)> {
-    solution.constants.clone()
 }

@@ -79,7 +79,7 @@ struct Motion {
     label: String,
     program: Program,
     regime: Option<Regime>,
-    /// β and the amplitude R of R·e^{−βt}, for an underdamped envelope.
+    /// b and the amplitude R of R·e^{−bt}, for an underdamped envelope.
     envelope: Option<(f64, f64)>,
     end: f64,
 }
@@ -104,9 +104,13 @@ fn motion(solution: &Solution, label: String) -> Result<Motion, FigureError> {
     let program =
         Program::compile(particular, &["t"]).map_err(|e| FigureError::Solve(e.to_string()))?;
     let (_, _, end) = crate::check::points::motion_span(solution);
-    let envelope = match (solution.regime, &solution.constants, value(&solution.b)) {
+    let envelope = match (
+        solution.damping_regime(),
+        &solution.constants,
+        value(&solution.q.b),
+    ) {
         (Some(Regime::Underdamped), Some((c1, c2)), Some(b)) => match (value(c1), value(c2)) {
-            (Some(a), Some(c)) => Some((b / 2.0, (a * a + c * c).sqrt())),
+            (Some(a), Some(c)) => Some((b, (a * a + c * c).sqrt())),
             _ => None,
         },
         _ => None,
@@ -114,7 +118,7 @@ fn motion(solution: &Solution, label: String) -> Result<Motion, FigureError> {
     Ok(Motion {
         label,
         program,
-        regime: solution.regime,
+        regime: solution.damping_regime(),
         envelope,
         end,
     })
@@ -213,7 +217,7 @@ pub fn motion_figure(plot: &MotionPlot<'_>) -> Result<Figure, FigureError> {
                 unicode(&solution.equation.rhs)
             );
         }
-        let regime = solution.regime.map(|r| r.words()).unwrap_or("depends");
+        let regime = solution.motion.map(|m| m.words()).unwrap_or("depends");
         let label = if label_value.is_empty() {
             regime.to_string()
         } else {
@@ -282,7 +286,7 @@ fn rate(beta: f64) -> String {
 }
 
 fn short(v: f64) -> String {
-    crate::ode::steps::significant((v * 1e4).round() / 1e4)
+    crate::symbolic::print::float((v * 1e4).round() / 1e4)
 }
 
 /// T against the amplitude α on [from, to], with the small-angle line

@@ -1,5 +1,16 @@
 //! Turning results into text for people (terminal, LaTeX, Markdown) and
 //! JSON for programs. Renderers only format: every value they show was
-//! computed by the stage that produced the result.
+//! computed by the stage that produced the result, and every sentence is
+//! composed once, as [`markup`], in [`prose`].
+//!
+//! One file per output format: [`text`] (Unicode), [`latex`],
+//! [`markdown`] and [`json`]; [`formula`] writes displayed mathematics in
+//! the print styles the string formats share.
 
-pub mod solution;
+pub mod formula;
+pub mod json;
+pub mod latex;
+pub mod markdown;
+pub mod markup;
+pub mod prose;
+pub mod text;

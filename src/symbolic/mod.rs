@@ -6,6 +6,7 @@ pub mod compile;
 pub mod diff;
 pub mod eval;
 pub mod expr;
+pub mod formula;
 pub mod number;
 pub mod print;
 pub mod scaled;

@@ -638,3 +638,10 @@ fn greek_command(s: &str) -> Option<&'static str> {
         _ => return None,
     })
 }
+
+/// The LaTeX command for a letter typed as itself (`θ` → `\theta`), for
+/// writers that put letters into LaTeX text.
+pub fn latex_letter(c: char) -> Option<&'static str> {
+    let mut buffer = [0u8; 4];
+    greek_command(c.encode_utf8(&mut buffer))
+}

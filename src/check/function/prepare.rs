@@ -150,8 +150,8 @@ impl PreparedFunction {
         let m = constant(&solution.form.m, "m")?;
         let c = constant(&solution.form.c, "c")?;
         let k = constant(&solution.form.k, "k")?;
-        let b = constant(&solution.b, "b")?;
-        let a2 = constant(&solution.a2, "a²")?;
+        let b = constant(&solution.q.b, "b")?;
+        let a2 = constant(&solution.q.a2, "a²")?;
         let x0v = eval_reference(&particular, 0.0)?;
         let velocity = differentiate(&particular, "t", "t");
         let v0v = eval_reference(&velocity, 0.0)?;

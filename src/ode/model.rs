@@ -1,0 +1,401 @@
+//! The data `solve` produces, shared by the solver (`solve.rs`), the
+//! closed forms (`closed_form.rs`) and the steps (`steps.rs`), so none of
+//! them depends on another for its types.
+//!
+//! Everything here is a value: expressions, regimes, typed notes. Words
+//! are written only by the renderers in `render/`.
+
+use super::linear::LinearForm;
+use super::regime::{Decision, Regime};
+use crate::symbolic::eval::eval_real;
+use crate::symbolic::formula::{Formula, Rel};
+use crate::symbolic::simplify::{simplify_assuming, Assumptions};
+use crate::symbolic::surd::Surd;
+use crate::symbolic::Expr;
+use crate::syntax::{Equation, Warning};
+use num_complex::Complex64;
+use std::collections::BTreeMap;
+
+/// Initial values and parameter values for a solve.
+#[derive(Clone, Debug, Default)]
+pub struct SolveOptions {
+    /// x(0), if given.
+    pub x0: Option<Expr>,
+    /// x'(0), if given.
+    pub v0: Option<Expr>,
+    /// Values substituted for symbols of the equation.
+    pub params: BTreeMap<String, Expr>,
+}
+
+/// One root of the characteristic equation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Root {
+    /// Exact real part.
+    pub re: Expr,
+    /// Exact imaginary part.
+    pub im: Expr,
+    /// The value, when the coefficients are numbers.
+    pub value: Option<Complex64>,
+}
+
+/// A derived value as a derivation shows it: exact (`= 1 − √2`), or rounded
+/// to 12 significant digits when the input had decimals (`≈ 0.585786437627`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Quantity {
+    /// [`Rel::Eq`] for an exact value, [`Rel::Approx`] for a rounded one.
+    pub rel: Rel,
+    /// The value (tidied; a decimal number when rounded).
+    pub value: Expr,
+}
+
+impl Quantity {
+    /// The value of `e` as shown: tidied, and rounded when it came from
+    /// decimal input and is not already a plain number.
+    pub fn of(e: &Expr) -> Quantity {
+        let e = tidy(e);
+        if e.is_constant() && super::regime::has_decimal(&e) && !matches!(e, Expr::Num(_)) {
+            if let Ok(v) = eval_real(&e, &Default::default()) {
+                if let Some(n) = rounded(v) {
+                    return Quantity {
+                        rel: Rel::Approx,
+                        value: n,
+                    };
+                }
+            }
+        }
+        Quantity {
+            rel: Rel::Eq,
+            value: e,
+        }
+    }
+
+    /// `lhs = value` (or `≈`).
+    pub fn after(&self, lhs: impl Into<Formula>) -> Formula {
+        Formula::rel(lhs, self.rel, &self.value)
+    }
+
+    /// Whether the value is only rounded.
+    pub fn is_approximate(&self) -> bool {
+        self.rel == Rel::Approx
+    }
+}
+
+/// A double rounded to 12 significant digits, as an exact decimal number
+/// (so it prints without float noise: `−3.41421356237`).
+pub fn rounded(v: f64) -> Option<Expr> {
+    if !v.is_finite() {
+        return None;
+    }
+    if v == 0.0 {
+        return Some(Expr::int(0));
+    }
+    let text = format!("{v:.11e}");
+    let shortest = crate::symbolic::print::float(text.parse().ok()?);
+    crate::symbolic::number::Number::parse_literal(shortest.trim_start_matches('-')).map(|n| {
+        let n = n.with_decimal(true);
+        Expr::Num(if v < 0.0 { n.neg() } else { n })
+    })
+}
+
+/// What kind of motion the equation describes. Only a damped oscillator
+/// (b ≥ 0, a² > 0) has a damping regime; the others are named for what the
+/// motion does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+pub enum Motion {
+    /// b ≥ 0 and a² > 0: one of the section's four regimes.
+    Damped(Regime),
+    /// b < 0 with complex roots: an oscillation whose amplitude grows.
+    GrowingOscillation,
+    /// b < 0 with real roots (both positive, or a² = 0): growth without
+    /// oscillation.
+    ExponentialGrowth,
+    /// a² < 0: real roots of opposite signs; the equilibrium is unstable
+    /// and the motion runs away from it.
+    Divergence,
+    /// a² = 0 and b > 0: no restoring force; friction brings the motion to
+    /// rest at a new position.
+    ComesToRest,
+    /// a² = 0 and b = 0 (x'' = 0): x = x0 + v0·t.
+    Uniform,
+}
+
+impl Motion {
+    /// The JSON name: the regime's code for a damped oscillator, else
+    /// `growing_oscillation`, `exponential_growth`, `divergence`,
+    /// `comes_to_rest`, `uniform_motion`.
+    pub fn code(self) -> &'static str {
+        match self {
+            Motion::Damped(r) => r.code(),
+            Motion::GrowingOscillation => "growing_oscillation",
+            Motion::ExponentialGrowth => "exponential_growth",
+            Motion::Divergence => "divergence",
+            Motion::ComesToRest => "comes_to_rest",
+            Motion::Uniform => "uniform_motion",
+        }
+    }
+
+    /// The name in prose: "critically damped", "growing oscillation".
+    pub fn words(self) -> &'static str {
+        match self {
+            Motion::Damped(r) => r.words(),
+            Motion::GrowingOscillation => "growing oscillation",
+            Motion::ExponentialGrowth => "exponential growth",
+            Motion::Divergence => "divergence",
+            Motion::ComesToRest => "comes to rest (no restoring force)",
+            Motion::Uniform => "uniform motion",
+        }
+    }
+
+    /// The damping regime, for a damped oscillator.
+    pub fn regime(self) -> Option<Regime> {
+        match self {
+            Motion::Damped(r) => Some(r),
+            _ => None,
+        }
+    }
+}
+
+/// A remark `solve` makes about its own result.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Note {
+    /// The equation was linearised near 0, so the solution holds only for
+    /// small amplitudes.
+    Linearised,
+    /// Decimal input within a relative `tolerance` of critical damping was
+    /// taken as critically damped; `exact` is the regime of the numbers as
+    /// typed (when b² − a² is not exactly 0).
+    NearCritical {
+        /// b² − a² as typed.
+        discriminant: f64,
+        /// The relative tolerance.
+        tolerance: f64,
+        /// The regime of the numbers exactly as typed.
+        exact: Option<Regime>,
+    },
+    /// The sign of b² − a² was decided in floating point (coefficients
+    /// with π or other transcendental numbers).
+    FloatingPoint {
+        /// b² − a².
+        discriminant: f64,
+    },
+    /// The equation does not describe a damped oscillator.
+    NotAnOscillator(Motion),
+    /// The roots and the companion matrix's eigenvalues differ by more than
+    /// rounding explains: a derivation bug, reported rather than hidden.
+    CompanionDisagrees {
+        /// The relative difference.
+        relative: f64,
+    },
+}
+
+/// One case of a regime that depends on symbols.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Case {
+    /// The condition, in the equation's own letters (`c² > 4km`, or the
+    /// section's `b² > a²` when typed in its letters).
+    pub condition: Formula,
+    /// The regime under it.
+    pub regime: Regime,
+    /// The general solution in this case.
+    pub general: Expr,
+    /// The particular solution, when both initial values are given.
+    pub particular: Option<Expr>,
+}
+
+/// The quantities a derivation talks about, computed once, in the
+/// section's notation: 2b = c/m, a² = k/m (8.5.30), and c² against 4mk.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Quantities {
+    /// c².
+    pub c_squared: Expr,
+    /// 4mk.
+    pub four_mk: Expr,
+    /// The two sides of the regime condition with common factors cancelled:
+    /// `(c², 4km)`, or `(b², a²)` for an equation typed as x'' + 2bx' + a²x.
+    pub sides: (Expr, Expr),
+    /// The factor cancelled from both sides (1 when none): c² − 4mk =
+    /// common·(sides.0 − sides.1).
+    pub common: Expr,
+    /// 2b = c/m, the coefficient of x' once divided by m.
+    pub two_b: Expr,
+    /// The section's b = c/(2m).
+    pub b: Expr,
+    /// b².
+    pub b_squared: Expr,
+    /// a² = k/m.
+    pub a2: Expr,
+    /// b² − a², whose sign decides the regime.
+    pub discriminant: Expr,
+}
+
+/// Why the printed solution is not the textbook form the steps derive, and
+/// that form: the two are the same function, written differently so that
+/// it evaluates accurately.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rewrite {
+    /// Why.
+    pub reason: RewriteReason,
+    /// The textbook form.
+    pub textbook: Expr,
+}
+
+/// Where the textbook form loses digits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RewriteReason {
+    /// Near critical damping the two exponentials' coefficients are huge and
+    /// of opposite sign (γ/b is `ratio`); e^{−bt}(x0 cosh γt + … sinh γt) has
+    /// no cancellation.
+    NearCritical {
+        /// γ/b.
+        ratio: f64,
+    },
+    /// For a stiff system the slow root −b + γ cancels (|s2|/b is `ratio`);
+    /// written as −a²/(b + γ) it does not.
+    SlowRoot {
+        /// |s2|/b.
+        ratio: f64,
+    },
+    /// Decimal input taken as critically damped: the printed solution keeps
+    /// the numbers' tiny b² − a² exactly (the `exact` regime's form), so it
+    /// solves the equation as typed.
+    AsTyped {
+        /// The regime of the numbers exactly as typed.
+        exact: Regime,
+    },
+}
+
+/// The amplitude–phase form x = R e^{−bt} cos(αt − θ) (8.5.50).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AmplitudePhase {
+    /// R = √(C1² + C2²).
+    pub amplitude: Expr,
+    /// θ.
+    pub theta: Expr,
+    /// Whether θ is the section's tan⁻¹(b/α) (release from rest, (8.5.48));
+    /// otherwise it is tan⁻¹(C2/C1), plus π when C1 < 0.
+    pub from_rest: bool,
+    /// The whole form.
+    pub form: Expr,
+}
+
+/// Everything `solve` derives.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solution {
+    /// The equation as read (after parameter substitution).
+    pub equation: Equation,
+    /// Its linear form.
+    pub form: LinearForm,
+    /// The quantities of the derivation (b, a², c² against 4mk, …).
+    pub q: Quantities,
+    /// How the sign of b² − a² was decided.
+    pub decision: Decision,
+    /// The form of the roots, named by the regime it gives an oscillator
+    /// (complex pair, double, distinct real); `None` when it depends on
+    /// symbols (see `cases`). What the motion *is* is `motion`.
+    pub regime: Option<Regime>,
+    /// What kind of motion this is, when decided.
+    pub motion: Option<Motion>,
+    /// The two roots (a double root twice), when the regime is decided.
+    pub roots: Option<[Root; 2]>,
+    /// α = √(a² − b²) for complex roots, or γ = √(b² − a²) for distinct real
+    /// ones.
+    pub frequency: Option<Expr>,
+    /// The cases, when the regime depends on symbols.
+    pub cases: Vec<Case>,
+    /// The general solution, with constants C1 and C2.
+    pub general: Expr,
+    /// The particular solution, when both initial values are given, in the
+    /// form that evaluates accurately.
+    pub particular: Option<Expr>,
+    /// When `particular` is not the textbook form the steps derive: why,
+    /// and that form.
+    pub rewrite: Option<Rewrite>,
+    /// C1 and C2 (exact where the input is), when both initial values are
+    /// given and the regime is decided.
+    pub constants: Option<(Expr, Expr)>,
+    /// The amplitude–phase form of an underdamped (or undamped) particular
+    /// solution.
+    pub amplitude_phase: Option<AmplitudePhase>,
+    /// Whether this is a damped oscillator (b ≥ 0 and a² > 0).
+    pub oscillator: bool,
+    /// Remarks: approximations made, regimes decided in floating point.
+    pub notes: Vec<Note>,
+    /// Readings of the equation that may not be what was meant (`kx` as
+    /// k·x), filled in by [`super::solve_text`], which reads the text.
+    pub warnings: Vec<Warning>,
+    /// x(0), as given (tidied).
+    pub x0: Option<Expr>,
+    /// x'(0), as given (tidied).
+    pub v0: Option<Expr>,
+}
+
+impl Solution {
+    /// The derivation, step by step, as typed values (see
+    /// [`super::steps::Step`]); the renderers in `render/` write them out.
+    pub fn steps(&self) -> Vec<super::steps::Step> {
+        super::steps::derive(self)
+    }
+
+    /// The damping regime, for a damped oscillator.
+    pub fn damping_regime(&self) -> Option<Regime> {
+        self.motion.and_then(Motion::regime)
+    }
+
+    /// s² + 2b s + a² with the numbers of this equation, in that order
+    /// (`s² + 4·s + 2`).
+    pub fn characteristic(&self) -> Expr {
+        let s = Expr::sym("s");
+        let mut terms = vec![Expr::pow(s.clone(), Expr::int(2))];
+        let two_b = &self.q.two_b;
+        if !two_b.is_zero() {
+            terms.push(match two_b {
+                // 2b = ±1 prints as `s` / `−s`, not `1·s`.
+                Expr::Num(n) if n.is_one() => s.clone(),
+                Expr::Num(n) if n.neg().is_one() => Expr::neg(s.clone()),
+                Expr::Num(_) | Expr::Sym(_) => Expr::times(two_b.clone(), s.clone()),
+                Expr::Mul(xs) => {
+                    let mut xs = xs.clone();
+                    xs.push(s.clone());
+                    Expr::Mul(xs)
+                }
+                other => Expr::times(other.clone(), s.clone()),
+            });
+        }
+        if !self.q.a2.is_zero() {
+            terms.push(self.q.a2.clone());
+        }
+        Expr::Add(terms)
+    }
+
+    /// Whether the numbers came from decimal input (shown with ≈).
+    pub fn is_inexact(&self) -> bool {
+        super::regime::has_decimal(&self.q.two_b) || super::regime::has_decimal(&self.q.a2)
+    }
+}
+
+/// Tidies a constant: simplified, and as a + b√d when it is one.
+pub fn tidy(e: &Expr) -> Expr {
+    tidy_assuming(e, &Assumptions::default())
+}
+
+/// [`tidy`] with assumptions about the symbols.
+pub fn tidy_assuming(e: &Expr, asm: &Assumptions) -> Expr {
+    let s = simplify_assuming(e, asm);
+    if s.is_constant() {
+        if let Some(surd) = Surd::from_expr(&s) {
+            return surd.to_expr();
+        }
+    }
+    s
+}
+
+/// The value of a constant expression, when it is a finite number.
+pub fn value(e: &Expr) -> Option<f64> {
+    if e.is_constant() {
+        eval_real(e, &Default::default())
+            .ok()
+            .filter(|v| v.is_finite())
+    } else {
+        None
+    }
+}

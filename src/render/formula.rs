@@ -1,0 +1,242 @@
+//! Displayed mathematics ([`Formula`]) in the three print styles of
+//! [`crate::symbolic::print`]: ASCII, Unicode and LaTeX. (MathML, which is
+//! markup rather than a string of tokens, has its own file.)
+//!
+//! This is also the one printer of a complex root: `−1/2 ± (√7/2)i`,
+//! `±√2·i`, `2i`.
+
+use crate::symbolic::formula::{Formula, Rel};
+use crate::symbolic::print::{print, Style};
+use crate::symbolic::Expr;
+
+/// A formula in `style`.
+pub fn formula(f: &Formula, style: Style) -> String {
+    let mut out = String::new();
+    write(f, style, &mut out);
+    out
+}
+
+/// A relation in `style`.
+pub fn relation(rel: Rel, style: Style) -> &'static str {
+    match (rel, style) {
+        (Rel::Eq, _) => "=",
+        (Rel::Approx, Style::Latex) => "\\approx",
+        (Rel::Approx, Style::Ascii) => "~=",
+        (Rel::Approx, Style::Unicode) => "≈",
+        (Rel::Lt, _) => "<",
+        (Rel::Gt, _) => ">",
+        (Rel::Le, Style::Latex) => "\\le",
+        (Rel::Le, Style::Ascii) => "<=",
+        (Rel::Le, Style::Unicode) => "≤",
+        (Rel::Ge, Style::Latex) => "\\ge",
+        (Rel::Ge, Style::Ascii) => ">=",
+        (Rel::Ge, Style::Unicode) => "≥",
+        (Rel::Ne, Style::Latex) => "\\ne",
+        (Rel::Ne, Style::Ascii) => "!=",
+        (Rel::Ne, Style::Unicode) => "≠",
+        (Rel::Implies, Style::Latex) => "\\;\\Rightarrow\\;",
+        (Rel::Implies, Style::Ascii) => "=>",
+        (Rel::Implies, Style::Unicode) => "⇒",
+    }
+}
+
+fn write(f: &Formula, style: Style, out: &mut String) {
+    match f {
+        Formula::Expr(e) => out.push_str(&print(e, style)),
+        Formula::Chain(first, rest) => {
+            write(first, style, out);
+            for (rel, next) in rest {
+                out.push(' ');
+                out.push_str(relation(*rel, style));
+                out.push(' ');
+                write(next, style, out);
+            }
+        }
+        Formula::PlusMinus(a, b) => {
+            let pm = match style {
+                Style::Latex => "\\pm",
+                Style::Ascii => "+-",
+                Style::Unicode => "±",
+            };
+            match a {
+                Some(a) => {
+                    write(a, style, out);
+                    out.push(' ');
+                    out.push_str(pm);
+                    out.push(' ');
+                }
+                None => {
+                    out.push_str(pm);
+                    if style == Style::Latex {
+                        out.push(' ');
+                    }
+                }
+            }
+            write(b, style, out);
+        }
+        Formula::Complex { re, im, plus_minus } => {
+            out.push_str(&complex(re, im, *plus_minus, style));
+        }
+        Formula::Sum(items) => {
+            for (i, item) in items.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(" + ");
+                }
+                write(item, style, out);
+            }
+        }
+        Formula::List(items) => {
+            let separator = if style == Style::Latex { ",\\; " } else { ", " };
+            for (i, item) in items.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(separator);
+                }
+                write(item, style, out);
+            }
+        }
+        Formula::System(lines) => {
+            if style == Style::Latex {
+                out.push_str("\\begin{cases} ");
+                for (i, line) in lines.iter().enumerate() {
+                    if i > 0 {
+                        out.push_str(" \\\\ ");
+                    }
+                    write(line, style, out);
+                }
+                out.push_str(" \\end{cases}");
+            } else {
+                for (i, line) in lines.iter().enumerate() {
+                    if i > 0 {
+                        out.push_str(" and ");
+                    }
+                    write(line, style, out);
+                }
+            }
+        }
+        Formula::Apply { name, primes, arg } => {
+            out.push_str(&print(&Expr::Deriv(name.clone(), *primes), style));
+            out.push_str(if style == Style::Latex {
+                "\\left("
+            } else {
+                "("
+            });
+            write(arg, style, out);
+            out.push_str(if style == Style::Latex {
+                "\\right)"
+            } else {
+                ")"
+            });
+        }
+        Formula::Words(w) => {
+            if style == Style::Latex {
+                out.push_str("\\text{");
+                out.push_str(&escape_text(w));
+                out.push('}');
+            } else {
+                out.push_str(w);
+            }
+        }
+    }
+}
+
+/// Whether an imaginary part prints with a leading minus.
+fn negative(im: &Expr) -> bool {
+    matches!(im, Expr::Num(n) if n.is_negative())
+        || matches!(im, Expr::Mul(xs) if matches!(xs.first(), Some(Expr::Num(n)) if n.is_negative()))
+}
+
+/// `re ± im·i` (or `re − |im|i`), as a root is written: no `0 +` for a
+/// purely imaginary root, `i` for a unit imaginary part, brackets only where
+/// the magnitude has an operator that i would otherwise bind to.
+pub fn complex(re: &Expr, im: &Expr, plus_minus: bool, style: Style) -> String {
+    let show = |e: &Expr| print(e, style);
+    let minus = if style == Style::Unicode { "−" } else { "-" };
+    if im.is_zero() {
+        return show(re);
+    }
+    let negative = negative(im);
+    let magnitude = if negative {
+        Expr::neg(im.clone())
+    } else {
+        im.clone()
+    };
+    let imaginary = match &magnitude {
+        Expr::Num(n) if n.is_one() => "i".to_string(),
+        Expr::Num(_) => match style {
+            Style::Ascii => format!("{}*i", show(&magnitude)),
+            Style::Latex => format!("{}\\,i", show(&magnitude)),
+            Style::Unicode => format!("{}i", show(&magnitude)),
+        },
+        Expr::Sym(_) | Expr::Pow(..) | Expr::Call(..) => match style {
+            // Unicode `√2i` could be read as √(2i): write `√2·i`.
+            Style::Ascii => format!("{}*i", show(&magnitude)),
+            Style::Latex => format!("{}\\,i", show(&magnitude)),
+            Style::Unicode => format!("{}·i", show(&magnitude)),
+        },
+        other => match style {
+            Style::Ascii => format!("({})*i", show(other)),
+            Style::Latex => format!("\\left({}\\right) i", show(other)),
+            Style::Unicode => format!("({})i", show(other)),
+        },
+    };
+    let sign = if plus_minus {
+        match style {
+            Style::Latex => "\\pm",
+            Style::Ascii => "+-",
+            Style::Unicode => "±",
+        }
+    } else if negative {
+        minus
+    } else {
+        "+"
+    };
+    if re.is_zero() {
+        return match (plus_minus, negative) {
+            (true, _) if style == Style::Latex => format!("{sign} {imaginary}"),
+            (true, _) => format!("{sign}{imaginary}"),
+            (false, true) => format!("{minus}{imaginary}"),
+            (false, false) => imaginary,
+        };
+    }
+    format!("{} {sign} {imaginary}", show(re))
+}
+
+/// Escapes words for LaTeX's `\text{}`, with the Unicode the words may hold
+/// (`c² > 4·k·m`, `Amplitude–phase`) written as LaTeX, so output is plain
+/// ASCII and compiles with any TeX engine and input encoding.
+pub fn escape_text(t: &str) -> String {
+    let mut out = String::new();
+    for ch in t.chars() {
+        match ch {
+            '\\' => out.push_str("\\textbackslash{}"),
+            '&' | '%' | '#' | '_' | '$' | '{' | '}' => {
+                out.push('\\');
+                out.push(ch);
+            }
+            '^' => out.push_str("\\^{}"),
+            '~' => out.push_str("\\~{}"),
+            '²' => out.push_str("$^2$"),
+            '³' => out.push_str("$^3$"),
+            '·' => out.push_str("$\\cdot$"),
+            '−' => out.push_str("$-$"),
+            '–' => out.push_str("--"),
+            '—' => out.push_str("---"),
+            '≤' => out.push_str("$\\le$"),
+            '≥' => out.push_str("$\\ge$"),
+            '≠' => out.push_str("$\\ne$"),
+            '≈' => out.push_str("$\\approx$"),
+            '√' => out.push_str("$\\surd$"),
+            '′' => out.push('\''),
+            c if c.is_ascii() => out.push(c),
+            c => match crate::symbolic::print::latex_letter(c) {
+                Some(command) => {
+                    out.push('$');
+                    out.push_str(command);
+                    out.push('$');
+                }
+                None => out.push_str(&format!("\\symbol{{{}}}", c as u32)),
+            },
+        }
+    }
+    out
+}
