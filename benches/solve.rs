@@ -6,7 +6,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use oscillate::ode::solve_text;
-use oscillate::render::solution::json;
+use oscillate::render::json::solution as json;
 use std::hint::black_box;
 
 const CASES: [(&str, &str, Option<&str>, Option<&str>); 4] = [

@@ -9,8 +9,10 @@ use oscillate::check::function::{FunctionSpec, PreparedFunction};
 use oscillate::check::number::check_number;
 use oscillate::check::points::{sample_times, seed_of, Rng};
 use oscillate::check::regime::check_regime;
-use oscillate::check::{Outcome, PrepareError};
+use oscillate::check::{Feedback, FeedbackPolicy, Outcome, PrepareError};
 use oscillate::ode::Regime;
+use oscillate::render::prose::feedback::{finding, lines};
+use oscillate::render::text::markup;
 use std::collections::BTreeMap;
 
 /// x'' + 10000x' + x = 0 (c = 10000, m = k = 1): time scales 1e-4 s and 1e4 s.
@@ -59,11 +61,27 @@ fn right(equation: &str, x0: &str, v0: &str, answer: &str) {
     let o = outcome(equation, x0, v0, answer);
     assert!(o.correct, "{answer} should be right for {equation}: {o:#?}");
     assert_relative_eq!(o.score, 1.0);
-    assert_eq!(o.feedback[0], "correct");
+    assert_eq!(o.feedback[0], Feedback::Correct);
     assert!(o.checks.iter().all(|c| c.passed), "{o:#?}");
 }
 
-/// `answer` is wrong, with score 0, and its feedback contains `expected`.
+/// The feedback of an outcome as a student reads it under `policy`.
+fn words(o: &Outcome, policy: FeedbackPolicy) -> Vec<String> {
+    lines(&o.feedback, o.correct, policy)
+        .iter()
+        .map(markup)
+        .collect()
+}
+
+/// The kind of the one mistake diagnosed, if any.
+fn mistake(o: &Outcome) -> Option<&'static str> {
+    let kinds: Vec<&str> = o.mistakes().map(|m| m.kind()).collect();
+    assert!(kinds.len() <= 1, "one diagnosis at most: {kinds:?}");
+    kinds.first().copied()
+}
+
+/// `answer` is wrong, with score 0, and its feedback under the `full`
+/// policy contains `expected`.
 #[track_caller]
 fn wrong(equation: &str, x0: &str, v0: &str, answer: &str, expected: &str) -> Outcome {
     let o = outcome(equation, x0, v0, answer);
@@ -72,10 +90,10 @@ fn wrong(equation: &str, x0: &str, v0: &str, answer: &str, expected: &str) -> Ou
         "{answer} should be wrong for {equation}: {o:#?}"
     );
     assert_relative_eq!(o.score, 0.0);
+    let said = words(&o, FeedbackPolicy::Full);
     assert!(
-        o.feedback.iter().any(|f| f.contains(expected)),
-        "feedback for {answer} should contain {expected:?}: {:#?}",
-        o.feedback
+        said.iter().any(|f| f.contains(expected)),
+        "feedback for {answer} should contain {expected:?}: {said:#?}"
     );
     o
 }
@@ -83,7 +101,7 @@ fn wrong(equation: &str, x0: &str, v0: &str, answer: &str, expected: &str) -> Ou
 fn check<'a>(o: &'a Outcome, name: &str) -> &'a oscillate::check::Check {
     o.checks
         .iter()
-        .find(|c| c.name == name)
+        .find(|c| c.kind.name() == name)
         .unwrap_or_else(|| panic!("no check {name}: {o:#?}"))
 }
 
@@ -197,184 +215,129 @@ fn stiff_overdamped_answer_that_overflows_naive_floats_is_right() {
     );
     // The slow mode alone is within the tolerance of the values (the fast
     // mode's share of the motion is 1e-4 of its size), but the x'(0) check
-    // sees the missing fast mode.
+    // sees the missing fast mode, and a right answer passes every check.
     let o = outcome(STIFF, "1", "0", "exp(-t/10000)");
-    assert!(o.correct, "{o:#?}");
+    assert!(check(&o, "matches").passed, "{o:#?}");
     assert!(!check(&o, "x'(0)").passed, "{o:#?}");
+    assert!(!o.correct, "{o:#?}");
+    assert!(
+        matches!(
+            &o.feedback[0],
+            Feedback::NotTheSolution {
+                velocity: Some(_),
+                ..
+            }
+        ),
+        "{o:#?}"
+    );
 }
 
 #[test]
 fn each_diagnosed_mistake_is_named() {
-    let table: &[(&str, &str, &str, &str, &str)] = &[
+    // (equation, x0, v0, answer, the mistake diagnosed, words of its
+    // feedback under the `full` policy).
+    #[rustfmt::skip]
+    let table: &[(&str, &str, &str, &str, &str, &str)] = &[
         // Damping ignored: the undamped motion, in each damped regime.
-        (
-            UNDER,
-            "10",
-            "0",
-            "10*cos(t)",
-            "the damping term c·x' was ignored",
-        ),
-        (
-            UNDER,
-            "10",
-            "0",
-            "10*cos(t)",
-            "oscillates at ω = √(k/m − c²/(4m²)) ≈ 0.968246",
-        ),
-        (
-            CRITICAL,
-            "10",
-            "0",
-            "10*cos(t)",
-            "does not oscillate at all: this system is critically damped",
-        ),
-        (OVER, "10", "0", "10cos(t)", "this system is overdamped"),
+        (UNDER, "10", "0", "10*cos(t)", "damping_ignored", "the damping term c·x' was ignored"),
+        (UNDER, "10", "0", "10*cos(t)", "damping_ignored", "oscillates at α = √(a² − b²) = √(k/m − c²/(4m²)) ≈ 0.968246"),
+        (CRITICAL, "10", "0", "10*cos(t)", "damping_ignored", "does not oscillate at all: this system is critically damped"),
+        (OVER, "10", "0", "10cos(t)", "damping_ignored", "this system is overdamped"),
         // The natural instead of the damped frequency.
-        (
-            UNDER,
-            "10",
-            "0",
-            "exp(-t/4)*(10*cos(t) + 2.5*sin(t))",
-            "natural frequency a = √(k/m) ≈ 1",
-        ),
+        (UNDER, "10", "0", "exp(-t/4)*(10*cos(t) + 2.5*sin(t))", "natural_frequency", "natural frequency a = √(k/m) ≈ 1"),
         // c/m instead of c/(2m) in the exponent.
-        (
-            UNDER,
-            "10",
-            "0",
-            "exp(-t/2)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))",
-            "not e^(−ct/m) = e^(−0.5t)",
-        ),
-        (
-            CRITICAL,
-            "10",
-            "0",
-            "10*exp(-2*t)*(1 + t)",
-            "the double root is −b/2 = −c/(2m) = −1",
-        ),
-        (
-            CRITICAL,
-            "10",
-            "0",
-            "10*exp(-2*t)*(1 + 2*t)",
-            "factor is e^(−ct/(2m)) = e^(−t), not e^(−ct/m) = e^(−2t)",
-        ),
+        (UNDER, "10", "0", "exp(-t/2)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))", "full_rate_exponent", "not e^(−ct/m) = e^(−0.5t)"),
+        (CRITICAL, "10", "0", "10*exp(-2*t)*(1 + t)", "full_rate_exponent", "the double root is −b = −c/(2m) = −1"),
+        (CRITICAL, "10", "0", "10*exp(-2*t)*(1 + 2*t)", "full_rate_exponent", "factor is e^(−bt) = e^(−ct/(2m)) = e^(−t), not e^(−ct/m) = e^(−2t)"),
         // The phase's sign, in both forms.
-        (
-            UNDER,
-            "10",
-            "0",
-            "exp(-t/4)*(10*cos(sqrt(15)*t/4) - (10/sqrt(15))*sin(sqrt(15)*t/4))",
-            "the sine term (the phase) has the wrong sign",
-        ),
-        (
-            UNDER,
-            "10",
-            "0",
-            "(8*sqrt(15)/3)*exp(-t/4)*cos(sqrt(15)*t/4 + atan(1/sqrt(15)))",
-            "the argument is ωt − θ, not ωt + θ",
-        ),
+        (UNDER, "10", "0", "exp(-t/4)*(10*cos(sqrt(15)*t/4) - (10/sqrt(15))*sin(sqrt(15)*t/4))", "phase_sign", "the sine term (the phase) has the wrong sign"),
+        (UNDER, "10", "0", "(8*sqrt(15)/3)*exp(-t/4)*cos(sqrt(15)*t/4 + atan(1/sqrt(15)))", "phase_sign", "the argument is αt − θ, not αt + θ"),
         // The sine term missing.
-        (
-            UNDER,
-            "10",
-            "0",
-            "10*exp(-t/4)*cos(sqrt(15)*t/4)",
-            "the sine term is missing",
-        ),
-        (
-            UNDER,
-            "10",
-            "0",
-            "10*exp(-t/4)*cos(sqrt(15)*t/4)",
-            "C2 = (v0 + (b/2)·x0)/ω ≈ 2.58199",
-        ),
+        (UNDER, "10", "0", "10*exp(-t/4)*cos(sqrt(15)*t/4)", "sine_missing", "the sine term is missing"),
+        (UNDER, "10", "0", "10*exp(-t/4)*cos(sqrt(15)*t/4)", "sine_missing", "C2 = (v0 + b·x0)/α ≈ 2.58199"),
         // The two exponentials' coefficients swapped.
-        (
-            OVER,
-            "10",
-            "0",
-            "(40/3)*exp(-2*t) - (10/3)*exp(-t/2)",
-            "coefficients are swapped",
-        ),
-        (
-            OVER,
-            "10",
-            "0",
-            "(40/3)*exp(-2*t) - (10/3)*exp(-t/2)",
-            "C1 = (x0·s2 − v0)/(s2 − s1) ≈ -3.33333",
-        ),
+        (OVER, "10", "0", "(40/3)*exp(-2*t) - (10/3)*exp(-t/2)", "coefficients_swapped", "coefficients are swapped"),
+        (OVER, "10", "0", "(40/3)*exp(-2*t) - (10/3)*exp(-t/2)", "coefficients_swapped", "C1 = (x0·s2 − v0)/(s2 − s1) ≈ -3.33333"),
         // The critical formula for an overdamped system.
-        (
-            OVER,
-            "10",
-            "0",
-            "10*exp(-5*t/4)*(1 + 5*t/4)",
-            "critically damped formula",
-        ),
+        (OVER, "10", "0", "10*exp(-5*t/4)*(1 + 5*t/4)", "critical_formula", "critically damped formula"),
         // A constant factor, and the sign.
-        (
-            UNDER,
-            "10",
-            "0",
-            "2*exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))",
-            "your answer is 2 times the solution",
-        ),
-        (
-            OVER,
-            "10",
-            "0",
-            "(4/3)*exp(-t/2) - (1/3)*exp(-2*t)",
-            "0.1 times the solution",
-        ),
-        (
-            UNDER,
-            "10",
-            "0",
-            "-exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))",
-            "wrong sign everywhere",
-        ),
+        (UNDER, "10", "0", "2*exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))", "constant_factor", "your answer is 2 times the solution"),
+        (OVER, "10", "0", "(4/3)*exp(-t/2) - (1/3)*exp(-2*t)", "constant_factor", "0.1 times the solution"),
+        (UNDER, "10", "0", "-exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))", "wrong_sign", "wrong sign everywhere"),
         // v0 ignored: the motion released from rest.
-        (
-            UNDER,
-            "10",
-            "3",
-            "exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))",
-            "x'(0) = 3 was left out",
-        ),
-        (
-            CRITICAL,
-            "10",
-            "-4",
-            "10*exp(-t)*(1 + t)",
-            "released from rest",
-        ),
-        // Not a named mistake: what is right and what is not.
-        (
-            UNDAMPED,
-            "10",
-            "0",
-            "10*sin(t)",
-            "fix the constants C1, C2 from the initial values",
-        ),
-        (
-            UNDAMPED,
-            "10",
-            "0",
-            // m = 10 was not divided out: x'' + 10x = 0 solved instead.
-            "10*cos(sqrt(10)*t)",
-            "divide the equation by m = 10 first",
-        ),
-        (
-            UNDAMPED,
-            "10",
-            "0",
-            "10*cos(2*t)",
-            "the initial values are right, so look at the exponents and the frequency",
-        ),
+        (UNDER, "10", "3", "exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))", "velocity_ignored", "x'(0) = 3 was left out"),
+        (CRITICAL, "10", "-4", "10*exp(-t)*(1 + t)", "velocity_ignored", "released from rest"),
+        // m = 10 was not divided out: x'' + 10x = 0 solved instead.
+        (UNDAMPED, "10", "0", "10*cos(sqrt(10)*t)", "mass_ignored", "divide the equation by m = 10 first"),
     ];
-    for (equation, x0, v0, answer, expected) in table {
-        wrong(equation, x0, v0, answer, expected);
+    for (equation, x0, v0, answer, kind, expected) in table {
+        let o = wrong(equation, x0, v0, answer, expected);
+        assert_eq!(mistake(&o), Some(*kind), "{answer} for {equation}");
+    }
+    // Not a named mistake: what is right and what is not.
+    let o = wrong(
+        UNDAMPED,
+        "10",
+        "0",
+        "10*sin(t)",
+        "fix the constants C1, C2 from the initial values",
+    );
+    assert_eq!(mistake(&o), None);
+    assert!(o.feedback.contains(&Feedback::FixConstants));
+    let o = wrong(
+        UNDAMPED,
+        "10",
+        "0",
+        "10*cos(2*t)",
+        "the initial values are right, so look at the exponents and the frequency",
+    );
+    assert!(o.feedback.contains(&Feedback::CheckRoots));
+}
+
+#[test]
+fn feedback_policy_hides_the_references_values() {
+    // Damping ignored: `hint` names the mistake without a = 1, b = 0.25 or
+    // α ≈ 0.968246; `full` gives them; `verdict` says only that it is wrong.
+    let o = outcome(UNDER, "10", "0", "10*cos(t)");
+    assert_eq!(mistake(&o), Some("damping_ignored"));
+    let full = words(&o, FeedbackPolicy::Full).join(" | ");
+    let hint = words(&o, FeedbackPolicy::Hint).join(" | ");
+    assert!(
+        full.contains("≈ 0.968246") && full.contains("e^(−0.25t)"),
+        "{full}"
+    );
+    assert!(hint.contains("the damping term c·x' was ignored"), "{hint}");
+    for secret in ["0.968246", "0.25", "≈"] {
+        assert!(!hint.contains(secret), "{secret} in {hint}");
+    }
+    assert_eq!(words(&o, FeedbackPolicy::Verdict), ["not correct"]);
+    // Checks: the expected values only under `full`.
+    let o = outcome(UNDER, "10", "0", "10*exp(-t/4)*cos(sqrt(15)*t/4)");
+    let v0 = check(&o, "x'(0)");
+    assert_eq!(finding(v0, FeedbackPolicy::Full), "yours -2.5, expected 0");
+    assert_eq!(finding(v0, FeedbackPolicy::Hint), "yours -2.5");
+    // A wrong constant: `hint` says x(0) is wrong, `full` what it should be.
+    let o = outcome(UNDAMPED, "10", "0", "10*sin(t)");
+    let hint = words(&o, FeedbackPolicy::Hint).join(" | ");
+    assert!(hint.contains("x(0) is not right (yours is 0)"), "{hint}");
+    assert!(!hint.contains("should be"), "{hint}");
+    let full = words(&o, FeedbackPolicy::Full).join(" ");
+    assert!(full.contains("x(0) should be 10, yours is 0"), "{full}");
+    // Coefficients swapped: no C1, C2, s1, s2 values under `hint`.
+    let o = outcome(OVER, "10", "0", "(40/3)*exp(-2*t) - (10/3)*exp(-t/2)");
+    let hint = words(&o, FeedbackPolicy::Hint).join(" ");
+    assert!(
+        hint.contains("coefficients are swapped") && !hint.contains("3.33333"),
+        "{hint}"
+    );
+    // A right answer is `correct` under every policy.
+    let o = outcome(UNDAMPED, "10", "0", "10cos(t)");
+    for policy in [
+        FeedbackPolicy::Verdict,
+        FeedbackPolicy::Hint,
+        FeedbackPolicy::Full,
+    ] {
+        assert_eq!(words(&o, policy), ["correct"]);
     }
 }
 
@@ -390,9 +353,18 @@ fn a_mistake_is_not_reported_for_a_right_answer_or_another_mistake() {
         "sine term is missing",
     );
     assert_eq!(o.feedback.len(), 1, "{:#?}", o.feedback);
+    assert_eq!(mistake(&o), Some("sine_missing"));
     // Undamped: "damping ignored" cannot apply.
     let o = wrong(UNDAMPED, "10", "0", "20*cos(t)", "2 times the solution");
-    assert!(!o.feedback.iter().any(|f| f.contains("damping")));
+    assert_eq!(mistake(&o), Some("constant_factor"));
+    // A right answer has no diagnosis.
+    let o = outcome(
+        UNDER,
+        "10",
+        "0",
+        "exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))",
+    );
+    assert_eq!(mistake(&o), None);
 }
 
 #[test]
@@ -404,7 +376,11 @@ fn undefined_and_infinite_values_are_wrong_with_their_own_feedback() {
         "1/(t-1)",
         "your answer is infinite at t = 1",
     );
-    assert!(o.feedback[0].contains("division by zero"));
+    assert!(matches!(
+        o.feedback[0],
+        Feedback::Undefined { nan: false, .. }
+    ));
+    assert!(words(&o, FeedbackPolicy::Hint)[0].contains("division by zero"));
     let o = wrong(UNDER, "10", "0", "sqrt(-t)", "undefined (NaN)");
     assert!(!check(&o, "matches").passed);
     assert_eq!(
@@ -437,8 +413,10 @@ fn symbolic_initial_value_and_parameters_are_drawn() {
     // and the feedback says which values were used.
     let o = outcome_for(&p, "5*cos(2t)", "s1");
     assert!(!o.correct);
-    assert!(o.feedback[0].contains("times the solution"), "{o:#?}");
-    assert!(o.feedback[0].contains("(checked with x0 = "), "{o:#?}");
+    assert_eq!(mistake(&o), Some("constant_factor"));
+    let said = &words(&o, FeedbackPolicy::Hint)[0];
+    assert!(said.contains("times the solution"), "{said}");
+    assert!(said.contains("(checked with x0 = "), "{said}");
 
     // Problem 6: g and R drawn, the answer in terms of them.
     let mut s = spec("x'' + (g/R)*x = 0", "R", "0");
@@ -466,30 +444,34 @@ fn parse_errors_score_zero_with_the_caret_diagnostic() {
         assert_relative_eq!(o.score, 0.0);
         assert_eq!(o.interpreted, None);
         assert!(
-            !o.checks[0].passed && o.checks[0].name == "parses",
+            !o.checks[0].passed && o.checks[0].kind.name() == "parses",
             "{o:#?}"
         );
         assert!(
-            o.feedback[0].starts_with("your answer could not be read:"),
+            matches!(o.feedback[0], Feedback::Unreadable { .. }),
             "{o:#?}"
         );
-        assert!(
-            o.feedback[0].contains('^'),
-            "caret under the span: {}",
-            o.feedback[0]
-        );
+        // The caret is shown under every policy.
+        for policy in [FeedbackPolicy::Verdict, FeedbackPolicy::Hint] {
+            let said = &words(&o, policy)[0];
+            assert!(said.starts_with("your answer could not be read:"), "{said}");
+            assert!(said.contains('^'), "caret under the span: {said}");
+        }
     }
     let o = outcome(UNDER, "10", "0", "10 cos(t");
-    assert!(o.feedback[0].contains("missing `)`"), "{}", o.feedback[0]);
+    assert!(words(&o, FeedbackPolicy::Hint)[0].contains("missing `)`"));
     // Empty answers.
-    assert_eq!(Outcome::empty().feedback, ["no answer was given"]);
+    assert_eq!(Outcome::empty().feedback, [Feedback::Empty]);
 }
 
 #[test]
 fn interpreted_is_always_echoed() {
     let o = outcome(UNDAMPED, "10", "0", "x(t) = 10 cos t");
     assert_eq!(o.interpreted.as_deref(), Some("10*cos(t)"));
-    assert_eq!(check(&o, "parses").detail, "read as 10*cos(t)");
+    assert_eq!(
+        finding(check(&o, "parses"), FeedbackPolicy::Hint),
+        "read as 10*cos(t)"
+    );
     let o = outcome(UNDAMPED, "10", "0", "2t");
     assert_eq!(o.interpreted.as_deref(), Some("2*t"));
 }
@@ -497,11 +479,14 @@ fn interpreted_is_always_echoed() {
 #[test]
 fn independent_checks_are_reported() {
     let o = outcome(UNDER, "10", "0", "10*exp(-t/4)*cos(sqrt(15)*t/4)");
-    let names: Vec<&str> = o.checks.iter().map(|c| c.name.as_str()).collect();
+    let names: Vec<String> = o.checks.iter().map(|c| c.kind.name()).collect();
     assert_eq!(names, ["parses", "x(0)", "x'(0)", "ode", "matches"]);
     assert!(check(&o, "x(0)").passed);
     assert!(!check(&o, "x'(0)").passed);
-    assert_eq!(check(&o, "x'(0)").detail, "yours -2.5, expected 0");
+    assert_eq!(
+        finding(check(&o, "x'(0)"), FeedbackPolicy::Full),
+        "yours -2.5, expected 0"
+    );
     assert!(
         check(&o, "ode").passed,
         "cos alone still solves the equation"
@@ -509,7 +494,7 @@ fn independent_checks_are_reported() {
     assert!(!check(&o, "matches").passed);
     // The dependent variable's name follows the equation.
     let o = outcome("θ'' + 4θ = 0", "1", "0", "cos(2t)");
-    assert!(o.checks.iter().any(|c| c.name == "θ(0)"), "{o:#?}");
+    assert!(o.checks.iter().any(|c| c.kind.name() == "θ(0)"), "{o:#?}");
 }
 
 #[test]
@@ -525,14 +510,40 @@ fn partial_credit_when_the_part_allows_it() {
     assert_relative_eq!(o.score, 0.75);
     // Solves the equation, both initial values wrong: 1/2.
     assert_relative_eq!(with(UNDAMPED, "10*sin(t)").score, 0.5);
-    // Right initial values, not a solution: 1/4 + 1/4.
-    assert_relative_eq!(with(UNDAMPED, "10*cos(sqrt(10)*t)").score, 0.5);
-    // Only x'(0) right: 1/4; nothing right: 0.
-    assert_relative_eq!(with(UNDAMPED, "t^2 + 1").score, 0.25);
-    assert_relative_eq!(with(UNDAMPED, "t + 1").score, 0.0);
     // Right is 1, and without partial credit a wrong answer is 0.
     assert_relative_eq!(with(UNDAMPED, "10cos(t)").score, 1.0);
     assert_relative_eq!(outcome(CRITICAL, "10", "0", "10*exp(-t)").score, 0.0);
+}
+
+#[test]
+fn partial_credit_never_pays_for_a_trivial_answer() {
+    // Each rule with answers that must not earn it (exercises/README.md):
+    // 0 solves every homogeneous equation and has x'(0) = 0 right; a
+    // constant has x(0) right; an answer with the right initial values but
+    // the wrong roots does not solve the equation.
+    let with = |equation: &str, answer: &str| {
+        let mut s = spec(equation, "10", "0");
+        s.partial_credit = true;
+        outcome_for(&prepare(&s), answer, "s").score
+    };
+    for equation in [UNDAMPED, UNDER, CRITICAL, OVER] {
+        for answer in [
+            "0",
+            "3",
+            "10",
+            "0*cos(t)",
+            "1e-9*cos(t)",
+            "t + 1",
+            "t^2 + 10",
+        ] {
+            assert_relative_eq!(with(equation, answer), 0.0, epsilon = 0.0);
+        }
+    }
+    // Right initial values on the wrong curve (damping ignored): nothing.
+    assert_relative_eq!(with(UNDER, "10*cos(t)"), 0.0);
+    assert_relative_eq!(with(UNDAMPED, "10*cos(sqrt(10)*t)"), 0.0);
+    // A tiny multiple of a solution is trivial too.
+    assert_relative_eq!(with(UNDAMPED, "1e-9*sin(t)"), 0.0);
 }
 
 #[test]
@@ -601,27 +612,36 @@ fn regime_names_as_students_type_them() {
         ("Overdamping", Regime::Overdamped),
     ];
     for (typed, regime) in table {
-        let o = check_regime(typed, *regime, "here c² = 1 and 4mk = 4");
+        let o = check_regime(typed, &[*regime], None);
         assert!(o.correct, "{typed}: {o:#?}");
         assert_eq!(o.interpreted.as_deref(), Some(regime.words()));
     }
-    let o = check_regime(
-        "overdamped",
-        Regime::Underdamped,
-        "here c² = 25 and 4mk = 400",
-    );
+    let sides = Some(("25".to_string(), "400".to_string()));
+    let o = check_regime("overdamped", &[Regime::Underdamped], sides);
     assert!(!o.correct);
-    assert!(o.feedback[0]
+    assert!(words(&o, FeedbackPolicy::Full)[0]
         .starts_with("not overdamped: compare c² with 4mk (here c² = 25 and 4mk = 400)"));
-    let o = check_regime("overdampd", Regime::Overdamped, "");
+    // c² and 4mk are the part's numbers: only under `full`.
+    assert!(words(&o, FeedbackPolicy::Hint)[0].starts_with("not overdamped: compare c² with 4mk: "));
+    let o = check_regime("overdampd", &[Regime::Overdamped], None);
     assert!(!o.correct);
     assert!(
-        o.feedback[0].contains("(did you mean `overdamped`?)"),
+        words(&o, FeedbackPolicy::Hint)[0].contains("(did you mean `overdamped`?)"),
         "{o:#?}"
     );
-    let o = check_regime("bouncy", Regime::Overdamped, "");
-    assert!(!o.feedback[0].contains("did you mean"));
-    assert!(!check_regime("", Regime::Overdamped, "").correct);
+    let o = check_regime("bouncy", &[Regime::Overdamped], None);
+    assert!(!words(&o, FeedbackPolicy::Hint)[0].contains("did you mean"));
+    assert!(!check_regime("", &[Regime::Overdamped], None).correct);
+    // On a decimal boundary both names the rule allows are right, with a note.
+    let both = [Regime::CriticallyDamped, Regime::Overdamped];
+    let o = check_regime("overdamped", &both, None);
+    assert!(o.correct);
+    assert!(o
+        .feedback
+        .iter()
+        .any(|f| matches!(f, Feedback::BoundaryAccepted { .. })));
+    assert!(check_regime("critically damped", &both, None).correct);
+    assert!(!check_regime("underdamped", &both, None).correct);
 }
 
 #[test]
@@ -640,8 +660,11 @@ fn numbers_as_expressions_and_with_units() {
         assert!(o.correct, "{answer}: {o:#?}");
     }
     // A note about the unit when it was left out, none when given.
-    assert!(
-        check_number("10.07", g, 0.005, Some("m/s^2")).feedback[1].contains("the unit is m/s^2")
+    assert_eq!(
+        check_number("10.07", g, 0.005, Some("m/s^2")).feedback[1],
+        Feedback::UnitNote {
+            unit: "m/s^2".to_string()
+        }
     );
     assert_eq!(
         check_number("10.07 m/s^2", g, 0.005, Some("m/s^2"))
@@ -652,6 +675,7 @@ fn numbers_as_expressions_and_with_units() {
 
     let table: &[(&str, &str)] = &[
         ("10", "10 is off by 0.71% (allowed 0.5%)"),
+        ("10", "10 is not within 0.5% of the answer"),
         (
             "4*pi^2*50/1.4^2",
             "check the units (a factor of 100 or 1000 is off)",
@@ -667,23 +691,29 @@ fn numbers_as_expressions_and_with_units() {
     for (answer, expected) in table {
         let o = check_number(answer, g, 0.005, Some("m/s^2"));
         assert!(!o.correct, "{answer}");
+        // `full` shows the error; `hint` the numbers of the answer alone.
+        let said: Vec<String> = [FeedbackPolicy::Full, FeedbackPolicy::Hint]
+            .into_iter()
+            .map(|p| words(&o, p)[0].clone())
+            .collect();
         assert!(
-            o.feedback[0].contains(expected),
-            "{answer}: {:#?}",
-            o.feedback
+            said.iter().any(|w| w.contains(expected)),
+            "{answer}: {said:#?}"
         );
     }
+    assert!(!words(&check_number("10", g, 0.005, None), FeedbackPolicy::Hint)[0].contains("0.71"));
     let o = check_number("about ten", g, 0.005, Some("m/s^2"));
-    assert!(o.feedback[0].contains("unknown name `about`") && o.feedback[0].contains('^'));
+    let said = &words(&o, FeedbackPolicy::Hint)[0];
+    assert!(said.contains("unknown name `about`") && said.contains('^'));
     assert!(
-        !o.feedback[0].contains("known here"),
+        !said.contains("known here"),
         "no names are known in a number"
     );
     // Minutes for seconds, degrees for radians.
     let o = check_number("5059", 84.3177, 1e-3, Some("min"));
-    assert!(o.feedback[0].contains("time units"));
+    assert!(words(&o, FeedbackPolicy::Hint)[0].contains("time units"));
     let o = check_number("22.8", 0.39818, 0.05, Some("rad"));
-    assert!(o.feedback[0].contains("degrees"));
+    assert!(words(&o, FeedbackPolicy::Hint)[0].contains("degrees"));
     assert!(!check_number("", g, 0.005, None).correct);
 }
 
@@ -714,12 +744,17 @@ fn formulas_with_require() {
     let o = p.check("2*pi*sqrt(m/k)");
     assert!(!o.correct);
     assert!(
-        o.feedback[0].starts_with("differs at c = "),
+        words(&o, FeedbackPolicy::Full)[0].starts_with("differs at c = "),
         "{:#?}",
         o.feedback
     );
+    assert!(!words(&o, FeedbackPolicy::Hint)[0].contains("expected"));
     assert!(!p.check("2*pi/sqrt(k/m - c^2/(4*m^2)").correct);
-    assert!(p.check("2*pi/sqrt(k/m - c^2/(4*m^2)").feedback[0].contains('^'));
+    assert!(words(
+        &p.check("2*pi/sqrt(k/m - c^2/(4*m^2)"),
+        FeedbackPolicy::Hint
+    )[0]
+    .contains('^'));
     assert!(!p.check("").correct);
     // A name that is not a variable of the formula.
     assert!(!p.check("2*pi/w").correct);
@@ -750,7 +785,7 @@ fn explicit_reference_instead_of_an_equation() {
     let o = outcome_for(&p, "2cos(t)", "s");
     assert!(!o.correct);
     // No equation: no ODE check.
-    assert!(o.checks.iter().all(|c| c.name != "ode"));
+    assert!(o.checks.iter().all(|c| c.kind.name() != "ode"));
     // Bad references are errors of the exercise, not of the student.
     let bad = FunctionSpec::default();
     assert!(matches!(

@@ -2,6 +2,9 @@
 //! constants), and formula answers off by a constant factor.
 
 use oscillate::check::general::check_general;
+use oscillate::check::{Feedback, FeedbackPolicy};
+use oscillate::render::prose::feedback::lines;
+use oscillate::render::text::markup;
 
 #[track_caller]
 fn general(equation: &str, answer: &str) -> oscillate::check::Outcome {
@@ -35,26 +38,30 @@ fn right_general_solutions() {
 fn wrong_general_solutions_say_why() {
     let o = general("x'' + 4x' + 4x = 0", "C1 e^(-2t) + C2 e^(-2t)");
     assert!(!o.correct);
-    assert!(
-        o.feedback[0].contains("not independent"),
-        "{:?}",
-        o.feedback
-    );
+    assert_eq!(o.feedback, [Feedback::DependentTerms]);
     let o = general("x'' + 4x = 0", "A cos(2t)");
     assert!(!o.correct);
-    assert!(
-        o.feedback
-            .iter()
-            .any(|f| f.contains("two arbitrary constants")),
-        "{:?}",
-        o.feedback
-    );
+    assert!(o.feedback.contains(&Feedback::TooFewConstants { found: 1 }));
     let o = general("x'' + 4x = 0", "C1 e^(-t) + C2");
     assert!(!o.correct);
-    assert!(o.checks.iter().any(|c| c.name == "ode" && !c.passed));
+    assert!(o.checks.iter().any(|c| c.kind.name() == "ode" && !c.passed));
+    // The roots are named under `full` only.
+    let said = |policy| -> String {
+        lines(&o.feedback, o.correct, policy)
+            .iter()
+            .map(markup)
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    assert!(
+        said(FeedbackPolicy::Full).contains("(here 0 ± 2i)"),
+        "{}",
+        said(FeedbackPolicy::Full)
+    );
+    assert!(!said(FeedbackPolicy::Hint).contains("2i"));
     let o = general("x'' + 4x = 0", "C1 cos(2t");
     assert!(!o.correct);
-    assert!(o.feedback[0].contains("missing `)`"));
+    assert!(matches!(o.feedback[0], Feedback::Unreadable { .. }));
 }
 
 #[test]
@@ -103,12 +110,11 @@ fn formulas_off_by_a_constant_factor_say_so() {
     .unwrap();
     let o = f.check("1/sqrt(k/m - c^2/(4*m^2))");
     assert!(!o.correct);
-    assert!(o.feedback[0].contains("1/(2π) times"), "{:?}", o.feedback);
+    let first = |o: &oscillate::check::Outcome| {
+        markup(&lines(&o.feedback, o.correct, FeedbackPolicy::Hint)[0])
+    };
+    assert!(first(&o).contains("1/(2π) times"), "{:?}", o.feedback);
     let o = f.check("-2*pi/sqrt(k/m - c^2/(4*m^2))");
-    assert!(
-        o.feedback[0].contains("the sign is wrong"),
-        "{:?}",
-        o.feedback
-    );
+    assert!(first(&o).contains("the sign is wrong"), "{:?}", o.feedback);
     assert!(f.check("2 pi / sqrt(k/m - c^2/(4m^2))").correct);
 }

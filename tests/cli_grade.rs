@@ -136,9 +136,19 @@ fn check_json_shape() {
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
     assert_eq!(
         keys,
-        ["checks", "correct", "feedback", "interpreted", "score"]
+        [
+            "checks",
+            "correct",
+            "feedback",
+            "feedback_policy",
+            "interpreted",
+            "mistakes",
+            "score"
+        ]
     );
     assert_eq!(v["correct"], false);
+    assert_eq!(v["mistakes"][0], "sine_missing");
+    assert_eq!(v["feedback_policy"], "hint");
     assert_relative_eq!(v["score"].as_f64().unwrap(), 0.0);
     assert_eq!(v["interpreted"], "10*exp(-t/4)*cos(sqrt(15)*t/4)");
     assert!(v["feedback"][0]
@@ -507,7 +517,7 @@ fn grade_input_errors() {
     let (status, out, err) = grade(&["--submissions", &subs]);
     assert_eq!(status, 0, "{err}");
     assert!(
-        out.contains("ann,p1,g,0,0,false,read as 10 | 10 is off by 0.71% (allowed 0.5%)"),
+        out.contains("ann,p1,g,0,0,false,read as 10 | 10 is not within 0.5% of the answer"),
         "{out}"
     );
 }

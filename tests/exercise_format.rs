@@ -221,7 +221,7 @@ fn unknown_top_level_key() {
     ));
     assert_eq!(
         message,
-        "bad.toml:3: unknown key `zzzz` (known keys here: id, title, source, statement, part, figure)"
+        "bad.toml:3: unknown key `zzzz` (known keys here: id, title, source, statement, feedback, part, figure)"
     );
 }
 
@@ -597,6 +597,6 @@ fn unknown_key_without_a_kind_lists_every_part_key_once() {
     ));
     assert_eq!(
         message,
-        "bad.toml:5: part \"q\": unknown key `zzzz` (known keys here: id, prompt, kind, points, tolerance, equation, x0, v0, answer, params, variables, until, partial_credit, require, unit)"
+        "bad.toml:5: part \"q\": unknown key `zzzz` (known keys here: id, prompt, kind, points, tolerance, feedback, equation, x0, v0, answer, params, variables, until, partial_credit, require, unit)"
     );
 }

@@ -3,10 +3,12 @@
 //! diagnosed way, malformed. The `student` column names the case, so each
 //! snapshot reads as "this kind of answer gets this feedback".
 
-use oscillate::check::Outcome;
+use oscillate::check::{FeedbackPolicy, Outcome};
 use oscillate::grade::exercise::{parse_exercise, Exercise};
 use oscillate::grade::prepare::{prepare, PreparedExercise};
 use oscillate::grade::submission::{read_submissions, SubmissionFormat};
+use oscillate::render::prose::feedback::{finding, lines};
+use oscillate::render::text::markup;
 use std::fmt::Write as _;
 
 const EXERCISES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises");
@@ -51,16 +53,18 @@ pub fn render(answer: &str, outcome: &Outcome) -> String {
         if outcome.correct { "right" } else { "wrong" },
         outcome.score
     );
-    for f in &outcome.feedback {
-        let _ = writeln!(out, "  - {}", f.replace('\n', "\n    "));
+    // The `full` policy: every value an instructor may want to see.
+    let policy = FeedbackPolicy::Full;
+    for f in lines(&outcome.feedback, outcome.correct, policy) {
+        let _ = writeln!(out, "  - {}", markup(&f).replace('\n', "\n    "));
     }
     for c in &outcome.checks {
         let _ = writeln!(
             out,
             "    [{}] {}: {}",
             if c.passed { "ok" } else { "no" },
-            c.name,
-            c.detail
+            c.kind.name(),
+            finding(c, policy)
         );
     }
     out

@@ -61,8 +61,10 @@ fn key(exercise: &Exercise) -> Vec<(String, String, String, &'static str)> {
                 params,
                 ..
             } => {
-                let (regime, _) = regime_of(equation, params).expect("regime");
-                add(regime.words().to_string(), "regime");
+                let (accepted, _) = regime_of(equation, params).expect("regime");
+                for regime in accepted {
+                    add(regime.words().to_string(), "regime");
+                }
             }
             PartSpec::Regime { .. } => panic!("{} {}: no reference", exercise.id, part.id),
         }

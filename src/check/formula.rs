@@ -2,8 +2,9 @@
 //! with the reference at points drawn from the variables' ranges, keeping
 //! only points that satisfy an optional constraint such as `c^2 < 4*m*k`.
 
+use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::points::{seed_of, Rng};
-use super::{error_size, short, Check, Outcome, PrepareError};
+use super::{read_as, Outcome, PrepareError};
 use crate::symbolic::compile::Program;
 use crate::symbolic::print::ascii;
 use crate::syntax::{read_expression, Context, Mode};
@@ -138,14 +139,14 @@ impl PreparedFormula {
         let correct = worst.0 <= self.tolerance;
         let mut feedback = Vec::new();
         if correct {
-            feedback.push("correct".to_string());
+            feedback.push(Feedback::Correct);
         } else {
             let p = &self.points[worst.1];
-            let at: Vec<String> = self
+            let at: Vec<(String, f64)> = self
                 .variables
                 .iter()
                 .zip(p)
-                .map(|(n, v)| format!("{n} = {}", short(*v)))
+                .map(|(n, v)| (n.clone(), *v))
                 .collect();
             // A formula off by a constant factor (2, π, 2π, −1) says so.
             let values: Vec<f64> = self.points.iter().map(|p| program.eval(p)).collect();
@@ -158,57 +159,39 @@ impl PreparedFormula {
             let first = ratios.first().copied().unwrap_or(f64::NAN);
             let constant = ratios.len() >= 3
                 && first.is_finite()
+                && first.abs() > self.tolerance
                 && (first - 1.0).abs() > self.tolerance
                 && ratios
                     .iter()
                     .all(|r| (r - first).abs() <= self.tolerance * first.abs().max(1.0));
             if constant {
-                let named = [
-                    (-1.0, "−1 (the sign is wrong)".to_string()),
-                    (2.0, "2".to_string()),
-                    (0.5, "1/2".to_string()),
-                    (std::f64::consts::PI, "π".to_string()),
-                    (1.0 / std::f64::consts::PI, "1/π".to_string()),
-                    (std::f64::consts::TAU, "2π".to_string()),
-                    (1.0 / std::f64::consts::TAU, "1/(2π)".to_string()),
-                ]
-                .into_iter()
-                .find(|(k, _)| (first - k).abs() <= 1e-9 * k.abs())
-                .map(|(_, name)| name)
-                .unwrap_or_else(|| short(first));
-                feedback.push(format!(
-                    "your formula is {named} times the right one everywhere: the dependence on the variables is right, a constant factor is not"
-                ));
+                feedback.push(Feedback::FormulaFactor { factor: first });
             }
-            feedback.push(format!(
-                "differs at {}: yours {}, expected {}",
-                at.join(", "),
-                short(program.eval(p)),
-                short(self.reference[worst.1])
-            ));
+            feedback.push(Feedback::FormulaDiffers {
+                at,
+                yours: program.eval(p),
+                expected: Secret(self.reference[worst.1]),
+            });
         }
-        Outcome {
+        let mut outcome = Outcome {
             correct,
             score: if correct { 1.0 } else { 0.0 },
             interpreted: Some(interpreted.clone()),
             feedback,
             checks: vec![
+                read_as(&interpreted),
                 Check {
-                    name: "parses".to_string(),
-                    passed: true,
-                    detail: format!("read as {interpreted}"),
-                },
-                Check {
-                    name: "matches".to_string(),
+                    kind: CheckKind::Matches,
                     passed: correct,
-                    detail: format!(
-                        "largest relative error {} at {} points",
-                        error_size(worst.0),
-                        self.points.len()
-                    ),
+                    finding: Finding::FormulaError {
+                        error: worst.0,
+                        points: self.points.len(),
+                    },
                 },
             ],
-        }
+        };
+        outcome.warn(&reading.warnings);
+        outcome
     }
 }
 

@@ -3,9 +3,10 @@
 //! A, B, … — any name that is not a parameter) and its constants reach
 //! every initial state, i.e. the map (C1, C2) → (x(0), x'(0)) has rank 2.
 
+use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::function::draw_value;
 use super::points::{motion_span, sample_times, seed_of, Rng};
-use super::{error_size, short, Check, Outcome, PrepareError};
+use super::{read_as, Outcome, PrepareError};
 use crate::ode::{solve_text, SolveError};
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate;
@@ -96,19 +97,13 @@ pub fn check_general(
     let (y, yd, ydd) = (compile(&e)?, compile(&velocity)?, compile(&acceleration)?);
 
     let (roots, scales, end) = motion_span(&solution);
-    let mut checks = vec![Check {
-        name: "parses".to_string(),
-        passed: true,
-        detail: format!("read as {interpreted}"),
-    }];
+    let mut checks = vec![read_as(&interpreted)];
     let constants_ok = constants.len() >= 2;
     checks.push(Check {
-        name: "constants".to_string(),
+        kind: CheckKind::Constants,
         passed: constants_ok,
-        detail: if constants.is_empty() {
-            "no arbitrary constants".to_string()
-        } else {
-            format!("arbitrary constants: {}", constants.join(", "))
+        finding: Finding::Constants {
+            names: constants.clone(),
         },
     });
     // The equation, for several values of the constants.
@@ -137,12 +132,13 @@ pub fn check_general(
     }
     let ode_ok = worst <= tolerance;
     checks.push(Check {
-        name: "ode".to_string(),
+        kind: CheckKind::Equation,
         passed: ode_ok,
-        detail: format!(
-            "largest relative residual of m·x'' + c·x' + k·x: {}",
-            error_size(worst)
-        ),
+        finding: Finding::Residual {
+            relative: worst,
+            at: None,
+            general: true,
+        },
     });
     // Every initial state is reachable: rank 2 of ∂(x(0), x'(0))/∂(constants).
     let mut rank_ok = false;
@@ -166,52 +162,36 @@ pub fn check_general(
         }
     }
     checks.push(Check {
-        name: "general".to_string(),
+        kind: CheckKind::General,
         passed: rank_ok,
-        detail: if rank_ok {
-            "the constants reach every x(0), x'(0)".to_string()
-        } else {
-            "the constants do not reach every pair x(0), x'(0)".to_string()
-        },
+        finding: Finding::Reach { reached: rank_ok },
     });
     let correct = ode_ok && rank_ok;
     let mut feedback = Vec::new();
     if correct {
-        feedback.push("correct: a general solution".to_string());
+        feedback.push(Feedback::CorrectGeneral);
     } else {
         if !ode_ok {
-            let listed: Vec<String> = roots
-                .iter()
-                .map(|z| {
-                    if z.im == 0.0 {
-                        short(z.re)
-                    } else {
-                        format!("{} ± {}i", short(z.re), short(z.im.abs()))
-                    }
-                })
-                .collect();
-            feedback.push(format!(
-                "it does not solve the equation for every value of its constants: the exponents and frequencies come from the roots of s² + bs + a² = 0 (here {})",
-                listed.first().cloned().unwrap_or_default() + &listed.get(1).filter(|r| Some(*r) != listed.first()).map(|r| format!(", {r}")).unwrap_or_default()
-            ));
+            let listed: Vec<(f64, f64)> = roots.iter().map(|z| (z.re, z.im.abs())).collect();
+            feedback.push(Feedback::NotAGeneralSolution {
+                roots: Secret(listed),
+            });
         }
         if !constants_ok {
-            feedback.push(format!(
-                "a general solution of a second-order equation has two arbitrary constants (such as C1 and C2); yours has {}",
-                constants.len()
-            ));
+            feedback.push(Feedback::TooFewConstants {
+                found: constants.len(),
+            });
         } else if !rank_ok {
-            feedback.push("the two terms are not independent (one is a multiple of the other), so not every initial state can be met; for a double root use C1·e^(st) + C2·t·e^(st)".to_string());
+            feedback.push(Feedback::DependentTerms);
         }
     }
-    for w in &reading.warnings {
-        feedback.push(format!("note: {}", w.kind));
-    }
-    Ok(Outcome {
+    let mut outcome = Outcome {
         correct,
         score: if correct { 1.0 } else { 0.0 },
         interpreted: Some(interpreted),
         feedback,
         checks,
-    })
+    };
+    outcome.warn(&reading.warnings);
+    Ok(outcome)
 }

@@ -7,6 +7,7 @@
 //! from a seeded generator ([`points`]), never from a clock or a global RNG.
 
 pub mod diagnose;
+pub mod feedback;
 pub mod formula;
 pub mod function;
 pub mod general;
@@ -14,30 +15,24 @@ pub mod number;
 pub mod points;
 pub mod regime;
 
-use crate::syntax::{diagnostic, ParseError};
+pub use feedback::{Check, CheckKind, Feedback, FeedbackPolicy, Finding, Mistake, Secret};
 
-/// One independent check and whether it passed.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct Check {
-    /// What was checked: `parses`, `x(0)`, `x'(0)`, `ode`, `matches`, …
-    pub name: String,
-    /// Whether it passed.
-    pub passed: bool,
-    /// What was found.
-    pub detail: String,
-}
+use crate::syntax::{ParseError, Warning};
 
-/// The verdict on one answer.
+/// The verdict on one answer: whether it is right, its score, how it was
+/// read, and what to tell the student, as typed values (`render/` writes
+/// them out under a [`FeedbackPolicy`]).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Outcome {
     /// Whether the answer is right.
     pub correct: bool,
-    /// The score, 0 to 1 (partial credit where the part allows it).
+    /// The score, 0 to 1 (partial credit where the part allows it; the
+    /// rules are in exercises/README.md).
     pub score: f64,
     /// How the answer was read (ASCII), when it parsed.
     pub interpreted: Option<String>,
     /// Feedback for the student, most important first.
-    pub feedback: Vec<String>,
+    pub feedback: Vec<Feedback>,
     /// The checks, in order.
     pub checks: Vec<Check>,
 }
@@ -50,14 +45,17 @@ impl Outcome {
             correct: false,
             score: 0.0,
             interpreted: None,
-            feedback: vec![format!(
-                "your answer could not be read:\n{}",
-                diagnostic::render(source, error)
-            )],
+            feedback: vec![Feedback::Unreadable {
+                source: source.to_string(),
+                error: error.clone(),
+                message: error.to_string(),
+            }],
             checks: vec![Check {
-                name: "parses".to_string(),
+                kind: CheckKind::Parses,
                 passed: false,
-                detail: error.to_string(),
+                finding: Finding::Unreadable {
+                    message: error.to_string(),
+                },
             }],
         }
     }
@@ -68,13 +66,52 @@ impl Outcome {
             correct: false,
             score: 0.0,
             interpreted: None,
-            feedback: vec!["no answer was given".to_string()],
+            feedback: vec![Feedback::Empty],
             checks: vec![Check {
-                name: "parses".to_string(),
+                kind: CheckKind::Parses,
                 passed: false,
-                detail: "the answer is empty".to_string(),
+                finding: Finding::Unreadable {
+                    message: "the answer is empty".to_string(),
+                },
             }],
         }
+    }
+
+    /// Adds each reading warning once (a warning repeated for several
+    /// occurrences of the same habit is said once).
+    pub fn warn(&mut self, warnings: &[Warning]) {
+        for w in warnings {
+            let message = w.kind.to_string();
+            let seen = self
+                .feedback
+                .iter()
+                .any(|f| matches!(f, Feedback::Warning { message: m, .. } if *m == message));
+            if !seen {
+                self.feedback.push(Feedback::Warning {
+                    warning: w.clone(),
+                    message,
+                });
+            }
+        }
+    }
+
+    /// The mistakes diagnosed, by kind.
+    pub fn mistakes(&self) -> impl Iterator<Item = &Mistake> {
+        self.feedback.iter().filter_map(|f| match f {
+            Feedback::Mistake { mistake, .. } => Some(mistake),
+            _ => None,
+        })
+    }
+}
+
+/// The "parses" check for an answer read as `reading`.
+pub fn read_as(reading: &str) -> Check {
+    Check {
+        kind: CheckKind::Parses,
+        passed: true,
+        finding: Finding::ReadAs {
+            reading: reading.to_string(),
+        },
     }
 }
 
@@ -98,37 +135,4 @@ pub enum PrepareError {
     /// Something needed is missing or inconsistent.
     #[error("{0}")]
     Invalid(String),
-}
-
-/// Formats a double for feedback: 6 significant digits.
-pub fn short(v: f64) -> String {
-    if v == 0.0 {
-        return "0".to_string();
-    }
-    if !v.is_finite() {
-        return crate::symbolic::print::float(v);
-    }
-    let a = v.abs();
-    if (1e-4..1e6).contains(&a) {
-        let digits = (5 - a.log10().floor() as i32).max(0) as usize;
-        let s = format!("{v:.digits$}");
-        let s = if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        };
-        s
-    } else {
-        format!("{v:.5e}")
-    }
-}
-
-/// An error size for a check's detail: rounding-level values (below 1e-12)
-/// read `< 1e-12`, so reports do not change with the last bits of a double.
-pub fn error_size(v: f64) -> String {
-    if v < 1e-12 {
-        "< 1e-12".to_string()
-    } else {
-        short(v)
-    }
 }

@@ -2,7 +2,8 @@
 //! (`4*pi^2*0.5/1.4^2`), within a relative tolerance, optionally followed by
 //! the expected unit.
 
-use super::{short, Check, Outcome};
+use super::feedback::{Check, CheckKind, Feedback, Finding, NumberHint};
+use super::{read_as, Outcome};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
 use crate::symbolic::print::ascii;
 use crate::syntax::{read_expression, Context, Mode};
@@ -70,38 +71,33 @@ fn other_unit(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -
     let (number, written) = (trimmed[..split].trim(), trimmed[split..].trim());
     let value = constant(number)?;
     let right = (value - expected).abs() <= tolerance * expected.abs();
-    let wanted = match unit {
-        Some(u) => format!("the unit here is {u}"),
-        None => "this answer has no unit; give the number alone".to_string(),
-    };
-    let verdict = if right {
-        format!(
-            "the number {} is right, but {wanted}, not {written}",
-            short(value)
-        )
-    } else {
-        format!("`{written}` is not the unit of this answer: {wanted}")
-    };
     Some(Outcome {
         correct: false,
         score: 0.0,
-        interpreted: Some(format!("{} {written}", short(value))),
-        feedback: vec![verdict],
+        interpreted: Some(format!(
+            "{} {written}",
+            crate::symbolic::print::float(value)
+        )),
+        feedback: vec![Feedback::OtherUnit {
+            value,
+            written: written.to_string(),
+            wanted: unit.map(str::to_string),
+            number_right: right,
+        }],
         checks: vec![
             Check {
-                name: "parses".to_string(),
+                kind: CheckKind::Parses,
                 passed: true,
-                detail: format!(
-                    "read as the number {} with the unit {written}",
-                    short(value)
-                ),
+                finding: Finding::ReadWithUnit {
+                    value,
+                    unit: written.to_string(),
+                },
             },
             Check {
-                name: "unit".to_string(),
+                kind: CheckKind::Unit,
                 passed: false,
-                detail: match unit {
-                    Some(u) => format!("expected {u}"),
-                    None => "expected no unit".to_string(),
+                finding: Finding::ExpectedUnit {
+                    unit: unit.map(str::to_string),
                 },
             },
         ],
@@ -133,9 +129,9 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
             }
             let mut outcome = Outcome::unparsed(body, &e);
             if let Some(u) = unit {
-                outcome.feedback.push(format!(
-                    "type a number or an expression, optionally followed by the unit {u}"
-                ));
+                outcome.feedback.push(Feedback::TypeANumber {
+                    unit: u.to_string(),
+                });
             }
             return outcome;
         }
@@ -150,9 +146,11 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
         value.is_finite() && (error <= tolerance || (expected == 0.0 && value.abs() <= tolerance));
     let mut feedback = Vec::new();
     if correct {
-        feedback.push("correct".to_string());
+        feedback.push(Feedback::Correct);
     } else if !value.is_finite() {
-        feedback.push(format!("`{interpreted}` is not a finite real number"));
+        feedback.push(Feedback::NotFinite {
+            interpreted: interpreted.clone(),
+        });
     } else {
         let ratio = value / expected;
         let hint = if (ratio - 1000.0).abs() < 1.0
@@ -160,49 +158,47 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
             || (ratio - 100.0).abs() < 0.1
             || (ratio - 0.01).abs() < 1e-5
         {
-            " — check the units (a factor of 100 or 1000 is off)"
+            Some(NumberHint::Units)
         } else if (ratio + 1.0).abs() <= tolerance {
-            " — the sign is wrong"
+            Some(NumberHint::Sign)
         } else if (ratio - 60.0).abs() < 0.1
             || (ratio - 1.0 / 60.0).abs() < 1e-4
             || (ratio - 3600.0).abs() < 1.0
         {
-            " — check the time units (seconds, minutes, hours)"
+            Some(NumberHint::TimeUnits)
         } else if (ratio / (180.0 / std::f64::consts::PI) - 1.0).abs() <= tolerance.max(1e-3) {
-            " — that is the angle in degrees; give it in radians"
+            Some(NumberHint::Degrees)
         } else {
-            ""
+            None
         };
-        feedback.push(format!(
-            "{} is off by {:.2}% (allowed {}%){hint}",
-            short(value),
-            error * 100.0,
-            short(tolerance * 100.0)
-        ));
+        feedback.push(Feedback::NumberOff {
+            value,
+            error,
+            allowed: tolerance,
+            hint,
+        });
     }
     if let (Some(u), false) = (unit, had_unit) {
         if correct {
-            feedback.push(format!(
-                "note: the unit is {u} (you may write it after the number)"
-            ));
+            feedback.push(Feedback::UnitNote {
+                unit: u.to_string(),
+            });
         }
     }
-    Outcome {
+    let mut outcome = Outcome {
         correct,
         score: if correct { 1.0 } else { 0.0 },
-        interpreted: Some(interpreted),
+        interpreted: Some(interpreted.clone()),
         feedback,
         checks: vec![
+            read_as(&interpreted),
             Check {
-                name: "parses".to_string(),
-                passed: true,
-                detail: format!("read as {}", ascii(&reading.value)),
-            },
-            Check {
-                name: "value".to_string(),
+                kind: CheckKind::Value,
                 passed: correct,
-                detail: format!("relative error {}", short(error)),
+                finding: Finding::RelativeError { error },
             },
         ],
-    }
+    };
+    outcome.warn(&reading.warnings);
+    outcome
 }

@@ -1,58 +1,67 @@
 //! Regime answers: "overdamped", "critically damped", … as students type
 //! them (any case, hyphens, spaces, `critical`, `no damping`).
 
-use super::{Check, Outcome};
+use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
+use super::{read_as, Outcome};
 use crate::ode::Regime;
 
-/// Checks a typed regime against the expected one. `hint` (such as
-/// `c² = 25 against 4mk = 400`) is shown to a student who is wrong.
-pub fn check_regime(answer: &str, expected: Regime, hint: &str) -> Outcome {
+/// Checks a typed regime against the expected one. `accepted` lists the
+/// regimes that count as right (the decided one, and at a decimal boundary
+/// also the regime of the numbers exactly as typed); `sides` (c², 4mk as
+/// text) are shown, under the `full` policy, to a student who is wrong.
+pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, String)>) -> Outcome {
     let trimmed = answer.trim();
     if trimmed.is_empty() {
         return Outcome::empty();
     }
+    let Some(expected) = accepted.first().copied() else {
+        return Outcome::empty();
+    };
     let Some(given) = Regime::parse(trimmed) else {
         return Outcome {
             correct: false,
             score: 0.0,
             interpreted: None,
-            feedback: vec![format!(
-                "`{trimmed}` is not a regime{}; answer one of: undamped, underdamped, critically damped, overdamped",
-                suggestion(trimmed)
-                    .map(|s| format!(" (did you mean `{s}`?)"))
-                    .unwrap_or_default()
-            )],
+            feedback: vec![Feedback::NotARegime {
+                typed: trimmed.to_string(),
+                suggestion: suggestion(trimmed),
+            }],
             checks: vec![Check {
-                name: "parses".to_string(),
+                kind: CheckKind::Parses,
                 passed: false,
-                detail: "not a regime name".to_string(),
+                finding: Finding::NotARegimeName,
             }],
         };
     };
-    let correct = given == expected;
-    let feedback = if correct {
-        vec!["correct".to_string()]
+    let correct = accepted.contains(&given);
+    let mut feedback = Vec::new();
+    if correct {
+        feedback.push(Feedback::Correct);
+        if given != expected {
+            feedback.push(Feedback::BoundaryAccepted {
+                given,
+                decided: expected,
+            });
+        }
     } else {
-        vec![format!(
-            "not {}: compare c² with 4mk ({hint}): c² > 4mk is overdamped, c² = 4mk critically damped, c² < 4mk underdamped, and c = 0 undamped",
-            given.words(),
-        )]
-    };
+        feedback.push(Feedback::WrongRegime {
+            given,
+            sides: sides.map(Secret),
+        });
+    }
     Outcome {
         correct,
         score: if correct { 1.0 } else { 0.0 },
         interpreted: Some(given.words().to_string()),
         feedback,
         checks: vec![
+            read_as(given.words()),
             Check {
-                name: "parses".to_string(),
-                passed: true,
-                detail: format!("read as {}", given.words()),
-            },
-            Check {
-                name: "regime".to_string(),
+                kind: CheckKind::Regime,
                 passed: correct,
-                detail: format!("expected {}", expected.words()),
+                finding: Finding::ExpectedRegime {
+                    expected: Secret(expected),
+                },
             },
         ],
     }
@@ -60,7 +69,7 @@ pub fn check_regime(answer: &str, expected: Regime, hint: &str) -> Outcome {
 
 /// The regime name a misspelling is closest to (at most two edits away,
 /// ignoring case, spaces, hyphens and underscores).
-fn suggestion(typed: &str) -> Option<&'static str> {
+fn suggestion(typed: &str) -> Option<Regime> {
     let squeeze = |s: &str| -> Vec<char> {
         s.chars()
             .filter(|c| c.is_alphanumeric())
@@ -68,12 +77,17 @@ fn suggestion(typed: &str) -> Option<&'static str> {
             .collect()
     };
     let typed = squeeze(typed);
-    ["undamped", "underdamped", "critically damped", "overdamped"]
-        .into_iter()
-        .map(|name| (distance(&typed, &squeeze(name)), name))
-        .filter(|(d, _)| *d <= 2)
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, name)| name)
+    [
+        Regime::Undamped,
+        Regime::Underdamped,
+        Regime::CriticallyDamped,
+        Regime::Overdamped,
+    ]
+    .into_iter()
+    .map(|r| (distance(&typed, &squeeze(r.words())), r))
+    .filter(|(d, _)| *d <= 2)
+    .min_by_key(|(d, _)| *d)
+    .map(|(_, r)| r)
 }
 
 /// Levenshtein distance.

@@ -4,7 +4,8 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{failure, parse_failure, print_json, Format};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
-use oscillate::check::{Outcome, PrepareError};
+use oscillate::check::{FeedbackPolicy, Outcome, PrepareError};
+use oscillate::render;
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
 
@@ -29,9 +30,19 @@ pub struct CheckArgs {
     /// Tolerance relative to the size of the motion.
     #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
     tolerance: f64,
+    /// How much feedback to show: verdict (right or wrong), hint (the
+    /// mistake named, without the reference's values) or full.
+    #[arg(long, value_parser = parse_policy, default_value = "hint", value_name = "POLICY")]
+    feedback: FeedbackPolicy,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
+}
+
+/// Reads `--feedback`.
+pub fn parse_policy(text: &str) -> Result<FeedbackPolicy, String> {
+    FeedbackPolicy::parse(text)
+        .ok_or_else(|| format!("`{text}` is not a feedback policy; use verdict, hint or full"))
 }
 
 /// Runs `oscillate check`.
@@ -94,8 +105,8 @@ pub fn run(args: CheckArgs) -> i32 {
         Err(e) => Outcome::unparsed(&args.answer, &e),
     };
     match args.format {
-        Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),
-        Format::Text => print!("{}", render_text(&outcome)),
+        Format::Json => print_json(&render::json::outcome(&outcome, args.feedback)),
+        Format::Text => print!("{}", render::text::outcome(&outcome, args.feedback)),
     }
     if outcome.correct {
         0
@@ -127,41 +138,12 @@ fn general(args: &CheckArgs) -> i32 {
         Err(e) => return failure(&e.to_string(), args.format),
     };
     match args.format {
-        Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),
-        Format::Text => print!("{}", render_text(&outcome)),
+        Format::Json => print_json(&render::json::outcome(&outcome, args.feedback)),
+        Format::Text => print!("{}", render::text::outcome(&outcome, args.feedback)),
     }
     if outcome.correct {
         0
     } else {
         1
     }
-}
-
-/// The outcome for a terminal.
-pub fn render_text(outcome: &Outcome) -> String {
-    let mut out = String::new();
-    if let Some(i) = &outcome.interpreted {
-        out.push_str(&format!("read as:  {i}\n"));
-    }
-    out.push_str(&format!(
-        "verdict:  {} (score {})\n",
-        if outcome.correct { "correct" } else { "wrong" },
-        outcome.score
-    ));
-    out.push_str("checks:\n");
-    for c in &outcome.checks {
-        out.push_str(&format!(
-            "  [{}] {}: {}\n",
-            if c.passed { "ok" } else { "no" },
-            c.name,
-            c.detail
-        ));
-    }
-    if !outcome.feedback.is_empty() {
-        out.push_str("feedback:\n");
-        for f in &outcome.feedback {
-            out.push_str(&format!("  - {}\n", f.replace('\n', "\n    ")));
-        }
-    }
-    out
 }

@@ -157,7 +157,10 @@ fn key(e: &Exercise) -> String {
                 params,
                 ..
             } => match regime_of(eq, params) {
-                Ok((regime, hint)) => format!("{}: {hint}\n", regime.words()),
+                Ok((accepted, (c2, mk))) => {
+                    let names: Vec<&str> = accepted.iter().map(|r| r.words()).collect();
+                    format!("{}: here c² = {c2} and 4mk = {mk}\n", names.join(" or "))
+                }
                 Err(err) => format!("({err})\n"),
             },
             PartSpec::Regime { .. } => "(no reference)\n".to_string(),

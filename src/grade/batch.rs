@@ -8,7 +8,7 @@
 use super::prepare::{PreparedExercise, Reference};
 use super::submission::Row;
 use crate::check::function::PreparedAnswer;
-use crate::check::Outcome;
+use crate::check::{Feedback, FeedbackPolicy, Outcome};
 use crate::syntax::ParseError;
 use rayon::prelude::*;
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
@@ -46,8 +46,10 @@ pub struct Graded {
     pub max_points: f64,
     /// Whether the answer is right.
     pub correct: bool,
-    /// Feedback.
-    pub feedback: Vec<String>,
+    /// Feedback, as typed values (the report writes them under `policy`).
+    pub feedback: Vec<Feedback>,
+    /// How much of the feedback the student sees.
+    pub policy: FeedbackPolicy,
     /// How the answer was read.
     pub interpreted: Option<String>,
     /// What happened.
@@ -72,7 +74,8 @@ fn error_row(
         points: 0.0,
         max_points: 0.0,
         correct: false,
-        feedback: vec![reason],
+        feedback: vec![Feedback::RowError { reason }],
+        policy: FeedbackPolicy::default(),
         interpreted: None,
         status: Status::Error,
     }
@@ -207,6 +210,7 @@ pub fn grade(
                     max_points: part.points,
                     correct: outcome.correct,
                     feedback: outcome.feedback,
+                    policy: part.policy,
                     interpreted: outcome.interpreted,
                     status,
                 },
@@ -244,7 +248,8 @@ pub fn grade(
                             points: 0.0,
                             max_points: part.points,
                             correct: false,
-                            feedback: vec!["no answer was submitted for this part".to_string()],
+                            feedback: vec![Feedback::NotSubmitted],
+                            policy: part.policy,
                             interpreted: None,
                             status: Status::Missing,
                         },

@@ -8,7 +8,7 @@ use crate::check::formula::PreparedFormula;
 use crate::check::function::{FunctionSpec, PreparedFunction};
 use crate::check::number::check_number;
 use crate::check::regime::check_regime;
-use crate::check::{Outcome, PrepareError};
+use crate::check::{FeedbackPolicy, Outcome, PrepareError};
 use crate::ode::{solve_text, Regime, SolveError};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
 use crate::symbolic::print::unicode;
@@ -31,10 +31,12 @@ pub enum Reference {
     },
     /// A regime.
     Regime {
-        /// The regime.
-        expected: Regime,
-        /// `c² = … against 4mk = …`, for feedback.
-        hint: String,
+        /// The regimes accepted: the decided one first, and for decimal input
+        /// on the boundary also the one of the numbers exactly as typed.
+        accepted: Vec<Regime>,
+        /// c² and 4mk of the equation (Unicode), for feedback under the
+        /// `full` policy.
+        sides: Option<(String, String)>,
     },
 }
 
@@ -44,6 +46,8 @@ pub struct PreparedPart {
     pub id: String,
     /// Points it is worth.
     pub points: f64,
+    /// How much feedback its students see.
+    pub policy: FeedbackPolicy,
     /// The reference.
     pub reference: Reference,
 }
@@ -150,7 +154,7 @@ pub fn prepare(exercise: &Exercise) -> Result<PreparedExercise, ExerciseError> {
                 params,
                 answer,
             } => {
-                let (expected, hint) = match (answer, equation) {
+                let (accepted, sides) = match (answer, equation) {
                     (Some(name), _) => {
                         let regime = Regime::parse(name).ok_or_else(|| {
                             failure(
@@ -160,10 +164,14 @@ pub fn prepare(exercise: &Exercise) -> Result<PreparedExercise, ExerciseError> {
                                 PrepareError::Invalid(format!("`{name}` is not a regime")),
                             )
                         })?;
-                        (regime, String::from("see the coefficients"))
+                        (vec![regime], None)
                     }
-                    (None, Some(equation)) => regime_of(equation, params)
-                        .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?,
+                    (None, Some(equation)) => {
+                        let (accepted, sides) = regime_of(equation, params).map_err(|e| {
+                            failure(exercise, &part.id, &blamed_key(&e, "equation"), e)
+                        })?;
+                        (accepted, Some(sides))
+                    }
                     (None, None) => {
                         return Err(failure(
                             exercise,
@@ -175,12 +183,13 @@ pub fn prepare(exercise: &Exercise) -> Result<PreparedExercise, ExerciseError> {
                         ))
                     }
                 };
-                Reference::Regime { expected, hint }
+                Reference::Regime { accepted, sides }
             }
         };
         parts.push(PreparedPart {
             id: part.id.clone(),
             points: part.points,
+            policy: part.feedback.or(exercise.feedback).unwrap_or_default(),
             reference,
         });
     }
@@ -207,30 +216,36 @@ pub fn number_value(answer: &str) -> Result<f64, PrepareError> {
     }
 }
 
-/// The regime of an equation, with a `c² against 4mk` hint.
+/// The regimes a regime part accepts for an equation (the decided one
+/// first; see [`crate::ode::regime::Decision::accepted`]), with its c² and
+/// 4mk (Unicode). An equation that cannot be solved, whose regime depends on
+/// symbols, or that is not a damped oscillator (`x'' - x = 0`) has no regime
+/// to ask for and is refused.
 pub fn regime_of(
     equation: &str,
     params: &std::collections::BTreeMap<String, String>,
-) -> Result<(Regime, String), PrepareError> {
+) -> Result<(Vec<Regime>, (String, String)), PrepareError> {
     let params: Vec<(String, String)> =
         params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
     let solution = solve_text(equation, None, None, &params).map_err(|e| match e {
         SolveError::Parse { what, text, error } => PrepareError::Parse { what, text, error },
         SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
     })?;
-    let regime = solution.regime.ok_or_else(|| {
+    let motion = solution.motion.ok_or_else(|| {
         PrepareError::Invalid(format!(
             "the regime of `{equation}` depends on symbols; give them values"
         ))
     })?;
+    let regime = motion.regime().ok_or_else(|| {
+        PrepareError::Invalid(format!(
+            "`{equation}` is not a damped oscillator ({}), so it has no damping regime to ask for",
+            motion.words()
+        ))
+    })?;
     let q = &solution.q;
     Ok((
-        regime,
-        format!(
-            "here c² = {} and 4mk = {}",
-            unicode(&q.c_squared),
-            unicode(&q.four_mk)
-        ),
+        solution.decision.accepted(regime),
+        (unicode(&q.c_squared), unicode(&q.four_mk)),
     ))
 }
 
@@ -252,7 +267,7 @@ impl PreparedPart {
                 tolerance,
                 unit,
             } => check_number(answer, *expected, *tolerance, unit.as_deref()),
-            Reference::Regime { expected, hint } => check_regime(answer, *expected, hint),
+            Reference::Regime { accepted, sides } => check_regime(answer, accepted, sides.clone()),
         }
     }
 }

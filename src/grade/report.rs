@@ -62,17 +62,19 @@ pub fn totals(rows: &[Graded], exercises: &[PreparedExercise]) -> Vec<Total> {
         .collect()
 }
 
-/// The feedback of a row, after how the answer was read (always echoed, so
-/// a student sees the answer as the checker saw it).
+/// The feedback of a row under its policy, after how the answer was read
+/// (always echoed, so a student sees the answer as the checker saw it).
 fn feedback_text(r: &Graded, separator: &str) -> String {
-    match &r.interpreted {
-        Some(read) => {
-            let mut parts = vec![format!("read as {read}")];
-            parts.extend(r.feedback.iter().cloned());
-            parts.join(separator)
-        }
-        None => r.feedback.join(separator),
+    let mut parts: Vec<String> = Vec::new();
+    if let Some(read) = &r.interpreted {
+        parts.push(format!("read as {read}"));
     }
+    parts.extend(
+        crate::render::prose::feedback::lines(&r.feedback, r.correct, r.policy)
+            .iter()
+            .map(crate::render::text::markup),
+    );
+    parts.join(separator)
 }
 
 fn number(v: f64) -> String {
@@ -113,6 +115,44 @@ pub fn csv(rows: &[Graded], exercises: &[PreparedExercise]) -> String {
     String::from_utf8(bytes).unwrap_or_default()
 }
 
+/// One row as JSON: the row's fields, its feedback as text under the
+/// row's policy (never the typed values, which hold the reference's
+/// numbers), and the kinds of mistake diagnosed.
+fn row_json(r: &Graded) -> Value {
+    let feedback: Vec<String> =
+        crate::render::prose::feedback::lines(&r.feedback, r.correct, r.policy)
+            .iter()
+            .map(crate::render::text::markup)
+            .collect();
+    let mistakes: Vec<&str> = if r.policy == crate::check::FeedbackPolicy::Verdict {
+        Vec::new()
+    } else {
+        r.feedback
+            .iter()
+            .filter_map(|f| match f {
+                crate::check::Feedback::Mistake { mistake, .. } => Some(mistake.kind()),
+                _ => None,
+            })
+            .collect()
+    };
+    json!({
+        "line": r.line,
+        "student": r.student,
+        "exercise": r.exercise,
+        "part": r.part,
+        "answer": r.answer,
+        "score": r.score,
+        "points": r.points,
+        "max_points": r.max_points,
+        "correct": r.correct,
+        "feedback": feedback,
+        "mistakes": mistakes,
+        "feedback_policy": r.policy.name(),
+        "interpreted": r.interpreted,
+        "status": r.status,
+    })
+}
+
 /// JSON: `{"rows": [...], "students": [...], "summary": {"mean", "parts": [...]}}`.
 pub fn json(rows: &[Graded], exercises: &[PreparedExercise]) -> Value {
     let totals = totals(rows, exercises);
@@ -138,6 +178,14 @@ pub fn json(rows: &[Graded], exercises: &[PreparedExercise]) -> Value {
                     .unwrap_or_default();
                 *wrong.entry(key).or_default() += 1;
             }
+            let mut mistakes: BTreeMap<&str, usize> = BTreeMap::new();
+            for r in &submitted {
+                for f in &r.feedback {
+                    if let crate::check::Feedback::Mistake { mistake, .. } = f {
+                        *mistakes.entry(mistake.kind()).or_default() += 1;
+                    }
+                }
+            }
             let mut common: Vec<(String, usize)> = wrong.into_iter().collect();
             common.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
             common.truncate(5);
@@ -148,11 +196,12 @@ pub fn json(rows: &[Graded], exercises: &[PreparedExercise]) -> Value {
                 "correct": right,
                 "success_rate": if submitted.is_empty() { 0.0 } else { right as f64 / submitted.len() as f64 },
                 "common_wrong_answers": common.iter().map(|(a, n)| json!({"answer": a, "count": n})).collect::<Vec<_>>(),
+                "mistakes": mistakes,
             }));
         }
     }
     json!({
-        "rows": rows,
+        "rows": rows.iter().map(row_json).collect::<Vec<_>>(),
         "students": totals,
         "summary": {
             "students": totals.len(),

@@ -27,6 +27,7 @@ pub use regime::Regime;
 pub use solve::solve;
 pub use steps::Step;
 
+use crate::symbolic::Expr;
 use crate::syntax::{read_equation, read_expression, Context, Mode, ParseError};
 use std::collections::BTreeMap;
 
@@ -128,7 +129,7 @@ pub enum SolveError {
 }
 
 /// Reads an initial value or parameter: an expression in any names.
-pub fn read_value(what: &str, text: &str) -> Result<crate::symbolic::Expr, SolveError> {
+pub fn read_value(what: &str, text: &str) -> Result<Expr, SolveError> {
     read_expression(text, &Context::open(Mode::Expression))
         .map(|r| r.value)
         .map_err(|error| SolveError::Parse {
@@ -165,4 +166,28 @@ pub fn solve_text(
     let mut solution = solve(&reading.value, &options)?;
     solution.warnings = reading.warnings;
     Ok(solution)
+}
+
+/// Solves m x'' + c x' + k x = 0 with x(0) = `x0`, x'(0) = `v0`, for
+/// coefficients already at hand (a wrong variant of a reference, a drawn
+/// system) rather than typed.
+pub fn solve_form(m: Expr, c: Expr, k: Expr, x0: Expr, v0: Expr) -> Result<Solution, OdeError> {
+    let x = |order| Expr::Deriv("x".to_string(), order);
+    let equation = crate::syntax::Equation {
+        lhs: Expr::add(vec![
+            Expr::times(m, x(2)),
+            Expr::times(c, x(1)),
+            Expr::times(k, x(0)),
+        ]),
+        rhs: Expr::int(0),
+        dependent: Some("x".to_string()),
+    };
+    solve(
+        &equation,
+        &SolveOptions {
+            x0: Some(x0),
+            v0: Some(v0),
+            params: BTreeMap::new(),
+        },
+    )
 }

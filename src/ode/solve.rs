@@ -284,7 +284,7 @@ fn motion_of(regime: Regime, b: Option<f64>, a2: Option<f64>) -> Motion {
             _ => Motion::ExponentialGrowth,
         },
         (_, Some(a2)) if a2 < 0.0 => Motion::Divergence,
-        (Some(b), Some(a2)) if a2 == 0.0 => {
+        (Some(b), Some(0.0)) => {
             if b > 0.0 {
                 Motion::ComesToRest
             } else if b == 0.0 {

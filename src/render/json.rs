@@ -91,3 +91,38 @@ pub fn solution(s: &Solution) -> Value {
     }
     out
 }
+
+/// The JSON form of a checked answer under `policy` (`check --format json`):
+/// `{"correct", "score", "interpreted", "feedback": [..], "mistakes": [..],
+/// "checks": [{"name", "passed", "detail"}], "feedback_policy"}`.
+pub fn outcome(o: &crate::check::Outcome, policy: crate::check::FeedbackPolicy) -> Value {
+    use super::prose::feedback::{checks, finding, lines};
+    let feedback: Vec<String> = lines(&o.feedback, o.correct, policy)
+        .iter()
+        .map(super::text::markup)
+        .collect();
+    let mistakes: Vec<&str> = if policy == crate::check::FeedbackPolicy::Verdict {
+        Vec::new()
+    } else {
+        o.mistakes().map(|m| m.kind()).collect()
+    };
+    let checks: Vec<Value> = checks(&o.checks, policy)
+        .into_iter()
+        .map(|c| {
+            json!({
+                "name": c.kind.name(),
+                "passed": c.passed,
+                "detail": finding(c, policy),
+            })
+        })
+        .collect();
+    json!({
+        "correct": o.correct,
+        "score": o.score,
+        "interpreted": o.interpreted,
+        "feedback": feedback,
+        "mistakes": mistakes,
+        "checks": checks,
+        "feedback_policy": policy.name(),
+    })
+}

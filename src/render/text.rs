@@ -106,3 +106,37 @@ pub fn significant(v: f64) -> String {
         None => crate::symbolic::print::float(v),
     }
 }
+
+/// A checked answer for a terminal, under `policy`.
+pub fn outcome(o: &crate::check::Outcome, policy: crate::check::FeedbackPolicy) -> String {
+    use super::prose::feedback::{checks, finding, lines};
+    let mut out = String::new();
+    if let Some(i) = &o.interpreted {
+        out.push_str(&format!("read as:  {i}\n"));
+    }
+    out.push_str(&format!(
+        "verdict:  {} (score {})\n",
+        if o.correct { "correct" } else { "wrong" },
+        o.score
+    ));
+    let shown = checks(&o.checks, policy);
+    if !shown.is_empty() {
+        out.push_str("checks:\n");
+        for c in shown {
+            out.push_str(&format!(
+                "  [{}] {}: {}\n",
+                if c.passed { "ok" } else { "no" },
+                c.kind.name(),
+                finding(c, policy)
+            ));
+        }
+    }
+    let feedback = lines(&o.feedback, o.correct, policy);
+    if !feedback.is_empty() {
+        out.push_str("feedback:\n");
+        for f in feedback {
+            out.push_str(&format!("  - {}\n", markup(&f).replace('\n', "\n    ")));
+        }
+    }
+    out
+}

@@ -18,7 +18,7 @@ mod verdict;
 
 pub(crate) use prepare::draw_value;
 
-use super::diagnose::Mistake;
+use super::diagnose::WrongSolution;
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate;
 use crate::symbolic::print::ascii;
@@ -75,7 +75,7 @@ struct Draw {
     v0: f64,
     scales: Vec<f64>,
     end: f64,
-    mistakes: Vec<Mistake>,
+    mistakes: Vec<WrongSolution>,
 }
 
 /// A function part ready to check answers against.

@@ -2,7 +2,7 @@
 //! parameter values, the size of its motion and its wrong variants.
 
 use super::{Draw, FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE, DRAWS, POINTS};
-use crate::check::diagnose::{mass_ignored, mistakes};
+use crate::check::diagnose::mistakes;
 use crate::check::points::{motion_span, sample_times, seed_of, Rng};
 use crate::check::PrepareError;
 use crate::ode::{solve_text, SolveError};
@@ -150,8 +150,6 @@ impl PreparedFunction {
         let m = constant(&solution.form.m, "m")?;
         let c = constant(&solution.form.c, "c")?;
         let k = constant(&solution.form.k, "k")?;
-        let b = constant(&solution.q.b, "b")?;
-        let a2 = constant(&solution.q.a2, "a²")?;
         let x0v = eval_reference(&particular, 0.0)?;
         let velocity = differentiate(&particular, "t", "t");
         let v0v = eval_reference(&velocity, 0.0)?;
@@ -160,9 +158,11 @@ impl PreparedFunction {
         let reference = compile_t(&particular)?;
         let (size, velocity_size) =
             motion_sizes(&reference, &compile_t(&velocity)?, &scales, end, x0v, v0v);
-        let regime = solution
-            .regime
-            .ok_or_else(|| PrepareError::Invalid("the regime is not decided".to_string()))?;
+        if solution.regime.is_none() {
+            return Err(PrepareError::Invalid(
+                "the regime is not decided".to_string(),
+            ));
+        }
         let draw = Draw {
             values,
             reference,
@@ -174,11 +174,7 @@ impl PreparedFunction {
             v0: v0v,
             scales,
             end,
-            mistakes: {
-                let mut list = mistakes(regime, b, a2, x0v, v0v);
-                list.extend(mass_ignored(m, b, a2, x0v, v0v));
-                list
-            },
+            mistakes: mistakes(&solution, x0v, v0v),
         };
         Ok((draw, solution.form.dependent.clone(), ascii(&particular)))
     }

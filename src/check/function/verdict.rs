@@ -1,9 +1,20 @@
 //! Judging a prepared answer at a student's points: the checks of x(0),
-//! x'(0), the ODE residual and the agreement, the feedback, and the score.
+//! x'(0), the ODE residual and the agreement, the diagnosis, and the score.
+//!
+//! An answer is right only when every check passes: it agrees with the
+//! reference at every point, meets both initial values and satisfies the
+//! equation, each judged on the motion's own scales. (Agreement at the
+//! points alone would pass `cos(t) + 9e-4·sin(100000t)` for x'' + x = 0,
+//! whose x'(0) is 90.)
+//!
+//! Partial credit, where a part allows it, pays only for an answer that
+//! solves the equation without being trivial (see [`score`]); the rules are
+//! in exercises/README.md.
 
 use super::{AnswerFacts, Draw, PreparedAnswer, PreparedFunction, POINTS};
+use crate::check::feedback::{Check, CheckKind, Compared, Feedback, Finding, Secret, Values};
 use crate::check::points::{sample_times, seed_of, Rng};
-use crate::check::{error_size, short, Check, Outcome};
+use crate::check::{read_as, Outcome};
 use crate::symbolic::compile::Program;
 
 impl PreparedFunction {
@@ -22,10 +33,16 @@ impl PreparedFunction {
             }
         }
         let mut outcome = result.unwrap_or_else(Outcome::empty);
-        for w in &answer.warnings {
-            outcome.feedback.push(format!("note: {}", w.kind));
-        }
+        outcome.warn(&answer.warnings);
         outcome
+    }
+
+    fn values_of(&self, draw: &Draw) -> Values {
+        self.symbols
+            .iter()
+            .zip(&draw.values)
+            .map(|(n, v)| (n.clone(), *v))
+            .collect()
     }
 
     fn check_draw(
@@ -54,23 +71,9 @@ impl PreparedFunction {
             .map(|&t| at(&answer.value, t, &mut stack))
             .collect();
         let scale = draw.size;
-        let mut checks = vec![Check {
-            name: "parses".to_string(),
-            passed: true,
-            detail: format!("read as {}", answer.interpreted),
-        }];
+        let drawn = self.values_of(draw);
+        let mut checks = vec![read_as(&answer.interpreted)];
         let mut feedback = Vec::new();
-        let params_note = if self.symbols.is_empty() {
-            String::new()
-        } else {
-            let listed: Vec<String> = self
-                .symbols
-                .iter()
-                .zip(&draw.values)
-                .map(|(n, v)| format!("{n} = {}", short(*v)))
-                .collect();
-            format!(" (with {})", listed.join(", "))
-        };
 
         // Undefined or infinite values where the motion is finite.
         let bad = times
@@ -79,64 +82,56 @@ impl PreparedFunction {
             .find(|(_, (y, r))| !y.is_finite() && r.is_finite());
         let undefined = bad.is_some();
         if let Some((t, (y, _))) = bad {
-            let what = if y.is_nan() {
-                "undefined (NaN)"
-            } else {
-                "infinite"
-            };
-            feedback.push(format!(
-                "your answer is {what} at t = {}{params_note}, where the motion is finite; look for a division by zero, a square root or logarithm of a negative number, or an overflowing exponential",
-                short(*t)
-            ));
+            feedback.push(Feedback::Undefined {
+                at: *t,
+                nan: y.is_nan(),
+                values: drawn.clone(),
+            });
         }
 
+        let dependent = self.dependent.clone();
         // x(0)
-        let y0 = values[0];
-        let x0_ok = (y0 - draw.x0).abs() <= tol * scale;
+        let position = Compared {
+            yours: values[0],
+            expected: Secret(draw.x0),
+        };
+        let x0_ok = (position.yours - draw.x0).abs() <= tol * scale;
         checks.push(Check {
-            name: format!("{}(0)", self.dependent),
+            kind: CheckKind::Position {
+                dependent: dependent.clone(),
+            },
             passed: x0_ok,
-            detail: format!(
-                "yours {}, expected {}",
-                shown(y0, scale),
-                shown(draw.x0, scale)
-            ),
+            finding: Finding::Compared(rounding_free(position, scale)),
         });
         // x'(0), from the answer's symbolic derivative.
         let velocity_scale = draw.velocity_size;
-        let yv0 = facts.v0;
-        let v0_ok = (yv0 - draw.v0).abs() <= tol * velocity_scale;
+        let velocity = Compared {
+            yours: facts.v0,
+            expected: Secret(draw.v0),
+        };
+        let v0_ok = (velocity.yours - draw.v0).abs() <= tol * velocity_scale;
         checks.push(Check {
-            name: format!("{}'(0)", self.dependent),
+            kind: CheckKind::Velocity {
+                dependent: dependent.clone(),
+            },
             passed: v0_ok,
-            detail: format!(
-                "yours {}, expected {}",
-                shown(yv0, velocity_scale),
-                shown(draw.v0, velocity_scale)
-            ),
+            finding: Finding::Compared(rounding_free(velocity, velocity_scale)),
         });
         // The ODE residual m y'' + c y' + k y, relative to its terms' size.
         let mut ode_ok = true;
         if let Some((relative, worst_t)) = facts.ode {
             ode_ok = relative <= tol;
             checks.push(Check {
-                name: "ode".to_string(),
+                kind: CheckKind::Equation,
                 passed: ode_ok,
-                detail: if ode_ok {
-                    format!(
-                        "m·x'' + c·x' + k·x ≈ 0 (largest relative residual {})",
-                        error_size(relative)
-                    )
-                } else {
-                    format!(
-                        "m·x'' + c·x' + k·x is not 0: relative residual {} at t = {}",
-                        short(relative),
-                        short(worst_t)
-                    )
+                finding: Finding::Residual {
+                    relative,
+                    at: (!ode_ok).then_some(worst_t),
+                    general: false,
                 },
             });
         }
-        // The verdict: agreement with the reference at every point.
+        // Agreement with the reference at every point.
         let mut worst = (0.0f64, 0usize);
         for (i, (y, r)) in values.iter().zip(&reference).enumerate() {
             let e = if y.is_finite() {
@@ -150,86 +145,68 @@ impl PreparedFunction {
         }
         let matches = worst.0 <= tol;
         checks.push(Check {
-            name: "matches".to_string(),
+            kind: CheckKind::Matches,
             passed: matches,
-            detail: if matches {
-                format!("agrees with the solution at {} points to {}", times.len(), error_size(worst.0.max(0.0)))
+            finding: if matches {
+                Finding::Agrees {
+                    points: times.len(),
+                    error: worst.0.max(0.0),
+                }
             } else {
                 let i = worst.1;
-                format!(
-                    "differs at t = {}{params_note}: yours {}, expected {} (relative to the motion's size {})",
-                    short(times[i]),
-                    short(values[i]),
-                    short(reference[i]),
-                    short(scale)
-                )
+                Finding::Differs {
+                    at: times[i],
+                    values: drawn.clone(),
+                    yours: values[i],
+                    expected: Secret(reference[i]),
+                    scale,
+                }
             },
         });
-        if matches {
-            feedback.insert(0, "correct".to_string());
+        let correct = matches && x0_ok && v0_ok && ode_ok;
+        if correct {
+            feedback.insert(0, Feedback::Correct);
         } else {
-            let diagnosis = diagnose_with(draw, &times, &values, &reference, scale, tol);
+            let diagnosis = if matches {
+                None
+            } else {
+                diagnose(draw, &times, &values, &reference, scale, tol)
+            };
             match diagnosis {
-                // With drawn symbols, say for which values it was found.
-                Some(text) if !params_note.is_empty() => feedback.push(format!(
-                    "{text}{}",
-                    params_note.replacen("(with", "(checked with", 1)
-                )),
-                Some(text) => feedback.push(text),
+                Some(mistake) => feedback.push(Feedback::Mistake {
+                    mistake,
+                    values: drawn.clone(),
+                }),
                 // The undefined values already explain the failure; a list of
                 // mismatches with NaN in it would only add noise.
                 None if undefined => {}
                 None => {
-                    let mut parts = Vec::new();
-                    let x = &self.dependent;
-                    if !x0_ok {
-                        parts.push(format!(
-                            "{x}(0) should be {}, yours is {}",
-                            shown(draw.x0, scale),
-                            shown(y0, scale)
-                        ));
-                    }
-                    if !v0_ok {
-                        parts.push(format!(
-                            "{x}'(0) should be {}, yours is {}",
-                            shown(draw.v0, velocity_scale),
-                            shown(yv0, velocity_scale)
-                        ));
-                    }
-                    if !ode_ok {
-                        parts.push("it does not satisfy the differential equation".to_string());
-                    }
-                    if parts.is_empty() {
-                        parts.push("it does not match the solution at every time".to_string());
-                    }
-                    feedback.push(format!(
-                        "not the solution{params_note}: {}",
-                        parts.join("; ")
-                    ));
+                    feedback.push(Feedback::NotTheSolution {
+                        values: drawn.clone(),
+                        position: (!x0_ok).then_some(position),
+                        velocity: (!v0_ok).then_some(velocity),
+                        equation_fails: !ode_ok,
+                        dependent,
+                    });
                     if ode_ok && !(x0_ok && v0_ok) {
-                        feedback.push("your function solves the equation, so the general solution is right; fix the constants C1, C2 from the initial values".to_string());
+                        feedback.push(Feedback::FixConstants);
                     } else if !ode_ok && x0_ok && v0_ok && draw.ode.is_some() {
-                        // Right initial values on a wrong curve: the roots
-                        // (the exponents or the frequency) are what is off.
-                        feedback.push("the initial values are right, so look at the exponents and the frequency: they come from the roots s = −b/2 ± √(b²/4 − a²) of s² + bs + a² = 0, with b = c/m and a² = k/m".to_string());
+                        feedback.push(Feedback::CheckRoots);
                     }
                 }
             }
         }
-        let score = if matches {
+        let score = if correct {
             1.0
         } else if self.partial_credit {
-            // Partial credit: half for satisfying the equation, a quarter for
-            // each initial value (documented in exercises/README.md).
-            0.5 * f64::from(u8::from(ode_ok && draw.ode.is_some()))
-                + 0.25 * f64::from(u8::from(x0_ok))
-                + 0.25 * f64::from(u8::from(v0_ok))
+            let trivial = is_trivial(&values, scale, tol);
+            score(ode_ok && draw.ode.is_some(), x0_ok, v0_ok, trivial)
         } else {
             0.0
         };
         Outcome {
-            correct: matches,
-            score: if matches { 1.0 } else { score.min(0.75) },
+            correct,
+            score,
             interpreted: Some(answer.interpreted.clone()),
             feedback,
             checks,
@@ -237,32 +214,66 @@ impl PreparedFunction {
     }
 }
 
-fn diagnose_with(
+/// The partial credit of a wrong answer (the rules of exercises/README.md):
+/// half for a non-trivial solution of the equation (its roots are right),
+/// and a quarter more for each initial value it then meets, at most three
+/// quarters. An answer that does not solve the equation earns nothing, even
+/// when an initial value happens to be right (`3` for x(0) = 3), and a
+/// trivial answer (constant in t, or negligibly small, such as `0`) earns
+/// nothing even though 0 solves every homogeneous equation.
+pub fn score(solves: bool, x0_ok: bool, v0_ok: bool, trivial: bool) -> f64 {
+    if trivial || !solves {
+        return 0.0;
+    }
+    let quarters = 2 + u8::from(x0_ok) + u8::from(v0_ok);
+    (f64::from(quarters) / 4.0).min(0.75)
+}
+
+/// Whether an answer is trivial: constant over the sample points, or
+/// everywhere negligible next to the size of the motion.
+fn is_trivial(values: &[f64], scale: f64, tol: f64) -> bool {
+    let Some(&first) = values.first() else {
+        return true;
+    };
+    let constant = values
+        .iter()
+        .all(|v| v.is_finite() && (v - first).abs() <= tol * scale);
+    let negligible = values.iter().all(|v| v.abs() <= tol * scale);
+    constant || negligible
+}
+
+fn diagnose(
     draw: &Draw,
     times: &[f64],
     values: &[f64],
     reference: &[f64],
     scale: f64,
     tol: f64,
-) -> Option<String> {
-    for mistake in &draw.mistakes {
+) -> Option<crate::check::Mistake> {
+    for wrong in &draw.mistakes {
         let agrees = times
             .iter()
             .zip(values)
-            .all(|(&t, &y)| y.is_finite() && ((mistake.formula)(t) - y).abs() <= tol * scale);
+            .all(|(&t, &y)| y.is_finite() && ((wrong.formula)(t) - y).abs() <= tol * scale);
         if agrees {
-            return Some(mistake.feedback.clone());
+            return Some(wrong.mistake.clone());
         }
     }
     crate::check::diagnose::constant_factor(values, reference, scale, tol)
 }
 
-/// A value for feedback, shown as 0 when it is rounding noise next to the
-/// size of what it is compared with (`expected 1.8e-15` helps nobody).
-fn shown(v: f64, scale: f64) -> String {
-    if v.is_finite() && v.abs() <= 1e-12 * scale {
-        "0".to_string()
-    } else {
-        short(v)
+/// A comparison with rounding noise next to the size of what it is compared
+/// with shown as 0 (`expected 1.8e-15` helps nobody).
+fn rounding_free(c: Compared, scale: f64) -> Compared {
+    let clean = |v: f64| {
+        if v.is_finite() && v.abs() <= 1e-12 * scale {
+            0.0
+        } else {
+            v
+        }
+    };
+    Compared {
+        yours: clean(c.yours),
+        expected: Secret(clean(c.expected.0)),
     }
 }

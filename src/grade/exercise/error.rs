@@ -152,6 +152,20 @@ pub enum ExerciseError {
         /// The closest regime name, if one is close.
         suggestion: Option<String>,
     },
+    /// A `feedback` value that is not a policy.
+    #[error("{file}:{line}: {scope}`feedback = \"{value}\"` is not a feedback policy; use \"verdict\" (right or wrong only), \"hint\" (the mistake named, without the reference's values; the default) or \"full\" (with the values)")]
+    UnknownPolicy {
+        /// The source name.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// Where the key is.
+        scope: Scope,
+        /// Always `feedback`.
+        key: String,
+        /// The value the file gave.
+        value: String,
+    },
     /// Two parts of one exercise share an id.
     #[error("{file}:{line}: duplicate part id `{id}` (first used on line {first_line}); part ids must be unique within an exercise")]
     DuplicatePartId {
@@ -375,6 +389,7 @@ impl ExerciseError {
             E::WrongType { file, line, key, .. } => (file, *line, Some(key)),
             E::UnknownKind { file, line, key, .. } => (file, *line, Some(key)),
             E::UnknownRegime { file, line, key, .. } => (file, *line, Some(key)),
+            E::UnknownPolicy { file, line, key, .. } => (file, *line, Some(key)),
             E::DuplicatePartId { file, line, key, .. } => (file, *line, Some(key)),
             E::DuplicateExerciseId { file, line, key, .. } => (file, *line, Some(key)),
             E::BadRange { file, line, key, .. } => (file, *line, Some(key)),

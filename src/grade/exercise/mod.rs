@@ -49,6 +49,7 @@ mod validate;
 pub use error::{ExerciseError, Scope};
 pub use validate::parse_exercise;
 
+use crate::check::FeedbackPolicy;
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -79,6 +80,9 @@ pub struct Exercise {
     pub source: Option<String>,
     /// The text shown to the student.
     pub statement: Option<String>,
+    /// The feedback policy of every part that does not set its own
+    /// (`feedback = "verdict" | "hint" | "full"`; default hint).
+    pub feedback: Option<FeedbackPolicy>,
     /// The parts, in file order.
     pub parts: Vec<Part>,
     /// A plot for the exercise key (reserved; not graded).
@@ -96,6 +100,8 @@ pub struct Part {
     pub id: String,
     /// The question shown to the student.
     pub prompt: Option<String>,
+    /// The part's own feedback policy, overriding the exercise's.
+    pub feedback: Option<FeedbackPolicy>,
     /// Points the part is worth (default [`DEFAULT_POINTS`]).
     pub points: f64,
     /// The relative tolerance given in the file, if any; see [`Part::tolerance_or_default`].

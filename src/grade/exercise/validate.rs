@@ -2,6 +2,7 @@
 
 use std::collections::BTreeMap;
 
+use crate::check::FeedbackPolicy;
 use toml::Spanned;
 
 use super::raw::{Ctx, Raw};
@@ -36,6 +37,7 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
     let title = top.required_string("title", "every exercise needs a `title`")?;
     let source = top.string("source")?.map(|(s, _)| s);
     let statement = top.string("statement")?.map(|(s, _)| s);
+    let feedback = policy(&mut top)?;
 
     let (part_nodes, part_line) = match top.take("part") {
         None => {
@@ -98,6 +100,7 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
         title: title.0,
         source,
         statement,
+        feedback,
         parts,
         figure,
         file: source_name.to_string(),
@@ -105,8 +108,17 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
     })
 }
 
-const TOP_KEYS: &[&str] = &["id", "title", "source", "statement", "part", "figure"];
-pub(super) const PART_COMMON_KEYS: &[&str] = &["id", "prompt", "kind", "points", "tolerance"];
+const TOP_KEYS: &[&str] = &[
+    "id",
+    "title",
+    "source",
+    "statement",
+    "feedback",
+    "part",
+    "figure",
+];
+pub(super) const PART_COMMON_KEYS: &[&str] =
+    &["id", "prompt", "kind", "points", "tolerance", "feedback"];
 const FIGURE_KEYS: &[&str] = &[
     "title", "vary", "values", "until", "equation", "x0", "v0", "params",
 ];
@@ -153,6 +165,7 @@ fn parse_part(ctx: &Ctx<'_>, index: usize, node: Spanned<Raw>) -> Result<Part, E
     table.check_keys(&kind_keys, &all_part_keys, Some(kind))?;
 
     let prompt = table.string("prompt")?.map(|(s, _)| s);
+    let feedback = policy(&mut table)?;
     let points = match table.number("points")? {
         None => DEFAULT_POINTS,
         Some((value, line)) if !value.is_finite() || value < 0.0 => {
@@ -217,12 +230,30 @@ fn parse_part(ctx: &Ctx<'_>, index: usize, node: Spanned<Raw>) -> Result<Part, E
     Ok(Part {
         id,
         prompt,
+        feedback,
         points,
         tolerance,
         spec,
         line: header_line,
         lines: table.lines,
     })
+}
+
+/// The `feedback` key of an exercise or a part: `verdict`, `hint` or `full`.
+fn policy(table: &mut Table<'_>) -> Result<Option<FeedbackPolicy>, ExerciseError> {
+    let Some((value, line)) = table.string("feedback")? else {
+        return Ok(None);
+    };
+    match FeedbackPolicy::parse(&value) {
+        Some(p) => Ok(Some(p)),
+        None => Err(ExerciseError::UnknownPolicy {
+            file: table.ctx.file.to_string(),
+            line,
+            scope: table.scope.clone(),
+            key: "feedback".to_string(),
+            value,
+        }),
+    }
 }
 
 fn parse_function(table: &mut Table<'_>) -> Result<PartSpec, ExerciseError> {

@@ -3,5 +3,6 @@
 //! feedback on answers ([`feedback`]). Every format renders the same
 //! markup, so the words exist once.
 
+pub mod feedback;
 pub mod notes;
 pub mod steps;

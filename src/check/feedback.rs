@@ -1,0 +1,485 @@
+//! What a check says about an answer, as typed values: the verdict, the
+//! diagnosed mistake, the checks and their findings. Words are written in
+//! `render/prose/feedback.rs`, under a [`FeedbackPolicy`].
+//!
+//! A value of the reference (the expected x(0), the right frequency, C2) is
+//! wrapped in [`Secret`]: the `hint` policy names a mistake without it, the
+//! `full` policy shows it. A student's own values and the problem's givens
+//! are plain.
+
+use crate::ode::Regime;
+use crate::syntax::{ParseError, Warning};
+
+/// How much feedback a student sees.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FeedbackPolicy {
+    /// Only right or wrong (and why an answer could not be read).
+    Verdict,
+    /// The mistake named (damping ignored, wrong frequency, x'(0) wrong, off
+    /// by a factor) without the reference's values: the default.
+    #[default]
+    Hint,
+    /// Everything, the reference's values included (for after the due date).
+    Full,
+}
+
+impl FeedbackPolicy {
+    /// Reads `verdict`, `hint` or `full`.
+    pub fn parse(text: &str) -> Option<FeedbackPolicy> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "verdict" => Some(FeedbackPolicy::Verdict),
+            "hint" => Some(FeedbackPolicy::Hint),
+            "full" => Some(FeedbackPolicy::Full),
+            _ => None,
+        }
+    }
+
+    /// The name in files and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            FeedbackPolicy::Verdict => "verdict",
+            FeedbackPolicy::Hint => "hint",
+            FeedbackPolicy::Full => "full",
+        }
+    }
+
+    /// Whether the reference's values may be shown.
+    pub fn shows_values(self) -> bool {
+        self == FeedbackPolicy::Full
+    }
+}
+
+/// A value of the reference solution, shown only under
+/// [`FeedbackPolicy::Full`].
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Secret<T>(pub T);
+
+/// A value of the answer against the reference's.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Compared {
+    /// The answer's value.
+    pub yours: f64,
+    /// The reference's value.
+    pub expected: Secret<f64>,
+}
+
+/// Drawn values of the part's symbols at which something was found
+/// (`m = 2.5, k = 40`).
+pub type Values = Vec<(String, f64)>;
+
+/// A common mistake, recognised because the answer equals the wrong
+/// solution the mistake produces.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Mistake {
+    /// The damping term c x' left out: the undamped motion at a = √(k/m).
+    DampingIgnored {
+        /// a = √(k/m).
+        natural: Secret<f64>,
+        /// b = c/(2m), the decay rate the answer lacks.
+        decay: Secret<f64>,
+        /// What the damped motion does instead.
+        regime: Regime,
+        /// α, when the damped motion oscillates.
+        damped: Option<Secret<f64>>,
+    },
+    /// The initial velocity left out of the constants.
+    VelocityIgnored {
+        /// x'(0), a given of the problem.
+        v0: f64,
+    },
+    /// Oscillating at the natural frequency a instead of the damped α.
+    NaturalFrequency {
+        /// a.
+        used: Secret<f64>,
+        /// α.
+        right: Secret<f64>,
+    },
+    /// The decay e^{−2bt} (c/m in the exponent) instead of e^{−bt}.
+    FullRateExponent {
+        /// b.
+        right: Secret<f64>,
+        /// The regime (the double root is named when critically damped).
+        regime: Regime,
+    },
+    /// The sine term's sign (the phase) flipped.
+    PhaseSign {
+        /// C2.
+        c2: Secret<f64>,
+    },
+    /// The sine term left out.
+    SineMissing {
+        /// x'(0), a given.
+        v0: f64,
+        /// C2.
+        c2: Secret<f64>,
+    },
+    /// The two exponentials' coefficients swapped.
+    CoefficientsSwapped {
+        /// C1.
+        c1: Secret<f64>,
+        /// s1.
+        s1: Secret<f64>,
+        /// C2.
+        c2: Secret<f64>,
+        /// s2.
+        s2: Secret<f64>,
+    },
+    /// The critically damped formula used for an overdamped system.
+    CriticalFormula,
+    /// The equation not divided by m: x'' + c x' + k x = 0 solved.
+    MassIgnored {
+        /// m, a given.
+        m: f64,
+    },
+    /// The answer is a constant multiple of the solution.
+    ConstantFactor {
+        /// The factor.
+        factor: f64,
+    },
+    /// The answer is the solution with the wrong sign.
+    WrongSign,
+}
+
+impl Mistake {
+    /// The mistake's name, for counting mistakes across a class
+    /// (`damping_ignored`).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Mistake::DampingIgnored { .. } => "damping_ignored",
+            Mistake::VelocityIgnored { .. } => "velocity_ignored",
+            Mistake::NaturalFrequency { .. } => "natural_frequency",
+            Mistake::FullRateExponent { .. } => "full_rate_exponent",
+            Mistake::PhaseSign { .. } => "phase_sign",
+            Mistake::SineMissing { .. } => "sine_missing",
+            Mistake::CoefficientsSwapped { .. } => "coefficients_swapped",
+            Mistake::CriticalFormula => "critical_formula",
+            Mistake::MassIgnored { .. } => "mass_ignored",
+            Mistake::ConstantFactor { .. } => "constant_factor",
+            Mistake::WrongSign => "wrong_sign",
+        }
+    }
+}
+
+/// What a number answer's error suggests.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NumberHint {
+    /// Off by a factor of 100 or 1000.
+    Units,
+    /// The sign is wrong.
+    Sign,
+    /// Off by 60 or 3600.
+    TimeUnits,
+    /// Degrees where radians were asked for.
+    Degrees,
+}
+
+/// One thing a check tells the student.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Feedback {
+    /// The answer is right.
+    Correct,
+    /// The answer is a right general solution.
+    CorrectGeneral,
+    /// The answer is wrong (what `verdict` says in place of the details).
+    Wrong,
+    /// Nothing was typed.
+    Empty,
+    /// The answer could not be read.
+    Unreadable {
+        /// The answer as typed (for the caret).
+        source: String,
+        /// Why.
+        #[serde(skip)]
+        error: ParseError,
+        /// The error's message.
+        message: String,
+    },
+    /// A reading that may not be what was meant (`1/2t` as (1/2)·t).
+    Warning {
+        /// The warning.
+        #[serde(skip)]
+        warning: Warning,
+        /// Its message.
+        message: String,
+    },
+    /// The answer is NaN or infinite where the motion is finite.
+    Undefined {
+        /// Where.
+        at: f64,
+        /// NaN (else infinite).
+        nan: bool,
+        /// The drawn values, if any.
+        values: Values,
+    },
+    /// A recognised mistake.
+    Mistake {
+        /// Which.
+        mistake: Mistake,
+        /// The drawn values it was found with, if any.
+        values: Values,
+    },
+    /// Not the solution, with what is off.
+    NotTheSolution {
+        /// The drawn values, if any.
+        values: Values,
+        /// x(0), when wrong.
+        position: Option<Compared>,
+        /// x'(0), when wrong.
+        velocity: Option<Compared>,
+        /// Whether the answer fails the differential equation.
+        equation_fails: bool,
+        /// The unknown's name.
+        dependent: String,
+    },
+    /// The answer solves the equation: fix the constants from the initial
+    /// values.
+    FixConstants,
+    /// The initial values are right but the curve is not: the roots are off.
+    CheckRoots,
+    /// A formula that is a constant multiple of the right one.
+    FormulaFactor {
+        /// The factor.
+        factor: f64,
+    },
+    /// A formula that differs at a point.
+    FormulaDiffers {
+        /// The point.
+        at: Values,
+        /// The answer's value.
+        yours: f64,
+        /// The reference's.
+        expected: Secret<f64>,
+    },
+    /// A number answer that is not a finite real number.
+    NotFinite {
+        /// How it was read.
+        interpreted: String,
+    },
+    /// A number off by more than the tolerance.
+    NumberOff {
+        /// The value.
+        value: f64,
+        /// The relative error.
+        error: f64,
+        /// The relative tolerance.
+        allowed: f64,
+        /// What the error suggests.
+        hint: Option<NumberHint>,
+    },
+    /// A right number given without its unit.
+    UnitNote {
+        /// The unit.
+        unit: String,
+    },
+    /// A number followed by another unit than the part's.
+    OtherUnit {
+        /// The number.
+        value: f64,
+        /// The unit as written.
+        written: String,
+        /// The part's unit (none: a bare number is asked for).
+        wanted: Option<String>,
+        /// Whether the number itself is right.
+        number_right: bool,
+    },
+    /// How to type a number with a unit.
+    TypeANumber {
+        /// The unit.
+        unit: String,
+    },
+    /// Text that is not a regime name.
+    NotARegime {
+        /// As typed.
+        typed: String,
+        /// A regime it is a misspelling of.
+        suggestion: Option<Regime>,
+    },
+    /// The wrong regime.
+    WrongRegime {
+        /// The regime given.
+        given: Regime,
+        /// c² and 4mk of the part, as text.
+        sides: Option<Secret<(String, String)>>,
+    },
+    /// A regime name accepted because decimal input sits on the boundary.
+    BoundaryAccepted {
+        /// The name given.
+        given: Regime,
+        /// The decided regime.
+        decided: Regime,
+    },
+    /// A general solution that does not solve the equation.
+    NotAGeneralSolution {
+        /// The characteristic roots, as (re, |im|).
+        roots: Secret<Vec<(f64, f64)>>,
+    },
+    /// A general solution with fewer than two arbitrary constants.
+    TooFewConstants {
+        /// How many it has.
+        found: usize,
+    },
+    /// A general solution whose two terms are not independent.
+    DependentTerms,
+    /// The student submitted nothing for this part.
+    NotSubmitted,
+    /// A row of the submissions that could not be graded, and why.
+    RowError {
+        /// Why.
+        reason: String,
+    },
+}
+
+/// What an independent check looked at.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum CheckKind {
+    /// The answer reads.
+    Parses,
+    /// x(0).
+    Position {
+        /// The unknown's name.
+        dependent: String,
+    },
+    /// x'(0).
+    Velocity {
+        /// The unknown's name.
+        dependent: String,
+    },
+    /// The differential equation's residual.
+    Equation,
+    /// Agreement with the reference at every point.
+    Matches,
+    /// A general solution's arbitrary constants.
+    Constants,
+    /// A general solution's constants reach every initial state.
+    General,
+    /// A number's value.
+    Value,
+    /// A number's unit.
+    Unit,
+    /// A regime.
+    Regime,
+}
+
+impl CheckKind {
+    /// The check's name in reports: `parses`, `x(0)`, `x'(0)`, `ode`,
+    /// `matches`, `constants`, `general`, `value`, `unit`, `regime`.
+    pub fn name(&self) -> String {
+        match self {
+            CheckKind::Parses => "parses".to_string(),
+            CheckKind::Position { dependent } => format!("{dependent}(0)"),
+            CheckKind::Velocity { dependent } => format!("{dependent}'(0)"),
+            CheckKind::Equation => "ode".to_string(),
+            CheckKind::Matches => "matches".to_string(),
+            CheckKind::Constants => "constants".to_string(),
+            CheckKind::General => "general".to_string(),
+            CheckKind::Value => "value".to_string(),
+            CheckKind::Unit => "unit".to_string(),
+            CheckKind::Regime => "regime".to_string(),
+        }
+    }
+}
+
+/// What a check found.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Finding {
+    /// How the answer was read.
+    ReadAs {
+        /// The reading (ASCII).
+        reading: String,
+    },
+    /// Why the answer does not read.
+    Unreadable {
+        /// The message.
+        message: String,
+    },
+    /// The answer's value against the reference's.
+    Compared(Compared),
+    /// The equation's largest relative residual (and where, when it fails).
+    Residual {
+        /// The largest relative residual.
+        relative: f64,
+        /// Where, when it fails.
+        at: Option<f64>,
+        /// Whether it is the section's m x'' + c x' + k x residual for a
+        /// general solution.
+        general: bool,
+    },
+    /// Agreement at every point.
+    Agrees {
+        /// How many points.
+        points: usize,
+        /// The largest error relative to the motion's size.
+        error: f64,
+    },
+    /// The largest disagreement.
+    Differs {
+        /// Where.
+        at: f64,
+        /// The drawn values, if any.
+        values: Values,
+        /// The answer's value there.
+        yours: f64,
+        /// The reference's.
+        expected: Secret<f64>,
+        /// The motion's size.
+        scale: f64,
+    },
+    /// A formula's largest relative error at its points.
+    FormulaError {
+        /// The error.
+        error: f64,
+        /// How many points.
+        points: usize,
+    },
+    /// The arbitrary constants found.
+    Constants {
+        /// Their names.
+        names: Vec<String>,
+    },
+    /// Whether the constants reach every initial state.
+    Reach {
+        /// Whether they do.
+        reached: bool,
+    },
+    /// A number's relative error.
+    RelativeError {
+        /// The error.
+        error: f64,
+    },
+    /// The unit expected (none: a bare number).
+    ExpectedUnit {
+        /// The unit.
+        unit: Option<String>,
+    },
+    /// A number read with a unit.
+    ReadWithUnit {
+        /// The number.
+        value: f64,
+        /// The unit.
+        unit: String,
+    },
+    /// A text that names no regime.
+    NotARegimeName,
+    /// The regime expected.
+    ExpectedRegime {
+        /// The regime.
+        expected: Secret<Regime>,
+    },
+}
+
+/// One independent check and whether it passed.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Check {
+    /// What was checked.
+    pub kind: CheckKind,
+    /// Whether it passed.
+    pub passed: bool,
+    /// What was found.
+    pub finding: Finding,
+}

@@ -1,0 +1,526 @@
+//! Feedback on answers in English, under a [`FeedbackPolicy`]:
+//!
+//! - `verdict`: right or wrong, and why an answer could not be read;
+//! - `hint` (the default): the mistake named, without the reference's values
+//!   (every [`Secret`] is left out);
+//! - `full`: the same with the values.
+//!
+//! The words follow the section's notation: b = c/(2m), a² = k/m,
+//! α = √(a² − b²), roots −b ± iα.
+
+use crate::check::feedback::{
+    Check, CheckKind, Compared, Feedback, FeedbackPolicy, Finding, Mistake, NumberHint, Secret,
+    Values,
+};
+use crate::ode::Regime;
+use crate::render::markup::Markup;
+
+/// A double for feedback: 6 significant digits.
+pub fn short(v: f64) -> String {
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    if !v.is_finite() {
+        return crate::symbolic::print::float(v);
+    }
+    let a = v.abs();
+    if (1e-4..1e6).contains(&a) {
+        let digits = (5 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{v:.digits$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    } else {
+        format!("{v:.5e}")
+    }
+}
+
+/// An error size: rounding-level values (below 1e-12) read `< 1e-12`, so
+/// reports do not change with the last bits of a double.
+pub fn error_size(v: f64) -> String {
+    if v < 1e-12 {
+        "< 1e-12".to_string()
+    } else {
+        short(v)
+    }
+}
+
+/// `e^(−bt)` as a student writes it: `e^(−t)` for b = 1, `e^(−0.25t)`
+/// otherwise (never `e^(−1t)`).
+fn decay(b: f64) -> String {
+    if (b - 1.0).abs() < 1e-12 {
+        "e^(−t)".to_string()
+    } else {
+        format!("e^(−{}t)", short(b))
+    }
+}
+
+/// ` ≈ value` under `full`, nothing otherwise.
+fn about(policy: FeedbackPolicy, v: Secret<f64>) -> String {
+    if policy.shows_values() {
+        format!(" ≈ {}", short(v.0))
+    } else {
+        String::new()
+    }
+}
+
+/// ` = value` under `full`, nothing otherwise.
+fn equal(policy: FeedbackPolicy, text: String) -> String {
+    if policy.shows_values() {
+        format!(" = {text}")
+    } else {
+        String::new()
+    }
+}
+
+/// ` (with m = 2.5, k = 40)` for drawn values, or nothing.
+fn with_values(values: &Values, word: &str) -> String {
+    if values.is_empty() {
+        return String::new();
+    }
+    let listed: Vec<String> = values
+        .iter()
+        .map(|(n, v)| format!("{n} = {}", short(*v)))
+        .collect();
+    format!(" ({word} {})", listed.join(", "))
+}
+
+/// The feedback lines of an outcome under `policy`: under `verdict` only
+/// whether it is right (and why it could not be read); otherwise every item
+/// the policy shows.
+pub fn lines(feedback: &[Feedback], correct: bool, policy: FeedbackPolicy) -> Vec<Markup> {
+    if policy == FeedbackPolicy::Verdict {
+        let mut out = Vec::new();
+        for f in feedback {
+            if matches!(
+                f,
+                Feedback::Unreadable { .. }
+                    | Feedback::Empty
+                    | Feedback::NotSubmitted
+                    | Feedback::RowError { .. }
+            ) {
+                out.extend(item(f, policy));
+            }
+        }
+        if out.is_empty() {
+            out.push(Markup::words(if correct {
+                "correct"
+            } else {
+                "not correct"
+            }));
+        }
+        return out;
+    }
+    feedback.iter().filter_map(|f| item(f, policy)).collect()
+}
+
+/// One feedback item under `policy` (`None` when the policy hides it).
+pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
+    let full = policy.shows_values();
+    let text = match f {
+        Feedback::Correct => "correct".to_string(),
+        Feedback::CorrectGeneral => "correct: a general solution".to_string(),
+        Feedback::Wrong => "not correct".to_string(),
+        Feedback::Empty => "no answer was given".to_string(),
+        Feedback::NotSubmitted => "no answer was submitted for this part".to_string(),
+        Feedback::RowError { reason } => reason.clone(),
+        Feedback::Unreadable { source, error, .. } => format!(
+            "your answer could not be read:\n{}",
+            crate::syntax::diagnostic::render(source, error)
+        ),
+        Feedback::Warning { message, .. } => format!("note: {message}"),
+        Feedback::Undefined { at, nan, values } => format!(
+            "your answer is {} at t = {}{}, where the motion is finite; look for a division by zero, a square root or logarithm of a negative number, or an overflowing exponential",
+            if *nan { "undefined (NaN)" } else { "infinite" },
+            short(*at),
+            with_values(values, "with")
+        ),
+        Feedback::Mistake { mistake, values } => format!(
+            "{}{}",
+            mistake_text(mistake, policy),
+            with_values(values, "checked with")
+        ),
+        Feedback::NotTheSolution {
+            values,
+            position,
+            velocity,
+            equation_fails,
+            dependent,
+        } => {
+            let mut parts = Vec::new();
+            let compared = |what: String, c: &Compared| {
+                if full {
+                    format!("{what} should be {}, yours is {}", short(c.expected.0), short(c.yours))
+                } else {
+                    format!("{what} is not right (yours is {})", short(c.yours))
+                }
+            };
+            if let Some(c) = position {
+                parts.push(compared(format!("{dependent}(0)"), c));
+            }
+            if let Some(c) = velocity {
+                parts.push(compared(format!("{dependent}'(0)"), c));
+            }
+            if *equation_fails {
+                parts.push("it does not satisfy the differential equation".to_string());
+            }
+            if parts.is_empty() {
+                parts.push("it does not match the solution at every time".to_string());
+            }
+            format!(
+                "not the solution{}: {}",
+                with_values(values, "with"),
+                parts.join("; ")
+            )
+        }
+        Feedback::FixConstants => "your function solves the equation, so the general solution is right; fix the constants C1, C2 from the initial values".to_string(),
+        Feedback::CheckRoots => "the initial values are right, so look at the exponents and the frequency: they come from the roots s = −b ± √(b² − a²) of s² + 2bs + a² = 0, with b = c/(2m) and a² = k/m".to_string(),
+        Feedback::FormulaFactor { factor } => format!(
+            "your formula is {} times the right one everywhere: the dependence on the variables is right, a constant factor is not",
+            named_factor(*factor)
+        ),
+        Feedback::FormulaDiffers { at, yours, expected } => {
+            let point: Vec<String> = at.iter().map(|(n, v)| format!("{n} = {}", short(*v))).collect();
+            if full {
+                format!(
+                    "differs at {}: yours {}, expected {}",
+                    point.join(", "),
+                    short(*yours),
+                    short(expected.0)
+                )
+            } else {
+                format!("differs at {}: yours is {}", point.join(", "), short(*yours))
+            }
+        }
+        Feedback::NotFinite { interpreted } => {
+            format!("`{interpreted}` is not a finite real number")
+        }
+        Feedback::NumberOff {
+            value,
+            error,
+            allowed,
+            hint,
+        } => {
+            let hint = match hint {
+                Some(NumberHint::Units) => " — check the units (a factor of 100 or 1000 is off)",
+                Some(NumberHint::Sign) => " — the sign is wrong",
+                Some(NumberHint::TimeUnits) => {
+                    " — check the time units (seconds, minutes, hours)"
+                }
+                Some(NumberHint::Degrees) => " — that is the angle in degrees; give it in radians",
+                None => "",
+            };
+            if full {
+                format!(
+                    "{} is off by {:.2}% (allowed {}%){hint}",
+                    short(*value),
+                    error * 100.0,
+                    short(allowed * 100.0)
+                )
+            } else {
+                format!(
+                    "{} is not within {}% of the answer{hint}",
+                    short(*value),
+                    short(allowed * 100.0)
+                )
+            }
+        }
+        Feedback::UnitNote { unit } => {
+            format!("note: the unit is {unit} (you may write it after the number)")
+        }
+        Feedback::OtherUnit {
+            value,
+            written,
+            wanted,
+            number_right,
+        } => {
+            let wanted = match wanted {
+                Some(u) => format!("the unit here is {u}"),
+                None => "this answer has no unit; give the number alone".to_string(),
+            };
+            if *number_right {
+                format!("the number {} is right, but {wanted}, not {written}", short(*value))
+            } else {
+                format!("`{written}` is not the unit of this answer: {wanted}")
+            }
+        }
+        Feedback::TypeANumber { unit } => {
+            format!("type a number or an expression, optionally followed by the unit {unit}")
+        }
+        Feedback::NotARegime { typed, suggestion } => format!(
+            "`{typed}` is not a regime{}; answer one of: undamped, underdamped, critically damped, overdamped",
+            suggestion
+                .map(|s| format!(" (did you mean `{}`?)", s.words()))
+                .unwrap_or_default()
+        ),
+        Feedback::WrongRegime { given, sides } => {
+            let here = match sides {
+                Some(Secret((c2, mk))) if full => format!(" (here c² = {c2} and 4mk = {mk})"),
+                _ => String::new(),
+            };
+            format!(
+                "not {}: compare c² with 4mk{here}: c² > 4mk is overdamped, c² = 4mk critically damped, 0 < c² < 4mk underdamped, and c = 0 undamped",
+                given.words()
+            )
+        }
+        Feedback::BoundaryAccepted { given, decided } => format!(
+            "note: the numbers sit on the boundary: to the precision of the input the system is {}, and exactly as typed it is {}; both are accepted",
+            decided.words(),
+            given.words()
+        ),
+        Feedback::NotAGeneralSolution { roots } => {
+            let listed = if full {
+                let shown: Vec<String> = roots
+                    .0
+                    .iter()
+                    .map(|(re, im)| {
+                        if *im == 0.0 {
+                            short(*re)
+                        } else {
+                            format!("{} ± {}i", short(*re), short(*im))
+                        }
+                    })
+                    .collect();
+                let mut unique: Vec<String> = Vec::new();
+                for r in shown {
+                    if !unique.contains(&r) {
+                        unique.push(r);
+                    }
+                }
+                format!(" (here {})", unique.join(", "))
+            } else {
+                String::new()
+            };
+            format!("it does not solve the equation for every value of its constants: the exponents and frequencies come from the roots of s² + 2bs + a² = 0{listed}")
+        }
+        Feedback::TooFewConstants { found } => format!(
+            "a general solution of a second-order equation has two arbitrary constants (such as C1 and C2); yours has {found}"
+        ),
+        Feedback::DependentTerms => "the two terms are not independent (one is a multiple of the other), so not every initial state can be met; for a double root use C1·e^(st) + C2·t·e^(st)".to_string(),
+    };
+    Some(Markup::words(text))
+}
+
+/// −1, 2, 1/2, π, 1/π, 2π, 1/(2π) by name, any other factor as a number.
+fn named_factor(factor: f64) -> String {
+    use std::f64::consts::{PI, TAU};
+    [
+        (-1.0, "−1 (the sign is wrong)"),
+        (2.0, "2"),
+        (0.5, "1/2"),
+        (PI, "π"),
+        (1.0 / PI, "1/π"),
+        (TAU, "2π"),
+        (1.0 / TAU, "1/(2π)"),
+    ]
+    .into_iter()
+    .find(|(k, _)| (factor - k).abs() <= 1e-9 * k.abs())
+    .map(|(_, name)| name.to_string())
+    .unwrap_or_else(|| short(factor))
+}
+
+/// A mistake in words.
+pub fn mistake_text(m: &Mistake, policy: FeedbackPolicy) -> String {
+    let full = policy.shows_values();
+    match m {
+        Mistake::DampingIgnored {
+            natural,
+            decay: rate,
+            regime,
+            damped,
+        } => {
+            let instead = match regime {
+                Regime::Underdamped | Regime::Undamped => format!(
+                    "and oscillates at α = √(a² − b²) = √(k/m − c²/(4m²)){}, not at a",
+                    damped.map(|d| about(policy, d)).unwrap_or_default()
+                ),
+                Regime::CriticallyDamped => {
+                    "and does not oscillate at all: this system is critically damped".to_string()
+                }
+                Regime::Overdamped => {
+                    "and does not oscillate at all: this system is overdamped".to_string()
+                }
+            };
+            format!(
+                "this is the undamped motion x0·cos(at) + (v0/a)·sin(at) with a = √(k/m){}: the damping term c·x' was ignored. With damping the motion decays with the factor e^(−bt) = e^(−ct/(2m)){} {instead}",
+                about(policy, *natural),
+                equal(policy, decay(rate.0))
+            )
+        }
+        Mistake::VelocityIgnored { v0 } => format!(
+            "this is the motion released from rest; x'(0) = {} was left out of the constants",
+            short(*v0)
+        ),
+        Mistake::NaturalFrequency { used, right } => format!(
+            "your answer oscillates at the natural frequency a = √(k/m){}; damped motion oscillates at α = √(a² − b²) = √(k/m − c²/(4m²)){}",
+            about(policy, *used),
+            about(policy, *right)
+        ),
+        Mistake::FullRateExponent { right, regime } => {
+            let (fast, slow) = (decay(2.0 * right.0), decay(right.0));
+            let values = if full {
+                format!(" = {slow}, not e^(−ct/m) = {fast}")
+            } else {
+                ", not e^(−ct/m)".to_string()
+            };
+            match regime {
+                Regime::CriticallyDamped => format!(
+                    "the exponent decays twice as fast as it should: the double root is −b = −c/(2m){}, so the factor is e^(−bt) = e^(−ct/(2m)){values}",
+                    if full { format!(" = −{}", short(right.0)) } else { String::new() }
+                ),
+                _ => format!(
+                    "the exponent decays twice as fast as it should: the factor is e^(−bt) = e^(−ct/(2m)){values} (the roots are −b ± iα)"
+                ),
+            }
+        }
+        Mistake::PhaseSign { c2 } => format!(
+            "the sine term (the phase) has the wrong sign: C2 = (v0 + b·x0)/α{} here, and in the amplitude–phase form the argument is αt − θ, not αt + θ",
+            about(policy, *c2)
+        ),
+        Mistake::SineMissing { v0, c2 } => format!(
+            "the sine term is missing: x'(0) = {} needs C2·sin(αt) with C2 = (v0 + b·x0)/α{}",
+            short(*v0),
+            about(policy, *c2)
+        ),
+        Mistake::CoefficientsSwapped { c1, s1, c2, s2 } => {
+            if full {
+                format!(
+                    "the two exponentials' coefficients are swapped: C1 = (x0·s2 − v0)/(s2 − s1) ≈ {} goes with e^(s1·t), s1 ≈ {}, and C2 ≈ {} with e^(s2·t), s2 ≈ {}",
+                    short(c1.0),
+                    short(s1.0),
+                    short(c2.0),
+                    short(s2.0)
+                )
+            } else {
+                "the two exponentials' coefficients are swapped: C1 = (x0·s2 − v0)/(s2 − s1) goes with e^(s1·t) and C2 = (v0 − x0·s1)/(s2 − s1) with e^(s2·t), where s1 < s2".to_string()
+            }
+        }
+        Mistake::CriticalFormula => "this is the critically damped formula e^(−bt)(x0 + (v0 + b·x0)t), but c² > 4mk here: the system is overdamped, with two distinct real roots s1 and s2".to_string(),
+        Mistake::MassIgnored { m } => format!(
+            "this solves x'' + c·x' + k·x = 0: divide the equation by m = {} first, so that 2b = c/m and a² = k/m (8.5.29–30)",
+            short(*m)
+        ),
+        Mistake::ConstantFactor { factor } => format!(
+            "your answer is {} times the solution: the shape is right, but a constant factor is off (check x0 and the constants C1, C2)",
+            short(*factor)
+        ),
+        Mistake::WrongSign => "your answer has the wrong sign everywhere: check the sign of x0 and of each constant".to_string(),
+    }
+}
+
+/// What a check found, under `policy` (the reference's values only under
+/// `full`).
+pub fn finding(c: &Check, policy: FeedbackPolicy) -> String {
+    let full = policy.shows_values();
+    match &c.finding {
+        Finding::ReadAs { reading } => format!("read as {reading}"),
+        Finding::Unreadable { message } => message.clone(),
+        Finding::Compared(Compared { yours, expected }) => {
+            if full {
+                format!("yours {}, expected {}", short(*yours), short(expected.0))
+            } else {
+                format!("yours {}", short(*yours))
+            }
+        }
+        Finding::Residual {
+            relative,
+            at,
+            general,
+        } => match (general, at) {
+            (true, _) => format!(
+                "largest relative residual of m·x'' + c·x' + k·x: {}",
+                error_size(*relative)
+            ),
+            (false, None) => format!(
+                "m·x'' + c·x' + k·x ≈ 0 (largest relative residual {})",
+                error_size(*relative)
+            ),
+            (false, Some(t)) => format!(
+                "m·x'' + c·x' + k·x is not 0: relative residual {} at t = {}",
+                short(*relative),
+                short(*t)
+            ),
+        },
+        Finding::Agrees { points, error } => format!(
+            "agrees with the solution at {points} points to {}",
+            error_size(*error)
+        ),
+        Finding::Differs {
+            at,
+            values,
+            yours,
+            expected,
+            scale,
+        } => {
+            if full {
+                format!(
+                    "differs at t = {}{}: yours {}, expected {} (relative to the motion's size {})",
+                    short(*at),
+                    with_values(values, "with"),
+                    short(*yours),
+                    short(expected.0),
+                    short(*scale)
+                )
+            } else {
+                format!(
+                    "differs at t = {}{}: yours {}",
+                    short(*at),
+                    with_values(values, "with"),
+                    short(*yours)
+                )
+            }
+        }
+        Finding::FormulaError { error, points } => format!(
+            "largest relative error {} at {points} points",
+            error_size(*error)
+        ),
+        Finding::Constants { names } => {
+            if names.is_empty() {
+                "no arbitrary constants".to_string()
+            } else {
+                format!("arbitrary constants: {}", names.join(", "))
+            }
+        }
+        Finding::Reach { reached: true } => "the constants reach every x(0), x'(0)".to_string(),
+        Finding::Reach { reached: false } => {
+            "the constants do not reach every pair x(0), x'(0)".to_string()
+        }
+        Finding::RelativeError { error } => {
+            if full {
+                format!("relative error {}", short(*error))
+            } else if c.passed {
+                "within the tolerance".to_string()
+            } else {
+                "outside the tolerance".to_string()
+            }
+        }
+        Finding::ExpectedUnit { unit } => match unit {
+            Some(u) => format!("expected {u}"),
+            None => "expected no unit".to_string(),
+        },
+        Finding::ReadWithUnit { value, unit } => {
+            format!("read as the number {} with the unit {unit}", short(*value))
+        }
+        Finding::NotARegimeName => "not a regime name".to_string(),
+        Finding::ExpectedRegime { expected } => {
+            if full {
+                format!("expected {}", expected.0.words())
+            } else if c.passed {
+                "right".to_string()
+            } else {
+                "not this regime".to_string()
+            }
+        }
+    }
+}
+
+/// The checks shown under `policy`: none under `verdict` but whether the
+/// answer reads, all of them otherwise.
+pub fn checks(checks: &[Check], policy: FeedbackPolicy) -> Vec<&Check> {
+    checks
+        .iter()
+        .filter(|c| policy != FeedbackPolicy::Verdict || c.kind == CheckKind::Parses)
+        .collect()
+}
