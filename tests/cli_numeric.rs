@@ -286,7 +286,7 @@ fn simulate_errors_are_clear() {
                 "--until",
                 "-1",
             ],
-            "until",
+            "the end time must be a finite positive number",
         ),
         (
             vec![

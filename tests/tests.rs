@@ -4,6 +4,8 @@
 mod check;
 /// `check` without initial values (general solutions with C1, C2), and formulas off by a constant factor.
 mod check_general;
+/// Every equation number a derivation cites, against the section's numbering.
+mod citations;
 /// `oscillate eval` run as a real binary: arguments, JSON shape, exit codes.
 mod cli_eval;
 /// `oscillate check`, `grade` and `exercises` run as a real binary: exit codes, JSON shapes, every bad row kept, summary, Gradescope, atomic deterministic reports.
@@ -22,6 +24,8 @@ mod diagnostics;
 mod exercise_format;
 /// Feedback snapshots for the sample-answer corpus in tests/data/answers/*.csv.
 mod feedback;
+/// What `solve` says is true: the section's notation, the derived closed form, undefined coefficients, non-oscillators, the boundary rule, CLI inputs.
+mod fidelity;
 /// The README's figure (exercises/figures/p3.svg) matches what the program draws now.
 mod figures;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.

@@ -78,8 +78,12 @@ impl Outcome {
     }
 
     /// Adds each reading warning once (a warning repeated for several
-    /// occurrences of the same habit is said once).
+    /// occurrences of the same habit is said once), and none to a right
+    /// answer: it was read as meant.
     pub fn warn(&mut self, warnings: &[Warning]) {
+        if self.correct {
+            return;
+        }
         for w in warnings {
             let message = w.kind.to_string();
             let seen = self

@@ -16,17 +16,25 @@ pub struct SystemArgs {
     pub params: Vec<String>,
 }
 
-/// Splits `NAME=VALUE` items.
+/// Splits `NAME=VALUE` items. A name given twice is an error: which value
+/// was meant cannot be guessed.
 pub fn parse_params(items: &[String]) -> Result<Vec<(String, String)>, String> {
-    items
-        .iter()
-        .map(|item| match item.split_once('=') {
-            Some((name, value)) if !name.trim().is_empty() => {
-                Ok((name.trim().to_string(), value.to_string()))
+    let mut out: Vec<(String, String)> = Vec::with_capacity(items.len());
+    for item in items {
+        let (name, value) = match item.split_once('=') {
+            Some((name, value)) if !name.trim().is_empty() => (name.trim(), value),
+            _ => {
+                return Err(format!(
+                    "`--param {item}` needs the form NAME=EXPR, as in `--param c=20`"
+                ))
             }
-            _ => Err(format!(
-                "`--param {item}` needs the form NAME=EXPR, as in `--param c=20`"
-            )),
-        })
-        .collect()
+        };
+        if let Some((_, first)) = out.iter().find(|(n, _)| n == name) {
+            return Err(format!(
+                "--param {name} is given twice (`{name}={first}` and `{name}={value}`); give each symbol one value"
+            ));
+        }
+        out.push((name.to_string(), value.to_string()));
+    }
+    Ok(out)
 }

@@ -90,6 +90,18 @@ fn one_system(args: &IdentitiesArgs, equation: &str) -> i32 {
         Ok(s) => s,
         Err(e) => return failure(&e.to_string(), args.format),
     };
+    // Problem 5 is about the linear equation m x'' + c x' + k x = 0. Checking
+    // it on the linearisation of a nonlinear equation would confirm the
+    // small-angle period (2.00709 s for l = 1) while the pendulum's true
+    // period differs (2.00835 s): refuse, and say where the true period is.
+    if !solution.form.linearised.is_empty() {
+        return failure(
+            &format!(
+                "`{equation}` is nonlinear; Problem 5's identities are about the linear equation m x'' + c x' + k x = 0, and checking them on its small-angle linearisation would confirm the approximate period, not the equation's. Give the linear equation, or use `oscillate period` (exact pendulum periods) or `oscillate simulate` (the nonlinear motion)"
+            ),
+            args.format,
+        );
+    }
     let value = |e: &oscillate::symbolic::Expr| {
         eval_real(e, &Default::default())
             .ok()

@@ -21,12 +21,26 @@ pub struct PeriodArgs {
     /// comma-separated list. A negative angle gives the period of |α|.
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR[,EXPR…]")]
     amplitude: String,
+    /// Read the amplitudes in degrees (`--amplitude 45 --degrees`); an angle
+    /// may also be typed with its own sign, `45°`.
+    #[arg(long)]
+    degrees: bool,
     /// The acceleration of gravity (default 9.8 m/s²).
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     g: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
+}
+
+/// A percentage to 4 significant digits (`3.997%`, `0.0000152%`), so a tiny
+/// difference does not print as 0.000000%.
+fn percent(v: f64) -> String {
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    let rounded: f64 = format!("{v:.3e}").parse().unwrap_or(v);
+    oscillate::symbolic::print::float(rounded)
 }
 
 /// Runs `oscillate period`.
@@ -44,6 +58,28 @@ pub fn run(args: PeriodArgs) -> i32 {
         Ok(_) => return failure("--amplitude needs at least one angle", args.format),
         Err(m) => return failure(&m, args.format),
     };
+    let amplitudes: Vec<f64> = if args.degrees {
+        amplitudes.iter().map(|a| a.to_radians()).collect()
+    } else {
+        amplitudes
+    };
+    // An angle of a few dozen "radians" is almost always degrees typed
+    // without their sign: say so rather than "reduce by 2π".
+    if let Some(a) = amplitudes
+        .iter()
+        .find(|a| a.abs() >= std::f64::consts::PI && a.abs() < 360.0)
+        .filter(|_| !args.degrees)
+    {
+        return failure(
+            &format!(
+                "the amplitude {} rad is not below π in size, so the pendulum has no period; if you meant {}°, type `{}°` or add --degrees (angles are in radians otherwise)",
+                significant(*a),
+                significant(*a),
+                significant(*a)
+            ),
+            args.format,
+        );
+    }
     let mut reports = Vec::new();
     for a in &amplitudes {
         match period_report(length, g.unwrap_or(DEFAULT_G), *a) {
@@ -67,18 +103,37 @@ pub fn run(args: PeriodArgs) -> i32 {
                 ""
             };
             println!("l = {length}, g = {}{g_note}", g.unwrap_or(DEFAULT_G));
-            println!(
-                "{:>14}  {:>16}  {:>16}  {:>12}",
-                "amplitude α", "small-angle T", "exact T", "difference"
-            );
-            for r in &reports {
-                println!(
-                    "{:>14}  {:>16}  {:>16}  {:>11.6}%",
-                    significant(r.amplitude),
-                    significant(r.small_angle),
-                    significant(r.exact),
-                    r.relative_difference * 100.0
-                );
+            // Every column as wide as its widest cell, so the table lines up
+            // for any α (π/100 prints 15 characters).
+            let header = ["amplitude α", "small-angle T", "exact T", "difference"];
+            let rows: Vec<[String; 4]> = reports
+                .iter()
+                .map(|r| {
+                    [
+                        significant(r.amplitude),
+                        significant(r.small_angle),
+                        significant(r.exact),
+                        format!("{}%", percent(r.relative_difference * 100.0)),
+                    ]
+                })
+                .collect();
+            let mut widths = header.map(|h| h.chars().count());
+            for row in &rows {
+                for (w, cell) in widths.iter_mut().zip(row) {
+                    *w = (*w).max(cell.chars().count());
+                }
+            }
+            let line = |cells: [&str; 4]| {
+                let padded: Vec<String> = cells
+                    .iter()
+                    .zip(widths)
+                    .map(|(c, w)| format!("{}{c}", " ".repeat(w - c.chars().count())))
+                    .collect();
+                padded.join("  ")
+            };
+            println!("{}", line(header));
+            for row in &rows {
+                println!("{}", line([&row[0], &row[1], &row[2], &row[3]]));
             }
         }
     }

@@ -35,9 +35,9 @@ pub struct PlotArgs {
     vary: Option<String>,
     /// The end of the time axis (default: long enough for the slowest mode
     /// to settle, or three periods).
-    #[arg(long, value_name = "EXPR")]
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     until: Option<String>,
-    /// Draw the envelope ±R·e^(−bt/2) of underdamped curves, dashed.
+    /// Draw the envelope ±R·e^(−bt) of underdamped curves, dashed (b = c/(2m)).
     #[arg(long)]
     envelope: bool,
     /// The SVG file to write.
@@ -77,7 +77,7 @@ enum Kind {
         #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
         g: Option<String>,
         /// The end of the time axis (default five small-angle periods).
-        #[arg(long, value_name = "EXPR")]
+        #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
         until: Option<String>,
         /// The SVG file to write.
         #[arg(long, value_name = "FILE.svg")]

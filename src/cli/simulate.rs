@@ -46,10 +46,10 @@ pub struct SimulateArgs {
     #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
     params: Vec<String>,
     /// The end time T (the last row is at exactly T).
-    #[arg(long, value_name = "EXPR")]
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     until: String,
     /// The output step H (default T/100).
-    #[arg(long, value_name = "EXPR")]
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     step: Option<String>,
     /// Add a column with another solution.
     #[arg(long, value_enum)]

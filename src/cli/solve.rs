@@ -54,6 +54,12 @@ fn json_errors(format: SolveFormat) -> super::output::Format {
 /// Runs `oscillate solve`.
 pub fn run(args: SolveArgs) -> i32 {
     let error_format = json_errors(args.format);
+    if args.system.x0.is_some() != args.system.v0.is_some() {
+        return failure(
+            "give both initial values, --x0 and --v0 (or neither, for the general solution with constants C1, C2)",
+            error_format,
+        );
+    }
     let (equation, x0, v0) = match &args.equation {
         Some(e) => (e.clone(), args.system.x0.clone(), args.system.v0.clone()),
         None => (

@@ -118,10 +118,10 @@ pub fn check_system(
         params,
     };
     let solution = solve(&equation, &options).map_err(|e| IdentityError::Solve(e.to_string()))?;
-    match solution.regime {
-        Some(Regime::Underdamped) | Some(Regime::Undamped) => {}
-        Some(other) => return Err(IdentityError::NotUnderdamped(other.words())),
-        None => {
+    match (solution.damping_regime(), solution.motion) {
+        (Some(Regime::Underdamped) | Some(Regime::Undamped), _) => {}
+        (_, Some(motion)) => return Err(IdentityError::NotUnderdamped(motion.words())),
+        (_, None) => {
             return Err(IdentityError::Solve(
                 "the regime depends on symbols".to_string(),
             ))

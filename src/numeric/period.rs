@@ -8,7 +8,7 @@
 //! ```
 //!
 //! where K is the complete elliptic integral of the first kind. For small α, K(k) → π/2 and T
-//! tends to the small-angle period 2π√(l/g) (8.5.12).
+//! tends to the small-angle period 2π√(l/g) (8.5.19) of the linearised equation (8.5.12).
 //!
 //! # Example
 //!
@@ -72,8 +72,9 @@ pub enum PeriodError {
     },
 }
 
-/// The small-angle period T = 2π√(l/g) of a pendulum of length `length` under gravity `g`
-/// (8.5.12), which is also the period of the mass–spring system with m/k in place of l/g.
+/// The small-angle period T = 2π√(l/g) (8.5.19) of a pendulum of length `length` under
+/// gravity `g`, the period of the linearised equation x'' = −(g/l) x (8.5.12), which is also
+/// the period of the mass–spring system with m/k in place of l/g.
 ///
 /// It is independent of the amplitude: that is the approximation sin x ≈ x at work.
 /// Returns NaN unless both arguments are finite and positive; use [`exact_period`] with

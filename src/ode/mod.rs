@@ -77,7 +77,7 @@ pub enum OdeError {
         name: String,
     },
     /// A term without x: forcing.
-    #[error("the term `{term}` does not involve the unknown function; forced (non-homogeneous) equations are not supported: the right side must be 0 once the x terms are moved left")]
+    #[error("the term `{term}` does not involve the unknown function; forced (non-homogeneous) equations have no closed form here (the right side must be 0 once the x terms are moved left), but `oscillate simulate` integrates them numerically")]
     Forcing {
         /// The term.
         term: String,

@@ -23,11 +23,22 @@ pub use super::model::{Case, Root, Solution, SolveOptions};
 pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, OdeError> {
     // Substituted values are simplified into the equation as shown, so that
     // `x'' = -(g/l)*sin(x)` with l = 1 reads `x'' = −9.8·sin(x)`, not `…/1`.
+    // Each term is simplified on its own, so the equation keeps the order
+    // it was typed in (`m*x'' + c*x' + k*x` with values stays x'', x', x).
     let substituted = |e: &Expr| {
         if options.params.is_empty() {
-            e.clone()
-        } else {
-            simplify(&e.substitute(&options.params))
+            return e.clone();
+        }
+        match e.substitute(&options.params) {
+            Expr::Add(terms) => {
+                let terms: Vec<Expr> = terms
+                    .iter()
+                    .map(simplify)
+                    .filter(|t| !t.is_zero())
+                    .collect();
+                Expr::add(terms)
+            }
+            other => simplify(&other),
         }
     };
     let equation = Equation {

@@ -81,6 +81,9 @@ struct Draw {
 /// A function part ready to check answers against.
 pub struct PreparedFunction {
     symbols: Vec<String>,
+    /// Symbols with a fixed value (`--param g=9.8`, a part's `params`): an
+    /// answer may use them, and their values are substituted.
+    fixed: BTreeMap<String, Expr>,
     draws: Vec<Draw>,
     dependent: String,
     tolerance: f64,
@@ -118,10 +121,19 @@ impl PreparedFunction {
     /// Reads and compiles an answer (once per distinct text).
     pub fn read(&self, text: &str) -> Result<PreparedAnswer, ParseError> {
         let known: Vec<&str> = self.symbols.iter().map(String::as_str).collect();
-        let mut ctx = Context::new(Mode::Answer, &known);
+        let mut names = known.clone();
+        names.extend(self.fixed.keys().map(String::as_str));
+        let mut ctx = Context::new(Mode::Answer, &names);
         ctx.dependent = self.dependent.clone();
         let reading = read_answer(text, &ctx)?;
-        let e = reading.value;
+        // How the answer was read is shown in the student's own letters; the
+        // fixed values are substituted only for evaluation.
+        let interpreted = ascii(&reading.value);
+        let e = if self.fixed.is_empty() {
+            reading.value
+        } else {
+            reading.value.substitute(&self.fixed)
+        };
         let mut variables: Vec<&str> = vec!["t"];
         variables.extend(known.iter());
         let velocity = differentiate(&e, "t", "t");
@@ -143,7 +155,7 @@ impl PreparedFunction {
         let value = compile(&e)?;
         let facts = self.facts(&value, &compile(&velocity)?, &compile(&acceleration)?);
         Ok(PreparedAnswer {
-            interpreted: ascii(&e),
+            interpreted,
             value,
             facts,
             warnings: reading.warnings,

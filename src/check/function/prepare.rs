@@ -104,8 +104,16 @@ impl PreparedFunction {
             draw.ode_times = sample_times(&draw.scales, draw.end, POINTS, &mut ode_rng);
             draws.push(draw);
         }
+        let mut fixed = BTreeMap::new();
+        for (name, text) in &spec.params {
+            let value = crate::syntax::read_expression(text, &Context::open(Mode::Expression))
+                .map_err(|e| parse_error(&format!("the value of `{name}`"), text, e))?
+                .value;
+            fixed.insert(name.clone(), value);
+        }
         Ok(PreparedFunction {
             symbols,
+            fixed,
             draws,
             dependent,
             tolerance: if spec.tolerance > 0.0 {
