@@ -7,9 +7,10 @@ use approx::assert_relative_eq;
 use oscillate::check::formula::PreparedFormula;
 use oscillate::check::function::{FunctionSpec, PreparedFunction};
 use oscillate::check::number::check_number;
-use oscillate::check::points::{sample_times, seed_of, Rng};
+use oscillate::check::points::sample_times;
 use oscillate::check::regime::check_regime;
 use oscillate::check::{Feedback, FeedbackPolicy, Outcome, PrepareError};
+use oscillate::numeric::random::{seed_of, Rng};
 use oscillate::ode::Regime;
 use oscillate::render::prose::feedback::{finding, lines};
 use oscillate::render::text::markup;
@@ -580,12 +581,12 @@ fn points_are_deterministic() {
 #[test]
 fn points_cover_every_time_scale() {
     // c = 10000, m = k = 1: one sample near 1e-4 s and one near 1e4 s.
-    let scales = oscillate::check::points::time_scales(&[
+    let scales = oscillate::ode::scales::time_scales(&[
         num_complex::Complex64::new(-9999.9999, 0.0),
         num_complex::Complex64::new(-1.0e-4, 0.0),
     ]);
     assert_eq!(scales.len(), 2);
-    let end = oscillate::check::points::horizon(&scales, &[]);
+    let end = oscillate::ode::scales::horizon(&scales, &[]);
     let mut rng = Rng::new(7);
     let t = sample_times(&scales, end.max(5e4), 24, &mut rng);
     assert!(t.iter().any(|&x| x > 0.0 && x < 1e-3), "{t:?}");

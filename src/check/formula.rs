@@ -3,8 +3,8 @@
 //! only points that satisfy an optional constraint such as `c^2 < 4*m*k`.
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
-use super::points::{seed_of, Rng};
 use super::{read_as, Outcome, PrepareError};
+use crate::numeric::random::{seed_of, Rng};
 use crate::symbolic::compile::Program;
 use crate::symbolic::print::ascii;
 use crate::syntax::{read_expression, Context, Mode};

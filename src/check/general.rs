@@ -5,8 +5,10 @@
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::function::draw_value;
-use super::points::{motion_span, sample_times, seed_of, Rng};
+use super::points::sample_times;
 use super::{read_as, Outcome, PrepareError};
+use crate::numeric::random::{seed_of, Rng};
+use crate::ode::scales::motion_span;
 use crate::ode::{solve_text, SolveError};
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate;

@@ -77,17 +77,12 @@ fn suggestion(typed: &str) -> Option<Regime> {
             .collect()
     };
     let typed = squeeze(typed);
-    [
-        Regime::Undamped,
-        Regime::Underdamped,
-        Regime::CriticallyDamped,
-        Regime::Overdamped,
-    ]
-    .into_iter()
-    .map(|r| (distance(&typed, &squeeze(r.words())), r))
-    .filter(|(d, _)| *d <= 2)
-    .min_by_key(|(d, _)| *d)
-    .map(|(_, r)| r)
+    Regime::ALL
+        .into_iter()
+        .map(|r| (distance(&typed, &squeeze(r.words())), r))
+        .filter(|(d, _)| *d <= 2)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, r)| r)
 }
 
 /// Levenshtein distance.

@@ -10,7 +10,7 @@
 
 use super::integrate::{state_at, IntegrateError, Tolerances};
 use super::roots::{brent, local_maxima};
-use crate::check::points::Rng;
+use crate::numeric::random::Rng;
 use crate::ode::solve::{solve, SolveOptions};
 use crate::ode::Regime;
 use crate::symbolic::compile::Program;

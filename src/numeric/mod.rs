@@ -4,5 +4,6 @@
 pub mod identities;
 pub mod integrate;
 pub mod period;
+pub mod random;
 pub mod roots;
 pub mod simulate;

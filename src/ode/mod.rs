@@ -14,6 +14,7 @@ pub mod companion;
 pub mod linear;
 pub mod model;
 pub mod regime;
+pub mod scales;
 pub mod solve;
 pub mod steps;
 

@@ -32,8 +32,16 @@ pub enum Regime {
 }
 
 impl Regime {
+    /// The four regimes, from no damping to the most.
+    pub const ALL: [Regime; 4] = [
+        Regime::Undamped,
+        Regime::Underdamped,
+        Regime::CriticallyDamped,
+        Regime::Overdamped,
+    ];
+
     /// The name in prose: "critically damped".
-    pub fn words(self) -> &'static str {
+    pub const fn words(self) -> &'static str {
         match self {
             Regime::Undamped => "undamped",
             Regime::Underdamped => "underdamped",
@@ -43,7 +51,7 @@ impl Regime {
     }
 
     /// The JSON name: "critically_damped".
-    pub fn code(self) -> &'static str {
+    pub const fn code(self) -> &'static str {
         match self {
             Regime::Undamped => "undamped",
             Regime::Underdamped => "underdamped",

@@ -103,7 +103,7 @@ fn motion(solution: &Solution, label: String) -> Result<Motion, FigureError> {
     }
     let program =
         Program::compile(particular, &["t"]).map_err(|e| FigureError::Solve(e.to_string()))?;
-    let (_, _, end) = crate::check::points::motion_span(solution);
+    let (_, _, end) = crate::ode::scales::motion_span(solution);
     let envelope = match (
         solution.damping_regime(),
         &solution.constants,

@@ -3,8 +3,10 @@
 
 use super::{Draw, FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE, DRAWS, POINTS};
 use crate::check::diagnose::mistakes;
-use crate::check::points::{motion_span, sample_times, seed_of, Rng};
+use crate::check::points::sample_times;
 use crate::check::PrepareError;
+use crate::numeric::random::{seed_of, Rng};
+use crate::ode::scales::motion_span;
 use crate::ode::{solve_text, SolveError};
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate;

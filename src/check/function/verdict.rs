@@ -13,8 +13,9 @@
 
 use super::{AnswerFacts, Draw, PreparedAnswer, PreparedFunction, POINTS};
 use crate::check::feedback::{Check, CheckKind, Compared, Feedback, Finding, Secret, Values};
-use crate::check::points::{sample_times, seed_of, Rng};
+use crate::check::points::sample_times;
 use crate::check::{read_as, Outcome};
+use crate::numeric::random::{seed_of, Rng};
 use crate::symbolic::compile::Program;
 
 impl PreparedFunction {

@@ -11,10 +11,12 @@
 //! named fields give the file, the 1-based line and the key, and whose message reads like
 //! ``p3.toml:14: part "c5": unknown key `equaton` (did you mean `equation`?)``.
 //!
-//! Expressions stay strings here, because parsing them belongs to the symbolic core and
-//! this module depends only on `serde`, `toml` and `thiserror`. When the grading layer
-//! finds that a reference does not parse, [`Exercise::expression_error`] builds an error
-//! pointing at the line of the offending key.
+//! Expressions stay strings here: reading them belongs to the symbolic core, and the
+//! grading layer ([`super::prepare`]) reads them. When it finds that a reference does not
+//! parse, [`Exercise::expression_error`] builds an error pointing at the line of the
+//! offending key. Besides `serde`, `toml` and `thiserror`, this module depends on the
+//! crate's vocabulary only: [`crate::ode::Regime`] (one reading of regime names),
+//! [`crate::check::FeedbackPolicy`] and the checkers' default tolerances.
 //!
 //! ```
 //! use oscillate::grade::exercise::{parse_exercise, ExerciseError, PartSpec};
@@ -55,19 +57,25 @@ use std::fmt;
 
 /// Relative tolerance of a `function` part when the file gives none: the answer may differ
 /// from the reference by this fraction of the size (largest magnitude) of the motion.
-pub const DEFAULT_FUNCTION_TOLERANCE: f64 = 1e-3;
+/// Defined once, by the checker of the kind.
+pub const DEFAULT_FUNCTION_TOLERANCE: f64 = crate::check::function::DEFAULT_TOLERANCE;
 /// Relative tolerance of a `formula` part when the file gives none.
-pub const DEFAULT_FORMULA_TOLERANCE: f64 = 1e-6;
+pub const DEFAULT_FORMULA_TOLERANCE: f64 = crate::check::formula::DEFAULT_TOLERANCE;
 /// Relative tolerance of a `number` part when the file gives none.
-pub const DEFAULT_NUMBER_TOLERANCE: f64 = 1e-3;
-/// Relative tolerance of a `regime` part when the file gives none. It matters only when
-/// the discriminant cannot be decided exactly and the grader falls back to floats: the
-/// motion counts as critically damped when |c² − 4mk| ≤ tolerance · 4mk.
-pub const DEFAULT_REGIME_TOLERANCE: f64 = 1e-9;
+pub const DEFAULT_NUMBER_TOLERANCE: f64 = crate::check::number::DEFAULT_TOLERANCE;
+/// Relative tolerance of a `regime` part: the solver's own boundary tolerance, so a regime
+/// part decides exactly as `solve` does (it matters only for decimal input near the
+/// boundary or coefficients with π; see [`crate::ode::regime::BOUNDARY_TOLERANCE`]).
+pub const DEFAULT_REGIME_TOLERANCE: f64 = crate::ode::regime::BOUNDARY_TOLERANCE;
 /// Points a part is worth when the file gives none.
 pub const DEFAULT_POINTS: f64 = 1.0;
 /// The canonical names of the four regimes, as stored in [`PartSpec::Regime`] answers.
-pub const REGIMES: [&str; 4] = ["undamped", "underdamped", "critically damped", "overdamped"];
+pub const REGIMES: [&str; 4] = [
+    crate::ode::Regime::ALL[0].words(),
+    crate::ode::Regime::ALL[1].words(),
+    crate::ode::Regime::ALL[2].words(),
+    crate::ode::Regime::ALL[3].words(),
+];
 
 /// One exercise, loaded from one file.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
