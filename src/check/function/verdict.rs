@@ -16,7 +16,6 @@ use crate::check::feedback::{Check, CheckKind, Compared, Feedback, Finding, Secr
 use crate::check::points::sample_times;
 use crate::check::{read_as, Outcome};
 use crate::numeric::random::{seed_of, Rng};
-use crate::symbolic::compile::Program;
 
 impl PreparedFunction {
     /// Checks a prepared answer at the points of `student_seed`.
@@ -46,6 +45,7 @@ impl PreparedFunction {
             .collect()
     }
 
+    /// One draw's verdict: the checks, the diagnosis and the score.
     fn check_draw(
         &self,
         answer: &PreparedAnswer,
@@ -54,46 +54,16 @@ impl PreparedFunction {
         rng: &mut Rng,
     ) -> Outcome {
         let tol = self.tolerance;
-        let times = sample_times(&draw.scales, draw.end, POINTS, rng);
-        let mut stack = answer.value.new_stack();
-        let mut args = Vec::with_capacity(1 + draw.values.len());
-        let mut at = |p: &Program, t: f64, stack: &mut Vec<_>| {
-            args.clear();
-            args.push(t);
-            args.extend_from_slice(&draw.values);
-            p.eval_with(&args, stack)
-        };
-        let reference: Vec<f64> = times
-            .iter()
-            .map(|&t| draw.reference.eval_with(&[t], &mut stack))
-            .collect();
-        let values: Vec<f64> = times
-            .iter()
-            .map(|&t| at(&answer.value, t, &mut stack))
-            .collect();
+        let sample = Sample::take(answer, draw, rng);
         let scale = draw.size;
         let drawn = self.values_of(draw);
-        let mut checks = vec![read_as(&answer.interpreted)];
-        let mut feedback = Vec::new();
-
-        // Undefined or infinite values where the motion is finite.
-        let bad = times
-            .iter()
-            .zip(values.iter().zip(&reference))
-            .find(|(_, (y, r))| !y.is_finite() && r.is_finite());
-        let undefined = bad.is_some();
-        if let Some((t, (y, _))) = bad {
-            feedback.push(Feedback::Undefined {
-                at: *t,
-                nan: y.is_nan(),
-                values: drawn.clone(),
-            });
-        }
-
         let dependent = self.dependent.clone();
-        // x(0)
+        let mut checks = vec![read_as(&answer.interpreted)];
+
+        // x(0), and x'(0) from the answer's symbolic derivative, each on the
+        // motion's own scale.
         let position = Compared {
-            yours: values[0],
+            yours: sample.values[0],
             expected: Secret(draw.x0),
         };
         let x0_ok = (position.yours - draw.x0).abs() <= tol * scale;
@@ -104,19 +74,17 @@ impl PreparedFunction {
             passed: x0_ok,
             finding: Finding::Compared(rounding_free(position, scale)),
         });
-        // x'(0), from the answer's symbolic derivative.
-        let velocity_scale = draw.velocity_size;
         let velocity = Compared {
             yours: facts.v0,
             expected: Secret(draw.v0),
         };
-        let v0_ok = (velocity.yours - draw.v0).abs() <= tol * velocity_scale;
+        let v0_ok = (velocity.yours - draw.v0).abs() <= tol * draw.velocity_size;
         checks.push(Check {
             kind: CheckKind::Velocity {
                 dependent: dependent.clone(),
             },
             passed: v0_ok,
-            finding: Finding::Compared(rounding_free(velocity, velocity_scale)),
+            finding: Finding::Compared(rounding_free(velocity, draw.velocity_size)),
         });
         // The ODE residual m y'' + c y' + k y, relative to its terms' size.
         let mut ode_ok = true;
@@ -132,58 +100,39 @@ impl PreparedFunction {
                 },
             });
         }
-        // Agreement with the reference at every point.
-        let mut worst = (0.0f64, 0usize);
-        for (i, (y, r)) in values.iter().zip(&reference).enumerate() {
-            let e = if y.is_finite() {
-                (y - r).abs() / scale
-            } else {
-                f64::INFINITY
-            };
-            if e > worst.0 || (e.is_nan() && !worst.0.is_nan()) {
-                worst = (e, i);
-            }
-        }
-        let matches = worst.0 <= tol;
+        let (matches, agreement) = sample.agreement(scale, tol, &drawn);
         checks.push(Check {
             kind: CheckKind::Matches,
             passed: matches,
-            finding: if matches {
-                Finding::Agrees {
-                    points: times.len(),
-                    error: worst.0.max(0.0),
-                }
-            } else {
-                let i = worst.1;
-                Finding::Differs {
-                    at: times[i],
-                    values: drawn.clone(),
-                    yours: values[i],
-                    expected: Secret(reference[i]),
-                    scale,
-                }
-            },
+            finding: agreement,
         });
+
         let correct = matches && x0_ok && v0_ok && ode_ok;
+        let mut feedback = Vec::new();
+        if let Some((t, nan)) = sample.undefined() {
+            feedback.push(Feedback::Undefined {
+                at: t,
+                nan,
+                values: drawn.clone(),
+            });
+        }
         if correct {
             feedback.insert(0, Feedback::Correct);
         } else {
-            let diagnosis = if matches {
-                None
-            } else {
-                diagnose(draw, &times, &values, &reference, scale, tol)
-            };
+            let diagnosis = (!matches)
+                .then(|| diagnose(draw, &sample, scale, tol))
+                .flatten();
             match diagnosis {
                 Some(mistake) => feedback.push(Feedback::Mistake {
                     mistake,
-                    values: drawn.clone(),
+                    values: drawn,
                 }),
                 // The undefined values already explain the failure; a list of
                 // mismatches with NaN in it would only add noise.
-                None if undefined => {}
+                None if sample.undefined().is_some() => {}
                 None => {
                     feedback.push(Feedback::NotTheSolution {
-                        values: drawn.clone(),
+                        values: drawn,
                         position: (!x0_ok).then_some(position),
                         velocity: (!v0_ok).then_some(velocity),
                         equation_fails: !ode_ok,
@@ -200,7 +149,7 @@ impl PreparedFunction {
         let score = if correct {
             1.0
         } else if self.partial_credit {
-            let trivial = is_trivial(&values, scale, tol);
+            let trivial = is_trivial(&sample.values, scale, tol);
             score(ode_ok && draw.ode.is_some(), x0_ok, v0_ok, trivial)
         } else {
             0.0
@@ -212,6 +161,85 @@ impl PreparedFunction {
             feedback,
             checks,
         }
+    }
+}
+
+/// The answer and the reference at one student's points.
+struct Sample {
+    times: Vec<f64>,
+    values: Vec<f64>,
+    reference: Vec<f64>,
+}
+
+impl Sample {
+    fn take(answer: &PreparedAnswer, draw: &Draw, rng: &mut Rng) -> Sample {
+        let times = sample_times(&draw.scales, draw.end, POINTS, rng);
+        let mut stack = answer.value.new_stack();
+        let mut args = Vec::with_capacity(1 + draw.values.len());
+        let reference: Vec<f64> = times
+            .iter()
+            .map(|&t| draw.reference.eval_with(&[t], &mut stack))
+            .collect();
+        let values: Vec<f64> = times
+            .iter()
+            .map(|&t| {
+                args.clear();
+                args.push(t);
+                args.extend_from_slice(&draw.values);
+                answer.value.eval_with(&args, &mut stack)
+            })
+            .collect();
+        Sample {
+            times,
+            values,
+            reference,
+        }
+    }
+
+    /// The first point where the answer is NaN or infinite while the motion
+    /// is finite: (t, NaN?).
+    fn undefined(&self) -> Option<(f64, bool)> {
+        self.times
+            .iter()
+            .zip(self.values.iter().zip(&self.reference))
+            .find(|(_, (y, r))| !y.is_finite() && r.is_finite())
+            .map(|(t, (y, _))| (*t, y.is_nan()))
+    }
+
+    /// Whether the answer agrees with the reference at every point, to
+    /// `tol` of the motion's size, and the largest disagreement.
+    fn agreement(&self, scale: f64, tol: f64, drawn: &Values) -> (bool, Finding) {
+        let mut worst = (0.0f64, 0usize);
+        for (i, (y, r)) in self.values.iter().zip(&self.reference).enumerate() {
+            let e = if y.is_finite() {
+                (y - r).abs() / scale
+            } else {
+                f64::INFINITY
+            };
+            if e > worst.0 || (e.is_nan() && !worst.0.is_nan()) {
+                worst = (e, i);
+            }
+        }
+        if worst.0 <= tol {
+            return (
+                true,
+                Finding::Agrees {
+                    points: self.times.len(),
+                    error: worst.0.max(0.0),
+                },
+            );
+        }
+        let i = worst.1;
+        (
+            false,
+            Finding::Differs {
+                at: self.times[i],
+                values: drawn.clone(),
+                yours: self.values[i],
+                expected: Secret(self.reference[i]),
+                scale,
+            },
+        )
     }
 }
 
@@ -243,24 +271,18 @@ fn is_trivial(values: &[f64], scale: f64, tol: f64) -> bool {
     constant || negligible
 }
 
-fn diagnose(
-    draw: &Draw,
-    times: &[f64],
-    values: &[f64],
-    reference: &[f64],
-    scale: f64,
-    tol: f64,
-) -> Option<crate::check::Mistake> {
+fn diagnose(draw: &Draw, sample: &Sample, scale: f64, tol: f64) -> Option<crate::check::Mistake> {
     for wrong in &draw.mistakes {
-        let agrees = times
+        let agrees = sample
+            .times
             .iter()
-            .zip(values)
+            .zip(&sample.values)
             .all(|(&t, &y)| y.is_finite() && ((wrong.formula)(t) - y).abs() <= tol * scale);
         if agrees {
             return Some(wrong.mistake.clone());
         }
     }
-    crate::check::diagnose::constant_factor(values, reference, scale, tol)
+    crate::check::diagnose::constant_factor(&sample.values, &sample.reference, scale, tol)
 }
 
 /// A comparison with rounding noise next to the size of what it is compared
