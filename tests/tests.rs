@@ -30,6 +30,9 @@ mod fidelity;
 mod figures;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
 mod hostile;
+/// Every LaTeX fragment renders under KaTeX's strict mode (needs Node and `katex`; `.ci/run` enables it).
+#[cfg(feature = "katex")]
+mod katex;
 /// Numerics: periods against a 50-digit table, integration against closed forms, root finding.
 mod numeric;
 /// SVG figures: structure, legend, determinism, hostile data.

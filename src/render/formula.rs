@@ -77,6 +77,15 @@ fn write(f: &Formula, style: Style, out: &mut String) {
         Formula::Complex { re, im, plus_minus } => {
             out.push_str(&complex(re, im, *plus_minus, style));
         }
+        Formula::Seq(items) => {
+            let separator = if style == Style::Latex { " \\; " } else { " " };
+            for (i, item) in items.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(separator);
+                }
+                write(item, style, out);
+            }
+        }
         Formula::Sum(items) => {
             for (i, item) in items.iter().enumerate() {
                 if i > 0 {

@@ -51,6 +51,8 @@ pub enum Formula {
         /// Whether to write `±` for the sign of the imaginary part.
         plus_minus: bool,
     },
+    /// Formulas one after another, spaced: `the sign of c² − 4mk decides`.
+    Seq(Vec<Formula>),
     /// A sum of formulas: `x + o(x)`.
     Sum(Vec<Formula>),
     /// Formulas side by side, separated by commas.

@@ -767,7 +767,7 @@ fn roots_paragraph(
             .text(": ")
             .math(shown_roots.clone().unwrap_or(Formula::Words(String::new()))),
     };
-    let mut display = vec![
+    let display = vec![
         Formula::eq(
             s,
             Formula::plus_minus(Expr::neg(l.b.clone()), Expr::sqrt(radicand)),
@@ -775,14 +775,14 @@ fn roots_paragraph(
         b_value,
         disc_value,
     ];
-    if let Some(r) = shown_roots {
-        display.push(Formula::Words("so".to_string()));
-        display.push(r);
-    }
+    let display = Formula::List(display);
     Paragraph {
         title: Markup::words("Roots"),
         body,
-        display: Formula::List(display),
+        display: match shown_roots {
+            Some(r) => display.then(Rel::Implies, r),
+            None => display,
+        },
     }
 }
 
@@ -843,7 +843,11 @@ fn regime_paragraph(
                 .text(", that is of ")
                 .math(Expr::minus(c2.clone(), mk.clone()))
                 .text(", depends on the coefficients: see the cases."),
-            display: Formula::Words("the sign of c^2 - 4mk decides".to_string()),
+            display: Formula::Seq(vec![
+                Formula::Words("the sign of".to_string()),
+                Formula::Expr(Expr::minus(c2, mk)),
+                Formula::Words("decides".to_string()),
+            ]),
         };
     };
     let relation = match regime {
