@@ -282,15 +282,14 @@ pub fn paragraph(step: &Step) -> Paragraph {
             regime,
             motion,
             period,
-            origin,
             notes,
+            ..
         } => regime_paragraph(
             c_squared,
             four_mk,
             *regime,
             *motion,
             period.as_ref(),
-            *origin,
             notes,
             cites,
         ),
@@ -822,7 +821,6 @@ fn regime_paragraph(
     regime: Option<Regime>,
     motion: Option<crate::ode::Motion>,
     period: Option<&Quantity>,
-    origin: Origin,
     notes: &[crate::ode::Note],
     cites: &[Citation],
 ) -> Paragraph {
@@ -877,7 +875,6 @@ fn regime_paragraph(
                     .then(p.rel, p.value.clone()),
                 )
                 .cites(cites);
-            let _ = origin;
         }
     } else if oscillator {
         body = body
@@ -907,19 +904,6 @@ fn regime_paragraph(
                 Regime::CriticallyDamped => "one double root −b = −c/(2m), no oscillation",
                 Regime::Overdamped => "distinct real roots s1 < s2 < 0, no oscillation",
             });
-        if let Some(p) = period {
-            body = body
-                .text(", with period ")
-                .math(
-                    Formula::eq(
-                        sym("T"),
-                        Expr::div(Expr::times(int(2), Expr::pi()), sym("a")),
-                    )
-                    .then(p.rel, p.value.clone()),
-                )
-                .cites(cites);
-            let _ = origin;
-        }
         display = against.then(
             Rel::Implies,
             Formula::List(vec![relation, Formula::Words(regime.words().to_string())]),
