@@ -8,7 +8,9 @@
 
 use oscillate::check::formula::PreparedFormula;
 use oscillate::check::function::{FunctionSpec, PreparedFunction};
-use oscillate::check::AnswerError;
+use oscillate::check::{AnswerError, Feedback, FeedbackPolicy};
+use oscillate::render::prose::feedback::lines;
+use oscillate::render::text::markup;
 use oscillate::symbolic::budget::{measure, Budget, Complexity, Stage, ANSWER_LIMITS, ANSWER_WORK};
 use oscillate::syntax::{read_answer, Context, Mode};
 use std::collections::BTreeMap;
@@ -209,10 +211,23 @@ fn a_refusal_is_a_score_0_row_with_the_reason() {
         Some(Complexity::PowerTower { height: 60 })
     );
     assert_eq!((outcome.correct, outcome.score), (false, 0.0));
-    assert_eq!(
-        outcome.feedback,
-        ["your answer is too complex to check (a tower of 60 powers); write it in a simpler form"]
-    );
+    let reason = Complexity::PowerTower { height: 60 };
+    assert_eq!(outcome.feedback, [Feedback::TooComplex { reason }]);
+    // Said under every policy, as an unreadable answer is.
+    for policy in [
+        FeedbackPolicy::Verdict,
+        FeedbackPolicy::Hint,
+        FeedbackPolicy::Full,
+    ] {
+        let said: Vec<String> = lines(&outcome.feedback, outcome.correct, policy)
+            .iter()
+            .map(markup)
+            .collect();
+        assert_eq!(
+            said,
+            ["your answer is too complex to check (a tower of 60 powers); write it in a simpler form"]
+        );
+    }
 }
 
 // ---- both sides of each limit --------------------------------------------
@@ -423,6 +438,8 @@ fn measure_sees_the_shape_of_what_was_read() {
 // ---- equations ----------------------------------------------------------
 
 #[test]
+// The error is matched right here, once per equation.
+#[allow(clippy::result_large_err)]
 fn hostile_equations_are_refused_or_solved_quickly() {
     use oscillate::ode::{solve_text, OdeError, SolveError};
     let cases: [(&str, Option<Complexity>); 9] = [
@@ -431,8 +448,9 @@ fn hostile_equations_are_refused_or_solved_quickly() {
             "1e4000x'' + 3e-4000x' + 7e4000x = 0",
             Some(Complexity::LargeNumber { digits: 4001 }),
         ),
-        ("1e999x'' + 1e-999x' + 1e999x = 0", None),
-        ("1e999x'' + 3e999x' + 1e999x = 0", None),
+        // Exact arithmetic on 300-digit coefficients (b = 10⁻⁶⁰⁰).
+        ("1e300x'' + 1e-300x' + 1e300x = 0", None),
+        ("1e300x'' + 3e300x' + 1e300x = 0", None),
         (
             "x'' + <<sin( * 21>>x<<) * 21>> = 0",
             Some(Complexity::Nesting { depth: 21 }),

@@ -4,7 +4,7 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{failure, parse_failure, print_json};
 use oscillate::ode::{solve_text, SolveError};
-use oscillate::render::solution as render;
+use oscillate::render;
 use oscillate::syntax::diagnostic;
 
 /// The section's overdamped example, solved when no equation is given.
@@ -54,6 +54,12 @@ fn json_errors(format: SolveFormat) -> super::output::Format {
 /// Runs `oscillate solve`.
 pub fn run(args: SolveArgs) -> i32 {
     let error_format = json_errors(args.format);
+    if args.system.x0.is_some() != args.system.v0.is_some() {
+        return failure(
+            "give both initial values, --x0 and --v0 (or neither, for the general solution with constants C1, C2)",
+            error_format,
+        );
+    }
     let (equation, x0, v0) = match &args.equation {
         Some(e) => (e.clone(), args.system.x0.clone(), args.system.v0.clone()),
         None => (
@@ -77,10 +83,10 @@ pub fn run(args: SolveArgs) -> i32 {
         eprintln!("{}", diagnostic::render_warning(&equation, w));
     }
     match args.format {
-        SolveFormat::Text => print!("{}", render::text(&solution)),
-        SolveFormat::Latex => print!("{}", render::latex_doc(&solution, args.standalone)),
-        SolveFormat::Markdown => print!("{}", render::markdown(&solution)),
-        SolveFormat::Json => print_json(&render::json(&solution)),
+        SolveFormat::Text => print!("{}", render::text::solution(&solution)),
+        SolveFormat::Latex => print!("{}", render::latex::solution(&solution, args.standalone)),
+        SolveFormat::Markdown => print!("{}", render::markdown::solution(&solution)),
+        SolveFormat::Json => print_json(&render::json::solution(&solution)),
     }
     0
 }

@@ -9,9 +9,9 @@
 //!    They name what is wrong in words a student understands ("a tower of
 //!    60 powers") and are far above anything the section's answers need.
 //! 2. [`Budget`]: a counter of work units, charged by
-//!    [`simplify`](super::simplify::run), [`differentiate`]
-//!    (super::diff::differentiate_within), [`compile`]
-//!    (super::compile::Program::compile_within) and evaluation. One unit is
+//!    [`simplify`](super::simplify::run),
+//!    [`differentiate`](super::diff::differentiate_within),
+//!    [`compile`](super::compile::Program::compile_within) and evaluation. One unit is
 //!    roughly one node of a tree visited, built or copied, one instruction
 //!    compiled or evaluated, or ~64 word operations of big-number arithmetic
 //!    ([`Number::work`](super::Number::work)). It is the backstop

@@ -748,6 +748,11 @@ fn ln_abs_bigint(n: &BigInt) -> f64 {
 /// or the square of one, and a perfect-square test settles it. (The former
 /// loop divided by p² only, so it had to try every p below 10⁶: ~0.1 s per
 /// `sqrt(1000000000039)`, close to a minute for 400 of them in one input.)
+///
+/// Numbers of more than [`LONG_TRIAL_BITS`] bits, which trial division cannot
+/// factor completely anyway, are tried with divisors below
+/// [`SHORT_TRIAL_BELOW`] only: `solve` splits radicands of 300-digit
+/// coefficients some sixty times, and the long trial took 0.2 s of it.
 fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
     if n.is_zero() {
         return (BigInt::zero(), BigInt::zero());
@@ -756,7 +761,12 @@ fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
     let mut outside = BigInt::one();
     let mut inside = BigInt::one();
     let mut p: u64 = 2;
-    while p < TRIAL_PRIMES_BELOW {
+    let bound = if m.bits() > LONG_TRIAL_BITS {
+        SHORT_TRIAL_BELOW
+    } else {
+        TRIAL_PRIMES_BELOW
+    };
+    while p < bound {
         if let Some(small) = m.to_u64() {
             // The same loop in machine integers once the cofactor fits.
             let (o, i, rest) = split_u64(small, p);
@@ -765,22 +775,22 @@ fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
             m = BigInt::from(rest);
             break;
         }
-        let pb = BigInt::from(p);
-        if &pb * &pb * &pb > m {
-            break;
-        }
+        // m does not fit 64 bits here, so p³ < 10¹² < m: no cube test. The
+        // remainder is one pass over m's words without an allocation (a
+        // big-integer remainder copied m every time: 0.35 s to solve an
+        // equation with coefficients of 300 digits).
         let mut odd = false;
-        while (&m % &pb).is_zero() {
-            m /= &pb;
+        while rem_u64(m.magnitude(), p) == 0 {
+            m /= p;
             if odd {
-                outside *= &pb;
+                outside *= p;
             }
             odd = !odd;
         }
         if odd {
-            inside *= &pb;
+            inside *= p;
         }
-        p += if p == 2 { 1 } else { 2 };
+        p = next_candidate(p);
     }
     let root = m.sqrt();
     if &root * &root == m {
@@ -792,6 +802,32 @@ fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
         inside = -inside;
     }
     (outside, inside)
+}
+
+/// Numbers longer than this get the short trial division in
+/// [`Number::square_split`] (they cannot be factored completely anyway).
+pub const LONG_TRIAL_BITS: u64 = 1024;
+/// The short trial division's bound.
+pub const SHORT_TRIAL_BELOW: u64 = 1_000;
+
+/// The trial divisor after p: 2, 3, 5, then the numbers 6k ± 1, which
+/// include every prime (a third of the work of trying every odd number).
+fn next_candidate(p: u64) -> u64 {
+    match p {
+        2 => 3,
+        3 => 5,
+        _ if p % 6 == 5 => p + 2,
+        _ => p + 4,
+    }
+}
+
+/// m mod p for a trial divisor p < 2³², one pass over the 32-bit words of
+/// m from the most significant (64-bit hardware division; 128-bit division
+/// is a slow library call).
+fn rem_u64(m: &num_bigint::BigUint, p: u64) -> u64 {
+    m.iter_u32_digits()
+        .rev()
+        .fold(0u64, |r, digit| ((r << 32) | u64::from(digit)) % p)
 }
 
 /// Trial division for square factors stops at this bound (10⁴; complete
@@ -814,7 +850,7 @@ fn split_u64(mut m: u64, mut p: u64) -> (u64, u64, u64) {
         if odd {
             inside *= p;
         }
-        p += if p == 2 { 1 } else { 2 };
+        p = next_candidate(p);
     }
     (outside, inside, m)
 }

@@ -32,7 +32,7 @@
 
 use super::budget::{Budget, OutOfWork, CALL_WORK};
 use super::expr::{Constant, Expr, Func};
-use super::number::{Arith, Number};
+use super::number::{Arith, Number, LONG_TRIAL_BITS};
 use num_bigint::BigInt;
 use num_traits::One;
 use std::cmp::Ordering;
@@ -738,14 +738,21 @@ fn simplify_pow(cx: &Cx, base: Expr, exponent: Expr) -> Step<Expr> {
 }
 
 /// The work of [`Number::square_split`] on `n`: trial division of
-/// numerator·denominator by up to 5,000 candidates p (fewer when p³ passes
-/// the value first), each a division of its words, then an integer square
-/// root; machine-size values take a few nanoseconds per candidate. (Beyond
+/// numerator·denominator by up to 3,334 candidates p (fewer when p³ passes
+/// the value first, 334 beyond [`LONG_TRIAL_BITS`] bits), each a division of
+/// its words, then an integer square root; machine-size values take a few
+/// nanoseconds per candidate. (Beyond
 /// [`MAX_EXACT_BITS`](super::number::MAX_EXACT_BITS) the split is not
 /// tried, so the words are at most 256.)
 fn square_split_work(n: &Number) -> u64 {
     let bits = 2 * n.bits();
-    let candidates = if bits >= 42 { 5000 } else { 1u64 << (bits / 3) }.min(5000);
+    let candidates = if bits > LONG_TRIAL_BITS {
+        334
+    } else if bits >= 42 {
+        3334
+    } else {
+        (1u64 << (bits / 3)).min(3334)
+    };
     if bits <= 62 {
         1 + candidates / 8
     } else {

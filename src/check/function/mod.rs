@@ -18,7 +18,7 @@ mod verdict;
 
 pub(crate) use prepare::draw_value;
 
-use super::diagnose::Mistake;
+use super::diagnose::WrongSolution;
 use super::AnswerError;
 use crate::symbolic::budget::{gate, Budget, Stage, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
@@ -78,12 +78,15 @@ struct Draw {
     v0: f64,
     scales: Vec<f64>,
     end: f64,
-    mistakes: Vec<Mistake>,
+    mistakes: Vec<WrongSolution>,
 }
 
 /// A function part ready to check answers against.
 pub struct PreparedFunction {
     symbols: Vec<String>,
+    /// Symbols with a fixed value (`--param g=9.8`, a part's `params`): an
+    /// answer may use them, and their values are substituted.
+    fixed: BTreeMap<String, Expr>,
     draws: Vec<Draw>,
     dependent: String,
     tolerance: f64,
@@ -132,14 +135,25 @@ impl PreparedFunction {
     /// budget's two sides, and callers with their own).
     pub fn read_within(&self, text: &str, budget: &Budget) -> Result<PreparedAnswer, AnswerError> {
         let known: Vec<&str> = self.symbols.iter().map(String::as_str).collect();
-        let mut ctx = Context::new(Mode::Answer, &known);
+        let mut names = known.clone();
+        names.extend(self.fixed.keys().map(String::as_str));
+        let mut ctx = Context::new(Mode::Answer, &names);
         ctx.dependent = self.dependent.clone();
         let reading = read_answer(text, &ctx)?;
-        let e = reading.value;
-        let shape = gate(&e, &ANSWER_LIMITS)?;
+        // The shape as typed (the fixed values substituted below are the
+        // part's own, small numbers).
+        let shape = gate(&reading.value, &ANSWER_LIMITS)?;
         budget
             .charge(shape.size as u64)
             .map_err(|_| budget.exhausted(Stage::Reading))?;
+        // How the answer was read is shown in the student's own letters; the
+        // fixed values are substituted only for evaluation.
+        let interpreted = ascii(&reading.value);
+        let e = if self.fixed.is_empty() {
+            reading.value
+        } else {
+            reading.value.substitute(&self.fixed)
+        };
         let mut variables: Vec<&str> = vec!["t"];
         variables.extend(known.iter());
         let velocity = differentiate_within(&e, "t", "t", budget)?;
@@ -173,7 +187,7 @@ impl PreparedFunction {
             .map_err(|_| budget.exhausted(Stage::Evaluating))?;
         let facts = self.facts(&value, &velocity, &acceleration);
         Ok(PreparedAnswer {
-            interpreted: ascii(&e),
+            interpreted,
             value,
             facts,
             warnings: reading.warnings,
