@@ -238,10 +238,10 @@ fn limit(answer: &str, beyond: &str, reason: Complexity) {
     let part = function_part();
     let (accepted, used) = read(&part, answer);
     assert_eq!(accepted, Ok(()), "{answer}");
-    // At a shape limit, a case of that shape alone uses at most a third of
-    // the work budget, so the shape limit, not the budget, is what refuses
-    // the next one.
-    assert!(used <= ANSWER_WORK / 3, "{answer}: {used} units");
+    // At a shape limit, a case of that shape alone uses under half the
+    // work budget, so the shape limit, not the budget, is what refuses the
+    // next one.
+    assert!(used < ANSWER_WORK / 2, "{answer}: {used} units");
     assert_eq!(
         read(&part, beyond).0,
         Err(AnswerError::TooComplex { reason }),

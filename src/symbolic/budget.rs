@@ -264,8 +264,8 @@ pub struct Limits {
 /// steeply: the first and second derivatives of a tower or a nesting of
 /// depth n have about n² and n³ nodes, those of a product of n different
 /// factors about n·log n and n·log² n. At these limits an answer of that
-/// shape alone uses at most a third of [`ANSWER_WORK`] (asserted in the
-/// tests, which also check that one past each limit is refused).
+/// shape alone uses under half of [`ANSWER_WORK`] (asserted in the tests,
+/// which also check that one past each limit is refused).
 pub const ANSWER_LIMITS: Limits = Limits {
     tower: 12,
     factors: 50,

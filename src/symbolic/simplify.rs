@@ -35,6 +35,7 @@ use super::expr::{Constant, Expr, Func};
 use super::number::{Arith, Number, LONG_TRIAL_BITS};
 use num_bigint::BigInt;
 use num_traits::One;
+use std::borrow::Cow;
 use std::cmp::Ordering;
 
 /// The most passes [`simplify`] makes before it stops.
@@ -102,15 +103,25 @@ pub fn simplify_with_reason(e: &Expr, asm: &Assumptions) -> (Expr, StopReason) {
 /// Simplifies `e` under `asm`, charging `budget`: passes until a fixed
 /// point, [`MAX_PASSES`], or the budget runs out.
 pub fn run(e: &Expr, asm: &Assumptions, budget: &Budget) -> Simplified {
+    run_from(Cow::Borrowed(e), asm, budget)
+}
+
+/// [`run`] on an expression the caller gives up, which is returned without
+/// a copy when the first pass runs out of work.
+pub fn run_owned(e: Expr, asm: &Assumptions, budget: &Budget) -> Simplified {
+    run_from(Cow::Owned(e), asm, budget)
+}
+
+fn run_from(e: Cow<Expr>, asm: &Assumptions, budget: &Budget) -> Simplified {
     let cx = Cx { asm, budget };
     let mut current: Option<Expr> = None;
     for passes in 0..MAX_PASSES {
-        let input = current.as_ref().unwrap_or(e);
+        let input = current.as_ref().unwrap_or(&*e);
         let next = match pass(&cx, input) {
             Ok(next) => next,
             Err(OutOfWork) => {
                 return Simplified {
-                    expr: current.unwrap_or_else(|| e.clone()),
+                    expr: current.unwrap_or_else(|| e.into_owned()),
                     stop: StopReason::OutOfWork,
                     passes,
                 }
@@ -128,7 +139,7 @@ pub fn run(e: &Expr, asm: &Assumptions, budget: &Budget) -> Simplified {
         current = Some(next);
     }
     Simplified {
-        expr: current.unwrap_or_else(|| e.clone()),
+        expr: current.unwrap_or_else(|| e.into_owned()),
         stop: StopReason::PassLimit,
         passes: MAX_PASSES,
     }
