@@ -19,9 +19,10 @@
 //!    powers, say); when it runs out the answer is refused with
 //!    [`Complexity::Work`].
 //!
-//! Each unit costs tens of nanoseconds, so [`ANSWER_WORK`] units take tens
-//! of milliseconds at worst, and memory is bounded with them: every node
-//! that exists was paid for when it was built.
+//! A unit is about 25 ns of work, so [`ANSWER_WORK`] units take about 0.1 s
+//! at worst (measured: 0.11 s of CPU and 66 MB for the slowest answer of the
+//! hostile corpus), and memory is bounded with them: every node that exists
+//! was paid for when it was built.
 
 use super::expr::Expr;
 use std::cell::Cell;

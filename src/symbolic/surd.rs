@@ -278,6 +278,27 @@ mod tests {
     }
 
     #[test]
+    fn arithmetic_past_the_exact_limit_is_refused() {
+        // 10^2500 has 8,305 bits, past MAX_EXACT_BITS: no exact result, as
+        // for different radicands, however many times it is multiplied.
+        let huge = Surd::rational(Number::parse_literal("1e2500").unwrap());
+        let two = Surd::sqrt_of(&Number::integer(2)).unwrap();
+        assert_eq!(huge.mul(&two), None);
+        assert_eq!(two.add(&huge), None);
+        assert_eq!(two.div(&huge), None);
+        // Within it, exact as ever: (10^1000)·√2.
+        let big = Surd::rational(Number::parse_literal("1e1000").unwrap());
+        let product = big.mul(&two).unwrap();
+        assert_eq!(
+            (product.b.digits(), product.d.clone()),
+            (1001, BigInt::from(2))
+        );
+        // A power of a large surd stops at the limit instead of growing.
+        let e = Expr::pow(big.to_expr(), Expr::int(64));
+        assert_eq!(Surd::from_expr(&e), None);
+    }
+
+    #[test]
     fn exact_sign() {
         // 3 - 2√2 > 0 (≈ 0.17), 1 - √2 < 0
         let s = Surd {
