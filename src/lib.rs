@@ -31,5 +31,6 @@ pub mod numeric;
 pub mod ode;
 pub mod plot;
 pub mod render;
+pub mod suggest;
 pub mod symbolic;
 pub mod syntax;

@@ -58,35 +58,11 @@ pub fn check_regime(answer: &str, expected: Regime, hint: &str) -> Outcome {
     }
 }
 
-/// The regime name a misspelling is closest to (at most two edits away,
-/// ignoring case, spaces, hyphens and underscores).
+/// The regime name a misspelling is closest to, by the program's one
+/// "did you mean" (which ignores case, spaces, hyphens and underscores).
 fn suggestion(typed: &str) -> Option<&'static str> {
-    let squeeze = |s: &str| -> Vec<char> {
-        s.chars()
-            .filter(|c| c.is_alphanumeric())
-            .flat_map(char::to_lowercase)
-            .collect()
-    };
-    let typed = squeeze(typed);
-    ["undamped", "underdamped", "critically damped", "overdamped"]
-        .into_iter()
-        .map(|name| (distance(&typed, &squeeze(name)), name))
-        .filter(|(d, _)| *d <= 2)
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, name)| name)
-}
-
-/// Levenshtein distance.
-fn distance(a: &[char], b: &[char]) -> usize {
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.iter().enumerate() {
-        let mut previous = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous + usize::from(ca != cb);
-            previous = row[j + 1];
-            row[j + 1] = substitution.min(row[j] + 1).min(previous + 1);
-        }
-    }
-    row[b.len()]
+    crate::suggest::did_you_mean(
+        typed,
+        &["undamped", "underdamped", "critically damped", "overdamped"],
+    )
 }

@@ -43,24 +43,13 @@ pub enum Func {
 }
 
 impl Func {
-    /// The function for a name of the grammar (`sqrt` is not a `Func`: it is
-    /// a power). `log` is the natural logarithm.
+    /// The function for a name of the grammar, read from [`Function::NAMES`]
+    /// (`sqrt` is not a `Func`: it is a power). `log` is the natural logarithm.
     pub fn from_name(name: &str) -> Option<Func> {
-        Some(match name {
-            "exp" => Func::Exp,
-            "ln" | "log" => Func::Ln,
-            "sin" => Func::Sin,
-            "cos" => Func::Cos,
-            "tan" => Func::Tan,
-            "sinh" => Func::Sinh,
-            "cosh" => Func::Cosh,
-            "tanh" => Func::Tanh,
-            "asin" | "arcsin" => Func::Asin,
-            "acos" | "arccos" => Func::Acos,
-            "atan" | "arctan" => Func::Atan,
-            "abs" => Func::Abs,
-            _ => return None,
-        })
+        match Function::from_name(name)? {
+            Function::Func(f) => Some(f),
+            Function::Sqrt => None,
+        }
     }
 
     /// The ASCII name printers use (re-parseable, and understood by ordinary
@@ -79,6 +68,81 @@ impl Func {
             Func::Acos => "acos",
             Func::Atan => "atan",
             Func::Abs => "abs",
+        }
+    }
+}
+
+/// What a function name of the grammar means: one of the [`Func`]s, or the
+/// square root, which the expression tree holds as the power u^(1/2) rather
+/// than as a `Func`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Function {
+    /// A function of the expression tree.
+    Func(Func),
+    /// `sqrt`, `√`, `\sqrt`.
+    Sqrt,
+}
+
+impl Function {
+    /// Every function name the grammar reads, with its meaning: the one table
+    /// the parser, the lowering, its error messages and the README's list
+    /// read. A name comes before every shorter name it begins with (`sinh`
+    /// before `sin`), so that a scan for a name run into its argument
+    /// (`sinht`, `cost`) finds the longest.
+    pub const NAMES: [(&'static str, Function); 17] = [
+        ("arcsin", Function::Func(Func::Asin)),
+        ("arccos", Function::Func(Func::Acos)),
+        ("arctan", Function::Func(Func::Atan)),
+        ("asin", Function::Func(Func::Asin)),
+        ("acos", Function::Func(Func::Acos)),
+        ("atan", Function::Func(Func::Atan)),
+        ("sinh", Function::Func(Func::Sinh)),
+        ("cosh", Function::Func(Func::Cosh)),
+        ("tanh", Function::Func(Func::Tanh)),
+        ("sqrt", Function::Sqrt),
+        ("sin", Function::Func(Func::Sin)),
+        ("cos", Function::Func(Func::Cos)),
+        ("tan", Function::Func(Func::Tan)),
+        ("exp", Function::Func(Func::Exp)),
+        ("abs", Function::Func(Func::Abs)),
+        ("ln", Function::Func(Func::Ln)),
+        ("log", Function::Func(Func::Ln)),
+    ];
+
+    /// The function named exactly `name` (`sin`, `arcsin`, `sqrt`).
+    pub fn from_name(name: &str) -> Option<Function> {
+        Function::entry(name).map(|(_, f)| f)
+    }
+
+    /// The table's entry for the name `name`: its spelling there (which
+    /// lives as long as the program) and its meaning.
+    pub fn entry(name: &str) -> Option<(&'static str, Function)> {
+        Function::NAMES.iter().find(|(n, _)| *n == name).copied()
+    }
+
+    /// The function `name` names when case is ignored (`Cos`, `SIN`), with
+    /// the name as the table spells it.
+    pub fn from_name_ignoring_case(name: &str) -> Option<(&'static str, Function)> {
+        Function::NAMES
+            .iter()
+            .find(|(n, _)| n.eq_ignore_ascii_case(name))
+            .copied()
+    }
+
+    /// The longest function name `text` begins with (`sin` in `sin2t`,
+    /// `sinh` in `sinht`), with its meaning.
+    pub fn prefix_of(text: &str) -> Option<(&'static str, Function)> {
+        Function::NAMES
+            .iter()
+            .find(|(n, _)| text.starts_with(n))
+            .copied()
+    }
+
+    /// The function applied to `arg`.
+    pub fn apply(self, arg: Expr) -> Expr {
+        match self {
+            Function::Func(f) => Expr::call(f, arg),
+            Function::Sqrt => Expr::sqrt(arg),
         }
     }
 }

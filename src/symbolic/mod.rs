@@ -12,5 +12,5 @@ pub mod scaled;
 pub mod simplify;
 pub mod surd;
 
-pub use expr::{Constant, Expr, Func};
+pub use expr::{Constant, Expr, Func, Function};
 pub use number::Number;

@@ -204,42 +204,10 @@ impl Printer {
 
     fn symbol(&self, s: &str, out: &mut String) {
         if self.style == Style::Latex {
-            let greek = [
-                "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "kappa",
-                "lambda", "mu", "nu", "xi", "rho", "sigma", "tau", "phi", "chi", "psi", "omega",
-            ];
-            if greek.contains(&s) {
-                out.push('\\');
-                out.push_str(s);
-                return;
-            }
-            // A Greek letter typed as itself (θ, ω) becomes its command, so
-            // the LaTeX stays ASCII.
-            if let Some(command) = greek_command(s) {
-                out.push_str(command);
-                return;
-            }
-            // x0 → x_{0}, C1 → C_{1}, v_0 → v_{0}
-            let split = s
-                .char_indices()
-                .find(|(_, c)| c.is_ascii_digit() || *c == '_')
-                .map(|(i, _)| i);
-            if let Some(i) = split.filter(|i| *i > 0) {
-                let (head, tail) = s.split_at(i);
-                let tail = tail.trim_start_matches('_');
-                if head.chars().count() > 1 {
-                    out.push_str(&format!("\\mathrm{{{head}}}_{{{tail}}}"));
-                } else {
-                    out.push_str(&format!("{head}_{{{tail}}}"));
-                }
-                return;
-            }
-            if s.chars().count() > 1 && s.is_ascii() {
-                out.push_str(&format!("\\mathrm{{{s}}}"));
-                return;
-            }
+            out.push_str(&latex_symbol(s));
+        } else {
+            out.push_str(s);
         }
-        out.push_str(s);
     }
 
     fn deriv(&self, name: &str, order: u32, out: &mut String) {
@@ -609,32 +577,149 @@ fn superscript_digit(c: char) -> char {
     }
 }
 
-/// The LaTeX command of a single lowercase Greek letter (`θ` → `\\theta`).
-fn greek_command(s: &str) -> Option<&'static str> {
-    Some(match s {
-        "α" => "\\alpha",
-        "β" => "\\beta",
-        "γ" => "\\gamma",
-        "δ" => "\\delta",
-        "ε" => "\\epsilon",
-        "ζ" => "\\zeta",
-        "η" => "\\eta",
-        "θ" => "\\theta",
-        "ϑ" => "\\vartheta",
-        "κ" => "\\kappa",
-        "λ" => "\\lambda",
-        "μ" => "\\mu",
-        "ν" => "\\nu",
-        "ξ" => "\\xi",
-        "ρ" => "\\rho",
-        "σ" => "\\sigma",
-        "τ" => "\\tau",
-        "φ" | "ϕ" => "\\phi",
-        "χ" => "\\chi",
-        "ψ" => "\\psi",
-        "ω" => "\\omega",
-        "Ω" => "\\Omega",
-        "Θ" => "\\Theta",
-        _ => return None,
-    })
+/// The Greek letters and their LaTeX commands (without the backslash): the
+/// one table the LaTeX printer writes Greek with and the parser reads
+/// `\omega` by. A letter may have several rows (φ is `\phi` and `\varphi`)
+/// and a command several letters (`\phi` prints φ and ϕ): the first row of
+/// a letter is how it prints, the first row of a command how it reads.
+/// Capitals that look Latin (Α, Β, …) have no command; see
+/// [`latex_symbol`].
+pub const GREEK: [(char, &str); 40] = [
+    ('α', "alpha"),
+    ('β', "beta"),
+    ('γ', "gamma"),
+    ('δ', "delta"),
+    ('ε', "epsilon"),
+    ('ε', "varepsilon"),
+    ('ζ', "zeta"),
+    ('η', "eta"),
+    ('θ', "theta"),
+    ('ϑ', "vartheta"),
+    ('ι', "iota"),
+    ('κ', "kappa"),
+    ('λ', "lambda"),
+    ('μ', "mu"),
+    ('ν', "nu"),
+    ('ξ', "xi"),
+    ('π', "pi"),
+    ('ρ', "rho"),
+    ('σ', "sigma"),
+    ('ς', "varsigma"),
+    ('τ', "tau"),
+    ('υ', "upsilon"),
+    ('φ', "phi"),
+    ('φ', "varphi"),
+    ('ϕ', "phi"),
+    ('χ', "chi"),
+    ('ψ', "psi"),
+    ('ω', "omega"),
+    ('Γ', "Gamma"),
+    ('Δ', "Delta"),
+    ('Θ', "Theta"),
+    ('Λ', "Lambda"),
+    ('Ξ', "Xi"),
+    ('Π', "Pi"),
+    ('Σ', "Sigma"),
+    ('Υ', "Upsilon"),
+    ('ϒ', "Upsilon"),
+    ('Φ', "Phi"),
+    ('Ψ', "Psi"),
+    ('Ω', "Omega"),
+];
+
+/// Greek letters that LaTeX writes as the Latin letter they look like.
+const GREEK_AS_LATIN: [(char, char); 14] = [
+    ('Α', 'A'),
+    ('Β', 'B'),
+    ('Ε', 'E'),
+    ('Ζ', 'Z'),
+    ('Η', 'H'),
+    ('Ι', 'I'),
+    ('Κ', 'K'),
+    ('Μ', 'M'),
+    ('Ν', 'N'),
+    ('Ο', 'O'),
+    ('Ρ', 'P'),
+    ('Τ', 'T'),
+    ('Χ', 'X'),
+    ('ο', 'o'),
+];
+
+/// The Greek letter LaTeX's `\command` stands for (`omega` → ω), from
+/// [`GREEK`].
+pub fn greek_letter(command: &str) -> Option<char> {
+    GREEK.iter().find(|(_, c)| *c == command).map(|&(g, _)| g)
+}
+
+/// The LaTeX of a symbol's name, always ASCII, so that it compiles under
+/// pdflatex and KaTeX's strict mode whatever the name: `x0` → `x_{0}`,
+/// `v_0` → `v_{0}`, `ω` and `omega` → `\omega`, `ω_0` → `\omega_{0}`,
+/// `ab` → `\mathrm{ab}`. The subscript starts at the first digit or `_`
+/// after the first character. A letter LaTeX has no command for becomes its
+/// code point in text (`é` → `\text{U+00E9}`, and so does any character
+/// LaTeX treats specially): visible, never an error.
+pub fn latex_symbol(name: &str) -> String {
+    let split = name
+        .char_indices()
+        .skip(1)
+        .find(|(_, c)| c.is_ascii_digit() || *c == '_')
+        .map(|(i, _)| i);
+    let (head, tail) = match split {
+        Some(i) => name.split_at(i),
+        None => (name, ""),
+    };
+    let mut out = latex_head(head);
+    let tail = tail.trim_start_matches('_');
+    if !tail.is_empty() {
+        out.push_str("_{");
+        out.push_str(&latex_letters(tail));
+        out.push('}');
+    }
+    out
+}
+
+/// The head of a name: a spelled-out Greek letter (`omega`, `Delta`) is its
+/// command, one letter is itself, several ASCII letters are upright.
+fn latex_head(head: &str) -> String {
+    if let Some(&(_, command)) = GREEK.iter().find(|(_, c)| *c == head) {
+        return format!("\\{command}");
+    }
+    if head.chars().count() > 1 && head.is_ascii() {
+        return format!("\\mathrm{{{head}}}");
+    }
+    latex_letters(head)
+}
+
+/// Each character in its LaTeX form, a space after each command so that a
+/// letter after it does not extend the command's name (`\alpha b`).
+fn latex_letters(text: &str) -> String {
+    let mut out = String::new();
+    let mut after_command = false;
+    for c in text.chars() {
+        let piece = latex_char(c);
+        if after_command && piece.starts_with(|l: char| l.is_ascii_alphanumeric()) {
+            out.push(' ');
+        }
+        after_command =
+            piece.starts_with('\\') && piece.ends_with(|l: char| l.is_ascii_alphabetic());
+        out.push_str(&piece);
+    }
+    out
+}
+
+/// One character of a name in LaTeX.
+fn latex_char(c: char) -> String {
+    if c.is_ascii_alphanumeric() {
+        return c.to_string();
+    }
+    if c == '_' {
+        return "\\_".to_string();
+    }
+    if let Some(&(_, command)) = GREEK.iter().find(|(g, _)| *g == c) {
+        return format!("\\{command}");
+    }
+    match GREEK_AS_LATIN.iter().find(|(g, _)| *g == c) {
+        Some(&(_, latin)) => format!("\\mathrm{{{latin}}}"),
+        None => format!("\\text{{U+{:04X}}}", u32::from(c)),
+    }
 }

@@ -19,6 +19,20 @@ impl ParseError {
     pub fn new(kind: ParseErrorKind, span: Span) -> Self {
         ParseError { kind, span }
     }
+
+    /// A case the grammar rules out, reached anyway: a bug, not a mistake
+    /// in the input. Debug builds and tests stop here (rust-analyzer's
+    /// `never!` habit), so that the bug is found; a release build returns
+    /// this typed error rather than inventing a reading.
+    pub(crate) fn impossible(what: &str, span: Span) -> Self {
+        debug_assert!(false, "impossible case reached: {what}");
+        ParseError::new(
+            ParseErrorKind::Internal {
+                what: what.to_string(),
+            },
+            span,
+        )
+    }
 }
 
 /// The mistakes a person can make when typing an expression or equation.
@@ -162,6 +176,43 @@ pub enum ParseErrorKind {
         /// The independent variable.
         expected: String,
     },
+    /// A LaTeX command that is not read, as in `\int`.
+    #[error("`\\{command}` is not read here; {hint}")]
+    UnknownLatexCommand {
+        /// The command, without its backslash.
+        command: String,
+        /// What to type instead.
+        hint: String,
+    },
+    /// A LaTeX command without the arguments it takes, as in `\frac{1}`.
+    #[error("`\\{command}` needs {what}, as in `{example}`")]
+    LatexMissingArgument {
+        /// The command, without its backslash.
+        command: String,
+        /// What is missing.
+        what: String,
+        /// A complete example.
+        example: String,
+    },
+    /// `\frac{d}{dt}` alone: the operator, not a derivative.
+    #[error("`{text}` is the operator d/dt; write the derivative of the function, as in `\\frac{{dx}}{{dt}}` or `dx/dt`")]
+    DerivativeOperator {
+        /// The operator as typed.
+        text: String,
+    },
+    /// A logarithm to a base, as in `\log_{10}` or `log_10`.
+    #[error("`{text}` is not read: `log` and `ln` are the natural logarithm here; write `ln(u)/ln(10)` for the logarithm to base 10")]
+    LogarithmBase {
+        /// The logarithm as typed.
+        text: String,
+    },
+    /// A case the parser believed impossible. Reaching it is a bug in this
+    /// program, not in the input; debug builds and tests panic instead.
+    #[error("internal error while reading ({what}); please report this input")]
+    Internal {
+        /// Which impossible case was reached.
+        what: String,
+    },
     /// Leibniz notation with mismatched orders, as in `d^2x/dt`.
     #[error("`{text}` has different orders on top and bottom; write `d^2x/dt^2` or `dx/dt`")]
     MismatchedLeibniz {
@@ -225,6 +276,22 @@ pub enum WarningKind {
         /// The text as typed.
         text: String,
         /// How it was read.
+        read: String,
+    },
+    /// An angle in degrees, `45°`, read as radians.
+    #[error("`{text}` is read as {read} (in radians)")]
+    Degrees {
+        /// The angle as typed.
+        text: String,
+        /// How it was read.
+        read: String,
+    },
+    /// A function name in capitals, as in `Cos(3t)` or `SIN t`.
+    #[error("`{typed}` is read as the function `{read}`")]
+    FunctionCase {
+        /// The name as typed.
+        typed: String,
+        /// The function it was read as.
         read: String,
     },
     /// A function name run into its argument, as in `sin2t`.

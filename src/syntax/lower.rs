@@ -5,7 +5,8 @@
 use super::ast::{Node, NodeKind, Parsed, ProductOp};
 use super::error::{ParseError, ParseErrorKind, Warning, WarningKind};
 use super::span::Span;
-use crate::symbolic::{Expr, Func, Number};
+use crate::suggest::did_you_mean;
+use crate::symbolic::{Constant, Expr, Func, Function, Number};
 use std::collections::BTreeSet;
 
 /// What is being read decides what `=`, derivatives and names may do.
@@ -59,6 +60,23 @@ impl Context {
 
     fn is_known(&self, name: &str) -> bool {
         name == self.independent || self.known.contains(name)
+    }
+
+    /// The one known name that equals `name` once underscores are removed
+    /// from both, if `name` itself is not known.
+    fn known_up_to_underscores(&self, name: &str) -> Option<&str> {
+        fn bare(s: &str) -> impl Iterator<Item = char> + '_ {
+            s.chars().filter(|&c| c != '_')
+        }
+        let mut matches = self
+            .known
+            .iter()
+            .filter(|k| k.contains('_') || name.contains('_'))
+            .filter(|k| bare(k).eq(bare(name)));
+        match (matches.next(), matches.next()) {
+            (Some(k), None) => Some(k),
+            _ => None,
+        }
     }
 }
 
@@ -210,11 +228,11 @@ fn is_answer_prefix(node: &Node, ctx: &Context) -> bool {
 fn collect_functions(node: &Node, out: &mut BTreeSet<String>) {
     match &node.kind {
         NodeKind::Derivative { name, .. } => {
-            let function = split_derivative_name(name).map_or(name.as_str(), |(_, f)| f);
+            let function = split_derivative_name(name).map_or(name.as_ref(), |(_, f)| f);
             out.insert(function.to_string());
         }
         NodeKind::Applied { name, arg } if arg == "t" => {
-            out.insert(name.clone());
+            out.insert(name.to_string());
         }
         NodeKind::Call { arg, .. } | NodeKind::Neg(arg) | NodeKind::Group(arg) => {
             collect_functions(arg, out)
@@ -243,7 +261,9 @@ impl<'c> Lowerer<'c> {
         Ok(match &node.kind {
             NodeKind::Number(text) => Expr::Num(Number::parse_literal(text).ok_or_else(|| {
                 ParseError::new(
-                    ParseErrorKind::NumberTooLarge { text: text.clone() },
+                    ParseErrorKind::NumberTooLarge {
+                        text: text.to_string(),
+                    },
                     node.span,
                 )
             })?),
@@ -273,15 +293,15 @@ impl<'c> Lowerer<'c> {
                         });
                         Expr::mul(vec![coefficient, Expr::Deriv(function.to_string(), *order)])
                     }
-                    None => Expr::Deriv(name.clone(), *order),
+                    None => Expr::Deriv(name.to_string(), *order),
                 }
             }
             NodeKind::Applied { name, arg } => {
                 if self.ctx.mode == Mode::Equation
-                    && self.functions.contains(name)
+                    && self.functions.contains(name.as_ref())
                     && arg == &self.ctx.independent
                 {
-                    Expr::Deriv(name.clone(), 0)
+                    Expr::Deriv(name.to_string(), 0)
                 } else {
                     // Not a function here: `c(t)` is the product c·t.
                     let name_span = Span::new(node.span.start, node.span.start + name.len());
@@ -292,29 +312,30 @@ impl<'c> Lowerer<'c> {
                 }
             }
             NodeKind::Call { function, arg } => {
-                let arg = self.lower(arg)?;
-                if function == "sqrt" {
-                    Expr::sqrt(arg)
-                } else {
-                    match Func::from_name(function) {
-                        Some(f) => Expr::call(f, arg),
-                        None => {
-                            return Err(ParseError::new(
-                                ParseErrorKind::UnknownName {
-                                    name: function.clone(),
-                                    suggestion: None,
-                                    known: Vec::new(),
-                                },
-                                node.span,
-                            ))
-                        }
-                    }
-                }
+                // The parser makes calls only of names in the table.
+                let Some(function) = Function::from_name(function) else {
+                    return Err(ParseError::impossible(
+                        "a call of a name that is not a function",
+                        node.span,
+                    ));
+                };
+                function.apply(self.lower(arg)?)
+            }
+            NodeKind::Degrees(angle) => {
+                let value = self.lower(angle)?;
+                self.warnings.push(Warning {
+                    kind: WarningKind::Degrees {
+                        text: node.span.text(self.source).to_string(),
+                        read: format!("{}·π/180", angle.span.text(self.source)),
+                    },
+                    span: node.span,
+                });
+                Expr::mul(vec![value, Expr::pi(), Expr::frac(1, 180)])
             }
             NodeKind::BareFunction(function) => {
                 return Err(ParseError::new(
                     ParseErrorKind::MissingArgument {
-                        function: function.clone(),
+                        function: function.to_string(),
                     },
                     node.span,
                 ))
@@ -356,31 +377,28 @@ impl<'c> Lowerer<'c> {
                     // `sin^2(t)`, `sin²(t)`: say how to write the square of a function.
                     return Err(ParseError::new(
                         ParseErrorKind::PowerOfFunction {
-                            function: name.clone(),
+                            function: name.to_string(),
                             power: exponent.span.text(self.source).to_string(),
                         },
                         node.span,
                     ));
                 }
+                // (A function name is never a `Name`: the parser makes it a
+                // `BareFunction`, handled above.)
                 if let NodeKind::Name(name) = &base.kind {
-                    // `sin^2(t)`: say how to write the square of a function.
-                    if Func::from_name(name).is_some() || name == "sqrt" {
-                        return Err(ParseError::new(
-                            ParseErrorKind::PowerOfFunction {
-                                function: name.clone(),
-                                power: exponent.span.text(self.source).to_string(),
-                            },
-                            node.span,
-                        ));
-                    }
                     // A name split into a product binds like implicit
                     // multiplication: `ct^2` is c·t², not (c·t)², and
                     // `x0e^(-t)` is x0·e^(−t).
                     if self.single_name(name).is_none() {
                         if let Expr::Mul(mut parts) = self.name(name, base.span)? {
                             let exponent = self.lower(exponent)?;
-                            let last = parts.pop().unwrap_or_else(|| Expr::int(1));
-                            let power = if last == Expr::Const(crate::symbolic::Constant::E) {
+                            let Some(last) = parts.pop() else {
+                                return Err(ParseError::impossible(
+                                    "a split name without parts",
+                                    base.span,
+                                ));
+                            };
+                            let power = if last == Expr::Const(Constant::E) {
                                 Expr::call(Func::Exp, exponent)
                             } else {
                                 Expr::pow(last, exponent)
@@ -394,7 +412,7 @@ impl<'c> Lowerer<'c> {
                 let exponent = self.lower(exponent)?;
                 // Euler's e to a power is the exponential function, which
                 // the evaluator handles without overflow.
-                if base == Expr::Const(crate::symbolic::Constant::E) {
+                if base == Expr::Const(Constant::E) {
                     Expr::call(Func::Exp, exponent)
                 } else {
                     Expr::pow(base, exponent)
@@ -407,7 +425,7 @@ impl<'c> Lowerer<'c> {
         if let Some(e) = self.single_name(name) {
             return Ok(e);
         }
-        if Func::from_name(name).is_some() || name == "sqrt" {
+        if Function::from_name(name).is_some() {
             return Err(ParseError::new(
                 ParseErrorKind::MissingArgument {
                     function: name.to_string(),
@@ -459,14 +477,11 @@ impl<'c> Lowerer<'c> {
     /// by digits and/or a name that means something here. `None` when the
     /// name does not start with a function or the rest means nothing.
     fn implicit_call(&mut self, name: &str, span: Span) -> Option<Expr> {
-        const FUNCTIONS: [&str; 17] = [
-            "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "sqrt",
-            "sin", "cos", "tan", "exp", "abs", "ln", "log",
-        ];
-        let function = FUNCTIONS
-            .iter()
-            .find(|f| name.len() > f.len() && name.starts_with(**f))?;
-        let rest = &name[function.len()..];
+        let (function_name, function) = Function::prefix_of(name)?;
+        let rest = &name[function_name.len()..];
+        if rest.is_empty() {
+            return None;
+        }
         let digits = rest.len() - rest.trim_start_matches(|c: char| c.is_ascii_digit()).len();
         let (number, word) = rest.split_at(digits);
         let mut factors = Vec::new();
@@ -481,12 +496,7 @@ impl<'c> Lowerer<'c> {
             })?;
             factors.push(known);
         }
-        let arg = Expr::mul(factors);
-        let call = if *function == "sqrt" {
-            Expr::sqrt(arg)
-        } else {
-            Expr::call(Func::from_name(function)?, arg)
-        };
+        let call = function.apply(Expr::mul(factors));
         self.warnings.push(Warning {
             kind: WarningKind::ImplicitCall {
                 name: name.to_string(),
@@ -500,11 +510,7 @@ impl<'c> Lowerer<'c> {
     /// `tsin` as typed in `tsin(t)`: known names run into a function name.
     /// Suggests the product with an explicit `*` (`t*sin`).
     fn function_suffix(&self, name: &str) -> Option<String> {
-        const FUNCTIONS: &[&str] = &[
-            "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "sqrt",
-            "sin", "cos", "tan", "exp", "abs", "ln", "log",
-        ];
-        FUNCTIONS.iter().find_map(|f| {
+        Function::NAMES.iter().find_map(|(f, _)| {
             let prefix = name.strip_suffix(f).filter(|p| !p.is_empty())?;
             let means_something =
                 self.single_name(prefix).is_some() || self.split(prefix).is_some();
@@ -519,6 +525,11 @@ impl<'c> Lowerer<'c> {
         }
         if self.ctx.is_known(name) {
             return Some(Expr::Sym(name.to_string()));
+        }
+        // `x_0` (as LaTeX writes it, `x_{0}`) is the known `x0`, and `v0`
+        // the known `v_0`: the underscore is only how a subscript is typed.
+        if let Some(known) = self.ctx.known_up_to_underscores(name) {
+            return Some(Expr::Sym(known.to_string()));
         }
         match name {
             "pi" | "π" => return Some(Expr::pi()),
@@ -603,7 +614,7 @@ fn is_word(name: &str) -> bool {
 }
 
 /// The closest known name: a conventional stand-in (`omega` for `w`), or
-/// one within a small edit distance.
+/// the program's one "did you mean" (see [`crate::suggest`]).
 fn suggest(name: &str, known: &[String]) -> Option<String> {
     for (word, alternatives) in STAND_INS {
         if *word == name {
@@ -612,36 +623,6 @@ fn suggest(name: &str, known: &[String]) -> Option<String> {
             }
         }
     }
-    // Every one-letter name is one edit from every other, so an edit
-    // distance says nothing there (`x` → "did you mean `t`?" misled).
-    if name.chars().count() <= 1 {
-        return None;
-    }
-    let mut best: Option<(usize, &String)> = None;
-    for k in known {
-        let d = edit_distance(name, k);
-        let limit = if name.chars().count() <= 3 { 1 } else { 2 };
-        if d <= limit && best.is_none_or(|(bd, _)| d < bd) {
-            best = Some((d, k));
-        }
-    }
-    best.map(|(_, k)| k.clone())
-}
-
-/// Levenshtein distance, in characters.
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for i in 1..=a.len() {
-        let mut prev = row[0];
-        row[0] = i;
-        for j in 1..=b.len() {
-            let cost = usize::from(a[i - 1] != b[j - 1]);
-            let next = (row[j] + 1).min(row[j - 1] + 1).min(prev + cost);
-            prev = row[j];
-            row[j] = next;
-        }
-    }
-    row[b.len()]
+    let known: Vec<&str> = known.iter().map(String::as_str).collect();
+    did_you_mean(name, &known).map(str::to_string)
 }

@@ -357,8 +357,9 @@ pub fn check_unique_ids(exercises: &[Exercise]) -> Result<(), ExerciseError> {
 #[cfg(test)]
 mod tests {
     use super::raw::Ctx;
-    use super::table::{edit_distance, suggest};
+    use super::table::suggest;
     use super::*;
+    use crate::suggest::edit_distance;
 
     #[test]
     fn edit_distance_counts_typos() {

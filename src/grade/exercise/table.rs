@@ -1,5 +1,7 @@
 //! One TOML table being read, and the checks on ids, symbols and typos it applies.
 
+/// The one "did you mean" of the program (see [`crate::suggest`]).
+pub(super) use crate::suggest::did_you_mean as suggest;
 use std::collections::BTreeMap;
 
 use toml::Spanned;
@@ -434,53 +436,4 @@ pub(super) fn symbol_problem(name: &str, reserved: &[&str]) -> Option<&'static s
     } else {
         None
     }
-}
-
-/// The candidate closest to `word` by optimal-string-alignment distance (a typo counts an
-/// insertion, deletion, substitution or swap of neighbours as one edit), if it is close
-/// enough to be a plausible typo: at most 1 edit for words of up to 4 characters, 2 up to
-/// 8, 3 beyond.
-pub(super) fn suggest<'c>(word: &str, candidates: &[&'c str]) -> Option<&'c str> {
-    let lower = word.to_lowercase();
-    let limit = match lower.chars().count() {
-        0..=4 => 1,
-        5..=8 => 2,
-        _ => 3,
-    };
-    candidates
-        .iter()
-        .map(|&c| (edit_distance(&lower, c), c))
-        .filter(|&(d, _)| d <= limit)
-        .min_by_key(|&(d, _)| d)
-        .map(|(_, c)| c)
-}
-
-pub(super) fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    // Keys longer than this are not typos of ours; skip the quadratic table for them.
-    if a.len() > 64 || b.len() > 64 {
-        return usize::MAX;
-    }
-    let width = b.len() + 1;
-    let mut d = vec![0usize; (a.len() + 1) * width];
-    for i in 0..=a.len() {
-        d[i * width] = i;
-    }
-    for (j, cell) in d.iter_mut().enumerate().take(width) {
-        *cell = j;
-    }
-    for i in 1..=a.len() {
-        for j in 1..=b.len() {
-            let cost = usize::from(a[i - 1] != b[j - 1]);
-            let mut best = (d[(i - 1) * width + j] + 1)
-                .min(d[i * width + j - 1] + 1)
-                .min(d[(i - 1) * width + j - 1] + cost);
-            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
-                best = best.min(d[(i - 2) * width + j - 2] + 1);
-            }
-            d[i * width + j] = best;
-        }
-    }
-    d[a.len() * width + b.len()]
 }

@@ -6,14 +6,15 @@ use crate::syntax::span::{column, Span};
 
 /// Matches brackets before pest runs, so that the error names the bracket
 /// (pest would only say what it expected at the end of the input), and caps
-/// nesting so that no recursion below can run deep.
+/// nesting so that no recursion below can run deep. LaTeX's `\left|` and
+/// `\right|` nest like a bracket pair (written `|` in the errors).
 pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
     let mut open: Vec<(char, usize)> = Vec::new();
     let mut roots = 0usize;
     for (at, c) in source.char_indices() {
-        match c {
-            '(' | '[' | '{' => {
-                open.push((c, at));
+        match bracket(source, at, c) {
+            Bracket::Open(o) => {
+                open.push((o, at));
                 if open.len() > MAX_BRACKET_DEPTH {
                     return Err(ParseError::new(
                         ParseErrorKind::TooDeep {
@@ -23,12 +24,8 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
                     ));
                 }
             }
-            ')' | ']' | '}' => {
-                let expected_open = match c {
-                    ')' => '(',
-                    ']' => '[',
-                    _ => '{',
-                };
+            Bracket::Close(c) => {
+                let expected_open = opening(c);
                 match open.pop() {
                     None => {
                         return Err(ParseError::new(
@@ -54,7 +51,7 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
                 }
             }
             // A root sign nests its operand like a bracket does.
-            '\u{221A}' => {
+            Bracket::Root => {
                 roots += 1;
                 if roots > MAX_BRACKET_DEPTH {
                     return Err(ParseError::new(
@@ -65,7 +62,7 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
                     ));
                 }
             }
-            _ => {}
+            Bracket::None => {}
         }
     }
     if let Some((o, at)) = open.pop() {
@@ -81,10 +78,42 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
     Ok(())
 }
 
+/// What a character does to the nesting.
+enum Bracket {
+    Open(char),
+    Close(char),
+    Root,
+    None,
+}
+
+/// `c` at byte `at` of `source` as a bracket. LaTeX's `\left|` and
+/// `\right|` (an absolute value) nest like a pair of brackets, written `|`
+/// in the errors; `\left(` and `\right)` are counted by their bracket.
+fn bracket(source: &str, at: usize, c: char) -> Bracket {
+    match c {
+        '(' | '[' | '{' => Bracket::Open(c),
+        ')' | ']' | '}' => Bracket::Close(c),
+        '\u{221A}' => Bracket::Root,
+        '\\' if source[at..].starts_with("\\left|") => Bracket::Open('|'),
+        '\\' if source[at..].starts_with("\\right|") => Bracket::Close('|'),
+        _ => Bracket::None,
+    }
+}
+
+fn opening(close: char) -> char {
+    match close {
+        ']' => '[',
+        '}' => '{',
+        '|' => '|',
+        _ => '(',
+    }
+}
+
 pub(super) fn closing(open: char) -> char {
     match open {
         '[' => ']',
         '{' => '}',
+        '|' => '|',
         _ => ')',
     }
 }

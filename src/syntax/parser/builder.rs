@@ -1,10 +1,17 @@
-//! From pest pairs to the syntax tree: operands, factors, primaries and words.
+//! From pest pairs to the syntax tree: the flat list of an expression's
+//! signs, operators and factors, folded by the Pratt table; factors with
+//! their postfix powers; primaries. Words are taken apart in
+//! [`super::words`], LaTeX structures in [`super::latex`].
 
-use crate::syntax::ast::{Node, NodeKind};
+use std::collections::VecDeque;
+
+use std::borrow::Cow;
+
+use crate::syntax::ast::{Node, NodeKind, ProductOp};
 use crate::syntax::error::{ParseError, ParseErrorKind, Warning};
 use crate::syntax::limits::MAX_DEPTH;
 use crate::syntax::span::Span;
-use pest::iterators::Pair;
+use pest::iterators::{Pair, Pairs};
 
 use super::generated::Rule;
 use super::pratt::{Element, Op, Pratt};
@@ -23,410 +30,357 @@ impl<'s> Builder<'s> {
         span.text(self.source)
     }
 
-    pub(super) fn expr(&mut self, pair: Pair<'_, Rule>, depth: usize) -> Result<Node, ParseError> {
+    /// One side of the input (the `expr` rule).
+    pub(super) fn side(&mut self, pair: Pair<'s, Rule>) -> Result<Node<'s>, ParseError> {
         let span = Span::from(pair.as_span());
+        self.terms(pair.into_inner(), span, 0)
+    }
+
+    /// The children of a `terms` (a side, a bracket, a root index, an
+    /// absolute value): signs, operators and factors in the order typed,
+    /// folded by the Pratt table.
+    pub(super) fn terms(
+        &mut self,
+        children: Pairs<'s, Rule>,
+        span: Span,
+        depth: usize,
+    ) -> Result<Node<'s>, ParseError> {
         if depth > MAX_DEPTH {
             return Err(too_deep(span));
         }
-        let mut elements: Vec<Element> = Vec::new();
-        for child in pair.into_inner() {
+        let mut elements = VecDeque::with_capacity(16);
+        for child in children {
             match child.as_rule() {
-                Rule::operand => self.operand(child, depth, &mut elements)?,
+                Rule::prefix => signs(child.as_str(), child.as_span().start(), &mut elements),
                 Rule::infix => {
-                    let op = match child.as_str() {
-                        "+" => Op::Add,
-                        "-" | "\u{2212}" => Op::Sub,
-                        "/" | "\u{00F7}" => Op::Div,
-                        "^" | "**" => Op::Pow,
-                        _ => Op::Mul,
-                    };
-                    elements.push(Element::Op(op, child.as_span().into()));
+                    let text = child.as_str();
+                    let start = child.as_span().start();
+                    let (op, len) = operator(text);
+                    elements.push_back(Element::Op(op, Span::new(start, start + len)));
+                    signs(&text[len..], start + len, &mut elements);
                 }
-                _ => {}
+                Rule::superscript | Rule::degree => self.postfix(child, &mut elements)?,
+                // LaTeX's `\,` and the like are spaces.
+                Rule::latex_space => {}
+                _ => {
+                    let node = self.primary(child, depth)?;
+                    self.juxtapose(node, &mut elements)?;
+                }
             }
         }
-        let mut pratt = Pratt {
-            elements,
-            pos: 0,
-            builder: self,
-            end: span.end,
-        };
-        let node = pratt.parse(0, false, depth)?;
-        if pratt.pos < pratt.elements.len() {
-            // Elements left over mean an operator without a right operand.
-            let span = match &pratt.elements[pratt.pos] {
-                Element::Op(_, s) | Element::Prefix { span: s, .. } => *s,
-                Element::Atom(n) => n.span,
-            };
-            return Err(ParseError::new(
+        Pratt::new(elements, self, span.end).fold(depth)
+    }
+
+    /// A superscript power or degree sign, applied to the factor right
+    /// before it.
+    fn postfix(
+        &mut self,
+        pair: Pair<'s, Rule>,
+        out: &mut VecDeque<Element<'s>>,
+    ) -> Result<(), ParseError> {
+        match out.pop_back() {
+            Some(Element::Atom(node)) => {
+                out.push_back(Element::Atom(apply_postfix(node, &pair)));
+                Ok(())
+            }
+            // After an operator or at the start: nothing to apply it to.
+            _ => Err(ParseError::new(
                 ParseErrorKind::UnexpectedChar {
-                    found: self.text(span).to_string(),
-                    hint: "expected an operator between the two parts".to_string(),
+                    found: pair.as_str().to_string(),
+                    hint: "a superscript or `°` goes right after what it applies to, as in `t²` or `45°`"
+                        .to_string(),
                 },
+                Span::from(pair.as_span()),
+            )),
+        }
+    }
+
+    /// The operand of `√`: a primary with the superscript and degree sign
+    /// after it (`√t²` is √(t²)).
+    fn root_operand(
+        &mut self,
+        mut children: Pairs<'s, Rule>,
+        span: Span,
+        depth: usize,
+    ) -> Result<Node<'s>, ParseError> {
+        let Some(primary) = children.next() else {
+            return Err(ParseError::impossible(
+                "a root sign without its operand",
                 span,
             ));
-        }
-        Ok(node)
-    }
-
-    pub(super) fn operand(
-        &mut self,
-        pair: Pair<'_, Rule>,
-        depth: usize,
-        out: &mut Vec<Element>,
-    ) -> Result<(), ParseError> {
-        let mut first_factor = true;
-        let mut children = pair.into_inner().peekable();
-        while let Some(child) = children.next() {
-            match child.as_rule() {
-                Rule::prefix => {
-                    let negative = child.as_str() != "+";
-                    out.push(Element::Prefix {
-                        negative,
-                        span: child.as_span().into(),
-                    });
-                }
-                // A superscript is taken with the primary before it.
-                Rule::superscript => {}
-                _ => {
-                    let sup = match children.peek().map(|p| p.as_rule()) {
-                        Some(Rule::superscript) => children.next(),
-                        _ => None,
-                    };
-                    let node = self.factor(child, sup, depth)?;
-                    // A known function right before a bracket is a call:
-                    // `sin(t)`, `sqrt (2)`. (Any other name before a bracket
-                    // is a product, or `x(t)` below.)
-                    if let (Some(Element::Atom(prev)), NodeKind::Group(_)) =
-                        (out.last(), &node.kind)
-                    {
-                        if let NodeKind::BareFunction(function) = &prev.kind {
-                            let function = function.clone();
-                            let span = prev.span.join(node.span);
-                            let NodeKind::Group(inner) = node.kind else {
-                                continue;
-                            };
-                            out.pop();
-                            out.push(Element::Atom(Node {
-                                kind: NodeKind::Call {
-                                    function,
-                                    arg: inner,
-                                },
-                                span,
-                            }));
-                            continue;
-                        }
-                    }
-                    // `ln(t)²` is (ln t)²: the superscript belongs to the call.
-                    if let (Some(Element::Atom(prev)), NodeKind::Power { base, .. }) =
-                        (out.last(), &node.kind)
-                    {
-                        if let (NodeKind::BareFunction(function), NodeKind::Group(_)) =
-                            (&prev.kind, &base.kind)
-                        {
-                            let function = function.clone();
-                            let call_span = prev.span.join(base.span);
-                            let span = prev.span.join(node.span);
-                            let NodeKind::Power { base, exponent } = node.kind else {
-                                continue;
-                            };
-                            let NodeKind::Group(inner) = base.kind else {
-                                continue;
-                            };
-                            out.pop();
-                            out.push(Element::Atom(Node {
-                                kind: NodeKind::Power {
-                                    base: Box::new(Node {
-                                        kind: NodeKind::Call {
-                                            function,
-                                            arg: inner,
-                                        },
-                                        span: call_span,
-                                    }),
-                                    exponent,
-                                },
-                                span,
-                            }));
-                            continue;
-                        }
-                    }
-                    if !first_factor {
-                        // `x(t)`: a name right before a bracket holding a
-                        // lone name. Its meaning is decided with the context.
-                        if let (Some(Element::Atom(prev)), NodeKind::Group(inner)) =
-                            (out.last(), &node.kind)
-                        {
-                            if let (NodeKind::Name(name), NodeKind::Name(arg)) =
-                                (&prev.kind, &inner.ungrouped().kind)
-                            {
-                                let applied = Node {
-                                    kind: NodeKind::Applied {
-                                        name: name.clone(),
-                                        arg: arg.clone(),
-                                    },
-                                    span: prev.span.join(node.span),
-                                };
-                                // Replace only the name: whatever precedes it
-                                // (a sign, `+`, an implicit product) stays, so
-                                // `-x(t)` keeps its minus and `a + x(t)` its `+`.
-                                out.pop();
-                                out.push(Element::Atom(applied));
-                                continue;
-                            }
-                        }
-                        if let (Some(Element::Atom(prev)), NodeKind::Number(right)) =
-                            (out.last(), &node.kind)
-                        {
-                            if let NodeKind::Number(left) = &prev.kind {
-                                // `2.3.4`: a second decimal point, not two numbers.
-                                if right.starts_with('.') && prev.span.end == node.span.start {
-                                    let dot = Span::new(node.span.start, node.span.start + 1);
-                                    return Err(ParseError::new(
-                                        ParseErrorKind::UnexpectedChar {
-                                            found: ".".to_string(),
-                                            hint: "a number has at most one decimal point"
-                                                .to_string(),
-                                        },
-                                        dot,
-                                    ));
-                                }
-                                return Err(ParseError::new(
-                                    ParseErrorKind::AdjacentNumbers {
-                                        left: left.clone(),
-                                        right: right.clone(),
-                                    },
-                                    prev.span.join(node.span),
-                                ));
-                            }
-                        }
-                        out.push(Element::Op(
-                            Op::Implicit,
-                            Span::new(node.span.start, node.span.start),
-                        ));
-                    }
-                    out.push(Element::Atom(node));
-                    first_factor = false;
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// A primary with its optional superscript power (`factor` is a silent
-    /// rule, so the two arrive side by side).
-    pub(super) fn factor(
-        &mut self,
-        primary: Pair<'_, Rule>,
-        superscript: Option<Pair<'_, Rule>>,
-        depth: usize,
-    ) -> Result<Node, ParseError> {
+        };
         let mut node = self.primary(primary, depth)?;
-        if let Some(sup) = superscript {
-            let exponent = superscript_value(sup.as_str());
-            let sup_span = Span::from(sup.as_span());
-            // A superscript minus (`t⁻¹`) is a negation of the digits: a
-            // `Number` node holds digits only, and "-1" would not read as a
-            // literal (it was reported as "too large to read exactly").
-            let (negative, digits) = match exponent.strip_prefix('-') {
-                Some(digits) => (true, digits.to_string()),
-                None => (false, exponent),
-            };
-            let mut exponent = Node {
-                kind: NodeKind::Number(digits),
-                span: sup_span,
-            };
-            if negative {
-                exponent = Node {
-                    kind: NodeKind::Neg(Box::new(exponent)),
-                    span: sup_span,
-                };
-            }
-            node = Node {
-                span: node.span.join(sup_span),
-                kind: NodeKind::Power {
-                    base: Box::new(node),
-                    exponent: Box::new(exponent),
-                },
-            };
+        for postfix in children {
+            node = apply_postfix(node, &postfix);
         }
         Ok(node)
+    }
+
+    /// Adds a factor after what came before it in the operand: a call when
+    /// a function name precedes a bracket, `x(t)` when a name precedes a
+    /// bracketed name, otherwise an implicit product.
+    fn juxtapose(
+        &mut self,
+        node: Node<'s>,
+        out: &mut VecDeque<Element<'s>>,
+    ) -> Result<(), ParseError> {
+        let Some(Element::Atom(prev)) = out.back() else {
+            out.push_back(Element::Atom(node));
+            return Ok(());
+        };
+        // A known function right before a bracket is a call: `sin(t)`,
+        // `sqrt (2)`, `\sin\left(t\right)`. (Any other name before a
+        // bracket is a product, or `x(t)` below.)
+        let node = match &prev.kind {
+            NodeKind::BareFunction(function) => match call_of(function, prev.span, node) {
+                Ok(call) => {
+                    out.pop_back();
+                    out.push_back(Element::Atom(call));
+                    return Ok(());
+                }
+                Err(node) => node,
+            },
+            _ => node,
+        };
+        // `x(t)`: a name right before a bracket holding a lone name. Its
+        // meaning is decided with the context. Only the name is replaced:
+        // whatever precedes it (a sign, `+`, an implicit product) stays, so
+        // `-x(t)` keeps its minus and `a + x(t)` its `+`.
+        if let (NodeKind::Name(name), NodeKind::Group(inner)) = (&prev.kind, &node.kind) {
+            if let NodeKind::Name(arg) = &inner.ungrouped().kind {
+                let applied = Node {
+                    kind: NodeKind::Applied {
+                        name: name.clone(),
+                        arg: arg.clone(),
+                    },
+                    span: prev.span.join(node.span),
+                };
+                out.pop_back();
+                out.push_back(Element::Atom(applied));
+                return Ok(());
+            }
+        }
+        if let (NodeKind::Number(left), NodeKind::Number(right)) = (&prev.kind, &node.kind) {
+            // `2.3.4`: a second decimal point, not two numbers.
+            if right.starts_with('.') && prev.span.end == node.span.start {
+                return Err(ParseError::new(
+                    ParseErrorKind::UnexpectedChar {
+                        found: ".".to_string(),
+                        hint: "a number has at most one decimal point".to_string(),
+                    },
+                    Span::new(node.span.start, node.span.start + 1),
+                ));
+            }
+            return Err(ParseError::new(
+                ParseErrorKind::AdjacentNumbers {
+                    left: left.to_string(),
+                    right: right.to_string(),
+                },
+                prev.span.join(node.span),
+            ));
+        }
+        out.push_back(Element::Op(
+            Op::Implicit,
+            Span::new(node.span.start, node.span.start),
+        ));
+        out.push_back(Element::Atom(node));
+        Ok(())
     }
 
     pub(super) fn primary(
         &mut self,
-        pair: Pair<'_, Rule>,
+        pair: Pair<'s, Rule>,
         depth: usize,
-    ) -> Result<Node, ParseError> {
+    ) -> Result<Node<'s>, ParseError> {
         let span = Span::from(pair.as_span());
         if depth > MAX_DEPTH {
             return Err(too_deep(span));
         }
-        let text = pair.as_str();
         let kind = match pair.as_rule() {
-            Rule::number => NodeKind::Number(text.to_string()),
+            Rule::number => number(pair.as_str(), span),
             Rule::group => {
-                let inner = first_child(pair, span)?;
-                NodeKind::Group(Box::new(self.expr(inner, depth + 1)?))
+                NodeKind::Group(Box::new(self.terms(pair.into_inner(), span, depth + 1)?))
             }
-            Rule::sqrt_sign => {
-                let mut inner = pair.into_inner();
-                let operand = inner
-                    .next()
-                    .ok_or_else(|| ParseError::new(ParseErrorKind::Empty, span))?;
-                NodeKind::Call {
-                    function: "sqrt".to_string(),
-                    arg: Box::new(self.factor(operand, inner.next(), depth + 1)?),
-                }
-            }
-            Rule::word => word(pair),
-            Rule::leibniz => self.leibniz(pair, span)?,
+            Rule::sqrt_sign => NodeKind::Call {
+                function: "sqrt",
+                arg: Box::new(self.root_operand(pair.into_inner(), span, depth + 1)?),
+            },
+            Rule::word | Rule::latex_word => self.word(pair.as_str(), span)?,
+            Rule::latex_char => self.latex_char(pair.as_str(), span)?,
+            Rule::leibniz | Rule::latex_leibniz => self.leibniz(pair, span)?,
+            Rule::latex_frac => self.latex_frac(pair, span, depth)?,
+            Rule::latex_sqrt => self.latex_sqrt(pair, span, depth)?,
+            Rule::latex_dot => self.latex_dot(pair, span)?,
+            Rule::latex_abs => NodeKind::Call {
+                function: "abs",
+                arg: Box::new(self.terms(pair.into_inner(), span, depth + 1)?),
+            },
             _ => {
-                return Err(ParseError::new(
-                    ParseErrorKind::UnexpectedChar {
-                        found: text.to_string(),
-                        hint: "expected a number, a name or a bracket".to_string(),
-                    },
+                return Err(ParseError::impossible(
+                    "a primary of an unexpected rule",
                     span,
                 ))
             }
         };
         Ok(Node { kind, span })
     }
+}
 
-    pub(super) fn leibniz(
-        &mut self,
-        pair: Pair<'_, Rule>,
-        span: Span,
-    ) -> Result<NodeKind, ParseError> {
-        let text = pair.as_str().to_string();
-        let mut orders: Vec<u32> = Vec::new();
-        let mut name = String::new();
-        let mut var = String::new();
-        let mut seen_var = false;
-        let mut top_order = 1;
-        let mut bottom_order = 1;
-        for child in pair.into_inner() {
-            match child.as_rule() {
-                Rule::leibniz_order => {
-                    let digit = child
-                        .as_str()
-                        .chars()
-                        .filter_map(|c| {
-                            if c == '\u{00B2}' {
-                                Some(2)
-                            } else {
-                                c.to_digit(10)
-                            }
-                        })
-                        .next_back()
-                        .unwrap_or(1);
-                    orders.push(digit);
-                    if seen_var {
-                        bottom_order = digit;
-                    } else {
-                        top_order = digit;
-                    }
-                }
-                Rule::name => name = child.as_str().to_string(),
-                Rule::leibniz_var => {
-                    var = child.as_str().to_string();
-                    seen_var = true;
-                }
-                _ => {}
-            }
-        }
-        if top_order != bottom_order {
-            return Err(ParseError::new(
-                ParseErrorKind::MismatchedLeibniz { text },
-                span,
-            ));
-        }
-        if var != "t" {
-            return Err(ParseError::new(
-                ParseErrorKind::WrongIndependentVariable {
-                    text,
-                    found: var,
-                    expected: "t".to_string(),
+/// `function` applied to the bracket `node`, or `node` back when it is not a
+/// bracket (or a bracket with a superscript: `ln(t)²` is (ln t)²).
+fn call_of<'s>(
+    function: &'static str,
+    function_span: Span,
+    node: Node<'s>,
+) -> Result<Node<'s>, Node<'s>> {
+    let span = function_span.join(node.span);
+    match node.kind {
+        NodeKind::Group(arg) => Ok(Node {
+            kind: NodeKind::Call { function, arg },
+            span,
+        }),
+        NodeKind::Power { base, exponent } => match *base {
+            Node {
+                kind: NodeKind::Group(arg),
+                span: base_span,
+            } => Ok(Node {
+                kind: NodeKind::Power {
+                    base: Box::new(Node {
+                        kind: NodeKind::Call { function, arg },
+                        span: function_span.join(base_span),
+                    }),
+                    exponent,
                 },
                 span,
-            ));
-        }
-        Ok(NodeKind::Derivative {
-            name,
-            order: top_order,
-        })
+            }),
+            base => Err(Node {
+                kind: NodeKind::Power {
+                    base: Box::new(base),
+                    exponent,
+                },
+                span: node.span,
+            }),
+        },
+        kind => Err(Node {
+            kind,
+            span: node.span,
+        }),
     }
 }
 
-pub(super) fn first_child<'i>(
-    pair: Pair<'i, Rule>,
-    span: Span,
-) -> Result<Pair<'i, Rule>, ParseError> {
-    pair.into_inner()
-        .next()
-        .ok_or_else(|| ParseError::new(ParseErrorKind::Empty, span))
-}
-
-/// A `word`: a name, a function name, or a derivative (`x''`, `ẍ`, `θ̇`).
-pub(super) fn word(pair: Pair<'_, Rule>) -> NodeKind {
-    let mut name = String::new();
-    let mut order = 0u32;
-    for child in pair.into_inner() {
-        match child.as_rule() {
-            Rule::name => name = child.as_str().to_string(),
-            Rule::dotted_letter => {
-                let (n, k) = decode_dotted(child.as_str());
-                name = n;
-                order = k;
-            }
-            Rule::dots => order = if child.as_str() == "\u{0308}" { 2 } else { 1 },
-            Rule::primes => {
-                order = child
-                    .as_str()
-                    .chars()
-                    .map(|c| if c == '\u{2033}' { 2 } else { 1 })
-                    .sum()
-            }
-            _ => {}
-        }
-    }
-    if order > 0 {
-        return NodeKind::Derivative { name, order };
-    }
-    if crate::symbolic::Func::from_name(&name).is_some() || name == "sqrt" {
-        NodeKind::BareFunction(name)
-    } else {
-        NodeKind::Name(name)
-    }
-}
-
-pub(super) fn superscript_value(text: &str) -> String {
-    text.chars()
-        .map(|c| match c {
-            '\u{207B}' => '-',
-            '\u{2070}' => '0',
-            '\u{00B9}' => '1',
-            '\u{00B2}' => '2',
-            '\u{00B3}' => '3',
-            '\u{2074}'..='\u{2079}' => char::from_digit(c as u32 - 0x2070, 10).unwrap_or('0'),
-            other => other,
-        })
-        .collect()
-}
-
-pub(super) fn decode_dotted(text: &str) -> (String, u32) {
-    match text {
-        "\u{1E8B}" => ("x".to_string(), 1),
-        "\u{1E8D}" => ("x".to_string(), 2),
-        "\u{1E8F}" => ("y".to_string(), 1),
-        "\u{00FF}" => ("y".to_string(), 2),
+/// The operator an `infix` token starts with, and its length in bytes.
+fn operator(text: &str) -> (Op, usize) {
+    let (op, len) = match text.as_bytes() {
+        [b'*', b'*', ..] => (Op::Pow, 2),
+        [b'*', ..] => (Op::Mul, 1),
+        [b'+', ..] => (Op::Add, 1),
+        [b'-', ..] => (Op::Sub, 1),
+        [b'/', ..] => (Op::Div, 1),
+        [b'^', ..] => (Op::Pow, 1),
+        _ if text.starts_with("\\cdot") => (Op::Mul, 5),
+        _ if text.starts_with("\\times") => (Op::Mul, 6),
+        _ if text.starts_with("\\div") => (Op::Div, 4),
         _ => {
-            let order = if text.ends_with('\u{0308}') { 2 } else { 1 };
-            let name: String = text
-                .chars()
-                .filter(|c| !matches!(c, '\u{0307}' | '\u{0308}'))
-                .collect();
-            (name, order)
+            let c = text.chars().next().unwrap_or('*');
+            let op = match c {
+                '\u{2212}' => Op::Sub,
+                '\u{00F7}' | '\u{2044}' => Op::Div,
+                // `·`, `×`, `⋅`: the grammar allows nothing else here.
+                _ => Op::Mul,
+            };
+            (op, c.len_utf8())
         }
+    };
+    (op, len.min(text.len()))
+}
+
+/// The signs of a `prefix` token, or the signs after an infix operator,
+/// as prefix elements; `start` is where `text` begins in the input.
+fn signs(text: &str, start: usize, out: &mut VecDeque<Element<'_>>) {
+    for (at, c) in text.char_indices() {
+        if matches!(c, '-' | '+' | '\u{2212}') {
+            let at = start + at;
+            out.push_back(Element::Prefix {
+                negative: c != '+',
+                span: Span::new(at, at + c.len_utf8()),
+            });
+        }
+    }
+}
+
+/// A number token: a literal, or a fraction typed with U+2044 FRACTION
+/// SLASH, which reads as one bracketed quotient (`9⁄4t` is (9/4)·t, with
+/// nothing ambiguous to warn about).
+fn number(text: &str, span: Span) -> NodeKind<'_> {
+    let Some((numerator, denominator)) = text.split_once('\u{2044}') else {
+        return NodeKind::Number(Cow::Borrowed(text));
+    };
+    let slash = span.start + numerator.len();
+    let over = slash + '\u{2044}'.len_utf8();
+    NodeKind::Group(Box::new(Node {
+        kind: NodeKind::Product(vec![
+            (
+                ProductOp::Times,
+                Node {
+                    kind: NodeKind::Number(Cow::Borrowed(numerator)),
+                    span: Span::new(span.start, slash),
+                },
+            ),
+            (
+                ProductOp::Divide,
+                Node {
+                    kind: NodeKind::Number(Cow::Borrowed(denominator)),
+                    span: Span::new(over, span.end),
+                },
+            ),
+        ]),
+        span,
+    }))
+}
+
+/// `node` with the superscript power or degree sign `postfix` applied.
+fn apply_postfix<'s>(node: Node<'s>, postfix: &Pair<'s, Rule>) -> Node<'s> {
+    let span = Span::from(postfix.as_span());
+    match postfix.as_rule() {
+        Rule::superscript => superscript_power(node, postfix.as_str(), span),
+        _ => Node {
+            span: node.span.join(span),
+            kind: NodeKind::Degrees(Box::new(node)),
+        },
+    }
+}
+
+/// `node` to the power a superscript writes (`t²`, `t⁻¹`). A superscript
+/// minus is a negation of the digits: a `Number` node holds digits only,
+/// and "-1" would not read as a literal.
+fn superscript_power<'s>(node: Node<'s>, text: &str, span: Span) -> Node<'s> {
+    let negative = text.starts_with('\u{207B}');
+    let digits: String = text
+        .chars()
+        .filter_map(|c| match c {
+            '\u{2070}' => Some('0'),
+            '\u{00B9}' => Some('1'),
+            '\u{00B2}' => Some('2'),
+            '\u{00B3}' => Some('3'),
+            '\u{2074}'..='\u{2079}' => char::from_digit(u32::from(c) - 0x2070, 10),
+            _ => None,
+        })
+        .collect();
+    let mut exponent = Node {
+        kind: NodeKind::Number(Cow::Owned(digits)),
+        span,
+    };
+    if negative {
+        exponent = Node {
+            kind: NodeKind::Neg(Box::new(exponent)),
+            span,
+        };
+    }
+    Node {
+        span: node.span.join(span),
+        kind: NodeKind::Power {
+            base: Box::new(node),
+            exponent: Box::new(exponent),
+        },
     }
 }

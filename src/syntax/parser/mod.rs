@@ -1,6 +1,8 @@
 //! From text to syntax tree: limits and bracket matching first, then the pest
-//! grammar (`grammar/expr.pest`) for tokens and shape, then one Pratt table
-//! for precedence.
+//! grammar (`grammar/expr.pest`) for tokens and shape, then the tree builder
+//! (`builder.rs`; words and Leibniz notation in `words.rs`, LaTeX structures
+//! in `latex.rs`), which folds each operand list with one Pratt table for
+//! precedence (`pratt.rs`).
 //!
 //! The Pratt table, lowest to highest (left/right binding powers):
 //!
@@ -17,8 +19,10 @@
 
 mod brackets;
 mod builder;
+mod latex;
 mod pest_errors;
 mod pratt;
+mod words;
 
 use super::ast::Parsed;
 use super::error::{ParseError, ParseErrorKind};
@@ -41,7 +45,7 @@ use pest_errors::convert_pest_error;
 
 /// Parses `source` into sides separated by `=`, without giving names any
 /// meaning yet.
-pub fn parse(source: &str) -> Result<Parsed, ParseError> {
+pub fn parse(source: &str) -> Result<Parsed<'_>, ParseError> {
     if source.trim().is_empty() {
         return Err(ParseError::new(
             ParseErrorKind::Empty,
@@ -71,7 +75,7 @@ pub fn parse(source: &str) -> Result<Parsed, ParseError> {
     let mut equals = Vec::new();
     for pair in input.into_inner() {
         match pair.as_rule() {
-            Rule::expr => sides.push(builder.expr(pair, 0)?),
+            Rule::expr => sides.push(builder.side(pair)?),
             Rule::equals => equals.push(Span::from(pair.as_span())),
             _ => {}
         }

@@ -1,5 +1,6 @@
 //! Turning pest's errors into [`ParseError`]s that name what went wrong.
 
+use crate::symbolic::Function;
 use crate::syntax::error::{ParseError, ParseErrorKind};
 use crate::syntax::span::{floor_boundary, Span};
 
@@ -53,12 +54,10 @@ pub(super) fn convert_pest_error(source: &str, e: &pest::error::Error<Rule>) -> 
         if let Some(open_text) = before.strip_suffix(['(', '[']) {
             let open_at = open_text.len();
             let name_text = open_text.trim_end();
-            let function = [
-                "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh",
-                "sqrt", "sin", "cos", "tan", "exp", "abs", "ln", "log",
-            ]
-            .into_iter()
-            .find(|f| name_text.ends_with(f));
+            let function = Function::NAMES
+                .iter()
+                .map(|&(name, _)| name)
+                .find(|f| name_text.ends_with(f));
             return match function {
                 Some(function) => ParseError::new(
                     ParseErrorKind::MissingArgument {

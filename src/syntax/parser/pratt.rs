@@ -1,5 +1,7 @@
 //! The Pratt table (see the parser's module docs) and the elements it folds.
 
+use std::collections::VecDeque;
+
 use crate::syntax::ast::{Node, NodeKind, ProductOp};
 use crate::syntax::error::{ParseError, ParseErrorKind, Warning, WarningKind};
 use crate::syntax::limits::MAX_DEPTH;
@@ -17,24 +19,63 @@ pub(super) enum Op {
     Implicit,
 }
 
-pub(super) enum Element {
+/// One piece of a flat operand list, in the order typed.
+pub(super) enum Element<'s> {
     Prefix { negative: bool, span: Span },
-    Atom(Node),
+    Atom(Node<'s>),
     Op(Op, Span),
 }
 
 pub(super) const PREFIX_BP: u8 = 30;
 pub(super) const FUNCTION_ARGUMENT_BP: u8 = 21;
 
+/// Folds a list of elements into one tree. Elements are taken from the
+/// front as they are folded, so each atom is moved into the tree exactly
+/// once and nothing stands in for it.
 pub(super) struct Pratt<'b, 's> {
-    pub(super) elements: Vec<Element>,
-    pub(super) pos: usize,
-    pub(super) builder: &'b mut Builder<'s>,
-    pub(super) end: usize,
+    elements: VecDeque<Element<'s>>,
+    builder: &'b mut Builder<'s>,
+    /// Where the folded text ends (for errors at the end).
+    end: usize,
 }
 
-impl Pratt<'_, '_> {
-    pub(super) fn binding(&self, op: Op, function_argument: bool) -> (u8, u8) {
+impl<'b, 's> Pratt<'b, 's> {
+    pub(super) fn new(
+        elements: VecDeque<Element<'s>>,
+        builder: &'b mut Builder<'s>,
+        end: usize,
+    ) -> Self {
+        Pratt {
+            elements,
+            builder,
+            end,
+        }
+    }
+
+    /// Folds every element; elements left over mean a part without an
+    /// operator between it and the rest.
+    pub(super) fn fold(mut self, depth: usize) -> Result<Node<'s>, ParseError> {
+        let node = self.parse(0, false, depth)?;
+        match self.elements.front() {
+            None => Ok(node),
+            Some(element) => {
+                let span = match element {
+                    Element::Op(_, s) | Element::Prefix { span: s, .. } => *s,
+                    Element::Atom(n) => n.span,
+                };
+                Err(ParseError::new(
+                    ParseErrorKind::UnexpectedChar {
+                        found: self.builder.text(span).to_string(),
+                        hint: "expected an operator between the two parts".to_string(),
+                    },
+                    span,
+                ))
+            }
+        }
+    }
+
+    /// The binding powers of `op`, the operator at the front.
+    fn binding(&self, op: Op, function_argument: bool) -> (u8, u8) {
         match op {
             Op::Add | Op::Sub => (10, 11),
             Op::Mul | Op::Div => (20, 21),
@@ -43,7 +84,7 @@ impl Pratt<'_, '_> {
                 // factors bind tighter than `*` so that `sin 2t` is sin(2t),
                 // but another function ends the argument: `sin x cos x`.
                 let next_is_function = matches!(
-                    self.elements.get(self.pos + 1),
+                    self.elements.get(1),
                     Some(Element::Atom(Node {
                         kind: NodeKind::BareFunction(_),
                         ..
@@ -61,24 +102,23 @@ impl Pratt<'_, '_> {
         }
     }
 
-    pub(super) fn parse(
+    fn parse(
         &mut self,
         min_bp: u8,
         function_argument: bool,
         depth: usize,
-    ) -> Result<Node, ParseError> {
+    ) -> Result<Node<'s>, ParseError> {
         if depth > MAX_DEPTH {
             return Err(too_deep(Span::new(self.end, self.end)));
         }
         let mut lhs = self.nud(function_argument, depth)?;
-        while let Some(Element::Op(op, op_span)) = self.elements.get(self.pos) {
-            let (op, op_span) = (*op, *op_span);
+        while let Some(&Element::Op(op, op_span)) = self.elements.front() {
             let (l_bp, r_bp) = self.binding(op, function_argument);
             if l_bp < min_bp || l_bp == 0 {
                 break;
             }
-            self.pos += 1;
-            if self.pos >= self.elements.len() {
+            self.elements.pop_front();
+            if self.elements.is_empty() {
                 return Err(ParseError::new(
                     ParseErrorKind::MissingOperand {
                         operator: self.builder.text(op_span).to_string(),
@@ -89,43 +129,42 @@ impl Pratt<'_, '_> {
             let rhs = self.parse(r_bp, function_argument, depth + 1)?;
             if op == Op::Implicit {
                 // `sin^2(t)` and `sin^2 t`, as written in textbooks: sin(t)².
-                if let Some(power) = self.power_of_call(&lhs, &rhs) {
-                    lhs = power;
-                    continue;
-                }
-                self.warn_ambiguous(&lhs, &rhs);
+                lhs = match self.power_of_call(lhs, &rhs) {
+                    Ok(power) => {
+                        lhs = power;
+                        continue;
+                    }
+                    Err(lhs) => lhs,
+                };
+                self.warn_ambiguous_division(&lhs, &rhs);
+            }
+            if matches!(op, Op::Implicit | Op::Mul | Op::Div) {
+                self.warn_ambiguous_exponent(&lhs, op, &rhs);
             }
             lhs = combine(lhs, op, rhs);
         }
         Ok(lhs)
     }
 
-    pub(super) fn nud(
-        &mut self,
-        function_argument: bool,
-        depth: usize,
-    ) -> Result<Node, ParseError> {
-        match self.elements.get(self.pos) {
+    fn nud(&mut self, function_argument: bool, depth: usize) -> Result<Node<'s>, ParseError> {
+        match self.elements.pop_front() {
             None => Err(ParseError::new(
                 ParseErrorKind::UnexpectedEnd {
                     expected: "a number, a name or `(`".to_string(),
                 },
                 Span::new(self.end, self.end),
             )),
-            Some(Element::Prefix { .. }) => {
+            Some(Element::Prefix { negative, span }) => {
                 // Fold a run of signs into one: `--t` is t.
-                let mut negative = false;
-                let mut span = Span::new(self.end, self.end);
-                let mut first = true;
-                while let Some(Element::Prefix {
+                let (mut negative, mut span) = (negative, span);
+                while let Some(&Element::Prefix {
                     negative: n,
                     span: s,
-                }) = self.elements.get(self.pos)
+                }) = self.elements.front()
                 {
-                    negative ^= *n;
-                    span = if first { *s } else { span.join(*s) };
-                    first = false;
-                    self.pos += 1;
+                    negative ^= n;
+                    span = span.join(s);
+                    self.elements.pop_front();
                 }
                 let operand = self.parse(PREFIX_BP, function_argument, depth + 1)?;
                 let span = span.join(operand.span);
@@ -138,54 +177,40 @@ impl Pratt<'_, '_> {
                     operand
                 })
             }
-            Some(Element::Op(_, span)) => {
-                let span = *span;
-                Err(ParseError::new(
-                    ParseErrorKind::MissingOperand {
-                        operator: self.builder.text(span).to_string(),
-                    },
-                    span,
-                ))
-            }
-            Some(Element::Atom(_)) => {
-                let node = match std::mem::replace(
-                    &mut self.elements[self.pos],
-                    Element::Op(Op::Implicit, Span::default()),
-                ) {
-                    Element::Atom(n) => n,
-                    _ => unreachable_element(),
+            Some(Element::Op(_, span)) => Err(ParseError::new(
+                ParseErrorKind::MissingOperand {
+                    operator: self.builder.text(span).to_string(),
+                },
+                span,
+            )),
+            Some(Element::Atom(node)) => {
+                let NodeKind::BareFunction(function) = node.kind else {
+                    return Ok(node);
                 };
-                self.pos += 1;
-                if let NodeKind::BareFunction(function) = &node.kind {
+                match self.elements.front() {
                     // `sin^2(t)`: left bare, so that lowering can say how to
                     // write the power of a function.
-                    if matches!(self.elements.get(self.pos), Some(Element::Op(Op::Pow, _))) {
-                        return Ok(node);
-                    }
+                    Some(Element::Op(Op::Pow, _)) => Ok(node),
                     // The argument is the juxtaposed run that follows.
-                    if !matches!(
-                        self.elements.get(self.pos),
-                        Some(Element::Op(Op::Implicit, _))
-                    ) {
-                        return Err(ParseError::new(
-                            ParseErrorKind::MissingArgument {
-                                function: function.clone(),
+                    Some(Element::Op(Op::Implicit, _)) => {
+                        self.elements.pop_front();
+                        let arg = self.parse(FUNCTION_ARGUMENT_BP, true, depth + 1)?;
+                        let span = node.span.join(arg.span);
+                        Ok(Node {
+                            kind: NodeKind::Call {
+                                function,
+                                arg: Box::new(arg),
                             },
-                            node.span,
-                        ));
+                            span,
+                        })
                     }
-                    self.pos += 1;
-                    let arg = self.parse(FUNCTION_ARGUMENT_BP, true, depth + 1)?;
-                    let span = node.span.join(arg.span);
-                    return Ok(Node {
-                        kind: NodeKind::Call {
-                            function: function.clone(),
-                            arg: Box::new(arg),
+                    _ => Err(ParseError::new(
+                        ParseErrorKind::MissingArgument {
+                            function: function.to_string(),
                         },
-                        span,
-                    });
+                        node.span,
+                    )),
                 }
-                Ok(node)
             }
         }
     }
@@ -193,32 +218,37 @@ impl Pratt<'_, '_> {
     /// `f^n` (a bare function to a natural power) followed by its argument
     /// (a bracket or a name) is f(argument)^n, with a warning. Negative
     /// powers are left alone: `sin^-1` means arcsin to some, 1/sin to others,
-    /// and lowering says how to write either.
-    fn power_of_call(&mut self, lhs: &Node, rhs: &Node) -> Option<Node> {
-        let NodeKind::Power { base, exponent } = &lhs.kind else {
-            return None;
-        };
-        let NodeKind::BareFunction(function) = &base.kind else {
-            return None;
-        };
-        let power = match &exponent.kind {
-            NodeKind::Number(n) if n.bytes().all(|b| b.is_ascii_digit()) => n.clone(),
-            _ => return None,
-        };
+    /// and lowering says how to write either. Gives `lhs` back when it is
+    /// not such a power.
+    fn power_of_call(&mut self, lhs: Node<'s>, rhs: &Node<'s>) -> Result<Node<'s>, Node<'s>> {
         let arg = match &rhs.kind {
             NodeKind::Group(inner) => (**inner).clone(),
             NodeKind::Name(_) => rhs.clone(),
-            _ => return None,
+            _ => return Err(lhs),
+        };
+        let (base, exponent, power_span) = match lhs {
+            Node {
+                kind: NodeKind::Power { base, exponent },
+                span,
+            } => (base, exponent, span),
+            other => return Err(other),
+        };
+        let function = match (&base.kind, &exponent.ungrouped().kind) {
+            (NodeKind::BareFunction(function), NodeKind::Number(n))
+                if n.bytes().all(|b| b.is_ascii_digit()) =>
+            {
+                *function
+            }
+            _ => {
+                return Err(Node {
+                    kind: NodeKind::Power { base, exponent },
+                    span: power_span,
+                })
+            }
         };
         let source = self.builder.source;
-        let span = lhs.span.join(rhs.span);
-        let call = Node {
-            kind: NodeKind::Call {
-                function: function.clone(),
-                arg: Box::new(arg),
-            },
-            span: base.span.join(rhs.span),
-        };
+        let span = power_span.join(rhs.span);
+        let power = exponent.ungrouped().span.text(source);
         self.builder.warnings.push(Warning {
             kind: WarningKind::PowerOfCall {
                 text: span.text(source).to_string(),
@@ -226,78 +256,95 @@ impl Pratt<'_, '_> {
                     "{function}({})^{power}",
                     rhs.span
                         .text(source)
-                        .trim_start_matches('(')
-                        .trim_end_matches(')'),
+                        .trim_start_matches(['(', '[', '{'])
+                        .trim_end_matches([')', ']', '}']),
                 ),
             },
             span,
         });
-        Some(Node {
+        let call = Node {
+            kind: NodeKind::Call {
+                function,
+                arg: Box::new(arg),
+            },
+            span: base.span.join(rhs.span),
+        };
+        Ok(Node {
             kind: NodeKind::Power {
                 base: Box::new(call),
-                exponent: exponent.clone(),
+                exponent,
             },
             span,
         })
     }
 
-    /// Warns about `1/2t` and `e^-2t`, whose reading follows the precedence
-    /// rules but often not the intent.
-    pub(super) fn warn_ambiguous(&mut self, lhs: &Node, rhs: &Node) {
+    /// Warns about `1/2t`, `1/2pi` and `sqrt(4km-c^2)/2m`: a division by a
+    /// number or name followed by a juxtaposed factor reads as (1/2)·t by
+    /// the precedence rules, but often means 1/(2t).
+    fn warn_ambiguous_division(&mut self, lhs: &Node<'s>, rhs: &Node<'s>) {
+        let NodeKind::Product(factors) = &lhs.kind else {
+            return;
+        };
+        let Some((ProductOp::Divide, divisor)) = factors.last() else {
+            return;
+        };
+        if !matches!(divisor.kind, NodeKind::Number(_) | NodeKind::Name(_)) {
+            return;
+        }
         let source = self.builder.source;
         let text = |s: Span| s.text(source).to_string();
-        if let NodeKind::Product(factors) = &lhs.kind {
-            if let Some((ProductOp::Divide, divisor)) = factors.last() {
-                if matches!(divisor.kind, NodeKind::Number(_) | NodeKind::Name(_)) {
-                    let before = text(Span::new(lhs.span.start, divisor.span.start));
-                    let warning = WarningKind::AmbiguousDivision {
-                        text: text(lhs.span.join(rhs.span)),
-                        read: format!("({})·{}", text(lhs.span), text(rhs.span)),
-                        alternative: format!("{before}({}{})", text(divisor.span), text(rhs.span)),
-                    };
-                    self.builder.warnings.push(Warning {
-                        kind: warning,
-                        span: lhs.span.join(rhs.span),
-                    });
-                }
-            }
+        let before = text(Span::new(lhs.span.start, divisor.span.start));
+        let span = lhs.span.join(rhs.span);
+        self.builder.warnings.push(Warning {
+            kind: WarningKind::AmbiguousDivision {
+                text: text(span),
+                read: format!("({})·{}", text(lhs.span), text(rhs.span)),
+                alternative: format!("{before}({}{})", text(divisor.span), text(rhs.span)),
+            },
+            span,
+        });
+    }
+
+    /// Warns about `e^-2t`, `3e^-2t`, `e^-t/2` and `e^-t*2`: an exponent
+    /// that starts with a sign ends at the next `*`, `/` or juxtaposed
+    /// factor (prefix minus binds tighter than those), so `e^-t/2` is
+    /// e^(−t)/2, which is often not what was meant.
+    fn warn_ambiguous_exponent(&mut self, lhs: &Node<'s>, op: Op, rhs: &Node<'s>) {
+        // The power is the left side itself or the last factor of it.
+        let power = match &lhs.kind {
+            NodeKind::Product(factors) => match factors.last() {
+                Some((_, last)) => last,
+                None => return,
+            },
+            _ => lhs,
+        };
+        let NodeKind::Power { base, exponent } = &power.kind else {
+            return;
+        };
+        if !matches!(exponent.kind, NodeKind::Neg(_)) {
+            return;
         }
-        if let NodeKind::Power { base, exponent } = &lhs.kind {
-            if matches!(exponent.kind, NodeKind::Neg(_)) {
-                let warning = WarningKind::AmbiguousExponent {
-                    text: text(lhs.span.join(rhs.span)),
-                    read: format!(
-                        "{}^({})·{}",
-                        text(base.span),
-                        text(exponent.span),
-                        text(rhs.span)
-                    ),
-                    alternative: format!(
-                        "{}^({}{})",
-                        text(base.span),
-                        text(exponent.span),
-                        text(rhs.span)
-                    ),
-                };
-                self.builder.warnings.push(Warning {
-                    kind: warning,
-                    span: lhs.span.join(rhs.span),
-                });
-            }
-        }
+        let source = self.builder.source;
+        let text = |s: Span| s.text(source).to_string();
+        let (shown, joined) = match op {
+            Op::Div => ("/", "/"),
+            Op::Mul => ("·", "*"),
+            _ => ("·", ""),
+        };
+        let span = power.span.join(rhs.span);
+        let (base, exponent, rhs) = (text(base.span), text(exponent.span), text(rhs.span));
+        self.builder.warnings.push(Warning {
+            kind: WarningKind::AmbiguousExponent {
+                text: text(span),
+                read: format!("{base}^({exponent}){shown}{rhs}"),
+                alternative: format!("{base}^({exponent}{joined}{rhs})"),
+            },
+            span,
+        });
     }
 }
 
-/// Elements at `pos` are atoms by the match above; this names the
-/// impossible branch instead of panicking.
-pub(super) fn unreachable_element() -> Node {
-    Node {
-        kind: NodeKind::Number("0".to_string()),
-        span: Span::default(),
-    }
-}
-
-pub(super) fn combine(lhs: Node, op: Op, rhs: Node) -> Node {
+pub(super) fn combine<'s>(lhs: Node<'s>, op: Op, rhs: Node<'s>) -> Node<'s> {
     let span = lhs.span.join(rhs.span);
     match op {
         Op::Add | Op::Sub => {
@@ -307,16 +354,19 @@ pub(super) fn combine(lhs: Node, op: Op, rhs: Node) -> Node {
                     terms.push((negative, rhs));
                     NodeKind::Sum(terms)
                 }
-                other => NodeKind::Sum(vec![
-                    (
+                other => {
+                    // Room for a few more terms: chains are common.
+                    let mut terms = Vec::with_capacity(4);
+                    terms.push((
                         false,
                         Node {
                             kind: other,
                             span: lhs.span,
                         },
-                    ),
-                    (negative, rhs),
-                ]),
+                    ));
+                    terms.push((negative, rhs));
+                    NodeKind::Sum(terms)
+                }
             };
             Node { kind, span }
         }
@@ -331,16 +381,18 @@ pub(super) fn combine(lhs: Node, op: Op, rhs: Node) -> Node {
                     factors.push((product_op, rhs));
                     NodeKind::Product(factors)
                 }
-                other => NodeKind::Product(vec![
-                    (
+                other => {
+                    let mut factors = Vec::with_capacity(4);
+                    factors.push((
                         ProductOp::Times,
                         Node {
                             kind: other,
                             span: lhs.span,
                         },
-                    ),
-                    (product_op, rhs),
-                ]),
+                    ));
+                    factors.push((product_op, rhs));
+                    NodeKind::Product(factors)
+                }
             };
             Node { kind, span }
         }
