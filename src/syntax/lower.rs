@@ -267,6 +267,16 @@ impl<'c> Lowerer<'c> {
                     node.span,
                 )
             })?),
+            // LaTeX's `\prime` outside a power of primes (see the parser).
+            NodeKind::Name(name) if name == "\u{2032}" => {
+                return Err(ParseError::new(
+                    ParseErrorKind::UnknownLatexCommand {
+                        command: "prime".to_string(),
+                        hint: "primes go after a name, as in `x'` or `x^{\\prime}`".to_string(),
+                    },
+                    node.span,
+                ))
+            }
             NodeKind::Name(name) => self.name(name, node.span)?,
             NodeKind::Derivative { name, order } => {
                 if self.ctx.mode != Mode::Equation {

@@ -127,6 +127,17 @@ impl<'b, 's> Pratt<'b, 's> {
                 ));
             }
             let rhs = self.parse(r_bp, function_argument, depth + 1)?;
+            if op == Op::Pow {
+                // `x^{\prime\prime}`, as LaTeX writes x'': a power made
+                // only of primes.
+                lhs = match primed(lhs, &rhs) {
+                    Ok(derivative) => {
+                        lhs = derivative;
+                        continue;
+                    }
+                    Err(lhs) => lhs,
+                };
+            }
             if op == Op::Implicit {
                 // `sin^2(t)` and `sin^2 t`, as written in textbooks: sin(t)².
                 lhs = match self.power_of_call(lhs, &rhs) {
@@ -221,11 +232,9 @@ impl<'b, 's> Pratt<'b, 's> {
     /// and lowering says how to write either. Gives `lhs` back when it is
     /// not such a power.
     fn power_of_call(&mut self, lhs: Node<'s>, rhs: &Node<'s>) -> Result<Node<'s>, Node<'s>> {
-        let arg = match &rhs.kind {
-            NodeKind::Group(inner) => (**inner).clone(),
-            NodeKind::Name(_) => rhs.clone(),
-            _ => return Err(lhs),
-        };
+        if !matches!(rhs.kind, NodeKind::Group(_) | NodeKind::Name(_)) {
+            return Err(lhs);
+        }
         let (base, exponent, power_span) = match lhs {
             Node {
                 kind: NodeKind::Power { base, exponent },
@@ -245,6 +254,10 @@ impl<'b, 's> Pratt<'b, 's> {
                     span: power_span,
                 })
             }
+        };
+        let arg = match &rhs.kind {
+            NodeKind::Group(inner) => (**inner).clone(),
+            _ => rhs.clone(),
         };
         let source = self.builder.source;
         let span = power_span.join(rhs.span);
@@ -343,6 +356,40 @@ impl<'b, 's> Pratt<'b, 's> {
         });
     }
 }
+
+/// `lhs` differentiated once for each prime `rhs` is made of (`x^{\prime}`,
+/// `x^{\prime\prime}`), or `lhs` back when `rhs` is not only primes or
+/// `lhs` is not a name.
+fn primed<'s>(lhs: Node<'s>, rhs: &Node<'s>) -> Result<Node<'s>, Node<'s>> {
+    let is_prime = |n: &Node<'_>| matches!(&n.kind, NodeKind::Name(p) if p == PRIME);
+    let primes = match &rhs.ungrouped().kind {
+        NodeKind::Name(p) if p == PRIME => 1,
+        NodeKind::Product(factors) if factors.iter().all(|(_, f)| is_prime(f)) => factors.len(),
+        _ => return Err(lhs),
+    };
+    let span = lhs.span.join(rhs.span);
+    let kind = match lhs.kind {
+        NodeKind::Name(name) => NodeKind::Derivative {
+            name,
+            order: primes as u32,
+        },
+        NodeKind::Derivative { name, order } => NodeKind::Derivative {
+            name,
+            order: order + primes as u32,
+        },
+        kind => {
+            return Err(Node {
+                kind,
+                span: lhs.span,
+            })
+        }
+    };
+    Ok(Node { kind, span })
+}
+
+/// The name LaTeX's `\prime` reads as: the prime sign, which no name can
+/// contain, so that only [`primed`] gives it a meaning.
+pub(super) const PRIME: &str = "\u{2032}";
 
 pub(super) fn combine<'s>(lhs: Node<'s>, op: Op, rhs: Node<'s>) -> Node<'s> {
     let span = lhs.span.join(rhs.span);

@@ -15,6 +15,7 @@ use pest::iterators::Pair;
 
 use super::builder::Builder;
 use super::generated::Rule;
+use super::pratt::PRIME;
 
 /// The font commands whose braces hold a name (`\mathrm{e}`).
 const FONT_COMMANDS: [&str; 4] = ["mathrm", "operatorname", "mathit", "text"];
@@ -114,6 +115,10 @@ impl<'s> Builder<'s> {
                 .len();
         let (word, subscript) = command.split_at(letters);
         let subscript = plain_name(subscript);
+        // `\prime`, as in `x^{\prime}`: see `pratt::primed`.
+        if word == "prime" && subscript.is_empty() {
+            return Ok(PRIME.to_string());
+        }
         if let Some(letter) = greek_letter(word) {
             return Ok(format!("{letter}{subscript}"));
         }
