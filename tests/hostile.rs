@@ -137,6 +137,31 @@ fn deep_nesting_and_long_chains() {
         "x(t)=".repeat(1_900) + "t",
         "\u{0}".repeat(1_000),
         "é".repeat(5_000),
+        // LaTeX: nested structures, and nested ones that fail deep inside
+        // (each level must be tried once, not twice: no exponential time).
+        r"\frac{".repeat(40) + "1" + &"}{2}".repeat(40),
+        r"\frac{".repeat(40) + "+" + &"}{2}".repeat(40),
+        r"\frac{".repeat(100) + "1",
+        r"\sqrt[".repeat(30) + "3" + &"]{t}".repeat(30),
+        r"\sqrt[".repeat(30) + "+" + &"]{t}".repeat(30),
+        r"\sqrt{".repeat(60) + "t" + &"}".repeat(60),
+        r"\left|".repeat(60) + "t" + &r"\right|".repeat(60),
+        r"\left|".repeat(60) + "+" + &r"\right|".repeat(60),
+        r"\left|".repeat(100) + "t",
+        r"\left(".repeat(60) + "t" + &r"\right)".repeat(60),
+        r"\left(".repeat(60) + "-^" + &r"\right)".repeat(60),
+        "(".repeat(60) + "-^" + &")".repeat(60),
+        "sin(".repeat(60) + "-^" + &")".repeat(60),
+        r"\dot{".repeat(60) + "x" + &"}".repeat(60),
+        r"\frac{d^2x}{dt^2}".repeat(500),
+        r"\,".repeat(4_000) + "t",
+        r"\omega".repeat(1_500),
+        "°".repeat(3_000),
+        "2°".repeat(1_100),
+        "²".repeat(3_000),
+        "x\"".repeat(3_000),
+        "9⁄4".repeat(1_000),
+        "Cos(".repeat(60) + "t" + &")".repeat(60),
     ];
     for case in &cases {
         survives(case, QUICK);
@@ -192,6 +217,25 @@ const TOKENS: &[&str] = &[
     "x0",
     "√(",
     "sin(",
+    r"\frac{",
+    "{",
+    "}",
+    r"\sqrt",
+    r"\sqrt[",
+    r"\left|",
+    r"\right|",
+    r"\left(",
+    r"\right)",
+    r"\cdot",
+    r"\omega",
+    r"\sin",
+    r"\dot",
+    r"\,",
+    "°",
+    "⁄",
+    "\"",
+    "x_{0}",
+    "Cos",
 ];
 
 proptest! {
@@ -214,13 +258,19 @@ proptest! {
 
     #[test]
     fn nested_soups(
-        openers in prop::collection::vec(prop::sample::select(&["(", "√", "-", "sin(", "2^", "e^(", "√("][..]), 0..200),
+        openers in prop::collection::vec(prop::sample::select(&["(", "√", "-", "sin(", "2^", "e^(", "√(", r"\frac{", r"\left|", r"\sqrt["][..]), 0..200),
         core in prop::sample::select(TOKENS),
     ) {
         let closers: String = openers
             .iter()
             .rev()
-            .map(|o| if o.ends_with('(') { ")" } else { "" })
+            .map(|o| match o.chars().last() {
+                Some('(') => ")",
+                Some('{') => "}{2}",
+                Some('|') => r"\right|",
+                Some('[') => "]{t}",
+                _ => "",
+            })
             .collect();
         survives(&format!("{}{core}{closers}", openers.concat()), QUICK);
     }

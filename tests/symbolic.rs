@@ -145,6 +145,50 @@ fn simplify_reads_well() {
     assert_eq!(latex(&simplify(&parse("sqrt(200)"))), "10 \\sqrt{2}");
 }
 
+/// The LaTeX of the symbol `name`.
+#[track_caller]
+fn latex_name(name: &str, expected: &str) {
+    assert_eq!(latex(&Expr::sym(name)), expected, "the LaTeX of {name:?}");
+}
+
+#[test]
+fn latex_names_are_commands_and_ascii() {
+    latex_name("x0", "x_{0}");
+    latex_name("v_0", "v_{0}");
+    latex_name("C1", "C_{1}");
+    latex_name("ab", "\\mathrm{ab}");
+    latex_name("omega", "\\omega");
+    latex_name("omega0", "\\omega_{0}");
+    latex_name("ω", "\\omega");
+    // Issue 10 §6: `ω_0` printed raw as `ω_{0}`, which breaks pdflatex.
+    latex_name("ω_0", "\\omega_{0}");
+    latex_name("θ", "\\theta");
+    latex_name("ϑ", "\\vartheta");
+    latex_name("φ", "\\phi");
+    latex_name("Ω", "\\Omega");
+    latex_name("Delta", "\\Delta");
+    latex_name("Α", "\\mathrm{A}");
+    latex_name("αβ", "\\alpha\\beta");
+    latex_name("βx", "\\beta x");
+    latex_name("x_ω", "x_{\\omega}");
+    // A letter LaTeX has no command for: its code point, never raw.
+    latex_name("é", "\\text{U+00E9}");
+    latex_name("ж1", "\\text{U+0436}_{1}");
+    // Every Greek letter the grammar reads prints as ASCII.
+    for c in ('\u{0391}'..='\u{03A9}')
+        .chain('\u{03B1}'..='\u{03C9}')
+        .chain(['\u{03D1}', '\u{03D5}'])
+    {
+        let printed = latex(&Expr::sym(&c.to_string()));
+        assert!(printed.is_ascii(), "{c} prints as {printed}");
+    }
+    let e = Expr::add(vec![
+        Expr::mul(vec![Expr::sym("omega"), Expr::sym("x0")]),
+        Expr::Deriv("θ".to_string(), 2),
+    ]);
+    assert_eq!(latex(&e), "\\omega x_{0} + \\theta^{\\prime\\prime}");
+}
+
 #[test]
 fn simplify_keeps_what_is_undefined() {
     // t/t is undefined at t = 0, so it is not 1.
@@ -364,6 +408,20 @@ proptest! {
             prop_assert!(same_value(x, y, 1e-9), "{printed} at t = {t}: {x} vs re-parsed {y}");
         }
         prop_assert!(!latex(&e).is_empty());
+    }
+
+    #[test]
+    fn latex_round_trips(e in tree()) {
+        // The LaTeX a student copies from the program's output reads back.
+        let printed = latex(&e);
+        let ctx = Context::new(Mode::Expression, &[]);
+        let back = read_expression(&printed, &ctx)
+            .map_err(|err| TestCaseError::fail(format!("{printed:?} does not re-parse: {err}")))?
+            .value;
+        for t in POINTS {
+            let (x, y) = (real(&e, t), real(&back, t));
+            prop_assert!(same_value(x, y, 1e-9), "{printed} at t = {t}: {x} vs re-parsed {y}");
+        }
     }
 
     #[test]

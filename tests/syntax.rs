@@ -5,6 +5,7 @@
 
 use oscillate::symbolic::eval::{evaluate, Bindings, Value};
 use oscillate::symbolic::print::ascii;
+use oscillate::symbolic::{Func, Function};
 use oscillate::syntax::ParseErrorKind::*;
 use oscillate::syntax::{
     read_answer, read_equation, read_expression, Context, Mode, ParseErrorKind, WarningKind,
@@ -601,4 +602,302 @@ fn powers_of_functions_as_textbooks_write_them() {
     value("sin^2(0.7) + cos^2(0.7)", 1.0);
     // A negative power is ambiguous (inverse or reciprocal): an error that says both.
     rejects!("sin^-1(t)", ParseErrorKind::PowerOfFunction { .. });
+}
+
+// ---- the grammar documents itself ----------------------------------------
+
+#[test]
+fn every_grammar_rule_has_a_doc_with_an_accepted_example() {
+    let grammar = include_str!("../grammar/expr.pest");
+    let mut doc = String::new();
+    let mut undocumented = Vec::new();
+    for line in grammar.lines() {
+        if let Some(text) = line.strip_prefix("///") {
+            doc.push_str(text);
+            continue;
+        }
+        if let Some((name, _)) = line.split_once(" = ") {
+            if !name.starts_with(' ') && !name.starts_with("//") && !doc.contains("Accepted:") {
+                undocumented.push(name.to_string());
+            }
+        }
+        if !line.starts_with(' ') {
+            doc.clear();
+        }
+    }
+    assert!(
+        undocumented.is_empty(),
+        "rules without an accepted example: {undocumented:?}"
+    );
+}
+
+#[test]
+fn the_function_table_puts_longer_names_first() {
+    // `sinh` must be found before `sin` in `sinht`, `arcsin` before `asin`.
+    let names: Vec<&str> = Function::NAMES.iter().map(|(n, _)| *n).collect();
+    for (i, short) in names.iter().enumerate() {
+        for long in &names[i + 1..] {
+            assert!(
+                !long.starts_with(short),
+                "`{long}` comes after `{short}`, which it begins with"
+            );
+        }
+    }
+    assert_eq!(
+        Function::from_name("arcsin"),
+        Some(Function::Func(Func::Asin))
+    );
+    assert_eq!(Function::from_name("sqrt"), Some(Function::Sqrt));
+    assert_eq!(Function::from_name("Sin"), None);
+    assert_eq!(
+        Function::from_name_ignoring_case("SIN").map(|(n, _)| n),
+        Some("sin")
+    );
+}
+
+// ---- LaTeX as students paste it (issue 10 §5) -----------------------------
+
+#[test]
+fn latex_fractions() {
+    read(r"\frac{1}{2}", "1/2");
+    read(r"\frac{t}{2}", "t/2");
+    read(r"\dfrac{a}{b}", "a/b");
+    read(r"\tfrac{a}{b}", "a/b");
+    read(r"\frac{\pi}{4}", "pi/4");
+    read(r"\frac12", "1/2");
+    read(r"\frac 1 2", "1/2");
+    read(r"\frac{a+b}{2c}", "(a + b)/(2*c)");
+    // A fraction is one factor: nothing ambiguous about `\frac{1}{2}t`.
+    read(r"\frac{1}{2}t", "t/2");
+    read(r"\frac{1}{2t}", "1/(2*t)");
+    read(r"x0 e^{-\frac{t}{2}}", "x0*exp(-t/2)");
+    read(r"\sin\frac{\pi}{2}", "sin(pi/2)");
+    rejects!(r"\frac{1}", LatexMissingArgument { ref command, .. } if command == "frac");
+    rejects!(r"\frac", LatexMissingArgument { .. });
+    rejects!(
+        r"\frac{1}{+}",
+        MissingOperand { .. } | UnexpectedChar { .. } | LatexMissingArgument { .. }
+    );
+}
+
+#[test]
+fn latex_roots_functions_and_operators() {
+    read(r"\sqrt{2}", "sqrt(2)");
+    read(r"\sqrt{t+1}", "sqrt(t + 1)");
+    // TeX takes one token without braces: `\sqrt2t` is √2·t.
+    read(r"\sqrt2 t", "sqrt(2)*t");
+    read(r"\sqrt[3]{t}", "t^(1/3)");
+    read(r"\sin(t)", "sin(t)");
+    read(r"\sin t", "sin(t)");
+    read(r"\sin{t}", "sin(t)");
+    read(r"\cos\left(3t\right)", "cos(3*t)");
+    read(r"\exp(-t)", "exp(-t)");
+    read(r"\ln t", "log(t)");
+    read(r"\arctan(t)", "atan(t)");
+    read(r"2 \cdot t", "2*t");
+    read(r"2\cdot t", "2*t");
+    read(r"2\times t", "2*t");
+    read(r"t \div 2", "t/2");
+    read(r"\left(t+1\right)^{2}", "(t + 1)^2");
+    read(r"\left[t+1\right]", "t + 1");
+    read(r"\left|t - 3\right|", "abs(t - 3)");
+    read(r"2\,t", "2*t");
+    read(r"2\; t \quad + 1", "2*t + 1");
+    read(r"\mathrm{e}^{-t}", "exp(-t)");
+    read(r"\operatorname{sinh}(t)", "sinh(t)");
+    rejects!(r"\sqrt", LatexMissingArgument { ref command, .. } if command == "sqrt");
+    rejects!(r"\cdot t", MissingOperand { ref operator } if operator == r"\cdot");
+}
+
+#[test]
+fn latex_greek_letters_and_pi() {
+    value(r"\pi", std::f64::consts::PI);
+    read(r"2\pi t", "2*pi*t");
+    let greek = Context::new(Mode::Expression, &["ω", "θ", "ω_0"]);
+    let reads = |input: &str| ascii(&read_expression(input, &greek).unwrap().value);
+    assert_eq!(reads(r"\omega t"), "ω*t");
+    assert_eq!(reads(r"\cos(\omega t)"), "cos(ω*t)");
+    assert_eq!(reads(r"\omega_0 t"), "ω_0*t");
+    assert_eq!(reads(r"\omega_{0} t"), "ω_0*t");
+    assert_eq!(reads(r"\sin\theta"), "sin(θ)");
+    // A spelled-out `\omega` is the letter, so it suggests what is known.
+    let only_w = Context::new(Mode::Expression, &["w"]);
+    let e = read_expression(r"\omega t", &only_w).unwrap_err();
+    assert_eq!(e.kind.to_string(), "unknown name `ω`; did you mean `w`?");
+}
+
+#[test]
+fn latex_commands_that_are_not_read_say_what_to_type() {
+    let hint_of = |input: &str| match error_of(input, Mode::Expression) {
+        UnknownLatexCommand { command, hint } => (command, hint),
+        other => panic!("{input:?} gave {other:?}"),
+    };
+    assert_eq!(
+        hint_of(r"\omegat"),
+        (
+            "omegat".to_string(),
+            r"put a space after `\omega`, as in `\omega t`".to_string()
+        )
+    );
+    assert_eq!(hint_of(r"\omgea").1, r"did you mean `\omega`?");
+    assert!(
+        hint_of(r"\int t").1.contains(r"`\frac`"),
+        "{:?}",
+        hint_of(r"\int t")
+    );
+    rejects!(r"2\prime", UnknownLatexCommand { ref command, .. } if command == "prime");
+    assert_eq!(
+        message(r"\int t"),
+        r"`\int` is not read here; this program reads `\frac`, `\sqrt`, `\dot`, `\ddot`, `\cdot`, `\times`, `\left(…\right)`, `\left|…\right|`, Greek letters such as `\omega` and functions such as `\sin`; type anything else without LaTeX"
+    );
+}
+
+#[test]
+fn latex_derivatives_in_equations() {
+    equation(
+        r"\frac{d^2x}{dt^2} + 4\frac{dx}{dt} + 2x = 0",
+        "x'' + 4*x' + 2*x",
+        "0",
+        "x",
+    );
+    equation(r"\dfrac{d^{2} x}{d t^{2}} = -x", "x''", "-x", "x");
+    equation(r"\ddot{x} + \dot{x} + x = 0", "x'' + x' + x", "0", "x");
+    equation(r"\ddot x + 5\dot x = 0", "x'' + 5*x'", "0", "x");
+    equation(
+        r"\ddot{\theta} + \frac{g}{l}\sin\theta = 0",
+        "θ'' + g*sin(θ)/l",
+        "0",
+        "θ",
+    );
+    equation(r"\frac{d^2\theta}{dt^2} = 0", "θ''", "0", "θ");
+    equation(
+        r"x^{\prime\prime} + x^\prime + x = 0",
+        "x'' + x' + x",
+        "0",
+        "x",
+    );
+    equation(
+        r"m\ddot{x} + c\,\dot{x} + kx = 0",
+        "m*x'' + c*x' + k*x",
+        "0",
+        "x",
+    );
+    rejects!(Mode::Equation; r"\frac{d}{dt}x = 0", DerivativeOperator { .. });
+    rejects!(Mode::Equation; r"\frac{d^2x}{dt} = 0", MismatchedLeibniz { .. });
+    rejects!(Mode::Equation; r"\frac{dx}{ds} = 0",
+        WrongIndependentVariable { ref found, .. } if found == "s");
+    rejects!(Mode::Equation; r"\dot = 0", LatexMissingArgument { ref command, .. } if command == "dot");
+}
+
+// ---- other input a student really types (issue 10 §5) ---------------------
+
+#[test]
+fn a_double_quote_is_two_primes() {
+    equation("x\" + 4x' + 2x = 0", "x'' + 4*x' + 2*x", "0", "x");
+    equation("x\"(t) = -x", "x''", "-x", "x");
+    equation("x'\" = 0", "x'''", "0", "x");
+}
+
+#[test]
+fn the_fraction_slash_is_a_typeset_fraction() {
+    read("9⁄4", "9/4");
+    // One number, so `9⁄4t` is (9/4)·t without the warning `9/4t` gets.
+    read("9⁄4t", "9*t/4");
+    read("9⁄4 sin(4t)", "9*sin(4*t)/4");
+    // Between other things it divides.
+    read("t⁄2", "t/2");
+    read("(t+1)⁄2", "(t + 1)/2");
+}
+
+#[test]
+fn degrees_are_read_as_radians_with_a_warning() {
+    warns("45°", "pi/4", "`45°` is read as 45·π/180 (in radians)");
+    warns(
+        "sin(30°)",
+        "sin(pi/6)",
+        "`30°` is read as 30·π/180 (in radians)",
+    );
+    warns(
+        "sin 90°",
+        "sin(pi/2)",
+        "`90°` is read as 90·π/180 (in radians)",
+    );
+    warns("a°", "a*pi/180", "`a°` is read as a·π/180 (in radians)");
+    value("cos(60°)", 0.5000000000000001);
+    rejects!("°", UnexpectedChar { ref found, .. } if found == "°");
+    rejects!("²t", UnexpectedChar { ref found, .. } if found == "²");
+}
+
+#[test]
+fn capitalised_functions_are_read_with_a_warning() {
+    warns("Cos(3t)", "cos(3*t)", "`Cos` is read as the function `cos`");
+    warns("SIN t", "sin(t)", "`SIN` is read as the function `sin`");
+    warns("Exp(-t)", "exp(-t)", "`Exp` is read as the function `exp`");
+    warns(
+        "Sqrt(2)",
+        "sqrt(2)",
+        "`Sqrt` is read as the function `sqrt`",
+    );
+    // A LaTeX command's case is its meaning: `\Sin` is not `\sin`.
+    rejects!(r"\Sin t", UnknownLatexCommand { .. });
+}
+
+#[test]
+fn logarithms_to_a_base_are_refused_with_the_way_to_write_them() {
+    rejects!("log10(t)", LogarithmBase { ref text } if text == "log10");
+    rejects!("log_10(t)", LogarithmBase { .. });
+    rejects!("log_{10} t", LogarithmBase { .. });
+    rejects!(r"\log_{10} t", LogarithmBase { .. });
+    rejects!("ln_2(t)", LogarithmBase { .. });
+    // `ln2` is ln(2), as `sin2t` is sin(2t).
+    value("ln(2)", std::f64::consts::LN_2);
+}
+
+#[test]
+fn subscripts_written_the_latex_way() {
+    // `x_{0}` and `x_0` are the known `x0`; `v0` is the known `v_0`.
+    read("x_{0} t", "x0*t");
+    read("x_0 t", "x0*t");
+    read("v0", "v_0");
+    read("C_1", "C1");
+}
+
+// ---- warnings the student must see (issue 9 §4) ----------------------------
+
+#[test]
+fn an_exponent_that_ends_early_warns() {
+    warns(
+        "e^-t/2",
+        "exp(-t)/2",
+        "`e^-t/2` is read as e^(-t)/2; write `e^(-t/2)` if you meant that",
+    );
+    warns(
+        "e^-t*2",
+        "exp(-t)*2",
+        "`e^-t*2` is read as e^(-t)·2; write `e^(-t*2)` if you meant that",
+    );
+    warns(
+        "3e^-2t",
+        "3*exp(-2)*t",
+        "`e^-2t` is read as e^(-2)·t; write `e^(-2t)` if you meant that",
+    );
+    // Written out, nothing is ambiguous.
+    read("e^(-t)/2", "exp(-t)/2");
+    read("e^(-t/2)", "exp(-t/2)");
+    read("e^-t", "exp(-t)");
+}
+
+#[test]
+fn a_division_followed_by_a_factor_warns() {
+    warns(
+        "1/2pi",
+        "pi/2",
+        "`1/2pi` is read as (1/2)·pi; write `1/(2pi)` if you meant that",
+    );
+    warns(
+        "sqrt(4*k*m-c^2)/2m",
+        "sqrt(4*k*m - c^2)*m/2",
+        "`sqrt(4*k*m-c^2)/2m` is read as (sqrt(4*k*m-c^2)/2)·m; write `sqrt(4*k*m-c^2)/(2m)` if you meant that",
+    );
+    read("sqrt(4*k*m-c^2)/(2m)", "sqrt(4*k*m - c^2)/(2*m)");
 }

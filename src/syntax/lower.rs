@@ -340,7 +340,15 @@ impl<'c> Lowerer<'c> {
                     },
                     span: node.span,
                 });
-                Expr::mul(vec![value, Expr::pi(), Expr::frac(1, 180)])
+                // A number of degrees is one exact coefficient of π: `45°`
+                // reads as π/4.
+                match value {
+                    Expr::Num(n) => match n.div(&Number::integer(180)) {
+                        Some(q) => Expr::mul(vec![Expr::Num(q), Expr::pi()]),
+                        None => Expr::mul(vec![Expr::Num(n), Expr::pi(), Expr::frac(1, 180)]),
+                    },
+                    other => Expr::mul(vec![other, Expr::pi(), Expr::frac(1, 180)]),
+                }
             }
             NodeKind::BareFunction(function) => {
                 return Err(ParseError::new(

@@ -27,6 +27,8 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
             Bracket::Close(c) => {
                 let expected_open = opening(c);
                 match open.pop() {
+                    None if c == '|' => return Err(lonely_right_bar(at)),
+                    Some(('|', o_at)) if c != '|' => return Err(unclosed_left_bar(o_at)),
                     None => {
                         return Err(ParseError::new(
                             ParseErrorKind::UnmatchedClosingParen {
@@ -66,6 +68,9 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
         }
     }
     if let Some((o, at)) = open.pop() {
+        if o == '|' {
+            return Err(unclosed_left_bar(at));
+        }
         return Err(ParseError::new(
             ParseErrorKind::MissingClosingParen {
                 open: o,
@@ -76,6 +81,30 @@ pub(super) fn check_brackets(source: &str) -> Result<(), ParseError> {
         ));
     }
     Ok(())
+}
+
+/// `\left|` at `at` without its `\right|`.
+fn unclosed_left_bar(at: usize) -> ParseError {
+    ParseError::new(
+        ParseErrorKind::LatexMissingArgument {
+            command: "left|".to_string(),
+            what: "its `\\right|`".to_string(),
+            example: "\\left|t - 3\\right|".to_string(),
+        },
+        Span::new(at, at + "\\left|".len()),
+    )
+}
+
+/// `\right|` at `at` without a `\left|` before it.
+fn lonely_right_bar(at: usize) -> ParseError {
+    ParseError::new(
+        ParseErrorKind::LatexMissingArgument {
+            command: "right|".to_string(),
+            what: "a `\\left|` before it".to_string(),
+            example: "\\left|t - 3\\right|".to_string(),
+        },
+        Span::new(at, at + "\\right|".len()),
+    )
 }
 
 /// What a character does to the nesting.

@@ -12,6 +12,18 @@ pub(super) fn convert_pest_error(source: &str, e: &pest::error::Error<Rule>) -> 
         pest::error::InputLocation::Span((a, _)) => a,
     };
     let at = floor_boundary(source, at);
+    // Inside a LaTeX command (pest read its backslash before it failed):
+    // the whole command is what cannot stand here.
+    let before = &source[..at];
+    let letters = before.len()
+        - before
+            .trim_end_matches(|c: char| c.is_ascii_alphabetic())
+            .len();
+    let inside = letters == 0 || source[at..].starts_with(|c: char| c.is_ascii_alphabetic());
+    let at = match before[..before.len() - letters].strip_suffix('\\') {
+        Some(start) if inside => start.len(),
+        _ => at,
+    };
     let rest = &source[at..];
     let Some(c) = rest.chars().next() else {
         // The end of input: the last thing typed wants an operand.
@@ -47,6 +59,9 @@ pub(super) fn convert_pest_error(source: &str, e: &pest::error::Error<Rule>) -> 
     }
     if is_operator_char(&found) {
         return ParseError::new(ParseErrorKind::MissingOperand { operator: found }, span);
+    }
+    if c == '\\' {
+        return latex_error(rest, at);
     }
     if c == ')' || c == ']' {
         // Empty brackets: `sin()` lacks its argument, `2()` its content.
@@ -99,4 +114,46 @@ pub(super) fn is_operator_char(s: &str) -> bool {
             | "\u{00F7}"
             | "\u{22C5}"
     )
+}
+
+/// A LaTeX command where pest could go no further: an operator with
+/// nothing before it, a delimiter without its bracket, or a structure whose
+/// argument does not read.
+fn latex_error(rest: &str, at: usize) -> ParseError {
+    let command: String = rest[1..]
+        .chars()
+        .take_while(char::is_ascii_alphabetic)
+        .collect();
+    let span = Span::new(at, at + 1 + command.len());
+    let missing = |what: &str, example: &str| {
+        ParseError::new(
+            ParseErrorKind::LatexMissingArgument {
+                command: command.clone(),
+                what: what.to_string(),
+                example: example.to_string(),
+            },
+            span,
+        )
+    };
+    match command.as_str() {
+        "cdot" | "times" | "div" => ParseError::new(
+            ParseErrorKind::MissingOperand {
+                operator: format!("\\{command}"),
+            },
+            span,
+        ),
+        "left" | "right" => missing("a bracket right after it", "\\left(t + 1\\right)"),
+        "frac" | "dfrac" | "tfrac" => missing(
+            "a numerator and a denominator, each in braces",
+            "\\frac{1}{2}",
+        ),
+        "sqrt" => missing("its argument in braces", "\\sqrt{2}"),
+        _ => ParseError::new(
+            ParseErrorKind::UnexpectedChar {
+                found: rest[..1 + command.len()].to_string(),
+                hint: "expected an operator, a number, a name or a bracket".to_string(),
+            },
+            span,
+        ),
+    }
 }
