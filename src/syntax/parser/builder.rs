@@ -71,6 +71,20 @@ impl<'s> Builder<'s> {
         Pratt::new(elements, self, span.end).fold(depth)
     }
 
+    /// The expression inside a bracket, a root index or an absolute value
+    /// (`pair`, spanning `span`).
+    pub(super) fn inner_expr(
+        &mut self,
+        pair: Pair<'s, Rule>,
+        span: Span,
+        depth: usize,
+    ) -> Result<Node<'s>, ParseError> {
+        match pair.into_inner().find(|p| p.as_rule() == Rule::expr) {
+            Some(expr) => self.terms(expr.into_inner(), span, depth),
+            None => Err(ParseError::impossible("a bracket without its inside", span)),
+        }
+    }
+
     /// A superscript power or degree sign, applied to the factor right
     /// before it.
     fn postfix(
@@ -198,9 +212,7 @@ impl<'s> Builder<'s> {
         }
         let kind = match pair.as_rule() {
             Rule::number => number(pair.as_str(), span),
-            Rule::group => {
-                NodeKind::Group(Box::new(self.terms(pair.into_inner(), span, depth + 1)?))
-            }
+            Rule::group => NodeKind::Group(Box::new(self.inner_expr(pair, span, depth + 1)?)),
             Rule::sqrt_sign => NodeKind::Call {
                 function: "sqrt",
                 arg: Box::new(self.root_operand(pair.into_inner(), span, depth + 1)?),
@@ -213,7 +225,7 @@ impl<'s> Builder<'s> {
             Rule::latex_dot => self.latex_dot(pair, span)?,
             Rule::latex_abs => NodeKind::Call {
                 function: "abs",
-                arg: Box::new(self.terms(pair.into_inner(), span, depth + 1)?),
+                arg: Box::new(self.inner_expr(pair, span, depth + 1)?),
             },
             _ => {
                 return Err(ParseError::impossible(

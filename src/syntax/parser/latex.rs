@@ -63,7 +63,7 @@ impl<'s> Builder<'s> {
                 Rule::sqrt_command => {}
                 Rule::root_index => {
                     let index_span = Span::from(child.as_span());
-                    index = Some(self.terms(child.into_inner(), index_span, depth + 1)?);
+                    index = Some(self.inner_expr(child, index_span, depth + 1)?);
                 }
                 _ => argument = Some(self.primary(child, depth + 1)?),
             }
