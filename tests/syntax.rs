@@ -653,6 +653,29 @@ fn the_function_table_puts_longer_names_first() {
         Function::from_name_ignoring_case("SIN").map(|(n, _)| n),
         Some("sin")
     );
+    // Every function has a name in the table, and it names that function.
+    for f in [
+        Func::Exp,
+        Func::Ln,
+        Func::Sin,
+        Func::Cos,
+        Func::Tan,
+        Func::Sinh,
+        Func::Cosh,
+        Func::Tanh,
+        Func::Asin,
+        Func::Acos,
+        Func::Atan,
+        Func::Abs,
+    ] {
+        let name = Function::Func(f).table_name();
+        assert_eq!(
+            Function::from_name(name),
+            Some(Function::Func(f)),
+            "{f:?} is {name:?}"
+        );
+    }
+    assert_eq!(Function::Sqrt.table_name(), "sqrt");
 }
 
 // ---- LaTeX as students paste it (issue 10 §5) -----------------------------

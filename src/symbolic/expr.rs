@@ -138,6 +138,15 @@ impl Function {
             .copied()
     }
 
+    /// The name the table gives this function first (`sqrt`, `abs`;
+    /// `arcsin` for the inverse sine).
+    pub fn table_name(self) -> &'static str {
+        Function::NAMES
+            .iter()
+            .find(|&&(_, f)| f == self)
+            .map_or("", |&(name, _)| name)
+    }
+
     /// The function applied to `arg`.
     pub fn apply(self, arg: Expr) -> Expr {
         match self {

@@ -156,14 +156,15 @@ pub fn read_answer(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseEr
             warnings.extend(lowerer.warnings);
             Ok(Reading { value, warnings })
         }
-        _ => {
-            let at = if parsed.sides.len() == 2 {
-                parsed.equals[0]
-            } else {
-                parsed.equals.get(1).copied().unwrap_or_default()
-            };
-            Err(ParseError::new(ParseErrorKind::EqualsInAnswer, at))
-        }
+        // Two sides without an answer prefix: the first `=` is the wrong
+        // one; more sides: the second is.
+        n => match parsed.equals.get(if n == 2 { 0 } else { 1 }) {
+            Some(&at) => Err(ParseError::new(ParseErrorKind::EqualsInAnswer, at)),
+            None => Err(ParseError::impossible(
+                "sides without an `=` between them",
+                Span::new(0, source.len()),
+            )),
+        },
     }
 }
 
@@ -278,49 +279,8 @@ impl<'c> Lowerer<'c> {
                 ))
             }
             NodeKind::Name(name) => self.name(name, node.span)?,
-            NodeKind::Derivative { name, order } => {
-                if self.ctx.mode != Mode::Equation {
-                    return Err(ParseError::new(
-                        ParseErrorKind::DerivativeNotAllowed {
-                            text: node.span.text(self.source).to_string(),
-                        },
-                        node.span,
-                    ));
-                }
-                match split_derivative_name(name) {
-                    // `mx''` is m·x'', as in `mx'' + cx' + kx = 0`.
-                    Some((prefix, function)) => {
-                        let prefix_span =
-                            Span::new(node.span.start, node.span.start + prefix.len());
-                        let coefficient = self.name(prefix, prefix_span)?;
-                        let typed = node.span.text(self.source);
-                        self.warnings.push(Warning {
-                            kind: WarningKind::SplitName {
-                                name: typed.to_string(),
-                                parts: format!("{prefix}·{}", &typed[prefix.len()..]),
-                            },
-                            span: node.span,
-                        });
-                        Expr::mul(vec![coefficient, Expr::Deriv(function.to_string(), *order)])
-                    }
-                    None => Expr::Deriv(name.to_string(), *order),
-                }
-            }
-            NodeKind::Applied { name, arg } => {
-                if self.ctx.mode == Mode::Equation
-                    && self.functions.contains(name.as_ref())
-                    && arg == &self.ctx.independent
-                {
-                    Expr::Deriv(name.to_string(), 0)
-                } else {
-                    // Not a function here: `c(t)` is the product c·t.
-                    let name_span = Span::new(node.span.start, node.span.start + name.len());
-                    let left = self.name(name, name_span)?;
-                    let arg_start = node.span.end.saturating_sub(arg.len() + 1);
-                    let right = self.name(arg, Span::new(arg_start, arg_start + arg.len()))?;
-                    Expr::mul(vec![left, right])
-                }
-            }
+            NodeKind::Derivative { name, order } => self.derivative(name, *order, node.span)?,
+            NodeKind::Applied { name, arg } => self.applied(name, arg, node.span)?,
             NodeKind::Call { function, arg } => {
                 // The parser makes calls only of names in the table.
                 let Some(function) = Function::from_name(function) else {
@@ -331,25 +291,7 @@ impl<'c> Lowerer<'c> {
                 };
                 function.apply(self.lower(arg)?)
             }
-            NodeKind::Degrees(angle) => {
-                let value = self.lower(angle)?;
-                self.warnings.push(Warning {
-                    kind: WarningKind::Degrees {
-                        text: node.span.text(self.source).to_string(),
-                        read: format!("{}·π/180", angle.span.text(self.source)),
-                    },
-                    span: node.span,
-                });
-                // A number of degrees is one exact coefficient of π: `45°`
-                // reads as π/4.
-                match value {
-                    Expr::Num(n) => match n.div(&Number::integer(180)) {
-                        Some(q) => Expr::mul(vec![Expr::Num(q), Expr::pi()]),
-                        None => Expr::mul(vec![Expr::Num(n), Expr::pi(), Expr::frac(1, 180)]),
-                    },
-                    other => Expr::mul(vec![other, Expr::pi(), Expr::frac(1, 180)]),
-                }
-            }
+            NodeKind::Degrees(angle) => self.degrees(angle, node.span)?,
             NodeKind::BareFunction(function) => {
                 return Err(ParseError::new(
                     ParseErrorKind::MissingArgument {
@@ -368,75 +310,129 @@ impl<'c> Lowerer<'c> {
                 }
                 Expr::add(out)
             }
-            NodeKind::Product(factors) => {
-                let mut out: Vec<Expr> = Vec::with_capacity(factors.len());
-                for (op, factor) in factors {
-                    let e = self.lower(factor)?;
-                    match op {
-                        ProductOp::Divide => {
-                            // A literal fraction stays one number: `1/2` is
-                            // the rational 1/2, so `1/2t` prints as `t/2`.
-                            if let (Some(Expr::Num(p)), Expr::Num(q)) = (out.last(), &e) {
-                                if let Some(r) = p.div(q) {
-                                    let last = out.len() - 1;
-                                    out[last] = Expr::Num(r);
-                                    continue;
-                                }
-                            }
-                            out.push(Expr::recip(e));
-                        }
-                        ProductOp::Times | ProductOp::Implicit => out.push(e),
-                    }
-                }
-                Expr::mul(out)
-            }
-            NodeKind::Power { base, exponent } => {
-                if let NodeKind::BareFunction(name) = &base.kind {
-                    // `sin^2(t)`, `sin²(t)`: say how to write the square of a function.
-                    return Err(ParseError::new(
-                        ParseErrorKind::PowerOfFunction {
-                            function: name.to_string(),
-                            power: exponent.span.text(self.source).to_string(),
-                        },
-                        node.span,
-                    ));
-                }
-                // (A function name is never a `Name`: the parser makes it a
-                // `BareFunction`, handled above.)
-                if let NodeKind::Name(name) = &base.kind {
-                    // A name split into a product binds like implicit
-                    // multiplication: `ct^2` is c·t², not (c·t)², and
-                    // `x0e^(-t)` is x0·e^(−t).
-                    if self.single_name(name).is_none() {
-                        if let Expr::Mul(mut parts) = self.name(name, base.span)? {
-                            let exponent = self.lower(exponent)?;
-                            let Some(last) = parts.pop() else {
-                                return Err(ParseError::impossible(
-                                    "a split name without parts",
-                                    base.span,
-                                ));
-                            };
-                            let power = if last == Expr::Const(Constant::E) {
-                                Expr::call(Func::Exp, exponent)
-                            } else {
-                                Expr::pow(last, exponent)
-                            };
-                            parts.push(power);
-                            return Ok(Expr::mul(parts));
-                        }
-                    }
-                }
-                let base = self.lower(base)?;
-                let exponent = self.lower(exponent)?;
-                // Euler's e to a power is the exponential function, which
-                // the evaluator handles without overflow.
-                if base == Expr::Const(Constant::E) {
-                    Expr::call(Func::Exp, exponent)
-                } else {
-                    Expr::pow(base, exponent)
-                }
-            }
+            NodeKind::Product(factors) => self.product(factors)?,
+            NodeKind::Power { base, exponent } => self.power(base, exponent, node.span)?,
         })
+    }
+
+    /// `x''` (only in equations); `mx''` is m·x'', as in `mx'' + cx' + kx = 0`.
+    fn derivative(&mut self, name: &str, order: u32, span: Span) -> Result<Expr, ParseError> {
+        if self.ctx.mode != Mode::Equation {
+            return Err(ParseError::new(
+                ParseErrorKind::DerivativeNotAllowed {
+                    text: span.text(self.source).to_string(),
+                },
+                span,
+            ));
+        }
+        let Some((prefix, function)) = split_derivative_name(name) else {
+            return Ok(Expr::Deriv(name.to_string(), order));
+        };
+        let prefix_span = Span::new(span.start, span.start + prefix.len());
+        let coefficient = self.name(prefix, prefix_span)?;
+        let typed = span.text(self.source);
+        self.warnings.push(Warning {
+            kind: WarningKind::SplitName {
+                name: typed.to_string(),
+                parts: format!("{prefix}·{}", typed.get(prefix.len()..).unwrap_or(typed)),
+            },
+            span,
+        });
+        Ok(Expr::mul(vec![
+            coefficient,
+            Expr::Deriv(function.to_string(), order),
+        ]))
+    }
+
+    /// `x(t)`: the unknown function in an equation that uses it, otherwise
+    /// the product: `c(t)` is c·t.
+    fn applied(&mut self, name: &str, arg: &str, span: Span) -> Result<Expr, ParseError> {
+        if self.ctx.mode == Mode::Equation
+            && self.functions.contains(name)
+            && arg == self.ctx.independent
+        {
+            return Ok(Expr::Deriv(name.to_string(), 0));
+        }
+        let name_span = Span::new(span.start, span.start + name.len());
+        let left = self.name(name, name_span)?;
+        let arg_start = span.end.saturating_sub(arg.len() + 1);
+        let right = self.name(arg, Span::new(arg_start, arg_start + arg.len()))?;
+        Ok(Expr::mul(vec![left, right]))
+    }
+
+    /// `45°`: the angle times π/180, with a warning. A number of degrees is
+    /// one exact coefficient of π: `45°` reads as π/4.
+    fn degrees(&mut self, angle: &Node, span: Span) -> Result<Expr, ParseError> {
+        let value = self.lower(angle)?;
+        self.warnings.push(Warning {
+            kind: WarningKind::Degrees {
+                text: span.text(self.source).to_string(),
+                read: format!("{}·π/180", angle.span.text(self.source)),
+            },
+            span,
+        });
+        let degree = Number::fraction(1, 180).map(Expr::Num);
+        Ok(match (value, degree) {
+            (Expr::Num(n), Some(Expr::Num(d))) => Expr::mul(vec![Expr::Num(n.mul(&d)), Expr::pi()]),
+            (value, _) => Expr::mul(vec![value, Expr::pi(), Expr::frac(1, 180)]),
+        })
+    }
+
+    fn product(&mut self, factors: &[(ProductOp, Node)]) -> Result<Expr, ParseError> {
+        let mut out: Vec<Expr> = Vec::with_capacity(factors.len());
+        for (op, factor) in factors {
+            let e = self.lower(factor)?;
+            match op {
+                ProductOp::Divide => {
+                    // A literal fraction stays one number: `1/2` is the
+                    // rational 1/2, so `1/2t` prints as `t/2`.
+                    if let (Some(Expr::Num(p)), Expr::Num(q)) = (out.last_mut(), &e) {
+                        if let Some(r) = p.div(q) {
+                            *p = r;
+                            continue;
+                        }
+                    }
+                    out.push(Expr::recip(e));
+                }
+                ProductOp::Times | ProductOp::Implicit => out.push(e),
+            }
+        }
+        Ok(Expr::mul(out))
+    }
+
+    fn power(&mut self, base: &Node, exponent: &Node, span: Span) -> Result<Expr, ParseError> {
+        if let NodeKind::BareFunction(name) = &base.kind {
+            // `sin^2(t)`, `sin²(t)`: say how to write the square of a function.
+            return Err(ParseError::new(
+                ParseErrorKind::PowerOfFunction {
+                    function: name.to_string(),
+                    power: exponent.span.text(self.source).to_string(),
+                },
+                span,
+            ));
+        }
+        // A name split into a product binds like implicit multiplication:
+        // `ct^2` is c·t², not (c·t)², and `x0e^(-t)` is x0·e^(−t). (A
+        // function name is never a `Name`: the parser makes it a
+        // `BareFunction`, handled above.)
+        if let NodeKind::Name(name) = &base.kind {
+            if self.single_name(name).is_none() {
+                if let Expr::Mul(mut parts) = self.name(name, base.span)? {
+                    let exponent = self.lower(exponent)?;
+                    let Some(last) = parts.pop() else {
+                        return Err(ParseError::impossible(
+                            "a split name without parts",
+                            base.span,
+                        ));
+                    };
+                    parts.push(power_of(last, exponent));
+                    return Ok(Expr::mul(parts));
+                }
+            }
+        }
+        let base = self.lower(base)?;
+        let exponent = self.lower(exponent)?;
+        Ok(power_of(base, exponent))
     }
 
     fn name(&mut self, name: &str, span: Span) -> Result<Expr, ParseError> {
@@ -599,6 +595,16 @@ impl<'c> Lowerer<'c> {
             }
         }
         best[chars.len()].clone()
+    }
+}
+
+/// `base^exponent`; Euler's e to a power is the exponential function, which
+/// the evaluator handles without overflow.
+fn power_of(base: Expr, exponent: Expr) -> Expr {
+    if base == Expr::Const(Constant::E) {
+        Expr::call(Func::Exp, exponent)
+    } else {
+        Expr::pow(base, exponent)
     }
 }
 

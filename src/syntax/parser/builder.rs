@@ -7,6 +7,7 @@ use std::collections::VecDeque;
 
 use std::borrow::Cow;
 
+use crate::symbolic::{Func, Function};
 use crate::syntax::ast::{Node, NodeKind, ProductOp};
 use crate::syntax::error::{ParseError, ParseErrorKind, Warning};
 use crate::syntax::limits::MAX_DEPTH;
@@ -55,7 +56,12 @@ impl<'s> Builder<'s> {
                 Rule::infix => {
                     let text = child.as_str();
                     let start = child.as_span().start();
-                    let (op, len) = operator(text);
+                    let Some((op, len)) = operator(text) else {
+                        return Err(ParseError::impossible(
+                            "an operator the grammar does not make",
+                            Span::from(child.as_span()),
+                        ));
+                    };
                     elements.push_back(Element::Op(op, Span::new(start, start + len)));
                     signs(&text[len..], start + len, &mut elements);
                 }
@@ -214,7 +220,7 @@ impl<'s> Builder<'s> {
             Rule::number => number(pair.as_str(), span),
             Rule::group => NodeKind::Group(Box::new(self.inner_expr(pair, span, depth + 1)?)),
             Rule::sqrt_sign => NodeKind::Call {
-                function: "sqrt",
+                function: Function::Sqrt.table_name(),
                 arg: Box::new(self.root_operand(pair.into_inner(), span, depth + 1)?),
             },
             Rule::word | Rule::latex_word => self.word(pair.as_str(), span)?,
@@ -224,7 +230,7 @@ impl<'s> Builder<'s> {
             Rule::latex_sqrt => self.latex_sqrt(pair, span, depth)?,
             Rule::latex_dot => self.latex_dot(pair, span)?,
             Rule::latex_abs => NodeKind::Call {
-                function: "abs",
+                function: Function::Func(Func::Abs).table_name(),
                 arg: Box::new(self.inner_expr(pair, span, depth + 1)?),
             },
             _ => {
@@ -280,8 +286,9 @@ fn call_of<'s>(
     }
 }
 
-/// The operator an `infix` token starts with, and its length in bytes.
-fn operator(text: &str) -> (Op, usize) {
+/// The operator an `infix` token starts with, and its length in bytes
+/// (`None` for a token the grammar does not make).
+fn operator(text: &str) -> Option<(Op, usize)> {
     let (op, len) = match text.as_bytes() {
         [b'*', b'*', ..] => (Op::Pow, 2),
         [b'*', ..] => (Op::Mul, 1),
@@ -293,17 +300,17 @@ fn operator(text: &str) -> (Op, usize) {
         _ if text.starts_with("\\times") => (Op::Mul, 6),
         _ if text.starts_with("\\div") => (Op::Div, 4),
         _ => {
-            let c = text.chars().next().unwrap_or('*');
+            let c = text.chars().next()?;
             let op = match c {
                 '\u{2212}' => Op::Sub,
                 '\u{00F7}' | '\u{2044}' => Op::Div,
-                // `·`, `×`, `⋅`: the grammar allows nothing else here.
-                _ => Op::Mul,
+                '\u{00B7}' | '\u{00D7}' | '\u{22C5}' => Op::Mul,
+                _ => return None,
             };
             (op, c.len_utf8())
         }
     };
-    (op, len.min(text.len()))
+    Some((op, len))
 }
 
 /// The signs of a `prefix` token, or the signs after an infix operator,

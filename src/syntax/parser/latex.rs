@@ -4,6 +4,7 @@
 //! (`\left|…\right|` and Leibniz fractions are read in the builder and in
 //! [`super::words`].)
 
+use crate::symbolic::Function;
 use crate::syntax::ast::{Node, NodeKind, ProductOp};
 use crate::syntax::error::{ParseError, ParseErrorKind};
 use crate::syntax::span::Span;
@@ -87,7 +88,7 @@ impl<'s> Builder<'s> {
                 }),
             };
             return Ok(NodeKind::Call {
-                function: "sqrt",
+                function: Function::Sqrt.table_name(),
                 arg,
             });
         };

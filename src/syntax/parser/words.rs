@@ -150,19 +150,17 @@ impl<'s> Builder<'s> {
         for child in pair.into_inner() {
             match child.as_rule() {
                 Rule::leibniz_order => {
-                    // The last digit: `^2`, `^{2}`, `²` and `2` all say 2.
-                    let digit = child
-                        .as_str()
-                        .chars()
-                        .filter_map(|c| {
-                            if c == '\u{00B2}' {
-                                Some(2)
-                            } else {
-                                c.to_digit(10)
-                            }
-                        })
-                        .next_back()
-                        .unwrap_or(1);
+                    // The digit: `^2`, `^{2}`, `²` and `2` all say 2.
+                    let digit = child.as_str().chars().find_map(|c| {
+                        if c == '\u{00B2}' {
+                            Some(2)
+                        } else {
+                            c.to_digit(10)
+                        }
+                    });
+                    let Some(digit) = digit else {
+                        return Err(ParseError::impossible("an order without a digit", span));
+                    };
                     if var.is_empty() {
                         top_order = digit;
                     } else {
@@ -258,7 +256,7 @@ fn derivative_order(marks: &str) -> u32 {
     if marks.is_empty() {
         return 0;
     }
-    let marks = marks.split('(').next().unwrap_or("");
+    let marks = marks.split_once('(').map_or(marks, |(marks, _)| marks);
     let primes = marks.matches("\\prime").count() as u32;
     primes
         + marks
