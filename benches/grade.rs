@@ -1,5 +1,6 @@
 //! A generated 100,000-row class graded end to end: submission parsing
-//! (CSV), grading against every exercise in exercises/, and the CSV report.
+//! (CSV, line by line as the command reads a file), grading against every
+//! exercise in exercises/, and the CSV report, streamed as `grade` writes it.
 //!
 //! The class draws its answers from the feedback corpus
 //! (tests/data/answers/*.csv: right answers in several forms, each
@@ -9,14 +10,19 @@
 //! `cargo bench --bench grade -- --warm-up-time 1 --measurement-time 5 --sample-size 10`;
 //! it also prints one run's parse/grade/report split, and with
 //! `GRADE_PROFILE=1` the single-threaded cost of one check per function part.
+//!
+//! `GRADE_WRITE_CLASS=FILE GRADE_CLASS_BYTES=N` instead writes a class of
+//! about N bytes drawn the same way (the 200 MB class whose peak memory the
+//! README quotes) and exits.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use oscillate::grade::batch::grade;
+use oscillate::grade::batch::{Assignment, Class};
 use oscillate::grade::exercise::parse_exercise;
 use oscillate::grade::prepare::{prepare, PreparedExercise};
-use oscillate::grade::report;
-use oscillate::grade::submission::{read_submissions, SubmissionFormat};
+use oscillate::grade::report::{Format, GradescopeStyle, ReportWriter};
+use oscillate::grade::submission::{read_submissions, rows, ReadOptions, SubmissionFormat};
 use std::hint::black_box;
+use std::ops::ControlFlow;
 
 const ROWS: usize = 100_000;
 
@@ -83,6 +89,11 @@ fn quote(field: &str) -> String {
 
 /// The class as a CSV file: 2,500 students answering 40 parts each.
 fn class() -> (String, usize) {
+    class_of(ROWS / 40)
+}
+
+/// A class of `students` students answering 40 parts each.
+fn class_of(students: usize) -> (String, usize) {
     let corpus = corpus();
     let mut rng = Rng(2024);
     // A few hundred typos: a character of a right answer dropped or doubled.
@@ -109,7 +120,6 @@ fn class() -> (String, usize) {
     }
     let mut csv = String::from("student,exercise,part,answer\n");
     let mut distinct = std::collections::BTreeSet::new();
-    let students = ROWS / 40;
     for s in 0..students {
         for _ in 0..40 {
             let (e, p, a) = &pool[rng.below(pool.len())];
@@ -120,25 +130,62 @@ fn class() -> (String, usize) {
     (csv, distinct.len())
 }
 
+/// Reads the class (line by line, as from a file) into a plan.
+fn read<'e>(exercises: &'e [PreparedExercise], csv: &str) -> oscillate::grade::batch::Plan<'e> {
+    let mut class = Class::new(exercises);
+    let lines = csv.lines().map(str::to_string);
+    for row in rows(lines, SubmissionFormat::Csv, &ReadOptions::default()).expect("header") {
+        class.push(row);
+    }
+    class.plan(&Assignment::Appearing).expect("plan")
+}
+
+/// Grades a plan into the CSV report; returns the report and its row count.
+fn report(plan: &oscillate::grade::batch::Plan) -> (String, usize) {
+    let mut writer =
+        ReportWriter::new(Format::Csv, plan, GradescopeStyle::default()).expect("writer");
+    let mut out = writer.start();
+    let mut n = 0;
+    plan.grade(&|_| {}, &mut |rows| {
+        n += rows.len();
+        out.push_str(&writer.rows(rows));
+        ControlFlow::Continue(())
+    });
+    out.push_str(&writer.finish().0);
+    (out, n)
+}
+
 fn bench(c: &mut Criterion) {
+    if let Some(path) = std::env::var_os("GRADE_WRITE_CLASS") {
+        let bytes: usize = std::env::var("GRADE_CLASS_BYTES")
+            .ok()
+            .and_then(|b| b.parse().ok())
+            .unwrap_or(200_000_000);
+        // About 55 bytes a row in this class.
+        let (csv, distinct) = class_of(bytes / 55 / 40 + 1);
+        std::fs::write(&path, &csv).expect("write the class");
+        eprintln!(
+            "wrote {} bytes, {} rows, {distinct} distinct (exercise, part, answer)",
+            csv.len(),
+            csv.lines().count() - 1
+        );
+        return;
+    }
     let exercises = exercises();
     let (csv, distinct) = class();
     eprintln!("class: {ROWS} rows, {distinct} distinct (exercise, part, answer)");
     // A timing breakdown of one run, for profiling without perf.
     let start = std::time::Instant::now();
-    let rows = read_submissions(&csv, SubmissionFormat::Csv).expect("header");
+    let plan = read(&exercises, &csv);
     let parsed = start.elapsed();
-    let graded = grade(&exercises, &rows, &|_| {});
-    let checked = start.elapsed();
-    let report = report::csv(&graded, &exercises);
+    let (report_text, rows) = report(&plan);
     let reported = start.elapsed();
     eprintln!(
-        "one run: parse {:?}, grade {:?}, report {:?} ({} report rows, {} bytes)",
+        "one run: parse {:?}, grade and report {:?} ({} report rows, {} bytes)",
         parsed,
-        checked - parsed,
-        reported - checked,
-        graded.len(),
-        report.len()
+        reported - parsed,
+        rows,
+        report_text.len()
     );
     if std::env::var_os("GRADE_PROFILE").is_some() {
         profile(&exercises);
@@ -147,10 +194,8 @@ fn bench(c: &mut Criterion) {
     group.throughput(Throughput::Elements(ROWS as u64));
     group.bench_function("class_100k_csv_end_to_end", |b| {
         b.iter(|| {
-            let rows = read_submissions(black_box(&csv), SubmissionFormat::Csv).expect("header");
-            let graded = grade(&exercises, &rows, &|_| {});
-            let report = report::csv(&graded, &exercises);
-            black_box(report.len())
+            let plan = read(&exercises, black_box(&csv));
+            black_box(report(&plan).0.len())
         })
     });
     group.finish();

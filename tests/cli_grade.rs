@@ -216,7 +216,7 @@ fn grade_csv_keeps_every_row() {
     let (status, out, err) = grade(&["--exercises", EXERCISES, "--submissions", &subs]);
     assert_eq!(status, 0, "{err}");
     assert!(
-        out.starts_with("student,exercise,part,score,points,correct,feedback\n"),
+        out.starts_with("student,exercise,part,score,max_score,fraction,correct,status,feedback\n"),
         "{out}"
     );
     let rows = records(&out);
@@ -230,39 +230,45 @@ fn grade_csv_keeps_every_row() {
         assert_eq!(found.len(), 1, "{student} {exercise} {part}: {rows:#?}");
         found[0]
     };
-    // Right answers, with their points (c5 is worth 2).
-    assert_eq!(one("ann", "p3", "c5")[3..6], ["1", "2", "true"]);
-    assert_eq!(one("ann", "p1", "g")[5], "true");
-    assert_eq!(one("bob", "p3", "c5-motion")[5], "true");
-    assert_eq!(one("bob", "p3", "c20")[5], "true");
+    // Right answers: points earned, points possible, fraction, verdict,
+    // status (c5 is worth 2).
+    assert_eq!(
+        one("ann", "p3", "c5")[3..8],
+        ["2", "2", "1", "true", "graded"]
+    );
+    assert_eq!(one("ann", "p1", "g")[6], "true");
+    assert_eq!(one("bob", "p3", "c5-motion")[6], "true");
+    assert_eq!(one("bob", "p3", "c20")[6], "true");
     // A diagnosed mistake.
-    assert!(one("bob", "p3", "c5")[6].contains("the damping term c·x' was ignored"));
+    assert!(one("bob", "p3", "c5")[8].contains("the damping term c·x' was ignored"));
     // Unknown exercise and part, empty answer: score 0 and the reason.
     let r = one("bob", "p9", "a");
-    assert_eq!(r[3], "0");
-    assert!(r[6].contains("unknown exercise `p9`"), "{r:?}");
-    assert!(one("bob", "p3", "zz")[6].contains("unknown part `zz` of exercise `p3`"));
-    assert!(one("bob", "p1", "g")[6].contains("no answer was given"));
+    assert_eq!(r[3..8], ["0", "0", "0", "false", "error"]);
+    assert!(r[8].contains("unknown exercise `p9`"), "{r:?}");
+    assert!(one("bob", "p3", "zz")[8].contains("unknown part `zz` of exercise `p3`"));
+    assert!(one("bob", "p1", "g")[8].contains("no answer was given"));
     // RFC 4180: a quoted comma in a name, doubled quotes in an answer.
-    assert!(one("cy, jr", "p3", "c0")[6].contains("could not be read"));
+    assert!(one("cy, jr", "p3", "c0")[8].contains("could not be read"));
     assert!(
-        one("cy", "p3", "c0")[6].contains("could not be read"),
+        one("cy", "p3", "c0")[8].contains("could not be read"),
         "quotes kept"
     );
     // A line with too many fields, and one with too few: rows with reasons.
     let r = one("dee", "p3", "c0");
     assert_eq!(r[3], "0");
-    assert!(r[6].contains("fields"), "{r:?}");
+    assert!(r[8].contains("fields"), "{r:?}");
     assert!(rows
         .iter()
-        .any(|r| r[0] == "dee" && r[1] == "p1" && r[6].contains("fields")));
+        .any(|r| r[0] == "dee" && r[1] == "p1" && r[8].contains("fields")));
     // Parts left out: a row each, score 0.
     let r = one("ann", "p3", "c30");
-    assert_eq!(r[3], "0");
-    assert!(r[6].contains("no answer was submitted"));
-    // Nothing dropped: every submitted line and every missing part.
+    assert_eq!(r[3..8], ["0", "2", "0", "false", "missing"]);
+    assert!(r[8].contains("no answer was submitted"));
+    // Nothing dropped: every submitted line and every missing part of the
+    // exercises the class submitted (p3's 12 parts and p1's one; p9 is not
+    // an exercise).
     let submitted = CLASS.lines().count() - 1;
-    let parts = 45;
+    let parts = 13;
     let students = ["ann", "bob", "cy, jr", "cy", "dee"];
     let part_rows = rows.iter().filter(|r| r[2] != "TOTAL").count();
     // Each student has a row for every part, plus their extra rows (unknown
@@ -277,21 +283,24 @@ fn grade_csv_keeps_every_row() {
     // Totals: one per student.
     let totals: Vec<&Vec<String>> = rows.iter().filter(|r| r[2] == "TOTAL").collect();
     assert_eq!(totals.len(), students.len());
-    // ann: c5 (2 points), c5-motion and g (1 each) of the 63 points.
+    // ann: c5 (2 points), c5-motion and g (1 each) of p3's 18 and p1's 1.
     let ann = totals.iter().find(|r| r[0] == "ann").unwrap();
-    assert_eq!(ann[3..], ["0.063492", "4", "", "4 of 63 points"]);
+    assert_eq!(
+        ann[3..],
+        ["4", "19", "0.210526", "", "total", "4 of 19 points"]
+    );
     // The short line's reason is not about commas.
     let short = rows
         .iter()
         .find(|r| r[0] == "dee" && r[1] == "p1" && r[2].is_empty())
         .unwrap();
     assert!(
-        short[6].contains("has 2 fields") && !short[6].contains("comma"),
+        short[8].contains("has 2 fields") && !short[8].contains("comma"),
         "{short:?}"
     );
     let long = one("dee", "p3", "c0");
     assert!(
-        long[6].contains("quote answers that contain commas"),
+        long[8].contains("quote answers that contain commas"),
         "{long:?}"
     );
     // The summary on stderr.
@@ -507,7 +516,7 @@ fn grade_input_errors() {
     let (status, out, err) = grade(&["--submissions", &subs]);
     assert_eq!(status, 0, "{err}");
     assert!(
-        out.contains("ann,p1,g,0,0,false,read as 10 | 10 is off by 0.71% (allowed 0.5%)"),
+        out.contains("ann,p1,g,0,1,0,false,graded,read as 10 | 10 is off by 0.71% (allowed 0.5%)"),
         "{out}"
     );
 }

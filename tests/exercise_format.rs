@@ -421,10 +421,31 @@ fn bad_numbers() {
     );
     check_message(
         &number("points = -1"),
-        "bad.toml:7: part \"g\": `points` must be a finite number of at least 0, not -1",
+        "bad.toml:7: part \"g\": `points` must be a number from 0 to 1000, not -1",
     );
-    let (e, _) = error(&number("points = nan"));
-    assert!(matches!(e, ExerciseError::BadPoints { line: 7, .. }));
+    // Points are bounded, so totals stay finite: 1.7e308 summed to inf and
+    // printed NaN totals once.
+    for bad in ["nan", "inf", "1.7e308", "1000.5"] {
+        let (e, _) = error(&number(&format!("points = {bad}")));
+        assert!(
+            matches!(e, ExerciseError::BadPoints { line: 7, .. }),
+            "{bad}: {e}"
+        );
+    }
+    check_message(
+        &number("points = 1.7e308"),
+        "bad.toml:7: part \"g\": `points` must be a number from 0 to 1000, not 1.7e308",
+    );
+    for good in ["0", "1000", "0.5"] {
+        assert!(
+            oscillate::grade::exercise::parse_exercise(
+                "bad.toml",
+                &number(&format!("points = {good}"))
+            )
+            .is_ok(),
+            "{good}"
+        );
+    }
 }
 
 #[test]

@@ -76,7 +76,7 @@ fn feedback_corpus() {
         for row in rows {
             let s = row
                 .content
-                .unwrap_or_else(|bad| panic!("corpus line {}: {}", row.line, bad.reason));
+                .unwrap_or_else(|bad| panic!("corpus {}", bad.reason(row.line)));
             let exercise = exercises
                 .iter()
                 .find(|e| e.id == s.exercise)

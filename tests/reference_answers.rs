@@ -6,9 +6,10 @@
 
 use super::feedback::{exercises, prepared};
 use approx::assert_relative_eq;
-use oscillate::grade::batch::{grade, Status};
+use oscillate::grade::batch::{grade, Assignment, Class, Status};
 use oscillate::grade::exercise::{Exercise, PartSpec};
 use oscillate::grade::prepare::{number_value, regime_of};
+use oscillate::grade::report::Tally;
 use oscillate::grade::submission::{Row, Submission};
 use oscillate::ode::solve_text;
 use oscillate::symbolic::print::ascii;
@@ -190,9 +191,21 @@ fn the_whole_key_graded_as_one_submission_scores_full_marks() {
     for g in &graded {
         assert_eq!(g.status, Status::Graded);
         assert!(g.correct, "{} {}: {:?}", g.exercise, g.part, g.feedback);
-        assert_relative_eq!(g.points, g.max_points);
+        assert_relative_eq!(g.score, g.max_score);
+        assert_relative_eq!(g.fraction, 1.0);
     }
-    let totals = oscillate::grade::report::totals(&graded, &prepared);
+    let mut class = Class::new(&prepared);
+    for row in rows {
+        class.push(row);
+    }
+    let plan = class.plan(&Assignment::Appearing).unwrap();
+    let mut tally = Tally::new(&plan, false);
+    plan.grade(&|_| {}, &mut |chunk| {
+        tally.add(&chunk);
+        std::ops::ControlFlow::Continue(())
+    });
+    let totals = tally.finish().totals;
     assert_eq!(totals.len(), 1);
-    assert_relative_eq!(totals[0].score, 1.0);
+    assert_relative_eq!(totals[0].fraction, 1.0);
+    assert_relative_eq!(totals[0].score, plan.possible());
 }

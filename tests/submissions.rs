@@ -1,86 +1,388 @@
-//! Reading submissions: broken CSV lines become error rows and never take
-//! the lines after them down with them.
+//! Reading submissions: every physical line that starts a record gets its
+//! row. Stray quotes (in every column and position) spoil only their own
+//! line; a quoted field spans lines only when the record it makes is well
+//! formed; `,,,` rows and blank students are error rows that say what is
+//! missing.
 
-use oscillate::grade::submission::{read_submissions, SubmissionFormat};
+use oscillate::grade::submission::{
+    read_submissions, rows, Column, Problem, ReadOptions, Row, SubmissionFormat,
+};
+
+const HEADER: &str = "student,exercise,part,answer\n";
+
+fn csv(body: &str) -> Vec<Row> {
+    read_submissions(&format!("{HEADER}{body}"), SubmissionFormat::Csv).expect("header")
+}
+
+#[track_caller]
+fn ok(row: &Row) -> (&str, &str, &str, &str) {
+    let s = row.content.as_ref().unwrap_or_else(|bad| panic!("{bad:?}"));
+    (&s.student, &s.exercise, &s.part, &s.answer)
+}
+
+#[track_caller]
+fn problem(row: &Row) -> &Problem {
+    &row.content.as_ref().expect_err("an error row").problem
+}
 
 #[test]
 fn an_unclosed_quote_spoils_only_its_line() {
-    let text =
-        "student,exercise,part,answer\n\"ann,p3,c5,10cos(t)\nbob,p3,c5,10cos(t)\ncid,p1,g,10.07\n";
-    let rows = read_submissions(text, SubmissionFormat::Csv).unwrap();
-    assert_eq!(rows.len(), 3, "{rows:?}");
-    assert!(rows[0].content.is_err());
-    assert_eq!(rows[0].line, 2);
-    let bob = rows[1].content.as_ref().unwrap();
-    assert_eq!((bob.student.as_str(), rows[1].line), ("bob", 3));
-    let cid = rows[2].content.as_ref().unwrap();
+    // The issue's case: with no later quote every following line vanished.
+    let rows = csv("alice,p3,c0,\"10cos(t)\nbob,p3,c0,10*cos(t)\ncarol,p3,c0,10 cos t\n");
+    assert_eq!(rows.len(), 3, "{rows:#?}");
     assert_eq!(
-        (cid.student.as_str(), cid.answer.as_str(), rows[2].line),
-        ("cid", "10.07", 4)
+        (rows[0].line, problem(&rows[0])),
+        (2, &Problem::QuoteRunsOn { next: 3 })
     );
+    assert_eq!(
+        (rows[1].line, ok(&rows[1])),
+        (3, ("bob", "p3", "c0", "10*cos(t)"))
+    );
+    assert_eq!(
+        (rows[2].line, ok(&rows[2])),
+        (4, ("carol", "p3", "c0", "10 cos t"))
+    );
+    // With a later quoted field, the stray quote would pair with it.
+    let rows = csv("alice,p3,c0,\"10cos(t)\nbob,p3,c0,\"10*cos(t)\"\ncarol,p3,c0,\"x\"\n");
+    assert_eq!(rows.len(), 3);
+    assert!(rows[0].content.is_err());
+    assert_eq!(ok(&rows[1]), ("bob", "p3", "c0", "10*cos(t)"));
+    assert_eq!(ok(&rows[2]), ("carol", "p3", "c0", "x"));
+    // At the end of the file: an error row, with the student kept.
+    let rows = csv("ann,p3,c0,\"10cos(t)");
+    assert_eq!(rows.len(), 1);
+    assert_eq!(problem(&rows[0]), &Problem::UnclosedQuote);
+    assert!(rows[0]
+        .content
+        .as_ref()
+        .unwrap_err()
+        .reason(2)
+        .starts_with("line 2 is not valid CSV"));
 }
 
 #[test]
 fn quoted_fields_may_hold_commas_and_line_breaks() {
-    let text = "student,exercise,part,answer\nann,p3,c5,\"exp(-t)*(1,2)\"\nbob,p1,g,\"10.07\n\"\n";
-    let rows = read_submissions(text, SubmissionFormat::Csv).unwrap();
-    assert_eq!(rows.len(), 2);
-    assert_eq!(rows[0].content.as_ref().unwrap().answer, "exp(-t)*(1,2)");
-    assert_eq!(rows[1].content.as_ref().unwrap().answer, "10.07\n");
+    let rows = csv(
+        "ann,p3,c5,\"exp(-t)*(1,2)\"\nbob,p1,g,\"10.07\n\"\ncy,p1,g,\"x(t) = 10 \"\"cos\"\"(t)\"\n",
+    );
+    assert_eq!(rows.len(), 3);
+    assert_eq!(ok(&rows[0]).3, "exp(-t)*(1,2)");
+    assert_eq!((rows[1].line, ok(&rows[1]).3), (3, "10.07\n"));
+    assert_eq!((rows[2].line, ok(&rows[2]).3), (5, "x(t) = 10 \"cos\"(t)"));
+}
+
+#[test]
+fn a_multi_line_field_that_is_not_well_formed_is_an_error_row() {
+    // Well formed by RFC 4180, but the line it runs onto is a row of its own
+    // (two stray quotes): both lines are kept.
+    let rows = csv("ann,p3,c0,\"10cos(t)\nbob,p3,c0,10*cos(t)\"\n");
+    assert_eq!(rows.len(), 2, "{rows:#?}");
+    assert_eq!(problem(&rows[0]), &Problem::QuoteRunsOn { next: 3 });
+    assert_eq!(ok(&rows[1]), ("bob", "p3", "c0", "10*cos(t)\""));
+    // Text after a closing quote on a later line: not RFC 4180.
+    let rows = csv("ann,p3,c0,\"10\ncos\"(t)\nbob,p3,c0,1\n");
+    assert_eq!(problem(&rows[0]), &Problem::UnclosedQuote);
+    assert_eq!(rows.len(), 3, "line 3 is read again on its own: {rows:#?}");
+    assert_eq!(rows[1].line, 3);
+    assert_eq!(ok(&rows[2]).0, "bob");
+    // The wrong number of fields.
+    let rows = csv("ann,p3,\"c0\nx\"\nbob,p3,c0,1\n");
+    assert_eq!(problem(&rows[0]), &Problem::UnclosedQuote);
+    assert_eq!(ok(rows.last().unwrap()).0, "bob");
+}
+
+#[test]
+fn an_open_quote_looks_ahead_a_bounded_distance() {
+    // Lines without commas are what a multi-line answer continues with, so
+    // an open quote before many of them stops at the size limit.
+    let filler = "t\n".repeat(60_000);
+    let rows = csv(&format!("ann,p3,c0,\"10cos(t)\n{filler}bob,p3,c0,1\n"));
+    assert_eq!(problem(&rows[0]), &Problem::RecordTooLong);
+    assert_eq!(rows.len(), 60_002, "every filler line is a row");
+    assert_eq!(ok(rows.last().unwrap()).0, "bob");
+}
+
+#[test]
+fn quotes_in_a_one_line_record_are_taken_as_typed() {
+    let rows = csv("ann,p3,c0,10\"cos(t)\nbob,p3,c0,\"10\"cos(t)\n");
+    assert_eq!(ok(&rows[0]).3, "10\"cos(t)");
+    assert_eq!(ok(&rows[1]).3, "\"10\"cos(t)");
+}
+
+#[test]
+fn empty_fields_are_error_rows_that_say_what_is_missing() {
+    let rows = csv(",,,\nann,,c5,1\n,p3,c5,1\n  \n\nann, p3 , c5 ,\n");
+    assert_eq!(rows.len(), 4, "blank lines are not records: {rows:#?}");
+    assert_eq!(
+        problem(&rows[0]),
+        &Problem::Empty {
+            missing: vec![Column::Student, Column::Exercise, Column::Part],
+            blank: true
+        }
+    );
+    let reason = rows[0].content.as_ref().unwrap_err().reason(2);
+    assert_eq!(
+        reason,
+        "line 2 names no student, exercise or part and gives no answer: it holds nothing but separators"
+    );
+    assert_eq!(
+        rows[1].content.as_ref().unwrap_err().reason(3),
+        "line 3 names no exercise"
+    );
+    let bad = rows[1].content.as_ref().unwrap_err();
+    assert_eq!(bad.student.as_deref(), Some("ann"));
+    assert_eq!(
+        rows[2].content.as_ref().unwrap_err().reason(4),
+        "line 4 names no student"
+    );
+    // Spaces around names are dropped; an empty answer is an answer.
+    assert_eq!(ok(&rows[3]), ("ann", "p3", "c5", ""));
+}
+
+#[test]
+fn names_keep_their_tabs() {
+    // Trimming a tab would turn `\t=1+1` into the formula `=1+1`.
+    let rows = csv("\t=1+1,p3,c5,1\n");
+    assert_eq!(ok(&rows[0]).0, "\t=1+1");
 }
 
 #[test]
 fn short_and_long_rows_are_error_rows_with_their_student() {
-    let text = "student,exercise,part,answer\nann,p3\nbob,p3,c5,1,2\n";
-    let rows = read_submissions(text, SubmissionFormat::Csv).unwrap();
+    let rows = csv("ann,p3\nbob,p3,c5,1,2\n");
     assert_eq!(rows.len(), 2);
+    assert_eq!(
+        problem(&rows[0]),
+        &Problem::TooFewFields {
+            found: 2,
+            expected: 4
+        }
+    );
+    assert_eq!(
+        problem(&rows[1]),
+        &Problem::TooManyFields {
+            found: 5,
+            expected: 4
+        }
+    );
     for (row, who) in rows.iter().zip(["ann", "bob"]) {
         let bad = row.content.as_ref().unwrap_err();
         assert_eq!(bad.student.as_deref(), Some(who));
     }
 }
 
+#[test]
+fn json_lines_blank_and_missing_keys_say_what_is_missing() {
+    let text = [
+        r#"{"student": "", "exercise": "p3", "part": "c5", "answer": "1"}"#,
+        r#"{"student": "  ", "exercise": "", "part": "c5", "answer": "1"}"#,
+        r#"{"exercise": "p3", "answer": [1]}"#,
+        r#"{"student": "ann", "exercise": "p3", "part": "c5", "answer": 2}"#,
+    ]
+    .join("\n");
+    let rows = read_submissions(&text, SubmissionFormat::JsonLines).unwrap();
+    let reasons: Vec<String> = rows
+        .iter()
+        .map(|r| match &r.content {
+            Ok(s) => format!("ok {}", s.answer),
+            Err(bad) => bad.reason(r.line),
+        })
+        .collect();
+    assert_eq!(
+        reasons,
+        [
+            "line 1 names no student",
+            "line 2 names no student or exercise",
+            "line 3 lacks student, part and answer (each line needs student, exercise, part and answer as strings)",
+            "ok 2",
+        ]
+    );
+}
+
+#[test]
+fn one_students_file_needs_no_student_column() {
+    let options = ReadOptions {
+        student: Some("ann".to_string()),
+    };
+    let lines = ["exercise,part,answer", "p1,g,10.07", ",,"].map(str::to_string);
+    let rows: Vec<Row> = rows(lines.into_iter(), SubmissionFormat::Csv, &options)
+        .unwrap()
+        .collect();
+    assert_eq!(ok(&rows[0]), ("ann", "p1", "g", "10.07"));
+    assert_eq!(
+        problem(&rows[1]),
+        &Problem::Empty {
+            missing: vec![Column::Exercise, Column::Part],
+            blank: false
+        }
+    );
+    // Without the option the column is required.
+    let err = read_submissions("exercise,part,answer\np1,g,1\n", SubmissionFormat::Csv);
+    assert!(err.unwrap_err().contains("`student` is missing"));
+}
+
+#[test]
+fn an_empty_file_has_no_rows_and_a_bom_is_dropped() {
+    assert!(read_submissions("", SubmissionFormat::Csv)
+        .unwrap()
+        .is_empty());
+    assert!(read_submissions("\n \n", SubmissionFormat::Csv)
+        .unwrap()
+        .is_empty());
+    let rows = read_submissions(
+        "\u{feff}student,exercise,part,answer\r\nann,p1,g,1\r\n",
+        SubmissionFormat::Csv,
+    )
+    .unwrap();
+    assert_eq!(ok(&rows[0]), ("ann", "p1", "g", "1"));
+}
+
 mod properties {
+    use super::HEADER;
     use oscillate::grade::submission::{read_submissions, SubmissionFormat};
     use proptest::prelude::*;
 
-    fn line() -> impl Strategy<Value = String> {
+    /// A field's text: letters, digits, operators, spaces, commas, quotes.
+    fn text(min: usize) -> impl Strategy<Value = String> {
         proptest::collection::vec(
             prop_oneof![
-                Just("ann".to_string()),
-                Just("p3".to_string()),
-                Just("c5".to_string()),
-                Just(",".to_string()),
-                Just("\"".to_string()),
-                Just("10cos(t)".to_string()),
-                Just(" ".to_string()),
-                Just("é".to_string()),
+                4 => proptest::char::range('a', 'z'),
+                1 => Just('1'),
+                1 => Just('*'),
+                1 => Just('('),
+                1 => Just(')'),
+                1 => Just(' '),
+                1 => Just(','),
+                1 => Just('"'),
+                1 => Just('é'),
             ],
-            0..8,
+            min..10,
         )
-        .prop_map(|parts| parts.concat())
+        .prop_map(|chars| chars.into_iter().collect())
+    }
+
+    fn name() -> impl Strategy<Value = String> {
+        text(1)
+            .prop_map(|s| s.trim_matches(' ').to_string())
+            .prop_filter("not empty", |s| !s.is_empty())
+    }
+
+    /// RFC 4180, as a spreadsheet writes it.
+    fn quote(field: &str) -> String {
+        if field.contains([',', '"']) {
+            format!("\"{}\"", field.replace('"', "\"\""))
+        } else {
+            field.to_string()
+        }
+    }
+
+    type Record = (String, String, String, String);
+
+    fn record() -> impl Strategy<Value = Record> {
+        (name(), name(), name(), text(0))
+    }
+
+    fn line_of(r: &Record) -> String {
+        [&r.0, &r.1, &r.2, &r.3].map(|f| quote(f)).join(",")
+    }
+
+    /// A stray quote: a line and a character position in it (as fractions,
+    /// so they fit whatever was generated).
+    fn strays() -> impl Strategy<Value = Vec<(f64, f64)>> {
+        proptest::collection::vec((0.0..1.0f64, 0.0..=1.0f64), 1..4)
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: 256, rng_seed: proptest::test_runner::RngSeed::Fixed(0x05c1_11a7e), ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig { cases: 512, rng_seed: proptest::test_runner::RngSeed::Fixed(0x05c1_11a7e), ..ProptestConfig::default() })]
 
-        /// Any body under a valid header reads without panicking, every row
-        /// names a line of the file, in order, and a file whose lines hold
-        /// no quotes gives exactly one row per non-blank line.
+        /// Well-formed records read back exactly.
         #[test]
-        fn rows_follow_the_lines(lines in proptest::collection::vec(line(), 0..20)) {
-            let text = format!("student,exercise,part,answer\n{}\n", lines.join("\n"));
+        fn records_round_trip(records in proptest::collection::vec(record(), 1..12)) {
+            let body: Vec<String> = records.iter().map(line_of).collect();
+            let text = format!("{HEADER}{}\n", body.join("\n"));
             let rows = read_submissions(&text, SubmissionFormat::Csv).unwrap();
-            let total = text.lines().count();
-            let mut last = 0;
-            for row in &rows {
-                prop_assert!(row.line > last && row.line <= total, "line {} after {last} of {total}", row.line);
-                last = row.line;
+            prop_assert_eq!(rows.len(), records.len());
+            for (i, (row, r)) in rows.iter().zip(&records).enumerate() {
+                let s = row.content.as_ref().map_err(|b| TestCaseError::fail(format!("{b:?}")))?;
+                prop_assert_eq!(row.line, i + 2);
+                prop_assert_eq!((&s.student, &s.exercise, &s.part, &s.answer), (&r.0, &r.1, &r.2, &r.3));
             }
-            if lines.iter().all(|l| !l.contains('"')) {
-                let non_blank = lines.iter().filter(|l| !l.split(',').all(|f| f.trim().is_empty())).count();
-                prop_assert_eq!(rows.len(), non_blank);
+        }
+
+        /// Stray quotes anywhere (any line, any column, any position, one to
+        /// three of them): every line still gets exactly one row, and every
+        /// line without a stray quote reads exactly as written.
+        #[test]
+        fn stray_quotes_spoil_only_their_lines(
+            records in proptest::collection::vec(record(), 1..12),
+            strays in strays(),
+        ) {
+            let mut body: Vec<String> = records.iter().map(line_of).collect();
+            let mut spoilt = std::collections::BTreeSet::new();
+            for (which, at) in strays {
+                let i = ((which * body.len() as f64) as usize).min(body.len() - 1);
+                let chars: Vec<char> = body[i].chars().collect();
+                let k = ((at * chars.len() as f64) as usize).min(chars.len());
+                let mut line: String = chars[..k].iter().collect();
+                line.push('"');
+                line.extend(&chars[k..]);
+                body[i] = line;
+                spoilt.insert(i);
             }
+            let text = format!("{HEADER}{}\n", body.join("\n"));
+            let rows = read_submissions(&text, SubmissionFormat::Csv).unwrap();
+            let lines: Vec<usize> = rows.iter().map(|r| r.line).collect();
+            let expected: Vec<usize> = (2..body.len() + 2).collect();
+            prop_assert_eq!(lines, expected, "{}", text);
+            for (i, (row, r)) in rows.iter().zip(&records).enumerate() {
+                if spoilt.contains(&i) {
+                    continue;
+                }
+                let s = row.content.as_ref().map_err(|b| TestCaseError::fail(format!("line {}: {b:?}\n{text}", i + 2)))?;
+                prop_assert_eq!((&s.student, &s.exercise, &s.part, &s.answer), (&r.0, &r.1, &r.2, &r.3));
+            }
+        }
+
+        /// Answers with line breaks (comma-free continuations, as a
+        /// spreadsheet writes a cell with Alt-Enter) are kept whole.
+        #[test]
+        fn multi_line_answers_survive(
+            records in proptest::collection::vec(record(), 1..6),
+            breaks in proptest::collection::vec(0.0..1.0f64, 1..6),
+        ) {
+            let mut records = records;
+            for (r, at) in records.iter_mut().zip(&breaks) {
+                let plain: String = r.3.chars().filter(|&c| c != ',').collect();
+                let k = ((at * plain.chars().count() as f64) as usize).min(plain.chars().count());
+                let mut a: String = plain.chars().take(k).collect();
+                a.push('\n');
+                a.extend(plain.chars().skip(k));
+                r.3 = a;
+            }
+            let body: Vec<String> = records
+                .iter()
+                .map(|r| [quote(&r.0), quote(&r.1), quote(&r.2), format!("\"{}\"", r.3.replace('"', "\"\""))].join(","))
+                .collect();
+            let text = format!("{HEADER}{}\n", body.join("\n"));
+            let rows = read_submissions(&text, SubmissionFormat::Csv).unwrap();
+            prop_assert_eq!(rows.len(), records.len(), "{}", text);
+            for (row, r) in rows.iter().zip(&records) {
+                let s = row.content.as_ref().map_err(|b| TestCaseError::fail(format!("{b:?}\n{text}")))?;
+                prop_assert_eq!(&s.answer, &r.3);
+            }
+        }
+
+        /// Any JSON Lines text: one row per non-blank line, in order.
+        #[test]
+        fn json_lines_keep_every_line(lines in proptest::collection::vec(text(0), 0..12)) {
+            let text = lines.join("\n");
+            let rows = read_submissions(&text, SubmissionFormat::JsonLines).unwrap();
+            let expected: Vec<usize> = lines
+                .iter()
+                .enumerate()
+                .filter(|(_, l)| !l.trim().is_empty())
+                .map(|(i, _)| i + 1)
+                .collect();
+            prop_assert_eq!(rows.iter().map(|r| r.line).collect::<Vec<_>>(), expected);
         }
     }
 }

@@ -2,9 +2,10 @@
 //! problem, with every check and feedback that names the mistake.
 
 use super::args::{parse_params, SystemArgs};
-use super::output::{failure, parse_failure, print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
 use oscillate::check::{Outcome, PrepareError};
+use oscillate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
 
@@ -35,23 +36,23 @@ pub struct CheckArgs {
 }
 
 /// Runs `oscillate check`.
-pub fn run(args: CheckArgs) -> i32 {
+pub fn run(args: CheckArgs, out: &mut Output) -> ExitCode {
     let (x0, v0) = match (args.system.x0.clone(), args.system.v0.clone()) {
         (Some(x0), Some(v0)) => (x0, v0),
-        (None, None) => return general(&args),
+        (None, None) => return general(&args, out),
         _ => {
-            return failure(
+            return out.failure(
                 "give both initial values, --x0 and --v0 (or neither, to check a general solution with constants such as C1, C2)",
                 args.format,
             )
         }
     };
     if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return failure("--tolerance must be a positive number", args.format);
+        return out.failure("--tolerance must be a positive number", args.format);
     }
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
-        Err(message) => return failure(&message, args.format),
+        Err(message) => return out.failure(&message, args.format),
     };
     // Symbols the user left without a value are drawn from a range.
     let mut symbols = match read_equation(&args.equation, &Context::open(Mode::Equation)) {
@@ -60,7 +61,7 @@ pub fn run(args: CheckArgs) -> i32 {
             s.extend(r.value.rhs.symbols());
             s
         }
-        Err(e) => return parse_failure("the equation", &args.equation, &e, args.format),
+        Err(e) => return out.parse_failure("the equation", &args.equation, &e, args.format),
     };
     for text in [&x0, &v0] {
         if let Ok(r) = oscillate::syntax::read_expression(text, &Context::open(Mode::Expression)) {
@@ -85,33 +86,25 @@ pub fn run(args: CheckArgs) -> i32 {
     let prepared = match PreparedFunction::prepare(&spec, &["check", &args.equation]) {
         Ok(p) => p,
         Err(PrepareError::Parse { what, text, error }) => {
-            return parse_failure(&what, &text, &error, args.format)
+            return out.parse_failure(&what, &text, &error, args.format)
         }
-        Err(e) => return failure(&e.to_string(), args.format),
+        Err(e) => return out.failure(&e.to_string(), args.format),
     };
     let outcome = match prepared.read(&args.answer) {
         Ok(answer) => prepared.check(&answer, &["check", &args.answer]),
         Err(e) => Outcome::unparsed(&args.answer, &e),
     };
-    match args.format {
-        Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),
-        Format::Text => print!("{}", render_text(&outcome)),
-    }
-    if outcome.correct {
-        0
-    } else {
-        1
-    }
+    print_outcome(&outcome, args.format, out)
 }
 
 /// Without initial values: the answer is checked as a general solution.
-fn general(args: &CheckArgs) -> i32 {
+fn general(args: &CheckArgs, out: &mut Output) -> ExitCode {
     if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return failure("--tolerance must be a positive number", args.format);
+        return out.failure("--tolerance must be a positive number", args.format);
     }
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
-        Err(message) => return failure(&message, args.format),
+        Err(message) => return out.failure(&message, args.format),
     };
     let outcome = match oscillate::check::general::check_general(
         &args.equation,
@@ -122,26 +115,35 @@ fn general(args: &CheckArgs) -> i32 {
     ) {
         Ok(o) => o,
         Err(PrepareError::Parse { what, text, error }) => {
-            return parse_failure(&what, &text, &error, args.format)
+            return out.parse_failure(&what, &text, &error, args.format)
         }
-        Err(e) => return failure(&e.to_string(), args.format),
+        Err(e) => return out.failure(&e.to_string(), args.format),
     };
-    match args.format {
-        Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),
-        Format::Text => print!("{}", render_text(&outcome)),
+    print_outcome(&outcome, args.format, out)
+}
+
+/// Prints the outcome and returns the exit code that goes with it.
+fn print_outcome(outcome: &Outcome, format: Format, out: &mut Output) -> ExitCode {
+    match format {
+        Format::Json => {
+            let mut value = serde_json::to_value(outcome).unwrap_or_default();
+            // The same cap on the echo as in grade reports: exact arithmetic
+            // can make the reading millions of characters long.
+            if let Some(i) = &outcome.interpreted {
+                value["interpreted"] = abbreviate(i, ECHO_LIMIT).into();
+            }
+            out.json(&value)
+        }
+        Format::Text => out.print_text(&render_text(outcome)),
     }
-    if outcome.correct {
-        0
-    } else {
-        1
-    }
+    ExitCode::verdict(outcome.correct)
 }
 
 /// The outcome for a terminal.
 pub fn render_text(outcome: &Outcome) -> String {
     let mut out = String::new();
     if let Some(i) = &outcome.interpreted {
-        out.push_str(&format!("read as:  {i}\n"));
+        out.push_str(&format!("read as:  {}\n", abbreviate(i, ECHO_LIMIT)));
     }
     out.push_str(&format!(
         "verdict:  {} (score {})\n",

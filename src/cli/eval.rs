@@ -1,6 +1,6 @@
 //! `oscillate eval`: the student's way to see an answer as the checker sees it.
 
-use super::output::{failure, parse_failure, print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::symbolic::eval::{evaluate, Bindings, Value};
 use oscillate::symbolic::print::{ascii, float, latex, unicode};
 use oscillate::syntax::{diagnostic, read_expression, Context, Mode, ParseError, ParseErrorKind};
@@ -25,11 +25,11 @@ pub struct EvalArgs {
 }
 
 /// Runs `oscillate eval`.
-pub fn run(args: EvalArgs) -> i32 {
+pub fn run(args: EvalArgs, out: &mut Output) -> ExitCode {
     let mut bindings = Bindings::new();
     for item in &args.at {
         let Some((name, value_text)) = item.split_once('=') else {
-            return failure(
+            return out.failure(
                 &format!("`--at {item}` needs the form NAME=VALUE"),
                 args.format,
             );
@@ -39,7 +39,7 @@ pub fn run(args: EvalArgs) -> i32 {
         let value = match read_expression(value_text, &value_ctx) {
             Ok(r) => r.value,
             Err(e) => {
-                return parse_failure(
+                return out.parse_failure(
                     &format!("the value of `{name}`"),
                     value_text,
                     &e,
@@ -52,7 +52,7 @@ pub fn run(args: EvalArgs) -> i32 {
                 bindings.insert(name.to_string(), value);
             }
             _ => {
-                return failure(
+                return out.failure(
                     &format!("the value of `{name}` must be a finite real number"),
                     args.format,
                 )
@@ -66,10 +66,10 @@ pub fn run(args: EvalArgs) -> i32 {
     ctx.open_names = true;
     let reading = match read_expression(&args.expression, &ctx) {
         Ok(r) => r,
-        Err(e) => return parse_failure("the expression", &args.expression, &e, args.format),
+        Err(e) => return out.parse_failure("the expression", &args.expression, &e, args.format),
     };
     for w in &reading.warnings {
-        eprintln!("{}", diagnostic::render_warning(&args.expression, w));
+        out.note(&diagnostic::render_warning(&args.expression, w));
     }
     let e = &reading.value;
     let unbound: Vec<String> = e
@@ -92,17 +92,17 @@ pub fn run(args: EvalArgs) -> i32 {
             "{list} left without a value (read as {}); give values with {example}",
             ascii(e)
         );
-        return unbound_failure(&args.expression, &known, &message, args.format);
+        return unbound_failure(&args.expression, &known, &message, args.format, out);
     }
     let value = match evaluate(e, &bindings) {
         Ok(v) => v,
-        Err(err) => return failure(&err.to_string(), args.format),
+        Err(err) => return out.failure(&err.to_string(), args.format),
     };
     match args.format {
         Format::Text => {
-            println!("read as: {}", unicode(e));
-            println!("ascii:   {}", ascii(e));
-            println!("latex:   {}", latex(e));
+            out.print(&format!("read as: {}\n", unicode(e)));
+            out.print(&format!("ascii:   {}\n", ascii(e)));
+            out.print(&format!("latex:   {}\n", latex(e)));
             let shown = match value {
                 Value::Real { value } => float(value),
                 Value::Complex { re, im } => {
@@ -117,7 +117,7 @@ pub fn run(args: EvalArgs) -> i32 {
                 .to_string(),
                 Value::Undefined => "undefined".to_string(),
             };
-            println!("value:   {shown}");
+            out.print(&format!("value:   {shown}\n"));
         }
         Format::Json => {
             let json_value = match value {
@@ -137,7 +137,7 @@ pub fn run(args: EvalArgs) -> i32 {
                 .iter()
                 .map(|w| w.kind.to_string())
                 .collect();
-            print_json(&serde_json::json!({
+            out.json(&serde_json::json!({
                 "interpreted": ascii(e),
                 "latex": latex(e),
                 "value": json_value,
@@ -146,7 +146,7 @@ pub fn run(args: EvalArgs) -> i32 {
             }));
         }
     }
-    0
+    ExitCode::Success
 }
 
 /// Reports names left without a value like a parse error: the caret under
@@ -155,7 +155,13 @@ pub fn run(args: EvalArgs) -> i32 {
 /// comes from reading again with only the bound names known, which makes
 /// the first unbound name an `UnknownName` error at its position (the whole
 /// input if that reading finds nothing more precise).
-fn unbound_failure(source: &str, known: &[&str], message: &str, format: Format) -> i32 {
+fn unbound_failure(
+    source: &str,
+    known: &[&str],
+    message: &str,
+    format: Format,
+    out: &mut Output,
+) -> ExitCode {
     let closed = Context::new(Mode::Expression, known);
     let span = match read_expression(source, &closed) {
         Err(e) => e.span,
@@ -172,9 +178,9 @@ fn unbound_failure(source: &str, known: &[&str], message: &str, format: Format) 
     // rest is the line and the caret, which are what is wanted here.
     let rendered = diagnostic::render(source, &located);
     let caret = rendered.split_once('\n').map_or("", |(_, rest)| rest);
-    eprintln!("the expression:\nerror: {message}\n{caret}");
+    out.note(&format!("the expression:\nerror: {message}\n{caret}"));
     if format == Format::Json {
-        print_json(&serde_json::json!({
+        out.json(&serde_json::json!({
             "error": {
                 "message": message,
                 "start": span.start,
@@ -183,5 +189,5 @@ fn unbound_failure(source: &str, known: &[&str], message: &str, format: Format) 
             }
         }));
     }
-    2
+    ExitCode::BadInput
 }

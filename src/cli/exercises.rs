@@ -2,6 +2,7 @@
 //! exercises.
 
 use super::files::load_exercises;
+use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::{Exercise, PartSpec};
 use oscillate::grade::prepare::{number_value, regime_of};
 use oscillate::ode::solve_text;
@@ -48,37 +49,39 @@ fn find<'a>(exercises: &'a [Exercise], id: &str) -> Result<&'a Exercise, String>
 }
 
 /// Runs `oscillate exercises`.
-pub fn run(args: ExercisesArgs) -> i32 {
+pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
     let exercises = match load_exercises(&args.exercises) {
         Ok(e) => e,
         Err(message) => {
-            eprintln!("error: {message}");
-            return 2;
+            out.error(&message);
+            return ExitCode::BadInput;
         }
     };
     let result = match args.action.unwrap_or(Action::List) {
         Action::List => {
+            let mut text = String::new();
             for e in &exercises {
                 let n = e.parts.len();
                 let parts = if n == 1 { "part " } else { "parts" };
-                println!("{:<16} {n:>2} {parts}  {}", e.id, e.title);
+                text.push_str(&format!("{:<16} {n:>2} {parts}  {}\n", e.id, e.title));
             }
+            out.print_text(&text);
             Ok(())
         }
-        Action::Show { id } => find(&exercises, &id).map(|e| print!("{}", show(e))),
+        Action::Show { id } => find(&exercises, &id).map(|e| out.print_text(&show(e))),
         Action::Key { id, plots } => find(&exercises, &id).and_then(|e| {
-            print!("{}", key(e));
+            out.print_text(&key(e));
             match plots {
-                Some(dir) => super::plot::exercise_figures(e, &dir),
+                Some(dir) => super::plot::exercise_figures(e, &dir, out),
                 None => Ok(()),
             }
         }),
     };
     match result {
-        Ok(()) => 0,
+        Ok(()) => ExitCode::Success,
         Err(message) => {
-            eprintln!("error: {message}");
-            2
+            out.error(&message);
+            ExitCode::BadInput
         }
     }
 }

@@ -1,6 +1,30 @@
-//! Reading exercise files and directories, and writing reports atomically.
+//! Reading exercise files and submissions, and writing reports safely.
+//!
+//! What writing a report (`--out FILE`) guarantees:
+//!
+//! - `-` is standard output.
+//! - A path that is an input of the run (the submissions or an exercise
+//!   file, compared by device and inode, so links and `./` spellings are
+//!   caught) is refused before anything is read or written.
+//! - A path that is not a regular file (`/dev/null`, a FIFO, a terminal), or
+//!   that names a file descriptor (`/dev/stdout`, `/dev/fd/N`,
+//!   `/proc/self/fd/N`), is opened and written in place, appending to a
+//!   regular file behind it: it is never replaced, so `/dev/null` stays
+//!   `/dev/null` even when the program runs as root.
+//! - Any other path is replaced atomically: the report is written to an
+//!   unnamed temporary file in the same directory (Linux `O_TMPFILE`), which
+//!   gets a name only when it is complete and synced, and is then renamed
+//!   over the target (through symlinks: the link stays a link). A reader
+//!   never sees half a report; a failed write leaves the previous report as
+//!   it was; a run killed at any moment, even by SIGKILL, leaves no
+//!   temporary file, except in the microseconds between naming the finished
+//!   file and renaming it (a `.NAME.PID.tmp` beside the target). Where
+//!   `O_TMPFILE` is not available the temporary file is named from the
+//!   start and removed on every error path, but a kill can leave it.
 
 use oscillate::grade::exercise::{check_unique_ids, parse_exercise, Exercise};
+use std::fs::{self, File, OpenOptions};
+use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 
 /// The section's exercises, built into the binary so that `exercises` and
@@ -34,20 +58,13 @@ pub const EMBEDDED: [(&str, &str); 11] = [
     ("p6.toml", include_str!("../../exercises/p6.toml")),
 ];
 
-/// Loads exercises from files and directories (every `*.toml` in a
-/// directory, in name order), or the embedded ones when `paths` is empty.
-pub fn load_exercises(paths: &[PathBuf]) -> Result<Vec<Exercise>, String> {
-    let mut sources: Vec<(String, String)> = Vec::new();
-    if paths.is_empty() {
-        sources.extend(
-            EMBEDDED
-                .iter()
-                .map(|(n, t)| (format!("exercises/{n}"), t.to_string())),
-        );
-    }
+/// The exercise files `paths` name: files as given, and every `*.toml` of
+/// a directory in name order.
+pub fn exercise_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
+    let mut out = Vec::new();
     for path in paths {
         if path.is_dir() {
-            let mut files: Vec<PathBuf> = std::fs::read_dir(path)
+            let mut files: Vec<PathBuf> = fs::read_dir(path)
                 .map_err(|e| format!("{}: cannot read the directory: {e}", path.display()))?
                 .filter_map(|entry| entry.ok().map(|e| e.path()))
                 .filter(|p| p.extension().is_some_and(|x| x == "toml"))
@@ -59,12 +76,27 @@ pub fn load_exercises(paths: &[PathBuf]) -> Result<Vec<Exercise>, String> {
                     path.display()
                 ));
             }
-            for f in files {
-                sources.push((f.display().to_string(), read(&f)?));
-            }
+            out.extend(files);
         } else {
-            sources.push((path.display().to_string(), read(path)?));
+            out.push(path.clone());
         }
+    }
+    Ok(out)
+}
+
+/// Loads exercises from files and directories, or the embedded ones when
+/// `paths` is empty.
+pub fn load_exercises(paths: &[PathBuf]) -> Result<Vec<Exercise>, String> {
+    let mut sources: Vec<(String, String)> = Vec::new();
+    if paths.is_empty() {
+        sources.extend(
+            EMBEDDED
+                .iter()
+                .map(|(n, t)| (format!("exercises/{n}"), t.to_string())),
+        );
+    }
+    for f in exercise_files(paths)? {
+        sources.push((f.display().to_string(), read(&f)?));
     }
     let mut exercises = Vec::with_capacity(sources.len());
     for (name, text) in &sources {
@@ -76,33 +108,368 @@ pub fn load_exercises(paths: &[PathBuf]) -> Result<Vec<Exercise>, String> {
 
 /// Reads a text file, with an error that names it.
 pub fn read(path: &Path) -> Result<String, String> {
-    std::fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
+    fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
 }
 
-/// Reads a text file whose lines are graded one by one: bytes that are not
-/// UTF-8 become U+FFFD in their line (which then fails to parse and becomes
-/// an error row) instead of making the whole file unreadable.
-pub fn read_lossy(path: &Path) -> Result<String, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+/// The first bytes of a file as text, to tell CSV from JSON Lines.
+pub fn start_of(path: &Path) -> Result<String, String> {
+    let mut buf = vec![0u8; 1024];
+    let mut file = File::open(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    let n = file
+        .read(&mut buf)
+        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    buf.truncate(n);
+    Ok(String::from_utf8_lossy(&buf).into_owned())
 }
 
-/// Writes `contents` to `path` atomically: a temporary file in the same
-/// directory, then a rename, so a reader never sees half a report.
-pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
+/// A file's lines, one at a time, without their line breaks. Bytes that are
+/// not UTF-8 become U+FFFD in their line (which then fails to parse and
+/// becomes an error row) instead of making the whole file unreadable; a
+/// byte-order mark at the start is dropped. A read error ends the lines and
+/// is kept in [`Lines::error`].
+pub struct Lines {
+    reader: BufReader<File>,
+    buf: Vec<u8>,
+    first: bool,
+    /// The read error that ended the lines, if one did.
+    pub error: Option<io::Error>,
+}
+
+impl Lines {
+    /// Opens `path` for reading line by line.
+    pub fn open(path: &Path) -> Result<Lines, String> {
+        let file = File::open(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+        if file.metadata().is_ok_and(|m| m.is_dir()) {
+            return Err(format!(
+                "{}: cannot read: it is a directory",
+                path.display()
+            ));
+        }
+        Ok(Lines {
+            reader: BufReader::with_capacity(1 << 16, file),
+            buf: Vec::new(),
+            first: true,
+            error: None,
+        })
+    }
+}
+
+impl Iterator for Lines {
+    type Item = String;
+
+    fn next(&mut self) -> Option<String> {
+        if self.error.is_some() {
+            return None;
+        }
+        self.buf.clear();
+        match self.reader.read_until(b'\n', &mut self.buf) {
+            Ok(0) => None,
+            Ok(_) => {
+                if self.buf.last() == Some(&b'\n') {
+                    self.buf.pop();
+                }
+                let mut text = String::from_utf8_lossy(&self.buf).into_owned();
+                if std::mem::take(&mut self.first) && text.starts_with('\u{feff}') {
+                    text.drain(..'\u{feff}'.len_utf8());
+                }
+                Some(text)
+            }
+            Err(e) => {
+                self.error = Some(e);
+                None
+            }
+        }
+    }
+}
+
+/// Where `--out` sends a report.
+pub enum Destination {
+    /// `-`: standard output.
+    Stdout,
+    /// A path.
+    File(PathBuf),
+}
+
+impl Destination {
+    /// `-` is standard output; anything else a path.
+    pub fn of(path: &Path) -> Destination {
+        if path.as_os_str() == "-" {
+            Destination::Stdout
+        } else {
+            Destination::File(path.to_path_buf())
+        }
+    }
+}
+
+/// Refuses an output path that is one of `inputs` (the same file by device
+/// and inode, however it is spelt or linked).
+pub fn refuse_inputs(out: &Path, inputs: &[PathBuf]) -> Result<(), String> {
+    let Ok(target) = fs::metadata(out) else {
+        // Not there yet: it cannot be an input.
+        return Ok(());
+    };
+    if !target.is_file() {
+        return Ok(());
+    }
+    for input in inputs {
+        if fs::metadata(input).is_ok_and(|m| same_file(&m, &target)) {
+            return Err(format!(
+                "--out {} is the input file {}; write the report somewhere else (nothing was written)",
+                out.display(),
+                input.display()
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(unix)]
+fn same_file(a: &fs::Metadata, b: &fs::Metadata) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    a.dev() == b.dev() && a.ino() == b.ino()
+}
+
+#[cfg(not(unix))]
+fn same_file(a: &fs::Metadata, b: &fs::Metadata) -> bool {
+    a.len() == b.len()
+        && a.modified().ok() == b.modified().ok()
+        && a.created().ok() == b.created().ok()
+}
+
+/// Whether `path` names a file descriptor or a device rather than a file
+/// (`/dev/stdout`, `/dev/fd/1`, `/proc/self/fd/1`, `/dev/null`): such a path
+/// is written in place even when what is behind it is a regular file (the
+/// file a shell redirected standard output to).
+fn names_a_descriptor(path: &Path) -> bool {
+    path.starts_with("/dev") || path.starts_with("/proc")
+}
+
+/// A report file being written (see the module's documentation for what
+/// is guaranteed). Write to it, then [`OutFile::commit`]; dropping it
+/// without committing leaves the previous file as it was.
+pub struct OutFile {
+    out: BufWriter<File>,
+    shown: PathBuf,
+    kind: Kind,
+}
+
+enum Kind {
+    InPlace,
+    /// An unnamed file in the target's directory.
+    #[cfg(target_os = "linux")]
+    Anonymous {
+        target: PathBuf,
+    },
+    /// A named temporary file, removed unless committed.
+    Named {
+        temp: PathBuf,
+        target: PathBuf,
+        committed: bool,
+    },
+}
+
+impl OutFile {
+    /// Starts writing the report `path`.
+    pub fn create(path: &Path) -> Result<OutFile, String> {
+        let cannot = |e: io::Error| format!("{}: cannot write: {e}", path.display());
+        let existing = fs::metadata(path).ok();
+        if names_a_descriptor(path) || existing.as_ref().is_some_and(|m| !m.is_file()) {
+            let regular = existing.as_ref().is_some_and(fs::Metadata::is_file);
+            let file = OpenOptions::new()
+                .write(true)
+                .append(regular)
+                .open(path)
+                .map_err(cannot)?;
+            return Ok(OutFile {
+                out: BufWriter::with_capacity(1 << 16, file),
+                shown: path.to_path_buf(),
+                kind: Kind::InPlace,
+            });
+        }
+        // The file that will be replaced: through symlinks, so that a link
+        // to a report stays a link to the new report.
+        let target = match &existing {
+            Some(_) => fs::canonicalize(path).map_err(cannot)?,
+            None => {
+                let name = path
+                    .file_name()
+                    .ok_or_else(|| format!("{}: cannot write: not a file name", path.display()))?;
+                let parent = path
+                    .parent()
+                    .filter(|p| !p.as_os_str().is_empty())
+                    .unwrap_or(Path::new("."));
+                fs::canonicalize(parent).map_err(cannot)?.join(name)
+            }
+        };
+        let dir = target.parent().unwrap_or(Path::new("/")).to_path_buf();
+        let (file, kind) = match anonymous(&dir) {
+            Some(file) => (file, anonymous_kind(target)),
+            None => {
+                let temp = temp_name(&target);
+                let file = OpenOptions::new()
+                    .write(true)
+                    .create_new(true)
+                    .open(&temp)
+                    .map_err(cannot)?;
+                (
+                    file,
+                    Kind::Named {
+                        temp,
+                        target,
+                        committed: false,
+                    },
+                )
+            }
+        };
+        if let Some(m) = &existing {
+            // The new report keeps the old one's permissions.
+            let _ = file.set_permissions(m.permissions());
+        }
+        Ok(OutFile {
+            out: BufWriter::with_capacity(1 << 16, file),
+            shown: path.to_path_buf(),
+            kind,
+        })
+    }
+
+    /// Finishes the report: flushed and synced, then put in place.
+    pub fn commit(mut self) -> Result<(), String> {
+        let shown = self.shown.clone();
+        let cannot = |e: io::Error| format!("{}: cannot write: {e}", shown.display());
+        self.out.flush().map_err(cannot)?;
+        match &mut self.kind {
+            Kind::InPlace => Ok(()),
+            #[cfg(target_os = "linux")]
+            Kind::Anonymous { target } => {
+                let target = target.clone();
+                self.out.get_ref().sync_all().map_err(cannot)?;
+                let temp = temp_name(&target);
+                if link_anonymous(self.out.get_ref(), &temp).is_err() {
+                    // No /proc to name the file through: copy it instead.
+                    return copy_then_rename(self.out.get_mut(), &temp, &target).map_err(cannot);
+                }
+                fs::rename(&temp, &target).map_err(|e| {
+                    let _ = fs::remove_file(&temp);
+                    cannot(e)
+                })
+            }
+            Kind::Named {
+                temp,
+                target,
+                committed,
+            } => {
+                self.out.get_ref().sync_all().map_err(cannot)?;
+                fs::rename(&*temp, &*target).map_err(cannot)?;
+                *committed = true;
+                Ok(())
+            }
+        }
+    }
+}
+
+impl Write for OutFile {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.out.write(buf)
+    }
+    fn write_all(&mut self, buf: &[u8]) -> io::Result<()> {
+        self.out.write_all(buf)
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.out.flush()
+    }
+}
+
+impl Drop for OutFile {
+    fn drop(&mut self) {
+        if let Kind::Named {
+            temp,
+            committed: false,
+            ..
+        } = &self.kind
+        {
+            let _ = fs::remove_file(temp);
+        }
+    }
+}
+
+/// `.NAME.PID.tmp` beside `target`.
+fn temp_name(target: &Path) -> PathBuf {
+    let name = target
         .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_else(|| "out".to_string());
-    let temp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&temp, contents)
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "report".to_string());
+    target.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
+}
+
+#[cfg(target_os = "linux")]
+fn anonymous(dir: &Path) -> Option<File> {
+    use rustix::fs::{openat, Mode, OFlags, CWD};
+    let fd = openat(
+        CWD,
+        dir,
+        // Read and write, so that the fallback of `commit` can copy it.
+        OFlags::RDWR | OFlags::TMPFILE | OFlags::CLOEXEC,
+        Mode::from_bits_truncate(0o666),
+    )
+    .ok()?;
+    Some(File::from(fd))
+}
+
+#[cfg(not(target_os = "linux"))]
+fn anonymous(_dir: &Path) -> Option<File> {
+    None
+}
+
+#[cfg(target_os = "linux")]
+fn anonymous_kind(target: PathBuf) -> Kind {
+    Kind::Anonymous { target }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn anonymous_kind(target: PathBuf) -> Kind {
+    // `anonymous` never gives a file here.
+    Kind::Named {
+        temp: temp_name(&target),
+        target,
+        committed: false,
+    }
+}
+
+/// Gives the unnamed file `file` the name `temp`, through its
+/// `/proc/self/fd` entry (linking it by descriptor directly needs a
+/// privilege).
+#[cfg(target_os = "linux")]
+fn link_anonymous(file: &File, temp: &Path) -> io::Result<()> {
+    use rustix::fs::{linkat, AtFlags, CWD};
+    use std::os::fd::AsRawFd;
+    let proc_path = format!("/proc/self/fd/{}", file.as_raw_fd());
+    linkat(CWD, proc_path.as_str(), CWD, temp, AtFlags::SYMLINK_FOLLOW)?;
+    Ok(())
+}
+
+/// Copies a finished unnamed file into a named temporary one, then renames
+/// that over `target`; the temporary file is removed on any error.
+#[cfg(target_os = "linux")]
+fn copy_then_rename(file: &mut File, temp: &Path, target: &Path) -> io::Result<()> {
+    use std::io::Seek;
+    let result = (|| {
+        file.rewind()?;
+        let mut named = OpenOptions::new().write(true).create_new(true).open(temp)?;
+        io::copy(file, &mut named)?;
+        named.sync_all()?;
+        fs::rename(temp, target)
+    })();
+    if result.is_err() {
+        let _ = fs::remove_file(temp);
+    }
+    result
+}
+
+/// Writes `contents` to `path` as a report is written (see the module's
+/// documentation): for files written whole, such as figures.
+pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
+    let mut file = OutFile::create(path)?;
+    file.write_all(contents)
         .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
-    std::fs::rename(&temp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&temp);
-        format!("{}: cannot write: {e}", path.display())
-    })
+    file.commit()
 }

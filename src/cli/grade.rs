@@ -1,11 +1,20 @@
 //! `oscillate grade`: a class's answers in, scores and feedback out.
+//!
+//! The submissions are read line by line into the library's compact
+//! [`Class`], graded a chunk at a time and written as they are graded, so
+//! memory stays near the size of the submissions file whatever the size of
+//! the report.
 
-use super::files::{load_exercises, read_lossy, write_atomically};
-use oscillate::grade::batch::grade;
+use super::files::{
+    exercise_files, load_exercises, refuse_inputs, start_of, Destination, Lines, OutFile,
+};
+use super::output::{ExitCode, Output};
+use oscillate::grade::batch::{Assignment, Class};
 use oscillate::grade::prepare::prepare;
-use oscillate::grade::report;
-use oscillate::grade::submission::{detect_format, read_submissions};
-use std::io::IsTerminal;
+use oscillate::grade::report::{self, GradescopeStyle, ReportWriter};
+use oscillate::grade::submission::{self, detect_format, ReadOptions};
+use std::io::{IsTerminal, Write};
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 
 /// Report formats.
@@ -15,15 +24,26 @@ pub enum ReportFormat {
     Csv,
     /// Rows, totals and a class summary.
     Json,
+    /// One row per student, a column per exercise and a total (Canvas, Moodle).
+    Gradebook,
     /// Gradescope's results.json for one student's submission.
     Gradescope,
 }
 
+impl ReportFormat {
+    fn library(self) -> report::Format {
+        match self {
+            ReportFormat::Csv => report::Format::Csv,
+            ReportFormat::Json => report::Format::Json,
+            ReportFormat::Gradebook => report::Format::Gradebook,
+            ReportFormat::Gradescope => report::Format::Gradescope,
+        }
+    }
+}
+
 /// Arguments of `oscillate grade`.
 #[derive(clap::Args, Debug)]
-#[command(
-    after_help = "Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content).\n\nEvery submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part a student left out gets a row too. The report is written atomically.\n\nExample:\n  oscillate grade --exercises exercises/ --submissions class.csv --out report.csv"
-)]
+#[command(after_help = GRADE_HELP)]
 pub struct GradeArgs {
     /// Exercise files or directories of them (default: the section's
     /// exercises built into the program).
@@ -32,107 +52,192 @@ pub struct GradeArgs {
     /// The submissions file (CSV or JSON Lines).
     #[arg(long, value_name = "FILE")]
     submissions: PathBuf,
-    /// Where to write the report (default: standard output).
+    /// Where to write the report: a file (replaced atomically), `-` or
+    /// nothing for standard output. Never an input of the run.
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Report format.
     #[arg(long, value_enum, default_value_t = ReportFormat::Csv)]
     format: ReportFormat,
+    /// The exercises assigned: only these are graded and counted, and only
+    /// their parts get "no answer" rows (default: the exercises the
+    /// submissions name; with --format gradescope, every exercise loaded).
+    #[arg(long, num_args = 1.., value_name = "ID")]
+    assignment: Vec<String>,
+    /// One student's submission: every row is NAME's, and the file needs no
+    /// `student` column (a Gradescope upload).
+    #[arg(long, value_name = "NAME")]
+    student: Option<String>,
 }
 
+const GRADE_HELP: &str = "\
+Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; other columns ignored), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content). A quoted field may span lines only when the record it makes is well formed; otherwise its line is an error row and reading resumes on the next line.
+
+Every submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part of a graded exercise a student left out gets a row too.
+
+CSV columns: student, exercise, part, score (points earned), max_score (points possible), fraction (score / max_score), correct, status (graded, missing, error), feedback (how the answer was read, then the feedback). Then a TOTAL row per student: the points earned and possible over the graded exercises. Text cells that would start like a spreadsheet formula (= + - @ tab CR) start with ' instead.
+
+Gradebook columns: Student, ID, SIS User ID, SIS Login ID, Section (the Canvas layout; Student and SIS Login ID hold the student), one column of points earned per exercise, Total.
+
+The report is written atomically unless --out is a device or FIFO (written in place) or - (standard output).
+
+Examples:
+  oscillate grade --exercises exercises/ --submissions class.csv --out report.csv
+  oscillate grade --submissions class.csv --assignment p3 p4 --format gradebook --out grades.csv
+  oscillate grade --exercises exercises/p3.toml --submissions answers.csv --student ann --format gradescope";
+
 /// Runs `oscillate grade`.
-pub fn run(args: GradeArgs) -> i32 {
-    let exercises = match load_exercises(&args.exercises) {
-        Ok(e) => e,
+pub fn run(args: GradeArgs, out: &mut Output) -> ExitCode {
+    match grade(args, out) {
+        Ok(code) => code,
         Err(message) => {
-            eprintln!("error: {message}");
-            return 2;
-        }
-    };
-    let mut prepared = Vec::with_capacity(exercises.len());
-    for e in &exercises {
-        match prepare(e) {
-            Ok(p) => prepared.push(p),
-            Err(err) => {
-                eprintln!("error: {err}");
-                return 2;
-            }
+            out.error(&message);
+            ExitCode::BadInput
         }
     }
-    let text = match read_lossy(&args.submissions) {
-        Ok(t) => t,
-        Err(message) => {
-            eprintln!("error: {message}");
-            return 2;
-        }
+}
+
+fn grade(args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
+    let exercises = load_exercises(&args.exercises)?;
+    let prepared = exercises
+        .iter()
+        .map(prepare)
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    let destination = match &args.out {
+        Some(path) => Destination::of(path),
+        None => Destination::Stdout,
     };
-    let format = detect_format(&args.submissions.to_string_lossy(), &text);
-    let rows = match read_submissions(&text, format) {
-        Ok(r) => r,
-        Err(message) => {
-            eprintln!("error: {}: {message}", args.submissions.display());
-            return 2;
-        }
+    // Refused before anything is read or written, so the input is untouched.
+    if let Destination::File(path) = &destination {
+        let mut inputs = vec![args.submissions.clone()];
+        inputs.extend(exercise_files(&args.exercises)?);
+        refuse_inputs(path, &inputs)?;
+    }
+
+    let format = detect_format(
+        &args.submissions.to_string_lossy(),
+        &start_of(&args.submissions)?,
+    );
+    let options = ReadOptions {
+        student: args.student.clone(),
     };
-    let bar = if std::io::stderr().is_terminal() && rows.len() >= 10_000 {
-        let bar = indicatif::ProgressBar::new(rows.len() as u64);
-        bar.set_style(
-            indicatif::ProgressStyle::with_template(
-                "grading {bar:40} {pos}/{len} rows ({per_sec})",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        Some(bar)
+    let mut class = Class::new(&prepared);
+    if let Some(name) = &args.student {
+        class.add_student(name);
+    }
+    let mut lines = Lines::open(&args.submissions)?;
+    let rows = submission::rows(&mut lines, format, &options)
+        .map_err(|message| format!("{}: {message}", args.submissions.display()))?;
+    for row in rows {
+        class.push(row);
+    }
+    if let Some(e) = &lines.error {
+        return Err(format!("{}: cannot read: {e}", args.submissions.display()));
+    }
+    let gradescope = args.format == ReportFormat::Gradescope;
+    if gradescope && class.students() == 0 {
+        // A blank upload without a name is still one student's submission.
+        class.add_student("submission");
+    }
+    let assignment = if !args.assignment.is_empty() {
+        Assignment::Exercises(args.assignment.clone())
+    } else if gradescope {
+        Assignment::Exercises(prepared.iter().map(|e| e.id.clone()).collect())
     } else {
-        None
+        Assignment::Appearing
     };
+    let plan = class.plan(&assignment)?;
+    let mut writer = ReportWriter::new(args.format.library(), &plan, GradescopeStyle::default())?;
+
+    let mut file = match &destination {
+        Destination::File(path) => Some(OutFile::create(path)?),
+        Destination::Stdout => None,
+    };
+    let bar = progress_bar(plan.submitted());
     let progress = |n: usize| {
         if let Some(b) = &bar {
             b.set_position(n as u64);
         }
     };
-    let graded = grade(&prepared, &rows, &progress);
+    let mut written = 0;
+    let (tallied, failure) = {
+        let mut sink = Sink {
+            to: match &mut file {
+                Some(f) => f,
+                None => &mut *out,
+            },
+            failure: None,
+        };
+        let _ = sink.emit(&writer.start());
+        if sink.failure.is_none() {
+            plan.grade(&progress, &mut |rows| {
+                written += rows.len();
+                let text = writer.rows(rows);
+                sink.emit(&text)
+            });
+        }
+        let (text, tallied) = writer.finish();
+        if sink.failure.is_none() {
+            let _ = sink.emit(&text);
+        }
+        (tallied, sink.failure)
+    };
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let output = match args.format {
-        ReportFormat::Csv => report::csv(&graded, &prepared),
-        ReportFormat::Json => {
-            serde_json::to_string_pretty(&report::json(&graded, &prepared)).unwrap_or_default()
-                + "\n"
+    match (file, failure) {
+        // Dropping the unfinished file leaves the previous report as it was.
+        (Some(_), Some(e)) => {
+            let path = args.out.unwrap_or_default();
+            return Err(format!("{}: cannot write: {e}", path.display()));
         }
-        ReportFormat::Gradescope => match report::gradescope(&graded, &prepared) {
-            Ok(v) => serde_json::to_string_pretty(&v).unwrap_or_default() + "\n",
-            Err(message) => {
-                eprintln!("error: {message}");
-                return 2;
+        (Some(f), None) => f.commit()?,
+        // Standard output failed: `Output::finish` reports it (a closed pipe
+        // quietly), and nothing else is said.
+        (None, Some(_)) => return Ok(ExitCode::Success),
+        (None, None) => {}
+    }
+    out.note(&format!(
+        "graded {written} rows ({} submitted) for {} students; mean score {:.1}%",
+        plan.submitted(),
+        tallied.totals.len(),
+        tallied.mean * 100.0
+    ));
+    Ok(ExitCode::Success)
+}
+
+/// Where the report goes, and the first error writing it (after which
+/// grading stops: nobody would read the rest).
+struct Sink<'a> {
+    to: &'a mut dyn Write,
+    failure: Option<std::io::Error>,
+}
+
+impl Sink<'_> {
+    fn emit(&mut self, text: &str) -> ControlFlow<()> {
+        if self.failure.is_some() {
+            return ControlFlow::Break(());
+        }
+        match self.to.write_all(text.as_bytes()) {
+            Ok(()) => ControlFlow::Continue(()),
+            Err(e) => {
+                self.failure = Some(e);
+                ControlFlow::Break(())
             }
-        },
-    };
-    let totals = report::totals(&graded, &prepared);
-    let mean = if totals.is_empty() {
-        0.0
-    } else {
-        totals.iter().map(|t| t.score).sum::<f64>() / totals.len() as f64
-    };
-    eprintln!(
-        "graded {} rows ({} submitted) for {} students; mean score {:.1}%",
-        graded.len(),
-        rows.len(),
-        totals.len(),
-        mean * 100.0
-    );
-    match &args.out {
-        Some(path) => match write_atomically(path, output.as_bytes()) {
-            Ok(()) => 0,
-            Err(message) => {
-                eprintln!("error: {message}");
-                2
-            }
-        },
-        None => {
-            print!("{output}");
-            0
         }
     }
+}
+
+/// A progress bar on stderr for large interactive batches.
+fn progress_bar(rows: usize) -> Option<indicatif::ProgressBar> {
+    if !std::io::stderr().is_terminal() || rows < 10_000 {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(rows as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("grading {bar:40} {pos}/{len} rows ({per_sec})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    Some(bar)
 }

@@ -2,7 +2,7 @@
 
 use super::args::{parse_params, SystemArgs};
 use super::numbers::real;
-use super::output::{failure, print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::numeric::identities::{check_random, check_system, SystemReport, RANGES, TOLERANCE};
 use oscillate::ode::solve_text;
 use oscillate::symbolic::eval::eval_real;
@@ -32,20 +32,20 @@ pub struct IdentitiesArgs {
 }
 
 /// Runs `oscillate identities`.
-pub fn run(args: IdentitiesArgs) -> i32 {
+pub fn run(args: IdentitiesArgs, out: &mut Output) -> ExitCode {
     match &args.equation {
-        Some(equation) => one_system(&args, equation),
-        None => random(&args),
+        Some(equation) => one_system(&args, equation, out),
+        None => random(&args, out),
     }
 }
 
-fn random(args: &IdentitiesArgs) -> i32 {
+fn random(args: &IdentitiesArgs, out: &mut Output) -> ExitCode {
     if args.cases == 0 || args.cases > 100_000 {
-        return failure("--cases must be between 1 and 100000", args.format);
+        return out.failure("--cases must be between 1 and 100000", args.format);
     }
     let reports = match check_random(args.cases, args.seed) {
         Ok(r) => r,
-        Err(e) => return failure(&e.to_string(), args.format),
+        Err(e) => return out.failure(&e.to_string(), args.format),
     };
     match args.format {
         Format::Json => {
@@ -53,42 +53,38 @@ fn random(args: &IdentitiesArgs) -> i32 {
                 .iter()
                 .map(|(n, lo, hi)| (n.to_string(), serde_json::json!([lo, hi])))
                 .collect();
-            print_json(
+            out.json(
                 &serde_json::json!({"identities": reports, "tolerance": TOLERANCE, "seed": args.seed, "ranges": ranges}),
             );
         }
         Format::Text => {
             for r in &reports {
-                println!(
-                    "({}) {}: {} over {} systems (worst relative error {:.2e}, tolerance {TOLERANCE:e})",
+                out.print(&format!(
+                    "({}) {}: {} over {} systems (worst relative error {:.2e}, tolerance {TOLERANCE:e})\n",
                     r.id,
                     r.statement,
                     if r.holds { "holds" } else { "FAILS" },
                     r.cases,
                     r.max_relative_error
-                );
+                ));
             }
         }
     }
-    if reports.iter().all(|r| r.holds) {
-        0
-    } else {
-        1
-    }
+    ExitCode::verdict(reports.iter().all(|r| r.holds))
 }
 
-fn one_system(args: &IdentitiesArgs, equation: &str) -> i32 {
+fn one_system(args: &IdentitiesArgs, equation: &str, out: &mut Output) -> ExitCode {
     let Some(x0_text) = args.system.x0.as_deref() else {
-        return failure("--equation needs --x0", args.format);
+        return out.failure("--equation needs --x0", args.format);
     };
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
-        Err(m) => return failure(&m, args.format),
+        Err(m) => return out.failure(&m, args.format),
     };
     let v0_text = args.system.v0.as_deref().unwrap_or("0");
     let solution = match solve_text(equation, Some(x0_text), Some(v0_text), &params) {
         Ok(s) => s,
-        Err(e) => return failure(&e.to_string(), args.format),
+        Err(e) => return out.failure(&e.to_string(), args.format),
     };
     let value = |e: &oscillate::symbolic::Expr| {
         eval_real(e, &Default::default())
@@ -100,22 +96,22 @@ fn one_system(args: &IdentitiesArgs, equation: &str) -> i32 {
         value(&solution.form.c),
         value(&solution.form.k),
     ) else {
-        return failure(
+        return out.failure(
             "the coefficients must be numbers; give symbols values with --param",
             args.format,
         );
     };
     let (x0, v0) = match (real("--x0", x0_text), real("--v0", v0_text)) {
         (Ok(a), Ok(b)) => (a, b),
-        (Err(e), _) | (_, Err(e)) => return failure(&e, args.format),
+        (Err(e), _) | (_, Err(e)) => return out.failure(&e, args.format),
     };
     let report = match check_system(m, c, k, x0, v0) {
         Ok(r) => r,
-        Err(e) => return failure(&e.to_string(), args.format),
+        Err(e) => return out.failure(&e.to_string(), args.format),
     };
     let note = v0_note(&report);
     match args.format {
-        Format::Json => print_json(&serde_json::json!({
+        Format::Json => out.json(&serde_json::json!({
             "identities": [
                 {"id": "5a", "statement": "maxima at t = 0, T, 2T, …", "cases": 1, "max_relative_error": report.spacing_error, "holds": report.spacing_error <= TOLERANCE},
                 {"id": "5b", "statement": "x1/x2 = e^(cT/(2m))", "cases": 1, "max_relative_error": report.ratio_error, "holds": report.ratio_error <= TOLERANCE},
@@ -127,25 +123,26 @@ fn one_system(args: &IdentitiesArgs, equation: &str) -> i32 {
             "note": note,
         })),
         Format::Text => {
-            println!("T = 2π/√(k/m − c²/(4m²)) = {}", report.period);
-            println!("e^(cT/(2m)) = {}", report.ratio);
-            println!("maxima (closed form, then integration):");
+            let mut text = format!("T = 2π/√(k/m − c²/(4m²)) = {}\n", report.period);
+            text.push_str(&format!("e^(cT/(2m)) = {}\n", report.ratio));
+            text.push_str("maxima (closed form, then integration):\n");
             for (a, b) in report.maxima.iter().zip(&report.maxima_integrated) {
-                println!(
-                    "  t = {:<22} x = {:<22} | t = {:<22} x = {}",
+                text.push_str(&format!(
+                    "  t = {:<22} x = {:<22} | t = {:<22} x = {}\n",
                     a.t, a.x, b.t, b.x
-                );
+                ));
             }
-            println!(
-                "spacing vs T: worst relative error {:.2e}; ratio vs e^(cT/(2m)): {:.2e}",
+            text.push_str(&format!(
+                "spacing vs T: worst relative error {:.2e}; ratio vs e^(cT/(2m)): {:.2e}\n",
                 report.spacing_error, report.ratio_error
-            );
+            ));
             if let Some(n) = &note {
-                println!("note: {n}");
+                text.push_str(&format!("note: {n}\n"));
             }
+            out.print(&text);
         }
     }
-    0
+    ExitCode::Success
 }
 
 fn v0_note(report: &SystemReport) -> Option<String> {

@@ -1,7 +1,9 @@
-//! Command-line parsing (clap derive) and dispatch. Exit codes, for every
-//! command: 0 success, 1 a checked answer is wrong (`check`), 2 the command's
-//! own input is bad (it does not parse, a file is missing, a value is out of
-//! range), with the reason on stderr.
+//! Command-line parsing (clap derive) and dispatch. Every command prints
+//! through one [`output::Output`] and returns an [`output::ExitCode`]: 0
+//! success, 1 a checked answer is wrong (`check`) or an identity fails
+//! (`identities`), 2 the command's own input is bad or its output cannot be
+//! written (the reason on stderr), 141 the reader of standard output went
+//! away (nothing printed).
 
 mod args;
 mod check;
@@ -18,6 +20,7 @@ mod simulate;
 mod solve;
 
 use clap::{Parser, Subcommand};
+use output::{ExitCode, Output};
 
 /// Teaches and checks the mathematics of pendulums and mass–spring systems.
 #[derive(Parser, Debug)]
@@ -51,23 +54,36 @@ enum Command {
 
 /// Runs the command line and returns the process exit code.
 pub fn run() -> i32 {
-    let cli = match Cli::try_parse() {
-        Ok(cli) => cli,
+    let mut out = Output::new();
+    let code = match Cli::try_parse() {
+        Ok(cli) => dispatch(cli.command, &mut out),
         Err(e) => {
-            let code = if e.use_stderr() { 2 } else { 0 };
-            let _ = e.print();
-            return code;
+            // clap's help and errors go through the same writer as
+            // everything else: `--help | head -1` must not panic, and an
+            // error that quotes a bad argument shows it escaped.
+            let text = e.render().to_string();
+            if e.use_stderr() {
+                out.note(text.trim_end());
+                ExitCode::BadInput
+            } else {
+                out.print(&text);
+                ExitCode::Success
+            }
         }
     };
-    match cli.command {
-        Command::Eval(args) => eval::run(args),
-        Command::Solve(args) => solve::run(args),
-        Command::Check(args) => check::run(args),
-        Command::Grade(args) => grade::run(args),
-        Command::Exercises(args) => exercises::run(args),
-        Command::Period(args) => period::run(args),
-        Command::Simulate(args) => simulate::run(args),
-        Command::Identities(args) => identities::run(args),
-        Command::Plot(args) => plot::run(args),
+    out.finish(code).code()
+}
+
+fn dispatch(command: Command, out: &mut Output) -> ExitCode {
+    match command {
+        Command::Eval(args) => eval::run(args, out),
+        Command::Solve(args) => solve::run(args, out),
+        Command::Check(args) => check::run(args, out),
+        Command::Grade(args) => grade::run(args, out),
+        Command::Exercises(args) => exercises::run(args, out),
+        Command::Period(args) => period::run(args, out),
+        Command::Simulate(args) => simulate::run(args, out),
+        Command::Identities(args) => identities::run(args, out),
+        Command::Plot(args) => plot::run(args, out),
     }
 }

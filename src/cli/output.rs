@@ -1,6 +1,59 @@
-//! Shared output helpers: formats, JSON printing, error reporting.
+//! Everything a command prints goes through [`Output`]: results to standard
+//! output, messages to standard error, and the typed [`ExitCode`].
+//!
+//! Two promises live here. Writing never panics: a closed pipe
+//! (`oscillate solve | head -1`) ends the command quietly with exit code
+//! 141, and any other write error (a full disk) is one line on stderr and
+//! exit code 2. And nothing a user typed reaches a terminal raw: messages
+//! are passed through [`escape_keeping_lines`], JSON strings through
+//! [`safe_json`], so control characters and bidirectional overrides are
+//! shown as escapes.
 
-use oscillate::syntax::{diagnostic, ParseError};
+use oscillate::render::safe_json;
+use oscillate::syntax::diagnostic::{self, escape_keeping_lines};
+use oscillate::syntax::ParseError;
+use std::io::{self, Write};
+
+/// The process exit code, the same for every command.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExitCode {
+    /// 0: the command did what was asked (and a checked answer is right).
+    Success,
+    /// 1: a checked answer is wrong (`check`) or an identity fails
+    /// (`identities`).
+    Wrong,
+    /// 2: the command could not run as asked: its input is bad (it does not
+    /// parse, a file is missing, a value is out of range) or its output
+    /// cannot be written. The reason is on stderr.
+    BadInput,
+    /// 141 (128 + SIGPIPE): the reader of standard output went away, as
+    /// `head -1` does. This is the status a shell reports for programs that
+    /// die of SIGPIPE (`yes | head -1`), so pipelines with `pipefail` see
+    /// the same thing from this program as from any other; nothing is
+    /// printed.
+    OutputClosed,
+}
+
+impl ExitCode {
+    /// The number the process exits with.
+    pub fn code(self) -> i32 {
+        match self {
+            ExitCode::Success => 0,
+            ExitCode::Wrong => 1,
+            ExitCode::BadInput => 2,
+            ExitCode::OutputClosed => 141,
+        }
+    }
+
+    /// `Success` when `ok`, else `Wrong`.
+    pub fn verdict(ok: bool) -> ExitCode {
+        if ok {
+            ExitCode::Success
+        } else {
+            ExitCode::Wrong
+        }
+    }
+}
 
 /// Output formats shared by the commands that print one result.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -11,38 +64,143 @@ pub enum Format {
     Json,
 }
 
-/// Prints a JSON value (pretty, with a trailing newline) to stdout.
-pub fn print_json(value: &serde_json::Value) {
-    println!(
-        "{}",
-        serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".to_string())
-    );
+/// Standard output and standard error for one command. The first error
+/// writing standard output is remembered and later writes are skipped;
+/// [`Output::finish`] turns it into the exit code.
+pub struct Output {
+    stdout: io::BufWriter<io::StdoutLock<'static>>,
+    failed: Option<io::Error>,
 }
 
-/// Reports a parse error of `source` (given as `what`): the caret diagnostic
-/// on stderr, and with JSON output also `{"error": …}` on stdout. Returns
-/// exit code 2.
-pub fn parse_failure(what: &str, source: &str, error: &ParseError, format: Format) -> i32 {
-    eprintln!("{what}:\n{}", diagnostic::render(source, error));
-    if format == Format::Json {
-        print_json(&serde_json::json!({
-            "error": {
-                "message": error.to_string(),
-                "start": error.span.start,
-                "end": error.span.end,
-                "input": what,
+impl Output {
+    /// Standard output (buffered) and standard error.
+    pub fn new() -> Output {
+        Output {
+            stdout: io::BufWriter::new(io::stdout().lock()),
+            failed: None,
+        }
+    }
+
+    /// Writes `text` to standard output as it is (a result: CSV, LaTeX, a
+    /// table). Text that comes from input is escaped by whoever built it.
+    pub fn print(&mut self, text: &str) {
+        let _ = self.write_all(text.as_bytes());
+    }
+
+    /// Writes `text` to standard output with unsafe characters escaped
+    /// (line breaks kept): for text meant for a terminal that may quote
+    /// input, such as an exercise's statement.
+    pub fn print_text(&mut self, text: &str) {
+        self.print(&escape_keeping_lines(text));
+    }
+
+    /// Prints a value as indented JSON with a trailing newline, every
+    /// string escaped ([`safe_json`]).
+    pub fn json<T: serde::Serialize + ?Sized>(&mut self, value: &T) {
+        let text = safe_json::pretty(value) + "\n";
+        self.print(&text);
+    }
+
+    /// Writes a message to standard error, escaped (line breaks kept), with
+    /// a newline. Errors writing standard error are ignored: there is
+    /// nowhere left to report them.
+    pub fn note(&mut self, message: &str) {
+        // Whatever was printed so far goes first, so that a message appears
+        // after the output it follows when both streams are one terminal.
+        let _ = self.flush();
+        let mut stderr = io::stderr().lock();
+        let _ = writeln!(stderr, "{}", escape_keeping_lines(message));
+    }
+
+    /// `error: <message>` on standard error.
+    pub fn error(&mut self, message: &str) {
+        self.note(&format!("error: {message}"));
+    }
+
+    /// Reports a parse error of `source` (given as `what`): the caret
+    /// diagnostic on stderr, and with JSON output also `{"error": …}` on
+    /// stdout. Returns [`ExitCode::BadInput`].
+    pub fn parse_failure(
+        &mut self,
+        what: &str,
+        source: &str,
+        error: &ParseError,
+        format: Format,
+    ) -> ExitCode {
+        self.note(&format!("{what}:\n{}", diagnostic::render(source, error)));
+        if format == Format::Json {
+            self.json(&serde_json::json!({
+                "error": {
+                    "message": error.to_string(),
+                    "start": error.span.start,
+                    "end": error.span.end,
+                    "input": what,
+                }
+            }));
+        }
+        ExitCode::BadInput
+    }
+
+    /// Reports a plain error (no span): stderr, and `{"error": …}` on stdout
+    /// with JSON output. Returns [`ExitCode::BadInput`].
+    pub fn failure(&mut self, message: &str, format: Format) -> ExitCode {
+        self.error(message);
+        if format == Format::Json {
+            self.json(&serde_json::json!({ "error": { "message": message } }));
+        }
+        ExitCode::BadInput
+    }
+
+    /// Flushes standard output and decides the exit code: `code` when every
+    /// write succeeded, [`ExitCode::OutputClosed`] (silently) when the reader
+    /// closed the pipe, else one line on stderr and [`ExitCode::BadInput`].
+    pub fn finish(mut self, code: ExitCode) -> ExitCode {
+        let _ = self.flush();
+        match self.failed.take() {
+            None => code,
+            Some(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::OutputClosed,
+            Some(e) => {
+                let mut stderr = io::stderr().lock();
+                let _ = writeln!(stderr, "error: cannot write to standard output: {e}");
+                ExitCode::BadInput
             }
-        }));
+        }
     }
-    2
+
+    fn remember<T>(&mut self, result: io::Result<T>) -> io::Result<T> {
+        if let Err(e) = &result {
+            if self.failed.is_none() {
+                self.failed = Some(io::Error::new(e.kind(), e.to_string()));
+            }
+        }
+        result
+    }
 }
 
-/// Reports a plain error (no span): stderr, and `{"error": …}` on stdout
-/// with JSON output. Returns exit code 2.
-pub fn failure(message: &str, format: Format) -> i32 {
-    eprintln!("error: {message}");
-    if format == Format::Json {
-        print_json(&serde_json::json!({ "error": { "message": message } }));
+/// Standard output as a writer, for commands that stream (`grade`). Errors
+/// are returned to the caller and remembered for [`Output::finish`].
+impl Write for Output {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        if self.failed.is_some() {
+            return Err(io::Error::other("standard output has failed"));
+        }
+        let result = self.stdout.write(buf);
+        self.remember(result)
     }
-    2
+
+    fn write_all(&mut self, buf: &[u8]) -> io::Result<()> {
+        if self.failed.is_some() {
+            return Err(io::Error::other("standard output has failed"));
+        }
+        let result = self.stdout.write_all(buf);
+        self.remember(result)
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        if self.failed.is_some() {
+            return Ok(());
+        }
+        let result = self.stdout.flush();
+        self.remember(result)
+    }
 }

@@ -1,7 +1,7 @@
 //! `oscillate period`: the pendulum's small-angle and exact periods.
 
 use super::numbers::{list, real};
-use super::output::{failure, print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::numeric::period::period_report;
 use oscillate::ode::steps::significant;
 
@@ -30,25 +30,25 @@ pub struct PeriodArgs {
 }
 
 /// Runs `oscillate period`.
-pub fn run(args: PeriodArgs) -> i32 {
+pub fn run(args: PeriodArgs, out: &mut Output) -> ExitCode {
     let length = match real("--length", &args.length) {
         Ok(v) => v,
-        Err(m) => return failure(&m, args.format),
+        Err(m) => return out.failure(&m, args.format),
     };
     let g = match args.g.as_deref().map(|g| real("--g", g)).transpose() {
         Ok(v) => v,
-        Err(m) => return failure(&m, args.format),
+        Err(m) => return out.failure(&m, args.format),
     };
     let amplitudes = match list("--amplitude", &args.amplitude) {
         Ok(v) if !v.is_empty() => v,
-        Ok(_) => return failure("--amplitude needs at least one angle", args.format),
-        Err(m) => return failure(&m, args.format),
+        Ok(_) => return out.failure("--amplitude needs at least one angle", args.format),
+        Err(m) => return out.failure(&m, args.format),
     };
     let mut reports = Vec::new();
     for a in &amplitudes {
         match period_report(length, g.unwrap_or(DEFAULT_G), *a) {
             Ok(r) => reports.push(r),
-            Err(e) => return failure(&e.to_string(), args.format),
+            Err(e) => return out.failure(&e.to_string(), args.format),
         }
     }
     match args.format {
@@ -58,7 +58,7 @@ pub fn run(args: PeriodArgs) -> i32 {
             } else {
                 serde_json::to_value(&reports)
             };
-            print_json(&value.unwrap_or_default());
+            out.json(&value.unwrap_or_default());
         }
         Format::Text => {
             let g_note = if g.is_none() {
@@ -66,21 +66,22 @@ pub fn run(args: PeriodArgs) -> i32 {
             } else {
                 ""
             };
-            println!("l = {length}, g = {}{g_note}", g.unwrap_or(DEFAULT_G));
-            println!(
-                "{:>14}  {:>16}  {:>16}  {:>12}",
+            let mut text = format!("l = {length}, g = {}{g_note}\n", g.unwrap_or(DEFAULT_G));
+            text.push_str(&format!(
+                "{:>14}  {:>16}  {:>16}  {:>12}\n",
                 "amplitude α", "small-angle T", "exact T", "difference"
-            );
+            ));
             for r in &reports {
-                println!(
-                    "{:>14}  {:>16}  {:>16}  {:>11.6}%",
+                text.push_str(&format!(
+                    "{:>14}  {:>16}  {:>16}  {:>11.6}%\n",
                     significant(r.amplitude),
                     significant(r.small_angle),
                     significant(r.exact),
                     r.relative_difference * 100.0
-                );
+                ));
             }
+            out.print(&text);
         }
     }
-    0
+    ExitCode::Success
 }

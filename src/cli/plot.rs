@@ -3,6 +3,7 @@
 use super::args::parse_params;
 use super::files::write_atomically;
 use super::numbers::{list, real};
+use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::Exercise;
 use oscillate::plot::figure::{render_svg, Figure};
 use oscillate::plot::motion::{motion_figure, pendulum_figure, period_figure, MotionPlot};
@@ -40,7 +41,7 @@ pub struct PlotArgs {
     /// Draw the envelope ±R·e^(−bt/2) of underdamped curves, dashed.
     #[arg(long)]
     envelope: bool,
-    /// The SVG file to write.
+    /// The SVG file to write (`-`: standard output).
     #[arg(long, value_name = "FILE.svg", required = true)]
     out: Option<PathBuf>,
 }
@@ -61,7 +62,7 @@ enum Kind {
         /// The largest amplitude (default π/4).
         #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
         to: Option<String>,
-        /// The SVG file to write.
+        /// The SVG file to write (`-`: standard output).
         #[arg(long, value_name = "FILE.svg")]
         out: PathBuf,
     },
@@ -79,7 +80,7 @@ enum Kind {
         /// The end of the time axis (default five small-angle periods).
         #[arg(long, value_name = "EXPR")]
         until: Option<String>,
-        /// The SVG file to write.
+        /// The SVG file to write (`-`: standard output).
         #[arg(long, value_name = "FILE.svg")]
         out: PathBuf,
     },
@@ -105,25 +106,34 @@ fn parse_vary(text: &str) -> Result<(String, Vec<f64>), String> {
     Ok((name.to_string(), values))
 }
 
-fn write(figure: &Figure, out: &Path) -> Result<(), String> {
+/// Writes the figure to `path`, or to standard output for `-`.
+fn write(figure: &Figure, path: &Path, out: &mut Output) -> Result<(), String> {
     let svg = render_svg(figure).map_err(|e| e.to_string())?;
-    write_atomically(out, svg.as_bytes())?;
-    eprintln!("wrote {} ({} curves)", out.display(), figure.curves.len());
+    if path.as_os_str() == "-" {
+        out.print(&svg);
+        return Ok(());
+    }
+    write_atomically(path, svg.as_bytes())?;
+    out.note(&format!(
+        "wrote {} ({} curves)",
+        path.display(),
+        figure.curves.len()
+    ));
     Ok(())
 }
 
 /// Runs `oscillate plot`.
-pub fn run(args: PlotArgs) -> i32 {
-    match plot(args) {
-        Ok(()) => 0,
+pub fn run(args: PlotArgs, out: &mut Output) -> ExitCode {
+    match plot(args, out) {
+        Ok(()) => ExitCode::Success,
         Err(message) => {
-            eprintln!("error: {message}");
-            2
+            out.error(&message);
+            ExitCode::BadInput
         }
     }
 }
 
-fn plot(args: PlotArgs) -> Result<(), String> {
+fn plot(args: PlotArgs, sink: &mut Output) -> Result<(), String> {
     match args.kind {
         Some(Kind::Period {
             length,
@@ -137,7 +147,7 @@ fn plot(args: PlotArgs) -> Result<(), String> {
             let from = optional("--from", from.as_deref())?.unwrap_or(-std::f64::consts::FRAC_PI_4);
             let to = optional("--to", to.as_deref())?.unwrap_or(std::f64::consts::FRAC_PI_4);
             let figure = period_figure(length, g, from, to).map_err(|e| e.to_string())?;
-            write(&figure, &out)
+            write(&figure, &out, sink)
         }
         Some(Kind::Pendulum {
             length,
@@ -151,7 +161,7 @@ fn plot(args: PlotArgs) -> Result<(), String> {
             let g = optional("--g", g.as_deref())?.unwrap_or(super::period::DEFAULT_G);
             let until = optional("--until", until.as_deref())?;
             let figure = pendulum_figure(length, g, amplitude, until).map_err(|e| e.to_string())?;
-            write(&figure, &out)
+            write(&figure, &out, sink)
         }
         None => {
             let (Some(equation), Some(x0), Some(v0), Some(out)) =
@@ -173,14 +183,14 @@ fn plot(args: PlotArgs) -> Result<(), String> {
                 title: None,
             })
             .map_err(|e| e.to_string())?;
-            write(&figure, &out)
+            write(&figure, &out, sink)
         }
     }
 }
 
 /// Writes the figure of an exercise (its `figure` table) into `dir` as
 /// `<id>.svg`.
-pub fn exercise_figures(exercise: &Exercise, dir: &Path) -> Result<(), String> {
+pub fn exercise_figures(exercise: &Exercise, dir: &Path, out: &mut Output) -> Result<(), String> {
     let Some(spec) = &exercise.figure else {
         return Err(format!("exercise `{}` has no figure", exercise.id));
     };
@@ -207,5 +217,5 @@ pub fn exercise_figures(exercise: &Exercise, dir: &Path) -> Result<(), String> {
         title: spec.title.as_deref(),
     })
     .map_err(|e| e.to_string())?;
-    write(&figure, &dir.join(format!("{}.svg", exercise.id)))
+    write(&figure, &dir.join(format!("{}.svg", exercise.id)), out)
 }

@@ -2,7 +2,7 @@
 
 use super::args::parse_params;
 use super::numbers::real;
-use super::output::{parse_failure, print_json};
+use super::output::{ExitCode, Output};
 use oscillate::numeric::integrate::{integrate, Tolerances};
 use oscillate::numeric::simulate::Acceleration;
 use oscillate::ode::solve_text;
@@ -68,12 +68,16 @@ fn json_format(f: TableFormat) -> super::output::Format {
 }
 
 /// Runs `oscillate simulate`.
-pub fn run(args: SimulateArgs) -> i32 {
+pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
     let errors = json_format(args.format);
-    let fail = |m: &str| super::output::failure(m, errors);
+    macro_rules! fail {
+        ($m:expr) => {
+            return out.failure($m, errors)
+        };
+    }
     let params = match parse_params(&args.params) {
         Ok(p) => p,
-        Err(m) => return fail(&m),
+        Err(m) => fail!(&m),
     };
     let mut values: BTreeMap<String, Expr> = BTreeMap::new();
     for (name, text) in &params {
@@ -81,16 +85,16 @@ pub fn run(args: SimulateArgs) -> i32 {
             Ok(r) => {
                 values.insert(name.clone(), r.value);
             }
-            Err(e) => return parse_failure(&format!("--param {name}"), text, &e, errors),
+            Err(e) => return out.parse_failure(&format!("--param {name}"), text, &e, errors),
         }
     }
     let equation = match read_equation(&args.equation, &Context::open(Mode::Equation)) {
         Ok(r) => r.value,
-        Err(e) => return parse_failure("the equation", &args.equation, &e, errors),
+        Err(e) => return out.parse_failure("the equation", &args.equation, &e, errors),
     };
     let acceleration = match Acceleration::from_equation(&equation, &values) {
         Ok(a) => a,
-        Err(e) => return fail(&e.to_string()),
+        Err(e) => fail!(&e.to_string()),
     };
     let number = |what: &str, text: &str| -> Result<f64, String> {
         let e = read_expression(text, &Context::open(Mode::Expression))
@@ -105,7 +109,7 @@ pub fn run(args: SimulateArgs) -> i32 {
         number("--until", &args.until),
     ) {
         (Ok(a), Ok(b), Ok(c)) => (a, b, c),
-        (Err(m), _, _) | (_, Err(m), _) | (_, _, Err(m)) => return fail(&m),
+        (Err(m), _, _) | (_, Err(m), _) | (_, _, Err(m)) => fail!(&m),
     };
     let step = match args
         .step
@@ -114,7 +118,7 @@ pub fn run(args: SimulateArgs) -> i32 {
         .transpose()
     {
         Ok(s) => s.unwrap_or(until / 100.0),
-        Err(m) => return fail(&m),
+        Err(m) => fail!(&m),
     };
     let rows = match integrate(
         acceleration.function(),
@@ -125,7 +129,7 @@ pub fn run(args: SimulateArgs) -> i32 {
         Tolerances::TIGHT,
     ) {
         Ok(r) => r,
-        Err(e) => return fail(&e.to_string()),
+        Err(e) => fail!(&e.to_string()),
     };
     let linear = match args.compare {
         Some(Compare::Linear) => {
@@ -135,7 +139,7 @@ pub fn run(args: SimulateArgs) -> i32 {
                 .and_then(|p| Program::compile(&p, &["t"]).ok())
             {
                 Some(p) => Some(p),
-                None => return fail("the linearised equation has no closed form here (it must be linear after sin x ≈ x, with numeric coefficients)"),
+                None => fail!("the linearised equation has no closed form here (it must be linear after sin x ≈ x, with numeric coefficients)"),
             }
         }
         None => None,
@@ -143,19 +147,19 @@ pub fn run(args: SimulateArgs) -> i32 {
     let x = &acceleration.dependent;
     match args.format {
         TableFormat::Csv => {
-            let mut out = String::from("t,x,v");
+            let mut text = String::from("t,x,v");
             if linear.is_some() {
-                out.push_str(",linear");
+                text.push_str(",linear");
             }
-            out.push('\n');
+            text.push('\n');
             for r in &rows {
-                out.push_str(&format!("{},{},{}", r.t, r.x, r.v));
+                text.push_str(&format!("{},{},{}", r.t, r.x, r.v));
                 if let Some(p) = &linear {
-                    out.push_str(&format!(",{}", p.eval(&[r.t])));
+                    text.push_str(&format!(",{}", p.eval(&[r.t])));
                 }
-                out.push('\n');
+                text.push('\n');
             }
-            print!("{out}");
+            out.print(&text);
         }
         TableFormat::Json => {
             let rows_json: Vec<serde_json::Value> = rows
@@ -168,7 +172,7 @@ pub fn run(args: SimulateArgs) -> i32 {
                     v
                 })
                 .collect();
-            print_json(&serde_json::json!({
+            out.json(&serde_json::json!({
                 "equation": args.equation,
                 "dependent": x,
                 "acceleration": format!("{x}'' = {}", acceleration.text),
@@ -178,5 +182,5 @@ pub fn run(args: SimulateArgs) -> i32 {
             }));
         }
     }
-    0
+    ExitCode::Success
 }

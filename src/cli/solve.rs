@@ -2,7 +2,7 @@
 //! equation.
 
 use super::args::{parse_params, SystemArgs};
-use super::output::{failure, parse_failure, print_json};
+use super::output::{ExitCode, Output};
 use oscillate::ode::{solve_text, SolveError};
 use oscillate::render::solution as render;
 use oscillate::syntax::diagnostic;
@@ -52,7 +52,7 @@ fn json_errors(format: SolveFormat) -> super::output::Format {
 }
 
 /// Runs `oscillate solve`.
-pub fn run(args: SolveArgs) -> i32 {
+pub fn run(args: SolveArgs, out: &mut Output) -> ExitCode {
     let error_format = json_errors(args.format);
     let (equation, x0, v0) = match &args.equation {
         Some(e) => (e.clone(), args.system.x0.clone(), args.system.v0.clone()),
@@ -64,23 +64,23 @@ pub fn run(args: SolveArgs) -> i32 {
     };
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
-        Err(message) => return failure(&message, error_format),
+        Err(message) => return out.failure(&message, error_format),
     };
     let solution = match solve_text(&equation, x0.as_deref(), v0.as_deref(), &params) {
         Ok(s) => s,
         Err(SolveError::Parse { what, text, error }) => {
-            return parse_failure(&what, &text, &error, error_format)
+            return out.parse_failure(&what, &text, &error, error_format)
         }
-        Err(SolveError::Ode(e)) => return failure(&e.to_string(), error_format),
+        Err(SolveError::Ode(e)) => return out.failure(&e.to_string(), error_format),
     };
     for w in &solution.warnings {
-        eprintln!("{}", diagnostic::render_warning(&equation, w));
+        out.note(&diagnostic::render_warning(&equation, w));
     }
     match args.format {
-        SolveFormat::Text => print!("{}", render::text(&solution)),
-        SolveFormat::Latex => print!("{}", render::latex_doc(&solution, args.standalone)),
-        SolveFormat::Markdown => print!("{}", render::markdown(&solution)),
-        SolveFormat::Json => print_json(&render::json(&solution)),
+        SolveFormat::Text => out.print_text(&render::text(&solution)),
+        SolveFormat::Latex => out.print(&render::latex_doc(&solution, args.standalone)),
+        SolveFormat::Markdown => out.print(&render::markdown(&solution)),
+        SolveFormat::Json => out.json(&render::json(&solution)),
     }
-    0
+    ExitCode::Success
 }

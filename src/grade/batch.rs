@@ -1,17 +1,31 @@
-//! Grading a class: every submitted row gets a graded row (an unreadable
-//! line, an unknown exercise or part, an empty answer included, each with
-//! its reason and score 0), and every part a student left out gets a row
-//! too. Work is parallel (rayon) and identical answers to the same part
-//! are read and compiled once; the order of the result is fixed (student,
-//! exercise, part, line), so the same input gives the same report.
+//! Grading a class, streaming: rows go into a [`Class`] one at a time and
+//! are kept in a compact form (names and answers interned, about 32 bytes a
+//! row besides the distinct texts); [`Class::plan`] fixes the report's order
+//! and which exercises are graded; [`Plan::grade`] then checks the rows a
+//! chunk at a time, in report order, and hands each chunk of [`Graded`] rows
+//! to the caller, which writes it out and drops it. Memory is therefore
+//! about the size of the submissions, not of the report.
+//!
+//! Every submitted row gets a graded row (an unreadable line, an unknown
+//! exercise or part, an empty answer included, each with its reason and
+//! score 0), and every part of a graded exercise that a student left out
+//! gets a row too. The exercises graded are those that appear in the
+//! submissions, or the assignment named with [`Assignment::Exercises`].
+//!
+//! Work is parallel (rayon); identical answers to the same part are read and
+//! compiled once (a bounded cache, [`CACHE_LIMIT`]). The order of the rows
+//! is fixed (student, then exercise and part in file order, then line), so
+//! the same input gives the same report.
 
 use super::prepare::{PreparedExercise, Reference};
-use super::submission::Row;
+use super::submission::{Problem, Row};
 use crate::check::function::PreparedAnswer;
 use crate::check::Outcome;
+use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
 use crate::syntax::ParseError;
 use rayon::prelude::*;
-use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
+use std::collections::HashMap;
+use std::ops::ControlFlow;
 
 /// What happened to a row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
@@ -21,13 +35,29 @@ pub enum Status {
     Graded,
     /// The student submitted nothing for this part.
     Missing,
-    /// The row could not be graded (unreadable, unknown exercise or part).
+    /// The row could not be graded (unreadable, unknown exercise or part,
+    /// an exercise outside the assignment).
     Error,
+}
+
+impl Status {
+    /// The name used in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Graded => "graded",
+            Status::Missing => "missing",
+            Status::Error => "error",
+        }
+    }
 }
 
 /// One row of the report.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Graded {
+    /// The row's exercise and part as indices into the exercises (file
+    /// order), when they are known.
+    #[serde(skip)]
+    pub position: Option<(usize, usize)>,
     /// The submissions line, for submitted rows.
     pub line: Option<usize>,
     /// Who.
@@ -38,240 +68,669 @@ pub struct Graded {
     pub part: String,
     /// The answer as submitted.
     pub answer: Option<String>,
-    /// Score 0..1.
-    pub score: f64,
-    /// Points earned (score × the part's points).
-    pub points: f64,
-    /// Points the part is worth (0 when the part is unknown).
-    pub max_points: f64,
-    /// Whether the answer is right.
-    pub correct: bool,
-    /// Feedback.
-    pub feedback: Vec<String>,
-    /// How the answer was read.
-    pub interpreted: Option<String>,
     /// What happened.
     pub status: Status,
+    /// Points earned.
+    pub score: f64,
+    /// Points possible: what the part is worth (0 when the row names no
+    /// graded part).
+    pub max_score: f64,
+    /// `score / max_score`, 0 to 1 (0 when `max_score` is 0).
+    pub fraction: f64,
+    /// Whether the answer is right.
+    pub correct: bool,
+    /// How the answer was read, cut to [`ECHO_LIMIT`] characters.
+    pub interpreted: Option<String>,
+    /// Feedback, most important first.
+    pub feedback: Vec<String>,
 }
 
-fn error_row(
-    line: Option<usize>,
-    student: &str,
-    exercise: &str,
-    part: &str,
-    answer: Option<&str>,
-    reason: String,
-) -> Graded {
-    Graded {
-        line,
-        student: student.to_string(),
-        exercise: exercise.to_string(),
-        part: part.to_string(),
-        answer: answer.map(str::to_string),
-        score: 0.0,
-        points: 0.0,
-        max_points: 0.0,
-        correct: false,
-        feedback: vec![reason],
-        interpreted: None,
-        status: Status::Error,
+/// Which exercises are graded.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Assignment {
+    /// Those some row of the submissions names (by a known exercise id).
+    Appearing,
+    /// These, by id. Rows for other exercises are error rows (not counted);
+    /// parts of these that a student left out get "no answer" rows.
+    Exercises(Vec<String>),
+}
+
+/// The most prepared answers kept at once. A class has a few hundred
+/// distinct answers per part, which all fit; a file of millions of distinct
+/// answers is read again chunk by chunk instead of held.
+pub const CACHE_LIMIT: usize = 20_000;
+
+/// How many report rows are checked together (in parallel) before they are
+/// handed on.
+const CHUNK: usize = 8192;
+
+const NONE: u32 = u32::MAX;
+
+/// Distinct strings, numbered in order of first appearance.
+#[derive(Default)]
+struct Interner {
+    map: HashMap<Box<str>, u32>,
+}
+
+impl Interner {
+    fn intern(&mut self, s: &str) -> u32 {
+        if let Some(&id) = self.map.get(s) {
+            return id;
+        }
+        // Ids are u32: more than four billion distinct names cannot come
+        // from a file this program can read in memory anyway.
+        let id = u32::try_from(self.map.len()).unwrap_or(NONE - 1);
+        self.map.insert(s.into(), id);
+        id
+    }
+
+    fn into_vec(self) -> Vec<Box<str>> {
+        let mut v: Vec<(u32, Box<str>)> = self.map.into_iter().map(|(s, i)| (i, s)).collect();
+        v.sort_unstable_by_key(|(i, _)| *i);
+        v.into_iter().map(|(_, s)| s).collect()
     }
 }
 
-type AnswerKey<'a> = (usize, usize, &'a str);
+#[derive(Clone, Copy, Debug)]
+struct Entry {
+    line: usize,
+    /// Student id, or [`NONE`] for a row whose student could not be read.
+    student: u32,
+    what: What,
+}
 
-/// Grades `rows` against `exercises`. `progress` is called with the number
-/// of rows done so far (from worker threads).
+#[derive(Clone, Copy, Debug)]
+enum What {
+    /// A readable row for a known part: exercise and part indices, the
+    /// answer's text id.
+    Answer { e: u32, p: u32, answer: u32 },
+    /// A readable row whose exercise or part is unknown (text ids).
+    Unknown {
+        exercise: u32,
+        part: u32,
+        answer: u32,
+    },
+    /// An unreadable row: an index into [`Class::bad`].
+    Bad { index: u32 },
+}
+
+/// What is kept of an unreadable row.
+struct BadEntry {
+    problem: Problem,
+    /// Text ids, or [`NONE`].
+    exercise: u32,
+    part: u32,
+    /// The part, when the exercise and part it names are known.
+    located: Option<(u32, u32)>,
+}
+
+/// A class being read: add rows with [`Class::push`], then [`Class::plan`].
+pub struct Class<'e> {
+    exercises: &'e [PreparedExercise],
+    index: HashMap<&'e str, usize>,
+    students: Interner,
+    texts: Interner,
+    entries: Vec<Entry>,
+    bad: Vec<BadEntry>,
+    appears: Vec<bool>,
+}
+
+impl<'e> Class<'e> {
+    /// An empty class to be graded against `exercises`.
+    pub fn new(exercises: &'e [PreparedExercise]) -> Class<'e> {
+        Class {
+            exercises,
+            index: exercises
+                .iter()
+                .enumerate()
+                .map(|(i, e)| (e.id.as_str(), i))
+                .collect(),
+            students: Interner::default(),
+            texts: Interner::default(),
+            entries: Vec::new(),
+            bad: Vec::new(),
+            appears: vec![false; exercises.len()],
+        }
+    }
+
+    /// Makes `name` a student of the class even without rows: a blank
+    /// submission still gets a row for every part.
+    pub fn add_student(&mut self, name: &str) {
+        if !name.is_empty() {
+            self.students.intern(name);
+        }
+    }
+
+    /// The number of named students so far.
+    pub fn students(&self) -> usize {
+        self.students.map.len()
+    }
+
+    /// The number of rows pushed.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Whether no row was pushed.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    fn locate(&mut self, exercise: &str, part: &str) -> Option<(u32, u32)> {
+        let &e = self.index.get(exercise)?;
+        self.appears[e] = true;
+        let p = self.exercises[e].parts.iter().position(|x| x.id == part)?;
+        Some((e as u32, p as u32))
+    }
+
+    fn student(&mut self, name: &str) -> u32 {
+        if name.is_empty() {
+            NONE
+        } else {
+            self.students.intern(name)
+        }
+    }
+
+    /// Adds one row of the submissions.
+    pub fn push(&mut self, row: Row) {
+        let what = match &row.content {
+            Ok(s) => {
+                let student = self.student(&s.student);
+                let answer = self.texts.intern(&s.answer);
+                let what = match self.locate(&s.exercise, &s.part) {
+                    Some((e, p)) => What::Answer { e, p, answer },
+                    None => What::Unknown {
+                        exercise: self.texts.intern(&s.exercise),
+                        part: self.texts.intern(&s.part),
+                        answer,
+                    },
+                };
+                (student, what)
+            }
+            Err(bad) => {
+                let student = self.student(bad.student.as_deref().unwrap_or(""));
+                let exercise = bad.exercise.as_deref().unwrap_or("");
+                let part = bad.part.as_deref().unwrap_or("");
+                let located = self.locate(exercise, part);
+                let text = |texts: &mut Interner, s: &str| {
+                    if s.is_empty() {
+                        NONE
+                    } else {
+                        texts.intern(s)
+                    }
+                };
+                let entry = BadEntry {
+                    problem: bad.problem.clone(),
+                    exercise: text(&mut self.texts, exercise),
+                    part: text(&mut self.texts, part),
+                    located,
+                };
+                let index = u32::try_from(self.bad.len()).unwrap_or(NONE);
+                self.bad.push(entry);
+                (student, What::Bad { index })
+            }
+        };
+        self.entries.push(Entry {
+            line: row.line,
+            student: what.0,
+            what: what.1,
+        });
+    }
+
+    /// Fixes the exercises graded and the report's order. Fails when the
+    /// assignment names an exercise that is not loaded.
+    pub fn plan(self, assignment: &Assignment) -> Result<Plan<'e>, String> {
+        let graded = match assignment {
+            Assignment::Appearing => self.appears.clone(),
+            Assignment::Exercises(ids) => {
+                let mut graded = vec![false; self.exercises.len()];
+                for id in ids {
+                    match self.index.get(id.as_str()) {
+                        Some(&e) => graded[e] = true,
+                        None => {
+                            return Err(format!(
+                                "--assignment names `{id}`, which is not an exercise; the exercises are {}",
+                                known(self.exercises)
+                            ))
+                        }
+                    }
+                }
+                graded
+            }
+        };
+        let names = self.students.into_vec();
+        // Ranks by name, so the report is in student order.
+        let mut order: Vec<u32> = (0..names.len() as u32).collect();
+        order.sort_unstable_by(|&a, &b| names[a as usize].cmp(&names[b as usize]));
+        let mut rank = vec![0u32; names.len()];
+        for (r, &id) in order.iter().enumerate() {
+            rank[id as usize] = r as u32;
+        }
+        let mut entries = self.entries;
+        let bad = self.bad;
+        // Lines are unique, so this order is total and the sort need not be
+        // stable (a stable sort would allocate a copy of every entry).
+        entries.par_sort_unstable_by_key(|entry| {
+            let student = match entry.student {
+                NONE => u32::MAX,
+                id => rank[id as usize],
+            };
+            (student, position(entry, &bad), entry.line)
+        });
+        // From here a student's id is their rank.
+        for entry in &mut entries {
+            if entry.student != NONE {
+                entry.student = rank[entry.student as usize];
+            }
+        }
+        let mut names: Vec<Option<Box<str>>> = names.into_iter().map(Some).collect();
+        let students: Vec<Box<str>> = order
+            .iter()
+            .map(|&id| names[id as usize].take().unwrap_or_default())
+            .collect();
+        Ok(Plan {
+            exercises: self.exercises,
+            index: self.index,
+            graded,
+            students,
+            texts: self.texts.into_vec(),
+            entries,
+            bad,
+        })
+    }
+}
+
+fn known(exercises: &[PreparedExercise]) -> String {
+    exercises
+        .iter()
+        .map(|e| e.id.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The part an entry is sorted under: its exercise and part when known.
+fn position(entry: &Entry, bad: &[BadEntry]) -> (u32, u32) {
+    match entry.what {
+        What::Answer { e, p, .. } => (e, p),
+        What::Bad { index } => bad
+            .get(index as usize)
+            .and_then(|b| b.located)
+            .unwrap_or((NONE, NONE)),
+        What::Unknown { .. } => (NONE, NONE),
+    }
+}
+
+/// A class ready to grade, in report order.
+pub struct Plan<'e> {
+    exercises: &'e [PreparedExercise],
+    index: HashMap<&'e str, usize>,
+    graded: Vec<bool>,
+    /// Names in report order (a student's id is their rank).
+    students: Vec<Box<str>>,
+    texts: Vec<Box<str>>,
+    entries: Vec<Entry>,
+    bad: Vec<BadEntry>,
+}
+
+enum Work {
+    Entry(usize),
+    Missing { student: u32, e: usize, p: usize },
+}
+
+enum Cached {
+    Function(Result<PreparedAnswer, ParseError>),
+    Done(Outcome),
+}
+
+type Key = (u32, u32, u32);
+
+impl<'e> Plan<'e> {
+    /// The exercises loaded.
+    pub fn exercises(&self) -> &'e [PreparedExercise] {
+        self.exercises
+    }
+
+    /// Whether exercise `e` (an index into [`Plan::exercises`]) is graded.
+    pub fn is_graded(&self, e: usize) -> bool {
+        self.graded.get(e).copied().unwrap_or(false)
+    }
+
+    /// The graded exercises, in file order.
+    pub fn graded_exercises(&self) -> impl Iterator<Item = (usize, &'e PreparedExercise)> + '_ {
+        self.exercises
+            .iter()
+            .enumerate()
+            .filter(|(e, _)| self.graded[*e])
+    }
+
+    /// The points a student can earn: the sum over the graded exercises.
+    pub fn possible(&self) -> f64 {
+        self.graded_exercises()
+            .flat_map(|(_, e)| e.parts.iter())
+            .map(|p| p.points)
+            .sum()
+    }
+
+    /// The number of named students.
+    pub fn students(&self) -> usize {
+        self.students.len()
+    }
+
+    /// The number of rows submitted (records read, bad ones included).
+    pub fn submitted(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Grades every row and hands them to `sink` a chunk at a time, in
+    /// report order, with each student's rows together; `sink` returns
+    /// `ControlFlow::Break` to stop early (the output was closed).
+    /// `progress` is told how many submitted rows are done.
+    pub fn grade(
+        &self,
+        progress: &(dyn Fn(usize) + Sync),
+        sink: &mut dyn FnMut(Vec<Graded>) -> ControlFlow<()>,
+    ) {
+        let graded_parts: Vec<(u32, u32)> = self
+            .graded_exercises()
+            .flat_map(|(e, ex)| (0..ex.parts.len()).map(move |p| (e as u32, p as u32)))
+            .collect();
+        let mut cache: HashMap<Key, Cached> = HashMap::new();
+        let mut work: Vec<Work> = Vec::with_capacity(CHUNK + graded_parts.len());
+        let mut next = 0;
+        let mut done = 0;
+        let groups = self.students.len() + 1;
+        for student in 0..groups as u32 {
+            let start = next;
+            let named = (student as usize) < self.students.len();
+            let id = if named { student } else { NONE };
+            while next < self.entries.len() && self.entries[next].student == id {
+                next += 1;
+            }
+            if named {
+                self.merge_missing(student, start..next, &graded_parts, &mut work);
+            } else {
+                work.extend((start..next).map(Work::Entry));
+            }
+            let last = student as usize + 1 == groups;
+            if work.len() >= CHUNK || (last && !work.is_empty()) {
+                let rows = self.check(&work, &mut cache);
+                done += work.iter().filter(|w| matches!(w, Work::Entry(_))).count();
+                work.clear();
+                progress(done);
+                if sink(rows).is_break() {
+                    return;
+                }
+                if cache.len() > CACHE_LIMIT {
+                    cache.clear();
+                }
+            }
+        }
+    }
+
+    /// A student's entries with a "missing" item for each graded part they
+    /// did not submit, in part order.
+    fn merge_missing(
+        &self,
+        student: u32,
+        range: std::ops::Range<usize>,
+        graded_parts: &[(u32, u32)],
+        work: &mut Vec<Work>,
+    ) {
+        let mut k = range.start;
+        let at = |k: usize| position(&self.entries[k], &self.bad);
+        for &(e, p) in graded_parts {
+            while k < range.end && at(k) < (e, p) {
+                work.push(Work::Entry(k));
+                k += 1;
+            }
+            if k < range.end && at(k) == (e, p) {
+                while k < range.end && at(k) == (e, p) {
+                    work.push(Work::Entry(k));
+                    k += 1;
+                }
+            } else {
+                work.push(Work::Missing {
+                    student,
+                    e: e as usize,
+                    p: p as usize,
+                });
+            }
+        }
+        work.extend((k..range.end).map(Work::Entry));
+    }
+
+    fn text(&self, id: u32) -> &str {
+        self.texts.get(id as usize).map(|s| &**s).unwrap_or("")
+    }
+
+    fn name(&self, student: u32) -> &str {
+        self.students
+            .get(student as usize)
+            .map(|s| &**s)
+            .unwrap_or("")
+    }
+
+    /// Checks a chunk: distinct answers not yet cached are read (in
+    /// parallel), then every row is checked (in parallel).
+    fn check(&self, work: &[Work], cache: &mut HashMap<Key, Cached>) -> Vec<Graded> {
+        let mut keys: Vec<Key> = work
+            .iter()
+            .filter_map(|w| match w {
+                Work::Entry(k) => match self.entries[*k].what {
+                    What::Answer { e, p, answer } if self.graded[e as usize] => {
+                        Some((e, p, answer))
+                    }
+                    _ => None,
+                },
+                Work::Missing { .. } => None,
+            })
+            .filter(|key| !cache.contains_key(key))
+            .collect();
+        keys.sort_unstable();
+        keys.dedup();
+        let prepared: Vec<(Key, Cached)> = keys
+            .into_par_iter()
+            .map(|key| {
+                let (e, p, answer) = key;
+                let exercise = &self.exercises[e as usize];
+                let part = &exercise.parts[p as usize];
+                let answer = self.text(answer);
+                let cached = match &part.reference {
+                    Reference::Function(f) if !answer.trim().is_empty() => {
+                        Cached::Function(f.read(answer))
+                    }
+                    // The other kinds' verdicts do not depend on the
+                    // student: checked once, whole.
+                    _ => Cached::Done(part.check(&exercise.id, "", answer)),
+                };
+                (key, cached)
+            })
+            .collect();
+        cache.extend(prepared);
+        let cache = &*cache;
+        work.par_iter().map(|w| self.row(w, cache)).collect()
+    }
+
+    fn row(&self, work: &Work, cache: &HashMap<Key, Cached>) -> Graded {
+        let (k, e, p) = match *work {
+            Work::Missing { student, e, p } => {
+                let exercise = &self.exercises[e];
+                let part = &exercise.parts[p];
+                return Graded {
+                    position: Some((e, p)),
+                    line: None,
+                    student: self.name(student).to_string(),
+                    exercise: exercise.id.clone(),
+                    part: part.id.clone(),
+                    answer: None,
+                    status: Status::Missing,
+                    score: 0.0,
+                    max_score: part.points,
+                    fraction: 0.0,
+                    correct: false,
+                    interpreted: None,
+                    feedback: vec!["no answer was submitted for this part".to_string()],
+                };
+            }
+            Work::Entry(k) => match self.entries[k].what {
+                What::Answer { e, p, .. } => (k, e as usize, p as usize),
+                _ => return self.error_row(&self.entries[k]),
+            },
+        };
+        let entry = &self.entries[k];
+        let What::Answer { answer: id, .. } = entry.what else {
+            return self.error_row(entry);
+        };
+        let exercise = &self.exercises[e];
+        let part = &exercise.parts[p];
+        let student = self.name(entry.student);
+        let answer = self.text(id);
+        let base = |status, max_score, feedback| Graded {
+            position: Some((e, p)),
+            line: Some(entry.line),
+            student: student.to_string(),
+            exercise: exercise.id.clone(),
+            part: part.id.clone(),
+            answer: Some(answer.to_string()),
+            status,
+            score: 0.0,
+            max_score,
+            fraction: 0.0,
+            correct: false,
+            interpreted: None,
+            feedback,
+        };
+        if !self.graded[e] {
+            let assigned: Vec<&str> = self
+                .graded_exercises()
+                .map(|(_, x)| x.id.as_str())
+                .collect();
+            return base(
+                Status::Error,
+                0.0,
+                vec![format!(
+                    "exercise `{}` is not in the assignment ({}); this row is not graded",
+                    exercise.id,
+                    assigned.join(", ")
+                )],
+            );
+        }
+        let outcome = match cache.get(&(e as u32, p as u32, id)) {
+            Some(Cached::Function(Ok(prepared))) => match &part.reference {
+                Reference::Function(f) => f.check(prepared, &[&exercise.id, &part.id, student]),
+                _ => part.check(&exercise.id, student, answer),
+            },
+            Some(Cached::Function(Err(error))) => Outcome::unparsed(answer, error),
+            Some(Cached::Done(outcome)) => outcome.clone(),
+            // Every key of a chunk is prepared before its rows are checked;
+            // checking afresh keeps the verdict right all the same.
+            None => part.check(&exercise.id, student, answer),
+        };
+        let mut row = base(Status::Graded, part.points, outcome.feedback);
+        row.score = outcome.score * part.points;
+        row.fraction = outcome.score;
+        row.correct = outcome.correct;
+        row.interpreted = outcome
+            .interpreted
+            .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
+        row
+    }
+
+    fn error_row(&self, entry: &Entry) -> Graded {
+        let student = self.name(entry.student).to_string();
+        let (exercise, part, answer, located, reason) = match entry.what {
+            What::Unknown {
+                exercise,
+                part,
+                answer,
+            } => {
+                let (x, y) = (self.text(exercise), self.text(part));
+                let reason = match self.index.get(x) {
+                    Some(&e) => {
+                        let parts: Vec<&str> = self.exercises[e]
+                            .parts
+                            .iter()
+                            .map(|p| p.id.as_str())
+                            .collect();
+                        format!(
+                            "unknown part `{y}` of exercise `{x}`; its parts are {}",
+                            parts.join(", ")
+                        )
+                    }
+                    None => format!(
+                        "unknown exercise `{x}`; the exercises are {}",
+                        known(self.exercises)
+                    ),
+                };
+                (x, y, Some(self.text(answer)), None, reason)
+            }
+            What::Bad { index } => match self.bad.get(index as usize) {
+                Some(b) => (
+                    if b.exercise == NONE {
+                        ""
+                    } else {
+                        self.text(b.exercise)
+                    },
+                    if b.part == NONE {
+                        ""
+                    } else {
+                        self.text(b.part)
+                    },
+                    None,
+                    b.located.map(|(e, p)| (e as usize, p as usize)),
+                    format!("line {} {}", entry.line, b.problem),
+                ),
+                None => (
+                    "",
+                    "",
+                    None,
+                    None,
+                    format!("line {} cannot be read", entry.line),
+                ),
+            },
+            What::Answer { .. } => ("", "", None, None, String::new()),
+        };
+        // A bad row at a graded part still says what the part is worth.
+        let max_score = located
+            .filter(|&(e, _)| self.graded[e])
+            .map(|(e, p)| self.exercises[e].parts[p].points)
+            .unwrap_or(0.0);
+        Graded {
+            position: located,
+            line: Some(entry.line),
+            student,
+            exercise: exercise.to_string(),
+            part: part.to_string(),
+            answer: answer.map(str::to_string),
+            status: Status::Error,
+            score: 0.0,
+            max_score,
+            fraction: 0.0,
+            correct: false,
+            interpreted: None,
+            feedback: vec![reason],
+        }
+    }
+}
+
+/// Grades `rows` against `exercises` (the exercises that appear in them)
+/// and returns every report row, in report order: a convenience over
+/// [`Class`] and [`Plan`] for small classes and tests.
 pub fn grade(
     exercises: &[PreparedExercise],
     rows: &[Row],
     progress: &(dyn Fn(usize) + Sync),
 ) -> Vec<Graded> {
-    let index: BTreeMap<&str, usize> = exercises
-        .iter()
-        .enumerate()
-        .map(|(i, e)| (e.id.as_str(), i))
-        .collect();
-    let locate = |exercise: &str, part: &str| -> Result<(usize, usize), String> {
-        let Some(&e) = index.get(exercise) else {
-            let known: Vec<&str> = index.keys().copied().collect();
-            return Err(format!(
-                "unknown exercise `{exercise}`; the exercises are {}",
-                known.join(", ")
-            ));
-        };
-        match exercises[e].parts.iter().position(|p| p.id == part) {
-            Some(p) => Ok((e, p)),
-            None => {
-                let known: Vec<&str> = exercises[e].parts.iter().map(|p| p.id.as_str()).collect();
-                Err(format!(
-                    "unknown part `{part}` of exercise `{exercise}`; its parts are {}",
-                    known.join(", ")
-                ))
-            }
-        }
-    };
-
-    // Distinct answers, read and compiled (function parts) or fully checked
-    // (the other kinds, whose verdict does not depend on the student) once.
-    let mut keys: Vec<AnswerKey> = rows
-        .iter()
-        .filter_map(|r| r.content.as_ref().ok())
-        .filter_map(|s| {
-            locate(&s.exercise, &s.part)
-                .ok()
-                .map(|(e, p)| (e, p, s.answer.as_str()))
-        })
-        .collect();
-    keys.sort_unstable();
-    keys.dedup();
-    enum Cached {
-        Function(Result<PreparedAnswer, ParseError>),
-        Done(Outcome),
+    let mut class = Class::new(exercises);
+    for row in rows {
+        class.push(row.clone());
     }
-    let cache: HashMap<AnswerKey, Cached> = keys
-        .par_iter()
-        .map(|&(e, p, answer)| {
-            let part = &exercises[e].parts[p];
-            let cached = match &part.reference {
-                Reference::Function(f) if !answer.trim().is_empty() => {
-                    Cached::Function(f.read(answer))
-                }
-                _ => Cached::Done(part.check(&exercises[e].id, "", answer)),
-            };
-            ((e, p, answer), cached)
-        })
-        .collect();
-
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let mut graded: Vec<(Option<(usize, usize)>, Graded)> = rows
-        .par_iter()
-        .map(|row| {
-            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            if n % 1024 == 0 {
-                progress(n);
-            }
-            let line = Some(row.line);
-            let submission = match &row.content {
-                Ok(s) => s,
-                Err(bad) => {
-                    let student = bad.student.clone().unwrap_or_default();
-                    let exercise = bad.exercise.clone().unwrap_or_default();
-                    let part = bad.part.clone().unwrap_or_default();
-                    let position = locate(&exercise, &part).ok();
-                    return (
-                        position,
-                        error_row(line, &student, &exercise, &part, None, bad.reason.clone()),
-                    );
-                }
-            };
-            let (e, p) = match locate(&submission.exercise, &submission.part) {
-                Ok(found) => found,
-                Err(reason) => {
-                    return (
-                        None,
-                        error_row(
-                            line,
-                            &submission.student,
-                            &submission.exercise,
-                            &submission.part,
-                            Some(&submission.answer),
-                            reason,
-                        ),
-                    )
-                }
-            };
-            let part = &exercises[e].parts[p];
-            let outcome = match cache.get(&(e, p, submission.answer.as_str())) {
-                Some(Cached::Function(Ok(prepared))) => match &part.reference {
-                    Reference::Function(f) => {
-                        f.check(prepared, &[&exercises[e].id, &part.id, &submission.student])
-                    }
-                    _ => Outcome::empty(),
-                },
-                Some(Cached::Function(Err(error))) => Outcome::unparsed(&submission.answer, error),
-                Some(Cached::Done(outcome)) => outcome.clone(),
-                None => part.check(&exercises[e].id, &submission.student, &submission.answer),
-            };
-            let status = Status::Graded;
-            (
-                Some((e, p)),
-                Graded {
-                    line,
-                    student: submission.student.clone(),
-                    exercise: submission.exercise.clone(),
-                    part: submission.part.clone(),
-                    answer: Some(submission.answer.clone()),
-                    score: outcome.score,
-                    points: outcome.score * part.points,
-                    max_points: part.points,
-                    correct: outcome.correct,
-                    feedback: outcome.feedback,
-                    interpreted: outcome.interpreted,
-                    status,
-                },
-            )
-        })
-        .collect();
-    progress(rows.len());
-
-    // Parts each student left out. (Borrowed keys and a separate vector of
-    // missing rows: this runs once per student and part, and cloning names
-    // for every lookup showed up in the benchmark.)
-    let students: BTreeSet<&str> = graded
-        .iter()
-        .map(|(_, g)| g.student.as_str())
-        .filter(|s| !s.is_empty())
-        .collect();
-    let answered: HashSet<(&str, usize, usize)> = graded
-        .iter()
-        .filter_map(|(pos, g)| pos.map(|(e, p)| (g.student.as_str(), e, p)))
-        .collect();
-    let mut missing = Vec::new();
-    for &student in &students {
-        for (e, exercise) in exercises.iter().enumerate() {
-            for (p, part) in exercise.parts.iter().enumerate() {
-                if !answered.contains(&(student, e, p)) {
-                    missing.push((
-                        Some((e, p)),
-                        Graded {
-                            line: None,
-                            student: student.to_string(),
-                            exercise: exercise.id.clone(),
-                            part: part.id.clone(),
-                            answer: None,
-                            score: 0.0,
-                            points: 0.0,
-                            max_points: part.points,
-                            correct: false,
-                            feedback: vec!["no answer was submitted for this part".to_string()],
-                            interpreted: None,
-                            status: Status::Missing,
-                        },
-                    ));
-                }
-            }
-        }
+    let mut all = Vec::new();
+    if let Ok(plan) = class.plan(&Assignment::Appearing) {
+        plan.grade(progress, &mut |chunk| {
+            all.extend(chunk);
+            ControlFlow::Continue(())
+        });
     }
-    drop(answered);
-    drop(students);
-    graded.extend(missing);
-    // The fixed order: named students first, by name, then exercise and part
-    // in file order, then line. The key borrows, so sorting clones nothing.
-    graded.par_sort_by(|(pa, a), (pb, b)| order_key(pa, a).cmp(&order_key(pb, b)));
-    graded.into_iter().map(|(_, g)| g).collect()
-}
-
-/// The report's order: named students first, by name, then exercise and
-/// part in file order, then line.
-fn order_key<'a>(
-    pos: &Option<(usize, usize)>,
-    g: &'a Graded,
-) -> (bool, &'a str, (usize, usize), usize) {
-    (
-        g.student.is_empty(),
-        g.student.as_str(),
-        pos.unwrap_or((usize::MAX, usize::MAX)),
-        g.line.unwrap_or(usize::MAX),
-    )
+    all
 }

@@ -1,7 +1,38 @@
 //! Reading a class's submissions: CSV with a header naming `student`,
 //! `exercise`, `part` and `answer` (RFC 4180 quoting; other columns are
-//! ignored), or JSON Lines with those keys. A line that cannot be read
-//! becomes a [`Row`] with its reason, never a lost line.
+//! ignored), or JSON Lines with those keys.
+//!
+//! The promise is that no line is lost: every physical line that starts a
+//! record gives a [`Row`], an answer or a [`BadRow`] that says what is wrong
+//! with it. The danger is the quote. RFC 4180 lets a quoted field run over
+//! line breaks, so one stray `"` (`alice,p3,c0,"10cos(t)`) would otherwise
+//! swallow every line up to the next quote in the file, and the students on
+//! those lines would vanish from the report. Here a quoted field may span
+//! lines only when the record it makes is well formed:
+//!
+//! - strictly RFC 4180 (every quote inside a quoted field doubled, each
+//!   closing quote followed by a comma or the end of the record, no quote
+//!   inside an unquoted field) with as many fields as the header;
+//! - none of the lines it runs onto holds a comma: a line a stray quote
+//!   would swallow is a row, and rows have commas, while the rest of a
+//!   multi-line answer (a cell typed with Alt-Enter) almost never does;
+//! - at most [`MAX_RECORD_BYTES`] long.
+//!
+//! Otherwise its first line is an error row (a quote is not closed) and
+//! reading resumes on the next line. A record on one line is read leniently:
+//! a field whose quoting is not RFC 4180 (`10"`, `"a"b`) is taken as typed.
+//!
+//! Reading is streaming: [`rows`] takes the file's lines one at a time, so a
+//! large class is never held in memory as text.
+
+use std::collections::VecDeque;
+use std::fmt;
+
+/// The longest record that may span lines, in bytes: ten times the longest
+/// answer the parser accepts. A quote left open in a large file would
+/// otherwise make the reader look through the rest of the file for its
+/// partner before deciding.
+pub const MAX_RECORD_BYTES: usize = 100_000;
 
 /// One submitted answer.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -16,8 +47,8 @@ pub struct Submission {
     pub answer: String,
 }
 
-/// One line of the submissions file: an answer, or why it could not be read
-/// (with whatever could be recovered of who sent it).
+/// One record of the submissions file: an answer, or why it could not be
+/// read (with whatever could be recovered of who sent it).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Row {
     /// The 1-based line (record start) in the file.
@@ -26,17 +57,168 @@ pub struct Row {
     pub content: Result<Submission, BadRow>,
 }
 
-/// An unreadable line.
+/// An unreadable record.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct BadRow {
-    /// Why.
-    pub reason: String,
+    /// What is wrong with it.
+    pub problem: Problem,
     /// The student, if it could be read.
     pub student: Option<String>,
     /// The exercise, if it could be read.
     pub exercise: Option<String>,
     /// The part, if it could be read.
     pub part: Option<String>,
+}
+
+impl BadRow {
+    fn new(problem: Problem) -> BadRow {
+        BadRow {
+            problem,
+            student: None,
+            exercise: None,
+            part: None,
+        }
+    }
+
+    /// `line N <what is wrong>`, as the report shows it.
+    pub fn reason(&self, line: usize) -> String {
+        format!("line {line} {}", self.problem)
+    }
+}
+
+/// A column or key a record must give.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Column {
+    /// `student`.
+    Student,
+    /// `exercise`.
+    Exercise,
+    /// `part`.
+    Part,
+    /// `answer`.
+    Answer,
+}
+
+impl Column {
+    /// All four, in header order.
+    pub const ALL: [Column; 4] = [
+        Column::Student,
+        Column::Exercise,
+        Column::Part,
+        Column::Answer,
+    ];
+
+    /// The column's name in the header.
+    pub fn name(self) -> &'static str {
+        match self {
+            Column::Student => "student",
+            Column::Exercise => "exercise",
+            Column::Part => "part",
+            Column::Answer => "answer",
+        }
+    }
+}
+
+/// What is wrong with an unreadable record. Displayed without the line
+/// number ([`BadRow::reason`] adds it).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Problem {
+    /// A quote opened on this line is not closed before the end of the file,
+    /// or the record it would make is not well formed.
+    UnclosedQuote,
+    /// A quoted field opened on this line runs onto `next`, which holds a
+    /// comma and so is read as a row of its own.
+    QuoteRunsOn {
+        /// The line it would swallow.
+        next: usize,
+    },
+    /// A quoted field opened on this line would make a record longer than
+    /// [`MAX_RECORD_BYTES`].
+    RecordTooLong,
+    /// Fewer fields than the header has.
+    TooFewFields {
+        /// Fields on the line.
+        found: usize,
+        /// Fields in the header.
+        expected: usize,
+    },
+    /// More fields than the header has (an unquoted comma, most likely).
+    TooManyFields {
+        /// Fields on the line.
+        found: usize,
+        /// Fields in the header.
+        expected: usize,
+    },
+    /// Fields that must not be empty are (`,,,` has all of them).
+    Empty {
+        /// Which, in header order.
+        missing: Vec<Column>,
+        /// Whether the answer is empty too: the line holds nothing but
+        /// separators.
+        blank: bool,
+    },
+    /// A JSON Lines line that is not JSON.
+    NotJson {
+        /// serde_json's message.
+        message: String,
+    },
+    /// A JSON Lines line that is JSON but not an object.
+    NotObject,
+    /// A JSON object without some keys, or with values that are not text.
+    MissingKeys {
+        /// Keys that are absent or not a string, number or boolean.
+        missing: Vec<Column>,
+    },
+}
+
+fn list(columns: &[Column], last: &str) -> String {
+    let names: Vec<&str> = columns.iter().map(|c| c.name()).collect();
+    match names.split_last() {
+        None => String::new(),
+        Some((only, [])) => only.to_string(),
+        Some((final_name, rest)) => format!("{} {last} {final_name}", rest.join(", ")),
+    }
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Problem::UnclosedQuote => write!(
+                f,
+                "is not valid CSV: a quote opened on it is not closed (or the record it opens is not well formed); the lines after it are read on their own"
+            ),
+            Problem::QuoteRunsOn { next } => write!(
+                f,
+                "is not valid CSV: a quote opened on it is not closed on it, and line {next}, which it would run onto, holds a comma, so it is read as a row of its own; the lines after it are read on their own"
+            ),
+            Problem::RecordTooLong => write!(
+                f,
+                "is not valid CSV: a quote opened on it is not closed within {MAX_RECORD_BYTES} bytes; the lines after it are read on their own"
+            ),
+            Problem::TooFewFields { found, expected } => write!(
+                f,
+                "has {found} fields where the header has {expected}; each line needs a student, an exercise, a part and an answer (which may be empty)"
+            ),
+            Problem::TooManyFields { found, expected } => write!(
+                f,
+                "has {found} fields where the header has {expected}; quote answers that contain commas (\"2*exp(-t), …\")"
+            ),
+            Problem::Empty { missing, blank } => {
+                write!(f, "names no {}", list(missing, "or"))?;
+                if *blank {
+                    write!(f, " and gives no answer: it holds nothing but separators")?;
+                }
+                Ok(())
+            }
+            Problem::NotJson { message } => write!(f, "is not valid JSON: {message}"),
+            Problem::NotObject => write!(f, "is not a JSON object"),
+            Problem::MissingKeys { missing } => write!(
+                f,
+                "lacks {} (each line needs student, exercise, part and answer as strings)",
+                list(missing, "and")
+            ),
+        }
+    }
 }
 
 /// The two formats.
@@ -48,8 +230,9 @@ pub enum SubmissionFormat {
     JsonLines,
 }
 
-/// Guesses the format from the file name, then from the first character.
-pub fn detect_format(name: &str, text: &str) -> SubmissionFormat {
+/// Guesses the format from the file name, then from the first non-blank
+/// text (`{` starts JSON Lines).
+pub fn detect_format(name: &str, start: &str) -> SubmissionFormat {
     let lower = name.to_lowercase();
     if lower.ends_with(".jsonl") || lower.ends_with(".ndjson") || lower.ends_with(".json") {
         return SubmissionFormat::JsonLines;
@@ -57,230 +240,483 @@ pub fn detect_format(name: &str, text: &str) -> SubmissionFormat {
     if lower.ends_with(".csv") {
         return SubmissionFormat::Csv;
     }
-    match text.trim_start().chars().next() {
+    match start
+        .trim_start_matches('\u{feff}')
+        .trim_start()
+        .chars()
+        .next()
+    {
         Some('{') => SubmissionFormat::JsonLines,
         _ => SubmissionFormat::Csv,
     }
 }
 
-/// Reads submissions in `format`. Errors in the file as a whole (no usable
-/// header) are returned as `Err`; errors in single lines become rows.
+/// How to read a file.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ReadOptions {
+    /// Every row belongs to this student: a one-student file (a Gradescope
+    /// upload) needs no `student` column, and one it has is ignored.
+    pub student: Option<String>,
+}
+
+/// Reads submissions in `format` from a whole text. Errors in the file as a
+/// whole (no usable header) are returned as `Err`; errors in single records
+/// become rows.
 pub fn read_submissions(text: &str, format: SubmissionFormat) -> Result<Vec<Row>, String> {
-    match format {
-        SubmissionFormat::Csv => read_csv(text),
-        SubmissionFormat::JsonLines => Ok(read_json_lines(text)),
+    Ok(rows(
+        text.lines().map(str::to_string),
+        format,
+        &ReadOptions::default(),
+    )?
+    .collect())
+}
+
+/// The rows of a file given line by line (without their line breaks; a
+/// trailing carriage return is dropped). Streaming: one record's lines are
+/// held at a time. `Err` when a CSV file has no usable header; an empty
+/// file has no rows.
+pub fn rows<I: Iterator<Item = String>>(
+    lines: I,
+    format: SubmissionFormat,
+    options: &ReadOptions,
+) -> Result<Rows<I>, String> {
+    let mut source = Lines {
+        source: lines,
+        pending: VecDeque::new(),
+        next_number: 1,
+    };
+    let inner = match format {
+        SubmissionFormat::JsonLines => Inner::Json,
+        SubmissionFormat::Csv => match csv_header(&mut source, options)? {
+            Some(header) => Inner::Csv(header),
+            None => Inner::Done,
+        },
+    };
+    Ok(Rows {
+        lines: source,
+        inner,
+        student: options.student.clone(),
+    })
+}
+
+/// The rows of a submissions file, in file order (see [`rows`]).
+pub struct Rows<I> {
+    lines: Lines<I>,
+    inner: Inner,
+    student: Option<String>,
+}
+
+enum Inner {
+    Csv(Header),
+    Json,
+    Done,
+}
+
+impl<I: Iterator<Item = String>> Iterator for Rows<I> {
+    type Item = Row;
+
+    fn next(&mut self) -> Option<Row> {
+        match &self.inner {
+            Inner::Done => None,
+            Inner::Json => loop {
+                let (line, text) = self.lines.next()?;
+                if text.trim().is_empty() {
+                    continue;
+                }
+                return Some(json_row(line, &text, self.student.as_deref()));
+            },
+            Inner::Csv(header) => csv_row(&mut self.lines, header, self.student.as_deref()),
+        }
     }
 }
 
-const COLUMNS: [&str; 4] = ["student", "exercise", "part", "answer"];
+/// Physical lines with their numbers, and lines given back to be read
+/// again (after a quoted field that may not span them).
+struct Lines<I> {
+    source: I,
+    pending: VecDeque<(usize, String)>,
+    next_number: usize,
+}
 
-fn read_csv(text: &str) -> Result<Vec<Row>, String> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut reader = csv::ReaderBuilder::new()
-        .flexible(true)
-        .has_headers(true)
-        .from_reader(text.as_bytes());
-    let headers = reader
-        .headers()
-        .map_err(|e| format!("the CSV header cannot be read: {e}"))?
-        .clone();
+impl<I: Iterator<Item = String>> Lines<I> {
+    fn next(&mut self) -> Option<(usize, String)> {
+        if let Some(line) = self.pending.pop_front() {
+            return Some(line);
+        }
+        let mut text = self.source.next()?;
+        if text.ends_with('\r') {
+            text.pop();
+        }
+        let number = self.next_number;
+        self.next_number += 1;
+        Some((number, text))
+    }
+
+    /// Gives lines back, to be read next, in order.
+    fn give_back(&mut self, lines: Vec<(usize, String)>) {
+        for line in lines.into_iter().rev() {
+            self.pending.push_front(line);
+        }
+    }
+}
+
+/// Where the needed columns are, and how many fields a record has.
+struct Header {
+    width: usize,
+    /// Indices of student (None with `ReadOptions::student`), exercise,
+    /// part and answer.
+    student: Option<usize>,
+    exercise: usize,
+    part: usize,
+    answer: usize,
+}
+
+fn csv_header<I: Iterator<Item = String>>(
+    lines: &mut Lines<I>,
+    options: &ReadOptions,
+) -> Result<Option<Header>, String> {
+    let text = loop {
+        match lines.next() {
+            None => return Ok(None),
+            Some((_, text)) if text.trim_start_matches('\u{feff}').trim().is_empty() => continue,
+            Some((_, text)) => break text,
+        }
+    };
+    let text = text.trim_start_matches('\u{feff}');
+    let mut scanner = Scanner::default();
+    if !scanner.run(text) {
+        return Err("the CSV header cannot be read: a quote in it is not closed".to_string());
+    }
+    let names = scanner.fields;
     let position = |name: &str| {
-        headers
+        names
             .iter()
             .position(|h| h.trim().eq_ignore_ascii_case(name))
     };
-    let mut index = [0usize; 4];
-    for (slot, name) in index.iter_mut().zip(COLUMNS) {
-        *slot = position(name).ok_or_else(|| {
-            format!(
-                "the CSV header must name the columns student,exercise,part,answer; `{name}` is missing (found: {})",
-                headers.iter().collect::<Vec<_>>().join(",")
-            )
-        })?;
+    let mut found = [None; 4];
+    for (slot, column) in found.iter_mut().zip(Column::ALL) {
+        *slot = position(column.name());
+        let optional = column == Column::Student && options.student.is_some();
+        if slot.is_none() && !optional {
+            return Err(format!(
+                "the CSV header must name the columns student,exercise,part,answer; `{}` is missing (found: {})",
+                column.name(),
+                names.join(",")
+            ));
+        }
     }
-    let mut rows = Vec::new();
-    let mut record = csv::StringRecord::new();
-    // A broken line (an unterminated quote, most often) would swallow the
-    // lines after it into one field. Such a record becomes an error row for
-    // its first line, and reading resumes on the next line with a fresh
-    // reader; `base` is where that reader starts in the text and
-    // `line_base` the line number of its first line.
-    let body_start = reader.position().byte() as usize;
-    let mut base = body_start;
-    let mut line_base = reader.position().line() as usize;
-    let mut reader = body_reader(&text[base..]);
-    loop {
-        let line_here = line_base + reader.position().line() as usize - 1;
-        match reader.read_record(&mut record) {
-            Ok(false) => break,
-            Ok(true) => {
-                let start = record.position().map(|p| p.byte() as usize).unwrap_or(0);
-                let line =
-                    line_base + record.position().map(|p| p.line() as usize).unwrap_or(1) - 1;
-                if record.iter().all(|f| f.trim().is_empty()) {
+    let [student, exercise, part, answer] = found;
+    Ok(Some(Header {
+        width: names.len(),
+        student: student.filter(|_| options.student.is_none()),
+        exercise: exercise.unwrap_or(0),
+        part: part.unwrap_or(0),
+        answer: answer.unwrap_or(0),
+    }))
+}
+
+/// The next CSV record as a row, skipping blank lines.
+fn csv_row<I: Iterator<Item = String>>(
+    lines: &mut Lines<I>,
+    header: &Header,
+    student: Option<&str>,
+) -> Option<Row> {
+    let (line, first) = loop {
+        let (line, text) = lines.next()?;
+        if !text.trim().is_empty() {
+            break (line, text);
+        }
+    };
+    let mut scanner = Scanner::default();
+    if scanner.run(&first) {
+        return Some(record_row(line, scanner.fields, header, student));
+    }
+    // A quote is open at the end of the line: the field may continue on the
+    // next lines, if the record they make is well formed.
+    let mut text = first;
+    let mut taken: Vec<(usize, String)> = Vec::new();
+    let problem = loop {
+        let Some((next_line, next)) = lines.next() else {
+            break Problem::UnclosedQuote;
+        };
+        if reads_as_a_row(&next) {
+            taken.push((next_line, next));
+            break Problem::QuoteRunsOn { next: next_line };
+        }
+        if text.len() + 1 + next.len() > MAX_RECORD_BYTES {
+            taken.push((next_line, next));
+            break Problem::RecordTooLong;
+        }
+        text.push('\n');
+        text.push_str(&next);
+        taken.push((next_line, next));
+        if scanner.run(&text) {
+            if !scanner.lax && scanner.fields.len() == header.width {
+                return Some(record_row(line, scanner.fields, header, student));
+            }
+            break Problem::UnclosedQuote;
+        }
+    };
+    lines.give_back(taken);
+    let mut bad = BadRow::new(problem);
+    bad.student = student.map(str::to_string);
+    Some(Row {
+        line,
+        content: Err(bad),
+    })
+}
+
+/// Whether a quoted field may not run onto `line`: it holds a comma, as
+/// every row does (see the module's documentation).
+fn reads_as_a_row(line: &str) -> bool {
+    line.contains(",")
+}
+
+/// Student, exercise, part and answer from a record's fields.
+fn record_row(line: usize, fields: Vec<String>, header: &Header, student: Option<&str>) -> Row {
+    let width = fields.len();
+    let mut fields: Vec<Option<String>> = fields.into_iter().map(Some).collect();
+    let mut take = |i: usize| fields.get_mut(i).and_then(Option::take);
+    // Names are trimmed of spaces (`ann, p3, c5` is common), but only of
+    // spaces: a leading tab is kept so `\t=1+1` stays visibly odd rather
+    // than becoming `=1+1`.
+    let name = |s: String| s.trim_matches(' ').to_string();
+    let who = match student {
+        Some(s) => Some(s.to_string()),
+        None => header.student.and_then(&mut take).map(name),
+    };
+    let exercise = take(header.exercise).map(name);
+    let part = take(header.part).map(name);
+    let answer = take(header.answer);
+    let problem = if width < header.width {
+        Some(Problem::TooFewFields {
+            found: width,
+            expected: header.width,
+        })
+    } else if width > header.width {
+        Some(Problem::TooManyFields {
+            found: width,
+            expected: header.width,
+        })
+    } else {
+        let missing: Vec<Column> = [
+            (Column::Student, &who),
+            (Column::Exercise, &exercise),
+            (Column::Part, &part),
+        ]
+        .into_iter()
+        .filter(|(_, v)| v.as_deref().is_none_or(str::is_empty))
+        .map(|(c, _)| c)
+        .collect();
+        let blank = missing.len() == 3 && answer.as_deref().is_none_or(|a| a.trim().is_empty());
+        (!missing.is_empty()).then_some(Problem::Empty { missing, blank })
+    };
+    let content = match (problem, who, exercise, part, answer) {
+        (None, Some(student), Some(exercise), Some(part), Some(answer)) => Ok(Submission {
+            student,
+            exercise,
+            part,
+            answer,
+        }),
+        (problem, student, exercise, part, _) => Err(BadRow {
+            problem: problem.unwrap_or(Problem::TooFewFields {
+                found: width,
+                expected: header.width,
+            }),
+            student: student.filter(|s| !s.is_empty()),
+            exercise: exercise.filter(|s| !s.is_empty()),
+            part: part.filter(|s| !s.is_empty()),
+        }),
+    };
+    Row { line, content }
+}
+
+/// A resumable RFC 4180 field scanner over one record's text, which may
+/// grow by whole lines while a quoted field is open.
+#[derive(Default)]
+struct Scanner {
+    fields: Vec<String>,
+    /// The next byte to look at.
+    pos: usize,
+    /// The quoted field being read, if the scan stopped inside one.
+    quoted: Option<Quoted>,
+    /// Set when some field's quoting is not RFC 4180.
+    lax: bool,
+}
+
+struct Quoted {
+    /// Where the field's opening quote is.
+    raw_start: usize,
+    /// The value so far (doubled quotes undone).
+    value: String,
+    /// The start of the text not yet copied into `value`.
+    seg: usize,
+}
+
+impl Scanner {
+    /// Scans `text` from where the last call stopped. Returns whether the
+    /// record is complete (false: the text ends inside a quoted field).
+    fn run(&mut self, text: &str) -> bool {
+        let b = text.as_bytes();
+        let len = b.len();
+        let find =
+            |from: usize, byte: u8| b[from..].iter().position(|&c| c == byte).map(|i| from + i);
+        loop {
+            if let Some(q) = &mut self.quoted {
+                let Some(at) = find(self.pos, b'"') else {
+                    self.pos = len;
+                    return false;
+                };
+                if at + 1 < len && b[at + 1] == b'"' {
+                    q.value.push_str(&text[q.seg..=at]);
+                    self.pos = at + 2;
+                    q.seg = self.pos;
                     continue;
                 }
-                let spans_lines = record.iter().any(|f| f.contains('\n'));
-                if spans_lines && record.len() != headers.len() {
-                    rows.push(Row {
-                        line,
-                        content: Err(BadRow {
-                            reason: format!("line {line} is not valid CSV (a quote is not closed); the lines after it are read on their own"),
-                            student: None,
-                            exercise: None,
-                            part: None,
-                        }),
-                    });
-                    let absolute = base + start;
-                    let Some(next) = text[absolute..].find('\n').map(|i| absolute + i + 1) else {
-                        break;
-                    };
-                    base = next;
-                    line_base = line + 1;
-                    reader = body_reader(&text[base..]);
-                    continue;
+                let raw_start = q.raw_start;
+                let mut value = std::mem::take(&mut q.value);
+                value.push_str(&text[q.seg..at]);
+                self.quoted = None;
+                self.pos = at + 1;
+                if self.pos < len && b[self.pos] != b',' {
+                    // Text after the closing quote: not RFC 4180. The field is
+                    // taken as typed, up to the next comma.
+                    self.lax = true;
+                    let end = find(self.pos, b',').unwrap_or(len);
+                    value = text[raw_start..end].to_string();
+                    self.pos = end;
                 }
-                let field = |i: usize| record.get(i).map(|s| s.to_string());
-                let [s, e, p, a] = index.map(field);
-                // More fields than the header names is an unquoted comma
-                // (in an answer, most likely): grading the fields that happen
-                // to line up would grade a truncated answer, so it is a bad
-                // row like a short one.
-                let whole = record.len() == headers.len();
-                let content = match (s, e, p, a) {
-                    (Some(student), Some(exercise), Some(part), Some(answer))
-                        if whole && !student.trim().is_empty() =>
-                    {
-                        Ok(Submission {
-                            student: student.trim().to_string(),
-                            exercise: exercise.trim().to_string(),
-                            part: part.trim().to_string(),
-                            answer,
-                        })
+                self.fields.push(value);
+            } else if self.pos < len && b[self.pos] == b'"' {
+                self.quoted = Some(Quoted {
+                    raw_start: self.pos,
+                    value: String::new(),
+                    seg: self.pos + 1,
+                });
+                self.pos += 1;
+                continue;
+            } else {
+                let end = find(self.pos, b',').unwrap_or(len);
+                let field = &text[self.pos..end];
+                if field.contains('"') {
+                    self.lax = true;
+                }
+                self.fields.push(field.to_string());
+                self.pos = end;
+            }
+            // At a comma or the end of the record.
+            if self.pos >= len {
+                return true;
+            }
+            self.pos += 1;
+            if self.pos == len {
+                self.fields.push(String::new());
+                return true;
+            }
+        }
+    }
+}
+
+fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
+    let bad = |problem| {
+        let mut bad = BadRow::new(problem);
+        bad.student = student.map(str::to_string);
+        Err(bad)
+    };
+    let content = match serde_json::from_str::<serde_json::Value>(raw) {
+        Ok(serde_json::Value::Object(map)) => {
+            let get = |column: Column| -> Option<String> {
+                if column == Column::Student {
+                    if let Some(s) = student {
+                        return Some(s.to_string());
                     }
-                    (student, exercise, part, _) => Err(BadRow {
-                        reason: if record.len() > headers.len() {
-                            format!(
-                                "line {line} has {} fields where the header has {}; quote answers that contain commas (\"2*exp(-t), …\")",
-                                record.len(),
-                                headers.len()
-                            )
-                        } else if record.len() < headers.len() {
-                            format!(
-                                "line {line} has {} fields where the header has {}; each line needs a student, an exercise, a part and an answer (which may be empty)",
-                                record.len(),
-                                headers.len()
-                            )
-                        } else {
-                            format!("line {line} names no student")
-                        },
-                        student: student.filter(|s| !s.trim().is_empty()),
+                }
+                match map.get(column.name())? {
+                    serde_json::Value::String(s) => Some(s.clone()),
+                    serde_json::Value::Number(n) => Some(n.to_string()),
+                    serde_json::Value::Bool(b) => Some(b.to_string()),
+                    _ => None,
+                }
+            };
+            let name = |s: String| s.trim_matches(' ').to_string();
+            let [who, exercise, part, answer] = Column::ALL.map(get);
+            let (who, exercise, part) = (who.map(name), exercise.map(name), part.map(name));
+            let absent: Vec<Column> = Column::ALL
+                .into_iter()
+                .zip([&who, &exercise, &part, &answer])
+                .filter(|(_, v)| v.is_none())
+                .map(|(c, _)| c)
+                .collect();
+            let empty: Vec<Column> = Column::ALL[..3]
+                .iter()
+                .copied()
+                .zip([&who, &exercise, &part])
+                .filter(|(_, v)| v.as_deref() == Some(""))
+                .map(|(c, _)| c)
+                .collect();
+            match (who, exercise, part, answer) {
+                (Some(student), Some(exercise), Some(part), Some(answer)) if empty.is_empty() => {
+                    Ok(Submission {
+                        student,
                         exercise,
                         part,
-                    }),
-                };
-                rows.push(Row { line, content });
-            }
-            Err(e) => {
-                let line = e
-                    .position()
-                    .map(|p| line_base + p.line() as usize - 1)
-                    .unwrap_or(line_here);
-                rows.push(Row {
-                    line,
-                    content: Err(BadRow {
-                        reason: format!("line {line} is not valid CSV: {e}"),
-                        student: None,
-                        exercise: None,
-                        part: None,
-                    }),
-                });
-                // Resume on the line after the error.
-                let absolute = e
-                    .position()
-                    .map(|p| base + p.byte() as usize)
-                    .unwrap_or(text.len());
-                let Some(next) = text
-                    .get(absolute..)
-                    .and_then(|rest| rest.find('\n'))
-                    .map(|i| absolute + i + 1)
-                else {
-                    break;
-                };
-                base = next;
-                line_base = line + 1;
-                reader = body_reader(&text[base..]);
-            }
-        }
-    }
-    Ok(rows)
-}
-
-/// A reader for the lines after the header (no header of its own).
-fn body_reader(text: &str) -> csv::Reader<&[u8]> {
-    csv::ReaderBuilder::new()
-        .flexible(true)
-        .has_headers(false)
-        .from_reader(text.as_bytes())
-}
-
-fn read_json_lines(text: &str) -> Vec<Row> {
-    let mut rows = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let line = i + 1;
-        if raw.trim().is_empty() {
-            continue;
-        }
-        let content = match serde_json::from_str::<serde_json::Value>(raw) {
-            Ok(serde_json::Value::Object(map)) => {
-                let get = |k: &str| -> Option<String> {
-                    match map.get(k)? {
-                        serde_json::Value::String(s) => Some(s.clone()),
-                        serde_json::Value::Number(n) => Some(n.to_string()),
-                        serde_json::Value::Bool(b) => Some(b.to_string()),
-                        _ => None,
-                    }
-                };
-                match (get("student"), get("exercise"), get("part"), get("answer")) {
-                    (Some(student), Some(exercise), Some(part), Some(answer))
-                        if !student.trim().is_empty() =>
-                    {
-                        Ok(Submission {
-                            student: student.trim().to_string(),
-                            exercise: exercise.trim().to_string(),
-                            part: part.trim().to_string(),
-                            answer,
-                        })
-                    }
-                    (student, exercise, part, _) => {
-                        let missing: Vec<&str> = COLUMNS
-                            .iter()
-                            .copied()
-                            .filter(|k| get(k).is_none())
-                            .collect();
-                        Err(BadRow {
-                            reason: format!("line {line} lacks {} (each line needs student, exercise, part and answer as strings)", missing.join(", ")),
-                            student: student.filter(|s| !s.trim().is_empty()),
-                            exercise,
-                            part,
-                        })
-                    }
+                        answer,
+                    })
                 }
+                (who, exercise, part, answer) => Err(BadRow {
+                    problem: if absent.is_empty() {
+                        let blank = empty.len() == 3
+                            && answer.as_deref().is_none_or(|a| a.trim().is_empty());
+                        Problem::Empty {
+                            missing: empty,
+                            blank,
+                        }
+                    } else {
+                        Problem::MissingKeys { missing: absent }
+                    },
+                    student: who.filter(|s| !s.is_empty()),
+                    exercise: exercise.filter(|s| !s.is_empty()),
+                    part: part.filter(|s| !s.is_empty()),
+                }),
             }
-            Ok(_) => Err(BadRow {
-                reason: format!("line {line} is not a JSON object"),
-                student: None,
-                exercise: None,
-                part: None,
-            }),
-            Err(e) => Err(BadRow {
-                reason: format!("line {line} is not valid JSON: {e}"),
-                student: None,
-                exercise: None,
-                part: None,
-            }),
-        };
-        rows.push(Row { line, content });
+        }
+        Ok(_) => bad(Problem::NotObject),
+        Err(e) => bad(Problem::NotJson {
+            message: e.to_string(),
+        }),
+    };
+    Row { line, content }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scan(text: &str) -> (Vec<String>, bool, bool) {
+        let mut s = Scanner::default();
+        let complete = s.run(text);
+        (s.fields, complete, !s.lax)
     }
-    rows
+
+    #[test]
+    fn scanner_follows_rfc_4180_and_keeps_lax_fields_as_typed() {
+        let v = |items: &[&str]| items.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        assert_eq!(scan("a,b,,"), (v(&["a", "b", "", ""]), true, true));
+        assert_eq!(scan(r#""a,1","x""y""#), (v(&["a,1", "x\"y"]), true, true));
+        assert_eq!(scan(r#"10",x"#), (v(&["10\"", "x"]), true, false));
+        assert_eq!(scan(r#""a"b,c"#), (v(&["\"a\"b", "c"]), true, false));
+        assert!(!scan(r#"a,"open"#).1);
+        assert_eq!(scan(""), (v(&[""]), true, true));
+    }
+
+    #[test]
+    fn a_record_may_continue_over_lines() {
+        let mut s = Scanner::default();
+        let mut text = String::from("ann,p3,\"one");
+        assert!(!s.run(&text));
+        text.push_str("\ntwo\",x");
+        assert!(s.run(&text));
+        assert_eq!(s.fields, ["ann", "p3", "one\ntwo", "x"]);
+        assert!(!s.lax);
+    }
 }

@@ -212,8 +212,8 @@ pub enum ExerciseError {
         /// The value given.
         value: f64,
     },
-    /// `points` is negative or not finite.
-    #[error("{file}:{line}: {scope}`{key}` must be a finite number of at least 0, not {value}")]
+    /// `points` is not a number from 0 to [`super::MAX_POINTS`].
+    #[error("{file}:{line}: {scope}`{key}` must be a number from 0 to 1000, not {}", crate::symbolic::print::float(*value))]
     BadPoints {
         /// The source name.
         file: String,

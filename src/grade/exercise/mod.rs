@@ -65,6 +65,11 @@ pub const DEFAULT_NUMBER_TOLERANCE: f64 = 1e-3;
 pub const DEFAULT_REGIME_TOLERANCE: f64 = 1e-9;
 /// Points a part is worth when the file gives none.
 pub const DEFAULT_POINTS: f64 = 1.0;
+/// The most points a part may be worth. A bound keeps every total finite
+/// and printable (`points = 1.7e308` summed to `inf`, and `inf − inf` to
+/// `NaN`): a million parts at this bound still total 1e9, far inside what a
+/// double holds exactly to the 1e-6 reports print.
+pub const MAX_POINTS: f64 = 1000.0;
 /// The canonical names of the four regimes, as stored in [`PartSpec::Regime`] answers.
 pub const REGIMES: [&str; 4] = ["undamped", "underdamped", "critically damped", "overdamped"];
 
@@ -96,7 +101,8 @@ pub struct Part {
     pub id: String,
     /// The question shown to the student.
     pub prompt: Option<String>,
-    /// Points the part is worth (default [`DEFAULT_POINTS`]).
+    /// Points the part is worth (default [`DEFAULT_POINTS`], at most
+    /// [`MAX_POINTS`]).
     pub points: f64,
     /// The relative tolerance given in the file, if any; see [`Part::tolerance_or_default`].
     pub tolerance: Option<f64>,

@@ -8,7 +8,7 @@ use super::raw::{Ctx, Raw};
 use super::table::{is_id, suggest, symbol_problem, Table};
 use super::{
     parse_regime, Exercise, ExerciseError, FigureSpec, Kind, Part, PartSpec, Scope, DEFAULT_POINTS,
-    REGIMES,
+    MAX_POINTS, REGIMES,
 };
 
 /// Parses the text of one exercise file. `source_name` (usually the file name) is used
@@ -155,7 +155,7 @@ fn parse_part(ctx: &Ctx<'_>, index: usize, node: Spanned<Raw>) -> Result<Part, E
     let prompt = table.string("prompt")?.map(|(s, _)| s);
     let points = match table.number("points")? {
         None => DEFAULT_POINTS,
-        Some((value, line)) if !value.is_finite() || value < 0.0 => {
+        Some((value, line)) if !(0.0..=MAX_POINTS).contains(&value) => {
             return Err(ExerciseError::BadPoints {
                 file: ctx.file.to_string(),
                 line,
