@@ -161,8 +161,8 @@ fn bench(c: &mut Criterion) {
             .ok()
             .and_then(|b| b.parse().ok())
             .unwrap_or(200_000_000);
-        // About 55 bytes a row in this class.
-        let (csv, distinct) = class_of(bytes / 55 / 40 + 1);
+        // About 47.5 bytes a row in this class.
+        let (csv, distinct) = class_of(bytes * 2 / 95 / 40 + 1);
         std::fs::write(&path, &csv).expect("write the class");
         eprintln!(
             "wrote {} bytes, {} rows, {distinct} distinct (exercise, part, answer)",

@@ -14,6 +14,8 @@ mod cli_help;
 mod cli_numeric;
 /// `oscillate plot` as a real binary: curves, legend, axes, determinism, errors.
 mod cli_plot;
+/// `grade`'s reports: safe to write (inputs refused, devices in place, atomic, closed pipes), safe to open (formulas, escapes, caps), assignments, gradebook, Gradescope and its autograder script.
+mod cli_reports;
 /// `oscillate solve` run as a real binary: defaults, negative values, JSON keys, LaTeX, Markdown, exit codes.
 mod cli_solve;
 /// Rendered diagnostics of the bad-input corpus (tests/data/bad_inputs.txt), snapshotted.
@@ -36,7 +38,7 @@ mod reference_answers;
 mod solve;
 /// Snapshots of the derivation steps, text and LaTeX for the section's worked examples.
 mod solve_snapshots;
-/// Submissions files: broken CSV lines become error rows without losing the lines after them.
+/// Submissions files: stray quotes, multi-line fields, blank fields and JSON Lines keys; every line gets its row (unit and property tests).
 mod submissions;
 /// Symbolic core: derivatives vs finite differences, sound simplification, robust evaluation, round-trips.
 mod symbolic;

@@ -5,7 +5,7 @@ use super::args::{parse_params, SystemArgs};
 use super::output::{ExitCode, Format, Output};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
 use oscillate::check::{Outcome, PrepareError};
-use oscillate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
+use oscillate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
 
@@ -126,13 +126,20 @@ fn general(args: &CheckArgs, out: &mut Output) -> ExitCode {
 fn print_outcome(outcome: &Outcome, format: Format, out: &mut Output) -> ExitCode {
     match format {
         Format::Json => {
-            let mut value = serde_json::to_value(outcome).unwrap_or_default();
-            // The same cap on the echo as in grade reports: exact arithmetic
-            // can make the reading millions of characters long.
-            if let Some(i) = &outcome.interpreted {
-                value["interpreted"] = abbreviate(i, ECHO_LIMIT).into();
+            // The same caps as in grade reports: exact arithmetic can make
+            // the reading, and feedback that quotes it, millions of
+            // characters long.
+            let mut shown = outcome.clone();
+            shown.interpreted = shown
+                .interpreted
+                .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
+            for f in &mut shown.feedback {
+                *f = abbreviate(f, FEEDBACK_LIMIT).into_owned();
             }
-            out.json(&value)
+            for c in &mut shown.checks {
+                c.detail = abbreviate(&c.detail, ECHO_LIMIT).into_owned();
+            }
+            out.json(&shown)
         }
         Format::Text => out.print_text(&render_text(outcome)),
     }
@@ -156,12 +163,13 @@ pub fn render_text(outcome: &Outcome) -> String {
             "  [{}] {}: {}\n",
             if c.passed { "ok" } else { "no" },
             c.name,
-            c.detail
+            abbreviate(&c.detail, ECHO_LIMIT)
         ));
     }
     if !outcome.feedback.is_empty() {
         out.push_str("feedback:\n");
         for f in &outcome.feedback {
+            let f = abbreviate(f, FEEDBACK_LIMIT);
             out.push_str(&format!("  - {}\n", f.replace('\n', "\n    ")));
         }
     }

@@ -115,27 +115,19 @@ fn grade(args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
         refuse_inputs(path, &inputs)?;
     }
 
-    let format = detect_format(
-        &args.submissions.to_string_lossy(),
-        &start_of(&args.submissions)?,
-    );
-    let options = ReadOptions {
-        student: args.student.clone(),
-    };
+    let gradescope = args.format == ReportFormat::Gradescope;
     let mut class = Class::new(&prepared);
     if let Some(name) = &args.student {
         class.add_student(name);
     }
-    let mut lines = Lines::open(&args.submissions)?;
-    let rows = submission::rows(&mut lines, format, &options)
-        .map_err(|message| format!("{}: {message}", args.submissions.display()))?;
-    for row in rows {
-        class.push(row);
-    }
-    if let Some(e) = &lines.error {
-        return Err(format!("{}: cannot read: {e}", args.submissions.display()));
-    }
-    let gradescope = args.format == ReportFormat::Gradescope;
+    // In Gradescope the submissions are the student's upload: a file that is
+    // missing or unreadable is feedback for them (every part scores 0, with
+    // the reason), not an error of the autograder.
+    let problem = match read_class(&args, &mut class) {
+        Ok(()) => None,
+        Err(message) if gradescope => Some(message),
+        Err(message) => return Err(message),
+    };
     if gradescope && class.students() == 0 {
         // A blank upload without a name is still one student's submission.
         class.add_student("submission");
@@ -149,6 +141,9 @@ fn grade(args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
     };
     let plan = class.plan(&assignment)?;
     let mut writer = ReportWriter::new(args.format.library(), &plan, GradescopeStyle::default())?;
+    if let Some(message) = &problem {
+        writer.note(&format!("Your submission could not be read: {message}"));
+    }
 
     let mut file = match &destination {
         Destination::File(path) => Some(OutFile::create(path)?),
@@ -205,6 +200,27 @@ fn grade(args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
         tallied.mean * 100.0
     ));
     Ok(ExitCode::Success)
+}
+
+/// Reads the submissions into `class`, line by line.
+fn read_class(args: &GradeArgs, class: &mut Class) -> Result<(), String> {
+    let format = detect_format(
+        &args.submissions.to_string_lossy(),
+        &start_of(&args.submissions)?,
+    );
+    let options = ReadOptions {
+        student: args.student.clone(),
+    };
+    let mut lines = Lines::open(&args.submissions)?;
+    let rows = submission::rows(&mut lines, format, &options)
+        .map_err(|message| format!("{}: {message}", args.submissions.display()))?;
+    for row in rows {
+        class.push(row);
+    }
+    match &lines.error {
+        Some(e) => Err(format!("{}: cannot read: {e}", args.submissions.display())),
+        None => Ok(()),
+    }
 }
 
 /// Where the report goes, and the first error writing it (after which

@@ -21,7 +21,7 @@ use super::prepare::{PreparedExercise, Reference};
 use super::submission::{Problem, Row};
 use crate::check::function::PreparedAnswer;
 use crate::check::Outcome;
-use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
+use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
 use crate::syntax::ParseError;
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -81,7 +81,8 @@ pub struct Graded {
     pub correct: bool,
     /// How the answer was read, cut to [`ECHO_LIMIT`] characters.
     pub interpreted: Option<String>,
-    /// Feedback, most important first.
+    /// Feedback, most important first, each line cut to [`FEEDBACK_LIMIT`]
+    /// characters.
     pub feedback: Vec<String>,
 }
 
@@ -626,7 +627,15 @@ impl<'e> Plan<'e> {
             // checking afresh keeps the verdict right all the same.
             None => part.check(&exercise.id, student, answer),
         };
-        let mut row = base(Status::Graded, part.points, outcome.feedback);
+        let feedback = outcome
+            .feedback
+            .into_iter()
+            .map(|f| match abbreviate(&f, FEEDBACK_LIMIT) {
+                std::borrow::Cow::Borrowed(_) => f,
+                std::borrow::Cow::Owned(cut) => cut,
+            })
+            .collect();
+        let mut row = base(Status::Graded, part.points, feedback);
         row.score = outcome.score * part.points;
         row.fraction = outcome.score;
         row.correct = outcome.correct;

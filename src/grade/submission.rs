@@ -432,7 +432,9 @@ fn csv_row<I: Iterator<Item = String>>(
         return Some(record_row(line, scanner.fields, header, student));
     }
     // A quote is open at the end of the line: the field may continue on the
-    // next lines, if the record they make is well formed.
+    // next lines, if the record they make is well formed. The fields before
+    // the quote are kept, to say whose row it is if it is not.
+    let before = scanner.fields.clone();
     let mut text = first;
     let mut taken: Vec<(usize, String)> = Vec::new();
     let problem = loop {
@@ -458,8 +460,20 @@ fn csv_row<I: Iterator<Item = String>>(
         }
     };
     lines.give_back(taken);
-    let mut bad = BadRow::new(problem);
-    bad.student = student.map(str::to_string);
+    let field = |i: Option<usize>| {
+        i.and_then(|i| before.get(i))
+            .map(|s| s.trim_matches(' ').to_string())
+            .filter(|s| !s.is_empty())
+    };
+    let bad = BadRow {
+        problem,
+        student: match student {
+            Some(s) => Some(s.to_string()),
+            None => field(header.student),
+        },
+        exercise: field(Some(header.exercise)),
+        part: field(Some(header.part)),
+    };
     Some(Row {
         line,
         content: Err(bad),

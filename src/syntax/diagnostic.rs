@@ -118,6 +118,12 @@ fn escape_except(text: &str, keep: Option<char>) -> Cow<'_, str> {
 /// a report must stay proportional to its input.
 pub const ECHO_LIMIT: usize = 300;
 
+/// The longest feedback line a report or `check` shows, in characters:
+/// room for the caret diagnostic of the longest answer the parser accepts
+/// (its line and the caret line under it), while a line that quotes a
+/// number exact arithmetic made huge is cut.
+pub const FEEDBACK_LIMIT: usize = 2 * super::limits::MAX_INPUT_BYTES + 1_000;
+
 /// `text` cut to its first `limit` characters, followed by `…` and the full
 /// length when it is longer, so the cut is visible.
 ///

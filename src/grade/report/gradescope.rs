@@ -23,8 +23,14 @@ pub struct GradescopeStyle {
     pub test_visibility: Option<String>,
 }
 
-/// The `results.json` text.
-pub fn results(rows: &[Graded], tallied: &Tallied, style: &GradescopeStyle) -> String {
+/// The `results.json` text; `notes` (about the submission as a whole) come
+/// first in its overall output.
+pub fn results(
+    rows: &[Graded],
+    tallied: &Tallied,
+    style: &GradescopeStyle,
+    notes: &[String],
+) -> String {
     let tests: Vec<Value> = rows
         .iter()
         .map(|r| {
@@ -49,9 +55,11 @@ pub fn results(rows: &[Graded], tallied: &Tallied, style: &GradescopeStyle) -> S
         .first()
         .map(|t| (t.score, t.max_score))
         .unwrap_or((0.0, 0.0));
+    let mut output: Vec<String> = notes.to_vec();
+    output.push(format!("{} of {} points", number(score), number(possible)));
     let mut result = json!({
         "score": score,
-        "output": format!("{} of {} points", number(score), number(possible)),
+        "output": output.join("\n"),
         "tests": tests,
     });
     if let Some(f) = &style.output_format {

@@ -272,6 +272,7 @@ pub struct ReportWriter {
     kept: Vec<Graded>,
     graded_ids: Vec<String>,
     style: GradescopeStyle,
+    notes: Vec<String>,
 }
 
 impl ReportWriter {
@@ -295,7 +296,15 @@ impl ReportWriter {
             kept: Vec::new(),
             graded_ids: plan.graded_exercises().map(|(_, e)| e.id.clone()).collect(),
             style,
+            notes: Vec::new(),
         })
+    }
+
+    /// A note about the submission as a whole (its file could not be
+    /// read, say), shown to the student in Gradescope's overall output.
+    /// The other formats have no place for it; the command reports it.
+    pub fn note(&mut self, text: &str) {
+        self.notes.push(text.to_string());
     }
 
     /// The text before the first row.
@@ -330,7 +339,9 @@ impl ReportWriter {
             Format::Csv => csv::totals(&tallied.totals),
             Format::Json => json::end(&tallied),
             Format::Gradebook => gradebook::table(&self.graded_ids, &tallied.totals),
-            Format::Gradescope => gradescope::results(&self.kept, &tallied, &self.style),
+            Format::Gradescope => {
+                gradescope::results(&self.kept, &tallied, &self.style, &self.notes)
+            }
         };
         (text, tallied)
     }
