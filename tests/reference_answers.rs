@@ -37,7 +37,7 @@ fn key(exercise: &Exercise) -> Vec<(String, String, String, &'static str)> {
                 let particular = solution.particular.expect("a particular solution");
                 add(ascii(&particular), "solver");
                 if let Some(form) = &solution.amplitude_phase {
-                    add(ascii(form), "solver, amplitude-phase");
+                    add(ascii(&form.form), "solver, amplitude-phase");
                 }
             }
             PartSpec::Function {
@@ -62,8 +62,10 @@ fn key(exercise: &Exercise) -> Vec<(String, String, String, &'static str)> {
                 params,
                 ..
             } => {
-                let (regime, _) = regime_of(equation, params).expect("regime");
-                add(regime.words().to_string(), "regime");
+                let (accepted, _) = regime_of(equation, params).expect("regime");
+                for regime in accepted {
+                    add(regime.words().to_string(), "regime");
+                }
             }
             PartSpec::Regime { .. } => panic!("{} {}: no reference", exercise.id, part.id),
         }

@@ -4,7 +4,8 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{ExitCode, Format, Output};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
-use oscillate::check::{Outcome, PrepareError};
+use oscillate::check::{FeedbackPolicy, Outcome, PrepareError};
+use oscillate::render;
 use oscillate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
@@ -30,9 +31,19 @@ pub struct CheckArgs {
     /// Tolerance relative to the size of the motion.
     #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
     tolerance: f64,
+    /// How much feedback to show: verdict (right or wrong), hint (the
+    /// mistake named, without the reference's values) or full.
+    #[arg(long, value_parser = parse_policy, default_value = "hint", value_name = "POLICY")]
+    feedback: FeedbackPolicy,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
+}
+
+/// Reads `--feedback`.
+pub fn parse_policy(text: &str) -> Result<FeedbackPolicy, String> {
+    FeedbackPolicy::parse(text)
+        .ok_or_else(|| format!("`{text}` is not a feedback policy; use verdict, hint or full"))
 }
 
 /// Runs `oscillate check`.
@@ -94,7 +105,7 @@ pub fn run(args: CheckArgs, out: &mut Output) -> ExitCode {
         Ok(answer) => prepared.check(&answer, &["check", &args.answer]),
         Err(e) => Outcome::unparsed(&args.answer, &e),
     };
-    print_outcome(&outcome, args.format, out)
+    print_outcome(&outcome, &args, out)
 }
 
 /// Without initial values: the answer is checked as a general solution.
@@ -119,59 +130,46 @@ fn general(args: &CheckArgs, out: &mut Output) -> ExitCode {
         }
         Err(e) => return out.failure(&e.to_string(), args.format),
     };
-    print_outcome(&outcome, args.format, out)
+    print_outcome(&outcome, args, out)
 }
 
-/// Prints the outcome and returns the exit code that goes with it.
-fn print_outcome(outcome: &Outcome, format: Format, out: &mut Output) -> ExitCode {
-    match format {
+/// Prints the outcome under the `--feedback` policy and returns the exit
+/// code that goes with it. Echoes are capped as in grade reports: exact
+/// arithmetic can make the reading, and feedback that quotes it, millions
+/// of characters long.
+fn print_outcome(outcome: &Outcome, args: &CheckArgs, out: &mut Output) -> ExitCode {
+    let mut shown = outcome.clone();
+    shown.interpreted = shown
+        .interpreted
+        .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
+    match args.format {
         Format::Json => {
-            // The same caps as in grade reports: exact arithmetic can make
-            // the reading, and feedback that quotes it, millions of
-            // characters long.
-            let mut shown = outcome.clone();
-            shown.interpreted = shown
-                .interpreted
-                .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
-            for f in &mut shown.feedback {
-                *f = abbreviate(f, FEEDBACK_LIMIT).into_owned();
-            }
-            for c in &mut shown.checks {
-                c.detail = abbreviate(&c.detail, ECHO_LIMIT).into_owned();
-            }
-            out.json(&shown)
+            let mut value = render::json::outcome(&shown, args.feedback);
+            cap_strings(&mut value);
+            out.json(&value)
         }
-        Format::Text => out.print_text(&render_text(outcome)),
+        Format::Text => {
+            let text = render::text::outcome(&shown, args.feedback);
+            let lines: Vec<_> = text
+                .split('\n')
+                .map(|line| abbreviate(line, FEEDBACK_LIMIT))
+                .collect();
+            out.print_text(&lines.join("\n"));
+        }
     }
     ExitCode::verdict(outcome.correct)
 }
 
-/// The outcome for a terminal.
-pub fn render_text(outcome: &Outcome) -> String {
-    let mut out = String::new();
-    if let Some(i) = &outcome.interpreted {
-        out.push_str(&format!("read as:  {}\n", abbreviate(i, ECHO_LIMIT)));
-    }
-    out.push_str(&format!(
-        "verdict:  {} (score {})\n",
-        if outcome.correct { "correct" } else { "wrong" },
-        outcome.score
-    ));
-    out.push_str("checks:\n");
-    for c in &outcome.checks {
-        out.push_str(&format!(
-            "  [{}] {}: {}\n",
-            if c.passed { "ok" } else { "no" },
-            c.name,
-            abbreviate(&c.detail, ECHO_LIMIT)
-        ));
-    }
-    if !outcome.feedback.is_empty() {
-        out.push_str("feedback:\n");
-        for f in &outcome.feedback {
-            let f = abbreviate(f, FEEDBACK_LIMIT);
-            out.push_str(&format!("  - {}\n", f.replace('\n', "\n    ")));
+/// Cuts every string of a JSON value to [`FEEDBACK_LIMIT`] characters.
+fn cap_strings(value: &mut serde_json::Value) {
+    match value {
+        serde_json::Value::String(s) => {
+            if let std::borrow::Cow::Owned(cut) = abbreviate(s, FEEDBACK_LIMIT) {
+                *s = cut;
+            }
         }
+        serde_json::Value::Array(items) => items.iter_mut().for_each(cap_strings),
+        serde_json::Value::Object(map) => map.values_mut().for_each(cap_strings),
+        _ => {}
     }
-    out
 }

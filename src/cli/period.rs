@@ -3,7 +3,7 @@
 use super::numbers::{list, real};
 use super::output::{ExitCode, Format, Output};
 use oscillate::numeric::period::period_report;
-use oscillate::ode::steps::significant;
+use oscillate::render::text::significant;
 
 /// The default acceleration of gravity, m/s² (the section's value).
 pub const DEFAULT_G: f64 = 9.8;
@@ -21,12 +21,26 @@ pub struct PeriodArgs {
     /// comma-separated list. A negative angle gives the period of |α|.
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR[,EXPR…]")]
     amplitude: String,
+    /// Read the amplitudes in degrees (`--amplitude 45 --degrees`); an angle
+    /// may also be typed with its own sign, `45°`.
+    #[arg(long)]
+    degrees: bool,
     /// The acceleration of gravity (default 9.8 m/s²).
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     g: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
+}
+
+/// A percentage to 4 significant digits (`3.997%`, `0.0000152%`), so a tiny
+/// difference does not print as 0.000000%.
+fn percent(v: f64) -> String {
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    let rounded: f64 = format!("{v:.3e}").parse().unwrap_or(v);
+    oscillate::symbolic::print::float(rounded)
 }
 
 /// Runs `oscillate period`.
@@ -44,6 +58,28 @@ pub fn run(args: PeriodArgs, out: &mut Output) -> ExitCode {
         Ok(_) => return out.failure("--amplitude needs at least one angle", args.format),
         Err(m) => return out.failure(&m, args.format),
     };
+    let amplitudes: Vec<f64> = if args.degrees {
+        amplitudes.iter().map(|a| a.to_radians()).collect()
+    } else {
+        amplitudes
+    };
+    // An angle of a few dozen "radians" is almost always degrees typed
+    // without their sign: say so rather than "reduce by 2π".
+    if let Some(a) = amplitudes
+        .iter()
+        .find(|a| a.abs() >= std::f64::consts::PI && a.abs() < 360.0)
+        .filter(|_| !args.degrees)
+    {
+        return out.failure(
+            &format!(
+                "the amplitude {} rad is not below π in size, so the pendulum has no period; if you meant {}°, type `{}°` or add --degrees (angles are in radians otherwise)",
+                significant(*a),
+                significant(*a),
+                significant(*a)
+            ),
+            args.format,
+        );
+    }
     let mut reports = Vec::new();
     for a in &amplitudes {
         match period_report(length, g.unwrap_or(DEFAULT_G), *a) {
@@ -67,18 +103,39 @@ pub fn run(args: PeriodArgs, out: &mut Output) -> ExitCode {
                 ""
             };
             let mut text = format!("l = {length}, g = {}{g_note}\n", g.unwrap_or(DEFAULT_G));
-            text.push_str(&format!(
-                "{:>14}  {:>16}  {:>16}  {:>12}\n",
-                "amplitude α", "small-angle T", "exact T", "difference"
-            ));
-            for r in &reports {
-                text.push_str(&format!(
-                    "{:>14}  {:>16}  {:>16}  {:>11.6}%\n",
-                    significant(r.amplitude),
-                    significant(r.small_angle),
-                    significant(r.exact),
-                    r.relative_difference * 100.0
-                ));
+            // Every column as wide as its widest cell, so the table lines up
+            // for any α (π/100 prints 15 characters).
+            let header = ["amplitude α", "small-angle T", "exact T", "difference"];
+            let rows: Vec<[String; 4]> = reports
+                .iter()
+                .map(|r| {
+                    [
+                        significant(r.amplitude),
+                        significant(r.small_angle),
+                        significant(r.exact),
+                        format!("{}%", percent(r.relative_difference * 100.0)),
+                    ]
+                })
+                .collect();
+            let mut widths = header.map(|h| h.chars().count());
+            for row in &rows {
+                for (w, cell) in widths.iter_mut().zip(row) {
+                    *w = (*w).max(cell.chars().count());
+                }
+            }
+            let line = |cells: [&str; 4]| {
+                let padded: Vec<String> = cells
+                    .iter()
+                    .zip(widths)
+                    .map(|(c, w)| format!("{}{c}", " ".repeat(w - c.chars().count())))
+                    .collect();
+                padded.join("  ")
+            };
+            text.push_str(&line(header));
+            text.push('\n');
+            for row in &rows {
+                text.push_str(&line([&row[0], &row[1], &row[2], &row[3]]));
+                text.push('\n');
             }
             out.print(&text);
         }

@@ -20,8 +20,8 @@
 use super::prepare::{PreparedExercise, Reference};
 use super::submission::{Problem, Row};
 use crate::check::function::PreparedAnswer;
-use crate::check::Outcome;
-use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
+use crate::check::{Feedback, FeedbackPolicy, Outcome};
+use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
 use crate::syntax::ParseError;
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -51,12 +51,13 @@ impl Status {
     }
 }
 
-/// One row of the report.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+/// One row of the report. Not serialized as it is: its feedback holds the
+/// reference's values, which only the report's renderers may show, under
+/// the row's policy.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Graded {
     /// The row's exercise and part as indices into the exercises (file
     /// order), when they are known.
-    #[serde(skip)]
     pub position: Option<(usize, usize)>,
     /// The submissions line, for submitted rows.
     pub line: Option<usize>,
@@ -81,9 +82,11 @@ pub struct Graded {
     pub correct: bool,
     /// How the answer was read, cut to [`ECHO_LIMIT`] characters.
     pub interpreted: Option<String>,
-    /// Feedback, most important first, each line cut to [`FEEDBACK_LIMIT`]
-    /// characters.
-    pub feedback: Vec<String>,
+    /// Feedback, most important first, as typed values (the report writes
+    /// them under `policy`).
+    pub feedback: Vec<Feedback>,
+    /// How much of the feedback the student sees.
+    pub policy: FeedbackPolicy,
 }
 
 /// Which exercises are graded.
@@ -570,7 +573,8 @@ impl<'e> Plan<'e> {
                     fraction: 0.0,
                     correct: false,
                     interpreted: None,
-                    feedback: vec!["no answer was submitted for this part".to_string()],
+                    feedback: vec![Feedback::NotSubmitted],
+                    policy: part.policy,
                 };
             }
             Work::Entry(k) => match self.entries[k].what {
@@ -586,7 +590,7 @@ impl<'e> Plan<'e> {
         let part = &exercise.parts[p];
         let student = self.name(entry.student);
         let answer = self.text(id);
-        let base = |status, max_score, feedback| Graded {
+        let base = |status, max_score, feedback, policy| Graded {
             position: Some((e, p)),
             line: Some(entry.line),
             student: student.to_string(),
@@ -600,20 +604,23 @@ impl<'e> Plan<'e> {
             correct: false,
             interpreted: None,
             feedback,
+            policy,
         };
         if !self.graded[e] {
             let assigned: Vec<&str> = self
                 .graded_exercises()
                 .map(|(_, x)| x.id.as_str())
                 .collect();
+            let reason = format!(
+                "exercise `{}` is not in the assignment ({}); this row is not graded",
+                exercise.id,
+                assigned.join(", ")
+            );
             return base(
                 Status::Error,
                 0.0,
-                vec![format!(
-                    "exercise `{}` is not in the assignment ({}); this row is not graded",
-                    exercise.id,
-                    assigned.join(", ")
-                )],
+                vec![Feedback::RowError { reason }],
+                FeedbackPolicy::default(),
             );
         }
         let outcome = match cache.get(&(e as u32, p as u32, id)) {
@@ -627,15 +634,7 @@ impl<'e> Plan<'e> {
             // checking afresh keeps the verdict right all the same.
             None => part.check(&exercise.id, student, answer),
         };
-        let feedback = outcome
-            .feedback
-            .into_iter()
-            .map(|f| match abbreviate(&f, FEEDBACK_LIMIT) {
-                std::borrow::Cow::Borrowed(_) => f,
-                std::borrow::Cow::Owned(cut) => cut,
-            })
-            .collect();
-        let mut row = base(Status::Graded, part.points, feedback);
+        let mut row = base(Status::Graded, part.points, outcome.feedback, part.policy);
         row.score = outcome.score * part.points;
         row.fraction = outcome.score;
         row.correct = outcome.correct;
@@ -717,7 +716,8 @@ impl<'e> Plan<'e> {
             fraction: 0.0,
             correct: false,
             interpreted: None,
-            feedback: vec![reason],
+            feedback: vec![Feedback::RowError { reason }],
+            policy: FeedbackPolicy::default(),
         }
     }
 }

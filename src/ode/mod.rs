@@ -5,21 +5,30 @@
 //! use oscillate::ode::{solve_text, Regime};
 //!
 //! let s = solve_text("5x'' + 20x' + 10x = 0", Some("2"), Some("0"), &[]).unwrap();
-//! assert_eq!(s.regime, Some(Regime::Overdamped));
+//! assert_eq!(s.damping_regime(), Some(Regime::Overdamped));
 //! ```
 
+pub mod citation;
 mod closed_form;
 pub mod companion;
 pub mod linear;
+pub mod model;
 pub mod regime;
+pub mod scales;
 pub mod solve;
 pub mod steps;
 
+pub use citation::Citation;
 pub use linear::{linear_form, LinearForm};
+pub use model::{
+    AmplitudePhase, Case, Motion, Note, Quantities, Quantity, Rewrite, RewriteReason, Root,
+    Solution, SolveOptions,
+};
 pub use regime::Regime;
-pub use solve::{solve, Solution, SolveOptions};
+pub use solve::solve;
 pub use steps::Step;
 
+use crate::symbolic::Expr;
 use crate::syntax::{read_equation, read_expression, Context, Mode, ParseError};
 use std::collections::BTreeMap;
 
@@ -69,9 +78,20 @@ pub enum OdeError {
         name: String,
     },
     /// A term without x: forcing.
-    #[error("the term `{term}` does not involve the unknown function; forced (non-homogeneous) equations are not supported: the right side must be 0 once the x terms are moved left")]
+    #[error("the term `{term}` does not involve the unknown function; forced (non-homogeneous) equations have no closed form here (the right side must be 0 once the x terms are moved left), but `oscillate simulate` integrates them numerically")]
     Forcing {
         /// The term.
+        term: String,
+    },
+    /// A coefficient that is a number but not a finite real one:
+    /// `(0/0)x''`, `(1/0)x''`, `ln(0)x`, `sqrt(-1)x'`.
+    #[error("the coefficient of {of} ({letter} = `{term}`) is not a finite real number; an equation with an undefined coefficient has no solution to derive")]
+    UndefinedCoefficient {
+        /// m, c or k.
+        letter: String,
+        /// What it multiplies.
+        of: String,
+        /// The coefficient as read.
         term: String,
     },
     /// An initial value that is not a finite number.
@@ -110,7 +130,7 @@ pub enum SolveError {
 }
 
 /// Reads an initial value or parameter: an expression in any names.
-pub fn read_value(what: &str, text: &str) -> Result<crate::symbolic::Expr, SolveError> {
+pub fn read_value(what: &str, text: &str) -> Result<Expr, SolveError> {
     read_expression(text, &Context::open(Mode::Expression))
         .map(|r| r.value)
         .map_err(|error| SolveError::Parse {
@@ -147,4 +167,28 @@ pub fn solve_text(
     let mut solution = solve(&reading.value, &options)?;
     solution.warnings = reading.warnings;
     Ok(solution)
+}
+
+/// Solves m x'' + c x' + k x = 0 with x(0) = `x0`, x'(0) = `v0`, for
+/// coefficients already at hand (a wrong variant of a reference, a drawn
+/// system) rather than typed.
+pub fn solve_form(m: Expr, c: Expr, k: Expr, x0: Expr, v0: Expr) -> Result<Solution, OdeError> {
+    let x = |order| Expr::Deriv("x".to_string(), order);
+    let equation = crate::syntax::Equation {
+        lhs: Expr::add(vec![
+            Expr::times(m, x(2)),
+            Expr::times(c, x(1)),
+            Expr::times(k, x(0)),
+        ]),
+        rhs: Expr::int(0),
+        dependent: Some("x".to_string()),
+    };
+    solve(
+        &equation,
+        &SolveOptions {
+            x0: Some(x0),
+            v0: Some(v0),
+            params: BTreeMap::new(),
+        },
+    )
 }

@@ -5,18 +5,63 @@
 //!   `part`, `answer` (as submitted, `null` when none), `status` (`graded`,
 //!   `missing`, `error`), `score` (points earned), `max_score` (points
 //!   possible), `fraction`, `correct`, `interpreted` (how the answer was
-//!   read, cut to 300 characters, or `null`), `feedback` (a list).
+//!   read, cut to 300 characters, or `null`), `feedback` (a list of lines,
+//!   as the student reads them under the part's policy), `mistakes` (the
+//!   kinds diagnosed, `damping_ignored`…; empty under `verdict`) and
+//!   `feedback_policy`.
 //! - `students`: `student`, `score`, `max_score`, `fraction` per student.
 //! - `summary`: `students`, `rows`, `mean` (of the fractions) and `parts`:
 //!   `exercise`, `part`, `submitted`, `correct`, `success_rate`,
-//!   `common_wrong_answers` (`answer`, `count`; the five most common).
+//!   `common_wrong_answers` (`answer`, `count`; the five most common),
+//!   `mistakes` (how often each kind was diagnosed).
 //!
 //! Strings are written with control and bidirectional characters as
 //! `\uXXXX` escapes ([`safe_json`]), which read back as the same text.
 
-use super::Tallied;
-use crate::grade::batch::Graded;
+use super::{feedback_lines, mistakes, Tallied};
+use crate::grade::batch::{Graded, Status};
 use crate::render::safe_json;
+
+/// A row as the JSON report writes it: text where the row holds typed
+/// feedback, since the typed values carry the reference's numbers.
+#[derive(serde::Serialize)]
+struct Row<'a> {
+    line: Option<usize>,
+    student: &'a str,
+    exercise: &'a str,
+    part: &'a str,
+    answer: Option<&'a str>,
+    status: Status,
+    score: f64,
+    max_score: f64,
+    fraction: f64,
+    correct: bool,
+    interpreted: Option<&'a str>,
+    feedback: Vec<String>,
+    mistakes: Vec<&'static str>,
+    feedback_policy: &'static str,
+}
+
+impl<'a> Row<'a> {
+    fn of(r: &'a Graded) -> Row<'a> {
+        Row {
+            line: r.line,
+            student: &r.student,
+            exercise: &r.exercise,
+            part: &r.part,
+            answer: r.answer.as_deref(),
+            status: r.status,
+            score: r.score,
+            max_score: r.max_score,
+            fraction: r.fraction,
+            correct: r.correct,
+            interpreted: r.interpreted.as_deref(),
+            feedback: feedback_lines(r),
+            mistakes: mistakes(r),
+            feedback_policy: r.policy.name(),
+        }
+    }
+}
 
 /// The text before the first row.
 pub fn start() -> String {
@@ -30,7 +75,7 @@ pub fn rows(rows: &[Graded], first: bool) -> String {
         if !(first && i == 0) {
             out.push_str(",\n");
         }
-        out.push_str(&safe_json::compact(r));
+        out.push_str(&safe_json::compact(&Row::of(r)));
     }
     out
 }

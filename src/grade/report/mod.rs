@@ -20,8 +20,8 @@ pub mod gradescope;
 pub mod json;
 
 use super::batch::{Graded, Plan, Status};
-use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
-use std::collections::HashMap;
+use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
+use std::collections::{BTreeMap, HashMap};
 
 pub use gradescope::GradescopeStyle;
 
@@ -57,6 +57,8 @@ pub struct PartSummary {
     pub success_rate: f64,
     /// The five most common wrong answers (as read), most common first.
     pub common_wrong_answers: Vec<WrongAnswer>,
+    /// How often each kind of mistake was diagnosed (`damping_ignored`).
+    pub mistakes: BTreeMap<&'static str, usize>,
 }
 
 /// A wrong answer and how many gave it.
@@ -87,6 +89,7 @@ struct PartCount {
     submitted: usize,
     correct: usize,
     wrong: HashMap<String, usize>,
+    mistakes: BTreeMap<&'static str, usize>,
 }
 
 /// Adds up rows as they come, in report order: totals per student (whose
@@ -161,6 +164,11 @@ impl Tally {
             };
             let count = &mut parts[flat];
             count.submitted += 1;
+            for f in &r.feedback {
+                if let crate::check::Feedback::Mistake { mistake, .. } = f {
+                    *count.mistakes.entry(mistake.kind()).or_default() += 1;
+                }
+            }
             if r.correct {
                 count.correct += 1;
             } else {
@@ -235,6 +243,7 @@ impl Tally {
                             .into_iter()
                             .map(|(answer, count)| WrongAnswer { answer, count })
                             .collect(),
+                        mistakes: count.mistakes,
                     }
                 })
                 .collect(),
@@ -347,17 +356,46 @@ impl ReportWriter {
     }
 }
 
-/// The feedback of a row, after how the answer was read (always echoed, so
-/// a student sees the answer as the checker saw it).
+/// The feedback of a row as the student reads it: rendered under the row's
+/// policy (so the reference's values appear only under `full`), each line
+/// cut to [`FEEDBACK_LIMIT`] characters.
+pub fn feedback_lines(r: &Graded) -> Vec<String> {
+    crate::render::prose::feedback::lines(&r.feedback, r.correct, r.policy)
+        .iter()
+        .map(|m| {
+            let line = crate::render::text::markup(m);
+            match abbreviate(&line, FEEDBACK_LIMIT) {
+                std::borrow::Cow::Borrowed(_) => line,
+                std::borrow::Cow::Owned(cut) => cut,
+            }
+        })
+        .collect()
+}
+
+/// The feedback of a row after how the answer was read (always echoed, so
+/// a student sees the answer as the checker saw it), joined by `separator`.
 pub fn feedback_text(r: &Graded, separator: &str) -> String {
-    match &r.interpreted {
-        Some(read) => {
-            let mut parts = vec![format!("read as {read}")];
-            parts.extend(r.feedback.iter().cloned());
-            parts.join(separator)
-        }
-        None => r.feedback.join(separator),
+    let mut parts: Vec<String> = Vec::new();
+    if let Some(read) = &r.interpreted {
+        parts.push(format!("read as {read}"));
     }
+    parts.extend(feedback_lines(r));
+    parts.join(separator)
+}
+
+/// The kinds of mistake diagnosed in a row (`damping_ignored`), unless its
+/// policy is `verdict`, which says only right or wrong.
+pub fn mistakes(r: &Graded) -> Vec<&'static str> {
+    if r.policy == crate::check::FeedbackPolicy::Verdict {
+        return Vec::new();
+    }
+    r.feedback
+        .iter()
+        .filter_map(|f| match f {
+            crate::check::Feedback::Mistake { mistake, .. } => Some(mistake.kind()),
+            _ => None,
+        })
+        .collect()
 }
 
 /// A number as reports print it: rounded to 6 decimals, shortest form.
