@@ -271,6 +271,12 @@ enum Kind {
 impl OutFile {
     /// Starts writing the report `path`.
     pub fn create(path: &Path) -> Result<OutFile, String> {
+        OutFile::create_with(path, true)
+    }
+
+    /// [`OutFile::create`], with the unnamed temporary file allowed or not
+    /// (the tests take the other path too).
+    fn create_with(path: &Path, unnamed: bool) -> Result<OutFile, String> {
         let cannot = |e: io::Error| format!("{}: cannot write: {e}", path.display());
         let existing = fs::metadata(path).ok();
         if names_a_descriptor(path) || existing.as_ref().is_some_and(|m| !m.is_file()) {
@@ -302,7 +308,7 @@ impl OutFile {
             }
         };
         let dir = target.parent().unwrap_or(Path::new("/")).to_path_buf();
-        let (file, kind) = match anonymous(&dir) {
+        let (file, kind) = match anonymous(&dir).filter(|_| unnamed) {
             Some(file) => (file, anonymous_kind(target)),
             None => {
                 let temp = temp_name(&target);
@@ -472,4 +478,51 @@ pub fn write_atomically(path: &Path, contents: &[u8]) -> Result<(), String> {
     file.write_all(contents)
         .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
     file.commit()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn both_kinds_of_temporary_file_replace_only_on_commit() {
+        for unnamed in [true, false] {
+            let dir = tempfile::tempdir().unwrap();
+            let report = dir.path().join("report.csv");
+            fs::write(&report, "old\n").unwrap();
+            // Dropped unfinished: the old report stays, nothing is left.
+            let mut file = OutFile::create_with(&report, unnamed).unwrap();
+            file.write_all(b"half a rep").unwrap();
+            drop(file);
+            assert_eq!(fs::read_to_string(&report).unwrap(), "old\n");
+            assert_eq!(names(dir.path()), ["report.csv"], "unnamed: {unnamed}");
+            // Committed: replaced.
+            let mut file = OutFile::create_with(&report, unnamed).unwrap();
+            file.write_all(b"new\n").unwrap();
+            file.commit().unwrap();
+            assert_eq!(fs::read_to_string(&report).unwrap(), "new\n");
+            assert_eq!(names(dir.path()), ["report.csv"]);
+        }
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn the_copy_fallback_puts_the_whole_file_in_place() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("r.csv");
+        let mut file = anonymous(dir.path()).expect("O_TMPFILE on the test's file system");
+        file.write_all(b"all of it\n").unwrap();
+        copy_then_rename(&mut file, &temp_name(&target), &target).unwrap();
+        assert_eq!(fs::read_to_string(&target).unwrap(), "all of it\n");
+        assert_eq!(names(dir.path()), ["r.csv"]);
+    }
 }

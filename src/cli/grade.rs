@@ -75,7 +75,7 @@ Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; oth
 
 Every submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part of a graded exercise a student left out gets a row too.
 
-CSV columns: student, exercise, part, score (points earned), max_score (points possible), fraction (score / max_score), correct, status (graded, missing, error), feedback (how the answer was read, then the feedback). Then a TOTAL row per student: the points earned and possible over the graded exercises. Text cells that would start like a spreadsheet formula (= + - @ tab CR) start with ' instead.
+CSV columns: student, exercise, part, score (points earned), max_score (points possible), fraction (score / max_score), correct, status (graded, missing, error), feedback (how the answer was read, then the feedback). Then a TOTAL row per student: the points earned and possible over the graded exercises. Text cells that would start like a spreadsheet formula (= + - @ tab CR) are written with a leading ' so a spreadsheet shows them as text.
 
 Gradebook columns: Student, ID, SIS User ID, SIS Login ID, Section (the Canvas layout; Student and SIS Login ID hold the student), one column of points earned per exercise, Total.
 
