@@ -743,3 +743,19 @@ pub fn grade(
     }
     all
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_row_is_kept_in_32_bytes() {
+        // The memory promise of the module: a class is held as its distinct
+        // texts plus one entry a row.
+        assert!(
+            std::mem::size_of::<Entry>() <= 32,
+            "{}",
+            std::mem::size_of::<Entry>()
+        );
+    }
+}
