@@ -282,15 +282,14 @@ pub fn paragraph(step: &Step) -> Paragraph {
             regime,
             motion,
             period,
-            origin,
             notes,
+            ..
         } => regime_paragraph(
             c_squared,
             four_mk,
             *regime,
             *motion,
             period.as_ref(),
-            *origin,
             notes,
             cites,
         ),
@@ -767,7 +766,7 @@ fn roots_paragraph(
             .text(": ")
             .math(shown_roots.clone().unwrap_or(Formula::Words(String::new()))),
     };
-    let mut display = vec![
+    let display = vec![
         Formula::eq(
             s,
             Formula::plus_minus(Expr::neg(l.b.clone()), Expr::sqrt(radicand)),
@@ -775,14 +774,14 @@ fn roots_paragraph(
         b_value,
         disc_value,
     ];
-    if let Some(r) = shown_roots {
-        display.push(Formula::Words("so".to_string()));
-        display.push(r);
-    }
+    let display = Formula::List(display);
     Paragraph {
         title: Markup::words("Roots"),
         body,
-        display: Formula::List(display),
+        display: match shown_roots {
+            Some(r) => display.then(Rel::Implies, r),
+            None => display,
+        },
     }
 }
 
@@ -822,7 +821,6 @@ fn regime_paragraph(
     regime: Option<Regime>,
     motion: Option<crate::ode::Motion>,
     period: Option<&Quantity>,
-    origin: Origin,
     notes: &[crate::ode::Note],
     cites: &[Citation],
 ) -> Paragraph {
@@ -843,7 +841,11 @@ fn regime_paragraph(
                 .text(", that is of ")
                 .math(Expr::minus(c2.clone(), mk.clone()))
                 .text(", depends on the coefficients: see the cases."),
-            display: Formula::Words("the sign of c^2 - 4mk decides".to_string()),
+            display: Formula::Seq(vec![
+                Formula::Words("the sign of".to_string()),
+                Formula::Expr(Expr::minus(c2, mk)),
+                Formula::Words("decides".to_string()),
+            ]),
         };
     };
     let relation = match regime {
@@ -873,7 +875,6 @@ fn regime_paragraph(
                     .then(p.rel, p.value.clone()),
                 )
                 .cites(cites);
-            let _ = origin;
         }
     } else if oscillator {
         body = body
@@ -903,19 +904,6 @@ fn regime_paragraph(
                 Regime::CriticallyDamped => "one double root −b = −c/(2m), no oscillation",
                 Regime::Overdamped => "distinct real roots s1 < s2 < 0, no oscillation",
             });
-        if let Some(p) = period {
-            body = body
-                .text(", with period ")
-                .math(
-                    Formula::eq(
-                        sym("T"),
-                        Expr::div(Expr::times(int(2), Expr::pi()), sym("a")),
-                    )
-                    .then(p.rel, p.value.clone()),
-                )
-                .cites(cites);
-            let _ = origin;
-        }
         display = against.then(
             Rel::Implies,
             Formula::List(vec![relation, Formula::Words(regime.words().to_string())]),
