@@ -438,6 +438,70 @@ fn grade_gradescope_results_json() {
 }
 
 #[test]
+fn grade_feedback_policy_for_a_run() {
+    // bob ignored the damping in p3 c5: `hint` (the default) names the
+    // mistake without α ≈ 0.968246, `full` gives it, `verdict` only says
+    // the answer is wrong; the exercise file's own policy is overridden.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(
+        dir.path(),
+        "bob.csv",
+        "student,exercise,part,answer\nbob,p3,c5,10*cos(t)\n",
+    );
+    let feedback = |policy: Option<&str>| {
+        let mut args = vec!["--exercises", EXERCISES, "--submissions", &subs];
+        if let Some(p) = policy {
+            args.extend(["--feedback", p]);
+        }
+        let (status, out, err) = grade(&args);
+        assert_eq!(status, 0, "{err}");
+        records(&out)
+            .into_iter()
+            .find(|r| r[0] == "bob" && r[2] == "c5")
+            .map(|r| r[8].clone())
+            .expect("bob's c5 row")
+    };
+    let hint = feedback(None);
+    assert!(hint.contains("the damping term c·x' was ignored"), "{hint}");
+    assert!(!hint.contains("0.968246"), "{hint}");
+    assert_eq!(feedback(Some("hint")), hint);
+    let full = feedback(Some("full"));
+    assert!(full.contains("≈ 0.968246"), "{full}");
+    let verdict = feedback(Some("verdict"));
+    assert_eq!(verdict, "read as 10*cos(t) | not correct");
+    let (status, _, err) = grade(&["--submissions", &subs, "--feedback", "loud"]);
+    assert_eq!(status, 2);
+    assert!(err.contains("not a feedback policy"), "{err}");
+    // Gradescope: plain text, and a test whose feedback shows the reference's
+    // values waits for the due date.
+    let gradescope = |policy: &str| {
+        let (status, out, err) = grade(&[
+            "--exercises",
+            &format!("{EXERCISES}/p3.toml"),
+            "--submissions",
+            &subs,
+            "--format",
+            "gradescope",
+            "--feedback",
+            policy,
+        ]);
+        assert_eq!(status, 0, "{err}");
+        serde_json::from_str::<Value>(&out).expect("results.json")
+    };
+    for (policy, visibility) in [
+        ("verdict", "visible"),
+        ("hint", "visible"),
+        ("full", "after_due_date"),
+    ] {
+        let v = gradescope(policy);
+        assert_eq!(v["output_format"], "text");
+        for t in v["tests"].as_array().unwrap() {
+            assert_eq!(t["visibility"], visibility, "{policy}: {t}");
+        }
+    }
+}
+
+#[test]
 fn grade_out_is_atomic_and_deterministic() {
     let dir = tempfile::tempdir().expect("temp dir");
     let subs = write(dir.path(), "class.csv", CLASS);

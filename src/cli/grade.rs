@@ -68,6 +68,11 @@ pub struct GradeArgs {
     /// `student` column (a Gradescope upload).
     #[arg(long, value_name = "NAME")]
     student: Option<String>,
+    /// The feedback policy for this run, overriding the exercise files':
+    /// verdict (right or wrong only), hint (the mistake named, without the
+    /// reference's values) or full (with them, for after the due date).
+    #[arg(long, value_parser = super::check::parse_policy, value_name = "POLICY")]
+    feedback: Option<oscillate::check::FeedbackPolicy>,
 }
 
 const GRADE_HELP: &str = "\
@@ -78,6 +83,8 @@ Every submitted row gets a report row; an unreadable line, an unknown exercise o
 CSV columns: student, exercise, part, score (points earned), max_score (points possible), fraction (score / max_score), correct, status (graded, missing, error), feedback (how the answer was read, then the feedback). Then a TOTAL row per student: the points earned and possible over the graded exercises. Text cells that would start like a spreadsheet formula (= + - @ tab CR) are written with a leading ' so a spreadsheet shows them as text.
 
 Gradebook columns: Student, ID, SIS User ID, SIS Login ID, Section (the Canvas layout; Student and SIS Login ID hold the student), one column of points earned per exercise, Total.
+
+Feedback follows each part's policy (feedback = "verdict" | "hint" | "full" in the exercise file; default hint), or --feedback for the whole run; in Gradescope a test under full is visible only after the due date.
 
 The report is written atomically unless --out is a device or FIFO (written in place) or - (standard output).
 
@@ -99,11 +106,16 @@ pub fn run(args: GradeArgs, out: &mut Output) -> ExitCode {
 
 fn grade(args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
     let exercises = load_exercises(&args.exercises)?;
-    let prepared = exercises
+    let mut prepared = exercises
         .iter()
         .map(prepare)
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| e.to_string())?;
+    if let Some(policy) = args.feedback {
+        for part in prepared.iter_mut().flat_map(|e| e.parts.iter_mut()) {
+            part.policy = policy;
+        }
+    }
     let destination = match &args.out {
         Some(path) => Destination::of(path),
         None => Destination::Stdout,

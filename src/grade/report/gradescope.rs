@@ -9,18 +9,28 @@ use crate::grade::batch::Graded;
 use crate::render::safe_json;
 use serde_json::{json, Value};
 
-/// How Gradescope is told to show the results. The feedback policy
-/// (`feedback = "verdict" | "hint" | "full"`) will set these; until it does,
-/// the default leaves both out of `results.json`, which is today's
-/// behaviour: Gradescope's defaults (plain-text output, every test visible).
+/// How Gradescope is told to show the results. By default both follow the
+/// feedback policy of each part: the output is plain `text`, and a test is
+/// `visible` under `verdict` and `hint` but shown only `after_due_date`
+/// under `full`, whose feedback carries the reference's values. Either can
+/// be forced for every test.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct GradescopeStyle {
     /// `output_format` for the whole result and every test (`"text"`,
-    /// `"md"`, `"simple_format"`, `"html"`, `"ansi"`).
+    /// `"md"`, `"simple_format"`, `"html"`, `"ansi"`); default `"text"`.
     pub output_format: Option<String>,
     /// `visibility` of every test (`"visible"`, `"hidden"`,
-    /// `"after_due_date"`, `"after_published"`).
+    /// `"after_due_date"`, `"after_published"`); default by policy.
     pub test_visibility: Option<String>,
+}
+
+/// The visibility of a test whose part has `policy`: the reference's values
+/// (`full`) wait for the due date.
+pub fn visibility(policy: crate::check::FeedbackPolicy) -> &'static str {
+    match policy {
+        crate::check::FeedbackPolicy::Full => "after_due_date",
+        _ => "visible",
+    }
 }
 
 /// The `results.json` text; `notes` (about the submission as a whole) come
@@ -41,12 +51,11 @@ pub fn results(
                 "status": if r.correct { "passed" } else { "failed" },
                 "output": feedback_text(r, "\n"),
             });
-            if let Some(f) = &style.output_format {
-                test["output_format"] = json!(f);
-            }
-            if let Some(v) = &style.test_visibility {
-                test["visibility"] = json!(v);
-            }
+            test["output_format"] = json!(style.output_format.as_deref().unwrap_or("text"));
+            test["visibility"] = json!(style
+                .test_visibility
+                .as_deref()
+                .unwrap_or_else(|| visibility(r.policy)));
             test
         })
         .collect();
@@ -62,8 +71,6 @@ pub fn results(
         "output": output.join("\n"),
         "tests": tests,
     });
-    if let Some(f) = &style.output_format {
-        result["output_format"] = json!(f);
-    }
+    result["output_format"] = json!(style.output_format.as_deref().unwrap_or("text"));
     safe_json::pretty(&result) + "\n"
 }
