@@ -84,7 +84,7 @@ CSV columns: student, exercise, part, score (points earned), max_score (points p
 
 Gradebook columns: Student, ID, SIS User ID, SIS Login ID, Section (the Canvas layout; Student and SIS Login ID hold the student), one column of points earned per exercise, Total.
 
-Feedback follows each part's policy (feedback = "verdict" | "hint" | "full" in the exercise file; default hint), or --feedback for the whole run; in Gradescope a test under full is visible only after the due date.
+Feedback follows each part's policy (feedback = verdict, hint or full in the exercise file; default hint), or --feedback for the whole run; in Gradescope a test under full is visible only after the due date.
 
 The report is written atomically unless --out is a device or FIFO (written in place) or - (standard output).
 
