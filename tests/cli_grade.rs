@@ -136,9 +136,19 @@ fn check_json_shape() {
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
     assert_eq!(
         keys,
-        ["checks", "correct", "feedback", "interpreted", "score"]
+        [
+            "checks",
+            "correct",
+            "feedback",
+            "feedback_policy",
+            "interpreted",
+            "mistakes",
+            "score"
+        ]
     );
     assert_eq!(v["correct"], false);
+    assert_eq!(v["mistakes"][0], "sine_missing");
+    assert_eq!(v["feedback_policy"], "hint");
     assert_relative_eq!(v["score"].as_f64().unwrap(), 0.0);
     assert_eq!(v["interpreted"], "10*exp(-t/4)*cos(sqrt(15)*t/4)");
     assert!(v["feedback"][0]
@@ -216,7 +226,7 @@ fn grade_csv_keeps_every_row() {
     let (status, out, err) = grade(&["--exercises", EXERCISES, "--submissions", &subs]);
     assert_eq!(status, 0, "{err}");
     assert!(
-        out.starts_with("student,exercise,part,score,points,correct,feedback\n"),
+        out.starts_with("student,exercise,part,score,max_score,fraction,correct,status,feedback\n"),
         "{out}"
     );
     let rows = records(&out);
@@ -230,39 +240,45 @@ fn grade_csv_keeps_every_row() {
         assert_eq!(found.len(), 1, "{student} {exercise} {part}: {rows:#?}");
         found[0]
     };
-    // Right answers, with their points (c5 is worth 2).
-    assert_eq!(one("ann", "p3", "c5")[3..6], ["1", "2", "true"]);
-    assert_eq!(one("ann", "p1", "g")[5], "true");
-    assert_eq!(one("bob", "p3", "c5-motion")[5], "true");
-    assert_eq!(one("bob", "p3", "c20")[5], "true");
+    // Right answers: points earned, points possible, fraction, verdict,
+    // status (c5 is worth 2).
+    assert_eq!(
+        one("ann", "p3", "c5")[3..8],
+        ["2", "2", "1", "true", "graded"]
+    );
+    assert_eq!(one("ann", "p1", "g")[6], "true");
+    assert_eq!(one("bob", "p3", "c5-motion")[6], "true");
+    assert_eq!(one("bob", "p3", "c20")[6], "true");
     // A diagnosed mistake.
-    assert!(one("bob", "p3", "c5")[6].contains("the damping term c·x' was ignored"));
+    assert!(one("bob", "p3", "c5")[8].contains("the damping term c·x' was ignored"));
     // Unknown exercise and part, empty answer: score 0 and the reason.
     let r = one("bob", "p9", "a");
-    assert_eq!(r[3], "0");
-    assert!(r[6].contains("unknown exercise `p9`"), "{r:?}");
-    assert!(one("bob", "p3", "zz")[6].contains("unknown part `zz` of exercise `p3`"));
-    assert!(one("bob", "p1", "g")[6].contains("no answer was given"));
+    assert_eq!(r[3..8], ["0", "0", "0", "false", "error"]);
+    assert!(r[8].contains("unknown exercise `p9`"), "{r:?}");
+    assert!(one("bob", "p3", "zz")[8].contains("unknown part `zz` of exercise `p3`"));
+    assert!(one("bob", "p1", "g")[8].contains("no answer was given"));
     // RFC 4180: a quoted comma in a name, doubled quotes in an answer.
-    assert!(one("cy, jr", "p3", "c0")[6].contains("could not be read"));
+    assert!(one("cy, jr", "p3", "c0")[8].contains("could not be read"));
     assert!(
-        one("cy", "p3", "c0")[6].contains("could not be read"),
+        one("cy", "p3", "c0")[8].contains("could not be read"),
         "quotes kept"
     );
     // A line with too many fields, and one with too few: rows with reasons.
     let r = one("dee", "p3", "c0");
     assert_eq!(r[3], "0");
-    assert!(r[6].contains("fields"), "{r:?}");
+    assert!(r[8].contains("fields"), "{r:?}");
     assert!(rows
         .iter()
-        .any(|r| r[0] == "dee" && r[1] == "p1" && r[6].contains("fields")));
+        .any(|r| r[0] == "dee" && r[1] == "p1" && r[8].contains("fields")));
     // Parts left out: a row each, score 0.
     let r = one("ann", "p3", "c30");
-    assert_eq!(r[3], "0");
-    assert!(r[6].contains("no answer was submitted"));
-    // Nothing dropped: every submitted line and every missing part.
+    assert_eq!(r[3..8], ["0", "2", "0", "false", "missing"]);
+    assert!(r[8].contains("no answer was submitted"));
+    // Nothing dropped: every submitted line and every missing part of the
+    // exercises the class submitted (p3's 12 parts and p1's one; p9 is not
+    // an exercise).
     let submitted = CLASS.lines().count() - 1;
-    let parts = 45;
+    let parts = 13;
     let students = ["ann", "bob", "cy, jr", "cy", "dee"];
     let part_rows = rows.iter().filter(|r| r[2] != "TOTAL").count();
     // Each student has a row for every part, plus their extra rows (unknown
@@ -277,21 +293,24 @@ fn grade_csv_keeps_every_row() {
     // Totals: one per student.
     let totals: Vec<&Vec<String>> = rows.iter().filter(|r| r[2] == "TOTAL").collect();
     assert_eq!(totals.len(), students.len());
-    // ann: c5 (2 points), c5-motion and g (1 each) of the 63 points.
+    // ann: c5 (2 points), c5-motion and g (1 each) of p3's 18 and p1's 1.
     let ann = totals.iter().find(|r| r[0] == "ann").unwrap();
-    assert_eq!(ann[3..], ["0.063492", "4", "", "4 of 63 points"]);
+    assert_eq!(
+        ann[3..],
+        ["4", "19", "0.210526", "", "total", "4 of 19 points"]
+    );
     // The short line's reason is not about commas.
     let short = rows
         .iter()
         .find(|r| r[0] == "dee" && r[1] == "p1" && r[2].is_empty())
         .unwrap();
     assert!(
-        short[6].contains("has 2 fields") && !short[6].contains("comma"),
+        short[8].contains("has 2 fields") && !short[8].contains("comma"),
         "{short:?}"
     );
     let long = one("dee", "p3", "c0");
     assert!(
-        long[6].contains("quote answers that contain commas"),
+        long[8].contains("quote answers that contain commas"),
         "{long:?}"
     );
     // The summary on stderr.
@@ -419,6 +438,70 @@ fn grade_gradescope_results_json() {
 }
 
 #[test]
+fn grade_feedback_policy_for_a_run() {
+    // bob ignored the damping in p3 c5: `hint` (the default) names the
+    // mistake without α ≈ 0.968246, `full` gives it, `verdict` only says
+    // the answer is wrong; the exercise file's own policy is overridden.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(
+        dir.path(),
+        "bob.csv",
+        "student,exercise,part,answer\nbob,p3,c5,10*cos(t)\n",
+    );
+    let feedback = |policy: Option<&str>| {
+        let mut args = vec!["--exercises", EXERCISES, "--submissions", &subs];
+        if let Some(p) = policy {
+            args.extend(["--feedback", p]);
+        }
+        let (status, out, err) = grade(&args);
+        assert_eq!(status, 0, "{err}");
+        records(&out)
+            .into_iter()
+            .find(|r| r[0] == "bob" && r[2] == "c5")
+            .map(|r| r[8].clone())
+            .expect("bob's c5 row")
+    };
+    let hint = feedback(None);
+    assert!(hint.contains("the damping term c·x' was ignored"), "{hint}");
+    assert!(!hint.contains("0.968246"), "{hint}");
+    assert_eq!(feedback(Some("hint")), hint);
+    let full = feedback(Some("full"));
+    assert!(full.contains("≈ 0.968246"), "{full}");
+    let verdict = feedback(Some("verdict"));
+    assert_eq!(verdict, "read as 10*cos(t) | not correct");
+    let (status, _, err) = grade(&["--submissions", &subs, "--feedback", "loud"]);
+    assert_eq!(status, 2);
+    assert!(err.contains("not a feedback policy"), "{err}");
+    // Gradescope: plain text, and a test whose feedback shows the reference's
+    // values waits for the due date.
+    let gradescope = |policy: &str| {
+        let (status, out, err) = grade(&[
+            "--exercises",
+            &format!("{EXERCISES}/p3.toml"),
+            "--submissions",
+            &subs,
+            "--format",
+            "gradescope",
+            "--feedback",
+            policy,
+        ]);
+        assert_eq!(status, 0, "{err}");
+        serde_json::from_str::<Value>(&out).expect("results.json")
+    };
+    for (policy, visibility) in [
+        ("verdict", "visible"),
+        ("hint", "visible"),
+        ("full", "after_due_date"),
+    ] {
+        let v = gradescope(policy);
+        assert_eq!(v["output_format"], "text");
+        for t in v["tests"].as_array().unwrap() {
+            assert_eq!(t["visibility"], visibility, "{policy}: {t}");
+        }
+    }
+}
+
+#[test]
 fn grade_out_is_atomic_and_deterministic() {
     let dir = tempfile::tempdir().expect("temp dir");
     let subs = write(dir.path(), "class.csv", CLASS);
@@ -507,7 +590,9 @@ fn grade_input_errors() {
     let (status, out, err) = grade(&["--submissions", &subs]);
     assert_eq!(status, 0, "{err}");
     assert!(
-        out.contains("ann,p1,g,0,0,false,read as 10 | 10 is off by 0.71% (allowed 0.5%)"),
+        out.contains(
+            "ann,p1,g,0,1,0,false,graded,read as 10 | 10 is not within 0.5% of the answer"
+        ),
         "{out}"
     );
 }

@@ -4,6 +4,8 @@
 mod check;
 /// `check` without initial values (general solutions with C1, C2), and formulas off by a constant factor.
 mod check_general;
+/// Every equation number a derivation cites, against the section's numbering.
+mod citations;
 /// `oscillate eval` run as a real binary: arguments, JSON shape, exit codes.
 mod cli_eval;
 /// `oscillate check`, `grade` and `exercises` run as a real binary: exit codes, JSON shapes, every bad row kept, summary, Gradescope, atomic deterministic reports.
@@ -14,6 +16,8 @@ mod cli_help;
 mod cli_numeric;
 /// `oscillate plot` as a real binary: curves, legend, axes, determinism, errors.
 mod cli_plot;
+/// `grade`'s reports: safe to write (inputs refused, devices in place, atomic, closed pipes), safe to open (formulas, escapes, caps), assignments, gradebook, Gradescope and its autograder script.
+mod cli_reports;
 /// `oscillate solve` run as a real binary: defaults, negative values, JSON keys, LaTeX, Markdown, exit codes.
 mod cli_solve;
 /// Rendered diagnostics of the bad-input corpus (tests/data/bad_inputs.txt), snapshotted.
@@ -22,10 +26,15 @@ mod diagnostics;
 mod exercise_format;
 /// Feedback snapshots for the sample-answer corpus in tests/data/answers/*.csv.
 mod feedback;
+/// What `solve` says is true: the section's notation, the derived closed form, undefined coefficients, non-oscillators, the boundary rule, CLI inputs.
+mod fidelity;
 /// The README's figure (exercises/figures/p3.svg) matches what the program draws now.
 mod figures;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
 mod hostile;
+/// Every LaTeX fragment renders under KaTeX's strict mode (needs Node and `katex`; `.ci/run` enables it).
+#[cfg(feature = "katex")]
+mod katex;
 /// Numerics: periods against a 50-digit table, integration against closed forms, root finding.
 mod numeric;
 /// SVG figures: structure, legend, determinism, hostile data.
@@ -36,7 +45,7 @@ mod reference_answers;
 mod solve;
 /// Snapshots of the derivation steps, text and LaTeX for the section's worked examples.
 mod solve_snapshots;
-/// Submissions files: broken CSV lines become error rows without losing the lines after them.
+/// Submissions files: stray quotes, multi-line fields, blank fields and JSON Lines keys; every line gets its row (unit and property tests).
 mod submissions;
 /// Symbolic core: derivatives vs finite differences, sound simplification, robust evaluation, round-trips.
 mod symbolic;

@@ -577,7 +577,7 @@ fn superscript_digit(c: char) -> char {
     }
 }
 
-/// The Greek letters and their LaTeX commands (without the backslash): the
+/// The Greek letters and their LaTeX commands: the
 /// one table the LaTeX printer writes Greek with and the parser reads
 /// `\omega` by. A letter may have several rows (φ is `\phi` and `\varphi`)
 /// and a command several letters (`\phi` prints φ and ϕ): the first row of
@@ -585,70 +585,74 @@ fn superscript_digit(c: char) -> char {
 /// Capitals that look Latin (Α, Β, …) have no command; see
 /// [`latex_symbol`].
 pub const GREEK: [(char, &str); 40] = [
-    ('α', "alpha"),
-    ('β', "beta"),
-    ('γ', "gamma"),
-    ('δ', "delta"),
-    ('ε', "epsilon"),
-    ('ε', "varepsilon"),
-    ('ζ', "zeta"),
-    ('η', "eta"),
-    ('θ', "theta"),
-    ('ϑ', "vartheta"),
-    ('ι', "iota"),
-    ('κ', "kappa"),
-    ('λ', "lambda"),
-    ('μ', "mu"),
-    ('ν', "nu"),
-    ('ξ', "xi"),
-    ('π', "pi"),
-    ('ρ', "rho"),
-    ('σ', "sigma"),
-    ('ς', "varsigma"),
-    ('τ', "tau"),
-    ('υ', "upsilon"),
-    ('φ', "phi"),
-    ('φ', "varphi"),
-    ('ϕ', "phi"),
-    ('χ', "chi"),
-    ('ψ', "psi"),
-    ('ω', "omega"),
-    ('Γ', "Gamma"),
-    ('Δ', "Delta"),
-    ('Θ', "Theta"),
-    ('Λ', "Lambda"),
-    ('Ξ', "Xi"),
-    ('Π', "Pi"),
-    ('Σ', "Sigma"),
-    ('Υ', "Upsilon"),
-    ('ϒ', "Upsilon"),
-    ('Φ', "Phi"),
-    ('Ψ', "Psi"),
-    ('Ω', "Omega"),
+    ('α', "\\alpha"),
+    ('β', "\\beta"),
+    ('γ', "\\gamma"),
+    ('δ', "\\delta"),
+    ('ε', "\\epsilon"),
+    ('ε', "\\varepsilon"),
+    ('ζ', "\\zeta"),
+    ('η', "\\eta"),
+    ('θ', "\\theta"),
+    ('ϑ', "\\vartheta"),
+    ('ι', "\\iota"),
+    ('κ', "\\kappa"),
+    ('λ', "\\lambda"),
+    ('μ', "\\mu"),
+    ('ν', "\\nu"),
+    ('ξ', "\\xi"),
+    ('π', "\\pi"),
+    ('ρ', "\\rho"),
+    ('σ', "\\sigma"),
+    ('ς', "\\varsigma"),
+    ('τ', "\\tau"),
+    ('υ', "\\upsilon"),
+    ('φ', "\\phi"),
+    ('φ', "\\varphi"),
+    ('ϕ', "\\phi"),
+    ('χ', "\\chi"),
+    ('ψ', "\\psi"),
+    ('ω', "\\omega"),
+    ('Γ', "\\Gamma"),
+    ('Δ', "\\Delta"),
+    ('Θ', "\\Theta"),
+    ('Λ', "\\Lambda"),
+    ('Ξ', "\\Xi"),
+    ('Π', "\\Pi"),
+    ('Σ', "\\Sigma"),
+    ('Υ', "\\Upsilon"),
+    ('ϒ', "\\Upsilon"),
+    ('Φ', "\\Phi"),
+    ('Ψ', "\\Psi"),
+    ('Ω', "\\Omega"),
 ];
 
-/// Greek letters that LaTeX writes as the Latin letter they look like.
-const GREEK_AS_LATIN: [(char, char); 14] = [
-    ('Α', 'A'),
-    ('Β', 'B'),
-    ('Ε', 'E'),
-    ('Ζ', 'Z'),
-    ('Η', 'H'),
-    ('Ι', 'I'),
-    ('Κ', 'K'),
-    ('Μ', 'M'),
-    ('Ν', 'N'),
-    ('Ο', 'O'),
-    ('Ρ', 'P'),
-    ('Τ', 'T'),
-    ('Χ', 'X'),
-    ('ο', 'o'),
+/// Greek letters that LaTeX writes as the (upright) Latin letter they look
+/// like.
+const GREEK_AS_LATIN: [(char, &str); 14] = [
+    ('Α', "\\mathrm{A}"),
+    ('Β', "\\mathrm{B}"),
+    ('Ε', "\\mathrm{E}"),
+    ('Ζ', "\\mathrm{Z}"),
+    ('Η', "\\mathrm{H}"),
+    ('Ι', "\\mathrm{I}"),
+    ('Κ', "\\mathrm{K}"),
+    ('Μ', "\\mathrm{M}"),
+    ('Ν', "\\mathrm{N}"),
+    ('Ο', "\\mathrm{O}"),
+    ('Ρ', "\\mathrm{P}"),
+    ('Τ', "\\mathrm{T}"),
+    ('Χ', "\\mathrm{X}"),
+    ('ο', "\\mathrm{o}"),
 ];
 
 /// The Greek letter LaTeX's `\command` stands for (`omega` → ω), from
 /// [`GREEK`].
 pub fn greek_letter(command: &str) -> Option<char> {
-    GREEK.iter().find(|(_, c)| *c == command).map(|&(g, _)| g)
+    GREEK
+        .iter()
+        .find(|(_, c)| c.strip_prefix('\\') == Some(command))
+        .map(|&(g, _)| g)
 }
 
 /// The LaTeX of a symbol's name, always ASCII, so that it compiles under
@@ -681,8 +685,11 @@ pub fn latex_symbol(name: &str) -> String {
 /// The head of a name: a spelled-out Greek letter (`omega`, `Delta`) is its
 /// command, one letter is itself, several ASCII letters are upright.
 fn latex_head(head: &str) -> String {
-    if let Some(&(_, command)) = GREEK.iter().find(|(_, c)| *c == head) {
-        return format!("\\{command}");
+    if let Some(&(_, command)) = GREEK
+        .iter()
+        .find(|(_, c)| c.strip_prefix('\\') == Some(head))
+    {
+        return command.to_string();
     }
     if head.chars().count() > 1 && head.is_ascii() {
         return format!("\\mathrm{{{head}}}");
@@ -715,11 +722,19 @@ fn latex_char(c: char) -> String {
     if c == '_' {
         return "\\_".to_string();
     }
-    if let Some(&(_, command)) = GREEK.iter().find(|(g, _)| *g == c) {
-        return format!("\\{command}");
-    }
-    match GREEK_AS_LATIN.iter().find(|(g, _)| *g == c) {
-        Some(&(_, latin)) => format!("\\mathrm{{{latin}}}"),
+    match latex_letter(c) {
+        Some(command) => command.to_string(),
         None => format!("\\text{{U+{:04X}}}", u32::from(c)),
     }
+}
+
+/// The LaTeX for a Greek letter typed as itself (`θ` → `\theta`, `Α` →
+/// `\mathrm{A}`), from [`GREEK`], for writers that put letters into LaTeX
+/// text.
+pub fn latex_letter(c: char) -> Option<&'static str> {
+    GREEK
+        .iter()
+        .chain(&GREEK_AS_LATIN)
+        .find(|(g, _)| *g == c)
+        .map(|&(_, command)| command)
 }

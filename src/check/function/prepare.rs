@@ -2,9 +2,11 @@
 //! parameter values, the size of its motion and its wrong variants.
 
 use super::{Draw, FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE, DRAWS, POINTS};
-use crate::check::diagnose::{mass_ignored, mistakes};
-use crate::check::points::{motion_span, sample_times, seed_of, Rng};
+use crate::check::diagnose::mistakes;
+use crate::check::points::sample_times;
 use crate::check::PrepareError;
+use crate::numeric::random::{seed_of, Rng};
+use crate::ode::scales::motion_span;
 use crate::ode::{solve_text, SolveError};
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate;
@@ -104,8 +106,16 @@ impl PreparedFunction {
             draw.ode_times = sample_times(&draw.scales, draw.end, POINTS, &mut ode_rng);
             draws.push(draw);
         }
+        let mut fixed = BTreeMap::new();
+        for (name, text) in &spec.params {
+            let value = crate::syntax::read_expression(text, &Context::open(Mode::Expression))
+                .map_err(|e| parse_error(&format!("the value of `{name}`"), text, e))?
+                .value;
+            fixed.insert(name.clone(), value);
+        }
         Ok(PreparedFunction {
             symbols,
+            fixed,
             draws,
             dependent,
             tolerance: if spec.tolerance > 0.0 {
@@ -150,8 +160,6 @@ impl PreparedFunction {
         let m = constant(&solution.form.m, "m")?;
         let c = constant(&solution.form.c, "c")?;
         let k = constant(&solution.form.k, "k")?;
-        let b = constant(&solution.b, "b")?;
-        let a2 = constant(&solution.a2, "a²")?;
         let x0v = eval_reference(&particular, 0.0)?;
         let velocity = differentiate(&particular, "t", "t");
         let v0v = eval_reference(&velocity, 0.0)?;
@@ -160,9 +168,11 @@ impl PreparedFunction {
         let reference = compile_t(&particular)?;
         let (size, velocity_size) =
             motion_sizes(&reference, &compile_t(&velocity)?, &scales, end, x0v, v0v);
-        let regime = solution
-            .regime
-            .ok_or_else(|| PrepareError::Invalid("the regime is not decided".to_string()))?;
+        if solution.regime.is_none() {
+            return Err(PrepareError::Invalid(
+                "the regime is not decided".to_string(),
+            ));
+        }
         let draw = Draw {
             values,
             reference,
@@ -174,11 +184,7 @@ impl PreparedFunction {
             v0: v0v,
             scales,
             end,
-            mistakes: {
-                let mut list = mistakes(regime, b, a2, x0v, v0v);
-                list.extend(mass_ignored(m, b, a2, x0v, v0v));
-                list
-            },
+            mistakes: mistakes(&solution, x0v, v0v),
         };
         Ok((draw, solution.form.dependent.clone(), ascii(&particular)))
     }

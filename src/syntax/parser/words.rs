@@ -321,7 +321,7 @@ fn latex_hint(word: &str) -> String {
     let known = || {
         GREEK
             .iter()
-            .map(|&(_, c)| c)
+            .map(|&(_, c)| c.trim_start_matches('\\'))
             .chain(Function::NAMES.iter().map(|&(n, _)| n))
             .chain(STRUCTURE_COMMANDS)
     };
