@@ -151,10 +151,10 @@ fn hostile_answers_are_refused_or_checked_within_the_budget() {
             case.answer.len()
         );
         match (&case.expected, &result) {
-            (Expected::Refused(reason), Err(AnswerError::TooComplex { reason: got })) => {
+            (Expected::Refused(reason), Err(AnswerError::TooComplex { reason: got, .. })) => {
                 assert_eq!(got, reason, "{label}")
             }
-            (Expected::OutOfWork, Err(AnswerError::TooComplex { reason })) => {
+            (Expected::OutOfWork, Err(AnswerError::TooComplex { reason, .. })) => {
                 assert!(
                     matches!(
                         reason,
@@ -242,11 +242,17 @@ fn limit(answer: &str, beyond: &str, reason: Complexity) {
     // work budget, so the shape limit, not the budget, is what refuses the
     // next one.
     assert!(used < ANSWER_WORK / 2, "{answer}: {used} units");
-    assert_eq!(
-        read(&part, beyond).0,
-        Err(AnswerError::TooComplex { reason }),
-        "{beyond}"
-    );
+    match read(&part, beyond).0 {
+        Err(AnswerError::TooComplex {
+            reason: got,
+            interpreted,
+        }) => {
+            assert_eq!(got, reason, "{beyond}");
+            // Refused after reading, so how it was read is still shown.
+            assert!(interpreted.is_some_and(|i| !i.is_empty()), "{beyond}");
+        }
+        other => panic!("{beyond}: {:?}", other),
+    }
 }
 
 #[test]
@@ -309,7 +315,7 @@ fn the_work_budget_is_exact_and_deterministic() {
     assert!(part.read_within(answer, &Budget::new(used)).is_ok());
     let refused = part.read_within(answer, &Budget::new(used - 1)).err();
     assert!(
-        matches!(refused, Some(AnswerError::TooComplex { reason: Complexity::Work { limit, .. } }) if limit == used - 1),
+        matches!(refused, Some(AnswerError::TooComplex { reason: Complexity::Work { limit, .. }, .. }) if limit == used - 1),
         "{refused:?}"
     );
 }
@@ -326,6 +332,7 @@ fn running_out_names_the_stage() {
         match part.read_within(answer, &Budget::new(limit)) {
             Err(AnswerError::TooComplex {
                 reason: Complexity::Work { stage, limit: l },
+                ..
             }) if l == limit => {
                 if !stages.contains(&stage) {
                     stages.push(stage);

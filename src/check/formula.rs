@@ -5,7 +5,7 @@
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
-use crate::symbolic::budget::{gate, Budget, Stage, ANSWER_LIMITS};
+use crate::symbolic::budget::{gate, Budget, Complexity, Stage, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
 use crate::symbolic::eval::EvalError;
 use crate::symbolic::print::ascii;
@@ -118,19 +118,23 @@ impl PreparedFormula {
         };
         // The same shape limits and work budget as every answer: compiling
         // and evaluating at the points are charged.
-        if let Err(refused) = gate(&reading.value, &ANSWER_LIMITS) {
-            return Outcome::too_complex(&refused.reason);
+        let refused = |reason: &Complexity| Outcome {
+            interpreted: Some(ascii(&reading.value)),
+            ..Outcome::too_complex(reason)
+        };
+        if let Err(refusal) = gate(&reading.value, &ANSWER_LIMITS) {
+            return refused(&refusal.reason);
         }
         let budget = Budget::answer();
         let compiled = Program::compile_within(&reading.value, &known, &budget);
         if let Err(EvalError::TooComplex { reason }) = &compiled {
-            return Outcome::too_complex(reason);
+            return refused(reason);
         }
         // Twice per point: the comparison, and the constant-factor check.
         let evaluations = 2 * self.points.len() as u64;
         if let Ok(program) = &compiled {
             if budget.charge(evaluations * program.len() as u64).is_err() {
-                return Outcome::too_complex(&budget.exhausted(Stage::Evaluating).reason);
+                return refused(&budget.exhausted(Stage::Evaluating).reason);
             }
         }
         let interpreted = ascii(&reading.value);

@@ -10,7 +10,7 @@ use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::motion_span;
 use crate::ode::{solve_text, SolveError};
-use crate::symbolic::budget::{gate, Budget, Stage, TooComplex, ANSWER_LIMITS};
+use crate::symbolic::budget::{gate, Budget, Complexity, Stage, TooComplex, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate_within;
 use crate::symbolic::eval::{eval_real, EvalError};
@@ -32,10 +32,18 @@ fn number(e: &Expr) -> Option<f64> {
 
 /// A compilation failure of the answer: too complex is the answer's
 /// outcome; anything else (a symbol without a value) is a failure to check.
-fn settle(err: EvalError) -> Result<Outcome, PrepareError> {
+fn settle(err: EvalError, interpreted: &str) -> Result<Outcome, PrepareError> {
     match err {
-        EvalError::TooComplex { reason } => Ok(Outcome::too_complex(&reason)),
+        EvalError::TooComplex { reason } => Ok(refusal(&reason, interpreted)),
         other => Err(PrepareError::Invalid(other.to_string())),
+    }
+}
+
+/// The refusal of an answer read as `interpreted`.
+fn refusal(reason: &Complexity, interpreted: &str) -> Outcome {
+    Outcome {
+        interpreted: Some(interpreted.to_string()),
+        ..Outcome::too_complex(reason)
     }
 }
 
@@ -113,17 +121,18 @@ pub fn check_general(
     });
     let (velocity, acceleration) = match derivatives {
         Ok(d) => d,
-        Err(refused) => return Ok(Outcome::too_complex(&refused.reason)),
+        Err(refused) => return Ok(refusal(&refused.reason, &interpreted)),
     };
     let programs = compile(&e).and_then(|y| Ok((y, compile(&velocity)?, compile(&acceleration)?)));
     let (y, yd, ydd) = match programs {
         Ok(p) => p,
-        Err(err) => return settle(err),
+        Err(err) => return settle(err, &interpreted),
     };
     let evaluations = (DRAWS * POINTS) as u64 * (y.len() + yd.len() + ydd.len()) as u64;
     if budget.charge(evaluations).is_err() {
-        return Ok(Outcome::too_complex(
+        return Ok(refusal(
             &budget.exhausted(Stage::Evaluating).reason,
+            &interpreted,
         ));
     }
 
@@ -181,11 +190,11 @@ pub fn check_general(
                 .and_then(|de| Ok((de, differentiate_within(&velocity, name, "t", &budget)?)));
             let (de, dve) = match partials {
                 Ok(p) => p,
-                Err(refused) => return Ok(Outcome::too_complex(&refused.reason)),
+                Err(refused) => return Ok(refusal(&refused.reason, &interpreted)),
             };
             let (dy, dv) = match compile(&de).and_then(|dy| Ok((dy, compile(&dve)?))) {
                 Ok(p) => p,
-                Err(err) => return settle(err),
+                Err(err) => return settle(err, &interpreted),
             };
             columns.push((dy.eval(&args), dv.eval(&args)));
         }

@@ -149,6 +149,9 @@ pub enum AnswerError {
     TooComplex {
         /// Why.
         reason: Complexity,
+        /// How the answer was read, when it was (the limits apply to what
+        /// was read, so a refused answer can still be echoed, capped).
+        interpreted: Option<String>,
     },
 }
 
@@ -156,6 +159,7 @@ impl From<TooComplex> for AnswerError {
     fn from(refused: TooComplex) -> Self {
         AnswerError::TooComplex {
             reason: refused.reason,
+            interpreted: None,
         }
     }
 }
@@ -165,7 +169,13 @@ impl AnswerError {
     pub fn outcome(&self, source: &str) -> Outcome {
         match self {
             AnswerError::Parse(error) => Outcome::unparsed(source, error),
-            AnswerError::TooComplex { reason } => Outcome::too_complex(reason),
+            AnswerError::TooComplex {
+                reason,
+                interpreted,
+            } => Outcome {
+                interpreted: interpreted.clone(),
+                ..Outcome::too_complex(reason)
+            },
         }
     }
 }

@@ -141,7 +141,10 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
     // The same shape limits as every answer; evaluating once is then
     // linear in the size of what was read.
     if let Err(refused) = gate(&reading.value, &ANSWER_LIMITS) {
-        return Outcome::too_complex(&refused.reason);
+        return Outcome {
+            interpreted: Some(ascii(&reading.value)),
+            ..Outcome::too_complex(&refused.reason)
+        };
     }
     let value = match evaluate(&reading.value, &Bindings::new()) {
         Ok(Value::Real { value }) => value,

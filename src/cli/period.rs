@@ -1,7 +1,7 @@
 //! `oscillate period`: the pendulum's small-angle and exact periods.
 
 use super::numbers::{list, real};
-use super::output::{failure, print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::numeric::period::period_report;
 use oscillate::render::text::significant;
 
@@ -44,19 +44,19 @@ fn percent(v: f64) -> String {
 }
 
 /// Runs `oscillate period`.
-pub fn run(args: PeriodArgs) -> i32 {
+pub fn run(args: PeriodArgs, out: &mut Output) -> ExitCode {
     let length = match real("--length", &args.length) {
         Ok(v) => v,
-        Err(m) => return failure(&m, args.format),
+        Err(m) => return out.failure(&m, args.format),
     };
     let g = match args.g.as_deref().map(|g| real("--g", g)).transpose() {
         Ok(v) => v,
-        Err(m) => return failure(&m, args.format),
+        Err(m) => return out.failure(&m, args.format),
     };
     let amplitudes = match list("--amplitude", &args.amplitude) {
         Ok(v) if !v.is_empty() => v,
-        Ok(_) => return failure("--amplitude needs at least one angle", args.format),
-        Err(m) => return failure(&m, args.format),
+        Ok(_) => return out.failure("--amplitude needs at least one angle", args.format),
+        Err(m) => return out.failure(&m, args.format),
     };
     let amplitudes: Vec<f64> = if args.degrees {
         amplitudes.iter().map(|a| a.to_radians()).collect()
@@ -70,7 +70,7 @@ pub fn run(args: PeriodArgs) -> i32 {
         .find(|a| a.abs() >= std::f64::consts::PI && a.abs() < 360.0)
         .filter(|_| !args.degrees)
     {
-        return failure(
+        return out.failure(
             &format!(
                 "the amplitude {} rad is not below π in size, so the pendulum has no period; if you meant {}°, type `{}°` or add --degrees (angles are in radians otherwise)",
                 significant(*a),
@@ -84,7 +84,7 @@ pub fn run(args: PeriodArgs) -> i32 {
     for a in &amplitudes {
         match period_report(length, g.unwrap_or(DEFAULT_G), *a) {
             Ok(r) => reports.push(r),
-            Err(e) => return failure(&e.to_string(), args.format),
+            Err(e) => return out.failure(&e.to_string(), args.format),
         }
     }
     match args.format {
@@ -94,7 +94,7 @@ pub fn run(args: PeriodArgs) -> i32 {
             } else {
                 serde_json::to_value(&reports)
             };
-            print_json(&value.unwrap_or_default());
+            out.json(&value.unwrap_or_default());
         }
         Format::Text => {
             let g_note = if g.is_none() {
@@ -102,7 +102,7 @@ pub fn run(args: PeriodArgs) -> i32 {
             } else {
                 ""
             };
-            println!("l = {length}, g = {}{g_note}", g.unwrap_or(DEFAULT_G));
+            let mut text = format!("l = {length}, g = {}{g_note}\n", g.unwrap_or(DEFAULT_G));
             // Every column as wide as its widest cell, so the table lines up
             // for any α (π/100 prints 15 characters).
             let header = ["amplitude α", "small-angle T", "exact T", "difference"];
@@ -131,11 +131,14 @@ pub fn run(args: PeriodArgs) -> i32 {
                     .collect();
                 padded.join("  ")
             };
-            println!("{}", line(header));
+            text.push_str(&line(header));
+            text.push('\n');
             for row in &rows {
-                println!("{}", line([&row[0], &row[1], &row[2], &row[3]]));
+                text.push_str(&line([&row[0], &row[1], &row[2], &row[3]]));
+                text.push('\n');
             }
+            out.print(&text);
         }
     }
-    0
+    ExitCode::Success
 }

@@ -13,4 +13,5 @@ pub mod latex;
 pub mod markdown;
 pub mod markup;
 pub mod prose;
+pub mod safe_json;
 pub mod text;

@@ -20,7 +20,7 @@ pub(crate) use prepare::draw_value;
 
 use super::diagnose::WrongSolution;
 use super::AnswerError;
-use crate::symbolic::budget::{gate, Budget, Stage, ANSWER_LIMITS};
+use crate::symbolic::budget::{gate, Budget, Stage, TooComplex, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate_within;
 use crate::symbolic::eval::EvalError;
@@ -140,15 +140,20 @@ impl PreparedFunction {
         let mut ctx = Context::new(Mode::Answer, &names);
         ctx.dependent = self.dependent.clone();
         let reading = read_answer(text, &ctx)?;
+        // How the answer was read is shown in the student's own letters (a
+        // refusal shows it too); the fixed values are substituted only for
+        // evaluation.
+        let interpreted = ascii(&reading.value);
+        let refused = |refusal: TooComplex| AnswerError::TooComplex {
+            reason: refusal.reason,
+            interpreted: Some(interpreted.clone()),
+        };
         // The shape as typed (the fixed values substituted below are the
         // part's own, small numbers).
-        let shape = gate(&reading.value, &ANSWER_LIMITS)?;
+        let shape = gate(&reading.value, &ANSWER_LIMITS).map_err(refused)?;
         budget
             .charge(shape.size as u64)
-            .map_err(|_| budget.exhausted(Stage::Reading))?;
-        // How the answer was read is shown in the student's own letters; the
-        // fixed values are substituted only for evaluation.
-        let interpreted = ascii(&reading.value);
+            .map_err(|_| refused(budget.exhausted(Stage::Reading)))?;
         let e = if self.fixed.is_empty() {
             reading.value
         } else {
@@ -156,14 +161,14 @@ impl PreparedFunction {
         };
         let mut variables: Vec<&str> = vec!["t"];
         variables.extend(known.iter());
-        let velocity = differentiate_within(&e, "t", "t", budget)?;
-        let acceleration = differentiate_within(&velocity, "t", "t", budget)?;
+        let velocity = differentiate_within(&e, "t", "t", budget).map_err(refused)?;
+        let acceleration = differentiate_within(&velocity, "t", "t", budget).map_err(refused)?;
         // Every symbol is known, so compiling cannot fail but for the
         // budget; an unexpected failure is reported as a parse error of the
         // whole answer.
         let compile = |x: &Expr| {
             Program::compile_within(x, &variables, budget).map_err(|err| match err {
-                EvalError::TooComplex { reason } => AnswerError::TooComplex { reason },
+                EvalError::TooComplex { reason } => refused(TooComplex { reason }),
                 EvalError::Unbound { .. } => AnswerError::Parse(ParseError::new(
                     crate::syntax::ParseErrorKind::UnknownName {
                         name: err.to_string(),
@@ -184,7 +189,7 @@ impl PreparedFunction {
                 + POINTS as u64 * value.len() as u64);
         budget
             .charge(evaluations)
-            .map_err(|_| budget.exhausted(Stage::Evaluating))?;
+            .map_err(|_| refused(budget.exhausted(Stage::Evaluating)))?;
         let facts = self.facts(&value, &velocity, &acceleration);
         Ok(PreparedAnswer {
             interpreted,
