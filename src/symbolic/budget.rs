@@ -20,9 +20,9 @@
 //!    [`Complexity::Work`].
 //!
 //! A unit is about 25 ns of work, so [`ANSWER_WORK`] units take about 0.1 s
-//! at worst (measured: 0.11 s of CPU and 66 MB for the slowest answer of the
-//! hostile corpus), and memory is bounded with them: every node that exists
-//! was paid for when it was built.
+//! at worst (measured: at most 0.15 s of CPU and 67 MB for the slowest
+//! answers of the hostile corpus), and memory is bounded with them: every
+//! node that exists was paid for when it was built.
 
 use super::expr::Expr;
 use std::cell::Cell;
