@@ -1,6 +1,7 @@
 //! `oscillate eval` run as the real binary: a leading `-` in the expression,
 //! `--` ending the options, the JSON shape, and exit code 2 with a
-//! diagnostic for input that does not parse or leaves names without values.
+//! diagnostic for input that does not parse; the reading alone (value null)
+//! when names are left without values.
 
 use serde_json::Value as Json;
 use std::process::{Command, Output};
@@ -106,26 +107,47 @@ fn parse_errors_exit_2_with_a_diagnostic() {
 }
 
 #[test]
-fn names_without_values_exit_2() {
-    let (code, v, err) = json(&["eval", "x0 cos(w t)", "--at", "t=1"]);
-    assert_eq!(code, 2);
-    let message = v["error"]["message"].as_str().expect("a message");
-    assert!(
-        message.contains("`w`, `x0` left without a value"),
-        "{message}"
-    );
-    assert!(message.contains("--at w=1 --at x0=1"), "{message}");
-    assert_eq!(v["error"]["start"], 0);
-    assert_eq!(v["error"]["end"], 2);
-    assert!(err.contains("left without a value"), "{err}");
-    assert!(err.contains("  | x0 cos(w t)\n  | ^^"), "{err}");
+fn names_without_values_show_the_reading() {
+    // Issue 10 §4: a reading is worth showing before values are given.
+    let (code, v, _) = json(&["eval", "-t^2"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["interpreted"], "-t^2");
+    assert_eq!(v["unicode"], "−t²");
+    assert_eq!(v["latex"], "-t^{2}");
+    assert!(v["value"].is_null());
+    assert_eq!(v["status"], "unevaluated");
+    assert_eq!(v["unbound"], serde_json::json!(["t"]));
+    assert!(v["mathml"].as_str().unwrap().starts_with("<math>"));
+    // Some names bound, others not: still the reading, with the rest listed.
+    let (code, v, _) = json(&["eval", "x0 cos(w t)", "--at", "t=1"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["interpreted"], "x0*cos(w*t)");
+    assert_eq!(v["unbound"], serde_json::json!(["w", "x0"]));
+    assert!(v["value"].is_null());
     let o = oscillate(&["eval", "t^2"]);
-    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("read as: t²"), "{out}");
+    assert!(out.contains("latex:   t^{2}"), "{out}");
     assert!(
-        stderr(&o).contains("`t` left without a value"),
-        "{}",
-        stderr(&o)
+        out.contains("value:   none: `t` left without a value (give values with --at t=1)"),
+        "{out}"
     );
+}
+
+#[test]
+fn an_answer_prefix_is_read_as_on_answers() {
+    let (code, v, _) = json(&["eval", "x(t) = 2cos(t)"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["interpreted"], "2*cos(t)");
+    let (code, v, _) = json(&["eval", "x = 2cos(t)", "--at", "t=0"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["value"], 2.0);
+    // Any other equation is still an error, exit 2, with its caret.
+    let (code, v, err) = json(&["eval", "2 = t"]);
+    assert_eq!(code, 2);
+    assert!(v["error"]["message"].is_string());
+    assert!(err.contains('^'), "{err}");
 }
 
 #[test]

@@ -26,6 +26,8 @@ mod feedback;
 mod figures;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
 mod hostile;
+/// The MathML printer: each construct, escaping, well-formed output.
+mod mathml;
 /// Numerics: periods against a 50-digit table, integration against closed forms, root finding.
 mod numeric;
 /// SVG figures: structure, legend, determinism, hostile data.

@@ -2,9 +2,11 @@
 //! problem, with every check and feedback that names the mistake.
 
 use super::args::{parse_params, SystemArgs};
-use super::output::{failure, parse_failure, print_json, Format};
+use super::output::{failure, input_failure, print_json, Format};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
-use oscillate::check::{Outcome, PrepareError};
+use oscillate::check::Outcome;
+use oscillate::render::check as render;
+use oscillate::render::error::InputError;
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
 
@@ -34,134 +36,116 @@ pub struct CheckArgs {
     format: Format,
 }
 
-/// Runs `oscillate check`.
-pub fn run(args: CheckArgs) -> i32 {
-    let (x0, v0) = match (args.system.x0.clone(), args.system.v0.clone()) {
-        (Some(x0), Some(v0)) => (x0, v0),
-        (None, None) => return general(&args),
-        _ => {
-            return failure(
-                "give both initial values, --x0 and --v0 (or neither, to check a general solution with constants such as C1, C2)",
-                args.format,
-            )
-        }
-    };
-    if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return failure("--tolerance must be a positive number", args.format);
+/// One `check` request, as typed: what both the CLI and the web server's
+/// `/api/check` read before calling the checker.
+pub struct CheckRequest<'a> {
+    /// The equation whose solution is expected.
+    pub equation: &'a str,
+    /// The answer x(t).
+    pub answer: &'a str,
+    /// x(0); with `v0` absent too, the answer is checked as a general solution.
+    pub x0: Option<&'a str>,
+    /// x'(0).
+    pub v0: Option<&'a str>,
+    /// `(name, value)` parameter values.
+    pub params: &'a [(String, String)],
+    /// Tolerance relative to the size of the motion.
+    pub tolerance: f64,
+}
+
+/// Checks one answer: against the initial value problem when both initial
+/// values are given, as a general solution when neither is. Symbols the
+/// request leaves without a value are drawn from [`DEFAULT_RANGE`].
+pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
+    if !(r.tolerance > 0.0 && r.tolerance.is_finite()) {
+        return Err(InputError::invalid("--tolerance must be a positive number"));
     }
-    let params = match parse_params(&args.system.params) {
-        Ok(p) => p,
-        Err(message) => return failure(&message, args.format),
+    let (x0, v0) = match (r.x0, r.v0) {
+        (Some(x0), Some(v0)) => (x0.to_string(), v0.to_string()),
+        (None, None) => {
+            return Ok(oscillate::check::general::check_general(
+                r.equation,
+                r.params,
+                r.answer,
+                r.tolerance,
+                &["check", r.equation, r.answer],
+            )?)
+        }
+        _ => {
+            return Err(InputError::invalid(
+                "give both initial values, --x0 and --v0 (or neither, to check a general solution with constants such as C1, C2)",
+            ))
+        }
     };
     // Symbols the user left without a value are drawn from a range.
-    let mut symbols = match read_equation(&args.equation, &Context::open(Mode::Equation)) {
-        Ok(r) => {
-            let mut s = r.value.lhs.symbols();
-            s.extend(r.value.rhs.symbols());
+    let mut symbols = match read_equation(r.equation, &Context::open(Mode::Equation)) {
+        Ok(reading) => {
+            let mut s = reading.value.lhs.symbols();
+            s.extend(reading.value.rhs.symbols());
             s
         }
-        Err(e) => return parse_failure("the equation", &args.equation, &e, args.format),
+        Err(error) => {
+            return Err(InputError::Parse {
+                what: "the equation".to_string(),
+                text: r.equation.to_string(),
+                error,
+            })
+        }
     };
     for text in [&x0, &v0] {
-        if let Ok(r) = oscillate::syntax::read_expression(text, &Context::open(Mode::Expression)) {
-            symbols.extend(r.value.symbols());
+        if let Ok(reading) =
+            oscillate::syntax::read_expression(text, &Context::open(Mode::Expression))
+        {
+            symbols.extend(reading.value.symbols());
         }
     }
-    let given: BTreeMap<String, String> = params.into_iter().collect();
+    let given: BTreeMap<String, String> = r.params.iter().cloned().collect();
     let variables: BTreeMap<String, (f64, f64)> = symbols
         .into_iter()
         .filter(|s| s != "t" && !given.contains_key(s))
         .map(|s| (s, DEFAULT_RANGE))
         .collect();
     let spec = FunctionSpec {
-        equation: Some(args.equation.clone()),
+        equation: Some(r.equation.to_string()),
         x0: Some(x0),
         v0: Some(v0),
         params: given,
         variables,
-        tolerance: args.tolerance,
+        tolerance: r.tolerance,
         ..FunctionSpec::default()
     };
-    let prepared = match PreparedFunction::prepare(&spec, &["check", &args.equation]) {
-        Ok(p) => p,
-        Err(PrepareError::Parse { what, text, error }) => {
-            return parse_failure(&what, &text, &error, args.format)
-        }
-        Err(e) => return failure(&e.to_string(), args.format),
-    };
-    let outcome = match prepared.read(&args.answer) {
-        Ok(answer) => prepared.check(&answer, &["check", &args.answer]),
-        Err(e) => Outcome::unparsed(&args.answer, &e),
-    };
-    match args.format {
-        Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),
-        Format::Text => print!("{}", render_text(&outcome)),
-    }
-    if outcome.correct {
-        0
-    } else {
-        1
-    }
+    let prepared = PreparedFunction::prepare(&spec, &["check", r.equation])?;
+    Ok(match prepared.read(r.answer) {
+        Ok(answer) => prepared.check(&answer, &["check", r.answer]),
+        Err(e) => Outcome::unparsed(r.answer, &e),
+    })
 }
 
-/// Without initial values: the answer is checked as a general solution.
-fn general(args: &CheckArgs) -> i32 {
-    if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return failure("--tolerance must be a positive number", args.format);
-    }
+/// Runs `oscillate check`.
+pub fn run(args: CheckArgs) -> i32 {
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
         Err(message) => return failure(&message, args.format),
     };
-    let outcome = match oscillate::check::general::check_general(
-        &args.equation,
-        &params,
-        &args.answer,
-        args.tolerance,
-        &["check", &args.equation, &args.answer],
-    ) {
+    let request = CheckRequest {
+        equation: &args.equation,
+        answer: &args.answer,
+        x0: args.system.x0.as_deref(),
+        v0: args.system.v0.as_deref(),
+        params: &params,
+        tolerance: args.tolerance,
+    };
+    let outcome = match outcome(&request) {
         Ok(o) => o,
-        Err(PrepareError::Parse { what, text, error }) => {
-            return parse_failure(&what, &text, &error, args.format)
-        }
-        Err(e) => return failure(&e.to_string(), args.format),
+        Err(e) => return input_failure(&e, args.format),
     };
     match args.format {
-        Format::Json => print_json(&serde_json::to_value(&outcome).unwrap_or_default()),
-        Format::Text => print!("{}", render_text(&outcome)),
+        Format::Json => print_json(&render::json(&outcome)),
+        Format::Text => print!("{}", render::text(&outcome)),
     }
     if outcome.correct {
         0
     } else {
         1
     }
-}
-
-/// The outcome for a terminal.
-pub fn render_text(outcome: &Outcome) -> String {
-    let mut out = String::new();
-    if let Some(i) = &outcome.interpreted {
-        out.push_str(&format!("read as:  {i}\n"));
-    }
-    out.push_str(&format!(
-        "verdict:  {} (score {})\n",
-        if outcome.correct { "correct" } else { "wrong" },
-        outcome.score
-    ));
-    out.push_str("checks:\n");
-    for c in &outcome.checks {
-        out.push_str(&format!(
-            "  [{}] {}: {}\n",
-            if c.passed { "ok" } else { "no" },
-            c.name,
-            c.detail
-        ));
-    }
-    if !outcome.feedback.is_empty() {
-        out.push_str("feedback:\n");
-        for f in &outcome.feedback {
-            out.push_str(&format!("  - {}\n", f.replace('\n', "\n    ")));
-        }
-    }
-    out
 }

@@ -1,17 +1,18 @@
 //! `oscillate eval`: the student's way to see an answer as the checker sees it.
 
-use super::output::{failure, parse_failure, print_json, Format};
-use oscillate::symbolic::eval::{evaluate, Bindings, Value};
-use oscillate::symbolic::print::{ascii, float, latex, unicode};
-use oscillate::syntax::{diagnostic, read_expression, Context, Mode, ParseError, ParseErrorKind};
+use super::output::{print_json, Format};
+use oscillate::render::error::InputError;
+use oscillate::render::eval::{self as render, EvalReport};
+use oscillate::syntax::diagnostic;
 
 /// Arguments of `oscillate eval`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Examples:\n  oscillate eval \"2t e^(-t)\" --at t=1\n  oscillate eval \"-t^2\" --at t=3\n  oscillate eval \"sqrt(200)\" --format json"
+    after_help = "Without values for its names, eval shows how the expression is read (value none, exit 0). An `x(t) =` or `x =` prefix is read as on any answer.\n\nExamples:\n  oscillate eval \"2t e^(-t)\" --at t=1\n  oscillate eval \"-t^2\"\n  oscillate eval \"x(t) = 2cos(t)\" --at t=pi\n  oscillate eval \"sqrt(200)\" --format json"
 )]
 pub struct EvalArgs {
-    /// The expression, as you would type it (`3 t exp(-2 t)`, `√2/2`, `-t^2`).
+    /// The expression, as you would type it (`3 t exp(-2 t)`, `√2/2`, `-t^2`,
+    /// `x(t) = 2cos(t)`).
     #[arg(allow_hyphen_values = true)]
     expression: String,
     /// A value for a name: NAME=VALUE, the value itself an expression
@@ -24,164 +25,39 @@ pub struct EvalArgs {
     format: Format,
 }
 
-/// Runs `oscillate eval`.
-pub fn run(args: EvalArgs) -> i32 {
-    let mut bindings = Bindings::new();
-    for item in &args.at {
-        let Some((name, value_text)) = item.split_once('=') else {
-            return failure(
-                &format!("`--at {item}` needs the form NAME=VALUE"),
-                args.format,
-            );
-        };
-        let name = name.trim();
-        let value_ctx = Context::new(Mode::Expression, &[]);
-        let value = match read_expression(value_text, &value_ctx) {
-            Ok(r) => r.value,
-            Err(e) => {
-                return parse_failure(
-                    &format!("the value of `{name}`"),
-                    value_text,
-                    &e,
-                    args.format,
-                )
+/// Splits `--at NAME=VALUE` items.
+pub fn parse_at(items: &[String]) -> Result<Vec<(String, String)>, InputError> {
+    items
+        .iter()
+        .map(|item| match item.split_once('=') {
+            Some((name, value)) if !name.trim().is_empty() => {
+                Ok((name.trim().to_string(), value.to_string()))
             }
-        };
-        match evaluate(&value, &Bindings::new()) {
-            Ok(Value::Real { value }) => {
-                bindings.insert(name.to_string(), value);
-            }
-            _ => {
-                return failure(
-                    &format!("the value of `{name}` must be a finite real number"),
-                    args.format,
-                )
-            }
-        }
-    }
-    let known: Vec<&str> = bindings.keys().map(String::as_str).collect();
-    let mut ctx = Context::new(Mode::Expression, &known);
-    // Names without a value are reported as unbound after reading, so that
-    // the message lists them all rather than the first only.
-    ctx.open_names = true;
-    let reading = match read_expression(&args.expression, &ctx) {
-        Ok(r) => r,
-        Err(e) => return parse_failure("the expression", &args.expression, &e, args.format),
-    };
-    for w in &reading.warnings {
-        eprintln!("{}", diagnostic::render_warning(&args.expression, w));
-    }
-    let e = &reading.value;
-    let unbound: Vec<String> = e
-        .symbols()
-        .into_iter()
-        .filter(|s| !bindings.contains_key(s))
-        .collect();
-    if !unbound.is_empty() {
-        let list = unbound
-            .iter()
-            .map(|s| format!("`{s}`"))
-            .collect::<Vec<_>>()
-            .join(", ");
-        let example = unbound
-            .iter()
-            .map(|s| format!("--at {s}=1"))
-            .collect::<Vec<_>>()
-            .join(" ");
-        let message = format!(
-            "{list} left without a value (read as {}); give values with {example}",
-            ascii(e)
-        );
-        return unbound_failure(&args.expression, &known, &message, args.format);
-    }
-    let value = match evaluate(e, &bindings) {
-        Ok(v) => v,
-        Err(err) => return failure(&err.to_string(), args.format),
-    };
-    match args.format {
-        Format::Text => {
-            println!("read as: {}", unicode(e));
-            println!("ascii:   {}", ascii(e));
-            println!("latex:   {}", latex(e));
-            let shown = match value {
-                Value::Real { value } => float(value),
-                Value::Complex { re, im } => {
-                    let sign = if im < 0.0 { "-" } else { "+" };
-                    format!("{} {sign} {}i", float(re), float(im.abs()))
-                }
-                Value::Infinite { negative } => if negative {
-                    "-∞ (infinite)"
-                } else {
-                    "∞ (infinite)"
-                }
-                .to_string(),
-                Value::Undefined => "undefined".to_string(),
-            };
-            println!("value:   {shown}");
-        }
-        Format::Json => {
-            let json_value = match value {
-                Value::Real { value } => serde_json::json!(value),
-                Value::Complex { re, im } => serde_json::json!({"re": re, "im": im}),
-                Value::Infinite { .. } | Value::Undefined => serde_json::Value::Null,
-            };
-            let status = match value {
-                Value::Real { .. } => "real",
-                Value::Complex { .. } => "complex",
-                Value::Infinite { negative: false } => "infinite",
-                Value::Infinite { negative: true } => "negative_infinite",
-                Value::Undefined => "undefined",
-            };
-            let warnings: Vec<String> = reading
-                .warnings
-                .iter()
-                .map(|w| w.kind.to_string())
-                .collect();
-            print_json(&serde_json::json!({
-                "interpreted": ascii(e),
-                "latex": latex(e),
-                "value": json_value,
-                "status": status,
-                "warnings": warnings,
-            }));
-        }
-    }
-    0
+            _ => Err(InputError::invalid(format!(
+                "`--at {item}` needs the form NAME=VALUE"
+            ))),
+        })
+        .collect()
 }
 
-/// Reports names left without a value like a parse error: the caret under
-/// the first such name on stderr, and `{"error": {message, start, end}}`
-/// with JSON output, as the issue asks of both kinds of bad input. The span
-/// comes from reading again with only the bound names known, which makes
-/// the first unbound name an `UnknownName` error at its position (the whole
-/// input if that reading finds nothing more precise).
-fn unbound_failure(source: &str, known: &[&str], message: &str, format: Format) -> i32 {
-    let closed = Context::new(Mode::Expression, known);
-    let span = match read_expression(source, &closed) {
-        Err(e) => e.span,
-        Ok(_) => oscillate::syntax::Span::new(0, source.len()),
-    };
-    let located = ParseError::new(
-        ParseErrorKind::UnexpectedChar {
-            found: String::new(),
-            hint: String::new(),
-        },
-        span,
-    );
-    // The rendering's first line is the placeholder error's message; the
-    // rest is the line and the caret, which are what is wanted here.
-    let rendered = diagnostic::render(source, &located);
-    let caret = rendered.split_once('\n').map_or("", |(_, rest)| rest);
-    eprintln!("the expression:\nerror: {message}\n{caret}");
-    if format == Format::Json {
-        print_json(&serde_json::json!({
-            "error": {
-                "message": message,
-                "start": span.start,
-                "end": span.end,
-                "input": "the expression",
+/// Runs `oscillate eval`.
+pub fn run(args: EvalArgs) -> i32 {
+    let report = match parse_at(&args.at).and_then(|at| EvalReport::new(&args.expression, &at)) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("{}", e.text());
+            if args.format == Format::Json {
+                print_json(&e.json());
             }
-        }));
+            return 2;
+        }
+    };
+    for w in &report.warnings {
+        eprintln!("{}", diagnostic::render_warning(&args.expression, w));
     }
-    2
+    match args.format {
+        Format::Text => print!("{}", render::text(&report)),
+        Format::Json => print_json(&render::json(&report)),
+    }
+    0
 }

@@ -1,6 +1,7 @@
 //! Shared output helpers: formats, JSON printing, error reporting.
 
-use oscillate::syntax::{diagnostic, ParseError};
+use oscillate::render::error::InputError;
+use oscillate::syntax::ParseError;
 
 /// Output formats shared by the commands that print one result.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,26 +24,29 @@ pub fn print_json(value: &serde_json::Value) {
 /// on stderr, and with JSON output also `{"error": …}` on stdout. Returns
 /// exit code 2.
 pub fn parse_failure(what: &str, source: &str, error: &ParseError, format: Format) -> i32 {
-    eprintln!("{what}:\n{}", diagnostic::render(source, error));
-    if format == Format::Json {
-        print_json(&serde_json::json!({
-            "error": {
-                "message": error.to_string(),
-                "start": error.span.start,
-                "end": error.span.end,
-                "input": what,
-            }
-        }));
-    }
-    2
+    input_failure(
+        &InputError::Parse {
+            what: what.to_string(),
+            text: source.to_string(),
+            error: error.clone(),
+        },
+        format,
+    )
 }
 
 /// Reports a plain error (no span): stderr, and `{"error": …}` on stdout
 /// with JSON output. Returns exit code 2.
 pub fn failure(message: &str, format: Format) -> i32 {
-    eprintln!("error: {message}");
+    input_failure(&InputError::invalid(message), format)
+}
+
+/// Reports bad input: its rendering on stderr (the caret diagnostic for a
+/// parse error), and with JSON output `{"error": …}` on stdout (the one
+/// JSON form of errors, [`InputError::json`]). Returns exit code 2.
+pub fn input_failure(error: &InputError, format: Format) -> i32 {
+    eprintln!("{}", error.text());
     if format == Format::Json {
-        print_json(&serde_json::json!({ "error": { "message": message } }));
+        print_json(&error.json());
     }
     2
 }

@@ -1,9 +1,10 @@
 //! `oscillate period`: the pendulum's small-angle and exact periods.
 
 use super::numbers::{list, real};
-use super::output::{failure, print_json, Format};
-use oscillate::numeric::period::period_report;
-use oscillate::ode::steps::significant;
+use super::output::{input_failure, print_json, Format};
+use oscillate::numeric::period::{period_report, PeriodReport};
+use oscillate::render::error::InputError;
+use oscillate::render::period as render;
 
 /// The default acceleration of gravity, m/s² (the section's value).
 pub const DEFAULT_G: f64 = 9.8;
@@ -29,58 +30,40 @@ pub struct PeriodArgs {
     format: Format,
 }
 
+/// The reports for a request as typed (`length`, `amplitude` a
+/// comma-separated list, `g` defaulting to [`DEFAULT_G`]): what the CLI and
+/// `/api/period` both compute.
+pub fn reports(
+    length: &str,
+    amplitude: &str,
+    g: Option<&str>,
+) -> Result<(f64, f64, Vec<PeriodReport>), InputError> {
+    let length = real("--length", length).map_err(InputError::Invalid)?;
+    let g = g
+        .map(|g| real("--g", g))
+        .transpose()
+        .map_err(InputError::Invalid)?
+        .unwrap_or(DEFAULT_G);
+    let amplitudes = list("--amplitude", amplitude).map_err(InputError::Invalid)?;
+    if amplitudes.is_empty() {
+        return Err(InputError::invalid("--amplitude needs at least one angle"));
+    }
+    let reports = amplitudes
+        .iter()
+        .map(|a| period_report(length, g, *a).map_err(InputError::invalid))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((length, g, reports))
+}
+
 /// Runs `oscillate period`.
 pub fn run(args: PeriodArgs) -> i32 {
-    let length = match real("--length", &args.length) {
-        Ok(v) => v,
-        Err(m) => return failure(&m, args.format),
+    let (length, g, reports) = match reports(&args.length, &args.amplitude, args.g.as_deref()) {
+        Ok(r) => r,
+        Err(e) => return input_failure(&e, args.format),
     };
-    let g = match args.g.as_deref().map(|g| real("--g", g)).transpose() {
-        Ok(v) => v,
-        Err(m) => return failure(&m, args.format),
-    };
-    let amplitudes = match list("--amplitude", &args.amplitude) {
-        Ok(v) if !v.is_empty() => v,
-        Ok(_) => return failure("--amplitude needs at least one angle", args.format),
-        Err(m) => return failure(&m, args.format),
-    };
-    let mut reports = Vec::new();
-    for a in &amplitudes {
-        match period_report(length, g.unwrap_or(DEFAULT_G), *a) {
-            Ok(r) => reports.push(r),
-            Err(e) => return failure(&e.to_string(), args.format),
-        }
-    }
     match args.format {
-        Format::Json => {
-            let value = if reports.len() == 1 {
-                serde_json::to_value(&reports[0])
-            } else {
-                serde_json::to_value(&reports)
-            };
-            print_json(&value.unwrap_or_default());
-        }
-        Format::Text => {
-            let g_note = if g.is_none() {
-                " (default; set it with --g)"
-            } else {
-                ""
-            };
-            println!("l = {length}, g = {}{g_note}", g.unwrap_or(DEFAULT_G));
-            println!(
-                "{:>14}  {:>16}  {:>16}  {:>12}",
-                "amplitude α", "small-angle T", "exact T", "difference"
-            );
-            for r in &reports {
-                println!(
-                    "{:>14}  {:>16}  {:>16}  {:>11.6}%",
-                    significant(r.amplitude),
-                    significant(r.small_angle),
-                    significant(r.exact),
-                    r.relative_difference * 100.0
-                );
-            }
-        }
+        Format::Json => print_json(&render::json(&reports)),
+        Format::Text => print!("{}", render::text(&reports, length, g, args.g.is_none())),
     }
     0
 }

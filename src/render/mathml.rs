@@ -1,0 +1,471 @@
+//! MathML Core for expressions, beside the ASCII, Unicode and LaTeX
+//! printers of [`crate::symbolic::print`]: browsers render it natively
+//! (Chromium since 109, Firefox, Safari), with no script or font fetched,
+//! and screen readers can read its structure.
+//!
+//! The walk mirrors the LaTeX printer's choices, so the page shows what a
+//! LaTeX document would: negative terms as subtraction, negative powers and
+//! fractions as `<mfrac>`, `u^(1/2)` as `<msqrt>`, `exp(u)` as e to the u,
+//! invisible times between factors (a `·` before a number), and Greek names
+//! (`omega`) as their letters. Every piece of text is escaped, although
+//! names reaching here come from the grammar and hold no markup.
+//!
+//! ```
+//! use oscillate::render::mathml;
+//! use oscillate::syntax::{read_expression, Context, Mode};
+//!
+//! let e = read_expression("2t e^(-t)", &Context::new(Mode::Expression, &[])).unwrap().value;
+//! assert_eq!(
+//!     mathml::inner(&e),
+//!     "<mn>2</mn><mo>&#x2062;</mo><mi>t</mi><mo>&#x2062;</mo>\
+//!      <msup><mi>e</mi><mrow><mo>−</mo><mi>t</mi></mrow></msup>"
+//! );
+//! ```
+
+use crate::symbolic::print::{number as print_number, Style};
+use crate::symbolic::{Constant, Expr, Func, Number};
+
+/// `<math>` around `e`, inline.
+pub fn math(e: &Expr) -> String {
+    wrap(&inner(e), false)
+}
+
+/// `<math display="block">` around `e`.
+pub fn math_block(e: &Expr) -> String {
+    wrap(&inner(e), true)
+}
+
+/// `lhs = rhs` as one inline `<math>`.
+pub fn equation(lhs: &Expr, rhs: &Expr) -> String {
+    wrap(&format!("{}<mo>=</mo>{}", inner(lhs), inner(rhs)), false)
+}
+
+/// `name(t) = e` as one inline `<math>`, for a solution x(t).
+pub fn function_of_t(name: &str, e: &Expr) -> String {
+    wrap(
+        &format!(
+            "{}<mo>&#x2061;</mo><mrow><mo>(</mo><mi>t</mi><mo>)</mo></mrow><mo>=</mo>{}",
+            symbol(name),
+            inner(e)
+        ),
+        false,
+    )
+}
+
+/// `re ± im·i` (a root of the characteristic equation) as one inline
+/// `<math>`; a zero imaginary part prints the real part alone, a zero real
+/// part the imaginary one alone.
+pub fn complex(re: &Expr, im: &Expr) -> String {
+    if im.is_zero() {
+        return math(re);
+    }
+    let negative = is_negative_term(im);
+    let magnitude = if negative {
+        negate_term(im)
+    } else {
+        im.clone()
+    };
+    let imaginary = if magnitude.is_one() {
+        "<mi>i</mi>".to_string()
+    } else {
+        let mut out = String::new();
+        Printer.expr(&magnitude, &mut out, Prec::Product);
+        out.push_str("<mo>&#x2062;</mo><mi>i</mi>");
+        out
+    };
+    let body = if re.is_zero() {
+        if negative {
+            format!("<mo>−</mo>{imaginary}")
+        } else {
+            imaginary
+        }
+    } else {
+        format!(
+            "{}<mo>{}</mo>{imaginary}",
+            inner(re),
+            if negative { "−" } else { "+" }
+        )
+    };
+    wrap(&body, false)
+}
+
+/// The MathML of `e` without the `<math>` element, for composing.
+pub fn inner(e: &Expr) -> String {
+    let mut out = String::new();
+    Printer.expr(e, &mut out, Prec::Lowest);
+    out
+}
+
+fn wrap(body: &str, block: bool) -> String {
+    let display = if block { " display=\"block\"" } else { "" };
+    format!("<math{display}><mrow>{body}</mrow></math>")
+}
+
+/// Escapes text for an element's content or an attribute value.
+pub fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for ch in text.chars() {
+        match ch {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Lowest,
+    Sum,
+    Product,
+    Unary,
+    Power,
+    Atom,
+}
+
+/// A term that prints with a leading minus (as in the text printers).
+fn is_negative_term(e: &Expr) -> bool {
+    match e {
+        Expr::Num(n) => n.is_negative(),
+        Expr::Mul(xs) => matches!(xs.first(), Some(Expr::Num(n)) if n.is_negative()),
+        _ => false,
+    }
+}
+
+fn negate_term(e: &Expr) -> Expr {
+    match e {
+        Expr::Num(n) => Expr::Num(n.neg()),
+        Expr::Mul(xs) => {
+            let mut xs = xs.clone();
+            if let Some(Expr::Num(n)) = xs.first() {
+                let n = n.neg();
+                if n.is_one() {
+                    xs.remove(0);
+                } else {
+                    xs[0] = Expr::Num(n);
+                }
+            }
+            Expr::mul(xs)
+        }
+        other => other.clone(),
+    }
+}
+
+/// The digits of a non-negative number that prints without a fraction bar
+/// (an integer, or a decimal as typed), taken from the text printer so that
+/// both agree on when a rational is shown as a decimal.
+fn plain_digits(n: &Number) -> Option<String> {
+    let magnitude = n.abs();
+    if magnitude.is_integer() {
+        return Some(magnitude.magnitude_strings().0);
+    }
+    if magnitude.is_decimal() {
+        let text = print_number(&magnitude, Style::Ascii);
+        if !text.contains('/') {
+            return Some(text);
+        }
+    }
+    None
+}
+
+/// A Greek letter for a name spelled out (`omega` → ω), as the LaTeX
+/// printer turns it into its command.
+fn greek(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "alpha" => "α",
+        "beta" => "β",
+        "gamma" => "γ",
+        "delta" => "δ",
+        "epsilon" => "ε",
+        "zeta" => "ζ",
+        "eta" => "η",
+        "theta" => "θ",
+        "kappa" => "κ",
+        "lambda" => "λ",
+        "mu" => "μ",
+        "nu" => "ν",
+        "xi" => "ξ",
+        "rho" => "ρ",
+        "sigma" => "σ",
+        "tau" => "τ",
+        "phi" => "φ",
+        "chi" => "χ",
+        "psi" => "ψ",
+        "omega" => "ω",
+        _ => return None,
+    })
+}
+
+/// A symbol: `x0` and `v_0` as subscripts, Greek names as letters.
+fn symbol(name: &str) -> String {
+    if let Some(letter) = greek(name) {
+        return format!("<mi>{letter}</mi>");
+    }
+    let split = name
+        .char_indices()
+        .find(|(_, c)| c.is_ascii_digit() || *c == '_')
+        .map(|(i, _)| i)
+        .filter(|i| *i > 0);
+    if let Some(i) = split {
+        let (head, tail) = name.split_at(i);
+        let tail = tail.trim_start_matches('_');
+        if !tail.is_empty() {
+            let head = greek(head).map_or_else(|| escape(head), str::to_string);
+            let sub = if tail.chars().all(|c| c.is_ascii_digit()) {
+                format!("<mn>{}</mn>", escape(tail))
+            } else {
+                format!("<mi>{}</mi>", escape(tail))
+            };
+            return format!("<msub><mi>{head}</mi>{sub}</msub>");
+        }
+    }
+    format!("<mi>{}</mi>", escape(name))
+}
+
+struct Printer;
+
+impl Printer {
+    fn open(&self, out: &mut String) {
+        out.push_str("<mrow><mo>(</mo>");
+    }
+    fn close(&self, out: &mut String) {
+        out.push_str("<mo>)</mo></mrow>");
+    }
+
+    fn wrap_if(&self, wrap: bool, out: &mut String, body: impl FnOnce(&Printer, &mut String)) {
+        if wrap {
+            self.open(out);
+            body(self, out);
+            self.close(out);
+        } else {
+            body(self, out);
+        }
+    }
+
+    fn expr(&self, e: &Expr, out: &mut String, at: Prec) {
+        match e {
+            Expr::Num(n) => self.num(n, out, at),
+            Expr::Const(Constant::Pi) => out.push_str("<mi>π</mi>"),
+            Expr::Const(Constant::E) => out.push_str("<mi>e</mi>"),
+            Expr::Sym(s) => out.push_str(&symbol(s)),
+            Expr::Deriv(name, order) => self.deriv(name, *order, out),
+            Expr::Add(xs) => self.wrap_if(at > Prec::Sum, out, |p, out| p.sum(xs, out)),
+            Expr::Mul(xs) => {
+                if is_negative_term(e) {
+                    self.wrap_if(at > Prec::Unary, out, |p, out| {
+                        out.push_str("<mo>−</mo>");
+                        p.product(&negate_term(e), out, Prec::Product);
+                    });
+                } else {
+                    self.wrap_if(at > Prec::Product, out, |p, out| p.product_factors(xs, out));
+                }
+            }
+            Expr::Pow(b, x) => self.power(b, x, out, at),
+            Expr::Call(f, a) => self.call(*f, a, out),
+        }
+    }
+
+    fn deriv(&self, name: &str, order: u32, out: &mut String) {
+        let primes = match order {
+            0 => {
+                out.push_str(&symbol(name));
+                return;
+            }
+            1 => "′".to_string(),
+            2 => "″".to_string(),
+            3 => "‴".to_string(),
+            n => "′".repeat(n as usize),
+        };
+        out.push_str(&format!("<msup>{}<mo>{primes}</mo></msup>", symbol(name)));
+    }
+
+    fn num(&self, n: &Number, out: &mut String, at: Prec) {
+        let negative = n.is_negative();
+        if let Some(digits) = plain_digits(n) {
+            self.wrap_if(negative && at > Prec::Unary, out, |_, out| {
+                if negative {
+                    out.push_str("<mo>−</mo>");
+                }
+                out.push_str(&format!("<mn>{digits}</mn>"));
+            });
+            return;
+        }
+        let (numer, denom) = n.magnitude_strings();
+        self.wrap_if(negative && at > Prec::Unary, out, |_, out| {
+            if negative {
+                out.push_str("<mo>−</mo>");
+            }
+            out.push_str(&format!("<mfrac><mn>{numer}</mn><mn>{denom}</mn></mfrac>"));
+        });
+    }
+
+    fn sum(&self, xs: &[Expr], out: &mut String) {
+        for (i, x) in xs.iter().enumerate() {
+            if i == 0 {
+                self.expr(x, out, Prec::Sum);
+            } else if is_negative_term(x) {
+                out.push_str("<mo>−</mo>");
+                self.expr(&negate_term(x), out, Prec::Product);
+            } else {
+                out.push_str("<mo>+</mo>");
+                self.expr(x, out, Prec::Product);
+            }
+        }
+    }
+
+    fn product(&self, e: &Expr, out: &mut String, at: Prec) {
+        match e {
+            Expr::Mul(xs) => {
+                self.wrap_if(at > Prec::Product, out, |p, out| p.product_factors(xs, out))
+            }
+            other => self.expr(other, out, at),
+        }
+    }
+
+    fn product_factors(&self, xs: &[Expr], out: &mut String) {
+        let mut numer: Vec<Expr> = Vec::new();
+        let mut denom: Vec<Expr> = Vec::new();
+        for x in xs {
+            match x {
+                Expr::Num(n) if plain_digits(n).is_none() => {
+                    let (p, q) = n.numerator_denominator();
+                    if !p.is_one() {
+                        numer.push(Expr::Num(p));
+                    }
+                    denom.push(Expr::Num(q));
+                }
+                Expr::Pow(b, e) if matches!(&**e, Expr::Num(n) if n.is_negative()) => {
+                    let positive = match &**e {
+                        Expr::Num(n) => n.neg(),
+                        _ => Number::one(),
+                    };
+                    if positive.is_one() {
+                        denom.push((**b).clone());
+                    } else {
+                        denom.push(Expr::pow((**b).clone(), Expr::Num(positive)));
+                    }
+                }
+                other => numer.push(other.clone()),
+            }
+        }
+        if denom.is_empty() {
+            self.factors(&numer, out);
+            return;
+        }
+        out.push_str("<mfrac><mrow>");
+        match numer.len() {
+            0 => out.push_str("<mn>1</mn>"),
+            1 => self.expr(&numer[0], out, Prec::Lowest),
+            _ => self.factors(&numer, out),
+        }
+        out.push_str("</mrow><mrow>");
+        if denom.len() == 1 {
+            self.expr(&denom[0], out, Prec::Lowest);
+        } else {
+            self.factors(&denom, out);
+        }
+        out.push_str("</mrow></mfrac>");
+    }
+
+    fn factors(&self, xs: &[Expr], out: &mut String) {
+        for (i, x) in xs.iter().enumerate() {
+            if i > 0 {
+                // A visible dot before a number (2·3 is not 23); elsewhere
+                // invisible times, which screen readers say as "times".
+                out.push_str(if matches!(x, Expr::Num(_)) {
+                    "<mo>·</mo>"
+                } else {
+                    "<mo>&#x2062;</mo>"
+                });
+            }
+            let at = if i > 0 && is_negative_term(x) {
+                Prec::Atom
+            } else {
+                Prec::Product
+            };
+            if at > Prec::Product {
+                self.open(out);
+                self.expr(x, out, Prec::Lowest);
+                self.close(out);
+            } else {
+                self.expr(x, out, at);
+            }
+        }
+    }
+
+    fn power(&self, b: &Expr, x: &Expr, out: &mut String, at: Prec) {
+        if let Expr::Num(n) = x {
+            if *n == Number::fraction(1, 2).unwrap_or_else(Number::zero) {
+                out.push_str("<msqrt>");
+                self.expr(b, out, Prec::Lowest);
+                out.push_str("</msqrt>");
+                return;
+            }
+            if n.is_negative() {
+                self.wrap_if(at > Prec::Product, out, |p, out| {
+                    p.product_factors(&[Expr::pow(b.clone(), x.clone())], out)
+                });
+                return;
+            }
+        }
+        self.wrap_if(at > Prec::Power, out, |p, out| {
+            let base_atomic = match b {
+                Expr::Num(n) => !n.is_negative() && plain_digits(n).is_some(),
+                Expr::Sym(_) | Expr::Const(_) | Expr::Deriv(..) => true,
+                // e^u is itself a superscript: (e^t)^2 keeps its brackets.
+                Expr::Call(Func::Exp, _) => false,
+                Expr::Call(..) => true,
+                _ => false,
+            };
+            out.push_str("<msup>");
+            if base_atomic {
+                p.expr(b, out, Prec::Atom);
+            } else {
+                p.open(out);
+                p.expr(b, out, Prec::Lowest);
+                p.close(out);
+            }
+            out.push_str("<mrow>");
+            p.expr(x, out, Prec::Lowest);
+            out.push_str("</mrow></msup>");
+        });
+    }
+
+    fn call(&self, f: Func, a: &Expr, out: &mut String) {
+        match f {
+            Func::Exp => {
+                out.push_str("<msup><mi>e</mi><mrow>");
+                self.expr(a, out, Prec::Lowest);
+                out.push_str("</mrow></msup>");
+            }
+            Func::Abs => {
+                out.push_str("<mrow><mo>|</mo>");
+                self.expr(a, out, Prec::Lowest);
+                out.push_str("<mo>|</mo></mrow>");
+            }
+            _ => {
+                let name = match f {
+                    Func::Ln => "ln",
+                    Func::Sin => "sin",
+                    Func::Cos => "cos",
+                    Func::Tan => "tan",
+                    Func::Sinh => "sinh",
+                    Func::Cosh => "cosh",
+                    Func::Tanh => "tanh",
+                    Func::Asin => "arcsin",
+                    Func::Acos => "arccos",
+                    Func::Atan => "arctan",
+                    Func::Exp | Func::Abs => "",
+                };
+                out.push_str(&format!("<mi>{name}</mi><mo>&#x2061;</mo>"));
+                self.open(out);
+                self.expr(a, out, Prec::Lowest);
+                self.close(out);
+            }
+        }
+    }
+}
