@@ -4,7 +4,8 @@
 //! range), with the reason on stderr.
 
 mod args;
-mod check;
+// The commands whose request functions the web server calls too.
+pub mod check;
 mod eval;
 mod exercises;
 mod files;
@@ -12,10 +13,11 @@ mod grade;
 mod identities;
 mod numbers;
 mod output;
-mod period;
-mod plot;
+pub mod period;
+pub mod plot;
+mod serve;
 mod simulate;
-mod solve;
+pub mod solve;
 
 use clap::{Parser, Subcommand};
 
@@ -47,6 +49,8 @@ enum Command {
     Identities(identities::IdentitiesArgs),
     /// Draw x(t), T(α) or the nonlinear pendulum to an SVG file.
     Plot(plot::PlotArgs),
+    /// Serve the web page and JSON API (loopback by default).
+    Serve(serve::ServeArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -69,5 +73,6 @@ pub fn run() -> i32 {
         Command::Simulate(args) => simulate::run(args),
         Command::Identities(args) => identities::run(args),
         Command::Plot(args) => plot::run(args),
+        Command::Serve(args) => serve::run(args),
     }
 }

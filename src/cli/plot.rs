@@ -85,12 +85,13 @@ enum Kind {
     },
 }
 
-fn optional(what: &str, text: Option<&str>) -> Result<Option<f64>, String> {
+/// An optional expression argument as a number.
+pub fn optional(what: &str, text: Option<&str>) -> Result<Option<f64>, String> {
     text.map(|t| real(what, t)).transpose()
 }
 
 /// Parses `NAME=V1,V2,...`.
-fn parse_vary(text: &str) -> Result<(String, Vec<f64>), String> {
+pub fn parse_vary(text: &str) -> Result<(String, Vec<f64>), String> {
     let (name, values) = text.split_once('=').ok_or_else(|| {
         format!("--vary {text} needs the form NAME=V1,V2,..., as in --vary c=0,5,10")
     })?;
@@ -123,6 +124,71 @@ pub fn run(args: PlotArgs) -> i32 {
     }
 }
 
+/// One x(t) figure request, as typed: what `plot EQUATION` and
+/// `/api/plot` both draw.
+pub struct MotionRequest<'a> {
+    /// The equation.
+    pub equation: &'a str,
+    /// x(0).
+    pub x0: &'a str,
+    /// x'(0).
+    pub v0: &'a str,
+    /// `(name, value)` parameter values.
+    pub params: &'a [(String, String)],
+    /// `NAME=V1,V2,...`: one curve per value.
+    pub vary: Option<&'a str>,
+    /// The end of the time axis.
+    pub until: Option<&'a str>,
+    /// Whether to draw the envelopes of underdamped curves.
+    pub envelope: bool,
+}
+
+/// The x(t) figure of a request.
+pub fn motion(r: &MotionRequest<'_>) -> Result<Figure, String> {
+    let vary = r.vary.map(parse_vary).transpose()?;
+    let until = optional("--until", r.until)?;
+    motion_figure(&MotionPlot {
+        equation: r.equation,
+        x0: r.x0,
+        v0: r.v0,
+        params: r.params,
+        vary: vary.as_ref().map(|(n, v)| (n.as_str(), v.as_slice())),
+        until,
+        envelope: r.envelope,
+        title: None,
+    })
+    .map_err(|e| e.to_string())
+}
+
+/// The T(α) figure: `length`, `g` (default 9.8), amplitudes from `from`
+/// to `to` (default ±π/4), all as typed.
+pub fn period(
+    length: &str,
+    g: Option<&str>,
+    from: Option<&str>,
+    to: Option<&str>,
+) -> Result<Figure, String> {
+    let length = real("--length", length)?;
+    let g = optional("--g", g)?.unwrap_or(super::period::DEFAULT_G);
+    let from = optional("--from", from)?.unwrap_or(-std::f64::consts::FRAC_PI_4);
+    let to = optional("--to", to)?.unwrap_or(std::f64::consts::FRAC_PI_4);
+    period_figure(length, g, from, to).map_err(|e| e.to_string())
+}
+
+/// The nonlinear pendulum against its linearisation, all as typed.
+pub fn pendulum(
+    length: &str,
+    amplitude: &str,
+    g: Option<&str>,
+    until: Option<&str>,
+) -> Result<Figure, String> {
+    let length = real("--length", length)?;
+    let amplitude = real("--amplitude", amplitude)?;
+    let g = optional("--g", g)?.unwrap_or(super::period::DEFAULT_G);
+    let until = optional("--until", until)?;
+    pendulum_figure(length, g, amplitude, until).map_err(|e| e.to_string())
+}
+
 fn plot(args: PlotArgs) -> Result<(), String> {
     match args.kind {
         Some(Kind::Period {
@@ -131,28 +197,20 @@ fn plot(args: PlotArgs) -> Result<(), String> {
             from,
             to,
             out,
-        }) => {
-            let length = real("--length", &length)?;
-            let g = optional("--g", g.as_deref())?.unwrap_or(super::period::DEFAULT_G);
-            let from = optional("--from", from.as_deref())?.unwrap_or(-std::f64::consts::FRAC_PI_4);
-            let to = optional("--to", to.as_deref())?.unwrap_or(std::f64::consts::FRAC_PI_4);
-            let figure = period_figure(length, g, from, to).map_err(|e| e.to_string())?;
-            write(&figure, &out)
-        }
+        }) => write(
+            &period(&length, g.as_deref(), from.as_deref(), to.as_deref())?,
+            &out,
+        ),
         Some(Kind::Pendulum {
             length,
             amplitude,
             g,
             until,
             out,
-        }) => {
-            let length = real("--length", &length)?;
-            let amplitude = real("--amplitude", &amplitude)?;
-            let g = optional("--g", g.as_deref())?.unwrap_or(super::period::DEFAULT_G);
-            let until = optional("--until", until.as_deref())?;
-            let figure = pendulum_figure(length, g, amplitude, until).map_err(|e| e.to_string())?;
-            write(&figure, &out)
-        }
+        }) => write(
+            &pendulum(&length, &amplitude, g.as_deref(), until.as_deref())?,
+            &out,
+        ),
         None => {
             let (Some(equation), Some(x0), Some(v0), Some(out)) =
                 (args.equation, args.x0, args.v0, args.out)
@@ -160,19 +218,15 @@ fn plot(args: PlotArgs) -> Result<(), String> {
                 return Err("give the equation, --x0, --v0 and --out".to_string());
             };
             let params = parse_params(&args.params)?;
-            let vary = args.vary.as_deref().map(parse_vary).transpose()?;
-            let until = optional("--until", args.until.as_deref())?;
-            let figure = motion_figure(&MotionPlot {
+            let figure = motion(&MotionRequest {
                 equation: &equation,
                 x0: &x0,
                 v0: &v0,
                 params: &params,
-                vary: vary.as_ref().map(|(n, v)| (n.as_str(), v.as_slice())),
-                until,
+                vary: args.vary.as_deref(),
+                until: args.until.as_deref(),
                 envelope: args.envelope,
-                title: None,
-            })
-            .map_err(|e| e.to_string())?;
+            })?;
             write(&figure, &out)
         }
     }

@@ -2,8 +2,9 @@
 //! equation.
 
 use super::args::{parse_params, SystemArgs};
-use super::output::{failure, parse_failure, print_json};
-use oscillate::ode::{solve_text, SolveError};
+use super::output::{failure, input_failure, print_json};
+use oscillate::ode::{solve_text, Solution};
+use oscillate::render::error::InputError;
 use oscillate::render::solution as render;
 use oscillate::syntax::diagnostic;
 
@@ -51,30 +52,45 @@ fn json_errors(format: SolveFormat) -> super::output::Format {
     }
 }
 
+/// Reads and solves a request as typed: with no equation, the section's
+/// overdamped example with x(0) = 2, x'(0) = 0 (unless given). What the CLI
+/// and `/api/solve` both compute.
+pub fn solution(
+    equation: Option<&str>,
+    x0: Option<&str>,
+    v0: Option<&str>,
+    params: &[(String, String)],
+) -> Result<Solution, InputError> {
+    let (equation, x0, v0) = match equation {
+        Some(e) => (e, x0, v0),
+        None => (
+            DEFAULT_EQUATION,
+            Some(x0.unwrap_or("2")),
+            Some(v0.unwrap_or("0")),
+        ),
+    };
+    Ok(solve_text(equation, x0, v0, params)?)
+}
+
 /// Runs `oscillate solve`.
 pub fn run(args: SolveArgs) -> i32 {
     let error_format = json_errors(args.format);
-    let (equation, x0, v0) = match &args.equation {
-        Some(e) => (e.clone(), args.system.x0.clone(), args.system.v0.clone()),
-        None => (
-            DEFAULT_EQUATION.to_string(),
-            Some(args.system.x0.clone().unwrap_or_else(|| "2".to_string())),
-            Some(args.system.v0.clone().unwrap_or_else(|| "0".to_string())),
-        ),
-    };
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
         Err(message) => return failure(&message, error_format),
     };
-    let solution = match solve_text(&equation, x0.as_deref(), v0.as_deref(), &params) {
+    let solution = match solution(
+        args.equation.as_deref(),
+        args.system.x0.as_deref(),
+        args.system.v0.as_deref(),
+        &params,
+    ) {
         Ok(s) => s,
-        Err(SolveError::Parse { what, text, error }) => {
-            return parse_failure(&what, &text, &error, error_format)
-        }
-        Err(SolveError::Ode(e)) => return failure(&e.to_string(), error_format),
+        Err(e) => return input_failure(&e, error_format),
     };
+    let equation = args.equation.as_deref().unwrap_or(DEFAULT_EQUATION);
     for w in &solution.warnings {
-        eprintln!("{}", diagnostic::render_warning(&equation, w));
+        eprintln!("{}", diagnostic::render_warning(equation, w));
     }
     match args.format {
         SolveFormat::Text => print!("{}", render::text(&solution)),

@@ -1,0 +1,486 @@
+//! The JSON API. Each body is what the CLI prints with `--format json`
+//! (the same renderer in `oscillate::render`), byte for byte; bad input is
+//! a 400 with the CLI's `{"error": …}`; a busy server a 503 with
+//! `Retry-After`. Parameters are the CLI's flags as query keys (README,
+//! "Web page and API").
+
+use super::limits::{self, Busy};
+use super::query::Query;
+use super::{typed, Peer, Shared};
+use crate::cli;
+use axum::body::Bytes;
+use axum::extract::{RawQuery, Request, State};
+use axum::http::{header, HeaderValue, StatusCode};
+use axum::response::{IntoResponse, Response};
+use axum::Extension;
+use oscillate::grade::batch::{grade as grade_rows, Graded};
+use oscillate::grade::exercise::{check_unique_ids, parse_exercise, Exercise};
+use oscillate::grade::prepare::{prepare, PreparedExercise};
+use oscillate::grade::report;
+use oscillate::grade::submission::{detect_format, read_submissions};
+use oscillate::plot::figure::{render_svg, Figure};
+use oscillate::render::error::InputError;
+use oscillate::render::{check as render_check, eval as render_eval, period as render_period};
+use serde_json::Value;
+use std::sync::Arc;
+
+/// What a handler's work ends in, before it becomes a response.
+pub enum Failure {
+    /// Bad input: 400 with the error's JSON.
+    Input(InputError),
+    /// Something named that does not exist: 404.
+    NotFound(String),
+}
+
+impl From<InputError> for Failure {
+    fn from(e: InputError) -> Failure {
+        Failure::Input(e)
+    }
+}
+
+impl From<String> for Failure {
+    fn from(message: String) -> Failure {
+        Failure::Input(InputError::Invalid(message))
+    }
+}
+
+/// `{"error": {"message"}}` with a status.
+pub fn error(status: StatusCode, message: &str) -> Response {
+    let body = serde_json::json!({ "error": { "message": message } });
+    (status, json_body(&body)).into_response()
+}
+
+/// The 503 of a busy server, with `Retry-After`.
+pub fn busy(why: Busy) -> Response {
+    let mut response = error(StatusCode::SERVICE_UNAVAILABLE, why.message());
+    response
+        .headers_mut()
+        .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
+    response
+}
+
+impl Failure {
+    /// The response of a failure.
+    pub fn response(&self) -> Response {
+        match self {
+            Failure::Input(e) => (StatusCode::BAD_REQUEST, json_body(&e.json())).into_response(),
+            Failure::NotFound(message) => error(StatusCode::NOT_FOUND, message),
+        }
+    }
+}
+
+/// JSON as the CLI prints it: pretty, with a trailing newline.
+fn json_body(value: &Value) -> Response {
+    let text = serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".to_string()) + "\n";
+    typed("application/json", text)
+}
+
+/// Runs `job` under the compute limits and turns its result into a
+/// response.
+pub async fn computed<T: Send + 'static>(
+    state: &Shared,
+    peer: Peer,
+    job: impl FnOnce() -> Result<T, Failure> + Send + 'static,
+    respond: impl FnOnce(T) -> Response,
+) -> Response {
+    match limits::run(&state.compute, peer.0, job).await {
+        Ok(Ok(value)) => respond(value),
+        Ok(Err(failure)) => failure.response(),
+        Err(why) => busy(why),
+    }
+}
+
+/// `param` values (repeatable, and each may list several separated by
+/// commas, as the page's one field does) as `(name, value)` pairs.
+pub fn params(q: &Query) -> Result<Vec<(String, String)>, String> {
+    let mut out = Vec::new();
+    for item in q.all("param") {
+        for piece in item.split([',', ';']).filter(|p| !p.trim().is_empty()) {
+            match piece.split_once('=') {
+                Some((name, value)) if !name.trim().is_empty() && !value.trim().is_empty() => {
+                    out.push((name.trim().to_string(), value.trim().to_string()))
+                }
+                _ => {
+                    return Err(format!(
+                        "the parameter `{}` needs the form NAME=EXPR, as in c=20",
+                        piece.trim()
+                    ))
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// `GET /api/eval?expression=…&at=t=1`: `oscillate eval --format json`.
+pub async fn eval(
+    State(state): State<Shared>,
+    Extension(peer): Extension<Peer>,
+    RawQuery(raw): RawQuery,
+) -> Response {
+    let q = Query::parse(raw.as_deref());
+    computed(&state, peer, move || eval_json(&q), |v| json_body(&v)).await
+}
+
+fn eval_json(q: &Query) -> Result<Value, Failure> {
+    let expression = q
+        .get("expression")
+        .ok_or_else(|| Failure::from("give the expression: `expression=2t e^(-t)`".to_string()))?;
+    let at = q.named("at")?;
+    let report = render_eval::EvalReport::new(expression, &at)?;
+    Ok(render_eval::json(&report))
+}
+
+/// `GET /api/solve?equation=…&x0=…&v0=…&param=…`: `oscillate solve
+/// --format json` (no equation: the section's overdamped example).
+pub async fn solve(
+    State(state): State<Shared>,
+    Extension(peer): Extension<Peer>,
+    RawQuery(raw): RawQuery,
+) -> Response {
+    let q = Query::parse(raw.as_deref());
+    computed(
+        &state,
+        peer,
+        move || {
+            let params = params(&q)?;
+            let s = cli::solve::solution(q.get("equation"), q.get("x0"), q.get("v0"), &params)?;
+            Ok(oscillate::render::solution::json(&s))
+        },
+        |v| json_body(&v),
+    )
+    .await
+}
+
+/// `GET /api/check?…`: with `equation`, `answer`, `x0`, `v0`, `param`,
+/// `tolerance`, `oscillate check --format json`; with `exercise`, `part`,
+/// `answer` (and `student`), the answer checked against that part of one
+/// of the server's exercises, as `grade` would check it.
+pub async fn check(
+    State(state): State<Shared>,
+    Extension(peer): Extension<Peer>,
+    RawQuery(raw): RawQuery,
+) -> Response {
+    let q = Query::parse(raw.as_deref());
+    let shared = Arc::clone(&state);
+    computed(
+        &state,
+        peer,
+        move || check_json(&shared, &q),
+        |v| json_body(&v),
+    )
+    .await
+}
+
+fn check_json(state: &Shared, q: &Query) -> Result<Value, Failure> {
+    Ok(render_check::json(&check_outcome(state, q)?))
+}
+
+/// The outcome of a check request (an equation's, or an exercise part's).
+pub fn check_outcome(state: &Shared, q: &Query) -> Result<oscillate::check::Outcome, Failure> {
+    let answer = q.get("answer").unwrap_or("");
+    if let Some(exercise) = q.get("exercise") {
+        let part = q.get("part").unwrap_or("");
+        let (e, p) = find_part(&state.prepared, exercise, part)?;
+        return Ok(p.check(&e.id, q.get("student").unwrap_or(""), answer));
+    }
+    let equation = q
+        .get("equation")
+        .ok_or_else(|| Failure::from("give the equation, or an exercise and part".to_string()))?;
+    let tolerance = match q.get("tolerance") {
+        Some(t) => t
+            .trim()
+            .parse::<f64>()
+            .map_err(|_| format!("tolerance `{t}` is not a number"))?,
+        None => oscillate::check::function::DEFAULT_TOLERANCE,
+    };
+    let params = params(q)?;
+    Ok(cli::check::outcome(&cli::check::CheckRequest {
+        equation,
+        answer,
+        x0: q.get("x0"),
+        v0: q.get("v0"),
+        params: &params,
+        tolerance,
+    })?)
+}
+
+/// An exercise and one of its parts, or a 404 that lists what there is.
+pub fn find_part<'a>(
+    prepared: &'a [PreparedExercise],
+    exercise: &str,
+    part: &str,
+) -> Result<
+    (
+        &'a PreparedExercise,
+        &'a oscillate::grade::prepare::PreparedPart,
+    ),
+    Failure,
+> {
+    let e = prepared.iter().find(|e| e.id == exercise).ok_or_else(|| {
+        let ids: Vec<&str> = prepared.iter().map(|e| e.id.as_str()).collect();
+        Failure::NotFound(format!(
+            "no exercise `{exercise}`; the exercises are {}",
+            ids.join(", ")
+        ))
+    })?;
+    let p = e.part(part).ok_or_else(|| {
+        let ids: Vec<&str> = e.parts.iter().map(|p| p.id.as_str()).collect();
+        Failure::NotFound(format!(
+            "no part `{part}` in `{exercise}`; its parts are {}",
+            ids.join(", ")
+        ))
+    })?;
+    Ok((e, p))
+}
+
+/// `GET /api/period?length=…&amplitude=…&g=…`: `oscillate period --format
+/// json`.
+pub async fn period(
+    State(state): State<Shared>,
+    Extension(peer): Extension<Peer>,
+    RawQuery(raw): RawQuery,
+) -> Response {
+    let q = Query::parse(raw.as_deref());
+    computed(
+        &state,
+        peer,
+        move || {
+            let (_, _, reports) = period_reports(&q)?;
+            Ok(render_period::json(&reports))
+        },
+        |v| json_body(&v),
+    )
+    .await
+}
+
+/// The period reports of a request.
+pub fn period_reports(
+    q: &Query,
+) -> Result<(f64, f64, Vec<oscillate::numeric::period::PeriodReport>), Failure> {
+    let length = q
+        .get("length")
+        .ok_or_else(|| Failure::from("give the length: `length=0.5`".to_string()))?;
+    let amplitude = q
+        .get("amplitude")
+        .ok_or_else(|| Failure::from("give the amplitude: `amplitude=pi/4`".to_string()))?;
+    Ok(cli::period::reports(length, amplitude, q.get("g"))?)
+}
+
+/// `GET /api/plot?…`: the SVG `oscillate plot` writes. x(t) with
+/// `equation`, `x0`, `v0`, `param`, `vary`, `until`, `envelope`;
+/// `kind=period` with `length`, `g`, `from`, `to`; `kind=pendulum` with
+/// `length`, `amplitude`, `g`, `until`.
+pub async fn plot(
+    State(state): State<Shared>,
+    Extension(peer): Extension<Peer>,
+    RawQuery(raw): RawQuery,
+) -> Response {
+    let q = Query::parse(raw.as_deref());
+    computed(
+        &state,
+        peer,
+        move || {
+            let figure = figure(&q)?;
+            render_svg(&figure).map_err(|e| Failure::from(e.to_string()))
+        },
+        |svg| {
+            let mut response = typed("image/svg+xml", svg);
+            // An SVG opened on its own is a document: it may style itself,
+            // and nothing else.
+            response.headers_mut().insert(
+                header::CONTENT_SECURITY_POLICY,
+                HeaderValue::from_static("default-src 'none'; style-src 'unsafe-inline'"),
+            );
+            response
+        },
+    )
+    .await
+}
+
+/// The figure a plot request asks for.
+pub fn figure(q: &Query) -> Result<Figure, Failure> {
+    let need = |key: &str| -> Result<String, Failure> {
+        q.get(key)
+            .map(str::to_string)
+            .ok_or_else(|| Failure::from(format!("give `{key}`")))
+    };
+    Ok(match q.get("kind") {
+        Some("period") => {
+            cli::plot::period(&need("length")?, q.get("g"), q.get("from"), q.get("to"))?
+        }
+        Some("pendulum") => {
+            // The first of a list of amplitudes (the pendulum page's field).
+            let amplitude = need("amplitude")?;
+            let first = amplitude.split(',').next().unwrap_or("").trim().to_string();
+            cli::plot::pendulum(&need("length")?, &first, q.get("g"), q.get("until"))?
+        }
+        None | Some("motion") => {
+            let params = params(q)?;
+            let (equation, x0, v0) = match q.get("equation") {
+                Some(e) => (e.to_string(), need("x0")?, need("v0")?),
+                None => (
+                    cli::solve::DEFAULT_EQUATION.to_string(),
+                    q.get("x0").unwrap_or("2").to_string(),
+                    q.get("v0").unwrap_or("0").to_string(),
+                ),
+            };
+            cli::plot::motion(&cli::plot::MotionRequest {
+                equation: &equation,
+                x0: &x0,
+                v0: &v0,
+                params: &params,
+                vary: q.get("vary"),
+                until: q.get("until"),
+                envelope: q.flag("envelope"),
+            })?
+        }
+        Some(other) => {
+            return Err(Failure::from(format!(
+                "kind `{other}` is not a plot; use motion, period or pendulum"
+            )))
+        }
+    })
+}
+
+/// `GET /api/exercises`: the server's exercises as a student sees them
+/// (statements and prompts, no references).
+pub async fn exercises(State(state): State<Shared>) -> Response {
+    let list: Vec<Value> = state
+        .exercises
+        .iter()
+        .map(oscillate::render::exercise::student_json)
+        .collect();
+    json_body(&Value::Array(list))
+}
+
+/// The body of `POST /api/grade` and `/fragment/grade`.
+#[derive(serde::Deserialize)]
+pub struct GradeRequest {
+    /// Exercise files (name and text); none means the server's exercises.
+    #[serde(default)]
+    pub exercises: Vec<Upload>,
+    /// The submissions file.
+    pub submissions: Upload,
+    /// `csv`, `json` (the default) or `gradescope`.
+    #[serde(default)]
+    pub format: Option<String>,
+}
+
+/// An uploaded file, held in memory only.
+#[derive(serde::Deserialize)]
+pub struct Upload {
+    /// Its name (decides CSV or JSON Lines by extension).
+    pub name: String,
+    /// Its text.
+    pub text: String,
+}
+
+/// Reads a grade request's body within the time and size limits.
+pub async fn grade_body(request: Request) -> Result<GradeRequest, Response> {
+    let body = tokio::time::timeout(
+        limits::BODY_TIMEOUT,
+        axum::body::to_bytes(request.into_body(), limits::MAX_UPLOAD),
+    )
+    .await;
+    let bytes: Bytes = match body {
+        Err(_) => {
+            return Err(error(
+                StatusCode::REQUEST_TIMEOUT,
+                "the upload took too long",
+            ))
+        }
+        Ok(Err(_)) => {
+            return Err(error(
+                StatusCode::PAYLOAD_TOO_LARGE,
+                &format!("the upload is larger than {} MiB", limits::MAX_UPLOAD >> 20),
+            ))
+        }
+        Ok(Ok(b)) => b,
+    };
+    serde_json::from_slice(&bytes).map_err(|e| {
+        error(
+            StatusCode::BAD_REQUEST,
+            &format!("the body must be {{\"exercises\": [{{\"name\", \"text\"}}], \"submissions\": {{\"name\", \"text\"}}, \"format\"}}: {e}"),
+        )
+    })
+}
+
+/// Grades a request as `oscillate grade` does (the same library steps:
+/// prepare, read the submissions, grade), on the server's grading pool,
+/// and hands the rows and exercises to `report`.
+pub fn graded_class<R>(
+    state: &Shared,
+    request: &GradeRequest,
+    report: impl FnOnce(&[Graded], &[PreparedExercise]) -> Result<R, Failure>,
+) -> Result<R, Failure> {
+    let uploaded = if request.exercises.is_empty() {
+        None
+    } else {
+        let mut parsed: Vec<Exercise> = Vec::new();
+        for upload in &request.exercises {
+            parsed.push(
+                parse_exercise(&upload.name, &upload.text)
+                    .map_err(|e| Failure::from(e.to_string()))?,
+            );
+        }
+        check_unique_ids(&parsed).map_err(|e| Failure::from(e.to_string()))?;
+        Some(
+            parsed
+                .iter()
+                .map(|e| prepare(e).map_err(|e| Failure::from(e.to_string())))
+                .collect::<Result<Vec<_>, _>>()?,
+        )
+    };
+    let exercises: &[PreparedExercise] = uploaded.as_deref().unwrap_or(&state.prepared);
+    let format = detect_format(&request.submissions.name, &request.submissions.text);
+    let rows = read_submissions(&request.submissions.text, format)
+        .map_err(|m| Failure::from(format!("{}: {m}", request.submissions.name)))?;
+    let graded = state
+        .grade_pool
+        .install(|| grade_rows(exercises, &rows, &|_| {}));
+    report(&graded, exercises)
+}
+
+/// `POST /api/grade`: the report `oscillate grade --format F` writes.
+pub async fn grade(
+    State(state): State<Shared>,
+    Extension(peer): Extension<Peer>,
+    request: Request,
+) -> Response {
+    let body = match grade_body(request).await {
+        Ok(b) => b,
+        Err(response) => return response,
+    };
+    let shared = Arc::clone(&state);
+    computed(
+        &state,
+        peer,
+        move || {
+            graded_class(&shared, &body, |rows, exercises| {
+                Ok(match body.format.as_deref().unwrap_or("json") {
+                    "csv" => ("text/csv; charset=utf-8", report::csv(rows, exercises)),
+                    "json" => (
+                        "application/json",
+                        serde_json::to_string_pretty(&report::json(rows, exercises))
+                            .unwrap_or_default()
+                            + "\n",
+                    ),
+                    "gradescope" => (
+                        "application/json",
+                        serde_json::to_string_pretty(&report::gradescope(rows, exercises)?)
+                            .unwrap_or_default()
+                            + "\n",
+                    ),
+                    other => {
+                        return Err(Failure::from(format!(
+                            "format `{other}` is not a report format; use csv, json or gradescope"
+                        )))
+                    }
+                })
+            })
+        },
+        |(content_type, text)| typed(content_type, text),
+    )
+    .await
+}
