@@ -34,6 +34,8 @@ mod numeric;
 mod plot_svg;
 /// Every exercise graded against its own references: solver solutions, closed forms in comments, numbers, formulas, regimes.
 mod reference_answers;
+/// `oscillate serve` on loopback: API bodies equal the CLI's JSON, errors, limits, escaping, headers, the no-script form.
+mod serve;
 /// ODE solving: every spelling, errors by variant, linearisation, exact roots vs the companion matrix, regimes, accuracy, proptest.
 mod solve;
 /// Snapshots of the derivation steps, text and LaTeX for the section's worked examples.

@@ -631,8 +631,8 @@ pub async fn pendulum(
     let form = format!(
         "<form class=\"tool\" id=\"pendulum-form\" method=\"get\" action=\"/pendulum\" data-fragment=\"/fragment/pendulum\" data-result=\"result\">\
 <div class=\"row\">{}{}{}</div><div class=\"actions\"><button type=\"submit\">Compare</button></div></form>",
-        input("length", "Length l", q.get("length").unwrap_or("0.5"), "data-read=\"expression\""),
-        input("amplitude", "Release angles α (radians, comma-separated)", q.get("amplitude").unwrap_or("pi/4, pi/6, pi/50, pi/100"), ""),
+        input("length", "Length l", q.get("length").unwrap_or("0.5"), ""),
+        input("amplitude", "Angles α (radians, comma-separated)", q.get("amplitude").unwrap_or("pi/4, pi/6, pi/50, pi/100"), ""),
         input("g", "g (default 9.8)", q.get("g").unwrap_or(""), "inputmode=\"decimal\""),
     );
     html(layout(
@@ -656,7 +656,7 @@ async fn pendulum_section(state: &Shared, peer: Peer, q: Query) -> String {
     section(state, peer, move || {
         let (length, g, reports) = api::period_reports(&q)?;
         let mut out = format!(
-            "<h2>Periods</h2><p>l = {}, g = {}</p><table class=\"periods\" id=\"periods\"><thead><tr><th scope=\"col\">α</th><th scope=\"col\">small-angle T = 2π√(l/g)</th><th scope=\"col\">exact T = 4√(l/g)·K(sin(α/2))</th><th scope=\"col\">difference</th></tr></thead><tbody>",
+            "<h2>Periods</h2><p>l = {}, g = {}</p><table class=\"periods\" id=\"periods\"><thead><tr><th scope=\"col\">α</th><th scope=\"col\">small-angle T</th><th scope=\"col\">exact T</th><th scope=\"col\">difference</th></tr></thead><tbody>",
             esc(&oscillate::ode::steps::significant(length)),
             esc(&oscillate::ode::steps::significant(g))
         );
