@@ -10,7 +10,7 @@
 //! labels of the page's own controls.
 
 use super::api::{self, computed, Failure};
-use super::html::{esc, input};
+use super::html::{diagnostic as diag_block, esc, input, input_with};
 use super::query::Query;
 use super::{typed, Peer, Shared};
 use crate::cli;
@@ -91,8 +91,8 @@ fn reading_slot(for_id: &str, mode: &str) -> String {
 fn failure_html(failure: &Failure) -> String {
     match failure {
         Failure::Input(e) => format!(
-            "<div class=\"error\" role=\"alert\"><pre class=\"diag\">{}</pre></div>",
-            esc(&e.text())
+            "<div class=\"error\" role=\"alert\">{}</div>",
+            diag_block(&e.text(), "err", "")
         ),
         Failure::NotFound(m) => format!(
             "<div class=\"error\" role=\"alert\"><p>{}</p></div>",
@@ -145,24 +145,18 @@ fn solve_form(q: &Query) -> String {
     };
     let params = q.all("param").join(", ");
     let checked = if q.flag("envelope") { " checked" } else { "" };
-    let readings = format!(
-        "<div class=\"readings\">{}{}</div>",
-        reading_slot("x0", "expression"),
-        reading_slot("v0", "expression")
-    );
     format!(
         "<form class=\"tool\" id=\"solve-form\" method=\"get\" action=\"/\" data-fragment=\"/fragment/solve\" data-result=\"result\">\
 <div class=\"field wide\"><label for=\"equation\">Equation</label>\
 <input id=\"equation\" name=\"equation\" value=\"{}\" autocomplete=\"off\" autocapitalize=\"off\" spellcheck=\"false\" aria-describedby=\"equation-reading equation-help\" data-read=\"equation\">\
 <p class=\"help\" id=\"equation-help\">As you would write it: <code>5x'' + 20x' + 10x = 0</code>, <code>ẍ + 2bẋ + a²x = 0</code>, <code>θ'' + (g/l) sin θ = 0</code>.</p>{}</div>\
-<div class=\"row\">{}{}</div>{}{}\
+<div class=\"row\">{}{}</div>{}\
 <div class=\"row\">{}{}<div class=\"field check\"><input type=\"checkbox\" id=\"envelope\" name=\"envelope\" value=\"1\"{checked}><label for=\"envelope\">Envelope</label></div></div>\
 <div class=\"actions\"><button type=\"submit\">Solve</button></div></form>",
         esc(equation),
         reading_slot("equation", "equation"),
-        input("x0", "x(0)", x0, "data-read=\"expression\" aria-describedby=\"x0-reading\""),
-        input("v0", "x′(0)", v0, "data-read=\"expression\" aria-describedby=\"v0-reading\""),
-        readings,
+        input_with("x0", "x(0)", x0, "data-read=\"expression\" aria-describedby=\"x0-reading\"", &reading_slot("x0", "expression")),
+        input_with("v0", "x′(0)", v0, "data-read=\"expression\" aria-describedby=\"v0-reading\"", &reading_slot("v0", "expression")),
         input("param", "Parameters (NAME=VALUE, comma-separated)", &params, "placeholder=\"m=5, k=10\""),
         input("vary", "One curve per value", q.get("vary").unwrap_or(""), "placeholder=\"c=0,5,10,20\""),
         input("until", "Plot until t =", q.get("until").unwrap_or(""), "inputmode=\"decimal\""),
@@ -317,8 +311,8 @@ fn solution_html(s: &Solution, q: &Query) -> String {
         for w in &s.warnings {
             let _ = write!(
                 out,
-                "<li><pre class=\"diag warn\">{}</pre></li>",
-                esc(&diagnostic::render_warning(equation_text, w))
+                "<li>{}</li>",
+                diag_block(&diagnostic::render_warning(equation_text, w), "warn", "")
             );
         }
         out.push_str("</ul>");
@@ -420,16 +414,16 @@ fn reading_html(mode: &str, text: &str) -> String {
                     error.span.end,
                 )
             }
-            Err(e) => return format!("<p class=\"diag\">{}</p>", esc(&e.to_string())),
+            Err(e) => return diag_block(&format!("error: {e}"), "err", "role=\"alert\""),
         },
     };
     let mut out = format!("<p class=\"read-as\"><span class=\"label\">Read as</span> {math}</p>");
     for w in &warnings {
-        let _ = write!(
-            out,
-            "<pre class=\"diag warn\">{}</pre>",
-            esc(&diagnostic::render_warning(text, w))
-        );
+        out.push_str(&diag_block(
+            &diagnostic::render_warning(text, w),
+            "warn",
+            "",
+        ));
     }
     out
 }
@@ -437,9 +431,10 @@ fn reading_html(mode: &str, text: &str) -> String {
 /// A parse error: the caret diagnostic, and the span for the script to mark
 /// in the input.
 fn diag_html(rendered: &str, start: usize, end: usize) -> String {
-    format!(
-        "<pre class=\"diag err\" data-start=\"{start}\" data-end=\"{end}\" role=\"alert\">{}</pre>",
-        esc(rendered)
+    diag_block(
+        rendered,
+        "err",
+        &format!("data-start=\"{start}\" data-end=\"{end}\" role=\"alert\""),
     )
 }
 
@@ -592,7 +587,7 @@ fn outcome_html(o: &Outcome) -> String {
         out.push_str("<ul class=\"feedback\" id=\"feedback\">");
         for f in &o.feedback {
             if f.contains('\n') {
-                let _ = write!(out, "<li><pre class=\"diag err\">{}</pre></li>", esc(f));
+                let _ = write!(out, "<li>{}</li>", diag_block(f, "err", ""));
             } else {
                 let _ = write!(out, "<li>{}</li>", esc(f));
             }
@@ -746,12 +741,9 @@ fn report_html(rows: &[Graded], exercises: &[PreparedExercise]) -> String {
                 .as_array()
                 .map(|a| {
                     a.iter()
-                        .map(|w| {
-                            format!(
-                                "<code>{}</code> ×{}",
-                                esc(w["answer"].as_str().unwrap_or("")),
-                                w["count"]
-                            )
+                        .map(|w| match w["answer"].as_str().unwrap_or("") {
+                            "" => format!("(empty) ×{}", w["count"]),
+                            answer => format!("<code>{}</code> ×{}", esc(answer), w["count"]),
                         })
                         .collect()
                 })

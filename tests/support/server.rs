@@ -1,6 +1,8 @@
 //! A running `oscillate serve` on a free loopback port, and a minimal
 //! HTTP/1.1 client for it (std only: the tests need nothing the project
-//! does not already build).
+//! does not already build). Shared by the test targets, each of which uses
+//! part of it.
+#![allow(dead_code)]
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
@@ -62,25 +64,57 @@ impl Server {
         content_type: Option<&str>,
         body: &str,
     ) -> Response {
-        let mut stream = TcpStream::connect(&self.address).expect("connect");
-        stream
-            .set_read_timeout(Some(Duration::from_secs(60)))
-            .expect("timeout");
-        let mut head = format!(
-            "{method} {path} HTTP/1.1\r\nhost: {}\r\nconnection: close\r\ncontent-length: {}\r\n",
-            self.address,
-            body.len()
-        );
-        if let Some(t) = content_type {
-            head.push_str(&format!("content-type: {t}\r\n"));
-        }
-        head.push_str("\r\n");
-        stream.write_all(head.as_bytes()).expect("write");
-        stream.write_all(body.as_bytes()).expect("write");
-        let mut raw = Vec::new();
-        let _ = stream.read_to_end(&mut raw);
-        Response::parse(&raw)
+        http(&self.address, method, path, content_type, body)
     }
+}
+
+/// One HTTP/1.1 request to `address` (`host:port`); the connection is
+/// closed after it.
+pub fn http(
+    address: &str,
+    method: &str,
+    path: &str,
+    content_type: Option<&str>,
+    body: &str,
+) -> Response {
+    let mut stream = TcpStream::connect(address).expect("connect");
+    stream
+        .set_read_timeout(Some(Duration::from_secs(60)))
+        .expect("timeout");
+    let mut head = format!(
+        "{method} {path} HTTP/1.1\r\nhost: {address}\r\nconnection: close\r\ncontent-length: {}\r\n",
+        body.len()
+    );
+    if let Some(t) = content_type {
+        head.push_str(&format!("content-type: {t}\r\n"));
+    }
+    head.push_str("\r\n");
+    stream.write_all(head.as_bytes()).expect("write");
+    stream.write_all(body.as_bytes()).expect("write");
+    // Read the head, then exactly content-length bytes: a peer such as
+    // chromedriver may keep the connection open whatever was asked.
+    let mut raw = Vec::new();
+    let mut buffer = [0u8; 16384];
+    loop {
+        let n = stream.read(&mut buffer).unwrap_or(0);
+        raw.extend_from_slice(&buffer[..n]);
+        if let Some(end) = raw.windows(4).position(|w| w == b"\r\n\r\n") {
+            let head = String::from_utf8_lossy(&raw[..end]).to_lowercase();
+            let length = head
+                .lines()
+                .find_map(|l| l.strip_prefix("content-length:"))
+                .and_then(|v| v.trim().parse::<usize>().ok());
+            if let Some(length) = length {
+                if raw.len() >= end + 4 + length {
+                    break;
+                }
+            }
+        }
+        if n == 0 {
+            break;
+        }
+    }
+    Response::parse(&raw)
 }
 
 impl Drop for Server {

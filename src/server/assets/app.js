@@ -39,7 +39,7 @@ function liveReading(input) {
     const html = await fetchText("/fragment/reading?" + query).catch(() => "");
     if (mine !== sequence) return; // a later keystroke has its own reading
     slot.innerHTML = html;
-    const error = slot.querySelector("pre.diag.err");
+    const error = slot.querySelector(".diag.err");
     if (error) input.setAttribute("aria-invalid", "true");
     else input.removeAttribute("aria-invalid");
   };
