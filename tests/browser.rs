@@ -379,7 +379,7 @@ fn the_page_in_a_browser() {
         "document.querySelector('#result .error')",
     );
     b.goto(&format!(
-        "{base}/?equation={}&x0={}",
+        "{base}/?equation={}&x0={}&v0=0",
         support::enc(probe),
         support::enc("\"onmouseover=\"document.title='pwned'")
     ));
@@ -389,9 +389,12 @@ fn the_page_in_a_browser() {
         b.run("return document.querySelectorAll('img[src=x], main script').length;"),
         json!(0)
     );
+    // The error names whichever input it read first, the probe shown as
+    // the characters typed.
+    let shown = b.text("#result");
     assert!(
-        b.text("#result").contains("<img src=x"),
-        "the probe is shown as text"
+        shown.contains("<img src=x") || shown.contains("\"onmouseover=\"document.title"),
+        "the probe is shown as text: {shown}"
     );
 
     // Pendulum: the table and both plots.

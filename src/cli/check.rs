@@ -4,8 +4,8 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{failure, input_failure, print_json, Format};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
-use oscillate::check::Outcome;
-use oscillate::render::check as render;
+use oscillate::check::{FeedbackPolicy, Outcome};
+use oscillate::render;
 use oscillate::render::error::InputError;
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
@@ -31,9 +31,19 @@ pub struct CheckArgs {
     /// Tolerance relative to the size of the motion.
     #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
     tolerance: f64,
+    /// How much feedback to show: verdict (right or wrong), hint (the
+    /// mistake named, without the reference's values) or full.
+    #[arg(long, value_parser = parse_policy, default_value = "hint", value_name = "POLICY")]
+    feedback: FeedbackPolicy,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
+}
+
+/// Reads `--feedback`.
+pub fn parse_policy(text: &str) -> Result<FeedbackPolicy, String> {
+    FeedbackPolicy::parse(text)
+        .ok_or_else(|| format!("`{text}` is not a feedback policy; use verdict, hint or full"))
 }
 
 /// One `check` request, as typed: what both the CLI and the web server's
@@ -140,8 +150,8 @@ pub fn run(args: CheckArgs) -> i32 {
         Err(e) => return input_failure(&e, args.format),
     };
     match args.format {
-        Format::Json => print_json(&render::json(&outcome)),
-        Format::Text => print!("{}", render::text(&outcome)),
+        Format::Json => print_json(&render::json::outcome(&outcome, args.feedback)),
+        Format::Text => print!("{}", render::text::outcome(&outcome, args.feedback)),
     }
     if outcome.correct {
         0

@@ -4,8 +4,8 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{failure, input_failure, print_json};
 use oscillate::ode::{solve_text, Solution};
+use oscillate::render;
 use oscillate::render::error::InputError;
-use oscillate::render::solution as render;
 use oscillate::syntax::diagnostic;
 
 /// The section's overdamped example, solved when no equation is given.
@@ -61,6 +61,11 @@ pub fn solution(
     v0: Option<&str>,
     params: &[(String, String)],
 ) -> Result<Solution, InputError> {
+    if x0.is_some() != v0.is_some() {
+        return Err(InputError::invalid(
+            "give both initial values, --x0 and --v0 (or neither, for the general solution with constants C1, C2)",
+        ));
+    }
     let (equation, x0, v0) = match equation {
         Some(e) => (e, x0, v0),
         None => (
@@ -93,10 +98,10 @@ pub fn run(args: SolveArgs) -> i32 {
         eprintln!("{}", diagnostic::render_warning(equation, w));
     }
     match args.format {
-        SolveFormat::Text => print!("{}", render::text(&solution)),
-        SolveFormat::Latex => print!("{}", render::latex_doc(&solution, args.standalone)),
-        SolveFormat::Markdown => print!("{}", render::markdown(&solution)),
-        SolveFormat::Json => print_json(&render::json(&solution)),
+        SolveFormat::Text => print!("{}", render::text::solution(&solution)),
+        SolveFormat::Latex => print!("{}", render::latex::solution(&solution, args.standalone)),
+        SolveFormat::Markdown => print!("{}", render::markdown::solution(&solution)),
+        SolveFormat::Json => print_json(&render::json::solution(&solution)),
     }
     0
 }

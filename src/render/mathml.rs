@@ -22,8 +22,123 @@
 //! );
 //! ```
 
+use super::markup::{citation_text, Fragment, Markup};
+use crate::symbolic::formula::{Formula, Rel};
 use crate::symbolic::print::{number as print_number, Style};
 use crate::symbolic::{Constant, Expr, Func, Number};
+
+/// Markup (words, mathematics, citations) as HTML: words and citations
+/// escaped, each piece of mathematics an inline `<math>`. This is the web
+/// page's renderer of derivation steps, notes and feedback, beside
+/// `text.rs`, `latex.rs` and `markdown.rs`.
+pub fn markup(m: &Markup) -> String {
+    let mut out = String::new();
+    for f in &m.0 {
+        match f {
+            Fragment::Text(t) => out.push_str(&escape(t)),
+            Fragment::Math(formula) => out.push_str(&wrap(&formula_inner(formula), false)),
+            Fragment::Cite(c) => out.push_str(&escape(&citation_text(c))),
+        }
+    }
+    out
+}
+
+/// A formula as one inline `<math>`.
+pub fn formula(f: &Formula) -> String {
+    wrap(&formula_inner(f), false)
+}
+
+/// A formula as `<math display="block">`.
+pub fn formula_block(f: &Formula) -> String {
+    wrap(&formula_inner(f), true)
+}
+
+fn relation(rel: Rel) -> &'static str {
+    match rel {
+        Rel::Eq => "=",
+        Rel::Approx => "≈",
+        Rel::Lt => "&lt;",
+        Rel::Gt => "&gt;",
+        Rel::Le => "≤",
+        Rel::Ge => "≥",
+        Rel::Ne => "≠",
+        Rel::Implies => "⇒",
+    }
+}
+
+/// The MathML of a formula without the `<math>` element.
+pub fn formula_inner(f: &Formula) -> String {
+    let mut out = String::new();
+    write_formula(f, &mut out);
+    out
+}
+
+fn write_formula(f: &Formula, out: &mut String) {
+    match f {
+        Formula::Expr(e) => out.push_str(&inner(e)),
+        Formula::Chain(first, rest) => {
+            write_formula(first, out);
+            for (rel, next) in rest {
+                out.push_str(&format!("<mo>{}</mo>", relation(*rel)));
+                write_formula(next, out);
+            }
+        }
+        Formula::PlusMinus(a, b) => {
+            if let Some(a) = a {
+                write_formula(a, out);
+            }
+            out.push_str("<mo>±</mo>");
+            write_formula(b, out);
+        }
+        Formula::Complex { re, im, plus_minus } => {
+            out.push_str(&complex_inner(re, im, *plus_minus));
+        }
+        Formula::Seq(items) => {
+            for (i, item) in items.iter().enumerate() {
+                if i > 0 {
+                    out.push_str("<mspace width=\"0.5em\"></mspace>");
+                }
+                write_formula(item, out);
+            }
+        }
+        Formula::Sum(items) => {
+            for (i, item) in items.iter().enumerate() {
+                if i > 0 {
+                    out.push_str("<mo>+</mo>");
+                }
+                write_formula(item, out);
+            }
+        }
+        Formula::List(items) => {
+            for (i, item) in items.iter().enumerate() {
+                if i > 0 {
+                    out.push_str("<mo separator=\"true\">,</mo>");
+                }
+                write_formula(item, out);
+            }
+        }
+        Formula::System(lines) => {
+            // One row per equation, braced on the left, as `cases` is.
+            out.push_str("<mrow><mo stretchy=\"true\">{</mo><mtable columnalign=\"left\">");
+            for line in lines {
+                out.push_str("<mtr><mtd>");
+                write_formula(line, out);
+                out.push_str("</mtd></mtr>");
+            }
+            out.push_str("</mtable></mrow>");
+        }
+        Formula::Words(w) => out.push_str(&format!("<mtext>{}</mtext>", escape(w))),
+        Formula::Apply { name, primes, arg } => {
+            out.push_str("<mrow>");
+            let mut head = String::new();
+            Printer.deriv(name, *primes, &mut head);
+            out.push_str(&head);
+            out.push_str("<mo>&#x2061;</mo><mrow><mo>(</mo>");
+            write_formula(arg, out);
+            out.push_str("<mo>)</mo></mrow></mrow>");
+        }
+    }
+}
 
 /// `<math>` around `e`, inline.
 pub fn math(e: &Expr) -> String {
@@ -56,8 +171,14 @@ pub fn function_of_t(name: &str, e: &Expr) -> String {
 /// `<math>`; a zero imaginary part prints the real part alone, a zero real
 /// part the imaginary one alone.
 pub fn complex(re: &Expr, im: &Expr) -> String {
+    wrap(&complex_inner(re, im, false), false)
+}
+
+/// `re ± im·i` without the `<math>` element; with `plus_minus`, `±` in place
+/// of the imaginary part's sign.
+fn complex_inner(re: &Expr, im: &Expr, plus_minus: bool) -> String {
     if im.is_zero() {
-        return math(re);
+        return inner(re);
     }
     let negative = is_negative_term(im);
     let magnitude = if negative {
@@ -73,20 +194,22 @@ pub fn complex(re: &Expr, im: &Expr) -> String {
         out.push_str("<mo>&#x2062;</mo><mi>i</mi>");
         out
     };
-    let body = if re.is_zero() {
-        if negative {
-            format!("<mo>−</mo>{imaginary}")
+    let sign = if plus_minus {
+        "±"
+    } else if negative {
+        "−"
+    } else {
+        "+"
+    };
+    if re.is_zero() {
+        if plus_minus || negative {
+            format!("<mo>{sign}</mo>{imaginary}")
         } else {
             imaginary
         }
     } else {
-        format!(
-            "{}<mo>{}</mo>{imaginary}",
-            inner(re),
-            if negative { "−" } else { "+" }
-        )
-    };
-    wrap(&body, false)
+        format!("{}<mo>{sign}</mo>{imaginary}", inner(re))
+    }
 }
 
 /// The MathML of `e` without the `<math>` element, for composing.

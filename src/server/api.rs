@@ -13,6 +13,7 @@ use axum::extract::{RawQuery, Request, State};
 use axum::http::{header, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
 use axum::Extension;
+use oscillate::check::FeedbackPolicy;
 use oscillate::grade::batch::{grade as grade_rows, Graded};
 use oscillate::grade::exercise::{check_unique_ids, parse_exercise, Exercise};
 use oscillate::grade::prepare::{prepare, PreparedExercise};
@@ -20,7 +21,7 @@ use oscillate::grade::report;
 use oscillate::grade::submission::{detect_format, read_submissions};
 use oscillate::plot::figure::{render_svg, Figure};
 use oscillate::render::error::InputError;
-use oscillate::render::{check as render_check, eval as render_eval, period as render_period};
+use oscillate::render::{eval as render_eval, period as render_period};
 use serde_json::Value;
 use std::sync::Arc;
 
@@ -145,7 +146,7 @@ pub async fn solve(
         move || {
             let params = params(&q)?;
             let s = cli::solve::solution(q.get("equation"), q.get("x0"), q.get("v0"), &params)?;
-            Ok(oscillate::render::solution::json(&s))
+            Ok(oscillate::render::json::solution(&s))
         },
         |v| json_body(&v),
     )
@@ -173,17 +174,30 @@ pub async fn check(
 }
 
 fn check_json(state: &Shared, q: &Query) -> Result<Value, Failure> {
-    Ok(render_check::json(&check_outcome(state, q)?))
+    let (outcome, policy) = check_outcome(state, q)?;
+    Ok(oscillate::render::json::outcome(&outcome, policy))
 }
 
-/// The outcome of a check request (an equation's, or an exercise part's).
-pub fn check_outcome(state: &Shared, q: &Query) -> Result<oscillate::check::Outcome, Failure> {
+/// The outcome of a check request and the feedback policy it is shown
+/// under: an exercise part's own policy, or `feedback` (default `hint`, as
+/// `check --feedback`) for an equation.
+pub fn check_outcome(
+    state: &Shared,
+    q: &Query,
+) -> Result<(oscillate::check::Outcome, FeedbackPolicy), Failure> {
     let answer = q.get("answer").unwrap_or("");
     if let Some(exercise) = q.get("exercise") {
         let part = q.get("part").unwrap_or("");
         let (e, p) = find_part(&state.prepared, exercise, part)?;
-        return Ok(p.check(&e.id, q.get("student").unwrap_or(""), answer));
+        return Ok((
+            p.check(&e.id, q.get("student").unwrap_or(""), answer),
+            p.policy,
+        ));
     }
+    let policy = match q.get("feedback") {
+        Some(text) => cli::check::parse_policy(text)?,
+        None => FeedbackPolicy::default(),
+    };
     let equation = q
         .get("equation")
         .ok_or_else(|| Failure::from("give the equation, or an exercise and part".to_string()))?;
@@ -195,14 +209,15 @@ pub fn check_outcome(state: &Shared, q: &Query) -> Result<oscillate::check::Outc
         None => oscillate::check::function::DEFAULT_TOLERANCE,
     };
     let params = params(q)?;
-    Ok(cli::check::outcome(&cli::check::CheckRequest {
+    let outcome = cli::check::outcome(&cli::check::CheckRequest {
         equation,
         answer,
         x0: q.get("x0"),
         v0: q.get("v0"),
         params: &params,
         tolerance,
-    })?)
+    })?;
+    Ok((outcome, policy))
 }
 
 /// An exercise and one of its parts, or a 404 that lists what there is.
@@ -264,7 +279,9 @@ pub fn period_reports(
     let amplitude = q
         .get("amplitude")
         .ok_or_else(|| Failure::from("give the amplitude: `amplitude=pi/4`".to_string()))?;
-    Ok(cli::period::reports(length, amplitude, q.get("g"))?)
+    let (length, g, reports) =
+        cli::period::reports(length, amplitude, q.get("g"), q.flag("degrees"))?;
+    Ok((length, g.unwrap_or(cli::period::DEFAULT_G), reports))
 }
 
 /// `GET /api/plot?…`: the SVG `oscillate plot` writes. x(t) with

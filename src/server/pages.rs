@@ -17,13 +17,19 @@ use crate::cli;
 use axum::extract::{RawQuery, Request, State};
 use axum::response::Response;
 use axum::Extension;
-use oscillate::check::Outcome;
+use oscillate::check::{FeedbackPolicy, Outcome};
 use oscillate::grade::batch::{Graded, Status};
 use oscillate::grade::prepare::PreparedExercise;
 use oscillate::grade::report;
 use oscillate::ode::Solution;
 use oscillate::render::eval::EvalReport;
-use oscillate::render::{check as render_check, mathml, solution as render_solution};
+use oscillate::render::prose::feedback::{checks as shown_checks, finding, lines};
+use oscillate::render::prose::notes::note;
+use oscillate::render::prose::steps::paragraph;
+use oscillate::render::text::significant;
+use oscillate::render::{
+    json as render_json, latex as render_latex, markdown as render_markdown, mathml,
+};
 use oscillate::syntax::{diagnostic, read_equation, Context, Mode};
 use std::fmt::Write as _;
 use std::sync::Arc;
@@ -205,7 +211,7 @@ async fn solve_section(state: &Shared, peer: Peer, q: Query) -> String {
 }
 
 fn root_value(z: num_complex::Complex64) -> String {
-    let real = |v: f64| oscillate::ode::steps::significant(v).replacen('-', "−", 1);
+    let real = |v: f64| significant(v).replacen('-', "−", 1);
     if z.im == 0.0 {
         real(z.re)
     } else {
@@ -213,7 +219,7 @@ fn root_value(z: num_complex::Complex64) -> String {
             "{} {} {}i",
             real(z.re),
             if z.im < 0.0 { "−" } else { "+" },
-            oscillate::ode::steps::significant(z.im.abs())
+            significant(z.im.abs())
         )
     }
 }
@@ -226,7 +232,7 @@ fn solution_html(s: &Solution, q: &Query) -> String {
         "<dt>Equation</dt><dd>{}</dd>",
         mathml::equation(&s.equation.lhs, &s.equation.rhs)
     );
-    let characteristic = oscillate::ode::steps::characteristic(s);
+    let characteristic = s.characteristic();
     let _ = write!(
         out,
         "<dt>Characteristic equation</dt><dd>{}</dd>",
@@ -248,8 +254,8 @@ fn solution_html(s: &Solution, q: &Query) -> String {
         }
         out.push_str("</ul></dd>");
     }
-    let (regime, code) = match s.regime {
-        Some(r) => (r.words(), r.code()),
+    let (regime, code) = match s.motion {
+        Some(m) => (m.words(), m.code()),
         None => ("depends on the coefficients", "depends"),
     };
     let _ = write!(
@@ -277,7 +283,7 @@ fn solution_html(s: &Solution, q: &Query) -> String {
         let _ = write!(
             out,
             "<dt>Amplitude–phase form</dt><dd>{}</dd>",
-            mathml::function_of_t(x, ap)
+            mathml::function_of_t(x, &ap.form)
         );
     }
     if s.particular.is_some() {
@@ -295,7 +301,7 @@ fn solution_html(s: &Solution, q: &Query) -> String {
             let _ = write!(
                 out,
                 "<li><span class=\"condition\">{}</span>: {}, {}</li>",
-                esc(&c.condition[1]),
+                mathml::formula(&c.condition),
                 esc(c.regime.words()),
                 mathml::function_of_t(x, shown)
             );
@@ -306,7 +312,7 @@ fn solution_html(s: &Solution, q: &Query) -> String {
     if !s.notes.is_empty() || !s.warnings.is_empty() {
         out.push_str("<ul class=\"notes\">");
         for n in &s.notes {
-            let _ = write!(out, "<li>{}</li>", esc(n));
+            let _ = write!(out, "<li>{}</li>", mathml::markup(&note(n)));
         }
         for w in &s.warnings {
             let _ = write!(
@@ -333,9 +339,9 @@ fn solution_html(s: &Solution, q: &Query) -> String {
     }
     out.push_str(&steps_html(s));
     let link = q.encode(&SOLVE_KEYS);
-    let latex = render_solution::latex_doc(s, false);
-    let markdown = render_solution::markdown(s);
-    let json = serde_json::to_string_pretty(&render_solution::json(s)).unwrap_or_default();
+    let latex = render_latex::solution(s, false);
+    let markdown = render_markdown::solution(s);
+    let json = serde_json::to_string_pretty(&render_json::solution(s)).unwrap_or_default();
     let _ = write!(
         out,
         "<h3>Take it with you</h3><div class=\"exports\">\
@@ -353,23 +359,20 @@ fn solution_html(s: &Solution, q: &Query) -> String {
     out
 }
 
-/// The derivation, one list item per step.
-///
-/// Until derivation steps are typed data (the lead is turning
-/// `Solution::steps` into typed fragments holding expressions, rendered per
-/// format in `oscillate::render`), each step shows its title and the
-/// Unicode text `steps()` gives today; the key expressions (equation,
-/// characteristic equation, roots, closed forms) are MathML in the summary
-/// above. When a steps→MathML renderer exists, it replaces the body of this
-/// one function and nothing else on the page changes.
+/// The derivation, one list item per step: its title and its words with
+/// inline MathML, from the typed steps (`Solution::steps`) through
+/// `render::mathml`, as the text and Markdown renderers write the same
+/// paragraphs. (The step's display formula repeats the body's mathematics,
+/// so the page, like the text form, leaves it out.)
 fn steps_html(s: &Solution) -> String {
     let mut out = String::from("<h3>Steps</h3><ol class=\"steps\" id=\"steps\">");
     for step in s.steps() {
+        let p = paragraph(&step);
         let _ = write!(
             out,
             "<li><p class=\"step-title\">{}</p><p class=\"step-text\">{}</p></li>",
-            esc(&step.title),
-            esc(&step.text)
+            mathml::markup(&p.title),
+            mathml::markup(&p.body)
         );
     }
     out.push_str("</ol>");
@@ -558,8 +561,9 @@ async fn practice_section(
         let (e, p) = api::find_part(&shared.prepared, &exercise, &part)?;
         let answer = q.get("answer").unwrap_or("");
         let outcome = p.check(&e.id, q.get("student").unwrap_or(""), answer);
+        let policy = p.policy;
         let link = q.encode(&["exercise", "part", "answer", "student"]);
-        Ok(outcome_html(&outcome)
+        Ok(outcome_html(&outcome, policy)
             + &format!(
                 "<p class=\"permalink\">Link to this answer: <a href=\"/practice?{}\">{}</a></p>",
                 esc(&link),
@@ -569,12 +573,12 @@ async fn practice_section(
     .await
 }
 
-fn outcome_html(o: &Outcome) -> String {
-    let verdict = render_check::verdict(o);
+fn outcome_html(o: &Outcome, policy: FeedbackPolicy) -> String {
+    let verdict = if o.correct { "correct" } else { "wrong" };
     let mut out = format!(
         "<p class=\"verdict {verdict}\" id=\"verdict\"><strong>{}</strong> <span class=\"score\">score {}</span></p>",
         esc(verdict),
-        esc(&oscillate::check::short(o.score))
+        esc(&oscillate::render::prose::feedback::short(o.score))
     );
     if let Some(read) = &o.interpreted {
         let _ = write!(
@@ -583,25 +587,29 @@ fn outcome_html(o: &Outcome) -> String {
             esc(read)
         );
     }
-    if !o.feedback.is_empty() {
+    let feedback = lines(&o.feedback, o.correct, policy);
+    if !feedback.is_empty() {
         out.push_str("<ul class=\"feedback\" id=\"feedback\">");
-        for f in &o.feedback {
-            if f.contains('\n') {
-                let _ = write!(out, "<li>{}</li>", diag_block(f, "err", ""));
+        for f in &feedback {
+            // A caret diagnostic (an answer that could not be read) keeps
+            // its lines; other feedback is words and mathematics.
+            let text = oscillate::render::text::markup(f);
+            if text.contains('\n') {
+                let _ = write!(out, "<li>{}</li>", diag_block(&text, "err", ""));
             } else {
-                let _ = write!(out, "<li>{}</li>", esc(f));
+                let _ = write!(out, "<li>{}</li>", mathml::markup(f));
             }
         }
         out.push_str("</ul>");
     }
     out.push_str("<details><summary>Checks</summary><table class=\"checks\"><thead><tr><th scope=\"col\">Check</th><th scope=\"col\">Passed</th><th scope=\"col\">Found</th></tr></thead><tbody>");
-    for c in &o.checks {
+    for c in shown_checks(&o.checks, policy) {
         let _ = write!(
             out,
             "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
-            esc(&c.name),
+            esc(&c.kind.name()),
             if c.passed { "yes" } else { "no" },
-            esc(&c.detail)
+            esc(&finding(c, policy))
         );
     }
     out.push_str("</tbody></table></details>");
@@ -652,16 +660,16 @@ async fn pendulum_section(state: &Shared, peer: Peer, q: Query) -> String {
         let (length, g, reports) = api::period_reports(&q)?;
         let mut out = format!(
             "<h2>Periods</h2><p>l = {}, g = {}</p><table class=\"periods\" id=\"periods\"><thead><tr><th scope=\"col\">α</th><th scope=\"col\">small-angle T</th><th scope=\"col\">exact T</th><th scope=\"col\">difference</th></tr></thead><tbody>",
-            esc(&oscillate::ode::steps::significant(length)),
-            esc(&oscillate::ode::steps::significant(g))
+            esc(&significant(length)),
+            esc(&significant(g))
         );
         for r in &reports {
             let _ = write!(
                 out,
                 "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.6}%</td></tr>",
-                esc(&oscillate::ode::steps::significant(r.amplitude)),
-                esc(&oscillate::ode::steps::significant(r.small_angle)),
-                esc(&oscillate::ode::steps::significant(r.exact)),
+                esc(&significant(r.amplitude)),
+                esc(&significant(r.small_angle)),
+                esc(&significant(r.exact)),
                 r.relative_difference * 100.0
             );
         }
@@ -780,11 +788,17 @@ fn report_html(rows: &[Graded], exercises: &[PreparedExercise]) -> String {
     }
     out.push_str("</tr></thead><tbody>");
     for r in rows {
+        // As the CSV report writes it: how the answer was read, then the
+        // feedback its part's policy shows.
         let mut feedback: Vec<String> = Vec::new();
         if let Some(read) = &r.interpreted {
             feedback.push(format!("read as {read}"));
         }
-        feedback.extend(r.feedback.iter().cloned());
+        feedback.extend(
+            lines(&r.feedback, r.correct, r.policy)
+                .iter()
+                .map(oscillate::render::text::markup),
+        );
         let status = match r.status {
             Status::Graded => "",
             Status::Missing => " class=\"missing\"",
@@ -796,8 +810,8 @@ fn report_html(rows: &[Graded], exercises: &[PreparedExercise]) -> String {
             esc(&r.student),
             esc(&r.exercise),
             esc(&r.part),
-            esc(&oscillate::check::short(r.score)),
-            esc(&oscillate::check::short(r.points)),
+            esc(&oscillate::render::prose::feedback::short(r.score)),
+            esc(&oscillate::render::prose::feedback::short(r.points)),
             if r.correct { "yes" } else { "no" },
             esc(&feedback.join(" | "))
         );
