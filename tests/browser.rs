@@ -10,7 +10,8 @@
 //! project's own.
 //!
 //! Screenshots (desktop and phone widths) are written to
-//! `target/screenshots/`; the README's is `tests/screenshots/solve.png`.
+//! `target/screenshots/`; the README shows copies of two of them, committed
+//! in `tests/screenshots/`.
 
 #[path = "support/server.rs"]
 mod support;
@@ -320,19 +321,13 @@ fn the_page_in_a_browser() {
     // The state is in the URL.
     let url = b.run("return location.search;");
     assert!(url.as_str().unwrap_or("").contains("equation=5x"), "{url}");
-    let desktop = b.screenshot("solve-desktop");
+    b.screenshot("solve-desktop");
     b.size(390, 2400);
-    let phone = b.screenshot("solve-phone");
+    b.screenshot("solve-phone");
     // On a phone the page does not scroll sideways.
     let overflow = b.run("return document.documentElement.scrollWidth <= window.innerWidth + 1;");
     assert_eq!(overflow, json!(true));
     b.size(1280, 2400);
-    std::fs::copy(
-        &desktop,
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("target/screenshots/readme-solve.png"),
-    )
-    .expect("copy");
-    let _ = phone;
 
     // Practice: a wrong answer to a Problem 3 part gets the damping-ignored
     // feedback; a malformed one shows the caret.

@@ -250,7 +250,10 @@ fn the_page_is_self_contained() {
             !page.contains("http://") && !page.contains("https://"),
             "{path}"
         );
-        assert!(page.contains("<script src=\"/assets/app.js\" defer></script>"));
+        assert!(page.contains(&format!(
+            "<script src=\"/assets/app.js?v={}\" defer></script>",
+            env!("CARGO_PKG_VERSION")
+        )));
     }
 }
 

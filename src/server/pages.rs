@@ -38,17 +38,31 @@ const CSS: &str = include_str!("assets/app.css");
 const JS: &str = include_str!("assets/app.js");
 const ICON: &str = include_str!("assets/icon.svg");
 
+/// Assets are linked with the program's version in their URL
+/// (`?v=0.1.0`), so a browser may keep them for a day: a new build links
+/// new URLs.
+fn asset(content_type: &'static str, body: &'static str) -> Response {
+    let mut response = typed(content_type, body);
+    response.headers_mut().insert(
+        axum::http::header::CACHE_CONTROL,
+        axum::http::HeaderValue::from_static("public, max-age=86400"),
+    );
+    response
+}
+
+const VERSION: &str = env!("CARGO_PKG_VERSION");
+
 /// `GET /assets/app.css`.
 pub async fn css() -> Response {
-    typed("text/css; charset=utf-8", CSS)
+    asset("text/css; charset=utf-8", CSS)
 }
 /// `GET /assets/app.js`.
 pub async fn js() -> Response {
-    typed("text/javascript; charset=utf-8", JS)
+    asset("text/javascript; charset=utf-8", JS)
 }
 /// `GET /assets/icon.svg`.
 pub async fn icon() -> Response {
-    typed("image/svg+xml", ICON)
+    asset("image/svg+xml", ICON)
 }
 
 fn html(body: String) -> Response {
@@ -76,8 +90,8 @@ fn layout(title: &str, active: &str, content: &str) -> String {
     format!(
         "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
 <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
-<title>{} · oscillate</title><link rel=\"icon\" href=\"/assets/icon.svg\">\
-<link rel=\"stylesheet\" href=\"/assets/app.css\"><script src=\"/assets/app.js\" defer></script></head>\
+<title>{} · oscillate</title><link rel=\"icon\" href=\"/assets/icon.svg?v={VERSION}\">\
+<link rel=\"stylesheet\" href=\"/assets/app.css?v={VERSION}\"><script src=\"/assets/app.js?v={VERSION}\" defer></script></head>\
 <body><a class=\"skip\" href=\"#main\">Skip to content</a>\
 <header><p class=\"brand\"><a href=\"/\">oscillate</a> <span>pendulums and mass–spring systems, Sloughter §8.5</span></p>\
 <nav aria-label=\"Tools\">{nav}</nav></header>\
