@@ -429,7 +429,7 @@ fn the_page_in_a_browser() {
     assert_eq!(first, json!(0));
     assert_eq!(
         b.run("return document.querySelectorAll('#downloads button').length;"),
-        json!(2)
+        json!(3)
     );
     let csv = b.run_async(
         "const done = arguments[arguments.length - 1];\
@@ -441,6 +441,18 @@ fn the_page_in_a_browser() {
             .unwrap_or("")
             .starts_with("student,exercise,part,score"),
         "{csv}"
+    );
+    let gradebook = b.run_async(
+        "const done = arguments[arguments.length - 1];\
+         fetch('/api/grade', {method: 'POST', headers: {'content-type': 'application/json'},\
+           body: JSON.stringify({...gradeRequest, format: 'gradebook'})}).then(r => r.text()).then(done);",
+    );
+    assert!(
+        gradebook
+            .as_str()
+            .unwrap_or("")
+            .starts_with("Student,ID,SIS User ID"),
+        "{gradebook}"
     );
     b.click("#downloads button[data-download=csv]");
     b.screenshot("grade-desktop");

@@ -146,7 +146,7 @@ fn grade_reports_are_the_cli_reports() {
         serde_json::json!({"submissions": {"name": "p3.csv", "text": class}, "format": format})
             .to_string()
     };
-    for format in ["csv", "json"] {
+    for format in ["csv", "json", "gradebook"] {
         let r = s.post_json("/api/grade", &body(format));
         assert_eq!(r.status, 200, "{}", r.body);
         let expected = cli(&[

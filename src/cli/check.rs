@@ -2,11 +2,12 @@
 //! problem, with every check and feedback that names the mistake.
 
 use super::args::{parse_params, SystemArgs};
-use super::output::{failure, input_failure, print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
 use oscillate::check::{FeedbackPolicy, Outcome};
 use oscillate::render;
 use oscillate::render::error::InputError;
+use oscillate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
 
@@ -132,10 +133,10 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
 }
 
 /// Runs `oscillate check`.
-pub fn run(args: CheckArgs) -> i32 {
+pub fn run(args: CheckArgs, out: &mut Output) -> ExitCode {
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
-        Err(message) => return failure(&message, args.format),
+        Err(message) => return out.failure(&message, args.format),
     };
     let request = CheckRequest {
         equation: &args.equation,
@@ -147,15 +148,51 @@ pub fn run(args: CheckArgs) -> i32 {
     };
     let outcome = match outcome(&request) {
         Ok(o) => o,
-        Err(e) => return input_failure(&e, args.format),
+        Err(e) => return out.input_failure(&e, args.format),
     };
     match args.format {
-        Format::Json => print_json(&render::json::outcome(&outcome, args.feedback)),
-        Format::Text => print!("{}", render::text::outcome(&outcome, args.feedback)),
+        Format::Json => out.json(&outcome_json(&outcome, args.feedback)),
+        Format::Text => {
+            let text = render::text::outcome(&capped(&outcome), args.feedback);
+            let lines: Vec<_> = text
+                .split('\n')
+                .map(|line| abbreviate(line, FEEDBACK_LIMIT))
+                .collect();
+            out.print_text(&lines.join("\n"));
+        }
     }
-    if outcome.correct {
-        0
-    } else {
-        1
+    ExitCode::verdict(outcome.correct)
+}
+
+/// The outcome with its echo capped as in grade reports: exact arithmetic
+/// can make the reading, and feedback that quotes it, millions of
+/// characters long.
+fn capped(outcome: &Outcome) -> Outcome {
+    let mut shown = outcome.clone();
+    shown.interpreted = shown
+        .interpreted
+        .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
+    shown
+}
+
+/// The JSON of an outcome under `policy`, every string capped: what
+/// `check --format json` prints and `/api/check` sends.
+pub fn outcome_json(outcome: &Outcome, policy: FeedbackPolicy) -> serde_json::Value {
+    let mut value = render::json::outcome(&capped(outcome), policy);
+    cap_strings(&mut value);
+    value
+}
+
+/// Cuts every string of a JSON value to [`FEEDBACK_LIMIT`] characters.
+fn cap_strings(value: &mut serde_json::Value) {
+    match value {
+        serde_json::Value::String(s) => {
+            if let std::borrow::Cow::Owned(cut) = abbreviate(s, FEEDBACK_LIMIT) {
+                *s = cut;
+            }
+        }
+        serde_json::Value::Array(items) => items.iter_mut().for_each(cap_strings),
+        serde_json::Value::Object(map) => map.values_mut().for_each(cap_strings),
+        _ => {}
     }
 }

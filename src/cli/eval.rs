@@ -1,6 +1,6 @@
 //! `oscillate eval`: the student's way to see an answer as the checker sees it.
 
-use super::output::{print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::render::error::InputError;
 use oscillate::render::eval::{self as render, EvalReport};
 use oscillate::syntax::diagnostic;
@@ -41,23 +41,17 @@ pub fn parse_at(items: &[String]) -> Result<Vec<(String, String)>, InputError> {
 }
 
 /// Runs `oscillate eval`.
-pub fn run(args: EvalArgs) -> i32 {
+pub fn run(args: EvalArgs, out: &mut Output) -> ExitCode {
     let report = match parse_at(&args.at).and_then(|at| EvalReport::new(&args.expression, &at)) {
         Ok(r) => r,
-        Err(e) => {
-            eprintln!("{}", e.text());
-            if args.format == Format::Json {
-                print_json(&e.json());
-            }
-            return 2;
-        }
+        Err(e) => return out.input_failure(&e, args.format),
     };
     for w in &report.warnings {
-        eprintln!("{}", diagnostic::render_warning(&args.expression, w));
+        out.note(&diagnostic::render_warning(&args.expression, w));
     }
     match args.format {
-        Format::Text => print!("{}", render::text(&report)),
-        Format::Json => print_json(&render::json(&report)),
+        Format::Text => out.print_text(&render::text(&report)),
+        Format::Json => out.json(&render::json(&report)),
     }
-    0
+    ExitCode::Success
 }

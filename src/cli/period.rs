@@ -1,7 +1,7 @@
 //! `oscillate period`: the pendulum's small-angle and exact periods.
 
 use super::numbers::{list, real};
-use super::output::{input_failure, print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::numeric::period::{period_report, PeriodReport};
 use oscillate::render::error::InputError;
 use oscillate::render::period as render_period;
@@ -91,7 +91,7 @@ pub fn reports(
 }
 
 /// Runs `oscillate period`.
-pub fn run(args: PeriodArgs) -> i32 {
+pub fn run(args: PeriodArgs, out: &mut Output) -> ExitCode {
     let (length, g, reports) = match reports(
         &args.length,
         &args.amplitude,
@@ -99,17 +99,17 @@ pub fn run(args: PeriodArgs) -> i32 {
         args.degrees,
     ) {
         Ok(r) => r,
-        Err(e) => return input_failure(&e, args.format),
+        Err(e) => return out.input_failure(&e, args.format),
     };
     match args.format {
-        Format::Json => print_json(&render_period::json(&reports)),
+        Format::Json => out.json(&render_period::json(&reports)),
         Format::Text => {
             let g_note = if g.is_none() {
                 " (default; set it with --g)"
             } else {
                 ""
             };
-            println!("l = {length}, g = {}{g_note}", g.unwrap_or(DEFAULT_G));
+            let mut text = format!("l = {length}, g = {}{g_note}\n", g.unwrap_or(DEFAULT_G));
             // Every column as wide as its widest cell, so the table lines up
             // for any α (π/100 prints 15 characters).
             let header = ["amplitude α", "small-angle T", "exact T", "difference"];
@@ -138,11 +138,14 @@ pub fn run(args: PeriodArgs) -> i32 {
                     .collect();
                 padded.join("  ")
             };
-            println!("{}", line(header));
+            text.push_str(&line(header));
+            text.push('\n');
             for row in &rows {
-                println!("{}", line([&row[0], &row[1], &row[2], &row[3]]));
+                text.push_str(&line([&row[0], &row[1], &row[2], &row[3]]));
+                text.push('\n');
             }
+            out.print(&text);
         }
     }
-    0
+    ExitCode::Success
 }

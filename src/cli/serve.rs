@@ -1,6 +1,7 @@
 //! `oscillate serve`: the web page and JSON API (`src/server/`).
 
 use super::files::load_exercises;
+use super::output::{ExitCode, Output};
 use std::net::IpAddr;
 use std::path::PathBuf;
 
@@ -25,17 +26,20 @@ pub struct ServeArgs {
 }
 
 /// Runs `oscillate serve` until the process is stopped.
-pub fn run(args: ServeArgs) -> i32 {
+pub fn run(args: ServeArgs, out: &mut Output) -> ExitCode {
     let exercises = match load_exercises(&args.exercises) {
         Ok(e) => e,
         Err(message) => {
-            eprintln!("error: {message}");
-            return 2;
+            out.error(&message);
+            return ExitCode::BadInput;
         }
     };
-    crate::server::run(crate::server::Config {
-        host: args.host,
-        port: args.port,
-        exercises,
-    })
+    crate::server::run(
+        crate::server::Config {
+            host: args.host,
+            port: args.port,
+            exercises,
+        },
+        out,
+    )
 }

@@ -2,7 +2,7 @@
 //! equation.
 
 use super::args::{parse_params, SystemArgs};
-use super::output::{failure, input_failure, print_json};
+use super::output::{ExitCode, Output};
 use oscillate::ode::{solve_text, Solution};
 use oscillate::render;
 use oscillate::render::error::InputError;
@@ -78,11 +78,11 @@ pub fn solution(
 }
 
 /// Runs `oscillate solve`.
-pub fn run(args: SolveArgs) -> i32 {
+pub fn run(args: SolveArgs, out: &mut Output) -> ExitCode {
     let error_format = json_errors(args.format);
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
-        Err(message) => return failure(&message, error_format),
+        Err(message) => return out.failure(&message, error_format),
     };
     let solution = match solution(
         args.equation.as_deref(),
@@ -91,17 +91,17 @@ pub fn run(args: SolveArgs) -> i32 {
         &params,
     ) {
         Ok(s) => s,
-        Err(e) => return input_failure(&e, error_format),
+        Err(e) => return out.input_failure(&e, error_format),
     };
     let equation = args.equation.as_deref().unwrap_or(DEFAULT_EQUATION);
     for w in &solution.warnings {
-        eprintln!("{}", diagnostic::render_warning(equation, w));
+        out.note(&diagnostic::render_warning(equation, w));
     }
     match args.format {
-        SolveFormat::Text => print!("{}", render::text::solution(&solution)),
-        SolveFormat::Latex => print!("{}", render::latex::solution(&solution, args.standalone)),
-        SolveFormat::Markdown => print!("{}", render::markdown::solution(&solution)),
-        SolveFormat::Json => print_json(&render::json::solution(&solution)),
+        SolveFormat::Text => out.print_text(&render::text::solution(&solution)),
+        SolveFormat::Latex => out.print(&render::latex::solution(&solution, args.standalone)),
+        SolveFormat::Markdown => out.print(&render::markdown::solution(&solution)),
+        SolveFormat::Json => out.json(&render::json::solution(&solution)),
     }
-    0
+    ExitCode::Success
 }

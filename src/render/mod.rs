@@ -22,4 +22,5 @@ pub mod markup;
 pub mod mathml;
 pub mod period;
 pub mod prose;
+pub mod safe_json;
 pub mod text;

@@ -14,11 +14,11 @@ use axum::http::{header, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
 use axum::Extension;
 use oscillate::check::FeedbackPolicy;
-use oscillate::grade::batch::{grade as grade_rows, Graded};
+use oscillate::grade::batch::{Assignment, Class, Graded};
 use oscillate::grade::exercise::{check_unique_ids, parse_exercise, Exercise};
 use oscillate::grade::prepare::{prepare, PreparedExercise};
-use oscillate::grade::report;
-use oscillate::grade::submission::{detect_format, read_submissions};
+use oscillate::grade::report::{self, GradescopeStyle, ReportWriter, Tallied};
+use oscillate::grade::submission::{self, detect_format, ReadOptions};
 use oscillate::plot::figure::{render_svg, Figure};
 use oscillate::render::error::InputError;
 use oscillate::render::{eval as render_eval, period as render_period};
@@ -70,9 +70,10 @@ impl Failure {
     }
 }
 
-/// JSON as the CLI prints it: pretty, with a trailing newline.
+/// JSON as the CLI prints it: pretty, every string escaped as
+/// `safe_json` does, with a trailing newline.
 fn json_body(value: &Value) -> Response {
-    let text = serde_json::to_string_pretty(value).unwrap_or_else(|_| "null".to_string()) + "\n";
+    let text = oscillate::render::safe_json::pretty(value) + "\n";
     typed("application/json", text)
 }
 
@@ -175,7 +176,7 @@ pub async fn check(
 
 fn check_json(state: &Shared, q: &Query) -> Result<Value, Failure> {
     let (outcome, policy) = check_outcome(state, q)?;
-    Ok(oscillate::render::json::outcome(&outcome, policy))
+    Ok(cli::check::outcome_json(&outcome, policy))
 }
 
 /// The outcome of a check request and the feedback policy it is shown
@@ -379,9 +380,42 @@ pub struct GradeRequest {
     pub exercises: Vec<Upload>,
     /// The submissions file.
     pub submissions: Upload,
-    /// `csv`, `json` (the default) or `gradescope`.
+    /// `csv`, `json` (the default), `gradebook` or `gradescope`.
     #[serde(default)]
     pub format: Option<String>,
+    /// The exercises assigned (`grade --assignment`); none: those the
+    /// submissions name (with `gradescope`, every exercise).
+    #[serde(default)]
+    pub assignment: Vec<String>,
+    /// One student's submission (`grade --student`).
+    #[serde(default)]
+    pub student: Option<String>,
+}
+
+/// A graded class: its rows (when asked for), the report's text and what
+/// the rows add up to.
+pub struct GradedClass {
+    /// Every report row, in report order (empty unless kept).
+    pub rows: Vec<Graded>,
+    /// The report in the asked format.
+    pub report: String,
+    /// Totals, mean and (for JSON) the per-part summary.
+    pub tallied: Tallied,
+}
+
+/// A report format by name.
+pub fn report_format(name: &str) -> Result<report::Format, Failure> {
+    Ok(match name {
+        "csv" => report::Format::Csv,
+        "json" => report::Format::Json,
+        "gradebook" => report::Format::Gradebook,
+        "gradescope" => report::Format::Gradescope,
+        other => {
+            return Err(Failure::from(format!(
+                "format `{other}` is not a report format; use csv, json, gradebook or gradescope"
+            )))
+        }
+    })
 }
 
 /// An uploaded file, held in memory only.
@@ -424,13 +458,14 @@ pub async fn grade_body(request: Request) -> Result<GradeRequest, Response> {
 }
 
 /// Grades a request as `oscillate grade` does (the same library steps:
-/// prepare, read the submissions, grade), on the server's grading pool,
-/// and hands the rows and exercises to `report`.
-pub fn graded_class<R>(
+/// prepare, read the submissions into a `Class`, plan, grade, write the
+/// report), on the server's grading pool, from text held in memory.
+pub fn graded_class(
     state: &Shared,
     request: &GradeRequest,
-    report: impl FnOnce(&[Graded], &[PreparedExercise]) -> Result<R, Failure>,
-) -> Result<R, Failure> {
+    format: report::Format,
+    keep_rows: bool,
+) -> Result<GradedClass, Failure> {
     let uploaded = if request.exercises.is_empty() {
         None
     } else {
@@ -450,13 +485,54 @@ pub fn graded_class<R>(
         )
     };
     let exercises: &[PreparedExercise] = uploaded.as_deref().unwrap_or(&state.prepared);
-    let format = detect_format(&request.submissions.name, &request.submissions.text);
-    let rows = read_submissions(&request.submissions.text, format)
-        .map_err(|m| Failure::from(format!("{}: {m}", request.submissions.name)))?;
-    let graded = state
-        .grade_pool
-        .install(|| grade_rows(exercises, &rows, &|_| {}));
-    report(&graded, exercises)
+    let gradescope = format == report::Format::Gradescope;
+    let mut class = Class::new(exercises);
+    if let Some(name) = &request.student {
+        class.add_student(name);
+    }
+    let text = &request.submissions.text;
+    let options = ReadOptions {
+        student: request.student.clone(),
+    };
+    let rows = submission::rows(
+        text.lines().map(str::to_string),
+        detect_format(&request.submissions.name, text),
+        &options,
+    )
+    .map_err(|m| Failure::from(format!("{}: {m}", request.submissions.name)))?;
+    for row in rows {
+        class.push(row);
+    }
+    if gradescope && class.students() == 0 {
+        class.add_student("submission");
+    }
+    let assignment = if !request.assignment.is_empty() {
+        Assignment::Exercises(request.assignment.clone())
+    } else if gradescope {
+        Assignment::Exercises(exercises.iter().map(|e| e.id.clone()).collect())
+    } else {
+        Assignment::Appearing
+    };
+    let plan = class.plan(&assignment)?;
+    let mut writer = ReportWriter::new(format, &plan, GradescopeStyle::default())?;
+    let mut report = writer.start();
+    let mut kept = Vec::new();
+    state.grade_pool.install(|| {
+        plan.grade(&|_| {}, &mut |rows| {
+            if keep_rows {
+                kept.extend(rows.iter().cloned());
+            }
+            report.push_str(&writer.rows(rows));
+            std::ops::ControlFlow::Continue(())
+        })
+    });
+    let (end, tallied) = writer.finish();
+    report.push_str(&end);
+    Ok(GradedClass {
+        rows: kept,
+        report,
+        tallied,
+    })
 }
 
 /// `POST /api/grade`: the report `oscillate grade --format F` writes.
@@ -474,28 +550,13 @@ pub async fn grade(
         &state,
         peer,
         move || {
-            graded_class(&shared, &body, |rows, exercises| {
-                Ok(match body.format.as_deref().unwrap_or("json") {
-                    "csv" => ("text/csv; charset=utf-8", report::csv(rows, exercises)),
-                    "json" => (
-                        "application/json",
-                        serde_json::to_string_pretty(&report::json(rows, exercises))
-                            .unwrap_or_default()
-                            + "\n",
-                    ),
-                    "gradescope" => (
-                        "application/json",
-                        serde_json::to_string_pretty(&report::gradescope(rows, exercises)?)
-                            .unwrap_or_default()
-                            + "\n",
-                    ),
-                    other => {
-                        return Err(Failure::from(format!(
-                            "format `{other}` is not a report format; use csv, json or gradescope"
-                        )))
-                    }
-                })
-            })
+            let format = report_format(body.format.as_deref().unwrap_or("json"))?;
+            let class = graded_class(&shared, &body, format, false)?;
+            let content_type = match format {
+                report::Format::Csv | report::Format::Gradebook => "text/csv; charset=utf-8",
+                report::Format::Json | report::Format::Gradescope => "application/json",
+            };
+            Ok((content_type, class.report))
         },
         |(content_type, text)| typed(content_type, text),
     )

@@ -29,6 +29,8 @@ use std::net::{IpAddr, SocketAddr};
 use std::sync::Arc;
 use tower::ServiceExt;
 
+use crate::cli::output::{ExitCode, Output};
+
 /// What every handler shares: the exercises the server was started with
 /// (as written, for their statements, and prepared, for checking) and the
 /// compute slots.
@@ -120,16 +122,17 @@ async fn headers(request: Request, next: Next) -> Response {
     response
 }
 
-/// Prepares the exercises, binds, prints the URL and serves until the
-/// process is stopped. Returns the exit code (2 when it cannot start).
-pub fn run(config: Config) -> i32 {
+/// Prepares the exercises, binds, prints the URL (through the CLI's one
+/// writer) and serves until the process is stopped. Returns
+/// [`ExitCode::BadInput`] when it cannot start.
+pub fn run(config: Config, out: &mut Output) -> ExitCode {
     let mut prepared = Vec::with_capacity(config.exercises.len());
     for e in &config.exercises {
         match prepare(e) {
             Ok(p) => prepared.push(p),
             Err(err) => {
-                eprintln!("error: {err}");
-                return 2;
+                out.error(&err.to_string());
+                return ExitCode::BadInput;
             }
         }
     }
@@ -141,8 +144,8 @@ pub fn run(config: Config) -> i32 {
     {
         Ok(p) => p,
         Err(e) => {
-            eprintln!("error: cannot start the grading threads: {e}");
-            return 2;
+            out.error(&format!("cannot start the grading threads: {e}"));
+            return ExitCode::BadInput;
         }
     };
     let state = Arc::new(AppState {
@@ -162,19 +165,16 @@ pub fn run(config: Config) -> i32 {
     {
         Ok(r) => r,
         Err(e) => {
-            eprintln!("error: cannot start the server runtime: {e}");
-            return 2;
+            out.error(&format!("cannot start the server runtime: {e}"));
+            return ExitCode::BadInput;
         }
     };
-    runtime.block_on(serve(state, SocketAddr::new(config.host, config.port)))
-}
-
-async fn serve(state: Shared, address: SocketAddr) -> i32 {
-    let listener = match tokio::net::TcpListener::bind(address).await {
+    let address = SocketAddr::new(config.host, config.port);
+    let listener = match runtime.block_on(tokio::net::TcpListener::bind(address)) {
         Ok(l) => l,
         Err(e) => {
-            eprintln!("error: cannot listen on {address}: {e}");
-            return 2;
+            out.error(&format!("cannot listen on {address}: {e}"));
+            return ExitCode::BadInput;
         }
     };
     let local = listener.local_addr().unwrap_or(address);
@@ -182,11 +182,22 @@ async fn serve(state: Shared, address: SocketAddr) -> i32 {
         IpAddr::V6(ip) => format!("[{ip}]"),
         IpAddr::V4(ip) => ip.to_string(),
     };
-    // Tests read this line to find the port.
-    println!("oscillate serving on http://{shown}:{}/", local.port());
+    // Tests read this line to find the port, so it is flushed at once.
+    out.print(&format!(
+        "oscillate serving on http://{shown}:{}/\n",
+        local.port()
+    ));
+    let _ = std::io::Write::flush(out);
     if !local.ip().is_loopback() {
-        eprintln!("note: listening on {shown}, reachable from other machines; there is no login");
+        out.note(&format!(
+            "note: listening on {shown}, reachable from other machines; there is no login"
+        ));
     }
+    runtime.block_on(serve(state, listener))
+}
+
+/// Accepts connections until the process is stopped.
+async fn serve(state: Shared, listener: tokio::net::TcpListener) -> ExitCode {
     let app = router(state);
     let connections = Arc::new(tokio::sync::Semaphore::new(limits::MAX_CONNECTIONS));
     loop {

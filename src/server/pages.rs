@@ -19,8 +19,7 @@ use axum::response::Response;
 use axum::Extension;
 use oscillate::check::{FeedbackPolicy, Outcome};
 use oscillate::grade::batch::{Graded, Status};
-use oscillate::grade::prepare::PreparedExercise;
-use oscillate::grade::report;
+use oscillate::grade::report::{self, Tallied};
 use oscillate::ode::Solution;
 use oscillate::render::eval::EvalReport;
 use oscillate::render::prose::feedback::{checks as shown_checks, finding, lines};
@@ -734,58 +733,47 @@ pub async fn grade_fragment(
     let shared = Arc::clone(&state);
     html(
         section(&state, peer, move || {
-            api::graded_class(&shared, &body, |rows, exercises| {
-                Ok(report_html(rows, exercises))
-            })
+            let class = api::graded_class(&shared, &body, report::Format::Json, true)?;
+            Ok(report_html(&class.rows, &class.tallied))
         })
         .await,
     )
 }
 
-fn report_html(rows: &[Graded], exercises: &[PreparedExercise]) -> String {
-    let summary = report::json(rows, exercises);
+fn report_html(rows: &[Graded], tallied: &Tallied) -> String {
     let mut out = String::from("<h2>Class summary</h2>");
-    let students = summary["summary"]["students"].as_u64().unwrap_or(0);
-    let mean = summary["summary"]["mean"].as_f64().unwrap_or(0.0);
     let _ = write!(
         out,
-        "<p id=\"class-summary\">{students} students, {} rows; mean score {:.1}%</p>",
+        "<p id=\"class-summary\">{} students, {} rows; mean score {:.1}%</p>",
+        tallied.totals.len(),
         rows.len(),
-        mean * 100.0
+        tallied.mean * 100.0
     );
     out.push_str("<div class=\"table-wrap\"><table class=\"parts\"><caption>Per part</caption><thead><tr><th scope=\"col\">Exercise</th><th scope=\"col\">Part</th><th scope=\"col\">Submitted</th><th scope=\"col\">Success rate</th><th scope=\"col\">Most common wrong answers</th></tr></thead><tbody>");
-    if let Some(parts) = summary["summary"]["parts"].as_array() {
-        for p in parts
+    for p in tallied.parts.iter().filter(|p| p.submitted > 0) {
+        let wrong: Vec<String> = p
+            .common_wrong_answers
             .iter()
-            .filter(|p| p["submitted"].as_u64().unwrap_or(0) > 0)
-        {
-            let wrong: Vec<String> = p["common_wrong_answers"]
-                .as_array()
-                .map(|a| {
-                    a.iter()
-                        .map(|w| match w["answer"].as_str().unwrap_or("") {
-                            "" => format!("(empty) ×{}", w["count"]),
-                            answer => format!("<code>{}</code> ×{}", esc(answer), w["count"]),
-                        })
-                        .collect()
-                })
-                .unwrap_or_default();
-            let _ = write!(
-                out,
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.0}%</td><td>{}</td></tr>",
-                esc(p["exercise"].as_str().unwrap_or("")),
-                esc(p["part"].as_str().unwrap_or("")),
-                p["submitted"],
-                p["success_rate"].as_f64().unwrap_or(0.0) * 100.0,
-                wrong.join(", ")
-            );
-        }
+            .map(|w| match w.answer.as_str() {
+                "" => format!("(empty) ×{}", w.count),
+                answer => format!("<code>{}</code> ×{}", esc(answer), w.count),
+            })
+            .collect();
+        let _ = write!(
+            out,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.0}%</td><td>{}</td></tr>",
+            esc(&p.exercise),
+            esc(&p.part),
+            p.submitted,
+            p.success_rate * 100.0,
+            wrong.join(", ")
+        );
     }
     out.push_str("</tbody></table></div>");
-    out.push_str("<h2>Report</h2><div class=\"downloads\" id=\"downloads\"><button type=\"button\" data-download=\"csv\">Download CSV</button><button type=\"button\" data-download=\"json\">Download JSON</button></div>");
+    out.push_str("<h2>Report</h2><div class=\"downloads\" id=\"downloads\"><button type=\"button\" data-download=\"csv\">Download CSV</button><button type=\"button\" data-download=\"json\">Download JSON</button><button type=\"button\" data-download=\"gradebook\">Download gradebook (Canvas, Moodle)</button></div>");
     out.push_str("<div class=\"table-wrap\"><table class=\"report sortable\" id=\"report\"><caption>One row per answer; click a column's heading to sort</caption><thead><tr>");
     for (i, name) in [
-        "Student", "Exercise", "Part", "Score", "Points", "Correct", "Feedback",
+        "Student", "Exercise", "Part", "Score", "Of", "Correct", "Status", "Feedback",
     ]
     .iter()
     .enumerate()
@@ -802,32 +790,24 @@ fn report_html(rows: &[Graded], exercises: &[PreparedExercise]) -> String {
     }
     out.push_str("</tr></thead><tbody>");
     for r in rows {
-        // As the CSV report writes it: how the answer was read, then the
-        // feedback its part's policy shows.
-        let mut feedback: Vec<String> = Vec::new();
-        if let Some(read) = &r.interpreted {
-            feedback.push(format!("read as {read}"));
-        }
-        feedback.extend(
-            lines(&r.feedback, r.correct, r.policy)
-                .iter()
-                .map(oscillate::render::text::markup),
-        );
-        let status = match r.status {
+        let class = match r.status {
             Status::Graded => "",
             Status::Missing => " class=\"missing\"",
             Status::Error => " class=\"bad\"",
         };
+        // The feedback as the CSV report writes it: how the answer was
+        // read, then what its part's policy shows.
         let _ = write!(
             out,
-            "<tr{status}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr{class}><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             esc(&r.student),
             esc(&r.exercise),
             esc(&r.part),
-            esc(&oscillate::render::prose::feedback::short(r.score)),
-            esc(&oscillate::render::prose::feedback::short(r.points)),
+            esc(&report::number(r.score)),
+            esc(&report::number(r.max_score)),
             if r.correct { "yes" } else { "no" },
-            esc(&feedback.join(" | "))
+            esc(r.status.name()),
+            esc(&report::feedback_text(r, " | "))
         );
     }
     out.push_str("</tbody></table></div>");

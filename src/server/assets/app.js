@@ -150,7 +150,7 @@ async function download(button) {
   const blob = await response.blob();
   const link = document.createElement("a");
   link.href = URL.createObjectURL(blob);
-  link.download = "report." + (format === "csv" ? "csv" : "json");
+  link.download = (format === "gradebook" ? "gradebook." : "report.") + (format === "json" ? "json" : "csv");
   document.body.append(link);
   link.click();
   link.remove();
