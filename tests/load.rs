@@ -7,10 +7,10 @@
 //!
 //! Each ordinary client connects from its own loopback address
 //! (127.0.1.N), as students on their own machines would; the hostile one
-//! from 127.0.0.66. Run with
-//! `OSCILLATE_SERVER=target/release/oscillate cargo test --test load`
-//! (`.ci/run` does, after `cargo build --release`); without the variable it
-//! loads the test profile's binary, whose figures are not the ones to quote.
+//! from 127.0.0.66. `cargo test --test load` loads the test profile's binary
+//! (`.ci/run` does); `OSCILLATE_SERVER=target/release/oscillate cargo test
+//! --test load`, after `cargo build --release`, loads a release build (the
+//! README's figures).
 
 use std::net::{IpAddr, SocketAddr};
 use std::process::{Child, Command, Stdio};
