@@ -158,6 +158,21 @@ fn grade_reports_are_the_cli_reports() {
         ]);
         assert_eq!(r.body, expected, "format {format}");
     }
+    // A policy for the run, as `grade --feedback`.
+    let verdict = serde_json::json!({"submissions": {"name": "p3.csv", "text": class}, "format": "csv", "feedback": "verdict"});
+    let r = s.post_json("/api/grade", &verdict.to_string());
+    assert_eq!(
+        r.body,
+        cli(&[
+            "grade",
+            "--submissions",
+            "tests/data/answers/p3.csv",
+            "--format",
+            "csv",
+            "--feedback",
+            "verdict"
+        ])
+    );
     // Uploaded exercise files are used instead of the built-in ones.
     let p3 = std::fs::read_to_string("exercises/p3.toml").expect("p3");
     let upload = serde_json::json!({

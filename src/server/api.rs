@@ -390,6 +390,10 @@ pub struct GradeRequest {
     /// One student's submission (`grade --student`).
     #[serde(default)]
     pub student: Option<String>,
+    /// The feedback policy for this run, overriding the exercise files'
+    /// (`grade --feedback`): `verdict`, `hint` or `full`.
+    #[serde(default)]
+    pub feedback: Option<String>,
 }
 
 /// A graded class: its rows (when asked for), the report's text and what
@@ -466,8 +470,24 @@ pub fn graded_class(
     format: report::Format,
     keep_rows: bool,
 ) -> Result<GradedClass, Failure> {
-    let uploaded = if request.exercises.is_empty() {
-        None
+    let policy = request
+        .feedback
+        .as_deref()
+        .map(cli::check::parse_policy)
+        .transpose()?;
+    let mut uploaded = if request.exercises.is_empty() {
+        // The server's own, prepared at start; prepared again only when
+        // this run overrides their policies.
+        match policy {
+            Some(_) => Some(
+                state
+                    .exercises
+                    .iter()
+                    .map(|e| prepare(e).map_err(|e| Failure::from(e.to_string())))
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+            None => None,
+        }
     } else {
         let mut parsed: Vec<Exercise> = Vec::new();
         for upload in &request.exercises {
@@ -484,6 +504,11 @@ pub fn graded_class(
                 .collect::<Result<Vec<_>, _>>()?,
         )
     };
+    if let (Some(policy), Some(prepared)) = (policy, uploaded.as_mut()) {
+        for part in prepared.iter_mut().flat_map(|e| e.parts.iter_mut()) {
+            part.policy = policy;
+        }
+    }
     let exercises: &[PreparedExercise] = uploaded.as_deref().unwrap_or(&state.prepared);
     let gradescope = format == report::Format::Gradescope;
     let mut class = Class::new(exercises);
