@@ -1,9 +1,9 @@
 //! Every LaTeX fragment the project can emit renders under KaTeX's strict
 //! mode: whole derivations (`solve --format latex`), each step's display, the
 //! inline mathematics of the Markdown, and the LaTeX reading of every answer
-//! in the feedback corpus. Runs with `cargo test --features katex` after
-//! `.ci/run` has installed Node's `katex` into target/katex (or where
-//! `KATEX_DIR` says).
+//! in the feedback corpus. A test target of its own, run by `.ci/run` as
+//! `cargo test --test katex` after it has installed Node's `katex` into
+//! target/katex (or where `KATEX_DIR` says).
 
 use oscillate::ode::{solve_text, Solution};
 use oscillate::render::prose::steps::paragraph;

@@ -32,9 +32,6 @@ mod fidelity;
 mod figures;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
 mod hostile;
-/// Every LaTeX fragment renders under KaTeX's strict mode (needs Node and `katex`; `.ci/run` enables it).
-#[cfg(feature = "katex")]
-mod katex;
 /// The MathML printer: each construct, escaping, well-formed output.
 mod mathml;
 /// Numerics: periods against a 50-digit table, integration against closed forms, root finding.
