@@ -1,17 +1,26 @@
-//! Turning results into text for people (terminal, LaTeX, Markdown) and
-//! JSON for programs. Renderers only format: every value they show was
-//! computed by the stage that produced the result, and every sentence is
-//! composed once, as [`markup`], in [`prose`].
+//! Turning results into text for people (terminal, LaTeX, Markdown,
+//! MathML) and JSON for programs. Renderers only format: every value they
+//! show was computed by the stage that produced the result, and every
+//! sentence is composed once, as [`markup`], in [`prose`].
 //!
 //! One file per output format: [`text`] (Unicode), [`latex`],
-//! [`markdown`] and [`json`]; [`formula`] writes displayed mathematics in
-//! the print styles the string formats share.
+//! [`markdown`], [`json`] and [`mathml`] (the web page's mathematics);
+//! [`formula`] writes displayed mathematics in the print styles the string
+//! formats share. A few results have a small module of their own, used by
+//! the CLI and the web server alike so that each has one form wherever it
+//! is asked for: [`eval`], [`period`], [`error`] (bad input) and
+//! [`exercise`] (what a student may see of an exercise).
 
+pub mod error;
+pub mod eval;
+pub mod exercise;
 pub mod formula;
 pub mod json;
 pub mod latex;
 pub mod markdown;
 pub mod markup;
+pub mod mathml;
+pub mod period;
 pub mod prose;
 pub mod safe_json;
 pub mod text;
