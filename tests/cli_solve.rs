@@ -326,3 +326,55 @@ fn unsolvable_equations_exit_2_naming_the_term() {
     let j: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(j["error"]["message"].as_str().unwrap().contains("x^2"));
 }
+
+#[test]
+fn batch_solves_every_line_in_order_and_drops_none() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("variants.jsonl");
+    let mut lines = vec![
+        r#"{"equation": "x'' + 3x' + 2x = 0", "x0": 1, "v0": 0}"#.to_string(),
+        String::new(),
+        "not json".to_string(),
+        r#"{"equation": "m x'' + c x' + k x = 0", "params": {"m": 5, "c": "20", "k": 10}, "x0": "2", "v0": "0"}"#.to_string(),
+        r#"{"equation": "x'' + (1/0) x = 0"}"#.to_string(),
+        r#"{"eqn": "x'' = 0"}"#.to_string(),
+        r#"["x'' = 0"]"#.to_string(),
+    ];
+    // Enough lines to span several parallel chunks, each its own variant.
+    for k in 1..=600 {
+        lines.push(format!(
+            r#"{{"equation": "x'' + 2x' + {k}x = 0", "x0": "1", "v0": "0"}}"#
+        ));
+    }
+    std::fs::write(&path, lines.join("\n") + "\n").expect("write");
+    let out = run(&["--batch", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let answers: Vec<Value> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
+        .collect();
+    assert_eq!(answers.len(), lines.len());
+    for (i, a) in answers.iter().enumerate() {
+        assert_eq!(a["line"], i + 1);
+    }
+    assert_eq!(answers[0]["solution"], "2*exp(-t) - exp(-2*t)");
+    for i in [1, 2, 4, 5, 6] {
+        assert!(answers[i]["error"]["message"].is_string(), "{}", answers[i]);
+    }
+    assert!(answers[5]["error"]["message"]
+        .as_str()
+        .unwrap()
+        .contains("unknown key `eqn`"));
+    assert_eq!(answers[3]["regime"], "overdamped");
+    // k = 1 is critical, k > 1 underdamped: each line its own system.
+    assert_eq!(answers[7]["regime"], "critically_damped");
+    assert_eq!(answers[8]["regime"], "underdamped");
+    assert_eq!(answers[7 + 599]["a2"], "600");
+    // A file that cannot be read is the command's error.
+    let out = run(&["--batch", "/no/such/file.jsonl"]);
+    assert_eq!(out.status.code(), Some(2));
+    // Per-line values go on the lines.
+    let out = run(&["--batch", path.to_str().unwrap(), "--x0", "1"]);
+    assert_eq!(out.status.code(), Some(2));
+}

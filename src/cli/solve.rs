@@ -42,6 +42,11 @@ pub struct SolveArgs {
     /// With `--format latex`, a whole compilable document.
     #[arg(long)]
     standalone: bool,
+    /// Solve every line of a JSON Lines file (`-` for standard input):
+    /// `{"equation", "x0", "v0", "params": {"m": "5", …}}` in, one line of
+    /// `solve --format json` (or an error object) out per line, in order.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["equation", "format", "standalone"])]
+    batch: Option<std::path::PathBuf>,
 }
 
 fn json_errors(format: SolveFormat) -> super::output::Format {
@@ -79,6 +84,15 @@ pub fn solution(
 
 /// Runs `oscillate solve`.
 pub fn run(args: SolveArgs, out: &mut Output) -> ExitCode {
+    if let Some(path) = &args.batch {
+        if args.system.x0.is_some() || args.system.v0.is_some() || !args.system.params.is_empty() {
+            return out.failure(
+                "with --batch each line gives its own x0, v0 and params",
+                super::output::Format::Text,
+            );
+        }
+        return batch(path, out);
+    }
     let error_format = json_errors(args.format);
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
@@ -104,4 +118,115 @@ pub fn run(args: SolveArgs, out: &mut Output) -> ExitCode {
         SolveFormat::Json => out.json(&render::json::solution(&solution)),
     }
     ExitCode::Success
+}
+
+/// Lines solved in parallel at a time: large enough to keep every core busy,
+/// small enough that memory stays bounded whatever the file's length.
+const BATCH_CHUNK: usize = 256;
+
+/// `solve --batch`: every line of the file is one request and gets one line
+/// of output, `{"line": N, …the solve JSON…}` or `{"line": N, "error": …}`,
+/// in input order (a blank or malformed line is an error line, never
+/// dropped). Lines are solved in parallel, a chunk at a time.
+fn batch(path: &std::path::Path, out: &mut Output) -> ExitCode {
+    use rayon::prelude::*;
+    let lines: Box<dyn Iterator<Item = String>> = if path.as_os_str() == "-" {
+        use std::io::BufRead;
+        Box::new(std::io::stdin().lock().lines().map_while(Result::ok))
+    } else {
+        match super::files::Lines::open(path) {
+            Ok(lines) => Box::new(lines),
+            Err(message) => {
+                out.error(&message);
+                return ExitCode::BadInput;
+            }
+        }
+    };
+    let mut lines = lines.enumerate();
+    loop {
+        let chunk: Vec<(usize, String)> = lines.by_ref().take(BATCH_CHUNK).collect();
+        if chunk.is_empty() {
+            break;
+        }
+        let answers: Vec<String> = chunk
+            .par_iter()
+            .map(|(i, line)| {
+                let mut value = match request(line).and_then(|(equation, x0, v0, params)| {
+                    solution(equation.as_deref(), x0.as_deref(), v0.as_deref(), &params)
+                }) {
+                    Ok(s) => render::json::solution(&s),
+                    Err(e) => e.json(),
+                };
+                if let Some(object) = value.as_object_mut() {
+                    object.insert("line".to_string(), serde_json::json!(i + 1));
+                }
+                render::safe_json::compact(&value) + "\n"
+            })
+            .collect();
+        for answer in answers {
+            out.print(&answer);
+        }
+    }
+    ExitCode::Success
+}
+
+/// A request line: `{"equation"?, "x0"?, "v0"?, "params"?}`, where values
+/// are strings of the grammar or JSON numbers, and `params` an object of
+/// NAME: VALUE. Unknown keys are errors, so a typo is not ignored.
+type Request = (
+    Option<String>,
+    Option<String>,
+    Option<String>,
+    Vec<(String, String)>,
+);
+
+fn request(line: &str) -> Result<Request, InputError> {
+    use serde_json::Value;
+    if line.trim().is_empty() {
+        return Err(InputError::invalid(
+            "the line is empty: give a JSON object such as {\"equation\": \"x'' + 4x = 0\", \"x0\": \"1\", \"v0\": \"0\"}",
+        ));
+    }
+    let value: Value = serde_json::from_str(line)
+        .map_err(|e| InputError::invalid(format!("the line is not valid JSON: {e}")))?;
+    let Value::Object(fields) = value else {
+        return Err(InputError::invalid(
+            "the line must be a JSON object with the keys equation, x0, v0, params",
+        ));
+    };
+    let text = |key: &str, v: &Value| -> Result<String, InputError> {
+        match v {
+            Value::String(s) => Ok(s.clone()),
+            Value::Number(n) => Ok(n.to_string()),
+            _ => Err(InputError::invalid(format!(
+                "`{key}` must be a string (an expression) or a number"
+            ))),
+        }
+    };
+    let mut request: Request = (None, None, None, Vec::new());
+    for (key, v) in &fields {
+        match key.as_str() {
+            "equation" => request.0 = Some(text(key, v)?),
+            "x0" => request.1 = Some(text(key, v)?),
+            "v0" => request.2 = Some(text(key, v)?),
+            "params" => {
+                let Value::Object(params) = v else {
+                    return Err(InputError::invalid(
+                        "`params` must be an object of NAME: VALUE, as {\"m\": \"5\", \"k\": 10}",
+                    ));
+                };
+                for (name, value) in params {
+                    request
+                        .3
+                        .push((name.clone(), text(&format!("params.{name}"), value)?));
+                }
+            }
+            other => {
+                return Err(InputError::invalid(format!(
+                    "unknown key `{other}`; a line may have equation, x0, v0 and params"
+                )))
+            }
+        }
+    }
+    Ok(request)
 }
