@@ -32,6 +32,8 @@ mod feedback;
 mod fidelity;
 /// The README's figure (exercises/figures/p3.svg) matches what the program draws now.
 mod figures;
+/// A class of distinct calculator-decimal answers: its CSV and JSON reports pinned by snapshots taken before the fast paths.
+mod grade_decimals;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
 mod hostile;
 /// The MathML printer: each construct, escaping, well-formed output.

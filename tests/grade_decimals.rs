@@ -1,0 +1,91 @@
+//! A class of distinct calculator-decimal answers (tests/support/decimal_class.rs,
+//! the class the `grade` bench times at 100,000 rows), graded and reported:
+//! the CSV report (every part under the `full` policy) is pinned by a snapshot taken with the grader as it was
+//! before the fast paths for such answers (issue 11), so every verdict, score,
+//! `read as` echo and feedback value of the faster grader is the old one.
+
+#[path = "support/decimal_class.rs"]
+mod decimal_class;
+
+use oscillate::check::FeedbackPolicy;
+use oscillate::grade::batch::{Assignment, Class};
+use oscillate::grade::report::{Format, GradescopeStyle, ReportWriter};
+use oscillate::grade::submission::{rows, ReadOptions, SubmissionFormat};
+use std::ops::ControlFlow;
+
+/// The report of `csv`, in `format`, with every part under the `full`
+/// policy (so the feedback shows the values compared).
+fn report(csv: &str, format: Format) -> String {
+    let mut exercises = super::feedback::prepared();
+    for part in exercises.iter_mut().flat_map(|e| e.parts.iter_mut()) {
+        part.policy = FeedbackPolicy::Full;
+    }
+    let mut class = Class::new(&exercises);
+    let lines = csv.lines().map(str::to_string);
+    for row in rows(lines, SubmissionFormat::Csv, &ReadOptions::default()).expect("header") {
+        class.push(row);
+    }
+    let plan = class.plan(&Assignment::Appearing).expect("plan");
+    let mut writer = ReportWriter::new(format, &plan, GradescopeStyle::default()).expect("writer");
+    let mut out = writer.start();
+    plan.grade(&|_| {}, &mut |chunk| {
+        out.push_str(&writer.rows(chunk));
+        ControlFlow::Continue(())
+    });
+    out.push_str(&writer.finish().0);
+    out
+}
+
+/// 60 students, every function part: about a thousand distinct answers.
+fn corpus() -> String {
+    let exercises = super::feedback::prepared();
+    let (csv, distinct) = decimal_class::class(&exercises, 1000, 11);
+    // Nearly every row is a text of its own (integer-only answers such as
+    // `10*cos(t)` repeat).
+    let rows = csv.lines().count() - 1;
+    assert!(distinct * 10 > rows * 8, "{distinct} distinct of {rows}");
+    csv
+}
+
+#[test]
+fn decimal_class_report_is_unchanged() {
+    insta::assert_snapshot!("decimal_class_csv", report(&corpus(), Format::Csv));
+}
+
+/// The kinds of mistake an outcome names.
+fn mistakes(outcome: &oscillate::check::Outcome) -> Vec<&'static str> {
+    outcome
+        .feedback
+        .iter()
+        .filter_map(|f| match f {
+            oscillate::check::Feedback::Mistake { mistake, .. } => Some(mistake.kind()),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn typed_decimals_keep_the_corpus_verdicts() {
+    // The class's promise: writing the numbers as nudged 12-digit decimals
+    // changes no verdict and no diagnosis, so the class is as right and as
+    // wrong as the corpus.
+    let exercises = super::feedback::prepared();
+    let mut rng = decimal_class::Rng(5);
+    for t in decimal_class::templates(&exercises) {
+        let part = exercises
+            .iter()
+            .filter(|e| e.id == t.exercise)
+            .flat_map(|e| &e.parts)
+            .find(|p| p.id == t.part)
+            .expect("a corpus part");
+        let original = part.check(&t.exercise, "s1", &t.answer);
+        for _ in 0..3 {
+            let typed = decimal_class::typed(&t, &mut rng);
+            let outcome = part.check(&t.exercise, "s1", &typed);
+            let case = format!("{} {} {}: {} as {typed}", t.exercise, t.part, t.case, t.answer);
+            assert_eq!(outcome.correct, original.correct, "{case}");
+            assert_eq!(outcome.correct, t.right(), "{case}");
+            assert_eq!(mistakes(&outcome), mistakes(&original), "{case}");
+        }
+    }
+}
