@@ -1,19 +1,29 @@
-//! A generated 100,000-row class graded end to end: submission parsing
+//! Generated 100,000-row classes graded end to end: submission parsing
 //! (CSV, line by line as the command reads a file), grading against every
 //! exercise in exercises/, and the CSV report, streamed as `grade` writes it.
 //!
-//! The class draws its answers from the feedback corpus
-//! (tests/data/answers/*.csv: right answers in several forms, each
-//! diagnosed mistake, malformed text) plus typos made from them, so it has a
-//! few hundred distinct texts, with right answers the most common, as in a
-//! real class. Run with
+//! Two classes:
+//!
+//! - `distinct_decimals`: calculator answers, almost no two alike
+//!   (tests/support/decimal_class.rs: the corpus's answers to the function
+//!   parts with every constant written as a nudged 12-digit decimal); every
+//!   answer is read, differentiated and compiled. The headline figure.
+//! - `duplicate_heavy`: answers drawn from the feedback corpus
+//!   (tests/data/answers/*.csv: right answers in several forms, each
+//!   diagnosed mistake, malformed text) plus typos made from them, so it
+//!   has a few hundred distinct texts, each read once and checked for many
+//!   students.
+//!
+//! Run with
 //! `cargo bench --bench grade -- --warm-up-time 1 --measurement-time 5 --sample-size 10`;
-//! it also prints one run's parse/grade/report split, and with
+//! it also prints one run's parse/grade/report split per class, and with
 //! `GRADE_PROFILE=1` the single-threaded cost of one check per function part.
 //!
-//! `GRADE_WRITE_CLASS=FILE GRADE_CLASS_BYTES=N` instead writes a class of
-//! about N bytes drawn the same way (the 200 MB class whose peak memory the
-//! README quotes) and exits.
+//! `GRADE_WRITE_CLASS=FILE GRADE_CLASS_BYTES=N` instead writes a
+//! duplicate-heavy class of about N bytes (the 200 MB class whose peak
+//! memory the README quotes) and exits; with `GRADE_CLASS=decimals` it
+//! writes the 100,000-row decimal class (for timing `oscillate grade` as a
+//! whole process).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use oscillate::grade::batch::{Assignment, Class};
@@ -23,6 +33,9 @@ use oscillate::grade::report::{Format, GradescopeStyle, ReportWriter};
 use oscillate::grade::submission::{read_submissions, rows, ReadOptions, SubmissionFormat};
 use std::hint::black_box;
 use std::ops::ControlFlow;
+
+#[path = "../tests/support/decimal_class.rs"]
+mod decimal_class;
 
 const ROWS: usize = 100_000;
 
@@ -64,20 +77,7 @@ fn corpus() -> Vec<(String, String, String, bool)> {
     out
 }
 
-/// SplitMix64, so the class is the same on every run.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
+use decimal_class::Rng;
 
 fn quote(field: &str) -> String {
     if field.contains([',', '"', '\n']) {
@@ -87,7 +87,8 @@ fn quote(field: &str) -> String {
     }
 }
 
-/// The class as a CSV file: 2,500 students answering 40 parts each.
+/// The duplicate-heavy class as a CSV file: 2,500 students answering 40
+/// parts each.
 fn class() -> (String, usize) {
     class_of(ROWS / 40)
 }
@@ -156,7 +157,18 @@ fn report(plan: &oscillate::grade::batch::Plan) -> (String, usize) {
 }
 
 fn bench(c: &mut Criterion) {
+    let exercises = exercises();
     if let Some(path) = std::env::var_os("GRADE_WRITE_CLASS") {
+        if std::env::var("GRADE_CLASS").is_ok_and(|c| c == "decimals") {
+            let (csv, distinct) = decimal_class::class(&exercises, ROWS, 2024);
+            std::fs::write(&path, &csv).expect("write the class");
+            eprintln!(
+                "wrote {} bytes, {} rows, {distinct} distinct (exercise, part, answer)",
+                csv.len(),
+                csv.lines().count() - 1
+            );
+            return;
+        }
         let bytes: usize = std::env::var("GRADE_CLASS_BYTES")
             .ok()
             .and_then(|b| b.parse().ok())
@@ -171,33 +183,38 @@ fn bench(c: &mut Criterion) {
         );
         return;
     }
-    let exercises = exercises();
-    let (csv, distinct) = class();
-    eprintln!("class: {ROWS} rows, {distinct} distinct (exercise, part, answer)");
-    // A timing breakdown of one run, for profiling without perf.
-    let start = std::time::Instant::now();
-    let plan = read(&exercises, &csv);
-    let parsed = start.elapsed();
-    let (report_text, rows) = report(&plan);
-    let reported = start.elapsed();
-    eprintln!(
-        "one run: parse {:?}, grade and report {:?} ({} report rows, {} bytes)",
-        parsed,
-        reported - parsed,
-        rows,
-        report_text.len()
-    );
+    let classes = [
+        ("distinct_decimals", decimal_class::class(&exercises, ROWS, 2024)),
+        ("duplicate_heavy", class()),
+    ];
     if std::env::var_os("GRADE_PROFILE").is_some() {
         profile(&exercises);
     }
     let mut group = c.benchmark_group("grade");
-    group.throughput(Throughput::Elements(ROWS as u64));
-    group.bench_function("class_100k_csv_end_to_end", |b| {
-        b.iter(|| {
-            let plan = read(&exercises, black_box(&csv));
-            black_box(report(&plan).0.len())
-        })
-    });
+    for (name, (csv, distinct)) in &classes {
+        let rows = csv.lines().count() - 1;
+        eprintln!("{name}: {rows} rows, {distinct} distinct (exercise, part, answer)");
+        // A timing breakdown of one run, for profiling without perf.
+        let start = std::time::Instant::now();
+        let plan = read(&exercises, csv);
+        let parsed = start.elapsed();
+        let (report_text, report_rows) = report(&plan);
+        let reported = start.elapsed();
+        eprintln!(
+            "one run: parse {:?}, grade and report {:?} ({} report rows, {} bytes)",
+            parsed,
+            reported - parsed,
+            report_rows,
+            report_text.len()
+        );
+        group.throughput(Throughput::Elements(rows as u64));
+        group.bench_function(format!("class_100k_{name}"), |b| {
+            b.iter(|| {
+                let plan = read(&exercises, black_box(csv));
+                black_box(report(&plan).0.len())
+            })
+        });
+    }
     group.finish();
 }
 

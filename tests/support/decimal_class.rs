@@ -1,22 +1,24 @@
 //! A class that types calculator decimals, so that almost no two answers
 //! are alike: shared by the `grade` bench (100,000 rows) and the test that
-//! pins its report (tests/grade_decimals.rs, a few thousand rows).
+//! pins its report (tests/grade_decimals.rs, about a thousand rows).
 //!
-//! Every function part of the feedback corpus (tests/data/answers/*.csv:
+//! Each answer is an answer of the feedback corpus (tests/data/answers/*.csv:
 //! right answers in several forms and the wrong answer of each diagnosed
-//! mistake) is answered by every student. Each answer is the corpus's
-//! answer with its numbers written as a calculator shows them: every
+//! mistake) with its numbers written as a calculator shows them: every
 //! constant subexpression (`sqrt(15)/4`, `10/sqrt(15)`, `-1/4`) becomes one
-//! decimal of 12 significant digits, and each such decimal is nudged by a
-//! few units in its last digit, as rounding at different steps would. A
-//! relative change of at most 3e-11 decides no verdict (the tolerance is
-//! 1e-3 of the motion), so each answer keeps the corpus's verdict, and
-//! nearly every row is a text of its own. Integers stay integers (`10`,
-//! `t^2`); answers that do not parse are kept as typed.
+//! decimal of 12 significant digits, and each such decimal is nudged by up
+//! to 999 units of its last digit, as rounding at different steps and
+//! constants copied to fewer places would. A relative change of at most
+//! 1e-8 decides no verdict (the tolerance is 1e-3 of the motion), so each
+//! answer keeps the corpus's verdict (a test checks), and most rows are
+//! texts of their own. Integers stay integers (`10`, `t^2`); answers that
+//! do not parse are kept as typed.
 //!
-//! Rows are in student order (students answer every function part once,
-//! in corpus order), and right answers are drawn three times as often as
-//! each wrong one.
+//! The parts are those whose right answers have a decimal to type (p3's
+//! c = 5, 10, 25, 30, p4's k = 2, 5, 15 and the five worked examples; not
+//! `10*cos(t)` or `10*exp(-t)*(1 + t)`). Every student answers each of
+//! them once, in corpus order, and right answers are drawn three times as
+//! often as each wrong one.
 
 use oscillate::grade::prepare::{PreparedExercise, Reference};
 use oscillate::grade::submission::{read_submissions, SubmissionFormat};
@@ -104,8 +106,8 @@ pub fn templates(exercises: &[PreparedExercise]) -> Vec<Template> {
     out
 }
 
-/// `v` with 12 significant digits, its last digit moved by 1 to 30 units
-/// either way, in positional notation.
+/// `v` with 12 significant digits, moved by 1 to 999 units of its last
+/// digit either way, in positional notation.
 fn decimal(v: f64, rng: &mut Rng) -> String {
     if v == 0.0 || !v.is_finite() {
         return "0".to_string();
@@ -113,7 +115,7 @@ fn decimal(v: f64, rng: &mut Rng) -> String {
     let exponent = v.abs().log10().floor() as i32;
     // |v| = mantissa · 10^(exponent − 11), mantissa of 12 digits.
     let scale = 10f64.powi(exponent - 11);
-    let nudge = 1 + rng.below(30) as i64;
+    let nudge = 1 + rng.below(999) as i64;
     let nudge = if rng.below(2) == 0 { nudge } else { -nudge };
     let mantissa = ((v.abs() / scale).round() as i64 + nudge).max(1);
     let digits = mantissa.to_string();
