@@ -324,6 +324,105 @@ pub enum Feedback {
     },
     /// A general solution whose two terms are not independent.
     DependentTerms,
+    /// A number typed under another name than the asked quantity's (`w = 4`
+    /// where ω is asked): read anyway, with a warning.
+    QuantityName {
+        /// The name typed.
+        typed: String,
+        /// The asked quantity's name.
+        asked: String,
+    },
+    /// A right number in another unit of the same dimension, converted to the
+    /// part's (`5059 s` is 84.3167 min).
+    Converted {
+        /// The number as typed.
+        value: f64,
+        /// Its unit as typed.
+        written: String,
+        /// The number in the part's unit.
+        converted: f64,
+        /// The part's unit.
+        unit: String,
+    },
+    /// A number given without the unit the part requires
+    /// (`missing_unit = "reject"`).
+    UnitMissing {
+        /// The part's unit.
+        unit: String,
+    },
+    /// A unit of another dimension than the part's (a length for a time).
+    WrongDimension {
+        /// The number as typed.
+        value: f64,
+        /// Its unit as typed.
+        written: String,
+        /// The dimension given.
+        given: crate::check::units::Dimension,
+        /// The dimension asked for.
+        wanted: crate::check::units::Dimension,
+        /// The part's unit.
+        unit: String,
+        /// Whether the number would be right in the part's unit.
+        number_right: bool,
+    },
+    /// A double root given once: right, and noted.
+    DoubleRootOnce,
+    /// Only one of a pair of complex conjugate roots (or the same complex
+    /// root twice).
+    MissingConjugate {
+        /// The root given, (re, im).
+        given: (f64, f64),
+    },
+    /// The roots with their signs flipped (s instead of −s: the roots of
+    /// s² − 2bs + a² = 0).
+    RootsSignSlip,
+    /// The real part right but the imaginary part's sign or size wrong, or the
+    /// reverse: which part of −b ± √(b² − a²) is off.
+    RootsPartOff {
+        /// Whether the real parts (−b) are right.
+        real_right: bool,
+    },
+    /// Not as many roots as a second-order equation has.
+    RootsCount {
+        /// How many were given.
+        given: usize,
+    },
+    /// Roots that are not the characteristic roots.
+    RootsWrong {
+        /// How many of the given roots are right.
+        right: usize,
+        /// The roots, (re, im).
+        expected: Secret<Vec<(f64, f64)>>,
+    },
+    /// An item of a roots list that is not a number.
+    RootNotANumber {
+        /// The item as typed.
+        item: String,
+    },
+    /// An answer with no `=` (or more than one) where an equation is asked.
+    NotAnEquation,
+    /// An equation that is not the asked one up to a nonzero factor.
+    EquationNotEquivalent {
+        /// The asked equation (Unicode).
+        expected: Secret<String>,
+    },
+    /// An equation that holds for every value (`0 = 0`, or both sides the
+    /// same).
+    EquationTrivial,
+    /// An equation written in another letter than the asked one's (`r` for
+    /// `s`), read with the letters matched.
+    EquationVariable {
+        /// The letter typed.
+        yours: String,
+        /// The letter of the asked equation.
+        expected: String,
+    },
+    /// The student's own drawn values, shown with the feedback under the
+    /// `full` policy.
+    DrawnValues {
+        /// (name, value) in draw order, values as exact text.
+        values: Vec<(String, String)>,
+    },
     /// The student submitted nothing for this part.
     NotSubmitted,
     /// A row of the submissions that could not be graded, and why.
@@ -466,6 +565,19 @@ pub enum Finding {
     },
     /// A text that names no regime.
     NotARegimeName,
+    /// How many of the characteristic roots an answer matched.
+    RootsMatched {
+        /// Matched.
+        matched: usize,
+        /// Of how many.
+        of: usize,
+    },
+    /// How far an equation is from a multiple of the asked one: the largest
+    /// relative residual at the sampled points.
+    Proportional {
+        /// The residual.
+        residual: f64,
+    },
     /// The regime expected.
     ExpectedRegime {
         /// The regime.

@@ -20,6 +20,9 @@ const MAX_ATTEMPTS: usize = 2000;
 /// A formula part, ready to check answers against.
 pub struct PreparedFormula {
     variables: Vec<String>,
+    /// Symbols with a fixed value (a student's drawn numbers): the reference
+    /// and the answers may use them, and their values are substituted.
+    fixed: BTreeMap<String, crate::symbolic::Expr>,
     points: Vec<Vec<f64>>,
     reference: Vec<f64>,
     tolerance: f64,
@@ -35,12 +38,34 @@ impl PreparedFormula {
         tolerance: f64,
         seed: &[&str],
     ) -> Result<PreparedFormula, PrepareError> {
+        Self::prepare_with(
+            answer,
+            variables,
+            require,
+            tolerance,
+            seed,
+            &BTreeMap::new(),
+        )
+    }
+
+    /// [`PreparedFormula::prepare`] with symbols of fixed value (`fixed`),
+    /// which the reference, the constraint and the answers may use.
+    pub fn prepare_with(
+        answer: &str,
+        variables: &BTreeMap<String, (f64, f64)>,
+        require: Option<&str>,
+        tolerance: f64,
+        seed: &[&str],
+        fixed: &BTreeMap<String, crate::symbolic::Expr>,
+    ) -> Result<PreparedFormula, PrepareError> {
         let names: Vec<String> = variables.keys().cloned().collect();
         let known: Vec<&str> = names.iter().map(String::as_str).collect();
-        let ctx = Context::new(Mode::Expression, &known);
+        let mut readable = known.clone();
+        readable.extend(fixed.keys().map(String::as_str));
+        let ctx = Context::new(Mode::Expression, &readable);
         let parse = |what: &str, text: &str| {
             read_expression(text, &ctx)
-                .map(|r| r.value)
+                .map(|r| r.value.substitute(fixed))
                 .map_err(|error| PrepareError::Parse {
                     what: what.to_string(),
                     text: text.to_string(),
@@ -93,6 +118,7 @@ impl PreparedFormula {
         }
         Ok(PreparedFormula {
             variables: names,
+            fixed: fixed.clone(),
             points,
             reference: values,
             tolerance: if tolerance > 0.0 {
@@ -109,13 +135,20 @@ impl PreparedFormula {
             return Outcome::empty();
         }
         let known: Vec<&str> = self.variables.iter().map(String::as_str).collect();
-        let ctx = Context::new(Mode::Answer, &known);
+        let mut readable = known.clone();
+        readable.extend(self.fixed.keys().map(String::as_str));
+        let ctx = Context::new(Mode::Answer, &readable);
         let reading = match crate::syntax::read_answer(answer, &ctx) {
             Ok(r) => r,
             Err(e) => return Outcome::unparsed(answer, &e),
         };
         let interpreted = ascii(&reading.value);
-        let Ok(program) = Program::compile(&reading.value, &known) else {
+        let value = if self.fixed.is_empty() {
+            reading.value.clone()
+        } else {
+            reading.value.substitute(&self.fixed)
+        };
+        let Ok(program) = Program::compile(&value, &known) else {
             return Outcome::unparsed(
                 answer,
                 &crate::syntax::ParseError::new(

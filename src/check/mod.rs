@@ -1,12 +1,15 @@
 //! Checking one answer against a reference, with checks that are reported
 //! one by one and feedback that names the mistake.
 //!
-//! Four kinds of answer: a function x(t) ([`function`]), a formula in named
-//! variables ([`formula`]), a number ([`number`]) and a damping regime
-//! ([`regime`]). Every check is numerical and deterministic: points come
+//! The kinds of answer: a function x(t) ([`function`]), a formula in named
+//! variables ([`formula`]), a number with or without a unit ([`number`],
+//! [`units`]), a damping regime ([`regime`]), a general solution
+//! ([`general`]), the characteristic roots ([`roots`]) and an equation up to
+//! a factor ([`equation`]). Every check is numerical and deterministic: points come
 //! from a seeded generator ([`points`]), never from a clock or a global RNG.
 
 pub mod diagnose;
+pub mod equation;
 pub mod feedback;
 pub mod formula;
 pub mod function;
@@ -14,6 +17,8 @@ pub mod general;
 pub mod number;
 pub mod points;
 pub mod regime;
+pub mod roots;
+pub mod units;
 
 pub use feedback::{Check, CheckKind, Feedback, FeedbackPolicy, Finding, Mistake, Secret};
 

@@ -1,8 +1,10 @@
 //! Number answers: a value, typed as a number or an expression
 //! (`4*pi^2*0.5/1.4^2`), within a relative tolerance, optionally followed by
-//! the expected unit.
+//! a unit (converted to the part's: `5,059 s` for a part in minutes) and
+//! optionally preceded by the quantity's name (`T = 1.57 s`).
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, NumberHint};
+use super::units::Unit;
 use super::{read_as, Outcome};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
 use crate::symbolic::print::ascii;
@@ -10,6 +12,135 @@ use crate::syntax::{read_expression, Context, Mode};
 
 /// The default relative tolerance of number answers.
 pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+
+/// What a number answer without a unit means, for a part that has a unit
+/// (`missing_unit = "accept" | "reject"` in exercise files).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MissingUnit {
+    /// The bare number is taken to be in the part's unit; a right one is
+    /// right, with a note that names the unit (the default).
+    #[default]
+    Accept,
+    /// The answer must carry a unit: a bare number scores 0, with feedback
+    /// that asks for the unit.
+    Reject,
+}
+
+impl MissingUnit {
+    /// The policies' names in files.
+    pub const NAMES: [&'static str; 2] = ["accept", "reject"];
+
+    /// The policy called `name`.
+    pub fn parse(name: &str) -> Option<MissingUnit> {
+        match name.trim() {
+            "accept" => Some(MissingUnit::Accept),
+            "reject" => Some(MissingUnit::Reject),
+            _ => None,
+        }
+    }
+}
+
+/// What a number part asks for.
+#[derive(Clone, Copy, Debug)]
+pub struct NumberSpec<'a> {
+    /// The reference value, in `unit`.
+    pub expected: f64,
+    /// The relative tolerance.
+    pub tolerance: f64,
+    /// The unit of the reference, if any.
+    pub unit: Option<&'a str>,
+    /// The asked quantity's name (`T`), if the part gives it.
+    pub symbol: Option<&'a str>,
+    /// What a bare number means.
+    pub missing_unit: MissingUnit,
+}
+
+/// `T = 1.57 s` → (`T`, `1.57 s`): a leading name and `=`.
+fn split_name(answer: &str) -> (Option<&str>, &str) {
+    let Some((name, rest)) = answer.split_once('=') else {
+        return (None, answer);
+    };
+    let name = name.trim();
+    let mut chars = name.chars();
+    let is_name = matches!(chars.next(), Some(c) if c.is_alphabetic())
+        && chars.all(|c| c.is_alphanumeric() || c == '_');
+    if is_name && !rest.contains('=') {
+        (Some(name), rest)
+    } else {
+        (None, answer)
+    }
+}
+
+/// `5,059` → `5059`: commas that separate groups of three digits in a number
+/// (`17,660 mph`). Any other comma is left for the parser to report.
+fn without_thousands(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    for (i, &c) in chars.iter().enumerate() {
+        if c == ',' {
+            let before = i > 0 && chars[i - 1].is_ascii_digit();
+            let group = chars.len() >= i + 4
+                && chars[i + 1..i + 4].iter().all(char::is_ascii_digit)
+                && chars.get(i + 4).is_none_or(|d| !d.is_ascii_digit());
+            if before && group {
+                continue;
+            }
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// The same name, with Greek letters spelled out read as the letter (`omega`
+/// is ω), for comparing a typed name with the asked one.
+fn canonical_name(name: &str) -> String {
+    const GREEK: &[(&str, &str)] = &[
+        ("alpha", "α"),
+        ("beta", "β"),
+        ("gamma", "γ"),
+        ("delta", "δ"),
+        ("theta", "θ"),
+        ("lambda", "λ"),
+        ("mu", "μ"),
+        ("nu", "ν"),
+        ("pi", "π"),
+        ("rho", "ρ"),
+        ("tau", "τ"),
+        ("phi", "φ"),
+        ("omega", "ω"),
+    ];
+    GREEK
+        .iter()
+        .find(|(word, _)| *word == name)
+        .map(|(_, letter)| letter.to_string())
+        .unwrap_or_else(|| name.to_string())
+}
+
+/// Splits `1.57 s`, `1570ms`, `45°` into the number's text and a unit that
+/// reads, taking the longest unit (so `1570 ms` is milliseconds, not a
+/// number ending in `m` times seconds).
+fn split_unit(text: &str) -> Option<(&str, &str, Unit)> {
+    let trimmed = text.trim();
+    for (i, c) in trimmed.char_indices() {
+        if i == 0 || !(c.is_alphabetic() || c == '°' || c == '1' || c == '/') {
+            continue;
+        }
+        let before = trimmed[..i].chars().next_back()?;
+        let starts = before.is_whitespace()
+            || (c != '1' && (before.is_ascii_digit() || before == '.' || before == ')'));
+        if !starts {
+            continue;
+        }
+        let (number, unit) = (trimmed[..i].trim(), trimmed[i..].trim());
+        if let Ok(u) = Unit::parse(unit) {
+            if constant(number).is_some() {
+                return Some((number, unit, u));
+            }
+        }
+    }
+    None
+}
 
 /// Removes a trailing unit (`10.07 m/s^2` with unit `m/s^2`), comparing
 /// without spaces; returns the rest and whether a unit was found.
@@ -104,13 +235,59 @@ fn other_unit(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -
     })
 }
 
-/// Checks a number answer against `expected`.
+/// Checks a number answer against `expected` (in `unit`, when given).
 pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -> Outcome {
+    check_number_spec(
+        answer,
+        &NumberSpec {
+            expected,
+            tolerance,
+            unit,
+            symbol: None,
+            missing_unit: MissingUnit::Accept,
+        },
+    )
+}
+
+/// Checks a number answer against a part's [`NumberSpec`].
+pub fn check_number_spec(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
     if answer.trim().is_empty() {
         return Outcome::empty();
     }
+    let (name, rest) = split_name(answer);
+    let rest = without_thousands(rest);
+    let mut outcome = value_and_unit(&rest, spec);
+    if let (Some(typed), Some(asked)) = (name, spec.symbol) {
+        if canonical_name(typed) != canonical_name(asked) {
+            outcome.feedback.push(Feedback::QuantityName {
+                typed: typed.to_string(),
+                asked: asked.to_string(),
+            });
+        }
+    }
+    outcome
+}
+
+fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
+    let NumberSpec {
+        expected,
+        tolerance,
+        unit,
+        ..
+    } = *spec;
+    let wanted = unit.and_then(|u| Unit::parse(u).ok());
     let (body, had_unit) = strip_unit(answer, unit);
-    let reading = match read_expression(body, &number_context()) {
+    // A unit other than the part's, spelled differently or of the same
+    // dimension: the number is converted to the part's unit.
+    let mut written: Option<(String, Unit)> = None;
+    let mut body = body.to_string();
+    if !had_unit && read_expression(&body, &number_context()).is_err() {
+        if let Some((number, unit_text, u)) = split_unit(answer) {
+            written = Some((unit_text.to_string(), u));
+            body = number.to_string();
+        }
+    }
+    let reading = match read_expression(&body, &number_context()) {
         Ok(r) => r,
         Err(mut e) => {
             if let Some(outcome) = other_unit(answer, expected, tolerance, unit) {
@@ -127,7 +304,7 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
                     *suggestion = None;
                 }
             }
-            let mut outcome = Outcome::unparsed(body, &e);
+            let mut outcome = Outcome::unparsed(&body, &e);
             if let Some(u) = unit {
                 outcome.feedback.push(Feedback::TypeANumber {
                     unit: u.to_string(),
@@ -136,17 +313,63 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
             return outcome;
         }
     };
-    let value = match evaluate(&reading.value, &Bindings::new()) {
+    let typed = match evaluate(&reading.value, &Bindings::new()) {
         Ok(Value::Real { value }) => value,
         _ => f64::NAN,
     };
-    let interpreted = ascii(&reading.value);
+    let mut interpreted = ascii(&reading.value);
+    let mut converted_from = None;
+    let value = match (&written, wanted) {
+        (Some((text, given)), Some(part_unit)) => match given.convert(typed, &part_unit) {
+            Some(v) => {
+                interpreted = format!("{interpreted} {text}");
+                converted_from = Some(text.clone());
+                v
+            }
+            None => {
+                return wrong_dimension(
+                    typed,
+                    text,
+                    *given,
+                    unit.unwrap_or(""),
+                    part_unit,
+                    expected,
+                    tolerance,
+                    &interpreted,
+                );
+            }
+        },
+        (Some((text, _)), None) => {
+            // The part asks for a bare number (or its unit is not in the table).
+            if let Some(outcome) = other_unit(answer, expected, tolerance, unit) {
+                return outcome;
+            }
+            interpreted = format!("{interpreted} {text}");
+            typed
+        }
+        (None, _) => typed,
+    };
     let error = ((value - expected) / expected).abs();
-    let correct =
+    let within =
         value.is_finite() && (error <= tolerance || (expected == 0.0 && value.abs() <= tolerance));
+    let bare = written.is_none() && !had_unit;
+    let unit_missing = bare && unit.is_some() && spec.missing_unit == MissingUnit::Reject;
+    let correct = within && !unit_missing;
     let mut feedback = Vec::new();
     if correct {
         feedback.push(Feedback::Correct);
+        if let (Some(from), Some(to)) = (&converted_from, unit) {
+            feedback.push(Feedback::Converted {
+                value: typed,
+                written: from.clone(),
+                converted: value,
+                unit: to.to_string(),
+            });
+        }
+    } else if unit_missing && within {
+        feedback.push(Feedback::UnitMissing {
+            unit: unit.unwrap_or_default().to_string(),
+        });
     } else if !value.is_finite() {
         feedback.push(Feedback::NotFinite {
             interpreted: interpreted.clone(),
@@ -177,28 +400,90 @@ pub fn check_number(answer: &str, expected: f64, tolerance: f64, unit: Option<&s
             allowed: tolerance,
             hint,
         });
+        if unit_missing {
+            feedback.push(Feedback::UnitMissing {
+                unit: unit.unwrap_or_default().to_string(),
+            });
+        }
     }
-    if let (Some(u), false) = (unit, had_unit) {
+    if let (Some(u), true, false) = (unit, bare, unit_missing) {
         if correct {
             feedback.push(Feedback::UnitNote {
                 unit: u.to_string(),
             });
         }
     }
+    let mut checks = vec![
+        read_as(&interpreted),
+        Check {
+            kind: CheckKind::Value,
+            passed: within,
+            finding: Finding::RelativeError { error },
+        },
+    ];
+    if unit_missing {
+        checks.push(Check {
+            kind: CheckKind::Unit,
+            passed: false,
+            finding: Finding::ExpectedUnit {
+                unit: unit.map(str::to_string),
+            },
+        });
+    }
     let mut outcome = Outcome {
         correct,
         score: if correct { 1.0 } else { 0.0 },
         interpreted: Some(interpreted.clone()),
         feedback,
-        checks: vec![
-            read_as(&interpreted),
-            Check {
-                kind: CheckKind::Value,
-                passed: correct,
-                finding: Finding::RelativeError { error },
-            },
-        ],
+        checks,
     };
     outcome.warn(&reading.warnings);
     outcome
+}
+
+/// A number with a unit of another dimension than the part's: wrong, with
+/// feedback that names both dimensions (and whether the number would be
+/// right in the part's unit).
+#[allow(clippy::too_many_arguments)]
+fn wrong_dimension(
+    value: f64,
+    written: &str,
+    given: Unit,
+    wanted_text: &str,
+    wanted: Unit,
+    expected: f64,
+    tolerance: f64,
+    interpreted: &str,
+) -> Outcome {
+    let number_right = (value - expected).abs() <= tolerance * expected.abs();
+    Outcome {
+        correct: false,
+        score: 0.0,
+        interpreted: Some(format!("{interpreted} {written}")),
+        feedback: vec![Feedback::WrongDimension {
+            value,
+            written: written.to_string(),
+            given: given.dimension,
+            wanted: wanted.dimension,
+            unit: wanted_text.to_string(),
+            number_right,
+        }],
+        checks: vec![
+            Check {
+                kind: CheckKind::Parses,
+                passed: true,
+                finding: Finding::ReadWithUnit {
+                    value,
+                    unit: written.to_string(),
+                },
+            },
+            Check {
+                kind: CheckKind::Unit,
+                passed: false,
+                finding: Finding::ExpectedUnit {
+                    unit: Some(wanted_text.to_string()),
+                },
+            },
+        ],
+    }
 }

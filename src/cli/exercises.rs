@@ -1,11 +1,15 @@
 //! `oscillate exercises`: list, show and key (worked solutions of) the
-//! exercises.
+//! exercises, each student's own version of them, and sheets for a roster.
 
-use super::files::load_exercises;
+use super::files::{load_exercises, read_lossy, write_atomically};
 use oscillate::grade::exercise::{Exercise, PartSpec};
-use oscillate::grade::prepare::{number_value, regime_of};
+use oscillate::grade::prepare::{number_value_with, regime_of};
+use oscillate::grade::variant::{params_with, sheet, Drawer};
 use oscillate::ode::solve_text;
 use oscillate::render;
+use oscillate::symbolic::print::{unicode, Style};
+use oscillate::symbolic::Expr;
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 /// Arguments of `oscillate exercises`.
@@ -17,26 +21,63 @@ pub struct ExercisesArgs {
     // (`--exercises dir list`) was swallowed as a second path.
     #[arg(long, value_name = "PATH", global = true)]
     exercises: Vec<PathBuf>,
+    /// The course seed for exercises with a `[draw]`, instead of the files'
+    /// own `seed`.
+    #[arg(long, value_name = "SEED", global = true)]
+    seed: Option<String>,
     #[command(subcommand)]
     action: Option<Action>,
+}
+
+/// Sheet formats.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum SheetFormat {
+    /// One `STUDENT.md` per student.
+    Markdown,
+    /// One `STUDENT.tex` per student (a whole LaTeX document).
+    Latex,
 }
 
 #[derive(clap::Subcommand, Debug)]
 enum Action {
     /// List the exercises (the default).
     List,
-    /// Show an exercise's statement and parts.
+    /// Show an exercise's statement and parts (a student's own version with
+    /// --student).
     Show {
         /// The exercise id (`p3`).
         id: String,
+        /// The student whose numbers to fill in (for an exercise with a `[draw]`).
+        #[arg(long, value_name = "ID")]
+        student: Option<String>,
     },
-    /// The worked solution of every part (solve's steps for x(t) parts).
+    /// The worked solution of every part (solve's steps for x(t) parts), with
+    /// a student's own numbers with --student.
     Key {
         /// The exercise id (`p3`).
         id: String,
+        /// The student whose numbers to solve with (for an exercise with a `[draw]`).
+        #[arg(long, value_name = "ID")]
+        student: Option<String>,
         /// Also write the exercise's figures (SVG) into this directory.
         #[arg(long, value_name = "DIR")]
         plots: Option<PathBuf>,
+    },
+    /// One sheet per student of a roster: every exercise with the student's
+    /// own numbers, ready to hand out.
+    #[command(
+        after_help = "The roster is a CSV file with a header that names a `student` column (other columns are ignored). Each student gets DIR/STUDENT.md (or .tex); a student id with characters other than letters, digits, `-`, `_` and `.` has them replaced by `_` in the file name.\n\nExample:\n  oscillate exercises --exercises @homework sheets --roster class.csv --out sheets/"
+    )]
+    Sheets {
+        /// The roster: a CSV file with a `student` column.
+        #[arg(long, value_name = "FILE")]
+        roster: PathBuf,
+        /// The directory to write the sheets into (created if needed).
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// The sheets' format.
+        #[arg(long, value_enum, default_value_t = SheetFormat::Markdown)]
+        format: SheetFormat,
     },
 }
 
@@ -49,13 +90,18 @@ fn find<'a>(exercises: &'a [Exercise], id: &str) -> Result<&'a Exercise, String>
 
 /// Runs `oscillate exercises`.
 pub fn run(args: ExercisesArgs) -> i32 {
-    let exercises = match load_exercises(&args.exercises) {
+    let mut exercises = match load_exercises(&args.exercises) {
         Ok(e) => e,
         Err(message) => {
             eprintln!("error: {message}");
             return 2;
         }
     };
+    if let Some(seed) = &args.seed {
+        for e in &mut exercises {
+            e.seed = Some(seed.clone());
+        }
+    }
     let result = match args.action.unwrap_or(Action::List) {
         Action::List => {
             for e in &exercises {
@@ -65,14 +111,22 @@ pub fn run(args: ExercisesArgs) -> i32 {
             }
             Ok(())
         }
-        Action::Show { id } => find(&exercises, &id).map(|e| print!("{}", show(e))),
-        Action::Key { id, plots } => find(&exercises, &id).and_then(|e| {
-            print!("{}", key(e));
+        Action::Show { id, student } => find(&exercises, &id).and_then(|e| {
+            print!("{}", show(e, student.as_deref())?);
+            Ok(())
+        }),
+        Action::Key { id, student, plots } => find(&exercises, &id).and_then(|e| {
+            print!("{}", key(e, student.as_deref())?);
             match plots {
                 Some(dir) => super::plot::exercise_figures(e, &dir),
                 None => Ok(()),
             }
         }),
+        Action::Sheets {
+            roster,
+            out,
+            format,
+        } => sheets(&exercises, &roster, &out, format),
     };
     match result {
         Ok(()) => 0,
@@ -83,7 +137,28 @@ pub fn run(args: ExercisesArgs) -> i32 {
     }
 }
 
-fn show(e: &Exercise) -> String {
+/// An exercise as `student` sees it; without a student, a drawn exercise is
+/// shown as its templates with a note on how to see a student's version.
+fn show(e: &Exercise, student: Option<&str>) -> Result<String, String> {
+    match (student, &e.draw) {
+        (Some(s), _) => Ok(render::sheet::text(
+            &sheet(e, s).map_err(|err| err.to_string())?,
+        )),
+        (None, Some(draw)) => {
+            let mut out = plain(e);
+            let names: Vec<&str> = draw.entries.iter().map(|d| d.name.as_str()).collect();
+            out.push_str(&format!(
+                "\nEach student draws {}: see a student's version with `exercises show {} --student ID`.\n",
+                names.join(", "),
+                e.id
+            ));
+            Ok(out)
+        }
+        (None, None) => Ok(plain(e)),
+    }
+}
+
+fn plain(e: &Exercise) -> String {
     let mut out = format!("{} — {}\n", e.id, e.title);
     if let Some(s) = &e.source {
         out.push_str(&format!("({s})\n"));
@@ -105,67 +180,238 @@ fn show(e: &Exercise) -> String {
     out
 }
 
-fn key(e: &Exercise) -> String {
+/// The worked solution of every part, with `student`'s numbers when the
+/// exercise draws them.
+fn key(e: &Exercise, student: Option<&str>) -> Result<String, String> {
+    let drawer = Drawer::new(e).map_err(|err| err.to_string())?;
+    if e.draw.is_some() && student.is_none() {
+        return Err(format!(
+            "exercise `{}` gives each student their own numbers; name the student: `exercises key {} --student ID`",
+            e.id, e.id
+        ));
+    }
+    let variant = drawer.draw(student.unwrap_or(""));
+    let values: BTreeMap<String, Expr> = variant.map();
     let mut out = format!("Key to {} — {}\n", e.id, e.title);
-    for p in &e.parts {
+    if let Some(s) = student.filter(|_| e.draw.is_some()) {
+        let listed: Vec<String> = variant
+            .texts()
+            .iter()
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect();
+        out.push_str(&format!("for {s}: {}\n", listed.join(", ")));
+    }
+    for (index, p) in e.parts.iter().enumerate() {
+        let prompt = drawer.prompt(e, index, &variant);
         out.push_str(&format!(
             "\n== {}: {}\n",
             p.id,
-            p.prompt.as_deref().unwrap_or("")
+            prompt.as_deref().unwrap_or("")
         ));
-        let text = match &p.spec {
-            PartSpec::Function {
-                equation: Some(eq),
-                x0,
-                v0,
-                params,
-                ..
-            } => {
-                let params: Vec<(String, String)> =
-                    params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
-                match solve_text(eq, x0.as_deref(), v0.as_deref(), &params) {
-                    Ok(s) => render::text::solution(&s),
-                    Err(err) => format!("(the reference cannot be solved: {err})\n"),
-                }
-            }
-            PartSpec::Function {
-                answer: Some(a), ..
-            } => format!("x(t) = {a}\n"),
-            PartSpec::Function { .. } => "(no reference)\n".to_string(),
-            PartSpec::Formula {
-                answer, require, ..
-            } => {
-                let condition = require
-                    .as_ref()
-                    .map(|r| format!(" (for {r})"))
-                    .unwrap_or_default();
-                format!("{answer}{condition}\n")
-            }
-            PartSpec::Number { answer, unit } => match number_value(answer) {
-                Ok(v) => format!(
-                    "{answer} ≈ {}{}\n",
-                    render::text::significant(v),
-                    unit.as_ref().map(|u| format!(" {u}")).unwrap_or_default()
-                ),
-                Err(err) => format!("{answer} ({err})\n"),
-            },
-            PartSpec::Regime {
-                answer: Some(a), ..
-            } => format!("{a}\n"),
-            PartSpec::Regime {
-                equation: Some(eq),
-                params,
-                ..
-            } => match regime_of(eq, params) {
+        out.push_str(&part_key(&p.spec, &values));
+    }
+    Ok(out)
+}
+
+fn solved(
+    equation: &str,
+    x0: Option<&str>,
+    v0: Option<&str>,
+    params: &BTreeMap<String, String>,
+    values: &BTreeMap<String, Expr>,
+) -> Result<oscillate::ode::Solution, String> {
+    solve_text(equation, x0, v0, &params_with(params, values)).map_err(|e| e.to_string())
+}
+
+fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) -> String {
+    match spec {
+        PartSpec::Function {
+            equation: Some(eq),
+            x0,
+            v0,
+            params,
+            ..
+        } => match solved(eq, x0.as_deref(), v0.as_deref(), params, values) {
+            Ok(s) => render::text::solution(&s),
+            Err(err) => format!("(the reference cannot be solved: {err})\n"),
+        },
+        PartSpec::Function {
+            answer: Some(a), ..
+        } => format!("x(t) = {a}\n"),
+        PartSpec::Function { .. } => "(no reference)\n".to_string(),
+        PartSpec::Formula {
+            answer, require, ..
+        } => {
+            let condition = require
+                .as_ref()
+                .map(|r| format!(" (for {r})"))
+                .unwrap_or_default();
+            format!("{answer}{condition}\n")
+        }
+        PartSpec::Number { answer, unit, .. } => match number_value_with(answer, values) {
+            Ok(v) => format!(
+                "{answer} ≈ {}{}\n",
+                render::text::significant(v),
+                unit.as_ref().map(|u| format!(" {u}")).unwrap_or_default()
+            ),
+            Err(err) => format!("{answer} ({err})\n"),
+        },
+        PartSpec::Regime {
+            answer: Some(a), ..
+        } => format!("{a}\n"),
+        PartSpec::Regime {
+            equation: Some(eq),
+            params,
+            ..
+        } => {
+            let all: BTreeMap<String, String> = params_with(params, values).into_iter().collect();
+            match regime_of(eq, &all) {
                 Ok((accepted, (c2, mk))) => {
                     let names: Vec<&str> = accepted.iter().map(|r| r.words()).collect();
                     format!("{}: here c² = {c2} and 4mk = {mk}\n", names.join(" or "))
                 }
                 Err(err) => format!("({err})\n"),
+            }
+        }
+        PartSpec::Regime { .. } => "(no reference)\n".to_string(),
+        PartSpec::General { equation, params } => {
+            match solved(equation, None, None, params, values) {
+                Ok(s) => format!(
+                    "{}(t) = {}   (C1, C2 arbitrary)\n",
+                    s.form.dependent,
+                    unicode(&s.general)
+                ),
+                Err(err) => format!("(the reference cannot be solved: {err})\n"),
+            }
+        }
+        PartSpec::Roots {
+            equation: Some(eq),
+            params,
+            ..
+        } => match solved(eq, None, None, params, values) {
+            Ok(s) => match &s.roots {
+                Some([r1, r2]) => format!(
+                    "s1 = {}, s2 = {}   (the roots of {} = 0)\n",
+                    render::formula::complex(&r1.re, &r1.im, false, Style::Unicode),
+                    render::formula::complex(&r2.re, &r2.im, false, Style::Unicode),
+                    unicode(&s.characteristic())
+                ),
+                None => "(the roots depend on symbols)\n".to_string(),
             },
-            PartSpec::Regime { .. } => "(no reference)\n".to_string(),
-        };
-        out.push_str(&text);
+            Err(err) => format!("(the reference cannot be solved: {err})\n"),
+        },
+        PartSpec::Roots {
+            answer: Some(a), ..
+        } => format!("{a}\n"),
+        PartSpec::Roots { .. } => "(no reference)\n".to_string(),
+        PartSpec::Equation { answer } => {
+            match oscillate::check::equation::PreparedEquation::prepare(answer, values, 1e-3, &[]) {
+                Ok(p) => format!("{}   (or any nonzero multiple of it)\n", p.shown()),
+                Err(err) => format!("{answer} ({err})\n"),
+            }
+        }
     }
-    out
+}
+
+/// A student id as a file name: letters, digits, `-`, `_` and `.` kept, any
+/// other character `_`, and never a name that starts with `.`.
+fn file_stem(student: &str) -> String {
+    let stem: String = student
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if stem.starts_with('.') || stem.is_empty() {
+        format!("_{stem}")
+    } else {
+        stem
+    }
+}
+
+/// The students of a roster CSV (its `student` column), in file order.
+fn roster(path: &std::path::Path) -> Result<Vec<String>, String> {
+    let text = read_lossy(path)?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    let mut reader = csv::ReaderBuilder::new()
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let headers = reader
+        .headers()
+        .map_err(|e| format!("{}: the header cannot be read: {e}", path.display()))?
+        .clone();
+    let column = headers
+        .iter()
+        .position(|h| h.trim().eq_ignore_ascii_case("student"))
+        .ok_or_else(|| {
+            format!(
+                "{}: the roster needs a `student` column (found: {})",
+                path.display(),
+                headers.iter().collect::<Vec<_>>().join(",")
+            )
+        })?;
+    let mut students: Vec<String> = Vec::new();
+    for (i, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| format!("{}: line {}: {e}", path.display(), i + 2))?;
+        let Some(s) = record.get(column).map(str::trim).filter(|s| !s.is_empty()) else {
+            continue;
+        };
+        if students.iter().any(|t| t == s) {
+            return Err(format!(
+                "{}: student `{s}` is listed twice; each student gets one sheet",
+                path.display()
+            ));
+        }
+        students.push(s.to_string());
+    }
+    if students.is_empty() {
+        return Err(format!("{}: the roster names no student", path.display()));
+    }
+    Ok(students)
+}
+
+fn sheets(
+    exercises: &[Exercise],
+    roster_path: &std::path::Path,
+    out: &std::path::Path,
+    format: SheetFormat,
+) -> Result<(), String> {
+    let students = roster(roster_path)?;
+    let mut stems: BTreeMap<String, &str> = BTreeMap::new();
+    for s in &students {
+        let stem = file_stem(s);
+        if let Some(other) = stems.insert(stem.clone(), s) {
+            return Err(format!(
+                "students `{other}` and `{s}` would both be written to {stem}; rename one in the roster"
+            ));
+        }
+    }
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
+    let extension = match format {
+        SheetFormat::Markdown => "md",
+        SheetFormat::Latex => "tex",
+    };
+    for student in &students {
+        let mut list = Vec::with_capacity(exercises.len());
+        for e in exercises {
+            list.push(sheet(e, student).map_err(|err| err.to_string())?);
+        }
+        let text = match format {
+            SheetFormat::Markdown => render::sheet::markdown(student, &list),
+            SheetFormat::Latex => render::sheet::latex(student, &list),
+        };
+        let path = out.join(format!("{}.{extension}", file_stem(student)));
+        write_atomically(&path, text.as_bytes())?;
+    }
+    eprintln!(
+        "wrote {} sheets ({} exercises each) to {}",
+        students.len(),
+        exercises.len(),
+        out.display()
+    );
+    Ok(())
 }

@@ -34,18 +34,86 @@ pub const EMBEDDED: [(&str, &str); 11] = [
     ("p6.toml", include_str!("../../exercises/p6.toml")),
 ];
 
+/// The homework set (exercises/homework/): per-student versions of the
+/// section's Problems 3-6 and worked examples. Built into the binary too,
+/// as the set `@homework`, but not part of the default set, so that a
+/// `grade` run without `--exercises` grades the section's exercises alone,
+/// as it always has.
+pub const HOMEWORK: [(&str, &str); 9] = [
+    (
+        "hw-critical.toml",
+        include_str!("../../exercises/homework/hw-critical.toml"),
+    ),
+    (
+        "hw-overdamped.toml",
+        include_str!("../../exercises/homework/hw-overdamped.toml"),
+    ),
+    (
+        "hw-p3.toml",
+        include_str!("../../exercises/homework/hw-p3.toml"),
+    ),
+    (
+        "hw-p4.toml",
+        include_str!("../../exercises/homework/hw-p4.toml"),
+    ),
+    (
+        "hw-p5.toml",
+        include_str!("../../exercises/homework/hw-p5.toml"),
+    ),
+    (
+        "hw-p6.toml",
+        include_str!("../../exercises/homework/hw-p6.toml"),
+    ),
+    (
+        "hw-pendulum.toml",
+        include_str!("../../exercises/homework/hw-pendulum.toml"),
+    ),
+    (
+        "hw-undamped.toml",
+        include_str!("../../exercises/homework/hw-undamped.toml"),
+    ),
+    (
+        "hw-underdamped.toml",
+        include_str!("../../exercises/homework/hw-underdamped.toml"),
+    ),
+];
+
+/// The built-in sets by name: `@section` (the default) and `@homework`.
+fn builtin(name: &str) -> Option<Vec<(String, String)>> {
+    let (folder, files): (&str, &[(&str, &str)]) = match name {
+        "@section" => ("exercises", &EMBEDDED),
+        "@homework" => ("exercises/homework", &HOMEWORK),
+        _ => return None,
+    };
+    Some(
+        files
+            .iter()
+            .map(|(n, t)| (format!("{folder}/{n}"), t.to_string()))
+            .collect(),
+    )
+}
+
 /// Loads exercises from files and directories (every `*.toml` in a
-/// directory, in name order), or the embedded ones when `paths` is empty.
+/// directory, in name order) and built-in sets (`@section`, `@homework`), or
+/// the section's built-in exercises when `paths` is empty.
 pub fn load_exercises(paths: &[PathBuf]) -> Result<Vec<Exercise>, String> {
     let mut sources: Vec<(String, String)> = Vec::new();
     if paths.is_empty() {
-        sources.extend(
-            EMBEDDED
-                .iter()
-                .map(|(n, t)| (format!("exercises/{n}"), t.to_string())),
-        );
+        sources.extend(builtin("@section").unwrap_or_default());
     }
     for path in paths {
+        let text = path.to_string_lossy();
+        if text.starts_with('@') {
+            match builtin(&text) {
+                Some(set) => sources.extend(set),
+                None => {
+                    return Err(format!(
+                        "`{text}` is not a built-in set; the sets are @section and @homework (write ./{text} for a file of that name)"
+                    ))
+                }
+            }
+            continue;
+        }
         if path.is_dir() {
             let mut files: Vec<PathBuf> = std::fs::read_dir(path)
                 .map_err(|e| format!("{}: cannot read the directory: {e}", path.display()))?

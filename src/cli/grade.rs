@@ -38,17 +38,27 @@ pub struct GradeArgs {
     /// Report format.
     #[arg(long, value_enum, default_value_t = ReportFormat::Csv)]
     format: ReportFormat,
+    /// The course seed for exercises with a `[draw]`, instead of the files'
+    /// own `seed`: each student is graded against the numbers this seed
+    /// gives them.
+    #[arg(long, value_name = "SEED")]
+    seed: Option<String>,
 }
 
 /// Runs `oscillate grade`.
 pub fn run(args: GradeArgs) -> i32 {
-    let exercises = match load_exercises(&args.exercises) {
+    let mut exercises = match load_exercises(&args.exercises) {
         Ok(e) => e,
         Err(message) => {
             eprintln!("error: {message}");
             return 2;
         }
     };
+    if let Some(seed) = &args.seed {
+        for e in &mut exercises {
+            e.seed = Some(seed.clone());
+        }
+    }
     let mut prepared = Vec::with_capacity(exercises.len());
     for e in &exercises {
         match prepare(e) {

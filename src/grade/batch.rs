@@ -7,6 +7,7 @@
 
 use super::prepare::{PreparedExercise, Reference};
 use super::submission::Row;
+use super::variant::Class;
 use crate::check::function::PreparedAnswer;
 use crate::check::{Feedback, FeedbackPolicy, Outcome};
 use crate::syntax::ParseError;
@@ -54,6 +55,9 @@ pub struct Graded {
     pub interpreted: Option<String>,
     /// What happened.
     pub status: Status,
+    /// The student's own values, for an exercise with a `[draw]`: (name, exact
+    /// value) in the file's order.
+    pub draw: Option<Vec<(String, String)>>,
 }
 
 fn error_row(
@@ -78,10 +82,13 @@ fn error_row(
         policy: FeedbackPolicy::default(),
         interpreted: None,
         status: Status::Error,
+        draw: None,
     }
 }
 
-type AnswerKey<'a> = (usize, usize, &'a str);
+/// Exercise, part, slot (the student's draw of the names the part reads; 0
+/// without a draw) and answer: what a cached reading depends on.
+type AnswerKey<'a> = (usize, usize, usize, &'a str);
 
 /// Grades `rows` against `exercises`. `progress` is called with the number
 /// of rows done so far (from worker threads).
@@ -115,15 +122,30 @@ pub fn grade(
         }
     };
 
+    // Every student's own draw of the exercises that have one, with the
+    // references prepared once per distinct draw of what each part reads.
+    let mut named: Vec<&str> = rows
+        .iter()
+        .filter_map(|r| match &r.content {
+            Ok(s) => Some(s.student.as_str()),
+            Err(bad) => bad.student.as_deref(),
+        })
+        .filter(|s| !s.is_empty())
+        .collect();
+    named.sort_unstable();
+    named.dedup();
+    let class = Class::new(exercises, &named);
+
     // Distinct answers, read and compiled (function parts) or fully checked
-    // (the other kinds, whose verdict does not depend on the student) once.
+    // (the other kinds, whose verdict does not depend on the student) once
+    // per draw.
     let mut keys: Vec<AnswerKey> = rows
         .iter()
         .filter_map(|r| r.content.as_ref().ok())
         .filter_map(|s| {
-            locate(&s.exercise, &s.part)
-                .ok()
-                .map(|(e, p)| (e, p, s.answer.as_str()))
+            let (e, p) = locate(&s.exercise, &s.part).ok()?;
+            let (_, slot) = class.part(e, p, &s.student).ok()?;
+            Some((e, p, slot, s.answer.as_str()))
         })
         .collect();
     keys.sort_unstable();
@@ -134,15 +156,15 @@ pub fn grade(
     }
     let cache: HashMap<AnswerKey, Cached> = keys
         .par_iter()
-        .map(|&(e, p, answer)| {
-            let part = &exercises[e].parts[p];
+        .filter_map(|&(e, p, slot, answer)| {
+            let part = class.slot(e, p, slot)?;
             let cached = match &part.reference {
                 Reference::Function(f) if !answer.trim().is_empty() => {
                     Cached::Function(f.read(answer))
                 }
                 _ => Cached::Done(part.check(&exercises[e].id, "", answer)),
             };
-            ((e, p, answer), cached)
+            Some(((e, p, slot, answer), cached))
         })
         .collect();
 
@@ -184,8 +206,24 @@ pub fn grade(
                     )
                 }
             };
-            let part = &exercises[e].parts[p];
-            let outcome = match cache.get(&(e, p, submission.answer.as_str())) {
+            let (part, slot) = match class.part(e, p, &submission.student) {
+                Ok(found) => found,
+                Err(reason) => {
+                    return (
+                        Some((e, p)),
+                        error_row(
+                            line,
+                            &submission.student,
+                            &submission.exercise,
+                            &submission.part,
+                            Some(&submission.answer),
+                            reason,
+                        ),
+                    )
+                }
+            };
+            let drawn = class.drawn(e, &submission.student);
+            let mut outcome = match cache.get(&(e, p, slot, submission.answer.as_str())) {
                 Some(Cached::Function(Ok(prepared))) => match &part.reference {
                     Reference::Function(f) => {
                         f.check(prepared, &[&exercises[e].id, &part.id, &submission.student])
@@ -196,6 +234,11 @@ pub fn grade(
                 Some(Cached::Done(outcome)) => outcome.clone(),
                 None => part.check(&exercises[e].id, &submission.student, &submission.answer),
             };
+            if let Some(values) = drawn {
+                outcome.feedback.push(Feedback::DrawnValues {
+                    values: values.to_vec(),
+                });
+            }
             let status = Status::Graded;
             (
                 Some((e, p)),
@@ -213,6 +256,7 @@ pub fn grade(
                     policy: part.policy,
                     interpreted: outcome.interpreted,
                     status,
+                    draw: drawn.map(<[_]>::to_vec),
                 },
             )
         })
@@ -252,6 +296,7 @@ pub fn grade(
                             policy: part.policy,
                             interpreted: None,
                             status: Status::Missing,
+                            draw: class.drawn(e, student).map(<[_]>::to_vec),
                         },
                     ));
                 }

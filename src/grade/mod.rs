@@ -1,9 +1,11 @@
-//! Grading a class: exercise files ([`exercise`]), references prepared
-//! once per part ([`prepare`]), submissions ([`submission`]), the parallel
-//! batch ([`batch`]) and reports ([`report`]).
+//! Grading a class: exercise files ([`exercise`]), each student's own
+//! version of an exercise with a `[draw]` ([`variant`]), references
+//! prepared once per part ([`prepare`]), submissions ([`submission`]), the
+//! parallel batch ([`batch`]) and reports ([`report`]).
 
 pub mod batch;
 pub mod exercise;
 pub mod prepare;
 pub mod report;
 pub mod submission;
+pub mod variant;

@@ -1,18 +1,26 @@
 //! From an exercise file's parts to references ready to grade against: each
 //! function part solved and compiled, each number evaluated, each regime
-//! decided, once per part. A reference that fails to prepare is an error
-//! naming the file, the line and the key.
+//! decided, once per part (and, for an exercise with a `[draw]`, once per
+//! distinct draw of the names the part reads: see [`super::variant`]). A
+//! reference that fails to prepare is an error naming the file, the line and
+//! the key.
 
 use super::exercise::{Exercise, ExerciseError, PartSpec};
+use super::variant::{Drawer, Variants};
+use crate::check::equation::PreparedEquation;
 use crate::check::formula::PreparedFormula;
 use crate::check::function::{FunctionSpec, PreparedFunction};
-use crate::check::number::check_number;
+use crate::check::general::check_general;
+use crate::check::number::{check_number_spec, MissingUnit, NumberSpec};
 use crate::check::regime::check_regime;
-use crate::check::{FeedbackPolicy, Outcome, PrepareError};
+use crate::check::roots::PreparedRoots;
+use crate::check::{Feedback, FeedbackPolicy, Outcome, PrepareError};
 use crate::ode::{solve_text, Regime, SolveError};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
-use crate::symbolic::print::unicode;
+use crate::symbolic::print::{ascii, unicode};
+use crate::symbolic::Expr;
 use crate::syntax::{read_expression, Context, Mode};
+use std::collections::BTreeMap;
 
 /// A part's reference, ready to check answers against.
 pub enum Reference {
@@ -28,7 +36,26 @@ pub enum Reference {
         tolerance: f64,
         /// The unit, if any.
         unit: Option<String>,
+        /// The asked quantity's name, if the part gives one.
+        symbol: Option<String>,
+        /// What a number without a unit means.
+        missing_unit: MissingUnit,
     },
+    /// A general solution of an equation.
+    General {
+        /// The equation.
+        equation: String,
+        /// Values of its symbols.
+        params: Vec<(String, String)>,
+        /// The residual tolerance.
+        tolerance: f64,
+        /// The check's seed (exercise, part).
+        seed: [String; 2],
+    },
+    /// The characteristic roots.
+    Roots(PreparedRoots),
+    /// An equation up to a factor.
+    Equation(PreparedEquation),
     /// A regime.
     Regime {
         /// The regimes accepted: the decided one first, and for decimal input
@@ -56,8 +83,13 @@ pub struct PreparedPart {
 pub struct PreparedExercise {
     /// The exercise id.
     pub id: String,
-    /// The parts, in file order.
+    /// The parts, in file order. For an exercise with a `[draw]` these are prepared
+    /// for the draw of the empty student id (a specimen that checks the references
+    /// when the file loads); each student is graded against their own draw through
+    /// [`PreparedExercise::variants`].
     pub parts: Vec<PreparedPart>,
+    /// The per-student versions, for an exercise with a `[draw]`.
+    pub variants: Option<Variants>,
 }
 
 impl PreparedExercise {
@@ -87,127 +119,267 @@ fn blamed_key(error: &PrepareError, default: &str) -> String {
     }
 }
 
-/// Prepares every part of `exercise`.
+/// Prepares every part of `exercise` (for an exercise with a `[draw]`, the
+/// specimen draw's parts and the means to prepare any student's).
 pub fn prepare(exercise: &Exercise) -> Result<PreparedExercise, ExerciseError> {
+    let drawer = match &exercise.draw {
+        Some(_) => Some(Drawer::new(exercise)?),
+        None => None,
+    };
+    let values = drawer
+        .as_ref()
+        .map(|d| d.draw("").map())
+        .unwrap_or_default();
     let mut parts = Vec::with_capacity(exercise.parts.len());
-    for part in &exercise.parts {
-        let tolerance = part.tolerance_or_default();
-        let seed = [exercise.id.as_str(), part.id.as_str()];
-        let reference = match &part.spec {
-            PartSpec::Function {
-                equation,
-                x0,
-                v0,
-                answer,
-                params,
-                variables,
-                until,
-                partial_credit,
-            } => {
-                let spec = FunctionSpec {
-                    equation: equation.clone(),
-                    x0: x0.clone(),
-                    v0: v0.clone(),
-                    answer: answer.clone(),
-                    params: params.clone(),
-                    variables: variables.clone(),
-                    until: *until,
-                    tolerance,
-                    partial_credit: *partial_credit,
-                };
-                let key = if answer.is_some() {
-                    "answer"
-                } else {
-                    "equation"
-                };
-                let prepared = PreparedFunction::prepare(&spec, &seed)
-                    .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, key), e))?;
-                Reference::Function(prepared)
-            }
-            PartSpec::Formula {
-                answer,
-                variables,
-                require,
-            } => {
-                let prepared = PreparedFormula::prepare(answer, variables, require.as_deref(), tolerance, &seed)
-                    .map_err(|e| {
-                        let key = if matches!(&e, PrepareError::Parse { what, .. } if what.contains("constraint")) {
-                            "require"
-                        } else {
-                            "answer"
-                        };
-                        failure(exercise, &part.id, key, e)
-                    })?;
-                Reference::Formula(prepared)
-            }
-            PartSpec::Number { answer, unit } => {
-                let expected =
-                    number_value(answer).map_err(|e| failure(exercise, &part.id, "answer", e))?;
-                Reference::Number {
-                    expected,
-                    tolerance,
-                    unit: unit.clone(),
-                }
-            }
-            PartSpec::Regime {
-                equation,
-                params,
-                answer,
-            } => {
-                let (accepted, sides) = match (answer, equation) {
-                    (Some(name), _) => {
-                        let regime = Regime::parse(name).ok_or_else(|| {
-                            failure(
-                                exercise,
-                                &part.id,
-                                "answer",
-                                PrepareError::Invalid(format!("`{name}` is not a regime")),
-                            )
-                        })?;
-                        (vec![regime], None)
-                    }
-                    (None, Some(equation)) => {
-                        let (accepted, sides) = regime_of(equation, params).map_err(|e| {
-                            failure(exercise, &part.id, &blamed_key(&e, "equation"), e)
-                        })?;
-                        (accepted, Some(sides))
-                    }
-                    (None, None) => {
-                        return Err(failure(
-                            exercise,
-                            &part.id,
-                            "equation",
-                            PrepareError::Invalid(
-                                "a regime part needs an equation or an answer".to_string(),
-                            ),
-                        ))
-                    }
-                };
-                Reference::Regime { accepted, sides }
-            }
-        };
-        parts.push(PreparedPart {
-            id: part.id.clone(),
-            points: part.points,
-            policy: part.feedback.or(exercise.feedback).unwrap_or_default(),
-            reference,
-        });
+    for index in 0..exercise.parts.len() {
+        parts.push(prepare_part(exercise, index, &values)?);
     }
     Ok(PreparedExercise {
         id: exercise.id.clone(),
         parts,
+        variants: drawer.map(|d| Variants::new(exercise.clone(), d)),
     })
+}
+
+/// The drawn values as `params` entries (exact text, re-readable), after the
+/// part's own.
+fn with_drawn(
+    params: &BTreeMap<String, String>,
+    values: &BTreeMap<String, Expr>,
+) -> BTreeMap<String, String> {
+    let mut all = params.clone();
+    for (name, value) in values {
+        all.entry(name.clone()).or_insert_with(|| ascii(value));
+    }
+    all
+}
+
+/// Prepares part `index` of `exercise` with the drawn `values` (empty for an
+/// exercise without a draw).
+pub fn prepare_part(
+    exercise: &Exercise,
+    index: usize,
+    values: &BTreeMap<String, Expr>,
+) -> Result<PreparedPart, ExerciseError> {
+    let part = &exercise.parts[index];
+    let tolerance = part.tolerance_or_default();
+    let seed = [exercise.id.as_str(), part.id.as_str()];
+    let reference = match &part.spec {
+        PartSpec::Function {
+            equation,
+            x0,
+            v0,
+            answer,
+            params,
+            variables,
+            until,
+            partial_credit,
+        } => {
+            let spec = FunctionSpec {
+                equation: equation.clone(),
+                x0: x0.clone(),
+                v0: v0.clone(),
+                answer: answer.clone(),
+                params: with_drawn(params, values),
+                variables: variables.clone(),
+                until: *until,
+                tolerance,
+                partial_credit: *partial_credit,
+            };
+            let key = if answer.is_some() {
+                "answer"
+            } else {
+                "equation"
+            };
+            let prepared = PreparedFunction::prepare(&spec, &seed)
+                .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, key), e))?;
+            Reference::Function(prepared)
+        }
+        PartSpec::Formula {
+            answer,
+            variables,
+            require,
+        } => {
+            let prepared = PreparedFormula::prepare_with(
+                answer,
+                variables,
+                require.as_deref(),
+                tolerance,
+                &seed,
+                values,
+            )
+            .map_err(|e| {
+                let key = if matches!(&e, PrepareError::Parse { what, .. } if what.contains("constraint"))
+                {
+                    "require"
+                } else {
+                    "answer"
+                };
+                failure(exercise, &part.id, key, e)
+            })?;
+            Reference::Formula(prepared)
+        }
+        PartSpec::Number {
+            answer,
+            unit,
+            symbol,
+            missing_unit,
+        } => {
+            let expected = number_value_with(answer, values)
+                .map_err(|e| failure(exercise, &part.id, "answer", e))?;
+            Reference::Number {
+                expected,
+                tolerance,
+                unit: unit.clone(),
+                symbol: symbol.clone(),
+                missing_unit: *missing_unit,
+            }
+        }
+        PartSpec::Regime {
+            equation,
+            params,
+            answer,
+        } => {
+            let (accepted, sides) = match (answer, equation) {
+                (Some(name), _) => {
+                    let regime = Regime::parse(name).ok_or_else(|| {
+                        failure(
+                            exercise,
+                            &part.id,
+                            "answer",
+                            PrepareError::Invalid(format!("`{name}` is not a regime")),
+                        )
+                    })?;
+                    (vec![regime], None)
+                }
+                (None, Some(equation)) => {
+                    let (accepted, sides) = regime_of(equation, &with_drawn(params, values))
+                        .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
+                    (accepted, Some(sides))
+                }
+                (None, None) => {
+                    return Err(failure(
+                        exercise,
+                        &part.id,
+                        "equation",
+                        PrepareError::Invalid(
+                            "a regime part needs an equation or an answer".to_string(),
+                        ),
+                    ))
+                }
+            };
+            Reference::Regime { accepted, sides }
+        }
+        PartSpec::General { equation, params } => {
+            let params: Vec<(String, String)> = with_drawn(params, values).into_iter().collect();
+            // Solving the equation once now finds a bad reference when the file loads.
+            check_general(equation, &params, "", tolerance, &seed)
+                .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
+            Reference::General {
+                equation: equation.clone(),
+                params,
+                tolerance,
+                seed: [exercise.id.clone(), part.id.clone()],
+            }
+        }
+        PartSpec::Roots {
+            equation,
+            params,
+            answer,
+        } => {
+            let prepared = match (equation, answer) {
+                (Some(equation), _) => {
+                    let params: Vec<(String, String)> =
+                        with_drawn(params, values).into_iter().collect();
+                    PreparedRoots::from_equation(equation, &params, tolerance)
+                        .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?
+                }
+                (None, Some(answer)) => {
+                    let substituted = substitute_text(answer, values);
+                    PreparedRoots::from_answer(&substituted, tolerance)
+                        .map_err(|e| failure(exercise, &part.id, "answer", e))?
+                }
+                (None, None) => {
+                    return Err(failure(
+                        exercise,
+                        &part.id,
+                        "equation",
+                        PrepareError::Invalid(
+                            "a roots part needs an equation or an answer".to_string(),
+                        ),
+                    ))
+                }
+            };
+            Reference::Roots(prepared)
+        }
+        PartSpec::Equation { answer } => Reference::Equation(
+            PreparedEquation::prepare(answer, values, tolerance, &seed)
+                .map_err(|e| failure(exercise, &part.id, "answer", e))?,
+        ),
+    };
+    Ok(PreparedPart {
+        id: part.id.clone(),
+        points: part.points,
+        policy: part.feedback.or(exercise.feedback).unwrap_or_default(),
+        reference,
+    })
+}
+
+/// A list of roots with drawn values written in: each item read, the values
+/// substituted, and printed back (the list's commas and `±` kept).
+fn substitute_text(text: &str, values: &BTreeMap<String, Expr>) -> String {
+    if values.is_empty() {
+        return text.to_string();
+    }
+    let mut out = String::new();
+    let mut item = String::new();
+    let flush = |item: &mut String, out: &mut String| {
+        let trimmed = item.trim();
+        if !trimmed.is_empty() {
+            let known: Vec<&str> = values
+                .keys()
+                .map(String::as_str)
+                .chain(["i", "j"])
+                .collect();
+            match read_expression(trimmed, &Context::new(Mode::Expression, &known)) {
+                Ok(r) => out.push_str(&format!("({})", ascii(&r.value.substitute(values)))),
+                Err(_) => out.push_str(trimmed),
+            }
+        }
+        item.clear();
+    };
+    for c in text.chars() {
+        match c {
+            ',' | ';' | '±' | '{' | '}' => {
+                flush(&mut item, &mut out);
+                out.push(c);
+            }
+            c => item.push(c),
+        }
+    }
+    flush(&mut item, &mut out);
+    out
 }
 
 /// The value of a number reference.
 pub fn number_value(answer: &str) -> Result<f64, PrepareError> {
-    let e = read_expression(answer, &Context::new(Mode::Expression, &[]))
+    number_value_with(answer, &BTreeMap::new())
+}
+
+/// The value of a number reference that may use drawn names.
+pub fn number_value_with(
+    answer: &str,
+    values: &BTreeMap<String, Expr>,
+) -> Result<f64, PrepareError> {
+    let known: Vec<&str> = values.keys().map(String::as_str).collect();
+    let e = read_expression(answer, &Context::new(Mode::Expression, &known))
         .map_err(|error| PrepareError::Parse {
             what: "the reference number".to_string(),
             text: answer.to_string(),
             error,
         })?
-        .value;
+        .value
+        .substitute(values);
     match evaluate(&e, &Bindings::new()) {
         Ok(Value::Real { value }) => Ok(value),
         _ => Err(PrepareError::Invalid(format!(
@@ -266,8 +438,41 @@ impl PreparedPart {
                 expected,
                 tolerance,
                 unit,
-            } => check_number(answer, *expected, *tolerance, unit.as_deref()),
+                symbol,
+                missing_unit,
+            } => check_number_spec(
+                answer,
+                &NumberSpec {
+                    expected: *expected,
+                    tolerance: *tolerance,
+                    unit: unit.as_deref(),
+                    symbol: symbol.as_deref(),
+                    missing_unit: *missing_unit,
+                },
+            ),
             Reference::Regime { accepted, sides } => check_regime(answer, accepted, sides.clone()),
+            Reference::General {
+                equation,
+                params,
+                tolerance,
+                seed,
+            } => {
+                let seed = [seed[0].as_str(), seed[1].as_str()];
+                match check_general(equation, params, answer, *tolerance, &seed) {
+                    Ok(outcome) => outcome,
+                    Err(e) => Outcome {
+                        correct: false,
+                        score: 0.0,
+                        interpreted: None,
+                        feedback: vec![Feedback::RowError {
+                            reason: format!("the reference cannot be prepared: {e}"),
+                        }],
+                        checks: Vec::new(),
+                    },
+                }
+            }
+            Reference::Roots(r) => r.check(answer),
+            Reference::Equation(e) => e.check(answer),
         }
     }
 }

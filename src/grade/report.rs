@@ -135,7 +135,7 @@ fn row_json(r: &Graded) -> Value {
             })
             .collect()
     };
-    json!({
+    let mut row = json!({
         "line": r.line,
         "student": r.student,
         "exercise": r.exercise,
@@ -150,7 +150,16 @@ fn row_json(r: &Graded) -> Value {
         "feedback_policy": r.policy.name(),
         "interpreted": r.interpreted,
         "status": r.status,
-    })
+    });
+    // The student's own numbers, for an exercise with a `[draw]` (exact text).
+    if let (Some(values), Some(map)) = (&r.draw, row.as_object_mut()) {
+        let draw: serde_json::Map<String, Value> = values
+            .iter()
+            .map(|(n, v)| (n.clone(), Value::String(v.clone())))
+            .collect();
+        map.insert("draw".to_string(), Value::Object(draw));
+    }
+    row
 }
 
 /// JSON: `{"rows": [...], "students": [...], "summary": {"mean", "parts": [...]}}`.

@@ -4,7 +4,7 @@
 //! composed once, as [`markup`], in [`prose`].
 //!
 //! One file per output format: [`text`] (Unicode), [`latex`],
-//! [`markdown`] and [`json`]; [`formula`] writes displayed mathematics in
+//! [`markdown`] and [`json`]; [`sheet`] writes students' exercise sheets; [`formula`] writes displayed mathematics in
 //! the print styles the string formats share.
 
 pub mod formula;
@@ -13,4 +13,5 @@ pub mod latex;
 pub mod markdown;
 pub mod markup;
 pub mod prose;
+pub mod sheet;
 pub mod text;

@@ -20,6 +20,8 @@ pub enum Scope {
     },
     /// The `figure` table.
     Figure,
+    /// The `[draw]` table.
+    Draw,
 }
 
 impl fmt::Display for Scope {
@@ -30,6 +32,7 @@ impl fmt::Display for Scope {
             Scope::Part { id: Some(id), .. } => write!(f, "part \"{id}\": "),
             Scope::Part { index, id: None } => write!(f, "part {index}: "),
             Scope::Figure => f.write_str("figure: "),
+            Scope::Draw => f.write_str("draw: "),
         }
     }
 }
@@ -121,7 +124,7 @@ pub enum ExerciseError {
         found: &'static str,
     },
     /// `kind` is not one of the four kinds.
-    #[error("{file}:{line}: {scope}unknown kind `{kind}`{}; use one of function, formula, number, regime", did_you_mean(.suggestion))]
+    #[error("{file}:{line}: {scope}unknown kind `{kind}`{}; use one of {}", did_you_mean(.suggestion), Kind::names())]
     UnknownKind {
         /// The source name.
         file: String,
@@ -344,6 +347,84 @@ pub enum ExerciseError {
         /// How many function parts the exercise has.
         function_parts: usize,
     },
+    /// A `step` of a drawn range that is not greater than 0, or that gives too many values.
+    #[error("{file}:{line}: {scope}`{key}` {why}")]
+    BadStep {
+        /// The source name.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// Where the key is.
+        scope: Scope,
+        /// The dotted key, e.g. `draw.m.step`.
+        key: String,
+        /// What is wrong.
+        why: String,
+    },
+    /// No draw satisfies the `[draw]` table's `require`.
+    #[error("{file}:{line}: {scope}no draw satisfies `require`: {why}; loosen the condition or widen the ranges")]
+    InfeasibleDraw {
+        /// The source name.
+        file: String,
+        /// The 1-based line of `require`.
+        line: usize,
+        /// Always [`Scope::Draw`].
+        scope: Scope,
+        /// Always `require`.
+        key: String,
+        /// What was tried.
+        why: String,
+    },
+    /// A `{…}` placeholder of a statement or prompt that cannot be filled in.
+    #[error("{file}:{line}: {scope}`{key}`: the placeholder `{{{placeholder}}}` {why}")]
+    BadTemplate {
+        /// The source name.
+        file: String,
+        /// The 1-based line of the key.
+        line: usize,
+        /// Where the key is.
+        scope: Scope,
+        /// `statement` or `prompt`.
+        key: String,
+        /// The placeholder's text, without the braces.
+        placeholder: String,
+        /// What is wrong with it.
+        why: String,
+    },
+    /// A `unit` the unit table does not know.
+    #[error("{file}:{line}: {scope}`{unit}` is not a unit this program knows: {problem}")]
+    UnknownUnit {
+        /// The source name.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// Where the key is.
+        scope: Scope,
+        /// Always `unit`.
+        key: String,
+        /// The unit given.
+        unit: String,
+        /// Why it does not read (names the known units).
+        problem: String,
+    },
+    /// A value that must be one of a few words.
+    #[error("{file}:{line}: {scope}`{key} = \"{value}\"`{} is not allowed here; use {choices}", did_you_mean(.suggestion))]
+    BadChoice {
+        /// The source name.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// Where the key is.
+        scope: Scope,
+        /// The key.
+        key: String,
+        /// The value given.
+        value: String,
+        /// The closest allowed value, if one is close.
+        suggestion: Option<String>,
+        /// What is allowed.
+        choices: String,
+    },
     /// An expression does not parse (reported by the grading layer through
     /// [`Exercise::expression_error`]; the loader itself never parses expressions).
     #[error("{file}:{line}: {scope}`{key}` is not a valid expression: {message}")]
@@ -403,6 +484,11 @@ impl ExerciseError {
             E::BadName { file, line, key, .. } => (file, *line, Some(key)),
             E::FigureMismatch { file, line, key, .. } => (file, *line, Some(key)),
             E::BadExpression { file, line, key, .. } => (file, *line, Some(key)),
+            E::BadStep { file, line, key, .. } => (file, *line, Some(key)),
+            E::InfeasibleDraw { file, line, key, .. } => (file, *line, Some(key)),
+            E::BadTemplate { file, line, key, .. } => (file, *line, Some(key)),
+            E::UnknownUnit { file, line, key, .. } => (file, *line, Some(key)),
+            E::BadChoice { file, line, key, .. } => (file, *line, Some(key)),
         };
         (parts.0.as_str(), parts.1, parts.2.map(String::as_str))
     }

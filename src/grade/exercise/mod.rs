@@ -43,12 +43,16 @@
 // them and render them without the source; boxing them would only make matching clumsier.
 #![allow(clippy::result_large_err)]
 
+mod draw;
 mod error;
+mod kinds;
 mod raw;
 mod table;
 mod validate;
 
+pub use draw::{DrawEntry, DrawSource, DrawSpec, MAX_GRID};
 pub use error::{ExerciseError, Scope};
+pub use kinds::MissingUnit;
 pub use validate::parse_exercise;
 
 use crate::check::FeedbackPolicy;
@@ -63,6 +67,14 @@ pub const DEFAULT_FUNCTION_TOLERANCE: f64 = crate::check::function::DEFAULT_TOLE
 pub const DEFAULT_FORMULA_TOLERANCE: f64 = crate::check::formula::DEFAULT_TOLERANCE;
 /// Relative tolerance of a `number` part when the file gives none.
 pub const DEFAULT_NUMBER_TOLERANCE: f64 = crate::check::number::DEFAULT_TOLERANCE;
+/// Relative tolerance of a `general` part: the largest relative residual of the
+/// equation its answer may leave, as `check` without initial values uses.
+pub const DEFAULT_GENERAL_TOLERANCE: f64 = crate::check::function::DEFAULT_TOLERANCE;
+/// Relative tolerance of a `roots` part: each root within this fraction of the largest
+/// root's size (so `-0.586` passes for −2 + √2).
+pub const DEFAULT_ROOTS_TOLERANCE: f64 = crate::check::roots::DEFAULT_TOLERANCE;
+/// Relative tolerance of an `equation` part (see [`crate::check::equation`]).
+pub const DEFAULT_EQUATION_TOLERANCE: f64 = crate::check::equation::DEFAULT_TOLERANCE;
 /// Relative tolerance of a `regime` part: the solver's own boundary tolerance, so a regime
 /// part decides exactly as `solve` does (it matters only for decimal input near the
 /// boundary or coefficients with π; see [`crate::ode::regime::BOUNDARY_TOLERANCE`]).
@@ -95,6 +107,15 @@ pub struct Exercise {
     pub parts: Vec<Part>,
     /// A plot for the exercise key (reserved; not graded).
     pub figure: Option<FigureSpec>,
+    /// The course seed (`seed = "fall-2027"`): with the exercise id and the student's id
+    /// it decides each student's draw. A run may override it (`grade --seed`).
+    pub seed: Option<String>,
+    /// The names each student draws (`[draw]`); `None` for an exercise that is the same
+    /// for everyone. With a draw, the statement and prompts are templates (see
+    /// [`crate::grade::variant`]).
+    pub draw: Option<DrawSpec>,
+    /// The 1-based line of each top-level key the file gave, for later diagnostics.
+    pub lines: BTreeMap<String, usize>,
     /// The source name the exercise was parsed from, used in later error messages.
     pub file: String,
     /// The 1-based line of the exercise's `id` key.
@@ -156,10 +177,37 @@ pub enum PartSpec {
     },
     /// The answer is one number.
     Number {
-        /// The reference, an expression without variables.
+        /// The reference, an expression without variables (but with drawn names).
         answer: String,
-        /// The unit the answer is expected in, shown to the student.
+        /// The unit the reference is in (`min`, `m/s^2`): answers in other units of the
+        /// same dimension are converted to it (see [`crate::check::units`]).
         unit: Option<String>,
+        /// The asked quantity's name (`T`): an answer typed `T = 1.57 s` is read without
+        /// a warning; another name gets one.
+        symbol: Option<String>,
+        /// What a number without a unit means (for parts with a `unit`).
+        missing_unit: MissingUnit,
+    },
+    /// The answer is a general solution with two arbitrary constants.
+    General {
+        /// The equation.
+        equation: String,
+        /// Fixed values substituted for symbols in the equation.
+        params: BTreeMap<String, String>,
+    },
+    /// The answer lists the characteristic roots.
+    Roots {
+        /// The equation whose characteristic roots are the reference.
+        equation: Option<String>,
+        /// Fixed values substituted for symbols in the equation.
+        params: BTreeMap<String, String>,
+        /// The roots written outright (`-2 ± sqrt(2)`), instead of `equation`.
+        answer: Option<String>,
+    },
+    /// The answer is an equation, right up to a nonzero factor and rearrangement.
+    Equation {
+        /// The reference equation (`s^2 + 4*s + 2 = 0`).
+        answer: String,
     },
     /// The answer names a regime: undamped, underdamped, critically damped or overdamped.
     Regime {
@@ -201,7 +249,7 @@ pub struct FigureSpec {
     pub line: usize,
 }
 
-/// The four kinds of part.
+/// The kinds of part.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Kind {
@@ -209,15 +257,29 @@ pub enum Kind {
     Function,
     /// An expression in variables, compared at sampled points.
     Formula,
-    /// A single number.
+    /// A single number, with or without a unit.
     Number,
     /// The name of a regime of damped motion.
     Regime,
+    /// A general solution with arbitrary constants.
+    General,
+    /// The characteristic roots, as a list.
+    Roots,
+    /// An equation, right up to a nonzero factor.
+    Equation,
 }
 
 impl Kind {
     /// All kinds, in the order the documentation lists them.
-    pub const ALL: [Kind; 4] = [Kind::Function, Kind::Formula, Kind::Number, Kind::Regime];
+    pub const ALL: [Kind; 7] = [
+        Kind::Function,
+        Kind::Formula,
+        Kind::Number,
+        Kind::Regime,
+        Kind::General,
+        Kind::Roots,
+        Kind::Equation,
+    ];
 
     /// The name used for `kind` in exercise files.
     pub fn name(self) -> &'static str {
@@ -226,7 +288,15 @@ impl Kind {
             Kind::Formula => "formula",
             Kind::Number => "number",
             Kind::Regime => "regime",
+            Kind::General => "general",
+            Kind::Roots => "roots",
+            Kind::Equation => "equation",
         }
+    }
+
+    /// The kinds' names, `function, formula, …`, for messages.
+    pub fn names() -> String {
+        Kind::ALL.map(Kind::name).join(", ")
     }
 
     /// The kind called `name` in exercise files (exact, lowercase).
@@ -241,6 +311,9 @@ impl Kind {
             Kind::Formula => DEFAULT_FORMULA_TOLERANCE,
             Kind::Number => DEFAULT_NUMBER_TOLERANCE,
             Kind::Regime => DEFAULT_REGIME_TOLERANCE,
+            Kind::General => DEFAULT_GENERAL_TOLERANCE,
+            Kind::Roots => DEFAULT_ROOTS_TOLERANCE,
+            Kind::Equation => DEFAULT_EQUATION_TOLERANCE,
         }
     }
 
@@ -258,8 +331,11 @@ impl Kind {
                 "partial_credit",
             ],
             Kind::Formula => &["answer", "variables", "require"],
-            Kind::Number => &["answer", "unit"],
+            Kind::Number => &["answer", "unit", "symbol", "missing_unit"],
             Kind::Regime => &["equation", "params", "answer"],
+            Kind::General => &["equation", "params"],
+            Kind::Roots => &["equation", "params", "answer"],
+            Kind::Equation => &["answer"],
         }
     }
 }
@@ -278,6 +354,9 @@ impl PartSpec {
             PartSpec::Formula { .. } => Kind::Formula,
             PartSpec::Number { .. } => Kind::Number,
             PartSpec::Regime { .. } => Kind::Regime,
+            PartSpec::General { .. } => Kind::General,
+            PartSpec::Roots { .. } => Kind::Roots,
+            PartSpec::Equation { .. } => Kind::Equation,
         }
     }
 }
@@ -304,6 +383,11 @@ impl Exercise {
     /// The part with this id.
     pub fn part(&self, id: &str) -> Option<&Part> {
         self.parts.iter().find(|part| part.id == id)
+    }
+
+    /// The line of the top-level `key`, or of the exercise's `id` if the file has no such key.
+    pub fn line_of(&self, key: &str) -> usize {
+        self.lines.get(key).copied().unwrap_or(self.line)
     }
 
     /// The sum of the parts' points.

@@ -398,7 +398,7 @@ impl<'a> Table<'a> {
                 self.scope.clone(),
                 self.line,
                 "kind",
-                "every part needs a `kind`: function, formula, number or regime",
+                "every part needs a `kind`: function, formula, number, regime, general, roots or equation",
             ));
         };
         Kind::from_name(&name).ok_or_else(|| {

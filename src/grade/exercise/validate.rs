@@ -38,6 +38,11 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
     let source = top.string("source")?.map(|(s, _)| s);
     let statement = top.string("statement")?.map(|(s, _)| s);
     let feedback = policy(&mut top)?;
+    let seed = top.string("seed")?.map(|(s, _)| s);
+    let draw = match top.take("draw") {
+        None => None,
+        Some((_, node)) => Some(super::draw::parse_draw(&ctx, node, RESERVED_IN_EQUATIONS)?),
+    };
 
     let (part_nodes, part_line) = match top.take("part") {
         None => {
@@ -95,7 +100,10 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
         Some((_, node)) => Some(parse_figure(&ctx, node, &parts)?),
     };
 
-    Ok(Exercise {
+    if let Some(draw) = &draw {
+        drawn_names_are_free(&ctx, draw, &parts)?;
+    }
+    let exercise = Exercise {
         id,
         title: title.0,
         source,
@@ -103,9 +111,62 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
         feedback,
         parts,
         figure,
+        seed,
+        draw,
+        lines: top.lines,
         file: source_name.to_string(),
         line: id_line,
-    })
+    };
+    // Templates, computed values and conditions are read now, and an infeasible
+    // `require` is found now, so that a bad draw is an error when the file loads.
+    if exercise.draw.is_some() {
+        crate::grade::variant::Drawer::new(&exercise)?;
+    }
+    Ok(exercise)
+}
+
+/// A drawn name is the part's value of that symbol: a part cannot fix it again
+/// (`params`) or sample it (`variables`).
+fn drawn_names_are_free(
+    ctx: &Ctx<'_>,
+    draw: &super::DrawSpec,
+    parts: &[Part],
+) -> Result<(), ExerciseError> {
+    for (index, part) in parts.iter().enumerate() {
+        let (params, variables) = match &part.spec {
+            PartSpec::Function {
+                params, variables, ..
+            } => (Some(params), Some(variables)),
+            PartSpec::Formula { variables, .. } => (None, Some(variables)),
+            PartSpec::Regime { params, .. }
+            | PartSpec::General { params, .. }
+            | PartSpec::Roots { params, .. } => (Some(params), None),
+            _ => (None, None),
+        };
+        for entry in &draw.entries {
+            let (key, clash) = if params.is_some_and(|p| p.contains_key(&entry.name)) {
+                ("params", true)
+            } else if variables.is_some_and(|v| v.contains_key(&entry.name)) {
+                ("variables", true)
+            } else {
+                ("", false)
+            };
+            if clash {
+                return Err(ExerciseError::ConflictingKeys {
+                    file: ctx.file.to_string(),
+                    line: part.line_of(key),
+                    scope: Scope::Part {
+                        index: index + 1,
+                        id: Some(part.id.clone()),
+                    },
+                    key: format!("{key}.{}", entry.name),
+                    other: format!("draw.{}", entry.name),
+                    why: "a drawn name already has each student's value; drop it from the part",
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 const TOP_KEYS: &[&str] = &[
@@ -116,6 +177,8 @@ const TOP_KEYS: &[&str] = &[
     "feedback",
     "part",
     "figure",
+    "seed",
+    "draw",
 ];
 pub(super) const PART_COMMON_KEYS: &[&str] =
     &["id", "prompt", "kind", "points", "tolerance", "feedback"];
@@ -220,11 +283,11 @@ fn parse_part(ctx: &Ctx<'_>, index: usize, node: Spanned<Raw>) -> Result<Part, E
                 require,
             }
         }
-        Kind::Number => PartSpec::Number {
-            answer: table.required_expression("answer", "a number part needs `answer`")?,
-            unit: table.string("unit")?.map(|(s, _)| s),
-        },
+        Kind::Number => super::kinds::parse_number(&mut table)?,
         Kind::Regime => parse_regime_part(&mut table)?,
+        Kind::General => super::kinds::parse_general(&mut table)?,
+        Kind::Roots => super::kinds::parse_roots(&mut table)?,
+        Kind::Equation => super::kinds::parse_equation(&mut table)?,
     };
 
     Ok(Part {

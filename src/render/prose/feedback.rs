@@ -298,9 +298,137 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::TooFewConstants { found } => format!(
             "a general solution of a second-order equation has two arbitrary constants (such as C1 and C2); yours has {found}"
         ),
+        Feedback::QuantityName { typed, asked } => format!(
+            "note: the question asks for {asked}; your answer names it {typed} (read as the same quantity)"
+        ),
+        Feedback::Converted {
+            value,
+            written,
+            converted,
+            unit,
+        } => format!(
+            "{} {written} is {} {unit}",
+            short(*value),
+            short(*converted)
+        ),
+        Feedback::UnitMissing { unit } => format!(
+            "give the unit: this answer is a number followed by its unit, such as {unit}"
+        ),
+        Feedback::WrongDimension {
+            value,
+            written,
+            given,
+            wanted,
+            unit,
+            number_right,
+        } => {
+            let gave = given
+                .name()
+                .map(|n| format!("{n} ({written})"))
+                .unwrap_or_else(|| format!("a quantity in {written}"));
+            let asks = wanted
+                .name()
+                .map(|n| format!("{n}, in {unit}"))
+                .unwrap_or_else(|| format!("a quantity in {unit}"));
+            let angular = matches!(
+                (given.name(), wanted.name()),
+                (Some("an angular frequency"), Some("a frequency"))
+                    | (Some("a frequency"), Some("an angular frequency"))
+            );
+            let mut text = format!("you gave {gave}; the question asks for {asks}");
+            if angular {
+                text.push_str(" (the frequency f in Hz and the angular frequency ω in rad/s are related by ω = 2πf)");
+            }
+            if *number_right {
+                text.push_str(&format!(
+                    "; the number {} is right, with the unit {unit}",
+                    short(*value)
+                ));
+            }
+            text
+        }
+        Feedback::DoubleRootOnce => {
+            "note: this is a double root: it counts twice, as s1 = s2".to_string()
+        }
+        Feedback::MissingConjugate { given } => format!(
+            "complex roots of a real equation come in conjugate pairs: with {} the other root is its conjugate, {}",
+            complex(given.0, given.1),
+            complex(given.0, -given.1)
+        ),
+        Feedback::RootsSignSlip => "the signs are flipped: these are the roots of s² − 2bs + a² = 0; the roots of s² + 2bs + a² = 0 are −b ± √(b² − a²)".to_string(),
+        Feedback::RootsPartOff { real_right: true } => "the real part −b = −c/(2m) is right; the imaginary part ±α = ±√(a² − b²) is not".to_string(),
+        Feedback::RootsPartOff { real_right: false } => "the imaginary part ±α = ±√(a² − b²) is right; the real part −b = −c/(2m) is not".to_string(),
+        Feedback::RootsCount { given } => format!(
+            "a second-order equation has two roots (a double root may be given once); you gave {given}"
+        ),
+        Feedback::RootsWrong { right, expected } => {
+            let mut text = match right {
+                0 => "these are not the roots of the characteristic equation s² + 2bs + a² = 0".to_string(),
+                _ => "one of your roots is right, the other is not".to_string(),
+            };
+            if full {
+                let listed: Vec<String> =
+                    expected.0.iter().map(|(re, im)| complex(*re, *im)).collect();
+                text.push_str(&format!(" (the roots are {})", listed.join(", ")));
+            }
+            text
+        }
+        Feedback::RootNotANumber { item } => format!(
+            "`{item}` is not a number; write each root as a number or an expression in numbers, with i for the imaginary unit"
+        ),
+        Feedback::NotAnEquation => {
+            "write an equation, with one `=`, such as s^2 + 4s + 2 = 0".to_string()
+        }
+        Feedback::EquationNotEquivalent { expected } => {
+            if full {
+                format!(
+                    "not the asked equation, nor a multiple of it: it is {}",
+                    expected.0
+                )
+            } else {
+                "not the asked equation, nor a multiple of it: check each coefficient".to_string()
+            }
+        }
+        Feedback::EquationTrivial => {
+            "this equation holds for every value, so it says nothing: write the equation the unknown satisfies".to_string()
+        }
+        Feedback::EquationVariable { yours, expected } => format!(
+            "note: read with {yours} in place of {expected}"
+        ),
+        Feedback::DrawnValues { values } => {
+            if !full {
+                return None;
+            }
+            let listed: Vec<String> = values.iter().map(|(n, v)| format!("{n} = {v}")).collect();
+            format!("your numbers: {}", listed.join(", "))
+        }
         Feedback::DependentTerms => "the two terms are not independent (one is a multiple of the other), so not every initial state can be met; for a double root use C1·e^(st) + C2·t·e^(st)".to_string(),
     };
     Some(Markup::words(text))
+}
+
+/// A complex number as a student writes it: `-0.5 + 1.32288i`, `-2`, `3i`.
+fn complex(re: f64, im: f64) -> String {
+    if im == 0.0 {
+        return short(re);
+    }
+    let imaginary = if (im.abs() - 1.0).abs() < 1e-12 {
+        "i".to_string()
+    } else {
+        format!("{}i", short(im.abs()))
+    };
+    if re == 0.0 {
+        return if im < 0.0 {
+            format!("−{imaginary}")
+        } else {
+            imaginary
+        };
+    }
+    format!(
+        "{} {} {imaginary}",
+        short(re),
+        if im < 0.0 { "−" } else { "+" }
+    )
 }
 
 /// −1, 2, 1/2, π, 1/π, 2π, 1/(2π) by name, any other factor as a number.
@@ -504,6 +632,11 @@ pub fn finding(c: &Check, policy: FeedbackPolicy) -> String {
             format!("read as the number {} with the unit {unit}", short(*value))
         }
         Finding::NotARegimeName => "not a regime name".to_string(),
+        Finding::RootsMatched { matched, of } => format!("{matched} of {of} roots right"),
+        Finding::Proportional { residual } => format!(
+            "largest relative difference from a multiple of the asked equation: {}",
+            error_size(*residual)
+        ),
         Finding::ExpectedRegime { expected } => {
             if full {
                 format!("expected {}", expected.0.words())

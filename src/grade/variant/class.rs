@@ -1,0 +1,215 @@
+//! A class's draws: every student's values, and each part's references prepared once per
+//! distinct draw of the names that part reads.
+//!
+//! The grading cache is keyed by (exercise, part, slot, answer), where a slot is one
+//! distinct set of values of the names the part reads ([`super::Drawer::relevant`]):
+//! students whose draws agree on those names share the part's prepared reference and
+//! every answer read, differentiated and compiled against it, as students of an
+//! exercise without a draw all do.
+
+use super::{Drawer, Variant};
+use crate::grade::exercise::{Exercise, ExerciseError};
+use crate::grade::prepare::{prepare_part, PreparedExercise, PreparedPart};
+use rayon::prelude::*;
+use std::collections::{BTreeMap, HashMap};
+
+/// The per-student versions of one exercise: its file and its drawer.
+pub struct Variants {
+    exercise: Exercise,
+    drawer: Drawer,
+    relevant: Vec<Vec<usize>>,
+}
+
+impl Variants {
+    /// The versions of `exercise`, drawn by `drawer`.
+    pub fn new(exercise: Exercise, drawer: Drawer) -> Variants {
+        let relevant = exercise.parts.iter().map(|p| drawer.relevant(p)).collect();
+        Variants {
+            exercise,
+            drawer,
+            relevant,
+        }
+    }
+
+    /// The exercise as the file gives it.
+    pub fn exercise(&self) -> &Exercise {
+        &self.exercise
+    }
+
+    /// The drawer.
+    pub fn drawer(&self) -> &Drawer {
+        &self.drawer
+    }
+
+    /// `student`'s draw.
+    pub fn draw(&self, student: &str) -> Variant {
+        self.drawer.draw(student)
+    }
+
+    /// What part `part`'s reference depends on in `variant`: the exact values of the
+    /// names it reads.
+    pub fn key(&self, part: usize, variant: &Variant) -> Vec<String> {
+        self.relevant
+            .get(part)
+            .map(|names| {
+                names
+                    .iter()
+                    .filter_map(|&i| variant.values.get(i))
+                    .map(|(_, v)| crate::symbolic::print::ascii(v))
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
+    /// Part `part` prepared for `variant`.
+    pub fn prepare_part(
+        &self,
+        part: usize,
+        variant: &Variant,
+    ) -> Result<PreparedPart, ExerciseError> {
+        prepare_part(&self.exercise, part, &variant.map())
+    }
+}
+
+/// One student's draw of one exercise.
+struct StudentDraw {
+    values: Vec<(String, String)>,
+    slots: Vec<usize>,
+}
+
+/// One exercise's draws for a class.
+struct ExerciseDraws {
+    students: HashMap<String, StudentDraw>,
+    /// `[part][slot]`: the prepared references, or why one could not be prepared.
+    slots: Vec<Vec<Result<PreparedPart, String>>>,
+}
+
+/// The references of a class: for each exercise with a draw, every student's values
+/// and the parts prepared once per slot.
+pub struct Class<'a> {
+    exercises: &'a [PreparedExercise],
+    draws: Vec<Option<ExerciseDraws>>,
+}
+
+impl<'a> Class<'a> {
+    /// Draws for every student of `students` and prepares the references (in
+    /// parallel). Exercises without a draw are left as they are.
+    pub fn new(exercises: &'a [PreparedExercise], students: &[&str]) -> Class<'a> {
+        let draws = exercises
+            .iter()
+            .map(|e| e.variants.as_ref().map(|v| Self::draw_all(v, students)))
+            .collect();
+        Class { exercises, draws }
+    }
+
+    fn draw_all(variants: &Variants, students: &[&str]) -> ExerciseDraws {
+        let parts = variants.exercise.parts.len();
+        let drawn: Vec<(&str, Variant, Vec<Vec<String>>)> = students
+            .par_iter()
+            .map(|&s| {
+                let v = variants.draw(s);
+                let keys = (0..parts).map(|p| variants.key(p, &v)).collect();
+                (s, v, keys)
+            })
+            .collect();
+        // Slots in the order of first appearance (students are sorted), so the same
+        // class gives the same slots.
+        let mut index: Vec<BTreeMap<&[String], usize>> = vec![BTreeMap::new(); parts];
+        let mut representatives: Vec<Vec<&Variant>> = vec![Vec::new(); parts];
+        let mut students_map = HashMap::with_capacity(drawn.len());
+        for (student, variant, keys) in &drawn {
+            let mut slots = Vec::with_capacity(parts);
+            for (p, key) in keys.iter().enumerate() {
+                let next = index[p].len();
+                let slot = *index[p].entry(key.as_slice()).or_insert(next);
+                if slot == next {
+                    representatives[p].push(variant);
+                }
+                slots.push(slot);
+            }
+            students_map.insert(
+                student.to_string(),
+                StudentDraw {
+                    values: variant.texts(),
+                    slots,
+                },
+            );
+        }
+        let jobs: Vec<(usize, &Variant)> = representatives
+            .iter()
+            .enumerate()
+            .flat_map(|(p, vs)| vs.iter().map(move |v| (p, *v)))
+            .collect();
+        let prepared: Vec<Result<PreparedPart, String>> = jobs
+            .par_iter()
+            .map(|(p, v)| variants.prepare_part(*p, v).map_err(|e| e.to_string()))
+            .collect();
+        let mut slots: Vec<Vec<Result<PreparedPart, String>>> =
+            (0..parts).map(|_| Vec::new()).collect();
+        for ((p, _), result) in jobs.iter().zip(prepared) {
+            slots[*p].push(result);
+        }
+        ExerciseDraws {
+            students: students_map,
+            slots,
+        }
+    }
+
+    /// Part `p` of exercise `e` as `student` is graded on it, with its slot (0 for an
+    /// exercise without a draw).
+    pub fn part(
+        &self,
+        e: usize,
+        p: usize,
+        student: &str,
+    ) -> Result<(&PreparedPart, usize), String> {
+        let Some(Some(draws)) = self.draws.get(e) else {
+            return self.exercises[e]
+                .parts
+                .get(p)
+                .map(|part| (part, 0))
+                .ok_or_else(|| "no such part".to_string());
+        };
+        let Some(own) = draws.students.get(student) else {
+            return Err(format!(
+                "no draw was made for student `{student}` of exercise `{}`",
+                self.exercises[e].id
+            ));
+        };
+        let slot = own.slots.get(p).copied().unwrap_or(0);
+        match draws.slots.get(p).and_then(|s| s.get(slot)) {
+            Some(Ok(part)) => Ok((part, slot)),
+            Some(Err(reason)) => Err(format!(
+                "this student's version of the part cannot be graded: {reason}"
+            )),
+            None => Err("no such part".to_string()),
+        }
+    }
+
+    /// The reference prepared for `slot` of part `p` of exercise `e`.
+    pub fn slot(&self, e: usize, p: usize, slot: usize) -> Option<&PreparedPart> {
+        match self.draws.get(e)? {
+            Some(d) => d.slots.get(p)?.get(slot)?.as_ref().ok(),
+            None => self.exercises.get(e)?.parts.get(p),
+        }
+    }
+
+    /// `student`'s values of exercise `e`, when it has a draw.
+    pub fn drawn(&self, e: usize, student: &str) -> Option<&[(String, String)]> {
+        self.draws
+            .get(e)?
+            .as_ref()?
+            .students
+            .get(student)
+            .map(|d| d.values.as_slice())
+    }
+
+    /// How many references were prepared for part `p` of exercise `e` (1 without a
+    /// draw): the number of distinct draws of the names it reads.
+    pub fn slots(&self, e: usize, p: usize) -> usize {
+        match self.draws.get(e) {
+            Some(Some(d)) => d.slots.get(p).map_or(0, Vec::len),
+            _ => 1,
+        }
+    }
+}

@@ -1,0 +1,704 @@
+//! A version of an exercise per student: the `[draw]` table's names drawn for each
+//! student, deterministically, and the statement and prompts filled in with them.
+//!
+//! A student's draw depends on three names only: the course seed (`seed` in the file, or
+//! `--seed`), the exercise id and the student id. They seed the project's own generator
+//! ([`crate::numeric::random`]: SplitMix64 over an FNV-1a hash of the names), so the same
+//! student gets the same numbers on every run, platform and thread count, and another
+//! student other numbers. No global generator is involved.
+//!
+//! Values are exact: a range's values are `lo + i·step` in rationals (written as decimals
+//! when the file wrote decimals), a `choose` list's values are as written, and computed
+//! values (`value = "c/(2*m)"`) are simplified exactly.
+//!
+//! `require` conditions are kept by drawing again, with a bound: when the grid of all
+//! combinations is small (at most [`ENUMERATE`] combinations) every combination is tried
+//! once when the file loads, and students draw uniformly from those that satisfy it (so an
+//! impossible condition is found for certain, and a rare one costs nothing); otherwise a
+//! student draws up to [`ATTEMPTS`] times, and the loader has already checked, by
+//! [`PROBES`] draws, that the condition can be met at all. A student whose attempts all
+//! fail (unlikely unless the condition is rare) gets one of the satisfying combinations
+//! the loader found. Either way a draw always ends.
+
+mod class;
+mod template;
+
+pub use class::{Class, Variants};
+pub use template::{value_text, Format, Template, TemplateError};
+
+use super::exercise::{DrawSource, Exercise, ExerciseError, Part, PartSpec, Scope};
+use crate::numeric::random::{seed_of, Rng};
+use crate::symbolic::compile::Program;
+use crate::symbolic::eval::eval_real;
+use crate::symbolic::print::ascii;
+use crate::symbolic::simplify::simplify;
+use crate::symbolic::Expr;
+use crate::syntax::{read_equation, read_expression, Context, Mode};
+use std::cmp::Ordering;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// Grids of at most this many combinations are searched whole for `require`.
+pub const ENUMERATE: u128 = 100_000;
+/// Draws a student makes, on a larger grid, before taking a fallback.
+pub const ATTEMPTS: usize = 10_000;
+/// Draws the loader makes, on a larger grid, to show that `require` can be met.
+pub const PROBES: usize = 20_000;
+/// Satisfying combinations the loader keeps as fallbacks.
+const FALLBACKS: usize = 64;
+
+/// One student's values: every name of the `[draw]` table, in file order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variant {
+    /// (name, exact value), in file order.
+    pub values: Vec<(String, Expr)>,
+}
+
+impl Variant {
+    /// The values by name.
+    pub fn map(&self) -> BTreeMap<String, Expr> {
+        self.values.iter().cloned().collect()
+    }
+
+    /// The values as exact text (`m = 2.5`, `c = 2*sqrt(10)`), re-readable as expressions.
+    pub fn texts(&self) -> Vec<(String, String)> {
+        self.values
+            .iter()
+            .map(|(n, v)| (n.clone(), ascii(v)))
+            .collect()
+    }
+}
+
+/// A condition `lhs op rhs` on the drawn names.
+struct Condition {
+    lhs: Expr,
+    op: &'static str,
+    rhs: Expr,
+    /// lhs − rhs over the drawn names (computed values substituted), compiled.
+    program: Program,
+    scale: Program,
+}
+
+/// The `[draw]` table of one exercise, read and checked: ready to draw for any student.
+pub struct Drawer {
+    exercise: String,
+    seed: String,
+    /// Every name in file order, with where it comes from.
+    sources: Vec<(String, DrawSource)>,
+    /// The drawn (not computed) names' indexes into `sources`.
+    drawn: Vec<usize>,
+    /// The computed values, read, by index into `sources`.
+    computed: BTreeMap<usize, Expr>,
+    conditions: Vec<Condition>,
+    /// All satisfying combinations (grid indexes of the drawn names), for small grids.
+    feasible: Option<Vec<Vec<u64>>>,
+    /// Some satisfying combinations, for large grids.
+    fallbacks: Vec<Vec<u64>>,
+    /// The templates: the statement and each part's prompt.
+    statement: Option<Template>,
+    prompts: Vec<Option<Template>>,
+}
+
+fn draw_error(exercise: &Exercise, line: usize, key: &str, message: String) -> ExerciseError {
+    ExerciseError::BadExpression {
+        file: exercise.file.clone(),
+        line,
+        scope: Scope::Draw,
+        key: key.to_string(),
+        message,
+    }
+}
+
+/// Splits `c^2 < 4*m*k` at its relation.
+fn relation(text: &str) -> Option<(&str, &'static str, &str)> {
+    for op in ["<=", ">=", "!=", "==", "<", ">", "="] {
+        if let Some((l, r)) = text.split_once(op) {
+            let op = match op {
+                "==" => "=",
+                other => other,
+            };
+            return Some((l, op, r));
+        }
+    }
+    None
+}
+
+impl Drawer {
+    /// Reads the exercise's `[draw]` table, its templates and conditions, and checks that
+    /// the conditions can be met. An exercise without a draw gets a drawer with no names.
+    pub fn new(exercise: &Exercise) -> Result<Drawer, ExerciseError> {
+        let spec = exercise.draw.as_ref();
+        let sources: Vec<(String, DrawSource)> = spec
+            .map(|s| {
+                s.entries
+                    .iter()
+                    .map(|e| (e.name.clone(), e.source.clone()))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let drawn: Vec<usize> = (0..sources.len())
+            .filter(|&i| sources[i].1.count().is_some())
+            .collect();
+        let drawn_names: Vec<&str> = drawn.iter().map(|&i| sources[i].0.as_str()).collect();
+        // Computed values, in file order: each may use the names before it.
+        let mut computed = BTreeMap::new();
+        let mut inline: BTreeMap<String, Expr> = BTreeMap::new();
+        for (i, (name, source)) in sources.iter().enumerate() {
+            let DrawSource::Value { expression } = source else {
+                continue;
+            };
+            let before: Vec<&str> = sources[..i].iter().map(|(n, _)| n.as_str()).collect();
+            let line = spec
+                .and_then(|s| s.entries.get(i))
+                .map_or(exercise.line, |e| e.line);
+            let key = format!("draw.{name}.value");
+            let mut ctx = Context::new(Mode::Expression, &before);
+            ctx.independent = String::new();
+            let e = read_expression(expression, &ctx)
+                .map_err(|err| {
+                    draw_error(
+                        exercise,
+                        line,
+                        &key,
+                        format!("`{expression}` does not read: {err} (a computed value may use the names above it)"),
+                    )
+                })?
+                .value;
+            // In terms of drawn names only, for compiling conditions.
+            let flat = e.substitute(&inline);
+            inline.insert(name.clone(), flat.clone());
+            computed.insert(i, e);
+        }
+        let all_names: Vec<&str> = sources.iter().map(|(n, _)| n.as_str()).collect();
+        let mut conditions = Vec::new();
+        for (text, line) in spec.map(|s| s.require.as_slice()).unwrap_or(&[]) {
+            let Some((l, op, r)) = relation(text) else {
+                return Err(draw_error(
+                    exercise,
+                    *line,
+                    "require",
+                    format!("`{text}` is not a condition; write one with <, <=, >, >=, = or !=, e.g. \"c^2 < 4*m*k\""),
+                ));
+            };
+            let mut ctx = Context::new(Mode::Expression, &all_names);
+            ctx.independent = String::new();
+            let side = |s: &str| {
+                read_expression(s, &ctx).map(|r| r.value).map_err(|err| {
+                    draw_error(
+                        exercise,
+                        *line,
+                        "require",
+                        format!("`{text}` does not read: {err}"),
+                    )
+                })
+            };
+            let (lhs, rhs) = (side(l)?, side(r)?);
+            let compile = |e: &Expr| {
+                Program::compile(&e.substitute(&inline), &drawn_names).map_err(|err| {
+                    draw_error(exercise, *line, "require", format!("`{text}`: {err}"))
+                })
+            };
+            let difference = Expr::minus(lhs.clone(), rhs.clone());
+            let size = Expr::plus(
+                Expr::call(crate::symbolic::Func::Abs, lhs.clone()),
+                Expr::call(crate::symbolic::Func::Abs, rhs.clone()),
+            );
+            conditions.push(Condition {
+                program: compile(&difference)?,
+                scale: compile(&size)?,
+                lhs,
+                op,
+                rhs,
+            });
+        }
+        let template = |text: &Option<String>, line: usize, key: &str, scope: Scope| match text {
+            Some(t) if spec.is_some() => {
+                Template::parse(t, &all_names)
+                    .map(Some)
+                    .map_err(|e| ExerciseError::BadTemplate {
+                        file: exercise.file.clone(),
+                        line,
+                        scope,
+                        key: key.to_string(),
+                        placeholder: e.placeholder,
+                        why: e.why,
+                    })
+            }
+            _ => Ok(None),
+        };
+        let statement = template(
+            &exercise.statement,
+            exercise.line_of("statement"),
+            "statement",
+            Scope::Exercise,
+        )?;
+        let mut prompts = Vec::with_capacity(exercise.parts.len());
+        for (i, part) in exercise.parts.iter().enumerate() {
+            prompts.push(template(
+                &part.prompt,
+                part.line_of("prompt"),
+                "prompt",
+                Scope::Part {
+                    index: i + 1,
+                    id: Some(part.id.clone()),
+                },
+            )?);
+        }
+        let mut drawer = Drawer {
+            exercise: exercise.id.clone(),
+            seed: exercise.seed.clone().unwrap_or_default(),
+            sources,
+            drawn,
+            computed,
+            conditions,
+            feasible: None,
+            fallbacks: Vec::new(),
+            statement,
+            prompts,
+        };
+        drawer.search(exercise)?;
+        Ok(drawer)
+    }
+
+    /// Whether the exercise draws anything.
+    pub fn draws(&self) -> bool {
+        !self.sources.is_empty()
+    }
+
+    /// The names, in file order.
+    pub fn names(&self) -> Vec<&str> {
+        self.sources.iter().map(|(n, _)| n.as_str()).collect()
+    }
+
+    /// The course seed in force.
+    pub fn seed(&self) -> &str {
+        &self.seed
+    }
+
+    fn counts(&self) -> Vec<u64> {
+        self.drawn
+            .iter()
+            .map(|&i| self.sources[i].1.count().unwrap_or(1))
+            .collect()
+    }
+
+    /// Finds the satisfying combinations (small grids) or some of them (large grids), so
+    /// that an infeasible `require` is an error now.
+    fn search(&mut self, exercise: &Exercise) -> Result<(), ExerciseError> {
+        let needs_search = !self.conditions.is_empty() || !self.computed.is_empty();
+        if !needs_search {
+            return Ok(());
+        }
+        let counts = self.counts();
+        let total: u128 = counts
+            .iter()
+            .fold(1u128, |acc, &n| acc.saturating_mul(u128::from(n)));
+        let line = exercise
+            .draw
+            .as_ref()
+            .and_then(|d| d.require.first().map(|(_, l)| *l).or(Some(d.line)))
+            .unwrap_or(exercise.line);
+        if total <= ENUMERATE {
+            let mut feasible = Vec::new();
+            let mut index = vec![0u64; counts.len()];
+            for _ in 0..total {
+                if self.accepts(&index) {
+                    feasible.push(index.clone());
+                }
+                // The next combination, in mixed radix.
+                for (digit, &n) in index.iter_mut().zip(&counts).rev() {
+                    *digit += 1;
+                    if *digit < n {
+                        break;
+                    }
+                    *digit = 0;
+                }
+            }
+            if feasible.is_empty() {
+                return Err(ExerciseError::InfeasibleDraw {
+                    file: exercise.file.clone(),
+                    line,
+                    scope: Scope::Draw,
+                    key: "require".to_string(),
+                    why: format!("all {total} combinations of the drawn values were tried"),
+                });
+            }
+            self.feasible = Some(feasible);
+        } else {
+            let mut rng = Rng::new(seed_of(&["draw-check", &self.exercise]));
+            for _ in 0..PROBES {
+                let index = self.random_index(&mut rng, &counts);
+                if self.accepts(&index) {
+                    self.fallbacks.push(index);
+                    if self.fallbacks.len() >= FALLBACKS {
+                        break;
+                    }
+                }
+            }
+            if self.fallbacks.is_empty() {
+                return Err(ExerciseError::InfeasibleDraw {
+                    file: exercise.file.clone(),
+                    line,
+                    scope: Scope::Draw,
+                    key: "require".to_string(),
+                    why: format!(
+                        "none of {PROBES} random draws from the {total} combinations satisfies it"
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn random_index(&self, rng: &mut Rng, counts: &[u64]) -> Vec<u64> {
+        counts.iter().map(|&n| below(rng, n)).collect()
+    }
+
+    /// The drawn names' exact values at grid `index`.
+    fn drawn_values(&self, index: &[u64]) -> Vec<(usize, Expr)> {
+        self.drawn
+            .iter()
+            .zip(index)
+            .map(|(&i, &k)| {
+                let value = self.sources[i]
+                    .1
+                    .value(k)
+                    .unwrap_or_else(crate::symbolic::Number::zero);
+                (i, Expr::Num(value))
+            })
+            .collect()
+    }
+
+    /// Whether the combination at `index` satisfies every condition and gives finite
+    /// computed values.
+    fn accepts(&self, index: &[u64]) -> bool {
+        let exact = self.drawn_values(index);
+        let floats: Vec<f64> = exact
+            .iter()
+            .map(|(_, e)| match e {
+                Expr::Num(n) => n.to_f64(),
+                _ => f64::NAN,
+            })
+            .collect();
+        let mut values: BTreeMap<String, Expr> = exact
+            .iter()
+            .map(|(i, e)| (self.sources[*i].0.clone(), e.clone()))
+            .collect();
+        for (i, e) in &self.computed {
+            let v = simplify(&e.substitute(&values));
+            if !eval_real(&v, &Default::default()).is_ok_and(f64::is_finite) {
+                return false;
+            }
+            values.insert(self.sources[*i].0.clone(), v);
+        }
+        self.conditions.iter().all(|c| {
+            let d = c.program.eval(&floats);
+            let size = c.scale.eval(&floats);
+            let sign = if d.is_finite() && d.abs() > 1e-9 * size {
+                d.partial_cmp(&0.0)
+            } else {
+                // On the boundary in floating point: decide exactly.
+                exact_sign(&Expr::minus(
+                    c.lhs.substitute(&values),
+                    c.rhs.substitute(&values),
+                ))
+            };
+            let Some(sign) = sign else { return false };
+            match c.op {
+                "<" => sign == Ordering::Less,
+                "<=" => sign != Ordering::Greater,
+                ">" => sign == Ordering::Greater,
+                ">=" => sign != Ordering::Less,
+                "!=" => sign != Ordering::Equal,
+                _ => sign == Ordering::Equal,
+            }
+        })
+    }
+
+    /// The draw of `student`.
+    pub fn draw(&self, student: &str) -> Variant {
+        if !self.draws() {
+            return Variant { values: Vec::new() };
+        }
+        let mut rng = Rng::new(seed_of(&["draw", &self.seed, &self.exercise, student]));
+        let counts = self.counts();
+        let index = match &self.feasible {
+            Some(list) => list[below(&mut rng, list.len() as u64) as usize].clone(),
+            None if self.conditions.is_empty() && self.computed.is_empty() => {
+                self.random_index(&mut rng, &counts)
+            }
+            None => {
+                let mut found = None;
+                for _ in 0..ATTEMPTS {
+                    let index = self.random_index(&mut rng, &counts);
+                    if self.accepts(&index) {
+                        found = Some(index);
+                        break;
+                    }
+                }
+                found.unwrap_or_else(|| {
+                    let k = below(&mut rng, self.fallbacks.len().max(1) as u64) as usize;
+                    self.fallbacks
+                        .get(k)
+                        .cloned()
+                        .unwrap_or_else(|| vec![0; counts.len()])
+                })
+            }
+        };
+        self.variant_at(&index)
+    }
+
+    fn variant_at(&self, index: &[u64]) -> Variant {
+        let mut map: BTreeMap<String, Expr> = BTreeMap::new();
+        for (i, e) in self.drawn_values(index) {
+            map.insert(self.sources[i].0.clone(), e);
+        }
+        let mut values = Vec::with_capacity(self.sources.len());
+        for (i, (name, _)) in self.sources.iter().enumerate() {
+            let value = match self.computed.get(&i) {
+                Some(e) => {
+                    let v = simplify(&e.substitute(&map));
+                    map.insert(name.clone(), v.clone());
+                    v
+                }
+                None => map.get(name).cloned().unwrap_or_else(|| Expr::int(0)),
+            };
+            values.push((name.clone(), value));
+        }
+        Variant { values }
+    }
+
+    /// The statement with `variant`'s values filled in (the file's text when the
+    /// exercise draws nothing).
+    pub fn statement(&self, exercise: &Exercise, variant: &Variant) -> Option<String> {
+        match &self.statement {
+            Some(t) => Some(t.render(&variant.map())),
+            None => exercise.statement.clone(),
+        }
+    }
+
+    /// Part `index`'s prompt with `variant`'s values filled in.
+    pub fn prompt(&self, exercise: &Exercise, index: usize, variant: &Variant) -> Option<String> {
+        match self.prompts.get(index).and_then(Option::as_ref) {
+            Some(t) => Some(t.render(&variant.map())),
+            None => exercise.parts.get(index).and_then(|p| p.prompt.clone()),
+        }
+    }
+
+    /// The names of the draw that part `part` reads (directly, or through a computed
+    /// value it reads), in file order: two students whose values of these agree share
+    /// the part's reference and every answer read against it.
+    pub fn relevant(&self, part: &Part) -> Vec<usize> {
+        let used = symbols_of(part);
+        let mut needed: BTreeSet<usize> = BTreeSet::new();
+        let position = |name: &str| self.sources.iter().position(|(n, _)| n == name);
+        let mut stack: Vec<usize> = match &used {
+            Some(used) => used.iter().filter_map(|n| position(n)).collect(),
+            // A part whose expressions do not read is prepared per whole draw.
+            None => (0..self.sources.len()).collect(),
+        };
+        while let Some(i) = stack.pop() {
+            if needed.insert(i) {
+                if let Some(e) = self.computed.get(&i) {
+                    stack.extend(e.symbols().iter().filter_map(|n| position(n)));
+                }
+            }
+        }
+        needed.into_iter().collect()
+    }
+}
+
+/// The symbols a part's expressions name, or `None` when one does not read.
+fn symbols_of(part: &Part) -> Option<BTreeSet<String>> {
+    let mut out = BTreeSet::new();
+    let expression = |text: &str, out: &mut BTreeSet<String>| -> Option<()> {
+        let e = read_expression(text, &Context::open(Mode::Expression)).ok()?;
+        out.extend(e.value.symbols());
+        Some(())
+    };
+    let equation = |text: &str, out: &mut BTreeSet<String>| -> Option<()> {
+        let e = read_equation(text, &Context::open(Mode::Equation)).ok()?;
+        out.extend(e.value.lhs.symbols());
+        out.extend(e.value.rhs.symbols());
+        Some(())
+    };
+    let answer = |text: &str, out: &mut BTreeSet<String>| -> Option<()> {
+        let e = crate::syntax::read_answer(text, &Context::open(Mode::Answer)).ok()?;
+        out.extend(e.value.symbols());
+        Some(())
+    };
+    let params = |p: &BTreeMap<String, String>, out: &mut BTreeSet<String>| -> Option<()> {
+        for v in p.values() {
+            expression(v, out)?;
+        }
+        Some(())
+    };
+    match &part.spec {
+        PartSpec::Function {
+            equation: eq,
+            x0,
+            v0,
+            answer: a,
+            params: p,
+            ..
+        } => {
+            if let Some(eq) = eq {
+                equation(eq, &mut out)?;
+            }
+            for text in [x0, v0].into_iter().flatten() {
+                expression(text, &mut out)?;
+            }
+            if let Some(a) = a {
+                answer(a, &mut out)?;
+            }
+            params(p, &mut out)?;
+        }
+        PartSpec::Formula {
+            answer: a, require, ..
+        } => {
+            expression(a, &mut out)?;
+            if let Some(r) = require {
+                for side in r.split(['<', '>', '=']) {
+                    if !side.trim().is_empty() {
+                        expression(side, &mut out)?;
+                    }
+                }
+            }
+        }
+        PartSpec::Number { answer: a, .. } => expression(a, &mut out)?,
+        PartSpec::Regime {
+            equation: eq,
+            params: p,
+            ..
+        } => {
+            if let Some(eq) = eq {
+                equation(eq, &mut out)?;
+            }
+            params(p, &mut out)?;
+        }
+        PartSpec::General {
+            equation: eq,
+            params: p,
+        } => {
+            equation(eq, &mut out)?;
+            params(p, &mut out)?;
+        }
+        PartSpec::Roots {
+            equation: eq,
+            params: p,
+            answer: a,
+        } => {
+            if let Some(eq) = eq {
+                equation(eq, &mut out)?;
+            }
+            if let Some(a) = a {
+                for item in a.split([',', ';', '±']) {
+                    let item = item.trim().trim_matches(['{', '}']);
+                    if !item.is_empty() {
+                        let _ = expression(item, &mut out);
+                    }
+                }
+            }
+            params(p, &mut out)?;
+        }
+        PartSpec::Equation { answer: a } => equation(a, &mut out)?,
+    }
+    Some(out)
+}
+
+/// The exact sign of a constant expression, when it can be decided: exactly for
+/// rationals, else in floating point.
+fn exact_sign(e: &Expr) -> Option<Ordering> {
+    let s = simplify(e);
+    if let Expr::Num(n) = &s {
+        return Some(n.cmp(&crate::symbolic::Number::zero()));
+    }
+    let v = eval_real(&s, &Default::default()).ok()?;
+    if !v.is_finite() {
+        return None;
+    }
+    if v.abs() <= 1e-12 {
+        return Some(Ordering::Equal);
+    }
+    v.partial_cmp(&0.0)
+}
+
+/// A uniform integer below `n` (Lemire's multiply-shift: the same on every platform).
+fn below(rng: &mut Rng, n: u64) -> u64 {
+    if n <= 1 {
+        return 0;
+    }
+    ((u128::from(rng.next_u64()) * u128::from(n)) >> 64) as u64
+}
+
+/// What a student is handed: an exercise with their numbers filled in.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Sheet {
+    /// The exercise id.
+    pub id: String,
+    /// Its title.
+    pub title: String,
+    /// Where it comes from.
+    pub source: Option<String>,
+    /// The statement, filled in.
+    pub statement: Option<String>,
+    /// The student's values, (name, exact text), in file order (empty without a draw).
+    pub values: Vec<(String, String)>,
+    /// The parts.
+    pub parts: Vec<SheetPart>,
+}
+
+/// One part of a [`Sheet`].
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SheetPart {
+    /// The part id (what submissions name).
+    pub id: String,
+    /// Its kind.
+    pub kind: super::exercise::Kind,
+    /// Its points.
+    pub points: f64,
+    /// The prompt, filled in.
+    pub prompt: Option<String>,
+    /// The unit the answer is asked in, for number parts.
+    pub unit: Option<String>,
+}
+
+/// `exercise` as `student` sees it (as the file gives it when it draws nothing).
+pub fn sheet(exercise: &Exercise, student: &str) -> Result<Sheet, ExerciseError> {
+    let drawer = Drawer::new(exercise)?;
+    let variant = drawer.draw(student);
+    Ok(Sheet {
+        id: exercise.id.clone(),
+        title: exercise.title.clone(),
+        source: exercise.source.clone(),
+        statement: drawer.statement(exercise, &variant),
+        values: variant.texts(),
+        parts: exercise
+            .parts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| SheetPart {
+                id: p.id.clone(),
+                kind: p.kind(),
+                points: p.points,
+                prompt: drawer.prompt(exercise, i, &variant),
+                unit: match &p.spec {
+                    PartSpec::Number { unit, .. } => unit.clone(),
+                    _ => None,
+                },
+            })
+            .collect(),
+    })
+}
+
+/// `params` with the drawn `values` added (exact text), for the solver: what a part's
+/// equation is solved with for one student.
+pub fn params_with(
+    params: &BTreeMap<String, String>,
+    values: &BTreeMap<String, Expr>,
+) -> Vec<(String, String)> {
+    let mut all = params.clone();
+    for (name, value) in values {
+        all.entry(name.clone()).or_insert_with(|| ascii(value));
+    }
+    all.into_iter().collect()
+}
