@@ -684,9 +684,10 @@ fn numbers_as_expressions_and_with_units() {
         ("-10.07", "the sign is wrong"),
         (
             "10.07 kg",
-            "the number 10.07 is right, but the unit here is m/s^2, not kg",
+            "you gave a mass (kg); the question asks for an acceleration, in m/s^2; the number 10.07 is right",
         ),
-        ("9 kg", "`kg` is not the unit of this answer"),
+        ("9 kg", "you gave a mass (kg)"),
+        ("9 bananas", "`bananas` is not the unit of this answer"),
         ("sqrt(-1)", "is not a finite real number"),
     ];
     for (answer, expected) in table {

@@ -166,6 +166,8 @@ fn number_and_formula_parts_carry_their_settings() {
         PartSpec::Number {
             answer: "4*pi^2*0.5/1.4^2".to_string(),
             unit: Some("m/s^2".to_string()),
+            symbol: None,
+            missing_unit: oscillate::grade::exercise::MissingUnit::Accept,
         }
     );
     let p5 = load("p5");
@@ -221,7 +223,7 @@ fn unknown_top_level_key() {
     ));
     assert_eq!(
         message,
-        "bad.toml:3: unknown key `zzzz` (known keys here: id, title, source, statement, feedback, part, figure)"
+        "bad.toml:3: unknown key `zzzz` (known keys here: id, title, source, statement, feedback, part, figure, seed, draw)"
     );
 }
 
@@ -319,7 +321,7 @@ fn wrong_types() {
 }
 
 #[test]
-fn unknown_kind_lists_the_four() {
+fn unknown_kind_lists_every_kind() {
     let text = format!("{HEADER}\n\n[[part]]\nid = \"p\"\nkind = \"functon\"\n");
     let (e, message) = error(&text);
     assert!(matches!(
@@ -329,7 +331,7 @@ fn unknown_kind_lists_the_four() {
     ));
     assert_eq!(
         message,
-        "bad.toml:7: part \"p\": unknown kind `functon` (did you mean `function`?); use one of function, formula, number, regime"
+        "bad.toml:7: part \"p\": unknown kind `functon` (did you mean `function`?); use one of function, formula, number, regime, general, roots, equation"
     );
 }
 
@@ -597,6 +599,6 @@ fn unknown_key_without_a_kind_lists_every_part_key_once() {
     ));
     assert_eq!(
         message,
-        "bad.toml:5: part \"q\": unknown key `zzzz` (known keys here: id, prompt, kind, points, tolerance, feedback, equation, x0, v0, answer, params, variables, until, partial_credit, require, unit)"
+        "bad.toml:5: part \"q\": unknown key `zzzz` (known keys here: id, prompt, kind, points, tolerance, feedback, equation, x0, v0, answer, params, variables, until, partial_credit, require, unit, symbol, missing_unit)"
     );
 }

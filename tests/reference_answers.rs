@@ -45,7 +45,7 @@ fn key(exercise: &Exercise) -> Vec<(String, String, String, &'static str)> {
             } => add(answer.clone(), "answer"),
             PartSpec::Function { .. } => panic!("{} {}: no reference", exercise.id, part.id),
             PartSpec::Formula { answer, .. } => add(answer.clone(), "answer"),
-            PartSpec::Number { answer, unit } => {
+            PartSpec::Number { answer, unit, .. } => {
                 add(answer.clone(), "answer");
                 let value = number_value(answer).expect("reference number");
                 add(format!("{value:.12}"), "value");
@@ -67,6 +67,9 @@ fn key(exercise: &Exercise) -> Vec<(String, String, String, &'static str)> {
                 }
             }
             PartSpec::Regime { .. } => panic!("{} {}: no reference", exercise.id, part.id),
+            // The section's own files have none of the homework kinds; the homework
+            // set is graded against its keys in tests/homework.rs.
+            other => panic!("{} {}: no key for {:?}", exercise.id, part.id, other.kind()),
         }
     }
     out

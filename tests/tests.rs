@@ -1,5 +1,7 @@
 //! The one integration-test binary; each module has a one-line purpose.
 
+/// The answer kinds beyond x(t): roots lists, equations up to a factor, general solutions, numbers with units and names, regime near-misses.
+mod answer_kinds;
 /// `oscillate::check` table tests: right answers in every form, each diagnosed mistake, NaN, parse errors, partial credit, numbers, formulas, regimes.
 mod check;
 /// `check` without initial values (general solutions with C1, C2), and formulas off by a constant factor.
@@ -12,6 +14,8 @@ mod cli_eval;
 mod cli_grade;
 /// Every command has `--help`; unknown options exit 2.
 mod cli_help;
+/// `exercises show|key --student`, `exercises sheets` (snapshotted) and `grade` with each student's own draw, as a real binary.
+mod cli_homework;
 /// `period`, `simulate` and `identities`: reference periods, closed forms, one exact period, Problem 5 as a property.
 mod cli_numeric;
 /// `oscillate plot` as a real binary: curves, legend, axes, determinism, errors.
@@ -28,6 +32,8 @@ mod feedback;
 mod fidelity;
 /// The README's figure (exercises/figures/p3.svg) matches what the program draws now.
 mod figures;
+/// Per-student variants: the `[draw]` format and its errors, deterministic draws across runs and thread counts, a 1,000-student distribution, `require`, the homework set graded per student.
+mod homework;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
 mod hostile;
 /// Every LaTeX fragment renders under KaTeX's strict mode (needs Node and `katex`; `.ci/run` enables it).

@@ -162,6 +162,11 @@ fn strip_unit<'a>(answer: &'a str, unit: Option<&str>) -> (&'a str, bool) {
         }
         collected.insert(0, c);
         if collected == squeezed_unit {
+            // The unit is a word of its own: `s` does not end `seconds`.
+            let before = trimmed[..i].chars().next_back();
+            if before.is_some_and(char::is_alphabetic) {
+                break;
+            }
             return (&trimmed[..i], true);
         }
         if collected.len() > squeezed_unit.len() {

@@ -77,6 +77,19 @@ fn suggestion(typed: &str) -> Option<Regime> {
             .collect()
     };
     let typed = squeeze(typed);
+    // A word that is part of several names (`damped`) is not a typo of one of
+    // them: the feedback lists the four instead of guessing.
+    let containing = Regime::ALL
+        .into_iter()
+        .filter(|r| {
+            let name: String = squeeze(r.words()).into_iter().collect();
+            let word: String = typed.iter().collect();
+            name.contains(&word)
+        })
+        .count();
+    if containing >= 2 {
+        return None;
+    }
     Regime::ALL
         .into_iter()
         .map(|r| (distance(&typed, &squeeze(r.words())), r))

@@ -82,10 +82,21 @@ pub fn latex(student: &str, sheets: &[Sheet]) -> String {
             out.push_str(&format!("\\emph{{{}}}\n\n", escape_text(s)));
         }
         if let Some(s) = &sheet.statement {
+            // Indented lines (a displayed equation) are set apart in typewriter type;
+            // the other lines keep their breaks.
             let lines: Vec<String> = s
                 .trim()
                 .lines()
-                .map(|l| escape_text(l.trim_end()))
+                .map(|l| {
+                    if l.starts_with("    ") {
+                        format!(
+                            "\n\\begin{{quote}}\\texttt{{{}}}\\end{{quote}}\n",
+                            escape_text(l.trim())
+                        )
+                    } else {
+                        escape_text(l.trim_end())
+                    }
+                })
                 .collect();
             out.push_str(&lines.join("\\\\\n").replace("\\\\\n\\\\\n", "\n\n"));
             out.push_str("\n\n");

@@ -139,6 +139,7 @@ impl Drawer {
             .filter(|&i| sources[i].1.count().is_some())
             .collect();
         let drawn_names: Vec<&str> = drawn.iter().map(|&i| sources[i].0.as_str()).collect();
+        split_in_equations(exercise, &sources)?;
         // Computed values, in file order: each may use the names before it.
         let mut computed = BTreeMap::new();
         let mut inline: BTreeMap<String, Expr> = BTreeMap::new();
@@ -505,6 +506,52 @@ impl Drawer {
         }
         needed.into_iter().collect()
     }
+}
+
+/// Equations read a run of letters as a product of known letters (`Rm` is R·m), so a
+/// drawn name of several letters cannot appear in one; the loader says so rather than
+/// leave a stray symbol for the grader to find.
+fn split_in_equations(
+    exercise: &Exercise,
+    sources: &[(String, DrawSource)],
+) -> Result<(), ExerciseError> {
+    let words = |text: &str| -> BTreeSet<String> {
+        text.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+            .filter(|w| !w.is_empty())
+            .map(str::to_string)
+            .collect()
+    };
+    for part in &exercise.parts {
+        let equation = match &part.spec {
+            PartSpec::Function { equation, .. }
+            | PartSpec::Regime { equation, .. }
+            | PartSpec::Roots { equation, .. } => equation.clone(),
+            PartSpec::General { equation, .. } => Some(equation.clone()),
+            PartSpec::Equation { answer } => Some(answer.clone()),
+            _ => None,
+        };
+        let Some(equation) = equation else { continue };
+        let used = words(&equation);
+        for (i, (name, _)) in sources.iter().enumerate() {
+            let letters_only = name.chars().count() > 1 && name.chars().all(char::is_alphabetic);
+            if letters_only && used.contains(name) {
+                let line = exercise
+                    .draw
+                    .as_ref()
+                    .and_then(|d| d.entries.get(i))
+                    .map_or(exercise.line, |e| e.line);
+                return Err(ExerciseError::BadName {
+                    file: exercise.file.clone(),
+                    line,
+                    scope: Scope::Draw,
+                    key: format!("draw.{name}"),
+                    name: name.clone(),
+                    why: "is used in an equation, where a run of letters reads as a product (`Rm` is R·m); name it with one letter, or add a digit or `_` (`R_m`, `x0`)",
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The symbols a part's expressions name, or `None` when one does not read.

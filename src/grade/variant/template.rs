@@ -158,7 +158,8 @@ impl Template {
                     // read as 5/(2x'').
                     let glued = matches!(self.pieces.get(i + 1), Some(Piece::Text(next))
                         if next.starts_with(|c: char| c.is_alphanumeric() || c == '('));
-                    let compound = text.contains(['/', '*', '+', '(']) || text[1..].contains('-');
+                    let compound = text.contains(['/', '*', '+', '('])
+                        || text.get(1..).is_some_and(|t| t.contains('-'));
                     if glued && compound {
                         out.push_str(&format!("({text})"));
                     } else {

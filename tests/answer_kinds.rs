@@ -1,0 +1,436 @@
+//! The answer kinds a course asks for, each with right, wrong and malformed answers:
+//! roots lists, equations up to a factor, general solutions, numbers with units and
+//! names, and regime near-misses. Assertions are on the typed feedback.
+
+use oscillate::check::equation::PreparedEquation;
+use oscillate::check::general::check_general;
+use oscillate::check::number::{check_number, check_number_spec, MissingUnit, NumberSpec};
+use oscillate::check::regime::check_regime;
+use oscillate::check::roots::PreparedRoots;
+use oscillate::check::units::{Dimension, Unit, UnitError};
+use oscillate::check::{Feedback, FeedbackPolicy, Outcome};
+use oscillate::grade::exercise::parse_exercise;
+use oscillate::grade::prepare::prepare;
+use oscillate::ode::Regime;
+use oscillate::render::prose::feedback::lines;
+use oscillate::render::text::markup;
+use std::collections::BTreeMap;
+
+fn words(o: &Outcome, policy: FeedbackPolicy) -> String {
+    lines(&o.feedback, o.correct, policy)
+        .iter()
+        .map(markup)
+        .collect::<Vec<_>>()
+        .join(" | ")
+}
+
+fn has(o: &Outcome, pred: impl Fn(&Feedback) -> bool) -> bool {
+    o.feedback.iter().any(pred)
+}
+
+// ---- roots ------------------------------------------------------------------------------
+
+fn roots(equation: &str) -> PreparedRoots {
+    PreparedRoots::from_equation(equation, &[], 1e-3).expect("roots")
+}
+
+#[track_caller]
+fn roots_right(equation: &str, answer: &str) {
+    let o = roots(equation).check(answer);
+    assert!(o.correct, "{answer}: {o:#?}");
+}
+
+#[track_caller]
+fn roots_wrong(equation: &str, answer: &str, expected: impl Fn(&Feedback) -> bool) -> Outcome {
+    let o = roots(equation).check(answer);
+    assert!(!o.correct, "{answer} should be wrong");
+    assert!(has(&o, expected), "{answer}: {:#?}", o.feedback);
+    o
+}
+
+#[test]
+fn roots_in_any_order_and_form() {
+    // s^2 + 4s + 2 = 0: -2 ± √2.
+    let eq = "x'' + 4x' + 2x = 0";
+    for answer in [
+        "-2 ± √2",
+        "-2 ± sqrt(2)",
+        "-2 +- sqrt(2)",
+        "-2 - sqrt(2), -2 + sqrt(2)",
+        "{-0.5858, -3.4142}",
+        "s = -3.41421, -0.585786",
+        "s1 = -2 + sqrt(2); s2 = -2 - sqrt(2)",
+        "(-4 ± sqrt(8))/2",
+        "[-2+√2, -2-√2]",
+    ] {
+        roots_right(eq, answer);
+    }
+    // s^2 + s + 2 = 0: -1/2 ± (√7/2)i.
+    let eq = "x'' + x' + 2x = 0";
+    for answer in [
+        "-1/2 + (√7/2)i, -1/2 - (√7/2)i",
+        "-1/2 ± i√7/2",
+        "-0.5 ± 1.3229j",
+        "-1/2 - sqrt(7)/2*i, -1/2 + sqrt(7)/2*i",
+        "(-1 ± sqrt(-7))/2",
+    ] {
+        roots_right(eq, answer);
+    }
+    // A double root, once or twice: s^2 + 6s + 9 = 0.
+    let eq = "x'' + 6x' + 9x = 0";
+    roots_right(eq, "-3, -3");
+    let o = roots(eq).check("-3");
+    assert!(o.correct && has(&o, |f| *f == Feedback::DoubleRootOnce));
+    // Undamped: ±2i.
+    roots_right("x'' + 4x = 0", "±2i");
+    roots_right("x'' + 4x = 0", "2i, -2i");
+}
+
+#[test]
+fn roots_mistakes_are_named() {
+    let eq = "x'' + x' + 2x = 0";
+    // One of a conjugate pair, or the same root twice.
+    roots_wrong(eq, "-1/2 + (√7/2)i", |f| {
+        matches!(f, Feedback::MissingConjugate { .. })
+    });
+    roots_wrong(eq, "-1/2 + (√7/2)i, -1/2 + (√7/2)i", |f| {
+        matches!(f, Feedback::MissingConjugate { .. })
+    });
+    // A sign slip: the roots of s^2 - s + 2.
+    roots_wrong(eq, "1/2 ± (√7/2)i", |f| *f == Feedback::RootsSignSlip);
+    roots_wrong("x'' + 4x' + 2x = 0", "2 ± √2", |f| {
+        *f == Feedback::RootsSignSlip
+    });
+    // The natural frequency for the imaginary part: real part right.
+    roots_wrong(eq, "-1/2 ± √2 i", |f| {
+        *f == Feedback::RootsPartOff { real_right: true }
+    });
+    // One right, one wrong; too many.
+    let o = roots_wrong("x'' + 3x' + 2x = 0", "-1, -3", |f| {
+        matches!(f, Feedback::RootsWrong { right: 1, .. })
+    });
+    // The roots are secret under `hint`, shown under `full`.
+    assert!(!words(&o, FeedbackPolicy::Hint).contains("the roots are"));
+    let full = words(&o, FeedbackPolicy::Full);
+    assert!(
+        full.contains("the roots are -2, -1") || full.contains("the roots are -1, -2"),
+        "{full}"
+    );
+    roots_wrong("x'' + 3x' + 2x = 0", "-1, -2, -3", |f| {
+        matches!(f, Feedback::RootsCount { given: 3 })
+    });
+    // Malformed: a name, a bracket, two ±.
+    roots_wrong("x'' + 3x' + 2x = 0", "-1, k", |f| {
+        matches!(f, Feedback::Unreadable { .. })
+    });
+    roots_wrong("x'' + 3x' + 2x = 0", "-1, (-2", |f| {
+        matches!(f, Feedback::Unreadable { .. })
+    });
+    roots_wrong("x'' + 3x' + 2x = 0", "1 ± 2 ± 3", |f| {
+        matches!(f, Feedback::RootsCount { .. })
+    });
+    assert!(has(&roots("x'' + 3x' + 2x = 0").check("  "), |f| *f
+        == Feedback::Empty));
+    // Written out as the reference.
+    let r = PreparedRoots::from_answer("-2 ± sqrt(2)", 1e-3).unwrap();
+    assert!(r.check("-0.5858, -3.4142").correct);
+    assert!(PreparedRoots::from_answer("-1, -2, -3", 1e-3).is_err());
+}
+
+// ---- equations ----------------------------------------------------------------------------
+
+fn equation(reference: &str) -> PreparedEquation {
+    PreparedEquation::prepare(reference, &BTreeMap::new(), 1e-3, &["test", "eq"]).unwrap()
+}
+
+#[test]
+fn equations_up_to_a_factor_and_rearrangement() {
+    let e = equation("s^2 + 4*s + 2 = 0");
+    for answer in [
+        "s^2 + 4s + 2 = 0",
+        "2s^2 + 8s + 4 = 0",
+        "s^2 = -4s - 2",
+        "-s² - 4s - 2 = 0",
+        "0.5s^2 + 2s + 1 = 0",
+        "s(s + 4) + 2 = 0",
+    ] {
+        assert!(e.check(answer).correct, "{answer}");
+    }
+    // Another letter is read as the asked one's, with a note.
+    let o = e.check("r^2 + 4r + 2 = 0");
+    assert!(o.correct);
+    assert!(has(
+        &o,
+        |f| matches!(f, Feedback::EquationVariable { yours, expected } if yours == "r" && expected == "s")
+    ));
+    for answer in [
+        "s^2 + 4s - 2 = 0",
+        "s^2 + 2s + 4 = 0",
+        "s^2 + 4s = 0",
+        "s^2 + 4.1s + 2 = 0",
+    ] {
+        let o = e.check(answer);
+        assert!(!o.correct, "{answer}");
+        assert!(has(&o, |f| matches!(
+            f,
+            Feedback::EquationNotEquivalent { .. }
+        )));
+        assert!(!words(&o, FeedbackPolicy::Hint).contains("s² + 4·s + 2"));
+    }
+    assert!(has(&e.check("s = s"), |f| *f == Feedback::EquationTrivial));
+    // Malformed: no `=`, two, a bracket.
+    assert!(has(&e.check("s^2 + 4s + 2"), |f| *f == Feedback::NotAnEquation));
+    assert!(has(&e.check("s^2 = 4s = 2"), |f| *f == Feedback::NotAnEquation));
+    assert!(has(&e.check("s^2 + (4s = 2"), |f| matches!(
+        f,
+        Feedback::Unreadable { .. }
+    )));
+    // The reduced ODE, with drawn values substituted into the reference.
+    let values = BTreeMap::from([
+        ("m".to_string(), oscillate::symbolic::Expr::int(5)),
+        ("c".to_string(), oscillate::symbolic::Expr::int(20)),
+        ("k".to_string(), oscillate::symbolic::Expr::int(10)),
+    ]);
+    let ode = PreparedEquation::prepare("m*x'' + c*x' + k*x = 0", &values, 1e-3, &["t"]).unwrap();
+    assert!(ode.check("x'' + 4x' + 2x = 0").correct);
+    assert!(ode.check("x'' = -4x' - 2x").correct);
+    assert!(!ode.check("x'' + 20x' + 10x = 0").correct);
+}
+
+// ---- general solutions --------------------------------------------------------------------
+
+#[test]
+fn general_solutions_right_wrong_and_malformed() {
+    let check = |answer: &str| {
+        check_general("x'' + 4x' + 4x = 0", &[], answer, 1e-3, &["hw", "g"]).unwrap()
+    };
+    assert!(check("C1 e^(-2t) + C2 t e^(-2t)").correct);
+    assert!(check("(A + B*t)*exp(-2*t)").correct);
+    let o = check("C1 e^(-2t) + C2 e^(-2t)");
+    assert!(!o.correct && has(&o, |f| *f == Feedback::DependentTerms));
+    let o = check("C1 e^(-2t)");
+    assert!(has(&o, |f| matches!(
+        f,
+        Feedback::TooFewConstants { found: 1 }
+    )));
+    let o = check("C1 e^(2t) + C2 t e^(2t)");
+    assert!(has(&o, |f| matches!(
+        f,
+        Feedback::NotAGeneralSolution { .. }
+    )));
+    let o = check("C1 e^(-2t) + ");
+    assert!(has(&o, |f| matches!(f, Feedback::Unreadable { .. })));
+}
+
+// ---- numbers, units and names -------------------------------------------------------------
+
+fn p6() -> oscillate::grade::prepare::PreparedExercise {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/p6.toml")).unwrap();
+    prepare(&parse_exercise("p6.toml", &text).unwrap()).unwrap()
+}
+
+#[test]
+fn problem_6_in_any_unit() {
+    let p6 = p6();
+    let trip = p6.part("b").unwrap();
+    let speed = p6.part("c").unwrap();
+    for answer in [
+        "84.3 min",
+        "84.32",
+        "5,059 s",
+        "5059 s",
+        "5059 seconds",
+        "1.4053 h",
+        "T = 84.3 min",
+        "84.3min",
+    ] {
+        let o = trip.check("p6", "s", answer);
+        assert!(o.correct, "{answer}: {:#?}", o.feedback);
+    }
+    let o = trip.check("p6", "s", "5,059 s");
+    assert!(has(
+        &o,
+        |f| matches!(f, Feedback::Converted { unit, .. } if unit == "min")
+    ));
+    for answer in [
+        "17,660 mph",
+        "7,895 m/s",
+        "17660 mi/h",
+        "28,421 km/h",
+        "17660 miles per hour",
+        "v = 7895 m/s",
+    ] {
+        let o = speed.check("p6", "s", answer);
+        assert!(o.correct, "{answer}: {:#?}", o.feedback);
+    }
+    // A length for a time says so.
+    let o = trip.check("p6", "s", "5059 m");
+    assert!(!o.correct);
+    let dim = |u: &str| Unit::parse(u).unwrap().dimension;
+    assert!(has(
+        &o,
+        |f| matches!(f, Feedback::WrongDimension { given, wanted, .. } if *given == dim("m") && *wanted == dim("s"))
+    ));
+    assert!(words(&o, FeedbackPolicy::Hint)
+        .contains("you gave a length (m); the question asks for a time, in min"));
+    // 32 ft/s^2 instead of 32.17 misses the default 0.1% tolerance of p6 (b).
+    assert!(!trip.check("p6", "s", "84.54 min").correct);
+}
+
+#[test]
+fn number_units_names_and_the_missing_unit_policy() {
+    let spec = |unit: Option<&'static str>, symbol: Option<&'static str>, missing: MissingUnit| {
+        NumberSpec {
+            expected: 1.5708,
+            tolerance: 1e-3,
+            unit,
+            symbol,
+            missing_unit: missing,
+        }
+    };
+    let s = spec(Some("s"), Some("T"), MissingUnit::Accept);
+    for answer in [
+        "1.57 s",
+        "1.57 sec",
+        "1.57 seconds",
+        "1570 ms",
+        "0.02618 min",
+        "T = 1.5708 s",
+        "pi/2 s",
+        "1.5708",
+    ] {
+        assert!(check_number_spec(answer, &s).correct, "{answer}");
+    }
+    // Another name: right, with a warning; Greek spelled out is the same name.
+    let o = check_number_spec("t = 1.57 s", &s);
+    assert!(
+        o.correct
+            && has(
+                &o,
+                |f| matches!(f, Feedback::QuantityName { typed, asked } if typed == "t" && asked == "T")
+            )
+    );
+    let w = spec(Some("rad/s"), Some("ω"), MissingUnit::Accept);
+    let o = check_number_spec("omega = 1.5708 rad/s", &w);
+    assert!(o.correct && !has(&o, |f| matches!(f, Feedback::QuantityName { .. })));
+    let o = check_number_spec("ω = 1.5708 rad/s", &w);
+    assert!(o.correct && o.feedback.len() == 1, "{:#?}", o.feedback);
+    // rad/s is not Hz: the angular frequency for the frequency is named.
+    let hz = spec(Some("Hz"), None, MissingUnit::Accept);
+    let o = check_number_spec("1.5708 rad/s", &hz);
+    assert!(!o.correct);
+    assert!(words(&o, FeedbackPolicy::Hint).contains("ω = 2πf"));
+    assert!(check_number_spec("1.5708 1/s", &hz).correct);
+    // The missing-unit policy.
+    let strict = spec(Some("s"), None, MissingUnit::Reject);
+    let o = check_number_spec("1.5708", &strict);
+    assert!(
+        !o.correct
+            && has(
+                &o,
+                |f| matches!(f, Feedback::UnitMissing { unit } if unit == "s")
+            )
+    );
+    assert!(check_number_spec("1.5708 s", &strict).correct);
+    let o = check_number_spec("1.5708", &spec(Some("s"), None, MissingUnit::Accept));
+    assert!(o.correct && has(&o, |f| matches!(f, Feedback::UnitNote { .. })));
+    // Degrees for an angle in radians are converted.
+    let rad = NumberSpec {
+        expected: std::f64::consts::FRAC_PI_4,
+        ..spec(Some("rad"), None, MissingUnit::Accept)
+    };
+    for answer in ["45°", "45 deg", "45 degrees", "0.7854 rad", "0.7854"] {
+        assert!(check_number_spec(answer, &rad).correct, "{answer}");
+    }
+    // Malformed: an unknown unit, a stray word, a bad number.
+    let o = check_number("1.57 parsecs", 1.5708, 1e-3, Some("s"));
+    assert!(
+        has(&o, |f| matches!(f, Feedback::OtherUnit { .. })),
+        "{:#?}",
+        o.feedback
+    );
+    assert!(!check_number("1.57 s s s", 1.5708, 1e-3, Some("s")).correct);
+    assert!(!check_number("1..57 s", 1.5708, 1e-3, Some("s")).correct);
+    // Units of every dimension the course uses.
+    let table = [
+        ("2.5 kg", "g", 2500.0),
+        ("3 N/m", "kg/s^2", 3.0),
+        ("10 N", "kg*m/s^2", 10.0),
+        ("1 ft/s^2", "m/s²", 0.3048),
+        ("1 km", "m", 1000.0),
+        ("12 in", "ft", 1.0),
+        ("1 mi", "ft", 5280.0),
+        ("100 cm", "mm", 1000.0),
+        ("36 km/h", "m/s", 10.0),
+        ("1 h", "s", 3600.0),
+    ];
+    for (answer, unit, expected) in table {
+        assert!(
+            check_number(answer, expected, 1e-9, Some(unit)).correct,
+            "{answer} in {unit}"
+        );
+    }
+}
+
+#[test]
+fn unit_errors_are_data() {
+    assert!(matches!(
+        Unit::parse("furlongs"),
+        Err(UnitError::Unknown { .. })
+    ));
+    assert!(matches!(
+        Unit::parse("meterz"),
+        Err(UnitError::Unknown {
+            suggestion: Some("m"),
+            ..
+        })
+    ));
+    assert_eq!(Unit::parse("N").unwrap().dimension.name(), Some("a force"));
+    assert_eq!(Dimension::NONE.name(), Some("a pure number"));
+    assert!(UnitError::Unknown {
+        word: "x".into(),
+        suggestion: None
+    }
+    .to_string()
+    .contains("the units are s, ms, min"));
+}
+
+// ---- regimes ------------------------------------------------------------------------------
+
+#[test]
+fn regime_near_misses_list_the_four_names() {
+    for typed in ["damped", "Damped", "damping", "critically"] {
+        let o = check_regime(typed, &[Regime::Underdamped], None);
+        assert!(!o.correct || typed == "critically", "{typed}");
+        if typed == "critically" {
+            continue;
+        }
+        assert!(
+            has(&o, |f| matches!(
+                f,
+                Feedback::NotARegime {
+                    suggestion: None,
+                    ..
+                }
+            )),
+            "{typed}: {:#?}",
+            o.feedback
+        );
+        let said = words(&o, FeedbackPolicy::Hint);
+        assert!(
+            said.contains("undamped, underdamped, critically damped, overdamped"),
+            "{said}"
+        );
+        assert!(!said.contains("did you mean"), "{said}");
+    }
+    // A real typo still gets its suggestion.
+    let o = check_regime("overdampd", &[Regime::Overdamped], None);
+    assert!(has(&o, |f| matches!(
+        f,
+        Feedback::NotARegime {
+            suggestion: Some(Regime::Overdamped),
+            ..
+        }
+    )));
+}

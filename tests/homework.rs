@@ -1,0 +1,603 @@
+//! Per-student variants: the `[draw]` format and its errors, deterministic draws (across
+//! runs and thread counts), their distribution over a 1,000-student roster, `require`,
+//! templates, and the homework set graded against each student's own numbers.
+
+use oscillate::check::Feedback;
+use oscillate::grade::batch::{grade, Graded, Status};
+use oscillate::grade::exercise::{parse_exercise, Exercise, ExerciseError, PartSpec, Scope};
+use oscillate::grade::prepare::{prepare, PreparedExercise};
+use oscillate::grade::submission::{Row, Submission};
+use oscillate::grade::variant::{params_with, sheet, Class, Drawer};
+use oscillate::ode::solve_text;
+use oscillate::symbolic::print::ascii;
+use std::collections::{BTreeMap, BTreeSet};
+
+const HOMEWORK: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/homework");
+
+/// Every file of the homework set, parsed, in name order.
+pub fn homework() -> Vec<Exercise> {
+    let mut paths: Vec<_> = std::fs::read_dir(HOMEWORK)
+        .expect("exercises/homework/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    paths
+        .iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(p).unwrap();
+            let name = p.file_name().unwrap().to_string_lossy().to_string();
+            let e = parse_exercise(&name, &text).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(
+                format!("{}.toml", e.id),
+                name,
+                "a file is named after its id"
+            );
+            e
+        })
+        .collect()
+}
+
+fn load(id: &str) -> Exercise {
+    homework().into_iter().find(|e| e.id == id).unwrap()
+}
+
+fn value(e: &Exercise, student: &str, name: &str) -> String {
+    let d = Drawer::new(e).unwrap();
+    d.draw(student)
+        .texts()
+        .into_iter()
+        .find(|(n, _)| n == name)
+        .unwrap()
+        .1
+}
+
+const HEADER: &str = "id = \"d\"\ntitle = \"Drawn\"\nseed = \"s\"\n";
+const PART: &str =
+    "\n[[part]]\nid = \"T\"\nkind = \"number\"\nanswer = \"2*pi*sqrt(m/k)\"\nunit = \"s\"\n";
+
+#[track_caller]
+fn bad(draw: &str) -> (ExerciseError, String) {
+    let text = format!("{HEADER}\n[draw]\n{draw}\n{PART}");
+    match parse_exercise("bad.toml", &text) {
+        Ok(_) => panic!("expected an error for {draw}"),
+        Err(e) => {
+            let m = e.to_string();
+            (e, m)
+        }
+    }
+}
+
+// ---- the format ---------------------------------------------------------------------------
+
+#[test]
+fn every_homework_file_loads_and_prepares() {
+    let all = homework();
+    let ids: Vec<&str> = all.iter().map(|e| e.id.as_str()).collect();
+    assert_eq!(
+        ids,
+        [
+            "hw-critical",
+            "hw-overdamped",
+            "hw-p3",
+            "hw-p4",
+            "hw-p5",
+            "hw-p6",
+            "hw-pendulum",
+            "hw-undamped",
+            "hw-underdamped"
+        ]
+    );
+    for e in &all {
+        assert!(e.draw.is_some(), "{} draws", e.id);
+        let p = prepare(e).unwrap_or_else(|err| panic!("{err}"));
+        assert!(p.variants.is_some());
+        // Every student's version prepares, for a few students.
+        let v = p.variants.as_ref().unwrap();
+        for s in ["s001", "s002", "alice", ""] {
+            let variant = v.draw(s);
+            for i in 0..e.parts.len() {
+                v.prepare_part(i, &variant)
+                    .unwrap_or_else(|err| panic!("{} {s}: {err}", e.id));
+            }
+        }
+    }
+    // The set has every part kind the issue asks for.
+    let kinds: BTreeSet<&str> = all
+        .iter()
+        .flat_map(|e| e.parts.iter().map(|p| p.kind().name()))
+        .collect();
+    for kind in [
+        "function", "regime", "roots", "general", "number", "equation",
+    ] {
+        assert!(kinds.contains(kind), "{kind}");
+    }
+}
+
+#[test]
+fn the_draw_table_reads_exactly() {
+    let e = load("hw-undamped");
+    let draw = e.draw.as_ref().unwrap();
+    let names: Vec<&str> = draw.entries.iter().map(|d| d.name.as_str()).collect();
+    assert_eq!(names, ["m", "k", "x0"]);
+    assert_eq!(draw.entries[0].source.count(), Some(19));
+    assert_eq!(draw.entries[1].source.count(), Some(39));
+    // 0.5 steps are exact decimals, not doubles.
+    let values: BTreeSet<String> = (0..19)
+        .map(|i| {
+            ascii(&oscillate::symbolic::Expr::Num(
+                draw.entries[0].source.value(i).unwrap(),
+            ))
+        })
+        .collect();
+    assert!(values.contains("9.5") && values.contains("1") && values.contains("10"));
+    assert_eq!(e.seed.as_deref(), Some("oscillate-homework"));
+    // A step of 0.1 gives tenths exactly.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [0.1, 0.3], step = 0.1 }}\nk = {{ range = [1, 2] }}\n{PART}");
+    let e = parse_exercise("ok.toml", &text).unwrap();
+    let source = &e.draw.as_ref().unwrap().entries[0].source;
+    assert_eq!(source.count(), Some(3));
+    let third = ascii(&oscillate::symbolic::Expr::Num(source.value(2).unwrap()));
+    assert_eq!(third, "0.3");
+    // Fractions as strings.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [\"1/3\", 1], step = \"1/3\" }}\nk = {{ choose = [\"1/2\", 2] }}\n{PART}");
+    let e = parse_exercise("ok.toml", &text).unwrap();
+    assert_eq!(e.draw.as_ref().unwrap().entries[0].source.count(), Some(3));
+}
+
+#[test]
+fn draw_errors_name_the_line_and_key() {
+    let (e, m) = bad("m = { rnage = [1, 10], step = 1 }\nk = { range = [1, 2] }");
+    assert!(
+        matches!(e, ExerciseError::UnknownKey { line: 6, ref key, suggestion: Some(ref s), .. } if key == "draw.m.rnage" && s == "range"),
+        "{m}"
+    );
+    assert_eq!(
+        m,
+        "bad.toml:6: draw: unknown key `draw.m.rnage` (did you mean `range`?)"
+    );
+    let (e, m) = bad("m = { range = [1, 10], step = 0 }\nk = { range = [1, 2] }");
+    assert!(matches!(e, ExerciseError::BadStep { line: 6, .. }), "{m}");
+    assert!(m.contains("a step must be greater than 0"), "{m}");
+    let (e, m) = bad("m = { range = [1, 10], step = \"big\" }\nk = { range = [1, 2] }");
+    assert!(matches!(e, ExerciseError::WrongType { line: 6, .. }), "{m}");
+    let (e, _) = bad("m = { range = [10, 1] }\nk = { range = [1, 2] }");
+    assert!(matches!(e, ExerciseError::BadRange { line: 6, .. }));
+    let (e, m) = bad("m = { range = [0.5, 2] }\nk = { range = [1, 2] }");
+    assert!(
+        matches!(e, ExerciseError::MissingKey { ref key, .. } if key == "draw.m.step"),
+        "{m}"
+    );
+    let (e, _) = bad("m = { range = [1, 2], choose = [1, 2] }\nk = { range = [1, 2] }");
+    assert!(matches!(e, ExerciseError::ConflictingKeys { .. }));
+    let (e, _) = bad("m = 5\nk = { range = [1, 2] }");
+    assert!(matches!(e, ExerciseError::WrongType { line: 6, .. }));
+    let (e, _) = bad("m = { choose = [] }\nk = { range = [1, 2] }");
+    assert!(matches!(e, ExerciseError::EmptyValue { .. }));
+    let (e, _) = bad("t = { range = [1, 2] }\nm = 1");
+    assert!(matches!(e, ExerciseError::BadName { ref key, .. } if key == "draw.t"));
+    let (e, m) = bad("m = { range = [1, 2], step = 1e-12 }\nk = { range = [1, 2] }");
+    assert!(matches!(e, ExerciseError::BadStep { .. }), "{m}");
+    let (e, _) = bad("m = { value = \"k +\" }\nk = { range = [1, 2] }");
+    assert!(matches!(
+        e,
+        ExerciseError::BadExpression {
+            scope: Scope::Draw,
+            line: 6,
+            ..
+        }
+    ));
+    // A computed value may use only the names above it.
+    let (e, m) = bad("m = { value = \"2*k\" }\nk = { range = [1, 2] }");
+    assert!(matches!(e, ExerciseError::BadExpression { .. }), "{m}");
+    let (e, m) = bad("m = { range = [1, 2] }\nk = { range = [1, 2] }\nrequire = \"m + k\"");
+    assert!(
+        matches!(e, ExerciseError::BadExpression { line: 8, ref key, .. } if key == "require"),
+        "{m}"
+    );
+    let (e, _) = bad("m = { range = [1, 2] }\nk = { range = [1, 2] }\nrequire = 3");
+    assert!(matches!(e, ExerciseError::WrongType { .. }));
+    // Templates: an unknown name, an unclosed brace, a bad format, with the line.
+    for (statement, why) in [
+        ("m = {q}", "does not read"),
+        ("m = {m", "no closing"),
+        ("m = {m:.x}", "format"),
+        ("m = }", "without its"),
+    ] {
+        let text = format!("id = \"d\"\ntitle = \"D\"\nstatement = \"{statement}\"\n\n[draw]\nm = {{ range = [1, 2] }}\nk = {{ range = [1, 2] }}\n{PART}");
+        match parse_exercise("bad.toml", &text) {
+            Err(ExerciseError::BadTemplate {
+                line: 3,
+                key,
+                why: w,
+                ..
+            }) => {
+                assert_eq!(key, "statement");
+                assert!(w.contains(why), "{w}");
+            }
+            other => panic!("{statement}: {other:?}"),
+        }
+    }
+    // A drawn name fixed again by a part.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 2] }}\n\n[[part]]\nid = \"r\"\nkind = \"regime\"\nequation = \"m*x'' + x = 0\"\nparams = {{ m = \"2\" }}\n");
+    let e = parse_exercise("bad.toml", &text).unwrap_err();
+    assert!(
+        matches!(e, ExerciseError::ConflictingKeys { ref key, .. } if key == "params.m"),
+        "{e}"
+    );
+    // A name of several letters in an equation would read as a product.
+    let text = format!("{HEADER}\n[draw]\nRm = {{ range = [1, 2] }}\n\n[[part]]\nid = \"r\"\nkind = \"regime\"\nequation = \"x'' + Rm*x = 0\"\n");
+    let e = parse_exercise("bad.toml", &text).unwrap_err();
+    assert!(
+        matches!(e, ExerciseError::BadName { line: 6, ref key, .. } if key == "draw.Rm"),
+        "{e}"
+    );
+    // Units and the missing-unit policy are checked when the file loads.
+    let text = format!(
+        "{HEADER}\n[[part]]\nid = \"T\"\nkind = \"number\"\nanswer = \"1\"\nunit = \"secnds\"\n"
+    );
+    let e = parse_exercise("bad.toml", &text).unwrap_err();
+    assert!(
+        matches!(e, ExerciseError::UnknownUnit { line: 9, .. }),
+        "{e}"
+    );
+    assert!(e.to_string().contains("did you mean `s`?"), "{e}");
+    let text = format!("{HEADER}\n[[part]]\nid = \"T\"\nkind = \"number\"\nanswer = \"1\"\nunit = \"s\"\nmissing_unit = \"rejct\"\n");
+    let e = parse_exercise("bad.toml", &text).unwrap_err();
+    assert_eq!(e.to_string(), "bad.toml:10: part \"T\": `missing_unit = \"rejct\"` (did you mean `reject`?) is not allowed here; use accept, reject");
+    // New kinds' keys.
+    let text = format!("{HEADER}\n[[part]]\nid = \"r\"\nkind = \"roots\"\n");
+    assert!(
+        matches!(parse_exercise("bad.toml", &text), Err(ExerciseError::MissingKey { ref key, .. }) if key == "equation")
+    );
+    let text =
+        format!("{HEADER}\n[[part]]\nid = \"e\"\nkind = \"equation\"\nanswer = \"s^2 + 1\"\n");
+    assert!(matches!(
+        parse_exercise("bad.toml", &text),
+        Err(ExerciseError::BadChoice { .. })
+    ));
+    let text = format!("{HEADER}\n[[part]]\nid = \"g\"\nkind = \"general\"\nequation = \"x'' + x = 0\"\nunit = \"s\"\n");
+    assert!(matches!(
+        parse_exercise("bad.toml", &text),
+        Err(ExerciseError::KeyNotForKind { .. })
+    ));
+}
+
+// ---- require ------------------------------------------------------------------------------
+
+#[test]
+fn an_infeasible_require_is_a_load_error() {
+    // Small grid: every combination is tried.
+    let (e, m) = bad("m = { range = [1, 10] }\nk = { range = [1, 10] }\nrequire = \"m*k > 100\"");
+    assert!(
+        matches!(e, ExerciseError::InfeasibleDraw { line: 8, .. }),
+        "{m}"
+    );
+    assert!(m.contains("all 100 combinations"), "{m}");
+    // Large grid: random draws, bounded.
+    let (e, m) =
+        bad("m = { range = [1, 1000000] }\nk = { range = [1, 1000000] }\nrequire = \"m + k < 0\"");
+    assert!(matches!(e, ExerciseError::InfeasibleDraw { .. }), "{m}");
+    assert!(m.contains("none of 20000 random draws"), "{m}");
+    // A rare but possible condition on a small grid is met by every student.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 300] }}\nk = {{ range = [1, 300] }}\nrequire = \"m*k = 299*300\"\n{PART}");
+    let e = parse_exercise("ok.toml", &text).unwrap();
+    let d = Drawer::new(&e).unwrap();
+    for s in 0..20 {
+        let m = d.draw(&format!("s{s}")).map();
+        let product = oscillate::symbolic::simplify::simplify(&oscillate::symbolic::Expr::times(
+            m["m"].clone(),
+            m["k"].clone(),
+        ));
+        assert_eq!(ascii(&product), "89700");
+    }
+}
+
+#[test]
+fn require_is_exact_on_the_boundary() {
+    // c^2 = 4mk exactly on a decimal grid (a double would miss some of these).
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [0.1, 2], step = 0.1 }}\nk = {{ range = [0.1, 2], step = 0.1 }}\nc = {{ range = [0.1, 4], step = 0.1 }}\nrequire = \"c^2 = 4*m*k\"\n{PART}");
+    let e = parse_exercise("ok.toml", &text).unwrap();
+    let d = Drawer::new(&e).unwrap();
+    for s in 0..200 {
+        let v = d.draw(&format!("s{s}")).map();
+        let difference =
+            oscillate::symbolic::simplify::simplify(&oscillate::symbolic::Expr::minus(
+                oscillate::symbolic::Expr::pow(v["c"].clone(), oscillate::symbolic::Expr::int(2)),
+                oscillate::symbolic::Expr::mul(vec![
+                    oscillate::symbolic::Expr::int(4),
+                    v["m"].clone(),
+                    v["k"].clone(),
+                ]),
+            ));
+        assert!(difference.is_zero(), "{v:?}");
+    }
+    // Every homework draw of the underdamped example is underdamped, for 1,000 students.
+    let e = load("hw-underdamped");
+    let d = Drawer::new(&e).unwrap();
+    for s in 0..1000 {
+        let v = d.draw(&format!("s{s:04}")).map();
+        let f = |n: &str| oscillate::symbolic::eval::eval_real(&v[n], &Default::default()).unwrap();
+        assert!(f("c") * f("c") < 4.0 * f("m") * f("k"));
+    }
+}
+
+// ---- determinism and distribution ---------------------------------------------------------
+
+#[test]
+fn the_same_student_gets_the_same_numbers() {
+    let e = load("hw-underdamped");
+    // Golden values: the same on every platform and run (SplitMix64 over FNV-1a).
+    let a = Drawer::new(&e).unwrap().draw("s001").texts();
+    let b = Drawer::new(&e).unwrap().draw("s001").texts();
+    assert_eq!(a, b);
+    insta::assert_debug_snapshot!(a);
+    // Another student, another draw; another seed, other numbers.
+    assert_ne!(a, Drawer::new(&e).unwrap().draw("s002").texts());
+    let mut other = e.clone();
+    other.seed = Some("spring-2028".to_string());
+    assert_ne!(a, Drawer::new(&other).unwrap().draw("s001").texts());
+    // Computed values follow the drawn ones exactly.
+    let c = load("hw-critical");
+    for s in ["s001", "s002", "s003"] {
+        let v = Drawer::new(&c).unwrap().draw(s).map();
+        let ok = oscillate::symbolic::simplify::simplify(&oscillate::symbolic::Expr::minus(
+            oscillate::symbolic::Expr::pow(v["c"].clone(), oscillate::symbolic::Expr::int(2)),
+            oscillate::symbolic::Expr::mul(vec![
+                oscillate::symbolic::Expr::int(4),
+                v["m"].clone(),
+                v["k"].clone(),
+            ]),
+        ));
+        assert!(ok.is_zero(), "c^2 = 4mk for {s}: {v:?}");
+    }
+    assert_eq!(value(&c, "s001", "c"), value(&c, "s001", "c"));
+}
+
+#[test]
+fn draws_do_not_depend_on_the_thread_count() {
+    let prepared: Vec<PreparedExercise> = homework().iter().map(|e| prepare(e).unwrap()).collect();
+    let students: Vec<String> = (0..200).map(|i| format!("s{i:03}")).collect();
+    let names: Vec<&str> = students.iter().map(String::as_str).collect();
+    let snapshot = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let class = Class::new(&prepared, &names);
+            let mut out = Vec::new();
+            for (e, ex) in prepared.iter().enumerate() {
+                for s in &names {
+                    out.push(format!("{} {s} {:?}", ex.id, class.drawn(e, s)));
+                }
+            }
+            out
+        })
+    };
+    assert_eq!(snapshot(1), snapshot(2));
+    assert_eq!(snapshot(1), snapshot(4));
+}
+
+#[test]
+fn a_roster_of_1000_spreads_over_the_grid() {
+    let e = load("hw-undamped");
+    let d = Drawer::new(&e).unwrap();
+    let mut counts: BTreeMap<String, usize> = BTreeMap::new();
+    let mut distinct = BTreeSet::new();
+    for s in 0..1000 {
+        let v = d.draw(&format!("student-{s}")).texts();
+        *counts.entry(v[0].1.clone()).or_default() += 1;
+        distinct.insert(v);
+    }
+    // m takes its 19 values about equally: expected 52.6 each, σ ≈ 7.1.
+    assert_eq!(counts.len(), 19, "{counts:?}");
+    for (m, n) in &counts {
+        assert!((20..=90).contains(n), "m = {m} drawn {n} times: {counts:?}");
+    }
+    let chi2: f64 = counts
+        .values()
+        .map(|&n| (n as f64 - 1000.0 / 19.0).powi(2) / (1000.0 / 19.0))
+        .sum();
+    // 18 degrees of freedom: the 99.9% point is 42.3.
+    assert!(chi2 < 42.3, "chi-square {chi2}");
+    // 19 × 39 × 10 = 7,410 combinations: 1,000 students nearly all differ.
+    assert!(distinct.len() > 920, "{} distinct draws", distinct.len());
+}
+
+// ---- grading against each student's numbers ---------------------------------------------
+
+/// The right answer to `part` for `student`, typed as a student would.
+fn key_answer(e: &Exercise, part: usize, student: &str) -> String {
+    let d = Drawer::new(e).unwrap();
+    let values = d.draw(student).map();
+    let p = &e.parts[part];
+    match &p.spec {
+        PartSpec::Function {
+            equation: Some(eq),
+            x0,
+            v0,
+            params,
+            ..
+        } => {
+            let s = solve_text(
+                eq,
+                x0.as_deref(),
+                v0.as_deref(),
+                &params_with(params, &values),
+            )
+            .unwrap();
+            ascii(&s.particular.unwrap())
+        }
+        PartSpec::Regime {
+            equation: Some(eq),
+            params,
+            ..
+        } => {
+            let s = solve_text(eq, None, None, &params_with(params, &values)).unwrap();
+            s.damping_regime().unwrap().words().to_string()
+        }
+        PartSpec::General { equation, params } => {
+            let s = solve_text(equation, None, None, &params_with(params, &values)).unwrap();
+            ascii(&s.general)
+        }
+        PartSpec::Roots {
+            equation: Some(eq),
+            params,
+            ..
+        } => {
+            let s = solve_text(eq, None, None, &params_with(params, &values)).unwrap();
+            let [a, b] = s.roots.unwrap();
+            let z = |r: &oscillate::ode::Root| {
+                let v = r.value.unwrap();
+                format!("{:.9} + ({:.9})i", v.re, v.im)
+            };
+            format!("{}, {}", z(&a), z(&b))
+        }
+        PartSpec::Number { answer, unit, .. } => {
+            let v = oscillate::grade::prepare::number_value_with(answer, &values).unwrap();
+            match unit {
+                Some(u) => format!("{v:.9} {u}"),
+                None => format!("{v:.9}"),
+            }
+        }
+        PartSpec::Equation { answer } => {
+            let read = oscillate::syntax::read_equation(
+                answer,
+                &oscillate::syntax::Context::open(oscillate::syntax::Mode::Equation),
+            )
+            .unwrap();
+            format!(
+                "{} = {}",
+                ascii(&read.value.lhs.substitute(&values)),
+                ascii(&read.value.rhs.substitute(&values))
+            )
+        }
+        other => panic!("no key for {other:?}"),
+    }
+}
+
+fn rows(list: &[(String, String, String, String)]) -> Vec<Row> {
+    list.iter()
+        .enumerate()
+        .map(|(i, (s, e, p, a))| Row {
+            line: i + 2,
+            content: Ok(Submission {
+                student: s.clone(),
+                exercise: e.clone(),
+                part: p.clone(),
+                answer: a.clone(),
+            }),
+        })
+        .collect()
+}
+
+#[test]
+fn each_student_is_graded_against_their_own_numbers() {
+    let exercises = homework();
+    let prepared: Vec<PreparedExercise> = exercises.iter().map(|e| prepare(e).unwrap()).collect();
+    let students = ["s001", "s002", "s003"];
+    let mut submitted = Vec::new();
+    let mut swapped = Vec::new();
+    for e in &exercises {
+        for (i, p) in e.parts.iter().enumerate() {
+            for (k, s) in students.iter().enumerate() {
+                let own = key_answer(e, i, s);
+                submitted.push((s.to_string(), e.id.clone(), p.id.clone(), own));
+                // Another student's right answer, typed by this one.
+                let neighbour = students[(k + 1) % students.len()];
+                swapped.push((
+                    s.to_string(),
+                    e.id.clone(),
+                    p.id.clone(),
+                    key_answer(e, i, neighbour),
+                ));
+            }
+        }
+    }
+    let graded = grade(&prepared, &rows(&submitted), &|_| {});
+    for g in &graded {
+        assert!(
+            g.correct,
+            "{} {} {}: {:?} {:?}",
+            g.student, g.exercise, g.part, g.answer, g.feedback
+        );
+        assert!(g.draw.is_some());
+        assert!(g
+            .feedback
+            .iter()
+            .any(|f| matches!(f, Feedback::DrawnValues { .. })));
+        // The student's numbers are said under `full`, not under `hint`.
+        let said = |policy| {
+            oscillate::render::prose::feedback::lines(&g.feedback, g.correct, policy)
+                .iter()
+                .map(oscillate::render::text::markup)
+                .collect::<Vec<_>>()
+                .join(" | ")
+        };
+        assert!(said(oscillate::check::FeedbackPolicy::Full).contains("your numbers: "));
+        assert!(!said(oscillate::check::FeedbackPolicy::Hint).contains("your numbers"));
+    }
+    // The neighbour's answers are wrong wherever the part's numbers differ.
+    let graded: Vec<Graded> = grade(&prepared, &rows(&swapped), &|_| {});
+    let wrong = graded.iter().filter(|g| !g.correct).count();
+    let numeric = graded
+        .iter()
+        .filter(|g| {
+            !matches!(
+                g.part.as_str(),
+                "motion"
+                    | "c0-motion"
+                    | "c1-motion"
+                    | "c2-motion"
+                    | "c3-motion"
+                    | "k1-motion"
+                    | "k2-motion"
+                    | "k3-motion"
+            )
+        })
+        .count();
+    assert!(
+        wrong * 10 >= numeric * 9,
+        "{wrong} of {numeric} copied answers were caught"
+    );
+    assert!(graded.iter().all(|g| g.status == Status::Graded));
+}
+
+#[test]
+fn parts_share_references_when_their_numbers_agree() {
+    let e = load("hw-pendulum");
+    let p = prepare(&e).unwrap();
+    let v = p.variants.as_ref().unwrap();
+    // T depends on the length alone; the release angle on the angle alone.
+    let t = e.parts.iter().position(|p| p.id == "T").unwrap();
+    let alpha = e.parts.iter().position(|p| p.id == "alpha").unwrap();
+    let students: Vec<String> = (0..300).map(|i| format!("s{i}")).collect();
+    let names: Vec<&str> = students.iter().map(String::as_str).collect();
+    let class = Class::new(std::slice::from_ref(&p), &names);
+    // 37 lengths and 9 angles: at most that many references, however many students.
+    assert!(class.slots(0, t) <= 37, "{}", class.slots(0, t));
+    assert!(class.slots(0, alpha) <= 9, "{}", class.slots(0, alpha));
+    let key = |s: &str| v.key(t, &v.draw(s));
+    assert_eq!(key("s1").len(), 2, "L and l: {:?}", key("s1"));
+}
+
+#[test]
+fn sheets_fill_in_every_placeholder() {
+    for e in homework() {
+        for s in ["s001", "s002"] {
+            let sheet = sheet(&e, s).unwrap();
+            let text = oscillate::render::sheet::text(&sheet);
+            assert!(
+                !text.contains('{') && !text.contains('}'),
+                "{}: {text}",
+                e.id
+            );
+        }
+    }
+    // Without a draw, a sheet is the file's text.
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/p3.toml")).unwrap();
+    let p3 = parse_exercise("p3.toml", &text).unwrap();
+    assert_eq!(sheet(&p3, "anyone").unwrap().statement, p3.statement);
+}
