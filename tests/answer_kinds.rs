@@ -282,7 +282,7 @@ fn problem_6_in_any_unit() {
 fn number_units_names_and_the_missing_unit_policy() {
     let spec = |unit: Option<&'static str>, symbol: Option<&'static str>, missing: MissingUnit| {
         NumberSpec {
-            expected: 1.5708,
+            expected: std::f64::consts::FRAC_PI_2,
             tolerance: 1e-3,
             unit,
             symbol,
@@ -344,14 +344,14 @@ fn number_units_names_and_the_missing_unit_policy() {
         assert!(check_number_spec(answer, &rad).correct, "{answer}");
     }
     // Malformed: an unknown unit, a stray word, a bad number.
-    let o = check_number("1.57 parsecs", 1.5708, 1e-3, Some("s"));
+    let o = check_number("1.57 parsecs", std::f64::consts::FRAC_PI_2, 1e-3, Some("s"));
     assert!(
         has(&o, |f| matches!(f, Feedback::OtherUnit { .. })),
         "{:#?}",
         o.feedback
     );
-    assert!(!check_number("1.57 s s s", 1.5708, 1e-3, Some("s")).correct);
-    assert!(!check_number("1..57 s", 1.5708, 1e-3, Some("s")).correct);
+    assert!(!check_number("1.57 s s s", std::f64::consts::FRAC_PI_2, 1e-3, Some("s")).correct);
+    assert!(!check_number("1..57 s", std::f64::consts::FRAC_PI_2, 1e-3, Some("s")).correct);
     // Units of every dimension the course uses.
     let table = [
         ("2.5 kg", "g", 2500.0),

@@ -1,0 +1,258 @@
+//! Grading a 1,000-student class on the homework set (exercises/homework/, 9 exercises,
+//! 50 parts: 50,000 answers), with and without per-student variants.
+//!
+//! - `with_variants`: every student answers for their own draw.
+//! - `without_variants`: the same files with every drawn name fixed to one value (the
+//!   specimen draw), so the whole class has the same numbers, as an exercise without a
+//!   `[draw]` does.
+//!
+//! Both classes answer the same way: for each part, the right answer in one of two forms
+//! (70%), a wrong answer (20%: the neighbouring part's right answer, or the right one
+//! with a sign slipped) or a typo of the right one (10%), typed for the student's own
+//! numbers. Run with
+//! `cargo bench --bench homework -- --warm-up-time 1 --measurement-time 10 --sample-size 10`;
+//! it also prints how many distinct (part, draw, answer) keys each class has.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use oscillate::grade::batch::grade;
+use oscillate::grade::exercise::{parse_exercise, DrawSource, Exercise, PartSpec};
+use oscillate::grade::prepare::{number_value_with, prepare, PreparedExercise};
+use oscillate::grade::report;
+use oscillate::grade::submission::{read_submissions, SubmissionFormat};
+use oscillate::grade::variant::{params_with, Drawer};
+use oscillate::ode::solve_text;
+use oscillate::symbolic::print::ascii;
+use oscillate::symbolic::Expr;
+use std::collections::{BTreeMap, BTreeSet};
+use std::hint::black_box;
+
+const STUDENTS: usize = 1000;
+
+fn homework() -> Vec<Exercise> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/homework");
+    let mut paths: Vec<_> = std::fs::read_dir(dir)
+        .expect("exercises/homework/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    paths
+        .iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(p).expect("readable");
+            let name = p.file_name().unwrap().to_string_lossy().to_string();
+            parse_exercise(&name, &text).expect("parses")
+        })
+        .collect()
+}
+
+/// The exercise with every drawn name fixed to the specimen draw's value: one version
+/// for the whole class.
+fn fixed(e: &Exercise) -> Exercise {
+    let mut e = e.clone();
+    let specimen = Drawer::new(&e).expect("draws").draw("");
+    if let Some(draw) = &mut e.draw {
+        for (entry, (_, value)) in draw.entries.iter_mut().zip(&specimen.values) {
+            if let (DrawSource::Range { .. } | DrawSource::Choose { .. }, Expr::Num(n)) =
+                (&entry.source, value)
+            {
+                entry.source = DrawSource::Choose {
+                    values: vec![n.clone()],
+                };
+            }
+        }
+    }
+    e
+}
+
+/// The right answer to part `i` for these values, in form `form` (0 or 1).
+fn right(e: &Exercise, i: usize, values: &BTreeMap<String, Expr>, form: usize) -> String {
+    let p = &e.parts[i];
+    match &p.spec {
+        PartSpec::Function {
+            equation: Some(eq),
+            x0,
+            v0,
+            params,
+            ..
+        } => {
+            let s = solve_text(
+                eq,
+                x0.as_deref(),
+                v0.as_deref(),
+                &params_with(params, values),
+            )
+            .expect("solves");
+            match (form, &s.amplitude_phase) {
+                (1, Some(a)) => ascii(&a.form),
+                _ => ascii(&s.particular.expect("particular")),
+            }
+        }
+        PartSpec::Regime {
+            equation: Some(eq),
+            params,
+            ..
+        } => {
+            let s = solve_text(eq, None, None, &params_with(params, values)).expect("solves");
+            let words = s.damping_regime().expect("regime").words();
+            if form == 1 {
+                words.to_uppercase()
+            } else {
+                words.to_string()
+            }
+        }
+        PartSpec::General { equation, params } => {
+            let s = solve_text(equation, None, None, &params_with(params, values)).expect("solves");
+            let g = ascii(&s.general);
+            if form == 1 {
+                g.replace("C1", "A").replace("C2", "B")
+            } else {
+                g
+            }
+        }
+        PartSpec::Roots {
+            equation: Some(eq),
+            params,
+            ..
+        } => {
+            let s = solve_text(eq, None, None, &params_with(params, values)).expect("solves");
+            let [a, b] = s.roots.expect("roots");
+            let (a, b) = (a.value.unwrap(), b.value.unwrap());
+            if form == 1 {
+                format!("{{{:.6} + {:.6}i, {:.6} + {:.6}i}}", b.re, b.im, a.re, a.im)
+            } else {
+                format!("{:.6} + {:.6}i, {:.6} + {:.6}i", a.re, a.im, b.re, b.im)
+            }
+        }
+        PartSpec::Number { answer, unit, .. } => {
+            let v = number_value_with(answer, values).expect("number");
+            match (unit, form) {
+                (Some(u), 0) => format!("{v:.6} {u}"),
+                _ => format!("{v:.6}"),
+            }
+        }
+        PartSpec::Equation { answer } => {
+            let read = oscillate::syntax::read_equation(
+                answer,
+                &oscillate::syntax::Context::open(oscillate::syntax::Mode::Equation),
+            )
+            .expect("equation");
+            let (l, r) = (
+                read.value.lhs.substitute(values),
+                read.value.rhs.substitute(values),
+            );
+            if form == 1 {
+                format!("2*({}) = 2*({})", ascii(&l), ascii(&r))
+            } else {
+                format!("{} = {}", ascii(&l), ascii(&r))
+            }
+        }
+        _ => "0".to_string(),
+    }
+}
+
+/// SplitMix64, so the class is the same on every run.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+fn quote(field: &str) -> String {
+    if field.contains([',', '"', '\n']) {
+        format!("\"{}\"", field.replace('"', "\"\""))
+    } else {
+        field.to_string()
+    }
+}
+
+/// The class as CSV, and its number of distinct (exercise, part, values, answer) keys.
+fn class(exercises: &[Exercise]) -> (String, usize) {
+    let mut rng = Rng(2027);
+    let drawers: Vec<Drawer> = exercises.iter().map(|e| Drawer::new(e).unwrap()).collect();
+    let mut csv = String::from("student,exercise,part,answer\n");
+    let mut distinct = BTreeSet::new();
+    // Right answers per (exercise, part, values), computed once.
+    let mut keys: BTreeMap<(usize, usize, Vec<String>, usize), String> = BTreeMap::new();
+    for s in 0..STUDENTS {
+        let student = format!("s{s:04}");
+        for (k, e) in exercises.iter().enumerate() {
+            let variant = drawers[k].draw(&student);
+            let values = variant.map();
+            let texts: Vec<String> = variant.texts().into_iter().map(|(_, v)| v).collect();
+            for i in 0..e.parts.len() {
+                let mut key = |i: usize, form: usize| {
+                    keys.entry((k, i, texts.clone(), form))
+                        .or_insert_with(|| right(e, i, &values, form))
+                        .clone()
+                };
+                let roll = rng.below(10);
+                let answer = match roll {
+                    0..=6 => key(i, rng.below(2)),
+                    7 => key((i + 1) % e.parts.len(), 0),
+                    8 => key(i, 0).replacen('-', "+", 1),
+                    _ => {
+                        let a: Vec<char> = key(i, 0).chars().collect();
+                        let at = rng.below(a.len().max(1));
+                        a.iter()
+                            .enumerate()
+                            .filter(|(j, _)| *j != at)
+                            .map(|(_, c)| c)
+                            .collect()
+                    }
+                };
+                distinct.insert((k, i, texts.clone(), answer.clone()));
+                csv.push_str(&format!(
+                    "{student},{},{},{}\n",
+                    e.id,
+                    e.parts[i].id,
+                    quote(&answer)
+                ));
+            }
+        }
+    }
+    (csv, distinct.len())
+}
+
+fn run(exercises: &[PreparedExercise], csv: &str) -> usize {
+    let rows = read_submissions(csv, SubmissionFormat::Csv).expect("header");
+    let graded = grade(exercises, &rows, &|_| {});
+    report::csv(&graded, exercises).len()
+}
+
+fn bench(c: &mut Criterion) {
+    let drawn = homework();
+    let same: Vec<Exercise> = drawn.iter().map(fixed).collect();
+    let mut group = c.benchmark_group("homework");
+    for (name, files) in [("with_variants", &drawn), ("without_variants", &same)] {
+        let (csv, distinct) = class(files);
+        let rows = csv.lines().count() - 1;
+        eprintln!(
+            "{name}: {STUDENTS} students, {rows} answers, {distinct} distinct (part, draw, answer)"
+        );
+        group.throughput(Throughput::Elements(rows as u64));
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                // Preparing is part of grading a class: with variants it is done per
+                // distinct draw of each part.
+                let prepared: Vec<PreparedExercise> = files
+                    .iter()
+                    .map(|e| prepare(e).expect("prepares"))
+                    .collect();
+                black_box(run(&prepared, black_box(&csv)))
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
