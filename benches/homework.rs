@@ -11,7 +11,8 @@
 //! with a sign slipped) or a typo of the right one (10%), typed for the student's own
 //! numbers. Run with
 //! `cargo bench --bench homework -- --warm-up-time 1 --measurement-time 10 --sample-size 10`;
-//! it also prints how many distinct (part, draw, answer) keys each class has.
+//! it also prints how many distinct (part, draw, answer) keys each class has and one
+//! run's split (with `HOMEWORK_SPLIT=1`, only that).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use oscillate::grade::batch::grade;
@@ -238,6 +239,35 @@ fn bench(c: &mut Criterion) {
         eprintln!(
             "{name}: {STUDENTS} students, {rows} answers, {distinct} distinct (part, draw, answer)"
         );
+        // One run's split: preparing the files, the class's draws and references
+        // (part of `grade`, timed here on its own too), and the whole grade.
+        let start = std::time::Instant::now();
+        let prepared: Vec<PreparedExercise> = files
+            .iter()
+            .map(|e| prepare(e).expect("prepares"))
+            .collect();
+        let prepared_at = start.elapsed();
+        let students: Vec<String> = (0..STUDENTS).map(|s| format!("s{s:04}")).collect();
+        let names: Vec<&str> = students.iter().map(String::as_str).collect();
+        let class = oscillate::grade::variant::Class::new(&prepared, &names);
+        let slots: usize = prepared
+            .iter()
+            .enumerate()
+            .map(|(e, x)| (0..x.parts.len()).map(|p| class.slots(e, p)).sum::<usize>())
+            .sum();
+        let drawn_at = start.elapsed();
+        drop(class);
+        black_box(run(&prepared, &csv));
+        let graded_at = start.elapsed();
+        eprintln!(
+            "  one run: prepare {:?}, draws and {slots} references {:?}, grade and report {:?}",
+            prepared_at,
+            drawn_at - prepared_at,
+            graded_at - drawn_at
+        );
+        if std::env::var_os("HOMEWORK_SPLIT").is_some() {
+            continue;
+        }
         group.throughput(Throughput::Elements(rows as u64));
         group.bench_function(name, |b| {
             b.iter(|| {

@@ -434,3 +434,32 @@ fn regime_near_misses_list_the_four_names() {
         }
     )));
 }
+
+// ---- hostile input ------------------------------------------------------------------------
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+    /// No answer makes the new checkers panic: arbitrary text, and soups of the
+    /// characters they split on.
+    #[test]
+    fn the_new_checkers_never_panic(
+        text in "\\PC{0,60}",
+        soup in proptest::collection::vec(proptest::sample::select(vec![
+            "±", "+-", ",", ";", "{", "}", "(", ")", "=", "i", "j", "s", "2", ".5", "-", "√", "°",
+            " ", "m/s", "min", "1/s", "^", "²", "⁻¹", "5,059", "T", "ω", "per", "rad",
+        ]), 0..24),
+    ) {
+        let soup: String = soup.concat();
+        let r = roots("x'' + x' + 2x = 0");
+        let e = equation("s^2 + 4*s + 2 = 0");
+        for input in [text.as_str(), soup.as_str()] {
+            let _ = r.check(input);
+            let _ = e.check(input);
+            let _ = check_number(input, 84.3, 1e-3, Some("min"));
+            let _ = check_number(input, 84.3, 1e-3, None);
+            let _ = Unit::parse(input);
+            let _ = oscillate::grade::variant::Template::parse(input, &["m", "k"])
+                .map(|t| t.render(&BTreeMap::new()));
+        }
+    }
+}

@@ -601,3 +601,44 @@ fn sheets_fill_in_every_placeholder() {
     let p3 = parse_exercise("p3.toml", &text).unwrap();
     assert_eq!(sheet(&p3, "anyone").unwrap().statement, p3.statement);
 }
+
+#[test]
+fn the_readme_example_of_every_new_key_loads() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/README.md"))
+            .unwrap();
+    let start = readme
+        .find("A complete example, with every key:")
+        .expect("the example");
+    let block = &readme[start..];
+    let open = block.find("```toml\n").unwrap() + "```toml\n".len();
+    let close = block[open..].find("```").unwrap();
+    let text = &block[open..open + close];
+    let e = parse_exercise("README.md", text).unwrap_or_else(|e| panic!("{e}"));
+    let draw = e.draw.as_ref().unwrap();
+    assert_eq!(draw.require.len(), 1);
+    assert_eq!(draw.entries.len(), 5);
+    let p = prepare(&e).unwrap_or_else(|e| panic!("{e}"));
+    let s = sheet(&e, "s001").unwrap();
+    let statement = s.statement.unwrap();
+    assert!(statement.contains("{like this}"), "{statement}");
+    assert!(!statement.contains("{m}"), "{statement}");
+    // The right answers for s001 are right.
+    let rows = rows(&[
+        (
+            "s001".to_string(),
+            e.id.clone(),
+            "x".to_string(),
+            key_answer(&e, 0, "s001"),
+        ),
+        (
+            "s001".to_string(),
+            e.id.clone(),
+            "T".to_string(),
+            key_answer(&e, 1, "s001"),
+        ),
+    ]);
+    for g in grade(&[p], &rows, &|_| {}) {
+        assert!(g.correct, "{g:?}");
+    }
+}

@@ -4,7 +4,7 @@
 use super::files::{load_exercises, read_lossy, write_atomically};
 use oscillate::grade::exercise::{Exercise, PartSpec};
 use oscillate::grade::prepare::{number_value_with, regime_of};
-use oscillate::grade::variant::{params_with, sheet, Drawer};
+use oscillate::grade::variant::{params_with, sheet, sheet_with, Drawer};
 use oscillate::ode::solve_text;
 use oscillate::render;
 use oscillate::symbolic::print::{unicode, Style};
@@ -395,11 +395,17 @@ fn sheets(
         SheetFormat::Markdown => "md",
         SheetFormat::Latex => "tex",
     };
+    let drawers = exercises
+        .iter()
+        .map(Drawer::new)
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|err| err.to_string())?;
     for student in &students {
-        let mut list = Vec::with_capacity(exercises.len());
-        for e in exercises {
-            list.push(sheet(e, student).map_err(|err| err.to_string())?);
-        }
+        let list: Vec<_> = exercises
+            .iter()
+            .zip(&drawers)
+            .map(|(e, d)| sheet_with(e, d, student))
+            .collect();
         let text = match format {
             SheetFormat::Markdown => render::sheet::markdown(student, &list),
             SheetFormat::Latex => render::sheet::latex(student, &list),

@@ -161,6 +161,27 @@ pub fn prepare_part(
     index: usize,
     values: &BTreeMap<String, Expr>,
 ) -> Result<PreparedPart, ExerciseError> {
+    prepare_part_checked(exercise, index, values, true)
+}
+
+/// [`prepare_part`] for one student's draw of an exercise whose specimen draw
+/// has already been prepared (and so checked): the checks that would only
+/// repeat work each answer does anyway (solving a `general` part's equation)
+/// are left to the answers, where a failure is an error row.
+pub fn prepare_variant_part(
+    exercise: &Exercise,
+    index: usize,
+    values: &BTreeMap<String, Expr>,
+) -> Result<PreparedPart, ExerciseError> {
+    prepare_part_checked(exercise, index, values, false)
+}
+
+fn prepare_part_checked(
+    exercise: &Exercise,
+    index: usize,
+    values: &BTreeMap<String, Expr>,
+    check: bool,
+) -> Result<PreparedPart, ExerciseError> {
     let part = &exercise.parts[index];
     let tolerance = part.tolerance_or_default();
     let seed = [exercise.id.as_str(), part.id.as_str()];
@@ -273,8 +294,10 @@ pub fn prepare_part(
         PartSpec::General { equation, params } => {
             let params: Vec<(String, String)> = with_drawn(params, values).into_iter().collect();
             // Solving the equation once now finds a bad reference when the file loads.
-            check_general(equation, &params, "", tolerance, &seed)
-                .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
+            if check {
+                check_general(equation, &params, "", tolerance, &seed)
+                    .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
+            }
             Reference::General {
                 equation: equation.clone(),
                 params,

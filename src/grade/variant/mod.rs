@@ -88,6 +88,9 @@ pub struct Drawer {
     drawn: Vec<usize>,
     /// The computed values, read, by index into `sources`.
     computed: BTreeMap<usize, Expr>,
+    /// The computed values in terms of the drawn names, compiled (to test quickly
+    /// that a draw gives finite values).
+    computed_programs: Vec<Program>,
     conditions: Vec<Condition>,
     /// All satisfying combinations (grid indexes of the drawn names), for small grids.
     feasible: Option<Vec<Vec<u64>>>,
@@ -168,6 +171,20 @@ impl Drawer {
             let flat = e.substitute(&inline);
             inline.insert(name.clone(), flat.clone());
             computed.insert(i, e);
+        }
+        let mut computed_programs = Vec::new();
+        for (i, (name, _)) in sources.iter().enumerate() {
+            if let Some(flat) = computed.contains_key(&i).then(|| &inline[name]) {
+                let program = Program::compile(flat, &drawn_names).map_err(|err| {
+                    draw_error(
+                        exercise,
+                        exercise.line,
+                        &format!("draw.{name}.value"),
+                        err.to_string(),
+                    )
+                })?;
+                computed_programs.push(program);
+            }
         }
         let all_names: Vec<&str> = sources.iter().map(|(n, _)| n.as_str()).collect();
         let mut conditions = Vec::new();
@@ -250,6 +267,7 @@ impl Drawer {
             sources,
             drawn,
             computed,
+            computed_programs,
             conditions,
             feasible: None,
             fallbacks: Vec::new(),
@@ -380,17 +398,30 @@ impl Drawer {
                 _ => f64::NAN,
             })
             .collect();
-        let mut values: BTreeMap<String, Expr> = exact
+        if !self
+            .computed_programs
             .iter()
-            .map(|(i, e)| (self.sources[*i].0.clone(), e.clone()))
-            .collect();
-        for (i, e) in &self.computed {
-            let v = simplify(&e.substitute(&values));
-            if !eval_real(&v, &Default::default()).is_ok_and(f64::is_finite) {
-                return false;
-            }
-            values.insert(self.sources[*i].0.clone(), v);
+            .all(|p| p.eval(&floats).is_finite())
+        {
+            return false;
         }
+        // The exact values, built only when a condition sits on its boundary.
+        let mut values: Option<BTreeMap<String, Expr>> = None;
+        let mut exact_values = || -> BTreeMap<String, Expr> {
+            values
+                .get_or_insert_with(|| {
+                    let mut map: BTreeMap<String, Expr> = exact
+                        .iter()
+                        .map(|(i, e)| (self.sources[*i].0.clone(), e.clone()))
+                        .collect();
+                    for (i, e) in &self.computed {
+                        let v = simplify(&e.substitute(&map));
+                        map.insert(self.sources[*i].0.clone(), v);
+                    }
+                    map
+                })
+                .clone()
+        };
         self.conditions.iter().all(|c| {
             let d = c.program.eval(&floats);
             let size = c.scale.eval(&floats);
@@ -398,6 +429,7 @@ impl Drawer {
                 d.partial_cmp(&0.0)
             } else {
                 // On the boundary in floating point: decide exactly.
+                let values = exact_values();
                 exact_sign(&Expr::minus(
                     c.lhs.substitute(&values),
                     c.rhs.substitute(&values),
@@ -711,9 +743,14 @@ pub struct SheetPart {
 
 /// `exercise` as `student` sees it (as the file gives it when it draws nothing).
 pub fn sheet(exercise: &Exercise, student: &str) -> Result<Sheet, ExerciseError> {
-    let drawer = Drawer::new(exercise)?;
+    Ok(sheet_with(exercise, &Drawer::new(exercise)?, student))
+}
+
+/// [`sheet`] with the exercise's drawer at hand (for a whole roster: reading the
+/// `[draw]` table, and searching it for `require`, is done once).
+pub fn sheet_with(exercise: &Exercise, drawer: &Drawer, student: &str) -> Sheet {
     let variant = drawer.draw(student);
-    Ok(Sheet {
+    Sheet {
         id: exercise.id.clone(),
         title: exercise.title.clone(),
         source: exercise.source.clone(),
@@ -734,7 +771,7 @@ pub fn sheet(exercise: &Exercise, student: &str) -> Result<Sheet, ExerciseError>
                 },
             })
             .collect(),
-    })
+    }
 }
 
 /// `params` with the drawn `values` added (exact text), for the solver: what a part's
