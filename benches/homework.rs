@@ -15,10 +15,10 @@
 //! run's split (with `HOMEWORK_SPLIT=1`, only that).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use oscillate::grade::batch::grade;
+use oscillate::grade::batch::{Assignment, Class};
 use oscillate::grade::exercise::{parse_exercise, DrawSource, Exercise, PartSpec};
 use oscillate::grade::prepare::{number_value_with, prepare, PreparedExercise};
-use oscillate::grade::report;
+use oscillate::grade::report::{Format, GradescopeStyle, ReportWriter};
 use oscillate::grade::submission::{read_submissions, SubmissionFormat};
 use oscillate::grade::variant::{params_with, Drawer};
 use oscillate::ode::solve_text;
@@ -26,6 +26,7 @@ use oscillate::symbolic::print::ascii;
 use oscillate::symbolic::Expr;
 use std::collections::{BTreeMap, BTreeSet};
 use std::hint::black_box;
+use std::ops::ControlFlow;
 
 const STUDENTS: usize = 1000;
 
@@ -223,10 +224,23 @@ fn class(exercises: &[Exercise]) -> (String, usize) {
     (csv, distinct.len())
 }
 
+/// Reads the class, plans it (drawing every student's numbers and preparing their
+/// references), grades it and writes the CSV report; returns the report's length.
 fn run(exercises: &[PreparedExercise], csv: &str) -> usize {
-    let rows = read_submissions(csv, SubmissionFormat::Csv).expect("header");
-    let graded = grade(exercises, &rows, &|_| {});
-    report::csv(&graded, exercises).len()
+    let mut class = Class::new(exercises);
+    for row in read_submissions(csv, SubmissionFormat::Csv).expect("header") {
+        class.push(row);
+    }
+    let plan = class.plan(&Assignment::Appearing).expect("plan");
+    let mut writer =
+        ReportWriter::new(Format::Csv, &plan, GradescopeStyle::default()).expect("writer");
+    let mut out = writer.start();
+    plan.grade(&|_| {}, &mut |rows| {
+        out.push_str(&writer.rows(rows));
+        ControlFlow::Continue(())
+    });
+    out.push_str(&writer.finish().0);
+    out.len()
 }
 
 fn bench(c: &mut Criterion) {
@@ -249,7 +263,7 @@ fn bench(c: &mut Criterion) {
         let prepared_at = start.elapsed();
         let students: Vec<String> = (0..STUDENTS).map(|s| format!("s{s:04}")).collect();
         let names: Vec<&str> = students.iter().map(String::as_str).collect();
-        let class = oscillate::grade::variant::Class::new(&prepared, &names);
+        let class = oscillate::grade::variant::Draws::new(&prepared, &names, &[]);
         let slots: usize = prepared
             .iter()
             .enumerate()

@@ -7,7 +7,7 @@ use oscillate::grade::batch::{grade, Graded, Status};
 use oscillate::grade::exercise::{parse_exercise, Exercise, ExerciseError, PartSpec, Scope};
 use oscillate::grade::prepare::{prepare, PreparedExercise};
 use oscillate::grade::submission::{Row, Submission};
-use oscillate::grade::variant::{params_with, sheet, Class, Drawer};
+use oscillate::grade::variant::{params_with, sheet, Drawer, Draws};
 use oscillate::ode::solve_text;
 use oscillate::symbolic::print::ascii;
 use std::collections::{BTreeMap, BTreeSet};
@@ -365,7 +365,7 @@ fn draws_do_not_depend_on_the_thread_count() {
             .build()
             .unwrap();
         pool.install(|| {
-            let class = Class::new(&prepared, &names);
+            let class = Draws::new(&prepared, &names, &[]);
             let mut out = Vec::new();
             for (e, ex) in prepared.iter().enumerate() {
                 for s in &names {
@@ -574,7 +574,7 @@ fn parts_share_references_when_their_numbers_agree() {
     let alpha = e.parts.iter().position(|p| p.id == "alpha").unwrap();
     let students: Vec<String> = (0..300).map(|i| format!("s{i}")).collect();
     let names: Vec<&str> = students.iter().map(String::as_str).collect();
-    let class = Class::new(std::slice::from_ref(&p), &names);
+    let class = Draws::new(std::slice::from_ref(&p), &names, &[]);
     // 37 lengths and 9 angles: at most that many references, however many students.
     assert!(class.slots(0, t) <= 37, "{}", class.slots(0, t));
     assert!(class.slots(0, alpha) <= 9, "{}", class.slots(0, alpha));

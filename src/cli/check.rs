@@ -2,10 +2,11 @@
 //! problem, with every check and feedback that names the mistake.
 
 use super::args::{parse_params, SystemArgs};
-use super::output::{failure, parse_failure, print_json, Format};
+use super::output::{ExitCode, Format, Output};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
 use oscillate::check::{FeedbackPolicy, Outcome, PrepareError};
 use oscillate::render;
+use oscillate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
 
@@ -46,23 +47,23 @@ pub fn parse_policy(text: &str) -> Result<FeedbackPolicy, String> {
 }
 
 /// Runs `oscillate check`.
-pub fn run(args: CheckArgs) -> i32 {
+pub fn run(args: CheckArgs, out: &mut Output) -> ExitCode {
     let (x0, v0) = match (args.system.x0.clone(), args.system.v0.clone()) {
         (Some(x0), Some(v0)) => (x0, v0),
-        (None, None) => return general(&args),
+        (None, None) => return general(&args, out),
         _ => {
-            return failure(
+            return out.failure(
                 "give both initial values, --x0 and --v0 (or neither, to check a general solution with constants such as C1, C2)",
                 args.format,
             )
         }
     };
     if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return failure("--tolerance must be a positive number", args.format);
+        return out.failure("--tolerance must be a positive number", args.format);
     }
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
-        Err(message) => return failure(&message, args.format),
+        Err(message) => return out.failure(&message, args.format),
     };
     // Symbols the user left without a value are drawn from a range.
     let mut symbols = match read_equation(&args.equation, &Context::open(Mode::Equation)) {
@@ -71,7 +72,7 @@ pub fn run(args: CheckArgs) -> i32 {
             s.extend(r.value.rhs.symbols());
             s
         }
-        Err(e) => return parse_failure("the equation", &args.equation, &e, args.format),
+        Err(e) => return out.parse_failure("the equation", &args.equation, &e, args.format),
     };
     for text in [&x0, &v0] {
         if let Ok(r) = oscillate::syntax::read_expression(text, &Context::open(Mode::Expression)) {
@@ -96,33 +97,25 @@ pub fn run(args: CheckArgs) -> i32 {
     let prepared = match PreparedFunction::prepare(&spec, &["check", &args.equation]) {
         Ok(p) => p,
         Err(PrepareError::Parse { what, text, error }) => {
-            return parse_failure(&what, &text, &error, args.format)
+            return out.parse_failure(&what, &text, &error, args.format)
         }
-        Err(e) => return failure(&e.to_string(), args.format),
+        Err(e) => return out.failure(&e.to_string(), args.format),
     };
     let outcome = match prepared.read(&args.answer) {
         Ok(answer) => prepared.check(&answer, &["check", &args.answer]),
         Err(e) => Outcome::unparsed(&args.answer, &e),
     };
-    match args.format {
-        Format::Json => print_json(&render::json::outcome(&outcome, args.feedback)),
-        Format::Text => print!("{}", render::text::outcome(&outcome, args.feedback)),
-    }
-    if outcome.correct {
-        0
-    } else {
-        1
-    }
+    print_outcome(&outcome, &args, out)
 }
 
 /// Without initial values: the answer is checked as a general solution.
-fn general(args: &CheckArgs) -> i32 {
+fn general(args: &CheckArgs, out: &mut Output) -> ExitCode {
     if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return failure("--tolerance must be a positive number", args.format);
+        return out.failure("--tolerance must be a positive number", args.format);
     }
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
-        Err(message) => return failure(&message, args.format),
+        Err(message) => return out.failure(&message, args.format),
     };
     let outcome = match oscillate::check::general::check_general(
         &args.equation,
@@ -133,17 +126,50 @@ fn general(args: &CheckArgs) -> i32 {
     ) {
         Ok(o) => o,
         Err(PrepareError::Parse { what, text, error }) => {
-            return parse_failure(&what, &text, &error, args.format)
+            return out.parse_failure(&what, &text, &error, args.format)
         }
-        Err(e) => return failure(&e.to_string(), args.format),
+        Err(e) => return out.failure(&e.to_string(), args.format),
     };
+    print_outcome(&outcome, args, out)
+}
+
+/// Prints the outcome under the `--feedback` policy and returns the exit
+/// code that goes with it. Echoes are capped as in grade reports: exact
+/// arithmetic can make the reading, and feedback that quotes it, millions
+/// of characters long.
+fn print_outcome(outcome: &Outcome, args: &CheckArgs, out: &mut Output) -> ExitCode {
+    let mut shown = outcome.clone();
+    shown.interpreted = shown
+        .interpreted
+        .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
     match args.format {
-        Format::Json => print_json(&render::json::outcome(&outcome, args.feedback)),
-        Format::Text => print!("{}", render::text::outcome(&outcome, args.feedback)),
+        Format::Json => {
+            let mut value = render::json::outcome(&shown, args.feedback);
+            cap_strings(&mut value);
+            out.json(&value)
+        }
+        Format::Text => {
+            let text = render::text::outcome(&shown, args.feedback);
+            let lines: Vec<_> = text
+                .split('\n')
+                .map(|line| abbreviate(line, FEEDBACK_LIMIT))
+                .collect();
+            out.print_text(&lines.join("\n"));
+        }
     }
-    if outcome.correct {
-        0
-    } else {
-        1
+    ExitCode::verdict(outcome.correct)
+}
+
+/// Cuts every string of a JSON value to [`FEEDBACK_LIMIT`] characters.
+fn cap_strings(value: &mut serde_json::Value) {
+    match value {
+        serde_json::Value::String(s) => {
+            if let std::borrow::Cow::Owned(cut) = abbreviate(s, FEEDBACK_LIMIT) {
+                *s = cut;
+            }
+        }
+        serde_json::Value::Array(items) => items.iter_mut().for_each(cap_strings),
+        serde_json::Value::Object(map) => map.values_mut().for_each(cap_strings),
+        _ => {}
     }
 }

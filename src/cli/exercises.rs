@@ -1,7 +1,8 @@
 //! `oscillate exercises`: list, show and key (worked solutions of) the
 //! exercises, each student's own version of them, and sheets for a roster.
 
-use super::files::{load_exercises, read_lossy, write_atomically};
+use super::files::{load_exercises, read, write_atomically};
+use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::{Exercise, PartSpec};
 use oscillate::grade::prepare::{number_value_with, regime_of};
 use oscillate::grade::variant::{params_with, sheet, sheet_with, Drawer};
@@ -89,12 +90,12 @@ fn find<'a>(exercises: &'a [Exercise], id: &str) -> Result<&'a Exercise, String>
 }
 
 /// Runs `oscillate exercises`.
-pub fn run(args: ExercisesArgs) -> i32 {
+pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
     let mut exercises = match load_exercises(&args.exercises) {
         Ok(e) => e,
         Err(message) => {
-            eprintln!("error: {message}");
-            return 2;
+            out.error(&message);
+            return ExitCode::BadInput;
         }
     };
     if let Some(seed) = &args.seed {
@@ -104,35 +105,37 @@ pub fn run(args: ExercisesArgs) -> i32 {
     }
     let result = match args.action.unwrap_or(Action::List) {
         Action::List => {
+            let mut text = String::new();
             for e in &exercises {
                 let n = e.parts.len();
                 let parts = if n == 1 { "part " } else { "parts" };
-                println!("{:<16} {n:>2} {parts}  {}", e.id, e.title);
+                text.push_str(&format!("{:<16} {n:>2} {parts}  {}\n", e.id, e.title));
             }
+            out.print_text(&text);
             Ok(())
         }
         Action::Show { id, student } => find(&exercises, &id).and_then(|e| {
-            print!("{}", show(e, student.as_deref())?);
+            out.print_text(&show(e, student.as_deref())?);
             Ok(())
         }),
         Action::Key { id, student, plots } => find(&exercises, &id).and_then(|e| {
-            print!("{}", key(e, student.as_deref())?);
+            out.print_text(&key(e, student.as_deref())?);
             match plots {
-                Some(dir) => super::plot::exercise_figures(e, &dir),
+                Some(dir) => super::plot::exercise_figures(e, &dir, out),
                 None => Ok(()),
             }
         }),
         Action::Sheets {
             roster,
-            out,
+            out: dir,
             format,
-        } => sheets(&exercises, &roster, &out, format),
+        } => sheets(&exercises, &roster, &dir, format, out),
     };
     match result {
-        Ok(()) => 0,
+        Ok(()) => ExitCode::Success,
         Err(message) => {
-            eprintln!("error: {message}");
-            2
+            out.error(&message);
+            ExitCode::BadInput
         }
     }
 }
@@ -335,7 +338,7 @@ fn file_stem(student: &str) -> String {
 
 /// The students of a roster CSV (its `student` column), in file order.
 fn roster(path: &std::path::Path) -> Result<Vec<String>, String> {
-    let text = read_lossy(path)?;
+    let text = read(path)?;
     let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let mut reader = csv::ReaderBuilder::new()
         .flexible(true)
@@ -377,8 +380,9 @@ fn roster(path: &std::path::Path) -> Result<Vec<String>, String> {
 fn sheets(
     exercises: &[Exercise],
     roster_path: &std::path::Path,
-    out: &std::path::Path,
+    dir: &std::path::Path,
     format: SheetFormat,
+    output: &mut Output,
 ) -> Result<(), String> {
     let students = roster(roster_path)?;
     let mut stems: BTreeMap<String, &str> = BTreeMap::new();
@@ -390,7 +394,7 @@ fn sheets(
             ));
         }
     }
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: cannot create: {e}", out.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
     let extension = match format {
         SheetFormat::Markdown => "md",
         SheetFormat::Latex => "tex",
@@ -410,14 +414,14 @@ fn sheets(
             SheetFormat::Markdown => render::sheet::markdown(student, &list),
             SheetFormat::Latex => render::sheet::latex(student, &list),
         };
-        let path = out.join(format!("{}.{extension}", file_stem(student)));
+        let path = dir.join(format!("{}.{extension}", file_stem(student)));
         write_atomically(&path, text.as_bytes())?;
     }
-    eprintln!(
+    output.note(&format!(
         "wrote {} sheets ({} exercises each) to {}",
         students.len(),
         exercises.len(),
-        out.display()
-    );
+        dir.display()
+    ));
     Ok(())
 }

@@ -13,5 +13,6 @@ pub mod latex;
 pub mod markdown;
 pub mod markup;
 pub mod prose;
+pub mod safe_json;
 pub mod sheet;
 pub mod text;

@@ -1,4 +1,4 @@
-//! A class's draws: every student's values, and each part's references prepared once per
+//! A class's draws ([`Draws`]): every student's values, and each part's references prepared once per
 //! distinct draw of the names that part reads.
 //!
 //! The grading cache is keyed by (exercise, part, slot, answer), where a slot is one
@@ -86,23 +86,35 @@ struct ExerciseDraws {
 
 /// The references of a class: for each exercise with a draw, every student's values
 /// and the parts prepared once per slot.
-pub struct Class<'a> {
+pub struct Draws<'a> {
     exercises: &'a [PreparedExercise],
     draws: Vec<Option<ExerciseDraws>>,
 }
 
-impl<'a> Class<'a> {
+impl<'a> Draws<'a> {
     /// Draws for every student of `students` and prepares the references (in
-    /// parallel). Exercises without a draw are left as they are.
-    pub fn new(exercises: &'a [PreparedExercise], students: &[&str]) -> Class<'a> {
+    /// parallel), for the exercises `graded` marks (all, when it is shorter).
+    /// Exercises without a draw are left as they are.
+    pub fn new(exercises: &'a [PreparedExercise], students: &[&str], graded: &[bool]) -> Draws<'a> {
         let draws = exercises
             .iter()
-            .map(|e| e.variants.as_ref().map(|v| Self::draw_all(v, students)))
+            .enumerate()
+            .map(|(i, e)| {
+                let wanted = graded.get(i).copied().unwrap_or(true);
+                e.variants
+                    .as_ref()
+                    .filter(|_| wanted)
+                    .map(|v| Self::draw_all(v, e, students))
+            })
             .collect();
-        Class { exercises, draws }
+        Draws { exercises, draws }
     }
 
-    fn draw_all(variants: &Variants, students: &[&str]) -> ExerciseDraws {
+    fn draw_all(
+        variants: &Variants,
+        prepared: &PreparedExercise,
+        students: &[&str],
+    ) -> ExerciseDraws {
         let parts = variants.exercise.parts.len();
         let drawn: Vec<(&str, Variant, Vec<Vec<String>>)> = students
             .par_iter()
@@ -140,13 +152,22 @@ impl<'a> Class<'a> {
             .enumerate()
             .flat_map(|(p, vs)| vs.iter().map(move |v| (p, *v)))
             .collect();
-        let prepared: Vec<Result<PreparedPart, String>> = jobs
+        // Each student's part keeps the policy of the class's part, which a run
+        // may have set (`grade --feedback`).
+        let policy = |p: usize| prepared.parts.get(p).map(|part| part.policy);
+        let references: Vec<Result<PreparedPart, String>> = jobs
             .par_iter()
-            .map(|(p, v)| variants.prepare_part(*p, v).map_err(|e| e.to_string()))
+            .map(|(p, v)| {
+                let mut part = variants.prepare_part(*p, v).map_err(|e| e.to_string())?;
+                if let Some(policy) = policy(*p) {
+                    part.policy = policy;
+                }
+                Ok(part)
+            })
             .collect();
         let mut slots: Vec<Vec<Result<PreparedPart, String>>> =
             (0..parts).map(|_| Vec::new()).collect();
-        for ((p, _), result) in jobs.iter().zip(prepared) {
+        for ((p, _), result) in jobs.iter().zip(references) {
             slots[*p].push(result);
         }
         ExerciseDraws {

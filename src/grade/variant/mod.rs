@@ -23,7 +23,7 @@
 mod class;
 mod template;
 
-pub use class::{Class, Variants};
+pub use class::{Draws, Variants};
 pub use template::{value_text, Format, Template, TemplateError};
 
 use super::exercise::{DrawSource, Exercise, ExerciseError, Part, PartSpec, Scope};
