@@ -463,3 +463,23 @@ proptest::proptest! {
         }
     }
 }
+
+#[test]
+fn a_root_sign_before_a_superscript_is_an_error_not_a_panic() {
+    // Found by `the_new_checkers_never_panic`: `√²` reached the parser's
+    // "impossible" case (a debug assertion) instead of a typed error.
+    for input in ["√²", "√°", "-1, √²"] {
+        let e = oscillate::syntax::read_expression(
+            input,
+            &oscillate::syntax::Context::open(oscillate::syntax::Mode::Expression),
+        );
+        if input.contains(',') {
+            assert!(!roots("x'' + x = 0").check(input).correct);
+        } else {
+            assert!(
+                matches!(e, Err(ref err) if matches!(err.kind, oscillate::syntax::ParseErrorKind::UnexpectedChar { .. })),
+                "{input}: {e:?}"
+            );
+        }
+    }
+}

@@ -41,12 +41,16 @@ mod hostile;
 /// Every LaTeX fragment renders under KaTeX's strict mode (needs Node and `katex`; `.ci/run` enables it).
 #[cfg(feature = "katex")]
 mod katex;
+/// The MathML printer: each construct, escaping, well-formed output.
+mod mathml;
 /// Numerics: periods against a 50-digit table, integration against closed forms, root finding.
 mod numeric;
 /// SVG figures: structure, legend, determinism, hostile data.
 mod plot_svg;
 /// Every exercise graded against its own references: solver solutions, closed forms in comments, numbers, formulas, regimes.
 mod reference_answers;
+/// `oscillate serve` on loopback: API bodies equal the CLI's JSON, errors, limits, escaping, headers, the no-script form.
+mod serve;
 /// ODE solving: every spelling, errors by variant, linearisation, exact roots vs the companion matrix, regimes, accuracy, proptest.
 mod solve;
 /// Snapshots of the derivation steps, text and LaTeX for the section's worked examples.

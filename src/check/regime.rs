@@ -67,48 +67,26 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
     }
 }
 
-/// The regime name a misspelling is closest to (at most two edits away,
-/// ignoring case, spaces, hyphens and underscores).
+/// The regime name a misspelling is closest to, by the program's one
+/// "did you mean" (which ignores case, spaces, hyphens and underscores).
 fn suggestion(typed: &str) -> Option<Regime> {
-    let squeeze = |s: &str| -> Vec<char> {
+    // A word that is part of several names (`damped`) is not a typo of one of
+    // them: the feedback lists the four instead of guessing.
+    let squeeze = |s: &str| -> String {
         s.chars()
             .filter(|c| c.is_alphanumeric())
             .flat_map(char::to_lowercase)
             .collect()
     };
-    let typed = squeeze(typed);
-    // A word that is part of several names (`damped`) is not a typo of one of
-    // them: the feedback lists the four instead of guessing.
+    let word = squeeze(typed);
     let containing = Regime::ALL
         .into_iter()
-        .filter(|r| {
-            let name: String = squeeze(r.words()).into_iter().collect();
-            let word: String = typed.iter().collect();
-            name.contains(&word)
-        })
+        .filter(|r| squeeze(r.words()).contains(&word))
         .count();
     if containing >= 2 {
         return None;
     }
-    Regime::ALL
-        .into_iter()
-        .map(|r| (distance(&typed, &squeeze(r.words())), r))
-        .filter(|(d, _)| *d <= 2)
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, r)| r)
-}
-
-/// Levenshtein distance.
-fn distance(a: &[char], b: &[char]) -> usize {
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.iter().enumerate() {
-        let mut previous = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous + usize::from(ca != cb);
-            previous = row[j + 1];
-            row[j + 1] = substitution.min(row[j] + 1).min(previous + 1);
-        }
-    }
-    row[b.len()]
+    let words = Regime::ALL.map(Regime::words);
+    let closest = crate::suggest::did_you_mean(typed, &words)?;
+    Regime::ALL.into_iter().find(|r| r.words() == closest)
 }

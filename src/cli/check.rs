@@ -4,8 +4,9 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{ExitCode, Format, Output};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
-use oscillate::check::{FeedbackPolicy, Outcome, PrepareError};
+use oscillate::check::{FeedbackPolicy, Outcome};
 use oscillate::render;
+use oscillate::render::error::InputError;
 use oscillate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
 use oscillate::syntax::{read_equation, Context, Mode};
 use std::collections::BTreeMap;
@@ -46,110 +47,113 @@ pub fn parse_policy(text: &str) -> Result<FeedbackPolicy, String> {
         .ok_or_else(|| format!("`{text}` is not a feedback policy; use verdict, hint or full"))
 }
 
-/// Runs `oscillate check`.
-pub fn run(args: CheckArgs, out: &mut Output) -> ExitCode {
-    let (x0, v0) = match (args.system.x0.clone(), args.system.v0.clone()) {
-        (Some(x0), Some(v0)) => (x0, v0),
-        (None, None) => return general(&args, out),
-        _ => {
-            return out.failure(
-                "give both initial values, --x0 and --v0 (or neither, to check a general solution with constants such as C1, C2)",
-                args.format,
-            )
-        }
-    };
-    if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return out.failure("--tolerance must be a positive number", args.format);
+/// One `check` request, as typed: what both the CLI and the web server's
+/// `/api/check` read before calling the checker.
+pub struct CheckRequest<'a> {
+    /// The equation whose solution is expected.
+    pub equation: &'a str,
+    /// The answer x(t).
+    pub answer: &'a str,
+    /// x(0); with `v0` absent too, the answer is checked as a general solution.
+    pub x0: Option<&'a str>,
+    /// x'(0).
+    pub v0: Option<&'a str>,
+    /// `(name, value)` parameter values.
+    pub params: &'a [(String, String)],
+    /// Tolerance relative to the size of the motion.
+    pub tolerance: f64,
+}
+
+/// Checks one answer: against the initial value problem when both initial
+/// values are given, as a general solution when neither is. Symbols the
+/// request leaves without a value are drawn from [`DEFAULT_RANGE`].
+pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
+    if !(r.tolerance > 0.0 && r.tolerance.is_finite()) {
+        return Err(InputError::invalid("--tolerance must be a positive number"));
     }
-    let params = match parse_params(&args.system.params) {
-        Ok(p) => p,
-        Err(message) => return out.failure(&message, args.format),
+    let (x0, v0) = match (r.x0, r.v0) {
+        (Some(x0), Some(v0)) => (x0.to_string(), v0.to_string()),
+        (None, None) => {
+            return Ok(oscillate::check::general::check_general(
+                r.equation,
+                r.params,
+                r.answer,
+                r.tolerance,
+                &["check", r.equation, r.answer],
+            )?)
+        }
+        _ => {
+            return Err(InputError::invalid(
+                "give both initial values, --x0 and --v0 (or neither, to check a general solution with constants such as C1, C2)",
+            ))
+        }
     };
     // Symbols the user left without a value are drawn from a range.
-    let mut symbols = match read_equation(&args.equation, &Context::open(Mode::Equation)) {
-        Ok(r) => {
-            let mut s = r.value.lhs.symbols();
-            s.extend(r.value.rhs.symbols());
+    let mut symbols = match read_equation(r.equation, &Context::open(Mode::Equation)) {
+        Ok(reading) => {
+            let mut s = reading.value.lhs.symbols();
+            s.extend(reading.value.rhs.symbols());
             s
         }
-        Err(e) => return out.parse_failure("the equation", &args.equation, &e, args.format),
+        Err(error) => {
+            return Err(InputError::Parse {
+                what: "the equation".to_string(),
+                text: r.equation.to_string(),
+                error,
+            })
+        }
     };
     for text in [&x0, &v0] {
-        if let Ok(r) = oscillate::syntax::read_expression(text, &Context::open(Mode::Expression)) {
-            symbols.extend(r.value.symbols());
+        if let Ok(reading) =
+            oscillate::syntax::read_expression(text, &Context::open(Mode::Expression))
+        {
+            symbols.extend(reading.value.symbols());
         }
     }
-    let given: BTreeMap<String, String> = params.into_iter().collect();
+    let given: BTreeMap<String, String> = r.params.iter().cloned().collect();
     let variables: BTreeMap<String, (f64, f64)> = symbols
         .into_iter()
         .filter(|s| s != "t" && !given.contains_key(s))
         .map(|s| (s, DEFAULT_RANGE))
         .collect();
     let spec = FunctionSpec {
-        equation: Some(args.equation.clone()),
+        equation: Some(r.equation.to_string()),
         x0: Some(x0),
         v0: Some(v0),
         params: given,
         variables,
-        tolerance: args.tolerance,
+        tolerance: r.tolerance,
         ..FunctionSpec::default()
     };
-    let prepared = match PreparedFunction::prepare(&spec, &["check", &args.equation]) {
-        Ok(p) => p,
-        Err(PrepareError::Parse { what, text, error }) => {
-            return out.parse_failure(&what, &text, &error, args.format)
-        }
-        Err(e) => return out.failure(&e.to_string(), args.format),
-    };
-    let outcome = match prepared.read(&args.answer) {
-        Ok(answer) => prepared.check(&answer, &["check", &args.answer]),
-        Err(e) => Outcome::unparsed(&args.answer, &e),
-    };
-    print_outcome(&outcome, &args, out)
+    let prepared = PreparedFunction::prepare(&spec, &["check", r.equation])?;
+    Ok(match prepared.read(r.answer) {
+        Ok(answer) => prepared.check(&answer, &["check", r.answer]),
+        Err(e) => Outcome::unparsed(r.answer, &e),
+    })
 }
 
-/// Without initial values: the answer is checked as a general solution.
-fn general(args: &CheckArgs, out: &mut Output) -> ExitCode {
-    if !(args.tolerance > 0.0 && args.tolerance.is_finite()) {
-        return out.failure("--tolerance must be a positive number", args.format);
-    }
+/// Runs `oscillate check`.
+pub fn run(args: CheckArgs, out: &mut Output) -> ExitCode {
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
         Err(message) => return out.failure(&message, args.format),
     };
-    let outcome = match oscillate::check::general::check_general(
-        &args.equation,
-        &params,
-        &args.answer,
-        args.tolerance,
-        &["check", &args.equation, &args.answer],
-    ) {
-        Ok(o) => o,
-        Err(PrepareError::Parse { what, text, error }) => {
-            return out.parse_failure(&what, &text, &error, args.format)
-        }
-        Err(e) => return out.failure(&e.to_string(), args.format),
+    let request = CheckRequest {
+        equation: &args.equation,
+        answer: &args.answer,
+        x0: args.system.x0.as_deref(),
+        v0: args.system.v0.as_deref(),
+        params: &params,
+        tolerance: args.tolerance,
     };
-    print_outcome(&outcome, args, out)
-}
-
-/// Prints the outcome under the `--feedback` policy and returns the exit
-/// code that goes with it. Echoes are capped as in grade reports: exact
-/// arithmetic can make the reading, and feedback that quotes it, millions
-/// of characters long.
-fn print_outcome(outcome: &Outcome, args: &CheckArgs, out: &mut Output) -> ExitCode {
-    let mut shown = outcome.clone();
-    shown.interpreted = shown
-        .interpreted
-        .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
+    let outcome = match outcome(&request) {
+        Ok(o) => o,
+        Err(e) => return out.input_failure(&e, args.format),
+    };
     match args.format {
-        Format::Json => {
-            let mut value = render::json::outcome(&shown, args.feedback);
-            cap_strings(&mut value);
-            out.json(&value)
-        }
+        Format::Json => out.json(&outcome_json(&outcome, args.feedback)),
         Format::Text => {
-            let text = render::text::outcome(&shown, args.feedback);
+            let text = render::text::outcome(&capped(&outcome), args.feedback);
             let lines: Vec<_> = text
                 .split('\n')
                 .map(|line| abbreviate(line, FEEDBACK_LIMIT))
@@ -158,6 +162,25 @@ fn print_outcome(outcome: &Outcome, args: &CheckArgs, out: &mut Output) -> ExitC
         }
     }
     ExitCode::verdict(outcome.correct)
+}
+
+/// The outcome with its echo capped as in grade reports: exact arithmetic
+/// can make the reading, and feedback that quotes it, millions of
+/// characters long.
+fn capped(outcome: &Outcome) -> Outcome {
+    let mut shown = outcome.clone();
+    shown.interpreted = shown
+        .interpreted
+        .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
+    shown
+}
+
+/// The JSON of an outcome under `policy`, every string capped: what
+/// `check --format json` prints and `/api/check` sends.
+pub fn outcome_json(outcome: &Outcome, policy: FeedbackPolicy) -> serde_json::Value {
+    let mut value = render::json::outcome(&capped(outcome), policy);
+    cap_strings(&mut value);
+    value
 }
 
 /// Cuts every string of a JSON value to [`FEEDBACK_LIMIT`] characters.

@@ -6,18 +6,20 @@
 //! away (nothing printed).
 
 mod args;
-mod check;
+// The commands whose request functions the web server calls too.
+pub mod check;
 mod eval;
 mod exercises;
 mod files;
 mod grade;
 mod identities;
 mod numbers;
-mod output;
-mod period;
-mod plot;
+pub mod output;
+pub mod period;
+pub mod plot;
+mod serve;
 mod simulate;
-mod solve;
+pub mod solve;
 
 use clap::{Parser, Subcommand};
 use output::{ExitCode, Output};
@@ -50,6 +52,8 @@ enum Command {
     Identities(identities::IdentitiesArgs),
     /// Draw x(t), T(α) or the nonlinear pendulum to an SVG file.
     Plot(plot::PlotArgs),
+    /// Serve the web page and JSON API (loopback by default).
+    Serve(serve::ServeArgs),
 }
 
 /// Runs the command line and returns the process exit code.
@@ -85,5 +89,6 @@ fn dispatch(command: Command, out: &mut Output) -> ExitCode {
         Command::Simulate(args) => simulate::run(args, out),
         Command::Identities(args) => identities::run(args, out),
         Command::Plot(args) => plot::run(args, out),
+        Command::Serve(args) => serve::run(args, out),
     }
 }

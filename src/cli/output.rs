@@ -9,6 +9,7 @@
 //! [`safe_json`], so control characters and bidirectional overrides are
 //! shown as escapes.
 
+use oscillate::render::error::InputError;
 use oscillate::render::safe_json;
 use oscillate::syntax::diagnostic::{self, escape_keeping_lines};
 use oscillate::syntax::ParseError;
@@ -147,6 +148,18 @@ impl Output {
         self.error(message);
         if format == Format::Json {
             self.json(&serde_json::json!({ "error": { "message": message } }));
+        }
+        ExitCode::BadInput
+    }
+
+    /// Reports bad input as an [`InputError`] (the type the request
+    /// functions shared with the web server return): its rendering on
+    /// stderr (the caret diagnostic for a parse error), and with JSON output
+    /// its `{"error": …}` on stdout. Returns [`ExitCode::BadInput`].
+    pub fn input_failure(&mut self, error: &InputError, format: Format) -> ExitCode {
+        self.note(&error.text());
+        if format == Format::Json {
+            self.json(&error.json());
         }
         ExitCode::BadInput
     }

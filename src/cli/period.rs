@@ -2,7 +2,9 @@
 
 use super::numbers::{list, real};
 use super::output::{ExitCode, Format, Output};
-use oscillate::numeric::period::period_report;
+use oscillate::numeric::period::{period_report, PeriodReport};
+use oscillate::render::error::InputError;
+use oscillate::render::period as render_period;
 use oscillate::render::text::significant;
 
 /// The default acceleration of gravity, m/s² (the section's value).
@@ -43,22 +45,26 @@ fn percent(v: f64) -> String {
     oscillate::symbolic::print::float(rounded)
 }
 
-/// Runs `oscillate period`.
-pub fn run(args: PeriodArgs, out: &mut Output) -> ExitCode {
-    let length = match real("--length", &args.length) {
-        Ok(v) => v,
-        Err(m) => return out.failure(&m, args.format),
-    };
-    let g = match args.g.as_deref().map(|g| real("--g", g)).transpose() {
-        Ok(v) => v,
-        Err(m) => return out.failure(&m, args.format),
-    };
-    let amplitudes = match list("--amplitude", &args.amplitude) {
-        Ok(v) if !v.is_empty() => v,
-        Ok(_) => return out.failure("--amplitude needs at least one angle", args.format),
-        Err(m) => return out.failure(&m, args.format),
-    };
-    let amplitudes: Vec<f64> = if args.degrees {
+/// The reports for a request as typed (`length`; `amplitude` a
+/// comma-separated list, in degrees with `degrees`; `g`, default
+/// [`DEFAULT_G`]): what the CLI and `/api/period` both compute. Returns the
+/// length, g as given, and one report per amplitude.
+pub fn reports(
+    length: &str,
+    amplitude: &str,
+    g: Option<&str>,
+    degrees: bool,
+) -> Result<(f64, Option<f64>, Vec<PeriodReport>), InputError> {
+    let length = real("--length", length).map_err(InputError::Invalid)?;
+    let g = g
+        .map(|g| real("--g", g))
+        .transpose()
+        .map_err(InputError::Invalid)?;
+    let amplitudes = list("--amplitude", amplitude).map_err(InputError::Invalid)?;
+    if amplitudes.is_empty() {
+        return Err(InputError::invalid("--amplitude needs at least one angle"));
+    }
+    let amplitudes: Vec<f64> = if degrees {
         amplitudes.iter().map(|a| a.to_radians()).collect()
     } else {
         amplitudes
@@ -68,34 +74,35 @@ pub fn run(args: PeriodArgs, out: &mut Output) -> ExitCode {
     if let Some(a) = amplitudes
         .iter()
         .find(|a| a.abs() >= std::f64::consts::PI && a.abs() < 360.0)
-        .filter(|_| !args.degrees)
+        .filter(|_| !degrees)
     {
-        return out.failure(
-            &format!(
-                "the amplitude {} rad is not below π in size, so the pendulum has no period; if you meant {}°, type `{}°` or add --degrees (angles are in radians otherwise)",
-                significant(*a),
-                significant(*a),
-                significant(*a)
-            ),
-            args.format,
-        );
+        return Err(InputError::invalid(format!(
+            "the amplitude {} rad is not below π in size, so the pendulum has no period; if you meant {}°, type `{}°` or add --degrees (angles are in radians otherwise)",
+            significant(*a),
+            significant(*a),
+            significant(*a)
+        )));
     }
-    let mut reports = Vec::new();
-    for a in &amplitudes {
-        match period_report(length, g.unwrap_or(DEFAULT_G), *a) {
-            Ok(r) => reports.push(r),
-            Err(e) => return out.failure(&e.to_string(), args.format),
-        }
-    }
+    let reports = amplitudes
+        .iter()
+        .map(|a| period_report(length, g.unwrap_or(DEFAULT_G), *a).map_err(InputError::invalid))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((length, g, reports))
+}
+
+/// Runs `oscillate period`.
+pub fn run(args: PeriodArgs, out: &mut Output) -> ExitCode {
+    let (length, g, reports) = match reports(
+        &args.length,
+        &args.amplitude,
+        args.g.as_deref(),
+        args.degrees,
+    ) {
+        Ok(r) => r,
+        Err(e) => return out.input_failure(&e, args.format),
+    };
     match args.format {
-        Format::Json => {
-            let value = if reports.len() == 1 {
-                serde_json::to_value(&reports[0])
-            } else {
-                serde_json::to_value(&reports)
-            };
-            out.json(&value.unwrap_or_default());
-        }
+        Format::Json => out.json(&render_period::json(&reports)),
         Format::Text => {
             let g_note = if g.is_none() {
                 " (default; set it with --g)"

@@ -3,8 +3,9 @@
 
 use super::args::{parse_params, SystemArgs};
 use super::output::{ExitCode, Output};
-use oscillate::ode::{solve_text, SolveError};
+use oscillate::ode::{solve_text, Solution};
 use oscillate::render;
+use oscillate::render::error::InputError;
 use oscillate::syntax::diagnostic;
 
 /// The section's overdamped example, solved when no equation is given.
@@ -51,36 +52,50 @@ fn json_errors(format: SolveFormat) -> super::output::Format {
     }
 }
 
+/// Reads and solves a request as typed: with no equation, the section's
+/// overdamped example with x(0) = 2, x'(0) = 0 (unless given). What the CLI
+/// and `/api/solve` both compute.
+pub fn solution(
+    equation: Option<&str>,
+    x0: Option<&str>,
+    v0: Option<&str>,
+    params: &[(String, String)],
+) -> Result<Solution, InputError> {
+    if x0.is_some() != v0.is_some() {
+        return Err(InputError::invalid(
+            "give both initial values, --x0 and --v0 (or neither, for the general solution with constants C1, C2)",
+        ));
+    }
+    let (equation, x0, v0) = match equation {
+        Some(e) => (e, x0, v0),
+        None => (
+            DEFAULT_EQUATION,
+            Some(x0.unwrap_or("2")),
+            Some(v0.unwrap_or("0")),
+        ),
+    };
+    Ok(solve_text(equation, x0, v0, params)?)
+}
+
 /// Runs `oscillate solve`.
 pub fn run(args: SolveArgs, out: &mut Output) -> ExitCode {
     let error_format = json_errors(args.format);
-    if args.system.x0.is_some() != args.system.v0.is_some() {
-        return out.failure(
-            "give both initial values, --x0 and --v0 (or neither, for the general solution with constants C1, C2)",
-            error_format,
-        );
-    }
-    let (equation, x0, v0) = match &args.equation {
-        Some(e) => (e.clone(), args.system.x0.clone(), args.system.v0.clone()),
-        None => (
-            DEFAULT_EQUATION.to_string(),
-            Some(args.system.x0.clone().unwrap_or_else(|| "2".to_string())),
-            Some(args.system.v0.clone().unwrap_or_else(|| "0".to_string())),
-        ),
-    };
     let params = match parse_params(&args.system.params) {
         Ok(p) => p,
         Err(message) => return out.failure(&message, error_format),
     };
-    let solution = match solve_text(&equation, x0.as_deref(), v0.as_deref(), &params) {
+    let solution = match solution(
+        args.equation.as_deref(),
+        args.system.x0.as_deref(),
+        args.system.v0.as_deref(),
+        &params,
+    ) {
         Ok(s) => s,
-        Err(SolveError::Parse { what, text, error }) => {
-            return out.parse_failure(&what, &text, &error, error_format)
-        }
-        Err(SolveError::Ode(e)) => return out.failure(&e.to_string(), error_format),
+        Err(e) => return out.input_failure(&e, error_format),
     };
+    let equation = args.equation.as_deref().unwrap_or(DEFAULT_EQUATION);
     for w in &solution.warnings {
-        out.note(&diagnostic::render_warning(&equation, w));
+        out.note(&diagnostic::render_warning(equation, w));
     }
     match args.format {
         SolveFormat::Text => out.print_text(&render::text::solution(&solution)),

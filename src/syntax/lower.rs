@@ -5,7 +5,8 @@
 use super::ast::{Node, NodeKind, Parsed, ProductOp};
 use super::error::{ParseError, ParseErrorKind, Warning, WarningKind};
 use super::span::Span;
-use crate::symbolic::{Expr, Func, Number};
+use crate::suggest::did_you_mean;
+use crate::symbolic::{Constant, Expr, Func, Function, Number};
 use std::collections::BTreeSet;
 
 /// What is being read decides what `=`, derivatives and names may do.
@@ -59,6 +60,23 @@ impl Context {
 
     fn is_known(&self, name: &str) -> bool {
         name == self.independent || self.known.contains(name)
+    }
+
+    /// The one known name that equals `name` once underscores are removed
+    /// from both, if `name` itself is not known.
+    fn known_up_to_underscores(&self, name: &str) -> Option<&str> {
+        fn bare(s: &str) -> impl Iterator<Item = char> + '_ {
+            s.chars().filter(|&c| c != '_')
+        }
+        let mut matches = self
+            .known
+            .iter()
+            .filter(|k| k.contains('_') || name.contains('_'))
+            .filter(|k| bare(k).eq(bare(name)));
+        match (matches.next(), matches.next()) {
+            (Some(k), None) => Some(k),
+            _ => None,
+        }
     }
 }
 
@@ -138,14 +156,15 @@ pub fn read_answer(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseEr
             warnings.extend(lowerer.warnings);
             Ok(Reading { value, warnings })
         }
-        _ => {
-            let at = if parsed.sides.len() == 2 {
-                parsed.equals[0]
-            } else {
-                parsed.equals.get(1).copied().unwrap_or_default()
-            };
-            Err(ParseError::new(ParseErrorKind::EqualsInAnswer, at))
-        }
+        // Two sides without an answer prefix: the first `=` is the wrong
+        // one; more sides: the second is.
+        n => match parsed.equals.get(if n == 2 { 0 } else { 1 }) {
+            Some(&at) => Err(ParseError::new(ParseErrorKind::EqualsInAnswer, at)),
+            None => Err(ParseError::impossible(
+                "sides without an `=` between them",
+                Span::new(0, source.len()),
+            )),
+        },
     }
 }
 
@@ -210,11 +229,11 @@ fn is_answer_prefix(node: &Node, ctx: &Context) -> bool {
 fn collect_functions(node: &Node, out: &mut BTreeSet<String>) {
     match &node.kind {
         NodeKind::Derivative { name, .. } => {
-            let function = split_derivative_name(name).map_or(name.as_str(), |(_, f)| f);
+            let function = split_derivative_name(name).map_or(name.as_ref(), |(_, f)| f);
             out.insert(function.to_string());
         }
         NodeKind::Applied { name, arg } if arg == "t" => {
-            out.insert(name.clone());
+            out.insert(name.to_string());
         }
         NodeKind::Call { arg, .. } | NodeKind::Neg(arg) | NodeKind::Group(arg) => {
             collect_functions(arg, out)
@@ -243,78 +262,40 @@ impl<'c> Lowerer<'c> {
         Ok(match &node.kind {
             NodeKind::Number(text) => Expr::Num(Number::parse_literal(text).ok_or_else(|| {
                 ParseError::new(
-                    ParseErrorKind::NumberTooLarge { text: text.clone() },
+                    ParseErrorKind::NumberTooLarge {
+                        text: text.to_string(),
+                    },
                     node.span,
                 )
             })?),
+            // LaTeX's `\prime` outside a power of primes (see the parser).
+            NodeKind::Name(name) if name == "\u{2032}" => {
+                return Err(ParseError::new(
+                    ParseErrorKind::UnknownLatexCommand {
+                        command: "prime".to_string(),
+                        hint: "primes go after a name, as in `x'` or `x^{\\prime}`".to_string(),
+                    },
+                    node.span,
+                ))
+            }
             NodeKind::Name(name) => self.name(name, node.span)?,
-            NodeKind::Derivative { name, order } => {
-                if self.ctx.mode != Mode::Equation {
-                    return Err(ParseError::new(
-                        ParseErrorKind::DerivativeNotAllowed {
-                            text: node.span.text(self.source).to_string(),
-                        },
+            NodeKind::Derivative { name, order } => self.derivative(name, *order, node.span)?,
+            NodeKind::Applied { name, arg } => self.applied(name, arg, node.span)?,
+            NodeKind::Call { function, arg } => {
+                // The parser makes calls only of names in the table.
+                let Some(function) = Function::from_name(function) else {
+                    return Err(ParseError::impossible(
+                        "a call of a name that is not a function",
                         node.span,
                     ));
-                }
-                match split_derivative_name(name) {
-                    // `mx''` is m·x'', as in `mx'' + cx' + kx = 0`.
-                    Some((prefix, function)) => {
-                        let prefix_span =
-                            Span::new(node.span.start, node.span.start + prefix.len());
-                        let coefficient = self.name(prefix, prefix_span)?;
-                        let typed = node.span.text(self.source);
-                        self.warnings.push(Warning {
-                            kind: WarningKind::SplitName {
-                                name: typed.to_string(),
-                                parts: format!("{prefix}·{}", &typed[prefix.len()..]),
-                            },
-                            span: node.span,
-                        });
-                        Expr::mul(vec![coefficient, Expr::Deriv(function.to_string(), *order)])
-                    }
-                    None => Expr::Deriv(name.clone(), *order),
-                }
+                };
+                function.apply(self.lower(arg)?)
             }
-            NodeKind::Applied { name, arg } => {
-                if self.ctx.mode == Mode::Equation
-                    && self.functions.contains(name)
-                    && arg == &self.ctx.independent
-                {
-                    Expr::Deriv(name.clone(), 0)
-                } else {
-                    // Not a function here: `c(t)` is the product c·t.
-                    let name_span = Span::new(node.span.start, node.span.start + name.len());
-                    let left = self.name(name, name_span)?;
-                    let arg_start = node.span.end.saturating_sub(arg.len() + 1);
-                    let right = self.name(arg, Span::new(arg_start, arg_start + arg.len()))?;
-                    Expr::mul(vec![left, right])
-                }
-            }
-            NodeKind::Call { function, arg } => {
-                let arg = self.lower(arg)?;
-                if function == "sqrt" {
-                    Expr::sqrt(arg)
-                } else {
-                    match Func::from_name(function) {
-                        Some(f) => Expr::call(f, arg),
-                        None => {
-                            return Err(ParseError::new(
-                                ParseErrorKind::UnknownName {
-                                    name: function.clone(),
-                                    suggestion: None,
-                                    known: Vec::new(),
-                                },
-                                node.span,
-                            ))
-                        }
-                    }
-                }
-            }
+            NodeKind::Degrees(angle) => self.degrees(angle, node.span)?,
             NodeKind::BareFunction(function) => {
                 return Err(ParseError::new(
                     ParseErrorKind::MissingArgument {
-                        function: function.clone(),
+                        function: function.to_string(),
                     },
                     node.span,
                 ))
@@ -329,85 +310,136 @@ impl<'c> Lowerer<'c> {
                 }
                 Expr::add(out)
             }
-            NodeKind::Product(factors) => {
-                let mut out: Vec<Expr> = Vec::with_capacity(factors.len());
-                for (op, factor) in factors {
-                    let e = self.lower(factor)?;
-                    match op {
-                        ProductOp::Divide => {
-                            // A literal fraction stays one number: `1/2` is
-                            // the rational 1/2, so `1/2t` prints as `t/2`.
-                            if let (Some(Expr::Num(p)), Expr::Num(q)) = (out.last(), &e) {
-                                if let Some(r) = p.div(q) {
-                                    let last = out.len() - 1;
-                                    out[last] = Expr::Num(r);
-                                    continue;
-                                }
-                            }
-                            out.push(Expr::recip(e));
-                        }
-                        ProductOp::Times | ProductOp::Implicit => out.push(e),
-                    }
-                }
-                Expr::mul(out)
-            }
-            NodeKind::Power { base, exponent } => {
-                if let NodeKind::BareFunction(name) = &base.kind {
-                    // `sin^2(t)`, `sin²(t)`: say how to write the square of a function.
-                    return Err(ParseError::new(
-                        ParseErrorKind::PowerOfFunction {
-                            function: name.clone(),
-                            power: exponent.span.text(self.source).to_string(),
-                        },
-                        node.span,
-                    ));
-                }
-                if let NodeKind::Name(name) = &base.kind {
-                    // `sin^2(t)`: say how to write the square of a function.
-                    if Func::from_name(name).is_some() || name == "sqrt" {
-                        return Err(ParseError::new(
-                            ParseErrorKind::PowerOfFunction {
-                                function: name.clone(),
-                                power: exponent.span.text(self.source).to_string(),
-                            },
-                            node.span,
-                        ));
-                    }
-                    // A name split into a product binds like implicit
-                    // multiplication: `ct^2` is c·t², not (c·t)², and
-                    // `x0e^(-t)` is x0·e^(−t).
-                    if self.single_name(name).is_none() {
-                        if let Expr::Mul(mut parts) = self.name(name, base.span)? {
-                            let exponent = self.lower(exponent)?;
-                            let last = parts.pop().unwrap_or_else(|| Expr::int(1));
-                            let power = if last == Expr::Const(crate::symbolic::Constant::E) {
-                                Expr::call(Func::Exp, exponent)
-                            } else {
-                                Expr::pow(last, exponent)
-                            };
-                            parts.push(power);
-                            return Ok(Expr::mul(parts));
-                        }
-                    }
-                }
-                let base = self.lower(base)?;
-                let exponent = self.lower(exponent)?;
-                // Euler's e to a power is the exponential function, which
-                // the evaluator handles without overflow.
-                if base == Expr::Const(crate::symbolic::Constant::E) {
-                    Expr::call(Func::Exp, exponent)
-                } else {
-                    Expr::pow(base, exponent)
-                }
-            }
+            NodeKind::Product(factors) => self.product(factors)?,
+            NodeKind::Power { base, exponent } => self.power(base, exponent, node.span)?,
         })
+    }
+
+    /// `x''` (only in equations); `mx''` is m·x'', as in `mx'' + cx' + kx = 0`.
+    fn derivative(&mut self, name: &str, order: u32, span: Span) -> Result<Expr, ParseError> {
+        if self.ctx.mode != Mode::Equation {
+            return Err(ParseError::new(
+                ParseErrorKind::DerivativeNotAllowed {
+                    text: span.text(self.source).to_string(),
+                },
+                span,
+            ));
+        }
+        let Some((prefix, function)) = split_derivative_name(name) else {
+            return Ok(Expr::Deriv(name.to_string(), order));
+        };
+        let prefix_span = Span::new(span.start, span.start + prefix.len());
+        let coefficient = self.name(prefix, prefix_span)?;
+        let typed = span.text(self.source);
+        self.warnings.push(Warning {
+            kind: WarningKind::SplitName {
+                name: typed.to_string(),
+                parts: format!("{prefix}·{}", typed.get(prefix.len()..).unwrap_or(typed)),
+            },
+            span,
+        });
+        Ok(Expr::mul(vec![
+            coefficient,
+            Expr::Deriv(function.to_string(), order),
+        ]))
+    }
+
+    /// `x(t)`: the unknown function in an equation that uses it, otherwise
+    /// the product: `c(t)` is c·t.
+    fn applied(&mut self, name: &str, arg: &str, span: Span) -> Result<Expr, ParseError> {
+        if self.ctx.mode == Mode::Equation
+            && self.functions.contains(name)
+            && arg == self.ctx.independent
+        {
+            return Ok(Expr::Deriv(name.to_string(), 0));
+        }
+        let name_span = Span::new(span.start, span.start + name.len());
+        let left = self.name(name, name_span)?;
+        let arg_start = span.end.saturating_sub(arg.len() + 1);
+        let right = self.name(arg, Span::new(arg_start, arg_start + arg.len()))?;
+        Ok(Expr::mul(vec![left, right]))
+    }
+
+    /// `45°`: the angle times π/180, with a warning. A number of degrees is
+    /// one exact coefficient of π: `45°` reads as π/4.
+    fn degrees(&mut self, angle: &Node, span: Span) -> Result<Expr, ParseError> {
+        let value = self.lower(angle)?;
+        self.warnings.push(Warning {
+            kind: WarningKind::Degrees {
+                text: span.text(self.source).to_string(),
+                read: format!("{}·π/180", angle.span.text(self.source)),
+            },
+            span,
+        });
+        let degree = Number::fraction(1, 180).map(Expr::Num);
+        Ok(match (value, degree) {
+            (Expr::Num(n), Some(Expr::Num(d))) => Expr::mul(vec![Expr::Num(n.mul(&d)), Expr::pi()]),
+            (value, _) => Expr::mul(vec![value, Expr::pi(), Expr::frac(1, 180)]),
+        })
+    }
+
+    fn product(&mut self, factors: &[(ProductOp, Node)]) -> Result<Expr, ParseError> {
+        let mut out: Vec<Expr> = Vec::with_capacity(factors.len());
+        for (op, factor) in factors {
+            let e = self.lower(factor)?;
+            match op {
+                ProductOp::Divide => {
+                    // A literal fraction stays one number: `1/2` is the
+                    // rational 1/2, so `1/2t` prints as `t/2`.
+                    if let (Some(Expr::Num(p)), Expr::Num(q)) = (out.last_mut(), &e) {
+                        if let Some(r) = p.div(q) {
+                            *p = r;
+                            continue;
+                        }
+                    }
+                    out.push(Expr::recip(e));
+                }
+                ProductOp::Times | ProductOp::Implicit => out.push(e),
+            }
+        }
+        Ok(Expr::mul(out))
+    }
+
+    fn power(&mut self, base: &Node, exponent: &Node, span: Span) -> Result<Expr, ParseError> {
+        if let NodeKind::BareFunction(name) = &base.kind {
+            // `sin^2(t)`, `sin²(t)`: say how to write the square of a function.
+            return Err(ParseError::new(
+                ParseErrorKind::PowerOfFunction {
+                    function: name.to_string(),
+                    power: exponent.span.text(self.source).to_string(),
+                },
+                span,
+            ));
+        }
+        // A name split into a product binds like implicit multiplication:
+        // `ct^2` is c·t², not (c·t)², and `x0e^(-t)` is x0·e^(−t). (A
+        // function name is never a `Name`: the parser makes it a
+        // `BareFunction`, handled above.)
+        if let NodeKind::Name(name) = &base.kind {
+            if self.single_name(name).is_none() {
+                if let Expr::Mul(mut parts) = self.name(name, base.span)? {
+                    let exponent = self.lower(exponent)?;
+                    let Some(last) = parts.pop() else {
+                        return Err(ParseError::impossible(
+                            "a split name without parts",
+                            base.span,
+                        ));
+                    };
+                    parts.push(power_of(last, exponent));
+                    return Ok(Expr::mul(parts));
+                }
+            }
+        }
+        let base = self.lower(base)?;
+        let exponent = self.lower(exponent)?;
+        Ok(power_of(base, exponent))
     }
 
     fn name(&mut self, name: &str, span: Span) -> Result<Expr, ParseError> {
         if let Some(e) = self.single_name(name) {
             return Ok(e);
         }
-        if Func::from_name(name).is_some() || name == "sqrt" {
+        if Function::from_name(name).is_some() {
             return Err(ParseError::new(
                 ParseErrorKind::MissingArgument {
                     function: name.to_string(),
@@ -459,14 +491,11 @@ impl<'c> Lowerer<'c> {
     /// by digits and/or a name that means something here. `None` when the
     /// name does not start with a function or the rest means nothing.
     fn implicit_call(&mut self, name: &str, span: Span) -> Option<Expr> {
-        const FUNCTIONS: [&str; 17] = [
-            "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "sqrt",
-            "sin", "cos", "tan", "exp", "abs", "ln", "log",
-        ];
-        let function = FUNCTIONS
-            .iter()
-            .find(|f| name.len() > f.len() && name.starts_with(**f))?;
-        let rest = &name[function.len()..];
+        let (function_name, function) = Function::prefix_of(name)?;
+        let rest = &name[function_name.len()..];
+        if rest.is_empty() {
+            return None;
+        }
         let digits = rest.len() - rest.trim_start_matches(|c: char| c.is_ascii_digit()).len();
         let (number, word) = rest.split_at(digits);
         let mut factors = Vec::new();
@@ -481,12 +510,7 @@ impl<'c> Lowerer<'c> {
             })?;
             factors.push(known);
         }
-        let arg = Expr::mul(factors);
-        let call = if *function == "sqrt" {
-            Expr::sqrt(arg)
-        } else {
-            Expr::call(Func::from_name(function)?, arg)
-        };
+        let call = function.apply(Expr::mul(factors));
         self.warnings.push(Warning {
             kind: WarningKind::ImplicitCall {
                 name: name.to_string(),
@@ -500,11 +524,7 @@ impl<'c> Lowerer<'c> {
     /// `tsin` as typed in `tsin(t)`: known names run into a function name.
     /// Suggests the product with an explicit `*` (`t*sin`).
     fn function_suffix(&self, name: &str) -> Option<String> {
-        const FUNCTIONS: &[&str] = &[
-            "arcsin", "arccos", "arctan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "sqrt",
-            "sin", "cos", "tan", "exp", "abs", "ln", "log",
-        ];
-        FUNCTIONS.iter().find_map(|f| {
+        Function::NAMES.iter().find_map(|(f, _)| {
             let prefix = name.strip_suffix(f).filter(|p| !p.is_empty())?;
             let means_something =
                 self.single_name(prefix).is_some() || self.split(prefix).is_some();
@@ -519,6 +539,11 @@ impl<'c> Lowerer<'c> {
         }
         if self.ctx.is_known(name) {
             return Some(Expr::Sym(name.to_string()));
+        }
+        // `x_0` (as LaTeX writes it, `x_{0}`) is the known `x0`, and `v0`
+        // the known `v_0`: the underscore is only how a subscript is typed.
+        if let Some(known) = self.ctx.known_up_to_underscores(name) {
+            return Some(Expr::Sym(known.to_string()));
         }
         match name {
             "pi" | "π" => return Some(Expr::pi()),
@@ -573,6 +598,16 @@ impl<'c> Lowerer<'c> {
     }
 }
 
+/// `base^exponent`; Euler's e to a power is the exponential function, which
+/// the evaluator handles without overflow.
+fn power_of(base: Expr, exponent: Expr) -> Expr {
+    if base == Expr::Const(Constant::E) {
+        Expr::call(Func::Exp, exponent)
+    } else {
+        Expr::pow(base, exponent)
+    }
+}
+
 /// `mx''` as typed in `mx'' + cx' + kx = 0`: a derivative whose name is not
 /// one quantity (see [`is_word`]) is a coefficient times the derivative of
 /// the longest word at its end: `("m", "x")`. Without this, `mx` and `cx`
@@ -603,7 +638,7 @@ fn is_word(name: &str) -> bool {
 }
 
 /// The closest known name: a conventional stand-in (`omega` for `w`), or
-/// one within a small edit distance.
+/// the program's one "did you mean" (see [`crate::suggest`]).
 fn suggest(name: &str, known: &[String]) -> Option<String> {
     for (word, alternatives) in STAND_INS {
         if *word == name {
@@ -612,36 +647,6 @@ fn suggest(name: &str, known: &[String]) -> Option<String> {
             }
         }
     }
-    // Every one-letter name is one edit from every other, so an edit
-    // distance says nothing there (`x` → "did you mean `t`?" misled).
-    if name.chars().count() <= 1 {
-        return None;
-    }
-    let mut best: Option<(usize, &String)> = None;
-    for k in known {
-        let d = edit_distance(name, k);
-        let limit = if name.chars().count() <= 3 { 1 } else { 2 };
-        if d <= limit && best.is_none_or(|(bd, _)| d < bd) {
-            best = Some((d, k));
-        }
-    }
-    best.map(|(_, k)| k.clone())
-}
-
-/// Levenshtein distance, in characters.
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for i in 1..=a.len() {
-        let mut prev = row[0];
-        row[0] = i;
-        for j in 1..=b.len() {
-            let cost = usize::from(a[i - 1] != b[j - 1]);
-            let next = (row[j] + 1).min(row[j - 1] + 1).min(prev + cost);
-            prev = row[j];
-            row[j] = next;
-        }
-    }
-    row[b.len()]
+    let known: Vec<&str> = known.iter().map(String::as_str).collect();
+    did_you_mean(name, &known).map(str::to_string)
 }
