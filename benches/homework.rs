@@ -12,7 +12,8 @@
 //! numbers. Run with
 //! `cargo bench --bench homework -- --warm-up-time 1 --measurement-time 10 --sample-size 10`;
 //! it also prints how many distinct (part, draw, answer) keys each class has and one
-//! run's split (with `HOMEWORK_SPLIT=1`, only that).
+//! run's split (with `HOMEWORK_SPLIT=1`, only that; with `HOMEWORK_PROFILE=1` also the
+//! single-threaded cost of one student's reference for each part).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use oscillate::grade::batch::{Assignment, Class};
@@ -279,6 +280,9 @@ fn bench(c: &mut Criterion) {
             drawn_at - prepared_at,
             graded_at - drawn_at
         );
+        if std::env::var_os("HOMEWORK_PROFILE").is_some() && name == "with_variants" {
+            profile(&prepared);
+        }
         if std::env::var_os("HOMEWORK_SPLIT").is_some() {
             continue;
         }
@@ -296,6 +300,27 @@ fn bench(c: &mut Criterion) {
         });
     }
     group.finish();
+}
+
+/// Single-threaded cost of preparing one student's reference, per part.
+fn profile(prepared: &[PreparedExercise]) {
+    for e in prepared {
+        let Some(v) = &e.variants else { continue };
+        let variants: Vec<_> = (0..100).map(|s| v.draw(&format!("p{s}"))).collect();
+        for (i, part) in v.exercise().parts.iter().enumerate() {
+            let start = std::time::Instant::now();
+            for variant in &variants {
+                black_box(v.prepare_part(i, variant).expect("prepares"));
+            }
+            eprintln!(
+                "  {} {} ({}): {:?} per reference",
+                e.id,
+                part.id,
+                part.kind(),
+                start.elapsed() / variants.len() as u32
+            );
+        }
+    }
 }
 
 criterion_group!(benches, bench);
