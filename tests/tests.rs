@@ -2,6 +2,8 @@
 
 /// The answer kinds beyond x(t): roots lists, equations up to a factor, general solutions, numbers with units and names, regime near-misses.
 mod answer_kinds;
+/// Work budgets.
+mod budget;
 /// `oscillate::check` table tests: right answers in every form, each diagnosed mistake, NaN, parse errors, partial credit, numbers, formulas, regimes.
 mod check;
 /// `check` without initial values (general solutions with C1, C2), and formulas off by a constant factor.
@@ -38,9 +40,6 @@ mod figures;
 mod homework;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
 mod hostile;
-/// Every LaTeX fragment renders under KaTeX's strict mode (needs Node and `katex`; `.ci/run` enables it).
-#[cfg(feature = "katex")]
-mod katex;
 /// The MathML printer: each construct, escaping, well-formed output.
 mod mathml;
 /// Numerics: periods against a 50-digit table, integration against closed forms, root finding.

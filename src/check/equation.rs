@@ -250,6 +250,7 @@ impl PreparedEquation {
                     },
                 },
             ],
+            too_complex: None,
         };
         outcome.warn(&read.warnings);
         outcome

@@ -8,6 +8,7 @@
 //! are plain.
 
 use crate::ode::Regime;
+use crate::symbolic::budget::Complexity;
 use crate::syntax::{ParseError, Warning};
 
 /// How much feedback a student sees.
@@ -423,6 +424,12 @@ pub enum Feedback {
         /// (name, value) in draw order, values as exact text.
         values: Vec<(String, String)>,
     },
+    /// The answer is too complex to check within the work budget (see
+    /// [`crate::symbolic::budget`]).
+    TooComplex {
+        /// Why.
+        reason: Complexity,
+    },
     /// The student submitted nothing for this part.
     NotSubmitted,
     /// A row of the submissions that could not be graded, and why.
@@ -462,6 +469,8 @@ pub enum CheckKind {
     Unit,
     /// A regime.
     Regime,
+    /// The answer is within the limits of what can be checked.
+    Complexity,
 }
 
 impl CheckKind {
@@ -479,6 +488,7 @@ impl CheckKind {
             CheckKind::Value => "value".to_string(),
             CheckKind::Unit => "unit".to_string(),
             CheckKind::Regime => "regime".to_string(),
+            CheckKind::Complexity => "complexity".to_string(),
         }
     }
 }
@@ -496,6 +506,11 @@ pub enum Finding {
     Unreadable {
         /// The message.
         message: String,
+    },
+    /// Why the answer is too complex to check.
+    TooComplex {
+        /// Why.
+        reason: Complexity,
     },
     /// The answer's value against the reference's.
     Compared(Compared),

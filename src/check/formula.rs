@@ -5,7 +5,9 @@
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
+use crate::symbolic::budget::{gate, Budget, Complexity, Stage, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
+use crate::symbolic::eval::EvalError;
 use crate::symbolic::print::ascii;
 use crate::syntax::{read_expression, Context, Mode};
 use std::collections::BTreeMap;
@@ -142,13 +144,35 @@ impl PreparedFormula {
             Ok(r) => r,
             Err(e) => return Outcome::unparsed(answer, &e),
         };
-        let interpreted = ascii(&reading.value);
+        // The same shape limits and work budget as every answer: compiling
+        // and evaluating at the points are charged.
+        let refused = |reason: &Complexity| Outcome {
+            interpreted: Some(ascii(&reading.value)),
+            ..Outcome::too_complex(reason)
+        };
+        // A student's drawn numbers are substituted before anything is charged.
         let value = if self.fixed.is_empty() {
             reading.value.clone()
         } else {
             reading.value.substitute(&self.fixed)
         };
-        let Ok(program) = Program::compile(&value, &known) else {
+        if let Err(refusal) = gate(&value, &ANSWER_LIMITS) {
+            return refused(&refusal.reason);
+        }
+        let budget = Budget::answer();
+        let compiled = Program::compile_within(&value, &known, &budget);
+        if let Err(EvalError::TooComplex { reason }) = &compiled {
+            return refused(reason);
+        }
+        // Twice per point: the comparison, and the constant-factor check.
+        let evaluations = 2 * self.points.len() as u64;
+        if let Ok(program) = &compiled {
+            if budget.charge(evaluations * program.len() as u64).is_err() {
+                return refused(&budget.exhausted(Stage::Evaluating).reason);
+            }
+        }
+        let interpreted = ascii(&reading.value);
+        let Ok(program) = compiled else {
             return Outcome::unparsed(
                 answer,
                 &crate::syntax::ParseError::new(
@@ -222,6 +246,7 @@ impl PreparedFormula {
                     },
                 },
             ],
+            too_complex: None,
         };
         outcome.warn(&reading.warnings);
         outcome

@@ -22,6 +22,7 @@ pub mod units;
 
 pub use feedback::{Check, CheckKind, Feedback, FeedbackPolicy, Finding, Mistake, Secret};
 
+use crate::symbolic::budget::{Complexity, TooComplex};
 use crate::syntax::{ParseError, Warning};
 
 /// The verdict on one answer: whether it is right, its score, how it was
@@ -40,6 +41,11 @@ pub struct Outcome {
     pub feedback: Vec<Feedback>,
     /// The checks, in order.
     pub checks: Vec<Check>,
+    /// Set when the answer was refused as too complex to check (score 0;
+    /// the feedback says why): the reason as data, for callers that count
+    /// or explain refusals (see [`crate::symbolic::budget`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub too_complex: Option<Complexity>,
 }
 
 impl Outcome {
@@ -62,6 +68,7 @@ impl Outcome {
                     message: error.to_string(),
                 },
             }],
+            too_complex: None,
         }
     }
 
@@ -79,6 +86,28 @@ impl Outcome {
                     message: "the answer is empty".to_string(),
                 },
             }],
+            too_complex: None,
+        }
+    }
+
+    /// The outcome for an answer refused as too complex to check: score 0,
+    /// the reason in the feedback and as data.
+    pub fn too_complex(reason: &Complexity) -> Outcome {
+        Outcome {
+            correct: false,
+            score: 0.0,
+            interpreted: None,
+            feedback: vec![Feedback::TooComplex {
+                reason: reason.clone(),
+            }],
+            checks: vec![Check {
+                kind: CheckKind::Complexity,
+                passed: false,
+                finding: Finding::TooComplex {
+                    reason: reason.clone(),
+                },
+            }],
+            too_complex: Some(reason.clone()),
         }
     }
 
@@ -110,6 +139,49 @@ impl Outcome {
             Feedback::Mistake { mistake, .. } => Some(mistake),
             _ => None,
         })
+    }
+}
+
+/// Why an answer could not be checked: it does not parse, or it is too
+/// complex to check within its budget.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum AnswerError {
+    /// The answer does not parse.
+    #[error(transparent)]
+    Parse(#[from] ParseError),
+    /// The answer is too complex to check (see [`crate::symbolic::budget`]).
+    #[error("too complex to check: {reason}")]
+    TooComplex {
+        /// Why.
+        reason: Complexity,
+        /// How the answer was read, when it was (the limits apply to what
+        /// was read, so a refused answer can still be echoed, capped).
+        interpreted: Option<String>,
+    },
+}
+
+impl From<TooComplex> for AnswerError {
+    fn from(refused: TooComplex) -> Self {
+        AnswerError::TooComplex {
+            reason: refused.reason,
+            interpreted: None,
+        }
+    }
+}
+
+impl AnswerError {
+    /// The score-0 outcome for this error of the answer `source`.
+    pub fn outcome(&self, source: &str) -> Outcome {
+        match self {
+            AnswerError::Parse(error) => Outcome::unparsed(source, error),
+            AnswerError::TooComplex {
+                reason,
+                interpreted,
+            } => Outcome {
+                interpreted: interpreted.clone(),
+                ..Outcome::too_complex(reason)
+            },
+        }
     }
 }
 

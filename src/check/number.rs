@@ -6,6 +6,7 @@
 use super::feedback::{Check, CheckKind, Feedback, Finding, NumberHint};
 use super::units::Unit;
 use super::{read_as, Outcome};
+use crate::symbolic::budget::{gate, ANSWER_LIMITS};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
 use crate::symbolic::print::ascii;
 use crate::syntax::{read_expression, Context, Mode};
@@ -237,6 +238,7 @@ fn other_unit(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -
                 },
             },
         ],
+        too_complex: None,
     })
 }
 
@@ -318,6 +320,14 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
             return outcome;
         }
     };
+    // The same shape limits as every answer; evaluating once is then
+    // linear in the size of what was read.
+    if let Err(refused) = gate(&reading.value, &ANSWER_LIMITS) {
+        return Outcome {
+            interpreted: Some(ascii(&reading.value)),
+            ..Outcome::too_complex(&refused.reason)
+        };
+    }
     let typed = match evaluate(&reading.value, &Bindings::new()) {
         Ok(Value::Real { value }) => value,
         _ => f64::NAN,
@@ -441,6 +451,7 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
         interpreted: Some(interpreted.clone()),
         feedback,
         checks,
+        too_complex: None,
     };
     outcome.warn(&reading.warnings);
     outcome
@@ -490,5 +501,6 @@ fn wrong_dimension(
                 },
             },
         ],
+        too_complex: None,
     }
 }

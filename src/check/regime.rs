@@ -31,6 +31,7 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
                 passed: false,
                 finding: Finding::NotARegimeName,
             }],
+            too_complex: None,
         };
     };
     let correct = accepted.contains(&given);
@@ -64,6 +65,7 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
                 },
             },
         ],
+        too_complex: None,
     }
 }
 

@@ -209,6 +209,7 @@ impl PreparedRoots {
                         finding: Finding::RootsMatched { matched: 2, of: 2 },
                     },
                 ],
+                too_complex: None,
             };
         }
         let matched = self.matched(&given);
@@ -271,6 +272,7 @@ fn wrong(reading: Option<String>, feedback: Vec<Feedback>, matched: usize, of: u
         interpreted: reading,
         feedback,
         checks,
+        too_complex: None,
     }
 }
 

@@ -128,7 +128,7 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
     let prepared = PreparedFunction::prepare(&spec, &["check", r.equation])?;
     Ok(match prepared.read(r.answer) {
         Ok(answer) => prepared.check(&answer, &["check", r.answer]),
-        Err(e) => Outcome::unparsed(r.answer, &e),
+        Err(e) => e.outcome(r.answer),
     })
 }
 

@@ -21,9 +21,8 @@ use super::prepare::{PreparedExercise, PreparedPart, Reference};
 use super::submission::{Problem, Row};
 use super::variant::Draws;
 use crate::check::function::PreparedAnswer;
-use crate::check::{Feedback, FeedbackPolicy, Outcome};
+use crate::check::{AnswerError, Feedback, FeedbackPolicy, Outcome};
 use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
-use crate::syntax::ParseError;
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::ops::ControlFlow;
@@ -394,7 +393,7 @@ enum Work {
 }
 
 enum Cached {
-    Function(Result<PreparedAnswer, ParseError>),
+    Function(Result<PreparedAnswer, AnswerError>),
     Done(Outcome),
 }
 
@@ -669,7 +668,7 @@ impl<'e> Plan<'e> {
                 Reference::Function(f) => f.check(prepared, &[&exercise.id, &part.id, student]),
                 _ => part.check(&exercise.id, student, answer),
             },
-            Some(Cached::Function(Err(error))) => Outcome::unparsed(answer, error),
+            Some(Cached::Function(Err(error))) => error.outcome(answer),
             Some(Cached::Done(outcome)) => outcome.clone(),
             // Every key of a chunk is prepared before its rows are checked;
             // checking afresh keeps the verdict right all the same.

@@ -454,7 +454,7 @@ impl PreparedPart {
         match &self.reference {
             Reference::Function(f) => match f.read(answer) {
                 Ok(a) => f.check(&a, &[exercise, &self.id, student]),
-                Err(e) => Outcome::unparsed(answer, &e),
+                Err(e) => e.outcome(answer),
             },
             Reference::Formula(f) => f.check(answer),
             Reference::Number {
@@ -491,6 +491,7 @@ impl PreparedPart {
                             reason: format!("the reference cannot be prepared: {e}"),
                         }],
                         checks: Vec::new(),
+                        too_complex: None,
                     },
                 }
             }

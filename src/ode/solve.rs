@@ -11,6 +11,7 @@ use super::linear::{linear_form, LinearForm};
 use super::model::{tidy_assuming, value, Motion, Note, Quantities, Rewrite, RewriteReason};
 use super::regime::{decide, Decision, Regime};
 use super::OdeError;
+use crate::symbolic::budget::{gate, ANSWER_LIMITS};
 use crate::symbolic::simplify::{simplify, Assumptions};
 use crate::symbolic::Expr;
 use crate::syntax::Equation;
@@ -25,6 +26,22 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
     // `x'' = -(g/l)*sin(x)` with l = 1 reads `x'' = −9.8·sin(x)`, not `…/1`.
     // Each term is simplified on its own, so the equation keeps the order
     // it was typed in (`m*x'' + c*x' + k*x` with values stays x'', x', x).
+    // The same shape limits as answers (a coefficient of 4,001 digits, a
+    // tower of powers), before any exact arithmetic: every step below works
+    // on expressions of bounded size.
+    let given = [
+        Some(&equation.lhs),
+        Some(&equation.rhs),
+        options.x0.as_ref(),
+        options.v0.as_ref(),
+    ];
+    for e in given.into_iter().flatten() {
+        gate(&e.substitute(&options.params), &ANSWER_LIMITS).map_err(|refused| {
+            OdeError::TooComplex {
+                reason: refused.reason,
+            }
+        })?;
+    }
     let substituted = |e: &Expr| {
         if options.params.is_empty() {
             return e.clone();

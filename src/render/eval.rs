@@ -73,6 +73,10 @@ impl EvalReport {
             text: expression.to_string(),
             error,
         })?;
+        // `eval` shows an answer as the checker sees it, refusals included
+        // (crate::symbolic::budget).
+        crate::symbolic::budget::gate(&reading.value, &crate::symbolic::budget::ANSWER_LIMITS)
+            .map_err(InputError::invalid)?;
         let unbound: Vec<String> = reading
             .value
             .symbols()

@@ -116,7 +116,7 @@ pub fn outcome(o: &crate::check::Outcome, policy: crate::check::FeedbackPolicy) 
             })
         })
         .collect();
-    json!({
+    let mut out = json!({
         "correct": o.correct,
         "score": o.score,
         "interpreted": o.interpreted,
@@ -124,5 +124,10 @@ pub fn outcome(o: &crate::check::Outcome, policy: crate::check::FeedbackPolicy) 
         "mistakes": mistakes,
         "checks": checks,
         "feedback_policy": policy.name(),
-    })
+    });
+    // Why an answer was refused as too complex, as data, when it was.
+    if let (Some(reason), Some(map)) = (&o.too_complex, out.as_object_mut()) {
+        map.insert("too_complex".to_string(), json!(reason));
+    }
+    out
 }

@@ -17,9 +17,27 @@ use std::hash::{Hash, Hasher};
 /// Largest exponent for which `p^n` is computed exactly; beyond it a power is
 /// left symbolic and evaluated in floating point (with an extended exponent).
 pub const MAX_EXACT_EXPONENT: u32 = 1024;
-/// Largest size, in bits, of an exact result of a power; the same fallback
-/// applies. This bounds memory and time for inputs such as `9^9^9`.
+/// Largest size, in bits, of an exact result of a power or of the checked
+/// operations ([`Number::checked_add`], [`Number::checked_mul`],
+/// [`Number::checked_div`]) the simplifier folds numbers with; beyond it the
+/// expression is left unfolded and evaluated in extended-range floating point.
+/// This bounds memory and time for inputs such as `9^9^9` or `1e999` typed
+/// 1,000 times in one product: 8,192 bits is about 2,466 digits, and one
+/// operation at the limit costs about 65,000 word operations (see
+/// [`Number::work`]).
 pub const MAX_EXACT_BITS: u64 = 8192;
+
+/// An arithmetic operation whose size and cost are bounded (see
+/// [`Number::checked`] and [`Number::work`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Arith {
+    /// `+`.
+    Add,
+    /// `·`.
+    Mul,
+    /// `/`.
+    Div,
+}
 
 /// An exact rational number with a hint for how to print it.
 ///
@@ -49,6 +67,22 @@ impl Value {
         }
     }
 
+    /// The numerator and the denominator.
+    fn parts(&self) -> (BigInt, BigInt) {
+        match self {
+            Value::Small(n, d) => (BigInt::from(*n), BigInt::from(*d)),
+            Value::Big(r) => (r.numer().clone(), r.denom().clone()),
+        }
+    }
+
+    /// The canonical form of n/d (d ≠ 0), reduced by [`gcd_big`].
+    fn reduced(n: BigInt, d: BigInt) -> Value {
+        let (n, d) = if d.is_negative() { (-n, -d) } else { (n, d) };
+        let g = gcd_big(&n, &d);
+        let (n, d) = if g.is_one() { (n, d) } else { (n / &g, d / &g) };
+        Value::from_big(BigRational::new_raw(n, d))
+    }
+
     /// The canonical form of a big rational.
     fn from_big(r: BigRational) -> Value {
         match (r.numer().to_i64(), r.denom().to_i64()) {
@@ -73,6 +107,27 @@ impl Value {
             _ => Value::Big(BigRational::new_raw(BigInt::from(n), BigInt::from(d))),
         }
     }
+}
+
+/// gcd(a, b) of big integers: Euclid's division steps while one operand is
+/// more than a word longer than the other (each costs about the product of
+/// their sizes and leaves a remainder shorter than the smaller), then the
+/// binary gcd on operands of similar size. The binary gcd alone, which
+/// `BigRational` uses, takes one pass over the words per bit of the larger
+/// operand: reducing k/10⁴⁰⁰⁰ took ~13,000 passes where one division does.
+fn gcd_big(a: &BigInt, b: &BigInt) -> BigInt {
+    let (mut x, mut y) = (a.magnitude().clone(), b.magnitude().clone());
+    if x < y {
+        std::mem::swap(&mut x, &mut y);
+    }
+    while !y.is_zero() && x.bits() > y.bits() + 64 {
+        let r = &x % &y;
+        x = std::mem::replace(&mut y, r);
+    }
+    if y.is_zero() {
+        return BigInt::from(x);
+    }
+    BigInt::from(x.gcd(&y))
 }
 
 fn gcd_i128(a: i128, b: i128) -> i128 {
@@ -196,14 +251,19 @@ impl Number {
         if !digits.bytes().all(|b| b.is_ascii_digit()) {
             return None;
         }
-        let scale = exponent - frac_part.len() as i64;
-        if scale.abs() > 4000 {
+        // Checked and unsigned: an exponent near i64::MIN must not wrap
+        // (`1e-9223372036854775808` once read as 1, and
+        // `1.5e-9223372036854775807` as 15, because `scale.abs()` overflowed).
+        let scale = exponent.checked_sub(i64::try_from(frac_part.len()).ok()?)?;
+        let magnitude = scale.unsigned_abs();
+        if magnitude > 4000 {
             return None;
         }
         let decimal = text.contains(['.', 'e', 'E']);
         // The common case, a short literal, without big integers.
-        if let (Ok(m), true) = (digits.parse::<i64>(), scale.abs() <= 18) {
-            let ten = 10i128.pow(scale.unsigned_abs() as u32);
+        if let (Ok(m), true) = (digits.parse::<i64>(), magnitude <= 18) {
+            // magnitude ≤ 18, so the conversion and 10^magnitude cannot fail.
+            let ten = 10i128.pow(u32::try_from(magnitude).ok()?);
             let value = if scale >= 0 {
                 Value::from_i128(i128::from(m) * ten, 1)
             } else {
@@ -212,11 +272,31 @@ impl Number {
             return Some(Number { value, decimal });
         }
         let mantissa = digits.parse::<BigInt>().ok()?;
-        let ten_power = num_traits::pow(BigInt::from(10), scale.unsigned_abs() as usize);
+        let k = usize::try_from(magnitude).ok()?;
         let value = if scale >= 0 {
-            BigRational::from_integer(mantissa * ten_power)
+            BigRational::from_integer(mantissa * num_traits::pow(BigInt::from(10), k))
+        } else if mantissa.is_zero() {
+            BigRational::zero()
         } else {
-            BigRational::new(mantissa, ten_power)
+            // m/10^k is reduced by the 2s and 5s m shares with 10^k, its only
+            // prime factors. (`BigRational::new` reduces by a binary gcd,
+            // one pass over the words per bit: 900 literals `1e-4000` took
+            // a quarter of a second to read.)
+            let twos = mantissa.trailing_zeros().unwrap_or(0).min(magnitude);
+            let mut m = mantissa >> twos;
+            let mut fives = 0;
+            while fives < magnitude && (&m % 5u32).is_zero() {
+                m /= 5u32;
+                fives += 1;
+            }
+            let power = |base: u32, exponent: u64| -> Option<BigInt> {
+                Some(num_traits::pow(
+                    BigInt::from(base),
+                    usize::try_from(exponent).ok()?,
+                ))
+            };
+            let denominator = power(2, magnitude - twos)? * power(5, magnitude - fives)?;
+            BigRational::new_raw(m, denominator)
         };
         Some(Number {
             value: Value::from_big(value),
@@ -317,7 +397,8 @@ impl Number {
         const EXACT: i64 = 1 << 53;
         if let Value::Small(n, d) = self.value {
             // Both exactly representable: one correctly rounded division.
-            if n.abs() <= EXACT && d <= EXACT {
+            // (`unsigned_abs`: `abs` of i64::MIN overflows.)
+            if n.unsigned_abs() <= EXACT.unsigned_abs() && d <= EXACT {
                 return n as f64 / d as f64;
             }
         }
@@ -363,7 +444,14 @@ impl Number {
                     Value::from_i128(a * d + c * b, b * d)
                 }
             }
-            (x, y) => Value::from_big(x.big() + y.big()),
+            (x, y) => {
+                let ((a, b), (c, d)) = (x.parts(), y.parts());
+                if b == d {
+                    Value::reduced(a + c, b)
+                } else {
+                    Value::reduced(a * &d + c * &b, b * d)
+                }
+            }
         };
         self.combine(other, value)
     }
@@ -378,7 +466,10 @@ impl Number {
                 i128::from(*a) * i128::from(*c),
                 i128::from(*b) * i128::from(*d),
             ),
-            (x, y) => Value::from_big(x.big() * y.big()),
+            (x, y) => {
+                let ((a, b), (c, d)) = (x.parts(), y.parts());
+                Value::reduced(a * c, b * d)
+            }
         };
         self.combine(other, value)
     }
@@ -392,7 +483,10 @@ impl Number {
                 i128::from(*a) * i128::from(*d),
                 i128::from(*b) * i128::from(*c),
             ),
-            (x, y) => Value::from_big(x.big() / y.big()),
+            (x, y) => {
+                let ((a, b), (c, d)) = (x.parts(), y.parts());
+                Value::reduced(a * d, b * c)
+            }
         };
         Some(self.combine(other, value))
     }
@@ -414,6 +508,125 @@ impl Number {
         } else {
             self.clone()
         }
+    }
+
+    /// The size in bits of the larger of |numerator| and denominator (0 for
+    /// zero): what the cost of arithmetic on this number grows with.
+    pub fn bits(&self) -> u64 {
+        match &self.value {
+            Value::Small(n, d) => {
+                let larger = n.unsigned_abs().max(d.unsigned_abs());
+                u64::from(u64::BITS - larger.leading_zeros())
+            }
+            Value::Big(r) => r.numer().bits().max(r.denom().bits()),
+        }
+    }
+
+    /// The number of decimal digits of the larger of |numerator| and
+    /// denominator: `1e-4000` (1/10⁴⁰⁰⁰) has 4,001. Exact; for big values it
+    /// formats them, which costs about the square of their size in words, so
+    /// callers measure each number of an input once.
+    pub fn digits(&self) -> u64 {
+        let count = |s: String| s.len() as u64;
+        match &self.value {
+            Value::Small(n, d) => count(n.unsigned_abs().max(d.unsigned_abs()).to_string()),
+            Value::Big(r) => count(r.numer().magnitude().to_string())
+                .max(count(r.denom().magnitude().to_string())),
+        }
+    }
+
+    /// The sizes in bits of |numerator| and denominator.
+    fn part_bits(&self) -> (u64, u64) {
+        let bits = |v: u64| u64::from(u64::BITS - v.leading_zeros());
+        match &self.value {
+            Value::Small(n, d) => (bits(n.unsigned_abs()), bits(d.unsigned_abs())),
+            Value::Big(r) => (r.numer().bits(), r.denom().bits()),
+        }
+    }
+
+    /// Upper bounds on the bits of the numerator and denominator of
+    /// `self ∘ other` before it is reduced: (a·d + c·b)/(b·d), or (a + c)/b
+    /// over a common denominator; (a·c)/(b·d); (a·d)/(b·c).
+    fn unreduced_bits(&self, other: &Number, op: Arith) -> (u64, u64) {
+        let ((a, b), (c, d)) = (self.part_bits(), other.part_bits());
+        match op {
+            Arith::Add => {
+                let same_denominator = match (&self.value, &other.value) {
+                    (Value::Small(_, x), Value::Small(_, y)) => x == y,
+                    (Value::Big(x), Value::Big(y)) => x.denom() == y.denom(),
+                    _ => false,
+                };
+                if same_denominator {
+                    (a.max(c) + 1, b)
+                } else {
+                    ((a + d).max(c + b) + 1, b + d)
+                }
+            }
+            Arith::Mul => (a + c, b + d),
+            Arith::Div => (a + d, b + c),
+        }
+    }
+
+    /// The work, in budget units ([`super::budget`]), of `self ∘ other`
+    /// and the reduction of its result: 1 for machine-size values;
+    /// otherwise 1 + wₙ·w_d + wₙ + w_d for an unreduced result of wₙ over w_d
+    /// 64-bit words. That bounds the cost from above: the gcd that reduces
+    /// n/d takes Euclid's division steps while one is more than a word longer
+    /// (about wₙ·w_d word operations for the first), then the binary gcd on
+    /// similar sizes w (one pass over the words per bit, 64·w² word
+    /// operations), and a unit is about 64 word operations (what visiting a
+    /// node of a tree costs). The charge depends only on the sizes, never on
+    /// the values.
+    pub fn work(&self, other: &Number, op: Arith) -> u64 {
+        if let (Value::Small(..), Value::Small(..)) = (&self.value, &other.value) {
+            return 1;
+        }
+        let (n, d) = self.unreduced_bits(other, op);
+        let (wn, wd) = (n.div_ceil(64), d.div_ceil(64));
+        1 + wn * wd + wn + wd
+    }
+
+    /// The work of forming this number (a power, say), in the units of
+    /// [`Number::work`]: as if it were reduced once.
+    pub fn size_work(&self) -> u64 {
+        self.work(&Number::one(), Arith::Mul)
+    }
+
+    /// Whether numerator and denominator bounds are both within
+    /// [`MAX_EXACT_BITS`].
+    fn fits((numerator, denominator): (u64, u64)) -> bool {
+        numerator <= MAX_EXACT_BITS && denominator <= MAX_EXACT_BITS
+    }
+
+    /// `self ∘ other` when its unreduced result is within [`MAX_EXACT_BITS`]
+    /// above and below; `None` otherwise, decided from the operands' sizes
+    /// before any work (the caller keeps the expression unfolded), and for
+    /// division by zero. A result is computed only within the bound, at a
+    /// cost of [`Number::work`].
+    pub fn checked(&self, other: &Number, op: Arith) -> Option<Number> {
+        if !Number::fits(self.unreduced_bits(other, op)) {
+            return None;
+        }
+        match op {
+            Arith::Add => Some(self.add(other)),
+            Arith::Mul => Some(self.mul(other)),
+            Arith::Div => self.div(other),
+        }
+    }
+
+    /// [`Number::checked`] for `+`.
+    pub fn checked_add(&self, other: &Number) -> Option<Number> {
+        self.checked(other, Arith::Add)
+    }
+
+    /// [`Number::checked`] for `·`.
+    pub fn checked_mul(&self, other: &Number) -> Option<Number> {
+        self.checked(other, Arith::Mul)
+    }
+
+    /// [`Number::checked`] for `/`.
+    pub fn checked_div(&self, other: &Number) -> Option<Number> {
+        self.checked(other, Arith::Div)
     }
 
     /// `self^n` exactly, or `None` when the result would be too large (see
@@ -440,8 +653,10 @@ impl Number {
 
     /// Splits a non-negative rational r into (c, d) with r = c²·d and `d` a
     /// square-free integer, as far as bounded trial division allows
-    /// (exact when numerator·denominator ≤ 10¹²). `√r = c·√d` then needs
-    /// only `√d`. Returns `None` for negative input.
+    /// (exact when numerator·denominator ≤ 10¹²; not attempted when that
+    /// product has more than [`MAX_EXACT_BITS`] bits, where `d` is the
+    /// product itself). `√r = c·√d` then needs only `√d`. Returns `None` for
+    /// negative input.
     pub fn square_split(&self) -> Option<(Number, BigInt)> {
         if self.is_negative() {
             return None;
@@ -474,6 +689,19 @@ impl Number {
         let numer = big.numer().clone();
         let denom = big.denom().clone();
         let product = &numer * &denom;
+        // Beyond the exact limit, trial division (thousands of divisions of
+        // a number of thousands of words) and the integer square root are
+        // not attempted: the radicand is returned whole, which is still
+        // r = c²·d, only possibly with a square left inside d.
+        if product.bits() > MAX_EXACT_BITS {
+            return Some((
+                Number {
+                    value: Value::from_big(BigRational::new(BigInt::one(), denom)),
+                    decimal: self.decimal,
+                },
+                product,
+            ));
+        }
         let (outside, inside) = square_split_integer(&product);
         let coefficient = BigRational::new(outside, denom);
         Some((
@@ -520,6 +748,11 @@ fn ln_abs_bigint(n: &BigInt) -> f64 {
 /// or the square of one, and a perfect-square test settles it. (The former
 /// loop divided by p² only, so it had to try every p below 10⁶: ~0.1 s per
 /// `sqrt(1000000000039)`, close to a minute for 400 of them in one input.)
+///
+/// Numbers of more than [`LONG_TRIAL_BITS`] bits, which trial division cannot
+/// factor completely anyway, are tried with divisors below
+/// [`SHORT_TRIAL_BELOW`] only: `solve` splits radicands of 300-digit
+/// coefficients some sixty times, and the long trial took 0.2 s of it.
 fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
     if n.is_zero() {
         return (BigInt::zero(), BigInt::zero());
@@ -528,7 +761,12 @@ fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
     let mut outside = BigInt::one();
     let mut inside = BigInt::one();
     let mut p: u64 = 2;
-    while p < TRIAL_PRIMES_BELOW {
+    let bound = if m.bits() > LONG_TRIAL_BITS {
+        SHORT_TRIAL_BELOW
+    } else {
+        TRIAL_PRIMES_BELOW
+    };
+    while p < bound {
         if let Some(small) = m.to_u64() {
             // The same loop in machine integers once the cofactor fits.
             let (o, i, rest) = split_u64(small, p);
@@ -537,22 +775,22 @@ fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
             m = BigInt::from(rest);
             break;
         }
-        let pb = BigInt::from(p);
-        if &pb * &pb * &pb > m {
-            break;
-        }
+        // m does not fit 64 bits here, so p³ < 10¹² < m: no cube test. The
+        // remainder is one pass over m's words without an allocation (a
+        // big-integer remainder copied m every time: 0.35 s to solve an
+        // equation with coefficients of 300 digits).
         let mut odd = false;
-        while (&m % &pb).is_zero() {
-            m /= &pb;
+        while rem_u64(m.magnitude(), p) == 0 {
+            m /= p;
             if odd {
-                outside *= &pb;
+                outside *= p;
             }
             odd = !odd;
         }
         if odd {
-            inside *= &pb;
+            inside *= p;
         }
-        p += if p == 2 { 1 } else { 2 };
+        p = next_candidate(p);
     }
     let root = m.sqrt();
     if &root * &root == m {
@@ -564,6 +802,32 @@ fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
         inside = -inside;
     }
     (outside, inside)
+}
+
+/// Numbers longer than this get the short trial division in
+/// [`Number::square_split`] (they cannot be factored completely anyway).
+pub const LONG_TRIAL_BITS: u64 = 1024;
+/// The short trial division's bound.
+pub const SHORT_TRIAL_BELOW: u64 = 1_000;
+
+/// The trial divisor after p: 2, 3, 5, then the numbers 6k ± 1, which
+/// include every prime (a third of the work of trying every odd number).
+fn next_candidate(p: u64) -> u64 {
+    match p {
+        2 => 3,
+        3 => 5,
+        _ if p % 6 == 5 => p + 2,
+        _ => p + 4,
+    }
+}
+
+/// m mod p for a trial divisor p < 2³², one pass over the 32-bit words of
+/// m from the most significant (64-bit hardware division; 128-bit division
+/// is a slow library call).
+fn rem_u64(m: &num_bigint::BigUint, p: u64) -> u64 {
+    m.iter_u32_digits()
+        .rev()
+        .fold(0u64, |r, digit| ((r << 32) | u64::from(digit)) % p)
 }
 
 /// Trial division for square factors stops at this bound (10⁴; complete
@@ -586,7 +850,7 @@ fn split_u64(mut m: u64, mut p: u64) -> (u64, u64, u64) {
         if odd {
             inside *= p;
         }
-        p += if p == 2 { 1 } else { 2 };
+        p = next_candidate(p);
     }
     (outside, inside, m)
 }
@@ -635,6 +899,90 @@ mod tests {
             Number::fraction(1, 2).unwrap()
         );
         assert!(Number::zero().pow_int(-1).is_none());
+    }
+
+    #[test]
+    fn exponents_at_the_edges_of_i64_do_not_wrap() {
+        // `scale.abs()` of i64::MIN used to wrap: these read as 1 and 15.
+        assert!(Number::parse_literal("1e-9223372036854775808").is_none());
+        assert!(Number::parse_literal("1.5e-9223372036854775807").is_none());
+        assert!(Number::parse_literal("1.5e-9223372036854775808").is_none());
+        assert!(Number::parse_literal("1e9223372036854775807").is_none());
+        assert!(Number::parse_literal("1.5e9223372036854775807").is_none());
+        // Within the limit, on both sides of it.
+        let tiny = Number::parse_literal("1e-4000").unwrap();
+        assert_eq!(tiny.digits(), 4001);
+        assert!(Number::parse_literal("1e-4001").is_none());
+        assert_eq!(
+            Number::parse_literal("2.5e-3999").unwrap(),
+            Number::parse_literal("25e-4000").unwrap()
+        );
+        // Reduced by the 2s and 5s the mantissa shares with the power of ten.
+        let (n, d) = Number::parse_literal("2.50e-30")
+            .unwrap()
+            .numerator_denominator();
+        assert_eq!((n, d.digits()), (Number::integer(1), 30));
+        assert!(Number::parse_literal("0e-500").unwrap().is_zero());
+    }
+
+    #[test]
+    fn i64_min_is_negated_and_converted_without_overflow() {
+        let min = Number::integer(i64::MIN);
+        assert_eq!(min.to_f64(), i64::MIN as f64);
+        let negated = min.neg();
+        assert!(negated.is_positive());
+        assert_eq!(negated.to_i64(), None);
+        assert_eq!(negated.neg(), min);
+        assert_eq!(min.abs(), negated);
+        assert_eq!(Number::fraction(i64::MIN, -1), Some(negated));
+        assert_eq!(min.bits(), 64);
+        assert!((min.ln_abs() - 63.0 * std::f64::consts::LN_2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn checked_folds_stop_at_the_exact_limit() {
+        let ten = Number::integer(10);
+        // 10^1233 has 4,096 bits: its square fits 8,192, its cube does not.
+        let big = Number::parse_literal("1e1233").unwrap();
+        assert_eq!(big.bits(), 4096);
+        let square = big.checked_mul(&big).expect("8,192 bits fold");
+        assert!(square.bits() <= MAX_EXACT_BITS);
+        assert_eq!(square.checked_mul(&big), None);
+        // Reciprocals cancel when the bound allows: 10^1233 · 10^−1233 = 1.
+        let inverse = Number::one().div(&big).unwrap();
+        assert_eq!(big.checked_mul(&inverse), Some(Number::one()));
+        // Sums over one denominator grow only above it.
+        assert!(inverse.checked_add(&inverse).is_some());
+        assert_eq!(square.checked_div(&inverse), None);
+        assert_eq!(ten.checked_div(&Number::zero()), None);
+        // The work grows with the sizes, not the values: 1 + wₙ·w_d + wₙ + w_d
+        // for the unreduced result, here 128 words over 1, and 65 over 65.
+        assert_eq!(ten.work(&ten, Arith::Mul), 1);
+        assert_eq!(big.work(&big, Arith::Mul), 1 + 128 + 128 + 1);
+        let third = Number::fraction(1, 3).unwrap().pow_int(1024).unwrap();
+        let balanced = big.work(&third.mul(&big), Arith::Mul);
+        assert_eq!(third.mul(&big).part_bits(), (4096, 1624));
+        assert_eq!(balanced, 1 + 128 * 26 + 128 + 26);
+    }
+
+    #[test]
+    fn big_reductions_agree_with_big_rational() {
+        let a = Number::parse_literal("123456789012345678901234567890.5").unwrap();
+        let b = Number::parse_literal("3e-40").unwrap();
+        let exact = |n: &Number| n.value();
+        assert_eq!(exact(&a.add(&b)), exact(&a) + exact(&b));
+        assert_eq!(exact(&a.mul(&b)), exact(&a) * exact(&b));
+        assert_eq!(exact(&a.div(&b).unwrap()), exact(&a) / exact(&b));
+        assert_eq!(exact(&b.sub(&b)), BigRational::zero());
+    }
+
+    #[test]
+    fn square_splits_of_huge_values_are_not_attempted() {
+        let huge = Number::parse_literal("1e2500").unwrap();
+        let (c, d) = huge.square_split().unwrap();
+        // Left whole (10^2500 is a square, but 8,305 bits are not split).
+        assert_eq!(c, Number::one());
+        assert_eq!(d, huge.value().numer().clone());
     }
 
     #[test]

@@ -160,6 +160,7 @@ impl PreparedFunction {
             interpreted: Some(answer.interpreted.clone()),
             feedback,
             checks,
+            too_complex: None,
         }
     }
 }

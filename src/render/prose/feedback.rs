@@ -97,6 +97,7 @@ pub fn lines(feedback: &[Feedback], correct: bool, policy: FeedbackPolicy) -> Ve
             if matches!(
                 f,
                 Feedback::Unreadable { .. }
+                    | Feedback::TooComplex { .. }
                     | Feedback::Empty
                     | Feedback::NotSubmitted
                     | Feedback::RowError { .. }
@@ -124,6 +125,9 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::CorrectGeneral => "correct: a general solution".to_string(),
         Feedback::Wrong => "not correct".to_string(),
         Feedback::Empty => "no answer was given".to_string(),
+        Feedback::TooComplex { reason } => {
+            format!("your answer is too complex to check ({reason}); write it in a simpler form")
+        }
         Feedback::NotSubmitted => "no answer was submitted for this part".to_string(),
         Feedback::RowError { reason } => reason.clone(),
         Feedback::Unreadable { source, error, .. } => format!(
@@ -545,6 +549,7 @@ pub fn finding(c: &Check, policy: FeedbackPolicy) -> String {
     match &c.finding {
         Finding::ReadAs { reading } => format!("read as {reading}"),
         Finding::Unreadable { message } => message.clone(),
+        Finding::TooComplex { reason } => reason.to_string(),
         Finding::Compared(Compared { yours, expected }) => {
             if full {
                 format!("yours {}, expected {}", short(*yours), short(expected.0))
