@@ -184,6 +184,17 @@ impl PreparedEquation {
             }
         };
         let interpreted = format!("{} = {}", ascii(&read.value.lhs), ascii(&read.value.rhs));
+        // The same shape limits as every answer.
+        for side in [&read.value.lhs, &read.value.rhs] {
+            if let Err(refused) =
+                crate::symbolic::budget::gate(side, &crate::symbolic::budget::ANSWER_LIMITS)
+            {
+                return Outcome {
+                    interpreted: Some(interpreted),
+                    ..Outcome::too_complex(&refused.reason)
+                };
+            }
+        }
         let mut q = difference(read.value.lhs, read.value.rhs);
         let mut feedback = Vec::new();
         // A single unknown written in another letter (`r` for `s`, `y` for `x`) is read

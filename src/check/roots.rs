@@ -58,6 +58,12 @@ pub enum ListError {
     },
     /// More items than a list of roots has, or an item with two `±`.
     TooMany,
+    /// An item past the shape limits every answer has
+    /// ([`crate::symbolic::budget::ANSWER_LIMITS`]).
+    TooComplex {
+        /// Why.
+        reason: crate::symbolic::budget::Complexity,
+    },
 }
 
 impl PreparedRoots {
@@ -97,6 +103,9 @@ impl PreparedRoots {
             }
             ListError::TooMany => {
                 PrepareError::Invalid("a second-order equation has two roots".to_string())
+            }
+            ListError::TooComplex { reason } => {
+                PrepareError::Invalid(format!("the reference roots are too complex: {reason:?}"))
             }
         })?;
         match items.as_slice() {
@@ -174,6 +183,7 @@ impl PreparedRoots {
             Err(ListError::NotANumber { item }) => {
                 return wrong(None, vec![Feedback::RootNotANumber { item }], 0, 2)
             }
+            Err(ListError::TooComplex { reason }) => return Outcome::too_complex(&reason),
             Err(ListError::TooMany) => {
                 return wrong(
                     None,
@@ -374,6 +384,10 @@ pub fn read_list(text: &str) -> Result<Vec<Item>, ListError> {
             item: source.clone(),
             error,
         })?;
+        crate::symbolic::budget::gate(&read.value, &crate::symbolic::budget::ANSWER_LIMITS)
+            .map_err(|refused| ListError::TooComplex {
+                reason: refused.reason,
+            })?;
         let value = eval_complex(&read.value.substitute(&unit), &Default::default())
             .ok()
             .filter(|z| z.re.is_finite() && z.im.is_finite())
