@@ -3,8 +3,13 @@
 //!
 //! Four kinds of answer: a function x(t) ([`function`]), a formula in named
 //! variables ([`formula`]), a number ([`number`]) and a damping regime
-//! ([`regime`]). Every check is numerical and deterministic: points come
-//! from a seeded generator ([`points`]), never from a clock or a global RNG.
+//! ([`regime`]), plus general solutions ([`general`]). Every check is
+//! numerical and deterministic: points come from a seeded generator
+//! ([`points`]), never from a clock or a global RNG. What a check says is
+//! typed data ([`feedback`]); its words are written in `render/prose/`.
+//!
+//! Depends on `ode` (the reference solution and its quantities), `numeric`
+//! (the seeded generator), `symbolic` and `syntax`.
 
 pub mod diagnose;
 pub mod feedback;

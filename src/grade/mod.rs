@@ -1,6 +1,10 @@
 //! Grading a class: exercise files ([`exercise`]), references prepared
 //! once per part ([`prepare`]), submissions ([`submission`]), the parallel
 //! batch ([`batch`]) and reports ([`report`]).
+//!
+//! Depends on `check` (each answer), `ode` (regimes), `symbolic` and
+//! `syntax`, and on `render` for the reports' feedback (written under each
+//! part's policy by `render::prose::feedback`).
 
 pub mod batch;
 pub mod exercise;

@@ -1,5 +1,9 @@
 //! The numeric core: pendulum periods, numerical integration of any
-//! second-order equation, root finding, and Problem 5's identities.
+//! second-order equation, root finding, Problem 5's identities, and the
+//! seeded generator the whole crate draws from ([`random`]).
+//!
+//! Depends on `ode` (Problem 5's systems are solved exactly), `symbolic` and
+//! `syntax`.
 
 pub mod identities;
 pub mod integrate;

@@ -1,5 +1,9 @@
 //! From a typed ODE to its linear form, characteristic equation, regime,
-//! closed forms and derivation steps.
+//! closed forms and derivation steps, in the section's notation.
+//!
+//! Depends on `symbolic` (exact arithmetic, simplification) and `syntax`
+//! (reading the equation). The data it produces is in [`model`]; the steps
+//! are typed values ([`steps`]) that `render/` writes out.
 //!
 //! ```
 //! use oscillate::ode::{solve_text, Regime};

@@ -6,7 +6,9 @@
 //! One file per output format: [`text`] (Unicode), [`latex`],
 //! [`markdown`], [`json`] and [`mathml`] (the web page's mathematics);
 //! [`formula`] writes displayed mathematics in the print styles the string
-//! formats share. A few results have a small module of their own, used by
+//! formats share. Depends on every stage whose results it writes (`ode`,
+//! `check`, `numeric`, `grade`'s exercise type). A few results have a small
+//! module of their own, used by
 //! the CLI and the web server alike so that each has one form wherever it
 //! is asked for: [`eval`], [`period`], [`error`] (bad input) and
 //! [`exercise`] (what a student may see of an exercise).
