@@ -622,15 +622,6 @@ fn scale_by(factor: &Expr, e: Expr) -> Expr {
     }
 }
 
-/// Whether a term prints with a leading minus.
-fn starts_negative(e: &Expr) -> bool {
-    match e {
-        Expr::Num(n) => n.is_negative(),
-        Expr::Mul(xs) => matches!(xs.first(), Some(Expr::Num(n)) if n.is_negative()),
-        _ => false,
-    }
-}
-
 /// Simplifies each term of a sum (keeping the sum's order, but for a
 /// positive term moved to the front) and drops terms
 /// with a zero coefficient: here a term is a constant times a basis
@@ -647,7 +638,10 @@ fn simplify_terms(e: Expr, asm: &Assumptions) -> Expr {
                 .collect();
             // A positive term first, as a person writes a difference:
             // 2e^(−t) − e^(−2t), not −e^(−2t) + 2e^(−t).
-            if let Some(i) = terms.iter().position(|t| !starts_negative(t)) {
+            if let Some(i) = terms
+                .iter()
+                .position(|t| !crate::symbolic::print::is_negative_term(t))
+            {
                 let first = terms.remove(i);
                 terms.insert(0, first);
             }

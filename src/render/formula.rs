@@ -148,12 +148,6 @@ fn write(f: &Formula, style: Style, out: &mut String) {
     }
 }
 
-/// Whether an imaginary part prints with a leading minus.
-fn negative(im: &Expr) -> bool {
-    matches!(im, Expr::Num(n) if n.is_negative())
-        || matches!(im, Expr::Mul(xs) if matches!(xs.first(), Some(Expr::Num(n)) if n.is_negative()))
-}
-
 /// `re ± im·i` (or `re − |im|i`), as a root is written: no `0 +` for a
 /// purely imaginary root, `i` for a unit imaginary part, brackets only where
 /// the magnitude has an operator that i would otherwise bind to.
@@ -163,7 +157,7 @@ pub fn complex(re: &Expr, im: &Expr, plus_minus: bool, style: Style) -> String {
     if im.is_zero() {
         return show(re);
     }
-    let negative = negative(im);
+    let negative = crate::symbolic::print::is_negative_term(im);
     let magnitude = if negative {
         Expr::neg(im.clone())
     } else {

@@ -24,7 +24,7 @@
 
 use super::markup::{citation_text, Fragment, Markup};
 use crate::symbolic::formula::{Formula, Rel};
-use crate::symbolic::print::{number as print_number, Style};
+use crate::symbolic::print::{is_negative_term, negate_term, number as print_number, Style};
 use crate::symbolic::{Constant, Expr, Func, Number};
 
 /// Markup (words, mathematics, citations) as HTML: words and citations
@@ -248,34 +248,6 @@ enum Prec {
     Unary,
     Power,
     Atom,
-}
-
-/// A term that prints with a leading minus (as in the text printers).
-fn is_negative_term(e: &Expr) -> bool {
-    match e {
-        Expr::Num(n) => n.is_negative(),
-        Expr::Mul(xs) => matches!(xs.first(), Some(Expr::Num(n)) if n.is_negative()),
-        _ => false,
-    }
-}
-
-fn negate_term(e: &Expr) -> Expr {
-    match e {
-        Expr::Num(n) => Expr::Num(n.neg()),
-        Expr::Mul(xs) => {
-            let mut xs = xs.clone();
-            if let Some(Expr::Num(n)) = xs.first() {
-                let n = n.neg();
-                if n.is_one() {
-                    xs.remove(0);
-                } else {
-                    xs[0] = Expr::Num(n);
-                }
-            }
-            Expr::mul(xs)
-        }
-        other => other.clone(),
-    }
 }
 
 /// The digits of a non-negative number that prints without a fraction bar

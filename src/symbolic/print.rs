@@ -61,8 +61,9 @@ struct Printer {
 }
 
 /// A term that prints with a leading minus: a negative number, or a product
-/// whose numeric coefficient is negative.
-fn is_negative_term(e: &Expr) -> bool {
+/// whose numeric coefficient is negative. Shared by every printer (text,
+/// MathML) and by the code that orders a sum for reading.
+pub fn is_negative_term(e: &Expr) -> bool {
     match e {
         Expr::Num(n) => n.is_negative(),
         Expr::Mul(xs) => matches!(xs.first(), Some(Expr::Num(n)) if n.is_negative()),
@@ -70,7 +71,9 @@ fn is_negative_term(e: &Expr) -> bool {
     }
 }
 
-fn negate_term(e: &Expr) -> Expr {
+/// The term with its leading sign flipped (`−2·t` → `2·t`), as a printer
+/// writes `a − b` for `a + (−b)`.
+pub fn negate_term(e: &Expr) -> Expr {
     match e {
         Expr::Num(n) => Expr::Num(n.neg()),
         Expr::Mul(xs) => {
