@@ -821,3 +821,36 @@ fn tolerance_is_relative_to_the_size_of_the_motion() {
     right("x'' + x = 0", "0.001", "0", "0.001cos(t)");
     wrong("x'' + x = 0", "0.001", "0", "0.0011cos(t)", "1.1 times");
 }
+
+#[test]
+fn reading_warnings_reach_the_student_in_every_part_kind() {
+    let warnings = |o: &Outcome| {
+        o.feedback
+            .iter()
+            .filter(|f| matches!(f, Feedback::Warning { .. }))
+            .count()
+    };
+    // A number part: `1/2pi` is read as π/2, with a word about it.
+    let o = check_number("1/2pi", 1.0 / (2.0 * std::f64::consts::PI), 1e-3, None);
+    assert!(!o.correct);
+    assert_eq!(warnings(&o), 1, "{o:#?}");
+    // A formula part: `sqrt(4km-c^2)/2m` is read as (…/2)·m.
+    let vars = ranges(&[("m", 1.0, 10.0), ("k", 1.0, 10.0), ("c", 0.0, 2.0)]);
+    let p = PreparedFormula::prepare(
+        "sqrt(4*k*m - c^2)/(2*m)",
+        &vars,
+        Some("c^2 < 4*m*k"),
+        0.0,
+        &["w", "w"],
+    )
+    .unwrap();
+    let o = p.check("sqrt(4k m-c^2)/2m");
+    assert!(!o.correct);
+    assert_eq!(warnings(&o), 1, "{o:#?}");
+    // A function part, the habit twice: said once.
+    let o = outcome(UNDAMPED, "10", "0", "1/2t + 1/2t");
+    assert_eq!(warnings(&o), 1, "{o:#?}");
+    // `e^-t/2` warns like `e^-2t`.
+    let o = outcome(UNDER, "10", "0", "10e^-t/4");
+    assert_eq!(warnings(&o), 1, "{o:#?}");
+}
