@@ -380,6 +380,15 @@ fn grade_json_lines_and_summary() {
     assert_eq!(common[0]["answer"], "10*cos(t)");
     assert_eq!(common[0]["count"], 2);
     assert_eq!(common[1]["count"], 1);
+    // Mistakes by kind: bob and cy ignored the damping, dee doubled the
+    // exponent; each row names its own.
+    assert_eq!(c20["mistakes"]["damping_ignored"], 2, "{c20}");
+    assert_eq!(c20["mistakes"]["full_rate_exponent"], 1, "{c20}");
+    let bob = rows
+        .iter()
+        .find(|r| r["student"] == "bob" && r["part"] == "c20")
+        .unwrap();
+    assert_eq!(bob["mistakes"], serde_json::json!(["damping_ignored"]));
     assert_eq!(v["students"].as_array().unwrap().len(), 5);
 }
 
