@@ -6,7 +6,11 @@
 //! [`units`]), a damping regime ([`regime`]), a general solution
 //! ([`general`]), the characteristic roots ([`roots`]) and an equation up to
 //! a factor ([`equation`]). Every check is numerical and deterministic: points come
-//! from a seeded generator ([`points`]), never from a clock or a global RNG.
+//! from a seeded generator ([`points`]), never from a clock or a global RNG. What a check says is
+//! typed data ([`feedback`]); its words are written in `render/prose/`.
+//!
+//! Depends on `ode` (the reference solution and its quantities), `numeric`
+//! (the seeded generator), `symbolic` and `syntax`.
 
 pub mod diagnose;
 pub mod equation;
