@@ -1,5 +1,7 @@
 //! The one integration-test binary; each module has a one-line purpose.
 
+/// The answer kinds beyond x(t): roots lists, equations up to a factor, general solutions, numbers with units and names, regime near-misses.
+mod answer_kinds;
 /// Work budgets.
 mod budget;
 /// `oscillate::check` table tests: right answers in every form, each diagnosed mistake, NaN, parse errors, partial credit, numbers, formulas, regimes.
@@ -14,6 +16,8 @@ mod cli_eval;
 mod cli_grade;
 /// Every command has `--help`; unknown options exit 2.
 mod cli_help;
+/// `exercises show|key --student`, `exercises sheets` (snapshotted) and `grade` with each student's own draw, as a real binary.
+mod cli_homework;
 /// `period`, `simulate` and `identities`: reference periods, closed forms, one exact period, Problem 5 as a property.
 mod cli_numeric;
 /// `oscillate plot` as a real binary: curves, legend, axes, determinism, errors.
@@ -34,6 +38,8 @@ mod fidelity;
 mod figures;
 /// A class of distinct calculator-decimal answers: its CSV and JSON reports pinned by snapshots taken before the fast paths.
 mod grade_decimals;
+/// Per-student variants: the `[draw]` format and its errors, deterministic draws across runs and thread counts, a 1,000-student distribution, `require`, the homework set graded per student.
+mod homework;
 /// Hostile input: arbitrary strings and token soups never panic, overflow the stack or hang.
 mod hostile;
 /// The MathML printer: each construct, escaping, well-formed output.

@@ -72,6 +72,22 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
 /// The regime name a misspelling is closest to, by the program's one
 /// "did you mean" (which ignores case, spaces, hyphens and underscores).
 fn suggestion(typed: &str) -> Option<Regime> {
+    // A word that is part of several names (`damped`) is not a typo of one of
+    // them: the feedback lists the four instead of guessing.
+    let squeeze = |s: &str| -> String {
+        s.chars()
+            .filter(|c| c.is_alphanumeric())
+            .flat_map(char::to_lowercase)
+            .collect()
+    };
+    let word = squeeze(typed);
+    let containing = Regime::ALL
+        .into_iter()
+        .filter(|r| squeeze(r.words()).contains(&word))
+        .count();
+    if containing >= 2 {
+        return None;
+    }
     let words = Regime::ALL.map(Regime::words);
     let closest = crate::suggest::did_you_mean(typed, &words)?;
     Regime::ALL.into_iter().find(|r| r.words() == closest)

@@ -73,6 +73,11 @@ pub struct GradeArgs {
     /// reference's values) or full (with them, for after the due date).
     #[arg(long, value_parser = super::check::parse_policy, value_name = "POLICY")]
     feedback: Option<oscillate::check::FeedbackPolicy>,
+    /// The course seed for exercises with a `[draw]`, instead of the files'
+    /// own `seed`: each student is graded against the numbers this seed
+    /// gives them.
+    #[arg(long, value_name = "SEED")]
+    seed: Option<String>,
 }
 
 const GRADE_HELP: &str = "\
@@ -105,7 +110,12 @@ pub fn run(args: GradeArgs, out: &mut Output) -> ExitCode {
 }
 
 fn grade(args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
-    let exercises = load_exercises(&args.exercises)?;
+    let mut exercises = load_exercises(&args.exercises)?;
+    if let Some(seed) = &args.seed {
+        for e in &mut exercises {
+            e.seed = Some(seed.clone());
+        }
+    }
     let mut prepared = exercises
         .iter()
         .map(prepare)

@@ -17,8 +17,9 @@
 //! is fixed (student, then exercise and part in file order, then line), so
 //! the same input gives the same report.
 
-use super::prepare::{PreparedExercise, Reference};
+use super::prepare::{PreparedExercise, PreparedPart, Reference};
 use super::submission::{Problem, Row};
+use super::variant::Draws;
 use crate::check::function::PreparedAnswer;
 use crate::check::{AnswerError, Feedback, FeedbackPolicy, Outcome};
 use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
@@ -86,6 +87,9 @@ pub struct Graded {
     pub feedback: Vec<Feedback>,
     /// How much of the feedback the student sees.
     pub policy: FeedbackPolicy,
+    /// The student's own values, for an exercise with a `[draw]`: (name,
+    /// exact value) in the file's order.
+    pub draw: Option<Vec<(String, String)>>,
 }
 
 /// Which exercises are graded.
@@ -331,10 +335,16 @@ impl<'e> Class<'e> {
             .iter()
             .map(|&id| names[id as usize].take().unwrap_or_default())
             .collect();
+        // Every student's own draw of the graded exercises that have one, with
+        // the references prepared once per distinct draw of what each part
+        // reads.
+        let named: Vec<&str> = students.iter().map(|s| &**s).collect();
+        let draws = Draws::new(self.exercises, &named, &graded);
         Ok(Plan {
             exercises: self.exercises,
             index: self.index,
             graded,
+            draws,
             students,
             texts: self.texts.into_vec(),
             entries,
@@ -368,6 +378,8 @@ pub struct Plan<'e> {
     exercises: &'e [PreparedExercise],
     index: HashMap<&'e str, usize>,
     graded: Vec<bool>,
+    /// The students' draws of exercises with a `[draw]`.
+    draws: Draws<'e>,
     /// Names in report order (a student's id is their rank).
     students: Vec<Box<str>>,
     texts: Vec<Box<str>>,
@@ -385,7 +397,10 @@ enum Cached {
     Done(Outcome),
 }
 
-type Key = (u32, u32, u32);
+/// Exercise, part, draw slot (the student's draw of the names the part
+/// reads; 0 without a draw) and answer text: what a cached reading depends
+/// on.
+type Key = (u32, u32, u32, u32);
 
 impl<'e> Plan<'e> {
     /// The exercises loaded.
@@ -521,7 +536,9 @@ impl<'e> Plan<'e> {
             .filter_map(|w| match w {
                 Work::Entry(k) => match self.entries[*k].what {
                     What::Answer { e, p, answer } if self.graded[e as usize] => {
-                        Some((e, p, answer))
+                        let student = self.name(self.entries[*k].student);
+                        let (_, slot) = self.draws.part(e as usize, p as usize, student).ok()?;
+                        Some((e, p, slot as u32, answer))
                     }
                     _ => None,
                 },
@@ -533,10 +550,10 @@ impl<'e> Plan<'e> {
         keys.dedup();
         let prepared: Vec<(Key, Cached)> = keys
             .into_par_iter()
-            .map(|key| {
-                let (e, p, answer) = key;
+            .filter_map(|key| {
+                let (e, p, slot, answer) = key;
                 let exercise = &self.exercises[e as usize];
-                let part = &exercise.parts[p as usize];
+                let part = self.draws.slot(e as usize, p as usize, slot as usize)?;
                 let answer = self.text(answer);
                 let cached = match &part.reference {
                     Reference::Function(f) if !answer.trim().is_empty() => {
@@ -546,7 +563,7 @@ impl<'e> Plan<'e> {
                     // student: checked once, whole.
                     _ => Cached::Done(part.check(&exercise.id, "", answer)),
                 };
-                (key, cached)
+                Some((key, cached))
             })
             .collect();
         cache.extend(prepared);
@@ -559,10 +576,11 @@ impl<'e> Plan<'e> {
             Work::Missing { student, e, p } => {
                 let exercise = &self.exercises[e];
                 let part = &exercise.parts[p];
+                let name = self.name(student);
                 return Graded {
                     position: Some((e, p)),
                     line: None,
-                    student: self.name(student).to_string(),
+                    student: name.to_string(),
                     exercise: exercise.id.clone(),
                     part: part.id.clone(),
                     answer: None,
@@ -574,6 +592,7 @@ impl<'e> Plan<'e> {
                     interpreted: None,
                     feedback: vec![Feedback::NotSubmitted],
                     policy: part.policy,
+                    draw: self.draws.drawn(e, name).map(<[_]>::to_vec),
                 };
             }
             Work::Entry(k) => match self.entries[k].what {
@@ -586,9 +605,20 @@ impl<'e> Plan<'e> {
             return self.error_row(entry);
         };
         let exercise = &self.exercises[e];
-        let part = &exercise.parts[p];
         let student = self.name(entry.student);
         let answer = self.text(id);
+        // The student's own version of the part (the part itself without a
+        // draw), and the slot its cached readings are under.
+        let own: Result<(&PreparedPart, usize), String> = if self.graded[e] {
+            self.draws.part(e, p, student)
+        } else {
+            Ok((&exercise.parts[p], 0))
+        };
+        let (part, slot, unprepared) = match own {
+            Ok((part, slot)) => (part, slot, None),
+            Err(reason) => (&exercise.parts[p], 0, Some(reason)),
+        };
+        let drawn = self.draws.drawn(e, student);
         let base = |status, max_score, feedback, policy| Graded {
             position: Some((e, p)),
             line: Some(entry.line),
@@ -604,6 +634,7 @@ impl<'e> Plan<'e> {
             interpreted: None,
             feedback,
             policy,
+            draw: drawn.map(<[_]>::to_vec),
         };
         if !self.graded[e] {
             let assigned: Vec<&str> = self
@@ -622,7 +653,17 @@ impl<'e> Plan<'e> {
                 FeedbackPolicy::default(),
             );
         }
-        let outcome = match cache.get(&(e as u32, p as u32, id)) {
+        // A student whose draw makes the reference fail: an error row that
+        // says why (not possible for a file whose draws all prepare).
+        if let Some(reason) = unprepared {
+            return base(
+                Status::Error,
+                part.points,
+                vec![Feedback::RowError { reason }],
+                part.policy,
+            );
+        }
+        let outcome = match cache.get(&(e as u32, p as u32, slot as u32, id)) {
             Some(Cached::Function(Ok(prepared))) => match &part.reference {
                 Reference::Function(f) => f.check(prepared, &[&exercise.id, &part.id, student]),
                 _ => part.check(&exercise.id, student, answer),
@@ -633,7 +674,13 @@ impl<'e> Plan<'e> {
             // checking afresh keeps the verdict right all the same.
             None => part.check(&exercise.id, student, answer),
         };
-        let mut row = base(Status::Graded, part.points, outcome.feedback, part.policy);
+        let mut feedback = outcome.feedback;
+        if let Some(values) = drawn {
+            feedback.push(Feedback::DrawnValues {
+                values: values.to_vec(),
+            });
+        }
+        let mut row = base(Status::Graded, part.points, feedback, part.policy);
         row.score = outcome.score * part.points;
         row.fraction = outcome.score;
         row.correct = outcome.correct;
@@ -717,6 +764,7 @@ impl<'e> Plan<'e> {
             interpreted: None,
             feedback: vec![Feedback::RowError { reason }],
             policy: FeedbackPolicy::default(),
+            draw: None,
         }
     }
 }

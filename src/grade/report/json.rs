@@ -7,8 +7,9 @@
 //!   possible), `fraction`, `correct`, `interpreted` (how the answer was
 //!   read, cut to 300 characters, or `null`), `feedback` (a list of lines,
 //!   as the student reads them under the part's policy), `mistakes` (the
-//!   kinds diagnosed, `damping_ignored`…; empty under `verdict`) and
-//!   `feedback_policy`.
+//!   kinds diagnosed, `damping_ignored`…; empty under `verdict`),
+//!   `feedback_policy`, and for an exercise with a `[draw]` `draw` (the
+//!   student's own values by name, as exact text).
 //! - `students`: `student`, `score`, `max_score`, `fraction` per student.
 //! - `summary`: `students`, `rows`, `mean` (of the fractions) and `parts`:
 //!   `exercise`, `part`, `submitted`, `correct`, `success_rate`,
@@ -40,6 +41,10 @@ struct Row<'a> {
     feedback: Vec<String>,
     mistakes: Vec<&'static str>,
     feedback_policy: &'static str,
+    /// The student's own numbers, for an exercise with a `[draw]` (exact
+    /// text, by name).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    draw: Option<std::collections::BTreeMap<&'a str, &'a str>>,
 }
 
 impl<'a> Row<'a> {
@@ -59,6 +64,10 @@ impl<'a> Row<'a> {
             feedback: feedback_lines(r),
             mistakes: mistakes(r),
             feedback_policy: r.policy.name(),
+            draw: r
+                .draw
+                .as_ref()
+                .map(|d| d.iter().map(|(n, v)| (n.as_str(), v.as_str())).collect()),
         }
     }
 }

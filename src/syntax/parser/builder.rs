@@ -129,6 +129,17 @@ impl<'s> Builder<'s> {
                 span,
             ));
         };
+        // `√²` or `√°`: the grammar's `primary` also matches a lone postfix,
+        // which is no operand for the root sign.
+        if matches!(primary.as_rule(), Rule::superscript | Rule::degree) {
+            return Err(ParseError::new(
+                crate::syntax::ParseErrorKind::UnexpectedChar {
+                    found: primary.as_str().to_string(),
+                    hint: "a root sign needs a number, a name or a bracket after it, as in √2 or √(t+1)".to_string(),
+                },
+                Span::from(primary.as_span()),
+            ));
+        }
         let mut node = self.primary(primary, depth)?;
         for postfix in children {
             node = apply_postfix(node, &postfix);
