@@ -184,7 +184,10 @@ fn bench(c: &mut Criterion) {
         return;
     }
     let classes = [
-        ("distinct_decimals", decimal_class::class(&exercises, ROWS, 2024)),
+        (
+            "distinct_decimals",
+            decimal_class::class(&exercises, ROWS, 2024),
+        ),
         ("duplicate_heavy", class()),
     ];
     if std::env::var_os("GRADE_PROFILE").is_some() {

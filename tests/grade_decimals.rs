@@ -82,7 +82,10 @@ fn typed_decimals_keep_the_corpus_verdicts() {
         for _ in 0..3 {
             let typed = decimal_class::typed(&t, &mut rng);
             let outcome = part.check(&t.exercise, "s1", &typed);
-            let case = format!("{} {} {}: {} as {typed}", t.exercise, t.part, t.case, t.answer);
+            let case = format!(
+                "{} {} {}: {} as {typed}",
+                t.exercise, t.part, t.case, t.answer
+            );
             assert_eq!(outcome.correct, original.correct, "{case}");
             assert_eq!(outcome.correct, t.right(), "{case}");
             assert_eq!(mistakes(&outcome), mistakes(&original), "{case}");

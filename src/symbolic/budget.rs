@@ -341,15 +341,25 @@ fn walk(e: &Expr, shape: &mut Shape) -> Node {
             let nodes: Vec<Node> = xs.iter().map(|x| walk(x, shape)).collect();
             // Equal factors are grouped by the product rule (t·t·…·t is
             // t^n), so only different varying factors make a product costly.
-            let distinct: HashSet<&Expr> = xs
+            let varying: Vec<&Expr> = xs
                 .iter()
                 .zip(&nodes)
                 .filter(|(_, n)| n.varying)
                 .map(|(x, _)| x)
                 .collect();
-            shape.factors = shape.factors.max(distinct.len());
+            // Counted by comparing each with those before it when there are
+            // few (the usual product: no hashing of whole subtrees), through
+            // a set when there are many.
+            let distinct = if varying.len() <= 8 {
+                (0..varying.len())
+                    .filter(|&i| !varying[..i].contains(&varying[i]))
+                    .count()
+            } else {
+                varying.iter().collect::<HashSet<_>>().len()
+            };
+            shape.factors = shape.factors.max(distinct);
             Node {
-                varying: !distinct.is_empty(),
+                varying: distinct > 0,
                 tower: 1,
                 nesting: nodes.iter().map(|n| n.nesting).max().unwrap_or(0),
             }

@@ -29,6 +29,7 @@ pub mod print;
 pub mod scaled;
 pub mod simplify;
 pub mod surd;
+pub mod template;
 
 pub use expr::{Constant, Expr, Func, Function};
 pub use number::Number;

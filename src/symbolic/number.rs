@@ -394,14 +394,37 @@ impl Number {
 
     /// The nearest double (±∞ when it is out of range).
     pub fn to_f64(&self) -> f64 {
-        const EXACT: i64 = 1 << 53;
-        if let Value::Small(n, d) = self.value {
-            // Both exactly representable: one correctly rounded division.
-            // (`unsigned_abs`: `abs` of i64::MIN overflows.)
-            if n.unsigned_abs() <= EXACT.unsigned_abs() && d <= EXACT {
+        if self.is_machine_sized() {
+            if let Value::Small(n, d) = self.value {
+                // Both exactly representable: one correctly rounded division.
                 return n as f64 / d as f64;
             }
         }
+        self.to_f64_slow()
+    }
+
+    /// Whether numerator and denominator are both exactly representable as
+    /// doubles (at most 2⁵³), so that [`Number::to_f64`] is one correctly
+    /// rounded division: every decimal of up to 15 significant digits is.
+    pub fn is_machine_sized(&self) -> bool {
+        const EXACT: u64 = 1 << 53;
+        match self.value {
+            // (`unsigned_abs`: `abs` of i64::MIN overflows.)
+            Value::Small(n, d) => n.unsigned_abs() <= EXACT && d.unsigned_abs() <= EXACT,
+            Value::Big(_) => false,
+        }
+    }
+
+    /// The reduced numerator and (positive) denominator, when the value is
+    /// held in machine words.
+    pub fn as_i64_fraction(&self) -> Option<(i64, i64)> {
+        match self.value {
+            Value::Small(n, d) => Some((n, d)),
+            Value::Big(_) => None,
+        }
+    }
+
+    fn to_f64_slow(&self) -> f64 {
         let r = self.value.big();
         match r.to_f64() {
             Some(v) => v,

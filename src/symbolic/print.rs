@@ -9,6 +9,7 @@ use super::expr::{Constant, Expr, Func};
 use super::number::Number;
 use num_bigint::BigInt;
 use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::borrow::{Borrow, Cow};
 
 /// Which notation to print in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -92,9 +93,48 @@ pub fn negate_term(e: &Expr) -> Expr {
     }
 }
 
+/// Whether a typed decimal prints as one ([`decimal_string`] is `Some`),
+/// decided without printing it when the value is held in machine words.
+fn prints_as_decimal(n: &Number) -> bool {
+    if !n.is_decimal() {
+        return false;
+    }
+    match n.as_i64_fraction() {
+        Some((_, q)) => decimal_places(q).is_some(),
+        None => decimal_string(n).is_some(),
+    }
+}
+
+/// The number of decimal places of 1/q when q = 2^a·5^b with both at most
+/// 30 (max(a, b)); `None` otherwise.
+fn decimal_places(q: i64) -> Option<u32> {
+    let twos = q.trailing_zeros();
+    let mut d = q >> twos;
+    let mut fives = 0u32;
+    while fives <= 30 && d != 0 && d % 5 == 0 {
+        d /= 5;
+        fives += 1;
+    }
+    (d == 1 && twos <= 30 && fives <= 30).then_some(twos.max(fives))
+}
+
 /// A decimal rendering of a rational whose denominator is 2^a·5^b, when it
 /// is short enough to be what a person typed.
 fn decimal_string(n: &Number) -> Option<String> {
+    // Fast path: a value held in machine words, with at most 18 decimals so
+    // that scaling it stays inside 128 bits (a 12-digit calculator decimal
+    // is one; printing it through big integers was ~7% of grading it).
+    if let Some((p, q)) = n.as_i64_fraction() {
+        let digits = decimal_places(q)?;
+        if digits <= 18 {
+            let scaled = i128::from(p) * 10i128.pow(digits) / i128::from(q);
+            return Some(place_point(
+                scaled.unsigned_abs().to_string(),
+                digits,
+                scaled < 0,
+            ));
+        }
+    }
     let v = n.value();
     let mut d = v.denom().clone();
     // More than 30 factors of 2 or of 5 means more than 30 decimals, which
@@ -120,17 +160,40 @@ fn decimal_string(n: &Number) -> Option<String> {
     }
     let scale = num_traits::pow(BigInt::from(10), digits as usize);
     let scaled = v.numer() * &scale / v.denom();
-    let negative = scaled.is_negative();
-    let s = scaled.abs().to_string();
-    let s = if digits == 0 {
-        s
-    } else {
-        let width = digits as usize + 1;
-        let padded = format!("{s:0>width$}");
-        let (int, frac) = padded.split_at(padded.len() - digits as usize);
-        format!("{int}.{frac}")
-    };
-    Some(if negative { format!("-{s}") } else { s })
+    Some(place_point(
+        scaled.abs().to_string(),
+        digits,
+        scaled.is_negative(),
+    ))
+}
+
+/// The digits of |n|·10^digits with the decimal point put back.
+fn place_point(s: String, digits: u32, negative: bool) -> String {
+    let digits = digits as usize;
+    let mut out = String::with_capacity(s.len() + digits + 3);
+    if negative {
+        out.push('-');
+    }
+    if digits == 0 {
+        out.push_str(&s);
+        return out;
+    }
+    // Zeros in front so that there is a digit before the point, then the
+    // point `digits` places from the end.
+    let zeros = (digits + 1).saturating_sub(s.len());
+    let total = s.len() + zeros;
+    let bytes = s.as_bytes();
+    for i in 0..total {
+        if i == total - digits {
+            out.push('.');
+        }
+        out.push(if i < zeros {
+            '0'
+        } else {
+            char::from(bytes[i - zeros])
+        });
+    }
+    out
 }
 
 impl Printer {
@@ -186,7 +249,7 @@ impl Printer {
                     // `-2*t` reads as (−2)·t, which equals −(2t): no brackets.
                     self.wrap_if(at > Prec::Unary, out, |p, out| {
                         out.push_str(p.minus());
-                        p.product(&negate_term(e), out, Prec::Product);
+                        p.negated(e, out, Prec::Product);
                     });
                 } else {
                     self.wrap_if(at > Prec::Product, out, |p, out| p.product_factors(xs, out));
@@ -243,12 +306,14 @@ impl Printer {
 
     fn num(&self, n: &Number, out: &mut String, at: Prec) {
         let negative = n.is_negative();
-        if n.is_integer() || (n.is_decimal() && decimal_string(n).is_some()) {
-            let text = if n.is_integer() {
-                n.magnitude_strings().0
-            } else {
-                decimal_string(&n.abs()).unwrap_or_default()
-            };
+        let plain = if n.is_integer() {
+            Some(n.magnitude_strings().0)
+        } else if n.is_decimal() {
+            decimal_string(&n.abs())
+        } else {
+            None
+        };
+        if let Some(text) = plain {
             if negative {
                 self.wrap_if(at > Prec::Unary, out, |p, out| {
                     out.push_str(p.minus());
@@ -288,7 +353,7 @@ impl Printer {
                 out.push(' ');
                 out.push_str(self.minus());
                 out.push(' ');
-                self.expr(&negate_term(x), out, Prec::Product);
+                self.negated(x, out, Prec::Product);
             } else {
                 out.push_str(" + ");
                 self.expr(x, out, Prec::Product);
@@ -296,29 +361,45 @@ impl Printer {
         }
     }
 
-    /// Prints a non-negative product (or any expression) at `at`.
-    fn product(&self, e: &Expr, out: &mut String, at: Prec) {
-        match e {
-            Expr::Mul(xs) => {
-                self.wrap_if(at > Prec::Product, out, |p, out| p.product_factors(xs, out))
+    /// Prints [`negate_term`]`(e)` at `at` without building it (a product's
+    /// factors are borrowed, not copied: printing copied every subtree at
+    /// every level of a nested answer).
+    fn negated(&self, e: &Expr, out: &mut String, at: Prec) {
+        let Expr::Mul(xs) = e else {
+            return self.expr(&negate_term(e), out, at);
+        };
+        let mut factors: Vec<Cow<Expr>> = Vec::with_capacity(xs.len());
+        for (i, x) in xs.iter().enumerate() {
+            match x {
+                Expr::Num(n) if i == 0 => {
+                    let n = n.neg();
+                    if !n.is_one() {
+                        factors.push(Cow::Owned(Expr::Num(n)));
+                    }
+                }
+                other => factors.push(Cow::Borrowed(other)),
             }
-            other => self.expr(other, out, at),
+        }
+        match factors.as_slice() {
+            [] => self.expr(&Expr::int(1), out, at),
+            [one] => self.expr(one, out, at),
+            _ => self.wrap_if(at > Prec::Product, out, |p, out| {
+                p.product_factors(&factors, out)
+            }),
         }
     }
 
-    fn product_factors(&self, xs: &[Expr], out: &mut String) {
-        let mut numer: Vec<Expr> = Vec::new();
-        let mut denom: Vec<Expr> = Vec::new();
+    fn product_factors<E: Borrow<Expr>>(&self, xs: &[E], out: &mut String) {
+        let mut numer: Vec<Cow<Expr>> = Vec::new();
+        let mut denom: Vec<Cow<Expr>> = Vec::new();
         for x in xs {
-            match x {
-                Expr::Num(n)
-                    if !(n.is_integer() || n.is_decimal() && decimal_string(n).is_some()) =>
-                {
+            match x.borrow() {
+                Expr::Num(n) if !(n.is_integer() || prints_as_decimal(n)) => {
                     let (p, q) = n.numerator_denominator();
                     if !p.is_one() {
-                        numer.push(Expr::Num(p));
+                        numer.push(Cow::Owned(Expr::Num(p)));
                     }
-                    denom.push(Expr::Num(q));
+                    denom.push(Cow::Owned(Expr::Num(q)));
                 }
                 Expr::Pow(b, e) if matches!(&**e, Expr::Num(n) if n.is_negative()) => {
                     let positive = match &**e {
@@ -326,12 +407,12 @@ impl Printer {
                         _ => Number::one(),
                     };
                     if positive.is_one() {
-                        denom.push((**b).clone());
+                        denom.push(Cow::Borrowed(&**b));
                     } else {
-                        denom.push(Expr::pow((**b).clone(), Expr::Num(positive)));
+                        denom.push(Cow::Owned(Expr::pow((**b).clone(), Expr::Num(positive))));
                     }
                 }
-                other => numer.push(other.clone()),
+                other => numer.push(Cow::Borrowed(other)),
             }
         }
         if denom.is_empty() {
@@ -373,8 +454,9 @@ impl Printer {
         }
     }
 
-    fn factors(&self, xs: &[Expr], out: &mut String) {
+    fn factors(&self, xs: &[Cow<Expr>], out: &mut String) {
         for (i, x) in xs.iter().enumerate() {
+            let x: &Expr = x;
             if i > 0 {
                 out.push_str(match self.style {
                     Style::Ascii => "*",
@@ -420,7 +502,7 @@ impl Printer {
             let base_atomic = match b {
                 Expr::Num(n) => {
                     n.is_integer() && !n.is_negative()
-                        || (n.is_decimal() && !n.is_negative() && decimal_string(n).is_some())
+                        || (!n.is_negative() && prints_as_decimal(n))
                 }
                 Expr::Sym(_) | Expr::Const(Constant::Pi) | Expr::Deriv(..) => true,
                 // exp prints as `e^(u)` outside ASCII, itself a power: without

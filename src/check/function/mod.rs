@@ -14,6 +14,7 @@
 //! `verdict.rs` compares it at a student's points and explains a mismatch.
 
 mod prepare;
+mod shapes;
 mod verdict;
 
 pub(crate) use prepare::draw_value;
@@ -22,12 +23,13 @@ use super::diagnose::WrongSolution;
 use super::AnswerError;
 use crate::symbolic::budget::{gate, Budget, Stage, TooComplex, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
-use crate::symbolic::diff::differentiate_within;
-use crate::symbolic::eval::EvalError;
 use crate::symbolic::print::ascii;
+use crate::symbolic::template::template;
 use crate::symbolic::Expr;
 use crate::syntax::{read_answer, Context, Mode, ParseError, Warning};
+use shapes::{Failure, Programs, Shapes};
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 /// The default tolerance, relative to the size of the motion.
 pub const DEFAULT_TOLERANCE: f64 = 1e-3;
@@ -93,12 +95,17 @@ pub struct PreparedFunction {
     partial_credit: bool,
     /// The reference of the first draw, for display (`x(t) = …`).
     pub reference_text: String,
+    /// The answers' derivatives, compiled once per template.
+    shapes: Shapes,
 }
 
 /// An answer read and compiled once, for any number of students.
 pub struct PreparedAnswer {
     interpreted: String,
-    value: Program,
+    /// The compiled template (shared by every answer of its shape) and the
+    /// answer's own numbers for its slots.
+    programs: Arc<Programs>,
+    numbers: Vec<f64>,
     /// x'(0) and the ODE residual for each draw: properties of the answer
     /// alone (not of a student's points), so they are computed once, when
     /// the answer is read.
@@ -161,26 +168,35 @@ impl PreparedFunction {
         };
         let mut variables: Vec<&str> = vec!["t"];
         variables.extend(known.iter());
-        let velocity = differentiate_within(&e, "t", "t", budget).map_err(refused)?;
-        let acceleration = differentiate_within(&velocity, "t", "t", budget).map_err(refused)?;
-        // Every symbol is known, so compiling cannot fail but for the
-        // budget; an unexpected failure is reported as a parse error of the
-        // whole answer.
-        let compile = |x: &Expr| {
-            Program::compile_within(x, &variables, budget).map_err(|err| match err {
-                EvalError::TooComplex { reason } => refused(TooComplex { reason }),
-                EvalError::Unbound { .. } => AnswerError::Parse(ParseError::new(
+        // Differentiated and compiled once per template: the answer with its
+        // numbers as parameters (see `shapes.rs`).
+        let template = template(&e);
+        let slots = template.numbers.len();
+        let programs = self
+            .shapes
+            .programs(&template.expr, slots, &variables, budget);
+        let compiled = match programs {
+            Ok(compiled) => compiled,
+            Err(Failure::TooComplex(refusal)) => return Err(refused(refusal)),
+            // Every symbol is known, so compiling cannot fail but for the
+            // budget; an unexpected failure is reported as a parse error of
+            // the whole answer.
+            Err(Failure::Unbound(name)) => {
+                return Err(AnswerError::Parse(ParseError::new(
                     crate::syntax::ParseErrorKind::UnknownName {
-                        name: err.to_string(),
+                        name,
                         suggestion: None,
                         known: Vec::new(),
                     },
                     crate::syntax::Span::new(0, text.len()),
-                )),
-            })
+                )))
+            }
         };
-        let value = compile(&e)?;
-        let (velocity, acceleration) = (compile(&velocity)?, compile(&acceleration)?);
+        budget
+            .charge(compiled.work)
+            .map_err(|_| refused(budget.exhausted(Stage::Compiling)))?;
+        let (value, velocity, acceleration) =
+            (&compiled.value, &compiled.velocity, &compiled.acceleration);
         // The evaluations below and one student's check, before any is made.
         let per_draw = 1 + self.draws.first().map_or(0, |d| d.ode_times.len());
         let evaluations = self.draws.len() as u64
@@ -190,10 +206,11 @@ impl PreparedFunction {
         budget
             .charge(evaluations)
             .map_err(|_| refused(budget.exhausted(Stage::Evaluating)))?;
-        let facts = self.facts(&value, &velocity, &acceleration);
+        let facts = self.facts(value, velocity, acceleration, &template.numbers);
         Ok(PreparedAnswer {
             interpreted,
-            value,
+            numbers: template.numbers,
+            programs: compiled,
             facts,
             warnings: reading.warnings,
         })
@@ -206,6 +223,7 @@ impl PreparedFunction {
         value: &Program,
         velocity: &Program,
         acceleration: &Program,
+        numbers: &[f64],
     ) -> Vec<AnswerFacts> {
         let mut stack = value.new_stack();
         let mut args = Vec::new();
@@ -216,6 +234,7 @@ impl PreparedFunction {
                     args.clear();
                     args.push(t);
                     args.extend_from_slice(&draw.values);
+                    args.extend_from_slice(numbers);
                     p.eval_with(&args, &mut stack)
                 };
                 let v0 = at(velocity, 0.0);

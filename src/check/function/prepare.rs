@@ -125,6 +125,7 @@ impl PreparedFunction {
             },
             partial_credit: spec.partial_credit,
             reference_text,
+            shapes: Default::default(),
         })
     }
 

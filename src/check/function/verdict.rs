@@ -175,8 +175,9 @@ struct Sample {
 impl Sample {
     fn take(answer: &PreparedAnswer, draw: &Draw, rng: &mut Rng) -> Sample {
         let times = sample_times(&draw.scales, draw.end, POINTS, rng);
-        let mut stack = answer.value.new_stack();
-        let mut args = Vec::with_capacity(1 + draw.values.len());
+        let value = &answer.programs.value;
+        let mut stack = value.new_stack();
+        let mut args = Vec::with_capacity(1 + draw.values.len() + answer.numbers.len());
         let reference: Vec<f64> = times
             .iter()
             .map(|&t| draw.reference.eval_with(&[t], &mut stack))
@@ -187,7 +188,8 @@ impl Sample {
                 args.clear();
                 args.push(t);
                 args.extend_from_slice(&draw.values);
-                answer.value.eval_with(&args, &mut stack)
+                args.extend_from_slice(&answer.numbers);
+                value.eval_with(&args, &mut stack)
             })
             .collect();
         Sample {

@@ -328,9 +328,12 @@ impl ReportWriter {
     /// The text for a chunk of rows.
     pub fn rows(&mut self, rows: Vec<Graded>) -> String {
         self.tally.add(&rows);
+        // Rendered in parallel pieces (rendering a row's feedback is about
+        // as much work as checking it), joined in order.
+        let first = self.rows_written == 0;
         let text = match self.format {
-            Format::Csv => csv::rows(&rows),
-            Format::Json => json::rows(&rows, self.rows_written == 0),
+            Format::Csv => in_pieces(&rows, |piece, _| csv::rows(piece)),
+            Format::Json => in_pieces(&rows, |piece, i| json::rows(piece, first && i == 0)),
             Format::Gradebook => String::new(),
             Format::Gradescope => {
                 self.kept.extend(rows.iter().cloned());
@@ -354,6 +357,19 @@ impl ReportWriter {
         };
         (text, tallied)
     }
+}
+
+/// `render` applied to consecutive pieces of `rows` in parallel (with each
+/// piece's index), the texts joined in order.
+fn in_pieces(rows: &[Graded], render: impl Fn(&[Graded], usize) -> String + Sync) -> String {
+    use rayon::prelude::*;
+    const PIECE: usize = 512;
+    let texts: Vec<String> = rows
+        .par_chunks(PIECE)
+        .enumerate()
+        .map(|(i, piece)| render(piece, i))
+        .collect();
+    texts.concat()
 }
 
 /// The feedback of a row as the student reads it: rendered under the row's

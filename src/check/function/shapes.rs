@@ -1,0 +1,203 @@
+//! An answer's derivatives, compiled once per template.
+//!
+//! Reading an answer is cheap next to what follows: differentiating it twice,
+//! simplifying both derivatives and compiling the three took ~80% of the
+//! instructions of a calculator-decimal answer. Those steps depend only on
+//! the answer's [template](crate::symbolic::template) (its shape with the
+//! numbers as parameters), which a whole class shares, so a part keeps them
+//! per template: [`Shapes::programs`] derives a template the first time it
+//! is met and hands out the same compiled programs afterwards.
+//!
+//! The result is a function of the template alone (and of the work left in
+//! the answer's budget when it is derived, which is part of the key), never
+//! of which answer came first or of what else is cached: the cache changes
+//! how fast a verdict comes, not which.
+
+use crate::symbolic::budget::{Budget, TooComplex};
+use crate::symbolic::compile::Program;
+use crate::symbolic::diff::differentiate_within;
+use crate::symbolic::eval::EvalError;
+use crate::symbolic::template::slot_names;
+use crate::symbolic::Expr;
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+use std::sync::{Arc, Mutex};
+
+/// An answer's value, velocity and acceleration, compiled for the variables
+/// `t`, the part's symbols, then the template's slots.
+#[derive(Debug)]
+pub struct Programs {
+    pub value: Program,
+    pub velocity: Program,
+    pub acceleration: Program,
+    /// The work units deriving and compiling them took (charged to every
+    /// answer of the template, as if it had done the work itself).
+    pub work: u64,
+}
+
+/// Why a template could not be derived.
+#[derive(Clone, Debug)]
+pub enum Failure {
+    /// The budget ran out.
+    TooComplex(TooComplex),
+    /// A symbol that is not a variable (cannot happen for a read answer,
+    /// whose names are all known; kept as an error rather than a panic).
+    Unbound(String),
+}
+
+type Derived = Result<Arc<Programs>, Failure>;
+
+/// How many templates a part keeps. A class has a few hundred; a file of
+/// hostile answers with a shape each is derived without being kept.
+const LIMIT: usize = 4096;
+
+/// Shards, so that threads reading different answers rarely wait for each
+/// other.
+const SHARDS: usize = 16;
+
+/// Key: the template and the work left for deriving it.
+type Key = (Expr, u64);
+
+/// The templates of one part's answers, with their compiled derivatives.
+#[derive(Debug)]
+pub struct Shapes {
+    shards: Vec<Mutex<HashMap<u64, Vec<(Key, Derived)>>>>,
+}
+
+impl Default for Shapes {
+    fn default() -> Self {
+        Shapes {
+            shards: (0..SHARDS).map(|_| Mutex::new(HashMap::new())).collect(),
+        }
+    }
+}
+
+impl Shapes {
+    /// The compiled programs of `template` (with `slots` slots), derived
+    /// within `budget` (whose work so far is part of the key) the first time
+    /// and shared afterwards. `variables` are `t` and the part's symbols.
+    pub fn programs(
+        &self,
+        template: &Expr,
+        slots: usize,
+        variables: &[&str],
+        budget: &Budget,
+    ) -> Derived {
+        let left = budget.limit().saturating_sub(budget.used());
+        let mut hasher = FxHasher::default();
+        template.hash(&mut hasher);
+        left.hash(&mut hasher);
+        let hash = hasher.finish();
+        let shard = &self.shards[(hash % SHARDS as u64) as usize];
+        let found = |map: &HashMap<u64, Vec<(Key, Derived)>>| {
+            map.get(&hash).and_then(|bucket| {
+                bucket
+                    .iter()
+                    .find(|((e, l), _)| *l == left && e == template)
+                    .map(|(_, d)| d.clone())
+            })
+        };
+        if let Some(derived) = shard.lock().ok().and_then(|m| found(&m)) {
+            return derived;
+        }
+        // Derived outside the lock: another thread may derive the same
+        // template meanwhile, with the same result; the first one kept wins.
+        let derived = derive(template, slots, variables, left).map(Arc::new);
+        if let Ok(mut map) = shard.lock() {
+            if let Some(existing) = found(&map) {
+                return existing;
+            }
+            if map.values().map(Vec::len).sum::<usize>() < LIMIT / SHARDS {
+                map.entry(hash)
+                    .or_default()
+                    .push(((template.clone(), left), derived.clone()));
+            }
+        }
+        derived
+    }
+}
+
+/// Differentiates `template` twice and compiles the three, within `left`
+/// units of work.
+fn derive(
+    template: &Expr,
+    slots: usize,
+    variables: &[&str],
+    left: u64,
+) -> Result<Programs, Failure> {
+    let budget = Budget::new(left);
+    let velocity =
+        differentiate_within(template, "t", "t", &budget).map_err(Failure::TooComplex)?;
+    let acceleration =
+        differentiate_within(&velocity, "t", "t", &budget).map_err(Failure::TooComplex)?;
+    let names = slot_names(slots);
+    let mut all: Vec<&str> = variables.to_vec();
+    all.extend(names.iter().map(String::as_str));
+    let compile = |x: &Expr| {
+        Program::compile_within(x, &all, &budget).map_err(|err| match err {
+            EvalError::TooComplex { reason } => Failure::TooComplex(TooComplex { reason }),
+            EvalError::Unbound { .. } => Failure::Unbound(err.to_string()),
+        })
+    };
+    let value = compile(template)?;
+    let velocity = compile(&velocity)?;
+    let acceleration = compile(&acceleration)?;
+    Ok(Programs {
+        value,
+        velocity,
+        acceleration,
+        work: budget.used(),
+    })
+}
+
+/// The multiply-rotate hash of rustc (FxHash): a template is hashed once per
+/// answer, and SipHash, built to resist chosen collisions in maps exposed to
+/// an attacker, cost as much as a tenth of reading one. A collision here
+/// costs only a comparison (the bucket holds the templates themselves).
+#[derive(Default)]
+struct FxHasher {
+    hash: u64,
+}
+
+impl FxHasher {
+    fn add(&mut self, word: u64) {
+        self.hash = (self.hash.rotate_left(5) ^ word).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+impl Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        let mut chunks = bytes.chunks_exact(8);
+        for chunk in &mut chunks {
+            let mut word = [0u8; 8];
+            word.copy_from_slice(chunk);
+            self.add(u64::from_le_bytes(word));
+        }
+        let rest = chunks.remainder();
+        if !rest.is_empty() {
+            let mut word = [0u8; 8];
+            word[..rest.len()].copy_from_slice(rest);
+            self.add(u64::from_le_bytes(word) ^ (rest.len() as u64) << 56);
+        }
+    }
+
+    fn write_u8(&mut self, n: u8) {
+        self.add(u64::from(n));
+    }
+
+    fn write_u32(&mut self, n: u32) {
+        self.add(u64::from(n));
+    }
+
+    fn write_u64(&mut self, n: u64) {
+        self.add(n);
+    }
+
+    fn write_usize(&mut self, n: usize) {
+        self.add(n as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.hash
+    }
+}

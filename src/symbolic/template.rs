@@ -1,0 +1,106 @@
+//! An expression with its numbers taken out: the *template* of an answer.
+//!
+//! A class types calculator decimals, so almost no two answers are alike as
+//! text, yet they share few shapes: `2*exp(-1.41421355881*t)` and
+//! `2*exp(-1.41421356426*t)` differ only in their numbers. [`template`]
+//! replaces each number of machine size by a slot symbol (`#0`, `#1`, … in
+//! pre-order) and returns the numbers beside it, so that the expensive work
+//! on an answer (differentiating, simplifying, compiling) is done once per
+//! template, with the slots as parameters, and each answer only supplies its
+//! numbers at evaluation time.
+//!
+//! What stays in the template, because the rules treat it by its value:
+//!
+//! * every number inside an exponent (`t^2`, `t^(1/2)`: integer and half
+//!   exponents compile to their own instructions and decide the simplifier's
+//!   side conditions about where a power is defined);
+//! * numbers too large for one correctly rounded division of two doubles
+//!   ([`Number::is_machine_sized`](super::Number::is_machine_sized)): they are evaluated in extended range,
+//!   exactly, and may be what makes an answer too complex.
+//!
+//! Everything the simplifier does is sound for every value of a symbol, so
+//! an answer evaluated through its template agrees with the answer itself
+//! up to rounding (the order of a few floating-point operations), which is
+//! far below any tolerance the checks use.
+
+use super::expr::Expr;
+
+/// An expression with its machine-sized numbers replaced by slots.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Template {
+    /// The expression with slot symbols ([`slot_name`]) for the numbers.
+    pub expr: Expr,
+    /// The numbers, slot by slot.
+    pub numbers: Vec<f64>,
+}
+
+/// The prefix of a slot symbol. No name the grammar reads contains it, so a
+/// slot never meets a name a person typed.
+pub const SLOT_PREFIX: char = '#';
+
+/// The name of slot `i`.
+pub fn slot_name(i: usize) -> String {
+    format!("{SLOT_PREFIX}{i}")
+}
+
+/// The template of `e` (see the module documentation for what stays).
+pub fn template(e: &Expr) -> Template {
+    let mut numbers = Vec::new();
+    let expr = take(e, &mut numbers);
+    Template { expr, numbers }
+}
+
+fn take(e: &Expr, numbers: &mut Vec<f64>) -> Expr {
+    match e {
+        Expr::Num(n) if n.is_machine_sized() => {
+            let slot = Expr::Sym(slot_name(numbers.len()));
+            numbers.push(n.to_f64());
+            slot
+        }
+        Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
+        Expr::Add(xs) => Expr::Add(xs.iter().map(|x| take(x, numbers)).collect()),
+        Expr::Mul(xs) => Expr::Mul(xs.iter().map(|x| take(x, numbers)).collect()),
+        // The exponent is kept whole (see above).
+        Expr::Pow(b, x) => Expr::Pow(Box::new(take(b, numbers)), x.clone()),
+        Expr::Call(f, a) => Expr::Call(*f, Box::new(take(a, numbers))),
+    }
+}
+
+/// The names of the first `count` slots, in order: the variables a compiled
+/// template takes after the caller's own.
+pub fn slot_names(count: usize) -> Vec<String> {
+    (0..count).map(slot_name).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbolic::print::ascii;
+    use crate::syntax::{read_answer, Context, Mode};
+
+    fn read(text: &str) -> Expr {
+        read_answer(text, &Context::new(Mode::Answer, &[]))
+            .expect("reads")
+            .value
+    }
+
+    #[test]
+    fn answers_that_differ_in_their_numbers_share_a_template() {
+        let a = template(&read("2*exp(-1.41421355881*t)*(1 + 1.41421356426*t)"));
+        let b = template(&read("2*exp(-1.41421356*t)*(1 + 1.414*t)"));
+        assert_eq!(a.expr, b.expr);
+        assert_eq!(a.numbers.len(), 4);
+        assert_eq!(a.numbers[1], -1.41421355881);
+        assert_ne!(a.numbers, b.numbers);
+        assert_eq!(ascii(&a.expr), "#0*exp(#1*t)*(#2 + #3*t)");
+    }
+
+    #[test]
+    fn exponents_and_huge_numbers_stay() {
+        let t = template(&read("3.5*t^2 + 1e400*t^(1/2)"));
+        assert_eq!(t.numbers, vec![3.5]);
+        let text = ascii(&t.expr);
+        assert!(text.contains("t^2") && text.contains("sqrt(t)"), "{text}");
+        assert!(text.contains("000000"), "the huge number stays: {text}");
+    }
+}
