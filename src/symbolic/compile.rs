@@ -1,45 +1,65 @@
-//! A compiled evaluator for grading: an expression becomes a flat postfix
-//! instruction list over extended-range reals ([`Scaled`]), with constant
-//! subexpressions folded at compile time. Evaluating it at a point touches no
-//! allocator: the value stack is a caller-owned, reusable buffer.
+//! A compiled evaluator for grading: expressions become a flat list of
+//! operations over extended-range reals ([`Scaled`]), one register per
+//! operation, with constant subexpressions folded at compile time and equal
+//! subexpressions computed once. Evaluating touches no allocator once the
+//! caller's reusable [`Scratch`] has grown to the program's size.
+//!
+//! Several expressions compile into one program ([`Program::compile_all`])
+//! whose outputs share their common parts: an answer, its velocity and its
+//! acceleration share every exponential, sine and cosine, so the three cost
+//! little more than the acceleration alone (the grader evaluates all three at
+//! each point where it checks the equation).
 
 use super::budget::{Budget, OutOfWork, Stage};
 use super::eval::{apply_func, apply_pow, deriv_key, eval_scaled, Bindings, EvalError};
 use super::expr::{Expr, Func};
 use super::scaled::Scaled;
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+
+/// A register: the index of the operation that wrote it.
+type Reg = u32;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Instr {
-    Push(Scaled),
-    Load(usize),
-    /// Pops n values, pushes their sum.
-    Add(usize),
-    /// Pops n values, pushes their product.
-    Mul(usize),
-    /// Pops one value, pushes its n-th power.
-    Powi(i32),
-    /// Pops exponent and base, pushes base^exponent.
-    Pow,
-    /// Pops one, pushes its square root.
-    Sqrt,
-    /// Pops one, pushes its reciprocal.
-    Recip,
-    /// Pops one, applies the function.
-    Call(Func),
-    /// Multiplies the top by a constant.
-    MulConst(Scaled),
-    /// Adds a constant to the top.
-    AddConst(Scaled),
-    /// Pushes a variable times a constant (`ω·t`).
-    LoadMul(usize, Scaled),
+enum Op {
+    Const(Scaled),
+    Load(u32),
+    /// A variable times a constant (`ω·t`).
+    LoadMul(u32, Scaled),
+    /// The sum of the registers `operands[from..to]`, in order.
+    Add(u32, u32),
+    /// Their product, in order.
+    Mul(u32, u32),
+    /// A register to an integer power.
+    Powi(Reg, i32),
+    /// Base to exponent.
+    Pow(Reg, Reg),
+    Sqrt(Reg),
+    Recip(Reg),
+    Call(Func, Reg),
+    /// A register times a constant.
+    MulConst(Reg, Scaled),
+    /// A register plus a constant.
+    AddConst(Reg, Scaled),
 }
 
-/// A compiled expression of named variables.
+/// Compiled expressions of named variables.
 #[derive(Clone, Debug)]
 pub struct Program {
-    code: Vec<Instr>,
+    code: Vec<Op>,
+    /// The operands of the n-ary operations.
+    operands: Vec<Reg>,
+    /// The register of each compiled expression.
+    outputs: Vec<Reg>,
     variables: Vec<String>,
-    max_stack: usize,
+}
+
+/// Registers for evaluating programs, reused from one evaluation to the
+/// next (and between programs).
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    plain: Vec<f64>,
+    scaled: Vec<Scaled>,
 }
 
 impl Program {
@@ -51,7 +71,7 @@ impl Program {
     }
 
     /// [`Program::compile`], charging `budget` one unit per node visited,
-    /// per instruction emitted and per node of a constant subexpression
+    /// per operation emitted and per node of a constant subexpression
     /// evaluated; too complex when it runs out. Compiling is linear in the
     /// size of `e`.
     pub fn compile_within(
@@ -59,35 +79,51 @@ impl Program {
         variables: &[&str],
         budget: &Budget,
     ) -> Result<Program, EvalError> {
-        let mut program = Program {
-            code: Vec::new(),
-            variables: variables.iter().map(|v| v.to_string()).collect(),
-            max_stack: 0,
-        };
-        let mut facts = Vec::new();
-        collect_facts(e, &mut facts, budget);
-        let out_of_work = |OutOfWork| EvalError::from(budget.exhausted(Stage::Compiling));
-        budget.check().map_err(out_of_work)?;
-        let mut emitter = Emitter {
-            program: &mut program,
-            facts: &facts,
-            budget,
-            depth: 0,
-        };
-        match emitter.emit(e, 0) {
-            Ok(()) => Ok(program),
-            Err(Failure::Eval(error)) => Err(error),
-            Err(Failure::OutOfWork) => Err(out_of_work(OutOfWork)),
-        }
+        Program::compile_all(&[e], variables, budget)
     }
 
-    /// The number of instructions: the cost of one evaluation, in budget
+    /// Compiles several expressions into one program with an output each
+    /// (in order), sharing their common subexpressions; charged as
+    /// [`Program::compile_within`].
+    pub fn compile_all(
+        exprs: &[&Expr],
+        variables: &[&str],
+        budget: &Budget,
+    ) -> Result<Program, EvalError> {
+        let mut program = Program {
+            code: Vec::new(),
+            operands: Vec::new(),
+            outputs: Vec::with_capacity(exprs.len()),
+            variables: variables.iter().map(|v| v.to_string()).collect(),
+        };
+        let out_of_work = |OutOfWork| EvalError::from(budget.exhausted(Stage::Compiling));
+        let mut memo: HashMap<u64, Vec<(&Expr, Reg)>> = HashMap::new();
+        for e in exprs {
+            let mut facts = Vec::new();
+            collect_facts(e, &mut facts, budget);
+            budget.check().map_err(out_of_work)?;
+            let mut emitter = Emitter {
+                program: &mut program,
+                facts: &facts,
+                budget,
+                memo: &mut memo,
+            };
+            match emitter.emit(e, 0) {
+                Ok(reg) => program.outputs.push(reg),
+                Err(Failure::Eval(error)) => return Err(error),
+                Err(Failure::OutOfWork) => return Err(out_of_work(OutOfWork)),
+            }
+        }
+        Ok(program)
+    }
+
+    /// The number of operations: the cost of one evaluation, in budget
     /// units.
     pub fn len(&self) -> usize {
         self.code.len()
     }
 
-    /// Whether there are no instructions (never, for a compiled expression).
+    /// Whether there are no operations (never, for a compiled expression).
     pub fn is_empty(&self) -> bool {
         self.code.is_empty()
     }
@@ -96,16 +132,42 @@ impl Program {
     pub fn variables(&self) -> &[String] {
         &self.variables
     }
+
+    /// How many expressions were compiled (the values
+    /// [`Program::eval_all_with`] writes).
+    pub fn outputs(&self) -> usize {
+        self.outputs.len()
+    }
 }
 
-/// Per node of the tree, in pre-order: whether it is constant and the size
-/// of its subtree (so the emitter can step over it). Computed once, so that
-/// compiling is linear; asking [`Expr::is_constant`] at every node made it
-/// quadratic in the depth.
+/// Per node of the tree, in pre-order: whether it is constant, the size of
+/// its subtree (so the emitter can step over it) and a hash of it (so equal
+/// subtrees are found without comparing every pair). Computed once, so
+/// that compiling is linear; asking [`Expr::is_constant`] at every node made
+/// it quadratic in the depth.
 #[derive(Clone, Copy)]
 struct Fact {
     constant: bool,
     size: usize,
+    hash: u64,
+}
+
+/// A hash of one node from its kind and its children's hashes.
+fn node_hash(kind: &impl Hash, children: &[u64]) -> u64 {
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    kind.hash(&mut h);
+    children.hash(&mut h);
+    h.finish()
+}
+
+/// What identifies a node apart from its children.
+#[derive(Hash)]
+enum Kind<'a> {
+    Leaf(&'a Expr),
+    Add,
+    Mul,
+    Pow,
+    Call(Func),
 }
 
 fn collect_facts(e: &Expr, facts: &mut Vec<Fact>, budget: &Budget) -> Fact {
@@ -114,31 +176,39 @@ fn collect_facts(e: &Expr, facts: &mut Vec<Fact>, budget: &Budget) -> Fact {
     facts.push(Fact {
         constant: false,
         size: 1,
+        hash: 0,
     });
-    let mut children = |xs: &mut dyn Iterator<Item = &Expr>| {
+    let mut children = |kind: Kind, xs: &mut dyn Iterator<Item = &Expr>| {
         let mut fact = Fact {
             constant: true,
             size: 1,
+            hash: 0,
         };
+        let mut hashes = Vec::new();
         for x in xs {
             let child = collect_facts(x, facts, budget);
             fact.constant &= child.constant;
             fact.size += child.size;
+            hashes.push(child.hash);
         }
+        fact.hash = node_hash(&kind, &hashes);
         fact
     };
     let fact = match e {
         Expr::Num(_) | Expr::Const(_) => Fact {
             constant: true,
             size: 1,
+            hash: node_hash(&Kind::Leaf(e), &[]),
         },
         Expr::Sym(_) | Expr::Deriv(..) => Fact {
             constant: false,
             size: 1,
+            hash: node_hash(&Kind::Leaf(e), &[]),
         },
-        Expr::Add(xs) | Expr::Mul(xs) => children(&mut xs.iter()),
-        Expr::Pow(a, b) => children(&mut [&**a, &**b].into_iter()),
-        Expr::Call(_, a) => children(&mut std::iter::once(&**a)),
+        Expr::Add(xs) => children(Kind::Add, &mut xs.iter()),
+        Expr::Mul(xs) => children(Kind::Mul, &mut xs.iter()),
+        Expr::Pow(a, b) => children(Kind::Pow, &mut [&**a, &**b].into_iter()),
+        Expr::Call(f, a) => children(Kind::Call(*f), &mut std::iter::once(&**a)),
     };
     facts[at] = fact;
     fact
@@ -162,20 +232,27 @@ impl From<OutOfWork> for Failure {
     }
 }
 
-struct Emitter<'a> {
+struct Emitter<'a, 'e> {
     program: &'a mut Program,
     facts: &'a [Fact],
     budget: &'a Budget,
-    depth: usize,
+    /// Subtrees already emitted, by hash: equal ones share a register.
+    memo: &'a mut HashMap<u64, Vec<(&'e Expr, Reg)>>,
 }
 
-impl Emitter<'_> {
-    fn push(&mut self, instr: Instr, pops: usize) -> Result<(), Failure> {
+impl<'e> Emitter<'_, 'e> {
+    fn push(&mut self, op: Op) -> Result<Reg, Failure> {
         self.budget.charge(1)?;
-        self.depth = self.depth + 1 - pops;
-        self.program.max_stack = self.program.max_stack.max(self.depth);
-        self.program.code.push(instr);
-        Ok(())
+        let reg = Reg::try_from(self.program.code.len()).map_err(|_| Failure::OutOfWork)?;
+        self.program.code.push(op);
+        Ok(reg)
+    }
+
+    fn operands(&mut self, regs: &[Reg]) -> Result<(u32, u32), Failure> {
+        let from = u32::try_from(self.program.operands.len()).map_err(|_| Failure::OutOfWork)?;
+        self.program.operands.extend_from_slice(regs);
+        let to = u32::try_from(self.program.operands.len()).map_err(|_| Failure::OutOfWork)?;
+        Ok((from, to))
     }
 
     /// The value of the constant subtree `e` at pre-order index `at`.
@@ -197,30 +274,51 @@ impl Emitter<'_> {
             .collect()
     }
 
-    fn emit(&mut self, e: &Expr, at: usize) -> Result<(), Failure> {
+    fn variable(&self, name: &str) -> Result<u32, Failure> {
+        let index = self.program.slot(name)?;
+        u32::try_from(index).map_err(|_| Failure::OutOfWork)
+    }
+
+    /// Emits `e` (at pre-order index `at`), or finds the register of an
+    /// equal subtree emitted before.
+    fn emit(&mut self, e: &'e Expr, at: usize) -> Result<Reg, Failure> {
+        let hash = self.facts[at].hash;
+        if let Some(bucket) = self.memo.get(&hash) {
+            // Comparing costs at most the size of the subtree.
+            self.budget.charge(self.facts[at].size as u64)?;
+            if let Some(&(_, reg)) = bucket.iter().find(|(x, _)| *x == e) {
+                return Ok(reg);
+            }
+        }
+        let reg = self.emit_new(e, at)?;
+        self.memo.entry(hash).or_default().push((e, reg));
+        Ok(reg)
+    }
+
+    fn emit_new(&mut self, e: &'e Expr, at: usize) -> Result<Reg, Failure> {
         if self.facts[at].constant {
             let value = self.constant(e, at)?;
-            return self.push(Instr::Push(value), 0);
+            return self.push(Op::Const(value));
         }
         match e {
             Expr::Sym(name) => {
-                let index = self.program.slot(name)?;
-                self.push(Instr::Load(index), 0)?;
+                let index = self.variable(name)?;
+                self.push(Op::Load(index))
             }
             Expr::Deriv(name, order) => {
-                let index = self.program.slot(&deriv_key(name, *order))?;
-                self.push(Instr::Load(index), 0)?;
+                let index = self.variable(&deriv_key(name, *order))?;
+                self.push(Op::Load(index))
             }
             Expr::Add(xs) | Expr::Mul(xs) => {
                 // Constant terms or factors are folded into one constant and
-                // applied with a single fused instruction, and `c·t` becomes
-                // one load: fewer instructions per point. The fold adds (or
-                // multiplies) them in order from 0 (or 1), exactly as
-                // evaluating their sum (or product) would.
+                // applied with a single fused operation, and `c·t` becomes
+                // one load. The fold adds (or multiplies) them in order from
+                // 0 (or 1), exactly as evaluating their sum (or product)
+                // would.
                 let is_sum = matches!(e, Expr::Add(_));
                 let neutral = Scaled::new(if is_sum { 0.0 } else { 1.0 });
                 let mut folded: Option<Scaled> = None;
-                let mut varying: Vec<(&Expr, usize)> = Vec::new();
+                let mut varying: Vec<(&'e Expr, usize)> = Vec::new();
                 for (x, i) in xs.iter().zip(self.children(at, xs.len())) {
                     if self.facts[i].constant {
                         let v = self.constant(x, i)?;
@@ -234,60 +332,65 @@ impl Emitter<'_> {
                 if let ([(Expr::Sym(name), _)], Some(c), false) =
                     (varying.as_slice(), folded, is_sum)
                 {
-                    let index = self.program.slot(name)?;
-                    return self.push(Instr::LoadMul(index, c), 0);
+                    let index = self.variable(name)?;
+                    return self.push(Op::LoadMul(index, c));
                 }
+                let mut regs = Vec::with_capacity(varying.len());
                 for &(x, i) in &varying {
-                    self.emit(x, i)?;
+                    regs.push(self.emit(x, i)?);
                 }
-                if varying.len() > 1 {
-                    let instr = if is_sum {
-                        Instr::Add(varying.len())
-                    } else {
-                        Instr::Mul(varying.len())
-                    };
-                    self.push(instr, varying.len())?;
-                }
+                let mut reg = match regs.as_slice() {
+                    [one] => *one,
+                    _ => {
+                        let (from, to) = self.operands(&regs)?;
+                        self.push(if is_sum {
+                            Op::Add(from, to)
+                        } else {
+                            Op::Mul(from, to)
+                        })?
+                    }
+                };
                 if let Some(c) = folded {
-                    let instr = if is_sum {
-                        Instr::AddConst(c)
+                    reg = self.push(if is_sum {
+                        Op::AddConst(reg, c)
                     } else {
-                        Instr::MulConst(c)
-                    };
-                    self.push(instr, 1)?;
+                        Op::MulConst(reg, c)
+                    })?;
                 }
+                Ok(reg)
             }
             Expr::Pow(b, x) => {
                 let children = self.children(at, 2);
-                self.emit(b, children[0])?;
+                let base = self.emit(b, children[0])?;
                 match x.as_num().map(|n| n.to_f64()) {
                     Some(v) if v.fract() == 0.0 && v.abs() <= 1024.0 => {
                         if v == -1.0 {
-                            self.push(Instr::Recip, 1)?;
+                            self.push(Op::Recip(base))
                         } else {
-                            self.push(Instr::Powi(v as i32), 1)?;
+                            self.push(Op::Powi(base, v as i32))
                         }
                     }
-                    Some(0.5) => self.push(Instr::Sqrt, 1)?,
+                    Some(0.5) => self.push(Op::Sqrt(base)),
                     _ => {
-                        self.emit(x, children[1])?;
-                        self.push(Instr::Pow, 2)?;
+                        let exponent = self.emit(x, children[1])?;
+                        self.push(Op::Pow(base, exponent))
                     }
                 }
             }
             Expr::Call(f, a) => {
-                self.emit(a, at + 1)?;
-                self.push(Instr::Call(*f), 1)?;
+                let arg = self.emit(a, at + 1)?;
+                self.push(Op::Call(*f, arg))
             }
             // Constant leaves were folded above (their fact says constant).
             Expr::Num(_) | Expr::Const(_) => {
-                if super::never!(true, "a constant leaf reached the emitter") {
-                    let value = self.constant(e, at)?;
-                    self.push(Instr::Push(value), 0)?;
-                }
+                let value = if super::never!(true, "a constant leaf reached the emitter") {
+                    self.constant(e, at)?
+                } else {
+                    Scaled::new(f64::NAN)
+                };
+                self.push(Op::Const(value))
             }
         }
-        Ok(())
     }
 }
 
@@ -301,94 +404,104 @@ impl Program {
             })
     }
 
-    /// A value stack large enough for this program, to pass to
+    /// Registers for evaluating this program (or any other), to pass to
     /// [`Program::eval_with`] again and again.
-    pub fn new_stack(&self) -> Vec<Scaled> {
-        Vec::with_capacity(self.max_stack)
+    pub fn new_stack(&self) -> Scratch {
+        Scratch {
+            plain: Vec::with_capacity(self.code.len()),
+            scaled: Vec::new(),
+        }
     }
 
-    /// Evaluates at `values` (one per variable, in order); allocates a stack.
+    /// Evaluates the (first) expression at `values` (one per variable, in
+    /// order); allocates its registers.
     pub fn eval(&self, values: &[f64]) -> f64 {
-        let mut stack = self.new_stack();
-        self.eval_with(values, &mut stack)
+        let mut scratch = self.new_stack();
+        self.eval_with(values, &mut scratch)
     }
 
-    /// Evaluates at `values` using `stack` as scratch space (no allocation
-    /// once the stack has the capacity of [`Program::new_stack`]).
-    pub fn eval_with(&self, values: &[f64], stack: &mut Vec<Scaled>) -> f64 {
+    /// Evaluates the (first) expression at `values`, using `scratch` for the
+    /// registers (no allocation once it has grown to the program's size).
+    pub fn eval_with(&self, values: &[f64], scratch: &mut Scratch) -> f64 {
+        let mut out = [f64::NAN];
+        self.eval_all_with(values, scratch, &mut out);
+        out[0]
+    }
+
+    /// Evaluates every expression at `values` into `out` (one value per
+    /// output, in order; extra places are left alone).
+    pub fn eval_all_with(&self, values: &[f64], scratch: &mut Scratch, out: &mut [f64]) {
         // Almost every point of almost every answer stays well inside the
         // double range: evaluate in plain doubles first, and only when an
         // intermediate leaves the safe range (an exponential of more than
         // 700, a product that overflows or underflows, a NaN) evaluate again
         // with the extended range, which is exact about such cases.
-        if let Some(v) = self.eval_plain(values) {
-            return v;
+        if self.eval_plain(values, &mut scratch.plain).is_some() {
+            for (o, &r) in out.iter_mut().zip(&self.outputs) {
+                *o = scratch.plain.get(r as usize).copied().unwrap_or(f64::NAN);
+            }
+            return;
         }
-        self.eval_scaled(values, stack)
+        self.eval_scaled(values, &mut scratch.scaled);
+        for (o, &r) in out.iter_mut().zip(&self.outputs) {
+            *o = scratch
+                .scaled
+                .get(r as usize)
+                .map_or(f64::NAN, |v| v.to_f64());
+        }
     }
 
-    /// Plain-double evaluation; `None` as soon as an intermediate is not a
-    /// safely representable double. The value stack is a fixed array on the
-    /// machine stack (programs deeper than it take the extended path).
-    fn eval_plain(&self, values: &[f64]) -> Option<f64> {
+    /// Plain-double evaluation into `regs`; `None` as soon as an
+    /// intermediate is not a safely representable double.
+    fn eval_plain(&self, values: &[f64], regs: &mut Vec<f64>) -> Option<()> {
         #[inline(always)]
         fn safe(v: f64) -> Option<f64> {
-            // Finite, and either zero or comfortably normal.
+            // Finite, and either zero or comfortably normal (one branch).
             let a = v.abs();
-            if a < 1e300 && (a > 1e-300 || v == 0.0) {
+            if (a < 1e300) & ((a > 1e-300) | (v == 0.0)) {
                 Some(v)
             } else {
                 None
             }
         }
-        const DEPTH: usize = 32;
-        if self.max_stack > DEPTH {
-            return None;
-        }
-        let mut st = [0.0f64; DEPTH];
-        let mut sp = 0usize;
-        for instr in &self.code {
-            match *instr {
-                Instr::Push(v) => {
-                    if v.s != 0.0 {
-                        return None;
-                    }
-                    st[sp] = safe(v.m)?;
-                    sp += 1;
-                }
-                Instr::Load(i) => {
-                    st[sp] = safe(*values.get(i)?)?;
-                    sp += 1;
-                }
-                Instr::LoadMul(i, c) => {
+        regs.clear();
+        regs.reserve(self.code.len());
+        for op in &self.code {
+            let r = |i: Reg| regs.get(i as usize).copied();
+            let v = match *op {
+                Op::Const(c) => {
                     if c.s != 0.0 {
                         return None;
                     }
-                    let x = *values.get(i)?;
-                    let r = x * c.m;
-                    if r == 0.0 && x != 0.0 {
-                        return None;
-                    }
-                    st[sp] = safe(r)?;
-                    sp += 1;
+                    c.m
                 }
-                Instr::Add(n) => {
-                    let start = sp.checked_sub(n)?;
-                    let sum: f64 = st[start..sp].iter().sum();
-                    st[start] = safe(sum)?;
-                    sp = start + 1;
-                }
-                Instr::AddConst(c) => {
+                Op::Load(i) => *values.get(i as usize)?,
+                Op::LoadMul(i, c) => {
                     if c.s != 0.0 {
                         return None;
                     }
-                    let top = st.get_mut(sp.checked_sub(1)?)?;
-                    *top = safe(*top + c.m)?;
+                    let x = *values.get(i as usize)?;
+                    let v = x * c.m;
+                    if v == 0.0 && x != 0.0 {
+                        return None;
+                    }
+                    v
                 }
-                Instr::Mul(n) => {
-                    let start = sp.checked_sub(n)?;
+                Op::Add(from, to) => {
+                    let operands = self.operands.get(from as usize..to as usize)?;
+                    let mut terms = operands.iter().map(|&i| regs.get(i as usize).copied());
+                    let first = terms.next()??;
+                    let mut sum = first;
+                    for term in terms {
+                        sum += term?;
+                    }
+                    sum
+                }
+                Op::Mul(from, to) => {
+                    let operands = self.operands.get(from as usize..to as usize)?;
                     let mut product: f64 = 1.0;
-                    for &v in &st[start..sp] {
+                    for &i in operands {
+                        let v = *regs.get(i as usize)?;
                         let before = product;
                         product *= v;
                         // An underflow to zero from non-zero factors is a
@@ -397,50 +510,46 @@ impl Program {
                             return None;
                         }
                     }
-                    st[start] = safe(product)?;
-                    sp = start + 1;
+                    product
                 }
-                Instr::MulConst(c) => {
+                Op::MulConst(a, c) => {
                     if c.s != 0.0 {
                         return None;
                     }
-                    let top = st.get_mut(sp.checked_sub(1)?)?;
-                    let r = *top * c.m;
-                    if r == 0.0 && *top != 0.0 {
+                    let x = r(a)?;
+                    let v = x * c.m;
+                    if v == 0.0 && x != 0.0 {
                         return None;
                     }
-                    *top = safe(r)?;
+                    v
                 }
-                Instr::Powi(k) => {
-                    let top = st.get_mut(sp.checked_sub(1)?)?;
-                    let r = top.powi(k);
-                    if r == 0.0 && *top != 0.0 {
+                Op::AddConst(a, c) => {
+                    if c.s != 0.0 {
                         return None;
                     }
-                    *top = safe(r)?;
+                    r(a)? + c.m
                 }
-                Instr::Sqrt => {
-                    let top = st.get_mut(sp.checked_sub(1)?)?;
-                    *top = safe(top.sqrt())?;
-                }
-                Instr::Recip => {
-                    let top = st.get_mut(sp.checked_sub(1)?)?;
-                    *top = safe(1.0 / *top)?;
-                }
-                Instr::Pow => {
-                    sp = sp.checked_sub(1)?;
-                    let exponent = st[sp];
-                    let top = st.get_mut(sp.checked_sub(1)?)?;
-                    let r = top.powf(exponent);
-                    if r == 0.0 && *top != 0.0 {
+                Op::Powi(a, k) => {
+                    let x = r(a)?;
+                    let v = x.powi(k);
+                    if v == 0.0 && x != 0.0 {
                         return None;
                     }
-                    *top = safe(r)?;
+                    v
                 }
-                Instr::Call(f) => {
-                    let top = st.get_mut(sp.checked_sub(1)?)?;
-                    let x = *top;
-                    let r = match f {
+                Op::Sqrt(a) => r(a)?.sqrt(),
+                Op::Recip(a) => 1.0 / r(a)?,
+                Op::Pow(a, b) => {
+                    let (x, y) = (r(a)?, r(b)?);
+                    let v = x.powf(y);
+                    if v == 0.0 && x != 0.0 {
+                        return None;
+                    }
+                    v
+                }
+                Op::Call(f, a) => {
+                    let x = r(a)?;
+                    match f {
                         Func::Exp | Func::Cosh | Func::Sinh if x.abs() > 700.0 => return None,
                         Func::Exp => x.exp(),
                         Func::Cosh => x.cosh(),
@@ -454,87 +563,44 @@ impl Program {
                         Func::Acos => x.acos(),
                         Func::Atan => x.atan(),
                         Func::Abs => x.abs(),
-                    };
-                    *top = safe(r)?;
+                    }
                 }
-            }
+            };
+            regs.push(safe(v)?);
         }
-        if sp == 1 {
-            Some(st[0])
-        } else {
-            None
-        }
+        Some(())
     }
 
-    /// Extended-range evaluation (see [`Scaled`]).
-    fn eval_scaled(&self, values: &[f64], stack: &mut Vec<Scaled>) -> f64 {
-        stack.clear();
-        for instr in &self.code {
-            match *instr {
-                Instr::Push(v) => stack.push(v),
-                Instr::Load(i) => {
-                    stack.push(Scaled::new(values.get(i).copied().unwrap_or(f64::NAN)))
+    /// Extended-range evaluation (see [`Scaled`]) into `regs`.
+    fn eval_scaled(&self, values: &[f64], regs: &mut Vec<Scaled>) {
+        regs.clear();
+        let nan = Scaled::new(f64::NAN);
+        for op in &self.code {
+            let r = |i: Reg| regs.get(i as usize).copied().unwrap_or(nan);
+            let fold = |from: u32, to: u32, combine: fn(Scaled, Scaled) -> Scaled| {
+                let operands = self.operands.get(from as usize..to as usize).unwrap_or(&[]);
+                let mut values = operands.iter().map(|&i| r(i));
+                let first = values.next().unwrap_or(nan);
+                values.fold(first, combine)
+            };
+            let v = match *op {
+                Op::Const(c) => c,
+                Op::Load(i) => Scaled::new(values.get(i as usize).copied().unwrap_or(f64::NAN)),
+                Op::LoadMul(i, c) => {
+                    Scaled::new(values.get(i as usize).copied().unwrap_or(f64::NAN)).mul(c)
                 }
-                Instr::Add(n) => {
-                    let start = stack.len() - n;
-                    let mut acc = stack[start];
-                    for v in &stack[start + 1..] {
-                        acc = acc.add(*v);
-                    }
-                    stack.truncate(start);
-                    stack.push(acc);
-                }
-                Instr::Mul(n) => {
-                    let start = stack.len() - n;
-                    let mut acc = stack[start];
-                    for v in &stack[start + 1..] {
-                        acc = acc.mul(*v);
-                    }
-                    stack.truncate(start);
-                    stack.push(acc);
-                }
-                Instr::Powi(n) => {
-                    if let Some(top) = stack.last_mut() {
-                        *top = top.powi(n);
-                    }
-                }
-                Instr::Sqrt => {
-                    if let Some(top) = stack.last_mut() {
-                        *top = top.sqrt();
-                    }
-                }
-                Instr::Recip => {
-                    if let Some(top) = stack.last_mut() {
-                        *top = top.recip();
-                    }
-                }
-                Instr::Pow => {
-                    let exponent = stack.pop().map(Scaled::to_f64).unwrap_or(f64::NAN);
-                    if let Some(top) = stack.last_mut() {
-                        *top = apply_pow(*top, exponent);
-                    }
-                }
-                Instr::Call(f) => {
-                    if let Some(top) = stack.last_mut() {
-                        *top = apply_func(f, *top);
-                    }
-                }
-                Instr::MulConst(c) => {
-                    if let Some(top) = stack.last_mut() {
-                        *top = top.mul(c);
-                    }
-                }
-                Instr::AddConst(c) => {
-                    if let Some(top) = stack.last_mut() {
-                        *top = top.add(c);
-                    }
-                }
-                Instr::LoadMul(i, c) => {
-                    stack.push(Scaled::new(values.get(i).copied().unwrap_or(f64::NAN)).mul(c));
-                }
-            }
+                Op::Add(from, to) => fold(from, to, Scaled::add),
+                Op::Mul(from, to) => fold(from, to, Scaled::mul),
+                Op::Powi(a, n) => r(a).powi(n),
+                Op::Sqrt(a) => r(a).sqrt(),
+                Op::Recip(a) => r(a).recip(),
+                Op::Pow(a, b) => apply_pow(r(a), r(b).to_f64()),
+                Op::Call(f, a) => apply_func(f, r(a)),
+                Op::MulConst(a, c) => r(a).mul(c),
+                Op::AddConst(a, c) => r(a).add(c),
+            };
+            regs.push(v);
         }
-        stack.pop().map(Scaled::to_f64).unwrap_or(f64::NAN)
     }
 }
 
@@ -554,7 +620,7 @@ mod tests {
     fn ordinary_values_take_the_plain_path() {
         let p = program("10*exp(-t/4)*(cos(sqrt(15)*t/4) + sin(sqrt(15)*t/4)/sqrt(15))");
         for t in [0.0, 0.5, 3.0, 10.0] {
-            assert!(p.eval_plain(&[t]).is_some(), "t = {t}");
+            assert!(p.eval_plain(&[t], &mut Vec::new()).is_some(), "t = {t}");
         }
     }
 
@@ -562,7 +628,7 @@ mod tests {
     fn overflowing_intermediates_fall_back_to_the_extended_range() {
         let p = program("exp(-5000t)*cosh(5000t)");
         let mut stack = p.new_stack();
-        assert!(p.eval_plain(&[1.0]).is_none());
+        assert!(p.eval_plain(&[1.0], &mut Vec::new()).is_none());
         assert!((p.eval_with(&[1.0], &mut stack) - 0.5).abs() < 1e-15);
     }
 }

@@ -306,7 +306,9 @@ impl Printer {
 
     fn num(&self, n: &Number, out: &mut String, at: Prec) {
         let negative = n.is_negative();
-        let plain = if n.is_integer() {
+        let plain = if let Some((p, 1)) = n.as_i64_fraction() {
+            Some(p.unsigned_abs().to_string())
+        } else if n.is_integer() {
             Some(n.magnitude_strings().0)
         } else if n.is_decimal() {
             decimal_string(&n.abs())

@@ -3,20 +3,29 @@
 //! A class types calculator decimals, so almost no two answers are alike as
 //! text, yet they share few shapes: `2*exp(-1.41421355881*t)` and
 //! `2*exp(-1.41421356426*t)` differ only in their numbers. [`template`]
-//! replaces each number of machine size by a slot symbol (`#0`, `#1`, … in
-//! pre-order) and returns the numbers beside it, so that the expensive work
-//! on an answer (differentiating, simplifying, compiling) is done once per
-//! template, with the slots as parameters, and each answer only supplies its
-//! numbers at evaluation time.
+//! replaces each fraction of machine size by a slot symbol (`#0`, `#1`, … in
+//! order of first appearance; equal numbers share a slot) and returns the
+//! numbers beside it, so that the expensive work on an answer
+//! (differentiating, simplifying, compiling) is done once per template, with
+//! the slots as parameters, and each answer only supplies its numbers at
+//! evaluation time.
 //!
 //! What stays in the template, because the rules treat it by its value:
 //!
-//! * every number inside an exponent (`t^2`, `t^(1/2)`: integer and half
-//!   exponents compile to their own instructions and decide the simplifier's
-//!   side conditions about where a power is defined);
+//! * integers (`2`, `-1`, `10`): the simplifier merges `2·u + 3·u` and
+//!   folds `0·u` and `1·u`, and whole numbers are what answers of one class
+//!   have in common anyway;
+//! * every number inside an exponent (`t^2`, `t^(1/2)`, `t^0.5`: integer and
+//!   half exponents compile to their own instructions and decide the
+//!   simplifier's side conditions about where a power is defined);
 //! * numbers too large for one correctly rounded division of two doubles
-//!   ([`Number::is_machine_sized`](super::Number::is_machine_sized)): they are evaluated in extended range,
-//!   exactly, and may be what makes an answer too complex.
+//!   ([`Number::is_machine_sized`](super::Number::is_machine_sized)): they
+//!   are evaluated in extended range, exactly, and may be what makes an
+//!   answer too complex.
+//!
+//! Equal numbers sharing a slot keeps equal subtrees equal, so that the
+//! simplifier still merges `sin(1.5t)·… + sin(1.5t)·…` as it would the
+//! answer itself.
 //!
 //! Everything the simplifier does is sound for every value of a symbol, so
 //! an answer evaluated through its template agrees with the answer itself
@@ -40,7 +49,16 @@ pub const SLOT_PREFIX: char = '#';
 
 /// The name of slot `i`.
 pub fn slot_name(i: usize) -> String {
-    format!("{SLOT_PREFIX}{i}")
+    // The first slots' names are spelled out: formatting one cost more than
+    // the rest of taking the number out.
+    const NAMES: [&str; 16] = [
+        "#0", "#1", "#2", "#3", "#4", "#5", "#6", "#7", "#8", "#9", "#10", "#11", "#12", "#13",
+        "#14", "#15",
+    ];
+    match NAMES.get(i) {
+        Some(name) => (*name).to_string(),
+        None => format!("{SLOT_PREFIX}{i}"),
+    }
 }
 
 /// The template of `e` (see the module documentation for what stays).
@@ -52,10 +70,20 @@ pub fn template(e: &Expr) -> Template {
 
 fn take(e: &Expr, numbers: &mut Vec<f64>) -> Expr {
     match e {
-        Expr::Num(n) if n.is_machine_sized() => {
-            let slot = Expr::Sym(slot_name(numbers.len()));
-            numbers.push(n.to_f64());
-            slot
+        Expr::Num(n) if n.is_machine_sized() && !n.is_integer() => {
+            // Distinct machine-sized fractions are distinct doubles: the
+            // conversion is one correctly rounded division, and two
+            // fractions with numerators and denominators below 2^53 that
+            // round to the same double are equal.
+            let v = n.to_f64();
+            let i = match numbers.iter().position(|&x| x.to_bits() == v.to_bits()) {
+                Some(i) => i,
+                None => {
+                    numbers.push(v);
+                    numbers.len() - 1
+                }
+            };
+            Expr::Sym(slot_name(i))
         }
         Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
         Expr::Add(xs) => Expr::Add(xs.iter().map(|x| take(x, numbers)).collect()),
@@ -89,15 +117,21 @@ mod tests {
         let a = template(&read("2*exp(-1.41421355881*t)*(1 + 1.41421356426*t)"));
         let b = template(&read("2*exp(-1.41421356*t)*(1 + 1.414*t)"));
         assert_eq!(a.expr, b.expr);
-        assert_eq!(a.numbers.len(), 4);
-        assert_eq!(a.numbers[1], -1.41421355881);
+        assert_eq!(a.numbers, vec![-1.41421355881, 1.41421356426]);
         assert_ne!(a.numbers, b.numbers);
-        assert_eq!(ascii(&a.expr), "#0*exp(#1*t)*(#2 + #3*t)");
+        assert_eq!(ascii(&a.expr), "2*exp(#0*t)*(1 + #1*t)");
+    }
+
+    #[test]
+    fn equal_numbers_share_a_slot() {
+        let t = template(&read("0.5*sin(1.5*t) + 0.5*sin(1.5*t) - 0.25*t"));
+        assert_eq!(t.numbers, vec![0.5, 1.5, -0.25]);
+        assert_eq!(ascii(&t.expr), "#0*sin(#1*t) + #0*sin(#1*t) + #2*t");
     }
 
     #[test]
     fn exponents_and_huge_numbers_stay() {
-        let t = template(&read("3.5*t^2 + 1e400*t^(1/2)"));
+        let t = template(&read("3.5*t^2 + 1e400*t^(1/2) + 7*t^0.5"));
         assert_eq!(t.numbers, vec![3.5]);
         let text = ascii(&t.expr);
         assert!(text.contains("t^2") && text.contains("sqrt(t)"), "{text}");

@@ -93,7 +93,8 @@ pub fn escape_keeping_lines(text: &str) -> Cow<'_, str> {
 
 fn escape_except(text: &str, keep: Option<char>) -> Cow<'_, str> {
     let needs = |c: char| is_unsafe(c) && Some(c) != keep;
-    if !text.chars().any(needs) {
+    // Printable ASCII (almost every report cell) is decided byte by byte.
+    if text.bytes().all(|b| (0x20..0x7f).contains(&b)) || !text.chars().any(needs) {
         return Cow::Borrowed(text);
     }
     let mut out = String::with_capacity(text.len() + 8);

@@ -195,18 +195,15 @@ impl PreparedFunction {
         budget
             .charge(compiled.work)
             .map_err(|_| refused(budget.exhausted(Stage::Compiling)))?;
-        let (value, velocity, acceleration) =
-            (&compiled.value, &compiled.velocity, &compiled.acceleration);
         // The evaluations below and one student's check, before any is made.
         let per_draw = 1 + self.draws.first().map_or(0, |d| d.ode_times.len());
         let evaluations = self.draws.len() as u64
-            * (velocity.len() as u64
-                + per_draw as u64 * (value.len() + velocity.len() + acceleration.len()) as u64
-                + POINTS as u64 * value.len() as u64);
+            * (per_draw as u64 * compiled.motion.len() as u64
+                + POINTS as u64 * compiled.value.len() as u64);
         budget
             .charge(evaluations)
             .map_err(|_| refused(budget.exhausted(Stage::Evaluating)))?;
-        let facts = self.facts(value, velocity, acceleration, &template.numbers);
+        let facts = self.facts(&compiled.motion, &template.numbers);
         Ok(PreparedAnswer {
             interpreted,
             numbers: template.numbers,
@@ -217,33 +214,30 @@ impl PreparedFunction {
     }
 
     /// x'(0) and the ODE residual m·x'' + c·x' + k·x (relative to the size
-    /// of its terms, at the draw's fixed points) of an answer, per draw.
-    fn facts(
-        &self,
-        value: &Program,
-        velocity: &Program,
-        acceleration: &Program,
-        numbers: &[f64],
-    ) -> Vec<AnswerFacts> {
-        let mut stack = value.new_stack();
+    /// of its terms, at the draw's fixed points) of an answer, per draw, from
+    /// its `motion` program (x, x', x'').
+    fn facts(&self, motion: &Program, numbers: &[f64]) -> Vec<AnswerFacts> {
+        let mut scratch = motion.new_stack();
         let mut args = Vec::new();
         self.draws
             .iter()
             .map(|draw| {
-                let mut at = |p: &Program, t: f64| {
+                let mut at = |t: f64| {
                     args.clear();
                     args.push(t);
                     args.extend_from_slice(&draw.values);
                     args.extend_from_slice(numbers);
-                    p.eval_with(&args, &mut stack)
+                    let mut out = [f64::NAN; 3];
+                    motion.eval_all_with(&args, &mut scratch, &mut out);
+                    out
                 };
-                let v0 = at(velocity, 0.0);
+                let v0 = at(0.0)[1];
                 let ode = draw.ode.map(|[m, c, k]| {
                     let mut worst = 0.0f64;
                     let mut size = 0.0f64;
                     let mut worst_t = 0.0;
                     for &t in &draw.ode_times {
-                        let (y, yd, ydd) = (at(value, t), at(velocity, t), at(acceleration, t));
+                        let [y, yd, ydd] = at(t);
                         let residual = m * ydd + c * yd + k * y;
                         let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
                         if !residual.is_finite() {

@@ -8,7 +8,7 @@ use crate::check::PrepareError;
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::motion_span;
 use crate::ode::{solve_text, SolveError};
-use crate::symbolic::compile::Program;
+use crate::symbolic::compile::{Program, Scratch};
 use crate::symbolic::diff::differentiate;
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::print::ascii;
@@ -260,7 +260,7 @@ fn motion_sizes(
     }
     times.extend((1..=SIZE_GRID * 4).map(|i| end * i as f64 / (SIZE_GRID * 4) as f64));
     let mut stack = reference.new_stack();
-    let largest = |p: &Program, start: f64, stack: &mut Vec<_>| {
+    let largest = |p: &Program, start: f64, stack: &mut Scratch| {
         times
             .iter()
             .filter(|&&t| t <= end)

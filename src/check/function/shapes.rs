@@ -8,8 +8,8 @@
 //! per template: [`Shapes::programs`] derives a template the first time it
 //! is met and hands out the same compiled programs afterwards.
 //!
-//! The result is a function of the template alone (and of the work left in
-//! the answer's budget when it is derived, which is part of the key), never
+//! The result is a function of the template alone (and of where the answer's
+//! budget stands when it is derived, which is part of the key), never
 //! of which answer came first or of what else is cached: the cache changes
 //! how fast a verdict comes, not which.
 
@@ -23,13 +23,15 @@ use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
 use std::sync::{Arc, Mutex};
 
-/// An answer's value, velocity and acceleration, compiled for the variables
-/// `t`, the part's symbols, then the template's slots.
+/// An answer's value alone, and its value, velocity and acceleration as one
+/// program (sharing their common parts), compiled for the variables `t`,
+/// the part's symbols, then the template's slots.
 #[derive(Debug)]
 pub struct Programs {
+    /// x(t): what a student's points compare.
     pub value: Program,
-    pub velocity: Program,
-    pub acceleration: Program,
+    /// x(t), x'(t), x''(t): what the equation's check evaluates.
+    pub motion: Program,
     /// The work units deriving and compiling them took (charged to every
     /// answer of the template, as if it had done the work itself).
     pub work: u64,
@@ -55,8 +57,8 @@ const LIMIT: usize = 4096;
 /// other.
 const SHARDS: usize = 16;
 
-/// Key: the template and the work left for deriving it.
-type Key = (Expr, u64);
+/// Key: the template, and the budget's limit and work so far.
+type Key = (Expr, (u64, u64));
 
 /// The templates of one part's answers, with their compiled derivatives.
 #[derive(Debug)]
@@ -83,7 +85,11 @@ impl Shapes {
         variables: &[&str],
         budget: &Budget,
     ) -> Derived {
-        let left = budget.limit().saturating_sub(budget.used());
+        // The budget's limit and work so far are part of the key: the
+        // derivation starts where the answer's own budget stands, so it runs
+        // out exactly where the answer would (and says so with its limit).
+        let (limit, used) = (budget.limit(), budget.used());
+        let left = (limit, used);
         let mut hasher = FxHasher::default();
         template.hash(&mut hasher);
         left.hash(&mut hasher);
@@ -102,7 +108,7 @@ impl Shapes {
         }
         // Derived outside the lock: another thread may derive the same
         // template meanwhile, with the same result; the first one kept wins.
-        let derived = derive(template, slots, variables, left).map(Arc::new);
+        let derived = derive(template, slots, variables, limit, used).map(Arc::new);
         if let Ok(mut map) = shard.lock() {
             if let Some(existing) = found(&map) {
                 return existing;
@@ -117,15 +123,18 @@ impl Shapes {
     }
 }
 
-/// Differentiates `template` twice and compiles the three, within `left`
-/// units of work.
+/// Differentiates `template` twice and compiles the three, within a budget
+/// of `limit` of which `used` is spent.
 fn derive(
     template: &Expr,
     slots: usize,
     variables: &[&str],
-    left: u64,
+    limit: u64,
+    used: u64,
 ) -> Result<Programs, Failure> {
-    let budget = Budget::new(left);
+    let budget = Budget::new(limit);
+    // Cannot fail: `used` was within the same limit.
+    let _ = budget.charge(used);
     let velocity =
         differentiate_within(template, "t", "t", &budget).map_err(Failure::TooComplex)?;
     let acceleration =
@@ -133,20 +142,18 @@ fn derive(
     let names = slot_names(slots);
     let mut all: Vec<&str> = variables.to_vec();
     all.extend(names.iter().map(String::as_str));
-    let compile = |x: &Expr| {
-        Program::compile_within(x, &all, &budget).map_err(|err| match err {
+    let compile = |xs: &[&Expr]| {
+        Program::compile_all(xs, &all, &budget).map_err(|err| match err {
             EvalError::TooComplex { reason } => Failure::TooComplex(TooComplex { reason }),
             EvalError::Unbound { .. } => Failure::Unbound(err.to_string()),
         })
     };
-    let value = compile(template)?;
-    let velocity = compile(&velocity)?;
-    let acceleration = compile(&acceleration)?;
+    let value = compile(&[template])?;
+    let motion = compile(&[template, &velocity, &acceleration])?;
     Ok(Programs {
         value,
-        velocity,
-        acceleration,
-        work: budget.used(),
+        motion,
+        work: budget.used().saturating_sub(used),
     })
 }
 
