@@ -9,6 +9,12 @@
 mod cli;
 mod server;
 
+/// mimalloc rather than the system allocator: reading an answer builds and
+/// drops a few small trees and strings, and grading a class of distinct
+/// answers spent ~14% of its instructions in glibc's malloc and free.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() {
     std::process::exit(cli::run());
 }

@@ -30,6 +30,11 @@ enum Op {
     Add(u32, u32),
     /// Their product, in order.
     Mul(u32, u32),
+    /// The sum of two registers (the commonest sum, without the operand
+    /// list).
+    Add2(Reg, Reg),
+    /// The product of two registers.
+    Mul2(Reg, Reg),
     /// A register to an integer power.
     Powi(Reg, i32),
     /// Base to exponent.
@@ -341,6 +346,11 @@ impl<'e> Emitter<'_, 'e> {
                 }
                 let mut reg = match regs.as_slice() {
                     [one] => *one,
+                    &[a, b] => self.push(if is_sum {
+                        Op::Add2(a, b)
+                    } else {
+                        Op::Mul2(a, b)
+                    })?,
                     _ => {
                         let (from, to) = self.operands(&regs)?;
                         self.push(if is_sum {
@@ -456,16 +466,15 @@ impl Program {
     fn eval_plain(&self, values: &[f64], regs: &mut Vec<f64>) -> Option<()> {
         #[inline(always)]
         fn safe(v: f64) -> Option<f64> {
-            // Finite, and either zero or comfortably normal (one branch).
+            // Finite, and either zero or comfortably normal.
             let a = v.abs();
-            if (a < 1e300) & ((a > 1e-300) | (v == 0.0)) {
+            if a < 1e300 && (a > 1e-300 || v == 0.0) {
                 Some(v)
             } else {
                 None
             }
         }
         regs.clear();
-        regs.reserve(self.code.len());
         for op in &self.code {
             let r = |i: Reg| regs.get(i as usize).copied();
             let v = match *op {
@@ -496,6 +505,17 @@ impl Program {
                         sum += term?;
                     }
                     sum
+                }
+                Op::Add2(a, b) => r(a)? + r(b)?,
+                Op::Mul2(a, b) => {
+                    let (x, y) = (r(a)?, r(b)?);
+                    let v = x * y;
+                    // An underflow to zero from non-zero factors is a lost
+                    // value, not a zero (as in `Mul`, which starts from 1).
+                    if v == 0.0 && x != 0.0 && y != 0.0 {
+                        return None;
+                    }
+                    v
                 }
                 Op::Mul(from, to) => {
                     let operands = self.operands.get(from as usize..to as usize)?;
@@ -591,6 +611,8 @@ impl Program {
                 }
                 Op::Add(from, to) => fold(from, to, Scaled::add),
                 Op::Mul(from, to) => fold(from, to, Scaled::mul),
+                Op::Add2(a, b) => r(a).add(r(b)),
+                Op::Mul2(a, b) => r(a).mul(r(b)),
                 Op::Powi(a, n) => r(a).powi(n),
                 Op::Sqrt(a) => r(a).sqrt(),
                 Op::Recip(a) => r(a).recip(),
