@@ -661,6 +661,21 @@ impl Number {
         if n < 0 && self.is_zero() {
             return None;
         }
+        // Machine-word values whose power fits 128 bits: p^n/q^n is reduced
+        // already, and stays exact without big integers.
+        if let Value::Small(p, q) = self.value {
+            let e = n.unsigned_abs() as u32;
+            // (i128::MIN is excluded: its negation, when the signs are put
+            // right, would overflow.)
+            let power = |x: i64| i128::from(x).checked_pow(e).filter(|v| *v != i128::MIN);
+            if let (Some(pn), Some(qn)) = (power(p), power(q)) {
+                let (numerator, denominator) = if n < 0 { (qn, pn) } else { (pn, qn) };
+                return Some(Number {
+                    value: Value::from_i128(numerator, denominator),
+                    decimal: self.decimal,
+                });
+            }
+        }
         let big = self.value.big();
         let bits = big.numer().bits().max(big.denom().bits());
         if bits.saturating_mul(n.unsigned_abs()) > MAX_EXACT_BITS {
