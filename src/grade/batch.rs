@@ -457,6 +457,10 @@ impl<'e> Plan<'e> {
         let mut next = 0;
         let mut done = 0;
         let groups = self.students.len() + 1;
+        // The chunk checked last, not yet handed on: the caller writes it
+        // while the next one is checked (writing is serial; checking would
+        // otherwise wait for it).
+        let mut pending: Option<Vec<Graded>> = None;
         for student in 0..groups as u32 {
             let start = next;
             let named = (student as usize) < self.students.len();
@@ -471,17 +475,28 @@ impl<'e> Plan<'e> {
             }
             let last = student as usize + 1 == groups;
             if work.len() >= CHUNK || (last && !work.is_empty()) {
-                let rows = self.check(&work, &mut cache);
+                let (rows, flow) = std::thread::scope(|scope| {
+                    let checking = scope.spawn(|| self.check(&work, &mut cache));
+                    let flow = pending.take().map(&mut *sink);
+                    let rows = checking
+                        .join()
+                        .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+                    (rows, flow)
+                });
+                if flow.is_some_and(|f| f.is_break()) {
+                    return;
+                }
                 done += work.iter().filter(|w| matches!(w, Work::Entry(_))).count();
                 work.clear();
                 progress(done);
-                if sink(rows).is_break() {
-                    return;
-                }
+                pending = Some(rows);
                 if cache.len() > CACHE_LIMIT {
                     cache.clear();
                 }
             }
+        }
+        if let Some(rows) = pending {
+            let _ = sink(rows);
         }
     }
 
