@@ -14,6 +14,9 @@
 //!   has a few hundred distinct texts, each read once and checked for many
 //!   students.
 //!
+//! A third figure times the whole process on the first class: `oscillate
+//! grade --submissions FILE --out FILE`, as an instructor runs it.
+//!
 //! Run with
 //! `cargo bench --bench grade -- --warm-up-time 1 --measurement-time 5 --sample-size 10`;
 //! it also prints one run's parse/grade/report split per class, and with
@@ -36,6 +39,11 @@ use std::ops::ControlFlow;
 
 #[path = "../tests/support/decimal_class.rs"]
 mod decimal_class;
+
+/// The allocator `oscillate` itself uses (src/main.rs), so that the bench
+/// times what the command does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 const ROWS: usize = 100_000;
 
@@ -218,7 +226,31 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    // The whole process, as an instructor runs it: `oscillate grade` on the
+    // distinct-decimal class written to a file, the CSV report written to a
+    // file (start-up, reading the file and writing the report included).
+    let dir = std::env::temp_dir().join(format!("oscillate-grade-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    let (submissions, out) = (dir.join("class.csv"), dir.join("report.csv"));
+    std::fs::write(&submissions, &classes[0].1 .0).expect("write the class");
+    let rows = classes[0].1 .0.lines().count() - 1;
+    group.throughput(Throughput::Elements(rows as u64));
+    group.bench_function("oscillate_grade_process_distinct_decimals", |b| {
+        b.iter(|| {
+            let status = std::process::Command::new(env!("CARGO_BIN_EXE_oscillate"))
+                .arg("grade")
+                .arg("--submissions")
+                .arg(&submissions)
+                .arg("--out")
+                .arg(&out)
+                .stderr(std::process::Stdio::null())
+                .status()
+                .expect("run oscillate");
+            assert!(status.success());
+        })
+    });
     group.finish();
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Single-threaded cost of one check per part, at one student's points.

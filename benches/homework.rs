@@ -29,6 +29,11 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::hint::black_box;
 use std::ops::ControlFlow;
 
+/// The allocator `oscillate` itself uses (src/main.rs), so that the bench
+/// times what the command does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 const STUDENTS: usize = 1000;
 
 fn homework() -> Vec<Exercise> {

@@ -9,6 +9,11 @@ use oscillate::ode::solve_text;
 use oscillate::render::json::solution as json;
 use std::hint::black_box;
 
+/// The allocator `oscillate` itself uses (src/main.rs), so that the bench
+/// times what the command does.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 const CASES: [(&str, &str, Option<&str>, Option<&str>); 4] = [
     ("overdamped", "5x'' + 20x' + 10x = 0", Some("2"), Some("0")),
     ("underdamped", "5x'' + 5x' + 10x = 0", Some("2"), Some("-3")),
