@@ -92,3 +92,55 @@ fn typed_decimals_keep_the_corpus_verdicts() {
         }
     }
 }
+
+#[test]
+fn a_verdict_does_not_depend_on_which_answer_of_its_shape_came_first() {
+    // Answers that differ only in their numbers share one compiled template
+    // per part; checking them in two orders, each on freshly prepared
+    // parts, gives the same outcomes, and the same work is charged to each
+    // answer whether its template was derived for it or found ready.
+    let mut rng = decimal_class::Rng(9);
+    let fresh = super::feedback::prepared;
+    let (forward, backward) = (fresh(), fresh());
+    let templates = decimal_class::templates(&forward);
+    let typed: Vec<(String, String, String)> = templates
+        .iter()
+        .flat_map(|t| {
+            let mut versions = Vec::new();
+            for _ in 0..3 {
+                versions.push((
+                    t.exercise.clone(),
+                    t.part.clone(),
+                    decimal_class::typed(t, &mut rng),
+                ));
+            }
+            versions
+        })
+        .collect();
+    assert!(typed.len() > 100);
+    let check = |exercises: &[oscillate::grade::prepare::PreparedExercise],
+                 (e, p, answer): &(String, String, String)| {
+        let part = exercises
+            .iter()
+            .filter(|x| &x.id == e)
+            .flat_map(|x| &x.parts)
+            .find(|x| &x.id == p)
+            .expect("a corpus part");
+        let used = match &part.reference {
+            oscillate::grade::prepare::Reference::Function(f) => {
+                let budget = oscillate::symbolic::budget::Budget::answer();
+                let _ = f.read_within(answer, &budget);
+                budget.used()
+            }
+            _ => 0,
+        };
+        (format!("{:?}", part.check(e, "s1", answer)), used)
+    };
+    let one_way: Vec<_> = typed.iter().map(|x| check(&forward, x)).collect();
+    let mut other_way: Vec<_> = typed.iter().rev().map(|x| check(&backward, x)).collect();
+    other_way.reverse();
+    assert_eq!(one_way.len(), other_way.len());
+    for ((a, b), x) in one_way.iter().zip(&other_way).zip(&typed) {
+        assert_eq!(a, b, "{x:?}");
+    }
+}

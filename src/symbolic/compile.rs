@@ -639,6 +639,41 @@ mod tests {
     }
 
     #[test]
+    fn several_outputs_share_their_parts_and_keep_their_values() {
+        use crate::symbolic::diff::differentiate;
+        let e = read_answer(
+            "exp(-t/4)*(10*cos(sqrt(15)*t/4) + 2.58198889747*sin(sqrt(15)*t/4))",
+            &Context::new(Mode::Answer, &[]),
+        )
+        .unwrap()
+        .value;
+        let v = differentiate(&e, "t", "t");
+        let a = differentiate(&v, "t", "t");
+        let budget = Budget::new(u64::MAX);
+        let all = Program::compile_all(&[&e, &v, &a], &["t"], &budget).unwrap();
+        let alone: Vec<Program> = [&e, &v, &a]
+            .iter()
+            .map(|x| Program::compile(x, &["t"]).unwrap())
+            .collect();
+        assert_eq!(all.outputs(), 3);
+        let separate: usize = alone.iter().map(Program::len).sum();
+        assert!(all.len() < separate, "{} of {separate}", all.len());
+        let mut scratch = all.new_stack();
+        // 3000 overflows the plain path (exp(-750)): both paths agree too.
+        for t in [0.0, 0.3, 2.0, 17.5, 3000.0] {
+            let mut out = [f64::NAN; 3];
+            all.eval_all_with(&[t], &mut scratch, &mut out);
+            for (p, shared) in alone.iter().zip(out) {
+                let own = p.eval(&[t]);
+                assert!(
+                    own.to_bits() == shared.to_bits() || (own - shared).abs() <= 1e-15 * own.abs(),
+                    "t = {t}: {own} vs {shared}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn ordinary_values_take_the_plain_path() {
         let p = program("10*exp(-t/4)*(cos(sqrt(15)*t/4) + sin(sqrt(15)*t/4)/sqrt(15))");
         for t in [0.0, 0.5, 3.0, 10.0] {

@@ -177,9 +177,9 @@ fn decimals(e: &Expr, rng: &mut Rng) -> Expr {
                     Expr::mul(constants.into_iter().cloned().collect())
                 };
                 match constant(&folded) {
-                    Some(v) if !(sum && v == 0.0) && !(!sum && v == 1.0) => {
-                        out.push(number(v, rng))
-                    }
+                    // The neutral element (0 of a sum, 1 of a product) is
+                    // dropped, as the corpus's answer does not write it.
+                    Some(v) if v != if sum { 0.0 } else { 1.0 } => out.push(number(v, rng)),
                     Some(_) => {}
                     None => out.push(folded),
                 }

@@ -4,14 +4,17 @@
 //!
 //! Preparation is split so a batch does the expensive work once: a
 //! [`PreparedFunction`] (the reference solved, compiled and its wrong
-//! variants built) per part, a [`PreparedAnswer`] (parsed, differentiated
-//! twice, compiled, with its x'(0) and ODE residual, which do not depend on
-//! the student) per distinct answer text, and then a cheap comparison per
-//! student at that student's own points.
+//! variants built) per part; the answer's derivatives, differentiated twice
+//! and compiled, once per *template* (the answer with its fractions as
+//! parameters, which a class of calculator decimals shares); a
+//! [`PreparedAnswer`] (parsed, with its numbers, its x'(0) and ODE residual,
+//! which do not depend on the student) per distinct answer text; and then a
+//! cheap comparison per student at that student's own points.
 //!
 //! The stages, one file each: `prepare.rs` solves and compiles the reference
-//! (once per part), this file reads an answer (once per text), and
-//! `verdict.rs` compares it at a student's points and explains a mismatch.
+//! (once per part), `shapes.rs` derives and compiles a template (once per
+//! shape), this file reads an answer (once per text), and `verdict.rs`
+//! compares it at a student's points and explains a mismatch.
 
 mod prepare;
 mod shapes;

@@ -60,10 +60,14 @@ const SHARDS: usize = 16;
 /// Key: the template, and the budget's limit and work so far.
 type Key = (Expr, (u64, u64));
 
+/// One shard: templates by hash, each bucket holding the templates
+/// themselves (so a collision costs a comparison, never a wrong program).
+type Shard = HashMap<u64, Vec<(Key, Derived)>>;
+
 /// The templates of one part's answers, with their compiled derivatives.
 #[derive(Debug)]
 pub struct Shapes {
-    shards: Vec<Mutex<HashMap<u64, Vec<(Key, Derived)>>>>,
+    shards: Vec<Mutex<Shard>>,
 }
 
 impl Default for Shapes {
@@ -95,7 +99,7 @@ impl Shapes {
         left.hash(&mut hasher);
         let hash = hasher.finish();
         let shard = &self.shards[(hash % SHARDS as u64) as usize];
-        let found = |map: &HashMap<u64, Vec<(Key, Derived)>>| {
+        let found = |map: &Shard| {
             map.get(&hash).and_then(|bucket| {
                 bucket
                     .iter()
