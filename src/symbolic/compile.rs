@@ -13,6 +13,7 @@
 use super::budget::{Budget, OutOfWork, Stage};
 use super::eval::{apply_func, apply_pow, deriv_key, eval_scaled, Bindings, EvalError};
 use super::expr::{Expr, Func};
+use super::hash::FxHasher;
 use super::scaled::Scaled;
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
@@ -157,11 +158,14 @@ struct Fact {
     hash: u64,
 }
 
-/// A hash of one node from its kind and its children's hashes.
-fn node_hash(kind: &impl Hash, children: &[u64]) -> u64 {
-    let mut h = std::collections::hash_map::DefaultHasher::new();
+/// A hash of one node from its kind and its children's hashes (mixed in as
+/// they come, without a list).
+fn node_hash(kind: &impl Hash, children: impl IntoIterator<Item = u64>) -> u64 {
+    let mut h = FxHasher::default();
     kind.hash(&mut h);
-    children.hash(&mut h);
+    for child in children {
+        h.add(child);
+    }
     h.finish()
 }
 
@@ -189,26 +193,27 @@ fn collect_facts(e: &Expr, facts: &mut Vec<Fact>, budget: &Budget) -> Fact {
             size: 1,
             hash: 0,
         };
-        let mut hashes = Vec::new();
+        let mut h = FxHasher::default();
+        kind.hash(&mut h);
         for x in xs {
             let child = collect_facts(x, facts, budget);
             fact.constant &= child.constant;
             fact.size += child.size;
-            hashes.push(child.hash);
+            h.add(child.hash);
         }
-        fact.hash = node_hash(&kind, &hashes);
+        fact.hash = h.finish();
         fact
     };
     let fact = match e {
         Expr::Num(_) | Expr::Const(_) => Fact {
             constant: true,
             size: 1,
-            hash: node_hash(&Kind::Leaf(e), &[]),
+            hash: node_hash(&Kind::Leaf(e), []),
         },
         Expr::Sym(_) | Expr::Deriv(..) => Fact {
             constant: false,
             size: 1,
-            hash: node_hash(&Kind::Leaf(e), &[]),
+            hash: node_hash(&Kind::Leaf(e), []),
         },
         Expr::Add(xs) => children(Kind::Add, &mut xs.iter()),
         Expr::Mul(xs) => children(Kind::Mul, &mut xs.iter()),

@@ -24,6 +24,7 @@ pub mod diff;
 pub mod eval;
 pub mod expr;
 pub mod formula;
+pub mod hash;
 pub mod number;
 pub mod print;
 pub mod scaled;
