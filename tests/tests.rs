@@ -62,3 +62,6 @@ mod submissions;
 mod symbolic;
 /// Grammar table tests: every rule accepted and rejected, precedence, implicit products, Unicode.
 mod syntax;
+
+/// Templates: an answer's derivatives through its template agree with its own to rounding (property test).
+mod template;
