@@ -252,9 +252,12 @@ impl Parts<'_> {
         let b = &self.q.b;
         let s1 = self.tidy(&Expr::minus(Expr::neg(b.clone()), gamma.clone()));
         let s2 = self.tidy(&Expr::plus(Expr::neg(b.clone()), gamma.clone()));
+        // Each exponential once: the general solution, the textbook form and
+        // the stable rewrite share them.
+        let (e1, e2) = (self.exp_of(&s1), self.exp_of(&s2));
         let general = Expr::add(vec![
-            Expr::times(Expr::sym("C1"), self.exp_of(&s1)),
-            Expr::times(Expr::sym("C2"), self.exp_of(&s2)),
+            Expr::times(Expr::sym("C1"), e1.clone()),
+            Expr::times(Expr::sym("C2"), e2.clone()),
         ]);
         let Some((x0, v0)) = given else {
             return ClosedForm {
@@ -285,8 +288,8 @@ impl Parts<'_> {
         let (k1, k2) = coefficients(&s2);
         let (k1, k2) = (self.tidy(&k1), self.tidy(&k2));
         let textbook = self.terms(Expr::add(vec![
-            Expr::times(k1.clone(), self.exp_of(&s1)),
-            Expr::times(k2.clone(), self.exp_of(&s2)),
+            Expr::times(k1.clone(), e1.clone()),
+            Expr::times(k2.clone(), e2),
         ]));
         // The slow root −b + γ as −a²/(b + γ): equal, without cancellation.
         let stable_slow_root = || match &self.letters {
@@ -313,7 +316,7 @@ impl Parts<'_> {
             let stable = stable_slow_root();
             let (k1, k2) = coefficients(&stable);
             Expr::add(vec![
-                Expr::times(self.simp(&k1), self.exp_of(&s1)),
+                Expr::times(self.simp(&k1), e1.clone()),
                 Expr::times(
                     self.simp(&k2),
                     Expr::call(Func::Exp, self.simp(&Expr::times(stable, t()))),

@@ -93,6 +93,21 @@ impl Value {
 
     /// The canonical form of n/d computed in 128 bits (d ≠ 0).
     fn from_i128(mut n: i128, mut d: i128) -> Value {
+        // Most results fit machine words: reduce them with word-sized gcd
+        // and division (128-bit division is a library call, ~10× slower).
+        // Assumes d ≠ 0; i64::MIN is left to the general path, whose
+        // negation cannot overflow.
+        if let (Ok(n), Ok(d)) = (i64::try_from(n), i64::try_from(d)) {
+            if n != i64::MIN && d != i64::MIN {
+                let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
+                let g = gcd_u64(n.unsigned_abs(), d as u64) as i64;
+                return if g > 1 {
+                    Value::Small(n / g, d / g)
+                } else {
+                    Value::Small(n, d)
+                };
+            }
+        }
         if d < 0 {
             n = -n;
             d = -d;
