@@ -69,6 +69,17 @@ pub struct Scratch {
 }
 
 impl Program {
+    /// The bytes the program holds on the heap (its code, operands, outputs
+    /// and variable names): what a cache of programs counts to bound its
+    /// memory.
+    pub fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.code.capacity() * size_of::<Op>()
+            + (self.operands.capacity() + self.outputs.capacity()) * size_of::<Reg>()
+            + self.variables.capacity() * size_of::<String>()
+            + self.variables.iter().map(String::capacity).sum::<usize>()
+    }
+
     /// Compiles `e` for evaluation at values of `variables` (in that order).
     /// Fails when `e` has a symbol that is not among them. Not metered: for
     /// expressions of bounded size; see [`Program::compile_within`].

@@ -22,6 +22,7 @@ use crate::symbolic::template::slot_names;
 use crate::symbolic::Expr;
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// An answer's value alone, and its value, velocity and acceleration as one
@@ -54,6 +55,18 @@ type Derived = Result<Arc<Programs>, Failure>;
 /// hostile answers with a shape each is derived without being kept.
 const LIMIT: usize = 4096;
 
+/// The most bytes of compiled programs the templates of every part in the
+/// process keep together. A class's templates take ~1–3 kB each (a few MB
+/// for all its parts); a file of thousands of distinct 10,000-byte answers,
+/// each compiling to a program of hundreds of kB, would otherwise make the
+/// count limit alone worth gigabytes per part. Past it, templates are still
+/// derived, only not kept, so verdicts are unchanged.
+pub const KEPT_BYTES: usize = 256 << 20;
+
+/// The bytes kept by every [`Shapes`] alive (each gives its share back when
+/// it is dropped).
+static KEPT: AtomicUsize = AtomicUsize::new(0);
+
 /// Shards, so that threads reading different answers rarely wait for each
 /// other.
 const SHARDS: usize = 16;
@@ -69,14 +82,40 @@ type Shard = HashMap<u64, Vec<(Key, Derived)>>;
 #[derive(Debug)]
 pub struct Shapes {
     shards: Vec<Mutex<Shard>>,
+    /// The bytes of programs this part keeps (counted in [`KEPT`] too).
+    kept: AtomicUsize,
 }
 
 impl Default for Shapes {
     fn default() -> Self {
         Shapes {
             shards: (0..SHARDS).map(|_| Mutex::new(HashMap::new())).collect(),
+            kept: AtomicUsize::new(0),
         }
     }
+}
+
+impl Drop for Shapes {
+    fn drop(&mut self) {
+        KEPT.fetch_sub(*self.kept.get_mut(), Ordering::Relaxed);
+    }
+}
+
+/// The heap bytes an entry holds: its programs and its key's template.
+fn entry_bytes(template: &Expr, derived: &Derived) -> usize {
+    let programs = match derived {
+        Ok(p) => p.value.heap_bytes() + p.motion.heap_bytes(),
+        Err(_) => 0,
+    };
+    programs + template.size() * std::mem::size_of::<Expr>()
+}
+
+/// Adds `bytes` to `kept` if the sum stays within `cap`; says whether it did.
+fn reserve(kept: &AtomicUsize, bytes: usize, cap: usize) -> bool {
+    kept.fetch_update(Ordering::Relaxed, Ordering::Relaxed, |k| {
+        k.checked_add(bytes).filter(|sum| *sum <= cap)
+    })
+    .is_ok()
 }
 
 impl Shapes {
@@ -118,7 +157,11 @@ impl Shapes {
             if let Some(existing) = found(&map) {
                 return existing;
             }
-            if map.values().map(Vec::len).sum::<usize>() < LIMIT / SHARDS {
+            let bytes = entry_bytes(template, &derived);
+            if map.values().map(Vec::len).sum::<usize>() < LIMIT / SHARDS
+                && reserve(&KEPT, bytes, KEPT_BYTES)
+            {
+                self.kept.fetch_add(bytes, Ordering::Relaxed);
                 map.entry(hash)
                     .or_default()
                     .push(((template.clone(), left), derived.clone()));
@@ -160,4 +203,65 @@ fn derive(
         motion,
         work: budget.used().saturating_sub(used),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbolic::template::template;
+    use crate::syntax::{read_answer, Context, Mode};
+
+    #[test]
+    fn reservations_stop_at_the_cap() {
+        let kept = AtomicUsize::new(0);
+        assert!(reserve(&kept, 100, 150));
+        assert!(!reserve(&kept, 100, 150));
+        assert!(reserve(&kept, 50, 150));
+        assert_eq!(kept.load(Ordering::Relaxed), 150);
+        assert!(
+            !reserve(&kept, usize::MAX, usize::MAX),
+            "an overflowing sum"
+        );
+        assert_eq!(kept.load(Ordering::Relaxed), 150);
+    }
+
+    /// What a part keeps is counted by the size of its programs, so that a
+    /// large answer's template weighs what it costs in memory.
+    #[test]
+    fn kept_templates_are_counted_by_their_size() {
+        let shapes = Shapes::default();
+        let keep = |text: &str| {
+            let e = read_answer(text, &Context::new(Mode::Answer, &[]))
+                .expect("reads")
+                .value;
+            let shaped = template(&e);
+            let before = shapes.kept.load(Ordering::Relaxed);
+            let programs = shapes
+                .programs(
+                    &shaped.expr,
+                    shaped.numbers.len(),
+                    &["t"],
+                    &Budget::answer(),
+                )
+                .expect("derives");
+            let bytes = programs.value.heap_bytes() + programs.motion.heap_bytes();
+            (shapes.kept.load(Ordering::Relaxed) - before, bytes)
+        };
+        let (small, small_programs) = keep("2.5*exp(-1.5*t)*cos(3.25*t)");
+        assert!(
+            small >= small_programs && small_programs > 0,
+            "{small} {small_programs}"
+        );
+        assert!(small < 20_000, "a closed form keeps {small} bytes");
+        let long: Vec<String> = (1..=300).map(|k| format!("{k}.5*t^{k}")).collect();
+        let (large, _) = keep(&long.join(" + "));
+        assert!(
+            large > 20 * small,
+            "300 terms keep {large} bytes, one closed form {small}"
+        );
+        // The same template again is found, not kept twice.
+        let (again, _) = keep("7.25*exp(-0.5*t)*cos(1.75*t)");
+        assert_eq!(again, 0);
+        assert!(KEPT.load(Ordering::Relaxed) >= shapes.kept.load(Ordering::Relaxed));
+    }
 }
