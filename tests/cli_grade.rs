@@ -667,3 +667,76 @@ fn exercises_list_show_key() {
     let out = run(&["exercises", "--exercises", EXERCISES, "list"]);
     assert_eq!(text(&out.stdout), list);
 }
+
+/// The peak resident memory of a child, polled from /proc while it runs
+/// (VmHWM is a high-water mark, so the last reading before it exits is at
+/// most the growth of one polling interval short).
+fn peak_kib(child: &mut std::process::Child) -> (std::process::ExitStatus, u64) {
+    let status_file = format!("/proc/{}/status", child.id());
+    let mut peak = 0;
+    loop {
+        if let Ok(status) = std::fs::read_to_string(&status_file) {
+            if let Some(kib) = status
+                .lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+            {
+                peak = peak.max(kib);
+            }
+        }
+        if let Some(status) = child.try_wait().expect("waits") {
+            return (status, peak);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+}
+
+/// Thousands of distinct long answers (3 kB each, a 300-term polynomial
+/// with its own coefficients, so no two share a template) compile to
+/// programs of ~250 kB each: kept by count alone they took 856 MB for
+/// 3,000 of them. The caches are bounded by bytes too, and a chunk of rows
+/// by the bytes of its answers, so the peak stays far below that, and every
+/// row is graded.
+#[test]
+fn distinct_huge_answers_grade_in_bounded_memory() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let submissions = dir.path().join("huge.csv");
+    let mut csv = String::from("student,exercise,part,answer\n");
+    let mut state: u64 = 0x5eed;
+    let mut next = |n: u64| {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 33) % n
+    };
+    let students = 3000;
+    for s in 0..students {
+        let terms: Vec<String> = (1..=300)
+            .map(|k| format!("{}.{:02}*t^{k}", 1 + next(9), 10 + next(90)))
+            .collect();
+        csv.push_str(&format!("s{s},ex-overdamped,x,{}\n", terms.join(" + ")));
+    }
+    std::fs::write(&submissions, &csv).expect("write");
+    let report = dir.path().join("report.csv");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .args(["grade", "--submissions"])
+        .arg(&submissions)
+        .arg("--out")
+        .arg(&report)
+        .spawn()
+        .expect("the binary runs");
+    let (status, peak) = peak_kib(&mut child);
+    assert_eq!(status.code(), Some(0));
+    let report = std::fs::read_to_string(&report).expect("a report");
+    let graded = report
+        .lines()
+        .filter(|l| l.contains(",ex-overdamped,x,"))
+        .count();
+    assert_eq!(graded, students, "every row is graded");
+    assert!(
+        peak < 450 * 1024,
+        "peak {} MB for {} MB of answers",
+        peak / 1024,
+        csv.len() >> 20
+    );
+}

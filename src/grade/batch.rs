@@ -107,9 +107,21 @@ pub enum Assignment {
 /// answers is read again chunk by chunk instead of held.
 pub const CACHE_LIMIT: usize = 20_000;
 
+/// The most heap bytes the prepared answers kept at once may hold
+/// ([`PreparedAnswer::heap_bytes`]). A class's readings are a few kB each
+/// (20,000 of them ~50 MB); thousands of distinct answers of 10,000 bytes,
+/// which compile to programs of hundreds of kB each, would otherwise be
+/// gigabytes under the count limit alone.
+pub const CACHE_BYTES: usize = 128 << 20;
+
 /// How many report rows are checked together (in parallel) before they are
 /// handed on.
 const CHUNK: usize = 8192;
+
+/// A chunk also closes once its answers' text passes this many bytes, so
+/// that the readings of one chunk stay within memory however long the
+/// answers are (a class's ~70-byte answers fill 8,192 rows with ~0.6 MB).
+const CHUNK_TEXT: usize = 1 << 20;
 
 const NONE: u32 = u32::MAX;
 
@@ -397,6 +409,19 @@ enum Cached {
     Done(Outcome),
 }
 
+impl Cached {
+    /// Roughly the heap bytes held (exactly for a reading's programs, which
+    /// are what can be large).
+    fn heap_bytes(&self) -> usize {
+        /// An outcome's feedback and echoes, or an error's message.
+        const SMALL: usize = 512;
+        match self {
+            Cached::Function(Ok(answer)) => answer.heap_bytes(),
+            Cached::Function(Err(_)) | Cached::Done(_) => SMALL,
+        }
+    }
+}
+
 /// Exercise, part, draw slot (the student's draw of the names the part
 /// reads; 0 without a draw) and answer text: what a cached reading depends
 /// on.
@@ -453,7 +478,9 @@ impl<'e> Plan<'e> {
             .flat_map(|(e, ex)| (0..ex.parts.len()).map(move |p| (e as u32, p as u32)))
             .collect();
         let mut cache: HashMap<Key, Cached> = HashMap::new();
+        let mut cache_bytes = 0;
         let mut work: Vec<Work> = Vec::with_capacity(CHUNK + graded_parts.len());
+        let mut work_text = 0;
         let mut next = 0;
         let mut done = 0;
         let groups = self.students.len() + 1;
@@ -473,10 +500,18 @@ impl<'e> Plan<'e> {
             } else {
                 work.extend((start..next).map(Work::Entry));
             }
+            work_text += self.entries[start..next]
+                .iter()
+                .map(|entry| match entry.what {
+                    What::Answer { answer, .. } => self.text(answer).len(),
+                    _ => 0,
+                })
+                .sum::<usize>();
             let last = student as usize + 1 == groups;
-            if work.len() >= CHUNK || (last && !work.is_empty()) {
+            let full = work.len() >= CHUNK || work_text >= CHUNK_TEXT;
+            if full || (last && !work.is_empty()) {
                 let (rows, flow) = std::thread::scope(|scope| {
-                    let checking = scope.spawn(|| self.check(&work, &mut cache));
+                    let checking = scope.spawn(|| self.check(&work, &mut cache, &mut cache_bytes));
                     let flow = pending.take().map(&mut *sink);
                     let rows = checking
                         .join()
@@ -488,10 +523,12 @@ impl<'e> Plan<'e> {
                 }
                 done += work.iter().filter(|w| matches!(w, Work::Entry(_))).count();
                 work.clear();
+                work_text = 0;
                 progress(done);
                 pending = Some(rows);
-                if cache.len() > CACHE_LIMIT {
+                if cache.len() > CACHE_LIMIT || cache_bytes > CACHE_BYTES {
                     cache.clear();
+                    cache_bytes = 0;
                 }
             }
         }
@@ -545,7 +582,12 @@ impl<'e> Plan<'e> {
 
     /// Checks a chunk: distinct answers not yet cached are read (in
     /// parallel), then every row is checked (in parallel).
-    fn check(&self, work: &[Work], cache: &mut HashMap<Key, Cached>) -> Vec<Graded> {
+    fn check(
+        &self,
+        work: &[Work],
+        cache: &mut HashMap<Key, Cached>,
+        cache_bytes: &mut usize,
+    ) -> Vec<Graded> {
         let mut keys: Vec<Key> = work
             .iter()
             .filter_map(|w| match w {
@@ -581,6 +623,7 @@ impl<'e> Plan<'e> {
                 Some((key, cached))
             })
             .collect();
+        *cache_bytes += prepared.iter().map(|(_, c)| c.heap_bytes()).sum::<usize>();
         cache.extend(prepared);
         let cache = &*cache;
         work.par_iter().map(|w| self.row(w, cache)).collect()

@@ -125,6 +125,21 @@ struct AnswerFacts {
     ode: Option<(f64, f64)>,
 }
 
+impl PreparedAnswer {
+    /// The heap bytes the reading holds, counting its compiled template in
+    /// full even where other answers of its shape share it: what a cache of
+    /// readings counts to bound its memory.
+    pub fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.interpreted.capacity()
+            + self.programs.value.heap_bytes()
+            + self.programs.motion.heap_bytes()
+            + self.numbers.capacity() * size_of::<f64>()
+            + self.facts.capacity() * size_of::<AnswerFacts>()
+            + self.warnings.capacity() * size_of::<Warning>()
+    }
+}
+
 impl PreparedFunction {
     /// The names an answer may use besides `t`.
     pub fn symbols(&self) -> &[String] {

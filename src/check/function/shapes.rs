@@ -61,7 +61,7 @@ const LIMIT: usize = 4096;
 /// each compiling to a program of hundreds of kB, would otherwise make the
 /// count limit alone worth gigabytes per part. Past it, templates are still
 /// derived, only not kept, so verdicts are unchanged.
-pub const KEPT_BYTES: usize = 256 << 20;
+pub const KEPT_BYTES: usize = 64 << 20;
 
 /// The bytes kept by every [`Shapes`] alive (each gives its share back when
 /// it is dropped).
