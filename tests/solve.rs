@@ -878,3 +878,41 @@ fn edge_systems_read_cleanly() {
         "cos(2*t + pi/2)"
     );
 }
+
+/// Constants as a solve builds them: rationals, square roots of rationals,
+/// and sums, products, quotients and small powers of those.
+fn constant() -> impl Strategy<Value = Expr> {
+    let leaf = prop_oneof![
+        (-20i64..20).prop_map(Expr::int),
+        (-30i64..30, 1i64..13).prop_map(|(p, q)| Expr::frac(p, q)),
+        (0i64..60, 1i64..9).prop_map(|(p, q)| Expr::sqrt(Expr::frac(p, q))),
+    ];
+    leaf.prop_recursive(4, 24, 3, |inner| {
+        prop_oneof![
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| Expr::plus(a, b)),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| Expr::minus(a, b)),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| Expr::times(a, b)),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| Expr::div(a, b)),
+            inner.clone().prop_map(Expr::neg),
+            (inner.clone(), -3i64..4).prop_map(|(a, n)| Expr::pow(a, Expr::int(n))),
+            inner.prop_map(|a| Expr::sqrt(Expr::times(a.clone(), a))),
+        ]
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(0x7_1d7), ..ProptestConfig::default() })]
+
+    /// `tidy` writes an exact constant of one Q(√d) as a + b√d directly; the
+    /// simplifier followed by the same conversion gives the same tree.
+    #[test]
+    fn exact_constants_tidy_the_same_either_way(e in constant()) {
+        use oscillate::ode::model::{tidy_assuming, tidy_by_simplifying};
+        use oscillate::symbolic::simplify::Assumptions;
+        let asm = Assumptions::default();
+        let direct = tidy_assuming(&e, &asm);
+        let simplified = tidy_by_simplifying(&e, &asm);
+        prop_assert_eq!(ascii(&direct), ascii(&simplified), "{}", ascii(&e));
+        prop_assert_eq!(direct, simplified);
+    }
+}

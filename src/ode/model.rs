@@ -380,6 +380,44 @@ pub fn tidy(e: &Expr) -> Expr {
 
 /// [`tidy`] with assumptions about the symbols.
 pub fn tidy_assuming(e: &Expr, asm: &Assumptions) -> Expr {
+    // A constant of one Q(√d) typed without decimals goes straight to its
+    // a + b√d. The simplifier followed by the same conversion gives the
+    // same tree: a value of Q(√d) has one such form (d square-free), and
+    // without decimals no number carries a flag the two routes could set
+    // differently. It skips the simplifier for most of a numeric solve's
+    // constants (b, a², the roots, C1 and C2): 28% of the instructions of
+    // the overdamped example. `tests/solve.rs` holds the two routes equal
+    // on random constants.
+    if let Some(surd) = exact_surd(e) {
+        return surd.to_expr();
+    }
+    tidy_by_simplifying(e, asm)
+}
+
+/// `e` as a + b√d when it is a constant of one Q(√d) without decimals.
+fn exact_surd(e: &Expr) -> Option<Surd> {
+    /// Numbers, none typed as a decimal, under + · and powers (one walk
+    /// that stops at the first thing that is not; the other shapes are
+    /// left to the simplifier).
+    fn exact(e: &Expr) -> bool {
+        match e {
+            Expr::Num(n) => !n.is_decimal(),
+            Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(exact),
+            Expr::Pow(b, x) => exact(b) && exact(x),
+            Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) | Expr::Call(..) => false,
+        }
+    }
+    if exact(e) {
+        Surd::from_expr(e)
+    } else {
+        None
+    }
+}
+
+/// [`tidy_assuming`] without the direct route for exact constants: the
+/// simplifier first, then a + b√d when the result is one.
+#[doc(hidden)]
+pub fn tidy_by_simplifying(e: &Expr, asm: &Assumptions) -> Expr {
     let s = simplify_assuming(e, asm);
     if s.is_constant() {
         if let Some(surd) = Surd::from_expr(&s) {

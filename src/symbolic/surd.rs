@@ -87,9 +87,21 @@ impl Surd {
         }
     }
 
+    /// Whether both are rationals with no part typed as a decimal: then the
+    /// general formulas reduce to rational arithmetic on `a` (their `b`
+    /// parts are all exact zeros, and no flag can come from them), so sums
+    /// and products take that short cut with identical results.
+    fn plain_rationals(&self, other: &Surd) -> bool {
+        let plain = |s: &Surd| s.b.is_zero() && !s.a.is_decimal() && !s.b.is_decimal();
+        plain(self) && plain(other) && self.exact_sized() && other.exact_sized()
+    }
+
     /// Sum; `None` when the radicands differ (the result is not in one Q(√d))
     /// or a part is larger than [`MAX_EXACT_BITS`].
     pub fn add(&self, other: &Surd) -> Option<Surd> {
+        if self.plain_rationals(other) {
+            return Some(Surd::rational(self.a.add(&other.a)));
+        }
         let d = self.common_d(other)?;
         Some(
             Surd {
@@ -117,6 +129,9 @@ impl Surd {
 
     /// Product; `None` as for [`Surd::add`].
     pub fn mul(&self, other: &Surd) -> Option<Surd> {
+        if self.plain_rationals(other) {
+            return Some(Surd::rational(self.a.mul(&other.a)));
+        }
         let d = self.common_d(other)?;
         let d_num = Number::from_rational(BigRational::from_integer(d.clone()));
         // (a + b√d)(c + e√d) = ac + bed + (ae + bc)√d
@@ -296,6 +311,30 @@ mod tests {
         // A power of a large surd stops at the limit instead of growing.
         let e = Expr::pow(big.to_expr(), Expr::int(64));
         assert_eq!(Surd::from_expr(&e), None);
+    }
+
+    /// The short cut for plain rationals gives what the general formulas
+    /// give (forced here by a zero `b` marked decimal, which takes the
+    /// general route), and nothing is marked decimal that was not.
+    #[test]
+    fn plain_rationals_take_the_short_cut_with_the_same_result() {
+        let values = [(3, 2), (-7, 5), (0, 1), (12, 1), (-1, 9)];
+        for &(p, q) in &values {
+            for &(r, s) in &values {
+                let x = Surd::rational(Number::fraction(p, q).unwrap());
+                let y = Surd::rational(Number::fraction(r, s).unwrap());
+                let mut general = y.clone();
+                general.b = Number::zero().with_decimal(true);
+                for (short, long) in [
+                    (x.add(&y).unwrap(), x.add(&general).unwrap()),
+                    (x.mul(&y).unwrap(), x.mul(&general).unwrap()),
+                ] {
+                    assert_eq!(short.a, long.a, "{p}/{q} with {r}/{s}");
+                    assert!(short.b.is_zero() && short.d.is_one());
+                    assert!(!short.a.is_decimal());
+                }
+            }
+        }
     }
 
     #[test]
