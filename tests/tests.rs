@@ -36,6 +36,8 @@ mod feedback;
 mod fidelity;
 /// The README's figure (exercises/figures/p3.svg) matches what the program draws now.
 mod figures;
+/// The corpus libFuzzer grew on the grader and the solver, replayed: no panic, no slow input.
+mod fuzz_corpus;
 /// A class of distinct calculator-decimal answers: its CSV and JSON reports pinned by snapshots taken before the fast paths.
 mod grade_decimals;
 /// Per-student variants: the `[draw]` format and its errors, deterministic draws across runs and thread counts, a 1,000-student distribution, `require`, the homework set graded per student.

@@ -1,0 +1,16 @@
+//! libFuzzer on the grader's and the solver's paths: the first byte picks
+//! the path (modulo 6), the rest is the input as UTF-8.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+include!("../../tests/support/fuzz_paths.rs");
+
+fuzz_target!(|data: &[u8]| {
+    let Some((&path, rest)) = data.split_first() else {
+        return;
+    };
+    if let Ok(text) = std::str::from_utf8(rest) {
+        replay(u64::from(path % 6), text);
+    }
+});
