@@ -10,8 +10,8 @@
 //! A point where a small term is hidden by a large one is covered by points at other
 //! magnitudes, where it is not.
 
-use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
-use super::{read_as, Outcome, PrepareError};
+use super::feedback::{Feedback, Finding, Secret};
+use super::{Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::symbolic::eval::{deriv_key, eval_real, Bindings};
 use crate::symbolic::print::{ascii, unicode};
@@ -242,27 +242,17 @@ impl PreparedEquation {
                 expected: Secret(self.shown.clone()),
             });
         }
-        let mut outcome = Outcome {
-            correct,
-            score: if correct { 1.0 } else { 0.0 },
-            interpreted: Some(interpreted.clone()),
-            feedback,
-            checks: vec![
-                read_as(&interpreted),
-                Check {
-                    kind: CheckKind::Matches,
-                    passed: correct,
-                    finding: Finding::Proportional {
-                        residual: if residual.is_finite() {
-                            residual
-                        } else {
-                            f64::MAX
-                        },
-                    },
-                },
-            ],
-            too_complex: None,
+        let residual = if residual.is_finite() {
+            residual
+        } else {
+            f64::MAX
         };
+        let mut outcome = Outcome::matched(
+            correct,
+            interpreted,
+            feedback,
+            Finding::Proportional { residual },
+        );
         outcome.warn(&read.warnings);
         outcome
     }

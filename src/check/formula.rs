@@ -2,8 +2,8 @@
 //! with the reference at points drawn from the variables' ranges, keeping
 //! only points that satisfy an optional constraint such as `c^2 < 4*m*k`.
 
-use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
-use super::{read_as, Outcome, PrepareError};
+use super::feedback::{Feedback, Finding, Secret};
+use super::{Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::symbolic::budget::{gate, Budget, Complexity, Stage, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
@@ -230,24 +230,15 @@ impl PreparedFormula {
                 expected: Secret(self.reference[worst.1]),
             });
         }
-        let mut outcome = Outcome {
+        let mut outcome = Outcome::matched(
             correct,
-            score: if correct { 1.0 } else { 0.0 },
-            interpreted: Some(interpreted.clone()),
+            interpreted,
             feedback,
-            checks: vec![
-                read_as(&interpreted),
-                Check {
-                    kind: CheckKind::Matches,
-                    passed: correct,
-                    finding: Finding::FormulaError {
-                        error: worst.0,
-                        points: self.points.len(),
-                    },
-                },
-            ],
-            too_complex: None,
-        };
+            Finding::FormulaError {
+                error: worst.0,
+                points: self.points.len(),
+            },
+        );
         outcome.warn(&reading.warnings);
         outcome
     }

@@ -94,6 +94,32 @@ impl Outcome {
         }
     }
 
+    /// The outcome of an answer read as `interpreted` and compared whole with
+    /// the reference: all or nothing, with the "parses" check and the
+    /// "matches" check whose evidence is `finding`.
+    pub fn matched(
+        correct: bool,
+        interpreted: String,
+        feedback: Vec<Feedback>,
+        finding: Finding,
+    ) -> Outcome {
+        Outcome {
+            correct,
+            score: if correct { 1.0 } else { 0.0 },
+            checks: vec![
+                read_as(&interpreted),
+                Check {
+                    kind: CheckKind::Matches,
+                    passed: correct,
+                    finding,
+                },
+            ],
+            interpreted: Some(interpreted),
+            feedback,
+            too_complex: None,
+        }
+    }
+
     /// The outcome for an answer refused as too complex to check: score 0,
     /// the reason in the feedback and as data.
     pub fn too_complex(reason: &Complexity) -> Outcome {

@@ -207,20 +207,42 @@ fn other_unit(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -
         .map(|((i, _), _)| i)?;
     let (number, written) = (trimmed[..split].trim(), trimmed[split..].trim());
     let value = constant(number)?;
-    let right = (value - expected).abs() <= tolerance * expected.abs();
-    Some(Outcome {
-        correct: false,
-        score: 0.0,
-        interpreted: Some(format!(
-            "{} {written}",
-            crate::symbolic::print::float(value)
-        )),
-        feedback: vec![Feedback::OtherUnit {
+    let right = within(value, expected, tolerance);
+    Some(refused_unit(
+        value,
+        written,
+        unit.map(str::to_string),
+        format!("{} {written}", crate::symbolic::print::float(value)),
+        Feedback::OtherUnit {
             value,
             written: written.to_string(),
             wanted: unit.map(str::to_string),
             number_right: right,
-        }],
+        },
+    ))
+}
+
+/// |value − expected| within `tolerance` of |expected|: whether the number
+/// alone would be right.
+fn within(value: f64, expected: f64, tolerance: f64) -> bool {
+    (value - expected).abs() <= tolerance * expected.abs()
+}
+
+/// A number read with a unit (`written`) that is not the one asked for
+/// (`wanted`): score 0, `feedback` saying how, and the two checks (read,
+/// and the wrong unit).
+fn refused_unit(
+    value: f64,
+    written: &str,
+    wanted: Option<String>,
+    interpreted: String,
+    feedback: Feedback,
+) -> Outcome {
+    Outcome {
+        correct: false,
+        score: 0.0,
+        interpreted: Some(interpreted),
+        feedback: vec![feedback],
         checks: vec![
             Check {
                 kind: CheckKind::Parses,
@@ -233,13 +255,11 @@ fn other_unit(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -
             Check {
                 kind: CheckKind::Unit,
                 passed: false,
-                finding: Finding::ExpectedUnit {
-                    unit: unit.map(str::to_string),
-                },
+                finding: Finding::ExpectedUnit { unit: wanted },
             },
         ],
         too_complex: None,
-    })
+    }
 }
 
 /// Checks a number answer against `expected` (in `unit`, when given).
@@ -471,36 +491,19 @@ fn wrong_dimension(
     tolerance: f64,
     interpreted: &str,
 ) -> Outcome {
-    let number_right = (value - expected).abs() <= tolerance * expected.abs();
-    Outcome {
-        correct: false,
-        score: 0.0,
-        interpreted: Some(format!("{interpreted} {written}")),
-        feedback: vec![Feedback::WrongDimension {
+    let number_right = within(value, expected, tolerance);
+    refused_unit(
+        value,
+        written,
+        Some(wanted_text.to_string()),
+        format!("{interpreted} {written}"),
+        Feedback::WrongDimension {
             value,
             written: written.to_string(),
             given: given.dimension,
             wanted: wanted.dimension,
             unit: wanted_text.to_string(),
             number_right,
-        }],
-        checks: vec![
-            Check {
-                kind: CheckKind::Parses,
-                passed: true,
-                finding: Finding::ReadWithUnit {
-                    value,
-                    unit: written.to_string(),
-                },
-            },
-            Check {
-                kind: CheckKind::Unit,
-                passed: false,
-                finding: Finding::ExpectedUnit {
-                    unit: Some(wanted_text.to_string()),
-                },
-            },
-        ],
-        too_complex: None,
-    }
+        },
+    )
 }

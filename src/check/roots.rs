@@ -206,21 +206,12 @@ impl PreparedRoots {
             if given.len() == 1 {
                 feedback.push(Feedback::DoubleRootOnce);
             }
-            return Outcome {
-                correct: true,
-                score: 1.0,
-                interpreted: Some(reading.clone()),
+            return Outcome::matched(
+                true,
+                reading,
                 feedback,
-                checks: vec![
-                    read_as(&reading),
-                    Check {
-                        kind: CheckKind::Matches,
-                        passed: true,
-                        finding: Finding::RootsMatched { matched: 2, of: 2 },
-                    },
-                ],
-                too_complex: None,
-            };
+                Finding::RootsMatched { matched: 2, of: 2 },
+            );
         }
         let matched = self.matched(&given);
         let [r1, r2] = self.roots;

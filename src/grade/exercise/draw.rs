@@ -322,17 +322,22 @@ fn entry(
             },
         })
     };
+    // `step` belongs to `range`: given with `value` or `choose`, it is an
+    // error at the line of the `step`.
+    let step = table.take("step");
+    let step_only_with_range = |with: &str| match &step {
+        Some((line, _)) => Err(ExerciseError::ConflictingKeys {
+            file: ctx.file.to_string(),
+            line: *line,
+            scope: Scope::Draw,
+            key: format!("{dotted}.step"),
+            other: format!("{dotted}.{with}"),
+            why: "`step` belongs to `range`",
+        }),
+        None => Ok(()),
+    };
     if let Some((_, node)) = table.take("value") {
-        if let Some((step_line, _)) = table.take("step") {
-            return Err(ExerciseError::ConflictingKeys {
-                file: ctx.file.to_string(),
-                line: step_line,
-                scope: Scope::Draw,
-                key: format!("{dotted}.step"),
-                other: format!("{dotted}.value"),
-                why: "`step` belongs to `range`",
-            });
-        }
+        step_only_with_range("value")?;
         let value_line = ctx.line(node.span());
         return match node.into_inner() {
             Raw::Str(s) if s.trim().is_empty() => Err(ctx.empty(
@@ -352,16 +357,7 @@ fn entry(
         };
     }
     if let Some((_, node)) = table.take("choose") {
-        if let Some((step_line, _)) = table.take("step") {
-            return Err(ExerciseError::ConflictingKeys {
-                file: ctx.file.to_string(),
-                line: step_line,
-                scope: Scope::Draw,
-                key: format!("{dotted}.step"),
-                other: format!("{dotted}.choose"),
-                why: "`step` belongs to `range`",
-            });
-        }
+        step_only_with_range("choose")?;
         let choose_line = ctx.line(node.span());
         let key = format!("{dotted}.choose");
         let Raw::Array(items) = node.into_inner() else {
@@ -423,7 +419,7 @@ fn entry(
             hi: hi.to_f64(),
         });
     }
-    let step = match table.take("step") {
+    let step = match step {
         Some((step_line, node)) => {
             let step = number_at(node.get_ref(), step_line, &format!("{dotted}.step"))?;
             if !step.is_positive() {
