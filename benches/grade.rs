@@ -28,9 +28,11 @@
 //! writes the 100,000-row decimal class (for timing `oscillate grade` as a
 //! whole process).
 
+#[path = "../tests/support/exercise_files.rs"]
+mod exercise_files;
+
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use oscillate::grade::batch::{Assignment, Class};
-use oscillate::grade::exercise::parse_exercise;
 use oscillate::grade::prepare::{prepare, PreparedExercise};
 use oscillate::grade::report::{Format, GradescopeStyle, ReportWriter};
 use oscillate::grade::submission::{read_submissions, rows, ReadOptions, SubmissionFormat};
@@ -48,20 +50,9 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 const ROWS: usize = 100_000;
 
 fn exercises() -> Vec<PreparedExercise> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises");
-    let mut paths: Vec<_> = std::fs::read_dir(dir)
-        .expect("exercises/")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    paths.sort();
-    paths
+    exercise_files::parse_dir("exercises")
         .iter()
-        .map(|p| {
-            let text = std::fs::read_to_string(p).expect("readable");
-            let name = p.file_name().unwrap().to_string_lossy().to_string();
-            prepare(&parse_exercise(&name, &text).expect("parses")).expect("prepares")
-        })
+        .map(|e| prepare(e).expect("prepares"))
         .collect()
 }
 

@@ -15,9 +15,12 @@
 //! run's split (with `HOMEWORK_SPLIT=1`, only that; with `HOMEWORK_PROFILE=1` also the
 //! single-threaded cost of one student's reference for each part).
 
+#[path = "../tests/support/exercise_files.rs"]
+mod exercise_files;
+
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use oscillate::grade::batch::{Assignment, Class};
-use oscillate::grade::exercise::{parse_exercise, DrawSource, Exercise, PartSpec};
+use oscillate::grade::exercise::{DrawSource, Exercise, PartSpec};
 use oscillate::grade::prepare::{number_value_with, prepare, PreparedExercise};
 use oscillate::grade::report::{Format, GradescopeStyle, ReportWriter};
 use oscillate::grade::submission::{read_submissions, SubmissionFormat};
@@ -37,21 +40,7 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 const STUDENTS: usize = 1000;
 
 fn homework() -> Vec<Exercise> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/homework");
-    let mut paths: Vec<_> = std::fs::read_dir(dir)
-        .expect("exercises/homework/")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    paths.sort();
-    paths
-        .iter()
-        .map(|p| {
-            let text = std::fs::read_to_string(p).expect("readable");
-            let name = p.file_name().unwrap().to_string_lossy().to_string();
-            parse_exercise(&name, &text).expect("parses")
-        })
-        .collect()
+    exercise_files::parse_dir("exercises/homework")
 }
 
 /// The exercise with every drawn name fixed to the specimen draw's value: one version

@@ -2,7 +2,6 @@
 //! kind of mistake gives its error with the right file, line and key.
 
 use std::collections::BTreeSet;
-use std::path::Path;
 
 use oscillate::grade::exercise::{
     check_unique_ids, parse_exercise, parse_regime, Exercise, ExerciseError, Kind, PartSpec, Scope,
@@ -12,27 +11,7 @@ const EXERCISES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises");
 
 /// Every `*.toml` file in `exercises/`, sorted by name, parsed.
 fn load_all() -> Vec<Exercise> {
-    let mut paths: Vec<_> = std::fs::read_dir(EXERCISES)
-        .expect("exercises/ is readable")
-        .map(|entry| entry.expect("directory entry").path())
-        .filter(|path| path.extension().is_some_and(|ext| ext == "toml"))
-        .collect();
-    paths.sort();
-    paths
-        .iter()
-        .map(|path| {
-            let name = file_name(path);
-            let text = std::fs::read_to_string(path).expect("exercise file is readable");
-            parse_exercise(&name, &text).unwrap_or_else(|e| panic!("{e}"))
-        })
-        .collect()
-}
-
-fn file_name(path: &Path) -> String {
-    path.file_name()
-        .and_then(|n| n.to_str())
-        .expect("UTF-8 file name")
-        .to_string()
+    crate::exercise_files::parse_dir("exercises")
 }
 
 fn load(id: &str) -> Exercise {

@@ -4,31 +4,16 @@
 //! snapshot reads as "this kind of answer gets this feedback".
 
 use oscillate::check::{FeedbackPolicy, Outcome};
-use oscillate::grade::exercise::{parse_exercise, Exercise};
+use oscillate::grade::exercise::Exercise;
 use oscillate::grade::prepare::{prepare, PreparedExercise};
 use oscillate::grade::submission::{read_submissions, SubmissionFormat};
 use oscillate::render::prose::feedback::{finding, lines};
 use oscillate::render::text::markup;
 use std::fmt::Write as _;
 
-const EXERCISES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises");
-
 /// Every exercise file in exercises/, parsed, in file-name order.
 pub fn exercises() -> Vec<Exercise> {
-    let mut paths: Vec<_> = std::fs::read_dir(EXERCISES)
-        .expect("exercises/ is readable")
-        .map(|e| e.expect("directory entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    paths.sort();
-    paths
-        .iter()
-        .map(|p| {
-            let text = std::fs::read_to_string(p).expect("readable");
-            let name = p.file_name().unwrap().to_string_lossy().to_string();
-            parse_exercise(&name, &text).unwrap_or_else(|e| panic!("{e}"))
-        })
-        .collect()
+    crate::exercise_files::parse_dir("exercises")
 }
 
 /// Every exercise in exercises/, prepared for grading.

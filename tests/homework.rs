@@ -12,25 +12,16 @@ use oscillate::ode::solve_text;
 use oscillate::symbolic::print::ascii;
 use std::collections::{BTreeMap, BTreeSet};
 
-const HOMEWORK: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/exercises/homework");
-
-/// Every file of the homework set, parsed, in name order.
+/// Every file of the homework set, parsed, in name order; each is named
+/// after its id.
 pub fn homework() -> Vec<Exercise> {
-    let mut paths: Vec<_> = std::fs::read_dir(HOMEWORK)
-        .expect("exercises/homework/")
-        .map(|e| e.expect("entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    paths.sort();
-    paths
+    crate::exercise_files::toml_files("exercises/homework")
         .iter()
-        .map(|p| {
-            let text = std::fs::read_to_string(p).unwrap();
-            let name = p.file_name().unwrap().to_string_lossy().to_string();
-            let e = parse_exercise(&name, &text).unwrap_or_else(|e| panic!("{e}"));
+        .map(|(name, text)| {
+            let e = parse_exercise(name, text).unwrap_or_else(|e| panic!("{e}"));
             assert_eq!(
                 format!("{}.toml", e.id),
-                name,
+                *name,
                 "a file is named after its id"
             );
             e

@@ -28,6 +28,9 @@ mod cli_reports;
 mod cli_solve;
 /// Rendered diagnostics of the bad-input corpus (tests/data/bad_inputs.txt), snapshotted.
 mod diagnostics;
+/// Reading the project's exercise files (shared by the modules below).
+#[path = "support/exercise_files.rs"]
+mod exercise_files;
 /// Exercise files: every file in exercises/ parses; bad files give file:line:key errors.
 mod exercise_format;
 /// Feedback snapshots for the sample-answer corpus in tests/data/answers/*.csv.
