@@ -1,8 +1,20 @@
+"""Turns a libFuzzer corpus directory into tests/data/fuzz_corpus.jsonl.
+
+Usage: python3 fuzz/export.py fuzz/corpus/paths tests/data/fuzz_corpus.jsonl
+
+Each file's first byte picks the path (modulo 6, as in
+fuzz_targets/paths.rs) and the rest is the input; files that are not UTF-8
+after that byte are skipped (the target skips them too). Minimise first:
+`cargo fuzz cmin paths` or the binary's `-merge=1 NEW_DIR OLD_DIR`.
+"""
 import os, json, sys
 src = sys.argv[1]
 out = []
 for name in sorted(os.listdir(src)):
-    data = open(os.path.join(src, name), 'rb').read()
+    path = os.path.join(src, name)
+    if not os.path.isfile(path):
+        continue
+    data = open(path, 'rb').read()
     if not data:
         continue
     try:
