@@ -13,7 +13,8 @@
 //! `cargo bench --bench homework -- --warm-up-time 1 --measurement-time 10 --sample-size 10`;
 //! it also prints how many distinct (part, draw, answer) keys each class has and one
 //! run's split (with `HOMEWORK_SPLIT=1`, only that; with `HOMEWORK_PROFILE=1` also the
-//! single-threaded cost of one student's reference for each part).
+//! single-threaded cost of one student's reference for each part; with
+//! `HOMEWORK_WRITE=DIR` each class is also written to `DIR/NAME.csv`).
 
 #[path = "../tests/support/exercise_files.rs"]
 mod exercise_files;
@@ -245,6 +246,12 @@ fn bench(c: &mut Criterion) {
     for (name, files) in [("with_variants", &drawn), ("without_variants", &same)] {
         let (csv, distinct) = class(files);
         let rows = csv.lines().count() - 1;
+        // HOMEWORK_WRITE=DIR writes each class to DIR/NAME.csv, to time or profile
+        // `oscillate grade` on it.
+        if let Some(dir) = std::env::var_os("HOMEWORK_WRITE") {
+            let path = std::path::Path::new(&dir).join(format!("{name}.csv"));
+            std::fs::write(&path, &csv).expect("writes the class");
+        }
         eprintln!(
             "{name}: {STUDENTS} students, {rows} answers, {distinct} distinct (part, draw, answer)"
         );

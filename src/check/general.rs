@@ -49,7 +49,8 @@ fn refusal(reason: &Complexity, interpreted: &str) -> Outcome {
 
 /// Checks `answer` as the general solution of `equation`. Symbols of the
 /// equation without a value in `params` are drawn from [1, 10]; `seed`
-/// names the check.
+/// names the check. The same as [`PreparedGeneral::prepare`] and then
+/// [`PreparedGeneral::check`].
 pub fn check_general(
     equation: &str,
     params: &[(String, String)],
@@ -57,190 +58,242 @@ pub fn check_general(
     tolerance: f64,
     seed: &[&str],
 ) -> Result<Outcome, PrepareError> {
-    let parse_error = |what: &str, text: &str, error| PrepareError::Parse {
-        what: what.to_string(),
-        text: text.to_string(),
-        error,
-    };
-    let read = read_equation(equation, &Context::open(Mode::Equation))
-        .map_err(|e| parse_error("the equation", equation, e))?;
-    let mut rng = Rng::new(seed_of(seed));
-    let mut all: Vec<(String, String)> = params.to_vec();
-    let mut letters = read.value.lhs.symbols();
-    letters.extend(read.value.rhs.symbols());
-    letters.remove("t");
-    for name in &letters {
-        if !all.iter().any(|(n, _)| n == name) {
-            all.push((name.clone(), draw_value(&mut rng, 1.0, 10.0).0));
+    PreparedGeneral::prepare(equation, params, seed)?.check(answer, tolerance)
+}
+
+/// What every general-solution answer to one equation is checked against:
+/// the equation solved once (its coefficients, its time scales and the values
+/// of its letters), so that each answer pays only for its own reading,
+/// derivatives and evaluation.
+#[derive(Clone, Debug)]
+pub struct PreparedGeneral {
+    /// Every letter's value as typed: the given `params`, then the drawn ones.
+    values: BTreeMap<String, Expr>,
+    /// The dependent variable's name (`x`, `y`, `θ`).
+    dependent: String,
+    /// The coefficients of m x'' + c x' + k x = 0.
+    mck: (f64, f64, f64),
+    /// The characteristic roots, the time scales and the horizon.
+    roots: Vec<num_complex::Complex64>,
+    scales: Vec<f64>,
+    end: f64,
+    /// The generator after the letters' draws: each check starts from a copy,
+    /// so every answer meets the same constants and points.
+    rng: Rng,
+}
+
+impl PreparedGeneral {
+    /// Reads and solves `equation` with `params`; letters without a value are
+    /// drawn from [1, 10] by a generator seeded by `seed`.
+    pub fn prepare(
+        equation: &str,
+        params: &[(String, String)],
+        seed: &[&str],
+    ) -> Result<PreparedGeneral, PrepareError> {
+        let parse_error = |what: &str, text: &str, error| PrepareError::Parse {
+            what: what.to_string(),
+            text: text.to_string(),
+            error,
+        };
+        let read = read_equation(equation, &Context::open(Mode::Equation))
+            .map_err(|e| parse_error("the equation", equation, e))?;
+        let mut rng = Rng::new(seed_of(seed));
+        let mut all: Vec<(String, String)> = params.to_vec();
+        let mut letters = read.value.lhs.symbols();
+        letters.extend(read.value.rhs.symbols());
+        letters.remove("t");
+        for name in &letters {
+            if !all.iter().any(|(n, _)| n == name) {
+                all.push((name.clone(), draw_value(&mut rng, 1.0, 10.0).0));
+            }
         }
-    }
-    let solution = solve_text(equation, None, None, &all).map_err(|e| match e {
-        SolveError::Parse { what, text, error } => parse_error(&what, &text, error),
-        SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
-    })?;
-    let (Some(m), Some(c), Some(k)) = (
-        number(&solution.form.m),
-        number(&solution.form.c),
-        number(&solution.form.k),
-    ) else {
-        return Err(PrepareError::Invalid(
-            "the coefficients must be numbers; give symbols values".to_string(),
-        ));
-    };
-    if answer.trim().is_empty() {
-        return Ok(Outcome::empty());
-    }
-    // The answer may use the equation's letters (their values are
-    // substituted) and any other names as its arbitrary constants.
-    let mut ctx = Context::open(Mode::Answer);
-    ctx.dependent = solution.form.dependent.clone();
-    let reading = match read_answer(answer, &ctx) {
-        Ok(r) => r,
-        Err(e) => return Ok(Outcome::unparsed(answer, &e)),
-    };
-    let mut values: BTreeMap<String, Expr> = BTreeMap::new();
-    for (name, text) in &all {
-        if let Ok(r) = crate::syntax::read_expression(text, &Context::open(Mode::Expression)) {
-            values.insert(name.clone(), r.value);
+        let solution = solve_text(equation, None, None, &all).map_err(|e| match e {
+            SolveError::Parse { what, text, error } => parse_error(&what, &text, error),
+            SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
+        })?;
+        let (Some(m), Some(c), Some(k)) = (
+            number(&solution.form.m),
+            number(&solution.form.c),
+            number(&solution.form.k),
+        ) else {
+            return Err(PrepareError::Invalid(
+                "the coefficients must be numbers; give symbols values".to_string(),
+            ));
+        };
+        let mut values: BTreeMap<String, Expr> = BTreeMap::new();
+        for (name, text) in &all {
+            if let Ok(r) = crate::syntax::read_expression(text, &Context::open(Mode::Expression)) {
+                values.insert(name.clone(), r.value);
+            }
         }
-    }
-    let e = reading.value.substitute(&values);
-    let interpreted = ascii(&reading.value);
-    let constants: Vec<String> = e.symbols().into_iter().filter(|s| s != "t").collect();
-    let mut variables: Vec<&str> = vec!["t"];
-    variables.extend(constants.iter().map(String::as_str));
-    // Reading, differentiating and compiling the answer (and the partial
-    // derivatives by its constants below) share one work budget; past it
-    // the answer is refused as too complex, like a function answer.
-    let budget = Budget::answer();
-    let compile = |x: &Expr| Program::compile_within(x, &variables, &budget);
-    let derivatives = gate(&e, &ANSWER_LIMITS).and_then(|_| {
-        let velocity = differentiate_within(&e, "t", "t", &budget)?;
-        let acceleration = differentiate_within(&velocity, "t", "t", &budget)?;
-        Ok::<_, TooComplex>((velocity, acceleration))
-    });
-    let (velocity, acceleration) = match derivatives {
-        Ok(d) => d,
-        Err(refused) => return Ok(refusal(&refused.reason, &interpreted)),
-    };
-    let programs = compile(&e).and_then(|y| Ok((y, compile(&velocity)?, compile(&acceleration)?)));
-    let (y, yd, ydd) = match programs {
-        Ok(p) => p,
-        Err(err) => return settle(err, &interpreted),
-    };
-    let evaluations = (DRAWS * POINTS) as u64 * (y.len() + yd.len() + ydd.len()) as u64;
-    if budget.charge(evaluations).is_err() {
-        return Ok(refusal(
-            &budget.exhausted(Stage::Evaluating).reason,
-            &interpreted,
-        ));
+        let (roots, scales, end) = motion_span(&solution);
+        Ok(PreparedGeneral {
+            values,
+            dependent: solution.form.dependent.clone(),
+            mck: (m, c, k),
+            roots,
+            scales,
+            end,
+            rng,
+        })
     }
 
-    let (roots, scales, end) = motion_span(&solution);
-    let mut checks = vec![read_as(&interpreted)];
-    let constants_ok = constants.len() >= 2;
-    checks.push(Check {
-        kind: CheckKind::Constants,
-        passed: constants_ok,
-        finding: Finding::Constants {
-            names: constants.clone(),
-        },
-    });
-    // The equation, for several values of the constants.
-    let mut worst: f64 = 0.0;
-    let mut args = vec![0.0; variables.len()];
-    for _ in 0..DRAWS {
-        for slot in args.iter_mut().skip(1) {
-            let v = rng.range(0.5, 2.0);
-            *slot = if rng.unit() < 0.5 { -v } else { v };
+    /// Checks one answer, right when it solves the equation to `tolerance`
+    /// (relative) for every value of its constants and reaches every initial
+    /// state.
+    pub fn check(&self, answer: &str, tolerance: f64) -> Result<Outcome, PrepareError> {
+        let (m, c, k) = self.mck;
+        let (roots, scales, end) = (&self.roots, &self.scales, self.end);
+        let mut rng = self.rng.clone();
+        if answer.trim().is_empty() {
+            return Ok(Outcome::empty());
         }
-        let times = sample_times(&scales, end, POINTS, &mut rng);
-        let mut size: f64 = 0.0;
-        let mut largest: f64 = 0.0;
-        for t in times {
-            args[0] = t;
-            let (a, b, cc) = (ydd.eval(&args), yd.eval(&args), y.eval(&args));
-            let residual = m * a + c * b + k * cc;
-            size = size.max((m * a).abs() + (c * b).abs() + (k * cc).abs());
-            largest = if residual.is_finite() {
-                largest.max(residual.abs())
-            } else {
-                f64::INFINITY
-            };
+        // The answer may use the equation's letters (their values are
+        // substituted) and any other names as its arbitrary constants.
+        let mut ctx = Context::open(Mode::Answer);
+        ctx.dependent = self.dependent.clone();
+        let reading = match read_answer(answer, &ctx) {
+            Ok(r) => r,
+            Err(e) => return Ok(Outcome::unparsed(answer, &e)),
+        };
+        let e = reading.value.substitute(&self.values);
+        let interpreted = ascii(&reading.value);
+        let constants: Vec<String> = e.symbols().into_iter().filter(|s| s != "t").collect();
+        let mut variables: Vec<&str> = vec!["t"];
+        variables.extend(constants.iter().map(String::as_str));
+        // Reading, differentiating and compiling the answer (and the partial
+        // derivatives by its constants below) share one work budget; past it
+        // the answer is refused as too complex, like a function answer.
+        let budget = Budget::answer();
+        let compile = |x: &Expr| Program::compile_within(x, &variables, &budget);
+        let derivatives = gate(&e, &ANSWER_LIMITS).and_then(|_| {
+            let velocity = differentiate_within(&e, "t", "t", &budget)?;
+            let acceleration = differentiate_within(&velocity, "t", "t", &budget)?;
+            Ok::<_, TooComplex>((velocity, acceleration))
+        });
+        let (velocity, acceleration) = match derivatives {
+            Ok(d) => d,
+            Err(refused) => return Ok(refusal(&refused.reason, &interpreted)),
+        };
+        let programs =
+            compile(&e).and_then(|y| Ok((y, compile(&velocity)?, compile(&acceleration)?)));
+        let (y, yd, ydd) = match programs {
+            Ok(p) => p,
+            Err(err) => return settle(err, &interpreted),
+        };
+        let evaluations = (DRAWS * POINTS) as u64 * (y.len() + yd.len() + ydd.len()) as u64;
+        if budget.charge(evaluations).is_err() {
+            return Ok(refusal(
+                &budget.exhausted(Stage::Evaluating).reason,
+                &interpreted,
+            ));
         }
-        worst = worst.max(if size > 0.0 { largest / size } else { largest });
-    }
-    let ode_ok = worst <= tolerance;
-    checks.push(Check {
-        kind: CheckKind::Equation,
-        passed: ode_ok,
-        finding: Finding::Residual {
-            relative: worst,
-            at: None,
-            general: true,
-        },
-    });
-    // Every initial state is reachable: rank 2 of ∂(x(0), x'(0))/∂(constants).
-    let mut rank_ok = false;
-    if constants_ok {
-        args[0] = 0.0;
-        let mut columns = Vec::new();
-        for name in &constants {
-            let partials = differentiate_within(&e, name, "t", &budget)
-                .and_then(|de| Ok((de, differentiate_within(&velocity, name, "t", &budget)?)));
-            let (de, dve) = match partials {
-                Ok(p) => p,
-                Err(refused) => return Ok(refusal(&refused.reason, &interpreted)),
-            };
-            let (dy, dv) = match compile(&de).and_then(|dy| Ok((dy, compile(&dve)?))) {
-                Ok(p) => p,
-                Err(err) => return settle(err, &interpreted),
-            };
-            columns.push((dy.eval(&args), dv.eval(&args)));
+
+        let mut checks = vec![read_as(&interpreted)];
+        let constants_ok = constants.len() >= 2;
+        checks.push(Check {
+            kind: CheckKind::Constants,
+            passed: constants_ok,
+            finding: Finding::Constants {
+                names: constants.clone(),
+            },
+        });
+        // The equation, for several values of the constants.
+        let mut worst: f64 = 0.0;
+        let mut args = vec![0.0; variables.len()];
+        for _ in 0..DRAWS {
+            for slot in args.iter_mut().skip(1) {
+                let v = rng.range(0.5, 2.0);
+                *slot = if rng.unit() < 0.5 { -v } else { v };
+            }
+            let times = sample_times(scales, end, POINTS, &mut rng);
+            let mut size: f64 = 0.0;
+            let mut largest: f64 = 0.0;
+            for t in times {
+                args[0] = t;
+                let (a, b, cc) = (ydd.eval(&args), yd.eval(&args), y.eval(&args));
+                let residual = m * a + c * b + k * cc;
+                size = size.max((m * a).abs() + (c * b).abs() + (k * cc).abs());
+                largest = if residual.is_finite() {
+                    largest.max(residual.abs())
+                } else {
+                    f64::INFINITY
+                };
+            }
+            worst = worst.max(if size > 0.0 { largest / size } else { largest });
         }
-        for i in 0..columns.len() {
-            for j in i + 1..columns.len() {
-                let (a, b) = (columns[i], columns[j]);
-                let det = a.0 * b.1 - a.1 * b.0;
-                let scale = (a.0.hypot(a.1)) * (b.0.hypot(b.1));
-                if scale > 0.0 && (det / scale).abs() > 1e-6 {
-                    rank_ok = true;
+        let ode_ok = worst <= tolerance;
+        checks.push(Check {
+            kind: CheckKind::Equation,
+            passed: ode_ok,
+            finding: Finding::Residual {
+                relative: worst,
+                at: None,
+                general: true,
+            },
+        });
+        // Every initial state is reachable: rank 2 of ∂(x(0), x'(0))/∂(constants).
+        let mut rank_ok = false;
+        if constants_ok {
+            args[0] = 0.0;
+            let mut columns = Vec::new();
+            for name in &constants {
+                let partials = differentiate_within(&e, name, "t", &budget)
+                    .and_then(|de| Ok((de, differentiate_within(&velocity, name, "t", &budget)?)));
+                let (de, dve) = match partials {
+                    Ok(p) => p,
+                    Err(refused) => return Ok(refusal(&refused.reason, &interpreted)),
+                };
+                let (dy, dv) = match compile(&de).and_then(|dy| Ok((dy, compile(&dve)?))) {
+                    Ok(p) => p,
+                    Err(err) => return settle(err, &interpreted),
+                };
+                columns.push((dy.eval(&args), dv.eval(&args)));
+            }
+            for i in 0..columns.len() {
+                for j in i + 1..columns.len() {
+                    let (a, b) = (columns[i], columns[j]);
+                    let det = a.0 * b.1 - a.1 * b.0;
+                    let scale = (a.0.hypot(a.1)) * (b.0.hypot(b.1));
+                    if scale > 0.0 && (det / scale).abs() > 1e-6 {
+                        rank_ok = true;
+                    }
                 }
             }
         }
-    }
-    checks.push(Check {
-        kind: CheckKind::General,
-        passed: rank_ok,
-        finding: Finding::Reach { reached: rank_ok },
-    });
-    let correct = ode_ok && rank_ok;
-    let mut feedback = Vec::new();
-    if correct {
-        feedback.push(Feedback::CorrectGeneral);
-    } else {
-        if !ode_ok {
-            let listed: Vec<(f64, f64)> = roots.iter().map(|z| (z.re, z.im.abs())).collect();
-            feedback.push(Feedback::NotAGeneralSolution {
-                roots: Secret(listed),
-            });
+        checks.push(Check {
+            kind: CheckKind::General,
+            passed: rank_ok,
+            finding: Finding::Reach { reached: rank_ok },
+        });
+        let correct = ode_ok && rank_ok;
+        let mut feedback = Vec::new();
+        if correct {
+            feedback.push(Feedback::CorrectGeneral);
+        } else {
+            if !ode_ok {
+                let listed: Vec<(f64, f64)> = roots.iter().map(|z| (z.re, z.im.abs())).collect();
+                feedback.push(Feedback::NotAGeneralSolution {
+                    roots: Secret(listed),
+                });
+            }
+            if !constants_ok {
+                feedback.push(Feedback::TooFewConstants {
+                    found: constants.len(),
+                });
+            } else if !rank_ok {
+                feedback.push(Feedback::DependentTerms);
+            }
         }
-        if !constants_ok {
-            feedback.push(Feedback::TooFewConstants {
-                found: constants.len(),
-            });
-        } else if !rank_ok {
-            feedback.push(Feedback::DependentTerms);
-        }
+        let mut outcome = Outcome {
+            correct,
+            score: if correct { 1.0 } else { 0.0 },
+            interpreted: Some(interpreted),
+            feedback,
+            checks,
+            too_complex: None,
+        };
+        outcome.warn(&reading.warnings);
+        Ok(outcome)
     }
-    let mut outcome = Outcome {
-        correct,
-        score: if correct { 1.0 } else { 0.0 },
-        interpreted: Some(interpreted),
-        feedback,
-        checks,
-        too_complex: None,
-    };
-    outcome.warn(&reading.warnings);
-    Ok(outcome)
 }

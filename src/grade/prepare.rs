@@ -10,7 +10,7 @@ use super::variant::{Drawer, Variants};
 use crate::check::equation::PreparedEquation;
 use crate::check::formula::PreparedFormula;
 use crate::check::function::{FunctionSpec, PreparedFunction};
-use crate::check::general::check_general;
+use crate::check::general::PreparedGeneral;
 use crate::check::number::{check_number_spec, MissingUnit, NumberSpec};
 use crate::check::regime::check_regime;
 use crate::check::roots::PreparedRoots;
@@ -43,14 +43,10 @@ pub enum Reference {
     },
     /// A general solution of an equation.
     General {
-        /// The equation.
-        equation: String,
-        /// Values of its symbols.
-        params: Vec<(String, String)>,
+        /// The equation, solved once.
+        prepared: PreparedGeneral,
         /// The residual tolerance.
         tolerance: f64,
-        /// The check's seed (exercise, part).
-        seed: [String; 2],
     },
     /// The characteristic roots.
     Roots(PreparedRoots),
@@ -160,27 +156,6 @@ pub fn prepare_part(
     exercise: &Exercise,
     index: usize,
     values: &BTreeMap<String, Expr>,
-) -> Result<PreparedPart, ExerciseError> {
-    prepare_part_checked(exercise, index, values, true)
-}
-
-/// [`prepare_part`] for one student's draw of an exercise whose specimen draw
-/// has already been prepared (and so checked): the checks that would only
-/// repeat work each answer does anyway (solving a `general` part's equation)
-/// are left to the answers, where a failure is an error row.
-pub fn prepare_variant_part(
-    exercise: &Exercise,
-    index: usize,
-    values: &BTreeMap<String, Expr>,
-) -> Result<PreparedPart, ExerciseError> {
-    prepare_part_checked(exercise, index, values, false)
-}
-
-fn prepare_part_checked(
-    exercise: &Exercise,
-    index: usize,
-    values: &BTreeMap<String, Expr>,
-    check: bool,
 ) -> Result<PreparedPart, ExerciseError> {
     let part = &exercise.parts[index];
     let tolerance = part.tolerance_or_default();
@@ -293,16 +268,13 @@ fn prepare_part_checked(
         }
         PartSpec::General { equation, params } => {
             let params: Vec<(String, String)> = with_drawn(params, values).into_iter().collect();
-            // Solving the equation once now finds a bad reference when the file loads.
-            if check {
-                check_general(equation, &params, "", tolerance, &seed)
-                    .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
-            }
+            // Solved once here, for every answer; a bad reference is found when the
+            // file loads.
+            let prepared = PreparedGeneral::prepare(equation, &params, &seed)
+                .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
             Reference::General {
-                equation: equation.clone(),
-                params,
+                prepared,
                 tolerance,
-                seed: [exercise.id.clone(), part.id.clone()],
             }
         }
         PartSpec::Roots {
@@ -475,26 +447,21 @@ impl PreparedPart {
             ),
             Reference::Regime { accepted, sides } => check_regime(answer, accepted, sides.clone()),
             Reference::General {
-                equation,
-                params,
+                prepared,
                 tolerance,
-                seed,
-            } => {
-                let seed = [seed[0].as_str(), seed[1].as_str()];
-                match check_general(equation, params, answer, *tolerance, &seed) {
-                    Ok(outcome) => outcome,
-                    Err(e) => Outcome {
-                        correct: false,
-                        score: 0.0,
-                        interpreted: None,
-                        feedback: vec![Feedback::RowError {
-                            reason: format!("the reference cannot be prepared: {e}"),
-                        }],
-                        checks: Vec::new(),
-                        too_complex: None,
-                    },
-                }
-            }
+            } => match prepared.check(answer, *tolerance) {
+                Ok(outcome) => outcome,
+                Err(e) => Outcome {
+                    correct: false,
+                    score: 0.0,
+                    interpreted: None,
+                    feedback: vec![Feedback::RowError {
+                        reason: format!("the reference cannot be prepared: {e}"),
+                    }],
+                    checks: Vec::new(),
+                    too_complex: None,
+                },
+            },
             Reference::Roots(r) => r.check(answer),
             Reference::Equation(e) => e.check(answer),
         }

@@ -9,7 +9,7 @@
 
 use super::{Drawer, Variant};
 use crate::grade::exercise::{Exercise, ExerciseError};
-use crate::grade::prepare::{prepare_variant_part, PreparedExercise, PreparedPart};
+use crate::grade::prepare::{prepare_part, PreparedExercise, PreparedPart};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashMap};
 
@@ -67,7 +67,7 @@ impl Variants {
         part: usize,
         variant: &Variant,
     ) -> Result<PreparedPart, ExerciseError> {
-        prepare_variant_part(&self.exercise, part, &variant.map())
+        prepare_part(&self.exercise, part, &variant.map())
     }
 }
 
