@@ -9,7 +9,7 @@ use super::points::sample_times;
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::motion_span;
-use crate::ode::{solve_text, SolveError};
+use crate::ode::{RecentSolves, SolveError};
 use crate::symbolic::budget::{gate, Budget, Complexity, Stage, TooComplex, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate_within;
@@ -90,6 +90,16 @@ impl PreparedGeneral {
         params: &[(String, String)],
         seed: &[&str],
     ) -> Result<PreparedGeneral, PrepareError> {
+        Self::prepare_with(equation, params, seed, &RecentSolves::none())
+    }
+
+    /// [`PreparedGeneral::prepare`], solving through `solves`.
+    pub fn prepare_with(
+        equation: &str,
+        params: &[(String, String)],
+        seed: &[&str],
+        solves: &RecentSolves,
+    ) -> Result<PreparedGeneral, PrepareError> {
         let parse_error = |what: &str, text: &str, error| PrepareError::Parse {
             what: what.to_string(),
             text: text.to_string(),
@@ -107,7 +117,7 @@ impl PreparedGeneral {
                 all.push((name.clone(), draw_value(&mut rng, 1.0, 10.0).0));
             }
         }
-        let solution = solve_text(equation, None, None, &all).map_err(|e| match e {
+        let solution = solves.solve_text(equation, None, None, &all).map_err(|e| match e {
             SolveError::Parse { what, text, error } => parse_error(&what, &text, error),
             SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
         })?;

@@ -10,7 +10,7 @@
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::{read_as, Outcome, PrepareError};
-use crate::ode::{solve_text, SolveError};
+use crate::ode::{RecentSolves, SolveError};
 use crate::symbolic::eval::eval_complex;
 use crate::symbolic::print::ascii;
 use crate::symbolic::Expr;
@@ -73,7 +73,17 @@ impl PreparedRoots {
         params: &[(String, String)],
         tolerance: f64,
     ) -> Result<PreparedRoots, PrepareError> {
-        let solution = solve_text(equation, None, None, params).map_err(|e| match e {
+        Self::from_equation_with(equation, params, tolerance, &RecentSolves::none())
+    }
+
+    /// [`PreparedRoots::from_equation`], solving through `solves`.
+    pub fn from_equation_with(
+        equation: &str,
+        params: &[(String, String)],
+        tolerance: f64,
+        solves: &RecentSolves,
+    ) -> Result<PreparedRoots, PrepareError> {
+        let solution = solves.solve_text(equation, None, None, params).map_err(|e| match e {
             SolveError::Parse { what, text, error } => PrepareError::Parse { what, text, error },
             SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
         })?;

@@ -15,7 +15,7 @@ use crate::check::number::{check_number_spec, MissingUnit, NumberSpec};
 use crate::check::regime::check_regime;
 use crate::check::roots::PreparedRoots;
 use crate::check::{Feedback, FeedbackPolicy, Outcome, PrepareError};
-use crate::ode::{solve_text, Regime, SolveError};
+use crate::ode::{RecentSolves, Regime, SolveError};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
 use crate::symbolic::print::{ascii, unicode};
 use crate::symbolic::Expr;
@@ -115,6 +115,11 @@ fn blamed_key(error: &PrepareError, default: &str) -> String {
     }
 }
 
+/// How many solves the preparation of one exercise keeps for its next parts
+/// (see [`RecentSolves`]): enough for the parts of a few draws being prepared at
+/// once on every thread.
+pub const RECENT_SOLVES: usize = 64;
+
 /// Prepares every part of `exercise` (for an exercise with a `[draw]`, the
 /// specimen draw's parts and the means to prepare any student's).
 pub fn prepare(exercise: &Exercise) -> Result<PreparedExercise, ExerciseError> {
@@ -127,8 +132,9 @@ pub fn prepare(exercise: &Exercise) -> Result<PreparedExercise, ExerciseError> {
         .map(|d| d.draw("").map())
         .unwrap_or_default();
     let mut parts = Vec::with_capacity(exercise.parts.len());
+    let solves = RecentSolves::new(RECENT_SOLVES);
     for index in 0..exercise.parts.len() {
-        parts.push(prepare_part(exercise, index, &values)?);
+        parts.push(prepare_part_with(exercise, index, &values, &solves)?);
     }
     Ok(PreparedExercise {
         id: exercise.id.clone(),
@@ -156,6 +162,17 @@ pub fn prepare_part(
     exercise: &Exercise,
     index: usize,
     values: &BTreeMap<String, Expr>,
+) -> Result<PreparedPart, ExerciseError> {
+    prepare_part_with(exercise, index, values, &RecentSolves::none())
+}
+
+/// [`prepare_part`], solving through `solves`: the parts of one draw that read
+/// the same equation solve it once between them.
+pub fn prepare_part_with(
+    exercise: &Exercise,
+    index: usize,
+    values: &BTreeMap<String, Expr>,
+    solves: &RecentSolves,
 ) -> Result<PreparedPart, ExerciseError> {
     let part = &exercise.parts[index];
     let tolerance = part.tolerance_or_default();
@@ -249,7 +266,7 @@ pub fn prepare_part(
                     (vec![regime], None)
                 }
                 (None, Some(equation)) => {
-                    let (accepted, sides) = regime_of(equation, &with_drawn(params, values))
+                    let (accepted, sides) = regime_with(equation, &with_drawn(params, values), solves)
                         .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
                     (accepted, Some(sides))
                 }
@@ -270,7 +287,7 @@ pub fn prepare_part(
             let params: Vec<(String, String)> = with_drawn(params, values).into_iter().collect();
             // Solved once here, for every answer; a bad reference is found when the
             // file loads.
-            let prepared = PreparedGeneral::prepare(equation, &params, &seed)
+            let prepared = PreparedGeneral::prepare_with(equation, &params, &seed, solves)
                 .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
             Reference::General {
                 prepared,
@@ -286,7 +303,7 @@ pub fn prepare_part(
                 (Some(equation), _) => {
                     let params: Vec<(String, String)> =
                         with_drawn(params, values).into_iter().collect();
-                    PreparedRoots::from_equation(equation, &params, tolerance)
+                    PreparedRoots::from_equation_with(equation, &params, tolerance, solves)
                         .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?
                 }
                 (None, Some(answer)) => {
@@ -392,9 +409,18 @@ pub fn regime_of(
     equation: &str,
     params: &std::collections::BTreeMap<String, String>,
 ) -> Result<(Vec<Regime>, (String, String)), PrepareError> {
+    regime_with(equation, params, &RecentSolves::none())
+}
+
+/// [`regime_of`], solving through `solves`.
+fn regime_with(
+    equation: &str,
+    params: &std::collections::BTreeMap<String, String>,
+    solves: &RecentSolves,
+) -> Result<(Vec<Regime>, (String, String)), PrepareError> {
     let params: Vec<(String, String)> =
         params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
-    let solution = solve_text(equation, None, None, &params).map_err(|e| match e {
+    let solution = solves.solve_text(equation, None, None, &params).map_err(|e| match e {
         SolveError::Parse { what, text, error } => PrepareError::Parse { what, text, error },
         SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
     })?;

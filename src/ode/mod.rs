@@ -17,6 +17,7 @@ mod closed_form;
 pub mod companion;
 pub mod linear;
 pub mod model;
+pub mod recent;
 pub mod regime;
 pub mod scales;
 pub mod solve;
@@ -28,6 +29,7 @@ pub use model::{
     AmplitudePhase, Case, Motion, Note, Quantities, Quantity, Rewrite, RewriteReason, Root,
     Solution, SolveOptions,
 };
+pub use recent::RecentSolves;
 pub use regime::Regime;
 pub use solve::solve;
 pub use steps::Step;

@@ -9,7 +9,10 @@
 
 use super::{Drawer, Variant};
 use crate::grade::exercise::{Exercise, ExerciseError};
-use crate::grade::prepare::{prepare_part, PreparedExercise, PreparedPart};
+use crate::grade::prepare::{
+    prepare_part, prepare_part_with, PreparedExercise, PreparedPart, RECENT_SOLVES,
+};
+use crate::ode::RecentSolves;
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashMap};
 
@@ -68,6 +71,16 @@ impl Variants {
         variant: &Variant,
     ) -> Result<PreparedPart, ExerciseError> {
         prepare_part(&self.exercise, part, &variant.map())
+    }
+
+    /// [`Variants::prepare_part`], solving through `solves`.
+    pub fn prepare_part_with(
+        &self,
+        part: usize,
+        variant: &Variant,
+        solves: &RecentSolves,
+    ) -> Result<PreparedPart, ExerciseError> {
+        prepare_part_with(&self.exercise, part, &variant.map(), solves)
     }
 }
 
@@ -147,18 +160,29 @@ impl<'a> Draws<'a> {
                 },
             );
         }
-        let jobs: Vec<(usize, &Variant)> = representatives
-            .iter()
-            .enumerate()
-            .flat_map(|(p, vs)| vs.iter().map(move |v| (p, *v)))
+        // Slot-major: the parts of one draw are prepared one after another on one
+        // thread, so those that read the same equation with the same values (a
+        // regime, a roots and a general part) find it solved in `solves`. Within a
+        // part, slots keep their order.
+        let most = representatives.iter().map(Vec::len).max().unwrap_or(0);
+        let jobs: Vec<(usize, &Variant)> = (0..most)
+            .flat_map(|s| {
+                representatives
+                    .iter()
+                    .enumerate()
+                    .filter_map(move |(p, vs)| vs.get(s).map(|v| (p, *v)))
+            })
             .collect();
+        let solves = RecentSolves::new(RECENT_SOLVES);
         // Each student's part keeps the policy of the class's part, which a run
         // may have set (`grade --feedback`).
         let policy = |p: usize| prepared.parts.get(p).map(|part| part.policy);
         let references: Vec<Result<PreparedPart, String>> = jobs
             .par_iter()
             .map(|(p, v)| {
-                let mut part = variants.prepare_part(*p, v).map_err(|e| e.to_string())?;
+                let mut part = variants
+                    .prepare_part_with(*p, v, &solves)
+                    .map_err(|e| e.to_string())?;
                 if let Some(policy) = policy(*p) {
                     part.policy = policy;
                 }
