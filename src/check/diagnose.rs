@@ -36,6 +36,21 @@ fn solved(m: Expr, c: Expr, k: Expr, x0: &Expr, v0: &Expr) -> Option<Program> {
     Program::compile(&p, &["t"]).ok()
 }
 
+/// The wrong solution of another initial value problem (see [`solved`]), solved
+/// the first time an answer is compared with it. Most references meet no wrong
+/// answer that gets this far down the list, and an exact solve costs more than
+/// the rest of the list together. Where the problem has no solution the formula
+/// is NaN everywhere, which no answer agrees with, as if it were not listed.
+fn wrong_solved(mistake: Mistake, [m, c, k, x0, v0]: [Expr; 5]) -> WrongSolution {
+    let program = std::sync::OnceLock::new();
+    wrong(mistake, move |t| {
+        program
+            .get_or_init(|| solved(m.clone(), c.clone(), k.clone(), &x0, &v0))
+            .as_ref()
+            .map_or(f64::NAN, |p: &Program| p.eval(&[t]))
+    })
+}
+
 /// The wrong solutions for the reference `solution` (numeric coefficients,
 /// both initial values, a decided regime). Only mistakes whose wrong
 /// solution differs from the right one are listed (with no damping,
@@ -70,17 +85,16 @@ pub fn mistakes(solution: &Solution, x0: f64, v0: f64) -> Vec<WrongSolution> {
         return out;
     };
     if v0 != 0.0 {
-        if let Some(p) = solved(
-            form.m.clone(),
-            form.c.clone(),
-            form.k.clone(),
-            x0_exact,
-            &Expr::int(0),
-        ) {
-            out.push(wrong(Mistake::VelocityIgnored { v0 }, move |t| {
-                p.eval(&[t])
-            }));
-        }
+        out.push(wrong_solved(
+            Mistake::VelocityIgnored { v0 },
+            [
+                form.m.clone(),
+                form.c.clone(),
+                form.k.clone(),
+                x0_exact.clone(),
+                Expr::int(0),
+            ],
+        ));
     }
     match regime {
         Regime::Underdamped | Regime::Undamped => {
@@ -162,15 +176,16 @@ pub fn mistakes(solution: &Solution, x0: f64, v0: f64) -> Vec<WrongSolution> {
     // "Forgot to divide by m": the solution of x'' + c x' + k x = 0.
     if let Some(m) = value(&form.m).filter(|m| m.is_finite() && *m > 0.0 && (m - 1.0).abs() > 1e-12)
     {
-        if let Some(p) = solved(
-            Expr::int(1),
-            form.c.clone(),
-            form.k.clone(),
-            x0_exact,
-            v0_exact,
-        ) {
-            out.push(wrong(Mistake::MassIgnored { m }, move |t| p.eval(&[t])));
-        }
+        out.push(wrong_solved(
+            Mistake::MassIgnored { m },
+            [
+                Expr::int(1),
+                form.c.clone(),
+                form.k.clone(),
+                x0_exact.clone(),
+                v0_exact.clone(),
+            ],
+        ));
     }
     out
 }

@@ -117,10 +117,12 @@ impl PreparedGeneral {
                 all.push((name.clone(), draw_value(&mut rng, 1.0, 10.0).0));
             }
         }
-        let solution = solves.solve_text(equation, None, None, &all).map_err(|e| match e {
-            SolveError::Parse { what, text, error } => parse_error(&what, &text, error),
-            SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
-        })?;
+        let solution = solves
+            .solve_text(equation, None, None, &all)
+            .map_err(|e| match e {
+                SolveError::Parse { what, text, error } => parse_error(&what, &text, error),
+                SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
+            })?;
         let (Some(m), Some(c), Some(k)) = (
             number(&solution.form.m),
             number(&solution.form.c),

@@ -83,10 +83,14 @@ impl PreparedRoots {
         tolerance: f64,
         solves: &RecentSolves,
     ) -> Result<PreparedRoots, PrepareError> {
-        let solution = solves.solve_text(equation, None, None, params).map_err(|e| match e {
-            SolveError::Parse { what, text, error } => PrepareError::Parse { what, text, error },
-            SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
-        })?;
+        let solution = solves
+            .solve_text(equation, None, None, params)
+            .map_err(|e| match e {
+                SolveError::Parse { what, text, error } => {
+                    PrepareError::Parse { what, text, error }
+                }
+                SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
+            })?;
         let values = solution
             .roots
             .as_ref()

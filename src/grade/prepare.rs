@@ -266,8 +266,10 @@ pub fn prepare_part_with(
                     (vec![regime], None)
                 }
                 (None, Some(equation)) => {
-                    let (accepted, sides) = regime_with(equation, &with_drawn(params, values), solves)
-                        .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
+                    let (accepted, sides) =
+                        regime_with(equation, &with_drawn(params, values), solves).map_err(
+                            |e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e),
+                        )?;
                     (accepted, Some(sides))
                 }
                 (None, None) => {
@@ -420,10 +422,12 @@ fn regime_with(
 ) -> Result<(Vec<Regime>, (String, String)), PrepareError> {
     let params: Vec<(String, String)> =
         params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
-    let solution = solves.solve_text(equation, None, None, &params).map_err(|e| match e {
-        SolveError::Parse { what, text, error } => PrepareError::Parse { what, text, error },
-        SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
-    })?;
+    let solution = solves
+        .solve_text(equation, None, None, &params)
+        .map_err(|e| match e {
+            SolveError::Parse { what, text, error } => PrepareError::Parse { what, text, error },
+            SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
+        })?;
     let motion = solution.motion.ok_or_else(|| {
         PrepareError::Invalid(format!(
             "the regime of `{equation}` depends on symbols; give them values"

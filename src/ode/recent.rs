@@ -13,7 +13,12 @@ use std::collections::VecDeque;
 use std::sync::{Arc, Mutex};
 
 /// What a solve reads: the equation, x(0), x'(0) and the parameters, as typed.
-type Key = (String, Option<String>, Option<String>, Vec<(String, String)>);
+type Key = (
+    String,
+    Option<String>,
+    Option<String>,
+    Vec<(String, String)>,
+);
 
 /// The last `capacity` solves and their results (errors included).
 pub struct RecentSolves {
@@ -54,7 +59,10 @@ impl RecentSolves {
         // entries are whole either way.
         let found = {
             let kept = self.kept.lock().unwrap_or_else(|p| p.into_inner());
-            kept.iter().rev().find(|(k, _)| same(k)).map(|(_, r)| r.clone())
+            kept.iter()
+                .rev()
+                .find(|(k, _)| same(k))
+                .map(|(_, r)| r.clone())
         };
         if let Some(result) = found {
             return (*result).clone();
@@ -94,7 +102,9 @@ mod tests {
         // Other values, other initial values: other solutions.
         let other = recent.solve_text(eq, None, None, &p("5")).unwrap();
         assert_ne!(other.regime, first.regime);
-        let with_iv = recent.solve_text(eq, Some("1"), Some("0"), &p("1")).unwrap();
+        let with_iv = recent
+            .solve_text(eq, Some("1"), Some("0"), &p("1"))
+            .unwrap();
         assert!(with_iv.particular.is_some() && first.particular.is_none());
         assert_eq!(recent.kept.lock().unwrap().len(), 2);
         // Errors are kept and returned as they were.

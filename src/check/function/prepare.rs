@@ -8,7 +8,8 @@ use crate::check::PrepareError;
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::motion_span;
 use crate::ode::{solve_text, SolveError};
-use crate::symbolic::compile::{Program, Scratch};
+use crate::symbolic::budget::Budget;
+use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate;
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::print::ascii;
@@ -167,8 +168,13 @@ impl PreparedFunction {
         let (_, scales, horizon_end) = motion_span(&solution);
         let end = until.unwrap_or(horizon_end);
         let reference = compile_t(&particular)?;
-        let (size, velocity_size) =
-            motion_sizes(&reference, &compile_t(&velocity)?, &scales, end, x0v, v0v);
+        let (size, velocity_size) = motion_sizes(
+            &compile_motion(&particular, &velocity)?,
+            &scales,
+            end,
+            x0v,
+            v0v,
+        );
         if solution.regime.is_none() {
             return Err(PrepareError::Invalid(
                 "the regime is not decided".to_string(),
@@ -219,8 +225,13 @@ impl PreparedFunction {
         let end = until.unwrap_or(10.0);
         let scales = vec![end / 100.0, end / 10.0, end];
         let compiled = compile_t(&reference)?;
-        let (size, velocity_size) =
-            motion_sizes(&compiled, &compile_t(&velocity)?, &scales, end, x0, v0);
+        let (size, velocity_size) = motion_sizes(
+            &compile_motion(&reference, &velocity)?,
+            &scales,
+            end,
+            x0,
+            v0,
+        );
         let draw = Draw {
             values,
             reference: compiled,
@@ -245,42 +256,45 @@ const SIZE_GRID: usize = 64;
 /// t = 0 and on a fixed grid (log-spaced around every time scale, uniform
 /// over the horizon). Computed once per part, so every student's answer is
 /// judged against the same size; a motion that is 0 everywhere has size 1.
-fn motion_sizes(
-    reference: &Program,
-    velocity: &Program,
-    scales: &[f64],
-    end: f64,
-    x0: f64,
-    v0: f64,
-) -> (f64, f64) {
+/// `motion` computes x(t) and x'(t) together ([`compile_motion`]), sharing
+/// their exponentials and sines.
+fn motion_sizes(motion: &Program, scales: &[f64], end: f64, x0: f64, v0: f64) -> (f64, f64) {
     let mut times = vec![0.0];
     for s in scales {
         let (lo, hi) = ((s / 10.0).ln(), (s * 3.0).min(end).max(s / 5.0).ln());
         times.extend((0..SIZE_GRID).map(|i| (lo + (hi - lo) * i as f64 / SIZE_GRID as f64).exp()));
     }
     times.extend((1..=SIZE_GRID * 4).map(|i| end * i as f64 / (SIZE_GRID * 4) as f64));
-    let mut stack = reference.new_stack();
-    let largest = |p: &Program, start: f64, stack: &mut Scratch| {
-        times
-            .iter()
-            .filter(|&&t| t <= end)
-            .map(|&t| p.eval_with(&[t], stack).abs())
-            .filter(|v| v.is_finite())
-            .fold(start.abs(), f64::max)
-    };
-    let size = largest(reference, x0, &mut stack);
+    let mut stack = motion.new_stack();
+    let (mut size, mut velocity_size) = (x0.abs(), v0.abs());
+    let mut at = [f64::NAN; 2];
+    for &t in times.iter().filter(|&&t| t <= end) {
+        motion.eval_all_with(&[t], &mut stack, &mut at);
+        let [x, v] = at.map(f64::abs);
+        if x.is_finite() {
+            size = size.max(x);
+        }
+        if v.is_finite() {
+            velocity_size = velocity_size.max(v);
+        }
+    }
     let size = if size > 0.0 && size.is_finite() {
         size
     } else {
         1.0
     };
-    let velocity_size = largest(velocity, v0, &mut stack);
     let velocity_size = if velocity_size > 0.0 && velocity_size.is_finite() {
         velocity_size
     } else {
         size
     };
     (size, velocity_size)
+}
+
+/// x(t) and x'(t) as one program of two outputs, for [`motion_sizes`].
+fn compile_motion(x: &Expr, velocity: &Expr) -> Result<Program, PrepareError> {
+    Program::compile_all(&[x, velocity], &["t"], &Budget::new(u64::MAX))
+        .map_err(|err| PrepareError::Invalid(err.to_string()))
 }
 
 fn compile_t(e: &Expr) -> Result<Program, PrepareError> {
