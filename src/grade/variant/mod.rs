@@ -28,7 +28,7 @@ pub use template::{value_text, Format, Template, TemplateError};
 
 use super::exercise::{DrawSource, Exercise, ExerciseError, Part, PartSpec, Scope};
 use crate::numeric::random::{seed_of, Rng};
-use crate::symbolic::compile::Program;
+use crate::symbolic::compile::{Program, Scratch};
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::print::ascii;
 use crate::symbolic::simplify::simplify;
@@ -317,10 +317,23 @@ impl Drawer {
             .and_then(|d| d.require.first().map(|(_, l)| *l).or(Some(d.line)))
             .unwrap_or(exercise.line);
         if total <= ENUMERATE {
+            // Each drawn name's values as doubles, converted once from the exact
+            // values (as `accepts` converts them) rather than once per combination.
+            let tables: Vec<Vec<f64>> = self
+                .drawn
+                .iter()
+                .zip(&counts)
+                .map(|(&i, &n)| (0..n).map(|k| self.float_value(i, k)).collect())
+                .collect();
             let mut feasible = Vec::new();
             let mut index = vec![0u64; counts.len()];
+            let mut floats = vec![0.0; counts.len()];
+            let mut scratch = Scratch::default();
             for _ in 0..total {
-                if self.accepts(&index) {
+                for ((f, table), &k) in floats.iter_mut().zip(&tables).zip(&index) {
+                    *f = table[k as usize];
+                }
+                if self.accepts_at(&index, &floats, &mut scratch) {
                     feasible.push(index.clone());
                 }
                 // The next combination, in mixed radix.
@@ -387,21 +400,35 @@ impl Drawer {
             .collect()
     }
 
+    /// The value of source `i` at grid index `k` as a double: its exact value,
+    /// rounded once.
+    fn float_value(&self, i: usize, k: u64) -> f64 {
+        self.sources[i]
+            .1
+            .value(k)
+            .unwrap_or_else(crate::symbolic::Number::zero)
+            .to_f64()
+    }
+
     /// Whether the combination at `index` satisfies every condition and gives finite
     /// computed values.
     fn accepts(&self, index: &[u64]) -> bool {
-        let exact = self.drawn_values(index);
-        let floats: Vec<f64> = exact
+        let floats: Vec<f64> = self
+            .drawn
             .iter()
-            .map(|(_, e)| match e {
-                Expr::Num(n) => n.to_f64(),
-                _ => f64::NAN,
-            })
+            .zip(index)
+            .map(|(&i, &k)| self.float_value(i, k))
             .collect();
+        self.accepts_at(index, &floats, &mut Scratch::default())
+    }
+
+    /// [`Drawer::accepts`] with the drawn values at `index` given as doubles
+    /// (`floats`), and registers to evaluate in.
+    fn accepts_at(&self, index: &[u64], floats: &[f64], scratch: &mut Scratch) -> bool {
         if !self
             .computed_programs
             .iter()
-            .all(|p| p.eval(&floats).is_finite())
+            .all(|p| p.eval_with(floats, scratch).is_finite())
         {
             return false;
         }
@@ -410,7 +437,8 @@ impl Drawer {
         let mut exact_values = || -> BTreeMap<String, Expr> {
             values
                 .get_or_insert_with(|| {
-                    let mut map: BTreeMap<String, Expr> = exact
+                    let mut map: BTreeMap<String, Expr> = self
+                        .drawn_values(index)
                         .iter()
                         .map(|(i, e)| (self.sources[*i].0.clone(), e.clone()))
                         .collect();
@@ -423,8 +451,8 @@ impl Drawer {
                 .clone()
         };
         self.conditions.iter().all(|c| {
-            let d = c.program.eval(&floats);
-            let size = c.scale.eval(&floats);
+            let d = c.program.eval_with(floats, scratch);
+            let size = c.scale.eval_with(floats, scratch);
             let sign = if d.is_finite() && d.abs() > 1e-9 * size {
                 d.partial_cmp(&0.0)
             } else {
