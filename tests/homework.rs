@@ -633,3 +633,60 @@ fn the_readme_example_of_every_new_key_loads() {
         assert!(g.correct, "{g:?}");
     }
 }
+
+/// A part's references for different draws share their answer templates
+/// (`PreparedPart::share_templates`): a shape met in one student's draw is
+/// derived once for every draw. The verdicts stay those of separate caches,
+/// for right, wrong and too-few-constants answers, typed for either draw, and
+/// in either order.
+#[test]
+fn sharing_templates_across_draws_keeps_every_verdict() {
+    for id in ["hw-underdamped", "hw-critical", "hw-overdamped"] {
+        let e = load(id);
+        let p = prepare(&e).unwrap();
+        let v = p.variants.as_ref().unwrap();
+        for kind in ["function", "general"] {
+            let part = e
+                .parts
+                .iter()
+                .position(|p| p.kind().to_string() == kind)
+                .unwrap();
+            let (a, b) = ("s-first", "s-second");
+            assert_ne!(key_answer(&e, part, a), key_answer(&e, part, b), "{id}");
+            let mut answers = Vec::new();
+            for s in [a, b] {
+                let right = key_answer(&e, part, s);
+                answers.push(right.replacen('-', "+", 1));
+                answers.push(format!("2*({right})"));
+                answers.push(right.replace("C2", "C1"));
+                answers.push(right);
+            }
+            let own = |s: &str| v.prepare_part(part, &v.draw(s)).unwrap();
+            let first = own(a);
+            // b's reference, alone and sharing a's templates: a's answers first
+            // fill the shared cache with their shapes.
+            let alone = own(b);
+            let mut shared = own(b);
+            shared.share_templates(&first);
+            for answer in &answers {
+                let _ = first.check(&e.id, a, answer);
+            }
+            let mut wrong = 0;
+            for answer in answers.iter().rev() {
+                let separate = alone.check(&e.id, b, answer);
+                assert_eq!(
+                    shared.check(&e.id, b, answer),
+                    separate,
+                    "{id} {kind} {answer}"
+                );
+                wrong += usize::from(!separate.correct);
+            }
+            assert!(wrong >= 3, "{id} {kind}: the wrong answers are wrong");
+            // b's own right answer is right against b, shared or not.
+            assert!(
+                shared.check(&e.id, b, &key_answer(&e, part, b)).correct,
+                "{id} {kind}"
+            );
+        }
+    }
+}

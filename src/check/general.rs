@@ -5,19 +5,20 @@
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::function::draw_value;
+use super::function::shapes::{Failure, Shapes};
 use super::points::sample_times;
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::motion_span;
 use crate::ode::{RecentSolves, SolveError};
-use crate::symbolic::budget::{gate, Budget, Complexity, Stage, TooComplex, ANSWER_LIMITS};
-use crate::symbolic::compile::Program;
-use crate::symbolic::diff::differentiate_within;
-use crate::symbolic::eval::{eval_real, EvalError};
+use crate::symbolic::budget::{gate, Budget, Complexity, Stage, ANSWER_LIMITS};
+use crate::symbolic::eval::eval_real;
 use crate::symbolic::print::ascii;
+use crate::symbolic::template::template;
 use crate::symbolic::Expr;
 use crate::syntax::{read_answer, read_equation, Context, Mode};
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 /// How many sets of constant values the equation is checked with.
 const DRAWS: usize = 3;
@@ -28,15 +29,6 @@ fn number(e: &Expr) -> Option<f64> {
     eval_real(e, &Default::default())
         .ok()
         .filter(|v| v.is_finite())
-}
-
-/// A compilation failure of the answer: too complex is the answer's
-/// outcome; anything else (a symbol without a value) is a failure to check.
-fn settle(err: EvalError, interpreted: &str) -> Result<Outcome, PrepareError> {
-    match err {
-        EvalError::TooComplex { reason } => Ok(refusal(&reason, interpreted)),
-        other => Err(PrepareError::Invalid(other.to_string())),
-    }
 }
 
 /// The refusal of an answer read as `interpreted`.
@@ -65,7 +57,7 @@ pub fn check_general(
 /// the equation solved once (its coefficients, its time scales and the values
 /// of its letters), so that each answer pays only for its own reading,
 /// derivatives and evaluation.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct PreparedGeneral {
     /// Every letter's value as typed: the given `params`, then the drawn ones.
     values: BTreeMap<String, Expr>,
@@ -80,6 +72,9 @@ pub struct PreparedGeneral {
     /// The generator after the letters' draws: each check starts from a copy,
     /// so every answer meets the same constants and points.
     rng: Rng,
+    /// The answers' derivatives, compiled once per template; shared by the
+    /// references of one part's draws ([`PreparedGeneral::share_templates`]).
+    shapes: Arc<Shapes>,
 }
 
 impl PreparedGeneral {
@@ -147,7 +142,16 @@ impl PreparedGeneral {
             scales,
             end,
             rng,
+            shapes: Arc::default(),
         })
+    }
+
+    /// Uses the templates of `other`, a reference of the same part for another
+    /// draw, from now on. A template's programs depend only on the template
+    /// (its constants are its own symbols) and the budget; the coefficients and
+    /// times of a draw enter only at evaluation.
+    pub fn share_templates(&mut self, other: &PreparedGeneral) {
+        self.shapes = other.shapes.clone();
     }
 
     /// Checks one answer, right when it solves the equation to `tolerance`
@@ -173,27 +177,36 @@ impl PreparedGeneral {
         let constants: Vec<String> = e.symbols().into_iter().filter(|s| s != "t").collect();
         let mut variables: Vec<&str> = vec!["t"];
         variables.extend(constants.iter().map(String::as_str));
-        // Reading, differentiating and compiling the answer (and the partial
-        // derivatives by its constants below) share one work budget; past it
-        // the answer is refused as too complex, like a function answer.
+        // Differentiating and compiling the answer (and its partial derivatives
+        // by its constants) share one work budget; past it the answer is refused
+        // as too complex, like a function answer. The work is done once per
+        // template (the answer with its numbers as slots; see
+        // `function/shapes.rs`) and charged to every answer of that template.
         let budget = Budget::answer();
-        let compile = |x: &Expr| Program::compile_within(x, &variables, &budget);
-        let derivatives = gate(&e, &ANSWER_LIMITS).and_then(|_| {
-            let velocity = differentiate_within(&e, "t", "t", &budget)?;
-            let acceleration = differentiate_within(&velocity, "t", "t", &budget)?;
-            Ok::<_, TooComplex>((velocity, acceleration))
-        });
-        let (velocity, acceleration) = match derivatives {
-            Ok(d) => d,
-            Err(refused) => return Ok(refusal(&refused.reason, &interpreted)),
-        };
-        let programs =
-            compile(&e).and_then(|y| Ok((y, compile(&velocity)?, compile(&acceleration)?)));
-        let (y, yd, ydd) = match programs {
+        if let Err(refused) = gate(&e, &ANSWER_LIMITS) {
+            return Ok(refusal(&refused.reason, &interpreted));
+        }
+        let constants_ok = constants.len() >= 2;
+        let shaped = template(&e);
+        let partials: &[&str] = if constants_ok { &variables[1..] } else { &[] };
+        let programs = match self.shapes.programs(
+            &shaped.expr,
+            shaped.numbers.len(),
+            &variables,
+            partials,
+            &budget,
+        ) {
             Ok(p) => p,
-            Err(err) => return settle(err, &interpreted),
+            Err(Failure::TooComplex(refused)) => return Ok(refusal(&refused.reason, &interpreted)),
+            Err(Failure::Unbound(name)) => return Err(PrepareError::Invalid(name)),
         };
-        let evaluations = (DRAWS * POINTS) as u64 * (y.len() + yd.len() + ydd.len()) as u64;
+        if budget.charge(programs.work).is_err() {
+            return Ok(refusal(
+                &budget.exhausted(Stage::Compiling).reason,
+                &interpreted,
+            ));
+        }
+        let evaluations = (DRAWS * POINTS) as u64 * programs.motion.len() as u64;
         if budget.charge(evaluations).is_err() {
             return Ok(refusal(
                 &budget.exhausted(Stage::Evaluating).reason,
@@ -202,7 +215,6 @@ impl PreparedGeneral {
         }
 
         let mut checks = vec![read_as(&interpreted)];
-        let constants_ok = constants.len() >= 2;
         checks.push(Check {
             kind: CheckKind::Constants,
             passed: constants_ok,
@@ -210,11 +222,15 @@ impl PreparedGeneral {
                 names: constants.clone(),
             },
         });
-        // The equation, for several values of the constants.
+        // The equation, for several values of the constants. The arguments are
+        // t, the constants, then the answer's numbers for the template's slots.
         let mut worst: f64 = 0.0;
         let mut args = vec![0.0; variables.len()];
+        args.extend_from_slice(&shaped.numbers);
+        let mut scratch = programs.motion.new_stack();
+        let mut at = [f64::NAN; 3];
         for _ in 0..DRAWS {
-            for slot in args.iter_mut().skip(1) {
+            for slot in args.iter_mut().take(variables.len()).skip(1) {
                 let v = rng.range(0.5, 2.0);
                 *slot = if rng.unit() < 0.5 { -v } else { v };
             }
@@ -223,7 +239,8 @@ impl PreparedGeneral {
             let mut largest: f64 = 0.0;
             for t in times {
                 args[0] = t;
-                let (a, b, cc) = (ydd.eval(&args), yd.eval(&args), y.eval(&args));
+                programs.motion.eval_all_with(&args, &mut scratch, &mut at);
+                let [cc, b, a] = at;
                 let residual = m * a + c * b + k * cc;
                 size = size.max((m * a).abs() + (c * b).abs() + (k * cc).abs());
                 largest = if residual.is_finite() {
@@ -248,20 +265,11 @@ impl PreparedGeneral {
         let mut rank_ok = false;
         if constants_ok {
             args[0] = 0.0;
-            let mut columns = Vec::new();
-            for name in &constants {
-                let partials = differentiate_within(&e, name, "t", &budget)
-                    .and_then(|de| Ok((de, differentiate_within(&velocity, name, "t", &budget)?)));
-                let (de, dve) = match partials {
-                    Ok(p) => p,
-                    Err(refused) => return Ok(refusal(&refused.reason, &interpreted)),
-                };
-                let (dy, dv) = match compile(&de).and_then(|dy| Ok((dy, compile(&dve)?))) {
-                    Ok(p) => p,
-                    Err(err) => return settle(err, &interpreted),
-                };
-                columns.push((dy.eval(&args), dv.eval(&args)));
-            }
+            let mut by_name = vec![f64::NAN; 2 * constants.len()];
+            programs
+                .partials
+                .eval_all_with(&args, &mut scratch, &mut by_name);
+            let columns: Vec<(f64, f64)> = by_name.chunks(2).map(|c| (c[0], c[1])).collect();
             for i in 0..columns.len() {
                 for j in i + 1..columns.len() {
                     let (a, b) = (columns[i], columns[j]);

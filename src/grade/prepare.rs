@@ -447,6 +447,24 @@ fn regime_with(
 }
 
 impl PreparedPart {
+    /// Shares `other`'s answer templates (see
+    /// [`PreparedFunction::share_templates`]) when both are references of the
+    /// same part for different draws.
+    pub fn share_templates(&mut self, other: &PreparedPart) {
+        match (&mut self.reference, &other.reference) {
+            (Reference::Function(mine), Reference::Function(theirs)) => {
+                mine.share_templates(theirs)
+            }
+            (
+                Reference::General { prepared: mine, .. },
+                Reference::General {
+                    prepared: theirs, ..
+                },
+            ) => mine.share_templates(theirs),
+            _ => {}
+        }
+    }
+
     /// Checks one answer (without caching: see [`super::batch`] for that)
     /// at the points of `student`.
     pub fn check(&self, exercise: &str, student: &str, answer: &str) -> Outcome {

@@ -17,7 +17,7 @@
 //! compares it at a student's points and explains a mismatch.
 
 mod prepare;
-mod shapes;
+pub(crate) mod shapes;
 mod verdict;
 
 pub(crate) use prepare::draw_value;
@@ -98,8 +98,9 @@ pub struct PreparedFunction {
     partial_credit: bool,
     /// The reference of the first draw, for display (`x(t) = …`).
     pub reference_text: String,
-    /// The answers' derivatives, compiled once per template.
-    shapes: Shapes,
+    /// The answers' derivatives, compiled once per template; shared by the
+    /// references of one part's draws ([`PreparedFunction::share_templates`]).
+    shapes: Arc<Shapes>,
 }
 
 /// An answer read and compiled once, for any number of students.
@@ -156,6 +157,18 @@ impl PreparedFunction {
         self.read_within(text, &Budget::answer())
     }
 
+    /// Uses the templates of `other`, a reference of the same part for another
+    /// draw, from now on, so that an answer shape met in one student's draw
+    /// is derived once for all. A template's programs depend only on the
+    /// template, the variables (`t` and the part's symbols) and the budget, and
+    /// the draws' numbers enter only at evaluation, so the verdicts are those
+    /// of separate caches. References with other symbols keep their own.
+    pub fn share_templates(&mut self, other: &PreparedFunction) {
+        if self.symbols == other.symbols {
+            self.shapes = other.shapes.clone();
+        }
+    }
+
     /// [`PreparedFunction::read`] within a given budget (for tests of the
     /// budget's two sides, and callers with their own).
     pub fn read_within(&self, text: &str, budget: &Budget) -> Result<PreparedAnswer, AnswerError> {
@@ -192,7 +205,7 @@ impl PreparedFunction {
         let slots = template.numbers.len();
         let programs = self
             .shapes
-            .programs(&template.expr, slots, &variables, budget);
+            .programs(&template.expr, slots, &variables, &[], budget);
         let compiled = match programs {
             Ok(compiled) => compiled,
             Err(Failure::TooComplex(refusal)) => return Err(refused(refusal)),

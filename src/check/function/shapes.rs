@@ -34,6 +34,10 @@ pub struct Programs {
     pub value: Program,
     /// x(t), x'(t), x''(t): what the equation's check evaluates.
     pub motion: Program,
+    /// For each name asked for (a general solution's constants), the
+    /// derivatives of x and of x' by it, in that order, as one program; empty
+    /// when none was asked for.
+    pub partials: Program,
     /// The work units deriving and compiling them took (charged to every
     /// answer of the template, as if it had done the work itself).
     pub work: u64,
@@ -104,7 +108,7 @@ impl Drop for Shapes {
 /// The heap bytes an entry holds: its programs and its key's template.
 fn entry_bytes(template: &Expr, derived: &Derived) -> usize {
     let programs = match derived {
-        Ok(p) => p.value.heap_bytes() + p.motion.heap_bytes(),
+        Ok(p) => p.value.heap_bytes() + p.motion.heap_bytes() + p.partials.heap_bytes(),
         Err(_) => 0,
     };
     programs + template.size() * std::mem::size_of::<Expr>()
@@ -121,12 +125,17 @@ fn reserve(kept: &AtomicUsize, bytes: usize, cap: usize) -> bool {
 impl Shapes {
     /// The compiled programs of `template` (with `slots` slots), derived
     /// within `budget` (whose work so far is part of the key) the first time
-    /// and shared afterwards. `variables` are `t` and the part's symbols.
+    /// and shared afterwards. `variables` are `t` and the part's symbols (a
+    /// general solution's constants); `partials` the names to differentiate
+    /// by as well (see [`Programs::partials`]). A caller passes variables and
+    /// partials that follow from the template itself (the part's symbols, or
+    /// the constants the template has), so they need not be in the key.
     pub fn programs(
         &self,
         template: &Expr,
         slots: usize,
         variables: &[&str],
+        partials: &[&str],
         budget: &Budget,
     ) -> Derived {
         // The budget's limit and work so far are part of the key: the
@@ -152,7 +161,7 @@ impl Shapes {
         }
         // Derived outside the lock: another thread may derive the same
         // template meanwhile, with the same result; the first one kept wins.
-        let derived = derive(template, slots, variables, limit, used).map(Arc::new);
+        let derived = derive(template, slots, variables, partials, limit, used).map(Arc::new);
         if let Ok(mut map) = shard.lock() {
             if let Some(existing) = found(&map) {
                 return existing;
@@ -171,12 +180,13 @@ impl Shapes {
     }
 }
 
-/// Differentiates `template` twice and compiles the three, within a budget
-/// of `limit` of which `used` is spent.
+/// Differentiates `template` twice (and, with x', by each of `partials`) and
+/// compiles them, within a budget of `limit` of which `used` is spent.
 fn derive(
     template: &Expr,
     slots: usize,
     variables: &[&str],
+    partials: &[&str],
     limit: u64,
     used: u64,
 ) -> Result<Programs, Failure> {
@@ -198,9 +208,19 @@ fn derive(
     };
     let value = compile(&[template])?;
     let motion = compile(&[template, &velocity, &acceleration])?;
+    let mut by_name = Vec::with_capacity(2 * partials.len());
+    for name in partials {
+        by_name
+            .push(differentiate_within(template, name, "t", &budget).map_err(Failure::TooComplex)?);
+        by_name.push(
+            differentiate_within(&velocity, name, "t", &budget).map_err(Failure::TooComplex)?,
+        );
+    }
+    let partials = compile(&by_name.iter().collect::<Vec<_>>())?;
     Ok(Programs {
         value,
         motion,
+        partials,
         work: budget.used().saturating_sub(used),
     })
 }
@@ -241,6 +261,7 @@ mod tests {
                     &shaped.expr,
                     shaped.numbers.len(),
                     &["t"],
+                    &[],
                     &Budget::answer(),
                 )
                 .expect("derives");

@@ -194,6 +194,19 @@ impl<'a> Draws<'a> {
         for ((p, _), result) in jobs.iter().zip(references) {
             slots[*p].push(result);
         }
+        // One part's answers share their templates across draws: the same shape
+        // typed with another student's numbers is not derived again.
+        for part in &mut slots {
+            let Some(first) = part.iter().position(Result::is_ok) else {
+                continue;
+            };
+            let (head, tail) = part.split_at_mut(first + 1);
+            if let Some(Ok(shared)) = head.last() {
+                for slot in tail.iter_mut().flatten() {
+                    slot.share_templates(shared);
+                }
+            }
+        }
         ExerciseDraws {
             students: students_map,
             slots,
