@@ -20,10 +20,13 @@ type Key = (
     Vec<(String, String)>,
 );
 
+/// A kept solve: its texts and its result.
+type Kept = (Key, Arc<Result<Solution, SolveError>>);
+
 /// The last `capacity` solves and their results (errors included).
 pub struct RecentSolves {
     capacity: usize,
-    kept: Mutex<VecDeque<(Key, Arc<Result<Solution, SolveError>>)>>,
+    kept: Mutex<VecDeque<Kept>>,
 }
 
 impl RecentSolves {
