@@ -12,9 +12,13 @@
 //!
 //! What stays in the template, because the rules treat it by its value:
 //!
-//! * integers (`2`, `-1`, `10`): the simplifier merges `2·u + 3·u` and
-//!   folds `0·u` and `1·u`, and whole numbers are what answers of one class
-//!   have in common anyway;
+//! * 0, 1 and −1: the simplifier folds `0·u`, `1·u` and `u^1` by them;
+//! * an integer inside the base of a power other than a reciprocal
+//!   (`(t/30)^480`, `sqrt(15)`): it is raised exactly, as a big integer, where
+//!   a double would overflow, and a surd of an integer is what the simplifier
+//!   squares back to an integer. (Until 2026-12-20 every integer stayed; with
+//!   per-student numbers the integers differ from student to student, and
+//!   each student's answer then had a template of its own.)
 //! * every number inside an exponent (`t^2`, `t^(1/2)`, `t^0.5`: integer and
 //!   half exponents compile to their own instructions and decide the
 //!   simplifier's side conditions about where a power is defined);
@@ -64,13 +68,28 @@ pub fn slot_name(i: usize) -> String {
 /// The template of `e` (see the module documentation for what stays).
 pub fn template(e: &Expr) -> Template {
     let mut numbers = Vec::new();
-    let expr = take(e, &mut numbers);
+    let expr = take(e, &mut numbers, false);
     Template { expr, numbers }
 }
 
-fn take(e: &Expr, numbers: &mut Vec<f64>) -> Expr {
+/// Whether `n` becomes a slot; `in_base` says whether it sits inside the base
+/// of a power.
+fn slotted(n: &crate::symbolic::Number, in_base: bool) -> bool {
+    if !n.is_machine_sized() {
+        return false;
+    }
+    if !n.is_integer() {
+        return true;
+    }
+    // 0, 1 and -1 decide what the simplifier folds; an integer inside a
+    // power's base (`(t/30)^480`) is raised exactly, as a big integer, where
+    // a double would overflow.
+    !(in_base || n.is_zero() || n.is_one() || n.is_minus_one())
+}
+
+fn take(e: &Expr, numbers: &mut Vec<f64>, in_base: bool) -> Expr {
     match e {
-        Expr::Num(n) if n.is_machine_sized() && !n.is_integer() => {
+        Expr::Num(n) if slotted(n, in_base) => {
             // Distinct machine-sized fractions are distinct doubles: the
             // conversion is one correctly rounded division, and two
             // fractions with numerators and denominators below 2^53 that
@@ -86,11 +105,17 @@ fn take(e: &Expr, numbers: &mut Vec<f64>) -> Expr {
             Expr::Sym(slot_name(i))
         }
         Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
-        Expr::Add(xs) => Expr::Add(xs.iter().map(|x| take(x, numbers)).collect()),
-        Expr::Mul(xs) => Expr::Mul(xs.iter().map(|x| take(x, numbers)).collect()),
+        Expr::Add(xs) => Expr::Add(xs.iter().map(|x| take(x, numbers, in_base)).collect()),
+        Expr::Mul(xs) => Expr::Mul(xs.iter().map(|x| take(x, numbers, in_base)).collect()),
         // The exponent is kept whole (see above).
-        Expr::Pow(b, x) => Expr::Pow(Box::new(take(b, numbers)), x.clone()),
-        Expr::Call(f, a) => Expr::Call(*f, Box::new(take(a, numbers))),
+        Expr::Pow(b, x) => {
+            let reciprocal = matches!(&**x, Expr::Num(n) if n.is_minus_one());
+            Expr::Pow(
+                Box::new(take(b, numbers, in_base || !reciprocal)),
+                x.clone(),
+            )
+        }
+        Expr::Call(f, a) => Expr::Call(*f, Box::new(take(a, numbers, in_base))),
     }
 }
 
@@ -115,11 +140,18 @@ mod tests {
     #[test]
     fn answers_that_differ_in_their_numbers_share_a_template() {
         let a = template(&read("2*exp(-1.41421355881*t)*(1 + 1.41421356426*t)"));
-        let b = template(&read("2*exp(-1.41421356*t)*(1 + 1.414*t)"));
+        let b = template(&read("3*exp(-1.41421356*t)*(1 + 1.414*t)"));
         assert_eq!(a.expr, b.expr);
-        assert_eq!(a.numbers, vec![-1.41421355881, 1.41421356426]);
+        assert_eq!(a.numbers, vec![2.0, -1.41421355881, 1.41421356426]);
         assert_ne!(a.numbers, b.numbers);
-        assert_eq!(ascii(&a.expr), "2*exp(#0*t)*(1 + #1*t)");
+        assert_eq!(ascii(&a.expr), "#0*exp(#1*t)*(1 + #2*t)");
+        // Integers too, as a student with other drawn numbers types them; a
+        // reciprocal's integer is a slot, 0, 1 and -1 are not.
+        let c = template(&read("5*exp(-t/8)*(1 + t/8) - 1"));
+        let d = template(&read("7*exp(-t/4)*(1 + t/4) - 1"));
+        assert_eq!(c.expr, d.expr);
+        assert_eq!(c.numbers, vec![5.0, 8.0]);
+        assert_eq!(d.numbers, vec![7.0, 4.0]);
     }
 
     #[test]
@@ -132,7 +164,12 @@ mod tests {
     #[test]
     fn exponents_and_huge_numbers_stay() {
         let t = template(&read("3.5*t^2 + 1e400*t^(1/2) + 7*t^0.5"));
-        assert_eq!(t.numbers, vec![3.5]);
+        assert_eq!(t.numbers, vec![3.5, 7.0]);
+        // An integer in a power's base stays: raised exactly.
+        let p = template(&read("2*(t/30)^480 + 4*sqrt(15)*t"));
+        assert_eq!(p.numbers, vec![2.0, 4.0]);
+        let text = ascii(&p.expr);
+        assert!(text.contains("30") && text.contains("sqrt(15)"), "{text}");
         let text = ascii(&t.expr);
         assert!(text.contains("t^2") && text.contains("sqrt(t)"), "{text}");
         assert!(text.contains("000000"), "the huge number stays: {text}");
