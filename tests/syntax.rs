@@ -924,3 +924,67 @@ fn a_division_followed_by_a_factor_warns() {
     );
     read("sqrt(4*k*m-c^2)/(2m)", "sqrt(4*k*m - c^2)/(2*m)");
 }
+
+/// `read_expression` reads a plain number (`6.5`, `-3`, `13/2`: what a drawn
+/// value or a parameter prints as) without the grammar. The same text in
+/// brackets always goes through the grammar; both must give the same number,
+/// decimal flag included (`Debug` shows it; `==` on expressions ignores it),
+/// and no warning.
+fn same_as_the_grammar(text: &str) {
+    let open = Context::open(Mode::Expression);
+    let direct = read_expression(text, &open);
+    let bracketed = read_expression(&format!("({text})"), &open);
+    match (direct, bracketed) {
+        (Ok(d), Ok(b)) => {
+            assert_eq!(format!("{:?}", d.value), format!("{:?}", b.value), "{text}");
+            assert_eq!(d.warnings.len(), b.warnings.len(), "{text}");
+        }
+        (Err(_), Err(_)) => {}
+        (d, b) => panic!("{text}: {d:?} against {b:?}"),
+    }
+}
+
+#[test]
+fn plain_numbers_read_as_the_grammar_reads_them() {
+    for text in [
+        "0",
+        "-0",
+        "3",
+        "-3",
+        "6.5",
+        "-0.5",
+        "0.10",
+        "007",
+        "13/2",
+        "-1/2",
+        "4/2",
+        "0/5",
+        "1/0",
+        "0/0",
+        "1.5/2",
+        "1.",
+        ".5",
+        "-",
+        "--3",
+        "3-",
+        "1e3",
+        "1/2/3",
+        "12345678901234567890.5",
+        "123456789012345678901234567",
+        "9223372036854775807",
+        "-9223372036854775808",
+        "18446744073709551616/3",
+    ] {
+        same_as_the_grammar(text);
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
+    #[test]
+    fn plain_numbers_of_every_shape_read_as_the_grammar_reads_them(
+        text in "-?[0-9]{1,12}(\\.[0-9]{1,12})?|-?[0-9]{1,12}/[0-9]{1,12}|[-0-9./]{1,26}"
+    ) {
+        same_as_the_grammar(&text);
+    }
+}

@@ -133,6 +133,12 @@ struct Lowerer<'c> {
 
 /// Reads `source` as a plain expression.
 pub fn read_expression(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
+    if let Some(n) = plain_number(source) {
+        return Ok(Reading {
+            value: Expr::Num(n),
+            warnings: Vec::new(),
+        });
+    }
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Expression;
@@ -140,6 +146,36 @@ pub fn read_expression(source: &str, ctx: &Context) -> Result<Reading<Expr>, Par
         return Err(ParseError::new(ParseErrorKind::EqualsInExpression, *eq));
     }
     lower_single(&parsed, source, &ctx)
+}
+
+/// A value as a program writes it (`6.5`, `-3`, `13/2`: a drawn value or a
+/// parameter printed for reading back), read without the grammar, which costs
+/// a hundred times as much for these few characters. Only digits with an
+/// optional `-`, one `.` between digits or one `/` between integers, at most
+/// 24 characters: a reading that the grammar gives as exactly this number
+/// (the same value and decimal flag; `tests/syntax.rs` compares the
+/// two), with no warning. Anything else is left to the grammar.
+fn plain_number(source: &str) -> Option<Number> {
+    if source.len() > 24 {
+        return None;
+    }
+    let (negative, rest) = match source.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, source),
+    };
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    let n = match rest.split_once(['.', '/']) {
+        None if digits(rest) => Number::parse_literal(rest)?,
+        Some((a, b)) if digits(a) && digits(b) => {
+            if rest.as_bytes()[a.len()] == b'.' {
+                Number::parse_literal(rest)?
+            } else {
+                Number::parse_literal(a)?.div(&Number::parse_literal(b)?)?
+            }
+        }
+        _ => return None,
+    };
+    Some(if negative { n.neg() } else { n })
 }
 
 /// Reads `source` as an answer x(t), allowing an `x(t) =` or `x =` prefix.
