@@ -13,12 +13,14 @@
 //! What stays in the template, because the rules treat it by its value:
 //!
 //! * 0, 1 and −1: the simplifier folds `0·u`, `1·u` and `u^1` by them;
-//! * an integer inside the base of a power other than a reciprocal
-//!   (`(t/30)^480`, `sqrt(15)`): it is raised exactly, as a big integer, where
-//!   a double would overflow, and a surd of an integer is what the simplifier
-//!   squares back to an integer. (Until 2026-12-20 every integer stayed; with
-//!   per-student numbers the integers differ from student to student, and
-//!   each student's answer then had a template of its own.)
+//! * an integer inside the base of a power other than a reciprocal or a
+//!   square root (`(t/30)^480`, `2^t`): it is raised exactly, as a big
+//!   integer, where a double would overflow. (Until 2026-12-20 every integer
+//!   stayed; with per-student numbers the integers, and the surds `sqrt(15)`
+//!   of a closed form, differ from student to student, and each student's
+//!   answer then had a template of its own. A slot's square root squared is
+//!   no longer folded back to the integer, so such a derivative may differ
+//!   from the exact one in its last bit.)
 //! * every number inside an exponent (`t^2`, `t^(1/2)`, `t^0.5`: integer and
 //!   half exponents compile to their own instructions and decide the
 //!   simplifier's side conditions about where a power is defined);
@@ -109,11 +111,11 @@ fn take(e: &Expr, numbers: &mut Vec<f64>, in_base: bool) -> Expr {
         Expr::Mul(xs) => Expr::Mul(xs.iter().map(|x| take(x, numbers, in_base)).collect()),
         // The exponent is kept whole (see above).
         Expr::Pow(b, x) => {
-            let reciprocal = matches!(&**x, Expr::Num(n) if n.is_minus_one());
-            Expr::Pow(
-                Box::new(take(b, numbers, in_base || !reciprocal)),
-                x.clone(),
-            )
+            // A reciprocal or a square root of a slot cannot leave the range of
+            // doubles; any other power is left to exact arithmetic.
+            let safe = matches!(&**x, Expr::Num(n)
+                if n.is_minus_one() || n.to_f64().abs() == 0.5);
+            Expr::Pow(Box::new(take(b, numbers, in_base || !safe)), x.clone())
         }
         Expr::Call(f, a) => Expr::Call(*f, Box::new(take(a, numbers, in_base))),
     }
@@ -165,11 +167,12 @@ mod tests {
     fn exponents_and_huge_numbers_stay() {
         let t = template(&read("3.5*t^2 + 1e400*t^(1/2) + 7*t^0.5"));
         assert_eq!(t.numbers, vec![3.5, 7.0]);
-        // An integer in a power's base stays: raised exactly.
-        let p = template(&read("2*(t/30)^480 + 4*sqrt(15)*t"));
-        assert_eq!(p.numbers, vec![2.0, 4.0]);
+        // An integer in a power's base stays, raised exactly, unless the power
+        // is a reciprocal or a square root.
+        let p = template(&read("2*(t/30)^480 + 4*sqrt(15)*t + 3^t"));
+        assert_eq!(p.numbers, vec![2.0, 4.0, 15.0]);
         let text = ascii(&p.expr);
-        assert!(text.contains("30") && text.contains("sqrt(15)"), "{text}");
+        assert!(text.contains("30") && text.contains("3^t"), "{text}");
         let text = ascii(&t.expr);
         assert!(text.contains("t^2") && text.contains("sqrt(t)"), "{text}");
         assert!(text.contains("000000"), "the huge number stays: {text}");
