@@ -168,13 +168,7 @@ impl PreparedFunction {
         let (_, scales, horizon_end) = motion_span(&solution);
         let end = until.unwrap_or(horizon_end);
         let reference = compile_t(&particular)?;
-        let (size, velocity_size) = motion_sizes(
-            &compile_motion(&particular, &velocity)?,
-            &scales,
-            end,
-            x0v,
-            v0v,
-        );
+        let (size, velocity_size) = motion_sizes(&particular, &velocity, &scales, end, x0v, v0v)?;
         if solution.regime.is_none() {
             return Err(PrepareError::Invalid(
                 "the regime is not decided".to_string(),
@@ -225,13 +219,7 @@ impl PreparedFunction {
         let end = until.unwrap_or(10.0);
         let scales = vec![end / 100.0, end / 10.0, end];
         let compiled = compile_t(&reference)?;
-        let (size, velocity_size) = motion_sizes(
-            &compile_motion(&reference, &velocity)?,
-            &scales,
-            end,
-            x0,
-            v0,
-        );
+        let (size, velocity_size) = motion_sizes(&reference, &velocity, &scales, end, x0, v0)?;
         let draw = Draw {
             values,
             reference: compiled,
@@ -256,9 +244,18 @@ const SIZE_GRID: usize = 64;
 /// t = 0 and on a fixed grid (log-spaced around every time scale, uniform
 /// over the horizon). Computed once per part, so every student's answer is
 /// judged against the same size; a motion that is 0 everywhere has size 1.
-/// `motion` computes x(t) and x'(t) together ([`compile_motion`]), sharing
-/// their exponentials and sines.
-fn motion_sizes(motion: &Program, scales: &[f64], end: f64, x0: f64, v0: f64) -> (f64, f64) {
+/// x(t) and x'(t) are compiled as one program of two outputs, sharing their
+/// exponentials and sines.
+fn motion_sizes(
+    x: &Expr,
+    velocity: &Expr,
+    scales: &[f64],
+    end: f64,
+    x0: f64,
+    v0: f64,
+) -> Result<(f64, f64), PrepareError> {
+    let motion = Program::compile_all(&[x, velocity], &["t"], &Budget::new(u64::MAX))
+        .map_err(|err| PrepareError::Invalid(err.to_string()))?;
     let mut times = vec![0.0];
     for s in scales {
         let (lo, hi) = ((s / 10.0).ln(), (s * 3.0).min(end).max(s / 5.0).ln());
@@ -288,13 +285,7 @@ fn motion_sizes(motion: &Program, scales: &[f64], end: f64, x0: f64, v0: f64) ->
     } else {
         size
     };
-    (size, velocity_size)
-}
-
-/// x(t) and x'(t) as one program of two outputs, for [`motion_sizes`].
-fn compile_motion(x: &Expr, velocity: &Expr) -> Result<Program, PrepareError> {
-    Program::compile_all(&[x, velocity], &["t"], &Budget::new(u64::MAX))
-        .map_err(|err| PrepareError::Invalid(err.to_string()))
+    Ok((size, velocity_size))
 }
 
 fn compile_t(e: &Expr) -> Result<Program, PrepareError> {
