@@ -916,3 +916,73 @@ proptest! {
         prop_assert_eq!(direct, simplified);
     }
 }
+
+/// a + b√d with small rationals a, b (0 and 1 among them) and a
+/// square-free d: the roots, rates and constants of a numeric solve.
+fn surd_constant() -> impl Strategy<Value = Expr> {
+    (
+        prop_oneof![Just((0i64, 1i64)), Just((1, 1)), (-30i64..30, 1i64..13)],
+        prop_oneof![
+            Just((0i64, 1i64)),
+            Just((1, 1)),
+            Just((-1, 1)),
+            (-30i64..30, 1i64..13)
+        ],
+        prop::sample::select(vec![2i64, 3, 5, 6, 7, 10, 11, 13, 15, 30, 1001]),
+    )
+        .prop_map(|((p, q), (r, s), d)| {
+            Expr::plus(
+                Expr::frac(p, q),
+                Expr::times(Expr::frac(r, s), Expr::sqrt(Expr::int(d))),
+            )
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(0x7e_57), ..ProptestConfig::default() })]
+
+    /// A closed form's term k·f (an exact constant times t, e^(s·t),
+    /// cos(α·t), …) is written without the simplifier; the simplifier gives
+    /// the same tree.
+    #[test]
+    fn exact_terms_simplify_the_same_either_way(
+        k in prop_oneof![surd_constant(), constant()],
+        s in surd_constant(),
+        which in 0usize..6,
+    ) {
+        use oscillate::ode::model::{simplified_exact_term, tidy_assuming};
+        use oscillate::symbolic::simplify::{simplify, Assumptions};
+        use oscillate::symbolic::Func;
+        let asm = Assumptions::default();
+        let (k, s) = (tidy_assuming(&k, &asm), tidy_assuming(&s, &asm));
+        let Some(sv) = oscillate::ode::model::value(&s) else { return Ok(()) };
+        let t = Expr::sym("t");
+        // The argument as the closed forms build it: simplified, and
+        // positive for the even and odd functions.
+        let rate = if which >= 2 && sv < 0.0 { tidy_assuming(&Expr::neg(s), &asm) } else { s };
+        let u = simplify(&Expr::times(rate, t.clone()));
+        let f = match which {
+            0 => t,
+            1 => Expr::call(Func::Exp, u),
+            2 => Expr::call(Func::Cos, u),
+            3 => Expr::call(Func::Sin, u),
+            4 => Expr::call(Func::Cosh, u),
+            _ => Expr::call(Func::Sinh, u),
+        };
+        let term = Expr::times(k.clone(), f);
+        let simplified = simplify(&term);
+        match simplified_exact_term(&term) {
+            Some(direct) => prop_assert_eq!(direct, simplified, "{}", ascii(&term)),
+            // The direct route declines only a zero constant, one that is
+            // not in one Q(√d) (√2·√3) or a call that the simplifier
+            // changes (an argument 0).
+            None => prop_assert!(
+                k.is_zero()
+                    || oscillate::symbolic::surd::Surd::from_expr(&k).is_none()
+                    || sv == 0.0,
+                "{}",
+                ascii(&term)
+            ),
+        }
+    }
+}

@@ -21,7 +21,8 @@
 
 use super::linear::LinearForm;
 use super::model::{
-    tidy_assuming, value, AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
+    simplified_exact_term, tidy_assuming, value, AmplitudePhase, Case, Quantities, Rewrite,
+    RewriteReason, Root,
 };
 use super::regime::Regime;
 use crate::symbolic::formula::{Formula, Rel};
@@ -79,12 +80,23 @@ impl Parts<'_> {
         simplify_terms(e, self.asm)
     }
 
+    /// A term k·f simplified: directly when [`simplified_exact_term`]
+    /// applies (its argument's calls are simplified here), else by the
+    /// simplifier.
+    fn simp_term(&self, e: &Expr) -> Expr {
+        simplify_term(e, self.asm)
+    }
+
     /// e^{rate·t}, simplified (so a zero rate gives 1).
     fn exp_of(&self, rate: &Expr) -> Expr {
-        self.simp(&Expr::call(
-            Func::Exp,
-            self.simp(&Expr::times(rate.clone(), t())),
-        ))
+        let rate_t = Expr::times(rate.clone(), t());
+        if let Some(exponent) = simplified_exact_term(&rate_t) {
+            // e^u of a simplified u ≠ 0 is already simplified.
+            let direct = Expr::call(Func::Exp, exponent);
+            debug_assert_eq!(direct, self.simp(&direct), "e^({rate:?}·t)");
+            return direct;
+        }
+        self.simp(&Expr::call(Func::Exp, self.simp(&rate_t)))
     }
 
     /// α = √(a² − b²) (`complex`) or γ = √(b² − a²).
@@ -189,12 +201,14 @@ impl Parts<'_> {
     pub(super) fn closed_form(&self, regime: Regime, frequency: Option<&Expr>) -> ClosedForm {
         let (c1, c2) = (Expr::sym("C1"), Expr::sym("C2"));
         let b = &self.q.b;
-        let decay = self.exp_of(&self.tidy(&Expr::neg(b.clone())));
+        // e^{−bt}, which the overdamped forms do not use.
+        let decay = || self.exp_of(&self.tidy(&Expr::neg(b.clone())));
         let given = self.given();
         let w = frequency.cloned().unwrap_or_else(|| Expr::int(0));
         match regime {
             Regime::Underdamped | Regime::Undamped => {
-                let wt = self.simp(&Expr::times(w.clone(), t()));
+                let decay = decay();
+                let wt = self.simp_term(&Expr::times(w.clone(), t()));
                 let cos = Expr::call(Func::Cos, wt.clone());
                 let sin = Expr::call(Func::Sin, wt);
                 let oscillation = |a: Expr, b: Expr| {
@@ -226,6 +240,7 @@ impl Parts<'_> {
                 }
             }
             Regime::CriticallyDamped => {
+                let decay = decay();
                 let general = scale_by(&decay, Expr::add(vec![c1, Expr::times(c2, t())]));
                 let constants = given.map(|(x0, v0)| {
                     let lift = self.lift(&x0, &v0);
@@ -347,7 +362,7 @@ impl Parts<'_> {
                     // Near critical damping: cosh/sinh, whose sinh(γt)/γ
                     // tends to t without cancellation.
                     let decay = self.exp_of(&self.tidy(&Expr::neg(b.clone())));
-                    let gt = self.simp(&Expr::times(gamma.clone(), t()));
+                    let gt = self.simp_term(&Expr::times(gamma.clone(), t()));
                     let inner = Expr::add(vec![
                         Expr::times(x0.clone(), Expr::call(Func::Cosh, gt.clone())),
                         Expr::times(
@@ -415,7 +430,7 @@ impl Parts<'_> {
         let phase = Expr::call(
             Func::Cos,
             Expr::add(vec![
-                self.simp(&Expr::times(alpha.clone(), t())),
+                self.simp_term(&Expr::times(alpha.clone(), t())),
                 self.tidy(&Expr::neg(theta.clone())),
             ]),
         );
@@ -625,6 +640,19 @@ fn scale_by(factor: &Expr, e: Expr) -> Expr {
     }
 }
 
+/// A term simplified: directly when [`simplified_exact_term`] applies (the
+/// closed forms' calls all have simplified arguments), else by the
+/// simplifier. Debug builds check the direct route against the simplifier.
+fn simplify_term(e: &Expr, asm: &Assumptions) -> Expr {
+    match simplified_exact_term(e) {
+        Some(direct) => {
+            debug_assert_eq!(direct, simplify_assuming(e, asm), "{e:?}");
+            direct
+        }
+        None => simplify_assuming(e, asm),
+    }
+}
+
 /// Simplifies each term of a sum (keeping the sum's order, but for a
 /// positive term moved to the front) and drops terms
 /// with a zero coefficient: here a term is a constant times a basis
@@ -636,7 +664,7 @@ fn simplify_terms(e: Expr, asm: &Assumptions) -> Expr {
         Expr::Add(terms) => {
             let mut terms: Vec<Expr> = terms
                 .iter()
-                .map(|t| simplify_assuming(t, asm))
+                .map(|t| simplify_term(t, asm))
                 .filter(|t| !zero_coefficient(t))
                 .collect();
             // A positive term first, as a person writes a difference:

@@ -396,21 +396,107 @@ pub fn tidy_assuming(e: &Expr, asm: &Assumptions) -> Expr {
 
 /// `e` as a + b√d when it is a constant of one Q(√d) without decimals.
 fn exact_surd(e: &Expr) -> Option<Surd> {
-    /// Numbers, none typed as a decimal, under + · and powers (one walk
-    /// that stops at the first thing that is not; the other shapes are
-    /// left to the simplifier).
-    fn exact(e: &Expr) -> bool {
-        match e {
-            Expr::Num(n) => !n.is_decimal(),
-            Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(exact),
-            Expr::Pow(b, x) => exact(b) && exact(x),
-            Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) | Expr::Call(..) => false,
-        }
-    }
     if exact(e) {
         Surd::from_expr(e)
     } else {
         None
+    }
+}
+
+/// `k·f` simplified, known without running the simplifier when `k` is an
+/// exact constant as [`tidy_assuming`] writes it (a + b√d, not 0, no
+/// decimals) and `f` is `t` or e^u, cos u, sin u, cosh u, sinh u of an
+/// already simplified product u = q·…·t with q > 0 (e^u for any sign of
+/// q). The simplifier keeps such an `f` whole (it folds a call only at 0,
+/// and turns the sign of an even or odd function's argument) and puts it
+/// after every constant factor, so the result is `f` for k = 1 and the
+/// flattened product k·f (as `e` is built) otherwise. `None` for any other
+/// term, which the caller simplifies as before. The closed forms' terms are
+/// of this kind (C1·e^(s1·t), C2·sin(α·t), s·t), and each was one or two
+/// passes of the simplifier. The caller must know that u is simplified;
+/// debug builds check every result against the simplifier, and
+/// `tests/solve.rs` checks random constants.
+pub fn simplified_exact_term(e: &Expr) -> Option<Expr> {
+    use crate::symbolic::Func;
+    let Expr::Mul(xs) = e else { return None };
+    let (f, k) = xs.split_last()?;
+    // The sign of a product's numbers, None when one is 0.
+    let positive_product = |u: &Expr| match u {
+        Expr::Sym(_) => true,
+        Expr::Mul(ys) => {
+            let mut negative = false;
+            for y in ys {
+                match y {
+                    Expr::Num(n) if n.is_zero() => return false,
+                    Expr::Num(n) => negative ^= n.is_negative(),
+                    _ => {}
+                }
+            }
+            !negative
+        }
+        _ => false,
+    };
+    let kept_whole = match f {
+        Expr::Sym(_) => true,
+        Expr::Call(Func::Exp, u) => matches!(**u, Expr::Sym(_) | Expr::Mul(_)),
+        Expr::Call(Func::Cos | Func::Sin | Func::Cosh | Func::Sinh, u) => positive_product(u),
+        _ => false,
+    };
+    if !kept_whole || !k.iter().all(exact) || !is_surd_form(k) {
+        return None;
+    }
+    Some(if matches!(k, [Expr::Num(one)] if one.is_one()) {
+        f.clone()
+    } else {
+        e.clone()
+    })
+}
+
+/// Whether the factors `k` (a product's, flattened) are a non-zero a + b√d
+/// exactly as [`Surd::to_expr`] writes it: `a`, `√d`, `b·√d`, `a + √d` or
+/// `a + b·√d`, with a, b ≠ 0, b ≠ 1 and d a square-free integer > 1. Read
+/// off the tree, which is what the conversion to a surd and back would
+/// compare it with.
+fn is_surd_form(k: &[Expr]) -> bool {
+    fn root(e: &Expr) -> bool {
+        let Expr::Pow(d, h) = e else { return false };
+        let (Expr::Num(d), Expr::Num(h)) = (&**d, &**h) else {
+            return false;
+        };
+        h.is_half()
+            && d.is_integer()
+            && d.is_positive()
+            && !d.is_one()
+            && d.square_split()
+                .is_some_and(|(c, inside)| c.is_one() && inside == *d)
+    }
+    fn irrational(k: &[Expr]) -> bool {
+        match k {
+            [r] => root(r),
+            [Expr::Num(b), r] => !b.is_zero() && !b.is_one() && root(r),
+            _ => false,
+        }
+    }
+    match k {
+        [Expr::Num(a)] => !a.is_zero(),
+        [Expr::Add(terms)] => match terms.as_slice() {
+            [Expr::Num(a), Expr::Mul(r)] => !a.is_zero() && r.len() == 2 && irrational(r),
+            [Expr::Num(a), r] => !a.is_zero() && root(r),
+            _ => false,
+        },
+        k => irrational(k),
+    }
+}
+
+/// Numbers, none typed as a decimal, under + · and powers (one walk that
+/// stops at the first thing that is not; the other shapes are left to the
+/// simplifier).
+fn exact(e: &Expr) -> bool {
+    match e {
+        Expr::Num(n) => !n.is_decimal(),
+        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(exact),
+        Expr::Pow(b, x) => exact(b) && exact(x),
+        Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) | Expr::Call(..) => false,
     }
 }
 

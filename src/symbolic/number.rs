@@ -26,6 +26,9 @@ pub const MAX_EXACT_EXPONENT: u32 = 1024;
 /// operation at the limit costs about 65,000 word operations (see
 /// [`Number::work`]).
 pub const MAX_EXACT_BITS: u64 = 8192;
+// `Number::checked` skips the bound for two machine-word operands (at most
+// 128 bits unreduced).
+const _: () = assert!(MAX_EXACT_BITS >= 128);
 
 /// An arithmetic operation whose size and cost are bounded (see
 /// [`Number::checked`] and [`Number::work`]).
@@ -99,6 +102,10 @@ impl Value {
         // negation cannot overflow.
         if let (Ok(n), Ok(d)) = (i64::try_from(n), i64::try_from(d)) {
             if n != i64::MIN && d != i64::MIN {
+                // An integer is already reduced (most results in a solve).
+                if d == 1 {
+                    return Value::Small(n, 1);
+                }
                 let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
                 let g = gcd_u64(n.unsigned_abs(), d as u64) as i64;
                 return if g > 1 {
@@ -371,6 +378,14 @@ impl Number {
     pub fn is_one(&self) -> bool {
         matches!(self.value, Value::Small(1, 1))
     }
+    /// Whether this is 1/2 (either way it was typed), without building 1/2.
+    pub fn is_half(&self) -> bool {
+        matches!(self.value, Value::Small(1, 2))
+    }
+    /// Whether this is −1/2.
+    pub fn is_minus_half(&self) -> bool {
+        matches!(self.value, Value::Small(-1, 2))
+    }
     /// Whether this is −1.
     pub fn is_minus_one(&self) -> bool {
         matches!(self.value, Value::Small(-1, 1))
@@ -531,6 +546,8 @@ impl Number {
     /// `−self`.
     pub fn neg(&self) -> Number {
         let value = match &self.value {
+            // −n/d of a reduced n/d is reduced; i64::MIN has no negation.
+            Value::Small(n, d) if *n != i64::MIN => Value::Small(-n, *d),
             Value::Small(n, d) => Value::from_i128(-i128::from(*n), i128::from(*d)),
             Value::Big(r) => Value::from_big(-r.clone()),
         };
@@ -642,7 +659,13 @@ impl Number {
     /// division by zero. A result is computed only within the bound, at a
     /// cost of [`Number::work`].
     pub fn checked(&self, other: &Number, op: Arith) -> Option<Number> {
-        if !Number::fits(self.unreduced_bits(other, op)) {
+        // Two machine-word values give at most 128 bits unreduced, far below
+        // the limit, so the bound need not be computed.
+        let small = matches!(
+            (&self.value, &other.value),
+            (Value::Small(..), Value::Small(..))
+        );
+        if !small && !Number::fits(self.unreduced_bits(other, op)) {
             return None;
         }
         match op {
@@ -676,6 +699,9 @@ impl Number {
         if n < 0 && self.is_zero() {
             return None;
         }
+        if n == 1 {
+            return Some(self.clone());
+        }
         // Machine-word values whose power fits 128 bits: p^n/q^n is reduced
         // already, and stays exact without big integers.
         if let Value::Small(p, q) = self.value {
@@ -708,9 +734,10 @@ impl Number {
     /// square-free integer, as far as bounded trial division allows
     /// (exact when numerator·denominator ≤ 10¹²; not attempted when that
     /// product has more than [`MAX_EXACT_BITS`] bits, where `d` is the
-    /// product itself). `√r = c·√d` then needs only `√d`. Returns `None` for
-    /// negative input.
-    pub fn square_split(&self) -> Option<(Number, BigInt)> {
+    /// product itself). `√r = c·√d` then needs only `√d`; `d` is an integer
+    /// held as a `Number` (machine words when it fits them). Returns `None`
+    /// for negative input.
+    pub fn square_split(&self) -> Option<(Number, Number)> {
         if self.is_negative() {
             return None;
         }
@@ -726,7 +753,7 @@ impl Number {
                     inside *= rest;
                 }
                 if product == 0 {
-                    return Some((Number::zero(), BigInt::zero()));
+                    return Some((Number::zero(), Number::zero()));
                 }
                 let coefficient = Value::from_i128(i128::from(outside), i128::from(d));
                 return Some((
@@ -734,7 +761,8 @@ impl Number {
                         value: coefficient,
                         decimal: self.decimal,
                     },
-                    BigInt::from(inside),
+                    // inside ≤ product < 2⁶².
+                    Number::integer(inside as i64),
                 ));
             }
         }
@@ -752,7 +780,7 @@ impl Number {
                     value: Value::from_big(BigRational::new(BigInt::one(), denom)),
                     decimal: self.decimal,
                 },
-                product,
+                Number::from_rational(BigRational::from_integer(product)),
             ));
         }
         let (outside, inside) = square_split_integer(&product);
@@ -762,7 +790,7 @@ impl Number {
                 value: Value::from_big(coefficient),
                 decimal: self.decimal,
             },
-            inside,
+            Number::from_rational(BigRational::from_integer(inside)),
         ))
     }
 
@@ -938,10 +966,10 @@ mod tests {
     fn square_split_extracts_squares() {
         let (c, d) = Number::integer(200).square_split().unwrap();
         assert_eq!(c, Number::integer(10));
-        assert_eq!(d, BigInt::from(2));
+        assert_eq!(d, Number::integer(2));
         let (c, d) = Number::fraction(7, 4).unwrap().square_split().unwrap();
         assert_eq!(c, Number::fraction(1, 2).unwrap());
-        assert_eq!(d, BigInt::from(7));
+        assert_eq!(d, Number::integer(7));
     }
 
     #[test]
@@ -1035,7 +1063,7 @@ mod tests {
         let (c, d) = huge.square_split().unwrap();
         // Left whole (10^2500 is a square, but 8,305 bits are not split).
         assert_eq!(c, Number::one());
-        assert_eq!(d, huge.value().numer().clone());
+        assert_eq!(d.value().numer(), huge.value().numer());
     }
 
     #[test]

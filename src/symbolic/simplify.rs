@@ -33,8 +33,6 @@
 use super::budget::{Budget, OutOfWork, CALL_WORK};
 use super::expr::{Constant, Expr, Func};
 use super::number::{Arith, Number, LONG_TRIAL_BITS};
-use num_bigint::BigInt;
-use num_traits::One;
 use std::borrow::Cow;
 use std::cmp::Ordering;
 
@@ -800,8 +798,7 @@ fn fold_numeric_power(cx: &Cx, b: &Number, x: &Number) -> Step<Option<Expr>> {
     let Some(ck) = c.pow_int(k2) else {
         return Ok(None);
     };
-    let d_num = Number::from_rational(num_rational::BigRational::from_integer(d.clone()))
-        .with_decimal(b.is_decimal());
+    let d_num = d.clone().with_decimal(b.is_decimal());
     let whole = (k2 - 1).div_euclid(2); // d^(k2/2) = d^whole · √d
     let Some(dw) = d_num.pow_int(whole) else {
         return Ok(None);
@@ -809,10 +806,10 @@ fn fold_numeric_power(cx: &Cx, b: &Number, x: &Number) -> Step<Option<Expr>> {
     let Some(coefficient) = cx.mul(&ck, &dw)? else {
         return Ok(None);
     };
-    if d == BigInt::one() {
+    if d.is_one() {
         return Ok(Some(Expr::Num(coefficient)));
     }
-    if d == BigInt::from(0) {
+    if d.is_zero() {
         return Ok(Some(Expr::int(0)));
     }
     let root = Expr::pow(Expr::Num(d_num), Expr::Num(half()));

@@ -8,9 +8,6 @@
 
 use super::expr::Expr;
 use super::number::{Number, MAX_EXACT_BITS};
-use num_bigint::BigInt;
-use num_rational::BigRational;
-use num_traits::{One, Zero};
 use std::cmp::Ordering;
 
 /// a + b√d.
@@ -20,8 +17,11 @@ pub struct Surd {
     pub a: Number,
     /// Coefficient of the root.
     pub b: Number,
-    /// Square-free radicand (1 when the value is rational).
-    pub d: BigInt,
+    /// Square-free radicand, an integer (1 when the value is rational). A
+    /// `Number` rather than a `BigInt` so that the usual small radicands
+    /// live in machine words: surd arithmetic runs for every constant of a
+    /// solve, and a `BigInt` allocates on every copy.
+    pub d: Number,
 }
 
 impl Surd {
@@ -30,7 +30,7 @@ impl Surd {
         Surd {
             a,
             b: Number::zero(),
-            d: BigInt::one(),
+            d: Number::one(),
         }
     }
 
@@ -55,7 +55,7 @@ impl Surd {
 
     fn normalised(mut self) -> Surd {
         if self.b.is_zero() {
-            self.d = BigInt::one();
+            self.d = Number::one();
         }
         if self.d.is_one() && !self.b.is_zero() {
             self.a = self.a.add(&self.b);
@@ -74,12 +74,12 @@ impl Surd {
             && self.d.bits() <= MAX_EXACT_BITS
     }
 
-    fn common_d(&self, other: &Surd) -> Option<BigInt> {
+    fn common_d(&self, other: &Surd) -> Option<Number> {
         if !(self.exact_sized() && other.exact_sized()) {
             return None;
         }
         match (self.is_rational(), other.is_rational()) {
-            (true, true) => Some(BigInt::one()),
+            (true, true) => Some(Number::one()),
             (true, false) => Some(other.d.clone()),
             (false, true) => Some(self.d.clone()),
             (false, false) if self.d == other.d => Some(self.d.clone()),
@@ -132,10 +132,29 @@ impl Surd {
         if self.plain_rationals(other) {
             return Some(Surd::rational(self.a.mul(&other.a)));
         }
+        // A surd times a plain rational r, neither with a decimal part:
+        // (a + b√d)·r = ar + br√d. The general formula adds exact zeros
+        // (b·0·d, a·0), which change neither a value nor a flag here.
+        let plain = |s: &Surd| !s.a.is_decimal() && !s.b.is_decimal() && s.exact_sized();
+        if plain(self) && plain(other) {
+            let scaled = |s: &Surd, r: &Number| {
+                Surd {
+                    a: s.a.mul(r),
+                    b: s.b.mul(r),
+                    d: s.d.clone(),
+                }
+                .normalised()
+            };
+            if other.b.is_zero() {
+                return Some(scaled(self, &other.a));
+            }
+            if self.b.is_zero() {
+                return Some(scaled(other, &self.a));
+            }
+        }
         let d = self.common_d(other)?;
-        let d_num = Number::from_rational(BigRational::from_integer(d.clone()));
         // (a + b√d)(c + e√d) = ac + bed + (ae + bc)√d
-        let a = self.a.mul(&other.a).add(&self.b.mul(&other.b).mul(&d_num));
+        let a = self.a.mul(&other.a).add(&self.b.mul(&other.b).mul(&d));
         let b = self.a.mul(&other.b).add(&self.b.mul(&other.a));
         Some(Surd { a, b, d }.normalised())
     }
@@ -146,12 +165,11 @@ impl Surd {
         if !(self.exact_sized() && other.exact_sized()) {
             return None;
         }
-        let d_num = Number::from_rational(BigRational::from_integer(other.d.clone()));
         // 1/(c + e√d) = (c − e√d)/(c² − e²d)
         let norm = other
             .a
             .mul(&other.a)
-            .sub(&other.b.mul(&other.b).mul(&d_num));
+            .sub(&other.b.mul(&other.b).mul(&other.d));
         if norm.is_zero() {
             return None;
         }
@@ -176,9 +194,8 @@ impl Surd {
             (x, y) if x == y => x,
             // Opposite signs: compare a² with b²d.
             (sa, _) => {
-                let d_num = Number::from_rational(BigRational::from_integer(self.d.clone()));
                 let a2 = self.a.mul(&self.a);
-                let b2d = self.b.mul(&self.b).mul(&d_num);
+                let b2d = self.b.mul(&self.b).mul(&self.d);
                 match a2.cmp(&b2d) {
                     Ordering::Greater => sa,
                     Ordering::Less => sa.reverse(),
@@ -190,8 +207,7 @@ impl Surd {
 
     /// The nearest double.
     pub fn to_f64(&self) -> f64 {
-        let d = Number::from_rational(BigRational::from_integer(self.d.clone())).to_f64();
-        self.a.to_f64() + self.b.to_f64() * d.sqrt()
+        self.a.to_f64() + self.b.to_f64() * self.d.to_f64().sqrt()
     }
 
     /// √self when self is rational and non-negative.
@@ -208,9 +224,7 @@ impl Surd {
         let root = if self.is_rational() {
             Expr::int(0)
         } else {
-            let d = Expr::Num(Number::from_rational(BigRational::from_integer(
-                self.d.clone(),
-            )));
+            let d = Expr::Num(self.d.clone());
             if self.b.is_one() {
                 Expr::sqrt(d)
             } else {
@@ -229,28 +243,39 @@ impl Surd {
     pub fn from_expr(e: &Expr) -> Option<Surd> {
         match e {
             Expr::Num(n) => Some(Surd::rational(n.clone())),
+            // Sums start from their first operand rather than from 0: the
+            // same parts with the same decimal flags, one operation fewer.
             Expr::Add(xs) => {
-                let mut acc = Surd::rational(Number::zero());
-                for x in xs {
+                let (first, rest) = xs.split_first()?;
+                let mut acc = Surd::from_expr(first)?;
+                for x in rest {
                     acc = acc.add(&Surd::from_expr(x)?)?;
                 }
                 Some(acc)
             }
             Expr::Mul(xs) => {
-                let mut acc = Surd::rational(Number::one());
-                for x in xs {
+                // Products start from their first operand when it has no
+                // decimal part. (1·x spreads a decimal flag of one part to
+                // both, and keeps that as before.)
+                let (first, rest) = xs.split_first()?;
+                let first = Surd::from_expr(first)?;
+                let mut acc = if first.a.is_decimal() || first.b.is_decimal() {
+                    Surd::rational(Number::one()).mul(&first)?
+                } else {
+                    first
+                };
+                for x in rest {
                     acc = acc.mul(&Surd::from_expr(x)?)?;
                 }
                 Some(acc)
             }
             Expr::Pow(b, x) => {
                 let exponent = x.as_num()?;
-                let half = Number::fraction(1, 2)?;
-                if *exponent == half {
+                if exponent.is_half() {
                     let base = Surd::from_expr(b)?;
                     return base.sqrt();
                 }
-                if *exponent == half.neg() {
+                if exponent.is_minus_half() {
                     let base = Surd::from_expr(b)?;
                     return Surd::rational(Number::one()).div(&base.sqrt()?);
                 }
@@ -289,7 +314,7 @@ mod tests {
             .unwrap();
         assert_eq!(s.a, Number::integer(-2));
         assert_eq!(s.b, Number::integer(1));
-        assert_eq!(s.d, BigInt::from(2));
+        assert_eq!(s.d, Number::integer(2));
     }
 
     #[test]
@@ -306,7 +331,7 @@ mod tests {
         let product = big.mul(&two).unwrap();
         assert_eq!(
             (product.b.digits(), product.d.clone()),
-            (1001, BigInt::from(2))
+            (1001, Number::integer(2))
         );
         // A power of a large surd stops at the limit instead of growing.
         let e = Expr::pow(big.to_expr(), Expr::int(64));
@@ -343,13 +368,13 @@ mod tests {
         let s = Surd {
             a: Number::integer(3),
             b: Number::integer(-2),
-            d: BigInt::from(2),
+            d: Number::integer(2),
         };
         assert_eq!(s.signum(), Ordering::Greater);
         let s = Surd {
             a: Number::integer(1),
             b: Number::integer(-1),
-            d: BigInt::from(2),
+            d: Number::integer(2),
         };
         assert_eq!(s.signum(), Ordering::Less);
     }
