@@ -986,3 +986,52 @@ proptest! {
         }
     }
 }
+
+/// q or q√d with a small rational q ≠ 0: a constant C1 or C2 of an
+/// underdamped solve with rational initial values.
+fn rational_or_root() -> impl Strategy<Value = Expr> {
+    (
+        (-30i64..30, 1i64..13).prop_filter("not zero", |(p, _)| *p != 0),
+        prop::sample::select(vec![1i64, 2, 3, 7, 15]),
+    )
+        .prop_map(|((p, q), d)| {
+            if d == 1 {
+                Expr::frac(p, q)
+            } else {
+                Expr::times(Expr::frac(p, q), Expr::sqrt(Expr::int(d)))
+            }
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(0xa7a_9), ..ProptestConfig::default() })]
+
+    /// The amplitude–phase form's θ = tan⁻¹(C2/C1) is written without the
+    /// simplifier when C2/C1 is q or q√d; the simplifier gives the same
+    /// tree, and for other quotients the direct route declines.
+    #[test]
+    fn exact_phases_simplify_the_same_either_way(
+        c2 in prop_oneof![rational_or_root(), surd_constant()],
+        c1 in prop_oneof![rational_or_root(), surd_constant()],
+    ) {
+        use oscillate::ode::model::{simplified_exact_atan, tidy_assuming};
+        use oscillate::symbolic::simplify::Assumptions;
+        use oscillate::symbolic::Func;
+        let asm = Assumptions::default();
+        let (c2, c1) = (tidy_assuming(&c2, &asm), tidy_assuming(&c1, &asm));
+        if c1.is_zero() {
+            return Ok(());
+        }
+        let quotient = Expr::div(c2.clone(), c1.clone());
+        let by_simplifier = tidy_assuming(&Expr::call(Func::Atan, quotient.clone()), &asm);
+        match simplified_exact_atan(&tidy_assuming(&quotient, &asm)) {
+            Some(direct) => prop_assert_eq!(direct, by_simplifier, "{}", ascii(&quotient)),
+            // Two rationals always take the direct route.
+            None => prop_assert!(
+                !(matches!(c2, Expr::Num(ref n) if !n.is_zero()) && matches!(c1, Expr::Num(_))),
+                "{}",
+                ascii(&quotient)
+            ),
+        }
+    }
+}

@@ -21,8 +21,8 @@
 
 use super::linear::LinearForm;
 use super::model::{
-    simplified_exact_term, tidy_assuming, value, AmplitudePhase, Case, Quantities, Rewrite,
-    RewriteReason, Root,
+    simplified_exact_atan, simplified_exact_term, tidy_assuming, value, AmplitudePhase, Case,
+    Quantities, Rewrite, RewriteReason, Root,
 };
 use super::regime::Regime;
 use crate::symbolic::formula::{Formula, Rel};
@@ -85,6 +85,39 @@ impl Parts<'_> {
     /// simplifier.
     fn simp_term(&self, e: &Expr) -> Expr {
         simplify_term(e, self.asm)
+    }
+
+    /// tan⁻¹(u), tidied: directly when u is an exact constant
+    /// ([`simplified_exact_atan`]), else by the simplifier.
+    fn atan_of(&self, u: Expr) -> Expr {
+        if let Some(direct) = simplified_exact_atan(&self.tidy(&u)) {
+            debug_assert_eq!(direct, self.tidy(&Expr::call(Func::Atan, u)));
+            return direct;
+        }
+        self.tidy(&Expr::call(Func::Atan, u))
+    }
+
+    /// −θ tidied, for a phase θ: −tan⁻¹(k) is written directly (tan⁻¹(k)
+    /// is already simplified, and so is −1 times it), else by the
+    /// simplifier.
+    fn negated(&self, theta: &Expr) -> Expr {
+        let direct = match theta {
+            Expr::Call(Func::Atan, _) => Some(Expr::Mul(vec![Expr::int(-1), theta.clone()])),
+            Expr::Mul(xs) => match xs.as_slice() {
+                [Expr::Num(n), call @ Expr::Call(Func::Atan, _)] if n.is_minus_one() => {
+                    Some(call.clone())
+                }
+                _ => None,
+            },
+            _ => None,
+        };
+        match direct {
+            Some(direct) => {
+                debug_assert_eq!(direct, self.tidy(&Expr::neg(theta.clone())));
+                direct
+            }
+            None => self.tidy(&Expr::neg(theta.clone())),
+        }
     }
 
     /// e^{rate·t}, simplified (so a zero rate gives 1).
@@ -420,18 +453,15 @@ impl Parts<'_> {
                 let sign = value(b).map(|v| if v < 0.0 { -1 } else { 1 }).unwrap_or(1);
                 self.tidy(&Expr::times(Expr::frac(sign, 2), Expr::pi()))
             }
-            Some(_) if from_rest => self.tidy(&Expr::call(
-                Func::Atan,
-                Expr::div(self.q.b.clone(), alpha.clone()),
-            )),
-            Some(_) => self.tidy(&Expr::call(Func::Atan, Expr::div(b.clone(), a.clone()))),
+            Some(_) if from_rest => self.atan_of(Expr::div(self.q.b.clone(), alpha.clone())),
+            Some(_) => self.atan_of(Expr::div(b.clone(), a.clone())),
             None => return None,
         };
         let phase = Expr::call(
             Func::Cos,
             Expr::add(vec![
                 self.simp_term(&Expr::times(alpha.clone(), t())),
-                self.tidy(&Expr::neg(theta.clone())),
+                self.negated(&theta),
             ]),
         );
         let mut factors = Vec::with_capacity(3);

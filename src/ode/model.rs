@@ -452,6 +452,41 @@ pub fn simplified_exact_term(e: &Expr) -> Option<Expr> {
     })
 }
 
+/// tan⁻¹(u) simplified, given `k`, the tidied u, when it is an exact
+/// rational q or q√d (no decimals, not 0): the simplifier folds such a u to
+/// the same q or q√d, pulls the sign of a negative q out of the odd
+/// function, tan⁻¹(−q√d) = −tan⁻¹(q√d), and keeps the call. `None` for any
+/// other `k`, a + b√d among them: the simplifier leaves a product with a
+/// sum in it unexpanded, (1/2 + √2/8)·√2/2, where the surd form is
+/// 1/8 + √2/4. The amplitude–phase form's θ = tan⁻¹(C2/C1) is usually of
+/// this kind. Debug builds check the result against the simplifier at every
+/// call, and `tests/solve.rs` on random quotients.
+pub fn simplified_exact_atan(k: &Expr) -> Option<Expr> {
+    use crate::symbolic::Func;
+    let factors = match k {
+        Expr::Mul(xs) => xs.as_slice(),
+        other => std::slice::from_ref(other),
+    };
+    if matches!(factors, [Expr::Add(_)]) || !factors.iter().all(exact) || !is_surd_form(factors) {
+        return None;
+    }
+    let atan = |u: Expr| Expr::call(Func::Atan, u);
+    Some(match factors {
+        [Expr::Num(n)] if n.is_negative() => {
+            Expr::Mul(vec![Expr::int(-1), atan(Expr::Num(n.neg()))])
+        }
+        [Expr::Num(b), root] if b.is_negative() => {
+            let positive = if b.is_minus_one() {
+                root.clone()
+            } else {
+                Expr::Mul(vec![Expr::Num(b.neg()), root.clone()])
+            };
+            Expr::Mul(vec![Expr::int(-1), atan(positive)])
+        }
+        _ => atan(k.clone()),
+    })
+}
+
 /// Whether the factors `k` (a product's, flattened) are a non-zero a + b√d
 /// exactly as [`Surd::to_expr`] writes it: `a`, `√d`, `b·√d`, `a + √d` or
 /// `a + b·√d`, with a, b ≠ 0, b ≠ 1 and d a square-free integer > 1. Read
