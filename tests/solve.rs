@@ -939,7 +939,7 @@ fn surd_constant() -> impl Strategy<Value = Expr> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(0x7e_57), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(0x7e57), ..ProptestConfig::default() })]
 
     /// A closed form's term k·f (an exact constant times t, e^(s·t),
     /// cos(α·t), …) is written without the simplifier; the simplifier gives
@@ -1004,7 +1004,7 @@ fn rational_or_root() -> impl Strategy<Value = Expr> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(0xa7a_9), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(0xa7a9), ..ProptestConfig::default() })]
 
     /// The amplitude–phase form's θ = tan⁻¹(C2/C1) is written without the
     /// simplifier when C2/C1 is q or q√d; the simplifier gives the same
