@@ -1,8 +1,9 @@
 //! `oscillate solve`, per equation: reading, linear form, regime, roots and
 //! closed forms (`solve_text`), and, separately, the same with every
 //! derivation step rendered in Unicode and LaTeX and the whole JSON built
-//! (what `oscillate solve --format json` prints). Target: ≤ 50 µs per
-//! equation (SymPy's `dsolve` takes 60–150 ms here).
+//! (what `oscillate solve --format json` prints). Targets: ≤ 20 µs for
+//! numeric coefficients, ≤ 100 µs for letters (SymPy's `dsolve` takes
+//! 60–150 ms here).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use oscillate::ode::solve_text;
