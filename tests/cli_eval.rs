@@ -77,6 +77,27 @@ fn complex_values() {
 }
 
 #[test]
+fn values_beyond_a_double_are_finite_with_their_size() {
+    // 1e400 and e^1000 are finite numbers, not ∞: their size is shown.
+    let o = oscillate(&["eval", "1e400"]);
+    assert!(
+        stdout(&o).contains("value:   ≈ 1.00000×10^400 (finite, but too large for a double)"),
+        "{}",
+        stdout(&o)
+    );
+    let (code, v, _) = json(&["eval", "exp(1000)"]);
+    assert_eq!(code, 0);
+    assert_eq!(v["status"], "out_of_range");
+    assert_eq!(v["value"]["negative"], false);
+    let log10 = v["value"]["log10"].as_f64().expect("a number");
+    approx::assert_relative_eq!(log10, 434.294_481_903_251_8, max_relative = 1e-14);
+    // A pole is still infinite.
+    let (_, v, _) = json(&["eval", "1/0"]);
+    assert_eq!(v["status"], "infinite");
+    assert!(v["value"].is_null());
+}
+
+#[test]
 fn stiff_products_evaluate() {
     let (code, v, _) = json(&["eval", "exp(-5000t)*cosh(5000t)", "--at", "t=1"]);
     assert_eq!(code, 0);

@@ -308,8 +308,26 @@ fn infinite_undefined_and_complex_values() {
         evaluate(&parse("ln(0)"), &none),
         Ok(Value::Infinite { negative: true })
     );
+    // A double overflows; the extended range does not, and the value is
+    // finite: e^1000 = 10^434.29…
+    match evaluate(&parse("exp(1000)"), &none) {
+        Ok(Value::OutOfRange { negative, log10 }) => {
+            assert!(!negative);
+            approx::assert_relative_eq!(
+                log10,
+                1000.0 / std::f64::consts::LN_10,
+                max_relative = 1e-14
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        evaluate(&parse("-1e400"), &none),
+        Ok(Value::OutOfRange { negative: true, log10 }) if (log10 - 400.0).abs() < 1e-12
+    ));
+    // A pole stays infinite, and so does e^(1/0).
     assert_eq!(
-        evaluate(&parse("exp(1000)"), &none),
+        evaluate(&parse("exp(1/0)"), &none),
         Ok(Value::Infinite { negative: false })
     );
     let z = eval_complex(&parse("sqrt(-4)"), &none).unwrap();

@@ -98,7 +98,8 @@ impl EvalReport {
     }
 }
 
-/// `value` for a person: `0.5`, `0 + 2i`, `∞ (infinite)`, `undefined`.
+/// `value` for a person: `0.5`, `0 + 2i`, `∞ (infinite)`,
+/// `≈ 1.97007×10^434 (finite, but too large for a double)`, `undefined`.
 pub fn value_text(value: &Value) -> String {
     match *value {
         Value::Real { value } => float(value),
@@ -108,7 +109,33 @@ pub fn value_text(value: &Value) -> String {
         }
         Value::Infinite { negative: true } => "-∞ (infinite)".to_string(),
         Value::Infinite { negative: false } => "∞ (infinite)".to_string(),
+        Value::OutOfRange { negative, log10 } => format!(
+            "≈ {}{} (finite, but too large for a double)",
+            if negative { "-" } else { "" },
+            power_of_ten(log10)
+        ),
         Value::Undefined => "undefined".to_string(),
+    }
+}
+
+/// 10^log10 written as `1.97007×10^434` (six digits), or `10^369693100`
+/// when the exponent is so large that the digits after it say nothing.
+fn power_of_ten(log10: f64) -> String {
+    let exponent = log10.floor();
+    if exponent > 1e15 {
+        return format!("10^{log10:e}");
+    }
+    let mantissa = 10f64.powf(log10 - exponent);
+    // Rounding may carry the mantissa to 10.0.
+    let (mantissa, exponent) = if format!("{mantissa:.5}").starts_with("10") {
+        (1.0, exponent + 1.0)
+    } else {
+        (mantissa, exponent)
+    };
+    if exponent >= 1e7 {
+        format!("10^{exponent}")
+    } else {
+        format!("{mantissa:.5}×10^{exponent}")
     }
 }
 
@@ -147,6 +174,9 @@ pub fn json(r: &EvalReport) -> serde_json::Value {
     let value = match r.value {
         Some(Value::Real { value }) => json!(value),
         Some(Value::Complex { re, im }) => json!({"re": re, "im": im}),
+        Some(Value::OutOfRange { negative, log10 }) => {
+            json!({"negative": negative, "log10": log10})
+        }
         _ => serde_json::Value::Null,
     };
     let status = match r.value {
@@ -155,6 +185,7 @@ pub fn json(r: &EvalReport) -> serde_json::Value {
         Some(Value::Complex { .. }) => "complex",
         Some(Value::Infinite { negative: false }) => "infinite",
         Some(Value::Infinite { negative: true }) => "negative_infinite",
+        Some(Value::OutOfRange { .. }) => "out_of_range",
         Some(Value::Undefined) => "undefined",
     };
     let warnings: Vec<String> = r.warnings.iter().map(|w| w.kind.to_string()).collect();

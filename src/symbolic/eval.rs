@@ -52,10 +52,18 @@ pub enum Value {
         /// Imaginary part.
         im: f64,
     },
-    /// ±∞ (a pole, or a value beyond every finite range).
+    /// ±∞ (a pole, or a value beyond even the extended range).
     Infinite {
         /// Whether it is −∞.
         negative: bool,
+    },
+    /// A finite real number too large for a double (`1e400`, `exp(1000)`,
+    /// `9^9^9`), known in the extended range as ±10^log10.
+    OutOfRange {
+        /// Whether it is negative.
+        negative: bool,
+        /// The base-10 logarithm of its size (above 308).
+        log10: f64,
     },
     /// Not defined at this point (0/0, ln of a negative number in the reals
     /// and the complex plane alike, …).
@@ -236,11 +244,23 @@ fn complex_pow(z: Complex64, w: Complex64) -> Complex64 {
 /// finite; otherwise the complex value when that is finite; otherwise ±∞ or
 /// undefined.
 pub fn evaluate(e: &Expr, env: &Bindings) -> Result<Value, EvalError> {
-    let real = eval_real(e, env)?;
+    let scaled = eval_scaled(e, env)?;
+    let real = scaled.to_f64();
     if real.is_finite() {
         return Ok(Value::Real { value: real });
     }
     if real.is_infinite() {
+        // An overflow of the double, not a pole, when the extended range
+        // holds a finite mantissa and scale: e^1000 is m = 1, s = 1000.
+        if scaled.m.is_finite() && scaled.m != 0.0 && scaled.s.is_finite() {
+            let log10 = (scaled.m.abs().ln() + scaled.s) / std::f64::consts::LN_10;
+            if log10.is_finite() {
+                return Ok(Value::OutOfRange {
+                    negative: scaled.m < 0.0,
+                    log10,
+                });
+            }
+        }
         return Ok(Value::Infinite {
             negative: real < 0.0,
         });
