@@ -1035,3 +1035,97 @@ proptest! {
         }
     }
 }
+
+/// Expressions in the letters of an equation (positive m, c, k, g, l),
+/// with integers, fractions and decimals: what a symbolic solve's
+/// constants and rates are built of.
+fn letter_expression() -> impl Strategy<Value = Expr> {
+    let leaf = prop_oneof![
+        prop::sample::select(vec!["m", "c", "k", "g", "l"]).prop_map(Expr::sym),
+        (-9i64..10).prop_map(Expr::int),
+        (-30i64..30, 1i64..13).prop_map(|(p, q)| Expr::frac(p, q)),
+        prop::sample::select(vec!["0.1", "2.5", "9.8", "0.25"]).prop_map(|d| {
+            Expr::Num(oscillate::symbolic::number::Number::parse_literal(d).unwrap())
+        }),
+    ];
+    leaf.prop_recursive(3, 16, 3, |inner| {
+        prop_oneof![
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| Expr::plus(a, b)),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| Expr::minus(a, b)),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| Expr::times(a, b)),
+            (inner.clone(), inner.clone()).prop_map(|(a, b)| Expr::div(a, b)),
+            (inner.clone(), -2i64..3).prop_map(|(a, n)| Expr::pow(a, Expr::int(n))),
+            inner.prop_map(Expr::sqrt),
+        ]
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, rng_seed: proptest::test_runner::RngSeed::Fixed(0x1e77e4), ..ProptestConfig::default() })]
+
+    /// A term k·f with a simplified k in letters (or with decimals) is
+    /// written without the simplifier when `simplified_term` takes it; the
+    /// simplifier gives the same tree.
+    #[test]
+    fn letter_terms_simplify_the_same_either_way(
+        k in letter_expression(),
+        s in letter_expression(),
+        which in 0usize..5,
+    ) {
+        use oscillate::ode::model::simplified_term;
+        use oscillate::symbolic::simplify::{simplify_assuming, Assumptions};
+        use oscillate::symbolic::Func;
+        let asm = Assumptions::positive(["m", "c", "k", "g", "l"]);
+        let k = simplify_assuming(&k, &asm);
+        let u = simplify_assuming(&Expr::times(s, Expr::sym("t")), &asm);
+        let f = match which {
+            0 => Expr::sym("t"),
+            1 => Expr::call(Func::Exp, u),
+            2 => Expr::call(Func::Cos, u),
+            3 => Expr::call(Func::Sin, u),
+            // A letter of k's own: the direct route must decline it.
+            _ => Expr::sym("m"),
+        };
+        let term = Expr::times(k, f);
+        if let Some(direct) = simplified_term(&term, &asm) {
+            prop_assert_eq!(direct, simplify_assuming(&term, &asm), "{}", ascii(&term));
+        }
+    }
+}
+
+/// The letters route applies to the terms a symbolic solve builds (and so
+/// the property test above is not vacuous).
+#[test]
+fn letter_terms_take_the_direct_route() {
+    use oscillate::ode::model::simplified_term;
+    use oscillate::symbolic::simplify::{simplify_assuming, Assumptions};
+    use oscillate::symbolic::Func;
+    use oscillate::syntax::{read_expression, Context, Mode};
+    let asm = Assumptions::positive(["m", "c", "k"]);
+    let names = ["m", "c", "k", "t", "x0", "v0"];
+    let read = |s: &str| {
+        let e = read_expression(s, &Context::new(Mode::Expression, &names))
+            .unwrap()
+            .value;
+        simplify_assuming(&e, &asm)
+    };
+    let t = Expr::sym("t");
+    for (k, f) in [
+        ("-c/(2*m)", t.clone()),
+        ("x0", Expr::call(Func::Cos, read("sqrt(k/m)*t"))),
+        (
+            "(v0 + c*x0/(2*m))/sqrt(k/m - c^2/(4*m^2))",
+            Expr::call(Func::Sin, read("sqrt(k)*t/sqrt(m)")),
+        ),
+        ("0.1", Expr::call(Func::Exp, read("-c*t/(2*m)"))),
+    ] {
+        let term = Expr::times(read(k), f);
+        let direct = simplified_term(&term, &asm);
+        assert_eq!(
+            direct,
+            Some(simplify_assuming(&term, &asm)),
+            "{}",
+            ascii(&term)
+        );
+    }
+}

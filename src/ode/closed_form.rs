@@ -21,8 +21,8 @@
 
 use super::linear::LinearForm;
 use super::model::{
-    simplified_exact_atan, simplified_exact_term, tidy_assuming, value, AmplitudePhase, Case,
-    Quantities, Rewrite, RewriteReason, Root,
+    simplified_exact_atan, simplified_term, tidy_assuming, value, AmplitudePhase, Case, Quantities,
+    Rewrite, RewriteReason, Root,
 };
 use super::regime::Regime;
 use crate::symbolic::formula::{Formula, Rel};
@@ -80,7 +80,7 @@ impl Parts<'_> {
         simplify_terms(e, self.asm)
     }
 
-    /// A term k·f simplified: directly when [`simplified_exact_term`]
+    /// A term k·f simplified: directly when [`simplified_term`]
     /// applies (its argument's calls are simplified here), else by the
     /// simplifier.
     fn simp_term(&self, e: &Expr) -> Expr {
@@ -123,7 +123,7 @@ impl Parts<'_> {
     /// e^{rate·t}, simplified (so a zero rate gives 1).
     fn exp_of(&self, rate: &Expr) -> Expr {
         let rate_t = Expr::times(rate.clone(), t());
-        if let Some(exponent) = simplified_exact_term(&rate_t) {
+        if let Some(exponent) = simplified_term(&rate_t, self.asm) {
             // e^u of a simplified u ≠ 0 is already simplified.
             let direct = Expr::call(Func::Exp, exponent);
             debug_assert_eq!(direct, self.simp(&direct), "e^({rate:?}·t)");
@@ -670,11 +670,11 @@ fn scale_by(factor: &Expr, e: Expr) -> Expr {
     }
 }
 
-/// A term simplified: directly when [`simplified_exact_term`] applies (the
+/// A term simplified: directly when [`simplified_term`] applies (the
 /// closed forms' calls all have simplified arguments), else by the
 /// simplifier. Debug builds check the direct route against the simplifier.
 fn simplify_term(e: &Expr, asm: &Assumptions) -> Expr {
-    match simplified_exact_term(e) {
+    match simplified_term(e, asm) {
         Some(direct) => {
             debug_assert_eq!(direct, simplify_assuming(e, asm), "{e:?}");
             direct

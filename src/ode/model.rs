@@ -9,7 +9,7 @@ use super::linear::LinearForm;
 use super::regime::{Decision, Regime};
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::formula::{Formula, Rel};
-use crate::symbolic::simplify::{simplify_assuming, Assumptions};
+use crate::symbolic::simplify::{is_simplified, simplify_assuming, Assumptions};
 use crate::symbolic::surd::Surd;
 use crate::symbolic::Expr;
 use crate::syntax::{Equation, Warning};
@@ -417,10 +417,25 @@ fn exact_surd(e: &Expr) -> Option<Surd> {
 /// debug builds check every result against the simplifier, and
 /// `tests/solve.rs` checks random constants.
 pub fn simplified_exact_term(e: &Expr) -> Option<Expr> {
-    use crate::symbolic::Func;
     let Expr::Mul(xs) = e else { return None };
     let (f, k) = xs.split_last()?;
-    // The sign of a product's numbers, None when one is 0.
+    if !kept_whole(f) || !k.iter().all(exact) || !is_surd_form(k) {
+        return None;
+    }
+    Some(if matches!(k, [Expr::Num(one)] if one.is_one()) {
+        f.clone()
+    } else {
+        e.clone()
+    })
+}
+
+/// Whether the simplifier keeps a factor `f` whole when it is already
+/// simplified: a symbol, or e^u, cos u, sin u, cosh u, sinh u of a product
+/// u whose numbers are not 0 and, for the even and odd functions, have a
+/// positive product (the simplifier folds a call only at 0, and turns the
+/// sign of an even or odd function's argument).
+fn kept_whole(f: &Expr) -> bool {
+    use crate::symbolic::Func;
     let positive_product = |u: &Expr| match u {
         Expr::Sym(_) => true,
         Expr::Mul(ys) => {
@@ -436,20 +451,49 @@ pub fn simplified_exact_term(e: &Expr) -> Option<Expr> {
         }
         _ => false,
     };
-    let kept_whole = match f {
+    match f {
         Expr::Sym(_) => true,
         Expr::Call(Func::Exp, u) => matches!(**u, Expr::Sym(_) | Expr::Mul(_)),
         Expr::Call(Func::Cos | Func::Sin | Func::Cosh | Func::Sinh, u) => positive_product(u),
         _ => false,
-    };
-    if !kept_whole || !k.iter().all(exact) || !is_surd_form(k) {
+    }
+}
+
+/// [`simplified_exact_term`], and also the same for a `k` in letters (or
+/// with decimals) that is already simplified under `asm`
+/// ([`is_simplified`], one pass instead of the two that simplifying k·f
+/// takes). The simplifier's result is again the flattened k·f: `k` has no
+/// call among its factors and no power of one (so nothing merges with `f`,
+/// and `f`, ranked after every other kind of factor, comes last), and for
+/// f = t no t in it (`t` comes after every other symbol and power). The
+/// coefficient, the order of k's own factors and their decimal flags are
+/// what simplifying k alone gave, and k's one pass showed that unchanged.
+/// Also `None` for a symbol other than `t` as `f` (it would be sorted
+/// among k's symbols). Debug builds check every result against the
+/// simplifier.
+pub fn simplified_term(e: &Expr, asm: &Assumptions) -> Option<Expr> {
+    if let Some(direct) = simplified_exact_term(e) {
+        return Some(direct);
+    }
+    let Expr::Mul(xs) = e else { return None };
+    let (f, k) = xs.split_last()?;
+    let f_is_t = matches!(f, Expr::Sym(s) if s == "t");
+    if !kept_whole(f) || (matches!(f, Expr::Sym(_)) && !f_is_t) {
         return None;
     }
-    Some(if matches!(k, [Expr::Num(one)] if one.is_one()) {
-        f.clone()
-    } else {
-        e.clone()
-    })
+    let plain = |x: &Expr| match x {
+        Expr::Call(..) => false,
+        Expr::Pow(base, _) => !matches!(**base, Expr::Call(..)),
+        _ => true,
+    };
+    if k.is_empty() || !k.iter().all(plain) || (f_is_t && k.iter().any(|x| x.contains_sym("t"))) {
+        return None;
+    }
+    let k = Expr::mul(k.to_vec());
+    if k.is_zero() || !is_simplified(&k, asm) {
+        return None;
+    }
+    Some(if k.is_one() { f.clone() } else { e.clone() })
 }
 
 /// tan⁻¹(u) simplified, given `k`, the tidied u, when it is an exact

@@ -143,6 +143,20 @@ fn run_from(e: Cow<Expr>, asm: &Assumptions, budget: &Budget) -> Simplified {
     }
 }
 
+/// Whether `e` is already simplified under `asm`: one pass of the rules
+/// leaves it unchanged (within a budget of [`CALL_WORK`]), so [`run`] would
+/// return it after that one pass. Half of what simplifying it costs, and
+/// what lets a caller that builds `k·f` from a simplified `k` skip the
+/// simplifier (`ode::model::simplified_term`).
+pub fn is_simplified(e: &Expr, asm: &Assumptions) -> bool {
+    let budget = Budget::new(CALL_WORK);
+    let cx = Cx {
+        asm,
+        budget: &budget,
+    };
+    matches!(pass(&cx, e), Ok(next) if next == *e)
+}
+
 type Step<T> = Result<T, OutOfWork>;
 
 /// What every rule needs: the assumptions and the budget to charge.
