@@ -90,7 +90,19 @@ pub fn http(
     }
     head.push_str("\r\n");
     stream.write_all(head.as_bytes()).expect("write");
-    stream.write_all(body.as_bytes()).expect("write");
+    // A server may answer before it has read the body (a 413 decided from
+    // content-length alone) and close the connection; writing the rest then
+    // fails with a broken pipe or a reset, depending on timing, and the
+    // answer is read as usual. (This made the 413 case fail now and then.)
+    if let Err(e) = stream.write_all(body.as_bytes()) {
+        assert!(
+            matches!(
+                e.kind(),
+                std::io::ErrorKind::BrokenPipe | std::io::ErrorKind::ConnectionReset
+            ),
+            "write: {e}"
+        );
+    }
     // Read the head, then exactly content-length bytes: a peer such as
     // chromedriver may keep the connection open whatever was asked.
     let mut raw = Vec::new();
