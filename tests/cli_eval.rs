@@ -91,6 +91,17 @@ fn values_beyond_a_double_are_finite_with_their_size() {
     assert_eq!(v["value"]["negative"], false);
     let log10 = v["value"]["log10"].as_f64().expect("a number");
     approx::assert_relative_eq!(log10, 434.294_481_903_251_8, max_relative = 1e-14);
+    // Rounding that carries the mantissa to 10 moves the exponent; an
+    // exponent of millions shows the power alone (its mantissa's digits
+    // are lost to the logarithm's precision).
+    let o = oscillate(&["eval", "9.999999999e400"]);
+    assert!(stdout(&o).contains("≈ 1.00000×10^401 ("), "{}", stdout(&o));
+    let o = oscillate(&["eval", "9^9^9"]);
+    assert!(
+        stdout(&o).contains("value:   ≈ 10^369693099 ("),
+        "{}",
+        stdout(&o)
+    );
     // A pole is still infinite.
     let (_, v, _) = json(&["eval", "1/0"]);
     assert_eq!(v["status"], "infinite");

@@ -1024,7 +1024,7 @@ proptest! {
         }
         let quotient = Expr::div(c2.clone(), c1.clone());
         let by_simplifier = tidy_assuming(&Expr::call(Func::Atan, quotient.clone()), &asm);
-        match simplified_exact_atan(&tidy_assuming(&quotient, &asm)) {
+        match simplified_exact_atan(&quotient) {
             Some(direct) => prop_assert_eq!(direct, by_simplifier, "{}", ascii(&quotient)),
             // Two rationals always take the direct route.
             None => prop_assert!(

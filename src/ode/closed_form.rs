@@ -88,9 +88,10 @@ impl Parts<'_> {
     }
 
     /// tan⁻¹(u), tidied: directly when u is an exact constant
-    /// ([`simplified_exact_atan`]), else by the simplifier.
+    /// ([`simplified_exact_atan`]), else by the simplifier (once: u is not
+    /// tidied on its own first).
     fn atan_of(&self, u: Expr) -> Expr {
-        if let Some(direct) = simplified_exact_atan(&self.tidy(&u)) {
+        if let Some(direct) = simplified_exact_atan(&u) {
             debug_assert_eq!(direct, self.tidy(&Expr::call(Func::Atan, u)));
             return direct;
         }

@@ -496,8 +496,9 @@ pub fn simplified_term(e: &Expr, asm: &Assumptions) -> Option<Expr> {
     Some(if k.is_one() { f.clone() } else { e.clone() })
 }
 
-/// tan⁻¹(u) simplified, given `k`, the tidied u, when it is an exact
-/// rational q or q√d (no decimals, not 0): the simplifier folds such a u to
+/// tan⁻¹(u) tidied, when u is an exact constant (no decimals) whose tidy
+/// form `k` ([`tidy_assuming`]'s direct route, a + b√d) is a rational q or
+/// q√d, not 0: the simplifier folds such a u to
 /// the same q or q√d, pulls the sign of a negative q out of the odd
 /// function, tan⁻¹(−q√d) = −tan⁻¹(q√d), and keeps the call. `None` for any
 /// other `k`, a + b√d among them: the simplifier leaves a product with a
@@ -505,13 +506,14 @@ pub fn simplified_term(e: &Expr, asm: &Assumptions) -> Option<Expr> {
 /// 1/8 + √2/4. The amplitude–phase form's θ = tan⁻¹(C2/C1) is usually of
 /// this kind. Debug builds check the result against the simplifier at every
 /// call, and `tests/solve.rs` on random quotients.
-pub fn simplified_exact_atan(k: &Expr) -> Option<Expr> {
+pub fn simplified_exact_atan(u: &Expr) -> Option<Expr> {
     use crate::symbolic::Func;
-    let factors = match k {
+    let k = exact_surd(u)?.to_expr();
+    let factors = match &k {
         Expr::Mul(xs) => xs.as_slice(),
         other => std::slice::from_ref(other),
     };
-    if matches!(factors, [Expr::Add(_)]) || !factors.iter().all(exact) || !is_surd_form(factors) {
+    if matches!(factors, [Expr::Add(_)]) || !is_surd_form(factors) {
         return None;
     }
     let atan = |u: Expr| Expr::call(Func::Atan, u);
@@ -527,7 +529,7 @@ pub fn simplified_exact_atan(k: &Expr) -> Option<Expr> {
             };
             Expr::Mul(vec![Expr::int(-1), atan(positive)])
         }
-        _ => atan(k.clone()),
+        _ => atan(k),
     })
 }
 

@@ -486,7 +486,7 @@ impl Printer {
 
     fn power(&self, b: &Expr, x: &Expr, out: &mut String, at: Prec) {
         if let Expr::Num(n) = x {
-            if *n == Number::fraction(1, 2).unwrap_or_else(Number::zero) {
+            if n.is_half() {
                 self.sqrt(b, out);
                 return;
             }

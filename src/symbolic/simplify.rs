@@ -491,10 +491,6 @@ fn can_merge_exponents(cx: &Cx, base: &Expr, a: &Expr, b: &Expr) -> Step<bool> {
     })
 }
 
-fn is_half(n: &Number) -> bool {
-    *n == half()
-}
-
 fn simplify_mul(cx: &Cx, factors: Vec<Expr>) -> Step<Expr> {
     let mut coefficient = Number::one();
     // Numbers and radicands too large to fold (see MAX_EXACT_BITS).
@@ -515,7 +511,7 @@ fn simplify_mul(cx: &Cx, factors: Vec<Expr>) -> Step<Expr> {
             // exp(a)·exp(b) = exp(a + b) holds for all real a, b.
             Expr::Call(Func::Exp, a) => exp_args.push(*a),
             // √p·√q = √(pq) for positive rationals p, q.
-            Expr::Pow(b, x) if matches!((&*b, &*x), (Expr::Num(p), Expr::Num(h)) if p.is_positive() && is_half(h)) => {
+            Expr::Pow(b, x) if matches!((&*b, &*x), (Expr::Num(p), Expr::Num(h)) if p.is_positive() && h.is_half()) => {
                 if let Expr::Num(p) = *b {
                     match cx.mul(&radicand, &p)? {
                         Some(product) => radicand = product,

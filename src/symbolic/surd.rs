@@ -88,9 +88,10 @@ impl Surd {
     }
 
     /// Whether both are rationals with no part typed as a decimal: then the
-    /// general formulas reduce to rational arithmetic on `a` (their `b`
-    /// parts are all exact zeros, and no flag can come from them), so sums
-    /// and products take that short cut with identical results.
+    /// general formula for a sum reduces to rational arithmetic on `a`
+    /// (their `b` parts are exact zeros, and no flag can come from them), so
+    /// sums take that short cut with identical results. (Products have a
+    /// wider one, [`Surd::mul`].)
     fn plain_rationals(&self, other: &Surd) -> bool {
         let plain = |s: &Surd| s.b.is_zero() && !s.a.is_decimal() && !s.b.is_decimal();
         plain(self) && plain(other) && self.exact_sized() && other.exact_sized()
@@ -129,10 +130,8 @@ impl Surd {
 
     /// Product; `None` as for [`Surd::add`].
     pub fn mul(&self, other: &Surd) -> Option<Surd> {
-        if self.plain_rationals(other) {
-            return Some(Surd::rational(self.a.mul(&other.a)));
-        }
-        // A surd times a plain rational r, neither with a decimal part:
+        // A surd times a plain rational r (two rationals among them), neither
+        // with a decimal part:
         // (a + b√d)·r = ar + br√d. The general formula adds exact zeros
         // (b·0·d, a·0), which change neither a value nor a flag here.
         let plain = |s: &Surd| !s.a.is_decimal() && !s.b.is_decimal() && s.exact_sized();
