@@ -4,8 +4,13 @@
 //! (what `oscillate solve --format json` prints). Targets: ≤ 20 µs for
 //! numeric coefficients, ≤ 100 µs for letters (SymPy's `dsolve` takes
 //! 60–150 ms here).
+//!
+//! `SOLVE_CASE=overdamped SOLVE_CALLS=200` runs that case's `solve_text`
+//! 200 times and nothing else, for counting instructions (the README's
+//! figures): `valgrind --tool=callgrind --toggle-collect='*solve_text*'`
+//! on the bench binary, divided by the calls.
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, Criterion};
 use oscillate::ode::solve_text;
 use oscillate::render::json::solution as json;
 use std::hint::black_box;
@@ -40,4 +45,23 @@ fn solve(c: &mut Criterion) {
 }
 
 criterion_group!(benches, solve);
-criterion_main!(benches);
+
+fn main() {
+    if let Ok(name) = std::env::var("SOLVE_CASE") {
+        let calls: usize = std::env::var("SOLVE_CALLS")
+            .ok()
+            .and_then(|n| n.parse().ok())
+            .unwrap_or(200);
+        let Some((_, equation, x0, v0)) = CASES.iter().find(|c| c.0 == name) else {
+            eprintln!("SOLVE_CASE is one of overdamped, underdamped, symbolic, pendulum");
+            std::process::exit(2);
+        };
+        for _ in 0..calls {
+            black_box(solve_text(black_box(equation), *x0, *v0, &[]).unwrap());
+        }
+        eprintln!("{name}: {calls} solves");
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}
