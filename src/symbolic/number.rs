@@ -58,15 +58,18 @@ pub struct Number {
 enum Value {
     /// n/d, reduced, d > 0.
     Small(i64, i64),
-    /// A value that does not fit `Small`.
-    Big(BigRational),
+    /// A value that does not fit `Small`, boxed: a `Number` is then 32
+    /// bytes rather than 80, and so is every copy of one (expression trees
+    /// hold numbers inline, and a solve copies its trees often; the big
+    /// form is rare).
+    Big(Box<BigRational>),
 }
 
 impl Value {
     fn big(&self) -> BigRational {
         match self {
             Value::Small(n, d) => BigRational::new_raw(BigInt::from(*n), BigInt::from(*d)),
-            Value::Big(r) => r.clone(),
+            Value::Big(r) => (**r).clone(),
         }
     }
 
@@ -90,7 +93,7 @@ impl Value {
     fn from_big(r: BigRational) -> Value {
         match (r.numer().to_i64(), r.denom().to_i64()) {
             (Some(n), Some(d)) => Value::Small(n, d),
-            _ => Value::Big(r),
+            _ => Value::Big(Box::new(r)),
         }
     }
 
@@ -126,7 +129,10 @@ impl Value {
         }
         match (i64::try_from(n), i64::try_from(d)) {
             (Ok(n), Ok(d)) => Value::Small(n, d),
-            _ => Value::Big(BigRational::new_raw(BigInt::from(n), BigInt::from(d))),
+            _ => Value::Big(Box::new(BigRational::new_raw(
+                BigInt::from(n),
+                BigInt::from(d),
+            ))),
         }
     }
 }
@@ -549,7 +555,7 @@ impl Number {
             // −n/d of a reduced n/d is reduced; i64::MIN has no negation.
             Value::Small(n, d) if *n != i64::MIN => Value::Small(-n, *d),
             Value::Small(n, d) => Value::from_i128(-i128::from(*n), i128::from(*d)),
-            Value::Big(r) => Value::from_big(-r.clone()),
+            Value::Big(r) => Value::from_big(-(**r).clone()),
         };
         Number {
             value,
