@@ -378,3 +378,40 @@ fn batch_solves_every_line_in_order_and_drops_none() {
     let out = run(&["--batch", path.to_str().unwrap(), "--x0", "1"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// An initial value problem typed as the book writes it, the values after the
+/// equation, is solved exactly as with `--x0` and `--v0`; a value given twice, for
+/// another function, or alone is a clear error, and a decimal comma is still the
+/// grammar's error.
+#[test]
+fn initial_values_typed_after_the_equation() {
+    let flags = json(&["5x'' + 20x' + 10x = 0", "--x0", "2", "--v0", "0"]);
+    for typed in [
+        "5x'' + 20x' + 10x = 0, x(0) = 2, x'(0) = 0",
+        "5x'' + 20x' + 10x = 0; x'(0) = 0; x(0) = 2",
+        "5x'' + 20x' + 10x = 0, x(0)=2, dx/dt(0)=0",
+        "5x'' + 20x' + 10x = 0, x(0) = 2, ẋ(0) = 0",
+    ] {
+        assert_eq!(json(&[typed]), flags, "{typed}");
+    }
+    // One typed and one given as a flag count together.
+    assert_eq!(
+        json(&["5x'' + 20x' + 10x = 0, x(0) = 2", "--v0", "0"]),
+        flags
+    );
+    // The pendulum's unknown is θ, and so are its values.
+    let theta = json(&["θ'' + 4θ = 0, θ(0) = pi/4, θ'(0) = 0"]);
+    assert_eq!(theta["solution"], "pi*cos(2*t)/4");
+    assert_eq!(theta["dependent"], "θ");
+    fails(
+        &["x'' + x = 0, x(0) = 1", "--x0", "3", "--v0", "0"],
+        &["x(0) is given twice", "--x0"],
+    );
+    fails(
+        &["x'' + x = 0, y(0) = 1, y'(0) = 0"],
+        &["`y(0)`", "whose unknown is x"],
+    );
+    fails(&["x'' + x = 0, x(0) = 1"], &["x(0) is given but not x'(0)"]);
+    fails(&["x'' + x = 0, x'(0) = 1 +"], &["x'(0) after the equation"]);
+    fails(&["x'' + 0,5x = 0"], &["decimals use `.`"]);
+}

@@ -7,6 +7,7 @@ use oscillate::ode::{solve_text, Solution};
 use oscillate::render;
 use oscillate::render::error::InputError;
 use oscillate::syntax::diagnostic;
+use oscillate::syntax::initial_values;
 
 /// The section's overdamped example, solved when no equation is given.
 pub const DEFAULT_EQUATION: &str = "5x'' + 20x' + 10x = 0";
@@ -27,11 +28,12 @@ pub enum SolveFormat {
 /// Arguments of `oscillate solve`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "With no equation, solves the section's overdamped example 5x'' + 20x' + 10x = 0 with x(0) = 2, x'(0) = 0.\n\nExamples:\n  oscillate solve \"5x'' + 20x' + 10x = 0\" --x0 2 --v0 0\n  oscillate solve \"m*x'' + c*x' + k*x = 0\" --param m=5 --param k=10\n  oscillate solve \"x'' = -(g/l)*sin(x)\" --param g=9.8 --param l=1 --x0 0.1 --v0 0 --format latex"
+    after_help = "With no equation, solves the section's overdamped example 5x'' + 20x' + 10x = 0 with x(0) = 2, x'(0) = 0.\n\nExamples:\n  oscillate solve \"5x'' + 20x' + 10x = 0\" --x0 2 --v0 0\n  oscillate solve \"x'' + 4x = 0, x(0) = 1, x'(0) = 0\"\n  oscillate solve \"m*x'' + c*x' + k*x = 0\" --param m=5 --param k=10\n  oscillate solve \"x'' = -(g/l)*sin(x)\" --param g=9.8 --param l=1 --x0 0.1 --v0 0 --format latex"
 )]
 pub struct SolveArgs {
     /// The equation, as you would type it: `5x'' + 20x' + 10x = 0`, `ẍ + bẋ + a²x = 0`,
-    /// `d^2x/dt^2 + 4 dx/dt + 2x = 0`, `θ'' + (g/l) sin θ = 0`.
+    /// `d^2x/dt^2 + 4 dx/dt + 2x = 0`, `θ'' + (g/l) sin θ = 0`. The initial values
+    /// may follow it: `x'' + 4x = 0, x(0) = 1, x'(0) = 0`.
     #[arg(allow_hyphen_values = true)]
     equation: Option<String>,
     #[command(flatten)]
@@ -66,7 +68,10 @@ pub fn solution(
     v0: Option<&str>,
     params: &[(String, String)],
 ) -> Result<Solution, InputError> {
-    if x0.is_some() != v0.is_some() {
+    // With values typed after the equation (`x'' + x = 0, x(0) = 1`) the
+    // two are counted together, by `solve_text`.
+    let typed = equation.and_then(initial_values::split).is_some();
+    if x0.is_some() != v0.is_some() && !typed {
         return Err(InputError::invalid(
             "give both initial values, --x0 and --v0 (or neither, for the general solution with constants C1, C2)",
         ));

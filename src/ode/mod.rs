@@ -35,6 +35,7 @@ pub use solve::solve;
 pub use steps::Step;
 
 use crate::symbolic::Expr;
+use crate::syntax::initial_values::{self, Which};
 use crate::syntax::{read_equation, read_expression, Context, Mode, ParseError};
 use std::collections::BTreeMap;
 
@@ -115,6 +116,33 @@ pub enum OdeError {
         /// Why.
         reason: crate::symbolic::budget::Complexity,
     },
+    /// An initial value typed after the equation and given again (as
+    /// `--x0`, or twice in the text).
+    #[error("{which} is given twice ({first}, and again after the equation); give it once")]
+    InitialValueTwice {
+        /// `x(0)` or `x'(0)`.
+        which: String,
+        /// Where it was given first: `as --x0`, `after the equation`.
+        first: String,
+    },
+    /// One initial value without the other, with a value typed after the
+    /// equation (`x'' + x = 0, x(0) = 1`).
+    #[error("{given} is given but not {missing}: give both initial values (or neither, for the general solution with constants C1, C2)")]
+    OneInitialValue {
+        /// The one given: `x(0)`.
+        given: String,
+        /// The one missing: `x'(0)`.
+        missing: String,
+    },
+    /// An initial value typed after the equation for another function
+    /// than the equation's unknown (`y(0) = 1` for an equation in x).
+    #[error("`{given}` is not an initial value of this equation, whose unknown is {name}: write {name}(0) and {name}'(0)")]
+    InitialValueOfAnother {
+        /// The value's left side as typed (`y(0)`).
+        given: String,
+        /// The equation's unknown.
+        name: String,
+    },
     /// More than one unknown function.
     #[error("the equation has more than one unknown function ({}); solve for one at a time", names.join(", "))]
     TwoUnknowns {
@@ -154,13 +182,20 @@ pub fn read_value(what: &str, text: &str) -> Result<Expr, SolveError> {
 }
 
 /// Reads and solves an equation with optional initial values and
-/// `(name, value)` parameters, all as typed.
+/// `(name, value)` parameters, all as typed. The equation may carry its
+/// initial values as the book writes them, `x'' + 4x = 0, x(0) = 1,
+/// x'(0) = 0` ([`initial_values`](crate::syntax::initial_values)); a value
+/// given both there and as `x0`/`v0` is an error, not a choice.
 pub fn solve_text(
     equation: &str,
     x0: Option<&str>,
     v0: Option<&str>,
     params: &[(String, String)],
 ) -> Result<Solution, SolveError> {
+    let (equation, typed) = match initial_values::split(equation) {
+        Some((equation, typed)) => (equation, typed),
+        None => (equation, Vec::new()),
+    };
     let reading = read_equation(equation, &Context::open(Mode::Equation)).map_err(|error| {
         SolveError::Parse {
             what: "the equation".to_string(),
@@ -172,9 +207,51 @@ pub fn solve_text(
     for (name, text) in params {
         values.insert(name.clone(), read_value(&format!("--param {name}"), text)?);
     }
+    let mut x0 = x0
+        .map(|t| read_value("--x0", t).map(|v| (v, "as --x0")))
+        .transpose()?;
+    let mut v0 = v0
+        .map(|t| read_value("--v0", t).map(|v| (v, "as --v0")))
+        .transpose()?;
+    let unknown = reading.value.dependent.as_deref().unwrap_or("x");
+    for given in &typed {
+        if given.name != unknown {
+            return Err(OdeError::InitialValueOfAnother {
+                given: given.which.written(given.name),
+                name: unknown.to_string(),
+            }
+            .into());
+        }
+        let which = given.which.written(unknown);
+        let slot = match given.which {
+            Which::Position => &mut x0,
+            Which::Velocity => &mut v0,
+        };
+        if let Some((_, first)) = slot {
+            return Err(OdeError::InitialValueTwice {
+                which,
+                first: first.to_string(),
+            }
+            .into());
+        }
+        let what = format!("{which} after the equation");
+        *slot = Some((read_value(&what, given.value)?, "after the equation"));
+    }
+    if !typed.is_empty() && x0.is_some() != v0.is_some() {
+        let (given, missing) = if x0.is_some() {
+            (Which::Position, Which::Velocity)
+        } else {
+            (Which::Velocity, Which::Position)
+        };
+        return Err(OdeError::OneInitialValue {
+            given: given.written(unknown),
+            missing: missing.written(unknown),
+        }
+        .into());
+    }
     let options = SolveOptions {
-        x0: x0.map(|t| read_value("--x0", t)).transpose()?,
-        v0: v0.map(|t| read_value("--v0", t)).transpose()?,
+        x0: x0.map(|(v, _)| v),
+        v0: v0.map(|(v, _)| v),
         params: values,
     };
     let mut solution = solve(&reading.value, &options)?;

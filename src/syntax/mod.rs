@@ -14,6 +14,7 @@
 pub mod ast;
 pub mod diagnostic;
 pub mod error;
+pub mod initial_values;
 pub mod limits;
 pub mod lower;
 pub mod parser;
