@@ -184,7 +184,7 @@ pub fn read_value(what: &str, text: &str) -> Result<Expr, SolveError> {
 /// Reads and solves an equation with optional initial values and
 /// `(name, value)` parameters, all as typed. The equation may carry its
 /// initial values as the book writes them, `x'' + 4x = 0, x(0) = 1,
-/// x'(0) = 0` ([`initial_values`](crate::syntax::initial_values)); a value
+/// x'(0) = 0` ([`initial_values`]); a value
 /// given both there and as `x0`/`v0` is an error, not a choice.
 pub fn solve_text(
     equation: &str,
