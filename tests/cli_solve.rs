@@ -412,6 +412,58 @@ fn initial_values_typed_after_the_equation() {
         &["`y(0)`", "whose unknown is x"],
     );
     fails(&["x'' + x = 0, x(0) = 1"], &["x(0) is given but not x'(0)"]);
-    fails(&["x'' + x = 0, x'(0) = 1 +"], &["x'(0) after the equation"]);
+    fails(
+        &["x'' + x = 0, x(0) = 0, x'(0) = 1 +"],
+        &["x'(0) after the equation"],
+    );
     fails(&["x'' + 0,5x = 0"], &["decimals use `.`"]);
+}
+
+/// `check` reads the same typed initial values (one shared reading,
+/// `ode::initial_value_problem`): the same verdict as with the flags, a general
+/// solution when none are typed, and the same errors.
+#[test]
+fn check_reads_initial_values_typed_after_the_equation() {
+    let check = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_oscillate"))
+            .arg("check")
+            .args(args)
+            .args(["--format", "json"])
+            .output()
+            .expect("the binary runs");
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap_or(Value::Null);
+        (
+            out.status.code(),
+            v,
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    for (answer, right) in [("cos(2t) + sin(2t)/2", true), ("cos(2t)", false)] {
+        let typed = check(&["x'' + 4x = 0, x(0) = 1, x'(0) = 1", "--answer", answer]);
+        let flags = check(&["x'' + 4x = 0", "--x0", "1", "--v0", "1", "--answer", answer]);
+        // `check` exits 0 for a right answer and 1 for a wrong one.
+        assert_eq!(typed.0, Some(if right { 0 } else { 1 }), "{}", typed.2);
+        assert_eq!(typed.0, flags.0, "{answer}");
+        assert_eq!(typed.1["correct"], right, "{answer}");
+        assert_eq!(typed.1["correct"], flags.1["correct"], "{answer}");
+        assert_eq!(typed.1["score"], flags.1["score"], "{answer}");
+    }
+    let twice = check(&[
+        "x'' + 4x = 0, x(0) = 1",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--answer",
+        "cos(2t)",
+    ]);
+    assert_eq!(twice.0, Some(2));
+    assert!(twice.2.contains("x(0) is given twice"), "{}", twice.2);
+    let alone = check(&["x'' + 4x = 0, x'(0) = 1", "--answer", "sin(2t)/2"]);
+    assert_eq!(alone.0, Some(2));
+    assert!(
+        alone.2.contains("x'(0) is given but not x(0)"),
+        "{}",
+        alone.2
+    );
 }

@@ -5,6 +5,7 @@ use super::args::{parse_params, SystemArgs};
 use super::output::{ExitCode, Format, Output};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
 use oscillate::check::{FeedbackPolicy, Outcome};
+use oscillate::ode::initial_value_problem;
 use oscillate::render;
 use oscillate::render::error::InputError;
 use oscillate::syntax::diagnostic::{abbreviate, ECHO_LIMIT, FEEDBACK_LIMIT};
@@ -71,15 +72,17 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
     if !(r.tolerance > 0.0 && r.tolerance.is_finite()) {
         return Err(InputError::invalid("--tolerance must be a positive number"));
     }
-    let (x0, v0) = match (r.x0, r.v0) {
-        (Some(x0), Some(v0)) => (x0.to_string(), v0.to_string()),
+    // Initial values may follow the equation, as for `solve`.
+    let (equation, [x0, v0]) = initial_value_problem(r.equation, r.x0, r.v0)?;
+    let (x0, v0) = match (x0, v0) {
+        (Some(x0), Some(v0)) => (x0.text.to_string(), v0.text.to_string()),
         (None, None) => {
             return Ok(oscillate::check::general::check_general(
-                r.equation,
+                equation,
                 r.params,
                 r.answer,
                 r.tolerance,
-                &["check", r.equation, r.answer],
+                &["check", equation, r.answer],
             )?)
         }
         _ => {
@@ -89,7 +92,7 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
         }
     };
     // Symbols the user left without a value are drawn from a range.
-    let mut symbols = match read_equation(r.equation, &Context::open(Mode::Equation)) {
+    let mut symbols = match read_equation(equation, &Context::open(Mode::Equation)) {
         Ok(reading) => {
             let mut s = reading.value.lhs.symbols();
             s.extend(reading.value.rhs.symbols());
@@ -98,7 +101,7 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
         Err(error) => {
             return Err(InputError::Parse {
                 what: "the equation".to_string(),
-                text: r.equation.to_string(),
+                text: equation.to_string(),
                 error,
             })
         }
@@ -117,7 +120,7 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
         .map(|s| (s, DEFAULT_RANGE))
         .collect();
     let spec = FunctionSpec {
-        equation: Some(r.equation.to_string()),
+        equation: Some(equation.to_string()),
         x0: Some(x0),
         v0: Some(v0),
         params: given,
@@ -125,7 +128,7 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
         tolerance: r.tolerance,
         ..FunctionSpec::default()
     };
-    let prepared = PreparedFunction::prepare(&spec, &["check", r.equation])?;
+    let prepared = PreparedFunction::prepare(&spec, &["check", equation])?;
     Ok(match prepared.read(r.answer) {
         Ok(answer) => prepared.check(&answer, &["check", r.answer]),
         Err(e) => e.outcome(r.answer),

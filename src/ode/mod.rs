@@ -181,21 +181,104 @@ pub fn read_value(what: &str, text: &str) -> Result<Expr, SolveError> {
         })
 }
 
+/// An initial value as a request gives it: its text, and where it was
+/// given, `--x0` or after the equation.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GivenValue<'a> {
+    /// The value's text.
+    pub text: &'a str,
+    /// Where it was given: `--x0`, `--v0`, or `θ(0) after the equation`.
+    pub what: String,
+}
+
+/// The initial value problem of a request: the equation's own text, and
+/// x(0) and x'(0) from the flags (`x0`, `v0`) or typed after the equation
+/// as the book writes a problem, `x'' + 4x = 0, x(0) = 1, x'(0) = 0`
+/// ([`initial_values`]). What `solve` and `check` read, so that both take
+/// the same forms and give the same errors: a value given twice, a value
+/// of another function than the equation's unknown, and (when any value
+/// is typed) one value without the other. Without typed values the flags
+/// are returned as they are.
+pub fn initial_value_problem<'a>(
+    equation: &'a str,
+    x0: Option<&'a str>,
+    v0: Option<&'a str>,
+) -> Result<(&'a str, [Option<GivenValue<'a>>; 2]), SolveError> {
+    let flag = |text: Option<&'a str>, what: &str| {
+        text.map(|text| GivenValue {
+            text,
+            what: what.to_string(),
+        })
+    };
+    let mut given = [flag(x0, "--x0"), flag(v0, "--v0")];
+    let Some((equation, typed)) = initial_values::split(equation) else {
+        return Ok((equation, given));
+    };
+    // The values' names are checked against the equation's unknown, read
+    // here (and again by the caller: only when values were typed).
+    let reading = read_equation(equation, &Context::open(Mode::Equation)).map_err(|error| {
+        SolveError::Parse {
+            what: "the equation".to_string(),
+            text: equation.to_string(),
+            error,
+        }
+    })?;
+    let unknown = reading.value.dependent.as_deref().unwrap_or("x");
+    for value in &typed {
+        if value.name != unknown {
+            return Err(OdeError::InitialValueOfAnother {
+                given: value.which.written(value.name),
+                name: unknown.to_string(),
+            }
+            .into());
+        }
+        let slot = &mut given[match value.which {
+            Which::Position => 0,
+            Which::Velocity => 1,
+        }];
+        if let Some(first) = slot {
+            return Err(OdeError::InitialValueTwice {
+                which: value.which.written(unknown),
+                first: if first.what.starts_with("--") {
+                    format!("as {}", first.what)
+                } else {
+                    "after the equation".to_string()
+                },
+            }
+            .into());
+        }
+        *slot = Some(GivenValue {
+            text: value.value,
+            what: format!("{} after the equation", value.which.written(unknown)),
+        });
+    }
+    if given[0].is_some() != given[1].is_some() {
+        let (present, missing) = if given[0].is_some() {
+            (Which::Position, Which::Velocity)
+        } else {
+            (Which::Velocity, Which::Position)
+        };
+        return Err(OdeError::OneInitialValue {
+            given: present.written(unknown),
+            missing: missing.written(unknown),
+        }
+        .into());
+    }
+    Ok((equation, given))
+}
+
 /// Reads and solves an equation with optional initial values and
 /// `(name, value)` parameters, all as typed. The equation may carry its
 /// initial values as the book writes them, `x'' + 4x = 0, x(0) = 1,
-/// x'(0) = 0` ([`initial_values`]); a value
-/// given both there and as `x0`/`v0` is an error, not a choice.
+/// x'(0) = 0` ([`initial_value_problem`]); a value given both there and as
+/// `x0`/`v0` is an error, not a choice.
 pub fn solve_text(
     equation: &str,
     x0: Option<&str>,
     v0: Option<&str>,
     params: &[(String, String)],
 ) -> Result<Solution, SolveError> {
-    let (equation, typed) = match initial_values::split(equation) {
-        Some((equation, typed)) => (equation, typed),
-        None => (equation, Vec::new()),
-    };
+    let (equation, [x0, v0]) = initial_value_problem(equation, x0, v0)?;
     let reading = read_equation(equation, &Context::open(Mode::Equation)).map_err(|error| {
         SolveError::Parse {
             what: "the equation".to_string(),
@@ -207,51 +290,10 @@ pub fn solve_text(
     for (name, text) in params {
         values.insert(name.clone(), read_value(&format!("--param {name}"), text)?);
     }
-    let mut x0 = x0
-        .map(|t| read_value("--x0", t).map(|v| (v, "as --x0")))
-        .transpose()?;
-    let mut v0 = v0
-        .map(|t| read_value("--v0", t).map(|v| (v, "as --v0")))
-        .transpose()?;
-    let unknown = reading.value.dependent.as_deref().unwrap_or("x");
-    for given in &typed {
-        if given.name != unknown {
-            return Err(OdeError::InitialValueOfAnother {
-                given: given.which.written(given.name),
-                name: unknown.to_string(),
-            }
-            .into());
-        }
-        let which = given.which.written(unknown);
-        let slot = match given.which {
-            Which::Position => &mut x0,
-            Which::Velocity => &mut v0,
-        };
-        if let Some((_, first)) = slot {
-            return Err(OdeError::InitialValueTwice {
-                which,
-                first: first.to_string(),
-            }
-            .into());
-        }
-        let what = format!("{which} after the equation");
-        *slot = Some((read_value(&what, given.value)?, "after the equation"));
-    }
-    if !typed.is_empty() && x0.is_some() != v0.is_some() {
-        let (given, missing) = if x0.is_some() {
-            (Which::Position, Which::Velocity)
-        } else {
-            (Which::Velocity, Which::Position)
-        };
-        return Err(OdeError::OneInitialValue {
-            given: given.written(unknown),
-            missing: missing.written(unknown),
-        }
-        .into());
-    }
+    let read = |given: Option<GivenValue>| given.map(|g| read_value(&g.what, g.text)).transpose();
     let options = SolveOptions {
-        x0: x0.map(|(v, _)| v),
-        v0: v0.map(|(v, _)| v),
+        x0: read(x0)?,
+        v0: read(v0)?,
         params: values,
     };
     let mut solution = solve(&reading.value, &options)?;
