@@ -6,6 +6,9 @@ Each file's first byte picks the path (modulo 6, as in
 fuzz_targets/paths.rs) and the rest is the input; files that are not UTF-8
 after that byte are skipped (the target skips them too). Minimise first:
 `cargo fuzz cmin paths` or the binary's `-merge=1 NEW_DIR OLD_DIR`.
+A merge keeps what covers this build's code; to keep inputs found on earlier
+builds too, take the union of the new export and the committed file (as on
+2026-12-20: 5,976 committed, 5,846 merged, 6,475 in the union).
 """
 import os, json, sys
 src = sys.argv[1]
