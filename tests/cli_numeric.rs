@@ -441,3 +441,44 @@ proptest! {
 fn random_identities_are_deterministic() {
     assert_eq!(check_random(3, 9).unwrap(), check_random(3, 9).unwrap());
 }
+
+/// `simulate` reads initial values typed after the equation, as `solve` does: the
+/// same rows as with `--x0` and `--v0` (the linear comparison too), the equation
+/// echoed without them, and clear errors when one is missing or given twice.
+#[test]
+fn simulate_reads_initial_values_typed_after_the_equation() {
+    let rest = ["--until", "2", "--compare", "linear", "--format", "json"];
+    let typed = json(
+        &[
+            &["simulate", "x'' = -4 sin(x), x(0) = 0.2, x'(0) = 0"],
+            &rest[..],
+        ]
+        .concat(),
+    );
+    let flags = json(
+        &[
+            &["simulate", "x'' = -4 sin(x)", "--x0", "0.2", "--v0", "0"],
+            &rest[..],
+        ]
+        .concat(),
+    );
+    assert_eq!(typed["rows"], flags["rows"]);
+    assert!(typed["rows"][1]["linear"].is_number());
+    assert_eq!(typed["equation"], "x'' = -4 sin(x)");
+    let (code, _, err) = run(&["simulate", "x'' = -4 sin(x), x(0) = 0.2", "--until", "1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("x(0) is given but not x'(0)"), "{err}");
+    let (code, _, err) = run(&["simulate", "x'' = -4 sin(x)", "--until", "1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("give both initial values"), "{err}");
+    let (code, _, err) = run(&[
+        "simulate",
+        "x'' = -4 sin(x), x'(0) = 0, x(0) = 1",
+        "--x0",
+        "1",
+        "--until",
+        "1",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("x(0) is given twice"), "{err}");
+}

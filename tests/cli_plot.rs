@@ -252,3 +252,33 @@ fn bad_vary_and_unwritable_out_exit_2() {
         assert!(stderr.contains(reason), "{args:?}: {stderr}");
     }
 }
+
+/// The initial values may follow the equation, as for `solve`: the same figure as
+/// with `--x0` and `--v0`, and a clear error without them.
+#[test]
+fn initial_values_typed_after_the_equation() {
+    let typed = temp("typed");
+    let flags = temp("flags");
+    let (code, err) = plot(&[
+        "10x'' + 2x' + 10x = 0, x(0) = 10, x'(0) = 0",
+        "--out",
+        typed.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let (code, err) = plot(&[
+        "10x'' + 2x' + 10x = 0",
+        "--x0",
+        "10",
+        "--v0",
+        "0",
+        "--out",
+        flags.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let svg = std::fs::read_to_string(&typed).unwrap();
+    assert_eq!(svg, std::fs::read_to_string(&flags).unwrap());
+    assert_eq!(curves(&svg), 1);
+    let (code, err) = plot(&["10x'' + 2x' + 10x = 0", "--out", typed.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("give both initial values"), "{err}");
+}

@@ -5,6 +5,7 @@ use super::files::write_atomically;
 use super::numbers::{list, real};
 use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::Exercise;
+use oscillate::ode::initial_value_problem;
 use oscillate::plot::figure::{render_svg, Figure};
 use oscillate::plot::motion::{motion_figure, pendulum_figure, period_figure, MotionPlot};
 use std::path::{Path, PathBuf};
@@ -22,11 +23,11 @@ pub struct PlotArgs {
     /// The equation whose solution x(t) is drawn.
     #[arg(allow_hyphen_values = true, required = true)]
     equation: Option<String>,
-    /// x(0).
-    #[arg(long, allow_hyphen_values = true, value_name = "EXPR", required = true)]
+    /// x(0) (or typed after the equation: `x'' + 4x = 0, x(0) = 1, x'(0) = 0`).
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     x0: Option<String>,
     /// x'(0).
-    #[arg(long, allow_hyphen_values = true, value_name = "EXPR", required = true)]
+    #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
     v0: Option<String>,
     /// A value for a symbol: NAME=EXPR (repeatable).
     #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
@@ -134,15 +135,19 @@ pub fn run(args: PlotArgs, out: &mut Output) -> ExitCode {
     }
 }
 
+/// What a figure of x(t) without both initial values is told.
+const NEEDS_INITIAL_VALUES: &str =
+    "give both initial values: --x0 and --v0, or after the equation (`x'' + 4x = 0, x(0) = 1, x'(0) = 0`)";
+
 /// One x(t) figure request, as typed: what `plot EQUATION` and
 /// `/api/plot` both draw.
 pub struct MotionRequest<'a> {
-    /// The equation.
+    /// The equation, perhaps with its initial values typed after it.
     pub equation: &'a str,
-    /// x(0).
-    pub x0: &'a str,
-    /// x'(0).
-    pub v0: &'a str,
+    /// x(0), unless typed after the equation.
+    pub x0: Option<&'a str>,
+    /// x'(0), unless typed after the equation.
+    pub v0: Option<&'a str>,
     /// `(name, value)` parameter values.
     pub params: &'a [(String, String)],
     /// `NAME=V1,V2,...`: one curve per value.
@@ -155,12 +160,17 @@ pub struct MotionRequest<'a> {
 
 /// The x(t) figure of a request.
 pub fn motion(r: &MotionRequest<'_>) -> Result<Figure, String> {
+    let (equation, [x0, v0]) =
+        initial_value_problem(r.equation, r.x0, r.v0).map_err(|e| e.to_string())?;
+    let (Some(x0), Some(v0)) = (x0, v0) else {
+        return Err(NEEDS_INITIAL_VALUES.to_string());
+    };
     let vary = r.vary.map(parse_vary).transpose()?;
     let until = optional("--until", r.until)?;
     motion_figure(&MotionPlot {
-        equation: r.equation,
-        x0: r.x0,
-        v0: r.v0,
+        equation,
+        x0: x0.text,
+        v0: v0.text,
         params: r.params,
         vary: vary.as_ref().map(|(n, v)| (n.as_str(), v.as_slice())),
         until,
@@ -224,16 +234,14 @@ fn plot(args: PlotArgs, sink: &mut Output) -> Result<(), String> {
             sink,
         ),
         None => {
-            let (Some(equation), Some(x0), Some(v0), Some(out)) =
-                (args.equation, args.x0, args.v0, args.out)
-            else {
-                return Err("give the equation, --x0, --v0 and --out".to_string());
+            let (Some(equation), Some(out)) = (args.equation, args.out) else {
+                return Err("give the equation and --out".to_string());
             };
             let params = parse_params(&args.params)?;
             let figure = motion(&MotionRequest {
                 equation: &equation,
-                x0: &x0,
-                v0: &v0,
+                x0: args.x0.as_deref(),
+                v0: args.v0.as_deref(),
                 params: &params,
                 vary: args.vary.as_deref(),
                 until: args.until.as_deref(),

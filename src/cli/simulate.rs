@@ -5,7 +5,7 @@ use super::numbers::real;
 use super::output::{ExitCode, Output};
 use oscillate::numeric::integrate::{integrate, Tolerances};
 use oscillate::numeric::simulate::Acceleration;
-use oscillate::ode::solve_text;
+use oscillate::ode::{initial_value_problem, solve_text, SolveError};
 use oscillate::symbolic::compile::Program;
 use oscillate::symbolic::Expr;
 use oscillate::syntax::{read_equation, read_expression, Context, Mode};
@@ -36,12 +36,12 @@ pub struct SimulateArgs {
     /// The equation: any second-order equation in x'' (linear or not).
     #[arg(allow_hyphen_values = true)]
     equation: String,
-    /// x(0).
+    /// x(0) (or typed after the equation: `x'' = -sin(x), x(0) = 1, x'(0) = 0`).
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
-    x0: String,
+    x0: Option<String>,
     /// x'(0).
     #[arg(long, allow_hyphen_values = true, value_name = "EXPR")]
-    v0: String,
+    v0: Option<String>,
     /// A value for a symbol: NAME=EXPR (repeatable).
     #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
     params: Vec<String>,
@@ -88,9 +88,22 @@ pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
             Err(e) => return out.parse_failure(&format!("--param {name}"), text, &e, errors),
         }
     }
-    let equation = match read_equation(&args.equation, &Context::open(Mode::Equation)) {
+    // The initial values come from --x0 and --v0 or after the equation, as
+    // for `solve`.
+    let (equation_text, [x0_given, v0_given]) =
+        match initial_value_problem(&args.equation, args.x0.as_deref(), args.v0.as_deref()) {
+            Ok(problem) => problem,
+            Err(SolveError::Parse { what, text, error }) => {
+                return out.parse_failure(&what, &text, &error, errors)
+            }
+            Err(e) => fail!(&e.to_string()),
+        };
+    let (Some(x0_given), Some(v0_given)) = (x0_given, v0_given) else {
+        fail!("give both initial values: --x0 and --v0, or after the equation (`x'' = -sin(x), x(0) = 1, x'(0) = 0`)")
+    };
+    let equation = match read_equation(equation_text, &Context::open(Mode::Equation)) {
         Ok(r) => r.value,
-        Err(e) => return out.parse_failure("the equation", &args.equation, &e, errors),
+        Err(e) => return out.parse_failure("the equation", equation_text, &e, errors),
     };
     let acceleration = match Acceleration::from_equation(&equation, &values) {
         Ok(a) => a,
@@ -104,8 +117,8 @@ pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
         real(what, &oscillate::symbolic::print::ascii(&e))
     };
     let (x0, v0, until) = match (
-        number("--x0", &args.x0),
-        number("--v0", &args.v0),
+        number(&x0_given.what, x0_given.text),
+        number(&v0_given.what, v0_given.text),
         number("--until", &args.until),
     ) {
         (Ok(a), Ok(b), Ok(c)) => (a, b, c),
@@ -133,7 +146,12 @@ pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
     };
     let linear = match args.compare {
         Some(Compare::Linear) => {
-            match solve_text(&args.equation, Some(&args.x0), Some(&args.v0), &params)
+            match solve_text(
+                equation_text,
+                Some(x0_given.text),
+                Some(v0_given.text),
+                &params,
+            )
                 .ok()
                 .and_then(|s| s.particular)
                 .and_then(|p| Program::compile(&p, &["t"]).ok())
@@ -173,7 +191,7 @@ pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
                 })
                 .collect();
             out.json(&serde_json::json!({
-                "equation": args.equation,
+                "equation": equation_text,
                 "dependent": x,
                 "acceleration": format!("{x}'' = {}", acceleration.text),
                 "method": "DOP853",

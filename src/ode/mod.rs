@@ -127,7 +127,7 @@ pub enum OdeError {
     },
     /// One initial value without the other, with a value typed after the
     /// equation (`x'' + x = 0, x(0) = 1`).
-    #[error("{given} is given but not {missing}: give both initial values (or neither, for the general solution with constants C1, C2)")]
+    #[error("{given} is given but not {missing}: give both initial values (or, for a general solution with constants C1, C2, neither)")]
     OneInitialValue {
         /// The one given: `x(0)`.
         given: String,

@@ -140,7 +140,7 @@ pub struct MotionPlot<'a> {
     /// The end of the time axis (default: long enough for the slowest mode
     /// to settle, or three periods).
     pub until: Option<f64>,
-    /// Whether to draw ±R·e^{−bt/2} for underdamped curves.
+    /// Whether to draw ±R·e^{−bt} for underdamped curves.
     pub envelope: bool,
     /// A title instead of the equation.
     pub title: Option<&'a str>,
@@ -148,7 +148,7 @@ pub struct MotionPlot<'a> {
 
 /// x(t) for an initial value problem, once or for each value of `vary`.
 /// Curves are labelled `c = 20: critically damped`; with `envelope`,
-/// underdamped curves get ±R·e^{−bt/2} dashed in their colour.
+/// underdamped curves get ±R·e^{−bt} dashed in their colour.
 pub fn motion_figure(plot: &MotionPlot<'_>) -> Result<Figure, FigureError> {
     let MotionPlot {
         equation,

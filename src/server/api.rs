@@ -335,18 +335,20 @@ pub fn figure(q: &Query) -> Result<Figure, Failure> {
         }
         None | Some("motion") => {
             let params = params(q)?;
+            // With an equation, x0 and v0 come from their fields or after the
+            // equation (`x'' + 4x = 0, x(0) = 1, x'(0) = 0`), as on the CLI.
             let (equation, x0, v0) = match q.get("equation") {
-                Some(e) => (e.to_string(), need("x0")?, need("v0")?),
+                Some(e) => (e, q.get("x0"), q.get("v0")),
                 None => (
-                    cli::solve::DEFAULT_EQUATION.to_string(),
-                    q.get("x0").unwrap_or("2").to_string(),
-                    q.get("v0").unwrap_or("0").to_string(),
+                    cli::solve::DEFAULT_EQUATION,
+                    Some(q.get("x0").unwrap_or("2")),
+                    Some(q.get("v0").unwrap_or("0")),
                 ),
             };
             cli::plot::motion(&cli::plot::MotionRequest {
-                equation: &equation,
-                x0: &x0,
-                v0: &v0,
+                equation,
+                x0,
+                v0,
                 params: &params,
                 vary: q.get("vary"),
                 until: q.get("until"),
