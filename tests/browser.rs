@@ -183,7 +183,16 @@ impl Browser {
             if !v.is_null() && v != json!(false) {
                 return v;
             }
-            assert!(started.elapsed() < WAIT, "timed out waiting for {what}");
+            if started.elapsed() >= WAIT {
+                // What the page showed instead, so that a failure in CI says
+                // more than that something did not appear.
+                let page = self
+                    .run("return location.href + '\\n' + document.body.innerText.slice(0, 1500);");
+                panic!(
+                    "timed out waiting for {what}; the page:\n{}",
+                    page.as_str().unwrap_or_default()
+                );
+            }
             std::thread::sleep(Duration::from_millis(100));
         }
     }
