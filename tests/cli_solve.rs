@@ -394,6 +394,19 @@ fn initial_values_typed_after_the_equation() {
     ] {
         assert_eq!(json(&[typed]), flags, "{typed}");
     }
+    // A `--batch` line reads them too, with the same JSON but for its line number.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("typed.jsonl");
+    std::fs::write(
+        &path,
+        r#"{"equation": "5x'' + 20x' + 10x = 0, x(0) = 2, x'(0) = 0"}"#.to_string() + "\n",
+    )
+    .expect("write");
+    let out = run(&["--batch", path.to_str().unwrap()]);
+    let mut line: Value = serde_json::from_slice(&out.stdout).expect("one JSON line");
+    assert_eq!(line["line"], 1);
+    line.as_object_mut().unwrap().remove("line");
+    assert_eq!(line, flags);
     // One typed and one given as a flag count together.
     assert_eq!(
         json(&["5x'' + 20x' + 10x = 0, x(0) = 2", "--v0", "0"]),

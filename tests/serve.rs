@@ -373,3 +373,42 @@ fn hostile_input_stays_text() {
     );
     inert(&r.body, "grade");
 }
+
+/// Initial values typed after the equation reach the API as they reach the CLI:
+/// `/api/solve` gives the CLI's JSON for the flags, `/api/check` its verdict, and
+/// `/api/plot` the figure the fields give.
+#[test]
+fn initial_values_typed_after_the_equation_through_the_api() {
+    let s = Server::start(&[]);
+    let typed = enc("10x'' + 5x' + 10x = 0, x(0) = 10, x'(0) = 0");
+    same_as_cli(
+        &s,
+        &format!("/api/solve?equation={typed}"),
+        &[
+            "solve",
+            "10x'' + 5x' + 10x = 0",
+            "--x0",
+            "10",
+            "--v0",
+            "0",
+            "--format",
+            "json",
+        ],
+    );
+    let plain = enc("10x'' + 5x' + 10x = 0");
+    let by_text = s.get(&format!("/api/plot?equation={typed}"));
+    let by_fields = s.get(&format!("/api/plot?equation={plain}&x0=10&v0=0"));
+    assert_eq!(by_text.status, 200, "{}", by_text.body);
+    assert_eq!(by_text.body, by_fields.body);
+    let r = s.get(&format!("/api/plot?equation={plain}"));
+    assert_eq!(r.status, 400, "{}", r.body);
+    assert!(r.body.contains("give both initial values"), "{}", r.body);
+    let r = s.get(&format!(
+        "/api/check?equation={}&answer={}",
+        enc("x'' + x = 0, x(0) = 1, x'(0) = 0"),
+        enc("cos(t)")
+    ));
+    assert_eq!(r.status, 200, "{}", r.body);
+    let v: Json = serde_json::from_str(&r.body).unwrap();
+    assert_eq!(v["correct"], true, "{}", r.body);
+}

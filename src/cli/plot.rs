@@ -5,7 +5,7 @@ use super::files::write_atomically;
 use super::numbers::{list, real};
 use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::Exercise;
-use oscillate::ode::initial_value_problem;
+use oscillate::ode::both_initial_values;
 use oscillate::plot::figure::{render_svg, Figure};
 use oscillate::plot::motion::{motion_figure, pendulum_figure, period_figure, MotionPlot};
 use std::path::{Path, PathBuf};
@@ -135,10 +135,6 @@ pub fn run(args: PlotArgs, out: &mut Output) -> ExitCode {
     }
 }
 
-/// What a figure of x(t) without both initial values is told.
-const NEEDS_INITIAL_VALUES: &str =
-    "give both initial values: --x0 and --v0, or after the equation (`x'' + 4x = 0, x(0) = 1, x'(0) = 0`)";
-
 /// One x(t) figure request, as typed: what `plot EQUATION` and
 /// `/api/plot` both draw.
 pub struct MotionRequest<'a> {
@@ -160,11 +156,8 @@ pub struct MotionRequest<'a> {
 
 /// The x(t) figure of a request.
 pub fn motion(r: &MotionRequest<'_>) -> Result<Figure, String> {
-    let (equation, [x0, v0]) =
-        initial_value_problem(r.equation, r.x0, r.v0).map_err(|e| e.to_string())?;
-    let (Some(x0), Some(v0)) = (x0, v0) else {
-        return Err(NEEDS_INITIAL_VALUES.to_string());
-    };
+    let (equation, x0, v0) =
+        both_initial_values(r.equation, r.x0, r.v0).map_err(|e| e.to_string())?;
     let vary = r.vary.map(parse_vary).transpose()?;
     let until = optional("--until", r.until)?;
     motion_figure(&MotionPlot {

@@ -5,7 +5,7 @@ use super::numbers::real;
 use super::output::{ExitCode, Output};
 use oscillate::numeric::integrate::{integrate, Tolerances};
 use oscillate::numeric::simulate::Acceleration;
-use oscillate::ode::{initial_value_problem, solve_text, SolveError};
+use oscillate::ode::{both_initial_values, solve_text, SolveError};
 use oscillate::symbolic::compile::Program;
 use oscillate::symbolic::Expr;
 use oscillate::syntax::{read_equation, read_expression, Context, Mode};
@@ -90,17 +90,14 @@ pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
     }
     // The initial values come from --x0 and --v0 or after the equation, as
     // for `solve`.
-    let (equation_text, [x0_given, v0_given]) =
-        match initial_value_problem(&args.equation, args.x0.as_deref(), args.v0.as_deref()) {
+    let (equation_text, x0_given, v0_given) =
+        match both_initial_values(&args.equation, args.x0.as_deref(), args.v0.as_deref()) {
             Ok(problem) => problem,
             Err(SolveError::Parse { what, text, error }) => {
                 return out.parse_failure(&what, &text, &error, errors)
             }
             Err(e) => fail!(&e.to_string()),
         };
-    let (Some(x0_given), Some(v0_given)) = (x0_given, v0_given) else {
-        fail!("give both initial values: --x0 and --v0, or after the equation (`x'' = -sin(x), x(0) = 1, x'(0) = 0`)")
-    };
     let equation = match read_equation(equation_text, &Context::open(Mode::Equation)) {
         Ok(r) => r.value,
         Err(e) => return out.parse_failure("the equation", equation_text, &e, errors),

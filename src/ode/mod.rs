@@ -36,7 +36,8 @@ pub use steps::Step;
 
 use crate::symbolic::Expr;
 use crate::syntax::initial_values::{self, Which};
-use crate::syntax::{read_equation, read_expression, Context, Mode, ParseError};
+use crate::syntax::{read_equation, read_expression, Context, Equation, Mode, ParseError, Reading};
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 /// Why an equation cannot be solved here. Messages name the offending term.
@@ -134,6 +135,10 @@ pub enum OdeError {
         /// The one missing: `x'(0)`.
         missing: String,
     },
+    /// Neither initial value, where both are needed (a figure or a
+    /// simulation of x(t)).
+    #[error("give both initial values: --x0 and --v0, or after the equation (`x'' + 4x = 0, x(0) = 1, x'(0) = 0`)")]
+    NoInitialValues,
     /// An initial value typed after the equation for another function
     /// than the equation's unknown (`y(0) = 1` for an equation in x).
     #[error("`{given}` is not an initial value of this equation, whose unknown is {name}: write {name}(0) and {name}'(0)")]
@@ -187,42 +192,82 @@ pub fn read_value(what: &str, text: &str) -> Result<Expr, SolveError> {
 pub struct GivenValue<'a> {
     /// The value's text.
     pub text: &'a str,
-    /// Where it was given: `--x0`, `--v0`, or `θ(0) after the equation`.
-    pub what: String,
+    /// Whether it was typed after the equation (else it came from a flag).
+    pub typed: bool,
+    /// Where it was given, for errors: `--x0`, `--v0`, `θ(0) after the
+    /// equation`. (Borrowed for the flags: `solve_text` prepares every
+    /// reference of a graded class, and the common case allocates nothing.)
+    pub what: Cow<'static, str>,
 }
 
 /// The initial value problem of a request: the equation's own text, and
 /// x(0) and x'(0) from the flags (`x0`, `v0`) or typed after the equation
 /// as the book writes a problem, `x'' + 4x = 0, x(0) = 1, x'(0) = 0`
-/// ([`initial_values`]). What `solve` and `check` read, so that both take
-/// the same forms and give the same errors: a value given twice, a value
-/// of another function than the equation's unknown, and (when any value
-/// is typed) one value without the other. Without typed values the flags
-/// are returned as they are.
+/// ([`initial_values`]). What `solve`, `check`, `plot` and `simulate`
+/// read, so that all take the same forms and give the same errors: a value
+/// given twice, a value of another function than the equation's unknown,
+/// and (when any value is typed) one value without the other. Without
+/// typed values the flags are returned as they are.
 pub fn initial_value_problem<'a>(
     equation: &'a str,
     x0: Option<&'a str>,
     v0: Option<&'a str>,
 ) -> Result<(&'a str, [Option<GivenValue<'a>>; 2]), SolveError> {
-    let flag = |text: Option<&'a str>, what: &str| {
+    read_problem(equation, x0, v0).map(|(equation, given, _)| (equation, given))
+}
+
+/// [`initial_value_problem`] where both values are needed (`plot`,
+/// `simulate`): neither is [`OdeError::NoInitialValues`].
+pub fn both_initial_values<'a>(
+    equation: &'a str,
+    x0: Option<&'a str>,
+    v0: Option<&'a str>,
+) -> Result<(&'a str, GivenValue<'a>, GivenValue<'a>), SolveError> {
+    match initial_value_problem(equation, x0, v0)? {
+        (equation, [Some(x0), Some(v0)]) => Ok((equation, x0, v0)),
+        // One alone was refused above only when typed; from flags it is
+        // as good as none here.
+        _ => Err(OdeError::NoInitialValues.into()),
+    }
+}
+
+/// The equation as read, its failure named "the equation".
+fn read_the_equation(text: &str) -> Result<Reading<Equation>, SolveError> {
+    read_equation(text, &Context::open(Mode::Equation)).map_err(|error| SolveError::Parse {
+        what: "the equation".to_string(),
+        text: text.to_string(),
+        error,
+    })
+}
+
+/// The equation's text, x(0) and x'(0), and the equation's reading when
+/// [`read_problem`] made one.
+type Problem<'a> = (
+    &'a str,
+    [Option<GivenValue<'a>>; 2],
+    Option<Reading<Equation>>,
+);
+
+/// [`initial_value_problem`], with the equation's reading when typed
+/// values made it read the equation (to learn its unknown), so that
+/// `solve_text` does not read it again.
+fn read_problem<'a>(
+    equation: &'a str,
+    x0: Option<&'a str>,
+    v0: Option<&'a str>,
+) -> Result<Problem<'a>, SolveError> {
+    let flag = |text: Option<&'a str>, what: &'static str| {
         text.map(|text| GivenValue {
             text,
-            what: what.to_string(),
+            typed: false,
+            what: Cow::Borrowed(what),
         })
     };
     let mut given = [flag(x0, "--x0"), flag(v0, "--v0")];
     let Some((equation, typed)) = initial_values::split(equation) else {
-        return Ok((equation, given));
+        return Ok((equation, given, None));
     };
-    // The values' names are checked against the equation's unknown, read
-    // here (and again by the caller: only when values were typed).
-    let reading = read_equation(equation, &Context::open(Mode::Equation)).map_err(|error| {
-        SolveError::Parse {
-            what: "the equation".to_string(),
-            text: equation.to_string(),
-            error,
-        }
-    })?;
+    let reading = read_the_equation(equation)?;
     let unknown = reading.value.dependent.as_deref().unwrap_or("x");
     for value in &typed {
         if value.name != unknown {
@@ -239,17 +284,21 @@ pub fn initial_value_problem<'a>(
         if let Some(first) = slot {
             return Err(OdeError::InitialValueTwice {
                 which: value.which.written(unknown),
-                first: if first.what.starts_with("--") {
-                    format!("as {}", first.what)
-                } else {
+                first: if first.typed {
                     "after the equation".to_string()
+                } else {
+                    format!("as {}", first.what)
                 },
             }
             .into());
         }
         *slot = Some(GivenValue {
             text: value.value,
-            what: format!("{} after the equation", value.which.written(unknown)),
+            typed: true,
+            what: Cow::Owned(format!(
+                "{} after the equation",
+                value.which.written(unknown)
+            )),
         });
     }
     if given[0].is_some() != given[1].is_some() {
@@ -264,7 +313,7 @@ pub fn initial_value_problem<'a>(
         }
         .into());
     }
-    Ok((equation, given))
+    Ok((equation, given, Some(reading)))
 }
 
 /// Reads and solves an equation with optional initial values and
@@ -278,14 +327,11 @@ pub fn solve_text(
     v0: Option<&str>,
     params: &[(String, String)],
 ) -> Result<Solution, SolveError> {
-    let (equation, [x0, v0]) = initial_value_problem(equation, x0, v0)?;
-    let reading = read_equation(equation, &Context::open(Mode::Equation)).map_err(|error| {
-        SolveError::Parse {
-            what: "the equation".to_string(),
-            text: equation.to_string(),
-            error,
-        }
-    })?;
+    let (equation, [x0, v0], reading) = read_problem(equation, x0, v0)?;
+    let reading = match reading {
+        Some(reading) => reading,
+        None => read_the_equation(equation)?,
+    };
     let mut values = BTreeMap::new();
     for (name, text) in params {
         values.insert(name.clone(), read_value(&format!("--param {name}"), text)?);
