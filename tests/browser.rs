@@ -304,6 +304,14 @@ fn the_page_in_a_browser() {
     b.type_into("#x0", "2");
     b.clear("#v0");
     b.type_into("#v0", "0");
+    // The live readings of the three fields arrive after their debounce and
+    // push the button down; click once the last has, as a person does after
+    // seeing it (a click during that shift was lost twice in CI, the page
+    // showing the filled form and no result).
+    b.wait_for(
+        "the reading of x'(0)",
+        "document.querySelector('#v0-reading math')",
+    );
     b.click("#solve-form button[type=submit]");
     b.wait_for("the regime", "document.querySelector('#regime')");
     assert_eq!(b.text("#regime"), "overdamped");
