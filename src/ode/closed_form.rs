@@ -336,10 +336,6 @@ impl Parts<'_> {
         };
         let (k1, k2) = coefficients(&s2);
         let (k1, k2) = (self.tidy(&k1), self.tidy(&k2));
-        let textbook = self.terms(Expr::add(vec![
-            Expr::times(k1.clone(), e1.clone()),
-            Expr::times(k2.clone(), e2),
-        ]));
         // The slow root −b + γ as −a²/(b + γ): equal, without cancellation.
         let stable_slow_root = || match &self.letters {
             // In letters: −2k/(c + √(c² − 4km)), with the common factor F of
@@ -372,6 +368,20 @@ impl Parts<'_> {
                 ),
             ])
         };
+        if self.letters.is_some() {
+            return ClosedForm {
+                general,
+                particular: Some(with_slow_root()),
+                constants: Some((k1, k2)),
+                rewrite: None,
+            };
+        }
+        // The textbook form, built only for numbers: in letters the particular
+        // solution is always the stable one above.
+        let textbook = self.terms(Expr::add(vec![
+            Expr::times(k1.clone(), e1.clone()),
+            Expr::times(k2.clone(), e2),
+        ]));
         let rewrite = |reason, particular: Expr| ClosedForm {
             general: general.clone(),
             particular: Some(particular),
@@ -381,14 +391,6 @@ impl Parts<'_> {
                 textbook: textbook.clone(),
             }),
         };
-        if self.letters.is_some() {
-            return ClosedForm {
-                general: general.clone(),
-                particular: Some(with_slow_root()),
-                constants: Some((k1, k2)),
-                rewrite: None,
-            };
-        }
         if let (Some(g), Some(bv), Some(s2v)) = (value(gamma), value(b), value(&s2)) {
             if bv != 0.0 {
                 let ratio = g / bv.abs();
