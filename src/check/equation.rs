@@ -44,7 +44,7 @@ fn unknowns(e: &Expr) -> Vec<Unknown> {
     let mut out = Vec::new();
     e.visit(&mut |x| {
         let u = match x {
-            Expr::Sym(s) => Unknown::Symbol(s.clone()),
+            Expr::Sym(s) => Unknown::Symbol(s.to_string()),
             Expr::Deriv(name, order) => Unknown::Derivative(name.clone(), *order),
             _ => return,
         };
@@ -293,7 +293,7 @@ fn renaming(theirs: &[Unknown], ours: &[Unknown]) -> Option<(String, String)> {
 
 fn rename(e: &Expr, from: &str, to: &str) -> Expr {
     e.map_bottom_up(&mut |x| match x {
-        Expr::Sym(s) if s == from => Expr::Sym(to.to_string()),
+        Expr::Sym(s) if s == from => Expr::sym(to),
         Expr::Deriv(n, k) if n == from => Expr::Deriv(to.to_string(), k),
         other => other,
     })

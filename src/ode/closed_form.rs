@@ -582,12 +582,12 @@ fn monomial(e: &Expr) -> Option<(Number, BTreeMap<String, Number>)> {
         match f {
             Expr::Num(n) => coefficient = coefficient.mul(n),
             Expr::Sym(s) => {
-                let entry = powers.entry(s.clone()).or_insert_with(Number::zero);
+                let entry = powers.entry(s.to_string()).or_insert_with(Number::zero);
                 *entry = entry.add(&Number::one());
             }
             Expr::Pow(base, exponent) => match (&**base, &**exponent) {
                 (Expr::Sym(s), Expr::Num(n)) => {
-                    let entry = powers.entry(s.clone()).or_insert_with(Number::zero);
+                    let entry = powers.entry(s.to_string()).or_insert_with(Number::zero);
                     *entry = entry.add(n);
                 }
                 _ => return None,

@@ -10,6 +10,10 @@
 //! over them (and the recursive `Drop`) are bounded.
 
 use super::number::Number;
+
+/// A symbol's name: a short name is held inline, so copying a tree does not
+/// allocate for its names. Compares, orders and hashes as its text.
+pub type Name = smol_str::SmolStr;
 use std::collections::{BTreeMap, BTreeSet};
 
 /// A known function of one argument.
@@ -186,7 +190,7 @@ pub enum Expr {
     /// A named constant (π, e).
     Const(Constant),
     /// A variable or parameter, by name (`t`, `m`, `x0`, `C1`).
-    Sym(String),
+    Sym(Name),
     /// The `order`-th derivative of an unknown function of the independent
     /// variable, as in an equation: `Deriv("x", 0)` is x(t), `Deriv("x", 2)`
     /// is x''(t).
@@ -221,7 +225,7 @@ impl Expr {
     }
     /// A symbol.
     pub fn sym(name: &str) -> Expr {
-        Expr::Sym(name.to_string())
+        Expr::Sym(Name::new(name))
     }
     /// π.
     pub fn pi() -> Expr {
@@ -229,32 +233,45 @@ impl Expr {
     }
     /// A sum; flattens nested sums, drops nothing else.
     pub fn add(terms: Vec<Expr>) -> Expr {
-        let mut flat = Vec::with_capacity(terms.len());
-        for t in terms {
-            match t {
-                Expr::Add(inner) => flat.extend(inner),
-                other => flat.push(other),
+        // Without a nested sum the vector is already flat and is kept as
+        // it is (no new allocation).
+        let flat = if terms.iter().any(|t| matches!(t, Expr::Add(_))) {
+            let mut flat = Vec::with_capacity(terms.len());
+            for t in terms {
+                match t {
+                    Expr::Add(inner) => flat.extend(inner),
+                    other => flat.push(other),
+                }
             }
-        }
-        match flat.len() {
-            0 => Expr::int(0),
-            1 => flat.pop().unwrap_or_else(|| Expr::int(0)),
-            _ => Expr::Add(flat),
+            flat
+        } else {
+            terms
+        };
+        match <[Expr; 1]>::try_from(flat) {
+            Ok([one]) => one,
+            Err(flat) if flat.is_empty() => Expr::int(0),
+            Err(flat) => Expr::Add(flat),
         }
     }
     /// A product; flattens nested products.
     pub fn mul(factors: Vec<Expr>) -> Expr {
-        let mut flat = Vec::with_capacity(factors.len());
-        for f in factors {
-            match f {
-                Expr::Mul(inner) => flat.extend(inner),
-                other => flat.push(other),
+        // As in `add`: a flat vector is kept.
+        let flat = if factors.iter().any(|f| matches!(f, Expr::Mul(_))) {
+            let mut flat = Vec::with_capacity(factors.len());
+            for f in factors {
+                match f {
+                    Expr::Mul(inner) => flat.extend(inner),
+                    other => flat.push(other),
+                }
             }
-        }
-        match flat.len() {
-            0 => Expr::int(1),
-            1 => flat.pop().unwrap_or_else(|| Expr::int(1)),
-            _ => Expr::Mul(flat),
+            flat
+        } else {
+            factors
+        };
+        match <[Expr; 1]>::try_from(flat) {
+            Ok([one]) => one,
+            Err(flat) if flat.is_empty() => Expr::int(1),
+            Err(flat) => Expr::Mul(flat),
         }
     }
     /// `a + b`.
@@ -334,7 +351,7 @@ impl Expr {
         let mut out = BTreeSet::new();
         self.visit(&mut |e| {
             if let Expr::Sym(s) = e {
-                out.insert(s.clone());
+                out.insert(s.to_string());
             }
         });
         out
@@ -392,7 +409,7 @@ impl Expr {
     /// Replaces symbols by expressions (all at once, not repeatedly).
     pub fn substitute(&self, values: &BTreeMap<String, Expr>) -> Expr {
         self.map_bottom_up(&mut |e| match e {
-            Expr::Sym(ref s) => values.get(s).cloned().unwrap_or(e),
+            Expr::Sym(ref s) => values.get(s.as_str()).cloned().unwrap_or(e),
             other => other,
         })
     }

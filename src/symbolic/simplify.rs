@@ -256,7 +256,7 @@ fn positive(asm: &Assumptions, e: &Expr, b: &Budget) -> bool {
     b.spend(1);
     match e {
         Expr::Num(n) => n.is_positive(),
-        Expr::Sym(s) => asm.positive.contains(s),
+        Expr::Sym(s) => asm.positive.contains(s.as_str()),
         Expr::Const(_) => true,
         Expr::Call(Func::Exp | Func::Cosh, a) => defined(asm, a, b),
         Expr::Mul(xs) | Expr::Add(xs) => xs.iter().all(|x| positive(asm, x, b)),
@@ -337,20 +337,28 @@ pub fn split_coefficient(e: &Expr) -> (Number, Expr) {
 fn split_owned(e: Expr, b: &Budget) -> Step<(Number, Expr)> {
     Ok(match e {
         Expr::Num(n) => (n, Expr::int(1)),
-        Expr::Mul(xs) => {
+        Expr::Mul(mut xs) => {
+            // The factors that stay are moved to the front in their order
+            // (the product's own vector is reused), the folded numbers are
+            // dropped from the end.
             let mut coefficient = Number::one();
-            let mut rest = Vec::with_capacity(xs.len());
-            for x in xs {
+            let mut kept = 0;
+            for i in 0..xs.len() {
                 b.charge(1)?;
-                match x {
-                    Expr::Num(n) => match multiply(&coefficient, &n, b)? {
-                        Some(product) => coefficient = product,
-                        None => rest.push(Expr::Num(n)),
-                    },
-                    other => rest.push(other),
+                let folded = match &xs[i] {
+                    Expr::Num(n) => multiply(&coefficient, n, b)?,
+                    _ => None,
+                };
+                match folded {
+                    Some(product) => coefficient = product,
+                    None => {
+                        xs.swap(kept, i);
+                        kept += 1;
+                    }
                 }
             }
-            (coefficient, Expr::mul(rest))
+            xs.truncate(kept);
+            (coefficient, Expr::mul(xs))
         }
         other => (Number::one(), other),
     })
@@ -465,16 +473,21 @@ fn simplify_add(cx: &Cx, terms: Vec<Expr>) -> Step<Expr> {
         .iter()
         .position(|(is_constant, ..)| *is_constant)
         .unwrap_or(keyed.len());
-    let mut out: Vec<Expr> = keyed.into_iter().map(|(.., e)| e).collect();
     let numbers = std::iter::once(constant)
         .filter(|c| !c.is_zero())
         .chain(loose)
         .map(Expr::Num);
-    out.splice(first_constant..first_constant, numbers);
-    match out.len() {
-        0 => Ok(Expr::int(0)),
-        1 => Ok(out.pop().unwrap_or_else(|| Expr::int(0))),
-        _ => Ok(Expr::Add(out)),
+    // The terms with symbols, the numbers, then the constant terms, built
+    // in one vector of the final length.
+    let mut out: Vec<Expr> = Vec::with_capacity(keyed.len() + 1);
+    let mut keyed = keyed.into_iter().map(|(.., e)| e);
+    out.extend(keyed.by_ref().take(first_constant));
+    out.extend(numbers);
+    out.extend(keyed);
+    match <[Expr; 1]>::try_from(out) {
+        Ok([one]) => Ok(one),
+        Err(out) if out.is_empty() => Ok(Expr::int(0)),
+        Err(out) => Ok(Expr::Add(out)),
     }
 }
 
@@ -497,7 +510,7 @@ fn simplify_mul(cx: &Cx, factors: Vec<Expr>) -> Step<Expr> {
     let mut loose: Vec<Expr> = Vec::new();
     let mut exp_args: Vec<Expr> = Vec::new();
     let mut radicand = Number::one();
-    let mut powers: Vec<(Expr, Expr)> = Vec::new();
+    let mut powers: Vec<(Expr, Expr)> = Vec::with_capacity(factors.len());
     let mut stack: Vec<Expr> = factors;
     stack.reverse();
     while let Some(f) = stack.pop() {
@@ -554,7 +567,7 @@ fn simplify_mul(cx: &Cx, factors: Vec<Expr>) -> Step<Expr> {
         }
     }
     // (The order of `out` is set by the display sort below.)
-    let mut out: Vec<Expr> = Vec::new();
+    let mut out: Vec<Expr> = Vec::with_capacity(merged.len() + loose.len() + 2);
     if !radicand.is_one() {
         match simplify_pow(cx, Expr::Num(radicand), Expr::frac(1, 2))? {
             Expr::Mul(xs) => {
@@ -605,17 +618,22 @@ fn simplify_mul(cx: &Cx, factors: Vec<Expr>) -> Step<Expr> {
         ranked.push((factor_rank(cx, &e)?, e));
     }
     sort_counted(cx, &mut ranked, |a, b| a.cmp(b))?;
-    let mut out: Vec<Expr> = ranked.into_iter().map(|(_, e)| e).collect();
     // A negated sum of symbols is distributed too: −(a − b) is b − a.
-    if out.len() == 1 && coefficient.is_minus_one() && matches!(out[0], Expr::Add(_)) {
-        return distribute(cx, coefficient, out.pop());
+    if ranked.len() == 1 && coefficient.is_minus_one() && matches!(ranked[0].1, Expr::Add(_)) {
+        return distribute(cx, coefficient, ranked.pop().map(|(_, e)| e));
     }
-    if !coefficient.is_one() || out.is_empty() {
-        out.insert(0, Expr::Num(coefficient));
+    let with_number = !coefficient.is_one() || ranked.is_empty();
+    if !with_number && ranked.len() == 1 {
+        return Ok(ranked.pop().map_or_else(|| Expr::int(1), |(_, e)| e));
     }
-    match out.len() {
-        1 => Ok(out.pop().unwrap_or_else(|| Expr::int(1))),
-        _ => Ok(Expr::Mul(out)),
+    let mut out: Vec<Expr> = Vec::with_capacity(ranked.len() + 1);
+    if with_number {
+        out.push(Expr::Num(coefficient));
+    }
+    out.extend(ranked.into_iter().map(|(_, e)| e));
+    match <[Expr; 1]>::try_from(out) {
+        Ok([one]) => Ok(one),
+        Err(out) => Ok(Expr::Mul(out)),
     }
 }
 

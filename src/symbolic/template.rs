@@ -104,7 +104,7 @@ fn take(e: &Expr, numbers: &mut Vec<f64>, in_base: bool) -> Expr {
                     numbers.len() - 1
                 }
             };
-            Expr::Sym(slot_name(i))
+            Expr::Sym(slot_name(i).into())
         }
         Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
         Expr::Add(xs) => Expr::Add(xs.iter().map(|x| take(x, numbers, in_base)).collect()),

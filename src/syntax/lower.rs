@@ -574,12 +574,12 @@ impl<'c> Lowerer<'c> {
             return Some(Expr::Deriv(name.to_string(), 0));
         }
         if self.ctx.is_known(name) {
-            return Some(Expr::Sym(name.to_string()));
+            return Some(Expr::sym(name));
         }
         // `x_0` (as LaTeX writes it, `x_{0}`) is the known `x0`, and `v0`
         // the known `v_0`: the underscore is only how a subscript is typed.
         if let Some(known) = self.ctx.known_up_to_underscores(name) {
-            return Some(Expr::Sym(known.to_string()));
+            return Some(Expr::sym(known));
         }
         match name {
             "pi" | "π" => return Some(Expr::pi()),
@@ -588,7 +588,7 @@ impl<'c> Lowerer<'c> {
             _ => {}
         }
         if self.ctx.open_names && is_word(name) {
-            return Some(Expr::Sym(name.to_string()));
+            return Some(Expr::sym(name));
         }
         None
     }
