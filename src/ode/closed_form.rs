@@ -359,11 +359,21 @@ impl Parts<'_> {
         };
         let with_slow_root = || {
             let stable = stable_slow_root();
-            let (k1, k2) = coefficients(&stable);
+            let (k1_stable, k2_stable) = coefficients(&stable);
+            // C2 = (v0 − x0·s1)/(s2 − s1) does not involve the slow root, so
+            // it is the C2 tidied above. Tidying is the simplifier itself but
+            // for a constant result, which it writes as a + b√d: only then is
+            // C2 simplified again here.
+            let c2 = if k2.is_constant() {
+                self.simp(&k2_stable)
+            } else {
+                k2.clone()
+            };
+            debug_assert_eq!(c2, self.simp(&k2_stable));
             Expr::add(vec![
-                Expr::times(self.simp(&k1), e1.clone()),
+                Expr::times(self.simp(&k1_stable), e1.clone()),
                 Expr::times(
-                    self.simp(&k2),
+                    c2,
                     Expr::call(Func::Exp, self.simp(&Expr::times(stable, t()))),
                 ),
             ])
