@@ -345,9 +345,9 @@ impl Parts<'_> {
                 let root = root_of_factor(&self.q.common);
                 let (lhs, rhs) = self.q.sides.clone();
                 self.simp(&Expr::neg(Expr::div(
-                    Expr::div(Expr::times(Expr::int(2), self.form.k.clone()), root.clone()),
+                    divided_by_root(Expr::times(Expr::int(2), self.form.k.clone()), &root),
                     Expr::plus(
-                        Expr::div(self.form.c.clone(), root),
+                        divided_by_root(self.form.c.clone(), &root),
                         Expr::sqrt(Expr::minus(lhs, rhs)),
                     ),
                 )))
@@ -668,6 +668,26 @@ pub(super) fn cancel_common(lhs: &Expr, rhs: &Expr) -> (Expr, Expr, Expr) {
 /// √factor, exactly when the factor is a square (`√4 = 2`, `√(4m²) = 2m`).
 pub(super) fn root_of_factor(factor: &Expr) -> Expr {
     square_root_of(factor).unwrap_or_else(|| Expr::sqrt(factor.clone()))
+}
+
+/// `e / root`, or `e` itself when the root is 1 (the section's own form,
+/// whose c² and 4mk share no factor): the simplifier gives the same either
+/// way, and is spared the ·1⁻¹.
+pub(super) fn divided_by_root(e: Expr, root: &Expr) -> Expr {
+    if root.is_one() {
+        e
+    } else {
+        Expr::div(e, root.clone())
+    }
+}
+
+/// `root · e`, or `e` itself when the root is 1 (as [`divided_by_root`]).
+pub(super) fn times_root(root: &Expr, e: Expr) -> Expr {
+    if root.is_one() {
+        e
+    } else {
+        Expr::times(root.clone(), e)
+    }
 }
 
 /// `factor · e`, without a factor of 1 (e^{0·t} when b = 0).

@@ -280,7 +280,7 @@ fn letter_frequencies(form: &LinearForm, q: &Quantities, asm: &Assumptions) -> (
     let over = |radicand: Expr| {
         crate::symbolic::simplify::simplify_assuming(
             &Expr::div(
-                Expr::times(root.clone(), Expr::sqrt(radicand)),
+                super::closed_form::times_root(&root, Expr::sqrt(radicand)),
                 two_m.clone(),
             ),
             asm,
