@@ -21,8 +21,8 @@
 
 use super::linear::LinearForm;
 use super::model::{
-    simplified_exact_atan, simplified_term, tidy_assuming, value, AmplitudePhase, Case, Quantities,
-    Rewrite, RewriteReason, Root,
+    simplified_exact_atan, simplified_term_given, tidy_assuming, tidy_checked,
+    value, AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
 };
 use super::regime::Regime;
 use crate::symbolic::formula::{Formula, Rel};
@@ -76,15 +76,27 @@ impl Parts<'_> {
         simplify_assuming(e, self.asm)
     }
 
+    /// [`Parts::tidy`], and whether the result is known to be simplified
+    /// ([`tidy_checked`]).
+    fn tidy_checked(&self, e: &Expr) -> (Expr, bool) {
+        tidy_checked(e, self.asm)
+    }
+
     fn terms(&self, e: Expr) -> Expr {
-        simplify_terms(e, self.asm)
+        simplify_terms(e, self.asm, &[])
+    }
+
+    /// [`Parts::terms`] of a sum whose coefficients include the known
+    /// simplified `known` (see [`simplified_term_given`]).
+    fn terms_given(&self, e: Expr, known: &[&Expr]) -> Expr {
+        simplify_terms(e, self.asm, known)
     }
 
     /// A term k·f simplified: directly when [`simplified_term`]
     /// applies (its argument's calls are simplified here), else by the
     /// simplifier.
     fn simp_term(&self, e: &Expr) -> Expr {
-        simplify_term(e, self.asm)
+        simplify_term(e, self.asm, &[])
     }
 
     /// tan⁻¹(u), tidied: directly when u is an exact constant
@@ -123,8 +135,15 @@ impl Parts<'_> {
 
     /// e^{rate·t}, simplified (so a zero rate gives 1).
     fn exp_of(&self, rate: &Expr) -> Expr {
+        self.exp_of_given(rate, false)
+    }
+
+    /// [`Parts::exp_of`], told whether the rate is known to be simplified
+    /// (from [`Parts::tidy_checked`]).
+    fn exp_of_given(&self, rate: &Expr, simplified: bool) -> Expr {
         let rate_t = Expr::times(rate.clone(), t());
-        if let Some(exponent) = simplified_term(&rate_t, self.asm) {
+        let known: &[&Expr] = if simplified { &[rate] } else { &[] };
+        if let Some(exponent) = simplified_term_given(&rate_t, self.asm, known) {
             // e^u of a simplified u ≠ 0 is already simplified.
             let direct = Expr::call(Func::Exp, exponent);
             debug_assert_eq!(direct, self.simp(&direct), "e^({rate:?}·t)");
@@ -219,7 +238,12 @@ impl Parts<'_> {
 
     /// v0 + b·x0, which appears in every regime.
     fn lift(&self, x0: &Expr, v0: &Expr) -> Expr {
-        self.tidy(&Expr::plus(
+        self.lift_checked(x0, v0).0
+    }
+
+    /// [`Parts::lift`], and whether it is known to be simplified.
+    fn lift_checked(&self, x0: &Expr, v0: &Expr) -> (Expr, bool) {
+        self.tidy_checked(&Expr::plus(
             v0.clone(),
             Expr::times(self.q.b.clone(), x0.clone()),
         ))
@@ -236,7 +260,10 @@ impl Parts<'_> {
         let (c1, c2) = (Expr::sym("C1"), Expr::sym("C2"));
         let b = &self.q.b;
         // e^{−bt}, which the overdamped forms do not use.
-        let decay = || self.exp_of(&self.tidy(&Expr::neg(b.clone())));
+        let decay = || {
+            let (rate, simplified) = self.tidy_checked(&Expr::neg(b.clone()));
+            self.exp_of_given(&rate, simplified)
+        };
         let given = self.given();
         let w = frequency.cloned().unwrap_or_else(|| Expr::int(0));
         match regime {
@@ -259,13 +286,16 @@ impl Parts<'_> {
                     }
                 };
                 let general = with_decay(oscillation(c1, c2));
-                let constants = given.map(|(x0, v0)| {
-                    let c2 = self.tidy(&Expr::div(self.lift(&x0, &v0), w.clone()));
-                    (x0, c2)
+                let solved = given.map(|(x0, v0)| {
+                    let (c2, simplified) =
+                        self.tidy_checked(&Expr::div(self.lift(&x0, &v0), w.clone()));
+                    ((x0, c2), simplified)
                 });
-                let particular = constants
-                    .as_ref()
-                    .map(|(a, b)| with_decay(self.terms(oscillation(a.clone(), b.clone()))));
+                let particular = solved.as_ref().map(|((a, b), simplified)| {
+                    let known: &[&Expr] = if *simplified { &[b] } else { &[] };
+                    with_decay(self.terms_given(oscillation(a.clone(), b.clone()), known))
+                });
+                let constants = solved.map(|(pair, _)| pair);
                 ClosedForm {
                     general,
                     particular,
@@ -276,16 +306,21 @@ impl Parts<'_> {
             Regime::CriticallyDamped => {
                 let decay = decay();
                 let general = scale_by(&decay, Expr::add(vec![c1, Expr::times(c2, t())]));
-                let constants = given.map(|(x0, v0)| {
-                    let lift = self.lift(&x0, &v0);
-                    (x0, lift)
+                let solved = given.map(|(x0, v0)| {
+                    let (lift, simplified) = self.lift_checked(&x0, &v0);
+                    ((x0, lift), simplified)
                 });
-                let particular = constants.as_ref().map(|(a, b)| {
+                let particular = solved.as_ref().map(|((a, b), simplified)| {
+                    let known: &[&Expr] = if *simplified { &[b] } else { &[] };
                     scale_by(
                         &decay,
-                        self.terms(Expr::add(vec![a.clone(), Expr::times(b.clone(), t())])),
+                        self.terms_given(
+                            Expr::add(vec![a.clone(), Expr::times(b.clone(), t())]),
+                            known,
+                        ),
                     )
                 });
+                let constants = solved.map(|(pair, _)| pair);
                 ClosedForm {
                     general,
                     particular,
@@ -299,11 +334,15 @@ impl Parts<'_> {
 
     fn overdamped(&self, gamma: &Expr, given: Option<(Expr, Expr)>) -> ClosedForm {
         let b = &self.q.b;
-        let s1 = self.tidy(&Expr::minus(Expr::neg(b.clone()), gamma.clone()));
-        let s2 = self.tidy(&Expr::plus(Expr::neg(b.clone()), gamma.clone()));
+        let (s1, s1_simplified) =
+            self.tidy_checked(&Expr::minus(Expr::neg(b.clone()), gamma.clone()));
+        let (s2, s2_simplified) = self.tidy_checked(&Expr::plus(Expr::neg(b.clone()), gamma.clone()));
         // Each exponential once: the general solution, the textbook form and
         // the stable rewrite share them.
-        let (e1, e2) = (self.exp_of(&s1), self.exp_of(&s2));
+        let (e1, e2) = (
+            self.exp_of_given(&s1, s1_simplified),
+            self.exp_of_given(&s2, s2_simplified),
+        );
         let general = Expr::add(vec![
             Expr::times(Expr::sym("C1"), e1.clone()),
             Expr::times(Expr::sym("C2"), e2.clone()),
@@ -706,8 +745,8 @@ fn scale_by(factor: &Expr, e: Expr) -> Expr {
 /// A term simplified: directly when [`simplified_term`] applies (the
 /// closed forms' calls all have simplified arguments), else by the
 /// simplifier. Debug builds check the direct route against the simplifier.
-fn simplify_term(e: &Expr, asm: &Assumptions) -> Expr {
-    match simplified_term(e, asm) {
+fn simplify_term(e: &Expr, asm: &Assumptions, known: &[&Expr]) -> Expr {
+    match simplified_term_given(e, asm, known) {
         Some(direct) => {
             debug_assert_eq!(direct, simplify_assuming(e, asm), "{e:?}");
             direct
@@ -720,14 +759,14 @@ fn simplify_term(e: &Expr, asm: &Assumptions) -> Expr {
 /// positive term moved to the front) and drops terms
 /// with a zero coefficient: here a term is a constant times a basis
 /// function that is finite under the case's own condition (α ≠ 0, γ ≠ 0).
-fn simplify_terms(e: Expr, asm: &Assumptions) -> Expr {
+fn simplify_terms(e: Expr, asm: &Assumptions, known: &[&Expr]) -> Expr {
     let zero_coefficient =
         |t: &Expr| t.is_zero() || matches!(t, Expr::Mul(xs) if xs.iter().any(Expr::is_zero));
     match e {
         Expr::Add(terms) => {
             let mut terms: Vec<Expr> = terms
                 .iter()
-                .map(|t| simplify_term(t, asm))
+                .map(|t| simplify_term(t, asm, known))
                 .filter(|t| !zero_coefficient(t))
                 .collect();
             // A positive term first, as a person writes a difference:

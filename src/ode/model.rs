@@ -9,7 +9,9 @@ use super::linear::LinearForm;
 use super::regime::{Decision, Regime};
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::formula::{Formula, Rel};
-use crate::symbolic::simplify::{is_simplified, simplify_assuming, Assumptions};
+use crate::symbolic::simplify::{
+    is_simplified, simplify_assuming, simplify_with_reason, Assumptions, StopReason,
+};
 use crate::symbolic::surd::Surd;
 use crate::symbolic::Expr;
 use crate::syntax::{Equation, Warning};
@@ -388,10 +390,25 @@ pub fn tidy_assuming(e: &Expr, asm: &Assumptions) -> Expr {
     // constants (b, a², the roots, C1 and C2): 28% of the instructions of
     // the overdamped example. `tests/solve.rs` holds the two routes equal
     // on random constants.
+    tidy_checked(e, asm).0
+}
+
+/// [`tidy_assuming`], and whether its result is known to be simplified: the
+/// simplifier's own fixed point (it stopped because a pass changed
+/// nothing; not a constant rewritten as a + b√d). A term k·f built from
+/// such a k needs no pass of the simplifier to tell that k is simplified
+/// ([`simplified_term_given`]).
+pub fn tidy_checked(e: &Expr, asm: &Assumptions) -> (Expr, bool) {
     if let Some(surd) = exact_surd(e) {
-        return surd.to_expr();
+        return (surd.to_expr(), false);
     }
-    tidy_by_simplifying(e, asm)
+    let (s, stop) = simplify_with_reason(e, asm);
+    if s.is_constant() {
+        if let Some(surd) = Surd::from_expr(&s) {
+            return (surd.to_expr(), false);
+        }
+    }
+    (s, stop == StopReason::Saturated)
 }
 
 /// `e` as a + b√d when it is a constant of one Q(√d) without decimals.
@@ -472,6 +489,13 @@ fn kept_whole(f: &Expr) -> bool {
 /// among k's symbols). Debug builds check every result against the
 /// simplifier.
 pub fn simplified_term(e: &Expr, asm: &Assumptions) -> Option<Expr> {
+    simplified_term_given(e, asm, &[])
+}
+
+/// [`simplified_term`], told that the expressions in `simplified` are
+/// simplified (fixed points of the simplifier, from [`tidy_checked`]): a
+/// `k` equal to one of them is not checked again.
+pub fn simplified_term_given(e: &Expr, asm: &Assumptions, simplified: &[&Expr]) -> Option<Expr> {
     if let Some(direct) = simplified_exact_term(e) {
         return Some(direct);
     }
@@ -490,7 +514,7 @@ pub fn simplified_term(e: &Expr, asm: &Assumptions) -> Option<Expr> {
         return None;
     }
     let k = Expr::mul(k.to_vec());
-    if k.is_zero() || !is_simplified(&k, asm) {
+    if k.is_zero() || !(simplified.iter().any(|known| **known == k) || is_simplified(&k, asm)) {
         return None;
     }
     Some(if k.is_one() { f.clone() } else { e.clone() })
