@@ -21,13 +21,15 @@
 
 use super::linear::LinearForm;
 use super::model::{
-    simplified_exact_atan, simplified_term_given, tidy_assuming, tidy_checked,
-    value, AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
+    simplified_exact_atan, simplified_term_given, tidy_assuming, tidy_checked, value,
+    AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
 };
 use super::regime::Regime;
 use crate::symbolic::formula::{Formula, Rel};
 use crate::symbolic::number::Number;
-use crate::symbolic::simplify::{simplify_assuming, split_coefficient, Assumptions};
+use crate::symbolic::simplify::{
+    simplify_assuming, simplify_with_reason, split_coefficient, Assumptions, StopReason,
+};
 use crate::symbolic::{Expr, Func};
 use num_complex::Complex64;
 use std::collections::BTreeMap;
@@ -64,7 +66,18 @@ pub(super) struct Parts<'a> {
     /// For symbolic coefficients, γ = √(c² − 4mk)/(2m) and α = √(4mk − c²)/(2m):
     /// equal to √(±(b² − a²)) for m > 0, and far more readable than
     /// √(−k/m + c²/(4·m²)).
-    pub(super) letters: Option<(Expr, Expr)>,
+    pub(super) letters: Option<Letters>,
+}
+
+/// The frequencies of symbolic coefficients (see [`Parts::letters`]).
+pub(super) struct Letters {
+    /// γ = √(c² − 4mk)/(2m).
+    pub(super) gamma: Expr,
+    /// α = √(4mk − c²)/(2m).
+    pub(super) alpha: Expr,
+    /// Whether both are known to be simplified (the simplifier's fixed
+    /// points), so that α·t needs no pass to tell.
+    pub(super) simplified: bool,
 }
 
 impl Parts<'_> {
@@ -154,7 +167,7 @@ impl Parts<'_> {
 
     /// α = √(a² − b²) (`complex`) or γ = √(b² − a²).
     pub(super) fn frequency(&self, complex: bool) -> Expr {
-        if let Some((gamma, alpha)) = &self.letters {
+        if let Some(Letters { gamma, alpha, .. }) = &self.letters {
             return if complex {
                 alpha.clone()
             } else {
@@ -269,7 +282,12 @@ impl Parts<'_> {
         match regime {
             Regime::Underdamped | Regime::Undamped => {
                 let decay = decay();
-                let wt = self.simp_term(&Expr::times(w.clone(), t()));
+                // α of the letters is known to be simplified.
+                let known: &[&Expr] = match &self.letters {
+                    Some(l) if l.simplified && l.alpha == w => &[&w],
+                    _ => &[],
+                };
+                let wt = simplify_term(&Expr::times(w.clone(), t()), self.asm, known);
                 let cos = Expr::call(Func::Cos, wt.clone());
                 let sin = Expr::call(Func::Sin, wt);
                 let oscillation = |a: Expr, b: Expr| {
@@ -336,7 +354,8 @@ impl Parts<'_> {
         let b = &self.q.b;
         let (s1, s1_simplified) =
             self.tidy_checked(&Expr::minus(Expr::neg(b.clone()), gamma.clone()));
-        let (s2, s2_simplified) = self.tidy_checked(&Expr::plus(Expr::neg(b.clone()), gamma.clone()));
+        let (s2, s2_simplified) =
+            self.tidy_checked(&Expr::plus(Expr::neg(b.clone()), gamma.clone()));
         // Each exponential once: the general solution, the textbook form and
         // the stable rewrite share them.
         let (e1, e2) = (
@@ -376,6 +395,7 @@ impl Parts<'_> {
         let (k1, k2) = coefficients(&s2);
         let (k1, k2) = (self.tidy(&k1), self.tidy(&k2));
         // The slow root −b + γ as −a²/(b + γ): equal, without cancellation.
+        // With whether it is known to be simplified.
         let stable_slow_root = || match &self.letters {
             // In letters: −2k/(c + √(c² − 4km)), with the common factor F of
             // c² and 4mk divided out of both (−a²/(b + √(b² − a²)) for the
@@ -383,21 +403,28 @@ impl Parts<'_> {
             Some(_) => {
                 let root = root_of_factor(&self.q.common);
                 let (lhs, rhs) = self.q.sides.clone();
-                self.simp(&Expr::neg(Expr::div(
-                    divided_by_root(Expr::times(Expr::int(2), self.form.k.clone()), &root),
-                    Expr::plus(
-                        divided_by_root(self.form.c.clone(), &root),
-                        Expr::sqrt(Expr::minus(lhs, rhs)),
-                    ),
-                )))
+                let (stable, stop) = simplify_with_reason(
+                    &Expr::neg(Expr::div(
+                        divided_by_root(Expr::times(Expr::int(2), self.form.k.clone()), &root),
+                        Expr::plus(
+                            divided_by_root(self.form.c.clone(), &root),
+                            Expr::sqrt(Expr::minus(lhs, rhs)),
+                        ),
+                    )),
+                    self.asm,
+                );
+                (stable, stop == StopReason::Saturated)
             }
-            None => Expr::neg(Expr::div(
-                self.q.a2.clone(),
-                Expr::plus(b.clone(), gamma.clone()),
-            )),
+            None => (
+                Expr::neg(Expr::div(
+                    self.q.a2.clone(),
+                    Expr::plus(b.clone(), gamma.clone()),
+                )),
+                false,
+            ),
         };
         let with_slow_root = || {
-            let stable = stable_slow_root();
+            let (stable, stable_simplified) = stable_slow_root();
             let (k1_stable, k2_stable) = coefficients(&stable);
             // C2 = (v0 − x0·s1)/(s2 − s1) does not involve the slow root, so
             // it is the C2 tidied above. Tidying is the simplifier itself but
@@ -413,7 +440,10 @@ impl Parts<'_> {
                 Expr::times(self.simp(&k1_stable), e1.clone()),
                 Expr::times(
                     c2,
-                    Expr::call(Func::Exp, self.simp(&Expr::times(stable, t()))),
+                    Expr::call(Func::Exp, {
+                        let known: &[&Expr] = if stable_simplified { &[&stable] } else { &[] };
+                        simplify_term(&Expr::times(stable.clone(), t()), self.asm, known)
+                    }),
                 ),
             ])
         };

@@ -271,14 +271,18 @@ fn quantities(form: &LinearForm, asm: &Assumptions) -> Quantities {
 /// γ = √(c² − 4mk)/(2m) and α = √(4mk − c²)/(2m), in the equation's
 /// letters, with the common factor of c² and 4mk taken out of the root
 /// (√(b² − a²) for the section's own x'' + 2bx' + a²x, not √(4b² − 4a²)/2).
-fn letter_frequencies(form: &LinearForm, q: &Quantities, asm: &Assumptions) -> (Expr, Expr) {
+fn letter_frequencies(
+    form: &LinearForm,
+    q: &Quantities,
+    asm: &Assumptions,
+) -> super::closed_form::Letters {
     let (lhs, rhs) = q.sides.clone();
     let root = super::closed_form::root_of_factor(&q.common);
     let two_m = tidy_assuming(&Expr::times(Expr::int(2), form.m.clone()), asm);
     // The radicand keeps the order c² − 4mk (the simplifier's canonical
     // order would print −4·k·m + c²).
     let over = |radicand: Expr| {
-        crate::symbolic::simplify::simplify_assuming(
+        crate::symbolic::simplify::simplify_with_reason(
             &Expr::div(
                 super::closed_form::times_root(&root, Expr::sqrt(radicand)),
                 two_m.clone(),
@@ -286,10 +290,14 @@ fn letter_frequencies(form: &LinearForm, q: &Quantities, asm: &Assumptions) -> (
             asm,
         )
     };
-    (
-        over(Expr::minus(lhs.clone(), rhs.clone())),
-        over(Expr::minus(rhs, lhs)),
-    )
+    let (gamma, gamma_stop) = over(Expr::minus(lhs.clone(), rhs.clone()));
+    let (alpha, alpha_stop) = over(Expr::minus(rhs, lhs));
+    let saturated = crate::symbolic::simplify::StopReason::Saturated;
+    super::closed_form::Letters {
+        gamma,
+        alpha,
+        simplified: gamma_stop == saturated && alpha_stop == saturated,
+    }
 }
 
 fn regime_of(sign: Ordering, undamped: bool) -> Regime {
