@@ -21,14 +21,15 @@
 
 use super::linear::LinearForm;
 use super::model::{
-    simplified_exact_atan, simplified_term_given, tidy_assuming, tidy_checked, value,
-    AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
+    simplified_exact_atan, simplified_term_given, tidy_assuming, tidy_checked, tidy_checked_given,
+    value, AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
 };
 use super::regime::Regime;
 use crate::symbolic::formula::{Formula, Rel};
 use crate::symbolic::number::Number;
 use crate::symbolic::simplify::{
-    simplify_assuming, simplify_with_reason, split_coefficient, Assumptions, StopReason,
+    simplify_assuming, simplify_given, simplify_with_reason, split_coefficient, Assumptions,
+    StopReason,
 };
 use crate::symbolic::{Expr, Func};
 use num_complex::Complex64;
@@ -93,6 +94,12 @@ impl Parts<'_> {
     /// ([`tidy_checked`]).
     fn tidy_checked(&self, e: &Expr) -> (Expr, bool) {
         tidy_checked(e, self.asm)
+    }
+
+    /// [`Parts::tidy_checked`] of an expression built from `pieces`, those
+    /// marked simplified being kept as they are ([`tidy_checked_given`]).
+    fn tidy_from(&self, e: &Expr, pieces: &[(&Expr, bool)]) -> (Expr, bool) {
+        tidy_checked_given(e, self.asm, &simplified_pieces(pieces))
     }
 
     fn terms(&self, e: Expr) -> Expr {
@@ -283,10 +290,9 @@ impl Parts<'_> {
             Regime::Underdamped | Regime::Undamped => {
                 let decay = decay();
                 // α of the letters is known to be simplified.
-                let known: &[&Expr] = match &self.letters {
-                    Some(l) if l.simplified && l.alpha == w => &[&w],
-                    _ => &[],
-                };
+                let w_simplified =
+                    matches!(&self.letters, Some(l) if l.simplified && l.alpha.identical(&w));
+                let known: &[&Expr] = if w_simplified { &[&w] } else { &[] };
                 let wt = simplify_term(&Expr::times(w.clone(), t()), self.asm, known);
                 let cos = Expr::call(Func::Cos, wt.clone());
                 let sin = Expr::call(Func::Sin, wt);
@@ -305,8 +311,11 @@ impl Parts<'_> {
                 };
                 let general = with_decay(oscillation(c1, c2));
                 let solved = given.map(|(x0, v0)| {
-                    let (c2, simplified) =
-                        self.tidy_checked(&Expr::div(self.lift(&x0, &v0), w.clone()));
+                    let (lift, lift_simplified) = self.lift_checked(&x0, &v0);
+                    let (c2, simplified) = self.tidy_from(
+                        &Expr::div(lift.clone(), w.clone()),
+                        &[(&lift, lift_simplified), (&w, w_simplified)],
+                    );
                     ((x0, c2), simplified)
                 });
                 let particular = solved.as_ref().map(|((a, b), simplified)| {
@@ -374,10 +383,12 @@ impl Parts<'_> {
                 rewrite: None,
             };
         };
-        let width = self.tidy(&Expr::times(Expr::int(2), gamma.clone()));
+        let (width, width_simplified) =
+            self.tidy_checked(&Expr::times(Expr::int(2), gamma.clone()));
         // −s1 = b + γ, built directly so that C2 reads (v0 + x0(b + γ))/(2γ),
         // not (v0 − x0(−b − γ))/(2γ).
-        let minus_s1 = self.tidy(&Expr::plus(b.clone(), gamma.clone()));
+        let (minus_s1, minus_s1_simplified) =
+            self.tidy_checked(&Expr::plus(b.clone(), gamma.clone()));
         // C1 = (x0·s2 − v0)/(s2 − s1), C2 = (v0 − x0·s1)/(s2 − s1), from
         // x0 = C1 + C2 and v0 = C1 s1 + C2 s2.
         let coefficients = |s2: &Expr| {
@@ -393,7 +404,11 @@ impl Parts<'_> {
             )
         };
         let (k1, k2) = coefficients(&s2);
-        let (k1, k2) = (self.tidy(&k1), self.tidy(&k2));
+        let (k1, _) = self.tidy_from(&k1, &[(&s2, s2_simplified), (&width, width_simplified)]);
+        let (k2, _) = self.tidy_from(
+            &k2,
+            &[(&minus_s1, minus_s1_simplified), (&width, width_simplified)],
+        );
         // The slow root −b + γ as −a²/(b + γ): equal, without cancellation.
         // With whether it is known to be simplified.
         let stable_slow_root = || match &self.letters {
@@ -437,7 +452,18 @@ impl Parts<'_> {
             };
             debug_assert_eq!(c2, self.simp(&k2_stable));
             Expr::add(vec![
-                Expr::times(self.simp(&k1_stable), e1.clone()),
+                Expr::times(
+                    simplify_given(
+                        &k1_stable,
+                        self.asm,
+                        &simplified_pieces(&[
+                            (&stable, stable_simplified),
+                            (&width, width_simplified),
+                        ]),
+                    )
+                    .0,
+                    e1.clone(),
+                ),
                 Expr::times(
                     c2,
                     Expr::call(Func::Exp, {
@@ -737,6 +763,15 @@ pub(super) fn cancel_common(lhs: &Expr, rhs: &Expr) -> (Expr, Expr, Expr) {
 /// √factor, exactly when the factor is a square (`√4 = 2`, `√(4m²) = 2m`).
 pub(super) fn root_of_factor(factor: &Expr) -> Expr {
     square_root_of(factor).unwrap_or_else(|| Expr::sqrt(factor.clone()))
+}
+
+/// The pieces marked simplified.
+fn simplified_pieces<'e>(pieces: &[(&'e Expr, bool)]) -> Vec<&'e Expr> {
+    pieces
+        .iter()
+        .filter(|(_, simplified)| *simplified)
+        .map(|(piece, _)| *piece)
+        .collect()
 }
 
 /// `e / root`, or `e` itself when the root is 1 (the section's own form,

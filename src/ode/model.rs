@@ -10,7 +10,7 @@ use super::regime::{Decision, Regime};
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::formula::{Formula, Rel};
 use crate::symbolic::simplify::{
-    is_simplified, simplify_assuming, simplify_with_reason, Assumptions, StopReason,
+    is_simplified, simplify_assuming, simplify_given, Assumptions, StopReason,
 };
 use crate::symbolic::surd::Surd;
 use crate::symbolic::Expr;
@@ -399,10 +399,16 @@ pub fn tidy_assuming(e: &Expr, asm: &Assumptions) -> Expr {
 /// such a k needs no pass of the simplifier to tell that k is simplified
 /// ([`simplified_term_given`]).
 pub fn tidy_checked(e: &Expr, asm: &Assumptions) -> (Expr, bool) {
+    tidy_checked_given(e, asm, &[])
+}
+
+/// [`tidy_checked`] of an expression built from pieces known to be
+/// simplified (see [`simplify_given`]), which are not simplified again.
+pub fn tidy_checked_given(e: &Expr, asm: &Assumptions, known: &[&Expr]) -> (Expr, bool) {
     if let Some(surd) = exact_surd(e) {
         return (surd.to_expr(), false);
     }
-    let (s, stop) = simplify_with_reason(e, asm);
+    let (s, stop) = simplify_given(e, asm, known);
     if s.is_constant() {
         if let Some(surd) = Surd::from_expr(&s) {
             return (surd.to_expr(), false);
@@ -514,7 +520,9 @@ pub fn simplified_term_given(e: &Expr, asm: &Assumptions, simplified: &[&Expr]) 
         return None;
     }
     let k = Expr::mul(k.to_vec());
-    if k.is_zero() || !(simplified.iter().any(|known| **known == k) || is_simplified(&k, asm)) {
+    if k.is_zero()
+        || !(simplified.iter().any(|known| known.identical(&k)) || is_simplified(&k, asm))
+    {
         return None;
     }
     Some(if k.is_one() { f.clone() } else { e.clone() })

@@ -357,6 +357,23 @@ impl Expr {
         out
     }
 
+    /// Whether the two trees are the same, decimal flags included (`==`
+    /// compares numbers by value alone, so `8 == 8.0`). What a caller needs
+    /// before it reuses what it knows about one tree for the other.
+    pub fn identical(&self, other: &Expr) -> bool {
+        let all = |xs: &[Expr], ys: &[Expr]| {
+            xs.len() == ys.len() && xs.iter().zip(ys).all(|(x, y)| x.identical(y))
+        };
+        match (self, other) {
+            (Expr::Num(a), Expr::Num(b)) => a == b && a.is_decimal() == b.is_decimal(),
+            (Expr::Add(xs), Expr::Add(ys)) | (Expr::Mul(xs), Expr::Mul(ys)) => all(xs, ys),
+            (Expr::Pow(a, x), Expr::Pow(b, y)) => a.identical(b) && x.identical(y),
+            (Expr::Call(f, a), Expr::Call(g, b)) => f == g && a.identical(b),
+            // Leaves without numbers, or two different kinds of node.
+            (a, b) => a == b,
+        }
+    }
+
     /// Whether the symbol `name` occurs.
     pub fn contains_sym(&self, name: &str) -> bool {
         let mut found = false;
@@ -455,6 +472,27 @@ impl Expr {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn identical_trees_agree_in_their_decimal_flags_too() {
+        let read = |text: &str| {
+            crate::syntax::read_expression(
+                text,
+                &crate::syntax::Context::open(crate::syntax::Mode::Expression),
+            )
+            .unwrap()
+            .value
+        };
+        let (exact, decimal) = (read("8*m + sqrt(k)"), read("8.0*m + sqrt(k)"));
+        assert_eq!(exact, decimal, "== compares numbers by value");
+        assert!(!exact.identical(&decimal));
+        assert!(exact.identical(&exact.clone()));
+        assert!(decimal.identical(&read("8.0*m + sqrt(k)")));
+        assert!(!exact.identical(&read("8*m + sqrt(c)")));
+        assert!(!read("sin(t)").identical(&read("cos(t)")));
+        assert!(!read("t^2").identical(&read("t^2.0")));
+        assert!(read("x0").identical(&read("x0")));
+    }
 
     #[test]
     fn a_fraction_over_zero_is_never_a_made_up_number() {

@@ -101,17 +101,34 @@ pub fn simplify_with_reason(e: &Expr, asm: &Assumptions) -> (Expr, StopReason) {
 /// Simplifies `e` under `asm`, charging `budget`: passes until a fixed
 /// point, [`MAX_PASSES`], or the budget runs out.
 pub fn run(e: &Expr, asm: &Assumptions, budget: &Budget) -> Simplified {
-    run_from(Cow::Borrowed(e), asm, budget)
+    run_from(Cow::Borrowed(e), asm, budget, &[])
 }
 
 /// [`run`] on an expression the caller gives up, which is returned without
 /// a copy when the first pass runs out of work.
 pub fn run_owned(e: Expr, asm: &Assumptions, budget: &Budget) -> Simplified {
-    run_from(Cow::Owned(e), asm, budget)
+    run_from(Cow::Owned(e), asm, budget, &[])
 }
 
-fn run_from(e: Cow<Expr>, asm: &Assumptions, budget: &Budget) -> Simplified {
-    let cx = Cx { asm, budget };
+/// [`simplify_with_reason`] of an expression built from pieces that are
+/// already simplified: each of `known` must be a fixed point of the rules
+/// under `asm` (a result the simplifier returned because a pass left it
+/// unchanged). A subtree equal to one of them is kept as it is instead of
+/// being simplified again in every pass. The rules are deterministic and see
+/// only the subtree they rewrite, so the result is the one
+/// [`simplify_with_reason`] gives (only the work counted is less; debug
+/// builds check that each known piece is a fixed point).
+pub fn simplify_given(e: &Expr, asm: &Assumptions, known: &[&Expr]) -> (Expr, StopReason) {
+    debug_assert!(
+        known.iter().all(|k| is_simplified(k, asm)),
+        "a known piece is not simplified"
+    );
+    let done = run_from(Cow::Borrowed(e), asm, &Budget::new(CALL_WORK), known);
+    (done.expr, done.stop)
+}
+
+fn run_from(e: Cow<Expr>, asm: &Assumptions, budget: &Budget, known: &[&Expr]) -> Simplified {
+    let cx = Cx { asm, budget, known };
     let mut current: Option<Expr> = None;
     for passes in 0..MAX_PASSES {
         let input = current.as_ref().unwrap_or(&*e);
@@ -153,6 +170,7 @@ pub fn is_simplified(e: &Expr, asm: &Assumptions) -> bool {
     let cx = Cx {
         asm,
         budget: &budget,
+        known: &[],
     };
     matches!(pass(&cx, e), Ok(next) if next == *e)
 }
@@ -163,6 +181,8 @@ type Step<T> = Result<T, OutOfWork>;
 struct Cx<'a> {
     asm: &'a Assumptions,
     budget: &'a Budget,
+    /// Fixed points of the rules (see [`simplify_given`]).
+    known: &'a [&'a Expr],
 }
 
 impl Cx<'_> {
@@ -216,6 +236,8 @@ fn pass(cx: &Cx, e: &Expr) -> Step<Expr> {
     cx.charge(1)?;
     Ok(match e {
         Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
+        // A known fixed point: one pass would give it back unchanged.
+        _ if cx.known.iter().any(|k| k.identical(e)) => e.clone(),
         Expr::Add(xs) => {
             let terms = xs.iter().map(|x| pass(cx, x)).collect::<Step<_>>()?;
             simplify_add(cx, terms)?
@@ -894,6 +916,63 @@ fn simplify_call(cx: &Cx, f: Func, a: Expr) -> Step<Expr> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn read(text: &str) -> Expr {
+        crate::syntax::read_expression(
+            text,
+            &crate::syntax::Context::open(crate::syntax::Mode::Expression),
+        )
+        .unwrap()
+        .value
+    }
+
+    /// Expressions built from simplified pieces, as the closed forms build
+    /// C1 and C2: kept pieces give the simplifier's own result, for less
+    /// work; a piece that does not occur changes nothing.
+    #[test]
+    fn known_pieces_are_kept_and_change_nothing_but_the_work() {
+        let asm = Assumptions::positive(["m", "c", "k"]);
+        let simplified = |text: &str| {
+            let (e, stop) = simplify_with_reason(&read(text), &asm);
+            assert_eq!(stop, StopReason::Saturated, "{text}");
+            e
+        };
+        let s2 = simplified("-c/(2m) + sqrt(c^2 - 4k m)/(2m)");
+        let width = simplified("2 sqrt(c^2 - 4k m)/(2m)");
+        let sum = simplified("c/(2m) + sqrt(c^2 - 4k m)/(2m)");
+        let unrelated = simplified("k/m + 3");
+        let built = [
+            Expr::div(Expr::times(Expr::sym("x0"), s2.clone()), width.clone()),
+            Expr::div(
+                Expr::minus(Expr::times(Expr::sym("x0"), s2.clone()), Expr::sym("v0")),
+                width.clone(),
+            ),
+            Expr::div(
+                Expr::plus(Expr::sym("v0"), Expr::times(Expr::sym("x0"), sum.clone())),
+                width.clone(),
+            ),
+            Expr::times(Expr::pow(sum.clone(), Expr::int(2)), Expr::int(4)),
+            Expr::plus(s2.clone(), sum.clone()),
+        ];
+        let known = [&s2, &width, &sum, &unrelated];
+        for e in &built {
+            let plain = run(e, &asm, &Budget::new(CALL_WORK));
+            let budget = Budget::new(CALL_WORK);
+            let given = run_from(Cow::Borrowed(e), &asm, &budget, &known);
+            assert_eq!(given.stop, plain.stop);
+            assert!(given.expr.identical(&plain.expr), "{e:?}");
+            assert_eq!(simplify_given(e, &asm, &known).0, plain.expr);
+            assert!(budget.used() < plain_work(e, &asm), "{e:?}");
+            let none = simplify_given(e, &asm, &[&unrelated]);
+            assert!(none.0.identical(&plain.expr));
+        }
+    }
+
+    fn plain_work(e: &Expr, asm: &Assumptions) -> u64 {
+        let budget = Budget::new(CALL_WORK);
+        run(e, asm, &budget);
+        budget.used()
+    }
 
     #[test]
     fn division_by_itself_is_kept() {
