@@ -361,10 +361,18 @@ impl Parts<'_> {
 
     fn overdamped(&self, gamma: &Expr, given: Option<(Expr, Expr)>) -> ClosedForm {
         let b = &self.q.b;
-        let (s1, s1_simplified) =
-            self.tidy_checked(&Expr::minus(Expr::neg(b.clone()), gamma.clone()));
-        let (s2, s2_simplified) =
-            self.tidy_checked(&Expr::plus(Expr::neg(b.clone()), gamma.clone()));
+        // γ of the letters is known to be simplified.
+        let gamma_simplified =
+            matches!(&self.letters, Some(l) if l.simplified && l.gamma.identical(gamma));
+        let with_gamma = [(gamma, gamma_simplified)];
+        let (s1, s1_simplified) = self.tidy_from(
+            &Expr::minus(Expr::neg(b.clone()), gamma.clone()),
+            &with_gamma,
+        );
+        let (s2, s2_simplified) = self.tidy_from(
+            &Expr::plus(Expr::neg(b.clone()), gamma.clone()),
+            &with_gamma,
+        );
         // Each exponential once: the general solution, the textbook form and
         // the stable rewrite share them.
         let (e1, e2) = (
@@ -384,11 +392,11 @@ impl Parts<'_> {
             };
         };
         let (width, width_simplified) =
-            self.tidy_checked(&Expr::times(Expr::int(2), gamma.clone()));
+            self.tidy_from(&Expr::times(Expr::int(2), gamma.clone()), &with_gamma);
         // −s1 = b + γ, built directly so that C2 reads (v0 + x0(b + γ))/(2γ),
         // not (v0 − x0(−b − γ))/(2γ).
         let (minus_s1, minus_s1_simplified) =
-            self.tidy_checked(&Expr::plus(b.clone(), gamma.clone()));
+            self.tidy_from(&Expr::plus(b.clone(), gamma.clone()), &with_gamma);
         // C1 = (x0·s2 − v0)/(s2 − s1), C2 = (v0 − x0·s1)/(s2 − s1), from
         // x0 = C1 + C2 and v0 = C1 s1 + C2 s2.
         let coefficients = |s2: &Expr| {
