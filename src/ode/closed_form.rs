@@ -68,6 +68,17 @@ pub(super) struct Parts<'a> {
     /// equal to √(±(b² − a²)) for m > 0, and far more readable than
     /// √(−k/m + c²/(4·m²)).
     pub(super) letters: Option<Letters>,
+    /// What the closed forms of more than one regime use, computed once.
+    pub(super) shared: Shared,
+}
+
+/// v0 + b·x0 and e^(−bt), which the critically damped and the underdamped
+/// closed forms both use, computed when first asked for (for this
+/// [`Parts`]'s own b, x0 and v0).
+#[derive(Default)]
+pub(super) struct Shared {
+    lift: std::cell::OnceCell<(Expr, bool)>,
+    decay: std::cell::OnceCell<Expr>,
 }
 
 /// The frequencies of symbolic coefficients (see [`Parts::letters`]).
@@ -153,14 +164,9 @@ impl Parts<'_> {
         }
     }
 
-    /// e^{rate·t}, simplified (so a zero rate gives 1).
-    fn exp_of(&self, rate: &Expr) -> Expr {
-        self.exp_of_given(rate, false)
-    }
-
-    /// [`Parts::exp_of`], told whether the rate is known to be simplified
-    /// (from [`Parts::tidy_checked`]).
-    fn exp_of_given(&self, rate: &Expr, simplified: bool) -> Expr {
+    /// e^{rate·t}, simplified (so a zero rate gives 1), told whether the
+    /// rate is known to be simplified (from [`Parts::tidy_checked`]).
+    fn exp_of(&self, rate: &Expr, simplified: bool) -> Expr {
         let rate_t = Expr::times(rate.clone(), t());
         let known: &[&Expr] = if simplified { &[rate] } else { &[] };
         if let Some(exponent) = simplified_term_given(&rate_t, self.asm, known) {
@@ -261,12 +267,32 @@ impl Parts<'_> {
         self.lift_checked(x0, v0).0
     }
 
-    /// [`Parts::lift`], and whether it is known to be simplified.
+    /// [`Parts::lift`], and whether it is known to be simplified. `x0` and
+    /// `v0` are this `Parts`'s own (the closed forms' `given`), so the result
+    /// is computed once.
     fn lift_checked(&self, x0: &Expr, v0: &Expr) -> (Expr, bool) {
-        self.tidy_checked(&Expr::plus(
-            v0.clone(),
-            Expr::times(self.q.b.clone(), x0.clone()),
-        ))
+        debug_assert!(self.x0.is_some_and(|own| own.identical(x0)));
+        debug_assert!(self.v0.is_some_and(|own| own.identical(v0)));
+        self.shared
+            .lift
+            .get_or_init(|| {
+                self.tidy_checked(&Expr::plus(
+                    v0.clone(),
+                    Expr::times(self.q.b.clone(), x0.clone()),
+                ))
+            })
+            .clone()
+    }
+
+    /// e^(−bt), computed once.
+    fn decay(&self) -> Expr {
+        self.shared
+            .decay
+            .get_or_init(|| {
+                let (rate, simplified) = self.tidy_checked(&Expr::neg(self.q.b.clone()));
+                self.exp_of(&rate, simplified)
+            })
+            .clone()
     }
 
     fn given(&self) -> Option<(Expr, Expr)> {
@@ -280,15 +306,11 @@ impl Parts<'_> {
         let (c1, c2) = (Expr::sym("C1"), Expr::sym("C2"));
         let b = &self.q.b;
         // e^{−bt}, which the overdamped forms do not use.
-        let decay = || {
-            let (rate, simplified) = self.tidy_checked(&Expr::neg(b.clone()));
-            self.exp_of_given(&rate, simplified)
-        };
         let given = self.given();
         let w = frequency.cloned().unwrap_or_else(|| Expr::int(0));
         match regime {
             Regime::Underdamped | Regime::Undamped => {
-                let decay = decay();
+                let decay = self.decay();
                 // α of the letters is known to be simplified.
                 let w_simplified =
                     matches!(&self.letters, Some(l) if l.simplified && l.alpha.identical(&w));
@@ -331,7 +353,7 @@ impl Parts<'_> {
                 }
             }
             Regime::CriticallyDamped => {
-                let decay = decay();
+                let decay = self.decay();
                 let general = scale_by(&decay, Expr::add(vec![c1, Expr::times(c2, t())]));
                 let solved = given.map(|(x0, v0)| {
                     let (lift, simplified) = self.lift_checked(&x0, &v0);
@@ -376,8 +398,8 @@ impl Parts<'_> {
         // Each exponential once: the general solution, the textbook form and
         // the stable rewrite share them.
         let (e1, e2) = (
-            self.exp_of_given(&s1, s1_simplified),
-            self.exp_of_given(&s2, s2_simplified),
+            self.exp_of(&s1, s1_simplified),
+            self.exp_of(&s2, s2_simplified),
         );
         let general = Expr::add(vec![
             Expr::times(Expr::sym("C1"), e1.clone()),
@@ -510,7 +532,7 @@ impl Parts<'_> {
                 if ratio < NEAR_CRITICAL {
                     // Near critical damping: cosh/sinh, whose sinh(γt)/γ
                     // tends to t without cancellation.
-                    let decay = self.exp_of(&self.tidy(&Expr::neg(b.clone())));
+                    let decay = self.decay();
                     let gt = self.simp_term(&Expr::times(gamma.clone(), t()));
                     let inner = Expr::add(vec![
                         Expr::times(x0.clone(), Expr::call(Func::Cosh, gt.clone())),
@@ -585,7 +607,7 @@ impl Parts<'_> {
             factors.push(amplitude.clone());
         }
         if !self.q.b.is_zero() {
-            factors.push(self.exp_of(&self.tidy(&Expr::neg(self.q.b.clone()))));
+            factors.push(self.decay());
         }
         factors.push(phase);
         Some(AmplitudePhase {
@@ -641,6 +663,7 @@ impl Parts<'_> {
             let undamped = Parts {
                 q: &undamped_q,
                 letters: None,
+                shared: Shared::default(),
                 ..*self
             };
             let alpha = undamped.frequency(true);

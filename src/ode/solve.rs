@@ -130,6 +130,7 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         v0: v0.as_ref(),
         asm: &asm,
         letters,
+        shared: Default::default(),
     };
     let mut solution = Solution {
         equation,
