@@ -73,12 +73,15 @@ pub(super) struct Parts<'a> {
 }
 
 /// v0 + b·x0 and e^(−bt), which the critically damped and the underdamped
-/// closed forms both use, computed when first asked for (for this
-/// [`Parts`]'s own b, x0 and v0).
+/// closed forms both use, and the frequencies, computed when first asked
+/// for (for this [`Parts`]'s own b, x0, v0 and discriminant).
 #[derive(Default)]
 pub(super) struct Shared {
     lift: std::cell::OnceCell<(Expr, bool)>,
     decay: std::cell::OnceCell<Expr>,
+    /// γ and α for numbers (the letters' are in [`Parts::letters`]), with
+    /// whether each is known to be simplified.
+    frequency: [std::cell::OnceCell<(Expr, bool)>; 2],
 }
 
 /// The frequencies of symbolic coefficients (see [`Parts::letters`]).
@@ -187,12 +190,29 @@ impl Parts<'_> {
                 gamma.clone()
             };
         }
-        let radicand = if complex {
-            Expr::neg(self.q.discriminant.clone())
-        } else {
-            self.q.discriminant.clone()
-        };
-        self.tidy(&Expr::sqrt(radicand))
+        let (frequency, _) = self.shared.frequency[usize::from(complex)].get_or_init(|| {
+            let radicand = if complex {
+                Expr::neg(self.q.discriminant.clone())
+            } else {
+                self.q.discriminant.clone()
+            };
+            self.tidy_checked(&Expr::sqrt(radicand))
+        });
+        frequency.clone()
+    }
+
+    /// Whether `w` is one of this solve's frequencies (as
+    /// [`Parts::frequency`] gave it) and known to be simplified.
+    fn frequency_simplified(&self, w: &Expr) -> bool {
+        match &self.letters {
+            Some(l) => l.simplified && (l.alpha.identical(w) || l.gamma.identical(w)),
+            None => self
+                .shared
+                .frequency
+                .iter()
+                .filter_map(std::cell::OnceCell::get)
+                .any(|(frequency, simplified)| *simplified && frequency.identical(w)),
+        }
     }
 
     pub(super) fn roots(&self, regime: Regime, frequency: Option<&Expr>) -> [Root; 2] {
@@ -311,9 +331,7 @@ impl Parts<'_> {
         match regime {
             Regime::Underdamped | Regime::Undamped => {
                 let decay = self.decay();
-                // α of the letters is known to be simplified.
-                let w_simplified =
-                    matches!(&self.letters, Some(l) if l.simplified && l.alpha.identical(&w));
+                let w_simplified = self.frequency_simplified(&w);
                 let known: &[&Expr] = if w_simplified { &[&w] } else { &[] };
                 let wt = simplify_term(&Expr::times(w.clone(), t()), self.asm, known);
                 let cos = Expr::call(Func::Cos, wt.clone());
@@ -383,9 +401,7 @@ impl Parts<'_> {
 
     fn overdamped(&self, gamma: &Expr, given: Option<(Expr, Expr)>) -> ClosedForm {
         let b = &self.q.b;
-        // γ of the letters is known to be simplified.
-        let gamma_simplified =
-            matches!(&self.letters, Some(l) if l.simplified && l.gamma.identical(gamma));
+        let gamma_simplified = self.frequency_simplified(gamma);
         let with_gamma = [(gamma, gamma_simplified)];
         let (s1, s1_simplified) = self.tidy_from(
             &Expr::minus(Expr::neg(b.clone()), gamma.clone()),
