@@ -24,7 +24,7 @@ use super::model::{
     simplified_exact_atan, simplified_term_given, tidy_assuming, tidy_checked, tidy_checked_given,
     value, AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
 };
-use super::regime::Regime;
+use super::regime::{has_decimal, Regime};
 use crate::symbolic::formula::{Formula, Rel};
 use crate::symbolic::number::Number;
 use crate::symbolic::simplify::{
@@ -474,7 +474,9 @@ impl Parts<'_> {
                     )),
                     self.asm,
                 );
-                (stable, stop == StopReason::Saturated)
+                // As `tidy_checked` decides it: saturated, and without decimals.
+                let simplified = stop == StopReason::Saturated && !has_decimal(&stable);
+                (stable, simplified)
             }
             None => (
                 Expr::neg(Expr::div(

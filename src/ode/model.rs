@@ -395,7 +395,7 @@ pub fn tidy_assuming(e: &Expr, asm: &Assumptions) -> Expr {
 
 /// [`tidy_assuming`], and whether its result is known to be simplified: the
 /// simplifier's own fixed point (it stopped because a pass changed
-/// nothing; not a constant rewritten as a + b√d). A term k·f built from
+/// nothing; not a constant rewritten as a + b√d; no decimals). A term k·f built from
 /// such a k needs no pass of the simplifier to tell that k is simplified
 /// ([`simplified_term_given`]).
 pub fn tidy_checked(e: &Expr, asm: &Assumptions) -> (Expr, bool) {
@@ -414,7 +414,11 @@ pub fn tidy_checked_given(e: &Expr, asm: &Assumptions, known: &[&Expr]) -> (Expr
             return (surd.to_expr(), false);
         }
     }
-    (s, stop == StopReason::Saturated)
+    // The simplifier stops when a pass gives back a tree equal to its
+    // input, and equality does not look at decimal flags (`8 == 8.0`): only
+    // without decimals is that the strict fixed point a reuse relies on.
+    let fixed = stop == StopReason::Saturated && !super::regime::has_decimal(&s);
+    (s, fixed)
 }
 
 /// `e` as a + b√d when it is a constant of one Q(√d) without decimals.

@@ -294,10 +294,15 @@ fn letter_frequencies(
     let (gamma, gamma_stop) = over(Expr::minus(lhs.clone(), rhs.clone()));
     let (alpha, alpha_stop) = over(Expr::minus(rhs, lhs));
     let saturated = crate::symbolic::simplify::StopReason::Saturated;
+    // As `tidy_checked` decides it: saturated, and without decimals.
+    let simplified = gamma_stop == saturated
+        && alpha_stop == saturated
+        && !super::regime::has_decimal(&gamma)
+        && !super::regime::has_decimal(&alpha);
     super::closed_form::Letters {
         gamma,
         alpha,
-        simplified: gamma_stop == saturated && alpha_stop == saturated,
+        simplified,
     }
 }
 
