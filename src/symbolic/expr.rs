@@ -233,46 +233,11 @@ impl Expr {
     }
     /// A sum; flattens nested sums, drops nothing else.
     pub fn add(terms: Vec<Expr>) -> Expr {
-        // Without a nested sum the vector is already flat and is kept as
-        // it is (no new allocation).
-        let flat = if terms.iter().any(|t| matches!(t, Expr::Add(_))) {
-            let mut flat = Vec::with_capacity(terms.len());
-            for t in terms {
-                match t {
-                    Expr::Add(inner) => flat.extend(inner),
-                    other => flat.push(other),
-                }
-            }
-            flat
-        } else {
-            terms
-        };
-        match <[Expr; 1]>::try_from(flat) {
-            Ok([one]) => one,
-            Err(flat) if flat.is_empty() => Expr::int(0),
-            Err(flat) => Expr::Add(flat),
-        }
+        n_ary(Operation::Sum, terms)
     }
     /// A product; flattens nested products.
     pub fn mul(factors: Vec<Expr>) -> Expr {
-        // As in `add`: a flat vector is kept.
-        let flat = if factors.iter().any(|f| matches!(f, Expr::Mul(_))) {
-            let mut flat = Vec::with_capacity(factors.len());
-            for f in factors {
-                match f {
-                    Expr::Mul(inner) => flat.extend(inner),
-                    other => flat.push(other),
-                }
-            }
-            flat
-        } else {
-            factors
-        };
-        match <[Expr; 1]>::try_from(flat) {
-            Ok([one]) => one,
-            Err(flat) if flat.is_empty() => Expr::int(1),
-            Err(flat) => Expr::Mul(flat),
-        }
+        n_ary(Operation::Product, factors)
     }
     /// `a + b`.
     pub fn plus(a: Expr, b: Expr) -> Expr {
@@ -466,6 +431,48 @@ impl Expr {
             Expr::Pow(a, b) => a.is_constant() && b.is_constant(),
             Expr::Call(_, a) => a.is_constant(),
         }
+    }
+}
+
+/// The two n-ary operations of the tree.
+#[derive(Clone, Copy)]
+enum Operation {
+    Sum,
+    Product,
+}
+
+/// The sum or product of `items`, with nested sums (products) spliced in:
+/// one node, the one item itself, or 0 (1) for none. A vector without
+/// nested nodes is kept as it is (no new allocation).
+fn n_ary(operation: Operation, items: Vec<Expr>) -> Expr {
+    let nested = |e: Expr| match (operation, e) {
+        (Operation::Sum, Expr::Add(inner)) | (Operation::Product, Expr::Mul(inner)) => Ok(inner),
+        (_, other) => Err(other),
+    };
+    let is_nested = |e: &Expr| {
+        matches!(
+            (operation, e),
+            (Operation::Sum, Expr::Add(_)) | (Operation::Product, Expr::Mul(_))
+        )
+    };
+    let flat = if items.iter().any(is_nested) {
+        let mut flat = Vec::with_capacity(items.len());
+        for item in items {
+            match nested(item) {
+                Ok(inner) => flat.extend(inner),
+                Err(other) => flat.push(other),
+            }
+        }
+        flat
+    } else {
+        items
+    };
+    match (<[Expr; 1]>::try_from(flat), operation) {
+        (Ok([one]), _) => one,
+        (Err(flat), Operation::Sum) if flat.is_empty() => Expr::int(0),
+        (Err(flat), Operation::Product) if flat.is_empty() => Expr::int(1),
+        (Err(flat), Operation::Sum) => Expr::Add(flat),
+        (Err(flat), Operation::Product) => Expr::Mul(flat),
     }
 }
 
