@@ -14,8 +14,13 @@
 //! it also prints how many distinct (part, draw, answer) keys each class has and one
 //! run's split (with `HOMEWORK_SPLIT=1`, only that; with `HOMEWORK_PROFILE=1` also the
 //! single-threaded cost of one student's reference for each part; with
-//! `HOMEWORK_WRITE=DIR` each class is also written to `DIR/NAME.csv`).
+//! `HOMEWORK_WRITE=DIR` each class is also written to `DIR/NAME.csv`; with
+//! `HOMEWORK_REFERENCES=1` it only prepares the class's references, once, to count
+//! their instructions with callgrind).
 
+#[allow(dead_code)]
+#[path = "../tests/support/decimal_class.rs"]
+mod decimal_class;
 #[path = "../tests/support/exercise_files.rs"]
 mod exercise_files;
 
@@ -172,9 +177,22 @@ fn quote(field: &str) -> String {
     }
 }
 
+/// How a class types its answers.
+#[derive(Clone, Copy, PartialEq)]
+enum Typing {
+    /// As the reference prints them (exact fractions and roots).
+    Exact,
+    /// x(t) and the general solution with every constant a calculator decimal
+    /// of the student's own (tests/support/decimal_class.rs: 12 digits, nudged
+    /// by up to 999 units of the last), as a class does that works its numbers
+    /// out by hand.
+    Decimals,
+}
+
 /// The class as CSV, and its number of distinct (exercise, part, values, answer) keys.
-fn class(exercises: &[Exercise]) -> (String, usize) {
+fn class(exercises: &[Exercise], typing: Typing) -> (String, usize) {
     let mut rng = Rng(2027);
+    let mut calculator = decimal_class::Rng(2028);
     let drawers: Vec<Drawer> = exercises.iter().map(|e| Drawer::new(e).unwrap()).collect();
     let mut csv = String::from("student,exercise,part,answer\n");
     let mut distinct = BTreeSet::new();
@@ -206,6 +224,16 @@ fn class(exercises: &[Exercise]) -> (String, usize) {
                             .map(|(_, c)| c)
                             .collect()
                     }
+                };
+                let answer = match (&e.parts[i].spec, typing) {
+                    (PartSpec::Function { .. } | PartSpec::General { .. }, Typing::Decimals) => {
+                        let ctx = oscillate::syntax::Context::open(oscillate::syntax::Mode::Answer);
+                        match oscillate::syntax::read_answer(&answer, &ctx) {
+                            Ok(read) => decimal_class::typed_decimals(&read.value, &mut calculator),
+                            Err(_) => answer,
+                        }
+                    }
+                    _ => answer,
                 };
                 distinct.insert((k, i, texts.clone(), answer.clone()));
                 csv.push_str(&format!(
@@ -242,9 +270,28 @@ fn run(exercises: &[PreparedExercise], csv: &str) -> usize {
 fn bench(c: &mut Criterion) {
     let drawn = homework();
     let same: Vec<Exercise> = drawn.iter().map(fixed).collect();
+    // HOMEWORK_REFERENCES=1 only draws the 1,000 students' numbers and prepares
+    // their references, once, and stops: the work variants add, to count with
+    // callgrind.
+    if std::env::var_os("HOMEWORK_REFERENCES").is_some() {
+        let prepared: Vec<PreparedExercise> = drawn
+            .iter()
+            .map(|e| prepare(e).expect("prepares"))
+            .collect();
+        let students: Vec<String> = (0..STUDENTS).map(|s| format!("s{s:04}")).collect();
+        let names: Vec<&str> = students.iter().map(String::as_str).collect();
+        let class = oscillate::grade::variant::Draws::new(&prepared, &names, &[]);
+        black_box(&class);
+        return;
+    }
     let mut group = c.benchmark_group("homework");
-    for (name, files) in [("with_variants", &drawn), ("without_variants", &same)] {
-        let (csv, distinct) = class(files);
+    for (name, files, typing) in [
+        ("with_variants", &drawn, Typing::Exact),
+        ("without_variants", &same, Typing::Exact),
+        ("with_variants_decimals", &drawn, Typing::Decimals),
+        ("without_variants_decimals", &same, Typing::Decimals),
+    ] {
+        let (csv, distinct) = class(files, typing);
         let rows = csv.lines().count() - 1;
         // HOMEWORK_WRITE=DIR writes each class to DIR/NAME.csv, to time or profile
         // `oscillate grade` on it.

@@ -35,6 +35,21 @@ pub fn differentiate(e: &Expr, var: &str, independent: &str) -> Expr {
     }
 }
 
+/// The derivative of `e` as the differentiation rules build it, not
+/// simplified: for evaluating numerically (a reference's velocity, compiled
+/// beside it), where simplifying it first costs more than the compiler's own
+/// folding of constants and sharing of equal subexpressions saves.
+pub fn derivative_for_evaluation(e: &Expr, var: &str, independent: &str) -> Expr {
+    let unmetered = Budget::new(u64::MAX);
+    let dx = Dx {
+        var,
+        independent,
+        budget: &unmetered,
+    };
+    // An unlimited budget does not run out.
+    dx.derive(e).unwrap_or_else(|OutOfWork| Expr::int(0))
+}
+
 /// [`differentiate`] within `budget`, which every node built and every
 /// simplification step is charged to; too complex when it runs out.
 pub fn differentiate_within(

@@ -209,9 +209,15 @@ fn decimals(e: &Expr, rng: &mut Rng) -> Expr {
 /// 12-digit decimals, or the corpus's text when it does not parse.
 pub fn typed(template: &Template, rng: &mut Rng) -> String {
     match &template.reading {
-        Some(e) => ascii(&decimals(e, rng)),
+        Some(e) => typed_decimals(e, rng),
         None => template.answer.clone(),
     }
+}
+
+/// `e` as a calculator user types it: every constant subexpression one
+/// nudged 12-digit decimal (integers and integer exponents stay).
+pub fn typed_decimals(e: &Expr, rng: &mut Rng) -> String {
+    ascii(&decimals(e, rng))
 }
 
 fn quote(field: &str) -> String {

@@ -10,7 +10,7 @@ use crate::ode::scales::motion_span;
 use crate::ode::{solve_text, SolveError};
 use crate::symbolic::budget::Budget;
 use crate::symbolic::compile::Program;
-use crate::symbolic::diff::differentiate;
+use crate::symbolic::diff::{derivative_for_evaluation, differentiate};
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::print::ascii;
 use crate::symbolic::Expr;
@@ -163,8 +163,13 @@ impl PreparedFunction {
         let c = constant(&solution.form.c, "c")?;
         let k = constant(&solution.form.k, "k")?;
         let x0v = eval_reference(&particular, 0.0)?;
-        let velocity = differentiate(&particular, "t", "t");
-        let v0v = eval_reference(&velocity, 0.0)?;
+        let velocity = derivative_for_evaluation(&particular, "t", "t");
+        // x'(0) is the given v0 (exactly, where the rounding of the velocity's
+        // unsimplified form at 0 would say -8.9e-16 for 0 in feedback).
+        let v0v = match solution.v0.as_ref().map(|v0| constant(v0, "v0")) {
+            Some(value) => value?,
+            None => eval_reference(&velocity, 0.0)?,
+        };
         let (_, scales, horizon_end) = motion_span(&solution);
         let end = until.unwrap_or(horizon_end);
         let reference = compile_t(&particular)?;
@@ -237,15 +242,24 @@ impl PreparedFunction {
     }
 }
 
-/// Grid points per time scale and over the whole horizon, for the sizes.
-const SIZE_GRID: usize = 64;
+/// Grid points per time scale, and a quarter of the points over the whole
+/// horizon, for the sizes.
+const SIZE_GRID: usize = 16;
+/// Golden-section steps that refine the grid's largest |x| and |x'| (each
+/// shrinks the bracket by 0.618: 14 steps to under 0.1% of it).
+const SIZE_REFINEMENTS: usize = 14;
 
-/// The size of the motion and of its velocity: their largest magnitudes at
-/// t = 0 and on a fixed grid (log-spaced around every time scale, uniform
-/// over the horizon). Computed once per part, so every student's answer is
-/// judged against the same size; a motion that is 0 everywhere has size 1.
-/// x(t) and x'(t) are compiled as one program of two outputs, sharing their
-/// exponentials and sines.
+/// The size of the motion and of its velocity: their largest magnitudes on
+/// [0, end], found on a fixed grid (t = 0, log-spaced around every time
+/// scale, uniform over the horizon) and refined by a golden-section search
+/// between the grid neighbours of each largest value. Computed once per part
+/// (per draw), so every student's answer is judged against the same size; a
+/// motion that is 0 everywhere has size 1. x(t) and x'(t) are compiled as
+/// one program of two outputs, sharing their exponentials and sines.
+///
+/// A coarse grid refined where it matters finds the maxima closer than a
+/// dense grid (of four times the points, used until 2026-12) did, for a
+/// quarter of the evaluations: the sizes were a third of preparing a part.
 fn motion_sizes(
     x: &Expr,
     velocity: &Expr,
@@ -262,19 +276,47 @@ fn motion_sizes(
         times.extend((0..SIZE_GRID).map(|i| (lo + (hi - lo) * i as f64 / SIZE_GRID as f64).exp()));
     }
     times.extend((1..=SIZE_GRID * 4).map(|i| end * i as f64 / (SIZE_GRID * 4) as f64));
+    times.retain(|t| (0.0..=end).contains(t));
+    times.sort_by(f64::total_cmp);
     let mut stack = motion.new_stack();
-    let (mut size, mut velocity_size) = (x0.abs(), v0.abs());
     let mut at = [f64::NAN; 2];
-    for &t in times.iter().filter(|&&t| t <= end) {
+    let mut magnitudes = |t: f64| {
         motion.eval_all_with(&[t], &mut stack, &mut at);
-        let [x, v] = at.map(f64::abs);
-        if x.is_finite() {
-            size = size.max(x);
+        at.map(|v| if v.is_finite() { v.abs() } else { 0.0 })
+    };
+    let grid: Vec<[f64; 2]> = times.iter().map(|&t| magnitudes(t)).collect();
+    let mut sizes = [x0.abs(), v0.abs()];
+    for (output, size) in sizes.iter_mut().enumerate() {
+        let Some(best) =
+            (0..grid.len()).max_by(|&i, &j| grid[i][output].total_cmp(&grid[j][output]))
+        else {
+            continue;
+        };
+        *size = size.max(grid[best][output]);
+        // Between the neighbours of the largest grid value, which bracket a
+        // maximum of a smooth motion.
+        let (mut lo, mut hi) = (
+            times[best.saturating_sub(1)],
+            times[(best + 1).min(times.len() - 1)],
+        );
+        const INVERSE_PHI: f64 = 0.618_033_988_749_894_8;
+        let (mut a, mut b) = (hi - INVERSE_PHI * (hi - lo), lo + INVERSE_PHI * (hi - lo));
+        let (mut fa, mut fb) = (magnitudes(a)[output], magnitudes(b)[output]);
+        for _ in 0..SIZE_REFINEMENTS {
+            *size = size.max(fa).max(fb);
+            if fa >= fb {
+                (hi, b, fb) = (b, a, fa);
+                a = hi - INVERSE_PHI * (hi - lo);
+                fa = magnitudes(a)[output];
+            } else {
+                (lo, a, fa) = (a, b, fb);
+                b = lo + INVERSE_PHI * (hi - lo);
+                fb = magnitudes(b)[output];
+            }
         }
-        if v.is_finite() {
-            velocity_size = velocity_size.max(v);
-        }
+        *size = size.max(fa).max(fb);
     }
+    let [size, velocity_size] = sizes;
     let size = if size > 0.0 && size.is_finite() {
         size
     } else {
