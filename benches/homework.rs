@@ -269,7 +269,6 @@ fn run(exercises: &[PreparedExercise], csv: &str) -> usize {
 
 fn bench(c: &mut Criterion) {
     let drawn = homework();
-    let same: Vec<Exercise> = drawn.iter().map(fixed).collect();
     // HOMEWORK_REFERENCES=1 only draws the 1,000 students' numbers and prepares
     // their references, once, and stops: the work variants add, to count with
     // callgrind.
@@ -284,6 +283,7 @@ fn bench(c: &mut Criterion) {
         black_box(&class);
         return;
     }
+    let same: Vec<Exercise> = drawn.iter().map(fixed).collect();
     let mut group = c.benchmark_group("homework");
     for (name, files, typing) in [
         ("with_variants", &drawn, Typing::Exact),

@@ -36,8 +36,10 @@ pub use steps::Step;
 
 use crate::symbolic::Expr;
 use crate::syntax::initial_values::{self, Which};
+use crate::syntax::recent::RecentReadings;
 use crate::syntax::{read_equation, read_expression, Context, Equation, Mode, ParseError, Reading};
 use std::borrow::Cow;
+use std::cell::RefCell;
 use std::collections::BTreeMap;
 
 /// Why an equation cannot be solved here. Messages name the offending term.
@@ -233,61 +235,21 @@ pub fn both_initial_values<'a>(
 
 /// The equation as read, its failure named "the equation".
 fn read_the_equation(text: &str) -> Result<Reading<Equation>, SolveError> {
-    if let Some(reading) = recent_readings::find(text) {
-        return Ok(reading);
-    }
-    let reading =
-        read_equation(text, &Context::open(Mode::Equation)).map_err(|error| SolveError::Parse {
-            what: "the equation".to_string(),
-            text: text.to_string(),
-            error,
-        })?;
-    recent_readings::keep(text, &reading);
-    Ok(reading)
-}
-
-/// The equations this thread read lately. Preparing a homework set's references
-/// solves the same few equation texts once per student's draw (with other
-/// values), and reading the text again each time was a sixth of that work. A
-/// reading depends on the text alone, so a kept one is the reading itself;
-/// only short texts are kept, and only a few, so the store stays small.
-mod recent_readings {
-    use crate::syntax::{Equation, Reading};
-    use std::cell::RefCell;
-    use std::collections::VecDeque;
-
-    /// How many readings a thread keeps.
-    const KEPT: usize = 8;
-    /// The longest text kept (bytes).
-    const LONGEST: usize = 256;
-
     thread_local! {
-        static KEPT_READINGS: RefCell<VecDeque<(String, Reading<Equation>)>> =
-            const { RefCell::new(VecDeque::new()) };
+        // Preparing a homework set's references solves the same few equation
+        // texts once per student's draw (see `syntax::recent`).
+        static EQUATIONS: RefCell<RecentReadings<Reading<Equation>>> =
+            const { RefCell::new(RecentReadings::new()) };
     }
-
-    pub(super) fn find(text: &str) -> Option<Reading<Equation>> {
-        if text.len() > LONGEST {
-            return None;
-        }
-        KEPT_READINGS.with_borrow(|kept| {
-            kept.iter()
-                .find(|(t, _)| t == text)
-                .map(|(_, reading)| reading.clone())
+    EQUATIONS.with_borrow_mut(|kept| {
+        kept.read_or(text, || {
+            read_equation(text, &Context::open(Mode::Equation)).map_err(|error| SolveError::Parse {
+                what: "the equation".to_string(),
+                text: text.to_string(),
+                error,
+            })
         })
-    }
-
-    pub(super) fn keep(text: &str, reading: &Reading<Equation>) {
-        if text.len() > LONGEST {
-            return;
-        }
-        KEPT_READINGS.with_borrow_mut(|kept| {
-            if kept.len() == KEPT {
-                kept.pop_front();
-            }
-            kept.push_back((text.to_string(), reading.clone()));
-        });
-    }
+    })
 }
 
 /// The equation's text, x(0) and x'(0), and the equation's reading when

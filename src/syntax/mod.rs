@@ -18,6 +18,7 @@ pub mod initial_values;
 pub mod limits;
 pub mod lower;
 pub mod parser;
+pub mod recent;
 pub mod span;
 
 pub use error::{ParseError, ParseErrorKind, Warning, WarningKind};

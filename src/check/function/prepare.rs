@@ -244,10 +244,10 @@ impl PreparedFunction {
 
 /// Grid points per time scale, and a quarter of the points over the whole
 /// horizon, for the sizes.
-const SIZE_GRID: usize = 16;
+const SIZE_GRID: usize = 8;
 /// Golden-section steps that refine the grid's largest |x| and |x'| (each
-/// shrinks the bracket by 0.618: 14 steps to under 0.1% of it).
-const SIZE_REFINEMENTS: usize = 14;
+/// shrinks the bracket by 0.618: 12 steps to 0.3% of it).
+const SIZE_REFINEMENTS: usize = 12;
 
 /// The size of the motion and of its velocity: their largest magnitudes on
 /// [0, end], found on a fixed grid (t = 0, log-spaced around every time
@@ -257,9 +257,10 @@ const SIZE_REFINEMENTS: usize = 14;
 /// motion that is 0 everywhere has size 1. x(t) and x'(t) are compiled as
 /// one program of two outputs, sharing their exponentials and sines.
 ///
-/// A coarse grid refined where it matters finds the maxima closer than a
-/// dense grid (of four times the points, used until 2026-12) did, for a
-/// quarter of the evaluations: the sizes were a third of preparing a part.
+/// A coarse grid refined where it matters finds the maxima closer than the
+/// dense grid used until 2026-12 (448 points) did, for a fifth of the
+/// evaluations: that grid was a third of preparing a function part, which a
+/// class with variants does once per student.
 fn motion_sizes(
     x: &Expr,
     velocity: &Expr,
@@ -340,4 +341,53 @@ fn eval_reference(e: &Expr, t: f64) -> Result<f64, PrepareError> {
         .ok()
         .filter(|v| v.is_finite())
         .ok_or_else(|| PrepareError::Invalid(format!("the reference is not finite at t = {t}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn read(text: &str) -> Expr {
+        crate::syntax::read_expression(text, &Context::open(Mode::Expression))
+            .expect("reads")
+            .value
+    }
+
+    fn sizes(x: &str, scales: &[f64], end: f64) -> (f64, f64) {
+        let x = read(x);
+        let v = differentiate(&x, "t", "t");
+        let at0 = |e: &Expr| eval_reference(e, 0.0).expect("finite");
+        motion_sizes(&x, &v, scales, end, at0(&x), at0(&v)).expect("sizes")
+    }
+
+    #[test]
+    fn sizes_find_a_maximum_between_grid_points() {
+        // Underdamped from rest at 0 with x'(0) = 1: x = e^(-bt) sin(αt)/α
+        // peaks at t* = atan(α/b)/α, where no grid point falls.
+        let (b, alpha) = (0.5f64, 3.0f64);
+        let peak = (alpha / b).atan() / alpha;
+        let largest = (-b * peak).exp() * (alpha * peak).sin() / alpha;
+        let (size, velocity_size) = sizes("exp(-t/2)*sin(3*t)/3", &[2.0, 2.0944], 12.0);
+        assert!(size <= largest * (1.0 + 1e-12), "{size} > {largest}");
+        assert!(size >= largest * (1.0 - 1e-6), "{size} < {largest}");
+        // The velocity is largest at t = 0, where it is 1.
+        assert!((velocity_size - 1.0).abs() < 1e-12, "{velocity_size}");
+    }
+
+    #[test]
+    fn sizes_of_an_undamped_motion_are_its_amplitudes() {
+        // 2cos(3t) + sin(3t) = √5 cos(3t - φ): amplitude √5, velocity 3√5.
+        let (size, velocity_size) = sizes("2*cos(3*t) + sin(3*t)", &[2.0944], 10.0);
+        let amplitude = 5f64.sqrt();
+        assert!((size - amplitude).abs() < 1e-6 * amplitude, "{size}");
+        assert!(
+            (velocity_size - 3.0 * amplitude).abs() < 1e-6 * amplitude,
+            "{velocity_size}"
+        );
+    }
+
+    #[test]
+    fn a_motion_that_is_zero_everywhere_has_size_one() {
+        assert_eq!(sizes("0*t", &[1.0], 10.0), (1.0, 1.0));
+    }
 }
