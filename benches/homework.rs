@@ -184,9 +184,37 @@ enum Typing {
     Exact,
     /// x(t) and the general solution with every constant a calculator decimal
     /// of the student's own (tests/support/decimal_class.rs: 12 digits, nudged
-    /// by up to 999 units of the last), as a class does that works its numbers
-    /// out by hand.
+    /// by up to 999 units of the last), and roots and numbers each rounded to
+    /// 5 to 9 significant digits of the student's choosing, as a class does
+    /// that works its numbers out by hand.
     Decimals,
+}
+
+/// `text` with every decimal in it rounded to 5 to 9 significant digits (one
+/// choice per decimal): well inside the default tolerance, and a text of the
+/// student's own.
+fn own_rounding(text: &str, rng: &mut decimal_class::Rng) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        out.push_str(&rest[..start]);
+        let number = &rest[start..];
+        let end = number
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(number.len());
+        let (literal, after) = number.split_at(end);
+        match literal.parse::<f64>() {
+            Ok(v) if literal.contains('.') && v != 0.0 => {
+                let digits = 5 + rng.below(5) as i32;
+                let decimals = (digits - 1 - v.abs().log10().floor() as i32).max(0) as usize;
+                out.push_str(&format!("{v:.decimals$}"));
+            }
+            _ => out.push_str(literal),
+        }
+        rest = after;
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The class as CSV, and its number of distinct (exercise, part, values, answer) keys.
@@ -232,6 +260,9 @@ fn class(exercises: &[Exercise], typing: Typing) -> (String, usize) {
                             Ok(read) => decimal_class::typed_decimals(&read.value, &mut calculator),
                             Err(_) => answer,
                         }
+                    }
+                    (PartSpec::Roots { .. } | PartSpec::Number { .. }, Typing::Decimals) => {
+                        own_rounding(&answer, &mut calculator)
                     }
                     _ => answer,
                 };
