@@ -264,7 +264,10 @@ fn an_infeasible_require_is_a_load_error() {
         matches!(e, ExerciseError::InfeasibleDraw { line: 8, .. }),
         "{m}"
     );
-    assert!(m.contains("all 100 combinations"), "{m}");
+    assert!(
+        m.contains("satisfies `require` (all 100 were tried)"),
+        "{m}"
+    );
     // Large grid: random draws, bounded.
     let (e, m) =
         bad("m = { range = [1, 1000000] }\nk = { range = [1, 1000000] }\nrequire = \"m + k < 0\"");
@@ -281,6 +284,94 @@ fn an_infeasible_require_is_a_load_error() {
             m["k"].clone(),
         ));
         assert_eq!(ascii(&product), "89700");
+    }
+}
+
+#[test]
+fn a_rarely_met_require_on_a_larger_grid_is_searched_whole_and_drawn_evenly() {
+    // 160,000 combinations (more than are enumerated at once), 2 of which meet
+    // `require`: random probes find them rarely, so the grid is searched whole.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 400] }}\nk = {{ range = [1, 400] }}\nrequire = \"m*k = 399*400\"\n{PART}");
+    let e = parse_exercise("ok.toml", &text).expect("a rare condition is not an impossible one");
+    let d = Drawer::new(&e).unwrap();
+    let mut seen: BTreeMap<String, usize> = BTreeMap::new();
+    for s in 0..400 {
+        let m = d.draw(&format!("s{s}")).map();
+        *seen.entry(ascii(&m["m"])).or_default() += 1;
+    }
+    assert_eq!(seen.keys().cloned().collect::<Vec<_>>(), ["399", "400"]);
+    // Evenly: each of the two about half the time (400 students, 5 sigma).
+    assert!(seen.values().all(|&n| (150..=250).contains(&n)), "{seen:?}");
+    // 19 of 104,880 combinations (the hw-underdamped grid with three names
+    // fixed): every student gets one of the 19, each about equally often.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 10], step = 0.5 }}\nk = {{ range = [5, 50] }}\nc = {{ range = [1, 12] }}\nx0 = {{ range = [0.5, 5], step = 0.5 }}\nrequire = [\"c = 12\", \"k = 50\", \"x0 = 5\"]\n{PART}");
+    let e = parse_exercise("ok.toml", &text).unwrap();
+    let d = Drawer::new(&e).unwrap();
+    let mut counts: BTreeMap<String, usize> = BTreeMap::new();
+    for s in 0..3800 {
+        let m = d.draw(&format!("s{s}")).map();
+        assert_eq!(
+            (ascii(&m["c"]), ascii(&m["k"]), ascii(&m["x0"])),
+            ("12".into(), "50".into(), "5".into())
+        );
+        *counts.entry(ascii(&m["m"])).or_default() += 1;
+    }
+    assert_eq!(counts.len(), 19, "{counts:?}");
+    // 200 expected each; chi-squared on 18 degrees of freedom stays under 45
+    // (p < 0.001) for an even draw; the fallbacks' skew gave 592.
+    let chi2: f64 = counts
+        .values()
+        .map(|&n| (n as f64 - 200.0).powi(2) / 200.0)
+        .sum();
+    assert!(chi2 < 45.0, "chi-squared {chi2}: {counts:?}");
+}
+
+#[test]
+fn computed_values_that_are_never_finite_or_grow_without_bound_are_load_errors() {
+    // Never finite: the computed value is blamed, not `require` (there is none).
+    let (e, m) =
+        bad("m = { range = [1, 10] }\nk = { range = [1, 10] }\nb = { value = \"1/(k-k)\" }");
+    assert!(matches!(e, ExerciseError::InfeasibleDraw { .. }), "{m}");
+    assert!(m.contains("computed value `b` a finite value"), "{m}");
+    assert!(!m.contains("satisfies"), "{m}");
+    let (_, m) = bad("m = { range = [1, 10] }\nb = { value = \"10^(10^9)\" }\nrequire = \"m > 0\"");
+    assert!(m.contains("computed value `b` a finite value"), "{m}");
+    // A chain that doubles with every step is refused at once, with its line.
+    let mut draw = String::from("m = { range = [1, 10] }\nv0 = { value = \"m*m\" }\n");
+    for i in 1..40 {
+        draw.push_str(&format!("v{i} = {{ value = \"v{}*v{}\" }}\n", i - 1, i - 1));
+    }
+    let start = std::time::Instant::now();
+    let (e, m) = bad(&draw);
+    assert!(start.elapsed() < std::time::Duration::from_secs(2), "{m}");
+    assert!(matches!(e, ExerciseError::BadExpression { .. }), "{m}");
+    assert!(
+        m.contains("too large once the values it uses are written in"),
+        "{m}"
+    );
+    assert!(m.starts_with("bad.toml:"), "{m}");
+}
+
+#[test]
+fn names_that_mean_something_in_answers_cannot_be_drawn() {
+    for (name, why) in [
+        ("e", "constant"),
+        ("E", "constant"),
+        ("pi", "constant"),
+        ("i", "imaginary unit"),
+        ("j", "imaginary unit"),
+        ("sin", "function"),
+        ("exp", "function"),
+        ("t", "reserved"),
+    ] {
+        let (_, m) = bad(&format!(
+            "m = {{ range = [1, 10] }}\nk = {{ range = [1, 10] }}\n{name} = {{ range = [1, 2] }}"
+        ));
+        assert!(
+            m.contains(&format!("`{name}`")) || m.contains(name),
+            "{name}: {m}"
+        );
+        assert!(m.contains(why), "{name}: {m}");
     }
 }
 

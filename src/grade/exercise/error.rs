@@ -361,8 +361,9 @@ pub enum ExerciseError {
         /// What is wrong.
         why: String,
     },
-    /// No draw satisfies the `[draw]` table's `require`.
-    #[error("{file}:{line}: {scope}no draw satisfies `require`: {why}; loosen the condition or widen the ranges")]
+    /// No draw satisfies the `[draw]` table's `require`, or none gives its computed
+    /// values finite values.
+    #[error("{file}:{line}: {scope}no draw is possible: {why}")]
     InfeasibleDraw {
         /// The source name.
         file: String,
@@ -370,9 +371,9 @@ pub enum ExerciseError {
         line: usize,
         /// Always [`Scope::Draw`].
         scope: Scope,
-        /// Always `require`.
+        /// `require`, or `value` when the computed values are to blame.
         key: String,
-        /// What was tried.
+        /// What failed and what was tried.
         why: String,
     },
     /// A `{…}` placeholder of a statement or prompt that cannot be filled in.

@@ -433,6 +433,14 @@ pub(super) fn symbol_problem(name: &str, reserved: &[&str]) -> Option<&'static s
         Some("is not a name: use a letter followed by letters, digits or `_`")
     } else if reserved.contains(&name) {
         Some("is reserved here: `t` is time and `x` the unknown function")
+    } else if matches!(name, "e" | "E" | "pi") {
+        // A symbol of that name would silently replace the constant in every
+        // answer and formula of the exercise (`e^(-t)` would read the symbol).
+        Some("is a constant in answers (`e` is Euler's number, `pi` is π): choose another name")
+    } else if matches!(name, "i" | "j") {
+        Some("is the imaginary unit in answers (roots such as `-1 + 2i`): choose another name")
+    } else if crate::symbolic::expr::Function::from_name(name).is_some() {
+        Some("is the name of a function in answers: choose another name")
     } else {
         None
     }

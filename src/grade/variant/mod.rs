@@ -43,6 +43,10 @@ pub const ENUMERATE: u128 = 100_000;
 pub const ATTEMPTS: usize = 10_000;
 /// Draws the loader makes, on a larger grid, to show that `require` can be met.
 pub const PROBES: usize = 20_000;
+/// A larger grid whose `require` the probes found rarely met (fewer than
+/// [`FALLBACKS`] times) is searched whole when it has at most this many
+/// combinations, so that students draw evenly from all that meet it.
+pub const ENUMERATE_RARE: u128 = 2_000_000;
 /// Satisfying combinations the loader keeps as fallbacks.
 const FALLBACKS: usize = 64;
 
@@ -111,6 +115,26 @@ fn draw_error(exercise: &Exercise, line: usize, key: &str, message: String) -> E
     }
 }
 
+/// The largest a computed value may be, in nodes, with the computed values it
+/// uses written in (the form its condition programs are compiled from).
+pub const LARGEST_COMPUTED: usize = 10_000;
+
+/// The number of nodes of `e` with every name of `inline` replaced by its
+/// expression, counted without building it (saturating).
+fn substituted_size(e: &Expr, inline: &BTreeMap<String, Expr>) -> usize {
+    match e {
+        Expr::Sym(name) => inline.get(name.as_str()).map_or(1, Expr::size),
+        Expr::Add(xs) | Expr::Mul(xs) => xs
+            .iter()
+            .fold(1usize, |n, x| n.saturating_add(substituted_size(x, inline))),
+        Expr::Pow(b, x) => 1usize
+            .saturating_add(substituted_size(b, inline))
+            .saturating_add(substituted_size(x, inline)),
+        Expr::Call(_, a) => 1usize.saturating_add(substituted_size(a, inline)),
+        Expr::Num(_) | Expr::Const(_) | Expr::Deriv(..) => 1,
+    }
+}
+
 /// Splits `c^2 < 4*m*k` at its relation.
 fn relation(text: &str) -> Option<(&str, &'static str, &str)> {
     for op in ["<=", ">=", "!=", "==", "<", ">", "="] {
@@ -167,7 +191,22 @@ impl Drawer {
                     )
                 })?
                 .value;
-            // In terms of drawn names only, for compiling conditions.
+            // In terms of drawn names only, for compiling conditions. A chain of
+            // values that each use the one before twice (`v1 = v0*v0`, `v2 =
+            // v1*v1`, …) doubles with every link: measured before it is built.
+            let flat_size = substituted_size(&e, &inline);
+            if flat_size > LARGEST_COMPUTED {
+                return Err(draw_error(
+                    exercise,
+                    line,
+                    &key,
+                    format!(
+                        "`{}` is too large once the values it uses are written in ({} nodes; at most {LARGEST_COMPUTED}): compute it in fewer steps",
+                        crate::syntax::diagnostic::abbreviate(expression, 60),
+                        if flat_size == usize::MAX { "too many".to_string() } else { flat_size.to_string() }
+                    ),
+                ));
+            }
             let flat = e.substitute(&inline);
             inline.insert(name.clone(), flat.clone());
             computed.insert(i, e);
@@ -316,69 +355,118 @@ impl Drawer {
             .as_ref()
             .and_then(|d| d.require.first().map(|(_, l)| *l).or(Some(d.line)))
             .unwrap_or(exercise.line);
-        if total <= ENUMERATE {
-            // Each drawn name's values as doubles, converted once from the exact
-            // values (as `accepts` converts them) rather than once per combination.
-            let tables: Vec<Vec<f64>> = self
-                .drawn
-                .iter()
-                .zip(&counts)
-                .map(|(&i, &n)| (0..n).map(|k| self.float_value(i, k)).collect())
-                .collect();
-            let mut feasible = Vec::new();
-            let mut index = vec![0u64; counts.len()];
-            let mut floats = vec![0.0; counts.len()];
-            let mut scratch = Scratch::default();
-            for _ in 0..total {
-                for ((f, table), &k) in floats.iter_mut().zip(&tables).zip(&index) {
-                    *f = table[k as usize];
-                }
-                if self.accepts_at(&index, &floats, &mut scratch) {
-                    feasible.push(index.clone());
-                }
-                // The next combination, in mixed radix.
-                for (digit, &n) in index.iter_mut().zip(&counts).rev() {
-                    *digit += 1;
-                    if *digit < n {
-                        break;
-                    }
-                    *digit = 0;
-                }
+        let infeasible = |tried: String, finite: bool| {
+            let why = if self.conditions.is_empty() || !finite {
+                // Every combination failed before `require` was asked.
+                let names: Vec<String> = self
+                    .computed
+                    .keys()
+                    .map(|&i| format!("`{}`", self.sources[i].0))
+                    .collect();
+                format!(
+                    "no combination of the drawn values gives the computed value{} {} a finite value ({tried}); check them for a division by zero or an overflow",
+                    if names.len() == 1 { "" } else { "s" },
+                    names.join(", ")
+                )
+            } else {
+                format!("no combination of the drawn values satisfies `require` ({tried}); loosen the condition or widen the ranges")
+            };
+            ExerciseError::InfeasibleDraw {
+                file: exercise.file.clone(),
+                line,
+                scope: Scope::Draw,
+                key: if self.conditions.is_empty() {
+                    "value".to_string()
+                } else {
+                    "require".to_string()
+                },
+                why,
             }
-            if feasible.is_empty() {
-                return Err(ExerciseError::InfeasibleDraw {
-                    file: exercise.file.clone(),
-                    line,
-                    scope: Scope::Draw,
-                    key: "require".to_string(),
-                    why: format!("all {total} combinations of the drawn values were tried"),
-                });
-            }
-            self.feasible = Some(feasible);
-        } else {
+        };
+        if total > ENUMERATE {
             let mut rng = Rng::new(seed_of(&["draw-check", &self.exercise]));
+            let mut finite = false;
             for _ in 0..PROBES {
                 let index = self.random_index(&mut rng, &counts);
                 if self.accepts(&index) {
-                    self.fallbacks.push(index);
-                    if self.fallbacks.len() >= FALLBACKS {
-                        break;
+                    if !self.fallbacks.contains(&index) {
+                        self.fallbacks.push(index);
                     }
+                    if self.fallbacks.len() >= FALLBACKS {
+                        return Ok(());
+                    }
+                } else if !finite {
+                    finite = self.computed_finite(&index);
                 }
             }
-            if self.fallbacks.is_empty() {
-                return Err(ExerciseError::InfeasibleDraw {
-                    file: exercise.file.clone(),
-                    line,
-                    scope: Scope::Draw,
-                    key: "require".to_string(),
-                    why: format!(
-                        "none of {PROBES} random draws from the {total} combinations satisfies it"
-                    ),
-                });
+            // Rarely satisfied: the random draws of students would mostly fall back
+            // on these few, so a grid small enough is searched whole instead, and
+            // every student draws from all it satisfies.
+            if total > ENUMERATE_RARE {
+                if self.fallbacks.is_empty() {
+                    return Err(infeasible(
+                        format!("none of {PROBES} random draws from the {total} combinations"),
+                        finite,
+                    ));
+                }
+                return Ok(());
+            }
+            self.fallbacks.clear();
+        }
+        // Each drawn name's values as doubles, converted once from the exact
+        // values (as `accepts` converts them) rather than once per combination.
+        let tables: Vec<Vec<f64>> = self
+            .drawn
+            .iter()
+            .zip(&counts)
+            .map(|(&i, &n)| (0..n).map(|k| self.float_value(i, k)).collect())
+            .collect();
+        let mut feasible = Vec::new();
+        let mut finite = false;
+        let mut index = vec![0u64; counts.len()];
+        let mut floats = vec![0.0; counts.len()];
+        let mut scratch = Scratch::default();
+        for _ in 0..total {
+            for ((f, table), &k) in floats.iter_mut().zip(&tables).zip(&index) {
+                *f = table[k as usize];
+            }
+            if self.accepts_at(&index, &floats, &mut scratch) {
+                feasible.push(index.clone());
+            } else if !finite {
+                finite = self.computed_finite_at(&floats, &mut scratch);
+            }
+            // The next combination, in mixed radix.
+            for (digit, &n) in index.iter_mut().zip(&counts).rev() {
+                *digit += 1;
+                if *digit < n {
+                    break;
+                }
+                *digit = 0;
             }
         }
+        if feasible.is_empty() {
+            return Err(infeasible(format!("all {total} were tried"), finite));
+        }
+        self.feasible = Some(feasible);
         Ok(())
+    }
+
+    /// Whether every computed value is finite at `index`.
+    fn computed_finite(&self, index: &[u64]) -> bool {
+        let floats: Vec<f64> = self
+            .drawn
+            .iter()
+            .zip(index)
+            .map(|(&i, &k)| self.float_value(i, k))
+            .collect();
+        self.computed_finite_at(&floats, &mut Scratch::default())
+    }
+
+    /// [`Drawer::computed_finite`] with the drawn values as doubles.
+    fn computed_finite_at(&self, floats: &[f64], scratch: &mut Scratch) -> bool {
+        self.computed_programs
+            .iter()
+            .all(|p| p.eval_with(floats, scratch).is_finite())
     }
 
     fn random_index(&self, rng: &mut Rng, counts: &[u64]) -> Vec<u64> {
@@ -425,11 +513,7 @@ impl Drawer {
     /// [`Drawer::accepts`] with the drawn values at `index` given as doubles
     /// (`floats`), and registers to evaluate in.
     fn accepts_at(&self, index: &[u64], floats: &[f64], scratch: &mut Scratch) -> bool {
-        if !self
-            .computed_programs
-            .iter()
-            .all(|p| p.eval_with(floats, scratch).is_finite())
-        {
+        if !self.computed_finite_at(floats, scratch) {
             return false;
         }
         // The exact values, built only when a condition sits on its boundary.
