@@ -126,9 +126,18 @@ fn roots_mistakes_are_named() {
     roots_wrong("x'' + 3x' + 2x = 0", "-1, (-2", |f| {
         matches!(f, Feedback::Unreadable { .. })
     });
-    roots_wrong("x'' + 3x' + 2x = 0", "1 ± 2 ± 3", |f| {
-        matches!(f, Feedback::RootsCount { .. })
-    });
+    for twice in ["1 ± 2 ± 3", "-3 ± ± √17/2", "1 +- 2 +/- 3"] {
+        let o = roots_wrong("x'' + 3x' + 2x = 0", twice, |f| {
+            matches!(f, Feedback::RootsPlusMinusTwice { .. })
+        });
+        let text = words(&o, FeedbackPolicy::Hint);
+        assert!(text.contains("more than one ±"), "{text}");
+        assert!(!text.contains("you gave 17"), "{text}");
+    }
+    // An unknown name lists the names known, with no empty one among them.
+    let o = roots("x'' + 3x' + 2x = 0").check("-1 (double)");
+    let text = words(&o, FeedbackPolicy::Hint);
+    assert!(text.contains("known here: i, j"), "{text}");
     assert!(has(&roots("x'' + 3x' + 2x = 0").check("  "), |f| *f
         == Feedback::Empty));
     // Written out as the reference.

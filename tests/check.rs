@@ -293,6 +293,10 @@ fn each_diagnosed_mistake_is_named() {
         "the initial values are right, so look at the exponents and the frequency",
     );
     assert!(o.feedback.contains(&Feedback::CheckRoots));
+    // x = 0 solves the equation, but is no general solution to fix.
+    let o = wrong(UNDAMPED, "10", "0", "0", "starts at rest at equilibrium");
+    assert!(o.feedback.contains(&Feedback::ZeroMotion));
+    assert!(!o.feedback.contains(&Feedback::FixConstants));
 }
 
 #[test]

@@ -353,6 +353,27 @@ fn computed_values_that_are_never_finite_or_grow_without_bound_are_load_errors()
 }
 
 #[test]
+fn a_placeholder_without_a_value_is_a_load_error() {
+    for (placeholder, comes_to) in [("{1/(k-k)}", "1/0"), ("{sqrt(m - 20)}", "sqrt(-")] {
+        let text = format!(
+            "{HEADER}statement = \"m = {{m}}, and {placeholder}\"\n[draw]\nm = {{ range = [1, 10] }}\nk = {{ range = [1, 10] }}\n{PART}"
+        );
+        let e = parse_exercise("bad.toml", &text).expect_err(placeholder);
+        let m = e.to_string();
+        assert!(
+            matches!(e, ExerciseError::BadTemplate { line: 4, .. }),
+            "{m}"
+        );
+        assert!(m.contains("has no value"), "{m}");
+        assert!(m.contains(comes_to), "{m}");
+        assert!(m.contains("(with m = "), "{m}");
+    }
+    // A value that exists for every draw is fine, exact or rounded.
+    let text = format!("{HEADER}statement = \"{{sqrt(m + k)}} and {{sqrt(m*k):.3}}\"\n[draw]\nm = {{ range = [1, 10] }}\nk = {{ range = [1, 10] }}\n{PART}");
+    parse_exercise("ok.toml", &text).expect("loads");
+}
+
+#[test]
 fn names_that_mean_something_in_answers_cannot_be_drawn() {
     for (name, why) in [
         ("e", "constant"),

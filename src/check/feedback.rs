@@ -239,6 +239,9 @@ pub enum Feedback {
     /// The answer solves the equation: fix the constants from the initial
     /// values.
     FixConstants,
+    /// The answer is x = 0, which solves the equation but is the motion only
+    /// when the mass starts at rest at equilibrium.
+    ZeroMotion,
     /// The initial values are right but the curve is not: the roots are off.
     CheckRoots,
     /// A formula that is a constant multiple of the right one.
@@ -382,6 +385,12 @@ pub enum Feedback {
     RootsPartOff {
         /// Whether the real parts (−b) are right.
         real_right: bool,
+    },
+    /// An item of a list of roots with more than one `±` (`1 ± 2 ± 3`), which
+    /// stands for no pair of roots.
+    RootsPlusMinusTwice {
+        /// The item, abbreviated.
+        item: String,
     },
     /// Not as many roots as a second-order equation has.
     RootsCount {

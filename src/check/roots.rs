@@ -56,8 +56,13 @@ pub enum ListError {
         /// The item's text.
         item: String,
     },
-    /// More items than a list of roots has, or an item with two `±`.
+    /// More items than a list of roots has.
     TooMany,
+    /// An item with more than one `±`.
+    PlusMinusTwice {
+        /// The item's text.
+        item: String,
+    },
     /// An item past the shape limits every answer has
     /// ([`crate::symbolic::budget::ANSWER_LIMITS`]).
     TooComplex {
@@ -118,6 +123,9 @@ impl PreparedRoots {
             ListError::TooMany => {
                 PrepareError::Invalid("a second-order equation has two roots".to_string())
             }
+            ListError::PlusMinusTwice { item } => PrepareError::Invalid(format!(
+                "the root `{item}` has more than one ±; a second-order equation has two roots"
+            )),
             ListError::TooComplex { reason } => {
                 PrepareError::Invalid(format!("the reference roots are too complex: {reason:?}"))
             }
@@ -198,6 +206,9 @@ impl PreparedRoots {
                 return wrong(None, vec![Feedback::RootNotANumber { item }], 0, 2)
             }
             Err(ListError::TooComplex { reason }) => return Outcome::too_complex(&reason),
+            Err(ListError::PlusMinusTwice { item }) => {
+                return wrong(None, vec![Feedback::RootsPlusMinusTwice { item }], 0, 2)
+            }
             Err(ListError::TooMany) => {
                 return wrong(
                     None,
@@ -372,7 +383,11 @@ pub fn read_list(text: &str) -> Result<Vec<Item>, ListError> {
                 sources.push(normal.replacen('±', "+", 1));
                 sources.push(normal.replacen('±', "-", 1));
             }
-            _ => return Err(ListError::TooMany),
+            _ => {
+                return Err(ListError::PlusMinusTwice {
+                    item: crate::syntax::diagnostic::abbreviate(item, 40).into_owned(),
+                })
+            }
         }
         if sources.len() > MAX_ITEMS {
             return Err(ListError::TooMany);
@@ -453,7 +468,10 @@ mod tests {
             values("(-4 ± sqrt(8))/2"),
             vec![(round(-2.0 + r2), 0.0), (round(-2.0 - r2), 0.0)]
         );
-        assert!(matches!(read_list("1 ± 2 ± 3"), Err(ListError::TooMany)));
+        assert!(matches!(
+            read_list("1 ± 2 ± 3"),
+            Err(ListError::PlusMinusTwice { .. })
+        ));
         assert!(matches!(read_list("-1, k"), Err(ListError::Parse { .. })));
     }
 }

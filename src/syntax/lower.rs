@@ -509,7 +509,10 @@ impl<'c> Lowerer<'c> {
                 return Ok(Expr::mul(exprs));
             }
         }
+        // A context without an independent variable (a drawn value, a root) has
+        // an empty one, which is no name to list.
         let known: Vec<String> = std::iter::once(self.ctx.independent.clone())
+            .filter(|independent| !independent.is_empty())
             .chain(self.ctx.known.iter().cloned())
             .collect();
         let suggestion = suggest(name, &known).or_else(|| self.function_suffix(name));

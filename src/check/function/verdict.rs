@@ -138,7 +138,14 @@ impl PreparedFunction {
                         equation_fails: !ode_ok,
                         dependent,
                     });
-                    if ode_ok && !(x0_ok && v0_ok) {
+                    // x = 0 solves every such equation, but it is no general
+                    // solution whose constants could be fixed.
+                    let zero = position.yours == 0.0
+                        && velocity.yours == 0.0
+                        && sample.values.iter().all(|&v| v == 0.0);
+                    if ode_ok && zero && !(x0_ok && v0_ok) {
+                        feedback.push(Feedback::ZeroMotion);
+                    } else if ode_ok && !(x0_ok && v0_ok) {
                         feedback.push(Feedback::FixConstants);
                     } else if !ode_ok && x0_ok && v0_ok && draw.ode.is_some() {
                         feedback.push(Feedback::CheckRoots);

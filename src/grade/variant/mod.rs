@@ -314,6 +314,7 @@ impl Drawer {
             prompts,
         };
         drawer.search(exercise)?;
+        drawer.check_templates(exercise)?;
         Ok(drawer)
     }
 
@@ -448,6 +449,65 @@ impl Drawer {
             return Err(infeasible(format!("all {total} were tried"), finite));
         }
         self.feasible = Some(feasible);
+        Ok(())
+    }
+
+    /// Students drawn to check, when the file loads, that every placeholder has a
+    /// value (the specimen draw of the empty id, and these).
+    const TEMPLATE_CHECKS: usize = 16;
+
+    /// Every placeholder of the statement and the prompts has a finite real value
+    /// for the specimen draw and a few others: `{1/(c-c)}` or `{sqrt(c^2 - 4*m*k)}`
+    /// where c² < 4mk is an error with its line, not a sheet that says `1/0`.
+    fn check_templates(&self, exercise: &Exercise) -> Result<(), ExerciseError> {
+        if self.statement.is_none() && self.prompts.iter().all(Option::is_none) {
+            return Ok(());
+        }
+        let students = std::iter::once(String::new())
+            .chain((0..Self::TEMPLATE_CHECKS).map(|i| format!("template-check-{i}")));
+        for student in students {
+            let variant = self.draw(&student);
+            let values = variant.map();
+            let shown = || {
+                variant
+                    .texts()
+                    .iter()
+                    .map(|(n, v)| format!("{n} = {v}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let templates = std::iter::once((
+                self.statement.as_ref(),
+                exercise.line_of("statement"),
+                "statement",
+                Scope::Exercise,
+            ))
+            .chain(self.prompts.iter().enumerate().map(|(i, t)| {
+                let part = &exercise.parts[i];
+                (
+                    t.as_ref(),
+                    part.line_of("prompt"),
+                    "prompt",
+                    Scope::Part {
+                        index: i + 1,
+                        id: Some(part.id.clone()),
+                    },
+                )
+            }));
+            for (template, line, key, scope) in templates {
+                let Some(problem) = template.and_then(|t| t.first_without_value(&values)) else {
+                    continue;
+                };
+                return Err(ExerciseError::BadTemplate {
+                    file: exercise.file.clone(),
+                    line,
+                    scope,
+                    key: key.to_string(),
+                    placeholder: problem.placeholder,
+                    why: format!("{} (with {})", problem.why, shown()),
+                });
+            }
+        }
         Ok(())
     }
 

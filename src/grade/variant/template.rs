@@ -144,6 +144,28 @@ impl Template {
         self.pieces.iter().any(|p| matches!(p, Piece::Value { .. }))
     }
 
+    /// The first placeholder that has no finite real value with `values` (a
+    /// division by zero, the square root of a negative number), with its text
+    /// and what it came to.
+    pub fn first_without_value(&self, values: &BTreeMap<String, Expr>) -> Option<TemplateError> {
+        self.pieces.iter().find_map(|piece| {
+            let Piece::Value { expr, .. } = piece else {
+                return None;
+            };
+            let exact = simplify(&expr.substitute(values));
+            match eval_real(&exact, &Default::default()) {
+                Ok(v) if v.is_finite() => None,
+                _ => Some(TemplateError {
+                    placeholder: ascii(expr),
+                    why: format!(
+                        "has no value: it comes to `{}`, which is not a finite real number",
+                        ascii(&exact)
+                    ),
+                }),
+            }
+        })
+    }
+
     /// The text with the values filled in. A value that does not evaluate is written
     /// as the expression (so nothing is ever lost from a statement).
     pub fn render(&self, values: &BTreeMap<String, Expr>) -> String {

@@ -179,6 +179,7 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
                 parts.join("; ")
             )
         }
+        Feedback::ZeroMotion => "x = 0 solves the equation, but it is the motion only of a mass that starts at rest at equilibrium; this one does not: start from the general solution and fix its constants C1, C2 from the initial values".to_string(),
         Feedback::FixConstants => "your function solves the equation, so the general solution is right; fix the constants C1, C2 from the initial values".to_string(),
         Feedback::CheckRoots => "the initial values are right, so look at the exponents and the frequency: they come from the roots s = −b ± √(b² − a²) of s² + 2bs + a² = 0, with b = c/(2m) and a² = k/m".to_string(),
         Feedback::FormulaFactor { factor } => format!(
@@ -362,6 +363,9 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::RootsSignSlip => "the signs are flipped: these are the roots of s² − 2bs + a² = 0; the roots of s² + 2bs + a² = 0 are −b ± √(b² − a²)".to_string(),
         Feedback::RootsPartOff { real_right: true } => "the real part −b = −c/(2m) is right; the imaginary part ±α = ±√(a² − b²) is not".to_string(),
         Feedback::RootsPartOff { real_right: false } => "the imaginary part ±α = ±√(a² − b²) is right; the real part −b = −c/(2m) is not".to_string(),
+        Feedback::RootsPlusMinusTwice { item } => format!(
+            "`{item}` has more than one ±; one ± stands for a pair of roots (−2 ± √2): write the two roots that way, or as a list"
+        ),
         Feedback::RootsCount { given } => format!(
             "a second-order equation has two roots (a double root may be given once); you gave {given}"
         ),
