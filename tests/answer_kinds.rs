@@ -229,6 +229,20 @@ fn general_solutions_right_wrong_and_malformed() {
     )));
     let o = check("C1 e^(-2t) + ");
     assert!(has(&o, |f| matches!(f, Feedback::Unreadable { .. })));
+    // The complex form is pointed to the real one, not told it does not solve
+    // the equation (nor that `i` is a third constant).
+    let under = |answer: &str| {
+        check_general("x'' + 2x' + 5x = 0", &[], answer, 1e-3, &["hw", "g"]).unwrap()
+    };
+    assert!(under("e^(-t)(C1 cos(2t) + C2 sin(2t))").correct);
+    for complex in [
+        "C1 e^((-1+2i)t) + C2 e^((-1-2i)t)",
+        "A*exp((-1 + 2*j)*t) + B*exp((-1 - 2*j)*t)",
+    ] {
+        let o = under(complex);
+        assert!(!o.correct, "{complex}");
+        assert_eq!(o.feedback, vec![Feedback::ComplexGeneral], "{complex}");
+    }
 }
 
 // ---- numbers, units and names -------------------------------------------------------------

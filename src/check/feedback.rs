@@ -321,6 +321,9 @@ pub enum Feedback {
         /// The characteristic roots, as (re, |im|).
         roots: Secret<Vec<(f64, f64)>>,
     },
+    /// A general solution written with the imaginary unit (complex
+    /// exponentials), where the real form is asked for.
+    ComplexGeneral,
     /// A general solution with fewer than two arbitrary constants.
     TooFewConstants {
         /// How many it has.

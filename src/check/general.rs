@@ -186,6 +186,21 @@ impl PreparedGeneral {
         if let Err(refused) = gate(&e, &ANSWER_LIMITS) {
             return Ok(refusal(&refused.reason, &interpreted));
         }
+        // The complex form C1 e^((−b+iα)t) + C2 e^((−b−iα)t): `i` would be
+        // read as a third constant and the residual judged in real numbers.
+        // The part asks for the real form, which Euler's formula gives.
+        if constants.iter().any(|c| c == "i" || c == "j") {
+            let mut outcome = Outcome {
+                correct: false,
+                score: 0.0,
+                interpreted: Some(interpreted.clone()),
+                feedback: vec![Feedback::ComplexGeneral],
+                checks: vec![read_as(&interpreted)],
+                too_complex: None,
+            };
+            outcome.warn(&reading.warnings);
+            return Ok(outcome);
+        }
         let constants_ok = constants.len() >= 2;
         let shaped = template(&e);
         let partials: &[&str] = if constants_ok { &variables[1..] } else { &[] };

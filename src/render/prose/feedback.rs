@@ -275,6 +275,7 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             decided.words(),
             given.words()
         ),
+        Feedback::ComplexGeneral => "write the general solution in real form: with complex roots −b ± iα, Euler's formula e^(iαt) = cos(αt) + i·sin(αt) turns C1·e^((−b+iα)t) + C2·e^((−b−iα)t) into e^(−bt)·(C1·cos(αt) + C2·sin(αt)) (8.5.45), with real constants".to_string(),
         Feedback::NotAGeneralSolution { roots } => {
             let listed = if full {
                 let shown: Vec<String> = roots
