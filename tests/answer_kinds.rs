@@ -220,7 +220,7 @@ fn general_solutions_right_wrong_and_malformed() {
     let o = check("C1 e^(-2t)");
     assert!(has(&o, |f| matches!(
         f,
-        Feedback::TooFewConstants { found: 1 }
+        Feedback::TooFewConstants { found: 1, .. }
     )));
     let o = check("C1 e^(2t) + C2 t e^(2t)");
     assert!(has(&o, |f| matches!(
@@ -229,6 +229,20 @@ fn general_solutions_right_wrong_and_malformed() {
     )));
     let o = check("C1 e^(-2t) + ");
     assert!(has(&o, |f| matches!(f, Feedback::Unreadable { .. })));
+    // A letter of the exercise is a number there, not a constant: said so.
+    let o = check_general(
+        "m*x'' + 4*m*x' + 4*m*x = 0",
+        &[("m".to_string(), "2".to_string())],
+        "(a + m t) e^(-2t)",
+        1e-3,
+        &["hw", "g"],
+    )
+    .unwrap();
+    assert!(has(&o, |f| *f
+        == Feedback::TooFewConstants {
+            found: 1,
+            letters: vec!["m".to_string()]
+        }));
     // The complex form is pointed to the real one, not told it does not solve
     // the equation (nor that `i` is a third constant).
     let under = |answer: &str| {

@@ -41,7 +41,10 @@ fn wrong_general_solutions_say_why() {
     assert_eq!(o.feedback, [Feedback::DependentTerms]);
     let o = general("x'' + 4x = 0", "A cos(2t)");
     assert!(!o.correct);
-    assert!(o.feedback.contains(&Feedback::TooFewConstants { found: 1 }));
+    assert!(o.feedback.contains(&Feedback::TooFewConstants {
+        found: 1,
+        letters: Vec::new()
+    }));
     let o = general("x'' + 4x = 0", "C1 e^(-t) + C2");
     assert!(!o.correct);
     assert!(o.checks.iter().any(|c| c.kind.name() == "ode" && !c.passed));

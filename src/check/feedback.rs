@@ -328,6 +328,9 @@ pub enum Feedback {
     TooFewConstants {
         /// How many it has.
         found: usize,
+        /// Names the answer used that are numbers of the exercise (its letters:
+        /// `m`, or a drawn `b`), which are not arbitrary constants there.
+        letters: Vec<String>,
     },
     /// A general solution whose two terms are not independent.
     DependentTerms,

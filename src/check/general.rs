@@ -313,8 +313,16 @@ impl PreparedGeneral {
                 });
             }
             if !constants_ok {
+                let letters: Vec<String> = reading
+                    .value
+                    .symbols()
+                    .into_iter()
+                    .filter(|s| self.values.contains_key(s.as_str()))
+                    .map(|s| s.to_string())
+                    .collect();
                 feedback.push(Feedback::TooFewConstants {
                     found: constants.len(),
+                    letters,
                 });
             } else if !rank_ok {
                 feedback.push(Feedback::DependentTerms);

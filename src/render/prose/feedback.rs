@@ -301,9 +301,20 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             };
             format!("it does not solve the equation for every value of its constants: the exponents and frequencies come from the roots of s² + 2bs + a² = 0{listed}")
         }
-        Feedback::TooFewConstants { found } => format!(
-            "a general solution of a second-order equation has two arbitrary constants (such as C1 and C2); yours has {found}"
-        ),
+        Feedback::TooFewConstants { found, letters } => {
+            let mut text = format!(
+                "a general solution of a second-order equation has two arbitrary constants (such as C1 and C2); yours has {found}"
+            );
+            if !letters.is_empty() {
+                let named: Vec<String> = letters.iter().map(|l| format!("`{l}`")).collect();
+                text.push_str(&format!(
+                    " ({} {} a number of this exercise, not an arbitrary constant: name the constants C1 and C2)",
+                    named.join(", "),
+                    if letters.len() == 1 { "is" } else { "are" }
+                ));
+            }
+            text
+        }
         Feedback::QuantityName { typed, asked } => format!(
             "note: the question asks for {asked}; your answer names it {typed} (read as the same quantity)"
         ),
