@@ -52,7 +52,9 @@ fn format_of(spec: &str) -> Option<Format> {
             .trim()
             .parse()
             .ok()
-            .filter(|&n| (1..=17).contains(&n))
+            // A double holds 15 significant digits for certain; more would
+            // print digits of the rounding, not of the value.
+            .filter(|&n| (1..=15).contains(&n))
             .map(Format::Significant);
     }
     None
@@ -113,7 +115,7 @@ impl Template {
                             None => {
                                 return Err(TemplateError {
                                     placeholder: inside.to_string(),
-                                    why: format!("has the format `{spec}`; use `.N` (N digits after the point) or `Nsig` (N significant digits)"),
+                                    why: format!("has the format `{spec}`; use `.N` (N from 0 to 15 digits after the point) or `Nsig` (N from 1 to 15 significant digits)"),
                                 })
                             }
                         },
