@@ -346,7 +346,7 @@ fn number_units_names_and_the_missing_unit_policy() {
     // Malformed: an unknown unit, a stray word, a bad number.
     let o = check_number("1.57 parsecs", std::f64::consts::FRAC_PI_2, 1e-3, Some("s"));
     assert!(
-        has(&o, |f| matches!(f, Feedback::OtherUnit { .. })),
+        has(&o, |f| matches!(f, Feedback::UnknownUnit { .. })),
         "{:#?}",
         o.feedback
     );
@@ -393,7 +393,209 @@ fn unit_errors_are_data() {
         suggestion: None
     }
     .to_string()
-    .contains("the units are s, ms, min"));
+    .contains("the units are s, ms, µs, min"));
+}
+
+fn number_spec(expected: f64, unit: Option<&'static str>) -> NumberSpec<'static> {
+    NumberSpec {
+        expected,
+        tolerance: 1e-3,
+        unit,
+        symbol: None,
+        missing_unit: MissingUnit::Accept,
+    }
+}
+
+#[test]
+fn a_degree_sign_after_a_number_is_the_degree_unit() {
+    // 173.47° is 3.0277 in radians, the period asked: it must not pass as a time.
+    let time = number_spec(3.0277, Some("s"));
+    let dim = |u: &str| Unit::parse(u).unwrap().dimension;
+    for answer in ["173.47°", "173.47 °", "173.47º", "173.47˚", "T = 173.47°"] {
+        let o = check_number_spec(answer, &time);
+        assert!(!o.correct, "{answer}: {:#?}", o.feedback);
+        assert!(
+            has(
+                &o,
+                |f| matches!(f, Feedback::WrongDimension { given, wanted, .. } if *given == dim("deg") && *wanted == dim("s"))
+            ),
+            "{answer}: {:#?}",
+            o.feedback
+        );
+        assert!(
+            words(&o, FeedbackPolicy::Hint).contains("you gave an angle"),
+            "{answer}"
+        );
+        assert!(!words(&o, FeedbackPolicy::Hint).contains("note: the unit is"));
+    }
+    // A pure number: an angle is the wrong dimension there too.
+    let ratio = number_spec(5.8095, None);
+    for answer in ["332.86°", "332.86 deg", "332.86 º"] {
+        let o = check_number_spec(answer, &ratio);
+        assert!(!o.correct, "{answer}: {:#?}", o.feedback);
+        assert!(
+            has(
+                &o,
+                |f| matches!(f, Feedback::WrongDimension { given, wanted, .. } if *given == dim("deg") && *wanted == Dimension::NONE)
+            ),
+            "{answer}: {:#?}",
+            o.feedback
+        );
+        let said = words(&o, FeedbackPolicy::Hint);
+        assert!(
+            said.contains("you gave an angle (") && said.contains("asks for a pure number"),
+            "{said}"
+        );
+    }
+    // An angle in radians: converted, as `deg` is, without the missing-unit note.
+    let angle = number_spec(5.0 * std::f64::consts::PI / 180.0, Some("rad"));
+    for answer in ["5°", "5 °", "5º", "5˚", "5 deg"] {
+        let o = check_number_spec(answer, &angle);
+        assert!(o.correct, "{answer}: {:#?}", o.feedback);
+        assert!(
+            has(
+                &o,
+                |f| matches!(f, Feedback::Converted { unit, .. } if unit == "rad")
+            ),
+            "{answer}: {:#?}",
+            o.feedback
+        );
+        assert!(
+            !has(&o, |f| matches!(f, Feedback::UnitNote { .. })),
+            "{answer}"
+        );
+    }
+    assert_eq!(
+        words(&check_number_spec("5°", &angle), FeedbackPolicy::Hint),
+        "correct | 5° is 0.0872665 rad"
+    );
+    // Degrees inside the expression are still the grammar's radians.
+    let sine = number_spec(0.5, None);
+    assert!(check_number_spec("sin(30°)", &sine).correct);
+    let sum = number_spec(std::f64::consts::FRAC_PI_4, Some("rad"));
+    assert!(check_number_spec("30° + 15°", &sum).correct);
+}
+
+#[test]
+fn cycles_and_revolutions_per_time_are_frequencies() {
+    let f = 0.25663;
+    let hz = number_spec(f, Some("Hz"));
+    for answer in [
+        "0.25663 Hz",
+        "0.25663 cycles/s",
+        "0.25663 cycle/s",
+        "0.25663 rev/s",
+        "0.25663 revolutions/s",
+        "0.25663 revolutions per second",
+        "0.25663 cycles per second",
+        "0.25663 cps",
+        "0.25663 oscillations/s",
+        "0.25663 rps",
+        "15.398 rpm",
+        "15.398 rev/min",
+        "15.398 RPM",
+    ] {
+        let o = check_number_spec(answer, &hz);
+        assert!(o.correct, "{answer}: {:#?}", o.feedback);
+    }
+    // Named as a frequency when it is the wrong dimension.
+    let o = check_number_spec("0.25663 rev/s", &number_spec(3.9, Some("s")));
+    assert!(
+        words(&o, FeedbackPolicy::Hint).contains("you gave a frequency (rev/s)"),
+        "{}",
+        words(&o, FeedbackPolicy::Hint)
+    );
+    // The unit names the cycle, so it converts to an angular frequency too
+    // (1 rev/s = 2π rad/s); rad/s and Hz still do not convert into each other.
+    let omega = number_spec(f * std::f64::consts::TAU, Some("rad/s"));
+    for answer in ["0.25663 rev/s", "15.398 rpm", "1.61245 rad/s"] {
+        assert!(check_number_spec(answer, &omega).correct, "{answer}");
+    }
+    assert!(!check_number_spec("0.25663 Hz", &omega).correct);
+    assert!(!check_number_spec("1.61245 rad/s", &hz).correct);
+    // A number of cycles is an angle (2π each).
+    let turn = number_spec(std::f64::consts::PI, Some("rad"));
+    assert!(check_number_spec("0.5 rev", &turn).correct);
+    assert!(check_number_spec("0.5 cycles", &turn).correct);
+}
+
+#[test]
+fn an_unknown_unit_is_named_and_the_number_is_not_praised() {
+    let time = number_spec(3.0277, Some("s"));
+    // Micro: the micro sign, the Greek mu and `u`.
+    for answer in ["3027700 µs", "3027700 μs", "3027700 us", "3027700µs"] {
+        assert!(
+            check_number_spec(answer, &time).correct,
+            "{answer}: {:#?}",
+            check_number_spec(answer, &time).feedback
+        );
+    }
+    for (answer, word) in [
+        ("3.0277 Ms", "Ms"),
+        ("3.0277 fortnights", "fortnights"),
+        ("3.0277 parsecs", "parsecs"),
+    ] {
+        let o = check_number_spec(answer, &time);
+        assert!(!o.correct, "{answer}");
+        assert!(
+            has(
+                &o,
+                |f| matches!(f, Feedback::UnknownUnit { word: w, .. } if w == word)
+            ),
+            "{answer}: {:#?}",
+            o.feedback
+        );
+        let said = words(&o, FeedbackPolicy::Full);
+        assert!(!said.contains("is right"), "{answer}: {said}");
+        assert!(
+            said.contains(&format!("`{word}` is not a unit this program knows")),
+            "{said}"
+        );
+        assert!(
+            said.contains("units of a time") && said.contains("min"),
+            "{said}"
+        );
+    }
+    // A part with a compound unit hints at its own spelling.
+    let o = check_number_spec("9.8 m/sec/furlong", &number_spec(9.8, Some("m/s^2")));
+    let said = words(&o, FeedbackPolicy::Hint);
+    assert!(
+        said.contains("`furlong` is not a unit this program knows") && said.contains("m/s^2"),
+        "{said}"
+    );
+    assert!(!said.contains("is right"), "{said}");
+    // A part without a unit says so.
+    let o = check_number_spec("5 bananas", &number_spec(5.0, None));
+    let said = words(&o, FeedbackPolicy::Hint);
+    assert!(
+        said.contains("`bananas` is not a unit this program knows") && !said.contains("is right"),
+        "{said}"
+    );
+}
+
+#[test]
+fn a_number_too_large_to_be_a_measurement_is_said_briefly() {
+    let time = number_spec(3.0277, Some("s"));
+    for answer in ["1e400 s", "1e400", "10^10^10 s", "-1e400 s", "1e308 day"] {
+        let o = check_number_spec(answer, &time);
+        assert!(!o.correct, "{answer}");
+        assert!(
+            has(&o, |f| matches!(f, Feedback::TooLarge { .. })),
+            "{answer}: {:#?}",
+            o.feedback
+        );
+        let said = words(&o, FeedbackPolicy::Full);
+        assert!(said.contains("too large to be a measurement"), "{said}");
+        assert!(said.chars().count() < 200, "{answer}: {said}");
+        assert!(
+            o.interpreted.as_ref().unwrap().chars().count() < 200,
+            "{answer}: {:?}",
+            o.interpreted
+        );
+    }
+    // Not a number at all is still not finite.
+    let o = check_number_spec("sqrt(-1) s", &time);
+    assert!(has(&o, |f| matches!(f, Feedback::NotFinite { .. })));
 }
 
 // ---- regimes ------------------------------------------------------------------------------

@@ -687,7 +687,7 @@ fn numbers_as_expressions_and_with_units() {
             "you gave a mass (kg); the question asks for an acceleration, in m/s^2; the number 10.07 is right",
         ),
         ("9 kg", "you gave a mass (kg)"),
-        ("9 bananas", "`bananas` is not the unit of this answer"),
+        ("9 bananas", "`bananas` is not a unit this program knows"),
         ("sqrt(-1)", "is not a finite real number"),
     ];
     for (answer, expected) in table {

@@ -287,6 +287,30 @@ pub enum Feedback {
         /// Whether the number itself is right.
         number_right: bool,
     },
+    /// A number followed by a word that is not a unit of the table (`3.0277 fortnights`):
+    /// wrong, and the feedback names the word and the units the part could be given in,
+    /// never whether the number is right (nothing says what the word means).
+    UnknownUnit {
+        /// The unit as written (`m/sec/furlong`).
+        written: String,
+        /// The word that is not a unit (`furlong`).
+        word: String,
+        /// A known unit it may be a typo of.
+        suggestion: Option<String>,
+        /// The part's unit (none: a bare number is asked for).
+        wanted: Option<String>,
+        /// The dimension of the part's unit, when it has one.
+        dimension: Option<crate::check::units::Dimension>,
+        /// The table's units of that dimension (`s, ms, µs, min, h, day`); empty when it
+        /// has no single unit of it (an acceleration).
+        spellings: Vec<String>,
+    },
+    /// A number too large for any measurement (`1e400 s`, `10^10^10`): it overflows a
+    /// floating-point number.
+    TooLarge {
+        /// How it was read, abbreviated.
+        interpreted: String,
+    },
     /// How to type a number with a unit.
     TypeANumber {
         /// The unit.

@@ -2,17 +2,27 @@
 //! (`4*pi^2*0.5/1.4^2`), within a relative tolerance, optionally followed by
 //! a unit (converted to the part's: `5,059 s` for a part in minutes) and
 //! optionally preceded by the quantity's name (`T = 1.57 s`).
+//!
+//! A degree sign after the number (`173.47°`, `5 º`) is the unit `deg`, not the
+//! grammar's multiplication by π/180: a number answer's unit is checked against the
+//! part's, so an angle is never taken for a time or a pure number. Inside the expression
+//! (`sin(30°)`, `30° + 15°`) the sign keeps the grammar's meaning.
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, NumberHint};
-use super::units::Unit;
+use super::units::{is_degree_sign, units_of, with_unit, Dimension, Unit, UnitError};
 use super::{read_as, Outcome};
 use crate::symbolic::budget::{gate, ANSWER_LIMITS};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
 use crate::symbolic::print::ascii;
+use crate::syntax::diagnostic::abbreviate;
 use crate::syntax::{read_expression, Context, Mode};
 
 /// The default relative tolerance of number answers.
 pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+
+/// How many characters of a number too large to be a measurement feedback shows
+/// (`1e400` reads as 401 digits).
+const LARGE_ECHO: usize = 24;
 
 /// What a number answer without a unit means, for a part that has a unit
 /// (`missing_unit = "accept" | "reject"` in exercise files).
@@ -124,7 +134,7 @@ fn canonical_name(name: &str) -> String {
 fn split_unit(text: &str) -> Option<(&str, &str, Unit)> {
     let trimmed = text.trim();
     for (i, c) in trimmed.char_indices() {
-        if i == 0 || !(c.is_alphabetic() || c == '°' || c == '1' || c == '/') {
+        if i == 0 || !(c.is_alphabetic() || is_degree_sign(c) || c == '1' || c == '/') {
             continue;
         }
         let before = trimmed[..i].chars().next_back()?;
@@ -163,9 +173,12 @@ fn strip_unit<'a>(answer: &'a str, unit: Option<&str>) -> (&'a str, bool) {
         }
         collected.insert(0, c);
         if collected == squeezed_unit {
-            // The unit is a word of its own: `s` does not end `seconds`.
+            // The unit is a word of its own: `s` does not end `seconds`, nor
+            // the quotient `rev/s` or the product `N*s`.
             let before = trimmed[..i].chars().next_back();
-            if before.is_some_and(char::is_alphabetic) {
+            if before.is_some_and(|b| {
+                b.is_alphabetic() || matches!(b, '/' | '*' | '·' | '⋅' | '×' | '^')
+            }) {
                 break;
             }
             return (&trimmed[..i], true);
@@ -207,7 +220,35 @@ fn other_unit(answer: &str, expected: f64, tolerance: f64, unit: Option<&str>) -
         .map(|((i, _), _)| i)?;
     let (number, written) = (trimmed[..split].trim(), trimmed[split..].trim());
     let value = constant(number)?;
-    let right = within(value, expected, tolerance);
+    let shown = format!("{} {written}", crate::symbolic::print::float(value));
+    let reads = match Unit::parse(written) {
+        // A word that is no unit: say so, and which units the part takes; whether the
+        // number is right cannot be said, as nothing says what the word means.
+        Err(UnitError::Unknown { word, suggestion }) => {
+            let wanted = unit.and_then(|u| Unit::parse(u).ok());
+            let dimension = wanted.map(|u| u.shown_dimension());
+            return Some(refused_unit(
+                value,
+                written,
+                unit.map(str::to_string),
+                shown,
+                Feedback::UnknownUnit {
+                    written: written.to_string(),
+                    word,
+                    suggestion: suggestion.map(str::to_string),
+                    wanted: unit.map(str::to_string),
+                    dimension,
+                    spellings: dimension
+                        .map(|d| units_of(d).into_iter().map(str::to_string).collect())
+                        .unwrap_or_default(),
+                },
+            ));
+        }
+        Err(_) => false,
+        Ok(_) => true,
+    };
+    // The number is judged only when what follows it reads as a unit.
+    let right = reads && within(value, expected, tolerance);
     Some(refused_unit(
         value,
         written,
@@ -303,18 +344,30 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
         ..
     } = *spec;
     let wanted = unit.and_then(|u| Unit::parse(u).ok());
-    let (body, had_unit) = strip_unit(answer, unit);
+    let (body, mut had_unit) = strip_unit(answer, unit);
     // A unit other than the part's, spelled differently or of the same
     // dimension: the number is converted to the part's unit.
     let mut written: Option<(String, Unit)> = None;
     let mut body = body.to_string();
-    if !had_unit && read_expression(&body, &number_context()).is_err() {
+    // A trailing degree sign is a unit even though the grammar reads `45°` (as
+    // 45·π/180): otherwise an angle would pass for any dimension. A split that
+    // leaves a degree sign in the number (`30° + 15°`) is the grammar's.
+    // The part's unit found at the end may also end a longer unit (`s` ends
+    // `meters per s`): when what is left does not read, the whole answer is
+    // split again.
+    let degrees = body.trim_end().ends_with(is_degree_sign);
+    let mut read = read_expression(&body, &number_context());
+    if (degrees && !had_unit) || read.is_err() {
         if let Some((number, unit_text, u)) = split_unit(answer) {
-            written = Some((unit_text.to_string(), u));
-            body = number.to_string();
+            if !(degrees && number.contains(is_degree_sign)) {
+                written = Some((unit_text.to_string(), u));
+                body = number.to_string();
+                had_unit = false;
+                read = read_expression(&body, &number_context());
+            }
         }
     }
-    let reading = match read_expression(&body, &number_context()) {
+    let reading = match read {
         Ok(r) => r,
         Err(mut e) => {
             if let Some(outcome) = other_unit(answer, expected, tolerance, unit) {
@@ -350,6 +403,15 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
     }
     let typed = match evaluate(&reading.value, &Bindings::new()) {
         Ok(Value::Real { value }) => value,
+        // A real number beyond the double's range (`1e400`): too large to be a
+        // measurement, which the infinity says below.
+        Ok(Value::OutOfRange { negative, .. }) => {
+            if negative {
+                f64::NEG_INFINITY
+            } else {
+                f64::INFINITY
+            }
+        }
         _ => f64::NAN,
     };
     let mut interpreted = ascii(&reading.value);
@@ -357,7 +419,7 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
     let value = match (&written, wanted) {
         (Some((text, given)), Some(part_unit)) => match given.convert(typed, &part_unit) {
             Some(v) => {
-                interpreted = format!("{interpreted} {text}");
+                interpreted = with_unit(&interpreted, text);
                 converted_from = Some(text.clone());
                 v
             }
@@ -374,12 +436,32 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
                 );
             }
         },
+        (Some((text, given)), None) if unit.is_none() => {
+            // The part asks for a pure number: a unit of cycles counts them (`3
+            // cycles` is 3); any other unit is of the wrong dimension.
+            let counted = given.counted();
+            if counted.dimension != Dimension::NONE {
+                return wrong_dimension(
+                    typed,
+                    text,
+                    *given,
+                    "",
+                    Unit::ONE,
+                    expected,
+                    tolerance,
+                    &interpreted,
+                );
+            }
+            interpreted = with_unit(&interpreted, text);
+            converted_from = Some(text.clone());
+            typed * counted.factor
+        }
         (Some((text, _)), None) => {
-            // The part asks for a bare number (or its unit is not in the table).
+            // The part's unit is not in the table.
             if let Some(outcome) = other_unit(answer, expected, tolerance, unit) {
                 return outcome;
             }
-            interpreted = format!("{interpreted} {text}");
+            interpreted = with_unit(&interpreted, text);
             typed
         }
         (None, _) => typed,
@@ -390,6 +472,10 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
     let bare = written.is_none() && !had_unit;
     let unit_missing = bare && unit.is_some() && spec.missing_unit == MissingUnit::Reject;
     let correct = within && !unit_missing;
+    if value.is_infinite() {
+        // `1e400` prints as 401 digits: show the start only.
+        interpreted = abbreviate(&interpreted, LARGE_ECHO).into_owned();
+    }
     let mut feedback = Vec::new();
     if correct {
         feedback.push(Feedback::Correct);
@@ -404,6 +490,10 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
     } else if unit_missing && within {
         feedback.push(Feedback::UnitMissing {
             unit: unit.unwrap_or_default().to_string(),
+        });
+    } else if value.is_infinite() {
+        feedback.push(Feedback::TooLarge {
+            interpreted: interpreted.clone(),
         });
     } else if !value.is_finite() {
         feedback.push(Feedback::NotFinite {
@@ -479,7 +569,8 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
 
 /// A number with a unit of another dimension than the part's: wrong, with
 /// feedback that names both dimensions (and whether the number would be
-/// right in the part's unit).
+/// right in the part's unit). An empty `wanted_text` is a part that asks for a
+/// pure number.
 #[allow(clippy::too_many_arguments)]
 fn wrong_dimension(
     value: f64,
@@ -495,12 +586,12 @@ fn wrong_dimension(
     refused_unit(
         value,
         written,
-        Some(wanted_text.to_string()),
-        format!("{interpreted} {written}"),
+        (!wanted_text.is_empty()).then(|| wanted_text.to_string()),
+        with_unit(interpreted, written),
         Feedback::WrongDimension {
             value,
             written: written.to_string(),
-            given: given.dimension,
+            given: given.shown_dimension(),
             wanted: wanted.dimension,
             unit: wanted_text.to_string(),
             number_right,

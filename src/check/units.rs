@@ -13,6 +13,17 @@
 //! Angles are a dimension of their own here (SI calls the radian dimensionless), so that
 //! an angular frequency in rad/s is not silently taken for a frequency in Hz: a student
 //! who gives ω when f is asked is told so. Hz is 1/s (cycles per second).
+//!
+//! Cycles are counted. A unit that names them (`rev/s`, `cycles/s`, `cps`, `rpm`,
+//! `oscillations per second`) is a frequency, 1 cycle/s = 1 Hz; and because it says what
+//! it counts, it also converts to an angular frequency, 1 rev/s = 2π rad/s
+//! ([`Unit::convert`]). Hz and rad/s do not convert into each other: SI's Hz is 1/s and
+//! leaves the cycle unsaid, which is exactly the f-for-ω slip the feedback names. A
+//! number of cycles alone (`0.5 rev`) is an angle, 2π rad each.
+//!
+//! The degree sign is the degree unit in every spelling students type: `°` (U+00B0),
+//! the ordinal `º` (U+00BA, next to it on Spanish and Portuguese keyboards) and the ring
+//! `˚` (U+02DA) ([`is_degree_sign`]).
 
 use std::fmt;
 
@@ -82,6 +93,10 @@ pub struct Unit {
     pub factor: f64,
     /// Its dimension.
     pub dimension: Dimension,
+    /// The power of the named cycles (rev, cycle, oscillation) its angle is made of: 1
+    /// for `rev/s` and `rpm`, 0 for `rad/s` and `Hz`. A unit with cycles also reads
+    /// with each cycle counted as the number 1 ([`Unit::counted`]).
+    pub cycles: i8,
 }
 
 /// Why a unit does not read.
@@ -122,31 +137,48 @@ impl fmt::Display for UnitError {
     }
 }
 
-/// The units by name: (names, factor to SI, dimension). Factors are exact definitions.
-const UNITS: &[(&[&str], f64, Dimension)] = &[
+/// The units by name: (names, factor to SI, dimension, named cycles). Factors are exact
+/// definitions. The first name is the one messages list.
+const UNITS: &[(&[&str], f64, Dimension, i8)] = &[
     // Time.
     (
         &["s", "sec", "secs", "second", "seconds"],
         1.0,
         dim(0, 0, 1, 0),
+        0,
     ),
     (
         &["ms", "millisecond", "milliseconds"],
         1e-3,
         dim(0, 0, 1, 0),
+        0,
     ),
-    (&["min", "mins", "minute", "minutes"], 60.0, dim(0, 0, 1, 0)),
+    // The micro sign (U+00B5), the Greek mu (U+03BC) and the ASCII stand-in `u`.
+    (
+        &["µs", "μs", "us", "microsecond", "microseconds"],
+        1e-6,
+        dim(0, 0, 1, 0),
+        0,
+    ),
+    (
+        &["min", "mins", "minute", "minutes"],
+        60.0,
+        dim(0, 0, 1, 0),
+        0,
+    ),
     (
         &["h", "hr", "hrs", "hour", "hours"],
         3600.0,
         dim(0, 0, 1, 0),
+        0,
     ),
-    (&["day", "days"], 86400.0, dim(0, 0, 1, 0)),
+    (&["day", "days"], 86400.0, dim(0, 0, 1, 0), 0),
     // Length.
     (
         &["m", "meter", "meters", "metre", "metres"],
         1.0,
         dim(1, 0, 0, 0),
+        0,
     ),
     (
         &[
@@ -158,6 +190,7 @@ const UNITS: &[(&[&str], f64, Dimension)] = &[
         ],
         0.01,
         dim(1, 0, 0, 0),
+        0,
     ),
     (
         &[
@@ -169,31 +202,48 @@ const UNITS: &[(&[&str], f64, Dimension)] = &[
         ],
         1e-3,
         dim(1, 0, 0, 0),
+        0,
     ),
     (
         &["km", "kilometer", "kilometers", "kilometre", "kilometres"],
         1e3,
         dim(1, 0, 0, 0),
+        0,
     ),
-    (&["ft", "foot", "feet"], 0.3048, dim(1, 0, 0, 0)),
-    (&["in", "inch", "inches"], 0.0254, dim(1, 0, 0, 0)),
-    (&["mi", "mile", "miles"], 1609.344, dim(1, 0, 0, 0)),
+    (&["ft", "foot", "feet"], 0.3048, dim(1, 0, 0, 0), 0),
+    (&["in", "inch", "inches"], 0.0254, dim(1, 0, 0, 0), 0),
+    (&["mi", "mile", "miles"], 1609.344, dim(1, 0, 0, 0), 0),
     // Mass.
-    (&["kg", "kilogram", "kilograms"], 1.0, dim(0, 1, 0, 0)),
-    (&["g", "gram", "grams"], 1e-3, dim(0, 1, 0, 0)),
+    (&["kg", "kilogram", "kilograms"], 1.0, dim(0, 1, 0, 0), 0),
+    (&["g", "gram", "grams"], 1e-3, dim(0, 1, 0, 0), 0),
     // Force.
-    (&["N", "newton", "newtons"], 1.0, dim(1, 1, -2, 0)),
-    // Frequency: cycles per second.
-    (&["Hz", "hz", "hertz"], 1.0, dim(0, 0, -1, 0)),
-    // Speed, as one word.
-    (&["mph"], 1609.344 / 3600.0, dim(1, 0, -1, 0)),
-    (&["kph"], 1e3 / 3600.0, dim(1, 0, -1, 0)),
-    // Angle.
-    (&["rad", "rads", "radian", "radians"], 1.0, dim(0, 0, 0, 1)),
+    (&["N", "newton", "newtons"], 1.0, dim(1, 1, -2, 0), 0),
+    // Frequency: cycles per second. Hz is 1/s; the units below it name their cycles
+    // (an angle of 2π each), which makes them frequencies and angular frequencies both.
+    (&["Hz", "hz", "hertz"], 1.0, dim(0, 0, -1, 0), 0),
     (
-        &["deg", "degs", "degree", "degrees", "°"],
+        &["rpm", "RPM"],
+        std::f64::consts::TAU / 60.0,
+        dim(0, 0, -1, 1),
+        1,
+    ),
+    (&["rps", "RPS"], std::f64::consts::TAU, dim(0, 0, -1, 1), 1),
+    (&["cps", "CPS"], std::f64::consts::TAU, dim(0, 0, -1, 1), 1),
+    // Speed, as one word.
+    (&["mph"], 1609.344 / 3600.0, dim(1, 0, -1, 0), 0),
+    (&["kph"], 1e3 / 3600.0, dim(1, 0, -1, 0), 0),
+    // Angle.
+    (
+        &["rad", "rads", "radian", "radians"],
+        1.0,
+        dim(0, 0, 0, 1),
+        0,
+    ),
+    (
+        &["deg", "degs", "degree", "degrees", "°", "º", "˚"],
         std::f64::consts::PI / 180.0,
         dim(0, 0, 0, 1),
+        0,
     ),
     (
         &[
@@ -203,24 +253,48 @@ const UNITS: &[(&[&str], f64, Dimension)] = &[
             "revolutions",
             "cycle",
             "cycles",
+            "oscillation",
+            "oscillations",
         ],
         std::f64::consts::TAU,
         dim(0, 0, 0, 1),
+        1,
     ),
 ];
 
+/// Whether `c` is a degree sign as students type it: `°`, or its look-alikes `º` (the
+/// masculine ordinal) and `˚` (the ring above).
+pub fn is_degree_sign(c: char) -> bool {
+    matches!(c, '°' | 'º' | '˚')
+}
+
+/// A number with its unit as written: `5 s`, `5 rad/s`, and `5°` (a degree sign goes
+/// right after the number, as it is typed).
+pub fn with_unit(number: &str, unit: &str) -> String {
+    if unit.starts_with(is_degree_sign) {
+        format!("{number}{unit}")
+    } else {
+        format!("{number} {unit}")
+    }
+}
+
 fn lookup(word: &str) -> Option<Unit> {
+    let unit = |&(_, factor, dimension, cycles): &(&[&str], f64, Dimension, i8)| Unit {
+        factor,
+        dimension,
+        cycles,
+    };
     UNITS
         .iter()
-        .find(|(names, _, _)| names.contains(&word))
-        .map(|&(_, factor, dimension)| Unit { factor, dimension })
+        .find(|(names, _, _, _)| names.contains(&word))
+        .map(unit)
         .or_else(|| {
             // Words may be capitalised (`Seconds`); symbols keep their case (N, Hz).
             let lower = word.to_lowercase();
             UNITS
                 .iter()
-                .find(|(names, _, _)| names.len() > 1 && names[1..].contains(&lower.as_str()))
-                .map(|&(_, factor, dimension)| Unit { factor, dimension })
+                .find(|(names, _, _, _)| names.len() > 1 && names[1..].contains(&lower.as_str()))
+                .map(unit)
         })
 }
 
@@ -228,15 +302,34 @@ fn lookup(word: &str) -> Option<Unit> {
 pub fn known_units() -> String {
     UNITS
         .iter()
-        .map(|(names, _, _)| names[0])
+        .map(|(names, _, _, _)| names[0])
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// The main names of the table's units of `dimension` (as [`Unit::shown_dimension`]
+/// names it: `rpm` is a frequency), for feedback on an unknown unit: `s, ms, µs, min,
+/// h, day` for a time. Empty for a dimension the table has no single unit of (an
+/// acceleration: its units are quotients such as m/s^2).
+pub fn units_of(dimension: Dimension) -> Vec<&'static str> {
+    UNITS
+        .iter()
+        .filter(|&&(names, factor, dim, cycles)| {
+            let atom = Unit {
+                factor,
+                dimension: dim,
+                cycles,
+            };
+            !names.is_empty() && atom.shown_dimension() == dimension
+        })
+        .map(|(names, _, _, _)| names[0])
+        .collect()
 }
 
 fn suggestion(word: &str) -> Option<&'static str> {
     let lower = word.to_lowercase();
     let mut best: Option<(usize, &'static str)> = None;
-    for (names, _, _) in UNITS {
+    for (names, _, _, _) in UNITS {
         for name in names.iter() {
             let d = distance(&lower, name);
             let limit = if name.chars().count() <= 3 { 1 } else { 2 };
@@ -270,14 +363,18 @@ fn distance(a: &str, b: &str) -> usize {
 }
 
 impl Unit {
+    /// No unit: the pure number 1.
+    pub const ONE: Unit = Unit {
+        factor: 1.0,
+        dimension: Dimension::NONE,
+        cycles: 0,
+    };
+
     /// Reads a unit: names from the table joined by `*`, `·`, `⋅` or a space, divided by
     /// `/` or the word `per`, each with an optional power (`^2`, `^-1`, `²`, `⁻¹`); `1/s`
-    /// is a frequency.
+    /// is a frequency. A degree sign ([`is_degree_sign`]) is the degree.
     pub fn parse(text: &str) -> Result<Unit, UnitError> {
-        let mut unit = Unit {
-            factor: 1.0,
-            dimension: Dimension::NONE,
-        };
+        let mut unit = Unit::ONE;
         let mut chars = text.trim().chars().peekable();
         let mut dividing = false;
         let mut any = false;
@@ -291,9 +388,9 @@ impl Unit {
                 dividing = true;
                 continue;
             }
-            // A factor: a word (letters or °), or the number 1 (as in 1/s).
+            // A factor: a word (letters or a degree sign), or the number 1 (as in 1/s).
             let mut word = String::new();
-            if c == '°' {
+            if is_degree_sign(c) {
                 word.push(c);
                 chars.next();
             } else if c == '1' {
@@ -324,6 +421,9 @@ impl Unit {
             let power = if dividing { -power } else { power };
             unit.factor *= atom.factor.powi(i32::from(power));
             unit.dimension = unit.dimension.times(atom.dimension, power);
+            unit.cycles = unit
+                .cycles
+                .saturating_add(atom.cycles.saturating_mul(power));
             any = true;
         }
         if !any {
@@ -332,9 +432,44 @@ impl Unit {
         Ok(unit)
     }
 
-    /// `value` of this unit in `other`, when the dimensions agree.
+    /// `value` of this unit in `other`, when the dimensions agree, or agree with the
+    /// named cycles counted ([`Unit::counted`]): rev/s converts to rad/s (×2π) and to Hz
+    /// (×1), while rad/s and Hz, neither of which names a cycle, do not convert into each
+    /// other.
     pub fn convert(&self, value: f64, other: &Unit) -> Option<f64> {
-        (self.dimension == other.dimension).then(|| value * self.factor / other.factor)
+        if self.dimension == other.dimension {
+            return Some(value * self.factor / other.factor);
+        }
+        let (from, to) = (self.counted(), other.counted());
+        (from.dimension == to.dimension).then(|| value * from.factor / to.factor)
+    }
+
+    /// This unit with each named cycle counted as the number 1 instead of an angle of 2π:
+    /// rev/s is then 1 Hz, rpm 1/60 Hz, and `rev` the number 1. A unit without cycles is
+    /// itself.
+    pub fn counted(&self) -> Unit {
+        if self.cycles == 0 {
+            return *self;
+        }
+        Unit {
+            factor: self.factor / std::f64::consts::TAU.powi(i32::from(self.cycles)),
+            dimension: Dimension {
+                angle: self.dimension.angle.saturating_sub(self.cycles),
+                ..self.dimension
+            },
+            cycles: 0,
+        }
+    }
+
+    /// The dimension feedback names this unit by: a unit with named cycles per time is a
+    /// frequency (`rev/s`, `rpm`), a number of cycles alone is still an angle (`rev`).
+    pub fn shown_dimension(&self) -> Dimension {
+        let counted = self.counted().dimension;
+        if counted == Dimension::NONE {
+            self.dimension
+        } else {
+            counted
+        }
     }
 }
 
@@ -461,6 +596,44 @@ mod tests {
             std::f64::consts::PI,
         );
         close(Unit::parse("Seconds").unwrap().factor, 1.0);
+        // Degree signs, micro seconds, cycles counted.
+        let rad = Unit::parse("rad").unwrap();
+        for degrees in ["°", "º", "˚", " º "] {
+            close(
+                Unit::parse(degrees).unwrap().convert(180.0, &rad).unwrap(),
+                std::f64::consts::PI,
+            );
+        }
+        let s = Unit::parse("s").unwrap();
+        for micro in ["µs", "μs", "us", "microseconds"] {
+            close(Unit::parse(micro).unwrap().convert(1e6, &s).unwrap(), 1.0);
+        }
+        let hz = Unit::parse("Hz").unwrap();
+        let rad_s = Unit::parse("rad/s").unwrap();
+        for (unit, in_hz) in [
+            ("rev/s", 1.0),
+            ("cycles per second", 1.0),
+            ("cps", 1.0),
+            ("rps", 1.0),
+            ("oscillations/min", 1.0 / 60.0),
+            ("rpm", 1.0 / 60.0),
+            ("rev/min", 1.0 / 60.0),
+        ] {
+            let u = Unit::parse(unit).unwrap();
+            close(u.convert(1.0, &hz).unwrap(), in_hz);
+            close(
+                u.convert(1.0, &rad_s).unwrap(),
+                in_hz * std::f64::consts::TAU,
+            );
+            assert_eq!(u.shown_dimension(), hz.dimension, "{unit}");
+        }
+        assert_eq!(rad_s.convert(1.0, &hz), None);
+        assert_eq!(hz.convert(1.0, &rad_s), None);
+        assert_eq!(Unit::parse("rev").unwrap().shown_dimension(), rad.dimension);
+        assert_eq!(units_of(s.dimension), ["s", "ms", "µs", "min", "h", "day"]);
+        assert_eq!(units_of(hz.dimension), ["Hz", "rpm", "rps", "cps"]);
+        assert!(units_of(Unit::parse("m/s^2").unwrap().dimension).is_empty());
+        assert!(matches!(Unit::parse("Ms"), Err(UnitError::Unknown { .. })));
         assert!(matches!(
             Unit::parse("parsec"),
             Err(UnitError::Unknown { .. })

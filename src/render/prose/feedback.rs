@@ -250,6 +250,33 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
                 format!("`{written}` is not the unit of this answer: {wanted}")
             }
         }
+        Feedback::UnknownUnit {
+            word,
+            suggestion,
+            wanted,
+            dimension,
+            spellings,
+            ..
+        } => {
+            let mean = suggestion
+                .as_ref()
+                .map(|s| format!(" (did you mean `{s}`?)"))
+                .unwrap_or_default();
+            let known = match (wanted, dimension.and_then(|d| d.name())) {
+                (None, _) => "this answer has no unit; give the number alone".to_string(),
+                (Some(u), Some(name)) if !spellings.is_empty() => format!(
+                    "the units of {name} it knows are {} (the unit here is {u})",
+                    spellings.join(", ")
+                ),
+                (Some(u), _) => format!(
+                    "give the answer in {u} (units are written like m/s^2, N/m, km/h or rad/s)"
+                ),
+            };
+            format!("`{word}` is not a unit this program knows{mean}; {known}")
+        }
+        Feedback::TooLarge { interpreted } => format!(
+            "the number is too large to be a measurement (read as `{interpreted}`); check the exponent"
+        ),
         Feedback::TypeANumber { unit } => {
             format!("type a number or an expression, optionally followed by the unit {unit}")
         }
@@ -311,8 +338,8 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             converted,
             unit,
         } => format!(
-            "{} {written} is {} {unit}",
-            short(*value),
+            "{} is {} {unit}",
+            crate::check::units::with_unit(&short(*value), written),
             short(*converted)
         ),
         Feedback::UnitMissing { unit } => format!(
@@ -330,10 +357,12 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
                 .name()
                 .map(|n| format!("{n} ({written})"))
                 .unwrap_or_else(|| format!("a quantity in {written}"));
-            let asks = wanted
-                .name()
-                .map(|n| format!("{n}, in {unit}"))
-                .unwrap_or_else(|| format!("a quantity in {unit}"));
+            // An empty unit: the part asks for a pure number.
+            let asks = match wanted.name() {
+                Some(n) if unit.is_empty() => format!("{n}, without a unit"),
+                Some(n) => format!("{n}, in {unit}"),
+                None => format!("a quantity in {unit}"),
+            };
             let angular = matches!(
                 (given.name(), wanted.name()),
                 (Some("an angular frequency"), Some("a frequency"))
@@ -344,10 +373,12 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
                 text.push_str(" (the frequency f in Hz and the angular frequency ω in rad/s are related by ω = 2πf)");
             }
             if *number_right {
-                text.push_str(&format!(
-                    "; the number {} is right, with the unit {unit}",
-                    short(*value)
-                ));
+                let with = if unit.is_empty() {
+                    "without the unit".to_string()
+                } else {
+                    format!("with the unit {unit}")
+                };
+                text.push_str(&format!("; the number {} is right, {with}", short(*value)));
             }
             text
         }
