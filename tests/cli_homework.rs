@@ -250,3 +250,296 @@ fn grade_checks_each_student_against_their_draw() {
     // Under the default `hint` policy the feedback does not repeat them.
     assert!(!own["feedback"].to_string().contains("your numbers"));
 }
+
+/// Writes `files` (name, text) into `dir` and returns `dir/out` for sheets.
+fn write_files(dir: &Path, files: &[(&str, &str)]) {
+    for (name, body) in files {
+        std::fs::write(dir.join(name), body).unwrap();
+    }
+}
+
+#[test]
+fn exercises_refuse_the_files_grade_refuses() {
+    // Each file loads (its TOML and keys are right) but a reference cannot be
+    // prepared: `grade` refuses it with file:line, and so must show, key and sheets.
+    let cases = [
+        (
+            "eq.toml",
+            "id = \"eq\"\ntitle = \"T\"\n\n[[part]]\nid = \"x\"\nkind = \"function\"\nequation = \"m*x'' + c*x' + k*x = \"\nx0 = \"1\"\nv0 = \"0\"\n",
+            "eq.toml:7:",
+        ),
+        (
+            "name.toml",
+            "id = \"name\"\ntitle = \"T\"\n\n[[part]]\nid = \"x\"\nkind = \"function\"\nequation = \"x'' + x = 0\"\nx0 = \"q0\"\nv0 = \"0\"\n",
+            // `grade` blames the part's equation line for the unknown name in x0.
+            "name.toml:7:",
+        ),
+        (
+            "inf.toml",
+            "id = \"inf\"\ntitle = \"T\"\n\n[[part]]\nid = \"n\"\nkind = \"number\"\nanswer = \"1/0\"\n",
+            "inf.toml:7:",
+        ),
+    ];
+    for (name, body, place) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        write_files(
+            dir.path(),
+            &[
+                (name, body),
+                ("class.csv", "student,exercise,part,answer\nann,x,x,1\n"),
+                ("roster.csv", "student\nann\n"),
+            ],
+        );
+        let file = dir.path().join(name);
+        let file = file.to_str().unwrap();
+        let id = name.trim_end_matches(".toml");
+        let path = |n: &str| dir.path().join(n).to_str().unwrap().to_string();
+        let grade = run(&[
+            "grade",
+            "--exercises",
+            file,
+            "--submissions",
+            &path("class.csv"),
+        ]);
+        assert_eq!(grade.status.code(), Some(2), "{name}: grade");
+        let refusal = text(&grade.stderr);
+        assert!(refusal.contains(place), "{name}: {refusal}");
+        for args in [
+            vec!["show", id],
+            vec!["show", id, "--student", "ann"],
+            vec!["key", id],
+            vec!["key", id, "--student", "ann"],
+            vec!["list"],
+            vec![
+                "sheets",
+                "--roster",
+                &path("roster.csv"),
+                "--out",
+                &path("out"),
+            ],
+        ] {
+            let mut all = vec!["exercises", "--exercises", file];
+            all.extend(&args);
+            let out = run(&all);
+            assert_eq!(out.status.code(), Some(2), "{name}: {args:?}");
+            assert_eq!(text(&out.stderr), refusal, "{name}: {args:?}");
+            assert!(out.stdout.is_empty(), "{name}: {args:?}");
+        }
+        assert!(!dir.path().join("out").exists(), "{name}: no sheets");
+    }
+}
+
+#[test]
+fn roster_lines_never_merge_or_vanish() {
+    let dir = tempfile::tempdir().unwrap();
+    // An unterminated quote: an error at its line, and no sheet at all.
+    for (roster, place) in [
+        ("student\n\"unterminated\nbob\n", "roster.csv: line 2 "),
+        ("student,name\n\"s1,Ann\ns2,Bo\n", "roster.csv: line 2 "),
+        // A quoted id over two lines reads as one record, but an id is one line.
+        ("student\n\"ann\nbob\"\n", "roster.csv: line 2:"),
+        // An empty or blank student on a line that holds something else.
+        ("student,name\ns1,Ann\n,Nobody\n", "roster.csv: line 3:"),
+        ("student,name\ns1,Ann\n   ,Nobody\n", "roster.csv: line 3:"),
+        // A line without the student column at all.
+        ("name,student\nAnn\n", "roster.csv: line 2:"),
+    ] {
+        let out = sheets(dir.path(), roster, "markdown");
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{roster:?}: {err}");
+        assert!(err.contains(place), "{roster:?}: {err}");
+        assert!(
+            !dir.path().join("out").exists(),
+            "{roster:?}: nothing written"
+        );
+    }
+    // Lines of nothing but separators are skipped, each named in a warning.
+    let out = sheets(
+        dir.path(),
+        "student,name\ns1,Ann\n,\n , \ns2,Bo\n",
+        "markdown",
+    );
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    assert!(err.contains("lines 3 and 4"), "{err}");
+    assert!(err.contains("wrote 2 sheets"), "{err}");
+}
+
+#[test]
+fn student_ids_are_trimmed_alike_everywhere() {
+    let cmd = |action: &str, student: &str| {
+        let out = run(&[
+            "exercises",
+            "--exercises",
+            "@homework",
+            action,
+            "hw-underdamped",
+            "--student",
+            student,
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        text(&out.stdout)
+    };
+    assert_eq!(cmd("show", " s001 "), cmd("show", "s001"));
+    assert_eq!(cmd("key", " s001 "), cmd("key", "s001"));
+    // A roster with spaces around the id gives the same sheet as show.
+    let dir = tempfile::tempdir().unwrap();
+    let out = sheets(dir.path(), "student\n  s001 \n", "markdown");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let sheet = std::fs::read_to_string(dir.path().join("out/s001.md")).unwrap();
+    assert!(sheet.starts_with("# Homework for s001\n"), "{sheet}");
+    // ... and `grade --student " s001 "` grades s001 against the same draw.
+    let key = cmd("key", "s001");
+    let t = key
+        .lines()
+        .skip_while(|l| !l.starts_with("== T:"))
+        .nth(1)
+        .unwrap()
+        .split('≈')
+        .nth(1)
+        .unwrap()
+        .trim()
+        .to_string();
+    let submissions = dir.path().join("one.csv");
+    std::fs::write(
+        &submissions,
+        format!("exercise,part,answer\nhw-underdamped,T,{t}\n"),
+    )
+    .unwrap();
+    let out = run(&[
+        "grade",
+        "--exercises",
+        "@homework",
+        "--submissions",
+        submissions.to_str().unwrap(),
+        "--student",
+        " s001 ",
+        "--assignment",
+        "hw-underdamped",
+        "--format",
+        "json",
+    ]);
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let row = report["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["part"] == "T")
+        .cloned()
+        .unwrap();
+    assert_eq!(row["student"], "s001", "{row:#}");
+    assert_eq!(row["correct"], true, "{row:#}");
+}
+
+/// A one-exercise file whose statement and prompts hold Markdown and LaTeX
+/// specials and non-ASCII text.
+const SPECIALS: &str = r#"id = "specials"
+title = "Stars *and* _bars_ — José's pendulum"
+source = "Section 8.5 [draft]"
+statement = """
+The pendulum: m*x'' = -k*x, so (g/l)*x = 0 (l in metres), with x(0) = 5*pi/180.
+# not a heading, <b>not bold</b>, a\\b, `tick`, x_1 and x_2, [link](x).
+> not a quote; c^2 > 4mk and c^2 < 4mk; ± 2 mm; 3·2; τ and ω; é à ü ß.
+- not a list
+1. not a list either
+
+    m*x'' + c*x' + k*x = 0
+"""
+
+[[part]]
+id = "a"
+prompt = "Is c^2 > 4*m*k? Write *yes* or _no_ (± nothing), for José"
+kind = "regime"
+equation = "x'' + x = 0"
+"#;
+
+fn specials_sheet(format: &str, roster: &str) -> (Output, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    write_files(
+        dir.path(),
+        &[("specials.toml", SPECIALS), ("roster.csv", roster)],
+    );
+    let path = |n: &str| dir.path().join(n).to_str().unwrap().to_string();
+    let out = run(&[
+        "exercises",
+        "--exercises",
+        &path("specials.toml"),
+        "sheets",
+        "--roster",
+        &path("roster.csv"),
+        "--out",
+        &path("out"),
+        "--format",
+        format,
+    ]);
+    (out, dir)
+}
+
+#[test]
+fn markdown_sheets_escape_what_markdown_would_read() {
+    let (out, dir) = specials_sheet("markdown", "student\n*ann*\n");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("wrote 1 sheet (1 exercise each)"));
+    let md = std::fs::read_to_string(dir.path().join("out/_ann_.md")).unwrap();
+    insta::assert_snapshot!("sheet_markdown_specials", md);
+    for escaped in [
+        "# Homework for \\*ann\\*",
+        "Stars \\*and\\* \\_bars\\_",
+        "m\\*x'' = -k\\*x, so (g/l)\\*x = 0 (l in metres), with x(0) = 5\\*pi/180.",
+        "\\# not a heading, \\<b>not bold\\</b>, a\\\\b, \\`tick\\`, x\\_1 and x\\_2, \\[link\\](x).",
+        "\\> not a quote; c^2 > 4mk and c^2 < 4mk;",
+        "\\- not a list",
+        "1\\. not a list either",
+        "Write \\*yes\\* or \\_no\\_",
+        "*Section 8.5 \\[draft\\]*",
+    ] {
+        assert!(md.contains(escaped), "{escaped}\n{md}");
+    }
+    // The indented line is a code block, shown as typed.
+    assert!(md.contains("\n\n    m*x'' + c*x' + k*x = 0"), "{md}");
+}
+
+#[test]
+fn latex_sheets_print_every_character_with_pdflatex() {
+    let (out, dir) = specials_sheet("latex", "student\nJosé\n");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let tex = std::fs::read_to_string(dir.path().join("out/José.tex")).unwrap();
+    insta::assert_snapshot!("sheet_latex_specials", tex);
+    assert!(tex.contains("\\usepackage[T1]{fontenc}"), "{tex}");
+    assert!(tex.contains("\\usepackage[utf8]{inputenc}"), "{tex}");
+    assert!(!tex.contains("\\symbol"), "{tex}");
+    assert!(tex.is_ascii(), "{tex}");
+    for written in [
+        "c\\^{}2 \\textgreater{} 4mk and c\\^{}2 \\textless{} 4mk",
+        "$\\pm$ 2 mm; 3$\\cdot$2; $\\tau$ and $\\omega$; \\'{e} \\`{a} \\\"{u} \\ss{}.",
+        "Homework for Jos\\'{e}}",
+        "\\item{} Is c\\^{}2 \\textgreater{} 4*m*k?",
+    ] {
+        assert!(tex.contains(written), "{written}\n{tex}");
+    }
+}
+
+#[test]
+fn sheet_file_names_keep_letters_and_clash_case_insensitively() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = sheets(dir.path(), "student\nJosé\nJosè\nZoë\n", "markdown");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    for name in ["José.md", "Josè.md", "Zoë.md"] {
+        assert!(dir.path().join("out").join(name).exists(), "{name}");
+    }
+    for (roster, both) in [
+        ("student\nAlice\nalice\n", "`Alice` and `alice`"),
+        ("student\nÉmile\némile\n", "`Émile` and `émile`"),
+        ("student\na/b\nA_B\n", "`a/b` and `A_B`"),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = sheets(dir.path(), roster, "markdown");
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{roster}: {err}");
+        assert!(
+            err.contains(both) && err.contains("would both be written"),
+            "{roster}: {err}"
+        );
+        assert!(!dir.path().join("out").exists());
+    }
+}

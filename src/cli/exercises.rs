@@ -1,10 +1,11 @@
 //! `oscillate exercises`: list, show and key (worked solutions of) the
 //! exercises, each student's own version of them, and sheets for a roster.
 
-use super::files::{load_exercises, read, write_atomically};
+use super::files::{load_prepared, read, write_atomically};
 use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::{Exercise, PartSpec};
 use oscillate::grade::prepare::{number_value_with, regime_of};
+use oscillate::grade::submission::{self, trim_name};
 use oscillate::grade::variant::{params_with, sheet, sheet_with, Drawer};
 use oscillate::ode::solve_text;
 use oscillate::render;
@@ -48,7 +49,8 @@ enum Action {
     Show {
         /// The exercise id (`p3`).
         id: String,
-        /// The student whose numbers to fill in (for an exercise with a `[draw]`).
+        /// The student whose numbers to fill in (for an exercise with a `[draw]`);
+        /// trimmed of spaces, as `grade` and `sheets` trim it.
         #[arg(long, value_name = "ID")]
         student: Option<String>,
     },
@@ -57,7 +59,8 @@ enum Action {
     Key {
         /// The exercise id (`p3`).
         id: String,
-        /// The student whose numbers to solve with (for an exercise with a `[draw]`).
+        /// The student whose numbers to solve with (for an exercise with a
+        /// `[draw]`); trimmed of spaces, as `grade` and `sheets` trim it.
         #[arg(long, value_name = "ID")]
         student: Option<String>,
         /// Also write the exercise's figures (SVG) into this directory.
@@ -67,7 +70,7 @@ enum Action {
     /// One sheet per student of a roster: every exercise with the student's
     /// own numbers, ready to hand out.
     #[command(
-        after_help = "The roster is a CSV file with a header that names a `student` column (other columns are ignored). Each student gets DIR/STUDENT.md (or .tex); a student id with characters other than letters, digits, `-`, `_` and `.` has them replaced by `_` in the file name.\n\nExample:\n  oscillate exercises --exercises @homework sheets --roster class.csv --out sheets/"
+        after_help = "The roster is a CSV file with a header that names a `student` column (other columns are ignored), read like the submissions (RFC 4180 quoting; student ids trimmed of spaces, as grade trims them). A line that is not valid CSV (a quote not closed), a line with an empty student, an id over two lines and a student listed twice are errors naming their lines, and then no sheet is written; blank lines and lines of nothing but separators (`,,`) are skipped, the latter with a warning.\n\nEach student gets DIR/STUDENT.md (or .tex): letters and digits of any script are kept (José.md), any other character but `-`, `_` and `.` becomes `_`. Two students whose file names would be the same, compared without case (Alice and alice), are an error.\n\nThe exercises are prepared as grade prepares them: a file grade refuses is refused here too (exit 2, file:line).\n\nExample:\n  oscillate exercises --exercises @homework sheets --roster class.csv --out sheets/"
     )]
     Sheets {
         /// The roster: a CSV file with a `student` column.
@@ -91,18 +94,15 @@ fn find<'a>(exercises: &'a [Exercise], id: &str) -> Result<&'a Exercise, String>
 
 /// Runs `oscillate exercises`.
 pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
-    let mut exercises = match load_exercises(&args.exercises) {
-        Ok(e) => e,
+    // Prepared as `grade` prepares them, only to refuse what `grade` refuses:
+    // a sheet or a key of a file that cannot be graded is never handed out.
+    let exercises = match load_prepared(&args.exercises, args.seed.as_deref()) {
+        Ok((exercises, _)) => exercises,
         Err(message) => {
             out.error(&message);
             return ExitCode::BadInput;
         }
     };
-    if let Some(seed) = &args.seed {
-        for e in &mut exercises {
-            e.seed = Some(seed.clone());
-        }
-    }
     let result = match args.action.unwrap_or(Action::List) {
         Action::List => {
             let mut text = String::new();
@@ -115,11 +115,11 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
             Ok(())
         }
         Action::Show { id, student } => find(&exercises, &id).and_then(|e| {
-            out.print_text(&show(e, student.as_deref())?);
+            out.print_text(&show(e, student.as_deref().map(trim_name))?);
             Ok(())
         }),
         Action::Key { id, student, plots } => find(&exercises, &id).and_then(|e| {
-            out.print_text(&key(e, student.as_deref())?);
+            out.print_text(&key(e, student.as_deref().map(trim_name))?);
             match plots {
                 Some(dir) => super::plot::exercise_figures(e, &dir, out),
                 None => Ok(()),
@@ -316,13 +316,14 @@ fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) -> String {
     }
 }
 
-/// A student id as a file name: letters, digits, `-`, `_` and `.` kept, any
-/// other character `_`, and never a name that starts with `.`.
+/// A student id as a file name: letters and digits (of any script, as UTF-8:
+/// `José` and `Josè` are two files), `-`, `_` and `.` kept, any other
+/// character `_`, and never a name that starts with `.`.
 fn file_stem(student: &str) -> String {
     let stem: String = student
         .chars()
         .map(|c| {
-            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
+            if c.is_alphanumeric() || matches!(c, '-' | '_' | '.') {
                 c
             } else {
                 '_'
@@ -336,45 +337,88 @@ fn file_stem(student: &str) -> String {
     }
 }
 
-/// The students of a roster CSV (its `student` column), in file order.
-fn roster(path: &std::path::Path) -> Result<Vec<String>, String> {
+/// `line 3`, `lines 3 and 4`, `lines 3, 4 and 9`.
+fn lines_list(lines: &[usize]) -> String {
+    let n: Vec<String> = lines.iter().map(usize::to_string).collect();
+    match n.split_last() {
+        None => String::new(),
+        Some((only, [])) => format!("line {only}"),
+        Some((last, rest)) => format!("lines {} and {last}", rest.join(", ")),
+    }
+}
+
+/// The students of a roster CSV (its `student` column), in file order, read
+/// by the submissions' reader (so a quote that is not closed never merges
+/// lines), and the lines skipped because they hold nothing but separators
+/// (`,,`, as spreadsheets export empty rows). Every other line must name a
+/// student: a line that is not valid CSV, a line whose student is empty while
+/// the line holds something else, an id over two lines and a student listed
+/// twice are errors, all reported at once with their line numbers.
+fn roster(path: &std::path::Path) -> Result<(Vec<String>, Vec<usize>), String> {
     let text = read(path)?;
-    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
-    let mut reader = csv::ReaderBuilder::new()
-        .flexible(true)
-        .from_reader(text.as_bytes());
-    let headers = reader
-        .headers()
-        .map_err(|e| format!("{}: the header cannot be read: {e}", path.display()))?
-        .clone();
+    let name = path.display();
+    let no_student = || format!("{name}: the roster names no student");
+    let records = submission::csv_records(text.lines().map(str::to_string))
+        .map_err(|e| format!("{name}: {e}"))?
+        .ok_or_else(no_student)?;
+    let headers = records.header();
     let column = headers
         .iter()
         .position(|h| h.trim().eq_ignore_ascii_case("student"))
         .ok_or_else(|| {
             format!(
-                "{}: the roster needs a `student` column (found: {})",
-                path.display(),
-                headers.iter().collect::<Vec<_>>().join(",")
+                "{name}: the roster needs a `student` column (found: {})",
+                headers.join(",")
             )
         })?;
-    let mut students: Vec<String> = Vec::new();
-    for (i, record) in reader.records().enumerate() {
-        let record = record.map_err(|e| format!("{}: line {}: {e}", path.display(), i + 2))?;
-        let Some(s) = record.get(column).map(str::trim).filter(|s| !s.is_empty()) else {
+    let mut students: Vec<(String, usize)> = Vec::new();
+    let mut skipped: Vec<usize> = Vec::new();
+    let mut problems: Vec<String> = Vec::new();
+    for record in records {
+        let line = record.line;
+        if let Some(problem) = &record.problem {
+            problems.push(format!("{name}: line {line} {problem}"));
             continue;
-        };
-        if students.iter().any(|t| t == s) {
-            return Err(format!(
-                "{}: student `{s}` is listed twice; each student gets one sheet",
-                path.display()
-            ));
         }
-        students.push(s.to_string());
+        let student = trim_name(record.fields.get(column).map_or("", String::as_str));
+        if student.trim().is_empty() {
+            if record.fields.iter().all(|f| f.trim().is_empty()) {
+                skipped.push(line);
+            } else {
+                problems.push(format!(
+                    "{name}: line {line}: the `student` column is empty; give the line a student id or delete it"
+                ));
+            }
+            continue;
+        }
+        if student.chars().any(char::is_control) {
+            problems.push(format!(
+                "{name}: line {line}: the student id `{}` holds a line break or another control character; a student id is one line of text",
+                student.escape_debug()
+            ));
+            continue;
+        }
+        if let Some((_, first)) = students.iter().find(|(s, _)| s == student) {
+            problems.push(format!(
+                "{name}: line {line}: student `{student}` is listed twice (first on line {first}); each student gets one sheet"
+            ));
+            continue;
+        }
+        students.push((student.to_string(), line));
     }
-    if students.is_empty() {
-        return Err(format!("{}: the roster names no student", path.display()));
+    match problems.len() {
+        0 if students.is_empty() => Err(no_student()),
+        0 => Ok((students.into_iter().map(|(s, _)| s).collect(), skipped)),
+        1 => Err(format!("{}; no sheets were written", problems[0])),
+        n => Err(format!(
+            "{n} lines of the roster cannot be used; no sheets were written:\n{}",
+            problems.join("\n")
+        )),
     }
-    Ok(students)
+}
+
+fn plural(n: usize, word: &str) -> String {
+    format!("{n} {word}{}", if n == 1 { "" } else { "s" })
 }
 
 fn sheets(
@@ -384,21 +428,32 @@ fn sheets(
     format: SheetFormat,
     output: &mut Output,
 ) -> Result<(), String> {
-    let students = roster(roster_path)?;
-    let mut stems: BTreeMap<String, &str> = BTreeMap::new();
-    for s in &students {
-        let stem = file_stem(s);
-        if let Some(other) = stems.insert(stem.clone(), s) {
-            return Err(format!(
-                "students `{other}` and `{s}` would both be written to {stem}; rename one in the roster"
-            ));
-        }
-    }
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
+    let (students, skipped) = roster(roster_path)?;
     let extension = match format {
         SheetFormat::Markdown => "md",
         SheetFormat::Latex => "tex",
     };
+    // Compared without case: `Alice.md` and `alice.md` are one file on the
+    // usual macOS and Windows file systems.
+    let mut stems: BTreeMap<String, &str> = BTreeMap::new();
+    for s in &students {
+        let stem = file_stem(s);
+        if let Some(other) = stems.insert(stem.to_lowercase(), s) {
+            return Err(format!(
+                "students `{other}` and `{s}` would both be written to {}.{extension} (file names are compared without case); rename one in the roster",
+                file_stem(other)
+            ));
+        }
+    }
+    if !skipped.is_empty() {
+        output.note(&format!(
+            "warning: {}: {} {} nothing but separators; skipped",
+            roster_path.display(),
+            lines_list(&skipped),
+            if skipped.len() == 1 { "holds" } else { "hold" }
+        ));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
     let drawers = exercises
         .iter()
         .map(Drawer::new)
@@ -418,9 +473,9 @@ fn sheets(
         write_atomically(&path, text.as_bytes())?;
     }
     output.note(&format!(
-        "wrote {} sheets ({} exercises each) to {}",
-        students.len(),
-        exercises.len(),
+        "wrote {} ({} each) to {}",
+        plural(students.len(), "sheet"),
+        plural(exercises.len(), "exercise"),
         dir.display()
     ));
     Ok(())

@@ -23,6 +23,7 @@
 //!   start and removed on every error path, but a kill can leave it.
 
 use oscillate::grade::exercise::{check_unique_ids, parse_exercise, Exercise};
+use oscillate::grade::prepare::{prepare, PreparedExercise};
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
@@ -181,6 +182,30 @@ pub fn load_exercises(paths: &[PathBuf]) -> Result<Vec<Exercise>, String> {
     }
     check_unique_ids(&exercises).map_err(|e| e.to_string())?;
     Ok(exercises)
+}
+
+/// [`load_exercises`], with `seed` (`--seed`) as every exercise's course seed
+/// when given, and every part's reference prepared by the library's
+/// [`prepare`]: what `grade` grades with, and what `exercises` checks before it
+/// shows, keys or hands out anything, so that a file `grade` refuses (a
+/// reference that does not parse, an unknown name, a number that is not
+/// finite) is refused by every command with the same `file:line` message.
+pub fn load_prepared(
+    paths: &[PathBuf],
+    seed: Option<&str>,
+) -> Result<(Vec<Exercise>, Vec<PreparedExercise>), String> {
+    let mut exercises = load_exercises(paths)?;
+    if let Some(seed) = seed {
+        for e in &mut exercises {
+            e.seed = Some(seed.to_string());
+        }
+    }
+    let prepared = exercises
+        .iter()
+        .map(prepare)
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    Ok((exercises, prepared))
 }
 
 /// Reads a text file, with an error that names it.

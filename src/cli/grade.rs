@@ -6,11 +6,10 @@
 //! the report.
 
 use super::files::{
-    exercise_files, load_exercises, refuse_inputs, start_of, Destination, Lines, OutFile,
+    exercise_files, load_prepared, refuse_inputs, start_of, Destination, Lines, OutFile,
 };
 use super::output::{ExitCode, Output};
 use oscillate::grade::batch::{Assignment, Class};
-use oscillate::grade::prepare::prepare;
 use oscillate::grade::report::{self, GradescopeStyle, ReportWriter};
 use oscillate::grade::submission::{self, detect_format, ReadOptions};
 use std::io::{IsTerminal, Write};
@@ -109,18 +108,13 @@ pub fn run(args: GradeArgs, out: &mut Output) -> ExitCode {
     }
 }
 
-fn grade(args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
-    let mut exercises = load_exercises(&args.exercises)?;
-    if let Some(seed) = &args.seed {
-        for e in &mut exercises {
-            e.seed = Some(seed.clone());
-        }
+fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
+    // `--student " ann "` is `ann`, as the same name in a submissions file or
+    // a roster is: the same student, graded against the same draw.
+    if let Some(name) = &mut args.student {
+        *name = submission::trim_name(name).to_string();
     }
-    let mut prepared = exercises
-        .iter()
-        .map(prepare)
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| e.to_string())?;
+    let (_, mut prepared) = load_prepared(&args.exercises, args.seed.as_deref())?;
     if let Some(policy) = args.feedback {
         for part in prepared.iter_mut().flat_map(|e| e.parts.iter_mut()) {
             part.policy = policy;

@@ -371,10 +371,11 @@ struct Header {
     answer: usize,
 }
 
-fn csv_header<I: Iterator<Item = String>>(
+/// The fields of a CSV file's header: its first non-blank line, without a
+/// byte order mark. `None` for a file with no non-blank line.
+fn header_fields<I: Iterator<Item = String>>(
     lines: &mut Lines<I>,
-    options: &ReadOptions,
-) -> Result<Option<Header>, String> {
+) -> Result<Option<Vec<String>>, String> {
     let text = loop {
         match lines.next() {
             None => return Ok(None),
@@ -387,7 +388,74 @@ fn csv_header<I: Iterator<Item = String>>(
     if !scanner.run(text) {
         return Err("the CSV header cannot be read: a quote in it is not closed".to_string());
     }
-    let names = scanner.fields;
+    Ok(Some(scanner.fields))
+}
+
+/// One record of a CSV file, read by the rules of this module (a quoted field
+/// spans lines only when the record it makes is well formed).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Record {
+    /// The 1-based line the record starts on.
+    pub line: usize,
+    /// Its fields; for a record that is not well formed, the fields before the
+    /// quote that is not closed.
+    pub fields: Vec<String>,
+    /// Why the record is not well formed: its first line is then given up, and
+    /// reading resumes on the next line.
+    pub problem: Option<Problem>,
+}
+
+/// The records of a CSV file after its header, skipping blank lines (see
+/// [`csv_records`]).
+pub struct Records<I> {
+    header: Vec<String>,
+    lines: Lines<I>,
+}
+
+impl<I> Records<I> {
+    /// The header's fields.
+    pub fn header(&self) -> &[String] {
+        &self.header
+    }
+}
+
+impl<I: Iterator<Item = String>> Iterator for Records<I> {
+    type Item = Record;
+
+    fn next(&mut self) -> Option<Record> {
+        next_record(&mut self.lines, self.header.len())
+    }
+}
+
+/// Any CSV file with a header (a roster, say) read by the same rules as the
+/// submissions, given line by line: its header and the records after it, so
+/// that no line is lost and a stray quote never merges lines. `None` for a
+/// file with no non-blank line; `Err` when the header cannot be read.
+pub fn csv_records<I: Iterator<Item = String>>(lines: I) -> Result<Option<Records<I>>, String> {
+    let mut lines = Lines {
+        source: lines,
+        pending: VecDeque::new(),
+        next_number: 1,
+    };
+    Ok(header_fields(&mut lines)?.map(|header| Records { header, lines }))
+}
+
+/// A name (a student, an exercise or a part id) as every reader takes it:
+/// trimmed of spaces (`ann, p3, c5` is common), but only of spaces, so that a
+/// leading tab stays visibly odd (`\t=1+1` does not become `=1+1`). Every
+/// command that takes a student id (`grade`, `exercises show`, `key` and
+/// `sheets`) trims it with this, so they all draw the same numbers.
+pub fn trim_name(name: &str) -> &str {
+    name.trim_matches(' ')
+}
+
+fn csv_header<I: Iterator<Item = String>>(
+    lines: &mut Lines<I>,
+    options: &ReadOptions,
+) -> Result<Option<Header>, String> {
+    let Some(names) = header_fields(lines)? else {
+        return Ok(None);
+    };
     let position = |name: &str| {
         names
             .iter()
@@ -421,6 +489,38 @@ fn csv_row<I: Iterator<Item = String>>(
     header: &Header,
     student: Option<&str>,
 ) -> Option<Row> {
+    let Record {
+        line,
+        fields,
+        problem,
+    } = next_record(lines, header.width)?;
+    let Some(problem) = problem else {
+        return Some(record_row(line, fields, header, student));
+    };
+    // The fields before the quote are kept, to say whose row it is.
+    let field = |i: Option<usize>| {
+        i.and_then(|i| fields.get(i))
+            .map(|s| trim_name(s).to_string())
+            .filter(|s| !s.is_empty())
+    };
+    let bad = BadRow {
+        problem,
+        student: match student {
+            Some(s) => Some(s.to_string()),
+            None => field(header.student),
+        },
+        exercise: field(Some(header.exercise)),
+        part: field(Some(header.part)),
+    };
+    Some(Row {
+        line,
+        content: Err(bad),
+    })
+}
+
+/// The next CSV record of a file whose header has `width` fields, skipping
+/// blank lines.
+fn next_record<I: Iterator<Item = String>>(lines: &mut Lines<I>, width: usize) -> Option<Record> {
     let (line, first) = loop {
         let (line, text) = lines.next()?;
         if !text.trim().is_empty() {
@@ -429,11 +529,14 @@ fn csv_row<I: Iterator<Item = String>>(
     };
     let mut scanner = Scanner::default();
     if scanner.run(&first) {
-        return Some(record_row(line, scanner.fields, header, student));
+        return Some(Record {
+            line,
+            fields: scanner.fields,
+            problem: None,
+        });
     }
     // A quote is open at the end of the line: the field may continue on the
-    // next lines, if the record they make is well formed. The fields before
-    // the quote are kept, to say whose row it is if it is not.
+    // next lines, if the record they make is well formed.
     let before = scanner.fields.clone();
     let mut text = first;
     let mut taken: Vec<(usize, String)> = Vec::new();
@@ -453,30 +556,21 @@ fn csv_row<I: Iterator<Item = String>>(
         text.push_str(&next);
         taken.push((next_line, next));
         if scanner.run(&text) {
-            if !scanner.lax && scanner.fields.len() == header.width {
-                return Some(record_row(line, scanner.fields, header, student));
+            if !scanner.lax && scanner.fields.len() == width {
+                return Some(Record {
+                    line,
+                    fields: scanner.fields,
+                    problem: None,
+                });
             }
             break Problem::UnclosedQuote;
         }
     };
     lines.give_back(taken);
-    let field = |i: Option<usize>| {
-        i.and_then(|i| before.get(i))
-            .map(|s| s.trim_matches(' ').to_string())
-            .filter(|s| !s.is_empty())
-    };
-    let bad = BadRow {
-        problem,
-        student: match student {
-            Some(s) => Some(s.to_string()),
-            None => field(header.student),
-        },
-        exercise: field(Some(header.exercise)),
-        part: field(Some(header.part)),
-    };
-    Some(Row {
+    Some(Record {
         line,
-        content: Err(bad),
+        fields: before,
+        problem: Some(problem),
     })
 }
 
@@ -491,10 +585,7 @@ fn record_row(line: usize, fields: Vec<String>, header: &Header, student: Option
     let width = fields.len();
     let mut fields: Vec<Option<String>> = fields.into_iter().map(Some).collect();
     let mut take = |i: usize| fields.get_mut(i).and_then(Option::take);
-    // Names are trimmed of spaces (`ann, p3, c5` is common), but only of
-    // spaces: a leading tab is kept so `\t=1+1` stays visibly odd rather
-    // than becoming `=1+1`.
-    let name = |s: String| s.trim_matches(' ').to_string();
+    let name = |s: String| trim_name(&s).to_string();
     let who = match student {
         Some(s) => Some(s.to_string()),
         None => header.student.and_then(&mut take).map(name),
@@ -652,7 +743,7 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
                     _ => None,
                 }
             };
-            let name = |s: String| s.trim_matches(' ').to_string();
+            let name = |s: String| trim_name(&s).to_string();
             let [who, exercise, part, answer] = Column::ALL.map(get);
             let (who, exercise, part) = (who.map(name), exercise.map(name), part.map(name));
             let absent: Vec<Column> = Column::ALL

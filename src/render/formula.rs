@@ -204,13 +204,25 @@ pub fn complex(re: &Expr, im: &Expr, plus_minus: bool, style: Style) -> String {
     format!("{} {sign} {imaginary}", show(re))
 }
 
-/// Escapes words for LaTeX's `\text{}`, with the Unicode the words may hold
-/// (`c² > 4·k·m`, `Amplitude–phase`) written as LaTeX, so output is plain
-/// ASCII and compiles with any TeX engine and input encoding.
+/// Escapes words for LaTeX's `\text{}` and for text mode, with the Unicode the
+/// words may hold (`c² > 4·k·m`, `Amplitude–phase`, `± 2`, `José`) written as
+/// LaTeX, so output is plain ASCII and compiles with any TeX engine and input
+/// encoding. `<`, `>` and `|` are `\textless{}`, `\textgreater{}` and
+/// `\textbar{}`: as themselves they print `¡`, `¿` and `—` in the default OT1
+/// font encoding. Latin letters with diacritics are accent commands (`\'{e}`;
+/// a few, `\dh{}`, need `\usepackage[T1]{fontenc}`, which the documents this
+/// program writes load); any other character without a LaTeX spelling is shown
+/// as its code point, `[U+4E2D]`, rather than as a wrong glyph. The ligatures
+/// TeX makes of `''`, `--` and `,,` (`x''` would print as `x”`) are broken.
 pub fn escape_text(t: &str) -> String {
     let mut out = String::new();
-    for ch in t.chars() {
+    let mut chars = t.chars().peekable();
+    while let Some(ch) = chars.next() {
         match ch {
+            '\'' | '-' | ',' if chars.peek() == Some(&ch) => {
+                out.push(ch);
+                out.push_str("{}");
+            }
             '\\' => out.push_str("\\textbackslash{}"),
             '&' | '%' | '#' | '_' | '$' | '{' | '}' => {
                 out.push('\\');
@@ -218,18 +230,35 @@ pub fn escape_text(t: &str) -> String {
             }
             '^' => out.push_str("\\^{}"),
             '~' => out.push_str("\\~{}"),
+            '<' => out.push_str("\\textless{}"),
+            '>' => out.push_str("\\textgreater{}"),
+            '|' => out.push_str("\\textbar{}"),
             '²' => out.push_str("$^2$"),
             '³' => out.push_str("$^3$"),
+            '¹' => out.push_str("$^1$"),
             '·' => out.push_str("$\\cdot$"),
+            '±' => out.push_str("$\\pm$"),
+            '∓' => out.push_str("$\\mp$"),
+            '°' => out.push_str("$^\\circ$"),
+            'µ' => out.push_str("$\\mu$"),
+            '∞' => out.push_str("$\\infty$"),
+            '→' => out.push_str("$\\to$"),
             '−' => out.push_str("$-$"),
             '–' => out.push_str("--"),
             '—' => out.push_str("---"),
+            '…' => out.push_str("\\ldots{}"),
+            '‘' => out.push('`'),
+            '’' => out.push('\''),
+            '“' => out.push_str("``"),
+            '”' => out.push_str("''"),
+            '\u{a0}' => out.push('~'),
             '≤' => out.push_str("$\\le$"),
             '≥' => out.push_str("$\\ge$"),
             '≠' => out.push_str("$\\ne$"),
             '≈' => out.push_str("$\\approx$"),
             '√' => out.push_str("$\\surd$"),
             '′' => out.push('\''),
+            '″' => out.push_str("''"),
             c if c.is_ascii() => out.push(c),
             c => match crate::symbolic::print::latex_letter(c) {
                 Some(command) => {
@@ -237,9 +266,37 @@ pub fn escape_text(t: &str) -> String {
                     out.push_str(command);
                     out.push('$');
                 }
-                None => out.push_str(&format!("\\symbol{{{}}}", c as u32)),
+                None => match super::latin::latin_letter(c) {
+                    Some(letter) => out.push_str(letter),
+                    None => out.push_str(&format!("{{[}}U+{:04X}{{]}}", u32::from(c))),
+                },
             },
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::escape_text;
+
+    #[test]
+    fn text_prints_right_with_pdflatex_and_stays_ascii() {
+        for (text, latex) in [
+            ("c^2 < 4mk", "c\\^{}2 \\textless{} 4mk"),
+            ("a > b | c", "a \\textgreater{} b \\textbar{} c"),
+            ("± 2 mm", "$\\pm$ 2 mm"),
+            ("N·s/m", "N$\\cdot$s/m"),
+            (
+                "José, Ærø, łódź",
+                "Jos\\'{e}, \\AE{}r\\o{}, \\l{}\\'{o}d\\'{z}",
+            ),
+            ("x'' - x", "x'{}' - x"),
+            ("中", "{[}U+4E2D{]}"),
+        ] {
+            let out = escape_text(text);
+            assert_eq!(out, latex, "{text}");
+            assert!(out.is_ascii());
+        }
+    }
 }

@@ -40,6 +40,60 @@ fn escape(t: &str) -> String {
     out
 }
 
+/// Escapes a line of prose (an exercise's statement or prompt, as typed in
+/// its file) so that Markdown shows it as typed, while keeping it readable as
+/// plain text: `*`, `_`, `` ` ``, `\`, `[`, `]`, `|`, `~` and `$` (GitHub's
+/// mathematics) always, `<` where it could open a tag (`<b`, `</`, `<!`) and
+/// `&` where it could open an entity (`&amp;`), but not `c^2 > 4mk` nor
+/// `x < 5`; and at the start of the line whatever would open a block: `#`
+/// (a heading), `>` (a quote), `-`, `+` and `=` (a list item, a rule, a setext
+/// underline) and `1.` or `1)` (a numbered item). `#` is escaped anywhere,
+/// since a heading's closing `#`s would vanish. So `m*x'' = -k*x` is written
+/// `m\*x'' = -k\*x`, which every renderer shows as `m*x'' = -k*x`.
+pub fn escape_line(line: &str) -> String {
+    let body = line.trim_start();
+    let indent = &line[..line.len() - body.len()];
+    let mut out = String::with_capacity(line.len() + 8);
+    out.push_str(indent);
+    // A numbered item: up to nine digits, then `.` or `)` and a space (or the end).
+    let digits = body.bytes().take_while(u8::is_ascii_digit).count();
+    let numbered = (1..=9).contains(&digits)
+        && matches!(body.as_bytes().get(digits), Some(b'.' | b')'))
+        && matches!(body.as_bytes().get(digits + 1), None | Some(b' ' | b'\t'));
+    if numbered {
+        out.push_str(&body[..digits]);
+        out.push('\\');
+        out.push_str(&escape_inline(&body[digits..]));
+        return out;
+    }
+    if body.starts_with(['>', '-', '+', '=']) {
+        out.push('\\');
+    }
+    out.push_str(&escape_inline(body));
+    out
+}
+
+/// [`escape_line`] for text inside a line (a title, a prompt after its
+/// number): the same characters, but nothing opens a block here.
+pub fn escape_inline(t: &str) -> String {
+    let mut out = String::with_capacity(t.len() + 8);
+    let mut chars = t.chars().peekable();
+    while let Some(ch) = chars.next() {
+        let next = chars.peek().copied();
+        let special = match ch {
+            '*' | '_' | '`' | '\\' | '[' | ']' | '|' | '~' | '$' | '#' => true,
+            '<' => next.is_some_and(|n| n.is_ascii_alphabetic() || matches!(n, '/' | '!' | '?')),
+            '&' => next.is_some_and(|n| n.is_ascii_alphanumeric() || n == '#'),
+            _ => false,
+        };
+        if special {
+            out.push('\\');
+        }
+        out.push(ch);
+    }
+    out
+}
+
 /// A solution's derivation: a heading, the regime, and one numbered item
 /// per step.
 pub fn solution(s: &Solution) -> String {
@@ -64,4 +118,26 @@ pub fn solution(s: &Solution) -> String {
         ));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::escape_line;
+
+    #[test]
+    fn prose_shows_as_typed_and_stays_readable() {
+        for (line, md) in [
+            ("m*x'' = -k*x", "m\\*x'' = -k\\*x"),
+            ("c^2 > 4mk, x < 5, x<y", "c^2 > 4mk, x < 5, x\\<y"),
+            ("# a", "\\# a"),
+            ("> a", "\\> a"),
+            ("- a", "\\- a"),
+            ("12. a", "12\\. a"),
+            ("12.5 m", "12.5 m"),
+            ("[a](b) `c` x_1 a\\b", "\\[a\\](b) \\`c\\` x\\_1 a\\\\b"),
+            ("&amp; & b", "\\&amp; & b"),
+        ] {
+            assert_eq!(escape_line(line), md, "{line}");
+        }
+    }
 }

@@ -20,6 +20,7 @@ pub mod exercise;
 pub mod formula;
 pub mod json;
 pub mod latex;
+mod latin;
 pub mod markdown;
 pub mod markup;
 pub mod mathml;
