@@ -44,7 +44,7 @@ pub const ATTEMPTS: usize = 10_000;
 /// Draws the loader makes, on a larger grid, to show that `require` can be met.
 pub const PROBES: usize = 20_000;
 /// A larger grid whose `require` the probes found rarely met (fewer than
-/// [`FALLBACKS`] times) is searched whole when it has at most this many
+/// 64 times, the fallbacks kept) is searched whole when it has at most this many
 /// combinations, so that students draw evenly from all that meet it.
 pub const ENUMERATE_RARE: u128 = 2_000_000;
 /// Satisfying combinations the loader keeps as fallbacks.

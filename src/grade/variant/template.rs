@@ -184,7 +184,12 @@ impl Template {
                         if next.starts_with(|c: char| c.is_alphanumeric() || c == '('));
                     let compound = text.contains(['/', '*', '+', '('])
                         || text.get(1..).is_some_and(|t| t.contains('-'));
-                    if glued && compound {
+                    if glued && text == "1" {
+                        // A coefficient of 1 is not written (`{m}x''` with m = 1 is
+                        // x'', not 1x''), nor the 1 of -1.
+                    } else if glued && text == "-1" {
+                        out.push('-');
+                    } else if glued && compound {
                         out.push_str(&format!("({text})"));
                     } else {
                         out.push_str(&text);
@@ -265,6 +270,9 @@ mod tests {
         assert_eq!(render("{sqrt(k*m)}"), "5");
         assert_eq!(render("{k/4}x'' + {m}x = 0"), "(5/2)x'' + 2.5x = 0");
         assert_eq!(render("{2000*k:2sig}"), "20000");
+        // A coefficient of 1 or -1 before a letter is written as the book does.
+        assert_eq!(render("{k/10}x'' + {c-5}x' + {k}x"), "x'' + -x' + 10x");
+        assert_eq!(render("k/10 = {k/10}, {k/10} m"), "k/10 = 1, 1 m");
         for bad in ["{q}", "{m", "m}", "{m:.x}", "{m +}"] {
             assert!(Template::parse(bad, &["m"]).is_err(), "{bad}");
         }
