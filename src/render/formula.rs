@@ -165,6 +165,10 @@ pub fn complex(re: &Expr, im: &Expr, plus_minus: bool, style: Style) -> String {
     };
     let imaginary = match &magnitude {
         Expr::Num(n) if n.is_one() => "i".to_string(),
+        // Unicode `2/3i` could be read as 2/(3i): a fraction is bracketed.
+        Expr::Num(n) if style == Style::Unicode && !n.is_integer() && !n.is_decimal() => {
+            format!("({})i", show(&magnitude))
+        }
         Expr::Num(_) => match style {
             Style::Ascii => format!("{}*i", show(&magnitude)),
             Style::Latex => format!("{}\\,i", show(&magnitude)),
@@ -278,7 +282,30 @@ pub fn escape_text(t: &str) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::escape_text;
+    use super::{complex, escape_text, Style};
+    use crate::symbolic::{Expr, Number};
+
+    #[test]
+    fn an_imaginary_fraction_is_bracketed_in_unicode() {
+        let frac = |n, d| Expr::Num(Number::fraction(n, d).unwrap());
+        // `2/3i` would read as 2/(3i).
+        assert_eq!(
+            complex(&Expr::int(0), &frac(-2, 3), false, Style::Unicode),
+            "−(2/3)i"
+        );
+        assert_eq!(
+            complex(&frac(-1, 2), &frac(1, 2), true, Style::Unicode),
+            "−1/2 ± (1/2)i"
+        );
+        assert_eq!(
+            complex(&Expr::int(0), &Expr::int(3), false, Style::Unicode),
+            "3i"
+        );
+        assert_eq!(
+            complex(&Expr::int(0), &frac(2, 3), false, Style::Ascii),
+            "2/3*i"
+        );
+    }
 
     #[test]
     fn text_prints_right_with_pdflatex_and_stays_ascii() {
