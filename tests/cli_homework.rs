@@ -271,8 +271,8 @@ fn exercises_refuse_the_files_grade_refuses() {
         (
             "name.toml",
             "id = \"name\"\ntitle = \"T\"\n\n[[part]]\nid = \"x\"\nkind = \"function\"\nequation = \"x'' + x = 0\"\nx0 = \"q0\"\nv0 = \"0\"\n",
-            // `grade` blames the part's equation line for the unknown name in x0.
-            "name.toml:7:",
+            // The unknown name is blamed on x0's line.
+            "name.toml:8:",
         ),
         (
             "inf.toml",

@@ -550,6 +550,26 @@ fn expression_errors_point_at_the_key() {
 }
 
 #[test]
+fn an_unknown_name_in_an_initial_value_points_at_its_key() {
+    for (key, text) in [
+        ("x0", "x0 = \"q0\"\nv0 = \"0\""),
+        ("v0", "x0 = \"1\"\nv0 = \"w0\""),
+    ] {
+        let file = format!(
+            "id = \"u\"\ntitle = \"U\"\n\n[[part]]\nid = \"x\"\nkind = \"function\"\nequation = \"x'' + 4x = 0\"\n{text}\n"
+        );
+        let exercise = parse_exercise("u.toml", &file).expect("reads");
+        let error = oscillate::grade::prepare::prepare(&exercise)
+            .err()
+            .expect("the name has no value");
+        let line = exercise.parts[0].line_of(key);
+        let message = error.to_string();
+        assert!(message.starts_with(&format!("u.toml:{line}:")), "{message}");
+        assert!(message.contains(&format!("{key} = ")), "{message}");
+    }
+}
+
+#[test]
 fn hostile_input_never_panics() {
     // Truncations and byte flips of a real file must give Ok or Err, never a panic.
     let text = std::fs::read_to_string(format!("{EXERCISES}/p3.toml")).unwrap();

@@ -113,6 +113,8 @@ fn blamed_key(error: &PrepareError, default: &str) -> String {
         PrepareError::Parse { what, .. } if what.contains("x0") => "x0".to_string(),
         PrepareError::Parse { what, .. } if what.contains("v0") => "v0".to_string(),
         PrepareError::Parse { what, .. } if what.contains("param") => "params".to_string(),
+        PrepareError::Invalid(why) if why.starts_with("x0 = ") => "x0".to_string(),
+        PrepareError::Invalid(why) if why.starts_with("v0 = ") => "v0".to_string(),
         _ => default.to_string(),
     }
 }

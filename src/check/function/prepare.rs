@@ -149,9 +149,21 @@ impl PreparedFunction {
         })?;
         let leftover = particular.symbols();
         if let Some(name) = leftover.iter().find(|s| s.as_str() != "t") {
-            return Err(PrepareError::Invalid(format!(
-                "the reference still contains `{name}`; give it a value or a range"
-            )));
+            // Said of the initial value that brought the name in, when one did, so
+            // that the error points at its key.
+            let uses = |value: &Option<Expr>| {
+                value
+                    .as_ref()
+                    .is_some_and(|v| v.symbols().iter().any(|s| s == name))
+            };
+            let message = if uses(&solution.x0) {
+                format!("x0 = `{x0}` uses `{name}`, which has no value; give it one (params) or draw it")
+            } else if uses(&solution.v0) {
+                format!("v0 = `{v0}` uses `{name}`, which has no value; give it one (params) or draw it")
+            } else {
+                format!("the reference still contains `{name}`; give it a value or a range")
+            };
+            return Err(PrepareError::Invalid(message));
         }
         let constant = |e: &Expr, what: &str| -> Result<f64, PrepareError> {
             eval_real(e, &Default::default())
