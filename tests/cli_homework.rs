@@ -81,6 +81,20 @@ fn show_and_key_a_students_version() {
     assert_eq!(key.status.code(), Some(0), "{}", text(&key.stderr));
     let key = text(&key.stdout);
     assert!(key.contains("for s001: m = "), "{key}");
+    // A number part's formula, then the same with the student's numbers written
+    // in (exactly: a root or π left as they are), then its value.
+    let period = key
+        .lines()
+        .skip_while(|l| !l.starts_with("== T:"))
+        .nth(1)
+        .expect("the period's key line");
+    let (formula, rest) = period.split_once(" = ").expect(period);
+    assert_eq!(formula, "2*pi/sqrt(k/m - c^2/(4*m^2))", "{period}");
+    assert!(
+        rest.contains('π') && rest.contains(" ≈ ") && rest.ends_with(" s"),
+        "{period}"
+    );
+    assert!(!rest.contains('m') && !rest.contains('k'), "{period}");
     assert!(
         key.contains("(8.5.31)") && key.contains("underdamped"),
         "{key}"

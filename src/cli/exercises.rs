@@ -253,7 +253,10 @@ fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) -> String {
         }
         PartSpec::Number { answer, unit, .. } => match number_value_with(answer, values) {
             Ok(v) => format!(
-                "{answer} ≈ {}{}\n",
+                "{answer}{} ≈ {}{}\n",
+                with_numbers(answer, values)
+                    .map(|w| format!(" = {w}"))
+                    .unwrap_or_default(),
                 render::text::significant(v),
                 unit.as_ref().map(|u| format!(" {u}")).unwrap_or_default()
             ),
@@ -479,4 +482,25 @@ fn sheets(
         dir.display()
     ));
     Ok(())
+}
+
+/// A number part's formula with the student's numbers written in, exactly
+/// (`2*pi*sqrt(m/k)` with m = 1, k = 4 is `π`), for the key; `None` when the
+/// formula uses no drawn name, or the result is too long to help.
+fn with_numbers(answer: &str, values: &BTreeMap<String, Expr>) -> Option<String> {
+    use oscillate::syntax::{read_expression, Context, Mode};
+    let known: Vec<&str> = values.keys().map(String::as_str).collect();
+    let formula = read_expression(answer, &Context::new(Mode::Expression, &known))
+        .ok()?
+        .value;
+    if !formula
+        .symbols()
+        .iter()
+        .any(|s| values.contains_key(s.as_str()))
+    {
+        return None;
+    }
+    let exact = oscillate::symbolic::simplify::simplify(&formula.substitute(values));
+    let text = unicode(&exact);
+    (text.chars().count() <= 80).then_some(text)
 }
