@@ -22,17 +22,7 @@ use std::collections::HashMap;
 /// The derivative itself is not metered (simplifying it is, within
 /// [`CALL_WORK`](super::budget::CALL_WORK)); use [`differentiate_within`] for what people typed.
 pub fn differentiate(e: &Expr, var: &str, independent: &str) -> Expr {
-    let unmetered = Budget::new(u64::MAX);
-    let dx = Dx {
-        var,
-        independent,
-        budget: &unmetered,
-    };
-    match dx.derive(e) {
-        Ok(d) => simplify::simplify(&d),
-        // An unlimited budget does not run out.
-        Err(OutOfWork) => Expr::int(0),
-    }
+    simplify::simplify(&derivative_for_evaluation(e, var, independent))
 }
 
 /// The derivative of `e` as the differentiation rules build it, not

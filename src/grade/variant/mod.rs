@@ -513,13 +513,16 @@ impl Drawer {
 
     /// Whether every computed value is finite at `index`.
     fn computed_finite(&self, index: &[u64]) -> bool {
-        let floats: Vec<f64> = self
-            .drawn
+        self.computed_finite_at(&self.floats_at(index), &mut Scratch::default())
+    }
+
+    /// The drawn values at grid `index` as doubles, in the order of `drawn`.
+    fn floats_at(&self, index: &[u64]) -> Vec<f64> {
+        self.drawn
             .iter()
             .zip(index)
             .map(|(&i, &k)| self.float_value(i, k))
-            .collect();
-        self.computed_finite_at(&floats, &mut Scratch::default())
+            .collect()
     }
 
     /// [`Drawer::computed_finite`] with the drawn values as doubles.
@@ -561,13 +564,7 @@ impl Drawer {
     /// Whether the combination at `index` satisfies every condition and gives finite
     /// computed values.
     fn accepts(&self, index: &[u64]) -> bool {
-        let floats: Vec<f64> = self
-            .drawn
-            .iter()
-            .zip(index)
-            .map(|(&i, &k)| self.float_value(i, k))
-            .collect();
-        self.accepts_at(index, &floats, &mut Scratch::default())
+        self.accepts_at(index, &self.floats_at(index), &mut Scratch::default())
     }
 
     /// [`Drawer::accepts`] with the drawn values at `index` given as doubles
