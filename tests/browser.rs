@@ -158,6 +158,38 @@ impl Browser {
         self.session_call("POST", &format!("/element/{e}/click"), Some(json!({})));
     }
 
+    /// Clicks `css` once it has stayed in one place for half a second.
+    /// WebDriver clicks at the point where the element was when the command
+    /// arrived; live readings arriving just then push a form's button down and
+    /// the click lands beside it (three times in CI, the page showing the
+    /// filled form and no result). A person clicks what they see settled.
+    #[track_caller]
+    fn click_when_still(&self, css: &str) {
+        let script = format!(
+            "const r = document.querySelector({})?.getBoundingClientRect(); \
+             return r ? [r.x, r.y, r.width, r.height].join(',') : null;",
+            json!(css)
+        );
+        let started = Instant::now();
+        let mut last = Value::Null;
+        let mut same = 0;
+        while same < 5 {
+            let now = self.run(&script);
+            same = if !now.is_null() && now == last {
+                same + 1
+            } else {
+                0
+            };
+            last = now;
+            assert!(
+                started.elapsed() < WAIT,
+                "{css} did not stop moving (last at {last})"
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        self.click(css);
+    }
+
     fn run(&self, script: &str) -> Value {
         self.session_call(
             "POST",
@@ -312,7 +344,7 @@ fn the_page_in_a_browser() {
         "the reading of x'(0)",
         "document.querySelector('#v0-reading math')",
     );
-    b.click("#solve-form button[type=submit]");
+    b.click_when_still("#solve-form button[type=submit]");
     b.wait_for("the regime", "document.querySelector('#regime')");
     assert_eq!(b.text("#regime"), "overdamped");
     let roots = b.run("return document.querySelectorAll('ul.roots li math').length;");
@@ -354,7 +386,7 @@ fn the_page_in_a_browser() {
         "the answer's reading",
         "document.querySelector('#answer-reading math')",
     );
-    b.click("#practice-form button[type=submit]");
+    b.click_when_still("#practice-form button[type=submit]");
     b.wait_for("the verdict", "document.querySelector('#verdict')");
     assert!(b.text("#verdict").contains("wrong"));
     let feedback = b.text("#feedback");
@@ -385,7 +417,7 @@ fn the_page_in_a_browser() {
         "the probe's diagnostic",
         "document.querySelector('#equation-reading .diag')",
     );
-    b.click("#solve-form button[type=submit]");
+    b.click_when_still("#solve-form button[type=submit]");
     b.wait_for(
         "the probe's error",
         "document.querySelector('#result .error')",
@@ -411,7 +443,7 @@ fn the_page_in_a_browser() {
 
     // Pendulum: the table and both plots.
     b.goto(&format!("{base}/pendulum"));
-    b.click("#pendulum-form button[type=submit]");
+    b.click_when_still("#pendulum-form button[type=submit]");
     b.wait_for("the periods", "document.querySelector('#periods')");
     assert_eq!(
         b.run("return document.querySelectorAll('#periods tbody tr').length;"),
@@ -429,7 +461,7 @@ fn the_page_in_a_browser() {
     b.goto(&format!("{base}/grade"));
     b.type_into("#exercise-files", &p3.display().to_string());
     b.type_into("#submissions-file", &class.display().to_string());
-    b.click("#grade-form button[type=submit]");
+    b.click_when_still("#grade-form button[type=submit]");
     b.wait_for("the report", "document.querySelector('#report tbody tr')");
     let summary = b.text("#class-summary");
     assert!(summary.contains("students"), "{summary}");
