@@ -250,7 +250,7 @@ fn profile(exercises: &[PreparedExercise]) {
     for e in exercises {
         for p in &e.parts {
             if let Reference::Function(f) = &p.reference {
-                let answer = f.read(&f.reference_text).expect("reference reads");
+                let answer = f.read(&f.reference_text()).expect("reference reads");
                 let n = 2000;
                 let start = std::time::Instant::now();
                 for i in 0..n {

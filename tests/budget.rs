@@ -388,7 +388,7 @@ fn the_section_closed_forms_use_a_sliver_of_the_budget() {
         for part in &exercise.parts {
             if let Reference::Function(f) = &part.reference {
                 let budget = Budget::answer();
-                f.read_within(&f.reference_text, &budget)
+                f.read_within(&f.reference_text(), &budget)
                     .unwrap_or_else(|e| panic!("{} {}: {e}", exercise.id, part.id));
                 most = most.max(budget.used());
             }

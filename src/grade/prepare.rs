@@ -9,7 +9,7 @@ use super::exercise::{Exercise, ExerciseError, PartSpec};
 use super::variant::{Drawer, Variants};
 use crate::check::equation::PreparedEquation;
 use crate::check::formula::PreparedFormula;
-use crate::check::function::{FunctionSpec, PreparedFunction};
+use crate::check::function::{FunctionSpec, PreparedFunction, SolvedInLetters};
 use crate::check::general::PreparedGeneral;
 use crate::check::number::{check_number_spec, MissingUnit, NumberSpec};
 use crate::check::regime::check_regime;
@@ -178,6 +178,19 @@ pub fn prepare_part_with(
     values: &BTreeMap<String, Expr>,
     solves: &RecentSolves,
 ) -> Result<PreparedPart, ExerciseError> {
+    prepare_part_drawn(exercise, index, values, solves, None)
+}
+
+/// [`prepare_part_with`] for one student's draw, a function part's reference
+/// bound from its equation solved in the drawn `letters` when they are given
+/// (see [`SolvedInLetters`]).
+pub fn prepare_part_drawn(
+    exercise: &Exercise,
+    index: usize,
+    values: &BTreeMap<String, Expr>,
+    solves: &RecentSolves,
+    letters: Option<&SolvedInLetters>,
+) -> Result<PreparedPart, ExerciseError> {
     let part = &exercise.parts[index];
     let tolerance = part.tolerance_or_default();
     let seed = [exercise.id.as_str(), part.id.as_str()];
@@ -208,8 +221,11 @@ pub fn prepare_part_with(
             } else {
                 "equation"
             };
-            let prepared = PreparedFunction::prepare(&spec, &seed)
-                .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, key), e))?;
+            let prepared = match letters {
+                Some(letters) => PreparedFunction::prepare_drawn(&spec, &seed, letters, values),
+                None => PreparedFunction::prepare(&spec, &seed),
+            }
+            .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, key), e))?;
             Reference::Function(prepared)
         }
         PartSpec::Formula {

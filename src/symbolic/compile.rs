@@ -642,10 +642,441 @@ impl Program {
     }
 }
 
+/// The value of a register of a program being bound: a constant (not yet
+/// given a register of the bound program) or a register of it.
+#[derive(Clone, Copy)]
+enum Bound {
+    Constant(Scaled),
+    Register(Reg),
+}
+
+/// Writes a bound program: the operations that still depend on a free
+/// variable, over registers renumbered as they are emitted.
+struct Binder {
+    bound: Program,
+    /// For each register of `program`, once reached.
+    values: Vec<Option<Bound>>,
+    /// The new index of each free variable of `program`.
+    free: Vec<Option<u32>>,
+    /// The operations emitted, for sharing equal ones.
+    emitted: HashMap<OpKey, Reg, std::hash::BuildHasherDefault<FxHasher>>,
+    /// Reused lists of an n-ary operation's operands.
+    varying: Vec<Reg>,
+    regs: Vec<Reg>,
+}
+
+/// What identifies an operation of a bound program, for finding an equal
+/// one emitted before: its kind, its registers or variable, and its
+/// constant's bits (an n-ary operation's operands are compared as a list).
+type OpKey = (u8, u64, u64, u64);
+
+fn op_key(op: &Op, operands: &[Reg]) -> OpKey {
+    let bits = |c: Scaled| (c.m.to_bits(), c.s.to_bits());
+    let list = |from: u32, to: u32| {
+        let mut h = FxHasher::default();
+        for &r in operands.get(from as usize..to as usize).unwrap_or(&[]) {
+            h.add(u64::from(r));
+        }
+        h.finish()
+    };
+    match *op {
+        Op::Const(c) => (0, 0, bits(c).0, bits(c).1),
+        Op::Load(i) => (1, u64::from(i), 0, 0),
+        Op::LoadMul(i, c) => (2, u64::from(i), bits(c).0, bits(c).1),
+        Op::Add(from, to) => (3, list(from, to), u64::from(to - from), 0),
+        Op::Mul(from, to) => (4, list(from, to), u64::from(to - from), 0),
+        Op::Add2(a, b) => (5, u64::from(a), u64::from(b), 0),
+        Op::Mul2(a, b) => (6, u64::from(a), u64::from(b), 0),
+        Op::Powi(a, n) => (7, u64::from(a), n as u64, 0),
+        Op::Pow(a, b) => (8, u64::from(a), u64::from(b), 0),
+        Op::Sqrt(a) => (9, u64::from(a), 0, 0),
+        Op::Recip(a) => (10, u64::from(a), 0, 0),
+        Op::Call(f, a) => (11, u64::from(a), f as u64, 0),
+        Op::MulConst(a, c) => (12, u64::from(a), bits(c).0, bits(c).1),
+        Op::AddConst(a, c) => (13, u64::from(a), bits(c).0, bits(c).1),
+    }
+}
+
+impl Binder {
+    /// Emits `op`, or returns the register of an equal operation emitted
+    /// before (binding makes equal operations of different letters: the
+    /// derivative's `√(4km − c²)·t/(2m)` and the motion's are one `3.95·t`).
+    fn push(&mut self, op: Op) -> Reg {
+        let key = op_key(&op, &self.bound.operands);
+        // Operations with an operand list compare equal by hash only when
+        // the lists are equal too.
+        let same = |found: Reg, bound: &Program| match (bound.code[found as usize], op) {
+            (Op::Add(f1, t1), Op::Add(f2, t2)) | (Op::Mul(f1, t1), Op::Mul(f2, t2)) => {
+                bound.operands[f1 as usize..t1 as usize] == bound.operands[f2 as usize..t2 as usize]
+            }
+            _ => true,
+        };
+        if let Some(&found) = self.emitted.get(&key) {
+            if same(found, &self.bound) {
+                return found;
+            }
+        }
+        self.bound.code.push(op);
+        let reg = (self.bound.code.len() - 1) as Reg;
+        self.emitted.insert(key, reg);
+        reg
+    }
+
+    /// A register holding `old`'s value, emitting a constant's the first
+    /// time it is needed as one.
+    fn register(&mut self, old: Reg) -> Reg {
+        match self.values[old as usize] {
+            Some(Bound::Register(r)) => r,
+            Some(Bound::Constant(c)) => {
+                let r = self.push(Op::Const(c));
+                self.values[old as usize] = Some(Bound::Register(r));
+                r
+            }
+            None => self.push(Op::Const(Scaled::new(f64::NAN))),
+        }
+    }
+
+    fn constant(&self, old: Reg) -> Option<Scaled> {
+        match self.values[old as usize] {
+            Some(Bound::Constant(c)) => Some(c),
+            _ => None,
+        }
+    }
+
+    /// A sum or product of `operands`: its constant operands folded into
+    /// one, applied with a single fused operation, as the compiler does.
+    fn n_ary(&mut self, operands: &[Reg], is_sum: bool) -> Reg {
+        let neutral = Scaled::new(if is_sum { 0.0 } else { 1.0 });
+        let mut folded: Option<Scaled> = None;
+        let mut varying = std::mem::take(&mut self.varying);
+        varying.clear();
+        for &old in operands {
+            match self.constant(old) {
+                Some(c) => {
+                    let acc = folded.unwrap_or(neutral);
+                    folded = Some(if is_sum { acc.add(c) } else { acc.mul(c) });
+                }
+                None => varying.push(old),
+            }
+        }
+        let folded = folded.filter(|c| *c != neutral);
+        let mut regs = std::mem::take(&mut self.regs);
+        regs.clear();
+        for &old in &varying {
+            let r = self.register(old);
+            regs.push(r);
+        }
+        self.varying = varying;
+        let reg = self.n_ary_of(&regs, folded, is_sum, neutral);
+        self.regs = regs;
+        reg
+    }
+
+    /// The sum or product of the registers `regs` and the constant `folded`.
+    fn n_ary_of(
+        &mut self,
+        regs: &[Reg],
+        folded: Option<Scaled>,
+        is_sum: bool,
+        neutral: Scaled,
+    ) -> Reg {
+        if let (&[one], Some(c), false) = (regs, folded, is_sum) {
+            return self.scale(one, c);
+        }
+        let mut reg = match regs {
+            [] => self.push(Op::Const(neutral)),
+            [one] => *one,
+            &[a, b] => self.push(if is_sum {
+                Op::Add2(a, b)
+            } else {
+                Op::Mul2(a, b)
+            }),
+            _ => {
+                let from = self.bound.operands.len() as u32;
+                self.bound.operands.extend_from_slice(regs);
+                let to = self.bound.operands.len() as u32;
+                self.push(if is_sum {
+                    Op::Add(from, to)
+                } else {
+                    Op::Mul(from, to)
+                })
+            }
+        };
+        if let Some(c) = folded {
+            reg = if is_sum {
+                self.push(Op::AddConst(reg, c))
+            } else {
+                self.scale(reg, c)
+            };
+        }
+        reg
+    }
+
+    /// `reg` times the constant `c`, folded into the load or the scaling
+    /// that wrote `reg` (`(x·c1)·c` is one operation, as the compiler makes
+    /// `c·t` from numbers); what is left unread is dropped at the end.
+    fn scale(&mut self, reg: Reg, c: Scaled) -> Reg {
+        match self.bound.code[reg as usize] {
+            Op::LoadMul(i, c1) => self.push(Op::LoadMul(i, c1.mul(c))),
+            Op::Load(i) => self.push(Op::LoadMul(i, c)),
+            Op::MulConst(x, c1) => self.push(Op::MulConst(x, c1.mul(c))),
+            _ => self.push(Op::MulConst(reg, c)),
+        }
+    }
+}
+
+impl Program {
+    /// The program of output `index` alone (its operations, none of the
+    /// others'); `None` when there is no such output.
+    pub fn output(&self, index: usize) -> Option<Program> {
+        let reg = *self.outputs.get(index)?;
+        Some(
+            Program {
+                code: self.code.clone(),
+                operands: self.operands.clone(),
+                outputs: vec![reg],
+                variables: self.variables.clone(),
+            }
+            .without_dead_code(),
+        )
+    }
+
+    /// This program without the operations no output reads, its registers
+    /// renumbered.
+    fn without_dead_code(self) -> Program {
+        let n = self.code.len();
+        let mut live = vec![false; n];
+        for &r in &self.outputs {
+            live[r as usize] = true;
+        }
+        for i in (0..n).rev() {
+            if live[i] {
+                self.each_operand(i, |r| live[r as usize] = true);
+            }
+        }
+        let mut renumbered = vec![0 as Reg; n];
+        let mut out = Program {
+            code: Vec::with_capacity(n),
+            operands: Vec::new(),
+            outputs: Vec::with_capacity(self.outputs.len()),
+            variables: self.variables.clone(),
+        };
+        for (i, op) in self.code.iter().enumerate() {
+            if !live[i] {
+                continue;
+            }
+            let r = |x: Reg| renumbered[x as usize];
+            let op = match *op {
+                Op::Add(from, to) | Op::Mul(from, to) => {
+                    let start = out.operands.len() as u32;
+                    for &x in &self.operands[from as usize..to as usize] {
+                        out.operands.push(r(x));
+                    }
+                    let end = out.operands.len() as u32;
+                    if matches!(op, Op::Add(..)) {
+                        Op::Add(start, end)
+                    } else {
+                        Op::Mul(start, end)
+                    }
+                }
+                Op::Add2(a, b) => Op::Add2(r(a), r(b)),
+                Op::Mul2(a, b) => Op::Mul2(r(a), r(b)),
+                Op::Pow(a, b) => Op::Pow(r(a), r(b)),
+                Op::Powi(a, k) => Op::Powi(r(a), k),
+                Op::Sqrt(a) => Op::Sqrt(r(a)),
+                Op::Recip(a) => Op::Recip(r(a)),
+                Op::Call(f, a) => Op::Call(f, r(a)),
+                Op::MulConst(a, c) => Op::MulConst(r(a), c),
+                Op::AddConst(a, c) => Op::AddConst(r(a), c),
+                other @ (Op::Const(_) | Op::Load(_) | Op::LoadMul(..)) => other,
+            };
+            renumbered[i] = out.code.len() as Reg;
+            out.code.push(op);
+        }
+        out.outputs = self
+            .outputs
+            .iter()
+            .map(|&x| renumbered[x as usize])
+            .collect();
+        out
+    }
+
+    /// Calls `f` with each register operation `i` reads.
+    fn each_operand(&self, i: usize, mut f: impl FnMut(Reg)) {
+        match self.code[i] {
+            Op::Const(_) | Op::Load(_) | Op::LoadMul(..) => {}
+            Op::Add(from, to) | Op::Mul(from, to) => {
+                for &r in self.operands.get(from as usize..to as usize).unwrap_or(&[]) {
+                    f(r);
+                }
+            }
+            Op::Add2(a, b) | Op::Mul2(a, b) | Op::Pow(a, b) => {
+                f(a);
+                f(b);
+            }
+            Op::Powi(a, _)
+            | Op::Sqrt(a)
+            | Op::Recip(a)
+            | Op::Call(_, a)
+            | Op::MulConst(a, _)
+            | Op::AddConst(a, _) => f(a),
+        }
+    }
+}
+
+impl Program {
+    /// This program with some of its variables given values (`values`, one
+    /// per variable, `None` for one that stays free): every operation that
+    /// reads only bound variables is computed once, here, in the extended
+    /// range, and what is left reads the free variables, in their order.
+    ///
+    /// This is how a class with per-student numbers evaluates one
+    /// reference: the part's solution in letters is compiled once, and each
+    /// student's draw binds the letters to that student's numbers, leaving a
+    /// program of t as cheap to evaluate as one compiled from numbers (no
+    /// solve, simplification or compilation per student).
+    pub fn bind(&self, values: &[Option<f64>]) -> Program {
+        let mut free = Vec::with_capacity(self.variables.len());
+        let mut variables = Vec::new();
+        for (i, name) in self.variables.iter().enumerate() {
+            if values.get(i).copied().flatten().is_none() {
+                free.push(Some(variables.len() as u32));
+                variables.push(name.clone());
+            } else {
+                free.push(None);
+            }
+        }
+        // The bound values everywhere (the free variables NaN: what depends
+        // on them is not read).
+        let given: Vec<f64> = (0..self.variables.len())
+            .map(|i| values.get(i).copied().flatten().unwrap_or(f64::NAN))
+            .collect();
+        let mut computed = Vec::with_capacity(self.code.len());
+        self.eval_scaled(&given, &mut computed);
+        // Which registers depend on a free variable.
+        let mut varies = vec![false; self.code.len()];
+        for (i, op) in self.code.iter().enumerate() {
+            let reads = |r: Reg| varies.get(r as usize).copied().unwrap_or(false);
+            let operands = |from: u32, to: u32| {
+                self.operands
+                    .get(from as usize..to as usize)
+                    .unwrap_or(&[])
+                    .iter()
+                    .any(|&r| reads(r))
+            };
+            varies[i] = match *op {
+                Op::Const(_) => false,
+                Op::Load(v) | Op::LoadMul(v, _) => {
+                    free.get(v as usize).is_some_and(Option::is_some)
+                }
+                Op::Add(from, to) | Op::Mul(from, to) => operands(from, to),
+                Op::Add2(a, b) | Op::Mul2(a, b) | Op::Pow(a, b) => reads(a) || reads(b),
+                Op::Powi(a, _)
+                | Op::Sqrt(a)
+                | Op::Recip(a)
+                | Op::Call(_, a)
+                | Op::MulConst(a, _)
+                | Op::AddConst(a, _) => reads(a),
+            };
+        }
+        // Which registers the outputs need: constants end a chain.
+        let mut live = vec![false; self.code.len()];
+        for &r in &self.outputs {
+            if let Some(l) = live.get_mut(r as usize) {
+                *l = true;
+            }
+        }
+        for i in (0..self.code.len()).rev() {
+            if live[i] && varies[i] {
+                self.each_operand(i, |r| {
+                    if let Some(l) = live.get_mut(r as usize) {
+                        *l = true;
+                    }
+                });
+            }
+        }
+        let mut binder = Binder {
+            bound: Program {
+                code: Vec::new(),
+                operands: Vec::new(),
+                outputs: Vec::with_capacity(self.outputs.len()),
+                variables,
+            },
+            values: vec![None; self.code.len()],
+            free,
+            emitted: HashMap::with_capacity_and_hasher(self.code.len(), Default::default()),
+            varying: Vec::new(),
+            regs: Vec::new(),
+        };
+        for (i, op) in self.code.iter().enumerate() {
+            if !live[i] {
+                continue;
+            }
+            if !varies[i] {
+                binder.values[i] = Some(Bound::Constant(computed[i]));
+                continue;
+            }
+            let free_index = |v: u32| binder.free[v as usize].unwrap_or(0);
+            let reg = match *op {
+                Op::Const(c) => binder.push(Op::Const(c)),
+                Op::Load(v) => {
+                    let index = free_index(v);
+                    binder.push(Op::Load(index))
+                }
+                Op::LoadMul(v, c) => {
+                    let index = free_index(v);
+                    binder.push(Op::LoadMul(index, c))
+                }
+                Op::Add(from, to) | Op::Mul(from, to) => {
+                    let operands = self.operands[from as usize..to as usize].to_vec();
+                    binder.n_ary(&operands, matches!(op, Op::Add(..)))
+                }
+                Op::Add2(a, b) => binder.n_ary(&[a, b], true),
+                Op::Mul2(a, b) => binder.n_ary(&[a, b], false),
+                Op::MulConst(a, c) => {
+                    let a = binder.register(a);
+                    binder.scale(a, c)
+                }
+                Op::AddConst(a, c) => {
+                    let a = binder.register(a);
+                    binder.push(Op::AddConst(a, c))
+                }
+                Op::Powi(a, n) => {
+                    let a = binder.register(a);
+                    binder.push(Op::Powi(a, n))
+                }
+                Op::Sqrt(a) => {
+                    let a = binder.register(a);
+                    binder.push(Op::Sqrt(a))
+                }
+                Op::Recip(a) => {
+                    let a = binder.register(a);
+                    binder.push(Op::Recip(a))
+                }
+                Op::Call(f, a) => {
+                    let a = binder.register(a);
+                    binder.push(Op::Call(f, a))
+                }
+                Op::Pow(a, b) => {
+                    let (a, b) = (binder.register(a), binder.register(b));
+                    binder.push(Op::Pow(a, b))
+                }
+            };
+            binder.values[i] = Some(Bound::Register(reg));
+        }
+        for &r in &self.outputs {
+            let reg = binder.register(r);
+            binder.bound.outputs.push(reg);
+        }
+        binder.bound.without_dead_code()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::syntax::{read_answer, Context, Mode};
+    use std::collections::BTreeMap;
 
     fn program(text: &str) -> Program {
         let e = read_answer(text, &Context::new(Mode::Answer, &[]))
@@ -687,6 +1118,98 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_bound_program_computes_what_the_whole_program_does() {
+        use crate::symbolic::diff::differentiate;
+        // The underdamped case of m x'' + c x' + k x = 0 in letters, with
+        // its velocity, as a class with variants compiles it once.
+        let e = read_answer(
+            "exp(-c*t/(2*m))*(x0*cos(sqrt(4*k*m - c^2)*t/(2*m)) + c*x0*sin(sqrt(4*k*m - c^2)*t/(2*m))/sqrt(4*k*m - c^2))",
+            &Context::new(Mode::Answer, &["c", "m", "k", "x0"]),
+        )
+        .unwrap()
+        .value;
+        let v = differentiate(&e, "t", "t");
+        let names = ["t", "m", "c", "k", "x0"];
+        let all = Program::compile_all(&[&e, &v], &names, &Budget::new(u64::MAX)).unwrap();
+        let (m, c, k, x0) = (2.5, 3.0, 40.0, -1.5);
+        let exact = [
+            ("m", Expr::frac(5, 2)),
+            ("c", Expr::int(3)),
+            ("k", Expr::int(40)),
+            ("x0", Expr::frac(-3, 2)),
+        ];
+        let bound = all.bind(&[None, Some(m), Some(c), Some(k), Some(x0)]);
+        assert_eq!(bound.variables(), ["t".to_string()]);
+        assert_eq!(bound.outputs(), 2);
+        // Only the operations of t are left (the letters' values, α and the
+        // constants are computed once).
+        let numbers: BTreeMap<String, Expr> =
+            exact.into_iter().map(|(n, v)| (n.to_string(), v)).collect();
+        let (en, vn) = (e.substitute(&numbers), v.substitute(&numbers));
+        let from_numbers =
+            Program::compile_all(&[&en, &vn], &["t"], &Budget::new(u64::MAX)).unwrap();
+        assert!(
+            bound.len() <= from_numbers.len(),
+            "bound {} ops, compiled from the numbers {}, in letters {}",
+            bound.len(),
+            from_numbers.len(),
+            all.len()
+        );
+        let mut whole = all.new_stack();
+        let mut scratch = bound.new_stack();
+        for t in [0.0, 0.1, 1.7, 12.0, 2000.0] {
+            let (mut want, mut got) = ([f64::NAN; 2], [f64::NAN; 2]);
+            all.eval_all_with(&[t, m, c, k, x0], &mut whole, &mut want);
+            bound.eval_all_with(&[t], &mut scratch, &mut got);
+            // Relative to the envelope e^(−bt) (b = c/2m): a velocity of 0
+            // at t = 0 is 1e-16 one way or the other.
+            let envelope = (-c / (2.0 * m) * t).exp();
+            for (w, g) in want.iter().zip(got) {
+                assert!(
+                    (w - g).abs() <= 1e-13 * w.abs() + 1e-15 * envelope,
+                    "t = {t}: {w} vs {g}"
+                );
+            }
+        }
+        // Its first output alone is the motion without its velocity.
+        let position = bound.output(0).unwrap();
+        assert!(position.len() < bound.len());
+        for t in [0.0, 0.7, 5.0] {
+            let mut both = [f64::NAN; 2];
+            bound.eval_all_with(&[t], &mut scratch, &mut both);
+            assert_eq!(position.eval(&[t]).to_bits(), both[0].to_bits(), "t = {t}");
+        }
+        assert!(bound.output(2).is_none());
+        // Nothing bound: the same values.
+        let unbound = all.bind(&[None; 5]);
+        let mut out = [f64::NAN; 2];
+        unbound.eval_all_with(&[0.3, m, c, k, x0], &mut unbound.new_stack(), &mut out);
+        let mut want = [f64::NAN; 2];
+        all.eval_all_with(&[0.3, m, c, k, x0], &mut whole, &mut want);
+        assert_eq!(out, want);
+    }
+
+    #[test]
+    fn a_bound_constant_keeps_the_extended_range() {
+        // e^(800·a) overflows a double; bound, it stays a constant of the
+        // extended range and e^(800·a)·e^(−800·t) is exact at t = a.
+        let e = read_answer(
+            "exp(800*a)*exp(-800*t)",
+            &Context::new(Mode::Answer, &["a"]),
+        )
+        .unwrap()
+        .value;
+        let p = Program::compile(&e, &["t", "a"]).unwrap();
+        let bound = p.bind(&[None, Some(1.0)]);
+        let at = bound.eval(&[1.0]);
+        assert!((at - 1.0).abs() < 1e-12, "{at}");
+        // Everything bound: a constant program of no variables.
+        let constant = p.bind(&[Some(1.0), Some(1.0)]);
+        assert!(constant.variables().is_empty());
+        assert!((constant.eval(&[]) - 1.0).abs() < 1e-12);
     }
 
     #[test]

@@ -16,9 +16,12 @@
 //! shape), this file reads an answer (once per text), and `verdict.rs`
 //! compares it at a student's points and explains a mismatch.
 
+mod letters;
 mod prepare;
 pub(crate) mod shapes;
 mod verdict;
+
+pub use letters::SolvedInLetters;
 
 pub(crate) use prepare::draw_value;
 
@@ -83,7 +86,38 @@ struct Draw {
     v0: f64,
     scales: Vec<f64>,
     end: f64,
-    mistakes: Vec<WrongSolution>,
+    mistakes: Mistakes,
+}
+
+/// A draw's wrong solutions, the typical mistakes an answer that does not
+/// agree with the reference is compared with: listed when the draw is
+/// prepared, or when an answer first needs them (a student's draw of a class
+/// with variants, whose exact solve they need and most right answers never
+/// do).
+struct Mistakes {
+    listed: std::sync::OnceLock<Vec<WrongSolution>>,
+    list: Option<Box<dyn Fn() -> Vec<WrongSolution> + Send + Sync>>,
+}
+
+impl Mistakes {
+    fn now(list: Vec<WrongSolution>) -> Mistakes {
+        Mistakes {
+            listed: std::sync::OnceLock::from(list),
+            list: None,
+        }
+    }
+
+    fn later(list: impl Fn() -> Vec<WrongSolution> + Send + Sync + 'static) -> Mistakes {
+        Mistakes {
+            listed: std::sync::OnceLock::new(),
+            list: Some(Box::new(list)),
+        }
+    }
+
+    fn get(&self) -> &[WrongSolution] {
+        self.listed
+            .get_or_init(|| self.list.as_ref().map(|list| list()).unwrap_or_default())
+    }
 }
 
 /// A function part ready to check answers against.
@@ -96,11 +130,25 @@ pub struct PreparedFunction {
     dependent: String,
     tolerance: f64,
     partial_credit: bool,
-    /// The reference of the first draw, for display (`x(t) = …`).
-    pub reference_text: String,
+    /// The reference of the first draw, for display (see
+    /// [`PreparedFunction::reference_text`]).
+    reference_text: ReferenceText,
     /// The answers' derivatives, compiled once per template; shared by the
     /// references of one part's draws ([`PreparedFunction::share_templates`]).
     shapes: Arc<Shapes>,
+}
+
+/// How a reference is shown.
+enum ReferenceText {
+    /// As solved (or given).
+    Ready(String),
+    /// A student's draw of a class with variants: the regime's solution in
+    /// the drawn letters and the draw's values, written in when asked for
+    /// (grading never shows it).
+    Drawn {
+        particular: Arc<Expr>,
+        values: BTreeMap<String, Expr>,
+    },
 }
 
 /// An answer read and compiled once, for any number of students.
@@ -142,6 +190,16 @@ impl PreparedAnswer {
 }
 
 impl PreparedFunction {
+    /// The reference x(t) of the first draw, for display (`x(t) = …`).
+    pub fn reference_text(&self) -> String {
+        match &self.reference_text {
+            ReferenceText::Ready(text) => text.clone(),
+            ReferenceText::Drawn { particular, values } => ascii(
+                &crate::symbolic::simplify::simplify(&particular.substitute(values)),
+            ),
+        }
+    }
+
     /// The names an answer may use besides `t`.
     pub fn symbols(&self) -> &[String] {
         &self.symbols

@@ -1,7 +1,10 @@
 //! Preparing a function part: the reference solved (or read), its drawn
 //! parameter values, the size of its motion and its wrong variants.
 
-use super::{Draw, FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE, DRAWS, POINTS};
+use super::letters::SolvedInLetters;
+use super::{
+    Draw, FunctionSpec, Mistakes, PreparedFunction, ReferenceText, DEFAULT_TOLERANCE, DRAWS, POINTS,
+};
 use crate::check::diagnose::mistakes;
 use crate::check::points::sample_times;
 use crate::check::PrepareError;
@@ -107,25 +110,87 @@ impl PreparedFunction {
             draw.ode_times = sample_times(&draw.scales, draw.end, POINTS, &mut ode_rng);
             draws.push(draw);
         }
-        let mut fixed = BTreeMap::new();
-        for (name, text) in &spec.params {
-            let value = crate::syntax::read_expression(text, &Context::open(Mode::Expression))
-                .map_err(|e| parse_error(&format!("the value of `{name}`"), text, e))?
-                .value;
-            fixed.insert(name.clone(), value);
-        }
         Ok(PreparedFunction {
             symbols,
-            fixed,
+            fixed: fixed_values(spec)?,
             draws,
             dependent,
-            tolerance: if spec.tolerance > 0.0 {
-                spec.tolerance
-            } else {
-                DEFAULT_TOLERANCE
-            },
+            tolerance: tolerance_of(spec),
             partial_credit: spec.partial_credit,
-            reference_text,
+            reference_text: ReferenceText::Ready(reference_text),
+            shapes: Default::default(),
+        })
+    }
+
+    /// Prepares a part with an equation for one student's draw of a class
+    /// with variants: `spec` has the drawn `values` among its params, and
+    /// `letters` is the part's equation solved in the drawn letters. The
+    /// letters' solution of the draw's regime is bound to its numbers; a draw
+    /// they do not cover is solved with its numbers ([`Self::prepare`]).
+    /// Either way the reference, its size, points and x(0), x'(0) are those
+    /// of the student's numbers.
+    pub fn prepare_drawn(
+        spec: &FunctionSpec,
+        seed: &[&str],
+        letters: &SolvedInLetters,
+        values: &BTreeMap<String, Expr>,
+    ) -> Result<PreparedFunction, PrepareError> {
+        let (Some(equation), Some(x0), Some(v0), None, true) = (
+            &spec.equation,
+            &spec.x0,
+            &spec.v0,
+            &spec.answer,
+            spec.variables.is_empty(),
+        ) else {
+            return Self::prepare(spec, seed);
+        };
+        let Some(drawn) = letters.draw(values) else {
+            return Self::prepare(spec, seed);
+        };
+        let scales = crate::ode::scales::time_scales(&drawn.roots);
+        let end = spec
+            .until
+            .unwrap_or_else(|| crate::ode::scales::horizon(&scales, &drawn.roots));
+        let (size, velocity_size) =
+            compiled_motion_sizes(&drawn.motion, &scales, end, drawn.x0, drawn.v0);
+        let params: Vec<(String, String)> = spec
+            .params
+            .iter()
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect();
+        let (equation, x0_text, v0_text) = (equation.clone(), x0.clone(), v0.clone());
+        let (x0v, v0v) = (drawn.x0, drawn.v0);
+        let mistakes = Mistakes::later(move || {
+            solve_text(&equation, Some(&x0_text), Some(&v0_text), &params)
+                .map(|solution| mistakes(&solution, x0v, v0v))
+                .unwrap_or_default()
+        });
+        let mut ode_rng = Rng::new(seed_of(seed) ^ 0x6f64_6521);
+        let mut draw = Draw {
+            values: Vec::new(),
+            reference: drawn.reference,
+            size,
+            velocity_size,
+            ode: Some(drawn.ode),
+            ode_times: Vec::new(),
+            x0: drawn.x0,
+            v0: drawn.v0,
+            scales,
+            end,
+            mistakes,
+        };
+        draw.ode_times = sample_times(&draw.scales, draw.end, POINTS, &mut ode_rng);
+        Ok(PreparedFunction {
+            symbols: Vec::new(),
+            fixed: letters.fixed(values),
+            draws: vec![draw],
+            dependent: letters.dependent.clone(),
+            tolerance: tolerance_of(spec),
+            partial_credit: spec.partial_credit,
+            reference_text: ReferenceText::Drawn {
+                particular: drawn.particular,
+                values: values.clone(),
+            },
             shapes: Default::default(),
         })
     }
@@ -202,7 +267,7 @@ impl PreparedFunction {
             v0: v0v,
             scales,
             end,
-            mistakes: mistakes(&solution, x0v, v0v),
+            mistakes: Mistakes::now(mistakes(&solution, x0v, v0v)),
         };
         Ok((draw, solution.form.dependent.clone(), ascii(&particular)))
     }
@@ -248,9 +313,30 @@ impl PreparedFunction {
             v0,
             scales,
             end,
-            mistakes: Vec::new(),
+            mistakes: Mistakes::now(Vec::new()),
         };
         Ok((draw, ascii(&reference)))
+    }
+}
+
+/// The part's fixed values (its `params`, with a student's drawn values):
+/// an answer may use their names.
+fn fixed_values(spec: &FunctionSpec) -> Result<BTreeMap<String, Expr>, PrepareError> {
+    let mut fixed = BTreeMap::new();
+    for (name, text) in &spec.params {
+        let value = crate::syntax::read_expression(text, &Context::open(Mode::Expression))
+            .map_err(|e| parse_error(&format!("the value of `{name}`"), text, e))?
+            .value;
+        fixed.insert(name.clone(), value);
+    }
+    Ok(fixed)
+}
+
+fn tolerance_of(spec: &FunctionSpec) -> f64 {
+    if spec.tolerance > 0.0 {
+        spec.tolerance
+    } else {
+        DEFAULT_TOLERANCE
     }
 }
 
@@ -283,6 +369,18 @@ fn motion_sizes(
 ) -> Result<(f64, f64), PrepareError> {
     let motion = Program::compile_all(&[x, velocity], &["t"], &Budget::new(u64::MAX))
         .map_err(|err| PrepareError::Invalid(err.to_string()))?;
+    Ok(compiled_motion_sizes(&motion, scales, end, x0, v0))
+}
+
+/// [`motion_sizes`] of x(t) and x'(t) compiled as one program of t with two
+/// outputs.
+fn compiled_motion_sizes(
+    motion: &Program,
+    scales: &[f64],
+    end: f64,
+    x0: f64,
+    v0: f64,
+) -> (f64, f64) {
     let mut times = vec![0.0];
     for s in scales {
         let (lo, hi) = ((s / 10.0).ln(), (s * 3.0).min(end).max(s / 5.0).ln());
@@ -340,7 +438,7 @@ fn motion_sizes(
     } else {
         size
     };
-    Ok((size, velocity_size))
+    (size, velocity_size)
 }
 
 fn compile_t(e: &Expr) -> Result<Program, PrepareError> {

@@ -282,7 +282,7 @@ fn is_trivial(values: &[f64], scale: f64, tol: f64) -> bool {
 }
 
 fn diagnose(draw: &Draw, sample: &Sample, scale: f64, tol: f64) -> Option<crate::check::Mistake> {
-    for wrong in &draw.mistakes {
+    for wrong in draw.mistakes.get() {
         let agrees = sample
             .times
             .iter()

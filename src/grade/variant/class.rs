@@ -8,30 +8,65 @@
 //! exercise without a draw all do.
 
 use super::{Drawer, Variant};
+use crate::check::function::SolvedInLetters;
+use crate::grade::exercise::PartSpec;
 use crate::grade::exercise::{Exercise, ExerciseError};
 use crate::grade::prepare::{
-    prepare_part, prepare_part_with, PreparedExercise, PreparedPart, RECENT_SOLVES,
+    prepare_part, prepare_part_drawn, PreparedExercise, PreparedPart, RECENT_SOLVES,
 };
 use crate::ode::RecentSolves;
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashMap};
+use std::sync::OnceLock;
 
 /// The per-student versions of one exercise: its file and its drawer.
 pub struct Variants {
     exercise: Exercise,
     drawer: Drawer,
     relevant: Vec<Vec<usize>>,
+    /// Each function part's equation solved once in the drawn letters (when
+    /// first a student's reference is prepared), which every student's draw
+    /// binds to its numbers instead of solving them.
+    letters: Vec<OnceLock<Option<SolvedInLetters>>>,
 }
 
 impl Variants {
     /// The versions of `exercise`, drawn by `drawer`.
     pub fn new(exercise: Exercise, drawer: Drawer) -> Variants {
         let relevant = exercise.parts.iter().map(|p| drawer.relevant(p)).collect();
+        let letters = exercise.parts.iter().map(|_| OnceLock::new()).collect();
         Variants {
             exercise,
             drawer,
             relevant,
+            letters,
         }
+    }
+
+    /// Part `part`'s equation solved in the drawn letters, for a function
+    /// part with an equation and initial values (see [`SolvedInLetters`]).
+    fn letters(&self, part: usize) -> Option<&SolvedInLetters> {
+        self.letters
+            .get(part)?
+            .get_or_init(|| {
+                let PartSpec::Function {
+                    equation: Some(equation),
+                    x0: Some(x0),
+                    v0: Some(v0),
+                    answer: None,
+                    params,
+                    variables,
+                    ..
+                } = &self.exercise.parts.get(part)?.spec
+                else {
+                    return None;
+                };
+                if !variables.is_empty() {
+                    return None;
+                }
+                SolvedInLetters::new(equation, x0, v0, params, &self.drawer.names())
+            })
+            .as_ref()
     }
 
     /// The exercise as the file gives it.
@@ -80,7 +115,13 @@ impl Variants {
         variant: &Variant,
         solves: &RecentSolves,
     ) -> Result<PreparedPart, ExerciseError> {
-        prepare_part_with(&self.exercise, part, &variant.map(), solves)
+        prepare_part_drawn(
+            &self.exercise,
+            part,
+            &variant.map(),
+            solves,
+            self.letters(part),
+        )
     }
 }
 

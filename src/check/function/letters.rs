@@ -1,0 +1,572 @@
+//! A function part's reference solved once in the drawn letters, for a class
+//! whose students each have their own numbers.
+//!
+//! Solving m x'' + c x' + k x = 0 exactly, simplifying the solution and
+//! compiling it is most of what preparing a function part costs; a class with
+//! variants would do it once per student. Instead the part's equation is
+//! solved once with the drawn names left as letters (`m`, `c`, `k`, `x0`):
+//! the solution of each regime (the cases `c² > 4km`, `c² = 4km`,
+//! `c² < 4km`) is compiled, with its velocity, as a program of t and the
+//! letters. A student's draw then decides the regime exactly (b² − a² with
+//! that student's rationals), and binds the letters of that regime's program
+//! to the student's numbers ([`Program::bind`]): a program of t as cheap to
+//! evaluate as one compiled from the numbers.
+//!
+//! A draw the letters do not cover exactly as the solve of its numbers would
+//! is prepared the usual way, by that solve: where a coefficient's letter is
+//! not positive (the letters' solution assumes it is), where the regime is
+//! decided in floating point or within rounding of critical damping (where
+//! the solve of the numbers rewrites the form that evaluates accurately), or
+//! where the bound program does not start at the draw's x(0) and x'(0).
+//! The wrong solutions that feedback compares a wrong answer with are listed
+//! from the exact solve of the student's numbers, when an answer first needs
+//! them (see [`super::Mistakes`]).
+
+use crate::ode::{solve_text, Regime};
+use crate::symbolic::budget::Budget;
+use crate::symbolic::compile::Program;
+use crate::symbolic::diff::derivative_for_evaluation;
+use crate::symbolic::eval::eval_real;
+use crate::symbolic::simplify::simplify;
+use crate::symbolic::Expr;
+use crate::syntax::{read_expression, Context, Mode};
+use num_complex::Complex64;
+use std::cmp::Ordering;
+use std::collections::{BTreeMap, BTreeSet};
+use std::sync::Arc;
+
+/// One regime's solution in letters, compiled.
+struct Case {
+    regime: Regime,
+    /// x(t) and x'(t) (the reference and, with the velocity, the motion's
+    /// size).
+    motion: Program,
+    /// x(t), for display.
+    particular: Arc<Expr>,
+}
+
+/// A function part's equation solved with its drawn names as letters.
+pub struct SolvedInLetters {
+    /// The letters the solution reads, in the order of the programs'
+    /// variables after t.
+    names: Vec<String>,
+    /// Which of them the solution takes as positive (the coefficients'
+    /// letters: m, c, k and what they are made of).
+    positive: Vec<usize>,
+    /// m, c, k, b, a², x(0) and x'(0), as programs of the letters.
+    numbers: Program,
+    /// b² − a², b² and a² in letters, when the regime depends on them.
+    decided_by: Option<[Expr; 3]>,
+    cases: Vec<Case>,
+    /// The part's own `params`, read.
+    own: BTreeMap<String, Expr>,
+    /// The dependent variable's name.
+    pub(super) dependent: String,
+}
+
+/// What a draw's numbers make of the part's reference.
+pub(super) struct DrawnMotion {
+    /// x(t), bound to the draw.
+    pub(super) reference: Program,
+    /// x(t) and x'(t), bound.
+    pub(super) motion: Program,
+    /// x(0) and x'(0) as given.
+    pub(super) x0: f64,
+    pub(super) v0: f64,
+    /// m, c, k.
+    pub(super) ode: [f64; 3],
+    /// The characteristic roots, as numbers.
+    pub(super) roots: [Complex64; 2],
+    /// The regime's solution in letters, for display.
+    pub(super) particular: Arc<Expr>,
+}
+
+/// The outputs of [`SolvedInLetters::numbers`].
+const M: usize = 0;
+const C: usize = 1;
+const K: usize = 2;
+const B: usize = 3;
+const A2: usize = 4;
+const X0: usize = 5;
+const V0: usize = 6;
+
+/// A draw is taken from the letters only when b² − a² is further than this
+/// (relative to b² and |a²|) from zero, or exactly zero: nearer, the solve
+/// of the numbers may call decimals critically damped (within 1e-9), or
+/// write the overdamped motion in cosh and sinh (γ/b below 1e-3, that is
+/// b² − a² below 1e-6·b²; twice that, clear of rounding), forms the
+/// letters' cases do not have.
+const CLEAR_OF_CRITICAL: f64 = 2e-6;
+
+/// How closely a bound program must start at the draw's x(0) and x'(0),
+/// relative to the motion's size: a self-check of every draw.
+const START_AGREES: f64 = 1e-9;
+
+impl SolvedInLetters {
+    /// Solves `equation` with x(0) = `x0`, x'(0) = `v0`, the part's own
+    /// `params` substituted and the `drawn` names left as letters. `None`
+    /// when the letters' solution is of no use (it does not solve, leaves a
+    /// regime without a particular solution, or reads a name that is neither
+    /// t nor drawn): every draw is then solved with its numbers.
+    pub fn new(
+        equation: &str,
+        x0: &str,
+        v0: &str,
+        params: &BTreeMap<String, String>,
+        drawn: &[&str],
+    ) -> Option<SolvedInLetters> {
+        // The part's own values come before drawn ones of the same name (as
+        // the students' params have them).
+        let mut own = BTreeMap::new();
+        for (name, text) in params {
+            let value = read_expression(text, &Context::open(Mode::Expression)).ok()?;
+            own.insert(name.clone(), value.value);
+        }
+        let params: Vec<(String, String)> =
+            params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+        let solution = solve_text(equation, Some(x0), Some(v0), &params).ok()?;
+        let mut cases: Vec<(Regime, Expr)> = match (&solution.regime, &solution.particular) {
+            (Some(regime), Some(particular)) => vec![(*regime, particular.clone())],
+            (None, _) => solution
+                .cases
+                .iter()
+                .map(|case| Some((case.regime, case.particular.clone()?)))
+                .collect::<Option<_>>()?,
+            (Some(_), None) => return None,
+        };
+        // The undamped case of symbolic damping is c = 0, which a positive c
+        // never is.
+        if solution.regime.is_none() {
+            cases.retain(|(regime, _)| *regime != Regime::Undamped);
+        }
+        let form = &solution.form;
+        let q = &solution.q;
+        let numbers = [
+            form.m.clone(),
+            form.c.clone(),
+            form.k.clone(),
+            q.b.clone(),
+            q.a2.clone(),
+            solution.x0.clone()?,
+            solution.v0.clone()?,
+        ];
+        let mut read: BTreeSet<String> = BTreeSet::new();
+        for e in numbers.iter().chain(cases.iter().map(|(_, x)| x)) {
+            read.extend(e.symbols());
+        }
+        read.remove("t");
+        if read
+            .iter()
+            .any(|name| !drawn.contains(&name.as_str()) || own.contains_key(name))
+        {
+            return None;
+        }
+        let names: Vec<String> = read.into_iter().collect();
+        let mut coefficients = form.m.symbols();
+        coefficients.extend(form.c.symbols());
+        coefficients.extend(form.k.symbols());
+        let positive = names
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| coefficients.contains(*n))
+            .map(|(i, _)| i)
+            .collect();
+        let letters: Vec<&str> = names.iter().map(String::as_str).collect();
+        let with_t: Vec<&str> = std::iter::once("t")
+            .chain(letters.iter().copied())
+            .collect();
+        let unmetered = Budget::new(u64::MAX);
+        let numbers =
+            Program::compile_all(&numbers.iter().collect::<Vec<_>>(), &letters, &unmetered).ok()?;
+        let cases = cases
+            .into_iter()
+            .map(|(regime, x)| {
+                let velocity = derivative_for_evaluation(&x, "t", "t");
+                Some(Case {
+                    regime,
+                    motion: Program::compile_all(&[&x, &velocity], &with_t, &unmetered).ok()?,
+                    particular: Arc::new(x),
+                })
+            })
+            .collect::<Option<Vec<Case>>>()?;
+        let decided_by = solution
+            .regime
+            .is_none()
+            .then(|| [q.discriminant.clone(), q.b_squared.clone(), q.a2.clone()]);
+        Some(SolvedInLetters {
+            names,
+            positive,
+            numbers,
+            decided_by,
+            cases,
+            own,
+            dependent: form.dependent.clone(),
+        })
+    }
+
+    /// The values an answer may use by name for the drawn `values`: the
+    /// part's own and the drawn ones (as a student's params have them).
+    pub(super) fn fixed(&self, values: &BTreeMap<String, Expr>) -> BTreeMap<String, Expr> {
+        let mut fixed = self.own.clone();
+        for (name, value) in values {
+            fixed.entry(name.clone()).or_insert_with(|| value.clone());
+        }
+        fixed
+    }
+
+    /// The part's reference for the drawn `values` (every drawn name's exact
+    /// value), or `None` when that draw is to be solved with its numbers
+    /// (see the module's notes).
+    pub(super) fn draw(&self, values: &BTreeMap<String, Expr>) -> Option<DrawnMotion> {
+        let numbers: Vec<f64> = self
+            .names
+            .iter()
+            .map(|n| {
+                values
+                    .get(n)
+                    .and_then(|v| eval_real(v, &Default::default()).ok())
+            })
+            .collect::<Option<_>>()?;
+        if numbers.iter().any(|v| !v.is_finite())
+            || self.positive.iter().any(|&i| numbers[i] <= 0.0)
+        {
+            return None;
+        }
+        let mut at = [f64::NAN; 7];
+        self.numbers
+            .eval_all_with(&numbers, &mut self.numbers.new_stack(), &mut at);
+        if at.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let (b, a2) = (at[B], at[A2]);
+        let regime = match &self.decided_by {
+            None => self.cases.first()?.regime,
+            Some(exprs) => {
+                let gap = b * b - a2;
+                let scale = (b * b).max(a2.abs());
+                let sign = exact_sign(exprs, values)?;
+                // (NaN is not clear either.)
+                let clear = gap.abs() > CLEAR_OF_CRITICAL * scale;
+                if sign != Ordering::Equal && !clear {
+                    return None;
+                }
+                match sign {
+                    Ordering::Less => Regime::Underdamped,
+                    Ordering::Equal => Regime::CriticallyDamped,
+                    Ordering::Greater => Regime::Overdamped,
+                }
+            }
+        };
+        let case = self.cases.iter().find(|c| c.regime == regime)?;
+        let bound: Vec<Option<f64>> = std::iter::once(None)
+            .chain(numbers.iter().map(|&v| Some(v)))
+            .collect();
+        let motion = case.motion.bind(&bound);
+        let mut start = [f64::NAN; 2];
+        motion.eval_all_with(&[0.0], &mut motion.new_stack(), &mut start);
+        let [x0, v0] = [at[X0], at[V0]];
+        // The bound solution starts where the draw says, to within rounding
+        // of its terms: x0 and v0/ω for the position, v0 and ω·x0 for the
+        // velocity (ω = b + √|a²|, the motion's fastest rate).
+        let omega = b.abs() + a2.abs().sqrt();
+        let agree = |value: f64, given: f64, scale: f64| {
+            value.is_finite() && (value - given).abs() <= START_AGREES * scale
+        };
+        let position_scale = x0.abs() + v0.abs() / omega.max(f64::MIN_POSITIVE);
+        let velocity_scale = v0.abs() + x0.abs() * omega;
+        if !agree(start[0], x0, position_scale) || !agree(start[1], v0, velocity_scale) {
+            return None;
+        }
+        Some(DrawnMotion {
+            reference: motion.output(0)?,
+            motion,
+            x0: start[0],
+            v0,
+            ode: [at[M], at[C], at[K]],
+            roots: roots(regime, b, a2),
+            particular: Arc::clone(&case.particular),
+        })
+    }
+}
+
+/// The sign of b² − a² for these exact values, as the solve of the numbers
+/// decides it; `None` when that decision would not be exact.
+fn exact_sign(
+    [discriminant, b_squared, a2]: &[Expr; 3],
+    values: &BTreeMap<String, Expr>,
+) -> Option<Ordering> {
+    let numeric = |e: &Expr| simplify(&e.substitute(values));
+    let decision =
+        crate::ode::regime::decide(&numeric(discriminant), &numeric(b_squared), &numeric(a2));
+    match decision {
+        crate::ode::regime::Decision::Exact(sign) => Some(sign),
+        _ => None,
+    }
+}
+
+/// The characteristic roots −b ± √(b² − a²) of a regime, as numbers (the
+/// slow overdamped root as −a²/(b + γ), which does not cancel).
+fn roots(regime: Regime, b: f64, a2: f64) -> [Complex64; 2] {
+    match regime {
+        Regime::Overdamped => {
+            let gamma = (b * b - a2).sqrt();
+            [
+                Complex64::new(-b - gamma, 0.0),
+                Complex64::new(-a2 / (b + gamma), 0.0),
+            ]
+        }
+        Regime::CriticallyDamped => [Complex64::new(-b, 0.0); 2],
+        Regime::Underdamped | Regime::Undamped => {
+            let alpha = (a2 - b * b).sqrt();
+            [Complex64::new(-b, alpha), Complex64::new(-b, -alpha)]
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::check::function::{FunctionSpec, PreparedFunction};
+    use crate::symbolic::print::ascii;
+
+    fn exact(text: &str) -> Expr {
+        read_expression(text, &Context::open(Mode::Expression))
+            .unwrap()
+            .value
+    }
+
+    fn values(pairs: &[(&str, &str)]) -> BTreeMap<String, Expr> {
+        pairs
+            .iter()
+            .map(|(n, v)| (n.to_string(), exact(v)))
+            .collect()
+    }
+
+    /// The part as a student's params have it: the drawn values written in.
+    fn spec(equation: &str, x0: &str, v0: &str, drawn: &BTreeMap<String, Expr>) -> FunctionSpec {
+        FunctionSpec {
+            equation: Some(equation.to_string()),
+            x0: Some(x0.to_string()),
+            v0: Some(v0.to_string()),
+            params: drawn.iter().map(|(n, v)| (n.clone(), ascii(v))).collect(),
+            ..Default::default()
+        }
+    }
+
+    fn close(a: f64, b: f64, tolerance: f64, what: &str) {
+        assert!(
+            (a - b).abs() <= tolerance * a.abs().max(b.abs()).max(1e-300),
+            "{what}: {a} vs {b}"
+        );
+    }
+
+    /// Whether the draw came from the letters, and (either way) that the
+    /// reference it gives is the one solving its numbers gives: the same
+    /// x(0), x'(0), sizes, coefficients, points and values, and the same
+    /// typical mistakes.
+    fn same_as_solving_the_numbers(
+        letters: &SolvedInLetters,
+        equation: &str,
+        x0: &str,
+        v0: &str,
+        drawn: &BTreeMap<String, Expr>,
+    ) -> bool {
+        let spec = spec(equation, x0, v0, drawn);
+        let seed = ["exercise", "part"];
+        let solved = PreparedFunction::prepare(&spec, &seed).unwrap();
+        let bound = PreparedFunction::prepare_drawn(&spec, &seed, letters, drawn).unwrap();
+        let (s, b) = (&solved.draws[0], &bound.draws[0]);
+        let what = format!("{equation} with {drawn:?}");
+        close(s.x0, b.x0, 1e-12, &format!("x0 of {what}"));
+        close(s.v0, b.v0, 1e-12, &format!("v0 of {what}"));
+        close(s.size, b.size, 1e-9, &format!("size of {what}"));
+        close(
+            s.velocity_size,
+            b.velocity_size,
+            1e-9,
+            &format!("velocity size of {what}"),
+        );
+        close(s.end, b.end, 1e-12, &format!("horizon of {what}"));
+        assert_eq!(s.scales.len(), b.scales.len(), "{what}");
+        for (x, y) in s.scales.iter().zip(&b.scales) {
+            close(*x, *y, 1e-12, &format!("scales of {what}"));
+        }
+        for (x, y) in s.ode_times.iter().zip(&b.ode_times) {
+            close(*x, *y, 1e-12, &format!("ODE points of {what}"));
+        }
+        for (x, y) in s.ode.unwrap().iter().zip(b.ode.unwrap()) {
+            close(*x, y, 1e-15, &format!("m, c, k of {what}"));
+        }
+        for i in 0..=60 {
+            let t = s.end * i as f64 / 60.0;
+            let (x, y) = (s.reference.eval(&[t]), b.reference.eval(&[t]));
+            assert!(
+                x == y || (x - y).abs() <= 1e-10 * s.size,
+                "x({t}) of {what}: {x} vs {y}"
+            );
+        }
+        let kinds = |d: &super::super::Draw| -> Vec<String> {
+            d.mistakes
+                .get()
+                .iter()
+                .map(|w| format!("{:?}", w.mistake))
+                .collect()
+        };
+        assert_eq!(kinds(s), kinds(b), "mistakes of {what}");
+        assert_eq!(solved.dependent, bound.dependent, "{what}");
+        assert_eq!(solved.fixed, bound.fixed, "{what}");
+        letters.draw(drawn).is_some()
+    }
+
+    #[test]
+    fn every_regime_bound_from_the_letters_is_the_solve_of_its_numbers() {
+        let equation = "m*x'' + c*x' + k*x = 0";
+        let letters = SolvedInLetters::new(
+            equation,
+            "x0",
+            "v0",
+            &BTreeMap::new(),
+            &["m", "c", "k", "x0", "v0"],
+        )
+        .expect("solves in letters");
+        // Underdamped, overdamped, critically damped exactly, stiff
+        // overdamped, released from rest, at rest: all from the letters.
+        for drawn in [
+            [
+                ("m", "5/2"),
+                ("c", "3"),
+                ("k", "40"),
+                ("x0", "-3/2"),
+                ("v0", "2"),
+            ],
+            [("m", "1"), ("c", "9"), ("k", "8"), ("x0", "2"), ("v0", "0")],
+            [
+                ("m", "2"),
+                ("c", "8"),
+                ("k", "8"),
+                ("x0", "1"),
+                ("v0", "-3"),
+            ],
+            [
+                ("m", "1"),
+                ("c", "1000"),
+                ("k", "1"),
+                ("x0", "1"),
+                ("v0", "0"),
+            ],
+            [
+                ("m", "7/2"),
+                ("c", "1/10"),
+                ("k", "12"),
+                ("x0", "49/10"),
+                ("v0", "0"),
+            ],
+            [("m", "1"), ("c", "3"), ("k", "2"), ("x0", "0"), ("v0", "0")],
+        ] {
+            assert!(
+                same_as_solving_the_numbers(&letters, equation, "x0", "v0", &values(&drawn)),
+                "{drawn:?} is bound from the letters"
+            );
+        }
+        // No damping (the letters' cases take c > 0), a negative mass, and
+        // b² − a² within 1e-6 of zero (where solving the numbers writes
+        // cosh and sinh): solved with the numbers, the same as before.
+        for drawn in [
+            [("m", "1"), ("c", "0"), ("k", "4"), ("x0", "1"), ("v0", "0")],
+            [
+                ("m", "-1"),
+                ("c", "2"),
+                ("k", "-4"),
+                ("x0", "1"),
+                ("v0", "0"),
+            ],
+            [
+                ("m", "1"),
+                ("c", "2000001/1000000"),
+                ("k", "1"),
+                ("x0", "1"),
+                ("v0", "0"),
+            ],
+        ] {
+            assert!(
+                !same_as_solving_the_numbers(&letters, equation, "x0", "v0", &values(&drawn)),
+                "{drawn:?} is solved with its numbers"
+            );
+        }
+    }
+
+    #[test]
+    fn random_draws_give_the_reference_their_numbers_give() {
+        // 400 draws of every sign and regime, on a grid of tenths: where the
+        // numbers solve, the letters give the same reference or leave the draw
+        // to the numbers; where they do not, neither does the draw.
+        let equation = "m*x'' + c*x' + k*x = 0";
+        let letters = SolvedInLetters::new(
+            equation,
+            "x0",
+            "v0",
+            &BTreeMap::new(),
+            &["m", "c", "k", "x0", "v0"],
+        )
+        .unwrap();
+        let mut rng = crate::numeric::random::Rng::new(20261221);
+        let mut tenths =
+            |lo: f64, hi: f64| format!("{}/10", (rng.range(lo, hi) * 10.0).round() as i64);
+        let mut from_letters = 0;
+        for _ in 0..400 {
+            let (m, c, k) = (tenths(-1.0, 10.0), tenths(-2.0, 12.0), tenths(-5.0, 40.0));
+            let (x0, v0) = (tenths(-5.0, 5.0), tenths(-5.0, 5.0));
+            let drawn = values(&[("m", &m), ("c", &c), ("k", &k), ("x0", &x0), ("v0", &v0)]);
+            let spec = spec(equation, "x0", "v0", &drawn);
+            if PreparedFunction::prepare(&spec, &["exercise", "part"]).is_err() {
+                assert!(letters.draw(&drawn).is_none(), "{drawn:?}");
+                continue;
+            }
+            if same_as_solving_the_numbers(&letters, equation, "x0", "v0", &drawn) {
+                from_letters += 1;
+            }
+        }
+        // Most draws have positive coefficients and come from the letters.
+        assert!(from_letters > 100, "{from_letters} of 400 from the letters");
+    }
+
+    #[test]
+    fn computed_coefficients_and_the_parts_own_values_are_letters_too() {
+        // The homework's critically damped spring: c = 2mb and k = mb² drawn
+        // as computed values, g fixed by the part (its own value wins over a
+        // drawn one of the same name).
+        let equation = "m*x'' + c*x' + k*x + 0*g = 0";
+        let params = BTreeMap::from([("g".to_string(), "49/5".to_string())]);
+        let letters =
+            SolvedInLetters::new(equation, "x0", "0", &params, &["m", "c", "k", "x0", "g"])
+                .expect("solves in letters");
+        for (m, b, x0) in [("3", "1/2", "5/2"), ("7", "3", "1"), ("1", "5/2", "4")] {
+            let (mv, bv) = (exact(m), exact(b));
+            let c = simplify(&Expr::mul(vec![Expr::int(2), mv.clone(), bv.clone()]));
+            let k = simplify(&Expr::mul(vec![mv.clone(), Expr::pow(bv, Expr::int(2))]));
+            let mut drawn = values(&[("m", m), ("x0", x0), ("g", "1")]);
+            drawn.insert("c".to_string(), c);
+            drawn.insert("k".to_string(), k);
+            let mut with_own = drawn.clone();
+            with_own.insert("g".to_string(), exact("49/5"));
+            let spec_params = spec(equation, "x0", "0", &with_own);
+            let bound =
+                PreparedFunction::prepare_drawn(&spec_params, &["e", "p"], &letters, &drawn)
+                    .unwrap();
+            assert_eq!(bound.fixed["g"], exact("49/5"));
+            assert!(letters.draw(&drawn).is_some(), "m = {m}, b = {b}");
+        }
+    }
+
+    #[test]
+    fn a_solution_that_reads_an_undrawn_name_is_not_solved_in_letters() {
+        // `w` is neither drawn nor given: every draw is solved with its
+        // numbers (where the missing value is the error it always was).
+        assert!(
+            SolvedInLetters::new("x'' + w*x = 0", "1", "0", &BTreeMap::new(), &["k"]).is_none()
+        );
+        assert!(
+            SolvedInLetters::new("x'' + k*x = 0", "1", "0", &BTreeMap::new(), &["k"]).is_some()
+        );
+    }
+}
