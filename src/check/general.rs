@@ -6,10 +6,11 @@
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::function::draw_value;
 use super::function::shapes::{Failure, Shapes};
+use super::letters::SolvedInLetters;
 use super::points::sample_times;
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
-use crate::ode::scales::motion_span;
+use crate::ode::scales::{horizon, motion_span, time_scales};
 use crate::ode::{RecentSolves, SolveError};
 use crate::symbolic::budget::{gate, Budget, Complexity, Stage, ANSWER_LIMITS};
 use crate::symbolic::eval::eval_real;
@@ -142,6 +143,34 @@ impl PreparedGeneral {
             scales,
             end,
             rng,
+            shapes: Arc::default(),
+        })
+    }
+
+    /// The reference for one student's draw of a class with variants, from the
+    /// part's equation solved in the drawn letters (see
+    /// [`crate::check::letters`]): the same as [`PreparedGeneral::prepare`]
+    /// with the drawn values among `params` gives, without solving. `None`
+    /// when the letters leave that draw to the solve of its numbers.
+    pub fn from_letters(
+        letters: &SolvedInLetters,
+        values: &BTreeMap<String, Expr>,
+        seed: &[&str],
+    ) -> Option<PreparedGeneral> {
+        let decided = letters.decide(values)?;
+        let [m, c, k] = decided.coefficients;
+        let roots = decided.roots.to_vec();
+        let scales = time_scales(&roots);
+        let end = horizon(&scales, &roots);
+        Some(PreparedGeneral {
+            values: letters.fixed(values),
+            dependent: letters.dependent.clone(),
+            mck: (m, c, k),
+            roots,
+            scales,
+            end,
+            // Every letter has a value: nothing is drawn from it.
+            rng: Rng::new(seed_of(seed)),
             shapes: Arc::default(),
         })
     }
@@ -338,5 +367,63 @@ impl PreparedGeneral {
         };
         outcome.warn(&reading.warnings);
         Ok(outcome)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::check::letters::SolvedInLetters;
+
+    /// A student's reference from the letters is the one the solve of the
+    /// student's numbers prepares, and grades answers the same.
+    #[test]
+    fn a_reference_from_the_letters_is_the_one_solving_the_numbers_gives() {
+        let equation = "m*x'' + c*x' + k*x = 0";
+        let letters =
+            SolvedInLetters::new(equation, None, &BTreeMap::new(), &["m", "c", "k"]).unwrap();
+        let seed = ["exercise", "general"];
+        for (m, c, k, answers) in [
+            (
+                "2",
+                "8",
+                "6",
+                ["C1*exp(-t) + C2*exp(-3t)", "A*exp(-t) + B*exp(-2t)"],
+            ),
+            ("1", "4", "4", ["(C1 + C2*t)*exp(-2t)", "C1*exp(-2t)"]),
+            (
+                "5/2",
+                "3",
+                "40",
+                ["exp(-3t/5)*(A*cos(3.95t) + B*sin(3.95t))", "A*cos(4t)"],
+            ),
+        ] {
+            let drawn: BTreeMap<String, Expr> = [("m", m), ("c", c), ("k", k)]
+                .into_iter()
+                .map(|(n, v)| {
+                    let value = crate::syntax::read_expression(v, &Context::open(Mode::Expression));
+                    (n.to_string(), value.unwrap().value)
+                })
+                .collect();
+            let params: Vec<(String, String)> =
+                drawn.iter().map(|(n, v)| (n.clone(), ascii(v))).collect();
+            let solved = PreparedGeneral::prepare(equation, &params, &seed).unwrap();
+            let bound = PreparedGeneral::from_letters(&letters, &drawn, &seed).unwrap();
+            assert_eq!(solved.values, bound.values);
+            assert_eq!(solved.dependent, bound.dependent);
+            assert_eq!(solved.mck, bound.mck);
+            assert_eq!(solved.roots, bound.roots);
+            assert_eq!(
+                (solved.scales.clone(), solved.end),
+                (bound.scales.clone(), bound.end)
+            );
+            for answer in answers {
+                assert_eq!(
+                    solved.check(answer, 1e-3).unwrap(),
+                    bound.check(answer, 1e-3).unwrap(),
+                    "{answer} with m = {m}, c = {c}, k = {k}"
+                );
+            }
+        }
     }
 }

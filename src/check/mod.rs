@@ -18,6 +18,7 @@ pub mod feedback;
 pub mod formula;
 pub mod function;
 pub mod general;
+pub mod letters;
 pub mod number;
 pub mod points;
 pub mod regime;

@@ -9,8 +9,9 @@ use super::exercise::{Exercise, ExerciseError, PartSpec};
 use super::variant::{Drawer, Variants};
 use crate::check::equation::PreparedEquation;
 use crate::check::formula::PreparedFormula;
-use crate::check::function::{FunctionSpec, PreparedFunction, SolvedInLetters};
+use crate::check::function::{FunctionSpec, PreparedFunction};
 use crate::check::general::PreparedGeneral;
+use crate::check::letters::SolvedInLetters;
 use crate::check::number::{check_number_spec, MissingUnit, NumberSpec};
 use crate::check::regime::check_regime;
 use crate::check::roots::PreparedRoots;
@@ -286,10 +287,16 @@ pub fn prepare_part_drawn(
                     (vec![regime], None)
                 }
                 (None, Some(equation)) => {
-                    let (accepted, sides) =
-                        regime_with(equation, &with_drawn(params, values), solves).map_err(
-                            |e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e),
-                        )?;
+                    let decided = letters.and_then(|l| Some((l.decide(values)?, l)));
+                    let (accepted, sides) = match decided {
+                        // Decided exactly: that regime alone (decimals within
+                        // rounding of critical damping are left to the solve).
+                        Some((decided, letters)) => (vec![decided.regime], letters.sides(values)),
+                        None => regime_with(equation, &with_drawn(params, values), solves)
+                            .map_err(|e| {
+                                failure(exercise, &part.id, &blamed_key(&e, "equation"), e)
+                            })?,
+                    };
                     (accepted, Some(sides))
                 }
                 (None, None) => {
@@ -306,11 +313,19 @@ pub fn prepare_part_drawn(
             Reference::Regime { accepted, sides }
         }
         PartSpec::General { equation, params } => {
-            let params: Vec<(String, String)> = with_drawn(params, values).into_iter().collect();
-            // Solved once here, for every answer; a bad reference is found when the
-            // file loads.
-            let prepared = PreparedGeneral::prepare_with(equation, &params, &seed, solves)
-                .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?;
+            let from_letters =
+                letters.and_then(|l| PreparedGeneral::from_letters(l, values, &seed));
+            let prepared = match from_letters {
+                Some(prepared) => prepared,
+                None => {
+                    let params: Vec<(String, String)> =
+                        with_drawn(params, values).into_iter().collect();
+                    // Solved once here, for every answer; a bad reference is found
+                    // when the file loads.
+                    PreparedGeneral::prepare_with(equation, &params, &seed, solves)
+                        .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?
+                }
+            };
             Reference::General {
                 prepared,
                 tolerance,
@@ -322,12 +337,17 @@ pub fn prepare_part_drawn(
             answer,
         } => {
             let prepared = match (equation, answer) {
-                (Some(equation), _) => {
-                    let params: Vec<(String, String)> =
-                        with_drawn(params, values).into_iter().collect();
-                    PreparedRoots::from_equation_with(equation, &params, tolerance, solves)
-                        .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, "equation"), e))?
-                }
+                (Some(equation), _) => match letters.and_then(|l| l.decide(values)) {
+                    Some(decided) => PreparedRoots::new(decided.roots, tolerance),
+                    None => {
+                        let params: Vec<(String, String)> =
+                            with_drawn(params, values).into_iter().collect();
+                        PreparedRoots::from_equation_with(equation, &params, tolerance, solves)
+                            .map_err(|e| {
+                                failure(exercise, &part.id, &blamed_key(&e, "equation"), e)
+                            })?
+                    }
+                },
                 (None, Some(answer)) => {
                     let substituted = substitute_text(answer, values);
                     PreparedRoots::from_answer(&substituted, tolerance)

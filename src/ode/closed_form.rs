@@ -253,33 +253,9 @@ impl Parts<'_> {
         ]
     }
 
-    /// The roots in floating point, by the cancellation-free formula
-    /// q = −(2b + sign(b)√(4b² − 4a²))/2, roots q and a²/q; ordered s1 ≤ s2
-    /// (real) or with negative imaginary part first.
-    /// The decided regime wins over the sign of the discriminant in f64
-    /// (which rounding may flip at the boundary): a critically damped system
-    /// has exactly one double root −b.
+    /// The roots in floating point (see [`numeric_roots`]).
     fn numeric_roots(&self, regime: Regime) -> Option<[Complex64; 2]> {
-        let b = value(&self.q.b)?;
-        let a2 = value(&self.q.a2)?;
-        if regime == Regime::CriticallyDamped {
-            let r = Complex64::new(-b, 0.0);
-            return Some([r, r]);
-        }
-        let disc = match regime {
-            Regime::Overdamped => (b * b - a2).max(0.0),
-            _ => (b * b - a2).min(-0.0),
-        };
-        if disc >= 0.0 {
-            let sign = if b >= 0.0 { 1.0 } else { -1.0 };
-            let q = -(b + sign * disc.sqrt());
-            let (r1, r2) = if q == 0.0 { (0.0, 0.0) } else { (q, a2 / q) };
-            let (s1, s2) = if r1 <= r2 { (r1, r2) } else { (r2, r1) };
-            Some([Complex64::new(s1, 0.0), Complex64::new(s2, 0.0)])
-        } else {
-            let im = (-disc).sqrt();
-            Some([Complex64::new(-b, -im), Complex64::new(-b, im)])
-        }
+        Some(numeric_roots(regime, value(&self.q.b)?, value(&self.q.a2)?))
     }
 
     /// v0 + b·x0, which appears in every regime.
@@ -895,5 +871,32 @@ fn simplify_terms(e: Expr, asm: &Assumptions, known: &[&Expr]) -> Expr {
             Expr::add(terms)
         }
         other => simplify_assuming(&other, asm),
+    }
+}
+
+/// The roots −b ± √(b² − a²) of a decided regime in floating point, by the
+/// cancellation-free formula q = −(2b + sign(b)√(4b² − 4a²))/2, roots q and
+/// a²/q; ordered s1 ≤ s2 (real) or with negative imaginary part first.
+/// The decided regime wins over the sign of the discriminant in f64
+/// (which rounding may flip at the boundary): a critically damped system
+/// has exactly one double root −b.
+pub fn numeric_roots(regime: Regime, b: f64, a2: f64) -> [Complex64; 2] {
+    if regime == Regime::CriticallyDamped {
+        let r = Complex64::new(-b, 0.0);
+        return [r, r];
+    }
+    let disc = match regime {
+        Regime::Overdamped => (b * b - a2).max(0.0),
+        _ => (b * b - a2).min(-0.0),
+    };
+    if disc >= 0.0 {
+        let sign = if b >= 0.0 { 1.0 } else { -1.0 };
+        let q = -(b + sign * disc.sqrt());
+        let (r1, r2) = if q == 0.0 { (0.0, 0.0) } else { (q, a2 / q) };
+        let (s1, s2) = if r1 <= r2 { (r1, r2) } else { (r2, r1) };
+        [Complex64::new(s1, 0.0), Complex64::new(s2, 0.0)]
+    } else {
+        let im = (-disc).sqrt();
+        [Complex64::new(-b, -im), Complex64::new(-b, im)]
     }
 }

@@ -24,6 +24,7 @@ pub mod solve;
 pub mod steps;
 
 pub use citation::Citation;
+pub use closed_form::numeric_roots;
 pub use linear::{linear_form, LinearForm};
 pub use model::{
     AmplitudePhase, Case, Motion, Note, Quantities, Quantity, Rewrite, RewriteReason, Root,

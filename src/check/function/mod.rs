@@ -16,12 +16,9 @@
 //! shape), this file reads an answer (once per text), and `verdict.rs`
 //! compares it at a student's points and explains a mismatch.
 
-mod letters;
 mod prepare;
 pub(crate) mod shapes;
 mod verdict;
-
-pub use letters::SolvedInLetters;
 
 pub(crate) use prepare::draw_value;
 
@@ -68,25 +65,25 @@ pub struct FunctionSpec {
 }
 
 /// One set of values for the drawn symbols, with its reference.
-struct Draw {
-    values: Vec<f64>,
-    reference: Program,
+pub(crate) struct Draw {
+    pub(crate) values: Vec<f64>,
+    pub(crate) reference: Program,
     /// The size of the motion, max |x(t)|, and of its velocity, max |x'(t)|,
     /// over a dense fixed grid of the horizon: the tolerances are relative
     /// to these, the same for every student.
-    size: f64,
-    velocity_size: f64,
+    pub(crate) size: f64,
+    pub(crate) velocity_size: f64,
     /// m, c, k when the reference solves an equation.
-    ode: Option<[f64; 3]>,
+    pub(crate) ode: Option<[f64; 3]>,
     /// Where the ODE residual of an answer is evaluated: fixed per part
     /// (seeded by it), since satisfying the equation does not depend on who
     /// typed the answer.
-    ode_times: Vec<f64>,
-    x0: f64,
-    v0: f64,
-    scales: Vec<f64>,
-    end: f64,
-    mistakes: Mistakes,
+    pub(crate) ode_times: Vec<f64>,
+    pub(crate) x0: f64,
+    pub(crate) v0: f64,
+    pub(crate) scales: Vec<f64>,
+    pub(crate) end: f64,
+    pub(crate) mistakes: Mistakes,
 }
 
 /// A draw's wrong solutions, the typical mistakes an answer that does not
@@ -94,7 +91,7 @@ struct Draw {
 /// prepared, or when an answer first needs them (a student's draw of a class
 /// with variants, whose exact solve they need and most right answers never
 /// do).
-struct Mistakes {
+pub(crate) struct Mistakes {
     listed: std::sync::OnceLock<Vec<WrongSolution>>,
     list: Option<Box<dyn Fn() -> Vec<WrongSolution> + Send + Sync>>,
 }
@@ -114,7 +111,7 @@ impl Mistakes {
         }
     }
 
-    fn get(&self) -> &[WrongSolution] {
+    pub(crate) fn get(&self) -> &[WrongSolution] {
         self.listed
             .get_or_init(|| self.list.as_ref().map(|list| list()).unwrap_or_default())
     }
@@ -125,9 +122,9 @@ pub struct PreparedFunction {
     symbols: Vec<String>,
     /// Symbols with a fixed value (`--param g=9.8`, a part's `params`): an
     /// answer may use them, and their values are substituted.
-    fixed: BTreeMap<String, Expr>,
-    draws: Vec<Draw>,
-    dependent: String,
+    pub(crate) fixed: BTreeMap<String, Expr>,
+    pub(crate) draws: Vec<Draw>,
+    pub(crate) dependent: String,
     tolerance: f64,
     partial_credit: bool,
     /// The reference of the first draw, for display (see

@@ -1,11 +1,11 @@
 //! Preparing a function part: the reference solved (or read), its drawn
 //! parameter values, the size of its motion and its wrong variants.
 
-use super::letters::SolvedInLetters;
 use super::{
     Draw, FunctionSpec, Mistakes, PreparedFunction, ReferenceText, DEFAULT_TOLERANCE, DRAWS, POINTS,
 };
 use crate::check::diagnose::mistakes;
+use crate::check::letters::SolvedInLetters;
 use crate::check::points::sample_times;
 use crate::check::PrepareError;
 use crate::numeric::random::{seed_of, Rng};

@@ -8,7 +8,7 @@
 //! exercise without a draw all do.
 
 use super::{Drawer, Variant};
-use crate::check::function::SolvedInLetters;
+use crate::check::letters::SolvedInLetters;
 use crate::grade::exercise::PartSpec;
 use crate::grade::exercise::{Exercise, ExerciseError};
 use crate::grade::prepare::{
@@ -43,28 +43,41 @@ impl Variants {
         }
     }
 
-    /// Part `part`'s equation solved in the drawn letters, for a function
-    /// part with an equation and initial values (see [`SolvedInLetters`]).
+    /// Part `part`'s equation solved in the drawn letters (see
+    /// [`SolvedInLetters`]), for a part that grades against an equation: a
+    /// function part with initial values, a regime, roots or general part.
     fn letters(&self, part: usize) -> Option<&SolvedInLetters> {
         self.letters
             .get(part)?
             .get_or_init(|| {
-                let PartSpec::Function {
-                    equation: Some(equation),
-                    x0: Some(x0),
-                    v0: Some(v0),
-                    answer: None,
-                    params,
-                    variables,
-                    ..
-                } = &self.exercise.parts.get(part)?.spec
-                else {
-                    return None;
-                };
-                if !variables.is_empty() {
-                    return None;
+                let names = self.drawer.names();
+                match &self.exercise.parts.get(part)?.spec {
+                    PartSpec::Function {
+                        equation: Some(equation),
+                        x0: Some(x0),
+                        v0: Some(v0),
+                        answer: None,
+                        params,
+                        variables,
+                        ..
+                    } if variables.is_empty() => {
+                        SolvedInLetters::new(equation, Some((x0, v0)), params, &names)
+                    }
+                    PartSpec::Regime {
+                        equation: Some(equation),
+                        params,
+                        answer: None,
+                    }
+                    | PartSpec::Roots {
+                        equation: Some(equation),
+                        params,
+                        ..
+                    }
+                    | PartSpec::General { equation, params } => {
+                        SolvedInLetters::new(equation, None, params, &names)
+                    }
+                    _ => None,
                 }
-                SolvedInLetters::new(equation, x0, v0, params, &self.drawer.names())
             })
             .as_ref()
     }

@@ -1,32 +1,36 @@
-//! A function part's reference solved once in the drawn letters, for a class
-//! whose students each have their own numbers.
+//! A part's equation solved once in the drawn letters, for a class whose
+//! students each have their own numbers.
 //!
 //! Solving m x'' + c x' + k x = 0 exactly, simplifying the solution and
-//! compiling it is most of what preparing a function part costs; a class with
+//! compiling it is most of what preparing a part costs; a class with
 //! variants would do it once per student. Instead the part's equation is
-//! solved once with the drawn names left as letters (`m`, `c`, `k`, `x0`):
-//! the solution of each regime (the cases `c² > 4km`, `c² = 4km`,
-//! `c² < 4km`) is compiled, with its velocity, as a program of t and the
-//! letters. A student's draw then decides the regime exactly (b² − a² with
-//! that student's rationals), and binds the letters of that regime's program
-//! to the student's numbers ([`Program::bind`]): a program of t as cheap to
-//! evaluate as one compiled from the numbers.
+//! solved once with the drawn names left as letters (`m`, `c`, `k`, `x0`),
+//! and a student's draw decides the regime exactly (b² − a² with that
+//! student's rationals, as the solve of the numbers decides it), from which
+//! follow the roots and the coefficients a regime, roots or general-solution
+//! part grades with. For a function part, the solution of each regime (the
+//! cases `c² > 4km`, `c² = 4km`, `c² < 4km`) is compiled, with its velocity,
+//! as a program of t and the letters, and the draw binds the letters of its
+//! regime's program to the student's numbers ([`Program::bind`]): a program
+//! of t as cheap to evaluate as one compiled from the numbers.
 //!
 //! A draw the letters do not cover exactly as the solve of its numbers would
 //! is prepared the usual way, by that solve: where a coefficient's letter is
 //! not positive (the letters' solution assumes it is), where the regime is
 //! decided in floating point or within rounding of critical damping (where
-//! the solve of the numbers rewrites the form that evaluates accurately), or
-//! where the bound program does not start at the draw's x(0) and x'(0).
-//! The wrong solutions that feedback compares a wrong answer with are listed
-//! from the exact solve of the student's numbers, when an answer first needs
-//! them (see [`super::Mistakes`]).
+//! the solve of the numbers may call decimals critical, or rewrites the form
+//! that evaluates accurately), or where a bound program does not start at
+//! the draw's x(0) and x'(0). The wrong solutions that feedback compares a
+//! wrong x(t) with are listed from the exact solve of the student's numbers,
+//! when an answer first needs them.
 
-use crate::ode::{solve_text, Regime};
+use crate::ode::{numeric_roots, solve_text, Regime};
 use crate::symbolic::budget::Budget;
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::derivative_for_evaluation;
 use crate::symbolic::eval::eval_real;
+use crate::symbolic::number::Number;
+use crate::symbolic::print::unicode;
 use crate::symbolic::simplify::simplify;
 use crate::symbolic::Expr;
 use crate::syntax::{read_expression, Context, Mode};
@@ -45,7 +49,7 @@ struct Case {
     particular: Arc<Expr>,
 }
 
-/// A function part's equation solved with its drawn names as letters.
+/// A part's equation solved with its drawn names as letters.
 pub struct SolvedInLetters {
     /// The letters the solution reads, in the order of the programs'
     /// variables after t.
@@ -53,42 +57,60 @@ pub struct SolvedInLetters {
     /// Which of them the solution takes as positive (the coefficients'
     /// letters: m, c, k and what they are made of).
     positive: Vec<usize>,
-    /// m, c, k, b, a², x(0) and x'(0), as programs of the letters.
-    numbers: Program,
+    /// m, c, k, b, a², x(0) and x'(0) (0 without initial values) in
+    /// letters, evaluated exactly for each draw (as the solve of its numbers
+    /// has them, to the last bit).
+    exact: [Expr; 7],
     /// b² − a², b² and a² in letters, when the regime depends on them.
     decided_by: Option<[Expr; 3]>,
+    /// The regime, when the letters decide it.
+    regime: Option<Regime>,
+    /// c² and 4mk in letters, which a regime part's feedback shows.
+    sides: [Expr; 2],
+    /// Each regime's solution, with initial values.
     cases: Vec<Case>,
     /// The part's own `params`, read.
     own: BTreeMap<String, Expr>,
     /// The dependent variable's name.
-    pub(super) dependent: String,
+    pub dependent: String,
 }
 
-/// What a draw's numbers make of the part's reference.
-pub(super) struct DrawnMotion {
-    /// x(t), bound to the draw.
-    pub(super) reference: Program,
-    /// x(t) and x'(t), bound.
-    pub(super) motion: Program,
-    /// x(0) and x'(0) as given.
-    pub(super) x0: f64,
-    pub(super) v0: f64,
+/// A draw's regime and numbers, decided from the letters.
+pub struct Decided {
+    /// The regime, decided exactly.
+    pub regime: Regime,
     /// m, c, k.
-    pub(super) ode: [f64; 3],
-    /// The characteristic roots, as numbers.
-    pub(super) roots: [Complex64; 2],
-    /// The regime's solution in letters, for display.
-    pub(super) particular: Arc<Expr>,
+    pub coefficients: [f64; 3],
+    /// The characteristic roots, as [`crate::ode::Solution`]'s roots give
+    /// them.
+    pub roots: [Complex64; 2],
+    /// The letters' values, in the order of [`SolvedInLetters::names`].
+    numbers: Vec<f64>,
+    /// b and a².
+    b: f64,
+    a2: f64,
+    /// x(0) and x'(0) as given.
+    x0: f64,
+    v0: f64,
 }
 
-/// The outputs of [`SolvedInLetters::numbers`].
-const M: usize = 0;
-const C: usize = 1;
-const K: usize = 2;
-const B: usize = 3;
-const A2: usize = 4;
-const X0: usize = 5;
-const V0: usize = 6;
+/// What a draw's numbers make of a function part's reference.
+pub struct DrawnMotion {
+    /// x(t), bound to the draw.
+    pub reference: Program,
+    /// x(t) and x'(t), bound.
+    pub motion: Program,
+    /// x(0) as the bound reference gives it, and x'(0) as given.
+    pub x0: f64,
+    /// x'(0).
+    pub v0: f64,
+    /// m, c, k.
+    pub ode: [f64; 3],
+    /// The characteristic roots, as numbers.
+    pub roots: [Complex64; 2],
+    /// The regime's solution in letters, for display.
+    pub particular: Arc<Expr>,
+}
 
 /// A draw is taken from the letters only when b² − a² is further than this
 /// (relative to b² and |a²|) from zero, or exactly zero: nearer, the solve
@@ -103,15 +125,15 @@ const CLEAR_OF_CRITICAL: f64 = 2e-6;
 const START_AGREES: f64 = 1e-9;
 
 impl SolvedInLetters {
-    /// Solves `equation` with x(0) = `x0`, x'(0) = `v0`, the part's own
-    /// `params` substituted and the `drawn` names left as letters. `None`
-    /// when the letters' solution is of no use (it does not solve, leaves a
-    /// regime without a particular solution, or reads a name that is neither
-    /// t nor drawn): every draw is then solved with its numbers.
+    /// Solves `equation` (with x(0) = `x0`, x'(0) = `v0` when both are
+    /// given), the part's own `params` substituted and the `drawn` names left
+    /// as letters. `None` when the letters' solution is of no use (it does
+    /// not solve, leaves a regime without a particular solution, or reads a
+    /// name that is neither t nor drawn): every draw is then solved with its
+    /// numbers.
     pub fn new(
         equation: &str,
-        x0: &str,
-        v0: &str,
+        initial: Option<(&str, &str)>,
         params: &BTreeMap<String, String>,
         drawn: &[&str],
     ) -> Option<SolvedInLetters> {
@@ -124,15 +146,16 @@ impl SolvedInLetters {
         }
         let params: Vec<(String, String)> =
             params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
-        let solution = solve_text(equation, Some(x0), Some(v0), &params).ok()?;
-        let mut cases: Vec<(Regime, Expr)> = match (&solution.regime, &solution.particular) {
-            (Some(regime), Some(particular)) => vec![(*regime, particular.clone())],
-            (None, _) => solution
+        let (x0, v0) = initial.unzip();
+        let solution = solve_text(equation, x0, v0, &params).ok()?;
+        let mut cases: Vec<(Regime, Expr)> = match (initial, &solution.regime) {
+            (None, _) => Vec::new(),
+            (Some(_), Some(regime)) => vec![(*regime, solution.particular.clone()?)],
+            (Some(_), None) => solution
                 .cases
                 .iter()
                 .map(|case| Some((case.regime, case.particular.clone()?)))
                 .collect::<Option<_>>()?,
-            (Some(_), None) => return None,
         };
         // The undamped case of symbolic damping is c = 0, which a positive c
         // never is.
@@ -141,17 +164,26 @@ impl SolvedInLetters {
         }
         let form = &solution.form;
         let q = &solution.q;
-        let numbers = [
+        let given = |e: &Option<Expr>| match initial {
+            Some(_) => e.clone(),
+            None => Some(Expr::int(0)),
+        };
+        let sides = [q.c_squared.clone(), q.four_mk.clone()];
+        let exact = [
             form.m.clone(),
             form.c.clone(),
             form.k.clone(),
             q.b.clone(),
             q.a2.clone(),
-            solution.x0.clone()?,
-            solution.v0.clone()?,
+            given(&solution.x0)?,
+            given(&solution.v0)?,
         ];
         let mut read: BTreeSet<String> = BTreeSet::new();
-        for e in numbers.iter().chain(cases.iter().map(|(_, x)| x)) {
+        for e in sides
+            .iter()
+            .chain(&exact)
+            .chain(cases.iter().map(|(_, x)| x))
+        {
             read.extend(e.symbols());
         }
         read.remove("t");
@@ -176,8 +208,6 @@ impl SolvedInLetters {
             .chain(letters.iter().copied())
             .collect();
         let unmetered = Budget::new(u64::MAX);
-        let numbers =
-            Program::compile_all(&numbers.iter().collect::<Vec<_>>(), &letters, &unmetered).ok()?;
         let cases = cases
             .into_iter()
             .map(|(regime, x)| {
@@ -196,8 +226,10 @@ impl SolvedInLetters {
         Some(SolvedInLetters {
             names,
             positive,
-            numbers,
+            exact,
             decided_by,
+            regime: solution.regime,
+            sides,
             cases,
             own,
             dependent: form.dependent.clone(),
@@ -206,7 +238,7 @@ impl SolvedInLetters {
 
     /// The values an answer may use by name for the drawn `values`: the
     /// part's own and the drawn ones (as a student's params have them).
-    pub(super) fn fixed(&self, values: &BTreeMap<String, Expr>) -> BTreeMap<String, Expr> {
+    pub fn fixed(&self, values: &BTreeMap<String, Expr>) -> BTreeMap<String, Expr> {
         let mut fixed = self.own.clone();
         for (name, value) in values {
             fixed.entry(name.clone()).or_insert_with(|| value.clone());
@@ -214,10 +246,10 @@ impl SolvedInLetters {
         fixed
     }
 
-    /// The part's reference for the drawn `values` (every drawn name's exact
-    /// value), or `None` when that draw is to be solved with its numbers
-    /// (see the module's notes).
-    pub(super) fn draw(&self, values: &BTreeMap<String, Expr>) -> Option<DrawnMotion> {
+    /// The regime, coefficients and roots of the drawn `values` (every drawn
+    /// name's exact value), or `None` when that draw is to be solved with its
+    /// numbers (see the module's notes).
+    pub fn decide(&self, values: &BTreeMap<String, Expr>) -> Option<Decided> {
         let numbers: Vec<f64> = self
             .names
             .iter()
@@ -232,19 +264,41 @@ impl SolvedInLetters {
         {
             return None;
         }
-        let mut at = [f64::NAN; 7];
-        self.numbers
-            .eval_all_with(&numbers, &mut self.numbers.new_stack(), &mut at);
-        if at.iter().any(|v| !v.is_finite()) {
+        // m, c, k, b, a², x(0) and x'(0) exactly, as the solve of the numbers
+        // has them: in rationals where the values they read are rational
+        // (decimals too: a decimal is its rational, and what the solve treats
+        // differently about decimals, a regime within 1e-9 of critical, is left
+        // to it below), else simplified.
+        let exactly = |e: &Expr| -> Option<(f64, Option<Number>)> {
+            if let Some(n) = rational_value(e, values) {
+                return Some((n.to_f64(), Some(n)));
+            }
+            let v = eval_real(&simplify(&e.substitute(values)), &Default::default()).ok()?;
+            Some((v, None))
+        };
+        let [(m, _), (c, _), (k, _), (b, b_exact), (a2, a2_exact), (x0, _), (v0, _)] = self
+            .exact
+            .each_ref()
+            .map(|e| exactly(e).unwrap_or((f64::NAN, None)));
+        if ![m, c, k, b, a2, x0, v0].iter().all(|v| v.is_finite()) {
             return None;
         }
-        let (b, a2) = (at[B], at[A2]);
-        let regime = match &self.decided_by {
-            None => self.cases.first()?.regime,
-            Some(exprs) => {
+        // A damped oscillator (b ≥ 0, a² > 0), as every positive m, c, k
+        // make; anything else is left to the solve of its numbers, which says
+        // what it is.
+        if b < 0.0 || a2 <= 0.0 {
+            return None;
+        }
+        let regime = match (&self.decided_by, self.regime) {
+            (None, regime) => regime?,
+            (Some(exprs), _) => {
                 let gap = b * b - a2;
                 let scale = (b * b).max(a2.abs());
-                let sign = exact_sign(exprs, values)?;
+                let sign = match (b_exact, a2_exact) {
+                    // b² − a² in rationals: its sign.
+                    (Some(b), Some(a2)) => b.mul(&b).sub(&a2).value().cmp(&Default::default()),
+                    _ => exact_sign(exprs, values)?,
+                };
                 // (NaN is not clear either.)
                 let clear = gap.abs() > CLEAR_OF_CRITICAL * scale;
                 if sign != Ordering::Equal && !clear {
@@ -257,14 +311,38 @@ impl SolvedInLetters {
                 }
             }
         };
-        let case = self.cases.iter().find(|c| c.regime == regime)?;
+        Some(Decided {
+            regime,
+            coefficients: [m, c, k],
+            roots: numeric_roots(regime, b, a2),
+            numbers,
+            b,
+            a2,
+            x0,
+            v0,
+        })
+    }
+
+    /// c² and 4mk with the drawn `values` written in (Unicode), as a regime
+    /// part's feedback shows them.
+    pub fn sides(&self, values: &BTreeMap<String, Expr>) -> (String, String) {
+        let [c2, four_mk] = &self.sides;
+        let written = |e: &Expr| unicode(&simplify(&e.substitute(values)));
+        (written(c2), written(four_mk))
+    }
+
+    /// A function part's reference for the drawn `values`, or `None` when
+    /// that draw is to be solved with its numbers (see the module's notes).
+    pub fn draw(&self, values: &BTreeMap<String, Expr>) -> Option<DrawnMotion> {
+        let decided = self.decide(values)?;
+        let case = self.cases.iter().find(|c| c.regime == decided.regime)?;
         let bound: Vec<Option<f64>> = std::iter::once(None)
-            .chain(numbers.iter().map(|&v| Some(v)))
+            .chain(decided.numbers.iter().map(|&v| Some(v)))
             .collect();
         let motion = case.motion.bind(&bound);
         let mut start = [f64::NAN; 2];
         motion.eval_all_with(&[0.0], &mut motion.new_stack(), &mut start);
-        let [x0, v0] = [at[X0], at[V0]];
+        let (b, a2, x0, v0) = (decided.b, decided.a2, decided.x0, decided.v0);
         // The bound solution starts where the draw says, to within rounding
         // of its terms: x0 and v0/ω for the position, v0 and ω·x0 for the
         // velocity (ω = b + √|a²|, the motion's fastest rate).
@@ -282,10 +360,40 @@ impl SolvedInLetters {
             motion,
             x0: start[0],
             v0,
-            ode: [at[M], at[C], at[K]],
-            roots: roots(regime, b, a2),
+            ode: decided.coefficients,
+            roots: decided.roots,
             particular: Arc::clone(&case.particular),
         })
+    }
+}
+
+/// The value of `e` in rationals for rational `values`: sums, products and
+/// integer powers (no more than 64) of numbers and drawn names; `None` for
+/// anything else (a square root), which is then simplified.
+fn rational_value(e: &Expr, values: &BTreeMap<String, Expr>) -> Option<Number> {
+    match e {
+        Expr::Num(n) => Some(n.clone()),
+        Expr::Sym(name) => values.get(name.as_str())?.as_num().cloned(),
+        Expr::Add(xs) => xs.iter().try_fold(Number::zero(), |sum, x| {
+            Some(sum.add(&rational_value(x, values)?))
+        }),
+        Expr::Mul(xs) => xs.iter().try_fold(Number::one(), |product, x| {
+            Some(product.mul(&rational_value(x, values)?))
+        }),
+        Expr::Pow(base, exponent) => {
+            let n = exponent.as_num()?.to_i64()?;
+            if n.abs() > 64 {
+                return None;
+            }
+            let base = rational_value(base, values)?;
+            let power = (0..n.abs()).fold(Number::one(), |p, _| p.mul(&base));
+            if n < 0 {
+                Number::one().div(&power)
+            } else {
+                Some(power)
+            }
+        }
+        _ => None,
     }
 }
 
@@ -301,25 +409,6 @@ fn exact_sign(
     match decision {
         crate::ode::regime::Decision::Exact(sign) => Some(sign),
         _ => None,
-    }
-}
-
-/// The characteristic roots −b ± √(b² − a²) of a regime, as numbers (the
-/// slow overdamped root as −a²/(b + γ), which does not cancel).
-fn roots(regime: Regime, b: f64, a2: f64) -> [Complex64; 2] {
-    match regime {
-        Regime::Overdamped => {
-            let gamma = (b * b - a2).sqrt();
-            [
-                Complex64::new(-b - gamma, 0.0),
-                Complex64::new(-a2 / (b + gamma), 0.0),
-            ]
-        }
-        Regime::CriticallyDamped => [Complex64::new(-b, 0.0); 2],
-        Regime::Underdamped | Regime::Undamped => {
-            let alpha = (a2 - b * b).sqrt();
-            [Complex64::new(-b, alpha), Complex64::new(-b, -alpha)]
-        }
     }
 }
 
@@ -405,7 +494,7 @@ mod tests {
                 "x({t}) of {what}: {x} vs {y}"
             );
         }
-        let kinds = |d: &super::super::Draw| -> Vec<String> {
+        let kinds = |d: &crate::check::function::Draw| -> Vec<String> {
             d.mistakes
                 .get()
                 .iter()
@@ -423,8 +512,7 @@ mod tests {
         let equation = "m*x'' + c*x' + k*x = 0";
         let letters = SolvedInLetters::new(
             equation,
-            "x0",
-            "v0",
+            Some(("x0", "v0")),
             &BTreeMap::new(),
             &["m", "c", "k", "x0", "v0"],
         )
@@ -462,6 +550,14 @@ mod tests {
                 ("v0", "0"),
             ],
             [("m", "1"), ("c", "3"), ("k", "2"), ("x0", "0"), ("v0", "0")],
+            // Decimals, as a draw with a step of 0.5 writes them.
+            [
+                ("m", "2.5"),
+                ("c", "3"),
+                ("k", "40"),
+                ("x0", "-1.5"),
+                ("v0", "0.5"),
+            ],
         ] {
             assert!(
                 same_as_solving_the_numbers(&letters, equation, "x0", "v0", &values(&drawn)),
@@ -487,6 +583,14 @@ mod tests {
                 ("x0", "1"),
                 ("v0", "0"),
             ],
+            // Decimals within 1e-9 of critical, which the solve calls critical.
+            [
+                ("m", "1"),
+                ("c", "2.0000000001"),
+                ("k", "1"),
+                ("x0", "1"),
+                ("v0", "0"),
+            ],
         ] {
             assert!(
                 !same_as_solving_the_numbers(&letters, equation, "x0", "v0", &values(&drawn)),
@@ -503,8 +607,7 @@ mod tests {
         let equation = "m*x'' + c*x' + k*x = 0";
         let letters = SolvedInLetters::new(
             equation,
-            "x0",
-            "v0",
+            Some(("x0", "v0")),
             &BTreeMap::new(),
             &["m", "c", "k", "x0", "v0"],
         )
@@ -531,15 +634,71 @@ mod tests {
     }
 
     #[test]
+    fn without_initial_values_the_regime_roots_and_sides_are_those_of_the_numbers() {
+        // What a regime, roots or general part grades with, for 300 draws of
+        // every sign: where the letters decide, the solve of the numbers
+        // decides the same regime, and gives the same coefficients, roots
+        // and c², 4mk.
+        let equation = "m*x'' + c*x' + k*x = 0";
+        let letters =
+            SolvedInLetters::new(equation, None, &BTreeMap::new(), &["m", "c", "k"]).unwrap();
+        let mut rng = crate::numeric::random::Rng::new(7);
+        let mut quarters =
+            |lo: f64, hi: f64| format!("{}/4", (rng.range(lo, hi) * 4.0).round() as i64);
+        let mut decided_count = 0;
+        for _ in 0..300 {
+            let (m, c, k) = (
+                quarters(-1.0, 6.0),
+                quarters(-1.0, 9.0),
+                quarters(-2.0, 20.0),
+            );
+            let drawn = values(&[("m", &m), ("c", &c), ("k", &k)]);
+            let Some(decided) = letters.decide(&drawn) else {
+                continue;
+            };
+            decided_count += 1;
+            let params: Vec<(String, String)> =
+                drawn.iter().map(|(n, v)| (n.clone(), ascii(v))).collect();
+            let solution = solve_text(equation, None, None, &params).unwrap();
+            let what = format!("{drawn:?}");
+            assert_eq!(solution.regime, Some(decided.regime), "{what}");
+            assert_eq!(
+                solution.decision.accepted(decided.regime),
+                vec![decided.regime],
+                "{what}"
+            );
+            // To the bit: b and a² are the same rationals, rounded once.
+            let roots = solution.roots.as_ref().unwrap();
+            let exact: Vec<Complex64> = roots.iter().map(|r| r.value.unwrap()).collect();
+            assert_eq!(exact, decided.roots, "roots of {what}");
+            let q = &solution.q;
+            assert_eq!(
+                letters.sides(&drawn),
+                (unicode(&q.c_squared), unicode(&q.four_mk)),
+                "{what}"
+            );
+            let number = |e: &Expr| eval_real(e, &Default::default()).unwrap();
+            let form = &solution.form;
+            let exact = [&form.m, &form.c, &form.k].map(number);
+            assert_eq!(exact, decided.coefficients, "m, c, k of {what}");
+        }
+        assert!(decided_count > 100, "{decided_count} of 300 decided");
+    }
+
+    #[test]
     fn computed_coefficients_and_the_parts_own_values_are_letters_too() {
         // The homework's critically damped spring: c = 2mb and k = mb² drawn
         // as computed values, g fixed by the part (its own value wins over a
         // drawn one of the same name).
         let equation = "m*x'' + c*x' + k*x + 0*g = 0";
         let params = BTreeMap::from([("g".to_string(), "49/5".to_string())]);
-        let letters =
-            SolvedInLetters::new(equation, "x0", "0", &params, &["m", "c", "k", "x0", "g"])
-                .expect("solves in letters");
+        let letters = SolvedInLetters::new(
+            equation,
+            Some(("x0", "0")),
+            &params,
+            &["m", "c", "k", "x0", "g"],
+        )
+        .expect("solves in letters");
         for (m, b, x0) in [("3", "1/2", "5/2"), ("7", "3", "1"), ("1", "5/2", "4")] {
             let (mv, bv) = (exact(m), exact(b));
             let c = simplify(&Expr::mul(vec![Expr::int(2), mv.clone(), bv.clone()]));
@@ -563,10 +722,12 @@ mod tests {
         // `w` is neither drawn nor given: every draw is solved with its
         // numbers (where the missing value is the error it always was).
         assert!(
-            SolvedInLetters::new("x'' + w*x = 0", "1", "0", &BTreeMap::new(), &["k"]).is_none()
+            SolvedInLetters::new("x'' + w*x = 0", Some(("1", "0")), &BTreeMap::new(), &["k"])
+                .is_none()
         );
         assert!(
-            SolvedInLetters::new("x'' + k*x = 0", "1", "0", &BTreeMap::new(), &["k"]).is_some()
+            SolvedInLetters::new("x'' + k*x = 0", Some(("1", "0")), &BTreeMap::new(), &["k"])
+                .is_some()
         );
     }
 }
