@@ -16,7 +16,10 @@ use crate::numeric::random::{seed_of, Rng};
 use crate::symbolic::eval::{deriv_key, eval_real, Bindings};
 use crate::symbolic::print::{ascii, unicode};
 use crate::symbolic::Expr;
+use crate::syntax::lower::Equation;
+use crate::syntax::recent::RecentReadings;
 use crate::syntax::{read_equation, Context, Mode};
+use std::cell::RefCell;
 use std::collections::BTreeMap;
 
 /// The default tolerance, relative to the size of the equation's terms.
@@ -81,15 +84,25 @@ impl PreparedEquation {
         tolerance: f64,
         seed: &[&str],
     ) -> Result<PreparedEquation, PrepareError> {
-        let read = read_equation(answer, &Context::open(Mode::Equation)).map_err(|error| {
-            PrepareError::Parse {
+        thread_local! {
+            // A class with variants prepares the part once per student's draw,
+            // with the same text (see `syntax::recent`).
+            static REFERENCES: RefCell<RecentReadings<Equation>> =
+                const { RefCell::new(RecentReadings::new()) };
+        }
+        let read = REFERENCES
+            .with_borrow_mut(|kept| {
+                kept.read_or(answer, || {
+                    read_equation(answer, &Context::open(Mode::Equation)).map(|r| r.value)
+                })
+            })
+            .map_err(|error| PrepareError::Parse {
                 what: "the reference equation".to_string(),
                 text: answer.to_string(),
                 error,
-            }
-        })?;
-        let lhs = read.value.lhs.substitute(values);
-        let rhs = read.value.rhs.substitute(values);
+            })?;
+        let lhs = read.lhs.substitute(values);
+        let rhs = read.rhs.substitute(values);
         let shown = format!(
             "{} = {}",
             unicode(&crate::symbolic::simplify::simplify(&lhs)),
