@@ -24,6 +24,7 @@
 //! wrong x(t) with are listed from the exact solve of the student's numbers,
 //! when an answer first needs them.
 
+use crate::ode::regime::Decision;
 use crate::ode::{numeric_roots, solve_text, Regime};
 use crate::symbolic::budget::Budget;
 use crate::symbolic::compile::Program;
@@ -63,8 +64,9 @@ pub struct SolvedInLetters {
     exact: [Expr; 7],
     /// b² − a², b² and a² in letters, when the regime depends on them.
     decided_by: Option<[Expr; 3]>,
-    /// The regime, when the letters decide it.
-    regime: Option<Regime>,
+    /// The regime, when the letters decide it (the draws set only initial
+    /// values), and how it was decided.
+    regime: Option<(Regime, Decision)>,
     /// c² and 4mk in letters, which a regime part's feedback shows.
     sides: [Expr; 2],
     /// Each regime's solution, with initial values.
@@ -228,7 +230,7 @@ impl SolvedInLetters {
             positive,
             exact,
             decided_by,
-            regime: solution.regime,
+            regime: solution.regime.map(|r| (r, solution.decision.clone())),
             sides,
             cases,
             own,
@@ -289,8 +291,8 @@ impl SolvedInLetters {
         if b < 0.0 || a2 <= 0.0 {
             return None;
         }
-        let regime = match (&self.decided_by, self.regime) {
-            (None, regime) => regime?,
+        let regime = match (&self.decided_by, &self.regime) {
+            (None, regime) => regime.as_ref()?.0,
             (Some(exprs), _) => {
                 let gap = b * b - a2;
                 let scale = (b * b).max(a2.abs());
@@ -321,6 +323,18 @@ impl SolvedInLetters {
             x0,
             v0,
         })
+    }
+
+    /// The regimes a regime part accepts for a draw decided as `decided`
+    /// ([`Decision::accepted`]): the decided one, and when the letters decide
+    /// it from decimals within rounding of critical damping, also the one of
+    /// the numbers exactly as typed. (A draw of the letters' regime is only
+    /// ever decided exactly.)
+    pub fn accepted(&self, decided: &Decided) -> Vec<Regime> {
+        match &self.regime {
+            Some((_, decision)) => decision.accepted(decided.regime),
+            None => vec![decided.regime],
+        }
     }
 
     /// c² and 4mk with the drawn `values` written in (Unicode), as a regime
@@ -407,7 +421,7 @@ fn exact_sign(
     let decision =
         crate::ode::regime::decide(&numeric(discriminant), &numeric(b_squared), &numeric(a2));
     match decision {
-        crate::ode::regime::Decision::Exact(sign) => Some(sign),
+        Decision::Exact(sign) => Some(sign),
         _ => None,
     }
 }
@@ -683,6 +697,21 @@ mod tests {
             assert_eq!(exact, decided.coefficients, "m, c, k of {what}");
         }
         assert!(decided_count > 100, "{decided_count} of 300 decided");
+        // Decimals within rounding of critical damping, drawn only in what the
+        // regime does not read: the letters decide as the solve does, and a
+        // regime part accepts both readings, as it does without variants.
+        let equation = "x'' + 2.0000000001*x' + k*x = 0";
+        let letters = SolvedInLetters::new(equation, None, &BTreeMap::new(), &["k"]).unwrap();
+        // k is a letter of the regime, and b² − a² is within rounding of 0:
+        // left to the solve of the numbers, which accepts both readings.
+        assert!(letters.decide(&values(&[("k", "1")])).is_none());
+        let fixed_k = "x'' + 2.0000000001*x' + x = 0";
+        let letters = SolvedInLetters::new(fixed_k, None, &BTreeMap::new(), &["x0"]).unwrap();
+        let decided = letters.decide(&values(&[("x0", "1")])).unwrap();
+        let solution = solve_text(fixed_k, None, None, &[]).unwrap();
+        let accepted = solution.decision.accepted(solution.regime.unwrap());
+        assert_eq!(accepted.len(), 2, "{accepted:?}");
+        assert_eq!(letters.accepted(&decided), accepted);
     }
 
     #[test]

@@ -289,9 +289,11 @@ pub fn prepare_part_drawn(
                 (None, Some(equation)) => {
                     let decided = letters.and_then(|l| Some((l.decide(values)?, l)));
                     let (accepted, sides) = match decided {
-                        // Decided exactly: that regime alone (decimals within
-                        // rounding of critical damping are left to the solve).
-                        Some((decided, letters)) => (vec![decided.regime], letters.sides(values)),
+                        // Decided from the letters (decimals within rounding
+                        // of critical damping are left to the solve).
+                        Some((decided, letters)) => {
+                            (letters.accepted(&decided), letters.sides(values))
+                        }
                         None => regime_with(equation, &with_drawn(params, values), solves)
                             .map_err(|e| {
                                 failure(exercise, &part.id, &blamed_key(&e, "equation"), e)
