@@ -16,7 +16,10 @@
 //! single-threaded cost of one student's reference for each part; with
 //! `HOMEWORK_WRITE=DIR` each class is also written to `DIR/NAME.csv`; with
 //! `HOMEWORK_REFERENCES=1` it only prepares the class's references, once, to count
-//! their instructions with callgrind).
+//! their instructions with callgrind). Each class's grading in instructions, both
+//! threads' work: `HOMEWORK_SPLIT=1 valgrind --tool=callgrind
+//! --dump-before=homework::run --dump-after=homework::run BENCH_BINARY --bench`; the
+//! even-numbered dumps are the four classes' `run`s, in the order above.
 
 #[allow(dead_code)]
 #[path = "../tests/support/decimal_class.rs"]
