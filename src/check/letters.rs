@@ -31,7 +31,7 @@ use crate::symbolic::compile::Program;
 use crate::symbolic::diff::derivative_for_evaluation;
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::number::Number;
-use crate::symbolic::print::unicode;
+use crate::symbolic::print::{ascii, unicode};
 use crate::symbolic::simplify::simplify;
 use crate::symbolic::Expr;
 use crate::syntax::{read_expression, Context, Mode};
@@ -243,7 +243,9 @@ impl SolvedInLetters {
     pub fn fixed(&self, values: &BTreeMap<String, Expr>) -> BTreeMap<String, Expr> {
         let mut fixed = self.own.clone();
         for (name, value) in values {
-            fixed.entry(name.clone()).or_insert_with(|| value.clone());
+            fixed
+                .entry(name.clone())
+                .or_insert_with(|| as_params_read_it(value));
         }
         fixed
     }
@@ -379,6 +381,20 @@ impl SolvedInLetters {
             particular: Arc::clone(&case.particular),
         })
     }
+}
+
+/// A drawn value as a student's params have it: written out and read back.
+/// A number reads back as itself; a computed value such as `sqrt(10)/2`
+/// reads back as another tree of the same value (`√10·2⁻¹`, not `½·√10`),
+/// which is what an answer using its name meets when the draw is solved with
+/// its numbers, so the letters give it that tree too.
+fn as_params_read_it(value: &Expr) -> Expr {
+    if value.as_num().is_some() {
+        return value.clone();
+    }
+    read_expression(&ascii(value), &Context::open(Mode::Expression))
+        .map(|r| r.value)
+        .unwrap_or_else(|_| value.clone())
 }
 
 /// The value of `e` in rationals for rational `values`: sums, products and
@@ -743,6 +759,34 @@ mod tests {
                     .unwrap();
             assert_eq!(bound.fixed["g"], exact("49/5"));
             assert!(letters.draw(&drawn).is_some(), "m = {m}, b = {b}");
+        }
+    }
+
+    #[test]
+    fn drawn_values_are_the_values_their_text_reads_as() {
+        // A student's params carry the drawn values as text; the letters take
+        // the values themselves. Both must be the same expressions, so that
+        // an answer using a drawn name meets the same numbers either way.
+        for value in [
+            Expr::frac(5, 2),
+            Expr::frac(-3, 7),
+            Expr::int(12),
+            exact("2.5"),
+            exact("0.125"),
+            simplify(&exact("sqrt(10)/2")),
+            simplify(&exact("2*sqrt(3*5)")),
+        ] {
+            let letters = SolvedInLetters::new(
+                "x'' + k*x = 0",
+                Some(("1", "0")),
+                &BTreeMap::new(),
+                &["k", "w"],
+            )
+            .unwrap();
+            let drawn = BTreeMap::from([("k".to_string(), Expr::int(4)), ("w".to_string(), value)]);
+            let spec = spec("x'' + k*x = 0", "1", "0", &drawn);
+            let solved = PreparedFunction::prepare(&spec, &["e", "p"]).unwrap();
+            assert_eq!(letters.fixed(&drawn), solved.fixed, "{drawn:?}");
         }
     }
 
