@@ -9,6 +9,11 @@
 //! acceleration share every exponential, sine and cosine, so the three cost
 //! little more than the acceleration alone (the grader evaluates all three at
 //! each point where it checks the equation).
+//!
+//! A program of several variables can have some of them bound to values
+//! ([`Program::bind`]): what reads only those is computed once, and what is
+//! left is a program of the others. A class with per-student numbers compiles
+//! a part's solution in letters once and binds it to each student's draw.
 
 use super::budget::{Budget, OutOfWork, Stage};
 use super::eval::{apply_func, apply_pow, deriv_key, eval_scaled, Bindings, EvalError};
