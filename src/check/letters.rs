@@ -537,16 +537,21 @@ mod tests {
         letters.draw(drawn).is_some()
     }
 
-    #[test]
-    fn every_regime_bound_from_the_letters_is_the_solve_of_its_numbers() {
-        let equation = "m*x'' + c*x' + k*x = 0";
-        let letters = SolvedInLetters::new(
-            equation,
+    /// m x'' + c x' + k x = 0 with x(0) = x0, x'(0) = v0, all five drawn.
+    fn spring_in_letters() -> SolvedInLetters {
+        SolvedInLetters::new(
+            "m*x'' + c*x' + k*x = 0",
             Some(("x0", "v0")),
             &BTreeMap::new(),
             &["m", "c", "k", "x0", "v0"],
         )
-        .expect("solves in letters");
+        .expect("solves in letters")
+    }
+
+    #[test]
+    fn every_regime_bound_from_the_letters_is_the_solve_of_its_numbers() {
+        let equation = "m*x'' + c*x' + k*x = 0";
+        let letters = spring_in_letters();
         // Underdamped, overdamped, critically damped exactly, stiff
         // overdamped, released from rest, at rest: all from the letters.
         for drawn in [
@@ -635,13 +640,7 @@ mod tests {
         // numbers solve, the letters give the same reference or leave the draw
         // to the numbers; where they do not, neither does the draw.
         let equation = "m*x'' + c*x' + k*x = 0";
-        let letters = SolvedInLetters::new(
-            equation,
-            Some(("x0", "v0")),
-            &BTreeMap::new(),
-            &["m", "c", "k", "x0", "v0"],
-        )
-        .unwrap();
+        let letters = spring_in_letters();
         let mut rng = crate::numeric::random::Rng::new(20261221);
         let mut tenths =
             |lo: f64, hi: f64| format!("{}/10", (rng.range(lo, hi) * 10.0).round() as i64);

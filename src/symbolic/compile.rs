@@ -960,45 +960,18 @@ impl Program {
         self.eval_scaled(&given, &mut computed);
         // Which registers depend on a free variable.
         let mut varies = vec![false; self.code.len()];
-        for (i, op) in self.code.iter().enumerate() {
-            let reads = |r: Reg| varies.get(r as usize).copied().unwrap_or(false);
-            let operands = |from: u32, to: u32| {
-                self.operands
-                    .get(from as usize..to as usize)
-                    .unwrap_or(&[])
-                    .iter()
-                    .any(|&r| reads(r))
-            };
-            varies[i] = match *op {
-                Op::Const(_) => false,
+        for i in 0..self.code.len() {
+            let depends = match self.code[i] {
                 Op::Load(v) | Op::LoadMul(v, _) => {
                     free.get(v as usize).is_some_and(Option::is_some)
                 }
-                Op::Add(from, to) | Op::Mul(from, to) => operands(from, to),
-                Op::Add2(a, b) | Op::Mul2(a, b) | Op::Pow(a, b) => reads(a) || reads(b),
-                Op::Powi(a, _)
-                | Op::Sqrt(a)
-                | Op::Recip(a)
-                | Op::Call(_, a)
-                | Op::MulConst(a, _)
-                | Op::AddConst(a, _) => reads(a),
+                _ => {
+                    let mut any = false;
+                    self.each_operand(i, |r| any |= varies[r as usize]);
+                    any
+                }
             };
-        }
-        // Which registers the outputs need: constants end a chain.
-        let mut live = vec![false; self.code.len()];
-        for &r in &self.outputs {
-            if let Some(l) = live.get_mut(r as usize) {
-                *l = true;
-            }
-        }
-        for i in (0..self.code.len()).rev() {
-            if live[i] && varies[i] {
-                self.each_operand(i, |r| {
-                    if let Some(l) = live.get_mut(r as usize) {
-                        *l = true;
-                    }
-                });
-            }
+            varies[i] = depends;
         }
         let mut binder = Binder {
             bound: Program {
@@ -1013,10 +986,9 @@ impl Program {
             varying: Vec::new(),
             regs: Vec::new(),
         };
+        // Operations no output reads are emitted and dropped at the end
+        // (`without_dead_code`), with those the folding leaves unread.
         for (i, op) in self.code.iter().enumerate() {
-            if !live[i] {
-                continue;
-            }
             if !varies[i] {
                 binder.values[i] = Some(Bound::Constant(computed[i]));
                 continue;
