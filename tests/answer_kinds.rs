@@ -3,6 +3,7 @@
 //! names, and regime near-misses. Assertions are on the typed feedback.
 
 use oscillate::check::equation::PreparedEquation;
+use oscillate::check::feedback::EquationForm;
 use oscillate::check::general::check_general;
 use oscillate::check::number::{check_number, check_number_spec, MissingUnit, NumberSpec};
 use oscillate::check::regime::check_regime;
@@ -62,9 +63,15 @@ fn roots_in_any_order_and_form() {
         "s1 = -2 + sqrt(2); s2 = -2 - sqrt(2)",
         "(-4 ± sqrt(8))/2",
         "[-2+√2, -2-√2]",
+        // A list as it is said.
+        "-3.4142 and -0.5858",
+        "s = -2 + sqrt(2) or s = -2 - sqrt(2)",
+        "-2 + √2 AND -2 - √2",
     ] {
         roots_right(eq, answer);
     }
+    // `and` inside a word or without spaces is not a separator.
+    assert!(!roots(eq).check("-3.4142and-0.5858").correct);
     // s^2 + s + 2 = 0: -1/2 ± (√7/2)i.
     let eq = "x'' + x' + 2x = 0";
     for answer in [
@@ -204,6 +211,33 @@ fn equations_up_to_a_factor_and_rearrangement() {
     assert!(ode.check("x'' + 4x' + 2x = 0").correct);
     assert!(ode.check("x'' = -4x' - 2x").correct);
     assert!(!ode.check("x'' + 20x' + 10x = 0").correct);
+
+    // The asked equation in its other form is named as such, in any letters;
+    // a wrong one in the other form is only wrong.
+    let other = |o: &Outcome| {
+        o.feedback.iter().find_map(|f| match f {
+            Feedback::EquationOtherForm { asked } => Some(*asked),
+            _ => None,
+        })
+    };
+    for answer in ["x'' + 4x' + 2x = 0", "2y'' = -8y' - 4y"] {
+        let o = e.check(answer);
+        assert!(!o.correct, "{answer}");
+        assert_eq!(other(&o), Some(EquationForm::Characteristic), "{answer}");
+        assert!(words(&o, FeedbackPolicy::Hint).contains("characteristic equation"));
+    }
+    for answer in ["s^2 + 4s + 2 = 0", "r^2 = -4r - 2"] {
+        let o = ode.check(answer);
+        assert!(!o.correct, "{answer}");
+        assert_eq!(other(&o), Some(EquationForm::Differential), "{answer}");
+    }
+    for o in [e.check("x'' + 4x' + 3x = 0"), ode.check("s^2 + 4s = 0")] {
+        assert_eq!(other(&o), None);
+        assert!(has(&o, |f| matches!(
+            f,
+            Feedback::EquationNotEquivalent { .. }
+        )));
+    }
 }
 
 // ---- general solutions --------------------------------------------------------------------
@@ -336,8 +370,22 @@ fn number_units_names_and_the_missing_unit_policy() {
         "T = 1.5708 s",
         "pi/2 s",
         "1.5708",
+        // A measured value as it is often written, and scientific notation
+        // with a letter x for the times sign.
+        "T ≈ 1.5708 s",
+        "≈ 1.57 s",
+        "T ~ 1.57 s",
+        "~1.57s",
+        "1.5708 x 10^3 ms",
+        "1.5708x10^3 ms",
+        "15.708 X 10^-1 s",
     ] {
         assert!(check_number_spec(answer, &s).correct, "{answer}");
+    }
+    // The x of scientific notation needs a number before it and a power of ten
+    // after it.
+    for answer in ["1.57 x s", "x 10^3 ms", "1.5708 x 100 ms"] {
+        assert!(!check_number_spec(answer, &s).correct, "{answer}");
     }
     // Another name: right, with a warning; Greek spelled out is the same name.
     let o = check_number_spec("t = 1.57 s", &s);

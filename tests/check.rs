@@ -299,6 +299,45 @@ fn each_diagnosed_mistake_is_named() {
     assert!(!o.feedback.contains(&Feedback::FixConstants));
 }
 
+/// A frequency rounded to four digits starts right and solves the equation to
+/// the tolerance, yet drifts out of phase: the feedback says so instead of
+/// listing nothing wrong.
+#[test]
+fn rounded_numbers_that_drift_are_named() {
+    // x'' + (9.8/1.15)x = 0: a = 2.91920…, so 2.919 is off by 7e-5.
+    let pendulum = "x'' + (9.8/1.15)*x = 0";
+    let o = wrong(
+        pendulum,
+        "5*pi/180",
+        "0",
+        "0.0873*cos(2.919*t)",
+        "drifts away from the solution",
+    );
+    let Some(Feedback::Drifts { from, .. }) = o
+        .feedback
+        .iter()
+        .find(|f| matches!(f, Feedback::Drifts { .. }))
+    else {
+        panic!("no drift: {:#?}", o.feedback)
+    };
+    // Not at the start: the first periods agree.
+    assert!(*from > 2.0, "from t = {from}");
+    assert!(o.checks.iter().filter(|c| !c.passed).count() == 1, "{o:#?}");
+    // More digits pass; a frequency far off fails the equation instead.
+    right(pendulum, "5*pi/180", "0", "0.0872665*cos(2.919202*t)");
+    let o = wrong(
+        pendulum,
+        "5*pi/180",
+        "0",
+        "0.0873*cos(2.9*t)",
+        "does not satisfy the differential equation",
+    );
+    assert!(!o
+        .feedback
+        .iter()
+        .any(|f| matches!(f, Feedback::Drifts { .. })));
+}
+
 #[test]
 fn feedback_policy_hides_the_references_values() {
     // Damping ignored: `hint` names the mistake without a = 1, b = 0.25 or

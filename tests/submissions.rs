@@ -11,7 +11,11 @@ use oscillate::grade::submission::{
 const HEADER: &str = "student,exercise,part,answer\n";
 
 fn csv(body: &str) -> Vec<Row> {
-    read_submissions(&format!("{HEADER}{body}"), SubmissionFormat::Csv).expect("header")
+    csv_with(HEADER, body)
+}
+
+fn csv_with(header: &str, body: &str) -> Vec<Row> {
+    read_submissions(&format!("{header}{body}"), SubmissionFormat::Csv).expect("header")
 }
 
 #[track_caller]
@@ -69,6 +73,35 @@ fn quoted_fields_may_hold_commas_and_line_breaks() {
     assert_eq!(ok(&rows[0]).3, "exp(-t)*(1,2)");
     assert_eq!((rows[1].line, ok(&rows[1]).3), (3, "10.07\n"));
     assert_eq!((rows[2].line, ok(&rows[2]).3), (5, "x(t) = 10 \"cos\"(t)"));
+}
+
+#[test]
+fn a_multi_line_answer_may_have_columns_after_it() {
+    // A spreadsheet's export with a timestamp after the answer: the rest of
+    // the answer's cell holds the timestamp's comma, but not a row's four
+    // (its line break reads as `\n`, as every line break of a cell does).
+    let rows = csv_with(
+        "student,exercise,part,answer,submitted\n",
+        "ann,p3,c0,\"over\r\ndamped\",2026-01-01\nbob,p3,c0,10*cos(t),2026-01-02\n",
+    );
+    assert_eq!(rows.len(), 2, "{rows:#?}");
+    assert_eq!(
+        (rows[0].line, ok(&rows[0])),
+        (2, ("ann", "p3", "c0", "over\ndamped"))
+    );
+    assert_eq!(
+        (rows[1].line, ok(&rows[1])),
+        (4, ("bob", "p3", "c0", "10*cos(t)"))
+    );
+    // A stray quote there still stops at the next row, which has all four
+    // commas.
+    let rows = csv_with(
+        "student,exercise,part,answer,submitted\n",
+        "ann,p3,c0,\"10cos(t),2026-01-01\nbob,p3,c0,10*cos(t),2026-01-02\n",
+    );
+    assert_eq!(rows.len(), 2, "{rows:#?}");
+    assert_eq!(problem(&rows[0]), &Problem::QuoteRunsOn { next: 3 });
+    assert_eq!(ok(&rows[1]).0, "bob");
 }
 
 #[test]

@@ -10,16 +10,13 @@
 //! A point where a small term is hidden by a large one is covered by points at other
 //! magnitudes, where it is not.
 
-use super::feedback::{Feedback, Finding, Secret};
+use super::feedback::{EquationForm, Feedback, Finding, Secret};
 use super::{Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::symbolic::eval::{deriv_key, eval_real, Bindings};
 use crate::symbolic::print::{ascii, unicode};
 use crate::symbolic::Expr;
-use crate::syntax::lower::Equation;
-use crate::syntax::recent::RecentReadings;
 use crate::syntax::{read_equation, Context, Mode};
-use std::cell::RefCell;
 use std::collections::BTreeMap;
 
 /// The default tolerance, relative to the size of the equation's terms.
@@ -71,6 +68,28 @@ pub struct PreparedEquation {
     tolerance: f64,
 }
 
+/// (value, size of the terms) of `e` at each of `points`; NaN where it does not
+/// evaluate.
+fn values_at(e: &Expr, points: &[Bindings]) -> Vec<(f64, f64)> {
+    let terms: Vec<&Expr> = match e {
+        Expr::Add(terms) => terms.iter().collect(),
+        other => vec![other],
+    };
+    points
+        .iter()
+        .map(|p| {
+            let mut total = 0.0;
+            let mut size = 0.0;
+            for t in &terms {
+                let v = eval_real(t, p).unwrap_or(f64::NAN);
+                total += v;
+                size += v.abs();
+            }
+            (total, size)
+        })
+        .collect()
+}
+
 /// `lhs − rhs` of an equation as read.
 fn difference(lhs: Expr, rhs: Expr) -> Expr {
     Expr::minus(lhs, rhs)
@@ -84,18 +103,10 @@ impl PreparedEquation {
         tolerance: f64,
         seed: &[&str],
     ) -> Result<PreparedEquation, PrepareError> {
-        thread_local! {
-            // A class with variants prepares the part once per student's draw,
-            // with the same text (see `syntax::recent`).
-            static REFERENCES: RefCell<RecentReadings<Equation>> =
-                const { RefCell::new(RecentReadings::new()) };
-        }
-        let read = REFERENCES
-            .with_borrow_mut(|kept| {
-                kept.read_or(answer, || {
-                    read_equation(answer, &Context::open(Mode::Equation)).map(|r| r.value)
-                })
-            })
+        // A class with variants prepares the part once per student's draw,
+        // with the same text; the reader keeps the reading.
+        let read = read_equation(answer, &Context::open(Mode::Equation))
+            .map(|r| r.value)
             .map_err(|error| PrepareError::Parse {
                 what: "the reference equation".to_string(),
                 text: answer.to_string(),
@@ -158,23 +169,7 @@ impl PreparedEquation {
 
     /// (value, size of the terms) of `e` at each point; NaN where it does not evaluate.
     fn values(&self, e: &Expr) -> Vec<(f64, f64)> {
-        let terms: Vec<&Expr> = match e {
-            Expr::Add(terms) => terms.iter().collect(),
-            other => vec![other],
-        };
-        self.points
-            .iter()
-            .map(|p| {
-                let mut total = 0.0;
-                let mut size = 0.0;
-                for t in &terms {
-                    let v = eval_real(t, p).unwrap_or(f64::NAN);
-                    total += v;
-                    size += v.abs();
-                }
-                (total, size)
-            })
-            .collect()
+        values_at(e, &self.points)
     }
 
     /// Checks a typed equation.
@@ -225,31 +220,14 @@ impl PreparedEquation {
         let ours = self.values(&self.difference);
         let yours = self.values(&q);
         let trivial = yours.iter().all(|(v, _)| *v == 0.0);
-        // The factor λ by weighted least squares, then the worst relative residual.
-        let (mut num, mut den) = (0.0, 0.0);
-        for ((s, _), (r, size)) in yours.iter().zip(&ours) {
-            if *size > 0.0 {
-                let w = 1.0 / (size * size);
-                num += w * s * r;
-                den += w * r * r;
-            }
-        }
-        let lambda = if den > 0.0 { num / den } else { f64::NAN };
-        let mut residual: f64 = 0.0;
-        for ((s, s_size), (r, r_size)) in yours.iter().zip(&ours) {
-            let scale = s_size + lambda.abs() * r_size;
-            let e = (s - lambda * r).abs() / scale.max(f64::MIN_POSITIVE);
-            residual = if e.is_finite() {
-                residual.max(e)
-            } else {
-                f64::INFINITY
-            };
-        }
-        let correct = !trivial && lambda.is_finite() && lambda != 0.0 && residual <= self.tolerance;
+        let residual = worst_residual(&yours, &ours);
+        let correct = !trivial && residual <= self.tolerance;
         if correct {
             feedback.insert(0, Feedback::Correct);
         } else if trivial {
             feedback.push(Feedback::EquationTrivial);
+        } else if let Some(asked) = self.other_form(&q) {
+            feedback.push(Feedback::EquationOtherForm { asked });
         } else {
             feedback.push(Feedback::EquationNotEquivalent {
                 expected: Secret(self.shown.clone()),
@@ -310,6 +288,108 @@ fn rename(e: &Expr, from: &str, to: &str) -> Expr {
         Expr::Deriv(n, k) if n == from => Expr::Deriv(to.to_string(), k),
         other => other,
     })
+}
+
+/// The worst relative residual of `yours` against λ·`ours` (values and sizes of
+/// their terms at the same points), for the factor λ fitted by weighted least
+/// squares; infinite when no nonzero finite λ fits.
+fn worst_residual(yours: &[(f64, f64)], ours: &[(f64, f64)]) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for ((s, _), (r, size)) in yours.iter().zip(ours) {
+        if *size > 0.0 {
+            let w = 1.0 / (size * size);
+            num += w * s * r;
+            den += w * r * r;
+        }
+    }
+    let lambda = if den > 0.0 { num / den } else { f64::NAN };
+    if !lambda.is_finite() || lambda == 0.0 {
+        return f64::INFINITY;
+    }
+    let mut residual: f64 = 0.0;
+    for ((s, s_size), (r, r_size)) in yours.iter().zip(ours) {
+        let scale = s_size + lambda.abs() * r_size;
+        let e = (s - lambda * r).abs() / scale.max(f64::MIN_POSITIVE);
+        residual = if e.is_finite() {
+            residual.max(e)
+        } else {
+            f64::INFINITY
+        };
+    }
+    residual
+}
+
+/// The characteristic polynomial of a linear equation in the derivatives of one
+/// function: each x⁽ⁿ⁾ becomes sⁿ (what trying x = e^(st) and dividing by it
+/// gives).
+fn characteristic_of(e: &Expr, s: &str) -> Expr {
+    e.map_bottom_up(&mut |x| match x {
+        Expr::Deriv(_, order) => Expr::pow(Expr::sym(s), Expr::int(i64::from(order))),
+        other => other,
+    })
+}
+
+/// The one function whose derivatives are all of `unknowns`, if so.
+fn one_function(unknowns: &[Unknown]) -> Option<&str> {
+    let mut names = unknowns.iter().map(|u| match u {
+        Unknown::Derivative(name, _) => Some(name.as_str()),
+        Unknown::Symbol(_) => None,
+    });
+    let first = names.next()??;
+    names.all(|n| n == Some(first)).then_some(first)
+}
+
+/// The one symbol that is all of `unknowns`, if so.
+fn one_symbol(unknowns: &[Unknown]) -> Option<&str> {
+    match unknowns {
+        [Unknown::Symbol(s)] => Some(s),
+        _ => None,
+    }
+}
+
+impl PreparedEquation {
+    /// Whether `q` (an answer moved to one side) is the reference in its other
+    /// form: the differential equation of a characteristic equation or the other
+    /// way round, in any letters.
+    fn other_form(&self, q: &Expr) -> Option<EquationForm> {
+        let theirs = unknowns(q);
+        let (ours, yours, asked) =
+            if let (Some(s), Some(_)) = (one_symbol(&self.unknowns), one_function(&theirs)) {
+                (
+                    self.difference.clone(),
+                    characteristic_of(q, s),
+                    EquationForm::Characteristic,
+                )
+            } else if let (Some(_), Some(s)) = (one_function(&self.unknowns), one_symbol(&theirs)) {
+                (
+                    characteristic_of(&self.difference, s),
+                    q.clone(),
+                    EquationForm::Differential,
+                )
+            } else {
+                return None;
+            };
+        // Both are polynomials in one letter now; compare them at spread points
+        // of it, as answers are.
+        let letter = unknowns(&ours);
+        let [Unknown::Symbol(s)] = letter.as_slice() else {
+            return None;
+        };
+        let mut rng = Rng::new(seed_of(&["other form"]));
+        let points: Vec<Bindings> = (0..POINTS)
+            .map(|_| {
+                let magnitude = 10f64.powf(rng.range(-1.5, 1.5));
+                let sign = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                std::iter::once((s.clone(), sign * magnitude)).collect()
+            })
+            .collect();
+        let at = |e: &Expr| values_at(e, &points);
+        let (ours, yours) = (at(&ours), at(&yours));
+        if yours.iter().all(|(v, _)| *v == 0.0) {
+            return None;
+        }
+        (worst_residual(&yours, &ours) <= self.tolerance).then_some(asked)
+    }
 }
 
 #[cfg(test)]

@@ -177,6 +177,16 @@ pub enum NumberHint {
     Degrees,
 }
 
+/// The two forms of the section's equation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EquationForm {
+    /// In the roots' letter: `s² + 2bs + a² = 0` (8.5.31).
+    Characteristic,
+    /// In the unknown and its derivatives: `x'' + 2bx' + a²x = 0` (8.5.30).
+    Differential,
+}
+
 /// One thing a check tells the student.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -235,6 +245,17 @@ pub enum Feedback {
         equation_fails: bool,
         /// The unknown's name.
         dependent: String,
+    },
+    /// The answer starts right and satisfies the equation to the tolerance
+    /// but drifts away from the solution over time: its numbers are rounded
+    /// too far (`0.0873*cos(2.919*t)` for a frequency of 2.91920…, whose
+    /// phase is off by 0.4% of a radian after ten periods).
+    Drifts {
+        /// The first sampled time at which it is off by more than the
+        /// tolerance.
+        from: f64,
+        /// The drawn values, if any.
+        values: Values,
     },
     /// The answer solves the equation: fix the constants from the initial
     /// values.
@@ -449,6 +470,13 @@ pub enum Feedback {
     /// An equation that holds for every value (`0 = 0`, or both sides the
     /// same).
     EquationTrivial,
+    /// The asked equation in its other form: the differential equation
+    /// (`4x'' + 24x' + 19x = 0`) where its characteristic equation is asked,
+    /// or the characteristic equation where the differential equation is.
+    EquationOtherForm {
+        /// The form the question asks for.
+        asked: EquationForm,
+    },
     /// An equation written in another letter than the asked one's (`r` for
     /// `s`), read with the letters matched.
     EquationVariable {

@@ -67,19 +67,64 @@ pub struct NumberSpec<'a> {
     pub missing_unit: MissingUnit,
 }
 
-/// `T = 1.57 s` → (`T`, `1.57 s`): a leading name and `=`.
+/// `T = 1.57 s` → (`T`, `1.57 s`): a leading name and `=`. A measured value
+/// is often written with `≈` or `~` (`T ≈ 1.57 s`, `≈ 1.57 s`): they read as
+/// `=`, with or without the name, as a student means them.
 fn split_name(answer: &str) -> (Option<&str>, &str) {
-    let Some((name, rest)) = answer.split_once('=') else {
+    let trimmed = answer.trim_start();
+    if let Some(rest) = trimmed
+        .strip_prefix('\u{2248}')
+        .or_else(|| trimmed.strip_prefix('~'))
+    {
+        return (None, rest);
+    }
+    let Some((name, rest)) = answer.split_once(['=', '\u{2248}', '~']) else {
         return (None, answer);
     };
     let name = name.trim();
     let mut chars = name.chars();
     let is_name = matches!(chars.next(), Some(c) if c.is_alphabetic())
         && chars.all(|c| c.is_alphanumeric() || c == '_');
-    if is_name && !rest.contains('=') {
+    if is_name && !rest.contains(['=', '\u{2248}', '~']) {
         (Some(name), rest)
     } else {
         (None, answer)
+    }
+}
+
+/// `8.549 x 10^3` → `8.549 * 10^3`: a letter x between a number and a power
+/// of ten is the times sign of scientific notation as typed without `×`. (No
+/// number answer has a name x, so nothing else is read differently.)
+fn with_times_ten(text: &str) -> std::borrow::Cow<'_, str> {
+    let bytes = text.as_bytes();
+    let mut out: Option<String> = None;
+    let mut copied = 0;
+    for (i, &b) in bytes.iter().enumerate() {
+        if b != b'x' && b != b'X' {
+            continue;
+        }
+        let before = text[..i].trim_end();
+        let after = text[i + 1..].trim_start();
+        let digit_before = before
+            .as_bytes()
+            .last()
+            .is_some_and(|d| d.is_ascii_digit() || *d == b'.');
+        if digit_before
+            && after.starts_with("10")
+            && after[2..].trim_start().starts_with(['^', '*'])
+        {
+            let o = out.get_or_insert_with(String::new);
+            o.push_str(&text[copied..i]);
+            o.push('*');
+            copied = i + 1;
+        }
+    }
+    match out {
+        Some(mut o) => {
+            o.push_str(&text[copied..]);
+            std::borrow::Cow::Owned(o)
+        }
+        None => std::borrow::Cow::Borrowed(text),
     }
 }
 
@@ -323,7 +368,7 @@ pub fn check_number_spec(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
         return Outcome::empty();
     }
     let (name, rest) = split_name(answer);
-    let rest = without_thousands(rest);
+    let rest = without_thousands(&with_times_ten(rest));
     let mut outcome = value_and_unit(&rest, spec);
     if let (Some(typed), Some(asked)) = (name, spec.symbol) {
         if canonical_name(typed) != canonical_name(asked) {

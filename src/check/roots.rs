@@ -309,18 +309,37 @@ fn item_context() -> Context {
     ctx
 }
 
-/// Splits `text` at commas and semicolons outside brackets.
+/// Splits `text` at commas and semicolons outside brackets, and at the words
+/// `and` and `or` between spaces (`-1 and -2`, `s = -1 or s = -2`, as a list
+/// is said; no root reads a name, so the words stand for nothing else).
 fn split_top(text: &str) -> Vec<&str> {
     let mut depth = 0i32;
     let mut start = 0;
     let mut out = Vec::new();
+    let mut skip_to = 0;
     for (i, c) in text.char_indices() {
+        if i < skip_to {
+            continue;
+        }
         match c {
             '(' | '[' | '{' => depth += 1,
             ')' | ']' | '}' => depth -= 1,
             ',' | ';' if depth == 0 => {
                 out.push(&text[start..i]);
                 start = i + c.len_utf8();
+            }
+            c if depth == 0 && c.is_whitespace() => {
+                let rest = &text[i + c.len_utf8()..];
+                let word = ["and", "or"].into_iter().find(|w| {
+                    rest.get(..w.len())
+                        .is_some_and(|r| r.eq_ignore_ascii_case(w))
+                        && rest[w.len()..].starts_with(char::is_whitespace)
+                });
+                if let Some(w) = word {
+                    out.push(&text[start..i]);
+                    start = i + c.len_utf8() + w.len();
+                    skip_to = start;
+                }
             }
             _ => {}
         }

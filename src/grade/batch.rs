@@ -603,7 +603,10 @@ impl<'e> Plan<'e> {
             })
             .filter(|key| !cache.contains_key(key))
             .collect();
-        keys.sort_unstable();
+        // Equal answers of one part next to each other (whoever's draw they
+        // are checked against), so that a thread reads each text once (see
+        // `syntax::lower`'s kept readings).
+        keys.sort_unstable_by_key(|&(e, p, slot, answer)| (e, p, answer, slot));
         keys.dedup();
         let prepared: Vec<(Key, Cached)> = keys
             .into_par_iter()

@@ -20,9 +20,7 @@ use crate::ode::{RecentSolves, Regime, SolveError};
 use crate::symbolic::eval::{evaluate, Bindings, Value};
 use crate::symbolic::print::{ascii, unicode};
 use crate::symbolic::Expr;
-use crate::syntax::recent::RecentReadings;
 use crate::syntax::{read_expression, Context, Mode};
-use std::cell::RefCell;
 use std::collections::BTreeMap;
 
 /// A part's reference, ready to check answers against.
@@ -427,21 +425,11 @@ pub fn number_value_with(
     answer: &str,
     values: &BTreeMap<String, Expr>,
 ) -> Result<f64, PrepareError> {
-    thread_local! {
-        // A number part is read once per student's draw, with other values
-        // (see `syntax::recent`).
-        static FORMULAS: RefCell<RecentReadings<Expr>> =
-            const { RefCell::new(RecentReadings::new()) };
-    }
     let known: Vec<&str> = values.keys().map(String::as_str).collect();
-    // The reading depends on the text and on which names are known.
-    let key = format!("{answer}\u{0}{}", known.join(","));
-    let e = FORMULAS
-        .with_borrow_mut(|kept| {
-            kept.read_or(&key, || {
-                read_expression(answer, &Context::new(Mode::Expression, &known)).map(|r| r.value)
-            })
-        })
+    // A number part is read once per student's draw, with other values; the
+    // reader keeps the reading.
+    let e = read_expression(answer, &Context::new(Mode::Expression, &known))
+        .map(|r| r.value)
         .map_err(|error| PrepareError::Parse {
             what: "the reference number".to_string(),
             text: answer.to_string(),

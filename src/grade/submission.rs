@@ -13,9 +13,14 @@
 //! - strictly RFC 4180 (every quote inside a quoted field doubled, each
 //!   closing quote followed by a comma or the end of the record, no quote
 //!   inside an unquoted field) with as many fields as the header;
-//! - none of the lines it runs onto holds a comma: a line a stray quote
-//!   would swallow is a row, and rows have commas, while the rest of a
-//!   multi-line answer (a cell typed with Alt-Enter) almost never does;
+//! - none of the lines it runs onto holds as many commas as a row: a line a
+//!   stray quote would swallow is a row, and a row has a comma between each
+//!   two of the header's columns, while the rest of a multi-line answer (a
+//!   cell typed with Alt-Enter) has fewer: usually none, or the commas of the
+//!   columns after the answer's (`damped",2026-01-01` where a timestamp
+//!   follows) and none of its own. (Until 2026-12-21 any comma made a row,
+//!   which split a multi-line answer followed by another column into an
+//!   error row and a stray row.)
 //! - at most [`MAX_RECORD_BYTES`] long.
 //!
 //! Otherwise its first line is an error row (a quote is not closed) and
@@ -126,8 +131,8 @@ pub enum Problem {
     /// A quote opened on this line is not closed before the end of the file,
     /// or the record it would make is not well formed.
     UnclosedQuote,
-    /// A quoted field opened on this line runs onto `next`, which holds a
-    /// comma and so is read as a row of its own.
+    /// A quoted field opened on this line runs onto `next`, which holds as
+    /// many commas as a row and so is read as a row of its own.
     QuoteRunsOn {
         /// The line it would swallow.
         next: usize,
@@ -189,7 +194,7 @@ impl fmt::Display for Problem {
             ),
             Problem::QuoteRunsOn { next } => write!(
                 f,
-                "is not valid CSV: a quote opened on it is not closed on it, and line {next}, which it would run onto, holds a comma, so it is read as a row of its own; the lines after it are read on their own"
+                "is not valid CSV: a quote opened on it is not closed on it, and line {next}, which it would run onto, holds a comma for each column, so it is read as a row of its own; the lines after it are read on their own"
             ),
             Problem::RecordTooLong => write!(
                 f,
@@ -544,7 +549,7 @@ fn next_record<I: Iterator<Item = String>>(lines: &mut Lines<I>, width: usize) -
         let Some((next_line, next)) = lines.next() else {
             break Problem::UnclosedQuote;
         };
-        if reads_as_a_row(&next) {
+        if reads_as_a_row(&next, width) {
             taken.push((next_line, next));
             break Problem::QuoteRunsOn { next: next_line };
         }
@@ -574,10 +579,11 @@ fn next_record<I: Iterator<Item = String>>(lines: &mut Lines<I>, width: usize) -
     })
 }
 
-/// Whether a quoted field may not run onto `line`: it holds a comma, as
-/// every row does (see the module's documentation).
-fn reads_as_a_row(line: &str) -> bool {
-    line.contains(",")
+/// Whether a quoted field may not run onto `line`: it holds a comma between
+/// each two of `width` columns, as every row does (see the module's
+/// documentation), and at least one.
+fn reads_as_a_row(line: &str, width: usize) -> bool {
+    line.matches(',').count() >= width.saturating_sub(1).max(1)
 }
 
 /// Student, exercise, part and answer from a record's fields.

@@ -37,10 +37,8 @@ pub use steps::Step;
 
 use crate::symbolic::Expr;
 use crate::syntax::initial_values::{self, Which};
-use crate::syntax::recent::RecentReadings;
 use crate::syntax::{read_equation, read_expression, Context, Equation, Mode, ParseError, Reading};
 use std::borrow::Cow;
-use std::cell::RefCell;
 use std::collections::BTreeMap;
 
 /// Why an equation cannot be solved here. Messages name the offending term.
@@ -236,20 +234,12 @@ pub fn both_initial_values<'a>(
 
 /// The equation as read, its failure named "the equation".
 fn read_the_equation(text: &str) -> Result<Reading<Equation>, SolveError> {
-    thread_local! {
-        // Preparing a homework set's references solves the same few equation
-        // texts once per student's draw (see `syntax::recent`).
-        static EQUATIONS: RefCell<RecentReadings<Reading<Equation>>> =
-            const { RefCell::new(RecentReadings::new()) };
-    }
-    EQUATIONS.with_borrow_mut(|kept| {
-        kept.read_or(text, || {
-            read_equation(text, &Context::open(Mode::Equation)).map_err(|error| SolveError::Parse {
-                what: "the equation".to_string(),
-                text: text.to_string(),
-                error,
-            })
-        })
+    // Preparing a homework set's references solves the same few equation
+    // texts once per student's draw; the reader keeps their readings.
+    read_equation(text, &Context::open(Mode::Equation)).map_err(|error| SolveError::Parse {
+        what: "the equation".to_string(),
+        text: text.to_string(),
+        error,
     })
 }
 

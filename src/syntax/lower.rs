@@ -4,6 +4,7 @@
 
 use super::ast::{Node, NodeKind, Parsed, ProductOp};
 use super::error::{ParseError, ParseErrorKind, Warning, WarningKind};
+use super::kept::{as_equation, as_expr, kept, KeptReading};
 use super::span::Span;
 use crate::suggest::did_you_mean;
 use crate::symbolic::{Constant, Expr, Func, Function, Number};
@@ -20,7 +21,9 @@ pub enum Mode {
     Equation,
 }
 
-/// What names mean while reading.
+/// What names mean while reading. Every field but `mode` is part of the key
+/// of the readings kept (`syntax/kept.rs`): a field added here must be added
+/// there.
 #[derive(Clone, Debug)]
 pub struct Context {
     /// What is being read.
@@ -139,6 +142,17 @@ pub fn read_expression(source: &str, ctx: &Context) -> Result<Reading<Expr>, Par
             warnings: Vec::new(),
         });
     }
+    kept(
+        Mode::Expression,
+        source,
+        ctx,
+        || read_expression_afresh(source, ctx),
+        KeptReading::Expr,
+        as_expr,
+    )
+}
+
+fn read_expression_afresh(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Expression;
@@ -180,6 +194,17 @@ fn plain_number(source: &str) -> Option<Number> {
 
 /// Reads `source` as an answer x(t), allowing an `x(t) =` or `x =` prefix.
 pub fn read_answer(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
+    kept(
+        Mode::Answer,
+        source,
+        ctx,
+        || read_answer_afresh(source, ctx),
+        KeptReading::Expr,
+        as_expr,
+    )
+}
+
+fn read_answer_afresh(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Answer;
@@ -206,6 +231,17 @@ pub fn read_answer(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseEr
 
 /// Reads `source` as a differential equation with exactly one `=`.
 pub fn read_equation(source: &str, ctx: &Context) -> Result<Reading<Equation>, ParseError> {
+    kept(
+        Mode::Equation,
+        source,
+        ctx,
+        || read_equation_afresh(source, ctx),
+        KeptReading::Equation,
+        as_equation,
+    )
+}
+
+fn read_equation_afresh(source: &str, ctx: &Context) -> Result<Reading<Equation>, ParseError> {
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Equation;

@@ -15,10 +15,10 @@ pub mod ast;
 pub mod diagnostic;
 pub mod error;
 pub mod initial_values;
+mod kept;
 pub mod limits;
 pub mod lower;
 pub mod parser;
-pub mod recent;
 pub mod span;
 
 pub use error::{ParseError, ParseErrorKind, Warning, WarningKind};

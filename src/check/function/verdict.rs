@@ -130,6 +130,15 @@ impl PreparedFunction {
                 // The undefined values already explain the failure; a list of
                 // mismatches with NaN in it would only add noise.
                 None if sample.undefined().is_some() => {}
+                // Right at the start and a solution of the equation to the
+                // tolerance, yet off later: rounded numbers whose small error
+                // grows with time (a frequency's error turns into phase).
+                None if x0_ok && v0_ok && ode_ok && draw.ode.is_some() => {
+                    feedback.push(Feedback::Drifts {
+                        from: sample.first_off(scale, tol),
+                        values: drawn,
+                    });
+                }
                 None => {
                     feedback.push(Feedback::NotTheSolution {
                         values: drawn,
@@ -214,6 +223,22 @@ impl Sample {
             .zip(self.values.iter().zip(&self.reference))
             .find(|(_, (y, r))| !y.is_finite() && r.is_finite())
             .map(|(t, (y, _))| (*t, y.is_nan()))
+    }
+
+    /// The earliest sampled time at which the answer is off the reference by
+    /// more than `tol` of the motion's size (the end of the samples if none).
+    fn first_off(&self, scale: f64, tol: f64) -> f64 {
+        self.times
+            .iter()
+            .zip(self.values.iter().zip(&self.reference))
+            .filter(|(_, (y, r))| {
+                // NaN is off too.
+                let off = (*y - *r).abs();
+                off.is_nan() || off > tol * scale
+            })
+            .map(|(t, _)| *t)
+            .fold(f64::INFINITY, f64::min)
+            .min(self.times.iter().copied().fold(0.0, f64::max))
     }
 
     /// Whether the answer agrees with the reference at every point, to

@@ -9,8 +9,8 @@
 //! α = √(a² − b²), roots −b ± iα.
 
 use crate::check::feedback::{
-    Check, CheckKind, Compared, Feedback, FeedbackPolicy, Finding, Mistake, NumberHint, Secret,
-    Values,
+    Check, CheckKind, Compared, EquationForm, Feedback, FeedbackPolicy, Finding, Mistake,
+    NumberHint, Secret, Values,
 };
 use crate::ode::Regime;
 use crate::render::markup::Markup;
@@ -180,6 +180,11 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             )
         }
         Feedback::ZeroMotion => "x = 0 solves the equation, but it is the motion only of a mass that starts at rest at equilibrium; this one does not: start from the general solution and fix its constants C1, C2 from the initial values".to_string(),
+        Feedback::Drifts { from, values } => format!(
+            "close, but not the solution{}: it starts right and satisfies the equation to within the tolerance, yet drifts away from the solution from about t = {}: a number in it is rounded too far: keep more digits, or write exact values (fractions, square roots, pi)",
+            with_values(values, "with"),
+            short(*from)
+        ),
         Feedback::FixConstants => "your function solves the equation, so the general solution is right; fix the constants C1, C2 from the initial values".to_string(),
         Feedback::CheckRoots => "the initial values are right, so look at the exponents and the frequency: they come from the roots s = −b ± √(b² − a²) of s² + 2bs + a² = 0, with b = c/(2m) and a² = k/m".to_string(),
         Feedback::FormulaFactor { factor } => format!(
@@ -443,6 +448,10 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::EquationTrivial => {
             "this equation holds for every value, so it says nothing: write the equation the unknown satisfies".to_string()
         }
+        Feedback::EquationOtherForm { asked } => match asked {
+            EquationForm::Characteristic => "this is the differential equation; the question asks for its characteristic equation: trying x = e^(st) turns x'' into s², x' into s and x into 1".to_string(),
+            EquationForm::Differential => "this is the characteristic equation; the question asks for the differential equation itself, in x, x' and x''".to_string(),
+        },
         Feedback::EquationVariable { yours, expected } => format!(
             "note: read with {yours} in place of {expected}"
         ),

@@ -1,0 +1,189 @@
+//! Readings kept for texts read again and again, shared by every thread.
+//!
+//! The same text is read many times over: a class with per-student numbers
+//! has answers that several students typed (`-1, -2`, `exp(-t)*(C1 + C2*t)`,
+//! the same wrong answer) checked once per student's draw, and a homework
+//! set's references read their equations and formulas once per draw. A
+//! reading depends only on its text and on the [`Context`] (what is read and
+//! which names are known), both in the key, so a kept reading is the reading
+//! itself: verdicts do not depend on what was kept. Errors are not kept, nor
+//! texts over 256 bytes, and all kept readings together stay under 32 MB;
+//! past that, texts are still read, only not kept. (Until 2026-12-21 each
+//! caller kept the last 8 readings of its own texts on its thread.)
+//!
+//! The keys are a class's texts, so the tables hash them with std's keyed
+//! hash, which no chosen text can pile into one bucket.
+
+use super::error::{ParseError, Warning};
+use super::lower::{Context, Equation, Mode, Reading};
+use crate::symbolic::Expr;
+use std::collections::HashMap;
+use std::hash::BuildHasher;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{LazyLock, Mutex};
+
+/// What a reading depends on besides its text, and the text, as one key for
+/// the readings kept; `None` for a text too long to keep. `mode` is the
+/// reader's (each reader reads in its own mode, whatever `ctx.mode` says).
+fn reading_key(mode: Mode, ctx: &Context, source: &str) -> Option<String> {
+    if source.len() > KEPT_TEXT {
+        return None;
+    }
+    let mut key = String::with_capacity(source.len() + 32);
+    key.push(match mode {
+        Mode::Expression => 'e',
+        Mode::Answer => 'a',
+        Mode::Equation => 'q',
+    });
+    key.push(if ctx.open_names { '*' } else { '.' });
+    for name in std::iter::once(&ctx.independent)
+        .chain(std::iter::once(&ctx.dependent))
+        .chain(&ctx.known)
+    {
+        key.push_str(name);
+        key.push('\u{1}');
+    }
+    key.push('\u{0}');
+    key.push_str(source);
+    Some(key)
+}
+
+/// The longest text whose reading is kept (bytes; answers are a few dozen).
+const KEPT_TEXT: usize = 256;
+
+/// The most bytes the kept readings take together (keys and trees); past
+/// it, texts are still read, only not kept.
+const KEPT_BYTES: usize = 32 << 20;
+
+/// A kept reading of one of the three kinds (the key's first letter says
+/// which).
+#[derive(Clone)]
+pub(super) enum KeptReading {
+    /// An expression or an answer.
+    Expr(Reading<Expr>),
+    /// An equation.
+    Equation(Reading<Equation>),
+}
+
+impl KeptReading {
+    fn bytes(&self) -> usize {
+        let node = std::mem::size_of::<Expr>();
+        let warning = std::mem::size_of::<Warning>();
+        match self {
+            KeptReading::Expr(r) => r.value.size() * node + r.warnings.len() * warning,
+            KeptReading::Equation(r) => {
+                (r.value.lhs.size() + r.value.rhs.size()) * node + r.warnings.len() * warning
+            }
+        }
+    }
+}
+
+/// The kept readings, in shards so that threads rarely wait for each other.
+struct KeptReadings {
+    shards: Vec<Mutex<HashMap<String, KeptReading>>>,
+    choose: std::collections::hash_map::RandomState,
+    bytes: AtomicUsize,
+}
+
+const SHARDS: usize = 16;
+
+static KEPT: LazyLock<KeptReadings> = LazyLock::new(|| KeptReadings {
+    shards: (0..SHARDS).map(|_| Mutex::new(HashMap::new())).collect(),
+    choose: Default::default(),
+    bytes: AtomicUsize::new(0),
+});
+
+/// `read` of `source` in `ctx` by the reader of `mode`, or the reading kept
+/// for them; `wrap` and `unwrap` say which kind of reading it is.
+pub(super) fn kept<T>(
+    mode: Mode,
+    source: &str,
+    ctx: &Context,
+    read: impl FnOnce() -> Result<Reading<T>, ParseError>,
+    wrap: fn(Reading<T>) -> KeptReading,
+    unwrap: fn(KeptReading) -> Option<Reading<T>>,
+) -> Result<Reading<T>, ParseError>
+where
+    Reading<T>: Clone,
+{
+    let Some(key) = reading_key(mode, ctx, source) else {
+        return read();
+    };
+    let kept = &*KEPT;
+    let shard = &kept.shards[(kept.choose.hash_one(&key) % SHARDS as u64) as usize];
+    let found = shard
+        .lock()
+        .ok()
+        .and_then(|map| map.get(&key).cloned())
+        .and_then(unwrap);
+    if let Some(reading) = found {
+        return Ok(reading);
+    }
+    let reading = read()?;
+    let entry = wrap(reading.clone());
+    let bytes = key.len() + entry.bytes();
+    let room = kept
+        .bytes
+        .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |b| {
+            b.checked_add(bytes).filter(|sum| *sum <= KEPT_BYTES)
+        })
+        .is_ok();
+    if room {
+        if let Ok(mut map) = shard.lock() {
+            if map.insert(key, entry).is_some() {
+                // Another thread kept it meanwhile (the same reading).
+                kept.bytes.fetch_sub(bytes, Ordering::Relaxed);
+            }
+        }
+    }
+    Ok(reading)
+}
+
+pub(super) fn as_expr(kept: KeptReading) -> Option<Reading<Expr>> {
+    match kept {
+        KeptReading::Expr(r) => Some(r),
+        KeptReading::Equation(_) => None,
+    }
+}
+
+pub(super) fn as_equation(kept: KeptReading) -> Option<Reading<Equation>> {
+    match kept {
+        KeptReading::Equation(r) => Some(r),
+        KeptReading::Expr(_) => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::symbolic::print::ascii;
+    use crate::syntax::{read_answer, read_equation, read_expression, Context, Mode};
+
+    /// A kept reading is the reading: the same text read again, in another
+    /// reader or with other names known, gives what reading it afresh gives.
+    #[test]
+    fn kept_readings_depend_on_the_reader_and_the_names() {
+        let answer = Context::new(Mode::Answer, &["k"]);
+        let first = read_answer("x(t) = k*t", &answer).expect("reads");
+        let again = read_answer("x(t) = k*t", &answer).expect("reads again");
+        assert_eq!(first, again);
+        assert_eq!(ascii(&again.value), "k*t");
+        // The same text in the expression reader, with the answer's context:
+        // `=` is not allowed there, whatever the answer reader kept.
+        assert!(read_expression("x(t) = k*t", &answer).is_err());
+        // Another set of known names: `k` is unknown now.
+        let bare = Context::new(Mode::Answer, &[]);
+        assert!(read_answer("x(t) = k*t", &bare).is_err());
+        assert!(read_answer("x(t) = k*t", &answer).is_ok());
+        // An equation in an open context and in a closed one.
+        let open = Context::open(Mode::Equation);
+        let closed = Context::new(Mode::Equation, &[]);
+        for _ in 0..2 {
+            assert!(read_equation("m*x'' + x = 0", &open).is_ok());
+            assert!(read_equation("m*x'' + x = 0", &closed).is_err());
+        }
+        // Warnings are kept with the reading.
+        let warned = read_answer("Sin(t)", &bare).expect("reads");
+        assert!(!warned.warnings.is_empty());
+        assert_eq!(read_answer("Sin(t)", &bare).expect("reads"), warned);
+    }
+}
