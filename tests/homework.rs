@@ -288,6 +288,59 @@ fn an_infeasible_require_is_a_load_error() {
 }
 
 #[test]
+fn a_require_on_its_boundary_is_decided_exactly_within_a_bound() {
+    // Found by fuzzing the exercise loader: a condition that floating point cannot
+    // decide anywhere (its sides differ by 10^-30) was decided exactly for each of the
+    // 2,000,000 combinations of the grid, one simplification each: 11 s. Decisions
+    // are now kept per value of the names the condition reads (m alone here: 1,000),
+    // and bounded in work.
+    let started = std::time::Instant::now();
+    let (e, m) =
+        bad("m = { range = [1, 1000] }\nk = { range = [1, 2000] }\nrequire = \"m = m + 10^-30\"");
+    assert!(
+        matches!(e, ExerciseError::InfeasibleDraw { line: 8, .. }),
+        "{m}"
+    );
+    assert!(m.contains("(all 2000000 were tried)"), "{m}");
+    // One that reads every name is refused once its work runs out, with a reason.
+    let (e, m) = bad(
+        "m = { range = [1, 1000] }\nk = { range = [1, 2000] }\nrequire = \"m*k = m*k + 10^-30\"",
+    );
+    assert!(
+        matches!(e, ExerciseError::InfeasibleDraw { line: 8, .. }),
+        "{m}"
+    );
+    assert!(
+        m.contains("too many combinations to decide each exactly"),
+        "{m}"
+    );
+    // A pinned value on its boundary for a twelfth of a grid searched whole is
+    // decided once, and the rare condition after it still met by every student.
+    let text = format!("{HEADER}\n[draw]\nc = {{ range = [1, 12] }}\nm = {{ range = [1, 400] }}\nk = {{ range = [1, 400] }}\nrequire = [\"c = 12\", \"m*k = 399*400\"]\n{PART}");
+    let e = parse_exercise("ok.toml", &text).expect("a pinned value is not a hard condition");
+    let d = Drawer::new(&e).unwrap();
+    for s in 0..20 {
+        let v = d.draw(&format!("s{s}")).map();
+        assert_eq!(ascii(&v["c"]), "12");
+        assert!(["399", "400"].contains(&ascii(&v["m"]).as_str()), "{v:?}");
+    }
+    // Students' draws on a grid too large to search whole are bounded too: each
+    // draw's attempts that fall on the boundary end with a fallback.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 100000] }}\nk = {{ range = [1, 300] }}\nrequire = \"m*0 = (k - 7)*10^-30\"\n{PART}");
+    let e = parse_exercise("ok.toml", &text).expect("k = 7 is met by some draws");
+    let d = Drawer::new(&e).unwrap();
+    for s in 0..20 {
+        assert_eq!(ascii(&d.draw(&format!("s{s}")).map()["k"]), "7");
+    }
+    // Unoptimised builds are slower; the 11 s were a release build's.
+    assert!(
+        started.elapsed() < std::time::Duration::from_secs(20),
+        "{:?}",
+        started.elapsed()
+    );
+}
+
+#[test]
 fn a_rarely_met_require_on_a_larger_grid_is_searched_whole_and_drawn_evenly() {
     // 160,000 combinations (more than are enumerated at once), 2 of which meet
     // `require`: random probes find them rarely, so the grid is searched whole.

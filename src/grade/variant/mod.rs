@@ -28,14 +28,16 @@ pub use template::{value_text, Format, Template, TemplateError};
 
 use super::exercise::{DrawSource, Exercise, ExerciseError, Part, PartSpec, Scope};
 use crate::numeric::random::{seed_of, Rng};
+use crate::symbolic::budget::Budget;
 use crate::symbolic::compile::{Program, Scratch};
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::print::ascii;
-use crate::symbolic::simplify::simplify;
+use crate::symbolic::simplify::{simplify, Assumptions};
 use crate::symbolic::Expr;
 use crate::syntax::{read_equation, read_expression, Context, Mode};
+use std::cell::RefCell;
 use std::cmp::Ordering;
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// Grids of at most this many combinations are searched whole for `require`.
 pub const ENUMERATE: u128 = 100_000;
@@ -49,6 +51,18 @@ pub const PROBES: usize = 20_000;
 pub const ENUMERATE_RARE: u128 = 2_000_000;
 /// Satisfying combinations the loader keeps as fallbacks.
 const FALLBACKS: usize = 64;
+/// The work (in [`Budget`] units) the loader may spend deciding `require` exactly,
+/// for the combinations on its boundary in floating point, over the whole search:
+/// about 0.1 s. A condition that is always on its boundary (`m = m + 10^-30`) made
+/// each of up to [`ENUMERATE_RARE`] combinations a simplification (seconds); the
+/// section's conditions sit on it only where they hold exactly (`c^2 = 4*m*k`), a few
+/// hundred units each.
+pub const SEARCH_WORK: u64 = crate::symbolic::budget::ANSWER_WORK;
+/// The least work one exact decision is charged.
+const EXACT_DECISION: u64 = 200;
+/// The same for one student's draw, over its [`ATTEMPTS`]; past it the student takes
+/// a fallback, as when the attempts run out.
+pub const DRAW_WORK: u64 = SEARCH_WORK / 10;
 
 /// One student's values: every name of the `[draw]` table, in file order.
 #[derive(Clone, Debug, PartialEq)]
@@ -80,6 +94,35 @@ struct Condition {
     /// lhs − rhs over the drawn names (computed values substituted), compiled.
     program: Program,
     scale: Program,
+    /// The positions, among the drawn names, of those it reads (directly or through
+    /// computed values): its exact decision depends on their values alone.
+    reads: Vec<usize>,
+}
+
+/// The exact decisions of `require` that one search or one student's draw may make:
+/// a work budget, and the decisions made, by condition and the grid indexes of the
+/// drawn names it reads, so that `c = 12` on a large grid is decided once per value
+/// of c rather than once per combination on its boundary.
+struct Exact {
+    budget: Budget,
+    decided: RefCell<HashMap<Decision, Option<Ordering>>>,
+}
+
+/// A condition's index and the grid indexes of the drawn names it reads.
+type Decision = (usize, Vec<u64>);
+
+impl Exact {
+    fn new(limit: u64) -> Exact {
+        Exact {
+            budget: Budget::new(limit),
+            decided: RefCell::new(HashMap::new()),
+        }
+    }
+
+    /// Whether the budget has run out.
+    fn exhausted(&self) -> bool {
+        self.budget.check().is_err()
+    }
 }
 
 /// The `[draw]` table of one exercise, read and checked: ready to draw for any student.
@@ -259,12 +302,17 @@ impl Drawer {
                 Expr::call(crate::symbolic::Func::Abs, lhs.clone()),
                 Expr::call(crate::symbolic::Func::Abs, rhs.clone()),
             );
+            let read = difference.substitute(&inline).symbols();
+            let reads = (0..drawn_names.len())
+                .filter(|&k| read.contains(drawn_names[k]))
+                .collect();
             conditions.push(Condition {
                 program: compile(&difference)?,
                 scale: compile(&size)?,
                 lhs,
                 op,
                 rhs,
+                reads,
             });
         }
         let template = |text: &Option<String>, line: usize, key: &str, scope: Scope| match text {
@@ -384,12 +432,29 @@ impl Drawer {
                 why,
             }
         };
+        let exact = Exact::new(SEARCH_WORK);
+        // The exact decisions have run out after `tried` combinations.
+        let undecided = |tried: u128| ExerciseError::InfeasibleDraw {
+            file: exercise.file.clone(),
+            line,
+            scope: Scope::Draw,
+            key: "require".to_string(),
+            why: format!(
+                "`require` is on its boundary, where floating point cannot tell its sides \
+                 apart, for too many combinations to decide each exactly ({tried} of the \
+                 {total} tried); write it so that its sides differ clearly where it fails"
+            ),
+        };
         if total > ENUMERATE {
             let mut rng = Rng::new(seed_of(&["draw-check", &self.exercise]));
             let mut finite = false;
-            for _ in 0..PROBES {
+            for probe in 0..PROBES {
                 let index = self.random_index(&mut rng, &counts);
-                if self.accepts(&index) {
+                let accepted = self.accepts(&index, &exact);
+                if exact.exhausted() {
+                    return Err(undecided(probe as u128 + 1));
+                }
+                if accepted {
                     if !self.fallbacks.contains(&index) {
                         self.fallbacks.push(index);
                     }
@@ -427,11 +492,15 @@ impl Drawer {
         let mut index = vec![0u64; counts.len()];
         let mut floats = vec![0.0; counts.len()];
         let mut scratch = Scratch::default();
-        for _ in 0..total {
+        for tried in 0..total {
             for ((f, table), &k) in floats.iter_mut().zip(&tables).zip(&index) {
                 *f = table[k as usize];
             }
-            if self.accepts_at(&index, &floats, &mut scratch) {
+            let accepted = self.accepts_at(&index, &floats, &mut scratch, &exact);
+            if exact.exhausted() {
+                return Err(undecided(tried + 1));
+            }
+            if accepted {
                 feasible.push(index.clone());
             } else if !finite {
                 finite = self.computed_finite_at(&floats, &mut scratch);
@@ -563,13 +632,26 @@ impl Drawer {
 
     /// Whether the combination at `index` satisfies every condition and gives finite
     /// computed values.
-    fn accepts(&self, index: &[u64]) -> bool {
-        self.accepts_at(index, &self.floats_at(index), &mut Scratch::default())
+    fn accepts(&self, index: &[u64], exact: &Exact) -> bool {
+        self.accepts_at(
+            index,
+            &self.floats_at(index),
+            &mut Scratch::default(),
+            exact,
+        )
     }
 
     /// [`Drawer::accepts`] with the drawn values at `index` given as doubles
-    /// (`floats`), and registers to evaluate in.
-    fn accepts_at(&self, index: &[u64], floats: &[f64], scratch: &mut Scratch) -> bool {
+    /// (`floats`), and registers to evaluate in. A condition on its boundary is decided
+    /// exactly, within `exact`'s budget; once it has run out, such a combination is
+    /// refused.
+    fn accepts_at(
+        &self,
+        index: &[u64],
+        floats: &[f64],
+        scratch: &mut Scratch,
+        exact: &Exact,
+    ) -> bool {
         if !self.computed_finite_at(floats, scratch) {
             return false;
         }
@@ -584,25 +666,42 @@ impl Drawer {
                         .map(|(i, e)| (self.sources[*i].0.clone(), e.clone()))
                         .collect();
                     for (i, e) in &self.computed {
-                        let v = simplify(&e.substitute(&map));
+                        let v = crate::symbolic::simplify::run(
+                            &e.substitute(&map),
+                            &Assumptions::default(),
+                            &exact.budget,
+                        )
+                        .expr;
                         map.insert(self.sources[*i].0.clone(), v);
                     }
                     map
                 })
                 .clone()
         };
-        self.conditions.iter().all(|c| {
+        self.conditions.iter().enumerate().all(|(n, c)| {
             let d = c.program.eval_with(floats, scratch);
             let size = c.scale.eval_with(floats, scratch);
             let sign = if d.is_finite() && d.abs() > 1e-9 * size {
                 d.partial_cmp(&0.0)
             } else {
-                // On the boundary in floating point: decide exactly.
-                let values = exact_values();
-                exact_sign(&Expr::minus(
-                    c.lhs.substitute(&values),
-                    c.rhs.substitute(&values),
-                ))
+                // On the boundary in floating point: decide exactly, once for
+                // each value of what the condition reads.
+                let key = (n, c.reads.iter().map(|&k| index[k]).collect::<Vec<_>>());
+                let known = exact.decided.borrow().get(&key).copied();
+                if let Some(sign) = known {
+                    sign
+                } else {
+                    let values = exact_values();
+                    let sign = exact_sign(
+                        &Expr::minus(c.lhs.substitute(&values), c.rhs.substitute(&values)),
+                        &exact.budget,
+                    );
+                    // A decision the budget cut short is not one.
+                    if !exact.exhausted() {
+                        exact.decided.borrow_mut().insert(key, sign);
+                    }
+                    sign
+                }
             };
             let Some(sign) = sign else { return false };
             match c.op {
@@ -623,6 +722,7 @@ impl Drawer {
         }
         let mut rng = Rng::new(seed_of(&["draw", &self.seed, &self.exercise, student]));
         let counts = self.counts();
+        let exact = Exact::new(DRAW_WORK);
         let index = match &self.feasible {
             Some(list) => list[below(&mut rng, list.len() as u64) as usize].clone(),
             None if self.conditions.is_empty() && self.computed.is_empty() => {
@@ -632,8 +732,11 @@ impl Drawer {
                 let mut found = None;
                 for _ in 0..ATTEMPTS {
                     let index = self.random_index(&mut rng, &counts);
-                    if self.accepts(&index) {
+                    if self.accepts(&index, &exact) {
                         found = Some(index);
+                        break;
+                    }
+                    if exact.exhausted() {
                         break;
                     }
                 }
@@ -853,10 +956,17 @@ fn symbols_of(part: &Part) -> Option<BTreeSet<String>> {
     Some(out)
 }
 
-/// The exact sign of a constant expression, when it can be decided: exactly for
-/// rationals, else in floating point.
-fn exact_sign(e: &Expr) -> Option<Ordering> {
-    let s = simplify(e);
+/// The exact sign of a constant expression, when it can be decided within `budget`:
+/// exactly for rationals, else in floating point.
+fn exact_sign(e: &Expr, budget: &Budget) -> Option<Ordering> {
+    // Every decision costs at least the size of what it decides and the exact values
+    // built for it, which the simplifier does not count (about 5 µs for `m = m + 1`).
+    budget.charge(EXACT_DECISION + e.size() as u64).ok()?;
+    let done = crate::symbolic::simplify::run(e, &Assumptions::default(), budget);
+    if done.stop == crate::symbolic::simplify::StopReason::OutOfWork {
+        return None;
+    }
+    let s = done.expr;
     if let Expr::Num(n) = &s {
         return Some(n.cmp(&crate::symbolic::Number::zero()));
     }
