@@ -105,6 +105,42 @@ fn a_multi_line_answer_may_have_columns_after_it() {
 }
 
 #[test]
+fn a_header_without_commas_may_separate_by_semicolons_or_tabs() {
+    // What a spreadsheet saves as CSV where the comma is the decimal
+    // separator, and a sheet saved as tab-separated text.
+    let rows = csv_with(
+        "\u{feff}Student;Exercise;Part;Answer\n",
+        "ann;p3;c0;\"-1; -2\"\nbob;p3;c0;exp(-t)*(1,2)\ncy;p3;c0\n",
+    );
+    assert_eq!(rows.len(), 3, "{rows:#?}");
+    assert_eq!(ok(&rows[0]), ("ann", "p3", "c0", "-1; -2"));
+    assert_eq!(ok(&rows[1]), ("bob", "p3", "c0", "exp(-t)*(1,2)"));
+    assert_eq!(
+        problem(&rows[2]),
+        &Problem::TooFewFields {
+            found: 3,
+            expected: 4
+        }
+    );
+    let rows = csv_with(
+        "student\texercise\tpart\tanswer\n",
+        "ann\tp3\tc0\t10 cos t\n",
+    );
+    assert_eq!(ok(&rows[0]), ("ann", "p3", "c0", "10 cos t"));
+    // A stray quote in a semicolon file stops at the next row, as in a comma
+    // file.
+    let rows = csv_with(
+        "student;exercise;part;answer\n",
+        "ann;p3;c0;\"10cos(t)\nbob;p3;c0;1\n",
+    );
+    assert_eq!(problem(&rows[0]), &Problem::QuoteRunsOn { next: 3 });
+    assert_eq!(ok(&rows[1]).0, "bob");
+    // A header with a comma is comma-separated, whatever else it holds.
+    let rows = csv_with("student,exercise,part,answer,note;x\n", "ann,p3,c0,1;2,n\n");
+    assert_eq!(ok(&rows[0]).3, "1;2");
+}
+
+#[test]
 fn a_multi_line_field_that_is_not_well_formed_is_an_error_row() {
     // Well formed by RFC 4180, but the line it runs onto is a row of its own
     // (two stray quotes): both lines are kept.

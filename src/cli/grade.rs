@@ -80,7 +80,7 @@ pub struct GradeArgs {
 }
 
 const GRADE_HELP: &str = "\
-Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; other columns ignored), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content). A quoted field may span lines only when the record it makes is well formed; otherwise its line is an error row and reading resumes on the next line.
+Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; other columns ignored; a header with semicolons or tabs and no comma makes them the separator), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content). A quoted field may span lines only when the record it makes is well formed; otherwise its line is an error row and reading resumes on the next line.
 
 Every submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part of a graded exercise a student left out gets a row too.
 

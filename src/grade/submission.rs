@@ -365,9 +365,11 @@ impl<I: Iterator<Item = String>> Lines<I> {
     }
 }
 
-/// Where the needed columns are, and how many fields a record has.
+/// Where the needed columns are, how many fields a record has and what
+/// separates them.
 struct Header {
     width: usize,
+    separator: u8,
     /// Indices of student (None with `ReadOptions::student`), exercise,
     /// part and answer.
     student: Option<usize>,
@@ -376,11 +378,28 @@ struct Header {
     answer: usize,
 }
 
-/// The fields of a CSV file's header: its first non-blank line, without a
-/// byte order mark. `None` for a file with no non-blank line.
+/// The separator of a file whose header is `header`: a comma, unless the
+/// header has none and has semicolons (what a spreadsheet saves as CSV where
+/// the comma is the decimal separator) or tabs (a sheet saved as tab-separated
+/// text), which then separate every record's fields.
+fn separator_of(header: &str) -> u8 {
+    if header.contains(',') {
+        b','
+    } else if header.contains(';') {
+        b';'
+    } else if header.contains('\t') {
+        b'\t'
+    } else {
+        b','
+    }
+}
+
+/// The fields of a CSV file's header (its first non-blank line, without a
+/// byte order mark) and the file's separator. `None` for a file with no
+/// non-blank line.
 fn header_fields<I: Iterator<Item = String>>(
     lines: &mut Lines<I>,
-) -> Result<Option<Vec<String>>, String> {
+) -> Result<Option<(Vec<String>, u8)>, String> {
     let text = loop {
         match lines.next() {
             None => return Ok(None),
@@ -389,11 +408,12 @@ fn header_fields<I: Iterator<Item = String>>(
         }
     };
     let text = text.trim_start_matches('\u{feff}');
-    let mut scanner = Scanner::default();
+    let separator = separator_of(text);
+    let mut scanner = Scanner::new(separator);
     if !scanner.run(text) {
         return Err("the CSV header cannot be read: a quote in it is not closed".to_string());
     }
-    Ok(Some(scanner.fields))
+    Ok(Some((scanner.fields, separator)))
 }
 
 /// One record of a CSV file, read by the rules of this module (a quoted field
@@ -414,6 +434,7 @@ pub struct Record {
 /// [`csv_records`]).
 pub struct Records<I> {
     header: Vec<String>,
+    separator: u8,
     lines: Lines<I>,
 }
 
@@ -428,7 +449,7 @@ impl<I: Iterator<Item = String>> Iterator for Records<I> {
     type Item = Record;
 
     fn next(&mut self) -> Option<Record> {
-        next_record(&mut self.lines, self.header.len())
+        next_record(&mut self.lines, self.header.len(), self.separator)
     }
 }
 
@@ -442,7 +463,13 @@ pub fn csv_records<I: Iterator<Item = String>>(lines: I) -> Result<Option<Record
         pending: VecDeque::new(),
         next_number: 1,
     };
-    Ok(header_fields(&mut lines)?.map(|header| Records { header, lines }))
+    Ok(
+        header_fields(&mut lines)?.map(|(header, separator)| Records {
+            header,
+            separator,
+            lines,
+        }),
+    )
 }
 
 /// A name (a student, an exercise or a part id) as every reader takes it:
@@ -458,7 +485,7 @@ fn csv_header<I: Iterator<Item = String>>(
     lines: &mut Lines<I>,
     options: &ReadOptions,
 ) -> Result<Option<Header>, String> {
-    let Some(names) = header_fields(lines)? else {
+    let Some((names, separator)) = header_fields(lines)? else {
         return Ok(None);
     };
     let position = |name: &str| {
@@ -481,6 +508,7 @@ fn csv_header<I: Iterator<Item = String>>(
     let [student, exercise, part, answer] = found;
     Ok(Some(Header {
         width: names.len(),
+        separator,
         student: student.filter(|_| options.student.is_none()),
         exercise: exercise.unwrap_or(0),
         part: part.unwrap_or(0),
@@ -498,7 +526,7 @@ fn csv_row<I: Iterator<Item = String>>(
         line,
         fields,
         problem,
-    } = next_record(lines, header.width)?;
+    } = next_record(lines, header.width, header.separator)?;
     let Some(problem) = problem else {
         return Some(record_row(line, fields, header, student));
     };
@@ -523,16 +551,20 @@ fn csv_row<I: Iterator<Item = String>>(
     })
 }
 
-/// The next CSV record of a file whose header has `width` fields, skipping
-/// blank lines.
-fn next_record<I: Iterator<Item = String>>(lines: &mut Lines<I>, width: usize) -> Option<Record> {
+/// The next CSV record of a file whose header has `width` fields separated by
+/// `separator`, skipping blank lines.
+fn next_record<I: Iterator<Item = String>>(
+    lines: &mut Lines<I>,
+    width: usize,
+    separator: u8,
+) -> Option<Record> {
     let (line, first) = loop {
         let (line, text) = lines.next()?;
         if !text.trim().is_empty() {
             break (line, text);
         }
     };
-    let mut scanner = Scanner::default();
+    let mut scanner = Scanner::new(separator);
     if scanner.run(&first) {
         return Some(Record {
             line,
@@ -549,7 +581,7 @@ fn next_record<I: Iterator<Item = String>>(lines: &mut Lines<I>, width: usize) -
         let Some((next_line, next)) = lines.next() else {
             break Problem::UnclosedQuote;
         };
-        if reads_as_a_row(&next, width) {
+        if reads_as_a_row(&next, width, separator) {
             taken.push((next_line, next));
             break Problem::QuoteRunsOn { next: next_line };
         }
@@ -579,11 +611,11 @@ fn next_record<I: Iterator<Item = String>>(lines: &mut Lines<I>, width: usize) -
     })
 }
 
-/// Whether a quoted field may not run onto `line`: it holds a comma between
-/// each two of `width` columns, as every row does (see the module's
+/// Whether a quoted field may not run onto `line`: it holds a separator
+/// between each two of `width` columns, as every row does (see the module's
 /// documentation), and at least one.
-fn reads_as_a_row(line: &str, width: usize) -> bool {
-    line.matches(',').count() >= width.saturating_sub(1).max(1)
+fn reads_as_a_row(line: &str, width: usize, separator: u8) -> bool {
+    line.bytes().filter(|&b| b == separator).count() >= width.saturating_sub(1).max(1)
 }
 
 /// Student, exercise, part and answer from a record's fields.
@@ -644,8 +676,9 @@ fn record_row(line: usize, fields: Vec<String>, header: &Header, student: Option
 
 /// A resumable RFC 4180 field scanner over one record's text, which may
 /// grow by whole lines while a quoted field is open.
-#[derive(Default)]
 struct Scanner {
+    /// The byte between fields (`,` unless the header says otherwise).
+    separator: u8,
     fields: Vec<String>,
     /// The next byte to look at.
     pos: usize,
@@ -665,11 +698,22 @@ struct Quoted {
 }
 
 impl Scanner {
+    fn new(separator: u8) -> Scanner {
+        Scanner {
+            separator,
+            fields: Vec::new(),
+            pos: 0,
+            quoted: None,
+            lax: false,
+        }
+    }
+
     /// Scans `text` from where the last call stopped. Returns whether the
     /// record is complete (false: the text ends inside a quoted field).
     fn run(&mut self, text: &str) -> bool {
         let b = text.as_bytes();
         let len = b.len();
+        let separator = self.separator;
         let find =
             |from: usize, byte: u8| b[from..].iter().position(|&c| c == byte).map(|i| from + i);
         loop {
@@ -689,11 +733,11 @@ impl Scanner {
                 value.push_str(&text[q.seg..at]);
                 self.quoted = None;
                 self.pos = at + 1;
-                if self.pos < len && b[self.pos] != b',' {
+                if self.pos < len && b[self.pos] != separator {
                     // Text after the closing quote: not RFC 4180. The field is
-                    // taken as typed, up to the next comma.
+                    // taken as typed, up to the next separator.
                     self.lax = true;
-                    let end = find(self.pos, b',').unwrap_or(len);
+                    let end = find(self.pos, separator).unwrap_or(len);
                     value = text[raw_start..end].to_string();
                     self.pos = end;
                 }
@@ -707,7 +751,7 @@ impl Scanner {
                 self.pos += 1;
                 continue;
             } else {
-                let end = find(self.pos, b',').unwrap_or(len);
+                let end = find(self.pos, separator).unwrap_or(len);
                 let field = &text[self.pos..end];
                 if field.contains('"') {
                     self.lax = true;
@@ -715,7 +759,7 @@ impl Scanner {
                 self.fields.push(field.to_string());
                 self.pos = end;
             }
-            // At a comma or the end of the record.
+            // At a separator or the end of the record.
             if self.pos >= len {
                 return true;
             }
@@ -804,7 +848,7 @@ mod tests {
     use super::*;
 
     fn scan(text: &str) -> (Vec<String>, bool, bool) {
-        let mut s = Scanner::default();
+        let mut s = Scanner::new(b',');
         let complete = s.run(text);
         (s.fields, complete, !s.lax)
     }
@@ -822,7 +866,7 @@ mod tests {
 
     #[test]
     fn a_record_may_continue_over_lines() {
-        let mut s = Scanner::default();
+        let mut s = Scanner::new(b',');
         let mut text = String::from("ann,p3,\"one");
         assert!(!s.run(&text));
         text.push_str("\ntwo\",x");
