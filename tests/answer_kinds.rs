@@ -382,6 +382,23 @@ fn number_units_names_and_the_missing_unit_policy() {
     ] {
         assert!(check_number_spec(answer, &s).correct, "{answer}");
     }
+    // A decimal comma: read so when nothing else reads, or when only it is
+    // right, with a note; thousands separators still come first.
+    let decimal = |o: &Outcome| {
+        o.feedback
+            .iter()
+            .any(|f| matches!(f, Feedback::DecimalComma { .. }))
+    };
+    for answer in ["1,5708 s", "T = 1,5708 s", "1,571 s", "1570,8 ms"] {
+        let o = check_number_spec(answer, &s);
+        assert!(o.correct && decimal(&o), "{answer}: {:#?}", o.feedback);
+        assert!(words(&o, FeedbackPolicy::Hint).contains("read with its comma as a decimal point"));
+    }
+    let o = check_number_spec("1,4 s", &s);
+    assert!(!o.correct && decimal(&o) && o.interpreted.as_deref() == Some("1.4"));
+    let o = check_number_spec("1,571 ms", &number_spec(1570.8, Some("ms")));
+    assert!(o.correct && !decimal(&o), "{:#?}", o.feedback);
+    assert!(!decimal(&check_number_spec("1,2,3 s", &s)));
     // The x of scientific notation needs a number before it and a power of ten
     // after it.
     for answer in ["1.57 x s", "x 10^3 ms", "1.5708 x 100 ms"] {

@@ -379,6 +379,15 @@ pub enum Feedback {
     },
     /// A general solution whose two terms are not independent.
     DependentTerms,
+    /// A comma between digits read as a decimal point (`2,15 s`, or `2,152 s`
+    /// where 2152 s is wrong and 2.152 s right), as where the comma is the
+    /// decimal separator.
+    DecimalComma {
+        /// The number as typed.
+        typed: String,
+        /// As read.
+        read: String,
+    },
     /// A number typed under another name than the asked quantity's (`w = 4`
     /// where ω is asked): read anyway, with a warning.
     QuantityName {

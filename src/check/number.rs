@@ -92,6 +92,26 @@ fn split_name(answer: &str) -> (Option<&str>, &str) {
     }
 }
 
+/// `2,15 s` → `2.15 s`: every comma between two digits as a decimal point;
+/// `None` when there is none.
+fn with_decimal_commas(text: &str) -> Option<String> {
+    let bytes = text.as_bytes();
+    let decimal = |i: usize| {
+        bytes[i] == b','
+            && i > 0
+            && bytes[i - 1].is_ascii_digit()
+            && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)
+    };
+    if !(0..bytes.len()).any(decimal) {
+        return None;
+    }
+    Some(
+        text.char_indices()
+            .map(|(i, c)| if decimal(i) { '.' } else { c })
+            .collect(),
+    )
+}
+
 /// `8.549 x 10^3` → `8.549 * 10^3`: a letter x between a number and a power
 /// of ten is the times sign of scientific notation as typed without `×`. (No
 /// number answer has a name x, so nothing else is read differently.)
@@ -368,8 +388,23 @@ pub fn check_number_spec(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
         return Outcome::empty();
     }
     let (name, rest) = split_name(answer);
-    let rest = without_thousands(&with_times_ten(rest));
-    let mut outcome = value_and_unit(&rest, spec);
+    let typed = with_times_ten(rest);
+    let mut outcome = value_and_unit(&without_thousands(&typed), spec);
+    // Where the comma is the decimal separator, `2,15 s` is 2.15 s: read so
+    // when the answer does not read otherwise, or is right only so (2,152 is
+    // 2152 by the thousands rule above, 2.152 with a decimal comma).
+    if !outcome.correct {
+        if let Some(decimal) = with_decimal_commas(&typed) {
+            let mut other = value_and_unit(&decimal, spec);
+            if other.correct || (outcome.interpreted.is_none() && other.interpreted.is_some()) {
+                other.feedback.push(Feedback::DecimalComma {
+                    typed: typed.trim().to_string(),
+                    read: decimal.trim().to_string(),
+                });
+                outcome = other;
+            }
+        }
+    }
     if let (Some(typed), Some(asked)) = (name, spec.symbol) {
         if canonical_name(typed) != canonical_name(asked) {
             outcome.feedback.push(Feedback::QuantityName {

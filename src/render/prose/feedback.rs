@@ -347,6 +347,9 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             }
             text
         }
+        Feedback::DecimalComma { typed, read } => format!(
+            "note: {typed} is read with its comma as a decimal point, {read}; write decimals with a point, since a comma also separates thousands (5,059 is 5059)"
+        ),
         Feedback::QuantityName { typed, asked } => format!(
             "note: the question asks for {asked}; your answer names it {typed} (read as the same quantity)"
         ),
