@@ -739,6 +739,53 @@ fn regime_near_misses_list_the_four_names() {
     )));
 }
 
+#[test]
+fn a_regime_named_in_a_sentence_is_read_with_a_note() {
+    let among = |o: &Outcome| {
+        o.feedback.iter().find_map(|f| match f {
+            Feedback::RegimeAmongWords { read } => Some(*read),
+            _ => None,
+        })
+    };
+    for (typed, read, right) in [
+        ("It is overdamped.", Regime::Overdamped, true),
+        ("Underdamped (c^2 < 4mk)", Regime::Underdamped, false),
+        ("c^2 > 4mk, so overdamped", Regime::Overdamped, true),
+        (
+            "critically damped, since c^2 = 4mk",
+            Regime::CriticallyDamped,
+            false,
+        ),
+        ("over damped motion", Regime::Overdamped, true),
+        ("there is no damping at all", Regime::Undamped, false),
+    ] {
+        let o = check_regime(typed, &[Regime::Overdamped], None);
+        assert_eq!(o.correct, right, "{typed}");
+        assert_eq!(among(&o), Some(read), "{typed}");
+        assert_eq!(o.interpreted.as_deref(), Some(read.words()));
+    }
+    // The name alone has no note.
+    assert_eq!(
+        among(&check_regime("overdamped", &[Regime::Overdamped], None)),
+        None
+    );
+    // Two regimes, a negation or none: not a regime, and nothing is guessed.
+    for typed in [
+        "not underdamped",
+        "It is not overdamped",
+        "either underdamped or overdamped",
+        "neither undamped nor overdamped",
+        "the motion is damped",
+    ] {
+        let o = check_regime(typed, &[Regime::Overdamped], None);
+        assert!(!o.correct, "{typed}");
+        assert!(
+            has(&o, |f| matches!(f, Feedback::NotARegime { .. })),
+            "{typed}"
+        );
+    }
+}
+
 // ---- hostile input ------------------------------------------------------------------------
 
 proptest::proptest! {

@@ -340,6 +340,12 @@ pub enum Feedback {
         /// The unit.
         unit: String,
     },
+    /// A regime named among other words (`Underdamped, since c^2 < 4mk`),
+    /// read as that regime.
+    RegimeAmongWords {
+        /// The regime read.
+        read: Regime,
+    },
     /// Text that is not a regime name.
     NotARegime {
         /// As typed.

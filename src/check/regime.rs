@@ -17,7 +17,8 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
     let Some(expected) = accepted.first().copied() else {
         return Outcome::empty();
     };
-    let Some(given) = Regime::parse(trimmed) else {
+    let among_words = Regime::parse(trimmed).is_none();
+    let Some(given) = Regime::parse(trimmed).or_else(|| named_among_words(trimmed)) else {
         return Outcome {
             correct: false,
             score: 0.0,
@@ -38,6 +39,9 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
     let mut feedback = Vec::new();
     if correct {
         feedback.push(Feedback::Correct);
+        if among_words {
+            feedback.push(Feedback::RegimeAmongWords { read: given });
+        }
         if given != expected {
             feedback.push(Feedback::BoundaryAccepted {
                 given,
@@ -49,6 +53,9 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
             given,
             sides: sides.map(Secret),
         });
+        if among_words {
+            feedback.push(Feedback::RegimeAmongWords { read: given });
+        }
     }
     Outcome {
         correct,
@@ -67,6 +74,40 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
         ],
         too_complex: None,
     }
+}
+
+/// The one regime a sentence names (`It is overdamped.`, `Underdamped
+/// (c^2 < 4mk)`, `critically damped, since c = 2*sqrt(mk)`), word by word and
+/// pair by pair (`critically damped`, `under damped`, `no damping`). `None`
+/// when it names none, more than one, or has a word of negation outside
+/// those names (`not overdamped`, `neither …`): which one is meant is then
+/// not for the grader to guess.
+fn named_among_words(text: &str) -> Option<Regime> {
+    const NEGATIONS: [&str; 7] = ["not", "no", "neither", "nor", "never", "isn", "isnt"];
+    let words: Vec<String> = text
+        .split(|c: char| !c.is_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .map(str::to_lowercase)
+        .collect();
+    let mut named = None;
+    let mut i = 0;
+    while i < words.len() {
+        let pair = words
+            .get(i + 1)
+            .and_then(|next| Regime::parse(&format!("{}{next}", words[i])));
+        let (found, width) = match pair {
+            Some(r) => (Some(r), 2),
+            None => (Regime::parse(&words[i]), 1),
+        };
+        match found {
+            Some(r) if named.is_some_and(|n| n != r) => return None,
+            Some(r) => named = Some(r),
+            None if NEGATIONS.contains(&words[i].as_str()) => return None,
+            None => {}
+        }
+        i += width;
+    }
+    named
 }
 
 /// The regime name a misspelling is closest to, by the program's one

@@ -286,6 +286,10 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::TypeANumber { unit } => {
             format!("type a number or an expression, optionally followed by the unit {unit}")
         }
+        Feedback::RegimeAmongWords { read } => format!(
+            "note: read as {} (the one regime your answer names; the other words are not graded)",
+            read.words()
+        ),
         Feedback::NotARegime { typed, suggestion } => format!(
             "`{typed}` is not a regime{}; answer one of: undamped, underdamped, critically damped, overdamped",
             suggestion
