@@ -88,6 +88,26 @@ fn roots_in_any_order_and_form() {
     roots_right(eq, "-3, -3");
     let o = roots(eq).check("-3");
     assert!(o.correct && has(&o, |f| *f == Feedback::DoubleRootOnce));
+    // Marked as counted twice, as it is often written.
+    for answer in [
+        "-3 (double)",
+        "s = -3 (double root)",
+        "-3 (Repeated)",
+        "-3 twice",
+        "-3 (multiplicity 2)",
+        "-3 (x2)",
+    ] {
+        let o = roots(eq).check(answer);
+        assert!(o.correct, "{answer}: {:#?}", o.feedback);
+        assert!(!has(&o, |f| *f == Feedback::DoubleRootOnce), "{answer}");
+        assert_eq!(o.interpreted.as_deref(), Some("-3, -3"), "{answer}");
+    }
+    // A mark on a root that is not double: two equal roots, one of them wrong.
+    assert!(
+        !roots("x'' + 4x' + 2x = 0")
+            .check("-0.5858 (double)")
+            .correct
+    );
     // Undamped: ±2i.
     roots_right("x'' + 4x = 0", "±2i");
     roots_right("x'' + 4x = 0", "2i, -2i");
@@ -142,7 +162,7 @@ fn roots_mistakes_are_named() {
         assert!(!text.contains("you gave 17"), "{text}");
     }
     // An unknown name lists the names known, with no empty one among them.
-    let o = roots("x'' + 3x' + 2x = 0").check("-1 (double)");
+    let o = roots("x'' + 3x' + 2x = 0").check("-1 (simple)");
     let text = words(&o, FeedbackPolicy::Hint);
     assert!(text.contains("known here: i, j"), "{text}");
     assert!(has(&roots("x'' + 3x' + 2x = 0").check("  "), |f| *f

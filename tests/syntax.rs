@@ -988,3 +988,23 @@ proptest::proptest! {
         same_as_the_grammar(&text);
     }
 }
+
+/// Mathematics pasted with its LaTeX or Markdown delimiters around the whole
+/// text reads as without them, and spans still point into the text as typed.
+#[test]
+fn math_delimiters_around_the_whole_text_are_read_through() {
+    read("$2t + 1$", "2*t + 1");
+    read(" $$ \\frac{1}{2} t $$ ", "t/2");
+    read("\\(2t\\)", "2*t");
+    read("\\[ 2t \\]", "2*t");
+    answer("$x(t) = 5(1+t)e^{-t}$", "5*(1 + t)*exp(-t)");
+    equation("\\( \\ddot{x} + 4x = 0 \\)", "x'' + 4*x", "0", "x");
+    // Only around the whole text, and only a matching pair.
+    rejects!("$2t$ + $1$", _);
+    rejects!("$2t", _);
+    // An error inside points at the character typed.
+    let e = read_expression("$2t + q$", &ctx()).expect_err("q is unknown");
+    assert_eq!((e.span.start, e.span.end), (6, 7));
+    // A blank text is still the empty-input error.
+    rejects!("   ", Empty);
+}

@@ -386,6 +386,57 @@ fn strip_name(item: &str) -> &str {
     }
 }
 
+/// `-1 (double)` → (`-1`, true): a root marked as counted twice, in brackets
+/// or after it (`(double root)`, `(repeated)`, `twice`, `(multiplicity 2)`,
+/// `(x2)`), as a double root is often written.
+fn without_multiplicity(item: &str) -> (&str, bool) {
+    const MARKS: [&str; 9] = [
+        "double",
+        "double root",
+        "repeated",
+        "repeated root",
+        "twice",
+        "multiplicity 2",
+        "x2",
+        "×2",
+        "2x",
+    ];
+    let is_mark = |text: &str| {
+        let words: Vec<&str> = text.split_whitespace().collect();
+        MARKS.contains(&words.join(" ").to_lowercase().as_str())
+    };
+    let t = item.trim_end();
+    if let Some(inner) = t.strip_suffix(')') {
+        if let Some(open) = inner.rfind('(') {
+            if is_mark(&inner[open + 1..]) && !inner[..open].trim().is_empty() {
+                return (inner[..open].trim_end(), true);
+            }
+        }
+    }
+    for mark in [
+        "double root",
+        "repeated root",
+        "twice",
+        "double",
+        "repeated",
+    ] {
+        let cut = t
+            .len()
+            .checked_sub(mark.len())
+            .filter(|&at| t.is_char_boundary(at));
+        if let Some(at) = cut {
+            let (head, tail) = t.split_at(at);
+            if tail.eq_ignore_ascii_case(mark)
+                && head.ends_with(char::is_whitespace)
+                && !head.trim().is_empty()
+            {
+                return (head.trim_end(), true);
+            }
+        }
+    }
+    (item, false)
+}
+
 /// Reads a list of roots.
 pub fn read_list(text: &str) -> Result<Vec<Item>, ListError> {
     let text = strip_name(text.trim());
@@ -395,8 +446,13 @@ pub fn read_list(text: &str) -> Result<Vec<Item>, ListError> {
         if item.is_empty() {
             continue;
         }
+        let (item, twice) = without_multiplicity(item);
         let normal = item.replace("+/-", "±").replace("+-", "±");
         match normal.matches('±').count() {
+            0 if twice => {
+                sources.push(normal.clone());
+                sources.push(normal);
+            }
             0 => sources.push(normal),
             1 => {
                 sources.push(normal.replacen('±', "+", 1));

@@ -134,6 +134,34 @@ struct Lowerer<'c> {
     functions: BTreeSet<String>,
 }
 
+/// `$x^2$`, `$$…$$`, `\(…\)`, `\[…\]` around the whole text (mathematics pasted
+/// from LaTeX, Markdown or a learning system's math editor) blanked to spaces,
+/// so that every span still points into the text as typed.
+fn without_math_delimiters(source: &str) -> std::borrow::Cow<'_, str> {
+    let start = source.len() - source.trim_start().len();
+    let end = source.trim_end().len();
+    // (All blank: start is past end.)
+    let Some(inner) = source.get(start..end) else {
+        return std::borrow::Cow::Borrowed(source);
+    };
+    for (open, close) in [("$$", "$$"), ("\\[", "\\]"), ("\\(", "\\)"), ("$", "$")] {
+        if inner.len() >= open.len() + close.len()
+            && inner.starts_with(open)
+            && inner.ends_with(close)
+            && !inner[open.len()..inner.len() - close.len()].contains(['$'])
+        {
+            let mut blanked = String::with_capacity(source.len());
+            blanked.push_str(&source[..start]);
+            blanked.push_str(&" ".repeat(open.len()));
+            blanked.push_str(&inner[open.len()..inner.len() - close.len()]);
+            blanked.push_str(&" ".repeat(close.len()));
+            blanked.push_str(&source[end..]);
+            return std::borrow::Cow::Owned(blanked);
+        }
+    }
+    std::borrow::Cow::Borrowed(source)
+}
+
 /// Reads `source` as a plain expression.
 pub fn read_expression(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
     if let Some(n) = plain_number(source) {
@@ -153,6 +181,8 @@ pub fn read_expression(source: &str, ctx: &Context) -> Result<Reading<Expr>, Par
 }
 
 fn read_expression_afresh(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
+    let unwrapped = without_math_delimiters(source);
+    let source = unwrapped.as_ref();
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Expression;
@@ -205,6 +235,8 @@ pub fn read_answer(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseEr
 }
 
 fn read_answer_afresh(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
+    let unwrapped = without_math_delimiters(source);
+    let source = unwrapped.as_ref();
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Answer;
@@ -242,6 +274,8 @@ pub fn read_equation(source: &str, ctx: &Context) -> Result<Reading<Equation>, P
 }
 
 fn read_equation_afresh(source: &str, ctx: &Context) -> Result<Reading<Equation>, ParseError> {
+    let unwrapped = without_math_delimiters(source);
+    let source = unwrapped.as_ref();
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Equation;
