@@ -365,6 +365,12 @@ fn problem_6_in_any_unit() {
     ));
     assert!(words(&o, FeedbackPolicy::Hint)
         .contains("you gave a length (m); the question asks for a time, in min"));
+    // `ms^-1` for m/s is per millisecond, and the feedback says how to write it.
+    let o = speed.check("p6", "s", "7895 ms^-1");
+    assert!(!o.correct);
+    let said = words(&o, FeedbackPolicy::Hint);
+    assert!(said.contains("ms is the millisecond"), "{said}");
+    assert!(speed.check("p6", "s", "7895 m s^-1").correct);
     // 32 ft/s^2 instead of 32.17 misses the default 0.1% tolerance of p6 (b).
     assert!(!trip.check("p6", "s", "84.54 min").correct);
 }

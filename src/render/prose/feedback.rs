@@ -397,6 +397,13 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             if angular {
                 text.push_str(" (the frequency f in Hz and the angular frequency ω in rad/s are related by ω = 2πf)");
             }
+            // `ms^-1` for metres per second reads as per millisecond.
+            let per_millisecond = given.name() == Some("a frequency")
+                && wanted.name() == Some("a speed")
+                && written.trim_start().starts_with("ms");
+            if per_millisecond {
+                text.push_str(" (ms is the millisecond, so ms^-1 is per millisecond: write metres per second as m/s or m s^-1, with a space)");
+            }
             if *number_right {
                 let with = if unit.is_empty() {
                     "without the unit".to_string()
