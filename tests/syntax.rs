@@ -1008,3 +1008,28 @@ fn math_delimiters_around_the_whole_text_are_read_through() {
     // A blank text is still the empty-input error.
     rejects!("   ", Empty);
 }
+
+/// Where any name may be a constant (a general solution's), a subscripted
+/// name run into letters is the constant times them, as students type
+/// C₁·e^(−t): `C1e^(-t)` is C1·e^(−t), not a constant `C1e` to a power.
+#[test]
+fn a_subscripted_constant_run_into_letters_is_split() {
+    let open = Context::open(Mode::Answer);
+    let read_open = |input: &str| {
+        ascii(
+            &read_answer(input, &open)
+                .unwrap_or_else(|e| panic!("{input:?}: {e}"))
+                .value,
+        )
+    };
+    assert_eq!(read_open("C1e^(-t)"), "C1*exp(-t)");
+    assert_eq!(
+        read_open("c_1e^{-t} + c_2te^{-t}"),
+        "c_1*exp(-t) + c_2*t*exp(-t)"
+    );
+    assert_eq!(read_open("C2te^(-t)"), "C2*t*exp(-t)");
+    // Subscripts of digits, or of letters after an underscore, stay one name.
+    for name in ["C12", "x0", "v_0", "v_max", "omega0", "C_12"] {
+        assert_eq!(read_open(name), name);
+    }
+}

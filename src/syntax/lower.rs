@@ -685,11 +685,15 @@ impl<'c> Lowerer<'c> {
                 if piece == name {
                     continue;
                 }
+                // With open names every word is a symbol, so only a letter,
+                // a known name, pi or a subscripted word (`C1` of `C1e`) is a
+                // piece; otherwise `tan` would split into names.
                 let means_something = self.single_name(&piece).is_some()
                     && (piece.chars().count() == 1
                         || !self.ctx.open_names
                         || self.ctx.is_known(&piece)
-                        || piece == "pi");
+                        || piece == "pi"
+                        || piece.contains(|c: char| c.is_ascii_digit() || c == '_'));
                 if means_something {
                     let mut candidate = prefix;
                     candidate.push(piece);
@@ -731,19 +735,31 @@ fn split_derivative_name(name: &str) -> Option<(&str, &str)> {
         .find(|(_, suffix)| is_word(suffix) && suffix.starts_with(|c: char| c.is_alphabetic()))
 }
 
-/// A name that stands for one quantity: one letter, a letter with digits or
-/// an underscore (`x0`, `C1`, `v_0`), or a spelled-out Greek letter.
+/// A name that stands for one quantity: one letter or a spelled-out Greek
+/// letter, with an optional subscript (`x0`, `C1`, `v_0`, `v_max`; see
+/// [`is_subscript`]).
 fn is_word(name: &str) -> bool {
     let letters = name.chars().take_while(|c| c.is_alphabetic()).count();
-    letters <= 1
-        || GREEK_WORDS.contains(&name)
-        || GREEK_WORDS.contains(
-            &&name[..name
-                .char_indices()
-                .nth(letters)
-                .map(|(i, _)| i)
-                .unwrap_or(name.len())],
-        )
+    let head = name
+        .char_indices()
+        .nth(letters)
+        .map(|(i, _)| i)
+        .unwrap_or(name.len());
+    (letters <= 1 || GREEK_WORDS.contains(&&name[..head])) && is_subscript(&name[head..])
+}
+
+/// What may follow a word's letter (or Greek name) and keep it one name: a
+/// subscript of digits (`C1`, `x0`, `omega0`), or an underscore and digits or
+/// letters (`c_1`, `v_max`). Digits run into letters are not (`C1e`, `c_1e`,
+/// `C2te`, as students type C₁·e^(−t) and C₂·t·e^(−t)): such a name is split.
+fn is_subscript(rest: &str) -> bool {
+    let (body, underscored) = match rest.strip_prefix('_') {
+        Some(body) => (body, true),
+        None => (rest, false),
+    };
+    let digits = body.chars().all(|c| c.is_ascii_digit());
+    let letters = body.chars().all(char::is_alphabetic);
+    body.is_empty() || digits || (underscored && letters)
 }
 
 /// The closest known name: a conventional stand-in (`omega` for `w`), or
