@@ -604,8 +604,9 @@ impl<'e> Plan<'e> {
             .filter(|key| !cache.contains_key(key))
             .collect();
         // Equal answers of one part next to each other (whoever's draw they
-        // are checked against), so that a thread reads each text once (see
-        // `syntax::lower`'s kept readings).
+        // are checked against), so that the first reading of a text is kept
+        // before the next one needs it, rather than two threads reading it at
+        // once (see `syntax::kept`).
         keys.sort_unstable_by_key(|&(e, p, slot, answer)| (e, p, answer, slot));
         keys.dedup();
         let prepared: Vec<(Key, Cached)> = keys
