@@ -2,8 +2,12 @@
 //! the inputs that reached new code in the grader's and the solver's paths,
 //! minimised, replayed here so that what coverage-guided fuzzing found
 //! keeps being tried by CI. Each line names the path its input goes down
-//! (`tests/support/fuzz_paths.rs`). Every input must finish on a 2 MiB
-//! stack without a panic, quickly.
+//! (`tests/support/fuzz_paths.rs`): 0-5 an x(t) answer, a general
+//! solution, an equation to solve, CSV and JSON Lines submissions, a number
+//! with a unit; 6-9 a roots answer, an equation answer, a regime name and a
+//! whole exercise file (loaded, one student's sheet shown and keyed). Every
+//! path must be covered, and every input must finish on a 2 MiB stack
+//! without a panic, quickly.
 //!
 //! To grow the corpus again: `RUSTC_BOOTSTRAP=1 cargo install cargo-fuzz`,
 //! then `RUSTC_BOOTSTRAP=1 cargo fuzz run paths` (the target is in `fuzz/`,
@@ -13,7 +17,7 @@
 #[path = "support/fuzz_paths.rs"]
 mod fuzz_paths;
 
-use fuzz_paths::{overdamped, replay};
+use fuzz_paths::{equations, overdamped, replay, roots, PATHS};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -30,13 +34,16 @@ fn the_fuzzers_corpus_replays_without_a_panic() {
         })
         .collect();
     assert!(cases.len() > 1000, "{} cases", cases.len());
-    for path in 0..6 {
+    for path in 0..PATHS {
         assert!(
             cases.iter().any(|(p, _)| *p == path),
             "path {path} is covered"
         );
     }
+    // The references, prepared once, outside the timed replays.
     overdamped();
+    roots();
+    equations();
     let cases = Arc::new(cases);
     // Two threads, each with the 2 MiB stack the library must fit in.
     let workers: Vec<_> = (0..2)

@@ -1,5 +1,6 @@
 //! libFuzzer on the grader's and the solver's paths: the first byte picks
-//! the path (modulo 6), the rest is the input as UTF-8.
+//! the path (modulo `PATHS`, the number of paths in
+//! tests/support/fuzz_paths.rs), the rest is the input as UTF-8.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -11,6 +12,6 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     if let Ok(text) = std::str::from_utf8(rest) {
-        replay(u64::from(path % 6), text);
+        replay(u64::from(path) % PATHS, text);
     }
 });

@@ -7,13 +7,39 @@
 // 2. an equation, solved with x(0) = 1, x'(0) = 0 and rendered in every
 //    format;
 // 3. a CSV submissions file; 4. a JSON Lines one;
-// 5. a number with a unit, against 1.57 s.
+// 5. a number with a unit, against 1.57 s;
+// 6. a roots answer, checked against the overdamped example's roots
+//    (-2 ± √2) and an underdamped pair (-1/2 ± (√7/2)i);
+// 7. an equation answer, checked against the characteristic equation
+//    s^2 + 4s + 2 = 0 and the ODE 5x'' + 20x' + 10x = 0 up to a factor;
+// 8. a regime name, against overdamped (c², 4mk shown) and against a
+//    decimal boundary that accepts critically damped or underdamped;
+// 9. a whole exercise file (TOML), read and prepared as `grade --exercises`
+//    loads it; when it loads, one student's sheet (`exercises show ID
+//    --student S`, in every format) and that student's worked key
+//    (`exercises key ID --student S`, the same library calls).
+//
+// Every outcome's feedback is rendered under every policy. The numbers are
+// kept: the committed corpus names its paths by them.
 
+use oscillate::check::equation::PreparedEquation;
 use oscillate::check::function::{FunctionSpec, PreparedFunction};
+use oscillate::check::roots::PreparedRoots;
 use oscillate::check::FeedbackPolicy;
+use oscillate::grade::exercise::{parse_exercise, PartSpec};
+use oscillate::grade::prepare::{number_value_with, prepare, regime_of};
 use oscillate::grade::submission::{read_submissions, SubmissionFormat};
+use oscillate::grade::variant::{params_with, sheet, Drawer};
+use oscillate::ode::Regime;
 use oscillate::render;
+use oscillate::symbolic::print::{unicode, Style};
+use oscillate::symbolic::Expr;
+use std::collections::BTreeMap;
 use std::sync::OnceLock;
+
+/// How many paths [`replay`] has (the fuzz target picks one by the first
+/// byte, modulo this).
+pub const PATHS: u64 = 10;
 
 /// The overdamped example's x(t) part, prepared once.
 pub fn overdamped() -> &'static PreparedFunction {
@@ -31,6 +57,35 @@ pub fn overdamped() -> &'static PreparedFunction {
     })
 }
 
+/// The roots parts of path 6, prepared once: two real roots from the
+/// equation, a complex pair from its written answer.
+pub fn roots() -> &'static [PreparedRoots; 2] {
+    static PARTS: OnceLock<[PreparedRoots; 2]> = OnceLock::new();
+    PARTS.get_or_init(|| {
+        [
+            PreparedRoots::from_equation("5x'' + 20x' + 10x = 0", &[], 1e-3)
+                .expect("the overdamped roots prepare"),
+            PreparedRoots::from_answer("-1/2 ± (√7/2)i", 1e-3)
+                .expect("the underdamped roots prepare"),
+        ]
+    })
+}
+
+/// The equation parts of path 7, prepared once.
+pub fn equations() -> &'static [PreparedEquation; 2] {
+    static PARTS: OnceLock<[PreparedEquation; 2]> = OnceLock::new();
+    PARTS.get_or_init(|| {
+        let prepared = |text: &str| {
+            PreparedEquation::prepare(text, &BTreeMap::new(), 1e-3, &["fuzz", "equation"])
+                .expect("the reference equation prepares")
+        };
+        [
+            prepared("s^2 + 4*s + 2 = 0"),
+            prepared("5x'' + 20x' + 10x = 0"),
+        ]
+    })
+}
+
 fn shown(o: &oscillate::check::Outcome) {
     for policy in [
         FeedbackPolicy::Verdict,
@@ -38,6 +93,105 @@ fn shown(o: &oscillate::check::Outcome) {
         FeedbackPolicy::Full,
     ] {
         let _ = render::json::outcome(o, policy);
+    }
+}
+
+/// The student whose version path 9 shows and keys.
+const STUDENT: &str = "s042";
+
+/// An exercise as `exercises show ID --student S` and `exercises sheets`
+/// hand it out, and its key as `exercises key ID --student S` writes it
+/// (src/cli/exercises.rs: the same library calls, the text left out).
+fn exercise(text: &str) {
+    let Ok(e) = parse_exercise("fuzz.toml", text) else {
+        return;
+    };
+    // The commands refuse a file that `grade` cannot prepare.
+    if prepare(&e).is_err() {
+        return;
+    }
+    if let Ok(s) = sheet(&e, STUDENT) {
+        let _ = render::sheet::text(&s);
+        let _ = render::sheet::markdown(STUDENT, std::slice::from_ref(&s));
+        let _ = render::sheet::latex(STUDENT, std::slice::from_ref(&s));
+    }
+    let Ok(drawer) = Drawer::new(&e) else {
+        return;
+    };
+    let variant = drawer.draw(STUDENT);
+    let values: BTreeMap<String, Expr> = variant.map();
+    let _ = variant.texts();
+    let _ = drawer.statement(&e, &variant);
+    for (index, p) in e.parts.iter().enumerate() {
+        let _ = drawer.prompt(&e, index, &variant);
+        part_key(&p.spec, &values);
+    }
+}
+
+/// What the key works out for one part (`part_key` in src/cli/exercises.rs).
+fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) {
+    let solved =
+        |equation: &str, x0: Option<&str>, v0: Option<&str>, params: &BTreeMap<String, String>| {
+            oscillate::ode::solve_text(equation, x0, v0, &params_with(params, values)).ok()
+        };
+    match spec {
+        PartSpec::Function {
+            equation: Some(eq),
+            x0,
+            v0,
+            params,
+            ..
+        } => {
+            if let Some(s) = solved(eq, x0.as_deref(), v0.as_deref(), params) {
+                let _ = render::text::solution(&s);
+            }
+        }
+        PartSpec::Number { answer, .. } => {
+            if let Ok(v) = number_value_with(answer, values) {
+                let _ = render::text::significant(v);
+            }
+            // The formula with the student's numbers written in.
+            let known: Vec<&str> = values.keys().map(String::as_str).collect();
+            let context =
+                oscillate::syntax::Context::new(oscillate::syntax::Mode::Expression, &known);
+            if let Ok(formula) = oscillate::syntax::read_expression(answer, &context) {
+                let exact =
+                    oscillate::symbolic::simplify::simplify(&formula.value.substitute(values));
+                let _ = unicode(&exact);
+            }
+        }
+        PartSpec::Regime {
+            answer: None,
+            equation: Some(eq),
+            params,
+        } => {
+            let all: BTreeMap<String, String> = params_with(params, values).into_iter().collect();
+            let _ = regime_of(eq, &all);
+        }
+        PartSpec::General { equation, params } => {
+            if let Some(s) = solved(equation, None, None, params) {
+                let _ = unicode(&s.general);
+            }
+        }
+        PartSpec::Roots {
+            equation: Some(eq),
+            params,
+            ..
+        } => {
+            if let Some(s) = solved(eq, None, None, params) {
+                if let Some([r1, r2]) = &s.roots {
+                    let _ = render::formula::complex(&r1.re, &r1.im, false, Style::Unicode);
+                    let _ = render::formula::complex(&r2.re, &r2.im, false, Style::Unicode);
+                }
+                let _ = unicode(&s.characteristic());
+            }
+        }
+        PartSpec::Equation { answer } => {
+            if let Ok(p) = PreparedEquation::prepare(answer, values, 1e-3, &[]) {
+                let _ = p.shown();
+            }
+        }
+        _ => {}
     }
 }
 
@@ -77,11 +231,35 @@ pub fn replay(path: u64, text: &str) {
         4 => {
             let _ = read_submissions(text, SubmissionFormat::JsonLines);
         }
-        _ => shown(&oscillate::check::number::check_number(
+        5 => shown(&oscillate::check::number::check_number(
             text,
             1.57,
             0.01,
             Some("s"),
         )),
+        6 => {
+            for part in roots() {
+                shown(&part.check(text));
+            }
+        }
+        7 => {
+            for part in equations() {
+                shown(&part.check(text));
+            }
+        }
+        8 => {
+            let sides = Some(("400".to_string(), "200".to_string()));
+            shown(&oscillate::check::regime::check_regime(
+                text,
+                &[Regime::Overdamped],
+                sides,
+            ));
+            shown(&oscillate::check::regime::check_regime(
+                text,
+                &[Regime::CriticallyDamped, Regime::Underdamped],
+                None,
+            ));
+        }
+        _ => exercise(text),
     }
 }
