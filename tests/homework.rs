@@ -5,7 +5,7 @@
 use oscillate::check::Feedback;
 use oscillate::grade::batch::{grade, Graded, Status};
 use oscillate::grade::exercise::{parse_exercise, Exercise, ExerciseError, PartSpec, Scope};
-use oscillate::grade::prepare::{prepare, PreparedExercise};
+use oscillate::grade::prepare::{prepare, PreparedExercise, TemplatePool};
 use oscillate::grade::submission::{Row, Submission};
 use oscillate::grade::variant::{params_with, sheet, Drawer, Draws};
 use oscillate::ode::solve_text;
@@ -799,13 +799,15 @@ fn the_readme_example_of_every_new_key_loads() {
     }
 }
 
-/// A part's references for different draws share their answer templates
-/// (`PreparedPart::share_templates`): a shape met in one student's draw is
-/// derived once for every draw. The verdicts stay those of separate caches,
-/// for right, wrong and too-few-constants answers, typed for either draw, and
-/// in either order.
+/// References share their answer templates (`PreparedPart::share_templates`,
+/// one pool for the parts of every exercise and every draw): a shape met in
+/// one student's draw, or in another exercise's part, is derived once. The
+/// verdicts stay those of separate caches, for right, wrong and
+/// too-few-constants answers, typed for either draw, and in either order.
 #[test]
 fn sharing_templates_across_draws_keeps_every_verdict() {
+    // One pool for all three exercises, as a class's references have.
+    let mut pool = TemplatePool::default();
     for id in ["hw-underdamped", "hw-critical", "hw-overdamped"] {
         let e = load(id);
         let p = prepare(&e).unwrap();
@@ -827,12 +829,13 @@ fn sharing_templates_across_draws_keeps_every_verdict() {
                 answers.push(right);
             }
             let own = |s: &str| v.prepare_part(part, &v.draw(s)).unwrap();
-            let first = own(a);
+            let mut first = own(a);
+            first.share_templates(&mut pool);
             // b's reference, alone and sharing a's templates: a's answers first
             // fill the shared cache with their shapes.
             let alone = own(b);
             let mut shared = own(b);
-            shared.share_templates(&first);
+            shared.share_templates(&mut pool);
             for answer in &answers {
                 let _ = first.check(&e.id, a, answer);
             }

@@ -74,7 +74,8 @@ pub struct PreparedGeneral {
     /// so every answer meets the same constants and points.
     rng: Rng,
     /// The answers' derivatives, compiled once per template; shared by the
-    /// references of one part's draws ([`PreparedGeneral::share_templates`]).
+    /// references of every general part, for every draw
+    /// ([`PreparedGeneral::share_templates`]).
     shapes: Arc<Shapes>,
 }
 
@@ -175,12 +176,18 @@ impl PreparedGeneral {
         })
     }
 
-    /// Uses the templates of `other`, a reference of the same part for another
-    /// draw, from now on. A template's programs depend only on the template
-    /// (its constants are its own symbols) and the budget; the coefficients and
-    /// times of a draw enter only at evaluation.
-    pub fn share_templates(&mut self, other: &PreparedGeneral) {
-        self.shapes = other.shapes.clone();
+    /// Uses `shapes` for its answers' templates from now on. A template's
+    /// programs depend only on the template (its constants are its own
+    /// symbols, the equation's letters are substituted before it is taken)
+    /// and the budget; the coefficients and times of a draw enter only at
+    /// evaluation, so every general part's references may share one store.
+    pub(crate) fn share_templates(&mut self, shapes: &Arc<Shapes>) {
+        self.shapes = Arc::clone(shapes);
+    }
+
+    /// Its template store, for others to share.
+    pub(crate) fn templates(&self) -> &Arc<Shapes> {
+        &self.shapes
     }
 
     /// Checks one answer, right when it solves the equation to `tolerance`

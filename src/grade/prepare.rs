@@ -9,6 +9,7 @@ use super::exercise::{Exercise, ExerciseError, PartSpec};
 use super::variant::{Drawer, Variants};
 use crate::check::equation::PreparedEquation;
 use crate::check::formula::PreparedFormula;
+use crate::check::function::shapes::Shapes;
 use crate::check::function::{FunctionSpec, PreparedFunction};
 use crate::check::general::PreparedGeneral;
 use crate::check::letters::SolvedInLetters;
@@ -22,6 +23,7 @@ use crate::symbolic::print::{ascii, unicode};
 use crate::symbolic::Expr;
 use crate::syntax::{read_expression, Context, Mode};
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 /// A part's reference, ready to check answers against.
 pub enum Reference {
@@ -488,21 +490,36 @@ fn regime_with(
     ))
 }
 
+/// Template stores for references to share (see
+/// [`PreparedPart::share_templates`]): one per set of symbols for x(t) parts,
+/// one for general solutions.
+#[derive(Default)]
+pub struct TemplatePool {
+    functions: Vec<(Vec<String>, Arc<Shapes>)>,
+    general: Option<Arc<Shapes>>,
+}
+
 impl PreparedPart {
-    /// Shares `other`'s answer templates (see
-    /// [`PreparedFunction::share_templates`]) when both are references of the
-    /// same part for different draws.
-    pub fn share_templates(&mut self, other: &PreparedPart) {
-        match (&mut self.reference, &other.reference) {
-            (Reference::Function(mine), Reference::Function(theirs)) => {
-                mine.share_templates(theirs)
+    /// Uses the answer templates of the first reference in `pool` that may
+    /// share them (see [`PreparedFunction::share_templates`]), or adds its own
+    /// to the pool: an answer shape met in any part of any exercise, for any
+    /// student's draw, is then derived once.
+    pub fn share_templates(&mut self, pool: &mut TemplatePool) {
+        match &mut self.reference {
+            Reference::Function(mine) => {
+                let shared = pool
+                    .functions
+                    .iter()
+                    .any(|(symbols, shapes)| mine.share_templates(symbols, shapes));
+                if !shared {
+                    let (symbols, shapes) = mine.templates();
+                    pool.functions.push((symbols.to_vec(), Arc::clone(shapes)));
+                }
             }
-            (
-                Reference::General { prepared: mine, .. },
-                Reference::General {
-                    prepared: theirs, ..
-                },
-            ) => mine.share_templates(theirs),
+            Reference::General { prepared, .. } => match &pool.general {
+                Some(shapes) => prepared.share_templates(shapes),
+                None => pool.general = Some(Arc::clone(prepared.templates())),
+            },
             _ => {}
         }
     }

@@ -131,7 +131,8 @@ pub struct PreparedFunction {
     /// [`PreparedFunction::reference_text`]).
     reference_text: ReferenceText,
     /// The answers' derivatives, compiled once per template; shared by the
-    /// references of one part's draws ([`PreparedFunction::share_templates`]).
+    /// references of every part with the same symbols, for every draw
+    /// ([`PreparedFunction::share_templates`]).
     shapes: Arc<Shapes>,
 }
 
@@ -212,16 +213,25 @@ impl PreparedFunction {
         self.read_within(text, &Budget::answer())
     }
 
-    /// Uses the templates of `other`, a reference of the same part for another
-    /// draw, from now on, so that an answer shape met in one student's draw
-    /// is derived once for all. A template's programs depend only on the
-    /// template, the variables (`t` and the part's symbols) and the budget, and
-    /// the draws' numbers enter only at evaluation, so the verdicts are those
-    /// of separate caches. References with other symbols keep their own.
-    pub fn share_templates(&mut self, other: &PreparedFunction) {
-        if self.symbols == other.symbols {
-            self.shapes = other.shapes.clone();
+    /// Uses `shapes` for its answers' templates from now on, when `symbols` are
+    /// its own, and says whether it did. A template's programs depend only on
+    /// the template, the variables (`t` and the part's symbols) and the budget;
+    /// a draw's numbers, and the part's fixed values (substituted before the
+    /// template is taken), enter only at evaluation. So references of any part
+    /// with the same symbols, for any draw, may share one store, and the
+    /// verdicts are those of separate stores.
+    pub(crate) fn share_templates(&mut self, symbols: &[String], shapes: &Arc<Shapes>) -> bool {
+        if self.symbols != symbols {
+            return false;
         }
+        self.shapes = Arc::clone(shapes);
+        true
+    }
+
+    /// Its symbols and its template store, for others to share (see
+    /// [`PreparedFunction::share_templates`]).
+    pub(crate) fn templates(&self) -> (&[String], &Arc<Shapes>) {
+        (&self.symbols, &self.shapes)
     }
 
     /// [`PreparedFunction::read`] within a given budget (for tests of the

@@ -12,7 +12,7 @@ use crate::check::letters::SolvedInLetters;
 use crate::grade::exercise::PartSpec;
 use crate::grade::exercise::{Exercise, ExerciseError};
 use crate::grade::prepare::{
-    prepare_part, prepare_part_drawn, PreparedExercise, PreparedPart, RECENT_SOLVES,
+    prepare_part, prepare_part_drawn, PreparedExercise, PreparedPart, TemplatePool, RECENT_SOLVES,
 };
 use crate::ode::RecentSolves;
 use rayon::prelude::*;
@@ -163,7 +163,7 @@ impl<'a> Draws<'a> {
     /// parallel), for the exercises `graded` marks (all, when it is shorter).
     /// Exercises without a draw are left as they are.
     pub fn new(exercises: &'a [PreparedExercise], students: &[&str], graded: &[bool]) -> Draws<'a> {
-        let draws = exercises
+        let mut draws = exercises
             .iter()
             .enumerate()
             .map(|(i, e)| {
@@ -173,7 +173,16 @@ impl<'a> Draws<'a> {
                     .filter(|_| wanted)
                     .map(|v| Self::draw_all(v, e, students))
             })
-            .collect();
+            .collect::<Vec<Option<ExerciseDraws>>>();
+        // Every reference shares the answer templates of the first that may
+        // (the same symbols): the same shape typed with another student's
+        // numbers, or in another part or exercise, is not derived again.
+        let mut pool = TemplatePool::default();
+        for exercise in draws.iter_mut().flatten() {
+            for slot in exercise.slots.iter_mut().flatten().flatten() {
+                slot.share_templates(&mut pool);
+            }
+        }
         Draws { exercises, draws }
     }
 
@@ -247,19 +256,6 @@ impl<'a> Draws<'a> {
             (0..parts).map(|_| Vec::new()).collect();
         for ((p, _), result) in jobs.iter().zip(references) {
             slots[*p].push(result);
-        }
-        // One part's answers share their templates across draws: the same shape
-        // typed with another student's numbers is not derived again.
-        for part in &mut slots {
-            let Some(first) = part.iter().position(Result::is_ok) else {
-                continue;
-            };
-            let (head, tail) = part.split_at_mut(first + 1);
-            if let Some(Ok(shared)) = head.last() {
-                for slot in tail.iter_mut().flatten() {
-                    slot.share_templates(shared);
-                }
-            }
         }
         ExerciseDraws {
             students: students_map,
