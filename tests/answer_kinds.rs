@@ -802,6 +802,10 @@ fn a_regime_named_in_a_sentence_is_read_with_a_note() {
         "either underdamped or overdamped",
         "neither undamped nor overdamped",
         "the motion is damped",
+        // A typo of a name's word is a typo of the name, not another word.
+        "critically dampd",
+        "critically damed",
+        "overdamped, not underdampd",
     ] {
         let o = check_regime(typed, &[Regime::Overdamped], None);
         assert!(!o.correct, "{typed}");

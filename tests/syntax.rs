@@ -1033,3 +1033,30 @@ fn a_subscripted_constant_run_into_letters_is_split() {
         assert_eq!(read_open(name), name);
     }
 }
+
+/// Where any name may be a constant, a name run into a function before its
+/// argument is the name times the function (`C2sin(3t)` is C2·sin(3t)), with
+/// a warning.
+#[test]
+fn a_name_run_into_a_function_is_the_name_times_the_function() {
+    let open = Context::open(Mode::Answer);
+    let read_open = |input: &str| {
+        let r = read_answer(input, &open).unwrap_or_else(|e| panic!("{input:?}: {e}"));
+        assert!(!r.warnings.is_empty(), "{input:?} warns");
+        ascii(&r.value)
+    };
+    assert_eq!(read_open("C2sin(3t)"), "C2*sin(3*t)");
+    assert_eq!(read_open("C2sin(t)"), "C2*sin(t)");
+    assert_eq!(
+        read_open("C1exp(-4t) + C2exp(-2t)"),
+        "C1*exp(-4*t) + C2*exp(-2*t)"
+    );
+    assert_eq!(read_open("1/C2exp(t)"), "1/(C2*exp(t))");
+    // With known names, an unknown name that suggests the product (see
+    // `typing_slips`).
+    let known = Context::new(Mode::Answer, &["k"]);
+    assert!(read_answer("kcos(2t)", &known).is_err());
+    // A whole name that ends like a function stays the name.
+    let beta = read_answer("beta(t)", &open).expect("reads");
+    assert_eq!(ascii(&beta.value), "beta*t");
+}

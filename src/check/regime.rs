@@ -79,17 +79,30 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
 /// The one regime a sentence names (`It is overdamped.`, `Underdamped
 /// (c^2 < 4mk)`, `critically damped, since c = 2*sqrt(mk)`), word by word and
 /// pair by pair (`critically damped`, `under damped`, `no damping`). `None`
-/// when it names none, more than one, or has a word of negation outside
-/// those names (`not overdamped`, `neither …`): which one is meant is then
-/// not for the grader to guess.
+/// when it names none, more than one, has a word of negation outside those
+/// names (`not overdamped`, `neither …`), or a misspelling of a word of a name
+/// (`critically dampd` is a typo of the name, not `critically` and another
+/// word): which one is meant is then not for the grader to guess.
 fn named_among_words(text: &str) -> Option<Regime> {
     const NEGATIONS: [&str; 7] = ["not", "no", "neither", "nor", "never", "isn", "isnt"];
+    const NAME_WORDS: [&str; 9] = [
+        "undamped",
+        "underdamped",
+        "overdamped",
+        "critically",
+        "critical",
+        "damped",
+        "damping",
+        "under",
+        "over",
+    ];
     let words: Vec<String> = text
         .split(|c: char| !c.is_alphanumeric())
         .filter(|w| !w.is_empty())
         .map(str::to_lowercase)
         .collect();
     let mut named = None;
+    let mut others: Vec<&str> = Vec::new();
     let mut i = 0;
     while i < words.len() {
         let pair = words
@@ -103,11 +116,13 @@ fn named_among_words(text: &str) -> Option<Regime> {
             Some(r) if named.is_some_and(|n| n != r) => return None,
             Some(r) => named = Some(r),
             None if NEGATIONS.contains(&words[i].as_str()) => return None,
-            None => {}
+            None => others.push(&words[i]),
         }
         i += width;
     }
-    named
+    // Only once a name is found are the other words looked at for typos.
+    let misspelt = |w: &&str| crate::suggest::did_you_mean(w, &NAME_WORDS).is_some();
+    named.filter(|_| !others.iter().any(misspelt))
 }
 
 /// The regime name a misspelling is closest to, by the program's one

@@ -460,9 +460,15 @@ impl<'c> Lowerer<'c> {
             return Ok(Expr::Deriv(name.to_string(), 0));
         }
         let name_span = Span::new(span.start, span.start + name.len());
-        let left = self.name(name, name_span)?;
         let arg_start = span.end.saturating_sub(arg.len() + 1);
-        let right = self.name(arg, Span::new(arg_start, arg_start + arg.len()))?;
+        let arg_span = Span::new(arg_start, arg_start + arg.len());
+        // `C2sin(t)`: C2·sin(t), as in a product (see `product`).
+        if let Some((coefficient, function)) = self.coefficient_and_function(name, name_span) {
+            let argument = self.name(arg, arg_span)?;
+            return Ok(Expr::mul(vec![coefficient, function.apply(argument)]));
+        }
+        let left = self.name(name, name_span)?;
+        let right = self.name(arg, arg_span)?;
         Ok(Expr::mul(vec![left, right]))
     }
 
@@ -486,8 +492,32 @@ impl<'c> Lowerer<'c> {
 
     fn product(&mut self, factors: &[(ProductOp, Node)]) -> Result<Expr, ParseError> {
         let mut out: Vec<Expr> = Vec::with_capacity(factors.len());
-        for (op, factor) in factors {
-            let e = self.lower(factor)?;
+        let mut rest = factors.iter().peekable();
+        while let Some((op, factor)) = rest.next() {
+            // `C2sin(3t)`, `Aexp(-t)`: a name run into a function, then its
+            // bracket, is the name times the function of the bracket.
+            let call = match (&factor.kind, rest.peek()) {
+                (NodeKind::Name(name), Some((ProductOp::Implicit, next)))
+                    if matches!(next.kind, NodeKind::Group(_)) =>
+                {
+                    self.coefficient_and_function(name, factor.span)
+                }
+                _ => None,
+            };
+            let e = match call {
+                Some((coefficient, function)) => {
+                    // The bracket just peeked at is the function's argument.
+                    let Some((_, arg)) = rest.next() else {
+                        return Err(ParseError::impossible(
+                            "a call without its bracket",
+                            factor.span,
+                        ));
+                    };
+                    let argument = self.lower(arg)?;
+                    Expr::mul(vec![coefficient, function.apply(argument)])
+                }
+                None => self.lower(factor)?,
+            };
             match op {
                 ProductOp::Divide => {
                     // A literal fraction stays one number: `1/2` is the
@@ -504,6 +534,31 @@ impl<'c> Lowerer<'c> {
             }
         }
         Ok(Expr::mul(out))
+    }
+
+    /// `C2sin` before a bracket or an argument as C2 times sin of it: the
+    /// coefficient and the function, with a warning, when names are open, the
+    /// name is not one name but ends with a function's and what comes before
+    /// it means something; `None` otherwise.
+    fn coefficient_and_function(&mut self, name: &str, span: Span) -> Option<(Expr, Function)> {
+        // Only where any name may be a constant (a general solution's `C2`):
+        // with known names, `tsin(t)` stays an unknown name that suggests
+        // `t*sin`, as the section's answers are read.
+        if !self.ctx.open_names || self.single_name(name).is_some() {
+            return None;
+        }
+        let (prefix, function) = function_at_end(name)?;
+        let coefficient = self
+            .single_name(prefix)
+            .or_else(|| self.name(prefix, span).ok())?;
+        self.warnings.push(Warning {
+            kind: WarningKind::SplitName {
+                name: name.to_string(),
+                parts: format!("{prefix}·{}", &name[prefix.len()..]),
+            },
+            span,
+        });
+        Some((coefficient, function))
     }
 
     fn power(&mut self, base: &Node, exponent: &Node, span: Span) -> Result<Expr, ParseError> {
@@ -733,6 +788,14 @@ fn split_derivative_name(name: &str) -> Option<(&str, &str)> {
         .skip(1)
         .map(|(i, _)| name.split_at(i))
         .find(|(_, suffix)| is_word(suffix) && suffix.starts_with(|c: char| c.is_alphabetic()))
+}
+
+/// `C2sin` → (`C2`, sin): the longest function name that ends `name`, and
+/// the non-empty rest before it.
+fn function_at_end(name: &str) -> Option<(&str, Function)> {
+    name.char_indices()
+        .skip(1)
+        .find_map(|(i, _)| Function::from_name(&name[i..]).map(|f| (&name[..i], f)))
 }
 
 /// A name that stands for one quantity: one letter or a spelled-out Greek
