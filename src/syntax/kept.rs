@@ -66,9 +66,13 @@ pub(super) enum KeptReading {
 }
 
 impl KeptReading {
+    /// The heap it holds, counted generously: each node of a tree at twice
+    /// its size (a symbol's name, a number's digits and the vectors' spare
+    /// room live beside the nodes), each warning at twice its size and its
+    /// texts.
     fn bytes(&self) -> usize {
-        let node = std::mem::size_of::<Expr>();
-        let warning = std::mem::size_of::<Warning>();
+        let node = 2 * std::mem::size_of::<Expr>();
+        let warning = 2 * std::mem::size_of::<Warning>();
         match self {
             KeptReading::Expr(r) => r.value.size() * node + r.warnings.len() * warning,
             KeptReading::Equation(r) => {
