@@ -501,9 +501,11 @@ pub struct TemplatePool {
 
 impl PreparedPart {
     /// Uses the answer templates of the first reference in `pool` that may
-    /// share them (see [`PreparedFunction::share_templates`]), or adds its own
-    /// to the pool: an answer shape met in any part of any exercise, for any
-    /// student's draw, is then derived once.
+    /// share them (an x(t) part's with the same symbols, a general solution's
+    /// with any), or adds its own to the pool: an answer shape met in any part
+    /// of any exercise, for any student's draw, is then derived once. The
+    /// verdicts are those of separate stores: a template's programs depend only
+    /// on the template, the variables and the budget.
     pub fn share_templates(&mut self, pool: &mut TemplatePool) {
         match &mut self.reference {
             Reference::Function(mine) => {
