@@ -3,14 +3,10 @@
 
 use super::files::{load_prepared, read, write_atomically};
 use super::output::{ExitCode, Output};
-use oscillate::grade::exercise::{Exercise, PartSpec};
-use oscillate::grade::prepare::{number_value_with, regime_of};
+use oscillate::grade::exercise::Exercise;
 use oscillate::grade::submission::{self, trim_name};
-use oscillate::grade::variant::{params_with, sheet, sheet_with, Drawer};
-use oscillate::ode::solve_text;
+use oscillate::grade::variant::{sheet, sheet_with, Drawer};
 use oscillate::render;
-use oscillate::symbolic::print::{unicode, Style};
-use oscillate::symbolic::Expr;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -119,7 +115,7 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
             Ok(())
         }),
         Action::Key { id, student, plots } => find(&exercises, &id).and_then(|e| {
-            out.print_text(&key(e, student.as_deref().map(trim_name))?);
+            out.print_text(&render::key::key(e, student.as_deref().map(trim_name))?);
             match plots {
                 Some(dir) => super::plot::exercise_figures(e, &dir, out),
                 None => Ok(()),
@@ -181,142 +177,6 @@ fn plain(e: &Exercise) -> String {
         ));
     }
     out
-}
-
-/// The worked solution of every part, with `student`'s numbers when the
-/// exercise draws them.
-fn key(e: &Exercise, student: Option<&str>) -> Result<String, String> {
-    let drawer = Drawer::new(e).map_err(|err| err.to_string())?;
-    if e.draw.is_some() && student.is_none() {
-        return Err(format!(
-            "exercise `{}` gives each student their own numbers; name the student: `exercises key {} --student ID`",
-            e.id, e.id
-        ));
-    }
-    let variant = drawer.draw(student.unwrap_or(""));
-    let values: BTreeMap<String, Expr> = variant.map();
-    let mut out = format!("Key to {} — {}\n", e.id, e.title);
-    if let Some(s) = student.filter(|_| e.draw.is_some()) {
-        let listed: Vec<String> = variant
-            .texts()
-            .iter()
-            .map(|(n, v)| format!("{n} = {v}"))
-            .collect();
-        out.push_str(&format!("for {s}: {}\n", listed.join(", ")));
-    }
-    for (index, p) in e.parts.iter().enumerate() {
-        let prompt = drawer.prompt(e, index, &variant);
-        out.push_str(&format!(
-            "\n== {}: {}\n",
-            p.id,
-            prompt.as_deref().unwrap_or("")
-        ));
-        out.push_str(&part_key(&p.spec, &values));
-    }
-    Ok(out)
-}
-
-fn solved(
-    equation: &str,
-    x0: Option<&str>,
-    v0: Option<&str>,
-    params: &BTreeMap<String, String>,
-    values: &BTreeMap<String, Expr>,
-) -> Result<oscillate::ode::Solution, String> {
-    solve_text(equation, x0, v0, &params_with(params, values)).map_err(|e| e.to_string())
-}
-
-fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) -> String {
-    match spec {
-        PartSpec::Function {
-            equation: Some(eq),
-            x0,
-            v0,
-            params,
-            ..
-        } => match solved(eq, x0.as_deref(), v0.as_deref(), params, values) {
-            Ok(s) => render::text::solution(&s),
-            Err(err) => format!("(the reference cannot be solved: {err})\n"),
-        },
-        PartSpec::Function {
-            answer: Some(a), ..
-        } => format!("x(t) = {a}\n"),
-        PartSpec::Function { .. } => "(no reference)\n".to_string(),
-        PartSpec::Formula {
-            answer, require, ..
-        } => {
-            let condition = require
-                .as_ref()
-                .map(|r| format!(" (for {r})"))
-                .unwrap_or_default();
-            format!("{answer}{condition}\n")
-        }
-        PartSpec::Number { answer, unit, .. } => match number_value_with(answer, values) {
-            Ok(v) => format!(
-                "{answer}{} ≈ {}{}\n",
-                with_numbers(answer, values)
-                    .map(|w| format!(" = {w}"))
-                    .unwrap_or_default(),
-                render::text::significant(v),
-                unit.as_ref().map(|u| format!(" {u}")).unwrap_or_default()
-            ),
-            Err(err) => format!("{answer} ({err})\n"),
-        },
-        PartSpec::Regime {
-            answer: Some(a), ..
-        } => format!("{a}\n"),
-        PartSpec::Regime {
-            equation: Some(eq),
-            params,
-            ..
-        } => {
-            let all: BTreeMap<String, String> = params_with(params, values).into_iter().collect();
-            match regime_of(eq, &all) {
-                Ok((accepted, (c2, mk))) => {
-                    let names: Vec<&str> = accepted.iter().map(|r| r.words()).collect();
-                    format!("{}: here c² = {c2} and 4mk = {mk}\n", names.join(" or "))
-                }
-                Err(err) => format!("({err})\n"),
-            }
-        }
-        PartSpec::Regime { .. } => "(no reference)\n".to_string(),
-        PartSpec::General { equation, params } => {
-            match solved(equation, None, None, params, values) {
-                Ok(s) => format!(
-                    "{}(t) = {}   (C1, C2 arbitrary)\n",
-                    s.form.dependent,
-                    unicode(&s.general)
-                ),
-                Err(err) => format!("(the reference cannot be solved: {err})\n"),
-            }
-        }
-        PartSpec::Roots {
-            equation: Some(eq),
-            params,
-            ..
-        } => match solved(eq, None, None, params, values) {
-            Ok(s) => match &s.roots {
-                Some([r1, r2]) => format!(
-                    "s1 = {}, s2 = {}   (the roots of {} = 0)\n",
-                    render::formula::complex(&r1.re, &r1.im, false, Style::Unicode),
-                    render::formula::complex(&r2.re, &r2.im, false, Style::Unicode),
-                    unicode(&s.characteristic())
-                ),
-                None => "(the roots depend on symbols)\n".to_string(),
-            },
-            Err(err) => format!("(the reference cannot be solved: {err})\n"),
-        },
-        PartSpec::Roots {
-            answer: Some(a), ..
-        } => format!("{a}\n"),
-        PartSpec::Roots { .. } => "(no reference)\n".to_string(),
-        PartSpec::Equation { answer } => {
-            match oscillate::check::equation::PreparedEquation::prepare(answer, values, 1e-3, &[]) {
-                Ok(p) => format!("{}   (or any nonzero multiple of it)\n", p.shown()),
-                Err(err) => format!("{answer} ({err})\n"),
-            }
-        }
-    }
 }
 
 /// A student id as a file name: letters and digits (of any script, as UTF-8:
@@ -482,25 +342,4 @@ fn sheets(
         dir.display()
     ));
     Ok(())
-}
-
-/// A number part's formula with the student's numbers written in, exactly
-/// (`2*pi*sqrt(m/k)` with m = 1, k = 4 is `π`), for the key; `None` when the
-/// formula uses no drawn name, or the result is too long to help.
-fn with_numbers(answer: &str, values: &BTreeMap<String, Expr>) -> Option<String> {
-    use oscillate::syntax::{read_expression, Context, Mode};
-    let known: Vec<&str> = values.keys().map(String::as_str).collect();
-    let formula = read_expression(answer, &Context::new(Mode::Expression, &known))
-        .ok()?
-        .value;
-    if !formula
-        .symbols()
-        .iter()
-        .any(|s| values.contains_key(s.as_str()))
-    {
-        return None;
-    }
-    let exact = oscillate::symbolic::simplify::simplify(&formula.substitute(values));
-    let text = unicode(&exact);
-    (text.chars().count() <= 80).then_some(text)
 }

@@ -19,6 +19,7 @@ pub mod eval;
 pub mod exercise;
 pub mod formula;
 pub mod json;
+pub mod key;
 pub mod latex;
 mod latin;
 pub mod markdown;

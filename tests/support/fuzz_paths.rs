@@ -26,14 +26,12 @@ use oscillate::check::equation::PreparedEquation;
 use oscillate::check::function::{FunctionSpec, PreparedFunction};
 use oscillate::check::roots::PreparedRoots;
 use oscillate::check::FeedbackPolicy;
-use oscillate::grade::exercise::{parse_exercise, PartSpec};
-use oscillate::grade::prepare::{number_value_with, prepare, regime_of};
+use oscillate::grade::exercise::parse_exercise;
+use oscillate::grade::prepare::prepare;
 use oscillate::grade::submission::{read_submissions, SubmissionFormat};
-use oscillate::grade::variant::{params_with, sheet, Drawer};
+use oscillate::grade::variant::sheet;
 use oscillate::ode::Regime;
 use oscillate::render;
-use oscillate::symbolic::print::{unicode, Style};
-use oscillate::symbolic::Expr;
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
@@ -101,7 +99,7 @@ const STUDENT: &str = "s042";
 
 /// An exercise as `exercises show ID --student S` and `exercises sheets`
 /// hand it out, and its key as `exercises key ID --student S` writes it
-/// (src/cli/exercises.rs: the same library calls, the text left out).
+/// (`render::key::key`, which the command prints).
 fn exercise(text: &str) {
     let Ok(e) = parse_exercise("fuzz.toml", text) else {
         return;
@@ -115,84 +113,7 @@ fn exercise(text: &str) {
         let _ = render::sheet::markdown(STUDENT, std::slice::from_ref(&s));
         let _ = render::sheet::latex(STUDENT, std::slice::from_ref(&s));
     }
-    let Ok(drawer) = Drawer::new(&e) else {
-        return;
-    };
-    let variant = drawer.draw(STUDENT);
-    let values: BTreeMap<String, Expr> = variant.map();
-    let _ = variant.texts();
-    let _ = drawer.statement(&e, &variant);
-    for (index, p) in e.parts.iter().enumerate() {
-        let _ = drawer.prompt(&e, index, &variant);
-        part_key(&p.spec, &values);
-    }
-}
-
-/// What the key works out for one part (`part_key` in src/cli/exercises.rs).
-fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) {
-    let solved =
-        |equation: &str, x0: Option<&str>, v0: Option<&str>, params: &BTreeMap<String, String>| {
-            oscillate::ode::solve_text(equation, x0, v0, &params_with(params, values)).ok()
-        };
-    match spec {
-        PartSpec::Function {
-            equation: Some(eq),
-            x0,
-            v0,
-            params,
-            ..
-        } => {
-            if let Some(s) = solved(eq, x0.as_deref(), v0.as_deref(), params) {
-                let _ = render::text::solution(&s);
-            }
-        }
-        PartSpec::Number { answer, .. } => {
-            if let Ok(v) = number_value_with(answer, values) {
-                let _ = render::text::significant(v);
-            }
-            // The formula with the student's numbers written in.
-            let known: Vec<&str> = values.keys().map(String::as_str).collect();
-            let context =
-                oscillate::syntax::Context::new(oscillate::syntax::Mode::Expression, &known);
-            if let Ok(formula) = oscillate::syntax::read_expression(answer, &context) {
-                let exact =
-                    oscillate::symbolic::simplify::simplify(&formula.value.substitute(values));
-                let _ = unicode(&exact);
-            }
-        }
-        PartSpec::Regime {
-            answer: None,
-            equation: Some(eq),
-            params,
-        } => {
-            let all: BTreeMap<String, String> = params_with(params, values).into_iter().collect();
-            let _ = regime_of(eq, &all);
-        }
-        PartSpec::General { equation, params } => {
-            if let Some(s) = solved(equation, None, None, params) {
-                let _ = unicode(&s.general);
-            }
-        }
-        PartSpec::Roots {
-            equation: Some(eq),
-            params,
-            ..
-        } => {
-            if let Some(s) = solved(eq, None, None, params) {
-                if let Some([r1, r2]) = &s.roots {
-                    let _ = render::formula::complex(&r1.re, &r1.im, false, Style::Unicode);
-                    let _ = render::formula::complex(&r2.re, &r2.im, false, Style::Unicode);
-                }
-                let _ = unicode(&s.characteristic());
-            }
-        }
-        PartSpec::Equation { answer } => {
-            if let Ok(p) = PreparedEquation::prepare(answer, values, 1e-3, &[]) {
-                let _ = p.shown();
-            }
-        }
-        _ => {}
-    }
+    let _ = render::key::key(&e, Some(STUDENT));
 }
 
 /// Sends `text` down path `path` (see the list above).
