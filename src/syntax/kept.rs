@@ -98,18 +98,13 @@ static KEPT: LazyLock<KeptReadings> = LazyLock::new(|| KeptReadings {
 });
 
 /// `read` of `source` in `ctx` by the reader of `mode`, or the reading kept
-/// for them; `wrap` and `unwrap` say which kind of reading it is.
-pub(super) fn kept<T>(
+/// for them.
+pub(super) fn kept<T: Keep>(
     mode: Mode,
     source: &str,
     ctx: &Context,
     read: impl FnOnce() -> Result<Reading<T>, ParseError>,
-    wrap: fn(Reading<T>) -> KeptReading,
-    unwrap: fn(KeptReading) -> Option<Reading<T>>,
-) -> Result<Reading<T>, ParseError>
-where
-    Reading<T>: Clone,
-{
+) -> Result<Reading<T>, ParseError> {
     let Some(key) = reading_key(mode, ctx, source) else {
         return read();
     };
@@ -119,12 +114,12 @@ where
         .lock()
         .ok()
         .and_then(|map| map.get(&key).cloned())
-        .and_then(unwrap);
+        .and_then(T::unwrap);
     if let Some(reading) = found {
         return Ok(reading);
     }
     let reading = read()?;
-    let entry = wrap(reading.clone());
+    let entry = T::wrap(reading.clone());
     let bytes = key.len() + entry.bytes();
     let room = kept
         .bytes
@@ -143,17 +138,34 @@ where
     Ok(reading)
 }
 
-pub(super) fn as_expr(kept: KeptReading) -> Option<Reading<Expr>> {
-    match kept {
-        KeptReading::Expr(r) => Some(r),
-        KeptReading::Equation(_) => None,
+/// What a reader reads (an expression or an equation), kept as a
+/// [`KeptReading`] of its kind.
+pub(super) trait Keep: Sized + Clone {
+    fn wrap(reading: Reading<Self>) -> KeptReading;
+    fn unwrap(kept: KeptReading) -> Option<Reading<Self>>;
+}
+
+impl Keep for Expr {
+    fn wrap(reading: Reading<Expr>) -> KeptReading {
+        KeptReading::Expr(reading)
+    }
+    fn unwrap(kept: KeptReading) -> Option<Reading<Expr>> {
+        match kept {
+            KeptReading::Expr(r) => Some(r),
+            KeptReading::Equation(_) => None,
+        }
     }
 }
 
-pub(super) fn as_equation(kept: KeptReading) -> Option<Reading<Equation>> {
-    match kept {
-        KeptReading::Equation(r) => Some(r),
-        KeptReading::Expr(_) => None,
+impl Keep for Equation {
+    fn wrap(reading: Reading<Equation>) -> KeptReading {
+        KeptReading::Equation(reading)
+    }
+    fn unwrap(kept: KeptReading) -> Option<Reading<Equation>> {
+        match kept {
+            KeptReading::Equation(r) => Some(r),
+            KeptReading::Expr(_) => None,
+        }
     }
 }
 

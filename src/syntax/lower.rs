@@ -4,7 +4,7 @@
 
 use super::ast::{Node, NodeKind, Parsed, ProductOp};
 use super::error::{ParseError, ParseErrorKind, Warning, WarningKind};
-use super::kept::{as_equation, as_expr, kept, KeptReading};
+use super::kept::{kept, Keep};
 use super::span::Span;
 use crate::suggest::did_you_mean;
 use crate::symbolic::{Constant, Expr, Func, Function, Number};
@@ -162,6 +162,19 @@ fn without_math_delimiters(source: &str) -> std::borrow::Cow<'_, str> {
     std::borrow::Cow::Borrowed(source)
 }
 
+/// `afresh`'s reading of `source` (its math delimiters blanked), or the one
+/// kept for the reader of `mode` (see `syntax/kept.rs`).
+fn read_kept<T: Keep>(
+    mode: Mode,
+    source: &str,
+    ctx: &Context,
+    afresh: fn(&str, &Context) -> Result<Reading<T>, ParseError>,
+) -> Result<Reading<T>, ParseError> {
+    kept(mode, source, ctx, || {
+        afresh(&without_math_delimiters(source), ctx)
+    })
+}
+
 /// Reads `source` as a plain expression.
 pub fn read_expression(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
     if let Some(n) = plain_number(source) {
@@ -170,19 +183,10 @@ pub fn read_expression(source: &str, ctx: &Context) -> Result<Reading<Expr>, Par
             warnings: Vec::new(),
         });
     }
-    kept(
-        Mode::Expression,
-        source,
-        ctx,
-        || read_expression_afresh(source, ctx),
-        KeptReading::Expr,
-        as_expr,
-    )
+    read_kept(Mode::Expression, source, ctx, read_expression_afresh)
 }
 
 fn read_expression_afresh(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
-    let unwrapped = without_math_delimiters(source);
-    let source = unwrapped.as_ref();
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Expression;
@@ -224,19 +228,10 @@ fn plain_number(source: &str) -> Option<Number> {
 
 /// Reads `source` as an answer x(t), allowing an `x(t) =` or `x =` prefix.
 pub fn read_answer(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
-    kept(
-        Mode::Answer,
-        source,
-        ctx,
-        || read_answer_afresh(source, ctx),
-        KeptReading::Expr,
-        as_expr,
-    )
+    read_kept(Mode::Answer, source, ctx, read_answer_afresh)
 }
 
 fn read_answer_afresh(source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
-    let unwrapped = without_math_delimiters(source);
-    let source = unwrapped.as_ref();
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Answer;
@@ -263,19 +258,10 @@ fn read_answer_afresh(source: &str, ctx: &Context) -> Result<Reading<Expr>, Pars
 
 /// Reads `source` as a differential equation with exactly one `=`.
 pub fn read_equation(source: &str, ctx: &Context) -> Result<Reading<Equation>, ParseError> {
-    kept(
-        Mode::Equation,
-        source,
-        ctx,
-        || read_equation_afresh(source, ctx),
-        KeptReading::Equation,
-        as_equation,
-    )
+    read_kept(Mode::Equation, source, ctx, read_equation_afresh)
 }
 
 fn read_equation_afresh(source: &str, ctx: &Context) -> Result<Reading<Equation>, ParseError> {
-    let unwrapped = without_math_delimiters(source);
-    let source = unwrapped.as_ref();
     let parsed = super::parser::parse(source)?;
     let mut ctx = ctx.clone();
     ctx.mode = Mode::Equation;
