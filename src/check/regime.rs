@@ -17,8 +17,9 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
     let Some(expected) = accepted.first().copied() else {
         return Outcome::empty();
     };
-    let among_words = Regime::parse(trimmed).is_none();
-    let Some(given) = Regime::parse(trimmed).or_else(|| named_among_words(trimmed)) else {
+    let named = Regime::parse(trimmed);
+    let among_words = named.is_none();
+    let Some(given) = named.or_else(|| named_among_words(trimmed)) else {
         return Outcome {
             correct: false,
             score: 0.0,
