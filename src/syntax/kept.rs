@@ -87,15 +87,68 @@ struct KeptReadings {
     shards: Vec<Mutex<HashMap<String, KeptReading>>>,
     choose: std::collections::hash_map::RandomState,
     bytes: AtomicUsize,
+    /// The most bytes kept ([`KEPT_BYTES`] for the process's store).
+    cap: usize,
 }
 
 const SHARDS: usize = 16;
 
-static KEPT: LazyLock<KeptReadings> = LazyLock::new(|| KeptReadings {
-    shards: (0..SHARDS).map(|_| Mutex::new(HashMap::new())).collect(),
-    choose: Default::default(),
-    bytes: AtomicUsize::new(0),
-});
+static KEPT: LazyLock<KeptReadings> = LazyLock::new(|| KeptReadings::new(KEPT_BYTES));
+
+impl KeptReadings {
+    fn new(cap: usize) -> KeptReadings {
+        KeptReadings {
+            shards: (0..SHARDS).map(|_| Mutex::new(HashMap::new())).collect(),
+            choose: Default::default(),
+            bytes: AtomicUsize::new(0),
+            cap,
+        }
+    }
+
+    /// The reading kept under `key`, or `read`'s, kept while there is room.
+    fn read_or<T: Keep>(
+        &self,
+        key: String,
+        read: impl FnOnce() -> Result<Reading<T>, ParseError>,
+    ) -> Result<Reading<T>, ParseError> {
+        let shard = &self.shards[(self.choose.hash_one(&key) % SHARDS as u64) as usize];
+        let found = shard
+            .lock()
+            .ok()
+            .and_then(|map| map.get(&key).cloned())
+            .and_then(T::unwrap);
+        if let Some(reading) = found {
+            return Ok(reading);
+        }
+        let reading = read()?;
+        let entry = T::wrap(reading.clone());
+        let bytes = key.len() + entry.bytes();
+        let room = self
+            .bytes
+            .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |b| {
+                b.checked_add(bytes).filter(|sum| *sum <= self.cap)
+            })
+            .is_ok();
+        if room {
+            if let Ok(mut map) = shard.lock() {
+                if map.insert(key, entry).is_some() {
+                    // Another thread kept it meanwhile (the same reading).
+                    self.bytes.fetch_sub(bytes, Ordering::Relaxed);
+                }
+            }
+        }
+        Ok(reading)
+    }
+
+    /// How many readings are kept.
+    #[cfg(test)]
+    fn len(&self) -> usize {
+        self.shards
+            .iter()
+            .map(|s| s.lock().map_or(0, |m| m.len()))
+            .sum()
+    }
+}
 
 /// `read` of `source` in `ctx` by the reader of `mode`, or the reading kept
 /// for them.
@@ -105,37 +158,10 @@ pub(super) fn kept<T: Keep>(
     ctx: &Context,
     read: impl FnOnce() -> Result<Reading<T>, ParseError>,
 ) -> Result<Reading<T>, ParseError> {
-    let Some(key) = reading_key(mode, ctx, source) else {
-        return read();
-    };
-    let kept = &*KEPT;
-    let shard = &kept.shards[(kept.choose.hash_one(&key) % SHARDS as u64) as usize];
-    let found = shard
-        .lock()
-        .ok()
-        .and_then(|map| map.get(&key).cloned())
-        .and_then(T::unwrap);
-    if let Some(reading) = found {
-        return Ok(reading);
+    match reading_key(mode, ctx, source) {
+        Some(key) => KEPT.read_or(key, read),
+        None => read(),
     }
-    let reading = read()?;
-    let entry = T::wrap(reading.clone());
-    let bytes = key.len() + entry.bytes();
-    let room = kept
-        .bytes
-        .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |b| {
-            b.checked_add(bytes).filter(|sum| *sum <= KEPT_BYTES)
-        })
-        .is_ok();
-    if room {
-        if let Ok(mut map) = shard.lock() {
-            if map.insert(key, entry).is_some() {
-                // Another thread kept it meanwhile (the same reading).
-                kept.bytes.fetch_sub(bytes, Ordering::Relaxed);
-            }
-        }
-    }
-    Ok(reading)
 }
 
 /// What a reader reads (an expression or an equation), kept as a
@@ -171,6 +197,7 @@ impl Keep for Equation {
 
 #[cfg(test)]
 mod tests {
+    use super::{reading_key, KeptReadings};
     use crate::symbolic::print::ascii;
     use crate::syntax::{read_answer, read_equation, read_expression, Context, Mode};
 
@@ -201,5 +228,27 @@ mod tests {
         let warned = read_answer("Sin(t)", &bare).expect("reads");
         assert!(!warned.warnings.is_empty());
         assert_eq!(read_answer("Sin(t)", &bare).expect("reads"), warned);
+    }
+
+    /// The store keeps readings up to its cap and no further, and a text
+    /// past it is still read, as if nothing were kept.
+    #[test]
+    fn the_store_stops_keeping_at_its_cap() {
+        let store = KeptReadings::new(4_000);
+        let ctx = Context::new(Mode::Expression, &["k"]);
+        for n in 0..200 {
+            let text = format!("{n}*k*exp(-t) + sin(k*t)");
+            let key = reading_key(Mode::Expression, &ctx, &text).expect("short");
+            let read = store
+                .read_or(key, || read_expression(&text, &ctx))
+                .expect("reads");
+            assert_eq!(read, read_expression(&text, &ctx).expect("reads"));
+        }
+        let bytes = store.bytes.load(std::sync::atomic::Ordering::Relaxed);
+        assert!(bytes <= 4_000, "{bytes} bytes kept");
+        let kept = store.len();
+        assert!(kept > 3 && kept < 200, "{kept} readings kept");
+        // Texts over the longest kept get no key at all.
+        assert!(reading_key(Mode::Expression, &ctx, &"t+".repeat(200)).is_none());
     }
 }
