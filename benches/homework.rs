@@ -191,6 +191,14 @@ enum Typing {
     /// 5 to 9 significant digits of the student's choosing, as a class does
     /// that works its numbers out by hand.
     Decimals,
+    /// Every decimal in every answer (x(t), general solutions, roots,
+    /// numbers) one nudged 12-digit calculator decimal of the student's own,
+    /// so that nearly every answer is a text of its own with or without
+    /// variants. Not how a class types: the controlled case, in which the
+    /// two classes differ only in their numbers, and grading them differs
+    /// only by what variants themselves cost (each student's draw and
+    /// references), not by how many distinct answers there are.
+    OwnDecimals,
 }
 
 /// `text` with every decimal in it rounded to 5 to 9 significant digits (one
@@ -212,6 +220,34 @@ fn own_rounding(text: &str, rng: &mut decimal_class::Rng) -> String {
                 let decimals = (digits - 1 - v.abs().log10().floor() as i32).max(0) as usize;
                 out.push_str(&format!("{v:.decimals$}"));
             }
+            _ => out.push_str(literal),
+        }
+        rest = after;
+    }
+    out.push_str(rest);
+    out
+}
+
+/// `text` with every number in it a nudged 12-digit decimal
+/// (tests/support/decimal_class.rs's calculator decimals), integers too,
+/// but for 0, the digits of a name (`C1`) and a power's exponent (`s^2`),
+/// which stay as typed.
+fn own_decimals(text: &str, rng: &mut decimal_class::Rng) -> String {
+    let mut out = String::with_capacity(text.len() + 16);
+    let mut rest = text;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        out.push_str(&rest[..start]);
+        let number = &rest[start..];
+        let end = number
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(number.len());
+        let (literal, after) = number.split_at(end);
+        let kept = out
+            .chars()
+            .last()
+            .is_some_and(|c| c == '^' || c == '_' || c.is_alphanumeric());
+        match literal.parse::<f64>() {
+            Ok(v) if v != 0.0 && !kept => out.push_str(&decimal_class::decimal(v, rng)),
             _ => out.push_str(literal),
         }
         rest = after;
@@ -267,6 +303,8 @@ fn class(exercises: &[Exercise], typing: Typing) -> (String, usize) {
                     (PartSpec::Roots { .. } | PartSpec::Number { .. }, Typing::Decimals) => {
                         own_rounding(&answer, &mut calculator)
                     }
+                    (PartSpec::Regime { .. }, Typing::OwnDecimals) => answer,
+                    (_, Typing::OwnDecimals) => own_decimals(&answer, &mut calculator),
                     _ => answer,
                 };
                 distinct.insert((k, i, texts.clone(), answer.clone()));
@@ -324,7 +362,15 @@ fn bench(c: &mut Criterion) {
         ("without_variants", &same, Typing::Exact),
         ("with_variants_decimals", &drawn, Typing::Decimals),
         ("without_variants_decimals", &same, Typing::Decimals),
+        ("with_variants_own_decimals", &drawn, Typing::OwnDecimals),
+        ("without_variants_own_decimals", &same, Typing::OwnDecimals),
     ] {
+        // HOMEWORK_CLASSES=NAME,NAME runs only those classes (to profile them).
+        if let Ok(only) = std::env::var("HOMEWORK_CLASSES") {
+            if !only.split(',').any(|n| n == name) {
+                continue;
+            }
+        }
         let (csv, distinct) = class(files, typing);
         let rows = csv.lines().count() - 1;
         // HOMEWORK_WRITE=DIR writes each class to DIR/NAME.csv, to time or profile

@@ -108,7 +108,7 @@ pub fn templates(exercises: &[PreparedExercise]) -> Vec<Template> {
 
 /// `v` with 12 significant digits, moved by 1 to 999 units of its last
 /// digit either way, in positional notation.
-fn decimal(v: f64, rng: &mut Rng) -> String {
+pub fn decimal(v: f64, rng: &mut Rng) -> String {
     if v == 0.0 || !v.is_finite() {
         return "0".to_string();
     }

@@ -18,6 +18,7 @@
 
 mod prepare;
 pub(crate) mod shapes;
+mod sizes;
 mod verdict;
 
 pub(crate) use prepare::draw_value;

@@ -1,6 +1,7 @@
 //! Preparing a function part: the reference solved (or read), its drawn
 //! parameter values, the size of its motion and its wrong variants.
 
+use super::sizes::{compiled_motion_sizes, motion_sizes};
 use super::{
     Draw, FunctionSpec, Mistakes, PreparedFunction, ReferenceText, DEFAULT_TOLERANCE, DRAWS, POINTS,
 };
@@ -11,7 +12,6 @@ use crate::check::PrepareError;
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::motion_span;
 use crate::ode::{solve_text, SolveError};
-use crate::symbolic::budget::Budget;
 use crate::symbolic::compile::Program;
 use crate::symbolic::diff::{derivative_for_evaluation, differentiate};
 use crate::symbolic::eval::eval_real;
@@ -151,8 +151,13 @@ impl PreparedFunction {
         let end = spec
             .until
             .unwrap_or_else(|| crate::ode::scales::horizon(&scales, &drawn.roots));
-        let (size, velocity_size) =
-            compiled_motion_sizes(&drawn.motion, &scales, end, drawn.x0, drawn.v0);
+        let (size, velocity_size) = compiled_motion_sizes(
+            &drawn.motion,
+            &drawn.roots,
+            &scales,
+            end,
+            [drawn.x0, drawn.v0],
+        );
         let params: Vec<(String, String)> = spec
             .params
             .iter()
@@ -247,10 +252,11 @@ impl PreparedFunction {
             Some(value) => value?,
             None => eval_reference(&velocity, 0.0)?,
         };
-        let (_, scales, horizon_end) = motion_span(&solution);
+        let (roots, scales, horizon_end) = motion_span(&solution);
         let end = until.unwrap_or(horizon_end);
         let reference = compile_t(&particular)?;
-        let (size, velocity_size) = motion_sizes(&particular, &velocity, &scales, end, x0v, v0v)?;
+        let (size, velocity_size) =
+            motion_sizes(&particular, &velocity, &roots, &scales, end, [x0v, v0v])?;
         if solution.regime.is_none() {
             return Err(PrepareError::Invalid(
                 "the regime is not decided".to_string(),
@@ -301,7 +307,9 @@ impl PreparedFunction {
         let end = until.unwrap_or(10.0);
         let scales = vec![end / 100.0, end / 10.0, end];
         let compiled = compile_t(&reference)?;
-        let (size, velocity_size) = motion_sizes(&reference, &velocity, &scales, end, x0, v0)?;
+        // No roots: the sizes come from a grid.
+        let (size, velocity_size) =
+            motion_sizes(&reference, &velocity, &[], &scales, end, [x0, v0])?;
         let draw = Draw {
             values,
             reference: compiled,
@@ -340,107 +348,6 @@ fn tolerance_of(spec: &FunctionSpec) -> f64 {
     }
 }
 
-/// Grid points per time scale, and a quarter of the points over the whole
-/// horizon, for the sizes.
-const SIZE_GRID: usize = 8;
-/// Golden-section steps that refine the grid's largest |x| and |x'| (each
-/// shrinks the bracket by 0.618: 12 steps to 0.3% of it).
-const SIZE_REFINEMENTS: usize = 12;
-
-/// The size of the motion and of its velocity: their largest magnitudes on
-/// [0, end], found on a fixed grid (t = 0, log-spaced around every time
-/// scale, uniform over the horizon) and refined by a golden-section search
-/// between the grid neighbours of each largest value. Computed once per part
-/// (per draw), so every student's answer is judged against the same size; a
-/// motion that is 0 everywhere has size 1. x(t) and x'(t) are compiled as
-/// one program of two outputs, sharing their exponentials and sines.
-///
-/// A coarse grid refined where it matters finds the maxima closer than the
-/// dense grid used until 2026-12 (448 points) did, for a fifth of the
-/// evaluations: that grid was a third of preparing a function part, which a
-/// class with variants does once per student.
-fn motion_sizes(
-    x: &Expr,
-    velocity: &Expr,
-    scales: &[f64],
-    end: f64,
-    x0: f64,
-    v0: f64,
-) -> Result<(f64, f64), PrepareError> {
-    let motion = Program::compile_all(&[x, velocity], &["t"], &Budget::new(u64::MAX))
-        .map_err(|err| PrepareError::Invalid(err.to_string()))?;
-    Ok(compiled_motion_sizes(&motion, scales, end, x0, v0))
-}
-
-/// [`motion_sizes`] of x(t) and x'(t) compiled as one program of t with two
-/// outputs.
-fn compiled_motion_sizes(
-    motion: &Program,
-    scales: &[f64],
-    end: f64,
-    x0: f64,
-    v0: f64,
-) -> (f64, f64) {
-    let mut times = vec![0.0];
-    for s in scales {
-        let (lo, hi) = ((s / 10.0).ln(), (s * 3.0).min(end).max(s / 5.0).ln());
-        times.extend((0..SIZE_GRID).map(|i| (lo + (hi - lo) * i as f64 / SIZE_GRID as f64).exp()));
-    }
-    times.extend((1..=SIZE_GRID * 4).map(|i| end * i as f64 / (SIZE_GRID * 4) as f64));
-    times.retain(|t| (0.0..=end).contains(t));
-    times.sort_by(f64::total_cmp);
-    let mut stack = motion.new_stack();
-    let mut at = [f64::NAN; 2];
-    let mut magnitudes = |t: f64| {
-        motion.eval_all_with(&[t], &mut stack, &mut at);
-        at.map(|v| if v.is_finite() { v.abs() } else { 0.0 })
-    };
-    let grid: Vec<[f64; 2]> = times.iter().map(|&t| magnitudes(t)).collect();
-    let mut sizes = [x0.abs(), v0.abs()];
-    for (output, size) in sizes.iter_mut().enumerate() {
-        let Some(best) =
-            (0..grid.len()).max_by(|&i, &j| grid[i][output].total_cmp(&grid[j][output]))
-        else {
-            continue;
-        };
-        *size = size.max(grid[best][output]);
-        // Between the neighbours of the largest grid value, which bracket a
-        // maximum of a smooth motion.
-        let (mut lo, mut hi) = (
-            times[best.saturating_sub(1)],
-            times[(best + 1).min(times.len() - 1)],
-        );
-        const INVERSE_PHI: f64 = 0.618_033_988_749_894_8;
-        let (mut a, mut b) = (hi - INVERSE_PHI * (hi - lo), lo + INVERSE_PHI * (hi - lo));
-        let (mut fa, mut fb) = (magnitudes(a)[output], magnitudes(b)[output]);
-        for _ in 0..SIZE_REFINEMENTS {
-            *size = size.max(fa).max(fb);
-            if fa >= fb {
-                (hi, b, fb) = (b, a, fa);
-                a = hi - INVERSE_PHI * (hi - lo);
-                fa = magnitudes(a)[output];
-            } else {
-                (lo, a, fa) = (a, b, fb);
-                b = lo + INVERSE_PHI * (hi - lo);
-                fb = magnitudes(b)[output];
-            }
-        }
-        *size = size.max(fa).max(fb);
-    }
-    let [size, velocity_size] = sizes;
-    let size = if size > 0.0 && size.is_finite() {
-        size
-    } else {
-        1.0
-    };
-    let velocity_size = if velocity_size > 0.0 && velocity_size.is_finite() {
-        velocity_size
-    } else {
-        size
-    };
-    (size, velocity_size)
-}
-
 fn compile_t(e: &Expr) -> Result<Program, PrepareError> {
     Program::compile(e, &["t"]).map_err(|err| PrepareError::Invalid(err.to_string()))
 }
@@ -451,53 +358,4 @@ fn eval_reference(e: &Expr, t: f64) -> Result<f64, PrepareError> {
         .ok()
         .filter(|v| v.is_finite())
         .ok_or_else(|| PrepareError::Invalid(format!("the reference is not finite at t = {t}")))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn read(text: &str) -> Expr {
-        crate::syntax::read_expression(text, &Context::open(Mode::Expression))
-            .expect("reads")
-            .value
-    }
-
-    fn sizes(x: &str, scales: &[f64], end: f64) -> (f64, f64) {
-        let x = read(x);
-        let v = differentiate(&x, "t", "t");
-        let at0 = |e: &Expr| eval_reference(e, 0.0).expect("finite");
-        motion_sizes(&x, &v, scales, end, at0(&x), at0(&v)).expect("sizes")
-    }
-
-    #[test]
-    fn sizes_find_a_maximum_between_grid_points() {
-        // Underdamped from rest at 0 with x'(0) = 1: x = e^(-bt) sin(αt)/α
-        // peaks at t* = atan(α/b)/α, where no grid point falls.
-        let (b, alpha) = (0.5f64, 3.0f64);
-        let peak = (alpha / b).atan() / alpha;
-        let largest = (-b * peak).exp() * (alpha * peak).sin() / alpha;
-        let (size, velocity_size) = sizes("exp(-t/2)*sin(3*t)/3", &[2.0, 2.0944], 12.0);
-        assert!(size <= largest * (1.0 + 1e-12), "{size} > {largest}");
-        assert!(size >= largest * (1.0 - 1e-6), "{size} < {largest}");
-        // The velocity is largest at t = 0, where it is 1.
-        assert!((velocity_size - 1.0).abs() < 1e-12, "{velocity_size}");
-    }
-
-    #[test]
-    fn sizes_of_an_undamped_motion_are_its_amplitudes() {
-        // 2cos(3t) + sin(3t) = √5 cos(3t - φ): amplitude √5, velocity 3√5.
-        let (size, velocity_size) = sizes("2*cos(3*t) + sin(3*t)", &[2.0944], 10.0);
-        let amplitude = 5f64.sqrt();
-        assert!((size - amplitude).abs() < 1e-6 * amplitude, "{size}");
-        assert!(
-            (velocity_size - 3.0 * amplitude).abs() < 1e-6 * amplitude,
-            "{velocity_size}"
-        );
-    }
-
-    #[test]
-    fn a_motion_that_is_zero_everywhere_has_size_one() {
-        assert_eq!(sizes("0*t", &[1.0], 10.0), (1.0, 1.0));
-    }
 }
