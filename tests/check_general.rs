@@ -23,6 +23,9 @@ fn right_general_solutions() {
         ("x'' + 4x = 0", "x(t) = c1 cos(2t) + c2 sin(2t)"),
         ("m x'' + k x = 0", "A cos(sqrt(k/m) t) + B sin(sqrt(k/m) t)"),
         ("5x'' + 5x' + 10x = 0", "R e^(-t/2) cos(sqrt(7) t/2 - phi)"),
+        // Typed without spaces: A·cos and B·sin, not arccos.
+        ("x'' + 4x = 0", "Acos(2t) + Bsin(2t)"),
+        ("x'' + 2x' + 5x = 0", "e^(-t)(Acos(2t) + Bsin(2t))"),
     ] {
         let outcome = general(equation, answer);
         assert!(

@@ -1060,3 +1060,44 @@ fn a_name_run_into_a_function_is_the_name_times_the_function() {
     let beta = read_answer("beta(t)", &open).expect("reads");
     assert_eq!(ascii(&beta.value), "beta*t");
 }
+
+/// Where any name may be a constant, `Acos(2t)` is the constant A times
+/// cos(2t), as students type a general solution (`Acos(2t) + Bsin(2t)`),
+/// not the inverse cosine its letters spell in other case; the parser's
+/// note that the case differs gives way to the note of the product. With
+/// known names it stays the inverse function, with that note, and lower
+/// case `acos` is the inverse function everywhere.
+#[test]
+fn a_capital_a_before_a_function_is_a_constant_among_open_names() {
+    let open = Context::open(Mode::Answer);
+    let read = |input: &str, ctx: &Context| {
+        let r = read_answer(input, ctx).unwrap_or_else(|e| panic!("{input:?}: {e}"));
+        let notes: Vec<String> = r.warnings.iter().map(|w| w.kind.to_string()).collect();
+        (ascii(&r.value), notes)
+    };
+    let (value, notes) = read("Acos(2t) + Bsin(2t)", &open);
+    assert_eq!(value, "A*cos(2*t) + B*sin(2*t)");
+    assert_eq!(notes.len(), 2, "{notes:?}");
+    assert!(notes[0].contains("A·cos"), "{notes:?}");
+    for (typed, read_as) in [
+        ("Asin(3t)", "A*sin(3*t)"),
+        ("Atan(t)", "A*tan(t)"),
+        ("2Acos(t)", "2*A*cos(t)"),
+        ("exp(-t)*Acos(2t)", "exp(-t)*A*cos(2*t)"),
+    ] {
+        let (value, notes) = read(typed, &open);
+        assert_eq!(value, read_as, "{typed:?}");
+        assert_eq!(notes.len(), 1, "{typed:?}: {notes:?}");
+    }
+    // Lower case is the inverse function, and so are other capitals.
+    assert_eq!(read("acos(t/2)", &open).0, "acos(t/2)");
+    assert_eq!(read("ACOS(t/2)", &open).0, "acos(t/2)");
+    assert_eq!(read("Arccos(t/2)", &open).0, "acos(t/2)");
+    // With known names A is no name: the inverse function, with the note
+    // that its case differs.
+    let known = Context::new(Mode::Answer, &[]);
+    let (value, notes) = read("Acos(t/2)", &known);
+    assert_eq!(value, "acos(t/2)");
+    assert_eq!(notes.len(), 1, "{notes:?}");
+    assert!(notes[0].contains("acos"), "{notes:?}");
+}

@@ -132,6 +132,9 @@ struct Lowerer<'c> {
     warnings: Vec<Warning>,
     /// Names used as unknown functions (equation mode).
     functions: BTreeSet<String>,
+    /// Where the parser's warning no longer holds: a capitalised function
+    /// name read as a constant times a function instead (`Acos(2t)`).
+    withdrawn: Vec<Span>,
 }
 
 /// `$x^2$`, `$$…$$`, `\(…\)`, `\[…\]` around the whole text (mathematics pasted
@@ -240,8 +243,7 @@ fn read_answer_afresh(source: &str, ctx: &Context) -> Result<Reading<Expr>, Pars
         2 if is_answer_prefix(&parsed.sides[0], &ctx) => {
             let mut lowerer = Lowerer::new(&ctx, source);
             let value = lowerer.lower(&parsed.sides[1])?;
-            let mut warnings = parsed.warnings.clone();
-            warnings.extend(lowerer.warnings);
+            let warnings = lowerer.warnings_with(&parsed);
             Ok(Reading { value, warnings })
         }
         // Two sides without an answer prefix: the first `=` is the wrong
@@ -286,9 +288,8 @@ fn read_equation_afresh(source: &str, ctx: &Context) -> Result<Reading<Equation>
     }
     let lhs = lowerer.lower(&parsed.sides[0])?;
     let rhs = lowerer.lower(&parsed.sides[1])?;
-    let mut warnings = parsed.warnings.clone();
-    warnings.extend(lowerer.warnings);
     let dependent = lowerer.functions.iter().next().cloned();
+    let warnings = lowerer.warnings_with(&parsed);
     Ok(Reading {
         value: Equation {
             lhs,
@@ -302,8 +303,7 @@ fn read_equation_afresh(source: &str, ctx: &Context) -> Result<Reading<Equation>
 fn lower_single(parsed: &Parsed, source: &str, ctx: &Context) -> Result<Reading<Expr>, ParseError> {
     let mut lowerer = Lowerer::new(ctx, source);
     let value = lowerer.lower(&parsed.sides[0])?;
-    let mut warnings = parsed.warnings.clone();
-    warnings.extend(lowerer.warnings);
+    let warnings = lowerer.warnings_with(parsed);
     Ok(Reading { value, warnings })
 }
 
@@ -347,7 +347,20 @@ impl<'c> Lowerer<'c> {
             source,
             warnings: Vec::new(),
             functions: BTreeSet::new(),
+            withdrawn: Vec::new(),
         }
+    }
+
+    /// The parser's warnings that still hold, then the lowering's own.
+    fn warnings_with(self, parsed: &Parsed) -> Vec<Warning> {
+        let mut warnings: Vec<Warning> = parsed
+            .warnings
+            .iter()
+            .filter(|w| !self.withdrawn.contains(&w.span))
+            .cloned()
+            .collect();
+        warnings.extend(self.warnings);
+        warnings
     }
 
     fn lower(&mut self, node: &Node) -> Result<Expr, ParseError> {
@@ -381,7 +394,13 @@ impl<'c> Lowerer<'c> {
                         node.span,
                     ));
                 };
-                function.apply(self.lower(arg)?)
+                let argument = self.lower(arg)?;
+                match self.constant_times_function(function, node.span) {
+                    Some((constant, function)) => {
+                        Expr::mul(vec![constant, function.apply(argument)])
+                    }
+                    None => function.apply(argument),
+                }
             }
             NodeKind::Degrees(angle) => self.degrees(angle, node.span)?,
             NodeKind::BareFunction(function) => {
@@ -545,6 +564,40 @@ impl<'c> Lowerer<'c> {
             span,
         });
         Some((coefficient, function))
+    }
+
+    /// `Acos(2t)`, `Asin t`, `Atan(t)` where any name may be a constant (a
+    /// general solution's `Acos(2t) + Bsin(2t)`): the constant A times cos,
+    /// sin or tan, with a warning, instead of the inverse function its
+    /// letters spell in other case (which the parser read, warning that the
+    /// case differs). The inverse functions are written `acos` or `arccos`;
+    /// a capital A before a function name is how students type A·cos. With
+    /// known names `Acos(2t)` stays arccos (A is no name there).
+    fn constant_times_function(
+        &mut self,
+        function: Function,
+        call: Span,
+    ) -> Option<(Expr, Function)> {
+        if !self.ctx.open_names {
+            return None;
+        }
+        // (The call of `√` starts with a character of three bytes.)
+        let rest = self.source.get(call.start..)?.strip_prefix('A')?.get(..3)?;
+        let inner = Function::from_name(rest)?;
+        if Function::from_name(&format!("a{rest}")) != Some(function) {
+            return None;
+        }
+        let word = &self.source[call.start..call.start + 4];
+        let span = Span::new(call.start, call.start + word.len());
+        self.withdrawn.push(span);
+        self.warnings.push(Warning {
+            kind: WarningKind::SplitName {
+                name: word.to_string(),
+                parts: format!("A·{rest}"),
+            },
+            span,
+        });
+        Some((Expr::sym("A"), inner))
     }
 
     fn power(&mut self, base: &Node, exponent: &Node, span: Span) -> Result<Expr, ParseError> {
