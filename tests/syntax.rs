@@ -1101,3 +1101,37 @@ fn a_capital_a_before_a_function_is_a_constant_among_open_names() {
     assert_eq!(notes.len(), 1, "{notes:?}");
     assert!(notes[0].contains("acos"), "{notes:?}");
 }
+
+/// Where any name may be a constant, a constant run into a function without
+/// brackets is the constant times the function of what follows, as of a
+/// function without brackets (`sin 2t` is sin(2t)): `C1cos 2t`, `Bsin2t`,
+/// `Acost`. Split into single letters (B·s·i·n·2·t) they meant nothing.
+#[test]
+fn a_constant_run_into_a_function_without_brackets_takes_its_argument() {
+    let open = Context::open(Mode::Answer);
+    let read_open = |input: &str| {
+        let r = read_answer(input, &open).unwrap_or_else(|e| panic!("{input:?}: {e}"));
+        assert!(!r.warnings.is_empty(), "{input:?} warns");
+        ascii(&r.value)
+    };
+    for (typed, read_as) in [
+        ("C1cos 2t + C2sin 2t", "C1*cos(2*t) + C2*sin(2*t)"),
+        ("Acos 2t + Bsin 2t", "A*cos(2*t) + B*sin(2*t)"),
+        ("Acos2t + Bsin2t", "A*cos(2*t) + B*sin(2*t)"),
+        ("Bsint + Acost", "B*sin(t) + A*cos(t)"),
+        ("C1cos 2t/3", "C1*cos(2*t)/3"),
+        (
+            "e^(-t)(C1cos 3t + C2sin 3t)",
+            "exp(-t)*(C1*cos(3*t) + C2*sin(3*t))",
+        ),
+        // Another function ends the argument, as in `sin x cos x`.
+        ("C1cos t sin t", "C1*cos(t)*sin(t)"),
+        ("Bcosh2t", "B*cosh(2*t)"),
+    ] {
+        assert_eq!(read_open(typed), read_as, "{typed:?}");
+    }
+    // With known names, these stay what they were: an unknown name.
+    let known = Context::new(Mode::Answer, &[]);
+    assert!(read_answer("Bsin2t", &known).is_err());
+    assert!(read_answer("C1cos 2t", &known).is_err());
+}

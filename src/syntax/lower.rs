@@ -502,24 +502,35 @@ impl<'c> Lowerer<'c> {
             // `C2sin(3t)`, `Aexp(-t)`: a name run into a function, then its
             // bracket, is the name times the function of the bracket.
             let call = match (&factor.kind, rest.peek()) {
-                (NodeKind::Name(name), Some((ProductOp::Implicit, next)))
-                    if matches!(next.kind, NodeKind::Group(_)) =>
-                {
-                    self.coefficient_and_function(name, factor.span)
-                }
+                (NodeKind::Name(name), Some((ProductOp::Implicit, _))) => self
+                    .coefficient_and_function(name, factor.span)
+                    .map(|call| (call, factor.span)),
                 _ => None,
             };
             let e = match call {
-                Some((coefficient, function)) => {
-                    // The bracket just peeked at is the function's argument.
-                    let Some((_, arg)) = rest.next() else {
+                Some(((coefficient, function), _)) => {
+                    let Some((_, first)) = rest.next() else {
                         return Err(ParseError::impossible(
-                            "a call without its bracket",
+                            "a call without its argument",
                             factor.span,
                         ));
                     };
-                    let argument = self.lower(arg)?;
-                    Expr::mul(vec![coefficient, function.apply(argument)])
+                    // A bracket just after is the function's argument
+                    // (`C2sin(3t)`); otherwise the juxtaposed run that
+                    // follows, as of a function without brackets (`C2sin
+                    // 3t` is C2·sin(3t), `sin 2t` being sin(2t)), up to an
+                    // operator or another function.
+                    let mut argument = vec![self.lower(first)?];
+                    if !matches!(first.kind, NodeKind::Group(_)) {
+                        while let Some((ProductOp::Implicit, next)) = rest.peek() {
+                            if self.starts_a_function(next) {
+                                break;
+                            }
+                            argument.push(self.lower(next)?);
+                            rest.next();
+                        }
+                    }
+                    Expr::mul(vec![coefficient, function.apply(Expr::mul(argument))])
                 }
                 None => self.lower(factor)?,
             };
@@ -539,6 +550,18 @@ impl<'c> Lowerer<'c> {
             }
         }
         Ok(Expr::mul(out))
+    }
+
+    /// Whether `node` begins a function of its own, which ends a bracket-less
+    /// argument (`C1cos 2t C2sin 2t`, as `sin x cos x`).
+    fn starts_a_function(&self, node: &Node) -> bool {
+        match &node.kind {
+            NodeKind::BareFunction(_) | NodeKind::Call { .. } => true,
+            NodeKind::Name(name) => {
+                Function::prefix_of(name).is_some() || function_at_end(name).is_some()
+            }
+            _ => false,
+        }
     }
 
     /// `C2sin` before a bracket or an argument as C2 times sin of it: the
@@ -652,6 +675,10 @@ impl<'c> Lowerer<'c> {
         if let Some(call) = self.implicit_call(name, span) {
             return Ok(call);
         }
+        // And after a constant, where any name may be one: `Bsin2t`, `Acost`.
+        if let Some(product) = self.constant_times_implicit_call(name, span) {
+            return Ok(product);
+        }
         // An unknown run of letters may be a product of known names, as
         // students type `ct` for c·t or `kx` for k·x.
         if let Some(parts) = self.split(name) {
@@ -722,6 +749,31 @@ impl<'c> Lowerer<'c> {
             span,
         });
         Some(call)
+    }
+
+    /// `Bsin2t` → B·sin(2·t), `Acost` → A·cos(t), where any name may be a
+    /// constant: one name (a letter or Greek name with its subscript) run
+    /// into a function name run into its argument ([`Self::implicit_call`]),
+    /// with a warning. Otherwise the run of letters would be split into
+    /// single letters, B·s·i·n·2·t, which no student means.
+    fn constant_times_implicit_call(&mut self, name: &str, span: Span) -> Option<Expr> {
+        if !self.ctx.open_names {
+            return None;
+        }
+        let (at, _) = name
+            .char_indices()
+            .skip(1)
+            .find(|&(i, _)| is_word(&name[..i]) && Function::prefix_of(&name[i..]).is_some())?;
+        let (constant, call) = name.split_at(at);
+        let call = self.implicit_call(call, span)?;
+        self.warnings.push(Warning {
+            kind: WarningKind::SplitName {
+                name: name.to_string(),
+                parts: format!("{constant}·{}", &name[at..]),
+            },
+            span,
+        });
+        Some(Expr::mul(vec![Expr::sym(constant), call]))
     }
 
     /// `tsin` as typed in `tsin(t)`: known names run into a function name.
