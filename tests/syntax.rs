@@ -1135,3 +1135,31 @@ fn a_constant_run_into_a_function_without_brackets_takes_its_argument() {
     assert!(read_answer("Bsin2t", &known).is_err());
     assert!(read_answer("C1cos 2t", &known).is_err());
 }
+
+/// Subscript digits, as text copied from a typeset page has them, are a
+/// name's subscript: `C₁` is `C1`, `x₀` the known `x0`. A caret under such
+/// a name covers all of it as typed.
+#[test]
+fn subscript_digits_are_a_names_subscript() {
+    let open = Context::open(Mode::Answer);
+    let read_open = |input: &str| {
+        ascii(
+            &read_answer(input, &open)
+                .unwrap_or_else(|e| panic!("{input:?}: {e}"))
+                .value,
+        )
+    };
+    assert_eq!(
+        read_open("C₁e^(-t) + C₂e^(-2t)"),
+        "C1*exp(-t) + C2*exp(-2*t)"
+    );
+    assert_eq!(read_open("C₁₂ t"), "C12*t");
+    let known = Context::new(Mode::Answer, &["x0"]);
+    let read = read_answer("x₀cos(t)", &known);
+    assert!(read.is_err(), "x0cos is an unknown name with known names");
+    let x0 = read_answer("x₀*cos(t)", &known).expect("reads");
+    assert_eq!(ascii(&x0.value), "x0*cos(t)");
+    // The unknown name `x0cos` is underlined whole: `x₀cos`, 7 bytes.
+    let error = read_answer("x₀cos(t)", &known).expect_err("unknown");
+    assert_eq!((error.span.start, error.span.end), (0, "x₀cos".len()));
+}

@@ -464,8 +464,16 @@ impl<'c> Lowerer<'c> {
         {
             return Ok(Expr::Deriv(name.to_string(), 0));
         }
-        let name_span = Span::new(span.start, span.start + name.len());
-        let arg_start = span.end.saturating_sub(arg.len() + 1);
+        // From the text as typed, where the name may be longer than `name`
+        // (`x_{0}`, `x₀` for x_0, x0) and the bracket may hold spaces.
+        let typed = span.text(self.source);
+        let open = typed.rfind('(').unwrap_or(typed.len());
+        let name_span = Span::new(span.start, span.start + typed[..open].trim_end().len());
+        let inside = &typed[open..];
+        let arg_offset = inside
+            .find(|c: char| c != '(' && !c.is_whitespace())
+            .unwrap_or(0);
+        let arg_start = span.start + open + arg_offset;
         let arg_span = Span::new(arg_start, arg_start + arg.len());
         // `C2sin(t)`: C2·sin(t), as in a product (see `product`).
         if let Some((coefficient, function)) = self.coefficient_and_function(name, name_span) {

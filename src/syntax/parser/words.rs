@@ -290,8 +290,18 @@ fn decode_dotted(head: &str) -> Option<(char, u32)> {
 /// A name as the rest of the program knows it: a braced subscript as LaTeX
 /// writes it is the plain one (`x_{0}` is `x_0`).
 fn plain_name(text: &str) -> Cow<'_, str> {
-    if text.contains(['{', '}']) {
-        Cow::Owned(text.chars().filter(|c| !matches!(c, '{' | '}')).collect())
+    let subscript = |c: char| ('\u{2080}'..='\u{2089}').contains(&c);
+    if text.contains(['{', '}']) || text.contains(subscript) {
+        Cow::Owned(
+            text.chars()
+                .filter(|c| !matches!(c, '{' | '}'))
+                .map(|c| match c {
+                    // `₁` (U+2081) is `1`.
+                    c if subscript(c) => char::from(b'0' + (c as u32 - 0x2080) as u8),
+                    c => c,
+                })
+                .collect(),
+        )
     } else {
         Cow::Borrowed(text)
     }
