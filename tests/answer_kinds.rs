@@ -67,9 +67,19 @@ fn roots_in_any_order_and_form() {
         "-3.4142 and -0.5858",
         "s = -2 + sqrt(2) or s = -2 - sqrt(2)",
         "-2 + √2 AND -2 - √2",
+        // One per line, and each after its own name without a comma.
+        "-3.4142\n-0.5858",
+        "s1 = -3.4142\r\ns2 = -0.5858\n",
+        "-3.4142,\n-0.5858",
+        "s=-3.4142 s=-0.5858",
+        "s₁ = -2 + √2 s₂ = -2 - √2",
     ] {
         roots_right(eq, answer);
     }
+    // A line break inside a root's brackets, or a space inside a root, is
+    // not a separator.
+    roots_right(eq, "-2 + (\n√2), -2 - √2");
+    assert!(!roots(eq).check("-3.4142 -0.5858").correct);
     // `and` inside a word or without spaces is not a separator.
     assert!(!roots(eq).check("-3.4142and-0.5858").correct);
     // s^2 + s + 2 = 0: -1/2 ± (√7/2)i.

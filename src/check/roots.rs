@@ -309,9 +309,11 @@ fn item_context() -> Context {
     ctx
 }
 
-/// Splits `text` at commas and semicolons outside brackets, and at the words
-/// `and` and `or` between spaces (`-1 and -2`, `s = -1 or s = -2`, as a list
-/// is said; no root reads a name, so the words stand for nothing else).
+/// Splits `text` at commas and semicolons outside brackets, at line breaks
+/// between roots, before a root's own `name =` (`s1 = -1 s2 = -2`), and at
+/// the words `and` and `or` between spaces (`-1 and -2`, `s = -1 or s = -2`,
+/// as a list is said; no root reads a name, so the words stand for nothing
+/// else).
 fn split_top(text: &str) -> Vec<&str> {
     let mut depth = 0i32;
     let mut start = 0;
@@ -325,6 +327,18 @@ fn split_top(text: &str) -> Vec<&str> {
             '(' | '[' | '{' => depth += 1,
             ')' | ']' | '}' => depth -= 1,
             ',' | ';' if depth == 0 => {
+                out.push(&text[start..i]);
+                start = i + c.len_utf8();
+            }
+            // A line break between two roots, as a list typed one per line
+            // (`-1` then `-2` below it), or a space before the next root's
+            // own name (`s=-1 s=-2`).
+            c if depth == 0
+                && c.is_whitespace()
+                && !text[start..i].trim().is_empty()
+                && !text[i..].trim().is_empty()
+                && (c == '\n' || names_a_root(&text[i..])) =>
+            {
                 out.push(&text[start..i]);
                 start = i + c.len_utf8();
             }
@@ -346,6 +360,18 @@ fn split_top(text: &str) -> Vec<&str> {
     }
     out.push(&text[start..]);
     out
+}
+
+/// Whether `rest` begins (after spaces) with a name and `=`, as the second
+/// root of `s1 = -1 s2 = -2` does.
+fn names_a_root(rest: &str) -> bool {
+    let rest = rest.trim_start();
+    let name = rest
+        .find(|c: char| {
+            !(c.is_alphanumeric() || c == '_' || ('\u{2080}'..='\u{2089}').contains(&c))
+        })
+        .unwrap_or(rest.len());
+    name > 0 && rest.starts_with(char::is_alphabetic) && rest[name..].trim_start().starts_with('=')
 }
 
 /// `{-1, -2}` → `-1, -2`: a list wrapped whole in one pair of brackets.
