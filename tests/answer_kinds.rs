@@ -874,3 +874,67 @@ fn a_root_sign_before_a_superscript_is_an_error_not_a_panic() {
         }
     }
 }
+
+/// A number answer as students write it beyond the grammar: `about`, a full
+/// stop after the unit, the unit in brackets, and a quantity in two units
+/// (`1 h 57 min`, the sum in the first).
+#[test]
+fn numbers_written_loosely_are_read_as_meant() {
+    // 7044 s = 117.4 min = 1.9567 h.
+    let spec = number_spec(117.4, Some("min"));
+    for answer in [
+        "about 7044 s",
+        "Approximately 117.4 min",
+        "approx. 7044 s",
+        "7044 sec.",
+        "117.4 min.",
+        "7044 (s)",
+        "7044 [s]",
+        "117.4 [min]",
+        "117 min 24 s",
+        "1 h 57 min 24 s",
+        "1 hr 57.4 min",
+        "T = about 7044 s",
+    ] {
+        let o = check_number_spec(answer, &spec);
+        assert!(o.correct, "{answer}: {:?}", o.feedback);
+    }
+    // A compound that is off is judged as its sum: 1 h 57 min is 117 min.
+    assert!(!check_number_spec("1 h 57 min", &spec).correct);
+    // Units out of order, of two dimensions, or a number in brackets are no
+    // compound or bracketed unit.
+    for answer in ["24 s 117 min", "117 min 24 m", "7044 (2)", "aboutt 7044 s"] {
+        assert!(!check_number_spec(answer, &spec).correct, "{answer}");
+    }
+    // 5 ft 3 in = 1.6002 m.
+    assert!(check_number_spec("5 ft 3 in", &number_spec(1.6002, Some("m"))).correct);
+}
+
+/// A wrong number that is the answer rounded to the digits it has says so,
+/// and how many digits the tolerance needs; a number off otherwise does not.
+#[test]
+fn a_number_rounded_too_far_is_told_how_many_digits_to_give() {
+    let spec = number_spec(1.5547, Some("s"));
+    let rounded = |o: &Outcome| {
+        o.feedback.iter().find_map(|f| match f {
+            Feedback::RoundedTooFar { digits, needed } => Some((*digits, *needed)),
+            _ => None,
+        })
+    };
+    for (answer, digits) in [("1.55 s", 3), ("1.6 s", 2), ("2 s", 1), ("1.55e3 ms", 3)] {
+        let o = check_number_spec(answer, &spec);
+        assert!(!o.correct, "{answer}");
+        assert_eq!(rounded(&o), Some((digits, 4)), "{answer}: {:?}", o.feedback);
+    }
+    // Off by more than its own rounding, or not a plain decimal: no such note.
+    for answer in ["1.56 s", "1.54 s", "pi/2 s", "1.5 s"] {
+        let o = check_number_spec(answer, &spec);
+        assert!(!o.correct, "{answer}");
+        assert_eq!(rounded(&o), None, "{answer}: {:?}", o.feedback);
+    }
+    let prose = words(&check_number_spec("1.55 s", &spec), FeedbackPolicy::Hint);
+    assert!(
+        prose.contains("3 significant digits") && prose.contains("at least 4"),
+        "{prose}"
+    );
+}

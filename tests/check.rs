@@ -747,9 +747,9 @@ fn numbers_as_expressions_and_with_units() {
         );
     }
     assert!(!words(&check_number("10", g, 0.005, None), FeedbackPolicy::Hint)[0].contains("0.71"));
-    let o = check_number("about ten", g, 0.005, Some("m/s^2"));
+    let o = check_number("nearly ten", g, 0.005, Some("m/s^2"));
     let said = &words(&o, FeedbackPolicy::Hint)[0];
-    assert!(said.contains("unknown name `about`") && said.contains('^'));
+    assert!(said.contains("unknown name `nearly`") && said.contains('^'));
     assert!(
         !said.contains("known here"),
         "no names are known in a number"

@@ -394,6 +394,15 @@ pub enum Feedback {
         /// As read.
         read: String,
     },
+    /// A number off by more than the tolerance that is the answer rounded to
+    /// the significant digits it has (`1.55 s` for 1.5547 s where 0.1% is
+    /// allowed): rounded too far, or too early.
+    RoundedTooFar {
+        /// Its significant digits.
+        digits: usize,
+        /// The fewest that meet the tolerance.
+        needed: usize,
+    },
     /// A number typed under another name than the asked quantity's (`w = 4`
     /// where ω is asked): read anyway, with a warning.
     QuantityName {

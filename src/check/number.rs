@@ -92,6 +92,104 @@ fn split_name(answer: &str) -> (Option<&str>, &str) {
     }
 }
 
+/// Words a measured value is often introduced by (`about 7044 s`), read
+/// through as `≈` is.
+const APPROXIMATELY: [&str; 7] = [
+    "approximately",
+    "approx.",
+    "approx",
+    "about",
+    "roughly",
+    "around",
+    "ca.",
+];
+
+/// A number answer as students write it beyond the grammar: a leading
+/// `about` (see [`APPROXIMATELY`]), a full stop after the unit (`7044 sec.`,
+/// the end of a sentence), the unit in brackets as lab reports have it
+/// (`7044 (s)`, `7044 [s]`), and a quantity in two units of one dimension
+/// (`1 h 57 min`, `117 min 24 s`, `5 ft 3 in`), which is their sum in the
+/// first (`1.95 h`).
+fn loosened(answer: &str) -> std::borrow::Cow<'_, str> {
+    let mut text = answer.trim();
+    for word in APPROXIMATELY {
+        if let Some(rest) = text
+            .get(..word.len())
+            .filter(|w| w.eq_ignore_ascii_case(word))
+            .map(|_| &text[word.len()..])
+        {
+            if rest.starts_with(char::is_whitespace) || word.ends_with('.') {
+                text = rest.trim_start();
+                break;
+            }
+        }
+    }
+    if let Some(rest) = text.strip_suffix('.') {
+        if rest.ends_with(char::is_alphabetic) {
+            text = rest;
+        }
+    }
+    if let Some(unbracketed) = bracketed_unit(text) {
+        return std::borrow::Cow::Owned(unbracketed);
+    }
+    if let Some(sum) = compound(text) {
+        return std::borrow::Cow::Owned(sum);
+    }
+    std::borrow::Cow::Borrowed(text)
+}
+
+/// `7044 (s)` → `7044 s`: a unit in brackets at the end.
+fn bracketed_unit(text: &str) -> Option<String> {
+    let close = text.chars().next_back()?;
+    let open = match close {
+        ')' => '(',
+        ']' => '[',
+        _ => return None,
+    };
+    let at = text.rfind(open)?;
+    let (before, inside) = (text[..at].trim_end(), &text[at + 1..text.len() - 1]);
+    let unit = inside.trim();
+    if before.is_empty() || !unit.contains(char::is_alphabetic) || Unit::parse(unit).is_err() {
+        return None;
+    }
+    Some(format!("{before} {unit}"))
+}
+
+/// `1 h 57 min` → `1.95 h`: two or more plain numbers, each followed by a
+/// unit of the same dimension, each unit smaller than the one before.
+fn compound(text: &str) -> Option<String> {
+    let mut rest = text.trim();
+    let mut pairs: Vec<(f64, &str, Unit)> = Vec::new();
+    while !rest.is_empty() {
+        let number_end = rest
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(rest.len());
+        let value: f64 = rest[..number_end].parse().ok()?;
+        rest = rest[number_end..].trim_start();
+        let unit_end = rest
+            .find(|c: char| !c.is_alphabetic())
+            .unwrap_or(rest.len());
+        let written = &rest[..unit_end];
+        let unit = Unit::parse(written).ok().filter(|_| !written.is_empty())?;
+        if let Some((_, _, previous)) = pairs.last() {
+            if unit.dimension != previous.dimension || unit.factor >= previous.factor {
+                return None;
+            }
+        }
+        pairs.push((value, written, unit));
+        rest = rest[unit_end..].trim_start();
+    }
+    let (_, first_written, first) = *pairs.first()?;
+    if pairs.len() < 2 {
+        return None;
+    }
+    let total: f64 = pairs
+        .iter()
+        .map(|(v, _, u)| u.convert(*v, &first))
+        .sum::<Option<f64>>()?;
+    Some(format!("{total} {first_written}"))
+}
+
 /// `2,15 s` → `2.15 s`: every comma between two digits as a decimal point;
 /// `None` when there is none.
 fn with_decimal_commas(text: &str) -> Option<String> {
@@ -388,7 +486,8 @@ pub fn check_number_spec(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
         return Outcome::empty();
     }
     let (name, rest) = split_name(answer);
-    let typed = with_times_ten(rest);
+    let loosened = loosened(rest);
+    let typed = with_times_ten(&loosened);
     let mut outcome = value_and_unit(&without_thousands(&typed), spec);
     // Where the comma is the decimal separator, `2,15 s` is 2.15 s: read so
     // when the answer does not read otherwise, or is right only so (2,152 is
@@ -599,12 +698,21 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
         } else {
             None
         };
+        let rounded = match hint {
+            None if typed != 0.0 => {
+                rounded_too_far(&body, typed, expected * typed / value, tolerance)
+            }
+            _ => None,
+        };
         feedback.push(Feedback::NumberOff {
             value,
             error,
             allowed: tolerance,
             hint,
         });
+        if let Some((digits, needed)) = rounded {
+            feedback.push(Feedback::RoundedTooFar { digits, needed });
+        }
         if unit_missing {
             feedback.push(Feedback::UnitMissing {
                 unit: unit.unwrap_or_default().to_string(),
@@ -645,6 +753,71 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
     };
     outcome.warn(&reading.warnings);
     outcome
+}
+
+/// The significant digits of a plain decimal as typed (`1.55`, `-0.0698`,
+/// `7044`, `1.5e3`), or `None` for anything else (an expression, `2π`) and
+/// for an integer ending in zeros, whose count is not sure.
+fn significant_digits(text: &str) -> Option<usize> {
+    let text = text.trim().trim_start_matches(['-', '+', '−']);
+    let mantissa = match text.find(['e', 'E']) {
+        Some(at) => {
+            let exponent = text[at + 1..].trim_start_matches(['-', '+']);
+            if exponent.is_empty() || !exponent.bytes().all(|b| b.is_ascii_digit()) {
+                return None;
+            }
+            &text[..at]
+        }
+        None => text,
+    };
+    let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let digits = |s: &str| s.bytes().all(|b| b.is_ascii_digit());
+    if (whole.is_empty() && fraction.is_empty()) || !digits(whole) || !digits(fraction) {
+        return None;
+    }
+    // An integer's trailing zeros may or may not be significant (`10`,
+    // `7000`): no count is sure.
+    if !mantissa.contains('.') && whole.ends_with('0') {
+        return None;
+    }
+    let all: String = format!("{whole}{fraction}");
+    let significant = all.trim_start_matches('0');
+    Some(significant.len()).filter(|&n| n > 0)
+}
+
+/// `v` rounded to `digits` significant digits.
+fn round_significant(v: f64, digits: usize) -> f64 {
+    if v == 0.0 || !v.is_finite() {
+        return v;
+    }
+    let scale = 10f64.powi(digits as i32 - 1 - v.abs().log10().floor() as i32);
+    (v * scale).round() / scale
+}
+
+/// For a wrong number typed as the plain decimal `text` (value `typed`),
+/// whether it is `expected` (in the unit typed) rounded to the digits it
+/// has, and if so those digits and the fewest that meet `tolerance`.
+fn rounded_too_far(
+    text: &str,
+    typed: f64,
+    expected: f64,
+    tolerance: f64,
+) -> Option<(usize, usize)> {
+    let digits = significant_digits(text)?;
+    if !expected.is_finite() || expected == 0.0 {
+        return None;
+    }
+    // Half a unit of its last digit, and a little for the decimal's binary
+    // rounding.
+    let last = 10f64.powi(typed.abs().log10().floor() as i32 + 1 - digits as i32);
+    if (typed - expected).abs() > 0.5 * last * (1.0 + 1e-9) {
+        return None;
+    }
+    let needed = (digits + 1..=15).find(|&n| {
+        let r = round_significant(expected, n);
+        (r - expected).abs() <= tolerance * expected.abs()
+    })?;
+    Some((digits, needed))
 }
 
 /// A number with a unit of another dimension than the part's: wrong, with

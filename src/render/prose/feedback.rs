@@ -354,6 +354,10 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::DecimalComma { typed, read } => format!(
             "note: {typed} is read with its comma as a decimal point, {read}; write decimals with a point, since a comma also separates thousands (5,059 is 5059)"
         ),
+        Feedback::RoundedTooFar { digits, needed } => format!(
+            "your number is the answer rounded to {digits} significant digit{}, too few for this question's tolerance: give at least {needed} (and round only at the end)",
+            if *digits == 1 { "" } else { "s" }
+        ),
         Feedback::QuantityName { typed, asked } => format!(
             "note: the question asks for {asked}; your answer names it {typed} (read as the same quantity)"
         ),
