@@ -9,7 +9,10 @@
 //! Both classes answer the same way: for each part, the right answer in one of two forms
 //! (70%), a wrong answer (20%: the neighbouring part's right answer, or the right one
 //! with a sign slipped) or a typo of the right one (10%), typed for the student's own
-//! numbers. Run with
+//! numbers, in one of three typings (see `Typing`): as the reference prints them, in
+//! calculator decimals of the student's own, and (the controlled pair) with every number
+//! a nudged decimal, so that with and without variants nearly every answer is a text of
+//! its own and the two differ only by what variants themselves cost. Run with
 //! `cargo bench --bench homework -- --warm-up-time 1 --measurement-time 10 --sample-size 10`;
 //! it also prints how many distinct (part, draw, answer) keys each class has and one
 //! run's split (with `HOMEWORK_SPLIT=1`, only that; with `HOMEWORK_PROFILE=1` also the
@@ -19,7 +22,8 @@
 //! their instructions with callgrind). Each class's grading in instructions, both
 //! threads' work: `HOMEWORK_SPLIT=1 valgrind --tool=callgrind
 //! --dump-before=homework::run --dump-after=homework::run BENCH_BINARY --bench`; the
-//! even-numbered dumps are the four classes' `run`s, in the order above.
+//! even-numbered dumps are the six classes' `run`s, in the order below (`HOMEWORK_CLASSES=
+//! NAME,NAME` runs only those).
 
 #[allow(dead_code)]
 #[path = "../tests/support/decimal_class.rs"]
