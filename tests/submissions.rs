@@ -455,3 +455,33 @@ mod properties {
         }
     }
 }
+
+/// A header without a column's own name may have one of its synonyms, as a
+/// learning system's export or a spreadsheet names them (`Student ID`,
+/// `Response`, `Question`); two synonyms of one column are no guess, and the
+/// column's own name wins over a synonym. JSON Lines keys are read the same way.
+#[test]
+fn a_header_may_name_a_column_by_a_synonym() {
+    let rows = csv_with("Student ID,Problem,Question,Response\n", "s1,p3,c5,2.5\n");
+    assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));
+    let rows = csv_with(
+        "student_id,exercise,part,Student Answer\n",
+        "s1,p3,c5,2.5\n",
+    );
+    assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));
+    // The column's own name first: `name` stays a column of its own.
+    let rows = csv_with("name,student,exercise,part,answer\n", "Ann,s1,p3,c5,2.5\n");
+    assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));
+    // Two synonyms of `student` and no `student`: an error that names it.
+    let err = read_submissions(
+        "Name,Student ID,exercise,part,answer\nAnn,s1,p3,c5,2.5\n",
+        SubmissionFormat::Csv,
+    );
+    assert!(err.unwrap_err().contains("`student` is missing"));
+    let rows = read_submissions(
+        "{\"Student ID\": \"s1\", \"exercise\": \"p3\", \"part\": \"c5\", \"Response\": \"2.5\"}\n",
+        SubmissionFormat::JsonLines,
+    )
+    .expect("reads");
+    assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));
+}

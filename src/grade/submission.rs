@@ -122,6 +122,56 @@ impl Column {
             Column::Answer => "answer",
         }
     }
+
+    /// Other names a learning system's export or a spreadsheet gives the
+    /// column (compared as [`header_key`] has them), read as it when the
+    /// header lacks the column's own name and has exactly one of these.
+    pub fn synonyms(self) -> &'static [&'static str] {
+        match self {
+            Column::Student => &[
+                "student id",
+                "studentid",
+                "sid",
+                "student name",
+                "name",
+                "email",
+                "username",
+                "user",
+                "login",
+            ],
+            Column::Exercise => &["exercise id", "problem", "problem id"],
+            Column::Part => &["part id", "question", "question id", "item"],
+            Column::Answer => &["response", "student answer", "submission", "answer text"],
+        }
+    }
+
+    /// Where the column is among `names` (a header's fields or a JSON line's
+    /// keys): its own name, in any case; else its one synonym there.
+    fn position<'a>(self, names: impl Iterator<Item = &'a str> + Clone) -> Option<usize> {
+        if let Some(at) = names
+            .clone()
+            .position(|n| n.trim().eq_ignore_ascii_case(self.name()))
+        {
+            return Some(at);
+        }
+        let mut synonyms = names
+            .enumerate()
+            .filter(|(_, n)| self.synonyms().contains(&header_key(n).as_str()));
+        match (synonyms.next(), synonyms.next()) {
+            (Some((at, _)), None) => Some(at),
+            _ => None,
+        }
+    }
+}
+
+/// A header name compared with the synonyms: lower case, `_` and `-` as
+/// spaces, runs of spaces as one (`Student_ID` is `student id`).
+fn header_key(name: &str) -> String {
+    name.to_lowercase()
+        .replace(['_', '-'], " ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// What is wrong with an unreadable record. Displayed without the line
@@ -488,14 +538,9 @@ fn csv_header<I: Iterator<Item = String>>(
     let Some((names, separator)) = header_fields(lines)? else {
         return Ok(None);
     };
-    let position = |name: &str| {
-        names
-            .iter()
-            .position(|h| h.trim().eq_ignore_ascii_case(name))
-    };
     let mut found = [None; 4];
     for (slot, column) in found.iter_mut().zip(Column::ALL) {
-        *slot = position(column.name());
+        *slot = column.position(names.iter().map(String::as_str));
         let optional = column == Column::Student && options.student.is_some();
         if slot.is_none() && !optional {
             return Err(format!(
@@ -786,7 +831,9 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
                         return Some(s.to_string());
                     }
                 }
-                match map.get(column.name())? {
+                let keys = map.keys().map(String::as_str);
+                let key = map.keys().nth(column.position(keys)?)?;
+                match map.get(key)? {
                     serde_json::Value::String(s) => Some(s.clone()),
                     serde_json::Value::Number(n) => Some(n.to_string()),
                     serde_json::Value::Bool(b) => Some(b.to_string()),
