@@ -477,7 +477,12 @@ fn a_header_may_name_a_column_by_a_synonym() {
         "Name,Student ID,exercise,part,answer\nAnn,s1,p3,c5,2.5\n",
         SubmissionFormat::Csv,
     );
-    assert!(err.unwrap_err().contains("`student` is missing"));
+    let err = err.unwrap_err();
+    assert!(err.contains("`student` is missing"), "{err}");
+    assert!(
+        err.contains("`Name`, `Student ID` could each be it"),
+        "{err}"
+    );
     let rows = read_submissions(
         "{\"Student ID\": \"s1\", \"exercise\": \"p3\", \"part\": \"c5\", \"Response\": \"2.5\"}\n",
         SubmissionFormat::JsonLines,

@@ -543,8 +543,22 @@ fn csv_header<I: Iterator<Item = String>>(
         *slot = column.position(names.iter().map(String::as_str));
         let optional = column == Column::Student && options.student.is_some();
         if slot.is_none() && !optional {
+            let candidates: Vec<&str> = names
+                .iter()
+                .map(String::as_str)
+                .filter(|n| column.synonyms().contains(&header_key(n).as_str()))
+                .collect();
+            let which = if candidates.len() > 1 {
+                format!(
+                    "; `{}` could each be it: name one `{}`",
+                    candidates.join("`, `"),
+                    column.name()
+                )
+            } else {
+                String::new()
+            };
             return Err(format!(
-                "the CSV header must name the columns student,exercise,part,answer; `{}` is missing (found: {})",
+                "the CSV header must name the columns student,exercise,part,answer; `{}` is missing (found: {}){which}",
                 column.name(),
                 names.join(",")
             ));
