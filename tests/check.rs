@@ -654,6 +654,11 @@ fn regime_names_as_students_type_them() {
         ("  overdamped ", Regime::Overdamped),
         ("over-damped", Regime::Overdamped),
         ("Overdamping", Regime::Overdamped),
+        // `dampened`, as the word is often said.
+        ("underdampened", Regime::Underdamped),
+        ("Over-dampened", Regime::Overdamped),
+        ("critically dampened", Regime::CriticallyDamped),
+        ("undampened", Regime::Undamped),
     ];
     for (typed, regime) in table {
         let o = check_regime(typed, &[*regime], None);

@@ -70,13 +70,13 @@ impl Regime {
             .filter(|c| c.is_alphanumeric())
             .collect();
         Some(match key.as_str() {
-            "undamped" | "nodamping" | "notdamped" | "undamping" | "simpleharmonic" => {
-                Regime::Undamped
-            }
-            "underdamped" | "underdamping" => Regime::Underdamped,
+            // `dampened` is how the word is often said: the same regime.
+            "undamped" | "nodamping" | "notdamped" | "undamping" | "simpleharmonic"
+            | "undampened" => Regime::Undamped,
+            "underdamped" | "underdamping" | "underdampened" => Regime::Underdamped,
             "criticallydamped" | "critical" | "criticaldamping" | "criticallydamping"
-            | "critically" => Regime::CriticallyDamped,
-            "overdamped" | "overdamping" => Regime::Overdamped,
+            | "critically" | "criticallydampened" => Regime::CriticallyDamped,
+            "overdamped" | "overdamping" | "overdampened" => Regime::Overdamped,
             _ => return None,
         })
     }
