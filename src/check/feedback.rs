@@ -294,6 +294,10 @@ pub enum Feedback {
         allowed: f64,
         /// What the error suggests.
         hint: Option<NumberHint>,
+        /// The number as typed, with its unit, when `value` is it converted
+        /// to the part's unit (`1.96 hours`), and that unit (`min`).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        converted: Option<(String, String)>,
     },
     /// A right number given without its unit.
     UnitNote {

@@ -709,6 +709,17 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
             error,
             allowed: tolerance,
             hint,
+            // (Not for the part's unit spelled otherwise, `1.55 sec` for s.)
+            converted: converted_from
+                .as_ref()
+                .zip(unit)
+                .filter(|_| value != typed)
+                .map(|(from, to)| {
+                    (
+                        format!("{} {from}", crate::symbolic::print::float(typed)),
+                        to.to_string(),
+                    )
+                }),
         });
         if let Some((digits, needed)) = rounded {
             feedback.push(Feedback::RoundedTooFar { digits, needed });

@@ -212,7 +212,13 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             error,
             allowed,
             hint,
+            converted,
         } => {
+            // The number as the student typed it, then in the part's unit.
+            let value = match converted {
+                Some((typed, unit)) => format!("{typed} ({} {unit})", short(*value)),
+                None => short(*value),
+            };
             let hint = match hint {
                 Some(NumberHint::Units) => " — check the units (a factor of 100 or 1000 is off)",
                 Some(NumberHint::Sign) => " — the sign is wrong",
@@ -224,15 +230,13 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             };
             if full {
                 format!(
-                    "{} is off by {:.2}% (allowed {}%){hint}",
-                    short(*value),
+                    "{value} is off by {:.2}% (allowed {}%){hint}",
                     error * 100.0,
                     short(allowed * 100.0)
                 )
             } else {
                 format!(
-                    "{} is not within {}% of the answer{hint}",
-                    short(*value),
+                    "{value} is not within {}% of the answer{hint}",
                     short(allowed * 100.0)
                 )
             }
