@@ -5,6 +5,7 @@
 //! a panic, a stack overflow (which aborts the whole test binary) or a slow
 //! input fails the test.
 
+use oscillate::check::roots::PreparedRoots;
 use oscillate::symbolic::compile::Program;
 use oscillate::symbolic::diff::differentiate;
 use oscillate::symbolic::eval::{evaluate, Bindings};
@@ -165,6 +166,45 @@ fn deep_nesting_and_long_chains() {
     ];
     for case in &cases {
         survives(case, QUICK);
+    }
+}
+
+/// A roots answer is split into roots before any is parsed, so the parser's
+/// limit of 10,000 bytes does not bound what the split reads: it must be
+/// linear however long the runs of spaces between roots are (one root, a
+/// run of 100,000 spaces and another took 26 s; a line break or a root's
+/// own name after a space looked at the whole run again for each space).
+#[test]
+fn a_roots_list_with_long_runs_of_spaces_is_split_quickly() {
+    let spaces = " ".repeat(100_000);
+    let cases = [
+        // One root with spaces in it (too long to read), then lists.
+        (format!("-3.4142{spaces}-0.5858"), false),
+        (format!("-3.4142\n{spaces}\n-0.5858"), true),
+        (format!("s1 = -3.4142{spaces}s2 = -0.5858"), true),
+        (format!("{spaces}-3.4142 and -0.5858{spaces}"), true),
+        (format!("-3.4142{}-0.5858", " \n".repeat(50_000)), true),
+    ];
+    for (answer, right) in cases {
+        let shown: String = answer.chars().filter(|c| !c.is_whitespace()).collect();
+        let started = Instant::now();
+        let correct = std::thread::Builder::new()
+            .stack_size(2 << 20)
+            .spawn(move || {
+                PreparedRoots::from_equation("x'' + 4x' + 2x = 0", &[], 1e-3)
+                    .expect("the roots prepare")
+                    .check(&answer)
+                    .correct
+            })
+            .expect("a thread can be spawned")
+            .join()
+            .expect("no panic");
+        let elapsed = started.elapsed();
+        assert_eq!(correct, right, "{shown:?} with its spaces");
+        assert!(
+            elapsed < QUICK,
+            "{shown:?} with its spaces took {elapsed:?}"
+        );
     }
 }
 

@@ -314,12 +314,26 @@ fn item_context() -> Context {
 /// the words `and` and `or` between spaces (`-1 and -2`, `s = -1 or s = -2`,
 /// as a list is said; no root reads a name, so the words stand for nothing
 /// else).
+///
+/// Linear in the length of `text`, however long its runs of spaces: what
+/// is before and after a space is known without scanning the run again (an
+/// answer of one root, a run of 100,000 spaces and another took 26 s).
 fn split_top(text: &str) -> Vec<&str> {
     let mut depth = 0i32;
     let mut start = 0;
     let mut out = Vec::new();
     let mut skip_to = 0;
+    // Where the text's last character that is not a space ends.
+    let content_end = text.trim_end().len();
+    // Whether `text[start..i]` holds a character that is not a space.
+    let mut content = false;
+    // Whether a root's own name follows the run of spaces `i` is in: the same
+    // for every space of the run, so looked for once a run.
+    let mut names_next: Option<bool> = None;
     for (i, c) in text.char_indices() {
+        if !c.is_whitespace() {
+            names_next = None;
+        }
         if i < skip_to {
             continue;
         }
@@ -329,18 +343,22 @@ fn split_top(text: &str) -> Vec<&str> {
             ',' | ';' if depth == 0 => {
                 out.push(&text[start..i]);
                 start = i + c.len_utf8();
+                content = false;
+                continue;
             }
             // A line break between two roots, as a list typed one per line
             // (`-1` then `-2` below it), or a space before the next root's
             // own name (`s=-1 s=-2`).
             c if depth == 0
                 && c.is_whitespace()
-                && !text[start..i].trim().is_empty()
-                && !text[i..].trim().is_empty()
-                && (c == '\n' || names_a_root(&text[i..])) =>
+                && content
+                && i < content_end
+                && (c == '\n' || *names_next.get_or_insert_with(|| names_a_root(&text[i..]))) =>
             {
                 out.push(&text[start..i]);
                 start = i + c.len_utf8();
+                content = false;
+                continue;
             }
             c if depth == 0 && c.is_whitespace() => {
                 let rest = &text[i + c.len_utf8()..];
@@ -353,10 +371,13 @@ fn split_top(text: &str) -> Vec<&str> {
                     out.push(&text[start..i]);
                     start = i + c.len_utf8() + w.len();
                     skip_to = start;
+                    content = false;
+                    continue;
                 }
             }
             _ => {}
         }
+        content |= !c.is_whitespace();
     }
     out.push(&text[start..]);
     out
