@@ -163,6 +163,10 @@ fn deep_nesting_and_long_chains() {
         "x\"".repeat(3_000),
         "9⁄4".repeat(1_000),
         "Cos(".repeat(60) + "t" + &")".repeat(60),
+        // Long names where any name may be a constant, which are tried as a
+        // constant run into a function at every letter (`Bsin2t`).
+        "a".repeat(9_999),
+        "Bsin".repeat(2_499),
     ];
     for case in &cases {
         survives(case, QUICK);

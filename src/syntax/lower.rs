@@ -110,6 +110,19 @@ const GREEK_WORDS: &[&str] = &[
     "omega",
 ];
 
+/// The length of the longest of [`GREEK_WORDS`] (`epsilon`, 7).
+const LONGEST_GREEK_WORD: usize = {
+    let mut longest = 0;
+    let mut i = 0;
+    while i < GREEK_WORDS.len() {
+        if GREEK_WORDS[i].len() > longest {
+            longest = GREEK_WORDS[i].len();
+        }
+        i += 1;
+    }
+    longest
+};
+
 /// Conventional stand-ins, to suggest when a spelled-out name is not known
 /// but its usual letter is (`omega` → `w`).
 const STAND_INS: &[(&str, &[&str])] = &[
@@ -771,7 +784,7 @@ impl<'c> Lowerer<'c> {
         let (at, _) = name
             .char_indices()
             .skip(1)
-            .find(|&(i, _)| is_word(&name[..i]) && Function::prefix_of(&name[i..]).is_some())?;
+            .find(|&(i, _)| Function::prefix_of(&name[i..]).is_some() && is_word(&name[..i]))?;
         let (constant, call) = name.split_at(at);
         let call = self.implicit_call(call, span)?;
         self.warnings.push(Warning {
@@ -901,7 +914,13 @@ fn function_at_end(name: &str) -> Option<(&str, Function)> {
 /// letter, with an optional subscript (`x0`, `C1`, `v_0`, `v_max`; see
 /// [`is_subscript`]).
 fn is_word(name: &str) -> bool {
-    let letters = name.chars().take_while(|c| c.is_alphabetic()).count();
+    // (Counted no further than one past the longest Greek name: a longer run
+    // is no word, and callers try every prefix of a long name.)
+    let letters = name
+        .chars()
+        .take_while(|c| c.is_alphabetic())
+        .take(LONGEST_GREEK_WORD + 1)
+        .count();
     let head = name
         .char_indices()
         .nth(letters)
