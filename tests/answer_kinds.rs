@@ -945,8 +945,14 @@ fn a_number_rounded_too_far_is_told_how_many_digits_to_give() {
 fn a_wrong_number_in_another_unit_is_shown_as_typed_and_converted() {
     let spec = number_spec(117.4, Some("min"));
     let said = words(&check_number_spec("1.9 hours", &spec), FeedbackPolicy::Hint);
-    assert!(said.contains("1.9 hours (114 min) is not within 0.1%"), "{said}");
+    assert!(
+        said.contains("1.9 hours (114 min) is not within 0.1%"),
+        "{said}"
+    );
     // In the part's unit, or its unit spelled otherwise: the number alone.
-    let said = words(&check_number_spec("114 minutes", &spec), FeedbackPolicy::Hint);
+    let said = words(
+        &check_number_spec("114 minutes", &spec),
+        FeedbackPolicy::Hint,
+    );
     assert!(said.contains("114 is not within 0.1%"), "{said}");
 }

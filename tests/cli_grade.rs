@@ -591,7 +591,13 @@ fn grade_input_errors() {
     let (status, _, err) = grade(&["--exercises", EXERCISES, "--submissions", "/no/such.csv"]);
     assert_eq!(status, 2);
     assert!(err.contains("/no/such.csv"), "{err}");
+    // (`name` would stand for `student`, as exports name it: `exercise` is
+    // missing.)
     let headless = write(dir.path(), "h.csv", "name,answer\nann,1\n");
+    let (status, _, err) = grade(&["--exercises", EXERCISES, "--submissions", &headless]);
+    assert_eq!(status, 2);
+    assert!(err.contains("`exercise` is missing"), "{err}");
+    let headless = write(dir.path(), "h2.csv", "who,answer\nann,1\n");
     let (status, _, err) = grade(&["--exercises", EXERCISES, "--submissions", &headless]);
     assert_eq!(status, 2);
     assert!(err.contains("`student` is missing"), "{err}");
