@@ -124,7 +124,7 @@ impl Column {
     }
 
     /// Other names a learning system's export or a spreadsheet gives the
-    /// column (compared as [`header_key`] has them), read as it when the
+    /// column (compared in lower case, `_` and `-` as spaces), read as it when the
     /// header lacks the column's own name and has exactly one of these.
     pub fn synonyms(self) -> &'static [&'static str] {
         match self {
