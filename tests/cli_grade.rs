@@ -746,3 +746,40 @@ fn distinct_huge_answers_grade_in_bounded_memory() {
         csv.len() >> 20
     );
 }
+
+/// `--submissions -` reads the class from standard input (a pipe), CSV or
+/// JSON Lines told apart as for a file, with the report a file's would be.
+#[test]
+fn grade_reads_a_class_piped_in() {
+    use std::io::Write;
+    use std::process::Stdio;
+    let dir = tempfile::tempdir().expect("temp dir");
+    let piped = |input: &str| -> (i32, String, String) {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_oscillate"))
+            .args(["grade", "--exercises", EXERCISES, "--submissions", "-"])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("runs");
+        child
+            .stdin
+            .take()
+            .expect("stdin")
+            .write_all(input.as_bytes())
+            .expect("writes");
+        let out = child.wait_with_output().expect("waits");
+        (code(&out), text(&out.stdout), text(&out.stderr))
+    };
+    let subs = write(dir.path(), "class.csv", CLASS);
+    let (status, from_file, err) = grade(&["--exercises", EXERCISES, "--submissions", &subs]);
+    assert_eq!(status, 0, "{err}");
+    let (status, from_pipe, err) = piped(CLASS);
+    assert_eq!(status, 0, "{err}");
+    assert_eq!(from_pipe, from_file);
+    let (status, out, err) = piped(
+        "{\"student\": \"ann\", \"exercise\": \"p1\", \"part\": \"g\", \"answer\": \"10.07\"}\n",
+    );
+    assert_eq!(status, 0, "{err}");
+    assert!(out.contains("ann,p1,g,1,1,1,true,graded"), "{out}");
+}

@@ -213,24 +213,13 @@ pub fn read(path: &Path) -> Result<String, String> {
     fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
 }
 
-/// The first bytes of a file as text, to tell CSV from JSON Lines.
-pub fn start_of(path: &Path) -> Result<String, String> {
-    let mut buf = vec![0u8; 1024];
-    let mut file = File::open(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    let n = file
-        .read(&mut buf)
-        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-    buf.truncate(n);
-    Ok(String::from_utf8_lossy(&buf).into_owned())
-}
-
 /// A file's lines, one at a time, without their line breaks. Bytes that are
 /// not UTF-8 become U+FFFD in their line (which then fails to parse and
 /// becomes an error row) instead of making the whole file unreadable; a
 /// byte-order mark at the start is dropped. A read error ends the lines and
 /// is kept in [`Lines::error`].
 pub struct Lines {
-    reader: BufReader<File>,
+    reader: BufReader<Box<dyn Read>>,
     buf: Vec<u8>,
     first: bool,
     /// The read error that ended the lines, if one did.
@@ -238,21 +227,36 @@ pub struct Lines {
 }
 
 impl Lines {
-    /// Opens `path` for reading line by line.
+    /// Opens `path` for reading line by line; `-` is standard input (a
+    /// class piped in).
     pub fn open(path: &Path) -> Result<Lines, String> {
-        let file = File::open(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
-        if file.metadata().is_ok_and(|m| m.is_dir()) {
-            return Err(format!(
-                "{}: cannot read: it is a directory",
-                path.display()
-            ));
-        }
+        let input: Box<dyn Read> = if path.as_os_str() == "-" {
+            Box::new(io::stdin())
+        } else {
+            let file =
+                File::open(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+            if file.metadata().is_ok_and(|m| m.is_dir()) {
+                return Err(format!(
+                    "{}: cannot read: it is a directory",
+                    path.display()
+                ));
+            }
+            Box::new(file)
+        };
         Ok(Lines {
-            reader: BufReader::with_capacity(1 << 16, file),
+            reader: BufReader::with_capacity(1 << 16, input),
             buf: Vec::new(),
             first: true,
             error: None,
         })
+    }
+
+    /// The first bytes to come (up to 1 KB, fewer if the input has fewer
+    /// ready), as text, without taking them from the lines: to tell CSV from
+    /// JSON Lines, for a file or a pipe alike.
+    pub fn peek(&mut self) -> Result<String, io::Error> {
+        let buf = self.reader.fill_buf()?;
+        Ok(String::from_utf8_lossy(&buf[..buf.len().min(1024)]).into_owned())
     }
 }
 

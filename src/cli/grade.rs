@@ -5,9 +5,7 @@
 //! memory stays near the size of the submissions file whatever the size of
 //! the report.
 
-use super::files::{
-    exercise_files, load_prepared, refuse_inputs, start_of, Destination, Lines, OutFile,
-};
+use super::files::{exercise_files, load_prepared, refuse_inputs, Destination, Lines, OutFile};
 use super::output::{ExitCode, Output};
 use oscillate::grade::batch::{Assignment, Class};
 use oscillate::grade::report::{self, GradescopeStyle, ReportWriter};
@@ -48,7 +46,7 @@ pub struct GradeArgs {
     /// exercises built into the program).
     #[arg(long, num_args = 1.., value_name = "PATH")]
     exercises: Vec<PathBuf>,
-    /// The submissions file (CSV or JSON Lines).
+    /// The submissions file (CSV or JSON Lines); `-` reads them from standard input.
     #[arg(long, value_name = "FILE")]
     submissions: PathBuf,
     /// Where to write the report: a file (replaced atomically), `-` or
@@ -220,14 +218,14 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
 
 /// Reads the submissions into `class`, line by line.
 fn read_class(args: &GradeArgs, class: &mut Class) -> Result<(), String> {
-    let format = detect_format(
-        &args.submissions.to_string_lossy(),
-        &start_of(&args.submissions)?,
-    );
+    let mut lines = Lines::open(&args.submissions)?;
+    let start = lines
+        .peek()
+        .map_err(|e| format!("{}: cannot read: {e}", args.submissions.display()))?;
+    let format = detect_format(&args.submissions.to_string_lossy(), &start);
     let options = ReadOptions {
         student: args.student.clone(),
     };
-    let mut lines = Lines::open(&args.submissions)?;
     let rows = submission::rows(&mut lines, format, &options)
         .map_err(|message| format!("{}: {message}", args.submissions.display()))?;
     for row in rows {
