@@ -205,38 +205,13 @@ enum Typing {
     OwnDecimals,
 }
 
-/// `text` with every decimal in it rounded to 5 to 9 significant digits (one
-/// choice per decimal): well inside the default tolerance, and a text of the
-/// student's own.
-fn own_rounding(text: &str, rng: &mut decimal_class::Rng) -> String {
-    let mut out = String::with_capacity(text.len());
-    let mut rest = text;
-    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
-        out.push_str(&rest[..start]);
-        let number = &rest[start..];
-        let end = number
-            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
-            .unwrap_or(number.len());
-        let (literal, after) = number.split_at(end);
-        match literal.parse::<f64>() {
-            Ok(v) if literal.contains('.') && v != 0.0 => {
-                let digits = 5 + rng.below(5) as i32;
-                let decimals = (digits - 1 - v.abs().log10().floor() as i32).max(0) as usize;
-                out.push_str(&format!("{v:.decimals$}"));
-            }
-            _ => out.push_str(literal),
-        }
-        rest = after;
-    }
-    out.push_str(rest);
-    out
-}
-
-/// `text` with every number in it a nudged 12-digit decimal
-/// (tests/support/decimal_class.rs's calculator decimals), integers too,
-/// but for 0, the digits of a name (`C1`) and a power's exponent (`s^2`),
-/// which stay as typed.
-fn own_decimals(text: &str, rng: &mut decimal_class::Rng) -> String {
+/// `text` with each number literal in it (a run of digits and points) as
+/// `retype` gives it: it gets the literal, its value and the character before
+/// it, and `None` keeps the literal as typed.
+fn retyped(
+    text: &str,
+    mut retype: impl FnMut(&str, f64, Option<char>) -> Option<String>,
+) -> String {
     let mut out = String::with_capacity(text.len() + 16);
     let mut rest = text;
     while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
@@ -246,18 +221,43 @@ fn own_decimals(text: &str, rng: &mut decimal_class::Rng) -> String {
             .find(|c: char| !(c.is_ascii_digit() || c == '.'))
             .unwrap_or(number.len());
         let (literal, after) = number.split_at(end);
-        let kept = out
-            .chars()
-            .last()
-            .is_some_and(|c| c == '^' || c == '_' || c.is_alphanumeric());
-        match literal.parse::<f64>() {
-            Ok(v) if v != 0.0 && !kept => out.push_str(&decimal_class::decimal(v, rng)),
-            _ => out.push_str(literal),
+        let before = out.chars().next_back();
+        match literal
+            .parse::<f64>()
+            .ok()
+            .and_then(|v| retype(literal, v, before))
+        {
+            Some(typed) => out.push_str(&typed),
+            None => out.push_str(literal),
         }
         rest = after;
     }
     out.push_str(rest);
     out
+}
+
+/// `text` with every decimal in it rounded to 5 to 9 significant digits (one
+/// choice per decimal): well inside the default tolerance, and a text of the
+/// student's own.
+fn own_rounding(text: &str, rng: &mut decimal_class::Rng) -> String {
+    retyped(text, |literal, v, _| {
+        (literal.contains('.') && v != 0.0).then(|| {
+            let digits = 5 + rng.below(5) as i32;
+            let decimals = (digits - 1 - v.abs().log10().floor() as i32).max(0) as usize;
+            format!("{v:.decimals$}")
+        })
+    })
+}
+
+/// `text` with every number in it a nudged 12-digit decimal
+/// (tests/support/decimal_class.rs's calculator decimals), integers too,
+/// but for 0, the digits of a name (`C1`) and a power's exponent (`s^2`),
+/// which stay as typed.
+fn own_decimals(text: &str, rng: &mut decimal_class::Rng) -> String {
+    retyped(text, |_, v, before| {
+        let kept = before.is_some_and(|c| c == '^' || c == '_' || c.is_alphanumeric());
+        (v != 0.0 && !kept).then(|| decimal_class::decimal(v, rng))
+    })
 }
 
 /// The class as CSV, and its number of distinct (exercise, part, values, answer) keys.
