@@ -1009,19 +1009,28 @@ fn math_delimiters_around_the_whole_text_are_read_through() {
     rejects!("   ", Empty);
 }
 
+/// `input` read as an answer where any name may be a constant, printed.
+#[track_caller]
+fn read_open(input: &str) -> String {
+    let open = Context::open(Mode::Answer);
+    let reading = read_answer(input, &open).unwrap_or_else(|e| panic!("{input:?}: {e}"));
+    ascii(&reading.value)
+}
+
+/// [`read_open`] of an input that must be read with a warning.
+#[track_caller]
+fn read_open_warned(input: &str) -> String {
+    let open = Context::open(Mode::Answer);
+    let reading = read_answer(input, &open).unwrap_or_else(|e| panic!("{input:?}: {e}"));
+    assert!(!reading.warnings.is_empty(), "{input:?} warns");
+    ascii(&reading.value)
+}
+
 /// Where any name may be a constant (a general solution's), a subscripted
 /// name run into letters is the constant times them, as students type
 /// C₁·e^(−t): `C1e^(-t)` is C1·e^(−t), not a constant `C1e` to a power.
 #[test]
 fn a_subscripted_constant_run_into_letters_is_split() {
-    let open = Context::open(Mode::Answer);
-    let read_open = |input: &str| {
-        ascii(
-            &read_answer(input, &open)
-                .unwrap_or_else(|e| panic!("{input:?}: {e}"))
-                .value,
-        )
-    };
     assert_eq!(read_open("C1e^(-t)"), "C1*exp(-t)");
     assert_eq!(
         read_open("c_1e^{-t} + c_2te^{-t}"),
@@ -1040,11 +1049,7 @@ fn a_subscripted_constant_run_into_letters_is_split() {
 #[test]
 fn a_name_run_into_a_function_is_the_name_times_the_function() {
     let open = Context::open(Mode::Answer);
-    let read_open = |input: &str| {
-        let r = read_answer(input, &open).unwrap_or_else(|e| panic!("{input:?}: {e}"));
-        assert!(!r.warnings.is_empty(), "{input:?} warns");
-        ascii(&r.value)
-    };
+    let read_open = read_open_warned;
     assert_eq!(read_open("C2sin(3t)"), "C2*sin(3*t)");
     assert_eq!(read_open("C2sin(t)"), "C2*sin(t)");
     assert_eq!(
@@ -1108,12 +1113,7 @@ fn a_capital_a_before_a_function_is_a_constant_among_open_names() {
 /// `Acost`. Split into single letters (B·s·i·n·2·t) they meant nothing.
 #[test]
 fn a_constant_run_into_a_function_without_brackets_takes_its_argument() {
-    let open = Context::open(Mode::Answer);
-    let read_open = |input: &str| {
-        let r = read_answer(input, &open).unwrap_or_else(|e| panic!("{input:?}: {e}"));
-        assert!(!r.warnings.is_empty(), "{input:?} warns");
-        ascii(&r.value)
-    };
+    let read_open = read_open_warned;
     for (typed, read_as) in [
         ("C1cos 2t + C2sin 2t", "C1*cos(2*t) + C2*sin(2*t)"),
         ("Acos 2t + Bsin 2t", "A*cos(2*t) + B*sin(2*t)"),
@@ -1141,14 +1141,6 @@ fn a_constant_run_into_a_function_without_brackets_takes_its_argument() {
 /// a name covers all of it as typed.
 #[test]
 fn subscript_digits_are_a_names_subscript() {
-    let open = Context::open(Mode::Answer);
-    let read_open = |input: &str| {
-        ascii(
-            &read_answer(input, &open)
-                .unwrap_or_else(|e| panic!("{input:?}: {e}"))
-                .value,
-        )
-    };
     assert_eq!(
         read_open("C₁e^(-t) + C₂e^(-2t)"),
         "C1*exp(-t) + C2*exp(-2*t)"
