@@ -108,6 +108,8 @@ pub struct DrawnMotion {
     pub v0: f64,
     /// m, c, k.
     pub ode: [f64; 3],
+    /// The regime, decided exactly.
+    pub regime: Regime,
     /// The characteristic roots, as numbers.
     pub roots: [Complex64; 2],
     /// The regime's solution in letters, for display.
@@ -377,6 +379,7 @@ impl SolvedInLetters {
             x0: start[0],
             v0,
             ode: decided.coefficients,
+            regime: decided.regime,
             roots: decided.roots,
             particular: Arc::clone(&case.particular),
         })
@@ -472,6 +475,37 @@ mod tests {
         }
     }
 
+    /// A debug text with its numbers taken out (each replaced by `#`), and
+    /// the numbers.
+    fn numbers_apart(text: &str) -> (String, Vec<f64>) {
+        let (mut skeleton, mut numbers, mut number) = (String::new(), Vec::new(), String::new());
+        let mut flush = |number: &mut String, skeleton: &mut String| {
+            match number.parse::<f64>() {
+                Ok(value) => {
+                    numbers.push(value);
+                    skeleton.push('#');
+                }
+                // A lone `-`.
+                Err(_) => skeleton.push_str(number),
+            }
+            number.clear();
+        };
+        for ch in text.chars() {
+            let continues = !number.is_empty() && (ch == '.' || ch == 'e');
+            if ch.is_ascii_digit()
+                || continues
+                || (ch == '-' && (number.is_empty() || number.ends_with('e')))
+            {
+                number.push(ch);
+            } else {
+                flush(&mut number, &mut skeleton);
+                skeleton.push(ch);
+            }
+        }
+        flush(&mut number, &mut skeleton);
+        (skeleton, numbers)
+    }
+
     fn close(a: f64, b: f64, tolerance: f64, what: &str) {
         assert!(
             (a - b).abs() <= tolerance * a.abs().max(b.abs()).max(1e-300),
@@ -524,14 +558,23 @@ mod tests {
                 "x({t}) of {what}: {x} vs {y}"
             );
         }
-        let kinds = |d: &crate::check::function::Draw| -> Vec<String> {
+        // The same mistakes, with the same numbers to within rounding (each
+        // path computes them from its own x(0), equal to the last bit or so).
+        let kinds = |d: &crate::check::function::Draw| -> Vec<(String, Vec<f64>)> {
             d.mistakes
                 .get()
                 .iter()
-                .map(|w| format!("{:?}", w.mistake))
+                .map(|w| numbers_apart(&format!("{:?}", w.mistake)))
                 .collect()
         };
-        assert_eq!(kinds(s), kinds(b), "mistakes of {what}");
+        let (ks, kb) = (kinds(s), kinds(b));
+        assert_eq!(ks.len(), kb.len(), "mistakes of {what}: {ks:?} vs {kb:?}");
+        for ((text_s, numbers_s), (text_b, numbers_b)) in ks.iter().zip(&kb) {
+            assert_eq!(text_s, text_b, "mistakes of {what}");
+            for (x, y) in numbers_s.iter().zip(numbers_b) {
+                close(*x, *y, 1e-12, &format!("{text_s} of {what}"));
+            }
+        }
         assert_eq!(solved.dependent, bound.dependent, "{what}");
         assert_eq!(solved.fixed, bound.fixed, "{what}");
         letters.draw(drawn).is_some()

@@ -135,7 +135,7 @@ impl PreparedFunction {
         letters: &SolvedInLetters,
         values: &BTreeMap<String, Expr>,
     ) -> Result<PreparedFunction, PrepareError> {
-        let (Some(equation), Some(x0), Some(v0), None, true) = (
+        let (Some(_), Some(_), Some(_), None, true) = (
             &spec.equation,
             &spec.x0,
             &spec.v0,
@@ -158,18 +158,8 @@ impl PreparedFunction {
             end,
             [drawn.x0, drawn.v0],
         );
-        let params: Vec<(String, String)> = spec
-            .params
-            .iter()
-            .map(|(k, v)| (k.clone(), v.clone()))
-            .collect();
-        let (equation, x0_text, v0_text) = (equation.clone(), x0.clone(), v0.clone());
-        let (x0v, v0v) = (drawn.x0, drawn.v0);
-        let mistakes = Mistakes::later(move || {
-            solve_text(&equation, Some(&x0_text), Some(&v0_text), &params)
-                .map(|solution| mistakes(&solution, x0v, v0v))
-                .unwrap_or_default()
-        });
+        let (regime, ode, x0v, v0v) = (drawn.regime, drawn.ode, drawn.x0, drawn.v0);
+        let mistakes = Mistakes::later(move || mistakes(regime, ode, x0v, v0v));
         let mut ode_rng = Rng::new(seed_of(seed) ^ 0x6f64_6521);
         let mut draw = Draw {
             values: Vec::new(),
@@ -273,7 +263,10 @@ impl PreparedFunction {
             v0: v0v,
             scales,
             end,
-            mistakes: Mistakes::now(mistakes(&solution, x0v, v0v)),
+            mistakes: Mistakes::now(match solution.regime {
+                Some(regime) => mistakes(regime, [m, c, k], x0v, v0v),
+                None => Vec::new(),
+            }),
         };
         Ok((draw, solution.form.dependent.clone(), ascii(&particular)))
     }
