@@ -91,24 +91,24 @@ fn slotted(n: &crate::symbolic::Number, in_base: bool) -> bool {
 
 fn take(e: &Expr, numbers: &mut Vec<f64>, in_base: bool) -> Expr {
     match e {
-        Expr::Num(n) if slotted(n, in_base) => {
-            // Distinct machine-sized fractions are distinct doubles: the
-            // conversion is one correctly rounded division, and two
-            // fractions with numerators and denominators below 2^53 that
-            // round to the same double are equal.
-            let v = n.to_f64();
-            let i = match numbers.iter().position(|&x| x.to_bits() == v.to_bits()) {
-                Some(i) => i,
-                None => {
-                    numbers.push(v);
-                    numbers.len() - 1
-                }
-            };
-            Expr::Sym(slot_name(i).into())
-        }
+        // Distinct machine-sized fractions are distinct doubles: the
+        // conversion is one correctly rounded division, and two fractions
+        // with numerators and denominators below 2^53 that round to the same
+        // double are equal.
+        Expr::Num(n) if slotted(n, in_base) => slot_of(n.to_f64(), numbers),
         Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
-        Expr::Add(xs) => Expr::Add(xs.iter().map(|x| take(x, numbers, in_base)).collect()),
-        Expr::Mul(xs) => Expr::Mul(xs.iter().map(|x| take(x, numbers, in_base)).collect()),
+        Expr::Add(xs) | Expr::Mul(xs) => {
+            let sum = matches!(e, Expr::Add(_));
+            let rebuilt = |xs: Vec<Expr>| if sum { Expr::Add(xs) } else { Expr::Mul(xs) };
+            if let Some((value, rest)) = constant_part(xs, sum, in_base) {
+                let slot = slot_of(value, numbers);
+                let mut out = Vec::with_capacity(rest.len() + 1);
+                out.push(slot);
+                out.extend(rest.iter().map(|x| take(x, numbers, in_base)));
+                return rebuilt(out);
+            }
+            rebuilt(xs.iter().map(|x| take(x, numbers, in_base)).collect())
+        }
         // The exponent is kept whole (see above).
         Expr::Pow(b, x) => {
             // A reciprocal or a square root of a slot cannot leave the range of
@@ -118,6 +118,66 @@ fn take(e: &Expr, numbers: &mut Vec<f64>, in_base: bool) -> Expr {
             Expr::Pow(Box::new(take(b, numbers, in_base || !safe)), x.clone())
         }
         Expr::Call(f, a) => Expr::Call(*f, Box::new(take(a, numbers, in_base))),
+    }
+}
+
+/// The slot holding `value` (equal doubles share one), added when new.
+fn slot_of(value: f64, numbers: &mut Vec<f64>) -> Expr {
+    let i = match numbers.iter().position(|&x| x.to_bits() == value.to_bits()) {
+        Some(i) => i,
+        None => {
+            numbers.push(value);
+            numbers.len() - 1
+        }
+    };
+    Expr::Sym(slot_name(i).into())
+}
+
+/// The terms (`sum`) or factors of a sum or product that read no name, as
+/// one value, and the others, when taking them together as one slot changes
+/// the template: for a product, any (`-t/8` is −1, t and 1/8; `sqrt(15)·t`;
+/// `exp(-t)`; `cos(t)·5`, the slot going first); for a sum, two or more, or
+/// one that is not a plain number (`atan(3/4)`; a lone `1` term stays). A
+/// student's numbers decide which of these a right answer has (a
+/// coefficient of 1 is not written, a root may be a surd or an integer), so
+/// without this each draw's answers had templates of their own.
+/// Not inside the base of a power raised exactly (see the module
+/// documentation), and not when every one is constant (the whole is then
+/// its parent's), or when their value is 0 or not finite, where the
+/// simplifier's folding decides.
+fn constant_part(xs: &[Expr], sum: bool, in_base: bool) -> Option<(f64, Vec<&Expr>)> {
+    if in_base {
+        return None;
+    }
+    let (constant, rest): (Vec<&Expr>, Vec<&Expr>) = xs.iter().partition(|x| reads_no_name(x));
+    let plain = |x: &Expr| x.as_num().is_some();
+    // A product's constant factor goes first, wherever it was typed.
+    let changes = if sum {
+        constant.len() >= 2 || constant.iter().any(|x| !plain(x))
+    } else {
+        !constant.is_empty()
+    };
+    if !changes || rest.is_empty() {
+        return None;
+    }
+    let mut value = if sum { 0.0 } else { 1.0 };
+    for x in &constant {
+        let v = crate::symbolic::eval::eval_real(x, &Default::default()).ok()?;
+        value = if sum { value + v } else { value * v };
+    }
+    (value.is_finite() && value != 0.0).then_some((value, rest))
+}
+
+/// Whether `e` reads no name and has only numbers of machine size (so that
+/// its value in doubles is its value to rounding).
+fn reads_no_name(e: &Expr) -> bool {
+    match e {
+        Expr::Num(n) => n.is_machine_sized(),
+        Expr::Const(_) => true,
+        Expr::Sym(_) | Expr::Deriv(..) => false,
+        Expr::Add(xs) | Expr::Mul(xs) => xs.iter().all(reads_no_name),
+        Expr::Pow(b, x) => reads_no_name(b) && reads_no_name(x),
+        Expr::Call(_, a) => reads_no_name(a),
     }
 }
 
@@ -148,12 +208,70 @@ mod tests {
         assert_ne!(a.numbers, b.numbers);
         assert_eq!(ascii(&a.expr), "#0*exp(#1*t)*(1 + #2*t)");
         // Integers too, as a student with other drawn numbers types them; a
-        // reciprocal's integer is a slot, 0, 1 and -1 are not.
+        // coefficient made of several numbers (−1 and 1/8) is one slot; a
+        // lone 0, 1 or −1 term is not.
         let c = template(&read("5*exp(-t/8)*(1 + t/8) - 1"));
         let d = template(&read("7*exp(-t/4)*(1 + t/4) - 1"));
         assert_eq!(c.expr, d.expr);
-        assert_eq!(c.numbers, vec![5.0, 8.0]);
-        assert_eq!(d.numbers, vec![7.0, 4.0]);
+        assert_eq!(ascii(&c.expr), "#0*exp(#1*t)*(1 + #2*t) - 1");
+        assert_eq!(c.numbers, vec![5.0, -0.125, 0.125]);
+        assert_eq!(d.numbers, vec![7.0, -0.25, 0.25]);
+    }
+
+    /// A right answer's shape follows a student's numbers: a coefficient of 1
+    /// is not written, a root is a surd for one and an integer for another,
+    /// a rate is −t/2 for one and −3t/4 for another. Each coefficient is one
+    /// slot, so all of them share a template, and the template's values are
+    /// the answer's.
+    #[test]
+    fn coefficients_a_draw_writes_differently_share_a_template() {
+        let answers = [
+            "sqrt(2)*exp(-t/2)*cos(sqrt(7)*t/2 - atan(sqrt(7)/7))",
+            "3*sqrt(5)*exp(-3*t/4)*cos(sqrt(11)*t - atan(2/3))/4",
+            "2*exp(-t)*cos(3*t/5 - atan(sqrt(3)))",
+            "exp(-2*t)*cos(2*t - pi/4)*5",
+        ];
+        let shaped: Vec<Template> = answers.iter().map(|a| template(&read(a))).collect();
+        for (t, text) in shaped.iter().zip(answers) {
+            assert_eq!(t.expr, shaped[0].expr, "{text}: {}", ascii(&t.expr));
+        }
+        assert_eq!(ascii(&shaped[0].expr), "#0*exp(#1*t)*cos(#2 + #3*t)");
+        let second = &shaped[1].numbers;
+        let want = [
+            3.0 * 5f64.sqrt() / 4.0,
+            -0.75,
+            -(2.0f64 / 3.0).atan(),
+            11f64.sqrt(),
+        ];
+        for (got, want) in second.iter().zip(want) {
+            assert!((got - want).abs() <= 1e-15 * want.abs(), "{second:?}");
+        }
+        // The template evaluates to the answer.
+        let answer = read(answers[1]);
+        let mut env = crate::symbolic::eval::Bindings::new();
+        for (i, v) in second.iter().enumerate() {
+            env.insert(slot_name(i), *v);
+        }
+        for t in [0.0, 0.7, 3.1] {
+            env.insert("t".to_string(), t);
+            let direct = crate::symbolic::eval::eval_real(&answer, &env).unwrap();
+            let through = crate::symbolic::eval::eval_real(&shaped[1].expr, &env).unwrap();
+            assert!((direct - through).abs() <= 1e-14, "{direct} {through}");
+        }
+    }
+
+    /// A constant that is 0, or whose value is not finite, is left to the
+    /// simplifier as before: its numbers stay what they were.
+    #[test]
+    fn a_zero_or_undefined_constant_is_not_one_slot() {
+        let zero = template(&read("(2 - 2)*t + 3*t"));
+        assert!(ascii(&zero.expr).contains("2"), "{}", ascii(&zero.expr));
+        let undefined = template(&read("(1/0)*t"));
+        assert!(
+            !ascii(&undefined.expr).starts_with("#0*t"),
+            "{}",
+            ascii(&undefined.expr)
+        );
     }
 
     #[test]
@@ -170,7 +288,7 @@ mod tests {
         // An integer in a power's base stays, raised exactly, unless the power
         // is a reciprocal or a square root.
         let p = template(&read("2*(t/30)^480 + 4*sqrt(15)*t + 3^t"));
-        assert_eq!(p.numbers, vec![2.0, 4.0, 15.0]);
+        assert_eq!(p.numbers, vec![2.0, 4.0 * 15f64.sqrt()]);
         let text = ascii(&p.expr);
         assert!(text.contains("30") && text.contains("3^t"), "{text}");
         let text = ascii(&t.expr);
