@@ -21,8 +21,9 @@
 //! the solve of the numbers may call decimals critical, or rewrites the form
 //! that evaluates accurately), or where a bound program does not start at
 //! the draw's x(0) and x'(0). The wrong solutions that feedback compares a
-//! wrong x(t) with are listed from the exact solve of the student's numbers,
-//! when an answer first needs them.
+//! wrong x(t) with are listed from the draw's decided regime, m, c, k and
+//! initial values ([`crate::check::diagnose::mistakes`]), when an answer
+//! first needs them.
 
 use crate::ode::regime::Decision;
 use crate::ode::{numeric_roots, solve_text, Regime};

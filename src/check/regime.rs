@@ -126,9 +126,42 @@ fn named_among_words(text: &str) -> Option<Regime> {
     named.filter(|_| !others.iter().any(misspelt))
 }
 
+/// How many misspellings [`suggestion`] remembers (each of at most 64
+/// bytes): a class's regime typos are a few hundred texts; past this,
+/// suggestions are still made, only not kept.
+const REMEMBERED: usize = 4096;
+
+/// The regime name a misspelling is closest to ([`closest_regime`]),
+/// remembered by text for the whole run. With per-student variants a regime
+/// answer is checked once per student's draw (the sides its feedback shows
+/// are theirs), so the same typo met a thousand times cost a thousand edit
+/// distances (~45k instructions each, 1.5% of grading such a class). The
+/// answer is a function of the text alone, so remembering it changes no
+/// verdict.
+fn suggestion(typed: &str) -> Option<Regime> {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static SEEN: OnceLock<Mutex<HashMap<String, Option<Regime>>>> = OnceLock::new();
+    // (A longer text is no typo of a name and is answered at once.)
+    if typed.len() > 64 {
+        return closest_regime(typed);
+    }
+    let seen = SEEN.get_or_init(Default::default);
+    if let Some(known) = seen.lock().ok().and_then(|m| m.get(typed).copied()) {
+        return known;
+    }
+    let found = closest_regime(typed);
+    if let Ok(mut m) = seen.lock() {
+        if m.len() < REMEMBERED {
+            m.insert(typed.to_string(), found);
+        }
+    }
+    found
+}
+
 /// The regime name a misspelling is closest to, by the program's one
 /// "did you mean" (which ignores case, spaces, hyphens and underscores).
-fn suggestion(typed: &str) -> Option<Regime> {
+fn closest_regime(typed: &str) -> Option<Regime> {
     // A word that is part of several names (`damped`) is not a typo of one of
     // them: the feedback lists the four instead of guessing.
     let squeeze = |s: &str| -> String {

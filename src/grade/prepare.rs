@@ -206,12 +206,15 @@ pub fn prepare_part_drawn(
             until,
             partial_credit,
         } => {
-            let spec = FunctionSpec {
+            // The part's own params first: a draw the letters cover reads
+            // no others (and writing the drawn values out as params is a
+            // tenth of preparing it).
+            let mut spec = FunctionSpec {
                 equation: equation.clone(),
                 x0: x0.clone(),
                 v0: v0.clone(),
                 answer: answer.clone(),
-                params: with_drawn(params, values),
+                params: params.clone(),
                 variables: variables.clone(),
                 until: *until,
                 tolerance,
@@ -222,9 +225,13 @@ pub fn prepare_part_drawn(
             } else {
                 "equation"
             };
-            let prepared = match letters {
-                Some(letters) => PreparedFunction::prepare_drawn(&spec, &seed, letters, values),
-                None => PreparedFunction::prepare(&spec, &seed),
+            let bound = letters.and_then(|l| PreparedFunction::bound(&spec, &seed, l, values));
+            let prepared = match bound {
+                Some(prepared) => Ok(prepared),
+                None => {
+                    spec.params = with_drawn(params, values);
+                    PreparedFunction::prepare(&spec, &seed)
+                }
             }
             .map_err(|e| failure(exercise, &part.id, &blamed_key(&e, key), e))?;
             Reference::Function(prepared)

@@ -10,9 +10,21 @@
 //! the slots as parameters, and each answer only supplies its numbers at
 //! evaluation time.
 //!
+//! A product's factors that read no name are one slot, first, whatever
+//! they are (`-3*t/4`, `sqrt(5)*exp(…)`, `exp(-t)`, `cos(t)*5`), and so are
+//! a sum's terms that read no name when there are two or more or one is not
+//! a plain number (`cos(2t - atan(3/4))`): their value, computed here. Which
+//! of these a right answer has follows from a student's numbers (a
+//! coefficient of 1 is not written, a root is a surd for one student and an
+//! integer for the next), so without it a class with per-student numbers
+//! had several times the templates of one without (586 against 126 in the
+//! homework bench's controlled pair, 2026-12-21).
+//!
 //! What stays in the template, because the rules treat it by its value:
 //!
-//! * 0, 1 and −1: the simplifier folds `0·u`, `1·u` and `u^1` by them;
+//! * 0, 1 and −1 (outside a product's constant factors): the simplifier
+//!   folds `0·u`, `1·u` and `u^1` by them; a constant part worth 0, or not
+//!   finite, stays as typed too;
 //! * an integer inside the base of a power other than a reciprocal or a
 //!   square root (`(t/30)^480`, `2^t`): it is raised exactly, as a big
 //!   integer, where a double would overflow. (Until 2026-12-20 every integer

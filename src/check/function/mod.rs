@@ -90,8 +90,7 @@ pub(crate) struct Draw {
 /// A draw's wrong solutions, the typical mistakes an answer that does not
 /// agree with the reference is compared with: listed when the draw is
 /// prepared, or when an answer first needs them (a student's draw of a class
-/// with variants, whose exact solve they need and most right answers never
-/// do).
+/// with variants, where most right answers never do).
 pub(crate) struct Mistakes {
     listed: std::sync::OnceLock<Vec<WrongSolution>>,
     list: Option<Box<dyn Fn() -> Vec<WrongSolution> + Send + Sync>>,

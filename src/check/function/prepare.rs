@@ -135,6 +135,22 @@ impl PreparedFunction {
         letters: &SolvedInLetters,
         values: &BTreeMap<String, Expr>,
     ) -> Result<PreparedFunction, PrepareError> {
+        match Self::bound(spec, seed, letters, values) {
+            Some(prepared) => Ok(prepared),
+            None => Self::prepare(spec, seed),
+        }
+    }
+
+    /// [`Self::prepare_drawn`] when the letters cover the draw, else `None`
+    /// (the draw is then to be solved with its numbers). `spec`'s params are
+    /// not read: the letters have the part's own, and the draw's are
+    /// `values`.
+    pub fn bound(
+        spec: &FunctionSpec,
+        seed: &[&str],
+        letters: &SolvedInLetters,
+        values: &BTreeMap<String, Expr>,
+    ) -> Option<PreparedFunction> {
         let (Some(_), Some(_), Some(_), None, true) = (
             &spec.equation,
             &spec.x0,
@@ -142,11 +158,9 @@ impl PreparedFunction {
             &spec.answer,
             spec.variables.is_empty(),
         ) else {
-            return Self::prepare(spec, seed);
+            return None;
         };
-        let Some(drawn) = letters.draw(values) else {
-            return Self::prepare(spec, seed);
-        };
+        let drawn = letters.draw(values)?;
         let scales = crate::ode::scales::time_scales(&drawn.roots);
         let end = spec
             .until
@@ -175,7 +189,7 @@ impl PreparedFunction {
             mistakes,
         };
         draw.ode_times = sample_times(&draw.scales, draw.end, POINTS, &mut ode_rng);
-        Ok(PreparedFunction {
+        Some(PreparedFunction {
             symbols: Vec::new(),
             fixed: letters.fixed(values),
             draws: vec![draw],

@@ -15,6 +15,7 @@ use crate::grade::prepare::{
     prepare_part, prepare_part_drawn, PreparedExercise, PreparedPart, TemplatePool, RECENT_SOLVES,
 };
 use crate::ode::RecentSolves;
+use crate::symbolic::Expr;
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashMap};
 use std::sync::OnceLock;
@@ -121,20 +122,16 @@ impl Variants {
         prepare_part(&self.exercise, part, &variant.map())
     }
 
-    /// [`Variants::prepare_part`], solving through `solves`.
+    /// [`Variants::prepare_part`] for a draw's values by name
+    /// ([`Variant::map`], made once for all of its parts), solving through
+    /// `solves`.
     pub fn prepare_part_with(
         &self,
         part: usize,
-        variant: &Variant,
+        values: &BTreeMap<String, Expr>,
         solves: &RecentSolves,
     ) -> Result<PreparedPart, ExerciseError> {
-        prepare_part_drawn(
-            &self.exercise,
-            part,
-            &variant.map(),
-            solves,
-            self.letters(part),
-        )
+        prepare_part_drawn(&self.exercise, part, values, solves, self.letters(part))
     }
 }
 
@@ -192,26 +189,28 @@ impl<'a> Draws<'a> {
         students: &[&str],
     ) -> ExerciseDraws {
         let parts = variants.exercise.parts.len();
-        let drawn: Vec<(&str, Variant, Vec<Vec<String>>)> = students
+        type Drawn<'s> = (&'s str, Variant, BTreeMap<String, Expr>, Vec<Vec<String>>);
+        let drawn: Vec<Drawn> = students
             .par_iter()
             .map(|&s| {
                 let v = variants.draw(s);
                 let keys = (0..parts).map(|p| variants.key(p, &v)).collect();
-                (s, v, keys)
+                let values = v.map();
+                (s, v, values, keys)
             })
             .collect();
         // Slots in the order of first appearance (students are sorted), so the same
         // class gives the same slots.
         let mut index: Vec<BTreeMap<&[String], usize>> = vec![BTreeMap::new(); parts];
-        let mut representatives: Vec<Vec<&Variant>> = vec![Vec::new(); parts];
+        let mut representatives: Vec<Vec<&BTreeMap<String, Expr>>> = vec![Vec::new(); parts];
         let mut students_map = HashMap::with_capacity(drawn.len());
-        for (student, variant, keys) in &drawn {
+        for (student, variant, values, keys) in &drawn {
             let mut slots = Vec::with_capacity(parts);
             for (p, key) in keys.iter().enumerate() {
                 let next = index[p].len();
                 let slot = *index[p].entry(key.as_slice()).or_insert(next);
                 if slot == next {
-                    representatives[p].push(variant);
+                    representatives[p].push(values);
                 }
                 slots.push(slot);
             }
@@ -228,7 +227,7 @@ impl<'a> Draws<'a> {
         // regime, a roots and a general part) find it solved in `solves`. Within a
         // part, slots keep their order.
         let most = representatives.iter().map(Vec::len).max().unwrap_or(0);
-        let jobs: Vec<(usize, &Variant)> = (0..most)
+        let jobs: Vec<(usize, &BTreeMap<String, Expr>)> = (0..most)
             .flat_map(|s| {
                 representatives
                     .iter()
