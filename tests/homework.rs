@@ -734,8 +734,9 @@ fn parts_share_references_when_their_numbers_agree() {
     // 37 lengths and 9 angles: at most that many references, however many students.
     assert!(class.slots(0, t) <= 37, "{}", class.slots(0, t));
     assert!(class.slots(0, alpha) <= 9, "{}", class.slots(0, alpha));
-    let key = |s: &str| v.key(t, &v.draw(s));
-    assert_eq!(key("s1").len(), 2, "L and l: {:?}", key("s1"));
+    let texts = v.draw("s1").texts();
+    let key = v.key(t, &texts);
+    assert_eq!(key.len(), 2, "L and l: {key:?}");
 }
 
 #[test]

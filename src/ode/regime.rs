@@ -63,13 +63,28 @@ impl Regime {
     /// Reads a regime as a student may type it: any case, with spaces,
     /// hyphens or underscores, and the short forms `critical`, `no damping`.
     pub fn parse(text: &str) -> Option<Regime> {
-        let key: String = text
-            .trim()
-            .to_lowercase()
-            .chars()
-            .filter(|c| c.is_alphanumeric())
-            .collect();
-        Some(match key.as_str() {
+        // The letters and digits, lowercased, in a buffer on the stack (a
+        // regime answer is read per student): every name below is ASCII and
+        // shorter than it, so a longer text or one with another letter names
+        // none.
+        let mut key = [0u8; 24];
+        let mut len = 0;
+        for lower in text.chars().flat_map(char::to_lowercase) {
+            if !lower.is_alphanumeric() {
+                continue;
+            }
+            if !lower.is_ascii() || len == key.len() {
+                return None;
+            }
+            key[len] = lower as u8;
+            len += 1;
+        }
+        Regime::named(std::str::from_utf8(&key[..len]).ok()?)
+    }
+
+    /// The regime a squeezed, lowercased word (`criticallydamped`) names.
+    fn named(key: &str) -> Option<Regime> {
+        Some(match key {
             // `dampened` is how the word is often said: the same regime.
             "undamped" | "nodamping" | "notdamped" | "undamping" | "simpleharmonic"
             | "undampened" => Regime::Undamped,
@@ -179,4 +194,49 @@ pub fn decide(discriminant: &Expr, b_squared: &Expr, a2: &Expr) -> Decision {
         value.partial_cmp(&0.0).unwrap_or(Ordering::Equal)
     };
     Decision::FloatingPoint { sign, value }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Regime;
+    use proptest::prelude::*;
+
+    /// The reading as first written: lowercase the whole text, keep its
+    /// letters and digits, and look the word up.
+    fn by_lowercased_copy(text: &str) -> Option<Regime> {
+        let key: String = text
+            .trim()
+            .to_lowercase()
+            .chars()
+            .filter(|c| c.is_alphanumeric())
+            .collect();
+        Regime::named(&key)
+    }
+
+    #[test]
+    fn names_read_through_case_spaces_dashes_and_other_signs() {
+        for (text, regime) in [
+            ("Critically-Damped", Some(Regime::CriticallyDamped)),
+            ("  under–damped ", Some(Regime::Underdamped)),
+            ("OVER DAMPED.", Some(Regime::Overdamped)),
+            ("no damping", Some(Regime::Undamped)),
+            ("undampéd", None),
+            ("overdamped overdamped overdamped", None),
+            // The Kelvin sign lowercases to an ASCII k; no name has one.
+            ("\u{212A}", None),
+            ("", None),
+        ] {
+            assert_eq!(Regime::parse(text), regime, "{text:?}");
+        }
+    }
+
+    proptest! {
+        /// The stack reading reads every text as the lowercased copy does.
+        #[test]
+        fn the_stack_reading_is_the_lowercased_copys(
+            text in "[ \\-_.A-Za-z0-9éİ\u{212A}–²]{0,30}"
+        ) {
+            prop_assert_eq!(Regime::parse(&text), by_lowercased_copy(&text));
+        }
+    }
 }

@@ -98,16 +98,16 @@ impl Variants {
         self.drawer.draw(student)
     }
 
-    /// What part `part`'s reference depends on in `variant`: the exact values of the
-    /// names it reads.
-    pub fn key(&self, part: usize, variant: &Variant) -> Vec<String> {
+    /// What part `part`'s reference depends on in a draw whose values are
+    /// `texts` ([`Variant::texts`]): the exact values of the names it reads.
+    pub fn key<'t>(&self, part: usize, texts: &'t [(String, String)]) -> Vec<&'t str> {
         self.relevant
             .get(part)
             .map(|names| {
                 names
                     .iter()
-                    .filter_map(|&i| variant.values.get(i))
-                    .map(|(_, v)| crate::symbolic::print::ascii(v))
+                    .filter_map(|&i| texts.get(i))
+                    .map(|(_, v)| v.as_str())
                     .collect()
             })
             .unwrap_or_default()
@@ -189,26 +189,25 @@ impl<'a> Draws<'a> {
         students: &[&str],
     ) -> ExerciseDraws {
         let parts = variants.exercise.parts.len();
-        type Drawn<'s> = (&'s str, Variant, BTreeMap<String, Expr>, Vec<Vec<String>>);
+        // Each value is printed once, for the student's echo and for the keys.
+        type Drawn<'s> = (&'s str, Vec<(String, String)>, BTreeMap<String, Expr>);
         let drawn: Vec<Drawn> = students
             .par_iter()
             .map(|&s| {
                 let v = variants.draw(s);
-                let keys = (0..parts).map(|p| variants.key(p, &v)).collect();
-                let values = v.map();
-                (s, v, values, keys)
+                (s, v.texts(), v.map())
             })
             .collect();
         // Slots in the order of first appearance (students are sorted), so the same
         // class gives the same slots.
-        let mut index: Vec<BTreeMap<&[String], usize>> = vec![BTreeMap::new(); parts];
+        let mut index: Vec<BTreeMap<Vec<&str>, usize>> = vec![BTreeMap::new(); parts];
         let mut representatives: Vec<Vec<&BTreeMap<String, Expr>>> = vec![Vec::new(); parts];
         let mut students_map = HashMap::with_capacity(drawn.len());
-        for (student, variant, values, keys) in &drawn {
+        for (student, texts, values) in &drawn {
             let mut slots = Vec::with_capacity(parts);
-            for (p, key) in keys.iter().enumerate() {
-                let next = index[p].len();
-                let slot = *index[p].entry(key.as_slice()).or_insert(next);
+            for (p, index) in index.iter_mut().enumerate() {
+                let next = index.len();
+                let slot = *index.entry(variants.key(p, texts)).or_insert(next);
                 if slot == next {
                     representatives[p].push(values);
                 }
@@ -217,7 +216,7 @@ impl<'a> Draws<'a> {
             students_map.insert(
                 student.to_string(),
                 StudentDraw {
-                    values: variant.texts(),
+                    values: texts.clone(),
                     slots,
                 },
             );
