@@ -92,6 +92,18 @@ pub fn rounded(v: f64) -> Option<Expr> {
         return Some(Expr::int(0));
     }
     let text = format!("{v:.11e}");
+    // Far from 1 the decimal would print as a long fraction (a decimal of
+    // more than 30 places does) or a long integer: the mantissa times a
+    // power of ten instead, `1.80925139433·10^(−71)`.
+    let (mantissa, exponent) = text.split_once('e')?;
+    let exponent: i32 = exponent.parse().ok()?;
+    if !(-15..21).contains(&exponent) {
+        let mantissa: f64 = mantissa.parse().ok()?;
+        return Some(Expr::mul(vec![
+            rounded(mantissa)?,
+            Expr::pow(Expr::int(10), Expr::int(i64::from(exponent))),
+        ]));
+    }
     let shortest = crate::symbolic::print::float(text.parse().ok()?);
     crate::symbolic::number::Number::parse_literal(shortest.trim_start_matches('-')).map(|n| {
         let n = n.with_decimal(true);
@@ -638,5 +650,33 @@ pub fn value(e: &Expr) -> Option<f64> {
             .filter(|v| v.is_finite())
     } else {
         None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rounded;
+    use crate::symbolic::eval::eval_real;
+    use crate::symbolic::print::unicode;
+
+    #[test]
+    fn a_rounded_value_far_from_one_is_a_mantissa_times_a_power_of_ten() {
+        for (v, shown) in [
+            (0.585786437627, "0.585786437627"),
+            (-3.414213562373095, "−3.41421356237"),
+            (-1.99999999995e25, "−1.99999999995·10²⁵"),
+            (1.2e-15, "0.0000000000000012"),
+            (1.2e-16, "1.2/10¹⁶"),
+            (123456.0, "123456"),
+        ] {
+            let e = rounded(v).unwrap();
+            assert_eq!(unicode(&e), shown, "{v}");
+            let back = eval_real(&e, &Default::default()).unwrap();
+            assert!((back - v).abs() <= 1e-11 * v.abs(), "{v}: {back}");
+        }
+        // Never a fraction of ninety digits for a tiny value.
+        let tiny = unicode(&rounded(1.80925139433e-75).unwrap());
+        assert!(tiny.len() < 40, "{tiny}");
+        assert!(rounded(f64::NAN).is_none());
     }
 }
