@@ -237,7 +237,37 @@ fn significant(v: f64, n: usize) -> String {
     let decimals = (n as i32 - 1 - magnitude).max(0) as usize;
     let scale = 10f64.powi(n as i32 - 1 - magnitude);
     let rounded = (v * scale).round() / scale;
-    format!("{rounded:.decimals$}")
+    if rounded.is_finite() && rounded.abs() < 1e15 {
+        return format!("{rounded:.decimals$}");
+    }
+    // Near the ends of the doubles' range (1e-320, 1e308) the scale itself
+    // overflows, and from 1e15 on a double's integer digits are not the
+    // rounded ones (1e23 is 99999999999999991611392): round through the
+    // decimal exponent form instead, which holds any finite value, and
+    // write it out plainly.
+    let text = format!("{:.*e}", n.saturating_sub(1), v);
+    let Some((mantissa, exponent)) = text.split_once('e') else {
+        return text;
+    };
+    let exponent: i32 = exponent.parse().unwrap_or(0);
+    let (sign, mantissa) = match mantissa.strip_prefix('-') {
+        Some(rest) => ("-", rest),
+        None => ("", mantissa),
+    };
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    let point = 1 + exponent;
+    let plain = if point <= 0 {
+        format!("0.{}{digits}", "0".repeat(point.unsigned_abs() as usize))
+    } else if point as usize >= digits.len() {
+        format!("{digits}{}", "0".repeat(point as usize - digits.len()))
+    } else {
+        format!(
+            "{}.{}",
+            &digits[..point as usize],
+            &digits[point as usize..]
+        )
+    };
+    format!("{sign}{plain}")
 }
 
 #[cfg(test)]
@@ -270,6 +300,15 @@ mod tests {
         assert_eq!(render("{sqrt(k*m)}"), "5");
         assert_eq!(render("{k/4}x'' + {m}x = 0"), "(5/2)x'' + 2.5x = 0");
         assert_eq!(render("{2000*k:2sig}"), "20000");
+        // At the ends of the doubles' range, still the digits, never NaN.
+        assert_eq!(significant(1.5e-320, 2), format!("0.{}15", "0".repeat(319)));
+        assert_eq!(significant(-1.7e308, 2), format!("-17{}", "0".repeat(307)));
+        assert_eq!(
+            significant(1.234e-310, 3),
+            format!("0.{}123", "0".repeat(309))
+        );
+        assert_eq!(significant(1e23, 2), format!("1{}", "0".repeat(23)));
+        assert_eq!(significant(123456789012345680.0, 3), "123000000000000000");
         // A coefficient of 1 or -1 before a letter is written as the book does.
         assert_eq!(render("{k/10}x'' + {c-5}x' + {k}x"), "x'' + -x' + 10x");
         assert_eq!(render("k/10 = {k/10}, {k/10} m"), "k/10 = 1, 1 m");
