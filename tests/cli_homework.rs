@@ -183,6 +183,32 @@ fn sheets_for_a_roster() {
 }
 
 #[test]
+fn sheets_for_ids_too_long_for_a_file_name() {
+    // 300 bytes is more than a file name may hold: the sheet's name keeps the
+    // start and a hash of the whole id, so ids that start alike stay apart.
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = ("é".repeat(150), format!("{}x", "é".repeat(150)));
+    let out = sheets(
+        dir.path(),
+        &format!("student\n{a}\n{b}\nshort\n"),
+        "markdown",
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let mut names: Vec<String> = std::fs::read_dir(dir.path().join("out"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 3, "{names:?}");
+    assert!(names.contains(&"short.md".to_string()));
+    for name in names.iter().filter(|n| n.starts_with('é')) {
+        assert!(name.len() <= 140, "{} bytes: {name}", name.len());
+        let sheet = std::fs::read_to_string(dir.path().join("out").join(name)).unwrap();
+        assert!(sheet.contains(&a), "the sheet names its student in full");
+    }
+}
+
+#[test]
 fn grade_checks_each_student_against_their_draw() {
     let dir = tempfile::tempdir().unwrap();
     let file = format!("{HOMEWORK}/hw-p6.toml");

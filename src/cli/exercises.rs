@@ -179,10 +179,29 @@ fn plain(e: &Exercise) -> String {
     out
 }
 
+/// The longest file stem written, in bytes: file systems allow 255 bytes a
+/// name, and the extension and a margin for tools that add to names fit.
+const LONGEST_STEM: usize = 120;
+
 /// A student id as a file name: letters and digits (of any script, as UTF-8:
 /// `José` and `Josè` are two files), `-`, `_` and `.` kept, any other
-/// character `_`, and never a name that starts with `.`.
+/// character `_`, and never a name that starts with `.`. An id longer than
+/// [`LONGEST_STEM`] bytes keeps its first 100 and ends with a hash of the
+/// whole id, so that two long ids that start alike stay two files.
 fn file_stem(student: &str) -> String {
+    let stem = safe_stem(student);
+    if stem.len() <= LONGEST_STEM {
+        return stem;
+    }
+    let mut cut = 100;
+    while !stem.is_char_boundary(cut) {
+        cut -= 1;
+    }
+    let hash = oscillate::numeric::random::seed_of(&["sheet file", student]);
+    format!("{}-{hash:016x}", &stem[..cut])
+}
+
+fn safe_stem(student: &str) -> String {
     let stem: String = student
         .chars()
         .map(|c| {
