@@ -181,6 +181,10 @@ fn draw_errors_name_the_line_and_key() {
     // A computed value may use only the names above it.
     let (e, m) = bad("m = { value = \"2*k\" }\nk = { range = [1, 2] }");
     assert!(matches!(e, ExerciseError::BadExpression { .. }), "{m}");
+    // Only computed values: nothing is drawn, and the error says so.
+    let (e, m) = bad("m = { value = \"2\" }\nk = { value = \"3*m\" }");
+    assert!(matches!(e, ExerciseError::InfeasibleDraw { .. }), "{m}");
+    assert!(m.contains("every name of the table is computed"), "{m}");
     let (e, m) = bad("m = { range = [1, 2] }\nk = { range = [1, 2] }\nrequire = \"m + k\"");
     assert!(
         matches!(e, ExerciseError::BadExpression { line: 8, ref key, .. } if key == "require"),
