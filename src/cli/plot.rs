@@ -92,6 +92,11 @@ pub fn optional(what: &str, text: Option<&str>) -> Result<Option<f64>, String> {
     text.map(|t| real(what, t)).transpose()
 }
 
+/// The most values `--vary` takes: a legend of more curves cannot be read,
+/// and each curve is a solve and a polyline (5,000 values made a 28 MB
+/// figure in 2.6 s of a server's time).
+pub const MOST_VARIED: usize = 32;
+
 /// Parses `NAME=V1,V2,...`.
 pub fn parse_vary(text: &str) -> Result<(String, Vec<f64>), String> {
     let (name, values) = text.split_once('=').ok_or_else(|| {
@@ -104,6 +109,12 @@ pub fn parse_vary(text: &str) -> Result<(String, Vec<f64>), String> {
     let values = list(&format!("--vary {name}"), values)?;
     if values.is_empty() {
         return Err(format!("--vary {name}= needs at least one value"));
+    }
+    if values.len() > MOST_VARIED {
+        return Err(format!(
+            "--vary {name}= has {} values; at most {MOST_VARIED} curves are drawn in one figure",
+            values.len()
+        ));
     }
     Ok((name.to_string(), values))
 }
