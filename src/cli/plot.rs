@@ -32,7 +32,7 @@ pub struct PlotArgs {
     /// A value for a symbol: NAME=EXPR (repeatable).
     #[arg(long = "param", value_name = "NAME=EXPR", allow_hyphen_values = true)]
     params: Vec<String>,
-    /// One curve per value of a symbol: NAME=V1,V2,...
+    /// One curve per value of a symbol: NAME=V1,V2,... (at most 32 values).
     #[arg(long, value_name = "NAME=V1,V2,...", allow_hyphen_values = true)]
     vary: Option<String>,
     /// The end of the time axis (default: long enough for the slowest mode
