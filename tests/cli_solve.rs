@@ -480,3 +480,20 @@ fn check_reads_initial_values_typed_after_the_equation() {
         alone.2
     );
 }
+
+#[test]
+fn a_root_is_approximated_only_when_that_says_more() {
+    // ±3i and ±i print as their values: no `≈` after them.
+    let text = stdout(&["x'' + 9x = 0"]);
+    assert!(text.contains("Root s1:   −3i\n"), "{text}");
+    let text = stdout(&["x'' + 2x' + 2x = 0"]);
+    assert!(text.contains("Root s2:   −1 + i\n"), "{text}");
+    // A surd still gets its decimal value, and a value far from 1 a power of ten.
+    let text = stdout(&["x'' + 2x = 0"]);
+    assert!(
+        text.contains("Root s1:   −√2·i ≈ −1.41421356237i\n"),
+        "{text}"
+    );
+    let text = stdout(&["x'' + 2e25*x' + 1e40*x = 0"]);
+    assert!(text.contains("≈ −1.99999999995·10²⁵\n"), "{text}");
+}

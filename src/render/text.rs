@@ -50,20 +50,18 @@ pub fn solution(s: &Solution) -> String {
         for (i, r) in roots.iter().enumerate() {
             // The exact root, then its value when that says more.
             let plain = r.im.is_zero() && matches!(r.re, crate::symbolic::Expr::Num(_));
-            let approx = r
-                .value
-                .filter(|_| !plain)
-                .map(|z| {
-                    let re = crate::ode::model::rounded(z.re).unwrap_or_else(|| r.re.clone());
-                    let im = crate::ode::model::rounded(z.im).unwrap_or_else(|| r.im.clone());
-                    format!(" ≈ {}", complex(&re, &im, false, Style::Unicode))
-                })
+            let approx = r.value.filter(|_| !plain).map(|z| {
+                let re = crate::ode::model::rounded(z.re).unwrap_or_else(|| r.re.clone());
+                let im = crate::ode::model::rounded(z.im).unwrap_or_else(|| r.im.clone());
+                complex(&re, &im, false, Style::Unicode)
+            });
+            let exact = complex(&r.re, &r.im, false, Style::Unicode);
+            // A value that prints as the exact root (`i`, `−3i`) says nothing more.
+            let approx = approx
+                .filter(|a| *a != exact)
+                .map(|a| format!(" ≈ {a}"))
                 .unwrap_or_default();
-            out.push_str(&format!(
-                "Root s{}:   {}{approx}\n",
-                i + 1,
-                complex(&r.re, &r.im, false, Style::Unicode)
-            ));
+            out.push_str(&format!("Root s{}:   {exact}{approx}\n", i + 1));
         }
     }
     match &s.particular {
