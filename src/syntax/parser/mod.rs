@@ -22,6 +22,7 @@ mod builder;
 mod latex;
 mod pest_errors;
 mod pratt;
+mod skeleton;
 mod words;
 
 use super::ast::Parsed;
@@ -46,6 +47,19 @@ use pest_errors::convert_pest_error;
 /// Parses `source` into sides separated by `=`, without giving names any
 /// meaning yet.
 pub fn parse(source: &str) -> Result<Parsed<'_>, ParseError> {
+    // A text whose numbers alone differ from one read before is not read
+    // again (see `skeleton.rs`).
+    if let Some(parsed) = skeleton::parse_kept(source) {
+        return Ok(parsed);
+    }
+    let parsed = parse_afresh(source)?;
+    skeleton::keep(source, &parsed);
+    Ok(parsed)
+}
+
+/// [`parse`] through the grammar: the checks of emptiness, length and
+/// brackets, then pest and the tree builder.
+fn parse_afresh(source: &str) -> Result<Parsed<'_>, ParseError> {
     if source.trim().is_empty() {
         return Err(ParseError::new(
             ParseErrorKind::Empty,
