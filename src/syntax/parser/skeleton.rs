@@ -33,6 +33,27 @@ use super::super::span::Span;
 const LONGEST: usize = 2048;
 /// How many skeletons are kept; past it, texts are parsed as they come.
 const KEPT: usize = 16_384;
+/// And the most memory their trees and skeletons may take.
+const KEPT_BYTES: usize = 32 << 20;
+
+/// The memory of a tree: its nodes (each a box or an element of a list) and
+/// the text of its names and numbers.
+fn tree_bytes(node: &Node<'_>) -> usize {
+    let own = std::mem::size_of::<Node<'_>>() + 16;
+    own + match &node.kind {
+        NodeKind::Number(t) | NodeKind::Name(t) => t.len(),
+        NodeKind::Derivative { name, .. } => name.len(),
+        NodeKind::Applied { name, arg } => name.len() + arg.len(),
+        NodeKind::BareFunction(_) => 0,
+        NodeKind::Call { arg: n, .. }
+        | NodeKind::Degrees(n)
+        | NodeKind::Neg(n)
+        | NodeKind::Group(n) => tree_bytes(n),
+        NodeKind::Sum(terms) => terms.iter().map(|(_, n)| tree_bytes(n) + 8).sum(),
+        NodeKind::Product(factors) => factors.iter().map(|(_, n)| tree_bytes(n) + 8).sum(),
+        NodeKind::Power { base, exponent } => tree_bytes(base) + tree_bytes(exponent),
+    }
+}
 
 /// A number literal of a text: where it is in the text and in the skeleton.
 #[derive(Clone, Copy, Debug)]
@@ -210,7 +231,13 @@ fn numbers(node: &Node<'_>, source: &str, out: &mut Vec<(Span, bool)>) {
     }
 }
 
-type Kept = HashMap<String, Option<Arc<Parsed<'static>>>>;
+/// The kept trees by skeleton (`None`: that skeleton is not kept), and the
+/// memory they are counted as.
+#[derive(Default)]
+struct Kept {
+    trees: HashMap<String, Option<Arc<Parsed<'static>>>>,
+    bytes: usize,
+}
 
 fn kept() -> &'static Mutex<Kept> {
     static KEPT_TREES: OnceLock<Mutex<Kept>> = OnceLock::new();
@@ -221,7 +248,7 @@ fn kept() -> &'static Mutex<Kept> {
 /// has none (the caller parses `source` and offers the result to [`keep`]).
 pub(super) fn parse_kept(source: &str) -> Option<Parsed<'_>> {
     let (skeleton, literals) = skeleton(source)?;
-    let tree = kept().lock().ok()?.get(&skeleton)?.clone()?;
+    let tree = kept().lock().ok()?.trees.get(&skeleton)?.clone()?;
     let span = mover(&literals, true);
     let number = |s: Span| Cow::Borrowed(s.text(source));
     Some(Parsed {
@@ -266,9 +293,16 @@ pub(super) fn keep(source: &str, parsed: &Parsed<'_>) {
             warnings: Vec::new(),
         })
     });
+    let size = 2 * skeleton.len()
+        + 64
+        + tree
+            .as_ref()
+            .map_or(0, |t| t.sides.iter().map(tree_bytes).sum::<usize>());
     if let Ok(mut kept) = kept().lock() {
-        if kept.len() < KEPT {
-            kept.entry(skeleton).or_insert(tree);
+        let bytes = kept.bytes + size;
+        if kept.trees.len() < KEPT && bytes <= KEPT_BYTES && !kept.trees.contains_key(&skeleton) {
+            kept.bytes = bytes;
+            kept.trees.insert(skeleton, tree);
         }
     }
 }
