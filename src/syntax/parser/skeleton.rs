@@ -69,6 +69,18 @@ fn skeleton(source: &str) -> Option<(String, Vec<Literal>)> {
     if bytes.len() > LONGEST || !source.is_ascii() || source.contains(['\\', '{', '}']) {
         return None;
     }
+    // Leibniz notation (`d^2x/dt^2`) is read by the value of its orders, and
+    // whether a text is Leibniz notation at all can turn on them: a text with
+    // `/` before a `d` is read as it comes.
+    let mut slash = false;
+    for &b in bytes {
+        match b {
+            b'/' => slash = true,
+            b'd' | b'D' if slash => return None,
+            b' ' | b'\t' => {}
+            _ => slash = false,
+        }
+    }
     let mut out = String::with_capacity(bytes.len());
     let mut literals = Vec::new();
     let digits = |mut j: usize| {
@@ -310,6 +322,7 @@ pub(super) fn keep(source: &str, parsed: &Parsed<'_>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::strategy::Strategy as _;
 
     #[test]
     fn literals_are_written_in_one_form_for_each_shape() {
@@ -324,7 +337,15 @@ mod tests {
             skeleton("C1*cos(2t) + log10(3)").unwrap().0,
             "C1*cos(1t) + log10(1)"
         );
-        for bare in ["t", "x_{0} + 1", "\\frac{1}{2}", "2θ", ""] {
+        for bare in [
+            "t",
+            "x_{0} + 1",
+            "\\frac{1}{2}",
+            "2θ",
+            "",
+            "d^2x/dt^2 + 1",
+            "1/ d",
+        ] {
             assert!(skeleton(bare).is_none(), "{bare}");
         }
     }
@@ -416,7 +437,16 @@ mod tests {
                     }
                 })
                 .collect();
-            vec![t.to_string(), shift, zeros, longer]
+            // Every second digit of a run of digits dropped.
+            let mut shorter = String::new();
+            let mut run = 0;
+            for c in t.chars() {
+                run = if c.is_ascii_digit() { run + 1 } else { 0 };
+                if run % 2 == 1 || run == 0 {
+                    shorter.push(c);
+                }
+            }
+            vec![t.to_string(), longer, shift, zeros, shorter]
         };
         let mut through_kept = 0;
         for text in &texts {
@@ -434,5 +464,69 @@ mod tests {
             "{through_kept} of {} texts",
             texts.len() * 4
         );
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config::with_cases(3000))]
+        /// Random texts of digits, points, exponents, names, operators and
+        /// brackets, and the same texts with other digits: read through the
+        /// kept trees, each reads as the grammar reads it.
+        #[test]
+        fn random_texts_read_as_the_grammar_reads_them(
+            text in "[0-9.eEdtxsinlogcp_'^*/+() -]{1,24}",
+            digits in proptest::collection::vec(0u32..10, 24),
+            longer in proptest::bool::ANY,
+        ) {
+            let mut k = 0;
+            let other: String = text
+                .chars()
+                .flat_map(|c| {
+                    if c.is_ascii_digit() {
+                        k += 1;
+                        let d = char::from_digit(digits[k % digits.len()], 10).unwrap();
+                        if longer { vec![d, c] } else { vec![d] }
+                    } else {
+                        vec![c]
+                    }
+                })
+                .collect();
+            for t in [&text, &other] {
+                let fast = format!("{:?}", super::super::parse(t));
+                let afresh = format!("{:?}", super::super::parse_afresh(t));
+                proptest::prop_assert_eq!(fast, afresh, "{:?} (with {:?})", t, text);
+            }
+        }
+
+        /// Answers put together from numbers in every form, names, functions
+        /// and operators, with other digits: the kept path is taken, and
+        /// reads as the grammar does.
+        #[test]
+        fn built_answers_read_as_the_grammar_reads_them(
+            tokens in proptest::collection::vec(
+                proptest::prop_oneof![
+                    "[0-9]{1,4}",
+                    "[0-9]{1,3}\\.[0-9]{0,12}",
+                    "\\.[0-9]{1,5}",
+                    "[0-9]{1,2}[eE][+-]?[0-9]{1,2}",
+                    proptest::sample::select(vec![
+                        "t", "x", "e", "pi", "C1", "x0", "sin", "cos(", "exp(", "sqrt(", "log10(",
+                        "sin^2", "(", ")", "+", "-", "*", "/", "^", " ", "x''", "i", "=", "^-",
+                    ]).prop_map(String::from),
+                ],
+                1..16,
+            ),
+            digit in 0u32..10,
+        ) {
+            let text: String = tokens.concat();
+            let other: String = text
+                .chars()
+                .map(|c| if c.is_ascii_digit() { char::from_digit((c.to_digit(10).unwrap() + digit) % 10, 10).unwrap() } else { c })
+                .collect();
+            for t in [&text, &other] {
+                let fast = format!("{:?}", super::super::parse(t));
+                let afresh = format!("{:?}", super::super::parse_afresh(t));
+                proptest::prop_assert_eq!(fast, afresh, "{:?} (with {:?})", t, text);
+            }
+        }
     }
 }
