@@ -15,12 +15,15 @@
 //!
 //! What may depend on a digit's value is never kept: a tree is kept only
 //! when the grammar's number tokens are exactly the literals found here (so
-//! a digit inside a word, `x0`, `log10`, or an order in Leibniz notation,
-//! `d^2x/dt^2`, which the parser reads by its value, is never a literal of
-//! a kept tree), when the text reads without warnings (they quote the text),
-//! and only for plain ASCII text without LaTeX commands or braces.
+//! a digit inside a word, `x0`, `log10`, which the parser reads by its
+//! value, is never a literal of a kept tree), when the text reads without
+//! warnings (they quote the text), and only for plain ASCII text without
+//! LaTeX commands, braces or a `/` before a `d` (Leibniz notation,
+//! `d^2x/dt^2`, whose orders are read by their values and can decide
+//! whether a text is Leibniz notation at all).
 //! The tests below compare the two ways on every text of the fuzz corpus
-//! and the answer files, each also with other digits and longer numbers.
+//! and the answer files, and on random and built answers, each also with
+//! other digits and shorter and longer numbers.
 
 use std::borrow::Cow;
 use std::collections::HashMap;
