@@ -49,12 +49,15 @@ use pest_errors::convert_pest_error;
 pub fn parse(source: &str) -> Result<Parsed<'_>, ParseError> {
     // A text whose numbers alone differ from one read before is not read
     // again (see `skeleton.rs`).
-    if let Some(parsed) = skeleton::parse_kept(source) {
-        return Ok(parsed);
+    match skeleton::look_up(source) {
+        skeleton::Looked::Read(parsed) => Ok(parsed),
+        skeleton::Looked::NotKept => parse_afresh(source),
+        skeleton::Looked::New(skeleton) => {
+            let parsed = parse_afresh(source)?;
+            skeleton.keep(source, &parsed);
+            Ok(parsed)
+        }
     }
-    let parsed = parse_afresh(source)?;
-    skeleton::keep(source, &parsed);
-    Ok(parsed)
 }
 
 /// [`parse`] through the grammar: the checks of emptiness, length and

@@ -259,65 +259,97 @@ fn kept() -> &'static Mutex<Kept> {
     KEPT_TREES.get_or_init(Default::default)
 }
 
-/// The parse of `source` through its skeleton's kept tree; `None` when it
-/// has none (the caller parses `source` and offers the result to [`keep`]).
-pub(super) fn parse_kept(source: &str) -> Option<Parsed<'_>> {
-    let (skeleton, literals) = skeleton(source)?;
-    let tree = kept().lock().ok()?.trees.get(&skeleton)?.clone()?;
-    let span = mover(&literals, true);
-    let number = |s: Span| Cow::Borrowed(s.text(source));
-    Some(Parsed {
-        sides: tree
-            .sides
-            .iter()
-            .map(|n| rewrite(n, &span, &number))
-            .collect(),
-        equals: tree.equals.iter().map(|&s| span(s)).collect(),
-        warnings: Vec::new(),
-    })
+/// A text's skeleton and literals, found once for both the look-up of its
+/// kept tree and, when it has none yet, keeping the text's own tree.
+pub(super) struct Skeleton {
+    text: String,
+    literals: Vec<Literal>,
 }
 
-/// Keeps the tree `parsed` of `source` for its skeleton, when the tree's
-/// numbers are exactly the skeleton's literals and it has no warnings;
-/// otherwise remembers that the skeleton is not to be kept.
-pub(super) fn keep(source: &str, parsed: &Parsed<'_>) {
-    let Some((skeleton, literals)) = skeleton(source) else {
-        return;
-    };
-    let mut found = Vec::with_capacity(literals.len());
-    for side in &parsed.sides {
-        numbers(side, source, &mut found);
-    }
-    found.sort_by_key(|(s, _)| s.start);
-    let usable = parsed.warnings.is_empty()
-        && found.len() == literals.len()
-        && found
+/// What the kept trees say of a skeleton.
+pub(super) enum Looked<'s> {
+    /// The text read through its skeleton's tree.
+    Read(Parsed<'s>),
+    /// A skeleton not kept, and not to be offered again: its first text's
+    /// tree was not usable, or the kept trees are full.
+    NotKept,
+    /// A skeleton met for the first time: offer the text's tree to
+    /// [`Skeleton::keep`].
+    New(Skeleton),
+}
+
+/// `parsed` with its spans moved by `span` and each number's text from
+/// `number` (given the number's moved span), warnings left out.
+fn moved<'b>(
+    parsed: &Parsed<'_>,
+    span: &dyn Fn(Span) -> Span,
+    number: &dyn Fn(Span) -> Cow<'b, str>,
+) -> Parsed<'b> {
+    Parsed {
+        sides: parsed
+            .sides
             .iter()
-            .zip(&literals)
-            .all(|(&(span, own), l)| own && span == l.text);
-    let tree = usable.then(|| {
-        let span = mover(&literals, false);
-        let number = |s: Span| Cow::Owned(s.text(&skeleton).to_string());
-        Arc::new(Parsed {
-            sides: parsed
-                .sides
+            .map(|n| rewrite(n, span, number))
+            .collect(),
+        equals: parsed.equals.iter().map(|&s| span(s)).collect(),
+        warnings: Vec::new(),
+    }
+}
+
+/// Looks `source` up by its skeleton; [`Looked::NotKept`] too for a text
+/// the skeleton does not cover.
+pub(super) fn look_up(source: &str) -> Looked<'_> {
+    let Some((text, literals)) = skeleton(source) else {
+        return Looked::NotKept;
+    };
+    let tree = {
+        let Ok(kept) = kept().lock() else {
+            return Looked::NotKept;
+        };
+        match kept.trees.get(&text) {
+            Some(Some(tree)) => Arc::clone(tree),
+            Some(None) => return Looked::NotKept,
+            None if kept.trees.len() >= KEPT || kept.bytes >= KEPT_BYTES => return Looked::NotKept,
+            None => return Looked::New(Skeleton { text, literals }),
+        }
+    };
+    let number = |s: Span| Cow::Borrowed(s.text(source));
+    let read = moved(&tree, &mover(&literals, true), &number);
+    Looked::Read(read)
+}
+
+impl Skeleton {
+    /// Keeps the tree `parsed` of `source` for this skeleton, when the
+    /// tree's numbers are exactly the skeleton's literals and it has no
+    /// warnings; otherwise remembers that the skeleton is not to be kept.
+    pub(super) fn keep(self, source: &str, parsed: &Parsed<'_>) {
+        let Skeleton { text, literals } = self;
+        let mut found = Vec::with_capacity(literals.len());
+        for side in &parsed.sides {
+            numbers(side, source, &mut found);
+        }
+        found.sort_by_key(|(s, _)| s.start);
+        let usable = parsed.warnings.is_empty()
+            && found.len() == literals.len()
+            && found
                 .iter()
-                .map(|n| rewrite(n, &span, &number))
-                .collect(),
-            equals: parsed.equals.iter().map(|&s| span(s)).collect(),
-            warnings: Vec::new(),
-        })
-    });
-    let size = 2 * skeleton.len()
-        + 64
-        + tree
-            .as_ref()
-            .map_or(0, |t| t.sides.iter().map(tree_bytes).sum::<usize>());
-    if let Ok(mut kept) = kept().lock() {
-        let bytes = kept.bytes + size;
-        if kept.trees.len() < KEPT && bytes <= KEPT_BYTES && !kept.trees.contains_key(&skeleton) {
-            kept.bytes = bytes;
-            kept.trees.insert(skeleton, tree);
+                .zip(&literals)
+                .all(|(&(span, own), l)| own && span == l.text);
+        let tree = usable.then(|| {
+            let number = |s: Span| Cow::Owned(s.text(&text).to_string());
+            Arc::new(moved(parsed, &mover(&literals, false), &number))
+        });
+        let size = 2 * text.len()
+            + 64
+            + tree
+                .as_ref()
+                .map_or(0, |t| t.sides.iter().map(tree_bytes).sum::<usize>());
+        if let Ok(mut kept) = kept().lock() {
+            let bytes = kept.bytes + size;
+            if kept.trees.len() < KEPT && bytes <= KEPT_BYTES && !kept.trees.contains_key(&text) {
+                kept.bytes = bytes;
+                kept.trees.insert(text, tree);
+            }
         }
     }
 }
@@ -454,7 +486,7 @@ mod tests {
         let mut through_kept = 0;
         for text in &texts {
             for v in variants(text) {
-                let kept = parse_kept(&v).is_some();
+                let kept = matches!(look_up(&v), Looked::Read(_));
                 through_kept += usize::from(kept);
                 let fast = format!("{:?}", super::super::parse(&v));
                 let afresh = format!("{:?}", super::super::parse_afresh(&v));
