@@ -165,43 +165,28 @@ fn period_and_pendulum_figures() {
 #[test]
 fn bad_vary_and_unwritable_out_exit_2() {
     let out = temp("bad");
-    let many = format!(
-        "c={}",
-        (0..33).map(|i| i.to_string()).collect::<Vec<_>>().join(",")
-    );
-    let most = format!(
-        "c={}",
-        (0..32).map(|i| i.to_string()).collect::<Vec<_>>().join(",")
-    );
     // 32 curves are drawn; 33 are refused before any is solved.
-    let (code, stderr) = plot(&[
-        "x'' + c*x' + x = 0",
-        "--x0",
-        "1",
-        "--v0",
-        "0",
-        "--vary",
-        &most,
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let vary = |n: usize| {
+        let values: Vec<String> = (0..n).map(|i| i.to_string()).collect();
+        let vary = format!("c={}", values.join(","));
+        let args = [
+            "x'' + c*x' + x = 0",
+            "--x0",
+            "1",
+            "--v0",
+            "0",
+            "--vary",
+            &vary,
+        ];
+        plot(&[&args[..], &["--out", out.to_str().unwrap()]].concat())
+    };
+    let (code, stderr) = vary(32);
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(curves(&std::fs::read_to_string(&out).unwrap()), 32);
+    let (code, stderr) = vary(33);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("at most 32 curves"), "{stderr}");
     for (args, reason) in [
-        (
-            vec![
-                "x'' + c*x' + x = 0",
-                "--x0",
-                "1",
-                "--v0",
-                "0",
-                "--vary",
-                many.as_str(),
-                "--out",
-                out.to_str().unwrap(),
-            ],
-            "at most 32 curves",
-        ),
         (
             vec![
                 "x'' + c*x = 0",

@@ -528,7 +528,9 @@ mod tests {
         let spec = spec(equation, x0, v0, drawn);
         let seed = ["exercise", "part"];
         let solved = PreparedFunction::prepare(&spec, &seed).unwrap();
-        let bound = PreparedFunction::prepare_drawn(&spec, &seed, letters, drawn).unwrap();
+        // As a class grades it: bound when the letters cover the draw, else solved.
+        let bound = PreparedFunction::bound(&spec, &seed, letters, drawn)
+            .unwrap_or_else(|| PreparedFunction::prepare(&spec, &seed).unwrap());
         let (s, b) = (&solved.draws[0], &bound.draws[0]);
         let what = format!("{equation} with {drawn:?}");
         close(s.x0, b.x0, 1e-12, &format!("x0 of {what}"));
@@ -798,8 +800,7 @@ mod tests {
             with_own.insert("g".to_string(), exact("49/5"));
             let spec_params = spec(equation, "x0", "0", &with_own);
             let bound =
-                PreparedFunction::prepare_drawn(&spec_params, &["e", "p"], &letters, &drawn)
-                    .unwrap();
+                PreparedFunction::bound(&spec_params, &["e", "p"], &letters, &drawn).unwrap();
             assert_eq!(bound.fixed["g"], exact("49/5"));
             assert!(letters.draw(&drawn).is_some(), "m = {m}, b = {b}");
         }

@@ -123,28 +123,14 @@ impl PreparedFunction {
     }
 
     /// Prepares a part with an equation for one student's draw of a class
-    /// with variants: `spec` has the drawn `values` among its params, and
-    /// `letters` is the part's equation solved in the drawn letters. The
-    /// letters' solution of the draw's regime is bound to its numbers; a draw
-    /// they do not cover is solved with its numbers ([`Self::prepare`]).
-    /// Either way the reference, its size, points and x(0), x'(0) are those
-    /// of the student's numbers.
-    pub fn prepare_drawn(
-        spec: &FunctionSpec,
-        seed: &[&str],
-        letters: &SolvedInLetters,
-        values: &BTreeMap<String, Expr>,
-    ) -> Result<PreparedFunction, PrepareError> {
-        match Self::bound(spec, seed, letters, values) {
-            Some(prepared) => Ok(prepared),
-            None => Self::prepare(spec, seed),
-        }
-    }
-
-    /// [`Self::prepare_drawn`] when the letters cover the draw, else `None`
-    /// (the draw is then to be solved with its numbers). `spec`'s params are
-    /// not read: the letters have the part's own, and the draw's are
-    /// `values`.
+    /// with variants: `letters` is the part's equation solved in the drawn
+    /// letters, whose solution of the draw's regime is bound to its numbers,
+    /// so that the reference, its size, points and x(0), x'(0) are those of
+    /// the student's numbers. `None` when the letters do not cover the draw,
+    /// which is then solved with its numbers ([`Self::prepare`] with the
+    /// drawn values among the params; `grade::prepare::prepare_part_drawn`
+    /// does both). `spec`'s params are not read: the letters have the part's
+    /// own, and the draw's are `values`.
     pub fn bound(
         spec: &FunctionSpec,
         seed: &[&str],

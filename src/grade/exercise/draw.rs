@@ -197,15 +197,6 @@ pub(super) fn parse_draw(
             line: key_line,
         });
     }
-    if !spec.entries.is_empty() && spec.entries.iter().all(|e| e.source.count().is_none()) {
-        return Err(ExerciseError::InfeasibleDraw {
-            file: ctx.file.to_string(),
-            line,
-            scope: Scope::Draw,
-            key: "value".to_string(),
-            why: "every name of the table is computed (`value = …`), so nothing is drawn; give at least one a range or a choice, e.g. m = { range = [1, 10], step = 0.5 }".to_string(),
-        });
-    }
     if spec.entries.is_empty() {
         return Err(ctx.empty(
             Scope::Draw,
@@ -213,6 +204,15 @@ pub(super) fn parse_draw(
             "draw",
             "a [draw] table needs at least one drawn name, e.g. m = { range = [1, 10], step = 0.5 }",
         ));
+    }
+    if spec.entries.iter().all(|e| e.source.count().is_none()) {
+        return Err(ExerciseError::InfeasibleDraw {
+            file: ctx.file.to_string(),
+            line,
+            scope: Scope::Draw,
+            key: "value".to_string(),
+            why: "every name of the table is computed (`value = …`), so nothing is drawn; give at least one a range or a choice, e.g. m = { range = [1, 10], step = 0.5 }".to_string(),
+        });
     }
     Ok(spec)
 }
