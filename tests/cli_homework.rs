@@ -209,6 +209,59 @@ fn sheets_for_ids_too_long_for_a_file_name() {
 }
 
 #[test]
+fn sheets_never_replace_the_roster_or_an_exercise_file() {
+    // A roster kept in the output directory under a student's name: a sheet
+    // for that student would replace it. Refused before any sheet is written.
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    std::fs::create_dir(&out_dir).unwrap();
+    let roster = out_dir.join("alice.md");
+    let roster_text = "student\nbob\nalice\n";
+    std::fs::write(&roster, roster_text).unwrap();
+    let out = run(&[
+        "exercises",
+        "--exercises",
+        "@homework",
+        "sheets",
+        "--roster",
+        roster.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("alice.md is the input file") && err.contains("nothing was written"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&roster).unwrap(), roster_text);
+    assert!(!out_dir.join("bob.md").exists(), "no sheet was written");
+    // An exercise file named like a sheet, in LaTeX: refused too.
+    let exercise = out_dir.join("bob.tex");
+    std::fs::copy(format!("{HOMEWORK}/hw-p6.toml"), &exercise).unwrap();
+    let roster = dir.path().join("roster.csv");
+    std::fs::write(&roster, "student\nbob\n").unwrap();
+    let out = run(&[
+        "exercises",
+        "--exercises",
+        exercise.to_str().unwrap(),
+        "sheets",
+        "--roster",
+        roster.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "--format",
+        "latex",
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("bob.tex is the input file"));
+    assert_eq!(
+        std::fs::read(&exercise).unwrap(),
+        std::fs::read(format!("{HOMEWORK}/hw-p6.toml")).unwrap()
+    );
+}
+
+#[test]
 fn grade_checks_each_student_against_their_draw() {
     let dir = tempfile::tempdir().unwrap();
     let file = format!("{HOMEWORK}/hw-p6.toml");

@@ -148,6 +148,38 @@ fn out_that_is_an_input_is_refused_and_the_input_untouched() {
 }
 
 #[test]
+fn out_that_is_the_file_behind_standard_input_is_refused() {
+    // `--submissions -` with the submissions file itself as standard input:
+    // replacing it with the report would lose the class's answers.
+    let dir = tempfile::tempdir().unwrap();
+    let subs = dir.path().join("class.csv");
+    fs::write(&subs, CLASS).unwrap();
+    let result = Command::new(BIN)
+        .args(["grade", "--submissions", "-", "--out"])
+        .arg(&subs)
+        .stdin(fs::File::open(&subs).unwrap())
+        .output()
+        .unwrap();
+    assert_eq!(result.status.code(), Some(2));
+    let err = text(&result.stderr);
+    assert!(
+        err.contains("is the input file standard input") && err.contains("nothing was written"),
+        "{err}"
+    );
+    assert_eq!(fs::read_to_string(&subs).unwrap(), CLASS);
+    // Another file as --out is written as usual.
+    let report = dir.path().join("report.csv");
+    let result = Command::new(BIN)
+        .args(["grade", "--submissions", "-", "--out"])
+        .arg(&report)
+        .stdin(fs::File::open(&subs).unwrap())
+        .output()
+        .unwrap();
+    assert_eq!(result.status.code(), Some(0), "{}", text(&result.stderr));
+    assert!(fs::read_to_string(&report).unwrap().contains("TOTAL"));
+}
+
+#[test]
 fn out_that_is_not_a_regular_file_is_written_in_place() {
     use std::os::unix::fs::FileTypeExt;
     let dir = tempfile::tempdir().unwrap();

@@ -1,7 +1,7 @@
 //! `oscillate exercises`: list, show and key (worked solutions of) the
 //! exercises, each student's own version of them, and sheets for a roster.
 
-use super::files::{load_prepared, read, write_atomically};
+use super::files::{exercise_files, load_prepared, read, refuse_inputs, write_atomically};
 use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::Exercise;
 use oscillate::grade::submission::{self, trim_name};
@@ -125,7 +125,8 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
             roster,
             out: dir,
             format,
-        } => sheets(&exercises, &roster, &dir, format, out),
+        } => exercise_files(&args.exercises)
+            .and_then(|files| sheets(&exercises, &files, &roster, &dir, format, out)),
     };
     match result {
         Ok(()) => ExitCode::Success,
@@ -303,8 +304,11 @@ fn plural(n: usize, word: &str) -> String {
     format!("{n} {word}{}", if n == 1 { "" } else { "s" })
 }
 
+/// Writes one sheet per student of the roster to `dir`; `files` are the
+/// exercise files read, which (like the roster) a sheet may never replace.
 fn sheets(
     exercises: &[Exercise],
+    files: &[PathBuf],
     roster_path: &std::path::Path,
     dir: &std::path::Path,
     format: SheetFormat,
@@ -335,6 +339,16 @@ fn sheets(
             if skipped.len() == 1 { "holds" } else { "hold" }
         ));
     }
+    // Checked for every sheet before any is written: a roster or exercise
+    // file kept in the output directory under a student's name is refused,
+    // not replaced by a sheet.
+    let mut inputs = vec![roster_path.to_path_buf()];
+    inputs.extend_from_slice(files);
+    let path_of = |student: &str| dir.join(format!("{}.{extension}", file_stem(student)));
+    for student in &students {
+        let path = path_of(student);
+        refuse_inputs(&path, &inputs, &format!("the sheet {}", path.display()))?;
+    }
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
     let drawers = exercises
         .iter()
@@ -351,8 +365,7 @@ fn sheets(
             SheetFormat::Markdown => render::sheet::markdown(student, &list),
             SheetFormat::Latex => render::sheet::latex(student, &list),
         };
-        let path = dir.join(format!("{}.{extension}", file_stem(student)));
-        write_atomically(&path, text.as_bytes())?;
+        write_atomically(&path_of(student), text.as_bytes())?;
     }
     output.note(&format!(
         "wrote {} ({} each) to {}",

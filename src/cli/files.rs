@@ -308,8 +308,11 @@ impl Destination {
 }
 
 /// Refuses an output path that is one of `inputs` (the same file by device
-/// and inode, however it is spelt or linked).
-pub fn refuse_inputs(out: &Path, inputs: &[PathBuf]) -> Result<(), String> {
+/// and inode, however it is spelt or linked). An input `-` is standard
+/// input, which is compared by what it reads: `grade --submissions - --out
+/// sub.csv < sub.csv` would replace the submissions with their report.
+/// `what` names the output in the message (`--out report.csv`).
+pub fn refuse_inputs(out: &Path, inputs: &[PathBuf], what: &str) -> Result<(), String> {
     let Ok(target) = fs::metadata(out) else {
         // Not there yet: it cannot be an input.
         return Ok(());
@@ -318,11 +321,14 @@ pub fn refuse_inputs(out: &Path, inputs: &[PathBuf]) -> Result<(), String> {
         return Ok(());
     }
     for input in inputs {
-        if fs::metadata(input).is_ok_and(|m| same_file(&m, &target)) {
+        let (read, shown) = if input.as_os_str() == "-" {
+            (Path::new("/dev/stdin"), "standard input".to_string())
+        } else {
+            (input.as_path(), input.display().to_string())
+        };
+        if fs::metadata(read).is_ok_and(|m| same_file(&m, &target)) {
             return Err(format!(
-                "--out {} is the input file {}; write the report somewhere else (nothing was written)",
-                out.display(),
-                input.display()
+                "{what} is the input file {shown}; write it somewhere else (nothing was written)",
             ));
         }
     }

@@ -126,7 +126,7 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
     if let Destination::File(path) = &destination {
         let mut inputs = vec![args.submissions.clone()];
         inputs.extend(exercise_files(&args.exercises)?);
-        refuse_inputs(path, &inputs)?;
+        refuse_inputs(path, &inputs, &format!("--out {}", path.display()))?;
     }
 
     let gradescope = args.format == ReportFormat::Gradescope;
