@@ -816,6 +816,22 @@ fn a_regime_named_in_a_sentence_is_read_with_a_note() {
         "critically dampd",
         "critically damed",
         "overdamped, not underdampd",
+        // Other ways of saying "not overdamped", in words and in signs.
+        "non-overdamped",
+        "non overdamped",
+        "un-overdamped",
+        "anything but overdamped",
+        "opposite of overdamped",
+        "without overdamping",
+        "hardly overdamped",
+        "almost overdamped",
+        "it isn't overdamped",
+        "it isn’t overdamped",
+        "it doesn't overdamp: overdamped is wrong",
+        "!overdamped",
+        "¬overdamped",
+        "~overdamped",
+        "≠ overdamped",
     ] {
         let o = check_regime(typed, &[Regime::Overdamped], None);
         assert!(!o.correct, "{typed}");

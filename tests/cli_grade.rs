@@ -447,6 +447,91 @@ fn grade_gradescope_results_json() {
 }
 
 #[test]
+fn grade_counts_the_last_answer_to_a_part() {
+    // Every regime name for the overdamped c25, then for c0 a right answer
+    // followed by a wrong one: by default the last row of each part counts,
+    // so listing every guess earns what the last guess earns.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(
+        dir.path(),
+        "guesses.csv",
+        "student,exercise,part,answer\n\
+         ann,p3,c25-motion,overdamped\n\
+         ann,p3,c25-motion,undamped\n\
+         ann,p3,c25-motion,underdamped\n\
+         ann,p3,c25-motion,critically damped\n\
+         ann,p3,c0-motion,undamped\n\
+         ann,p3,c0,10cos(t)\n\
+         ann,p3,c0,10sin(t)\n",
+    );
+    let p3 = format!("{EXERCISES}/p3.toml");
+    let (status, out, err) = grade(&["--exercises", &p3, "--submissions", &subs]);
+    assert_eq!(status, 0, "{err}");
+    let rows = records(&out);
+    let of = |part: &str| -> Vec<&Vec<String>> { rows.iter().filter(|r| r[2] == part).collect() };
+    let c25 = of("c25-motion");
+    assert_eq!(c25.len(), 4, "every row is reported");
+    // The first three are replaced (score 0, with the line that counts), the
+    // verdict still shown; the last, wrong, is the one graded.
+    for (row, next) in c25[..3].iter().zip(3..) {
+        assert_eq!((row[3].as_str(), row[7].as_str()), ("0", "replaced"));
+        assert!(
+            row[8].contains(&format!(
+                "not counted: your answer to this part on line {next} replaces this one"
+            )),
+            "{row:?}"
+        );
+    }
+    assert_eq!(
+        c25[0][6], "true",
+        "the replaced right answer is still judged right"
+    );
+    assert_eq!((c25[3][3].as_str(), c25[3][7].as_str()), ("0", "graded"));
+    let c0 = of("c0");
+    assert_eq!(
+        (c0[0][7].as_str(), c0[1][7].as_str()),
+        ("replaced", "graded")
+    );
+    assert_eq!(c0[1][3], "0", "10sin(t) is wrong, and it is the last");
+    let total = rows.iter().find(|r| r[2] == "TOTAL").unwrap();
+    assert_eq!(
+        total[3], "1",
+        "only c0-motion's one answer earns: {total:?}"
+    );
+    // --attempts best counts the best of each part's rows: the guesses pay.
+    let (status, out, err) = grade(&[
+        "--exercises",
+        &p3,
+        "--submissions",
+        &subs,
+        "--attempts",
+        "best",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    let rows = records(&out);
+    assert!(rows.iter().all(|r| r[7] != "replaced"));
+    let total = rows.iter().find(|r| r[2] == "TOTAL").unwrap();
+    assert_eq!(total[3], "4", "c25-motion 1, c0-motion 1, c0 2: {total:?}");
+    // Under the verdict policy a replaced row says so and still gives its verdict.
+    let (_, out, _) = grade(&[
+        "--exercises",
+        &p3,
+        "--submissions",
+        &subs,
+        "--feedback",
+        "verdict",
+    ]);
+    let rows = records(&out);
+    let first = rows.iter().find(|r| r[2] == "c25-motion").unwrap();
+    assert!(
+        first[8].ends_with(
+            "not counted: your answer to this part on line 3 replaces this one | correct"
+        ),
+        "{first:?}"
+    );
+}
+
+#[test]
 fn grade_feedback_policy_for_a_run() {
     // bob ignored the damping in p3 c5: `hint` (the default) names the
     // mistake without α ≈ 0.968246, `full` gives it, `verdict` only says

@@ -654,12 +654,25 @@ fn the_gradebook_has_a_row_per_student_and_a_column_per_exercise() {
                 "p3",
                 "Total"
             ],
-            // The better of ann's two c0 answers counts; p9 is not an
+            // The last of ann's two c0 answers counts; p9 is not an
             // exercise, so not a column.
-            vec!["ann", "", "", "ann", "", "1", "2", "3"],
+            vec!["ann", "", "", "ann", "", "1", "0", "1"],
             vec!["bob", "", "", "bob", "", "0", "2", "2"],
         ]
     );
+    // With --attempts best, the better one.
+    let result = run(&[
+        "grade",
+        "--submissions",
+        &subs,
+        "--format",
+        "gradebook",
+        "--attempts",
+        "best",
+    ]);
+    assert_eq!(result.status.code(), Some(0));
+    let rows = records(&text(&result.stdout));
+    assert_eq!(rows[1], ["ann", "", "", "ann", "", "1", "2", "3"]);
 }
 
 #[test]

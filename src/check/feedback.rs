@@ -532,6 +532,12 @@ pub enum Feedback {
         /// Why.
         reason: String,
     },
+    /// The student answered this part again later, on submissions line
+    /// `line`, and that answer counts instead of this one.
+    Replaced {
+        /// The line of the answer that counts.
+        line: usize,
+    },
 }
 
 /// What an independent check looked at.

@@ -17,16 +17,19 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
     let Some(expected) = accepted.first().copied() else {
         return Outcome::empty();
     };
-    let named = Regime::parse(trimmed);
+    // `!overdamped`, `¬ underdamped`: a sign of negation, like a word of
+    // one, leaves no regime named (and no name to suggest).
+    let negated = trimmed.contains(NEGATION_SIGNS);
+    let named = Regime::parse(trimmed).filter(|_| !negated);
     let among_words = named.is_none();
-    let Some(given) = named.or_else(|| named_among_words(trimmed)) else {
+    let Some(given) = named.or_else(|| named_among_words(trimmed).filter(|_| !negated)) else {
         return Outcome {
             correct: false,
             score: 0.0,
             interpreted: None,
             feedback: vec![Feedback::NotARegime {
                 typed: trimmed.to_string(),
-                suggestion: suggestion(trimmed),
+                suggestion: if negated { None } else { suggestion(trimmed) },
             }],
             checks: vec![Check {
                 kind: CheckKind::Parses,
@@ -85,7 +88,48 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
 /// (`critically dampd` is a typo of the name, not `critically` and another
 /// word): which one is meant is then not for the grader to guess.
 fn named_among_words(text: &str) -> Option<Regime> {
-    const NEGATIONS: [&str; 7] = ["not", "no", "neither", "nor", "never", "isn", "isnt"];
+    // Words that deny or hedge a name next to them (`non-overdamped`,
+    // `anything but overdamped`, `without overdamping`, `almost critically
+    // damped`), contractions as split at their apostrophe (`isn't` is
+    // `isn`, `t`). A hedged answer names no regime: it is not graded as one.
+    const NEGATIONS: [&str; 36] = [
+        "not",
+        "no",
+        "non",
+        "un",
+        "neither",
+        "nor",
+        "never",
+        "none",
+        "nothing",
+        "isn",
+        "isnt",
+        "aren",
+        "arent",
+        "wasn",
+        "wasnt",
+        "doesn",
+        "doesnt",
+        "don",
+        "dont",
+        "won",
+        "wont",
+        "cannot",
+        "without",
+        "but",
+        "except",
+        "opposite",
+        "unlike",
+        "instead",
+        "hardly",
+        "barely",
+        "almost",
+        "nearly",
+        "false",
+        "wrong",
+        "incorrect",
+        "nope",
+    ];
     const NAME_WORDS: [&str; 9] = [
         "undamped",
         "underdamped",
@@ -125,6 +169,9 @@ fn named_among_words(text: &str) -> Option<Regime> {
     let misspelt = |w: &&str| crate::suggest::did_you_mean(w, &NAME_WORDS).is_some();
     named.filter(|_| !others.iter().any(misspelt))
 }
+
+/// Signs of negation: an answer with one of them names no regime.
+const NEGATION_SIGNS: [char; 4] = ['!', '¬', '~', '≠'];
 
 /// How many misspellings [`suggestion`] remembers (each of at most 64
 /// bytes): a class's regime typos are a few hundred texts; past this,

@@ -7,7 +7,7 @@
 
 use super::files::{exercise_files, load_prepared, refuse_inputs, Destination, Lines, OutFile};
 use super::output::{ExitCode, Output};
-use oscillate::grade::batch::{Assignment, Class};
+use oscillate::grade::batch::{Assignment, Attempts, Class};
 use oscillate::grade::report::{self, GradescopeStyle, ReportWriter};
 use oscillate::grade::submission::{self, detect_format, ReadOptions};
 use std::io::{IsTerminal, Write};
@@ -75,6 +75,20 @@ pub struct GradeArgs {
     /// gives them.
     #[arg(long, value_name = "SEED")]
     seed: Option<String>,
+    /// Which answer counts when a student answers one part on several rows:
+    /// last (by line; the earlier rows are reported with status replaced)
+    /// or best (the highest score, which pays for listing guesses).
+    #[arg(long, value_enum, default_value_t = AttemptsArg::Last, value_name = "WHICH")]
+    attempts: AttemptsArg,
+}
+
+/// `--attempts`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AttemptsArg {
+    /// The last answer in the file.
+    Last,
+    /// The best-scored answer.
+    Best,
 }
 
 const GRADE_HELP: &str = "\
@@ -82,7 +96,9 @@ Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; oth
 
 Every submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part of a graded exercise a student left out gets a row too.
 
-CSV columns: student, exercise, part, score (points earned), max_score (points possible), fraction (score / max_score), correct, status (graded, missing, error), feedback (how the answer was read, then the feedback). Then a TOTAL row per student: the points earned and possible over the graded exercises. Text cells that would start like a spreadsheet formula (= + - @ tab CR) are written with a leading ' so a spreadsheet shows them as text.
+CSV columns: student, exercise, part, score (points earned), max_score (points possible), fraction (score / max_score), correct, status (graded, missing, error, replaced), feedback (how the answer was read, then the feedback). Then a TOTAL row per student: the points earned and possible over the graded exercises.
+
+A student who answers one part on several rows is counted once for it: at the last answer in the file (the earlier rows are checked and reported with status replaced and score 0), or with --attempts best at the best-scored one. Text cells that would start like a spreadsheet formula (= + - @ tab CR) are written with a leading ' so a spreadsheet shows them as text.
 
 Gradebook columns: Student, ID, SIS User ID, SIS Login ID, Section (the Canvas layout; Student and SIS Login ID hold the student), one column of points earned per exercise, Total.
 
@@ -153,7 +169,10 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
     } else {
         Assignment::Appearing
     };
-    let plan = class.plan(&assignment)?;
+    let plan = class.plan(&assignment)?.counting(match args.attempts {
+        AttemptsArg::Last => Attempts::Last,
+        AttemptsArg::Best => Attempts::Best,
+    });
     let mut writer = ReportWriter::new(args.format.library(), &plan, GradescopeStyle::default())?;
     if let Some(message) = &problem {
         writer.note(&format!("Your submission could not be read: {message}"));

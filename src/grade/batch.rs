@@ -16,6 +16,11 @@
 //! compiled once (a bounded cache, [`CACHE_LIMIT`]). The order of the rows
 //! is fixed (student, then exercise and part in file order, then line), so
 //! the same input gives the same report.
+//!
+//! A student who answers one part on several rows is counted once for it
+//! ([`Attempts`]): by default at the last answer in the file, the earlier
+//! ones reported with status [`Status::Replaced`]. Counting the best one
+//! instead would pay for listing every guess (all four regime names).
 
 use super::prepare::{PreparedExercise, PreparedPart, Reference};
 use super::submission::{Problem, Row};
@@ -38,6 +43,22 @@ pub enum Status {
     /// The row could not be graded (unreadable, unknown exercise or part,
     /// an exercise outside the assignment).
     Error,
+    /// The answer was checked, but the student answered the same part again
+    /// on a later line, which counts instead ([`Attempts::Last`]): score 0,
+    /// the checked answer's verdict and feedback kept.
+    Replaced,
+}
+
+/// Which of several answers a student gave to one part counts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Attempts {
+    /// The last, by line: a resubmission replaces what came before, and
+    /// the earlier rows are [`Status::Replaced`].
+    #[default]
+    Last,
+    /// The best scored: a resubmission never lowers a grade, but a student
+    /// may list guesses and keep whichever is right.
+    Best,
 }
 
 impl Status {
@@ -47,6 +68,7 @@ impl Status {
             Status::Graded => "graded",
             Status::Missing => "missing",
             Status::Error => "error",
+            Status::Replaced => "replaced",
         }
     }
 }
@@ -353,6 +375,7 @@ impl<'e> Class<'e> {
         let named: Vec<&str> = students.iter().map(|s| &**s).collect();
         let draws = Draws::new(self.exercises, &named, &graded);
         Ok(Plan {
+            attempts: Attempts::default(),
             exercises: self.exercises,
             index: self.index,
             graded,
@@ -387,6 +410,7 @@ fn position(entry: &Entry, bad: &[BadEntry]) -> (u32, u32) {
 
 /// A class ready to grade, in report order.
 pub struct Plan<'e> {
+    attempts: Attempts,
     exercises: &'e [PreparedExercise],
     index: HashMap<&'e str, usize>,
     graded: Vec<bool>,
@@ -428,6 +452,29 @@ impl Cached {
 type Key = (u32, u32, u32, u32);
 
 impl<'e> Plan<'e> {
+    /// Counts `attempts` of several answers to one part (default
+    /// [`Attempts::Last`]).
+    pub fn counting(mut self, attempts: Attempts) -> Plan<'e> {
+        self.attempts = attempts;
+        self
+    }
+
+    /// The line of the answer that replaces entry `k` (the same student's
+    /// next row for the same part, rows being in report order), when the
+    /// last answer counts.
+    fn replaced_by(&self, k: usize) -> Option<usize> {
+        if self.attempts != Attempts::Last {
+            return None;
+        }
+        let (entry, next) = (&self.entries[k], self.entries.get(k + 1)?);
+        let at = position(entry, &self.bad);
+        (entry.student != NONE
+            && next.student == entry.student
+            && at.0 != NONE
+            && position(next, &self.bad) == at)
+            .then_some(next.line)
+    }
+
     /// The exercises loaded.
     pub fn exercises(&self) -> &'e [PreparedExercise] {
         self.exercises
@@ -742,9 +789,17 @@ impl<'e> Plan<'e> {
                 values: values.to_vec(),
             });
         }
+        let replaced = self.replaced_by(k);
+        if let Some(line) = replaced {
+            feedback.insert(0, Feedback::Replaced { line });
+        }
         let mut row = base(Status::Graded, part.points, feedback, part.policy);
-        row.score = outcome.score * part.points;
-        row.fraction = outcome.score;
+        if replaced.is_some() {
+            row.status = Status::Replaced;
+        } else {
+            row.score = outcome.score * part.points;
+            row.fraction = outcome.score;
+        }
         row.correct = outcome.correct;
         row.interpreted = outcome
             .interpreted

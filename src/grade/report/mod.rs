@@ -9,8 +9,10 @@
 //!
 //! Every row and total carries points earned (`score`) and points possible
 //! (`max_score`), and their quotient (`fraction`). A student's total counts
-//! each part once, at the best score among the rows submitted for it (a
-//! resubmission never lowers a grade), over the exercises graded.
+//! each part once, over the exercises graded: at its one row of status
+//! `graded` (the plan marks the others `replaced`, see
+//! [`crate::grade::batch::Attempts`]), or, when several are graded
+//! ([`crate::grade::batch::Attempts::Best`]), at the best of them.
 //!
 //! Renderers return text; the caller writes it. Nothing here does IO.
 

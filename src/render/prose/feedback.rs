@@ -101,11 +101,24 @@ pub fn lines(feedback: &[Feedback], correct: bool, policy: FeedbackPolicy) -> Ve
                     | Feedback::Empty
                     | Feedback::NotSubmitted
                     | Feedback::RowError { .. }
+                    | Feedback::Replaced { .. }
             ) {
                 out.extend(item(f, policy));
             }
         }
-        if out.is_empty() {
+        // A replaced answer still gets its verdict: only a row that was
+        // never checked has nothing more to say.
+        let checked = feedback.iter().all(|f| {
+            !matches!(
+                f,
+                Feedback::Unreadable { .. }
+                    | Feedback::TooComplex { .. }
+                    | Feedback::Empty
+                    | Feedback::NotSubmitted
+                    | Feedback::RowError { .. }
+            )
+        });
+        if checked {
             out.push(Markup::words(if correct {
                 "correct"
             } else {
@@ -130,6 +143,9 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         }
         Feedback::NotSubmitted => "no answer was submitted for this part".to_string(),
         Feedback::RowError { reason } => reason.clone(),
+        Feedback::Replaced { line } => format!(
+            "not counted: your answer to this part on line {line} replaces this one"
+        ),
         Feedback::Unreadable { source, error, .. } => format!(
             "your answer could not be read:\n{}",
             crate::syntax::diagnostic::render(source, error)
