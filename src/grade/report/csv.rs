@@ -6,8 +6,9 @@
 //!   worth; 0 for a row that names no graded part); `fraction`: their
 //!   quotient, 0 to 1.
 //! - `correct`: `true` or `false`; `status`: `graded`, `missing` (no answer
-//!   submitted for the part) or `error` (the row could not be graded: the
-//!   feedback says why).
+//!   submitted for the part), `error` (the row could not be graded: the
+//!   feedback says why) or `replaced` (checked, but a later row answers the
+//!   same part and counts instead; score 0).
 //! - `feedback`: how the answer was read (`read as …`), then the feedback,
 //!   joined with ` | `.
 //!
