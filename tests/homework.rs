@@ -724,6 +724,69 @@ fn each_student_is_graded_against_their_own_numbers() {
     assert!(graded.iter().all(|g| g.status == Status::Graded));
 }
 
+/// The decimal numbers written in `text` (`0.0873`, `9.8`, `120`).
+fn numbers_in(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut current = String::new();
+    for c in text.chars().chain([' ']) {
+        if c.is_ascii_digit() || (c == '.' && !current.is_empty() && !current.contains('.')) {
+            current.push(c);
+        } else if !current.is_empty() {
+            out.push(current.trim_end_matches('.').to_string());
+            current.clear();
+        }
+    }
+    out
+}
+
+#[test]
+fn no_sheet_gives_a_number_answer_away() {
+    // A number part asks for something the sheet must not print: for each
+    // student, every number on their sheet is graded as their answer to
+    // each number part (in the part's unit), and none may be right.
+    let exercises = homework();
+    let prepared: Vec<PreparedExercise> = exercises.iter().map(|e| prepare(e).unwrap()).collect();
+    let mut submitted = Vec::new();
+    for e in &exercises {
+        for s in (1..=20).map(|i| format!("s{i:03}")) {
+            let text = oscillate::render::sheet::text(&sheet(e, &s).unwrap());
+            for p in &e.parts {
+                let PartSpec::Number { unit, .. } = &p.spec else {
+                    continue;
+                };
+                for n in numbers_in(&text) {
+                    let answer = match unit {
+                        Some(u) => format!("{n} {u}"),
+                        None => n,
+                    };
+                    submitted.push((s.clone(), e.id.clone(), p.id.clone(), answer));
+                }
+            }
+        }
+    }
+    assert!(submitted.len() > 1000, "{}", submitted.len());
+    // (Each number is a row of its own, so most rows are replaced by the
+    // next; each is still judged.)
+    let graded = grade(&prepared, &rows(&submitted), &|_| {});
+    let answered: Vec<&Graded> = graded.iter().filter(|g| g.line.is_some()).collect();
+    assert_eq!(answered.len(), submitted.len());
+    assert!(answered
+        .iter()
+        .all(|g| matches!(g.status, Status::Graded | Status::Replaced)));
+    // A whole number can coincide with a number of the statement for some
+    // student (ω = 2 rad/s where the equation has a 2); a statement that
+    // prints the answer does so for every student.
+    let mut given: BTreeMap<(&str, &str), BTreeSet<&str>> = BTreeMap::new();
+    for g in answered.iter().filter(|g| g.correct) {
+        given
+            .entry((&g.exercise, &g.part))
+            .or_default()
+            .insert(&g.student);
+    }
+    let away: Vec<_> = given.iter().filter(|(_, s)| s.len() > 3).collect();
+    assert!(away.is_empty(), "answers printed on the sheets: {away:#?}");
+}
+
 #[test]
 fn parts_share_references_when_their_numbers_agree() {
     let e = load("hw-pendulum");
