@@ -435,6 +435,18 @@ fn number_units_names_and_the_missing_unit_policy() {
     let o = check_number_spec("1,571 ms", &number_spec(1570.8, Some("ms")));
     assert!(o.correct && !decimal(&o), "{:#?}", o.feedback);
     assert!(!decimal(&check_number_spec("1,2,3 s", &s)));
+    // A unit is not joined across a space between letters: `m in` is metres
+    // times inches, a wrong dimension, not minutes; spaces beside signs are
+    // only spaces.
+    let minutes = number_spec(84.32, Some("min"));
+    for answer in ["84.32 m in", "84.32 mi n", "84.32 h r"] {
+        assert!(!check_number_spec(answer, &minutes).correct, "{answer}");
+    }
+    assert!(check_number_spec("84.32  min", &minutes).correct);
+    let g = number_spec(10.07, Some("m/s^2"));
+    for answer in ["10.07 m / s ^ 2", "10.07 m/s ^2", "10.07 m /s^2"] {
+        assert!(check_number_spec(answer, &g).correct, "{answer}");
+    }
     // The x of scientific notation needs a number before it and a power of ten
     // after it.
     for answer in ["1.57 x s", "x 10^3 ms", "1.5708 x 100 ms"] {

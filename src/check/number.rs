@@ -330,10 +330,19 @@ fn strip_unit<'a>(answer: &'a str, unit: Option<&str>) -> (&'a str, bool) {
     // Walk back over the answer's characters until the non-space suffix
     // equals the unit.
     let mut collected = String::new();
+    // A space between two letters parts two words (`84.32 m in` is metres
+    // times inches, not minutes), so it ends the match; spaces next to a
+    // sign (`m / s ^ 2`) do not.
+    let mut spaced = false;
     for (i, c) in trimmed.char_indices().rev() {
         if c.is_whitespace() {
+            spaced = !collected.is_empty();
             continue;
         }
+        if spaced && c.is_alphabetic() && collected.starts_with(char::is_alphabetic) {
+            break;
+        }
+        spaced = false;
         collected.insert(0, c);
         if collected == squeezed_unit {
             // The unit is a word of its own: `s` does not end `seconds`, nor
