@@ -129,6 +129,51 @@ fn check_exit_codes() {
 }
 
 #[test]
+fn check_says_a_nonlinear_equation_was_linearised() {
+    // The pendulum's reference is its small-angle linearisation (8.5.12): the
+    // verdict is about that model, and the feedback says so, and that a large
+    // release angle takes it far from the motion.
+    let out = run(&[
+        "check",
+        "x'' + sin(x) = 0",
+        "--x0",
+        "3",
+        "--v0",
+        "0",
+        "--answer",
+        "3 cos(t)",
+    ]);
+    let stdout = text(&out.stdout);
+    assert!(
+        stdout.contains("checked against its linearisation near 0")
+            && stdout.contains("x(0) = 3 is not small"),
+        "{stdout}"
+    );
+    let out = run(&[
+        "check",
+        "x'' + 9.8 sin(x) = 0",
+        "--x0",
+        "0.1",
+        "--v0",
+        "0",
+        "--answer",
+        "0.1 cos(sqrt(9.8) t)",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code(&out), 0);
+    let v: Value = serde_json::from_str(&text(&out.stdout)).unwrap();
+    let feedback = v["feedback"].to_string();
+    assert!(
+        feedback.contains("linearisation") && !feedback.contains("not small"),
+        "{feedback}"
+    );
+    // A linear equation has no such note.
+    let out = check("10*cos(t)", &[]);
+    assert!(!text(&out.stdout).contains("linearis"));
+}
+
+#[test]
 fn check_json_shape() {
     let out = check("10*exp(-t/4)*cos(sqrt(15)*t/4)", &["--format", "json"]);
     assert_eq!(code(&out), 1);

@@ -497,6 +497,16 @@ fn stiff_roots_are_accurate() {
 #[test]
 fn regimes_of_the_section() {
     check_regime("5x'' + 10x = 0", &[], Regime::Undamped);
+    // b² past the doubles (b > 1.3e154): decided exactly, not taken for the
+    // boundary because b² − a² and b² both overflow to ∞.
+    check_regime("x'' + 1e155x' + x = 0", &[], Regime::Overdamped);
+    check_regime("1e-155x'' + x' + x = 0", &[], Regime::Overdamped);
+    check_regime("1e-155x'' + x' + 1e155x = 0", &[], Regime::Underdamped);
+    check_regime(
+        "1e-155x'' + 2x' + 1e155x = 0",
+        &[],
+        Regime::CriticallyDamped,
+    );
     check_regime("5x'' + 20x' + 10x = 0", &[], Regime::Overdamped);
     check_regime(
         "5x'' + sqrt(200)x' + 10x = 0",

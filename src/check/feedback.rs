@@ -532,6 +532,13 @@ pub enum Feedback {
         /// Why.
         reason: String,
     },
+    /// The equation is nonlinear (the pendulum's sin x): the answer was
+    /// checked against its linearisation near 0, (8.5.12).
+    Linearised {
+        /// x(0), when it is a number far enough from 0 (|x(0)| ≥ 0.5) that
+        /// the linearisation is no longer close to the motion.
+        large_start: Option<f64>,
+    },
     /// The student answered this part again later, on submissions line
     /// `line`, and that answer counts instead of this one.
     Replaced {

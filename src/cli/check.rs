@@ -4,7 +4,7 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{ExitCode, Format, Output};
 use oscillate::check::function::{FunctionSpec, PreparedFunction, DEFAULT_TOLERANCE};
-use oscillate::check::{FeedbackPolicy, Outcome};
+use oscillate::check::{Feedback, FeedbackPolicy, Outcome};
 use oscillate::ode::initial_value_problem;
 use oscillate::render;
 use oscillate::render::error::InputError;
@@ -121,7 +121,7 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
         .collect();
     let spec = FunctionSpec {
         equation: Some(equation.to_string()),
-        x0: Some(x0),
+        x0: Some(x0.clone()),
         v0: Some(v0),
         params: given,
         variables,
@@ -129,10 +129,31 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
         ..FunctionSpec::default()
     };
     let prepared = PreparedFunction::prepare(&spec, &["check", equation])?;
-    Ok(match prepared.read(r.answer) {
+    let mut outcome = match prepared.read(r.answer) {
         Ok(answer) => prepared.check(&answer, &["check", r.answer]),
         Err(e) => e.outcome(r.answer),
-    })
+    };
+    // The reference of a nonlinear equation is its linearisation's: a
+    // verdict of "correct" is about that model, and the student is told.
+    if let Ok(solution) = oscillate::ode::solve_text(equation, None, None, r.params) {
+        if !solution.form.linearised.is_empty() {
+            let start = oscillate::syntax::read_expression(&x0, &Context::open(Mode::Expression))
+                .ok()
+                .and_then(|reading| {
+                    match oscillate::symbolic::eval::evaluate(
+                        &reading.value,
+                        &oscillate::symbolic::eval::Bindings::new(),
+                    ) {
+                        Ok(oscillate::symbolic::eval::Value::Real { value }) => Some(value),
+                        _ => None,
+                    }
+                });
+            outcome.feedback.push(Feedback::Linearised {
+                large_start: start.filter(|v| v.abs() >= 0.5),
+            });
+        }
+    }
+    Ok(outcome)
 }
 
 /// Runs `oscillate check`.

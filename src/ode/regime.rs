@@ -177,7 +177,11 @@ pub fn decide(discriminant: &Expr, b_squared: &Expr, a2: &Expr) -> Decision {
         .unwrap_or(f64::NAN)
         .abs()
         .max(eval_real(a2, &empty).unwrap_or(f64::NAN).abs());
-    let near_boundary = value.abs() <= BOUNDARY_TOLERANCE * scale;
+    // Only where b² − a² and its scale are finite doubles: when b² overflows
+    // (b > 1.3e154, `x'' + 1e155x' + x = 0`) both are ∞ and the test would
+    // call the most overdamped motion critical. The exact sign decides then.
+    let near_boundary =
+        value.is_finite() && scale.is_finite() && value.abs() <= BOUNDARY_TOLERANCE * scale;
     let exact = Surd::from_expr(discriminant).map(|s| s.signum());
     if (has_decimal(discriminant) || has_decimal(b_squared) || has_decimal(a2))
         && near_boundary

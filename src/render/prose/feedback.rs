@@ -102,6 +102,7 @@ pub fn lines(feedback: &[Feedback], correct: bool, policy: FeedbackPolicy) -> Ve
                     | Feedback::NotSubmitted
                     | Feedback::RowError { .. }
                     | Feedback::Replaced { .. }
+                    | Feedback::Linearised { .. }
             ) {
                 out.extend(item(f, policy));
             }
@@ -499,6 +500,16 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             }
             let listed: Vec<String> = values.iter().map(|(n, v)| format!("{n} = {v}")).collect();
             format!("your numbers: {}", listed.join(", "))
+        }
+        Feedback::Linearised { large_start } => {
+            let mut text = "the equation is nonlinear: your answer was checked against its linearisation near 0 (sin x ≈ x, as in (8.5.12)), whose solution is close to the motion only for small amplitudes".to_string();
+            if let Some(x0) = large_start {
+                text.push_str(&format!(
+                    "; x(0) = {} is not small, so the true motion differs: `oscillate simulate` integrates the equation as typed",
+                    short(*x0)
+                ));
+            }
+            text
         }
         Feedback::DependentTerms => "the two terms are not independent (one is a multiple of the other), so not every initial state can be met; for a double root use C1·e^(st) + C2·t·e^(st)".to_string(),
     };
