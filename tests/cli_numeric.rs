@@ -93,6 +93,16 @@ fn period_rejects_bad_input_with_reasons() {
             vec!["period", "--length", "0.5", "--amplitude", "pi/"],
             "needs something",
         ),
+        // Degrees said twice would be converted twice (3° to 0.0009 rad).
+        (
+            vec!["period", "--length", "1", "--amplitude", "3°", "--degrees"],
+            "not both",
+        ),
+        // An empty item of a list is a value lost in typing.
+        (
+            vec!["period", "--length", "1", "--amplitude", "0.1,,0.2"],
+            "item 2 of the list is empty",
+        ),
     ] {
         let (code, _, stderr) = run(&args);
         assert_eq!(code, 2, "{args:?}");
@@ -411,6 +421,37 @@ fn identities_for_one_system_from_rest_and_with_v0() {
         "the first maximum moves"
     );
     assert!(w["note"].as_str().unwrap().contains("still spaced by T"));
+    // Released from rest below equilibrium, t = 0 is a minimum: 5a fails as
+    // stated (exit 1, and the text says FAILS), 5b holds, and a note says why.
+    let (code, stdout, _) = run(&[
+        "identities",
+        "--equation",
+        "5x'' + 5x' + 10x = 0",
+        "--x0",
+        "-2",
+    ]);
+    assert_eq!(code, 1, "{stdout}");
+    assert!(
+        stdout.contains("5a (maxima at t = 0, T, 2T, …) FAILS"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("5b (x1/x2 = e^(cT/(2m))) holds"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("t = 0 is a minimum"), "{stdout}");
+    let (code, stdout, _) = run(&[
+        "identities",
+        "--equation",
+        "5x'' + 5x' + 10x = 0",
+        "--x0",
+        "2",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        stdout.contains("5a (maxima at t = 0, T, 2T, …) holds"),
+        "{stdout}"
+    );
     let (code, _, stderr) = run(&[
         "identities",
         "--equation",

@@ -121,12 +121,16 @@ fn one_system(args: &IdentitiesArgs, equation: &str, out: &mut Output) -> ExitCo
         Ok(r) => r,
         Err(e) => return out.failure(&e.to_string(), args.format),
     };
-    let note = v0_note(&report);
+    let note = v0_note(&report).or_else(|| negative_start_note(&report, x0));
+    let (spacing_holds, ratio_holds) = (
+        report.spacing_error <= TOLERANCE,
+        report.ratio_error <= TOLERANCE,
+    );
     match args.format {
         Format::Json => out.json(&serde_json::json!({
             "identities": [
-                {"id": "5a", "statement": "maxima at t = 0, T, 2T, …", "cases": 1, "max_relative_error": report.spacing_error, "holds": report.spacing_error <= TOLERANCE},
-                {"id": "5b", "statement": "x1/x2 = e^(cT/(2m))", "cases": 1, "max_relative_error": report.ratio_error, "holds": report.ratio_error <= TOLERANCE},
+                {"id": "5a", "statement": "maxima at t = 0, T, 2T, …", "cases": 1, "max_relative_error": report.spacing_error, "holds": spacing_holds},
+                {"id": "5b", "statement": "x1/x2 = e^(cT/(2m))", "cases": 1, "max_relative_error": report.ratio_error, "holds": ratio_holds},
             ],
             "period": report.period,
             "ratio": report.ratio,
@@ -144,9 +148,13 @@ fn one_system(args: &IdentitiesArgs, equation: &str, out: &mut Output) -> ExitCo
                     a.t, a.x, b.t, b.x
                 ));
             }
+            let verdict = |holds: bool| if holds { "holds" } else { "FAILS" };
             text.push_str(&format!(
-                "spacing vs T: worst relative error {:.2e}; ratio vs e^(cT/(2m)): {:.2e}\n",
-                report.spacing_error, report.ratio_error
+                "5a (maxima at t = 0, T, 2T, …) {}: worst relative error {:.2e}\n5b (x1/x2 = e^(cT/(2m))) {}: worst relative error {:.2e}\n",
+                verdict(spacing_holds),
+                report.spacing_error,
+                verdict(ratio_holds),
+                report.ratio_error
             ));
             if let Some(n) = &note {
                 text.push_str(&format!("note: {n}\n"));
@@ -154,7 +162,19 @@ fn one_system(args: &IdentitiesArgs, equation: &str, out: &mut Output) -> ExitCo
             out.print(&text);
         }
     }
-    ExitCode::Success
+    ExitCode::verdict(spacing_holds && ratio_holds)
+}
+
+/// Released from rest below equilibrium, t = 0 is a minimum: the section's
+/// "maxima at t = 0, T, 2T, …" (5a) does not hold as stated, though the
+/// maxima are still spaced by T.
+fn negative_start_note(report: &SystemReport, x0: f64) -> Option<String> {
+    (x0 < 0.0).then(|| {
+        let first = report.maxima.first().map(|m| m.t).unwrap_or(f64::NAN);
+        format!(
+            "x0 < 0: released from rest below equilibrium, t = 0 is a minimum, not a maximum, so 5a fails as stated; the maxima are at t = {first:.6} + nT (half a period later), still spaced by T, with the ratio of 5b. The section's claim assumes x0 > 0"
+        )
+    })
 }
 
 fn v0_note(report: &SystemReport) -> Option<String> {

@@ -14,9 +14,21 @@ pub fn real(what: &str, text: &str) -> Result<f64, String> {
     }
 }
 
-/// A comma-separated list of expressions (`pi/4, pi/6`).
+/// A comma-separated list of expressions (`pi/4, pi/6`). An empty item
+/// between commas (`0.1,,0.2`) is an error, not skipped: it is most likely
+/// a value lost in typing. A trailing comma is allowed.
 pub fn list(what: &str, text: &str) -> Result<Vec<f64>, String> {
-    text.split(',')
+    let items: Vec<&str> = text.trim().trim_end_matches(',').split(',').collect();
+    if items.len() > 1 {
+        if let Some(n) = items.iter().position(|s| s.trim().is_empty()) {
+            return Err(format!(
+                "{what} `{text}`: item {} of the list is empty; separate the values by single commas",
+                n + 1
+            ));
+        }
+    }
+    items
+        .iter()
         .filter(|s| !s.trim().is_empty())
         .map(|item| real(what, item.trim()))
         .collect()

@@ -60,6 +60,13 @@ pub fn reports(
         .map(|g| real("--g", g))
         .transpose()
         .map_err(InputError::Invalid)?;
+    // `3°` is already an angle in degrees (the grammar's π/180): with
+    // --degrees too it would be converted twice, to 0.0009 rad.
+    if degrees && amplitude.contains(oscillate::check::units::is_degree_sign) {
+        return Err(InputError::invalid(format!(
+            "--amplitude `{amplitude}` has a degree sign and --degrees is given too: use one of them (`--amplitude 3 --degrees` or `--amplitude 3°`), not both"
+        )));
+    }
     let amplitudes = list("--amplitude", amplitude).map_err(InputError::Invalid)?;
     if amplitudes.is_empty() {
         return Err(InputError::invalid("--amplitude needs at least one angle"));
