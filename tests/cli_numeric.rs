@@ -523,3 +523,115 @@ fn simulate_reads_initial_values_typed_after_the_equation() {
     assert_eq!(code, 2);
     assert!(err.contains("x(0) is given twice"), "{err}");
 }
+
+#[test]
+fn a_value_for_no_symbol_of_the_equation_is_refused() {
+    let fails = |args: &[&str], needles: &[&str]| {
+        let (code, _, stderr) = run(args);
+        assert_eq!(code, 2, "{args:?}");
+        for needle in needles {
+            assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        }
+    };
+    let stdout = |args: &[&str]| {
+        let (code, stdout, stderr) = run(args);
+        assert_eq!(code, 0, "{args:?}: {stderr}");
+        stdout
+    };
+    // `K` for `k` would be ignored: check would draw k at random, solve would
+    // keep the letter. Every command that takes --param refuses it, naming
+    // the symbols there are and the likely one.
+    let wanted = &[
+        "a value is given for `K`",
+        "did you mean `k`? names are case-sensitive",
+        "its symbols are k, m",
+    ];
+    fails(
+        &[
+            "solve",
+            "m x'' + k x = 0",
+            "--param",
+            "K=10",
+            "--param",
+            "m=1",
+        ],
+        wanted,
+    );
+    fails(
+        &[
+            "check",
+            "m x'' + k x = 0",
+            "--param",
+            "K=10",
+            "--param",
+            "m=1",
+            "--x0",
+            "1",
+            "--v0",
+            "0",
+            "--answer",
+            "cos(sqrt(10) t)",
+        ],
+        wanted,
+    );
+    fails(
+        &[
+            "plot",
+            "m x'' + k x = 0",
+            "--param",
+            "K=10",
+            "--param",
+            "m=1",
+            "--x0",
+            "1",
+            "--v0",
+            "0",
+            "--out",
+            "/dev/null",
+        ],
+        wanted,
+    );
+    fails(
+        &[
+            "simulate",
+            "m x'' + k x = 0",
+            "--param",
+            "K=10",
+            "--param",
+            "m=1",
+            "--x0",
+            "1",
+            "--v0",
+            "0",
+            "--until",
+            "1",
+        ],
+        wanted,
+    );
+    fails(
+        &["solve", "x'' + 4x = 0", "--param", "q=3"],
+        &["`q`", "it has no symbols to give values to"],
+    );
+    // A symbol of the initial values only, typed after the equation or as a
+    // flag, is a symbol all the same.
+    let text = stdout(&[
+        "solve",
+        "x'' + 4x = 0, x(0) = A, x'(0) = 0",
+        "--param",
+        "A=2",
+    ]);
+    assert!(text.contains("2·cos(2·t)"), "{text}");
+    let text = stdout(&[
+        "check",
+        "x'' + 4x = 0",
+        "--x0",
+        "A",
+        "--v0",
+        "0",
+        "--param",
+        "A=1",
+        "--answer",
+        "cos(2t)",
+    ]);
+    assert!(text.contains("verdict:  correct"), "{text}");
+}

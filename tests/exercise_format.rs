@@ -503,6 +503,28 @@ fn function_part_options() {
         &format!("{HEADER}[[part]]\nid = \"x\"\nkind = \"function\"\nanswer = \"t\"\nparams = {{ t = \"1\" }}\n"),
         "bad.toml:7: part \"x\": `params.t` names a symbol `t` that is reserved here: `t` is time and `x` the unknown function",
     );
+    // A param the part never reads (a typo of `k`), in each kind with params.
+    for (kind, keys) in [
+        (
+            "function",
+            "equation = \"x'' + x' + k*x = 0\"\nx0 = \"1\"\nv0 = \"0\"",
+        ),
+        ("regime", "equation = \"x'' + x' + k*x = 0\""),
+        ("roots", "equation = \"x'' + x' + k*x = 0\""),
+        ("general", "equation = \"x'' + x' + k*x = 0\""),
+    ] {
+        let text = format!(
+            "{HEADER}[[part]]\nid = \"x\"\nkind = \"{kind}\"\n{keys}\nparams = {{ K = \"3\" }}\n"
+        );
+        let (_, message) = error(&text);
+        assert!(
+            message.contains("`params.K` names a symbol `K` that the part never reads"),
+            "{kind}: {message}"
+        );
+        // Spelt right, it loads; a param read only by another param's value too.
+        let text = text.replace("K = \"3\"", "k = \"w^2\", w = \"3\"");
+        parse_exercise("good.toml", &text).unwrap_or_else(|e| panic!("{kind}: {e}"));
+    }
 }
 
 #[test]

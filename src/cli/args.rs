@@ -38,3 +38,52 @@ pub fn parse_params(items: &[String]) -> Result<Vec<(String, String)>, String> {
     }
     Ok(out)
 }
+
+/// Refuses a parameter value whose name is no symbol of the equation or its
+/// initial values: `--param K=10` for `m x'' + k x = 0` would otherwise be
+/// ignored, and `k` drawn at random (`check`) or left a letter (`solve`).
+/// What cannot be read is left for the solver to report.
+pub fn refuse_unknown_params(
+    params: &[(String, String)],
+    equation: &str,
+    x0: Option<&str>,
+    v0: Option<&str>,
+) -> Result<(), String> {
+    use oscillate::syntax::{read_equation, read_expression, Context, Mode};
+    if params.is_empty() {
+        return Ok(());
+    }
+    let Ok((equation, [x0, v0])) = oscillate::ode::initial_value_problem(equation, x0, v0) else {
+        return Ok(());
+    };
+    let Ok(reading) = read_equation(equation, &Context::open(Mode::Equation)) else {
+        return Ok(());
+    };
+    let mut symbols = reading.value.lhs.symbols();
+    symbols.extend(reading.value.rhs.symbols());
+    for value in [x0, v0].into_iter().flatten() {
+        match read_expression(value.text, &Context::open(Mode::Expression)) {
+            Ok(r) => symbols.extend(r.value.symbols()),
+            Err(_) => return Ok(()),
+        }
+    }
+    symbols.remove("t");
+    let known: Vec<&str> = symbols.iter().map(String::as_str).collect();
+    for (name, _) in params {
+        if symbols.contains(name) {
+            continue;
+        }
+        let hint = oscillate::suggest::did_you_mean(name, &known)
+            .map(|s| format!(" (did you mean `{s}`? names are case-sensitive)"))
+            .unwrap_or_default();
+        let listed = if known.is_empty() {
+            "it has no symbols to give values to".to_string()
+        } else {
+            format!("its symbols are {}", known.join(", "))
+        };
+        return Err(format!(
+            "a value is given for `{name}`, which is no symbol of the equation or its initial values{hint}; {listed}"
+        ));
+    }
+    Ok(())
+}

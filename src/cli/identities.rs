@@ -77,7 +77,15 @@ fn one_system(args: &IdentitiesArgs, equation: &str, out: &mut Output) -> ExitCo
     let Some(x0_text) = args.system.x0.as_deref() else {
         return out.failure("--equation needs --x0", args.format);
     };
-    let params = match parse_params(&args.system.params) {
+    let params = match parse_params(&args.system.params).and_then(|p| {
+        super::args::refuse_unknown_params(
+            &p,
+            equation,
+            args.system.x0.as_deref(),
+            args.system.v0.as_deref(),
+        )
+        .map(|()| p)
+    }) {
         Ok(p) => p,
         Err(m) => return out.failure(&m, args.format),
     };

@@ -242,6 +242,12 @@ fn plot(args: PlotArgs, sink: &mut Output) -> Result<(), String> {
                 return Err("give the equation and --out".to_string());
             };
             let params = parse_params(&args.params)?;
+            super::args::refuse_unknown_params(
+                &params,
+                &equation,
+                args.x0.as_deref(),
+                args.v0.as_deref(),
+            )?;
             let figure = motion(&MotionRequest {
                 equation: &equation,
                 x0: args.x0.as_deref(),

@@ -75,7 +75,15 @@ pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
             return out.failure($m, errors)
         };
     }
-    let params = match parse_params(&args.params) {
+    let params = match parse_params(&args.params).and_then(|p| {
+        super::args::refuse_unknown_params(
+            &p,
+            &args.equation,
+            args.x0.as_deref(),
+            args.v0.as_deref(),
+        )
+        .map(|()| p)
+    }) {
         Ok(p) => p,
         Err(m) => fail!(&m),
     };

@@ -100,6 +100,7 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
     if let Some(draw) = &draw {
         drawn_names_are_free(&ctx, draw, &parts)?;
     }
+    params_are_used(&ctx, &parts)?;
     let exercise = Exercise {
         id,
         title: title.0,
@@ -120,6 +121,75 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
         crate::grade::variant::Drawer::new(&exercise)?;
     }
     Ok(exercise)
+}
+
+/// Every name a part fixes in `params` is a symbol of what the part reads
+/// (its equation, x0, v0, answer, or another param's value): `params = { K =
+/// "3" }` for an equation in `k` would be silently unused, and `k` left a
+/// letter. Texts that do not read are left to the errors that name them.
+fn params_are_used(ctx: &Ctx<'_>, parts: &[Part]) -> Result<(), ExerciseError> {
+    use crate::syntax::{read_equation, read_expression, Context, Mode};
+    for (index, part) in parts.iter().enumerate() {
+        let (params, equation, others): (_, Option<&String>, Vec<&String>) = match &part.spec {
+            PartSpec::Function {
+                params,
+                equation,
+                x0,
+                v0,
+                answer,
+                ..
+            } => (
+                params,
+                equation.as_ref(),
+                [x0, v0, answer].into_iter().flatten().collect(),
+            ),
+            PartSpec::Regime {
+                params, equation, ..
+            } => (params, equation.as_ref(), Vec::new()),
+            PartSpec::Roots {
+                params, equation, ..
+            } => (params, equation.as_ref(), Vec::new()),
+            PartSpec::General { params, equation } => (params, Some(equation), Vec::new()),
+            _ => continue,
+        };
+        if params.is_empty() {
+            continue;
+        }
+        let mut symbols = std::collections::BTreeSet::new();
+        if let Some(text) = equation {
+            match read_equation(text, &Context::open(Mode::Equation)) {
+                Ok(r) => {
+                    symbols.extend(r.value.lhs.symbols());
+                    symbols.extend(r.value.rhs.symbols());
+                }
+                Err(_) => continue,
+            }
+        }
+        let mut unreadable = false;
+        for text in others.into_iter().chain(params.values()) {
+            match read_expression(text, &Context::open(Mode::Expression)) {
+                Ok(r) => symbols.extend(r.value.symbols()),
+                Err(_) => unreadable = true,
+            }
+        }
+        if unreadable {
+            continue;
+        }
+        if let Some(name) = params.keys().find(|name| !symbols.contains(*name)) {
+            return Err(ExerciseError::BadName {
+                file: ctx.file.to_string(),
+                line: part.line_of("params"),
+                scope: Scope::Part {
+                    index: index + 1,
+                    id: Some(part.id.clone()),
+                },
+                key: format!("params.{name}"),
+                name: name.clone(),
+                why: "the part never reads: it is in none of its equation, x0, v0, answer or other params (names are case-sensitive); fix the name or drop it",
+            });
+        }
+    }
+    Ok(())
 }
 
 /// A drawn name is the part's value of that symbol: a part cannot fix it again
