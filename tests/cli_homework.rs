@@ -636,3 +636,49 @@ fn sheet_file_names_keep_letters_and_clash_case_insensitively() {
         assert!(!dir.path().join("out").exists());
     }
 }
+
+#[test]
+fn a_student_id_in_either_unicode_form_is_one_student() {
+    // `José` with a precomposed é (NFC) and with e and a combining accent
+    // (NFD, as macOS writes it): one student, one draw, one sheet name.
+    let (nfc, nfd) = ("Jos\u{e9}", "Jose\u{301}");
+    let show = |student: &str| {
+        let out = run(&[
+            "exercises",
+            "--exercises",
+            "@homework",
+            "show",
+            "hw-p6",
+            "--student",
+            student,
+        ]);
+        assert_eq!(out.status.code(), Some(0));
+        text(&out.stdout)
+    };
+    assert_eq!(show(nfc), show(nfd));
+    let dir = tempfile::tempdir().unwrap();
+    let out = sheets(dir.path(), &format!("student\n{nfd}\n"), "markdown");
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(dir.path().join("out").join(format!("{nfc}.md")).exists());
+    // Rows in both forms are one student's, graded against one draw.
+    let subs = dir.path().join("subs.csv");
+    std::fs::write(
+        &subs,
+        format!("student,exercise,part,answer\n{nfc},hw-p6,a,1\n{nfd},hw-p6,b,2\n"),
+    )
+    .unwrap();
+    let out = run(&[
+        "grade",
+        "--exercises",
+        &format!("{HOMEWORK}/hw-p6.toml"),
+        "--submissions",
+        subs.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: Value = serde_json::from_str(&text(&out.stdout)).unwrap();
+    let students = v["students"].as_array().unwrap();
+    assert_eq!(students.len(), 1, "{students:?}");
+    assert_eq!(students[0]["student"], nfc);
+}

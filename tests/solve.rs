@@ -155,7 +155,13 @@ fn spellings_read_as_m_c_k() {
     check_form("x'' + 4x = 0", "1", "0", "4");
     check_form("3x'' + 12x = 0", "3", "0", "12");
     check_form("x'' + x' + x = x' - 2x", "1", "0", "3");
-    check_form("0 = 2x'' + x", "-2", "0", "-1");
+    // With x'' on the right, the sides are read the other way round: m, c, k
+    // are the physical constants, not their negatives.
+    check_form("0 = 2x'' + x", "2", "0", "1");
+    check_form("0 = x'' + 4x' + 3x", "1", "4", "3");
+    check_form("-x'' - 4x' - 3x = 0", "1", "4", "3");
+    check_form("0 = -2x'' + x", "2", "0", "-1");
+    check_form("-m*x'' = c*x' + k*x", "m", "c", "k");
 }
 
 #[test]

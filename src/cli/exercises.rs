@@ -111,11 +111,13 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
             Ok(())
         }
         Action::Show { id, student } => find(&exercises, &id).and_then(|e| {
-            out.print_text(&show(e, student.as_deref().map(trim_name))?);
+            let student = student.as_deref().map(trim_name);
+            out.print_text(&show(e, student.as_deref())?);
             Ok(())
         }),
         Action::Key { id, student, plots } => find(&exercises, &id).and_then(|e| {
-            out.print_text(&render::key::key(e, student.as_deref().map(trim_name))?);
+            let student = student.as_deref().map(trim_name);
+            out.print_text(&render::key::key(e, student.as_deref())?);
             match plots {
                 Some(dir) => super::plot::exercise_figures(e, &dir, out),
                 None => Ok(()),
@@ -281,7 +283,7 @@ fn roster(path: &std::path::Path) -> Result<(Vec<String>, Vec<usize>), String> {
             ));
             continue;
         }
-        if let Some((_, first)) = students.iter().find(|(s, _)| s == student) {
+        if let Some((_, first)) = students.iter().find(|(s, _)| *s == *student) {
             problems.push(format!(
                 "{name}: line {line}: student `{student}` is listed twice (first on line {first}); each student gets one sheet"
             ));

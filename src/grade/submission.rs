@@ -527,8 +527,20 @@ pub fn csv_records<I: Iterator<Item = String>>(lines: I) -> Result<Option<Record
 /// leading tab stays visibly odd (`\t=1+1` does not become `=1+1`). Every
 /// command that takes a student id (`grade`, `exercises show`, `key` and
 /// `sheets`) trims it with this, so they all draw the same numbers.
-pub fn trim_name(name: &str) -> &str {
-    name.trim_matches(' ')
+///
+/// A name is also put in Unicode's composed form (NFC): `José` with a
+/// precomposed é and with e + a combining accent (NFD, as macOS writes file
+/// names and some exports write text) look the same and are the same
+/// student, with the same draw and the same sheet. ASCII names, nearly all,
+/// are returned as they are.
+pub fn trim_name(name: &str) -> std::borrow::Cow<'_, str> {
+    use unicode_normalization::UnicodeNormalization;
+    let trimmed = name.trim_matches(' ');
+    if trimmed.is_ascii() || unicode_normalization::is_nfc(trimmed) {
+        std::borrow::Cow::Borrowed(trimmed)
+    } else {
+        std::borrow::Cow::Owned(trimmed.nfc().collect())
+    }
 }
 
 fn csv_header<I: Iterator<Item = String>>(

@@ -145,6 +145,12 @@ fn with_placeholder(e: &Expr, name: &str) -> Expr {
 /// Reads `equation` as a linear (or linearisable) second-order equation with
 /// constant coefficients, homogeneous, in one unknown function of `t`.
 pub fn linear_form(equation: &Equation) -> Result<LinearForm, OdeError> {
+    read_form(equation, false)
+}
+
+/// [`linear_form`], the sides read the other way round once already when
+/// `flipped`.
+fn read_form(equation: &Equation, flipped: bool) -> Result<LinearForm, OdeError> {
     let mut names = BTreeSet::new();
     unknowns(&equation.lhs, &mut names);
     unknowns(&equation.rhs, &mut names);
@@ -192,6 +198,19 @@ pub fn linear_form(equation: &Equation) -> Result<LinearForm, OdeError> {
         linearised.push((original, coefficient));
     }
     let m = simplify(&Expr::add(parts.coefficients[2].clone()));
+    // Written with x'' on the right (`0 = x'' + 4x' + 3x`, `k x = -m x''` is
+    // already fine), the left minus the right has a negative mass: read the
+    // sides the other way round, so m, c, k are the physical constants.
+    if !flipped && crate::symbolic::print::is_negative_term(&m) {
+        return read_form(
+            &Equation {
+                lhs: equation.rhs.clone(),
+                rhs: equation.lhs.clone(),
+                ..equation.clone()
+            },
+            true,
+        );
+    }
     let c = simplify(&Expr::add(parts.coefficients[1].clone()));
     let k = simplify(&Expr::add(k_terms));
     let free = simplify(&Expr::add(free_terms));

@@ -156,6 +156,8 @@ pub enum StepKind {
     },
     /// The regime, from c² against 4mk.
     Regime {
+        /// The letters b and a are written in.
+        notation: Notation,
         /// c².
         c_squared: Quantity,
         /// 4mk.
@@ -464,6 +466,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
         .collect();
     steps.push(step(
         StepKind::Regime {
+            notation: notation.clone(),
             c_squared: Quantity::of(&q.c_squared),
             four_mk: Quantity::of(&q.four_mk),
             regime: solution.regime,

@@ -277,6 +277,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
             roots,
         } => roots_paragraph(notation, *damped, b, discriminant, roots, cites),
         StepKind::Regime {
+            notation,
             c_squared,
             four_mk,
             regime,
@@ -285,6 +286,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
             notes,
             ..
         } => regime_paragraph(
+            &letters(notation),
             c_squared,
             four_mk,
             *regime,
@@ -816,6 +818,7 @@ fn shown(roots: &RootsShown) -> Option<Formula> {
 
 #[allow(clippy::too_many_arguments)]
 fn regime_paragraph(
+    l: &Letters,
     c_squared: &Quantity,
     four_mk: &Quantity,
     regime: Option<Regime>,
@@ -834,10 +837,7 @@ fn regime_paragraph(
         return Paragraph {
             title: Markup::words("Regime"),
             body: Markup::words("The sign of ")
-                .math(Expr::minus(
-                    Expr::pow(sym("b"), int(2)),
-                    Expr::pow(sym("a"), int(2)),
-                ))
+                .math(Expr::minus(Expr::pow(l.b.clone(), int(2)), l.a2.clone()))
                 .text(", that is of ")
                 .math(Expr::minus(c2.clone(), mk.clone()))
                 .text(", depends on the coefficients: see the cases."),
@@ -861,7 +861,8 @@ fn regime_paragraph(
         body = body
             .text("There is no damping (")
             .math(Formula::eq(sym("c"), int(0)))
-            .text("), so the motion is undamped: roots ±ia, the motion oscillates forever");
+            .text("), so the motion is undamped: ")
+            .then(roots_words(l, Regime::Undamped));
         display = Formula::eq(sym("c"), int(0))
             .then(Rel::Implies, Formula::Words(regime.words().to_string()));
         if let Some(p) = period {
@@ -870,7 +871,7 @@ fn regime_paragraph(
                 .math(
                     Formula::eq(
                         sym("T"),
-                        Expr::div(Expr::times(int(2), Expr::pi()), sym("a")),
+                        Expr::div(Expr::times(int(2), Expr::pi()), l.a.clone()),
                     )
                     .then(p.rel, p.value.clone()),
                 )
@@ -878,10 +879,7 @@ fn regime_paragraph(
         }
     } else if oscillator {
         body = body
-            .math(Expr::minus(
-                Expr::pow(sym("b"), int(2)),
-                Expr::pow(sym("a"), int(2)),
-            ))
+            .math(Expr::minus(Expr::pow(l.b.clone(), int(2)), l.a2.clone()))
             .text(" = ")
             .math(Expr::minus(
                 Expr::div(c2.clone(), Expr::times(int(4), Expr::pow(sym("m"), int(2)))),
@@ -896,14 +894,7 @@ fn regime_paragraph(
             .text(", so the motion is ")
             .text(regime.words())
             .text(": ")
-            .text(match regime {
-                Regime::Undamped => "roots ±ia, the motion oscillates forever",
-                Regime::Underdamped => {
-                    "complex roots −b ± iα, an oscillation whose amplitude decays"
-                }
-                Regime::CriticallyDamped => "one double root −b = −c/(2m), no oscillation",
-                Regime::Overdamped => "distinct real roots s1 < s2 < 0, no oscillation",
-            });
+            .then(roots_words(l, regime));
         display = against.then(
             Rel::Implies,
             Formula::List(vec![relation, Formula::Words(regime.words().to_string())]),
@@ -923,6 +914,39 @@ fn regime_paragraph(
         title: Markup::words("Regime"),
         body,
         display,
+    }
+}
+
+/// What the roots of `regime` are, in the notation's letters: the section's
+/// words as they are (`roots ±ia`), or with the equation's own letters
+/// replaced (`roots ±iω0` where the equation has a b of its own).
+fn roots_words(l: &Letters, regime: Regime) -> Markup {
+    if l.b == sym("b") && l.a == sym("a") && l.alpha == sym("α") {
+        return Markup::words(match regime {
+            Regime::Undamped => "roots ±ia, the motion oscillates forever",
+            Regime::Underdamped => "complex roots −b ± iα, an oscillation whose amplitude decays",
+            Regime::CriticallyDamped => "one double root −b = −c/(2m), no oscillation",
+            Regime::Overdamped => "distinct real roots s1 < s2 < 0, no oscillation",
+        });
+    }
+    match regime {
+        Regime::Undamped => Markup::words("roots ")
+            .math(Formula::Seq(vec![
+                Formula::Words("±".to_string()),
+                Formula::Expr(Expr::times(sym("i"), l.a.clone())),
+            ]))
+            .text(", the motion oscillates forever"),
+        Regime::Underdamped => Markup::words("complex roots ")
+            .math(Formula::Seq(vec![
+                Formula::Expr(Expr::neg(l.b.clone())),
+                Formula::Words("±".to_string()),
+                Formula::Expr(Expr::times(sym("i"), l.alpha.clone())),
+            ]))
+            .text(", an oscillation whose amplitude decays"),
+        Regime::CriticallyDamped => Markup::words("one double root ")
+            .math(Formula::eq(Expr::neg(l.b.clone()), Expr::neg(c_over_2m())))
+            .text(", no oscillation"),
+        Regime::Overdamped => Markup::words("distinct real roots s1 < s2 < 0, no oscillation"),
     }
 }
 
