@@ -181,6 +181,24 @@ fn roots_mistakes_are_named() {
     let r = PreparedRoots::from_answer("-2 ± sqrt(2)", 1e-3).unwrap();
     assert!(r.check("-0.5858, -3.4142").correct);
     assert!(PreparedRoots::from_answer("-1, -2, -3", 1e-3).is_err());
+    // A reference's roots are those of a real equation: two reals or a
+    // conjugate pair (to the tolerance, for typed decimals).
+    for bad in ["1 + i", "1 + i, 2 - i", "i, i", "1, 2i"] {
+        let e = PreparedRoots::from_answer(bad, 1e-3).unwrap_err();
+        assert!(
+            e.to_string().contains("not those of a real equation"),
+            "{bad}: {e}"
+        );
+    }
+    for good in [
+        "1 ± i",
+        "-0.5 + 1.32288i, -0.5 - 1.32289i",
+        "2",
+        "1, 3",
+        "±2i",
+    ] {
+        PreparedRoots::from_answer(good, 1e-3).unwrap_or_else(|e| panic!("{good}: {e}"));
+    }
 }
 
 // ---- equations ----------------------------------------------------------------------------

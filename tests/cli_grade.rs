@@ -577,6 +577,53 @@ fn grade_counts_the_last_answer_to_a_part() {
 }
 
 #[test]
+fn grade_refuses_what_cannot_be_told_apart() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // A JSON line with a key twice: serde keeps the last value, which may
+    // not be the one meant. An error row at its part, nothing lost.
+    let subs = write(
+        dir.path(),
+        "twice.jsonl",
+        "{\"student\":\"a\",\"exercise\":\"p1\",\"part\":\"g\",\"answer\":\"10.07\",\"answer\":\"0\"}\n",
+    );
+    let (status, out, err) = grade(&["--submissions", &subs]);
+    assert_eq!(status, 0, "{err}");
+    let rows = records(&out);
+    assert_eq!(rows.len(), 2, "{rows:?}");
+    assert_eq!(rows[0][..3], ["a", "p1", "g"]);
+    assert_eq!(rows[0][7], "error");
+    assert!(
+        rows[0][8].contains("gives the key `answer` twice"),
+        "{rows:?}"
+    );
+    // A CSV header with a column named twice is the command's error.
+    let subs = write(
+        dir.path(),
+        "twice.csv",
+        "student,exercise,part,answer,Student\na,p1,g,10.07,b\n",
+    );
+    let (status, out, err) = grade(&["--submissions", &subs]);
+    assert_eq!(status, 2);
+    assert!(out.is_empty());
+    assert!(
+        err.contains("names `student` twice (columns 1 and 5)"),
+        "{err}"
+    );
+    // An empty --student for a student's version.
+    let out = run(&[
+        "exercises",
+        "--exercises",
+        "@homework",
+        "key",
+        "hw-p6",
+        "--student",
+        " ",
+    ]);
+    assert_eq!(code(&out), 2);
+    assert!(text(&out.stderr).contains("--student is empty"));
+}
+
+#[test]
 fn grade_feedback_policy_for_a_run() {
     // bob ignored the damping in p3 c5: `hint` (the default) names the
     // mistake without α ≈ 0.968246, `full` gives it, `verdict` only says

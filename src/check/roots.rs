@@ -130,14 +130,34 @@ impl PreparedRoots {
                 PrepareError::Invalid(format!("the reference roots are too complex: {reason:?}"))
             }
         })?;
-        match items.as_slice() {
-            [a] => Ok(PreparedRoots::new([a.value, a.value], tolerance)),
-            [a, b] => Ok(PreparedRoots::new([a.value, b.value], tolerance)),
-            _ => Err(PrepareError::Invalid(format!(
-                "list the two roots (or a double root once); `{text}` has {}",
-                items.len()
-            ))),
+        let roots = match items.as_slice() {
+            [a] => [a.value, a.value],
+            [a, b] => [a.value, b.value],
+            _ => {
+                return Err(PrepareError::Invalid(format!(
+                    "list the two roots (or a double root once); `{text}` has {}",
+                    items.len()
+                )))
+            }
+        };
+        // The characteristic roots of m x'' + c x' + k x = 0 with real m, c,
+        // k are two reals or a conjugate pair: `1 + i` alone, or `1 + i, 2 - i`,
+        // is no such equation's, and no student could be right.
+        // (Within the part's tolerance, as an instructor may type decimals.)
+        let [a, b] = roots;
+        let within = if tolerance > 0.0 {
+            tolerance
+        } else {
+            DEFAULT_TOLERANCE
+        } * a.norm().max(b.norm());
+        let real = |z: Complex64| z.im.abs() <= within;
+        let conjugates = (a - b.conj()).norm() <= within;
+        if !(real(a) && real(b)) && !conjugates {
+            return Err(PrepareError::Invalid(format!(
+                "the roots `{text}` are not those of a real equation: they are two real numbers or a conjugate pair p ± qi (give both, as `-1/2 ± (sqrt(7)/2)i`)"
+            )));
         }
+        Ok(PreparedRoots::new(roots, tolerance))
     }
 
     /// The roots given outright.

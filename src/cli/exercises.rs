@@ -111,12 +111,12 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
             Ok(())
         }
         Action::Show { id, student } => find(&exercises, &id).and_then(|e| {
-            let student = student.as_deref().map(trim_name);
+            let student = student_id(student.as_deref())?;
             out.print_text(&show(e, student.as_deref())?);
             Ok(())
         }),
         Action::Key { id, student, plots } => find(&exercises, &id).and_then(|e| {
-            let student = student.as_deref().map(trim_name);
+            let student = student_id(student.as_deref())?;
             out.print_text(&render::key::key(e, student.as_deref())?);
             match plots {
                 Some(dir) => super::plot::exercise_figures(e, &dir, out),
@@ -299,6 +299,18 @@ fn roster(path: &std::path::Path) -> Result<(Vec<String>, Vec<usize>), String> {
             "{n} lines of the roster cannot be used; no sheets were written:\n{}",
             problems.join("\n")
         )),
+    }
+}
+
+/// `--student` as every command reads it ([`trim_name`]); an id that is
+/// empty once trimmed is refused, as `grade` refuses a row without one.
+fn student_id(student: Option<&str>) -> Result<Option<std::borrow::Cow<'_, str>>, String> {
+    match student.map(trim_name) {
+        Some(s) if s.is_empty() => Err(
+            "--student is empty: give the student id whose version to show (as in the submissions' `student` column)"
+                .to_string(),
+        ),
+        other => Ok(other),
     }
 }
 

@@ -224,6 +224,11 @@ pub enum Problem {
         /// Keys that are absent or not a string, number or boolean.
         missing: Vec<Column>,
     },
+    /// A JSON object that gives a key twice.
+    RepeatedKey {
+        /// The key.
+        key: String,
+    },
 }
 
 fn list(columns: &[Column], last: &str) -> String {
@@ -267,6 +272,11 @@ impl fmt::Display for Problem {
             }
             Problem::NotJson { message } => write!(f, "is not valid JSON: {message}"),
             Problem::NotObject => write!(f, "is not a JSON object"),
+            Problem::RepeatedKey { key } => write!(
+                f,
+                "gives the key `{}` twice; which value was meant cannot be known, so the line is not graded",
+                key.escape_debug()
+            ),
             Problem::MissingKeys { missing } => write!(
                 f,
                 "lacks {} (each line needs student, exercise, part and answer as strings)",
@@ -552,6 +562,18 @@ fn csv_header<I: Iterator<Item = String>>(
     };
     let mut found = [None; 4];
     for (slot, column) in found.iter_mut().zip(Column::ALL) {
+        let named: Vec<usize> = names
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| n.trim().eq_ignore_ascii_case(column.name()))
+            .map(|(i, _)| i + 1)
+            .collect();
+        if let [first, second, ..] = named[..] {
+            return Err(format!(
+                "the CSV header names `{}` twice (columns {first} and {second}); which one is meant cannot be known: rename or delete one",
+                column.name()
+            ));
+        }
         *slot = column.position(names.iter().map(String::as_str));
         let optional = column == Column::Student && options.student.is_some();
         if slot.is_none() && !optional {
@@ -843,6 +865,42 @@ impl Scanner {
     }
 }
 
+/// The first key that an object line gives twice (`{"answer": "10.07",
+/// "answer": "0"}`): serde_json's map keeps the last, silently, and which
+/// one the student meant cannot be known.
+fn repeated_key(raw: &str) -> Option<String> {
+    struct Repeated(Option<String>);
+    impl<'de> serde::Deserialize<'de> for Repeated {
+        fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct Visit;
+            impl<'de> serde::de::Visitor<'de> for Visit {
+                type Value = Repeated;
+                fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                    f.write_str("a JSON object")
+                }
+                fn visit_map<A: serde::de::MapAccess<'de>>(
+                    self,
+                    mut map: A,
+                ) -> Result<Repeated, A::Error> {
+                    let mut seen: Vec<String> = Vec::new();
+                    let mut repeated = None;
+                    while let Some(key) = map.next_key::<String>()? {
+                        map.next_value::<serde::de::IgnoredAny>()?;
+                        if repeated.is_none() && seen.contains(&key) {
+                            repeated = Some(key);
+                        } else {
+                            seen.push(key);
+                        }
+                    }
+                    Ok(Repeated(repeated))
+                }
+            }
+            d.deserialize_map(Visit)
+        }
+    }
+    serde_json::from_str::<Repeated>(raw).ok().and_then(|r| r.0)
+}
+
 fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
     let bad = |problem| {
         let mut bad = BadRow::new(problem);
@@ -882,6 +940,18 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
                 .filter(|(_, v)| v.as_deref() == Some(""))
                 .map(|(c, _)| c)
                 .collect();
+            // Located, so the part it answers is not also reported missing.
+            if let Some(key) = repeated_key(raw) {
+                return Row {
+                    line,
+                    content: Err(BadRow {
+                        problem: Problem::RepeatedKey { key },
+                        student: who.filter(|s| !s.is_empty()),
+                        exercise: exercise.filter(|s| !s.is_empty()),
+                        part: part.filter(|s| !s.is_empty()),
+                    }),
+                };
+            }
             match (who, exercise, part, answer) {
                 (Some(student), Some(exercise), Some(part), Some(answer)) if empty.is_empty() => {
                     Ok(Submission {

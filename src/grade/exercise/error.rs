@@ -363,7 +363,7 @@ pub enum ExerciseError {
     },
     /// No draw satisfies the `[draw]` table's `require`, or none gives its computed
     /// values finite values.
-    #[error("{file}:{line}: {scope}no draw is possible: {why}")]
+    #[error("{file}:{line}: {scope}no draw was found: {why}")]
     InfeasibleDraw {
         /// The source name.
         file: String,

@@ -417,6 +417,10 @@ impl Drawer {
                     if names.len() == 1 { "" } else { "s" },
                     names.join(", ")
                 )
+            } else if tried.starts_with("none of") {
+                // Sampled, not searched: a satisfying combination may exist,
+                // but too rarely for students' draws to find it.
+                format!("`require` held for none of the combinations tried ({tried}); it is met too rarely, if at all, for students to be drawn from it: loosen the condition or narrow the ranges to where it holds")
             } else {
                 format!("no combination of the drawn values satisfies `require` ({tried}); loosen the condition or widen the ranges")
             };
