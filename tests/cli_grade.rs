@@ -174,6 +174,30 @@ fn check_says_a_nonlinear_equation_was_linearised() {
 }
 
 #[test]
+fn check_says_i_is_not_the_imaginary_unit_in_x_of_t() {
+    let out = run(&[
+        "check",
+        "x'' + x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--answer",
+        "(e^(i t)+e^(-i t))/2",
+    ]);
+    assert_eq!(code(&out), 1);
+    let stdout = text(&out.stdout);
+    assert!(
+        stdout.contains("`i` is not the imaginary unit here")
+            && stdout.contains("e^(i·t) + e^(−i·t) is 2·cos(t)"),
+        "{stdout}"
+    );
+    // A longer unknown name is still an unknown name.
+    let out = check("ij", &[]);
+    assert!(text(&out.stdout).contains("unknown name `ij`"));
+}
+
+#[test]
 fn check_json_shape() {
     let out = check("10*exp(-t/4)*cos(sqrt(15)*t/4)", &["--format", "json"]);
     assert_eq!(code(&out), 1);

@@ -125,6 +125,13 @@ pub enum ParseErrorKind {
         /// The names that are known here.
         known: Vec<String>,
     },
+    /// `i` or `j` where only real quantities are read (x(t), a number): the
+    /// imaginary unit is read only in roots.
+    #[error("`{name}` is not the imaginary unit here: the answer is a real quantity, written with real functions; by Euler's formula e^(i·t) + e^(−i·t) is 2·cos(t) and e^(i·t) − e^(−i·t) is 2i·sin(t)")]
+    ImaginaryUnit {
+        /// `i` or `j`.
+        name: String,
+    },
     /// A known function written without an argument.
     #[error("`{function}` needs an argument, as in `{function}(t)`")]
     MissingArgument {

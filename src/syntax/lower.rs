@@ -728,6 +728,14 @@ impl<'c> Lowerer<'c> {
             .chain(self.ctx.known.iter().cloned())
             .collect();
         let suggestion = suggest(name, &known).or_else(|| self.function_suffix(name));
+        if matches!(name, "i" | "j") && suggestion.is_none() {
+            return Err(ParseError::new(
+                ParseErrorKind::ImaginaryUnit {
+                    name: name.to_string(),
+                },
+                span,
+            ));
+        }
         Err(ParseError::new(
             ParseErrorKind::UnknownName {
                 name: name.to_string(),
