@@ -198,6 +198,39 @@ fn check_says_i_is_not_the_imaginary_unit_in_x_of_t() {
 }
 
 #[test]
+fn check_names_an_answer_right_only_up_to_sign() {
+    // |x(t)| solves the equation between the zeros of x, where the checks
+    // look, but is not the solution: no "rounded too far" for it.
+    for (equation, v0, answer) in [
+        ("x'' + 4x = 0", "0", "sqrt(cos(2t)^2)"),
+        ("x'' + 2x' + 5x = 0", "1", "abs(e^(-t)(cos 2t + sin 2t))"),
+    ] {
+        let out = run(&[
+            "check", equation, "--x0", "1", "--v0", v0, "--answer", answer,
+        ]);
+        assert_eq!(code(&out), 1);
+        let stdout = text(&out.stdout);
+        assert!(
+            stdout.contains("the opposite sign where the solution is negative"),
+            "{stdout}"
+        );
+        assert!(!stdout.contains("rounded too far"), "{stdout}");
+    }
+    // The wrong sign everywhere is its own mistake.
+    let out = run(&[
+        "check",
+        "x'' + 4x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--answer",
+        "-cos(2t)",
+    ]);
+    assert!(!text(&out.stdout).contains("opposite sign where"));
+}
+
+#[test]
 fn check_json_shape() {
     let out = check("10*exp(-t/4)*cos(sqrt(15)*t/4)", &["--format", "json"]);
     assert_eq!(code(&out), 1);

@@ -532,6 +532,15 @@ pub enum Feedback {
         /// Why.
         reason: String,
     },
+    /// The answer is the solution up to sign (|x(t)|, sqrt(x(t)²)): right in
+    /// size, of the wrong sign where the solution is negative, with corners
+    /// at its zeros.
+    SignFlips {
+        /// The first sampled time it is off.
+        from: f64,
+        /// The drawn values, if any.
+        values: Values,
+    },
     /// The equation is nonlinear (the pendulum's sin x): the answer was
     /// checked against its linearisation near 0, (8.5.12).
     Linearised {

@@ -130,6 +130,16 @@ impl PreparedFunction {
                 // The undefined values already explain the failure; a list of
                 // mismatches with NaN in it would only add noise.
                 None if sample.undefined().is_some() => {}
+                // The solution's size everywhere, but its sign flipped where it
+                // is negative: |x(t)| or sqrt(x(t)²). Each piece solves the
+                // equation between the zeros, where the checks look, but the
+                // corners at the zeros do not.
+                None if x0_ok && v0_ok && sample.sign_flips(scale, tol) => {
+                    feedback.push(Feedback::SignFlips {
+                        from: sample.first_off(scale, tol),
+                        values: drawn,
+                    });
+                }
                 // Right at the start and a solution of the equation to the
                 // tolerance, yet off later: rounded numbers whose small error
                 // grows with time (a frequency's error turns into phase).
@@ -239,6 +249,20 @@ impl Sample {
             .map(|(t, _)| *t)
             .fold(f64::INFINITY, f64::min)
             .min(self.times.iter().copied().fold(0.0, f64::max))
+    }
+
+    /// Whether the answer is the reference up to sign at every point, to
+    /// `tol` of the motion's size, and is off it (of the other sign) at some
+    /// where the reference is not small: |x(t)| for x(t).
+    fn sign_flips(&self, scale: f64, tol: f64) -> bool {
+        let mut flipped = false;
+        for (y, r) in self.values.iter().zip(&self.reference) {
+            if !((y.abs() - r.abs()).abs() <= tol * scale) {
+                return false;
+            }
+            flipped |= (y - r).abs() > tol * scale;
+        }
+        flipped
     }
 
     /// Whether the answer agrees with the reference at every point, to

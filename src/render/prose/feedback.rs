@@ -501,6 +501,11 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             let listed: Vec<String> = values.iter().map(|(n, v)| format!("{n} = {v}")).collect();
             format!("your numbers: {}", listed.join(", "))
         }
+        Feedback::SignFlips { from, values } => format!(
+            "not the solution{}: your answer has the solution's size everywhere but the opposite sign where the solution is negative (from about t = {}), as |x| or sqrt(x²) of it would; such a function has corners where the solution crosses 0 and solves the equation only between them: drop the absolute value or the square root of a square",
+            with_values(values, "with"),
+            short(*from)
+        ),
         Feedback::Linearised { large_start } => {
             let mut text = "the equation is nonlinear: your answer was checked against its linearisation near 0 (sin x ≈ x, as in (8.5.12)), whose solution is close to the motion only for small amplitudes".to_string();
             if let Some(x0) = large_start {
