@@ -455,6 +455,34 @@ fn identities_for_one_system_from_rest_and_with_v0() {
     let (code, _, stderr) = run(&[
         "identities",
         "--equation",
+        "x'' + 2x' + 5x = 0",
+        "--x0",
+        "0",
+        "--v0",
+        "0",
+    ]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("stays at rest"), "{stderr}");
+    let (code, _, stderr) = run(&[
+        "check",
+        "x'' + x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--answer",
+        "cos(t)",
+        "--tolerance",
+        "-1",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("--tolerance must be a positive number"),
+        "{stderr}"
+    );
+    let (code, _, stderr) = run(&[
+        "identities",
+        "--equation",
         "5x'' + 20x' + 10x = 0",
         "--x0",
         "2",

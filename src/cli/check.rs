@@ -31,7 +31,7 @@ pub struct CheckArgs {
     #[command(flatten)]
     system: SystemArgs,
     /// Tolerance relative to the size of the motion.
-    #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
+    #[arg(long, default_value_t = DEFAULT_TOLERANCE, allow_negative_numbers = true)]
     tolerance: f64,
     /// How much feedback to show: verdict (right or wrong), hint (the
     /// mistake named, without the reference's values) or full.

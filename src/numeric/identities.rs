@@ -86,6 +86,9 @@ pub enum IdentityError {
     /// Too few maxima were found.
     #[error("found only {0} maxima; expected at least 3")]
     TooFewMaxima(usize),
+    /// Released at rest at equilibrium: x ≡ 0 has no maxima.
+    #[error("x0 = 0 and v0 = 0: the mass stays at rest at equilibrium (x(t) = 0), which has no maxima to check; give a nonzero x0")]
+    AtRest,
 }
 
 fn number(v: f64) -> Expr {
@@ -105,6 +108,9 @@ pub fn check_system(
 ) -> Result<SystemReport, IdentityError> {
     // Work with exactly the values the exact solve sees.
     let [m, c, k, x0, v0] = [m, c, k, x0, v0].map(|v| (v * 1e12).round() / 1e12);
+    if x0 == 0.0 && v0 == 0.0 {
+        return Err(IdentityError::AtRest);
+    }
     let equation = read_equation("m*x'' + c*x' + k*x = 0", &Context::open(Mode::Equation))
         .map_err(|e| IdentityError::Solve(e.to_string()))?
         .value;

@@ -163,7 +163,7 @@ pub enum IntegrateError {
         t: f64,
     },
     /// The solver needed more than [`MAX_STEPS_PER_SEGMENT`] steps between two outputs.
-    #[error("the solver needed more than {steps} steps and stopped at t = {t}; the solution is probably blowing up there, or use a shorter time span")]
+    #[error("the solver needed more than {steps} steps between two outputs and stopped at t = {t}: the span between outputs is too long for the steps it needs (ask for a shorter --until, or more output rows with a smaller --step), or the solution changes too fast there (it may be blowing up)")]
     StepLimit {
         /// Time reached.
         t: f64,
