@@ -507,6 +507,11 @@ fn regimes_of_the_section() {
     // boundary because b² − a² and b² both overflow to ∞.
     check_regime("x'' + 1e155x' + x = 0", &[], Regime::Overdamped);
     check_regime("1e-155x'' + x' + x = 0", &[], Regime::Overdamped);
+    // And its roots in floating point are −1e155 and −1e−155, not ∞ and 0.
+    let s = solved("x'' + 1e155x' + x = 0", None, None, &[]);
+    let [r1, r2] = s.roots.unwrap().map(|r| r.value.unwrap());
+    assert_relative_eq!(r1.re, -1e155, max_relative = 1e-12);
+    assert_relative_eq!(r2.re, -1e-155, max_relative = 1e-12);
     check_regime("1e-155x'' + x' + 1e155x = 0", &[], Regime::Underdamped);
     check_regime(
         "1e-155x'' + 2x' + 1e155x = 0",

@@ -889,14 +889,23 @@ pub fn numeric_roots(regime: Regime, b: f64, a2: f64) -> [Complex64; 2] {
         Regime::Overdamped => (b * b - a2).max(0.0),
         _ => (b * b - a2).min(-0.0),
     };
+    // √|b² − a²|, scaled by the larger of |b| and √|a²| where b² overflows
+    // (b > 1.3e154): `x'' + 1e155x' + x = 0` has the roots −1e155 and
+    // −1e−155, not ∞ and 0. Elsewhere b² − a² as it is, to the last bit.
+    let root_of_disc = if disc.is_finite() {
+        disc.abs().sqrt()
+    } else {
+        let s = b.abs().max(a2.abs().sqrt());
+        ((b / s) * (b / s) - (a2 / s) / s).abs().sqrt() * s
+    };
     if disc >= 0.0 {
         let sign = if b >= 0.0 { 1.0 } else { -1.0 };
-        let q = -(b + sign * disc.sqrt());
+        let q = -(b + sign * root_of_disc);
         let (r1, r2) = if q == 0.0 { (0.0, 0.0) } else { (q, a2 / q) };
         let (s1, s2) = if r1 <= r2 { (r1, r2) } else { (r2, r1) };
         [Complex64::new(s1, 0.0), Complex64::new(s2, 0.0)]
     } else {
-        let im = (-disc).sqrt();
+        let im = root_of_disc;
         [Complex64::new(-b, -im), Complex64::new(-b, im)]
     }
 }
