@@ -152,7 +152,7 @@ impl PreparedRoots {
         } * a.norm().max(b.norm());
         let real = |z: Complex64| z.im.abs() <= within;
         let conjugates = (a - b.conj()).norm() <= within;
-        if !(real(a) && real(b)) && !conjugates {
+        if !(conjugates || real(a) && real(b)) {
             return Err(PrepareError::Invalid(format!(
                 "the roots `{text}` are not those of a real equation: they are two real numbers or a conjugate pair p ± qi (give both, as `-1/2 ± (sqrt(7)/2)i`)"
             )));

@@ -257,7 +257,9 @@ impl Sample {
     fn sign_flips(&self, scale: f64, tol: f64) -> bool {
         let mut flipped = false;
         for (y, r) in self.values.iter().zip(&self.reference) {
-            if !((y.abs() - r.abs()).abs() <= tol * scale) {
+            // (NaN is not up to sign.)
+            let size_off = (y.abs() - r.abs()).abs();
+            if size_off.is_nan() || size_off > tol * scale {
                 return false;
             }
             flipped |= (y - r).abs() > tol * scale;
