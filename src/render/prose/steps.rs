@@ -931,17 +931,18 @@ fn roots_words(l: &Letters, regime: Regime) -> Markup {
     }
     match regime {
         Regime::Undamped => Markup::words("roots ")
-            .math(Formula::Seq(vec![
-                Formula::Words("±".to_string()),
-                Formula::Expr(Expr::times(sym("i"), l.a.clone())),
-            ]))
+            .math(Formula::Complex {
+                re: int(0),
+                im: l.a.clone(),
+                plus_minus: true,
+            })
             .text(", the motion oscillates forever"),
         Regime::Underdamped => Markup::words("complex roots ")
-            .math(Formula::Seq(vec![
-                Formula::Expr(Expr::neg(l.b.clone())),
-                Formula::Words("±".to_string()),
-                Formula::Expr(Expr::times(sym("i"), l.alpha.clone())),
-            ]))
+            .math(Formula::Complex {
+                re: Expr::neg(l.b.clone()),
+                im: l.alpha.clone(),
+                plus_minus: true,
+            })
             .text(", an oscillation whose amplitude decays"),
         Regime::CriticallyDamped => Markup::words("one double root ")
             .math(Formula::eq(Expr::neg(l.b.clone()), Expr::neg(c_over_2m())))
