@@ -823,6 +823,30 @@ fn a_regime_named_in_a_sentence_is_read_with_a_note() {
             false,
         ),
         ("over damped motion", Regime::Overdamped, true),
+        // Hedge words and signs elsewhere than just before the name are
+        // other words of an explanation, or mathematics.
+        ("Overdamped (non-oscillatory)", Regime::Overdamped, true),
+        (
+            "overdamped: it returns to equilibrium without oscillating",
+            Regime::Overdamped,
+            true,
+        ),
+        (
+            "overdamped, the amplitude decays but it creeps back",
+            Regime::Overdamped,
+            true,
+        ),
+        (
+            "overdamped (c^2 != 4mk, in fact larger)",
+            Regime::Overdamped,
+            true,
+        ),
+        ("overdamped since c ~ 25 is large", Regime::Overdamped, true),
+        (
+            "overdamped (the motion is almost at rest soon)",
+            Regime::Overdamped,
+            true,
+        ),
         ("there is no damping at all", Regime::Undamped, false),
     ] {
         let o = check_regime(typed, &[Regime::Overdamped], None);
@@ -830,6 +854,8 @@ fn a_regime_named_in_a_sentence_is_read_with_a_note() {
         assert_eq!(among(&o), Some(read), "{typed}");
         assert_eq!(o.interpreted.as_deref(), Some(read.words()));
     }
+    // An exclamation mark after the name is punctuation.
+    assert!(check_regime("Overdamped!", &[Regime::Overdamped], None).correct);
     // The name alone has no note.
     assert_eq!(
         among(&check_regime("overdamped", &[Regime::Overdamped], None)),

@@ -211,11 +211,23 @@ fn check_names_an_answer_right_only_up_to_sign() {
         assert_eq!(code(&out), 1);
         let stdout = text(&out.stdout);
         assert!(
-            stdout.contains("the opposite sign where the solution is negative"),
+            stdout.contains("the opposite sign on some stretches"),
             "{stdout}"
         );
         assert!(!stdout.contains("rounded too far"), "{stdout}");
     }
+    // −|x| too, whichever sign it flips.
+    let out = run(&[
+        "check",
+        "x'' + x = 0",
+        "--x0",
+        "-1",
+        "--v0",
+        "0",
+        "--answer",
+        "-abs(cos(t))",
+    ]);
+    assert!(text(&out.stdout).contains("the opposite sign on some stretches"));
     // The wrong sign everywhere is its own mistake.
     let out = run(&[
         "check",
@@ -227,7 +239,7 @@ fn check_names_an_answer_right_only_up_to_sign() {
         "--answer",
         "-cos(2t)",
     ]);
-    assert!(!text(&out.stdout).contains("opposite sign where"));
+    assert!(!text(&out.stdout).contains("opposite sign on some"));
 }
 
 #[test]
@@ -575,12 +587,10 @@ fn grade_counts_the_last_answer_to_a_part() {
     assert_eq!(c25.len(), 4, "every row is reported");
     // The first three are replaced (score 0, with the line that counts), the
     // verdict still shown; the last, wrong, is the one graded.
-    for (row, next) in c25[..3].iter().zip(3..) {
+    for row in &c25[..3] {
         assert_eq!((row[3].as_str(), row[7].as_str()), ("0", "replaced"));
         assert!(
-            row[8].contains(&format!(
-                "not counted: your answer to this part on line {next} replaces this one"
-            )),
+            row[8].contains("not counted: your answer to this part on line 5 replaces this one"),
             "{row:?}"
         );
     }
@@ -599,6 +609,45 @@ fn grade_counts_the_last_answer_to_a_part() {
     assert_eq!(
         total[3], "1",
         "only c0-motion's one answer earns: {total:?}"
+    );
+    // The line named is the one that counts, and a later row that is empty
+    // or cannot be read replaces nothing.
+    let subs2 = write(
+        dir.path(),
+        "later.csv",
+        "student,exercise,part,answer\n\
+         bo,p3,c25-motion,undamped\n\
+         bo,p3,c25-motion,underdamped\n\
+         bo,p3,c25-motion,overdamped\n\
+         bo,p3,c0-motion,undamped\n\
+         bo,p3,c0-motion,\n",
+    );
+    let (status, out, err) = grade(&["--exercises", &p3, "--submissions", &subs2]);
+    assert_eq!(status, 0, "{err}");
+    let rows = records(&out);
+    let bo = |part: &str| -> Vec<&Vec<String>> { rows.iter().filter(|r| r[2] == part).collect() };
+    for row in &bo("c25-motion")[..2] {
+        assert!(row[8].contains("on line 4 replaces this one"), "{row:?}");
+    }
+    let c0 = bo("c0-motion");
+    assert_eq!(
+        (c0[0][7].as_str(), c0[0][3].as_str()),
+        ("graded", "1"),
+        "{c0:?}"
+    );
+    let total = rows.iter().find(|r| r[2] == "TOTAL").unwrap();
+    assert_eq!(total[3], "2", "{total:?}");
+    let jsonl = write(
+        dir.path(),
+        "later.jsonl",
+        "{\"student\":\"cy\",\"exercise\":\"p3\",\"part\":\"c0-motion\",\"answer\":\"undamped\"}\n\
+         {\"student\":\"cy\",\"exercise\":\"p3\",\"part\":\"c0-motion\",\"answer\":\"a\",\"answer\":\"b\"}\n",
+    );
+    let (_, out, _) = grade(&["--exercises", &p3, "--submissions", &jsonl]);
+    let total = records(&out).into_iter().find(|r| r[2] == "TOTAL").unwrap();
+    assert_eq!(
+        total[3], "1",
+        "the unreadable line replaces nothing: {total:?}"
     );
     // --attempts best counts the best of each part's rows: the guesses pay.
     let (status, out, err) = grade(&[
@@ -627,7 +676,7 @@ fn grade_counts_the_last_answer_to_a_part() {
     let first = rows.iter().find(|r| r[2] == "c25-motion").unwrap();
     assert!(
         first[8].ends_with(
-            "not counted: your answer to this part on line 3 replaces this one | correct"
+            "not counted: your answer to this part on line 5 replaces this one | correct"
         ),
         "{first:?}"
     );
@@ -650,7 +699,22 @@ fn grade_refuses_what_cannot_be_told_apart() {
     assert_eq!(rows[0][..3], ["a", "p1", "g"]);
     assert_eq!(rows[0][7], "error");
     assert!(
-        rows[0][8].contains("gives the key `answer` twice"),
+        rows[0][8].contains("gives the key `answer` twice, with different values"),
+        "{rows:?}"
+    );
+    // Another key twice, or the answer twice alike, is harmless.
+    let subs = write(
+        dir.path(),
+        "harmless.jsonl",
+        "{\"student\":\"a\",\"exercise\":\"p1\",\"part\":\"g\",\"answer\":\"10.07\",\"note\":\"x\",\"note\":\"y\"}\n\
+         {\"student\":\"b\",\"exercise\":\"p1\",\"part\":\"g\",\"answer\":\"10.07\",\"answer\":\"10.07\"}\n",
+    );
+    let (_, out, _) = grade(&["--submissions", &subs]);
+    let rows = records(&out);
+    assert!(
+        rows.iter()
+            .filter(|r| r[2] == "g")
+            .all(|r| r[7] == "graded" && r[3] == "1"),
         "{rows:?}"
     );
     // A CSV header with a column named twice is the command's error.

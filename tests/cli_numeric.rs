@@ -572,7 +572,7 @@ fn a_value_for_no_symbol_of_the_equation_is_refused() {
     let wanted = &[
         "a value is given for `K`",
         "did you mean `k`? names are case-sensitive",
-        "its symbols are k, m",
+        "the symbols there are k, m",
     ];
     fails(
         &[
@@ -662,4 +662,24 @@ fn a_value_for_no_symbol_of_the_equation_is_refused() {
         "cos(2t)",
     ]);
     assert!(text.contains("verdict:  correct"), "{text}");
+    // A name that only the answer (check) or --until and --step (simulate)
+    // read is used all the same.
+    let text = stdout(&[
+        "check",
+        "x'' + 4x = 0",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--param",
+        "A=1",
+        "--answer",
+        "x(t) = A cos(2t)",
+    ]);
+    assert!(text.contains("verdict:  correct"), "{text}");
+    let text = stdout(&[
+        "simulate", "x'' = -x", "--x0", "1", "--v0", "0", "--param", "T=3", "--param", "H=1",
+        "--until", "T", "--step", "H",
+    ]);
+    assert!(text.lines().last().unwrap().starts_with("3,"), "{text}");
 }

@@ -412,3 +412,26 @@ fn initial_values_typed_after_the_equation_through_the_api() {
     let v: Json = serde_json::from_str(&r.body).unwrap();
     assert_eq!(v["correct"], true, "{}", r.body);
 }
+
+#[test]
+fn the_api_grades_one_student_as_the_command_does_in_either_unicode_form() {
+    // `grade --student` puts the id in NFC; the API must too, or José typed
+    // with a combining accent is graded against other numbers than the
+    // command (and the sheet) give him.
+    let s = Server::start(&["--exercises", "exercises/homework"]);
+    let (nfc, nfd) = ("Jos\u{e9}", "Jose\u{301}");
+    let class = "exercise,part,answer\nhw-p6,a,1\n";
+    let body = |student: &str| {
+        serde_json::json!({
+            "submissions": {"name": "answers.csv", "text": class},
+            "format": "json",
+            "student": student,
+        })
+        .to_string()
+    };
+    let a = s.post_json("/api/grade", &body(nfc));
+    let b = s.post_json("/api/grade", &body(nfd));
+    assert_eq!(a.status, 200, "{}", a.body);
+    assert_eq!(a.body, b.body);
+    assert!(a.body.contains(nfc));
+}

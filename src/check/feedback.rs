@@ -532,9 +532,9 @@ pub enum Feedback {
         /// Why.
         reason: String,
     },
-    /// The answer is the solution up to sign (|x(t)|, sqrt(x(t)²)): right in
-    /// size, of the wrong sign where the solution is negative, with corners
-    /// at its zeros.
+    /// The answer is the solution up to sign (|x(t)|, −|x(t)|, sqrt(x(t)²)):
+    /// right in size, of the wrong sign on some stretches, with corners at
+    /// the solution's zeros.
     SignFlips {
         /// The first sampled time it is off.
         from: f64,
@@ -548,8 +548,8 @@ pub enum Feedback {
         /// the linearisation is no longer close to the motion.
         large_start: Option<f64>,
     },
-    /// The student answered this part again later, on submissions line
-    /// `line`, and that answer counts instead of this one.
+    /// The student answered this part again later: the last such answer,
+    /// on submissions line `line`, counts instead of this one.
     Replaced {
         /// The line of the answer that counts.
         line: usize,

@@ -17,9 +17,10 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
     let Some(expected) = accepted.first().copied() else {
         return Outcome::empty();
     };
-    // `!overdamped`, `¬ underdamped`: a sign of negation, like a word of
-    // one, leaves no regime named (and no name to suggest).
-    let negated = trimmed.contains(NEGATION_SIGNS);
+    // `!overdamped`, `¬ underdamped`: a sign of negation just before a name,
+    // like a word of one, leaves no regime named (and no name to suggest).
+    // Elsewhere it is punctuation or mathematics (`Underdamped!`, `c^2 != 4mk`).
+    let negated = negates_a_name(trimmed);
     let named = Regime::parse(trimmed).filter(|_| !negated);
     let among_words = named.is_none();
     let Some(given) = named.or_else(|| named_among_words(trimmed).filter(|_| !negated)) else {
@@ -88,22 +89,19 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
 /// (`critically dampd` is a typo of the name, not `critically` and another
 /// word): which one is meant is then not for the grader to guess.
 fn named_among_words(text: &str) -> Option<Regime> {
-    // Words that deny or hedge a name next to them (`non-overdamped`,
-    // `anything but overdamped`, `without overdamping`, `almost critically
-    // damped`), contractions as split at their apostrophe (`isn't` is
-    // `isn`, `t`). A hedged answer names no regime: it is not graded as one.
-    const NEGATIONS: [&str; 36] = [
-        "not",
-        "no",
+    // Words of negation anywhere (`not overdamped`, `neither …`, `isn't`,
+    // split at its apostrophe as `isn`, `t`).
+    const NEGATIONS: [&str; 7] = ["not", "no", "neither", "nor", "never", "isn", "isnt"];
+    // Words that deny or hedge the name they come just before (`non-overdamped`,
+    // `anything but overdamped`, `opposite of overdamped`, `without
+    // overdamping`, `almost critically damped`). After the name, or further
+    // from it, they are other words of an explanation ("critically damped: it
+    // returns without oscillating", "underdamped, but it decays").
+    const HEDGES: [&str; 28] = [
         "non",
         "un",
-        "neither",
-        "nor",
-        "never",
         "none",
         "nothing",
-        "isn",
-        "isnt",
         "aren",
         "arent",
         "wasn",
@@ -128,7 +126,6 @@ fn named_among_words(text: &str) -> Option<Regime> {
         "false",
         "wrong",
         "incorrect",
-        "nope",
     ];
     const NAME_WORDS: [&str; 9] = [
         "undamped",
@@ -159,6 +156,14 @@ fn named_among_words(text: &str) -> Option<Regime> {
         };
         match found {
             Some(r) if named.is_some_and(|n| n != r) => return None,
+            // A hedge one or two words before the name.
+            Some(_)
+                if words[i.saturating_sub(2)..i]
+                    .iter()
+                    .any(|w| HEDGES.contains(&w.as_str())) =>
+            {
+                return None
+            }
             Some(r) => named = Some(r),
             None if NEGATIONS.contains(&words[i].as_str()) => return None,
             None => others.push(&words[i]),
@@ -170,8 +175,34 @@ fn named_among_words(text: &str) -> Option<Regime> {
     named.filter(|_| !others.iter().any(misspelt))
 }
 
-/// Signs of negation: an answer with one of them names no regime.
+/// Signs of negation: one just before a regime name's word denies it.
 const NEGATION_SIGNS: [char; 4] = ['!', '¬', '~', '≠'];
+
+/// Whether a sign of negation comes just before (spaces and hyphens apart)
+/// a word of a regime name.
+fn negates_a_name(text: &str) -> bool {
+    text.match_indices(NEGATION_SIGNS).any(|(at, sign)| {
+        let rest = text[at + sign.len()..].trim_start_matches([' ', '-', '(']);
+        let word: String = rest
+            .chars()
+            .take_while(|c| c.is_alphabetic())
+            .flat_map(char::to_lowercase)
+            .collect();
+        [
+            "undamped",
+            "underdamped",
+            "overdamped",
+            "critical",
+            "damped",
+            "damping",
+            "under",
+            "over",
+            "no",
+        ]
+        .iter()
+        .any(|name| word.starts_with(name))
+    })
+}
 
 /// How many misspellings [`suggestion`] remembers (each of at most 64
 /// bytes): a class's regime typos are a few hundred texts; past this,

@@ -39,15 +39,18 @@ pub fn parse_params(items: &[String]) -> Result<Vec<(String, String)>, String> {
     Ok(out)
 }
 
-/// Refuses a parameter value whose name is no symbol of the equation or its
-/// initial values: `--param K=10` for `m x'' + k x = 0` would otherwise be
-/// ignored, and `k` drawn at random (`check`) or left a letter (`solve`).
-/// What cannot be read is left for the solver to report.
+/// Refuses a parameter value whose name is no symbol of the equation, its
+/// initial values or the command's `others` (the answer of `check`, the
+/// `--until` and `--step` of `simulate`): `--param K=10` for `m x'' + k x
+/// = 0` would otherwise be ignored, and `k` drawn at random (`check`) or
+/// left a letter (`solve`). What cannot be read is left for the solver to
+/// report.
 pub fn refuse_unknown_params(
     params: &[(String, String)],
     equation: &str,
     x0: Option<&str>,
     v0: Option<&str>,
+    others: &[&str],
 ) -> Result<(), String> {
     use oscillate::syntax::{read_equation, read_expression, Context, Mode};
     if params.is_empty() {
@@ -61,8 +64,11 @@ pub fn refuse_unknown_params(
     };
     let mut symbols = reading.value.lhs.symbols();
     symbols.extend(reading.value.rhs.symbols());
-    for value in [x0, v0].into_iter().flatten() {
-        match read_expression(value.text, &Context::open(Mode::Expression)) {
+    let texts = [x0, v0].into_iter().flatten().map(|v| v.text);
+    for text in texts.chain(others.iter().copied()) {
+        // (An answer may be typed `x(t) = …`, which reads as its right side.)
+        let text = text.split_once('=').map_or(text, |(_, rhs)| rhs);
+        match read_expression(text, &Context::open(Mode::Expression)) {
             Ok(r) => symbols.extend(r.value.symbols()),
             Err(_) => return Ok(()),
         }
@@ -79,10 +85,10 @@ pub fn refuse_unknown_params(
         let listed = if known.is_empty() {
             "it has no symbols to give values to".to_string()
         } else {
-            format!("its symbols are {}", known.join(", "))
+            format!("the symbols there are {}", known.join(", "))
         };
         return Err(format!(
-            "a value is given for `{name}`, which is no symbol of the equation or its initial values{hint}; {listed}"
+            "a value is given for `{name}`, which is no symbol of the equation, its initial values or anything else the command reads{hint}; {listed}"
         ));
     }
     Ok(())

@@ -72,7 +72,7 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
     if !(r.tolerance > 0.0 && r.tolerance.is_finite()) {
         return Err(InputError::invalid("--tolerance must be a positive number"));
     }
-    super::args::refuse_unknown_params(r.params, r.equation, r.x0, r.v0)
+    super::args::refuse_unknown_params(r.params, r.equation, r.x0, r.v0, &[r.answer])
         .map_err(InputError::Invalid)?;
     // Initial values may follow the equation, as for `solve`.
     let (equation, [x0, v0]) = initial_value_problem(r.equation, r.x0, r.v0)?;

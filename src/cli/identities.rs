@@ -83,6 +83,7 @@ fn one_system(args: &IdentitiesArgs, equation: &str, out: &mut Output) -> ExitCo
             equation,
             args.system.x0.as_deref(),
             args.system.v0.as_deref(),
+            &[],
         )
         .map(|()| p)
     }) {

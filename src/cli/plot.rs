@@ -247,6 +247,7 @@ fn plot(args: PlotArgs, sink: &mut Output) -> Result<(), String> {
                 &equation,
                 args.x0.as_deref(),
                 args.v0.as_deref(),
+                &[args.until.as_deref().unwrap_or("0")],
             )?;
             let figure = motion(&MotionRequest {
                 equation: &equation,

@@ -81,6 +81,7 @@ pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
             &args.equation,
             args.x0.as_deref(),
             args.v0.as_deref(),
+            &[&args.until, args.step.as_deref().unwrap_or("0")],
         )
         .map(|()| p)
     }) {

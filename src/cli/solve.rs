@@ -84,7 +84,8 @@ pub fn solution(
             Some(v0.unwrap_or("0")),
         ),
     };
-    super::args::refuse_unknown_params(params, equation, x0, v0).map_err(InputError::Invalid)?;
+    super::args::refuse_unknown_params(params, equation, x0, v0, &[])
+        .map_err(InputError::Invalid)?;
     Ok(solve_text(equation, x0, v0, params)?)
 }
 

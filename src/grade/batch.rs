@@ -45,7 +45,8 @@ pub enum Status {
     Error,
     /// The answer was checked, but the student answered the same part again
     /// on a later line, which counts instead ([`Attempts::Last`]): score 0,
-    /// the checked answer's verdict and feedback kept.
+    /// the checked answer's verdict and feedback kept. (A later line that
+    /// cannot be read, or an empty answer, replaces nothing.)
     Replaced,
 }
 
@@ -459,20 +460,27 @@ impl<'e> Plan<'e> {
         self
     }
 
-    /// The line of the answer that replaces entry `k` (the same student's
-    /// next row for the same part, rows being in report order), when the
-    /// last answer counts.
+    /// The line of the answer that counts instead of entry `k`, when the
+    /// last answer counts: the same student's last later row for the same
+    /// part (rows being in report order) that holds an answer. A later row
+    /// that could not be read, or an empty answer, replaces nothing.
     fn replaced_by(&self, k: usize) -> Option<usize> {
         if self.attempts != Attempts::Last {
             return None;
         }
-        let (entry, next) = (&self.entries[k], self.entries.get(k + 1)?);
+        let entry = &self.entries[k];
         let at = position(entry, &self.bad);
-        (entry.student != NONE
-            && next.student == entry.student
-            && at.0 != NONE
-            && position(next, &self.bad) == at)
-            .then_some(next.line)
+        if entry.student == NONE || at.0 == NONE {
+            return None;
+        }
+        self.entries[k + 1..]
+            .iter()
+            .take_while(|next| next.student == entry.student && position(next, &self.bad) == at)
+            .filter(|next| {
+                matches!(next.what, What::Answer { answer, .. } if !self.text(answer).trim().is_empty())
+            })
+            .last()
+            .map(|next| next.line)
     }
 
     /// The exercises loaded.

@@ -274,7 +274,7 @@ impl fmt::Display for Problem {
             Problem::NotObject => write!(f, "is not a JSON object"),
             Problem::RepeatedKey { key } => write!(
                 f,
-                "gives the key `{}` twice; which value was meant cannot be known, so the line is not graded",
+                "gives the key `{}` twice, with different values; which one was meant cannot be known, so the line is not graded",
                 key.escape_debug()
             ),
             Problem::MissingKeys { missing } => write!(
@@ -865,11 +865,19 @@ impl Scanner {
     }
 }
 
-/// The first key that an object line gives twice (`{"answer": "10.07",
-/// "answer": "0"}`): serde_json's map keeps the last, silently, and which
-/// one the student meant cannot be known.
+/// The first key of a column (its name or a synonym, as [`Column::position`]
+/// reads them) that an object line gives twice with different values
+/// (`{"answer": "10.07", "answer": "0"}`): serde_json's map keeps the last,
+/// silently, and which one the student meant cannot be known. Other keys,
+/// and a value given twice alike, are harmless.
 fn repeated_key(raw: &str) -> Option<String> {
-    struct Repeated(Option<String>);
+    let is_column = |key: &str| {
+        Column::ALL.iter().any(|c| {
+            key.trim().eq_ignore_ascii_case(c.name())
+                || c.synonyms().contains(&header_key(key).as_str())
+        })
+    };
+    struct Repeated(Vec<String>);
     impl<'de> serde::Deserialize<'de> for Repeated {
         fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
             struct Visit;
@@ -882,14 +890,14 @@ fn repeated_key(raw: &str) -> Option<String> {
                     self,
                     mut map: A,
                 ) -> Result<Repeated, A::Error> {
-                    let mut seen: Vec<String> = Vec::new();
-                    let mut repeated = None;
+                    let mut seen: Vec<(String, serde_json::Value)> = Vec::new();
+                    let mut repeated = Vec::new();
                     while let Some(key) = map.next_key::<String>()? {
-                        map.next_value::<serde::de::IgnoredAny>()?;
-                        if repeated.is_none() && seen.contains(&key) {
-                            repeated = Some(key);
-                        } else {
-                            seen.push(key);
+                        let value = map.next_value::<serde_json::Value>()?;
+                        match seen.iter().find(|(k, _)| *k == key) {
+                            Some((_, first)) if *first != value => repeated.push(key),
+                            Some(_) => {}
+                            None => seen.push((key, value)),
                         }
                     }
                     Ok(Repeated(repeated))
@@ -898,7 +906,11 @@ fn repeated_key(raw: &str) -> Option<String> {
             d.deserialize_map(Visit)
         }
     }
-    serde_json::from_str::<Repeated>(raw).ok().and_then(|r| r.0)
+    serde_json::from_str::<Repeated>(raw)
+        .ok()?
+        .0
+        .into_iter()
+        .find(|key| is_column(key))
 }
 
 fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {

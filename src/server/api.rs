@@ -191,7 +191,11 @@ pub fn check_outcome(
         let part = q.get("part").unwrap_or("");
         let (e, p) = find_part(&state.prepared, exercise, part)?;
         return Ok((
-            p.check(&e.id, q.get("student").unwrap_or(""), answer),
+            p.check(
+                &e.id,
+                &oscillate::grade::submission::trim_name(q.get("student").unwrap_or("")),
+                answer,
+            ),
             p.policy,
         ));
     }
@@ -514,13 +518,17 @@ pub fn graded_class(
     let exercises: &[PreparedExercise] = uploaded.as_deref().unwrap_or(&state.prepared);
     let gradescope = format == report::Format::Gradescope;
     let mut class = Class::new(exercises);
-    if let Some(name) = &request.student {
+    // The one student's id as `grade --student` reads it (trimmed, NFC), so
+    // the page and the command draw the same numbers.
+    let student = request
+        .student
+        .as_deref()
+        .map(|s| submission::trim_name(s).into_owned());
+    if let Some(name) = &student {
         class.add_student(name);
     }
     let text = &request.submissions.text;
-    let options = ReadOptions {
-        student: request.student.clone(),
-    };
+    let options = ReadOptions { student };
     let rows = submission::rows(
         text.lines().map(str::to_string),
         detect_format(&request.submissions.name, text),

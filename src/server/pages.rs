@@ -573,7 +573,11 @@ async fn practice_section(
     section(state, peer, move || {
         let (e, p) = api::find_part(&shared.prepared, &exercise, &part)?;
         let answer = q.get("answer").unwrap_or("");
-        let outcome = p.check(&e.id, q.get("student").unwrap_or(""), answer);
+        let outcome = p.check(
+            &e.id,
+            &oscillate::grade::submission::trim_name(q.get("student").unwrap_or("")),
+            answer,
+        );
         let policy = p.policy;
         let link = q.encode(&["exercise", "part", "answer", "student"]);
         Ok(outcome_html(&outcome, policy)

@@ -502,7 +502,7 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             format!("your numbers: {}", listed.join(", "))
         }
         Feedback::SignFlips { from, values } => format!(
-            "not the solution{}: your answer has the solution's size everywhere but the opposite sign where the solution is negative (from about t = {}), as |x| or sqrt(x²) of it would; such a function has corners where the solution crosses 0 and solves the equation only between them: drop the absolute value or the square root of a square",
+            "not the solution{}: your answer has the solution's size everywhere but the opposite sign on some stretches (from about t = {}), as |x|, −|x| or sqrt(x²) of it would; such a function has corners where the solution crosses 0 and solves the equation only between them: drop the absolute value or the square root of a square",
             with_values(values, "with"),
             short(*from)
         ),
