@@ -854,6 +854,24 @@ fn a_regime_named_in_a_sentence_is_read_with_a_note() {
         assert_eq!(among(&o), Some(read), "{typed}");
         assert_eq!(o.interpreted.as_deref(), Some(read.words()));
     }
+    // A name that is there but denied or hedged is no typo: nothing is
+    // suggested; a misspelt name still gets its suggestion.
+    let suggested = |typed: &str| {
+        check_regime(typed, &[Regime::Overdamped], None)
+            .feedback
+            .iter()
+            .find_map(|f| match f {
+                Feedback::NotARegime { suggestion, .. } => Some(*suggestion),
+                _ => None,
+            })
+            .unwrap()
+    };
+    assert_eq!(suggested("non-overdamped"), None);
+    assert_eq!(suggested("almost critically damped"), None);
+    assert_eq!(
+        suggested("critically dampd"),
+        Some(Regime::CriticallyDamped)
+    );
     // An exclamation mark after the name is punctuation.
     assert!(check_regime("Overdamped!", &[Regime::Overdamped], None).correct);
     // The name alone has no note.

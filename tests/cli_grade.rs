@@ -730,6 +730,12 @@ fn grade_refuses_what_cannot_be_told_apart() {
         err.contains("names `student` twice (columns 1 and 5)"),
         "{err}"
     );
+    // A figure that cannot be written fails `key --plots` before the key is
+    // printed, not after.
+    let out = run(&["exercises", "key", "p3", "--plots", "/proc/nope"]);
+    assert_eq!(code(&out), 2);
+    assert!(out.stdout.is_empty(), "{}", text(&out.stdout));
+    assert!(text(&out.stderr).contains("cannot create"));
     // An empty --student for a student's version.
     let out = run(&[
         "exercises",

@@ -30,7 +30,13 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
             interpreted: None,
             feedback: vec![Feedback::NotARegime {
                 typed: trimmed.to_string(),
-                suggestion: if negated { None } else { suggestion(trimmed) },
+                // A name that is there but denied, hedged or beside another
+                // is no typo: nothing to suggest.
+                suggestion: if negated || holds_a_name(trimmed) {
+                    None
+                } else {
+                    suggestion(trimmed)
+                },
             }],
             checks: vec![Check {
                 kind: CheckKind::Parses,
@@ -173,6 +179,25 @@ fn named_among_words(text: &str) -> Option<Regime> {
     // Only once a name is found are the other words looked at for typos.
     let misspelt = |w: &&str| crate::suggest::did_you_mean(w, &NAME_WORDS).is_some();
     named.filter(|_| !others.iter().any(misspelt))
+}
+
+/// Whether some word of `text` (or two words together) is a whole regime
+/// name (`overdamped`, `critically damped`; not `critically` alone, which
+/// may start a misspelt name, `critically dampd`).
+fn holds_a_name(text: &str) -> bool {
+    let words: Vec<&str> = text
+        .split(|c: char| !c.is_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .collect();
+    let whole = |w: &str| {
+        Regime::parse(w).is_some()
+            && !w.eq_ignore_ascii_case("critically")
+            && !w.eq_ignore_ascii_case("critical")
+    };
+    words.iter().any(|w| whole(w))
+        || words
+            .windows(2)
+            .any(|p| whole(&format!("{}{}", p[0], p[1])))
 }
 
 /// Signs of negation: one just before a regime name's word denies it.

@@ -117,11 +117,15 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
         }),
         Action::Key { id, student, plots } => find(&exercises, &id).and_then(|e| {
             let student = student_id(student.as_deref())?;
-            out.print_text(&render::key::key(e, student.as_deref())?);
-            match plots {
-                Some(dir) => super::plot::exercise_figures(e, &dir, out),
-                None => Ok(()),
+            // The key and the figures are made before anything is printed, so
+            // a figure that cannot be written (no figure, a directory that
+            // cannot be made) fails the command without half its output.
+            let key = render::key::key(e, student.as_deref())?;
+            if let Some(dir) = plots {
+                super::plot::exercise_figures(e, &dir, out)?;
             }
+            out.print_text(&key);
+            Ok(())
         }),
         Action::Sheets {
             roster,
