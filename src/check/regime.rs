@@ -133,17 +133,6 @@ fn named_among_words(text: &str) -> Option<Regime> {
         "wrong",
         "incorrect",
     ];
-    const NAME_WORDS: [&str; 9] = [
-        "undamped",
-        "underdamped",
-        "overdamped",
-        "critically",
-        "critical",
-        "damped",
-        "damping",
-        "under",
-        "over",
-    ];
     let words: Vec<String> = text
         .split(|c: char| !c.is_alphanumeric())
         .filter(|w| !w.is_empty())
@@ -200,6 +189,19 @@ fn holds_a_name(text: &str) -> bool {
             .any(|p| whole(&format!("{}{}", p[0], p[1])))
 }
 
+/// The words regime names are made of (`under damped`, `critical damping`).
+const NAME_WORDS: [&str; 9] = [
+    "undamped",
+    "underdamped",
+    "overdamped",
+    "critically",
+    "critical",
+    "damped",
+    "damping",
+    "under",
+    "over",
+];
+
 /// Signs of negation: one just before a regime name's word denies it.
 const NEGATION_SIGNS: [char; 4] = ['!', '¬', '~', '≠'];
 
@@ -213,19 +215,11 @@ fn negates_a_name(text: &str) -> bool {
             .take_while(|c| c.is_alphabetic())
             .flat_map(char::to_lowercase)
             .collect();
-        [
-            "undamped",
-            "underdamped",
-            "overdamped",
-            "critical",
-            "damped",
-            "damping",
-            "under",
-            "over",
-            "no",
-        ]
-        .iter()
-        .any(|name| word.starts_with(name))
+        // (`no damping` is a name too.)
+        NAME_WORDS
+            .iter()
+            .chain(&["no"])
+            .any(|name| word.starts_with(name))
     })
 }
 

@@ -94,12 +94,8 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
         }
     };
     // Symbols the user left without a value are drawn from a range.
-    let mut symbols = match read_equation(equation, &Context::open(Mode::Equation)) {
-        Ok(reading) => {
-            let mut s = reading.value.lhs.symbols();
-            s.extend(reading.value.rhs.symbols());
-            s
-        }
+    let reading = match read_equation(equation, &Context::open(Mode::Equation)) {
+        Ok(reading) => reading,
         Err(error) => {
             return Err(InputError::Parse {
                 what: "the equation".to_string(),
@@ -108,6 +104,8 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
             })
         }
     };
+    let mut symbols = reading.value.lhs.symbols();
+    symbols.extend(reading.value.rhs.symbols());
     for text in [&x0, &v0] {
         if let Ok(reading) =
             oscillate::syntax::read_expression(text, &Context::open(Mode::Expression))
@@ -137,23 +135,13 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
     };
     // The reference of a nonlinear equation is its linearisation's: a
     // verdict of "correct" is about that model, and the student is told.
-    if let Ok(solution) = oscillate::ode::solve_text(equation, None, None, r.params) {
-        if !solution.form.linearised.is_empty() {
-            let start = oscillate::syntax::read_expression(&x0, &Context::open(Mode::Expression))
-                .ok()
-                .and_then(|reading| {
-                    match oscillate::symbolic::eval::evaluate(
-                        &reading.value,
-                        &oscillate::symbolic::eval::Bindings::new(),
-                    ) {
-                        Ok(oscillate::symbolic::eval::Value::Real { value }) => Some(value),
-                        _ => None,
-                    }
-                });
-            outcome.feedback.push(Feedback::Linearised {
-                large_start: start.filter(|v| v.abs() >= 0.5),
-            });
-        }
+    // (The equation's form, not a second solve, says whether it was
+    // linearised.)
+    if oscillate::ode::linear_form(&reading.value).is_ok_and(|form| !form.linearised.is_empty()) {
+        let start = super::numbers::real("--x0", &x0).ok();
+        outcome.feedback.push(Feedback::Linearised {
+            large_start: start.filter(|v| v.abs() >= 0.5),
+        });
     }
     Ok(outcome)
 }

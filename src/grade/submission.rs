@@ -865,52 +865,60 @@ impl Scanner {
     }
 }
 
-/// The first key of a column (its name or a synonym, as [`Column::position`]
-/// reads them) that an object line gives twice with different values
-/// (`{"answer": "10.07", "answer": "0"}`): serde_json's map keeps the last,
-/// silently, and which one the student meant cannot be known. Other keys,
-/// and a value given twice alike, are harmless.
-fn repeated_key(raw: &str) -> Option<String> {
-    let is_column = |key: &str| {
-        Column::ALL.iter().any(|c| {
-            key.trim().eq_ignore_ascii_case(c.name())
-                || c.synonyms().contains(&header_key(key).as_str())
-        })
-    };
-    struct Repeated(Vec<String>);
-    impl<'de> serde::Deserialize<'de> for Repeated {
-        fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-            struct Visit;
-            impl<'de> serde::de::Visitor<'de> for Visit {
-                type Value = Repeated;
-                fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                    f.write_str("a JSON object")
-                }
-                fn visit_map<A: serde::de::MapAccess<'de>>(
-                    self,
-                    mut map: A,
-                ) -> Result<Repeated, A::Error> {
-                    let mut seen: Vec<(String, serde_json::Value)> = Vec::new();
-                    let mut repeated = Vec::new();
-                    while let Some(key) = map.next_key::<String>()? {
-                        let value = map.next_value::<serde_json::Value>()?;
-                        match seen.iter().find(|(k, _)| *k == key) {
-                            Some((_, first)) if *first != value => repeated.push(key),
-                            Some(_) => {}
-                            None => seen.push((key, value)),
-                        }
-                    }
-                    Ok(Repeated(repeated))
-                }
+/// A JSON Lines line that is an object, read once: its keys and values
+/// (a key given twice keeps its last value, as serde_json's own map does)
+/// and the keys given twice with different values.
+struct ObjectLine {
+    map: serde_json::Map<String, serde_json::Value>,
+    repeated: Vec<String>,
+}
+
+impl<'de> serde::Deserialize<'de> for ObjectLine {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = ObjectLine;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a JSON object")
             }
-            d.deserialize_map(Visit)
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut access: A,
+            ) -> Result<ObjectLine, A::Error> {
+                let mut map = serde_json::Map::new();
+                let mut repeated = Vec::new();
+                while let Some(key) = access.next_key::<String>()? {
+                    let value = access.next_value::<serde_json::Value>()?;
+                    if map.get(&key).is_some_and(|first| *first != value) {
+                        repeated.push(key.clone());
+                    }
+                    map.insert(key, value);
+                }
+                Ok(ObjectLine { map, repeated })
+            }
         }
+        d.deserialize_map(Visit)
     }
-    serde_json::from_str::<Repeated>(raw)
-        .ok()?
-        .0
-        .into_iter()
-        .find(|key| is_column(key))
+}
+
+impl ObjectLine {
+    /// The first key of a column (its name or a synonym, as
+    /// [`Column::position`] reads them) given twice with different values
+    /// (`{"answer": "10.07", "answer": "0"}`): which one the student meant
+    /// cannot be known. Other keys, and a value given twice alike, are
+    /// harmless.
+    fn repeated_column(&self) -> Option<&str> {
+        let is_column = |key: &str| {
+            Column::ALL.iter().any(|c| {
+                key.trim().eq_ignore_ascii_case(c.name())
+                    || c.synonyms().contains(&header_key(key).as_str())
+            })
+        };
+        self.repeated
+            .iter()
+            .map(String::as_str)
+            .find(|k| is_column(k))
+    }
 }
 
 fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
@@ -919,8 +927,11 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
         bad.student = student.map(str::to_string);
         Err(bad)
     };
-    let content = match serde_json::from_str::<serde_json::Value>(raw) {
-        Ok(serde_json::Value::Object(map)) => {
+    // Parsed once as an object; only a line that is not one is parsed again,
+    // to say whether it is JSON at all.
+    let content = match serde_json::from_str::<ObjectLine>(raw) {
+        Ok(line_object) => {
+            let map = &line_object.map;
             let get = |column: Column| -> Option<String> {
                 if column == Column::Student {
                     if let Some(s) = student {
@@ -953,11 +964,13 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
                 .map(|(c, _)| c)
                 .collect();
             // Located, so the part it answers is not also reported missing.
-            if let Some(key) = repeated_key(raw) {
+            if let Some(key) = line_object.repeated_column() {
                 return Row {
                     line,
                     content: Err(BadRow {
-                        problem: Problem::RepeatedKey { key },
+                        problem: Problem::RepeatedKey {
+                            key: key.to_string(),
+                        },
                         student: who.filter(|s| !s.is_empty()),
                         exercise: exercise.filter(|s| !s.is_empty()),
                         part: part.filter(|s| !s.is_empty()),
@@ -990,10 +1003,12 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
                 }),
             }
         }
-        Ok(_) => bad(Problem::NotObject),
-        Err(e) => bad(Problem::NotJson {
-            message: e.to_string(),
-        }),
+        Err(_) => match serde_json::from_str::<serde_json::Value>(raw) {
+            Ok(_) => bad(Problem::NotObject),
+            Err(e) => bad(Problem::NotJson {
+                message: e.to_string(),
+            }),
+        },
     };
     Row { line, content }
 }
