@@ -52,27 +52,18 @@ pub fn refuse_unknown_params(
     v0: Option<&str>,
     others: &[&str],
 ) -> Result<(), String> {
-    use oscillate::syntax::{read_equation, read_expression, Context, Mode};
     if params.is_empty() {
         return Ok(());
     }
     let Ok((equation, [x0, v0])) = oscillate::ode::initial_value_problem(equation, x0, v0) else {
         return Ok(());
     };
-    let Ok(reading) = read_equation(equation, &Context::open(Mode::Equation)) else {
+    let texts = [x0, v0].into_iter().flatten().map(|v| v.text);
+    let Some(mut symbols) =
+        oscillate::syntax::symbols_read(Some(equation), texts.chain(others.iter().copied()))
+    else {
         return Ok(());
     };
-    let mut symbols = reading.value.lhs.symbols();
-    symbols.extend(reading.value.rhs.symbols());
-    let texts = [x0, v0].into_iter().flatten().map(|v| v.text);
-    for text in texts.chain(others.iter().copied()) {
-        // (An answer may be typed `x(t) = …`, which reads as its right side.)
-        let text = text.split_once('=').map_or(text, |(_, rhs)| rhs);
-        match read_expression(text, &Context::open(Mode::Expression)) {
-            Ok(r) => symbols.extend(r.value.symbols()),
-            Err(_) => return Ok(()),
-        }
-    }
     symbols.remove("t");
     let known: Vec<&str> = symbols.iter().map(String::as_str).collect();
     for (name, _) in params {

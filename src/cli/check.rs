@@ -106,12 +106,9 @@ pub fn outcome(r: &CheckRequest<'_>) -> Result<Outcome, InputError> {
     };
     let mut symbols = reading.value.lhs.symbols();
     symbols.extend(reading.value.rhs.symbols());
+    // (An initial value that does not read is reported when the spec is built.)
     for text in [&x0, &v0] {
-        if let Ok(reading) =
-            oscillate::syntax::read_expression(text, &Context::open(Mode::Expression))
-        {
-            symbols.extend(reading.value.symbols());
-        }
+        symbols.extend(oscillate::syntax::symbols_read(None, [text.as_str()]).unwrap_or_default());
     }
     let given: BTreeMap<String, String> = r.params.iter().cloned().collect();
     let variables: BTreeMap<String, (f64, f64)> = symbols

@@ -128,7 +128,6 @@ pub fn parse_exercise(source_name: &str, text: &str) -> Result<Exercise, Exercis
 /// "3" }` for an equation in `k` would be silently unused, and `k` left a
 /// letter. Texts that do not read are left to the errors that name them.
 fn params_are_used(ctx: &Ctx<'_>, parts: &[Part]) -> Result<(), ExerciseError> {
-    use crate::syntax::{read_equation, read_expression, Context, Mode};
     for (index, part) in parts.iter().enumerate() {
         let (params, equation, others): (_, Option<&String>, Vec<&String>) = match &part.spec {
             PartSpec::Function {
@@ -155,26 +154,13 @@ fn params_are_used(ctx: &Ctx<'_>, parts: &[Part]) -> Result<(), ExerciseError> {
         if params.is_empty() {
             continue;
         }
-        let mut symbols = std::collections::BTreeSet::new();
-        if let Some(text) = equation {
-            match read_equation(text, &Context::open(Mode::Equation)) {
-                Ok(r) => {
-                    symbols.extend(r.value.lhs.symbols());
-                    symbols.extend(r.value.rhs.symbols());
-                }
-                Err(_) => continue,
-            }
-        }
-        let mut unreadable = false;
-        for text in others.into_iter().chain(params.values()) {
-            match read_expression(text, &Context::open(Mode::Expression)) {
-                Ok(r) => symbols.extend(r.value.symbols()),
-                Err(_) => unreadable = true,
-            }
-        }
-        if unreadable {
+        let texts = others
+            .into_iter()
+            .chain(params.values())
+            .map(String::as_str);
+        let Some(symbols) = crate::syntax::symbols_read(equation.map(String::as_str), texts) else {
             continue;
-        }
+        };
         if let Some(name) = params.keys().find(|name| !symbols.contains(*name)) {
             return Err(ExerciseError::BadName {
                 file: ctx.file.to_string(),
