@@ -411,7 +411,7 @@ fn long_answers_students_write_are_checked_and_right() {
         expand("<<cos(t)/700 + * 700>>0"),
         expand("cos(t)<< + sin({i}t) - sin({i}t) for i in 1..=420>>"),
         expand("cos(t)<< + 1e-12*exp(-{i}t)*cos({i}t) for i in 1..=340>>"),
-        expand("cos(t)<< + 1e-15*(t/30)^{i} for i in 1..=480>>"),
+        expand("cos(t)<< + 1e-15*cos(t/30)^{i} for i in 1..=420>>"),
     ];
     for answer in answers {
         assert!(answer.len() <= 10_000, "{} bytes", answer.len());

@@ -443,6 +443,54 @@ fn undefined_and_infinite_values_are_wrong_with_their_own_feedback() {
     );
 }
 
+/// A term too small to see over the horizon that grows past it is found
+/// by the residual past the horizon (`beyond_horizon`), where a bounded
+/// motion lets it show; right answers of every regime, in forms whose terms
+/// grow or shrink far out, stay right.
+#[test]
+fn terms_that_grow_past_the_horizon_are_wrong() {
+    // The horizon of 10x'' + 10x = 0: three periods.
+    let horizon = 6.0 * std::f64::consts::PI;
+    for answer in [
+        "10cos(t) + exp(t - 60)",
+        "10cos(t) + exp(t - 600)",
+        "10cos(t) + t^8/1e16",
+        "10cos(t) + 1e-30 cosh(t)",
+    ] {
+        let o = wrong(UNDAMPED, "10", "0", answer, "not the solution");
+        assert!(check(&o, "matches").passed, "{answer}: {o:#?}");
+        match check(&o, "ode").finding {
+            oscillate::check::Finding::Residual { at: Some(t), .. } => {
+                assert!(t > horizon, "{answer}: at t = {t}")
+            }
+            ref other => panic!("{answer}: {other:?}"),
+        }
+    }
+    let damped = "exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))";
+    wrong(
+        UNDER,
+        "10",
+        "0",
+        &format!("{damped} + exp(t/2 - 40)"),
+        "not the solution",
+    );
+    // Right answers whose parts overflow or underflow far out.
+    right(UNDER, "10", "0", damped);
+    right(
+        OVER,
+        "10",
+        "0",
+        "(10*cosh(3*t/4) + (50/3)*sinh(3*t/4))*exp(-5*t/4)",
+    );
+    right(OVER, "10", "0", "(40/3)*exp(-t/2) - (10/3)*exp(-2*t)");
+    right(CRITICAL, "10", "0", "10*exp(-t)*(1 + t)");
+    right(UNDAMPED, "10", "0", "10.0000001*cos(0.99999999*t)");
+    // A motion that grows (a negative k) is not looked at past the horizon:
+    // there, e^(−t) written as cosh(t) − sinh(t) is a difference of huge
+    // numbers, and its rounding would pass for a residual.
+    right("x'' - x = 0", "1", "-1", "cosh(t) - sinh(t)");
+}
+
 #[test]
 fn symbolic_initial_value_and_parameters_are_drawn() {
     let mut s = spec("x'' + 4x = 0", "x0", "0");

@@ -70,6 +70,28 @@ fn wrong_general_solutions_say_why() {
     assert!(matches!(o.feedback[0], Feedback::Unreadable { .. }));
 }
 
+/// A term too small to see over the horizon that grows past it makes a
+/// general solution wrong too (its residual past the horizon).
+#[test]
+fn general_solutions_with_a_term_that_grows_later_are_wrong() {
+    for answer in [
+        "(A + B t) e^(-2t) + exp(t - 60)",
+        "(A + B t) e^(-2t) + 1e-30 cosh(t)",
+    ] {
+        let o = general("x'' + 4x' + 4x = 0", answer);
+        assert!(!o.correct, "{answer}: {o:#?}");
+        assert!(
+            o.checks.iter().any(|c| c.kind.name() == "ode" && !c.passed),
+            "{answer}: {o:#?}"
+        );
+    }
+    let o = general(
+        "x'' + 5x' + 4x = 0",
+        "e^(-5t/2)(A cosh(3t/2) + B sinh(3t/2))",
+    );
+    assert!(o.correct, "{o:#?}");
+}
+
 #[test]
 fn the_command_checks_general_solutions_without_initial_values() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_oscillate"))

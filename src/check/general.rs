@@ -7,7 +7,7 @@ use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::function::draw_value;
 use super::function::shapes::{Failure, Shapes};
 use super::letters::SolvedInLetters;
-use super::points::sample_times;
+use super::points::{beyond_horizon, sample_times, stays_bounded, BEYOND};
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::{horizon, motion_span, time_scales};
@@ -257,7 +257,7 @@ impl PreparedGeneral {
                 &interpreted,
             ));
         }
-        let evaluations = (DRAWS * POINTS) as u64 * programs.motion.len() as u64;
+        let evaluations = (DRAWS * (POINTS + BEYOND)) as u64 * programs.motion.len() as u64;
         if budget.charge(evaluations).is_err() {
             return Ok(refusal(
                 &budget.exhausted(Stage::Evaluating).reason,
@@ -300,7 +300,27 @@ impl PreparedGeneral {
                     f64::INFINITY
                 };
             }
-            worst = worst.max(if size > 0.0 { largest / size } else { largest });
+            let mut relative = if size > 0.0 { largest / size } else { largest };
+            // Past the horizon, where a growing term too small to see over
+            // it shows (see `beyond_horizon`); only ever to fail an answer.
+            if relative <= tolerance && stays_bounded(m, c, k) {
+                for t in beyond_horizon(end) {
+                    args[0] = t;
+                    programs.motion.eval_all_with(&args, &mut scratch, &mut at);
+                    let [cc, b, a] = at;
+                    let residual = m * a + c * b + k * cc;
+                    let terms = (m * a).abs() + (c * b).abs() + (k * cc).abs();
+                    if !residual.is_finite() || !terms.is_finite() {
+                        break;
+                    }
+                    size = size.max(terms);
+                    if residual.abs() / size > tolerance {
+                        relative = residual.abs() / size;
+                        break;
+                    }
+                }
+            }
+            worst = worst.max(relative);
         }
         let ode_ok = worst <= tolerance;
         checks.push(Check {

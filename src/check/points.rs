@@ -36,3 +36,33 @@ pub fn sample_times(scales: &[f64], end: f64, count: usize, rng: &mut Rng) -> Ve
     }
     times
 }
+
+/// How many times beyond the horizon the equation's residual is also
+/// evaluated at (see [`beyond_horizon`]).
+pub const BEYOND: usize = 10;
+
+/// Times past the horizon `end` where an answer's ODE residual is also
+/// evaluated, when the motion stays bounded ([`stays_bounded`]): 2, 4, 8, …
+/// 1024 times `end`. A term that is too small to see over the horizon but
+/// grows, `10 cos(t) + e^(t − 60)` for x'' + x = 0, shows there as a
+/// residual as large as the answer; a right answer's residual stays as
+/// small, relative to the motion's size, as it is within the horizon
+/// (rounded decimals keep the same relative error, and a damped answer's
+/// residual decays with it). Doubling leaves no gap a growing exponential
+/// of up to ~700 time units' delay can hide in before a double overflows;
+/// the caller stops at the first value that does not evaluate to a finite
+/// number (`e^(−3t)·cosh(√5 t)` is 0·∞ there), which it cannot judge.
+pub fn beyond_horizon(end: f64) -> impl Iterator<Item = f64> {
+    (1..=BEYOND as i32).map(move |k| end * 2f64.powi(k))
+}
+
+/// Whether every motion of m x'' + c x' + k x = 0 stays bounded for all
+/// time (no characteristic root with a positive real part): m, c and k of
+/// one sign, c or k possibly 0 but not both (x'' = 0's line grows). Only then is a right answer free of growing terms whose
+/// rounding, far out, could pass for a residual (`cosh(t) − sinh(t)` for
+/// x'' − x = 0 is e^(−t) computed as a difference of two huge numbers), so
+/// only then are the times [`beyond_horizon`] used.
+pub fn stays_bounded(m: f64, c: f64, k: f64) -> bool {
+    let s = m.signum();
+    m != 0.0 && c * s >= 0.0 && k * s >= 0.0 && (c != 0.0 || k != 0.0)
+}

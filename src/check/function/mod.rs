@@ -24,6 +24,7 @@ mod verdict;
 pub(crate) use prepare::draw_value;
 
 use super::diagnose::WrongSolution;
+use super::points::{beyond_horizon, stays_bounded, BEYOND};
 use super::AnswerError;
 use crate::symbolic::budget::{gate, Budget, Stage, TooComplex, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
@@ -292,7 +293,7 @@ impl PreparedFunction {
             .charge(compiled.work)
             .map_err(|_| refused(budget.exhausted(Stage::Compiling)))?;
         // The evaluations below and one student's check, before any is made.
-        let per_draw = 1 + self.draws.first().map_or(0, |d| d.ode_times.len());
+        let per_draw = 1 + BEYOND + self.draws.first().map_or(0, |d| d.ode_times.len());
         let evaluations = self.draws.len() as u64
             * (per_draw as u64 * compiled.motion.len() as u64
                 + POINTS as u64 * compiled.value.len() as u64);
@@ -347,7 +348,28 @@ impl PreparedFunction {
                             worst_t = t;
                         }
                     }
-                    (if size > 0.0 { worst / size } else { worst }, worst_t)
+                    let relative = if size > 0.0 { worst / size } else { worst };
+                    // Past the horizon, where a bounded motion lets a growing
+                    // term show (see `beyond_horizon`). What is seen there
+                    // only ever fails an answer: the horizon's residual is
+                    // reported when it fails itself or nothing fails.
+                    if relative > self.tolerance || !stays_bounded(m, c, k) {
+                        return (relative, worst_t);
+                    }
+                    for t in beyond_horizon(draw.end) {
+                        let [y, yd, ydd] = at(t);
+                        let residual = m * ydd + c * yd + k * y;
+                        let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
+                        if !residual.is_finite() || !terms.is_finite() {
+                            break;
+                        }
+                        size = size.max(terms);
+                        let far = residual.abs() / size;
+                        if far > self.tolerance {
+                            return (far, t);
+                        }
+                    }
+                    (relative, worst_t)
                 });
                 AnswerFacts { v0, ode }
             })
