@@ -1087,3 +1087,97 @@ fn grade_reads_a_class_piped_in() {
     assert_eq!(status, 0, "{err}");
     assert!(out.contains("ann,p1,g,1,1,1,true,graded"), "{out}");
 }
+
+/// A class saved by Excel as "CSV (Comma delimited)" (Windows-1252) or as
+/// "Unicode Text" (UTF-16, tab-separated) is graded as its UTF-8 version:
+/// `José` and `Josè` stay two students, `±` stays `±`, and the lines read
+/// as Windows-1252 are named in a warning. A roster saved the same way gives
+/// the same ids.
+#[test]
+fn grade_reads_the_encodings_spreadsheets_save() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let utf8 = "student,exercise,part,answer\r\nJosé,p3,c25-motion,overdamped\r\nJosè,p3,c25-motion,underdamped\r\nann,p3,c0,10cos(t)\r\n";
+    let report = |path: &Path| {
+        let out = run(&[
+            "grade",
+            "--exercises",
+            EXERCISES,
+            "--submissions",
+            path.to_str().unwrap(),
+            "--assignment",
+            "p3",
+        ]);
+        assert_eq!(code(&out), 0, "{}", text(&out.stderr));
+        (text(&out.stdout), text(&out.stderr))
+    };
+    let plain = dir.path().join("utf8.csv");
+    std::fs::write(&plain, utf8).unwrap();
+    let (expected, said) = report(&plain);
+    assert!(!said.contains("warning"), "{said}");
+    let rows = records(&expected);
+    let score = |student: &str| {
+        rows.iter()
+            .find(|r| r[0] == student && r[2] == "c25-motion")
+            .map(|r| r[3].clone())
+    };
+    assert_eq!(score("José").as_deref(), Some("1"), "{expected}");
+    assert_eq!(score("Josè").as_deref(), Some("0"), "{expected}");
+
+    let cp1252: Vec<u8> = utf8
+        .chars()
+        .map(|c| match c {
+            'é' => 0xE9,
+            'è' => 0xE8,
+            c => c as u8,
+        })
+        .collect();
+    let legacy = dir.path().join("cp1252.csv");
+    std::fs::write(&legacy, &cp1252).unwrap();
+    let (got, said) = report(&legacy);
+    assert_eq!(got, expected);
+    assert!(
+        said.contains("lines are not UTF-8") && said.contains("(lines 2, 3)"),
+        "{said}"
+    );
+    assert!(said.contains("CSV UTF-8"), "{said}");
+
+    // UTF-16 with its byte-order mark, in either byte order, tab-separated.
+    let tabs = utf8.replace(',', "\t");
+    for big in [false, true] {
+        let mut bytes: Vec<u8> = if big {
+            vec![0xFE, 0xFF]
+        } else {
+            vec![0xFF, 0xFE]
+        };
+        for unit in tabs.encode_utf16() {
+            bytes.extend(if big {
+                unit.to_be_bytes()
+            } else {
+                unit.to_le_bytes()
+            });
+        }
+        let path = dir.path().join(format!("utf16-{big}.txt"));
+        std::fs::write(&path, &bytes).unwrap();
+        let (got, said) = report(&path);
+        assert_eq!(got, expected, "big-endian: {big}");
+        assert!(!said.contains("warning"), "{said}");
+    }
+
+    // A roster saved as Windows-1252 names the same students.
+    let roster = dir.path().join("roster.csv");
+    std::fs::write(&roster, b"student\r\nJos\xe9\r\nJos\xe8\r\n").unwrap();
+    let sheets = dir.path().join("sheets");
+    let out = run(&[
+        "exercises",
+        "--exercises",
+        &format!("{EXERCISES}/homework"),
+        "sheets",
+        "--roster",
+        roster.to_str().unwrap(),
+        "--out",
+        sheets.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&out), 0, "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("read as Windows-1252"));
+    assert!(sheets.join("José.md").exists() && sheets.join("Josè.md").exists());
+}

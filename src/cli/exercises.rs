@@ -1,7 +1,7 @@
 //! `oscillate exercises`: list, show and key (worked solutions of) the
 //! exercises, each student's own version of them, and sheets for a roster.
 
-use super::files::{exercise_files, load_prepared, read, refuse_inputs, write_atomically};
+use super::files::{exercise_files, load_prepared, refuse_inputs, write_atomically};
 use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::Exercise;
 use oscillate::grade::submission::{self, trim_name};
@@ -66,7 +66,7 @@ enum Action {
     /// One sheet per student of a roster: every exercise with the student's
     /// own numbers, ready to hand out.
     #[command(
-        after_help = "The roster is a CSV file with a header that names a `student` column (other columns are ignored), read like the submissions (RFC 4180 quoting; student ids trimmed of spaces, as grade trims them). A line that is not valid CSV (a quote not closed), a line with an empty student, an id over two lines and a student listed twice are errors naming their lines, and then no sheet is written; blank lines and lines of nothing but separators (`,,`) are skipped, the latter with a warning.\n\nEach student gets DIR/STUDENT.md (or .tex): letters and digits of any script are kept (José.md), any other character but `-`, `_` and `.` becomes `_`. Two students whose file names would be the same, compared without case (Alice and alice), are an error.\n\nThe exercises are prepared as grade prepares them: a file grade refuses is refused here too (exit 2, file:line).\n\nExample:\n  oscillate exercises --exercises @homework sheets --roster class.csv --out sheets/"
+        after_help = "The roster is a CSV file with a header that names a `student` column (other columns are ignored), read like the submissions (RFC 4180 quoting; UTF-8, UTF-16 after its byte-order mark, a line that is not UTF-8 as Windows-1252 with a warning; student ids trimmed of spaces, as grade trims them). A line that is not valid CSV (a quote not closed), a line with an empty student, an id over two lines and a student listed twice are errors naming their lines, and then no sheet is written; blank lines and lines of nothing but separators (`,,`) are skipped, the latter with a warning.\n\nEach student gets DIR/STUDENT.md (or .tex): letters and digits of any script are kept (José.md), any other character but `-`, `_` and `.` becomes `_`. Two students whose file names would be the same, compared without case (Alice and alice), are an error.\n\nThe exercises are prepared as grade prepares them: a file grade refuses is refused here too (exit 2, file:line).\n\nExample:\n  oscillate exercises --exercises @homework sheets --roster class.csv --out sheets/"
     )]
     Sheets {
         /// The roster: a CSV file with a `student` column.
@@ -243,11 +243,16 @@ fn lines_list(lines: &[usize]) -> String {
 /// student: a line that is not valid CSV, a line whose student is empty while
 /// the line holds something else, an id over two lines and a student listed
 /// twice are errors, all reported at once with their line numbers.
-fn roster(path: &std::path::Path) -> Result<(Vec<String>, Vec<usize>), String> {
-    let text = read(path)?;
+fn roster(
+    path: &std::path::Path,
+    output: &mut Output,
+) -> Result<(Vec<String>, Vec<usize>), String> {
+    // Decoded as the submissions are (see `encoding.rs`), so that a roster
+    // and a class saved alike give the same ids.
+    let mut lines = super::files::Lines::open(path)?;
     let name = path.display();
     let no_student = || format!("{name}: the roster names no student");
-    let records = submission::csv_records(text.lines().map(str::to_string))
+    let records = submission::csv_records(lines.by_ref())
         .map_err(|e| format!("{name}: {e}"))?
         .ok_or_else(no_student)?;
     let headers = records.header();
@@ -295,6 +300,12 @@ fn roster(path: &std::path::Path) -> Result<(Vec<String>, Vec<usize>), String> {
         }
         students.push((student.to_string(), line));
     }
+    if let Some(e) = &lines.error {
+        return Err(format!("{name}: cannot read: {e}"));
+    }
+    if let Some(warning) = lines.legacy_warning(&name.to_string()) {
+        output.warn(&warning);
+    }
     match problems.len() {
         0 if students.is_empty() => Err(no_student()),
         0 => Ok((students.into_iter().map(|(s, _)| s).collect(), skipped)),
@@ -332,7 +343,7 @@ fn sheets(
     format: SheetFormat,
     output: &mut Output,
 ) -> Result<(), String> {
-    let (students, skipped) = roster(roster_path)?;
+    let (students, skipped) = roster(roster_path, output)?;
     let extension = match format {
         SheetFormat::Markdown => "md",
         SheetFormat::Latex => "tex",

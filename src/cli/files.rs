@@ -28,6 +28,8 @@ use std::fs::{self, File, OpenOptions};
 use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 
+use super::encoding::{decode_line, ByteOrder, Utf16};
+
 /// The section's exercises, built into the binary so that `exercises` and
 /// `grade` work without the repository at hand.
 pub const EMBEDDED: [(&str, &str); 11] = [
@@ -213,17 +215,23 @@ pub fn read(path: &Path) -> Result<String, String> {
     fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
 }
 
-/// A file's lines, one at a time, without their line breaks. Bytes that are
-/// not UTF-8 become U+FFFD in their line (which then fails to parse and
-/// becomes an error row) instead of making the whole file unreadable; a
-/// byte-order mark at the start is dropped. A read error ends the lines and
-/// is kept in [`Lines::error`].
+/// A file's lines, one at a time, without their line breaks, decoded as
+/// [`super::encoding`] says: UTF-16 after its byte-order mark, else UTF-8
+/// line by line, and a line that is not UTF-8 as Windows-1252 (counted in
+/// [`Lines::legacy`], so the command can say so) rather than with its bytes
+/// replaced, which could make two students one. A UTF-8 byte-order mark at
+/// the start is dropped. A read error ends the lines and is kept in
+/// [`Lines::error`].
 pub struct Lines {
     reader: BufReader<Box<dyn Read>>,
     buf: Vec<u8>,
     first: bool,
+    number: usize,
     /// The read error that ended the lines, if one did.
     pub error: Option<io::Error>,
+    /// The lines (1-based) that were not UTF-8 and were read as
+    /// Windows-1252: the first few, and how many in all.
+    pub legacy: (Vec<usize>, usize),
 }
 
 impl Lines {
@@ -243,11 +251,46 @@ impl Lines {
             }
             Box::new(file)
         };
+        let mut reader = BufReader::with_capacity(1 << 16, input);
+        // A UTF-16 byte-order mark: the two bytes are read first (a pipe may
+        // give one at a time), then the rest is decoded.
+        let mut mark = Vec::with_capacity(2);
+        while mark.len() < 2 {
+            match reader.fill_buf() {
+                Ok([]) => break,
+                Ok(bytes) => {
+                    let n = (2 - mark.len()).min(bytes.len());
+                    if ByteOrder::of_mark(&[mark.as_slice(), &bytes[..n]].concat()).is_none()
+                        && !matches!(bytes[0], 0xFF | 0xFE)
+                    {
+                        break;
+                    }
+                    mark.extend_from_slice(&bytes[..n]);
+                    reader.consume(n);
+                }
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+                Err(_) => break,
+            }
+        }
+        let reader = match ByteOrder::of_mark(&mark) {
+            Some(order) => {
+                let decoded: Box<dyn Read> = Box::new(Utf16::new(reader, order));
+                BufReader::with_capacity(1 << 16, decoded)
+            }
+            // One or two bytes taken that are no mark: they go back in front.
+            None if !mark.is_empty() => {
+                let rest: Box<dyn Read> = Box::new(io::Cursor::new(mark).chain(reader));
+                BufReader::with_capacity(1 << 16, rest)
+            }
+            None => reader,
+        };
         Ok(Lines {
-            reader: BufReader::with_capacity(1 << 16, input),
+            reader,
             buf: Vec::new(),
             first: true,
+            number: 0,
             error: None,
+            legacy: (Vec::new(), 0),
         })
     }
 
@@ -258,7 +301,30 @@ impl Lines {
         let buf = self.reader.fill_buf()?;
         Ok(String::from_utf8_lossy(&buf[..buf.len().min(1024)]).into_owned())
     }
+
+    /// A warning for the lines read as Windows-1252, if there were any:
+    /// `what` names the file.
+    pub fn legacy_warning(&self, what: &str) -> Option<String> {
+        let (first, count) = &self.legacy;
+        if *count == 0 {
+            return None;
+        }
+        let mut listed: Vec<String> = first.iter().map(usize::to_string).collect();
+        if *count > first.len() {
+            listed.push(format!("and {} more", count - first.len()));
+        }
+        Some(format!(
+            "{what}: {} not UTF-8 and {} read as Windows-1252, the encoding of Excel's \"CSV (Comma delimited)\" (line{} {}); if a name or a sign looks wrong in the report, save the file as \"CSV UTF-8\" and run again",
+            if *count == 1 { "a line is" } else { "lines are" },
+            if *count == 1 { "was" } else { "were" },
+            if *count == 1 { "" } else { "s" },
+            listed.join(", "),
+        ))
+    }
 }
+
+/// How many lines read as Windows-1252 a warning lists by number.
+const LEGACY_LISTED: usize = 5;
 
 impl Iterator for Lines {
     type Item = String;
@@ -271,10 +337,17 @@ impl Iterator for Lines {
         match self.reader.read_until(b'\n', &mut self.buf) {
             Ok(0) => None,
             Ok(_) => {
+                self.number += 1;
                 if self.buf.last() == Some(&b'\n') {
                     self.buf.pop();
                 }
-                let mut text = String::from_utf8_lossy(&self.buf).into_owned();
+                let (mut text, legacy) = decode_line(std::mem::take(&mut self.buf));
+                if legacy {
+                    if self.legacy.0.len() < LEGACY_LISTED {
+                        self.legacy.0.push(self.number);
+                    }
+                    self.legacy.1 += 1;
+                }
                 if std::mem::take(&mut self.first) && text.starts_with('\u{feff}') {
                     text.drain(..'\u{feff}'.len_utf8());
                 }

@@ -92,7 +92,7 @@ pub enum AttemptsArg {
 }
 
 const GRADE_HELP: &str = "\
-Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; other columns ignored; a header with semicolons or tabs and no comma makes them the separator), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content). A quoted field may span lines only when the record it makes is well formed; otherwise its line is an error row and reading resumes on the next line.
+Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; other columns ignored; a header with semicolons or tabs and no comma makes them the separator), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content). A quoted field may span lines only when the record it makes is well formed; otherwise its line is an error row and reading resumes on the next line. Files are UTF-8, or UTF-16 after its byte-order mark (Excel's Unicode Text); a line that is not UTF-8 is read as Windows-1252 (Excel's CSV), with a warning.
 
 Every submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part of a graded exercise a student left out gets a row too.
 
@@ -153,7 +153,7 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
     // In Gradescope the submissions are the student's upload: a file that is
     // missing or unreadable is feedback for them (every part scores 0, with
     // the reason), not an error of the autograder.
-    let problem = match read_class(&args, &mut class) {
+    let problem = match read_class(&args, &mut class, out) {
         Ok(()) => None,
         Err(message) if gradescope => Some(message),
         Err(message) => return Err(message),
@@ -227,16 +227,17 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
         (None, None) => {}
     }
     out.note(&format!(
-        "graded {written} rows ({} submitted) for {} students; mean score {:.1}%",
+        "graded {written} rows ({} submitted) for {} student{}; mean score {:.1}%",
         plan.submitted(),
         tallied.totals.len(),
+        if tallied.totals.len() == 1 { "" } else { "s" },
         tallied.mean * 100.0
     ));
     Ok(ExitCode::Success)
 }
 
 /// Reads the submissions into `class`, line by line.
-fn read_class(args: &GradeArgs, class: &mut Class) -> Result<(), String> {
+fn read_class(args: &GradeArgs, class: &mut Class, out: &mut Output) -> Result<(), String> {
     let mut lines = Lines::open(&args.submissions)?;
     let start = lines
         .peek()
@@ -249,6 +250,9 @@ fn read_class(args: &GradeArgs, class: &mut Class) -> Result<(), String> {
         .map_err(|message| format!("{}: {message}", args.submissions.display()))?;
     for row in rows {
         class.push(row);
+    }
+    if let Some(warning) = lines.legacy_warning(&args.submissions.display().to_string()) {
+        out.warn(&warning);
     }
     match &lines.error {
         Some(e) => Err(format!("{}: cannot read: {e}", args.submissions.display())),

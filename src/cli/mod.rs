@@ -8,6 +8,7 @@
 mod args;
 // The commands whose request functions the web server calls too.
 pub mod check;
+mod encoding;
 mod eval;
 mod exercises;
 mod files;

@@ -113,6 +113,11 @@ impl Output {
         let _ = writeln!(stderr, "{}", escape_keeping_lines(message));
     }
 
+    /// `warning: <message>` on standard error.
+    pub fn warn(&mut self, message: &str) {
+        self.note(&format!("warning: {message}"));
+    }
+
     /// `error: <message>` on standard error.
     pub fn error(&mut self, message: &str) {
         self.note(&format!("error: {message}"));

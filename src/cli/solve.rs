@@ -137,16 +137,13 @@ const BATCH_CHUNK: usize = 256;
 /// dropped). Lines are solved in parallel, a chunk at a time.
 fn batch(path: &std::path::Path, out: &mut Output) -> ExitCode {
     use rayon::prelude::*;
-    let lines: Box<dyn Iterator<Item = String>> = if path.as_os_str() == "-" {
-        use std::io::BufRead;
-        Box::new(std::io::stdin().lock().lines().map_while(Result::ok))
-    } else {
-        match super::files::Lines::open(path) {
-            Ok(lines) => Box::new(lines),
-            Err(message) => {
-                out.error(&message);
-                return ExitCode::BadInput;
-            }
+    // Standard input (`-`) too is read by `Lines`, so that a line that is
+    // not UTF-8 is a line like any other, not the end of the input.
+    let lines = match super::files::Lines::open(path) {
+        Ok(lines) => lines,
+        Err(message) => {
+            out.error(&message);
+            return ExitCode::BadInput;
         }
     };
     let mut lines = lines.enumerate();
