@@ -737,6 +737,90 @@ fn gradescope_lists_every_part_for_blank_and_partial_submissions() {
     );
 }
 
+/// With per-student numbers, the autograder grades each upload against the
+/// numbers of the student Gradescope's metadata names (by email, or another
+/// field), not one made-up student's.
+#[test]
+fn the_gradescope_autograder_grades_each_student_against_their_own_numbers() {
+    let root = tempfile::tempdir().unwrap();
+    let root = root.path();
+    for sub in ["source/exercises", "submission"] {
+        fs::create_dir_all(root.join(sub)).unwrap();
+    }
+    fs::copy(
+        format!("{EXERCISES}/homework/hw-underdamped.toml"),
+        root.join("source/exercises/hw-underdamped.toml"),
+    )
+    .unwrap();
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/exercises/gradescope/run_autograder"
+    );
+    let autograde = |field: Option<&str>| {
+        let mut command = Command::new("bash");
+        command
+            .arg(script)
+            .env("AUTOGRADER_ROOT", root)
+            .env("OSCILLATE", BIN);
+        if let Some(field) = field {
+            command.env("STUDENT_FIELD", field);
+        }
+        let result = command.output().unwrap();
+        assert!(result.status.success(), "{result:?}");
+        let results = fs::read(root.join("results/results.json")).unwrap();
+        serde_json::from_slice::<Value>(&results).unwrap()
+    };
+    // ann@example.edu's key: m = 8.5, c = 10, k = 14.
+    fs::write(
+        root.join("submission/answers.csv"),
+        "exercise,part,answer\nhw-underdamped,roots,-10/17 ± (2*sqrt(94)/17)i\n",
+    )
+    .unwrap();
+    let metadata = |email: &str, sid: serde_json::Value| {
+        let v = serde_json::json!({
+            "id": 1, "submission_method": "upload",
+            "users": [{"email": email, "id": 77, "name": "A Student", "sid": sid}],
+        });
+        fs::write(root.join("submission_metadata.json"), v.to_string()).unwrap();
+    };
+    let roots = |v: &Value| {
+        v["tests"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|t| t["name"] == "hw-underdamped roots")
+            .map(|t| t["score"].as_f64().unwrap())
+            .unwrap()
+    };
+    metadata("ann@example.edu", Value::Null);
+    let v = autograde(None);
+    assert_eq!(roots(&v), 1.0, "{v:#}");
+    assert!(
+        v["output"]
+            .as_str()
+            .unwrap()
+            .contains("the version for ann@example.edu"),
+        "{v:#}"
+    );
+    // Another student uploading ann's answers is checked against their own.
+    metadata("bob@example.edu", Value::Null);
+    assert_eq!(roots(&autograde(None)), 0.0);
+    // By student id instead of email; a number is an id too.
+    metadata("bob@example.edu", serde_json::json!("ann@example.edu"));
+    assert_eq!(roots(&autograde(Some("sid"))), 1.0);
+    // The field missing is the autograder's setup error, not a 0 for the student.
+    metadata("bob@example.edu", Value::Null);
+    let out = Command::new("bash")
+        .arg(script)
+        .env("AUTOGRADER_ROOT", root)
+        .env("OSCILLATE", BIN)
+        .env("STUDENT_FIELD", "sid")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("has no `sid`"));
+}
+
 #[test]
 fn the_gradescope_autograder_script_writes_results_json() {
     let root = tempfile::tempdir().unwrap();

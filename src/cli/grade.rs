@@ -63,8 +63,22 @@ pub struct GradeArgs {
     assignment: Vec<String>,
     /// One student's submission: every row is NAME's, and the file needs no
     /// `student` column (a Gradescope upload).
-    #[arg(long, value_name = "NAME")]
+    #[arg(long, value_name = "NAME", conflicts_with = "gradescope_metadata")]
     student: Option<String>,
+    /// Gradescope's submission_metadata.json: the submission is its first
+    /// user's, named by --student-field, as --student NAME would name it (so
+    /// that each student is graded against their own numbers).
+    #[arg(long, value_name = "FILE")]
+    gradescope_metadata: Option<PathBuf>,
+    /// Which field of the metadata's user names the student: email, sid,
+    /// name or id (the ids of the roster the sheets were made from).
+    #[arg(
+        long,
+        value_name = "FIELD",
+        default_value = "email",
+        requires = "gradescope_metadata"
+    )]
+    student_field: String,
     /// The feedback policy for this run, overriding the exercise files':
     /// verdict (right or wrong only), hint (the mistake named, without the
     /// reference's values) or full (with them, for after the due date).
@@ -125,8 +139,17 @@ pub fn run(args: GradeArgs, out: &mut Output) -> ExitCode {
 fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
     // `--student " ann "` is `ann`, as the same name in a submissions file or
     // a roster is: the same student, graded against the same draw.
+    if let Some(path) = &args.gradescope_metadata {
+        args.student = Some(gradescope_student(path, &args.student_field)?);
+    }
     if let Some(name) = &mut args.student {
         *name = submission::trim_name(name).to_string();
+        if name.is_empty() {
+            return Err(
+                "--student is empty: give the id of the student whose answers these are"
+                    .to_string(),
+            );
+        }
     }
     let (_, mut prepared) = load_prepared(&args.exercises, args.seed.as_deref())?;
     if let Some(policy) = args.feedback {
@@ -176,6 +199,16 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
     let mut writer = ReportWriter::new(args.format.library(), &plan, GradescopeStyle::default())?;
     if let Some(message) = &problem {
         writer.note(&format!("Your submission could not be read: {message}"));
+    }
+    // Whose numbers a student's answers were checked against, where that
+    // matters: a student who sees their sheet's numbers named can tell a
+    // wrong answer from an autograder set up with other ids.
+    if let (true, Some(name)) = (gradescope, &args.student) {
+        if prepared.iter().any(|e| e.variants.is_some()) {
+            writer.note(&format!(
+                "Graded against the numbers of the version for {name}."
+            ));
+        }
     }
 
     let mut file = match &destination {
@@ -234,6 +267,43 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
         tallied.mean * 100.0
     ));
     Ok(ExitCode::Success)
+}
+
+/// The student of a Gradescope submission: `field` of the first user in
+/// its submission_metadata.json (a group submission is graded against its
+/// first member's numbers). A string or a number; anything else, or a file
+/// that does not read, is an error of the autograder's setup, not of the
+/// student's upload.
+fn gradescope_student(path: &std::path::Path, field: &str) -> Result<String, String> {
+    const FIELDS: [&str; 4] = ["email", "sid", "name", "id"];
+    if !FIELDS.contains(&field) {
+        return Err(format!(
+            "--student-field {field}: Gradescope's users have {}",
+            FIELDS.join(", ")
+        ));
+    }
+    let text = super::files::read(path)?;
+    let shown = path.display();
+    let metadata: serde_json::Value = serde_json::from_str(&text)
+        .map_err(|e| format!("{shown}: not Gradescope's submission metadata (JSON): {e}"))?;
+    let user = metadata
+        .get("users")
+        .and_then(|users| users.get(0))
+        .ok_or_else(|| {
+            format!("{shown}: the metadata names no user (`users` is missing or empty)")
+        })?;
+    let id = match user.get(field) {
+        Some(serde_json::Value::String(s)) => s.clone(),
+        Some(serde_json::Value::Number(n)) => n.to_string(),
+        _ => String::new(),
+    };
+    if submission::trim_name(&id).is_empty() {
+        return Err(format!(
+            "{shown}: the submission's user has no `{field}`; choose another --student-field ({})",
+            FIELDS.join(", ")
+        ));
+    }
+    Ok(id)
 }
 
 /// Reads the submissions into `class`, line by line.
