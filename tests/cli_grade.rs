@@ -1181,3 +1181,91 @@ fn grade_reads_the_encodings_spreadsheets_save() {
     assert!(text(&out.stderr).contains("read as Windows-1252"));
     assert!(sheets.join("José.md").exists() && sheets.join("Josè.md").exists());
 }
+
+/// A line longer than any record (a file without line breaks, a pasted
+/// blob) is an error row at its line, kept under the names its first bytes
+/// give, and is never held in memory whole: a 60 MB line peaks at a few MB,
+/// where it used to take 8× its size. A header that long is refused with a
+/// short message, and an exercise "file" without end is refused too.
+#[test]
+fn lines_longer_than_any_record_are_error_rows_in_bounded_memory() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let long = "t".repeat(60 << 20);
+    let csv = format!("student,exercise,part,answer\nbob,p3,c0,{long}\nann,p3,c0,10cos(t)\n");
+    let jsonl = format!(
+        "{{\"student\":\"bob\",\"exercise\":\"p3\",\"part\":\"c0\",\"answer\":\"{long}\"}}\n{{\"student\":\"ann\",\"exercise\":\"p3\",\"part\":\"c0\",\"answer\":\"10cos(t)\"}}\n"
+    );
+    for (name, contents) in [("long.csv", csv), ("long.jsonl", jsonl)] {
+        let submissions = dir.path().join(name);
+        std::fs::write(&submissions, contents).expect("write");
+        let report = dir.path().join("report.csv");
+        let mut child = Command::new(env!("CARGO_BIN_EXE_oscillate"))
+            .args(["grade", "--exercises", EXERCISES, "--submissions"])
+            .arg(&submissions)
+            .arg("--out")
+            .arg(&report)
+            .spawn()
+            .expect("the binary runs");
+        let (status, peak) = peak_kib(&mut child);
+        assert_eq!(status.code(), Some(0), "{name}");
+        assert!(peak < 60 * 1024, "{name}: peak {} MB", peak / 1024);
+        let rows = records(&std::fs::read_to_string(&report).unwrap());
+        let row = |student: &str| {
+            rows.iter()
+                .find(|r| r[0] == student && r[2] == "c0")
+                .unwrap_or_else(|| panic!("{name}: no row for {student}: {rows:?}"))
+        };
+        assert_eq!(row("ann")[3], "2", "{name}");
+        if name.ends_with(".csv") {
+            // Its first bytes say whose line it is.
+            assert_eq!(row("bob")[7], "error");
+            assert!(row("bob")[8].contains("line 2 is longer than 100000 bytes"));
+        } else {
+            assert!(rows
+                .iter()
+                .any(|r| r[7] == "error" && r[8].contains("line 1 is longer than 100000 bytes")));
+        }
+    }
+    // A first line too long for a header.
+    let blob = dir.path().join("blob.csv");
+    std::fs::write(&blob, vec![b'x'; 3 << 20]).unwrap();
+    let (code, _, stderr) = grade(&["--submissions", blob.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("no CSV header") && stderr.len() < 1000,
+        "{stderr}"
+    );
+    // An exercise file has an end.
+    let (code, _, stderr) = grade(&[
+        "--exercises",
+        "/dev/zero",
+        "--submissions",
+        blob.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("longer than 4 MiB"), "{stderr}");
+    // A FIFO named like an exercise file in a directory is passed over, not
+    // waited on.
+    let exercises = dir.path().join("exercises");
+    std::fs::create_dir(&exercises).unwrap();
+    std::fs::copy(format!("{EXERCISES}/p3.toml"), exercises.join("p3.toml")).unwrap();
+    let fifo = exercises.join("fifo.toml");
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let class = write(
+        dir.path(),
+        "class.csv",
+        "student,exercise,part,answer\nann,p3,c0,10cos(t)\n",
+    );
+    let (code, stdout, stderr) = grade(&[
+        "--exercises",
+        exercises.to_str().unwrap(),
+        "--submissions",
+        &class,
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.contains("ann,p3,c0,2,2"), "{stdout}");
+}

@@ -29,6 +29,7 @@ use std::io::{self, BufRead, BufReader, BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 
 use super::encoding::{decode_line, ByteOrder, Utf16};
+use oscillate::grade::submission::MAX_RECORD_BYTES;
 
 /// The section's exercises, built into the binary so that `exercises` and
 /// `grade` work without the repository at hand.
@@ -139,6 +140,9 @@ pub fn exercise_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
                 .map_err(|e| format!("{}: cannot read the directory: {e}", path.display()))?
                 .filter_map(|entry| entry.ok().map(|e| e.path()))
                 .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+                // Regular files only (through links): a FIFO or a device
+                // named `*.toml` in a directory would block or never end.
+                .filter(|p| fs::metadata(p).is_ok_and(|m| m.is_file()))
                 .collect();
             files.sort();
             if files.is_empty() {
@@ -210,9 +214,34 @@ pub fn load_prepared(
     Ok((exercises, prepared))
 }
 
-/// Reads a text file, with an error that names it.
+/// The longest text file [`read`] takes: an exercise file is a few
+/// kilobytes, and a path such as `/dev/zero` would otherwise fill memory.
+pub const MAX_TEXT_FILE_BYTES: u64 = 4 << 20;
+
+/// Reads a text file (UTF-8, at most [`MAX_TEXT_FILE_BYTES`]), with an error
+/// that names it.
 pub fn read(path: &Path) -> Result<String, String> {
-    fs::read_to_string(path).map_err(|e| format!("{}: cannot read: {e}", path.display()))
+    let cannot = |e: &dyn std::fmt::Display| format!("{}: cannot read: {e}", path.display());
+    let file = File::open(path).map_err(|e| cannot(&e))?;
+    if file.metadata().is_ok_and(|m| m.is_dir()) {
+        return Err(cannot(&"it is a directory"));
+    }
+    let mut bytes = Vec::new();
+    file.take(MAX_TEXT_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| cannot(&e))?;
+    if bytes.len() as u64 > MAX_TEXT_FILE_BYTES {
+        return Err(cannot(&format!(
+            "it is longer than {} MiB, which no exercise file is",
+            MAX_TEXT_FILE_BYTES >> 20
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        cannot(&format!(
+            "it is not UTF-8 text (byte {} of it); save it as UTF-8",
+            e.utf8_error().valid_up_to() + 1
+        ))
+    })
 }
 
 /// A file's lines, one at a time, without their line breaks, decoded as
@@ -269,7 +298,7 @@ impl Lines {
                     reader.consume(n);
                 }
                 Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
-                Err(_) => break,
+                Err(e) => return Err(format!("{}: cannot read: {e}", path.display())),
             }
         }
         let reader = match ByteOrder::of_mark(&mark) {
@@ -323,6 +352,42 @@ impl Lines {
     }
 }
 
+/// The most bytes of a line that are kept: one more than the longest
+/// record the readers take ([`MAX_RECORD_BYTES`]), so that a longer line is
+/// still seen to be too long (an error row) while memory stays bounded by
+/// this whatever the input: `/dev/zero` or a file without line breaks is
+/// one long line, read through and dropped.
+const LINE_CAP: usize = MAX_RECORD_BYTES + 4;
+
+/// Reads one line (up to and including `\n`) into `buf`, keeping at most
+/// `cap` bytes of it and reading the rest through. Returns how many bytes
+/// were read, 0 at the end of the input.
+fn read_line_capped(reader: &mut impl BufRead, buf: &mut Vec<u8>, cap: usize) -> io::Result<usize> {
+    let mut read = 0;
+    loop {
+        let available = match reader.fill_buf() {
+            Ok(bytes) => bytes,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        if available.is_empty() {
+            return Ok(read);
+        }
+        let (line, done) = match available.iter().position(|&b| b == b'\n') {
+            Some(i) => (&available[..=i], true),
+            None => (available, false),
+        };
+        let room = cap.saturating_sub(buf.len());
+        buf.extend_from_slice(&line[..line.len().min(room)]);
+        let n = line.len();
+        read += n;
+        reader.consume(n);
+        if done {
+            return Ok(read);
+        }
+    }
+}
+
 /// How many lines read as Windows-1252 a warning lists by number.
 const LEGACY_LISTED: usize = 5;
 
@@ -334,10 +399,19 @@ impl Iterator for Lines {
             return None;
         }
         self.buf.clear();
-        match self.reader.read_until(b'\n', &mut self.buf) {
+        match read_line_capped(&mut self.reader, &mut self.buf, LINE_CAP) {
             Ok(0) => None,
-            Ok(_) => {
+            Ok(read) => {
                 self.number += 1;
+                if read > self.buf.len() {
+                    // Cut short: a character cut in two is dropped, so that
+                    // the line is not taken for Windows-1252.
+                    if let Err(e) = std::str::from_utf8(&self.buf) {
+                        if e.error_len().is_none() {
+                            self.buf.truncate(e.valid_up_to());
+                        }
+                    }
+                }
                 if self.buf.last() == Some(&b'\n') {
                     self.buf.pop();
                 }

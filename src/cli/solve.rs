@@ -139,14 +139,14 @@ fn batch(path: &std::path::Path, out: &mut Output) -> ExitCode {
     use rayon::prelude::*;
     // Standard input (`-`) too is read by `Lines`, so that a line that is
     // not UTF-8 is a line like any other, not the end of the input.
-    let lines = match super::files::Lines::open(path) {
+    let mut source = match super::files::Lines::open(path) {
         Ok(lines) => lines,
         Err(message) => {
             out.error(&message);
             return ExitCode::BadInput;
         }
     };
-    let mut lines = lines.enumerate();
+    let mut lines = source.by_ref().enumerate();
     loop {
         let chunk: Vec<(usize, String)> = lines.by_ref().take(BATCH_CHUNK).collect();
         if chunk.is_empty() {
@@ -170,6 +170,11 @@ fn batch(path: &std::path::Path, out: &mut Output) -> ExitCode {
         for answer in answers {
             out.print(&answer);
         }
+    }
+    // A read error ends the lines: said, not taken for the end of the file.
+    if let Some(e) = &source.error {
+        out.error(&format!("{}: cannot read: {e}", path.display()));
+        return ExitCode::BadInput;
     }
     ExitCode::Success
 }

@@ -190,6 +190,9 @@ pub enum Problem {
     /// A quoted field opened on this line would make a record longer than
     /// [`MAX_RECORD_BYTES`].
     RecordTooLong,
+    /// The line itself is longer than [`MAX_RECORD_BYTES`] (a file with no
+    /// line breaks, say): no answer is that long, and it is not kept.
+    LineTooLong,
     /// Fewer fields than the header has.
     TooFewFields {
         /// Fields on the line.
@@ -254,6 +257,10 @@ impl fmt::Display for Problem {
             Problem::RecordTooLong => write!(
                 f,
                 "is not valid CSV: a quote opened on it is not closed within {MAX_RECORD_BYTES} bytes; the lines after it are read on their own"
+            ),
+            Problem::LineTooLong => write!(
+                f,
+                "is longer than {MAX_RECORD_BYTES} bytes (no answer is that long; is it a file without line breaks?); it is not read"
             ),
             Problem::TooFewFields { found, expected } => write!(
                 f,
@@ -468,6 +475,11 @@ fn header_fields<I: Iterator<Item = String>>(
         }
     };
     let text = text.trim_start_matches('\u{feff}');
+    if text.len() > MAX_RECORD_BYTES {
+        return Err(format!(
+            "the first line is longer than {MAX_RECORD_BYTES} bytes, so it is no CSV header (student,exercise,part,answer); is it a file without line breaks?"
+        ));
+    }
     let separator = separator_of(text);
     let mut scanner = Scanner::new(separator);
     if !scanner.run(text) {
@@ -594,7 +606,7 @@ fn csv_header<I: Iterator<Item = String>>(
             return Err(format!(
                 "the CSV header must name the columns student,exercise,part,answer; `{}` is missing (found: {}){which}",
                 column.name(),
-                names.join(",")
+                shown(&names.join(","))
             ));
         }
     }
@@ -658,6 +670,18 @@ fn next_record<I: Iterator<Item = String>>(
         }
     };
     let mut scanner = Scanner::new(separator);
+    if first.len() > MAX_RECORD_BYTES {
+        // The fields its first bytes hold, to say whose line it is; the
+        // last of them may be cut, and is dropped.
+        let _ = scanner.run(prefix(&first, NAMES_SHOWN));
+        let mut fields = scanner.fields;
+        fields.pop();
+        return Some(Record {
+            line,
+            fields,
+            problem: Some(Problem::LineTooLong),
+        });
+    }
     if scanner.run(&first) {
         return Some(Record {
             line,
@@ -702,6 +726,30 @@ fn next_record<I: Iterator<Item = String>>(
         fields: before,
         problem: Some(problem),
     })
+}
+
+/// Text quoted in a message, cut to 200 bytes with `…` when longer.
+fn shown(text: &str) -> String {
+    let cut = prefix(text, 200);
+    if cut.len() < text.len() {
+        format!("{cut}…")
+    } else {
+        text.to_string()
+    }
+}
+
+/// How many bytes of a line too long to read are looked at for the student,
+/// exercise and part its row is reported under.
+const NAMES_SHOWN: usize = 1024;
+
+/// The longest prefix of `text` of at most `bytes` bytes that ends on a
+/// character boundary.
+pub fn prefix(text: &str, bytes: usize) -> &str {
+    let mut end = bytes.min(text.len());
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    &text[..end]
 }
 
 /// Whether a quoted field may not run onto `line`: it holds a separator
@@ -927,6 +975,12 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
         bad.student = student.map(str::to_string);
         Err(bad)
     };
+    if raw.len() > MAX_RECORD_BYTES {
+        return Row {
+            line,
+            content: bad(Problem::LineTooLong),
+        };
+    }
     // Parsed once as an object; only a line that is not one is parsed again,
     // to say whether it is JSON at all.
     let content = match serde_json::from_str::<ObjectLine>(raw) {
