@@ -540,6 +540,20 @@ fn figure_table() {
         &format!("{HEADER}figure = {{ vary = \"c\", valus = [0] }}\n[[part]]\nid = \"a\"\nkind = \"number\"\nanswer = \"1\"\n"),
         "bad.toml:3: figure: unknown key `valus` (did you mean `values`?)",
     );
+    // As many curves as `plot --vary` draws, and no more (100,000 values
+    // made a 550 MB figure in 86 s).
+    let values = |n: usize| (0..n).map(|i| i.to_string()).collect::<Vec<_>>().join(", ");
+    let figure = |n: usize| {
+        format!(
+            "{HEADER}figure = {{ vary = \"c\", values = [{}], until = 20, equation = \"x'' + c*x' + x = 0\", x0 = \"1\", v0 = \"0\" }}\n[[part]]\nid = \"a\"\nkind = \"number\"\nanswer = \"1\"\n",
+            values(n)
+        )
+    };
+    parse_exercise("good.toml", &figure(32)).expect("32 curves load");
+    check_message(
+        &figure(33),
+        "bad.toml:3: figure: `values` lists 33 values, one curve each; a figure draws at most 32",
+    );
 }
 
 #[test]

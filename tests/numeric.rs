@@ -522,6 +522,36 @@ fn blow_up_is_reported_with_its_time() {
     assert!((2.9..3.0).contains(&t), "t = {t}");
 }
 
+/// A span that needs more solver steps than a run may take in all (1.6
+/// million periods of x'' = −10⁶x, once 29 s of work) stops at the budget
+/// with an error that says so, in bounded time; a long span that needs few
+/// steps is integrated.
+#[test]
+fn a_run_takes_at_most_the_total_step_budget() {
+    use oscillate::numeric::integrate::MAX_TOTAL_STEPS;
+    let started = std::time::Instant::now();
+    let err = integrate(
+        |_, x, _| -1e6 * x,
+        1.0,
+        0.0,
+        10_000.0,
+        10.0,
+        Tolerances::TIGHT,
+    )
+    .unwrap_err();
+    match err {
+        IntegrateError::TotalStepLimit { t, steps } => {
+            assert_eq!(steps, MAX_TOTAL_STEPS);
+            assert!(t > 10.0 && t < 10_000.0, "t = {t}");
+        }
+        other => panic!("expected TotalStepLimit, got {other:?}"),
+    }
+    assert!(started.elapsed().as_secs() < 20, "{:?}", started.elapsed());
+    assert!(err.to_string().contains("shorter --until"), "{err}");
+    let slow = integrate(|_, x, _| -x, 1.0, 0.0, 10_000.0, 10.0, Tolerances::TIGHT).unwrap();
+    assert_eq!(slow.len(), 1001);
+}
+
 // ---------------------------------------------------------------------------------------
 // Roots and maxima
 // ---------------------------------------------------------------------------------------

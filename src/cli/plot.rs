@@ -92,10 +92,8 @@ pub fn optional(what: &str, text: Option<&str>) -> Result<Option<f64>, String> {
     text.map(|t| real(what, t)).transpose()
 }
 
-/// The most values `--vary` takes: a legend of more curves cannot be read,
-/// and each curve is a solve and a polyline (5,000 values made a 28 MB
-/// figure in 2.6 s of a server's time).
-pub const MOST_VARIED: usize = 32;
+/// The most values `--vary` takes ([`oscillate::plot::MOST_CURVES`]).
+pub const MOST_VARIED: usize = oscillate::plot::MOST_CURVES;
 
 /// Parses `NAME=V1,V2,...`.
 pub fn parse_vary(text: &str) -> Result<(String, Vec<f64>), String> {

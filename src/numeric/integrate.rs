@@ -49,6 +49,14 @@ pub const MAX_ROWS: usize = 1_000_000;
 /// says where.
 pub const MAX_STEPS_PER_SEGMENT: u32 = 100_000;
 
+/// The most solver steps one run of [`state_at`] (or [`integrate`]) takes in
+/// all: one to three seconds of work. Without it the time was bounded only by
+/// [`MAX_ROWS`] × [`MAX_STEPS_PER_SEGMENT`], 10¹¹ steps: `simulate
+/// "x''=-1e6*x" --until 10000` (1.6 million periods) took 29 s, and a plot
+/// or a server request as long. A span that needs more is an error that
+/// says so ([`IntegrateError::TotalStepLimit`]).
+pub const MAX_TOTAL_STEPS: u32 = 4_000_000;
+
 /// Error tolerances of the step-size control: each step's estimated local error in x and
 /// in v must stay below `atol + rtol·|value|`.
 ///
@@ -170,6 +178,14 @@ pub enum IntegrateError {
         /// The step limit.
         steps: u32,
     },
+    /// The whole run needed more than [`MAX_TOTAL_STEPS`] steps.
+    #[error("the solution needs more than {steps} solver steps in all and stopped at t = {t}: the span asked for is too long for how fast it changes (ask for a shorter --until)")]
+    TotalStepLimit {
+        /// Time reached.
+        t: f64,
+        /// The step budget.
+        steps: u32,
+    },
     /// The step size shrank below the resolution of t.
     #[error("the step size became too small for t = {t}; the solution is probably singular there")]
     StepSizeUnderflow {
@@ -280,9 +296,21 @@ pub fn state_at<F: Fn(f64, f64, f64) -> f64>(
     let mut y = Vector3::new(x0, v0, 0.0);
     // 0 asks ode_solvers to choose the first step itself (Hairer's `hinit`).
     let mut h_guess = 0.0;
+    let mut budget = MAX_TOTAL_STEPS;
     for &target in times {
         if target > t {
-            let (y_next, h_next) = advance(&system, t, target, y, h_guess, tol)?;
+            let limit = budget.min(MAX_STEPS_PER_SEGMENT);
+            let (y_next, h_next, steps) = match advance(&system, t, target, y, h_guess, tol, limit)
+            {
+                Err(IntegrateError::StepLimit { t, .. }) if limit < MAX_STEPS_PER_SEGMENT => {
+                    return Err(IntegrateError::TotalStepLimit {
+                        t,
+                        steps: MAX_TOTAL_STEPS,
+                    })
+                }
+                other => other?,
+            };
+            budget = budget.saturating_sub(steps);
             y = y_next;
             h_guess = h_next;
             t = target;
@@ -338,7 +366,8 @@ fn check_tolerances(tol: Tolerances) -> Result<(), IntegrateError> {
 }
 
 /// Advances the state `y` from `t0` to `t1` with one DOP853 run that ends exactly at `t1`.
-/// Returns the new state and a step-size guess for the next segment.
+/// Returns the new state, a step-size guess for the next segment and the
+/// steps taken; at most `max_steps` are.
 fn advance<F: Fn(f64, f64, f64) -> f64>(
     system: &Oscillator<'_, F>,
     t0: f64,
@@ -346,11 +375,12 @@ fn advance<F: Fn(f64, f64, f64) -> f64>(
     y: Vector3<f64>,
     h_guess: f64,
     tol: Tolerances,
-) -> Result<(Vector3<f64>, f64), IntegrateError> {
+    max_steps: u32,
+) -> Result<(Vector3<f64>, f64, u32), IntegrateError> {
     system.bad.set(None);
     let span = t1 - t0;
     if span <= TINY_SPAN * t1.abs() {
-        return taylor_step(system.f, t0, span, y).map(|state| (state, h_guess));
+        return taylor_step(system.f, t0, span, y).map(|state| (state, h_guess, 1));
     }
     // Restart the clock component at the exact segment start, so rounding in τ cannot
     // accumulate over many segments.
@@ -374,7 +404,7 @@ fn advance<F: Fn(f64, f64, f64) -> f64>(
         6.0,
         span,
         h_guess.min(span),
-        MAX_STEPS_PER_SEGMENT,
+        max_steps.max(1),
         1000,
         OutputType::Sparse,
     );
@@ -385,9 +415,11 @@ fn advance<F: Fn(f64, f64, f64) -> f64>(
         Ok(stats) => {
             let state = solver.y_out().last().copied();
             return match state {
-                Some(state) if state[0].is_finite() && state[1].is_finite() => {
-                    Ok((state, next_step_guess(solver.x_out(), stats.rejected_steps)))
-                }
+                Some(state) if state[0].is_finite() && state[1].is_finite() => Ok((
+                    state,
+                    next_step_guess(solver.x_out(), stats.rejected_steps),
+                    stats.accepted_steps + stats.rejected_steps,
+                )),
                 _ => Err(IntegrateError::NonFiniteState { t: t1 }),
             };
         }

@@ -361,6 +361,23 @@ pub enum ExerciseError {
         /// What is wrong.
         why: String,
     },
+    /// A figure's `values` list more curves than a figure draws
+    /// ([`crate::plot::MOST_CURVES`]).
+    #[error("{file}:{line}: {scope}`{key}` lists {values} values, one curve each; a figure draws at most {most}")]
+    TooManyCurves {
+        /// The source name.
+        file: String,
+        /// The 1-based line.
+        line: usize,
+        /// Always [`Scope::Figure`].
+        scope: Scope,
+        /// Always `values`.
+        key: String,
+        /// How many values it lists.
+        values: usize,
+        /// The most a figure draws.
+        most: usize,
+    },
     /// No draw satisfies the `[draw]` table's `require`, or none gives its computed
     /// values finite values.
     #[error("{file}:{line}: {scope}no draw was found: {why}")]
@@ -484,6 +501,7 @@ impl ExerciseError {
             E::BadId { file, line, key, .. } => (file, *line, Some(key)),
             E::BadName { file, line, key, .. } => (file, *line, Some(key)),
             E::FigureMismatch { file, line, key, .. } => (file, *line, Some(key)),
+            E::TooManyCurves { file, line, key, .. } => (file, *line, Some(key)),
             E::BadExpression { file, line, key, .. } => (file, *line, Some(key)),
             E::BadStep { file, line, key, .. } => (file, *line, Some(key)),
             E::InfeasibleDraw { file, line, key, .. } => (file, *line, Some(key)),

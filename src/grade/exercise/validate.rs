@@ -538,6 +538,16 @@ fn parse_figure(
                 "list at least one value for the symbol named by `vary`",
             ))
         }
+        (_, Some(v)) if v.len() > crate::plot::MOST_CURVES => {
+            return Err(ExerciseError::TooManyCurves {
+                file: ctx.file.to_string(),
+                line: table.line_of("values"),
+                scope: Scope::Figure,
+                key: "values".to_string(),
+                values: v.len(),
+                most: crate::plot::MOST_CURVES,
+            })
+        }
         _ => {}
     }
     let given = [
