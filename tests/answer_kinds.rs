@@ -916,6 +916,95 @@ fn a_regime_named_in_a_sentence_is_read_with_a_note() {
     }
 }
 
+#[test]
+fn a_regime_negation_denies_only_a_name_after_it_in_its_clause() {
+    // Right answers whose explanation, after the name, has a word of
+    // negation: the program's own steps, the textbook's wording, and others.
+    for (typed, regime) in [
+        (
+            "overdamped: distinct real roots s1 < s2 < 0, no oscillation",
+            Regime::Overdamped,
+        ),
+        (
+            "critically damped: one double root −b = −c/(2m), no oscillation",
+            Regime::CriticallyDamped,
+        ),
+        (
+            "underdamped: complex roots −b ± iα, an oscillation whose amplitude decays",
+            Regime::Underdamped,
+        ),
+        (
+            "undamped: roots ±ia, the motion oscillates forever",
+            Regime::Undamped,
+        ),
+        (
+            "critically damped, never crossing equilibrium",
+            Regime::CriticallyDamped,
+        ),
+        ("Overdamped (not oscillating)", Regime::Overdamped),
+        ("overdamped, no oscillation", Regime::Overdamped),
+        (
+            "Overdamped (it never crosses equilibrium)",
+            Regime::Overdamped,
+        ),
+        ("overdamped; it isn't oscillating", Regime::Overdamped),
+        // A denied name is not named: the other one is the answer.
+        ("overdamped, not underdamped", Regime::Overdamped),
+        ("not underdamped but overdamped", Regime::Overdamped),
+        (
+            "the motion (not underdamped) is overdamped",
+            Regime::Overdamped,
+        ),
+        // A negation in an earlier clause does not reach the name.
+        ("no oscillation, so overdamped", Regime::Overdamped),
+        (
+            "it does not oscillate because it is overdamped",
+            Regime::Overdamped,
+        ),
+        (
+            "not oscillating. Critically damped",
+            Regime::CriticallyDamped,
+        ),
+        // As they were: a hedge after the name, a sign that is punctuation
+        // or mathematics, and `no damping`, a name of undamped.
+        ("Overdamped (non-oscillatory)", Regime::Overdamped),
+        ("Underdamped!", Regime::Underdamped),
+        ("c^2 != 4mk ... underdamped", Regime::Underdamped),
+        ("undamped (no damping)", Regime::Undamped),
+    ] {
+        let o = check_regime(typed, &[regime], None);
+        assert!(o.correct, "{typed}: {:#?}", o.feedback);
+        assert_eq!(o.score, 1.0, "{typed}");
+        assert_eq!(o.interpreted.as_deref(), Some(regime.words()), "{typed}");
+    }
+    // A negation before the name in its clause, a hedge just before it, or
+    // a sign: no regime is named, whichever was expected.
+    for typed in [
+        "not overdamped",
+        "it is not underdamped",
+        "neither underdamped nor overdamped",
+        "isn't overdamped",
+        "non-overdamped",
+        "un-overdamped",
+        "hardly overdamped",
+        "not underdamped or overdamped",
+        "not (overdamped)",
+        "anything but overdamped",
+        "instead of overdamped",
+        "the motion is never critically damped",
+    ] {
+        for regime in Regime::ALL {
+            let o = check_regime(typed, &[regime], None);
+            assert!(!o.correct, "{typed}");
+            assert_eq!(o.interpreted, None, "{typed}");
+            assert!(
+                has(&o, |f| matches!(f, Feedback::NotARegime { .. })),
+                "{typed}"
+            );
+        }
+    }
+}
+
 // ---- hostile input ------------------------------------------------------------------------
 
 proptest::proptest! {

@@ -1,5 +1,24 @@
 //! Regime answers: "overdamped", "critically damped", … as students type
 //! them (any case, hyphens, spaces, `critical`, `no damping`).
+//!
+//! A name may come among other words (`It is overdamped.`). What denies it:
+//!
+//! - a word of negation (`not`, `no`, `neither`, `nor`, `never`, `isn't`)
+//!   *before* the name in the same clause: `not overdamped`, `it is not
+//!   underdamped`, `neither underdamped nor overdamped`. Clauses end at
+//!   `, ; : ( ) [ ] { } . ! ? … — –`, a line break, and the words `but`,
+//!   `rather`, `instead`, `whereas`, `although`, `though`, `so`, `because`,
+//!   `since`, `hence`, `thus`, `therefore`. Words after a name, in its clause
+//!   or a later one, explain it and never deny it (`overdamped: distinct real
+//!   roots s1 < s2 < 0, no oscillation`, `critically damped, never crossing
+//!   equilibrium`), and a denied name is not named (`overdamped, not
+//!   underdamped` and `not underdamped but overdamped` are overdamped);
+//! - a hedge one or two words before the name in its clause
+//!   (`non-overdamped`, `hardly overdamped`, `anything but overdamped`):
+//!   then the answer names no regime;
+//! - a sign of negation just before the name (`!overdamped`, `¬`, `~`, `≠`);
+//!   elsewhere a sign is punctuation or mathematics (`Underdamped!`,
+//!   `c^2 != 4mk`).
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::{read_as, Outcome};
@@ -89,85 +108,199 @@ pub fn check_regime(answer: &str, accepted: &[Regime], sides: Option<(String, St
 
 /// The one regime a sentence names (`It is overdamped.`, `Underdamped
 /// (c^2 < 4mk)`, `critically damped, since c = 2*sqrt(mk)`), word by word and
-/// pair by pair (`critically damped`, `under damped`, `no damping`). `None`
-/// when it names none, more than one, has a word of negation outside those
-/// names (`not overdamped`, `neither …`), or a misspelling of a word of a name
-/// (`critically dampd` is a typo of the name, not `critically` and another
-/// word): which one is meant is then not for the grader to guess.
+/// pair by pair (`critically damped`, `under damped`, `no damping`), clause
+/// by clause.
+///
+/// A word of negation ([`NEGATIONS`]) denies the names that come *after* it
+/// in its own clause, and only those: clauses end at the marks in
+/// [`CLAUSE_MARKS`] and the words in [`CLAUSE_WORDS`]. So `not overdamped`,
+/// `it is not underdamped`, `isn't overdamped` and `neither underdamped nor
+/// overdamped` name no regime, while words after a name, in its clause or a
+/// later one, are an explanation and never deny it: `overdamped: distinct
+/// real roots s1 < s2 < 0, no oscillation` (the program's own step),
+/// `critically damped, never crossing equilibrium`, `Overdamped (not
+/// oscillating)`. A denied name is not named: `overdamped, not underdamped`
+/// and `not underdamped but overdamped` name overdamped.
+///
+/// A hedge ([`HEDGES`]) one or two words before a name in its clause
+/// (`non-overdamped`, `hardly overdamped`, `anything but overdamped`) makes
+/// the whole answer no regime, as does a sign of negation just before a name
+/// (`negates_a_name`, checked by the caller).
+///
+/// `None` when it names none, more than one (not counting denied ones), a
+/// hedged one, or has a misspelling of a word of a name (`critically dampd`
+/// is a typo of the name, not `critically` and another word): which one is
+/// meant is then not for the grader to guess.
 fn named_among_words(text: &str) -> Option<Regime> {
-    // Words of negation anywhere (`not overdamped`, `neither …`, `isn't`,
-    // split at its apostrophe as `isn`, `t`).
-    const NEGATIONS: [&str; 7] = ["not", "no", "neither", "nor", "never", "isn", "isnt"];
-    // Words that deny or hedge the name they come just before (`non-overdamped`,
-    // `anything but overdamped`, `opposite of overdamped`, `without
-    // overdamping`, `almost critically damped`). After the name, or further
-    // from it, they are other words of an explanation ("critically damped: it
-    // returns without oscillating", "underdamped, but it decays").
-    const HEDGES: [&str; 28] = [
-        "non",
-        "un",
-        "none",
-        "nothing",
-        "aren",
-        "arent",
-        "wasn",
-        "wasnt",
-        "doesn",
-        "doesnt",
-        "don",
-        "dont",
-        "won",
-        "wont",
-        "cannot",
-        "without",
-        "but",
-        "except",
-        "opposite",
-        "unlike",
-        "instead",
-        "hardly",
-        "barely",
-        "almost",
-        "nearly",
-        "false",
-        "wrong",
-        "incorrect",
-    ];
-    let words: Vec<String> = text
-        .split(|c: char| !c.is_alphanumeric())
-        .filter(|w| !w.is_empty())
-        .map(str::to_lowercase)
-        .collect();
     let mut named = None;
-    let mut others: Vec<&str> = Vec::new();
-    let mut i = 0;
-    while i < words.len() {
-        let pair = words
-            .get(i + 1)
-            .and_then(|next| Regime::parse(&format!("{}{next}", words[i])));
-        let (found, width) = match pair {
-            Some(r) => (Some(r), 2),
-            None => (Regime::parse(&words[i]), 1),
-        };
-        match found {
-            Some(r) if named.is_some_and(|n| n != r) => return None,
-            // A hedge one or two words before the name.
-            Some(_)
-                if words[i.saturating_sub(2)..i]
-                    .iter()
-                    .any(|w| HEDGES.contains(&w.as_str())) =>
-            {
-                return None
+    let mut others: Vec<String> = Vec::new();
+    for clause in clauses(text) {
+        // A word of negation earlier in this clause.
+        let mut denying = false;
+        let mut i = 0;
+        while i < clause.len() {
+            let pair = clause
+                .get(i + 1)
+                .and_then(|next| Regime::parse(&format!("{}{next}", clause[i])));
+            let (found, width) = match pair {
+                Some(r) => (Some(r), 2),
+                None => (Regime::parse(&clause[i]), 1),
+            };
+            match found {
+                // A hedge one or two words before the name, in its clause.
+                Some(_)
+                    if clause[i.saturating_sub(2)..i]
+                        .iter()
+                        .any(|w| HEDGES.contains(&w.as_str())) =>
+                {
+                    return None
+                }
+                // Denied: not named.
+                Some(_) if denying => {}
+                Some(r) if named.is_some_and(|n| n != r) => return None,
+                Some(r) => named = Some(r),
+                None if NEGATIONS.contains(&clause[i].as_str()) => denying = true,
+                None => others.push(clause[i].clone()),
             }
-            Some(r) => named = Some(r),
-            None if NEGATIONS.contains(&words[i].as_str()) => return None,
-            None => others.push(&words[i]),
+            i += width;
         }
-        i += width;
     }
     // Only once a name is found are the other words looked at for typos.
-    let misspelt = |w: &&str| crate::suggest::did_you_mean(w, &NAME_WORDS).is_some();
+    let misspelt = |w: &String| crate::suggest::did_you_mean(w, &NAME_WORDS).is_some();
     named.filter(|_| !others.iter().any(misspelt))
+}
+
+/// Words of negation: each denies the regime names after it in its clause
+/// (`not overdamped`, `neither underdamped nor overdamped`, `isn't`, split at
+/// its apostrophe as `isn`, `t`). After a name, or in an earlier clause, they
+/// are words of an explanation (`overdamped, no oscillation`, `no oscillation,
+/// so overdamped`).
+const NEGATIONS: [&str; 7] = ["not", "no", "neither", "nor", "never", "isn", "isnt"];
+
+/// Words that deny or hedge the name they come just before, one or two words
+/// before it in its clause (`non-overdamped`, `anything but overdamped`,
+/// `opposite of overdamped`, `without overdamping`, `instead of overdamped`,
+/// `rather than overdamped`, `almost critically damped`); such an answer
+/// names no regime. After the name, or further from it, they are other words
+/// of an explanation ("critically damped: it returns without oscillating").
+/// (`but`, `instead` and `rather` are read as hedges only in `anything but`,
+/// `instead of` and `rather than`; elsewhere they end a clause.)
+const HEDGES: [&str; 29] = [
+    "non",
+    "un",
+    "none",
+    "nothing",
+    "aren",
+    "arent",
+    "wasn",
+    "wasnt",
+    "doesn",
+    "doesnt",
+    "don",
+    "dont",
+    "won",
+    "wont",
+    "cannot",
+    "without",
+    "but",
+    "except",
+    "opposite",
+    "unlike",
+    "instead",
+    "rather",
+    "hardly",
+    "barely",
+    "almost",
+    "nearly",
+    "false",
+    "wrong",
+    "incorrect",
+];
+
+/// Marks that end a clause: a negation before one of them does not reach a
+/// name after it (`no oscillation, so overdamped`; `the motion (not
+/// underdamped) is overdamped`). Hyphens, apostrophes, spaces and
+/// mathematics (`<`, `=`, `^`) do not end one (`non-overdamped`, `isn't`).
+/// An opening bracket right after a word of negation or a hedge is what it
+/// denies, not a new clause (`not (overdamped)`).
+const CLAUSE_MARKS: [char; 16] = [
+    ',', ';', ':', '(', ')', '[', ']', '{', '}', '.', '!', '?', '…', '—', '–', '\n',
+];
+
+/// Words that end a clause, like [`CLAUSE_MARKS`]: conjunctions that start
+/// another statement (`not underdamped but overdamped`, `no oscillation
+/// because overdamped`). Not `and`, `or`, `nor`, which share the negation
+/// (`neither underdamped nor overdamped`, `not underdamped or overdamped`),
+/// nor `as`, `yet`, `while`, which as often belong to the clause (`not the
+/// same as overdamped`, `not yet critically damped`). `but` after `anything`,
+/// `everything`, `all` or `nothing`, `instead` before `of` and `rather`
+/// before `than` are hedges instead ([`HEDGES`]).
+const CLAUSE_WORDS: [&str; 12] = [
+    "but",
+    "rather",
+    "instead",
+    "whereas",
+    "although",
+    "though",
+    "so",
+    "because",
+    "since",
+    "hence",
+    "thus",
+    "therefore",
+];
+
+/// The clauses of `text`, each as its words, lowercased, split at every
+/// character that is not a letter or digit ([`CLAUSE_MARKS`] and
+/// [`CLAUSE_WORDS`] end a clause).
+fn clauses(text: &str) -> Vec<Vec<String>> {
+    // Words, and `None` where a clause ends.
+    let mut tokens: Vec<Option<String>> = Vec::new();
+    let mut word = String::new();
+    for c in text.chars() {
+        if c.is_alphanumeric() {
+            word.extend(c.to_lowercase());
+            continue;
+        }
+        if !word.is_empty() {
+            tokens.push(Some(std::mem::take(&mut word)));
+        }
+        if CLAUSE_MARKS.contains(&c) {
+            let denies =
+                |w: &String| NEGATIONS.contains(&w.as_str()) || HEDGES.contains(&w.as_str());
+            let opens_after_a_denial =
+                matches!(c, '(' | '[') && matches!(tokens.last(), Some(Some(w)) if denies(w));
+            if !opens_after_a_denial {
+                tokens.push(None);
+            }
+        }
+    }
+    if !word.is_empty() {
+        tokens.push(Some(word));
+    }
+    let word_at = |i: Option<usize>| i.and_then(|i| tokens.get(i)).and_then(Option::as_deref);
+    let mut clauses = vec![Vec::new()];
+    for (i, token) in tokens.iter().enumerate() {
+        let Some(w) = token else {
+            clauses.push(Vec::new());
+            continue;
+        };
+        let before = word_at(i.checked_sub(1));
+        let after = word_at(Some(i + 1));
+        let hedge = match w.as_str() {
+            "but" => matches!(before, Some("anything" | "everything" | "all" | "nothing")),
+            "instead" => after == Some("of"),
+            "rather" => after == Some("than"),
+            _ => false,
+        };
+        if CLAUSE_WORDS.contains(&w.as_str()) && !hedge {
+            clauses.push(Vec::new());
+        } else if let Some(clause) = clauses.last_mut() {
+            clause.push(w.clone());
+        }
+    }
+    clauses.retain(|c| !c.is_empty());
+    clauses
 }
 
 /// Whether some word of `text` (or two words together) is a whole regime
