@@ -1150,3 +1150,29 @@ fn letter_terms_take_the_direct_route() {
         );
     }
 }
+
+/// An initial value is the state at t = 0: one that names t or the unknown
+/// (`--x0 t` made `t·cos(t)`, no solution) is refused, in either place it
+/// can be given, with the name it must not use.
+#[test]
+fn initial_values_that_name_t_or_the_unknown_are_refused() {
+    for (equation, x0, v0, name) in [
+        ("x'' + x = 0", Some("t"), Some("0"), "t"),
+        ("x'' + x = 0", Some("exp(t)"), Some("0"), "t"),
+        ("x'' + x = 0", Some("x"), Some("0"), "x"),
+        ("x'' + x = 0", Some("1"), Some("x"), "x"),
+        ("y'' + 4y = 0", Some("2y"), Some("0"), "y"),
+        ("x'' + x = 0, x(0) = t, x'(0) = 0", None, None, "t"),
+        ("x'' + x = 0, x(0) = x(0), x'(0) = 0", None, None, "x"),
+    ] {
+        match solve_text(equation, x0, v0, &[]) {
+            Err(SolveError::Ode(OdeError::InitialValueNotConstant { name: found, .. })) => {
+                assert_eq!(found, name, "{equation} {x0:?} {v0:?}")
+            }
+            other => panic!("{equation} {x0:?} {v0:?}: {other:?}"),
+        }
+    }
+    // Letters for constants are initial values; so is a y in x's equation.
+    assert!(solve_text("x'' + x = 0", Some("A"), Some("0"), &[]).is_ok());
+    assert!(solve_text("x'' + x = 0", Some("y"), Some("0"), &[]).is_ok());
+}

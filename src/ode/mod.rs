@@ -111,6 +111,20 @@ pub enum OdeError {
         /// The value as read.
         value: String,
     },
+    /// An initial value that names the time or the unknown: x(0) is the
+    /// state at t = 0, a number or constant letters, and `--x0 t` would make
+    /// `t·cos(t)`, no solution.
+    #[error("{which} = {value} names `{name}`: an initial value is the state at t = 0, a number or letters for constants, not a function of t or of {dependent}")]
+    InitialValueNotConstant {
+        /// `x(0)` or `x'(0)`.
+        which: String,
+        /// The value as read.
+        value: String,
+        /// The name it must not use.
+        name: String,
+        /// The unknown.
+        dependent: String,
+    },
     /// The equation (or an initial value) is too complex to solve within the
     /// limits of [`crate::symbolic::budget`].
     #[error("too complex to solve: {reason}")]

@@ -75,6 +75,20 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
     let tidy = |e: &Expr| tidy_assuming(e, &asm);
     let initial = |given: &Option<Expr>, which: &str| -> Result<Option<Expr>, OdeError> {
         let Some(e) = given else { return Ok(None) };
+        let mut names = e.symbols();
+        e.visit(&mut |node| {
+            if let Expr::Deriv(name, _) = node {
+                names.insert(name.clone());
+            }
+        });
+        if let Some(name) = names.into_iter().find(|n| n == "t" || *n == form.dependent) {
+            return Err(OdeError::InitialValueNotConstant {
+                which: which.to_string(),
+                value: crate::symbolic::print::ascii(e),
+                name,
+                dependent: form.dependent.clone(),
+            });
+        }
         let e = tidy(&e.substitute(&options.params));
         if e.is_constant() && value(&e).is_none() {
             return Err(OdeError::InvalidInitialValue {
