@@ -193,6 +193,10 @@ fn right_answers_in_every_form() {
         // Other spellings of the equation.
         ("x'' = -9.8x", "0.1", "0", "0.1cos(sqrt(9.8)t)"),
         ("θ'' + 4θ = 0", "1", "0", "cos(2t)"),
+        // A power of a function after a coefficient: cos t = 1 − 2sin²(t/2).
+        ("x'' + x = 0", "10", "0", "10(1 - 2sin^2(t/2))"),
+        ("x'' + x = 0", "10", "0", "10 - 20sin²(t/2)"),
+        (UNDAMPED, "10", "0", "10(2cos^2(t/2) - 1)"),
     ];
     for (equation, x0, v0, answer) in table {
         right(equation, x0, v0, answer);

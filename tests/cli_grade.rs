@@ -129,6 +129,25 @@ fn check_exit_codes() {
 }
 
 #[test]
+fn check_reads_a_power_of_a_function_after_a_coefficient() {
+    // cos t = 1 − 2sin²(t/2): the textbook's `sin^2` after a coefficient is
+    // read as sin(t/2)², and the answer is right.
+    let out = run(&[
+        "check",
+        "x'' + x = 0",
+        "--x0",
+        "10",
+        "--v0",
+        "0",
+        "--answer",
+        "10(1 - 2sin^2(t/2))",
+    ]);
+    let stdout = text(&out.stdout);
+    assert_eq!(code(&out), 0, "{stdout}{}", text(&out.stderr));
+    assert!(stdout.contains("verdict:  correct (score 1)"), "{stdout}");
+}
+
+#[test]
 fn check_says_a_nonlinear_equation_was_linearised() {
     // The pendulum's reference is its small-angle linearisation (8.5.12): the
     // verdict is about that model, and the feedback says so, and that a large

@@ -604,6 +604,80 @@ fn powers_of_functions_as_textbooks_write_them() {
     rejects!("sin^-1(t)", ParseErrorKind::PowerOfFunction { .. });
 }
 
+#[test]
+fn powers_of_functions_stand_wherever_a_call_may() {
+    // After a coefficient, implicit or explicit.
+    warns("2sin^2(t)", "2*sin(t)^2", "`sin^2(t)` is read as sin(t)^2");
+    warns("2*sin^2(t)", "2*sin(t)^2", "`sin^2(t)` is read as sin(t)^2");
+    warns("3cos^2(t)", "3*cos(t)^2", "`cos^2(t)` is read as cos(t)^2");
+    warns("2 sin^2 t", "2*sin(t)^2", "`sin^2 t` is read as sin(t)^2");
+    warns(
+        "e^(-t)sin^2(t)",
+        "exp(-t)*sin(t)^2",
+        "`sin^2(t)` is read as sin(t)^2",
+    );
+    warns(
+        "cos(t)sin^2(t)",
+        "cos(t)*sin(t)^2",
+        "`sin^2(t)` is read as sin(t)^2",
+    );
+    // In sums, inside brackets and after a minus.
+    warns(
+        "10(1 - 2sin^2(t/2))",
+        "10*(1 - 2*sin(t/2)^2)",
+        "`sin^2(t/2)` is read as sin(t/2)^2",
+    );
+    warns("-sin^2(t)", "-sin(t)^2", "`sin^2(t)` is read as sin(t)^2");
+    warns(
+        "1 - sin^2(t)",
+        "1 - sin(t)^2",
+        "`sin^2(t)` is read as sin(t)^2",
+    );
+    warns("t/sin^2(t)", "t/sin(t)^2", "`sin^2(t)` is read as sin(t)^2");
+    // The power as `^(2)`, `^{2}` and a superscript; the message writes its digits.
+    warns(
+        "2sin^(2)(t)",
+        "2*sin(t)^2",
+        "`sin^(2)(t)` is read as sin(t)^2",
+    );
+    warns(
+        "2sin^{2}(t)",
+        "2*sin(t)^2",
+        "`sin^{2}(t)` is read as sin(t)^2",
+    );
+    warns("sin²t", "sin(t)^2", "`sin²t` is read as sin(t)^2");
+    warns("2sin²t", "2*sin(t)^2", "`sin²t` is read as sin(t)^2");
+    warns("2sin²(t)", "2*sin(t)^2", "`sin²(t)` is read as sin(t)^2");
+    warns(
+        "1 - 2cos³(t)",
+        "1 - 2*cos(t)^3",
+        "`cos³(t)` is read as cos(t)^3",
+    );
+    // Every function, not only sin and cos.
+    warns("2tan^2(t)", "2*tan(t)^2", "`tan^2(t)` is read as tan(t)^2");
+    warns(
+        "2cosh^2(t)",
+        "2*cosh(t)^2",
+        "`cosh^2(t)` is read as cosh(t)^2",
+    );
+    warns("3ln^2(t)", "3*log(t)^2", "`ln^2(t)` is read as ln(t)^2");
+    // A bracket-less function's argument ends where the power of another begins.
+    warns(
+        "sin t sin²t",
+        "sin(t)*sin(t)^2",
+        "`sin²t` is read as sin(t)^2",
+    );
+    value("2sin^2(0.7) + 2cos^2(0.7)", 2.0);
+    value("1 - 2sin^2(0.35) - cos(0.7)", 0.0);
+    // Still refused, with the message written in plain digits.
+    rejects!("2sin^-1(t)", PowerOfFunction { ref function, ref power } if function == "sin" && power == "-1");
+    rejects!("-sin^-1(t)", PowerOfFunction { ref function, ref power } if function == "sin" && power == "-1");
+    rejects!("sin⁻¹(t)", PowerOfFunction { ref function, ref power } if function == "sin" && power == "-1");
+    rejects!("2sin⁻¹t", PowerOfFunction { ref function, ref power } if function == "sin" && power == "-1");
+    let e = read_expression("2sin⁻¹(t)", &ctx()).unwrap_err();
+    assert!(e.to_string().contains("`sin(…)^-1`"), "{e}");
+}
+
 // ---- the grammar documents itself ----------------------------------------
 
 #[test]

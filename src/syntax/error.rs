@@ -143,7 +143,8 @@ pub enum ParseErrorKind {
     PowerOfFunction {
         /// The function.
         function: String,
-        /// The power as typed.
+        /// The power as typed, but a superscript in plain digits (`⁻¹` is
+        /// `-1`).
         power: String,
     },
     /// A number literal that cannot be read (an exponent beyond ±4000).

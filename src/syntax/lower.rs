@@ -646,11 +646,13 @@ impl<'c> Lowerer<'c> {
 
     fn power(&mut self, base: &Node, exponent: &Node, span: Span) -> Result<Expr, ParseError> {
         if let NodeKind::BareFunction(name) = &base.kind {
-            // `sin^2(t)`, `sin²(t)`: say how to write the square of a function.
+            // `sin^-1(t)`, `sin⁻¹(t)`, `sin^2 2t`: a power of a function the
+            // parser did not read as one (see `power_of_call` there); say how
+            // to write it.
             return Err(ParseError::new(
                 ParseErrorKind::PowerOfFunction {
                     function: name.to_string(),
-                    power: exponent.span.text(self.source).to_string(),
+                    power: self.power_text(exponent),
                 },
                 span,
             ));
@@ -677,6 +679,20 @@ impl<'c> Lowerer<'c> {
         let base = self.lower(base)?;
         let exponent = self.lower(exponent)?;
         Ok(power_of(base, exponent))
+    }
+
+    /// A power as a message writes it after `^`: superscripts as the digits
+    /// they are (`⁻¹` as `-1`, so that the message says `sin(…)^-1`, not
+    /// `sin(…)^⁻¹`), anything else as typed.
+    fn power_text(&self, exponent: &Node) -> String {
+        match &exponent.kind {
+            NodeKind::Number(n) => n.to_string(),
+            NodeKind::Neg(inner) => match &inner.kind {
+                NodeKind::Number(n) => format!("-{n}"),
+                _ => exponent.span.text(self.source).to_string(),
+            },
+            _ => exponent.span.text(self.source).to_string(),
+        }
     }
 
     fn name(&mut self, name: &str, span: Span) -> Result<Expr, ParseError> {

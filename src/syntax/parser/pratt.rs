@@ -83,13 +83,17 @@ impl<'b, 's> Pratt<'b, 's> {
                 // Inside the argument of a bracket-less function, juxtaposed
                 // factors bind tighter than `*` so that `sin 2t` is sin(2t),
                 // but another function ends the argument: `sin x cos x`.
-                let next_is_function = matches!(
-                    self.elements.get(1),
-                    Some(Element::Atom(Node {
-                        kind: NodeKind::BareFunction(_),
-                        ..
-                    }))
-                );
+                // (`sin²x` begins a function too: `sin x sin²x`.)
+                let next_is_function = match self.elements.get(1) {
+                    Some(Element::Atom(node)) => match &node.kind {
+                        NodeKind::BareFunction(_) => true,
+                        NodeKind::Power { base, .. } => {
+                            matches!(base.kind, NodeKind::BareFunction(_))
+                        }
+                        _ => false,
+                    },
+                    _ => false,
+                };
                 if function_argument && !next_is_function {
                     (25, 26)
                 } else if function_argument {
@@ -139,14 +143,6 @@ impl<'b, 's> Pratt<'b, 's> {
                 };
             }
             if op == Op::Implicit {
-                // `sin^2(t)` and `sin^2 t`, as written in textbooks: sin(t)².
-                lhs = match self.power_of_call(lhs, &rhs) {
-                    Ok(power) => {
-                        lhs = power;
-                        continue;
-                    }
-                    Err(lhs) => lhs,
-                };
                 self.warn_ambiguous_division(&lhs, &rhs);
             }
             if matches!(op, Op::Implicit | Op::Mul | Op::Div) {
@@ -195,13 +191,38 @@ impl<'b, 's> Pratt<'b, 's> {
                 span,
             )),
             Some(Element::Atom(node)) => {
-                let NodeKind::BareFunction(function) = node.kind else {
-                    return Ok(node);
+                let function = match &node.kind {
+                    NodeKind::BareFunction(function) => *function,
+                    // `sin²t`: the superscript has made the power already.
+                    NodeKind::Power { base, .. }
+                        if matches!(base.kind, NodeKind::BareFunction(_)) =>
+                    {
+                        return self.power_of_call(node);
+                    }
+                    _ => return Ok(node),
                 };
                 match self.elements.front() {
-                    // `sin^2(t)`: left bare, so that lowering can say how to
-                    // write the power of a function.
-                    Some(Element::Op(Op::Pow, _)) => Ok(node),
+                    // `sin^2(t)`: the power is read here, with its argument,
+                    // so that the whole is one factor wherever a call may
+                    // stand (`2sin^2(t)`, `-sin^2(t)`, `1 - 2sin^2(t/2)`);
+                    // the Pratt loop would see only `sin^2` as a factor and
+                    // its argument as the next one. A power that takes no
+                    // argument is left as it is, so that lowering can say
+                    // how to write the power of a function.
+                    Some(&Element::Op(Op::Pow, op_span)) => {
+                        self.elements.pop_front();
+                        if self.elements.is_empty() {
+                            return Err(ParseError::new(
+                                ParseErrorKind::MissingOperand {
+                                    operator: self.builder.text(op_span).to_string(),
+                                },
+                                op_span,
+                            ));
+                        }
+                        let (_, r_bp) = self.binding(Op::Pow, function_argument);
+                        let exponent = self.parse(r_bp, function_argument, depth + 1)?;
+                        self.power_of_call(combine(node, Op::Pow, exponent))
+                    }
                     // The argument is the juxtaposed run that follows.
                     Some(Element::Op(Op::Implicit, _)) => {
                         self.elements.pop_front();
@@ -226,47 +247,57 @@ impl<'b, 's> Pratt<'b, 's> {
         }
     }
 
-    /// `f^n` (a bare function to a natural power) followed by its argument
-    /// (a bracket or a name) is f(argument)^n, with a warning. Negative
-    /// powers are left alone: `sin^-1` means arcsin to some, 1/sin to others,
-    /// and lowering says how to write either. Gives `lhs` back when it is
-    /// not such a power.
-    fn power_of_call(&mut self, lhs: Node<'s>, rhs: &Node<'s>) -> Result<Node<'s>, Node<'s>> {
-        if !matches!(rhs.kind, NodeKind::Group(_) | NodeKind::Name(_)) {
-            return Err(lhs);
+    /// `f^n` or `fⁿ` (`power`, a bare function to a natural power) followed
+    /// by its argument (a bracket or a name, itself to no power) is
+    /// f(argument)^n, with a warning: `sin^2(t)` and `sin²t` are sin(t)², as
+    /// textbooks write them. The argument is taken from the front of the
+    /// elements. Negative powers are left alone: `sin^-1` means arcsin to
+    /// some, 1/sin to others, and lowering says how to write either. Gives
+    /// `power` back when it is not such a power (or nothing follows it that
+    /// can be its argument), for lowering to refuse.
+    fn power_of_call(&mut self, power: Node<'s>) -> Result<Node<'s>, ParseError> {
+        let NodeKind::Power { base, exponent } = &power.kind else {
+            return Ok(power);
+        };
+        let NodeKind::BareFunction(function) = base.kind else {
+            return Ok(power);
+        };
+        let digits = match &exponent.ungrouped().kind {
+            NodeKind::Number(n) if n.bytes().all(|b| b.is_ascii_digit()) => n.to_string(),
+            _ => return Ok(power),
+        };
+        let takes_argument = matches!(self.elements.front(), Some(Element::Op(Op::Implicit, _)))
+            && matches!(
+                self.elements.get(1),
+                Some(Element::Atom(Node {
+                    kind: NodeKind::Group(_) | NodeKind::Name(_),
+                    ..
+                }))
+            )
+            // `sin^2(t)^3` says nothing clear: lowering refuses it.
+            && !matches!(self.elements.get(2), Some(Element::Op(Op::Pow, _)));
+        if !takes_argument {
+            return Ok(power);
         }
-        let (base, exponent, power_span) = match lhs {
-            Node {
-                kind: NodeKind::Power { base, exponent },
-                span,
-            } => (base, exponent, span),
-            other => return Err(other),
+        self.elements.pop_front();
+        let Some(Element::Atom(rhs)) = self.elements.pop_front() else {
+            return Err(ParseError::impossible(
+                "the argument of a function's power is gone",
+                power.span,
+            ));
         };
-        let function = match (&base.kind, &exponent.ungrouped().kind) {
-            (NodeKind::BareFunction(function), NodeKind::Number(n))
-                if n.bytes().all(|b| b.is_ascii_digit()) =>
-            {
-                *function
-            }
-            _ => {
-                return Err(Node {
-                    kind: NodeKind::Power { base, exponent },
-                    span: power_span,
-                })
-            }
-        };
-        let arg = match &rhs.kind {
-            NodeKind::Group(inner) => (**inner).clone(),
-            _ => rhs.clone(),
+        let NodeKind::Power { base, exponent } = power.kind else {
+            return Err(ParseError::impossible("a power that is none", power.span));
         };
         let source = self.builder.source;
-        let span = power_span.join(rhs.span);
-        let power = exponent.ungrouped().span.text(source);
+        let span = power.span.join(rhs.span);
         self.builder.warnings.push(Warning {
             kind: WarningKind::PowerOfCall {
                 text: span.text(source).to_string(),
+                // The digits, not the text typed: `sin²t` is read as
+                // sin(t)^2, not sin(t)^².
                 read: format!(
-                    "{function}({})^{power}",
+                    "{function}({})^{digits}",
                     rhs.span
                         .text(source)
                         .trim_start_matches(['(', '[', '{'])
@@ -275,12 +306,20 @@ impl<'b, 's> Pratt<'b, 's> {
             },
             span,
         });
+        let call_span = base.span.join(rhs.span);
+        let arg = match rhs.kind {
+            NodeKind::Group(inner) => *inner,
+            kind => Node {
+                kind,
+                span: rhs.span,
+            },
+        };
         let call = Node {
             kind: NodeKind::Call {
                 function,
                 arg: Box::new(arg),
             },
-            span: base.span.join(rhs.span),
+            span: call_span,
         };
         Ok(Node {
             kind: NodeKind::Power {
