@@ -511,8 +511,15 @@ fn symbolic_initial_value_and_parameters_are_drawn() {
     assert!(!o.correct);
     assert_eq!(mistake(&o), Some("constant_factor"));
     let said = &words(&o, FeedbackPolicy::Hint)[0];
-    assert!(said.contains("times the solution"), "{said}");
+    assert!(
+        said.contains("a constant multiple of the solution"),
+        "{said}"
+    );
     assert!(said.contains("(checked with x0 = "), "{said}");
+    // The factor, which divided out gives the reference, only under `full`.
+    assert!(!said.contains("times the solution"), "{said}");
+    let said = &words(&o, FeedbackPolicy::Full)[0];
+    assert!(said.contains(" times the solution"), "{said}");
 
     // Problem 6: g and R drawn, the answer in terms of them.
     let mut s = spec("x'' + (g/R)*x = 0", "R", "0");

@@ -644,10 +644,13 @@ pub fn mistake_text(m: &Mistake, policy: FeedbackPolicy) -> String {
             "this solves x'' + c·x' + k·x = 0: divide the equation by m = {} first, so that 2b = c/m and a² = k/m (8.5.29–30)",
             short(*m)
         ),
-        Mistake::ConstantFactor { factor } => format!(
+        // The factor itself only under `full`: dividing by it gives the
+        // reference, which `hint` never shows.
+        Mistake::ConstantFactor { factor } if full => format!(
             "your answer is {} times the solution: the shape is right, but a constant factor is off (check x0 and the constants C1, C2)",
             short(*factor)
         ),
+        Mistake::ConstantFactor { .. } => "your answer is a constant multiple of the solution: the shape is right, but a constant factor is off (check x0 and the constants C1, C2)".to_string(),
         Mistake::WrongSign => "your answer has the wrong sign everywhere: check the sign of x0 and of each constant".to_string(),
     }
 }
