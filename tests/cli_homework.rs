@@ -682,3 +682,104 @@ fn a_student_id_in_either_unicode_form_is_one_student() {
     assert_eq!(students.len(), 1, "{students:?}");
     assert_eq!(students[0]["student"], nfc);
 }
+
+/// A drawn reference that is not a real number for some students' numbers
+/// (√(c² − 4mk) for an underdamped draw) passes the loader's check of the
+/// specimen draw, but `sheets` prepares every roster student's version as
+/// `grade` does and refuses the roster, naming the student and the part, so
+/// no sheet that cannot be graded is handed out; and `grade`'s row for such a
+/// student names neither the file nor the reference's formula, which a
+/// student reading it must not see, only the command that shows the reason.
+#[test]
+fn a_version_that_cannot_be_graded_is_never_handed_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let exercise = r#"id = "door"
+title = "A door closer"
+seed = "probe"
+statement = "m = {m}, c = {c}, k = {k}"
+[draw]
+m = { range = [1, 4] }
+k = { range = [1, 6] }
+c = { range = [2, 14], step = 2 }
+[[part]]
+id = "gap"
+prompt = "sqrt(c^2 - 4mk)"
+kind = "number"
+answer = "sqrt(c^2 - 4*m*k)"
+"#;
+    let file = dir.path().join("door.toml");
+    std::fs::write(&file, exercise).unwrap();
+    let file = file.to_str().unwrap();
+    // Who draws an underdamped version, and who does not.
+    let overdamped = |student: &str| {
+        let key = text(
+            &run(&[
+                "exercises",
+                "--exercises",
+                file,
+                "key",
+                "door",
+                "--student",
+                student,
+            ])
+            .stdout,
+        );
+        !key.contains("not a finite real number")
+    };
+    let students: Vec<String> = (0..40).map(|i| format!("s{i}")).collect();
+    let bad = students
+        .iter()
+        .find(|s| !overdamped(s))
+        .expect("an underdamped draw");
+    let good = students
+        .iter()
+        .find(|s| overdamped(s))
+        .expect("an overdamped draw");
+    let roster = dir.path().join("roster.csv");
+    std::fs::write(&roster, format!("student\n{good}\n{bad}\n")).unwrap();
+    let out_dir = dir.path().join("sheets");
+    let out = run(&[
+        "exercises",
+        "--exercises",
+        file,
+        "sheets",
+        "--roster",
+        roster.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let said = text(&out.stderr);
+    assert!(
+        said.contains(&format!("student `{bad}`, door part `gap`"))
+            && said.contains("no sheets were written"),
+        "{said}"
+    );
+    assert!(!out_dir.exists() || std::fs::read_dir(&out_dir).unwrap().next().is_none());
+
+    let submissions = dir.path().join("answers.csv");
+    std::fs::write(&submissions, "exercise,part,answer\ndoor,gap,1\n").unwrap();
+    for policy in ["verdict", "hint", "full"] {
+        let out = run(&[
+            "grade",
+            "--exercises",
+            file,
+            "--submissions",
+            submissions.to_str().unwrap(),
+            "--student",
+            bad,
+            "--feedback",
+            policy,
+        ]);
+        let report = text(&out.stdout);
+        assert!(report.contains("cannot be graded"), "{report}");
+        assert!(
+            report.contains(&format!("oscillate exercises key door --student '{bad}'")),
+            "{report}"
+        );
+        assert!(
+            !report.contains("sqrt(c^2") && !report.contains("door.toml"),
+            "{policy}: {report}"
+        );
+    }
+}

@@ -4,8 +4,9 @@
 use super::files::{exercise_files, load_prepared, refuse_inputs, write_atomically};
 use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::Exercise;
+use oscillate::grade::prepare::PreparedExercise;
 use oscillate::grade::submission::{self, trim_name};
-use oscillate::grade::variant::{sheet, sheet_with, Drawer};
+use oscillate::grade::variant::{sheet, sheet_with, Drawer, Draws};
 use oscillate::render;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -66,7 +67,7 @@ enum Action {
     /// One sheet per student of a roster: every exercise with the student's
     /// own numbers, ready to hand out.
     #[command(
-        after_help = "The roster is a CSV file with a header that names a `student` column (other columns are ignored), read like the submissions (RFC 4180 quoting; UTF-8, UTF-16 after its byte-order mark, a line that is not UTF-8 as Windows-1252 with a warning; student ids trimmed of spaces, as grade trims them). A line that is not valid CSV (a quote not closed), a line with an empty student, an id over two lines and a student listed twice are errors naming their lines, and then no sheet is written; blank lines and lines of nothing but separators (`,,`) are skipped, the latter with a warning.\n\nEach student gets DIR/STUDENT.md (or .tex): letters and digits of any script are kept (José.md), any other character but `-`, `_` and `.` becomes `_`. Two students whose file names would be the same, compared without case (Alice and alice), are an error.\n\nThe exercises are prepared as grade prepares them: a file grade refuses is refused here too (exit 2, file:line).\n\nExample:\n  oscillate exercises --exercises @homework sheets --roster class.csv --out sheets/"
+        after_help = "The roster is a CSV file with a header that names a `student` column (other columns are ignored), read like the submissions (RFC 4180 quoting; UTF-8, UTF-16 after its byte-order mark, a line that is not UTF-8 as Windows-1252 with a warning; student ids trimmed of spaces, as grade trims them). A line that is not valid CSV (a quote not closed), a line with an empty student, an id over two lines and a student listed twice are errors naming their lines, and then no sheet is written; blank lines and lines of nothing but separators (`,,`) are skipped, the latter with a warning.\n\nEach student gets DIR/STUDENT.md (or .tex): letters and digits of any script are kept (José.md), any other character but `-`, `_` and `.` becomes `_`. Two students whose file names would be the same, compared without case (Alice and alice), are an error.\n\nThe exercises are prepared as grade prepares them: a file grade refuses is refused here too (exit 2, file:line), and so is a roster with a student whose own version of a part cannot be graded (named with the part), before any sheet is written.\n\nExample:\n  oscillate exercises --exercises @homework sheets --roster class.csv --out sheets/"
     )]
     Sheets {
         /// The roster: a CSV file with a `student` column.
@@ -92,8 +93,8 @@ fn find<'a>(exercises: &'a [Exercise], id: &str) -> Result<&'a Exercise, String>
 pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
     // Prepared as `grade` prepares them, only to refuse what `grade` refuses:
     // a sheet or a key of a file that cannot be graded is never handed out.
-    let exercises = match load_prepared(&args.exercises, args.seed.as_deref()) {
-        Ok((exercises, _)) => exercises,
+    let (exercises, prepared) = match load_prepared(&args.exercises, args.seed.as_deref()) {
+        Ok(loaded) => loaded,
         Err(message) => {
             out.error(&message);
             return ExitCode::BadInput;
@@ -131,8 +132,14 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
             roster,
             out: dir,
             format,
-        } => exercise_files(&args.exercises)
-            .and_then(|files| sheets(&exercises, &files, &roster, &dir, format, out)),
+        } => exercise_files(&args.exercises).and_then(|files| {
+            let sources = Sources {
+                exercises: &exercises,
+                prepared: &prepared,
+                files: &files,
+            };
+            sheets(&sources, &roster, &dir, format, out)
+        }),
     };
     match result {
         Ok(()) => ExitCode::Success,
@@ -333,17 +340,67 @@ fn plural(n: usize, word: &str) -> String {
     format!("{n} {word}{}", if n == 1 { "" } else { "s" })
 }
 
-/// Writes one sheet per student of the roster to `dir`; `files` are the
-/// exercise files read, which (like the roster) a sheet may never replace.
+/// The exercises sheets are made of: as read, as prepared for grading, and
+/// the files they came from (which a sheet may never replace).
+struct Sources<'a> {
+    exercises: &'a [Exercise],
+    prepared: &'a [PreparedExercise],
+    files: &'a [PathBuf],
+}
+
+/// Every roster student's version of every part, prepared as `grade`
+/// prepares it: a version that cannot be graded (a drawn reference that is
+/// not a real number for some numbers the loader's check did not meet) is
+/// refused here, before any sheet is handed out, naming the student and the
+/// part. At most ten are listed.
+fn gradable_versions(prepared: &[PreparedExercise], students: &[String]) -> Result<(), String> {
+    let names: Vec<&str> = students.iter().map(String::as_str).collect();
+    let draws = Draws::new(prepared, &names, &[]);
+    let mut problems = Vec::new();
+    let mut count = 0;
+    for (e, exercise) in prepared.iter().enumerate() {
+        if exercise.variants.is_none() {
+            continue;
+        }
+        for student in &names {
+            for (p, part) in exercise.parts.iter().enumerate() {
+                if let Err(reason) = draws.part(e, p, student) {
+                    count += 1;
+                    if problems.len() < 10 {
+                        problems.push(format!(
+                            "student `{student}`, {} part `{}`: {reason}",
+                            exercise.id, part.id
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    match count {
+        0 => Ok(()),
+        n => Err(format!(
+            "{n} student version{} of a part cannot be graded, so no sheets were written (fix the exercise's [draw] or its `require`):\n{}",
+            if n == 1 { "" } else { "s" },
+            problems.join("\n")
+        )),
+    }
+}
+
+/// Writes one sheet per student of the roster to `dir`.
 fn sheets(
-    exercises: &[Exercise],
-    files: &[PathBuf],
+    sources: &Sources<'_>,
     roster_path: &std::path::Path,
     dir: &std::path::Path,
     format: SheetFormat,
     output: &mut Output,
 ) -> Result<(), String> {
+    let Sources {
+        exercises,
+        prepared,
+        files,
+    } = *sources;
     let (students, skipped) = roster(roster_path, output)?;
+    gradable_versions(prepared, &students)?;
     let extension = match format {
         SheetFormat::Markdown => "md",
         SheetFormat::Latex => "tex",

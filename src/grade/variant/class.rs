@@ -285,8 +285,13 @@ impl<'a> Draws<'a> {
         let slot = own.slots.get(p).copied().unwrap_or(0);
         match draws.slots.get(p).and_then(|s| s.get(slot)) {
             Some(Ok(part)) => Ok((part, slot)),
-            Some(Err(reason)) => Err(format!(
-                "this student's version of the part cannot be graded: {reason}"
+            // The reason names the exercise file and the reference's formula,
+            // which a student who reads this row must not see; the command it
+            // names shows it to the instructor (and `exercises sheets`
+            // refuses such a roster before any sheet is handed out).
+            Some(Err(_)) => Err(format!(
+                "this student's version of the part cannot be graded: the exercise has an error for these numbers (for the reason: oscillate exercises key {} --student '{student}')",
+                self.exercises[e].id
             )),
             None => Err("no such part".to_string()),
         }
