@@ -1288,3 +1288,52 @@ fn lines_longer_than_any_record_are_error_rows_in_bounded_memory() {
     assert_eq!(code, 0, "{stderr}");
     assert!(stdout.contains("ann,p3,c0,2,2"), "{stdout}");
 }
+
+/// Student ids that differ only in case, spaces or invisible characters are
+/// graded as the different students they are, with a warning that names
+/// them; ids that merely share letters are not named.
+#[test]
+fn grade_warns_of_student_ids_that_look_alike() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let class = write(
+        dir.path(),
+        "class.csv",
+        "student,exercise,part,answer\nalice,p3,c0,10cos(t)\nAlice,p3,c0,10cos(t)\nbob,p3,c0,1\nbo\u{200b}b,p3,c0,1\nbobby,p3,c0,1\n",
+    );
+    let (code, stdout, stderr) = grade(&["--submissions", &class]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        stderr
+            .contains("warning: `Alice` and `alice`; `bob` and `bo\\u{200b}b` differ only in case"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("bobby"), "{stderr}");
+    // Still five students, each with a TOTAL row.
+    assert_eq!(
+        records(&stdout).iter().filter(|r| r[2] == "TOTAL").count(),
+        5
+    );
+    let plain = write(
+        dir.path(),
+        "plain.csv",
+        "student,exercise,part,answer\nalice,p3,c0,1\nbob,p3,c0,1\n",
+    );
+    let (_, _, stderr) = grade(&["--submissions", &plain]);
+    assert!(!stderr.contains("warning"), "{stderr}");
+    // The wrong --exercises: no row names an exercise that was loaded.
+    let other = write(
+        dir.path(),
+        "other.csv",
+        "student,exercise,part,answer\nann,spring,tau,1\n",
+    );
+    let (code, stdout, stderr) = grade(&["--submissions", &other]);
+    assert_eq!(code, 0);
+    assert!(
+        stderr.contains("no row names an exercise that was loaded") && stderr.contains("p3"),
+        "{stderr}"
+    );
+    assert!(
+        stdout.contains("ann,spring,tau,0,0,0,false,error"),
+        "{stdout}"
+    );
+}

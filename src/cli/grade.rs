@@ -181,6 +181,34 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
         Err(message) if gradescope => Some(message),
         Err(message) => return Err(message),
     };
+    if class.names_no_loaded_exercise() {
+        let loaded: Vec<&str> = prepared.iter().map(|e| e.id.as_str()).take(12).collect();
+        out.warn(&format!(
+            "no row names an exercise that was loaded, so nothing is graded: every row is an error row (the exercises loaded are {}{}; is --exercises the assignment's?)",
+            loaded.join(", "),
+            if prepared.len() > loaded.len() { ", …" } else { "" }
+        ));
+    }
+    let alike = class.look_alike_students();
+    if !alike.is_empty() {
+        let listed: Vec<String> = alike
+            .iter()
+            .take(5)
+            .map(|group| {
+                let names: Vec<String> = group
+                    .iter()
+                    .map(|n| format!("`{}`", n.escape_debug()))
+                    .collect();
+                names.join(" and ")
+            })
+            .collect();
+        let more = alike.len().saturating_sub(5);
+        out.warn(&format!(
+            "{}{} differ only in case, spaces or invisible characters: each is graded as a student of their own (with their own numbers, where exercises draw them); if they are one student, write the id alike in every row",
+            listed.join("; "),
+            if more > 0 { format!("; and {more} more such groups") } else { String::new() },
+        ));
+    }
     if gradescope && class.students() == 0 {
         // A blank upload without a name is still one student's submission.
         class.add_student("submission");

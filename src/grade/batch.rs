@@ -206,6 +206,19 @@ struct BadEntry {
     located: Option<(u32, u32)>,
 }
 
+/// A student id as a person reads it: in lower case, without whitespace and
+/// without the characters that show nothing (zero-width spaces and joiners,
+/// the word joiner, a byte-order mark, soft hyphens).
+fn look_alike_key(name: &str) -> String {
+    name.chars()
+        .filter(|c| {
+            !c.is_whitespace()
+                && !matches!(c, '\u{200B}'..='\u{200F}' | '\u{2060}'..='\u{2064}' | '\u{FEFF}' | '\u{AD}')
+        })
+        .flat_map(char::to_lowercase)
+        .collect()
+}
+
 /// A class being read: add rows with [`Class::push`], then [`Class::plan`].
 pub struct Class<'e> {
     exercises: &'e [PreparedExercise],
@@ -248,6 +261,31 @@ impl<'e> Class<'e> {
         self.students.map.len()
     }
 
+    /// Groups of distinct student ids that look alike: equal but for case,
+    /// spaces and invisible characters (`alice`, `Alice`, `alice` with a
+    /// zero-width space). They are different students, with different
+    /// numbers, which is seldom what a class meant; the command warns. Each
+    /// group is sorted, and the groups are sorted by their first id.
+    pub fn look_alike_students(&self) -> Vec<Vec<String>> {
+        let mut groups: HashMap<String, Vec<String>> = HashMap::new();
+        for name in self.students.map.keys() {
+            groups
+                .entry(look_alike_key(name))
+                .or_default()
+                .push(name.to_string());
+        }
+        let mut alike: Vec<Vec<String>> = groups
+            .into_values()
+            .filter(|group| group.len() > 1)
+            .map(|mut group| {
+                group.sort();
+                group
+            })
+            .collect();
+        alike.sort();
+        alike
+    }
+
     /// The number of rows pushed.
     pub fn len(&self) -> usize {
         self.entries.len()
@@ -256,6 +294,13 @@ impl<'e> Class<'e> {
     /// Whether no row was pushed.
     pub fn is_empty(&self) -> bool {
         self.entries.is_empty()
+    }
+
+    /// Whether rows were read and none of them names an exercise that was
+    /// loaded (the wrong `--exercises`, most likely): every row is then an
+    /// error row, which the command should not report as a graded class.
+    pub fn names_no_loaded_exercise(&self) -> bool {
+        !(self.entries.is_empty() && self.bad.is_empty()) && !self.appears.contains(&true)
     }
 
     fn locate(&mut self, exercise: &str, part: &str) -> Option<(u32, u32)> {
