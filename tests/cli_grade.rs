@@ -701,6 +701,144 @@ fn grade_counts_the_last_answer_to_a_part() {
     );
 }
 
+/// An answer that cannot be read as mathematics is no attempt (STACK's
+/// invalid answer): a later one replaces nothing, and the earlier answer
+/// keeps its score, in CSV and JSON alike. A later answer that is read, even
+/// wrong, still replaces.
+#[test]
+fn grade_a_later_answer_that_cannot_be_read_replaces_nothing() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(
+        dir.path(),
+        "unread.csv",
+        "student,exercise,part,answer\n\
+         ann,p3,c0,10sin(t)\n\
+         ann,p3,c0,10cos(t)\n\
+         ann,p3,c0,10cos(t) - (\n\
+         ann,p3,c0-motion,undamped\n\
+         ann,p3,c0-motion,maybe\n\
+         bo,p3,c0,10cos(t)\n\
+         bo,p3,c0,10cos(t) - (\n\
+         bo,p3,c0,10sin(t)\n",
+    );
+    let p3 = format!("{EXERCISES}/p3.toml");
+    let (status, out, err) = grade(&["--exercises", &p3, "--submissions", &subs]);
+    assert_eq!(status, 0, "{err}");
+    let rows = records(&out);
+    let of = |student: &str, part: &str| -> Vec<&Vec<String>> {
+        rows.iter()
+            .filter(|r| r[0] == student && r[2] == part)
+            .collect()
+    };
+    // ann: the wrong answer is replaced by the right one, which counts; the
+    // unreadable one after it is reported, not counted, and says so.
+    let c0 = of("ann", "c0");
+    assert_eq!(c0.len(), 3, "every row is reported: {c0:?}");
+    let cells = |r: &Vec<String>| (r[3].clone(), r[7].clone());
+    assert_eq!(cells(c0[0]), ("0".into(), "replaced".into()));
+    assert!(c0[0][8].contains("on line 3 replaces this one"), "{c0:?}");
+    assert_eq!(cells(c0[1]), ("2".into(), "graded".into()), "{c0:?}");
+    assert_eq!(cells(c0[2]), ("0".into(), "not_counted".into()), "{c0:?}");
+    assert!(
+        c0[2][8].starts_with(
+            "not counted: an answer that cannot be read replaces nothing, so your answer to this part on line 3 counts | your answer could not be read"
+        ),
+        "{c0:?}"
+    );
+    // A regime answer that names no regime is not read either.
+    let motion = of("ann", "c0-motion");
+    assert_eq!(
+        cells(motion[0]),
+        ("1".into(), "graded".into()),
+        "{motion:?}"
+    );
+    assert_eq!(cells(motion[1]), ("0".into(), "not_counted".into()));
+    assert!(motion[1][8].contains("on line 5 counts"), "{motion:?}");
+    // bo: a wrong answer that was read is an attempt, and replaces both.
+    let c0 = of("bo", "c0");
+    assert_eq!(cells(c0[0]), ("0".into(), "replaced".into()));
+    assert_eq!(cells(c0[1]), ("0".into(), "replaced".into()));
+    assert!(c0[1][8].contains("on line 9 replaces this one"), "{c0:?}");
+    assert_eq!(cells(c0[2]), ("0".into(), "graded".into()));
+    let total = |student: &str| {
+        rows.iter()
+            .find(|r| r[0] == student && r[2] == "TOTAL")
+            .map(|r| r[3].clone())
+    };
+    assert_eq!(total("ann").as_deref(), Some("3"));
+    assert_eq!(total("bo").as_deref(), Some("0"));
+    // The JSON report agrees, row by row and in its totals.
+    let (status, out, err) = grade(&[
+        "--exercises",
+        &p3,
+        "--submissions",
+        &subs,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).expect("JSON");
+    let unread = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["line"] == 4)
+        .unwrap();
+    assert_eq!(unread["status"], "not_counted", "{unread}");
+    assert_eq!(unread["score"].as_f64(), Some(0.0));
+    let counted = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["line"] == 3)
+        .unwrap();
+    assert_eq!(counted["status"], "graded", "{counted}");
+    assert_eq!(counted["score"].as_f64(), Some(2.0));
+    let scores: Vec<(String, f64)> = v["students"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            (
+                s["student"].as_str().unwrap().to_string(),
+                s["score"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(scores, [("ann".to_string(), 3.0), ("bo".to_string(), 0.0)]);
+    // Each student counts once for c0 in the summary (ann right, bo wrong).
+    let c0 = v["summary"]["parts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["part"] == "c0")
+        .unwrap();
+    assert_eq!(
+        (c0["submitted"].as_u64(), c0["correct"].as_u64()),
+        (Some(2), Some(1))
+    );
+    // --attempts best is unchanged: every row is graded, the best counts.
+    let (_, out, _) = grade(&[
+        "--exercises",
+        &p3,
+        "--submissions",
+        &subs,
+        "--attempts",
+        "best",
+    ]);
+    let rows = records(&out);
+    assert!(rows
+        .iter()
+        .all(|r| r[7] == "graded" || r[7] == "missing" || r[7] == "total"));
+    assert_eq!(
+        rows.iter()
+            .filter(|r| r[2] == "TOTAL")
+            .map(|r| r[3].as_str())
+            .collect::<Vec<_>>(),
+        ["3", "2"]
+    );
+}
+
 #[test]
 fn grade_refuses_what_cannot_be_told_apart() {
     let dir = tempfile::tempdir().expect("temp dir");

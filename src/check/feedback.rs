@@ -554,6 +554,13 @@ pub enum Feedback {
         /// The line of the answer that counts.
         line: usize,
     },
+    /// This later answer to the part could not be read (or was empty), so
+    /// it is no attempt and replaces nothing: the answer on submissions line
+    /// `line` counts instead.
+    NotCounted {
+        /// The line of the answer that counts.
+        line: usize,
+    },
 }
 
 /// What an independent check looked at.

@@ -142,6 +142,19 @@ impl Outcome {
         }
     }
 
+    /// Whether the answer was read: it is not empty and its "parses" check
+    /// did not fail (an expression the grammar cannot read, a regime answer
+    /// that names no regime). An answer refused as too complex was read, and
+    /// so was a wrong one. In a batch, an answer that was not read is no
+    /// attempt: it replaces no earlier answer to its part
+    /// ([`crate::grade::batch::Attempts::Last`]).
+    pub fn was_read(&self) -> bool {
+        !self
+            .checks
+            .iter()
+            .any(|c| c.kind == CheckKind::Parses && !c.passed)
+    }
+
     /// Adds each reading warning once (a warning repeated for several
     /// occurrences of the same habit is said once), and none to a right
     /// answer: it was read as meant.

@@ -90,8 +90,10 @@ pub struct GradeArgs {
     #[arg(long, value_name = "SEED")]
     seed: Option<String>,
     /// Which answer counts when a student answers one part on several rows:
-    /// last (by line; the earlier rows are reported with status replaced)
-    /// or best (the highest score, which pays for listing guesses).
+    /// last (by line, among the answers that can be read; the earlier rows
+    /// are reported with status replaced, later unreadable ones with
+    /// not_counted) or best (the highest score, which pays for listing
+    /// guesses).
     #[arg(long, value_enum, default_value_t = AttemptsArg::Last, value_name = "WHICH")]
     attempts: AttemptsArg,
 }
@@ -99,7 +101,7 @@ pub struct GradeArgs {
 /// `--attempts`.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AttemptsArg {
-    /// The last answer in the file.
+    /// The last answer in the file that can be read.
     Last,
     /// The best-scored answer.
     Best,
@@ -110,9 +112,9 @@ Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; oth
 
 Every submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part of a graded exercise a student left out gets a row too.
 
-CSV columns: student, exercise, part, score (points earned), max_score (points possible), fraction (score / max_score), correct, status (graded, missing, error, replaced), feedback (how the answer was read, then the feedback). Then a TOTAL row per student: the points earned and possible over the graded exercises.
+CSV columns: student, exercise, part, score (points earned), max_score (points possible), fraction (score / max_score), correct, status (graded, missing, error, replaced, not_counted), feedback (how the answer was read, then the feedback). Then a TOTAL row per student: the points earned and possible over the graded exercises.
 
-A student who answers one part on several rows is counted once for it: at the last answer in the file (the earlier rows are checked and reported with status replaced and score 0), or with --attempts best at the best-scored one. Text cells that would start like a spreadsheet formula (= + - @ tab CR) are written with a leading ' so a spreadsheet shows them as text.
+A student who answers one part on several rows is counted once for it: at the last answer in the file that can be read (the earlier rows are checked and reported with status replaced and score 0; a later answer that cannot be read as mathematics, or an empty one, is no attempt and replaces nothing: it is reported with status not_counted and score 0, and an answer refused as too complex does count as an attempt), or with --attempts best at the best-scored one. Text cells that would start like a spreadsheet formula (= + - @ tab CR) are written with a leading ' so a spreadsheet shows them as text.
 
 Gradebook columns: Student, ID, SIS User ID, SIS Login ID, Section (the Canvas layout; Student and SIS Login ID hold the student), one column of points earned per exercise, Total.
 

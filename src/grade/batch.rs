@@ -18,9 +18,10 @@
 //! the same input gives the same report.
 //!
 //! A student who answers one part on several rows is counted once for it
-//! ([`Attempts`]): by default at the last answer in the file, the earlier
-//! ones reported with status [`Status::Replaced`]. Counting the best one
-//! instead would pay for listing every guess (all four regime names).
+//! ([`Attempts`]): by default at the last answer in the file that could be
+//! read, the earlier ones reported with status [`Status::Replaced`] and
+//! the later unreadable ones with [`Status::NotCounted`]. Counting the best
+//! one instead would pay for listing every guess (all four regime names).
 
 use super::prepare::{PreparedExercise, PreparedPart, Reference};
 use super::submission::{Problem, Row};
@@ -48,13 +49,22 @@ pub enum Status {
     /// the checked answer's verdict and feedback kept. (A later line that
     /// cannot be read, or an empty answer, replaces nothing.)
     Replaced,
+    /// The answer was checked and could not be read (it does not parse, it
+    /// is empty, it names no regime), so it is no attempt
+    /// ([`Attempts::Last`]): an earlier answer to the same part counts
+    /// instead. Score 0, the reason it could not be read kept.
+    NotCounted,
 }
 
 /// Which of several answers a student gave to one part counts.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Attempts {
-    /// The last, by line: a resubmission replaces what came before, and
-    /// the earlier rows are [`Status::Replaced`].
+    /// The last, by line, that could be read: a resubmission replaces what
+    /// came before, and the earlier rows are [`Status::Replaced`]. An answer
+    /// that cannot be read ([`Outcome::was_read`]) is no attempt (STACK's
+    /// convention for an invalid answer): it replaces nothing, and is
+    /// [`Status::NotCounted`] when an earlier answer counts. An answer
+    /// refused as too complex was read, and is an attempt.
     #[default]
     Last,
     /// The best scored: a resubmission never lowers a grade, but a student
@@ -70,6 +80,7 @@ impl Status {
             Status::Missing => "missing",
             Status::Error => "error",
             Status::Replaced => "replaced",
+            Status::NotCounted => "not_counted",
         }
     }
 }
@@ -460,29 +471,6 @@ impl<'e> Plan<'e> {
         self
     }
 
-    /// The line of the answer that counts instead of entry `k`, when the
-    /// last answer counts: the same student's last later row for the same
-    /// part (rows being in report order) that holds an answer. A later row
-    /// that could not be read, or an empty answer, replaces nothing.
-    fn replaced_by(&self, k: usize) -> Option<usize> {
-        if self.attempts != Attempts::Last {
-            return None;
-        }
-        let entry = &self.entries[k];
-        let at = position(entry, &self.bad);
-        if entry.student == NONE || at.0 == NONE {
-            return None;
-        }
-        self.entries[k + 1..]
-            .iter()
-            .take_while(|next| next.student == entry.student && position(next, &self.bad) == at)
-            .filter(|next| {
-                matches!(next.what, What::Answer { answer, .. } if !self.text(answer).trim().is_empty())
-            })
-            .last()
-            .map(|next| next.line)
-    }
-
     /// The exercises loaded.
     pub fn exercises(&self) -> &'e [PreparedExercise] {
         self.exercises
@@ -685,16 +673,84 @@ impl<'e> Plan<'e> {
         *cache_bytes += prepared.iter().map(|(_, c)| c.heap_bytes()).sum::<usize>();
         cache.extend(prepared);
         let cache = &*cache;
-        work.par_iter().map(|w| self.row(w, cache)).collect()
+        let rows: Vec<(Graded, bool)> = work.par_iter().map(|w| self.row(w, cache)).collect();
+        self.count_attempts(rows)
     }
 
-    fn row(&self, work: &Work, cache: &HashMap<Key, Cached>) -> Graded {
+    /// Decides, for each student's part answered on several rows, which row
+    /// counts ([`Attempts::Last`]): the last whose answer was read, or, when
+    /// none was, the last that is not empty (or else the last). The graded
+    /// rows before it are [`Status::Replaced`], those after it (which could
+    /// not be read) [`Status::NotCounted`], each saying which line counts.
+    /// `rows` are in report order, each with whether its answer was read; a
+    /// student's rows for a part are consecutive and all in one chunk (a
+    /// chunk closes only between students), so this needs no other chunk.
+    fn count_attempts(&self, rows: Vec<(Graded, bool)>) -> Vec<Graded> {
+        let (mut rows, read): (Vec<Graded>, Vec<bool>) = rows.into_iter().unzip();
+        if self.attempts != Attempts::Last {
+            return rows;
+        }
+        let same = |a: &Graded, b: &Graded| {
+            a.position.is_some() && a.position == b.position && a.student == b.student
+        };
+        let mut start = 0;
+        while start < rows.len() {
+            let mut end = start + 1;
+            while end < rows.len() && same(&rows[start], &rows[end]) {
+                end += 1;
+            }
+            if end - start > 1 && !rows[start].student.is_empty() {
+                // Only checked answers take part; error rows replace nothing
+                // and are not replaced.
+                let attempts: Vec<usize> = (start..end)
+                    .filter(|&i| rows[i].status == Status::Graded && rows[i].line.is_some())
+                    .collect();
+                let given = |i: &&usize| {
+                    rows[**i]
+                        .answer
+                        .as_deref()
+                        .is_some_and(|a| !a.trim().is_empty())
+                };
+                let counts = attempts
+                    .iter()
+                    .rfind(|i| read[**i] && given(i))
+                    .or_else(|| attempts.iter().rfind(given))
+                    .or(attempts.last())
+                    .copied();
+                if let Some(c) = counts {
+                    let line = rows[c].line.unwrap_or_default();
+                    for &i in &attempts {
+                        let (status, note) = match i.cmp(&c) {
+                            std::cmp::Ordering::Less => {
+                                (Status::Replaced, Feedback::Replaced { line })
+                            }
+                            std::cmp::Ordering::Greater => {
+                                (Status::NotCounted, Feedback::NotCounted { line })
+                            }
+                            std::cmp::Ordering::Equal => continue,
+                        };
+                        let row = &mut rows[i];
+                        row.status = status;
+                        row.score = 0.0;
+                        row.fraction = 0.0;
+                        row.feedback.insert(0, note);
+                    }
+                }
+            }
+            start = end;
+        }
+        rows
+    }
+
+    /// A report row for `work`, and whether its answer was read (false for
+    /// a row that holds no checked answer).
+    fn row(&self, work: &Work, cache: &HashMap<Key, Cached>) -> (Graded, bool) {
         let (k, e, p) = match *work {
             Work::Missing { student, e, p } => {
                 let exercise = &self.exercises[e];
                 let part = &exercise.parts[p];
                 let name = self.name(student);
-                return Graded {
+                let missing = Graded {
                     position: Some((e, p)),
                     line: None,
                     student: name.to_string(),
@@ -711,15 +767,16 @@ impl<'e> Plan<'e> {
                     policy: part.policy,
                     draw: self.draws.drawn(e, name).map(<[_]>::to_vec),
                 };
+                return (missing, false);
             }
             Work::Entry(k) => match self.entries[k].what {
                 What::Answer { e, p, .. } => (k, e as usize, p as usize),
-                _ => return self.error_row(&self.entries[k]),
+                _ => return (self.error_row(&self.entries[k]), false),
             },
         };
         let entry = &self.entries[k];
         let What::Answer { answer: id, .. } = entry.what else {
-            return self.error_row(entry);
+            return (self.error_row(entry), false);
         };
         let exercise = &self.exercises[e];
         let student = self.name(entry.student);
@@ -763,22 +820,24 @@ impl<'e> Plan<'e> {
                 exercise.id,
                 assigned.join(", ")
             );
-            return base(
+            let row = base(
                 Status::Error,
                 0.0,
                 vec![Feedback::RowError { reason }],
                 FeedbackPolicy::default(),
             );
+            return (row, false);
         }
         // A student whose draw makes the reference fail: an error row that
         // says why (not possible for a file whose draws all prepare).
         if let Some(reason) = unprepared {
-            return base(
+            let row = base(
                 Status::Error,
                 part.points,
                 vec![Feedback::RowError { reason }],
                 part.policy,
             );
+            return (row, false);
         }
         let outcome = match cache.get(&(e as u32, p as u32, slot as u32, id)) {
             Some(Cached::Function(Ok(prepared))) => match &part.reference {
@@ -791,28 +850,23 @@ impl<'e> Plan<'e> {
             // checking afresh keeps the verdict right all the same.
             None => part.check(&exercise.id, student, answer),
         };
+        let read = outcome.was_read();
         let mut feedback = outcome.feedback;
         if let Some(values) = drawn {
             feedback.push(Feedback::DrawnValues {
                 values: values.to_vec(),
             });
         }
-        let replaced = self.replaced_by(k);
-        if let Some(line) = replaced {
-            feedback.insert(0, Feedback::Replaced { line });
-        }
+        // Whether another row counts instead is decided once the student's
+        // rows for the part are all checked (`count_attempts`).
         let mut row = base(Status::Graded, part.points, feedback, part.policy);
-        if replaced.is_some() {
-            row.status = Status::Replaced;
-        } else {
-            row.score = outcome.score * part.points;
-            row.fraction = outcome.score;
-        }
+        row.score = outcome.score * part.points;
+        row.fraction = outcome.score;
         row.correct = outcome.correct;
         row.interpreted = outcome
             .interpreted
             .map(|i| abbreviate(&i, ECHO_LIMIT).into_owned());
-        row
+        (row, read)
     }
 
     fn error_row(&self, entry: &Entry) -> Graded {

@@ -796,7 +796,7 @@ fn report_html(rows: &[Graded], tallied: &Tallied) -> String {
     for r in rows {
         let class = match r.status {
             Status::Graded => "",
-            Status::Missing | Status::Replaced => " class=\"missing\"",
+            Status::Missing | Status::Replaced | Status::NotCounted => " class=\"missing\"",
             Status::Error => " class=\"bad\"",
         };
         // The feedback as the CSV report writes it: how the answer was

@@ -7,8 +7,10 @@
 //!   quotient, 0 to 1.
 //! - `correct`: `true` or `false`; `status`: `graded`, `missing` (no answer
 //!   submitted for the part), `error` (the row could not be graded: the
-//!   feedback says why) or `replaced` (checked, but a later row answers the
-//!   same part and counts instead; score 0).
+//!   feedback says why), `replaced` (checked, but a later row answers the
+//!   same part and counts instead; score 0) or `not_counted` (checked, but
+//!   the answer could not be read, so it replaces nothing and an earlier row
+//!   of the part counts instead; score 0).
 //! - `feedback`: how the answer was read (`read as …`), then the feedback,
 //!   joined with ` | `.
 //!

@@ -3,7 +3,7 @@
 //! - `rows`: one object per line, as they are graded: `line` (the
 //!   submissions line, `null` for a part left out), `student`, `exercise`,
 //!   `part`, `answer` (as submitted, `null` when none), `status` (`graded`,
-//!   `missing`, `error`, `replaced`), `score` (points earned), `max_score` (points
+//!   `missing`, `error`, `replaced`, `not_counted`), `score` (points earned), `max_score` (points
 //!   possible), `fraction`, `correct`, `interpreted` (how the answer was
 //!   read, cut to 300 characters, or `null`), `feedback` (a list of lines,
 //!   as the student reads them under the part's policy), `mistakes` (the

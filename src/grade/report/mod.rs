@@ -10,7 +10,7 @@
 //! Every row and total carries points earned (`score`) and points possible
 //! (`max_score`), and their quotient (`fraction`). A student's total counts
 //! each part once, over the exercises graded: at its one row of status
-//! `graded` (the plan marks the others `replaced`, see
+//! `graded` (the plan marks the others `replaced` or `not_counted`, see
 //! [`crate::grade::batch::Attempts`]), or, when several are graded
 //! ([`crate::grade::batch::Attempts::Best`]), at the best of them.
 //!

@@ -102,6 +102,7 @@ pub fn lines(feedback: &[Feedback], correct: bool, policy: FeedbackPolicy) -> Ve
                     | Feedback::NotSubmitted
                     | Feedback::RowError { .. }
                     | Feedback::Replaced { .. }
+                    | Feedback::NotCounted { .. }
                     | Feedback::Linearised { .. }
             ) {
                 out.extend(item(f, policy));
@@ -146,6 +147,9 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::RowError { reason } => reason.clone(),
         Feedback::Replaced { line } => format!(
             "not counted: your answer to this part on line {line} replaces this one"
+        ),
+        Feedback::NotCounted { line } => format!(
+            "not counted: an answer that cannot be read replaces nothing, so your answer to this part on line {line} counts"
         ),
         Feedback::Unreadable { source, error, .. } => format!(
             "your answer could not be read:\n{}",
