@@ -737,6 +737,82 @@ fn gradescope_lists_every_part_for_blank_and_partial_submissions() {
     );
 }
 
+/// A part answered on several rows is a test per row, but only the row that
+/// counts carries the part's points: the tests' maxima add up to the
+/// assignment, and their scores to the score.
+#[test]
+fn gradescope_lists_a_row_that_does_not_count_as_worth_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let p3 = format!("{EXERCISES}/p3.toml");
+    let subs = write(
+        dir.path(),
+        "answers.csv",
+        "exercise,part,answer\n\
+         p3,c0,10sin(t)\n\
+         p3,c0,10cos(t)\n\
+         p3,c0,10cos(t) - (\n\
+         p3,c0-motion,undamped\n",
+    );
+    let result = run(&[
+        "grade",
+        "--exercises",
+        &p3,
+        "--submissions",
+        &subs,
+        "--student",
+        "ann",
+        "--format",
+        "gradescope",
+    ]);
+    assert_eq!(result.status.code(), Some(0), "{}", text(&result.stderr));
+    let v: Value = serde_json::from_slice(&result.stdout).unwrap();
+    assert_eq!(v["score"].as_f64(), Some(3.0), "{v}");
+    let tests = v["tests"].as_array().unwrap();
+    assert_eq!(tests.len(), 14, "every part of p3, c0 three times");
+    let sum = |key: &str| -> f64 { tests.iter().map(|t| t[key].as_f64().unwrap()).sum() };
+    assert_eq!(sum("max_score"), 18.0, "{v}");
+    assert_eq!(sum("score"), 3.0, "{v}");
+    let c0: Vec<&Value> = tests.iter().filter(|t| t["name"] == "p3 c0").collect();
+    let points = |t: &Value| (t["score"].as_f64(), t["max_score"].as_f64());
+    assert_eq!(points(c0[0]), (Some(0.0), Some(0.0)), "{}", c0[0]);
+    assert!(
+        c0[0]["output"]
+            .as_str()
+            .unwrap()
+            .contains("not counted: your answer to this part on line 3 replaces this one"),
+        "{}",
+        c0[0]
+    );
+    assert_eq!(points(c0[1]), (Some(2.0), Some(2.0)), "{}", c0[1]);
+    assert_eq!(c0[1]["status"], "passed");
+    assert_eq!(points(c0[2]), (Some(0.0), Some(0.0)), "{}", c0[2]);
+    assert!(
+        c0[2]["output"]
+            .as_str()
+            .unwrap()
+            .starts_with("not counted: an answer that cannot be read replaces nothing, so your answer to this part on line 3 counts\nyour answer could not be read"),
+        "{}",
+        c0[2]
+    );
+    // The CSV report of the same answers agrees: 3 of 18.
+    let csv = run(&[
+        "grade",
+        "--exercises",
+        &p3,
+        "--submissions",
+        &subs,
+        "--student",
+        "ann",
+    ]);
+    let rows = records(&text(&csv.stdout));
+    let total = rows.iter().find(|r| r[2] == "TOTAL").unwrap();
+    assert_eq!(
+        (total[3].as_str(), total[4].as_str()),
+        ("3", "18"),
+        "{total:?}"
+    );
+}
+
 /// With per-student numbers, the autograder grades each upload against the
 /// numbers of the student Gradescope's metadata names (by email, or another
 /// field), not one made-up student's.

@@ -118,7 +118,7 @@ A student who answers one part on several rows is counted once for it: at the la
 
 Gradebook columns: Student, ID, SIS User ID, SIS Login ID, Section (the Canvas layout; Student and SIS Login ID hold the student), one column of points earned per exercise, Total.
 
-Feedback follows each part's policy (feedback = verdict, hint or full in the exercise file; default hint), or --feedback for the whole run; in Gradescope a test under full is visible only after the due date.
+Feedback follows each part's policy (feedback = verdict, hint or full in the exercise file; default hint), or --feedback for the whole run; in Gradescope a test under full is visible only after the due date, and a replaced or not_counted row is a test worth 0 points (max_score 0), so the tests add up to the assignment.
 
 The report is written atomically unless --out is a device or FIFO (written in place) or - (standard output).
 

@@ -2,10 +2,12 @@
 //! `{"score", "output", "tests": [{"name", "score", "max_score", "status",
 //! "output"}]}`. Every part of the graded exercises is a test, answered or
 //! not, so a blank or partial submission still lists every part with its
-//! `max_score`.
+//! `max_score`. A part answered on several rows is listed once per row, but
+//! only the row that counts carries the part's points: a `replaced` or
+//! `not_counted` row is a test with `score` and `max_score` 0.
 
 use super::{feedback_text, number, Tallied};
-use crate::grade::batch::Graded;
+use crate::grade::batch::{Graded, Status};
 use crate::render::safe_json;
 use serde_json::{json, Value};
 
@@ -44,10 +46,19 @@ pub fn results(
     let tests: Vec<Value> = rows
         .iter()
         .map(|r| {
+            // A row that another row of its part counts instead of is listed
+            // with nothing to earn, so that the tests' maxima add up to the
+            // assignment's (its output says which line counts).
+            let counted = !matches!(r.status, Status::Replaced | Status::NotCounted);
+            let (score, max_score) = if counted {
+                (r.score, r.max_score)
+            } else {
+                (0.0, 0.0)
+            };
             let mut test = json!({
                 "name": format!("{} {}", r.exercise, r.part),
-                "score": r.score,
-                "max_score": r.max_score,
+                "score": score,
+                "max_score": max_score,
                 "status": if r.correct { "passed" } else { "failed" },
                 "output": feedback_text(r, "\n"),
             });
