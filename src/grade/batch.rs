@@ -311,7 +311,8 @@ impl<'e> Class<'e> {
     /// loaded (the wrong `--exercises`, most likely): every row is then an
     /// error row, which the command should not report as a graded class.
     pub fn names_no_loaded_exercise(&self) -> bool {
-        !(self.entries.is_empty() && self.bad.is_empty()) && !self.appears.contains(&true)
+        let read_rows = !self.entries.is_empty() || !self.bad.is_empty();
+        read_rows && !self.appears.contains(&true)
     }
 
     fn locate(&mut self, exercise: &str, part: &str) -> Option<(u32, u32)> {
