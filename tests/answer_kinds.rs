@@ -123,6 +123,59 @@ fn roots_in_any_order_and_form() {
     roots_right("x'' + 4x = 0", "2i, -2i");
 }
 
+/// Each root is checked on its own scale: a slow root far from the fast one
+/// is not hidden by the fast one's size (the tolerance was of the largest
+/// root's size, and `-28.545, -0.43` passed for −28.5446, −0.455428).
+#[test]
+fn each_root_is_checked_to_its_own_size() {
+    // s^2 + 29s + 13 = 0: (-29 ± √789)/2 = -28.5446, -0.455428.
+    let eq = "x'' + 29x' + 13x = 0";
+    for answer in [
+        "(-29 ± sqrt(789))/2",
+        "-28.5446, -0.455428",
+        "-28.54, -0.4554",
+        "-0.4554, -28.54",
+    ] {
+        roots_right(eq, answer);
+    }
+    for answer in ["-28.545, -0.43", "-0.43, -28.545", "-28.545, -0.45"] {
+        roots_wrong(eq, answer, |f| {
+            matches!(f, Feedback::RootsWrong { right: 1, .. })
+        });
+    }
+    // 3s^2 + 25s + 3 = 0: -8.21155, -0.121781.
+    let eq = "3x'' + 25x' + 3x = 0";
+    roots_right(eq, "-8.212, -0.1218");
+    roots_right(eq, "-8.2116, -0.12178");
+    roots_wrong(eq, "-8.212, -0.115", |f| {
+        matches!(f, Feedback::RootsWrong { right: 1, .. })
+    });
+    // Three orders of magnitude apart: -999.999, -0.001000001.
+    let eq = "x'' + 1000x' + x = 0";
+    roots_right(eq, "-999.999, -0.001");
+    roots_right(eq, "-1000, -0.001");
+    roots_wrong(eq, "-1000, -0.0011", |f| {
+        matches!(f, Feedback::RootsWrong { right: 1, .. })
+    });
+    // A root at 0 has no size of its own: it is measured against 1e-9 of the
+    // largest root's size, so 0 is right and a small number is not.
+    let eq = "x'' + 5x' = 0";
+    roots_right(eq, "0, -5");
+    roots_right(eq, "-5, -0.0");
+    for answer in ["-5, 0.001", "-5, -1e-6"] {
+        roots_wrong(eq, answer, |f| {
+            matches!(f, Feedback::RootsWrong { right: 1, .. })
+        });
+    }
+    // A double root given once, to the digits asked for.
+    roots_right("x'' + 6x' + 9x = 0", "-3.000");
+    // A complex pair: each root's size is |p ± qi|.
+    roots_right("x'' + x' + 2x = 0", "-0.5 ± 1.3229i");
+    roots_wrong("x'' + x' + 2x = 0", "-0.5 ± 1.34i", |f| {
+        *f == Feedback::RootsPartOff { real_right: true }
+    });
+}
+
 #[test]
 fn roots_mistakes_are_named() {
     let eq = "x'' + x' + 2x = 0";

@@ -18,8 +18,14 @@ use crate::syntax::{read_expression, Context, Mode, ParseError};
 use num_complex::Complex64;
 use std::collections::BTreeMap;
 
-/// The default tolerance: each root within this fraction of the largest root's size.
+/// The default tolerance: each root within this fraction of its own size (see
+/// [`PreparedRoots::check`]).
 pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+
+/// A root this small against the largest root's size is measured against
+/// this fraction of the largest root's size rather than its own (see
+/// [`PreparedRoots::check`]): only a root at 0 needs it.
+const ZERO_ROOT: f64 = 1e-9;
 
 /// The most items a roots answer may list (more is not a list of roots).
 const MAX_ITEMS: usize = 16;
@@ -180,8 +186,18 @@ impl PreparedRoots {
             .max(1e-12)
     }
 
-    fn close(&self, a: Complex64, b: Complex64) -> bool {
-        (a - b).norm() <= self.tolerance * self.scale()
+    /// Whether `given` is the reference root `root`, within the tolerance of
+    /// the root's own size. Relative to the largest root's size, as it was,
+    /// a slow root far from the fast one was hardly checked: `-28.545, -0.43`
+    /// passed for −28.5446 and −0.455428 (−0.43 is 5.6% off). A root at 0
+    /// (x'' + 5x' = 0) has no size of its own; it is measured against
+    /// [`ZERO_ROOT`] times the largest root's size. That floor is far below
+    /// any root a spring has (the slow root of x'' + 1000x' + x = 0 is 1e-6 of
+    /// the fast one and is still checked to its own size), so a root is
+    /// judged at the floor only when it is, to a double's precision, 0.
+    fn close(&self, given: Complex64, root: Complex64) -> bool {
+        let size = root.norm().max(ZERO_ROOT * self.scale());
+        (given - root).norm() <= self.tolerance * size
     }
 
     /// Whether `given` is the multiset of the roots (a double root may be given once).
@@ -214,7 +230,10 @@ impl PreparedRoots {
         Secret(self.roots.iter().map(|z| (z.re, z.im)).collect())
     }
 
-    /// Checks a typed list of roots.
+    /// Checks a typed list of roots: right when each reference root is matched
+    /// by one given root within the tolerance of that root's own size (a root
+    /// at 0, or below 1e-9 of the largest root's size, within the tolerance
+    /// of 1e-9 of the largest root's size).
     pub fn check(&self, answer: &str) -> Outcome {
         if answer.trim().is_empty() {
             return Outcome::empty();

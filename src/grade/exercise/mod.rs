@@ -70,8 +70,9 @@ pub const DEFAULT_NUMBER_TOLERANCE: f64 = crate::check::number::DEFAULT_TOLERANC
 /// Relative tolerance of a `general` part: the largest relative residual of the
 /// equation its answer may leave, as `check` without initial values uses.
 pub const DEFAULT_GENERAL_TOLERANCE: f64 = crate::check::function::DEFAULT_TOLERANCE;
-/// Relative tolerance of a `roots` part: each root within this fraction of the largest
-/// root's size (so `-0.586` passes for −2 + √2).
+/// Relative tolerance of a `roots` part: each root within this fraction of its own size
+/// (so `-0.586` passes for −2 + √2 = −0.585786, and `-0.43` fails for −0.455428 beside
+/// −28.5446).
 pub const DEFAULT_ROOTS_TOLERANCE: f64 = crate::check::roots::DEFAULT_TOLERANCE;
 /// Relative tolerance of an `equation` part (see [`crate::check::equation`]).
 pub const DEFAULT_EQUATION_TOLERANCE: f64 = crate::check::equation::DEFAULT_TOLERANCE;
