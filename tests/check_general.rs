@@ -92,6 +92,101 @@ fn general_solutions_with_a_term_that_grows_later_are_wrong() {
     assert!(o.correct, "{o:#?}");
 }
 
+/// A wrong answer whose terms overflow a double within the horizon is wrong:
+/// its residual is not a finite number. (It was taken as ∞/∞ = NaN, which the
+/// worst-of-the-draws ignored, and these passed as right.) The right
+/// solutions of the same stiff equations, whose factors overflow a double
+/// while their products do not, stay right.
+#[test]
+fn general_answers_that_overflow_are_wrong() {
+    for (equation, answer) in [
+        ("x'' + 100x' + x = 0", "C1 e^(-2t) + C2 e^(2t)"),
+        ("x'' + 100x' + x = 0", "C1 e^(2t) + C2 e^(3t)"),
+        ("x'' + 100x' + x = 0", "C1 cosh(2t) + C2 sinh(2t)"),
+        ("x'' + 10000x' + x = 0", "C1 e^(-10000t) + C2 e^(t)"),
+    ] {
+        let o = general(equation, answer);
+        assert!(!o.correct, "{equation}: {answer}: {o:#?}");
+        assert!(
+            o.checks.iter().any(|c| c.kind.name() == "ode" && !c.passed),
+            "{equation}: {answer}: {o:#?}"
+        );
+    }
+    for (equation, answer) in [
+        (
+            "x'' + 100x' + x = 0",
+            "C1 e^((-50 + sqrt(2499))t) + C2 e^((-50 - sqrt(2499))t)",
+        ),
+        (
+            "x'' + 100x' + x = 0",
+            "e^(-50t)(C1 cosh(sqrt(2499) t) + C2 sinh(sqrt(2499) t))",
+        ),
+        (
+            "x'' + 100x' + x = 0",
+            "e^(-50t)(C1 cosh(49.99t) + C2 sinh(49.99t))",
+        ),
+        (
+            "x'' + 10000x' + x = 0",
+            "e^(-5000t)(C1 cosh(sqrt(24999999) t) + C2 sinh(sqrt(24999999) t))",
+        ),
+        (
+            "x'' + 10000x' + x = 0",
+            "C1 e^((-5000 + sqrt(24999999))t) + C2 e^((-5000 - sqrt(24999999))t)",
+        ),
+    ] {
+        let o = general(equation, answer);
+        assert!(o.correct, "{equation}: {answer}: {o:#?}");
+    }
+}
+
+/// Each constant is also drawn alone, so each term must solve the equation on
+/// its own scale: a slow mode that is wrong is not hidden by a fast one far
+/// larger (the residual is relative to the draw's largest terms).
+#[test]
+fn general_answers_with_a_wrong_slow_root_are_wrong() {
+    // s^2 + 29s + 13 = 0: -28.5446 and -0.455428.
+    let eq = "x'' + 29x' + 13x = 0";
+    for answer in [
+        "C1 e^(-28.545t) + C2 e^(-0.43t)",
+        "C1 e^(-0.43t) + C2 e^(-28.545t)",
+        "A e^(-28.5446t) + B e^(-0.44t)",
+    ] {
+        let o = general(eq, answer);
+        assert!(!o.correct, "{answer}: {o:#?}");
+        assert!(
+            o.checks.iter().any(|c| c.kind.name() == "ode" && !c.passed),
+            "{answer}: {o:#?}"
+        );
+    }
+    for answer in [
+        "C1 e^((-29 + sqrt(789))t/2) + C2 e^((-29 - sqrt(789))t/2)",
+        "C1 e^(-28.5446t) + C2 e^(-0.455428t)",
+        "C1 e^(-28.54t) + C2 e^(-0.4554t)",
+        "e^(-29t/2)(A cosh(sqrt(789) t/2) + B sinh(sqrt(789) t/2))",
+    ] {
+        let o = general(eq, answer);
+        assert!(o.correct, "{answer}: {o:#?}");
+    }
+    // Three orders of magnitude apart: -999.999 and -0.001000001.
+    let o = general("x'' + 1000x' + x = 0", "C1 e^(-1000t) + C2 e^(-0.0011t)");
+    assert!(!o.correct, "{o:#?}");
+    let o = general("x'' + 1000x' + x = 0", "C1 e^(-999.999t) + C2 e^(-0.001t)");
+    assert!(o.correct, "{o:#?}");
+    // Constants that enter nonlinearly, undamped motions (x and x'' through
+    // zero together) and a constant that cannot be 0 (its draw alone is
+    // undefined and left to the random draws) stay right.
+    for (equation, answer) in [
+        ("5x'' + 5x' + 10x = 0", "R e^(-t/2) cos(sqrt(7) t/2 - phi)"),
+        ("x'' + 4x' + 4x = 0", "(A + B t) e^(-2t)"),
+        ("x'' + 4x = 0", "A cos(2t) + B sin(2t)"),
+        ("x'' + 4x = 0", "R sin(2t + phi)"),
+        ("x'' + 4x' + 4x = 0", "C1 e^(-2t) + t e^(-2t)/C2"),
+    ] {
+        let o = general(equation, answer);
+        assert!(o.correct, "{equation}: {answer}: {o:#?}");
+    }
+}
+
 #[test]
 fn the_command_checks_general_solutions_without_initial_values() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_oscillate"))

@@ -21,7 +21,9 @@ use crate::syntax::{read_answer, read_equation, Context, Mode};
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
-/// How many sets of constant values the equation is checked with.
+/// How many sets of random values of all the constants the equation is
+/// checked with. Besides these, each constant is also drawn alone (the others
+/// 0; see [`PreparedGeneral::check`]).
 const DRAWS: usize = 3;
 /// Points per draw.
 const POINTS: usize = 16;
@@ -257,7 +259,8 @@ impl PreparedGeneral {
                 &interpreted,
             ));
         }
-        let evaluations = (DRAWS * (POINTS + BEYOND)) as u64 * programs.motion.len() as u64;
+        let evaluations =
+            ((DRAWS + constants.len()) * (POINTS + BEYOND)) as u64 * programs.motion.len() as u64;
         if budget.charge(evaluations).is_err() {
             return Ok(refusal(
                 &budget.exhausted(Stage::Evaluating).reason,
@@ -275,17 +278,53 @@ impl PreparedGeneral {
         });
         // The equation, for several values of the constants. The arguments are
         // t, the constants, then the answer's numbers for the template's slots.
+        //
+        // First DRAWS draws of every constant at random, then one draw per
+        // constant with that constant alone nonzero (a "one-hot" draw). The
+        // residual is relative to the largest terms of the draw's motion, so
+        // when the roots are far apart a random draw sees mostly the fast
+        // mode: a slow root 5.6% off (`C1 e^(-28.545t) + C2 e^(-0.43t)` for
+        // x'' + 29x' + 13x = 0) left a residual below the tolerance of the
+        // fast mode's terms, and passed. Drawn alone, each term must satisfy the equation on its own
+        // scale. A right general solution solves the equation for every value
+        // of its constants, 0 among them, so the one-hot draws cannot fail it
+        // (a constant that enters nonlinearly, R e^(-t/2) cos(√7 t/2 − φ),
+        // gives x ≡ 0 or a motion of the family; both solve it). Per-point
+        // normalisation by |m x''| + |c x'| + |k x| was set aside: an
+        // undamped motion's x and x'' pass through zero together, 0/0 there.
         let mut worst: f64 = 0.0;
         let mut args = vec![0.0; variables.len()];
         args.extend_from_slice(&shaped.numbers);
         let mut scratch = programs.motion.new_stack();
         let mut at = [f64::NAN; 3];
-        for _ in 0..DRAWS {
-            for slot in args.iter_mut().take(variables.len()).skip(1) {
+        // The rank is taken at the last random draw's constants: a one-hot
+        // draw's zeros are where a constant entering nonlinearly (R and φ
+        // of R cos(αt − φ)) loses a direction.
+        let mut rank_args = args.clone();
+        for draw in 0..DRAWS + constants.len() {
+            let alone = draw.checked_sub(DRAWS);
+            for (i, slot) in args.iter_mut().take(variables.len()).skip(1).enumerate() {
                 let v = rng.range(0.5, 2.0);
-                *slot = if rng.unit() < 0.5 { -v } else { v };
+                let v = if rng.unit() < 0.5 { -v } else { v };
+                *slot = match alone {
+                    Some(j) if j != i => 0.0,
+                    _ => v,
+                };
+            }
+            if alone.is_none() {
+                rank_args.clone_from(&args);
             }
             let times = sample_times(scales, end, POINTS, &mut rng);
+            // A constant the answer cannot take as 0 (`C1 e^(-t) + e^(-3t)/C2`)
+            // leaves its one-hot draws undefined at t = 0: no motion to judge,
+            // and the random draws judge the answer.
+            if alone.is_some() {
+                args[0] = 0.0;
+                programs.motion.eval_all_with(&args, &mut scratch, &mut at);
+                if at.iter().any(|v| !v.is_finite()) {
+                    continue;
+                }
+            }
             let mut size: f64 = 0.0;
             let mut largest: f64 = 0.0;
             for t in times {
@@ -293,12 +332,23 @@ impl PreparedGeneral {
                 programs.motion.eval_all_with(&args, &mut scratch, &mut at);
                 let [cc, b, a] = at;
                 let residual = m * a + c * b + k * cc;
+                // As for x(t) answers (`function::facts`): a residual that is
+                // not a finite number fails the answer, and only finite ones
+                // measure the size. Taking the size of the infinite terms too
+                // made the relative residual ∞/∞ = NaN, which `max` below
+                // ignored: `C1 e^(-2t) + C2 e^(2t)` for x'' + 100x' + x = 0
+                // overflowed within the horizon and passed. A right answer
+                // whose factors overflow a double while their product does
+                // not (`e^(-50t) cosh(49.99t)` far out) is evaluated in the
+                // extended range (`symbolic::scaled`) and stays finite
+                // (tests/check_general.rs holds both). Past the horizon the
+                // loop below still stops at the first value it cannot judge.
+                if !residual.is_finite() {
+                    largest = f64::INFINITY;
+                    continue;
+                }
                 size = size.max((m * a).abs() + (c * b).abs() + (k * cc).abs());
-                largest = if residual.is_finite() {
-                    largest.max(residual.abs())
-                } else {
-                    f64::INFINITY
-                };
+                largest = largest.max(residual.abs());
             }
             let mut relative = if size > 0.0 { largest / size } else { largest };
             // Past the horizon, where a growing term too small to see over
@@ -335,11 +385,11 @@ impl PreparedGeneral {
         // Every initial state is reachable: rank 2 of ∂(x(0), x'(0))/∂(constants).
         let mut rank_ok = false;
         if constants_ok {
-            args[0] = 0.0;
+            rank_args[0] = 0.0;
             let mut by_name = vec![f64::NAN; 2 * constants.len()];
             programs
                 .partials
-                .eval_all_with(&args, &mut scratch, &mut by_name);
+                .eval_all_with(&rank_args, &mut scratch, &mut by_name);
             let columns: Vec<(f64, f64)> = by_name.chunks(2).map(|c| (c[0], c[1])).collect();
             for i in 0..columns.len() {
                 for j in i + 1..columns.len() {
