@@ -559,6 +559,10 @@ fn decimal_at_the_boundary_is_critical_with_a_note() {
     );
     let roots = s.roots.as_ref().unwrap();
     assert_eq!(roots[0], roots[1], "a double root, twice");
+    // The regime step does not claim an equality the numbers as typed miss.
+    let text = oscillate::render::text::solution(&s);
+    assert!(text.contains("c² ≈ 4·m·k"), "{text}");
+    assert!(!text.contains("c² = 4·m·k"), "{text}");
     // Just off the tolerance, decimals are decided as they are.
     check_regime("5x'' + 14.1421x' + 10x = 0", &[], Regime::Underdamped);
     check_regime("5x'' + 14.1422x' + 10x = 0", &[], Regime::Overdamped);

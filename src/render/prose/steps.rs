@@ -851,6 +851,15 @@ fn regime_paragraph(
     let relation = match regime {
         Regime::Undamped => Formula::eq(sym("c"), int(0)),
         Regime::Underdamped => Formula::rel(int(0), Rel::Lt, c2.clone()).then(Rel::Lt, mk.clone()),
+        // Decimal input within rounding of the boundary is taken as critical
+        // (see the note): c² and 4mk as typed are then only nearly equal.
+        Regime::CriticallyDamped
+            if notes
+                .iter()
+                .any(|n| matches!(n, crate::ode::Note::NearCritical { .. })) =>
+        {
+            Formula::rel(c2.clone(), Rel::Approx, mk.clone())
+        }
         Regime::CriticallyDamped => Formula::eq(c2.clone(), mk.clone()),
         Regime::Overdamped => Formula::rel(c2.clone(), Rel::Gt, mk.clone()),
     };
