@@ -171,6 +171,12 @@ struct AnswerFacts {
     /// The ODE residual: the largest relative residual and where, when the
     /// reference solves an equation.
     ode: Option<(f64, f64)>,
+    /// The residual past the horizon (see `beyond_horizon`), where it fails:
+    /// looked at only for an answer every other check passes, once.
+    far: std::sync::OnceLock<Option<(f64, f64)>>,
+    /// The largest size of the residual's terms over the horizon, which the
+    /// residual past it is measured against too.
+    terms: f64,
 }
 
 impl PreparedAnswer {
@@ -348,31 +354,58 @@ impl PreparedFunction {
                             worst_t = t;
                         }
                     }
-                    let relative = if size > 0.0 { worst / size } else { worst };
-                    // Past the horizon, where a bounded motion lets a growing
-                    // term show (see `beyond_horizon`). What is seen there
-                    // only ever fails an answer: the horizon's residual is
-                    // reported when it fails itself or nothing fails.
-                    if relative > self.tolerance || !stays_bounded(m, c, k) {
-                        return (relative, worst_t);
-                    }
-                    for t in beyond_horizon(draw.end) {
-                        let [y, yd, ydd] = at(t);
-                        let residual = m * ydd + c * yd + k * y;
-                        let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
-                        if !residual.is_finite() || !terms.is_finite() {
-                            break;
-                        }
-                        size = size.max(terms);
-                        let far = residual.abs() / size;
-                        if far > self.tolerance {
-                            return (far, t);
-                        }
-                    }
-                    (relative, worst_t)
+                    (if size > 0.0 { worst / size } else { worst }, worst_t, size)
                 });
-                AnswerFacts { v0, ode }
+                AnswerFacts {
+                    v0,
+                    ode: ode.map(|(relative, at, _)| (relative, at)),
+                    far: std::sync::OnceLock::new(),
+                    terms: ode.map_or(0.0, |(_, _, size)| size),
+                }
             })
             .collect()
+    }
+
+    /// The relative ODE residual of an answer past the horizon in `draw`
+    /// and where, when it exceeds the tolerance there (`None` when the
+    /// motion may grow, or the answer stays a solution): 2, 4, … 1024 times
+    /// the horizon, stopping at the first value that is not a finite number
+    /// (`e^(−3t)·cosh(√5 t)` is 0·∞ far out), which cannot be judged. The
+    /// size the residual is measured against is the horizon's, `size`, or
+    /// the answer's own there when larger.
+    fn residual_far_out(
+        &self,
+        answer: &PreparedAnswer,
+        draw: &Draw,
+        size: f64,
+    ) -> Option<(f64, f64)> {
+        let [m, c, k] = draw.ode?;
+        if !stays_bounded(m, c, k) {
+            return None;
+        }
+        let motion = &answer.programs.motion;
+        let mut scratch = motion.new_stack();
+        let mut args = Vec::with_capacity(1 + draw.values.len() + answer.numbers.len());
+        let mut size = size;
+        for t in beyond_horizon(draw.end) {
+            args.clear();
+            args.push(t);
+            args.extend_from_slice(&draw.values);
+            args.extend_from_slice(&answer.numbers);
+            let mut out = [f64::NAN; 3];
+            motion.eval_all_with(&args, &mut scratch, &mut out);
+            let [y, yd, ydd] = out;
+            let residual = m * ydd + c * yd + k * y;
+            let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
+            if !residual.is_finite() || !terms.is_finite() {
+                return None;
+            }
+            size = size.max(terms);
+            let relative = residual.abs() / size;
+            if relative > self.tolerance {
+                return Some((relative, t));
+            }
+        }
+        None
     }
 }

@@ -107,6 +107,25 @@ impl PreparedFunction {
             finding: agreement,
         });
 
+        // An answer every check passes is also looked at past the horizon
+        // (once per answer and draw: see `residual_far_out`), where a term
+        // too small to see over it but growing shows as a residual.
+        if matches && x0_ok && v0_ok && ode_ok {
+            let far = facts
+                .far
+                .get_or_init(|| self.residual_far_out(answer, draw, facts.terms));
+            if let Some((relative, at)) = *far {
+                ode_ok = false;
+                if let Some(check) = checks.iter_mut().find(|c| c.kind == CheckKind::Equation) {
+                    check.passed = false;
+                    check.finding = Finding::Residual {
+                        relative,
+                        at: Some(at),
+                        general: false,
+                    };
+                }
+            }
+        }
         let correct = matches && x0_ok && v0_ok && ode_ok;
         let mut feedback = Vec::new();
         if let Some((t, nan)) = sample.undefined() {
