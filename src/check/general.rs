@@ -356,7 +356,10 @@ impl PreparedGeneral {
             if relative <= tolerance && stays_bounded(m, c, k) {
                 for t in beyond_horizon(end) {
                     args[0] = t;
-                    programs.motion.eval_all_with(&args, &mut scratch, &mut at);
+                    // Plain doubles only, as for x(t) (`residual_far_out`).
+                    if !programs.motion.eval_all_plain(&args, &mut scratch, &mut at) {
+                        break;
+                    }
                     let [cc, b, a] = at;
                     let residual = m * a + c * b + k * cc;
                     let terms = (m * a).abs() + (c * b).abs() + (k * cc).abs();

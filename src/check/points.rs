@@ -50,8 +50,9 @@ pub const BEYOND: usize = 10;
 /// (rounded decimals keep the same relative error, and a damped answer's
 /// residual decays with it). Doubling leaves no gap a growing exponential
 /// of up to ~700 time units' delay can hide in before a double overflows;
-/// the caller stops at the first value that does not evaluate to a finite
-/// number (`e^(−3t)·cosh(√5 t)` is 0·∞ there), which it cannot judge.
+/// the caller stops at the first point where the answer leaves the range
+/// of plain doubles (`e^(−3t)·cosh(√5 t)` is 0·∞ there), which it does not
+/// judge.
 pub fn beyond_horizon(end: f64) -> impl Iterator<Item = f64> {
     (1..=BEYOND as i32).map(move |k| end * 2f64.powi(k))
 }

@@ -482,6 +482,21 @@ impl Program {
         }
     }
 
+    /// [`Program::eval_all_with`] in plain doubles only: `false`, with `out`
+    /// left alone, when an intermediate leaves the safe range, where the
+    /// extended range (several times slower) would be needed. For a caller
+    /// that may skip such a point (the residual far past the horizon, where
+    /// a damped answer's exponentials underflow).
+    pub fn eval_all_plain(&self, values: &[f64], scratch: &mut Scratch, out: &mut [f64]) -> bool {
+        if self.eval_plain(values, &mut scratch.plain).is_none() {
+            return false;
+        }
+        for (o, &r) in out.iter_mut().zip(&self.outputs) {
+            *o = scratch.plain.get(r as usize).copied().unwrap_or(f64::NAN);
+        }
+        true
+    }
+
     /// Plain-double evaluation into `regs`; `None` as soon as an
     /// intermediate is not a safely representable double.
     fn eval_plain(&self, values: &[f64], regs: &mut Vec<f64>) -> Option<()> {

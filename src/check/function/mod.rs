@@ -369,8 +369,9 @@ impl PreparedFunction {
     /// The relative ODE residual of an answer past the horizon in `draw`
     /// and where, when it exceeds the tolerance there (`None` when the
     /// motion may grow, or the answer stays a solution): 2, 4, … 1024 times
-    /// the horizon, stopping at the first value that is not a finite number
-    /// (`e^(−3t)·cosh(√5 t)` is 0·∞ far out), which cannot be judged. The
+    /// the horizon, stopping at the first point where the answer leaves the
+    /// range of plain doubles (1e±300: `e^(−3t)·cosh(√5 t)` far out), which
+    /// is not judged. The
     /// size the residual is measured against is the horizon's, `size`, or
     /// the answer's own there when larger.
     fn residual_far_out(
@@ -393,7 +394,12 @@ impl PreparedFunction {
             args.extend_from_slice(&draw.values);
             args.extend_from_slice(&answer.numbers);
             let mut out = [f64::NAN; 3];
-            motion.eval_all_with(&args, &mut scratch, &mut out);
+            // Where plain doubles no longer suffice (a damped answer's
+            // exponentials underflow), nothing more is seen that the
+            // extended range, several times slower, would be worth.
+            if !motion.eval_all_plain(&args, &mut scratch, &mut out) {
+                return None;
+            }
             let [y, yd, ydd] = out;
             let residual = m * ydd + c * yd + k * y;
             let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
