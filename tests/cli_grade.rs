@@ -1320,6 +1320,12 @@ fn grade_reads_the_encodings_spreadsheets_save() {
         assert!(!said.contains("warning"), "{said}");
     }
 
+    // Lines ended by CR alone, as old Mac exports end them.
+    let cr = dir.path().join("cr.csv");
+    std::fs::write(&cr, utf8.replace("\r\n", "\r")).unwrap();
+    let (got, _) = report(&cr);
+    assert_eq!(got, expected);
+
     // A roster saved as Windows-1252 names the same students.
     let roster = dir.path().join("roster.csv");
     std::fs::write(&roster, b"student\r\nJos\xe9\r\nJos\xe8\r\n").unwrap();

@@ -469,6 +469,12 @@ fn a_header_may_name_a_column_by_a_synonym() {
         "s1,p3,c5,2.5\n",
     );
     assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));
+    // Google Forms names the respondent's column `Email Address`.
+    let rows = csv_with(
+        "Timestamp,Email Address,exercise,part,answer\n",
+        "2026-12-01,ann@example.edu,p3,c5,2.5\n",
+    );
+    assert_eq!(ok(&rows[0]), ("ann@example.edu", "p3", "c5", "2.5"));
     // The column's own name first: `name` stays a column of its own.
     let rows = csv_with("name,student,exercise,part,answer\n", "Ann,s1,p3,c5,2.5\n");
     assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));

@@ -256,6 +256,9 @@ pub struct Lines {
     buf: Vec<u8>,
     first: bool,
     number: usize,
+    /// What ends a line: LF (and a CR before it is dropped by the readers),
+    /// or CR alone in a file that has no LF.
+    delimiter: u8,
     /// The read error that ended the lines, if one did.
     pub error: Option<io::Error>,
     /// The lines (1-based) that were not UTF-8 and were read as
@@ -313,11 +316,27 @@ impl Lines {
             }
             None => reader,
         };
+        let mut reader = reader;
+        // Lines ended by CR alone (old Mac exports): a first buffer with a CR
+        // that is not its last byte and no LF at all.
+        let delimiter = match reader.fill_buf() {
+            Ok(bytes)
+                if !bytes.contains(&b'\n')
+                    && bytes
+                        .iter()
+                        .position(|&b| b == b'\r')
+                        .is_some_and(|i| i + 1 < bytes.len()) =>
+            {
+                b'\r'
+            }
+            _ => b'\n',
+        };
         Ok(Lines {
             reader,
             buf: Vec::new(),
             first: true,
             number: 0,
+            delimiter,
             error: None,
             legacy: (Vec::new(), 0),
         })
@@ -359,10 +378,15 @@ impl Lines {
 /// one long line, read through and dropped.
 const LINE_CAP: usize = MAX_RECORD_BYTES + 4;
 
-/// Reads one line (up to and including `\n`) into `buf`, keeping at most
-/// `cap` bytes of it and reading the rest through. Returns how many bytes
-/// were read, 0 at the end of the input.
-fn read_line_capped(reader: &mut impl BufRead, buf: &mut Vec<u8>, cap: usize) -> io::Result<usize> {
+/// Reads one line (up to and including `delimiter`) into `buf`, keeping at
+/// most `cap` bytes of it and reading the rest through. Returns how many
+/// bytes were read, 0 at the end of the input.
+fn read_line_capped(
+    reader: &mut impl BufRead,
+    buf: &mut Vec<u8>,
+    cap: usize,
+    delimiter: u8,
+) -> io::Result<usize> {
     let mut read = 0;
     loop {
         let available = match reader.fill_buf() {
@@ -373,7 +397,7 @@ fn read_line_capped(reader: &mut impl BufRead, buf: &mut Vec<u8>, cap: usize) ->
         if available.is_empty() {
             return Ok(read);
         }
-        let (line, done) = match available.iter().position(|&b| b == b'\n') {
+        let (line, done) = match available.iter().position(|&b| b == delimiter) {
             Some(i) => (&available[..=i], true),
             None => (available, false),
         };
@@ -399,7 +423,7 @@ impl Iterator for Lines {
             return None;
         }
         self.buf.clear();
-        match read_line_capped(&mut self.reader, &mut self.buf, LINE_CAP) {
+        match read_line_capped(&mut self.reader, &mut self.buf, LINE_CAP, self.delimiter) {
             Ok(0) => None,
             Ok(read) => {
                 self.number += 1;
@@ -412,7 +436,7 @@ impl Iterator for Lines {
                         }
                     }
                 }
-                if self.buf.last() == Some(&b'\n') {
+                if self.buf.last() == Some(&self.delimiter) {
                     self.buf.pop();
                 }
                 let (mut text, legacy) = decode_line(std::mem::take(&mut self.buf));

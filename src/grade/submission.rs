@@ -135,6 +135,7 @@ impl Column {
                 "student name",
                 "name",
                 "email",
+                "email address",
                 "username",
                 "user",
                 "login",
