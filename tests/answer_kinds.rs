@@ -206,9 +206,17 @@ fn roots_mistakes_are_named() {
         full.contains("the roots are -2, -1") || full.contains("the roots are -1, -2"),
         "{full}"
     );
-    roots_wrong("x'' + 3x' + 2x = 0", "-1, -2, -3", |f| {
+    let o = roots_wrong("x'' + 3x' + 2x = 0", "-1, -2, -3", |f| {
         matches!(f, Feedback::RootsCount { given: 3 })
     });
+    assert!(words(&o, FeedbackPolicy::Hint).contains("you gave 3"));
+    // A list longer than the checker reads is not counted as 17.
+    let long = vec!["-1"; 100].join(", ");
+    let o = roots_wrong("x'' + 3x' + 2x = 0", &long, |f| {
+        matches!(f, Feedback::RootsCount { .. })
+    });
+    let said = words(&o, FeedbackPolicy::Hint);
+    assert!(said.contains("you gave more than 16"), "{said}");
     // Malformed: a name, a bracket, two ±.
     roots_wrong("x'' + 3x' + 2x = 0", "-1, k", |f| {
         matches!(f, Feedback::Unreadable { .. })

@@ -27,8 +27,9 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-3;
 /// [`PreparedRoots::check`]): only a root at 0 needs it.
 const ZERO_ROOT: f64 = 1e-9;
 
-/// The most items a roots answer may list (more is not a list of roots).
-const MAX_ITEMS: usize = 16;
+/// The most items a roots answer may list (more is not a list of roots,
+/// and is reported as more than this many).
+pub const MAX_ITEMS: usize = 16;
 
 /// A roots part, ready to check answers against.
 #[derive(Clone, Debug, PartialEq)]

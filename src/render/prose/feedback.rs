@@ -457,6 +457,11 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::RootsPlusMinusTwice { item } => format!(
             "`{item}` has more than one ±; one ± stands for a pair of roots (−2 ± √2): write the two roots that way, or as a list"
         ),
+        // A list longer than the checker reads is counted only that far.
+        Feedback::RootsCount { given } if *given > crate::check::roots::MAX_ITEMS => format!(
+            "a second-order equation has two roots (a double root may be given once); you gave more than {}",
+            crate::check::roots::MAX_ITEMS
+        ),
         Feedback::RootsCount { given } => format!(
             "a second-order equation has two roots (a double root may be given once); you gave {given}"
         ),
