@@ -222,6 +222,24 @@ pub fn escape_text(t: &str) -> String {
     let mut out = String::new();
     let mut chars = t.chars().peekable();
     while let Some(ch) = chars.next() {
+        // A letter with a combining dot or diaeresis above (`θ̇`, `ẍ` typed
+        // as x + U+0308): Newton's notation for a derivative.
+        if let Some(accent) = chars.peek().and_then(|&next| match next {
+            '\u{307}' => Some("\\dot"),
+            '\u{308}' => Some("\\ddot"),
+            _ => None,
+        }) {
+            let letter = if ch.is_ascii_alphabetic() {
+                Some(ch.to_string())
+            } else {
+                crate::symbolic::print::latex_letter(ch).map(str::to_string)
+            };
+            if let Some(letter) = letter {
+                chars.next();
+                out.push_str(&format!("${accent}{{{letter}}}$"));
+                continue;
+            }
+        }
         match ch {
             '\'' | '-' | ',' if chars.peek() == Some(&ch) => {
                 out.push(ch);
@@ -261,6 +279,11 @@ pub fn escape_text(t: &str) -> String {
             '≠' => out.push_str("$\\ne$"),
             '≈' => out.push_str("$\\approx$"),
             '√' => out.push_str("$\\surd$"),
+            'ẋ' => out.push_str("$\\dot{x}$"),
+            'ẍ' => out.push_str("$\\ddot{x}$"),
+            '½' => out.push_str("$\\frac{1}{2}$"),
+            '¼' => out.push_str("$\\frac{1}{4}$"),
+            '¾' => out.push_str("$\\frac{3}{4}$"),
             '′' => out.push('\''),
             '″' => out.push_str("''"),
             c if c.is_ascii() => out.push(c),
@@ -320,6 +343,9 @@ mod tests {
             ),
             ("x'' - x", "x'{}' - x"),
             ("中", "{[}U+4E2D{]}"),
+            ("ẍ + ẋ", "$\\ddot{x}$ + $\\dot{x}$"),
+            ("θ\u{307} and x\u{308}", "$\\dot{\\theta}$ and $\\ddot{x}$"),
+            ("½ m v", "$\\frac{1}{2}$ m v"),
         ] {
             let out = escape_text(text);
             assert_eq!(out, latex, "{text}");
