@@ -7,7 +7,7 @@ use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::function::draw_value;
 use super::function::shapes::{Failure, Shapes};
 use super::letters::SolvedInLetters;
-use super::points::{beyond_horizon, sample_times, stays_bounded, BEYOND};
+use super::points::{residual_past_horizon, sample_times, BEYOND};
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::{horizon, motion_span, time_scales};
@@ -353,24 +353,16 @@ impl PreparedGeneral {
             let mut relative = if size > 0.0 { largest / size } else { largest };
             // Past the horizon, where a growing term too small to see over
             // it shows (see `beyond_horizon`); only ever to fail an answer.
-            if relative <= tolerance && stays_bounded(m, c, k) {
-                for t in beyond_horizon(end) {
+            if relative <= tolerance {
+                let far = residual_past_horizon([m, c, k], end, size, tolerance, |t| {
                     args[0] = t;
-                    // Plain doubles only, as for x(t) (`residual_far_out`).
-                    if !programs.motion.eval_all_plain(&args, &mut scratch, &mut at) {
-                        break;
-                    }
-                    let [cc, b, a] = at;
-                    let residual = m * a + c * b + k * cc;
-                    let terms = (m * a).abs() + (c * b).abs() + (k * cc).abs();
-                    if !residual.is_finite() || !terms.is_finite() {
-                        break;
-                    }
-                    size = size.max(terms);
-                    if residual.abs() / size > tolerance {
-                        relative = residual.abs() / size;
-                        break;
-                    }
+                    programs
+                        .motion
+                        .eval_all_plain(&args, &mut scratch, &mut at)
+                        .then_some(at)
+                });
+                if let Some((far, _)) = far {
+                    relative = far;
                 }
             }
             worst = worst.max(relative);

@@ -67,3 +67,39 @@ pub fn stays_bounded(m: f64, c: f64, k: f64) -> bool {
     let s = m.signum();
     m != 0.0 && c * s >= 0.0 && k * s >= 0.0 && (c != 0.0 || k != 0.0)
 }
+
+/// The relative residual of m x'' + c x' + k x past the horizon `end`
+/// ([`beyond_horizon`]) and where, at the first time it exceeds
+/// `tolerance`; `None` when the motion may grow ([`stays_bounded`]), or
+/// when the answer stays a solution as far as it can be judged: `motion(t)`
+/// gives x, x', x'' in plain doubles, or `None` where they no longer
+/// suffice (a damped answer's exponentials underflow), and there, as at a
+/// value that is not finite, the look stops. The residual is measured
+/// against the terms' size over the horizon, `size`, or their size there
+/// when larger. Shared by x(t) answers and general solutions.
+pub fn residual_past_horizon(
+    [m, c, k]: [f64; 3],
+    end: f64,
+    size: f64,
+    tolerance: f64,
+    mut motion: impl FnMut(f64) -> Option<[f64; 3]>,
+) -> Option<(f64, f64)> {
+    if !stays_bounded(m, c, k) {
+        return None;
+    }
+    let mut size = size;
+    for t in beyond_horizon(end) {
+        let [y, yd, ydd] = motion(t)?;
+        let residual = m * ydd + c * yd + k * y;
+        let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
+        if !residual.is_finite() || !terms.is_finite() {
+            return None;
+        }
+        size = size.max(terms);
+        let relative = residual.abs() / size;
+        if relative > tolerance {
+            return Some((relative, t));
+        }
+    }
+    None
+}

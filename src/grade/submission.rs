@@ -607,7 +607,7 @@ fn csv_header<I: Iterator<Item = String>>(
             return Err(format!(
                 "the CSV header must name the columns student,exercise,part,answer; `{}` is missing (found: {}){which}",
                 column.name(),
-                shown(&names.join(","))
+                crate::syntax::diagnostic::abbreviate(&names.join(","), 200)
             ));
         }
     }
@@ -674,7 +674,7 @@ fn next_record<I: Iterator<Item = String>>(
     if first.len() > MAX_RECORD_BYTES {
         // The fields its first bytes hold, to say whose line it is; the
         // last of them may be cut, and is dropped.
-        let _ = scanner.run(prefix(&first, NAMES_SHOWN));
+        let _ = scanner.run(&first[..crate::syntax::span::floor_boundary(&first, NAMES_SHOWN)]);
         let mut fields = scanner.fields;
         fields.pop();
         return Some(Record {
@@ -729,29 +729,9 @@ fn next_record<I: Iterator<Item = String>>(
     })
 }
 
-/// Text quoted in a message, cut to 200 bytes with `…` when longer.
-fn shown(text: &str) -> String {
-    let cut = prefix(text, 200);
-    if cut.len() < text.len() {
-        format!("{cut}…")
-    } else {
-        text.to_string()
-    }
-}
-
 /// How many bytes of a line too long to read are looked at for the student,
 /// exercise and part its row is reported under.
 const NAMES_SHOWN: usize = 1024;
-
-/// The longest prefix of `text` of at most `bytes` bytes that ends on a
-/// character boundary.
-pub fn prefix(text: &str, bytes: usize) -> &str {
-    let mut end = bytes.min(text.len());
-    while !text.is_char_boundary(end) {
-        end -= 1;
-    }
-    &text[..end]
-}
 
 /// Whether a quoted field may not run onto `line`: it holds a separator
 /// between each two of `width` columns, as every row does (see the module's

@@ -24,7 +24,7 @@ mod verdict;
 pub(crate) use prepare::draw_value;
 
 use super::diagnose::WrongSolution;
-use super::points::{beyond_horizon, stays_bounded, BEYOND};
+use super::points::{residual_past_horizon, BEYOND};
 use super::AnswerError;
 use crate::symbolic::budget::{gate, Budget, Stage, TooComplex, ANSWER_LIMITS};
 use crate::symbolic::compile::Program;
@@ -380,38 +380,17 @@ impl PreparedFunction {
         draw: &Draw,
         size: f64,
     ) -> Option<(f64, f64)> {
-        let [m, c, k] = draw.ode?;
-        if !stays_bounded(m, c, k) {
-            return None;
-        }
         let motion = &answer.programs.motion;
         let mut scratch = motion.new_stack();
-        let mut args = Vec::with_capacity(1 + draw.values.len() + answer.numbers.len());
-        let mut size = size;
-        for t in beyond_horizon(draw.end) {
-            args.clear();
-            args.push(t);
-            args.extend_from_slice(&draw.values);
-            args.extend_from_slice(&answer.numbers);
+        let mut args = vec![0.0];
+        args.extend_from_slice(&draw.values);
+        args.extend_from_slice(&answer.numbers);
+        residual_past_horizon(draw.ode?, draw.end, size, self.tolerance, |t| {
+            args[0] = t;
             let mut out = [f64::NAN; 3];
-            // Where plain doubles no longer suffice (a damped answer's
-            // exponentials underflow), nothing more is seen that the
-            // extended range, several times slower, would be worth.
-            if !motion.eval_all_plain(&args, &mut scratch, &mut out) {
-                return None;
-            }
-            let [y, yd, ydd] = out;
-            let residual = m * ydd + c * yd + k * y;
-            let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
-            if !residual.is_finite() || !terms.is_finite() {
-                return None;
-            }
-            size = size.max(terms);
-            let relative = residual.abs() / size;
-            if relative > self.tolerance {
-                return Some((relative, t));
-            }
-        }
-        None
+            motion
+                .eval_all_plain(&args, &mut scratch, &mut out)
+                .then_some(out)
+        })
     }
 }

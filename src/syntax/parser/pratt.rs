@@ -123,12 +123,7 @@ impl<'b, 's> Pratt<'b, 's> {
             }
             self.elements.pop_front();
             if self.elements.is_empty() {
-                return Err(ParseError::new(
-                    ParseErrorKind::MissingOperand {
-                        operator: self.builder.text(op_span).to_string(),
-                    },
-                    op_span,
-                ));
+                return Err(self.missing_operand(op_span));
             }
             let rhs = self.parse(r_bp, function_argument, depth + 1)?;
             if op == Op::Pow {
@@ -151,6 +146,16 @@ impl<'b, 's> Pratt<'b, 's> {
             lhs = combine(lhs, op, rhs);
         }
         Ok(lhs)
+    }
+
+    /// The operator at `span` has nothing after it to apply to.
+    fn missing_operand(&self, span: Span) -> ParseError {
+        ParseError::new(
+            ParseErrorKind::MissingOperand {
+                operator: self.builder.text(span).to_string(),
+            },
+            span,
+        )
     }
 
     fn nud(&mut self, function_argument: bool, depth: usize) -> Result<Node<'s>, ParseError> {
@@ -184,12 +189,7 @@ impl<'b, 's> Pratt<'b, 's> {
                     operand
                 })
             }
-            Some(Element::Op(_, span)) => Err(ParseError::new(
-                ParseErrorKind::MissingOperand {
-                    operator: self.builder.text(span).to_string(),
-                },
-                span,
-            )),
+            Some(Element::Op(_, span)) => Err(self.missing_operand(span)),
             Some(Element::Atom(node)) => {
                 let function = match &node.kind {
                     NodeKind::BareFunction(function) => *function,
@@ -212,12 +212,7 @@ impl<'b, 's> Pratt<'b, 's> {
                     Some(&Element::Op(Op::Pow, op_span)) => {
                         self.elements.pop_front();
                         if self.elements.is_empty() {
-                            return Err(ParseError::new(
-                                ParseErrorKind::MissingOperand {
-                                    operator: self.builder.text(op_span).to_string(),
-                                },
-                                op_span,
-                            ));
+                            return Err(self.missing_operand(op_span));
                         }
                         let (_, r_bp) = self.binding(Op::Pow, function_argument);
                         let exponent = self.parse(r_bp, function_argument, depth + 1)?;
