@@ -510,7 +510,7 @@ fn number_units_names_and_the_missing_unit_policy() {
         assert!(words(&o, FeedbackPolicy::Hint).contains("read with its comma as a decimal point"));
     }
     let o = check_number_spec("1,4 s", &s);
-    assert!(!o.correct && decimal(&o) && o.interpreted.as_deref() == Some("1.4"));
+    assert!(!o.correct && decimal(&o) && o.interpreted.as_deref() == Some("1.4 s"));
     let o = check_number_spec("1,571 ms", &number_spec(1570.8, Some("ms")));
     assert!(o.correct && !decimal(&o), "{:#?}", o.feedback);
     assert!(!decimal(&check_number_spec("1,2,3 s", &s)));

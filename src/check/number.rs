@@ -652,7 +652,16 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
             interpreted = with_unit(&interpreted, text);
             typed
         }
-        (None, _) => typed,
+        (None, _) => {
+            // The part's own unit, typed (`2.007 s`): echoed with the
+            // number, as a converted unit is (`2007 ms`).
+            if had_unit {
+                if let Some(u) = unit {
+                    interpreted = with_unit(&interpreted, u.trim());
+                }
+            }
+            typed
+        }
     };
     let error = ((value - expected) / expected).abs();
     let within =
