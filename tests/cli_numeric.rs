@@ -79,11 +79,11 @@ fn period_rejects_bad_input_with_reasons() {
     for (args, reason) in [
         (
             vec!["period", "--length", "0.5", "--amplitude", "pi"],
-            "below π",
+            "never swings",
         ),
         (
             vec!["period", "--length", "0.5", "--amplitude", "4"],
-            "below π",
+            "more than π",
         ),
         (
             vec!["period", "--length", "-1", "--amplitude", "0.5"],
@@ -404,7 +404,9 @@ fn identities_for_one_system_from_rest_and_with_v0() {
         max_relative = 1e-9
     );
     assert!(v["note"].is_null());
-    let w = json(&[
+    // With v0 ≠ 0 the maxima are still T apart (5b holds), but off t = 0:
+    // 5a fails as stated, by how far they are off (exit 1).
+    let (code, stdout, stderr) = run(&[
         "identities",
         "--equation",
         "5x'' + 5x' + 10x = 0",
@@ -415,11 +417,18 @@ fn identities_for_one_system_from_rest_and_with_v0() {
         "--format",
         "json",
     ]);
+    assert_eq!(code, 1, "{stderr}");
+    let w: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     let maxima = w["maxima"].as_array().unwrap();
-    assert!(
-        maxima[0]["t"].as_f64().unwrap() > 0.0,
-        "the first maximum moves"
+    let first = maxima[0]["t"].as_f64().unwrap();
+    assert!(first > 0.0, "the first maximum moves");
+    assert_eq!(w["identities"][0]["holds"], false);
+    assert_relative_eq!(
+        w["identities"][0]["max_relative_error"].as_f64().unwrap(),
+        first / period,
+        max_relative = 1e-6
     );
+    assert_eq!(w["identities"][1]["holds"], true);
     assert!(w["note"].as_str().unwrap().contains("still spaced by T"));
     // Released from rest below equilibrium, t = 0 is a minimum: 5a fails as
     // stated (exit 1, and the text says FAILS), 5b holds, and a note says why.
@@ -489,6 +498,233 @@ fn identities_for_one_system_from_rest_and_with_v0() {
     ]);
     assert_eq!(code, 2);
     assert!(stderr.contains("underdamped"), "{stderr}");
+}
+
+/// 5a's verdict follows what the claim needs (a maximum at t = 0), not
+/// whether v0 is typed as exactly 0: it moves continuously with v0, holds
+/// while the first maximum is within the tolerance of a multiple of T, and
+/// fails past it, from either side.
+#[test]
+fn identities_5a_depends_on_where_the_maxima_are_not_on_v0_being_zero() {
+    let verdict = |v0: &str| {
+        let (code, stdout, stderr) = run(&[
+            "identities",
+            "--equation",
+            "5x'' + 5x' + 10x = 0",
+            "--x0",
+            "2",
+            "--v0",
+            v0,
+            "--format",
+            "json",
+        ]);
+        let v: serde_json::Value = serde_json::from_str(&stdout).expect(&stderr);
+        let error = v["identities"][0]["max_relative_error"].as_f64().unwrap();
+        (code, v["identities"][0]["holds"].as_bool().unwrap(), error)
+    };
+    let (code, holds, at_rest) = verdict("0");
+    assert!(code == 0 && holds && at_rest <= TOLERANCE);
+    for v0 in ["1e-12", "-1e-12"] {
+        let (code, holds, error) = verdict(v0);
+        assert!(code == 0 && holds && error <= TOLERANCE, "{v0}: {error}");
+    }
+    for v0 in ["1e-6", "-1e-6", "1", "-1"] {
+        let (code, holds, error) = verdict(v0);
+        assert!(code == 1 && !holds && error > TOLERANCE, "{v0}: {error}");
+    }
+    // The error grows with |v0|: it measures how far the maxima moved.
+    assert!(verdict("1e-6").2 < verdict("1e-3").2);
+}
+
+/// Near critical damping (m = 1, k = 4, critical at c = 4) each maximum is
+/// 10^38 (c = 3.99) or 10^122 (c = 3.999) times the next. Both identities
+/// are checked there, and each reported maximum is compared with the closed
+/// form evaluated here in floating point, x(t) = e^(−bt)(cos ωt + (b/ω) sin
+/// ωt), b = c/2, ω = √(4 − b²), as are the two sides of 5b. Past c = 4
+/// (overdamped) the system is refused, however close.
+#[test]
+fn identities_near_critical_damping_from_both_sides() {
+    for (c, shown) in [(3.99, 5), (3.999, 3)] {
+        let equation = format!("x'' + {c} x' + 4x = 0");
+        let v = json(&[
+            "identities",
+            "--equation",
+            &equation,
+            "--x0",
+            "1",
+            "--format",
+            "json",
+        ]);
+        let b: f64 = c / 2.0;
+        let omega = (4.0 - b * b).sqrt();
+        let period = std::f64::consts::TAU / omega;
+        assert_relative_eq!(v["period"].as_f64().unwrap(), period, max_relative = 1e-12);
+        for id in v["identities"].as_array().unwrap() {
+            assert_eq!(id["holds"], true, "c = {c}: {id}");
+        }
+        for list in ["maxima", "maxima_integrated"] {
+            let maxima = v[list].as_array().unwrap();
+            // Maxima below the smallest double are not listed.
+            assert_eq!(maxima.len(), shown, "c = {c}: {list}");
+            let x = |t: f64| (-b * t).exp() * ((omega * t).cos() + b / omega * (omega * t).sin());
+            let points: Vec<(f64, f64)> = maxima
+                .iter()
+                .map(|m| (m["t"].as_f64().unwrap(), m["x"].as_f64().unwrap()))
+                .collect();
+            for (n, &(t, value)) in points.iter().enumerate() {
+                assert!(
+                    (t - n as f64 * period).abs() <= 1e-9 * period,
+                    "{list} {n}: {t}"
+                );
+                assert!(value.is_normal());
+                assert_relative_eq!(value, x(t), max_relative = 1e-6);
+            }
+            for pair in points.windows(2) {
+                // 5b, both sides in floating point.
+                assert_relative_eq!(
+                    pair[0].1 / pair[1].1,
+                    (c * period / 2.0).exp(),
+                    max_relative = 1e-9
+                );
+            }
+        }
+    }
+    for c in ["4.001", "4.01"] {
+        let (code, _, stderr) = run(&[
+            "identities",
+            "--equation",
+            &format!("x'' + {c} x' + 4x = 0"),
+            "--x0",
+            "1",
+        ]);
+        assert_eq!(code, 2, "{c}");
+        assert!(
+            stderr.contains("this system is overdamped"),
+            "{c}: {stderr}"
+        );
+    }
+    // Closer still, the second maximum is 10^-386 of the first: said, not
+    // "step size too small".
+    let (code, _, stderr) = run(&[
+        "identities",
+        "--equation",
+        "x'' + 3.9999 x' + 4x = 0",
+        "--x0",
+        "1",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("ζ = 0.999975 is so close to critical damping")
+            && stderr.contains("10^386"),
+        "{stderr}"
+    );
+}
+
+/// Every double below π is an angle with a period, the double nearest π
+/// (3.141592653589793, 1.2e-16 below it) included; π itself, typed as a
+/// symbol or as 180°, is the inverted pendulum and has none.
+#[test]
+fn period_accepts_every_number_below_pi_and_refuses_pi_itself() {
+    let v = json(&[
+        "period",
+        "--length",
+        "1",
+        "--amplitude",
+        "3.141592653589793",
+        "--format",
+        "json",
+    ]);
+    // K = ln(4/kc) + O(kc²) with kc = cos(α/2) = sin(π − α)/2.
+    let alpha = std::f64::consts::PI;
+    let k = (4.0 / (alpha.sin() / 2.0)).ln();
+    assert_relative_eq!(
+        v["exact"].as_f64().unwrap(),
+        4.0 * (1.0_f64 / 9.8).sqrt() * k,
+        max_relative = 1e-12
+    );
+    let upright = "never swings, so it has no period";
+    for (args, reason) in [
+        (vec!["--amplitude", "pi"], upright),
+        (vec!["--amplitude", "-pi"], upright),
+        (vec!["--amplitude", "180°"], upright),
+        (vec!["--amplitude", "180", "--degrees"], upright),
+        (
+            vec!["--amplitude", "acos(-1)"],
+            "π in size (180°) to double precision",
+        ),
+        // Just above π, though it rounds to the same double as π.
+        (vec!["--amplitude", "3.1415926535897933"], "more than π"),
+        (vec!["--amplitude", "200°"], "more than π"),
+        // Degrees typed without their sign: the hint is true of 180.
+        (
+            vec!["--amplitude", "180"],
+            "180°, which is π: the inverted pendulum",
+        ),
+        (vec!["--amplitude", "45"], "if you meant 45°, type `45°`"),
+    ] {
+        let all = [&["period", "--length", "1"][..], &args[..]].concat();
+        let (code, _, stderr) = run(&all);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(stderr.contains(reason), "{args:?}: {stderr}");
+        assert!(!stderr.contains("if you meant 3.14"), "{args:?}: {stderr}");
+    }
+    let (code, _, stderr) = run(&["period", "--length", "1", "--amplitude", "200°"]);
+    assert_eq!(code, 2);
+    assert!(!stderr.contains("if you meant"), "{stderr}");
+    // The pendulum figure reads its angle the same way.
+    let (code, _, stderr) = run(&[
+        "plot",
+        "pendulum",
+        "--length",
+        "1",
+        "--amplitude",
+        "pi",
+        "--out",
+        "-",
+    ]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains(upright), "{stderr}");
+}
+
+/// The step budget's advice names options the command has: `simulate` has
+/// --until and --step, `plot pendulum` only --until.
+#[test]
+fn the_step_budget_advice_names_the_commands_own_options() {
+    let (code, _, stderr) = run(&[
+        "plot",
+        "pendulum",
+        "--length",
+        "1e-9",
+        "--amplitude",
+        "1",
+        "--until",
+        "20",
+        "--out",
+        "-",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("solver steps in all") && stderr.contains("shorter --until"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("--step"), "{stderr}");
+    let (code, _, stderr) = run(&[
+        "simulate",
+        "x'' = -1e6*x",
+        "--x0",
+        "1",
+        "--v0",
+        "0",
+        "--until",
+        "10000",
+        "--step",
+        "10",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("solver steps in all") && stderr.contains("shorter --until"),
+        "{stderr}"
+    );
 }
 
 proptest! {

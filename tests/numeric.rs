@@ -100,6 +100,18 @@ fn exact_period_just_below_pi_stays_finite() {
 }
 
 #[test]
+fn exact_period_at_the_double_nearest_pi() {
+    // `PI` is π − 1.2246e-16 (which is sin(PI)), an angle below π with a finite
+    // period: K(k) with complementary modulus kc = cos(PI/2) = sin((π − PI)/2),
+    // where K = ln(4/kc) + O(kc²).
+    let t = exact_period(1.0, 9.8, PI).unwrap();
+    let k = t / (4.0 * (1.0_f64 / 9.8).sqrt());
+    let kc = PI.sin() / 2.0;
+    assert_relative_eq!(k, (4.0 / kc).ln(), max_relative = 1e-14);
+    assert_eq!(exact_period(1.0, 9.8, -PI), Ok(t));
+}
+
+#[test]
 fn exact_period_problem_2a_against_small_angle() {
     // Problem 2(a): l = 50 cm. The relative differences are K(sin(α/2))/(π/2) − 1 (mpmath).
     for (alpha, difference) in [
@@ -173,7 +185,10 @@ fn period_errors_are_typed() {
             amplitude: f64::NEG_INFINITY
         })
     );
-    for amplitude in [PI, -PI, 3.5, -4.0, 100.0] {
+    // Every double above `PI` is above π; `PI` itself is below it (see
+    // `exact_period_at_the_double_nearest_pi`).
+    let above_pi = f64::from_bits(PI.to_bits() + 1);
+    for amplitude in [above_pi, -above_pi, 3.5, -4.0, 100.0] {
         assert_eq!(
             exact_period(1.0, 9.8, amplitude),
             Err(AmplitudeTooLarge { amplitude })
@@ -187,12 +202,12 @@ fn period_errors_are_typed() {
         })
     );
     assert!(matches!(
-        period_report(1.0, 9.8, PI),
+        period_report(1.0, 9.8, above_pi),
         Err(AmplitudeTooLarge { .. })
     ));
     assert!(small_angle_period(-1.0, -9.8).is_nan());
     // Messages are lowercase and say what to do.
-    let message = exact_period(1.0, 9.8, PI).unwrap_err().to_string();
+    let message = exact_period(1.0, 9.8, 3.5).unwrap_err().to_string();
     assert!(message.starts_with("the amplitude"), "{message}");
     assert!(message.contains("|α| < π"), "{message}");
 }
@@ -547,7 +562,8 @@ fn a_run_takes_at_most_the_total_step_budget() {
         other => panic!("expected TotalStepLimit, got {other:?}"),
     }
     assert!(started.elapsed().as_secs() < 20, "{:?}", started.elapsed());
-    assert!(err.to_string().contains("shorter --until"), "{err}");
+    // The library names no option: each command says what it can change.
+    assert!(!err.to_string().contains("--"), "{err}");
     let slow = integrate(|_, x, _| -x, 1.0, 0.0, 10_000.0, 10.0, Tolerances::TIGHT).unwrap();
     assert_eq!(slow.len(), 1001);
 }

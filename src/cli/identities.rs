@@ -10,7 +10,7 @@ use oscillate::symbolic::eval::eval_real;
 /// Arguments of `oscillate identities`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "Random systems: m in [0.5, 10], k in [0.5, 50], damping ratio ζ = c/(2√(mk)) in [0.02, 0.5] (so c² < 4mk), x0 in [0.1, 10], released from rest. An identity holds when its worst relative error is at most 1e-9.\n\nThe section's claims are for v0 = 0. With --v0 ≠ 0 the maxima are still spaced by T and successive maxima still have the ratio e^(cT/(2m)), but the first maximum moves away from t = 0; the output shows where.\n\nExamples:\n  oscillate identities --cases 100 --seed 7\n  oscillate identities --equation \"5x'' + 5x' + 10x = 0\" --x0 2 --format json"
+    after_help = "Random systems: m in [0.5, 10], k in [0.5, 50], damping ratio ζ = c/(2√(mk)) in [0.02, 0.5] (so c² < 4mk), x0 in [0.1, 10], released from rest. An identity holds when its worst relative error is at most 1e-9.\n\nThe section's claims are for release from rest above equilibrium (v0 = 0, x0 > 0). 5a claims maxima at t = 0, T, 2T, …, and its error is the worst distance of a maximum from a multiple of T (over T) or of a spacing from T: with --v0 ≠ 0, or x0 < 0, the maxima are still T apart, but off the multiples of T, so 5a FAILS by how far off they are (a v0 so small that the first maximum is within the tolerance of t = 0 still holds); 5b holds either way. A note says where the maxima are.\n\nNear critical damping (ζ → 1) each maximum is e^(cT/(2m)) times the next (10^38 at ζ = 0.9975): maxima below the range of doubles (1e-308) are not shown, and a system whose third maximum is below it is refused. Critically damped and overdamped systems are refused however close to ζ = 1.\n\nExamples:\n  oscillate identities --cases 100 --seed 7\n  oscillate identities --equation \"5x'' + 5x' + 10x = 0\" --x0 2 --format json"
 )]
 pub struct IdentitiesArgs {
     /// How many random systems.
@@ -149,12 +149,15 @@ fn one_system(args: &IdentitiesArgs, equation: &str, out: &mut Output) -> ExitCo
         })),
         Format::Text => {
             let mut text = format!("T = 2π/√(k/m − c²/(4m²)) = {}\n", report.period);
-            text.push_str(&format!("e^(cT/(2m)) = {}\n", report.ratio));
+            text.push_str(&format!("e^(cT/(2m)) = {}\n", shown(report.ratio)));
             text.push_str("maxima (closed form, then integration):\n");
             for (a, b) in report.maxima.iter().zip(&report.maxima_integrated) {
                 text.push_str(&format!(
                     "  t = {:<22} x = {:<22} | t = {:<22} x = {}\n",
-                    a.t, a.x, b.t, b.x
+                    a.t,
+                    shown(a.x),
+                    b.t,
+                    shown(b.x)
                 ));
             }
             let verdict = |holds: bool| if holds { "holds" } else { "FAILS" };
@@ -174,6 +177,17 @@ fn one_system(args: &IdentitiesArgs, equation: &str, out: &mut Output) -> ExitCo
     ExitCode::verdict(spacing_holds && ratio_holds)
 }
 
+/// A number as Rust prints it, except that one far from 1 (maxima near
+/// critical damping reach 1e-244, the ratio 1e122) is in scientific
+/// notation rather than hundreds of zeros.
+fn shown(v: f64) -> String {
+    if v != 0.0 && (v.abs() < 1e-6 || v.abs() >= 1e15) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Released from rest below equilibrium, t = 0 is a minimum: the section's
 /// "maxima at t = 0, T, 2T, …" (5a) does not hold as stated, though the
 /// maxima are still spaced by T.
@@ -191,7 +205,14 @@ fn v0_note(report: &SystemReport) -> Option<String> {
         return None;
     }
     let first = report.maxima.first().map(|m| m.t).unwrap_or(f64::NAN);
-    Some(format!(
-        "v0 ≠ 0: the section's claims assume release from rest. The maxima are still spaced by T and successive maxima still have the ratio e^(cT/(2m)), but the first maximum is at t = {first:.6}, not at t = 0 (so the maxima are at t1 + nT)"
-    ))
+    Some(if report.spacing_error <= TOLERANCE {
+        format!(
+            "v0 ≠ 0, but so small that the maxima (the first at t = {}) are within the tolerance of the multiples of T: 5a holds to that tolerance, though strictly t = 0 is a maximum only when x'(0) = 0",
+            shown(first)
+        )
+    } else {
+        format!(
+            "v0 ≠ 0: 5a assumes release from rest (x'(0) = 0 is what makes t = 0 a maximum), so it fails as stated: the first maximum is at t = {first:.6}, not at t = 0, and the maxima are at t1 + nT; they are still spaced by T, and successive maxima still have the ratio e^(cT/(2m)) of 5b"
+        )
+    })
 }

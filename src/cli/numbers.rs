@@ -18,6 +18,14 @@ pub fn real(what: &str, text: &str) -> Result<f64, String> {
 /// between commas (`0.1,,0.2`) is an error, not skipped: it is most likely
 /// a value lost in typing. A trailing comma is allowed.
 pub fn list(what: &str, text: &str) -> Result<Vec<f64>, String> {
+    items(what, text)?
+        .into_iter()
+        .map(|item| real(what, item))
+        .collect()
+}
+
+/// The items of a comma-separated list, trimmed, as [`list`] reads them.
+pub fn items<'a>(what: &str, text: &'a str) -> Result<Vec<&'a str>, String> {
     let items: Vec<&str> = text.trim().trim_end_matches(',').split(',').collect();
     if items.len() > 1 {
         if let Some(n) = items.iter().position(|s| s.trim().is_empty()) {
@@ -27,9 +35,9 @@ pub fn list(what: &str, text: &str) -> Result<Vec<f64>, String> {
             ));
         }
     }
-    items
-        .iter()
-        .filter(|s| !s.trim().is_empty())
-        .map(|item| real(what, item.trim()))
-        .collect()
+    Ok(items
+        .into_iter()
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect())
 }

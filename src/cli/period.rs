@@ -1,11 +1,13 @@
 //! `oscillate period`: the pendulum's small-angle and exact periods.
 
-use super::numbers::{list, real};
+use super::numbers::{items, real};
 use super::output::{ExitCode, Format, Output};
 use oscillate::numeric::period::{period_report, PeriodReport};
 use oscillate::render::error::InputError;
 use oscillate::render::period as render_period;
 use oscillate::render::text::significant;
+use oscillate::syntax::{read_expression, Context, Mode};
+use std::f64::consts::PI;
 
 /// The default acceleration of gravity, m/s² (the section's value).
 pub const DEFAULT_G: f64 = 9.8;
@@ -67,34 +69,119 @@ pub fn reports(
             "--amplitude `{amplitude}` has a degree sign and --degrees is given too: use one of them (`--amplitude 3 --degrees` or `--amplitude 3°`), not both"
         )));
     }
-    let amplitudes = list("--amplitude", amplitude).map_err(InputError::Invalid)?;
+    let amplitudes = items("--amplitude", amplitude)
+        .map_err(InputError::Invalid)?
+        .into_iter()
+        .map(|item| release_angle("--amplitude", item, degrees))
+        .collect::<Result<Vec<f64>, String>>()
+        .map_err(InputError::Invalid)?;
     if amplitudes.is_empty() {
         return Err(InputError::invalid("--amplitude needs at least one angle"));
-    }
-    let amplitudes: Vec<f64> = if degrees {
-        amplitudes.iter().map(|a| a.to_radians()).collect()
-    } else {
-        amplitudes
-    };
-    // An angle of a few dozen "radians" is almost always degrees typed
-    // without their sign: say so rather than "reduce by 2π".
-    if let Some(a) = amplitudes
-        .iter()
-        .find(|a| a.abs() >= std::f64::consts::PI && a.abs() < 360.0)
-        .filter(|_| !degrees)
-    {
-        return Err(InputError::invalid(format!(
-            "the amplitude {} rad is not below π in size, so the pendulum has no period; if you meant {}°, type `{}°` or add --degrees (angles are in radians otherwise)",
-            significant(*a),
-            significant(*a),
-            significant(*a)
-        )));
     }
     let reports = amplitudes
         .iter()
         .map(|a| period_report(length, g.unwrap_or(DEFAULT_G), *a).map_err(InputError::invalid))
         .collect::<Result<Vec<_>, _>>()?;
     Ok((length, g, reports))
+}
+
+/// π to 40 digits, below and above: a rational amplitude is compared with
+/// these, exactly, so that `3.141592653589793` (below π, though it is also
+/// the double nearest π) is an angle and `3.1415926535897933` is not.
+const PI_BELOW: &str = "3.141592653589793238462643383279502884197";
+const PI_ABOVE: &str = "3.141592653589793238462643383279502884198";
+
+/// Where an angle is against π in size.
+enum AgainstPi {
+    Below,
+    /// Exactly π in size; `false` when only its double says so.
+    Equal(bool),
+    Above,
+}
+
+/// A release angle as typed (`pi/4`, `45°`, or in degrees with `degrees`),
+/// in radians, refused unless it is strictly below π in size. Whether it
+/// is π is decided exactly where the text allows: a rational multiple of π
+/// (`pi`, `180°`, `180` with --degrees) or a rational number
+/// (`3.141592653589793`, below π and accepted); anything else (`acos(-1)`)
+/// by its double, which is refused as π when it is the double nearest π.
+pub fn release_angle(what: &str, text: &str, degrees: bool) -> Result<f64, String> {
+    use oscillate::symbolic::simplify::simplify;
+    use oscillate::symbolic::{Expr, Number};
+    let value = real(what, text)?;
+    let radians = if degrees { value.to_radians() } else { value };
+    let e = read_expression(text, &Context::new(Mode::Expression, &[]))
+        .map_err(|err| format!("{what}: {err}"))?
+        .value;
+    let sign = |n: &Number| {
+        if n.is_negative() {
+            std::cmp::Ordering::Less
+        } else if n.is_zero() {
+            std::cmp::Ordering::Equal
+        } else {
+            std::cmp::Ordering::Greater
+        }
+    };
+    let against =
+        |n: &Number, bound: &str| Number::parse_literal(bound).map(|b| sign(&n.abs().sub(&b)));
+    // The angle over π, exactly, when it is a rational number.
+    let over_pi = simplify(&if degrees {
+        Expr::div(e.clone(), Expr::int(180))
+    } else {
+        Expr::div(e.clone(), Expr::pi())
+    });
+    let place = match (&over_pi, simplify(&e)) {
+        (Expr::Num(q), _) => match against(q, "1") {
+            Some(std::cmp::Ordering::Less) => AgainstPi::Below,
+            Some(std::cmp::Ordering::Equal) => AgainstPi::Equal(true),
+            _ => AgainstPi::Above,
+        },
+        (_, Expr::Num(r)) if !degrees => {
+            match (against(&r, PI_BELOW), against(&r, PI_ABOVE)) {
+                (Some(std::cmp::Ordering::Less), _) => AgainstPi::Below,
+                (_, Some(std::cmp::Ordering::Greater)) => AgainstPi::Above,
+                // Within 1e-39 of π: as good as π.
+                _ => AgainstPi::Equal(true),
+            }
+        }
+        _ if radians.abs() < PI => AgainstPi::Below,
+        _ if radians.abs() == PI => AgainstPi::Equal(false),
+        _ => AgainstPi::Above,
+    };
+    let typed = if degrees {
+        format!("{what} `{text}` (degrees)")
+    } else {
+        format!("{what} `{text}`")
+    };
+    match place {
+        AgainstPi::Below => Ok(radians),
+        AgainstPi::Equal(exactly) => Err(format!(
+            "{typed} is π in size (180°){}: released from rest there, the pendulum stands upright at its unstable equilibrium (the inverted pendulum) and never swings, so it has no period; use an angle with |α| < π",
+            if exactly { "" } else { " to double precision" }
+        )),
+        AgainstPi::Above => {
+            let mut message = format!(
+                "{typed} is {} rad, more than π (180°) in size: the pendulum would start past upright, the position of |α| − 2π, so it has no period as given; use an angle with |α| < π",
+                significant(radians)
+            );
+            // An angle of a few dozen "radians" is almost always degrees
+            // typed without their sign: say so, when as degrees it is one.
+            let sign_typed = text.contains(oscillate::check::units::is_degree_sign);
+            let dozens = value.abs() >= 2.0 * PI;
+            if !degrees && !sign_typed && dozens && value.abs() < 180.0 {
+                message.push_str(&format!(
+                    "; if you meant {}°, type `{}°` or add --degrees (angles are in radians otherwise)",
+                    significant(value),
+                    significant(value)
+                ));
+            } else if !degrees && !sign_typed && value.abs() == 180.0 {
+                message.push_str(
+                    "; read as degrees it would be 180°, which is π: the inverted pendulum, which never swings either",
+                );
+            }
+            Err(message)
+        }
+    }
 }
 
 /// Runs `oscillate period`.

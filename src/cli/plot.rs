@@ -5,9 +5,12 @@ use super::files::write_atomically;
 use super::numbers::{list, real};
 use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::Exercise;
+use oscillate::numeric::integrate::IntegrateError;
 use oscillate::ode::both_initial_values;
 use oscillate::plot::figure::{render_svg, Figure};
-use oscillate::plot::motion::{motion_figure, pendulum_figure, period_figure, MotionPlot};
+use oscillate::plot::motion::{
+    motion_figure, pendulum_figure, period_figure, FigureError, MotionPlot,
+};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `oscillate plot`.
@@ -205,10 +208,19 @@ pub fn pendulum(
     until: Option<&str>,
 ) -> Result<Figure, String> {
     let length = real("--length", length)?;
-    let amplitude = real("--amplitude", amplitude)?;
+    let amplitude = super::period::release_angle("--amplitude", amplitude, false)?;
     let g = optional("--g", g)?.unwrap_or(super::period::DEFAULT_G);
     let until = optional("--until", until)?;
-    pendulum_figure(length, g, amplitude, until).map_err(|e| e.to_string())
+    pendulum_figure(length, g, amplitude, until).map_err(|e| match e {
+        // The figure has 2000 rows over --until and no --step: a shorter
+        // span is what helps (or a longer, slower pendulum).
+        FigureError::Integrate(
+            e @ (IntegrateError::StepLimit { .. } | IntegrateError::TotalStepLimit { .. }),
+        ) => format!(
+            "{e}; ask for a shorter --until (or a longer --length: a short pendulum swings fast)"
+        ),
+        e => e.to_string(),
+    })
 }
 
 fn plot(args: PlotArgs, sink: &mut Output) -> Result<(), String> {

@@ -3,7 +3,7 @@
 use super::args::parse_params;
 use super::numbers::real;
 use super::output::{ExitCode, Output};
-use oscillate::numeric::integrate::{integrate, Tolerances};
+use oscillate::numeric::integrate::{integrate, IntegrateError, Tolerances};
 use oscillate::numeric::simulate::Acceleration;
 use oscillate::ode::{both_initial_values, solve_text, SolveError};
 use oscillate::symbolic::compile::Program;
@@ -148,6 +148,12 @@ pub fn run(args: SimulateArgs, out: &mut Output) -> ExitCode {
         Tolerances::TIGHT,
     ) {
         Ok(r) => r,
+        Err(e @ IntegrateError::StepLimit { .. }) => fail!(&format!(
+            "{e}; ask for a shorter --until, or output rows closer together with a smaller --step"
+        )),
+        Err(e @ IntegrateError::TotalStepLimit { .. }) => {
+            fail!(&format!("{e}; ask for a shorter --until"))
+        }
         Err(e) => fail!(&e.to_string()),
     };
     let linear = match args.compare {

@@ -13,8 +13,9 @@ use super::roots::{brent, local_maxima};
 use crate::numeric::random::Rng;
 use crate::ode::solve::{solve, SolveOptions};
 use crate::ode::Regime;
-use crate::symbolic::compile::Program;
 use crate::symbolic::diff::differentiate;
+use crate::symbolic::eval::{eval_scaled, Bindings};
+use crate::symbolic::scaled::Scaled;
 use crate::symbolic::{Expr, Number};
 use crate::syntax::{read_equation, Context, Mode};
 
@@ -25,9 +26,9 @@ pub const MAXIMA: usize = 4;
 
 /// The ranges random systems are drawn from. c is drawn through the
 /// damping ratio ζ = c/(2√(mk)), uniform in [0.02, 0.5], so every system is
-/// underdamped and keeps its fourth maximum above ~1e-6 of x0 (heavier
-/// damping makes later maxima so small that no double-precision method
-/// locates them to 1e-9).
+/// underdamped, the light to moderate damping of the section's figures.
+/// (Heavier damping, up to ζ a little below 1, is checked one system at a
+/// time: see [`check_system`].)
 pub const RANGES: [(&str, f64, f64); 4] = [
     ("m", 0.5, 10.0),
     ("k", 0.5, 50.0),
@@ -65,7 +66,11 @@ pub struct SystemReport {
     pub maxima: Vec<Maximum>,
     /// Maxima from the numerical integration.
     pub maxima_integrated: Vec<Maximum>,
-    /// Worst |t_{n+1} − t_n − T|/T (and |t_0|/T when v0 = 0) over both methods.
+    /// 5a's error over both methods: the worst of |t_{n+1} − t_n − T|/T and
+    /// of each maximum's distance from the nearest multiple of T, over T. The
+    /// second is what puts a maximum at t = 0: released with v0 ≠ 0 (or
+    /// below equilibrium) the maxima are still T apart but off the multiples
+    /// of T, and 5a fails as stated, by how far they are off.
     pub spacing_error: f64,
     /// Worst |x_n/x_{n+1} − ratio|/ratio over both methods.
     pub ratio_error: f64,
@@ -86,6 +91,15 @@ pub enum IdentityError {
     /// Too few maxima were found.
     #[error("found only {0} maxima; expected at least 3")]
     TooFewMaxima(usize),
+    /// So close to critical damping that the maxima after the first are
+    /// below the range of doubles.
+    #[error("the damping ratio ζ = {zeta} is so close to critical damping (ζ = 1) that each maximum is about 10^{log10_ratio:.0} times the next (e^(cT/(2m))): the maxima after the first are below the range of double precision (about 1e-308) and cannot be located; check a system a little further from ζ = 1")]
+    BeyondRange {
+        /// c/(2√(mk)).
+        zeta: f64,
+        /// log₁₀ e^(cT/(2m)).
+        log10_ratio: f64,
+    },
     /// Released at rest at equilibrium: x ≡ 0 has no maxima.
     #[error("x0 = 0 and v0 = 0: the mass stays at rest at equilibrium (x(t) = 0), which has no maxima to check; give a nonzero x0")]
     AtRest,
@@ -99,6 +113,23 @@ fn number(v: f64) -> Expr {
 }
 
 /// Checks one system m x'' + c x' + k x = 0, x(0) = x0, x'(0) = v0.
+///
+/// Near critical damping (ζ → 1) the period T grows without bound and each
+/// maximum is e^(cT/(2m)) times smaller than the one before (10^38 at
+/// ζ = 0.9975, 10^122 at ζ = 0.99975), so later maxima fall below the
+/// smallest double. Neither method evaluates x(t) itself there: the closed
+/// form is evaluated in extended range ([`eval_scaled`]) and weighted by
+/// e^(ct/(2m)), and the integration is restarted from its state rescaled to
+/// size 1 at every sample (the equation is linear and autonomous, so the
+/// rescaled state has the same maxima). Only maxima whose value is a normal
+/// double are reported: fewer than [`MAXIMA`] when later ones are smaller.
+///
+/// # Errors
+///
+/// [`IdentityError::AtRest`], [`IdentityError::NotUnderdamped`] (critical
+/// and overdamped systems are refused, however close to the boundary),
+/// [`IdentityError::BeyondRange`] when fewer than three maxima are normal
+/// doubles, and the failures of the solve and the integration.
 pub fn check_system(
     m: f64,
     c: f64,
@@ -138,77 +169,113 @@ pub fn check_system(
         .clone()
         .ok_or_else(|| IdentityError::Solve("no particular solution".to_string()))?;
     let v_expr = differentiate(&x_expr, "t", "t");
-    let compile =
-        |e: &Expr| Program::compile(e, &["t"]).map_err(|e| IdentityError::Solve(e.to_string()));
-    let x_program = compile(&x_expr)?;
-    let v_program = compile(&v_expr)?;
     let omega = (k / m - c * c / (4.0 * m * m)).sqrt();
     let period = 2.0 * std::f64::consts::PI / omega;
-    let ratio = (c * period / (2.0 * m)).exp();
+    // ln e^(cT/(2m)): the ratio itself may not be a double.
+    let ln_ratio = c * period / (2.0 * m);
+    let ratio = ln_ratio.exp();
     let end = period * (MAXIMA as f64 + 0.5);
+    let scan = 64 * (MAXIMA + 1);
 
     // From the closed form: maxima of x as sign changes of x' (and t = 0
-    // itself when released from rest, where x'(0) = 0 exactly).
-    let x = |t: f64| x_program.eval(&[t]);
-    let v = |t: f64| v_program.eval(&[t]);
+    // itself when released from rest, where x'(0) = 0 exactly). Both are
+    // weighted by e^(bt), b = c/(2m), which keeps them near the size of x0
+    // at any t and changes neither the sign of x' nor where it vanishes;
+    // the weight is divided out of the values again (as logarithms).
+    let b = c / (2.0 * m);
+    let weighted = |e: &Expr, t: f64| {
+        let env: Bindings = [("t".to_string(), t)].into_iter().collect();
+        eval_scaled(e, &env)
+            .map(|v| v.mul(Scaled::exp(b * t)).to_f64())
+            .unwrap_or(f64::NAN)
+    };
     let start = if v0 == 0.0 { period / 4.0 } else { 0.0 };
-    let mut maxima: Vec<Maximum> = Vec::new();
+    let mut closed: Vec<LogMaximum> = Vec::new();
     if v0 == 0.0 && x0 > 0.0 {
-        maxima.push(Maximum { t: 0.0, x: x0 });
+        closed.push(LogMaximum::new(0.0, x0, 0.0));
     }
-    maxima.extend(
-        local_maxima(x, v, start, end, 64 * (MAXIMA + 1))
-            .into_iter()
-            .map(|(t, x)| Maximum { t, x }),
+    closed.extend(
+        local_maxima(
+            |t| weighted(&x_expr, t),
+            |t| weighted(&v_expr, t),
+            start,
+            end,
+            scan,
+        )
+        .into_iter()
+        .map(|(t, x)| LogMaximum::new(t, x, -b * t)),
     );
 
-    // From the numerical integration, independently of the closed form.
+    // From the numerical integration, independently of the closed form:
+    // restarted at every sample from the state divided by its size, the
+    // logarithm of the sizes carried along, so that the tolerances are
+    // relative to the motion's size there however small it has become.
     let f = |_t: f64, x: f64, v: f64| -(c * v + k * x) / m;
-    // The absolute tolerance follows the size of the smallest maximum
-    // sought, so that late, small maxima are located to full relative
-    // precision too.
-    let smallest = x0.abs().max(v0.abs() / omega) * (-(c / (2.0 * m)) * end).exp();
-    let tol = Tolerances {
-        rtol: Tolerances::TIGHT.rtol,
-        atol: (Tolerances::TIGHT.atol * smallest).max(1e-300),
-    };
-    let grid: Vec<f64> = (0..=64 * (MAXIMA + 1))
-        .map(|i| end * i as f64 / (64 * (MAXIMA + 1)) as f64)
-        .collect();
-    let samples = state_at(f, x0, v0, &grid, tol)?;
-    let mut maxima_integrated: Vec<Maximum> = Vec::new();
+    let size = |x: f64, v: f64| x.abs().max(v.abs() / (k / m).sqrt());
+    let tol = Tolerances::TIGHT;
+    let grid: Vec<f64> = (0..=scan).map(|i| end * i as f64 / scan as f64).collect();
+    // (t, x, v, ln s): the state at t is s·(x, v).
+    let mut samples: Vec<(f64, f64, f64, f64)> = Vec::with_capacity(grid.len());
+    let s0 = size(x0, v0);
+    samples.push((0.0, x0 / s0, v0 / s0, s0.ln()));
+    for pair in grid.windows(2) {
+        let (_, x, v, ln_s) = samples[samples.len() - 1];
+        let next = state_at(f, x, v, &[pair[1] - pair[0]], tol)?[0];
+        let s = size(next.x, next.v);
+        samples.push((pair[1], next.x / s, next.v / s, ln_s + s.ln()));
+    }
+    let mut integrated: Vec<LogMaximum> = Vec::new();
     if v0 == 0.0 && x0 > 0.0 {
-        maxima_integrated.push(Maximum { t: 0.0, x: x0 });
+        integrated.push(LogMaximum::new(0.0, x0, 0.0));
     }
     for pair in samples.windows(2).skip(usize::from(v0 == 0.0)) {
-        if pair[0].v > 0.0 && pair[1].v <= 0.0 {
+        let ((ta, xa, va, ln_s), (tb, _, vb, _)) = (pair[0], pair[1]);
+        if va > 0.0 && vb <= 0.0 {
             // The equation is autonomous, so the root can be refined by
             // integrating from the sample before it rather than from 0.
-            let (ta, xa, va) = (pair[0].t, pair[0].x, pair[0].v);
             let from_a = |t: f64| state_at(f, xa, va, &[t - ta], tol);
             let velocity = |t: f64| from_a(t).map(|s| s[0].v).unwrap_or(f64::NAN);
-            if let Ok(t) = brent(velocity, ta, pair[1].t, 0.0, 200) {
+            if let Ok(t) = brent(velocity, ta, tb, 0.0, 200) {
                 let x = from_a(t)?[0].x;
-                maxima_integrated.push(Maximum { t, x });
+                integrated.push(LogMaximum::new(t, x, ln_s));
             }
         }
     }
-    for found in [&maxima, &maxima_integrated] {
-        if found.len() < 3 {
-            return Err(IdentityError::TooFewMaxima(found.len()));
+    // Only maxima whose value is a normal double are reported.
+    let normal = |found: &[LogMaximum]| found.iter().take_while(|m| m.x().is_normal()).count();
+    for found in [&closed, &integrated] {
+        if normal(found) < 3 {
+            return Err(if found.len() >= 3 || !ratio.is_finite() {
+                IdentityError::BeyondRange {
+                    zeta: c / (2.0 * (m * k).sqrt()),
+                    log10_ratio: ln_ratio / std::f64::consts::LN_10,
+                }
+            } else {
+                IdentityError::TooFewMaxima(found.len())
+            });
         }
     }
+    closed.truncate(normal(&closed));
+    integrated.truncate(normal(&integrated));
     let mut spacing_error: f64 = 0.0;
     let mut ratio_error: f64 = 0.0;
-    for found in [&maxima, &maxima_integrated] {
-        if v0 == 0.0 {
-            spacing_error = spacing_error.max(found[0].t.abs() / period);
+    for found in [&closed, &integrated] {
+        // 5a: every maximum at a whole multiple of T (so one at t = 0,
+        // which needs x'(0) = 0 and x0 > 0), and successive ones T apart.
+        for m in found.iter() {
+            let periods = m.t / period;
+            spacing_error = spacing_error.max((periods - periods.round()).abs());
         }
         for pair in found.windows(2) {
             spacing_error = spacing_error.max(((pair[1].t - pair[0].t) - period).abs() / period);
-            ratio_error = ratio_error.max((pair[0].x / pair[1].x - ratio).abs() / ratio);
+            // x_n/x_{n+1} against e^(cT/(2m)), from their logarithms.
+            let ln_observed = pair[0].ln_abs - pair[1].ln_abs;
+            ratio_error = ratio_error.max((ln_observed - ln_ratio).exp_m1().abs());
         }
     }
+    let report = |found: &[LogMaximum]| -> Vec<Maximum> {
+        found.iter().map(|m| Maximum { t: m.t, x: m.x() }).collect()
+    };
     Ok(SystemReport {
         m,
         c,
@@ -217,11 +284,39 @@ pub fn check_system(
         v0,
         period,
         ratio,
-        maxima,
-        maxima_integrated,
+        maxima: report(&closed),
+        maxima_integrated: report(&integrated),
         spacing_error,
         ratio_error,
     })
+}
+
+/// A maximum whose value is carried as sign and logarithm, so that one far
+/// below the range of doubles is still compared exactly.
+#[derive(Clone, Copy, Debug)]
+struct LogMaximum {
+    t: f64,
+    /// The sign of x (a maximum of motion released below equilibrium may be
+    /// negative).
+    sign: f64,
+    /// ln |x|.
+    ln_abs: f64,
+}
+
+impl LogMaximum {
+    /// The maximum at `t` whose value is `mantissa`·e^`ln_scale`.
+    fn new(t: f64, mantissa: f64, ln_scale: f64) -> LogMaximum {
+        LogMaximum {
+            t,
+            sign: mantissa.signum(),
+            ln_abs: mantissa.abs().ln() + ln_scale,
+        }
+    }
+
+    /// The value as a double (0 below the range).
+    fn x(&self) -> f64 {
+        self.sign * self.ln_abs.exp()
+    }
 }
 
 /// One identity's verdict over many systems.

@@ -171,7 +171,9 @@ pub enum IntegrateError {
         t: f64,
     },
     /// The solver needed more than [`MAX_STEPS_PER_SEGMENT`] steps between two outputs.
-    #[error("the solver needed more than {steps} steps between two outputs and stopped at t = {t}: the span between outputs is too long for the steps it needs (ask for a shorter --until, or more output rows with a smaller --step), or the solution changes too fast there (it may be blowing up)")]
+    /// (The messages name no option: what can be changed is the calling
+    /// command's to say.)
+    #[error("the solver needed more than {steps} steps between two outputs and stopped at t = {t}: the outputs are too far apart for the steps the solution needs, or it changes too fast there (it may be blowing up)")]
     StepLimit {
         /// Time reached.
         t: f64,
@@ -179,7 +181,7 @@ pub enum IntegrateError {
         steps: u32,
     },
     /// The whole run needed more than [`MAX_TOTAL_STEPS`] steps.
-    #[error("the solution needs more than {steps} solver steps in all and stopped at t = {t}: the span asked for is too long for how fast it changes (ask for a shorter --until)")]
+    #[error("the solution needs more than {steps} solver steps in all and stopped at t = {t}: the span asked for is too long for how fast it changes")]
     TotalStepLimit {
         /// Time reached.
         t: f64,

@@ -44,10 +44,10 @@ pub enum PeriodError {
         /// The amplitude that was given.
         amplitude: f64,
     },
-    /// The release angle is at or past the upright position, where the motion is not a
-    /// swing: at |α| = π the pendulum balances forever, and |α| > π is the same position as
-    /// |α| − 2π.
-    #[error("the amplitude {amplitude} rad is not below π in size, so the pendulum has no period; use an angle with |α| < π (reduce larger angles by 2π first)")]
+    /// The release angle is past the upright position, where the motion is not a swing
+    /// from α: |α| > π is the same position as |α| − 2π. (No double is π itself: see
+    /// [`exact_period`].)
+    #[error("the amplitude {amplitude} rad is more than π in size, past upright, so the pendulum has no period from it; use an angle with |α| < π (reduce larger angles by 2π first)")]
     AmplitudeTooLarge {
         /// The amplitude that was given.
         amplitude: f64,
@@ -97,7 +97,8 @@ pub fn small_angle_period(length: f64, g: f64) -> f64 {
 ///
 /// [`PeriodError::InvalidLength`] / [`PeriodError::InvalidGravity`] unless l and g are
 /// finite and positive, [`PeriodError::NonFiniteAmplitude`] for NaN or ±∞,
-/// [`PeriodError::AmplitudeTooLarge`] for |α| ≥ π, and [`PeriodError::OutOfRange`] if the
+/// [`PeriodError::AmplitudeTooLarge`] for |α| > π (every double above `PI`; `PI` itself,
+/// 1.2e-16 below π, has a period like any angle below π), and [`PeriodError::OutOfRange`] if the
 /// result overflows or underflows.
 pub fn exact_period(length: f64, g: f64, amplitude: f64) -> Result<f64, PeriodError> {
     check_inputs(length, g, amplitude)?;
@@ -177,11 +178,12 @@ fn check_inputs(length: f64, g: f64, amplitude: f64) -> Result<(), PeriodError> 
     if !amplitude.is_finite() {
         return Err(PeriodError::NonFiniteAmplitude { amplitude });
     }
-    // `PI` is the f64 just below π, so strictly it is an angle 1.2e-16 rad short of upright
-    // with a (long, finite) period. It is rejected all the same: whoever passes `PI` means
-    // "upright", and a period there would be an artefact of rounding. The next f64 down
-    // (π − 4.4e-16) is accepted.
-    if amplitude.abs() >= PI {
+    // `PI` is the f64 just below π, an angle 1.2e-16 rad short of upright with a long,
+    // finite period, which is computed like any other: every double up to it is strictly
+    // below π. Telling the symbol π (upright, no period) from a number that rounds to
+    // `PI` needs the text as typed, so it is the caller's to refuse (the CLI's
+    // `release_angle` does). Every double above `PI` is above π.
+    if amplitude.abs() > PI {
         return Err(PeriodError::AmplitudeTooLarge { amplitude });
     }
     Ok(())

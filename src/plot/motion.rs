@@ -21,6 +21,9 @@ pub enum FigureError {
     /// A value is out of range.
     #[error("{0}")]
     Invalid(String),
+    /// The numerical integration stopped.
+    #[error("{0}")]
+    Integrate(#[from] crate::numeric::integrate::IntegrateError),
 }
 
 /// Samples taken uniformly before refinement.
@@ -358,8 +361,7 @@ pub fn pendulum_figure(
         end,
         step,
         Tolerances::TIGHT,
-    )
-    .map_err(|e| FigureError::Invalid(e.to_string()))?;
+    )?;
     let linear = |t: f64| amplitude * (w2.sqrt() * t).cos();
     Ok(Figure {
         title: format!(
