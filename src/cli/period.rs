@@ -15,7 +15,7 @@ pub const DEFAULT_G: f64 = 9.8;
 /// Arguments of `oscillate period`.
 #[derive(clap::Args, Debug)]
 #[command(
-    after_help = "T = 2π√(l/g) for small angles; the exact period is 4√(l/g)·K(sin(α/2)) (Problem 2), computed with the complementary modulus cos(α/2) so that it stays accurate up to α → π.\n\nExamples:\n  oscillate period --length 0.5 --amplitude pi/4\n  oscillate period --length 0.5 --amplitude \"pi/4, pi/6, pi/50, pi/100\" --format json"
+    after_help = "T = 2π√(l/g) for small angles; the exact period is 4√(l/g)·K(sin(α/2)) (Problem 2), computed with the complementary modulus cos(α/2) so that it stays accurate up to α → π. Every number strictly below π is an angle (3.141592653589793 too); π itself (pi, 180°, 180 with --degrees) is the inverted pendulum, which never swings, and is refused, as is anything larger.\n\nExamples:\n  oscillate period --length 0.5 --amplitude pi/4\n  oscillate period --length 0.5 --amplitude \"pi/4, pi/6, pi/50, pi/100\" --format json"
 )]
 pub struct PeriodArgs {
     /// The pendulum's length l (metres, or any unit consistent with g).
