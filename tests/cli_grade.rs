@@ -168,6 +168,11 @@ fn check_says_a_nonlinear_equation_was_linearised() {
             && stdout.contains("x(0) = 3 is not small"),
         "{stdout}"
     );
+    // The ode check line says which equation its residual is of.
+    assert!(
+        stdout.contains("] ode (linearised near 0): m·x'' + c·x' + k·x ≈ 0"),
+        "{stdout}"
+    );
     let out = run(&[
         "check",
         "x'' + 9.8 sin(x) = 0",
@@ -187,9 +192,30 @@ fn check_says_a_nonlinear_equation_was_linearised() {
         feedback.contains("linearisation") && !feedback.contains("not small"),
         "{feedback}"
     );
-    // A linear equation has no such note.
+    let names: Vec<&str> = v["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "parses",
+            "x(0)",
+            "x'(0)",
+            "ode (linearised near 0)",
+            "matches"
+        ]
+    );
+    // A linear equation has no such note, and its line is plain `ode`.
     let out = check("10*cos(t)", &[]);
     assert!(!text(&out.stdout).contains("linearis"));
+    assert!(
+        text(&out.stdout).contains("] ode: "),
+        "{}",
+        text(&out.stdout)
+    );
 }
 
 #[test]

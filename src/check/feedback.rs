@@ -579,8 +579,13 @@ pub enum CheckKind {
         /// The unknown's name.
         dependent: String,
     },
-    /// The differential equation's residual.
-    Equation,
+    /// The differential equation's residual: of its linearisation near 0
+    /// when `linearised` (a nonlinear equation, the pendulum's sin x, is
+    /// checked against its small-angle form, (8.5.12)).
+    Equation {
+        /// Whether the equation was linearised.
+        linearised: bool,
+    },
     /// Agreement with the reference at every point.
     Matches,
     /// A general solution's arbitrary constants.
@@ -598,14 +603,16 @@ pub enum CheckKind {
 }
 
 impl CheckKind {
-    /// The check's name in reports: `parses`, `x(0)`, `x'(0)`, `ode`,
-    /// `matches`, `constants`, `general`, `value`, `unit`, `regime`.
+    /// The check's name in reports: `parses`, `x(0)`, `x'(0)`, `ode` (`ode
+    /// (linearised near 0)` for a linearised equation), `matches`,
+    /// `constants`, `general`, `value`, `unit`, `regime`.
     pub fn name(&self) -> String {
         match self {
             CheckKind::Parses => "parses".to_string(),
             CheckKind::Position { dependent } => format!("{dependent}(0)"),
             CheckKind::Velocity { dependent } => format!("{dependent}'(0)"),
-            CheckKind::Equation => "ode".to_string(),
+            CheckKind::Equation { linearised: false } => "ode".to_string(),
+            CheckKind::Equation { linearised: true } => "ode (linearised near 0)".to_string(),
             CheckKind::Matches => "matches".to_string(),
             CheckKind::Constants => "constants".to_string(),
             CheckKind::General => "general".to_string(),

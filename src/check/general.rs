@@ -66,6 +66,8 @@ pub struct PreparedGeneral {
     values: BTreeMap<String, Expr>,
     /// The dependent variable's name (`x`, `y`, `θ`).
     dependent: String,
+    /// Whether the equation is nonlinear and was linearised near 0.
+    linearised: bool,
     /// The coefficients of m x'' + c x' + k x = 0.
     mck: (f64, f64, f64),
     /// The characteristic roots, the time scales and the horizon.
@@ -141,6 +143,7 @@ impl PreparedGeneral {
         Ok(PreparedGeneral {
             values,
             dependent: solution.form.dependent.clone(),
+            linearised: !solution.form.linearised.is_empty(),
             mck: (m, c, k),
             roots,
             scales,
@@ -168,6 +171,7 @@ impl PreparedGeneral {
         Some(PreparedGeneral {
             values: letters.fixed(values),
             dependent: letters.dependent.clone(),
+            linearised: letters.linearised,
             mck: (m, c, k),
             roots,
             scales,
@@ -369,7 +373,9 @@ impl PreparedGeneral {
         }
         let ode_ok = worst <= tolerance;
         checks.push(Check {
-            kind: CheckKind::Equation,
+            kind: CheckKind::Equation {
+                linearised: self.linearised,
+            },
             passed: ode_ok,
             finding: Finding::Residual {
                 relative: worst,

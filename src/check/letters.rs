@@ -76,6 +76,8 @@ pub struct SolvedInLetters {
     own: BTreeMap<String, Expr>,
     /// The dependent variable's name.
     pub dependent: String,
+    /// Whether the equation is nonlinear and was linearised near 0.
+    pub linearised: bool,
 }
 
 /// A draw's regime and numbers, decided from the letters.
@@ -238,6 +240,7 @@ impl SolvedInLetters {
             cases,
             own,
             dependent: form.dependent.clone(),
+            linearised: !form.linearised.is_empty(),
         })
     }
 

@@ -126,6 +126,9 @@ pub struct PreparedFunction {
     pub(crate) fixed: BTreeMap<String, Expr>,
     pub(crate) draws: Vec<Draw>,
     pub(crate) dependent: String,
+    /// Whether the equation is nonlinear and its linearisation near 0 is the
+    /// reference (the `ode` check says so).
+    pub(crate) linearised: bool,
     tolerance: f64,
     partial_credit: bool,
     /// The reference of the first draw, for display (see

@@ -56,6 +56,7 @@ impl PreparedFunction {
         let draws_wanted = if symbols.is_empty() { 1 } else { DRAWS };
         let mut draws = Vec::with_capacity(draws_wanted);
         let mut dependent = "x".to_string();
+        let mut linearised = false;
         let mut reference_text = String::new();
         for _ in 0..draws_wanted {
             let mut params: Vec<(String, String)> = spec
@@ -82,9 +83,10 @@ impl PreparedFunction {
                             "a function part with an equation needs v0".to_string(),
                         )
                     })?;
-                    let (draw, dep, text) =
+                    let (draw, dep, text, nonlinear) =
                         Self::from_equation(equation, x0, v0, &params, values, spec.until)?;
                     dependent = dep;
+                    linearised = nonlinear;
                     if reference_text.is_empty() {
                         reference_text = text;
                     }
@@ -115,6 +117,7 @@ impl PreparedFunction {
             fixed: fixed_values(spec)?,
             draws,
             dependent,
+            linearised,
             tolerance: tolerance_of(spec),
             partial_credit: spec.partial_credit,
             reference_text: ReferenceText::Ready(reference_text),
@@ -180,6 +183,7 @@ impl PreparedFunction {
             fixed: letters.fixed(values),
             draws: vec![draw],
             dependent: letters.dependent.clone(),
+            linearised: letters.linearised,
             tolerance: tolerance_of(spec),
             partial_credit: spec.partial_credit,
             reference_text: ReferenceText::Drawn {
@@ -197,7 +201,7 @@ impl PreparedFunction {
         params: &[(String, String)],
         values: Vec<f64>,
         until: Option<f64>,
-    ) -> Result<(Draw, String, String), PrepareError> {
+    ) -> Result<(Draw, String, String, bool), PrepareError> {
         let solution = solve_text(equation, Some(x0), Some(v0), params).map_err(|e| match e {
             SolveError::Parse { what, text, error } => parse_error(&what, &text, error),
             SolveError::Ode(e) => PrepareError::Solve(e.to_string()),
@@ -268,7 +272,12 @@ impl PreparedFunction {
                 None => Vec::new(),
             }),
         };
-        Ok((draw, solution.form.dependent.clone(), ascii(&particular)))
+        Ok((
+            draw,
+            solution.form.dependent.clone(),
+            ascii(&particular),
+            !solution.form.linearised.is_empty(),
+        ))
     }
 
     fn from_expression(

@@ -91,7 +91,9 @@ impl PreparedFunction {
         if let Some((relative, worst_t)) = facts.ode {
             ode_ok = relative <= tol;
             checks.push(Check {
-                kind: CheckKind::Equation,
+                kind: CheckKind::Equation {
+                    linearised: self.linearised,
+                },
                 passed: ode_ok,
                 finding: Finding::Residual {
                     relative,
@@ -116,7 +118,10 @@ impl PreparedFunction {
                 .get_or_init(|| self.residual_far_out(answer, draw, facts.terms));
             if let Some((relative, at)) = *far {
                 ode_ok = false;
-                if let Some(check) = checks.iter_mut().find(|c| c.kind == CheckKind::Equation) {
+                if let Some(check) = checks
+                    .iter_mut()
+                    .find(|c| matches!(c.kind, CheckKind::Equation { .. }))
+                {
                     check.passed = false;
                     check.finding = Finding::Residual {
                         relative,
