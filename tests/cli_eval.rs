@@ -217,3 +217,20 @@ fn help_exists() {
         "a missing expression is a usage error"
     );
 }
+
+/// eval evaluates at one point: a name given twice is refused, naming both
+/// values, not silently the last.
+#[test]
+fn a_name_given_twice_with_at_is_refused() {
+    let o = oscillate(&["eval", "2t", "--at", "t=1", "--at", "t=2"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--at t is given twice (`t=1` and `t=2`)"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(stdout(&o).is_empty());
+    // Distinct names are fine.
+    let o = oscillate(&["eval", "a t", "--at", "t=2", "--at", "a=3"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}

@@ -371,6 +371,41 @@ fn batch_solves_every_line_in_order_and_drops_none() {
     assert_eq!(answers[7]["regime"], "critically_damped");
     assert_eq!(answers[8]["regime"], "underdamped");
     assert_eq!(answers[7 + 599]["a2"], "600");
+    // A key given twice with different values is an error line naming it,
+    // at any depth (serde_json alone keeps the last); given twice alike it
+    // is harmless.
+    let twice = dir.path().join("twice.jsonl");
+    std::fs::write(
+        &twice,
+        concat!(
+            r#"{"equation": "x'' + x = 0", "equation": "x'' + 4x = 0", "x0": 1, "v0": 0}"#,
+            "
+",
+            r#"{"equation": "m x'' + x = 0", "params": {"m": 1, "m": 2}}"#,
+            "
+",
+            r#"{"equation": "x'' + 4x = 0", "equation": "x'' + 4x = 0", "x0": 1, "v0": 0}"#,
+            "
+",
+        ),
+    )
+    .expect("write");
+    let out = run(&["--batch", twice.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let answers: Vec<Value> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(answers.len(), 3);
+    for (answer, key) in answers.iter().zip(["equation", "params.m"]) {
+        let message = answer["error"]["message"].as_str().unwrap();
+        assert!(
+            message.contains(&format!("the key `{key}` is given twice")),
+            "{message}"
+        );
+    }
+    assert_eq!(answers[2]["solution"], "cos(2*t)");
     // A file that cannot be read is the command's error.
     let out = run(&["--batch", "/no/such/file.jsonl"]);
     assert_eq!(out.status.code(), Some(2));

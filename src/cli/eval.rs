@@ -16,7 +16,8 @@ pub struct EvalArgs {
     #[arg(allow_hyphen_values = true)]
     expression: String,
     /// A value for a name: NAME=VALUE, the value itself an expression
-    /// (`--at t=pi/2`). Repeatable. Declaring `e` makes it a parameter
+    /// (`--at t=pi/2`). Repeatable, once per name (a name given twice is an
+    /// error: eval evaluates at one point). Declaring `e` makes it a parameter
     /// instead of Euler's number.
     #[arg(long = "at", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     at: Vec<String>,
@@ -25,19 +26,27 @@ pub struct EvalArgs {
     format: Format,
 }
 
-/// Splits `--at NAME=VALUE` items.
+/// Splits `--at NAME=VALUE` items. A name given twice is an error: eval
+/// evaluates at one point, and which value was meant cannot be guessed.
 pub fn parse_at(items: &[String]) -> Result<Vec<(String, String)>, InputError> {
-    items
-        .iter()
-        .map(|item| match item.split_once('=') {
-            Some((name, value)) if !name.trim().is_empty() => {
-                Ok((name.trim().to_string(), value.to_string()))
+    let mut out: Vec<(String, String)> = Vec::with_capacity(items.len());
+    for item in items {
+        let (name, value) = match item.split_once('=') {
+            Some((name, value)) if !name.trim().is_empty() => (name.trim(), value),
+            _ => {
+                return Err(InputError::invalid(format!(
+                    "`--at {item}` needs the form NAME=VALUE"
+                )))
             }
-            _ => Err(InputError::invalid(format!(
-                "`--at {item}` needs the form NAME=VALUE"
-            ))),
-        })
-        .collect()
+        };
+        if let Some((_, first)) = out.iter().find(|(n, _)| n == name) {
+            return Err(InputError::invalid(format!(
+                "--at {name} is given twice (`{name}={first}` and `{name}={value}`); eval evaluates at one point: give each name one value, and run eval once per point"
+            )));
+        }
+        out.push((name.to_string(), value.to_string()));
+    }
+    Ok(out)
 }
 
 /// Runs `oscillate eval`.

@@ -3,6 +3,7 @@
 
 use super::args::{parse_params, SystemArgs};
 use super::output::{ExitCode, Output};
+use oscillate::grade::submission::ObjectLine;
 use oscillate::ode::{solve_text, Solution};
 use oscillate::render;
 use oscillate::render::error::InputError;
@@ -196,12 +197,25 @@ fn request(line: &str) -> Result<Request, InputError> {
             "the line is empty: give a JSON object such as {\"equation\": \"x'' + 4x = 0\", \"x0\": \"1\", \"v0\": \"0\"}",
         ));
     }
-    let value: Value = serde_json::from_str(line)
-        .map_err(|e| InputError::invalid(format!("the line is not valid JSON: {e}")))?;
-    let Value::Object(fields) = value else {
-        return Err(InputError::invalid(
-            "the line must be a JSON object with the keys equation, x0, v0, params",
-        ));
+    // Read keeping every key given twice: serde_json's map would keep the
+    // last value silently, and which one was meant cannot be known.
+    let fields = match ObjectLine::parse(line) {
+        Ok(object) => {
+            if let Some(key) = object.repeated.first() {
+                return Err(InputError::invalid(format!(
+                    "the key `{key}` is given twice with different values; which one is meant cannot be known: give it once"
+                )));
+            }
+            object.map
+        }
+        Err(_) => {
+            return Err(match serde_json::from_str::<Value>(line) {
+                Ok(_) => InputError::invalid(
+                    "the line must be a JSON object with the keys equation, x0, v0, params",
+                ),
+                Err(e) => InputError::invalid(format!("the line is not valid JSON: {e}")),
+            })
+        }
     };
     let text = |key: &str, v: &Value| -> Result<String, InputError> {
         match v {

@@ -896,10 +896,22 @@ impl Scanner {
 
 /// A JSON Lines line that is an object, read once: its keys and values
 /// (a key given twice keeps its last value, as serde_json's own map does)
-/// and the keys given twice with different values.
-struct ObjectLine {
-    map: serde_json::Map<String, serde_json::Value>,
-    repeated: Vec<String>,
+/// and the keys given twice with different values, at any depth. Read by
+/// the submissions reader and by `solve --batch`.
+pub struct ObjectLine {
+    /// The keys and their (last) values.
+    pub map: serde_json::Map<String, serde_json::Value>,
+    /// Each key given twice with different values, as a path from the top
+    /// (`answer`, `params.m`), in the order met.
+    pub repeated: Vec<String>,
+}
+
+impl ObjectLine {
+    /// Reads `raw` as one JSON object. `Err` when it is not JSON or not an
+    /// object.
+    pub fn parse(raw: &str) -> Result<ObjectLine, serde_json::Error> {
+        serde_json::from_str(raw)
+    }
 }
 
 impl<'de> serde::Deserialize<'de> for ObjectLine {
@@ -912,21 +924,105 @@ impl<'de> serde::Deserialize<'de> for ObjectLine {
             }
             fn visit_map<A: serde::de::MapAccess<'de>>(
                 self,
-                mut access: A,
+                access: A,
             ) -> Result<ObjectLine, A::Error> {
-                let mut map = serde_json::Map::new();
                 let mut repeated = Vec::new();
-                while let Some(key) = access.next_key::<String>()? {
-                    let value = access.next_value::<serde_json::Value>()?;
-                    if map.get(&key).is_some_and(|first| *first != value) {
-                        repeated.push(key.clone());
-                    }
-                    map.insert(key, value);
-                }
+                let map = tracked_map(access, "", &mut repeated)?;
                 Ok(ObjectLine { map, repeated })
             }
         }
         d.deserialize_map(Visit)
+    }
+}
+
+/// The entries of a JSON object, each value read by [`Tracked`], and the
+/// paths of keys given twice with different values added to `repeated`.
+fn tracked_map<'de, A: serde::de::MapAccess<'de>>(
+    mut access: A,
+    path: &str,
+    repeated: &mut Vec<String>,
+) -> Result<serde_json::Map<String, serde_json::Value>, A::Error> {
+    let mut map = serde_json::Map::new();
+    while let Some(key) = access.next_key::<String>()? {
+        let here = if path.is_empty() {
+            key.clone()
+        } else {
+            format!("{path}.{key}")
+        };
+        let value = access.next_value_seed(Tracked {
+            path: &here,
+            repeated: &mut *repeated,
+        })?;
+        if map.get(&key).is_some_and(|first| *first != value) {
+            repeated.push(here);
+        }
+        map.insert(key, value);
+    }
+    Ok(map)
+}
+
+/// Reads any JSON value as `serde_json::Value` does, except that keys given
+/// twice inside it are recorded (serde_json's map keeps the last silently).
+struct Tracked<'a> {
+    path: &'a str,
+    repeated: &'a mut Vec<String>,
+}
+
+impl<'de> serde::de::DeserializeSeed<'de> for Tracked<'_> {
+    type Value = serde_json::Value;
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+impl<'de> serde::de::Visitor<'de> for Tracked<'_> {
+    type Value = serde_json::Value;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a JSON value")
+    }
+    fn visit_bool<E>(self, v: bool) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_i64<E>(self, v: i64) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_u64<E>(self, v: u64) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_f64<E>(self, v: f64) -> Result<Self::Value, E> {
+        Ok(serde_json::Number::from_f64(v).map_or(serde_json::Value::Null, Into::into))
+    }
+    fn visit_str<E>(self, v: &str) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_string<E>(self, v: String) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_unit<E>(self) -> Result<Self::Value, E> {
+        Ok(serde_json::Value::Null)
+    }
+    fn visit_none<E>(self) -> Result<Self::Value, E> {
+        Ok(serde_json::Value::Null)
+    }
+    fn visit_some<D: serde::Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+        d.deserialize_any(self)
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+        let mut items = Vec::new();
+        while let Some(item) = seq.next_element_seed(Tracked {
+            path: self.path,
+            repeated: &mut *self.repeated,
+        })? {
+            items.push(item);
+        }
+        Ok(serde_json::Value::Array(items))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, access: A) -> Result<Self::Value, A::Error> {
+        Ok(serde_json::Value::Object(tracked_map(
+            access,
+            self.path,
+            self.repeated,
+        )?))
     }
 }
 
