@@ -367,6 +367,44 @@ fn every_command_ends_quietly_on_a_closed_pipe() {
     }
 }
 
+/// Standard output closed before the command starts (`>&-`): Rust's
+/// runtime would put /dev/null there and every write would succeed, so a
+/// command that prints must say it could not and exit 2.
+#[test]
+fn every_command_that_prints_fails_on_a_closed_stdout() {
+    for args in commands() {
+        let result = Command::new("sh")
+            .arg("-c")
+            .arg(r#"exec "$0" "$@" >&-"#)
+            .arg(BIN)
+            .args(&args)
+            .stderr(Stdio::piped())
+            .output()
+            .unwrap();
+        assert_eq!(result.status.code(), Some(2), "{args:?}: {result:?}");
+        let err = text(&result.stderr);
+        assert_eq!(
+            err.lines().last().unwrap_or_default(),
+            "error: cannot write to standard output: it is closed",
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+    // A command whose output goes to a file does not need standard output.
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("period.svg");
+    let result = Command::new("sh")
+        .arg("-c")
+        .arg(r#"exec "$0" "$@" >&-"#)
+        .arg(BIN)
+        .args(["plot", "period", "--length", "1", "--out"])
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert_eq!(result.status.code(), Some(0), "{result:?}");
+    assert!(fs::read_to_string(&svg).unwrap().contains("<svg"));
+}
+
 #[test]
 fn every_command_reports_a_full_disk_in_one_line() {
     for args in commands() {

@@ -3,8 +3,9 @@
 //!
 //! Two promises live here. Writing never panics: a closed pipe
 //! (`oscillate solve | head -1`) ends the command quietly with exit code
-//! 141, and any other write error (a full disk) is one line on stderr and
-//! exit code 2. And nothing a user typed reaches a terminal raw: messages
+//! 141, and any other write error (a full disk, or standard output closed
+//! before the command started, `>&-`) is one line on stderr and exit code
+//! 2. And nothing a user typed reaches a terminal raw: messages
 //! are passed through [`escape_keeping_lines`], JSON strings through
 //! [`safe_json`], so control characters and bidirectional overrides are
 //! shown as escapes.
@@ -14,6 +15,31 @@ use oscillate::render::safe_json;
 use oscillate::syntax::diagnostic::{self, escape_keeping_lines};
 use oscillate::syntax::ParseError;
 use std::io::{self, Write};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Whether standard output was closed when the process started (`>&-`).
+/// Rust's runtime reopens a closed standard descriptor on /dev/null before
+/// `main` (so that no file opened later takes its number), after which every
+/// write succeeds and the output vanishes. So the descriptor is looked at
+/// before that, by [`look_at_stdout`] from the program's `.init_array`.
+static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
+
+/// Records whether descriptor 1 is open. Runs before `main`.
+#[cfg(target_os = "linux")]
+extern "C" fn look_at_stdout() {
+    // SAFETY: descriptor 1 is only borrowed for one F_GETFD, which reads its
+    // flags and fails (EBADF) exactly when it is not open.
+    let stdout = unsafe { rustix::fd::BorrowedFd::borrow_raw(1) };
+    let closed = rustix::io::fcntl_getfd(stdout).is_err();
+    STDOUT_CLOSED.store(closed, Ordering::Relaxed);
+}
+
+/// The loader runs the functions of `.init_array` before `main`, and so
+/// before Rust's runtime sanitises the standard descriptors.
+#[cfg(target_os = "linux")]
+#[used]
+#[link_section = ".init_array"]
+static LOOK_AT_STDOUT: extern "C" fn() = look_at_stdout;
 
 /// The process exit code, the same for every command.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -185,6 +211,16 @@ impl Output {
         }
     }
 
+    /// Refuses the first write of any bytes to a standard output that was
+    /// closed when the command started ([`STDOUT_CLOSED`]): otherwise they
+    /// would go to /dev/null and the command would exit 0.
+    fn refuse_if_closed(&mut self, buf: &[u8]) -> io::Result<()> {
+        if !buf.is_empty() && STDOUT_CLOSED.load(Ordering::Relaxed) {
+            return self.remember(Err(io::Error::other("it is closed")));
+        }
+        Ok(())
+    }
+
     fn remember<T>(&mut self, result: io::Result<T>) -> io::Result<T> {
         if let Err(e) = &result {
             if self.failed.is_none() {
@@ -202,6 +238,7 @@ impl Write for Output {
         if self.failed.is_some() {
             return Err(io::Error::other("standard output has failed"));
         }
+        self.refuse_if_closed(buf)?;
         let result = self.stdout.write(buf);
         self.remember(result)
     }
@@ -210,6 +247,7 @@ impl Write for Output {
         if self.failed.is_some() {
             return Err(io::Error::other("standard output has failed"));
         }
+        self.refuse_if_closed(buf)?;
         let result = self.stdout.write_all(buf);
         self.remember(result)
     }
