@@ -1507,3 +1507,84 @@ fn grade_warns_of_student_ids_that_look_alike() {
         "{stdout}"
     );
 }
+
+/// `--student NAME` grades one student's file. A class file (a student
+/// column naming several students) is refused rather than graded with
+/// everyone's answers under NAME; a column naming one other student is
+/// graded as NAME's, with a warning; the student's own name is silent.
+#[test]
+fn grade_student_refuses_a_class_file() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(dir.path(), "class.csv", CLASS);
+    let (status, out, err) = grade(&[
+        "--exercises",
+        EXERCISES,
+        "--submissions",
+        &subs,
+        "--student",
+        "ann",
+    ]);
+    assert_eq!(status, 2, "{out}");
+    assert!(out.is_empty(), "{out}");
+    assert!(
+        err.contains("its student column names")
+            && err.contains("`ann`, `bob`")
+            && err.contains("to grade the class, leave out --student"),
+        "{err}"
+    );
+    // The same class as JSON Lines.
+    let jsonl = write(
+        dir.path(),
+        "class.jsonl",
+        concat!(
+            r#"{"student": "ann", "exercise": "p1", "part": "g", "answer": "10.07"}"#,
+            "\n",
+            r#"{"student": "bob", "exercise": "p1", "part": "g", "answer": "9"}"#,
+            "\n",
+        ),
+    );
+    let (status, _, err) = grade(&[
+        "--exercises",
+        EXERCISES,
+        "--submissions",
+        &jsonl,
+        "--student",
+        "ann",
+    ]);
+    assert_eq!(status, 2);
+    assert!(err.contains("names 2 students (`ann`, `bob`)"), "{err}");
+    // One student's own file: graded, silently when the names agree.
+    let own = write(
+        dir.path(),
+        "own.csv",
+        "student,exercise,part,answer\n ann ,p1,g,10.07\n",
+    );
+    let (status, out, err) = grade(&[
+        "--exercises",
+        EXERCISES,
+        "--submissions",
+        &own,
+        "--student",
+        "ann",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    assert!(!err.contains("warning"), "{err}");
+    assert!(out.contains("ann,p1,g,"), "{out}");
+    let (status, out, err) = grade(&[
+        "--exercises",
+        EXERCISES,
+        "--submissions",
+        &own,
+        "--student",
+        "ann@example.edu",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    assert!(
+        err.contains("warning: ")
+            && err.contains(
+                "names `ann`, but the file is graded as one student's, `ann@example.edu`'s"
+            ),
+        "{err}"
+    );
+    assert!(out.contains("ann@example.edu,p1,g,"), "{out}");
+}

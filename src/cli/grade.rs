@@ -62,7 +62,9 @@ pub struct GradeArgs {
     #[arg(long, num_args = 1.., value_name = "ID")]
     assignment: Vec<String>,
     /// One student's submission: every row is NAME's, and the file needs no
-    /// `student` column (a Gradescope upload).
+    /// `student` column (a Gradescope upload). A file whose student column
+    /// names several students is a class's and is refused (a warning when
+    /// it names one other student).
     #[arg(long, value_name = "NAME", conflicts_with = "gradescope_metadata")]
     student: Option<String>,
     /// Gradescope's submission_metadata.json: the submission is its first
@@ -346,10 +348,41 @@ fn read_class(args: &GradeArgs, class: &mut Class, out: &mut Output) -> Result<(
     let options = ReadOptions {
         student: args.student.clone(),
     };
-    let rows = submission::rows(&mut lines, format, &options)
+    let mut rows = submission::rows(&mut lines, format, &options)
         .map_err(|message| format!("{}: {message}", args.submissions.display()))?;
-    for row in rows {
+    for row in rows.by_ref() {
         class.push(row);
+    }
+    if let Some(name) = &args.student {
+        let shown = args.submissions.display();
+        let named = rows.students_named();
+        let listed: Vec<String> = named.iter().take(5).map(|n| format!("`{n}`")).collect();
+        let more = if named.len() > listed.len() {
+            ", …"
+        } else {
+            ""
+        };
+        match named.len() {
+            0 => {}
+            1 if named.contains(name.as_str()) => {}
+            // One other name: most likely the student's own id written
+            // another way (a name where --student has an email).
+            1 => out.warn(&format!(
+                "{shown}: its student column names {}, but the file is graded as one student's, `{name}`'s (--student): every row counts as `{name}`'s",
+                listed.join(", ")
+            )),
+            n => {
+                let count = if n >= submission::NAMED_KEPT {
+                    format!("at least {n}")
+                } else {
+                    n.to_string()
+                };
+                return Err(format!(
+                    "{shown}: its student column names {count} students ({}{more}), but the file is graded as one student's, `{name}`'s (--student), which would put everyone's answers under `{name}`: to grade the class, leave out --student; to grade one student, give a file with only their rows",
+                    listed.join(", ")
+                ));
+            }
+        }
     }
     if let Some(warning) = lines.legacy_warning(&args.submissions.display().to_string()) {
         out.warn(&warning);

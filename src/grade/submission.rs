@@ -30,7 +30,7 @@
 //! Reading is streaming: [`rows`] takes the file's lines one at a time, so a
 //! large class is never held in memory as text.
 
-use std::collections::VecDeque;
+use std::collections::{BTreeSet, VecDeque};
 use std::fmt;
 
 /// The longest record that may span lines, in bytes: ten times the longest
@@ -369,14 +369,31 @@ pub fn rows<I: Iterator<Item = String>>(
         lines: source,
         inner,
         student: options.student.clone(),
+        named: BTreeSet::new(),
     })
 }
+
+/// How many distinct names [`Rows::students_named`] keeps.
+pub const NAMED_KEPT: usize = 1000;
 
 /// The rows of a submissions file, in file order (see [`rows`]).
 pub struct Rows<I> {
     lines: Lines<I>,
     inner: Inner,
     student: Option<String>,
+    /// See [`Rows::students_named`].
+    named: BTreeSet<String>,
+}
+
+impl<I> Rows<I> {
+    /// With [`ReadOptions::student`], the distinct names (trimmed, not
+    /// empty) that the file's own student column or key gives in the rows
+    /// read so far, the first [`NAMED_KEPT`] of them: every row is graded as
+    /// the option's student, and a file naming several students is a
+    /// class's, not one student's. Empty without the option.
+    pub fn students_named(&self) -> &BTreeSet<String> {
+        &self.named
+    }
 }
 
 enum Inner {
@@ -396,9 +413,19 @@ impl<I: Iterator<Item = String>> Iterator for Rows<I> {
                 if text.trim().is_empty() {
                     continue;
                 }
-                return Some(json_row(line, &text, self.student.as_deref()));
+                return Some(json_row(
+                    line,
+                    &text,
+                    self.student.as_deref(),
+                    &mut self.named,
+                ));
             },
-            Inner::Csv(header) => csv_row(&mut self.lines, header, self.student.as_deref()),
+            Inner::Csv(header) => csv_row(
+                &mut self.lines,
+                header,
+                self.student.as_deref(),
+                &mut self.named,
+            ),
         }
     }
 }
@@ -441,6 +468,9 @@ struct Header {
     /// Indices of student (None with `ReadOptions::student`), exercise,
     /// part and answer.
     student: Option<usize>,
+    /// The student column that `ReadOptions::student` overrides, if the
+    /// file has one (its names are noted: see [`Rows::students_named`]).
+    overridden: Option<usize>,
     exercise: usize,
     part: usize,
     answer: usize,
@@ -616,6 +646,7 @@ fn csv_header<I: Iterator<Item = String>>(
         width: names.len(),
         separator,
         student: student.filter(|_| options.student.is_none()),
+        overridden: student.filter(|_| options.student.is_some()),
         exercise: exercise.unwrap_or(0),
         part: part.unwrap_or(0),
         answer: answer.unwrap_or(0),
@@ -627,12 +658,16 @@ fn csv_row<I: Iterator<Item = String>>(
     lines: &mut Lines<I>,
     header: &Header,
     student: Option<&str>,
+    named: &mut BTreeSet<String>,
 ) -> Option<Row> {
     let Record {
         line,
         fields,
         problem,
     } = next_record(lines, header.width, header.separator)?;
+    if let Some(name) = header.overridden.and_then(|i| fields.get(i)) {
+        note_name(named, name);
+    }
     let Some(problem) = problem else {
         return Some(record_row(line, fields, header, student));
     };
@@ -738,6 +773,14 @@ const NAMES_SHOWN: usize = 1024;
 /// documentation), and at least one.
 fn reads_as_a_row(line: &str, width: usize, separator: u8) -> bool {
     line.bytes().filter(|&b| b == separator).count() >= width.saturating_sub(1).max(1)
+}
+
+/// Adds a name the file gives to [`Rows::students_named`].
+fn note_name(named: &mut BTreeSet<String>, name: &str) {
+    let name = trim_name(name);
+    if !name.is_empty() && named.len() < NAMED_KEPT && !named.contains(name.as_ref()) {
+        named.insert(name.into_owned());
+    }
 }
 
 /// Student, exercise, part and answer from a record's fields.
@@ -1046,7 +1089,7 @@ impl ObjectLine {
     }
 }
 
-fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
+fn json_row(line: usize, raw: &str, student: Option<&str>, named: &mut BTreeSet<String>) -> Row {
     let bad = |problem| {
         let mut bad = BadRow::new(problem);
         bad.student = student.map(str::to_string);
@@ -1063,12 +1106,7 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
     let content = match serde_json::from_str::<ObjectLine>(raw) {
         Ok(line_object) => {
             let map = &line_object.map;
-            let get = |column: Column| -> Option<String> {
-                if column == Column::Student {
-                    if let Some(s) = student {
-                        return Some(s.to_string());
-                    }
-                }
+            let in_file = |column: Column| -> Option<String> {
                 let keys = map.keys().map(String::as_str);
                 let key = map.keys().nth(column.position(keys)?)?;
                 match map.get(key)? {
@@ -1077,6 +1115,15 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
                     serde_json::Value::Bool(b) => Some(b.to_string()),
                     _ => None,
                 }
+            };
+            if student.is_some() {
+                if let Some(name) = in_file(Column::Student) {
+                    note_name(named, &name);
+                }
+            }
+            let get = |column: Column| match (column, student) {
+                (Column::Student, Some(s)) => Some(s.to_string()),
+                _ => in_file(column),
             };
             let name = |s: String| trim_name(&s).to_string();
             let [who, exercise, part, answer] = Column::ALL.map(get);
