@@ -30,7 +30,7 @@
 //! Reading is streaming: [`rows`] takes the file's lines one at a time, so a
 //! large class is never held in memory as text.
 
-use std::collections::VecDeque;
+use std::collections::{BTreeSet, VecDeque};
 use std::fmt;
 
 /// The longest record that may span lines, in bytes: ten times the longest
@@ -369,14 +369,31 @@ pub fn rows<I: Iterator<Item = String>>(
         lines: source,
         inner,
         student: options.student.clone(),
+        named: BTreeSet::new(),
     })
 }
+
+/// How many distinct names [`Rows::students_named`] keeps.
+pub const NAMED_KEPT: usize = 1000;
 
 /// The rows of a submissions file, in file order (see [`rows`]).
 pub struct Rows<I> {
     lines: Lines<I>,
     inner: Inner,
     student: Option<String>,
+    /// See [`Rows::students_named`].
+    named: BTreeSet<String>,
+}
+
+impl<I> Rows<I> {
+    /// With [`ReadOptions::student`], the distinct names (trimmed, not
+    /// empty) that the file's own student column or key gives in the rows
+    /// read so far, the first [`NAMED_KEPT`] of them: every row is graded as
+    /// the option's student, and a file naming several students is a
+    /// class's, not one student's. Empty without the option.
+    pub fn students_named(&self) -> &BTreeSet<String> {
+        &self.named
+    }
 }
 
 enum Inner {
@@ -396,9 +413,19 @@ impl<I: Iterator<Item = String>> Iterator for Rows<I> {
                 if text.trim().is_empty() {
                     continue;
                 }
-                return Some(json_row(line, &text, self.student.as_deref()));
+                return Some(json_row(
+                    line,
+                    &text,
+                    self.student.as_deref(),
+                    &mut self.named,
+                ));
             },
-            Inner::Csv(header) => csv_row(&mut self.lines, header, self.student.as_deref()),
+            Inner::Csv(header) => csv_row(
+                &mut self.lines,
+                header,
+                self.student.as_deref(),
+                &mut self.named,
+            ),
         }
     }
 }
@@ -441,6 +468,9 @@ struct Header {
     /// Indices of student (None with `ReadOptions::student`), exercise,
     /// part and answer.
     student: Option<usize>,
+    /// The student column that `ReadOptions::student` overrides, if the
+    /// file has one (its names are noted: see [`Rows::students_named`]).
+    overridden: Option<usize>,
     exercise: usize,
     part: usize,
     answer: usize,
@@ -616,6 +646,7 @@ fn csv_header<I: Iterator<Item = String>>(
         width: names.len(),
         separator,
         student: student.filter(|_| options.student.is_none()),
+        overridden: student.filter(|_| options.student.is_some()),
         exercise: exercise.unwrap_or(0),
         part: part.unwrap_or(0),
         answer: answer.unwrap_or(0),
@@ -627,12 +658,16 @@ fn csv_row<I: Iterator<Item = String>>(
     lines: &mut Lines<I>,
     header: &Header,
     student: Option<&str>,
+    named: &mut BTreeSet<String>,
 ) -> Option<Row> {
     let Record {
         line,
         fields,
         problem,
     } = next_record(lines, header.width, header.separator)?;
+    if let Some(name) = header.overridden.and_then(|i| fields.get(i)) {
+        note_name(named, name);
+    }
     let Some(problem) = problem else {
         return Some(record_row(line, fields, header, student));
     };
@@ -738,6 +773,14 @@ const NAMES_SHOWN: usize = 1024;
 /// documentation), and at least one.
 fn reads_as_a_row(line: &str, width: usize, separator: u8) -> bool {
     line.bytes().filter(|&b| b == separator).count() >= width.saturating_sub(1).max(1)
+}
+
+/// Adds a name the file gives to [`Rows::students_named`].
+fn note_name(named: &mut BTreeSet<String>, name: &str) {
+    let name = trim_name(name);
+    if !name.is_empty() && named.len() < NAMED_KEPT && !named.contains(name.as_ref()) {
+        named.insert(name.into_owned());
+    }
 }
 
 /// Student, exercise, part and answer from a record's fields.
@@ -896,10 +939,22 @@ impl Scanner {
 
 /// A JSON Lines line that is an object, read once: its keys and values
 /// (a key given twice keeps its last value, as serde_json's own map does)
-/// and the keys given twice with different values.
-struct ObjectLine {
-    map: serde_json::Map<String, serde_json::Value>,
-    repeated: Vec<String>,
+/// and the keys given twice with different values, at any depth. Read by
+/// the submissions reader and by `solve --batch`.
+pub struct ObjectLine {
+    /// The keys and their (last) values.
+    pub map: serde_json::Map<String, serde_json::Value>,
+    /// Each key given twice with different values, as a path from the top
+    /// (`answer`, `params.m`), in the order met.
+    pub repeated: Vec<String>,
+}
+
+impl ObjectLine {
+    /// Reads `raw` as one JSON object. `Err` when it is not JSON or not an
+    /// object.
+    pub fn parse(raw: &str) -> Result<ObjectLine, serde_json::Error> {
+        serde_json::from_str(raw)
+    }
 }
 
 impl<'de> serde::Deserialize<'de> for ObjectLine {
@@ -912,21 +967,105 @@ impl<'de> serde::Deserialize<'de> for ObjectLine {
             }
             fn visit_map<A: serde::de::MapAccess<'de>>(
                 self,
-                mut access: A,
+                access: A,
             ) -> Result<ObjectLine, A::Error> {
-                let mut map = serde_json::Map::new();
                 let mut repeated = Vec::new();
-                while let Some(key) = access.next_key::<String>()? {
-                    let value = access.next_value::<serde_json::Value>()?;
-                    if map.get(&key).is_some_and(|first| *first != value) {
-                        repeated.push(key.clone());
-                    }
-                    map.insert(key, value);
-                }
+                let map = tracked_map(access, "", &mut repeated)?;
                 Ok(ObjectLine { map, repeated })
             }
         }
         d.deserialize_map(Visit)
+    }
+}
+
+/// The entries of a JSON object, each value read by [`Tracked`], and the
+/// paths of keys given twice with different values added to `repeated`.
+fn tracked_map<'de, A: serde::de::MapAccess<'de>>(
+    mut access: A,
+    path: &str,
+    repeated: &mut Vec<String>,
+) -> Result<serde_json::Map<String, serde_json::Value>, A::Error> {
+    let mut map = serde_json::Map::new();
+    while let Some(key) = access.next_key::<String>()? {
+        let here = if path.is_empty() {
+            key.clone()
+        } else {
+            format!("{path}.{key}")
+        };
+        let value = access.next_value_seed(Tracked {
+            path: &here,
+            repeated: &mut *repeated,
+        })?;
+        if map.get(&key).is_some_and(|first| *first != value) {
+            repeated.push(here);
+        }
+        map.insert(key, value);
+    }
+    Ok(map)
+}
+
+/// Reads any JSON value as `serde_json::Value` does, except that keys given
+/// twice inside it are recorded (serde_json's map keeps the last silently).
+struct Tracked<'a> {
+    path: &'a str,
+    repeated: &'a mut Vec<String>,
+}
+
+impl<'de> serde::de::DeserializeSeed<'de> for Tracked<'_> {
+    type Value = serde_json::Value;
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+impl<'de> serde::de::Visitor<'de> for Tracked<'_> {
+    type Value = serde_json::Value;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a JSON value")
+    }
+    fn visit_bool<E>(self, v: bool) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_i64<E>(self, v: i64) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_u64<E>(self, v: u64) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_f64<E>(self, v: f64) -> Result<Self::Value, E> {
+        Ok(serde_json::Number::from_f64(v).map_or(serde_json::Value::Null, Into::into))
+    }
+    fn visit_str<E>(self, v: &str) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_string<E>(self, v: String) -> Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_unit<E>(self) -> Result<Self::Value, E> {
+        Ok(serde_json::Value::Null)
+    }
+    fn visit_none<E>(self) -> Result<Self::Value, E> {
+        Ok(serde_json::Value::Null)
+    }
+    fn visit_some<D: serde::Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+        d.deserialize_any(self)
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+        let mut items = Vec::new();
+        while let Some(item) = seq.next_element_seed(Tracked {
+            path: self.path,
+            repeated: &mut *self.repeated,
+        })? {
+            items.push(item);
+        }
+        Ok(serde_json::Value::Array(items))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, access: A) -> Result<Self::Value, A::Error> {
+        Ok(serde_json::Value::Object(tracked_map(
+            access,
+            self.path,
+            self.repeated,
+        )?))
     }
 }
 
@@ -950,7 +1089,7 @@ impl ObjectLine {
     }
 }
 
-fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
+fn json_row(line: usize, raw: &str, student: Option<&str>, named: &mut BTreeSet<String>) -> Row {
     let bad = |problem| {
         let mut bad = BadRow::new(problem);
         bad.student = student.map(str::to_string);
@@ -967,12 +1106,7 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
     let content = match serde_json::from_str::<ObjectLine>(raw) {
         Ok(line_object) => {
             let map = &line_object.map;
-            let get = |column: Column| -> Option<String> {
-                if column == Column::Student {
-                    if let Some(s) = student {
-                        return Some(s.to_string());
-                    }
-                }
+            let in_file = |column: Column| -> Option<String> {
                 let keys = map.keys().map(String::as_str);
                 let key = map.keys().nth(column.position(keys)?)?;
                 match map.get(key)? {
@@ -981,6 +1115,15 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
                     serde_json::Value::Bool(b) => Some(b.to_string()),
                     _ => None,
                 }
+            };
+            if student.is_some() {
+                if let Some(name) = in_file(Column::Student) {
+                    note_name(named, &name);
+                }
+            }
+            let get = |column: Column| match (column, student) {
+                (Column::Student, Some(s)) => Some(s.to_string()),
+                _ => in_file(column),
             };
             let name = |s: String| trim_name(&s).to_string();
             let [who, exercise, part, answer] = Column::ALL.map(get);
