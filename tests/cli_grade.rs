@@ -1481,3 +1481,152 @@ fn grade_warns_of_student_ids_that_look_alike() {
         "{stdout}"
     );
 }
+
+/// What results.json's tests add up to: (sum of score, sum of max_score),
+/// and the overall score.
+fn gradescope_sums(v: &Value) -> (f64, f64, f64) {
+    let tests = v["tests"].as_array().expect("tests");
+    let sum = |key: &str| -> f64 { tests.iter().map(|t| t[key].as_f64().unwrap()).sum() };
+    (sum("score"), sum("max_score"), v["score"].as_f64().unwrap())
+}
+
+#[test]
+fn gradescope_maxima_add_up_to_the_assignment_in_every_mode() {
+    let p3 = format!("{EXERCISES}/p3.toml");
+    // What the assignment is worth, from the exercise file itself.
+    let exercise = oscillate::grade::exercise::parse_exercise(
+        "p3.toml",
+        &std::fs::read_to_string(&p3).expect("p3.toml"),
+    )
+    .expect("p3 loads");
+    let total: f64 = exercise.parts.iter().map(|p| p.points).sum();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let deep = format!("{}{}", "[".repeat(200), "]".repeat(200));
+    let cases = [
+        (
+            // Several attempts of one part, a right one first and a wrong one last.
+            "attempts.csv",
+            "student,exercise,part,answer\n\
+             ann,p3,c0,10cos(t)\n\
+             ann,p3,c0,5cos(t)\n\
+             ann,p3,c0,\n\
+             ann,p3,c0-motion,undamped\n\
+             ann,p3,c0-motion,overdamped\n"
+                .to_string(),
+        ),
+        (
+            // A malformed line (a quote not closed) beside an answer to its part,
+            // and one alone at another part.
+            "malformed.csv",
+            "student,exercise,part,answer\n\
+             ann,p3,c0,10cos(t)\n\
+             ann,p3,c0,\"10cos(t)\n\
+             ann,p3,c5,\"exp(-t/4)\n\
+             ann,p3,c5-motion,underdamped\n\
+             ann,p3,c5-motion,\"under\n\
+             ann,p3,c5-motion,overdamped\n"
+                .to_string(),
+        ),
+        (
+            // JSON Lines: a line nested too deeply, kept under its part, beside
+            // an answer, and a line that names no one.
+            "deep.jsonl",
+            format!(
+                "{{\"student\":\"ann\",\"exercise\":\"p3\",\"part\":\"c0\",\"answer\":\"10cos(t)\"}}\n\
+                 {{\"student\":\"ann\",\"exercise\":\"p3\",\"part\":\"c0\",\"answer\":{deep}}}\n\
+                 {{\"student\":\"ann\",\"exercise\":\"p3\",\"part\":\"c5\",\"answer\":{deep}}}\n\
+                 {{\"exercise\":\"p3\",\"part\":\"c10\",\"answer\":\"1\"}}\n"
+            ),
+        ),
+    ];
+    for (name, contents) in &cases {
+        let subs = write(dir.path(), name, contents);
+        for attempts in ["last", "best"] {
+            for student in [&["--student", "ann"][..], &[][..]] {
+                let mut args = vec![
+                    "--exercises",
+                    &p3,
+                    "--submissions",
+                    &subs,
+                    "--format",
+                    "gradescope",
+                    "--attempts",
+                    attempts,
+                ];
+                args.extend(student);
+                let (status, out, err) = grade(&args);
+                assert_eq!(status, 0, "{name} {attempts}: {err}");
+                let v: Value = serde_json::from_str(&out).expect("results.json");
+                let (scores, maxima, score) = gradescope_sums(&v);
+                let label = format!("{name}, --attempts {attempts} {student:?}");
+                assert_relative_eq!(maxima, total, epsilon = 1e-9);
+                assert_relative_eq!(scores, score, epsilon = 1e-9);
+                // No test earns more than it is worth.
+                for t in v["tests"].as_array().unwrap() {
+                    assert!(
+                        t["score"].as_f64().unwrap() <= t["max_score"].as_f64().unwrap(),
+                        "{label}: {t}"
+                    );
+                }
+                if *name == "attempts.csv" {
+                    // The right answer on line 2 counts under best; the wrong one
+                    // on line 3 under last.
+                    let c0: Vec<&Value> = v["tests"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .filter(|t| t["name"] == "p3 c0")
+                        .collect();
+                    assert_eq!(c0.len(), 3, "{label}");
+                    let counted: Vec<f64> =
+                        c0.iter().map(|t| t["max_score"].as_f64().unwrap()).collect();
+                    let expected = if attempts == "best" {
+                        [2.0, 0.0, 0.0]
+                    } else {
+                        [0.0, 2.0, 0.0]
+                    };
+                    assert_eq!(counted, expected, "{label}");
+                    if attempts == "best" {
+                        let output = c0[1]["output"].as_str().unwrap();
+                        assert!(
+                            output.starts_with(
+                                "read as 5*cos(t)\nnot counted: your answer to this part on line 2 scores best, and counts\n"
+                            ),
+                            "{output}"
+                        );
+                    }
+                }
+                if *name == "malformed.csv" {
+                    let error = v["tests"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .find(|t| t["name"] == "p3 c0" && t["max_score"] == 0.0)
+                        .unwrap_or_else(|| panic!("{label}: the error row beside line 2"));
+                    let output = error["output"].as_str().unwrap();
+                    assert!(
+                        output.starts_with("not counted: your answer to this part on line 2 counts\nline 3 "),
+                        "{output}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn grade_refuses_a_csv_saved_as_json_lines() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let subs = write(
+        dir.path(),
+        "class.jsonl",
+        "student,exercise,part,answer\nann,p3,c0,10cos(t)\n",
+    );
+    let (status, out, err) = grade(&["--submissions", &subs]);
+    assert_eq!(status, 2, "{out}");
+    assert!(out.is_empty(), "{out}");
+    assert_eq!(
+        err.trim_end(),
+        format!("error: {subs}: the file is read as JSON Lines (by its name: .jsonl, .ndjson or .json), but its first line `student,exercise,part,answer` is a CSV header, not a JSON object; is it a CSV file saved with the wrong extension? Rename it to .csv and grade it again")
+    );
+}

@@ -926,3 +926,85 @@ fn sharing_templates_across_draws_keeps_every_verdict() {
         }
     }
 }
+
+// ---- bounded loading, and no draw narrowed without a word -------------------------------
+
+#[test]
+fn a_require_of_huge_exact_powers_is_decided_quickly() {
+    // Floating point overflows on both sides (50^600 has 1,020 digits), so every
+    // combination is decided exactly. Each power used to be a power of a ratio,
+    // reduced by two gcds of numbers of thousands of bits at every multiplication:
+    // about 3 s for this 200-byte condition on a 50 × 50 grid; the numerator and
+    // denominator are now raised apart.
+    let started = std::time::Instant::now();
+    let (e, m) =
+        bad("m = { range = [1, 50] }\nk = { range = [1, 50] }\nrequire = \"m^600 = 2*k^600\"");
+    assert!(
+        matches!(e, ExerciseError::InfeasibleDraw { line: 8, .. }),
+        "{m}"
+    );
+    assert!(m.contains("(all 2500 were tried)"), "{m}");
+    // One that holds, exactly where m = k.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 50] }}\nk = {{ range = [1, 50] }}\nrequire = \"m^600 = k^600\"\n{PART}");
+    let e = parse_exercise("ok.toml", &text).unwrap();
+    let d = Drawer::new(&e).unwrap();
+    for s in 0..10 {
+        let v = d.draw(&format!("s{s}")).map();
+        assert_eq!(v["m"], v["k"]);
+    }
+    let elapsed = started.elapsed();
+    assert!(elapsed < std::time::Duration::from_secs(2), "{elapsed:?}");
+}
+
+#[test]
+fn a_computed_value_that_overflows_for_part_of_the_range_is_a_load_error() {
+    // 10^m is finite exactly but not in double precision from m = 309 on: those
+    // draws were refused without a word, narrowing m to 1..308.
+    let (e, m) =
+        bad("m = { range = [1, 400] }\nk = { range = [1, 2] }\nb = { value = \"10^m\" }");
+    assert!(
+        matches!(e, ExerciseError::NarrowedDraw { line: 8, ref key, .. } if key == "draw.b.value"),
+        "{m}"
+    );
+    assert_eq!(
+        m,
+        "bad.toml:8: draw: `draw.b.value` narrows the draw: `b = 10^m` is not a finite number in double precision for 184 of the 800 combinations tried (23%; the first is m = 309, k = 1), and such draws are refused: keep its value within about ±1.8e308 over the ranges (narrow them), or exclude those combinations with a `require` on the drawn names"
+    );
+    // A `require` on the drawn names that excludes them says it is meant.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 400] }}\nk = {{ range = [1, 2] }}\nb = {{ value = \"10^m\" }}\nrequire = \"m <= 300\"\n{PART}");
+    let e = parse_exercise("ok.toml", &text).unwrap();
+    let d = Drawer::new(&e).unwrap();
+    for s in 0..20 {
+        let v = d.draw(&format!("s{s}")).map();
+        assert!(oscillate::symbolic::eval::eval_real(&v["m"], &Default::default()).unwrap() <= 300.0);
+    }
+    // A share within the tolerance (22 of 330, under a tenth) loads.
+    let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 330] }}\nk = {{ range = [1, 2] }}\nb = {{ value = \"10^m\" }}\n{PART}");
+    assert!(parse_exercise("ok.toml", &text).is_ok());
+    // On a grid too large to search whole, the random probes count the same way.
+    let (e, m) = bad(
+        "m = { range = [1, 400] }\nk = { range = [1, 1000] }\nb = { value = \"10^m\" }",
+    );
+    assert!(
+        matches!(e, ExerciseError::NarrowedDraw { line: 8, .. }),
+        "{m}"
+    );
+}
+
+#[test]
+fn a_require_that_cannot_be_decided_for_part_of_the_range_is_a_load_error() {
+    // sqrt(2)*m^200 - k^200 is not a rational, so it is evaluated, and overflows
+    // where k^200 passes 1.8e308: those combinations were refused as if the
+    // condition were false.
+    let (e, m) = bad(
+        "m = { range = [1, 50] }\nk = { range = [1, 50] }\nrequire = \"sqrt(2)*m^200 > k^200\"",
+    );
+    assert!(
+        matches!(e, ExerciseError::NarrowedDraw { line: 8, ref key, .. } if key == "require"),
+        "{m}"
+    );
+    assert!(
+        m.contains("`sqrt(2)*m^200 > k^200` cannot be decided for 1344 of the 2500 combinations tried (54%; the first is m = 1, k = 35)"),
+        "{m}"
+    );
+}

@@ -197,7 +197,55 @@ fn grade_reports_are_the_cli_reports() {
     // Not JSON, and too large.
     assert_eq!(s.post_json("/api/grade", "{").status, 400);
     let huge = "x".repeat(5 << 20);
-    assert_eq!(s.post_json("/api/grade", &huge).status, 413);
+    let r = s.post_json("/api/grade", &huge);
+    assert_eq!(r.status, 413);
+    assert!(
+        r.body.contains("larger than the 4 MiB this server accepts; grade a class this large with the command (oscillate grade"),
+        "{}",
+        r.body
+    );
+}
+
+#[test]
+fn a_class_that_outlives_the_grade_time_is_stopped_with_a_413_that_says_what_to_do() {
+    let s = Server::start(&["--grade-seconds", "1"]);
+    // 40,000 distinct answers, each read and compiled: many seconds of one
+    // thread, far past the second this server gives an upload.
+    let mut class = String::from("student,exercise,part,answer\n");
+    for i in 0..40_000 {
+        class.push_str(&format!(
+            "s{i:05},p3,c5,{}*exp(-t/4)*cos(sqrt(15)*t/4) + {i}*sin(t)\n",
+            i + 1
+        ));
+    }
+    let body = serde_json::json!({"submissions": {"name": "big.csv", "text": class}, "format": "csv"});
+    let started = std::time::Instant::now();
+    let r = s.post_json("/api/grade", &body.to_string());
+    assert_eq!(r.status, 413, "{}", r.body);
+    assert_eq!(r.header("retry-after"), None);
+    let v: Json = serde_json::from_str(&r.body).expect("JSON");
+    assert_eq!(
+        v["error"]["message"],
+        "grading this class takes longer than the 1 s this server gives one upload, so it was stopped; grade a class this large with the command, which has no time limit (oscillate grade --exercises DIR --submissions FILE), or upload it in smaller parts"
+    );
+    assert!(started.elapsed() < std::time::Duration::from_secs(8));
+    // Grading stopped and gave its slot back: the same client is served
+    // again within moments, a small class included. Left running, the class
+    // would hold the client's one slot for the half minute it takes to grade,
+    // and these would be refused (503) all along. (A loaded machine may take
+    // a moment to end the answers being read, hence the few tries.)
+    let stopped = std::time::Instant::now();
+    let r = loop {
+        let r = s.get("/api/eval?expression=2t%20e%5E(-t)&at=t%3D1");
+        if r.status != 503 || stopped.elapsed() > std::time::Duration::from_secs(10) {
+            break r;
+        }
+    };
+    assert_eq!(r.status, 200, "{}", r.body);
+    let small = std::fs::read_to_string("tests/data/answers/p3.csv").expect("class");
+    let body = serde_json::json!({"submissions": {"name": "p3.csv", "text": small}, "format": "csv"});
+    let r = s.post_json("/api/grade", &body.to_string());
+    assert_eq!(r.status, 200, "{}", r.body);
 }
 
 #[test]

@@ -496,3 +496,83 @@ fn a_header_may_name_a_column_by_a_synonym() {
     .expect("reads");
     assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));
 }
+
+#[test]
+fn a_json_line_nested_too_deeply_keeps_its_student_and_part() {
+    let deep_array = format!("{}{}", "[".repeat(200), "]".repeat(200));
+    let deep_object = format!("{}1{}", "{\"a\":".repeat(300), "}".repeat(300));
+    let text = format!(
+        "{{\"student\":\"s1\",\"exercise\":\"p3\",\"part\":\"c0\",\"answer\":{deep_array}}}\n\
+         {{\"student\":\" s2 \",\"exercise\":\"p3\",\"part\":\"c5\",\"answer\":\"x\",\"meta\":{deep_object}}}\n\
+         {deep_array}\n\
+         {{\"sid\":42,\"exercise\":\"p3\",\"part\":\"c10\",\"answer\":{deep_object}}}\n"
+    );
+    let rows = read_submissions(&text, SubmissionFormat::JsonLines).expect("rows");
+    assert_eq!(rows.len(), 4);
+    let located: Vec<(Option<&str>, Option<&str>, Option<&str>)> = rows
+        .iter()
+        .map(|r| {
+            let bad = r.content.as_ref().expect_err("an error row");
+            assert_eq!(bad.problem, Problem::TooDeep, "line {}", r.line);
+            (
+                bad.student.as_deref(),
+                bad.exercise.as_deref(),
+                bad.part.as_deref(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        located,
+        [
+            (Some("s1"), Some("p3"), Some("c0")),
+            (Some("s2"), Some("p3"), Some("c5")),
+            (None, None, None),
+            (Some("42"), Some("p3"), Some("c10")),
+        ]
+    );
+    let reason = rows[0].content.as_ref().unwrap_err().reason(1);
+    assert_eq!(
+        reason,
+        "line 1 nests arrays or objects more than 128 levels deep, deeper than a line is read; each line needs student, exercise, part and answer as strings (\"answer\": \"2cos(t)\")"
+    );
+    // Within the limit the line is read as ever: an answer that is no text.
+    let shallow = format!(
+        "{{\"student\":\"s1\",\"exercise\":\"p3\",\"part\":\"c0\",\"answer\":{}{}}}\n",
+        "[".repeat(100),
+        "]".repeat(100)
+    );
+    let rows = read_submissions(&shallow, SubmissionFormat::JsonLines).expect("rows");
+    assert!(
+        matches!(problem(&rows[0]), Problem::MissingKeys { .. }),
+        "{:?}",
+        rows[0]
+    );
+}
+
+#[test]
+fn a_csv_file_named_as_json_lines_is_refused_with_the_fix() {
+    let text = "\n\u{feff}student,exercise,part,answer\nann,p3,c0,10cos(t)\n";
+    let err = rows(
+        text.lines().map(str::to_string),
+        SubmissionFormat::JsonLines,
+        &ReadOptions::default(),
+    )
+    .err()
+    .expect("refused");
+    assert_eq!(
+        err,
+        "the file is read as JSON Lines (by its name: .jsonl, .ndjson or .json), but its first line `student,exercise,part,answer` is a CSV header, not a JSON object; is it a CSV file saved with the wrong extension? Rename it to .csv and grade it again"
+    );
+    // With --student the header needs no student column.
+    let one = "exercise,part,answer\np3,c0,10cos(t)\n";
+    let options = ReadOptions {
+        student: Some("ann".to_string()),
+    };
+    assert!(rows(one.lines().map(str::to_string), SubmissionFormat::JsonLines, &options).is_err());
+    // A JSON Lines file whose first line is bad JSON is still read, line by line.
+    let json = "not json, at all\n{\"student\":\"ann\",\"exercise\":\"p3\",\"part\":\"c0\",\"answer\":\"1\"}\n";
+    let read = read_submissions(json, SubmissionFormat::JsonLines).expect("rows");
+    assert_eq!(read.len(), 2);
+    assert!(matches!(problem(&read[0]), Problem::NotJson { .. }));
+    assert_eq!(ok(&read[1]), ("ann", "p3", "c0", "1"));
+}

@@ -108,7 +108,7 @@ pub enum AttemptsArg {
 }
 
 const GRADE_HELP: &str = "\
-Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; other columns ignored; a header with semicolons or tabs and no comma makes them the separator), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content). A quoted field may span lines only when the record it makes is well formed; otherwise its line is an error row and reading resumes on the next line. Files are UTF-8, or UTF-16 after its byte-order mark (Excel's Unicode Text); a line that is not UTF-8 is read as Windows-1252 (Excel's CSV), with a warning.
+Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; other columns ignored; a header with semicolons or tabs and no comma makes them the separator), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content; a .jsonl file whose first line is a CSV header is refused, to be renamed .csv). A JSON line nested more than 128 levels deep is an error row under the student, exercise and part its top-level keys name. A quoted field may span lines only when the record it makes is well formed; otherwise its line is an error row and reading resumes on the next line. Files are UTF-8, or UTF-16 after its byte-order mark (Excel's Unicode Text); a line that is not UTF-8 is read as Windows-1252 (Excel's CSV), with a warning.
 
 Every submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part of a graded exercise a student left out gets a row too.
 
@@ -118,7 +118,7 @@ A student who answers one part on several rows is counted once for it: at the la
 
 Gradebook columns: Student, ID, SIS User ID, SIS Login ID, Section (the Canvas layout; Student and SIS Login ID hold the student), one column of points earned per exercise, Total.
 
-Feedback follows each part's policy (feedback = verdict, hint or full in the exercise file; default hint), or --feedback for the whole run; in Gradescope a test under full is visible only after the due date, and a replaced or not_counted row is a test worth 0 points (max_score 0), so the tests add up to the assignment.
+Feedback follows each part's policy (feedback = verdict, hint or full in the exercise file; default hint), or --feedback for the whole run; in Gradescope a test under full is visible only after the due date, and a replaced or not_counted row, an answer that is not the best under --attempts best, and an error row beside an answer to its part are tests worth 0 points (max_score 0), so in every mode the tests add up to the assignment.
 
 The report is written atomically unless --out is a device or FIFO (written in place) or - (standard output).
 

@@ -23,6 +23,12 @@ pub struct ServeArgs {
     /// section's exercises built into the program); repeat for several.
     #[arg(long, value_name = "PATH")]
     exercises: Vec<PathBuf>,
+    /// Seconds one class upload may take to grade (POST /api/grade and the
+    /// Grade page); past them grading stops and the upload is answered 413
+    /// with a message to grade the class with `oscillate grade`. Every other
+    /// request gets 10 s.
+    #[arg(long, value_name = "SECONDS", default_value_t = crate::server::DEFAULT_GRADE_SECONDS, value_parser = clap::value_parser!(u64).range(1..=3600))]
+    grade_seconds: u64,
 }
 
 /// Runs `oscillate serve` until the process is stopped.
@@ -39,6 +45,7 @@ pub fn run(args: ServeArgs, out: &mut Output) -> ExitCode {
             host: args.host,
             port: args.port,
             exercises,
+            grade_time: std::time::Duration::from_secs(args.grade_seconds),
         },
         out,
     )

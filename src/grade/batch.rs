@@ -32,6 +32,8 @@ use crate::syntax::diagnostic::{abbreviate, ECHO_LIMIT};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::ops::ControlFlow;
+use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
+use std::sync::Arc;
 
 /// What happened to a row.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
@@ -434,6 +436,7 @@ impl<'e> Class<'e> {
         let draws = Draws::new(self.exercises, &named, &graded);
         Ok(Plan {
             attempts: Attempts::default(),
+            stop: None,
             exercises: self.exercises,
             index: self.index,
             graded,
@@ -469,6 +472,8 @@ fn position(entry: &Entry, bad: &[BadEntry]) -> (u32, u32) {
 /// A class ready to grade, in report order.
 pub struct Plan<'e> {
     attempts: Attempts,
+    /// Set by another thread to stop grading ([`Plan::stopping_when`]).
+    stop: Option<Arc<AtomicBool>>,
     exercises: &'e [PreparedExercise],
     index: HashMap<&'e str, usize>,
     graded: Vec<bool>,
@@ -515,6 +520,21 @@ impl<'e> Plan<'e> {
     pub fn counting(mut self, attempts: Attempts) -> Plan<'e> {
         self.attempts = attempts;
         self
+    }
+
+    /// Stops [`Plan::grade`] once `stop` is set (by a server whose time for
+    /// the upload is up): no further answer is read, and the chunk being
+    /// checked is not handed on, so grading ends within the work budget of
+    /// the answers being read at that moment.
+    pub fn stopping_when(mut self, stop: Arc<AtomicBool>) -> Plan<'e> {
+        self.stop = Some(stop);
+        self
+    }
+
+    fn stopped(&self) -> bool {
+        self.stop
+            .as_ref()
+            .is_some_and(|stop| stop.load(AtomicOrdering::Relaxed))
     }
 
     /// The exercises loaded.
@@ -607,7 +627,7 @@ impl<'e> Plan<'e> {
                         .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
                     (rows, flow)
                 });
-                if flow.is_some_and(|f| f.is_break()) {
+                if flow.is_some_and(|f| f.is_break()) || self.stopped() {
                     return;
                 }
                 done += work.iter().filter(|w| matches!(w, Work::Entry(_))).count();
@@ -621,7 +641,7 @@ impl<'e> Plan<'e> {
                 }
             }
         }
-        if let Some(rows) = pending {
+        if let Some(rows) = pending.filter(|_| !self.stopped()) {
             let _ = sink(rows);
         }
     }
@@ -701,6 +721,9 @@ impl<'e> Plan<'e> {
         let prepared: Vec<(Key, Cached)> = keys
             .into_par_iter()
             .filter_map(|key| {
+                if self.stopped() {
+                    return None;
+                }
                 let (e, p, slot, answer) = key;
                 let exercise = &self.exercises[e as usize];
                 let part = self.draws.slot(e as usize, p as usize, slot as usize)?;
@@ -716,6 +739,10 @@ impl<'e> Plan<'e> {
                 Some((key, cached))
             })
             .collect();
+        if self.stopped() {
+            // Rows whose answers were not read would each be read again.
+            return Vec::new();
+        }
         *cache_bytes += prepared.iter().map(|(_, c)| c.heap_bytes()).sum::<usize>();
         cache.extend(prepared);
         let cache = &*cache;

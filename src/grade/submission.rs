@@ -39,6 +39,11 @@ use std::fmt;
 /// partner before deciding.
 pub const MAX_RECORD_BYTES: usize = 100_000;
 
+/// How deep a JSON Lines line may nest arrays and objects: serde_json's
+/// recursion limit. A deeper line is an error row ([`Problem::TooDeep`]),
+/// under the student, exercise and part its top-level keys name.
+pub const MAX_JSON_DEPTH: usize = 128;
+
 /// One submitted answer.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Submission {
@@ -228,6 +233,9 @@ pub enum Problem {
         /// Keys that are absent or not a string, number or boolean.
         missing: Vec<Column>,
     },
+    /// A JSON Lines line nested deeper than [`MAX_JSON_DEPTH`] (arrays or
+    /// objects inside each other), which the JSON reader refuses.
+    TooDeep,
     /// A JSON object that gives a key twice.
     RepeatedKey {
         /// The key.
@@ -280,6 +288,10 @@ impl fmt::Display for Problem {
             }
             Problem::NotJson { message } => write!(f, "is not valid JSON: {message}"),
             Problem::NotObject => write!(f, "is not a JSON object"),
+            Problem::TooDeep => write!(
+                f,
+                "nests arrays or objects more than {MAX_JSON_DEPTH} levels deep, deeper than a line is read; each line needs student, exercise, part and answer as strings (\"answer\": \"2cos(t)\")"
+            ),
             Problem::RepeatedKey { key } => write!(
                 f,
                 "gives the key `{}` twice, with different values; which one was meant cannot be known, so the line is not graded",
@@ -359,7 +371,10 @@ pub fn rows<I: Iterator<Item = String>>(
         next_number: 1,
     };
     let inner = match format {
-        SubmissionFormat::JsonLines => Inner::Json,
+        SubmissionFormat::JsonLines => {
+            refuse_csv_header(&mut source, options)?;
+            Inner::Json
+        }
         SubmissionFormat::Csv => match csv_header(&mut source, options)? {
             Some(header) => Inner::Csv(header),
             None => Inner::Done,
@@ -370,6 +385,50 @@ pub fn rows<I: Iterator<Item = String>>(
         inner,
         student: options.student.clone(),
     })
+}
+
+/// Refuses a file read as JSON Lines whose first non-blank line is not a JSON
+/// object but a CSV header naming the columns (`student,exercise,part,answer`):
+/// a CSV saved with a `.jsonl` name, whose every line would otherwise be an
+/// error row saying it is not JSON. The file is not read as CSV instead: its
+/// name is what the instructor said it is, and one rename settles it. The
+/// lines looked at are given back.
+fn refuse_csv_header<I: Iterator<Item = String>>(
+    lines: &mut Lines<I>,
+    options: &ReadOptions,
+) -> Result<(), String> {
+    let mut taken = Vec::new();
+    let first = loop {
+        let Some((number, text)) = lines.next() else {
+            break None;
+        };
+        let blank = text.trim_start_matches('\u{feff}').trim().is_empty();
+        let first = (!blank).then(|| text.clone());
+        taken.push((number, text));
+        if first.is_some() {
+            break first;
+        }
+    };
+    lines.give_back(taken);
+    let Some(first) = first else {
+        return Ok(());
+    };
+    let text = first.trim_start_matches('\u{feff}').trim_start();
+    if text.starts_with('{') || text.len() > MAX_RECORD_BYTES {
+        return Ok(());
+    }
+    let mut header = Lines {
+        source: std::iter::once(text.to_string()),
+        pending: VecDeque::new(),
+        next_number: 1,
+    };
+    match csv_header(&mut header, options) {
+        Ok(Some(_)) => Err(format!(
+            "the file is read as JSON Lines (by its name: .jsonl, .ndjson or .json), but its first line `{}` is a CSV header, not a JSON object; is it a CSV file saved with the wrong extension? Rename it to .csv and grade it again",
+            crate::syntax::diagnostic::abbreviate(text, 80)
+        )),
+        _ => Ok(()),
+    }
 }
 
 /// The rows of a submissions file, in file order (see [`rows`]).
@@ -1038,14 +1097,122 @@ fn json_row(line: usize, raw: &str, student: Option<&str>) -> Row {
                 }),
             }
         }
-        Err(_) => match serde_json::from_str::<serde_json::Value>(raw) {
+        Err(first) => match serde_json::from_str::<serde_json::Value>(raw) {
+            _ if too_deep(&first) => too_deep_row(raw, student),
             Ok(_) => bad(Problem::NotObject),
+            Err(e) if too_deep(&e) => too_deep_row(raw, student),
             Err(e) => bad(Problem::NotJson {
                 message: e.to_string(),
             }),
         },
     };
     Row { line, content }
+}
+
+/// Whether serde_json refused a line for its nesting. Its error kinds do not
+/// tell this one apart (it is a syntax error), its message does.
+fn too_deep(e: &serde_json::Error) -> bool {
+    e.to_string().starts_with("recursion limit exceeded")
+}
+
+/// The error row of a line nested too deeply, under whoever its top-level
+/// keys name, so that the student's row is theirs and its part is not also
+/// reported missing.
+fn too_deep_row(raw: &str, student: Option<&str>) -> Result<Submission, BadRow> {
+    let mut bad = BadRow::new(Problem::TooDeep);
+    let keys = serde_json::from_str::<ShallowLine>(raw)
+        .map(|line| line.0)
+        .unwrap_or_default();
+    let get = |column: Column| -> Option<String> {
+        let at = column.position(keys.iter().map(|(k, _)| k.as_str()))?;
+        let value = keys.get(at)?.1.as_deref()?;
+        Some(trim_name(value).to_string()).filter(|s| !s.is_empty())
+    };
+    bad.student = student.map(str::to_string).or_else(|| get(Column::Student));
+    bad.exercise = get(Column::Exercise);
+    bad.part = get(Column::Part);
+    Err(bad)
+}
+
+/// A JSON object's top-level keys and their values when they are text (a
+/// string, number or boolean), read without descending into arrays and
+/// objects: those are skipped by serde_json's iterative skipping, which has no
+/// depth limit, so a line too deep to read whole still says whose it is.
+struct ShallowLine(Vec<(String, Option<String>)>);
+
+impl<'de> serde::Deserialize<'de> for ShallowLine {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = ShallowLine;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a JSON object")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut access: A,
+            ) -> Result<ShallowLine, A::Error> {
+                let mut keys = Vec::new();
+                while let Some(key) = access.next_key::<String>()? {
+                    let Scalar(value) = access.next_value()?;
+                    keys.push((key, value));
+                }
+                Ok(ShallowLine(keys))
+            }
+        }
+        d.deserialize_map(Visit)
+    }
+}
+
+/// A value as text when it is a string, number or boolean; `None` for
+/// anything else, whose contents are skipped unread.
+struct Scalar(Option<String>);
+
+impl<'de> serde::Deserialize<'de> for Scalar {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::IgnoredAny;
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = Scalar;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a JSON value")
+            }
+            fn visit_str<E>(self, v: &str) -> Result<Scalar, E> {
+                Ok(Scalar(Some(v.to_string())))
+            }
+            fn visit_bool<E>(self, v: bool) -> Result<Scalar, E> {
+                Ok(Scalar(Some(v.to_string())))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<Scalar, E> {
+                Ok(Scalar(Some(v.to_string())))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<Scalar, E> {
+                Ok(Scalar(Some(v.to_string())))
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<Scalar, E> {
+                // As serde_json writes a number, like the full reading.
+                Ok(Scalar(serde_json::Number::from_f64(v).map(|n| n.to_string())))
+            }
+            fn visit_unit<E>(self) -> Result<Scalar, E> {
+                Ok(Scalar(None))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> Result<Scalar, A::Error> {
+                while seq.next_element::<IgnoredAny>()?.is_some() {}
+                Ok(Scalar(None))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<Scalar, A::Error> {
+                while map.next_entry::<IgnoredAny, IgnoredAny>()?.is_some() {}
+                Ok(Scalar(None))
+            }
+        }
+        d.deserialize_any(Visit)
+    }
 }
 
 #[cfg(test)]

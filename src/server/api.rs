@@ -23,6 +23,7 @@ use oscillate::plot::figure::{render_svg, Figure};
 use oscillate::render::error::InputError;
 use oscillate::render::{eval as render_eval, period as render_period};
 use serde_json::Value;
+use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 /// What a handler's work ends in, before it becomes a response.
@@ -437,6 +438,55 @@ pub struct Upload {
     pub text: String,
 }
 
+/// What a class upload is told when its grading outlives the server's time
+/// for it: the limit, and what to do instead.
+pub fn grade_too_long_message(limit: std::time::Duration) -> String {
+    format!(
+        "grading this class takes longer than the {} s this server gives one upload, so it was stopped; grade a class this large with the command, which has no time limit (oscillate grade --exercises DIR --submissions FILE), or upload it in smaller parts",
+        limit.as_secs()
+    )
+}
+
+/// The 413 of an upload whose grading was stopped at the server's time for
+/// it (413: the upload is more than the server will process; sending it
+/// again would not help, so there is no `Retry-After`).
+pub fn grade_too_long(limit: std::time::Duration) -> Response {
+    error(StatusCode::PAYLOAD_TOO_LARGE, &grade_too_long_message(limit))
+}
+
+/// Runs a grading `job` under the compute limits, within the server's time
+/// for an upload, telling it to stop (through the flag it is given) when
+/// that time is up; `Busy::TooLong` then means the class took too long.
+pub async fn run_grading<T: Send + 'static>(
+    state: &Shared,
+    peer: Peer,
+    job: impl FnOnce(Arc<AtomicBool>) -> T + Send + 'static,
+) -> Result<T, Busy> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = Arc::clone(&stop);
+    limits::run_within(
+        &state.compute,
+        peer.0,
+        state.grade_time,
+        Some(stop),
+        move || job(flag),
+    )
+    .await
+}
+
+/// Reads a grade request's body within the time and size limits, holding one
+/// of the [`limits::MAX_UPLOADS`] upload places (released when the returned
+/// permit is dropped, after grading).
+pub async fn grade_upload(
+    state: &Shared,
+    request: Request,
+) -> Result<(GradeRequest, tokio::sync::OwnedSemaphorePermit), Response> {
+    let Ok(permit) = Arc::clone(&state.uploads).try_acquire_owned() else {
+        return Err(busy(Busy::Full));
+    };
+    Ok((grade_body(request).await?, permit))
+}
+
 /// Reads a grade request's body within the time and size limits.
 pub async fn grade_body(request: Request) -> Result<GradeRequest, Response> {
     let body = tokio::time::timeout(
@@ -454,7 +504,10 @@ pub async fn grade_body(request: Request) -> Result<GradeRequest, Response> {
         Ok(Err(_)) => {
             return Err(error(
                 StatusCode::PAYLOAD_TOO_LARGE,
-                &format!("the upload is larger than {} MiB", limits::MAX_UPLOAD >> 20),
+                &format!(
+                    "the upload is larger than the {} MiB this server accepts; grade a class this large with the command (oscillate grade --exercises DIR --submissions FILE), or upload it in smaller parts",
+                    limits::MAX_UPLOAD >> 20
+                ),
             ))
         }
         Ok(Ok(b)) => b,
@@ -469,12 +522,15 @@ pub async fn grade_body(request: Request) -> Result<GradeRequest, Response> {
 
 /// Grades a request as `oscillate grade` does (the same library steps:
 /// prepare, read the submissions into a `Class`, plan, grade, write the
-/// report), on the server's grading pool, from text held in memory.
+/// report), on the server's grading pool, from text held in memory. Grading
+/// stops early once `stop` is set (the report is then incomplete, and the
+/// request has been answered already).
 pub fn graded_class(
     state: &Shared,
     request: &GradeRequest,
     format: report::Format,
     keep_rows: bool,
+    stop: Arc<AtomicBool>,
 ) -> Result<GradedClass, Failure> {
     let policy = request
         .feedback
@@ -548,7 +604,7 @@ pub fn graded_class(
     } else {
         Assignment::Appearing
     };
-    let plan = class.plan(&assignment)?;
+    let plan = class.plan(&assignment)?.stopping_when(stop);
     let mut writer = ReportWriter::new(format, &plan, GradescopeStyle::default())?;
     let mut report = writer.start();
     let mut kept = Vec::new();
@@ -576,24 +632,25 @@ pub async fn grade(
     Extension(peer): Extension<Peer>,
     request: Request,
 ) -> Response {
-    let body = match grade_body(request).await {
+    let (body, _upload) = match grade_upload(&state, request).await {
         Ok(b) => b,
         Err(response) => return response,
     };
     let shared = Arc::clone(&state);
-    computed(
-        &state,
-        peer,
-        move || {
-            let format = report_format(body.format.as_deref().unwrap_or("json"))?;
-            let class = graded_class(&shared, &body, format, false)?;
-            let content_type = match format {
-                report::Format::Csv | report::Format::Gradebook => "text/csv; charset=utf-8",
-                report::Format::Json | report::Format::Gradescope => "application/json",
-            };
-            Ok((content_type, class.report))
-        },
-        |(content_type, text)| typed(content_type, text),
-    )
-    .await
+    let graded = run_grading(&state, peer, move |stop| -> Result<_, Failure> {
+        let format = report_format(body.format.as_deref().unwrap_or("json"))?;
+        let class = graded_class(&shared, &body, format, false, stop)?;
+        let content_type = match format {
+            report::Format::Csv | report::Format::Gradebook => "text/csv; charset=utf-8",
+            report::Format::Json | report::Format::Gradescope => "application/json",
+        };
+        Ok((content_type, class.report))
+    })
+    .await;
+    match graded {
+        Ok(Ok((content_type, text))) => typed(content_type, text),
+        Ok(Err(failure)) => failure.response(),
+        Err(Busy::TooLong) => grade_too_long(state.grade_time),
+        Err(why) => busy(why),
+    }
 }

@@ -12,9 +12,16 @@
 //! added there, and will bound it instead): it keeps its slot until it
 //! ends, and while it runs its client's new requests are refused at once,
 //! so the cost of a hostile input falls on its sender.
+//!
+//! Grading a class is the one computation that can be stopped: it checks its
+//! answers in chunks and each answer within a work budget, so it is given
+//! longer (`serve --grade-seconds`, default [`GRADE_TIMEOUT`]) and, past it,
+//! told to stop ([`run_within`]); it then ends within one answer's budget and
+//! frees its slot. At most [`MAX_UPLOADS`] uploads are held in memory at once.
 
 use std::collections::{HashMap, VecDeque};
 use std::net::IpAddr;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 use tokio::sync::oneshot;
@@ -31,6 +38,17 @@ pub const HEADER_TIMEOUT: Duration = Duration::from_secs(10);
 pub const BODY_TIMEOUT: Duration = Duration::from_secs(20);
 /// Time allowed for a computation, from the moment it has a slot.
 pub const REQUEST_TIMEOUT: Duration = Duration::from_secs(10);
+/// Time allowed, by default, for grading one class upload, from the moment
+/// it has a slot (`serve --grade-seconds` sets another): a 3 MB class, which
+/// `oscillate grade` grades in about 8 s on two cores, takes about twice that
+/// on the one thread of a client's share on a 2-core machine, and
+/// [`REQUEST_TIMEOUT`] cut it short with a 503.
+pub const GRADE_TIMEOUT: Duration = Duration::from_secs(60);
+/// Class uploads held in memory at once, being read, waiting for a slot or
+/// being graded: each holds its body, its parsed text and its report (tens
+/// of MB for the largest), so memory stays bounded however many clients
+/// upload; beyond, a 503 at once.
+pub const MAX_UPLOADS: usize = 8;
 /// The longest a request waits for a compute slot before a 503.
 pub const QUEUE_WAIT: Duration = Duration::from_secs(2);
 /// Requests allowed to wait for a slot; beyond, 503 at once.
@@ -220,6 +238,20 @@ pub async fn run<T: Send + 'static>(
     client: IpAddr,
     job: impl FnOnce() -> T + Send + 'static,
 ) -> Result<T, Busy> {
+    run_within(compute, client, REQUEST_TIMEOUT, None, job).await
+}
+
+/// [`run`] within `timeout`. With `stop`, a job that can be stopped (it
+/// watches the flag): past the timeout the flag is set, and the job, which
+/// ends soon after, is not counted a runaway, so its client's next request
+/// waits for the slot rather than being refused.
+pub async fn run_within<T: Send + 'static>(
+    compute: &Arc<Compute>,
+    client: IpAddr,
+    timeout: Duration,
+    stop: Option<Arc<AtomicBool>>,
+    job: impl FnOnce() -> T + Send + 'static,
+) -> Result<T, Busy> {
     let permit = compute.acquire(client).await?;
     let id = permit.id;
     let handle = tokio::task::spawn_blocking(move || {
@@ -228,13 +260,16 @@ pub async fn run<T: Send + 'static>(
         let _permit = permit;
         job()
     });
-    match tokio::time::timeout(REQUEST_TIMEOUT, handle).await {
+    match tokio::time::timeout(timeout, handle).await {
         Ok(Ok(value)) => Ok(value),
         // The job panicked: a bug, reported as a failure of this request
         // only (the library never panics on input by design).
         Ok(Err(_)) => Err(Busy::TooLong),
         Err(_) => {
-            compute.mark_runaway(id);
+            match stop {
+                Some(stop) => stop.store(true, Ordering::Relaxed),
+                None => compute.mark_runaway(id),
+            }
             Err(Busy::TooLong)
         }
     }

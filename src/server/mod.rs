@@ -41,6 +41,11 @@ pub struct AppState {
     /// Grading runs its rows on this pool, one thread per client share, so
     /// a class upload uses the slot it holds and not every core.
     grade_pool: rayon::ThreadPool,
+    /// The time one class upload may take to grade (`serve --grade-seconds`).
+    grade_time: std::time::Duration,
+    /// Uploads held in memory at once (read, waiting or grading), at most
+    /// [`limits::MAX_UPLOADS`].
+    uploads: Arc<tokio::sync::Semaphore>,
 }
 
 type Shared = Arc<AppState>;
@@ -53,6 +58,9 @@ pub struct Peer(pub IpAddr);
 /// and images; no inline script or style, no framing, forms only to here.
 pub const CSP: &str = "default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self'; connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'";
 
+/// The default of `serve --grade-seconds`: [`limits::GRADE_TIMEOUT`].
+pub const DEFAULT_GRADE_SECONDS: u64 = limits::GRADE_TIMEOUT.as_secs();
+
 /// What `serve` was asked for.
 pub struct Config {
     /// The address to bind (loopback unless told otherwise).
@@ -61,6 +69,8 @@ pub struct Config {
     pub port: u16,
     /// The exercises to offer, loaded by the CLI.
     pub exercises: Vec<Exercise>,
+    /// The time one class upload may take to grade.
+    pub grade_time: std::time::Duration,
 }
 
 /// The application: every route, with the headers every response carries.
@@ -153,6 +163,8 @@ pub fn run(config: Config, out: &mut Output) -> ExitCode {
         prepared,
         compute,
         grade_pool,
+        grade_time: config.grade_time,
+        uploads: Arc::new(tokio::sync::Semaphore::new(limits::MAX_UPLOADS)),
     });
     let runtime = match tokio::runtime::Builder::new_multi_thread()
         .worker_threads(cores.clamp(1, 4))

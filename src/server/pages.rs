@@ -10,6 +10,7 @@
 //! labels of the page's own controls.
 
 use super::api::{self, computed, Failure};
+use super::limits::Busy;
 use super::html::{diagnostic as diag_block, esc, input, input_with};
 use super::query::Query;
 use super::{typed, Peer, Shared};
@@ -730,18 +731,26 @@ pub async fn grade_fragment(
     Extension(peer): Extension<Peer>,
     request: Request,
 ) -> Response {
-    let body = match api::grade_body(request).await {
+    let (body, _upload) = match api::grade_upload(&state, request).await {
         Ok(b) => b,
         Err(response) => return response,
     };
     let shared = Arc::clone(&state);
-    html(
-        section(&state, peer, move || {
-            let class = api::graded_class(&shared, &body, report::Format::Json, true)?;
-            Ok(report_html(&class.rows, &class.tallied))
-        })
-        .await,
-    )
+    let graded = api::run_grading(&state, peer, move |stop| {
+        result_html(
+            api::graded_class(&shared, &body, report::Format::Json, true, stop)
+                .map(|class| report_html(&class.rows, &class.tallied)),
+        )
+    })
+    .await;
+    html(match graded {
+        Ok(text) => text,
+        Err(Busy::TooLong) => format!(
+            "<div class=\"error\" role=\"alert\"><p>{}</p></div>",
+            esc(&api::grade_too_long_message(state.grade_time))
+        ),
+        Err(_) => busy_html(),
+    })
 }
 
 fn report_html(rows: &[Graded], tallied: &Tallied) -> String {

@@ -728,8 +728,24 @@ impl Number {
         if bits.saturating_mul(n.unsigned_abs()) > MAX_EXACT_BITS {
             return None;
         }
-        let value = num_traits::pow(big, n.unsigned_abs() as usize);
-        let value = if n < 0 { value.recip() } else { value };
+        // p/q is reduced, so p^n/q^n is too: the powers of numerator and
+        // denominator are taken apart, as integers. A power of the ratio
+        // (`num_traits::pow` of a BigRational) reduces every intermediate
+        // product with two gcds of numbers of thousands of bits, which made
+        // `m^600 = 2*k^600` over a 50 × 50 grid take seconds; this costs the
+        // multiplications alone.
+        let e = n.unsigned_abs() as usize;
+        let (p, q) = (
+            num_traits::pow(big.numer().clone(), e),
+            num_traits::pow(big.denom().clone(), e),
+        );
+        let value = if n >= 0 {
+            BigRational::new_raw(p, q)
+        } else if p.is_negative() {
+            BigRational::new_raw(-q, -p)
+        } else {
+            BigRational::new_raw(q, p)
+        };
         Some(Number {
             value: Value::from_big(value),
             decimal: self.decimal,
@@ -986,6 +1002,26 @@ mod tests {
             Number::fraction(1, 2).unwrap()
         );
         assert!(Number::zero().pow_int(-1).is_none());
+    }
+
+    #[test]
+    fn big_powers_are_reduced_and_signed_like_repeated_products() {
+        // Numerator and denominator are raised apart: the result must be the
+        // reduced fraction, with its sign on the numerator, as a product of
+        // the base with itself gives it.
+        for (p, q) in [(-7, 3), (50, 1), (-3, 50), (49, 10)] {
+            let base = Number::fraction(p, q).unwrap();
+            for n in [37i64, -37, 200, -151] {
+                let mut product = Number::one();
+                for _ in 0..n.unsigned_abs() {
+                    product = product.mul(&base);
+                }
+                if n < 0 {
+                    product = Number::one().div(&product).unwrap();
+                }
+                assert_eq!(base.pow_int(n), Some(product), "({p}/{q})^{n}");
+            }
+        }
     }
 
     #[test]

@@ -393,6 +393,23 @@ pub enum ExerciseError {
         /// What failed and what was tried.
         why: String,
     },
+    /// A computed value or a `require` of the `[draw]` table that is not a finite
+    /// number for a large share of the combinations (more than
+    /// [`crate::grade::variant::UNTOLD_REFUSALS`]), which would narrow the draw
+    /// without a word.
+    #[error("{file}:{line}: {scope}`{key}` narrows the draw: {why}")]
+    NarrowedDraw {
+        /// The source name.
+        file: String,
+        /// The 1-based line of the computed value or of the condition.
+        line: usize,
+        /// Always [`Scope::Draw`].
+        scope: Scope,
+        /// `draw.NAME.value` or `require`.
+        key: String,
+        /// Which expression, how often and where.
+        why: String,
+    },
     /// A `{…}` placeholder of a statement or prompt that cannot be filled in.
     #[error("{file}:{line}: {scope}`{key}`: the placeholder `{{{placeholder}}}` {why}")]
     BadTemplate {
@@ -505,6 +522,7 @@ impl ExerciseError {
             E::BadExpression { file, line, key, .. } => (file, *line, Some(key)),
             E::BadStep { file, line, key, .. } => (file, *line, Some(key)),
             E::InfeasibleDraw { file, line, key, .. } => (file, *line, Some(key)),
+            E::NarrowedDraw { file, line, key, .. } => (file, *line, Some(key)),
             E::BadTemplate { file, line, key, .. } => (file, *line, Some(key)),
             E::UnknownUnit { file, line, key, .. } => (file, *line, Some(key)),
             E::BadChoice { file, line, key, .. } => (file, *line, Some(key)),

@@ -393,10 +393,17 @@ pub fn feedback_lines(r: &Graded) -> Vec<String> {
 /// The feedback of a row after how the answer was read (always echoed, so
 /// a student sees the answer as the checker saw it), joined by `separator`.
 pub fn feedback_text(r: &Graded, separator: &str) -> String {
+    noted_feedback_text(r, separator, None)
+}
+
+/// [`feedback_text`] with `note` put first among the feedback, after how
+/// the answer was read (where a replaced row's note is).
+pub fn noted_feedback_text(r: &Graded, separator: &str, note: Option<String>) -> String {
     let mut parts: Vec<String> = Vec::new();
     if let Some(read) = &r.interpreted {
         parts.push(format!("read as {read}"));
     }
+    parts.extend(note);
     parts.extend(feedback_lines(r));
     parts.join(separator)
 }

@@ -99,6 +99,74 @@ struct Condition {
     reads: Vec<usize>,
 }
 
+impl Condition {
+    /// Whether the condition holds where lhs − rhs has `sign`.
+    fn op_holds(&self, sign: Ordering) -> bool {
+        match self.op {
+            "<" => sign == Ordering::Less,
+            "<=" => sign != Ordering::Greater,
+            ">" => sign == Ordering::Greater,
+            ">=" => sign != Ordering::Less,
+            "!=" => sign != Ordering::Equal,
+            _ => sign == Ordering::Equal,
+        }
+    }
+}
+
+/// What becomes of one combination of the drawn values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Verdict {
+    /// Every computed value is finite and every condition holds.
+    Accepted,
+    /// A condition is false (or its exact decision ran out of work).
+    Unmet,
+    /// The `n`-th computed value (in file order) is not finite in double precision,
+    /// and no condition refuses the combination anyway.
+    NotFinite(usize),
+    /// The `n`-th condition has no sign there: its sides are not finite, even
+    /// exactly (an overflow past the exact limit, the root of a negative number).
+    Undefined(usize),
+}
+
+/// The largest share of the combinations tried that may be refused for a reason other
+/// than a false `require` (a computed value or a condition that is not a finite
+/// number there) before the loader says so: such draws are dropped without a word, so
+/// the students' numbers would come from a narrower range than the file says.
+pub const UNTOLD_REFUSALS: f64 = 0.1;
+
+/// Why the combinations tried were refused, other than by a false condition.
+#[derive(Default)]
+struct Refusals {
+    tried: u64,
+    /// Per computed value (file order): how many, and the first combination.
+    not_finite: Vec<(u64, Option<Vec<u64>>)>,
+    /// Per condition.
+    undefined: Vec<(u64, Option<Vec<u64>>)>,
+}
+
+impl Refusals {
+    fn new(computed: usize, conditions: usize) -> Refusals {
+        Refusals {
+            tried: 0,
+            not_finite: vec![(0, None); computed],
+            undefined: vec![(0, None); conditions],
+        }
+    }
+
+    fn count(&mut self, verdict: Verdict, index: &[u64]) {
+        self.tried += 1;
+        let slot = match verdict {
+            Verdict::NotFinite(j) => self.not_finite.get_mut(j),
+            Verdict::Undefined(n) => self.undefined.get_mut(n),
+            Verdict::Accepted | Verdict::Unmet => None,
+        };
+        if let Some((count, first)) = slot {
+            *count += 1;
+            first.get_or_insert_with(|| index.to_vec());
+        }
+    }
+}
+
 /// The exact decisions of `require` that one search or one student's draw may make:
 /// a work budget, and the decisions made, by condition and the grid indexes of the
 /// drawn names it reads, so that `c = 12` on a large grid is decided once per value
@@ -452,18 +520,20 @@ impl Drawer {
         if total > ENUMERATE {
             let mut rng = Rng::new(seed_of(&["draw-check", &self.exercise]));
             let mut finite = false;
+            let mut refusals = Refusals::new(self.computed.len(), self.conditions.len());
             for probe in 0..PROBES {
                 let index = self.random_index(&mut rng, &counts);
-                let accepted = self.accepts(&index, &exact);
+                let verdict = self.verdict(&index, &exact);
                 if exact.exhausted() {
                     return Err(undecided(probe as u128 + 1));
                 }
-                if accepted {
+                refusals.count(verdict, &index);
+                if verdict == Verdict::Accepted {
                     if !self.fallbacks.contains(&index) {
                         self.fallbacks.push(index);
                     }
                     if self.fallbacks.len() >= FALLBACKS {
-                        return Ok(());
+                        return self.told(exercise, &refusals);
                     }
                 } else if !finite {
                     finite = self.computed_finite(&index);
@@ -479,7 +549,7 @@ impl Drawer {
                         finite,
                     ));
                 }
-                return Ok(());
+                return self.told(exercise, &refusals);
             }
             self.fallbacks.clear();
         }
@@ -496,15 +566,17 @@ impl Drawer {
         let mut index = vec![0u64; counts.len()];
         let mut floats = vec![0.0; counts.len()];
         let mut scratch = Scratch::default();
+        let mut refusals = Refusals::new(self.computed.len(), self.conditions.len());
         for tried in 0..total {
             for ((f, table), &k) in floats.iter_mut().zip(&tables).zip(&index) {
                 *f = table[k as usize];
             }
-            let accepted = self.accepts_at(&index, &floats, &mut scratch, &exact);
+            let verdict = self.verdict_at(&index, &floats, &mut scratch, &exact);
             if exact.exhausted() {
                 return Err(undecided(tried + 1));
             }
-            if accepted {
+            refusals.count(verdict, &index);
+            if verdict == Verdict::Accepted {
                 feasible.push(index.clone());
             } else if !finite {
                 finite = self.computed_finite_at(&floats, &mut scratch);
@@ -522,6 +594,78 @@ impl Drawer {
             return Err(infeasible(format!("all {total} were tried"), finite));
         }
         self.feasible = Some(feasible);
+        self.told(exercise, &refusals)
+    }
+
+    /// An error when more than [`UNTOLD_REFUSALS`] of the combinations tried were
+    /// refused because a computed value or a condition is not a finite number there
+    /// (it overflows double precision, say, for part of the range): the file would
+    /// otherwise draw from a narrower range than it says, without a word. It names
+    /// the expression, how many and the first such combination.
+    fn told(&self, exercise: &Exercise, refusals: &Refusals) -> Result<(), ExerciseError> {
+        let tried = refusals.tried.max(1);
+        let too_many = |count: u64| count as f64 > UNTOLD_REFUSALS * tried as f64;
+        let at = |index: &Option<Vec<u64>>| {
+            index
+                .as_deref()
+                .map(|index| {
+                    self.drawn_values(index)
+                        .iter()
+                        .map(|(i, e)| format!("{} = {}", self.sources[*i].0, ascii(e)))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+                .unwrap_or_default()
+        };
+        let share = |count: u64, first: &Option<Vec<u64>>| {
+            format!(
+                "{count} of the {} combinations tried ({:.0}%; the first is {})",
+                refusals.tried,
+                100.0 * count as f64 / tried as f64,
+                at(first)
+            )
+        };
+        let spec = exercise.draw.as_ref();
+        for ((count, first), &i) in refusals.not_finite.iter().zip(self.computed.keys()) {
+            if !too_many(*count) {
+                continue;
+            }
+            let (name, source) = &self.sources[i];
+            let DrawSource::Value { expression } = source else {
+                continue;
+            };
+            let line = spec
+                .and_then(|s| s.entries.get(i))
+                .map_or(exercise.line, |e| e.line);
+            return Err(ExerciseError::NarrowedDraw {
+                file: exercise.file.clone(),
+                line,
+                scope: Scope::Draw,
+                key: format!("draw.{name}.value"),
+                why: format!(
+                    "`{name} = {}` is not a finite number in double precision for {}, and such draws are refused: keep its value within about ±1.8e308 over the ranges (narrow them), or exclude those combinations with a `require` on the drawn names",
+                    crate::syntax::diagnostic::abbreviate(expression, 60),
+                    share(*count, first),
+                ),
+            });
+        }
+        let requires = spec.map(|s| s.require.as_slice()).unwrap_or(&[]);
+        for ((count, first), (text, line)) in refusals.undefined.iter().zip(requires) {
+            if !too_many(*count) {
+                continue;
+            }
+            return Err(ExerciseError::NarrowedDraw {
+                file: exercise.file.clone(),
+                line: *line,
+                scope: Scope::Draw,
+                key: "require".to_string(),
+                why: format!(
+                    "`{}` cannot be decided for {}: its sides are not finite numbers there (an overflow, a division by zero, the square root of a negative number), and such draws are refused; write it so that both sides are finite over the ranges, or narrow the ranges",
+                    crate::syntax::diagnostic::abbreviate(text, 60),
+                    share(*count, first),
+                ),
+            });
+        }
         Ok(())
     }
 
@@ -637,7 +781,12 @@ impl Drawer {
     /// Whether the combination at `index` satisfies every condition and gives finite
     /// computed values.
     fn accepts(&self, index: &[u64], exact: &Exact) -> bool {
-        self.accepts_at(
+        self.verdict(index, exact) == Verdict::Accepted
+    }
+
+    /// What becomes of the combination at `index`.
+    fn verdict(&self, index: &[u64], exact: &Exact) -> Verdict {
+        self.verdict_at(
             index,
             &self.floats_at(index),
             &mut Scratch::default(),
@@ -645,19 +794,42 @@ impl Drawer {
         )
     }
 
-    /// [`Drawer::accepts`] with the drawn values at `index` given as doubles
+    /// Whether some condition that floating point decides clearly at `floats` fails
+    /// there: such a combination is refused by `require` whatever else it gives.
+    fn clearly_unmet(&self, floats: &[f64], scratch: &mut Scratch) -> bool {
+        self.conditions.iter().any(|c| {
+            let d = c.program.eval_with(floats, scratch);
+            let size = c.scale.eval_with(floats, scratch);
+            if !(d.is_finite() && d.abs() > 1e-9 * size) {
+                return false;
+            }
+            d.partial_cmp(&0.0).is_some_and(|sign| !c.op_holds(sign))
+        })
+    }
+
+    /// [`Drawer::verdict`] with the drawn values at `index` given as doubles
     /// (`floats`), and registers to evaluate in. A condition on its boundary is decided
     /// exactly, within `exact`'s budget; once it has run out, such a combination is
     /// refused.
-    fn accepts_at(
+    fn verdict_at(
         &self,
         index: &[u64],
         floats: &[f64],
         scratch: &mut Scratch,
         exact: &Exact,
-    ) -> bool {
-        if !self.computed_finite_at(floats, scratch) {
-            return false;
+    ) -> Verdict {
+        if let Some(j) = self
+            .computed_programs
+            .iter()
+            .position(|p| !p.eval_with(floats, scratch).is_finite())
+        {
+            // A combination that `require` refuses anyway is not narrowed by the
+            // value (a condition on the drawn names is how a file excludes them).
+            return if self.clearly_unmet(floats, scratch) {
+                Verdict::Unmet
+            } else {
+                Verdict::NotFinite(j)
+            };
         }
         // The exact values, built only when a condition sits on its boundary.
         let mut values: Option<BTreeMap<String, Expr>> = None;
@@ -682,7 +854,7 @@ impl Drawer {
                 })
                 .clone()
         };
-        self.conditions.iter().enumerate().all(|(n, c)| {
+        for (n, c) in self.conditions.iter().enumerate() {
             let d = c.program.eval_with(floats, scratch);
             let size = c.scale.eval_with(floats, scratch);
             let sign = if d.is_finite() && d.abs() > 1e-9 * size {
@@ -707,16 +879,15 @@ impl Drawer {
                     sign
                 }
             };
-            let Some(sign) = sign else { return false };
-            match c.op {
-                "<" => sign == Ordering::Less,
-                "<=" => sign != Ordering::Greater,
-                ">" => sign == Ordering::Greater,
-                ">=" => sign != Ordering::Less,
-                "!=" => sign != Ordering::Equal,
-                _ => sign == Ordering::Equal,
+            match sign {
+                // Undecided because the budget ran out: the search says so itself.
+                None if exact.exhausted() => return Verdict::Unmet,
+                None => return Verdict::Undefined(n),
+                Some(sign) if !c.op_holds(sign) => return Verdict::Unmet,
+                Some(_) => {}
             }
-        })
+        }
+        Verdict::Accepted
     }
 
     /// The draw of `student`.
