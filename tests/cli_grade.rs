@@ -1578,8 +1578,10 @@ fn gradescope_maxima_add_up_to_the_assignment_in_every_mode() {
                         .filter(|t| t["name"] == "p3 c0")
                         .collect();
                     assert_eq!(c0.len(), 3, "{label}");
-                    let counted: Vec<f64> =
-                        c0.iter().map(|t| t["max_score"].as_f64().unwrap()).collect();
+                    let counted: Vec<f64> = c0
+                        .iter()
+                        .map(|t| t["max_score"].as_f64().unwrap())
+                        .collect();
                     let expected = if attempts == "best" {
                         [2.0, 0.0, 0.0]
                     } else {
@@ -1605,7 +1607,9 @@ fn gradescope_maxima_add_up_to_the_assignment_in_every_mode() {
                         .unwrap_or_else(|| panic!("{label}: the error row beside line 2"));
                     let output = error["output"].as_str().unwrap();
                     assert!(
-                        output.starts_with("not counted: your answer to this part on line 2 counts\nline 3 "),
+                        output.starts_with(
+                            "not counted: your answer to this part on line 2 counts\nline 3 "
+                        ),
                         "{output}"
                     );
                 }

@@ -960,8 +960,7 @@ fn a_require_of_huge_exact_powers_is_decided_quickly() {
 fn a_computed_value_that_overflows_for_part_of_the_range_is_a_load_error() {
     // 10^m is finite exactly but not in double precision from m = 309 on: those
     // draws were refused without a word, narrowing m to 1..308.
-    let (e, m) =
-        bad("m = { range = [1, 400] }\nk = { range = [1, 2] }\nb = { value = \"10^m\" }");
+    let (e, m) = bad("m = { range = [1, 400] }\nk = { range = [1, 2] }\nb = { value = \"10^m\" }");
     assert!(
         matches!(e, ExerciseError::NarrowedDraw { line: 8, ref key, .. } if key == "draw.b.value"),
         "{m}"
@@ -976,15 +975,16 @@ fn a_computed_value_that_overflows_for_part_of_the_range_is_a_load_error() {
     let d = Drawer::new(&e).unwrap();
     for s in 0..20 {
         let v = d.draw(&format!("s{s}")).map();
-        assert!(oscillate::symbolic::eval::eval_real(&v["m"], &Default::default()).unwrap() <= 300.0);
+        assert!(
+            oscillate::symbolic::eval::eval_real(&v["m"], &Default::default()).unwrap() <= 300.0
+        );
     }
     // A share within the tolerance (22 of 330, under a tenth) loads.
     let text = format!("{HEADER}\n[draw]\nm = {{ range = [1, 330] }}\nk = {{ range = [1, 2] }}\nb = {{ value = \"10^m\" }}\n{PART}");
     assert!(parse_exercise("ok.toml", &text).is_ok());
     // On a grid too large to search whole, the random probes count the same way.
-    let (e, m) = bad(
-        "m = { range = [1, 400] }\nk = { range = [1, 1000] }\nb = { value = \"10^m\" }",
-    );
+    let (e, m) =
+        bad("m = { range = [1, 400] }\nk = { range = [1, 1000] }\nb = { value = \"10^m\" }");
     assert!(
         matches!(e, ExerciseError::NarrowedDraw { line: 8, .. }),
         "{m}"

@@ -1,9 +1,10 @@
 //! Load test of `oscillate serve` on loopback, bounded in time: many
-//! clients solving, checking and reading at once, first alone and then
-//! beside a client that sends hostile expressions. Prints requests/s,
+//! clients solving, checking and reading at once, first alone, then
+//! beside a client that sends hostile expressions, then beside a class
+//! upload that takes longer than the phase to grade. Prints requests/s,
 //! p50/p99/max latency and errors per phase, and the page weight of a first
 //! visit; exits non-zero if any ordinary request failed or the hostile
-//! client raised the others' p99 past the bound below.
+//! client or the upload raised the others' p99 past the bound below.
 //!
 //! Each ordinary client connects from its own loopback address
 //! (127.0.1.N), as students on their own machines would; the hostile one
@@ -230,6 +231,45 @@ async fn ordinary_client(
     tally
 }
 
+/// A class upload that takes longer than a phase to grade: 40,000 distinct
+/// answers, each read and compiled (about 2.5 MB, under the 4 MiB cap).
+fn class_upload() -> String {
+    let mut class = String::from("student,exercise,part,answer\n");
+    for i in 0..40_000 {
+        class.push_str(&format!(
+            "s{i:05},p3,c5,{}*exp(-t/4)*cos(sqrt(15)*t/4) + {i}*sin(t)\n",
+            i + 1
+        ));
+    }
+    serde_json::json!({"submissions": {"name": "class.csv", "text": class}, "format": "csv"})
+        .to_string()
+}
+
+/// The uploading client (its own address, 127.0.0.77): posts the class and
+/// waits for its report until the phase ends, then goes away (which stops
+/// its grading). Returns the status it got, if any: grading holds one of the
+/// compute slots for the whole phase, beside the ordinary clients.
+async fn uploading_client(to: SocketAddr, until: Instant) -> Option<u16> {
+    let from = IpAddr::from([127, 0, 0, 77]);
+    let body = class_upload();
+    let mut stream = connect(from, to).await.ok()?;
+    let head = format!(
+        "POST /api/grade HTTP/1.1\r\nhost: {to}\r\ncontent-type: application/json\r\ncontent-length: {}\r\n\r\n",
+        body.len()
+    );
+    stream.write_all(head.as_bytes()).await.ok()?;
+    stream.write_all(body.as_bytes()).await.ok()?;
+    let mut buffer = [0u8; 1024];
+    let remaining = until.saturating_duration_since(Instant::now());
+    match tokio::time::timeout(remaining, stream.read(&mut buffer)).await {
+        Ok(Ok(n)) if n > 0 => String::from_utf8_lossy(&buffer[..n])
+            .split(' ')
+            .nth(1)
+            .and_then(|s| s.parse().ok()),
+        _ => None,
+    }
+}
+
 /// The hostile client: sends its inputs one after another, as fast as the
 /// server answers (a refusal comes back at once; it tries again).
 async fn hostile_client(to: SocketAddr, until: Instant, start: usize) -> (usize, usize) {
@@ -265,13 +305,23 @@ struct Figures {
     errors: usize,
 }
 
-async fn phase(to: SocketAddr, hostile: bool) -> (Figures, Option<(usize, usize)>) {
+/// Who runs beside the ordinary clients in a phase.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Beside {
+    Nobody,
+    Hostile,
+    Upload,
+}
+
+async fn phase(to: SocketAddr, beside: Beside) -> (Figures, Option<(usize, usize)>) {
     let paths = Arc::new(ordinary_paths());
     let started = Instant::now();
     let until = started + PHASE;
+    let hostile = beside == Beside::Hostile;
     let hostile: Vec<_> = (0..if hostile { HOSTILE_CONNECTIONS } else { 0 })
         .map(|i| tokio::spawn(hostile_client(to, until, i)))
         .collect();
+    let upload = (beside == Beside::Upload).then(|| tokio::spawn(uploading_client(to, until)));
     let clients: Vec<_> = (0..CLIENTS)
         .map(|i| tokio::spawn(ordinary_client(i, to, until, Arc::clone(&paths))))
         .collect();
@@ -289,6 +339,12 @@ async fn phase(to: SocketAddr, hostile: bool) -> (Figures, Option<(usize, usize)
         hostile_counts = Some((r + refused, a + answered));
     }
     let hostile = hostile_counts;
+    if let Some(upload) = upload {
+        match upload.await.expect("upload task") {
+            None => println!("class upload: still grading when the phase ended"),
+            Some(status) => println!("class upload: answered {status} within the phase"),
+        }
+    }
     all.latencies.sort();
     let at = |q: f64| {
         all.latencies
@@ -350,11 +406,13 @@ fn main() {
         let weight = page_weight(to).await;
         println!("first visit: {weight} bytes of bodies (page, style, script, icon), nothing from elsewhere");
         // Warm up (exercises are prepared at start; this fills caches).
-        let _ = tokio::time::timeout(Duration::from_secs(1), phase(to, false)).await;
-        let (alone, _) = phase(to, false).await;
+        let _ = tokio::time::timeout(Duration::from_secs(1), phase(to, Beside::Nobody)).await;
+        let (alone, _) = phase(to, Beside::Nobody).await;
         print(&format!("{CLIENTS} clients"), &alone);
-        let (beside, hostile) = phase(to, true).await;
+        let (beside, hostile) = phase(to, Beside::Hostile).await;
         print(&format!("{CLIENTS} clients + 1 hostile"), &beside);
+        let (uploading, _) = phase(to, Beside::Upload).await;
+        print(&format!("{CLIENTS} clients + 1 class upload"), &uploading);
         let (refused, answered) = hostile.unwrap_or_default();
         println!(
             "hostile client ({HOSTILE_CONNECTIONS} connections): {refused} requests refused (503), {answered} answered"
@@ -367,12 +425,16 @@ fn main() {
             bound.as_secs_f64() * 1e3
         );
         let mut failed = false;
-        if alone.errors + beside.errors > 0 {
+        if alone.errors + beside.errors + uploading.errors > 0 {
             println!("FAILED: ordinary requests failed");
             failed = true;
         }
         if beside.p99 > bound {
             println!("FAILED: the hostile client raised the others' p99 past the bound");
+            failed = true;
+        }
+        if uploading.p99 > bound {
+            println!("FAILED: grading a class upload raised the others' p99 past the bound");
             failed = true;
         }
         if failed {

@@ -218,7 +218,8 @@ fn a_class_that_outlives_the_grade_time_is_stopped_with_a_413_that_says_what_to_
             i + 1
         ));
     }
-    let body = serde_json::json!({"submissions": {"name": "big.csv", "text": class}, "format": "csv"});
+    let body =
+        serde_json::json!({"submissions": {"name": "big.csv", "text": class}, "format": "csv"});
     let started = std::time::Instant::now();
     let r = s.post_json("/api/grade", &body.to_string());
     assert_eq!(r.status, 413, "{}", r.body);
@@ -243,7 +244,8 @@ fn a_class_that_outlives_the_grade_time_is_stopped_with_a_413_that_says_what_to_
     };
     assert_eq!(r.status, 200, "{}", r.body);
     let small = std::fs::read_to_string("tests/data/answers/p3.csv").expect("class");
-    let body = serde_json::json!({"submissions": {"name": "p3.csv", "text": small}, "format": "csv"});
+    let body =
+        serde_json::json!({"submissions": {"name": "p3.csv", "text": small}, "format": "csv"});
     let r = s.post_json("/api/grade", &body.to_string());
     assert_eq!(r.status, 200, "{}", r.body);
 }

@@ -568,7 +568,12 @@ fn a_csv_file_named_as_json_lines_is_refused_with_the_fix() {
     let options = ReadOptions {
         student: Some("ann".to_string()),
     };
-    assert!(rows(one.lines().map(str::to_string), SubmissionFormat::JsonLines, &options).is_err());
+    assert!(rows(
+        one.lines().map(str::to_string),
+        SubmissionFormat::JsonLines,
+        &options
+    )
+    .is_err());
     // A JSON Lines file whose first line is bad JSON is still read, line by line.
     let json = "not json, at all\n{\"student\":\"ann\",\"exercise\":\"p3\",\"part\":\"c0\",\"answer\":\"1\"}\n";
     let read = read_submissions(json, SubmissionFormat::JsonLines).expect("rows");

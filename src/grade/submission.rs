@@ -1191,7 +1191,9 @@ impl<'de> serde::Deserialize<'de> for Scalar {
             }
             fn visit_f64<E>(self, v: f64) -> Result<Scalar, E> {
                 // As serde_json writes a number, like the full reading.
-                Ok(Scalar(serde_json::Number::from_f64(v).map(|n| n.to_string())))
+                Ok(Scalar(
+                    serde_json::Number::from_f64(v).map(|n| n.to_string()),
+                ))
             }
             fn visit_unit<E>(self) -> Result<Scalar, E> {
                 Ok(Scalar(None))

@@ -451,7 +451,10 @@ pub fn grade_too_long_message(limit: std::time::Duration) -> String {
 /// it (413: the upload is more than the server will process; sending it
 /// again would not help, so there is no `Retry-After`).
 pub fn grade_too_long(limit: std::time::Duration) -> Response {
-    error(StatusCode::PAYLOAD_TOO_LARGE, &grade_too_long_message(limit))
+    error(
+        StatusCode::PAYLOAD_TOO_LARGE,
+        &grade_too_long_message(limit),
+    )
 }
 
 /// Runs a grading `job` under the compute limits, within the server's time

@@ -16,8 +16,8 @@
 //! Grading a class is the one computation that can be stopped: it checks its
 //! answers in chunks and each answer within a work budget, so it is given
 //! longer (`serve --grade-seconds`, default [`GRADE_TIMEOUT`]) and, past it,
-//! told to stop ([`run_within`]); it then ends within one answer's budget and
-//! frees its slot. At most [`MAX_UPLOADS`] uploads are held in memory at once.
+//! told to stop ([`run_within`]), as it is when its client goes away; it then
+//! ends within one answer's budget and frees its slot. At most [`MAX_UPLOADS`] uploads are held in memory at once.
 
 use std::collections::{HashMap, VecDeque};
 use std::net::IpAddr;
@@ -242,9 +242,10 @@ pub async fn run<T: Send + 'static>(
 }
 
 /// [`run`] within `timeout`. With `stop`, a job that can be stopped (it
-/// watches the flag): past the timeout the flag is set, and the job, which
-/// ends soon after, is not counted a runaway, so its client's next request
-/// waits for the slot rather than being refused.
+/// watches the flag): past the timeout, or when the request is dropped (its
+/// client went away), the flag is set, and the job, which ends soon after, is
+/// not counted a runaway, so its client's next request waits for the slot
+/// rather than being refused.
 pub async fn run_within<T: Send + 'static>(
     compute: &Arc<Compute>,
     client: IpAddr,
@@ -252,6 +253,11 @@ pub async fn run_within<T: Send + 'static>(
     stop: Option<Arc<AtomicBool>>,
     job: impl FnOnce() -> T + Send + 'static,
 ) -> Result<T, Busy> {
+    // Set when this future ends, however it ends: past the timeout, and
+    // also when the client goes away and the request is dropped, so that an
+    // abandoned upload stops grading (after a finished job it changes
+    // nothing).
+    let _stop_on_exit = StopOnDrop(stop.clone());
     let permit = compute.acquire(client).await?;
     let id = permit.id;
     let handle = tokio::task::spawn_blocking(move || {
@@ -266,11 +272,21 @@ pub async fn run_within<T: Send + 'static>(
         // only (the library never panics on input by design).
         Ok(Err(_)) => Err(Busy::TooLong),
         Err(_) => {
-            match stop {
-                Some(stop) => stop.store(true, Ordering::Relaxed),
-                None => compute.mark_runaway(id),
+            if stop.is_none() {
+                compute.mark_runaway(id);
             }
             Err(Busy::TooLong)
+        }
+    }
+}
+
+/// Sets its flag when dropped.
+struct StopOnDrop(Option<Arc<AtomicBool>>);
+
+impl Drop for StopOnDrop {
+    fn drop(&mut self) {
+        if let Some(stop) = &self.0 {
+            stop.store(true, Ordering::Relaxed);
         }
     }
 }

@@ -10,8 +10,8 @@
 //! labels of the page's own controls.
 
 use super::api::{self, computed, Failure};
-use super::limits::Busy;
 use super::html::{diagnostic as diag_block, esc, input, input_with};
+use super::limits::Busy;
 use super::query::Query;
 use super::{typed, Peer, Shared};
 use crate::cli;
