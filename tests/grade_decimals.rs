@@ -144,3 +144,42 @@ fn a_verdict_does_not_depend_on_which_answer_of_its_shape_came_first() {
         assert_eq!(a, b, "{x:?}");
     }
 }
+
+#[test]
+fn grading_stops_when_told_and_hands_on_nothing_after() {
+    // The server's time limit for an upload: once the flag is set, no answer
+    // is read any more and no further chunk is handed on. 20,000 rows make
+    // several chunks (8,192 report rows each).
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::Arc;
+    let exercises = super::feedback::prepared();
+    let (csv, _) = decimal_class::class(&exercises, 20_000, 5);
+    let graded = |stop_after: Option<usize>| -> (usize, usize) {
+        let mut class = Class::new(&exercises);
+        let lines = csv.lines().map(str::to_string);
+        for row in rows(lines, SubmissionFormat::Csv, &ReadOptions::default()).expect("header") {
+            class.push(row);
+        }
+        let stop = Arc::new(AtomicBool::new(false));
+        let plan = class
+            .plan(&Assignment::Appearing)
+            .expect("plan")
+            .stopping_when(Arc::clone(&stop));
+        let (mut chunks, mut rows_seen) = (0, 0);
+        plan.grade(&|_| {}, &mut |chunk| {
+            chunks += 1;
+            rows_seen += chunk.len();
+            if stop_after == Some(chunks) {
+                stop.store(true, Ordering::Relaxed);
+            }
+            ControlFlow::Continue(())
+        });
+        (chunks, rows_seen)
+    };
+    let (all_chunks, all_rows) = graded(None);
+    assert!(all_chunks >= 3, "{all_chunks} chunks");
+    let (chunks, rows_seen) = graded(Some(1));
+    // The chunk checked while the first was written is dropped too.
+    assert_eq!(chunks, 1);
+    assert!(rows_seen < all_rows);
+}

@@ -245,29 +245,41 @@ fn class_upload() -> String {
         .to_string()
 }
 
-/// The uploading client (its own address, 127.0.0.77): posts the class and
-/// waits for its report until the phase ends, then goes away (which stops
-/// its grading). Returns the status it got, if any: grading holds one of the
-/// compute slots for the whole phase, beside the ordinary clients.
-async fn uploading_client(to: SocketAddr, until: Instant) -> Option<u16> {
+/// The uploading client (its own address, 127.0.0.77): posts the class,
+/// waits for the status of its report (or the end of the phase) and posts
+/// it again, so that grading holds one of the compute slots for the whole
+/// phase, beside the ordinary clients. Returns the statuses it got; at the
+/// end of the phase it goes away, which stops the grading under way.
+async fn uploading_client(to: SocketAddr, until: Instant) -> Vec<u16> {
     let from = IpAddr::from([127, 0, 0, 77]);
     let body = class_upload();
-    let mut stream = connect(from, to).await.ok()?;
     let head = format!(
         "POST /api/grade HTTP/1.1\r\nhost: {to}\r\ncontent-type: application/json\r\ncontent-length: {}\r\n\r\n",
         body.len()
     );
-    stream.write_all(head.as_bytes()).await.ok()?;
-    stream.write_all(body.as_bytes()).await.ok()?;
-    let mut buffer = [0u8; 1024];
-    let remaining = until.saturating_duration_since(Instant::now());
-    match tokio::time::timeout(remaining, stream.read(&mut buffer)).await {
-        Ok(Ok(n)) if n > 0 => String::from_utf8_lossy(&buffer[..n])
-            .split(' ')
-            .nth(1)
-            .and_then(|s| s.parse().ok()),
-        _ => None,
+    let mut statuses = Vec::new();
+    while Instant::now() < until {
+        let Ok(mut stream) = connect(from, to).await else {
+            break;
+        };
+        if stream.write_all(head.as_bytes()).await.is_err()
+            || stream.write_all(body.as_bytes()).await.is_err()
+        {
+            break;
+        }
+        let mut buffer = [0u8; 1024];
+        let remaining = until.saturating_duration_since(Instant::now());
+        match tokio::time::timeout(remaining, stream.read(&mut buffer)).await {
+            Ok(Ok(n)) if n > 0 => statuses.extend(
+                String::from_utf8_lossy(&buffer[..n])
+                    .split(' ')
+                    .nth(1)
+                    .and_then(|s| s.parse::<u16>().ok()),
+            ),
+            _ => break,
+        }
     }
+    statuses
 }
 
 /// The hostile client: sends its inputs one after another, as fast as the
@@ -340,10 +352,10 @@ async fn phase(to: SocketAddr, beside: Beside) -> (Figures, Option<(usize, usize
     }
     let hostile = hostile_counts;
     if let Some(upload) = upload {
-        match upload.await.expect("upload task") {
-            None => println!("class upload: still grading when the phase ended"),
-            Some(status) => println!("class upload: answered {status} within the phase"),
-        }
+        let statuses = upload.await.expect("upload task");
+        println!(
+            "class upload (40,000 distinct answers, sent again as each is answered): answered {statuses:?} within the phase, one more grading when it ended"
+        );
     }
     all.latencies.sort();
     let at = |q: f64| {
