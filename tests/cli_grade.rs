@@ -1587,6 +1587,7 @@ fn grade_student_refuses_a_class_file() {
         "{err}"
     );
     assert!(out.contains("ann@example.edu,p1,g,"), "{out}");
+}
 
 /// What results.json's tests add up to: (sum of score, sum of max_score),
 /// and the overall score.
