@@ -498,6 +498,72 @@ fn control_and_bidirectional_characters_are_shown_escaped() {
     }
 }
 
+/// The format characters that show as nothing (a zero-width space, joiners,
+/// the word joiner, a byte order mark, bidirectional isolates, tag
+/// characters) are escaped wherever typed text is echoed, so an answer or a
+/// name cannot hide text in them; visible non-ASCII text stays as typed.
+#[test]
+fn invisible_characters_are_shown_escaped() {
+    let invisible = [
+        '\u{200b}',
+        '\u{200c}',
+        '\u{200d}',
+        '\u{2060}',
+        '\u{feff}',
+        '\u{202a}',
+        '\u{2066}',
+        '\u{2069}',
+        '\u{e0041}',
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    let subs = dir.path().join("subs.csv");
+    let mut class = String::from("student,exercise,part,answer\n");
+    for (i, c) in invisible.iter().enumerate() {
+        class.push_str(&format!("stu{c}dent{i},p3,c0,10cos{c}(t)\n"));
+    }
+    class.push_str("Zoé²√π,p3,c0,10cos(t\n");
+    fs::write(&subs, &class).unwrap();
+    let escaped = |c: char| format!("\\u{{{:x}}}", c as u32);
+    for format in ["csv", "gradebook", "json"] {
+        let result = run(&[
+            "grade",
+            "--exercises",
+            EXERCISES,
+            "--submissions",
+            subs.to_str().unwrap(),
+            "--format",
+            format,
+        ]);
+        assert_eq!(result.status.code(), Some(0), "{}", text(&result.stderr));
+        let out = text(&result.stdout);
+        for c in invisible {
+            assert!(!out.contains(c), "{format}: raw {:?} in {out}", c);
+            if format == "csv" {
+                // In the name's cell and in the caret diagnostic's echo.
+                assert!(out.contains(&format!("stu{}dent", escaped(c))), "{out}");
+                assert!(out.contains(&format!("10cos{}(t)", escaped(c))), "{out}");
+            }
+        }
+        assert!(out.contains("Zoé²√π"), "{format}: {out}");
+    }
+    for c in invisible {
+        let answer = format!("cos{c}(2t)");
+        let result = run(&[
+            "check",
+            "x'' + 4x = 0",
+            "--x0",
+            "1",
+            "--v0",
+            "0",
+            "--answer",
+            &answer,
+        ]);
+        let out = text(&result.stdout);
+        assert!(!out.contains(c), "raw {:?} in {out}", c);
+        assert!(out.contains(&format!("cos{}(2t)", escaped(c))), "{out}");
+    }
+}
+
 #[test]
 fn echoes_are_capped_so_reports_stay_proportional() {
     // Two answers of 1e4000 multiplied 1,400 times (19.6 KB): each reads as

@@ -217,12 +217,17 @@ pub enum Feedback {
         /// Its message.
         message: String,
     },
-    /// The answer is NaN or infinite where the motion is finite.
+    /// The answer is NaN, infinite, or too large for a double where the
+    /// motion is finite.
     Undefined {
         /// Where.
         at: f64,
-        /// NaN (else infinite).
+        /// NaN (else infinite, or too large to evaluate).
         nan: bool,
+        /// log10 of the answer's size there when it is a finite number too
+        /// large for a double (`e^(t²)` at t = 30), not a true infinity.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        too_large: Option<f64>,
         /// The drawn values, if any.
         values: Values,
     },
@@ -247,9 +252,11 @@ pub enum Feedback {
         dependent: String,
     },
     /// The answer starts right and satisfies the equation to the tolerance
-    /// but drifts away from the solution over time: its numbers are rounded
-    /// too far (`0.0873*cos(2.919*t)` for a frequency of 2.91920…, whose
-    /// phase is off by 0.4% of a radian after ten periods).
+    /// but drifts away from the solution over time: a number in it is a
+    /// little off, or rounded too far (`0.0873*cos(2.919*t)` for a frequency
+    /// of 2.91920…, whose phase is off by 0.4% of a radian after ten
+    /// periods); [`Feedback::RoundedConstants`] or [`Feedback::SlightlyOff`]
+    /// follows and says which.
     Drifts {
         /// The first sampled time at which it is off by more than the
         /// tolerance.
@@ -260,6 +267,26 @@ pub enum Feedback {
     /// The answer solves the equation: fix the constants from the initial
     /// values.
     FixConstants,
+    /// The answer is right to the digits it was typed with: values within
+    /// half a unit of each decimal's last digit make it pass every check,
+    /// but the decimals as typed are too coarse for the tolerance
+    /// (`0.810 e^(-t) - 0.476 e^(-2t)` for 17/21 e^(−t) − 10/21 e^(−2t)).
+    RoundedConstants {
+        /// The fewest significant digits among its decimals.
+        digits: usize,
+        /// The fewest significant digits that meet the tolerance, when
+        /// found.
+        needed: Option<usize>,
+    },
+    /// An answer that drifts away from the solution (see
+    /// [`Feedback::Drifts`]) that no rounding of its decimals explains: a
+    /// number in it is off.
+    SlightlyOff {
+        /// Whether its decimals were checked and no values they stand for
+        /// make it right (`false`: not looked at, so it may be rounded too
+        /// far as well).
+        checked: bool,
+    },
     /// The answer is x = 0, which solves the equation but is the motion only
     /// when the mass starts at rest at equilibrium.
     ZeroMotion,
@@ -387,8 +414,26 @@ pub enum Feedback {
         /// `m`, or a drawn `b`), which are not arbitrary constants there.
         letters: Vec<String>,
     },
-    /// A general solution whose two terms are not independent.
-    DependentTerms,
+    /// A general solution that solves the equation but whose terms are
+    /// multiples of one another, so that its constants do not reach every
+    /// initial state.
+    DependentTerms {
+        /// The form of the equation's roots (what an independent pair looks
+        /// like: cos and sin, two exponentials, e^(st) and t·e^(st)); `None`
+        /// when undecided.
+        regime: Option<Regime>,
+        /// The characteristic roots, as (re, |im|).
+        roots: Secret<Vec<(f64, f64)>>,
+    },
+    /// A term of a general solution that does not solve the equation on its
+    /// own, found by drawing its constant alone (the others 0).
+    FailingTerm {
+        /// The term's constant.
+        constant: String,
+        /// The term as the answer has it (ASCII), when it is a term of a sum
+        /// with no other constant.
+        term: Option<String>,
+    },
     /// A comma between digits read as a decimal point (`2,15 s`, or `2,152 s`
     /// where 2152 s is wrong and 2.152 s right), as where the comma is the
     /// decimal separator.

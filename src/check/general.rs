@@ -11,7 +11,7 @@ use super::points::{residual_past_horizon, sample_times, BEYOND};
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::{horizon, motion_span, time_scales};
-use crate::ode::{RecentSolves, SolveError};
+use crate::ode::{RecentSolves, Regime, SolveError};
 use crate::symbolic::budget::{gate, Budget, Complexity, Stage, ANSWER_LIMITS};
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::print::ascii;
@@ -68,6 +68,10 @@ pub struct PreparedGeneral {
     dependent: String,
     /// The coefficients of m x'' + c x' + k x = 0.
     mck: (f64, f64, f64),
+    /// The form of the characteristic roots, named by its regime (see
+    /// [`crate::ode::Solution::regime`]): what a pair of independent terms
+    /// looks like for this equation.
+    regime: Option<Regime>,
     /// The characteristic roots, the time scales and the horizon.
     roots: Vec<num_complex::Complex64>,
     scales: Vec<f64>,
@@ -142,6 +146,7 @@ impl PreparedGeneral {
             values,
             dependent: solution.form.dependent.clone(),
             mck: (m, c, k),
+            regime: solution.regime,
             roots,
             scales,
             end,
@@ -169,6 +174,7 @@ impl PreparedGeneral {
             values: letters.fixed(values),
             dependent: letters.dependent.clone(),
             mck: (m, c, k),
+            regime: Some(decided.regime),
             roots,
             scales,
             end,
@@ -301,6 +307,13 @@ impl PreparedGeneral {
         // draw's zeros are where a constant entering nonlinearly (R and φ
         // of R cos(αt − φ)) loses a direction.
         let mut rank_args = args.clone();
+        // The constants whose draw alone fails: their terms do not solve the
+        // equation (`t²e^(−t)` of `C1 e^(−t) + C2 t² e^(−t)`), which the
+        // feedback names.
+        let mut failing_alone: Vec<usize> = Vec::new();
+        // Whether a residual was NaN, or ±∞, somewhere: the finding says
+        // "undefined" only when no residual was too large.
+        let (mut undefined, mut too_large) = (false, false);
         for draw in 0..DRAWS + constants.len() {
             let alone = draw.checked_sub(DRAWS);
             for (i, slot) in args.iter_mut().take(variables.len()).skip(1).enumerate() {
@@ -345,6 +358,8 @@ impl PreparedGeneral {
                 // loop below still stops at the first value it cannot judge.
                 if !residual.is_finite() {
                     largest = f64::INFINITY;
+                    undefined |= residual.is_nan();
+                    too_large |= residual.is_infinite();
                     continue;
                 }
                 size = size.max((m * a).abs() + (c * b).abs() + (k * cc).abs());
@@ -365,6 +380,11 @@ impl PreparedGeneral {
                     relative = far;
                 }
             }
+            if let Some(j) = alone {
+                if relative.is_nan() || relative > tolerance {
+                    failing_alone.push(j);
+                }
+            }
             worst = worst.max(relative);
         }
         let ode_ok = worst <= tolerance;
@@ -372,7 +392,11 @@ impl PreparedGeneral {
             kind: CheckKind::Equation,
             passed: ode_ok,
             finding: Finding::Residual {
-                relative: worst,
+                relative: if worst == f64::INFINITY && undefined && !too_large {
+                    f64::NAN
+                } else {
+                    worst
+                },
                 at: None,
                 general: true,
             },
@@ -404,14 +428,25 @@ impl PreparedGeneral {
         });
         let correct = ode_ok && rank_ok;
         let mut feedback = Vec::new();
+        let listed: Vec<(f64, f64)> = roots.iter().map(|z| (z.re, z.im.abs())).collect();
         if correct {
             feedback.push(Feedback::CorrectGeneral);
         } else {
             if !ode_ok {
-                let listed: Vec<(f64, f64)> = roots.iter().map(|z| (z.re, z.im.abs())).collect();
                 feedback.push(Feedback::NotAGeneralSolution {
-                    roots: Secret(listed),
+                    roots: Secret(listed.clone()),
                 });
+                // Which term fails, when some do alone and others do not
+                // (when every one fails, the line above says all there is).
+                if failing_alone.len() < constants.len() {
+                    for &j in &failing_alone {
+                        let name = &constants[j];
+                        feedback.push(Feedback::FailingTerm {
+                            constant: name.clone(),
+                            term: term_of(&reading.value, name, &constants).map(|t| ascii(&t)),
+                        });
+                    }
+                }
             }
             if !constants_ok {
                 let letters: Vec<String> = reading
@@ -425,8 +460,15 @@ impl PreparedGeneral {
                     found: constants.len(),
                     letters,
                 });
-            } else if !rank_ok {
-                feedback.push(Feedback::DependentTerms);
+            } else if !rank_ok && ode_ok {
+                // Only for an answer that solves the equation: then the terms
+                // are solutions, and rank 1 means they are multiples of one
+                // another. An answer that fails the equation may lose the rank
+                // otherwise (`t²e^(−t)` is 0 with its derivative at t = 0).
+                feedback.push(Feedback::DependentTerms {
+                    regime: self.regime,
+                    roots: Secret(listed),
+                });
             }
         }
         let mut outcome = Outcome {
@@ -439,6 +481,35 @@ impl PreparedGeneral {
         };
         outcome.warn(&reading.warnings);
         Ok(outcome)
+    }
+}
+
+/// The term of `answer`, a sum, that holds the constant `name` and no other
+/// of `constants` (`C2*t^2*exp(-t)` of `C1*exp(-t) + C2*t^2*exp(-t)`), or
+/// the sum of such terms; `None` when the answer is no sum or the constant
+/// is in a term with another (`(C1 + C2 t)·e^(−t)`).
+fn term_of(answer: &Expr, name: &str, constants: &[String]) -> Option<Expr> {
+    let Expr::Add(terms) = answer else {
+        return None;
+    };
+    let mut own = Vec::new();
+    for term in terms {
+        let symbols = term.symbols();
+        if !symbols.contains(name) {
+            continue;
+        }
+        if constants
+            .iter()
+            .any(|c| c != name && symbols.contains(c.as_str()))
+        {
+            return None;
+        }
+        own.push(term.clone());
+    }
+    match own.len() {
+        0 => None,
+        1 => own.pop(),
+        _ => Some(Expr::Add(own)),
     }
 }
 

@@ -778,7 +778,7 @@ fn value_and_unit(answer: &str, spec: &NumberSpec<'_>) -> Outcome {
 /// The significant digits of a plain decimal as typed (`1.55`, `-0.0698`,
 /// `7044`, `1.5e3`), or `None` for anything else (an expression, `2π`) and
 /// for an integer ending in zeros, whose count is not sure.
-fn significant_digits(text: &str) -> Option<usize> {
+pub(crate) fn significant_digits(text: &str) -> Option<usize> {
     let text = text.trim().trim_start_matches(['-', '+', '−']);
     let mantissa = match text.find(['e', 'E']) {
         Some(at) => {
@@ -806,7 +806,7 @@ fn significant_digits(text: &str) -> Option<usize> {
 }
 
 /// `v` rounded to `digits` significant digits.
-fn round_significant(v: f64, digits: usize) -> f64 {
+pub(crate) fn round_significant(v: f64, digits: usize) -> f64 {
     if v == 0.0 || !v.is_finite() {
         return v;
     }

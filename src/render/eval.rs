@@ -120,7 +120,7 @@ pub fn value_text(value: &Value) -> String {
 
 /// 10^log10 written as `1.97007×10^434` (six digits), or `10^369693100`
 /// when the exponent is so large that the digits after it say nothing.
-fn power_of_ten(log10: f64) -> String {
+pub(crate) fn power_of_ten(log10: f64) -> String {
     let exponent = log10.floor();
     if exponent > 1e15 {
         return format!("10^{log10:e}");

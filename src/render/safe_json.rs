@@ -45,9 +45,11 @@ impl<F: Formatter> Formatter for Escaping<F> {
         let mut rest = fragment;
         while let Some((at, c)) = rest.char_indices().find(|&(_, c)| is_unsafe(c)) {
             writer.write_all(&rest.as_bytes()[..at])?;
-            // Every unsafe character is in the Basic Multilingual Plane, so
-            // one \uXXXX escape is enough.
-            write!(writer, "\\u{:04x}", c as u32)?;
+            // JSON escapes UTF-16 units: a tag character (U+E0000–U+E007F)
+            // is two, a surrogate pair; the others one.
+            for unit in c.encode_utf16(&mut [0; 2]) {
+                write!(writer, "\\u{:04x}", unit)?;
+            }
             rest = &rest[at + c.len_utf8()..];
         }
         writer.write_all(rest.as_bytes())
@@ -96,7 +98,7 @@ mod tests {
 
     #[test]
     fn unsafe_characters_become_escapes_that_read_back() {
-        let value = serde_json::json!({"name": "a\u{202e}b\u{1b}[2J\u{85}\u{7f}é", "n": [1, 2]});
+        let value = serde_json::json!({"name": "a\u{202e}b\u{1b}[2J\u{85}\u{7f}é\u{200b}\u{e0041}", "n": [1, 2]});
         for text in [pretty(&value), compact(&value)] {
             assert!(!text.chars().any(is_unsafe_but_newline), "{text:?}");
             assert!(text.contains("\\u202e") && text.contains("é"), "{text}");
@@ -109,7 +111,9 @@ mod tests {
                 .unwrap()
                 .replace('\u{202e}', "\\u202e")
                 .replace('\u{85}', "\\u0085")
-                .replace('\u{7f}', "\\u007f"),
+                .replace('\u{7f}', "\\u007f")
+                .replace('\u{200b}', "\\u200b")
+                .replace('\u{e0041}', "\\udb40\\udc41"),
             "the layout is serde_json's own"
         );
     }

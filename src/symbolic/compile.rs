@@ -482,6 +482,17 @@ impl Program {
         }
     }
 
+    /// log10 of the (first) expression's size at `values` when it is a finite
+    /// number too large for a double (`e^(t²)` at t = 30), which
+    /// [`Program::eval_with`] gives as ±∞; `None` otherwise (a double, a
+    /// true infinity such as a pole, or undefined). Evaluates in the extended
+    /// range: for a caller that met an infinite value and must say which.
+    pub fn log10_beyond_double(&self, values: &[f64], scratch: &mut Scratch) -> Option<f64> {
+        self.eval_scaled(values, &mut scratch.scaled);
+        let &first = self.outputs.first()?;
+        scratch.scaled.get(first as usize)?.log10_beyond_double()
+    }
+
     /// [`Program::eval_all_with`] in plain doubles only: `false`, with `out`
     /// left alone, when an intermediate leaves the safe range, where the
     /// extended range (several times slower) would be needed. For a caller

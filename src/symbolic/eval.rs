@@ -252,14 +252,11 @@ pub fn evaluate(e: &Expr, env: &Bindings) -> Result<Value, EvalError> {
     if real.is_infinite() {
         // An overflow of the double, not a pole, when the extended range
         // holds a finite mantissa and scale: e^1000 is m = 1, s = 1000.
-        if scaled.m.is_finite() && scaled.m != 0.0 && scaled.s.is_finite() {
-            let log10 = (scaled.m.abs().ln() + scaled.s) / std::f64::consts::LN_10;
-            if log10.is_finite() {
-                return Ok(Value::OutOfRange {
-                    negative: scaled.m < 0.0,
-                    log10,
-                });
-            }
+        if let Some(log10) = scaled.log10_beyond_double() {
+            return Ok(Value::OutOfRange {
+                negative: scaled.m < 0.0,
+                log10,
+            });
         }
         return Ok(Value::Infinite {
             negative: real < 0.0,

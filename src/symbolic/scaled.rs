@@ -55,6 +55,19 @@ impl Scaled {
         }
     }
 
+    /// log10 of |value| when the value is a finite number too large for a
+    /// double (`e^1000` is m = 1, s = 1000: about 1.97×10^434), else `None`
+    /// (a double, a true infinity, or undefined).
+    pub fn log10_beyond_double(self) -> Option<f64> {
+        if !self.to_f64().is_infinite() {
+            return None;
+        }
+        if !(self.m.is_finite() && self.m != 0.0 && self.s.is_finite()) {
+            return None;
+        }
+        Some((self.m.abs().ln() + self.s) / std::f64::consts::LN_10).filter(|l| l.is_finite())
+    }
+
     #[inline]
     fn renormalise(self) -> Scaled {
         let a = self.m.abs();

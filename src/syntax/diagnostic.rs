@@ -56,17 +56,30 @@ fn render_labelled(source: &str, label: &str, message: &str, span: Span) -> Stri
 /// Whether `c` must not reach a terminal or a spreadsheet cell raw: the C0
 /// and C1 control characters (tab, carriage return and ESC among them),
 /// DEL, the bidirectional formatting characters (U+061C, U+200E, U+200F,
-/// U+202A–U+202E, U+2066–U+2069) and the line and paragraph separators
-/// U+2028 and U+2029, which some terminals and editors treat as line breaks.
+/// U+202A–U+202E, U+2066–U+2069), the line and paragraph separators
+/// U+2028 and U+2029, which some terminals and editors treat as line breaks,
+/// and the format characters that show as nothing, so that an answer or a
+/// name could hide text in them: the soft hyphen U+00AD, U+180E, the
+/// zero-width space, non-joiner and joiner U+200B–U+200D, the word joiner
+/// and invisible operators U+2060–U+2064, the deprecated format characters
+/// U+206A–U+206F, the byte order mark U+FEFF, the interlinear annotation
+/// marks U+FFF9–U+FFFB, and the tag characters U+E0000–U+E007F (which spell
+/// invisible ASCII). Visible non-ASCII text (é, ², √, π) is safe.
 pub fn is_unsafe(c: char) -> bool {
     matches!(c,
         '\u{0}'..='\u{1f}'
         | '\u{7f}'..='\u{9f}'
+        | '\u{ad}'
         | '\u{61c}'
-        | '\u{200e}' | '\u{200f}'
+        | '\u{180e}'
+        | '\u{200b}'..='\u{200f}'
         | '\u{202a}'..='\u{202e}'
-        | '\u{2066}'..='\u{2069}'
-        | '\u{2028}' | '\u{2029}')
+        | '\u{2060}'..='\u{2064}'
+        | '\u{2066}'..='\u{206f}'
+        | '\u{2028}' | '\u{2029}'
+        | '\u{feff}'
+        | '\u{fff9}'..='\u{fffb}'
+        | '\u{e0000}'..='\u{e007f}')
 }
 
 /// `text` with every [unsafe](is_unsafe) character written as an escape:
@@ -79,6 +92,8 @@ pub fn is_unsafe(c: char) -> bool {
 /// assert_eq!(escape("10cos(t)"), "10cos(t)");
 /// assert_eq!(escape("\u{1b}[2J\t=1"), "\\u{1b}[2J\\t=1");
 /// assert_eq!(escape("t\u{202e}2"), "t\\u{202e}2");
+/// assert_eq!(escape("2\u{200b}t"), "2\\u{200b}t");
+/// assert_eq!(escape("é² √π"), "é² √π");
 /// ```
 pub fn escape(text: &str) -> Cow<'_, str> {
     escape_except(text, None)

@@ -17,6 +17,7 @@
 //! compares it at a student's points and explains a mismatch.
 
 mod prepare;
+mod rounding;
 pub(crate) mod shapes;
 mod sizes;
 mod verdict;
@@ -157,6 +158,9 @@ pub struct PreparedAnswer {
     /// answer's own numbers for its slots.
     programs: Arc<Programs>,
     numbers: Vec<f64>,
+    /// The significant digits of each slot typed as a decimal with a point,
+    /// 0 for an exact one; empty when none is (see `rounding.rs`).
+    digits: Vec<u8>,
     /// x'(0) and the ODE residual for each draw: properties of the answer
     /// alone (not of a student's points), so they are computed once, when
     /// the answer is read.
@@ -189,6 +193,7 @@ impl PreparedAnswer {
             + self.programs.value.heap_bytes()
             + self.programs.motion.heap_bytes()
             + self.numbers.capacity() * size_of::<f64>()
+            + self.digits.capacity()
             + self.facts.capacity() * size_of::<AnswerFacts>()
             + self.warnings.capacity() * size_of::<Warning>()
     }
@@ -307,9 +312,11 @@ impl PreparedFunction {
             .charge(evaluations)
             .map_err(|_| refused(budget.exhausted(Stage::Evaluating)))?;
         let facts = self.facts(&compiled.motion, &template.numbers);
+        let digits = rounding::slot_digits(text, &template.numbers);
         Ok(PreparedAnswer {
             interpreted,
             numbers: template.numbers,
+            digits,
             programs: compiled,
             facts,
             warnings: reading.warnings,
@@ -343,9 +350,14 @@ impl PreparedFunction {
                         let [y, yd, ydd] = at(t);
                         let residual = m * ydd + c * yd + k * y;
                         let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
+                        // The first residual that is no finite number is the
+                        // worst, kept as it is (NaN: undefined; ∞: too large
+                        // to evaluate), so the finding says which.
                         if !residual.is_finite() {
-                            worst = f64::INFINITY;
-                            worst_t = t;
+                            if worst.is_finite() {
+                                worst = residual.abs();
+                                worst_t = t;
+                            }
                             continue;
                         }
                         size = size.max(terms);

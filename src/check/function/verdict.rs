@@ -11,6 +11,7 @@
 //! solves the equation without being trivial (see [`score`]); the rules are
 //! in exercises/README.md.
 
+use super::rounding::{explained_by_digits, Digits};
 use super::{AnswerFacts, Draw, PreparedAnswer, PreparedFunction, POINTS};
 use crate::check::feedback::{Check, CheckKind, Compared, Feedback, Finding, Secret, Values};
 use crate::check::points::sample_times;
@@ -129,9 +130,22 @@ impl PreparedFunction {
         let correct = matches && x0_ok && v0_ok && ode_ok;
         let mut feedback = Vec::new();
         if let Some((t, nan)) = sample.undefined() {
+            // An infinity of the doubles may be a pole (`1/(t − 1)` at 1) or
+            // a finite value too large for them (`e^(t²)` at 30): the
+            // extended range tells which.
+            let too_large = if nan {
+                None
+            } else {
+                let mut args = vec![t];
+                args.extend_from_slice(&draw.values);
+                args.extend_from_slice(&answer.numbers);
+                let value = &answer.programs.value;
+                value.log10_beyond_double(&args, &mut value.new_stack())
+            };
             feedback.push(Feedback::Undefined {
                 at: t,
                 nan,
+                too_large,
                 values: drawn.clone(),
             });
         }
@@ -141,7 +155,29 @@ impl PreparedFunction {
             let diagnosis = (!matches)
                 .then(|| diagnose(draw, &sample, scale, tol))
                 .flatten();
+            // Whether the digits typed explain the miss, for an answer that
+            // solves the equation (only then can right constants be what
+            // rounding moved); looked at once, and only where it is said.
+            let digits =
+                || explained_by_digits(answer, draw, &sample.times, &sample.reference, tol);
+            // A factor that is the decimals' rounding (`0.33cos(2t)` for
+            // cos(2t)/3) is no mistake of the constants.
+            let rounded_factor = match diagnosis {
+                Some(crate::check::Mistake::ConstantFactor { .. }) if ode_ok => match digits() {
+                    Digits::Explain(right) => Some(right),
+                    _ => None,
+                },
+                _ => None,
+            };
             match diagnosis {
+                Some(_) if rounded_factor.is_some() => {
+                    if let Some(right) = rounded_factor {
+                        feedback.push(Feedback::RoundedConstants {
+                            digits: right.digits,
+                            needed: right.needed,
+                        });
+                    }
+                }
                 Some(mistake) => feedback.push(Feedback::Mistake {
                     mistake,
                     values: drawn,
@@ -167,6 +203,14 @@ impl PreparedFunction {
                         from: sample.first_off(scale, tol),
                         values: drawn,
                     });
+                    feedback.push(match digits() {
+                        Digits::Explain(right) => Feedback::RoundedConstants {
+                            digits: right.digits,
+                            needed: right.needed,
+                        },
+                        Digits::DoNotExplain => Feedback::SlightlyOff { checked: true },
+                        Digits::Unchecked => Feedback::SlightlyOff { checked: false },
+                    });
                 }
                 None => {
                     feedback.push(Feedback::NotTheSolution {
@@ -184,7 +228,15 @@ impl PreparedFunction {
                     if ode_ok && zero && !(x0_ok && v0_ok) {
                         feedback.push(Feedback::ZeroMotion);
                     } else if ode_ok && !(x0_ok && v0_ok) {
-                        feedback.push(Feedback::FixConstants);
+                        // Right constants rounded too far are no constants
+                        // to fix from the initial values.
+                        feedback.push(match digits() {
+                            Digits::Explain(right) => Feedback::RoundedConstants {
+                                digits: right.digits,
+                                needed: right.needed,
+                            },
+                            _ => Feedback::FixConstants,
+                        });
                     } else if !ode_ok && x0_ok && v0_ok && draw.ode.is_some() {
                         feedback.push(Feedback::CheckRoots);
                     }

@@ -15,13 +15,24 @@ use crate::check::feedback::{
 use crate::ode::Regime;
 use crate::render::markup::Markup;
 
-/// A double for feedback: 6 significant digits.
+/// A double for feedback: 6 significant digits. The values shown are
+/// evaluated in doubles, so ±∞ is a value too large for one (an overflowing
+/// exponential) as often as a pole: it reads "too large to evaluate", never
+/// "inf", which would call a finite value infinite.
 pub fn short(v: f64) -> String {
     if v == 0.0 {
         return "0".to_string();
     }
-    if !v.is_finite() {
-        return crate::symbolic::print::float(v);
+    if v.is_infinite() {
+        return if v > 0.0 {
+            "too large to evaluate"
+        } else {
+            "too large (negative) to evaluate"
+        }
+        .to_string();
+    }
+    if v.is_nan() {
+        return "undefined (NaN)".to_string();
     }
     let a = v.abs();
     if (1e-4..1e6).contains(&a) {
@@ -156,9 +167,21 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             crate::syntax::diagnostic::render(source, error)
         ),
         Feedback::Warning { message, .. } => format!("note: {message}"),
-        Feedback::Undefined { at, nan, values } => format!(
+        Feedback::Undefined {
+            at,
+            nan,
+            too_large,
+            values,
+        } => format!(
             "your answer is {} at t = {}{}, where the motion is finite; look for a division by zero, a square root or logarithm of a negative number, or an overflowing exponential",
-            if *nan { "undefined (NaN)" } else { "infinite" },
+            match (nan, too_large) {
+                (true, _) => "undefined (NaN)".to_string(),
+                (false, Some(log10)) => format!(
+                    "too large to evaluate (about {}, beyond the range of a double)",
+                    crate::render::eval::power_of_ten(*log10)
+                ),
+                (false, None) => "infinite".to_string(),
+            },
             short(*at),
             with_values(values, "with")
         ),
@@ -202,10 +225,21 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         }
         Feedback::ZeroMotion => "x = 0 solves the equation, but it is the motion only of a mass that starts at rest at equilibrium; this one does not: start from the general solution and fix its constants C1, C2 from the initial values".to_string(),
         Feedback::Drifts { from, values } => format!(
-            "close, but not the solution{}: it starts right and satisfies the equation to within the tolerance, yet drifts away from the solution from about t = {}: a number in it is rounded too far: keep more digits, or write exact values (fractions, square roots, pi)",
+            "close, but not the solution{}: it starts right and satisfies the equation to within the tolerance, yet drifts away from the solution from about t = {}",
             with_values(values, "with"),
             short(*from)
         ),
+        Feedback::RoundedConstants { digits, needed } => format!(
+            "your numbers are right to the digits you typed, but {digits} significant digit{} {} too few for this question's tolerance: {}, or write exact values (fractions, square roots, pi)",
+            if *digits == 1 { "" } else { "s" },
+            if *digits == 1 { "is" } else { "are" },
+            match needed {
+                Some(n) => format!("keep at least {n} in each (and round only at the end)"),
+                None => "keep more digits (and round only at the end)".to_string(),
+            }
+        ),
+        Feedback::SlightlyOff { checked: true } => "it is off by more than rounding explains (no values the digits you typed stand for make it right): look for a frequency, a decay rate or a term that is slightly off, whose error grows with time".to_string(),
+        Feedback::SlightlyOff { checked: false } => "a frequency, a decay rate or a term in it is slightly off, or a number is rounded too far, and the error grows with time: recompute it, keep more digits, or write exact values (fractions, square roots, pi)".to_string(),
         Feedback::FixConstants => "your function solves the equation, so the general solution is right; fix the constants C1, C2 from the initial values".to_string(),
         Feedback::CheckRoots => "the initial values are right, so look at the exponents and the frequency: they come from the roots s = −b ± √(b² − a²) of s² + 2bs + a² = 0, with b = c/(2m) and a² = k/m".to_string(),
         Feedback::FormulaFactor { factor } => format!(
@@ -525,9 +559,54 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             }
             text
         }
-        Feedback::DependentTerms => "the two terms are not independent (one is a multiple of the other), so not every initial state can be met; for a double root use C1·e^(st) + C2·t·e^(st)".to_string(),
+        Feedback::DependentTerms { regime, roots } => dependent_terms(*regime, roots, full),
+        Feedback::FailingTerm { constant, term } => match term {
+            Some(term) => format!(
+                "the term `{term}` does not solve the equation on its own (with the other constants 0): every term of a general solution must"
+            ),
+            None => format!(
+                "with the other constants 0, the part with {constant} does not solve the equation: every term of a general solution must solve it on its own"
+            ),
+        },
     };
     Some(Markup::words(text))
+}
+
+/// The terms of a general solution that solves the equation but whose
+/// constants do not reach every initial state: they are multiples of one
+/// another. The independent pair named is the one of the equation's roots
+/// (in the section's letters; with the numbers under `full`).
+fn dependent_terms(regime: Option<Regime>, roots: &Secret<Vec<(f64, f64)>>, full: bool) -> String {
+    let mut text = "your terms are multiples of one another, so the constants do not reach every initial state x(0), x'(0): a general solution is a combination of two independent solutions".to_string();
+    let roots = &roots.0;
+    let here = |values: String| {
+        if full {
+            format!(" (here {values})")
+        } else {
+            String::new()
+        }
+    };
+    let pair = match (regime, roots.as_slice()) {
+        (Some(Regime::Undamped), [(_, im), ..]) => format!(
+            "; for the roots ±ia use C1·cos(at) + C2·sin(at), a cosine and a sine of the same frequency{}",
+            here(format!("a = {}", short(*im)))
+        ),
+        (Some(Regime::Underdamped), [(re, im), ..]) => format!(
+            "; for the roots −b ± iα use e^(−bt)·(C1·cos(αt) + C2·sin(αt)), a cosine and a sine of the same frequency with the same decay{}",
+            here(format!("b = {}, α = {}", short(-re), short(*im)))
+        ),
+        (Some(Regime::Overdamped), [(s1, _), (s2, _)]) => format!(
+            "; for the two real roots s1 and s2 use C1·e^(s1·t) + C2·e^(s2·t), two different exponentials{}",
+            here(format!("s1 = {}, s2 = {}", short(*s1), short(*s2)))
+        ),
+        (Some(Regime::CriticallyDamped), [(s, _), ..]) => format!(
+            "; for the double root s use C1·e^(st) + C2·t·e^(st), the exponential and t times it{}",
+            here(format!("s = {}", short(*s)))
+        ),
+        _ => String::new(),
+    };
+    text.push_str(&pair);
+    text
 }
 
 /// A complex number as a student writes it: `-0.5 + 1.32288i`, `-2`, `3i`.
