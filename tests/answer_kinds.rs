@@ -359,7 +359,7 @@ fn general_solutions_right_wrong_and_malformed() {
     assert!(check("C1 e^(-2t) + C2 t e^(-2t)").correct);
     assert!(check("(A + B*t)*exp(-2*t)").correct);
     let o = check("C1 e^(-2t) + C2 e^(-2t)");
-    assert!(!o.correct && has(&o, |f| *f == Feedback::DependentTerms));
+    assert!(!o.correct && has(&o, |f| matches!(f, Feedback::DependentTerms { .. })));
     let o = check("C1 e^(-2t)");
     assert!(has(&o, |f| matches!(
         f,

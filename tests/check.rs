@@ -962,3 +962,148 @@ fn reading_warnings_reach_the_student_in_every_part_kind() {
     let o = outcome(UNDER, "10", "0", "10e^-t/4");
     assert_eq!(warnings(&o), 1, "{o:#?}");
 }
+
+/// An answer whose constants are right to the digits typed, rounded too far
+/// for the tolerance, is told so and how many digits to keep, not to fix its
+/// constants from the initial values.
+#[test]
+fn constants_right_to_their_digits_are_told_to_keep_more() {
+    let equation = "x'' + 3x' + 2x = 0";
+    // 17/21 e^(−t) − 10/21 e^(−2t), to three digits.
+    let o = wrong(
+        equation,
+        "1/3",
+        "1/7",
+        "0.810 e^(-t) - 0.476 e^(-2t)",
+        "x(0) should be 0.333333, yours is 0.334",
+    );
+    assert!(o.feedback.contains(&Feedback::RoundedConstants {
+        digits: 3,
+        needed: Some(4)
+    }));
+    assert!(!o.feedback.contains(&Feedback::FixConstants));
+    for policy in [FeedbackPolicy::Hint, FeedbackPolicy::Full] {
+        let said = words(&o, policy);
+        assert_eq!(
+            said.last().map(String::as_str),
+            Some("your numbers are right to the digits you typed, but 3 significant digits are too few for this question's tolerance: keep at least 4 in each (and round only at the end), or write exact values (fractions, square roots, pi)"),
+            "{said:#?}"
+        );
+        assert!(!said.iter().any(|l| l.contains("fix the constants")), "{said:#?}");
+    }
+    // Four digits are enough, as the feedback says.
+    right(equation, "1/3", "1/7", "0.8095 e^(-t) - 0.4762 e^(-2t)");
+    // Constants that are not the reference's rounded still get told to fix
+    // them: 0.80 is 0.8095 rounded to one digit, not two.
+    let o = wrong(
+        equation,
+        "1/3",
+        "1/7",
+        "0.80 e^(-t) - 0.476 e^(-2t)",
+        "fix the constants C1, C2 from the initial values",
+    );
+    assert!(!o
+        .feedback
+        .iter()
+        .any(|f| matches!(f, Feedback::RoundedConstants { .. })));
+    // A one-term answer off by its rounding is no constant factor mistake.
+    let o = wrong(
+        UNDAMPED,
+        "10/3",
+        "0",
+        "3.33cos(t)",
+        "3 significant digits are too few",
+    );
+    assert_eq!(mistake(&o), None);
+    // A frequency rounded too far drifts, and is told so.
+    let o = wrong(
+        "x'' + (9.8/1.15)*x = 0",
+        "5*pi/180",
+        "0",
+        "0.0873*cos(2.919*t)",
+        "your numbers are right to the digits you typed, but 3 significant digits are too few for this question's tolerance: keep at least 5 in each",
+    );
+    assert!(o.feedback.iter().any(|f| matches!(f, Feedback::Drifts { .. })));
+}
+
+/// An answer wrong by a term, or by a number that is not a rounding of the
+/// right one, is never said to be rounded too far.
+#[test]
+fn answers_wrong_by_a_term_are_not_called_rounded() {
+    let rounded = |o: &Outcome| {
+        o.feedback
+            .iter()
+            .any(|f| matches!(f, Feedback::RoundedConstants { .. }))
+            || words(o, FeedbackPolicy::Full)
+                .iter()
+                .any(|l| l.contains("rounded too far") || l.contains("right to the digits"))
+    };
+    let undamped = "x'' + 4x = 0";
+    for answer in [
+        "cos(2t) + 1e-6 t^3",
+        "cos(2t) + 0.000001 t^3",
+        "cos(2.0t) + 0.000001 t^3",
+    ] {
+        let o = outcome(undamped, "1", "0", answer);
+        assert!(!o.correct && !rounded(&o), "{answer}: {o:#?}");
+    }
+    // Drifting answers whose decimals do not round the right values: a term
+    // (t·sin 2t) or a frequency (2.001 is no rounding of 2).
+    for answer in [
+        "cos(2t) + 0.0005 t sin(2t)",
+        "cos(2.0t) + 0.0005 t sin(2.0t)",
+        "cos(2.001t)",
+    ] {
+        let o = wrong(
+            undamped,
+            "1",
+            "0",
+            answer,
+            "it is off by more than rounding explains (no values the digits you typed stand for make it right): look for a frequency, a decay rate or a term that is slightly off, whose error grows with time",
+        );
+        assert!(o.feedback.iter().any(|f| matches!(f, Feedback::Drifts { .. })), "{answer}");
+        assert!(!rounded(&o), "{answer}: {o:#?}");
+        assert!(o.feedback.contains(&Feedback::SlightlyOff { checked: true }));
+    }
+}
+
+/// A value too large for a double is not called infinite: the feedback
+/// gives its size; a pole still is infinite.
+#[test]
+fn values_too_large_for_a_double_are_not_called_infinite() {
+    let o = wrong(
+        UNDAMPED,
+        "10",
+        "0",
+        "10*cos(t) + exp(t^3)",
+        "your answer is too large to evaluate (about ",
+    );
+    assert!(matches!(
+        o.feedback[0],
+        Feedback::Undefined {
+            nan: false,
+            too_large: Some(_),
+            ..
+        }
+    ));
+    let all: Vec<String> = words(&o, FeedbackPolicy::Full)
+        .into_iter()
+        .chain(o.checks.iter().map(|c| finding(c, FeedbackPolicy::Full)))
+        .collect();
+    assert!(
+        all.iter().all(|l| !l.contains("infinite") && !l.contains("inf ") && !l.ends_with("inf")),
+        "{all:#?}"
+    );
+    assert!(
+        all.iter().any(|l| l.contains("relative residual too large to evaluate, or undefined")),
+        "{all:#?}"
+    );
+    let o = wrong(UNDER, "10", "0", "1/(t-1)", "your answer is infinite at t = 1");
+    assert!(matches!(
+        o.feedback[0],
+        Feedback::Undefined {
+            too_large: None,
+            ..
+        }
+    ));
+}

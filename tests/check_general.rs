@@ -3,6 +3,7 @@
 
 use oscillate::check::general::check_general;
 use oscillate::check::{Feedback, FeedbackPolicy};
+use oscillate::ode::Regime;
 use oscillate::render::prose::feedback::lines;
 use oscillate::render::text::markup;
 
@@ -41,7 +42,17 @@ fn right_general_solutions() {
 fn wrong_general_solutions_say_why() {
     let o = general("x'' + 4x' + 4x = 0", "C1 e^(-2t) + C2 e^(-2t)");
     assert!(!o.correct);
-    assert_eq!(o.feedback, [Feedback::DependentTerms]);
+    assert!(
+        matches!(
+            o.feedback.as_slice(),
+            [Feedback::DependentTerms {
+                regime: Some(Regime::CriticallyDamped),
+                ..
+            }]
+        ),
+        "{:?}",
+        o.feedback
+    );
     let o = general("x'' + 4x = 0", "A cos(2t)");
     assert!(!o.correct);
     assert!(o.feedback.contains(&Feedback::TooFewConstants {
@@ -240,4 +251,103 @@ fn formulas_off_by_a_constant_factor_say_so() {
     let o = f.check("-2*pi/sqrt(k/m - c^2/(4*m^2))");
     assert!(first(&o).contains("the sign is wrong"), "{:?}", o.feedback);
     assert!(f.check("2 pi / sqrt(k/m - c^2/(4m^2))").correct);
+}
+
+/// The feedback lines of `o` under `policy`, joined.
+fn said(o: &oscillate::check::Outcome, policy: FeedbackPolicy) -> String {
+    lines(&o.feedback, o.correct, policy)
+        .iter()
+        .map(markup)
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// A term that does not solve the equation loses the rank as well
+/// (t²e^(−t) and its derivative are 0 at t = 0), but its terms are not
+/// multiples of one another: the feedback names the term that fails, and
+/// says nothing of dependence.
+#[test]
+fn a_term_that_is_no_solution_is_named_and_not_called_dependent() {
+    let o = general("x'' + 2x' + x = 0", "C1 e^(-t) + C2 t^2 e^(-t)");
+    assert!(!o.correct);
+    assert!(o.checks.iter().any(|c| c.kind.name() == "ode" && !c.passed));
+    assert!(o.checks.iter().any(|c| c.kind.name() == "general" && !c.passed));
+    assert!(
+        o.feedback.contains(&Feedback::FailingTerm {
+            constant: "C2".to_string(),
+            term: Some("C2*t^2*exp(-t)".to_string()),
+        }),
+        "{:?}",
+        o.feedback
+    );
+    assert!(!o
+        .feedback
+        .iter()
+        .any(|f| matches!(f, Feedback::DependentTerms { .. })));
+    for policy in [FeedbackPolicy::Hint, FeedbackPolicy::Full] {
+        let text = said(&o, policy);
+        assert!(
+            text.contains(
+                "the term `C2*t^2*exp(-t)` does not solve the equation on its own (with the other constants 0): every term of a general solution must"
+            ),
+            "{text}"
+        );
+        assert!(!text.contains("not independent") && !text.contains("multiple"), "{text}");
+        assert!(!text.contains("double root"), "{text}");
+    }
+    // A term inside a product is named by its constant.
+    let o = general("x'' + 2x' + x = 0", "(C1 + C2 t^2) e^(-t)");
+    assert!(said(&o, FeedbackPolicy::Hint)
+        .contains("with the other constants 0, the part with C2 does not solve the equation"));
+    // When every term fails, the line that the answer is no solution says it.
+    let o = general("x'' + 2x' + x = 0", "C1 e^(t) + C2 e^(2t)");
+    assert!(!o
+        .feedback
+        .iter()
+        .any(|f| matches!(f, Feedback::FailingTerm { .. })));
+}
+
+/// Terms that are multiples of one another are told the independent pair of
+/// the equation's own regime: in the section's letters under `hint`, with
+/// the numbers under `full`.
+#[test]
+fn dependent_terms_are_told_the_pair_of_their_regime() {
+    let lead = "your terms are multiples of one another, so the constants do not reach every initial state x(0), x'(0): a general solution is a combination of two independent solutions; ";
+    for (equation, answer, hint, full) in [
+        (
+            "x'' + 4x = 0",
+            "A cos(2t) + B cos(-2t)",
+            "for the roots ±ia use C1·cos(at) + C2·sin(at), a cosine and a sine of the same frequency",
+            " (here a = 2)",
+        ),
+        (
+            "x'' + 2x' + 5x = 0",
+            "C1 e^(-t) cos(2t) + C2 e^(-t) cos(2t)",
+            "for the roots −b ± iα use e^(−bt)·(C1·cos(αt) + C2·sin(αt)), a cosine and a sine of the same frequency with the same decay",
+            " (here b = 1, α = 2)",
+        ),
+        (
+            "x'' + 3x' + 2x = 0",
+            "C1 e^(-t) + C2 e^(-t)",
+            "for the two real roots s1 and s2 use C1·e^(s1·t) + C2·e^(s2·t), two different exponentials",
+            " (here s1 = -2, s2 = -1)",
+        ),
+        (
+            "x'' + 4x' + 4x = 0",
+            "C1 e^(-2t) + C2 e^(-2t)",
+            "for the double root s use C1·e^(st) + C2·t·e^(st), the exponential and t times it",
+            " (here s = -2)",
+        ),
+    ] {
+        let o = general(equation, answer);
+        assert!(!o.correct, "{equation}: {answer}");
+        let (h, f) = (said(&o, FeedbackPolicy::Hint), said(&o, FeedbackPolicy::Full));
+        assert_eq!(h, format!("{lead}{hint}"), "{equation}: {answer}");
+        assert_eq!(f, format!("{lead}{hint}{full}"), "{equation}: {answer}");
+        // The old advice, a double root whatever the roots, is gone.
+        if !equation.contains("4x' + 4x") {
+            assert!(!h.contains("double root") && !f.contains("double root"), "{f}");
+        }
+        assert!(!h.contains("not independent"), "{h}");
+    }
 }

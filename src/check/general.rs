@@ -311,9 +311,6 @@ impl PreparedGeneral {
         // equation (`t²e^(−t)` of `C1 e^(−t) + C2 t² e^(−t)`), which the
         // feedback names.
         let mut failing_alone: Vec<usize> = Vec::new();
-        // Whether a residual was NaN, or ±∞, somewhere: the finding says
-        // "undefined" only when no residual was too large.
-        let (mut undefined, mut too_large) = (false, false);
         for draw in 0..DRAWS + constants.len() {
             let alone = draw.checked_sub(DRAWS);
             for (i, slot) in args.iter_mut().take(variables.len()).skip(1).enumerate() {
@@ -358,8 +355,6 @@ impl PreparedGeneral {
                 // loop below still stops at the first value it cannot judge.
                 if !residual.is_finite() {
                     largest = f64::INFINITY;
-                    undefined |= residual.is_nan();
-                    too_large |= residual.is_infinite();
                     continue;
                 }
                 size = size.max((m * a).abs() + (c * b).abs() + (k * cc).abs());
@@ -392,11 +387,7 @@ impl PreparedGeneral {
             kind: CheckKind::Equation,
             passed: ode_ok,
             finding: Finding::Residual {
-                relative: if worst == f64::INFINITY && undefined && !too_large {
-                    f64::NAN
-                } else {
-                    worst
-                },
+                relative: worst,
                 at: None,
                 general: true,
             },

@@ -350,14 +350,9 @@ impl PreparedFunction {
                         let [y, yd, ydd] = at(t);
                         let residual = m * ydd + c * yd + k * y;
                         let terms = (m * ydd).abs() + (c * yd).abs() + (k * y).abs();
-                        // The first residual that is no finite number is the
-                        // worst, kept as it is (NaN: undefined; ∞: too large
-                        // to evaluate), so the finding says which.
                         if !residual.is_finite() {
-                            if worst.is_finite() {
-                                worst = residual.abs();
-                                worst_t = t;
-                            }
+                            worst = f64::INFINITY;
+                            worst_t = t;
                             continue;
                         }
                         size = size.max(terms);

@@ -762,21 +762,33 @@ pub fn finding(c: &Check, policy: FeedbackPolicy) -> String {
             relative,
             at,
             general,
-        } => match (general, at) {
-            (true, _) => format!(
-                "largest relative residual of m·x'' + c·x' + k·x: {}",
-                error_size(*relative)
-            ),
-            (false, None) => format!(
-                "m·x'' + c·x' + k·x ≈ 0 (largest relative residual {})",
-                error_size(*relative)
-            ),
-            (false, Some(t)) => format!(
-                "m·x'' + c·x' + k·x is not 0: relative residual {} at t = {}",
-                short(*relative),
-                short(*t)
-            ),
-        },
+        } => {
+            // A residual that is no finite number (the checks keep it as ∞)
+            // may be an overflow of the doubles (`e^(t³)`: ∞ − ∞ is NaN) as
+            // well as a pole: neither word alone would be true.
+            let size = |v: f64, small: fn(f64) -> String| {
+                if v.is_finite() {
+                    small(v)
+                } else {
+                    "too large to evaluate, or undefined".to_string()
+                }
+            };
+            match (general, at) {
+                (true, _) => format!(
+                    "largest relative residual of m·x'' + c·x' + k·x: {}",
+                    size(*relative, error_size)
+                ),
+                (false, None) => format!(
+                    "m·x'' + c·x' + k·x ≈ 0 (largest relative residual {})",
+                    size(*relative, error_size)
+                ),
+                (false, Some(t)) => format!(
+                    "m·x'' + c·x' + k·x is not 0: relative residual {} at t = {}",
+                    size(*relative, short),
+                    short(*t)
+                ),
+            }
+        }
         Finding::Agrees { points, error } => format!(
             "agrees with the solution at {points} points to {}",
             error_size(*error)
