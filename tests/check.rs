@@ -1021,9 +1021,24 @@ fn constants_right_to_their_digits_are_told_to_keep_more() {
         "5*pi/180",
         "0",
         "0.0873*cos(2.919*t)",
-        "your numbers are right to the digits you typed, but 3 significant digits are too few for this question's tolerance: keep at least 5 in each",
+        "your numbers are right to the digits you typed, but 3 significant digits are too few for this question's tolerance: keep at least ",
     );
     assert!(o.feedback.iter().any(|f| matches!(f, Feedback::Drifts { .. })));
+    // The digits it asks for pass at the student's points: 0.08727 and
+    // 2.919 to four, or 0.087266 and 2.9192 to five.
+    let Some(Feedback::RoundedConstants {
+        needed: Some(needed),
+        ..
+    }) = o.feedback.last()
+    else {
+        panic!("{:#?}", o.feedback)
+    };
+    let kept = match needed {
+        4 => "0.08727*cos(2.919*t)",
+        5 => "0.087266*cos(2.9192*t)",
+        n => panic!("{n} digits"),
+    };
+    right("x'' + (9.8/1.15)*x = 0", "5*pi/180", "0", kept);
 }
 
 /// An answer wrong by a term, or by a number that is not a rounding of the
