@@ -989,7 +989,10 @@ fn constants_right_to_their_digits_are_told_to_keep_more() {
             Some("your numbers are right to the digits you typed, but 3 significant digits are too few for this question's tolerance: keep at least 4 in each (and round only at the end), or write exact values (fractions, square roots, pi)"),
             "{said:#?}"
         );
-        assert!(!said.iter().any(|l| l.contains("fix the constants")), "{said:#?}");
+        assert!(
+            !said.iter().any(|l| l.contains("fix the constants")),
+            "{said:#?}"
+        );
     }
     // Four digits are enough, as the feedback says.
     right(equation, "1/3", "1/7", "0.8095 e^(-t) - 0.4762 e^(-2t)");
@@ -1023,7 +1026,10 @@ fn constants_right_to_their_digits_are_told_to_keep_more() {
         "0.0873*cos(2.919*t)",
         "your numbers are right to the digits you typed, but 3 significant digits are too few for this question's tolerance: keep at least ",
     );
-    assert!(o.feedback.iter().any(|f| matches!(f, Feedback::Drifts { .. })));
+    assert!(o
+        .feedback
+        .iter()
+        .any(|f| matches!(f, Feedback::Drifts { .. })));
     // The digits it asks for pass at the student's points: 0.08727 and
     // 2.919 to four, or 0.087266 and 2.9192 to five.
     let Some(Feedback::RoundedConstants {
@@ -1076,9 +1082,16 @@ fn answers_wrong_by_a_term_are_not_called_rounded() {
             answer,
             "it is off by more than rounding explains (no values the digits you typed stand for make it right): look for a frequency, a decay rate or a term that is slightly off, whose error grows with time",
         );
-        assert!(o.feedback.iter().any(|f| matches!(f, Feedback::Drifts { .. })), "{answer}");
+        assert!(
+            o.feedback
+                .iter()
+                .any(|f| matches!(f, Feedback::Drifts { .. })),
+            "{answer}"
+        );
         assert!(!rounded(&o), "{answer}: {o:#?}");
-        assert!(o.feedback.contains(&Feedback::SlightlyOff { checked: true }));
+        assert!(o
+            .feedback
+            .contains(&Feedback::SlightlyOff { checked: true }));
     }
 }
 
@@ -1106,14 +1119,22 @@ fn values_too_large_for_a_double_are_not_called_infinite() {
         .chain(o.checks.iter().map(|c| finding(c, FeedbackPolicy::Full)))
         .collect();
     assert!(
-        all.iter().all(|l| !l.contains("infinite") && !l.contains("inf ") && !l.ends_with("inf")),
+        all.iter()
+            .all(|l| !l.contains("infinite") && !l.contains("inf ") && !l.ends_with("inf")),
         "{all:#?}"
     );
     assert!(
-        all.iter().any(|l| l.contains("relative residual too large to evaluate, or undefined")),
+        all.iter()
+            .any(|l| l.contains("relative residual too large to evaluate, or undefined")),
         "{all:#?}"
     );
-    let o = wrong(UNDER, "10", "0", "1/(t-1)", "your answer is infinite at t = 1");
+    let o = wrong(
+        UNDER,
+        "10",
+        "0",
+        "1/(t-1)",
+        "your answer is infinite at t = 1",
+    );
     assert!(matches!(
         o.feedback[0],
         Feedback::Undefined {
@@ -1121,4 +1142,33 @@ fn values_too_large_for_a_double_are_not_called_infinite() {
             ..
         }
     ));
+}
+
+/// `oscillate check` says the same for the brief's rounded answer, under
+/// both policies that name mistakes.
+#[test]
+fn the_command_tells_rounded_constants_to_keep_more_digits() {
+    for policy in ["hint", "full"] {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_oscillate"))
+            .args([
+                "check",
+                "x'' + 3x' + 2x = 0",
+                "--x0",
+                "1/3",
+                "--v0",
+                "1/7",
+                "--answer",
+                "0.810 e^(-t) - 0.476 e^(-2t)",
+                "--feedback",
+                policy,
+            ])
+            .output()
+            .unwrap();
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            text.contains("  - your numbers are right to the digits you typed, but 3 significant digits are too few for this question's tolerance: keep at least 4 in each (and round only at the end), or write exact values (fractions, square roots, pi)\n"),
+            "{policy}: {text}"
+        );
+        assert!(!text.contains("fix the constants"), "{policy}: {text}");
+    }
 }

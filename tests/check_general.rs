@@ -271,7 +271,10 @@ fn a_term_that_is_no_solution_is_named_and_not_called_dependent() {
     let o = general("x'' + 2x' + x = 0", "C1 e^(-t) + C2 t^2 e^(-t)");
     assert!(!o.correct);
     assert!(o.checks.iter().any(|c| c.kind.name() == "ode" && !c.passed));
-    assert!(o.checks.iter().any(|c| c.kind.name() == "general" && !c.passed));
+    assert!(o
+        .checks
+        .iter()
+        .any(|c| c.kind.name() == "general" && !c.passed));
     assert!(
         o.feedback.contains(&Feedback::FailingTerm {
             constant: "C2".to_string(),
@@ -292,7 +295,10 @@ fn a_term_that_is_no_solution_is_named_and_not_called_dependent() {
             ),
             "{text}"
         );
-        assert!(!text.contains("not independent") && !text.contains("multiple"), "{text}");
+        assert!(
+            !text.contains("not independent") && !text.contains("multiple"),
+            "{text}"
+        );
         assert!(!text.contains("double root"), "{text}");
     }
     // A term inside a product is named by its constant.

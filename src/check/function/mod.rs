@@ -14,7 +14,8 @@
 //! The stages, one file each: `prepare.rs` solves and compiles the reference
 //! (once per part), `shapes.rs` derives and compiles a template (once per
 //! shape), this file reads an answer (once per text), and `verdict.rs`
-//! compares it at a student's points and explains a mismatch.
+//! compares it at a student's points and explains a mismatch, asking
+//! `rounding.rs` whether the decimals typed explain it.
 
 mod prepare;
 mod rounding;

@@ -17,6 +17,8 @@
 //! explains it.
 
 use super::{Draw, PreparedAnswer};
+use crate::check::number::{round_significant, significant_digits};
+use crate::check::Feedback;
 use crate::symbolic::compile::{Program, Scratch};
 
 /// At most this many decimals are moved in the search: each costs two
@@ -48,6 +50,16 @@ pub(super) struct RightToItsDigits {
     /// The fewest significant digits (of every such decimal) that pass,
     /// when 15 or fewer do.
     pub needed: Option<usize>,
+}
+
+impl RightToItsDigits {
+    /// What the student is told.
+    pub(super) fn feedback(self) -> Feedback {
+        Feedback::RoundedConstants {
+            digits: self.digits,
+            needed: self.needed,
+        }
+    }
 }
 
 /// The significant digits of each slot of an answer typed as `text` with
@@ -117,10 +129,7 @@ fn decimals(text: &str) -> Vec<(f64, u8)> {
         if !point {
             continue;
         }
-        if let (Ok(value), Some(digits)) = (
-            literal.parse::<f64>(),
-            crate::check::number::significant_digits(literal),
-        ) {
+        if let (Ok(value), Some(digits)) = (literal.parse::<f64>(), significant_digits(literal)) {
             if value.is_finite() && value != 0.0 {
                 out.push((value, digits.min(u8::MAX as usize) as u8));
             }
@@ -227,11 +236,6 @@ fn right_to_its_digits(
     Some(RightToItsDigits { digits, needed })
 }
 
-/// `v` rounded to `digits` significant digits.
-fn round_significant(v: f64, digits: usize) -> f64 {
-    crate::check::number::round_significant(v, digits)
-}
-
 /// The answer with other numbers in its slots, against one draw.
 struct Judge<'a> {
     motion: &'a Program,
@@ -322,10 +326,12 @@ fn least_squares(columns: &[Vec<f64>], r: &[f64]) -> Option<Vec<f64>> {
             return None;
         }
         a.swap(col, pivot);
-        for row in col + 1..n {
-            let f = a[row][col] / a[col][col];
-            for j in col..=n {
-                a[row][j] -= f * a[col][j];
+        let (upper, lower) = a.split_at_mut(col + 1);
+        let pivot_row = &upper[col];
+        for row in lower.iter_mut() {
+            let f = row[col] / pivot_row[col];
+            for (x, p) in row.iter_mut().zip(pivot_row).skip(col) {
+                *x -= f * p;
             }
         }
     }

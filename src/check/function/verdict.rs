@@ -11,7 +11,7 @@
 //! solves the equation without being trivial (see [`score`]); the rules are
 //! in exercises/README.md.
 
-use super::rounding::{explained_by_digits, Digits};
+use super::rounding::{explained_by_digits, Digits, RightToItsDigits};
 use super::{AnswerFacts, Draw, PreparedAnswer, PreparedFunction, POINTS};
 use crate::check::feedback::{Check, CheckKind, Compared, Feedback, Finding, Secret, Values};
 use crate::check::points::sample_times;
@@ -171,12 +171,7 @@ impl PreparedFunction {
             };
             match diagnosis {
                 Some(_) if rounded_factor.is_some() => {
-                    if let Some(right) = rounded_factor {
-                        feedback.push(Feedback::RoundedConstants {
-                            digits: right.digits,
-                            needed: right.needed,
-                        });
-                    }
+                    feedback.extend(rounded_factor.map(RightToItsDigits::feedback));
                 }
                 Some(mistake) => feedback.push(Feedback::Mistake {
                     mistake,
@@ -204,10 +199,7 @@ impl PreparedFunction {
                         values: drawn,
                     });
                     feedback.push(match digits() {
-                        Digits::Explain(right) => Feedback::RoundedConstants {
-                            digits: right.digits,
-                            needed: right.needed,
-                        },
+                        Digits::Explain(right) => right.feedback(),
                         Digits::DoNotExplain => Feedback::SlightlyOff { checked: true },
                         Digits::Unchecked => Feedback::SlightlyOff { checked: false },
                     });
@@ -231,10 +223,7 @@ impl PreparedFunction {
                         // Right constants rounded too far are no constants
                         // to fix from the initial values.
                         feedback.push(match digits() {
-                            Digits::Explain(right) => Feedback::RoundedConstants {
-                                digits: right.digits,
-                                needed: right.needed,
-                            },
+                            Digits::Explain(right) => right.feedback(),
                             _ => Feedback::FixConstants,
                         });
                     } else if !ode_ok && x0_ok && v0_ok && draw.ode.is_some() {
