@@ -197,19 +197,50 @@ fn right_to_its_digits(
         }
         numbers
     };
+    // The columns of the misfit's Jacobian at `u`, per half unit of each
+    // decimal (central differences).
+    let jacobian = |judge: &mut Judge, u: &[f64]| -> Option<Vec<Vec<f64>>> {
+        (0..free.len())
+            .map(|k| {
+                let mut up = u.to_vec();
+                let mut down = u.to_vec();
+                up[k] += 0.5;
+                down[k] -= 0.5;
+                let (hi, lo) = (judge.misfit(&at(&up))?, judge.misfit(&at(&down))?);
+                Some(hi.iter().zip(&lo).map(|(a, b)| a - b).collect())
+            })
+            .collect()
+    };
+    // First, cheaply, whether the largest miss is within reach at all: at
+    // t = 0 and at the worst point, what moving every decimal within its
+    // bounds can change (twice the linear estimate, for the curvature) must
+    // cover the miss beyond the tolerance. Most wrong answers (a sine for a
+    // cosine, a factor of 0.2, a missing term) stop here.
+    let r = judge.misfit(&answer.numbers)?;
+    let worst = (2..r.len()).max_by(|&a, &b| r[a].abs().total_cmp(&r[b].abs()));
+    let k = worst.map_or(0, |w| w - 2);
+    let mut near = Judge {
+        times: times.get(k..=k).unwrap_or(&[]),
+        reference: reference.get(k..=k).unwrap_or(&[]),
+        scratch: motion.new_stack(),
+        args: Vec::new(),
+        ..judge
+    };
+    let (r_near, columns) = (
+        near.misfit(&answer.numbers)?,
+        jacobian(&mut near, &vec![0.0; free.len()])?,
+    );
+    for (row, miss) in r_near.iter().enumerate() {
+        let reach: f64 = columns.iter().map(|c| c[row].abs()).sum();
+        if miss.abs() > tolerance + 2.0 * reach {
+            return None;
+        }
+    }
     // Gauss–Newton in units of each decimal's half unit, kept in [−1, 1].
     let mut u = vec![0.0; free.len()];
     for _ in 0..STEPS {
         let r = judge.misfit(&at(&u))?;
-        let mut columns = Vec::with_capacity(free.len());
-        for k in 0..free.len() {
-            let mut up = u.clone();
-            let mut down = u.clone();
-            up[k] += 0.5;
-            down[k] -= 0.5;
-            let (hi, lo) = (judge.misfit(&at(&up))?, judge.misfit(&at(&down))?);
-            columns.push(hi.iter().zip(&lo).map(|(a, b)| a - b).collect::<Vec<f64>>());
-        }
+        let columns = jacobian(&mut judge, &u)?;
         let step = least_squares(&columns, &r)?;
         let mut moved = false;
         for (ui, si) in u.iter_mut().zip(&step) {
