@@ -14,9 +14,11 @@
 //! The stages, one file each: `prepare.rs` solves and compiles the reference
 //! (once per part), `shapes.rs` derives and compiles a template (once per
 //! shape), this file reads an answer (once per text), and `verdict.rs`
-//! compares it at a student's points and explains a mismatch.
+//! compares it at a student's points and explains a mismatch, asking
+//! `rounding.rs` whether the decimals typed explain it.
 
 mod prepare;
+mod rounding;
 pub(crate) mod shapes;
 mod sizes;
 mod verdict;
@@ -160,6 +162,9 @@ pub struct PreparedAnswer {
     /// answer's own numbers for its slots.
     programs: Arc<Programs>,
     numbers: Vec<f64>,
+    /// The significant digits of each slot typed as a decimal with a point,
+    /// 0 for an exact one; empty when none is (see `rounding.rs`).
+    digits: Vec<u8>,
     /// x'(0) and the ODE residual for each draw: properties of the answer
     /// alone (not of a student's points), so they are computed once, when
     /// the answer is read.
@@ -192,6 +197,7 @@ impl PreparedAnswer {
             + self.programs.value.heap_bytes()
             + self.programs.motion.heap_bytes()
             + self.numbers.capacity() * size_of::<f64>()
+            + self.digits.capacity()
             + self.facts.capacity() * size_of::<AnswerFacts>()
             + self.warnings.capacity() * size_of::<Warning>()
     }
@@ -310,9 +316,11 @@ impl PreparedFunction {
             .charge(evaluations)
             .map_err(|_| refused(budget.exhausted(Stage::Evaluating)))?;
         let facts = self.facts(&compiled.motion, &template.numbers);
+        let digits = rounding::slot_digits(text, &template.numbers);
         Ok(PreparedAnswer {
             interpreted,
             numbers: template.numbers,
+            digits,
             programs: compiled,
             facts,
             warnings: reading.warnings,
