@@ -314,8 +314,11 @@ fn a_term_that_is_no_solution_is_named_and_not_called_dependent() {
 }
 
 /// Terms that are multiples of one another are told the independent pair of
-/// the equation's own regime: in the section's letters under `hint`, with
-/// the numbers under `full`.
+/// the equation's own regime, with its numbers, under `full`; under `hint`
+/// the three pairs side by side, which does not give the regime away.
+/// What `hint` says of dependent terms, whatever the regime.
+const HINT_PAIRS: &str = "the pair depends on the roots of s² + 2bs + a² = 0: C1·e^(s1·t) + C2·e^(s2·t) for two real roots, C1·e^(st) + C2·t·e^(st) for a double root, e^(−bt)·(C1·cos(αt) + C2·sin(αt)) for complex roots −b ± iα (a cosine and a sine of the same frequency)";
+
 #[test]
 fn dependent_terms_are_told_the_pair_of_their_regime() {
     let lead = "your terms are multiples of one another, so the constants do not reach every initial state x(0), x'(0): a general solution is a combination of two independent solutions; ";
@@ -348,11 +351,11 @@ fn dependent_terms_are_told_the_pair_of_their_regime() {
         let o = general(equation, answer);
         assert!(!o.correct, "{equation}: {answer}");
         let (h, f) = (said(&o, FeedbackPolicy::Hint), said(&o, FeedbackPolicy::Full));
-        assert_eq!(h, format!("{lead}{hint}"), "{equation}: {answer}");
+        assert_eq!(h, format!("{lead}{HINT_PAIRS}"), "{equation}: {answer}");
         assert_eq!(f, format!("{lead}{hint}{full}"), "{equation}: {answer}");
         // The old advice, a double root whatever the roots, is gone.
         if !equation.contains("4x' + 4x") {
-            assert!(!h.contains("double root") && !f.contains("double root"), "{f}");
+            assert!(!f.contains("double root"), "{f}");
         }
         assert!(!h.contains("not independent"), "{h}");
     }

@@ -574,10 +574,16 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
 
 /// The terms of a general solution that solves the equation but whose
 /// constants do not reach every initial state: they are multiples of one
-/// another. The independent pair named is the one of the equation's roots
-/// (in the section's letters; with the numbers under `full`).
+/// another. Under `full` the independent pair named is the one of the
+/// equation's roots, with its numbers. Under `hint` the three pairs are
+/// listed side by side: naming the one that fits would tell the student the
+/// regime, which a regime part of the same exercise asks for.
 fn dependent_terms(regime: Option<Regime>, roots: &Secret<Vec<(f64, f64)>>, full: bool) -> String {
     let mut text = "your terms are multiples of one another, so the constants do not reach every initial state x(0), x'(0): a general solution is a combination of two independent solutions".to_string();
+    if !full {
+        text.push_str("; the pair depends on the roots of s² + 2bs + a² = 0: C1·e^(s1·t) + C2·e^(s2·t) for two real roots, C1·e^(st) + C2·t·e^(st) for a double root, e^(−bt)·(C1·cos(αt) + C2·sin(αt)) for complex roots −b ± iα (a cosine and a sine of the same frequency)");
+        return text;
+    }
     let roots = &roots.0;
     let here = |values: String| {
         if full {
