@@ -153,20 +153,18 @@ impl SolvedInLetters {
             params.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
         let (x0, v0) = initial.unzip();
         let solution = solve_text(equation, x0, v0, &params).ok()?;
-        let mut cases: Vec<(Regime, Expr)> = match (initial, &solution.regime) {
+        let cases: Vec<(Regime, Expr)> = match (initial, &solution.regime) {
             (None, _) => Vec::new(),
             (Some(_), Some(regime)) => vec![(*regime, solution.particular.clone()?)],
+            // The case of damping 0 (the section's c = 0) is left out: a
+            // drawn letter is positive, never 0.
             (Some(_), None) => solution
                 .cases
                 .iter()
+                .filter(|case| !case.damping_zero)
                 .map(|case| Some((case.regime, case.particular.clone()?)))
                 .collect::<Option<_>>()?,
         };
-        // The undamped case of symbolic damping is c = 0, which a positive c
-        // never is.
-        if solution.regime.is_none() {
-            cases.retain(|(regime, _)| *regime != Regime::Undamped);
-        }
         let form = &solution.form;
         let q = &solution.q;
         let given = |e: &Option<Expr>| match initial {

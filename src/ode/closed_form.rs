@@ -22,14 +22,13 @@
 use super::linear::LinearForm;
 use super::model::{
     simplified_exact_atan, simplified_term_given, tidy_assuming, tidy_checked, tidy_checked_given,
-    value, AmplitudePhase, Case, Quantities, Rewrite, RewriteReason, Root,
+    value, AmplitudePhase, Case, Motion, Quantities, Rewrite, RewriteReason, Root,
 };
 use super::regime::{has_decimal, Regime};
 use crate::symbolic::formula::{Formula, Rel};
 use crate::symbolic::number::Number;
 use crate::symbolic::simplify::{
-    simplify_assuming, simplify_given, simplify_with_reason, split_coefficient, Assumptions,
-    StopReason,
+    is_positive, simplify_assuming, simplify_given, simplify_with_reason, Assumptions, StopReason,
 };
 use crate::symbolic::{Expr, Func};
 use num_complex::Complex64;
@@ -497,7 +496,10 @@ impl Parts<'_> {
                 ),
             ])
         };
-        if self.letters.is_some() {
+        // The stable slow root is −b + γ written without cancellation for
+        // b > 0; for b < 0 (growth) that root is the large one, and for
+        // a² = 0 it is the exact 0: the textbook form then.
+        if self.letters.is_some() && is_positive(self.asm, b) && !self.q.a2.is_zero() {
             return ClosedForm {
                 general,
                 particular: Some(with_slow_root()),
@@ -613,65 +615,55 @@ impl Parts<'_> {
     }
 
     /// The regimes of symbolic coefficients, each with its condition in the
-    /// equation's letters (c² against 4mk with common factors cancelled), and
-    /// `c = 0` as its own case when the damping is a symbol, so that no two
-    /// cases overlap (underdamped is then 0 < c² < 4mk).
-    pub(super) fn cases(&self) -> Vec<Case> {
+    /// equation's letters (c² against 4mk with common factors cancelled)
+    /// and the motion it gives: a damping regime, or for damping of
+    /// negative sign (`growing`) exponential growth and a growing
+    /// oscillation. When the damping letter may be 0 (`zero_case`), c = 0
+    /// is a case of its own (built by the caller), so that no two cases
+    /// overlap: underdamped is then 0 < c² < 4mk.
+    pub(super) fn oscillator_cases(&self, growing: bool, zero_case: bool) -> Vec<Case> {
         let (lhs, rhs) = self.q.sides.clone();
-        let damping_symbolic = !self.form.c.is_constant();
         let condition = |rel: Rel| Formula::rel(lhs.clone(), rel, rhs.clone());
-        let mut cases = Vec::new();
-        for (regime, cond) in [
+        [
             (Regime::Overdamped, condition(Rel::Gt)),
             (Regime::CriticallyDamped, equality(&lhs, &rhs)),
             (
                 Regime::Underdamped,
-                if damping_symbolic {
+                if zero_case {
                     Formula::rel(Expr::int(0), Rel::Lt, lhs.clone()).then(Rel::Lt, rhs.clone())
                 } else {
                     condition(Rel::Lt)
                 },
             ),
-        ] {
-            let frequency = match regime {
-                Regime::CriticallyDamped => None,
-                Regime::Overdamped => Some(self.frequency(false)),
-                _ => Some(self.frequency(true)),
+        ]
+        .into_iter()
+        .map(|(regime, condition)| {
+            let motion = match (growing, regime) {
+                (false, _) => Motion::Damped(regime),
+                (true, Regime::Underdamped) => Motion::GrowingOscillation,
+                (true, _) => Motion::ExponentialGrowth,
             };
-            let closed = self.closed_form(regime, frequency.as_ref());
-            cases.push(Case {
-                condition: cond,
-                regime,
-                general: closed.general,
-                particular: closed.particular,
-            });
+            self.case(condition, regime, motion)
+        })
+        .collect()
+    }
+
+    /// One case: the closed form of `regime` under `condition`.
+    pub(super) fn case(&self, condition: Formula, regime: Regime, motion: Motion) -> Case {
+        let frequency = match regime {
+            Regime::CriticallyDamped => None,
+            Regime::Overdamped => Some(self.frequency(false)),
+            Regime::Underdamped | Regime::Undamped => Some(self.frequency(true)),
+        };
+        let closed = self.closed_form(regime, frequency.as_ref());
+        Case {
+            condition,
+            regime,
+            motion,
+            damping_zero: false,
+            general: closed.general,
+            particular: closed.particular,
         }
-        if damping_symbolic {
-            let undamped_q = Quantities {
-                two_b: Expr::int(0),
-                b: Expr::int(0),
-                b_squared: Expr::int(0),
-                discriminant: self.tidy(&Expr::neg(self.q.a2.clone())),
-                ..self.q.clone()
-            };
-            let undamped = Parts {
-                q: &undamped_q,
-                letters: None,
-                shared: Shared::default(),
-                ..*self
-            };
-            let alpha = undamped.frequency(true);
-            let closed = undamped.closed_form(Regime::Undamped, Some(&alpha));
-            // c = 0, without a numeric factor: `b = 0` for c = 2b.
-            let (_, damping) = split_coefficient(&self.form.c);
-            cases.push(Case {
-                condition: Formula::eq(damping, Expr::int(0)),
-                regime: Regime::Undamped,
-                general: closed.general,
-                particular: closed.particular,
-            });
-        }
-        cases
     }
 }
 

@@ -32,6 +32,11 @@ pub struct LinearForm {
     /// Nonlinear terms replaced by their linear Taylor term, as
     /// (original term, linear coefficient).
     pub linearised: Vec<(Expr, Expr)>,
+    /// Whether the equation was multiplied by −1 so that m is positive, as
+    /// the section's mass is: the x'' term as typed had a negative
+    /// coefficient on its own side (`-m x'' - c x' - k x = 0`). Moving a
+    /// term across `=` (`0 = x'' + x`, `k x = -m x''`) is no negation.
+    pub negated: bool,
 }
 
 #[derive(Default)]
@@ -228,12 +233,17 @@ fn read_form(equation: &Equation, flipped: bool) -> Result<LinearForm, OdeError>
             });
         }
     }
+    // Read the other way round, the sides were swapped; the equation was
+    // negated only if the side that is now the right one holds the x''
+    // term as typed (it had a negative coefficient there).
+    let negated = flipped && highest_order(&equation.rhs) == 2;
     Ok(LinearForm {
         dependent,
         m,
         c,
         k,
         linearised,
+        negated,
     })
 }
 

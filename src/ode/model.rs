@@ -208,8 +208,16 @@ pub struct Case {
     /// The condition, in the equation's own letters (`c² > 4km`, or the
     /// section's `b² > a²` when typed in its letters).
     pub condition: Formula,
-    /// The regime under it.
+    /// The form of the roots under it, named by the regime it gives a
+    /// damped oscillator (complex pair, double, distinct real).
     pub regime: Regime,
+    /// What the motion is under it: a damping regime for a damped
+    /// oscillator, else growth, divergence, coming to rest or uniform
+    /// motion. Renderers print a case's name from this.
+    pub motion: Motion,
+    /// Whether this is the case of a damping letter equal to 0 (the
+    /// section's c = 0), the one value a letter other than positive takes.
+    pub damping_zero: bool,
     /// The general solution in this case.
     pub general: Expr,
     /// The particular solution, when both initial values are given.
@@ -341,6 +349,9 @@ pub struct Solution {
     pub x0: Option<Expr>,
     /// x'(0), as given (tidied).
     pub v0: Option<Expr>,
+    /// The values substituted for letters (`--param`), by name: the steps
+    /// keep the section's letters apart from these names too.
+    pub params: BTreeMap<String, Expr>,
 }
 
 impl Solution {

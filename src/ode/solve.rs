@@ -12,7 +12,10 @@ use super::model::{tidy_assuming, value, Motion, Note, Quantities, Rewrite, Rewr
 use super::regime::{decide, Decision, Regime};
 use super::OdeError;
 use crate::symbolic::budget::{gate, ANSWER_LIMITS};
-use crate::symbolic::simplify::{simplify, Assumptions};
+use crate::symbolic::formula::{Formula, Rel};
+use crate::symbolic::simplify::{
+    defined_everywhere, is_positive, simplify, split_coefficient, Assumptions,
+};
 use crate::symbolic::Expr;
 use crate::syntax::Equation;
 use std::cmp::Ordering;
@@ -63,16 +66,52 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         rhs: substituted(&equation.rhs),
         dependent: equation.dependent.clone(),
     };
-    let form = linear_form(&equation)?;
+    let mut form = linear_form(&equation)?;
     check_defined(&form)?;
     // The letters of the equation are physical constants (m, c, k, g, l,
     // L, R, C): they are taken as positive, which lets `0·g/l` vanish and
-    // `√(m²)` be m. Initial values may have any sign.
+    // `√(m²)` be m. Initial values may have any sign. The one exception is
+    // a damping coefficient that is a number times a single letter (c, 2c,
+    // −c): that letter may also be 0, the section's undamped case c = 0,
+    // which gets a case of its own (see [`zero_damping`]).
     let mut letters = form.m.symbols();
     letters.extend(form.c.symbols());
     letters.extend(form.k.symbols());
     let asm = Assumptions::positive(letters);
     let tidy = |e: &Expr| tidy_assuming(e, &asm);
+    // The section's mass is positive. A leading coefficient provably
+    // negative (`-m x'' - c x' - k x = 0`, where `linear_form` already
+    // read the sides the other way round, or `(-m-1)x''`) is multiplied
+    // through by −1, and a step says so; one whose sign the letters do not
+    // decide (`(m-1)x''`) is refused: with it the damping's and the
+    // stiffness's roles change sign.
+    match sign_of(&form.m, &asm) {
+        Sign::Positive => {}
+        Sign::Negative => {
+            form.m = tidy(&Expr::neg(form.m.clone()));
+            form.c = tidy(&Expr::neg(form.c.clone()));
+            form.k = tidy(&Expr::neg(form.k.clone()));
+            form.linearised = form
+                .linearised
+                .iter()
+                .map(|(term, c)| (simplify(&Expr::neg(term.clone())), tidy(&Expr::neg(c.clone()))))
+                .collect();
+            form.negated = true;
+        }
+        Sign::Zero | Sign::Unknown => return Err(unknown_sign(&form.m, "x''", &form.dependent)),
+    }
+    // With m > 0, b has the sign of c and a² that of k. The stiffness's
+    // sign always matters; the damping's matters unless a² < 0, where the
+    // roots are real and of opposite signs whatever b is.
+    let c_sign = sign_of(&form.c, &asm);
+    let k_sign = sign_of(&form.k, &asm);
+    if k_sign == Sign::Unknown {
+        return Err(unknown_sign(&form.k, "x", &form.dependent));
+    }
+    if c_sign == Sign::Unknown && k_sign != Sign::Negative {
+        return Err(unknown_sign(&form.c, "x'", &form.dependent));
+    }
+    let vanishing = zero_damping(&form, &asm);
     let initial = |given: &Option<Expr>, which: &str| -> Result<Option<Expr>, OdeError> {
         let Some(e) = given else { return Ok(None) };
         let mut names = e.symbols();
@@ -104,17 +143,34 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
 
     let b_value = value(&q.b);
     let a2_value = value(&q.a2);
+    // The signs of b and a²: the values' where they are numbers (as
+    // decided before letters had signs), else the coefficients'.
+    let b_sign = b_value.map(Sign::of_value).unwrap_or(c_sign);
+    let a2_sign = a2_value.map(Sign::of_value).unwrap_or(k_sign);
     // b = 0 is undamped motion only with a restoring force (a² > 0); with
     // a² ≤ 0 the roots are real and the discriminant decides as usual.
-    let undamped = q.b.is_zero() && !matches!(a2_value, Some(v) if v <= 0.0);
+    let undamped = q.b.is_zero() && a2_sign == Sign::Positive;
+    let mut signed = false;
     let decision = if undamped {
         Decision::Exact(Ordering::Less)
     } else {
-        decide(&q.discriminant, &q.b_squared, &q.a2)
+        match decide(&q.discriminant, &q.b_squared, &q.a2) {
+            // In letters, the signs alone may decide b² − a² > 0: a² < 0
+            // (real roots of opposite signs), or a² = 0 with damping that
+            // cannot vanish (roots 0 and −2b).
+            Decision::Depends
+                if a2_sign == Sign::Negative
+                    || (a2_sign == Sign::Zero && vanishing.is_none()) =>
+            {
+                signed = true;
+                Decision::Exact(Ordering::Greater)
+            }
+            other => other,
+        }
     };
     let regime = decision.sign().map(|sign| regime_of(sign, undamped));
-    let motion = regime.map(|r| motion_of(r, b_value, a2_value));
-    let oscillator = !matches!(motion, Some(m) if m.regime().is_none());
+    let motion = regime.map(|r| motion_of(r, b_sign, a2_sign));
+    let mut oscillator = !matches!(motion, Some(m) if m.regime().is_none());
 
     let mut notes = Vec::new();
     if !form.linearised.is_empty() {
@@ -135,8 +191,8 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         notes.push(Note::NotAnOscillator(m));
     }
 
-    let letters =
-        matches!(decision, Decision::Depends).then(|| letter_frequencies(&form, &q, &asm));
+    let letters = (signed || matches!(decision, Decision::Depends))
+        .then(|| letter_frequencies(&form, &q, &asm));
     let parts = Parts {
         q: &q,
         form: &form,
@@ -166,9 +222,35 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         warnings: Vec::new(),
         x0: x0.clone(),
         v0: v0.clone(),
+        params: options.params.clone(),
     };
     let Some(r) = regime else {
-        solution.cases = parts.cases();
+        let mut cases = if a2_sign == Sign::Zero {
+            // No restoring force and damping that may vanish: c > 0 has the
+            // roots 0 and −2b (coming to rest, or growth for b < 0); c = 0
+            // is the case below.
+            let letter = vanishing.as_ref().map_or("c", |(l, _)| l.as_str());
+            let motion = motion_of(Regime::Overdamped, b_sign, a2_sign);
+            vec![parts.case(
+                Formula::rel(Expr::sym(letter), Rel::Gt, Expr::int(0)),
+                Regime::Overdamped,
+                motion,
+            )]
+        } else {
+            parts.oscillator_cases(b_sign == Sign::Negative, vanishing.is_some())
+        };
+        if let Some((letter, undamped_form)) = &vanishing {
+            cases.push(zero_damping_case(
+                undamped_form,
+                letter,
+                x0.as_ref(),
+                v0.as_ref(),
+                &asm,
+            ));
+        }
+        oscillator = cases.iter().all(|c| c.motion.regime().is_some());
+        solution.oscillator = oscillator;
+        solution.cases = cases;
         solution.general = solution
             .cases
             .first()
@@ -320,6 +402,137 @@ fn letter_frequencies(
     }
 }
 
+/// The sign of a coefficient under the solver's assumption that letters
+/// are positive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Sign {
+    Negative,
+    Zero,
+    Positive,
+    /// Not decided by the letters' being positive (`m − 1`).
+    Unknown,
+}
+
+impl Sign {
+    fn of_value(v: f64) -> Sign {
+        if v > 0.0 {
+            Sign::Positive
+        } else if v < 0.0 {
+            Sign::Negative
+        } else {
+            Sign::Zero
+        }
+    }
+}
+
+/// The sign of `e`: a number's by its value, letters' when `e` or −`e` is
+/// provably positive for positive letters.
+fn sign_of(e: &Expr, asm: &Assumptions) -> Sign {
+    if e.is_zero() {
+        return Sign::Zero;
+    }
+    if e.is_constant() {
+        return value(e).map_or(Sign::Unknown, Sign::of_value);
+    }
+    if is_positive(asm, e) {
+        Sign::Positive
+    } else if is_positive(asm, &tidy_assuming(&Expr::neg(e.clone()), asm)) {
+        Sign::Negative
+    } else {
+        Sign::Unknown
+    }
+}
+
+/// The refusal of a coefficient of unknown sign, naming its letters and
+/// the flags that would decide it.
+fn unknown_sign(coefficient: &Expr, of: &str, dependent: &str) -> OdeError {
+    let names: Vec<String> = coefficient.symbols().into_iter().collect();
+    let params: Vec<String> = names.iter().map(|n| format!("--param {n}=VALUE")).collect();
+    let joined = match names.as_slice() {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    };
+    OdeError::UnknownSign {
+        of: of.replace('x', dependent),
+        term: crate::symbolic::print::ascii(coefficient),
+        names: joined,
+        numbers: if names.len() == 1 { "it a number" } else { "them numbers" }.to_string(),
+        params: params.join(" "),
+    }
+}
+
+/// The letter a damping coefficient may take as 0, and the equation with
+/// it 0: the coefficient is a number times one letter (or a power of it,
+/// `c`, `2c`, `−c`, `c²`), the letter is not in m (whose positivity it
+/// would break), and with it 0 the stiffness is defined and of known sign
+/// (`x'' + c x' + c x = 0` with c = 0 is x'' = 0). Any other symbolic
+/// damping is positive or negative throughout, with no case c = 0.
+fn zero_damping(form: &LinearForm, asm: &Assumptions) -> Option<(String, LinearForm)> {
+    if form.c.is_constant() {
+        return None;
+    }
+    let (_, rest) = split_coefficient(&form.c);
+    let letter = match &rest {
+        Expr::Sym(name) => name.clone(),
+        Expr::Pow(base, exponent) => match (&**base, &**exponent) {
+            (Expr::Sym(name), Expr::Num(n)) if n.is_positive() => name.clone(),
+            _ => return None,
+        },
+        _ => return None,
+    };
+    if form.m.contains_sym(&letter) {
+        return None;
+    }
+    let k = tidy_assuming(&form.k.substitute_one(&letter, &Expr::int(0)), asm);
+    if !defined_everywhere(asm, &k) || sign_of(&k, asm) == Sign::Unknown {
+        return None;
+    }
+    Some((
+        letter.to_string(),
+        LinearForm {
+            c: Expr::int(0),
+            k,
+            ..form.clone()
+        },
+    ))
+}
+
+/// The case of damping 0 (the section's c = 0): the equation without its
+/// damping, solved as a decided one: undamped for a² > 0, uniform motion
+/// x = C1 + C2·t for a² = 0, divergence for a² < 0.
+fn zero_damping_case(
+    form: &LinearForm,
+    letter: &str,
+    x0: Option<&Expr>,
+    v0: Option<&Expr>,
+    asm: &Assumptions,
+) -> Case {
+    let q = quantities(form, asm);
+    let a2_sign = sign_of(&form.k, asm);
+    let regime = match a2_sign {
+        Sign::Positive => Regime::Undamped,
+        Sign::Zero => Regime::CriticallyDamped,
+        _ => Regime::Overdamped,
+    };
+    let parts = Parts {
+        q: &q,
+        form,
+        x0,
+        v0,
+        asm,
+        letters: None,
+        shared: Default::default(),
+    };
+    let mut case = parts.case(
+        Formula::eq(Expr::sym(letter), Expr::int(0)),
+        regime,
+        motion_of(regime, Sign::Zero, a2_sign),
+    );
+    case.damping_zero = true;
+    case
+}
+
 fn regime_of(sign: Ordering, undamped: bool) -> Regime {
     if undamped {
         return Regime::Undamped;
@@ -332,23 +545,16 @@ fn regime_of(sign: Ordering, undamped: bool) -> Regime {
 }
 
 /// What the motion is, from the roots' form and the signs of b and a².
-/// Symbolic coefficients are positive letters, so they give an oscillator.
-fn motion_of(regime: Regime, b: Option<f64>, a2: Option<f64>) -> Motion {
+fn motion_of(regime: Regime, b: Sign, a2: Sign) -> Motion {
     match (b, a2) {
-        (Some(b), Some(a2)) if a2 > 0.0 && b < 0.0 => match regime {
+        (Sign::Negative, Sign::Positive) => match regime {
             Regime::Underdamped | Regime::Undamped => Motion::GrowingOscillation,
             _ => Motion::ExponentialGrowth,
         },
-        (_, Some(a2)) if a2 < 0.0 => Motion::Divergence,
-        (Some(b), Some(0.0)) => {
-            if b > 0.0 {
-                Motion::ComesToRest
-            } else if b == 0.0 {
-                Motion::Uniform
-            } else {
-                Motion::ExponentialGrowth
-            }
-        }
+        (_, Sign::Negative) => Motion::Divergence,
+        (Sign::Positive, Sign::Zero) => Motion::ComesToRest,
+        (Sign::Zero, Sign::Zero) => Motion::Uniform,
+        (Sign::Negative, Sign::Zero) => Motion::ExponentialGrowth,
         _ => Motion::Damped(regime),
     }
 }

@@ -42,7 +42,7 @@ pub fn solution(s: &Solution) -> Value {
         .map(|c| {
             json!({
                 "condition": formula(&c.condition, Style::Ascii),
-                "regime": c.regime.code(),
+                "regime": c.motion.code(),
                 "solution": c.particular.as_ref().map(ascii),
                 "general_solution": ascii(&c.general),
             })

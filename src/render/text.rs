@@ -76,7 +76,7 @@ pub fn solution(s: &Solution) -> String {
         out.push_str(&format!(
             "  if {}: {}, {x}(t) = {}\n",
             formula(&case.condition, Style::Unicode),
-            case.regime.words(),
+            case.motion.words(),
             unicode(shown)
         ));
     }

@@ -315,7 +315,7 @@ fn solution_html(s: &Solution, q: &Query) -> String {
                 out,
                 "<li><span class=\"condition\">{}</span>: {}, {}</li>",
                 mathml::formula(&c.condition),
-                esc(c.regime.words()),
+                esc(c.motion.words()),
                 mathml::function_of_t(x, shown)
             );
         }

@@ -529,7 +529,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
         },
         StepKind::Case { dependent, case } => {
             let x = d(dependent, 0);
-            let mut body = Markup::words(case.regime.words())
+            let mut body = Markup::words(case.motion.words())
                 .text(": ")
                 .math(equation(x.clone(), case.general.clone()));
             if let Some(p) = &case.particular {
@@ -543,7 +543,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
                 display: case.condition.clone().then(
                     Rel::Implies,
                     Formula::List(vec![
-                        Formula::Words(case.regime.words().to_string()),
+                        Formula::Words(case.motion.words().to_string()),
                         Formula::eq(
                             Formula::apply(dependent, t()),
                             case.particular
