@@ -20,6 +20,7 @@ fn solved(equation: &str, x0: &str, v0: &str, params: &[(&str, &str)]) -> Soluti
 fn name(kind: &StepKind) -> &'static str {
     match kind {
         StepKind::Nonlinear { .. } => "nonlinear",
+        StepKind::Negate { .. } => "negate",
         StepKind::Linearise { .. } => "linearise",
         StepKind::Equation { .. } => "equation",
         StepKind::Reduce { .. } => "reduce",

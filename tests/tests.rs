@@ -59,6 +59,8 @@ mod reference_answers;
 mod serve;
 /// ODE solving: every spelling, errors by variant, linearisation, exact roots vs the companion matrix, regimes, accuracy, proptest.
 mod solve;
+/// Letters whose sign matters: growth, coming to rest, divergence, negation by −1, refusals of unknown signs, the section's letters kept apart from the equation's, and every case solving its equation (proptest).
+mod solve_signs;
 /// Snapshots of the derivation steps, text and LaTeX for the section's worked examples.
 mod solve_snapshots;
 /// Submissions files: stray quotes, multi-line fields, blank fields and JSON Lines keys; every line gets its row (unit and property tests).

@@ -166,7 +166,7 @@ pub enum OdeError {
     /// A coefficient whose sign the solver's assumption (letters are
     /// positive) does not decide, where the kind of motion turns on it:
     /// `(m-1)x'' + x = 0`, `x'' + (k-2)x = 0`.
-    #[error("the sign of the coefficient of {of} (`{term}`) depends on the value of {names}: letters are taken to be positive, which does not decide it, and the kind of motion changes with it; give {numbers} with {params}")]
+    #[error("the sign of the coefficient of {of} (`{term}`) depends on the value of {names}: letters are taken to be positive, which does not decide it, and the kind of motion changes with it; give {names} {numbers} with {params}")]
     UnknownSign {
         /// What it multiplies: `x''`, `x'` or `x`.
         of: String,
@@ -174,7 +174,7 @@ pub enum OdeError {
         term: String,
         /// Its letters, joined for the message (`m`, `c and k`).
         names: String,
-        /// `a number` or `numbers`.
+        /// `a value` or `values`.
         numbers: String,
         /// The flags that would decide it (`--param m=VALUE`).
         params: String,

@@ -392,6 +392,22 @@ impl Solution {
         Expr::Add(terms)
     }
 
+    /// x'' + 2b x' + a² x with this equation's coefficients, each term
+    /// simplified and in that order (`x'' − c·x'/m + k·x/m`).
+    pub fn divided(&self) -> Expr {
+        let x = |order| Expr::Deriv(self.form.dependent.clone(), order);
+        let mut terms = vec![x(2)];
+        for (coefficient, order) in [(&self.q.two_b, 1), (&self.q.a2, 0)] {
+            if !coefficient.is_zero() {
+                terms.push(crate::symbolic::simplify::simplify(&Expr::times(
+                    coefficient.clone(),
+                    x(order),
+                )));
+            }
+        }
+        Expr::add(terms)
+    }
+
     /// Whether the numbers came from decimal input (shown with ≈).
     pub fn is_inexact(&self) -> bool {
         super::regime::has_decimal(&self.q.two_b) || super::regime::has_decimal(&self.q.a2)

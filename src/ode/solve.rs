@@ -457,7 +457,7 @@ fn unknown_sign(coefficient: &Expr, of: &str, dependent: &str) -> OdeError {
         of: of.replace('x', dependent),
         term: crate::symbolic::print::ascii(coefficient),
         names: joined,
-        numbers: if names.len() == 1 { "it a number" } else { "them numbers" }.to_string(),
+        numbers: if names.len() == 1 { "a value" } else { "values" }.to_string(),
         params: params.join(" "),
     }
 }

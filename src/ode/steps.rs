@@ -14,7 +14,7 @@ use super::regime::Regime;
 use crate::symbolic::formula::Formula;
 use crate::symbolic::Expr;
 use crate::syntax::Equation;
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// The letters the derivation writes the section's quantities with.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
@@ -28,12 +28,32 @@ pub struct Notation {
     pub alpha: String,
     /// The phase: `θ`, or `φ`.
     pub theta: String,
+    /// Whether the steps may write the general form's coefficients as the
+    /// section's letters m, c, k (`m x'' + c x' + k x = 0`, `b = c/(2m)`):
+    /// false when the equation or a `--param` uses one of those letters in
+    /// another role (`m x'' - c x' + k x = 0`, whose coefficient of x' is
+    /// −c, not c). The steps then never print m, c, k for the section's
+    /// coefficients: they name them in words (the damping coefficient −c)
+    /// and show the equation's own expressions, so no letter has two
+    /// meanings on the page.
+    pub coefficients: bool,
 }
 
 impl Notation {
+    /// The section's own notation: b, a, α, θ and the letters m, c, k.
+    pub fn book() -> Notation {
+        Notation {
+            b: "b".to_string(),
+            a: "a".to_string(),
+            alpha: "α".to_string(),
+            theta: "θ".to_string(),
+            coefficients: true,
+        }
+    }
+
     /// Whether this is the section's own notation.
     pub fn is_book(&self) -> bool {
-        self.b == "b" && self.a == "a" && self.alpha == "α" && self.theta == "θ"
+        self.b == "b" && self.a == "a" && self.alpha == "α" && self.theta == "θ" && self.coefficients
     }
 
     /// The letter b as an expression.
@@ -98,12 +118,25 @@ pub enum StepKind {
         /// The linear equation, `lhs = 0`.
         result: Expr,
     },
+    /// The equation multiplied by −1, its x'' term having had a negative
+    /// coefficient (the section's mass is positive).
+    Negate {
+        /// The unknown's name.
+        dependent: String,
+        /// The equation as typed (after parameter substitution).
+        equation: Equation,
+        /// The left side of the negated equation, `lhs = 0`, term by term
+        /// in the order typed.
+        result: Expr,
+    },
     /// The linear equation, of the form m x'' + c x' + k x = 0 (c = 0 for a
     /// spring or the pendulum), with the coefficients that are not their own
     /// letter.
     Equation {
         /// The unknown's name.
         dependent: String,
+        /// The letters (whether m, c, k may be written as letters).
+        notation: Notation,
         /// Left side.
         lhs: Expr,
         /// Right side.
@@ -128,6 +161,9 @@ pub enum StepKind {
         b: Option<Quantity>,
         /// a² = k/m and its value, unless it is the letter a² itself.
         a2: Option<Quantity>,
+        /// x'' + (c/m) x' + (k/m) x with the equation's coefficients, each
+        /// term simplified (`x'' − c·x'/m + k·x/m`).
+        divided: Expr,
     },
     /// Trying x = e^{st}: the characteristic equation, in letters and with
     /// the equation's numbers.
@@ -270,8 +306,12 @@ fn step(kind: StepKind, cites: Vec<Citation>) -> Step {
     Step { kind, cites }
 }
 
-/// The notation for a solution: the section's letters unless the equation
-/// or its initial values use one of them for something else.
+/// The notation for a solution: the section's letters unless the equation,
+/// its initial values or its `--param` names use one of them for something
+/// else. The equation's own letters are never renamed; the section's
+/// quantities are: b and a become β and ω0 (a step says how they map to the
+/// section's), α becomes ω, θ becomes φ, and the coefficients m, c, k are
+/// named in words (see [`Notation::coefficients`]).
 pub fn notation(solution: &Solution) -> Notation {
     let mut used: BTreeSet<String> = solution.equation.lhs.symbols();
     used.extend(solution.equation.rhs.symbols());
@@ -280,20 +320,42 @@ pub fn notation(solution: &Solution) -> Notation {
     }
     used.insert(solution.form.dependent.clone());
     let q = &solution.q;
+    let form = &solution.form;
+    // A letter given a value by `--param` is used in the role it has in the
+    // equation as typed: the section's letter of the same name must be
+    // that same quantity (`--param b=1` for x'' + 2b x' + a² x = 0), not
+    // another one (`--param b=2` for x'' + a x' + b x = 0, whose section's
+    // b is a/2 = 3/2 when a = 3).
+    let same = |name: &str, quantity: &Expr, own: Expr| {
+        if quantity == &own {
+            return true;
+        }
+        match solution.params.get(name) {
+            Some(value) => {
+                let given = BTreeMap::from([(name.to_string(), value.clone())]);
+                tidy(&own.substitute(&given)) == tidy(quantity)
+            }
+            None => !used.contains(name),
+        }
+    };
     // b and a are the section's when unused, or used exactly as the section
     // uses them (x'' + 2b x' + a² x = 0).
-    let b_ok = !used.contains("b") || q.b == Expr::sym("b");
-    let a_ok = !used.contains("a") || q.a2 == Expr::pow(Expr::sym("a"), Expr::int(2));
+    let b_ok = same("b", &q.b, Expr::sym("b"));
+    let a_ok = same("a", &q.a2, Expr::pow(Expr::sym("a"), Expr::int(2)));
     let (b, a) = if b_ok && a_ok {
         ("b", "a")
     } else {
         ("β", "ω0")
     };
+    let coefficients = same("m", &form.m, Expr::sym("m"))
+        && same("c", &form.c, Expr::sym("c"))
+        && same("k", &form.k, Expr::sym("k"));
     Notation {
         b: b.to_string(),
         a: a.to_string(),
         alpha: if used.contains("α") { "ω" } else { "α" }.to_string(),
         theta: if used.contains("θ") { "φ" } else { "θ" }.to_string(),
+        coefficients,
     }
 }
 
@@ -321,8 +383,23 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
     let notation = notation(solution);
     let origin = origin(solution);
     let mut steps = Vec::new();
+    let negated = form.negated.then(|| negated_terms(&solution.equation));
+    let negate_step = |steps: &mut Vec<Step>| {
+        if let Some(result) = &negated {
+            steps.push(step(
+                StepKind::Negate {
+                    dependent: x.clone(),
+                    equation: solution.equation.clone(),
+                    result: result.clone(),
+                },
+                Vec::new(),
+            ));
+        }
+    };
 
-    if !form.linearised.is_empty() {
+    if form.linearised.is_empty() {
+        negate_step(&mut steps);
+    } else {
         // The section's numbers belong to the pendulum's sin x; another
         // f(x) with f(0) = 0 is linearised the same way, without them.
         let sine = form.linearised.iter().any(|(term, _)| contains_sine(term));
@@ -336,6 +413,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
                 Vec::new()
             },
         ));
+        negate_step(&mut steps);
         for (term, coefficient) in &form.linearised {
             let linear = tidy(&Expr::times(coefficient.clone(), Expr::Deriv(x.clone(), 0)));
             let result = Expr::add(vec![
@@ -366,7 +444,9 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
         .filter(|(letter, value)| **value != Expr::sym(letter))
         .map(|(letter, value)| (letter, Quantity::of(value)))
         .collect();
-    let (lhs, rhs) = if form.linearised.is_empty() {
+    let (lhs, rhs) = if let (true, Some(result)) = (form.linearised.is_empty(), &negated) {
+        (result.clone(), Expr::int(0))
+    } else if form.linearised.is_empty() {
         (solution.equation.lhs.clone(), solution.equation.rhs.clone())
     } else {
         (
@@ -381,6 +461,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
     steps.push(step(
         StepKind::Equation {
             dependent: x.clone(),
+            notation: notation.clone(),
             lhs,
             rhs,
             coefficients,
@@ -401,6 +482,15 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
     let simplified = |e: Expr| crate::symbolic::simplify::simplify(&e);
     let letter_b = letter_b.map(simplified);
     let letter_a2 = letter_a2.map(simplified);
+    // Without the letters m, c, k the value is the only way the steps
+    // show b and a², so it is shown even when it reads c/(2m).
+    let unless = |q: Quantity, letters: &[Expr]| {
+        if notation.coefficients {
+            unless(q, letters)
+        } else {
+            Some(q)
+        }
+    };
     steps.push(step(
         StepKind::Reduce {
             dependent: x.clone(),
@@ -412,6 +502,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
                 unless(Quantity::of(&q.b), &letter_b)
             },
             a2: unless(Quantity::of(&q.a2), &letter_a2),
+            divided: solution.divided(),
         },
         match origin {
             Origin::Damped => vec![citation::DIVIDED_BY_M, citation::REDUCED_FORM],
@@ -577,6 +668,23 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
         ));
     }
     steps
+}
+
+/// −(lhs − rhs) term by term, in the order typed: `-m x'' - c x' - k x = 0`
+/// is `m x'' + c x' + k x`, `-m x'' = c x' + k x` also.
+fn negated_terms(equation: &Equation) -> Expr {
+    let terms = |e: &Expr| match e {
+        Expr::Add(xs) => xs.clone(),
+        other => vec![other.clone()],
+    };
+    let simplify = crate::symbolic::simplify::simplify;
+    let mut out: Vec<Expr> = terms(&equation.lhs)
+        .into_iter()
+        .map(|t| simplify(&Expr::neg(t)))
+        .collect();
+    out.extend(terms(&equation.rhs).iter().map(simplify));
+    out.retain(|t| !t.is_zero());
+    Expr::add(out)
 }
 
 fn contains_sine(e: &Expr) -> bool {

@@ -2,7 +2,7 @@
 
 use super::formula::{complex, formula};
 use super::markup::citation_text;
-use super::prose::notes::note;
+use super::prose::notes::note_in;
 use super::prose::steps::paragraph;
 use crate::ode::Solution;
 use crate::symbolic::eval::eval_real;
@@ -61,10 +61,11 @@ pub fn solution(s: &Solution) -> Value {
             })
         })
         .collect();
+    let notation = crate::ode::steps::notation(s);
     let notes: Vec<String> = s
         .notes
         .iter()
-        .map(|n| super::text::markup(&note(n)))
+        .map(|n| super::text::markup(&note_in(n, &notation)))
         .collect();
     let mut out = json!({
         "equation": format!("{} = {}", ascii(&s.equation.lhs), ascii(&s.equation.rhs)),

@@ -3,7 +3,7 @@
 
 use super::formula::{complex, formula};
 use super::markup::{citation_text, Fragment, Markup};
-use super::prose::notes::note;
+use super::prose::notes::note_in;
 use super::prose::steps::paragraph;
 use crate::ode::Solution;
 use crate::symbolic::print::{unicode, Style};
@@ -80,8 +80,9 @@ pub fn solution(s: &Solution) -> String {
             unicode(shown)
         ));
     }
+    let notation = crate::ode::steps::notation(s);
     for n in &s.notes {
-        out.push_str(&format!("Note:      {}\n", markup(&note(n))));
+        out.push_str(&format!("Note:      {}\n", markup(&note_in(n, &notation))));
     }
     out.push_str("\nSteps:\n");
     for (i, st) in s.steps().iter().enumerate() {

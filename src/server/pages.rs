@@ -23,7 +23,7 @@ use oscillate::grade::report::{self, Tallied};
 use oscillate::ode::Solution;
 use oscillate::render::eval::EvalReport;
 use oscillate::render::prose::feedback::{checks as shown_checks, finding, lines};
-use oscillate::render::prose::notes::note;
+use oscillate::render::prose::notes::note_in;
 use oscillate::render::prose::steps::paragraph;
 use oscillate::render::text::significant;
 use oscillate::render::{
@@ -325,7 +325,11 @@ fn solution_html(s: &Solution, q: &Query) -> String {
     if !s.notes.is_empty() || !s.warnings.is_empty() {
         out.push_str("<ul class=\"notes\">");
         for n in &s.notes {
-            let _ = write!(out, "<li>{}</li>", mathml::markup(&note(n)));
+            let _ = write!(
+                out,
+                "<li>{}</li>",
+                mathml::markup(&note_in(n, &oscillate::ode::steps::notation(s)))
+            );
         }
         for w in &s.warnings {
             let _ = write!(

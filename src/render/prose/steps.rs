@@ -2,7 +2,6 @@
 //! and notation, plus the display mathematics each step shows (the line of a
 //! LaTeX `align*`).
 
-use super::notes::note;
 use crate::ode::citation::Citation;
 use crate::ode::model::{Quantity, RewriteReason};
 use crate::ode::steps::{Notation, Origin, RootsShown, Step, StepKind};
@@ -174,12 +173,75 @@ pub fn paragraph(step: &Step) -> Paragraph {
                     .then(Rel::Implies, equation(result.clone(), int(0))),
             }
         }
+        StepKind::Negate {
+            dependent,
+            equation,
+            result,
+        } => {
+            let typed = Formula::eq(equation.lhs.clone(), equation.rhs.clone());
+            let negated = Formula::eq(result.clone(), int(0));
+            Paragraph {
+                title: Markup::words("Multiply by ").math(int(-1)),
+                body: Markup::words("The coefficient of ")
+                    .math(d(dependent, 2))
+                    .text(" in ")
+                    .math(typed.clone())
+                    .text(" is negative, and the section's mass is positive: multiplied by −1 the equation is ")
+                    .math(negated.clone()),
+                display: typed.then(Rel::Implies, negated),
+            }
+        }
+        StepKind::Equation {
+            notation,
+            lhs,
+            rhs,
+            coefficients,
+            origin,
+            ..
+        } if !notation.coefficients => {
+            // The equation's own letters include m, c or k in another role
+            // (`m x'' - c x' + k x = 0`): the coefficients are named in
+            // words, never as `c = −c`.
+            let eq = equation(lhs.clone(), rhs.clone());
+            let value = |letter: &str| {
+                coefficients
+                    .iter()
+                    .find(|(l, _)| *l == letter)
+                    .map_or_else(|| sym(letter), |(_, q)| q.value.clone())
+            };
+            let mut body = Markup::new().math(eq.clone());
+            body = match origin {
+                Origin::Damped => body.text(" is a damped mass–spring equation").cites(cites),
+                Origin::Spring => body.text(" is an undamped spring equation"),
+                Origin::Pendulum => body.text(" is linear"),
+            };
+            body = body
+                .text(", with the mass coefficient ")
+                .expr(&value("m"));
+            if *origin == Origin::Damped {
+                body = body.text(", the damping coefficient ").expr(&value("c"));
+            }
+            body = body
+                .text(" and the stiffness coefficient ")
+                .expr(&value("k"))
+                .text(" (named in words here, as the equation's own letters include the section's m, c, k in other roles)");
+            Paragraph {
+                title: Markup::words(if *origin == Origin::Pendulum {
+                    "The linearised equation"
+                } else {
+                    "The equation"
+                }),
+                body,
+                display: eq,
+            }
+        }
         StepKind::Equation {
             dependent,
             lhs,
             rhs,
             coefficients,
             origin,
+            ..
         } => {
             let x = |k| d(dependent, k);
             let general = equation(
@@ -241,6 +303,17 @@ pub fn paragraph(step: &Step) -> Paragraph {
             origin,
             b,
             a2,
+            divided,
+        } if !notation.coefficients => {
+            reduce_in_words(dependent, notation, *origin, b.as_ref(), a2.as_ref(), divided, cites)
+        }
+        StepKind::Reduce {
+            dependent,
+            notation,
+            origin,
+            b,
+            a2,
+            ..
         } => reduce(dependent, notation, *origin, b.as_ref(), a2.as_ref(), cites),
         StepKind::Characteristic {
             dependent,
@@ -286,7 +359,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
             notes,
             ..
         } => regime_paragraph(
-            &letters(notation),
+            notation,
             c_squared,
             four_mk,
             *regime,
@@ -578,6 +651,75 @@ fn short_number(v: f64) -> Formula {
     Formula::Words(format!("{v:.0e}"))
 }
 
+/// The Divide-by-m step without the letters m, c, k (see
+/// [`Notation::coefficients`]): the equation divided by its mass
+/// coefficient, and b and a² by their values.
+fn reduce_in_words(
+    dependent: &str,
+    notation: &Notation,
+    origin: Origin,
+    b: Option<&Quantity>,
+    a2: Option<&Quantity>,
+    divided: &Expr,
+    cites: &[Citation],
+) -> Paragraph {
+    let l = letters(notation);
+    let x = |k| d(dependent, k);
+    let divided = equation(divided.clone(), int(0));
+    let a2_value = a2.map_or_else(|| Formula::Expr(l.a2.clone()), |q| named(l.a2.clone(), q));
+    let mut body = Markup::words("Divided by the mass coefficient, ").math(divided.clone());
+    let (reduced, values) = if origin == Origin::Damped {
+        let (first, rest) = cites
+            .split_first()
+            .map_or((None, &[][..]), |(f, r)| (Some(f), r));
+        if let Some(first) = first {
+            body = body.cite(*first);
+        }
+        let reduced = equation(
+            Expr::add(vec![
+                x(2),
+                Expr::mul(vec![int(2), l.b.clone(), x(1)]),
+                Expr::times(l.a2.clone(), x(0)),
+            ]),
+            int(0),
+        );
+        let b_value = b.map_or_else(|| Formula::Expr(l.b.clone()), |q| named(l.b.clone(), q));
+        body = body
+            .text("; the section writes the coefficients of ")
+            .math(Formula::List(vec![x(1).into(), x(0).into()]))
+            .text(" as ")
+            .math(Formula::List(vec![
+                Expr::times(int(2), l.b.clone()).into(),
+                l.a2.clone().into(),
+            ]))
+            .then(notation_mapping(notation))
+            .text(", so ")
+            .math(reduced.clone())
+            .cites(rest)
+            .text(" with ")
+            .math(b_value.clone())
+            .text(" and ")
+            .math(a2_value.clone());
+        (reduced, vec![b_value, a2_value])
+    } else {
+        let reduced = equation(Expr::plus(x(2), Expr::times(l.a2.clone(), x(0))), int(0));
+        body = body
+            .text(", that is ")
+            .math(reduced.clone())
+            .then(notation_mapping(notation))
+            .text(" with ")
+            .math(a2_value.clone());
+        (reduced, vec![a2_value])
+    };
+    let mut display = vec![reduced];
+    display.extend(values);
+    Paragraph {
+        title: Markup::words("Divide by the mass coefficient"),
+        body,
+        display: Formula::List(display),
+    }
+}
+
 fn reduce(
     dependent: &str,
     notation: &Notation,
@@ -818,7 +960,7 @@ fn shown(roots: &RootsShown) -> Option<Formula> {
 
 #[allow(clippy::too_many_arguments)]
 fn regime_paragraph(
-    l: &Letters,
+    notation: &Notation,
     c_squared: &Quantity,
     four_mk: &Quantity,
     regime: Option<Regime>,
@@ -827,8 +969,17 @@ fn regime_paragraph(
     notes: &[crate::ode::Note],
     cites: &[Citation],
 ) -> Paragraph {
-    let c2 = Expr::pow(sym("c"), int(2));
-    let mk = Expr::mul(vec![int(4), sym("m"), sym("k")]);
+    let l = &letters(notation);
+    // c² and 4mk in the section's letters, or (when the equation uses m,
+    // c, k in other roles) the equation's own expressions for them.
+    let (c2, mk) = if notation.coefficients {
+        (
+            Expr::pow(sym("c"), int(2)),
+            Expr::mul(vec![int(4), sym("m"), sym("k")]),
+        )
+    } else {
+        (c_squared.value.clone(), four_mk.value.clone())
+    };
     let against = Formula::List(vec![
         named(c2.clone(), c_squared),
         named(mk.clone(), four_mk),
@@ -848,8 +999,13 @@ fn regime_paragraph(
             ]),
         };
     };
+    let no_damping = if notation.coefficients {
+        Formula::eq(sym("c"), int(0))
+    } else {
+        Formula::Words("no damping term".to_string())
+    };
     let relation = match regime {
-        Regime::Undamped => Formula::eq(sym("c"), int(0)),
+        Regime::Undamped => no_damping.clone(),
         Regime::Underdamped => Formula::rel(int(0), Rel::Lt, c2.clone()).then(Rel::Lt, mk.clone()),
         // Decimal input within rounding of the boundary is taken as critical
         // (see the note): c² and 4mk as typed are then only nearly equal.
@@ -867,13 +1023,15 @@ fn regime_paragraph(
     let mut body = Markup::new();
     let display;
     if oscillator && regime == Regime::Undamped {
-        body = body
-            .text("There is no damping (")
-            .math(Formula::eq(sym("c"), int(0)))
-            .text("), so the motion is undamped: ")
-            .then(roots_words(l, Regime::Undamped));
-        display = Formula::eq(sym("c"), int(0))
-            .then(Rel::Implies, Formula::Words(regime.words().to_string()));
+        body = if notation.coefficients {
+            body.text("There is no damping (")
+                .math(Formula::eq(sym("c"), int(0)))
+                .text("), so the motion is undamped: ")
+        } else {
+            body.text("There is no damping term, so the motion is undamped: ")
+        }
+        .then(roots_words(l, Regime::Undamped, notation.coefficients));
+        display = no_damping.then(Rel::Implies, Formula::Words(regime.words().to_string()));
         if let Some(p) = period {
             body = body
                 .text(", with period ")
@@ -887,37 +1045,40 @@ fn regime_paragraph(
                 .cites(cites);
         }
     } else if oscillator {
-        body = body
-            .math(Expr::minus(Expr::pow(l.b.clone(), int(2)), l.a2.clone()))
-            .text(" = ")
-            .math(Expr::minus(
+        body = body.math(Expr::minus(Expr::pow(l.b.clone(), int(2)), l.a2.clone()));
+        if notation.coefficients {
+            body = body.text(" = ").math(Expr::minus(
                 Expr::div(c2.clone(), Expr::times(int(4), Expr::pow(sym("m"), int(2)))),
                 Expr::div(sym("k"), sym("m")),
-            ))
+            ));
+        }
+        body = body
             .text(" has the sign of ")
             .math(Expr::minus(c2.clone(), mk.clone()))
-            .text(": ")
-            .math(against.clone())
-            .text(": ")
+            .text(": ");
+        if notation.coefficients {
+            body = body.math(against.clone()).text(": ");
+        }
+        body = body
             .math(relation.clone())
             .text(", so the motion is ")
             .text(regime.words())
             .text(": ")
-            .then(roots_words(l, regime));
+            .then(roots_words(l, regime, notation.coefficients));
         display = against.then(
             Rel::Implies,
             Formula::List(vec![relation, Formula::Words(regime.words().to_string())]),
         );
     } else {
         let m = motion.unwrap_or(crate::ode::Motion::Damped(regime));
-        body = body.then(super::notes::motion_sentence(m));
+        body = body.then(super::notes::motion_sentence_in(m, notation));
         display = Formula::Words(m.words().to_string());
     }
     for n in notes {
         if matches!(n, crate::ode::Note::NotAnOscillator(_)) {
             continue;
         }
-        body = body.text(". Note: ").then(note(n));
+        body = body.text(". Note: ").then(super::notes::note_in(n, notation));
     }
     Paragraph {
         title: Markup::words("Regime"),
@@ -929,8 +1090,8 @@ fn regime_paragraph(
 /// What the roots of `regime` are, in the notation's letters: the section's
 /// words as they are (`roots ±ia`), or with the equation's own letters
 /// replaced (`roots ±iω0` where the equation has a b of its own).
-fn roots_words(l: &Letters, regime: Regime) -> Markup {
-    if l.b == sym("b") && l.a == sym("a") && l.alpha == sym("α") {
+fn roots_words(l: &Letters, regime: Regime, coefficients: bool) -> Markup {
+    if l.b == sym("b") && l.a == sym("a") && l.alpha == sym("α") && coefficients {
         return Markup::words(match regime {
             Regime::Undamped => "roots ±ia, the motion oscillates forever",
             Regime::Underdamped => "complex roots −b ± iα, an oscillation whose amplitude decays",
@@ -953,8 +1114,11 @@ fn roots_words(l: &Letters, regime: Regime) -> Markup {
                 plus_minus: true,
             })
             .text(", an oscillation whose amplitude decays"),
-        Regime::CriticallyDamped => Markup::words("one double root ")
+        Regime::CriticallyDamped if coefficients => Markup::words("one double root ")
             .math(Formula::eq(Expr::neg(l.b.clone()), Expr::neg(c_over_2m())))
+            .text(", no oscillation"),
+        Regime::CriticallyDamped => Markup::words("one double root ")
+            .math(Expr::neg(l.b.clone()))
             .text(", no oscillation"),
         Regime::Overdamped => Markup::words("distinct real roots s1 < s2 < 0, no oscillation"),
     }
