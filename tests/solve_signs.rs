@@ -131,13 +131,20 @@ fn a_negative_leading_coefficient_is_multiplied_by_minus_one() {
         [&s.form.m, &s.form.c, &s.form.k].map(ascii),
         ["m", "c", "k"]
     );
-    assert_eq!(json_cases(&s), json_cases(&solved("m x'' + c x' + k x = 0", &[])));
+    assert_eq!(
+        json_cases(&s),
+        json_cases(&solved("m x'' + c x' + k x = 0", &[]))
+    );
     let out = text::solution(&s);
     assert!(out.contains("Multiply by −1"), "{out}");
     // Not syntactically negative, provably so: the solver negates it.
     let s = solved("(-m - 1) x'' - k x = 0", &[]);
     assert!(s.form.negated);
     assert_eq!(ascii(&s.form.m), "m + 1");
+    // The pendulum typed negated: the step linearises sin x, not −(−sin x).
+    let out = text::solution(&solved("-x'' - sin(x) = 0", &[]));
+    assert!(out.contains("replace sin(x) by"), "{out}");
+    assert!(!out.contains("−−"), "{out}");
     // Moving a term across `=` is no negation.
     for equation in ["0 = x'' + x", "k x = -m x''", "m x'' + c x' + k x = 0"] {
         assert!(!solved(equation, &[]).form.negated, "{equation}");
@@ -174,13 +181,7 @@ fn coefficients_of_unknown_sign_are_refused_naming_them() {
         "{message}"
     );
     // With numbers the same equations solve.
-    let s = solve_text(
-        "(m-1)x'' + x = 0",
-        None,
-        None,
-        &params(&[("m", "3")]),
-    )
-    .unwrap();
+    let s = solve_text("(m-1)x'' + x = 0", None, None, &params(&[("m", "3")])).unwrap();
     assert_eq!(s.motion, Some(Motion::Damped(Regime::Undamped)));
     let s = solve_text("(m-1)x'' + x = 0", None, None, &params(&[("m", "1/2")])).unwrap();
     assert!(s.form.negated);
@@ -194,7 +195,10 @@ fn coefficients_of_unknown_sign_are_refused_naming_them() {
 /// The steps' text, one line per step.
 fn steps_text(s: &Solution) -> String {
     let out = text::solution(s);
-    out.split("\nSteps:\n").nth(1).unwrap_or_default().to_string()
+    out.split("\nSteps:\n")
+        .nth(1)
+        .unwrap_or_default()
+        .to_string()
 }
 
 #[test]
@@ -215,10 +219,16 @@ fn the_equations_letters_m_c_k_in_other_roles_are_named_in_words() {
 #[test]
 fn a_and_b_given_by_param_keep_the_sections_letters_apart() {
     let steps = steps_text(&solved("x'' + a x' + b x = 0", &[("a", "3"), ("b", "2")]));
-    assert!(!steps.contains("b = 3/2") && !steps.contains("a² = 2"), "{steps}");
+    assert!(
+        !steps.contains("b = 3/2") && !steps.contains("a² = 2"),
+        "{steps}"
+    );
     assert!(steps.contains("β = c/(2·m) = 3/2"), "{steps}");
     // The same quantities as the section's: its letters.
-    let steps = steps_text(&solved("x'' + 2b x' + a^2 x = 0", &[("a", "2"), ("b", "1")]));
+    let steps = steps_text(&solved(
+        "x'' + 2b x' + a^2 x = 0",
+        &[("a", "2"), ("b", "1")],
+    ));
     assert!(steps.contains("b = c/(2·m) = 1"), "{steps}");
     assert!(!steps.contains('β'), "{steps}");
 }
@@ -230,7 +240,11 @@ fn snapshots() {
         ("no_stiffness", "x'' + c x' = 0", &[]),
         ("negative_stiffness", "x'' + c x' - k x = 0", &[]),
         ("negated", "-m x'' - c x' - k x = 0", &[]),
-        ("params_a_b", "x'' + a x' + b x = 0", &[("a", "3"), ("b", "2")]),
+        (
+            "params_a_b",
+            "x'' + a x' + b x = 0",
+            &[("a", "3"), ("b", "2")],
+        ),
         ("damping_in_stiffness", "x'' + c x' + c x = 0", &[]),
     ] {
         let s = solved(equation, ps);
@@ -259,24 +273,45 @@ fn snapshots() {
 struct Symbolic {
     equation: &'static str,
     coefficients: [&'static str; 3],
-    draw: fn([f64; 3], usize) -> Vec<(&'static str, f64)>,
+    draw: Draw,
 }
+
+/// Letters' values from three positive numbers and a choice in 0..3.
+type Draw = fn([f64; 3], usize) -> Vec<(&'static str, f64)>;
 
 const SYMBOLIC: &[Symbolic] = &[
     Symbolic {
         equation: "m x'' + c x' + k x = 0",
         coefficients: ["m", "c", "k"],
-        draw: |[m, k, c], pick| vec![("m", m), ("k", k), ("c", [c, 2.0 * (m * k).sqrt(), 0.0][pick])],
+        draw: |[m, k, c], pick| {
+            vec![
+                ("m", m),
+                ("k", k),
+                ("c", [c, 2.0 * (m * k).sqrt(), 0.0][pick]),
+            ]
+        },
     },
     Symbolic {
         equation: "m x'' - c x' + k x = 0",
         coefficients: ["m", "-c", "k"],
-        draw: |[m, k, c], pick| vec![("m", m), ("k", k), ("c", [c, 2.0 * (m * k).sqrt(), 0.0][pick])],
+        draw: |[m, k, c], pick| {
+            vec![
+                ("m", m),
+                ("k", k),
+                ("c", [c, 2.0 * (m * k).sqrt(), 0.0][pick]),
+            ]
+        },
     },
     Symbolic {
         equation: "-m x'' - c x' - k x = 0",
         coefficients: ["-m", "-c", "-k"],
-        draw: |[m, k, c], pick| vec![("m", m), ("k", k), ("c", [c, 2.0 * (m * k).sqrt(), 0.0][pick])],
+        draw: |[m, k, c], pick| {
+            vec![
+                ("m", m),
+                ("k", k),
+                ("c", [c, 2.0 * (m * k).sqrt(), 0.0][pick]),
+            ]
+        },
     },
     Symbolic {
         equation: "x'' + c x' = 0",
@@ -301,7 +336,13 @@ const SYMBOLIC: &[Symbolic] = &[
     Symbolic {
         equation: "L q'' + R q' + q/C = 0",
         coefficients: ["L", "R", "1/C"],
-        draw: |[l, c, r], pick| vec![("L", l), ("C", c), ("R", [r, 2.0 * (l / c).sqrt(), 0.0][pick])],
+        draw: |[l, c, r], pick| {
+            vec![
+                ("L", l),
+                ("C", c),
+                ("R", [r, 2.0 * (l / c).sqrt(), 0.0][pick]),
+            ]
+        },
     },
     Symbolic {
         equation: "m x'' - 2x' + 3x = 0",
@@ -365,10 +406,17 @@ fn holding(s: &Solution, values: &BTreeMap<String, f64>) -> Vec<usize> {
 
 /// Checks at `values` that one case holds and that its general solution solves the
 /// equation for every C1, C2 and reaches every initial state; the case's index.
-fn check_point(system: &Symbolic, s: &Solution, values: &BTreeMap<String, f64>) -> Result<usize, String> {
+fn check_point(
+    system: &Symbolic,
+    s: &Solution,
+    values: &BTreeMap<String, f64>,
+) -> Result<usize, String> {
     let which = holding(s, values);
     let [i] = which.as_slice() else {
-        return Err(format!("{}: cases {which:?} hold at {values:?}", system.equation));
+        return Err(format!(
+            "{}: cases {which:?} hold at {values:?}",
+            system.equation
+        ));
     };
     let general = s.cases.get(*i).map_or(&s.general, |c| &c.general);
     let velocity = differentiate(general, "t", "t");
@@ -380,7 +428,11 @@ fn check_point(system: &Symbolic, s: &Solution, values: &BTreeMap<String, f64>) 
         .collect();
     let with = |c1: f64, c2: f64, t: f64| {
         let mut v = values.clone();
-        v.extend([("C1".to_string(), c1), ("C2".to_string(), c2), ("t".to_string(), t)]);
+        v.extend([
+            ("C1".to_string(), c1),
+            ("C2".to_string(), c2),
+            ("t".to_string(), t),
+        ]);
         v
     };
     for (c1, c2) in [(1.0, 0.0), (0.0, 1.0), (0.7, -1.3)] {
@@ -393,7 +445,8 @@ fn check_point(system: &Symbolic, s: &Solution, values: &BTreeMap<String, f64>) 
             ];
             let residual: f64 = terms.iter().sum();
             let size: f64 = terms.iter().map(|x| x.abs()).sum::<f64>().max(1e-300);
-            if !(residual.abs() <= 1e-8 * size) {
+            // NaN fails too.
+            if residual.abs().is_nan() || residual.abs() > 1e-8 * size {
                 return Err(format!(
                     "{} at {values:?}, C1 = {c1}, C2 = {c2}, t = {t}: residual {residual:e} of {size:e}; x = {}",
                     system.equation,
@@ -411,7 +464,7 @@ fn check_point(system: &Symbolic, s: &Solution, values: &BTreeMap<String, f64>) 
     let ((x1, v1), (x2, v2)) = (start(1.0, 0.0), start(0.0, 1.0));
     let det = x1 * v2 - x2 * v1;
     let scale = (x1.abs() + x2.abs()) * (v1.abs() + v2.abs());
-    if !(det.abs() > 1e-9 * scale.max(1e-300)) {
+    if det.is_nan() || det.abs() <= 1e-9 * scale.max(1e-300) {
         return Err(format!(
             "{} at {values:?}: not general, x = {}",
             system.equation,
@@ -430,7 +483,12 @@ fn every_case_is_met_and_solves_the_equation() {
     for system in SYMBOLIC {
         let s = solved(system.equation, &[]);
         let mut met = vec![false; s.cases.len().max(1)];
-        for u in [[0.5, 2.0, 0.3], [2.0, 0.5, 9.0], [1.0, 1.0, 1.0], [3.0, 0.7, 2.5]] {
+        for u in [
+            [0.5, 2.0, 0.3],
+            [2.0, 0.5, 9.0],
+            [1.0, 1.0, 1.0],
+            [3.0, 0.7, 2.5],
+        ] {
             for pick in 0..3 {
                 let i = check_point(system, &s, &values_of((system.draw)(u, pick)))
                     .unwrap_or_else(|e| panic!("{e}"));
@@ -438,7 +496,11 @@ fn every_case_is_met_and_solves_the_equation() {
             }
         }
         // No case whose condition is never met ("0 < c² < 0").
-        assert!(met.iter().all(|&m| m), "{}: cases met {met:?}", system.equation);
+        assert!(
+            met.iter().all(|&m| m),
+            "{}: cases met {met:?}",
+            system.equation
+        );
     }
 }
 

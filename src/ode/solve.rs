@@ -94,7 +94,12 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
             form.linearised = form
                 .linearised
                 .iter()
-                .map(|(term, c)| (simplify(&Expr::neg(term.clone())), tidy(&Expr::neg(c.clone()))))
+                .map(|(term, c)| {
+                    (
+                        simplify(&Expr::neg(term.clone())),
+                        tidy(&Expr::neg(c.clone())),
+                    )
+                })
                 .collect();
             form.negated = true;
         }
@@ -159,8 +164,7 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
             // (real roots of opposite signs), or a² = 0 with damping that
             // cannot vanish (roots 0 and −2b).
             Decision::Depends
-                if a2_sign == Sign::Negative
-                    || (a2_sign == Sign::Zero && vanishing.is_none()) =>
+                if a2_sign == Sign::Negative || (a2_sign == Sign::Zero && vanishing.is_none()) =>
             {
                 signed = true;
                 Decision::Exact(Ordering::Greater)
@@ -457,7 +461,12 @@ fn unknown_sign(coefficient: &Expr, of: &str, dependent: &str) -> OdeError {
         of: of.replace('x', dependent),
         term: crate::symbolic::print::ascii(coefficient),
         names: joined,
-        numbers: if names.len() == 1 { "a value" } else { "values" }.to_string(),
+        numbers: if names.len() == 1 {
+            "a value"
+        } else {
+            "values"
+        }
+        .to_string(),
         params: params.join(" "),
     }
 }

@@ -53,7 +53,11 @@ impl Notation {
 
     /// Whether this is the section's own notation.
     pub fn is_book(&self) -> bool {
-        self.b == "b" && self.a == "a" && self.alpha == "α" && self.theta == "θ" && self.coefficients
+        self.b == "b"
+            && self.a == "a"
+            && self.alpha == "α"
+            && self.theta == "θ"
+            && self.coefficients
     }
 
     /// The letter b as an expression.
@@ -424,7 +428,13 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
             steps.push(step(
                 StepKind::Linearise {
                     dependent: x.clone(),
-                    term: term.clone(),
+                    // Read after a multiplication by −1, the term is
+                    // −(−sin x) as built: written simplified, sin x.
+                    term: if form.negated {
+                        crate::symbolic::simplify::simplify(term)
+                    } else {
+                        term.clone()
+                    },
                     linear,
                     result: crate::symbolic::simplify::simplify(&result),
                 },

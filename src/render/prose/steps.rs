@@ -215,9 +215,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
                 Origin::Spring => body.text(" is an undamped spring equation"),
                 Origin::Pendulum => body.text(" is linear"),
             };
-            body = body
-                .text(", with the mass coefficient ")
-                .expr(&value("m"));
+            body = body.text(", with the mass coefficient ").expr(&value("m"));
             if *origin == Origin::Damped {
                 body = body.text(", the damping coefficient ").expr(&value("c"));
             }
@@ -304,9 +302,15 @@ pub fn paragraph(step: &Step) -> Paragraph {
             b,
             a2,
             divided,
-        } if !notation.coefficients => {
-            reduce_in_words(dependent, notation, *origin, b.as_ref(), a2.as_ref(), divided, cites)
-        }
+        } if !notation.coefficients => reduce_in_words(
+            dependent,
+            notation,
+            *origin,
+            b.as_ref(),
+            a2.as_ref(),
+            divided,
+            cites,
+        ),
         StepKind::Reduce {
             dependent,
             notation,
@@ -1078,7 +1082,9 @@ fn regime_paragraph(
         if matches!(n, crate::ode::Note::NotAnOscillator(_)) {
             continue;
         }
-        body = body.text(". Note: ").then(super::notes::note_in(n, notation));
+        body = body
+            .text(". Note: ")
+            .then(super::notes::note_in(n, notation));
     }
     Paragraph {
         title: Markup::words("Regime"),
