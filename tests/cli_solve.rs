@@ -497,3 +497,20 @@ fn a_root_is_approximated_only_when_that_says_more() {
     let text = stdout(&["x'' + 2e25*x' + 1e40*x = 0"]);
     assert!(text.contains("≈ −1.99999999995·10²⁵\n"), "{text}");
 }
+
+#[test]
+fn a_coefficient_of_unknown_sign_exits_2_naming_the_flag() {
+    fails(
+        &["(m-1)x'' + x = 0"],
+        &["coefficient of x'' (`m - 1`)", "--param m=VALUE"],
+    );
+    // Given a number, it solves; `--format json` names each case's motion.
+    let j = json(&["m x'' - c x' + k x = 0"]);
+    assert_eq!(j["regime"], "depends");
+    assert_eq!(j["cases"][2]["regime"], "growing_oscillation");
+    assert_eq!(j["oscillator"], false);
+    assert_eq!(
+        json(&["(m-1)x'' + x = 0", "--param", "m=3"])["regime"],
+        "undamped"
+    );
+}

@@ -471,6 +471,46 @@ fn check_point(
             ascii(general)
         ));
     }
+    // The particular solution of the same case, for x(0) = x0, x'(0) = v0 in
+    // letters, starts there and solves the equation too.
+    let given = solve_text(system.equation, Some("x0"), Some("v0"), &[])
+        .map_err(|e| format!("{}: {e}", system.equation))?;
+    let particular = match given.cases.get(*i) {
+        Some(case) => case.particular.clone(),
+        None => given.particular.clone(),
+    }
+    .ok_or_else(|| format!("{}: no particular solution", system.equation))?;
+    let velocity = differentiate(&particular, "t", "t");
+    let acceleration = differentiate(&velocity, "t", "t");
+    let mut v = values.clone();
+    v.extend([("x0".to_string(), 1.5), ("v0".to_string(), -0.5)]);
+    for t in [0.0, 0.4, 1.3] {
+        v.insert("t".to_string(), t);
+        if t == 0.0 {
+            let start = (at(&particular, &v), at(&velocity, &v));
+            if (start.0 - 1.5).abs() > 1e-9 || (start.1 + 0.5).abs() > 1e-9 {
+                return Err(format!(
+                    "{} at {values:?}: starts at {start:?}, x = {}",
+                    system.equation,
+                    ascii(&particular)
+                ));
+            }
+        }
+        let terms = [
+            coefficients[0] * at(&acceleration, &v),
+            coefficients[1] * at(&velocity, &v),
+            coefficients[2] * at(&particular, &v),
+        ];
+        let residual: f64 = terms.iter().sum();
+        let size: f64 = terms.iter().map(|x| x.abs()).sum::<f64>().max(1e-300);
+        if residual.is_nan() || residual.abs() > 1e-8 * size {
+            return Err(format!(
+                "{} at {values:?}, t = {t}: residual {residual:e} of {size:e}; x = {}",
+                system.equation,
+                ascii(&particular)
+            ));
+        }
+    }
     Ok(*i)
 }
 

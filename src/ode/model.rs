@@ -373,18 +373,7 @@ impl Solution {
         let mut terms = vec![Expr::pow(s.clone(), Expr::int(2))];
         let two_b = &self.q.two_b;
         if !two_b.is_zero() {
-            terms.push(match two_b {
-                // 2b = ±1 prints as `s` / `−s`, not `1·s`.
-                Expr::Num(n) if n.is_one() => s.clone(),
-                Expr::Num(n) if n.neg().is_one() => Expr::neg(s.clone()),
-                Expr::Num(_) | Expr::Sym(_) => Expr::times(two_b.clone(), s.clone()),
-                Expr::Mul(xs) => {
-                    let mut xs = xs.clone();
-                    xs.push(s.clone());
-                    Expr::Mul(xs)
-                }
-                other => Expr::times(other.clone(), s.clone()),
-            });
+            terms.push(times_variable(two_b, s));
         }
         if !self.q.a2.is_zero() {
             terms.push(self.q.a2.clone());
@@ -392,17 +381,15 @@ impl Solution {
         Expr::Add(terms)
     }
 
-    /// x'' + 2b x' + a² x with this equation's coefficients, each term
-    /// simplified and in that order (`x'' − c·x'/m + k·x/m`).
+    /// x'' + 2b x' + a² x with this equation's coefficients, in that order,
+    /// written as [`Solution::characteristic`] writes its terms
+    /// (`x'' − c·x'/m + k·x/m`).
     pub fn divided(&self) -> Expr {
         let x = |order| Expr::Deriv(self.form.dependent.clone(), order);
         let mut terms = vec![x(2)];
         for (coefficient, order) in [(&self.q.two_b, 1), (&self.q.a2, 0)] {
             if !coefficient.is_zero() {
-                terms.push(crate::symbolic::simplify::simplify(&Expr::times(
-                    coefficient.clone(),
-                    x(order),
-                )));
+                terms.push(times_variable(coefficient, x(order)));
             }
         }
         Expr::add(terms)
@@ -411,6 +398,22 @@ impl Solution {
     /// Whether the numbers came from decimal input (shown with ≈).
     pub fn is_inexact(&self) -> bool {
         super::regime::has_decimal(&self.q.two_b) || super::regime::has_decimal(&self.q.a2)
+    }
+}
+
+/// `coefficient · v` as a term of a polynomial is written: `v` and `−v` for
+/// ±1, the variable among a product's factors (`−c·s/m`, not `(−c/m)·s`).
+fn times_variable(coefficient: &Expr, v: Expr) -> Expr {
+    match coefficient {
+        Expr::Num(n) if n.is_one() => v,
+        Expr::Num(n) if n.neg().is_one() => Expr::neg(v),
+        Expr::Num(_) | Expr::Sym(_) => Expr::times(coefficient.clone(), v),
+        Expr::Mul(xs) => {
+            let mut xs = xs.clone();
+            xs.push(v);
+            Expr::Mul(xs)
+        }
+        other => Expr::times(other.clone(), v),
     }
 }
 
