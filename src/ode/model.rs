@@ -208,8 +208,16 @@ pub struct Case {
     /// The condition, in the equation's own letters (`c² > 4km`, or the
     /// section's `b² > a²` when typed in its letters).
     pub condition: Formula,
-    /// The regime under it.
+    /// The form of the roots under it, named by the regime it gives a
+    /// damped oscillator (complex pair, double, distinct real).
     pub regime: Regime,
+    /// What the motion is under it: a damping regime for a damped
+    /// oscillator, else growth, divergence, coming to rest or uniform
+    /// motion. Renderers print a case's name from this.
+    pub motion: Motion,
+    /// Whether this is the case of a damping letter equal to 0 (the
+    /// section's c = 0), the one value a letter other than positive takes.
+    pub damping_zero: bool,
     /// The general solution in this case.
     pub general: Expr,
     /// The particular solution, when both initial values are given.
@@ -341,6 +349,9 @@ pub struct Solution {
     pub x0: Option<Expr>,
     /// x'(0), as given (tidied).
     pub v0: Option<Expr>,
+    /// The values substituted for letters (`--param`), by name: the steps
+    /// keep the section's letters apart from these names too.
+    pub params: BTreeMap<String, Expr>,
 }
 
 impl Solution {
@@ -362,18 +373,7 @@ impl Solution {
         let mut terms = vec![Expr::pow(s.clone(), Expr::int(2))];
         let two_b = &self.q.two_b;
         if !two_b.is_zero() {
-            terms.push(match two_b {
-                // 2b = ±1 prints as `s` / `−s`, not `1·s`.
-                Expr::Num(n) if n.is_one() => s.clone(),
-                Expr::Num(n) if n.neg().is_one() => Expr::neg(s.clone()),
-                Expr::Num(_) | Expr::Sym(_) => Expr::times(two_b.clone(), s.clone()),
-                Expr::Mul(xs) => {
-                    let mut xs = xs.clone();
-                    xs.push(s.clone());
-                    Expr::Mul(xs)
-                }
-                other => Expr::times(other.clone(), s.clone()),
-            });
+            terms.push(times_variable(two_b, s));
         }
         if !self.q.a2.is_zero() {
             terms.push(self.q.a2.clone());
@@ -381,9 +381,39 @@ impl Solution {
         Expr::Add(terms)
     }
 
+    /// x'' + 2b x' + a² x with this equation's coefficients, in that order,
+    /// written as [`Solution::characteristic`] writes its terms
+    /// (`x'' − c·x'/m + k·x/m`).
+    pub fn divided(&self) -> Expr {
+        let x = |order| Expr::Deriv(self.form.dependent.clone(), order);
+        let mut terms = vec![x(2)];
+        for (coefficient, order) in [(&self.q.two_b, 1), (&self.q.a2, 0)] {
+            if !coefficient.is_zero() {
+                terms.push(times_variable(coefficient, x(order)));
+            }
+        }
+        Expr::add(terms)
+    }
+
     /// Whether the numbers came from decimal input (shown with ≈).
     pub fn is_inexact(&self) -> bool {
         super::regime::has_decimal(&self.q.two_b) || super::regime::has_decimal(&self.q.a2)
+    }
+}
+
+/// `coefficient · v` as a term of a polynomial is written: `v` and `−v` for
+/// ±1, the variable among a product's factors (`−c·s/m`, not `(−c/m)·s`).
+fn times_variable(coefficient: &Expr, v: Expr) -> Expr {
+    match coefficient {
+        Expr::Num(n) if n.is_one() => v,
+        Expr::Num(n) if n.neg().is_one() => Expr::neg(v),
+        Expr::Num(_) | Expr::Sym(_) => Expr::times(coefficient.clone(), v),
+        Expr::Mul(xs) => {
+            let mut xs = xs.clone();
+            xs.push(v);
+            Expr::Mul(xs)
+        }
+        other => Expr::times(other.clone(), v),
     }
 }
 

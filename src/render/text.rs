@@ -3,7 +3,7 @@
 
 use super::formula::{complex, formula};
 use super::markup::{citation_text, Fragment, Markup};
-use super::prose::notes::note;
+use super::prose::notes::note_in;
 use super::prose::steps::paragraph;
 use crate::ode::Solution;
 use crate::symbolic::print::{unicode, Style};
@@ -76,12 +76,13 @@ pub fn solution(s: &Solution) -> String {
         out.push_str(&format!(
             "  if {}: {}, {x}(t) = {}\n",
             formula(&case.condition, Style::Unicode),
-            case.regime.words(),
+            case.motion.words(),
             unicode(shown)
         ));
     }
+    let notation = crate::ode::steps::notation(s);
     for n in &s.notes {
-        out.push_str(&format!("Note:      {}\n", markup(&note(n))));
+        out.push_str(&format!("Note:      {}\n", markup(&note_in(n, &notation))));
     }
     out.push_str("\nSteps:\n");
     for (i, st) in s.steps().iter().enumerate() {
