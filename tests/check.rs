@@ -294,7 +294,7 @@ fn each_diagnosed_mistake_is_named() {
         "10",
         "0",
         "10*cos(2*t)",
-        "the initial values are right, so look at the exponents and the frequency",
+        "the initial values are right; each term must have a form the roots",
     );
     assert!(o.feedback.contains(&Feedback::CheckRoots));
     // x = 0 solves the equation, but is no general solution to fix.

@@ -290,7 +290,8 @@ pub enum Feedback {
     /// The answer is x = 0, which solves the equation but is the motion only
     /// when the mass starts at rest at equilibrium.
     ZeroMotion,
-    /// The initial values are right but the curve is not: the roots are off.
+    /// The initial values are right but the curve is not: its exponents,
+    /// its frequency or a term of another form.
     CheckRoots,
     /// A formula that is a constant multiple of the right one.
     FormulaFactor {

@@ -241,7 +241,7 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
         Feedback::SlightlyOff { checked: true } => "it is off by more than rounding explains (no values the digits you typed stand for make it right): look for a frequency, a decay rate or a term that is slightly off, whose error grows with time".to_string(),
         Feedback::SlightlyOff { checked: false } => "a frequency, a decay rate or a term in it is slightly off, or a number is rounded too far, and the error grows with time: recompute it, keep more digits, or write exact values (fractions, square roots, pi)".to_string(),
         Feedback::FixConstants => "your function solves the equation, so the general solution is right; fix the constants C1, C2 from the initial values".to_string(),
-        Feedback::CheckRoots => "the initial values are right, so look at the exponents and the frequency: they come from the roots s = −b ± √(b² − a²) of s² + 2bs + a² = 0, with b = c/(2m) and a² = k/m".to_string(),
+        Feedback::CheckRoots => "the initial values are right; each term must have a form the roots s = −b ± √(b² − a²) of s² + 2bs + a² = 0 give (b = c/(2m), a² = k/m), so look at the exponents and the frequency, and at any term of another form".to_string(),
         Feedback::FormulaFactor { factor } => format!(
             "your formula is {} times the right one everywhere: the dependence on the variables is right, a constant factor is not",
             named_factor(*factor)
