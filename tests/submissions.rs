@@ -271,6 +271,7 @@ fn json_lines_blank_and_missing_keys_say_what_is_missing() {
 fn one_students_file_needs_no_student_column() {
     let options = ReadOptions {
         student: Some("ann".to_string()),
+        ..ReadOptions::default()
     };
     let lines = ["exercise,part,answer", "p1,g,10.07", ",,"].map(str::to_string);
     let rows: Vec<Row> = rows(lines.into_iter(), SubmissionFormat::Csv, &options)
@@ -567,6 +568,7 @@ fn a_csv_file_named_as_json_lines_is_refused_with_the_fix() {
     let one = "exercise,part,answer\np3,c0,10cos(t)\n";
     let options = ReadOptions {
         student: Some("ann".to_string()),
+        ..ReadOptions::default()
     };
     assert!(rows(
         one.lines().map(str::to_string),

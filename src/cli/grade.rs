@@ -9,7 +9,7 @@ use super::files::{exercise_files, load_prepared, refuse_inputs, Destination, Li
 use super::output::{ExitCode, Output};
 use oscillate::grade::batch::{Assignment, Attempts, Class};
 use oscillate::grade::report::{self, GradescopeStyle, ReportWriter};
-use oscillate::grade::submission::{self, detect_format, ReadOptions};
+use oscillate::grade::submission::{self, detect_format, ExerciseParts, ReadOptions};
 use std::io::{IsTerminal, Write};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -347,9 +347,21 @@ fn read_class(args: &GradeArgs, class: &mut Class, out: &mut Output) -> Result<(
     let format = detect_format(&args.submissions.to_string_lossy(), &start);
     let options = ReadOptions {
         student: args.student.clone(),
+        exercises: ExerciseParts::of(class.exercises()),
     };
     let mut rows = submission::rows(&mut lines, format, &options)
         .map_err(|message| format!("{}: {message}", args.submissions.display()))?;
+    if let Some(ignored) = rows.ignored_columns().filter(|c| !c.is_empty()) {
+        let listed: Vec<String> = ignored
+            .iter()
+            .map(|c| format!("`{}`", c.escape_debug()))
+            .collect();
+        out.warn(&format!(
+            "{}: read with a row per student; these columns name no part of a loaded exercise and are not read: {}",
+            args.submissions.display(),
+            listed.join(", ")
+        ));
+    }
     for row in rows.by_ref() {
         class.push(row);
     }

@@ -269,6 +269,11 @@ impl<'e> Class<'e> {
         }
     }
 
+    /// The exercises the class is graded against.
+    pub fn exercises(&self) -> &'e [PreparedExercise] {
+        self.exercises
+    }
+
     /// The number of named students so far.
     pub fn students(&self) -> usize {
         self.students.map.len()

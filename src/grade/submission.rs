@@ -1,6 +1,8 @@
 //! Reading a class's submissions: CSV with a header naming `student`,
 //! `exercise`, `part` and `answer` (RFC 4180 quoting; other columns are
-//! ignored), or JSON Lines with those keys.
+//! ignored), or JSON Lines with those keys. A CSV file may also be wide, a
+//! row per student and a column per part (a form's export): each record is
+//! then read as the long rows it stands for, all with its line.
 //!
 //! The promise is that no line is lost: every physical line that starts a
 //! record gives a [`Row`], an answer or a [`BadRow`] that says what is wrong
@@ -342,6 +344,113 @@ pub struct ReadOptions {
     /// Every row belongs to this student: a one-student file (a Gradescope
     /// upload) needs no `student` column, and one it has is ignored.
     pub student: Option<String>,
+    /// The loaded exercises, by which a wide CSV file (one row per student,
+    /// a column per part: a form's export) is read: see [`part_of_header`].
+    /// Empty: only the long layout is read.
+    pub exercises: Vec<ExerciseParts>,
+}
+
+/// An exercise as a wide file's header names it: its id and its parts' ids.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct ExerciseParts {
+    /// The exercise id.
+    pub id: String,
+    /// Its parts' ids, in file order.
+    pub parts: Vec<String>,
+}
+
+impl ExerciseParts {
+    /// The ids of loaded exercises and their parts.
+    pub fn of(exercises: &[super::prepare::PreparedExercise]) -> Vec<ExerciseParts> {
+        exercises
+            .iter()
+            .map(|e| ExerciseParts {
+                id: e.id.clone(),
+                parts: e.parts.iter().map(|p| p.id.clone()).collect(),
+            })
+            .collect()
+    }
+}
+
+/// What a wide file's column header names.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum HeaderTarget {
+    /// A part: the exercise's and the part's ids as loaded.
+    Part(String, String),
+    /// An exercise, but none of its parts (`p3.z`, `p3`): the exercise id.
+    Exercise(String),
+}
+
+/// Whether a character may continue an id, so that `c0` does not end a
+/// header that goes on `c0-motion`.
+fn id_char(c: char) -> bool {
+    c.is_alphanumeric() || c == '_' || c == '-'
+}
+
+/// Strips `prefix` from the start of `text`, compared in any case.
+fn strip_prefix_nocase<'a>(text: &'a str, prefix: &str) -> Option<&'a str> {
+    let head = text.get(..prefix.len())?;
+    head.eq_ignore_ascii_case(prefix)
+        .then(|| &text[prefix.len()..])
+        .or_else(|| (head.to_lowercase() == prefix.to_lowercase()).then(|| &text[prefix.len()..]))
+}
+
+/// What a wide file's column header names, if anything. A header names a
+/// part when it starts with an exercise id, then `.`, `/`, `:` or spaces
+/// (`p3.c0`, `p3/c0`, `p3:c0`, `p3 c0`), then one of its part ids, ending
+/// there or at a character that cannot continue an id, after which any
+/// text may follow (`p3.c0: The regime for c = 0`, `p3.c0 (regime)`). Ids
+/// are compared in any case; the longest ids that fit win (`c0-motion`
+/// over `c0`), an exact-case id over another. `None`: the header starts
+/// with no exercise id (`Timestamp`, `Score`).
+pub fn part_of_header(header: &str, exercises: &[ExerciseParts]) -> Option<HeaderTarget> {
+    let header = header.trim();
+    // (exercise, part, exact case), the best so far.
+    let mut best: Option<(&ExerciseParts, Option<&str>, bool)> = None;
+    let rank = |e: &ExerciseParts, p: Option<&str>, exact: bool| {
+        (p.is_some(), e.id.len() + p.map_or(0, str::len), exact)
+    };
+    for exercise in exercises {
+        let Some(rest) = strip_prefix_nocase(header, &exercise.id) else {
+            continue;
+        };
+        if rest.starts_with(id_char) {
+            continue;
+        }
+        let after = rest.trim_start();
+        let after = after
+            .strip_prefix(['.', '/', ':'])
+            .unwrap_or(after)
+            .trim_start();
+        let exact_exercise = header.starts_with(exercise.id.as_str());
+        let mut found: Option<(Option<&str>, bool)> = None;
+        if after.len() < rest.len() {
+            for part in &exercise.parts {
+                let Some(tail) = strip_prefix_nocase(after, part) else {
+                    continue;
+                };
+                if tail.starts_with(id_char) {
+                    continue;
+                }
+                let exact = exact_exercise && after.starts_with(part.as_str());
+                let better = match found {
+                    Some((Some(p), e)) => (part.len(), exact) > (p.len(), e),
+                    _ => true,
+                };
+                if better {
+                    found = Some((Some(part), exact));
+                }
+            }
+        }
+        let (part, exact) = found.unwrap_or((None, exact_exercise));
+        if best.is_none_or(|(e, p, x)| rank(exercise, part, exact) > rank(e, p, x)) {
+            best = Some((exercise, part, exact));
+        }
+    }
+    best.map(|(e, p, _)| match p {
+        Some(p) => HeaderTarget::Part(e.id.clone(), p.to_string()),
+        None => HeaderTarget::Exercise(e.id.clone()),
+    })
 }
 
 /// Reads submissions in `format` from a whole text. Errors in the file as a
@@ -376,7 +485,8 @@ pub fn rows<I: Iterator<Item = String>>(
             Inner::Json
         }
         SubmissionFormat::Csv => match csv_header(&mut source, options)? {
-            Some(header) => Inner::Csv(header),
+            Some(Layout::Long(header)) => Inner::Csv(header),
+            Some(Layout::Wide(header)) => Inner::Wide(header),
             None => Inner::Done,
         },
     };
@@ -385,6 +495,7 @@ pub fn rows<I: Iterator<Item = String>>(
         inner,
         student: options.student.clone(),
         named: BTreeSet::new(),
+        queued: VecDeque::new(),
     })
 }
 
@@ -442,9 +553,22 @@ pub struct Rows<I> {
     student: Option<String>,
     /// See [`Rows::students_named`].
     named: BTreeSet<String>,
+    /// The rest of a wide record's rows.
+    queued: VecDeque<Row>,
 }
 
 impl<I> Rows<I> {
+    /// For a wide file (one row per student, a column per part), the
+    /// headers of its columns that name no part and are not the student's
+    /// (`Timestamp`, `Score`), in file order: they are not read. `None` for
+    /// a long file.
+    pub fn ignored_columns(&self) -> Option<&[String]> {
+        match &self.inner {
+            Inner::Wide(header) => Some(&header.ignored),
+            _ => None,
+        }
+    }
+
     /// With [`ReadOptions::student`], the distinct names (trimmed, not
     /// empty) that the file's own student column or key gives in the rows
     /// read so far, the first [`NAMED_KEPT`] of them: every row is graded as
@@ -457,6 +581,7 @@ impl<I> Rows<I> {
 
 enum Inner {
     Csv(Header),
+    Wide(WideHeader),
     Json,
     Done,
 }
@@ -465,6 +590,9 @@ impl<I: Iterator<Item = String>> Iterator for Rows<I> {
     type Item = Row;
 
     fn next(&mut self) -> Option<Row> {
+        if let Some(row) = self.queued.pop_front() {
+            return Some(row);
+        }
         match &self.inner {
             Inner::Done => None,
             Inner::Json => loop {
@@ -485,6 +613,16 @@ impl<I: Iterator<Item = String>> Iterator for Rows<I> {
                 self.student.as_deref(),
                 &mut self.named,
             ),
+            Inner::Wide(header) => {
+                let rows = wide_rows(
+                    &mut self.lines,
+                    header,
+                    self.student.as_deref(),
+                    &mut self.named,
+                )?;
+                self.queued.extend(rows);
+                self.queued.pop_front()
+            }
         }
     }
 }
@@ -658,10 +796,13 @@ pub fn trim_name(name: &str) -> std::borrow::Cow<'_, str> {
 fn csv_header<I: Iterator<Item = String>>(
     lines: &mut Lines<I>,
     options: &ReadOptions,
-) -> Result<Option<Header>, String> {
+) -> Result<Option<Layout>, String> {
     let Some((names, separator)) = header_fields(lines)? else {
         return Ok(None);
     };
+    if let Some(wide) = wide_header(&names, separator, options)? {
+        return Ok(Some(Layout::Wide(wide)));
+    }
     let mut found = [None; 4];
     for (slot, column) in found.iter_mut().zip(Column::ALL) {
         let named: Vec<usize> = names
@@ -693,15 +834,25 @@ fn csv_header<I: Iterator<Item = String>>(
             } else {
                 String::new()
             };
+            // A header that could be a wide file's, but names no part.
+            let wide = if !options.exercises.is_empty()
+                && Column::ALL[1..]
+                    .iter()
+                    .all(|c| c.position(names.iter().map(String::as_str)).is_none())
+            {
+                " (or, for one row per student, a column per part named by the exercise and part ids, as `p3.c0` or `p3 c0: question`; none names a loaded exercise's part)"
+            } else {
+                ""
+            };
             return Err(format!(
-                "the CSV header must name the columns student,exercise,part,answer; `{}` is missing (found: {}){which}",
+                "the CSV header must name the columns student,exercise,part,answer{wide}; `{}` is missing (found: {}){which}",
                 column.name(),
                 crate::syntax::diagnostic::abbreviate(&names.join(","), 200)
             ));
         }
     }
     let [student, exercise, part, answer] = found;
-    Ok(Some(Header {
+    Ok(Some(Layout::Long(Header {
         width: names.len(),
         separator,
         student: student.filter(|_| options.student.is_none()),
@@ -709,7 +860,166 @@ fn csv_header<I: Iterator<Item = String>>(
         exercise: exercise.unwrap_or(0),
         part: part.unwrap_or(0),
         answer: answer.unwrap_or(0),
+    })))
+}
+
+/// How a CSV file's records are laid out.
+enum Layout {
+    /// A row per answer: student, exercise, part, answer.
+    Long(Header),
+    /// A row per student, a column per part.
+    Wide(WideHeader),
+}
+
+/// The header of a wide file: where the student is, which part each answer
+/// column answers, and the columns that name none.
+struct WideHeader {
+    width: usize,
+    separator: u8,
+    /// As [`Header::student`].
+    student: Option<usize>,
+    /// As [`Header::overridden`].
+    overridden: Option<usize>,
+    /// Each answer column: where, the exercise id and the part id.
+    parts: Vec<(usize, String, String)>,
+    /// The headers of the columns that name no part, in file order.
+    ignored: Vec<String>,
+}
+
+/// The header read as a wide file's, when it is one: it names a student
+/// (or [`ReadOptions::student`] gives one) but no exercise, part or answer
+/// column, and some column names a part of [`ReadOptions::exercises`] (see
+/// [`part_of_header`]). `Err` for a column that names an exercise but none
+/// of its parts, or two columns naming one part.
+fn wide_header(
+    names: &[String],
+    separator: u8,
+    options: &ReadOptions,
+) -> Result<Option<WideHeader>, String> {
+    let position = |c: Column| c.position(names.iter().map(String::as_str));
+    if options.exercises.is_empty() || Column::ALL[1..].iter().any(|&c| position(c).is_some()) {
+        return Ok(None);
+    }
+    let student = position(Column::Student);
+    if student.is_none() && options.student.is_none() {
+        return Ok(None);
+    }
+    let mut parts: Vec<(usize, String, String)> = Vec::new();
+    let mut ignored = Vec::new();
+    for (i, name) in names.iter().enumerate() {
+        if Some(i) == student {
+            continue;
+        }
+        match part_of_header(name, &options.exercises) {
+            Some(HeaderTarget::Part(exercise, part)) => {
+                if let Some((first, ..)) =
+                    parts.iter().find(|(_, e, p)| *e == exercise && *p == part)
+                {
+                    return Err(format!(
+                        "the CSV header names part `{part}` of exercise `{exercise}` twice (columns {} `{}` and {} `{}`); which one is meant cannot be known: rename or delete one",
+                        first + 1,
+                        names[*first].trim().escape_debug(),
+                        i + 1,
+                        name.trim().escape_debug()
+                    ));
+                }
+                parts.push((i, exercise, part));
+            }
+            Some(HeaderTarget::Exercise(exercise)) => {
+                let known = options
+                    .exercises
+                    .iter()
+                    .find(|e| e.id == exercise)
+                    .map(|e| e.parts.join(", "))
+                    .unwrap_or_default();
+                return Err(format!(
+                    "the CSV header's column {} `{}` names exercise `{exercise}` but none of its parts, which are {known}; name the column `{exercise}.PART` (any text may follow, as `{exercise}.PART: question`)",
+                    i + 1,
+                    crate::syntax::diagnostic::abbreviate(name.trim(), 80)
+                ));
+            }
+            None => ignored.push(name.trim().to_string()),
+        }
+    }
+    if parts.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some(WideHeader {
+        width: names.len(),
+        separator,
+        student: student.filter(|_| options.student.is_none()),
+        overridden: student.filter(|_| options.student.is_some()),
+        parts,
+        ignored,
     }))
+}
+
+/// The rows of the next record of a wide file, skipping blank lines: one
+/// per answer column, all with the record's line (an empty cell is an empty
+/// answer, as in a long file), or one error row under the record's student.
+fn wide_rows<I: Iterator<Item = String>>(
+    lines: &mut Lines<I>,
+    header: &WideHeader,
+    student: Option<&str>,
+    named: &mut BTreeSet<String>,
+) -> Option<Vec<Row>> {
+    let Record {
+        line,
+        fields,
+        problem,
+    } = next_record(lines, header.width, header.separator)?;
+    if let Some(name) = header.overridden.and_then(|i| fields.get(i)) {
+        note_name(named, name);
+    }
+    let who = match student {
+        Some(s) => Some(s.to_string()),
+        None => header
+            .student
+            .and_then(|i| fields.get(i))
+            .map(|s| trim_name(s).to_string()),
+    };
+    let problem = problem.or_else(|| match fields.len() {
+        n if n < header.width => Some(Problem::TooFewFields {
+            found: n,
+            expected: header.width,
+        }),
+        n if n > header.width => Some(Problem::TooManyFields {
+            found: n,
+            expected: header.width,
+        }),
+        _ if who.as_deref().is_none_or(str::is_empty) => Some(Problem::Empty {
+            missing: vec![Column::Student],
+            blank: header
+                .parts
+                .iter()
+                .all(|(i, ..)| fields[*i].trim().is_empty()),
+        }),
+        _ => None,
+    });
+    if let Some(problem) = problem {
+        let mut bad = BadRow::new(problem);
+        bad.student = who.filter(|s| !s.is_empty());
+        return Some(vec![Row {
+            line,
+            content: Err(bad),
+        }]);
+    }
+    let who = who.unwrap_or_default();
+    Some(
+        header
+            .parts
+            .iter()
+            .map(|(i, exercise, part)| Row {
+                line,
+                content: Ok(Submission {
+                    student: who.clone(),
+                    exercise: exercise.clone(),
+                    part: part.clone(),
+                    answer: fields[*i].clone(),
+                }),
+            })
+            .collect(),
+    )
 }
 
 /// The next CSV record as a row, skipping blank lines.

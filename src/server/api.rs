@@ -18,7 +18,7 @@ use oscillate::grade::batch::{Assignment, Class, Graded};
 use oscillate::grade::exercise::{check_unique_ids, parse_exercise, Exercise};
 use oscillate::grade::prepare::{prepare, PreparedExercise};
 use oscillate::grade::report::{self, GradescopeStyle, ReportWriter, Tallied};
-use oscillate::grade::submission::{self, detect_format, ReadOptions};
+use oscillate::grade::submission::{self, detect_format, ExerciseParts, ReadOptions};
 use oscillate::plot::figure::{render_svg, Figure};
 use oscillate::render::error::InputError;
 use oscillate::render::{eval as render_eval, period as render_period};
@@ -587,7 +587,10 @@ pub fn graded_class(
         class.add_student(name);
     }
     let text = &request.submissions.text;
-    let options = ReadOptions { student };
+    let options = ReadOptions {
+        student,
+        exercises: ExerciseParts::of(exercises),
+    };
     let rows = submission::rows(
         text.lines().map(str::to_string),
         detect_format(&request.submissions.name, text),
