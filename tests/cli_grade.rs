@@ -1741,3 +1741,178 @@ fn grade_refuses_a_csv_saved_as_json_lines() {
         format!("error: {subs}: the file is read as JSON Lines (by its name: .jsonl, .ndjson or .json), but its first line `student,exercise,part,answer` is a CSV header, not a JSON object; is it a CSV file saved with the wrong extension? Rename it to .csv and grade it again")
     );
 }
+
+/// A Google Forms export: a timestamp, the respondent's email, one column
+/// per part titled with its ids and the question, and the form's score.
+const FORM: &str = "Timestamp,Email Address,p3.c5: The motion for c = 5,P3/C5-MOTION (regime),p3 c20 — x(t) for c = 20,Score
+2026-12-01 10:00:00,ann@x.edu,\"exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))\",underdamped,10e^(-t)(1 + t),3
+2026-12-01 10:05:00,bob@x.edu,10*cos(t),,\"10e^(-t), or
+(1 + t)10e^(-t), I think\",1
+2026-12-01 10:09:00,cy@x.edu,,Under-damped,,0
+";
+
+/// The same answers, a row per answer.
+const FORM_LONG: &str = "student,exercise,part,answer
+ann@x.edu,p3,c5,\"exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))\"
+ann@x.edu,p3,c5-motion,underdamped
+ann@x.edu,p3,c20,10e^(-t)(1 + t)
+bob@x.edu,p3,c5,10*cos(t)
+bob@x.edu,p3,c5-motion,
+bob@x.edu,p3,c20,\"10e^(-t), or
+(1 + t)10e^(-t), I think\"
+cy@x.edu,p3,c5,
+cy@x.edu,p3,c5-motion,Under-damped
+cy@x.edu,p3,c20,
+";
+
+#[test]
+fn grade_reads_a_form_export_as_its_long_rows() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let wide = write(dir.path(), "form.csv", FORM);
+    let long = write(dir.path(), "long.csv", FORM_LONG);
+    for format in ["csv", "json", "gradebook"] {
+        let (status, from_wide, err) = grade(&[
+            "--exercises",
+            EXERCISES,
+            "--submissions",
+            &wide,
+            "--format",
+            format,
+        ]);
+        assert_eq!(status, 0, "{err}");
+        // The columns that name no part are listed once, and only they.
+        let warning = "form.csv: read with a row per student; these columns name no part of a loaded exercise and are not read: `Timestamp`, `Score`\n";
+        assert!(err.contains(warning), "{err}");
+        assert_eq!(err.matches("name no part").count(), 1, "{err}");
+        let (status, from_long, err) = grade(&[
+            "--exercises",
+            EXERCISES,
+            "--submissions",
+            &long,
+            "--format",
+            format,
+        ]);
+        assert_eq!(status, 0, "{err}");
+        assert!(!err.contains("name no part"), "{err}");
+        if format != "json" {
+            assert_eq!(from_wide, from_long, "--format {format}");
+            continue;
+        }
+        // Alike but for the lines: a wide record's rows all carry its line.
+        let lines_dropped = |report: &str| -> (Value, Vec<(String, String, Value)>) {
+            let mut v: Value = serde_json::from_str(report).expect("JSON");
+            let mut lines = Vec::new();
+            for row in v["rows"].as_array_mut().expect("rows") {
+                let line = row["line"].take();
+                if !line.is_null() {
+                    let who = row["student"].as_str().unwrap_or_default().to_string();
+                    let part = row["part"].as_str().unwrap_or_default().to_string();
+                    lines.push((who, part, line));
+                }
+            }
+            (v, lines)
+        };
+        let (wide_report, wide_lines) = lines_dropped(&from_wide);
+        let (long_report, _) = lines_dropped(&from_long);
+        assert_eq!(wide_report, long_report);
+        let line_of = |who: &str, part: &str| {
+            wide_lines
+                .iter()
+                .find(|(w, p, _)| w == who && p == part)
+                .map(|(.., line)| line.clone())
+        };
+        assert_eq!(line_of("bob@x.edu", "c5"), Some(Value::from(3)));
+        assert_eq!(line_of("bob@x.edu", "c20"), Some(Value::from(3)));
+        assert_eq!(line_of("cy@x.edu", "c5-motion"), Some(Value::from(5)));
+    }
+    // What the shared report holds: the right answer, the empty cells as
+    // answers not given, and the quoted cell with its comma and line break.
+    let (_, out, _) = grade(&["--exercises", EXERCISES, "--submissions", &wide]);
+    let rows = records(&out);
+    let row = |student: &str, part: &str| -> &Vec<String> {
+        let found: Vec<&Vec<String>> = rows
+            .iter()
+            .filter(|r| r[0] == student && r[1] == "p3" && r[2] == part)
+            .collect();
+        assert_eq!(found.len(), 1, "{student} {part}: {rows:#?}");
+        found[0]
+    };
+    assert_eq!(row("ann@x.edu", "c5")[6], "true");
+    assert_eq!(row("ann@x.edu", "c5-motion")[6], "true");
+    assert_eq!(row("ann@x.edu", "c20")[6], "true");
+    assert_eq!(row("bob@x.edu", "c5-motion")[8], "no answer was given");
+    assert!(
+        row("bob@x.edu", "c20")[8].contains("10e^(-t), or\n"),
+        "{rows:#?}"
+    );
+    assert_eq!(row("cy@x.edu", "c5")[8], "no answer was given");
+    assert_eq!(row("cy@x.edu", "c5-motion")[6], "true");
+    // A part no column names is left out, as a part without a row is.
+    assert_eq!(row("ann@x.edu", "c0")[7], "missing");
+}
+
+#[test]
+fn grade_wide_rows_keep_their_line_and_attempts() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // Bob sent the form twice; the line between is short of a column.
+    let form =
+        "Email,p3.c5-motion,p3.c0\nbob,overdamped,10cos(t)\nann,underdamped\nbob,underdamped,\n";
+    let wide = write(dir.path(), "form.csv", form);
+    let (status, out, err) = grade(&[
+        "--exercises",
+        EXERCISES,
+        "--submissions",
+        &wide,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(status, 0, "{err}");
+    let report: Value = serde_json::from_str(&out).expect("JSON");
+    let rows = report["rows"].as_array().expect("rows");
+    let of = |student: &str, part: &str| -> Vec<&Value> {
+        rows.iter()
+            .filter(|r| r["student"] == student && r["part"] == part)
+            .collect()
+    };
+    let ann: Vec<&Value> = rows.iter().filter(|r| r["student"] == "ann").collect();
+    assert!(
+        ann.iter().any(|r| r["status"] == "error"
+            && r["line"] == 3
+            && r["feedback"][0]
+                .as_str()
+                .is_some_and(|f| f.starts_with("line 3 has 2 fields where the header has 3"))),
+        "{ann:#?}"
+    );
+    // The later submission counts; its empty cell replaces nothing.
+    let motion = of("bob", "c5-motion");
+    let statuses: Vec<&str> = motion.iter().filter_map(|r| r["status"].as_str()).collect();
+    assert_eq!(statuses, ["replaced", "graded"], "{motion:#?}");
+    let c0 = of("bob", "c0");
+    let statuses: Vec<&str> = c0.iter().filter_map(|r| r["status"].as_str()).collect();
+    assert_eq!(statuses, ["graded", "not_counted"], "{c0:#?}");
+}
+
+#[test]
+fn grade_refuses_wide_headers_that_cannot_be_read() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = [
+        (
+            "Timestamp,Email Address,p3.c5: motion,p3.z: what\n",
+            "the CSV header's column 4 `p3.z: what` names exercise `p3` but none of its parts, which are c0, c0-motion, c5, c5-motion, c10, c10-motion, c20, c20-motion, c25, c25-motion, c30, c30-motion; name the column `p3.PART`",
+        ),
+        (
+            "Email Address,p3.c5: motion,P3 C5 (again)\n",
+            "the CSV header names part `c5` of exercise `p3` twice (columns 2 `p3.c5: motion` and 3 `P3 C5 (again)`); which one is meant cannot be known: rename or delete one",
+        ),
+        (
+            "Timestamp,Email Address,Question 1\n",
+            "the CSV header must name the columns student,exercise,part,answer (or, for one row per student, a column per part named by the exercise and part ids, as `p3.c0` or `p3 c0: question`; none names a loaded exercise's part); `exercise` is missing",
+        ),
+    ];
+    for (header, message) in cases {
+        let file = write(dir.path(), "form.csv", &format!("{header}ann,1,2,3\n"));
+        let (status, out, err) = grade(&["--exercises", EXERCISES, "--submissions", &file]);
+        assert_eq!(status, 2, "{header}: {out}");
+        assert!(err.contains(message), "{header}: {err}");
+    }
+}

@@ -583,3 +583,87 @@ fn a_csv_file_named_as_json_lines_is_refused_with_the_fix() {
     assert!(matches!(problem(&read[0]), Problem::NotJson { .. }));
     assert_eq!(ok(&read[1]), ("ann", "p3", "c0", "1"));
 }
+
+#[test]
+fn a_wide_header_names_a_part_by_its_ids() {
+    use oscillate::grade::submission::{part_of_header, ExerciseParts, HeaderTarget};
+    let exercises = [
+        ExerciseParts {
+            id: "p3".to_string(),
+            parts: vec!["c0".to_string(), "c0-motion".to_string()],
+        },
+        ExerciseParts {
+            id: "p30".to_string(),
+            parts: vec!["a".to_string()],
+        },
+    ];
+    let part = |e: &str, p: &str| Some(HeaderTarget::Part(e.to_string(), p.to_string()));
+    for header in [
+        "p3.c0",
+        "p3/c0",
+        "p3 c0",
+        "p3:c0",
+        " P3 . C0 ",
+        "p3.c0: The motion for c = 0",
+        "p3.c0 (motion)",
+    ] {
+        assert_eq!(
+            part_of_header(header, &exercises),
+            part("p3", "c0"),
+            "{header}"
+        );
+    }
+    // The longest part id that fits, and an exercise id is not a prefix of another.
+    assert_eq!(
+        part_of_header("p3 c0-motion — regime", &exercises),
+        part("p3", "c0-motion")
+    );
+    assert_eq!(part_of_header("p30.a", &exercises), part("p30", "a"));
+    // An exercise without one of its parts; and headers naming neither.
+    let exercise = Some(HeaderTarget::Exercise("p3".to_string()));
+    assert_eq!(part_of_header("p3.z", &exercises), exercise);
+    assert_eq!(part_of_header("p3.c0x", &exercises), exercise);
+    assert_eq!(part_of_header("p3", &exercises), exercise);
+    for header in ["Timestamp", "Score", "p3c0", "p301", ""] {
+        assert_eq!(part_of_header(header, &exercises), None, "{header}");
+    }
+}
+
+#[test]
+fn a_wide_record_is_its_long_rows_with_its_line() {
+    use oscillate::grade::submission::ExerciseParts;
+    let options = ReadOptions {
+        exercises: vec![ExerciseParts {
+            id: "p3".to_string(),
+            parts: vec!["c0".to_string(), "c5".to_string()],
+        }],
+        ..ReadOptions::default()
+    };
+    let lines = [
+        "Timestamp,Email,p3.c0,p3.c5",
+        "t1,ann,\"10cos(t)\",",
+        "t2,,x,y",
+    ]
+    .map(str::to_string);
+    let read: Vec<Row> = rows(lines.into_iter(), SubmissionFormat::Csv, &options)
+        .unwrap()
+        .collect();
+    assert_eq!(read.len(), 3, "{read:#?}");
+    assert_eq!(
+        (read[0].line, ok(&read[0])),
+        (2, ("ann", "p3", "c0", "10cos(t)"))
+    );
+    assert_eq!((read[1].line, ok(&read[1])), (2, ("ann", "p3", "c5", "")));
+    // A record without its student is one error row.
+    let bad = read[2].content.as_ref().unwrap_err();
+    assert_eq!(read[2].line, 3);
+    assert_eq!(bad.reason(3), "line 3 names no student");
+    // Without the exercises, the same header is not a submissions header.
+    let lines = ["Timestamp,Email,p3.c0,p3.c5"].map(str::to_string);
+    assert!(rows(
+        lines.into_iter(),
+        SubmissionFormat::Csv,
+        &ReadOptions::default()
+    )
+    .is_err());
+}
