@@ -46,7 +46,9 @@ pub struct GradeArgs {
     /// exercises built into the program).
     #[arg(long, num_args = 1.., value_name = "PATH")]
     exercises: Vec<PathBuf>,
-    /// The submissions file (CSV or JSON Lines); `-` reads them from standard input.
+    /// The submissions file (CSV or JSON Lines); `-` reads them from standard
+    /// input. A CSV file may have a row per student and a column per part (a
+    /// form's export: `Timestamp,Email Address,p3.c0: question,…`): see below.
     #[arg(long, value_name = "FILE")]
     submissions: PathBuf,
     /// Where to write the report: a file (replaced atomically), `-` or
@@ -111,6 +113,8 @@ pub enum AttemptsArg {
 
 const GRADE_HELP: &str = "\
 Submissions: CSV with header student,exercise,part,answer (RFC 4180 quoting; other columns ignored; a header with semicolons or tabs and no comma makes them the separator), or JSON Lines with those keys (chosen by the file name's extension, .csv or .jsonl, else by content; a .jsonl file whose first line is a CSV header is refused, to be renamed .csv). A JSON line nested more than 128 levels deep is an error row under the student, exercise and part its top-level keys name. A quoted field may span lines only when the record it makes is well formed; otherwise its line is an error row and reading resumes on the next line. Files are UTF-8, or UTF-16 after its byte-order mark (Excel's Unicode Text); a line that is not UTF-8 is read as Windows-1252 (Excel's CSV), with a warning.
+
+A row per student (Google Forms, Microsoft Forms, a quiz export): a CSV header with a student column (student, email, Email Address, sid, …; or --student) and no exercise, part or answer column is read with a column per part, each column whose header names a loaded exercise's part by its ids (p3.c0, p3/c0, p3:c0 or p3 c0, any case), ending there or followed by the question (p3.c0: The motion for c = 0). Each row is graded as the rows student,exercise,part,answer of its part columns, with the row's line; an empty cell is an empty answer. Other columns (Timestamp, Score) are not read and are listed in a warning; a column naming an exercise but none of its parts (p3.z), or two columns naming one part, are refused.
 
 Every submitted row gets a report row; an unreadable line, an unknown exercise or part, or an empty answer gets score 0 and its reason; every part of a graded exercise a student left out gets a row too.
 
