@@ -1880,7 +1880,7 @@ fn grade_wide_rows_keep_their_line_and_attempts() {
             && r["line"] == 3
             && r["feedback"][0]
                 .as_str()
-                .is_some_and(|f| f.starts_with("line 3 has 2 fields where the header has 3"))),
+                .is_some_and(|f| f == "line 3 has 2 fields where the header has 3; each line needs the student and a cell for every column of the header (which may be empty)")),
         "{ann:#?}"
     );
     // The later submission counts; its empty cell replaces nothing.

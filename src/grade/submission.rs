@@ -208,6 +208,14 @@ pub enum Problem {
         /// Fields in the header.
         expected: usize,
     },
+    /// Fewer fields than the header has, in a file with a row per student
+    /// (a column per part).
+    TooFewCells {
+        /// Fields on the line.
+        found: usize,
+        /// Fields in the header.
+        expected: usize,
+    },
     /// More fields than the header has (an unquoted comma, most likely).
     TooManyFields {
         /// Fields on the line.
@@ -276,6 +284,10 @@ impl fmt::Display for Problem {
             Problem::TooFewFields { found, expected } => write!(
                 f,
                 "has {found} fields where the header has {expected}; each line needs a student, an exercise, a part and an answer (which may be empty)"
+            ),
+            Problem::TooFewCells { found, expected } => write!(
+                f,
+                "has {found} fields where the header has {expected}; each line needs the student and a cell for every column of the header (which may be empty)"
             ),
             Problem::TooManyFields { found, expected } => write!(
                 f,
@@ -387,12 +399,12 @@ fn id_char(c: char) -> bool {
     c.is_alphanumeric() || c == '_' || c == '-'
 }
 
-/// Strips `prefix` from the start of `text`, compared in any case.
+/// Strips `prefix` from the start of `text`, compared in any case (of
+/// letters whose cases are as long in UTF-8, as ids' letters are).
 fn strip_prefix_nocase<'a>(text: &'a str, prefix: &str) -> Option<&'a str> {
     let head = text.get(..prefix.len())?;
-    head.eq_ignore_ascii_case(prefix)
+    (head.eq_ignore_ascii_case(prefix) || head.to_lowercase() == prefix.to_lowercase())
         .then(|| &text[prefix.len()..])
-        .or_else(|| (head.to_lowercase() == prefix.to_lowercase()).then(|| &text[prefix.len()..]))
 }
 
 /// What a wide file's column header names, if anything. A header names a
@@ -979,7 +991,7 @@ fn wide_rows<I: Iterator<Item = String>>(
             .map(|s| trim_name(s).to_string()),
     };
     let problem = problem.or_else(|| match fields.len() {
-        n if n < header.width => Some(Problem::TooFewFields {
+        n if n < header.width => Some(Problem::TooFewCells {
             found: n,
             expected: header.width,
         }),
