@@ -100,6 +100,12 @@ fn no_stiffness_comes_to_rest_or_moves_uniformly() {
     let s = solved("x'' + c x' = 0", &[]);
     assert_eq!(ascii(&s.cases[1].general), "C1 + C2*t");
     assert_eq!(s.cases[0].regime, Regime::Overdamped);
+    // The zero root's e^(0·t) = 1 leaves its constant alone, not `C2*1`.
+    assert_eq!(ascii(&s.cases[0].general), "C1*exp(-c*t) + C2");
+    assert_eq!(ascii(&s.general), "C1*exp(-c*t) + C2");
+    // In numbers, whichever root is the zero one.
+    assert_eq!(ascii(&solved("x'' + 2x' = 0", &[]).general), "C1*exp(-2*t) + C2");
+    assert_eq!(ascii(&solved("x'' - 3x' = 0", &[]).general), "C1 + C2*exp(3*t)");
     // Damping that cannot vanish: decided, no cases.
     let s = solved("x'' + (c + 1) x' = 0", &[]);
     assert!(s.cases.is_empty());

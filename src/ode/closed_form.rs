@@ -392,10 +392,16 @@ impl Parts<'_> {
             self.exp_of(&s1, s1_simplified),
             self.exp_of(&s2, s2_simplified),
         );
-        let general = Expr::add(vec![
-            Expr::times(Expr::sym("C1"), e1.clone()),
-            Expr::times(Expr::sym("C2"), e2.clone()),
-        ]);
+        // A zero root's e^(0·t) is 1 (a² = 0): its constant stands alone,
+        // `C1·e^(−2·t) + C2`, not `C2·1`.
+        let constant_times = |name: &str, e: &Expr| {
+            if e.is_one() {
+                Expr::sym(name)
+            } else {
+                Expr::times(Expr::sym(name), e.clone())
+            }
+        };
+        let general = Expr::add(vec![constant_times("C1", &e1), constant_times("C2", &e2)]);
         let Some((x0, v0)) = given else {
             return ClosedForm {
                 general,

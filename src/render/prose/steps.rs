@@ -962,6 +962,17 @@ fn shown(roots: &RootsShown) -> Option<Formula> {
     }
 }
 
+/// Whether c² and 4mk are exact expressions in letters whose difference
+/// simplifies to 0: the regime (critically damped) is then decided
+/// identically. False for numbers, whose two values are shown side by side.
+fn identically_equal(c_squared: &Quantity, four_mk: &Quantity) -> bool {
+    let (c2, mk) = (&c_squared.value, &four_mk.value);
+    !(c2.is_constant() && mk.is_constant())
+        && c_squared.rel == Rel::Eq
+        && four_mk.rel == Rel::Eq
+        && crate::symbolic::simplify::simplify(&Expr::minus(c2.clone(), mk.clone())).is_zero()
+}
+
 #[allow(clippy::too_many_arguments)]
 fn regime_paragraph(
     notation: &Notation,
@@ -1056,23 +1067,33 @@ fn regime_paragraph(
                 Expr::div(sym("k"), sym("m")),
             ));
         }
-        body = body
-            .text(" has the sign of ")
-            .math(Expr::minus(c2.clone(), mk.clone()))
-            .text(": ");
-        if notation.coefficients {
-            body = body.math(against.clone()).text(": ");
+        body = body.text(" has the sign of ");
+        let words = Formula::Words(regime.words().to_string());
+        if identically_equal(c_squared, four_mk) {
+            // In letters, c² = 4mk identically: the difference is 0 at once,
+            // where `4·k² = 4·k²` would only repeat the two sides.
+            let sides = Expr::minus(c_squared.value.clone(), four_mk.value.clone());
+            let chain = if notation.coefficients {
+                Formula::eq(Expr::minus(c2.clone(), mk.clone()), sides)
+            } else {
+                Formula::from(sides)
+            }
+            .then(Rel::Eq, int(0));
+            body = body.math(chain.clone());
+            display = chain.then(Rel::Implies, words);
+        } else {
+            body = body.math(Expr::minus(c2.clone(), mk.clone())).text(": ");
+            if notation.coefficients {
+                body = body.math(against.clone()).text(": ");
+            }
+            body = body.math(relation.clone());
+            display = against.then(Rel::Implies, Formula::List(vec![relation, words]));
         }
         body = body
-            .math(relation.clone())
             .text(", so the motion is ")
             .text(regime.words())
             .text(": ")
             .then(roots_words(l, regime, notation.coefficients));
-        display = against.then(
-            Rel::Implies,
-            Formula::List(vec![relation, Formula::Words(regime.words().to_string())]),
-        );
     } else {
         let m = motion.unwrap_or(crate::ode::Motion::Damped(regime));
         body = body.then(super::notes::motion_sentence_in(m, notation));
