@@ -104,8 +104,14 @@ fn no_stiffness_comes_to_rest_or_moves_uniformly() {
     assert_eq!(ascii(&s.cases[0].general), "C1*exp(-c*t) + C2");
     assert_eq!(ascii(&s.general), "C1*exp(-c*t) + C2");
     // In numbers, whichever root is the zero one.
-    assert_eq!(ascii(&solved("x'' + 2x' = 0", &[]).general), "C1*exp(-2*t) + C2");
-    assert_eq!(ascii(&solved("x'' - 3x' = 0", &[]).general), "C1 + C2*exp(3*t)");
+    assert_eq!(
+        ascii(&solved("x'' + 2x' = 0", &[]).general),
+        "C1*exp(-2*t) + C2"
+    );
+    assert_eq!(
+        ascii(&solved("x'' - 3x' = 0", &[]).general),
+        "C1 + C2*exp(3*t)"
+    );
     // Damping that cannot vanish: decided, no cases.
     let s = solved("x'' + (c + 1) x' = 0", &[]);
     assert!(s.cases.is_empty());
@@ -564,4 +570,56 @@ proptest! {
         let checked = check_point(system, &s, &values_of((system.draw)(u, pick)));
         prop_assert!(checked.is_ok(), "{}", checked.unwrap_err());
     }
+}
+
+/// The line after the `Regime` step's title in the text rendering.
+#[track_caller]
+fn regime_step(equation: &str, format: fn(&Solution) -> String) -> String {
+    let out = format(&solved(equation, &[]));
+    let mut lines = out.lines();
+    lines
+        .find(|l| l.trim_end().ends_with(". Regime") || l.contains("text{Regime:}"))
+        .and_then(|l| {
+            if l.contains("text{Regime:}") {
+                Some(l.to_string())
+            } else {
+                lines.next().map(str::to_string)
+            }
+        })
+        .unwrap_or_else(|| panic!("no regime step for `{equation}`:\n{out}"))
+}
+
+#[test]
+fn a_regime_decided_identically_says_the_difference_is_zero() {
+    let text = |s: &Solution| text::solution(s);
+    let latex = |s: &Solution| latex::solution(s, false);
+    // The equation's own letters in other roles: its c² and 4mk side by side.
+    for (equation, sides) in [
+        ("x'' + 2c x' + c^2 x = 0", "4·c² − 4·c²"),
+        ("m x'' + 2k x' + (k^2/m) x = 0", "4·k² − 4·k²"),
+    ] {
+        let step = regime_step(equation, text);
+        assert!(
+            step.contains(&format!(
+                "has the sign of {sides} = 0, so the motion is critically damped"
+            )),
+            "{equation}: {step}"
+        );
+        let display = regime_step(equation, latex);
+        assert!(
+            display.contains("= 0 \\;\\Rightarrow\\; \\text{critically damped}"),
+            "{equation}: {display}"
+        );
+    }
+    // The section's letters: c² − 4·m·k named, then its value.
+    let step = regime_step("x'' + 2a x' + a^2 x = 0", text);
+    assert!(
+        step.contains(
+            "has the sign of c² − 4·m·k = 4·a² − 4·a² = 0, so the motion is critically damped"
+        ),
+        "{step}"
+    );
+    // Numbers keep their two values side by side.
+    let step = regime_step("5x'' + 20x' + 20x = 0", text);
+    assert!(step.contains("c² = 400, 4·m·k = 400: c² = 4·m·k"), "{step}");
 }
