@@ -4,7 +4,7 @@
 use super::args::{parse_params, SystemArgs};
 use super::output::{ExitCode, Output};
 use oscillate::grade::submission::ObjectLine;
-use oscillate::ode::{solve_text, Solution};
+use oscillate::ode::{solve_text_as, Model, Solution};
 use oscillate::render;
 use oscillate::render::error::InputError;
 use oscillate::syntax::diagnostic;
@@ -26,6 +26,27 @@ pub enum SolveFormat {
     Json,
 }
 
+/// What `solve --model` may say the equation models.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelArg {
+    /// Read from the equation: the pendulum when linearised from sin x,
+    /// else a mass–spring system.
+    Spring,
+    /// The linearised pendulum x'' = -(g/l)*x (8.5.12): the steps speak of
+    /// g/l and cite 8.5.12, 8.5.18 and 8.5.19. The equation must be
+    /// undamped with a positive stiffness (`x'' + 9.8*x = 0`).
+    Pendulum,
+}
+
+impl From<ModelArg> for Model {
+    fn from(m: ModelArg) -> Model {
+        match m {
+            ModelArg::Spring => Model::FromEquation,
+            ModelArg::Pendulum => Model::Pendulum,
+        }
+    }
+}
+
 /// Arguments of `oscillate solve`.
 #[derive(clap::Args, Debug)]
 #[command(
@@ -45,10 +66,14 @@ pub struct SolveArgs {
     /// With `--format latex`, a whole compilable document.
     #[arg(long)]
     standalone: bool,
+    /// What the equation models, for the steps' wording and citations
+    /// (the solution is the same).
+    #[arg(long, value_enum, default_value_t = ModelArg::Spring)]
+    model: ModelArg,
     /// Solve every line of a JSON Lines file (`-` for standard input):
     /// `{"equation", "x0", "v0", "params": {"m": "5", …}}` in, one line of
     /// `solve --format json` (or an error object) out per line, in order.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["equation", "format", "standalone"])]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["equation", "format", "standalone", "model"])]
     batch: Option<std::path::PathBuf>,
 }
 
@@ -68,6 +93,7 @@ pub fn solution(
     x0: Option<&str>,
     v0: Option<&str>,
     params: &[(String, String)],
+    model: Model,
 ) -> Result<Solution, InputError> {
     // With values typed after the equation (`x'' + x = 0, x(0) = 1`) the
     // two are counted together, by `solve_text`.
@@ -87,7 +113,7 @@ pub fn solution(
     };
     super::args::refuse_unknown_params(params, equation, x0, v0, &[])
         .map_err(InputError::Invalid)?;
-    Ok(solve_text(equation, x0, v0, params)?)
+    Ok(solve_text_as(equation, x0, v0, params, model)?)
 }
 
 /// Runs `oscillate solve`.
@@ -111,6 +137,7 @@ pub fn run(args: SolveArgs, out: &mut Output) -> ExitCode {
         args.system.x0.as_deref(),
         args.system.v0.as_deref(),
         &params,
+        args.model.into(),
     ) {
         Ok(s) => s,
         Err(e) => return out.input_failure(&e, error_format),
@@ -157,7 +184,13 @@ fn batch(path: &std::path::Path, out: &mut Output) -> ExitCode {
             .par_iter()
             .map(|(i, line)| {
                 let mut value = match request(line).and_then(|(equation, x0, v0, params)| {
-                    solution(equation.as_deref(), x0.as_deref(), v0.as_deref(), &params)
+                    solution(
+                        equation.as_deref(),
+                        x0.as_deref(),
+                        v0.as_deref(),
+                        &params,
+                        Model::FromEquation,
+                    )
                 }) {
                     Ok(s) => render::json::solution(&s),
                     Err(e) => e.json(),

@@ -108,6 +108,25 @@ fn failure(exercise: &Exercise, part: &str, key: &str, error: PrepareError) -> E
     exercise.expression_error(part, key, &message)
 }
 
+/// `model = "pendulum"` on an equation that is not one, at the line of
+/// `model` (located as [`Exercise::expression_error`] locates a key).
+fn not_a_pendulum(exercise: &Exercise, part: &str, error: &crate::ode::OdeError) -> ExerciseError {
+    match exercise.expression_error(part, "model", "") {
+        ExerciseError::BadExpression {
+            file, line, scope, ..
+        } => ExerciseError::BadChoice {
+            file,
+            line,
+            scope,
+            key: "model".to_string(),
+            value: "pendulum".to_string(),
+            suggestion: None,
+            choices: format!("\"spring\" (the default), as {error}"),
+        },
+        other => other,
+    }
+}
+
 /// The key whose expression is to blame for a failure, for the line number.
 fn blamed_key(error: &PrepareError, default: &str) -> String {
     match error {
@@ -205,7 +224,25 @@ pub fn prepare_part_drawn(
             variables,
             until,
             partial_credit,
+            // What the equation models words the key's steps only: the
+            // reference the grader compares against is the same. It is
+            // checked here, when the file loads, rather than in the key.
+            model,
         } => {
+            if let (crate::ode::Model::Pendulum, Some(equation)) = (model, equation) {
+                let all: Vec<(String, String)> = with_drawn(params, values).into_iter().collect();
+                if let Err(crate::ode::SolveError::Ode(
+                    e @ crate::ode::OdeError::NotAPendulum { .. },
+                )) = crate::ode::solve_text_as(
+                    equation,
+                    x0.as_deref(),
+                    v0.as_deref(),
+                    &all,
+                    crate::ode::Model::Pendulum,
+                ) {
+                    return Err(not_a_pendulum(exercise, &part.id, &e));
+                }
+            }
             // The part's own params first: a draw the letters cover reads
             // no others (and writing the drawn values out as params is a
             // tenth of preparing it).

@@ -153,6 +153,7 @@ pub fn check_system(
         x0: Some(number(x0)),
         v0: Some(number(v0)),
         params,
+        ..Default::default()
     };
     let solution = solve(&equation, &options).map_err(|e| IdentityError::Solve(e.to_string()))?;
     match (solution.damping_regime(), solution.motion) {

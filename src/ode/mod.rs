@@ -27,7 +27,7 @@ pub use citation::Citation;
 pub use closed_form::numeric_roots;
 pub use linear::{linear_form, LinearForm};
 pub use model::{
-    AmplitudePhase, Case, Motion, Note, Quantities, Quantity, Rewrite, RewriteReason, Root,
+    AmplitudePhase, Case, Model, Motion, Note, Quantities, Quantity, Rewrite, RewriteReason, Root,
     Solution, SolveOptions,
 };
 pub use recent::RecentSolves;
@@ -45,6 +45,15 @@ use std::collections::BTreeMap;
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error, serde::Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum OdeError {
+    /// Told that the equation is the linearised pendulum (`model =
+    /// "pendulum"`), but it has damping or no positive stiffness.
+    #[error("`{equation}` is not the linearised pendulum x'' = -(g/l)*x (8.5.12): {why}")]
+    NotAPendulum {
+        /// The equation, as read.
+        equation: String,
+        /// What is wrong with it.
+        why: String,
+    },
     /// A nonlinear term (x², x·x', sin x'), other than a function of x that
     /// can be linearised.
     #[error("the term `{term}` is nonlinear; only linear equations (and functions of x that vanish at 0, such as sin x) are solved")]
@@ -360,6 +369,18 @@ pub fn solve_text(
     v0: Option<&str>,
     params: &[(String, String)],
 ) -> Result<Solution, SolveError> {
+    solve_text_as(equation, x0, v0, params, Model::FromEquation)
+}
+
+/// [`solve_text`], told what the equation models (`model = "pendulum"` in
+/// an exercise, `solve --model pendulum`).
+pub fn solve_text_as(
+    equation: &str,
+    x0: Option<&str>,
+    v0: Option<&str>,
+    params: &[(String, String)],
+    model: Model,
+) -> Result<Solution, SolveError> {
     let (equation, [x0, v0], reading) = read_problem(equation, x0, v0)?;
     let reading = match reading {
         Some(reading) => reading,
@@ -374,6 +395,7 @@ pub fn solve_text(
         x0: read(x0)?,
         v0: read(v0)?,
         params: values,
+        model,
     };
     let mut solution = solve(&reading.value, &options)?;
     solution.warnings = reading.warnings;
@@ -400,6 +422,7 @@ pub fn solve_form(m: Expr, c: Expr, k: Expr, x0: Expr, v0: Expr) -> Result<Solut
             x0: Some(x0),
             v0: Some(v0),
             params: BTreeMap::new(),
+            model: Model::FromEquation,
         },
     )
 }

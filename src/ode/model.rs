@@ -27,6 +27,43 @@ pub struct SolveOptions {
     pub v0: Option<Expr>,
     /// Values substituted for symbols of the equation.
     pub params: BTreeMap<String, Expr>,
+    /// What the equation models, when it is not read from the equation.
+    pub model: Model,
+}
+
+/// What a linear equation models, for the steps' wording and citations.
+/// The equation alone says it only for a pendulum linearised from sin x:
+/// `x'' + 9.8*x = 0` reads as an undamped spring unless told otherwise.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Model {
+    /// As read from the equation: the pendulum when linearised from sin x,
+    /// else a mass–spring system (damped or not).
+    #[default]
+    FromEquation,
+    /// The linearised pendulum x'' = −(g/l)·x (8.5.12): the equation must
+    /// be undamped with a positive stiffness.
+    Pendulum,
+}
+
+impl Model {
+    /// The names [`Model::parse`] accepts, for messages.
+    pub const NAMES: &'static [&'static str] = &["pendulum", "spring"];
+
+    /// Whether this is [`Model::FromEquation`] (left out of serialized
+    /// exercises, which then read as before the key existed).
+    pub fn is_from_equation(&self) -> bool {
+        *self == Model::FromEquation
+    }
+
+    /// `pendulum`, or `spring` for [`Model::FromEquation`].
+    pub fn parse(name: &str) -> Option<Model> {
+        match name {
+            "pendulum" => Some(Model::Pendulum),
+            "spring" => Some(Model::FromEquation),
+            _ => None,
+        }
+    }
 }
 
 /// One root of the characteristic equation.
@@ -352,6 +389,8 @@ pub struct Solution {
     /// The values substituted for letters (`--param`), by name: the steps
     /// keep the section's letters apart from these names too.
     pub params: BTreeMap<String, Expr>,
+    /// What the equation models, as the options said.
+    pub model: Model,
 }
 
 impl Solution {

@@ -155,6 +155,20 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
     // b = 0 is undamped motion only with a restoring force (a² > 0); with
     // a² ≤ 0 the roots are real and the discriminant decides as usual.
     let undamped = q.b.is_zero() && a2_sign == Sign::Positive;
+    if options.model == super::Model::Pendulum && !undamped {
+        return Err(OdeError::NotAPendulum {
+            equation: format!(
+                "{} = {}",
+                crate::symbolic::print::ascii(&equation.lhs),
+                crate::symbolic::print::ascii(&equation.rhs)
+            ),
+            why: if q.b.is_zero() {
+                "the coefficient of x is not positive, as g/l is".to_string()
+            } else {
+                "it has a damping term (x'), which the pendulum's equation does not".to_string()
+            },
+        });
+    }
     let mut signed = false;
     let decision = if undamped {
         Decision::Exact(Ordering::Less)
@@ -227,6 +241,7 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         x0: x0.clone(),
         v0: v0.clone(),
         params: options.params.clone(),
+        model: options.model,
     };
     let Some(r) = regime else {
         let mut cases = if a2_sign == Sign::Zero {

@@ -364,7 +364,7 @@ pub fn notation(solution: &Solution) -> Notation {
 }
 
 fn origin(solution: &Solution) -> Origin {
-    if !solution.form.linearised.is_empty() {
+    if !solution.form.linearised.is_empty() || solution.model == super::Model::Pendulum {
         Origin::Pendulum
     } else if solution.form.c.is_zero() {
         Origin::Spring
@@ -477,10 +477,14 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
             coefficients,
             origin,
         },
-        if origin == Origin::Damped {
-            vec![citation::DAMPED]
-        } else {
-            Vec::new()
+        match origin {
+            Origin::Damped => vec![citation::DAMPED],
+            // Told it is the pendulum: the section's linearised equation.
+            // Linearised here, the step before has cited it already.
+            Origin::Pendulum if form.linearised.is_empty() => {
+                vec![citation::LINEARISED_PENDULUM]
+            }
+            _ => Vec::new(),
         },
     ));
 

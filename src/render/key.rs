@@ -7,7 +7,7 @@
 use crate::grade::exercise::{Exercise, PartSpec};
 use crate::grade::prepare::{number_value_with, regime_of};
 use crate::grade::variant::{params_with, Drawer};
-use crate::ode::solve_text;
+use crate::ode::{solve_text_as, Model};
 use crate::render;
 use crate::symbolic::print::{unicode, Style};
 use crate::symbolic::Expr;
@@ -53,8 +53,9 @@ fn solved(
     v0: Option<&str>,
     params: &BTreeMap<String, String>,
     values: &BTreeMap<String, Expr>,
+    model: Model,
 ) -> Result<crate::ode::Solution, String> {
-    solve_text(equation, x0, v0, &params_with(params, values)).map_err(|e| e.to_string())
+    solve_text_as(equation, x0, v0, &params_with(params, values), model).map_err(|e| e.to_string())
 }
 
 fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) -> String {
@@ -64,8 +65,9 @@ fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) -> String {
             x0,
             v0,
             params,
+            model,
             ..
-        } => match solved(eq, x0.as_deref(), v0.as_deref(), params, values) {
+        } => match solved(eq, x0.as_deref(), v0.as_deref(), params, values, *model) {
             Ok(s) => render::text::solution(&s),
             Err(err) => format!("(the reference cannot be solved: {err})\n"),
         },
@@ -112,7 +114,7 @@ fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) -> String {
         }
         PartSpec::Regime { .. } => "(no reference)\n".to_string(),
         PartSpec::General { equation, params } => {
-            match solved(equation, None, None, params, values) {
+            match solved(equation, None, None, params, values, Model::FromEquation) {
                 Ok(s) => format!(
                     "{}(t) = {}   (C1, C2 arbitrary)\n",
                     s.form.dependent,
@@ -125,7 +127,7 @@ fn part_key(spec: &PartSpec, values: &BTreeMap<String, Expr>) -> String {
             equation: Some(eq),
             params,
             ..
-        } => match solved(eq, None, None, params, values) {
+        } => match solved(eq, None, None, params, values, Model::FromEquation) {
             Ok(s) => match &s.roots {
                 Some([r1, r2]) => format!(
                     "s1 = {}, s2 = {}   (the roots of {} = 0)\n",

@@ -147,7 +147,13 @@ pub async fn solve(
         peer,
         move || {
             let params = params(&q)?;
-            let s = cli::solve::solution(q.get("equation"), q.get("x0"), q.get("v0"), &params)?;
+            let s = cli::solve::solution(
+                q.get("equation"),
+                q.get("x0"),
+                q.get("v0"),
+                &params,
+                oscillate::ode::Model::FromEquation,
+            )?;
             Ok(oscillate::render::json::solution(&s))
         },
         |v| json_body(&v),

@@ -218,7 +218,13 @@ pub async fn solve_fragment(
 async fn solve_section(state: &Shared, peer: Peer, q: Query) -> String {
     section(state, peer, move || {
         let params = api::params(&q)?;
-        let s = cli::solve::solution(q.get("equation"), q.get("x0"), q.get("v0"), &params)?;
+        let s = cli::solve::solution(
+            q.get("equation"),
+            q.get("x0"),
+            q.get("v0"),
+            &params,
+            oscillate::ode::Model::FromEquation,
+        )?;
         Ok(solution_html(&s, &q))
     })
     .await

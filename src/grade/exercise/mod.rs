@@ -172,6 +172,10 @@ pub enum PartSpec {
         until: Option<f64>,
         /// Whether a partly right answer earns partial credit.
         partial_credit: bool,
+        /// What `equation` models (`model = "pendulum"`): the key's steps
+        /// read and cite it so. Grading does not depend on it.
+        #[serde(skip_serializing_if = "crate::ode::Model::is_from_equation")]
+        model: crate::ode::Model,
     },
     /// The answer is an expression in the listed variables.
     Formula {
@@ -336,6 +340,7 @@ impl Kind {
                 "variables",
                 "until",
                 "partial_credit",
+                "model",
             ],
             Kind::Formula => &["answer", "variables", "require"],
             Kind::Number => &["answer", "unit", "symbol", "missing_unit"],

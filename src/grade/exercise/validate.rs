@@ -415,6 +415,30 @@ fn parse_function(table: &mut Table<'_>) -> Result<PartSpec, ExerciseError> {
     }
     let until = table.until()?;
     let partial_credit = table.boolean("partial_credit")?.unwrap_or(false);
+    let model = match table.string("model")? {
+        None => crate::ode::Model::FromEquation,
+        Some(_) if answer.is_some() => {
+            return Err(table.conflict(
+                "model",
+                "answer",
+                "`model` says what `equation` models, and `answer` replaces the equation",
+            ))
+        }
+        Some((value, line)) => match crate::ode::Model::parse(&value) {
+            Some(model) => model,
+            None => {
+                return Err(ExerciseError::BadChoice {
+                    file: table.ctx.file.to_string(),
+                    line,
+                    scope: table.scope.clone(),
+                    key: "model".to_string(),
+                    suggestion: suggest(&value, crate::ode::Model::NAMES).map(str::to_string),
+                    value,
+                    choices: crate::ode::Model::NAMES.join(", "),
+                })
+            }
+        },
+    };
     Ok(PartSpec::Function {
         equation,
         x0,
@@ -424,6 +448,7 @@ fn parse_function(table: &mut Table<'_>) -> Result<PartSpec, ExerciseError> {
         variables,
         until,
         partial_credit,
+        model,
     })
 }
 

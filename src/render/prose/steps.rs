@@ -192,6 +192,26 @@ pub fn paragraph(step: &Step) -> Paragraph {
             }
         }
         StepKind::Equation {
+            dependent,
+            lhs,
+            rhs,
+            origin: Origin::Pendulum,
+            ..
+        } => {
+            // The pendulum's equation has g/l where a spring's has k/m: its
+            // coefficients are not named m, c, k (see the Reduce step).
+            let eq = equation(lhs.clone(), rhs.clone());
+            Paragraph {
+                title: Markup::words("The linearised equation"),
+                body: Markup::new()
+                    .math(eq.clone())
+                    .text(" is the linearised pendulum equation ")
+                    .math(pendulum_equation(dependent))
+                    .cites(cites),
+                display: eq,
+            }
+        }
+        StepKind::Equation {
             notation,
             lhs,
             rhs,
@@ -298,6 +318,13 @@ pub fn paragraph(step: &Step) -> Paragraph {
         StepKind::Reduce {
             dependent,
             notation,
+            origin: Origin::Pendulum,
+            a2,
+            ..
+        } => pendulum_reduce(dependent, notation, a2.as_ref()),
+        StepKind::Reduce {
+            dependent,
+            notation,
             origin,
             b,
             a2,
@@ -361,9 +388,10 @@ pub fn paragraph(step: &Step) -> Paragraph {
             motion,
             period,
             notes,
-            ..
+            origin,
         } => regime_paragraph(
             notation,
+            *origin == Origin::Pendulum,
             c_squared,
             four_mk,
             *regime,
@@ -724,6 +752,41 @@ fn reduce_in_words(
     }
 }
 
+/// g/l, the pendulum's a².
+fn g_over_l() -> Expr {
+    Expr::div(sym("g"), sym("l"))
+}
+
+/// x'' = −(g/l)·x (8.5.12).
+fn pendulum_equation(dependent: &str) -> Formula {
+    equation(
+        d(dependent, 2),
+        Expr::neg(Expr::times(g_over_l(), d(dependent, 0))),
+    )
+}
+
+/// The pendulum's g/l written as the section's a², which the later steps
+/// (s² + a² = 0, roots ±ia, T = 2π/a) use: a² = g/l and its value.
+fn pendulum_reduce(dependent: &str, notation: &Notation, a2: Option<&Quantity>) -> Paragraph {
+    let l = letters(notation);
+    let x = |k| d(dependent, k);
+    let reduced = equation(Expr::plus(x(2), Expr::times(l.a2.clone(), x(0))), int(0));
+    // `a² = g/l = g/l` says nothing: the value only when it is not g/l.
+    let a2 = a2.filter(|q| q.value != g_over_l());
+    let a2_def = defined(l.a2.clone(), g_over_l(), a2);
+    Paragraph {
+        title: Markup::words("Write g/l as a²"),
+        body: Markup::new()
+            .math(pendulum_equation(dependent))
+            .text(", that is ")
+            .math(reduced.clone())
+            .then(notation_mapping(notation))
+            .text(" with ")
+            .math(a2_def.clone()),
+        display: Formula::List(vec![reduced, a2_def]),
+    }
+}
+
 fn reduce(
     dependent: &str,
     notation: &Notation,
@@ -976,6 +1039,7 @@ fn identically_equal(c_squared: &Quantity, four_mk: &Quantity) -> bool {
 #[allow(clippy::too_many_arguments)]
 fn regime_paragraph(
     notation: &Notation,
+    pendulum: bool,
     c_squared: &Quantity,
     four_mk: &Quantity,
     regime: Option<Regime>,
@@ -1014,7 +1078,9 @@ fn regime_paragraph(
             ]),
         };
     };
-    let no_damping = if notation.coefficients {
+    // The pendulum has no c: its equation simply has no x' term.
+    let damping_letter = notation.coefficients && !pendulum;
+    let no_damping = if damping_letter {
         Formula::eq(sym("c"), int(0))
     } else {
         Formula::Words("no damping term".to_string())
@@ -1038,7 +1104,7 @@ fn regime_paragraph(
     let mut body = Markup::new();
     let display;
     if oscillator && regime == Regime::Undamped {
-        body = if notation.coefficients {
+        body = if damping_letter {
             body.text("There is no damping (")
                 .math(Formula::eq(sym("c"), int(0)))
                 .text("), so the motion is undamped: ")
