@@ -549,3 +549,47 @@ fn a_coefficient_of_unknown_sign_exits_2_naming_the_flag() {
         "undamped"
     );
 }
+
+#[test]
+fn model_pendulum_words_a_linear_equation_as_the_pendulum() {
+    let spring = stdout(&["x'' + 9.8*x = 0", "--x0", "0.1", "--v0", "0"]);
+    let pendulum = stdout(&[
+        "x'' + 9.8*x = 0",
+        "--x0",
+        "0.1",
+        "--v0",
+        "0",
+        "--model",
+        "pendulum",
+    ]);
+    assert!(
+        spring.contains("(8.5.24)") && spring.contains("(8.5.26)"),
+        "{spring}"
+    );
+    for cited in ["(8.5.12)", "(8.5.18)", "(8.5.19)"] {
+        assert!(pendulum.contains(cited), "{cited}: {pendulum}");
+    }
+    for spring_only in ["(8.5.24)", "(8.5.25)", "(8.5.26)", "k/m", "c = 0"] {
+        assert!(!pendulum.contains(spring_only), "{spring_only}: {pendulum}");
+    }
+    // The solution itself is the same.
+    let solution = |out: &str| {
+        out.lines()
+            .find(|l| l.starts_with("Solution:"))
+            .map(str::to_string)
+    };
+    assert_eq!(solution(&spring), solution(&pendulum));
+    assert_eq!(
+        stdout(&["x'' + 9.8*x = 0", "--model", "spring"]),
+        stdout(&["x'' + 9.8*x = 0"])
+    );
+    fails(
+        &["x'' + x' + 9.8*x = 0", "--model", "pendulum"],
+        &["`x'' + x' + 9.8*x = 0` is not the linearised pendulum x'' = -(g/l)*x (8.5.12): it has a damping term (x')"],
+    );
+    fails(
+        &["x'' - x = 0", "--model", "pendulum"],
+        &["the coefficient of x is not positive"],
+    );
+    fails(&["x'' + x = 0", "--model", "pendulm"], &["pendulum"]);
+}

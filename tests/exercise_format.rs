@@ -655,6 +655,70 @@ fn unknown_key_without_a_kind_lists_every_part_key_once() {
     ));
     assert_eq!(
         message,
-        "bad.toml:5: part \"q\": unknown key `zzzz` (known keys here: id, prompt, kind, points, tolerance, feedback, equation, x0, v0, answer, params, variables, until, partial_credit, require, unit, symbol, missing_unit)"
+        "bad.toml:5: part \"q\": unknown key `zzzz` (known keys here: id, prompt, kind, points, tolerance, feedback, equation, x0, v0, answer, params, variables, until, partial_credit, model, require, unit, symbol, missing_unit)"
     );
+}
+
+#[test]
+fn model_says_the_equation_is_the_linearised_pendulum() {
+    use oscillate::ode::Model;
+    let part = |extra: &str| {
+        format!(
+            "{HEADER}[[part]]\nid = \"x\"\nkind = \"function\"\nequation = \"x'' + 9.8*x = 0\"\nx0 = \"0.1\"\nv0 = \"0\"\n{extra}"
+        )
+    };
+    let model_of = |text: &str| match &parse_exercise("ok.toml", text).unwrap().parts[0].spec {
+        PartSpec::Function { model, .. } => *model,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(model_of(&part("model = \"pendulum\"\n")), Model::Pendulum);
+    assert_eq!(model_of(&part("model = \"spring\"\n")), Model::FromEquation);
+    assert_eq!(model_of(&part("")), Model::FromEquation);
+    // A misspelt model, at its line, with the closest name.
+    check_message(
+        &part("model = \"pendulm\"\n"),
+        "bad.toml:9: part \"x\": `model = \"pendulm\"` (did you mean `pendulum`?) is not allowed here; use pendulum, spring",
+    );
+    check_message(
+        &format!("{HEADER}[[part]]\nid = \"x\"\nkind = \"function\"\nanswer = \"cos(t)\"\nmodel = \"pendulum\"\n"),
+        "bad.toml:7: part \"x\": `model` cannot be given together with `answer`: `model` says what `equation` models, and `answer` replaces the equation",
+    );
+    // On a number part, the key belongs to function parts.
+    let (e, _) = error(&format!(
+        "{HEADER}[[part]]\nid = \"n\"\nkind = \"number\"\nanswer = \"2\"\nmodel = \"pendulum\"\n"
+    ));
+    assert!(matches!(e, ExerciseError::KeyNotForKind { .. }), "{e:?}");
+    // Read when the file is prepared: a damped equation, or one whose x
+    // term is not a restoring one, is not the pendulum's.
+    for (equation, why) in [
+        ("x'' + x' + 9.8*x = 0", "it has a damping term (x')"),
+        ("x'' - 9.8*x = 0", "the coefficient of x is not positive"),
+    ] {
+        let text = part("model = \"pendulum\"\n").replace("x'' + 9.8*x = 0", equation);
+        let exercise = parse_exercise("p.toml", &text).expect("reads");
+        let message = oscillate::grade::prepare::prepare(&exercise)
+            .err()
+            .expect("not a pendulum")
+            .to_string();
+        assert!(
+            message.starts_with("p.toml:9: part \"x\": `model = \"pendulum\"`"),
+            "{message}"
+        );
+        assert!(message.contains(why), "{message}");
+    }
+    let exercise = parse_exercise("p.toml", &part("model = \"pendulum\"\n")).unwrap();
+    assert!(oscillate::grade::prepare::prepare(&exercise).is_ok());
+    // The section's pendulum exercises use it.
+    for id in ["ex-pendulum"] {
+        assert!(
+            load(id).parts.iter().any(|p| matches!(
+                p.spec,
+                PartSpec::Function {
+                    model: Model::Pendulum,
+                    ..
+                }
+            )),
+            "{id}"
+        );
+    }
 }

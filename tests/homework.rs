@@ -1008,3 +1008,28 @@ fn a_require_that_cannot_be_decided_for_part_of_the_range_is_a_load_error() {
         "{m}"
     );
 }
+
+#[test]
+fn the_pendulum_keys_derive_the_pendulum_not_a_spring() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/exercises/ex-pendulum.toml"
+    ))
+    .unwrap();
+    let worked = parse_exercise("ex-pendulum.toml", &text).unwrap();
+    for (e, student) in [(worked, None), (load("hw-pendulum"), Some("ann"))] {
+        let key = oscillate::render::key::key(&e, student).unwrap();
+        for cited in ["(8.5.12)", "(8.5.13)", "(8.5.18)", "(8.5.19)"] {
+            assert!(key.contains(cited), "{}: no {cited} in\n{key}", e.id);
+        }
+        // The spring's equations and letters are not the pendulum's.
+        for spring in ["(8.5.24)", "(8.5.25)", "(8.5.26)", "m·x′′", "k/m", "m = 1"] {
+            assert!(!key.contains(spring), "{}: {spring} in\n{key}", e.id);
+        }
+        assert!(
+            key.contains("is the linearised pendulum equation x′′ = −g·x/l"),
+            "{key}"
+        );
+        assert!(key.contains("with a² = g/l = "), "{key}");
+    }
+}
