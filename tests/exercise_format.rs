@@ -708,17 +708,12 @@ fn model_says_the_equation_is_the_linearised_pendulum() {
     }
     let exercise = parse_exercise("p.toml", &part("model = \"pendulum\"\n")).unwrap();
     assert!(oscillate::grade::prepare::prepare(&exercise).is_ok());
-    // The section's pendulum exercises use it.
-    for id in ["ex-pendulum"] {
-        assert!(
-            load(id).parts.iter().any(|p| matches!(
-                p.spec,
-                PartSpec::Function {
-                    model: Model::Pendulum,
-                    ..
-                }
-            )),
-            "{id}"
-        );
-    }
+    // The section's worked pendulum uses it.
+    assert!(load("ex-pendulum").parts.iter().any(|p| matches!(
+        p.spec,
+        PartSpec::Function {
+            model: Model::Pendulum,
+            ..
+        }
+    )));
 }
