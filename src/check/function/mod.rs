@@ -162,9 +162,14 @@ pub struct PreparedAnswer {
     /// answer's own numbers for its slots.
     programs: Arc<Programs>,
     numbers: Vec<f64>,
+    /// The answer as typed, from which the digits below are counted.
+    text: Box<str>,
     /// The significant digits of each slot typed as a decimal with a point,
-    /// 0 for an exact one; empty when none is (see `rounding.rs`).
-    digits: Vec<u8>,
+    /// 0 for an exact one; empty when none is (see `rounding.rs`). Counted
+    /// only when feedback asks whether rounding explains a miss: most
+    /// answers never need them, and counting them for every answer of a
+    /// class of decimals was 4% of its grading.
+    digits: std::sync::OnceLock<Vec<u8>>,
     /// x'(0) and the ODE residual for each draw: properties of the answer
     /// alone (not of a student's points), so they are computed once, when
     /// the answer is read.
@@ -188,6 +193,12 @@ struct AnswerFacts {
 }
 
 impl PreparedAnswer {
+    /// The significant digits of each slot (see the field `digits`).
+    fn digits(&self) -> &[u8] {
+        self.digits
+            .get_or_init(|| rounding::slot_digits(&self.text, &self.numbers))
+    }
+
     /// The heap bytes the reading holds, counting its compiled template in
     /// full even where other answers of its shape share it: what a cache of
     /// readings counts to bound its memory.
@@ -197,7 +208,8 @@ impl PreparedAnswer {
             + self.programs.value.heap_bytes()
             + self.programs.motion.heap_bytes()
             + self.numbers.capacity() * size_of::<f64>()
-            + self.digits.capacity()
+            + self.text.len()
+            + self.digits.get().map_or(0, Vec::capacity)
             + self.facts.capacity() * size_of::<AnswerFacts>()
             + self.warnings.capacity() * size_of::<Warning>()
     }
@@ -316,11 +328,11 @@ impl PreparedFunction {
             .charge(evaluations)
             .map_err(|_| refused(budget.exhausted(Stage::Evaluating)))?;
         let facts = self.facts(&compiled.motion, &template.numbers);
-        let digits = rounding::slot_digits(text, &template.numbers);
         Ok(PreparedAnswer {
             interpreted,
             numbers: template.numbers,
-            digits,
+            text: text.into(),
+            digits: std::sync::OnceLock::new(),
             programs: compiled,
             facts,
             warnings: reading.warnings,

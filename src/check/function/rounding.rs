@@ -154,9 +154,8 @@ pub(super) fn explained_by_digits(
     tolerance: f64,
 ) -> Digits {
     let motion = &answer.programs.motion;
-    let free: Vec<usize> = (0..answer.digits.len())
-        .filter(|&i| answer.digits[i] > 0)
-        .collect();
+    let digits = answer.digits();
+    let free: Vec<usize> = (0..digits.len()).filter(|&i| digits[i] > 0).collect();
     if free.is_empty() {
         return Digits::DoNotExplain;
     }
@@ -180,7 +179,7 @@ fn right_to_its_digits(
     let motion = &answer.programs.motion;
     let half: Vec<f64> = free
         .iter()
-        .map(|&i| half_unit(answer.numbers[i], answer.digits[i]))
+        .map(|&i| half_unit(answer.numbers[i], answer.digits()[i]))
         .collect();
     let mut judge = Judge {
         motion,
@@ -256,7 +255,7 @@ fn right_to_its_digits(
     if !judge.passes(&witness, tolerance) {
         return None;
     }
-    let digits = free.iter().map(|&i| answer.digits[i]).min()? as usize;
+    let digits = free.iter().map(|&i| answer.digits()[i]).min()? as usize;
     let needed = (digits + 1..=15).find(|&d| {
         let mut rounded = witness.clone();
         for &i in free {
