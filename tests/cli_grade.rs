@@ -1744,11 +1744,11 @@ fn grade_refuses_a_csv_saved_as_json_lines() {
 
 /// A Google Forms export: a timestamp, the respondent's email, one column
 /// per part titled with its ids and the question, and the form's score.
-const FORM: &str = "Timestamp,Email Address,p3.c5: The motion for c = 5,P3/C5-MOTION (regime),p3 c20 — x(t) for c = 20,Score
-2026-12-01 10:00:00,ann@x.edu,\"exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))\",underdamped,10e^(-t)(1 + t),3
-2026-12-01 10:05:00,bob@x.edu,10*cos(t),,\"10e^(-t), or
+const FORM: &str = "Timestamp,Email Address,Name,p3.c5: The motion for c = 5,P3/C5-MOTION (regime),p3 c20 — x(t) for c = 20,Score
+2026-12-01 10:00:00,ann@x.edu,Ann Lee,\"exp(-t/4)*(10*cos(sqrt(15)*t/4) + (10/sqrt(15))*sin(sqrt(15)*t/4))\",underdamped,10e^(-t)(1 + t),3
+2026-12-01 10:05:00,bob@x.edu,\"Bob, Jr.\",10*cos(t),,\"10e^(-t), or
 (1 + t)10e^(-t), I think\",1
-2026-12-01 10:09:00,cy@x.edu,,Under-damped,,0
+2026-12-01 10:09:00,cy@x.edu,Cy,,Under-damped,,0
 ";
 
 /// The same answers, a row per answer.
@@ -1781,7 +1781,7 @@ fn grade_reads_a_form_export_as_its_long_rows() {
         ]);
         assert_eq!(status, 0, "{err}");
         // The columns that name no part are listed once, and only they.
-        let warning = "form.csv: read with a row per student; these columns name no part of a loaded exercise and are not read: `Timestamp`, `Score`\n";
+        let warning = "form.csv: read with a row per student; these columns name no part of a loaded exercise and are not read: `Timestamp`, `Name`, `Score`\n";
         assert!(err.contains(warning), "{err}");
         assert_eq!(err.matches("name no part").count(), 1, "{err}");
         let (status, from_long, err) = grade(&[

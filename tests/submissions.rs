@@ -479,17 +479,40 @@ fn a_header_may_name_a_column_by_a_synonym() {
     // The column's own name first: `name` stays a column of its own.
     let rows = csv_with("name,student,exercise,part,answer\n", "Ann,s1,p3,c5,2.5\n");
     assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));
-    // Two synonyms of `student` and no `student`: an error that names it.
+    // A name and an id: the id identifies the student (a form's export with
+    // an `Email Address` and a `Name` question).
+    let rows = csv_with(
+        "Name,Student ID,exercise,part,answer\n",
+        "Ann,s1,p3,c5,2.5\n",
+    );
+    assert_eq!(ok(&rows[0]), ("s1", "p3", "c5", "2.5"));
+    let rows = csv_with(
+        "Timestamp,Name,Email Address,exercise,part,answer\n",
+        "2026-12-01,Ann,ann@example.edu,p3,c5,2.5\n",
+    );
+    assert_eq!(ok(&rows[0]), ("ann@example.edu", "p3", "c5", "2.5"));
+    // A name alone is the student.
+    let rows = csv_with("Name,exercise,part,answer\n", "Ann,p3,c5,2.5\n");
+    assert_eq!(ok(&rows[0]), ("Ann", "p3", "c5", "2.5"));
+    // Two identifying synonyms of `student` and no `student`: an error that
+    // names them.
     let err = read_submissions(
-        "Name,Student ID,exercise,part,answer\nAnn,s1,p3,c5,2.5\n",
+        "Email,Student ID,exercise,part,answer\nann@x.edu,s1,p3,c5,2.5\n",
         SubmissionFormat::Csv,
     );
     let err = err.unwrap_err();
     assert!(err.contains("`student` is missing"), "{err}");
     assert!(
-        err.contains("`Name`, `Student ID` could each be it"),
+        err.contains("`Email`, `Student ID` could each be it"),
         "{err}"
     );
+    // So are two names.
+    let err = read_submissions(
+        "Name,Student Name,exercise,part,answer\nAnn,Ann,p3,c5,2.5\n",
+        SubmissionFormat::Csv,
+    )
+    .unwrap_err();
+    assert!(err.contains("could each be it"), "{err}");
     let rows = read_submissions(
         "{\"Student ID\": \"s1\", \"exercise\": \"p3\", \"part\": \"c5\", \"Response\": \"2.5\"}\n",
         SubmissionFormat::JsonLines,

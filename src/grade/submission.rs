@@ -132,7 +132,9 @@ impl Column {
 
     /// Other names a learning system's export or a spreadsheet gives the
     /// column (compared in lower case, `_` and `-` as spaces), read as it when the
-    /// header lacks the column's own name and has exactly one of these.
+    /// header lacks the column's own name and has exactly one of these; for
+    /// the student, exactly one that identifies (an id, an email, a login)
+    /// before exactly one name (see [`Column::is_a_name`]).
     pub fn synonyms(self) -> &'static [&'static str] {
         match self {
             Column::Student => &[
@@ -153,8 +155,17 @@ impl Column {
         }
     }
 
+    /// Whether a synonym of the student column is a person's name
+    /// (`name`, `student name`) rather than what identifies them. A form's
+    /// export has both an `Email Address` and a `Name` question often, and
+    /// the email is the one two students cannot share.
+    fn is_a_name(key: &str) -> bool {
+        matches!(key, "name" | "student name")
+    }
+
     /// Where the column is among `names` (a header's fields or a JSON line's
-    /// keys): its own name, in any case; else its one synonym there.
+    /// keys): its own name, in any case; else its one synonym there (for the
+    /// student: its one identifying synonym, else its one name).
     fn position<'a>(self, names: impl Iterator<Item = &'a str> + Clone) -> Option<usize> {
         if let Some(at) = names
             .clone()
@@ -162,11 +173,21 @@ impl Column {
         {
             return Some(at);
         }
-        let mut synonyms = names
-            .enumerate()
-            .filter(|(_, n)| self.synonyms().contains(&header_key(n).as_str()));
-        match (synonyms.next(), synonyms.next()) {
-            (Some((at, _)), None) => Some(at),
+        let only = |names_kind: bool| {
+            let mut synonyms = names.clone().enumerate().filter(|(_, n)| {
+                let key = header_key(n);
+                self.synonyms().contains(&key.as_str())
+                    && (self != Column::Student || Self::is_a_name(&key) == names_kind)
+            });
+            match (synonyms.next(), synonyms.next()) {
+                (Some((at, _)), None) => Ok(Some(at)),
+                (None, _) => Ok(None),
+                _ => Err(()),
+            }
+        };
+        match only(false) {
+            Ok(Some(at)) => Some(at),
+            Ok(None) if self == Column::Student => only(true).ok().flatten(),
             _ => None,
         }
     }
