@@ -69,6 +69,9 @@ fn the_fuzzers_corpus_replays_without_a_panic() {
     for worker in workers {
         let (took, input) = worker.join().expect("no input panics");
         let shown: String = input.chars().take(200).collect();
-        assert!(took < Duration::from_secs(2), "{shown} took {took:?}");
+        // Bounded time per input, in a debug build: under a second when the
+        // machine is idle; 5 s leaves room for a busy shared machine (the
+        // slowest input took 2.1 s once while other builds ran).
+        assert!(took < Duration::from_secs(5), "{shown} took {took:?}");
     }
 }

@@ -561,7 +561,11 @@ fn a_run_takes_at_most_the_total_step_budget() {
         }
         other => panic!("expected TotalStepLimit, got {other:?}"),
     }
-    assert!(started.elapsed().as_secs() < 20, "{:?}", started.elapsed());
+    // The budget itself is the step count above; the clock only catches a
+    // run that ignores it (the whole span is about eight times the budget's
+    // steps), with room for a debug build on a busy 2-core machine (26 s
+    // once, while four other builds ran).
+    assert!(started.elapsed().as_secs() < 60, "{:?}", started.elapsed());
     // The library names no option: each command says what it can change.
     assert!(!err.to_string().contains("--"), "{err}");
     let slow = integrate(|_, x, _| -x, 1.0, 0.0, 10_000.0, 10.0, Tolerances::TIGHT).unwrap();
