@@ -134,7 +134,7 @@ impl Column {
     /// column (compared in lower case, `_` and `-` as spaces), read as it when the
     /// header lacks the column's own name and has exactly one of these; for
     /// the student, exactly one that identifies (an id, an email, a login)
-    /// before exactly one name (see [`Column::is_a_name`]).
+    /// before exactly one name (`name`, `student name`).
     pub fn synonyms(self) -> &'static [&'static str] {
         match self {
             Column::Student => &[
