@@ -87,6 +87,26 @@ fn c_over_2m() -> Expr {
     Expr::div(sym("c"), Expr::times(int(2), sym("m")))
 }
 
+/// The end of the reduced-form sentence, the same whether the coefficients
+/// are named in words or as the section's m, c, k: the notation, then
+/// "so x'' + 2bx' + a²x = 0 (8.5.30) with b = … and a² = …".
+fn reduced_with(
+    notation: &Notation,
+    reduced: &Formula,
+    cites: &[Citation],
+    b: &Formula,
+    a2: &Formula,
+) -> Markup {
+    notation_mapping(notation)
+        .text(", so ")
+        .math(reduced.clone())
+        .cites(cites)
+        .text(" with ")
+        .math(b.clone())
+        .text(" and ")
+        .math(a2.clone())
+}
+
 /// The sentence naming the notation, when it is not the section's.
 fn notation_mapping(n: &Notation) -> Markup {
     if n.b == "b" && n.a == "a" {
@@ -724,14 +744,7 @@ fn reduce_in_words(
                 Expr::times(int(2), l.b.clone()).into(),
                 l.a2.clone().into(),
             ]))
-            .then(notation_mapping(notation))
-            .text(", so ")
-            .math(reduced.clone())
-            .cites(rest)
-            .text(" with ")
-            .math(b_value.clone())
-            .text(" and ")
-            .math(a2_value.clone());
+            .then(reduced_with(notation, &reduced, rest, &b_value, &a2_value));
         (reduced, vec![b_value, a2_value])
     } else {
         let reduced = equation(Expr::plus(x(2), Expr::times(l.a2.clone(), x(0))), int(0));
@@ -830,14 +843,7 @@ fn reduce(
                     Formula::eq(Expr::times(int(2), l.b.clone()), over_m("c")),
                     Formula::eq(l.a2.clone(), over_m("k")),
                 ]))
-                .then(notation_mapping(notation))
-                .text(", so ")
-                .math(reduced.clone())
-                .cites(rest)
-                .text(" with ")
-                .math(b_def.clone())
-                .text(" and ")
-                .math(a2_def.clone());
+                .then(reduced_with(notation, &reduced, rest, &b_def, &a2_def));
             Paragraph {
                 title: Markup::words("Divide by m"),
                 body,
