@@ -783,3 +783,58 @@ answer = "sqrt(c^2 - 4*m*k)"
         );
     }
 }
+
+/// An exercise of the built-in homework set asked for without `--exercises
+/// @homework` is an error (show) or error rows (grade) that say where it is,
+/// and how to load it beside the default set the other rows answer.
+#[test]
+fn an_exercise_of_a_set_not_loaded_is_pointed_to() {
+    let show = run(&["exercises", "show", "hw-p3", "--student", "s001"]);
+    assert_eq!(show.status.code(), Some(2));
+    let err = text(&show.stderr);
+    assert!(
+        err.contains("no exercise `hw-p3`")
+            && err
+                .contains("`hw-p3` is in the built-in set @homework: add `--exercises @homework`"),
+        "{err}"
+    );
+    // And the other way round: a section exercise with only the homework set.
+    let show = run(&["exercises", "--exercises", "@homework", "show", "p3"]);
+    assert!(
+        text(&show.stderr).contains("`p3` is in the built-in set @section"),
+        "{}",
+        text(&show.stderr)
+    );
+    // A name in no set gets no pointer.
+    let show = run(&["exercises", "show", "hw-nothing"]);
+    assert!(!text(&show.stderr).contains("built-in set"));
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mixed = dir.path().join("mixed.csv");
+    std::fs::write(
+        &mixed,
+        "student,exercise,part,answer\ns001,hw-p3,c0-motion,underdamped\ns001,p1,g,9.9\ns002,hw-p6,T,84 min\n",
+    )
+    .expect("writes");
+    let graded = run(&["grade", "--submissions", mixed.to_str().unwrap()]);
+    let err = text(&graded.stderr);
+    assert!(
+        err.contains("rows name `hw-p3`, `hw-p6` of the built-in set @homework, which was not loaded, so they are error rows: grade with --exercises @section --exercises @homework"),
+        "{err}"
+    );
+    let report = text(&graded.stdout);
+    assert!(
+        report.contains("s001,hw-p3,c0-motion,0,0,0,false,error,\"unknown exercise `hw-p3`;"),
+        "{report}"
+    );
+    // Only homework rows: loading the homework set alone is enough.
+    let only = dir.path().join("only.csv");
+    std::fs::write(
+        &only,
+        "student,exercise,part,answer\ns001,hw-p3,c0-motion,underdamped\n",
+    )
+    .expect("writes");
+    let err = text(&run(&["grade", "--submissions", only.to_str().unwrap()]).stderr);
+    assert!(err.contains("grade with --exercises @homework"), "{err}");
+    assert!(!err.contains("--exercises @section"), "{err}");
+}

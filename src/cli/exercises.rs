@@ -1,7 +1,9 @@
 //! `oscillate exercises`: list, show and key (worked solutions of) the
 //! exercises, each student's own version of them, and sheets for a roster.
 
-use super::files::{exercise_files, load_prepared, refuse_inputs, write_atomically};
+use super::files::{
+    builtin_set_of, exercise_files, load_prepared, refuse_inputs, write_atomically,
+};
 use super::output::{ExitCode, Output};
 use oscillate::grade::exercise::Exercise;
 use oscillate::grade::prepare::PreparedExercise;
@@ -85,7 +87,13 @@ enum Action {
 fn find<'a>(exercises: &'a [Exercise], id: &str) -> Result<&'a Exercise, String> {
     exercises.iter().find(|e| e.id == id).ok_or_else(|| {
         let ids: Vec<&str> = exercises.iter().map(|e| e.id.as_str()).collect();
-        format!("no exercise `{id}`; the exercises are {}", ids.join(", "))
+        let mut message = format!("no exercise `{id}`; the exercises are {}", ids.join(", "));
+        if let Some(set) = builtin_set_of(id) {
+            message.push_str(&format!(
+                " (`{id}` is in the built-in set {set}: add `--exercises {set}`)"
+            ));
+        }
+        message
     })
 }
 

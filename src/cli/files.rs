@@ -121,6 +121,18 @@ fn builtin(name: &str) -> Option<Vec<(String, String)>> {
     )
 }
 
+/// The built-in set (`@section` or `@homework`) holding the exercise `id`,
+/// if one does: what an error about an unknown exercise can point to when
+/// the set was not loaded (`hw-p3` without `--exercises @homework`). Every
+/// built-in file is named after its exercise's id.
+pub fn builtin_set_of(id: &str) -> Option<&'static str> {
+    let file = format!("{id}.toml");
+    [("@section", &EMBEDDED[..]), ("@homework", &HOMEWORK[..])]
+        .into_iter()
+        .find(|(_, files)| files.iter().any(|(name, _)| *name == file))
+        .map(|(set, _)| set)
+}
+
 /// Whether `path` names a built-in set (`@section`, `@homework`) rather than
 /// a file.
 fn is_builtin(path: &Path) -> bool {

@@ -5,7 +5,9 @@
 //! memory stays near the size of the submissions file whatever the size of
 //! the report.
 
-use super::files::{exercise_files, load_prepared, refuse_inputs, Destination, Lines, OutFile};
+use super::files::{
+    builtin_set_of, exercise_files, load_prepared, refuse_inputs, Destination, Lines, OutFile,
+};
 use super::output::{ExitCode, Output};
 use oscillate::grade::batch::{Assignment, Attempts, Class};
 use oscillate::grade::report::{self, GradescopeStyle, ReportWriter};
@@ -196,6 +198,35 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
             loaded.join(", "),
             if prepared.len() > loaded.len() { ", …" } else { "" }
         ));
+    }
+    // Rows naming an exercise of a built-in set that was not loaded
+    // (`hw-p3` graded without `--exercises @homework`) are error rows; say
+    // where those exercises are.
+    let mut elsewhere: Vec<(&str, &str)> = class
+        .unknown_exercises()
+        .into_iter()
+        .filter_map(|id| Some((builtin_set_of(id)?, id)))
+        .collect();
+    elsewhere.sort_unstable();
+    for set in ["@section", "@homework"] {
+        let ids: Vec<String> = elsewhere
+            .iter()
+            .filter(|(s, _)| *s == set)
+            .map(|(_, id)| format!("`{id}`"))
+            .collect();
+        if !ids.is_empty() {
+            // `--exercises` replaces the default set: keep it when other
+            // rows answer it.
+            let keep = if args.exercises.is_empty() && !class.names_no_loaded_exercise() {
+                " --exercises @section"
+            } else {
+                ""
+            };
+            out.warn(&format!(
+                "rows name {} of the built-in set {set}, which was not loaded, so they are error rows: grade with{keep} --exercises {set}",
+                ids.join(", ")
+            ));
+        }
     }
     let alike = class.look_alike_students();
     if !alike.is_empty() {

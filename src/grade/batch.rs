@@ -322,6 +322,29 @@ impl<'e> Class<'e> {
         read_rows && !self.appears.contains(&true)
     }
 
+    /// The exercise ids rows name that were not loaded, each once, in the
+    /// order of their first row: for a front end to say where they may be
+    /// (an exercise of a built-in set the command was not given).
+    pub fn unknown_exercises(&self) -> Vec<&str> {
+        // Text id → order of first appearance (a hostile file may name many).
+        let mut order: HashMap<u32, usize> = HashMap::new();
+        for entry in &self.entries {
+            if let What::Unknown { exercise, .. } = entry.what {
+                let next = order.len();
+                order.entry(exercise).or_insert(next);
+            }
+        }
+        let mut names: Vec<(usize, &str)> = self
+            .texts
+            .map
+            .iter()
+            .filter_map(|(text, id)| Some((*order.get(id)?, &**text)))
+            .filter(|(_, name)| !self.index.contains_key(name))
+            .collect();
+        names.sort_unstable();
+        names.into_iter().map(|(_, name)| name).collect()
+    }
+
     fn locate(&mut self, exercise: &str, part: &str) -> Option<(u32, u32)> {
         let &e = self.index.get(exercise)?;
         self.appears[e] = true;
