@@ -1229,3 +1229,20 @@ fn subscript_digits_are_a_names_subscript() {
     let error = read_answer("x₀cos(t)", &known).expect_err("unknown");
     assert_eq!((error.span.start, error.span.end), (0, "x₀cos".len()));
 }
+
+/// The imaginary unit run into names that mean something (`2it` for 2i·t,
+/// `jkt`), where only real quantities are read, is told as the imaginary
+/// unit, pointing at the `i`, not as an unknown name `it` ("did you mean
+/// `t`?"); a run whose rest means nothing stays an unknown name.
+#[test]
+fn the_imaginary_unit_run_into_a_name_is_the_imaginary_unit() {
+    rejects!(Mode::Answer; "e^(2it)", ImaginaryUnit { ref name } if name == "i");
+    rejects!(Mode::Answer; "cos(jkt)", ImaginaryUnit { ref name } if name == "j");
+    rejects!(Mode::Answer; "cos(2t) + iz", UnknownName { ref name, .. } if name == "iz");
+    rejects!(Mode::Answer; "cos(2t) + it2", UnknownName { .. });
+    let err = read_answer("e^(2it)", &ctx()).expect_err("rejected");
+    assert_eq!((err.span.start, err.span.end), (4, 5));
+    // A name of its own that starts with i is no imaginary unit.
+    let ctx = Context::new(Mode::Answer, &["it"]);
+    assert!(read_answer("2*it", &ctx).is_ok());
+}

@@ -744,6 +744,26 @@ impl<'c> Lowerer<'c> {
             .chain(self.ctx.known.iter().cloned())
             .collect();
         let suggestion = suggest(name, &known).or_else(|| self.function_suffix(name));
+        // `2it`, `e^(jt)`: the imaginary unit run into names that mean
+        // something here, where only real quantities are read (were `i` a
+        // name here, the split above would have read i·t).
+        let unit_run_in = name.strip_prefix(['i', 'j']).is_some_and(|rest| {
+            self.single_name(rest).is_some()
+                || self
+                    .split(rest)
+                    .is_some_and(|parts| parts.iter().all(|p| self.single_name(p).is_some()))
+        });
+        if unit_run_in {
+            return Err(ParseError::new(
+                ParseErrorKind::ImaginaryUnit {
+                    name: name[..1].to_string(),
+                },
+                Span {
+                    start: span.start,
+                    end: span.start + 1,
+                },
+            ));
+        }
         if matches!(name, "i" | "j") && suggestion.is_none() {
             return Err(ParseError::new(
                 ParseErrorKind::ImaginaryUnit {
