@@ -604,8 +604,11 @@ fn invisible_characters_are_shown_escaped() {
 
 #[test]
 fn echoes_are_capped_so_reports_stay_proportional() {
-    // Two answers of 1e4000 multiplied 1,400 times (19.6 KB): each reads as
-    // a number of 5.6 million digits, and the report was 16.8 MB.
+    // Two answers of 1e4000 multiplied 1,400 times (19.6 KB): each read as
+    // a number of 5.6 million digits, and the report was 16.8 MB. Numbers
+    // that far from 1 now print in scientific notation (`1e4000`), so the
+    // reading is as long as the answer (9,799 characters), and the echo is
+    // still capped.
     let subs = hostile("long_reading.csv");
     let size = fs::metadata(&subs).unwrap().len() as usize;
     for format in ["csv", "json"] {
@@ -617,7 +620,7 @@ fn echoes_are_capped_so_reports_stay_proportional() {
             "{format}: {} bytes from {size}",
             out.len()
         );
-        assert!(out.contains("… (5602799 characters in all)"), "{format}");
+        assert!(out.contains("… (9799 characters in all)"), "{format}");
     }
     let answer = fs::read_to_string(&subs).unwrap().lines().nth(1).unwrap()[9..].to_string();
     for format in ["text", "json"] {

@@ -124,3 +124,30 @@ fn every_form_is_balanced() {
         balanced(&mathml::math_block(&read(text)));
     }
 }
+
+/// Numbers far from 1 (`6.674e-11`, a physical constant) are a mantissa
+/// times a power of ten, as the text printers write them, bracketed where
+/// a product (or, for `10⁻⁶`, a power) would be, and one element in a
+/// fraction.
+#[test]
+fn numbers_far_from_one_in_scientific_notation() {
+    check(
+        "6.674e-11",
+        "<mn>6.674</mn><mo>×</mo><msup><mn>10</mn><mrow><mo>−</mo><mn>11</mn></mrow></msup>",
+    );
+    check("1e20", "<msup><mn>10</mn><mn>20</mn></msup>");
+    check(
+        "-6.022e23",
+        "<mo>−</mo><mn>6.022</mn><mo>×</mo><msup><mn>10</mn><mn>23</mn></msup>",
+    );
+    // The boundaries are float's: 1e-5 and 1e15 stay plain.
+    check("0.00001", "<mn>0.00001</mn>");
+    check("1e15", "<mn>1000000000000000</mn>");
+    assert!(inner(&read("(1.6e-19)^2")).starts_with("<msup><mrow><mo>(</mo><mn>1.6</mn>"));
+    let fraction = inner(&oscillate::symbolic::simplify::simplify(&read("1/3e20")));
+    assert!(
+        fraction.starts_with("<mfrac><mn>1</mn><mrow><mn>3</mn><mo>×</mo>"),
+        "{fraction}"
+    );
+    balanced(&fraction);
+}

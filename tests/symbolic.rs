@@ -539,3 +539,69 @@ proptest! {
         }
     }
 }
+
+/// Exact numbers far from 1 print as a mantissa times a power of ten outside
+/// float's 1e-5 ≤ |v| < 1e16, in every style: ASCII as typed (`6.674e-11`,
+/// which reads back to the same exact number), Unicode `6.674·10⁻¹¹`,
+/// LaTeX `6.674 \times 10^{-11}`; a number of more than 17 significant
+/// digits (2¹⁰⁰ written out) stays as it is.
+#[test]
+fn numbers_far_from_one_print_in_scientific_notation() {
+    for (typed, text, pretty, tex) in [
+        (
+            "6.674e-11",
+            "6.674e-11",
+            "6.674·10⁻¹¹",
+            "6.674 \\times 10^{-11}",
+        ),
+        (
+            "-6.022e23",
+            "-6.022e23",
+            "−6.022·10²³",
+            "-6.022 \\times 10^{23}",
+        ),
+        ("1e300", "1e300", "10³⁰⁰", "10^{300}"),
+        ("0.000001", "1e-6", "10⁻⁶", "10^{-6}"),
+        ("0.00001", "0.00001", "0.00001", "0.00001"),
+        (
+            "1e15",
+            "1000000000000000",
+            "1000000000000000",
+            "1000000000000000",
+        ),
+        ("1e16", "1e16", "10¹⁶", "10^{16}"),
+        (
+            "1267650600228229401496703205376",
+            "1267650600228229401496703205376",
+            "1267650600228229401496703205376",
+            "1267650600228229401496703205376",
+        ),
+        (
+            "(1.6e-19)^2",
+            "1.6e-19^2",
+            "(1.6·10⁻¹⁹)²",
+            "\\left(1.6 \\times 10^{-19}\\right)^{2}",
+        ),
+        ("x/1e300", "x/1e300", "x/10³⁰⁰", "\\frac{x}{10^{300}}"),
+        ("2*3e20", "2*3e20", "2·3·10²⁰", "2 \\cdot 3 \\times 10^{20}"),
+    ] {
+        let ctx = Context::new(Mode::Expression, &["x"]);
+        let e = read_expression(typed, &ctx).unwrap().value;
+        assert_eq!(ascii(&e), text, "{typed}");
+        assert_eq!(unicode(&e), pretty, "{typed}");
+        assert_eq!(latex(&e), tex, "{typed}");
+        // The ASCII form reads back to the same exact expression.
+        let back = read_expression(text, &ctx).unwrap().value;
+        assert_eq!(ascii(&back), text, "{typed}");
+        assert_eq!(
+            eval_real(&back, &Bindings::from([("x".to_string(), 2.0)])).ok(),
+            eval_real(&e, &Bindings::from([("x".to_string(), 2.0)])).ok(),
+            "{typed}"
+        );
+    }
+    // A fraction whose denominator is far from 1.
+    let e = simplify(&parse("1/3e20"));
+    assert_eq!(unicode(&e), "1/(3·10²⁰)");
+    assert_eq!(ascii(&e), "1/3e20");
+    assert_eq!(latex(&e), "\\frac{1}{3 \\times 10^{20}}");
+}

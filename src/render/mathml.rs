@@ -24,7 +24,7 @@
 
 use super::markup::{citation_text, Fragment, Markup};
 use crate::symbolic::formula::{Formula, Rel};
-use crate::symbolic::print::{is_negative_term, negate_term, number as print_number, Style};
+use crate::symbolic::print::{is_negative_term, negate_term, plain_digits, scientific};
 use crate::symbolic::{Constant, Expr, Func, Number};
 
 /// Markup (words, mathematics, citations) as HTML: words and citations
@@ -250,21 +250,22 @@ enum Prec {
     Atom,
 }
 
-/// The digits of a non-negative number that prints without a fraction bar
-/// (an integer, or a decimal as typed), taken from the text printer so that
-/// both agree on when a rational is shown as a decimal.
-fn plain_digits(n: &Number) -> Option<String> {
-    let magnitude = n.abs();
-    if magnitude.is_integer() {
-        return Some(magnitude.magnitude_strings().0);
+/// A number's digits as `<mn>`, in scientific notation (`6.674×10⁻¹¹`)
+/// where the text printers use it ([`scientific`]).
+fn magnitude(digits: &str, out: &mut String) {
+    let Some((mantissa, exponent)) = scientific(digits) else {
+        out.push_str(&format!("<mn>{digits}</mn>"));
+        return;
+    };
+    if mantissa != "1" {
+        out.push_str(&format!("<mn>{mantissa}</mn><mo>×</mo>"));
     }
-    if magnitude.is_decimal() {
-        let text = print_number(&magnitude, Style::Ascii);
-        if !text.contains('/') {
-            return Some(text);
-        }
-    }
-    None
+    let power = if exponent < 0 {
+        format!("<mrow><mo>−</mo><mn>{}</mn></mrow>", -exponent)
+    } else {
+        format!("<mn>{exponent}</mn>")
+    };
+    out.push_str(&format!("<msup><mn>10</mn>{power}</msup>"));
 }
 
 /// A Greek letter for a name spelled out (`omega` → ω), as the LaTeX
@@ -381,11 +382,19 @@ impl Printer {
     fn num(&self, n: &Number, out: &mut String, at: Prec) {
         let negative = n.is_negative();
         if let Some(digits) = plain_digits(n) {
-            self.wrap_if(negative && at > Prec::Unary, out, |_, out| {
+            // `6.674×10⁻¹¹` is a product and `10⁻⁶` a power: bracketed where
+            // those would be.
+            let wrap = match scientific(&digits) {
+                _ if negative => at > Prec::Unary,
+                Some((mantissa, _)) if mantissa == "1" => at > Prec::Power,
+                Some(_) => at > Prec::Product,
+                None => false,
+            };
+            self.wrap_if(wrap, out, |_, out| {
                 if negative {
                     out.push_str("<mo>−</mo>");
                 }
-                out.push_str(&format!("<mn>{digits}</mn>"));
+                magnitude(&digits, out);
             });
             return;
         }
@@ -394,7 +403,19 @@ impl Printer {
             if negative {
                 out.push_str("<mo>−</mo>");
             }
-            out.push_str(&format!("<mfrac><mn>{numer}</mn><mn>{denom}</mn></mfrac>"));
+            // Each of a fraction's two children is one element.
+            out.push_str("<mfrac>");
+            for digits in [&numer, &denom] {
+                let several = scientific(digits).is_some();
+                if several {
+                    out.push_str("<mrow>");
+                }
+                magnitude(digits, out);
+                if several {
+                    out.push_str("</mrow>");
+                }
+            }
+            out.push_str("</mfrac>");
         });
     }
 

@@ -306,24 +306,22 @@ impl Printer {
 
     fn num(&self, n: &Number, out: &mut String, at: Prec) {
         let negative = n.is_negative();
-        let plain = if let Some((p, 1)) = n.as_i64_fraction() {
-            Some(p.unsigned_abs().to_string())
-        } else if n.is_integer() {
-            Some(n.magnitude_strings().0)
-        } else if n.is_decimal() {
-            decimal_string(&n.abs())
-        } else {
-            None
-        };
-        if let Some(text) = plain {
-            if negative {
-                self.wrap_if(at > Prec::Unary, out, |p, out| {
+        if let Some(text) = plain_digits(n) {
+            let scientific = scientific(&text).filter(|_| self.style != Style::Ascii);
+            // `6.674·10⁻¹¹` is a product and `10⁻⁶` a power: bracketed
+            // where those would be.
+            let wrap = match (negative, &scientific) {
+                (true, _) => at > Prec::Unary,
+                (false, Some((mantissa, _))) if mantissa == "1" => at > Prec::Power,
+                (false, Some(_)) => at > Prec::Product,
+                (false, None) => false,
+            };
+            self.wrap_if(wrap, out, |p, out| {
+                if negative {
                     out.push_str(p.minus());
-                    out.push_str(&text);
-                });
-            } else {
-                out.push_str(&text);
-            }
+                }
+                p.magnitude(&text, out);
+            });
             return;
         }
         let (numer, denom) = n.magnitude_strings();
@@ -332,9 +330,17 @@ impl Printer {
                 out.push_str(p.minus());
             }
             if p.style == Style::Latex {
-                out.push_str(&format!("\\frac{{{numer}}}{{{denom}}}"));
+                out.push_str("\\frac{");
+                p.magnitude(&numer, out);
+                out.push_str("}{");
+                p.magnitude(&denom, out);
+                out.push('}');
             } else {
-                out.push_str(&format!("{numer}/{denom}"));
+                p.magnitude(&numer, out);
+                out.push('/');
+                let bracket = p.style == Style::Unicode
+                    && scientific(&denom).is_some_and(|(mantissa, _)| mantissa != "1");
+                p.wrap_if(bracket, out, |p, out| p.magnitude(&denom, out));
             }
         };
         let wrap = if self.style == Style::Latex {
@@ -343,6 +349,41 @@ impl Printer {
             at > Prec::Product || (negative && at > Prec::Unary)
         };
         self.wrap_if(wrap, out, body);
+    }
+
+    /// The digits of a number's magnitude (`602200000000000000000000`,
+    /// `0.00000000006674`), in scientific notation when [`scientific`] says
+    /// so: `6.022e23` (which reads back as typed), `6.022·10²³`,
+    /// `6.022 \times 10^{23}`.
+    fn magnitude(&self, plain: &str, out: &mut String) {
+        let Some((mantissa, exponent)) = scientific(plain) else {
+            out.push_str(plain);
+            return;
+        };
+        match self.style {
+            Style::Ascii => out.push_str(&format!("{mantissa}e{exponent}")),
+            Style::Unicode => {
+                if mantissa != "1" {
+                    out.push_str(&mantissa);
+                    out.push('·');
+                }
+                out.push_str("10");
+                for c in exponent.to_string().chars() {
+                    out.push(if c == '-' {
+                        '⁻'
+                    } else {
+                        superscript_digit(c)
+                    });
+                }
+            }
+            Style::Latex => {
+                if mantissa != "1" {
+                    out.push_str(&mantissa);
+                    out.push_str(" \\times ");
+                }
+                out.push_str(&format!("10^{{{exponent}}}"));
+            }
+        }
     }
 
     fn sum(&self, xs: &[Expr], out: &mut String) {
@@ -630,6 +671,56 @@ impl Printer {
             }
         }
     }
+}
+
+/// The digits of |n| when it prints without a fraction bar: an integer, or
+/// a decimal as typed (when short enough, see `decimal_string`); `None` for
+/// a fraction. Shared by every printer (text, MathML), so that all agree on
+/// when a rational is shown as a decimal.
+pub fn plain_digits(n: &Number) -> Option<String> {
+    if let Some((p, 1)) = n.as_i64_fraction() {
+        Some(p.unsigned_abs().to_string())
+    } else if n.is_integer() {
+        Some(n.magnitude_strings().0)
+    } else if n.is_decimal() {
+        decimal_string(&n.abs())
+    } else {
+        None
+    }
+}
+
+/// The digits of a number printed without a fraction bar (`602200000000000000000000`,
+/// `0.00000000006674`, no sign) as a mantissa and a power of ten (`6.022`,
+/// 23), when they are outside 1e-5 ≤ |v| < 1e16, where [`float`] switches
+/// to scientific notation too, and have at most 17 significant digits, as
+/// a person types them (`6.674e-11`, a physical constant): a number of more
+/// digits (2¹⁰⁰ exactly) is printed as it is, since no shorter exact form
+/// exists. `None` for zero and for everything else.
+pub fn scientific(plain: &str) -> Option<(String, i64)> {
+    let (whole, fraction) = plain.split_once('.').unwrap_or((plain, ""));
+    // Every number a report prints comes here: most are short, and are
+    // decided without looking at their digits.
+    if whole.len() < 17 && !plain.starts_with("0.00000") {
+        return None;
+    }
+    let digits: Vec<u8> = whole.bytes().chain(fraction.bytes()).collect();
+    if !digits.iter().all(u8::is_ascii_digit) {
+        return None;
+    }
+    let first = digits.iter().position(|&d| d != b'0')?;
+    let last = digits.iter().rposition(|&d| d != b'0')?;
+    let exponent = whole.len() as i64 - 1 - first as i64;
+    let significant = &digits[first..=last];
+    if (-5..16).contains(&exponent) || significant.len() > 17 {
+        return None;
+    }
+    let mut mantissa = String::with_capacity(significant.len() + 1);
+    mantissa.push(char::from(significant[0]));
+    if significant.len() > 1 {
+        mantissa.push('.');
+        mantissa.extend(significant[1..].iter().map(|&d| char::from(d)));
+    }
+    Some((mantissa, exponent))
 }
 
 /// A double in the shortest form that reads back to the same value

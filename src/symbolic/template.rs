@@ -305,6 +305,6 @@ mod tests {
         assert!(text.contains("30") && text.contains("3^t"), "{text}");
         let text = ascii(&t.expr);
         assert!(text.contains("t^2") && text.contains("sqrt(t)"), "{text}");
-        assert!(text.contains("000000"), "the huge number stays: {text}");
+        assert!(text.contains("1e400"), "the huge number stays: {text}");
     }
 }
