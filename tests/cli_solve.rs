@@ -593,3 +593,62 @@ fn model_pendulum_words_a_linear_equation_as_the_pendulum() {
     );
     fails(&["x'' + x = 0", "--model", "pendulm"], &["pendulum"]);
 }
+
+/// A `--batch` line's `"model"` is `--model`: the same names, the same JSON
+/// (but for the line number), the same refusals, and an unknown name is an
+/// error line that lists the models.
+#[test]
+fn batch_lines_say_what_they_model_as_the_flag_does() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("models.jsonl");
+    let lines = [
+        r#"{"equation": "x'' + 9.8*x = 0", "x0": "0.1", "v0": 0, "model": "pendulum"}"#,
+        r#"{"equation": "x'' + 9.8*x = 0", "x0": "0.1", "v0": 0, "model": "spring"}"#,
+        r#"{"equation": "x'' + x' + 9.8*x = 0", "model": "pendulum"}"#,
+        r#"{"equation": "x'' + x = 0", "model": "pendulm"}"#,
+        r#"{"equation": "x'' + x = 0", "model": 1}"#,
+    ];
+    std::fs::write(&path, lines.join("\n") + "\n").expect("write");
+    let out = run(&["--batch", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let mut answers: Vec<Value> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("one JSON object per line"))
+        .collect();
+    assert_eq!(answers.len(), lines.len());
+    for (i, a) in answers.iter_mut().enumerate() {
+        assert_eq!(a["line"], i + 1);
+        a.as_object_mut().unwrap().remove("line");
+    }
+    let flags = |model: &str| {
+        json(&[
+            "x'' + 9.8*x = 0",
+            "--x0",
+            "0.1",
+            "--v0",
+            "0",
+            "--model",
+            model,
+        ])
+    };
+    assert_eq!(answers[0], flags("pendulum"));
+    assert_eq!(answers[1], flags("spring"));
+    assert_ne!(answers[0], answers[1], "the pendulum's steps are its own");
+    assert_eq!(
+        answers[2]["error"]["message"],
+        "`x'' + x' + 9.8*x = 0` is not the linearised pendulum x'' = -(g/l)*x (8.5.12): it has a damping term (x'), which the pendulum's equation does not"
+    );
+    assert_eq!(
+        answers[3]["error"]["message"],
+        "unknown model `pendulm`: use spring or pendulum"
+    );
+    assert_eq!(
+        answers[4]["error"]["message"],
+        "`model` must be a string: spring or pendulum"
+    );
+    // The flag itself stays for single equations: with --batch each line
+    // says its own model.
+    let out = run(&["--batch", path.to_str().unwrap(), "--model", "pendulum"]);
+    assert_eq!(out.status.code(), Some(2));
+}

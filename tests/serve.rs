@@ -485,3 +485,221 @@ fn the_api_grades_one_student_as_the_command_does_in_either_unicode_form() {
     assert_eq!(a.body, b.body);
     assert!(a.body.contains(nfc));
 }
+
+/// `model` is `solve --model` through the API and the page: the CLI's JSON
+/// for the same name, its refusals as 400s, and an unknown name a 400 that
+/// lists the models; the page's Model field keeps the choice in the link.
+#[test]
+fn the_model_reaches_the_api_and_the_page_as_solve_model() {
+    let s = Server::start(&[]);
+    let eq = "x'' + 9.8*x = 0";
+    for model in ["pendulum", "spring"] {
+        same_as_cli(
+            &s,
+            &format!("/api/solve?equation={}&x0=0.1&v0=0&model={model}", enc(eq)),
+            &[
+                "solve", eq, "--x0", "0.1", "--v0", "0", "--model", model, "--format", "json",
+            ],
+        );
+    }
+    let pendulum = s.get(&format!("/api/solve?equation={}&model=pendulum", enc(eq)));
+    assert_ne!(pendulum.body, s.get(&format!("/api/solve?equation={}", enc(eq))).body);
+    let damped = "x'' + x' + 9.8*x = 0";
+    let r = s.get(&format!("/api/solve?equation={}&model=pendulum", enc(damped)));
+    assert_eq!(r.status, 400);
+    assert_eq!(
+        r.body,
+        cli(&["solve", damped, "--model", "pendulum", "--format", "json"])
+    );
+    let r = s.get(&format!("/api/solve?equation={}&model=pendulm", enc(eq)));
+    assert_eq!(r.status, 400);
+    let v: Json = serde_json::from_str(&r.body).expect("JSON");
+    assert_eq!(
+        v["error"]["message"],
+        "unknown model `pendulm`: use spring or pendulum"
+    );
+    // The page: the field offers both names, the query's is selected, the
+    // derivation is the pendulum's and the links keep the model.
+    let page = s
+        .get(&format!("/?equation={}&x0=0.1&v0=0&model=pendulum", enc(eq)))
+        .body;
+    assert!(page.contains("<select id=\"model\" name=\"model\""), "{page}");
+    assert!(page.contains("<option value=\"spring\">"), "{page}");
+    assert!(page.contains("<option value=\"pendulum\" selected>"), "{page}");
+    assert!(page.contains("(8.5.18)"), "the pendulum's solution is cited");
+    assert!(!page.contains("(8.5.24)"), "not the spring's equation");
+    assert!(page.contains("&amp;model=pendulum\">/api/solve</a>"), "{page}");
+    assert!(page.contains("<a href=\"/?equation="), "{page}");
+    let fragment = s
+        .get(&format!("/fragment/solve?equation={}&model=pendulm", enc(eq)))
+        .body;
+    assert!(
+        fragment.contains("unknown model `pendulm`: use spring or pendulum"),
+        "{fragment}"
+    );
+    let page = s.get(&format!("/?equation={}", enc(eq))).body;
+    assert!(page.contains("<option value=\"spring\">"), "none selected: the default");
+    assert!(page.contains("(8.5.24)"), "a spring's derivation by default");
+}
+
+/// A row-per-student file's columns that are not read are a warning, as on
+/// the command's standard error: the API's JSON report has it in `warnings`
+/// (and is otherwise the command's report), the page shows it above the
+/// summary; a file without such columns has no `warnings`.
+#[test]
+fn a_form_exports_unread_columns_are_a_warning_in_the_api_and_on_the_page() {
+    let s = Server::start(&[]);
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("form.csv");
+    let form = "Timestamp,Email Address,p3.c5: x(t) for c = 5,p3.c5-motion: The regime,Score\n\
+2026-12-01 10:00:00,ann@x.edu,10*cos(t),underdamped,2\n";
+    std::fs::write(&path, form).expect("write");
+    let command = Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .args(["grade", "--format", "json", "--submissions"])
+        .arg(&path)
+        .output()
+        .expect("grade runs");
+    let stderr = String::from_utf8_lossy(&command.stderr);
+    let warning = format!(
+        "{}: read with a row per student; these columns name no part of a loaded exercise and are not read: `Timestamp`, `Score`",
+        path.display()
+    );
+    assert!(stderr.contains(&format!("warning: {warning}")), "{stderr}");
+    let body = |format: &str| {
+        serde_json::json!({"submissions": {"name": path.display().to_string(), "text": form}, "format": format})
+            .to_string()
+    };
+    let r = s.post_json("/api/grade", &body("json"));
+    assert_eq!(r.status, 200, "{}", r.body);
+    let mut report: Json = serde_json::from_str(&r.body).expect("JSON");
+    assert_eq!(report["warnings"], serde_json::json!([warning]));
+    report.as_object_mut().unwrap().remove("warnings");
+    let expected: Json = serde_json::from_slice(&command.stdout).expect("the command's JSON");
+    assert_eq!(report, expected);
+    // The CSV report has no place for it and stays the command's.
+    let r = s.post_json("/api/grade", &body("csv"));
+    let csv = Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .args(["grade", "--format", "csv", "--submissions"])
+        .arg(&path)
+        .output()
+        .expect("grade runs");
+    assert_eq!(r.body, String::from_utf8_lossy(&csv.stdout));
+    // The page: the warning, escaped, before the class summary.
+    let r = s.post_json("/fragment/grade", &body("json"));
+    let shown = r.body.find("id=\"grade-warnings\"").expect("the warnings are shown");
+    assert!(shown < r.body.find("id=\"class-summary\"").expect("the summary"));
+    assert!(
+        r.body.contains("these columns name no part of a loaded exercise and are not read: `Timestamp`, `Score`"),
+        "{}",
+        r.body
+    );
+    assert!(r.body.contains("class=\"diag warn\""), "{}", r.body);
+    // A long file has no columns left unread, and no `warnings`.
+    let class = std::fs::read_to_string("tests/data/answers/p3.csv").expect("class");
+    let long = serde_json::json!({"submissions": {"name": "p3.csv", "text": class}});
+    let r = s.post_json("/api/grade", &long.to_string());
+    let report: Json = serde_json::from_str(&r.body).expect("JSON");
+    assert!(report.get("warnings").is_none(), "{}", r.body);
+    let r = s.post_json("/fragment/grade", &long.to_string());
+    assert!(!r.body.contains("grade-warnings"));
+}
+
+/// An upload that holds one of the server's upload places: its headers are
+/// sent, with `Expect: 100-continue`, and its body is not. The server says
+/// `100 Continue` only once the handler has its place and starts reading the
+/// body, so `Ok` means the place is held; a refusal is the whole response.
+fn held_upload(address: &str, body: &str) -> Result<std::net::TcpStream, support::Response> {
+    use std::io::{Read, Write};
+    let mut stream = std::net::TcpStream::connect(address).expect("connect");
+    stream
+        .set_read_timeout(Some(std::time::Duration::from_secs(10)))
+        .expect("timeout");
+    let head = format!(
+        "POST /api/grade HTTP/1.1\r\nhost: {address}\r\nconnection: close\r\ncontent-type: application/json\r\ncontent-length: {}\r\nexpect: 100-continue\r\n\r\n",
+        body.len()
+    );
+    stream.write_all(head.as_bytes()).expect("write");
+    let mut raw = Vec::new();
+    let mut buffer = [0u8; 4096];
+    while !raw.windows(4).any(|w| w == b"\r\n\r\n") {
+        let n = stream.read(&mut buffer).expect("an answer within 10 s");
+        assert!(n > 0, "closed without an answer");
+        raw.extend_from_slice(&buffer[..n]);
+    }
+    if raw.starts_with(b"HTTP/1.1 100") {
+        return Ok(stream);
+    }
+    // `connection: close`: the refusal ends with the connection.
+    let _ = stream.read_to_end(&mut raw);
+    Err(support::Response::parse(&raw))
+}
+
+/// The rest of a held upload: its body, then the whole response.
+fn finish_upload(mut stream: std::net::TcpStream, body: &str) -> support::Response {
+    use std::io::{Read, Write};
+    stream.write_all(body.as_bytes()).expect("write");
+    let mut raw = Vec::new();
+    stream.read_to_end(&mut raw).expect("the response");
+    // The 100 Continue came first; the response follows it.
+    let start = raw
+        .windows(4)
+        .position(|w| w == b"\r\n\r\n")
+        .map_or(0, |i| i + 4);
+    support::Response::parse(&raw[start..])
+}
+
+/// At most 8 uploads are held in memory at once: with 8 bodies still
+/// arriving, a 9th is refused at once with the busy 503 (and `Retry-After`);
+/// a finished upload frees its place for the next, and so does one whose
+/// client went away.
+#[test]
+fn at_most_eight_uploads_are_held_at_once_and_their_places_come_back() {
+    let s = Server::start(&[]);
+    let body = serde_json::json!({
+        "submissions": {"name": "a.csv", "text": "student,exercise,part,answer\nann,p3,c0,1\n"},
+        "format": "csv",
+    })
+    .to_string();
+    let mut held: Vec<_> = (0..8)
+        .map(|i| {
+            held_upload(&s.address, &body)
+                .unwrap_or_else(|r| panic!("upload {i} refused: {} {}", r.status, r.body))
+        })
+        .collect();
+    let ninth = s.post_json("/api/grade", &body);
+    assert_eq!(ninth.status, 503, "{}", ninth.body);
+    assert_eq!(ninth.header("retry-after"), Some("1"));
+    let v: Json = serde_json::from_str(&ninth.body).expect("JSON");
+    assert_eq!(
+        v["error"]["message"],
+        "the server is busy; try again in a moment"
+    );
+    // Other requests are not uploads and are served meanwhile.
+    assert_eq!(s.get("/api/solve").status, 200);
+    // One upload ends (graded): the next upload takes its place beside the
+    // 7 still held, so the limit is 8, not fewer.
+    let first = finish_upload(held.remove(0), &body);
+    assert_eq!(first.status, 200, "{}", first.body);
+    let next = s.post_json("/api/grade", &body);
+    assert_eq!(next.status, 200, "{}", next.body);
+    // The other 7 clients go away mid-body: their places come back too
+    // (once the server has seen the connections close), so 8 new uploads
+    // are held at once again.
+    drop(held);
+    let started = std::time::Instant::now();
+    let again = loop {
+        let tries: Vec<_> = (0..8).map(|_| held_upload(&s.address, &body)).collect();
+        if tries.iter().all(Result::is_ok) {
+            break tries;
+        }
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(5),
+            "the places of uploads whose clients went away were not freed"
+        );
+        drop(tries);
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    };
+    let refused = s.post_json("/api/grade", &body);
+    assert_eq!(refused.status, 503, "{}", refused.body);
+    drop(again);
+}

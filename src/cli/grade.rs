@@ -8,6 +8,7 @@
 use super::files::{exercise_files, load_prepared, refuse_inputs, Destination, Lines, OutFile};
 use super::output::{ExitCode, Output};
 use oscillate::grade::batch::{Assignment, Attempts, Class};
+use oscillate::grade::prepare::PreparedExercise;
 use oscillate::grade::report::{self, GradescopeStyle, ReportWriter};
 use oscillate::grade::submission::{self, detect_format, ExerciseParts, ReadOptions};
 use std::io::{IsTerminal, Write};
@@ -189,33 +190,8 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
         Err(message) if gradescope => Some(message),
         Err(message) => return Err(message),
     };
-    if class.names_no_loaded_exercise() {
-        let loaded: Vec<&str> = prepared.iter().map(|e| e.id.as_str()).take(12).collect();
-        out.warn(&format!(
-            "no row names an exercise that was loaded, so nothing is graded: every row is an error row (the exercises loaded are {}{}; is --exercises the assignment's?)",
-            loaded.join(", "),
-            if prepared.len() > loaded.len() { ", …" } else { "" }
-        ));
-    }
-    let alike = class.look_alike_students();
-    if !alike.is_empty() {
-        let listed: Vec<String> = alike
-            .iter()
-            .take(5)
-            .map(|group| {
-                let names: Vec<String> = group
-                    .iter()
-                    .map(|n| format!("`{}`", n.escape_debug()))
-                    .collect();
-                names.join(" and ")
-            })
-            .collect();
-        let more = alike.len().saturating_sub(5);
-        out.warn(&format!(
-            "{}{} differ only in case, spaces or invisible characters: each is graded as a student of their own (with their own numbers, where exercises draw them); if they are one student, write the id alike in every row",
-            listed.join("; "),
-            if more > 0 { format!("; and {more} more such groups") } else { String::new() },
-        ));
+    for warning in class_warnings(&class, &prepared) {
+        out.warn(&warning);
     }
     if gradescope && class.students() == 0 {
         // A blank upload without a name is still one student's submission.
@@ -342,6 +318,59 @@ fn gradescope_student(path: &std::path::Path, field: &str) -> Result<String, Str
     Ok(id)
 }
 
+/// The warnings about a class read into `class` from `exercises`: no row
+/// names a loaded exercise (the wrong `--exercises`), and students whose ids
+/// differ only in case, spaces or invisible characters. Also what
+/// `oscillate serve` says of an uploaded class.
+pub fn class_warnings(class: &Class, exercises: &[PreparedExercise]) -> Vec<String> {
+    let mut warnings = Vec::new();
+    if class.names_no_loaded_exercise() {
+        let loaded: Vec<&str> = exercises.iter().map(|e| e.id.as_str()).take(12).collect();
+        warnings.push(format!(
+            "no row names an exercise that was loaded, so nothing is graded: every row is an error row (the exercises loaded are {}{}; is --exercises the assignment's?)",
+            loaded.join(", "),
+            if exercises.len() > loaded.len() { ", …" } else { "" }
+        ));
+    }
+    let alike = class.look_alike_students();
+    if !alike.is_empty() {
+        let listed: Vec<String> = alike
+            .iter()
+            .take(5)
+            .map(|group| {
+                let names: Vec<String> = group
+                    .iter()
+                    .map(|n| format!("`{}`", n.escape_debug()))
+                    .collect();
+                names.join(" and ")
+            })
+            .collect();
+        let more = alike.len().saturating_sub(5);
+        warnings.push(format!(
+            "{}{} differ only in case, spaces or invisible characters: each is graded as a student of their own (with their own numbers, where exercises draw them); if they are one student, write the id alike in every row",
+            listed.join("; "),
+            if more > 0 { format!("; and {more} more such groups") } else { String::new() },
+        ));
+    }
+    warnings
+}
+
+/// The warning about a row-per-student file (`file`) whose columns
+/// `ignored` name no part and are not read (`Timestamp`, `Score`), if there
+/// are any: what [`submission::Rows::ignored_columns`] gives. Also what
+/// `oscillate serve` says of an uploaded file.
+pub fn ignored_columns_warning(file: &str, ignored: Option<&[String]>) -> Option<String> {
+    let ignored = ignored.filter(|c| !c.is_empty())?;
+    let listed: Vec<String> = ignored
+        .iter()
+        .map(|c| format!("`{}`", c.escape_debug()))
+        .collect();
+    Some(format!(
+        "{file}: read with a row per student; these columns name no part of a loaded exercise and are not read: {}",
+        listed.join(", ")
+    ))
+}
+
 /// Reads the submissions into `class`, line by line.
 fn read_class(args: &GradeArgs, class: &mut Class, out: &mut Output) -> Result<(), String> {
     let mut lines = Lines::open(&args.submissions)?;
@@ -355,16 +384,11 @@ fn read_class(args: &GradeArgs, class: &mut Class, out: &mut Output) -> Result<(
     };
     let mut rows = submission::rows(&mut lines, format, &options)
         .map_err(|message| format!("{}: {message}", args.submissions.display()))?;
-    if let Some(ignored) = rows.ignored_columns().filter(|c| !c.is_empty()) {
-        let listed: Vec<String> = ignored
-            .iter()
-            .map(|c| format!("`{}`", c.escape_debug()))
-            .collect();
-        out.warn(&format!(
-            "{}: read with a row per student; these columns name no part of a loaded exercise and are not read: {}",
-            args.submissions.display(),
-            listed.join(", ")
-        ));
+    if let Some(warning) = ignored_columns_warning(
+        &args.submissions.display().to_string(),
+        rows.ignored_columns(),
+    ) {
+        out.warn(&warning);
     }
     for row in rows.by_ref() {
         class.push(row);

@@ -12,7 +12,7 @@ mod encoding;
 mod eval;
 mod exercises;
 mod files;
-mod grade;
+pub mod grade;
 mod identities;
 mod numbers;
 pub mod output;

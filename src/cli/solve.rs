@@ -38,6 +38,34 @@ pub enum ModelArg {
     Pendulum,
 }
 
+/// A model named in text, as `--model` names it: `/api/solve?model=`, the
+/// web page's Model field and a `--batch` line's `"model"` read the flag's
+/// own names (`spring`, `pendulum`), and anything else is an error that
+/// lists them.
+pub fn parse_model(name: &str) -> Result<Model, InputError> {
+    use clap::ValueEnum;
+    ModelArg::from_str(name.trim(), false)
+        .map(Model::from)
+        .map_err(|_| {
+            InputError::invalid(format!(
+                "unknown model `{}`: use {}",
+                name.trim(),
+                model_names()
+            ))
+        })
+}
+
+/// `--model`'s names as clap shows them, for messages: `spring or pendulum`.
+fn model_names() -> String {
+    use clap::ValueEnum;
+    let names: Vec<String> = ModelArg::value_variants()
+        .iter()
+        .filter_map(|m| m.to_possible_value())
+        .map(|v| v.get_name().to_string())
+        .collect();
+    names.join(" or ")
+}
+
 impl From<ModelArg> for Model {
     fn from(m: ModelArg) -> Model {
         match m {
@@ -67,11 +95,12 @@ pub struct SolveArgs {
     #[arg(long)]
     standalone: bool,
     /// What the equation models, for the steps' wording and citations
-    /// (the solution is the same).
+    /// (the solution is the same). `/api/solve?model=`, the web page's
+    /// Model field and a `--batch` line's `"model"` take the same names.
     #[arg(long, value_enum, default_value_t = ModelArg::Spring)]
     model: ModelArg,
     /// Solve every line of a JSON Lines file (`-` for standard input):
-    /// `{"equation", "x0", "v0", "params": {"m": "5", …}}` in, one line of
+    /// `{"equation", "x0", "v0", "params": {"m": "5", …}, "model": "pendulum"}` in, one line of
     /// `solve --format json` (or an error object) out per line, in order.
     #[arg(long, value_name = "FILE", conflicts_with_all = ["equation", "format", "standalone", "model"])]
     batch: Option<std::path::PathBuf>,
@@ -183,13 +212,13 @@ fn batch(path: &std::path::Path, out: &mut Output) -> ExitCode {
         let answers: Vec<String> = chunk
             .par_iter()
             .map(|(i, line)| {
-                let mut value = match request(line).and_then(|(equation, x0, v0, params)| {
+                let mut value = match request(line).and_then(|r| {
                     solution(
-                        equation.as_deref(),
-                        x0.as_deref(),
-                        v0.as_deref(),
-                        &params,
-                        Model::FromEquation,
+                        r.equation.as_deref(),
+                        r.x0.as_deref(),
+                        r.v0.as_deref(),
+                        &r.params,
+                        r.model,
                     )
                 }) {
                     Ok(s) => render::json::solution(&s),
@@ -213,15 +242,18 @@ fn batch(path: &std::path::Path, out: &mut Output) -> ExitCode {
     ExitCode::Success
 }
 
-/// A request line: `{"equation"?, "x0"?, "v0"?, "params"?}`, where values
-/// are strings of the grammar or JSON numbers, and `params` an object of
-/// NAME: VALUE. Unknown keys are errors, so a typo is not ignored.
-type Request = (
-    Option<String>,
-    Option<String>,
-    Option<String>,
-    Vec<(String, String)>,
-);
+/// A request line: `{"equation"?, "x0"?, "v0"?, "params"?, "model"?}`,
+/// where values are strings of the grammar or JSON numbers, `params` an
+/// object of NAME: VALUE and `model` a name of `--model`. Unknown keys are
+/// errors, so a typo is not ignored.
+#[derive(Default)]
+struct Request {
+    equation: Option<String>,
+    x0: Option<String>,
+    v0: Option<String>,
+    params: Vec<(String, String)>,
+    model: Model,
+}
 
 fn request(line: &str) -> Result<Request, InputError> {
     use serde_json::Value;
@@ -244,7 +276,7 @@ fn request(line: &str) -> Result<Request, InputError> {
         Err(_) => {
             return Err(match serde_json::from_str::<Value>(line) {
                 Ok(_) => InputError::invalid(
-                    "the line must be a JSON object with the keys equation, x0, v0, params",
+                    "the line must be a JSON object with the keys equation, x0, v0, params, model",
                 ),
                 Err(e) => InputError::invalid(format!("the line is not valid JSON: {e}")),
             })
@@ -259,12 +291,21 @@ fn request(line: &str) -> Result<Request, InputError> {
             ))),
         }
     };
-    let mut request: Request = (None, None, None, Vec::new());
+    let mut request = Request::default();
     for (key, v) in &fields {
         match key.as_str() {
-            "equation" => request.0 = Some(text(key, v)?),
-            "x0" => request.1 = Some(text(key, v)?),
-            "v0" => request.2 = Some(text(key, v)?),
+            "equation" => request.equation = Some(text(key, v)?),
+            "x0" => request.x0 = Some(text(key, v)?),
+            "v0" => request.v0 = Some(text(key, v)?),
+            "model" => {
+                let Value::String(name) = v else {
+                    return Err(InputError::invalid(format!(
+                        "`model` must be a string: {}",
+                        model_names()
+                    )));
+                };
+                request.model = parse_model(name)?;
+            }
             "params" => {
                 let Value::Object(params) = v else {
                     return Err(InputError::invalid(
@@ -273,13 +314,13 @@ fn request(line: &str) -> Result<Request, InputError> {
                 };
                 for (name, value) in params {
                     request
-                        .3
+                        .params
                         .push((name.clone(), text(&format!("params.{name}"), value)?));
                 }
             }
             other => {
                 return Err(InputError::invalid(format!(
-                    "unknown key `{other}`; a line may have equation, x0, v0 and params"
+                    "unknown key `{other}`; a line may have equation, x0, v0, params and model"
                 )))
             }
         }

@@ -52,8 +52,12 @@ pub fn error(status: StatusCode, message: &str) -> Response {
     (status, json_body(&body)).into_response()
 }
 
-/// The 503 of a busy server, with `Retry-After`.
+/// The 503 of a busy server, with `Retry-After`; for a computation that
+/// panicked, a 500 without it (sending the request again would panic again).
 pub fn busy(why: Busy) -> Response {
+    if why == Busy::Panicked {
+        return error(StatusCode::INTERNAL_SERVER_ERROR, why.message());
+    }
     let mut response = error(StatusCode::SERVICE_UNAVAILABLE, why.message());
     response
         .headers_mut()
@@ -115,6 +119,15 @@ pub fn params(q: &Query) -> Result<Vec<(String, String)>, String> {
     Ok(out)
 }
 
+/// The `model` of a solve request (`solve --model`'s names; none:
+/// `spring`, read from the equation).
+pub fn model(q: &Query) -> Result<oscillate::ode::Model, Failure> {
+    Ok(match q.get("model") {
+        Some(name) => cli::solve::parse_model(name)?,
+        None => oscillate::ode::Model::FromEquation,
+    })
+}
+
 /// `GET /api/eval?expression=…&at=t=1`: `oscillate eval --format json`.
 pub async fn eval(
     State(state): State<Shared>,
@@ -134,7 +147,7 @@ fn eval_json(q: &Query) -> Result<Value, Failure> {
     Ok(render_eval::json(&report))
 }
 
-/// `GET /api/solve?equation=…&x0=…&v0=…&param=…`: `oscillate solve
+/// `GET /api/solve?equation=…&x0=…&v0=…&param=…&model=…`: `oscillate solve
 /// --format json` (no equation: the section's overdamped example).
 pub async fn solve(
     State(state): State<Shared>,
@@ -152,7 +165,7 @@ pub async fn solve(
                 q.get("x0"),
                 q.get("v0"),
                 &params,
-                oscillate::ode::Model::FromEquation,
+                model(&q)?,
             )?;
             Ok(oscillate::render::json::solution(&s))
         },
@@ -418,6 +431,11 @@ pub struct GradedClass {
     pub report: String,
     /// Totals, mean and (for JSON) the per-part summary.
     pub tallied: Tallied,
+    /// What `oscillate grade` would warn of on standard error (columns of a
+    /// row-per-student file that were not read, look-alike student ids, no
+    /// row naming a loaded exercise), in that order; the JSON report has
+    /// them as its `warnings`.
+    pub warnings: Vec<String>,
 }
 
 /// A report format by name.
@@ -463,9 +481,26 @@ pub fn grade_too_long(limit: std::time::Duration) -> Response {
     )
 }
 
+/// What a class upload is told when its grading panicked (a bug; the panic's
+/// message is on the server's standard error, not in the answer).
+pub const GRADE_INTERNAL_ERROR: &str =
+    "an internal error occurred while grading this class; please report it";
+
+/// The response of a grading that did not finish: a 413 past the server's
+/// time for an upload ([`grade_too_long`]), a 500 for a panic, else the
+/// 503 of a busy server.
+pub fn grading_failed(why: Busy, limit: std::time::Duration) -> Response {
+    match why {
+        Busy::TooLong => grade_too_long(limit),
+        Busy::Panicked => error(StatusCode::INTERNAL_SERVER_ERROR, GRADE_INTERNAL_ERROR),
+        why => busy(why),
+    }
+}
+
 /// Runs a grading `job` under the compute limits, within the server's time
 /// for an upload, telling it to stop (through the flag it is given) when
-/// that time is up; `Busy::TooLong` then means the class took too long.
+/// that time is up; `Busy::TooLong` then means the class took too long
+/// ([`grading_failed`] answers each way it can end).
 pub async fn run_grading<T: Send + 'static>(
     state: &Shared,
     peer: Peer,
@@ -603,9 +638,15 @@ pub fn graded_class(
         &options,
     )
     .map_err(|m| Failure::from(format!("{}: {m}", request.submissions.name)))?;
+    // What the command would warn of on its standard error.
+    let mut warnings: Vec<String> =
+        cli::grade::ignored_columns_warning(&request.submissions.name, rows.ignored_columns())
+            .into_iter()
+            .collect();
     for row in rows {
         class.push(row);
     }
+    warnings.extend(cli::grade::class_warnings(&class, exercises));
     if gradescope && class.students() == 0 {
         class.add_student("submission");
     }
@@ -618,6 +659,9 @@ pub fn graded_class(
     };
     let plan = class.plan(&assignment)?.stopping_when(stop);
     let mut writer = ReportWriter::new(format, &plan, GradescopeStyle::default())?;
+    for warning in &warnings {
+        writer.warn(warning);
+    }
     let mut report = writer.start();
     let mut kept = Vec::new();
     state.grade_pool.install(|| {
@@ -635,6 +679,7 @@ pub fn graded_class(
         rows: kept,
         report,
         tallied,
+        warnings,
     })
 }
 
@@ -662,7 +707,43 @@ pub async fn grade(
     match graded {
         Ok(Ok((content_type, text))) => typed(content_type, text),
         Ok(Err(failure)) => failure.response(),
-        Err(Busy::TooLong) => grade_too_long(state.grade_time),
-        Err(why) => busy(why),
+        Err(why) => grading_failed(why, state.grade_time),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    async fn message(response: Response) -> String {
+        let bytes = axum::body::to_bytes(response.into_body(), usize::MAX)
+            .await
+            .expect("body");
+        let v: Value = serde_json::from_slice(&bytes).expect("JSON");
+        v["error"]["message"].as_str().expect("a message").to_string()
+    }
+
+    #[tokio::test(flavor = "current_thread")]
+    async fn a_panic_is_a_500_that_says_so_and_asks_for_a_report() {
+        let limit = std::time::Duration::from_secs(60);
+        let r = busy(Busy::Panicked);
+        assert_eq!(r.status(), StatusCode::INTERNAL_SERVER_ERROR);
+        // Sending it again would panic again: no Retry-After.
+        assert_eq!(r.headers().get(header::RETRY_AFTER), None);
+        assert_eq!(
+            message(r).await,
+            "an internal error occurred while computing this; please report it"
+        );
+        let r = grading_failed(Busy::Panicked, limit);
+        assert_eq!(r.status(), StatusCode::INTERNAL_SERVER_ERROR);
+        assert_eq!(r.headers().get(header::RETRY_AFTER), None);
+        assert_eq!(message(r).await, GRADE_INTERNAL_ERROR);
+        // The other ways a grading ends keep their answers.
+        let r = grading_failed(Busy::TooLong, limit);
+        assert_eq!(r.status(), StatusCode::PAYLOAD_TOO_LARGE);
+        assert_eq!(message(r).await, grade_too_long_message(limit));
+        let r = grading_failed(Busy::Full, limit);
+        assert_eq!(r.status(), StatusCode::SERVICE_UNAVAILABLE);
+        assert_eq!(r.headers().get(header::RETRY_AFTER).map(|v| v.as_bytes()), Some(&b"1"[..]));
     }
 }

@@ -67,6 +67,10 @@ pub enum Busy {
     Runaway,
     /// The computation took longer than [`REQUEST_TIMEOUT`].
     TooLong,
+    /// The computation panicked: a bug (the library does not panic on any
+    /// input by design), logged on standard error and answered 500 without
+    /// its message, which is for the log, not the client.
+    Panicked,
 }
 
 impl Busy {
@@ -78,8 +82,28 @@ impl Busy {
                 "your previous request is still being computed; try again when it has finished"
             }
             Busy::TooLong => "this input takes too long to compute; try a simpler one",
+            Busy::Panicked => "an internal error occurred while computing this; please report it",
         }
     }
+}
+
+/// What a finished blocking job's failure to give a value means: a panic
+/// is [`Busy::Panicked`], its message written on standard error (the
+/// client is told only that there was an internal error); a job cancelled
+/// (the runtime shutting down) was not finished, and the server is too
+/// busy to finish it: [`Busy::Waited`], try again.
+pub fn failed(error: tokio::task::JoinError) -> Busy {
+    if !error.is_panic() {
+        return Busy::Waited;
+    }
+    let payload = error.into_panic();
+    let message = payload
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or("(no message)");
+    eprintln!("oscillate serve: internal error: a computation panicked: {message}");
+    Busy::Panicked
 }
 
 struct Job {
@@ -269,8 +293,9 @@ pub async fn run_within<T: Send + 'static>(
     match tokio::time::timeout(timeout, handle).await {
         Ok(Ok(value)) => Ok(value),
         // The job panicked: a bug, reported as a failure of this request
-        // only (the library never panics on input by design).
-        Ok(Err(_)) => Err(Busy::TooLong),
+        // only (the library never panics on input by design). Its slot was
+        // freed as the panic unwound the job.
+        Ok(Err(e)) => Err(failed(e)),
         Err(_) => {
             if stop.is_none() {
                 compute.mark_runaway(id);
@@ -338,6 +363,42 @@ mod tests {
         assert!(granted.is_ok());
         drop(a);
         assert!(waiting_a.await.expect("task").is_ok());
+    }
+
+    #[tokio::test(flavor = "current_thread")]
+    async fn a_panicking_job_is_an_internal_error_and_frees_its_slot() {
+        let compute = Compute::new(2);
+        // No input makes the library panic, so the job panics itself: what
+        // is tested is how a panic, whatever its cause, is reported.
+        let plain = run(&compute, ip(1), || -> u32 { panic!("a bug") }).await;
+        assert_eq!(plain.err(), Some(Busy::Panicked));
+        assert_eq!(compute.running(), 0);
+        // A job that can be stopped (grading) is reported the same way, not
+        // as one that took too long.
+        let stop = Arc::new(AtomicBool::new(false));
+        let graded = run_within(
+            &compute,
+            ip(1),
+            Duration::from_secs(60),
+            Some(stop),
+            || -> u32 { panic!("{}", String::from("a bug with a formatted message")) },
+        )
+        .await;
+        assert_eq!(graded.err(), Some(Busy::Panicked));
+        assert_eq!(compute.running(), 0);
+        // The client is not refused afterwards: a panic is no runaway.
+        assert_eq!(run(&compute, ip(1), || 7).await, Ok(7));
+        let message = Busy::Panicked.message();
+        assert!(message.starts_with("an internal error occurred"), "{message}");
+        assert!(!message.contains("a bug"));
+    }
+
+    #[tokio::test(flavor = "current_thread")]
+    async fn a_cancelled_job_is_not_called_a_panic() {
+        let handle = tokio::spawn(std::future::pending::<()>());
+        handle.abort();
+        let error = handle.await.expect_err("aborted");
+        assert_eq!(failed(error), Busy::Waited);
     }
 
     #[tokio::test(flavor = "current_thread")]

@@ -126,6 +126,14 @@ fn result_html(r: Result<String, Failure>) -> String {
     r.unwrap_or_else(|f| failure_html(&f))
 }
 
+/// A message as the result area shows an error.
+fn error_html(message: &str) -> String {
+    format!(
+        "<div class=\"error\" role=\"alert\"><p>{}</p></div>",
+        esc(message)
+    )
+}
+
 /// A 503's message as the result area shows it.
 fn busy_html() -> String {
     "<div class=\"error\" role=\"alert\"><p>The server is busy or the input takes too long to compute; try again, or simplify the input.</p></div>".to_string()
@@ -140,6 +148,8 @@ async fn section(
     let response = computed(state, peer, move || Ok(result_html(job())), html).await;
     if response.status().is_success() {
         body_text(response).await
+    } else if response.status() == axum::http::StatusCode::INTERNAL_SERVER_ERROR {
+        error_html(Busy::Panicked.message())
     } else {
         busy_html()
     }
@@ -154,7 +164,35 @@ async fn body_text(response: Response) -> String {
 
 // ----- Solve -----
 
-const SOLVE_KEYS: [&str; 7] = ["equation", "x0", "v0", "param", "vary", "until", "envelope"];
+const SOLVE_KEYS: [&str; 8] = [
+    "equation", "x0", "v0", "param", "model", "vary", "until", "envelope",
+];
+
+/// The Model field: `solve --model`'s names as values, each option saying
+/// what it means; the query's choice is selected (an unknown one leaves the
+/// default selected, and the result says why it was refused).
+fn model_select(q: &Query) -> String {
+    let chosen = q.get("model").map(str::trim);
+    let mut options = String::new();
+    for (value, label) in [
+        ("spring", "Mass–spring system (or as the equation says)"),
+        ("pendulum", "Linearised pendulum x″ = −(g/l)·x"),
+    ] {
+        let selected = if chosen == Some(value) {
+            " selected"
+        } else {
+            ""
+        };
+        let _ = write!(
+            options,
+            "<option value=\"{value}\"{selected}>{label}</option>"
+        );
+    }
+    format!(
+        "<div class=\"field\"><label for=\"model\">Model</label><select id=\"model\" name=\"model\" aria-describedby=\"model-help\">{options}</select>\
+<p class=\"help\" id=\"model-help\">What the equation models, for the steps' wording and citations; the solution is the same.</p></div>"
+    )
+}
 
 fn solve_form(q: &Query) -> String {
     let equation = q.get("equation").unwrap_or(cli::solve::DEFAULT_EQUATION);
@@ -170,7 +208,7 @@ fn solve_form(q: &Query) -> String {
 <div class=\"field wide\"><label for=\"equation\">Equation</label>\
 <input id=\"equation\" name=\"equation\" value=\"{}\" autocomplete=\"off\" autocapitalize=\"off\" spellcheck=\"false\" aria-describedby=\"equation-reading equation-help\" data-read=\"equation\">\
 <p class=\"help\" id=\"equation-help\">As you would write it: <code>5x'' + 20x' + 10x = 0</code>, <code>ẍ + 2bẋ + a²x = 0</code>, <code>θ'' + (g/l) sin θ = 0</code>.</p>{}</div>\
-<div class=\"row\">{}{}</div>{}\
+<div class=\"row\">{}{}</div><div class=\"row\">{}{}</div>\
 <div class=\"row\">{}{}<div class=\"field check\"><input type=\"checkbox\" id=\"envelope\" name=\"envelope\" value=\"1\"{checked}><label for=\"envelope\">Envelope</label></div></div>\
 <div class=\"actions\"><button type=\"submit\">Solve</button></div></form>",
         esc(equation),
@@ -178,6 +216,7 @@ fn solve_form(q: &Query) -> String {
         input_with("x0", "x(0)", x0, "data-read=\"expression\" aria-describedby=\"x0-reading\"", &reading_slot("x0", "expression")),
         input_with("v0", "x′(0)", v0, "data-read=\"expression\" aria-describedby=\"v0-reading\"", &reading_slot("v0", "expression")),
         input("param", "Parameters (NAME=VALUE, comma-separated)", &params, "placeholder=\"m=5, k=10\""),
+        model_select(q),
         input("vary", "One curve per value", q.get("vary").unwrap_or(""), "placeholder=\"c=0,5,10,20\""),
         input("until", "Plot until t =", q.get("until").unwrap_or(""), "inputmode=\"decimal\""),
     )
@@ -223,7 +262,7 @@ async fn solve_section(state: &Shared, peer: Peer, q: Query) -> String {
             q.get("x0"),
             q.get("v0"),
             &params,
-            oscillate::ode::Model::FromEquation,
+            api::model(&q)?,
         )?;
         Ok(solution_html(&s, &q))
     })
@@ -749,22 +788,30 @@ pub async fn grade_fragment(
     let graded = api::run_grading(&state, peer, move |stop| {
         result_html(
             api::graded_class(&shared, &body, report::Format::Json, true, stop)
-                .map(|class| report_html(&class.rows, &class.tallied)),
+                .map(|class| report_html(&class.rows, &class.tallied, &class.warnings)),
         )
     })
     .await;
     html(match graded {
         Ok(text) => text,
-        Err(Busy::TooLong) => format!(
-            "<div class=\"error\" role=\"alert\"><p>{}</p></div>",
-            esc(&api::grade_too_long_message(state.grade_time))
-        ),
+        Err(Busy::TooLong) => error_html(&api::grade_too_long_message(state.grade_time)),
+        Err(Busy::Panicked) => error_html(api::GRADE_INTERNAL_ERROR),
         Err(_) => busy_html(),
     })
 }
 
-fn report_html(rows: &[Graded], tallied: &Tallied) -> String {
-    let mut out = String::from("<h2>Class summary</h2>");
+fn report_html(rows: &[Graded], tallied: &Tallied, warnings: &[String]) -> String {
+    let mut out = String::new();
+    // Before the summary, where they are read first: they say why the
+    // numbers below may not be what was meant.
+    if !warnings.is_empty() {
+        out.push_str("<ul class=\"notes\" id=\"grade-warnings\" aria-label=\"Warnings\">");
+        for w in warnings {
+            let _ = write!(out, "<li>{}</li>", diag_block(&format!("warning: {w}"), "warn", ""));
+        }
+        out.push_str("</ul>");
+    }
+    out.push_str("<h2>Class summary</h2>");
     let _ = write!(
         out,
         "<p id=\"class-summary\">{} students, {} rows; mean score {:.1}%</p>",

@@ -1,4 +1,5 @@
-//! The JSON report: `{"rows": [...], "students": [...], "summary": {...}}`.
+//! The JSON report: `{"rows": [...], "students": [...], "summary": {...}}`,
+//! and `"warnings": [...]` when it was given any.
 //!
 //! - `rows`: one object per line, as they are graded: `line` (the
 //!   submissions line, `null` for a part left out), `student`, `exercise`,
@@ -89,8 +90,9 @@ pub fn rows(rows: &[Graded], first: bool) -> String {
     out
 }
 
-/// The text after the last row: the totals and the summary.
-pub fn end(tallied: &Tallied) -> String {
+/// The text after the last row: the totals, the summary and, when there
+/// are any, the warnings.
+pub fn end(tallied: &Tallied, warnings: &[String]) -> String {
     let rows: usize = tallied.parts.iter().map(|p| p.submitted).sum();
     let summary = serde_json::json!({
         "students": tallied.totals.len(),
@@ -98,8 +100,13 @@ pub fn end(tallied: &Tallied) -> String {
         "mean": tallied.mean,
         "parts": tallied.parts,
     });
+    let warnings = if warnings.is_empty() {
+        String::new()
+    } else {
+        format!(",\n\"warnings\": {}", safe_json::pretty(warnings))
+    };
     format!(
-        "\n],\n\"students\": {},\n\"summary\": {}\n}}\n",
+        "\n],\n\"students\": {},\n\"summary\": {}{warnings}\n}}\n",
         safe_json::pretty(&tallied.totals),
         safe_json::pretty(&summary)
     )

@@ -284,6 +284,7 @@ pub struct ReportWriter {
     graded_ids: Vec<String>,
     style: GradescopeStyle,
     notes: Vec<String>,
+    warnings: Vec<String>,
 }
 
 impl ReportWriter {
@@ -308,6 +309,7 @@ impl ReportWriter {
             graded_ids: plan.graded_exercises().map(|(_, e)| e.id.clone()).collect(),
             style,
             notes: Vec::new(),
+            warnings: Vec::new(),
         })
     }
 
@@ -316,6 +318,16 @@ impl ReportWriter {
     /// The other formats have no place for it; the command reports it.
     pub fn note(&mut self, text: &str) {
         self.notes.push(text.to_string());
+    }
+
+    /// A warning about the file as a whole for whoever grades it (columns
+    /// that were not read, say): in the JSON report's `warnings`, written
+    /// after `summary` and only when there is one, so a report without
+    /// warnings reads as before. The other formats have no place for it.
+    /// `oscillate grade` writes its warnings on standard error instead;
+    /// `oscillate serve` has no standard error to give its client.
+    pub fn warn(&mut self, text: &str) {
+        self.warnings.push(text.to_string());
     }
 
     /// The text before the first row.
@@ -351,7 +363,7 @@ impl ReportWriter {
         let tallied = self.tally.finish();
         let text = match self.format {
             Format::Csv => csv::totals(&tallied.totals),
-            Format::Json => json::end(&tallied),
+            Format::Json => json::end(&tallied, &self.warnings),
             Format::Gradebook => gradebook::table(&self.graded_ids, &tallied.totals),
             Format::Gradescope => {
                 gradescope::results(&self.kept, &tallied, &self.style, &self.notes)
