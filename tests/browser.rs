@@ -378,6 +378,31 @@ fn the_page_in_a_browser() {
     assert_eq!(overflow, json!(true));
     b.size(1280, 2400);
 
+    // The Model field goes with the form when the script sends it: the
+    // linearised pendulum's derivation replaces the spring's in place, and
+    // the URL keeps the choice.
+    b.clear("#equation");
+    b.type_into("#equation", "x'' + 9.8*x = 0");
+    b.wait_for(
+        "the new equation's reading",
+        "document.querySelector('#equation-reading')?.textContent.includes('9.8')",
+    );
+    b.run("const m = document.querySelector('#model'); m.value = 'pendulum'; m.dispatchEvent(new Event('change')); return m.value;");
+    b.click_when_still("#solve-form button[type=submit]");
+    let steps = b.wait_for(
+        "the pendulum's steps",
+        "(document.querySelector('#steps')?.textContent || '').includes('(8.5.18)') && document.querySelector('#steps').textContent",
+    );
+    assert!(
+        !steps.as_str().unwrap_or("").contains("(8.5.24)"),
+        "{steps}"
+    );
+    let url = b.run("return location.search;");
+    assert!(
+        url.as_str().unwrap_or("").contains("model=pendulum"),
+        "{url}"
+    );
+
     // Practice: a wrong answer to a Problem 3 part gets the damping-ignored
     // feedback; a malformed one shows the caret.
     b.goto(&format!("{base}/practice?exercise=p3&part=c5"));

@@ -503,9 +503,15 @@ fn the_model_reaches_the_api_and_the_page_as_solve_model() {
         );
     }
     let pendulum = s.get(&format!("/api/solve?equation={}&model=pendulum", enc(eq)));
-    assert_ne!(pendulum.body, s.get(&format!("/api/solve?equation={}", enc(eq))).body);
+    assert_ne!(
+        pendulum.body,
+        s.get(&format!("/api/solve?equation={}", enc(eq))).body
+    );
     let damped = "x'' + x' + 9.8*x = 0";
-    let r = s.get(&format!("/api/solve?equation={}&model=pendulum", enc(damped)));
+    let r = s.get(&format!(
+        "/api/solve?equation={}&model=pendulum",
+        enc(damped)
+    ));
     assert_eq!(r.status, 400);
     assert_eq!(
         r.body,
@@ -521,25 +527,49 @@ fn the_model_reaches_the_api_and_the_page_as_solve_model() {
     // The page: the field offers both names, the query's is selected, the
     // derivation is the pendulum's and the links keep the model.
     let page = s
-        .get(&format!("/?equation={}&x0=0.1&v0=0&model=pendulum", enc(eq)))
+        .get(&format!(
+            "/?equation={}&x0=0.1&v0=0&model=pendulum",
+            enc(eq)
+        ))
         .body;
-    assert!(page.contains("<select id=\"model\" name=\"model\""), "{page}");
+    assert!(
+        page.contains("<select id=\"model\" name=\"model\""),
+        "{page}"
+    );
     assert!(page.contains("<option value=\"spring\">"), "{page}");
-    assert!(page.contains("<option value=\"pendulum\" selected>"), "{page}");
-    assert!(page.contains("(8.5.18)"), "the pendulum's solution is cited");
+    assert!(
+        page.contains("<option value=\"pendulum\" selected>"),
+        "{page}"
+    );
+    assert!(
+        page.contains("(8.5.18)"),
+        "the pendulum's solution is cited"
+    );
     assert!(!page.contains("(8.5.24)"), "not the spring's equation");
-    assert!(page.contains("&amp;model=pendulum\">/api/solve</a>"), "{page}");
+    assert!(
+        page.contains("&amp;model=pendulum\">/api/solve</a>"),
+        "{page}"
+    );
     assert!(page.contains("<a href=\"/?equation="), "{page}");
     let fragment = s
-        .get(&format!("/fragment/solve?equation={}&model=pendulm", enc(eq)))
+        .get(&format!(
+            "/fragment/solve?equation={}&model=pendulm",
+            enc(eq)
+        ))
         .body;
     assert!(
         fragment.contains("unknown model `pendulm`: use spring or pendulum"),
         "{fragment}"
     );
     let page = s.get(&format!("/?equation={}", enc(eq))).body;
-    assert!(page.contains("<option value=\"spring\">"), "none selected: the default");
-    assert!(page.contains("(8.5.24)"), "a spring's derivation by default");
+    assert!(
+        page.contains("<option value=\"spring\">"),
+        "none selected: the default"
+    );
+    assert!(
+        page.contains("(8.5.24)"),
+        "a spring's derivation by default"
+    );
 }
 
 /// A row-per-student file's columns that are not read are a warning, as on
@@ -586,7 +616,10 @@ fn a_form_exports_unread_columns_are_a_warning_in_the_api_and_on_the_page() {
     assert_eq!(r.body, String::from_utf8_lossy(&csv.stdout));
     // The page: the warning, escaped, before the class summary.
     let r = s.post_json("/fragment/grade", &body("json"));
-    let shown = r.body.find("id=\"grade-warnings\"").expect("the warnings are shown");
+    let shown = r
+        .body
+        .find("id=\"grade-warnings\"")
+        .expect("the warnings are shown");
     assert!(shown < r.body.find("id=\"class-summary\"").expect("the summary"));
     assert!(
         r.body.contains("these columns name no part of a loaded exercise and are not read: `Timestamp`, `Score`"),
@@ -640,12 +673,8 @@ fn finish_upload(mut stream: std::net::TcpStream, body: &str) -> support::Respon
     stream.write_all(body.as_bytes()).expect("write");
     let mut raw = Vec::new();
     stream.read_to_end(&mut raw).expect("the response");
-    // The 100 Continue came first; the response follows it.
-    let start = raw
-        .windows(4)
-        .position(|w| w == b"\r\n\r\n")
-        .map_or(0, |i| i + 4);
-    support::Response::parse(&raw[start..])
+    // (The 100 Continue was read by `held_upload`.)
+    support::Response::parse(&raw)
 }
 
 /// At most 8 uploads are held in memory at once: with 8 bodies still

@@ -720,7 +720,10 @@ mod tests {
             .await
             .expect("body");
         let v: Value = serde_json::from_slice(&bytes).expect("JSON");
-        v["error"]["message"].as_str().expect("a message").to_string()
+        v["error"]["message"]
+            .as_str()
+            .expect("a message")
+            .to_string()
     }
 
     #[tokio::test(flavor = "current_thread")]
@@ -744,6 +747,9 @@ mod tests {
         assert_eq!(message(r).await, grade_too_long_message(limit));
         let r = grading_failed(Busy::Full, limit);
         assert_eq!(r.status(), StatusCode::SERVICE_UNAVAILABLE);
-        assert_eq!(r.headers().get(header::RETRY_AFTER).map(|v| v.as_bytes()), Some(&b"1"[..]));
+        assert_eq!(
+            r.headers().get(header::RETRY_AFTER).map(|v| v.as_bytes()),
+            Some(&b"1"[..])
+        );
     }
 }

@@ -389,7 +389,10 @@ mod tests {
         // The client is not refused afterwards: a panic is no runaway.
         assert_eq!(run(&compute, ip(1), || 7).await, Ok(7));
         let message = Busy::Panicked.message();
-        assert!(message.starts_with("an internal error occurred"), "{message}");
+        assert!(
+            message.starts_with("an internal error occurred"),
+            "{message}"
+        );
         assert!(!message.contains("a bug"));
     }
 

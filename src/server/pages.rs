@@ -807,7 +807,11 @@ fn report_html(rows: &[Graded], tallied: &Tallied, warnings: &[String]) -> Strin
     if !warnings.is_empty() {
         out.push_str("<ul class=\"notes\" id=\"grade-warnings\" aria-label=\"Warnings\">");
         for w in warnings {
-            let _ = write!(out, "<li>{}</li>", diag_block(&format!("warning: {w}"), "warn", ""));
+            let _ = write!(
+                out,
+                "<li>{}</li>",
+                diag_block(&format!("warning: {w}"), "warn", "")
+            );
         }
         out.push_str("</ul>");
     }
