@@ -627,6 +627,21 @@ fn a_form_exports_unread_columns_are_a_warning_in_the_api_and_on_the_page() {
         r.body
     );
     assert!(r.body.contains("class=\"diag warn\""), "{}", r.body);
+    // A column's header is the uploader's text, and stays text.
+    for probe in PROBES {
+        let hostile = format!(
+            "Email Address,p3.c5,\"{}\"\nann@x.edu,10*cos(t),1\n",
+            probe.replace('"', "\"\"")
+        );
+        let upload = serde_json::json!({"submissions": {"name": "form.csv", "text": hostile}});
+        let r = s.post_json("/fragment/grade", &upload.to_string());
+        assert!(
+            r.body.contains("id=\"grade-warnings\""),
+            "{probe}: {}",
+            r.body
+        );
+        inert(&r.body, probe);
+    }
     // A long file has no columns left unread, and no `warnings`.
     let class = std::fs::read_to_string("tests/data/answers/p3.csv").expect("class");
     let long = serde_json::json!({"submissions": {"name": "p3.csv", "text": class}});
