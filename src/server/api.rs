@@ -1,7 +1,8 @@
 //! The JSON API. Each body is what the CLI prints with `--format json`
-//! (the same renderer in `oscillate::render`), byte for byte; bad input is
-//! a 400 with the CLI's `{"error": …}`; a busy server a 503 with
-//! `Retry-After`. Parameters are the CLI's flags as query keys (README,
+//! (the same renderer in `oscillate::render`), byte for byte, but that a
+//! JSON grade report also carries, in `warnings`, what the command warns of
+//! on standard error; bad input is a 400 with the CLI's `{"error": …}`; a
+//! busy server a 503 with `Retry-After`; a computation that panicked a 500. Parameters are the CLI's flags as query keys (README,
 //! "Web page and API").
 
 use super::limits::{self, Busy};
