@@ -486,6 +486,74 @@ fn the_api_grades_one_student_as_the_command_does_in_either_unicode_form() {
     assert!(a.body.contains(nfc));
 }
 
+/// One student's grading checks the file as `grade --student` does: a file
+/// naming several students is a class's and is refused (400, the command's
+/// message, not everyone's answers under one name); one other name is a
+/// warning in the report; the student's own name, or none, grades quietly.
+#[test]
+fn one_students_grading_refuses_a_classs_file_as_the_command_does() {
+    let s = Server::start(&["--exercises", "exercises/homework"]);
+    let body = |class: &str| {
+        serde_json::json!({
+            "submissions": {"name": "answers.csv", "text": class},
+            "format": "json",
+            "student": "s001",
+        })
+        .to_string()
+    };
+    let class = "student,exercise,part,answer\ns001,hw-p6,a,1\ns002,hw-p6,a,1\ns003,hw-p6,a,2\n";
+    let r = s.post_json("/api/grade", &body(class));
+    assert_eq!(r.status, 400, "{}", r.body);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("answers.csv");
+    std::fs::write(&file, class).unwrap();
+    let command = std::process::Command::new(env!("CARGO_BIN_EXE_oscillate"))
+        .args([
+            "grade",
+            "--exercises",
+            "exercises/homework",
+            "--student",
+            "s001",
+        ])
+        .arg("--submissions")
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(command.status.code(), Some(2));
+    let message = String::from_utf8(command.stderr).unwrap();
+    let message = message.trim_start_matches("error: ").trim_end();
+    let message = message.replace(&file.display().to_string(), "answers.csv");
+    assert!(
+        message.contains("names 3 students (`s001`, `s002`, `s003`)"),
+        "{message}"
+    );
+    let v: Json = serde_json::from_str(&r.body).unwrap();
+    assert_eq!(v["error"]["message"], message.as_str(), "{}", r.body);
+
+    let other = s.post_json(
+        "/api/grade",
+        &body("student,exercise,part,answer\nSam,hw-p6,a,1\n"),
+    );
+    assert_eq!(other.status, 200, "{}", other.body);
+    let v: Json = serde_json::from_str(&other.body).unwrap();
+    assert!(
+        v["warnings"][0].as_str().is_some_and(
+            |w| w.contains("names `Sam`, but the file is graded as one student's, `s001`'s")
+        ),
+        "{}",
+        other.body
+    );
+    let own = s.post_json(
+        "/api/grade",
+        &body("student,exercise,part,answer\ns001,hw-p6,a,1\n"),
+    );
+    assert_eq!(own.status, 200, "{}", own.body);
+    assert!(serde_json::from_str::<Json>(&own.body)
+        .unwrap()
+        .get("warnings")
+        .is_none());
+}
+
 /// `model` is `solve --model` through the API and the page: the CLI's JSON
 /// for the same name, its refusals as 400s, and an unknown name a 400 that
 /// lists the models; the page's Model field keeps the choice in the link.

@@ -386,6 +386,45 @@ pub fn class_warnings(class: &Class, exercises: &[PreparedExercise]) -> Vec<Stri
     warnings
 }
 
+/// Whether a file graded as one student's (`--student NAME`, the page's
+/// one-student grading) is one: `named` are the students its student column
+/// names ([`submission::Rows::students_named`]). None, or only `name`, is
+/// fine; one other name is most likely the student's own id written another
+/// way (a name where `--student` has an email), a warning; several are a
+/// class's file, refused, since grading it would put everyone's answers
+/// under `name`. Also what `oscillate serve` checks of an upload.
+pub fn one_students_file(
+    file: &str,
+    name: &str,
+    named: &std::collections::BTreeSet<String>,
+) -> Result<Option<String>, String> {
+    let listed: Vec<String> = named.iter().take(5).map(|n| format!("`{n}`")).collect();
+    let more = if named.len() > listed.len() {
+        ", …"
+    } else {
+        ""
+    };
+    match named.len() {
+        0 => Ok(None),
+        1 if named.contains(name) => Ok(None),
+        1 => Ok(Some(format!(
+            "{file}: its student column names {}, but the file is graded as one student's, `{name}`'s (--student): every row counts as `{name}`'s",
+            listed.join(", ")
+        ))),
+        n => {
+            let count = if n >= submission::NAMED_KEPT {
+                format!("at least {n}")
+            } else {
+                n.to_string()
+            };
+            Err(format!(
+                "{file}: its student column names {count} students ({}{more}), but the file is graded as one student's, `{name}`'s (--student), which would put everyone's answers under `{name}`: to grade the class, leave out --student; to grade one student, give a file with only their rows",
+                listed.join(", ")
+            ))
+        }
+    }
+}
+
 /// The warning about a row-per-student file (`file`) whose columns
 /// `ignored` name no part and are not read (`Timestamp`, `Score`), if there
 /// are any: what [`submission::Rows::ignored_columns`] gives. Also what
@@ -425,34 +464,9 @@ fn read_class(args: &GradeArgs, class: &mut Class, out: &mut Output) -> Result<(
         class.push(row);
     }
     if let Some(name) = &args.student {
-        let shown = args.submissions.display();
-        let named = rows.students_named();
-        let listed: Vec<String> = named.iter().take(5).map(|n| format!("`{n}`")).collect();
-        let more = if named.len() > listed.len() {
-            ", …"
-        } else {
-            ""
-        };
-        match named.len() {
-            0 => {}
-            1 if named.contains(name.as_str()) => {}
-            // One other name: most likely the student's own id written
-            // another way (a name where --student has an email).
-            1 => out.warn(&format!(
-                "{shown}: its student column names {}, but the file is graded as one student's, `{name}`'s (--student): every row counts as `{name}`'s",
-                listed.join(", ")
-            )),
-            n => {
-                let count = if n >= submission::NAMED_KEPT {
-                    format!("at least {n}")
-                } else {
-                    n.to_string()
-                };
-                return Err(format!(
-                    "{shown}: its student column names {count} students ({}{more}), but the file is graded as one student's, `{name}`'s (--student), which would put everyone's answers under `{name}`: to grade the class, leave out --student; to grade one student, give a file with only their rows",
-                    listed.join(", ")
-                ));
-            }
+        let shown = args.submissions.display().to_string();
+        if let Some(warning) = one_students_file(&shown, name, rows.students_named())? {
+            out.warn(&warning);
         }
     }
     if let Some(warning) = lines.legacy_warning(&args.submissions.display().to_string()) {

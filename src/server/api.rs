@@ -630,10 +630,10 @@ pub fn graded_class(
     }
     let text = &request.submissions.text;
     let options = ReadOptions {
-        student,
+        student: student.clone(),
         exercises: ExerciseParts::of(exercises),
     };
-    let rows = submission::rows(
+    let mut rows = submission::rows(
         text.lines().map(str::to_string),
         detect_format(&request.submissions.name, text),
         &options,
@@ -644,8 +644,17 @@ pub fn graded_class(
         cli::grade::ignored_columns_warning(&request.submissions.name, rows.ignored_columns())
             .into_iter()
             .collect();
-    for row in rows {
+    for row in rows.by_ref() {
         class.push(row);
+    }
+    // One student's grading refuses a class's file, as the command does.
+    if let Some(name) = &student {
+        let named = rows.students_named();
+        warnings.extend(cli::grade::one_students_file(
+            &request.submissions.name,
+            name,
+            named,
+        )?);
     }
     warnings.extend(cli::grade::class_warnings(&class, exercises));
     if gradescope && class.students() == 0 {
