@@ -7,11 +7,12 @@
 //! share of the machine, never all of it; a request that waits longer than
 //! [`QUEUE_WAIT`] for a slot, or finds [`MAX_WAITING`] requests already
 //! waiting, is answered 503 at once. A computation that outlives
-//! [`REQUEST_TIMEOUT`] is answered 503 too, but it cannot be stopped (the
-//! library has no cancellation yet; a deterministic work budget is being
-//! added there, and will bound it instead): it keeps its slot until it
-//! ends, and while it runs its client's new requests are refused at once,
-//! so the cost of a hostile input falls on its sender.
+//! [`REQUEST_TIMEOUT`] is answered 503 too, but it cannot be stopped midway
+//! (the library has no cancellation): it keeps its slot until it ends, and
+//! while it runs its client's new requests are refused at once, so the cost
+//! of a slow input falls on its sender. The library's shape limits and work
+//! budgets (`crate::symbolic::budget`) bound every computation, so this is a
+//! guard for a machine under load more than for hostile input.
 //!
 //! Grading a class is the one computation that can be stopped: it checks its
 //! answers in chunks and each answer within a work budget, so it is given
