@@ -44,6 +44,12 @@ const EQUATIONS: &[(&str, Option<(&str, &str)>, &[(&str, &str)])] = &[
     ("2.5x'' + 0.1x' + 10x = 0", Some(("1.5", "0")), &[]),
     ("x'' + e^x - 1 = 0", Some(("0.1", "0")), &[]),
     ("10x'' + c*x' + 10x = 0", Some(("10", "0")), &[("c", "25")]),
+    // Numbers in scientific notation (`6.674 \times 10^{-11}`).
+    (
+        "x'' + 6.674e-6 x' + 3.2e17 x = 0",
+        Some(("1.5e-7", "0")),
+        &[],
+    ),
 ];
 
 #[derive(serde::Serialize)]

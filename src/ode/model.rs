@@ -128,19 +128,9 @@ pub fn rounded(v: f64) -> Option<Expr> {
     if v == 0.0 {
         return Some(Expr::int(0));
     }
+    // Far from 1 the decimal prints in scientific notation
+    // (`1.80925139433·10⁻⁷¹`, see `print::scientific`).
     let text = format!("{v:.11e}");
-    // Far from 1 the decimal would print as a long fraction (a decimal of
-    // more than 30 places does) or a long integer: the mantissa times a
-    // power of ten instead, `1.80925139433·10^(−71)`.
-    let (mantissa, exponent) = text.split_once('e')?;
-    let exponent: i32 = exponent.parse().ok()?;
-    if !(-15..21).contains(&exponent) {
-        let mantissa: f64 = mantissa.parse().ok()?;
-        return Some(Expr::mul(vec![
-            rounded(mantissa)?,
-            Expr::pow(Expr::int(10), Expr::int(i64::from(exponent))),
-        ]));
-    }
     let shortest = crate::symbolic::print::float(text.parse().ok()?);
     crate::symbolic::number::Number::parse_literal(shortest.trim_start_matches('-')).map(|n| {
         let n = n.with_decimal(true);
@@ -735,7 +725,7 @@ mod tests {
             (-3.414213562373095, "−3.41421356237"),
             (-1.99999999995e25, "−1.99999999995·10²⁵"),
             (1.2e-15, "1.2·10⁻¹⁵"),
-            (1.2e-16, "1.2/10¹⁶"),
+            (1.2e-16, "1.2·10⁻¹⁶"),
             (123456.0, "123456"),
         ] {
             let e = rounded(v).unwrap();

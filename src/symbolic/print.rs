@@ -683,10 +683,38 @@ pub fn plain_digits(n: &Number) -> Option<String> {
     } else if n.is_integer() {
         Some(n.magnitude_strings().0)
     } else if n.is_decimal() {
-        decimal_string(&n.abs())
+        decimal_string(&n.abs()).or_else(|| long_decimal(&n.abs()))
     } else {
         None
     }
+}
+
+/// The digits of a decimal of more than 30 places (`1.80925139433e-75`, a
+/// rounded value far from 1) when they print in scientific notation, which
+/// is short; `None` for any other (a fraction is printed instead, as for a
+/// decimal of 31 places and 20 significant digits). At most 400 places:
+/// beyond, no double's value is meant.
+fn long_decimal(n: &Number) -> Option<String> {
+    let v = n.value();
+    let mut d = v.denom().clone();
+    let twos = d.trailing_zeros().unwrap_or(0);
+    if twos > 400 {
+        return None;
+    }
+    d >>= twos;
+    let mut fives = 0u64;
+    let five = BigInt::from(5);
+    while fives <= 400 && (&d % &five).is_zero() {
+        d /= &five;
+        fives += 1;
+    }
+    let digits = twos.max(fives);
+    if !d.is_one() || digits > 400 {
+        return None;
+    }
+    let scaled = v.numer() * num_traits::pow(BigInt::from(10), digits as usize) / v.denom();
+    let plain = place_point(scaled.abs().to_string(), digits as u32, false);
+    scientific(&plain).map(|_| plain)
 }
 
 /// The digits of a number printed without a fraction bar (`602200000000000000000000`,
