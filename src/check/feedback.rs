@@ -426,6 +426,23 @@ pub enum Feedback {
         /// The characteristic roots, as (re, |im|).
         roots: Secret<Vec<(f64, f64)>>,
     },
+    /// A general solution that solves the equation, with constants that
+    /// enter it nonlinearly (`C1²·e^(−t) + C2·e^(−2t)`), for which a search
+    /// found no values of the constants that give one initial state: the
+    /// constants do not reach every x(0), x'(0).
+    Unreachable {
+        /// The arbitrary constants.
+        constants: Vec<String>,
+        /// The unknown's name.
+        dependent: String,
+        /// The initial state missed: x(0) and x'(0). The searched states are
+        /// the same for every answer to the equation, none of them the
+        /// reference's: no secret.
+        missed: (f64, f64),
+        /// The constants that enter only through one function whose values
+        /// are restricted (C1 only as C1², never negative), when there are.
+        restricted: Vec<Restriction>,
+    },
     /// A term of a general solution that does not solve the equation on its
     /// own, found by drawing its constant alone (the others 0).
     FailingTerm {
@@ -609,6 +626,35 @@ pub enum Feedback {
     },
 }
 
+/// A constant of a general solution that enters it only through one
+/// function of itself whose values are restricted: `C1^2` (never negative),
+/// `exp(C1)` (always positive), `sin(C1)` (between −1 and 1).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Restriction {
+    /// The constant.
+    pub constant: String,
+    /// The function of it, as the answer has it (ASCII: `C1^2`, `exp(C1)`).
+    pub form: String,
+    /// The values the function takes.
+    pub range: Range,
+}
+
+/// The values a function of a constant takes (see [`Restriction`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Range {
+    /// Never negative: an even power, an absolute value.
+    NonNegative,
+    /// Always positive: an exponential, a negative even power.
+    Positive,
+    /// Never below 1: cosh.
+    AtLeastOne,
+    /// Between −1 and 1: sin, cos, tanh.
+    UnitInterval,
+    /// Between −π/2 and π/2: atan.
+    HalfPi,
+}
+
 /// What an independent check looked at.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -737,6 +783,15 @@ pub enum Finding {
     Reach {
         /// Whether they do.
         reached: bool,
+        /// How many initial states were searched for, when the answer is not
+        /// affine in its constants and so was searched (see
+        /// `check::general`); `None` when the rank decided alone.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        tried: Option<usize>,
+        /// The initial state (x(0), x'(0)) no values of the constants were
+        /// found for, when the search missed one.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        missed: Option<(f64, f64)>,
     },
     /// A number's relative error.
     RelativeError {

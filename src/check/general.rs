@@ -1,18 +1,26 @@
 //! General solutions: with no initial values, an answer is right when it
 //! solves the equation for every value of its arbitrary constants (C1, C2,
 //! A, B, … — any name that is not a parameter) and its constants reach
-//! every initial state, i.e. the map (C1, C2) → (x(0), x'(0)) has rank 2.
+//! every initial state: the map (C1, C2) → (x(0), x'(0)) is onto. For an
+//! answer affine in its constants (`C1 e^(-t) + C2 e^(-2t)`, every form the
+//! section writes) a rank of 2 at one point proves it; an answer whose
+//! constants enter nonlinearly (`R cos(2t − φ)`, `C1² e^(−t) + C2 e^(−2t)`)
+//! is also searched for constants that give a fixed set of initial states
+//! (see [`super::reach`]).
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::function::draw_value;
+use super::function::shapes::Programs;
 use super::function::shapes::{Failure, Shapes};
 use super::letters::SolvedInLetters;
 use super::points::{residual_past_horizon, sample_times, BEYOND};
+use super::reach::{self, Searched, StateMap};
 use super::{read_as, Outcome, PrepareError};
 use crate::numeric::random::{seed_of, Rng};
 use crate::ode::scales::{horizon, motion_span, time_scales};
 use crate::ode::{RecentSolves, Regime, SolveError};
 use crate::symbolic::budget::{gate, Budget, Complexity, Stage, ANSWER_LIMITS};
+use crate::symbolic::compile::Scratch;
 use crate::symbolic::eval::eval_real;
 use crate::symbolic::print::ascii;
 use crate::symbolic::template::template;
@@ -418,12 +426,56 @@ impl PreparedGeneral {
                 }
             }
         }
+        // Rank 2 at one point proves every state reached only for an answer
+        // affine in its constants (its map is affine); any other, once it
+        // solves the equation with rank 2, is searched for constants that
+        // give each of a fixed set of states (`reach`): `C1² e^(−t) +
+        // C2 e^(−2t)` has rank 2 wherever C1 ≠ 0 and never gives a negative
+        // multiple of e^(−t). The affine answers, the common ones, pay
+        // nothing more.
+        let mut tried = None;
+        let mut missed = None;
+        if ode_ok && rank_ok && !e.is_affine_in(&constants) {
+            let rate = reach::rate(k / m);
+            let targets = reach::targets(roots, rate);
+            let n = constants.len();
+            let starts = reach::starts(&rank_args[1..=n]);
+            let mut at_zero = AtZero {
+                programs: &programs,
+                args: rank_args.clone(),
+                scratch: programs.motion.new_stack(),
+                budget: &budget,
+                partials: vec![f64::NAN; 2 * n],
+            };
+            at_zero.args[0] = 0.0;
+            match reach::search(&mut at_zero, &starts, &targets, rate) {
+                Searched::Reached { tried: count } => tried = Some(count),
+                Searched::Missed {
+                    state,
+                    tried: count,
+                } => {
+                    tried = Some(count);
+                    missed = Some(state);
+                }
+                Searched::OutOfWork => {
+                    return Ok(refusal(
+                        &budget.exhausted(Stage::Evaluating).reason,
+                        &interpreted,
+                    ))
+                }
+            }
+        }
+        let reach_ok = rank_ok && missed.is_none();
         checks.push(Check {
             kind: CheckKind::General,
-            passed: rank_ok,
-            finding: Finding::Reach { reached: rank_ok },
+            passed: reach_ok,
+            finding: Finding::Reach {
+                reached: reach_ok,
+                tried,
+                missed,
+            },
         });
-        let correct = ode_ok && rank_ok;
+        let correct = ode_ok && reach_ok;
         let mut feedback = Vec::new();
         let listed: Vec<(f64, f64)> = roots.iter().map(|z| (z.re, z.im.abs())).collect();
         if correct {
@@ -466,6 +518,13 @@ impl PreparedGeneral {
                     regime: self.regime,
                     roots: Secret(listed),
                 });
+            } else if let Some(state) = missed {
+                feedback.push(Feedback::Unreachable {
+                    constants: constants.clone(),
+                    dependent: self.dependent.clone(),
+                    missed: state,
+                    restricted: reach::restrictions(&e, &constants),
+                });
             }
         }
         let mut outcome = Outcome {
@@ -478,6 +537,51 @@ impl PreparedGeneral {
         };
         outcome.warn(&reading.warnings);
         Ok(outcome)
+    }
+}
+
+/// An answer at t = 0 as a function of its constants, for the search of
+/// [`reach`]: each evaluation is charged to the answer's budget.
+struct AtZero<'a> {
+    programs: &'a Programs,
+    /// t = 0, the constants, then the template's numbers.
+    args: Vec<f64>,
+    scratch: Scratch,
+    budget: &'a Budget,
+    /// ∂x/∂cᵢ, ∂x'/∂cᵢ for each constant, in that order.
+    partials: Vec<f64>,
+}
+
+impl AtZero<'_> {
+    fn set(&mut self, c: &[f64]) {
+        if let Some(slots) = self.args.get_mut(1..=c.len()) {
+            slots.copy_from_slice(c);
+        }
+    }
+}
+
+impl StateMap for AtZero<'_> {
+    fn state(&mut self, c: &[f64]) -> Option<[f64; 2]> {
+        self.budget.charge(self.programs.motion.len() as u64).ok()?;
+        self.set(c);
+        let mut at = [f64::NAN; 3];
+        self.programs
+            .motion
+            .eval_all_with(&self.args, &mut self.scratch, &mut at);
+        Some([at[0], at[1]])
+    }
+
+    fn columns(&mut self, c: &[f64], out: &mut Vec<[f64; 2]>) -> Option<()> {
+        self.budget
+            .charge(self.programs.partials.len() as u64)
+            .ok()?;
+        self.set(c);
+        self.programs
+            .partials
+            .eval_all_with(&self.args, &mut self.scratch, &mut self.partials);
+        out.clear();
+        out.extend(self.partials.chunks(2).map(|p| [p[0], p[1]]));
+        Some(())
     }
 }
 

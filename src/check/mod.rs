@@ -21,11 +21,14 @@ pub mod general;
 pub mod letters;
 pub mod number;
 pub mod points;
+mod reach;
 pub mod regime;
 pub mod roots;
 pub mod units;
 
-pub use feedback::{Check, CheckKind, Feedback, FeedbackPolicy, Finding, Mistake, Secret};
+pub use feedback::{
+    Check, CheckKind, Feedback, FeedbackPolicy, Finding, Mistake, Range, Restriction, Secret,
+};
 
 use crate::symbolic::budget::{Complexity, TooComplex};
 use crate::syntax::{ParseError, Warning};

@@ -421,6 +421,33 @@ impl Expr {
         n
     }
 
+    /// Whether the expression is affine in the symbols `names`: a sum of
+    /// terms each free of them or one of them times a factor free of them
+    /// (`(C1 + C2 t)·e^(−2t)`, `(C1 + 1)·e^(−t) + C2·e^(−2t)`), so that its
+    /// value is c0 + Σ cᵢ·fᵢ with no `names` in c0 and the fᵢ. Decided on
+    /// the tree as it stands, without expanding: `C1·C2`, `C1²`, `e^(C1)`,
+    /// `1/C2` or `(C1 + C2)²` anywhere make it not affine, and so does a
+    /// product that is affine only after expanding (`(C1 + t)·(C2 + t)` is
+    /// not affine anyway). A general solution affine in its constants maps
+    /// them to (x(0), x'(0)) affinely, so a rank of 2 at one point proves
+    /// that they reach every initial state (see `check::general`).
+    pub fn is_affine_in(&self, names: &[String]) -> bool {
+        let free = |e: &Expr| !names.iter().any(|n| e.contains_sym(n));
+        match self {
+            Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => true,
+            Expr::Add(xs) => xs.iter().all(|x| x.is_affine_in(names)),
+            Expr::Mul(xs) => {
+                let mut holding = xs.iter().filter(|x| !free(x));
+                match (holding.next(), holding.next()) {
+                    (None, _) => true,
+                    (Some(one), None) => one.is_affine_in(names),
+                    (Some(_), Some(_)) => false,
+                }
+            }
+            Expr::Pow(..) | Expr::Call(..) => free(self),
+        }
+    }
+
     /// Whether the value is a constant: no symbols and no unknown functions.
     /// Stops at the first symbol.
     pub fn is_constant(&self) -> bool {
@@ -499,6 +526,43 @@ mod tests {
         assert!(!read("sin(t)").identical(&read("cos(t)")));
         assert!(!read("t^2").identical(&read("t^2.0")));
         assert!(read("x0").identical(&read("x0")));
+    }
+
+    #[test]
+    fn affine_in_the_constants_is_decided_on_the_tree() {
+        let read = |text: &str| {
+            crate::syntax::read_expression(
+                text,
+                &crate::syntax::Context::open(crate::syntax::Mode::Expression),
+            )
+            .unwrap()
+            .value
+        };
+        let constants = ["C1".to_string(), "C2".to_string()];
+        for affine in [
+            "C1*exp(-t) + C2*exp(-2*t)",
+            "(C1 + C2*t)*exp(-2*t)",
+            "exp(-t)*(C1*cos(2*t) + C2*sin(2*t))",
+            "(C1 + C2)*exp(-t) + (C1 - C2)*exp(-2*t)",
+            "(C1 + 1)*exp(-t) + C2*exp(-2*t)/3",
+            "-C1*sqrt(2)*cos(2*t) + C2",
+            "cos(t)",
+        ] {
+            assert!(read(affine).is_affine_in(&constants), "{affine}");
+        }
+        for not in [
+            "C1^2*exp(-t) + C2*exp(-2*t)",
+            "C1^3*exp(-t) + C2*exp(-2*t)",
+            "exp(C1)*exp(-t) + C2*exp(-2*t)",
+            "exp(C1 - t) + C2*exp(-2*t)",
+            "abs(C1)*exp(-t) + C2*exp(-2*t)",
+            "C1*exp(-t) + C1*C2*exp(-2*t)",
+            "C1*exp(-2*t) + t*exp(-2*t)/C2",
+            "(C1 + C2)^2*exp(-t) + C2*exp(-2*t)",
+            "C1*cos(2*t - C2)",
+        ] {
+            assert!(!read(not).is_affine_in(&constants), "{not}");
+        }
     }
 
     #[test]

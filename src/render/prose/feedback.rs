@@ -10,7 +10,7 @@
 
 use crate::check::feedback::{
     Check, CheckKind, Compared, EquationForm, Feedback, FeedbackPolicy, Finding, Mistake,
-    NumberHint, Secret, Values,
+    NumberHint, Range, Restriction, Secret, Values,
 };
 use crate::ode::Regime;
 use crate::render::markup::Markup;
@@ -560,6 +560,12 @@ pub fn item(f: &Feedback, policy: FeedbackPolicy) -> Option<Markup> {
             text
         }
         Feedback::DependentTerms { regime, roots } => dependent_terms(*regime, roots, full),
+        Feedback::Unreachable {
+            constants,
+            dependent,
+            missed,
+            restricted,
+        } => unreachable(constants, dependent, *missed, restricted),
         Feedback::FailingTerm { constant, term } => match term {
             Some(term) => format!(
                 "the term `{term}` does not solve the equation on its own (with the other constants 0): every term of a general solution must"
@@ -612,6 +618,47 @@ fn dependent_terms(regime: Option<Regime>, roots: &Secret<Vec<(f64, f64)>>, full
         _ => String::new(),
     };
     text.push_str(&pair);
+    text
+}
+
+/// A general solution whose constants miss an initial state: the state, and
+/// the restricted form that explains it when one is known for certain. The
+/// same under `hint` and `full`: the state is one of a fixed set, not the
+/// reference's, and the forms are the student's own.
+fn unreachable(
+    constants: &[String],
+    dependent: &str,
+    (x0, v0): (f64, f64),
+    restricted: &[Restriction],
+) -> String {
+    let mut text = format!(
+        "your constants do not reach every initial state: no values of {} were found that give {dependent}(0) = {}, {dependent}'(0) = {}",
+        constants.join(", "),
+        short(x0),
+        short(v0)
+    );
+    if !restricted.is_empty() {
+        let why: Vec<String> = restricted
+            .iter()
+            .map(|r| {
+                let range = match r.range {
+                    Range::NonNegative => "never negative",
+                    Range::Positive => "always positive",
+                    Range::AtLeastOne => "never below 1",
+                    Range::UnitInterval => "always between −1 and 1",
+                    Range::HalfPi => "always between −π/2 and π/2",
+                };
+                format!(
+                    "{} enters only as `{}`, which is {range}",
+                    r.constant, r.form
+                )
+            })
+            .collect();
+        text.push_str(&format!(" ({})", why.join("; ")));
+    }
+    text.push_str(
+        "; a general solution gives every initial state for some values of its constants, as C1·y1(t) + C2·y2(t) does for two independent solutions y1, y2",
+    );
     text
 }
 
@@ -835,10 +882,27 @@ pub fn finding(c: &Check, policy: FeedbackPolicy) -> String {
                 format!("arbitrary constants: {}", names.join(", "))
             }
         }
-        Finding::Reach { reached: true } => "the constants reach every x(0), x'(0)".to_string(),
-        Finding::Reach { reached: false } => {
-            "the constants do not reach every pair x(0), x'(0)".to_string()
-        }
+        Finding::Reach {
+            reached: true,
+            tried: None,
+            ..
+        } => "the constants reach every x(0), x'(0)".to_string(),
+        Finding::Reach {
+            reached: true,
+            tried: Some(tried),
+            ..
+        } => format!(
+            "the constants reach every x(0), x'(0) searched for: rank 2, and constants found for each of {tried} initial states"
+        ),
+        Finding::Reach {
+            missed: Some((x0, v0)),
+            ..
+        } => format!(
+            "the constants do not reach every pair x(0), x'(0): none were found for x(0) = {}, x'(0) = {}",
+            short(*x0),
+            short(*v0)
+        ),
+        Finding::Reach { .. } => "the constants do not reach every pair x(0), x'(0)".to_string(),
         Finding::RelativeError { error } => {
             if full {
                 format!("relative error {}", short(*error))
