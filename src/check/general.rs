@@ -408,6 +408,8 @@ impl PreparedGeneral {
         });
         // Every initial state is reachable: rank 2 of ∂(x(0), x'(0))/∂(constants).
         let mut rank_ok = false;
+        // The pairs of constants whose columns are independent there.
+        let mut independent: Vec<[String; 2]> = Vec::new();
         if constants_ok {
             rank_args[0] = 0.0;
             let mut by_name = vec![f64::NAN; 2 * constants.len()];
@@ -422,20 +424,24 @@ impl PreparedGeneral {
                     let scale = (a.0.hypot(a.1)) * (b.0.hypot(b.1));
                     if scale > 0.0 && (det / scale).abs() > 1e-6 {
                         rank_ok = true;
+                        independent.push([constants[i].clone(), constants[j].clone()]);
                     }
                 }
             }
         }
-        // Rank 2 at one point proves every state reached only for an answer
-        // affine in its constants (its map is affine); any other, once it
-        // solves the equation with rank 2, is searched for constants that
-        // give each of a fixed set of states (`reach`): `C1² e^(−t) +
+        // Rank 2 at one point proves every state reached when the answer is
+        // affine in two constants whose columns are independent there: with
+        // the others held, its map of those two is affine of rank 2, onto
+        // (for two constants: the answer is affine in both; `(C1² − C3)
+        // e^(−t) + C2 e^(−2t)` is affine in C2 and C3). Any other answer,
+        // once it solves the equation with rank 2, is searched for constants
+        // that give each of a fixed set of states (`reach`): `C1² e^(−t) +
         // C2 e^(−2t)` has rank 2 wherever C1 ≠ 0 and never gives a negative
         // multiple of e^(−t). The affine answers, the common ones, pay
         // nothing more.
         let mut tried = None;
         let mut missed = None;
-        if ode_ok && rank_ok && !e.is_affine_in(&constants) {
+        if ode_ok && rank_ok && !independent.iter().any(|pair| e.is_affine_in(pair)) {
             let rate = reach::rate(k / m);
             let targets = reach::targets(roots, rate);
             let n = constants.len();
@@ -523,7 +529,15 @@ impl PreparedGeneral {
                     constants: constants.clone(),
                     dependent: self.dependent.clone(),
                     missed: state,
-                    restricted: reach::restrictions(&e, &constants),
+                    // With two constants, one that enters only as C1² is a
+                    // coordinate of the answer's map that is never negative;
+                    // with more, another constant may make up for it, and
+                    // naming it would point at the wrong term.
+                    restricted: if constants.len() == 2 {
+                        reach::restrictions(&e, &constants)
+                    } else {
+                        Vec::new()
+                    },
                 });
             }
         }
