@@ -540,7 +540,6 @@ fn nonlinear_general_answers_that_reach_every_state_are_right() {
         ("5x'' + 5x' + 10x = 0", "R e^(-t/2) cos(sqrt(7) t/2 - phi)"),
         ("theta'' + 9.8*sin(theta) = 0", "A cos(sqrt(9.8) t - phi)"),
         ("x'' + 10000x = 0", "A cos(100t - phi)"),
-        ("x'' + 4x = 0", "A cos(2t - phi) + B sin(2t)"),
         (OVERDAMPED, "C1^3*exp(-t) + C2*exp(-2t)"),
         (OVERDAMPED, "C1^9*exp(-t) + C2^7*exp(-2t)"),
         (OVERDAMPED, "sinh(C1)*exp(-t) + C2*exp(-2t)"),
@@ -557,14 +556,16 @@ fn nonlinear_general_answers_that_reach_every_state_are_right() {
     }
     // Affine in two constants whose columns are independent: with the
     // others held, an affine map of rank 2, so every state is reached
-    // without a search (C2 and C3 of the first, C1 and C2 of the others).
-    for answer in [
-        "(C1^2 - C3)*exp(-t) + C2*exp(-2t)",
-        "C1*exp(-t) + C2*exp(-2t) + C3^2*exp(-t)",
-        "C1*exp(-t) + C2*C3*exp(-2t)",
-        "C1*exp(-t + C3) + C2*exp(-2t)",
+    // without a search (C2 and C3 of the first, A and B of the last, C1 and
+    // C2 of the others).
+    for (equation, answer) in [
+        (OVERDAMPED, "(C1^2 - C3)*exp(-t) + C2*exp(-2t)"),
+        (OVERDAMPED, "C1*exp(-t) + C2*exp(-2t) + C3^2*exp(-t)"),
+        (OVERDAMPED, "C1*exp(-t) + C2*C3*exp(-2t)"),
+        (OVERDAMPED, "C1*exp(-t + C3) + C2*exp(-2t)"),
+        ("x'' + 4x = 0", "A cos(2t - phi) + B sin(2t)"),
     ] {
-        let o = general(OVERDAMPED, answer);
+        let o = general(equation, answer);
         assert!(o.correct, "{answer}: {o:#?}");
         assert_eq!(tried(&o), None, "{answer}");
     }

@@ -408,8 +408,9 @@ impl PreparedGeneral {
         });
         // Every initial state is reachable: rank 2 of ∂(x(0), x'(0))/∂(constants).
         let mut rank_ok = false;
-        // The pairs of constants whose columns are independent there.
-        let mut independent: Vec<[String; 2]> = Vec::new();
+        // Whether the answer is affine in two constants whose columns are
+        // independent there.
+        let mut affine_pair = false;
         if constants_ok {
             rank_args[0] = 0.0;
             let mut by_name = vec![f64::NAN; 2 * constants.len()];
@@ -424,7 +425,11 @@ impl PreparedGeneral {
                     let scale = (a.0.hypot(a.1)) * (b.0.hypot(b.1));
                     if scale > 0.0 && (det / scale).abs() > 1e-6 {
                         rank_ok = true;
-                        independent.push([constants[i].clone(), constants[j].clone()]);
+                        // Asked only of an answer that solves the equation
+                        // (any other is wrong already), once one pair does.
+                        affine_pair = affine_pair
+                            || (ode_ok
+                                && e.is_affine_in(&[constants[i].as_str(), constants[j].as_str()]));
                     }
                 }
             }
@@ -441,7 +446,7 @@ impl PreparedGeneral {
         // nothing more.
         let mut tried = None;
         let mut missed = None;
-        if ode_ok && rank_ok && !independent.iter().any(|pair| e.is_affine_in(pair)) {
+        if ode_ok && rank_ok && !affine_pair {
             let rate = reach::rate(k / m);
             let targets = reach::targets(roots, rate);
             let n = constants.len();

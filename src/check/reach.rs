@@ -4,10 +4,11 @@
 //! An answer that solves the equation for every value of its constants is
 //! x(t) = a1(C)·y1(t) + a2(C)·y2(t) for two independent solutions y1, y2,
 //! and its constants reach every initial state exactly when the map
-//! C → (x(0), x'(0)) is onto R². For an answer affine in its constants
-//! ([`crate::symbolic::Expr::is_affine_in`]) that map is affine, and a rank
-//! of 2 at one point proves it onto: `check::general` stops there, so the
-//! common answers (`C1 e^(-t) + C2 e^(-2t)`, `(A + B t) e^(-2t)`,
+//! C → (x(0), x'(0)) is onto R². For an answer affine in two constants
+//! ([`crate::symbolic::Expr::is_affine_in`]) that map, with the other
+//! constants held, is affine, and a rank of 2 in those two at one point
+//! proves it onto: `check::general` stops there, so the common answers
+//! (`C1 e^(-t) + C2 e^(-2t)`, `(A + B t) e^(-2t)`,
 //! `e^(-t)(A cos 2t + B sin 2t)`) never come here. A rank of 2 at one point
 //! says nothing of the image of a nonlinear map: `C1²·e^(−t) + C2·e^(−2t)`
 //! has it and never gives a negative multiple of e^(−t).
@@ -21,8 +22,9 @@
 //! as C1 → 0 and C2 → ∞), each at three magnitudes, 1, 10⁻³ and 10² (a
 //! bounded function of a constant, sin(C1), fails the large ones; one
 //! bounded away from 0, C1² + 1, the small ones). For each state a damped
-//! Gauss–Newton (Levenberg–Marquardt) search from a few fixed starting
-//! constants looks for constants that give it to 10⁻⁸ of its size, with the
+//! Gauss–Newton (Levenberg–Marquardt) search, from the constants found for
+//! its direction at magnitude 1 and then from a few starting constants
+//! ([`starts`]), looks for constants that give it to 10⁻⁸ of its size, with the
 //! constants kept below 10⁶ times it: a state approached only as a constant
 //! grows without bound is not reached. The answer reaches every initial
 //! state when every state of the set is found.
@@ -33,7 +35,11 @@
 //! names, up to the search's reach (the feedback says "were found", not
 //! "exist"); an answer that misses only states away from the set (a line
 //! in another direction than a root's) passes; and an onto map that needs
-//! constants beyond 10⁶ (log(C1)·e^(−t) at large states) fails.
+//! constants beyond 10⁶ (log(C1)·e^(−t) at large states) fails. The zero
+//! state is not searched for: an amplitude that is never 0,
+//! `exp(A)·cos(2t − φ)`, comes within 10⁻⁸ of it at A = −19, so no bound on
+//! the constants tells it from `A³·cos(2t − φ)`, which reaches it; such an
+//! answer misses the zero state alone, and passes.
 
 use super::feedback::{Range, Restriction};
 use crate::symbolic::print::ascii;
@@ -415,8 +421,8 @@ mod tests {
         fn columns(&mut self, c: &[f64], out: &mut Vec<[f64; 2]>) -> Option<()> {
             self.evaluations += 1;
             out.clear();
-            for i in 0..c.len() {
-                let h = 1e-7 * c[i].abs().max(1.0);
+            for (i, ci) in c.iter().enumerate() {
+                let h = 1e-7 * ci.abs().max(1.0);
                 let (mut up, mut down) = (c.to_vec(), c.to_vec());
                 up[i] += h;
                 down[i] -= h;

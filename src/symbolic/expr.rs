@@ -431,8 +431,8 @@ impl Expr {
     /// not affine anyway). A general solution affine in its constants maps
     /// them to (x(0), x'(0)) affinely, so a rank of 2 at one point proves
     /// that they reach every initial state (see `check::general`).
-    pub fn is_affine_in(&self, names: &[String]) -> bool {
-        let free = |e: &Expr| !names.iter().any(|n| e.contains_sym(n));
+    pub fn is_affine_in<S: AsRef<str>>(&self, names: &[S]) -> bool {
+        let free = |e: &Expr| !names.iter().any(|n| e.contains_sym(n.as_ref()));
         match self {
             Expr::Num(_) | Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => true,
             Expr::Add(xs) => xs.iter().all(|x| x.is_affine_in(names)),
