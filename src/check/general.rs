@@ -6,7 +6,7 @@
 //! section writes) a rank of 2 at one point proves it; an answer whose
 //! constants enter nonlinearly (`R cos(2t − φ)`, `C1² e^(−t) + C2 e^(−2t)`)
 //! is also searched for constants that give a fixed set of initial states
-//! (see [`super::reach`]).
+//! (see `src/check/reach.rs`).
 
 use super::feedback::{Check, CheckKind, Feedback, Finding, Secret};
 use super::function::draw_value;
@@ -560,7 +560,7 @@ impl PreparedGeneral {
 }
 
 /// An answer at t = 0 as a function of its constants, for the search of
-/// [`reach`]: each evaluation is charged to the answer's budget.
+/// `reach`: each evaluation is charged to the answer's budget.
 struct AtZero<'a> {
     programs: &'a Programs,
     /// t = 0, the constants, then the template's numbers.
