@@ -151,3 +151,20 @@ fn numbers_far_from_one_in_scientific_notation() {
     );
     balanced(&fraction);
 }
+
+/// A derivative's primes follow the letter at full size (a superscript
+/// `<msup>` shrinks the already raised prime glyphs to a speck in Chromium).
+#[test]
+fn primes_follow_the_letter() {
+    use oscillate::symbolic::Expr;
+    assert_eq!(
+        inner(&Expr::Deriv("x".into(), 2)),
+        "<mrow><mi>x</mi><mo lspace=\"0\" rspace=\"0\">″</mo></mrow>"
+    );
+    let three = Expr::mul(vec![Expr::int(3), Expr::Deriv("x".into(), 1)]);
+    assert_eq!(
+        inner(&three),
+        "<mn>3</mn><mo>&#x2062;</mo><mrow><mi>x</mi><mo lspace=\"0\" rspace=\"0\">′</mo></mrow>"
+    );
+    balanced(&inner(&Expr::Deriv("θ".into(), 3)));
+}

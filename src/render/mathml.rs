@@ -376,7 +376,13 @@ impl Printer {
             3 => "‴".to_string(),
             n => "′".repeat(n as usize),
         };
-        out.push_str(&format!("<msup>{}<mo>{primes}</mo></msup>", symbol(name)));
+        // The prime glyphs are raised already: as a superscript (`<msup>`)
+        // Chromium shrinks them to a speck above the letter, so they follow
+        // it at full size, without the spacing of an operator.
+        out.push_str(&format!(
+            "<mrow>{}<mo lspace=\"0\" rspace=\"0\">{primes}</mo></mrow>",
+            symbol(name)
+        ));
     }
 
     fn num(&self, n: &Number, out: &mut String, at: Prec) {
