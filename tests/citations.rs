@@ -130,8 +130,8 @@ fn the_spring_cites_its_own_period_and_the_pendulum_its_own() {
         ],
     );
     // The pendulum starts from (8.5.10), linearises with sin x = x + o(x)
-    // (8.5.11) to reach (8.5.12) before naming m, c, k, and its period is
-    // (8.5.19), not the spring's (8.5.26).
+    // (8.5.11) to reach (8.5.12), writes g/l as the section does (no a², no
+    // reduce step), and its period is (8.5.19), not the spring's (8.5.26).
     let s = solved(
         "x'' = -(g/l)*sin(x)",
         "0.1",
@@ -144,7 +144,6 @@ fn the_spring_cites_its_own_period_and_the_pendulum_its_own() {
             ("nonlinear", &[PENDULUM]),
             ("linearise", &[SMALL_ANGLE, LINEARISED_PENDULUM]),
             ("equation", &[]),
-            ("reduce", &[]),
             ("characteristic", &[PENDULUM_CHARACTERISTIC]),
             ("roots", &[]),
             ("regime", &[PENDULUM_PERIOD]),

@@ -1026,10 +1026,14 @@ fn the_pendulum_keys_derive_the_pendulum_not_a_spring() {
         for spring in ["(8.5.24)", "(8.5.25)", "(8.5.26)", "m·x′′", "k/m", "m = 1"] {
             assert!(!key.contains(spring), "{}: {spring} in\n{key}", e.id);
         }
+        // In the section's notation: g/l kept whole, no a².
         assert!(
-            key.contains("is the linearised pendulum equation x′′ = −g·x/l"),
+            key.contains(
+                "is the linearised pendulum equation x′′ = −(g/l)·x (8.5.12), with g/l = "
+            ),
             "{key}"
         );
-        assert!(key.contains("with a² = g/l = "), "{key}");
+        assert!(key.contains("T = 2·π·√(l/g) ≈ "), "{key}");
+        assert!(!key.contains("a²"), "{key}");
     }
 }

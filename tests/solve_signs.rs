@@ -4,6 +4,8 @@
 //! and the section's letters kept apart from the equation's own. Snapshots of the
 //! text and of the JSON cases, and a property: every case's general solution solves
 //! the equation under its condition, and exactly one condition holds at each point.
+//! A b² − a² that is a number though the coefficients have letters (c² − (c² + 1))
+//! is said so, and still leaves damping that may be 0 its own case.
 
 use std::collections::BTreeMap;
 
@@ -258,6 +260,16 @@ fn snapshots() {
             &[("a", "3"), ("b", "2")],
         ),
         ("damping_in_stiffness", "x'' + c x' + c x = 0", &[]),
+        // b² − a² a number though the coefficients have letters.
+        ("constant_underdamped", "x'' + 2c x' + (c^2+1) x = 0", &[]),
+        ("constant_underdamped_4", "x'' + 2c x' + (c^2+4) x = 0", &[]),
+        ("constant_critical", "x'' + 2a x' + a^2 x = 0", &[]),
+        ("constant_critical_half", "x'' + c x' + (c^2/4) x = 0", &[]),
+        (
+            "constant_critical_root",
+            "m x'' + 2 sqrt(m k) x' + k x = 0",
+            &[],
+        ),
     ] {
         let s = solved(equation, ps);
         insta::assert_snapshot!(format!("{name}_text"), text::solution(&s));
@@ -370,6 +382,37 @@ const SYMBOLIC: &[Symbolic] = &[
         equation: "x'' + (c + 1) x' = 0",
         coefficients: ["1", "c + 1", "0"],
         draw: |[c, _, _], _| vec![("c", c)],
+    },
+    // b² − a² a number in letters: the damping letter > 0, or 0.
+    Symbolic {
+        equation: "x'' + 2c x' + (c^2+1) x = 0",
+        coefficients: ["1", "2*c", "c^2 + 1"],
+        draw: |[c, _, _], pick| vec![("c", [c, 0.0, c][pick])],
+    },
+    Symbolic {
+        equation: "x'' + 2c x' + (c^2+4) x = 0",
+        coefficients: ["1", "2*c", "c^2 + 4"],
+        draw: |[c, _, _], pick| vec![("c", [c, 0.0, c][pick])],
+    },
+    Symbolic {
+        equation: "x'' - 2c x' + (c^2+4) x = 0",
+        coefficients: ["1", "-2*c", "c^2 + 4"],
+        draw: |[c, _, _], pick| vec![("c", [c, 0.0, c][pick])],
+    },
+    Symbolic {
+        equation: "x'' + 2a x' + a^2 x = 0",
+        coefficients: ["1", "2*a", "a^2"],
+        draw: |[a, _, _], pick| vec![("a", [a, 0.0, a][pick])],
+    },
+    Symbolic {
+        equation: "x'' + c x' + (c^2/4) x = 0",
+        coefficients: ["1", "c", "c^2/4"],
+        draw: |[c, _, _], pick| vec![("c", [c, 0.0, c][pick])],
+    },
+    Symbolic {
+        equation: "m x'' + 2 sqrt(m k) x' + k x = 0",
+        coefficients: ["m", "2*sqrt(m*k)", "k"],
+        draw: |[m, k, _], _| vec![("m", m), ("k", k)],
     },
 ];
 
@@ -590,36 +633,126 @@ fn regime_step(equation: &str, format: fn(&Solution) -> String) -> String {
 }
 
 #[test]
-fn a_regime_decided_identically_says_the_difference_is_zero() {
+fn a_regime_decided_whatever_the_letters_says_so() {
     let text = |s: &Solution| text::solution(s);
     let latex = |s: &Solution| latex::solution(s, false);
-    // The equation's own letters in other roles: its c² and 4mk side by side.
-    for (equation, sides) in [
-        ("x'' + 2c x' + c^2 x = 0", "4·c² − 4·c²"),
-        ("m x'' + 2k x' + (k^2/m) x = 0", "4·k² − 4·k²"),
+    // b² − a² is a number though the coefficients have letters: said so, with b² and a²
+    // side by side (the simplifier does not expand 4·c² − 4·(c² + 1)).
+    for (equation, sentence, display) in [
+        (
+            "m x'' + 2 sqrt(m k) x' + k x = 0",
+            "b² − a² = c²/(4·m²) − k/m = k/m − k/m = 0 whatever k and m are, so the motion is critically damped: one double root −b = −c/(2m), no oscillation",
+            "= 0 \\;\\Rightarrow\\; \\text{critically damped}",
+        ),
+        (
+            "x'' + 2(c+1) x' + ((c+1)^2+1) x = 0",
+            "b² − a² = (c + 1)² − ((c + 1)² + 1) = −1 < 0 whatever c is, so the motion is underdamped",
+            "= -1 < 0 \\;\\Rightarrow\\; \\text{underdamped}",
+        ),
+        // The damping may still be 0: the cases say what each value is.
+        (
+            "x'' + 2c x' + (c^2+1) x = 0",
+            "b² − a² = c² − (c² + 1) = −1 < 0 whatever c is, but the damping may be 0: underdamped for c > 0, undamped for c = 0 (see the cases)",
+            "= -1 < 0 \\;\\Rightarrow\\; \\text{underdamped for} \\; c > 0,\\; \\text{undamped for} \\; c = 0",
+        ),
+        (
+            "x'' + 2c x' + c^2 x = 0",
+            "b² − a² = c² − c² = 0 whatever c is, but the damping may be 0: critically damped for c > 0, uniform motion for c = 0 (see the cases)",
+            "= 0 \\;\\Rightarrow\\; \\text{critically damped for} \\; c > 0",
+        ),
+        (
+            "m x'' + 2k x' + (k^2/m) x = 0",
+            "b² − a² = k²/m² − k²/m² = 0 whatever k and m are, but the damping may be 0: critically damped for k > 0, uniform motion for k = 0",
+            "\\text{uniform motion for} \\; k = 0",
+        ),
+        // The section's letters: b² − a² named in m, c, k first.
+        (
+            "x'' + 2a x' + a^2 x = 0",
+            "b² − a² = c²/(4·m²) − k/m = a² − a² = 0 whatever a is, but the damping may be 0: critically damped for a > 0, uniform motion for a = 0",
+            "b^{2} - a^{2} = \\frac{c^{2}}{4 m^{2}} - \\frac{k}{m} = a^{2} - a^{2} = 0",
+        ),
     ] {
         let step = regime_step(equation, text);
-        assert!(
-            step.contains(&format!(
-                "has the sign of {sides} = 0, so the motion is critically damped"
-            )),
-            "{equation}: {step}"
-        );
-        let display = regime_step(equation, latex);
-        assert!(
-            display.contains("= 0 \\;\\Rightarrow\\; \\text{critically damped}"),
-            "{equation}: {display}"
-        );
+        assert!(step.contains(sentence), "{equation}: {step}");
+        let shown = regime_step(equation, latex);
+        assert!(shown.contains(display), "{equation}: {shown}");
     }
-    // The section's letters: c² − 4·m·k named, then its value.
-    let step = regime_step("x'' + 2a x' + a^2 x = 0", text);
-    assert!(
-        step.contains(
-            "has the sign of c² − 4·m·k = 4·a² − 4·a² = 0, so the motion is critically damped"
-        ),
-        "{step}"
-    );
     // Numbers keep their two values side by side.
     let step = regime_step("5x'' + 20x' + 20x = 0", text);
     assert!(step.contains("c² = 400, 4·m·k = 400: c² = 4·m·k"), "{step}");
+}
+
+#[test]
+fn a_number_for_b2_minus_a2_still_leaves_damping_zero_its_own_case() {
+    // The roots' form holds for every value of the letter (−c ± i is ±i at c = 0), but
+    // the regime does not: c > 0 is the regime b² − a² decides, c = 0 the equation
+    // without its damping, as for m x'' + c x' + k x = 0.
+    for (equation, cases, roots) in [
+        (
+            "x'' + 2c x' + (c^2+1) x = 0",
+            &[("c > 0", "underdamped"), ("c = 0", "undamped")],
+            ["-c - i", "-c + i"],
+        ),
+        (
+            "x'' + 2c x' + (c^2+4) x = 0",
+            &[("c > 0", "underdamped"), ("c = 0", "undamped")],
+            ["-c - 2*i", "-c + 2*i"],
+        ),
+        (
+            "x'' - 2c x' + (c^2+4) x = 0",
+            &[("c > 0", "growing_oscillation"), ("c = 0", "undamped")],
+            ["c - 2*i", "c + 2*i"],
+        ),
+        // Critical for every a > 0; a = 0 is x'' = 0.
+        (
+            "x'' + 2a x' + a^2 x = 0",
+            &[("a > 0", "critically_damped"), ("a = 0", "uniform_motion")],
+            ["-a", "-a"],
+        ),
+        (
+            "x'' + c x' + (c^2/4) x = 0",
+            &[("c > 0", "critically_damped"), ("c = 0", "uniform_motion")],
+            ["-c/2", "-c/2"],
+        ),
+    ] {
+        check_cases(equation, cases);
+        let s = solved(equation, &[]);
+        let json = json::solution(&s);
+        let exact: Vec<&str> = json["roots"]
+            .as_array()
+            .map(|r| r.iter().filter_map(|r| r["exact"].as_str()).collect())
+            .unwrap_or_default();
+        assert_eq!(exact, roots, "{equation}");
+        assert!(s.cases[1].damping_zero, "{equation}");
+        assert!(!s.cases[0].damping_zero, "{equation}");
+    }
+    let s = solved("x'' + 2c x' + (c^2+1) x = 0", &[]);
+    assert_eq!(ascii(&s.cases[1].general), "C1*cos(t) + C2*sin(t)");
+    assert_eq!(ascii(&s.general), ascii(&s.cases[0].general));
+    assert_eq!(json::solution(&s)["regime"], "depends");
+    let out = text::solution(&s);
+    assert!(
+        out.contains("Regime:    depends on the coefficients"),
+        "{out}"
+    );
+    // Damping that cannot vanish, a² < 0, or numbers: decided, no cases.
+    for (equation, motion) in [
+        (
+            "m x'' + 2 sqrt(m k) x' + k x = 0",
+            Motion::Damped(Regime::CriticallyDamped),
+        ),
+        (
+            "x'' + 2(c+1) x' + ((c+1)^2+1) x = 0",
+            Motion::Damped(Regime::Underdamped),
+        ),
+        ("x'' + c x' - k x = 0", Motion::Divergence),
+    ] {
+        let s = solved(equation, &[]);
+        assert!(s.cases.is_empty(), "{equation}");
+        assert_eq!(s.motion, Some(motion), "{equation}");
+    }
+    let s = solved("x'' + 2c x' + (c^2+1) x = 0", &[("c", "0")]);
+    assert_eq!(s.motion, Some(Motion::Damped(Regime::Undamped)));
+    let s = solved("x'' + 2c x' + (c^2+1) x = 0", &[("c", "1/2")]);
+    assert_eq!(s.motion, Some(Motion::Damped(Regime::Underdamped)));
 }

@@ -180,6 +180,16 @@ impl Parts<'_> {
         self.simp(&Expr::call(Func::Exp, self.simp(&rate_t)))
     }
 
+    /// The frequency `regime`'s closed form uses: γ (overdamped), α
+    /// (underdamped, undamped), none (critically damped).
+    pub(super) fn frequency_of(&self, regime: Regime) -> Option<Expr> {
+        match regime {
+            Regime::CriticallyDamped => None,
+            Regime::Overdamped => Some(self.frequency(false)),
+            Regime::Underdamped | Regime::Undamped => Some(self.frequency(true)),
+        }
+    }
+
     /// α = √(a² − b²) (`complex`) or γ = √(b² − a²).
     pub(super) fn frequency(&self, complex: bool) -> Expr {
         if let Some(Letters { gamma, alpha, .. }) = &self.letters {
@@ -656,11 +666,7 @@ impl Parts<'_> {
 
     /// One case: the closed form of `regime` under `condition`.
     pub(super) fn case(&self, condition: Formula, regime: Regime, motion: Motion) -> Case {
-        let frequency = match regime {
-            Regime::CriticallyDamped => None,
-            Regime::Overdamped => Some(self.frequency(false)),
-            Regime::Underdamped | Regime::Undamped => Some(self.frequency(true)),
-        };
+        let frequency = self.frequency_of(regime);
         let closed = self.closed_form(regime, frequency.as_ref());
         Case {
             condition,

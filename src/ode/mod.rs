@@ -17,6 +17,7 @@ mod closed_form;
 pub mod companion;
 pub mod linear;
 pub mod model;
+pub mod pendulum;
 pub mod recent;
 pub mod regime;
 pub mod scales;

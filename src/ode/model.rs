@@ -400,6 +400,14 @@ impl Solution {
         super::steps::derive(self)
     }
 
+    /// How the summary of this solution shows an expression: a pendulum's
+    /// with its g/l kept whole, as the section writes it (x'' = −(g/l)·sin x,
+    /// √(g/l), see [`super::pendulum::BookForm`]), anything else as it is.
+    pub fn display(&self) -> impl Fn(&Expr) -> Expr {
+        let book = super::pendulum::BookForm::of(self);
+        move |e: &Expr| book.as_ref().map_or_else(|| e.clone(), |b| b.show(e))
+    }
+
     /// The damping regime, for a damped oscillator.
     pub fn damping_regime(&self) -> Option<Regime> {
         self.motion.and_then(Motion::regime)

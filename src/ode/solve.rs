@@ -186,7 +186,17 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
             other => other,
         }
     };
-    let regime = decision.sign().map(|sign| regime_of(sign, undamped));
+    let mut regime = decision.sign().map(|sign| regime_of(sign, undamped));
+    // A discriminant decided without the damping letter's value
+    // (x'' + 2c x' + (c² + 1) x = 0, b² − a² = −1; x'' + 2a x' + a² x = 0,
+    // b² − a² = 0) leaves the damping that may vanish undecided: its letter
+    // > 0 is the regime decided, its letter = 0 the case without damping
+    // (undamped, or uniform motion x'' = 0), as for the plain form. With
+    // a² < 0 nothing is split: the motion is divergence whatever b is.
+    let split = regime.filter(|_| vanishing.is_some() && a2_sign != Sign::Negative);
+    if split.is_some() {
+        regime = None;
+    }
     let motion = regime.map(|r| motion_of(r, b_sign, a2_sign));
     let mut oscillator = !matches!(motion, Some(m) if m.regime().is_none());
 
@@ -244,7 +254,17 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
         model: options.model,
     };
     let Some(r) = regime else {
-        let mut cases = if a2_sign == Sign::Zero {
+        let mut cases = if let Some(r) = split {
+            // The roots' form holds for every value of the letter (−c ± i
+            // is ±i at c = 0): they are shown, with the cases.
+            solution.roots = Some(parts.roots(r, parts.frequency_of(r).as_ref()));
+            let letter = vanishing.as_ref().map_or("c", |(l, _)| l.as_str());
+            vec![parts.case(
+                Formula::rel(Expr::sym(letter), Rel::Gt, Expr::int(0)),
+                r,
+                motion_of(r, b_sign, a2_sign),
+            )]
+        } else if a2_sign == Sign::Zero {
             // No restoring force and damping that may vanish: c > 0 has the
             // roots 0 and −2b (coming to rest, or growth for b < 0); c = 0
             // is the case below.
@@ -277,11 +297,7 @@ pub fn solve(equation: &Equation, options: &SolveOptions) -> Result<Solution, Od
             .unwrap_or_else(|| Expr::int(0));
         return Ok(solution);
     };
-    let frequency = match r {
-        Regime::CriticallyDamped => None,
-        Regime::Overdamped => Some(parts.frequency(false)),
-        Regime::Underdamped | Regime::Undamped => Some(parts.frequency(true)),
-    };
+    let frequency = parts.frequency_of(r);
     let roots = parts.roots(r, frequency.as_ref());
     let mut closed = parts.closed_form(r, frequency.as_ref());
     // Decimal input within the tolerance of critical damping is called

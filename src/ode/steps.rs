@@ -37,6 +37,13 @@ pub struct Notation {
     /// and show the equation's own expressions, so no letter has two
     /// meanings on the page.
     pub coefficients: bool,
+    /// Whether the steps write the pendulum as the section does (8.5.12)–
+    /// (8.5.19): with g/l where a spring has a² (s² + g/l = 0, roots
+    /// ±i√(g/l), x = x0 cos(√(g/l) t), T = 2π√(l/g)), and no letter a. False
+    /// for a spring, and for a pendulum whose own g or l has another role
+    /// (`x'' + (l/g) x = 0`): its steps then write g/l as a² (a step says
+    /// so), so that no letter has two meanings.
+    pub pendulum: bool,
 }
 
 impl Notation {
@@ -48,6 +55,7 @@ impl Notation {
             alpha: "α".to_string(),
             theta: "θ".to_string(),
             coefficients: true,
+            pendulum: false,
         }
     }
 
@@ -102,6 +110,28 @@ pub enum RootsShown {
     Depends,
 }
 
+/// b² − a² that simplifies to a number though the coefficients have letters
+/// (c² − (c² + 1) = −1 for x'' + 2c x' + (c² + 1) x = 0): its sign holds
+/// whatever the letters are, which the Regime step says instead of comparing
+/// c² with 4mk (4·c² against 4·(c² + 1), which the simplifier does not
+/// expand).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Whatever {
+    /// b² in the equation's letters.
+    pub b_squared: Expr,
+    /// a² in the equation's letters.
+    pub a2: Expr,
+    /// b² − a², a number.
+    pub difference: Quantity,
+    /// Its sign, as decided.
+    pub sign: std::cmp::Ordering,
+    /// The equation's letters, in order.
+    pub letters: Vec<String>,
+    /// When the damping may still be 0, each case's condition and motion
+    /// (c > 0 underdamped, c = 0 undamped); otherwise empty.
+    pub cases: Vec<(Formula, Motion)>,
+}
+
 /// What a step does, with the mathematics it shows.
 #[derive(Clone, Debug, PartialEq)]
 pub enum StepKind {
@@ -150,6 +180,10 @@ pub enum StepKind {
         coefficients: Vec<(&'static str, Quantity)>,
         /// Where the equation comes from.
         origin: Origin,
+        /// The pendulum's g/l by its value, when the steps write the
+        /// section's g/l (see [`Notation::pendulum`]) and the equation has
+        /// another (4.9 for x'' + 4.9x = 0).
+        g_over_l: Option<Quantity>,
     },
     /// Divided by m, in the section's notation: x'' + 2bx' + a²x = 0, or
     /// x'' + a²x = 0 without damping.
@@ -213,6 +247,9 @@ pub enum StepKind {
         origin: Origin,
         /// Notes about how the regime was decided.
         notes: Vec<Note>,
+        /// b² − a² when it is a number though the coefficients have
+        /// letters.
+        whatever: Option<Whatever>,
     },
     /// The general solution, with constants C1 and C2.
     General {
@@ -360,7 +397,36 @@ pub fn notation(solution: &Solution) -> Notation {
         alpha: if used.contains("α") { "ω" } else { "α" }.to_string(),
         theta: if used.contains("θ") { "φ" } else { "θ" }.to_string(),
         coefficients,
+        pendulum: origin(solution) == Origin::Pendulum && g_and_l_agree(&used, &q.a2),
     }
+}
+
+/// Whether the equation's own g and l (if it has them) are the section's in
+/// its g/l: g only in the numerator of a², l only in its denominator
+/// (g/l, g/L, g/2, 9.8/l), never l/g or g·l.
+fn g_and_l_agree(used: &BTreeSet<String>, a2: &Expr) -> bool {
+    let a2 = tidy(a2);
+    let factors = match &a2 {
+        Expr::Mul(xs) => xs.clone(),
+        other => vec![other.clone()],
+    };
+    // A letter's power in a², and whether another letter is in it with an
+    // exponent of that sign.
+    let exponent = |f: &Expr| match f {
+        Expr::Sym(name) => Some((name.to_string(), 1)),
+        Expr::Pow(b, x) => match (&**b, &**x) {
+            (Expr::Sym(name), Expr::Num(n)) if n.is_negative() => Some((name.to_string(), -1)),
+            (Expr::Sym(name), _) => Some((name.to_string(), 1)),
+            _ => None,
+        },
+        _ => None,
+    };
+    let powers: Vec<(String, i32)> = factors.iter().filter_map(exponent).collect();
+    let alone = |letter: &str, sign: i32| {
+        powers.contains(&(letter.to_string(), sign))
+            && powers.iter().all(|(name, s)| name == letter || *s != sign)
+    };
+    (!used.contains("g") || alone("g", 1)) && (!used.contains("l") || alone("l", -1))
 }
 
 fn origin(solution: &Solution) -> Origin {
@@ -387,13 +453,31 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
     let notation = notation(solution);
     let origin = origin(solution);
     let mut steps = Vec::new();
-    let negated = form.negated.then(|| negated_terms(&solution.equation));
+    // The pendulum's values with g/l kept whole, as the section writes them
+    // (a display form only: see `pendulum.rs`).
+    let book = super::pendulum::BookForm::of(solution);
+    let shown = |e: &Expr| book.as_ref().map_or_else(|| e.clone(), |b| b.show(e));
+    let quantity = |e: &Expr| {
+        let q = Quantity::of(e);
+        Quantity {
+            value: shown(&q.value),
+            ..q
+        }
+    };
+    let shown_equation = |e: &Equation| Equation {
+        lhs: shown(&e.lhs),
+        rhs: shown(&e.rhs),
+        dependent: e.dependent.clone(),
+    };
+    let negated = form
+        .negated
+        .then(|| shown(&negated_terms(&solution.equation)));
     let negate_step = |steps: &mut Vec<Step>| {
         if let Some(result) = &negated {
             steps.push(step(
                 StepKind::Negate {
                     dependent: x.clone(),
-                    equation: solution.equation.clone(),
+                    equation: shown_equation(&solution.equation),
                     result: result.clone(),
                 },
                 Vec::new(),
@@ -409,7 +493,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
         let sine = form.linearised.iter().any(|(term, _)| contains_sine(term));
         steps.push(step(
             StepKind::Nonlinear {
-                equation: solution.equation.clone(),
+                equation: shown_equation(&solution.equation),
             },
             if sine {
                 vec![citation::PENDULUM]
@@ -430,13 +514,13 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
                     dependent: x.clone(),
                     // Read after a multiplication by −1, the term is
                     // −(−sin x) as built: written simplified, sin x.
-                    term: if form.negated {
+                    term: shown(&if form.negated {
                         crate::symbolic::simplify::simplify(term)
                     } else {
                         term.clone()
-                    },
-                    linear,
-                    result: crate::symbolic::simplify::simplify(&result),
+                    }),
+                    linear: shown(&linear),
+                    result: shown(&crate::symbolic::simplify::simplify(&result)),
                 },
                 if contains_sine(term) {
                     vec![citation::SMALL_ANGLE, citation::LINEARISED_PENDULUM]
@@ -468,14 +552,20 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
             Expr::int(0),
         )
     };
+    // Without the step that writes g/l as a², the pendulum's own g/l is
+    // said with its equation.
+    let g_over_l = (notation.pendulum
+        && tidy(&q.a2) != tidy(&Expr::div(Expr::sym("g"), Expr::sym("l"))))
+    .then(|| quantity(&q.a2));
     steps.push(step(
         StepKind::Equation {
             dependent: x.clone(),
             notation: notation.clone(),
-            lhs,
-            rhs,
+            lhs: shown(&lhs),
+            rhs: shown(&rhs),
             coefficients,
             origin,
+            g_over_l,
         },
         match origin {
             Origin::Damped => vec![citation::DAMPED],
@@ -505,32 +595,36 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
             Some(q)
         }
     };
-    steps.push(step(
-        StepKind::Reduce {
-            dependent: x.clone(),
-            notation: notation.clone(),
-            origin,
-            b: if q.b.is_zero() {
-                None
-            } else {
-                unless(Quantity::of(&q.b), &letter_b)
+    // The section writes the pendulum's g/l as it is: no a² (see
+    // `Notation::pendulum`).
+    if !notation.pendulum {
+        steps.push(step(
+            StepKind::Reduce {
+                dependent: x.clone(),
+                notation: notation.clone(),
+                origin,
+                b: if q.b.is_zero() {
+                    None
+                } else {
+                    unless(Quantity::of(&q.b), &letter_b)
+                },
+                a2: unless(Quantity::of(&q.a2), &letter_a2),
+                divided: solution.divided(),
             },
-            a2: unless(Quantity::of(&q.a2), &letter_a2),
-            divided: solution.divided(),
-        },
-        match origin {
-            Origin::Damped => vec![citation::DIVIDED_BY_M, citation::REDUCED_FORM],
-            Origin::Spring => vec![citation::SPRING],
-            Origin::Pendulum => Vec::new(),
-        },
-    ));
+            match origin {
+                Origin::Damped => vec![citation::DIVIDED_BY_M, citation::REDUCED_FORM],
+                Origin::Spring => vec![citation::SPRING],
+                Origin::Pendulum => Vec::new(),
+            },
+        ));
+    }
 
     steps.push(step(
         StepKind::Characteristic {
             dependent: x.clone(),
             notation: notation.clone(),
             origin,
-            polynomial: solution.characteristic(),
+            polynomial: shown(&solution.characteristic()),
         },
         match origin {
             Origin::Damped => vec![citation::CHARACTERISTIC],
@@ -540,7 +634,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
     ));
 
     let damped = !q.b.is_zero();
-    let roots = roots_shown(solution);
+    let roots = roots_shown(solution, &shown);
     let complex = matches!(roots, RootsShown::Complex { .. });
     steps.push(step(
         StepKind::Roots {
@@ -558,10 +652,18 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
     ));
 
     let period = (solution.regime == Some(Regime::Undamped) && solution.oscillator).then(|| {
-        Quantity::of(&Expr::div(
-            Expr::times(Expr::int(2), Expr::pi()),
-            Expr::sqrt(q.a2.clone()),
-        ))
+        match &book {
+            // 2π√(l/g) as (8.5.19) writes it: tidied without the solver's
+            // positive letters, 2π/√(g/l) would stay as it is.
+            Some(book) => Quantity {
+                rel: crate::symbolic::formula::Rel::Eq,
+                value: book.period(),
+            },
+            None => Quantity::of(&Expr::div(
+                Expr::times(Expr::int(2), Expr::pi()),
+                Expr::sqrt(q.a2.clone()),
+            )),
+        }
     });
     let notes: Vec<Note> = solution
         .notes
@@ -569,6 +671,24 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
         .filter(|n| !matches!(n, Note::Linearised))
         .cloned()
         .collect();
+    let mut letters: BTreeSet<String> = form.m.symbols();
+    letters.extend(form.c.symbols());
+    letters.extend(form.k.symbols());
+    let whatever = match solution.decision.sign() {
+        Some(sign) if q.discriminant.is_constant() && !letters.is_empty() => Some(Whatever {
+            b_squared: q.b_squared.clone(),
+            a2: q.a2.clone(),
+            difference: Quantity::of(&q.discriminant),
+            sign,
+            letters: letters.into_iter().collect(),
+            cases: solution
+                .cases
+                .iter()
+                .map(|c| (c.condition.clone(), c.motion))
+                .collect(),
+        }),
+        _ => None,
+    };
     steps.push(step(
         StepKind::Regime {
             notation: notation.clone(),
@@ -579,6 +699,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
             period: period.clone(),
             origin,
             notes,
+            whatever,
         },
         match (&period, origin) {
             (Some(_), Origin::Pendulum) => vec![citation::PENDULUM_PERIOD],
@@ -593,7 +714,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
                 dependent: x.clone(),
                 regime: solution.regime,
                 notation: notation.clone(),
-                general: solution.general.clone(),
+                general: shown(&solution.general),
             },
             match solution.regime {
                 Some(Regime::Overdamped) => vec![citation::OVERDAMPED_GENERAL],
@@ -613,8 +734,8 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
                         notation: notation.clone(),
                         x0: x0.clone(),
                         v0: v0.clone(),
-                        c1: Quantity::of(c1),
-                        c2: Quantity::of(c2),
+                        c1: quantity(c1),
+                        c2: quantity(c2),
                     },
                     Vec::new(),
                 ));
@@ -631,7 +752,7 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
                         regime,
                         notation: notation.clone(),
                         from_rest: v0.is_zero(),
-                        solution: derived,
+                        solution: shown(&derived),
                     },
                     particular_cites(regime, origin),
                 ));
@@ -653,12 +774,12 @@ pub fn derive(solution: &Solution) -> Vec<Step> {
                     StepKind::AmplitudePhase {
                         dependent: x.clone(),
                         notation: notation.clone(),
-                        alpha: Quantity::of(alpha),
-                        theta: Quantity::of(&ap.theta),
-                        amplitude: Quantity::of(&ap.amplitude),
+                        alpha: quantity(alpha),
+                        theta: quantity(&ap.theta),
+                        amplitude: quantity(&ap.amplitude),
                         from_rest: ap.from_rest,
                         shifted,
-                        form: ap.form.clone(),
+                        form: shown(&ap.form),
                     },
                     if ap.from_rest {
                         vec![citation::PHASE, citation::AMPLITUDE_PHASE]
@@ -723,7 +844,7 @@ fn particular_cites(regime: Regime, origin: Origin) -> Vec<Citation> {
 
 /// The roots as a step shows them: exact, or rounded when the input had
 /// decimals.
-fn roots_shown(solution: &Solution) -> RootsShown {
+fn roots_shown(solution: &Solution, display: &dyn Fn(&Expr) -> Expr) -> RootsShown {
     let Some([r1, r2]) = &solution.roots else {
         return RootsShown::Depends;
     };
@@ -739,7 +860,11 @@ fn roots_shown(solution: &Solution) -> RootsShown {
                 None => Quantity::of(e),
             }
         } else {
-            Quantity::of(e)
+            let q = Quantity::of(e);
+            Quantity {
+                value: display(&q.value),
+                ..q
+            }
         }
     };
     if r1.im.is_zero() && r1.re == r2.re {

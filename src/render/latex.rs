@@ -71,8 +71,8 @@ pub fn solution(s: &Solution, standalone: bool) -> String {
     }
     format!(
         "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\usepackage[margin=2cm]{{geometry}}\n\\begin{{document}}\n\\section*{{Solving ${} = {}$}}\n{body}\\end{{document}}\n",
-        latex(&s.equation.lhs),
-        latex(&s.equation.rhs)
+        latex(&s.display()(&s.equation.lhs)),
+        latex(&s.display()(&s.equation.rhs))
     )
 }
 

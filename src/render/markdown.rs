@@ -99,8 +99,8 @@ pub fn escape_inline(t: &str) -> String {
 pub fn solution(s: &Solution) -> String {
     let mut out = format!(
         "## Solving ${} = {}$\n\n",
-        latex(&s.equation.lhs),
-        latex(&s.equation.rhs)
+        latex(&s.display()(&s.equation.lhs)),
+        latex(&s.display()(&s.equation.rhs))
     );
     out.push_str(&format!(
         "**Regime:** {}\n\n",

@@ -477,7 +477,9 @@ impl Printer {
                     "<mo>&#x2062;</mo>"
                 });
             }
-            let at = if i > 0 && is_negative_term(x) {
+            // As the text printer brackets them: a negative factor after the
+            // first, and a product nested in the product, (g/l)·x.
+            let at = if i > 0 && is_negative_term(x) || matches!(x, Expr::Mul(_)) {
                 Prec::Atom
             } else {
                 Prec::Product

@@ -34,6 +34,8 @@ fn render(m: &Markup, style: Style) -> String {
 /// The text form of a solution, for a person in a terminal.
 pub fn solution(s: &Solution) -> String {
     let x = &s.form.dependent;
+    let shown = s.display();
+    let unicode = |e: &crate::symbolic::Expr| unicode(&shown(e));
     let mut out = String::new();
     out.push_str(&format!(
         "Equation:  {} = {}\n",
@@ -55,7 +57,7 @@ pub fn solution(s: &Solution) -> String {
                 let im = crate::ode::model::rounded(z.im).unwrap_or_else(|| r.im.clone());
                 complex(&re, &im, false, Style::Unicode)
             });
-            let exact = complex(&r.re, &r.im, false, Style::Unicode);
+            let exact = complex(&shown(&r.re), &shown(&r.im), false, Style::Unicode);
             // A value that prints as the exact root (`i`, `−3i`) says nothing more.
             let approx = approx
                 .filter(|a| *a != exact)

@@ -87,7 +87,14 @@ pub fn negate_term(e: &Expr) -> Expr {
                     xs[0] = Expr::Num(n);
                 }
             }
-            Expr::mul(xs)
+            // The factors as they are: a product nested among them is a
+            // display form's bracketed coefficient, −(g/l)·x, which
+            // `Expr::mul` would splice back into g·x/l.
+            match <[Expr; 1]>::try_from(xs) {
+                Ok([one]) => one,
+                Err(xs) if xs.is_empty() => Expr::int(1),
+                Err(xs) => Expr::Mul(xs),
+            }
         }
         other => other.clone(),
     }
@@ -472,8 +479,11 @@ impl Printer {
                     }
                 });
             }
-            // A negative factor after the first needs brackets: 2*(-3).
-            let at = if i > 0 && is_negative_term(x) {
+            // A negative factor after the first needs brackets: 2*(-3). So
+            // does a product nested in the product, which `Expr::mul` never
+            // builds (it flattens): only a display form does, to keep a
+            // coefficient whole, the pendulum's (g/l)·x (8.5.12).
+            let at = if i > 0 && is_negative_term(x) || matches!(x, Expr::Mul(_)) {
                 Prec::Atom
             } else {
                 Prec::Product

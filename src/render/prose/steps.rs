@@ -4,7 +4,7 @@
 
 use crate::ode::citation::Citation;
 use crate::ode::model::{Quantity, RewriteReason};
-use crate::ode::steps::{Notation, Origin, RootsShown, Step, StepKind};
+use crate::ode::steps::{Notation, Origin, RootsShown, Step, StepKind, Whatever};
 use crate::ode::Regime;
 use crate::render::markup::Markup;
 use crate::symbolic::formula::{Formula, Rel};
@@ -69,10 +69,16 @@ struct Letters {
 }
 
 fn letters(n: &Notation) -> Letters {
+    // The pendulum's a is √(g/l), written out as the section writes it.
+    let (a, a2) = if n.pendulum {
+        (Expr::sqrt(g_over_l()), g_over_l())
+    } else {
+        (sym(&n.a), n.a2())
+    };
     Letters {
         b: sym(&n.b),
-        a: sym(&n.a),
-        a2: n.a2(),
+        a,
+        a2,
         alpha: sym(&n.alpha),
         theta: sym(&n.theta),
     }
@@ -130,10 +136,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
             let eq = Formula::eq(equation.lhs.clone(), equation.rhs.clone());
             let pendulum = Formula::eq(
                 d("x", 2),
-                Expr::neg(Expr::times(
-                    Expr::div(sym("g"), sym("l")),
-                    Expr::call(Func::Sin, d("x", 0)),
-                )),
+                minus_g_over_l_times(Expr::call(Func::Sin, d("x", 0))),
             );
             let body = if cites.is_empty() {
                 Markup::new()
@@ -216,19 +219,28 @@ pub fn paragraph(step: &Step) -> Paragraph {
             lhs,
             rhs,
             origin: Origin::Pendulum,
+            g_over_l: value,
             ..
         } => {
             // The pendulum's equation has g/l where a spring's has k/m: its
-            // coefficients are not named m, c, k (see the Reduce step).
+            // coefficients are not named m, c, k (see the Reduce step, or
+            // its g/l here when the steps write no a²).
             let eq = equation(lhs.clone(), rhs.clone());
+            let mut body = Markup::new()
+                .math(eq.clone())
+                .text(" is the linearised pendulum equation ")
+                .math(pendulum_equation(dependent))
+                .cites(cites);
+            let mut display = eq;
+            if let Some(q) = value {
+                let named = named(g_over_l(), q);
+                body = body.text(", with ").math(named.clone());
+                display = Formula::List(vec![display, named]);
+            }
             Paragraph {
                 title: Markup::words("The linearised equation"),
-                body: Markup::new()
-                    .math(eq.clone())
-                    .text(" is the linearised pendulum equation ")
-                    .math(pendulum_equation(dependent))
-                    .cites(cites),
-                display: eq,
+                body,
+                display,
             }
         }
         StepKind::Equation {
@@ -381,16 +393,23 @@ pub fn paragraph(step: &Step) -> Paragraph {
             lettered.push(l.a2.clone());
             let lettered = equation(Expr::Add(lettered), int(0));
             let numbers = equation(polynomial.clone(), int(0));
+            let mut body = Markup::words("Trying ")
+                .math(equation(d(dependent, 0), exp(Expr::times(s, t()))))
+                .text(" gives ")
+                .math(lettered.clone())
+                .cites(cites);
+            // The pendulum's s² + g/l = 0 in its own letters is the
+            // section's, said once.
+            let display = if notation.pendulum && numbers == lettered {
+                lettered
+            } else {
+                body = body.text(": ").math(numbers.clone());
+                lettered.then(Rel::Implies, numbers)
+            };
             Paragraph {
                 title: Markup::words("Characteristic equation"),
-                body: Markup::words("Trying ")
-                    .math(equation(d(dependent, 0), exp(Expr::times(s, t()))))
-                    .text(" gives ")
-                    .math(lettered.clone())
-                    .cites(cites)
-                    .text(": ")
-                    .math(numbers.clone()),
-                display: lettered.then(Rel::Implies, numbers),
+                body,
+                display,
             }
         }
         StepKind::Roots {
@@ -409,6 +428,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
             period,
             notes,
             origin,
+            whatever,
         } => regime_paragraph(
             notation,
             *origin == Origin::Pendulum,
@@ -418,6 +438,7 @@ pub fn paragraph(step: &Step) -> Paragraph {
             *motion,
             period.as_ref(),
             notes,
+            whatever.as_ref(),
             cites,
         ),
         StepKind::General {
@@ -468,6 +489,9 @@ pub fn paragraph(step: &Step) -> Paragraph {
             };
             let with_numbers = equation(x.clone(), general.clone());
             let mut body = Markup::new();
+            // The pendulum's solution in its own letters is the section's,
+            // said once.
+            let lettered = lettered.filter(|e| !(notation.pendulum && e == general));
             if let Some(lettered) = &lettered {
                 if *regime == Some(Regime::CriticallyDamped) {
                     body = body.text("A double root gives ");
@@ -770,12 +794,16 @@ fn g_over_l() -> Expr {
     Expr::div(sym("g"), sym("l"))
 }
 
+/// −(g/l)·u with g/l kept whole, as the section writes it: a product
+/// nested in the product, which the printers bracket (`Expr::mul` would
+/// splice it into −g·u/l).
+fn minus_g_over_l_times(u: Expr) -> Expr {
+    Expr::Mul(vec![int(-1), g_over_l(), u])
+}
+
 /// x'' = −(g/l)·x (8.5.12).
 fn pendulum_equation(dependent: &str) -> Formula {
-    equation(
-        d(dependent, 2),
-        Expr::neg(Expr::times(g_over_l(), d(dependent, 0))),
-    )
+    equation(d(dependent, 2), minus_g_over_l_times(d(dependent, 0)))
 }
 
 /// The pendulum's g/l written as the section's a², which the later steps
@@ -884,7 +912,7 @@ fn roots_paragraph(
     let l = letters(notation);
     let s = sym("s");
     let radicand = Expr::minus(Expr::pow(l.b.clone(), int(2)), l.a2.clone());
-    let shown_roots = shown(roots);
+    let mut shown_roots = shown(roots);
     if !damped {
         // s² + a² = 0: s = ±ia.
         let lettered = Formula::eq(
@@ -903,6 +931,11 @@ fn roots_paragraph(
             .text(" gives ")
             .math(lettered.clone())
             .cites(cites);
+        // The pendulum's ±i√(g/l) in its own letters is the section's, said
+        // once.
+        if notation.pendulum && shown_roots.as_ref() == Some(&lettered) {
+            shown_roots = None;
+        }
         if let Some(r) = &shown_roots {
             body = body.text(": ").math(r.clone());
         }
@@ -1031,17 +1064,6 @@ fn shown(roots: &RootsShown) -> Option<Formula> {
     }
 }
 
-/// Whether c² and 4mk are exact expressions in letters whose difference
-/// simplifies to 0: the regime (critically damped) is then decided
-/// identically. False for numbers, whose two values are shown side by side.
-fn identically_equal(c_squared: &Quantity, four_mk: &Quantity) -> bool {
-    let (c2, mk) = (&c_squared.value, &four_mk.value);
-    !(c2.is_constant() && mk.is_constant())
-        && c_squared.rel == Rel::Eq
-        && four_mk.rel == Rel::Eq
-        && crate::symbolic::simplify::simplify(&Expr::minus(c2.clone(), mk.clone())).is_zero()
-}
-
 #[allow(clippy::too_many_arguments)]
 fn regime_paragraph(
     notation: &Notation,
@@ -1052,6 +1074,7 @@ fn regime_paragraph(
     motion: Option<crate::ode::Motion>,
     period: Option<&Quantity>,
     notes: &[crate::ode::Note],
+    whatever: Option<&Whatever>,
     cites: &[Citation],
 ) -> Paragraph {
     let l = &letters(notation);
@@ -1069,7 +1092,52 @@ fn regime_paragraph(
         named(c2.clone(), c_squared),
         named(mk.clone(), four_mk),
     ]);
+    // b² − a² = c²/(4m²) − k/m in the section's letters, b² − a² else.
+    let in_coefficients = Expr::minus(
+        Expr::div(c2.clone(), Expr::times(int(4), Expr::pow(sym("m"), int(2)))),
+        Expr::div(sym("k"), sym("m")),
+    );
+    let b2_minus_a2 = {
+        let lettered = Formula::from(Expr::minus(Expr::pow(l.b.clone(), int(2)), l.a2.clone()));
+        if notation.coefficients {
+            lettered.then(Rel::Eq, in_coefficients.clone())
+        } else {
+            lettered
+        }
+    };
     let Some(regime) = regime else {
+        if let Some(w) = whatever.filter(|w| !w.cases.is_empty()) {
+            // The sign is decided for every value of the letters, but the
+            // damping may still vanish: the cases say what each is.
+            let chain = whatever_chain(b2_minus_a2, w);
+            let each: Vec<(String, Formula)> = w
+                .cases
+                .iter()
+                .map(|(condition, motion)| (format!("{} for", motion.words()), condition.clone()))
+                .collect();
+            let mut body = Markup::new()
+                .math(chain.clone())
+                .text(whatever_words(&w.letters))
+                .text(", but the damping may be 0: ");
+            for (i, (words, condition)) in each.iter().enumerate() {
+                if i > 0 {
+                    body = body.text(", ");
+                }
+                body = body.text(words).text(" ").math(condition.clone());
+            }
+            body = body.text(" (see the cases)");
+            let display = chain.then(
+                Rel::Implies,
+                Formula::List(
+                    each.into_iter()
+                        .map(|(words, condition)| {
+                            Formula::Seq(vec![Formula::Words(words), condition])
+                        })
+                        .collect(),
+                ),
+            );
+            return with_notes(body, display, notes, notation);
+        }
         return Paragraph {
             title: Markup::words("Regime"),
             body: Markup::words("The sign of ")
@@ -1118,49 +1186,66 @@ fn regime_paragraph(
             body.text("There is no damping term, so the motion is undamped: ")
         }
         .then(roots_words(l, Regime::Undamped, notation.coefficients));
-        display = no_damping.then(Rel::Implies, Formula::Words(regime.words().to_string()));
-        if let Some(p) = period {
-            body = body
-                .text(", with period ")
-                .math(
-                    Formula::eq(
-                        sym("T"),
-                        Expr::div(Expr::times(int(2), Expr::pi()), l.a.clone()),
-                    )
-                    .then(p.rel, p.value.clone()),
-                )
-                .cites(cites);
-        }
+        let undamped = Formula::Words(regime.words().to_string());
+        display = match period.filter(|_| notation.pendulum) {
+            // The pendulum's period (8.5.19) in the section's form,
+            // T = 2π√(l/g), and its value when the equation has numbers.
+            Some(p) => {
+                let lettered = crate::ode::pendulum::BookForm::section_period();
+                let mut t = Formula::eq(sym("T"), lettered.clone());
+                if p.value != lettered {
+                    t = t.then(p.rel, p.value.clone());
+                }
+                body = body.text(", with period ").math(t.clone()).cites(cites);
+                no_damping.then(Rel::Implies, Formula::List(vec![undamped, t]))
+            }
+            None => {
+                if let Some(p) = period {
+                    body = body
+                        .text(", with period ")
+                        .math(
+                            Formula::eq(
+                                sym("T"),
+                                Expr::div(Expr::times(int(2), Expr::pi()), l.a.clone()),
+                            )
+                            .then(p.rel, p.value.clone()),
+                        )
+                        .cites(cites);
+                }
+                no_damping.then(Rel::Implies, undamped)
+            }
+        };
+    } else if let (true, Some(w)) = (oscillator, whatever) {
+        // b² − a² is a number whatever the letters are: said so, where c²
+        // against 4mk would compare 4·c² with 4·(c² + 1).
+        let chain = whatever_chain(b2_minus_a2, w);
+        body = body
+            .math(chain.clone())
+            .text(whatever_words(&w.letters))
+            .text(", so the motion is ")
+            .text(regime.words())
+            .text(": ")
+            .then(roots_words(l, regime, notation.coefficients));
+        display = chain.then(Rel::Implies, Formula::Words(regime.words().to_string()));
     } else if oscillator {
+        // Coefficients whose b² − a² is no number (numbers, or letters
+        // decided by their signs): c² against 4mk.
         body = body.math(Expr::minus(Expr::pow(l.b.clone(), int(2)), l.a2.clone()));
         if notation.coefficients {
-            body = body.text(" = ").math(Expr::minus(
-                Expr::div(c2.clone(), Expr::times(int(4), Expr::pow(sym("m"), int(2)))),
-                Expr::div(sym("k"), sym("m")),
-            ));
+            body = body.text(" = ").math(in_coefficients.clone());
         }
-        body = body.text(" has the sign of ");
-        let words = Formula::Words(regime.words().to_string());
-        if identically_equal(c_squared, four_mk) {
-            // In letters, c² = 4mk identically: the difference is 0 at once,
-            // where `4·k² = 4·k²` would only repeat the two sides.
-            let sides = Expr::minus(c_squared.value.clone(), four_mk.value.clone());
-            let chain = if notation.coefficients {
-                Formula::eq(Expr::minus(c2.clone(), mk.clone()), sides)
-            } else {
-                Formula::from(sides)
-            }
-            .then(Rel::Eq, int(0));
-            body = body.math(chain.clone());
-            display = chain.then(Rel::Implies, words);
-        } else {
-            body = body.math(Expr::minus(c2.clone(), mk.clone())).text(": ");
-            if notation.coefficients {
-                body = body.math(against.clone()).text(": ");
-            }
-            body = body.math(relation.clone());
-            display = against.then(Rel::Implies, Formula::List(vec![relation, words]));
+        body = body
+            .text(" has the sign of ")
+            .math(Expr::minus(c2.clone(), mk.clone()))
+            .text(": ");
+        if notation.coefficients {
+            body = body.math(against.clone()).text(": ");
         }
+        body = body.math(relation.clone());
+        display = against.then(
+            Rel::Implies,
+            Formula::List(vec![relation, Formula::Words(regime.words().to_string())]),
+        );
         body = body
             .text(", so the motion is ")
             .text(regime.words())
@@ -1171,6 +1256,17 @@ fn regime_paragraph(
         body = body.then(super::notes::motion_sentence_in(m, notation));
         display = Formula::Words(m.words().to_string());
     }
+    with_notes(body, display, notes, notation)
+}
+
+/// The Regime paragraph of `body` and `display`, with the notes on how the
+/// regime was decided.
+fn with_notes(
+    mut body: Markup,
+    display: Formula,
+    notes: &[crate::ode::Note],
+    notation: &Notation,
+) -> Paragraph {
     for n in notes {
         if matches!(n, crate::ode::Note::NotAnOscillator(_)) {
             continue;
@@ -1183,6 +1279,32 @@ fn regime_paragraph(
         title: Markup::words("Regime"),
         body,
         display,
+    }
+}
+
+/// `b² − a² (= c²/(4m²) − k/m) = c² − (c² + 1) = −1 < 0`: the difference in
+/// the equation's letters, the number it simplifies to, and its sign.
+fn whatever_chain(b2_minus_a2: Formula, w: &Whatever) -> Formula {
+    let chain = b2_minus_a2
+        .then(Rel::Eq, Expr::minus(w.b_squared.clone(), w.a2.clone()))
+        .then(w.difference.rel, w.difference.value.clone());
+    if w.difference.value.is_zero() {
+        return chain;
+    }
+    let rel = match w.sign {
+        std::cmp::Ordering::Less => Rel::Lt,
+        std::cmp::Ordering::Equal => Rel::Eq,
+        std::cmp::Ordering::Greater => Rel::Gt,
+    };
+    chain.then(rel, int(0))
+}
+
+/// ` whatever c is`, ` whatever k and m are`.
+fn whatever_words(letters: &[String]) -> String {
+    match letters {
+        [] => String::new(),
+        [one] => format!(" whatever {one} is"),
+        [init @ .., last] => format!(" whatever {} and {last} are", init.join(", ")),
     }
 }
 
