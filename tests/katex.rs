@@ -44,6 +44,12 @@ const EQUATIONS: &[(&str, Option<(&str, &str)>, &[(&str, &str)])] = &[
     ("2.5x'' + 0.1x' + 10x = 0", Some(("1.5", "0")), &[]),
     ("x'' + e^x - 1 = 0", Some(("0.1", "0")), &[]),
     ("10x'' + c*x' + 10x = 0", Some(("10", "0")), &[("c", "25")]),
+    // b² − a² a number in letters, with and without a case c = 0.
+    ("x'' + 2c x' + (c^2+1) x = 0", Some(("x0", "v0")), &[]),
+    ("m x'' + 2 sqrt(m k) x' + k x = 0", None, &[]),
+    // The pendulum with g/l kept whole: (g/l)·x, √(g/l), 2π√(l/g).
+    ("x'' = -(g/l)*sin(x)", Some(("alpha", "v0")), &[]),
+    ("x'' = -(9.8/2)*sin(x)", Some(("0.1", "0")), &[]),
 ];
 
 #[derive(serde::Serialize)]

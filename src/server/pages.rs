@@ -246,13 +246,15 @@ fn root_value(z: num_complex::Complex64) -> String {
 
 fn solution_html(s: &Solution, q: &Query) -> String {
     let x = &s.form.dependent;
+    // A pendulum's in the section's notation, as the steps and `solve` show it.
+    let shown = s.display();
     let mut out = String::from("<h2>Solution</h2><dl class=\"summary\">");
     let _ = write!(
         out,
         "<dt>Equation</dt><dd>{}</dd>",
-        mathml::equation(&s.equation.lhs, &s.equation.rhs)
+        mathml::equation(&shown(&s.equation.lhs), &shown(&s.equation.rhs))
     );
-    let characteristic = s.characteristic();
+    let characteristic = shown(&s.characteristic());
     let _ = write!(
         out,
         "<dt>Characteristic equation</dt><dd>{}</dd>",
@@ -269,7 +271,7 @@ fn solution_html(s: &Solution, q: &Query) -> String {
                 out,
                 "<li><span class=\"name\">s<sub>{}</sub> =</span> {}{approx}</li>",
                 i + 1,
-                mathml::complex(&r.re, &r.im)
+                mathml::complex(&shown(&r.re), &shown(&r.im))
             );
         }
         out.push_str("</ul></dd>");
@@ -288,14 +290,14 @@ fn solution_html(s: &Solution, q: &Query) -> String {
             let _ = write!(
                 out,
                 "<dt>Solution</dt><dd class=\"closed\">{}</dd>",
-                mathml::function_of_t(x, p)
+                mathml::function_of_t(x, &shown(p))
             );
         }
         None => {
             let _ = write!(
                 out,
                 "<dt>General solution</dt><dd class=\"closed\">{}</dd>",
-                mathml::function_of_t(x, &s.general)
+                mathml::function_of_t(x, &shown(&s.general))
             );
         }
     }
@@ -303,14 +305,14 @@ fn solution_html(s: &Solution, q: &Query) -> String {
         let _ = write!(
             out,
             "<dt>Amplitude–phase form</dt><dd>{}</dd>",
-            mathml::function_of_t(x, &ap.form)
+            mathml::function_of_t(x, &shown(&ap.form))
         );
     }
     if s.particular.is_some() {
         let _ = write!(
             out,
             "<dt>General solution</dt><dd>{}</dd>",
-            mathml::function_of_t(x, &s.general)
+            mathml::function_of_t(x, &shown(&s.general))
         );
     }
     out.push_str("</dl>");
