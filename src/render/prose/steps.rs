@@ -807,7 +807,9 @@ fn pendulum_equation(dependent: &str) -> Formula {
 }
 
 /// The pendulum's g/l written as the section's a², which the later steps
-/// (s² + a² = 0, roots ±ia, T = 2π/a) use: a² = g/l and its value.
+/// (s² + a² = 0, roots ±ia, T = 2π/a) use: a² = g/l and its value. Only for
+/// a pendulum whose own g or l has another role (see
+/// [`Notation::pendulum`]); any other is written with g/l kept whole.
 fn pendulum_reduce(dependent: &str, notation: &Notation, a2: Option<&Quantity>) -> Paragraph {
     let l = letters(notation);
     let x = |k| d(dependent, k);
