@@ -189,6 +189,39 @@ fn latex_names_are_commands_and_ascii() {
     assert_eq!(latex(&e), "\\omega x_{0} + \\theta^{\\prime\\prime}");
 }
 
+/// A product nested in a product (built only by a display form: `Expr::mul` flattens)
+/// keeps its brackets in every printer, also after a leading minus: the pendulum's
+/// −(g/l)·sin(x), not −g·sin(x)/l.
+#[test]
+fn a_nested_product_is_bracketed() {
+    let g_over_l = Expr::div(Expr::sym("g"), Expr::sym("l"));
+    let x = Expr::sym("x");
+    let minus = Expr::Mul(vec![
+        Expr::int(-1),
+        g_over_l.clone(),
+        Expr::call(Func::Sin, x.clone()),
+    ]);
+    assert_eq!(unicode(&minus), "−(g/l)·sin(x)");
+    assert_eq!(ascii(&minus), "-(g/l)*sin(x)");
+    assert_eq!(
+        latex(&minus),
+        "-\\left(\\frac{g}{l}\\right) \\sin\\left(x\\right)"
+    );
+    let plus = Expr::Mul(vec![g_over_l.clone(), x.clone()]);
+    assert_eq!(unicode(&plus), "(g/l)·x");
+    let mathml = oscillate::render::mathml::inner(&minus);
+    assert!(
+        mathml.starts_with("<mo>−</mo><mrow><mo>(</mo><mfrac>"),
+        "{mathml}"
+    );
+    // The ASCII form reads back to the same value; flat products print as before.
+    let read = read_expression(&ascii(&minus), &Context::open(Mode::Expression))
+        .unwrap()
+        .value;
+    assert_eq!(simplify(&read), simplify(&minus));
+    assert_eq!(unicode(&Expr::times(g_over_l, x)), "g·x/l");
+}
+
 #[test]
 fn simplify_keeps_what_is_undefined() {
     // t/t is undefined at t = 0, so it is not 1.
