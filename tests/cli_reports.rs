@@ -405,6 +405,117 @@ fn every_command_that_prints_fails_on_a_closed_stdout() {
     assert!(fs::read_to_string(&svg).unwrap().contains("<svg"));
 }
 
+/// Runs the binary with `args` from a shell that first applies
+/// `redirect` (`2>&-`, `<&-`) to it, as a user's shell would.
+fn run_redirected(redirect: &str, args: &[&str]) -> Output {
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!(r#"exec "$0" "$@" {redirect}"#))
+        .arg(BIN)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Standard error closed (`2>&-`): the runtime reopens descriptor 2 on
+/// /dev/null before `main`, so the report `--out` opens is not descriptor
+/// 2 and no warning lands in it; the messages are lost, the exit status is
+/// not.
+#[test]
+fn a_closed_stderr_keeps_warnings_out_of_the_report_and_the_status_honest() {
+    let dir = tempfile::tempdir().unwrap();
+    // A line that is not UTF-8 (José in Windows-1252) draws a warning.
+    let subs = dir.path().join("class.csv");
+    fs::write(
+        &subs,
+        b"student,exercise,part,answer\nann,p3,c0,10cos(t)\nJos\xe9,p3,c5,10*cos(t)\n",
+    )
+    .unwrap();
+    let report = dir.path().join("report.csv");
+    let args = [
+        "grade",
+        "--exercises",
+        EXERCISES,
+        "--submissions",
+        subs.to_str().unwrap(),
+        "--out",
+        report.to_str().unwrap(),
+    ];
+    // With standard error open, the warning and the summary are there.
+    let open = run(&args);
+    assert!(open.status.success(), "{open:?}");
+    assert!(text(&open.stderr).contains("warning: "), "{open:?}");
+    let expected = fs::read_to_string(&report).unwrap();
+    fs::remove_file(&report).unwrap();
+    let closed = run_redirected("2>&-", &args);
+    assert_eq!(closed.status.code(), Some(0), "{closed:?}");
+    let written = fs::read_to_string(&report).unwrap();
+    assert!(written.starts_with("student,exercise,part,"), "{written}");
+    assert!(!written.contains("warning") && !written.contains("graded "));
+    assert_eq!(written, expected);
+    // A failure still fails, with nowhere to say why.
+    let missing = dir.path().join("missing.csv");
+    let failed = run_redirected(
+        "2>&-",
+        &[
+            "grade",
+            "--exercises",
+            EXERCISES,
+            "--submissions",
+            missing.to_str().unwrap(),
+            "--out",
+            report.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(failed.status.code(), Some(2), "{failed:?}");
+    assert_eq!(fs::read_to_string(&report).unwrap(), expected);
+}
+
+/// Standard input closed (`<&-`): a command told to read `-` says so
+/// (exit 2) rather than read the runtime's /dev/null as an empty class;
+/// one that reads no standard input does not notice.
+#[test]
+fn a_closed_stdin_is_an_error_where_a_command_reads_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let sheets = dir.path().join("sheets");
+    let readers: [Vec<&str>; 3] = [
+        vec!["grade", "--exercises", EXERCISES, "--submissions", "-"],
+        vec!["solve", "--batch", "-"],
+        vec![
+            "exercises",
+            "--exercises",
+            "@homework",
+            "sheets",
+            "--roster",
+            "-",
+            "--out",
+            sheets.to_str().unwrap(),
+        ],
+    ];
+    for args in &readers {
+        let result = run_redirected("<&-", args);
+        assert_eq!(result.status.code(), Some(2), "{args:?}: {result:?}");
+        let err = text(&result.stderr);
+        assert!(
+            err.contains("error: -: cannot read: standard input is closed (the command was started with `<&-`); pipe the input in, or give its path"),
+            "{args:?}: {err}"
+        );
+        assert!(result.stdout.is_empty(), "{args:?}: {result:?}");
+    }
+    assert!(!sheets.exists());
+    // An empty standard input is an empty class, as before.
+    let empty = Command::new(BIN)
+        .args(&readers[0])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(empty.status.code(), Some(0), "{empty:?}");
+    // A command that does not read standard input runs as usual.
+    let solve = run_redirected("<&-", &["solve"]);
+    assert_eq!(solve.status.code(), Some(0), "{solve:?}");
+    assert!(!solve.stdout.is_empty());
+}
+
 #[test]
 fn every_command_reports_a_full_disk_in_one_line() {
     for args in commands() {

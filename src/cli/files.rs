@@ -268,9 +268,14 @@ pub struct Lines {
 
 impl Lines {
     /// Opens `path` for reading line by line; `-` is standard input (a
-    /// class piped in).
+    /// class piped in). Standard input closed when the command started
+    /// (`<&-`) is an error rather than an empty input: it reads as
+    /// /dev/null, and "no rows" would not say why.
     pub fn open(path: &Path) -> Result<Lines, String> {
         let input: Box<dyn Read> = if path.as_os_str() == "-" {
+            if super::output::stdin_closed() {
+                return Err("-: cannot read: standard input is closed (the command was started with `<&-`); pipe the input in, or give its path".to_string());
+            }
             Box::new(io::stdin())
         } else {
             let file =

@@ -18,20 +18,39 @@ use std::io::{self, Write};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Whether standard output was closed when the process started (`>&-`).
-/// Rust's runtime reopens a closed standard descriptor on /dev/null before
-/// `main` (so that no file opened later takes its number), after which every
-/// write succeeds and the output vanishes. So the descriptor is looked at
-/// before that, by [`look_at_stdout`] from the program's `.init_array`.
+/// Rust's runtime reopens a closed standard descriptor (0, 1 or 2) on
+/// /dev/null before `main`, so that no file opened later takes its number:
+/// with standard error closed (`2>&-`), `grade --out report.csv` would
+/// otherwise open the report as descriptor 2 and write every warning into
+/// it. After that every write succeeds and the output vanishes, which is
+/// right for standard error (the exit status still tells a failure) but
+/// not for standard output, whose output is the command's result. So the
+/// descriptors are looked at before that, by [`look_at_descriptors`] from
+/// the program's `.init_array`.
 static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
 
-/// Records whether descriptor 1 is open. Runs before `main`.
+/// Whether standard input was closed when the process started (`<&-`): it
+/// reads as /dev/null afterwards, as empty, and [`stdin_closed`] lets a
+/// command that reads `-` say why instead.
+static STDIN_CLOSED: AtomicBool = AtomicBool::new(false);
+
+/// Whether standard input was closed when the process started (`<&-`),
+/// before the runtime put /dev/null there.
+pub fn stdin_closed() -> bool {
+    STDIN_CLOSED.load(Ordering::Relaxed)
+}
+
+/// Records whether descriptors 0 and 1 are open. Runs before `main`.
 #[cfg(target_os = "linux")]
-extern "C" fn look_at_stdout() {
-    // SAFETY: descriptor 1 is only borrowed for one F_GETFD, which reads its
-    // flags and fails (EBADF) exactly when it is not open.
-    let stdout = unsafe { rustix::fd::BorrowedFd::borrow_raw(1) };
-    let closed = rustix::io::fcntl_getfd(stdout).is_err();
-    STDOUT_CLOSED.store(closed, Ordering::Relaxed);
+extern "C" fn look_at_descriptors() {
+    let closed = |fd| {
+        // SAFETY: the descriptor is only borrowed for one F_GETFD, which
+        // reads its flags and fails (EBADF) exactly when it is not open.
+        let fd = unsafe { rustix::fd::BorrowedFd::borrow_raw(fd) };
+        rustix::io::fcntl_getfd(fd).is_err()
+    };
+    STDIN_CLOSED.store(closed(0), Ordering::Relaxed);
+    STDOUT_CLOSED.store(closed(1), Ordering::Relaxed);
 }
 
 /// The loader runs the functions of `.init_array` before `main`, and so
@@ -39,7 +58,7 @@ extern "C" fn look_at_stdout() {
 #[cfg(target_os = "linux")]
 #[used]
 #[link_section = ".init_array"]
-static LOOK_AT_STDOUT: extern "C" fn() = look_at_stdout;
+static LOOK_AT_DESCRIPTORS: extern "C" fn() = look_at_descriptors;
 
 /// The process exit code, the same for every command.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
