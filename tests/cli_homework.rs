@@ -710,21 +710,31 @@ answer = "sqrt(c^2 - 4*m*k)"
     let file = dir.path().join("door.toml");
     std::fs::write(&file, exercise).unwrap();
     let file = file.to_str().unwrap();
-    // Who draws an underdamped version, and who does not.
+    // Who draws an underdamped version, and who does not: the key of one that
+    // cannot be graded is an error naming the student, the part and the reason.
     let overdamped = |student: &str| {
-        let key = text(
-            &run(&[
-                "exercises",
-                "--exercises",
-                file,
-                "key",
-                "door",
-                "--student",
-                student,
-            ])
-            .stdout,
+        let key = run(&[
+            "exercises",
+            "--exercises",
+            file,
+            "key",
+            "door",
+            "--student",
+            student,
+        ]);
+        if key.status.success() {
+            return true;
+        }
+        assert_eq!(key.status.code(), Some(2), "{key:?}");
+        assert!(key.stdout.is_empty(), "{key:?}");
+        let said = text(&key.stderr);
+        assert!(
+            said.starts_with(&format!(
+                "error: student `{student}`'s version of exercise `door` part `gap` cannot be graded: "
+            )) && said.contains("not a finite real number"),
+            "{said}"
         );
-        !key.contains("not a finite real number")
+        false
     };
     let students: Vec<String> = (0..40).map(|i| format!("s{i}")).collect();
     let bad = students
@@ -782,4 +792,93 @@ answer = "sqrt(c^2 - 4*m*k)"
             "{policy}: {report}"
         );
     }
+}
+
+/// A student whose draw of a grid too large to check whole makes a placeholder
+/// undefined (`tests/exercise_format.rs`, [`crate::exercise_format::SAMPLED`]) is
+/// named with the exercise and the placeholder by `show`, `key` and `sheets`
+/// (exit 2, nothing written), and gets an error row in `grade`; others are
+/// unaffected.
+#[test]
+fn a_students_draw_without_a_value_is_an_error_naming_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("sampled.toml");
+    std::fs::write(&file, crate::exercise_format::SAMPLED).unwrap();
+    let file = file.to_str().unwrap();
+    let bad = crate::exercise_format::sampled_bad_student();
+    let expected = format!(
+        "error: student `{bad}`'s version of exercise `sampled` cannot be filled in: {file}:4: `statement`: the placeholder `{{1/((m - 7)^2 + (k - 11)^2)}}` has no value"
+    );
+    for action in ["show", "key"] {
+        let out = run(&[
+            "exercises",
+            "--exercises",
+            file,
+            action,
+            "sampled",
+            "--student",
+            &bad,
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{action}: {out:?}");
+        assert!(out.stdout.is_empty(), "{action}: {out:?}");
+        let said = text(&out.stderr);
+        assert!(said.starts_with(&expected), "{action}: {said}");
+        let good = run(&[
+            "exercises",
+            "--exercises",
+            file,
+            action,
+            "sampled",
+            "--student",
+            "s0",
+        ]);
+        assert_eq!(good.status.code(), Some(0), "{action}: {good:?}");
+        let shown = text(&good.stdout);
+        assert!(!shown.contains("inf") && !shown.contains("NaN"), "{shown}");
+    }
+    let roster = dir.path().join("roster.csv");
+    std::fs::write(&roster, format!("student\ns0\n{bad}\n")).unwrap();
+    let out_dir = dir.path().join("sheets");
+    let out = run(&[
+        "exercises",
+        "--exercises",
+        file,
+        "sheets",
+        "--roster",
+        roster.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    let said = text(&out.stderr);
+    assert!(
+        said.contains(&format!("student `{bad}`, sampled part `T`"))
+            && said.contains("placeholder `{1/((m - 7)^2 + (k - 11)^2)}` has no value")
+            && said.contains("no sheets were written"),
+        "{said}"
+    );
+    assert!(!out_dir.exists() || std::fs::read_dir(&out_dir).unwrap().next().is_none());
+    let submissions = dir.path().join("answers.csv");
+    std::fs::write(&submissions, "exercise,part,answer\nsampled,T,1\n").unwrap();
+    let out = run(&[
+        "grade",
+        "--exercises",
+        file,
+        "--submissions",
+        submissions.to_str().unwrap(),
+        "--student",
+        &bad,
+        "--format",
+        "json",
+    ]);
+    let report: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let rows = report["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), 1, "{report}");
+    assert_eq!(rows[0]["student"], bad.as_str());
+    assert_eq!(rows[0]["status"], "error", "{report}");
+    assert_eq!(
+        rows[0]["feedback"][0],
+        format!("this student's version of the exercise cannot be graded: the statement's placeholder `{{1/((m - 7)^2 + (k - 11)^2)}}` has no value for their numbers (see: oscillate exercises show sampled --student '{bad}')").as_str(),
+        "{report}"
+    );
 }

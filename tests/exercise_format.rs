@@ -717,3 +717,101 @@ fn model_says_the_equation_is_the_linearised_pendulum() {
         }
     )));
 }
+
+// ---- templates checked at every draw ----------------------------------------------------
+
+/// A placeholder that has no value for one combination of a small grid is a load
+/// error whoever draws it: every combination is checked, not a sample (m = 5 is one
+/// of m's 19 values, and 17 random draws would miss it two times in five).
+#[test]
+fn a_placeholder_without_a_value_at_one_combination_is_a_load_error() {
+    for (draw, placeholder) in [
+        // No condition: the whole grid.
+        (
+            "m = { range = [1, 10], step = 0.5 }\nk = { range = [1, 10] }\n",
+            "{1/(m-5)}",
+        ),
+        // With a condition: the combinations that satisfy it.
+        (
+            "m = { range = [1, 10], step = 0.5 }\nk = { range = [1, 10] }\nrequire = \"k > 1\"\n",
+            "{1/(m-5)}",
+        ),
+        // Through a computed value.
+        (
+            "m = { range = [1, 10], step = 0.5 }\nk = { range = [1, 10] }\nd = { value = \"m - 5\" }\n",
+            "{k/d}",
+        ),
+        // Zero only exactly: tenths, which doubles do not hold.
+        (
+            "m = { range = [0.1, 1], step = 0.1 }\nk = { range = [1, 3] }\n",
+            "{1/(m - k/10 - k/5)}",
+        ),
+    ] {
+        let text = format!(
+            "{HEADER}seed = \"s\"\nstatement = \"k = {{k}}, and {placeholder}\"\n[draw]\n{draw}\n[[part]]\nid = \"T\"\nkind = \"number\"\nanswer = \"2*pi*sqrt(m/k)\"\n"
+        );
+        let e = parse_exercise("bad.toml", &text).expect_err(placeholder);
+        let m = e.to_string();
+        assert!(
+            matches!(e, ExerciseError::BadTemplate { line: 4, .. }),
+            "{m}"
+        );
+        assert!(m.contains("has no value"), "{m}");
+        assert!(m.contains("is not a finite real number"), "{m}");
+        assert!(m.contains("(with m = "), "{m}");
+    }
+    // Away from the pole every combination has a value, and the check says so.
+    let text = format!(
+        "{HEADER}seed = \"s\"\nstatement = \"{{1/(m-5)}}\"\n[draw]\nm = {{ range = [1, 10], step = 0.5 }}\nk = {{ range = [1, 10] }}\nrequire = \"m != 5\"\n[[part]]\nid = \"T\"\nkind = \"number\"\nanswer = \"2*pi*sqrt(m/k)\"\n"
+    );
+    let e = parse_exercise("ok.toml", &text).expect("loads");
+    let drawer = oscillate::grade::variant::Drawer::new(&e).unwrap();
+    assert!(drawer.templates_checked());
+}
+
+/// A grid of 160,000 combinations (past the 100,000 searched whole) whose one bad
+/// combination (m = 7, k = 11) the loader's sample misses: the file loads, says it
+/// did not check every draw, and the student who draws it gets an error naming
+/// them, the exercise and the placeholder instead of a sheet.
+pub const SAMPLED: &str = r#"id = "sampled"
+title = "Sampled"
+seed = "s"
+statement = "m = {m}, k = {k}, and {1/((m-7)^2 + (k-11)^2)}"
+[draw]
+m = { range = [1, 400] }
+k = { range = [1, 400] }
+[[part]]
+id = "T"
+kind = "number"
+answer = "2*pi*sqrt(m/k)"
+"#;
+
+/// The first student `s0`, `s1`, … of [`SAMPLED`] who draws m = 7, k = 11.
+pub fn sampled_bad_student() -> String {
+    let e = parse_exercise("sampled.toml", SAMPLED).expect("loads");
+    let drawer = oscillate::grade::variant::Drawer::new(&e).unwrap();
+    (0..2_000_000)
+        .map(|i| format!("s{i}"))
+        .find(|s| {
+            let v = drawer.draw(s).texts();
+            v[0].1 == "7" && v[1].1 == "11"
+        })
+        .expect("a student draws m = 7, k = 11")
+}
+
+#[test]
+fn a_large_grid_is_sampled_and_each_students_draw_checked_where_it_is_used() {
+    let e = parse_exercise("sampled.toml", SAMPLED).expect("loads");
+    let drawer = oscillate::grade::variant::Drawer::new(&e).unwrap();
+    assert!(!drawer.templates_checked());
+    let bad = sampled_bad_student();
+    let m = oscillate::grade::variant::sheet(&e, &bad).expect_err("no sheet");
+    assert_eq!(
+        m,
+        format!("student `{bad}`'s version of exercise `sampled` cannot be filled in: sampled.toml:4: `statement`: the placeholder `{{1/((m - 7)^2 + (k - 11)^2)}}` has no value: it comes to `1/0`, which is not a finite real number (with m = 7, k = 11)")
+    );
+    // Another student's sheet is made as before.
+    let good = oscillate::grade::variant::sheet(&e, "s0").expect("a sheet");
+    let statement = good.statement.unwrap();
+    assert!(!statement.contains("inf") && !statement.contains("NaN"));
+}

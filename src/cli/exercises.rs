@@ -113,7 +113,11 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
         }
         Action::Show { id, student } => find(&exercises, &id).and_then(|e| {
             let student = student_id(student.as_deref())?;
-            out.print_text(&show(e, student.as_deref())?);
+            let text = show(e, student.as_deref())?;
+            if let Some(s) = student.as_deref() {
+                gradable_version(&prepared, &id, s)?;
+            }
+            out.print_text(&text);
             Ok(())
         }),
         Action::Key { id, student, plots } => find(&exercises, &id).and_then(|e| {
@@ -122,6 +126,9 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
             // a figure that cannot be written (no figure, a directory that
             // cannot be made) fails the command without half its output.
             let key = render::key::key(e, student.as_deref())?;
+            if let Some(s) = student.as_deref() {
+                gradable_version(&prepared, &id, s)?;
+            }
             if let Some(dir) = plots {
                 super::plot::exercise_figures(e, &dir, out)?;
             }
@@ -154,9 +161,7 @@ pub fn run(args: ExercisesArgs, out: &mut Output) -> ExitCode {
 /// shown as its templates with a note on how to see a student's version.
 fn show(e: &Exercise, student: Option<&str>) -> Result<String, String> {
     match (student, &e.draw) {
-        (Some(s), _) => Ok(render::sheet::text(
-            &sheet(e, s).map_err(|err| err.to_string())?,
-        )),
+        (Some(s), _) => Ok(render::sheet::text(&sheet(e, s)?)),
         (None, Some(draw)) => {
             let mut out = plain(e);
             let names: Vec<&str> = draw.entries.iter().map(|d| d.name.as_str()).collect();
@@ -386,6 +391,31 @@ fn gradable_versions(prepared: &[PreparedExercise], students: &[String]) -> Resu
     }
 }
 
+/// Refuses `student`'s version of exercise `id` when one of its parts cannot
+/// be graded (as `grade` would give it an error row, and `exercises sheets`
+/// refuses the roster), naming the student, the part and the reason in full:
+/// `show` and `key` are the instructor's, and never hand out a version that
+/// cannot be graded.
+fn gradable_version(prepared: &[PreparedExercise], id: &str, student: &str) -> Result<(), String> {
+    let Some(e) = prepared.iter().position(|x| x.id == id) else {
+        return Ok(());
+    };
+    if prepared[e].variants.is_none() {
+        return Ok(());
+    }
+    let graded: Vec<bool> = (0..prepared.len()).map(|i| i == e).collect();
+    let draws = Draws::new(prepared, &[student], &graded);
+    for (p, part) in prepared[e].parts.iter().enumerate() {
+        if let Some(reason) = draws.reason(e, p, student) {
+            return Err(format!(
+                "student `{student}`'s version of exercise `{id}` part `{}` cannot be graded: {reason}",
+                part.id
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Writes one sheet per student of the roster to `dir`.
 fn sheets(
     sources: &Sources<'_>,
@@ -446,7 +476,7 @@ fn sheets(
             .iter()
             .zip(&drawers)
             .map(|(e, d)| sheet_with(e, d, student))
-            .collect();
+            .collect::<Result<_, _>>()?;
         let text = match format {
             SheetFormat::Markdown => render::sheet::markdown(student, &list),
             SheetFormat::Latex => render::sheet::latex(student, &list),

@@ -25,6 +25,13 @@ pub fn key(e: &Exercise, student: Option<&str>) -> Result<String, String> {
         ));
     }
     let variant = drawer.draw(student.unwrap_or(""));
+    if let Some(problem) = drawer.template_problem(e, &variant, None) {
+        return Err(format!(
+            "student `{}`'s version of exercise `{}` cannot be filled in: {problem}",
+            student.unwrap_or(""),
+            e.id
+        ));
+    }
     let values: BTreeMap<String, Expr> = variant.map();
     let mut out = format!("Key to {} — {}\n", e.id, e.title);
     if let Some(s) = student.filter(|_| e.draw.is_some()) {

@@ -139,6 +139,9 @@ impl Variants {
 struct StudentDraw {
     values: Vec<(String, String)>,
     slots: Vec<usize>,
+    /// Per part, the placeholder of the statement or the part's prompt that has
+    /// no value for this draw (only where the loader could not check them all).
+    templates: Vec<Option<String>>,
 }
 
 /// One exercise's draws for a class.
@@ -190,12 +193,41 @@ impl<'a> Draws<'a> {
     ) -> ExerciseDraws {
         let parts = variants.exercise.parts.len();
         // Each value is printed once, for the student's echo and for the keys.
-        type Drawn<'s> = (&'s str, Vec<(String, String)>, BTreeMap<String, Expr>);
+        type Drawn<'s> = (
+            &'s str,
+            Vec<(String, String)>,
+            BTreeMap<String, Expr>,
+            Vec<Option<String>>,
+        );
+        let drawer = &variants.drawer;
+        let exercise = &variants.exercise;
         let drawn: Vec<Drawn> = students
             .par_iter()
             .map(|&s| {
                 let v = variants.draw(s);
-                (s, v.texts(), v.map())
+                // A placeholder without a value: the student's sheet could not
+                // have been made, so the part is not graded either.
+                let templates = if drawer.templates_checked() {
+                    Vec::new()
+                } else {
+                    (0..parts)
+                        .map(|p| {
+                            let problem = drawer.template_problem(exercise, &v, Some(p))?;
+                            let ExerciseError::BadTemplate {
+                                key, placeholder, ..
+                            } = problem
+                            else {
+                                return None;
+                            };
+                            Some(format!(
+                                "this student's version of the exercise cannot be graded: the {} placeholder `{{{placeholder}}}` has no value for their numbers (see: oscillate exercises show {} --student '{s}')",
+                                if key == "statement" { "statement's" } else { "part's prompt's" },
+                                exercise.id
+                            ))
+                        })
+                        .collect()
+                };
+                (s, v.texts(), v.map(), templates)
             })
             .collect();
         // Slots in the order of first appearance (students are sorted), so the same
@@ -203,7 +235,7 @@ impl<'a> Draws<'a> {
         let mut index: Vec<BTreeMap<Vec<&str>, usize>> = vec![BTreeMap::new(); parts];
         let mut representatives: Vec<Vec<&BTreeMap<String, Expr>>> = vec![Vec::new(); parts];
         let mut students_map = HashMap::with_capacity(drawn.len());
-        for (student, texts, values) in &drawn {
+        for (student, texts, values, templates) in &drawn {
             let mut slots = Vec::with_capacity(parts);
             for (p, index) in index.iter_mut().enumerate() {
                 let next = index.len();
@@ -218,6 +250,7 @@ impl<'a> Draws<'a> {
                 StudentDraw {
                     values: texts.clone(),
                     slots,
+                    templates: templates.clone(),
                 },
             );
         }
@@ -282,6 +315,9 @@ impl<'a> Draws<'a> {
                 self.exercises[e].id
             ));
         };
+        if let Some(Some(problem)) = own.templates.get(p) {
+            return Err(problem.clone());
+        }
         let slot = own.slots.get(p).copied().unwrap_or(0);
         match draws.slots.get(p).and_then(|s| s.get(slot)) {
             Some(Ok(part)) => Ok((part, slot)),
@@ -295,6 +331,19 @@ impl<'a> Draws<'a> {
             )),
             None => Err("no such part".to_string()),
         }
+    }
+
+    /// Why part `p` of exercise `e` cannot be graded for `student`, in full (the
+    /// reference's error, with the file and the formula, for the instructor:
+    /// `exercises key` and `show`), or `None` when it can.
+    pub fn reason(&self, e: usize, p: usize, student: &str) -> Option<String> {
+        let draws = self.draws.get(e)?.as_ref()?;
+        let own = draws.students.get(student)?;
+        if let Some(Some(problem)) = own.templates.get(p) {
+            return Some(problem.clone());
+        }
+        let slot = own.slots.get(p).copied().unwrap_or(0);
+        draws.slots.get(p)?.get(slot)?.as_ref().err().cloned()
     }
 
     /// The reference prepared for `slot` of part `p` of exercise `e`.

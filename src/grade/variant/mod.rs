@@ -24,7 +24,7 @@ mod class;
 mod template;
 
 pub use class::{Draws, Variants};
-pub use template::{value_text, Format, Template, TemplateError};
+pub use template::{placeholder_without_value, value_text, Format, Template, TemplateError};
 
 use super::exercise::{DrawSource, Exercise, ExerciseError, Part, PartSpec, Scope};
 use crate::numeric::random::{seed_of, Rng};
@@ -35,6 +35,7 @@ use crate::symbolic::print::ascii;
 use crate::symbolic::simplify::{simplify, Assumptions};
 use crate::symbolic::Expr;
 use crate::syntax::{read_equation, read_expression, Context, Mode};
+use std::borrow::Cow;
 use std::cell::RefCell;
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
@@ -49,6 +50,14 @@ pub const PROBES: usize = 20_000;
 /// 64 times, the fallbacks kept) is searched whole when it has at most this many
 /// combinations, so that students draw evenly from all that meet it.
 pub const ENUMERATE_RARE: u128 = 2_000_000;
+/// Draws of a grid too large to search whole whose templates the loader checks
+/// (students' own draws are checked again where they are used).
+pub const TEMPLATE_SAMPLES: usize = 4_096;
+/// Placeholder values the loader decides exactly, over all of an exercise's
+/// templates, where double precision is not finite or is ill-conditioned: each
+/// is a simplification (tens of microseconds). Past it the rest are left to be
+/// checked where each student's draw is used.
+pub const EXACT_TEMPLATE_CHECKS: usize = 2_000;
 /// Satisfying combinations the loader keeps as fallbacks.
 const FALLBACKS: usize = 64;
 /// The work (in [`Budget`] units) the loader may spend deciding `require` exactly,
@@ -193,6 +202,56 @@ impl Exact {
     }
 }
 
+/// The values of some of the drawn names already met, for checking a placeholder
+/// once per distinct value of the names it reads: a bit per combination of them
+/// when there are few enough (a grid searched whole has at most
+/// [`ENUMERATE_RARE`]), else a set.
+enum Seen<'r> {
+    Bits {
+        reads: &'r [usize],
+        radix: Vec<u64>,
+        bits: Vec<bool>,
+    },
+    Set {
+        reads: &'r [usize],
+        set: BTreeSet<Vec<u64>>,
+    },
+}
+
+impl<'r> Seen<'r> {
+    fn new(reads: &'r [usize], counts: &[u64]) -> Seen<'r> {
+        let size = reads
+            .iter()
+            .fold(1u128, |acc, &k| acc.saturating_mul(u128::from(counts[k])));
+        if size <= ENUMERATE_RARE {
+            Seen::Bits {
+                reads,
+                radix: reads.iter().map(|&k| counts[k]).collect(),
+                bits: vec![false; size as usize],
+            }
+        } else {
+            Seen::Set {
+                reads,
+                set: BTreeSet::new(),
+            }
+        }
+    }
+
+    /// Whether `index` gives the names values not met before (and remembers them).
+    fn first(&mut self, index: &[u64]) -> bool {
+        match self {
+            Seen::Bits { reads, radix, bits } => {
+                let at = reads
+                    .iter()
+                    .zip(radix.iter())
+                    .fold(0u64, |acc, (&k, &n)| acc * n + index[k]) as usize;
+                !std::mem::replace(&mut bits[at], true)
+            }
+            Seen::Set { reads, set } => set.insert(reads.iter().map(|&k| index[k]).collect()),
+        }
+    }
+}
+
 /// The `[draw]` table of one exercise, read and checked: ready to draw for any student.
 pub struct Drawer {
     exercise: String,
@@ -214,6 +273,9 @@ pub struct Drawer {
     /// The templates: the statement and each part's prompt.
     statement: Option<Template>,
     prompts: Vec<Option<Template>>,
+    /// Whether the loader found every placeholder finite for every combination
+    /// a student can draw (see [`Drawer::templates_checked`]).
+    templates_checked: bool,
 }
 
 fn draw_error(exercise: &Exercise, line: usize, key: &str, message: String) -> ExerciseError {
@@ -428,6 +490,7 @@ impl Drawer {
             fallbacks: Vec::new(),
             statement,
             prompts,
+            templates_checked: false,
         };
         drawer.search(exercise)?;
         drawer.check_templates(exercise)?;
@@ -669,37 +732,200 @@ impl Drawer {
         Ok(())
     }
 
-    /// Students drawn to check, when the file loads, that every placeholder has a
-    /// value (the specimen draw of the empty id, and these).
-    const TEMPLATE_CHECKS: usize = 16;
+    /// Whether every placeholder of the statement and the prompts was found, when
+    /// the file loaded, to have a finite value for every combination a student can
+    /// draw: then no student's sheet needs checking again. It is false when the grid
+    /// was too large to search whole (more than [`ENUMERATE`] combinations, or more
+    /// than [`ENUMERATE_RARE`] with a rare `require`) and only [`TEMPLATE_SAMPLES`]
+    /// draws of it were checked, or when more than [`EXACT_TEMPLATE_CHECKS`]
+    /// placeholder values needed an exact decision; each student's draw is then
+    /// checked where it is used ([`Drawer::template_problem`]).
+    pub fn templates_checked(&self) -> bool {
+        self.templates_checked
+    }
+
+    /// The combinations students draw from, for the template check, and whether
+    /// they are all of them: the satisfying ones the search found, the whole grid
+    /// when nothing refuses a combination and it is small, else a sample (the
+    /// specimen draw, the fallbacks and up to [`TEMPLATE_SAMPLES`] random draws
+    /// that are accepted, from at most [`PROBES`] tries).
+    fn template_combinations(&self) -> (Cow<'_, [Vec<u64>]>, bool) {
+        if let Some(list) = &self.feasible {
+            return (Cow::Borrowed(list), true);
+        }
+        let counts = self.counts();
+        let total: u128 = counts
+            .iter()
+            .fold(1u128, |acc, &n| acc.saturating_mul(u128::from(n)));
+        let refuses = !self.conditions.is_empty() || !self.computed.is_empty();
+        if !refuses && total <= ENUMERATE {
+            let mut all = Vec::with_capacity(total as usize);
+            let mut index = vec![0u64; counts.len()];
+            for _ in 0..total {
+                all.push(index.clone());
+                for (digit, &n) in index.iter_mut().zip(&counts).rev() {
+                    *digit += 1;
+                    if *digit < n {
+                        break;
+                    }
+                    *digit = 0;
+                }
+            }
+            return (Cow::Owned(all), true);
+        }
+        let mut sample = self.fallbacks.clone();
+        let mut rng = Rng::new(seed_of(&["template-check", &self.exercise]));
+        let exact = Exact::new(SEARCH_WORK);
+        for _ in 0..PROBES {
+            if sample.len() >= TEMPLATE_SAMPLES || exact.exhausted() {
+                break;
+            }
+            let index = self.random_index(&mut rng, &counts);
+            if !refuses || self.accepts(&index, &exact) {
+                sample.push(index);
+            }
+        }
+        (Cow::Owned(sample), false)
+    }
 
     /// Every placeholder of the statement and the prompts has a finite real value
-    /// for the specimen draw and a few others: `{1/(c-c)}` or `{sqrt(c^2 - 4*m*k)}`
-    /// where c² < 4mk is an error with its line, not a sheet that says `1/0`.
-    fn check_templates(&self, exercise: &Exercise) -> Result<(), ExerciseError> {
+    /// for every combination students draw from (a sample of a large grid; see
+    /// [`Drawer::templates_checked`]): `{1/(m-5)}` with m = 5 among the values, or
+    /// `{sqrt(c^2 - 4*m*k)}` where c² < 4mk, is an error with its line, not a sheet
+    /// that says `1/0`. Each placeholder is evaluated once per distinct value of
+    /// the names it reads, in double precision, and decided exactly (the values are
+    /// exact rationals, so a division by zero is exact) where that is not finite or
+    /// is ill-conditioned (a nudge of the values in the 9th digit moves it in the
+    /// 4th, as next to a pole that rounding has moved off zero).
+    fn check_templates(&mut self, exercise: &Exercise) -> Result<(), ExerciseError> {
         if self.statement.is_none() && self.prompts.iter().all(Option::is_none) {
+            self.templates_checked = true;
             return Ok(());
         }
-        let students = std::iter::once(String::new())
-            .chain((0..Self::TEMPLATE_CHECKS).map(|i| format!("template-check-{i}")));
-        for student in students {
-            let variant = self.draw(&student);
-            let values = variant.map();
-            let shown = || {
-                variant
-                    .texts()
-                    .iter()
-                    .map(|(n, v)| format!("{n} = {v}"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            };
-            let templates = std::iter::once((
-                self.statement.as_ref(),
-                exercise.line_of("statement"),
-                "statement",
-                Scope::Exercise,
-            ))
-            .chain(self.prompts.iter().enumerate().map(|(i, t)| {
+        let (combinations, exhaustive) = self.template_combinations();
+        // The specimen draw (the empty id), which the key without a student shows.
+        let specimen = [self.draw_index("")];
+        let drawn_names: Vec<&str> = self.drawn.iter().map(|&i| self.sources[i].0.as_str()).collect();
+        let mut inline: BTreeMap<String, Expr> = BTreeMap::new();
+        for (&i, e) in &self.computed {
+            let flat = e.substitute(&inline);
+            inline.insert(self.sources[i].0.clone(), flat);
+        }
+        let counts = self.counts();
+        let tables: Vec<Vec<f64>> = self
+            .drawn
+            .iter()
+            .zip(counts.iter().copied())
+            .map(|(&i, n)| (0..n).map(|k| self.float_value(i, k)).collect())
+            .collect();
+        let mut floats = vec![0.0; drawn_names.len()];
+        let mut nudged = vec![0.0; drawn_names.len()];
+        let mut scratch = Scratch::default();
+        let mut exact_checks = 0usize;
+        let mut undecided = false;
+        let templates = std::iter::once((
+            self.statement.as_ref(),
+            exercise.line_of("statement"),
+            "statement",
+            Scope::Exercise,
+        ))
+        .chain(self.prompts.iter().enumerate().map(|(i, t)| {
+            let part = &exercise.parts[i];
+            (
+                t.as_ref(),
+                part.line_of("prompt"),
+                "prompt",
+                Scope::Part {
+                    index: i + 1,
+                    id: Some(part.id.clone()),
+                },
+            )
+        }));
+        for (template, line, key, scope) in templates {
+            let Some(template) = template else { continue };
+            for expr in template.placeholders() {
+                // A drawn name alone is an exact rational: it has a value.
+                if matches!(expr, Expr::Sym(n) if drawn_names.contains(&n.as_str())) {
+                    continue;
+                }
+                let flat = expr.substitute(&inline);
+                let read = flat.symbols();
+                let reads: Vec<usize> = (0..drawn_names.len())
+                    .filter(|&k| read.contains(drawn_names[k]))
+                    .collect();
+                let program = Program::compile(&flat, &drawn_names).ok();
+                let mut seen = Seen::new(&reads, &counts);
+                for index in specimen.iter().chain(combinations.iter()) {
+                    if !seen.first(index) {
+                        continue;
+                    }
+                    if let Some(program) = &program {
+                        for (k, ((f, g), table)) in
+                            floats.iter_mut().zip(&mut nudged).zip(&tables).enumerate()
+                        {
+                            *f = table[index[k] as usize];
+                            // A different nudge for each name, so that a
+                            // difference of two of them moves too.
+                            *g = *f * (1.0 + 1e-9 * (1.0 + 0.618_033_988_7 * k as f64));
+                        }
+                        let v = program.eval_with(&floats, &mut scratch);
+                        let w = program.eval_with(&nudged, &mut scratch);
+                        if v.is_finite()
+                            && w.is_finite()
+                            && (v - w).abs() <= 1e-4 * v.abs().max(w.abs())
+                        {
+                            continue;
+                        }
+                    }
+                    if exact_checks >= EXACT_TEMPLATE_CHECKS {
+                        undecided = true;
+                        continue;
+                    }
+                    exact_checks += 1;
+                    let variant = self.variant_at(index);
+                    if let Some(problem) = placeholder_without_value(expr, &variant.map()) {
+                        return Err(ExerciseError::BadTemplate {
+                            file: exercise.file.clone(),
+                            line,
+                            scope,
+                            key: key.to_string(),
+                            placeholder: problem.placeholder,
+                            why: format!("{} (with {})", problem.why, shown_values(&variant)),
+                        });
+                    }
+                }
+            }
+        }
+        self.templates_checked = exhaustive && !undecided;
+        Ok(())
+    }
+
+    /// The first placeholder of the statement, or of the statement and part
+    /// `part`'s prompt (every prompt when `part` is `None`), that has no finite
+    /// value in `variant`, as the loader's error for it. Always `None` when the
+    /// loader checked every combination ([`Drawer::templates_checked`]).
+    pub fn template_problem(
+        &self,
+        exercise: &Exercise,
+        variant: &Variant,
+        part: Option<usize>,
+    ) -> Option<ExerciseError> {
+        if self.templates_checked {
+            return None;
+        }
+        let values = variant.map();
+        let statement = std::iter::once((
+            self.statement.as_ref(),
+            exercise.line_of("statement"),
+            "statement",
+            Scope::Exercise,
+        ));
+        let prompts = self
+            .prompts
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| part.is_none_or(|p| p == *i))
+            .map(|(i, t)| {
                 let part = &exercise.parts[i];
                 (
                     t.as_ref(),
@@ -710,22 +936,20 @@ impl Drawer {
                         id: Some(part.id.clone()),
                     },
                 )
-            }));
-            for (template, line, key, scope) in templates {
-                let Some(problem) = template.and_then(|t| t.first_without_value(&values)) else {
-                    continue;
-                };
-                return Err(ExerciseError::BadTemplate {
+            });
+        statement
+            .chain(prompts)
+            .find_map(|(template, line, key, scope)| {
+                let problem = template?.first_without_value(&values)?;
+                Some(ExerciseError::BadTemplate {
                     file: exercise.file.clone(),
                     line,
                     scope,
                     key: key.to_string(),
                     placeholder: problem.placeholder,
-                    why: format!("{} (with {})", problem.why, shown()),
-                });
-            }
-        }
-        Ok(())
+                    why: format!("{} (with {})", problem.why, shown_values(variant)),
+                })
+            })
     }
 
     /// Whether every computed value is finite at `index`.
@@ -895,6 +1119,11 @@ impl Drawer {
         if !self.draws() {
             return Variant { values: Vec::new() };
         }
+        self.variant_at(&self.draw_index(student))
+    }
+
+    /// The grid indexes of `student`'s draw.
+    fn draw_index(&self, student: &str) -> Vec<u64> {
         let mut rng = Rng::new(seed_of(&["draw", &self.seed, &self.exercise, student]));
         let counts = self.counts();
         let exact = Exact::new(DRAW_WORK);
@@ -924,7 +1153,7 @@ impl Drawer {
                 })
             }
         };
-        self.variant_at(&index)
+        index
     }
 
     fn variant_at(&self, index: &[u64]) -> Variant {
@@ -1196,15 +1425,33 @@ pub struct SheetPart {
 }
 
 /// `exercise` as `student` sees it (as the file gives it when it draws nothing).
-pub fn sheet(exercise: &Exercise, student: &str) -> Result<Sheet, ExerciseError> {
-    Ok(sheet_with(exercise, &Drawer::new(exercise)?, student))
+///
+/// # Errors
+///
+/// The exercise's error when its `[draw]` does not load, and the message of
+/// [`sheet_with`] when a placeholder has no value for the student's numbers.
+pub fn sheet(exercise: &Exercise, student: &str) -> Result<Sheet, String> {
+    sheet_with(exercise, &Drawer::new(exercise).map_err(|e| e.to_string())?, student)
 }
 
 /// [`sheet`] with the exercise's drawer at hand (for a whole roster: reading the
 /// `[draw]` table, and searching it for `require`, is done once).
-pub fn sheet_with(exercise: &Exercise, drawer: &Drawer, student: &str) -> Sheet {
+///
+/// # Errors
+///
+/// A placeholder of the statement or a prompt that has no finite value for
+/// the student's numbers (possible only where the loader could not check every
+/// combination, [`Drawer::templates_checked`]): the message names the student,
+/// the exercise and the placeholder, and no sheet is made.
+pub fn sheet_with(exercise: &Exercise, drawer: &Drawer, student: &str) -> Result<Sheet, String> {
     let variant = drawer.draw(student);
-    Sheet {
+    if let Some(problem) = drawer.template_problem(exercise, &variant, None) {
+        return Err(format!(
+            "student `{student}`'s version of exercise `{}` cannot be filled in: {problem}",
+            exercise.id
+        ));
+    }
+    Ok(Sheet {
         id: exercise.id.clone(),
         title: exercise.title.clone(),
         source: exercise.source.clone(),
@@ -1225,7 +1472,17 @@ pub fn sheet_with(exercise: &Exercise, drawer: &Drawer, student: &str) -> Sheet 
                 },
             })
             .collect(),
-    }
+    })
+}
+
+/// `m = 5, k = 10`: a draw's values, for messages.
+fn shown_values(variant: &Variant) -> String {
+    variant
+        .texts()
+        .iter()
+        .map(|(n, v)| format!("{n} = {v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// `params` with the drawn `values` added (exact text), for the solver: what a part's

@@ -150,21 +150,15 @@ impl Template {
     /// division by zero, the square root of a negative number), with its text
     /// and what it came to.
     pub fn first_without_value(&self, values: &BTreeMap<String, Expr>) -> Option<TemplateError> {
-        self.pieces.iter().find_map(|piece| {
-            let Piece::Value { expr, .. } = piece else {
-                return None;
-            };
-            let exact = simplify(&expr.substitute(values));
-            match eval_real(&exact, &Default::default()) {
-                Ok(v) if v.is_finite() => None,
-                _ => Some(TemplateError {
-                    placeholder: ascii(expr),
-                    why: format!(
-                        "has no value: it comes to `{}`, which is not a finite real number",
-                        ascii(&exact)
-                    ),
-                }),
-            }
+        self.placeholders()
+            .find_map(|expr| placeholder_without_value(expr, values))
+    }
+
+    /// The placeholders' expressions, in order.
+    pub fn placeholders(&self) -> impl Iterator<Item = &Expr> {
+        self.pieces.iter().filter_map(|piece| match piece {
+            Piece::Value { expr, .. } => Some(expr),
+            Piece::Text(_) => None,
         })
     }
 
@@ -198,6 +192,26 @@ impl Template {
             }
         }
         out
+    }
+}
+
+/// Why the placeholder `expr` has no finite real value with `values`, decided
+/// exactly (the values are exact, so a division by zero is one), or `None`
+/// when it has one.
+pub fn placeholder_without_value(
+    expr: &Expr,
+    values: &BTreeMap<String, Expr>,
+) -> Option<TemplateError> {
+    let exact = simplify(&expr.substitute(values));
+    match eval_real(&exact, &Default::default()) {
+        Ok(v) if v.is_finite() => None,
+        _ => Some(TemplateError {
+            placeholder: ascii(expr),
+            why: format!(
+                "has no value: it comes to `{}`, which is not a finite real number",
+                ascii(&exact)
+            ),
+        }),
     }
 }
 
