@@ -14,7 +14,7 @@ use crate::numeric::random::Rng;
 use crate::ode::solve::{solve, SolveOptions};
 use crate::ode::Regime;
 use crate::symbolic::diff::differentiate;
-use crate::symbolic::eval::{eval_scaled, Bindings};
+use crate::symbolic::eval::{eval_scaled, with_doubles, Bindings};
 use crate::symbolic::scaled::Scaled;
 use crate::symbolic::{Expr, Number};
 use crate::syntax::{read_equation, Context, Mode};
@@ -170,6 +170,9 @@ pub fn check_system(
         .clone()
         .ok_or_else(|| IdentityError::Solve("no particular solution".to_string()))?;
     let v_expr = differentiate(&x_expr, "t", "t");
+    // Evaluated some 700 times: the numbers as the doubles evaluation rounds
+    // them to anyway (the same values, without big-integer arithmetic).
+    let (x_expr, v_expr) = (with_doubles(&x_expr), with_doubles(&v_expr));
     let omega = (k / m - c * c / (4.0 * m * m)).sqrt();
     let period = 2.0 * std::f64::consts::PI / omega;
     // ln e^(cT/(2m)): the ratio itself may not be a double.
@@ -184,8 +187,14 @@ pub fn check_system(
     // at any t and changes neither the sign of x' nor where it vanishes;
     // the weight is divided out of the values again (as logarithms).
     let b = c / (2.0 * m);
+    // One binding of t, set at each point (a map built for every one of the
+    // ~700 evaluations was an allocation each).
+    let env = std::cell::RefCell::new(Bindings::from([("t".to_string(), 0.0)]));
     let weighted = |e: &Expr, t: f64| {
-        let env: Bindings = [("t".to_string(), t)].into_iter().collect();
+        let mut env = env.borrow_mut();
+        if let Some(value) = env.get_mut("t") {
+            *value = t;
+        }
         eval_scaled(e, &env)
             .map(|v| v.mul(Scaled::exp(b * t)).to_f64())
             .unwrap_or(f64::NAN)

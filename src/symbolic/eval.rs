@@ -121,6 +121,65 @@ pub fn eval_scaled(e: &Expr, env: &Bindings) -> Result<Scaled, EvalError> {
     })
 }
 
+/// `e` with each number replaced by its double's exact value held in
+/// machine words ([`Number::of_double`]), or, for a double that needs more
+/// bits than that (a radicand of 40 digits, a coefficient below 1/2 with a
+/// full mantissa), by a product of such: the double scaled by powers of
+/// 2⁵³ into machine words, times those powers, which doubles multiply
+/// exactly. [`eval_scaled`] rounds every number to a double before it
+/// computes with it, so the result evaluates to exactly the same values,
+/// bit for bit, and each number then costs a few divisions and products
+/// rather than big-integer arithmetic: for an exact expression evaluated at
+/// many points (the closed form of a system with 12-digit coefficients, whose
+/// numbers have 30 and more digits, spent most of its evaluation converting
+/// them). Numbers beyond 1e±140 (near where the extended range renormalises
+/// a product, 1e±150) are left as they are.
+///
+/// [`Number::of_double`]: super::number::Number::of_double
+pub fn with_doubles(e: &Expr) -> Expr {
+    use super::number::Number;
+    match e {
+        Expr::Num(n) => {
+            let v = n.to_f64();
+            if let Some(d) = Number::of_double(v) {
+                return Expr::Num(d);
+            }
+            if !(1e-140..1e140).contains(&v.abs()) {
+                return e.clone();
+            }
+            const STEP: f64 = 9_007_199_254_740_992.0; // 2⁵³
+            let (up, down) = (Number::integer(1 << 53), Number::fraction(1, 1 << 53));
+            let mut scaled = v;
+            let mut factors = Vec::new();
+            loop {
+                if let Some(d) = Number::of_double(scaled) {
+                    factors.insert(0, Expr::Num(d));
+                    return Expr::Mul(factors);
+                }
+                // At most 1e140 / 2⁵³ⁿ: a few steps.
+                if factors.len() > 8 {
+                    return e.clone();
+                }
+                if scaled.abs() >= 1.0 {
+                    scaled /= STEP;
+                    factors.push(Expr::Num(up.clone()));
+                } else {
+                    scaled *= STEP;
+                    match &down {
+                        Some(d) => factors.push(Expr::Num(d.clone())),
+                        None => return e.clone(),
+                    }
+                }
+            }
+        }
+        Expr::Add(xs) => Expr::Add(xs.iter().map(with_doubles).collect()),
+        Expr::Mul(xs) => Expr::Mul(xs.iter().map(with_doubles).collect()),
+        Expr::Pow(b, x) => Expr::Pow(Box::new(with_doubles(b)), Box::new(with_doubles(x))),
+        Expr::Call(f, a) => Expr::Call(*f, Box::new(with_doubles(a))),
+        Expr::Const(_) | Expr::Sym(_) | Expr::Deriv(..) => e.clone(),
+    }
+}
+
 /// An exact number in extended range. A literal beyond the double range
 /// (`1e400`, `1e-400`) keeps its logarithm as the scale, so that
 /// `1e400*1e-400` is 1 rather than ∞·0 = undefined.
@@ -270,4 +329,44 @@ pub fn evaluate(e: &Expr, env: &Bindings) -> Result<Value, EvalError> {
         return Ok(Value::Complex { re: z.re, im: z.im });
     }
     Ok(Value::Undefined)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::syntax::{read_expression, Context, Mode};
+
+    /// The closed form of a system with 12-digit coefficients evaluates to the
+    /// same bits with its numbers as doubles.
+    #[test]
+    fn with_doubles_evaluates_to_the_same_bits() {
+        let text = "exp(-123456789012/987654321098*t)*(1234567/7654321*cos(sqrt(98765432109876/12345678901)*t) + 0.1*sin(3/7*t)) + t^(1/2) + 1e-400 + 0.123456789012*t + 3.7e-20*t^2 - 1e20 + 12345678901234567890123456789012345^(1/2)";
+        let e = read_expression(text, &Context::open(Mode::Expression))
+            .unwrap()
+            .value;
+        let fast = with_doubles(&e);
+        // Every number but the one below the doubles' range is in machine
+        // words now.
+        let mut slow = Vec::new();
+        fast.visit(&mut |x| {
+            if let Expr::Num(n) = x {
+                if !n.is_machine_sized() {
+                    slow.push(n.to_f64());
+                }
+            }
+        });
+        assert_eq!(slow, vec![0.0], "{fast:?}");
+        for t in [0.0, 0.3, 1.7, 25.0, 1e3] {
+            let env: Bindings = [("t".to_string(), t)].into_iter().collect();
+            let (a, b) = (
+                eval_scaled(&e, &env).unwrap(),
+                eval_scaled(&fast, &env).unwrap(),
+            );
+            assert_eq!(
+                (a.m.to_bits(), a.s.to_bits()),
+                (b.m.to_bits(), b.s.to_bits()),
+                "{t}"
+            );
+        }
+    }
 }

@@ -461,12 +461,48 @@ impl Number {
     }
 
     fn to_f64_slow(&self) -> f64 {
-        let r = self.value.big();
-        match r.to_f64() {
+        let convert = |r: &BigRational| match r.to_f64() {
             Some(v) => v,
             None if r.is_negative() => f64::NEG_INFINITY,
             None => f64::INFINITY,
+        };
+        // The big form is converted where it is, not copied first.
+        match &self.value {
+            Value::Big(r) => convert(r),
+            small => convert(&small.big()),
         }
+    }
+
+    /// The exact value of the double `v` when it is held in machine words
+    /// as n/2^k with n and 2^k at most 2⁵³ (every normal double from 2⁻⁵³
+    /// to 2⁵³ whose last digits allow it, and every integer up to 2⁵³), so
+    /// that [`Number::to_f64`] gives `v` back by one exact division; `None`
+    /// otherwise (zero, a subnormal, infinite or NaN `v`, or one that needs
+    /// more bits).
+    pub fn of_double(v: f64) -> Option<Number> {
+        if !v.is_normal() {
+            return None;
+        }
+        const LIMIT: u64 = 1 << 53;
+        let bits = v.to_bits();
+        let biased = ((bits >> 52) & 0x7ff) as i64;
+        let mantissa = (bits & ((1 << 52) - 1)) | (1 << 52);
+        // v = ±mantissa · 2^exponent, reduced to an odd mantissa.
+        let zeros = mantissa.trailing_zeros();
+        let (mantissa, exponent) = (mantissa >> zeros, biased - 1075 + i64::from(zeros));
+        let (n, d) = if exponent >= 0 {
+            let n = u128::from(mantissa) << exponent.min(64);
+            if exponent > 53 || n > u128::from(LIMIT) {
+                return None;
+            }
+            (n as u64, 1u64)
+        } else if -exponent <= 53 {
+            (mantissa, 1u64 << -exponent)
+        } else {
+            return None;
+        };
+        let n = if v < 0.0 { -(n as i64) } else { n as i64 };
+        Number::fraction(n, d as i64)
     }
 
     /// The natural logarithm of |self| as a double, accurate also when the
@@ -857,6 +893,36 @@ fn ln_abs_bigint(n: &BigInt) -> f64 {
 /// [`SHORT_TRIAL_BELOW`] only: `solve` splits radicands of 300-digit
 /// coefficients some sixty times, and the long trial took 0.2 s of it.
 fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
+    // One solve splits the same few radicands again and again (the
+    // discriminant, as the roots, the frequency and the closed form are
+    // simplified: 56 splits of a handful of 150-bit numbers per system of
+    // `oscillate identities`, which were ~40% of its time), so the last few
+    // are remembered, per thread.
+    thread_local! {
+        static RECENT: std::cell::RefCell<Vec<(BigInt, (BigInt, BigInt))>> =
+            const { std::cell::RefCell::new(Vec::new()) };
+    }
+    const REMEMBERED: usize = 8;
+    if let Some(known) = RECENT.with_borrow(|recent| {
+        recent
+            .iter()
+            .find(|(m, _)| m == n)
+            .map(|(_, split)| split.clone())
+    }) {
+        return known;
+    }
+    let split = square_split_by_trial(n);
+    RECENT.with_borrow_mut(|recent| {
+        if recent.len() >= REMEMBERED {
+            recent.pop();
+        }
+        recent.insert(0, (n.clone(), split.clone()));
+    });
+    split
+}
+
+/// [`square_split_integer`] by trial division, without the memory.
+fn square_split_by_trial(n: &BigInt) -> (BigInt, BigInt) {
     if n.is_zero() {
         return (BigInt::zero(), BigInt::zero());
     }
@@ -881,7 +947,18 @@ fn square_split_integer(n: &BigInt) -> (BigInt, BigInt) {
         // m does not fit 64 bits here, so p³ < 10¹² < m: no cube test. The
         // remainder is one pass over m's words without an allocation (a
         // big-integer remainder copied m every time: 0.35 s to solve an
-        // equation with coefficients of 300 digits).
+        // equation with coefficients of 300 digits). Most candidates do not
+        // divide m, so two are tried in one pass, by the remainder modulo
+        // their product (below 10⁸ < 2³², as `rem_u64` needs), and passed
+        // over together when neither divides it.
+        let q = next_candidate(p);
+        if q < bound {
+            let r = rem_u64(m.magnitude(), p * q);
+            if r % p != 0 && r % q != 0 {
+                p = next_candidate(q);
+                continue;
+            }
+        }
         let mut odd = false;
         while rem_u64(m.magnitude(), p) == 0 {
             m /= p;
@@ -982,6 +1059,36 @@ mod tests {
         );
         assert!(!Number::parse_literal("12").unwrap().is_decimal());
         assert!(Number::parse_literal("1e99999").is_none());
+    }
+
+    #[test]
+    fn doubles_in_machine_words_convert_back_exactly() {
+        for v in [
+            1.0,
+            -3.0,
+            0.5,
+            0.75,
+            2.5e-3,
+            1234.5678,
+            -0.1,
+            9007199254740992.0,
+            0.2,
+        ] {
+            match Number::of_double(v) {
+                Some(n) => {
+                    assert!(n.is_machine_sized(), "{v}");
+                    assert_eq!(n.to_f64().to_bits(), v.to_bits(), "{v}");
+                }
+                // Only doubles that need more than 53 bits of denominator.
+                None => assert!(v.abs() < 0.5, "{v}"),
+            }
+        }
+        for v in [0.0, f64::NAN, f64::INFINITY, 1e-310, 1e300, 1e-300] {
+            assert!(Number::of_double(v).is_none(), "{v}");
+        }
+        // And the split of a large radicand is the same through the memory.
+        let big = Number::parse_literal("123456789012345678901234567890123456").unwrap();
+        assert_eq!(big.square_split(), big.square_split());
     }
 
     #[test]

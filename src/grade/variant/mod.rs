@@ -244,7 +244,8 @@ impl<'r> Seen<'r> {
                 let at = reads
                     .iter()
                     .zip(radix.iter())
-                    .fold(0u64, |acc, (&k, &n)| acc * n + index[k]) as usize;
+                    .fold(0u64, |acc, (&k, &n)| acc * n + index[k])
+                    as usize;
                 !std::mem::replace(&mut bits[at], true)
             }
             Seen::Set { reads, set } => set.insert(reads.iter().map(|&k| index[k]).collect()),
@@ -805,7 +806,11 @@ impl Drawer {
         let (combinations, exhaustive) = self.template_combinations();
         // The specimen draw (the empty id), which the key without a student shows.
         let specimen = [self.draw_index("")];
-        let drawn_names: Vec<&str> = self.drawn.iter().map(|&i| self.sources[i].0.as_str()).collect();
+        let drawn_names: Vec<&str> = self
+            .drawn
+            .iter()
+            .map(|&i| self.sources[i].0.as_str())
+            .collect();
         let mut inline: BTreeMap<String, Expr> = BTreeMap::new();
         for (&i, e) in &self.computed {
             let flat = e.substitute(&inline);
@@ -1431,7 +1436,11 @@ pub struct SheetPart {
 /// The exercise's error when its `[draw]` does not load, and the message of
 /// [`sheet_with`] when a placeholder has no value for the student's numbers.
 pub fn sheet(exercise: &Exercise, student: &str) -> Result<Sheet, String> {
-    sheet_with(exercise, &Drawer::new(exercise).map_err(|e| e.to_string())?, student)
+    sheet_with(
+        exercise,
+        &Drawer::new(exercise).map_err(|e| e.to_string())?,
+        student,
+    )
 }
 
 /// [`sheet`] with the exercise's drawer at hand (for a whole roster: reading the
