@@ -745,6 +745,25 @@ answer = "sqrt(c^2 - 4*m*k)"
         .iter()
         .find(|s| overdamped(s))
         .expect("an overdamped draw");
+    // `show` hands out no version that cannot be graded either.
+    let show = |student: &str| {
+        run(&[
+            "exercises",
+            "--exercises",
+            file,
+            "show",
+            "door",
+            "--student",
+            student,
+        ])
+    };
+    let refused = show(bad);
+    assert_eq!(refused.status.code(), Some(2), "{refused:?}");
+    assert!(refused.stdout.is_empty(), "{refused:?}");
+    assert!(text(&refused.stderr).starts_with(&format!(
+        "error: student `{bad}`'s version of exercise `door` part `gap` cannot be graded: "
+    )));
+    assert_eq!(show(good).status.code(), Some(0));
     let roster = dir.path().join("roster.csv");
     std::fs::write(&roster, format!("student\n{good}\n{bad}\n")).unwrap();
     let out_dir = dir.path().join("sheets");
