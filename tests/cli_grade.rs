@@ -1812,8 +1812,21 @@ fn grade_reads_a_form_export_as_its_long_rows() {
             }
             (v, lines)
         };
-        let (wide_report, wide_lines) = lines_dropped(&from_wide);
+        let (mut wide_report, wide_lines) = lines_dropped(&from_wide);
         let (long_report, _) = lines_dropped(&from_long);
+        // The JSON report carries the warning too, and only the wide one has it.
+        let warnings = wide_report
+            .as_object_mut()
+            .and_then(|o| o.remove("warnings"))
+            .expect("the wide report's warnings");
+        assert_eq!(warnings.as_array().map(Vec::len), Some(1));
+        assert!(
+            warnings[0]
+                .as_str()
+                .is_some_and(|w| w.ends_with(warning.trim_end())),
+            "{warnings}"
+        );
+        assert!(long_report.get("warnings").is_none());
         assert_eq!(wide_report, long_report);
         let line_of = |who: &str, part: &str| {
             wide_lines

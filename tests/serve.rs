@@ -669,9 +669,9 @@ fn a_form_exports_unread_columns_are_a_warning_in_the_api_and_on_the_page() {
     };
     let r = s.post_json("/api/grade", &body("json"));
     assert_eq!(r.status, 200, "{}", r.body);
-    let mut report: Json = serde_json::from_str(&r.body).expect("JSON");
+    let report: Json = serde_json::from_str(&r.body).expect("JSON");
     assert_eq!(report["warnings"], serde_json::json!([warning]));
-    report.as_object_mut().unwrap().remove("warnings");
+    // The command's JSON report carries the same warnings.
     let expected: Json = serde_json::from_slice(&command.stdout).expect("the command's JSON");
     assert_eq!(report, expected);
     // The CSV report has no place for it and stays the command's.

@@ -240,6 +240,11 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
         AttemptsArg::Best => Attempts::Best,
     });
     let mut writer = ReportWriter::new(args.format.library(), &plan, GradescopeStyle::default())?;
+    // The JSON report carries what was warned of, as `oscillate serve`'s
+    // does (it has no standard error to give its client).
+    for warning in out.warnings() {
+        writer.warn(warning);
+    }
     if let Some(message) = &problem {
         writer.note(&format!("Your submission could not be read: {message}"));
     }

@@ -116,6 +116,9 @@ pub enum Format {
 pub struct Output {
     stdout: io::BufWriter<io::StdoutLock<'static>>,
     failed: Option<io::Error>,
+    /// Every warning given so far, for a report that carries them too
+    /// (`grade --format json`'s `warnings`).
+    warned: Vec<String>,
 }
 
 impl Output {
@@ -124,6 +127,7 @@ impl Output {
         Output {
             stdout: io::BufWriter::new(io::stdout().lock()),
             failed: None,
+            warned: Vec::new(),
         }
     }
 
@@ -161,6 +165,12 @@ impl Output {
     /// `warning: <message>` on standard error.
     pub fn warn(&mut self, message: &str) {
         self.note(&format!("warning: {message}"));
+        self.warned.push(message.to_string());
+    }
+
+    /// The warnings given so far, in order, without their `warning: `.
+    pub fn warnings(&self) -> &[String] {
+        &self.warned
     }
 
     /// `error: <message>` on standard error.

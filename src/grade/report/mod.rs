@@ -324,8 +324,9 @@ impl ReportWriter {
     /// that were not read, say): in the JSON report's `warnings`, written
     /// after `summary` and only when there is one, so a report without
     /// warnings reads as before. The other formats have no place for it.
-    /// `oscillate grade` writes its warnings on standard error instead;
-    /// `oscillate serve` has no standard error to give its client.
+    /// `oscillate grade` writes its warnings on standard error and gives
+    /// them here too; `oscillate serve`, which has no standard error to give
+    /// its client, gives the same ones here.
     pub fn warn(&mut self, text: &str) {
         self.warnings.push(text.to_string());
     }
