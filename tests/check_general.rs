@@ -515,6 +515,17 @@ fn missed_states_are_said_in_words() {
         said(&o, FeedbackPolicy::Hint),
         "your constants do not reach every initial state: no values of C1, C2 were found that give x(0) = 1, x'(0) = -2; a general solution gives every initial state for some values of its constants, as C1·y1(t) + C2·y2(t) does for two independent solutions y1, y2"
     );
+    // Many constants are counted, not listed.
+    let o = general(
+        OVERDAMPED,
+        "exp(C1)^3*exp(-t)*cosh(C2*C3*C4*C5*C6) + atan(C2)*exp(-2t)*C7^5",
+    );
+    assert!(
+        said(&o, FeedbackPolicy::Hint)
+            .starts_with("your constants do not reach every initial state: no values of its 7 constants were found that give"),
+        "{}",
+        said(&o, FeedbackPolicy::Hint)
+    );
     // The unknown's own name.
     let o = general("y'' + 4y = 0", "A^2 cos(2t) + B sin(2t)");
     assert!(

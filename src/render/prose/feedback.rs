@@ -631,9 +631,14 @@ fn unreachable(
     (x0, v0): (f64, f64),
     restricted: &[Restriction],
 ) -> String {
+    // A long list of constants says less than their number.
+    let which = if constants.len() > 4 {
+        format!("its {} constants", constants.len())
+    } else {
+        constants.join(", ")
+    };
     let mut text = format!(
-        "your constants do not reach every initial state: no values of {} were found that give {dependent}(0) = {}, {dependent}'(0) = {}",
-        constants.join(", "),
+        "your constants do not reach every initial state: no values of {which} were found that give {dependent}(0) = {}, {dependent}'(0) = {}",
         short(x0),
         short(v0)
     );
