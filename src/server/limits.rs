@@ -40,10 +40,11 @@ pub const BODY_TIMEOUT: Duration = Duration::from_secs(20);
 /// Time allowed for a computation, from the moment it has a slot.
 pub const REQUEST_TIMEOUT: Duration = Duration::from_secs(10);
 /// Time allowed, by default, for grading one class upload, from the moment
-/// it has a slot (`serve --grade-seconds` sets another): a 3 MB class, which
-/// `oscillate grade` grades in about 8 s on two cores, takes about twice that
-/// on the one thread of a client's share on a 2-core machine, and
-/// [`REQUEST_TIMEOUT`] cut it short with a 503.
+/// it has a slot (`serve --grade-seconds` sets another). A 3 MB class of
+/// distinct answers takes `oscillate grade` under a second on two cores
+/// (about twice that on the one thread of a client's share), but answers
+/// that each use much of their work budget (up to 0.1 s apiece) can take
+/// minutes, and [`REQUEST_TIMEOUT`] would cut a class short with a 503.
 pub const GRADE_TIMEOUT: Duration = Duration::from_secs(60);
 /// Class uploads held in memory at once, being read, waiting for a slot or
 /// being graded: each holds its body, its parsed text and its report (tens
