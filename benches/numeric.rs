@@ -5,6 +5,7 @@ use std::f64::consts::FRAC_PI_4;
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use oscillate::numeric::identities::check_random;
 use oscillate::numeric::integrate::{integrate, state_at, Tolerances};
 use oscillate::numeric::period::exact_period;
 
@@ -58,5 +59,14 @@ fn simulation(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, periods, simulation);
+/// Problem 5's identities on random underdamped systems, as `oscillate
+/// identities --cases N` checks them (the README's per-system figure): 20
+/// systems a run, seed 1 (the command's default).
+fn identities(c: &mut Criterion) {
+    c.bench_function("identities, 20 random systems", |b| {
+        b.iter(|| black_box(check_random(black_box(20), 1).expect("checks")))
+    });
+}
+
+criterion_group!(benches, periods, simulation, identities);
 criterion_main!(benches);
