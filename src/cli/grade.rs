@@ -195,34 +195,8 @@ fn grade(mut args: GradeArgs, out: &mut Output) -> Result<ExitCode, String> {
     for warning in class_warnings(&class, &prepared) {
         out.warn(&warning);
     }
-    // Rows naming an exercise of a built-in set that was not loaded
-    // (`hw-p3` graded without `--exercises @homework`) are error rows; say
-    // where those exercises are.
-    let mut elsewhere: Vec<(&str, &str)> = class
-        .unknown_exercises()
-        .into_iter()
-        .filter_map(|id| Some((builtin_set_of(id)?, id)))
-        .collect();
-    elsewhere.sort_unstable();
-    for set in ["@section", "@homework"] {
-        let ids: Vec<String> = elsewhere
-            .iter()
-            .filter(|(s, _)| *s == set)
-            .map(|(_, id)| format!("`{id}`"))
-            .collect();
-        if !ids.is_empty() {
-            // `--exercises` replaces the default set: keep it when other
-            // rows answer it.
-            let keep = if args.exercises.is_empty() && !class.names_no_loaded_exercise() {
-                " --exercises @section"
-            } else {
-                ""
-            };
-            out.warn(&format!(
-                "rows name {} of the built-in set {set}, which was not loaded, so they are error rows: grade with{keep} --exercises {set}",
-                ids.join(", ")
-            ));
-        }
+    for warning in unloaded_builtin_warnings(&class, args.exercises.is_empty()) {
+        out.warn(&warning);
     }
     if gradescope && class.students() == 0 {
         // A blank upload without a name is still one student's submission.
@@ -428,6 +402,41 @@ pub fn one_students_file(
             ))
         }
     }
+}
+
+/// Rows naming an exercise of a built-in set that was not loaded (`hw-p3`
+/// graded without `--exercises @homework`) are error rows: one warning per
+/// set, naming those exercises and the flags to add. `default_set` is
+/// whether the default set was loaded (no `--exercises`), which a flag
+/// would replace: kept in the advice when other rows answer it.
+fn unloaded_builtin_warnings(class: &Class, default_set: bool) -> Vec<String> {
+    let mut elsewhere: Vec<(&str, &str)> = class
+        .unknown_exercises()
+        .into_iter()
+        .filter_map(|id| Some((builtin_set_of(id)?, id)))
+        .collect();
+    elsewhere.sort_unstable();
+    let keep = if default_set && !class.names_no_loaded_exercise() {
+        " --exercises @section"
+    } else {
+        ""
+    };
+    ["@section", "@homework"]
+        .into_iter()
+        .filter_map(|set| {
+            let ids: Vec<String> = elsewhere
+                .iter()
+                .filter(|(s, _)| *s == set)
+                .map(|(_, id)| format!("`{id}`"))
+                .collect();
+            (!ids.is_empty()).then(|| {
+                format!(
+                    "rows name {} of the built-in set {set}, which was not loaded, so they are error rows: grade with{keep} --exercises {set}",
+                    ids.join(", ")
+                )
+            })
+        })
+        .collect()
 }
 
 /// The warning about a row-per-student file (`file`) whose columns

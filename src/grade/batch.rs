@@ -334,6 +334,9 @@ impl<'e> Class<'e> {
                 order.entry(exercise).or_insert(next);
             }
         }
+        if order.is_empty() {
+            return Vec::new();
+        }
         let mut names: Vec<(usize, &str)> = self
             .texts
             .map
